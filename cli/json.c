@@ -1,0 +1,289 @@
+/*
+ * json.c: --json, one compact object per exercise (DESIGN.md, JSON).
+ * Keys are written in a fixed order; numbers use the shared shortest
+ * round-trip formatter; infinities are the strings "inf" and "-inf".
+ */
+#include <string.h>
+
+#include "cli.h"
+#include "out.h"
+
+static int first;
+
+static void
+key(const char *k)
+{
+	if (!first)
+		out_c(',');
+	first = 0;
+	out_c('"');
+	out_raw(k, strlen(k));
+	out_raw("\":", 2);
+}
+
+static void
+open_obj(void)
+{
+	out_c('{');
+	first = 1;
+}
+
+static void
+close_obj(void)
+{
+	out_c('}');
+	first = 0;
+}
+
+static void
+jnum(const char *k, double x)
+{
+	key(k);
+	out_jnum(x);
+}
+
+static void
+jbool(const char *k, int b)
+{
+	key(k);
+	out_s(b ? "true" : "false");
+}
+
+static void
+jstr(const char *k, const char *s)
+{
+	key(k);
+	out_c('"');
+	out_s(s);
+	out_c('"');
+}
+
+static void
+jvec_raw(const double *v, int n)
+{
+	int i;
+
+	out_c('[');
+	for (i = 0; i < n; i++) {
+		if (i)
+			out_c(',');
+		out_jnum(v[i]);
+	}
+	out_c(']');
+}
+
+static void
+jvec(const char *k, const double *v, int n)
+{
+	key(k);
+	jvec_raw(v, n);
+}
+
+static void
+hits(const struct exercise *ex, const struct opts *op)
+{
+	const rc_result *r = &ex->res;
+	int i;
+
+	key("hits");
+	out_c('[');
+	for (i = 0; i < r->nhits; i++) {
+		const rc_hit *h = &r->hits[i];
+
+		if (i)
+			out_c(',');
+		open_obj();
+		jnum("t", h->t);
+		if (op->method == RC_METHOD_STABLE)
+			jnum("t_err", h->t_err);
+		jvec("point", h->point, ex->dim);
+		jvec("normal", h->normal, ex->dim);
+		jbool("front", h->front);
+		if (ex->prim == P_CYLINDER)
+			jstr("part", h->part == RC_PART_CAP0 ? "cap0" :
+			    h->part == RC_PART_CAP1 ? "cap1" : "side");
+		close_obj();
+	}
+	out_c(']');
+	first = 0;
+}
+
+static void
+quad(const rc_quad_steps *q)
+{
+	jnum("a", q->a);
+	jnum("b", q->b);
+	jnum("c", q->c);
+	jnum("discriminant", q->disc);
+	jnum("discriminant_err", q->disc_err);
+}
+
+static void
+box_steps(const struct exercise *ex)
+{
+	const rc_box_steps *s = &ex->res.steps.box;
+	char ax[2] = { 0, 0 };
+	int i;
+
+	key("slabs");
+	out_c('[');
+	for (i = 0; i < ex->dim; i++) {
+		const rc_slab *sl = &s->slab[i];
+
+		if (i)
+			out_c(',');
+		open_obj();
+		ax[0] = "xyz"[i];
+		jstr("axis", ax);
+		if (!sl->zero) {
+			jnum("t_at_min", sl->t_at_min);
+			jnum("t_at_max", sl->t_at_max);
+		}
+		jnum("t_near", sl->t_near);
+		jnum("t_far", sl->t_far);
+		jbool("swapped", sl->swapped);
+		jbool("zero", sl->zero);
+		close_obj();
+	}
+	out_c(']');
+	first = 0;
+	jnum("tmin", s->tmin);
+	jnum("tmax", s->tmax);
+}
+
+static void
+cylinder_steps(const struct exercise *ex)
+{
+	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
+	int i, n;
+
+	quad(&s->q);
+	jvec("axis_unit", s->w, 3);
+	jbool("finite", s->finite);
+	if (!s->finite)
+		return;
+	jnum("h", s->h);
+	n = ex->res.kase == RC_CASE_TWO ? 2 : ex->res.kase == RC_CASE_ONE ?
+	    1 : 0;
+	key("side");
+	out_c('[');
+	for (i = 0; i < n; i++) {
+		if (i)
+			out_c(',');
+		open_obj();
+		jnum("t", s->q.t[i]);
+		jnum("s", s->s[i]);
+		jbool("ok", s->side_ok[i]);
+		close_obj();
+	}
+	out_c(']');
+	first = 0;
+	key("caps");
+	out_c('[');
+	if (s->dw != 0 || ex->res.kase == RC_CASE_PARALLEL)
+		for (i = 0; i < 2; i++) {
+			if (i)
+				out_c(',');
+			open_obj();
+			jnum("t", s->t_cap[i]);
+			jnum("rho2", s->rho2[i]);
+			jbool("hit", s->cap_ok[i]);
+			close_obj();
+		}
+	out_c(']');
+	first = 0;
+}
+
+static void
+triangle_steps(const struct exercise *ex)
+{
+	const rc_triangle_steps *s = &ex->res.steps.triangle;
+	int i;
+
+	jvec("normal", s->normal, 3);
+	jnum("D", s->D);
+	jnum("numerator", s->num);
+	jnum("denominator", s->den);
+	jstr("case", rc_case_name(ex->res.kase));
+	if (ex->res.kase == RC_CASE_PARALLEL)
+		return;
+	jnum("t", s->t);
+	jvec("point", s->p, 3);
+	key("cross");
+	out_c('[');
+	for (i = 0; i < 3; i++) {
+		if (i)
+			out_c(',');
+		jvec_raw(s->cross[i], 3);
+	}
+	out_c(']');
+	first = 0;
+	jvec("dots", s->dots, 3);
+	jbool("inside", s->inside);
+	jvec("barycentric", s->bary, 3);
+}
+
+void
+show_json(const struct exercise *ex, const struct opts *op)
+{
+	const rc_result *r = &ex->res;
+
+	open_obj();
+	jstr("primitive", prim_names[ex->prim]);
+	jnum("dimension", ex->dim);
+	jstr("method", rc_method_name(op->method));
+	jbool("hit", exercise_hit(ex));
+	if (ex->prim == P_BARYCENTRIC) {
+		key("hits");
+		out_raw("[]", 2);
+		key("steps");
+		open_obj();
+		jvec("barycentric", ex->bres.lambda, 3);
+		jbool("inside", ex->bres.inside);
+		if (ex->dim == 3) {
+			jvec("normal", ex->bres.steps.normal, 3);
+			jnum("distance", ex->bres.steps.dist);
+		}
+		close_obj();
+		close_obj();
+		out_c('\n');
+		return;
+	}
+	hits(ex, op);
+	key("steps");
+	open_obj();
+	switch (ex->prim) {
+	case P_SPHERE:
+		quad(&r->steps.sphere);
+		jstr("case", rc_case_name(r->kase));
+		break;
+	case P_CYLINDER:
+		jstr("case", rc_case_name(r->kase));
+		cylinder_steps(ex);
+		break;
+	case P_PLANE:
+		jnum("D", r->steps.plane.D);
+		jnum("numerator", r->steps.plane.num);
+		jnum("denominator", r->steps.plane.den);
+		jstr("case", rc_case_name(r->kase));
+		break;
+	case P_TRIANGLE:
+		triangle_steps(ex);
+		break;
+	case P_BOX:
+		box_steps(ex);
+		jstr("case", rc_case_name(r->kase));
+		break;
+	}
+	if (r->flags & RC_FLAG_AMBIGUOUS)
+		jbool("ambiguous", 1);
+	if (r->flags & RC_FLAG_OVERFLOW)
+		jbool("overflow", 1);
+	if (r->flags & RC_FLAG_NONFINITE)
+		jbool("nonfinite", 1);
+	if (r->flags & RC_FLAG_DISAGREE)
+		jbool("notes_disagree", 1);
+	close_obj();
+	close_obj();
+	out_c('\n');
+}

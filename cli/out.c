@@ -1,0 +1,205 @@
+/*
+ * out.c: buffered output with the --ascii transliteration and the one
+ * number formatter shared by the text, brief and JSON printers.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <math.h>
+
+#include "num.h"
+#include "out.h"
+
+static int ascii, digits, dim = 3;
+
+/* UTF-8 symbols of the derivation and their ASCII spelling. */
+static const struct {
+	const char *u, *a;
+} translit[] = {
+	{ "−", "-" }, { "·", "*" }, { "²", "^2" }, { "Δ", "D" },
+	{ "√", "sqrt" }, { "λ", "l" }, { "₁", "1" }, { "₂", "2" },
+	{ "₃", "3" }, { "→", "->" }, { "×", "x" }, { "–", "-" },
+	{ "≥", ">=" }, { "≤", "<=" }, { "∞", "inf" }, { "∓", "-+" },
+	{ "±", "+-" }, { "≈", "~" }, { "⊥", "_perp" }, { "∈", "in" },
+	{ "∉", "not in" }, { "≠", "!=" }, { "ŵ", "w^" }, { "⇒", "=>" },
+	{ "✓", "ok" }, { "✗", "no" }, { "‖", "|" },
+};
+
+void
+out_init(int a, int d)
+{
+	static char buf[1 << 16];
+
+	ascii = a;
+	digits = d;
+	setvbuf(stdout, buf, _IOFBF, sizeof buf);
+}
+
+void
+out_set_dim(int d)
+{
+	dim = d;
+}
+
+int
+out_dim(void)
+{
+	return dim;
+}
+
+void
+out_raw(const char *s, size_t n)
+{
+	fwrite(s, 1, n, stdout);
+}
+
+void
+out_c(int c)
+{
+	putchar(c);
+}
+
+void
+out_s(const char *s)
+{
+	size_t i, k, n;
+
+	if (!ascii) {
+		fputs(s, stdout);
+		return;
+	}
+	while (*s) {
+		for (n = 0; s[n] && !(s[n] & 0x80); n++)
+			;
+		out_raw(s, n);
+		s += n;
+		if (!*s)
+			break;
+		for (i = 0; i < sizeof translit / sizeof translit[0]; i++) {
+			k = strlen(translit[i].u);
+			if (strncmp(s, translit[i].u, k) == 0) {
+				fputs(translit[i].a, stdout);
+				s += k;
+				break;
+			}
+		}
+		if (i == sizeof translit / sizeof translit[0]) {
+			/* an unlisted symbol: skip the whole sequence */
+			putchar('?');
+			s++;
+			while ((*s & 0xc0) == 0x80)
+				s++;
+		}
+	}
+}
+
+void
+out_num(double x)
+{
+	char buf[NUM_BUFSZ];
+
+	if (isinf(x)) {
+		out_s(x > 0 ? "∞" : "−∞");
+		return;
+	}
+	if (x == 0)
+		x = 0;		/* -0 prints as 0 */
+	out_raw(buf, num_format(buf, x, digits));
+}
+
+void
+out_jnum(double x)
+{
+	char buf[NUM_BUFSZ];
+
+	if (isnan(x))
+		fputs("null", stdout);
+	else if (isinf(x))
+		fputs(x > 0 ? "\"inf\"" : "\"-inf\"", stdout);
+	else {
+		if (x == 0)
+			x = 0;
+		out_raw(buf, num_format(buf, x, digits));
+	}
+}
+
+static void
+out_vec(const double *v)
+{
+	int i;
+
+	out_c('(');
+	for (i = 0; i < dim; i++) {
+		if (i)
+			out_raw(", ", 2);
+		out_num(v[i]);
+	}
+	out_c(')');
+}
+
+void
+out_f(const char *fmt, ...)
+{
+	va_list ap;
+	const char *p;
+	char tmp[256];
+	size_t n;
+	double x;
+
+	va_start(ap, fmt);
+	while (*fmt) {
+		p = strchr(fmt, '%');
+		n = p ? (size_t)(p - fmt) : strlen(fmt);
+		while (n > 0) {
+			size_t k = n < sizeof tmp - 1 ? n : sizeof tmp - 1;
+
+			memcpy(tmp, fmt, k);
+			tmp[k] = '\0';
+			out_s(tmp);
+			fmt += k;
+			n -= k;
+		}
+		if (!p)
+			break;
+		switch (p[1]) {
+		case 's':
+			out_s(va_arg(ap, const char *));
+			break;
+		case 'g':
+			out_num(va_arg(ap, double));
+			break;
+		case 'p':
+			x = va_arg(ap, double);
+			if (x < 0)
+				out_c('(');
+			out_num(x);
+			if (x < 0)
+				out_c(')');
+			break;
+		case 'v':
+			out_vec(va_arg(ap, const double *));
+			break;
+		case 'd':
+			n = (size_t)snprintf(tmp, sizeof tmp, "%d", va_arg(ap, int));
+			out_raw(tmp, n);
+			break;
+		case '%':
+			out_c('%');
+			break;
+		default:
+			out_c('%');
+			fmt = p + 1;
+			continue;
+		}
+		fmt = p + 2;
+	}
+	va_end(ap);
+}
+
+int
+out_finish(void)
+{
+	if (fflush(stdout) != 0 || ferror(stdout))
+		return -1;
+	return 0;
+}

@@ -1,0 +1,37 @@
+/*
+ * out.h: everything raycalc prints goes through here, so that --ascii and
+ * --digits apply everywhere and a write error is noticed once, at exit.
+ */
+#ifndef OUT_H
+#define OUT_H
+
+#include <stddef.h>
+
+/* Settings: ASCII only, significant digits (0: shortest round trip), and
+   the dimension in which %v prints vectors. */
+void	out_init(int ascii, int digits);
+void	out_set_dim(int dim);
+int	out_dim(void);
+
+/* Text in UTF-8; under --ascii each non-ASCII symbol is spelled out
+   (- * ^2 sqrt D l1 -> x ...). */
+void	out_s(const char *utf8);
+/* Bytes as they are (JSON, numbers). */
+void	out_raw(const char *s, size_t n);
+void	out_c(int c);
+/* A number: shortest round trip or --digits; -0 as 0; infinities as
+   "∞" / "−∞" in text. */
+void	out_num(double x);
+/* A number in JSON: infinities as the strings "inf" and "-inf", NaN as
+   null (only the non-default methods can make one). */
+void	out_jnum(double x);
+/*
+ * Formatted text: %s UTF-8 text, %g a number (out_num), %p a number in
+ * parentheses when negative ("(-1)"), %v a vector (const double *) as
+ * "(x, y, z)" in the current dimension, %d an int, %% a percent sign.
+ */
+void	out_f(const char *fmt, ...);
+/* Flush stdout; 0 on success, -1 on a write error. */
+int	out_finish(void);
+
+#endif

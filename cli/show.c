@@ -1,0 +1,506 @@
+/*
+ * show.c: the derivation (default output) and the --brief answer.
+ *
+ * The steps are the lecture notes' steps, numbered, each with its formula
+ * and the value the library computed; the printing stops where the
+ * exercise is decided.  Symbols are UTF-8 here and spelled out by out.c
+ * under --ascii.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "out.h"
+
+static const char *const sub[3] = { "₁", "₂", "₃" };
+
+/* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16" */
+static void
+show_t(const char *label, const rc_hit *h, const struct opts *op)
+{
+	out_f("%s = %g", label, h->t);
+	if (op->errors)
+		out_f(" ± %g", h->t_err);
+}
+
+static void
+method_line(const struct opts *op)
+{
+	if (op->method != RC_METHOD_STABLE)
+		out_f("   (method: %s)", rc_method_name(op->method));
+	out_s("\n");
+}
+
+static void
+flags_notes(const struct exercise *ex)
+{
+	unsigned f = ex->res.flags;
+
+	if (f & RC_FLAG_NONFINITE)
+		out_s("note: this method produced a non-finite value "
+		    "(NaN or ∞); such values are not answers\n");
+	if (f & RC_FLAG_OVERFLOW)
+		out_s("note: a t lies beyond the double range (|t| > "
+		    "1.8e308): it is not reported as a hit\n");
+}
+
+/*
+ * The last step every ray primitive shares: which t is the answer.
+ * first names the step number.
+ */
+static void
+verdict(const struct exercise *ex, int step, const char *what)
+{
+	const rc_result *r = &ex->res;
+	const rc_hit *h;
+
+	if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
+		out_f("%d. t₁ < 0 ≤ t₂: the origin is inside the %s; the exit "
+		    "point t₂ is the hit\n", step, what);
+	else if (r->nhits > 0 && !r->hit)
+		out_f("%d. %s < 0: %s behind the origin\n", step,
+		    r->nhits == 2 ? "t₁, t₂" : "t",
+		    r->nhits == 2 ? "both intersections lie" : "the intersection lies");
+	flags_notes(ex);
+	if (r->hit) {
+		h = &r->hits[r->nearest];
+		out_f("hit: t = %g at %v\n", h->t, h->point);
+	} else
+		out_f("miss: no intersection in front of the origin\n");
+}
+
+static void
+points(const rc_result *r, int step)
+{
+	int i;
+
+	out_f("%d. point%s r(t)  ", step, r->nhits > 1 ? "s" : "");
+	for (i = 0; i < r->nhits; i++)
+		out_f("   p%s = %v", r->nhits > 1 ? sub[i] : "",
+		    r->hits[i].point);
+	out_s("\n");
+}
+
+/* Steps 2 and 3 of a quadratic: the discriminant, its case, the roots. */
+static int
+quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
+    const struct opts *op, int nroots, const double *roots)
+{
+	const rc_result *r = &ex->res;
+	rc_hit tmp;
+	int i;
+
+	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %g = %g", step,
+	    q->b2, q->ac4, q->disc);
+	if (r->flags & RC_FLAG_AMBIGUOUS) {
+		out_f(" ≈ 0 within rounding (|Δ| ≤ %g)   → tangent within "
+		    "rounding\n", q->disc_err);
+	} else if (r->kase == RC_CASE_TWO)
+		out_s(" > 0   → two intersection points\n");
+	else if (r->kase == RC_CASE_ONE)
+		out_s(" = 0   → one intersection point (tangent)\n");
+	else {
+		out_s(" < 0   → no intersection\n");
+		return 0;
+	}
+	if (op->method == RC_METHOD_STABLE && (r->flags & RC_FLAG_REFINED) &&
+	    !(r->flags & RC_FLAG_AMBIGUOUS))
+		out_s("     (the sign of Δ was decided exactly: it was within "
+		    "the double-double rounding bound)\n");
+	step++;
+	memset(&tmp, 0, sizeof tmp);
+	if (nroots == 1 || r->kase == RC_CASE_ONE) {
+		tmp.t = roots[0];
+		tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
+		out_f("%d. t = −b / (2·a)      ", step);
+		show_t("t", &tmp, op);
+		out_s("\n");
+	} else {
+		out_f("%d. t₁,₂ = (−b ∓ √Δ) / (2·a)     ", step);
+		for (i = 0; i < nroots; i++) {
+			tmp.t = roots[i];
+			tmp.t_err = 0;
+			if (i < r->nhits && r->hits[i].t == roots[i])
+				tmp.t_err = r->hits[i].t_err;
+			out_s("   ");
+			show_t(i ? "t₂" : "t₁", &tmp, op);
+		}
+		out_s("\n");
+		if (op->method != RC_METHOD_TEXTBOOK)
+			out_s("     (computed stably: q = −(b + sign(b)·√Δ)/2, "
+			    "t = q/a and c/q)\n");
+	}
+	return 1;
+}
+
+static void
+show_sphere(const struct exercise *ex, const struct opts *op)
+{
+	const rc_quad_steps *q = &ex->res.steps.sphere;
+	const rc_result *r = &ex->res;
+	int n;
+
+	out_f("ray–%s   r(t) = o + t·d,  o = %v,  d = %v,  c = %v,  r = %g",
+	    prim_title(ex), ex->ray.o, ex->ray.d, ex->sphere.c, ex->sphere.r);
+	method_line(op);
+	out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = 0\n");
+	out_f("     a = d·d              = %g\n", q->a);
+	out_f("     b = 2·d·(o − c)      = %g\n", q->b);
+	out_f("     c = |o − c|² − r²    = %g\n", q->c);
+	n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
+	if (!quadratic(ex, q, 2, op, n, q->t)) {
+		flags_notes(ex);
+		out_s("miss: the ray does not meet the ");
+		out_s(prim_title(ex));
+		out_s("\n");
+		return;
+	}
+	if (r->nhits)
+		points(r, 4);
+	verdict(ex, 5, prim_title(ex));
+}
+
+static void
+show_cylinder(const struct exercise *ex, const struct opts *op)
+{
+	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
+	const rc_quad_steps *q = &s->q;
+	const rc_result *r = &ex->res;
+	int step = 2, i, n;
+
+	out_f("ray–cylinder   r(t) = o + t·d,  o = %v,  d = %v,  axis through "
+	    "c = %v along %v,  r = %g", ex->ray.o, ex->ray.d, ex->cyl.c,
+	    ex->cyl.axis, ex->cyl.r);
+	if (s->finite)
+		out_f(",  h = %g", ex->cyl.h);
+	method_line(op);
+	out_s("1. insert the ray into |(p − c)⊥|² = r² (⊥: the part across "
+	    "the axis ŵ):  a·t² + b·t + c = 0\n");
+	out_f("     (o − c)⊥ = %v,   d·ŵ = %g\n", q->f, s->dw);
+	out_f("     a = d⊥·d⊥              = %g\n", q->a);
+	out_f("     b = 2·d⊥·(o − c)⊥      = %g\n", q->b);
+	out_f("     c = |(o − c)⊥|² − r²   = %g\n", q->c);
+	if (r->kase == RC_CASE_PARALLEL) {
+		out_f("%d. a = 0: the ray is parallel to the axis; the quadratic "
+		    "degenerates and the side is never crossed", step++);
+		if (!s->finite && r->nhits)
+			out_s(" (c = 0: the ray lies on the surface: every t is "
+			    "a hit; reported: t = 0)");
+		else if (!s->finite)
+			out_s(q->c < 0 ? " (the ray runs inside the cylinder)" :
+			    " (the ray runs outside the cylinder)");
+		out_s("\n");
+	} else {
+		n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
+		if (!quadratic(ex, q, step, op, n, q->t)) {
+			flags_notes(ex);
+			out_s("miss: the ray does not meet the cylinder\n");
+			return;
+		}
+		step += 2;
+		if (s->finite) {
+			out_f("%d. height along the axis  s = (r(t) − c)·ŵ, kept "
+			    "when 0 ≤ s ≤ h = %g\n", step++, s->h);
+			for (i = 0; i < n; i++)
+				out_f("     t%s = %g:  s = %g  %s\n", n > 1 ?
+				    sub[i] : "", q->t[i], s->s[i], s->side_ok[i] ?
+				    "∈ [0, h] ✓" : "∉ [0, h] ✗");
+		}
+	}
+	if (s->finite) {
+		if (s->dw == 0 && r->kase != RC_CASE_PARALLEL)
+			out_f("%d. caps: d·ŵ = 0, the ray never meets the cap "
+			    "planes\n", step++);
+		else {
+			out_f("%d. caps: t where (r(t) − c)·ŵ = 0 and = h, kept "
+			    "when the distance² from the axis ≤ r² = %g\n", step++,
+			    ex->cyl.r * ex->cyl.r);
+			for (i = 0; i < 2; i++)
+				out_f("     cap at %s:  t = %g,  |(r(t) − c)⊥|² = "
+				    "%g  %s\n", i ? "c + h·ŵ" : "c", s->t_cap[i],
+				    s->rho2[i], s->cap_ok[i] ? "≤ r² ✓" : "> r² ✗");
+		}
+	}
+	if (r->nhits == 0) {
+		flags_notes(ex);
+		out_s("miss: the ray does not meet the cylinder\n");
+		return;
+	}
+	if (s->finite)
+		out_f("     the line enters and leaves the solid at t = %g%s%g\n",
+		    r->hits[0].t, r->nhits > 1 ? " and " : "",
+		    r->nhits > 1 ? r->hits[1].t : 0.0);
+	if (s->finite && r->nhits == 1)
+		out_s("     (a single point: the line touches the cylinder)\n");
+	points(r, step++);
+	verdict(ex, step, "cylinder");
+}
+
+static void
+show_plane(const struct exercise *ex, const struct opts *op)
+{
+	const rc_plane_steps *s = &ex->res.steps.plane;
+	const rc_result *r = &ex->res;
+	const char *what = ex->dim == 2 ? "line" : "plane";
+
+	out_f("ray–%s   r(t) = o + t·d,  o = %v,  d = %v,  n = %v,  ", what,
+	    ex->ray.o, ex->ray.d, ex->plane.n);
+	if (ex->plane.has_point)
+		out_f("p = %v", ex->plane.p);
+	else
+		out_f("D = %g", ex->plane.D);
+	method_line(op);
+	if (ex->plane.has_point)
+		out_f("1. %s p·n = D through p:  D = p·n = %g\n", what, s->D);
+	else
+		out_f("1. %s p·n = D,  D = %g\n", what, s->D);
+	out_s("2. insert the ray:  (o + t·d)·n = D   ⇒   t = (D − o·n) / (d·n)\n");
+	out_f("     numerator    D − o·n = %g\n", s->num);
+	out_f("     denominator  d·n     = %g\n", s->den);
+	if (r->kase == RC_CASE_PARALLEL) {
+		out_f("3. d·n = 0 and D − o·n ≠ 0: the ray is parallel to the "
+		    "%s   → no intersection\n", what);
+		out_s("miss: the ray never meets the ");
+		out_s(what);
+		out_s("\n");
+		return;
+	}
+	if (r->kase == RC_CASE_CONTAINED) {
+		out_f("3. d·n = 0 and D − o·n = 0: the ray lies in the %s   → "
+		    "every t is a hit (reported: t = 0)\n", what);
+		out_f("hit: t = 0 at %v\n", r->hits[0].point);
+		return;
+	}
+	if (r->nhits == 0) {
+		out_f("3. t = %g / %g\n", s->num, s->den);
+		flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	out_f("3. t = %g / %g   ", s->num, s->den);
+	show_t("t", &r->hits[0], op);
+	out_s("\n");
+	points(r, 4);
+	verdict(ex, 5, what);
+}
+
+static void
+show_triangle(const struct exercise *ex, const struct opts *op)
+{
+	const rc_triangle_steps *s = &ex->res.steps.triangle;
+	const rc_result *r = &ex->res;
+	static const char *const en[3] = { "AB", "BC", "CA" };
+	static const char *const pn[3] = { "AP", "BP", "CP" };
+	rc_hit tmp;
+	int i;
+
+	out_f("ray–triangle   r(t) = o + t·d,  o = %v,  d = %v,  A = %v,  "
+	    "B = %v,  C = %v", ex->ray.o, ex->ray.d, ex->tri.A, ex->tri.B,
+	    ex->tri.C);
+	method_line(op);
+	out_f("1. normal  N = AB × AC = %v\n", s->normal);
+	out_f("2. plane  N·p = D,  D = A·N = %g\n", s->D);
+	out_f("3. t = (D − o·N) / (d·N):   D − o·N = %g,   d·N = %g\n",
+	    s->num, s->den);
+	if (r->kase == RC_CASE_PARALLEL) {
+		out_s("     d·N = 0: the ray is parallel to the triangle's "
+		    "plane   → no intersection\n");
+		out_s("miss: the ray never meets the triangle's plane\n");
+		return;
+	}
+	if (r->flags & RC_FLAG_OVERFLOW) {
+		flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	memset(&tmp, 0, sizeof tmp);
+	tmp.t = s->t;
+	tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
+	out_s("     ");
+	show_t("t", &tmp, op);
+	out_s("\n");
+	out_f("4. point  P = r(t) = %v\n", s->p);
+	out_s("5. inside-outside test: every (edge × (P − its start))·N ≥ 0\n");
+	for (i = 0; i < 3; i++)
+		out_f("     %s = %v   %s = %v   %s × %s = %v   ·N = %g  %s\n",
+		    en[i], s->edge[i], pn[i], s->top[i], en[i], pn[i],
+		    s->cross[i], s->dots[i], s->dots[i] >= 0 ? "≥ 0" : "< 0");
+	if (r->flags & RC_FLAG_DISAGREE)
+		out_f("     note: P lies within rounding of an edge; the %s "
+		    "test decides it is %s, which the signs above do not "
+		    "show\n", op->method == RC_METHOD_MT ? "Möller–Trumbore" :
+		    "watertight (Woop et al.)", s->inside ? "inside" : "outside");
+	if (!s->inside) {
+		out_s("     a dot is < 0   → P is outside the triangle\n");
+		out_s("miss: the ray meets the plane outside the triangle\n");
+		return;
+	}
+	out_s("     all ≥ 0   → P is inside the triangle (edges and "
+	    "vertices count)\n");
+	out_f("6. barycentric  λ₁ = (BC × BP)·N / N·N = %g,  λ₂ = (CA × CP)·N "
+	    "/ N·N = %g,  λ₃ = (AB × AP)·N / N·N = %g\n", s->bary[0],
+	    s->bary[1], s->bary[2]);
+	verdict(ex, 7, "triangle");
+}
+
+static void
+show_box(const struct exercise *ex, const struct opts *op)
+{
+	const rc_box_steps *s = &ex->res.steps.box;
+	const rc_result *r = &ex->res;
+	int i;
+
+	out_f("ray–%s   r(t) = o + t·d,  o = %v,  d = %v,  min = %v,  max = %v",
+	    prim_title(ex), ex->ray.o, ex->ray.d, ex->box.min, ex->box.max);
+	method_line(op);
+	out_s("1. slabs: t_at_min = (min − o)/d, t_at_max = (max − o)/d; "
+	    "t_near = the smaller, t_far = the larger\n");
+	for (i = 0; i < ex->dim; i++) {
+		const rc_slab *sl = &s->slab[i];
+		char ax = "xyz"[i];
+
+		if (sl->zero) {
+			out_f("     %c:  d_%c = 0: no division; ", ax, ax);
+			out_f("%g ≤ %g ≤ %g is %s   → ", ex->box.min[i],
+			    ex->ray.o[i], ex->box.max[i], sl->between ? "true" :
+			    "false");
+			out_s(sl->between ? "the slab is all of t: t_near = −∞, "
+			    "t_far = ∞\n" : "never inside the slab: t_near = ∞, "
+			    "t_far = −∞ (empty)\n");
+			continue;
+		}
+		out_f("     %c:  t_at_min = (%g − %p)/%p = %g   t_at_max = "
+		    "(%g − %p)/%p = %g", ax, ex->box.min[i], ex->ray.o[i],
+		    ex->ray.d[i], sl->t_at_min, ex->box.max[i], ex->ray.o[i],
+		    ex->ray.d[i], sl->t_at_max);
+		out_f("   t_near = %g  t_far = %g", sl->t_near, sl->t_far);
+		if (sl->swapped)
+			out_f("  (d_%c < 0: swapped)", ax);
+		out_s("\n");
+	}
+	out_f("2. t_min = max(t_near) = %g", s->tmin);
+	if (s->tmin_axis >= 0)
+		out_f(" (%c)", "xyz"[s->tmin_axis]);
+	out_f("     t_max = min(t_far) = %g", s->tmax);
+	if (s->tmax_axis >= 0)
+		out_f(" (%c)", "xyz"[s->tmax_axis]);
+	out_s("\n");
+	if (r->kase == RC_CASE_MISS) {
+		out_s("3. t_min > t_max   → the slabs do not overlap: no "
+		    "intersection\n");
+		flags_notes(ex);
+		out_s("miss: the ray does not meet the ");
+		out_s(prim_title(ex));
+		out_s("\n");
+		return;
+	}
+	if (r->kase == RC_CASE_BEHIND) {
+		out_s("3. t_min ≤ t_max but t_max < 0   → the box is behind "
+		    "the origin\n");
+		flags_notes(ex);
+		out_s("miss: no intersection in front of the origin\n");
+		return;
+	}
+	out_s("3. t_min ≤ t_max and t_max ≥ 0   → hit\n");
+	if (r->nhits == 0) {
+		flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	if (op->errors)
+		for (i = 0; i < r->nhits; i++) {
+			out_s("     ");
+			show_t(i ? "t_max" : "t_min", &r->hits[i], op);
+			out_s("\n");
+		}
+	points(r, 4);
+	if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
+		out_s("5. t_min < 0 ≤ t_max: the origin is inside; the exit "
+		    "point is the hit\n");
+	flags_notes(ex);
+	out_f("hit: t = %g at %v\n", r->hits[r->nearest].t,
+	    r->hits[r->nearest].point);
+}
+
+static void
+show_bary(const struct exercise *ex)
+{
+	const rc_bary_steps *s = &ex->bres.steps;
+	const double *l = ex->bres.lambda;
+
+	out_f("barycentric   P = λ₁·A + λ₂·B + λ₃·C with λ₁ + λ₂ + λ₃ = 1,  "
+	    "A = %v,  B = %v,  C = %v,  P = %v\n", ex->tri.A, ex->tri.B,
+	    ex->tri.C, ex->p);
+	out_f("1. AB = B − A = %v,   AC = C − A = %v,   AP = P − A = %v\n",
+	    s->ab, s->ac, s->ap);
+	if (ex->dim == 2) {
+		out_f("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= %g / %g = %g\n", s->num2, s->den, l[1]);
+		out_f("3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= %g / %g = %g\n", s->num3, s->den, l[2]);
+	} else {
+		out_f("   N = AB × AC = %v", s->normal);
+		if (s->dist != 0)
+			out_f(";  P is %g off the plane: the λs are those of "
+			    "its orthogonal projection", s->dist);
+		out_s("\n");
+		out_f("2. λ₂ = ((AP × AC)·N) / (N·N) = %g / %g = %g\n", s->num2,
+		    s->den, l[1]);
+		out_f("3. λ₃ = ((AB × AP)·N) / (N·N) = %g / %g = %g\n", s->num3,
+		    s->den, l[2]);
+	}
+	out_f("4. λ₁ = 1 − λ₂ − λ₃ = %g\n", l[0]);
+	if (ex->bres.inside)
+		out_f("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = "
+		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
+	else
+		out_f("5. some λ < 0   → P is outside the triangle\noutside: λ = "
+		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
+}
+
+void
+show_text(const struct exercise *ex, const struct opts *op)
+{
+	switch (ex->prim) {
+	case P_SPHERE:
+		show_sphere(ex, op);
+		break;
+	case P_PLANE:
+		show_plane(ex, op);
+		break;
+	case P_TRIANGLE:
+		show_triangle(ex, op);
+		break;
+	case P_BOX:
+		show_box(ex, op);
+		break;
+	case P_CYLINDER:
+		show_cylinder(ex, op);
+		break;
+	default:
+		show_bary(ex);
+		break;
+	}
+}
+
+void
+show_brief(const struct exercise *ex)
+{
+	const rc_hit *h;
+	int i;
+
+	if (ex->prim == P_BARYCENTRIC) {
+		out_f("%g %g %g\n", ex->bres.lambda[0], ex->bres.lambda[1],
+		    ex->bres.lambda[2]);
+		return;
+	}
+	if (!ex->res.hit)
+		return;
+	h = &ex->res.hits[ex->res.nearest];
+	out_num(h->t);
+	for (i = 0; i < ex->dim; i++) {
+		out_c(' ');
+		out_num(h->point[i]);
+	}
+	out_c('\n');
+}

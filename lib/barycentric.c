@@ -1,0 +1,171 @@
+/*
+ * barycentric.c: lambda1..3 of a point P in triangle ABC.
+ *
+ * The notes' 2D formulas are Cramer's rule for P - A = l2 AB + l3 AC:
+ *   l2 = (AC_x AP_y - AC_y AP_x) / (AC_x AB_y - AC_y AB_x)
+ *   l3 = (AP_x AB_y - AP_y AB_x) / (AC_x AB_y - AC_y AB_x)
+ *   l1 = 1 - l2 - l3.
+ * In 3D (DESIGN.md) the same ratios become ratios of areas along the
+ * normal N = AB x AC: l2 = ((AP x AC).N)/(N.N), l3 = ((AB x AP).N)/(N.N),
+ * which are the lambdas of P's orthogonal projection onto the plane.
+ * Differences are exact (double-double); each numerator is its own edge
+ * function (l1 from BC x BP, not 1 - l2 - l3, which loses l1's digits near
+ * vertex A), and in 2D the inside test uses exact signs.
+ */
+#include "internal.h"
+#include "numeric.h"
+
+/* Exact sign of ax*by - ay*bx for dd inputs. */
+static int
+det2_sign(dd ax, dd ay, dd bx, dd by)
+{
+	double e[RC_EXP_MAX], a[2][2] = { { ax.hi, ax.lo }, { ay.hi, ay.lo } };
+	double b[2][2] = { { bx.hi, bx.lo }, { by.hi, by.lo } };
+	int n = 0, i, j;
+
+	for (i = 0; i < 2; i++)
+		for (j = 0; j < 2; j++) {
+			n = rc__exp_add_prod(e, n, a[0][i], b[1][j]);
+			n = rc__exp_add_prod(e, n, -a[1][i], b[0][j]);
+		}
+	return rc__exp_sign(e, n);
+}
+
+static xd
+det2(xd ax, xd ay, xd bx, xd by)
+{
+	return xd_sub(xd_mul(ax, by), xd_mul(ay, bx));
+}
+
+static void
+xcross(const xd *a, const xd *b, xd *c)
+{
+	c[0] = det2(a[1], a[2], b[1], b[2]);
+	c[1] = det2(a[2], a[0], b[2], b[0]);
+	c[2] = det2(a[0], a[1], b[0], b[1]);
+}
+
+static xd
+xdot(const xd *a, const xd *b)
+{
+	return xd_add(xd_add(xd_mul(a[0], b[0]), xd_mul(a[1], b[1])),
+	    xd_mul(a[2], b[2]));
+}
+
+int
+rc_barycentric(const double A[3], const double B[3], const double C[3],
+    const double P[3], int dim, unsigned need, rc_bary_result *res)
+{
+	const double *V[4] = { A, B, C, P };
+	double m[3];
+	dd ab[3], ac[3], ap[3], bc[3], bp[3];
+	xd xab[3], xac[3], xap[3], xbc[3], xbp[3], den, num[3];
+	int i, j, k, sd, s[3];
+	rc_bary_steps *st;
+
+	(void)need;
+	if (res == NULL || A == NULL || B == NULL || C == NULL || P == NULL) {
+		if (res)
+			memset(res, 0, sizeof *res);
+		return RC_ENULL;
+	}
+	memset(res, 0, sizeof *res);
+	st = &res->steps;
+	if (dim != 2 && dim != 3)
+		return RC_EDIM;
+	for (i = 0; i < 4; i++)
+		for (j = 0; j < dim; j++)
+			if (!isfinite(V[i][j]))
+				return RC_ENONFINITE;
+	for (j = 0; j < 3; j++) {
+		double a = A[j], b = B[j], c = C[j], p = P[j];
+
+		if (j >= dim)
+			a = b = c = p = 0;
+		ab[j] = dd_two_sum(0.5 * b, -0.5 * a);
+		ac[j] = dd_two_sum(0.5 * c, -0.5 * a);
+		ap[j] = dd_two_sum(0.5 * p, -0.5 * a);
+		bc[j] = dd_two_sum(0.5 * c, -0.5 * b);
+		bp[j] = dd_two_sum(0.5 * p, -0.5 * b);
+		m[j] = fmax(fmax(fabs(ab[j].hi), fabs(ac[j].hi)),
+		    fmax(fabs(ap[j].hi), fabs(bp[j].hi)));
+	}
+	/* one common scale keeps the ratios exact */
+	k = rc__exp3(m);
+	for (j = 0; j < 3; j++) {
+		xab[j] = xd_ldexp(xd_dd(ab[j], 0), -k);
+		xac[j] = xd_ldexp(xd_dd(ac[j], 0), -k);
+		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -k);
+		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -k);
+		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -k);
+		st->ab[j] = 2 * dd_round(ab[j]);
+		st->ac[j] = 2 * dd_round(ac[j]);
+		st->ap[j] = 2 * dd_round(ap[j]);
+	}
+	if (dim == 2) {
+		den = det2(xac[0], xac[1], xab[0], xab[1]);
+		num[1] = det2(xac[0], xac[1], xap[0], xap[1]);
+		num[2] = det2(xap[0], xap[1], xab[0], xab[1]);
+		/* l1: BC x BP, oriented like AC x AB */
+		num[0] = det2(xbp[0], xbp[1], xbc[0], xbc[1]);
+		sd = det2_sign(ac[0], ac[1], ab[0], ab[1]);
+		if (sd == 0)
+			return RC_EDEGENERATE;
+		s[1] = det2_sign(ac[0], ac[1], ap[0], ap[1]);
+		s[2] = det2_sign(ap[0], ap[1], ab[0], ab[1]);
+		s[0] = det2_sign(bp[0], bp[1], bc[0], bc[1]);
+		st->den = ldexp(dd_round(xd_v(den)), 2 * k + 2);
+		st->num2 = ldexp(dd_round(xd_v(num[1])), 2 * k + 2);
+		st->num3 = ldexp(dd_round(xd_v(num[2])), 2 * k + 2);
+	} else {
+		xd N[3], c[3], nn, len2;
+
+		xcross(xab, xac, N);
+		nn = xdot(N, N);
+		if (xd_sign(nn) == 0) {
+			/* exact: all components of AB x AC zero? */
+			int z = 1;
+
+			for (i = 0; i < 3 && z; i++) {
+				j = (i + 1) % 3;
+				k = (i + 2) % 3;
+				z = det2_sign(ab[j], ab[k], ac[j], ac[k]) == 0;
+			}
+			if (z)
+				return RC_EDEGENERATE;
+		}
+		den = nn;
+		xcross(xap, xac, c);
+		num[1] = xdot(c, N);
+		xcross(xab, xap, c);
+		num[2] = xdot(c, N);
+		xcross(xbc, xbp, c);
+		num[0] = xdot(c, N);
+		sd = 1;
+		for (i = 0; i < 3; i++) {
+			s[i] = xd_sign(num[i]);
+			if (s[i] == 0) {
+				res->flags |= RC_FLAG_REFINED;
+				s[i] = (num[i].hi > 0) - (num[i].hi < 0);
+				if (num[i].hi != 0)
+					res->flags |= RC_FLAG_AMBIGUOUS;
+			}
+		}
+		for (i = 0; i < 3; i++)
+			st->normal[i] = ldexp(dd_round(xd_v(N[i])), 2 * k + 2);
+		st->den = ldexp(dd_round(xd_v(nn)), 4 * k + 4);
+		st->num2 = ldexp(dd_round(xd_v(num[1])), 4 * k + 4);
+		st->num3 = ldexp(dd_round(xd_v(num[2])), 4 * k + 4);
+		len2 = xd_sqrt(nn);
+		st->dist = ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
+		    k + 1);
+	}
+	for (i = 0; i < 3; i++) {
+		res->lambda[i] = s[i] == 0 ? 0 :
+		    dd_round(xd_v(xd_div(num[i], den)));
+		if (s[i] != 0 && (res->lambda[i] < 0) != (s[i] * sd < 0))
+			res->lambda[i] = 0;	/* underflow kept its sign */
+	}
+	res->inside = s[0] * sd >= 0 && s[1] * sd >= 0 && s[2] * sd >= 0;
+	return RC_OK;
+}

@@ -1,0 +1,264 @@
+/*
+ * box.c: ray-box (ray-rectangle in 2D), the slab test.
+ *
+ * Per axis the ray meets the planes min_i and max_i at
+ * t = (min_i - o_i)/d_i and (max_i - o_i)/d_i; ordered, they give the
+ * slab [t_near, t_far] (swapped when d_i < 0: the notes forget this).
+ * A zero d_i has no division: the slab is all of t or nothing
+ * (DESIGN.md).  The inverse-direction form (Williams et al. 2005) computes
+ * 0 * inf = NaN when the origin lies on a face plane; Ize ("Robust BVH
+ * ray traversal", JCGT 2013) widens t_far by 1 + 2 gamma(3) to survive
+ * rounding.  The stable method instead computes each t as the correctly
+ * rounded quotient of an exact difference, and decides near-ties between
+ * t_min and t_max by an exact cross-multiplied comparison, so faces,
+ * edges and corners are inclusive without any widening.
+ */
+#include "internal.h"
+#include "numeric.h"
+
+/* (m - o)/d rounded, from the exact difference; sign exact. */
+static double
+slab_t(double m, double o, double d, int *sign)
+{
+	dd diff = dd_two_sum(0.5 * m, -0.5 * o);	/* halved: no overflow */
+	dd q;
+
+	*sign = (diff.hi > 0) - (diff.hi < 0);
+	if (d < 0)
+		*sign = -*sign;
+	if (diff.hi == 0)
+		return 0;
+	q = dd_div(diff, dd_d(d));
+	return 2 * dd_round(q);
+}
+
+/*
+ * Exact comparison of (m1 - o1)/d1 and (m2 - o2)/d2 (d1, d2 nonzero):
+ * the sign of their difference.  Cross-multiplying by d1*d2 flips the
+ * sign when that product is negative.
+ */
+static int
+slab_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
+{
+	dd a = dd_two_sum(0.5 * m1, -0.5 * o1), b = dd_two_sum(0.5 * m2, -0.5 * o2);
+	dd p[4] = { dd_two_prod(a.hi, d2), dd_two_prod(a.lo, d2),
+		dd_two_prod(b.hi, -d1), dd_two_prod(b.lo, -d1) };
+	double t[8];
+	int i, s;
+
+	for (i = 0; i < 4; i++) {
+		t[2 * i] = p[i].lo;
+		t[2 * i + 1] = p[i].hi;
+	}
+	s = rc__sign_sum(t, 8);
+	return (d1 < 0) != (d2 < 0) ? -s : s;
+}
+
+static void
+box_point(rc_hit *h, const double *o, const double *d, int axis,
+    double face, int dim, int entering)
+{
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		h->point[i] = fma(h->t, d[i], o[i]);
+		h->normal[i] = 0;
+	}
+	if (axis >= 0 && axis < dim) {
+		/* The point lies on that face by construction. */
+		h->point[axis] = face;
+		h->normal[axis] = (d[axis] > 0) == entering ? -1 : 1;
+		h->part = RC_PART_FACE_X + axis;
+	}
+}
+
+static int
+box_run(const double *o, const double *d, const rc_box *bx, int dim,
+    unsigned need, int method, rc_result *res)
+{
+	rc_slab sl[3];
+	double tmin = -INFINITY, tmax = INFINITY;
+	int i, j, imin = -1, imax = -1, s0, s1, miss = 0, nonfinite = 0;
+	int near_sign = 0, far_sign = 0;
+
+	memset(sl, 0, sizeof sl);
+	for (i = 0; i < dim; i++) {
+		rc_slab *s = &sl[i];
+
+		if (method == RC_METHOD_INVERSE) {
+			/* As fast ray tracers write it: no test for d == 0. */
+			double inv = 1 / d[i];
+
+			s->t_at_min = (bx->min[i] - o[i]) * inv;
+			s->t_at_max = (bx->max[i] - o[i]) * inv;
+			s->swapped = inv < 0;
+			s->t_near = s->swapped ? s->t_at_max : s->t_at_min;
+			s->t_far = s->swapped ? s->t_at_min : s->t_at_max;
+			if (isnan(s->t_near) || isnan(s->t_far))
+				nonfinite = 1;
+			if (s->t_near > tmin) {
+				tmin = s->t_near;
+				imin = i;
+			}
+			if (s->t_far < tmax) {
+				tmax = s->t_far;
+				imax = i;
+			}
+			continue;
+		}
+		if (d[i] == 0) {
+			s->zero = 1;
+			s->between = bx->min[i] <= o[i] && o[i] <= bx->max[i];
+			s->t_near = s->between ? -INFINITY : INFINITY;
+			s->t_far = s->between ? INFINITY : -INFINITY;
+			if (!s->between)
+				miss = 1;
+			continue;
+		}
+		if (method == RC_METHOD_TEXTBOOK) {
+			s->t_at_min = (bx->min[i] - o[i]) / d[i];
+			s->t_at_max = (bx->max[i] - o[i]) / d[i];
+			s0 = s1 = 0;
+		} else {
+			s->t_at_min = slab_t(bx->min[i], o[i], d[i], &s0);
+			s->t_at_max = slab_t(bx->max[i], o[i], d[i], &s1);
+		}
+		s->swapped = d[i] < 0;
+		s->t_near = s->swapped ? s->t_at_max : s->t_at_min;
+		s->t_far = s->swapped ? s->t_at_min : s->t_at_max;
+		if (s->t_near > tmin || imin < 0) {
+			tmin = s->t_near;
+			imin = i;
+			near_sign = s->swapped ? s1 : s0;
+		}
+		if (s->t_far < tmax || imax < 0) {
+			tmax = s->t_far;
+			imax = i;
+			far_sign = s->swapped ? s0 : s1;
+		}
+	}
+	if (method == RC_METHOD_STABLE && !miss && imin >= 0) {
+		/*
+		 * Rounding is monotone, so rounded t_min > t_max proves the
+		 * exact one; only a near-tie can hide the other verdict.
+		 * Then compare every (near, far) pair exactly.
+		 */
+		double big = fmax(fabs(tmin), fabs(tmax));
+
+		if (isfinite(big) && fabs(tmin - tmax) <= 2 *
+		    (nextafter(big, INFINITY) - big)) {
+			res->flags |= RC_FLAG_REFINED;
+			for (i = 0; i < dim && !miss; i++)
+				for (j = 0; j < dim && !miss; j++) {
+					double mi, mj;
+
+					if (sl[i].zero || sl[j].zero)
+						continue;
+					mi = sl[i].swapped ? bx->max[i] : bx->min[i];
+					mj = sl[j].swapped ? bx->min[j] : bx->max[j];
+					if (slab_cmp(mi, o[i], d[i], mj, o[j],
+					    d[j]) > 0)
+						miss = 1;
+				}
+			/* An exact tie that rounding split: one point. */
+			if (!miss && tmin > tmax)
+				tmax = tmin;
+		} else if (tmin > tmax)
+			miss = 1;
+	} else if (tmin > tmax)
+		miss = 1;
+	if (nonfinite)
+		res->flags |= RC_FLAG_NONFINITE;
+	if (need & RC_NEED_STEPS) {
+		memcpy(res->steps.box.slab, sl, sizeof sl);
+		res->steps.box.tmin = tmin;
+		res->steps.box.tmax = tmax;
+		res->steps.box.tmin_axis = imin;
+		res->steps.box.tmax_axis = imax;
+	}
+	if (nonfinite && (isnan(tmin) || isnan(tmax))) {
+		res->kase = RC_CASE_MISS;
+		rc__finish_hits(res);
+		return RC_OK;
+	}
+	if (miss) {
+		res->kase = RC_CASE_MISS;
+		rc__finish_hits(res);
+		return RC_OK;
+	}
+	/* t_max < 0 decided by the exact sign of its numerator. */
+	if (method == RC_METHOD_STABLE ? far_sign < 0 : tmax < 0)
+		res->kase = RC_CASE_BEHIND;
+	else
+		res->kase = RC_CASE_HIT;
+	if (method == RC_METHOD_STABLE) {
+		/* Signed zeros of exact zeros: t = 0 is in front. */
+		if (near_sign == 0 && imin >= 0)
+			tmin = 0;
+		if (far_sign == 0 && imax >= 0)
+			tmax = 0;
+	}
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
+		res->hit = res->kase == RC_CASE_HIT;
+		return RC_OK;
+	}
+	if (!isfinite(tmin) || !isfinite(tmax)) {
+		res->flags |= method == RC_METHOD_STABLE ? RC_FLAG_OVERFLOW :
+		    RC_FLAG_NONFINITE;
+		rc__finish_hits(res);
+		return RC_OK;
+	}
+	res->hits[0].t = tmin;
+	box_point(&res->hits[0], o, d, imin,
+	    sl[imin].swapped ? bx->max[imin] : bx->min[imin], dim, 1);
+	res->nhits = 1;
+	if (tmax != tmin) {
+		res->hits[1].t = tmax;
+		box_point(&res->hits[1], o, d, imax,
+		    sl[imax].swapped ? bx->min[imax] : bx->max[imax], dim, 0);
+		res->nhits = 2;
+	}
+	if (need & RC_NEED_ERR)
+		for (i = 0; i < res->nhits; i++) {
+			double t = fabs(res->hits[i].t);
+
+			/* correctly rounded up to the dd quotient's 2^-100 */
+			res->hits[i].t_err = method == RC_METHOD_STABLE ?
+			    XD_UP(0.5 * (nextafter(t, INFINITY) - t) +
+			    t * 0x1p-100) : 0;
+		}
+	rc__finish_hits(res);
+	return RC_OK;
+}
+
+int
+rc_ray_box(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
+    rc_result *res)
+{
+	double o[3], d[3];
+	rc_box bx;
+	int i;
+
+	if (res == NULL || ray == NULL || bx0 == NULL)
+		return rc__fail(res, RC_ENULL);
+	rc__fail(res, RC_OK);
+	if (ray->dim != 2 && ray->dim != 3)
+		return rc__fail(res, RC_EDIM);
+	memcpy(o, ray->o, sizeof o);
+	memcpy(d, ray->d, sizeof d);
+	bx = *bx0;
+	if (ray->dim == 2)
+		o[2] = d[2] = bx.min[2] = bx.max[2] = 0;
+	if (!rc__finite3(o) || !rc__finite3(d) || !rc__finite3(bx.min) ||
+	    !rc__finite3(bx.max))
+		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
+	for (i = 0; i < 3; i++)
+		if (bx.min[i] > bx.max[i])
+			return rc__fail(res, RC_EBOX);
+	if (method != RC_METHOD_STABLE && method != RC_METHOD_TEXTBOOK &&
+	    method != RC_METHOD_INVERSE)
+		return rc__fail(res, RC_EMETHOD);
+	return box_run(o, d, &bx, ray->dim, need, method, res);
+}

@@ -1,0 +1,432 @@
+/*
+ * internal.h: shared numerics of libraycalc (not installed).
+ *
+ * Double-double ("dd") arithmetic from error-free transformations, and
+ * "xd" values: a dd with a rigorous bound on its absolute error, carried
+ * through every operation (running error analysis, as pbrt's
+ * EFloat/Interval but with the tighter dd rounding).  The relative error
+ * constants of the dd operations are those proved by Joldes, Muller and
+ * Popescu, "Tight and rigorous error bounds for basic building blocks of
+ * double-word arithmetic" (ACM TOMS 2017), rounded up.
+ *
+ * Everything is static inline so that each archive member carries only
+ * what it uses and no primitive drags another in at link time.
+ */
+#ifndef RC_INTERNAL_H
+#define RC_INTERNAL_H
+
+#include <float.h>
+#include <math.h>
+#include <string.h>
+
+#include "raycalc.h"
+
+#define RC_U	0x1p-53			/* unit roundoff */
+#define RC_U2	0x1p-106		/* u^2 */
+/*
+ * Absolute slack added to every product bound: an error term that
+ * underflows below the subnormal range is lost, at most this much.  All
+ * kernels scale their inputs so the quantities they bound are far larger.
+ */
+#define RC_TINY	0x1p-1020
+
+typedef struct dd {
+	double hi, lo;
+} dd;
+
+/* A dd value v with |v - exact| <= e. */
+typedef struct xd {
+	double hi, lo, e;
+} xd;
+
+/* s + e == a + b exactly (Knuth). */
+static inline dd
+dd_two_sum(double a, double b)
+{
+	dd r;
+	double bb;
+
+	r.hi = a + b;
+	bb = r.hi - a;
+	r.lo = (a - (r.hi - bb)) + (b - bb);
+	return r;
+}
+
+/* Requires |a| >= |b| or a == 0 (Dekker). */
+static inline dd
+dd_fast_two_sum(double a, double b)
+{
+	dd r;
+
+	r.hi = a + b;
+	r.lo = b - (r.hi - a);
+	return r;
+}
+
+/*
+ * p + e == a * b exactly, barring underflow.  With a hardware FMA the
+ * compiler turns fma() into one instruction; without one, Dekker's split
+ * avoids a slow library call (and needs |a|, |b| < 2^995, which the
+ * kernels' scaling guarantees).  Both give the same, exact, answer.
+ */
+static inline dd
+dd_two_prod(double a, double b)
+{
+	dd r;
+
+	r.hi = a * b;
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+	r.lo = fma(a, b, -r.hi);
+#else
+	{
+		const double split = 134217729.0;	/* 2^27 + 1 */
+		double ta = split * a, tb = split * b;
+		double ah = ta - (ta - a), al = a - ah;
+		double bh = tb - (tb - b), bl = b - bh;
+
+		r.lo = ((ah * bh - r.hi) + ah * bl + al * bh) + al * bl;
+	}
+#endif
+	return r;
+}
+
+static inline dd
+dd_d(double a)
+{
+	dd r = { a, 0 };
+	return r;
+}
+
+static inline dd
+dd_neg(dd a)
+{
+	a.hi = -a.hi;
+	a.lo = -a.lo;
+	return a;
+}
+
+/* Accurate sum (JMP: relative error <= 3u^2 + 13u^3). */
+static inline dd
+dd_add(dd a, dd b)
+{
+	dd s = dd_two_sum(a.hi, b.hi), t = dd_two_sum(a.lo, b.lo);
+
+	s.lo += t.hi;
+	s = dd_fast_two_sum(s.hi, s.lo);
+	s.lo += t.lo;
+	return dd_fast_two_sum(s.hi, s.lo);
+}
+
+static inline dd
+dd_sub(dd a, dd b)
+{
+	return dd_add(a, dd_neg(b));
+}
+
+/* dd times double (relative error <= 2u^2). */
+static inline dd
+dd_mul_d(dd a, double b)
+{
+	dd p = dd_two_prod(a.hi, b);
+
+	p.lo += a.lo * b;
+	return dd_fast_two_sum(p.hi, p.lo);
+}
+
+/* dd times dd (relative error <= 5u^2). */
+static inline dd
+dd_mul(dd a, dd b)
+{
+	dd p = dd_two_prod(a.hi, b.hi);
+
+	p.lo += a.hi * b.lo + a.lo * b.hi;
+	return dd_fast_two_sum(p.hi, p.lo);
+}
+
+/* dd over dd (relative error <= 15u^2 for this long-division form). */
+static inline dd
+dd_div(dd a, dd b)
+{
+	double q1 = a.hi / b.hi, q2;
+	dd r = dd_sub(a, dd_mul_d(b, q1));
+
+	q2 = r.hi / b.hi;
+	r = dd_sub(r, dd_mul_d(b, q2));
+	return dd_add(dd_fast_two_sum(q1, q2), dd_d(r.hi / b.hi));
+}
+
+/* Square root of a >= 0 (relative error <= 4u^2 after one Newton step). */
+static inline dd
+dd_sqrt(dd a)
+{
+	double s, c;
+	dd p;
+
+	if (a.hi <= 0)
+		return dd_d(0);
+	s = sqrt(a.hi);
+	p = dd_two_prod(s, s);
+	c = ((a.hi - p.hi) - p.lo + a.lo) / (2 * s);
+	return dd_fast_two_sum(s, c);
+}
+
+/* Round a dd to the nearest double (hi is already that, bar ties). */
+static inline double
+dd_round(dd a)
+{
+	return a.hi + a.lo;
+}
+
+/* ------------------------------------------------------------------ */
+/* xd: dd with a running absolute error bound. */
+
+/*
+ * The bound itself is computed in double with round-to-nearest; every
+ * update multiplies by (1 + 4u) so that its own rounding cannot make it
+ * too small.
+ */
+#define XD_UP(x) ((x) * (1 + 4 * RC_U))
+
+static inline xd
+xd_d(double a)		/* an exact input */
+{
+	xd r = { a, 0, 0 };
+	return r;
+}
+
+static inline xd
+xd_dd(dd a, double e)
+{
+	xd r = { a.hi, a.lo, e };
+	return r;
+}
+
+static inline dd
+xd_v(xd a)
+{
+	dd r = { a.hi, a.lo };
+	return r;
+}
+
+static inline double
+xd_abs(xd a)		/* an upper bound on |value| */
+{
+	return fabs(a.hi) * (1 + 2 * RC_U);
+}
+
+static inline xd
+xd_neg(xd a)
+{
+	a.hi = -a.hi;
+	a.lo = -a.lo;
+	return a;
+}
+
+static inline xd
+xd_add(xd a, xd b)
+{
+	dd s = dd_add(xd_v(a), xd_v(b));
+
+	return xd_dd(s, XD_UP(a.e + b.e + fabs(s.hi) * (4 * RC_U2)));
+}
+
+static inline xd
+xd_sub(xd a, xd b)
+{
+	return xd_add(a, xd_neg(b));
+}
+
+static inline xd
+xd_mul(xd a, xd b)
+{
+	dd p = dd_mul(xd_v(a), xd_v(b));
+
+	return xd_dd(p, XD_UP(xd_abs(a) * b.e + xd_abs(b) * a.e + a.e * b.e +
+	    fabs(p.hi) * (6 * RC_U2) + RC_TINY));
+}
+
+static inline xd
+xd_mul_d(xd a, double b)	/* b exact */
+{
+	dd p = dd_mul_d(xd_v(a), b);
+
+	return xd_dd(p, XD_UP(fabs(b) * a.e + fabs(p.hi) * (3 * RC_U2) +
+	    RC_TINY));
+}
+
+static inline xd
+xd_sqr(xd a)
+{
+	return xd_mul(a, a);
+}
+
+/* Product of two exact doubles: exact as a dd (barring underflow). */
+static inline xd
+xd_prod(double a, double b)
+{
+	dd p = dd_two_prod(a, b);
+
+	return xd_dd(p, RC_TINY);
+}
+
+/* a / b; the caller guarantees |b| > b.e (else the bound is infinite). */
+static inline xd
+xd_div(xd a, xd b)
+{
+	dd q = dd_div(xd_v(a), xd_v(b));
+	double bl = fabs(b.hi) * (1 - 2 * RC_U) - b.e, e;
+
+	if (bl <= 0)
+		e = INFINITY;
+	else
+		e = (xd_abs(a) * b.e + xd_abs(b) * a.e) / (fabs(b.hi) * bl);
+	return xd_dd(q, XD_UP(e + fabs(q.hi) * (16 * RC_U2) + RC_TINY));
+}
+
+/*
+ * sqrt(a).  When a is within its error of zero the true value may be 0,
+ * and the bound is sqrt(a.e) (the sqrt of an uncertainty).
+ */
+static inline xd
+xd_sqrt(xd a)
+{
+	dd s = dd_sqrt(xd_v(a));
+	double lo = a.hi - a.e, e;
+
+	if (lo > 0)
+		e = a.e / (sqrt(lo) + fabs(s.hi) * (1 - 2 * RC_U));
+	else
+		e = sqrt(a.e + fabs(a.hi)) * (1 + 4 * RC_U);
+	return xd_dd(s, XD_UP(e + fabs(s.hi) * (8 * RC_U2) + RC_TINY));
+}
+
+/* Sign of a, or 0 if its error bound does not decide it. */
+static inline int
+xd_sign(xd a)
+{
+	if (a.hi > a.e)
+		return 1;
+	if (a.hi < -a.e)
+		return -1;
+	return 0;
+}
+
+/* Scale by 2^k exactly (barring under/overflow). */
+static inline xd
+xd_ldexp(xd a, int k)
+{
+	a.hi = ldexp(a.hi, k);
+	a.lo = ldexp(a.lo, k);
+	a.e = ldexp(a.e, k);
+	return a;
+}
+
+/*
+ * Final rounding of a scaled xd to double: the value times 2^k, and its
+ * bound (including the last rounding, half an ulp).
+ */
+static inline double
+xd_to_double(xd a, int k, double *err)
+{
+	double v = ldexp(dd_round(xd_v(a)), k);
+
+	if (err)
+		*err = XD_UP(ldexp(a.e, k) + 0.5 * (nextafter(fabs(v), INFINITY) -
+		    fabs(v)) + ldexp(fabs(a.lo), k) * RC_U);
+	return v;
+}
+
+/* ------------------------------------------------------------------ */
+/* Exact dot products and determinants of doubles, as xd. */
+
+static inline xd
+xd_dot3(const double *a, const double *b)
+{
+	xd s = xd_prod(a[0], b[0]);
+
+	s = xd_add(s, xd_prod(a[1], b[1]));
+	return xd_add(s, xd_prod(a[2], b[2]));
+}
+
+/* Exponent e with 2^(e-1) <= max |v_i| < 2^e; 0 for the zero vector. */
+static inline int
+rc__exp3(const double *v)
+{
+	double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
+	int e;
+
+	if (m == 0)
+		return 0;
+	frexp(m, &e);
+	return e;
+}
+
+static inline int
+rc__finite3(const double *v)
+{
+	return isfinite(v[0]) && isfinite(v[1]) && isfinite(v[2]);
+}
+
+static inline int
+rc__zero3(const double *v)
+{
+	return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
+
+/* Zero the result and record the status, so callers never read garbage. */
+static inline int
+rc__fail(rc_result *res, int status)
+{
+	if (res) {
+		memset(res, 0, sizeof *res);
+		res->nearest = -1;
+	}
+	return status;
+}
+
+/*
+ * Sign of the exact sum of n doubles (n <= 16), by Shewchuk's
+ * grow-expansion: each term is added with error-free sums, so the
+ * expansion represents the sum exactly and its largest nonzero
+ * component carries the sign.  Used where a decision must be exact.
+ */
+static inline int
+rc__sign_sum(const double *t, int n)
+{
+	double e[16];
+	int m = 0, i, j;
+
+	for (i = 0; i < n; i++) {
+		double q = t[i];
+		int k = 0;
+
+		for (j = 0; j < m; j++) {
+			dd s = dd_two_sum(q, e[j]);
+
+			q = s.hi;
+			if (s.lo != 0)
+				e[k++] = s.lo;
+		}
+		if (q != 0)
+			e[k++] = q;
+		m = k;
+	}
+	if (m == 0)
+		return 0;
+	return e[m - 1] > 0 ? 1 : -1;
+}
+
+/* Exact sign of a*b - c*d (barring underflow of the products' tails). */
+static inline int
+rc__sign_det2(double a, double b, double c, double d)
+{
+	dd p = dd_two_prod(a, b), q = dd_two_prod(c, d);
+	double t[4] = { p.lo, -q.lo, p.hi, -q.hi };
+
+	return rc__sign_sum(t, 4);
+}
+
+/* Insert hits in ascending t and set hit / nearest. */
+void rc__finish_hits(rc_result *res);
+
+#endif /* RC_INTERNAL_H */

@@ -1,0 +1,355 @@
+/*
+ * raycalc.h: ray-primitive intersection with the derivation as data.
+ *
+ * This is the only public header of libraycalc.  Every kernel takes its
+ * inputs by const pointer, a mask of what the caller needs, a method, and a
+ * caller-owned result that it fills.  The library never prints, never
+ * allocates, never reads or writes errno and keeps no global state; it is
+ * safe to call from any number of threads on distinct results.
+ *
+ * Conventions that hold for every function below:
+ *
+ *  - A ray is r(t) = o + t*d.  Vectors are double[3]; a 2D exercise sets
+ *    ray.dim = 2 and ignores (treats as 0) every z component.
+ *  - Inputs must be finite.  A NaN or an infinity anywhere in the inputs
+ *    gives RC_ENONFINITE and leaves the result zeroed.
+ *  - A NULL pointer for any argument gives RC_ENULL.
+ *  - On any status other than RC_OK the result is zeroed (hit = 0,
+ *    nhits = 0), so a caller that ignores the status never reads garbage.
+ *  - hits[] lists the intersections of the whole line, ascending in t;
+ *    "hit" is true when one of them has t >= 0 (the ray's front), and
+ *    "nearest" indexes the smallest such t (or is -1).
+ *  - No NaN ever reaches a result of the default method (RC_METHOD_STABLE).
+ *    A t whose exact value lies beyond the double range is not reported as
+ *    a hit: RC_FLAG_OVERFLOW is set instead.
+ */
+#ifndef RAYCALC_H
+#define RAYCALC_H
+
+#define RC_VERSION "0.1.0"
+
+/* Status codes.  rc_strerror() gives a short English phrase for each. */
+enum rc_status {
+	RC_OK = 0,
+	RC_ENULL,	/* a pointer argument is NULL */
+	RC_ENONFINITE,	/* an input is NaN or infinite */
+	RC_EDIM,	/* dimension not 2 or 3, or 2 where only 3 is allowed */
+	RC_EMETHOD,	/* method unknown for this primitive */
+	RC_EDIRECTION,	/* ray direction is the zero vector */
+	RC_ERADIUS,	/* radius not positive */
+	RC_ENORMAL,	/* plane normal is the zero vector */
+	RC_EAXIS,	/* cylinder axis is the zero vector */
+	RC_EHEIGHT,	/* cylinder height not positive */
+	RC_EBOX,	/* box min > max on some axis */
+	RC_EDEGENERATE,	/* triangle vertices collinear or coincident */
+	RC_NSTATUS
+};
+
+/*
+ * What the caller needs.  A kernel computes at least what is asked and
+ * skips what is not; RC_NEED_HIT alone is the cheapest query (a shadow
+ * ray).  Unrequested fields of the result are left zero.
+ */
+enum rc_need {
+	RC_NEED_HIT = 1u << 0,		/* hit (verdict) only */
+	RC_NEED_T = 1u << 1,		/* nearest front hit: hits[nearest].t */
+	RC_NEED_ALL = 1u << 2,		/* every intersection of the line */
+	RC_NEED_POINT = 1u << 3,	/* hits[].point */
+	RC_NEED_NORMAL = 1u << 4,	/* hits[].normal (unit, outward) */
+	RC_NEED_BARY = 1u << 5,		/* triangle: hits[].bary */
+	RC_NEED_STEPS = 1u << 6,	/* result.steps: the derivation */
+	RC_NEED_ERR = 1u << 7,		/* hits[].t_err: error bounds */
+	RC_NEED_EVERYTHING = 0xffu
+};
+
+/*
+ * Methods.  RC_METHOD_STABLE (0) is the default for every primitive and
+ * the only one that promises the accuracy documented here; the others are
+ * kept so that their errors can be shown (the benchmark compares them).
+ * A method that does not exist for a primitive gives RC_EMETHOD.
+ */
+enum rc_method {
+	RC_METHOD_STABLE = 0,	/* all: the robust default */
+	RC_METHOD_TEXTBOOK,	/* all: the notes' formulas, naively in double */
+	RC_METHOD_QROOTS,	/* sphere, cylinder: textbook coefficients,
+				   stable roots q = -(b + sign(b) sqrt(D))/2 */
+	RC_METHOD_HAINES,	/* sphere: Haines et al. discriminant in double
+				   plus stable roots */
+	RC_METHOD_MT,		/* triangle: Moller-Trumbore */
+	RC_METHOD_INVERSE,	/* box: slab test with 1/d and IEEE infinities */
+	RC_NMETHOD
+};
+
+/* Name of a method ("stable", "textbook", ...), NULL if out of range. */
+const char *rc_method_name(int method);
+/* Method number for a name, or -1. */
+int rc_method_lookup(const char *name);
+
+/* Short phrase for a status ("radius must be positive"). Never NULL. */
+const char *rc_strerror(int status);
+
+/* ------------------------------------------------------------------ */
+/* Inputs */
+
+typedef struct rc_ray {
+	double o[3];	/* origin */
+	double d[3];	/* direction: need not be unit length, not zero */
+	int dim;	/* 2 or 3 */
+} rc_ray;
+
+typedef struct rc_sphere {
+	double c[3];	/* centre */
+	double r;	/* radius > 0 */
+} rc_sphere;
+
+/*
+ * Plane p.n = D (a line in 2D).  n need not be unit length.  With
+ * has_point set the plane is the one through p instead, and D is not
+ * read: the kernel then uses (p - o).n, which is exact where D - o.n
+ * would first round D = p.n.
+ */
+typedef struct rc_plane {
+	double n[3];
+	double D;
+	double p[3];
+	int has_point;
+} rc_plane;
+
+typedef struct rc_triangle {
+	double A[3], B[3], C[3];	/* 3D only */
+} rc_triangle;
+
+typedef struct rc_box {
+	double min[3], max[3];		/* min <= max on every axis */
+} rc_box;
+
+/*
+ * Cylinder of radius r around the line c + s*axis.  h == 0 means infinite;
+ * h > 0 means the finite cylinder from c to c + h*axis/|axis|, closed by
+ * its two caps (discs).  3D only.
+ */
+typedef struct rc_cylinder {
+	double c[3];
+	double axis[3];
+	double r;
+	double h;
+} rc_cylinder;
+
+/* ------------------------------------------------------------------ */
+/* Results */
+
+#define RC_MAX_HITS 2
+
+/* Where on the primitive a hit lies (cylinder and box). */
+enum rc_part {
+	RC_PART_SURFACE = 0,	/* sphere, plane, triangle, cylinder side */
+	RC_PART_CAP0,		/* cylinder cap at c */
+	RC_PART_CAP1,		/* cylinder cap at c + h*axis/|axis| */
+	RC_PART_FACE_X, RC_PART_FACE_Y, RC_PART_FACE_Z	/* box */
+};
+
+typedef struct rc_hit {
+	double t;
+	double t_err;		/* |t - t_exact| <= t_err (RC_NEED_ERR) */
+	double point[3];	/* o + t*d */
+	double normal[3];	/* unit outward normal (see each kernel) */
+	double bary[3];		/* triangle: lambda for A, B, C */
+	int front;		/* t >= 0 */
+	int part;		/* enum rc_part */
+} rc_hit;
+
+/* Cases, as DESIGN.md names them in the JSON "case" key. */
+enum rc_case {
+	RC_CASE_NONE = 0,	/* sphere/cylinder: no intersection */
+	RC_CASE_ONE,		/* one intersection (tangent; plane: one) */
+	RC_CASE_TWO,		/* two intersections */
+	RC_CASE_PARALLEL,	/* plane, triangle, cylinder */
+	RC_CASE_CONTAINED,	/* plane: the ray lies in the plane */
+	RC_CASE_INSIDE,		/* triangle: line meets the triangle */
+	RC_CASE_OUTSIDE,	/* triangle: line meets the plane outside */
+	RC_CASE_HIT,		/* box: t_min <= t_max and t_max >= 0 */
+	RC_CASE_MISS,		/* box: t_min > t_max */
+	RC_CASE_BEHIND,		/* box: t_max < 0 */
+	RC_NCASE
+};
+
+/* JSON name of a case ("two", "parallel", ...), NULL if out of range. */
+const char *rc_case_name(int kase);
+
+/* Result flags. */
+enum rc_flag {
+	RC_FLAG_AMBIGUOUS = 1u << 0,	/* the deciding sign is within its
+					   error bound even after refinement */
+	RC_FLAG_REFINED = 1u << 1,	/* the deciding sign needed the
+					   higher-precision refinement */
+	RC_FLAG_OVERFLOW = 1u << 2,	/* some t is beyond the double range */
+	RC_FLAG_NONFINITE = 1u << 3,	/* a non-default method produced NaN
+					   or infinity; such hits are dropped */
+	RC_FLAG_DISAGREE = 1u << 4	/* triangle: the notes' cross-product
+					   signs disagree with the robust
+					   verdict (only within rounding) */
+};
+
+/*
+ * Sphere and cylinder: the quadratic a t^2 + b t + c = 0 of the notes, as
+ * the method computed it.  b2 and ac4 are the two terms of the
+ * discriminant b^2 - 4ac as printed; disc is the discriminant the method
+ * used to decide the case (for the stable method computed as
+ * 4*(a*r^2 - |d x f|^2) and its bound, which never cancels like b2 - ac4).
+ */
+typedef struct rc_quad_steps {
+	double f[3];		/* o - c (cylinder: component across the axis) */
+	double a, b, c;
+	double b2, ac4, disc;
+	double disc_err;	/* |disc - disc_exact| <= disc_err */
+	double t[2];		/* the roots, ascending, when disc >= 0 */
+} rc_quad_steps;
+
+typedef struct rc_cylinder_steps {
+	rc_quad_steps q;	/* the side: infinite cylinder */
+	double w[3];		/* unit axis */
+	double dw, fw;		/* d.w and (o - c).w */
+	double s[2];		/* side roots: height (p - c).w of each */
+	int side_ok[2];		/* 0 <= s <= h (always 1 when infinite) */
+	int finite;
+	double h;
+	double t_cap[2];	/* caps: t where the ray meets each cap plane */
+	double rho2[2];		/* squared distance from the axis there */
+	int cap_ok[2];		/* rho2 <= r^2 and d.w != 0 */
+} rc_cylinder_steps;
+
+typedef struct rc_plane_steps {
+	double D;		/* p.n = D */
+	double num;		/* D - o.n */
+	double den;		/* d.n */
+	double t;		/* num/den (case one) */
+} rc_plane_steps;
+
+typedef struct rc_triangle_steps {
+	double normal[3];	/* N = AB x AC */
+	double D;		/* A.N: the plane p.N = D */
+	double num, den;	/* D - o.N and d.N */
+	double t;
+	double p[3];		/* o + t*d */
+	double edge[3][3];	/* AB, BC, CA */
+	double top[3][3];	/* AP, BP, CP */
+	double cross[3][3];	/* AB x AP, BC x BP, CA x CP */
+	double dots[3];		/* cross[i] . N */
+	int inside;		/* the verdict the method used */
+	double bary[3];		/* lambda for A, B, C */
+} rc_triangle_steps;
+
+typedef struct rc_slab {
+	double t_at_min, t_at_max;	/* (min - o)/d, (max - o)/d */
+	double t_near, t_far;		/* ordered; +-inf when d_i == 0 */
+	int zero;			/* d_i == 0: no division */
+	int between;			/* zero: min <= o <= max */
+	int swapped;			/* d_i < 0: t_at_max came first */
+} rc_slab;
+
+typedef struct rc_box_steps {
+	rc_slab slab[3];
+	double tmin, tmax;	/* max of t_near, min of t_far */
+	int tmin_axis, tmax_axis;
+} rc_box_steps;
+
+typedef struct rc_result {
+	int hit;		/* a hit with t >= 0 exists */
+	int nearest;		/* index in hits of the nearest front hit */
+	int nhits;
+	rc_hit hits[RC_MAX_HITS];
+	int kase;		/* enum rc_case */
+	unsigned flags;		/* enum rc_flag */
+	union {
+		rc_quad_steps sphere;
+		rc_cylinder_steps cylinder;
+		rc_plane_steps plane;
+		rc_triangle_steps triangle;
+		rc_box_steps box;
+	} steps;		/* RC_NEED_STEPS */
+} rc_result;
+
+/* ------------------------------------------------------------------ */
+/* Kernels.  Each returns an enum rc_status. */
+
+/*
+ * rc_ray_sphere: ray against a sphere (a circle in 2D).
+ * Fails with RC_EDIRECTION (d = 0), RC_ERADIUS (r <= 0), RC_EDIM,
+ * RC_ENONFINITE, RC_EMETHOD (methods: STABLE, TEXTBOOK, QROOTS, HAINES).
+ * Cases NONE, ONE (tangent), TWO.  A ray from inside has one front hit,
+ * the exit point.  Normals are (p - c)/r.
+ * STABLE: translated to the centre, scaled by powers of two, evaluated in
+ * double-double: verdict and case right and every t within 4 ulp of the
+ * exact value wherever the double-double bound decides the case; where it
+ * cannot, RC_FLAG_AMBIGUOUS is set and the tangent case is reported.
+ */
+int rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
+    int method, rc_result *res);
+
+/*
+ * rc_ray_cylinder: ray against a cylinder, infinite (h == 0) or capped.
+ * Fails as rc_ray_sphere, plus RC_EAXIS, RC_EHEIGHT (h < 0), RC_EDIM (dim 2).
+ * Cases NONE, ONE, TWO, PARALLEL (the ray runs parallel to the axis:
+ * a = 0; a finite cylinder is then hit on its caps if within the radius).
+ * Methods STABLE, TEXTBOOK, QROOTS.
+ */
+int rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+    int method, rc_result *res);
+
+/*
+ * rc_ray_plane: ray against the plane p.n = D (a line in 2D).
+ * Fails with RC_ENORMAL (n = 0) and as above.  Cases ONE, PARALLEL (no
+ * hit), CONTAINED (the ray lies in the plane: one hit at t = 0).  The
+ * normal is n/|n|.  Methods STABLE, TEXTBOOK.
+ */
+int rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
+    int method, rc_result *res);
+
+/*
+ * rc_ray_triangle: ray against triangle ABC (3D only; both sides count).
+ * Fails with RC_EDEGENERATE (AB x AC = 0) and as above.  Cases INSIDE,
+ * OUTSIDE, PARALLEL (d.N = 0).  Points on an edge or a vertex are inside.
+ * The normal is the unit AB x AC.  Methods STABLE (watertight: Woop,
+ * Benthin and Wald 2013), TEXTBOOK (the notes' plane and cross products),
+ * MT (Moller-Trumbore).
+ */
+int rc_ray_triangle(const rc_ray *ray, const rc_triangle *tri, unsigned need,
+    int method, rc_result *res);
+
+/*
+ * rc_ray_box: ray against the axis-aligned box [min, max] (a rectangle in
+ * 2D).  Fails with RC_EBOX (min > max) and as above; zero-thickness boxes
+ * are allowed.  Cases HIT, MISS, BEHIND.  Faces, edges and corners are
+ * inclusive.  Methods STABLE, TEXTBOOK, INVERSE.
+ */
+int rc_ray_box(const rc_ray *ray, const rc_box *box, unsigned need,
+    int method, rc_result *res);
+
+/* ------------------------------------------------------------------ */
+/* Barycentric coordinates of a point */
+
+typedef struct rc_bary_steps {
+	double ab[3], ac[3], ap[3];	/* B - A, C - A, P - A */
+	double den;		/* 2D: AC_x AB_y - AC_y AB_x; 3D: N.N */
+	double num2, num3;	/* numerators of lambda2 and lambda3 */
+	double normal[3];	/* 3D: N = AB x AC */
+	double dist;		/* 3D: signed distance of P from the plane */
+} rc_bary_steps;
+
+typedef struct rc_bary_result {
+	double lambda[3];	/* for A, B, C; sums to 1 */
+	int inside;		/* all lambda >= 0 */
+	unsigned flags;
+	rc_bary_steps steps;
+} rc_bary_result;
+
+/*
+ * rc_barycentric: lambda1..3 with P = l1 A + l2 B + l3 C, l1+l2+l3 = 1.
+ * dim 2: the notes' formulas.  dim 3: the lambdas of P's orthogonal
+ * projection onto the plane of ABC (area ratios (cross . N)/(N . N)).
+ * Fails with RC_EDEGENERATE, RC_EDIM, RC_ENONFINITE, RC_ENULL.
+ */
+int rc_barycentric(const double A[3], const double B[3], const double C[3],
+    const double P[3], int dim, unsigned need, rc_bary_result *res);
+
+#endif /* RAYCALC_H */

@@ -1,0 +1,108 @@
+/*
+ * status.c: names of statuses, methods and cases, and the hit bookkeeping
+ * that every kernel shares.  Nothing here is specific to a primitive, so
+ * linking it brings in no other primitive's code.
+ */
+#include <string.h>
+
+#include "internal.h"
+
+static const char *const status_text[RC_NSTATUS] = {
+	[RC_OK] = "success",
+	[RC_ENULL] = "null pointer argument",
+	[RC_ENONFINITE] = "input is not a finite number",
+	[RC_EDIM] = "wrong dimension",
+	[RC_EMETHOD] = "method not available for this primitive",
+	[RC_EDIRECTION] = "direction must not be the zero vector",
+	[RC_ERADIUS] = "radius must be positive",
+	[RC_ENORMAL] = "normal must not be the zero vector",
+	[RC_EAXIS] = "axis must not be the zero vector",
+	[RC_EHEIGHT] = "height must be positive",
+	[RC_EBOX] = "min must not exceed max on any axis",
+	[RC_EDEGENERATE] = "triangle is degenerate (collinear or coincident vertices)",
+};
+
+const char *
+rc_strerror(int status)
+{
+	if (status < 0 || status >= RC_NSTATUS)
+		return "unknown status";
+	return status_text[status];
+}
+
+static const char *const method_names[RC_NMETHOD] = {
+	[RC_METHOD_STABLE] = "stable",
+	[RC_METHOD_TEXTBOOK] = "textbook",
+	[RC_METHOD_QROOTS] = "qroots",
+	[RC_METHOD_HAINES] = "haines",
+	[RC_METHOD_MT] = "mt",
+	[RC_METHOD_INVERSE] = "inverse",
+};
+
+const char *
+rc_method_name(int method)
+{
+	if (method < 0 || method >= RC_NMETHOD)
+		return NULL;
+	return method_names[method];
+}
+
+int
+rc_method_lookup(const char *name)
+{
+	int i;
+
+	if (name == NULL)
+		return -1;
+	for (i = 0; i < RC_NMETHOD; i++)
+		if (strcmp(name, method_names[i]) == 0)
+			return i;
+	return -1;
+}
+
+static const char *const case_names[RC_NCASE] = {
+	[RC_CASE_NONE] = "none",
+	[RC_CASE_ONE] = "one",
+	[RC_CASE_TWO] = "two",
+	[RC_CASE_PARALLEL] = "parallel",
+	[RC_CASE_CONTAINED] = "contained",
+	[RC_CASE_INSIDE] = "inside",
+	[RC_CASE_OUTSIDE] = "outside",
+	[RC_CASE_HIT] = "hit",
+	[RC_CASE_MISS] = "miss",
+	[RC_CASE_BEHIND] = "behind",
+};
+
+const char *
+rc_case_name(int kase)
+{
+	if (kase < 0 || kase >= RC_NCASE)
+		return NULL;
+	return case_names[kase];
+}
+
+/*
+ * Order the hits by t (there are at most two), mark which lie in front of
+ * the origin and pick the nearest of those.  Ties keep their order.
+ */
+void
+rc__finish_hits(rc_result *res)
+{
+	int i;
+
+	if (res->nhits == 2 && res->hits[1].t < res->hits[0].t) {
+		rc_hit h = res->hits[0];
+
+		res->hits[0] = res->hits[1];
+		res->hits[1] = h;
+	}
+	res->nearest = -1;
+	res->hit = 0;
+	for (i = 0; i < res->nhits; i++) {
+		res->hits[i].front = res->hits[i].t >= 0;
+		if (res->hits[i].front && res->nearest < 0) {
+			res->nearest = i;
+			res->hit = 1;
+		}
+	}
+}

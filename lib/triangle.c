@@ -1,0 +1,383 @@
+/*
+ * triangle.c: ray-triangle.
+ *
+ * The notes: intersect the plane N.p = D with N = AB x AC, D = A.N, then
+ * the inside-outside test: AB x AP, BC x BP, CA x CP dotted with N all
+ * >= 0 (DESIGN.md: >= so that edges and vertices count).  Both that test
+ * and Moller-Trumbore round P or their edge terms differently in two
+ * triangles that share an edge, so a ray through the edge can slip
+ * between them.  The stable verdict is the watertight test of Woop,
+ * Benthin and Wald ("Watertight ray/triangle intersection", JCGT 2013):
+ * shear the vertices into the ray's frame, where the edge functions of a
+ * shared edge are computed from the same numbers with opposite signs;
+ * where one is zero its sign is decided exactly.  t comes from the plane
+ * equation in double-double, the lambdas from the edge functions.
+ */
+#include "internal.h"
+#include "numeric.h"
+
+static void
+cross(const double *a, const double *b, double *c)
+{
+	c[0] = a[1] * b[2] - a[2] * b[1];
+	c[1] = a[2] * b[0] - a[0] * b[2];
+	c[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static double
+dot(const double *a, const double *b)
+{
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/*
+ * Exact test of AB x AC = 0 (collinear or coincident vertices): each
+ * component is a 2x2 determinant of exact differences.
+ */
+static int
+degenerate(const double *A, const double *B, const double *C)
+{
+	double e[RC_EXP_MAX];
+	int i, j, k, n;
+
+	for (i = 0; i < 3; i++) {
+		dd u[2], v[2];
+
+		j = (i + 1) % 3;
+		k = (i + 2) % 3;
+		u[0] = dd_two_sum(0.5 * B[j], -0.5 * A[j]);
+		u[1] = dd_two_sum(0.5 * B[k], -0.5 * A[k]);
+		v[0] = dd_two_sum(0.5 * C[j], -0.5 * A[j]);
+		v[1] = dd_two_sum(0.5 * C[k], -0.5 * A[k]);
+		/* u0 v1 - u1 v0 */
+		n = rc__exp_add_prod(e, 0, u[0].hi, v[1].hi);
+		n = rc__exp_add_prod(e, n, u[0].hi, v[1].lo);
+		n = rc__exp_add_prod(e, n, u[0].lo, v[1].hi);
+		n = rc__exp_add_prod(e, n, u[0].lo, v[1].lo);
+		n = rc__exp_add_prod(e, n, -u[1].hi, v[0].hi);
+		n = rc__exp_add_prod(e, n, -u[1].hi, v[0].lo);
+		n = rc__exp_add_prod(e, n, -u[1].lo, v[0].hi);
+		n = rc__exp_add_prod(e, n, -u[1].lo, v[0].lo);
+		if (n != 0)
+			return 0;
+	}
+	return 1;
+}
+
+/*
+ * The plane in double-double: t = ((A - o).N)/(d.N), N = AB x AC, all
+ * scaled by powers of two.  Returns the sign of d.N (exact where the
+ * bound leaves it open); fills *t (and its bound) when nonzero.
+ */
+static int
+plane_t(const double *o, const double *d, const double *A, const double *B,
+    const double *C, double *t, double *terr, double *Nout, double *Dout,
+    double *numout, double *denout, int *ovf)
+{
+	dd ab[3], ac[3], ao[3];
+	xd e1[3], e2[3], f[3], N[3], num, den;
+	double m1[3], m2[3], m3[3], ds[3];
+	int i, j, k, k1, k2, k3, ed, s;
+
+	for (i = 0; i < 3; i++) {
+		ab[i] = dd_two_sum(0.5 * B[i], -0.5 * A[i]);
+		ac[i] = dd_two_sum(0.5 * C[i], -0.5 * A[i]);
+		ao[i] = dd_two_sum(0.5 * A[i], -0.5 * o[i]);
+		m1[i] = ab[i].hi;
+		m2[i] = ac[i].hi;
+		m3[i] = ao[i].hi;
+	}
+	k1 = rc__exp3(m1);
+	k2 = rc__exp3(m2);
+	k3 = rc__exp3(m3);
+	ed = rc__exp3(d);
+	for (i = 0; i < 3; i++) {
+		e1[i] = xd_dd(ab[i], 0);
+		e1[i] = xd_ldexp(e1[i], -k1);
+		e2[i] = xd_ldexp(xd_dd(ac[i], 0), -k2);
+		f[i] = xd_ldexp(xd_dd(ao[i], 0), -k3);
+		ds[i] = ldexp(d[i], -ed);
+	}
+	for (i = 0; i < 3; i++) {
+		j = (i + 1) % 3;
+		k = (i + 2) % 3;
+		N[i] = xd_sub(xd_mul(e1[j], e2[k]), xd_mul(e1[k], e2[j]));
+	}
+	num = xd_d(0);
+	den = xd_d(0);
+	for (i = 0; i < 3; i++) {
+		num = xd_add(num, xd_mul(f[i], N[i]));
+		den = xd_add(den, xd_mul_d(N[i], ds[i]));
+	}
+	/* N is (AB x AC)/2^(2 + k1 + k2) */
+	for (i = 0; i < 3; i++)
+		Nout[i] = ldexp(dd_round(xd_v(N[i])), 2 + k1 + k2);
+	*Dout = 0;
+	*numout = ldexp(dd_round(xd_v(num)), 1 + k3 + 2 + k1 + k2);
+	*denout = ldexp(dd_round(xd_v(den)), ed + 2 + k1 + k2);
+	s = xd_sign(den);
+	if (s == 0) {
+		/* d.N exactly: sum over i of d_i (e1_j e2_k - e1_k e2_j). */
+		double ex[RC_EXP_MAX];
+		int n = 0;
+
+		for (i = 0; i < 3; i++) {
+			double pa[2] = { ab[(i + 1) % 3].hi, ab[(i + 1) % 3].lo };
+			double pb[2] = { ac[(i + 2) % 3].hi, ac[(i + 2) % 3].lo };
+			double pc[2] = { ab[(i + 2) % 3].hi, ab[(i + 2) % 3].lo };
+			double pd[2] = { ac[(i + 1) % 3].hi, ac[(i + 1) % 3].lo };
+			int x, y;
+
+			for (x = 0; x < 2; x++)
+				for (y = 0; y < 2; y++) {
+					dd p = dd_two_prod(pa[x], pb[y]);
+					dd q = dd_two_prod(pc[x], pd[y]);
+
+					n = rc__exp_add_prod(ex, n, p.hi, d[i]);
+					n = rc__exp_add_prod(ex, n, p.lo, d[i]);
+					n = rc__exp_add_prod(ex, n, -q.hi, d[i]);
+					n = rc__exp_add_prod(ex, n, -q.lo, d[i]);
+				}
+		}
+		s = rc__exp_sign(ex, n);
+		if (s == 0) {
+			*denout = 0;
+			return 0;
+		}
+	}
+	*t = xd_to_double(xd_div(num, den), 1 + k3 - ed, terr);
+	*ovf = !isfinite(*t);
+	{
+		/* D = A.N for the derivation, rounded from a dd dot product */
+		xd Dx = xd_d(0);
+		int ka = rc__exp3(A);
+
+		for (i = 0; i < 3; i++)
+			Dx = xd_add(Dx, xd_mul_d(N[i], ldexp(A[i], -ka)));
+		*Dout = ldexp(dd_round(xd_v(Dx)), ka + 2 + k1 + k2);
+	}
+	return s;
+}
+
+/*
+ * Woop et al.'s watertight edge functions.  Returns 1 inside (edges and
+ * vertices included), 0 outside; fills U, V, W (for A, B, C) and their
+ * sum det.
+ */
+static int
+watertight(const double *o, const double *d, const double *A,
+    const double *B, const double *C, double *uvw, double *detp)
+{
+	int kz = 0, kx, ky, i, su, sv, sw;
+	double Sx, Sy, a[3], b[3], c[3], ax, ay, bx, by, cx, cy, U, V, W;
+
+	for (i = 1; i < 3; i++)
+		if (fabs(d[i]) > fabs(d[kz]))
+			kz = i;
+	kx = (kz + 1) % 3;
+	ky = (kx + 1) % 3;
+	if (d[kz] < 0) {
+		i = kx;
+		kx = ky;
+		ky = i;
+	}
+	Sx = d[kx] / d[kz];
+	Sy = d[ky] / d[kz];
+	for (i = 0; i < 3; i++) {
+		a[i] = A[i] - o[i];
+		b[i] = B[i] - o[i];
+		c[i] = C[i] - o[i];
+	}
+	ax = a[kx] - Sx * a[kz];
+	ay = a[ky] - Sy * a[kz];
+	bx = b[kx] - Sx * b[kz];
+	by = b[ky] - Sy * b[kz];
+	cx = c[kx] - Sx * c[kz];
+	cy = c[ky] - Sy * c[kz];
+	U = cx * by - cy * bx;
+	V = ax * cy - ay * cx;
+	W = bx * ay - by * ax;
+	/* A rounded zero may hide a sign: decide it exactly (the paper
+	   falls back to double from float; we go to exact). */
+	su = U == 0 ? rc__sign_det2(cx, by, cy, bx) : (U > 0) - (U < 0);
+	sv = V == 0 ? rc__sign_det2(ax, cy, ay, cx) : (V > 0) - (V < 0);
+	sw = W == 0 ? rc__sign_det2(bx, ay, by, ax) : (W > 0) - (W < 0);
+	uvw[0] = U;
+	uvw[1] = V;
+	uvw[2] = W;
+	*detp = U + V + W;
+	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0))
+		return 0;
+	return *detp != 0;
+}
+
+static int
+moller_trumbore(const double *o, const double *d, const double *A,
+    const double *B, const double *C, double *t, double *uv)
+{
+	double e1[3], e2[3], p[3], s[3], q[3], det, inv, u, v;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		e1[i] = B[i] - A[i];
+		e2[i] = C[i] - A[i];
+		s[i] = o[i] - A[i];
+	}
+	cross(d, e2, p);
+	det = dot(e1, p);
+	if (det == 0)
+		return -1;
+	inv = 1 / det;
+	u = dot(s, p) * inv;
+	cross(s, e1, q);
+	v = dot(d, q) * inv;
+	*t = dot(e2, q) * inv;
+	uv[0] = u;
+	uv[1] = v;
+	return u >= 0 && v >= 0 && u + v <= 1;
+}
+
+int
+rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+    int method, rc_result *res)
+{
+	const double *o, *d, *A, *B, *C;
+	double N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nn, len;
+	int i, inside = 0, ovf = 0, s;
+	rc_triangle_steps st;
+	rc_hit *h;
+
+	if (res == NULL || ray == NULL || tr == NULL)
+		return rc__fail(res, RC_ENULL);
+	rc__fail(res, RC_OK);
+	if (ray->dim != 3)
+		return rc__fail(res, RC_EDIM);
+	o = ray->o;
+	d = ray->d;
+	A = tr->A;
+	B = tr->B;
+	C = tr->C;
+	if (!rc__finite3(o) || !rc__finite3(d) || !rc__finite3(A) ||
+	    !rc__finite3(B) || !rc__finite3(C))
+		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
+	if (degenerate(A, B, C))
+		return rc__fail(res, RC_EDEGENERATE);
+	if (method != RC_METHOD_STABLE && method != RC_METHOD_TEXTBOOK &&
+	    method != RC_METHOD_MT)
+		return rc__fail(res, RC_EMETHOD);
+
+	memset(&st, 0, sizeof st);
+	if (method == RC_METHOD_STABLE) {
+		s = plane_t(o, d, A, B, C, &t, &terr, N, &D, &num, &den, &ovf);
+	} else {
+		double ab[3], ac[3];
+
+		for (i = 0; i < 3; i++) {
+			ab[i] = B[i] - A[i];
+			ac[i] = C[i] - A[i];
+		}
+		cross(ab, ac, N);
+		D = dot(A, N);
+		num = D - dot(o, N);
+		den = dot(d, N);
+		s = den != 0;
+		if (s) {
+			t = num / den;
+			if (!isfinite(t)) {
+				res->flags |= RC_FLAG_NONFINITE;
+				s = 0;
+			}
+		}
+	}
+	memcpy(st.normal, N, sizeof N);
+	st.D = D;
+	st.num = num;
+	st.den = den;
+	if (s == 0 || ovf) {
+		res->kase = RC_CASE_PARALLEL;
+		if (ovf) {
+			res->kase = RC_CASE_OUTSIDE;
+			res->flags |= RC_FLAG_OVERFLOW;
+		}
+		if (need & RC_NEED_STEPS)
+			res->steps.triangle = st;
+		rc__finish_hits(res);
+		return RC_OK;
+	}
+	st.t = t;
+	for (i = 0; i < 3; i++)
+		st.p[i] = fma(t, d[i], o[i]);
+
+	/* The notes' steps, always computed for the derivation. */
+	if ((need & RC_NEED_STEPS) || method == RC_METHOD_TEXTBOOK) {
+		const double *V[3] = { A, B, C };
+
+		for (i = 0; i < 3; i++) {
+			const double *P0 = V[i], *P1 = V[(i + 1) % 3];
+			int j;
+
+			for (j = 0; j < 3; j++) {
+				st.edge[i][j] = P1[j] - P0[j];
+				st.top[i][j] = st.p[j] - P0[j];
+			}
+			cross(st.edge[i], st.top[i], st.cross[i]);
+			st.dots[i] = dot(st.cross[i], N);
+		}
+	}
+	nn = dot(N, N);
+	if (method == RC_METHOD_STABLE) {
+		inside = watertight(o, d, A, B, C, uvw, &det);
+		if (inside)
+			for (i = 0; i < 3; i++)
+				st.bary[i] = uvw[i] / det;
+		else
+			for (i = 0; i < 3; i++)
+				st.bary[i] = st.dots[(i + 1) % 3] / nn;
+	} else if (method == RC_METHOD_MT) {
+		double uv[2] = { 0, 0 }, tm = 0;
+		int r = moller_trumbore(o, d, A, B, C, &tm, uv);
+
+		inside = r == 1;
+		if (r >= 0 && isfinite(tm)) {
+			t = st.t = tm;
+			for (i = 0; i < 3; i++)
+				st.p[i] = o[i] + t * d[i];
+		}
+		st.bary[0] = 1 - uv[0] - uv[1];
+		st.bary[1] = uv[0];
+		st.bary[2] = uv[1];
+	} else {
+		inside = st.dots[0] >= 0 && st.dots[1] >= 0 && st.dots[2] >= 0;
+		/* lambda_A from BC x BP, lambda_B from CA x CP, lambda_C
+		   from AB x AP */
+		for (i = 0; i < 3; i++)
+			st.bary[i] = st.dots[(i + 1) % 3] / nn;
+	}
+	if (method != RC_METHOD_TEXTBOOK && (need & RC_NEED_STEPS)) {
+		int notes = st.dots[0] >= 0 && st.dots[1] >= 0 &&
+		    st.dots[2] >= 0;
+
+		if (notes != inside)
+			res->flags |= RC_FLAG_DISAGREE;
+	}
+	st.inside = inside;
+	res->kase = inside ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	if (need & RC_NEED_STEPS)
+		res->steps.triangle = st;
+	if (inside) {
+		h = &res->hits[res->nhits++];
+		h->t = t;
+		h->t_err = (need & RC_NEED_ERR) && method == RC_METHOD_STABLE ?
+		    terr : 0;
+		len = sqrt(nn);
+		for (i = 0; i < 3; i++) {
+			h->point[i] = st.p[i];
+			h->normal[i] = N[i] / len;
+			h->bary[i] = st.bary[i];
+		}
+	}
+	rc__finish_hits(res);
+	return RC_OK;
+}
