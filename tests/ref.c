@@ -103,7 +103,7 @@ ref_sqrtq(ref_q x)
 /* Exact sums */
 
 typedef struct xsum {
-	ref_q c[64];
+	ref_q c[128];
 	int n;
 } xsum;
 
@@ -176,6 +176,62 @@ xs_zero(const xsum *s)
 	return s->n == 0;
 }
 
+/* Dekker's product: a*b = *p + *e exactly (Veltkamp split, 57 bits) */
+static void
+two_prod(ref_q a, ref_q b, ref_q *p, ref_q *e)
+{
+	const ref_q F = (ref_q)(0x1p57 + 1.0);
+	ref_q ca = a * F, ah = ca - (ca - a), al = a - ah;
+	ref_q cb = b * F, bh = cb - (cb - b), bl = b - bh;
+
+	*p = a * b;
+	*e = (((ah * bh - *p) + ah * bl) + al * bh) + al * bl;
+}
+
+/* x ~ hi + lo to about 2^-226 relative */
+static void
+xs_top2(const xsum *x, ref_q *hi, ref_q *lo)
+{
+	xsum y = *x;
+
+	*hi = xs_val(x);
+	xs_add(&y, -*hi);
+	*lo = xs_val(&y);
+}
+
+/* s += sign * x^2, to about 2^-222 relative */
+static void
+xs_add_sq(xsum *s, const xsum *x, int sign)
+{
+	ref_q hi, lo, p, e;
+
+	xs_top2(x, &hi, &lo);
+	two_prod(hi, hi, &p, &e);
+	xs_add(s, sign * p);
+	xs_add(s, sign * e);
+	two_prod(hi, 2 * lo, &p, &e);
+	xs_add(s, sign * p);
+	xs_add(s, sign * e);
+	xs_add(s, sign * (lo * lo));
+}
+
+/* s += sign * x * y, y a __float128, to about 2^-222 relative */
+static void
+xs_add_mul(xsum *s, const xsum *x, ref_q y, int sign)
+{
+	ref_q hi, lo, p, e;
+
+	xs_top2(x, &hi, &lo);
+	two_prod(hi, y, &p, &e);
+	xs_add(s, sign * p);
+	xs_add(s, sign * e);
+	two_prod(lo, y, &p, &e);
+	xs_add(s, sign * p);
+	xs_add(s, sign * e);
+}
+
+#define EPS2 ((ref_q)0x1p-210)	/* bound factor of the sums above */
+
 /* ------------------------------------------------------------------ */
 
 static void
@@ -185,6 +241,9 @@ sort2(ref_quad *out)
 		ref_q t = out->tq[0];
 		out->tq[0] = out->tq[1];
 		out->tq[1] = t;
+		t = out->tq_err[0];
+		out->tq_err[0] = out->tq_err[1];
+		out->tq_err[1] = t;
 	}
 	out->t[0] = ref_todouble(out->tq[0]);
 	out->t[1] = ref_todouble(out->tq[1]);
@@ -218,6 +277,10 @@ roots(ref_q A, ref_q relA, ref_q B, ref_q errB, ref_q S, ref_q errS,
 		out->tq[1] = C / q;
 		rel2 = errC / ref_fabsq(C) + relq + EPS;
 	}
+	out->tq_err[0] = rel1 * ref_fabsq(out->tq[0]);
+	out->tq_err[1] = rel2 * ref_fabsq(out->tq[1]);
+	if (Czero)
+		out->tq_err[1] = 0;
 	if (rel1 > TRUST || rel2 > TRUST)
 		out->ill_t = 1;
 }
@@ -226,7 +289,7 @@ void
 ref_sphere(const double o[3], const double d[3], const double c[3],
     double r, ref_quad *out)
 {
-	xsum sa, sb, sc, su;
+	xsum sa, sb, sc, su, sdisc;
 	ref_q a, b, cc, u[3], U = 0, R, disc, err, S, errS;
 	int i, j, k;
 
@@ -247,7 +310,9 @@ ref_sphere(const double o[3], const double d[3], const double c[3],
 	a = xs_val(&sa);
 	b = xs_val(&sb);
 	cc = xs_val(&sc);
-	/* u = d x f, f = o - c */
+	/* u = d x f, f = o - c; disc = a r^2 - |u|^2 = b'^2 - a c' */
+	xs_init(&sdisc);
+	xs_add_mul(&sdisc, &sa, (ref_q)r * (ref_q)r, 1);
 	for (i = 0; i < 3; i++) {
 		j = (i + 1) % 3;
 		k = (i + 2) % 3;
@@ -258,10 +323,11 @@ ref_sphere(const double o[3], const double d[3], const double c[3],
 		xs_add2(&su, d[k], c[j]);
 		u[i] = xs_val(&su);
 		U += u[i] * u[i];
+		xs_add_sq(&sdisc, &su, -1);
 	}
 	R = a * ((ref_q)r * (ref_q)r);
-	disc = R - U;	/* (b^2 - a c') = a r^2 - |d x f|^2 */
-	err = 16 * EPS * (R + U);
+	disc = xs_val(&sdisc);
+	err = EPS2 * (R + U) + 2 * EPS * ref_fabsq(disc);
 	out->disc = disc;
 	out->disc_err = err;
 	if (disc > err)
@@ -286,6 +352,7 @@ ref_sphere(const double o[3], const double d[3], const double c[3],
 typedef struct cyl_parts {
 	ref_q p[3], qv[3];	/* d x w, (o - c) x w */
 	ref_q A, W2, Wn, fw, dw;
+	xsum sA, sdet;		/* |d x w|^2 and det(d, f, w), exact-ish */
 	int parallel;
 } cyl_parts;
 
@@ -297,6 +364,7 @@ cyl_prep(const double o[3], const double d[3], const double c[3],
 	int i, j, k, pz = 1;
 
 	xs_init(&sdet);
+	xs_init(&cp->sA);
 	xs_init(&sw);
 	xs_init(&sfw);
 	xs_init(&sdw);
@@ -311,6 +379,7 @@ cyl_prep(const double o[3], const double d[3], const double c[3],
 			pz = 0;
 		cp->p[i] = xs_val(&s);
 		cp->A += cp->p[i] * cp->p[i];
+		xs_add_sq(&cp->sA, &s, 1);
 		xs_init(&s);
 		xs_add2(&s, o[j], w[k]);
 		xs_add2(&s, -c[j], w[k]);
@@ -333,6 +402,7 @@ cyl_prep(const double o[3], const double d[3], const double c[3],
 	cp->fw = xs_val(&sfw);
 	cp->dw = xs_val(&sdw);
 	*det = xs_val(&sdet);
+	cp->sdet = sdet;
 }
 
 static void
@@ -349,8 +419,15 @@ cyl_side(const cyl_parts *cp, ref_q det, double r, ref_quad *out)
 		return;
 	}
 	Ar2 = cp->A * r2;
-	E = Ar2 - det * det;
-	errE = 16 * EPS * (Ar2 + det * det);
+	{
+		xsum sE;
+
+		xs_init(&sE);
+		xs_add_mul(&sE, &cp->sA, r2, 1);
+		xs_add_sq(&sE, &cp->sdet, -1);
+		E = xs_val(&sE);
+	}
+	errE = EPS2 * (Ar2 + det * det) + 2 * EPS * ref_fabsq(E);
 	out->disc = E;
 	out->disc_err = errE;
 	if (E > errE)
@@ -414,6 +491,7 @@ ref_cylinder_finite(const double o[3], const double d[3],
 			out->ill = 1;
 		if (s >= 0 && s <= hq) {
 			out->tq[out->n] = side.tq[i];
+			out->tq_err[out->n] = side.tq_err[i];
 			out->part[out->n++] = 0;
 		}
 	}
@@ -430,6 +508,9 @@ ref_cylinder_finite(const double o[3], const double d[3],
 				out->ill = 1;
 			if (rho2 <= r2 && out->n < 4) {
 				out->tq[out->n] = t;
+				out->tq_err[out->n] = 8 * EPS * ((hq * cp.Wn +
+				    ref_fabsq(cp.fw)) / ref_fabsq(cp.dw) +
+				    ref_fabsq(t));
 				out->part[out->n++] = 1 + j;
 			}
 		}
@@ -437,11 +518,13 @@ ref_cylinder_finite(const double o[3], const double d[3],
 	/* sort ascending */
 	for (i = 1; i < out->n; i++)
 		for (j = i; j > 0 && out->tq[j] < out->tq[j - 1]; j--) {
-			ref_q t = out->tq[j];
+			ref_q t = out->tq[j], te = out->tq_err[j];
 			int p = out->part[j];
 			out->tq[j] = out->tq[j - 1];
+			out->tq_err[j] = out->tq_err[j - 1];
 			out->part[j] = out->part[j - 1];
 			out->tq[j - 1] = t;
+			out->tq_err[j - 1] = te;
 			out->part[j - 1] = p;
 		}
 	for (i = 0; i < out->n; i++) {
@@ -476,6 +559,7 @@ ref_plane(const double o[3], const double d[3], const double n[3],
 	}
 	out->kase = 1;
 	out->tq = out->num / out->den;
+	out->tq_err = 6 * EPS * ref_fabsq(out->tq);
 	out->t = ref_todouble(out->tq);
 	out->overflow = ref_fabsq(out->tq) > (ref_q)DBL_MAX;
 }
@@ -551,24 +635,53 @@ ref_box(const double o[3], const double d[3], const double mn[3],
 		out->kase = 0;
 }
 
-/* det(x, y, z) with x double and y, z __float128, plus an error bound */
-static ref_q
-det3(const ref_q x[3], const ref_q y[3], const ref_q z[3], ref_q *err)
+/*
+ * s += det(x, y, z) exactly (two_prod chains: every partial product of
+ * three __float128 values is a sum of four exact terms); *m gets the sum
+ * of the |terms|.
+ */
+static void
+det3x(const ref_q x[3], const ref_q y[3], const ref_q z[3], xsum *s,
+    ref_q *m)
 {
-	ref_q t[6], s = 0, m = 0;
+	static const int P[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 2, 0},
+	    {1, 0, 2}, {2, 0, 1}, {2, 1, 0}};
 	int i;
 
-	t[0] = x[0] * y[1] * z[2];
-	t[1] = -x[0] * y[2] * z[1];
-	t[2] = x[1] * y[2] * z[0];
-	t[3] = -x[1] * y[0] * z[2];
-	t[4] = x[2] * y[0] * z[1];
-	t[5] = -x[2] * y[1] * z[0];
+	*m = 0;
 	for (i = 0; i < 6; i++) {
-		s += t[i];
-		m += ref_fabsq(t[i]);
+		ref_q p, e, p1, e1, p2, e2;
+		int sg = i % 2 ? -1 : 1;
+
+		two_prod(y[P[i][1]], z[P[i][2]], &p, &e);
+		two_prod(x[P[i][0]], p, &p1, &e1);
+		two_prod(x[P[i][0]], e, &p2, &e2);
+		xs_add(s, sg * p1);
+		xs_add(s, sg * e1);
+		xs_add(s, sg * p2);
+		xs_add(s, sg * e2);
+		*m += ref_fabsq(p1);
 	}
-	*err = 16 * EPS * m;
+}
+
+static void
+xs_addx(xsum *s, const xsum *x)
+{
+	int i;
+
+	for (i = 0; i < x->n; i++)
+		xs_add(s, x->c[i]);
+}
+
+/* (ref_q)a - (ref_q)b, and whether that was exact */
+static ref_q
+diffq(double a, double b, int *exact)
+{
+	ref_q s, e;
+
+	two_sum((ref_q)a, -(ref_q)b, &s, &e);
+	if (e != 0)
+		*exact = 0;
 	return s;
 }
 
@@ -576,31 +689,47 @@ void
 ref_triangle(const double o[3], const double d[3], const double A[3],
     const double B[3], const double C[3], ref_tri *out)
 {
-	ref_q a[3], b[3], c[3], dq[3], e[3], er[3], num, ernum, den, erden;
-	int i, pos = 0, neg = 0;
+	ref_q a[3], b[3], c[3], dq[3], e[3], er[3], m[3], num, ernum, mnum;
+	ref_q den, erden, inex;
+	xsum se[3], sden, snum;
+	int i, pos = 0, neg = 0, exact = 1;
 
 	memset(out, 0, sizeof *out);
 	for (i = 0; i < 3; i++) {
-		a[i] = (ref_q)A[i] - (ref_q)o[i];
-		b[i] = (ref_q)B[i] - (ref_q)o[i];
-		c[i] = (ref_q)C[i] - (ref_q)o[i];
+		a[i] = diffq(A[i], o[i], &exact);
+		b[i] = diffq(B[i], o[i], &exact);
+		c[i] = diffq(C[i], o[i], &exact);
 		dq[i] = d[i];
 	}
-	e[0] = det3(dq, b, c, &er[0]);
-	e[1] = det3(dq, c, a, &er[1]);
-	e[2] = det3(dq, a, b, &er[2]);
-	num = det3(a, b, c, &ernum);
-	den = e[0] + e[1] + e[2];
-	erden = er[0] + er[1] + er[2] + EPS * ref_fabsq(den);
-	if (ref_fabsq(den) <= erden) {
-		out->parallel = den == 0;
-		out->ill = 1;
+	/* inexact differences perturb each factor by eps: 3 eps per term */
+	inex = exact ? 0 : 4 * EPS;
+	for (i = 0; i < 3; i++)
+		xs_init(&se[i]);
+	xs_init(&sden);
+	xs_init(&snum);
+	det3x(dq, b, c, &se[0], &m[0]);
+	det3x(dq, c, a, &se[1], &m[1]);
+	det3x(dq, a, b, &se[2], &m[2]);
+	det3x(a, b, c, &snum, &mnum);
+	for (i = 0; i < 3; i++) {
+		xs_addx(&sden, &se[i]);
+		e[i] = xs_val(&se[i]);
+		er[i] = inex * m[i] + 2 * EPS * ref_fabsq(e[i]);
+	}
+	num = xs_val(&snum);
+	ernum = inex * mnum + 2 * EPS * ref_fabsq(num);
+	den = xs_val(&sden);
+	erden = inex * (m[0] + m[1] + m[2]) + 2 * EPS * ref_fabsq(den);
+	if (xs_zero(&sden) || ref_fabsq(den) <= erden) {
+		out->parallel = xs_zero(&sden) && exact;
+		out->ill = !out->parallel;
 		return;
 	}
 	for (i = 0; i < 3; i++) {
-		if (ref_fabsq(e[i]) <= er[i]) {
-			if (e[i] != 0 || er[i] != 0)
-				out->ill = 1;
+		if (xs_zero(&se[i]) && exact)
+			continue;	/* exactly on the edge: inside */
+		if (ref_fabsq(e[i]) <= inex * m[i]) {
+			out->ill = 1;
 			continue;
 		}
 		if (e[i] > 0)
@@ -609,14 +738,14 @@ ref_triangle(const double o[3], const double d[3], const double A[3],
 			neg++;
 	}
 	out->inside = !(pos && neg);
-	out->bcond = ref_todouble((er[0] + er[1] + er[2]) / (16 * EPS) /
-	    ref_fabsq(den));
+	out->bcond = ref_todouble((m[0] + m[1] + m[2]) / ref_fabsq(den));
 	out->tq = num / den;
 	out->t = ref_todouble(out->tq);
-	if (num != 0 && ernum / ref_fabsq(num) + erden / ref_fabsq(den) >
-	    TRUST)
-		out->ill = 1;
-	if (num == 0 && ernum != 0)
+	out->tq_err = ref_fabsq(out->tq) * (ernum / ref_fabsq(num) +
+	    erden / ref_fabsq(den) + EPS);
+	if (xs_zero(&snum))
+		out->tq_err = exact ? 0 : inex * mnum / ref_fabsq(den);
+	if (out->tq_err > TRUST * ref_fabsq(out->tq))
 		out->ill = 1;
 	for (i = 0; i < 3; i++) {
 		out->bq[i] = e[i] / den;

@@ -37,6 +37,7 @@ typedef struct ref_quad {
 	ref_q disc;		/* sign-carrying discriminant */
 	ref_q disc_err;		/* bound on its error */
 	ref_q tq[2];		/* roots, ascending */
+	ref_q tq_err[2];	/* bounds on their own error */
 	double t[2];		/* the same, rounded to double */
 } ref_quad;
 
@@ -52,6 +53,7 @@ typedef struct ref_fcyl {
 	int ill;		/* some hit's existence or value undecided */
 	int overflow;
 	ref_q tq[4];
+	ref_q tq_err[4];
 	double t[4];
 	int part[4];		/* 0 side, 1 cap at c, 2 cap at c + h w/|w| */
 } ref_fcyl;
@@ -65,7 +67,7 @@ typedef struct ref_plane {
 	int kase;		/* 1 one, 2 parallel, 3 contained */
 	int ill;
 	int overflow;
-	ref_q tq;
+	ref_q tq, tq_err;
 	double t;
 	ref_q num, den;
 } ref_plane_r;
@@ -89,13 +91,17 @@ typedef struct ref_box {
 void ref_box(const double o[3], const double d[3], const double mn[3],
     const double mx[3], ref_box_r *out);
 
-/* Triangle (both sides), edge functions relative to the ray. */
+/*
+ * Triangle (both sides): edge functions det(d, B-o, C-o) etc. relative
+ * to the ray, evaluated exactly (exact whenever the differences V - o
+ * are exact in __float128, i.e. exponents within ~59 of each other).
+ */
 typedef struct ref_tri {
 	int parallel;		/* d.N == 0 (exact sign) */
 	int inside;		/* all edge functions of one sign (or 0) */
 	int ill;		/* verdict or t undecided */
 	int ill_bary;
-	ref_q tq;
+	ref_q tq, tq_err;
 	double t;
 	ref_q bq[3];
 	double bary[3];		/* for A, B, C */

@@ -294,8 +294,12 @@ fam_nan(fam *F, const rc_result *r, int prim, const char *id)
 }
 
 /* error bound of one hit against the reference value */
+/*
+ * Error bound of one hit against the reference value want, itself known
+ * to within referr: a violation is counted only when it is certain.
+ */
 static void
-fam_eb(fam *F, const rc_hit *h, ref_q want, const char *id,
+fam_eb(fam *F, const rc_hit *h, ref_q want, ref_q referr, const char *id,
     const char *inputs)
 {
 	ref_q diff = ref_fabsq((ref_q)h->t - want);
@@ -303,9 +307,9 @@ fam_eb(fam *F, const rc_hit *h, ref_q want, const char *id,
 
 	F->eb_n++;
 	if (h->t_err > 0)
-		bad = !(diff <= (ref_q)h->t_err);
+		bad = !(diff <= (ref_q)h->t_err + referr);
 	else
-		bad = diff != 0;
+		bad = diff > referr;
 	if (bad && F->eb_bad++ == 0)
 		snprintf(F->eb_first, sizeof F->eb_first,
 		    "%s %s t=%a t_err=%a |t-ref|=%La", id, inputs, h->t,
@@ -471,8 +475,18 @@ check_quad_case(fam *F, int prim, const char *id, const char *inputs,
 	if (amb != 1 && amb != 2)
 		note_worst(prim, 0, u, id);
 	if (rc == 0 && amb != 1 && amb != 2) {
-		for (i = 0; i < res->nhits && ref->n == 2; i++)
-			fam_eb(F, &res->hits[i], ref->tq[i], id, inputs);
+		if (amb == 3) {	/* merged double root: the nearer one */
+			ref_q d0 = ref_fabsq((ref_q)res->hits[0].t -
+			    ref->tq[0]);
+			ref_q d1 = ref_fabsq((ref_q)res->hits[0].t -
+			    ref->tq[1]);
+			i = d1 < d0;
+			fam_eb(F, &res->hits[0], ref->tq[i], ref->tq_err[i], id,
+			    inputs);
+		} else
+			for (i = 0; i < res->nhits && ref->n == 2; i++)
+				fam_eb(F, &res->hits[i], ref->tq[i],
+				    ref->tq_err[i], id, inputs);
 	}
 	snprintf(buf, sizeof buf, "%s: %s", inputs, why);
 	check_report(rc == 0, id, "verdict as reference, t within 4 ulp",
@@ -900,8 +914,8 @@ check_exact2(fam *F, int prim, const char *id, const char *inputs,
 	if (ok) {
 		note_worst(prim, 0, fmax(check_ulps(res->hits[0].t, t0),
 		    check_ulps(res->hits[1].t, t1)), id);
-		fam_eb(F, &res->hits[0], t0, id, inputs);
-		fam_eb(F, &res->hits[1], t1, id, inputs);
+		fam_eb(F, &res->hits[0], t0, 0, id, inputs);
+		fam_eb(F, &res->hits[1], t1, 0, id, inputs);
 	}
 }
 
@@ -1431,7 +1445,8 @@ test_cylinder(void)
 		if (ok) {
 			note_worst(P_CYL, 0, uw, id);
 			for (i = 0; i < fr.n; i++)
-				fam_eb(&F, &res.hits[i], fr.tq[i], id, in);
+				fam_eb(&F, &res.hits[i], fr.tq[i], fr.tq_err[i],
+				    id, in);
 		}
 	}
 	fam_end(&F);
@@ -1499,7 +1514,7 @@ plane_case(fam *F, const char *id, const double o[3], const double d[3],
 	if (ref.kase == 1 && res.nhits == 1)
 		note_worst(P_PLANE, 0, u, id);
 	if (ok && ref.kase == 1) {
-		fam_eb(F, &res.hits[0], ref.tq, id, in);
+		fam_eb(F, &res.hits[0], ref.tq, ref.tq_err, id, in);
 	}
 	if (ref.kase == 1) {	/* textbook statistics */
 		rc_result tb;
@@ -1658,10 +1673,12 @@ box_case(fam *F, const char *id, const double o[3], const double d[3],
 			    res.hits[res.nhits - 1].t, want0, want1);
 		}
 		if (F && ok && method == RC_METHOD_STABLE) {
-			fam_eb(F, &res.hits[0], ref.tmin, id, in);
+			fam_eb(F, &res.hits[0], ref.tmin,
+			    ref_fabsq(ref.tmin) * (ref_q)0x1p-111, id, in);
 			if (res.nhits > 1)
 				fam_eb(F, &res.hits[res.nhits - 1], ref.tmax,
-				    id, in);
+				    ref_fabsq(ref.tmax) * (ref_q)0x1p-111, id,
+				    in);
 		}
 	} else if (st == RC_OK && ref.kase == 0 && res.nhits == 0)
 		ok = 0;
@@ -2102,7 +2119,7 @@ tri_case(fam *F, const char *id, const double o[3], const double d[3],
 		if (bmax > worst_bary)
 			worst_bary = bmax;
 		if (ok)
-			fam_eb(F, &res.hits[0], ref.tq, id, in);
+			fam_eb(F, &res.hits[0], ref.tq, ref.tq_err, id, in);
 	}
 	check_report(ok, id, "triangle: verdict as reference, t within 16 ulp,"
 	    " bary sum 1 within 4 eps, bary within max(2^-40, 64 eps cond)",
