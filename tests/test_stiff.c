@@ -155,7 +155,7 @@ typedef struct fam {
 	int cases, skipped, amb, amb2, nan, nanfirst;
 	int eb_n, eb_bad;
 	char eb_first[600];
-	char nan_first[120];
+	char nan_first[900];
 } fam;
 
 enum { P_SPHERE, P_CYL, P_PLANE, P_BOX, P_TRI, NPRIM };
@@ -190,7 +190,7 @@ fam_begin(fam *F, const char *name)
 static void
 fam_end(fam *F)
 {
-	char id[80], buf[800];
+	char id[80], buf[1200];
 
 	printf("# %s: %d cases checked, %d skipped (reference "
 	    "ill-conditioned), %d ambiguous near a tangent, %d ambiguous "
@@ -218,19 +218,19 @@ isbad(double x)
 }
 
 /* any NaN in the parts of a result that a caller may read */
-static int
-res_nan(const rc_result *r, int prim)
+static const char *
+res_nan_field(const rc_result *r, int prim)
 {
 	int i, j;
 
 	for (i = 0; i < r->nhits && i < RC_MAX_HITS; i++) {
 		const rc_hit *h = &r->hits[i];
 		if (isbad(h->t) || isbad(h->t_err))
-			return 1;
+			return "h->t or h->t_err";
 		for (j = 0; j < 3; j++)
 			if (isbad(h->point[j]) || isbad(h->normal[j]) ||
 			    isbad(h->bary[j]))
-				return 1;
+				return "h->point[j] or h->normal[j] or h->bary[j]";
 	}
 	switch (prim) {
 	case P_SPHERE: case P_CYL: {
@@ -240,56 +240,66 @@ res_nan(const rc_result *r, int prim)
 		    &q->disc, &q->disc_err, &q->f[0], &q->f[1], &q->f[2]};
 		for (i = 0; i < (int)(sizeof v / sizeof v[0]); i++)
 			if (isbad(*v[i]))
-				return 1;
+				return "quad steps a, b, c, b2, ac4, disc, disc_err or f";
 		if (prim == P_CYL) {
 			const rc_cylinder_steps *c = &r->steps.cylinder;
 			if (isbad(c->dw) || isbad(c->fw) || isbad(c->w[0]) ||
 			    isbad(c->w[1]) || isbad(c->w[2]))
-				return 1;
+				return "c->dw or c->fw or c->w[0] or c->w[1] or c->w[2]";
 		}
 		break;
 	}
 	case P_PLANE:
 		if (isbad(r->steps.plane.D) || isbad(r->steps.plane.num) ||
 		    isbad(r->steps.plane.den) || isbad(r->steps.plane.t))
-			return 1;
+			return "plane steps D, num, den or t";
 		break;
 	case P_BOX:
 		for (i = 0; i < 3; i++) {
 			const rc_slab *s = &r->steps.box.slab[i];
 			if (isbad(s->t_at_min) || isbad(s->t_at_max) ||
 			    isbad(s->t_near) || isbad(s->t_far))
-				return 1;
+				return "s->t_at_min or s->t_at_max or s->t_near or s->t_far";
 		}
 		if (isbad(r->steps.box.tmin) || isbad(r->steps.box.tmax))
-			return 1;
+			return "r->steps.box.tmin or r->steps.box.tmax";
 		break;
 	case P_TRI: {
 		const rc_triangle_steps *t = &r->steps.triangle;
 		if (isbad(t->num) || isbad(t->den) || isbad(t->D))
-			return 1;
+			return "t->num or t->den or t->D";
 		for (i = 0; i < 3; i++)
 			if (isbad(t->normal[i]) || isbad(t->dots[i]))
-				return 1;
+				return "t->normal[i] or t->dots[i]";
 		if (r->kase != RC_CASE_PARALLEL) {
 			if (isbad(t->t))
-				return 1;
+				return "t->t";
 			for (i = 0; i < 3; i++)
 				if (isbad(t->bary[i]) || isbad(t->p[i]))
-					return 1;
+					return "t->bary[i] or t->p[i]";
 		}
 		break;
 	}
 	}
-	return 0;
+	return NULL;
+}
+
+static int
+res_nan(const rc_result *r, int prim)
+{
+	return res_nan_field(r, prim) != NULL;
 }
 
 static void
-fam_nan(fam *F, const rc_result *r, int prim, const char *id)
+fam_nan(fam *F, const rc_result *r, int prim, const char *id,
+    const char *inputs)
 {
-	if (res_nan(r, prim)) {
+	const char *f = res_nan_field(r, prim);
+
+	if (f != NULL) {
 		if (F->nan++ == 0)
-			snprintf(F->nan_first, sizeof F->nan_first, "%s", id);
+			snprintf(F->nan_first, sizeof F->nan_first, "%s (%s) %s",
+			    id, f, inputs);
 	}
 }
 
@@ -458,7 +468,7 @@ check_quad_case(fam *F, int prim, const char *id, const char *inputs,
 	int amb, rc, i;
 	char why[400], buf[1200];
 
-	fam_nan(F, res, prim, id);
+	fam_nan(F, res, prim, id, inputs);
 	rc = cmp_quad(prim, res, st, ref, 4, &u, &amb, why, sizeof why);
 	if (rc < 0) {
 		F->skipped++;
@@ -901,7 +911,7 @@ check_exact2(fam *F, int prim, const char *id, const char *inputs,
 	char buf[900];
 	int ok;
 
-	fam_nan(F, res, prim, id);
+	fam_nan(F, res, prim, id, inputs);
 	F->cases++;
 	ok = st == RC_OK && res->kase == RC_CASE_TWO && res->nhits == 2 &&
 	    check_ulps(res->hits[0].t, t0) <= 4 &&
@@ -926,7 +936,7 @@ check_exact1(fam *F, int prim, const char *id, const char *inputs,
 	char buf[900];
 	int ok;
 
-	fam_nan(F, res, prim, id);
+	fam_nan(F, res, prim, id, inputs);
 	F->cases++;
 	ok = st == RC_OK && res->kase == RC_CASE_ONE && res->nhits >= 1 &&
 	    check_ulps(res->hits[0].t, t0) <= 4 &&
@@ -1360,7 +1370,7 @@ test_cylinder(void)
 			st = rc_ray_cylinder(&ray, &cy, NE, RC_METHOD_STABLE, &res);
 			cyl_inputs(in, sizeof in, &ray, &cy);
 			snprintf(id, sizeof id, "stiff-cyl-cap-1.%d", j + 1);
-			fam_nan(&F, &res, P_CYL, id);
+			fam_nan(&F, &res, P_CYL, id, in);
 			F.cases++;
 			ok = st == RC_OK && res.nhits == cs[j].n &&
 			    (cs[j].kase < 0 || res.kase == cs[j].kase);
@@ -1417,7 +1427,7 @@ test_cylinder(void)
 		ref_cylinder_finite(o, d, c, w, r, h, &fr);
 		cyl_inputs(in, sizeof in, &ray, &cy);
 		snprintf(id, sizeof id, "stiff-cyl-cap-2.%d", k + 1);
-		fam_nan(&F, &res, P_CYL, id);
+		fam_nan(&F, &res, P_CYL, id, in);
 		if (fr.ill || fr.overflow) {
 			F.skipped++;
 			continue;
@@ -1485,7 +1495,7 @@ plane_case(fam *F, const char *id, const double o[3], const double d[3],
 	st = rc_ray_plane(&ray, &pl, NE, RC_METHOD_STABLE, &res);
 	ref_plane(o, d, nn, D, &ref);
 	plane_inputs(in, sizeof in, &ray, &pl);
-	fam_nan(F, &res, P_PLANE, id);
+	fam_nan(F, &res, P_PLANE, id, in);
 	F->cases++;
 	if (ref.kase == 1 && ref.overflow) {
 		ok = st == RC_OK && (res.flags & RC_FLAG_OVERFLOW) &&
@@ -1684,7 +1694,7 @@ box_case(fam *F, const char *id, const double o[3], const double d[3],
 		ok = 0;
 	if (method == RC_METHOD_STABLE) {
 		F->cases++;
-		fam_nan(F, &res, P_BOX, id);
+		fam_nan(F, &res, P_BOX, id, in);
 		check_report(ok, id, "box: case as reference, slab t within "
 		    "1 ulp of (m - o)/d", buf);
 		if (!res_nan(&res, P_BOX))
@@ -2023,6 +2033,12 @@ test_tri_fan(void)
 		if (!h && misses++ == 0) {
 			int m = fmt3(first, sizeof first, "V", V);
 			fmt_ray(first + m, sizeof first - (size_t)m, &ray);
+			printf("# first fan miss: triangles (V, Q[j], Q[j+1 mod 6])"
+			    ",");
+			for (j = 0; j < 6; j++)
+				printf(" Q%d=(%a,%a,%a)", j, Q[j][0], Q[j][1],
+				    Q[j][2]);
+			printf("\n");
 			if (getenv("STIFF_DEBUG"))
 				for (j = 0; j < 6; j++) {
 					rc_triangle tt;
@@ -2086,7 +2102,7 @@ tri_case(fam *F, const char *id, const double o[3], const double d[3],
 	n += fmt3(in + n, sizeof in - (size_t)n, "A", A);
 	n += fmt3(in + n, sizeof in - (size_t)n, "B", B);
 	fmt3(in + n, sizeof in - (size_t)n, "C", C);
-	fam_nan(F, &res, P_TRI, id);
+	fam_nan(F, &res, P_TRI, id, in);
 	if (ref.ill || ref.parallel) {
 		F->skipped++;
 		return;
@@ -2220,7 +2236,7 @@ test_overflow(void)
 		mkray(&ray, o, d);
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
-		fam_nan(&F, &res, P_SPHERE, "stiff-overflow-2.1");
+		fam_nan(&F, &res, P_SPHERE, "stiff-overflow-2.1", in);
 		ok = st == RC_OK && (res.flags & RC_FLAG_OVERFLOW) && !res.hit;
 		snprintf(buf, sizeof buf, "%s: status %d flags %#x hit %d nhits"
 		    " %d", in, st, res.flags, res.hit, res.nhits);
@@ -2234,7 +2250,7 @@ test_overflow(void)
 		mkray(&ray, o, d);
 		st = rc_ray_cylinder(&ray, &cy, NE, RC_METHOD_STABLE, &res);
 		cyl_inputs(in, sizeof in, &ray, &cy);
-		fam_nan(&F, &res, P_CYL, "stiff-overflow-3.1");
+		fam_nan(&F, &res, P_CYL, "stiff-overflow-3.1", in);
 		ok = st == RC_OK && (res.flags & RC_FLAG_OVERFLOW) && !res.hit;
 		snprintf(buf, sizeof buf, "%s: status %d flags %#x hit %d nhits"
 		    " %d", in, st, res.flags, res.hit, res.nhits);
@@ -2248,7 +2264,7 @@ test_overflow(void)
 		mkray(&ray, o, d);
 		st = rc_ray_box(&ray, &bx, NE, RC_METHOD_STABLE, &res);
 		box_inputs(in, sizeof in, &ray, &bx);
-		fam_nan(&F, &res, P_BOX, "stiff-overflow-4.1");
+		fam_nan(&F, &res, P_BOX, "stiff-overflow-4.1", in);
 		ok = st == RC_OK && (res.flags & RC_FLAG_OVERFLOW) && !res.hit;
 		snprintf(buf, sizeof buf, "%s: status %d flags %#x hit %d nhits"
 		    " %d case %d", in, st, res.flags, res.hit, res.nhits,
