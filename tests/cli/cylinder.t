@@ -1,0 +1,160 @@
+# cylinder.t: ray-cylinder (3D only), radius r around the axis through c
+# along w (default z axis through 0, r = 1).  f = o - c, v_perp =
+# v - (v.w)w/|w|^2; a = d_perp^2, b = 2 d_perp.f_perp, c' = f_perp^2 - r^2.
+# With h: the finite cylinder from c to c + h w/|w|, side points count
+# when 0 <= (p - c).w/|w| <= h; caps at t = -(f.w)/(d.w) (bottom) and
+# (h|w| - f.w)/(d.w) (top), counting when within the radius.
+
+# Man page: o=(0,-3,7) d=(0,2,0): a = 4, b = 2*(-3*2) = -12, c' = 9-1 = 8,
+# disc = 144-128 = 16, t = (12-+4)/8 = 1, 2; p = (0,-1,7).
+test cylinder-1.1 infinite cylinder, two hits
+$ raycalc -q cylinder o=0,-3,7 d=0,2,0
+> 1 0 -1 7
+? 0
+
+# Man page: c=(0,2,0) axis=(2,0,0) r=1/2, o=(3,2,-4) d=(0,0,1): f=(3,0,-4),
+# f_perp = (0,0,-4), d_perp = d; a=1 b=-8 c'=16-0.25=15.75, disc=64-63=1,
+# t = (8-+1)/2 = 3.5, 4.5; p = (3,2,-0.5).
+test cylinder-1.2 axis along x through (0,2,0), non-unit axis
+$ raycalc -q cylinder o=3,2,-4 d=0,0,1 c=0,2,0 axis=2,0,0 r=1/2
+> 3.5 3 2 -0.5
+? 0
+
+# Aliases center radius.
+test cylinder-1.3 aliases center and radius
+$ raycalc -q cylinder origin=3,2,-4 direction=0,0,1 center=0,2,0 axis=2,0,0 radius=1/2
+> 3.5 3 2 -0.5
+? 0
+
+# Oblique ray o=(-5,0,1) d=(1,0,0.5) r=2 infinite: a=1 b=-10 c'=25-4=21,
+# disc=100-84=16, t = 3, 7; p = (-2,0,2.5).
+test cylinder-1.4 oblique ray
+$ raycalc -q cylinder o=-5,0,1 d=1,0,0.5 r=2
+> 3 -2 0 2.5
+? 0
+
+# Origin inside: o=0 d=(1,0,0) r=2: a=1 b=0 c'=-4, t = -2, 2; (2,0,0).
+test cylinder-2.1 origin inside: exit point
+$ raycalc -q cylinder o=0,0,0 d=1,0,0 r=2
+> 2 2 0 0
+? 0
+
+# Behind: o=(5,0,0) d=(1,0,0): b=10 c'=24, disc=4, t = -6, -4.
+test cylinder-2.2 behind the origin
+$ raycalc -q cylinder o=5,0,0 d=1,0,0
+? 1
+
+# Tangent: o=(1,-5,3) d=(0,1,0): a=1 b=-10 c'=1+25-1=25, disc=0, t=5;
+# p = (1,0,3).
+test cylinder-2.3 tangent
+$ raycalc -q cylinder o=1,-5,3 d=0,1,0
+> 5 1 0 3
+? 0
+
+# Miss: o=(2,-5,3): c' = 4+25-1 = 28, disc = 100-112 < 0.
+test cylinder-2.4 miss
+$ raycalc -q cylinder o=2,-5,3 d=0,1,0
+? 1
+
+# --- 3. parallel to the axis -----------------------------------------
+# a = 0: infinite cylinder, parallel, outside the radius: no hit.
+test cylinder-3.1 parallel outside the radius, infinite
+$ raycalc -q cylinder o=5,0,0 d=0,0,1
+? 1
+
+# a = 0 inside the radius: the side is never crossed, no caps: no hit.
+test cylinder-3.2 parallel inside the radius, infinite
+$ raycalc -q cylinder o=0.5,0,0 d=0,0,1
+? 1
+
+# --- 4. finite, capped -----------------------------------------------
+# Man page: r=2 h=4, o=(-5,0,1) d=(1,0,0.5): side t = 3 (height 2.5, in)
+# and 7 (height 4.5, out); d.w = 0.5: bottom t = -1/0.5 = -2 at (-7,0,0)
+# outside the disc, top t = (4-1)/0.5 = 6 at (1,0,4), rho^2 = 1 <= 4.
+# Hits 3, 6: answer 3, (-2,0,2.5).
+test cylinder-4.1 finite: enters the side, leaves through the top cap
+$ raycalc -q cylinder o=-5,0,1 d=1,0,0.5 r=2 h=4
+> 3 -2 0 2.5
+? 0
+
+# Man page: parallel, o=(1/2,0,10) d=(0,0,-2) r=2 h=4: f.w = 10,
+# d.w = -2: top t = (4-10)/-2 = 3 at (0.5,0,4), bottom t = -10/-2 = 5;
+# rho^2 = 0.25 <= 4.  Answer 3.
+test cylinder-4.2 parallel inside the radius enters through the top cap
+$ raycalc -q cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
+> 3 0.5 0 4
+? 0
+
+# Parallel outside the radius: o=(3,0,10): rho^2 = 9 > 4 at both caps.
+test cylinder-4.3 parallel outside the radius, finite: miss
+$ raycalc -q cylinder o=3,0,10 d=0,0,-1 r=2 h=4
+? 1
+
+# Inside, across: o=(0,0,2) d=(1,0,0): side t = -2, 2 both at height 2;
+# d.w = 0: no caps.  Exit at t = 2, (2,0,2).
+test cylinder-4.4 origin inside the finite cylinder, exit through the side
+$ raycalc -q cylinder o=0,0,2 d=1,0,0 r=2 h=4
+> 2 2 0 2
+? 0
+
+# Inside, along the axis: parallel; bottom t = -2/1 = -2, top t =
+# (4-2)/1 = 2: exit at (0,0,4).
+test cylinder-4.5 origin inside, exit through the top cap
+$ raycalc -q cylinder o=0,0,2 d=0,0,1 r=2 h=4
+> 2 0 0 4
+? 0
+
+# Inside, oblique: o=(0,0,2) d=(1,0,2): side t = -+2 at heights -2 and 6,
+# both out; d.w = 2: bottom t = -2/2 = -1 at (-1,0,0), top t = (4-2)/2 = 1
+# at (1,0,4), rho^2 = 1: exit at t = 1.
+test cylinder-4.6 origin inside, oblique exit through the top cap
+$ raycalc -q cylinder o=0,0,2 d=1,0,2 r=2 h=4
+> 1 1 0 4
+? 0
+
+# Passing above: o=(-5,0,5) d=(1,0,0): side t = 3, 7 at height 5 > 4;
+# d.w = 0: no caps.
+test cylinder-4.7 passing above the finite cylinder
+$ raycalc -q cylinder o=-5,0,5 d=1,0,0 r=2 h=4
+? 1
+
+# Entering through the bottom cap from below: o=(1,0,-3) d=(0,0,1) r=2
+# h=4: bottom t = 3 at (1,0,0), top t = 7.
+test cylinder-4.8 parallel from below: bottom cap
+$ raycalc -q cylinder o=1,0,-3 d=0,0,1 r=2 h=4
+> 3 1 0 0
+? 0
+
+# Offset, non-unit axis, height alias: c=(1,1,1) axis=(0,0,2) h=2 r=1:
+# from z=1 to z=3.  o=(1,1,10) d=(0,0,-1): f=(0,0,9), f.w=18, d.w=-2,
+# |w|=2: top t = (2*2-18)/-2 = 7 at (1,1,3); bottom t = -18/-2 = 9.
+test cylinder-4.9 finite, offset centre, non-unit axis, alias height
+$ raycalc -q cylinder o=1,1,10 d=0,0,-1 center=1,1,1 axis=0,0,2 height=2 r=1
+> 7 1 1 3
+? 0
+
+# --- 5. methods ------------------------------------------------------
+# textbook: (12-+4)/8 = 1, 2.
+test cylinder-5.1 --method=textbook
+$ raycalc -q --method=textbook cylinder o=0,-3,7 d=0,2,0
+> 1 0 -1 7
+? 0
+
+# qroots: q = -(-12-4)/2 = 8: c'/q = 1, q/a = 2.
+test cylinder-5.2 --method=qroots
+$ raycalc -q --method=qroots cylinder o=0,-3,7 d=0,2,0
+> 1 0 -1 7
+? 0
+
+# --- 6. derivation ---------------------------------------------------
+test cylinder-6.1 derivation: verdict
+$ raycalc --ascii cylinder o=0,-3,7 d=0,2,0
+~ two intersection points
+~ hit: t = 1 at (0, -1, 7)
+? 0
+
+test cylinder-6.2 derivation: parallel to the axis
+$ raycalc --ascii cylinder o=5,0,0 d=0,0,1
+~ parallel
+~ miss
+? 1
