@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 #include "cli.h"
 #include "num.h"
@@ -195,6 +196,19 @@ pname(const struct pdef *pd, int i)
 	return pd[i].name;
 }
 
+/* Does the value spell inf or nan somewhere?  (They are refused by the
+   parser as syntax; the message should say why.) */
+static int
+nonfinite_word(const char *s)
+{
+	const char *p;
+
+	for (p = s; *p; p++)
+		if (strncasecmp(p, "inf", 3) == 0 || strncasecmp(p, "nan", 3) == 0)
+			return 1;
+	return 0;
+}
+
 static int
 parse_digits(const char *s)
 {
@@ -334,12 +348,14 @@ main(int argc, char **argv)
 				if (st != NUM_OK) {
 					if (strchr(eq + 1, ','))
 						die("%s: expected a number, not a vector", a);
-					die("%s: %s", a, num_strerror(st));
+					die("%s: %s", a, nonfinite_word(eq + 1) ?
+					    "not a finite number" : num_strerror(st));
 				}
 			} else {
 				st = vec_parse(eq + 1, pv[j].v, &pv[j].dim);
 				if (st != NUM_OK)
-					die("%s: %s", a, num_strerror(st));
+					die("%s: %s", a, nonfinite_word(eq + 1) ?
+					    "not a finite number" : num_strerror(st));
 				if (ndim == 0) {
 					ndim = pv[j].dim;
 					dim_word = a;
@@ -349,11 +365,9 @@ main(int argc, char **argv)
 			}
 		}
 	}
-	if (prim_word == NULL) {
-		fputs("raycalc: missing primitive\n", stderr);
-		fputs(usage_text, stderr);
-		return 2;
-	}
+	if (prim_word == NULL)
+		die("missing primitive (usage: raycalc [OPTION]... PRIMITIVE "
+		    "NAME=VALUE...; try 'raycalc --help')");
 	pd = params[ex.prim];
 	op.method = RC_METHOD_STABLE;
 	if (method_word) {

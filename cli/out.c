@@ -22,7 +22,7 @@ static const struct {
 	{ "≥", ">=" }, { "≤", "<=" }, { "∞", "inf" }, { "∓", "-+" },
 	{ "±", "+-" }, { "≈", "~" }, { "⊥", "_perp" }, { "∈", "in" },
 	{ "∉", "not in" }, { "≠", "!=" }, { "ŵ", "w^" }, { "⇒", "=>" },
-	{ "✓", "ok" }, { "✗", "no" }, { "‖", "|" },
+	{ "✓", "ok" }, { "✗", "no" }, { "‖", "|" }, { "ö", "o" },
 };
 
 void
@@ -123,6 +123,28 @@ out_jnum(double x)
 	}
 }
 
+/*
+ * An error bound with two significant digits, rounded up so that the
+ * printed bound still holds: 1.1102e-16 prints as 1.2e-16.
+ */
+static void
+out_bound(double x)
+{
+	char buf[NUM_BUFSZ];
+	double p, m, y;
+
+	if (!(x > 0) || isinf(x)) {
+		out_num(x);
+		return;
+	}
+	p = pow(10, floor(log10(x)) - 1);
+	m = ceil(x / p);
+	y = m * p;
+	if (y < x)
+		y = (m + 1) * p;
+	out_raw(buf, num_format(buf, y, 2));
+}
+
 static void
 out_vec(const double *v)
 {
@@ -178,6 +200,12 @@ out_f(const char *fmt, ...)
 			break;
 		case 'v':
 			out_vec(va_arg(ap, const double *));
+			break;
+		case 'c':
+			out_c(va_arg(ap, int));
+			break;
+		case 'e':
+			out_bound(va_arg(ap, double));
 			break;
 		case 'd':
 			n = (size_t)snprintf(tmp, sizeof tmp, "%d", va_arg(ap, int));

@@ -28,7 +28,8 @@ void	out_jnum(double x);
 /*
  * Formatted text: %s UTF-8 text, %g a number (out_num), %p a number in
  * parentheses when negative ("(-1)"), %v a vector (const double *) as
- * "(x, y, z)" in the current dimension, %d an int, %% a percent sign.
+ * "(x, y, z)" in the current dimension, %e an error bound (two digits,
+ * rounded up), %d an int, %c a character, %% a percent sign.
  */
 void	out_f(const char *fmt, ...);
 /* Flush stdout; 0 on success, -1 on a write error. */

@@ -18,9 +18,11 @@ static const char *const sub[3] = { "₁", "₂", "₃" };
 static void
 show_t(const char *label, const rc_hit *h, const struct opts *op)
 {
-	out_f("%s = %g", label, h->t);
+	if (*label)
+		out_f("%s = ", label);
+	out_num(h->t);
 	if (op->errors)
-		out_f(" ± %g", h->t_err);
+		out_f(" ± %e", h->t_err);
 }
 
 static void
@@ -90,23 +92,23 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	rc_hit tmp;
 	int i;
 
-	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %g = %g", step,
+	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = %g", step,
 	    q->b2, q->ac4, q->disc);
 	if (r->flags & RC_FLAG_AMBIGUOUS) {
-		out_f(" ≈ 0 within rounding (|Δ| ≤ %g)   → tangent within "
+		out_f(" ≈ 0 within rounding (|Δ| ≤ %e)   → tangent within "
 		    "rounding\n", q->disc_err);
 	} else if (r->kase == RC_CASE_TWO)
 		out_s(" > 0   → two intersection points\n");
 	else if (r->kase == RC_CASE_ONE)
-		out_s(" = 0   → one intersection point (tangent)\n");
+		out_s("   → one intersection point (tangent)\n");
 	else {
 		out_s(" < 0   → no intersection\n");
 		return 0;
 	}
 	if (op->method == RC_METHOD_STABLE && (r->flags & RC_FLAG_REFINED) &&
 	    !(r->flags & RC_FLAG_AMBIGUOUS))
-		out_s("     (the sign of Δ was decided exactly: it was within "
-		    "the double-double rounding bound)\n");
+		out_s("     (rounding could not tell the sign of Δ: it was "
+		    "decided with exact arithmetic)\n");
 	step++;
 	memset(&tmp, 0, sizeof tmp);
 	if (nroots == 1 || r->kase == RC_CASE_ONE) {
@@ -277,8 +279,8 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		out_s("miss: no representable intersection\n");
 		return;
 	}
-	out_f("3. t = %g / %g   ", s->num, s->den);
-	show_t("t", &r->hits[0], op);
+	out_f("3. t = %g / %p = ", s->num, s->den);
+	show_t("", &r->hits[0], op);
 	out_s("\n");
 	points(r, 4);
 	verdict(ex, 5, what);
@@ -435,9 +437,9 @@ show_bary(const struct exercise *ex)
 	    s->ab, s->ac, s->ap);
 	if (ex->dim == 2) {
 		out_f("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %g = %g\n", s->num2, s->den, l[1]);
+		    "= %g / %p = %g\n", s->num2, s->den, l[1]);
 		out_f("3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %g = %g\n", s->num3, s->den, l[2]);
+		    "= %g / %p = %g\n", s->num3, s->den, l[2]);
 	} else {
 		out_f("   N = AB × AC = %v", s->normal);
 		if (s->dist != 0)

@@ -16,36 +16,66 @@
 #include "internal.h"
 #include "numeric.h"
 
-/* (m - o)/d rounded, from the exact difference; sign exact. */
+static int
+expo(double x)
+{
+	int e = 0;
+
+	if (x != 0)
+		frexp(x, &e);
+	return e;
+}
+
+/*
+ * (m - o)/d rounded, from the exact difference; sign exact.  Numerator
+ * and divisor are scaled into [1/2, 1) first, so the error-free products
+ * inside the division cannot overflow for coordinates near 1e308.
+ */
 static double
 slab_t(double m, double o, double d, int *sign)
 {
 	dd diff = dd_two_sum(0.5 * m, -0.5 * o);	/* halved: no overflow */
 	dd q;
+	int en, ed;
 
 	*sign = (diff.hi > 0) - (diff.hi < 0);
 	if (d < 0)
 		*sign = -*sign;
 	if (diff.hi == 0)
 		return 0;
-	q = dd_div(diff, dd_d(d));
-	return 2 * dd_round(q);
+	en = expo(diff.hi);
+	ed = expo(d);
+	diff.hi = ldexp(diff.hi, -en);
+	diff.lo = ldexp(diff.lo, -en);
+	q = dd_div(diff, dd_d(ldexp(d, -ed)));
+	return ldexp(dd_round(q), en - ed + 1);
 }
 
 /*
  * Exact comparison of (m1 - o1)/d1 and (m2 - o2)/d2 (d1, d2 nonzero):
  * the sign of their difference.  Cross-multiplying by d1*d2 flips the
- * sign when that product is negative.
+ * sign when that product is negative.  The numerators share one scale
+ * and the divisors another (powers of two), so the products stay exact.
  */
 static int
 slab_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
 {
 	dd a = dd_two_sum(0.5 * m1, -0.5 * o1), b = dd_two_sum(0.5 * m2, -0.5 * o2);
-	dd p[4] = { dd_two_prod(a.hi, d2), dd_two_prod(a.lo, d2),
-		dd_two_prod(b.hi, -d1), dd_two_prod(b.lo, -d1) };
+	int ea = expo(fmax(fabs(a.hi), fabs(b.hi))), ed = expo(fmax(fabs(d1),
+	    fabs(d2)));
+	double s1 = ldexp(d1, -ed), s2 = ldexp(d2, -ed);
+	dd p[4];
 	double t[8];
 	int i, s;
 
+	a.hi = ldexp(a.hi, -ea);
+	a.lo = ldexp(a.lo, -ea);
+	b.hi = ldexp(b.hi, -ea);
+	b.lo = ldexp(b.lo, -ea);
+	p[0] = dd_two_prod(a.hi, s2);
+	p[1] = dd_two_prod(a.lo, s2);
+	p[2] = dd_two_prod(b.hi, -s1);
+	p[3] = dd_two_prod(b.lo, -s1);
 	for (i = 0; i < 4; i++) {
 		t[2 * i] = p[i].lo;
 		t[2 * i + 1] = p[i].hi;

@@ -323,16 +323,28 @@ xd_ldexp(xd a, int k)
 
 /*
  * Final rounding of a scaled xd to double: the value times 2^k, and its
- * bound (including the last rounding, half an ulp).
+ * bound.  Three parts: the dd's own bound; rounding hi + lo to 53 bits,
+ * which moves it by exactly |lo| when the result is hi and by at most half
+ * an ulp otherwise (so a dd that is exactly a double keeps its tiny
+ * bound); and, when 2^k pushes the result into the subnormal range, the
+ * second rounding there.
  */
 static inline double
 xd_to_double(xd a, int k, double *err)
 {
-	double v = ldexp(dd_round(xd_v(a)), k);
+	double v53 = dd_round(xd_v(a)), v = ldexp(v53, k), r, e;
 
-	if (err)
-		*err = XD_UP(ldexp(a.e, k) + 0.5 * (nextafter(fabs(v), INFINITY) -
-		    fabs(v)) + ldexp(fabs(a.lo), k) * RC_U);
+	if (err) {
+		if (v53 == a.hi)
+			r = fabs(a.lo) * (1 + 2 * RC_U);
+		else
+			r = 0.5 * (nextafter(fabs(v53), INFINITY) - fabs(v53));
+		e = ldexp(a.e + r, k);
+		/* a subnormal result, or bound, was rounded once more */
+		if (ldexp(v, -k) != v53 || fabs(v) < DBL_MIN || e < 0x1p-1000)
+			e += 0x1p-1074;
+		*err = XD_UP(e);
+	}
 	return v;
 }
 

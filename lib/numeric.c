@@ -67,6 +67,25 @@ rc__exp_mul(const double *e, int n, const double *f, int m, double *h)
 	return k;
 }
 
+/*
+ * The value of an expansion as an xd: summed from the smallest component
+ * up in dd, so the result is good to about 2^-104 of the value itself
+ * (not of the terms that cancelled to make it).
+ */
+xd
+rc__exp_to_xd(const double *e, int n)
+{
+	dd s = dd_d(0);
+	double err = 0;
+	int i;
+
+	for (i = 0; i < n; i++) {
+		s = dd_add(s, dd_d(e[i]));
+		err += fabs(s.hi) * (4 * RC_U2);
+	}
+	return xd_dd(s, XD_UP(err + RC_TINY));
+}
+
 int
 rc__exp_sign(const double *e, int n)
 {
@@ -117,7 +136,8 @@ rc__quad_roots(xd A, xd B, xd C, xd disc, int sgn, int ambiguous, int cz,
 	}
 	t[0] = xd_div(q, A);
 	t[1] = cz ? xd_d(0) : xd_div(C, q);
-	if (t[1].hi < t[0].hi) {
+	/* ascending by the dd value: equal doubles keep the exact order */
+	if (t[1].hi < t[0].hi || (t[1].hi == t[0].hi && t[1].lo < t[0].lo)) {
 		u = t[0];
 		t[0] = t[1];
 		t[1] = u;

@@ -13,6 +13,8 @@ int rc__exp_add_prod(double *e, int n, double a, double b);
 int rc__exp_add(double *e, int n, const double *f, int m, double sign);
 /* h = e*f; returns the length of h or -1. */
 int rc__exp_mul(const double *e, int n, const double *f, int m, double *h);
+/* The value of an expansion, as an xd. */
+xd rc__exp_to_xd(const double *e, int n);
 /* Sign of an expansion (its largest component). */
 int rc__exp_sign(const double *e, int n);
 

@@ -50,9 +50,9 @@ exact_disc_sign(const double *d, const dd *f, double r, int *ok)
 	return rc__exp_sign(e, n);
 }
 
-/* Exact sign of |f|^2 - r^2. */
+/* |f|^2 - r^2 exactly: its sign, and its value as an xd in *c. */
 static int
-exact_c_sign(const dd *f, double r, int *ok)
+exact_c(const dd *f, double r, int *ok, xd *c)
 {
 	double e[RC_EXP_MAX];
 	int n = 0, i;
@@ -64,6 +64,8 @@ exact_c_sign(const dd *f, double r, int *ok)
 	}
 	n = rc__exp_add_prod(e, n, -r, r);
 	*ok = n >= 0;
+	if (*ok)
+		*c = rc__exp_to_xd(e, n);
 	return rc__exp_sign(e, n);
 }
 
@@ -183,10 +185,20 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		if (!ok || !exact_trusted(ds, f, R))
 			amb = 1;
 	}
+	/*
+	 * The origin near the surface: |f|^2 - r^2 cancels, and the small
+	 * root c/q inherits dd's error relative to |f|^2.  Then compute c
+	 * exactly (Haines et al. do the same with a compensated product).
+	 */
 	csgn = xd_sign(C);
-	if (csgn == 0) {
-		csgn = exact_c_sign(f, R, &ok);
-		if (!ok || !exact_trusted(ds, f, R))
+	if (csgn == 0 || fabs(C.hi) < 0x1p-24 * R2.hi) {
+		xd Cx;
+		int s = exact_c(f, R, &ok, &Cx);
+
+		if (ok && exact_trusted(ds, f, R)) {
+			csgn = s;
+			C = Cx;
+		} else if (csgn == 0)
 			csgn = C.hi > 0 ? 1 : C.hi < 0 ? -1 : 0;
 	}
 	if (amb) {

@@ -37,27 +37,35 @@ dot(const double *a, const double *b)
 static int
 degenerate(const double *A, const double *B, const double *C)
 {
-	double e[RC_EXP_MAX];
-	int i, j, k, n;
+	double e[RC_EXP_MAX], m[3];
+	dd u[3], v[3];
+	int i, j, k, n, s;
 
 	for (i = 0; i < 3; i++) {
-		dd u[2], v[2];
-
+		u[i] = dd_two_sum(0.5 * B[i], -0.5 * A[i]);
+		v[i] = dd_two_sum(0.5 * C[i], -0.5 * A[i]);
+		m[i] = fmax(fabs(u[i].hi), fabs(v[i].hi));
+	}
+	/* one power-of-two scale: the products then cannot underflow */
+	s = rc__exp3(m);
+	for (i = 0; i < 3; i++) {
+		u[i].hi = ldexp(u[i].hi, -s);
+		u[i].lo = ldexp(u[i].lo, -s);
+		v[i].hi = ldexp(v[i].hi, -s);
+		v[i].lo = ldexp(v[i].lo, -s);
+	}
+	for (i = 0; i < 3; i++) {
 		j = (i + 1) % 3;
 		k = (i + 2) % 3;
-		u[0] = dd_two_sum(0.5 * B[j], -0.5 * A[j]);
-		u[1] = dd_two_sum(0.5 * B[k], -0.5 * A[k]);
-		v[0] = dd_two_sum(0.5 * C[j], -0.5 * A[j]);
-		v[1] = dd_two_sum(0.5 * C[k], -0.5 * A[k]);
-		/* u0 v1 - u1 v0 */
-		n = rc__exp_add_prod(e, 0, u[0].hi, v[1].hi);
-		n = rc__exp_add_prod(e, n, u[0].hi, v[1].lo);
-		n = rc__exp_add_prod(e, n, u[0].lo, v[1].hi);
-		n = rc__exp_add_prod(e, n, u[0].lo, v[1].lo);
-		n = rc__exp_add_prod(e, n, -u[1].hi, v[0].hi);
-		n = rc__exp_add_prod(e, n, -u[1].hi, v[0].lo);
-		n = rc__exp_add_prod(e, n, -u[1].lo, v[0].hi);
-		n = rc__exp_add_prod(e, n, -u[1].lo, v[0].lo);
+		/* u_j v_k - u_k v_j */
+		n = rc__exp_add_prod(e, 0, u[j].hi, v[k].hi);
+		n = rc__exp_add_prod(e, n, u[j].hi, v[k].lo);
+		n = rc__exp_add_prod(e, n, u[j].lo, v[k].hi);
+		n = rc__exp_add_prod(e, n, u[j].lo, v[k].lo);
+		n = rc__exp_add_prod(e, n, -u[k].hi, v[j].hi);
+		n = rc__exp_add_prod(e, n, -u[k].hi, v[j].lo);
+		n = rc__exp_add_prod(e, n, -u[k].lo, v[j].hi);
+		n = rc__exp_add_prod(e, n, -u[k].lo, v[j].lo);
 		if (n != 0)
 			return 0;
 	}
@@ -71,8 +79,8 @@ degenerate(const double *A, const double *B, const double *C)
  */
 static int
 plane_t(const double *o, const double *d, const double *A, const double *B,
-    const double *C, double *t, double *terr, double *Nout, double *Dout,
-    double *numout, double *denout, int *ovf)
+    const double *C, double *t, double *terr, double *Nout, double *Ns,
+    int *kN, double *Dout, double *numout, double *denout, int *ovf)
 {
 	dd ab[3], ac[3], ao[3];
 	xd e1[3], e2[3], f[3], N[3], num, den;
@@ -110,8 +118,11 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 		den = xd_add(den, xd_mul_d(N[i], ds[i]));
 	}
 	/* N is (AB x AC)/2^(2 + k1 + k2) */
-	for (i = 0; i < 3; i++)
-		Nout[i] = ldexp(dd_round(xd_v(N[i])), 2 + k1 + k2);
+	for (i = 0; i < 3; i++) {
+		Ns[i] = dd_round(xd_v(N[i]));
+		Nout[i] = ldexp(Ns[i], 2 + k1 + k2);
+	}
+	*kN = 2 + k1 + k2;
 	*Dout = 0;
 	*numout = ldexp(dd_round(xd_v(num)), 1 + k3 + 2 + k1 + k2);
 	*denout = ldexp(dd_round(xd_v(den)), ed + 2 + k1 + k2);
@@ -122,10 +133,10 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 		int n = 0;
 
 		for (i = 0; i < 3; i++) {
-			double pa[2] = { ab[(i + 1) % 3].hi, ab[(i + 1) % 3].lo };
-			double pb[2] = { ac[(i + 2) % 3].hi, ac[(i + 2) % 3].lo };
-			double pc[2] = { ab[(i + 2) % 3].hi, ab[(i + 2) % 3].lo };
-			double pd[2] = { ac[(i + 1) % 3].hi, ac[(i + 1) % 3].lo };
+			xd ua = e1[(i + 1) % 3], vb = e2[(i + 2) % 3];
+			xd uc = e1[(i + 2) % 3], vd = e2[(i + 1) % 3];
+			double pa[2] = { ua.hi, ua.lo }, pb[2] = { vb.hi, vb.lo };
+			double pc[2] = { uc.hi, uc.lo }, pd[2] = { vd.hi, vd.lo };
 			int x, y;
 
 			for (x = 0; x < 2; x++)
@@ -133,10 +144,10 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 					dd p = dd_two_prod(pa[x], pb[y]);
 					dd q = dd_two_prod(pc[x], pd[y]);
 
-					n = rc__exp_add_prod(ex, n, p.hi, d[i]);
-					n = rc__exp_add_prod(ex, n, p.lo, d[i]);
-					n = rc__exp_add_prod(ex, n, -q.hi, d[i]);
-					n = rc__exp_add_prod(ex, n, -q.lo, d[i]);
+					n = rc__exp_add_prod(ex, n, p.hi, ds[i]);
+					n = rc__exp_add_prod(ex, n, p.lo, ds[i]);
+					n = rc__exp_add_prod(ex, n, -q.hi, ds[i]);
+					n = rc__exp_add_prod(ex, n, -q.lo, ds[i]);
 				}
 		}
 		s = rc__exp_sign(ex, n);
@@ -183,10 +194,16 @@ watertight(const double *o, const double *d, const double *A,
 	}
 	Sx = d[kx] / d[kz];
 	Sy = d[ky] / d[kz];
+	/*
+	 * Halved so that A - o cannot overflow.  Every step below depends
+	 * on one vertex only (watertightness needs a shared vertex to give
+	 * the same numbers in every triangle); the per-triangle power-of-two
+	 * scale before the products changes no sign.
+	 */
 	for (i = 0; i < 3; i++) {
-		a[i] = A[i] - o[i];
-		b[i] = B[i] - o[i];
-		c[i] = C[i] - o[i];
+		a[i] = 0.5 * A[i] - 0.5 * o[i];
+		b[i] = 0.5 * B[i] - 0.5 * o[i];
+		c[i] = 0.5 * C[i] - 0.5 * o[i];
 	}
 	ax = a[kx] - Sx * a[kz];
 	ay = a[ky] - Sy * a[kz];
@@ -194,6 +211,18 @@ watertight(const double *o, const double *d, const double *A,
 	by = b[ky] - Sy * b[kz];
 	cx = c[kx] - Sx * c[kz];
 	cy = c[ky] - Sy * c[kz];
+	{
+		double m[3] = { fmax(fabs(ax), fabs(ay)), fmax(fabs(bx), fabs(by)),
+		    fmax(fabs(cx), fabs(cy)) };
+		int k = rc__exp3(m);
+
+		ax = ldexp(ax, -k);
+		ay = ldexp(ay, -k);
+		bx = ldexp(bx, -k);
+		by = ldexp(by, -k);
+		cx = ldexp(cx, -k);
+		cy = ldexp(cy, -k);
+	}
 	U = cx * by - cy * bx;
 	V = ax * cy - ay * cx;
 	W = bx * ay - by * ax;
@@ -209,6 +238,59 @@ watertight(const double *o, const double *d, const double *A,
 	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0))
 		return 0;
 	return *detp != 0;
+}
+
+/*
+ * The notes' edges, vectors to P, crosses and their dots with N, as the
+ * derivation prints them.  Scaled by powers of two so that a product too
+ * large or too small for a double becomes an infinity or a zero, never
+ * inf - inf = NaN; the signs (the inside test) survive either way.
+ */
+static void
+notes_steps(rc_triangle_steps *st, const double *A, const double *B,
+    const double *C, const double *Ns, int kN, double *lambda, double *unit)
+{
+	const double *V[3] = { A, B, C };
+	double e[3], t[3], c[3], n[3], m[3], ds[3], nn;
+	int i, j, ke, kn;
+
+	for (i = 0; i < 3; i++) {
+		const double *P0 = V[i], *P1 = V[(i + 1) % 3];
+
+		for (j = 0; j < 3; j++) {
+			st->edge[i][j] = P1[j] - P0[j];
+			st->top[i][j] = st->p[j] - P0[j];
+		}
+	}
+	for (i = 0; i < 3; i++) {
+		m[i] = 0;
+		for (j = 0; j < 3; j++)
+			m[i] = fmax(m[i], fmax(fabs(st->edge[j][i]),
+			    fabs(st->top[j][i])));
+	}
+	/* N = Ns * 2^kN, finite even where N itself overflows */
+	ke = rc__exp3(m);
+	kn = rc__exp3(Ns);
+	for (j = 0; j < 3; j++)
+		n[j] = ldexp(Ns[j], -kn);
+	kn += kN;
+	nn = dot(n, n);
+	for (j = 0; j < 3; j++)
+		unit[j] = n[j] / sqrt(nn);
+	for (i = 0; i < 3; i++) {
+		for (j = 0; j < 3; j++) {
+			e[j] = ldexp(st->edge[i][j], -ke);
+			t[j] = ldexp(st->top[i][j], -ke);
+		}
+		cross(e, t, c);
+		ds[i] = dot(c, n);
+		st->dots[i] = ldexp(ds[i], 2 * ke + kn);
+		for (j = 0; j < 3; j++)
+			st->cross[i][j] = ldexp(c[j], 2 * ke);
+	}
+	/* lambda_A from BC x BP, lambda_B from CA x CP, lambda_C from AB x AP */
+	for (i = 0; i < 3; i++)
+		lambda[i] = ldexp(ds[(i + 1) % 3] / nn, 2 * ke - kn);
 }
 
 static int
@@ -242,8 +324,9 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	const double *o, *d, *A, *B, *C;
-	double N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nn, len;
-	int i, inside = 0, ovf = 0, s;
+	double N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nb[3], unit[3];
+	double Ns[3];
+	int i, inside = 0, ovf = 0, s, kN = 0;
 	rc_triangle_steps st;
 	rc_hit *h;
 
@@ -270,7 +353,8 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 
 	memset(&st, 0, sizeof st);
 	if (method == RC_METHOD_STABLE) {
-		s = plane_t(o, d, A, B, C, &t, &terr, N, &D, &num, &den, &ovf);
+		s = plane_t(o, d, A, B, C, &t, &terr, N, Ns, &kN, &D, &num, &den,
+		    &ovf);
 	} else {
 		double ab[3], ac[3];
 
@@ -279,6 +363,7 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 			ac[i] = C[i] - A[i];
 		}
 		cross(ab, ac, N);
+		memcpy(Ns, N, sizeof N);
 		D = dot(A, N);
 		num = D - dot(o, N);
 		den = dot(d, N);
@@ -311,30 +396,14 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		st.p[i] = fma(t, d[i], o[i]);
 
 	/* The notes' steps, always computed for the derivation. */
-	if ((need & RC_NEED_STEPS) || method == RC_METHOD_TEXTBOOK) {
-		const double *V[3] = { A, B, C };
-
-		for (i = 0; i < 3; i++) {
-			const double *P0 = V[i], *P1 = V[(i + 1) % 3];
-			int j;
-
-			for (j = 0; j < 3; j++) {
-				st.edge[i][j] = P1[j] - P0[j];
-				st.top[i][j] = st.p[j] - P0[j];
-			}
-			cross(st.edge[i], st.top[i], st.cross[i]);
-			st.dots[i] = dot(st.cross[i], N);
-		}
-	}
-	nn = dot(N, N);
+	notes_steps(&st, A, B, C, Ns, kN, nb, unit);
 	if (method == RC_METHOD_STABLE) {
 		inside = watertight(o, d, A, B, C, uvw, &det);
 		if (inside)
 			for (i = 0; i < 3; i++)
 				st.bary[i] = uvw[i] / det;
 		else
-			for (i = 0; i < 3; i++)
-				st.bary[i] = st.dots[(i + 1) % 3] / nn;
+			memcpy(st.bary, nb, sizeof nb);
 	} else if (method == RC_METHOD_MT) {
 		double uv[2] = { 0, 0 }, tm = 0;
 		int r = moller_trumbore(o, d, A, B, C, &tm, uv);
@@ -350,10 +419,7 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		st.bary[2] = uv[1];
 	} else {
 		inside = st.dots[0] >= 0 && st.dots[1] >= 0 && st.dots[2] >= 0;
-		/* lambda_A from BC x BP, lambda_B from CA x CP, lambda_C
-		   from AB x AP */
-		for (i = 0; i < 3; i++)
-			st.bary[i] = st.dots[(i + 1) % 3] / nn;
+		memcpy(st.bary, nb, sizeof nb);
 	}
 	if (method != RC_METHOD_TEXTBOOK && (need & RC_NEED_STEPS)) {
 		int notes = st.dots[0] >= 0 && st.dots[1] >= 0 &&
@@ -371,10 +437,9 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		h->t = t;
 		h->t_err = (need & RC_NEED_ERR) && method == RC_METHOD_STABLE ?
 		    terr : 0;
-		len = sqrt(nn);
 		for (i = 0; i < 3; i++) {
 			h->point[i] = st.p[i];
-			h->normal[i] = N[i] / len;
+			h->normal[i] = unit[i];
 			h->bary[i] = st.bary[i];
 		}
 	}
