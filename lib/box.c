@@ -141,8 +141,13 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 			s->between = bx->min[i] <= o[i] && o[i] <= bx->max[i];
 			s->t_near = s->between ? -INFINITY : INFINITY;
 			s->t_far = s->between ? INFINITY : -INFINITY;
-			if (!s->between)
+			if (!s->between) {
+				/* an empty slab: t_min = inf, t_max = -inf */
 				miss = 1;
+				tmin = INFINITY;
+				tmax = -INFINITY;
+				imin = imax = i;
+			}
 			continue;
 		}
 		if (method == RC_METHOD_TEXTBOOK) {
@@ -165,6 +170,11 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 			tmax = s->t_far;
 			imax = i;
 			far_sign = s->swapped ? s0 : s1;
+		}
+		if (miss) {
+			/* an empty slab already decided it; keep its infinities */
+			tmin = INFINITY;
+			tmax = -INFINITY;
 		}
 	}
 	if (method == RC_METHOD_STABLE && !miss && imin >= 0) {

@@ -171,13 +171,81 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 }
 
 /*
+ * Exact signs of the three edge functions d.((B-o) x (C-o)),
+ * d.((C-o) x (A-o)), d.((A-o) x (B-o)): the ray's side of each edge line,
+ * in exact expansion arithmetic.  The last word where the sheared,
+ * rounded test leaves a ray near an edge or vertex outside every
+ * triangle: a vertex's shear may round it off the ray, and a non-planar
+ * fan seen edge-on need not cover the rounded neighbourhood.  Returns 0
+ * when an expansion did not fit (the caller keeps its verdict).
+ */
+static int
+exact_edges(const double *o, const double *d, const double *A,
+    const double *B, const double *C, int *sg)
+{
+	const double *V[3] = { A, B, C };
+	dd p[3][3];
+	double m[3], ds[3], ex[RC_EXP_MAX], cx[64];
+	int i, j, k, n, nc, e, ed, v, a, b, x, y;
+
+	for (v = 0; v < 3; v++)
+		for (i = 0; i < 3; i++)
+			p[v][i] = dd_two_sum(0.5 * V[v][i], -0.5 * o[i]);
+	for (i = 0; i < 3; i++)
+		m[i] = fmax(fabs(p[0][i].hi), fmax(fabs(p[1][i].hi),
+		    fabs(p[2][i].hi)));
+	e = rc__exp3(m);
+	ed = rc__exp3(d);
+	for (v = 0; v < 3; v++)
+		for (i = 0; i < 3; i++) {
+			p[v][i].hi = ldexp(p[v][i].hi, -e);
+			p[v][i].lo = ldexp(p[v][i].lo, -e);
+		}
+	for (i = 0; i < 3; i++)
+		ds[i] = ldexp(d[i], -ed);
+	for (v = 0; v < 3; v++) {
+		const dd *P = p[(v + 1) % 3], *Q = p[(v + 2) % 3];
+
+		n = 0;
+		for (i = 0; i < 3; i++) {
+			double pj[2], pk[2], qj[2], qk[2];
+
+			j = (i + 1) % 3;
+			k = (i + 2) % 3;
+			pj[0] = P[j].hi; pj[1] = P[j].lo;
+			pk[0] = P[k].hi; pk[1] = P[k].lo;
+			qj[0] = Q[j].hi; qj[1] = Q[j].lo;
+			qk[0] = Q[k].hi; qk[1] = Q[k].lo;
+			/* (P x Q)_i = P_j Q_k - P_k Q_j, then times d_i */
+			nc = 0;
+			for (x = 0; x < 2; x++)
+				for (y = 0; y < 2; y++) {
+					nc = rc__exp_add_prod(cx, nc, pj[x], qk[y]);
+					nc = rc__exp_add_prod(cx, nc, -pk[x], qj[y]);
+				}
+			if (nc < 0)
+				return 0;
+			for (a = 0; a < nc; a++) {
+				b = rc__exp_add_prod(ex, n, cx[a], ds[i]);
+				if (b < 0)
+					return 0;
+				n = b;
+			}
+		}
+		sg[v] = rc__exp_sign(ex, n);
+	}
+	return 1;
+}
+
+/*
  * Woop et al.'s watertight edge functions.  Returns 1 inside (edges and
  * vertices included), 0 outside; fills U, V, W (for A, B, C) and their
  * sum det.
  */
 static int
 watertight(const double *o, const double *d, const double *A,
-    const double *B, const double *C, double *uvw, double *detp)
+    const double *B, const double *C, double *uvw, double *detp,
+    int *refined)
 {
 	int kz = 0, kx, ky, i, su, sv, sw;
 	double Sx, Sy, a[3], b[3], c[3], ax, ay, bx, by, cx, cy, U, V, W;
@@ -235,8 +303,26 @@ watertight(const double *o, const double *d, const double *A,
 	uvw[1] = V;
 	uvw[2] = W;
 	*detp = U + V + W;
-	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0))
+	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0)) {
+		/*
+		 * Outside, but maybe only by the shear's rounding: when an
+		 * edge function is tiny (the ray passes within rounding of an
+		 * edge or a vertex), ask the exact test.  Two triangles that both miss this way are both asked,
+		 * and the exact test has no cracks.
+		 */
+		const double tol = 0x1p-40;	/* coordinates are in [-1, 1) */
+		int sg[3];
+
+		if ((fabs(U) <= tol || fabs(V) <= tol || fabs(W) <= tol) &&
+		    exact_edges(o, d, A, B, C, sg)) {
+			*refined = 1;
+			if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) &&
+			    (sg[0] > 0 || sg[1] > 0 || sg[2] > 0))
+				return 0;
+			return sg[0] != 0 || sg[1] != 0 || sg[2] != 0;
+		}
 		return 0;
+	}
 	return *detp != 0;
 }
 
@@ -398,8 +484,12 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	/* The notes' steps, always computed for the derivation. */
 	notes_steps(&st, A, B, C, Ns, kN, nb, unit);
 	if (method == RC_METHOD_STABLE) {
-		inside = watertight(o, d, A, B, C, uvw, &det);
-		if (inside)
+		int refined = 0;
+
+		inside = watertight(o, d, A, B, C, uvw, &det, &refined);
+		if (refined)
+			res->flags |= RC_FLAG_REFINED;
+		if (inside && det != 0 && !refined)
 			for (i = 0; i < 3; i++)
 				st.bary[i] = uvw[i] / det;
 		else
