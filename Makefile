@@ -27,7 +27,7 @@ LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
 	$(B)/lib/box.o $(B)/lib/barycentric.o
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h
-CLIOBJ = $(B)/cli/main.o $(B)/cli/num.o $(B)/cli/out.o $(B)/cli/show.o \
+CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o $(B)/cli/show.o \
 	$(B)/cli/json.o
 TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/tgolden \
 	$(B)/example_sphere
@@ -69,6 +69,9 @@ $(B)/lib/barycentric.o: lib/barycentric.c $(LIBH)
 $(B)/cli/main.o: cli/main.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -DRC_VERSION_STRING='"$(VERSION)"' -c -o $@ cli/main.c
+$(B)/cli/parse.o: cli/parse.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/parse.c
 $(B)/cli/num.o: cli/num.c cli/num.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/num.c

@@ -5,6 +5,8 @@
 #ifndef CLI_H
 #define CLI_H
 
+#include <stddef.h>
+
 #include "raycalc.h"
 
 enum prim {
@@ -17,9 +19,33 @@ struct opts {
 	int method;		/* enum rc_method */
 };
 
+/* A parameter of a primitive: NAME (ALIAS), a vector or a number. */
+enum kind { K_VEC, K_NUM };
+struct pdef {
+	const char *name, *alias;
+	int kind;
+};
+extern const struct pdef *const prim_params[P_NPRIM];
+
+#define MAXP 6
+
+/* A parameter's value as typed. */
+struct pval {
+	const char *word;	/* NAME=VALUE as typed, NULL if not given */
+	double v[3];
+	int dim;		/* components (0 for a number) */
+	int layer;		/* who gave it: 0 command line, 1 a batch line */
+};
+
+struct input {
+	struct pval pv[MAXP];	/* indexed like prim_params[prim] */
+};
+
 struct exercise {
 	int prim;		/* enum prim */
 	int dim;		/* 2 or 3 */
+	int method;
+	struct input input;	/* the words it was built from */
 	rc_ray ray;
 	rc_sphere sphere;
 	rc_plane plane;
@@ -31,10 +57,25 @@ struct exercise {
 	rc_bary_result bres;	/* barycentric */
 };
 
-/* Name of the primitive as the header line says it ("circle" in 2D). */
-const char *prim_title(const struct exercise *ex);
 extern const char *const prim_names[P_NPRIM];
 
+/* parse.c: each returns 0, or -1 with a one-line message in err. */
+int	prim_lookup(const char *name);
+int	method_ok(int prim, int method);
+void	list_methods(char *buf, size_t n, int prim);
+/* Read one NAME=VALUE word into in; a parameter given twice within the
+   same layer is an error, a later layer overrides an earlier one. */
+int	parse_word(int prim, const char *word, struct input *in, int layer,
+	    char *err, size_t n);
+/* Check the words, fill in defaults and build the exercise. */
+int	exercise_build(int prim, const struct input *in, struct exercise *ex,
+	    char *err, size_t n);
+/* Run the kernel, computing only what need asks for. */
+int	exercise_run(struct exercise *ex, int method, unsigned need,
+	    char *err, size_t n);
+
+/* Name of the primitive as the header line says it ("circle" in 2D). */
+const char *prim_title(const struct exercise *ex);
 /* True when the exercise's answer is a hit / inside (exit status 0). */
 int	exercise_hit(const struct exercise *ex);
 

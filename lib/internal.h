@@ -16,6 +16,7 @@
 #define RC_INTERNAL_H
 
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <string.h>
 
@@ -360,7 +361,13 @@ xd_dot3(const double *a, const double *b)
 	return xd_add(s, xd_prod(a[2], b[2]));
 }
 
-/* Exponent e with 2^(e-1) <= max |v_i| < 2^e; 0 for the zero vector. */
+/*
+ * Exponent e with 2^(e-1) <= max |v_i| < 2^e.  The zero vector gets a
+ * very negative exponent, so that it never wins a max() that picks a
+ * common scale (a subnormal radius beside a zero offset must set it).
+ */
+#define RC_EXP_ZERO (INT_MIN / 4)
+
 static inline int
 rc__exp3(const double *v)
 {
@@ -368,7 +375,7 @@ rc__exp3(const double *v)
 	int e;
 
 	if (m == 0)
-		return 0;
+		return RC_EXP_ZERO;
 	frexp(m, &e);
 	return e;
 }

@@ -20,7 +20,7 @@ scale_exp(double x)
 	int e;
 
 	if (x == 0)
-		return INT_MIN / 2;
+		return RC_EXP_ZERO;
 	frexp(x, &e);
 	return e;
 }

@@ -1,0 +1,389 @@
+/*
+ * parse.c: an exercise from NAME=VALUE words, checked completely before
+ * anything is computed or printed.  Shared by the command line, batch
+ * mode and scene files: each failure is one message (without the
+ * "raycalc: " prefix) in the caller's buffer, and a -1 return.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+#include <strings.h>
+
+#include "cli.h"
+#include "num.h"
+
+const char *const prim_names[P_NPRIM] = {
+	"sphere", "plane", "triangle", "box", "cylinder", "barycentric"
+};
+
+/* Parameter tables; the index order is what exercise_build reads. */
+static const struct pdef params_sphere[] = {
+	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
+	{ "c", "center", K_VEC }, { "r", "radius", K_NUM }, { NULL, NULL, 0 }
+};
+static const struct pdef params_plane[] = {
+	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
+	{ "n", "normal", K_VEC }, { "D", "dist", K_NUM },
+	{ "p", "point", K_VEC }, { NULL, NULL, 0 }
+};
+static const struct pdef params_triangle[] = {
+	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
+	{ "A", "vertexA", K_VEC }, { "B", "vertexB", K_VEC },
+	{ "C", "vertexC", K_VEC }, { NULL, NULL, 0 }
+};
+static const struct pdef params_box[] = {
+	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
+	{ "min", NULL, K_VEC }, { "max", NULL, K_VEC }, { NULL, NULL, 0 }
+};
+static const struct pdef params_cylinder[] = {
+	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
+	{ "r", "radius", K_NUM }, { "c", "center", K_VEC },
+	{ "axis", NULL, K_VEC }, { "h", "height", K_NUM }, { NULL, NULL, 0 }
+};
+static const struct pdef params_bary[] = {
+	{ "A", "vertexA", K_VEC }, { "B", "vertexB", K_VEC },
+	{ "C", "vertexC", K_VEC }, { "p", "point", K_VEC }, { NULL, NULL, 0 }
+};
+const struct pdef *const prim_params[P_NPRIM] = {
+	params_sphere, params_plane, params_triangle, params_box,
+	params_cylinder, params_bary
+};
+
+/* Methods each primitive accepts, default first. */
+static const int methods[P_NPRIM][5] = {
+	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_QROOTS,
+	    RC_METHOD_HAINES, -1 },
+	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, -1 },
+	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_MT, -1 },
+	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_INVERSE, -1 },
+	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_QROOTS, -1 },
+	{ RC_METHOD_STABLE, -1 },
+};
+
+static int
+fail(char *err, size_t n, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(err, n, fmt, ap);
+	va_end(ap);
+	return -1;
+}
+
+int
+prim_lookup(const char *name)
+{
+	int k;
+
+	for (k = 0; k < P_NPRIM; k++)
+		if (strcmp(name, prim_names[k]) == 0)
+			return k;
+	return -1;
+}
+
+int
+method_ok(int prim, int m)
+{
+	int i;
+
+	for (i = 0; methods[prim][i] >= 0; i++)
+		if (methods[prim][i] == m)
+			return 1;
+	return 0;
+}
+
+void
+list_methods(char *buf, size_t n, int prim)
+{
+	size_t k = 0;
+	int i;
+
+	buf[0] = '\0';
+	for (i = 0; methods[prim][i] >= 0 && k < n; i++)
+		k += (size_t)snprintf(buf + k, n - k, "%s%s", i ? ", " : "",
+		    rc_method_name(methods[prim][i]));
+}
+
+static int
+find_param(const struct pdef *pd, const char *name, size_t len)
+{
+	int i;
+
+	for (i = 0; pd[i].name; i++)
+		if ((strlen(pd[i].name) == len &&
+		    strncmp(pd[i].name, name, len) == 0) ||
+		    (pd[i].alias && strlen(pd[i].alias) == len &&
+		    strncmp(pd[i].alias, name, len) == 0))
+			return i;
+	return -1;
+}
+
+static void
+list_params(char *buf, size_t n, const struct pdef *pd)
+{
+	size_t k = 0;
+	int i;
+
+	buf[0] = '\0';
+	for (i = 0; pd[i].name && k < n; i++)
+		k += (size_t)snprintf(buf + k, n - k, "%s%s", i ? ", " : "",
+		    pd[i].name);
+}
+
+/* Does the value spell inf or nan somewhere?  (The number parser refuses
+   them as syntax; the message should say why.) */
+static int
+nonfinite_word(const char *s)
+{
+	const char *p;
+
+	for (p = s; *p; p++)
+		if (strncasecmp(p, "inf", 3) == 0 || strncasecmp(p, "nan", 3) == 0)
+			return 1;
+	return 0;
+}
+
+static const char *
+why(const char *value, int st)
+{
+	return nonfinite_word(value) ? "not a finite number" :
+	    num_strerror(st);
+}
+
+/* Words shown in messages are cut to a readable length. */
+#define W(s) (int)(strlen(s) > 80 ? 80 : strlen(s)), (s)
+
+int
+parse_word(int prim, const char *a, struct input *in, int layer, char *err,
+    size_t n)
+{
+	const struct pdef *pd = prim_params[prim];
+	const char *eq = strchr(a, '=');
+	char list[128];
+	struct pval *v;
+	int j, st;
+
+	if (eq == NULL || eq == a)
+		return fail(err, n, "%.*s: expected NAME=VALUE", W(a));
+	j = find_param(pd, a, (size_t)(eq - a));
+	if (j < 0) {
+		list_params(list, sizeof list, pd);
+		return fail(err, n, "%.*s: unknown parameter for %s (%s)", W(a),
+		    prim_names[prim], list);
+	}
+	v = &in->pv[j];
+	if (v->word && v->layer == layer)
+		return fail(err, n, "%.*s: %s given twice (also as %.*s)", W(a),
+		    pd[j].name, W(v->word));
+	if (pd[j].kind == K_NUM) {
+		double x;
+
+		st = num_parse(eq + 1, strlen(eq + 1), &x);
+		if (st != NUM_OK) {
+			if (strchr(eq + 1, ','))
+				return fail(err, n, "%.*s: expected a number, "
+				    "not a vector", W(a));
+			return fail(err, n, "%.*s: %s", W(a), why(eq + 1, st));
+		}
+		v->v[0] = x;
+		v->v[1] = v->v[2] = 0;
+		v->dim = 0;
+	} else {
+		double x[3];
+		int dim;
+
+		st = vec_parse(eq + 1, x, &dim);
+		if (st != NUM_OK)
+			return fail(err, n, "%.*s: %s", W(a), why(eq + 1, st));
+		memcpy(v->v, x, sizeof x);
+		v->dim = dim;
+	}
+	v->word = a;
+	v->layer = layer;
+	return 0;
+}
+
+static int
+is_zero(const double *v)
+{
+	return v[0] == 0 && v[1] == 0 && v[2] == 0;
+}
+
+int
+exercise_build(int prim, const struct input *in, struct exercise *ex,
+    char *err, size_t n)
+{
+	const struct pdef *pd = prim_params[prim];
+	const struct pval *pv = in->pv;
+	const char *dim_word = NULL;
+	int i, ndim = 0;
+
+	memset(ex, 0, sizeof *ex);
+	ex->prim = prim;
+	for (i = 0; pd[i].name; i++) {
+		if (pd[i].kind != K_VEC || pv[i].word == NULL)
+			continue;
+		if (ndim == 0) {
+			ndim = pv[i].dim;
+			dim_word = pv[i].word;
+		} else if (pv[i].dim != ndim)
+			return fail(err, n, "%.*s: %d components, but %.*s has %d",
+			    W(pv[i].word), pv[i].dim, W(dim_word), ndim);
+	}
+	if (ndim == 0)
+		ndim = 3;
+	if ((prim == P_TRIANGLE || prim == P_CYLINDER) && ndim != 3)
+		return fail(err, n, "%.*s: %s needs 3D vectors", W(dim_word),
+		    prim_names[prim]);
+	ex->dim = ndim;
+
+	/* Required parameters; defaults are filled per primitive below. */
+	for (i = 0; pd[i].name; i++) {
+		int optional = (prim == P_SPHERE && i >= 2) ||
+		    (prim == P_PLANE && i >= 3) || (prim == P_CYLINDER && i >= 2);
+
+		if (!optional && pv[i].word == NULL) {
+			if (pd[i].alias)
+				return fail(err, n, "%s: missing parameter %s (%s)",
+				    prim_names[prim], pd[i].name, pd[i].alias);
+			return fail(err, n, "%s: missing parameter %s",
+			    prim_names[prim], pd[i].name);
+		}
+	}
+	if (prim != P_BARYCENTRIC) {
+		memcpy(ex->ray.o, pv[0].v, sizeof ex->ray.o);
+		memcpy(ex->ray.d, pv[1].v, sizeof ex->ray.d);
+		ex->ray.dim = ndim;
+		if (is_zero(ex->ray.d))
+			return fail(err, n, "%.*s: direction must not be the zero "
+			    "vector", W(pv[1].word));
+	}
+	switch (prim) {
+	case P_SPHERE:
+		memcpy(ex->sphere.c, pv[2].v, sizeof ex->sphere.c);
+		ex->sphere.r = pv[3].word ? pv[3].v[0] : 1;
+		if (!(ex->sphere.r > 0))
+			return fail(err, n, "%.*s: radius must be positive",
+			    W(pv[3].word));
+		break;
+	case P_PLANE:
+		memcpy(ex->plane.n, pv[2].v, sizeof ex->plane.n);
+		if (is_zero(ex->plane.n))
+			return fail(err, n, "%.*s: normal must not be the zero "
+			    "vector", W(pv[2].word));
+		if (pv[3].word && pv[4].word)
+			return fail(err, n, "%.*s: give either D or p, not both "
+			    "(D given as %.*s)", W(pv[4].word), W(pv[3].word));
+		if (!pv[3].word && !pv[4].word)
+			return fail(err, n, "plane: missing parameter D (dist) "
+			    "or p (point)");
+		if (pv[4].word) {
+			ex->plane.has_point = 1;
+			memcpy(ex->plane.p, pv[4].v, sizeof ex->plane.p);
+		} else
+			ex->plane.D = pv[3].v[0];
+		break;
+	case P_TRIANGLE:
+		memcpy(ex->tri.A, pv[2].v, sizeof ex->tri.A);
+		memcpy(ex->tri.B, pv[3].v, sizeof ex->tri.B);
+		memcpy(ex->tri.C, pv[4].v, sizeof ex->tri.C);
+		break;
+	case P_BOX:
+		memcpy(ex->box.min, pv[2].v, sizeof ex->box.min);
+		memcpy(ex->box.max, pv[3].v, sizeof ex->box.max);
+		for (i = 0; i < ndim; i++)
+			if (ex->box.min[i] > ex->box.max[i])
+				return fail(err, n, "%.*s: min exceeds max on the "
+				    "%c axis (%.*s)", W(pv[2].word), "xyz"[i],
+				    W(pv[3].word));
+		break;
+	case P_CYLINDER:
+		ex->cyl.r = pv[2].word ? pv[2].v[0] : 1;
+		if (!(ex->cyl.r > 0))
+			return fail(err, n, "%.*s: radius must be positive",
+			    W(pv[2].word));
+		memcpy(ex->cyl.c, pv[3].v, sizeof ex->cyl.c);
+		if (pv[4].word) {
+			memcpy(ex->cyl.axis, pv[4].v, sizeof ex->cyl.axis);
+			if (is_zero(ex->cyl.axis))
+				return fail(err, n, "%.*s: axis must not be the "
+				    "zero vector", W(pv[4].word));
+		} else
+			ex->cyl.axis[2] = 1;
+		if (pv[5].word) {
+			ex->cyl.h = pv[5].v[0];
+			if (!(ex->cyl.h > 0))
+				return fail(err, n, "%.*s: height must be positive",
+				    W(pv[5].word));
+		}
+		break;
+	default:
+		memcpy(ex->tri.A, pv[0].v, sizeof ex->tri.A);
+		memcpy(ex->tri.B, pv[1].v, sizeof ex->tri.B);
+		memcpy(ex->tri.C, pv[2].v, sizeof ex->tri.C);
+		memcpy(ex->p, pv[3].v, sizeof ex->p);
+		break;
+	}
+	ex->input = *in;
+	return 0;
+}
+
+int
+exercise_run(struct exercise *ex, int method, unsigned need, char *err,
+    size_t n)
+{
+	int st;
+
+	ex->method = method;
+	switch (ex->prim) {
+	case P_SPHERE:
+		st = rc_ray_sphere(&ex->ray, &ex->sphere, need, method, &ex->res);
+		break;
+	case P_PLANE:
+		st = rc_ray_plane(&ex->ray, &ex->plane, need, method, &ex->res);
+		break;
+	case P_TRIANGLE:
+		st = rc_ray_triangle(&ex->ray, &ex->tri, need, method, &ex->res);
+		break;
+	case P_BOX:
+		st = rc_ray_box(&ex->ray, &ex->box, need, method, &ex->res);
+		break;
+	case P_CYLINDER:
+		st = rc_ray_cylinder(&ex->ray, &ex->cyl, need, method, &ex->res);
+		break;
+	default:
+		st = rc_barycentric(ex->tri.A, ex->tri.B, ex->tri.C, ex->p,
+		    ex->dim, need, &ex->bres);
+		break;
+	}
+	if (st == RC_EDEGENERATE) {
+		const struct pval *c = &ex->input.pv[ex->prim == P_TRIANGLE ? 4 : 2];
+
+		return fail(err, n, "%.*s: triangle is degenerate (A, B and C "
+		    "are collinear or coincide)", W(c->word));
+	}
+	if (st != RC_OK)
+		return fail(err, n, "%s: %s", prim_names[ex->prim],
+		    rc_strerror(st));
+	return 0;
+}
+
+int
+exercise_hit(const struct exercise *ex)
+{
+	if (ex->prim == P_BARYCENTRIC)
+		return ex->bres.inside;
+	return ex->res.hit;
+}
+
+const char *
+prim_title(const struct exercise *ex)
+{
+	static const char *const t2[P_NPRIM] = {
+		"circle", "line", "triangle", "rectangle", "cylinder",
+		"barycentric"
+	};
+
+	return ex->dim == 2 ? t2[ex->prim] : prim_names[ex->prim];
+}
