@@ -26,11 +26,12 @@ LIBH = lib/raycalc.h lib/internal.h lib/numeric.h
 LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
 	$(B)/lib/box.o $(B)/lib/barycentric.o
-CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h
-CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o $(B)/cli/show.o \
-	$(B)/cli/json.o
-TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/tgolden \
-	$(B)/example_sphere
+CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h
+CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
+	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
+	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o
+TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/test_need \
+	$(B)/tgolden $(B)/example_sphere
 
 all: $(B)/raycalc $(B)/libraycalc.a
 
@@ -72,6 +73,23 @@ $(B)/cli/main.o: cli/main.c $(CLIH)
 $(B)/cli/parse.o: cli/parse.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/parse.c
+$(B)/cli/batch.o: cli/batch.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/batch.c
+$(B)/cli/scene.o: cli/scene.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/scene.c
+$(B)/cli/exact.o: cli/exact.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/exact.c
+$(B)/cli/bench.o: cli/bench.c $(CLIH) cli/ref.h
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/bench.c
+# The benchmark's and the stiff tests' reference: __float128 where the
+# compiler has it (ref.c compiles to nothing useful elsewhere).
+$(B)/cli/ref.o: cli/ref.c cli/ref.h
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/ref.c
 $(B)/cli/num.o: cli/num.c cli/num.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/num.c
@@ -91,8 +109,10 @@ $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/num.h
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c $(LDLIBS)
 $(B)/test_lib: tests/test_lib.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ tests/test_lib.c $(B)/libraycalc.a $(LDLIBS)
-$(B)/test_stiff: tests/test_stiff.c tests/ref.c tests/ref.h tests/check.h $(B)/libraycalc.a
-	$(CC) $(ALL_CFLAGS) -Ilib -o $@ tests/test_stiff.c tests/ref.c $(B)/libraycalc.a $(LDLIBS)
+$(B)/test_stiff: tests/test_stiff.c cli/ref.c cli/ref.h tests/check.h $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_stiff.c cli/ref.c $(B)/libraycalc.a $(LDLIBS)
+$(B)/test_need: tests/test_need.c tests/check.h $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -o $@ tests/test_need.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/tgolden: tests/tgolden.c
 	$(CC) $(ALL_CFLAGS) -o $@ tests/tgolden.c
 $(B)/example_sphere: examples/sphere_only.c $(B)/libraycalc.a

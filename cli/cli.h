@@ -17,6 +17,8 @@ enum prim {
 struct opts {
 	int json, brief, ascii, digits, errors;
 	int method;		/* enum rc_method */
+	int batch;		/* --batch */
+	int exact;		/* --exact 1, --no-exact 0, automatic -1 */
 };
 
 /* A parameter of a primitive: NAME (ALIAS), a vector or a number. */
@@ -78,6 +80,15 @@ int	exercise_run(struct exercise *ex, int method, unsigned need,
 const char *prim_title(const struct exercise *ex);
 /* True when the exercise's answer is a hit / inside (exit status 0). */
 int	exercise_hit(const struct exercise *ex);
+
+/* batch.c: one exercise per stdin line over the command line's words;
+   returns the exit status. */
+int	batch_main(int prim, const struct input *base, const struct opts *op);
+/* scene.c: raycalc [OPTION]... scene FILE NAME=VALUE...; argv as main's.
+   Returns the exit status. */
+int	scene_main(int argc, char **argv);
+/* bench.c: raycalc bench [OPTION]...; argv[0] is "bench". */
+int	bench_main(int argc, char **argv);
 
 void	show_text(const struct exercise *ex, const struct opts *op);
 void	show_brief(const struct exercise *ex);

@@ -116,6 +116,17 @@ main(int argc, char **argv)
 
 	memset(&op, 0, sizeof op);
 	memset(&in, 0, sizeof in);
+	op.exact = -1;
+
+	/* Sub-commands with their own options. */
+	for (i = 1; i < argc; i++) {
+		if (strcmp(argv[i], "bench") == 0 && i == 1)
+			return bench_main(argc - 1, argv + 1);
+		if (strcmp(argv[i], "scene") == 0)
+			return scene_main(argc, argv);
+		if (argv[i][0] != '-')
+			break;
+	}
 
 	/* Options anywhere; the first other word is the primitive. */
 	for (i = 1; i < argc; i++) {
@@ -132,6 +143,12 @@ main(int argc, char **argv)
 				ascii_opt = 1;
 			else if (strcmp(a, "--errors") == 0)
 				op.errors = 1;
+			else if (strcmp(a, "--batch") == 0)
+				op.batch = 1;
+			else if (strcmp(a, "--exact") == 0)
+				op.exact = 1;
+			else if (strcmp(a, "--no-exact") == 0)
+				op.exact = 0;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				fputs(usage_text, stdout);
 				fputs("\n", stdout);
@@ -175,6 +192,11 @@ main(int argc, char **argv)
 			die("%s: unknown method for %s (%s)", method_word,
 			    prim_names[prim], list);
 		}
+	}
+	if (op.batch) {
+		out_init(ascii_opt || !locale_is_utf8(), op.digits);
+		op.ascii = ascii_opt;
+		return batch_main(prim, &in, &op);
 	}
 	if (exercise_build(prim, &in, &ex, err, sizeof err) != 0 ||
 	    exercise_run(&ex, op.method, need_for(&op), err, sizeof err) != 0)

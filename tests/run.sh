@@ -65,7 +65,7 @@ indent() {
 
 # 1. Unit tests.  Each program prints ok/FAIL lines; a crash or a failing
 # exit status without a FAIL line is reported too.
-for t in test_num test_lib test_stiff; do
+for t in test_num test_lib test_stiff test_need; do
 	out=$TMP/$t.out
 	if [ ! -x "$B/$t" ]; then
 		echo "FAIL $t: $B/$t was not built" >"$out"

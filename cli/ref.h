@@ -1,5 +1,5 @@
 /*
- * ref.h: an independent reference for tests/test_stiff.c.
+ * ref.h: an independent reference for tests/test_stiff.c and raycalc bench.
  *
  * Every function takes the same double inputs as the library kernels,
  * converts them exactly to __float128 (113-bit significand, 15-bit

@@ -1,0 +1,4 @@
+/* exact.c: exact answers (not yet implemented; see exact.h). */
+#include "exact.h"
+
+typedef int exact_placeholder;
