@@ -52,9 +52,31 @@ xdot(const xd *a, const xd *b)
 	    xd_mul(a[2], b[2]));
 }
 
+static int bary_run(const double *, const double *, const double *,
+    const double *, int, rc_bary_result *);
+
+/* A failed call leaves the whole result zeroed, as for the kernels. */
 int
 rc_barycentric(const double A[3], const double B[3], const double C[3],
     const double P[3], int dim, unsigned need, rc_bary_result *res)
+{
+	int st;
+
+	(void)need;	/* every lambda needs the same work */
+	if (res == NULL || A == NULL || B == NULL || C == NULL || P == NULL) {
+		if (res)
+			memset(res, 0, sizeof *res);
+		return RC_ENULL;
+	}
+	st = bary_run(A, B, C, P, dim, res);
+	if (st != RC_OK)
+		memset(res, 0, sizeof *res);
+	return st;
+}
+
+static int
+bary_run(const double *A, const double *B, const double *C, const double *P,
+    int dim, rc_bary_result *res)
 {
 	const double *V[4] = { A, B, C, P };
 	double m[3];
@@ -63,12 +85,6 @@ rc_barycentric(const double A[3], const double B[3], const double C[3],
 	int i, j, k, sd, s[3];
 	rc_bary_steps *st;
 
-	(void)need;
-	if (res == NULL || A == NULL || B == NULL || C == NULL || P == NULL) {
-		if (res)
-			memset(res, 0, sizeof *res);
-		return RC_ENULL;
-	}
 	memset(res, 0, sizeof *res);
 	st = &res->steps;
 	if (dim != 2 && dim != 3)

@@ -16,16 +16,6 @@
 #include "internal.h"
 #include "numeric.h"
 
-static int
-expo(double x)
-{
-	int e = 0;
-
-	if (x != 0)
-		frexp(x, &e);
-	return e;
-}
-
 /*
  * (m - o)/d rounded, from the exact difference; sign exact.  Numerator
  * and divisor are scaled into [1/2, 1) first, so the error-free products
@@ -43,8 +33,8 @@ slab_t(double m, double o, double d, int *sign)
 		*sign = -*sign;
 	if (diff.hi == 0)
 		return 0;
-	en = expo(diff.hi);
-	ed = expo(d);
+	en = rc__expo(diff.hi);
+	ed = rc__expo(d);
 	diff.hi = ldexp(diff.hi, -en);
 	diff.lo = ldexp(diff.lo, -en);
 	q = dd_div(diff, dd_d(ldexp(d, -ed)));
@@ -61,7 +51,7 @@ static int
 slab_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
 {
 	dd a = dd_two_sum(0.5 * m1, -0.5 * o1), b = dd_two_sum(0.5 * m2, -0.5 * o2);
-	int ea = expo(fmax(fabs(a.hi), fabs(b.hi))), ed = expo(fmax(fabs(d1),
+	int ea = rc__expo(fmax(fabs(a.hi), fabs(b.hi))), ed = rc__expo(fmax(fabs(d1),
 	    fabs(d2)));
 	double s1 = ldexp(d1, -ed), s2 = ldexp(d2, -ed);
 	dd p[4];
@@ -86,18 +76,19 @@ slab_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
 
 static void
 box_point(rc_hit *h, const double *o, const double *d, int axis,
-    double face, int dim, int entering)
+    double face, int dim, int entering, unsigned need)
 {
 	int i;
 
-	for (i = 0; i < 3; i++) {
-		h->point[i] = fma(h->t, d[i], o[i]);
-		h->normal[i] = 0;
-	}
+	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+		for (i = 0; i < 3; i++)
+			h->point[i] = fma(h->t, d[i], o[i]);
 	if (axis >= 0 && axis < dim) {
 		/* The point lies on that face by construction. */
-		h->point[axis] = face;
-		h->normal[axis] = (d[axis] > 0) == entering ? -1 : 1;
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			h->point[axis] = face;
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
+			h->normal[axis] = (d[axis] > 0) == entering ? -1 : 1;
 		h->part = RC_PART_FACE_X + axis;
 	}
 }
@@ -250,12 +241,13 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 	}
 	res->hits[0].t = tmin;
 	box_point(&res->hits[0], o, d, imin,
-	    sl[imin].swapped ? bx->max[imin] : bx->min[imin], dim, 1);
+	    sl[imin].swapped ? bx->max[imin] : bx->min[imin], dim, 1, need);
 	res->nhits = 1;
 	if (tmax != tmin) {
 		res->hits[1].t = tmax;
 		box_point(&res->hits[1], o, d, imax,
-		    sl[imax].swapped ? bx->min[imax] : bx->max[imax], dim, 0);
+		    sl[imax].swapped ? bx->min[imax] : bx->max[imax], dim, 0,
+		    need);
 		res->nhits = 2;
 	}
 	if (need & RC_NEED_ERR)

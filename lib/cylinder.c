@@ -109,8 +109,9 @@ cyl_hits(rc_result *res, const struct cand *cd, int nc, int finite,
 		if (need & RC_NEED_ERR)
 			h->t_err = k->err;
 		h->part = k->part;
-		for (j = 0; j < 3; j++)
-			h->point[j] = fma(k->t, d[j], o[j]);
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			for (j = 0; j < 3; j++)
+				h->point[j] = fma(k->t, d[j], o[j]);
 		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
 			double v[3], vw, len;
 
@@ -148,7 +149,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 	e = rc__exp3(o0);
 	if (rc__exp3(c0) > e)
 		e = rc__exp3(c0);
-	frexp(fmax(r0, h0), &ef);
+	ef = rc__expo(fmax(r0, h0));
 	if (ef > e)
 		e = ef;
 	if (e > 1000)
@@ -164,7 +165,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		m[i] = f[i].hi;
 	}
 	ef = rc__exp3(m);
-	frexp(fmax(r, h), &e);
+	e = rc__expo(fmax(r, h));
 	if (e > ef)
 		ef = e;
 	for (i = 0; i < 3; i++) {

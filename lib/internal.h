@@ -17,6 +17,7 @@
 
 #include <float.h>
 #include <limits.h>
+#include <stdint.h>
 #include <math.h>
 #include <string.h>
 
@@ -30,6 +31,46 @@
  * kernels scale their inputs so the quantities they bound are far larger.
  */
 #define RC_TINY	0x1p-1020
+
+/*
+ * Scaling by powers of two is on every kernel's path, and libm's ldexp
+ * and frexp are out-of-line calls that cost more than the arithmetic
+ * they serve.  x * 2^k is the same correctly rounded result as
+ * ldexp(x, k) whenever 2^k is itself a normal double; only beyond that
+ * is the call needed.
+ */
+static inline double
+rc__ldexp(double x, int k)
+{
+	if (k >= -1022 && k <= 1023) {
+		uint64_t b = (uint64_t)(k + 1023) << 52;
+		double p;
+
+		memcpy(&p, &b, sizeof p);
+		return x * p;
+	}
+	return (ldexp)(x, k);
+}
+#define ldexp(x, k) rc__ldexp((x), (k))
+
+/* frexp's exponent: 2^(e-1) <= |x| < 2^e; RC_EXP_ZERO for 0. */
+#define RC_EXP_ZERO (INT_MIN / 4)
+
+static inline int
+rc__expo(double x)
+{
+	uint64_t b;
+	int e;
+
+	memcpy(&b, &x, sizeof b);
+	e = (int)((b >> 52) & 0x7ff);
+	if (e != 0 && e != 0x7ff)
+		return e - 1022;
+	if (x == 0)
+		return RC_EXP_ZERO;
+	(frexp)(x, &e);
+	return e;
+}
 
 typedef struct dd {
 	double hi, lo;
@@ -366,18 +407,10 @@ xd_dot3(const double *a, const double *b)
  * very negative exponent, so that it never wins a max() that picks a
  * common scale (a subnormal radius beside a zero offset must set it).
  */
-#define RC_EXP_ZERO (INT_MIN / 4)
-
 static inline int
 rc__exp3(const double *v)
 {
-	double m = fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2])));
-	int e;
-
-	if (m == 0)
-		return RC_EXP_ZERO;
-	frexp(m, &e);
-	return e;
+	return rc__expo(fmax(fabs(v[0]), fmax(fabs(v[1]), fabs(v[2]))));
 }
 
 static inline int

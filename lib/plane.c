@@ -9,21 +9,8 @@
  * numerator and the denominator in double-double with error bounds, and
  * decides d.n = 0 and the numerator's zero exactly.
  */
-#include <limits.h>
-
 #include "internal.h"
 #include "numeric.h"
-
-static int
-scale_exp(double x)
-{
-	int e;
-
-	if (x == 0)
-		return RC_EXP_ZERO;
-	frexp(x, &e);
-	return e;
-}
 
 /*
  * The numerator (D - o.n, or (p - o).n with has_point) as xd times
@@ -62,7 +49,7 @@ numerator(const double *o, const double *ns, int en, const rc_plane *pl,
 		*kn = eo + 1 + en;
 	} else {
 		double os[3];
-		int eD = scale_exp(pl->D);
+		int eD = rc__expo(pl->D);
 
 		eo = rc__exp3(o);
 		k = eo > eD - en ? eo : eD - en;	/* common exponent */
@@ -130,8 +117,8 @@ plane_stable(const double *o, const double *d, const rc_plane *pl,
 		res->kase = nsgn == 0 ? RC_CASE_CONTAINED : RC_CASE_PARALLEL;
 		if (res->kase == RC_CASE_CONTAINED) {
 			h = &res->hits[res->nhits++];
-			memcpy(h->point, o, sizeof h->point);
-			memcpy(h->normal, pl->n, sizeof h->normal);
+			if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+				memcpy(h->point, o, sizeof h->point);
 		}
 	} else {
 		res->kase = RC_CASE_ONE;
@@ -148,18 +135,17 @@ plane_stable(const double *o, const double *d, const rc_plane *pl,
 			h->t = t;
 			if (need & RC_NEED_ERR)
 				h->t_err = nsgn == 0 ? 0 : err;
-			for (i = 0; i < 3; i++) {
-				h->point[i] = fma(t, d[i], o[i]);
-				h->normal[i] = ns[i];
-			}
+			if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+				for (i = 0; i < 3; i++)
+					h->point[i] = fma(t, d[i], o[i]);
 			if (need & RC_NEED_STEPS)
 				res->steps.plane.t = t;
 		}
 	}
-	if (res->nhits) {
-		h = &res->hits[0];
+	if (res->nhits && (need & (RC_NEED_NORMAL | RC_NEED_STEPS))) {
 		double len = sqrt(ns[0] * ns[0] + ns[1] * ns[1] + ns[2] * ns[2]);
 
+		h = &res->hits[0];
 		for (i = 0; i < 3; i++)
 			h->normal[i] = ns[i] / len;
 	}
@@ -207,13 +193,16 @@ plane_textbook(const double *o, const double *d, const rc_plane *pl,
 			return RC_OK;
 		}
 	}
-	res->steps.plane.t = t;
+	if (need & RC_NEED_STEPS)
+		res->steps.plane.t = t;
 	h = &res->hits[res->nhits++];
 	h->t = t;
 	len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
 	for (i = 0; i < 3; i++) {
-		h->point[i] = o[i] + t * d[i];
-		h->normal[i] = n[i] / len;
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			h->point[i] = o[i] + t * d[i];
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
+			h->normal[i] = n[i] / len;
 	}
 	rc__finish_hits(res);
 	return RC_OK;

@@ -133,7 +133,7 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 	e = rc__exp3(o0);
 	if (rc__exp3(c0) > e)
 		e = rc__exp3(c0);
-	frexp(r0, &ef);
+	ef = rc__expo(r0);
 	if (ef > e)
 		e = ef;
 	if (e > 1000)
@@ -151,7 +151,7 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		double m[3] = { f[0].hi, f[1].hi, f[2].hi };
 
 		ef = rc__exp3(m);
-		frexp(r, &e);
+		e = rc__expo(r);
 		if (e > ef)
 			ef = e;
 	}

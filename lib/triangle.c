@@ -37,9 +37,28 @@ dot(const double *a, const double *b)
 static int
 degenerate(const double *A, const double *B, const double *C)
 {
-	double e[RC_EXP_MAX], m[3];
+	double e[RC_EXP_MAX], m[3], ab[3], ac[3], N[3], w;
 	dd u[3], v[3];
 	int i, j, k, n, s;
+
+	/*
+	 * Filter: in double, with a bound on the rounding of B - A, C - A
+	 * and the cross product (5u of the products' magnitudes is ample),
+	 * a component clearly away from zero settles it without the exact
+	 * expansions.  Inputs whose products under- or overflow go exact.
+	 */
+	for (i = 0; i < 3; i++) {
+		ab[i] = B[i] - A[i];
+		ac[i] = C[i] - A[i];
+	}
+	for (i = 0; i < 3; i++) {
+		j = (i + 1) % 3;
+		k = (i + 2) % 3;
+		N[i] = ab[j] * ac[k] - ab[k] * ac[j];
+		w = fabs(ab[j] * ac[k]) + fabs(ab[k] * ac[j]);
+		if (isfinite(w) && w > 0x1p-900 && fabs(N[i]) > 5 * RC_U * w)
+			return 0;
+	}
 
 	for (i = 0; i < 3; i++) {
 		u[i] = dd_two_sum(0.5 * B[i], -0.5 * A[i]);
@@ -326,6 +345,20 @@ watertight(const double *o, const double *d, const double *A,
 	return *detp != 0;
 }
 
+/* N/|N| from N = Ns * 2^kN without overflow: the scale cancels. */
+static void
+unit_normal(const double *Ns, double *unit)
+{
+	double n[3], len;
+	int j, k = rc__exp3(Ns);
+
+	for (j = 0; j < 3; j++)
+		n[j] = ldexp(Ns[j], -k);
+	len = sqrt(dot(n, n));
+	for (j = 0; j < 3; j++)
+		unit[j] = n[j] / len;
+}
+
 /*
  * The notes' edges, vectors to P, crosses and their dots with N, as the
  * derivation prints them.  Scaled by powers of two so that a product too
@@ -412,7 +445,7 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	const double *o, *d, *A, *B, *C;
 	double N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nb[3], unit[3];
 	double Ns[3];
-	int i, inside = 0, ovf = 0, s, kN = 0;
+	int i, inside = 0, ovf = 0, s, kN = 0, notes;
 	rc_triangle_steps st;
 	rc_hit *h;
 
@@ -481,8 +514,11 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	for (i = 0; i < 3; i++)
 		st.p[i] = fma(t, d[i], o[i]);
 
-	/* The notes' steps, always computed for the derivation. */
-	notes_steps(&st, A, B, C, Ns, kN, nb, unit);
+	/* The notes' steps: for the derivation, and as the textbook test. */
+	notes = (need & (RC_NEED_STEPS | RC_NEED_BARY)) ||
+	    method == RC_METHOD_TEXTBOOK;
+	if (notes)
+		notes_steps(&st, A, B, C, Ns, kN, nb, unit);
 	if (method == RC_METHOD_STABLE) {
 		int refined = 0;
 
@@ -492,7 +528,7 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		if (inside && det != 0 && !refined)
 			for (i = 0; i < 3; i++)
 				st.bary[i] = uvw[i] / det;
-		else
+		else if (notes)
 			memcpy(st.bary, nb, sizeof nb);
 	} else if (method == RC_METHOD_MT) {
 		double uv[2] = { 0, 0 }, tm = 0;
@@ -512,10 +548,10 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		memcpy(st.bary, nb, sizeof nb);
 	}
 	if (method != RC_METHOD_TEXTBOOK && (need & RC_NEED_STEPS)) {
-		int notes = st.dots[0] >= 0 && st.dots[1] >= 0 &&
+		int sides = st.dots[0] >= 0 && st.dots[1] >= 0 &&
 		    st.dots[2] >= 0;
 
-		if (notes != inside)
+		if (sides != inside)
 			res->flags |= RC_FLAG_DISAGREE;
 	}
 	st.inside = inside;
@@ -527,11 +563,15 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		h->t = t;
 		h->t_err = (need & RC_NEED_ERR) && method == RC_METHOD_STABLE ?
 		    terr : 0;
-		for (i = 0; i < 3; i++) {
-			h->point[i] = st.p[i];
-			h->normal[i] = unit[i];
-			h->bary[i] = st.bary[i];
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			memcpy(h->point, st.p, sizeof h->point);
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
+			if (!notes)
+				unit_normal(Ns, unit);
+			memcpy(h->normal, unit, sizeof unit);
 		}
+		if (need & (RC_NEED_BARY | RC_NEED_STEPS))
+			memcpy(h->bary, st.bary, sizeof st.bary);
 	}
 	rc__finish_hits(res);
 	return RC_OK;
