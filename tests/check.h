@@ -17,7 +17,7 @@
 static int check_failed;
 
 /* Distance in ulps between two doubles (0 when equal, huge across NaN). */
-static double
+static inline double
 check_ulps(double a, double b)
 {
 	int64_t ia, ib;
@@ -35,7 +35,7 @@ check_ulps(double a, double b)
 	return ia > ib ? (double)ia - (double)ib : (double)ib - (double)ia;
 }
 
-static void
+static inline void
 check_report(int ok, const char *id, const char *what, const char *detail)
 {
 	if (ok)
@@ -51,7 +51,7 @@ check_report(int ok, const char *id, const char *what, const char *detail)
 	check_report(!!(cond), (id), (what), #cond)
 
 /* Check got within maxulp of want; prints both in %a and the distance. */
-static void
+static inline void
 check_ulp(const char *id, const char *what, double got, double want,
     double maxulp)
 {
