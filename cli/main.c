@@ -194,7 +194,8 @@ main(int argc, char **argv)
 		}
 	}
 	if (op.batch) {
-		out_init(ascii_opt || !locale_is_utf8(), op.digits);
+		/* batch prints --brief or JSON Lines: no symbols */
+		out_init(1, op.digits);
 		op.ascii = ascii_opt;
 		return batch_main(prim, &in, &op);
 	}
@@ -202,7 +203,10 @@ main(int argc, char **argv)
 	    exercise_run(&ex, op.method, need_for(&op), err, sizeof err) != 0)
 		die("%s", err);
 
-	out_init(ascii_opt || !locale_is_utf8(), op.digits);
+	/* Only the derivation has symbols: the locale is looked up (a file
+	   read) only when it matters. */
+	out_init(ascii_opt || (!op.json && !op.brief && !locale_is_utf8()),
+	    op.digits);
 	op.ascii = ascii_opt;
 	out_set_dim(ex.dim);
 	if (op.json)
