@@ -120,6 +120,71 @@ sphere_hit(rc_result *res, const double *o, const double *d,
 	res->nhits++;
 }
 
+/* |x| within [2^-400, 2^400] or zero: products of four cannot leave the
+   normal range. */
+static int
+moderate(double x)
+{
+	double a = fabs(x);
+
+	return a == 0 || (a > 0x1p-400 && a < 0x1p400);
+}
+
+/*
+ * The verdict alone (a shadow ray) in plain double, with a-priori bounds
+ * on the rounding of each sign it needs: the discriminant's (Lagrange's
+ * form), |f|^2 - r^2 and d.f.  Returns 1 hit, 0 miss, -1 when a bound
+ * leaves a sign open (the caller then runs the double-double kernel).
+ * Each bound is a few u times the magnitudes it comes from (u = 2^-53):
+ * f = o - c rounds once, each product and sum once more.
+ */
+static int
+sphere_hit_filter(const double *o, const double *d, const double *c,
+    double r)
+{
+	double f[3], cr[3], bc[3], A = 0, B = 0, Bb = 0, L2 = 0, L2b = 0;
+	double F2 = 0, R2 = r * r, AR2, disc, db, C, cb;
+	int i, j, k;
+
+	if (!moderate(r))
+		return -1;
+	for (i = 0; i < 3; i++) {
+		if (!moderate(o[i]) || !moderate(c[i]) || !moderate(d[i]))
+			return -1;
+		f[i] = o[i] - c[i];
+	}
+	for (i = 0; i < 3; i++) {
+		j = (i + 1) % 3;
+		k = (i + 2) % 3;
+		cr[i] = d[j] * f[k] - d[k] * f[j];
+		bc[i] = 4 * RC_U * (fabs(d[j] * f[k]) + fabs(d[k] * f[j]));
+		A += d[i] * d[i];
+		B += d[i] * f[i];
+		Bb += fabs(d[i] * f[i]);
+		F2 += f[i] * f[i];
+	}
+	for (i = 0; i < 3; i++) {
+		L2 += cr[i] * cr[i];
+		L2b += (2 * fabs(cr[i]) + bc[i]) * bc[i];
+	}
+	AR2 = A * R2;
+	disc = AR2 - L2;
+	db = 8 * RC_U * (AR2 + L2) + 1.01 * L2b;
+	if (fabs(disc) <= db)
+		return -1;
+	if (disc < 0)
+		return 0;
+	C = F2 - R2;
+	cb = 7 * RC_U * (F2 + R2);
+	if (fabs(C) <= cb)
+		return -1;
+	if (C < 0)
+		return 1;	/* inside: the exit point is ahead */
+	if (fabs(B) <= 5 * RC_U * Bb)
+		return -1;
+	return B < 0;
+}
+
 static int
 sphere_stable(const double *o0, const double *d, const double *c0, double r0,
     unsigned need, rc_result *res)
@@ -128,6 +193,15 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 	dd f[3];
 	xd F[3], A, B, C, cr[3], L2, R2, disc, t[2];
 	int k0 = 0, ef, ed, e, i, sgn, csgn, amb = 0, ok, n, k;
+
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
+		int v = sphere_hit_filter(o0, d, c0, r0);
+
+		if (v >= 0) {
+			res->hit = v;
+			return RC_OK;
+		}
+	}
 
 	/* Pre-scale so that o - c cannot overflow. */
 	e = rc__exp3(o0);
