@@ -33,6 +33,11 @@ slab_t(double m, double o, double d, int *sign)
 		*sign = -*sign;
 	if (diff.hi == 0)
 		return 0;
+	/* An exact difference needs one division, correctly rounded by IEEE
+	   (halving and doubling are exact away from the subnormals). */
+	if (diff.lo == 0 && fabs(diff.hi) >= 0x1p-1020 &&
+	    fabs(diff.hi) < 0x1p1020)
+		return (2 * diff.hi) / d;
 	en = rc__expo(diff.hi);
 	ed = rc__expo(d);
 	diff.hi = ldexp(diff.hi, -en);
