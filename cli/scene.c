@@ -1,13 +1,1202 @@
-/* scene.c: scene files (not yet implemented). */
+/*
+ * scene.c: raycalc [OPTION]... scene FILE o=... d=...
+ *
+ * A scene file holds one primitive per line in the command line's own
+ * syntax ("sphere c=0,0,0 r=1 name=ball"), with '#' comments and blank
+ * lines.  Every line is checked before anything is computed; a bad one is
+ * "raycalc: FILE:LINE: message" and exit status 2 with nothing on stdout.
+ *
+ * Queries: the nearest hit in front of the origin (default), --any (is
+ * anything hit at t >= 0: exit status only, stopping at the first hit
+ * found) and --all (every intersection of the line with every
+ * primitive, sorted by t).
+ *
+ * Cost: primitives with a finite bounding box go into a bounding volume
+ * hierarchy, built top-down by splitting each node's primitives at the
+ * median centroid along the longest axis of their centroids' extent
+ * (quickselect: O(n) per level, O(n log n) in all, 2n nodes).  Planes and
+ * infinite cylinders have no finite box and sit in a list that every
+ * query tests first.  A query walks the tree iteratively, the nearer
+ * child first, and skips a node whose box the ray enters beyond the
+ * nearest hit found so far (--any stops at the first hit), so it tests
+ * about O(log n) boxes and few primitives for a ray in a spread-out
+ * scene, O(n) at worst (every box on the ray, or --all).  Reading and
+ * checking the file is O(n) and dominates for one ray.
+ */
+#include <errno.h>
+#include <float.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include "cli.h"
+#include "num.h"
+#include "out.h"
+
+enum query { Q_NEAREST, Q_ANY, Q_ALL };
+
+static const char *const query_names[] = { "nearest", "any", "all" };
+
+/* One primitive of the scene: only what the kernels need, kept small. */
+struct sprim {
+	int prim;		/* enum prim */
+	int bounded;		/* has a finite bounding box */
+	long line;		/* 1-based line of the scene file */
+	const char *name;	/* name=WORD, or NULL */
+	double lo[3], hi[3];	/* bounding box (bounded only) */
+	union {
+		rc_sphere s;
+		rc_plane pl;
+		rc_triangle tri;
+		rc_box box;
+		rc_cylinder cyl;
+	} g;
+};
+
+/* A BVH node: its box, and either a leaf's primitives or its children
+   (the left child follows the node; right is the index of the other). */
+struct node {
+	double lo[3], hi[3];
+	int first, count;	/* leaf: idx[first .. first+count) */
+	int right;
+};
+
+/* A hit of --all. */
+struct shit {
+	int prim;		/* index in the scene */
+	rc_hit h;
+};
+
+#define LEAF_SIZE	4
+#define STACK_MAX	128	/* median splits: depth <= log2(n) + 1 */
+
+struct scene {
+	const char *file;	/* as shown in messages */
+	struct sprim *p;
+	int n, cap;
+	int *idx;		/* bounded primitives, in BVH leaf order */
+	int nb;
+	struct node *nodes;
+	int nnodes;
+	int *unb;		/* unbounded primitives */
+	int nu;
+	double (*cen)[3];	/* centroids while building */
+};
+
+/* What a query found. */
+struct answer {
+	int hit;
+	int best;		/* nearest (or --any's first) hit, or -1 */
+	double best_t;
+	int tested;
+	unsigned char *was_tested;	/* per primitive */
+	struct shit *all;
+	int nall, capall;
+};
+
+static void
+die(const char *fmt, ...)
+{
+	va_list ap;
+
+	fputs("raycalc: ", stderr);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+	exit(2);
+}
+
+static void *
+xrealloc(void *p, size_t n)
+{
+	p = realloc(p, n ? n : 1);
+	if (p == NULL)
+		die("out of memory");
+	return p;
+}
+
+static int
+locale_is_utf8(void)
+{
+	const char *cs;
+
+	if (setlocale(LC_CTYPE, "") == NULL)
+		return 0;
+	cs = nl_langinfo(CODESET);
+	return cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+}
+
+/* The whole of a file (or stdin for "-"), NUL-terminated. */
+static char *
+slurp(const char *path, size_t *len)
+{
+	FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
+	size_t n = 0, cap = 1 << 16, k;
+	char *buf;
+
+	if (f == NULL)
+		die("%s: %s", path, strerror(errno));
+	buf = xrealloc(NULL, cap);
+	for (;;) {
+		if (cap - n < 2) {
+			cap *= 2;
+			buf = xrealloc(buf, cap);
+		}
+		k = fread(buf + n, 1, cap - n - 1, f);
+		n += k;
+		if (k == 0)
+			break;
+	}
+	if (ferror(f))
+		die("%s: %s", path, strerror(errno));
+	if (f != stdin)
+		fclose(f);
+	buf[n] = '\0';
+	*len = n;
+	return buf;
+}
+
+static int
+is_blank(int c)
+{
+	return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+/* Split s in place at blanks; a word starting with '#' ends the line. */
+static int
+split_words(char *s, char **w, int max)
+{
+	int n = 0;
+
+	for (;;) {
+		while (is_blank(*s))
+			s++;
+		if (*s == '\0' || *s == '#')
+			return n;
+		if (n == max)
+			return -1;
+		w[n++] = s;
+		while (*s && !is_blank(*s))
+			s++;
+		if (*s == '\0')
+			return n;
+		*s++ = '\0';
+	}
+}
+
+static int
+name_ok(const char *s)
+{
+	if (*s == '\0')
+		return 0;
+	for (; *s; s++)
+		if (!((*s >= 'a' && *s <= 'z') || (*s >= 'A' && *s <= 'Z') ||
+		    (*s >= '0' && *s <= '9') || *s == '_' || *s == '-' ||
+		    *s == '.'))
+			return 0;
+	return 1;
+}
+
+/* Is word NAME=... with NAME one of the given spellings? */
+static int
+word_is(const char *w, const char *a, const char *b)
+{
+	size_t k = strcspn(w, "=");
+
+	return w[k] == '=' && ((strlen(a) == k && strncmp(w, a, k) == 0) ||
+	    (b && strlen(b) == k && strncmp(w, b, k) == 0));
+}
+
+/* Pad a box outward so that rounding in its corners never loses a hit. */
+static double
+pad(double v)
+{
+	return fabs(v) * 0x1p-44 + 0x1p-1000;
+}
+
+/*
+ * The bounding box of a primitive into lo, hi; 0 for an unbounded one.
+ * With padded set it is pushed outward so that rounding in its corners
+ * (c + r, the unit axis) never loses a hit; the unpadded box is the one
+ * the text reports.
+ */
+static int
+prim_bounds(const struct sprim *sp, int dim, double *lo, double *hi,
+    int padded)
+{
+	double w[3], len, p1[3], slack = 0;
+	int i;
+
+	switch (sp->prim) {
+	case P_SPHERE:
+		for (i = 0; i < 3; i++) {
+			lo[i] = sp->g.s.c[i] - sp->g.s.r;
+			hi[i] = sp->g.s.c[i] + sp->g.s.r;
+		}
+		break;
+	case P_BOX:
+		memcpy(lo, sp->g.box.min, 3 * sizeof *lo);
+		memcpy(hi, sp->g.box.max, 3 * sizeof *hi);
+		break;
+	case P_TRIANGLE:
+		for (i = 0; i < 3; i++) {
+			lo[i] = fmin(sp->g.tri.A[i],
+			    fmin(sp->g.tri.B[i], sp->g.tri.C[i]));
+			hi[i] = fmax(sp->g.tri.A[i],
+			    fmax(sp->g.tri.B[i], sp->g.tri.C[i]));
+		}
+		break;
+	case P_CYLINDER:
+		if (sp->g.cyl.h == 0)
+			return 0;
+		/* both end discs lie in the box of their centres +- r */
+		len = sqrt(sp->g.cyl.axis[0] * sp->g.cyl.axis[0] +
+		    sp->g.cyl.axis[1] * sp->g.cyl.axis[1] +
+		    sp->g.cyl.axis[2] * sp->g.cyl.axis[2]);
+		for (i = 0; i < 3; i++) {
+			w[i] = sp->g.cyl.axis[i] / len;
+			p1[i] = sp->g.cyl.c[i] + sp->g.cyl.h * w[i];
+			lo[i] = fmin(sp->g.cyl.c[i], p1[i]) - sp->g.cyl.r;
+			hi[i] = fmax(sp->g.cyl.c[i], p1[i]) + sp->g.cyl.r;
+		}
+		/* the unit axis itself was rounded */
+		slack = sp->g.cyl.h * 0x1p-40;
+		break;
+	default:
+		return 0;
+	}
+	for (i = 0; i < 3; i++) {
+		if (i >= dim)
+			lo[i] = hi[i] = 0;
+		if (padded) {
+			lo[i] -= pad(lo[i]) + slack;
+			hi[i] += pad(hi[i]) + slack;
+		}
+	}
+	return 1;
+}
+
+/*
+ * Read and check every line of the scene.  base holds the command line's
+ * o and d at layer 0; each line's words go on top at layer 1.
+ */
+static void
+load(struct scene *sc, char *text, const struct input *base, int method)
+{
+	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3 };
+	struct exercise ex;
+	struct input in;
+	struct sprim *sp;
+	rc_result res;
+	char err[512], list[128], *w[64], *line, *nl;
+	long lineno = 0;
+	int k, n, prim;
+
+	for (line = text; line != NULL; line = nl ? nl + 1 : NULL) {
+		const char *name = NULL;
+
+		nl = strchr(line, '\n');
+		if (nl)
+			*nl = '\0';
+		lineno++;
+		n = split_words(line, w, 64);
+		if (n == 0)
+			continue;
+		if (n < 0)
+			die("%s:%ld: more than 64 words", sc->file, lineno);
+		if ((prim = prim_lookup(w[0])) < 0 || prim == P_BARYCENTRIC)
+			die("%s:%ld: %.80s: unknown primitive (sphere, plane, "
+			    "triangle, box, cylinder)", sc->file, lineno, w[0]);
+		if (!method_ok(prim, method)) {
+			list_methods(list, sizeof list, prim);
+			die("%s:%ld: --method=%s: unknown method for %s (%s)",
+			    sc->file, lineno, rc_method_name(method),
+			    prim_names[prim], list);
+		}
+		in = *base;
+		for (k = 1; k < n; k++) {
+			if (strncmp(w[k], "name=", 5) == 0) {
+				if (name)
+					die("%s:%ld: %.80s: name given twice", sc->file,
+					    lineno, w[k]);
+				if (!name_ok(w[k] + 5))
+					die("%s:%ld: %.80s: a name is letters, digits, "
+					    "'_', '-' and '.'", sc->file, lineno, w[k]);
+				name = w[k] + 5;
+				continue;
+			}
+			if (word_is(w[k], "o", "origin") ||
+			    word_is(w[k], "d", "direction"))
+				die("%s:%ld: %.80s: the ray is given on the command "
+				    "line, not in the scene", sc->file, lineno, w[k]);
+			if (parse_word(prim, w[k], &in, 1, err, sizeof err) != 0)
+				die("%s:%ld: %s", sc->file, lineno, err);
+		}
+		if (exercise_build(prim, &in, &ex, err, sizeof err) != 0)
+			die("%s:%ld: %s", sc->file, lineno, err);
+		if (prim == P_TRIANGLE && rc_ray_triangle(&probe, &ex.tri,
+		    RC_NEED_HIT, RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
+			die("%s:%ld: %.80s: triangle is degenerate (A, B and C "
+			    "are collinear or coincide)", sc->file, lineno,
+			    in.pv[4].word);
+		if (sc->n == sc->cap) {
+			sc->cap = sc->cap ? 2 * sc->cap : 1024;
+			sc->p = xrealloc(sc->p, (size_t)sc->cap * sizeof *sc->p);
+		}
+		sp = &sc->p[sc->n++];
+		memset(sp, 0, sizeof *sp);
+		sp->prim = prim;
+		sp->line = lineno;
+		sp->name = name;
+		switch (prim) {
+		case P_SPHERE:
+			sp->g.s = ex.sphere;
+			break;
+		case P_PLANE:
+			sp->g.pl = ex.plane;
+			break;
+		case P_TRIANGLE:
+			sp->g.tri = ex.tri;
+			break;
+		case P_BOX:
+			sp->g.box = ex.box;
+			break;
+		default:
+			sp->g.cyl = ex.cyl;
+			break;
+		}
+		sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
+	}
+}
+
+/* ------------------------------------------------------------------ */
+/* The hierarchy */
+
+static void
+box_of(const struct scene *sc, int first, int count, double *lo, double *hi)
+{
+	int i, j;
+
+	for (j = 0; j < 3; j++) {
+		lo[j] = INFINITY;
+		hi[j] = -INFINITY;
+	}
+	for (i = first; i < first + count; i++) {
+		const struct sprim *sp = &sc->p[sc->idx[i]];
+
+		for (j = 0; j < 3; j++) {
+			if (sp->lo[j] < lo[j])
+				lo[j] = sp->lo[j];
+			if (sp->hi[j] > hi[j])
+				hi[j] = sp->hi[j];
+		}
+	}
+}
+
+/* Reorder idx[lo..hi) so that idx[k] has the k-th centroid on axis. */
+static void
+select_kth(struct scene *sc, int lo, int hi, int k, int axis)
+{
+	int *a = sc->idx, i, j, t;
+	double piv;
+
+	hi--;
+	while (lo < hi) {
+		/* median of three as the pivot value */
+		double x = sc->cen[a[lo]][axis], y = sc->cen[a[(lo + hi) / 2]][axis],
+		    z = sc->cen[a[hi]][axis];
+
+		piv = x < y ? (y < z ? y : (x < z ? z : x)) :
+		    (x < z ? x : (y < z ? z : y));
+		i = lo;
+		j = hi;
+		while (i <= j) {
+			while (sc->cen[a[i]][axis] < piv)
+				i++;
+			while (sc->cen[a[j]][axis] > piv)
+				j--;
+			if (i <= j) {
+				t = a[i];
+				a[i] = a[j];
+				a[j] = t;
+				i++;
+				j--;
+			}
+		}
+		if (k <= j)
+			hi = j;
+		else if (k >= i)
+			lo = i;
+		else
+			return;
+	}
+}
+
+static int
+build(struct scene *sc, int first, int count)
+{
+	struct node *nd;
+	double clo[3], chi[3], ext;
+	int k = sc->nnodes++, i, j, axis, mid;
+
+	nd = &sc->nodes[k];
+	box_of(sc, first, count, nd->lo, nd->hi);
+	nd->first = first;
+	nd->count = count;
+	nd->right = -1;
+	if (count <= LEAF_SIZE)
+		return k;
+	for (j = 0; j < 3; j++) {
+		clo[j] = INFINITY;
+		chi[j] = -INFINITY;
+	}
+	for (i = first; i < first + count; i++)
+		for (j = 0; j < 3; j++) {
+			double c = sc->cen[sc->idx[i]][j];
+
+			if (c < clo[j])
+				clo[j] = c;
+			if (c > chi[j])
+				chi[j] = c;
+		}
+	axis = 0;
+	ext = chi[0] - clo[0];
+	for (j = 1; j < 3; j++)
+		if (chi[j] - clo[j] > ext) {
+			ext = chi[j] - clo[j];
+			axis = j;
+		}
+	mid = first + count / 2;
+	select_kth(sc, first, first + count, mid, axis);
+	sc->nodes[k].count = 0;
+	build(sc, first, mid - first);
+	i = build(sc, mid, first + count - mid);
+	sc->nodes[k].right = i;
+	return k;
+}
+
+static void
+build_bvh(struct scene *sc)
+{
+	int i, j;
+
+	sc->idx = xrealloc(NULL, (size_t)(sc->n ? sc->n : 1) * sizeof *sc->idx);
+	sc->unb = xrealloc(NULL, (size_t)(sc->n ? sc->n : 1) * sizeof *sc->unb);
+	sc->cen = xrealloc(NULL, (size_t)(sc->n ? sc->n : 1) * sizeof *sc->cen);
+	sc->nb = sc->nu = 0;
+	for (i = 0; i < sc->n; i++) {
+		if (sc->p[i].bounded) {
+			sc->idx[sc->nb++] = i;
+			for (j = 0; j < 3; j++)
+				sc->cen[i][j] = sc->p[i].lo[j] / 2 +
+				    sc->p[i].hi[j] / 2;
+		} else
+			sc->unb[sc->nu++] = i;
+	}
+	sc->nodes = xrealloc(NULL, (size_t)(2 * sc->nb + 1) * sizeof *sc->nodes);
+	sc->nnodes = 0;
+	if (sc->nb > 0)
+		build(sc, 0, sc->nb);
+	free(sc->cen);
+	sc->cen = NULL;
+}
+
+/*
+ * Slab test of the ray against [lo, hi], restricted to t in [t0, t1]:
+ * 1 and the entry t in *entry when the ray meets the box there.  The
+ * interval of each slab is widened by a few ulps (pbrt's gamma(3)
+ * argument) so that rounding never culls a box the exact ray touches;
+ * a zero direction component compares the origin instead of dividing.
+ */
+static int
+ray_box_eps(const rc_ray *r, const double *lo, const double *hi, double t0,
+    double t1, double *entry, double eps)
+{
+	double tn, tf, x;
+	int i;
+
+	for (i = 0; i < r->dim; i++) {
+		if (r->d[i] == 0) {
+			if (r->o[i] < lo[i] || r->o[i] > hi[i])
+				return 0;
+			continue;
+		}
+		tn = (lo[i] - r->o[i]) / r->d[i];
+		tf = (hi[i] - r->o[i]) / r->d[i];
+		if (tn > tf) {
+			x = tn;
+			tn = tf;
+			tf = x;
+		}
+		tn -= fabs(tn) * eps;
+		tf += fabs(tf) * eps;
+		if (tn > t0)
+			t0 = tn;
+		if (tf < t1)
+			t1 = tf;
+		if (t0 > t1)
+			return 0;
+	}
+	*entry = t0;
+	return 1;
+}
+
+static int
+ray_box(const rc_ray *r, const double *lo, const double *hi, double t0,
+    double t1, double *entry)
+{
+	return ray_box_eps(r, lo, hi, t0, t1, entry, 4 * DBL_EPSILON);
+}
+
+/* ------------------------------------------------------------------ */
+/* Queries */
+
+static int
+run_kernel(const struct sprim *sp, const rc_ray *ray, unsigned need,
+    int method, rc_result *res)
+{
+	switch (sp->prim) {
+	case P_SPHERE:
+		return rc_ray_sphere(ray, &sp->g.s, need, method, res);
+	case P_PLANE:
+		return rc_ray_plane(ray, &sp->g.pl, need, method, res);
+	case P_TRIANGLE:
+		return rc_ray_triangle(ray, &sp->g.tri, need, method, res);
+	case P_BOX:
+		return rc_ray_box(ray, &sp->g.box, need, method, res);
+	default:
+		return rc_ray_cylinder(ray, &sp->g.cyl, need, method, res);
+	}
+}
+
+struct ctx {
+	const struct scene *sc;
+	const rc_ray *ray;
+	int method;
+	enum query q;
+	unsigned need;
+	struct answer *an;
+};
+
+/* Test primitive i; returns 1 when --any may stop. */
+static int
+test_prim(struct ctx *cx, int i)
+{
+	const struct sprim *sp = &cx->sc->p[i];
+	struct answer *an = cx->an;
+	rc_result res;
+	double t;
+	int k, st;
+
+	an->tested++;
+	st = run_kernel(sp, cx->ray, cx->need, cx->method, &res);
+	if (st != RC_OK)
+		die("%s:%ld: %s: %s", cx->sc->file, sp->line,
+		    prim_names[sp->prim], rc_strerror(st));
+	/* 1 + the number of intersections (--all) */
+	an->was_tested[i] = (unsigned char)(1 + (cx->q == Q_ALL ? res.nhits : 0));
+	if (cx->q == Q_ALL) {
+		for (k = 0; k < res.nhits; k++) {
+			if (an->nall == an->capall) {
+				an->capall = an->capall ? 2 * an->capall : 64;
+				an->all = xrealloc(an->all,
+				    (size_t)an->capall * sizeof *an->all);
+			}
+			an->all[an->nall].prim = i;
+			an->all[an->nall++].h = res.hits[k];
+		}
+	}
+	if (!res.hit)
+		return 0;
+	if (cx->q == Q_ANY) {
+		an->hit = 1;
+		an->best = i;
+		return 1;
+	}
+	t = res.hits[res.nearest].t;
+	/* equal t: the earlier line wins, whatever the visiting order */
+	if (!an->hit || t < an->best_t || (t == an->best_t &&
+	    sp->line < cx->sc->p[an->best].line)) {
+		an->hit = 1;
+		an->best = i;
+		an->best_t = t;
+	}
+	return 0;
+}
+
+static void
+query(struct ctx *cx)
+{
+	const struct scene *sc = cx->sc;
+	const struct node *nd;
+	struct answer *an = cx->an;
+	struct {
+		int node;
+		double entry;
+	} stack[STACK_MAX];
+	double t0 = cx->q == Q_ALL ? -INFINITY : 0, tl, tr, e;
+	int sp = 0, i, k, l, r, hl, hr;
+
+	an->best = -1;
+	an->best_t = INFINITY;
+	for (i = 0; i < sc->nu; i++)
+		if (test_prim(cx, sc->unb[i]))
+			return;
+	if (sc->nb == 0 || !ray_box(cx->ray, sc->nodes[0].lo, sc->nodes[0].hi,
+	    t0, INFINITY, &e))
+		return;
+	stack[sp].node = 0;
+	stack[sp++].entry = e;
+	while (sp > 0) {
+		sp--;
+		if (cx->q == Q_NEAREST && stack[sp].entry > an->best_t)
+			continue;
+		nd = &sc->nodes[stack[sp].node];
+		if (nd->count > 0) {
+			for (k = nd->first; k < nd->first + nd->count; k++) {
+				const struct sprim *p = &sc->p[sc->idx[k]];
+				double t1 = cx->q == Q_NEAREST ? an->best_t : INFINITY;
+
+				if (!ray_box(cx->ray, p->lo, p->hi, t0, t1, &e))
+					continue;
+				if (test_prim(cx, sc->idx[k]))
+					return;
+			}
+			continue;
+		}
+		l = stack[sp].node + 1;
+		r = nd->right;
+		hl = ray_box(cx->ray, sc->nodes[l].lo, sc->nodes[l].hi, t0,
+		    cx->q == Q_NEAREST ? an->best_t : INFINITY, &tl);
+		hr = ray_box(cx->ray, sc->nodes[r].lo, sc->nodes[r].hi, t0,
+		    cx->q == Q_NEAREST ? an->best_t : INFINITY, &tr);
+		/* push the farther first, so the nearer is visited first */
+		if (hl && hr && tr < tl) {
+			stack[sp].node = l;
+			stack[sp++].entry = tl;
+			stack[sp].node = r;
+			stack[sp++].entry = tr;
+		} else {
+			if (hr) {
+				stack[sp].node = r;
+				stack[sp++].entry = tr;
+			}
+			if (hl) {
+				stack[sp].node = l;
+				stack[sp++].entry = tl;
+			}
+		}
+	}
+}
+
+static int
+cmp_hit(const void *a, const void *b)
+{
+	const struct shit *x = a, *y = b;
+
+	if (x->h.t < y->h.t)
+		return -1;
+	if (x->h.t > y->h.t)
+		return 1;
+	return (x->prim > y->prim) - (x->prim < y->prim);
+}
+
+/* ------------------------------------------------------------------ */
+/* Output */
+
+/* Why an untested primitive needed no work. */
+enum why { W_MISSED, W_BEYOND, W_ANY };
+
+static enum why
+why_skipped(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int i, double *entry)
+{
+	const struct sprim *sp = &sc->p[i];
+	double lo[3], hi[3];
+
+	/* the conservative test decides; the plain box gives the number */
+	if (!ray_box(ray, sp->lo, sp->hi, q == Q_ALL ? -INFINITY : 0,
+	    INFINITY, entry))
+		return W_MISSED;
+	if (prim_bounds(sp, ray->dim, lo, hi, 0))
+		ray_box_eps(ray, lo, hi, q == Q_ALL ? -INFINITY : 0, INFINITY,
+		    entry, 0);
+	if (q == Q_ANY)
+		return W_ANY;
+	(void)an;
+	return W_BEYOND;
+}
+
+static void
+show_who(const struct sprim *sp)
+{
+	out_f("line %d", (int)sp->line);
+	if (sp->name)
+		out_f(" (%s)", sp->name);
+}
+
+/* "NAME-or-line" of --brief */
+static void
+brief_who(const struct sprim *sp)
+{
+	if (sp->name)
+		out_s(sp->name);
+	else
+		out_f("%d", (int)sp->line);
+}
+
+static void
+make_ex(const struct sprim *sp, const rc_ray *ray, int method,
+    struct exercise *ex, const struct scene *sc)
+{
+	int st;
+
+	memset(ex, 0, sizeof *ex);
+	ex->prim = sp->prim;
+	ex->dim = ray->dim;
+	ex->method = method;
+	ex->ray = *ray;
+	switch (sp->prim) {
+	case P_SPHERE:
+		ex->sphere = sp->g.s;
+		break;
+	case P_PLANE:
+		ex->plane = sp->g.pl;
+		break;
+	case P_TRIANGLE:
+		ex->tri = sp->g.tri;
+		break;
+	case P_BOX:
+		ex->box = sp->g.box;
+		break;
+	default:
+		ex->cyl = sp->g.cyl;
+		break;
+	}
+	st = run_kernel(sp, ray, RC_NEED_EVERYTHING, method, &ex->res);
+	if (st != RC_OK)
+		die("%s:%ld: %s: %s", sc->file, sp->line, prim_names[sp->prim],
+		    rc_strerror(st));
+}
+
+static void
+json_who(const struct sprim *sp)
+{
+	out_f("\"line\":%d,\"name\":", (int)sp->line);
+	if (sp->name)
+		out_f("\"%s\"", sp->name);
+	else
+		out_s("null");
+	out_f(",\"primitive\":\"%s\"", prim_names[sp->prim]);
+}
+
+static void
+json_vec(const double *v, int dim)
+{
+	int i;
+
+	out_c('[');
+	for (i = 0; i < dim; i++) {
+		if (i)
+			out_c(',');
+		out_jnum(v[i]);
+	}
+	out_c(']');
+}
+
+static void
+show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method)
+{
+	struct exercise ex;
+	double entry;
+	int i, first;
+
+	out_f("{\"query\":\"%s\",\"hit\":%s,\"nearest\":", query_names[q],
+	    an->hit ? "true" : "false");
+	if (q != Q_ANY && an->hit) {
+		const rc_hit *h;
+
+		make_ex(&sc->p[an->best], ray, method, &ex, sc);
+		h = &ex.res.hits[ex.res.nearest];
+		out_c('{');
+		json_who(&sc->p[an->best]);
+		out_s(",\"t\":");
+		out_jnum(h->t);
+		out_s(",\"point\":");
+		json_vec(h->point, ray->dim);
+		out_s(",\"normal\":");
+		json_vec(h->normal, ray->dim);
+		if (ex.prim == P_TRIANGLE) {
+			out_s(",\"barycentric\":");
+			json_vec(h->bary, 3);
+		}
+		out_c('}');
+	} else
+		out_s("null");
+	if (q == Q_ANY && an->hit) {
+		out_s(",\"first\":{");
+		json_who(&sc->p[an->best]);
+		out_c('}');
+	}
+	out_s(",\"hits\":[");
+	for (i = 0; i < an->nall; i++) {
+		const struct shit *s = &an->all[i];
+
+		if (i)
+			out_c(',');
+		out_c('{');
+		json_who(&sc->p[s->prim]);
+		out_s(",\"t\":");
+		out_jnum(s->h.t);
+		out_s(",\"point\":");
+		json_vec(s->h.point, ray->dim);
+		out_f(",\"front\":%s}", s->h.front ? "true" : "false");
+	}
+	out_f("],\"tested\":%d,\"culled\":%d,\"skipped\":[", an->tested,
+	    sc->n - an->tested);
+	first = 1;
+	for (i = 0; i < sc->n; i++) {
+		static const char *const reason[] = { "missed", "beyond", "any" };
+		enum why w;
+
+		if (an->was_tested[i])
+			continue;
+		w = why_skipped(sc, an, q, ray, i, &entry);
+		if (!first)
+			out_c(',');
+		first = 0;
+		out_f("{\"line\":%d,\"reason\":\"%s\"", (int)sc->p[i].line,
+		    reason[w]);
+		if (w == W_BEYOND) {
+			out_s(",\"entry\":");
+			out_jnum(entry);
+		}
+		out_c('}');
+	}
+	out_s("]}\n");
+}
+
+static void
+show_scene_text(const struct scene *sc, const struct answer *an,
+    enum query q, const rc_ray *ray, const struct opts *op)
+{
+	struct exercise ex;
+	double entry;
+	int i;
+
+	out_f("scene %s: %d primitives (%d in a bounding volume hierarchy of "
+	    "%d nodes, %d unbounded)\n", sc->file, sc->n, sc->nb, sc->nnodes,
+	    sc->nu);
+	out_f("ray r(t) = o + t·d,  o = %v,  d = %v;  query: %s\n", ray->o,
+	    ray->d, query_names[q]);
+
+	/* The derivations that decide the answer. */
+	if (q == Q_ALL) {
+		for (i = 0; i < sc->n; i++) {
+			if (an->was_tested[i] < 2)
+				continue;
+			out_s("\n== ");
+			show_who(&sc->p[i]);
+			out_s("\n");
+			make_ex(&sc->p[i], ray, op->method, &ex, sc);
+			show_text(&ex, op);
+		}
+	} else if (an->hit) {
+		out_s("\n== ");
+		show_who(&sc->p[an->best]);
+		out_s(q == Q_ANY ? ": the first hit found\n" :
+		    ": the nearest hit\n");
+		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
+		show_text(&ex, op);
+	}
+
+	/* Why nothing more was computed for the others. */
+	out_s("\n");
+	for (i = 0; i < sc->n; i++) {
+		const struct sprim *sp = &sc->p[i];
+
+		if (i == an->best && q != Q_ALL)
+			continue;
+		show_who(sp);
+		out_f(": %s: ", prim_names[sp->prim]);
+		if (an->was_tested[i]) {
+			rc_result res;
+
+			if (q == Q_ALL) {
+				int cnt = an->was_tested[i] - 1;
+
+				if (cnt)
+					out_f("tested: %d intersection%s\n", cnt,
+					    cnt > 1 ? "s" : "");
+				else
+					out_s("tested: no intersection\n");
+				continue;
+			}
+			run_kernel(sp, ray, RC_NEED_T, op->method, &res);
+			if (res.hit)
+				out_f("tested: hit at t = %g, not nearer than "
+				    "t = %g\n", res.hits[res.nearest].t, an->best_t);
+			else
+				out_s("tested: no hit in front of the origin\n");
+			continue;
+		}
+		switch (why_skipped(sc, an, q, ray, i, &entry)) {
+		case W_MISSED:
+			out_s(q == Q_ALL ? "the line misses its bounding box\n" :
+			    "the ray misses its bounding box\n");
+			break;
+		case W_ANY:
+			out_s("not needed for --any\n");
+			break;
+		default:
+			out_f("bounding box entered at t = %g beyond the nearest "
+			    "hit t = %g\n", entry, an->best_t);
+			break;
+		}
+	}
+
+	out_s("\n");
+	if (q == Q_ALL) {
+		out_f("%d intersection%s, by t:\n", an->nall,
+		    an->nall == 1 ? "" : "s");
+		for (i = 0; i < an->nall; i++) {
+			const struct shit *s = &an->all[i];
+
+			out_f("  t = %g  at %v  ", s->h.t, s->h.point);
+			show_who(&sc->p[s->prim]);
+			out_f(" %s%s\n", prim_names[sc->p[s->prim].prim],
+			    s->h.front ? "" : "  (behind the origin)");
+		}
+	} else if (!an->hit)
+		out_s("no hit in front of the origin\n");
+	else if (q == Q_ANY) {
+		out_s("hit: ");
+		show_who(&sc->p[an->best]);
+		out_s(" is hit in front of the origin\n");
+	} else {
+		const rc_hit *h;
+
+		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
+		h = &ex.res.hits[ex.res.nearest];
+		out_s("nearest hit: ");
+		show_who(&sc->p[an->best]);
+		out_f(" %s at t = %g, point %v, normal %v",
+		    prim_names[ex.prim], h->t, h->point, h->normal);
+		if (ex.prim == P_TRIANGLE)
+			out_f(", λ = (%g, %g, %g)", h->bary[0], h->bary[1],
+			    h->bary[2]);
+		out_s("\n");
+	}
+	out_f("tested %d, culled %d of %d\n", an->tested, sc->n - an->tested,
+	    sc->n);
+}
+
+static void
+show_scene_brief(const struct scene *sc, const struct answer *an,
+    enum query q, const rc_ray *ray, int method)
+{
+	struct exercise ex;
+	const rc_hit *h;
+	int i, k;
+
+	if (q == Q_ALL) {
+		for (k = 0; k < an->nall; k++) {
+			h = &an->all[k].h;
+			out_num(h->t);
+			for (i = 0; i < ray->dim; i++) {
+				out_c(' ');
+				out_num(h->point[i]);
+			}
+			out_c(' ');
+			brief_who(&sc->p[an->all[k].prim]);
+			out_c('\n');
+		}
+		return;
+	}
+	if (q == Q_ANY || !an->hit)
+		return;
+	make_ex(&sc->p[an->best], ray, method, &ex, sc);
+	h = &ex.res.hits[ex.res.nearest];
+	out_num(h->t);
+	for (i = 0; i < ray->dim; i++) {
+		out_c(' ');
+		out_num(h->point[i]);
+	}
+	out_c(' ');
+	brief_who(&sc->p[an->best]);
+	out_c('\n');
+}
+
+/* ------------------------------------------------------------------ */
+
+static int
+parse_digits(const char *s)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(s, &end, 10);
+	if (errno || *s == '\0' || *end != '\0' || v < 1 || v > 17)
+		return -1;
+	return (int)v;
+}
+
+static const char scene_usage[] =
+    "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z\n"
+    "  FILE: one primitive per line (sphere, plane, triangle, box,\n"
+    "  cylinder) with its NAME=VALUE words and an optional name=WORD;\n"
+    "  '#' comments; '-' reads standard input.\n"
+    "  --any   is anything hit (exit status 0/1), stop at the first hit\n"
+    "  --all   every intersection of every primitive, sorted by t\n"
+    "  --json, --brief (-q), --ascii, --digits=N, --method=M, --errors\n";
 
 int
 scene_main(int argc, char **argv)
 {
-	(void)argc;
-	(void)argv;
-	fputs("raycalc: scene: not implemented yet\n", stderr);
-	return 2;
+	struct scene sc;
+	struct answer an;
+	struct ctx cx;
+	struct opts op;
+	struct input base;
+	enum query q = Q_NEAREST;
+	const char *file = NULL, *method_word = NULL;
+	char err[512], *text;
+	size_t len;
+	int i, seen_scene = 0, nopt_end = 0, ascii_opt = 0, any = 0, all = 0;
+	rc_ray ray;
+
+	memset(&op, 0, sizeof op);
+	memset(&base, 0, sizeof base);
+	op.exact = -1;
+	for (i = 1; i < argc; i++) {
+		const char *a = argv[i];
+
+		if (!nopt_end && a[0] == '-' && a[1] != '\0' &&
+		    strchr(a, '=') == NULL) {
+			if (strcmp(a, "--") == 0)
+				nopt_end = 1;
+			else if (strcmp(a, "--json") == 0)
+				op.json = 1;
+			else if (strcmp(a, "--brief") == 0 || strcmp(a, "-q") == 0)
+				op.brief = 1;
+			else if (strcmp(a, "--ascii") == 0)
+				ascii_opt = 1;
+			else if (strcmp(a, "--errors") == 0)
+				op.errors = 1;
+			else if (strcmp(a, "--any") == 0)
+				any = 1;
+			else if (strcmp(a, "--all") == 0)
+				all = 1;
+			else if (strcmp(a, "--exact") == 0)
+				op.exact = 1;
+			else if (strcmp(a, "--no-exact") == 0)
+				op.exact = 0;
+			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+				fputs(scene_usage, stdout);
+				return out_finish() ? 2 : 0;
+			} else
+				die("%s: unknown option (try 'raycalc --help')", a);
+			continue;
+		}
+		if (!nopt_end && strncmp(a, "--method=", 9) == 0) {
+			method_word = a;
+			continue;
+		}
+		if (!nopt_end && strncmp(a, "--digits=", 9) == 0) {
+			if ((op.digits = parse_digits(a + 9)) < 0)
+				die("%s: expected an integer from 1 to 17", a);
+			continue;
+		}
+		if (!nopt_end && a[0] == '-' && a[1] == '-')
+			die("%s: unknown option (try 'raycalc --help')", a);
+		if (!seen_scene) {
+			if (strcmp(a, "scene") != 0)
+				die("%.80s: unexpected before 'scene' (usage: raycalc "
+				    "[OPTION]... scene FILE o=... d=...)", a);
+			seen_scene = 1;
+			continue;
+		}
+		if (file == NULL) {
+			file = a;
+			continue;
+		}
+		if (!word_is(a, "o", "origin") && !word_is(a, "d", "direction"))
+			die("%.80s: unknown parameter for scene (o, d: the "
+			    "primitives are in the file)", a);
+		if (parse_word(P_SPHERE, a, &base, 0, err, sizeof err) != 0)
+			die("%s", err);
+	}
+	if (file == NULL)
+		die("scene: missing FILE (usage: raycalc [OPTION]... scene FILE "
+		    "o=... d=...)");
+	if (base.pv[0].word == NULL)
+		die("scene: missing parameter o (origin)");
+	if (base.pv[1].word == NULL)
+		die("scene: missing parameter d (direction)");
+	if (base.pv[0].dim != base.pv[1].dim)
+		die("%.80s: %d components, but %.80s has %d", base.pv[1].word,
+		    base.pv[1].dim, base.pv[0].word, base.pv[0].dim);
+	if (base.pv[1].v[0] == 0 && base.pv[1].v[1] == 0 &&
+	    base.pv[1].v[2] == 0)
+		die("%.80s: direction must not be the zero vector",
+		    base.pv[1].word);
+	if (any && all)
+		die("--any and --all: choose one query");
+	q = any ? Q_ANY : all ? Q_ALL : Q_NEAREST;
+	op.method = RC_METHOD_STABLE;
+	if (method_word && (op.method = rc_method_lookup(method_word + 9)) < 0)
+		die("%s: unknown method", method_word);
+
+	memset(&sc, 0, sizeof sc);
+	sc.file = strcmp(file, "-") == 0 ? "(standard input)" : file;
+	text = slurp(file, &len);
+	load(&sc, text, &base, op.method);
+	build_bvh(&sc);
+
+	memset(&ray, 0, sizeof ray);
+	memcpy(ray.o, base.pv[0].v, sizeof ray.o);
+	memcpy(ray.d, base.pv[1].v, sizeof ray.d);
+	ray.dim = base.pv[0].dim;
+
+	memset(&an, 0, sizeof an);
+	an.was_tested = xrealloc(NULL, (size_t)(sc.n ? sc.n : 1));
+	memset(an.was_tested, 0, (size_t)(sc.n ? sc.n : 1));
+	cx.sc = &sc;
+	cx.ray = &ray;
+	cx.method = op.method;
+	cx.q = q;
+	cx.an = &an;
+	cx.need = q == Q_ANY ? RC_NEED_HIT : q == Q_ALL ?
+	    RC_NEED_T | RC_NEED_ALL | RC_NEED_POINT : RC_NEED_T;
+	query(&cx);
+	if (q == Q_ALL) {
+		qsort(an.all, (size_t)an.nall, sizeof *an.all, cmp_hit);
+		for (i = 0; i < an.nall; i++)
+			if (an.all[i].h.front) {
+				an.hit = 1;
+				break;
+			}
+	}
+
+	out_init(ascii_opt || !locale_is_utf8(), op.digits);
+	op.ascii = ascii_opt;
+	out_set_dim(ray.dim);
+	if (op.json)
+		show_scene_json(&sc, &an, q, &ray, op.method);
+	else if (op.brief)
+		show_scene_brief(&sc, &an, q, &ray, op.method);
+	else
+		show_scene_text(&sc, &an, q, &ray, &op);
+	if (out_finish() != 0) {
+		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
+		return 2;
+	}
+	return an.hit ? 0 : 1;
 }
