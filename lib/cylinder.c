@@ -184,16 +184,22 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 	ks = ef + k0 - ed;
 
 	W = xd_dot3(ws, ws);
-	parallel = 1;
 	for (i = 0; i < 3; i++) {
 		j = (i + 1) % 3;
 		k = (i + 2) % 3;
 		D[i] = xd_sub(xd_prod(ds[j], ws[k]), xd_prod(ds[k], ws[j]));
 		Fx[i] = xd_sub(xd_mul_d(F[j], ws[k]), xd_mul_d(F[k], ws[j]));
-		if (rc__sign_det2(ds[j], ws[k], ds[k], ws[j]) != 0)
-			parallel = 0;
 	}
 	A = xd_add(xd_add(xd_sqr(D[0]), xd_sqr(D[1])), xd_sqr(D[2]));
+	/* d parallel to w: d x w = 0 exactly; asked only when A could be 0 */
+	parallel = 0;
+	if (xd_sign(A) == 0) {
+		parallel = 1;
+		for (i = 0; i < 3; i++)
+			if (rc__sign_det2(ds[(i + 1) % 3], ws[(i + 2) % 3],
+			    ds[(i + 2) % 3], ws[(i + 1) % 3]) != 0)
+				parallel = 0;
+	}
 	B = xd_add(xd_add(xd_mul(D[0], Fx[0]), xd_mul(D[1], Fx[1])),
 	    xd_mul(D[2], Fx[2]));
 	R2 = xd_prod(R, R);
@@ -215,9 +221,13 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		for (i = 0; i < 3; i++)
 			wu[i] = ws[i] / len;
 	}
-	sF = xd_add(xd_add(xd_mul_d(F[0], ws[0]), xd_mul_d(F[1], ws[1])),
-	    xd_mul_d(F[2], ws[2]));
-	sD = xd_dot3(ds, ws);
+	/* heights along the axis: for the finite cylinder and the steps */
+	if (finite || (need & RC_NEED_STEPS)) {
+		sF = xd_add(xd_add(xd_mul_d(F[0], ws[0]), xd_mul_d(F[1],
+		    ws[1])), xd_mul_d(F[2], ws[2]));
+		sD = xd_dot3(ds, ws);
+	} else
+		sF = sD = xd_d(0);
 
 	if (parallel) {
 		res->kase = RC_CASE_PARALLEL;
@@ -269,16 +279,18 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 	}
 
 	/* Side roots, kept when their height lies in [0, h]. */
-	Hw = xd_mul_d(xd_sqrt(W), H);
+	Hw = finite ? xd_mul_d(xd_sqrt(W), H) : xd_d(0);
 	for (i = 0; i < n; i++) {
 		double tt = xd_to_double(t[i], ks, &errs);
-		xd s = xd_add(sF, xd_mul(sD, t[i]));
+		xd s = xd_d(0);
 		int okside = 1;
 
 		if (!isfinite(tt)) {
 			res->flags |= RC_FLAG_OVERFLOW;
 			continue;
 		}
+		if (finite || (need & RC_NEED_STEPS))
+			s = xd_add(sF, xd_mul(sD, t[i]));
 		if (finite)
 			okside = xd_sign(s) >= 0 && xd_sign(xd_sub(Hw, s)) >= 0;
 		if (need & RC_NEED_STEPS) {
