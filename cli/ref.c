@@ -18,6 +18,8 @@
 
 #include "ref.h"
 
+#if REF_HAVE_Q
+
 #define EPS ((ref_q)0x1p-113)
 #define TRUST ((ref_q)0x1p-60)	/* relative accuracy a root must have */
 
@@ -755,3 +757,10 @@ ref_triangle(const double o[3], const double d[3], const double A[3],
 			out->ill_bary = 1;
 	}
 }
+
+#else /* !REF_HAVE_Q */
+
+/* No __float128: nothing to compile (ISO C wants a declaration). */
+typedef int ref_c_empty;
+
+#endif /* REF_HAVE_Q */

@@ -17,6 +17,14 @@
 #ifndef REF_H
 #define REF_H
 
+/*
+ * Without __float128 (the compiler does not define __SIZEOF_FLOAT128__)
+ * nothing below is declared and REF_HAVE_Q is 0: raycalc bench then
+ * reports its error columns as n/a.
+ */
+#if defined(__SIZEOF_FLOAT128__)
+#define REF_HAVE_Q 1
+
 typedef __float128 ref_q;
 
 /* Square root of x >= 0 over the whole __float128 range. */
@@ -112,5 +120,9 @@ typedef struct ref_tri {
 
 void ref_triangle(const double o[3], const double d[3], const double A[3],
     const double B[3], const double C[3], ref_tri *out);
+
+#else
+#define REF_HAVE_Q 0
+#endif /* __SIZEOF_FLOAT128__ */
 
 #endif /* REF_H */

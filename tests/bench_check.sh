@@ -1,0 +1,221 @@
+#!/bin/sh
+# bench_check.sh: check "raycalc bench --quick --json" for structure and
+# for the relations that hold on every machine; never absolute timings.
+#
+#	sh tests/bench_check.sh BUILD_DIR
+#
+# Prints "ok bench-N.M ..." / "FAIL bench-N.M ...: why" lines (run.sh
+# counts them):
+#   bench-1.*  the run: exit status 0, one JSON document, machine keys
+#   bench-2.*  every (primitive, method) the CLI accepts is present, and
+#              nothing else: the methods come from the CLI's own error
+#              message for --method=none
+#   bench-3.*  every result object has all keys, numbers or null
+#   bench-4.*  counts consistent: cases > 0, wrong_verdicts and nonfinite
+#              <= cases, false hits + false misses = wrong_verdicts,
+#              median <= p99 <= max, ns_per_call >= 0
+#   bench-5.*  the default method (stable), each family: max_ulp <= 4, no
+#              wrong verdict, no NaN/inf answer
+#   bench-6.*  the default never less accurate than textbook, each
+#              family: max_ulp <= max(textbook's, 1) (below one ulp both
+#              are rounding) and wrong_verdicts <= textbook's
+# A null error (no t was compared, or no __float128 reference) counts as
+# nothing to compare.  Without a reference (JSON "reference": null) the
+# accuracy checks 5 and 6 are skipped with a note.
+#
+# POSIX sh (dash), grep, sed and awk (mawk) only.
+
+B=${1:-build}
+RC=$B/raycalc
+TMP=$(mktemp -d "${TMPDIR:-/tmp}/bench-check.XXXXXX") || exit 1
+trap 'rm -rf "$TMP"' EXIT
+trap 'rm -rf "$TMP"; exit 1' HUP INT TERM
+
+if [ ! -x "$RC" ]; then
+	echo "FAIL bench-1.1 $RC: not built"
+	exit 1
+fi
+
+"$RC" bench --quick --json >"$TMP/out" 2>"$TMP/err" </dev/null
+st=$?
+if [ "$st" -eq 0 ] && [ -s "$TMP/out" ]; then
+	echo "ok bench-1.1 raycalc bench --quick --json exits 0 with output"
+else
+	echo "FAIL bench-1.1 raycalc bench --quick --json exits 0 with output: status $st, $(sed -n 1p "$TMP/err")"
+	exit 1
+fi
+
+# The methods each ray primitive accepts, from the CLI itself:
+# "raycalc: --method=none: unknown method for sphere (stable, textbook)".
+: >"$TMP/methods"
+for p in sphere plane triangle box cylinder; do
+	case $p in
+	sphere) args="o=0,0,-5 d=0,0,1" ;;
+	plane) args="o=0,0,-5 d=0,0,1 n=0,0,1 D=0" ;;
+	triangle) args="o=0,0,-5 d=0,0,1 A=-1,-1,0 B=1,-1,0 C=0,1,0" ;;
+	box) args="o=0,0,-5 d=0,0,1 min=-1,-1,-1 max=1,1,1" ;;
+	cylinder) args="o=-5,0,0 d=1,0,0" ;;
+	esac
+	# shellcheck disable=SC2086
+	"$RC" --method=none $p $args >/dev/null 2>"$TMP/m.err" </dev/null
+	sed -n 's/.*unknown method for [a-z]* (\(.*\)).*/\1/p' "$TMP/m.err" |
+	    tr ',' '\n' | sed 's/^ *//; s/ *$//' | sed '/^$/d' |
+	    sed "s/^/$p /" >>"$TMP/methods"
+done
+
+awk -v mf="$TMP/methods" '
+function val(line, key,    s) {
+	# the value of "key": as text (a number, null, true, false or a
+	# quoted string without embedded quotes); "" when the key is absent
+	if (!match(line, "\"" key "\": (\"[^\"]*\"|[^,}]*)"))
+		return ""
+	s = substr(line, RSTART, RLENGTH)
+	sub("^\"" key "\": ", "", s)
+	gsub(/"/, "", s)
+	return s
+}
+function isnum(s) {
+	return s ~ /^-?[0-9]+(\.[0-9]+)?(e-?[0-9]+)?$/
+}
+function z(s) { return s == "null" ? 0 : s + 0 }
+function report(ok, id, what, why) {
+	if (ok)
+		print "ok " id " " what
+	else
+		print "FAIL " id " " what ": " why
+}
+BEGIN {
+	while ((getline l < mf) > 0) {
+		split(l, a, " ")
+		want[a[1] " " a[2]] = 1
+		nwant++
+	}
+	nkeys = split("primitive method family ns_per_call median_ulp " \
+	    "p99_ulp max_ulp wrong_verdicts nonfinite cases", keys, " ")
+}
+NR == 1 { first = $0 }
+{ last = $0 }
+/^\{"bench": / { hdr = $0 }
+/"machine": / { mach = $0 }
+/"compiler": / { comp = $0 }
+/"reference": / { refl = $0 }
+/^\{"primitive": / && /"family": / {
+	n++
+	line[n] = $0
+	pm = val($0, "primitive") " " val($0, "method")
+	have[pm] = 1
+	key[n] = pm " " val($0, "family")
+	byfam[key[n]] = n
+}
+END {
+	report(first ~ /^\{"bench": "raycalc"/ && last == "]}", "bench-1.2",
+	    "one JSON document: {\"bench\": \"raycalc\", ... ]}",
+	    "first line " substr(first, 1, 40) ", last line " last)
+	report(mach ~ /"arch": "[^"]+"/ && mach ~ /"cpu": / &&
+	    comp ~ /"compiler": "[^"]+"/ && comp ~ /"date": "[0-9-]+T/ &&
+	    comp ~ /"flags": "/, "bench-1.3",
+	    "machine, compiler, flags and date are printed",
+	    "machine line: " mach)
+	noref = refl ~ /"reference": null/
+
+	# 2: presence
+	report(nwant >= 10, "bench-2.0", "the CLI lists the methods of " \
+	    "each ray primitive", nwant " (primitive, method) pairs found")
+	k = 0
+	for (pm in want) {
+		k++
+		report(pm in have, "bench-2." k, "(" pm ") is benchmarked",
+		    "no result object for it")
+	}
+	extra = ""
+	for (pm in have)
+		if (!(pm in want))
+			extra = extra " (" pm ")"
+	report(extra == "", "bench-2." (k + 1), "no method the CLI does " \
+	    "not accept", "extra:" extra)
+
+	# 3, 4: keys and counts, one check per object
+	for (i = 1; i <= n; i++) {
+		l = line[i]
+		miss = ""
+		for (j = 1; j <= nkeys; j++) {
+			v = val(l, keys[j])
+			if (v == "")
+				miss = miss " " keys[j]
+			else if (j >= 4 && !isnum(v) && v != "null")
+				miss = miss " " keys[j] "=" v
+		}
+		if (val(l, "ns_per_call") == "null" || val(l, "cases") == "null")
+			miss = miss " (ns_per_call and cases are never null)"
+		report(miss == "", "bench-3." i, key[i] ": every key, a " \
+		    "number or null", "missing or bad:" miss)
+
+		c = z(val(l, "cases")); w = val(l, "wrong_verdicts")
+		nf = val(l, "nonfinite"); fh = val(l, "false_hits")
+		fm = val(l, "false_misses")
+		md = val(l, "median_ulp"); p9 = val(l, "p99_ulp")
+		mx = val(l, "max_ulp"); ns = val(l, "ns_per_call")
+		why = ""
+		if (!(c > 0)) why = why " cases=" c
+		if (w != "null" && (z(w) < 0 || z(w) > c)) why = why " wrong=" w
+		if (nf != "null" && (z(nf) < 0 || z(nf) > c))
+			why = why " nonfinite=" nf
+		if (w != "null" && fh != "" && z(fh) + z(fm) != z(w))
+			why = why " false_hits+false_misses=" fh "+" fm
+		if ((md == "null") != (mx == "null") || (p9 == "null") != \
+		    (mx == "null"))
+			why = why " ulps partly null"
+		else if (md != "null" && !(z(md) >= 0 && z(md) <= z(p9) &&
+		    z(p9) <= z(mx)))
+			why = why " median/p99/max " md "/" p9 "/" mx
+		if (!(z(ns) >= 0)) why = why " ns_per_call=" ns
+		report(why == "", "bench-4." i, key[i] ": counts consistent",
+		    why)
+	}
+
+	# 5, 6: accuracy of the default method
+	if (noref) {
+		print "# skip bench-5, bench-6: no __float128 reference"
+		exit
+	}
+	k = 0
+	for (i = 1; i <= n; i++) {
+		l = line[i]
+		if (val(l, "method") != "stable")
+			continue
+		k++
+		mx = z(val(l, "max_ulp")); w = z(val(l, "wrong_verdicts"))
+		nf = z(val(l, "nonfinite"))
+		why = ""
+		if (mx > 4) why = why " max_ulp " mx
+		if (w > 0) why = why " wrong_verdicts " w
+		if (nf > 0) why = why " nonfinite " nf
+		pr = val(l, "problem")
+		if (why != "" && pr != "")
+			why = why "; " pr
+		report(why == "", "bench-5." k, key[i] ": max_ulp <= 4, no " \
+		    "wrong verdict, no NaN/inf", why)
+	}
+	k = 0
+	for (i = 1; i <= n; i++) {
+		l = line[i]
+		if (val(l, "method") != "stable")
+			continue
+		split(key[i], a, " ")
+		tk = a[1] " textbook " a[3]
+		if (!(tk in byfam))
+			continue
+		k++
+		t = line[byfam[tk]]
+		ms = z(val(l, "max_ulp")); mt = z(val(t, "max_ulp"))
+		ws = z(val(l, "wrong_verdicts")); wt = z(val(t, "wrong_verdicts"))
+		why = ""
+		if (ms > (mt > 1 ? mt : 1))
+			why = why " max_ulp " ms " > textbook " mt
+		if (ws > wt)
+			why = why " wrong_verdicts " ws " > textbook " wt
+		report(why == "", "bench-6." k, a[1] " " a[3] ": stable at " \
+		    "least as accurate as textbook", why)
+	}
+}
+' "$TMP/out"
