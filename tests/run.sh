@@ -8,8 +8,9 @@
 # test_stiff), the golden CLI tests (tgolden on tests/cli/*.t), the
 # examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
-# page lint (groff, if installed) and the link-time leave-out check (nm,
-# if installed).  A test program that was not built is a FAIL, not a skip.
+# page lint (groff, if installed), the link-time leave-out check (nm,
+# if installed) and the benchmark check (tests/bench_check.sh).  A test
+# program that was not built is a FAIL, not a skip.
 # The last line is "N passed, N failed"; the exit status is 1 if any
 # check failed or none ran.
 #
@@ -240,6 +241,16 @@ else
 	else
 		echo "FAIL link-1 nm $B/example_sphere: $(sed -n 1p "$TMP/nm.err")" >"$out"
 	fi
+fi
+section "$out"
+
+# 7. raycalc bench --quick --json: structure and the machine-independent
+# relations (tests/bench_check.sh); never absolute timings.
+out=$TMP/bench.out
+if [ ! -f tests/bench_check.sh ]; then
+	echo "FAIL bench: tests/bench_check.sh does not exist" >"$out"
+else
+	sh tests/bench_check.sh "$B" >"$out" 2>&1 </dev/null
 fi
 section "$out"
 
