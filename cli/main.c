@@ -71,6 +71,17 @@ die(const char *fmt, ...)
 	exit(2);
 }
 
+/* Flush stdout: a failed write is an error like any other (exit 2). */
+static int
+finish(int status)
+{
+	if (out_finish() != 0) {
+		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
+		return 2;
+	}
+	return status;
+}
+
 static int
 parse_digits(const char *s)
 {
@@ -153,10 +164,10 @@ main(int argc, char **argv)
 				fputs(usage_text, stdout);
 				fputs("\n", stdout);
 				fputs(help_text, stdout);
-				return out_finish() ? 2 : 0;
+				return finish(0);
 			} else if (strcmp(a, "--version") == 0) {
 				puts("raycalc " RC_VERSION_STRING);
-				return out_finish() ? 2 : 0;
+				return finish(0);
 			} else
 				die("%s: unknown option (try 'raycalc --help')", a);
 			continue;
@@ -215,9 +226,5 @@ main(int argc, char **argv)
 		show_brief(&ex);
 	else
 		show_text(&ex, &op);
-	if (out_finish() != 0) {
-		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
-		return 2;
-	}
-	return exercise_hit(&ex) ? 0 : 1;
+	return finish(exercise_hit(&ex) ? 0 : 1);
 }

@@ -82,7 +82,7 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 	double m[3];
 	dd ab[3], ac[3], ap[3], bc[3], bp[3];
 	xd xab[3], xac[3], xap[3], xbc[3], xbp[3], den, num[3];
-	int i, j, k, sd, s[3];
+	int i, j, k, sd, s[3], h;
 	rc_bary_steps *st;
 
 	memset(res, 0, sizeof *res);
@@ -93,16 +93,18 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		for (j = 0; j < dim; j++)
 			if (!isfinite(V[i][j]))
 				return RC_ENONFINITE;
+	h = rc__big(A, dim) || rc__big(B, dim) || rc__big(C, dim) ||
+	    rc__big(P, dim);
 	for (j = 0; j < 3; j++) {
 		double a = A[j], b = B[j], c = C[j], p = P[j];
 
 		if (j >= dim)
 			a = b = c = p = 0;
-		ab[j] = dd_two_sum(0.5 * b, -0.5 * a);
-		ac[j] = dd_two_sum(0.5 * c, -0.5 * a);
-		ap[j] = dd_two_sum(0.5 * p, -0.5 * a);
-		bc[j] = dd_two_sum(0.5 * c, -0.5 * b);
-		bp[j] = dd_two_sum(0.5 * p, -0.5 * b);
+		ab[j] = dd_diff(b, a, h);
+		ac[j] = dd_diff(c, a, h);
+		ap[j] = dd_diff(p, a, h);
+		bc[j] = dd_diff(c, b, h);
+		bp[j] = dd_diff(p, b, h);
 		m[j] = fmax(fmax(fabs(ab[j].hi), fabs(ac[j].hi)),
 		    fmax(fabs(ap[j].hi), fabs(bp[j].hi)));
 	}
@@ -114,9 +116,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -k);
 		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -k);
 		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -k);
-		st->ab[j] = 2 * dd_round(ab[j]);
-		st->ac[j] = 2 * dd_round(ac[j]);
-		st->ap[j] = 2 * dd_round(ap[j]);
+		st->ab[j] = ldexp(dd_round(ab[j]), h);
+		st->ac[j] = ldexp(dd_round(ac[j]), h);
+		st->ap[j] = ldexp(dd_round(ap[j]), h);
 	}
 	if (dim == 2) {
 		den = det2(xac[0], xac[1], xab[0], xab[1]);
@@ -130,9 +132,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		s[1] = det2_sign(ac[0], ac[1], ap[0], ap[1]);
 		s[2] = det2_sign(ap[0], ap[1], ab[0], ab[1]);
 		s[0] = det2_sign(bp[0], bp[1], bc[0], bc[1]);
-		st->den = ldexp(dd_round(xd_v(den)), 2 * k + 2);
-		st->num2 = ldexp(dd_round(xd_v(num[1])), 2 * k + 2);
-		st->num3 = ldexp(dd_round(xd_v(num[2])), 2 * k + 2);
+		st->den = ldexp(dd_round(xd_v(den)), 2 * (k + h));
+		st->num2 = ldexp(dd_round(xd_v(num[1])), 2 * (k + h));
+		st->num3 = ldexp(dd_round(xd_v(num[2])), 2 * (k + h));
 	} else {
 		xd N[3], c[3], nn, len2;
 
@@ -168,13 +170,13 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 			}
 		}
 		for (i = 0; i < 3; i++)
-			st->normal[i] = ldexp(dd_round(xd_v(N[i])), 2 * k + 2);
-		st->den = ldexp(dd_round(xd_v(nn)), 4 * k + 4);
-		st->num2 = ldexp(dd_round(xd_v(num[1])), 4 * k + 4);
-		st->num3 = ldexp(dd_round(xd_v(num[2])), 4 * k + 4);
+			st->normal[i] = ldexp(dd_round(xd_v(N[i])), 2 * (k + h));
+		st->den = ldexp(dd_round(xd_v(nn)), 4 * (k + h));
+		st->num2 = ldexp(dd_round(xd_v(num[1])), 4 * (k + h));
+		st->num3 = ldexp(dd_round(xd_v(num[2])), 4 * (k + h));
 		len2 = xd_sqrt(nn);
 		st->dist = ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
-		    k + 1);
+		    k + h);
 	}
 	for (i = 0; i < 3; i++) {
 		res->lambda[i] = s[i] == 0 ? 0 :

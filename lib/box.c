@@ -24,9 +24,9 @@
 static double
 slab_t(double m, double o, double d, int *sign)
 {
-	dd diff = dd_two_sum(0.5 * m, -0.5 * o);	/* halved: no overflow */
-	dd q;
-	int en, ed;
+	double mo[2] = { m, o };
+	int h = rc__big(mo, 2), en, ed;
+	dd diff = dd_diff(m, o, h), q;
 
 	*sign = (diff.hi > 0) - (diff.hi < 0);
 	if (d < 0)
@@ -34,16 +34,15 @@ slab_t(double m, double o, double d, int *sign)
 	if (diff.hi == 0)
 		return 0;
 	/* An exact difference needs one division, correctly rounded by IEEE
-	   (halving and doubling are exact away from the subnormals). */
-	if (diff.lo == 0 && fabs(diff.hi) >= 0x1p-1020 &&
-	    fabs(diff.hi) < 0x1p1020)
-		return (2 * diff.hi) / d;
+	   (that includes subnormal results). */
+	if (diff.lo == 0 && h == 0)
+		return diff.hi / d;
 	en = rc__expo(diff.hi);
 	ed = rc__expo(d);
 	diff.hi = ldexp(diff.hi, -en);
 	diff.lo = ldexp(diff.lo, -en);
 	q = dd_div(diff, dd_d(ldexp(d, -ed)));
-	return ldexp(dd_round(q), en - ed + 1);
+	return ldexp(dd_round(q), en - ed + h);
 }
 
 /*
@@ -55,7 +54,9 @@ slab_t(double m, double o, double d, int *sign)
 static int
 slab_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
 {
-	dd a = dd_two_sum(0.5 * m1, -0.5 * o1), b = dd_two_sum(0.5 * m2, -0.5 * o2);
+	double v[4] = { m1, o1, m2, o2 };
+	int h = rc__big(v, 4);
+	dd a = dd_diff(m1, o1, h), b = dd_diff(m2, o2, h);
 	int ea = rc__expo(fmax(fabs(a.hi), fabs(b.hi))), ed = rc__expo(fmax(fabs(d1),
 	    fabs(d2)));
 	double s1 = ldexp(d1, -ed), s2 = ldexp(d2, -ed);

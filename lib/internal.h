@@ -219,6 +219,29 @@ dd_round(dd a)
 	return a.hi + a.lo;
 }
 
+/*
+ * a - b exactly, as a dd times 2^-h.  h = 1 halves first, which only a
+ * value near the top of the range needs (the difference could overflow)
+ * and which would cost a subnormal its last bit; see rc__big.
+ */
+static inline dd
+dd_diff(double a, double b, int h)
+{
+	return h ? dd_two_sum(0.5 * a, -0.5 * b) : dd_two_sum(a, -b);
+}
+
+/* 1 when some |v[i]| >= 2^1022, so that differences must be halved. */
+static inline int
+rc__big(const double *v, int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (fabs(v[i]) >= 0x1p1022)
+			return 1;
+	return 0;
+}
+
 /* ------------------------------------------------------------------ */
 /* xd: dd with a running absolute error bound. */
 

@@ -28,9 +28,10 @@ numerator(const double *o, const double *ns, int en, const rc_plane *pl,
 		dd f[3];
 		double fh[3];
 
+		int h = rc__big(pl->p, 3) || rc__big(o, 3);
+
 		for (i = 0; i < 3; i++) {
-			/* halve first: p - o cannot overflow then */
-			f[i] = dd_two_sum(0.5 * pl->p[i], -0.5 * o[i]);
+			f[i] = dd_diff(pl->p[i], o[i], h);
 			fh[i] = f[i].hi;
 		}
 		eo = rc__exp3(fh);
@@ -46,7 +47,7 @@ numerator(const double *o, const double *ns, int en, const rc_plane *pl,
 			terms[nt++] = pl2.hi;
 			terms[nt++] = pl2.lo;
 		}
-		*kn = eo + 1 + en;
+		*kn = eo + h + en;
 	} else {
 		double os[3];
 		int eD = rc__expo(pl->D);

@@ -39,7 +39,7 @@ degenerate(const double *A, const double *B, const double *C)
 {
 	double e[RC_EXP_MAX], m[3], ab[3], ac[3], N[3], w;
 	dd u[3], v[3];
-	int i, j, k, n, s;
+	int i, j, k, n, s, h;
 
 	/*
 	 * Filter: in double, with a bound on the rounding of B - A, C - A
@@ -60,9 +60,10 @@ degenerate(const double *A, const double *B, const double *C)
 			return 0;
 	}
 
+	h = rc__big(A, 3) || rc__big(B, 3) || rc__big(C, 3);
 	for (i = 0; i < 3; i++) {
-		u[i] = dd_two_sum(0.5 * B[i], -0.5 * A[i]);
-		v[i] = dd_two_sum(0.5 * C[i], -0.5 * A[i]);
+		u[i] = dd_diff(B[i], A[i], h);
+		v[i] = dd_diff(C[i], A[i], h);
 		m[i] = fmax(fabs(u[i].hi), fabs(v[i].hi));
 	}
 	/* one power-of-two scale: the products then cannot underflow */
@@ -104,12 +105,13 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 	dd ab[3], ac[3], ao[3];
 	xd e1[3], e2[3], f[3], N[3], num, den;
 	double m1[3], m2[3], m3[3], ds[3];
-	int i, j, k, k1, k2, k3, ed, s;
+	int i, j, k, k1, k2, k3, ed, s, h;
 
+	h = rc__big(A, 3) || rc__big(B, 3) || rc__big(C, 3) || rc__big(o, 3);
 	for (i = 0; i < 3; i++) {
-		ab[i] = dd_two_sum(0.5 * B[i], -0.5 * A[i]);
-		ac[i] = dd_two_sum(0.5 * C[i], -0.5 * A[i]);
-		ao[i] = dd_two_sum(0.5 * A[i], -0.5 * o[i]);
+		ab[i] = dd_diff(B[i], A[i], h);
+		ac[i] = dd_diff(C[i], A[i], h);
+		ao[i] = dd_diff(A[i], o[i], h);
 		m1[i] = ab[i].hi;
 		m2[i] = ac[i].hi;
 		m3[i] = ao[i].hi;
@@ -136,15 +138,15 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 		num = xd_add(num, xd_mul(f[i], N[i]));
 		den = xd_add(den, xd_mul_d(N[i], ds[i]));
 	}
-	/* N is (AB x AC)/2^(2 + k1 + k2) */
+	/* N is (AB x AC)/2^(2h + k1 + k2) */
 	for (i = 0; i < 3; i++) {
 		Ns[i] = dd_round(xd_v(N[i]));
-		Nout[i] = ldexp(Ns[i], 2 + k1 + k2);
+		Nout[i] = ldexp(Ns[i], 2 * h + k1 + k2);
 	}
-	*kN = 2 + k1 + k2;
+	*kN = 2 * h + k1 + k2;
 	*Dout = 0;
-	*numout = ldexp(dd_round(xd_v(num)), 1 + k3 + 2 + k1 + k2);
-	*denout = ldexp(dd_round(xd_v(den)), ed + 2 + k1 + k2);
+	*numout = ldexp(dd_round(xd_v(num)), h + k3 + 2 * h + k1 + k2);
+	*denout = ldexp(dd_round(xd_v(den)), ed + 2 * h + k1 + k2);
 	s = xd_sign(den);
 	if (s == 0) {
 		/* d.N exactly: sum over i of d_i (e1_j e2_k - e1_k e2_j). */
@@ -175,7 +177,7 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 			return 0;
 		}
 	}
-	*t = xd_to_double(xd_div(num, den), 1 + k3 - ed, terr);
+	*t = xd_to_double(xd_div(num, den), h + k3 - ed, terr);
 	*ovf = !isfinite(*t);
 	{
 		/* D = A.N for the derivation, rounded from a dd dot product */
@@ -184,7 +186,7 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 
 		for (i = 0; i < 3; i++)
 			Dx = xd_add(Dx, xd_mul_d(N[i], ldexp(A[i], -ka)));
-		*Dout = ldexp(dd_round(xd_v(Dx)), ka + 2 + k1 + k2);
+		*Dout = ldexp(dd_round(xd_v(Dx)), ka + 2 * h + k1 + k2);
 	}
 	return s;
 }
@@ -205,11 +207,12 @@ exact_edges(const double *o, const double *d, const double *A,
 	const double *V[3] = { A, B, C };
 	dd p[3][3];
 	double m[3], ds[3], ex[RC_EXP_MAX], cx[64];
-	int i, j, k, n, nc, e, ed, v, a, b, x, y;
+	int i, j, k, n, nc, e, ed, v, a, b, x, y, h;
 
+	h = rc__big(A, 3) || rc__big(B, 3) || rc__big(C, 3) || rc__big(o, 3);
 	for (v = 0; v < 3; v++)
 		for (i = 0; i < 3; i++)
-			p[v][i] = dd_two_sum(0.5 * V[v][i], -0.5 * o[i]);
+			p[v][i] = dd_diff(V[v][i], o[i], h);
 	for (i = 0; i < 3; i++)
 		m[i] = fmax(fabs(p[0][i].hi), fmax(fabs(p[1][i].hi),
 		    fabs(p[2][i].hi)));
