@@ -13,6 +13,33 @@
 #include "numeric.h"
 
 /*
+ * A sum whose terms (exact doubles) cancel: when the dd result is small
+ * against its largest term, its own rounding is too, relatively, large
+ * (an origin far off a plane it nearly touches, a grazing ray).  Then
+ * sum the terms exactly.  Also gives the exact sign.
+ */
+static xd
+settle(xd s, const double *terms, int nt, int *sgn)
+{
+	double e[RC_EXP_MAX], big = 0;
+	int i, n;
+
+	for (i = 0; i < nt; i++)
+		big = fmax(big, fabs(terms[i]));
+	*sgn = xd_sign(s);
+	if (*sgn != 0 && fabs(s.hi) >= 0x1p-40 * big)
+		return s;
+	n = rc__exp_add(e, 0, terms, nt, 1);
+	if (n < 0) {
+		if (*sgn == 0)
+			*sgn = rc__sign_sum(terms, nt);
+		return s;
+	}
+	*sgn = rc__exp_sign(e, n);
+	return rc__exp_to_xd(e, n);
+}
+
+/*
  * The numerator (D - o.n, or (p - o).n with has_point) as xd times
  * 2^*kn, and its exact sign where the bound leaves it open.
  */
@@ -67,10 +94,7 @@ numerator(const double *o, const double *ns, int en, const rc_plane *pl,
 		}
 		*kn = k + en;
 	}
-	*sgn = xd_sign(s);
-	if (*sgn == 0)
-		*sgn = rc__sign_sum(terms, nt);
-	return s;
+	return settle(s, terms, nt, sgn);
 }
 
 static int
@@ -88,17 +112,15 @@ plane_stable(const double *o, const double *d, const rc_plane *pl,
 	}
 	num = numerator(o, ns, en, pl, &kn, &nsgn);
 	den = xd_dot3(ds, ns);
-	dsgn = xd_sign(den);
-	if (dsgn == 0) {
-		for (i = 0; i < 3; i++) {
-			dd p = dd_two_prod(ds[i], ns[i]);
+	for (i = 0; i < 3; i++) {
+		dd p = dd_two_prod(ds[i], ns[i]);
 
-			terms[2 * i] = p.hi;
-			terms[2 * i + 1] = p.lo;
-		}
-		dsgn = rc__sign_sum(terms, 6);
-		res->flags |= RC_FLAG_REFINED;
+		terms[2 * i] = p.hi;
+		terms[2 * i + 1] = p.lo;
 	}
+	if (xd_sign(den) == 0)
+		res->flags |= RC_FLAG_REFINED;
+	den = settle(den, terms, 6, &dsgn);
 	if (need & RC_NEED_STEPS) {
 		rc_plane_steps *s = &res->steps.plane;
 
@@ -127,8 +149,16 @@ plane_stable(const double *o, const double *d, const rc_plane *pl,
 			res->hit = nsgn == 0 || nsgn == dsgn;
 			return RC_OK;
 		}
-		t = nsgn == 0 ? 0 : xd_to_double(xd_div(num, den), kn - ed - en,
-		    &err);
+		if (nsgn == 0)
+			t = 0;
+		else {
+			/* Both near 1 before dividing: an exact den of
+			   2^-940 (a grazing ray) keeps its bound finite. */
+			int kq = rc__expo(num.hi), kd = rc__expo(den.hi);
+
+			t = xd_to_double(xd_div(xd_ldexp(num, -kq),
+			    xd_ldexp(den, -kd)), kn - ed - en + kq - kd, &err);
+		}
 		if (!isfinite(t))
 			res->flags |= RC_FLAG_OVERFLOW;
 		else {
