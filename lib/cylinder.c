@@ -246,7 +246,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		} else
 			res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ?
 			    RC_CASE_ONE : RC_CASE_NONE;
-		n = rc__quad_roots(A, B, C, disc, amb ? 0 : sgn, amb, csgn == 0,
+		n = rc__quad_roots(A, B, C, disc, 0, amb ? 0 : sgn, amb, csgn == 0,
 		    t);
 	}
 	if (need & RC_NEED_STEPS) {

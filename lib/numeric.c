@@ -96,7 +96,7 @@ rc__exp_sign(const double *e, int n)
 
 /*
  * Roots of A t^2 + 2 B t + C = 0, A > 0, in the caller's scaled domain.
- * disc is B^2 - A C as the caller computed it (accurately: never as the
+ * disc * 2^(2 kd) is B^2 - A C as the caller computed it (accurately: never as the
  * difference of B^2 and A C, which cancels); sgn is its sign as decided
  * (exactly, where the bound could not).  ambiguous says the sign is not
  * known: then the one reported root carries the whole uncertainty.
@@ -108,8 +108,8 @@ rc__exp_sign(const double *e, int n)
  * cancellation of -B + sqrt(disc) (the notes' formula, numerically).
  */
 int
-rc__quad_roots(xd A, xd B, xd C, xd disc, int sgn, int ambiguous, int cz,
-    xd t[2])
+rc__quad_roots(xd A, xd B, xd C, xd disc, int kd, int sgn, int ambiguous,
+    int cz, xd t[2])
 {
 	xd sq, q, u;
 
@@ -119,14 +119,15 @@ rc__quad_roots(xd A, xd B, xd C, xd disc, int sgn, int ambiguous, int cz,
 		/* The tangent: -B/A, plus sqrt(|disc| + err)/A if unsure. */
 		t[0] = xd_div(xd_neg(B), A);
 		if (ambiguous) {
-			double w = sqrt(fabs(disc.hi) + disc.e) * (1 + 4 * RC_U);
+			double w = ldexp(sqrt(fabs(disc.hi) + disc.e), kd) *
+			    (1 + 4 * RC_U);
 
 			t[0].e = XD_UP(t[0].e + w / (fabs(A.hi) *
 			    (1 - 2 * RC_U) - A.e));
 		}
 		return 1;
 	}
-	sq = xd_sqrt(disc);
+	sq = xd_ldexp(xd_sqrt(disc), kd);
 	q = B.hi >= 0 ? xd_neg(xd_add(B, sq)) : xd_sub(sq, B);
 	if (fabs(q.hi) <= q.e) {
 		/* B and disc both vanish to their bounds: -B/A -+ sq/A. */

@@ -19,12 +19,15 @@
 
 /* Exact sign of a r^2 - |d x f|^2 with f = fh + fl; *ok = 0 if unsure. */
 static int
-exact_disc_sign(const double *d, const dd *f, double r, int *ok)
+exact_disc_sign(const double *d, const dd *f, double r, int kl, int *ok)
 {
 	double e[RC_EXP_MAX], cr[RC_EXP_MAX], sq[RC_EXP_MAX], d2[2], r2[2];
 	int n = 0, m, k, i, j0, j1;
 	dd p;
 
+	/* r and each term of d x f scaled by 2^-kl: exact, as they are
+	   normal numbers, and the squares no longer underflow */
+	r = ldexp(r, -kl);
 	p = dd_two_prod(r, r);
 	r2[0] = p.lo;
 	r2[1] = p.hi;
@@ -43,6 +46,8 @@ exact_disc_sign(const double *d, const dd *f, double r, int *ok)
 		k = rc__exp_add_prod(cr, k, d[j0], f[j1].lo);
 		k = rc__exp_add_prod(cr, k, -d[j1], f[j0].hi);
 		k = rc__exp_add_prod(cr, k, -d[j1], f[j0].lo);
+		for (m = 0; m < k; m++)
+			cr[m] = ldexp(cr[m], -kl);
 		m = rc__exp_mul(cr, k, cr, k, sq);
 		n = n >= 0 && m >= 0 ? rc__exp_add(e, n, sq, m, -1) : -1;
 	}
@@ -74,10 +79,12 @@ exact_c(const dd *f, double r, int *ok, xd *c)
  * when every nonzero scaled input is at least 2^-240.
  */
 static int
-exact_trusted(const double *d, const dd *f, double r)
+exact_trusted(const double *d, const dd *f, double r, int kl)
 {
 	int i;
 
+	if (kl != 0)
+		return 0;	/* d_i^2 r^2 terms may have underflowed */
 	if (r < 0x1p-240)
 		return 0;
 	for (i = 0; i < 3; i++) {
@@ -189,10 +196,10 @@ static int
 sphere_stable(const double *o0, const double *d, const double *c0, double r0,
     unsigned need, rc_result *res)
 {
-	double o[3], c[3], ds[3], r, R;
+	double o[3], c[3], ds[3], r, R, Rl;
 	dd f[3];
 	xd F[3], A, B, C, cr[3], L2, R2, disc, t[2];
-	int k0 = 0, ef, ed, e, i, sgn, csgn, amb = 0, ok, n, k;
+	int k0 = 0, ef, ed, e, i, sgn, csgn, amb = 0, ok, n, k, kl;
 
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
 		int v = sphere_hit_filter(o0, d, c0, r0);
@@ -246,17 +253,29 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 	for (i = 0; i < 3; i++)
 		cr[i] = xd_sub(xd_mul_d(F[(i + 2) % 3], ds[(i + 1) % 3]),
 		    xd_mul_d(F[(i + 1) % 3], ds[(i + 2) % 3]));
+	/*
+	 * A small sphere passed closely, seen from far away: |d x f| and r
+	 * may be 2^-600 while |f| is 1, and their squares, which decide the
+	 * case, would underflow.  Scale them together (disc * 2^(2 kl)).
+	 */
+	kl = rc__expo(fmax(fmax(fabs(cr[0].hi), fabs(cr[1].hi)),
+	    fmax(fabs(cr[2].hi), R)));
+	if (kl > -300)
+		kl = 0;
+	Rl = ldexp(R, -kl);
+	for (i = 0; i < 3; i++)
+		cr[i] = xd_ldexp(cr[i], -kl);
 	L2 = xd_add(xd_add(xd_sqr(cr[0]), xd_sqr(cr[1])), xd_sqr(cr[2]));
 	R2 = xd_prod(R, R);
-	disc = xd_sub(xd_mul(A, R2), L2);
+	disc = xd_sub(xd_mul(A, xd_prod(Rl, Rl)), L2);
 	C = xd_sub(xd_add(xd_add(xd_sqr(F[0]), xd_sqr(F[1])), xd_sqr(F[2])),
 	    R2);
 
 	sgn = xd_sign(disc);
 	if (sgn == 0) {
 		res->flags |= RC_FLAG_REFINED;
-		sgn = exact_disc_sign(ds, f, R, &ok);
-		if (!ok || !exact_trusted(ds, f, R))
+		sgn = exact_disc_sign(ds, f, R, kl, &ok);
+		if (!ok || !exact_trusted(ds, f, R, kl))
 			amb = 1;
 	}
 	/*
@@ -269,7 +288,7 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		xd Cx;
 		int s = exact_c(f, R, &ok, &Cx);
 
-		if (ok && exact_trusted(ds, f, R)) {
+		if (ok && exact_trusted(ds, f, R, 0)) {
 			csgn = s;
 			C = Cx;
 		} else if (csgn == 0)
@@ -294,8 +313,8 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		s->c = ldexp(dd_round(xd_v(C)), kc);
 		s->b2 = ldexp(dd_round(b2), 2 * kb + 2);
 		s->ac4 = ldexp(dd_round(ac), 2 * ed + kc + 2);
-		s->disc = ldexp(dd_round(xd_v(disc)), 2 * kb + 2);
-		s->disc_err = XD_UP(ldexp(disc.e, 2 * kb + 2));
+		s->disc = ldexp(dd_round(xd_v(disc)), 2 * kb + 2 + 2 * kl);
+		s->disc_err = XD_UP(ldexp(disc.e, 2 * kb + 2 + 2 * kl));
 		if (sgn == 0 && !amb)
 			s->disc = s->disc_err = 0;
 	}
@@ -306,7 +325,8 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		res->hit = (sgn >= 0 || amb) && (csgn <= 0 || B.hi < 0);
 		return RC_OK;
 	}
-	n = rc__quad_roots(A, B, C, disc, amb ? 0 : sgn, amb, csgn == 0, t);
+	n = rc__quad_roots(A, B, C, disc, kl, amb ? 0 : sgn, amb, csgn == 0,
+	    t);
 	for (i = 0; i < n; i++)
 		sphere_hit(res, o0, d, F, ds, R, t[i], k, need);
 	if (need & RC_NEED_STEPS)

@@ -325,26 +325,26 @@ watertight(const double *o, const double *d, const double *A,
 	uvw[1] = V;
 	uvw[2] = W;
 	*detp = U + V + W;
-	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0)) {
-		/*
-		 * Outside, but maybe only by the shear's rounding: when an
-		 * edge function is tiny (the ray passes within rounding of an
-		 * edge or a vertex), ask the exact test.  Two triangles that both miss this way are both asked,
-		 * and the exact test has no cracks.
-		 */
-		const double tol = 0x1p-40;	/* coordinates are in [-1, 1) */
+	/*
+	 * Within rounding of an edge or a vertex (an edge function tiny:
+	 * the coordinates are in [-1, 1)), the shear's rounding may put the
+	 * ray on either side: ask the exact test, which is both watertight
+	 * and right.  Two triangles sharing that edge see the same tiny
+	 * function, so both are asked.
+	 */
+	if (fabs(U) <= 0x1p-40 || fabs(V) <= 0x1p-40 || fabs(W) <= 0x1p-40) {
 		int sg[3];
 
-		if ((fabs(U) <= tol || fabs(V) <= tol || fabs(W) <= tol) &&
-		    exact_edges(o, d, A, B, C, sg)) {
+		if (exact_edges(o, d, A, B, C, sg)) {
 			*refined = 1;
 			if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) &&
 			    (sg[0] > 0 || sg[1] > 0 || sg[2] > 0))
 				return 0;
 			return sg[0] != 0 || sg[1] != 0 || sg[2] != 0;
 		}
-		return 0;
 	}
+	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0))
+		return 0;
 	return *detp != 0;
 }
 
@@ -528,9 +528,17 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		inside = watertight(o, d, A, B, C, uvw, &det, &refined);
 		if (refined)
 			res->flags |= RC_FLAG_REFINED;
-		if (inside && det != 0 && !refined)
-			for (i = 0; i < 3; i++)
+		/*
+		 * The lambdas from the edge functions (they sum to det); where
+		 * the exact test settled a verdict the rounded functions
+		 * missed, a lambda of the wrong sign is a rounded zero.
+		 */
+		if (inside && det != 0)
+			for (i = 0; i < 3; i++) {
 				st.bary[i] = uvw[i] / det;
+				if (refined && st.bary[i] < 0)
+					st.bary[i] = 0;
+			}
 		else if (notes)
 			memcpy(st.bary, nb, sizeof nb);
 	} else if (method == RC_METHOD_MT) {

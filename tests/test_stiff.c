@@ -1980,6 +1980,13 @@ test_tri_crack(void)
 	}
 }
 
+/* The fan's grid: 2^-52 of a bound on |V| + |o| (|o - V| <= 21). */
+static double
+fan_q(double v)
+{
+	return ldexp(1, ilogb(fabs(v) + 64) - 51);
+}
+
 static void
 test_tri_fan(void)
 {
@@ -1995,8 +2002,18 @@ test_tri_fan(void)
 		if (k % 200 == 0) {
 			unitvec(nrm);
 			perp(nrm, e1, e2);
-			for (i = 0; i < 3; i++)
+			/*
+			 * V and every origin lie on a grid q fine enough
+			 * for 53 bits and coarse enough that d = V - o is
+			 * exact: the ray passes exactly through V.  (With a
+			 * rounded d it passes beside V, and a non-planar fan
+			 * may then rightly be missed.)
+			 */
+			for (i = 0; i < 3; i++) {
 				V[i] = (k >= 10000 ? 1e6 : 0) + urange(-1, 1);
+				V[i] = nearbyint(V[i] / fan_q(V[i])) *
+				    fan_q(V[i]);
+			}
 			for (j = 0; j < 6; j++) {
 				double th = j * 1.0471975511965976 +
 				    urange(-0.3, 0.3), R = urange(0.5, 2);
@@ -2013,7 +2030,9 @@ test_tri_fan(void)
 			for (i = 0; i < 3; i++) {
 				o[i] = V[i] + L * (c0 * nrm[i] + (1 - fabs(c0)) *
 				    dir[i]);
-				d[i] = V[i] - o[i];
+				o[i] = nearbyint(o[i] / fan_q(V[i])) *
+				    fan_q(V[i]);
+				d[i] = V[i] - o[i];	/* exact on the grid */
 			}
 		}
 		mkray(&ray, o, d);
