@@ -1,7 +1,112 @@
 /*
  * exact.h: exact answers for exam-style input (issue 6): rational
- * arithmetic and simplified square roots.  Not yet implemented.
+ * arithmetic over 64-bit integers (128-bit intermediates, every overflow
+ * detected) and quadratic surds a + b*sqrt(k) with one simplified
+ * radical.
+ *
+ * The exercise's words are read again, as typed: an integer, a
+ * terminating decimal (0.25 = 1/4, 1e-3 = 1/1000) or a fraction p/q is
+ * an exact rational.  exact_compute() then redoes the derivation of
+ * lib/ step by step with those rationals, decides every case and sign
+ * exactly and compares the verdict and every reported number with the
+ * library's (exact_agrees).
+ *
+ * A value that does not fit, or that would need two different square
+ * roots (the heights along a cylinder axis of non-square |axis|^2 when
+ * the roots are irrational), is marked invalid; the printers then show
+ * the decimal alone.
+ *
+ * Canonical strings (JSON; the text uses the same shape with spaces, −
+ * and √6, or sqrt(6) under --ascii):
+ *
+ *	value    = rational | surd
+ *	rational = ["-"] int ["/" int]		reduced, denominator > 1
+ *	surd     = term				when the rational part is 0
+ *	         | whole ("+" | "-") term	when the common denominator is 1
+ *	         | "(" whole ("+" | "-") term ")/" int	otherwise
+ *	term     = [int "*"] "sqrt(" int ")"	after the common denominator
+ *	           ["/" int]			(only when the rational part is 0)
+ *	whole    = ["-"] int
+ * with the radicand squarefree (>= 2) as far as trial division by every
+ * number up to 10^6 can tell, e.g. "5-sqrt(6)", "(3+2*sqrt(2))/7",
+ * "(-1+sqrt(3))/2", "sqrt(3)/2", "-2*sqrt(2)", "3/2".
  */
 #ifndef EXACT_H
 #define EXACT_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "cli.h"
+
+/* n/d with d > 0 and gcd(n, d) = 1; d == 0 marks an invalid value. */
+typedef struct xq {
+	int64_t n, d;
+} xq;
+
+/* a + b*sqrt(k); k == 0 (and b == 0) for a rational.  Invalid when a or
+   b is. */
+typedef struct xs {
+	xq a, b;
+	int64_t k;
+} xs;
+
+/* An extended value for box slabs: inf = -1, +1 for -inf, +inf. */
+typedef struct xe {
+	int inf;
+	xs v;
+} xe;
+
+struct xhit {
+	xs t, p[3];
+};
+
+struct exact {
+	int ok;			/* every value below is valid */
+	char why[200];		/* otherwise the first reason, one line */
+	int agree;		/* verdict and numbers agree with lib/ */
+	char disagree[200];	/* otherwise what differs */
+	int kase;		/* enum rc_case, decided exactly */
+	int nhits;
+	struct xhit hit[2];	/* in the order of ex->res.hits */
+	int hits_paired;	/* hit[] matches ex->res.hits one to one */
+
+	/* sphere, cylinder */
+	xs a, b, c, b2, ac4, disc, root[2];
+	int nroots;
+	/* cylinder */
+	xs fperp[3], dw, fw, s[2], t_cap[2], rho2[2];
+	int side_ok[2], cap_ok[2], caps;
+	/* plane and triangle */
+	xs D, num, den, t, P[3];
+	/* triangle */
+	xs N[3], edge[3][3], top[3][3], cross[3][3], dots[3];
+	int inside;
+	/* triangle and barycentric: lambda for A, B, C */
+	xs bary[3];
+	/* box */
+	xe t_at_min[3], t_at_max[3], t_near[3], t_far[3], tmin, tmax;
+	/* barycentric */
+	xs ab[3], ac[3], ap[3], bden, num2, num3, bN[3], dist;
+};
+
+/* Output styles of exact_str. */
+enum { XS_JSON, XS_UTF8, XS_ASCII };
+
+/*
+ * Redo the exercise exactly.  Returns 0 when every value is exact (X->ok),
+ * -1 otherwise with the reason in X->why; values that could be computed
+ * are still valid (exact_valid).  The verdict comparison is in X->agree.
+ */
+int	exact_compute(const struct exercise *ex, struct exact *X);
+
+/* Is v a valid exact value? */
+int	exact_valid(const xs *v);
+
+/* Write v in style into buf (n bytes, truncated safely); the length. */
+size_t	exact_str(char *buf, size_t n, const xs *v, int style);
+
+/* Does the decimal string s (as num_format writes it) equal v exactly? */
+int	exact_is_decimal(const xs *v, const char *s);
+
 #endif

@@ -3,12 +3,19 @@
  * Keys are written in a fixed order; numbers use the shared shortest
  * round-trip formatter; infinities are the strings "inf" and "-inf".
  */
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "exact.h"
 #include "out.h"
 
 static int first;
+
+/* The exact values (NULL under --no-exact): exact.h has the grammar. */
+static struct exact xx;
+static const struct exact *X;
 
 static void
 key(const char *k)
@@ -79,6 +86,155 @@ jvec(const char *k, const double *v, int n)
 	jvec_raw(v, n);
 }
 
+/* A string of the exact value; "inf"/"-inf" for an infinite slab end. */
+static void
+xraw(const xs *v)
+{
+	char b[200];
+
+	out_c('"');
+	out_raw(b, exact_str(b, sizeof b, v, XS_JSON) < sizeof b ?
+	    strlen(b) : strlen(b));
+	out_c('"');
+}
+
+static void
+xstr(const char *k, const xs *v)
+{
+	if (!exact_valid(v))
+		return;
+	key(k);
+	xraw(v);
+}
+
+static void
+xe_str(const char *k, const xe *v)
+{
+	if (v->inf) {
+		jstr(k, v->inf > 0 ? "inf" : "-inf");
+		return;
+	}
+	xstr(k, &v->v);
+}
+
+/* An array of n exact strings, or nothing if one is not exact. */
+static void
+xarr(const char *k, const xs *v, int n)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (!exact_valid(&v[i]))
+			return;
+	key(k);
+	out_c('[');
+	for (i = 0; i < n; i++) {
+		if (i)
+			out_c(',');
+		xraw(&v[i]);
+	}
+	out_c(']');
+}
+
+/* steps.exact: the exact values of the scalar steps. */
+static void
+exact_steps(const struct exercise *ex)
+{
+	int i;
+
+	if (!X)
+		return;
+	key("exact");
+	open_obj();
+	switch (ex->prim) {
+	case P_SPHERE:
+	case P_CYLINDER:
+		xstr("a", &X->a);
+		xstr("b", &X->b);
+		xstr("c", &X->c);
+		xstr("discriminant", &X->disc);
+		jstr("case", rc_case_name(X->kase));
+		if (X->nroots)
+			xarr("t", X->root, X->nroots);
+		if (ex->prim == P_SPHERE)
+			break;
+		xarr("perp", X->fperp, 3);
+		xstr("dw", &X->dw);
+		xstr("fw", &X->fw);
+		if (ex->cyl.h > 0 && X->nroots)
+			xarr("s", X->s, X->nroots);
+		if (X->caps) {
+			xarr("t_cap", X->t_cap, 2);
+			xarr("rho2", X->rho2, 2);
+		}
+		break;
+	case P_PLANE:
+		xstr("D", &X->D);
+		xstr("numerator", &X->num);
+		xstr("denominator", &X->den);
+		jstr("case", rc_case_name(X->kase));
+		if (X->kase == RC_CASE_ONE)
+			xstr("t", &X->t);
+		break;
+	case P_TRIANGLE:
+		xarr("normal", X->N, 3);
+		xstr("D", &X->D);
+		xstr("numerator", &X->num);
+		xstr("denominator", &X->den);
+		jstr("case", rc_case_name(X->kase));
+		if (X->kase == RC_CASE_PARALLEL)
+			break;
+		xstr("t", &X->t);
+		xarr("point", X->P, 3);
+		xarr("dots", X->dots, 3);
+		jbool("inside", X->inside);
+		break;
+	case P_BOX:
+		key("slabs");
+		out_c('[');
+		for (i = 0; i < ex->dim; i++) {
+			if (i)
+				out_c(',');
+			open_obj();
+			if (!X->t_near[i].inf) {
+				xe_str("t_at_min", &X->t_at_min[i]);
+				xe_str("t_at_max", &X->t_at_max[i]);
+			}
+			xe_str("t_near", &X->t_near[i]);
+			xe_str("t_far", &X->t_far[i]);
+			close_obj();
+		}
+		out_c(']');
+		first = 0;
+		xe_str("tmin", &X->tmin);
+		xe_str("tmax", &X->tmax);
+		jstr("case", rc_case_name(X->kase));
+		break;
+	default:
+		xstr("denominator", &X->bden);
+		xstr("num2", &X->num2);
+		xstr("num3", &X->num3);
+		if (ex->dim == 3)
+			xstr("distance", &X->dist);
+		jbool("inside", X->inside);
+		break;
+	}
+	close_obj();
+}
+
+/* After steps: whether the exact values agree, or why there are none. */
+static void
+exact_tail(void)
+{
+	if (!X)
+		return;
+	if (!X->ok)
+		jstr("exact_fallback", X->why);
+	jbool("exact_agrees", X->agree);
+	if (!X->agree)
+		jstr("exact_disagreement", X->disagree);
+}
+
 static void
 hits(const struct exercise *ex, const struct opts *op)
 {
@@ -96,6 +252,10 @@ hits(const struct exercise *ex, const struct opts *op)
 		jnum("t", h->t);
 		if (op->method == RC_METHOD_STABLE)
 			jnum("t_err", h->t_err);
+		if (X && X->hits_paired) {
+			xstr("t_exact", &X->hit[i].t);
+			xarr("point_exact", X->hit[i].p, ex->dim);
+		}
 		jvec("point", h->point, ex->dim);
 		jvec("normal", h->normal, ex->dim);
 		jbool("front", h->front);
@@ -221,6 +381,8 @@ triangle_steps(const struct exercise *ex)
 	jvec("dots", s->dots, 3);
 	jbool("inside", s->inside);
 	jvec("barycentric", s->bary, 3);
+	if (X && X->kase == RC_CASE_INSIDE)
+		xarr("barycentric_exact", X->bary, 3);
 }
 
 void
@@ -228,6 +390,14 @@ show_json(const struct exercise *ex, const struct opts *op)
 {
 	const rc_result *r = &ex->res;
 
+	X = NULL;
+	if (op->exact != 0) {
+		if (exact_compute(ex, &xx) != 0 && op->exact == 1) {
+			fprintf(stderr, "raycalc: --exact: %s\n", xx.why);
+			exit(2);
+		}
+		X = &xx;
+	}
 	open_obj();
 	jstr("primitive", prim_names[ex->prim]);
 	jnum("dimension", ex->dim);
@@ -244,7 +414,11 @@ show_json(const struct exercise *ex, const struct opts *op)
 			jvec("normal", ex->bres.steps.normal, 3);
 			jnum("distance", ex->bres.steps.dist);
 		}
+		if (X)
+			xarr("barycentric_exact", X->bary, 3);
+		exact_steps(ex);
 		close_obj();
+		exact_tail();
 		close_obj();
 		out_c('\n');
 		return;
@@ -283,7 +457,9 @@ show_json(const struct exercise *ex, const struct opts *op)
 		jbool("nonfinite", 1);
 	if (r->flags & RC_FLAG_DISAGREE)
 		jbool("notes_disagree", 1);
+	exact_steps(ex);
 	close_obj();
+	exact_tail();
 	close_obj();
 	out_c('\n');
 }

@@ -6,21 +6,125 @@
  * exercise is decided.  Symbols are UTF-8 here and spelled out by out.c
  * under --ascii.
  */
+#include <langinfo.h>
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli.h"
+#include "exact.h"
+#include "num.h"
 #include "out.h"
 
 static const char *const sub[3] = { "₁", "₂", "₃" };
 
-/* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16" */
+/*
+ * The exact values of the exercise being shown (NULL under --no-exact),
+ * the style they are written in and the --digits of the decimals.
+ */
+static struct exact xx;
+static const struct exact *X;
+static int xstyle, xdigits;
+
+#define XV(f) (X ? &X->f : NULL)
+#define XH(i, f) (X && X->hits_paired ? &X->hit[i].f : NULL)
+
+/*
+ * A value with its exact form in front when that reads differently:
+ * "3/2 = 1.5" (the decimal is the same number), "5 − √6 ≈ 2.5505102572168";
+ * the decimal alone when v is NULL, not exact, or spelled the same ("4").
+ */
 static void
-show_t(const char *label, const rc_hit *h, const struct opts *op)
+xn(const xs *v, double x)
+{
+	char e[200], d[NUM_BUFSZ];
+
+	if (v == NULL || !exact_valid(v) || !isfinite(x)) {
+		out_num(x);
+		return;
+	}
+	if (x == 0)
+		x = 0;
+	num_format(d, x, xdigits);
+	exact_str(e, sizeof e, v, xstyle);
+	if (strcmp(e, d) != 0) {
+		out_s(e);
+		out_s(exact_is_decimal(v, d) ? " = " : " ≈ ");
+	}
+	out_raw(d, strlen(d));
+}
+
+/* A vector: "(1/2, 0, −√2) ≈ (0.5, 0, -1.4142135623731)" or as %v. */
+static void
+xvec(const xs *v, const double *x)
+{
+	char e[200], d[NUM_BUFSZ];
+	int i, same = 1, dec = 1, n = out_dim();
+
+	for (i = 0; v && i < n; i++) {
+		if (!exact_valid(&v[i]) || !isfinite(x[i])) {
+			v = NULL;
+			break;
+		}
+		num_format(d, x[i] == 0 ? 0 : x[i], xdigits);
+		exact_str(e, sizeof e, &v[i], xstyle);
+		if (strcmp(e, d) != 0)
+			same = 0;
+		if (!exact_is_decimal(&v[i], d))
+			dec = 0;
+	}
+	if (v && !same) {
+		out_c('(');
+		for (i = 0; i < n; i++) {
+			exact_str(e, sizeof e, &v[i], xstyle);
+			out_s(i ? ", " : "");
+			out_s(e);
+		}
+		out_s(dec ? ") = " : ") ≈ ");
+	}
+	out_f("%v", x);
+}
+
+/* Work out the exact values; --exact insists on them (nothing printed yet). */
+static void
+exact_setup(const struct exercise *ex, const struct opts *op)
+{
+	const char *cs = nl_langinfo(CODESET);
+	int utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+
+	X = NULL;
+	xdigits = op->digits;
+	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
+	if (op->exact == 0)
+		return;
+	if (exact_compute(ex, &xx) != 0 && op->exact == 1) {
+		fprintf(stderr, "raycalc: --exact: %s\n", xx.why);
+		exit(2);
+	}
+	X = &xx;
+}
+
+/* The one line saying where exact arithmetic stopped, or disagrees. */
+static void
+exact_note(void)
+{
+	if (X && !X->ok)
+		out_f("note: exact values stop here: %s; the derivation goes "
+		    "on in floating point\n", X->why);
+	if (X && !X->agree)
+		out_f("note: the exact values disagree with the floating-point "
+		    "ones (%s)\n", X->disagree);
+}
+
+/* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16"; v its exact value */
+static void
+show_t(const char *label, const rc_hit *h, const struct opts *op,
+    const xs *v)
 {
 	if (*label)
 		out_f("%s = ", label);
-	out_num(h->t);
+	xn(v, h->t);
 	if (op->errors)
 		out_f(" ± %e", h->t_err);
 }
@@ -31,6 +135,7 @@ method_line(const struct opts *op)
 	if (op->method != RC_METHOD_STABLE)
 		out_f("   (method: %s)", rc_method_name(op->method));
 	out_s("\n");
+	exact_note();
 }
 
 static void
@@ -77,9 +182,10 @@ points(const rc_result *r, int step)
 	int i;
 
 	out_f("%d. point%s r(t)  ", step, r->nhits > 1 ? "s" : "");
-	for (i = 0; i < r->nhits; i++)
-		out_f("   p%s = %v", r->nhits > 1 ? sub[i] : "",
-		    r->hits[i].point);
+	for (i = 0; i < r->nhits; i++) {
+		out_f("   p%s = ", r->nhits > 1 ? sub[i] : "");
+		xvec(XH(i, p[0]), r->hits[i].point);
+	}
 	out_s("\n");
 }
 
@@ -92,8 +198,9 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	rc_hit tmp;
 	int i;
 
-	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = %g", step,
-	    q->b2, q->ac4, q->disc);
+	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = ", step, q->b2,
+	    q->ac4);
+	xn(XV(disc), q->disc);
 	if (r->flags & RC_FLAG_AMBIGUOUS) {
 		out_f(" ≈ 0 within rounding (|Δ| ≤ %e)   → tangent within "
 		    "rounding\n", q->disc_err);
@@ -115,7 +222,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 		tmp.t = roots[0];
 		tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
 		out_f("%d. t = −b / (2·a)      ", step);
-		show_t("t", &tmp, op);
+		show_t("t", &tmp, op, X && X->nroots == 1 ? &X->root[0] : NULL);
 		out_s("\n");
 	} else {
 		out_f("%d. t₁,₂ = (−b ∓ √Δ) / (2·a)     ", step);
@@ -125,7 +232,8 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 			if (i < r->nhits && r->hits[i].t == roots[i])
 				tmp.t_err = r->hits[i].t_err;
 			out_s("   ");
-			show_t(i ? "t₂" : "t₁", &tmp, op);
+			show_t(i ? "t₂" : "t₁", &tmp, op, X && X->nroots == 2 ?
+			    &X->root[i] : NULL);
 		}
 		out_s("\n");
 		if (op->method != RC_METHOD_TEXTBOOK)
@@ -146,9 +254,13 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	    prim_title(ex), ex->ray.o, ex->ray.d, ex->sphere.c, ex->sphere.r);
 	method_line(op);
 	out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = 0\n");
-	out_f("     a = d·d              = %g\n", q->a);
-	out_f("     b = 2·d·(o − c)      = %g\n", q->b);
-	out_f("     c = |o − c|² − r²    = %g\n", q->c);
+	out_s("     a = d·d              = ");
+	xn(XV(a), q->a);
+	out_s("\n     b = 2·d·(o − c)      = ");
+	xn(XV(b), q->b);
+	out_s("\n     c = |o − c|² − r²    = ");
+	xn(XV(c), q->c);
+	out_s("\n");
 	n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
 	if (!quadratic(ex, q, 2, op, n, q->t)) {
 		flags_notes(ex);
@@ -178,10 +290,17 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	method_line(op);
 	out_s("1. insert the ray into |(p − c)⊥|² = r² (⊥: the part across "
 	    "the axis ŵ):  a·t² + b·t + c = 0\n");
-	out_f("     (o − c)⊥ = %v,   d·ŵ = %g\n", q->f, s->dw);
-	out_f("     a = d⊥·d⊥              = %g\n", q->a);
-	out_f("     b = 2·d⊥·(o − c)⊥      = %g\n", q->b);
-	out_f("     c = |(o − c)⊥|² − r²   = %g\n", q->c);
+	out_s("     (o − c)⊥ = ");
+	xvec(XV(fperp[0]), q->f);
+	out_s(",   d·ŵ = ");
+	xn(XV(dw), s->dw);
+	out_s("\n     a = d⊥·d⊥              = ");
+	xn(XV(a), q->a);
+	out_s("\n     b = 2·d⊥·(o − c)⊥      = ");
+	xn(XV(b), q->b);
+	out_s("\n     c = |(o − c)⊥|² − r²   = ");
+	xn(XV(c), q->c);
+	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_f("%d. a = 0: the ray is parallel to the axis; the quadratic "
 		    "degenerates and the side is never crossed", step++);
@@ -203,10 +322,13 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		if (s->finite) {
 			out_f("%d. height along the axis  s = (r(t) − c)·ŵ, kept "
 			    "when 0 ≤ s ≤ h = %g\n", step++, s->h);
-			for (i = 0; i < n; i++)
-				out_f("     t%s = %g:  s = %g  %s\n", n > 1 ?
-				    sub[i] : "", q->t[i], s->s[i], s->side_ok[i] ?
-				    "∈ [0, h] ✓" : "∉ [0, h] ✗");
+			for (i = 0; i < n; i++) {
+				out_f("     t%s = %g:  s = ", n > 1 ? sub[i] : "",
+				    q->t[i]);
+				xn(XV(s[i]), s->s[i]);
+				out_f("  %s\n", s->side_ok[i] ? "∈ [0, h] ✓" :
+				    "∉ [0, h] ✗");
+			}
 		}
 	}
 	if (s->finite) {
@@ -217,10 +339,16 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			out_f("%d. caps: t where (r(t) − c)·ŵ = 0 and = h, kept "
 			    "when the distance² from the axis ≤ r² = %g\n", step++,
 			    ex->cyl.r * ex->cyl.r);
-			for (i = 0; i < 2; i++)
-				out_f("     cap at %s:  t = %g,  |(r(t) − c)⊥|² = "
-				    "%g  %s\n", i ? "c + h·ŵ" : "c", s->t_cap[i],
-				    s->rho2[i], s->cap_ok[i] ? "≤ r² ✓" : "> r² ✗");
+			for (i = 0; i < 2; i++) {
+				int x = X && X->caps;
+
+				out_f("     cap at %s:  t = ", i ? "c + h·ŵ" : "c");
+				xn(x ? &X->t_cap[i] : NULL, s->t_cap[i]);
+				out_s(",  |(r(t) − c)⊥|² = ");
+				xn(x ? &X->rho2[i] : NULL, s->rho2[i]);
+				out_f("  %s\n", s->cap_ok[i] ? "≤ r² ✓" :
+				    "> r² ✗");
+			}
 		}
 	}
 	if (r->nhits == 0) {
@@ -253,12 +381,16 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		out_f("D = %g", ex->plane.D);
 	method_line(op);
 	if (ex->plane.has_point)
-		out_f("1. %s p·n = D through p:  D = p·n = %g\n", what, s->D);
+		out_f("1. %s p·n = D through p:  D = p·n = ", what);
 	else
-		out_f("1. %s p·n = D,  D = %g\n", what, s->D);
-	out_s("2. insert the ray:  (o + t·d)·n = D   ⇒   t = (D − o·n) / (d·n)\n");
-	out_f("     numerator    D − o·n = %g\n", s->num);
-	out_f("     denominator  d·n     = %g\n", s->den);
+		out_f("1. %s p·n = D,  D = ", what);
+	xn(XV(D), s->D);
+	out_s("\n2. insert the ray:  (o + t·d)·n = D   ⇒   t = (D − o·n) / (d·n)\n");
+	out_s("     numerator    D − o·n = ");
+	xn(XV(num), s->num);
+	out_s("\n     denominator  d·n     = ");
+	xn(XV(den), s->den);
+	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_f("3. d·n = 0 and D − o·n ≠ 0: the ray is parallel to the "
 		    "%s   → no intersection\n", what);
@@ -280,7 +412,7 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		return;
 	}
 	out_f("3. t = %g / %p = ", s->num, s->den);
-	show_t("", &r->hits[0], op);
+	show_t("", &r->hits[0], op, XH(0, t));
 	out_s("\n");
 	points(r, 4);
 	verdict(ex, 5, what);
@@ -300,10 +432,15 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	    "B = %v,  C = %v", ex->ray.o, ex->ray.d, ex->tri.A, ex->tri.B,
 	    ex->tri.C);
 	method_line(op);
-	out_f("1. normal  N = AB × AC = %v\n", s->normal);
-	out_f("2. plane  N·p = D,  D = A·N = %g\n", s->D);
-	out_f("3. t = (D − o·N) / (d·N):   D − o·N = %g,   d·N = %g\n",
-	    s->num, s->den);
+	out_s("1. normal  N = AB × AC = ");
+	xvec(XV(N[0]), s->normal);
+	out_s("\n2. plane  N·p = D,  D = A·N = ");
+	xn(XV(D), s->D);
+	out_s("\n3. t = (D − o·N) / (d·N):   D − o·N = ");
+	xn(XV(num), s->num);
+	out_s(",   d·N = ");
+	xn(XV(den), s->den);
+	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_s("     d·N = 0: the ray is parallel to the triangle's "
 		    "plane   → no intersection\n");
@@ -319,14 +456,22 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	tmp.t = s->t;
 	tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
 	out_s("     ");
-	show_t("t", &tmp, op);
+	show_t("t", &tmp, op, XV(t));
+	out_s("\n4. point  P = r(t) = ");
+	xvec(XV(P[0]), s->p);
 	out_s("\n");
-	out_f("4. point  P = r(t) = %v\n", s->p);
 	out_s("5. inside-outside test: every (edge × (P − its start))·N ≥ 0\n");
-	for (i = 0; i < 3; i++)
-		out_f("     %s = %v   %s = %v   %s × %s = %v   ·N = %g  %s\n",
-		    en[i], s->edge[i], pn[i], s->top[i], en[i], pn[i],
-		    s->cross[i], s->dots[i], s->dots[i] >= 0 ? "≥ 0" : "< 0");
+	for (i = 0; i < 3; i++) {
+		out_f("     %s = ", en[i]);
+		xvec(XV(edge[i][0]), s->edge[i]);
+		out_f("   %s = ", pn[i]);
+		xvec(XV(top[i][0]), s->top[i]);
+		out_f("   %s × %s = ", en[i], pn[i]);
+		xvec(XV(cross[i][0]), s->cross[i]);
+		out_s("   ·N = ");
+		xn(XV(dots[i]), s->dots[i]);
+		out_f("  %s\n", s->dots[i] >= 0 ? "≥ 0" : "< 0");
+	}
 	if (r->flags & RC_FLAG_DISAGREE)
 		out_f("     note: P lies within rounding of an edge; the %s "
 		    "test decides it is %s, which the signs above do not "
@@ -339,9 +484,13 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	}
 	out_s("     all ≥ 0   → P is inside the triangle (edges and "
 	    "vertices count)\n");
-	out_f("6. barycentric  λ₁ = (BC × BP)·N / N·N = %g,  λ₂ = (CA × CP)·N "
-	    "/ N·N = %g,  λ₃ = (AB × AP)·N / N·N = %g\n", s->bary[0],
-	    s->bary[1], s->bary[2]);
+	out_s("6. barycentric  λ₁ = (BC × BP)·N / N·N = ");
+	xn(XV(bary[0]), s->bary[0]);
+	out_s(",  λ₂ = (CA × CP)·N / N·N = ");
+	xn(XV(bary[1]), s->bary[1]);
+	out_s(",  λ₃ = (AB × AP)·N / N·N = ");
+	xn(XV(bary[2]), s->bary[2]);
+	out_s("\n");
 	verdict(ex, 7, "triangle");
 }
 
@@ -371,19 +520,26 @@ show_box(const struct exercise *ex, const struct opts *op)
 			    "t_far = −∞ (empty)\n");
 			continue;
 		}
-		out_f("     %c:  t_at_min = (%g − %p)/%p = %g   t_at_max = "
-		    "(%g − %p)/%p = %g", ax, ex->box.min[i], ex->ray.o[i],
-		    ex->ray.d[i], sl->t_at_min, ex->box.max[i], ex->ray.o[i],
-		    ex->ray.d[i], sl->t_at_max);
-		out_f("   t_near = %g  t_far = %g", sl->t_near, sl->t_far);
+		out_f("     %c:  t_at_min = (%g − %p)/%p = ", ax, ex->box.min[i],
+		    ex->ray.o[i], ex->ray.d[i]);
+		xn(XV(t_at_min[i].v), sl->t_at_min);
+		out_f("   t_at_max = (%g − %p)/%p = ", ex->box.max[i],
+		    ex->ray.o[i], ex->ray.d[i]);
+		xn(XV(t_at_max[i].v), sl->t_at_max);
+		out_s("   t_near = ");
+		xn(XV(t_near[i].v), sl->t_near);
+		out_s("  t_far = ");
+		xn(XV(t_far[i].v), sl->t_far);
 		if (sl->swapped)
 			out_f("  (d_%c < 0: swapped)", ax);
 		out_s("\n");
 	}
-	out_f("2. t_min = max(t_near) = %g", s->tmin);
+	out_s("2. t_min = max(t_near) = ");
+	xn(XV(tmin.v), s->tmin);
 	if (s->tmin_axis >= 0)
 		out_f(" (%c)", "xyz"[s->tmin_axis]);
-	out_f("     t_max = min(t_far) = %g", s->tmax);
+	out_s("     t_max = min(t_far) = ");
+	xn(XV(tmax.v), s->tmax);
 	if (s->tmax_axis >= 0)
 		out_f(" (%c)", "xyz"[s->tmax_axis]);
 	out_s("\n");
@@ -412,7 +568,8 @@ show_box(const struct exercise *ex, const struct opts *op)
 	if (op->errors)
 		for (i = 0; i < r->nhits; i++) {
 			out_s("     ");
-			show_t(i ? "t_max" : "t_min", &r->hits[i], op);
+			show_t(i ? "t_max" : "t_min", &r->hits[i], op,
+			    XH(i, t));
 			out_s("\n");
 		}
 	points(r, 4);
@@ -433,25 +590,43 @@ show_bary(const struct exercise *ex)
 	out_f("barycentric   P = λ₁·A + λ₂·B + λ₃·C with λ₁ + λ₂ + λ₃ = 1,  "
 	    "A = %v,  B = %v,  C = %v,  P = %v\n", ex->tri.A, ex->tri.B,
 	    ex->tri.C, ex->p);
-	out_f("1. AB = B − A = %v,   AC = C − A = %v,   AP = P − A = %v\n",
-	    s->ab, s->ac, s->ap);
+	exact_note();
+	out_s("1. AB = B − A = ");
+	xvec(XV(ab[0]), s->ab);
+	out_s(",   AC = C − A = ");
+	xvec(XV(ac[0]), s->ac);
+	out_s(",   AP = P − A = ");
+	xvec(XV(ap[0]), s->ap);
+	out_s("\n");
 	if (ex->dim == 2) {
 		out_f("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %p = %g\n", s->num2, s->den, l[1]);
-		out_f("3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %p = %g\n", s->num3, s->den, l[2]);
-	} else {
-		out_f("   N = AB × AC = %v", s->normal);
-		if (s->dist != 0)
-			out_f(";  P is %g off the plane: the λs are those of "
-			    "its orthogonal projection", s->dist);
+		    "= %g / %p = ", s->num2, s->den);
+		xn(XV(bary[1]), l[1]);
+		out_f("\n3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= %g / %p = ", s->num3, s->den);
+		xn(XV(bary[2]), l[2]);
 		out_s("\n");
-		out_f("2. λ₂ = ((AP × AC)·N) / (N·N) = %g / %g = %g\n", s->num2,
-		    s->den, l[1]);
-		out_f("3. λ₃ = ((AB × AP)·N) / (N·N) = %g / %g = %g\n", s->num3,
-		    s->den, l[2]);
+	} else {
+		out_s("   N = AB × AC = ");
+		xvec(XV(bN[0]), s->normal);
+		if (s->dist != 0) {
+			out_s(";  P is ");
+			xn(XV(dist), s->dist);
+			out_s(" off the plane: the λs are those of its "
+			    "orthogonal projection");
+		}
+		out_s("\n");
+		out_f("2. λ₂ = ((AP × AC)·N) / (N·N) = %g / %g = ", s->num2,
+		    s->den);
+		xn(XV(bary[1]), l[1]);
+		out_f("\n3. λ₃ = ((AB × AP)·N) / (N·N) = %g / %g = ", s->num3,
+		    s->den);
+		xn(XV(bary[2]), l[2]);
+		out_s("\n");
 	}
-	out_f("4. λ₁ = 1 − λ₂ − λ₃ = %g\n", l[0]);
+	out_s("4. λ₁ = 1 − λ₂ − λ₃ = ");
+	xn(XV(bary[0]), l[0]);
+	out_s("\n");
 	if (ex->bres.inside)
 		out_f("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = "
 		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
@@ -463,6 +638,7 @@ show_bary(const struct exercise *ex)
 void
 show_text(const struct exercise *ex, const struct opts *op)
 {
+	exact_setup(ex, op);
 	switch (ex->prim) {
 	case P_SPHERE:
 		show_sphere(ex, op);
