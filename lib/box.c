@@ -26,7 +26,7 @@ slab_t(double m, double o, double d, int *sign)
 {
 	double mo[2] = { m, o };
 	int h = rc__big(mo, 2), en, ed;
-	dd diff = dd_diff(m, o, h), q;
+	dd diff = dd_diff(m, o, h);
 
 	*sign = (diff.hi > 0) - (diff.hi < 0);
 	if (d < 0)
@@ -41,8 +41,7 @@ slab_t(double m, double o, double d, int *sign)
 	ed = rc__expo(d);
 	diff.hi = ldexp(diff.hi, -en);
 	diff.lo = ldexp(diff.lo, -en);
-	q = dd_div(diff, dd_d(ldexp(d, -ed)));
-	return ldexp(dd_round(q), en - ed + h);
+	return ldexp(dd_div_d_round(diff, ldexp(d, -ed)), en - ed + h);
 }
 
 /*

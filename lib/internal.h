@@ -185,16 +185,33 @@ dd_mul(dd a, dd b)
 	return dd_fast_two_sum(p.hi, p.lo);
 }
 
-/* dd over dd (relative error <= 15u^2 for this long-division form). */
+/*
+ * dd over dd: JMP's DWDivDW2, two divisions (relative error
+ * <= 15u^2 + 56u^3).
+ */
 static inline dd
 dd_div(dd a, dd b)
 {
-	double q1 = a.hi / b.hi, q2;
-	dd r = dd_sub(a, dd_mul_d(b, q1));
+	double th = a.hi / b.hi, dh, dl;
+	dd r = dd_mul_d(b, th);
 
-	q2 = r.hi / b.hi;
-	r = dd_sub(r, dd_mul_d(b, q2));
-	return dd_add(dd_fast_two_sum(q1, q2), dd_d(r.hi / b.hi));
+	dh = a.hi - r.hi;
+	dl = a.lo - r.lo;
+	return dd_fast_two_sum(th, (dh + dl) / b.hi);
+}
+
+/*
+ * dd over a double: one more division corrects the first quotient with
+ * its exact remainder; the sum rounds to the correctly rounded quotient
+ * but in a halfway case 2^-100 close (relative error <= 2^-102).
+ */
+static inline double
+dd_div_d_round(dd a, double b)
+{
+	double q = a.hi / b;
+	dd p = dd_two_prod(q, b);
+
+	return q + (((a.hi - p.hi) - p.lo) + a.lo) / b;
 }
 
 /* Square root of a >= 0 (relative error <= 4u^2 after one Newton step). */
