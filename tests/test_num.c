@@ -713,6 +713,86 @@ test_roundtrip(void)
 	    "20000 random doubles in digits mode match %.*e", detail);
 }
 
+/*
+ * The one-pass fast path (<= 19 digits, |exp10| <= 22, integer <= 2^53)
+ * and its edges: halfway cases just past 2^53 must go to the general
+ * path and round to even; subnormal halfway cases too.  Expected values
+ * from Python's float() (correctly rounded), as hex.
+ */
+static void
+test_fast(void)
+{
+	char s[64], why[160];
+	double got, want;
+	int i, bad, nd, e, k;
+
+	parse_ok("num-10.1", "9007199254740992", 0x1p53);
+	/* 2^53 + 1: halfway between 2^53 and 2^53 + 2, to even */
+	parse_ok("num-10.2", "9007199254740993", 0x1p53);
+	/* 2^53 + 3: halfway between 2^53 + 2 and 2^53 + 4, to even */
+	parse_ok("num-10.3", "9007199254740995", 0x1.0000000000002p+53);
+	/* 2^52 + 1.5: halfway, to even 2^52 + 2 */
+	parse_ok("num-10.4", "4503599627370497.5", 0x1.0000000000002p+52);
+	parse_ok("num-10.5", "1e22", 1e22);
+	parse_ok("num-10.6", "1e-22", 0x1.e392010175ee6p-74);
+	parse_ok("num-10.7", "12345678901234567890", 0x1.56a95319d63e1p+63);
+	parse_ok("num-10.8", "1844674407370955161.5", 0x1.999999999999ap+60);
+	parse_ok("num-10.9", "2.2250738585072011e-308", 0x0.fffffffffffffp-1022);
+	parse_ok("num-10.10", "2.2250738585072012e-308", 0x1p-1022);
+	/* 1.5 * 2^-1074: halfway between the two smallest subnormals */
+	parse_ok("num-10.11", "7.4109846876186982e-324", 0x0.0000000000002p-1022);
+	parse_ok("num-10.12", "4.9406564584124654e-324", 0x0.0000000000001p-1022);
+	parse_ok("num-10.13", "1.7976931348623158e308", 0x1.fffffffffffffp+1023);
+	parse_ok("num-10.14", "-0.3", -0x1.3333333333333p-2);
+	parse_ok("num-10.15", "0.000000000000000000000000000000", 0.0);
+	parse_ok("num-10.16", "-00.00e5", -0.0);
+
+	/* Random short decimals against glibc's correctly rounded strtod. */
+	bad = 0;
+	why[0] = '\0';
+	for (i = 0; i < 200000; i++) {
+		uint64_t u = xorshift();
+		int n;
+
+		nd = 1 + (int)(u % 19);
+		e = (int)((u >> 8) % 61) - 30;
+		n = snprintf(s, sizeof s, "%s", (u >> 20) & 1 ? "-" : "");
+		for (k = 0; k < nd; k++)
+			s[n++] = (char)('0' + (xorshift() % 10));
+		if ((u >> 21) & 1 && nd > 1) {
+			/* a decimal point somewhere inside */
+			int at = 1 + (int)((u >> 24) % (uint64_t)(nd - 1));
+			memmove(s + n - nd + at + 1, s + n - nd + at,
+			    (size_t)(nd - at));
+			s[n - nd + at] = '.';
+			n++;
+		}
+		n += snprintf(s + n, sizeof s - (size_t)n, "e%d", e);
+		want = strtod(s, NULL);
+		got = 12345;
+		if (num_parse(s, (size_t)n, &got) != NUM_OK ||
+		    memcmp(&got, &want, sizeof got) != 0) {
+			if (bad++ == 0)
+				snprintf(why, sizeof why, "\"%s\": got %a want %a",
+				    s, got, want);
+		}
+	}
+	snprintf(detail, sizeof detail, "%d bad, first: %s", bad, why);
+	check_report(bad == 0, "num-10.17",
+	    "200000 random decimals of 1-19 digits match strtod", detail);
+
+	/* Subnormal and boundary printing, from Python's repr(). */
+	fmt("num-10.18", 0x0.8p-1022, 0, "1.1125369292536007e-308");
+	fmt("num-10.19", 0x1p-1060, 0, "8.095e-320");
+	fmt("num-10.20", 0x0.000000000007bp-1022, 0, "6.1e-322");
+	fmt("num-10.21", 0x0.123456789abcdp-1022, 0, "1.58227474382734e-309");
+	fmt("num-10.22", 0x0.0000000000009p-1022, 0, "4.4e-323");
+	fmt("num-10.23", 0x1.0000000000001p+0, 0, "1.0000000000000002");
+	fmt("num-10.24", 0x1.ffffffffffffep+52, 0, "9007199254740990");
+	fmt("num-10.25", 0x1.0000000000001p-1022 * 3, 0,
+	    "6.675221575521606e-308");
+}
+
 int
 main(void)
 {
@@ -726,5 +806,6 @@ main(void)
 	test_format();
 	test_digits();
 	test_roundtrip();
+	test_fast();
 	CHECK_EXIT();
 }

@@ -1,0 +1,278 @@
+# scene.t: raycalc scene FILE o=... d=... (issue 5).  Fixtures are in
+# tests/scenes/.  basic.scene, with the ray o=(0,0,-5) d=(0,0,1) down the
+# z axis (hand derivation, line numbers of the file):
+#   line 2 near:  unit sphere at 0: b=-10 c'=24 disc=4, t = 4, 6
+#   line 3 far:   sphere c=(0,0,5) r=1: f=(0,0,-10) b=-20 c'=99 disc=4,
+#                 t = 9, 11; its box z in [4,6] is entered at t = 9
+#   line 5 box2:  z slab [9,10]: t = 14, 15
+#   line 6:       triangle in z = 3 at t = 8; (0,0) has lambdas 1/4 1/4 1/2
+#                 (-l1 + l2 = 0, -l1 - l2 + l3 = 0, sum 1); its box z = 3
+#   line 7:       sphere at (10,10,10): off the ray
+#   line 8 wall:  plane z = 20: t = (20 + 5)/1 = 25
+
+# --- 1. nearest -------------------------------------------------------
+
+test scene-1.1 nearest, --brief: t x y z NAME
+$ raycalc -q scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+> 4 0 0 -1 near
+? 0
+
+# Culling: the plane is unbounded and always tested; the BVH finds "near"
+# first, then every other box is entered beyond t = 4 or missed.
+test scene-1.2 nearest, text: the derivation and why the others were culled
+$ raycalc --ascii scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+~ scene tests/scenes/basic.scene: 6 primitives (5 in a bounding volume hierarchy of 3 nodes, 1 unbounded)
+~ == line 2 (near): the nearest hit
+~ ray-sphere   r(t) = o + t*d,  o = (0, 0, -5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1
+~ hit: t = 4 at (0, 0, -1)
+~ line 3 (far): sphere: bounding box entered at t = 9 beyond the nearest hit t = 4
+~ line 5 (box2): box: bounding box entered at t = 14 beyond the nearest hit t = 4
+~ line 6: triangle: bounding box entered at t = 8 beyond the nearest hit t = 4
+~ line 7: sphere: the ray misses its bounding box
+~ line 8 (wall): plane: tested: hit at t = 25, not nearer than t = 4
+~ nearest hit: line 2 (near) sphere at t = 4, point (0, 0, -1), normal (0, 0, -1)
+~ tested 2, culled 4 of 6
+? 0
+
+test scene-1.3 nearest, --json
+$ raycalc --json scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+> {"query":"nearest","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":4,"point":[0,0,-1],"normal":[0,0,-1]},"hits":[],"tested":2,"culled":4,"skipped":[{"line":3,"reason":"beyond","entry":9},{"line":5,"reason":"beyond","entry":14},{"line":6,"reason":"beyond","entry":8},{"line":7,"reason":"missed"}]}
+? 0
+
+# From o=(0,0,2): the triangle (z = 3) at t = 1 is nearest, normal
+# AB x AC = (2,0,0) x (1,2,0) = (0,0,4) -> (0,0,1); "near" lies behind.
+test scene-1.4 a triangle is nearest: its lambdas are reported
+$ raycalc --json scene tests/scenes/basic.scene o=0,0,2 d=0,0,1
+~ "nearest":{"line":6,"name":null,"primitive":"triangle","t":1,"point":[0,0,3],"normal":[0,0,1],"barycentric":[0.25,0.25,0.5]}
+~ {"line":2,"reason":"missed"}
+~ {"line":5,"reason":"beyond","entry":7}
+? 0
+
+test scene-1.5 an unnamed primitive is named by its line in --brief
+$ raycalc -q scene tests/scenes/basic.scene o=0,0,2 d=0,0,1
+> 1 0 0 3 6
+? 0
+
+test scene-1.6 text of a triangle answer
+$ raycalc --ascii scene tests/scenes/basic.scene o=0,0,2 d=0,0,1
+~ nearest hit: line 6 triangle at t = 1, point (0, 0, 3), normal (0, 0, 1), l = (0.25, 0.25, 0.5)
+~ line 5 (box2): box: bounding box entered at t = 7 beyond the nearest hit t = 1
+? 0
+
+# Pointing away from everything (-z from (5,5,-5)): the plane is behind.
+test scene-1.7 nothing hit: status 1, nothing in --brief
+$ raycalc -q scene tests/scenes/basic.scene o=5,5,-5 d=0,0,-1
+? 1
+
+test scene-1.8 nothing hit, --json
+$ raycalc --json scene tests/scenes/basic.scene o=5,5,-5 d=0,0,-1
+~ {"query":"nearest","hit":false,"nearest":null,"hits":[],"tested":1,"culled":5,
+? 1
+
+# Two equal spheres: the same t = 4; the earlier line wins.
+test scene-1.9 ties go to the earlier line
+$ printf 'sphere name=first\nsphere name=second\n' | raycalc -q scene - o=0,0,-5 d=0,0,1
+> 4 0 0 -1 first
+? 0
+
+# --- 2. --any -----------------------------------------------------------
+
+test scene-2.1 --any: status only
+$ raycalc -q --any scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+? 0
+
+test scene-2.2 --any, nothing hit
+$ raycalc -q --any scene tests/scenes/basic.scene o=5,5,-5 d=0,0,-1
+? 1
+
+# The unbounded plane is tested first; it is hit, so the search stops.
+test scene-2.3 --any --json: the first hit found, the rest not needed
+$ raycalc --any --json scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+> {"query":"any","hit":true,"nearest":null,"first":{"line":8,"name":"wall","primitive":"plane"},"hits":[],"tested":1,"culled":5,"skipped":[{"line":2,"reason":"any"},{"line":3,"reason":"any"},{"line":5,"reason":"any"},{"line":6,"reason":"any"},{"line":7,"reason":"missed"}]}
+? 0
+
+test scene-2.4 --any, text
+$ raycalc --ascii --any scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+~ == line 8 (wall): the first hit found
+~ line 2 (near): sphere: not needed for --any
+~ line 7: sphere: the ray misses its bounding box
+~ hit: line 8 (wall) is hit in front of the origin
+~ tested 1, culled 5 of 6
+? 0
+
+# --- 3. --all -------------------------------------------------------------
+
+test scene-3.1 --all: every intersection, sorted by t
+$ raycalc -q --all scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+> 4 0 0 -1 near
+> 6 0 0 1 near
+> 8 0 0 3 6
+> 9 0 0 4 far
+> 11 0 0 6 far
+> 14 0 0 9 box2
+> 15 0 0 10 box2
+> 25 0 0 20 wall
+? 0
+
+# From the centre of "near": its hits are t = -1 (behind) and 1; every
+# other t is 5 less than in 3.1.
+test scene-3.2 --all lists the whole line, behind the origin too
+$ raycalc -q --all scene tests/scenes/basic.scene o=0,0,0 d=0,0,1
+> -1 0 0 -1 near
+> 1 0 0 1 near
+> 3 0 0 3 6
+> 4 0 0 4 far
+> 6 0 0 6 far
+> 9 0 0 9 box2
+> 10 0 0 10 box2
+> 20 0 0 20 wall
+? 0
+
+test scene-3.3 --all --json
+$ raycalc --all --json scene tests/scenes/basic.scene o=0,0,0 d=0,0,1
+~ {"query":"all","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":1,"point":[0,0,1],"normal":[0,0,1]},"hits":[{"line":2,"name":"near","primitive":"sphere","t":-1,"point":[0,0,-1],"front":false},{"line":2,"name":"near","primitive":"sphere","t":1,"point":[0,0,1],"front":true},{"line":6,"name":null,"primitive":"triangle","t":3,"point":[0,0,3],"front":true},
+~ {"line":8,"name":"wall","primitive":"plane","t":20,"point":[0,0,20],"front":true}],"tested":5,"culled":1,"skipped":[{"line":7,"reason":"missed"}]}
+? 0
+
+test scene-3.4 --all, text
+$ raycalc --ascii --all scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+~ 8 intersections, by t:
+~   t = 4  at (0, 0, -1)  line 2 (near) sphere
+~   t = 25  at (0, 0, 20)  line 8 (wall) plane
+~ line 7: sphere: the line misses its bounding box
+? 0
+
+# 2D: circle t = 4, 6 at x = -1, 1; rectangle x in [2,3]: t = 7, 8.
+test scene-3.5 a 2D scene
+$ raycalc -q --all scene tests/scenes/flat.scene o=-5,0 d=1,0
+> 4 -1 0 2
+> 6 1 0 2
+> 7 2 0 rect
+> 8 3 0 rect
+? 0
+
+# Capped cylinder r=1 around z from 0 to 2 (in the BVH): the side at
+# x = -1, 1 (t = 4, 6) at height 1; the infinite one around x = 10 with
+# r = 2 (unbounded): x = 8, 12 -> t = 13, 17.
+test scene-3.6 cylinders, capped and infinite
+$ raycalc -q --all scene tests/scenes/cyl.scene o=-5,0,1 d=1,0,0
+> 4 -1 0 1 can
+> 6 1 0 1 can
+> 13 8 0 1 pole
+> 17 12 0 1 pole
+? 0
+
+# --- 4. standard input ------------------------------------------------------
+
+# r=2: b=-10 c'=25-4=21 disc=16, t=(10-4)/2=3, p=(0,0,-2).
+test scene-4.1 FILE - reads standard input
+$ printf '# from stdin\nsphere r=2 name=a\n' | raycalc -q scene - o=0,0,-5 d=0,0,1
+> 3 0 0 -2 a
+? 0
+
+test scene-4.2 an empty scene hits nothing
+$ printf '# nothing\n\n' | raycalc --json scene - o=0,0,-5 d=0,0,1
+> {"query":"nearest","hit":false,"nearest":null,"hits":[],"tested":0,"culled":0,"skipped":[]}
+? 1
+
+test scene-4.3 options after the ray
+$ printf 'sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1 --brief
+> 4 0 0 -1 1
+? 0
+
+# --- 5. bad scenes: FILE:LINE, status 2, nothing on stdout -----------------
+
+test scene-5.1 a bad line in a file
+$ raycalc scene tests/scenes/bad.scene o=0,0,-5 d=0,0,1
+! raycalc: tests/scenes/bad.scene:4: r=-1: radius must be positive
+? 2
+
+test scene-5.2 a bad line on standard input
+$ printf 'sphere\nsphere r=1 r=2\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):2: r=2: r given twice (also as r=1)
+? 2
+
+test scene-5.3 unknown and non-ray primitives
+$ printf '\ncone r=1\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):2: cone: unknown primitive (sphere, plane, triangle, box, cylinder)
+? 2
+
+test scene-5.4 barycentric is not a scene primitive
+$ printf 'barycentric A=0,0 B=1,0 C=0,1 p=0,0\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: barycentric: unknown primitive (sphere, plane, triangle, box, cylinder)
+? 2
+
+test scene-5.5 the ray belongs on the command line
+$ printf 'sphere o=0,0,0\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: o=0,0,0: the ray is given on the command line, not in the scene
+? 2
+
+test scene-5.6 a degenerate triangle
+$ printf 'triangle A=0,0,0 B=1,1,1 C=2,2,2\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: C=2,2,2: triangle is degenerate (A, B and C are collinear or coincide)
+? 2
+
+test scene-5.7 names: once, and a plain word
+$ printf 'sphere name=a name=b\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: name=b: name given twice
+? 2
+
+test scene-5.8 a name with a quote is refused
+$ printf 'sphere name=a"b\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: name=a"b: a name is letters, digits, '_', '-' and '.'
+? 2
+
+test scene-5.9 a 3D primitive under a 2D ray
+$ printf 'sphere c=0,0,0\n' | raycalc scene - o=0,-5 d=0,1
+! raycalc: (standard input):1: c=0,0,0: 3 components, but o=0,-5 has 2
+? 2
+
+test scene-5.10 a method a primitive does not have
+$ printf 'sphere\n' | raycalc --method=mt scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: --method=mt: unknown method for sphere (stable, textbook, qroots, haines)
+? 2
+
+test scene-5.11 a missing file
+$ raycalc scene tests/scenes/no-such.scene o=0,0,-5 d=0,0,1
+! raycalc: tests/scenes/no-such.scene: No such file or directory
+? 2
+
+test scene-5.12 the ray is required
+$ printf 'sphere\n' | raycalc scene - d=0,0,1
+! raycalc: scene: missing parameter o (origin)
+? 2
+
+test scene-5.13 only o and d on the command line
+$ printf 'sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1 r=2
+! raycalc: r=2: unknown parameter for scene (o, d: the primitives are in the file)
+? 2
+
+test scene-5.14 --any and --all exclude each other
+$ printf 'sphere\n' | raycalc --any --all scene - o=0,0,-5 d=0,0,1
+! raycalc: --any and --all: choose one query
+? 2
+
+test scene-5.15 a zero direction
+$ printf 'sphere\n' | raycalc scene - o=0,0,-5 d=0,0,0
+! raycalc: d=0,0,0: direction must not be the zero vector
+? 2
+
+test scene-5.16 missing FILE
+$ raycalc scene
+! raycalc: scene: missing FILE (usage: raycalc [OPTION]... scene FILE o=... d=...)
+? 2
+
+# --- 6. culling at scale ---------------------------------------------------
+
+# 1000 unit spheres at x = 0, 3, 6, ...; the ray from x = -5 along +x
+# meets the first at t = 4 and the last (x = 2997) leaves at x = 2998,
+# t = 3003.  The BVH tests only a few of them for the nearest.
+test scene-6.1 a long row of spheres: nearest found, almost all culled
+$ awk 'BEGIN { for (i = 0; i < 1000; i++) print "sphere c=" 3 * i ",0,0 r=1" }' | raycalc --json scene - o=-5,0,0 d=1,0,0 | awk '{ i = index($0, "\"tested\":"); n = substr($0, i + 9) + 0; print (index($0, "\"t\":4,\"point\":[-1,0,0]") ? "t=4" : "wrong"), (n >= 1 && n <= 20 ? "few tested" : "tested " n) }'
+> t=4 few tested
+? 0
+
+test scene-6.2 --all on the row: 2000 intersections
+$ awk 'BEGIN { for (i = 0; i < 1000; i++) print "sphere c=" 3 * i ",0,0 r=1" }' | raycalc -q --all scene - o=-5,0,0 d=1,0,0 | awk 'END { print NR, $1 }'
+> 2000 3003
+? 0
