@@ -1,4 +1,5 @@
 # raycalc: see README.md.  make; make demo; make test; make install.
+# Also: make check (sanitizers), make valgrind, make fuzz (clang).
 .POSIX:
 .SUFFIXES:
 
@@ -8,6 +9,8 @@ BINDIR = $(PREFIX)/bin
 LIBDIR = $(PREFIX)/lib
 INCLUDEDIR = $(PREFIX)/include
 MANDIR = $(PREFIX)/share/man
+PKGCONFIGDIR = $(LIBDIR)/pkgconfig
+BASHCOMPDIR = $(PREFIX)/share/bash-completion/completions
 
 CC = cc
 CFLAGS = -O2 -g
@@ -31,7 +34,7 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o
 TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/test_need \
-	$(B)/tgolden $(B)/example_sphere
+	$(B)/test_api $(B)/tgolden $(B)/example_sphere
 
 all: $(B)/raycalc $(B)/libraycalc.a
 
@@ -113,6 +116,8 @@ $(B)/test_stiff: tests/test_stiff.c cli/ref.c cli/ref.h tests/check.h $(B)/libra
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_stiff.c cli/ref.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_need: tests/test_need.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -o $@ tests/test_need.c $(B)/libraycalc.a $(LDLIBS)
+$(B)/test_api: tests/test_api.c tests/check.h $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -o $@ tests/test_api.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/tgolden: tests/tgolden.c
 	$(CC) $(ALL_CFLAGS) -o $@ tests/tgolden.c
 $(B)/example_sphere: examples/sphere_only.c $(B)/libraycalc.a
@@ -124,19 +129,166 @@ test: all $(TESTS)
 demo: $(B)/raycalc
 	@sh examples/demo.sh $(B)
 
+# make check: the whole suite again, built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (and LeakSanitizer, part of ASan on Linux)
+# in $(CHECK_B), so that build/ is left alone.  The user's CFLAGS are
+# kept and the sanitizer flags added; a compiler without the sanitizer
+# runtimes (libasan, libubsan) gives a skip line, not a failure.
+CHECK_B = build-check
+SAN_CFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined \
+	-fno-omit-frame-pointer -g
+SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=99 \
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
+
+check:
+	@mkdir -p $(CHECK_B)
+	@printf 'int main(void) { return 0; }\n' >$(CHECK_B)/probe.c
+	@if $(CC) $(SAN_CFLAGS) -o $(CHECK_B)/probe $(CHECK_B)/probe.c \
+	    >/dev/null 2>&1 && $(CHECK_B)/probe; then \
+		$(SAN_ENV) RC_CHECK_CFLAGS="$(SAN_CFLAGS)" $(MAKE) B=$(CHECK_B) \
+		    CFLAGS="$(CFLAGS) $(SAN_CFLAGS)" test; \
+	else \
+		echo "# skip: make check: $(CC) cannot build and run a" \
+		    "-fsanitize=address,undefined program (libasan/libubsan missing?)"; \
+	fi
+
+# make valgrind: the unit tests and some CLI runs of build/ under
+# valgrind's memcheck; any error or leak fails.  A skip if no valgrind.
+VALGRIND = valgrind --quiet --error-exitcode=99 --leak-check=full \
+	--errors-for-leak-kinds=definite,indirect
+VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,5" \
+	"--brief triangle o=1,1,2 d=1,1,-2 A=0,0,0 B=4,0,0 C=0,4,0" \
+	"--ascii box o=6,1,2 d=-2,1,1/2 min=0,0,0 max=4,4,4" \
+	"--json cylinder o=0,0,5 d=1/4,0,-1 h=2" \
+	"barycentric A=1,1 B=5,2 C=2,5 p=3,27/8" "sphere r=-1 o=0,0,0 d=1,0,0" \
+	"--help" "--version"
+
+valgrind: all $(TESTS)
+	@if ! command -v valgrind >/dev/null 2>&1; then \
+		echo "# skip: make valgrind: valgrind not installed"; exit 0; \
+	fi; \
+	fail=0; \
+	for t in test_num test_lib test_need test_api; do \
+		if $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/$$t >/dev/null \
+		    </dev/null && [ ! -s $(B)/valgrind.log ]; then \
+			echo "ok valgrind $$t"; \
+		else \
+			echo "FAIL valgrind $$t"; sed 's/^/#  /' $(B)/valgrind.log; \
+			fail=1; \
+		fi; \
+	done; \
+	for a in $(VG_RUNS); do \
+		$(VALGRIND) --log-file=$(B)/valgrind.log $(B)/raycalc $$a \
+		    >/dev/null 2>&1 </dev/null; st=$$?; \
+		if [ $$st -ne 99 ] && [ ! -s $(B)/valgrind.log ]; then \
+			echo "ok valgrind raycalc $$a"; \
+		else \
+			echo "FAIL valgrind raycalc $$a"; \
+			sed 's/^/#  /' $(B)/valgrind.log; fail=1; \
+		fi; \
+	done; \
+	rm -f $(B)/valgrind.log; exit $$fail
+
+# make fuzz: libFuzzer targets (tests/fuzz/fuzz_*.c), each run for
+# FUZZ_SECONDS from its seed corpus (tests/fuzz/corpus/TARGET; what the
+# fuzzer adds goes to $(FB)/corpus-TARGET), after replaying the saved
+# crashes of tests/fuzz/regress/TARGET.  Needs clang; crashes are written
+# to $(FB)/crash-*.  Exit status 1 if any target failed, 2 without clang.
+FUZZCC = clang
+FUZZ_SECONDS = 60
+FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
+	-fno-sanitize-recover=undefined
+FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
+	-print_final_stats=1
+FB = build-fuzz
+FUZZ_TARGETS = num args line
+LIBSRC = lib/status.c lib/numeric.c lib/sphere.c lib/cylinder.c \
+	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
+FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c
+FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
+
+$(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/num.h
+	@mkdir -p $(FB)
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_num.c cli/num.c $(LDLIBS)
+$(FB)/fuzz_args: tests/fuzz/fuzz_args.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH)
+	@mkdir -p $(FB)
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_args.c \
+		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
+$(FB)/fuzz_line: tests/fuzz/fuzz_line.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH)
+	@mkdir -p $(FB)
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_line.c \
+		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
+
+fuzz:
+	@if ! command -v $(FUZZCC) >/dev/null 2>&1; then \
+		echo "make fuzz: $(FUZZCC) not found: the libFuzzer targets" \
+		    "need clang with -fsanitize=fuzzer (or set FUZZCC)" >&2; \
+		exit 2; \
+	fi
+	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line
+	@fail=0; \
+	for t in $(FUZZ_TARGETS); do \
+		set -- tests/fuzz/regress/$$t/*; \
+		if [ -f "$$1" ]; then \
+			if $(FB)/fuzz_$$t "$$@" >$(FB)/regress-$$t.log 2>&1; then \
+				echo "ok fuzz-regress-$$t $$# saved inputs"; \
+			else \
+				echo "FAIL fuzz-regress-$$t: see $(FB)/regress-$$t.log"; \
+				grep -e '^==.*ERROR' -e 'runtime error' -e '^Running:' \
+				    $(FB)/regress-$$t.log | tail -n 4 | sed 's/^/#  /'; \
+				fail=1; \
+			fi; \
+		fi; \
+		mkdir -p $(FB)/corpus-$$t; \
+		echo "# fuzz_$$t: $(FUZZ_SECONDS) s"; \
+		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
+		    -artifact_prefix=$(FB)/ $(FB)/corpus-$$t tests/fuzz/corpus/$$t \
+		    >$(FB)/fuzz-$$t.log 2>&1; then \
+			echo "ok fuzz-$$t $$(grep -h '^stat::number_of_executed_units' \
+			    $(FB)/fuzz-$$t.log | sed 's/.*: *//') executions"; \
+		else \
+			echo "FAIL fuzz-$$t: see $(FB)/fuzz-$$t.log"; \
+			grep -e '^==.*ERROR' -e 'runtime error' -e 'Test unit written' \
+			    $(FB)/fuzz-$$t.log | sed 's/^/#  /'; \
+			fail=1; \
+		fi; \
+	done; \
+	exit $$fail
+
+# pkg-config file, generated with the install paths and the version.
+PC_SED = -e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' \
+	-e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' -e 's|@VERSION@|$(VERSION)|g'
+
+$(B)/raycalc.pc: raycalc.pc.in Makefile
+	@mkdir -p $(B)
+	sed $(PC_SED) raycalc.pc.in >$@
+
+# The .pc is made again at install time: PREFIX may differ from the build.
 install: all
 	mkdir -p $(DESTDIR)$(BINDIR) $(DESTDIR)$(LIBDIR) $(DESTDIR)$(INCLUDEDIR) \
-		$(DESTDIR)$(MANDIR)/man1
+		$(DESTDIR)$(MANDIR)/man1 $(DESTDIR)$(MANDIR)/man3 \
+		$(DESTDIR)$(PKGCONFIGDIR) $(DESTDIR)$(BASHCOMPDIR)
 	cp -f $(B)/raycalc $(DESTDIR)$(BINDIR)/raycalc
+	chmod 755 $(DESTDIR)$(BINDIR)/raycalc
 	cp -f $(B)/libraycalc.a $(DESTDIR)$(LIBDIR)/libraycalc.a
 	cp -f lib/raycalc.h $(DESTDIR)$(INCLUDEDIR)/raycalc.h
 	cp -f man/raycalc.1 $(DESTDIR)$(MANDIR)/man1/raycalc.1
+	cp -f man/raycalc.3 $(DESTDIR)$(MANDIR)/man3/raycalc.3
+	sed $(PC_SED) raycalc.pc.in >$(DESTDIR)$(PKGCONFIGDIR)/raycalc.pc
+	cp -f cli/raycalc.bash $(DESTDIR)$(BASHCOMPDIR)/raycalc
+	cd $(DESTDIR)$(LIBDIR) && chmod 644 libraycalc.a
+	cd $(DESTDIR)$(INCLUDEDIR) && chmod 644 raycalc.h
+	chmod 644 $(DESTDIR)$(MANDIR)/man1/raycalc.1 \
+		$(DESTDIR)$(MANDIR)/man3/raycalc.3 \
+		$(DESTDIR)$(PKGCONFIGDIR)/raycalc.pc $(DESTDIR)$(BASHCOMPDIR)/raycalc
 
 uninstall:
 	rm -f $(DESTDIR)$(BINDIR)/raycalc $(DESTDIR)$(LIBDIR)/libraycalc.a \
-		$(DESTDIR)$(INCLUDEDIR)/raycalc.h $(DESTDIR)$(MANDIR)/man1/raycalc.1
+		$(DESTDIR)$(INCLUDEDIR)/raycalc.h $(DESTDIR)$(MANDIR)/man1/raycalc.1 \
+		$(DESTDIR)$(MANDIR)/man3/raycalc.3 \
+		$(DESTDIR)$(PKGCONFIGDIR)/raycalc.pc $(DESTDIR)$(BASHCOMPDIR)/raycalc
 
 clean:
-	rm -rf $(B)
+	rm -rf $(B) $(CHECK_B) $(FB)
 
-.PHONY: all test demo install uninstall clean
+.PHONY: all test demo check valgrind fuzz install uninstall clean

@@ -66,7 +66,7 @@ indent() {
 
 # 1. Unit tests.  Each program prints ok/FAIL lines; a crash or a failing
 # exit status without a FAIL line is reported too.
-for t in test_num test_lib test_stiff test_need; do
+for t in test_num test_lib test_stiff test_need test_api; do
 	out=$TMP/$t.out
 	if [ ! -x "$B/$t" ]; then
 		echo "FAIL $t: $B/$t was not built" >"$out"
@@ -212,6 +212,15 @@ if command -v groff >/dev/null 2>&1; then
 		echo "FAIL man-lint groff -ww -z -mdoc $MAN: status $st, $(sed -n 1p "$TMP/lint.got")" >"$out"
 		indent "$TMP/lint.got" >>"$out"
 	fi
+	# The library's page (issue 7): with -mandoc, as a user's man(1) would.
+	groff -ww -z -mandoc man/raycalc.3 >"$TMP/lint3.got" 2>&1
+	st=$?
+	if [ "$st" -eq 0 ] && [ ! -s "$TMP/lint3.got" ]; then
+		echo "ok man-lint-3 groff -ww -z -mandoc man/raycalc.3" >>"$out"
+	else
+		echo "FAIL man-lint-3 groff -ww -z -mandoc man/raycalc.3: status $st, $(sed -n 1p "$TMP/lint3.got")" >>"$out"
+		indent "$TMP/lint3.got" >>"$out"
+	fi
 else
 	echo "# skip: groff not installed" >"$out"
 fi
@@ -251,6 +260,287 @@ if [ ! -f tests/bench_check.sh ]; then
 	echo "FAIL bench: tests/bench_check.sh does not exist" >"$out"
 else
 	sh tests/bench_check.sh "$B" >"$out" 2>&1 </dev/null
+fi
+section "$out"
+
+# 7. The EXAMPLES program of raycalc.3: its first literal block is a
+# complete program, compiled against $B/libraycalc.a (with the sanitizer
+# flags of "make check" when it runs us: RC_CHECK_CFLAGS), run, and its
+# stdout compared with the second block.
+out=$TMP/man3.out
+CC=${CC:-cc}
+MAN3=man/raycalc.3
+if [ ! -f "$MAN3" ]; then
+	echo "FAIL man3-example: $MAN3 does not exist" >"$out"
+else
+	awk -v dir="$TMP" '
+	function unesc(s,    r, c, i) {
+		r = ""
+		for (i = 1; i <= length(s); i++) {
+			c = substr(s, i, 1)
+			if (c == "\\" && i < length(s)) {
+				c = substr(s, i + 1, 1)
+				if (c == "e") { r = r "\\"; i++; continue }
+				if (c == "-") { r = r "-"; i++; continue }
+				if (c == "&") { i++; continue }
+				c = "\\"
+			}
+			r = r c
+		}
+		return r
+	}
+	/^\.Sh / { ex = ($0 ~ /^\.Sh EXAMPLES/) }
+	ex && /^\.Bd[ \t]+-literal/ { n++; inbd = 1; next }
+	inbd && /^\.Ed/ { inbd = 0; next }
+	inbd && n == 1 { print unesc($0) > (dir "/man3.c") }
+	inbd && n == 2 { print unesc($0) > (dir "/man3.exp") }
+	' "$MAN3"
+	if [ ! -s "$TMP/man3.c" ] || [ ! -f "$TMP/man3.exp" ]; then
+		echo "FAIL man3-example: no program and output blocks in EXAMPLES of $MAN3" >"$out"
+	elif ! $CC -std=c11 -Ilib $RC_CHECK_CFLAGS -o "$TMP/man3" "$TMP/man3.c" \
+	    "$B/libraycalc.a" -lm >"$TMP/man3.err" 2>&1; then
+		echo "FAIL man3-example: $CC cannot build the EXAMPLES program of $MAN3" >"$out"
+		indent "$TMP/man3.err" >>"$out"
+	else
+		"$TMP/man3" >"$TMP/man3.got" 2>"$TMP/man3.err" </dev/null
+		st=$?
+		if [ "$st" -eq 0 ] && same "$TMP/man3.exp" "$TMP/man3.got"; then
+			echo "ok man3-example the EXAMPLES program of $MAN3 prints its output block" >"$out"
+		else
+			echo "FAIL man3-example the EXAMPLES program of $MAN3: exit status $st, stdout $(firstdiff "$TMP/man3.exp" "$TMP/man3.got")" >"$out"
+			indent "$TMP/man3.got" >>"$out"
+			indent "$TMP/man3.err" >>"$out"
+		fi
+	fi
+fi
+section "$out"
+
+# 8. --help and --version against the manual: the usage lines of --help
+# are the SYNOPSIS of raycalc.1 (as groff renders it), every option of
+# the help is an option of the man page's OPTIONS and back, and
+# --version prints "raycalc VERSION" with the Makefile's VERSION.
+out=$TMP/usage.out
+: >"$out"
+"$B/raycalc" --help >"$TMP/help.got" 2>&1 </dev/null
+vers=$(sed -n 's/^VERSION *= *//p' Makefile)
+"$B/raycalc" --version >"$TMP/version.got" 2>&1 </dev/null
+if [ "$(cat "$TMP/version.got")" = "raycalc $vers" ]; then
+	echo "ok usage-1 --version prints raycalc $vers" >>"$out"
+else
+	echo "FAIL usage-1 --version prints raycalc $vers: got \"$(sed -n 1p "$TMP/version.got")\"" >>"$out"
+fi
+if command -v groff >/dev/null 2>&1; then
+	groff -mandoc -Tascii -P-c -P-b -P-u man/raycalc.1 2>/dev/null |
+	    awk '/^SYNOPSIS/ { s = 1; next } /^[A-Z]/ { s = 0 } s && NF' |
+	    sed 's/^ *//; s/ *$//' >"$TMP/synopsis"
+	sed -n '1,/^$/p' "$TMP/help.got" | sed 's/^usage: *//; s/^ *//; s/ *$//' |
+	    awk 'NF' >"$TMP/usage"
+	if [ -s "$TMP/usage" ] && same "$TMP/synopsis" "$TMP/usage"; then
+		echo "ok usage-2 the usage lines of --help are the SYNOPSIS of raycalc.1" >>"$out"
+	else
+		echo "FAIL usage-2 the usage lines of --help are the SYNOPSIS of raycalc.1: $(firstdiff "$TMP/synopsis" "$TMP/usage")" >>"$out"
+		indent "$TMP/usage" >>"$out"
+	fi
+else
+	echo "# skip: usage-2: groff not installed" >>"$out"
+fi
+# Options: "-x" and "--word" at the start of a help line (after spaces,
+# or after "-x, "); in the man page, ".It Fl" items of OPTIONS.
+sed -n 's/^  *\(-[a-zA-Z], \)\{0,1\}\(--*[a-z][a-z-]*\).*/\1\2/p' "$TMP/help.got" |
+    tr ',' '\n' | sed 's/^ *//' | awk 'NF' | sort -u >"$TMP/help.opts"
+sed -n '/^\.Sh OPTIONS/,/^\.Sh /p' man/raycalc.1 | sed -n 's/^\.It Fl //p' |
+    sed 's/ Ns .*//; s/ , Fl /\n/g' | tr -s ' \n' '\n' | sed 's/^/-/; s/,$//' |
+    awk 'NF' | sort -u >"$TMP/man.opts"
+if [ -s "$TMP/help.opts" ] && same "$TMP/help.opts" "$TMP/man.opts"; then
+	echo "ok usage-3 the options of --help are those of OPTIONS in raycalc.1" >>"$out"
+else
+	echo "FAIL usage-3 the options of --help are those of OPTIONS in raycalc.1: only in --help: $(comm -23 "$TMP/help.opts" "$TMP/man.opts" | tr '\n' ' ')only in raycalc.1: $(comm -13 "$TMP/help.opts" "$TMP/man.opts" | tr '\n' ' ')" >>"$out"
+fi
+section "$out"
+
+# 9. Fuzzer findings, replayed through the CLI: each
+# tests/fuzz/regress/cli/NAME.args holds one line of raycalc arguments
+# (plain words, no quoting; '#' lines are comments), run in the default,
+# --json and --brief modes.  Whatever the answer, raycalc must exit 0, 1
+# or 2, print no sanitizer report, and print no NaN ("nan" in text,
+# "null" in JSON).
+out=$TMP/regress.out
+: >"$out"
+n=0
+for f in tests/fuzz/regress/cli/*.args; do
+	[ -f "$f" ] || continue
+	name=${f##*/}
+	name=${name%.args}
+	args=$(grep -v '^#' "$f" | awk 'NF' | sed -n 1p)
+	for mode in text json brief; do
+		case $mode in
+		text) opt= ;;
+		json) opt=--json ;;
+		brief) opt=--brief ;;
+		esac
+		n=$((n + 1))
+		# shellcheck disable=SC2086
+		"$B/raycalc" $opt $args >"$TMP/rg.out" 2>"$TMP/rg.err" </dev/null
+		st=$?
+		why=
+		[ "$st" -le 2 ] || why="exit status $st"
+		if grep -q -e 'Sanitizer' -e 'runtime error' "$TMP/rg.err"; then
+			why="${why:+$why; }sanitizer: $(grep -m1 -e 'ERROR' -e 'runtime error' "$TMP/rg.err")"
+		fi
+		if [ "$mode" = json ] && grep -q 'null' "$TMP/rg.out"; then
+			why="${why:+$why; }null in the JSON"
+		elif [ "$mode" != json ] && grep -q -w -i 'nan' "$TMP/rg.out"; then
+			why="${why:+$why; }nan in the output"
+		fi
+		if [ -z "$why" ]; then
+			echo "ok fuzz-regress-$name-$mode raycalc $opt $(printf '%.60s' "$args")" >>"$out"
+		else
+			echo "FAIL fuzz-regress-$name-$mode raycalc $opt $(printf '%.60s' "$args"): $why" >>"$out"
+			sed -n 1,6p "$TMP/rg.out" | indent /dev/stdin >>"$out"
+			sed -n 1,6p "$TMP/rg.err" | indent /dev/stdin >>"$out"
+		fi
+	done
+done
+[ "$n" -gt 0 ] || echo "# note: no tests/fuzz/regress/cli/*.args" >>"$out"
+section "$out"
+
+# 10. The bash completion: it parses, and its tables are raycalc's own:
+# per primitive, the parameter names (raycalc lists them when a name is
+# unknown) and the methods (listed when a method is unknown).
+out=$TMP/completion.out
+: >"$out"
+COMP=cli/raycalc.bash
+if ! command -v bash >/dev/null 2>&1; then
+	echo "# skip: bash not installed" >"$out"
+elif ! bash -n "$COMP" >"$TMP/comp.err" 2>&1; then
+	echo "FAIL completion-1 bash -n $COMP" >"$out"
+	indent "$TMP/comp.err" >>"$out"
+else
+	echo "ok completion-1 bash -n $COMP" >"$out"
+	i=1
+	for prim in sphere plane triangle box cylinder barycentric; do
+		i=$((i + 1))
+		# The names, without aliases, as raycalc lists them.
+		want=$("$B/raycalc" "$prim" zzz=1 2>&1 >/dev/null </dev/null |
+		    sed -n 's/.*unknown parameter for [a-z]* (\(.*\))$/\1/p' | tr -d ',')
+		got=$(bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
+		    sed 's/|[a-zA-Z]*//g')
+		if [ -n "$want" ] && [ "$want" = "$got" ]; then
+			echo "ok completion-$i $prim parameters: $got" >>"$out"
+		else
+			echo "FAIL completion-$i $prim parameters: raycalc says \"$want\", the completion \"$got\"" >>"$out"
+		fi
+		i=$((i + 1))
+		want=$("$B/raycalc" --method=zzz "$prim" 2>&1 >/dev/null </dev/null |
+		    sed -n 's/.*unknown method for [a-z]* (\(.*\))$/\1/p' | tr -d ',')
+		got=$(bash -c '. "$1"; _raycalc_methods "$2"' sh "$COMP" "$prim")
+		if [ -n "$want" ] && [ "$want" = "$got" ]; then
+			echo "ok completion-$i $prim methods: $got" >>"$out"
+		else
+			echo "FAIL completion-$i $prim methods: raycalc says \"$want\", the completion \"$got\"" >>"$out"
+		fi
+	done
+	# Every alias the completion offers is one raycalc knows.
+	i=$((i + 1))
+	bad=
+	for prim in sphere plane triangle box cylinder barycentric; do
+		for a in $(bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
+		    tr ' ' '\n' | sed -n 's/.*|//p'); do
+			"$B/raycalc" "$prim" "$a=1" 2>&1 >/dev/null </dev/null |
+			    grep -q 'unknown parameter' && bad="$bad $prim:$a"
+		done
+	done
+	if [ -z "$bad" ]; then
+		echo "ok completion-$i every alias in the completion is a raycalc parameter" >>"$out"
+	else
+		echo "FAIL completion-$i every alias in the completion is a raycalc parameter:$bad" >>"$out"
+	fi
+fi
+section "$out"
+
+# 11. make install into a temporary DESTDIR with a temporary PREFIX: the
+# files are there, the installed raycalc runs, examples/sphere_only.c
+# builds against the installed copy with pkg-config (PKG_CONFIG_PATH and
+# PKG_CONFIG_SYSROOT_DIR, the usual way into a DESTDIR) and runs, and
+# make uninstall leaves no file behind.
+out=$TMP/install.out
+: >"$out"
+if ! command -v make >/dev/null 2>&1; then
+	echo "# skip: make not installed" >"$out"
+else
+	D=$TMP/destdir
+	P=/opt/raycalc-test
+	mkdir "$D"
+	if ! make install B="$B" DESTDIR="$D" PREFIX="$P" >"$TMP/inst.log" 2>&1 </dev/null; then
+		echo "FAIL install-1 make install DESTDIR=... PREFIX=$P" >>"$out"
+		indent "$TMP/inst.log" >>"$out"
+	else
+		echo "ok install-1 make install DESTDIR=... PREFIX=$P" >>"$out"
+		i=1
+		for f in bin/raycalc lib/libraycalc.a include/raycalc.h \
+		    share/man/man1/raycalc.1 share/man/man3/raycalc.3 \
+		    lib/pkgconfig/raycalc.pc share/bash-completion/completions/raycalc; do
+			i=$((i + 1))
+			if [ -f "$D$P/$f" ]; then
+				echo "ok install-$i $P/$f installed" >>"$out"
+			else
+				echo "FAIL install-$i $P/$f installed: missing" >>"$out"
+			fi
+		done
+		(cd "$D" && find . -type f | sort) >"$TMP/inst.files"
+		i=$((i + 1))
+		nf=$(awk 'END { print NR }' "$TMP/inst.files")
+		if [ "$nf" -eq 7 ]; then
+			echo "ok install-$i exactly 7 files installed" >>"$out"
+		else
+			echo "FAIL install-$i exactly 7 files installed: $nf" >>"$out"
+			indent "$TMP/inst.files" >>"$out"
+		fi
+		i=$((i + 1))
+		if [ "$("$D$P/bin/raycalc" --brief sphere o=0,0,-5 d=0,0,1 2>&1)" = "4 0 0 -1" ]; then
+			echo "ok install-$i the installed raycalc runs" >>"$out"
+		else
+			echo "FAIL install-$i the installed raycalc runs" >>"$out"
+		fi
+		i=$((i + 1))
+		if grep -q "^prefix=$P\$" "$D$P/lib/pkgconfig/raycalc.pc" &&
+		    grep -q "^Version: $(sed -n 's/^VERSION *= *//p' Makefile)\$" "$D$P/lib/pkgconfig/raycalc.pc"; then
+			echo "ok install-$i raycalc.pc has the prefix and the version" >>"$out"
+		else
+			echo "FAIL install-$i raycalc.pc has the prefix and the version" >>"$out"
+			indent "$D$P/lib/pkgconfig/raycalc.pc" >>"$out"
+		fi
+		i=$((i + 1))
+		if ! command -v pkg-config >/dev/null 2>&1; then
+			echo "# skip: install-$i pkg-config not installed" >>"$out"
+		else
+			flags=$(PKG_CONFIG_PATH=$D$P/lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=$D \
+			    pkg-config --cflags --libs raycalc 2>"$TMP/pc.err")
+			# shellcheck disable=SC2086
+			if [ -z "$flags" ]; then
+				echo "FAIL install-$i pkg-config --cflags --libs raycalc: $(sed -n 1p "$TMP/pc.err")" >>"$out"
+			elif ! ${CC:-cc} -std=c11 $RC_CHECK_CFLAGS -o "$TMP/sphere_only" \
+			    examples/sphere_only.c $flags >"$TMP/pc.err" 2>&1; then
+				echo "FAIL install-$i examples/sphere_only.c builds with pkg-config ($flags)" >>"$out"
+				indent "$TMP/pc.err" >>"$out"
+			elif ! "$TMP/sphere_only" >"$TMP/pc.got" 2>&1 </dev/null ||
+			    ! grep -q 'radius must be positive' "$TMP/pc.got"; then
+				echo "FAIL install-$i the pkg-config build of examples/sphere_only.c runs" >>"$out"
+				indent "$TMP/pc.got" >>"$out"
+			else
+				echo "ok install-$i examples/sphere_only.c builds with pkg-config and runs" >>"$out"
+			fi
+		fi
+		i=$((i + 1))
+		if make uninstall B="$B" DESTDIR="$D" PREFIX="$P" >"$TMP/inst.log" 2>&1 </dev/null &&
+		    [ -z "$(cd "$D" && find . -type f)" ]; then
+			echo "ok install-$i make uninstall leaves no file" >>"$out"
+		else
+			echo "FAIL install-$i make uninstall leaves no file" >>"$out"
+			(cd "$D" && find . -type f) | indent /dev/stdin >>"$out"
+			indent "$TMP/inst.log" >>"$out"
+		fi
+	fi
 fi
 section "$out"
 
