@@ -1647,8 +1647,8 @@ bench_main(int argc, char **argv)
 			fputs(bench_usage, stdout);
 			return 0;
 		} else {
-			fprintf(stderr, "raycalc: bench: %s: unknown option\n%s",
-			    a, bench_usage);
+			fprintf(stderr, "raycalc: bench: %s: unknown option "
+			    "(try 'raycalc bench --help')\n", a);
 			return 2;
 		}
 	}

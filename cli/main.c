@@ -25,6 +25,7 @@
 
 static const char usage_text[] =
     "usage: raycalc [OPTION]... PRIMITIVE NAME=VALUE...\n"
+    "       raycalc bench [--quick] [--json] [--svg=FILE] [--primitive=NAME]\n"
     "       raycalc --help | --version\n";
 
 static const char help_text[] =
@@ -49,10 +50,14 @@ static const char help_text[] =
     "  --method=M     stable (default), textbook; sphere also qroots and\n"
     "                 haines, cylinder qroots, triangle mt, box inverse\n"
     "  --errors       show the error bound of each t\n"
+    "  --exact        insist on exact answers (fractions, square roots)\n"
+    "  --no-exact     leave the exact answers out\n"
     "  --digits=N     print N significant digits (1-17)\n"
     "  --ascii        ASCII symbols only (default in a non-UTF-8 locale)\n"
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
+    "\n"
+    "'raycalc bench' measures each method's error against its run time.\n"
     "\n"
     "Exit status: 0 hit (or inside), 1 miss (or outside), 2 bad input.\n"
     "See raycalc(1) for the formulas.\n";
