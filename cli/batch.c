@@ -211,6 +211,11 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 			bad = 1;
 			continue;
 		}
+		if (memchr(line, '\0', len)) {
+			bad_line(lineno, "a NUL byte in the line", op);
+			bad = 1;
+			continue;
+		}
 		n = split_words(line, w, MAX_WORDS);
 		if (n == 0)
 			continue;

@@ -286,8 +286,10 @@ prim_bounds(const struct sprim *sp, int dim, double *lo, double *hi,
  * o and d at layer 0; each line's words go on top at layer 1.
  */
 static void
-load(struct scene *sc, char *text, const struct input *base, int method)
+load(struct scene *sc, char *text, size_t len, const struct input *base,
+    int method)
 {
+	char *end = text + len;
 	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3 };
 	struct exercise ex;
 	struct input in;
@@ -300,10 +302,13 @@ load(struct scene *sc, char *text, const struct input *base, int method)
 	for (line = text; line != NULL; line = nl ? nl + 1 : NULL) {
 		const char *name = NULL;
 
-		nl = strchr(line, '\n');
+		nl = memchr(line, '\n', (size_t)(end - line));
+		lineno++;
+		if (memchr(line, '\0', (size_t)((nl ? nl : end) - line)))
+			die("%s:%ld: a NUL byte (not a text file?)", sc->file,
+			    lineno);
 		if (nl)
 			*nl = '\0';
-		lineno++;
 		n = split_words(line, w, 64);
 		if (n == 0)
 			continue;
@@ -445,12 +450,13 @@ build(struct scene *sc, int first, int count)
 	int k = sc->nnodes++, i, j, axis, mid;
 
 	nd = &sc->nodes[k];
-	box_of(sc, first, count, nd->lo, nd->hi);
 	nd->first = first;
 	nd->count = count;
 	nd->right = -1;
-	if (count <= LEAF_SIZE)
+	if (count <= LEAF_SIZE) {
+		box_of(sc, first, count, nd->lo, nd->hi);
 		return k;
+	}
 	for (j = 0; j < 3; j++) {
 		clo[j] = INFINITY;
 		chi[j] = -INFINITY;
@@ -476,7 +482,14 @@ build(struct scene *sc, int first, int count)
 	sc->nodes[k].count = 0;
 	build(sc, first, mid - first);
 	i = build(sc, mid, first + count - mid);
-	sc->nodes[k].right = i;
+	/* an inner box is the union of its children's (sc->nodes may not
+	   move: it was sized for all 2n - 1 nodes) */
+	nd = &sc->nodes[k];
+	nd->right = i;
+	for (j = 0; j < 3; j++) {
+		nd->lo[j] = fmin(sc->nodes[k + 1].lo[j], sc->nodes[i].lo[j]);
+		nd->hi[j] = fmax(sc->nodes[k + 1].hi[j], sc->nodes[i].hi[j]);
+	}
 	return k;
 }
 
@@ -1157,7 +1170,7 @@ scene_main(int argc, char **argv)
 	memset(&sc, 0, sizeof sc);
 	sc.file = strcmp(file, "-") == 0 ? "(standard input)" : file;
 	text = slurp(file, &len);
-	load(&sc, text, &base, op.method);
+	load(&sc, text, len, &base, op.method);
 	build_bvh(&sc);
 
 	memset(&ray, 0, sizeof ray);

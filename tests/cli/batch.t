@@ -232,3 +232,10 @@ test batch-6.1 1000 lines give 1000 answers
 $ awk 'BEGIN { for (i = 0; i < 1000; i++) print "o=0,0,-5 d=0,0," (i % 2 + 1) }' | raycalc --batch sphere | awk '{ n[$0]++ } END { print n["4 0 0 -1"], n["2 0 0 -1"], NR }'
 > 500 500 1000
 ? 0
+
+test batch-4.11 a NUL byte makes the line bad, not shorter
+$ printf 'o=0,0,-5 d=0,0,1\0 r=-1\no=0,0,-5 d=0,0,1\n' | raycalc --batch sphere
+> error
+> 4 0 0 -1
+! raycalc: line 1: a NUL byte in the line
+? 2

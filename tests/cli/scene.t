@@ -276,3 +276,8 @@ test scene-6.2 --all on the row: 2000 intersections
 $ awk 'BEGIN { for (i = 0; i < 1000; i++) print "sphere c=" 3 * i ",0,0 r=1" }' | raycalc -q --all scene - o=-5,0,0 d=1,0,0 | awk 'END { print NR, $1 }'
 > 2000 3003
 ? 0
+
+test scene-5.17 a NUL byte in a scene
+$ printf 'sphere\n\0sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):2: a NUL byte (not a text file?)
+? 2
