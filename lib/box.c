@@ -274,23 +274,17 @@ rc_ray_box(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 {
 	double o[3], d[3];
 	rc_box bx;
-	int i;
+	int i, st;
 
 	if (res == NULL || ray == NULL || bx0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if (ray->dim != 2 && ray->dim != 3)
-		return rc__fail(res, RC_EDIM);
-	memcpy(o, ray->o, sizeof o);
-	memcpy(d, ray->d, sizeof d);
-	bx = *bx0;
-	if (ray->dim == 2)
-		o[2] = d[2] = bx.min[2] = bx.max[2] = 0;
-	if (!rc__finite3(o) || !rc__finite3(d) || !rc__finite3(bx.min) ||
-	    !rc__finite3(bx.max))
+	if ((st = rc__ray_in(ray, 0, o, d)) != RC_OK)
+		return rc__fail(res, st);
+	rc__vec_in(bx0->min, ray->dim, bx.min);
+	rc__vec_in(bx0->max, ray->dim, bx.max);
+	if (!rc__finite3(bx.min) || !rc__finite3(bx.max))
 		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	for (i = 0; i < 3; i++)
 		if (bx.min[i] > bx.max[i])
 			return rc__fail(res, RC_EBOX);

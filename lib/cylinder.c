@@ -452,17 +452,17 @@ int
 rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
+	double o[3], d[3];
+	int st;
+
 	if (res == NULL || ray == NULL || cy == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if (ray->dim != 3)
-		return rc__fail(res, RC_EDIM);
-	if (!rc__finite3(ray->o) || !rc__finite3(ray->d) ||
-	    !rc__finite3(cy->c) || !rc__finite3(cy->axis) ||
+	if ((st = rc__ray_in(ray, 1, o, d)) != RC_OK)
+		return rc__fail(res, st);
+	if (!rc__finite3(cy->c) || !rc__finite3(cy->axis) ||
 	    !isfinite(cy->r) || !isfinite(cy->h))
 		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(ray->d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(cy->axis))
 		return rc__fail(res, RC_EAXIS);
 	if (!(cy->r > 0))
@@ -471,12 +471,12 @@ rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 		return rc__fail(res, RC_EHEIGHT);
 	switch (method) {
 	case RC_METHOD_STABLE:
-		return cyl_stable(ray->o, ray->d, cy->c, cy->axis, cy->r, cy->h,
-		    need, res);
+		return cyl_stable(o, d, cy->c, cy->axis, cy->r, cy->h, need,
+		    res);
 	case RC_METHOD_TEXTBOOK:
 	case RC_METHOD_QROOTS:
-		return cyl_naive(ray->o, ray->d, cy->c, cy->axis, cy->r, cy->h,
-		    need, method, res);
+		return cyl_naive(o, d, cy->c, cy->axis, cy->r, cy->h, need,
+		    method, res);
 	default:
 		return rc__fail(res, RC_EMETHOD);
 	}

@@ -518,7 +518,18 @@ rc__sign_det2(double a, double b, double c, double d)
 	return rc__sign_sum(t, 4);
 }
 
+/* A vector as the kernels read it: z = 0 in 2D. */
+static inline void
+rc__vec_in(const double *v, int dim, double out[3])
+{
+	out[0] = v[0];
+	out[1] = v[1];
+	out[2] = dim == 2 ? 0 : v[2];
+}
+
 /* Insert hits in ascending t and set hit / nearest. */
 void rc__finish_hits(rc_result *res);
+/* The common checks of a ray (status.c). */
+int rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3]);
 
 #endif /* RC_INTERNAL_H */

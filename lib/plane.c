@@ -245,22 +245,19 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 {
 	double o[3], d[3];
 	rc_plane pl;
+	int st;
 
 	if (res == NULL || ray == NULL || pl0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if (ray->dim != 2 && ray->dim != 3)
-		return rc__fail(res, RC_EDIM);
-	memcpy(o, ray->o, sizeof o);
-	memcpy(d, ray->d, sizeof d);
+	if ((st = rc__ray_in(ray, 0, o, d)) != RC_OK)
+		return rc__fail(res, st);
 	pl = *pl0;
-	if (ray->dim == 2)
-		o[2] = d[2] = pl.n[2] = pl.p[2] = 0;
-	if (!rc__finite3(o) || !rc__finite3(d) || !rc__finite3(pl.n) ||
+	rc__vec_in(pl0->n, ray->dim, pl.n);
+	rc__vec_in(pl0->p, ray->dim, pl.p);
+	if (!rc__finite3(pl.n) ||
 	    (pl.has_point ? !rc__finite3(pl.p) : !isfinite(pl.D)))
 		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(pl.n))
 		return rc__fail(res, RC_ENORMAL);
 	switch (method) {

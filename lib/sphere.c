@@ -402,22 +402,16 @@ rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need, int method,
     rc_result *res)
 {
 	double o[3], d[3], c[3];
+	int st;
 
 	if (res == NULL || ray == NULL || s == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if (ray->dim != 2 && ray->dim != 3)
-		return rc__fail(res, RC_EDIM);
-	memcpy(o, ray->o, sizeof o);
-	memcpy(d, ray->d, sizeof d);
-	memcpy(c, s->c, sizeof c);
-	if (ray->dim == 2)
-		o[2] = d[2] = c[2] = 0;
-	if (!rc__finite3(o) || !rc__finite3(d) || !rc__finite3(c) ||
-	    !isfinite(s->r))
+	if ((st = rc__ray_in(ray, 0, o, d)) != RC_OK)
+		return rc__fail(res, st);
+	rc__vec_in(s->c, ray->dim, c);
+	if (!rc__finite3(c) || !isfinite(s->r))
 		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (!(s->r > 0))
 		return rc__fail(res, RC_ERADIUS);
 	switch (method) {

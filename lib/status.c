@@ -106,3 +106,22 @@ rc__finish_hits(rc_result *res)
 		}
 	}
 }
+
+/*
+ * The checks every ray kernel starts with, in the order the statuses are
+ * documented: dimension, finite origin and direction, nonzero direction.
+ * Copies o and d with z = 0 in 2D.  need3: the primitive is 3D only.
+ */
+int
+rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3])
+{
+	if (ray->dim != 3 && (need3 || ray->dim != 2))
+		return RC_EDIM;
+	rc__vec_in(ray->o, ray->dim, o);
+	rc__vec_in(ray->d, ray->dim, d);
+	if (!rc__finite3(o) || !rc__finite3(d))
+		return RC_ENONFINITE;
+	if (rc__zero3(d))
+		return RC_EDIRECTION;
+	return RC_OK;
+}

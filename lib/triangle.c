@@ -445,8 +445,8 @@ int
 rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
-	const double *o, *d, *A, *B, *C;
-	double N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nb[3], unit[3];
+	const double *A, *B, *C;
+	double o[3], d[3], N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nb[3], unit[3];
 	double Ns[3];
 	int i, inside = 0, ovf = 0, s, kN = 0, notes;
 	rc_triangle_steps st;
@@ -455,18 +455,13 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	if (res == NULL || ray == NULL || tr == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if (ray->dim != 3)
-		return rc__fail(res, RC_EDIM);
-	o = ray->o;
-	d = ray->d;
+	if ((s = rc__ray_in(ray, 1, o, d)) != RC_OK)
+		return rc__fail(res, s);
 	A = tr->A;
 	B = tr->B;
 	C = tr->C;
-	if (!rc__finite3(o) || !rc__finite3(d) || !rc__finite3(A) ||
-	    !rc__finite3(B) || !rc__finite3(C))
+	if (!rc__finite3(A) || !rc__finite3(B) || !rc__finite3(C))
 		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (degenerate(A, B, C))
 		return rc__fail(res, RC_EDEGENERATE);
 	if (method != RC_METHOD_STABLE && method != RC_METHOD_TEXTBOOK &&
