@@ -198,13 +198,12 @@ FUZZCC = clang
 FUZZ_SECONDS = 60
 FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined
-FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -max_len=4096 \
-	-print_final_stats=1
+FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
-FUZZ_TARGETS = num args line
+FUZZ_TARGETS = num args line batch
 LIBSRC = lib/status.c lib/numeric.c lib/sphere.c lib/cylinder.c \
 	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
-FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c
+FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 
 $(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/num.h
@@ -219,13 +218,20 @@ $(FB)/fuzz_line: tests/fuzz/fuzz_line.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH)
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_line.c \
 		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
 
+$(FB)/fuzz_batch: tests/fuzz/fuzz_batch.c cli/batch.c $(FUZZ_CLISRC) $(LIBSRC) \
+    $(CLIH) $(LIBH)
+	@mkdir -p $(FB)
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_batch.c \
+		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
+
 fuzz:
 	@if ! command -v $(FUZZCC) >/dev/null 2>&1; then \
 		echo "make fuzz: $(FUZZCC) not found: the libFuzzer targets" \
 		    "need clang with -fsanitize=fuzzer (or set FUZZCC)" >&2; \
 		exit 2; \
 	fi
-	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line
+	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line \
+	    $(FB)/fuzz_batch
 	@fail=0; \
 	for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/regress/$$t/*; \
@@ -241,7 +247,9 @@ fuzz:
 		fi; \
 		mkdir -p $(FB)/corpus-$$t; \
 		echo "# fuzz_$$t: $(FUZZ_SECONDS) s"; \
-		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) -max_total_time=$(FUZZ_SECONDS) \
+		case $$t in batch) maxlen=300000 ;; *) maxlen=4096 ;; esac; \
+		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) -max_len=$$maxlen \
+		    -max_total_time=$(FUZZ_SECONDS) \
 		    -artifact_prefix=$(FB)/ $(FB)/corpus-$$t tests/fuzz/corpus/$$t \
 		    >$(FB)/fuzz-$$t.log 2>&1; then \
 			echo "ok fuzz-$$t $$(grep -h '^stat::number_of_executed_units' \

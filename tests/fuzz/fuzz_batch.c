@@ -1,0 +1,94 @@
+/*
+ * fuzz_batch.c: libFuzzer target for batch mode's own code, cli/batch.c:
+ * the read(2) line reader (next_line: buffer refills, over-long lines,
+ * a last line without a newline), split_words, json_string and
+ * brief_line, with each line run through parse_word, exercise_build and
+ * exercise_run as batch_main does.
+ *
+ * batch_main keeps its reader in a static and cannot run twice in one
+ * process, so this file includes batch.c and drives its static
+ * functions itself.  Input layout: byte 0 picks the primitive, byte 1
+ * --json (bit 0) and --digits (bits 4-7); the rest is standard input,
+ * given to the reader as a file on fd 0.  stdout is /dev/null.
+ */
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "batch.c"
+
+int LLVMFuzzerInitialize(int *argc, char ***argv);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+static int infd = -1;
+
+int
+LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+	char path[] = "/tmp/raycalc-fuzz-batch.XXXXXX";
+
+	(void)argc;
+	(void)argv;
+	if (freopen("/dev/null", "w", stdout) == NULL)
+		abort();
+	out_init(0, 0);
+	if ((infd = mkstemp(path)) < 0)
+		abort();
+	unlink(path);
+	return 0;
+}
+
+int
+LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+	static struct reader rd;
+	struct exercise ex;
+	struct input in;
+	struct opts op;
+	char err[512], *w[MAX_WORDS], *line;
+	size_t len;
+	int prim, n, i, st;
+
+	if (size < 2)
+		return 0;
+	prim = data[0] % P_NPRIM;
+	memset(&op, 0, sizeof op);
+	op.json = data[1] & 1;
+	op.digits = (data[1] >> 4) > 0 && (data[1] >> 4) <= 17 ? data[1] >> 4 : 0;
+	if (ftruncate(infd, 0) != 0 || pwrite(infd, data + 2, size - 2, 0) !=
+	    (ssize_t)(size - 2) || lseek(infd, 0, SEEK_SET) != 0 ||
+	    dup2(infd, 0) != 0)
+		abort();
+	memset(&rd, 0, sizeof rd);
+	out_init(0, op.digits);
+	while ((st = next_line(&rd, &line, &len)) != 0) {
+		if (st < 0)
+			continue;
+		if (strlen(line) > len)
+			abort();	/* the NUL is at or before len */
+		n = split_words(line, w, MAX_WORDS);
+		if (n <= 0)
+			continue;
+		memset(&in, 0, sizeof in);
+		for (i = 0; i < n; i++)
+			if (parse_word(prim, w[i], &in, 1, err, sizeof err) != 0)
+				break;
+		if (i < n || exercise_build(prim, &in, &ex, err, sizeof err) ||
+		    exercise_run(&ex, RC_METHOD_STABLE, op.json ?
+		    RC_NEED_EVERYTHING : RC_NEED_T | RC_NEED_POINT, err,
+		    sizeof err)) {
+			json_string(err);
+			continue;
+		}
+		out_set_dim(ex.dim);
+		if (op.json)
+			show_json(&ex, &op);
+		else if (prim == P_BARYCENTRIC)
+			show_brief(&ex);
+		else if (ex.res.hit)
+			brief_line(&ex, op.digits);
+		else
+			out_raw("miss\n", 5);
+	}
+	(void)out_finish();
+	return 0;
+}
