@@ -79,10 +79,10 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
     int dim, rc_bary_result *res)
 {
 	const double *V[4] = { A, B, C, P };
-	double m[3];
+	double m[3], mp[3];
 	dd ab[3], ac[3], ap[3], bc[3], bp[3];
 	xd xab[3], xac[3], xap[3], xbc[3], xbp[3], den, num[3];
-	int i, j, k, sd, s[3], h;
+	int i, j, sd, s[3], h, ke[3], kp;
 	rc_bary_steps *st;
 
 	memset(res, 0, sizeof *res);
@@ -105,60 +105,98 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		ap[j] = dd_diff(p, a, h);
 		bc[j] = dd_diff(c, b, h);
 		bp[j] = dd_diff(p, b, h);
-		m[j] = fmax(fmax(fabs(ab[j].hi), fabs(ac[j].hi)),
-		    fmax(fabs(ap[j].hi), fabs(bp[j].hi)));
+		m[j] = fmax(fabs(ab[j].hi), fabs(ac[j].hi));
+		mp[j] = fmax(fabs(ap[j].hi), fabs(bp[j].hi));
 	}
-	/* one common scale keeps the ratios exact */
-	k = rc__exp3(m);
+	/*
+	 * Scales by powers of two, so that no product leaves the double
+	 * range: in 2D each axis has its own (every term of a 2x2
+	 * determinant then carries the same factor 2^-(kx + ky), and the
+	 * ratios are exact); in 3D one common scale, and the cross products
+	 * are rescaled together before they are dotted.
+	 */
 	for (j = 0; j < 3; j++) {
-		xab[j] = xd_ldexp(xd_dd(ab[j], 0), -k);
-		xac[j] = xd_ldexp(xd_dd(ac[j], 0), -k);
-		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -k);
-		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -k);
-		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -k);
+		ke[j] = dim == 2 ? rc__expo(m[j]) : rc__exp3(m);
+		if (ke[j] == RC_EXP_ZERO)
+			ke[j] = 0;	/* a flat axis: nothing to scale */
+	}
+	if (dim == 2)
+		ke[2] = 0;
+	/*
+	 * P far from a small triangle: the vectors to P get one more common
+	 * scale 2^-kp (every numerator is linear in them), given back to the
+	 * lambdas at the end.
+	 */
+	kp = 0;
+	for (j = 0; j < 3; j++)
+		if (rc__expo(mp[j]) - ke[j] > kp)
+			kp = rc__expo(mp[j]) - ke[j];
+	for (j = 0; j < 3; j++) {
+		xab[j] = xd_ldexp(xd_dd(ab[j], 0), -ke[j]);
+		xac[j] = xd_ldexp(xd_dd(ac[j], 0), -ke[j]);
+		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -ke[j] - kp);
+		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -ke[j]);
+		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -ke[j] - kp);
 		st->ab[j] = ldexp(dd_round(ab[j]), h);
 		st->ac[j] = ldexp(dd_round(ac[j]), h);
 		st->ap[j] = ldexp(dd_round(ap[j]), h);
 	}
 	if (dim == 2) {
+		int k2 = ke[0] + ke[1] + 2 * h;
+
 		den = det2(xac[0], xac[1], xab[0], xab[1]);
 		num[1] = det2(xac[0], xac[1], xap[0], xap[1]);
 		num[2] = det2(xap[0], xap[1], xab[0], xab[1]);
 		/* l1: BC x BP, oriented like AC x AB */
 		num[0] = det2(xbp[0], xbp[1], xbc[0], xbc[1]);
-		sd = det2_sign(ac[0], ac[1], ab[0], ab[1]);
+		sd = det2_sign(xd_v(xac[0]), xd_v(xac[1]), xd_v(xab[0]),
+		    xd_v(xab[1]));
 		if (sd == 0)
 			return RC_EDEGENERATE;
-		s[1] = det2_sign(ac[0], ac[1], ap[0], ap[1]);
-		s[2] = det2_sign(ap[0], ap[1], ab[0], ab[1]);
-		s[0] = det2_sign(bp[0], bp[1], bc[0], bc[1]);
-		st->den = ldexp(dd_round(xd_v(den)), 2 * (k + h));
-		st->num2 = ldexp(dd_round(xd_v(num[1])), 2 * (k + h));
-		st->num3 = ldexp(dd_round(xd_v(num[2])), 2 * (k + h));
+		s[1] = det2_sign(xd_v(xac[0]), xd_v(xac[1]), xd_v(xap[0]),
+		    xd_v(xap[1]));
+		s[2] = det2_sign(xd_v(xap[0]), xd_v(xap[1]), xd_v(xab[0]),
+		    xd_v(xab[1]));
+		s[0] = det2_sign(xd_v(xbp[0]), xd_v(xbp[1]), xd_v(xbc[0]),
+		    xd_v(xbc[1]));
+		st->den = ldexp(dd_round(xd_v(den)), k2);
+		st->num2 = ldexp(dd_round(xd_v(num[1])), k2 + kp);
+		st->num3 = ldexp(dd_round(xd_v(num[2])), k2 + kp);
 	} else {
-		xd N[3], c[3], nn, len2;
+		xd N[3], c[3][3], nn, len2;
+		double nm[3];
+		int kn, kk = ke[0] + h;
 
 		xcross(xab, xac, N);
-		nn = xdot(N, N);
-		if (xd_sign(nn) == 0) {
+		for (i = 0; i < 3; i++)
+			nm[i] = N[i].hi;
+		if (rc__zero3(nm) || xd_sign(xdot(N, N)) == 0) {
 			/* exact: all components of AB x AC zero? */
 			int z = 1;
 
 			for (i = 0; i < 3 && z; i++) {
-				j = (i + 1) % 3;
-				k = (i + 2) % 3;
-				z = det2_sign(ab[j], ab[k], ac[j], ac[k]) == 0;
+				int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+
+				z = det2_sign(xd_v(xab[i1]), xd_v(xab[i2]),
+				    xd_v(xac[i1]), xd_v(xac[i2])) == 0;
 			}
 			if (z)
 				return RC_EDEGENERATE;
 		}
+		xcross(xap, xac, c[1]);
+		xcross(xab, xap, c[2]);
+		xcross(xbc, xbp, c[0]);
+		/* N and the crosses at a common scale near 1 */
+		kn = rc__exp3(nm);
+		for (i = 0; i < 3; i++) {
+			N[i] = xd_ldexp(N[i], -kn);
+			for (j = 0; j < 3; j++)
+				c[j][i] = xd_ldexp(c[j][i], -kn);
+		}
+		nn = xdot(N, N);
 		den = nn;
-		xcross(xap, xac, c);
-		num[1] = xdot(c, N);
-		xcross(xab, xap, c);
-		num[2] = xdot(c, N);
-		xcross(xbc, xbp, c);
-		num[0] = xdot(c, N);
+		for (i = 0; i < 3; i++)
+			num[i] = xdot(c[i], N);
 		sd = 1;
 		for (i = 0; i < 3; i++) {
 			s[i] = xd_sign(num[i]);
@@ -170,17 +208,17 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 			}
 		}
 		for (i = 0; i < 3; i++)
-			st->normal[i] = ldexp(dd_round(xd_v(N[i])), 2 * (k + h));
-		st->den = ldexp(dd_round(xd_v(nn)), 4 * (k + h));
-		st->num2 = ldexp(dd_round(xd_v(num[1])), 4 * (k + h));
-		st->num3 = ldexp(dd_round(xd_v(num[2])), 4 * (k + h));
+			st->normal[i] = ldexp(dd_round(xd_v(N[i])), kn + 2 * kk);
+		st->den = ldexp(dd_round(xd_v(nn)), 2 * (kn + 2 * kk));
+		st->num2 = ldexp(dd_round(xd_v(num[1])), 2 * (kn + 2 * kk) + kp);
+		st->num3 = ldexp(dd_round(xd_v(num[2])), 2 * (kn + 2 * kk) + kp);
 		len2 = xd_sqrt(nn);
 		st->dist = ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
-		    k + h);
+		    kk + kp);
 	}
 	for (i = 0; i < 3; i++) {
 		res->lambda[i] = s[i] == 0 ? 0 :
-		    dd_round(xd_v(xd_div(num[i], den)));
+		    ldexp(dd_round(xd_v(xd_div(num[i], den))), kp);
 		if (s[i] != 0 && (res->lambda[i] < 0) != (s[i] * sd < 0))
 			res->lambda[i] = 0;	/* underflow kept its sign */
 	}

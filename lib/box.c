@@ -285,6 +285,8 @@ rc_ray_box(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 	rc__vec_in(bx0->max, ray->dim, bx.max);
 	if (!rc__finite3(bx.min) || !rc__finite3(bx.max))
 		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
 	for (i = 0; i < 3; i++)
 		if (bx.min[i] > bx.max[i])
 			return rc__fail(res, RC_EBOX);

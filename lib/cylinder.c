@@ -463,6 +463,8 @@ rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	if (!rc__finite3(cy->c) || !rc__finite3(cy->axis) ||
 	    !isfinite(cy->r) || !isfinite(cy->h))
 		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(cy->axis))
 		return rc__fail(res, RC_EAXIS);
 	if (!(cy->r > 0))

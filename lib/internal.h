@@ -33,6 +33,16 @@
 #define RC_TINY	0x1p-1020
 
 /*
+ * The slack a product p needs: none when |p| >= 2^-900 (then every
+ * partial product and error term is a normal number, and the relative
+ * bounds hold), none for an exact zero factor, RC_TINY otherwise.  A
+ * blanket RC_TINY would be magnified by the kernels' later rescaling.
+ */
+#define RC_SLACK(p, za, zb) \
+	(fabs(p) >= 0x1p-900 || (za) || (zb) ? 0.0 : RC_TINY)
+#define XD_ZERO(a) ((a).hi == 0 && (a).lo == 0 && (a).e == 0)
+
+/*
  * Scaling by powers of two is on every kernel's path, and libm's ldexp
  * and frexp are out-of-line calls that cost more than the arithmetic
  * they serve.  x * 2^k is the same correctly rounded result as
@@ -324,7 +334,7 @@ xd_mul(xd a, xd b)
 	dd p = dd_mul(xd_v(a), xd_v(b));
 
 	return xd_dd(p, XD_UP(xd_abs(a) * b.e + xd_abs(b) * a.e + a.e * b.e +
-	    fabs(p.hi) * (6 * RC_U2) + RC_TINY));
+	    fabs(p.hi) * (6 * RC_U2) + RC_SLACK(p.hi, XD_ZERO(a), XD_ZERO(b))));
 }
 
 static inline xd
@@ -333,7 +343,7 @@ xd_mul_d(xd a, double b)	/* b exact */
 	dd p = dd_mul_d(xd_v(a), b);
 
 	return xd_dd(p, XD_UP(fabs(b) * a.e + fabs(p.hi) * (3 * RC_U2) +
-	    RC_TINY));
+	    RC_SLACK(p.hi, XD_ZERO(a), b == 0)));
 }
 
 static inline xd
@@ -348,7 +358,7 @@ xd_prod(double a, double b)
 {
 	dd p = dd_two_prod(a, b);
 
-	return xd_dd(p, RC_TINY);
+	return xd_dd(p, RC_SLACK(p.hi, a == 0, b == 0));
 }
 
 /* a / b; the caller guarantees |b| > b.e (else the bound is infinite). */
@@ -362,7 +372,8 @@ xd_div(xd a, xd b)
 		e = INFINITY;
 	else
 		e = (xd_abs(a) * b.e + xd_abs(b) * a.e) / (fabs(b.hi) * bl);
-	return xd_dd(q, XD_UP(e + fabs(q.hi) * (16 * RC_U2) + RC_TINY));
+	return xd_dd(q, XD_UP(e + fabs(q.hi) * (16 * RC_U2) +
+	    RC_SLACK(q.hi, XD_ZERO(a), 0)));
 }
 
 /*
@@ -379,7 +390,8 @@ xd_sqrt(xd a)
 		e = a.e / (sqrt(lo) + fabs(s.hi) * (1 - 2 * RC_U));
 	else
 		e = sqrt(a.e + fabs(a.hi)) * (1 + 4 * RC_U);
-	return xd_dd(s, XD_UP(e + fabs(s.hi) * (8 * RC_U2) + RC_TINY));
+	return xd_dd(s, XD_UP(e + fabs(s.hi) * (8 * RC_U2) +
+	    RC_SLACK(s.hi, XD_ZERO(a), 0)));
 }
 
 /* Sign of a, or 0 if its error bound does not decide it. */

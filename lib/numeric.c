@@ -83,7 +83,7 @@ rc__exp_to_xd(const double *e, int n)
 		s = dd_add(s, dd_d(e[i]));
 		err += fabs(s.hi) * (4 * RC_U2);
 	}
-	return xd_dd(s, XD_UP(err + RC_TINY));
+	return xd_dd(s, XD_UP(err + RC_SLACK(s.hi, n == 0, 0)));
 }
 
 int

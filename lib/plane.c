@@ -88,7 +88,8 @@ numerator(const double *o, const double *ns, int en, const rc_plane *pl,
 		for (i = 0; i < 3; i++) {
 			dd p = dd_two_prod(os[i], ns[i]);
 
-			s = xd_sub(s, xd_dd(p, RC_TINY));
+			s = xd_sub(s, xd_dd(p, RC_SLACK(p.hi, os[i] == 0,
+			    ns[i] == 0)));
 			terms[nt++] = -p.hi;
 			terms[nt++] = -p.lo;
 		}
@@ -258,6 +259,8 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 	if (!rc__finite3(pl.n) ||
 	    (pl.has_point ? !rc__finite3(pl.p) : !isfinite(pl.D)))
 		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(pl.n))
 		return rc__fail(res, RC_ENORMAL);
 	switch (method) {

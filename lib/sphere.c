@@ -99,7 +99,7 @@ exact_trusted(const double *d, const dd *f, double r, int kl)
 /* Fill a hit from the scaled root ts (t = ts * 2^k). */
 static void
 sphere_hit(rc_result *res, const double *o, const double *d,
-    const xd *F, const double *ds, double R, xd ts, int k, unsigned need)
+    const xd *F, const double *ds, xd ts, int k, unsigned need)
 {
 	rc_hit *h = &res->hits[res->nhits];
 	double err, t = xd_to_double(ts, k, &err), len;
@@ -116,13 +116,28 @@ sphere_hit(rc_result *res, const double *o, const double *d,
 		for (i = 0; i < 3; i++)
 			h->point[i] = fma(t, d[i], o[i]);
 	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
+		/*
+		 * (p - c)/r, as the direction of f + t d: no division by a
+		 * radius that may be subnormal.  A sphere too small to resolve
+		 * its point gives the zero vector; then the normal faces the
+		 * ray (-d for the entry, d for the exit).
+		 */
+		double v[3];
+		int kv;
+
 		for (i = 0; i < 3; i++)
-			h->normal[i] = (F[i].hi + ts.hi * ds[i]) / R;
-		len = sqrt(h->normal[0] * h->normal[0] +
-		    h->normal[1] * h->normal[1] + h->normal[2] * h->normal[2]);
-		if (len > 0)
+			v[i] = (F[i].hi + ts.hi * ds[i]) + F[i].lo;
+		kv = rc__exp3(v);
+		for (i = 0; i < 3; i++)
+			v[i] = ldexp(v[i], -kv);
+		len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+		if (!(len > 0) || !isfinite(len)) {
+			len = sqrt(ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2]);
 			for (i = 0; i < 3; i++)
-				h->normal[i] /= len;
+				v[i] = res->nhits == 0 ? -ds[i] : ds[i];
+		}
+		for (i = 0; i < 3; i++)
+			h->normal[i] = v[i] / len;
 	}
 	res->nhits++;
 }
@@ -259,10 +274,13 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 	 * case, would underflow.  Scale them together (disc * 2^(2 kl)).
 	 */
 	kl = rc__expo(fmax(fmax(fabs(cr[0].hi), fabs(cr[1].hi)),
-	    fmax(fabs(cr[2].hi), R)));
+	    fabs(cr[2].hi)));
+	e = rc__expo(r) - ef;		/* R's exponent, even if R underflowed */
+	if (e > kl)
+		kl = e;
 	if (kl > -300)
 		kl = 0;
-	Rl = ldexp(R, -kl);
+	Rl = ldexp(r, -ef - kl);
 	for (i = 0; i < 3; i++)
 		cr[i] = xd_ldexp(cr[i], -kl);
 	L2 = xd_add(xd_add(xd_sqr(cr[0]), xd_sqr(cr[1])), xd_sqr(cr[2]));
@@ -328,7 +346,7 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 	n = rc__quad_roots(A, B, C, disc, kl, amb ? 0 : sgn, amb, csgn == 0,
 	    t);
 	for (i = 0; i < n; i++)
-		sphere_hit(res, o0, d, F, ds, R, t[i], k, need);
+		sphere_hit(res, o0, d, F, ds, t[i], k, need);
 	if (need & RC_NEED_STEPS)
 		for (i = 0; i < res->nhits; i++)
 			res->steps.sphere.t[i] = res->hits[i].t;
@@ -412,6 +430,8 @@ rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need, int method,
 	rc__vec_in(s->c, ray->dim, c);
 	if (!rc__finite3(c) || !isfinite(s->r))
 		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
 	if (!(s->r > 0))
 		return rc__fail(res, RC_ERADIUS);
 	switch (method) {

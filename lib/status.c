@@ -108,9 +108,10 @@ rc__finish_hits(rc_result *res)
 }
 
 /*
- * The checks every ray kernel starts with, in the order the statuses are
- * documented: dimension, finite origin and direction, nonzero direction.
- * Copies o and d with z = 0 in 2D.  need3: the primitive is 3D only.
+ * The checks every ray kernel starts with: the dimension, then a finite
+ * origin and direction.  Copies o and d with z = 0 in 2D.  need3: the
+ * primitive is 3D only.  The zero direction is checked by the kernel
+ * after its own inputs, so that a NaN anywhere wins (raycalc.h).
  */
 int
 rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3])
@@ -121,7 +122,5 @@ rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3])
 	rc__vec_in(ray->d, ray->dim, d);
 	if (!rc__finite3(o) || !rc__finite3(d))
 		return RC_ENONFINITE;
-	if (rc__zero3(d))
-		return RC_EDIRECTION;
 	return RC_OK;
 }

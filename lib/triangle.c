@@ -462,6 +462,8 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	C = tr->C;
 	if (!rc__finite3(A) || !rc__finite3(B) || !rc__finite3(C))
 		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
 	if (degenerate(A, B, C))
 		return rc__fail(res, RC_EDEGENERATE);
 	if (method != RC_METHOD_STABLE && method != RC_METHOD_TEXTBOOK &&
