@@ -153,7 +153,8 @@ exact_steps(const struct exercise *ex)
 		xstr("b", &X->b);
 		xstr("c", &X->c);
 		xstr("discriminant", &X->disc);
-		jstr("case", rc_case_name(X->kase));
+		if (X->ok)	/* a verdict only from a whole exact run */
+			jstr("case", rc_case_name(X->kase));
 		if (X->nroots)
 			xarr("t", X->root, X->nroots);
 		if (ex->prim == P_SPHERE)
@@ -172,7 +173,8 @@ exact_steps(const struct exercise *ex)
 		xstr("D", &X->D);
 		xstr("numerator", &X->num);
 		xstr("denominator", &X->den);
-		jstr("case", rc_case_name(X->kase));
+		if (X->ok)	/* a verdict only from a whole exact run */
+			jstr("case", rc_case_name(X->kase));
 		if (X->kase == RC_CASE_ONE)
 			xstr("t", &X->t);
 		break;
@@ -181,13 +183,15 @@ exact_steps(const struct exercise *ex)
 		xstr("D", &X->D);
 		xstr("numerator", &X->num);
 		xstr("denominator", &X->den);
-		jstr("case", rc_case_name(X->kase));
+		if (X->ok)	/* a verdict only from a whole exact run */
+			jstr("case", rc_case_name(X->kase));
 		if (X->kase == RC_CASE_PARALLEL)
 			break;
 		xstr("t", &X->t);
 		xarr("point", X->P, 3);
 		xarr("dots", X->dots, 3);
-		jbool("inside", X->inside);
+		if (X->ok)
+			jbool("inside", X->inside);
 		break;
 	case P_BOX:
 		key("slabs");
@@ -208,7 +212,8 @@ exact_steps(const struct exercise *ex)
 		first = 0;
 		xe_str("tmin", &X->tmin);
 		xe_str("tmax", &X->tmax);
-		jstr("case", rc_case_name(X->kase));
+		if (X->ok)	/* a verdict only from a whole exact run */
+			jstr("case", rc_case_name(X->kase));
 		break;
 	default:
 		xstr("denominator", &X->bden);
@@ -216,7 +221,8 @@ exact_steps(const struct exercise *ex)
 		xstr("num3", &X->num3);
 		if (ex->dim == 3)
 			xstr("distance", &X->dist);
-		jbool("inside", X->inside);
+		if (X->ok)
+			jbool("inside", X->inside);
 		break;
 	}
 	close_obj();
