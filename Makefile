@@ -152,8 +152,11 @@ check:
 		    "-fsanitize=address,undefined program (libasan/libubsan missing?)"; \
 	fi
 
+# (.POSIX makes the recipe shell run with -e: "|| st=$$?" keeps a
+# command's failing status from ending the recipe.)
 # make valgrind: the unit tests and some CLI runs of build/ under
-# valgrind's memcheck; any error or leak fails.  A skip if no valgrind.
+# valgrind's memcheck; any memory error or leak fails (a failing check is
+# make test's business, not this target's).  A skip if no valgrind.
 VALGRIND = valgrind --quiet --error-exitcode=99 --leak-check=full \
 	--errors-for-leak-kinds=definite,indirect
 VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,5" \
@@ -169,8 +172,9 @@ valgrind: all $(TESTS)
 	fi; \
 	fail=0; \
 	for t in test_num test_lib test_need test_api; do \
-		if $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/$$t >/dev/null \
-		    </dev/null && [ ! -s $(B)/valgrind.log ]; then \
+		st=0; $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/$$t \
+		    >/dev/null </dev/null || st=$$?; \
+		if [ $$st -ne 99 ] && [ ! -s $(B)/valgrind.log ]; then \
 			echo "ok valgrind $$t"; \
 		else \
 			echo "FAIL valgrind $$t"; sed 's/^/#  /' $(B)/valgrind.log; \
@@ -178,8 +182,8 @@ valgrind: all $(TESTS)
 		fi; \
 	done; \
 	for a in $(VG_RUNS); do \
-		$(VALGRIND) --log-file=$(B)/valgrind.log $(B)/raycalc $$a \
-		    >/dev/null 2>&1 </dev/null; st=$$?; \
+		st=0; $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/raycalc $$a \
+		    >/dev/null 2>&1 </dev/null || st=$$?; \
 		if [ $$st -ne 99 ] && [ ! -s $(B)/valgrind.log ]; then \
 			echo "ok valgrind raycalc $$a"; \
 		else \
