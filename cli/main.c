@@ -25,6 +25,8 @@
 
 static const char usage_text[] =
     "usage: raycalc [OPTION]... PRIMITIVE NAME=VALUE...\n"
+    "       raycalc [OPTION]... --batch PRIMITIVE [NAME=VALUE]... < lines\n"
+    "       raycalc [OPTION]... scene FILE NAME=VALUE...\n"
     "       raycalc bench [--quick] [--json] [--svg=FILE] [--primitive=NAME]\n"
     "       raycalc --help | --version\n";
 
@@ -50,6 +52,9 @@ static const char help_text[] =
     "  --method=M     stable (default), textbook; sphere also qroots and\n"
     "                 haines, cylinder qroots, triangle mt, box inverse\n"
     "  --errors       show the error bound of each t\n"
+    "  --batch        one exercise per stdin line, over the command line's\n"
+    "                 parameters; one answer line each (brief or JSON)\n"
+    "  --any, --all   scene: stop at the first hit / report every hit\n"
     "  --exact        insist on exact answers (fractions, square roots)\n"
     "  --no-exact     leave the exact answers out\n"
     "  --digits=N     print N significant digits (1-17)\n"
@@ -57,6 +62,8 @@ static const char help_text[] =
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
     "\n"
+    "'raycalc scene FILE o=... d=...' intersects one ray with a scene file\n"
+    "(one primitive per line, as on the command line; optional name=WORD).\n"
     "'raycalc bench' measures each method's error against its run time.\n"
     "\n"
     "Exit status: 0 hit (or inside), 1 miss (or outside), 2 bad input.\n"

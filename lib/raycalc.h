@@ -48,7 +48,9 @@ enum rc_status {
 /*
  * What the caller needs.  A kernel computes at least what is asked and
  * skips what is not; RC_NEED_HIT alone is the cheapest query (a shadow
- * ray).  Unrequested fields of the result are left zero.
+ * ray).  Unrequested points, normals, lambdas, error bounds and steps are
+ * left zero; with RC_NEED_HIT alone, hits[] may still hold the t values
+ * that the verdict needed (or be empty).
  */
 enum rc_need {
 	RC_NEED_HIT = 1u << 0,		/* hit (verdict) only */
