@@ -8,7 +8,9 @@
  * h < 0, min > max, collinear or coincident vertices, a bad dimension or
  * method), each with the status code documented for it.  On every status
  * but RC_OK the result must be zeroed: the test fills it with a byte
- * pattern first and checks that no byte of it survives.  The name
+ * pattern first and checks that no byte of it survives (nearest may be
+ * -1, "no front hit").  In 2D every z component is ignored, a NaN
+ * included, as the header says.  The name
  * functions are called out of range.  Normal cases are test_lib's.
  *
  * IDs: api-PRIM-N (one check per table row; a row runs every method the
@@ -252,6 +254,29 @@ nonfinite_rows(int prim, int dim)
 					    vname[v]);
 				row(prim, &a, 0, RC_ENONFINITE, -1, what);
 			}
+}
+
+/* 2D ignores every z component (the header: "treats as 0"), NaN too. */
+static void
+ignored_z_rows(int prim)
+{
+	const struct field *f;
+	struct args a;
+	char what[128];
+
+	for (f = fields[prim]; f->name; f++) {
+		if (f->n != 3)
+			continue;
+		base(&a);
+		a.ray.dim = a.bdim = 2;
+		a.ray.o[1] = -5;
+		a.ray.d[1] = 1;
+		a.pl.n[1] = 1;		/* (0, 0, 1) is zero in 2D */
+		*at(&a, f, 2) = NAN;
+		snprintf(what, sizeof what, "2D %s[2] = NaN (ignored): RC_OK, "
+		    "no NaN", f->name);
+		row(prim, &a, 0, RC_OK, RC_METHOD_STABLE, what);
+	}
 }
 
 static void
@@ -701,8 +726,10 @@ main(void)
 		if (p != BARY)
 			ray_rows(p);
 		nonfinite_rows(p, 3);
-		if (p != CYLINDER && p != TRIANGLE)
+		if (p != CYLINDER && p != TRIANGLE) {
 			nonfinite_rows(p, 2);
+			ignored_z_rows(p);
+		}
 	}
 	sphere_rows();
 	cylinder_rows();
