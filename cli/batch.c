@@ -101,30 +101,6 @@ next_line(struct reader *r, char **line, size_t *len)
 	}
 }
 
-/* Split s in place at blanks; a word starting with '#' ends the line. */
-static int
-split_words(char *s, char **w, int max)
-{
-	int n = 0;
-
-	for (;;) {
-		while (*s == ' ' || *s == '\t' || *s == '\r' || *s == '\v' ||
-		    *s == '\f')
-			s++;
-		if (*s == '\0' || *s == '#')
-			return n;
-		if (n == max)
-			return -1;
-		w[n++] = s;
-		while (*s && *s != ' ' && *s != '\t' && *s != '\r' &&
-		    *s != '\v' && *s != '\f')
-			s++;
-		if (*s == '\0')
-			return n;
-		*s++ = '\0';
-	}
-}
-
 /* A JSON string: quotes, backslashes and control characters escaped. */
 static void
 json_string(const char *s)

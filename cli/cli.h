@@ -76,6 +76,23 @@ int	exercise_build(int prim, const struct input *in, struct exercise *ex,
 int	exercise_run(struct exercise *ex, int method, unsigned need,
 	    char *err, size_t n);
 
+/* The one error path of the command line: "raycalc: ..." and exit 2. */
+void	cli_die(const char *fmt, ...);
+/* Is the locale's codeset UTF-8?  (Only the derivation needs to know.) */
+int	locale_is_utf8(void);
+/*
+ * The options that every mode shares (--json, --brief/-q, --ascii,
+ * --errors, --exact, --no-exact, --method=M, --digits=N): 1 if a was one
+ * of them, recorded in op (--ascii in *ascii, --method's word in
+ * *method_word, checked later against the primitive), else 0.  A bad
+ * --digits value exits with status 2.
+ */
+int	common_option(const char *a, struct opts *op, int *ascii,
+	    const char **method_word);
+/* Split a line in place at blanks; '#' starts a comment.  The number of
+   words, or -1 when there are more than max. */
+int	split_words(char *s, char **w, int max);
+
 /* Name of the primitive as the header line says it ("circle" in 2D). */
 const char *prim_title(const struct exercise *ex);
 /* True when the exercise's answer is a hit / inside (exit status 0). */

@@ -7,9 +7,6 @@
  * on stderr, "raycalc: NAME=VALUE: problem", and exit status 2.
  */
 #include <errno.h>
-#include <langinfo.h>
-#include <locale.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -18,6 +15,8 @@
 #include "cli.h"
 #include "num.h"
 #include "out.h"
+
+#define die cli_die
 
 #ifndef RC_VERSION_STRING
 #define RC_VERSION_STRING RC_VERSION
@@ -70,20 +69,6 @@ static const char help_text[] =
     "Exit status: 0 hit (or inside), 1 miss (or outside), 2 bad input.\n"
     "See raycalc(1) for the formulas.\n";
 
-/* The one error path: a line on stderr and exit status 2. */
-static void
-die(const char *fmt, ...)
-{
-	va_list ap;
-
-	fputs("raycalc: ", stderr);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fputc('\n', stderr);
-	exit(2);
-}
-
 /* Flush stdout: a failed write is an error like any other (exit 2). */
 static int
 finish(int status)
@@ -93,30 +78,6 @@ finish(int status)
 		return 2;
 	}
 	return status;
-}
-
-static int
-parse_digits(const char *s)
-{
-	char *end;
-	long v;
-
-	errno = 0;
-	v = strtol(s, &end, 10);
-	if (errno || *s == '\0' || *end != '\0' || v < 1 || v > 17)
-		return -1;
-	return (int)v;
-}
-
-static int
-locale_is_utf8(void)
-{
-	const char *cs;
-
-	if (setlocale(LC_CTYPE, "") == NULL)
-		return 0;
-	cs = nl_langinfo(CODESET);
-	return cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
 }
 
 /* What the chosen output needs from the kernel, and no more. */
@@ -156,23 +117,14 @@ main(int argc, char **argv)
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
 
+		if (!nopt_end && a[0] == '-' && common_option(a, &op, &ascii_opt,
+		    &method_word))
+			continue;
 		if (!nopt_end && a[0] == '-' && strchr(a, '=') == NULL) {
 			if (strcmp(a, "--") == 0)
 				nopt_end = 1;
-			else if (strcmp(a, "--json") == 0)
-				op.json = 1;
-			else if (strcmp(a, "--brief") == 0 || strcmp(a, "-q") == 0)
-				op.brief = 1;
-			else if (strcmp(a, "--ascii") == 0)
-				ascii_opt = 1;
-			else if (strcmp(a, "--errors") == 0)
-				op.errors = 1;
 			else if (strcmp(a, "--batch") == 0)
 				op.batch = 1;
-			else if (strcmp(a, "--exact") == 0)
-				op.exact = 1;
-			else if (strcmp(a, "--no-exact") == 0)
-				op.exact = 0;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				fputs(usage_text, stdout);
 				fputs("\n", stdout);
@@ -183,15 +135,6 @@ main(int argc, char **argv)
 				return finish(0);
 			} else
 				die("%s: unknown option (try 'raycalc --help')", a);
-			continue;
-		}
-		if (!nopt_end && strncmp(a, "--method=", 9) == 0) {
-			method_word = a;
-			continue;
-		}
-		if (!nopt_end && strncmp(a, "--digits=", 9) == 0) {
-			if ((op.digits = parse_digits(a + 9)) < 0)
-				die("%s: expected an integer from 1 to 17", a);
 			continue;
 		}
 		if (!nopt_end && a[0] == '-' && a[1] == '-')

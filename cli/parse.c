@@ -4,8 +4,12 @@
  * mode and scene files: each failure is one message (without the
  * "raycalc: " prefix) in the caller's buffer, and a -1 return.
  */
+#include <errno.h>
+#include <langinfo.h>
+#include <locale.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 
@@ -386,4 +390,97 @@ prim_title(const struct exercise *ex)
 	};
 
 	return ex->dim == 2 ? t2[ex->prim] : prim_names[ex->prim];
+}
+
+/* ------------------------------------------------------------------ */
+/* What the command line, batch mode and scenes share beyond parsing. */
+
+void
+cli_die(const char *fmt, ...)
+{
+	va_list ap;
+
+	fputs("raycalc: ", stderr);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+	exit(2);
+}
+
+int
+locale_is_utf8(void)
+{
+	const char *cs;
+
+	if (setlocale(LC_CTYPE, "") == NULL)
+		return 0;
+	cs = nl_langinfo(CODESET);
+	return cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
+}
+
+static int
+parse_digits(const char *s)
+{
+	char *end;
+	long v;
+
+	errno = 0;
+	v = strtol(s, &end, 10);
+	if (errno || *s == '\0' || *end != '\0' || v < 1 || v > 17)
+		return -1;
+	return (int)v;
+}
+
+int
+common_option(const char *a, struct opts *op, int *ascii,
+    const char **method_word)
+{
+	if (strcmp(a, "--json") == 0)
+		op->json = 1;
+	else if (strcmp(a, "--brief") == 0 || strcmp(a, "-q") == 0)
+		op->brief = 1;
+	else if (strcmp(a, "--ascii") == 0)
+		*ascii = 1;
+	else if (strcmp(a, "--errors") == 0)
+		op->errors = 1;
+	else if (strcmp(a, "--exact") == 0)
+		op->exact = 1;
+	else if (strcmp(a, "--no-exact") == 0)
+		op->exact = 0;
+	else if (strncmp(a, "--method=", 9) == 0)
+		*method_word = a;
+	else if (strncmp(a, "--digits=", 9) == 0) {
+		if ((op->digits = parse_digits(a + 9)) < 0)
+			cli_die("%s: expected an integer from 1 to 17", a);
+	} else
+		return 0;
+	return 1;
+}
+
+static int
+is_blank(int c)
+{
+	return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
+}
+
+int
+split_words(char *s, char **w, int max)
+{
+	int n = 0;
+
+	for (;;) {
+		while (is_blank(*s))
+			s++;
+		if (*s == '\0' || *s == '#')
+			return n;
+		if (n == max)
+			return -1;
+		w[n++] = s;
+		while (*s && !is_blank(*s))
+			s++;
+		if (*s == '\0')
+			return n;
+		*s++ = '\0';
+	}
 }

@@ -37,6 +37,8 @@
 #include "num.h"
 #include "out.h"
 
+#define die cli_die
+
 enum query { Q_NEAREST, Q_ANY, Q_ALL };
 
 static const char *const query_names[] = { "nearest", "any", "all" };
@@ -98,19 +100,6 @@ struct answer {
 	int nall, capall;
 };
 
-static void
-die(const char *fmt, ...)
-{
-	va_list ap;
-
-	fputs("raycalc: ", stderr);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fputc('\n', stderr);
-	exit(2);
-}
-
 static void *
 xrealloc(void *p, size_t n)
 {
@@ -118,17 +107,6 @@ xrealloc(void *p, size_t n)
 	if (p == NULL)
 		die("out of memory");
 	return p;
-}
-
-static int
-locale_is_utf8(void)
-{
-	const char *cs;
-
-	if (setlocale(LC_CTYPE, "") == NULL)
-		return 0;
-	cs = nl_langinfo(CODESET);
-	return cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
 }
 
 /* The whole of a file (or stdin for "-"), NUL-terminated. */
@@ -159,34 +137,6 @@ slurp(const char *path, size_t *len)
 	buf[n] = '\0';
 	*len = n;
 	return buf;
-}
-
-static int
-is_blank(int c)
-{
-	return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f';
-}
-
-/* Split s in place at blanks; a word starting with '#' ends the line. */
-static int
-split_words(char *s, char **w, int max)
-{
-	int n = 0;
-
-	for (;;) {
-		while (is_blank(*s))
-			s++;
-		if (*s == '\0' || *s == '#')
-			return n;
-		if (n == max)
-			return -1;
-		w[n++] = s;
-		while (*s && !is_blank(*s))
-			s++;
-		if (*s == '\0')
-			return n;
-		*s++ = '\0';
-	}
 }
 
 static int
@@ -1048,19 +998,6 @@ show_scene_brief(const struct scene *sc, const struct answer *an,
 
 /* ------------------------------------------------------------------ */
 
-static int
-parse_digits(const char *s)
-{
-	char *end;
-	long v;
-
-	errno = 0;
-	v = strtol(s, &end, 10);
-	if (errno || *s == '\0' || *end != '\0' || v < 1 || v > 17)
-		return -1;
-	return (int)v;
-}
-
 static const char scene_usage[] =
     "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z\n"
     "  FILE: one primitive per line (sphere, plane, triangle, box,\n"
@@ -1092,39 +1029,21 @@ scene_main(int argc, char **argv)
 		const char *a = argv[i];
 
 		if (!nopt_end && a[0] == '-' && a[1] != '\0' &&
+		    common_option(a, &op, &ascii_opt, &method_word))
+			continue;
+		if (!nopt_end && a[0] == '-' && a[1] != '\0' &&
 		    strchr(a, '=') == NULL) {
 			if (strcmp(a, "--") == 0)
 				nopt_end = 1;
-			else if (strcmp(a, "--json") == 0)
-				op.json = 1;
-			else if (strcmp(a, "--brief") == 0 || strcmp(a, "-q") == 0)
-				op.brief = 1;
-			else if (strcmp(a, "--ascii") == 0)
-				ascii_opt = 1;
-			else if (strcmp(a, "--errors") == 0)
-				op.errors = 1;
 			else if (strcmp(a, "--any") == 0)
 				any = 1;
 			else if (strcmp(a, "--all") == 0)
 				all = 1;
-			else if (strcmp(a, "--exact") == 0)
-				op.exact = 1;
-			else if (strcmp(a, "--no-exact") == 0)
-				op.exact = 0;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				fputs(scene_usage, stdout);
 				return out_finish() ? 2 : 0;
 			} else
 				die("%s: unknown option (try 'raycalc --help')", a);
-			continue;
-		}
-		if (!nopt_end && strncmp(a, "--method=", 9) == 0) {
-			method_word = a;
-			continue;
-		}
-		if (!nopt_end && strncmp(a, "--digits=", 9) == 0) {
-			if ((op.digits = parse_digits(a + 9)) < 0)
-				die("%s: expected an integer from 1 to 17", a);
 			continue;
 		}
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
