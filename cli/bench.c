@@ -95,38 +95,8 @@ static const int bench_prims[] = {
 #define NBPRIM ((int)(sizeof bench_prims / sizeof bench_prims[0]))
 
 /* ------------------------------------------------------------------ */
-/* Random numbers and vectors (as tests/test_stiff.c) */
+/* Random vectors (the generator is ref.c's, shared with test_stiff) */
 
-static uint64_t rng;
-
-static void
-seed(uint64_t s)
-{
-	rng = s * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
-	if (rng == 0)
-		rng = 1;
-}
-
-static uint64_t
-xs64(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return rng;
-}
-
-static double
-urand(void)
-{
-	return (double)(xs64() >> 11) * 0x1p-53;
-}
-
-static double
-urange(double lo, double hi)
-{
-	return lo + (hi - lo) * urand();
-}
 
 static void
 set3(double v[3], double x, double y, double z)
@@ -158,7 +128,7 @@ unitvec(double v[3])
 	double n2;
 
 	do {
-		set3(v, urange(-1, 1), urange(-1, 1), urange(-1, 1));
+		set3(v, ref_urange(-1, 1), ref_urange(-1, 1), ref_urange(-1, 1));
 		n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
 	} while (n2 < 0.01 || n2 > 1);
 	normalize(v);
@@ -198,7 +168,7 @@ perp(const double v[3], double e1[3], double e2[3])
 static void
 aim(const double o[3], const double c[3], double r, double s, double d[3])
 {
-	double v[3], e1[3], e2[3], th = urange(0, 6.283185307179586);
+	double v[3], e1[3], e2[3], th = ref_urange(0, 6.283185307179586);
 	int i;
 
 	for (i = 0; i < 3; i++)
@@ -214,10 +184,10 @@ static double
 pick_s(int k)
 {
 	switch (k % 4) {
-	case 0: return urange(0, 0.99);
-	case 1: return urange(0.999, 0.9999999);
-	case 2: return urange(1.0000001, 1.001);
-	default: return urange(1.001, 1.5);
+	case 0: return ref_urange(0, 0.99);
+	case 1: return ref_urange(0.999, 0.9999999);
+	case 2: return ref_urange(1.0000001, 1.001);
+	default: return ref_urange(1.001, 1.5);
 	}
 }
 
@@ -225,7 +195,7 @@ pick_s(int k)
 static double
 graze_s(int k)
 {
-	double e = ldexp(1, -(10 + (int)(xs64() % 41)));
+	double e = ldexp(1, -(10 + (int)(ref_xs64() % 41)));
 
 	return k & 1 ? 1 + e : 1 - e;
 }
@@ -249,14 +219,14 @@ base_sphere(double s, double o[3], double d[3], double c[3], double *r)
 	int i;
 
 	unitvec(c);
-	scale3(c, urange(0, 2));
-	*r = urange(0.5, 2);
-	dist = *r * urange(1.5, 6);
+	scale3(c, ref_urange(0, 2));
+	*r = ref_urange(0.5, 2);
+	dist = *r * ref_urange(1.5, 6);
 	unitvec(u);
 	for (i = 0; i < 3; i++)
 		o[i] = c[i] + dist * u[i];
 	aim(o, c, *r, s, d);
-	scale3(d, urange(0.5, 2));
+	scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -282,7 +252,7 @@ gen_sphere(int fam, int k, struct bcase *bc)
 		if (k % 2 == 0) {	/* origin rounded onto a huge sphere */
 			r = k % 4 ? 1e12 : 0x1p60;
 			unitvec(c);
-			scale3(c, urange(0, 1e3));
+			scale3(c, ref_urange(0, 1e3));
 			unitvec(o);
 			scale3(o, r);
 			for (i = 0; i < 3; i++)
@@ -305,13 +275,13 @@ gen_sphere(int fam, int k, struct bcase *bc)
 		r *= huge[k % 4];
 		break;
 	case F_TINY: {	/* tiny spheres near 0, rays from distance 1 */
-		double th = urange(0, 6.283185307179586), s = pick_s(k);
+		double th = ref_urange(0, 6.283185307179586), s = pick_s(k);
 		r = tiny[(k / 4) % 4];
 		ax = k % 3;
 		unitvec(c);
-		scale3(c, r * urange(0, 3));
+		scale3(c, r * ref_urange(0, 3));
 		set3(o, 0, 0, 0);
-		o[ax] = (k & 4 ? -1 : 1) * urange(1, 2);
+		o[ax] = (k & 4 ? -1 : 1) * ref_urange(1, 2);
 		for (i = 0; i < 3; i++)
 			d[i] = c[i] - o[i];
 		d[(ax + 1) % 3] += r * s * cos(th);
@@ -322,18 +292,18 @@ gen_sphere(int fam, int k, struct bcase *bc)
 		base_sphere(graze_s(k), o, d, c, &r);
 		break;
 	case F_ZERODIR: {	/* axis-parallel rays (+0 and -0 components) */
-		double th = urange(0, 6.283185307179586), s = pick_s(k);
+		double th = ref_urange(0, 6.283185307179586), s = pick_s(k);
 		double z = k & 8 ? -0.0 : 0.0;
 		ax = k % 3;
 		unitvec(c);
-		scale3(c, urange(0, 2));
-		r = urange(0.5, 2);
+		scale3(c, ref_urange(0, 2));
+		r = ref_urange(0.5, 2);
 		memcpy(o, c, sizeof o);
-		o[ax] -= (k & 4 ? -1 : 1) * r * urange(1.5, 6);
+		o[ax] -= (k & 4 ? -1 : 1) * r * ref_urange(1.5, 6);
 		o[(ax + 1) % 3] += r * s * cos(th);
 		o[(ax + 2) % 3] += r * s * sin(th);
 		set3(d, z, z, z);
-		d[ax] = (k & 4 ? -1 : 1) * urange(0.5, 2);
+		d[ax] = (k & 4 ? -1 : 1) * ref_urange(0.5, 2);
 		break;
 	}
 	default:
@@ -352,18 +322,18 @@ gen_plane(int fam, int k, struct bcase *bc)
 	int i;
 
 	unitvec(n);
-	scale3(n, urange(0.5, 2));
+	scale3(n, ref_urange(0.5, 2));
 	unitvec(o);
-	scale3(o, urange(0, 5));
+	scale3(o, ref_urange(0, 5));
 	unitvec(p);
-	scale3(p, urange(0, 2));
+	scale3(p, ref_urange(0, 2));
 	unitvec(d);
 	switch (fam) {
 	case F_FAR:
-		scale3(o, pow(10, urange(8, 16)));
+		scale3(o, pow(10, ref_urange(8, 16)));
 		break;
 	case F_SURFACE:	/* origin rounded onto the plane: t tiny */
-		scale3(o, pow(10, urange(0, 6)));
+		scale3(o, pow(10, ref_urange(0, 6)));
 		memcpy(p, o, sizeof p);
 		break;
 	case F_HUGE:
@@ -378,13 +348,13 @@ gen_plane(int fam, int k, struct bcase *bc)
 		scale3(n, k % 2 ? 1e-300 : 0x1p-1070);
 		break;
 	case F_GRAZING:	/* d.n = eps n_z exactly tiny */
-		set3(d, n[1], -n[0], pow(10, urange(-300, -10)));
+		set3(d, n[1], -n[0], pow(10, ref_urange(-300, -10)));
 		break;
 	case F_ZERODIR:
 		switch (k % 4) {
 		case 0:	/* n along z, d in the xy plane: parallel */
-			set3(n, 0, 0, urange(0.5, 2));
-			set3(d, urange(-1, 1), urange(-1, 1), k & 4 ? -0.0 : 0.0);
+			set3(n, 0, 0, ref_urange(0.5, 2));
+			set3(d, ref_urange(-1, 1), ref_urange(-1, 1), k & 4 ? -0.0 : 0.0);
 			break;
 		case 1:	/* exact integers, parallel or contained */
 			set3(n, 1, 2, 2);
@@ -394,14 +364,14 @@ gen_plane(int fam, int k, struct bcase *bc)
 			break;
 		case 2:	/* axis normal, one zero direction component */
 			set3(n, 0, 0, 0);
-			n[k % 3] = urange(0.5, 2);
+			n[k % 3] = ref_urange(0.5, 2);
 			d[(k + 1) % 3] = k & 4 ? -0.0 : 0.0;
 			break;
 		default:	/* along the normal */
 			set3(n, 0, 0, 0);
-			n[k % 3] = urange(0.5, 2);
+			n[k % 3] = ref_urange(0.5, 2);
 			set3(d, 0, 0, 0);
-			d[k % 3] = k & 4 ? -urange(0.5, 2) : urange(0.5, 2);
+			d[k % 3] = k & 4 ? -ref_urange(0.5, 2) : ref_urange(0.5, 2);
 			break;
 		}
 		break;
@@ -430,7 +400,7 @@ base_tri(double A[3], double B[3], double C[3])
 		unitvec(A);
 		unitvec(B);
 		for (i = 0; i < 3; i++)
-			C[i] = urange(-1, 1);
+			C[i] = ref_urange(-1, 1);
 		for (i = 0; i < 3; i++) {
 			e[i] = B[i] - A[i];
 			f[i] = C[i] - A[i];
@@ -460,13 +430,13 @@ static void
 gen_triangle(int fam, int k, struct bcase *bc)
 {
 	double A[3], B[3], C[3], P[3], o[3], d[3], nn[3], dir[3];
-	double l1 = urand(), l2 = urand() * (1 - l1), l3, L = urange(1, 10);
-	double c0 = urange(0.3, 1);
+	double l1 = ref_urand(), l2 = ref_urand() * (1 - l1), l3, L = ref_urange(1, 10);
+	double c0 = ref_urange(0.3, 1);
 	int i;
 
 	if (k % 3 == 2) {	/* outside */
-		l1 = urange(-0.2, 1.2);
-		l2 = urange(-0.2, 1.2);
+		l1 = ref_urange(-0.2, 1.2);
+		l2 = ref_urange(-0.2, 1.2);
 	}
 	l3 = 1 - l1 - l2;
 	base_tri(A, B, C);
@@ -485,7 +455,7 @@ gen_triangle(int fam, int k, struct bcase *bc)
 	if (fam == F_ZERODIR && k % 2)	/* triangle in the plane z = 1/2 */
 		A[2] = B[2] = C[2] = 0.5;
 	if (fam == F_EDGES) {	/* a point of an edge */
-		double s = urange(0.001, 0.999);
+		double s = ref_urange(0.001, 0.999);
 		const double *U = k % 3 == 0 ? A : k % 3 == 1 ? B : C;
 		const double *V = k % 3 == 0 ? B : k % 3 == 1 ? C : A;
 		for (i = 0; i < 3; i++)
@@ -501,9 +471,9 @@ gen_triangle(int fam, int k, struct bcase *bc)
 	if (k & 1)
 		c0 = -c0;
 	if (fam == F_GRAZING)	/* nearly in the plane */
-		c0 = (k & 1 ? -1 : 1) * pow(10, -urange(2, 12));
+		c0 = (k & 1 ? -1 : 1) * pow(10, -ref_urange(2, 12));
 	if (fam == F_FAR)
-		L = k % 2 ? 1e4 * urange(1, 10) : pow(10, urange(6, 9));
+		L = k % 2 ? 1e4 * ref_urange(1, 10) : pow(10, ref_urange(6, 9));
 	for (i = 0; i < 3; i++)
 		o[i] = P[i] + L * (c0 * nn[i] + (1 - fabs(c0)) * dir[i]);
 	if (fam == F_ZERODIR) {	/* axis-parallel ray through P */
@@ -537,16 +507,16 @@ gen_box(int fam, int k, struct bcase *bc)
 	int i, ax = k % 3;
 
 	for (i = 0; i < 3; i++) {
-		double c = urange(-1, 1), h = urange(0.2, 2);
+		double c = ref_urange(-1, 1), h = ref_urange(0.2, 2);
 		mn[i] = c - h;
 		mx[i] = c + h;
 	}
 	/* target: a point of the box grown by half its size */
 	for (i = 0; i < 3; i++) {
 		double h = (mx[i] - mn[i]) / 2, c = (mx[i] + mn[i]) / 2;
-		q[i] = c + h * urange(-1.5, 1.5);
+		q[i] = c + h * ref_urange(-1.5, 1.5);
 	}
-	dist = fam == F_FAR ? pow(10, 4 + k % 13) : urange(3, 10);
+	dist = fam == F_FAR ? pow(10, 4 + k % 13) : ref_urange(3, 10);
 	unitvec(u);
 	for (i = 0; i < 3; i++)
 		o[i] = q[i] + dist * u[i];
@@ -601,28 +571,28 @@ base_cyl(double s, int tilt, double dist, double o[3], double d[3],
 
 	if (tilt) {
 		unitvec(w);
-		scale3(w, urange(0.5, 3));
+		scale3(w, ref_urange(0.5, 3));
 	} else
-		set3(w, 0, 0, urange(0.5, 3));
+		set3(w, 0, 0, ref_urange(0.5, 3));
 	memcpy(wu, w, sizeof wu);
 	normalize(wu);
 	perp(wu, e, tmp);
-	th = urange(0, 6.283185307179586);
+	th = ref_urange(0, 6.283185307179586);
 	for (i = 0; i < 3; i++)
 		e[i] = cos(th) * e[i] + sin(th) * tmp[i];
 	cross(wu, e, g);
 	unitvec(c);
-	scale3(c, urange(0, 2));
-	*r = dist > 0 ? 1 : urange(0.5, 2);
+	scale3(c, ref_urange(0, 2));
+	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
 	if (dist <= 0)
-		dist = *r * urange(1.5, 6);
-	tau = urange(-3, 3);
-	zeta = urange(-3, 3);
+		dist = *r * ref_urange(1.5, 6);
+	tau = ref_urange(-3, 3);
+	zeta = ref_urange(-3, 3);
 	for (i = 0; i < 3; i++) {
 		o[i] = c[i] + dist * e[i] + zeta * wu[i];
 		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
 	}
-	scale3(d, urange(0.5, 2));
+	scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -645,7 +615,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 			normalize(wu);
 			perp(wu, e1, e2);
 			for (i = 0; i < 3; i++)
-				o[i] = c[i] + r * e1[i] + urange(-3, 3) * wu[i];
+				o[i] = c[i] + r * e1[i] + ref_urange(-3, 3) * wu[i];
 			unitvec(d);
 		} else {	/* axis z, on the surface or (m, 4m/3) off */
 			double kk = ldexp(1, 2 + (k / 2) % 40);
@@ -653,7 +623,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 			set3(c, 0, 0, 0);
 			set3(w, 0, 0, k & 2 ? -2 : 1);
 			r = 5 * kk;
-			set3(o, 3 * (kk + m), 4 * (kk + m), urange(-5, 5));
+			set3(o, 3 * (kk + m), 4 * (kk + m), ref_urange(-5, 5));
 			unitvec(d);
 			d[0] = -fabs(d[0]) - 0.1;
 		}
@@ -677,14 +647,14 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 	case F_ZERODIR: {	/* axis along x, y or z; zero components in d */
 		int ax = k % 3;
 		set3(w, 0, 0, 0);
-		w[ax] = urange(0.5, 3);
+		w[ax] = ref_urange(0.5, 3);
 		unitvec(c);
-		r = urange(0.5, 2);
+		r = ref_urange(0.5, 2);
 		for (i = 0; i < 3; i++)
-			o[i] = c[i] + urange(-3, 3) * r;
-		o[(ax + 1) % 3] = c[(ax + 1) % 3] - r * urange(1.5, 6);
+			o[i] = c[i] + ref_urange(-3, 3) * r;
+		o[(ax + 1) % 3] = c[(ax + 1) % 3] - r * ref_urange(1.5, 6);
 		for (i = 0; i < 3; i++)
-			d[i] = c[i] - o[i] + urange(-1.2, 1.2) * r;
+			d[i] = c[i] - o[i] + ref_urange(-1.2, 1.2) * r;
 		d[ax] = k & 8 ? -0.0 : 0.0;
 		if (k % 4 == 3) {	/* parallel to the axis */
 			set3(d, 0, 0, 0);
@@ -694,10 +664,10 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 	}
 	case F_CAPPED:
 		base_cyl(pick_s(k), 1, 0, o, d, c, w, &r);
-		h = urange(0.5, 4);
+		h = ref_urange(0.5, 4);
 		if (k % 3 == 0) {	/* aim at a cap instead */
-			double th = urange(0, 6.3), rho = r * (k % 2 ?
-			    urange(0, 0.99) : urange(1.01, 1.3));
+			double th = ref_urange(0, 6.3), rho = r * (k % 2 ?
+			    ref_urange(0, 0.99) : ref_urange(1.01, 1.3));
 			double cap = k % 4 ? 0 : h;
 			memcpy(wu, w, sizeof wu);
 			normalize(wu);
@@ -1151,7 +1121,7 @@ run_prim(const struct config *cf, int prim, struct run *R)
 	}
 	for (f = 0; prim_fams[prim][f] >= 0; f++) {
 		int fam = prim_fams[prim][f];
-		seed((uint64_t)(prim * 100 + fam + 1));
+		ref_seed((uint64_t)(prim * 100 + fam + 1));
 		for (k = 0; k < cf->ncases; k++)
 			gen(prim, fam, k, &cs[k]);
 #if REF_HAVE_Q

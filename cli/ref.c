@@ -760,7 +760,35 @@ ref_triangle(const double o[3], const double d[3], const double A[3],
 
 #else /* !REF_HAVE_Q */
 
-/* No __float128: nothing to compile (ISO C wants a declaration). */
-typedef int ref_c_empty;
-
 #endif /* REF_HAVE_Q */
+
+static uint64_t rng = 1;
+
+void
+ref_seed(uint64_t s)
+{
+	rng = s * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
+	if (rng == 0)
+		rng = 1;
+}
+
+uint64_t
+ref_xs64(void)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return rng;
+}
+
+double
+ref_urand(void)
+{
+	return (double)(ref_xs64() >> 11) * 0x1p-53;
+}
+
+double
+ref_urange(double lo, double hi)
+{
+	return lo + (hi - lo) * ref_urand();
+}

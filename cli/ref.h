@@ -125,4 +125,15 @@ void ref_triangle(const double o[3], const double d[3], const double A[3],
 #define REF_HAVE_Q 0
 #endif /* __SIZEOF_FLOAT128__ */
 
+/*
+ * The deterministic generator (xorshift64) that the benchmark and the
+ * stiff tests draw their exercises from, so that both can be rerun case
+ * for case.  Independent of __float128.
+ */
+#include <stdint.h>
+void	ref_seed(uint64_t s);
+uint64_t ref_xs64(void);
+double	ref_urand(void);			/* [0, 1) */
+double	ref_urange(double lo, double hi);	/* [lo, hi) */
+
 #endif /* REF_H */

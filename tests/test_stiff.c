@@ -37,40 +37,8 @@
 #define NE RC_NEED_EVERYTHING
 
 /* ------------------------------------------------------------------ */
-/* Random numbers */
+/* Random vectors (the generator is cli/ref.c's, shared with raycalc bench) */
 
-static uint64_t rng;
-
-static void
-seed(uint64_t s)
-{
-	rng = s * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull;
-	if (rng == 0)
-		rng = 1;
-}
-
-static uint64_t
-xs64(void)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return rng;
-}
-
-/* [0, 1) */
-static double
-urand(void)
-{
-	return (double)(xs64() >> 11) * 0x1p-53;
-}
-
-/* [lo, hi) */
-static double
-urange(double lo, double hi)
-{
-	return lo + (hi - lo) * urand();
-}
 
 static void
 unitvec(double v[3])
@@ -78,9 +46,9 @@ unitvec(double v[3])
 	double n2;
 
 	do {
-		v[0] = urange(-1, 1);
-		v[1] = urange(-1, 1);
-		v[2] = urange(-1, 1);
+		v[0] = ref_urange(-1, 1);
+		v[1] = ref_urange(-1, 1);
+		v[2] = ref_urange(-1, 1);
 		n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
 	} while (n2 < 0.01 || n2 > 1);
 	n2 = sqrt(n2);
@@ -700,7 +668,7 @@ test_ref(void)
 static void
 aim(const double o[3], const double c[3], double r, double s, double d[3])
 {
-	double v[3], e1[3], e2[3], th = urange(0, 6.283185307179586);
+	double v[3], e1[3], e2[3], th = ref_urange(0, 6.283185307179586);
 	int i;
 
 	for (i = 0; i < 3; i++)
@@ -716,10 +684,10 @@ static double
 pick_s(int k)
 {
 	switch (k % 4) {
-	case 0: return urange(0, 0.99);
-	case 1: return urange(0.999, 0.9999999);
-	case 2: return urange(1.0000001, 1.001);
-	default: return urange(1.001, 1.5);
+	case 0: return ref_urange(0, 0.99);
+	case 1: return ref_urange(0.999, 0.9999999);
+	case 2: return ref_urange(1.0000001, 1.001);
+	default: return ref_urange(1.001, 1.5);
 	}
 }
 
@@ -731,7 +699,7 @@ test_sphere_far(void)
 	char id[64];
 
 	fam_begin(&F, "sphere-far");
-	seed(1);
+	ref_seed(1);
 	for (e = 4; e <= 16; e++) {
 		for (k = 0; k < 24; k++) {
 			double o[3], u[3], c[3], d[3], R = pow(10, e);
@@ -758,7 +726,7 @@ test_sphere_textbook(void)
 	char id[64], buf[200];
 	double worstu = 0;
 
-	seed(2);
+	ref_seed(2);
 	for (k = 0; k < 400; k++) {
 		double o[3], u[3], c[3], d[3], R = 1e8, uerr;
 		rc_ray ray;
@@ -810,14 +778,14 @@ base_sphere(int k, double o[3], double d[3], double c[3], double *r)
 	int i;
 
 	unitvec(c);
-	scale3(c, urange(0, 2));
-	*r = urange(0.5, 2);
-	dist = *r * urange(1.5, 6);
+	scale3(c, ref_urange(0, 2));
+	*r = ref_urange(0.5, 2);
+	dist = *r * ref_urange(1.5, 6);
 	unitvec(u);
 	for (i = 0; i < 3; i++)
 		o[i] = c[i] + dist * u[i];
 	aim(o, c, *r, pick_s(k), d);
-	scale3(d, urange(0.5, 2));
+	scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -831,16 +799,16 @@ test_sphere_scaled(void)
 
 	/* tiny spheres near the origin, rays from distance 1 */
 	fam_begin(&F, "sphere-tiny");
-	seed(3);
+	ref_seed(3);
 	for (g = 0; g < 4; g++) {
 		static const double rr[] = {1e-10, 1e-50, 1e-100, 1e-200};
 		for (k = 0; k < 24; k++) {
 			double o[3] = {0, 0, 0}, d[3], c[3], r = rr[g];
-			double th = urange(0, 6.283185307179586), s = pick_s(k);
+			double th = ref_urange(0, 6.283185307179586), s = pick_s(k);
 			int ax = k % 3, i;
 			unitvec(c);
-			scale3(c, r * urange(0, 3));
-			o[ax] = (k & 4 ? -1 : 1) * urange(1, 2);
+			scale3(c, r * ref_urange(0, 3));
+			o[ax] = (k & 4 ? -1 : 1) * ref_urange(1, 2);
 			/* aim laterally: the lateral offsets survive in d */
 			for (i = 0; i < 3; i++)
 				d[i] = c[i] - o[i];
@@ -855,7 +823,7 @@ test_sphere_scaled(void)
 
 	/* huge: coordinates and radius scaled to 1e200..1e300 */
 	fam_begin(&F, "sphere-huge");
-	seed(4);
+	ref_seed(4);
 	for (g = 0; g < 4; g++)
 		for (k = 0; k < 24; k++) {
 			double o[3], d[3], c[3], r;
@@ -871,7 +839,7 @@ test_sphere_scaled(void)
 
 	/* subnormal: everything (or all but d) scaled by 2^-1060 */
 	fam_begin(&F, "sphere-sub");
-	seed(5);
+	ref_seed(5);
 	for (g = 0; g < 3; g++)
 		for (k = 0; k < 24; k++) {
 			double o[3], d[3], c[3], r;
@@ -890,7 +858,7 @@ test_sphere_scaled(void)
 
 	/* direction lengths 1e-200 and 1e200: t scales inversely */
 	fam_begin(&F, "sphere-dir");
-	seed(6);
+	ref_seed(6);
 	for (g = 0; g < 4; g++)
 		for (k = 0; k < 24; k++) {
 			double o[3], d[3], c[3], r;
@@ -1024,11 +992,11 @@ test_sphere_surface(void)
 		    z0 + 4 * kk);
 	}
 	/* 5.x: origin rounded onto a huge sphere, random directions */
-	seed(7);
+	ref_seed(7);
 	for (k = 0; k < 48; k++) {
 		double o[3], d[3], c[3], r = k < 24 ? 1e12 : 0x1p60;
 		unitvec(c);
-		scale3(c, urange(0, 1e3));
+		scale3(c, ref_urange(0, 1e3));
 		unitvec(o);
 		scale3(o, r);
 		o[0] += c[0];
@@ -1089,7 +1057,7 @@ test_sphere_tangent(void)
 	}
 	/* 3.x: near tangents: the tangent origins of 1.x/2.x moved by one
 	   ulp on either side in each coordinate (and d by one ulp) */
-	seed(8);
+	ref_seed(8);
 	for (j = 0, k = 0; j < 12; j++) {
 		double kk = ldexp(1, 3 * j) * 3;
 		int side, comp;
@@ -1123,30 +1091,30 @@ base_cyl(int k, int tilt, double dist, double o[3], double d[3],
 
 	if (tilt) {
 		unitvec(w);
-		scale3(w, urange(0.5, 3));
+		scale3(w, ref_urange(0.5, 3));
 	} else
-		set3(w, 0, 0, urange(0.5, 3));
+		set3(w, 0, 0, ref_urange(0.5, 3));
 	memcpy(wu, w, sizeof wu);
 	normalize(wu);
 	perp(wu, e, tmp);
 	{	/* random direction perpendicular to the axis */
-		double th = urange(0, 6.283185307179586);
+		double th = ref_urange(0, 6.283185307179586);
 		for (i = 0; i < 3; i++)
 			e[i] = cos(th) * e[i] + sin(th) * tmp[i];
 	}
 	cross(wu, e, g);
 	unitvec(c);
-	scale3(c, urange(0, 2));
-	*r = dist > 0 ? 1 : urange(0.5, 2);
+	scale3(c, ref_urange(0, 2));
+	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
 	if (dist <= 0)
-		dist = *r * urange(1.5, 6);
-	tau = urange(-3, 3);
-	zeta = urange(-3, 3);
+		dist = *r * ref_urange(1.5, 6);
+	tau = ref_urange(-3, 3);
+	zeta = ref_urange(-3, 3);
 	for (i = 0; i < 3; i++) {
 		o[i] = c[i] + dist * e[i] + zeta * wu[i];
 		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
 	}
-	scale3(d, urange(0.5, 2));
+	scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -1161,7 +1129,7 @@ test_cylinder(void)
 	int st;
 
 	fam_begin(&F, "cyl-far");
-	seed(11);
+	ref_seed(11);
 	for (g = 0; g < 2; g++)
 		for (e = 4; e <= 16; e += 2)
 			for (k = 0; k < 16; k++) {
@@ -1177,7 +1145,7 @@ test_cylinder(void)
 	{
 		int n = 0, huge = 0;
 		char buf[200];
-		seed(12);
+		ref_seed(12);
 		for (k = 0; k < 400; k++) {
 			double o[3], d[3], c[3], w[3], r, uerr;
 			ref_quad ref;
@@ -1208,7 +1176,7 @@ test_cylinder(void)
 	}
 
 	fam_begin(&F, "cyl-scaled");
-	seed(13);
+	ref_seed(13);
 	for (g = 0; g < 10; g++)
 		for (k = 0; k < 16; k++) {
 			static const double sc[] = {1e-10, 1e-100, 1e-200,
@@ -1321,7 +1289,7 @@ test_cylinder(void)
 
 	/* parallel rays: d an exact multiple of the axis */
 	fam_begin(&F, "cyl-par");
-	seed(14);
+	ref_seed(14);
 	for (j = 0; j < 24; j++) {
 		double w[3], o[3], d[3], c[3] = {0, 0, 0};
 		int i;
@@ -1333,7 +1301,7 @@ test_cylinder(void)
 		for (i = 0; i < 3; i++)
 			d[i] = w[i] * ldexp(j & 1 ? -1 : 1, j * 7 - 80);
 		unitvec(o);
-		scale3(o, urange(0, 4));
+		scale3(o, ref_urange(0, 4));
 		snprintf(id, sizeof id, "stiff-cyl-par-1.%d", j + 1);
 		cyl_case(&F, id, o, d, c, w, 1.5);
 	}
@@ -1390,18 +1358,18 @@ test_cylinder(void)
 		}
 	}
 	/* 2.x: random tilted capped cylinders against ref_cylinder_finite */
-	seed(15);
+	ref_seed(15);
 	for (k = 0; k < 120; k++) {
-		double o[3], d[3], c[3], w[3], r, h = urange(0.5, 4);
+		double o[3], d[3], c[3], w[3], r, h = ref_urange(0.5, 4);
 		ref_fcyl fr;
 		char buf[1200];
 		int ok, i, n = 0;
 		double uw = 0;
 		base_cyl(k, 1, 0, o, d, c, w, &r);
 		if (k % 3 == 0) {	/* aim at a cap instead */
-			double wu[3], e1[3], e2[3], th = urange(0, 6.3);
-			double rho = r * (k % 2 ? urange(0, 0.99) :
-			    urange(1.01, 1.3)), cap = k % 4 ? 0 : h;
+			double wu[3], e1[3], e2[3], th = ref_urange(0, 6.3);
+			double rho = r * (k % 2 ? ref_urange(0, 0.99) :
+			    ref_urange(1.01, 1.3)), cap = k % 4 ? 0 : h;
 			memcpy(wu, w, sizeof wu);
 			normalize(wu);
 			perp(wu, e1, e2);
@@ -1546,7 +1514,7 @@ test_plane(void)
 	char id[64];
 
 	fam_begin(&F, "plane");
-	seed(21);
+	ref_seed(21);
 	/* 1.x, 2.x: normals 1e-300 and 1e300 in magnitude, origins up to
 	   1e15 away */
 	for (g = 0; g < 4; g++)
@@ -1556,9 +1524,9 @@ test_plane(void)
 			double nn[3], o[3], d[3], p[3], D;
 			int i;
 			unitvec(nn);
-			scale3(nn, ns[g] * urange(0.5, 2));
+			scale3(nn, ns[g] * ref_urange(0.5, 2));
 			unitvec(o);
-			scale3(o, pow(10, urange(0, 15)));
+			scale3(o, pow(10, ref_urange(0, 15)));
 			unitvec(p);
 			D = 0;
 			for (i = 0; i < 3; i++)
@@ -1572,7 +1540,7 @@ test_plane(void)
 	   tiny, with num small enough that t is representable */
 	for (k = 0; k < 40; k++) {
 		double nn[3], o[3], d[3], D;
-		double eps = pow(10, urange(-300, -250));
+		double eps = pow(10, ref_urange(-300, -250));
 		unitvec(nn);
 		unitvec(o);
 		set3(d, nn[1], -nn[0], eps);
@@ -1799,18 +1767,18 @@ test_box(void)
 		box_case(&F, "stiff-box-8.4", o4, d4, a, b, 0, RC_CASE_HIT);
 	}
 	/* 9.x: random boxes at many scales, with random zero components */
-	seed(31);
+	ref_seed(31);
 	for (k = 0; k < 300; k++) {
-		double s = pow(10, urange(-300, 300)), o[3], d[3], a[3], b[3];
+		double s = pow(10, ref_urange(-300, 300)), o[3], d[3], a[3], b[3];
 		int i;
 		for (i = 0; i < 3; i++) {
-			double x = urange(-1, 1) * s, y = urange(-1, 1) * s;
+			double x = ref_urange(-1, 1) * s, y = ref_urange(-1, 1) * s;
 			a[i] = fmin(x, y);
 			b[i] = fmax(x, y);
 			if (k % 7 == 0 && i == 1)
 				b[i] = a[i];
-			o[i] = urange(-2, 2) * s;
-			d[i] = urange(-1, 1) * pow(10, urange(-5, 5));
+			o[i] = ref_urange(-2, 2) * s;
+			d[i] = ref_urange(-1, 1) * pow(10, ref_urange(-5, 5));
 			if ((k >> i) % 5 == 0)
 				d[i] = (k & 8) ? -0.0 : 0.0;
 			if ((k >> i) % 11 == 1)	/* origin on a face */
@@ -1880,18 +1848,18 @@ test_tri_crack(void)
 
 	memset(gaps, 0, sizeof gaps);
 	memset(first, 0, sizeof first);
-	seed(41);
+	ref_seed(41);
 	for (g = 0; g < 3; g++) {
 		static const double off[] = {0, 1e6, 0}, sc[] = {1, 1, 1e-10};
 		rays[g] = 0;
 		for (k = 0; k < 40000; k++) {
 			int i;
 			if (k % 100 == 0) {	/* new pair of triangles */
-				double e[3], s = urange(-0.3, 0.3);
+				double e[3], s = ref_urange(-0.3, 0.3);
 				for (i = 0; i < 3; i++) {
-					A[i] = off[g] + sc[g] * urange(-1, 1);
-					B[i] = off[g] + sc[g] * urange(-1, 1);
-					C[i] = off[g] + sc[g] * urange(-1, 1);
+					A[i] = off[g] + sc[g] * ref_urange(-1, 1);
+					B[i] = off[g] + sc[g] * ref_urange(-1, 1);
+					C[i] = off[g] + sc[g] * ref_urange(-1, 1);
 				}
 				/* D opposite C across AB, nearly coplanar */
 				for (i = 0; i < 3; i++)
@@ -1908,12 +1876,12 @@ test_tri_crack(void)
 				}
 			}
 			{
-				double s = urange(0.001, 0.999), dir[3], L;
-				double c0 = urange(0.3, 1);
+				double s = ref_urange(0.001, 0.999), dir[3], L;
+				double c0 = ref_urange(0.3, 1);
 				for (i = 0; i < 3; i++)
 					P[i] = A[i] + s * (B[i] - A[i]);
 				unitvec(dir);
-				L = sc[g] * urange(0.5, 20);
+				L = sc[g] * ref_urange(0.5, 20);
 				if (k & 1)
 					c0 = -c0;
 				/* mostly normal, random tangent part */
@@ -1994,7 +1962,7 @@ test_tri_fan(void)
 	int k, j, i, misses = 0, n = 0, tbm = 0, mtm = 0;
 	char first[400] = "", buf[600];
 
-	seed(42);
+	ref_seed(42);
 	for (k = 0; k < 20000; k++) {
 		rc_ray ray;
 		int h = 0, ht = 0, hm = 0;
@@ -2010,22 +1978,22 @@ test_tri_fan(void)
 			 * may then rightly be missed.)
 			 */
 			for (i = 0; i < 3; i++) {
-				V[i] = (k >= 10000 ? 1e6 : 0) + urange(-1, 1);
+				V[i] = (k >= 10000 ? 1e6 : 0) + ref_urange(-1, 1);
 				V[i] = nearbyint(V[i] / fan_q(V[i])) *
 				    fan_q(V[i]);
 			}
 			for (j = 0; j < 6; j++) {
 				double th = j * 1.0471975511965976 +
-				    urange(-0.3, 0.3), R = urange(0.5, 2);
+				    ref_urange(-0.3, 0.3), R = ref_urange(0.5, 2);
 				for (i = 0; i < 3; i++)
 					Q[j][i] = V[i] + R * (cos(th) * e1[i] +
-					    sin(th) * e2[i]) + urange(-0.05,
+					    sin(th) * e2[i]) + ref_urange(-0.05,
 					    0.05) * nrm[i];
 			}
 		}
 		{
-			double dir[3], c0 = urange(0.3, 1) * (k & 1 ? -1 : 1);
-			double L = urange(0.5, 20) * (sc > 1 ? 1 : 1);
+			double dir[3], c0 = ref_urange(0.3, 1) * (k & 1 ? -1 : 1);
+			double L = ref_urange(0.5, 20) * (sc > 1 ? 1 : 1);
 			unitvec(dir);
 			for (i = 0; i < 3; i++) {
 				o[i] = V[i] + L * (c0 * nrm[i] + (1 - fabs(c0)) *
@@ -2179,15 +2147,15 @@ test_tri_misc(void)
 	char id[64];
 
 	fam_begin(&F, "tri");
-	seed(43);
+	ref_seed(43);
 	for (g = 0; g < 5; g++)
 		for (k = 0; k < 60; k++) {
 			static const double sc[] = {1, 1, 1e200, 1e-200, 1};
 			double A[3], B[3], C[3], o[3], d[3], P[3], m[3], e[3];
-			double l1 = urand(), l2 = urand() * (1 - l1), l3;
+			double l1 = ref_urand(), l2 = ref_urand() * (1 - l1), l3;
 			if (k % 3 == 2) {	/* outside */
-				l1 = urange(-0.2, 1.2);
-				l2 = urange(-0.2, 1.2);
+				l1 = ref_urange(-0.2, 1.2);
+				l2 = ref_urange(-0.2, 1.2);
 			}
 			l3 = 1 - l1 - l2;
 			unitvec(A);
@@ -2200,7 +2168,7 @@ test_tri_misc(void)
 					C[i] = m[i] + 1e-9 * (1 + k % 4) *
 					    e[i];
 				else
-					C[i] = urange(-1, 1);
+					C[i] = ref_urange(-1, 1);
 			}
 			if (g == 4) {	/* far origin, triangle at 1e6 */
 				for (i = 0; i < 3; i++) {
@@ -2212,7 +2180,7 @@ test_tri_misc(void)
 			for (i = 0; i < 3; i++)
 				P[i] = l1 * A[i] + l2 * B[i] + l3 * C[i];
 			unitvec(o);
-			scale3(o, urange(1, 10) * (g == 4 ? 1e4 : 1));
+			scale3(o, ref_urange(1, 10) * (g == 4 ? 1e4 : 1));
 			for (i = 0; i < 3; i++) {
 				o[i] += P[i];
 				d[i] = P[i] - o[i];
