@@ -5,7 +5,10 @@
  *
  * Input layout: byte 0 picks the primitive (or, when the first word is a
  * primitive's name, that word does), byte 1 the method, byte 2 the
- * printer, --ascii and --digits, byte 3 the need mask; the rest is split
+ * printer, --ascii and --digits, byte 3 the need mask and (bits 0-1)
+ * the exact answers: automatic as main.c's default, --exact or
+ * --no-exact (FUZZ_NO_EXACT in the environment forces --no-exact, to
+ * fuzz past a known bug there); the rest is split
  * at spaces, tabs, newlines and NULs into NAME=VALUE words.  stdout is
  * /dev/null, so the printers run fully but nothing is kept.
  *
@@ -154,6 +157,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	(void)prim_title(&ex);
 
 	op.method = method;
+	op.exact = (data[3] & 3) == 2 ? 1 : (data[3] & 3) == 3 ? 0 : -1;
+	if (getenv("FUZZ_NO_EXACT"))
+		op.exact = 0;
 	op.ascii = (mode >> 2) & 1;
 	op.errors = (mode >> 3) & 1;
 	op.digits = (mode >> 4) & 1 ? (mode >> 5) + 1 : 0;

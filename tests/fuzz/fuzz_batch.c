@@ -8,7 +8,9 @@
  * batch_main keeps its reader in a static and cannot run twice in one
  * process, so this file includes batch.c and drives its static
  * functions itself.  Input layout: byte 0 picks the primitive, byte 1
- * --json (bit 0) and --digits (bits 4-7); the rest is standard input,
+ * --json (bit 0), the exact answers (bits 1-2: automatic, --exact,
+ * --no-exact; FUZZ_NO_EXACT in the environment forces --no-exact) and
+ * --digits (bits 4-7); the rest is standard input,
  * given to the reader as a file on fd 0.  stdout is /dev/null.
  */
 #include <stdint.h>
@@ -53,6 +55,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	prim = data[0] % P_NPRIM;
 	memset(&op, 0, sizeof op);
 	op.json = data[1] & 1;
+	op.exact = (data[1] >> 1 & 3) == 1 ? 1 : (data[1] >> 1 & 3) == 2 ? 0 : -1;
+	if (getenv("FUZZ_NO_EXACT"))
+		op.exact = 0;
 	op.digits = (data[1] >> 4) > 0 && (data[1] >> 4) <= 17 ? data[1] >> 4 : 0;
 	if (ftruncate(infd, 0) != 0 || pwrite(infd, data + 2, size - 2, 0) !=
 	    (ssize_t)(size - 2) || lseek(infd, 0, SEEK_SET) != 0 ||
