@@ -28,7 +28,14 @@ B = build
 LIBH = lib/raycalc.h lib/internal.h lib/numeric.h
 LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
-	$(B)/lib/box.o $(B)/lib/barycentric.o
+	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
+# The FMA copies of the kernels (lib/internal.h, RC_DISPATCH): built with
+# -mfma where the compiler targets x86-64 and can; otherwise empty.
+LIBFMA = $(B)/lib/numeric_fma.o $(B)/lib/sphere_fma.o \
+	$(B)/lib/cylinder_fma.o $(B)/lib/plane_fma.o $(B)/lib/triangle_fma.o \
+	$(B)/lib/box_fma.o $(B)/lib/barycentric_fma.o
+# "yes" in $(B)/lib/fma.flags when the FMA copies are built.
+FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
@@ -45,30 +52,70 @@ $(B)/libraycalc.a: $(LIBOBJ)
 $(B)/raycalc: $(CLIOBJ) $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) $(LDFLAGS) -o $@ $(CLIOBJ) $(B)/libraycalc.a $(LDLIBS)
 
-$(B)/lib/status.o: lib/status.c $(LIBH)
+$(B)/lib/fma.flags:
 	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/status.c
-$(B)/lib/numeric.o: lib/numeric.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/numeric.c
-$(B)/lib/sphere.o: lib/sphere.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/sphere.c
-$(B)/lib/cylinder.o: lib/cylinder.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/cylinder.c
-$(B)/lib/plane.o: lib/plane.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/plane.c
-$(B)/lib/triangle.o: lib/triangle.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/triangle.c
-$(B)/lib/box.o: lib/box.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/box.c
-$(B)/lib/barycentric.o: lib/barycentric.c $(LIBH)
-	@mkdir -p $(B)/lib
-	$(CC) $(ALL_CFLAGS) -c -o $@ lib/barycentric.c
+	@if [ "$$(uname -m)" = x86_64 ] && printf '%s\n' \
+	    'int main(void) { return !__builtin_cpu_supports("fma"); }' | \
+	    $(CC) -mfma -x c -o /dev/null - >/dev/null 2>&1; \
+	then echo yes; else echo no; fi > $@
+$(B)/lib/status.o: lib/status.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/status.c
+$(B)/lib/numeric.o: lib/numeric.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/numeric.c
+$(B)/lib/sphere.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/sphere.c
+$(B)/lib/cylinder.o: lib/cylinder.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/cylinder.c
+$(B)/lib/plane.o: lib/plane.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/plane.c
+$(B)/lib/triangle.o: lib/triangle.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/triangle.c
+$(B)/lib/box.o: lib/box.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/box.c
+$(B)/lib/barycentric.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/barycentric.c
+$(B)/lib/numeric_fma.o: lib/numeric.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/numeric.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/numeric.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
+$(B)/lib/sphere_fma.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/sphere.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/sphere.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
+$(B)/lib/cylinder_fma.o: lib/cylinder.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/cylinder.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/cylinder.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
+$(B)/lib/plane_fma.o: lib/plane.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/plane.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/plane.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
+$(B)/lib/triangle_fma.o: lib/triangle.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/triangle.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/triangle.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
+$(B)/lib/box_fma.o: lib/box.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/box.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/box.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
+$(B)/lib/barycentric_fma.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/barycentric.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/barycentric.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
 
 $(B)/cli/main.o: cli/main.c $(CLIH)
 	@mkdir -p $(B)/cli

@@ -1049,8 +1049,8 @@ exact_compute(const struct exercise *ex, struct exact *X)
 {
 	static const char *const reason[] = {
 		"", "the numbers outgrow 64-bit integers",
-		"the heights along the axis need sqrt(|axis|^2) beside "
-		"sqrt(D): two different square roots",
+		("the heights along the axis need sqrt(|axis|^2) beside "
+		"sqrt(D): two different square roots"),
 		"a division by zero"
 	};
 

@@ -57,10 +57,12 @@ static int bary_run(const double *, const double *, const double *,
 
 /* A failed call leaves the whole result zeroed, as for the kernels. */
 int
-rc_barycentric(const double A[3], const double B[3], const double C[3],
+RC_API(barycentric)(const double A[3], const double B[3], const double C[3],
     const double P[3], int dim, unsigned need, rc_bary_result *res)
 {
 	int st;
+
+	RC_DISPATCH(barycentric, (A, B, C, P, dim, need, res));
 
 	(void)need;	/* every lambda needs the same work */
 	if (res == NULL || A == NULL || B == NULL || C == NULL || P == NULL) {

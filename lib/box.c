@@ -269,12 +269,14 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 }
 
 int
-rc_ray_box(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
+RC_API(ray_box)(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
     rc_result *res)
 {
 	double o[3], d[3];
 	rc_box bx;
 	int i, st;
+
+	RC_DISPATCH(ray_box, (ray, bx0, need, method, res));
 
 	if (res == NULL || ray == NULL || bx0 == NULL)
 		return rc__fail(res, RC_ENULL);

@@ -449,11 +449,13 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 }
 
 int
-rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
 	int st;
+
+	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 
 	if (res == NULL || ray == NULL || cy == NULL)
 		return rc__fail(res, RC_ENULL);

@@ -43,6 +43,50 @@
 #define XD_ZERO(a) ((a).hi == 0 && (a).lo == 0 && (a).e == 0)
 
 /*
+ * An FMA copy of each kernel.  Without a hardware FMA in the build target,
+ * dd_two_prod below is Dekker's split, a dozen and a half operations;
+ * where the Makefile finds that the compiler can target FMA, it builds
+ * every kernel file a second time with -mfma -DRC_FMA_CLONE, under other
+ * names, and the public functions call that copy when the CPU has FMA
+ * (RC_DISPATCH).  Both copies give the same bits, as the two-product is
+ * exact either way: answers never depend on the CPU.
+ */
+#if defined(RC_FMA_CLONE)
+#define RC_API(name) rc__##name##_fma
+#define rc__exp_add_prod rc__exp_add_prod_fma
+#define rc__exp_add rc__exp_add_fma
+#define rc__exp_mul rc__exp_mul_fma
+#define rc__exp_to_xd rc__exp_to_xd_fma
+#define rc__exp_sign rc__exp_sign_fma
+#define rc__quad_roots rc__quad_roots_fma
+#define rc__quad_naive rc__quad_naive_fma
+#else
+#define RC_API(name) rc_##name
+#endif
+#if defined(RC_HAVE_FMA_CLONE) && !defined(RC_FMA_CLONE)
+#define RC_DISPATCH(name, args) do { \
+	if (__builtin_cpu_supports("fma")) \
+		return rc__##name##_fma args; \
+} while (0)
+#else
+#define RC_DISPATCH(name, args) do { } while (0)
+#endif
+#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
+int rc__ray_sphere_fma(const rc_ray *, const rc_sphere *, unsigned, int,
+    rc_result *);
+int rc__ray_cylinder_fma(const rc_ray *, const rc_cylinder *, unsigned, int,
+    rc_result *);
+int rc__ray_plane_fma(const rc_ray *, const rc_plane *, unsigned, int,
+    rc_result *);
+int rc__ray_triangle_fma(const rc_ray *, const rc_triangle *, unsigned, int,
+    rc_result *);
+int rc__ray_box_fma(const rc_ray *, const rc_box *, unsigned, int,
+    rc_result *);
+int rc__barycentric_fma(const double [3], const double [3],
+    const double [3], const double [3], int, unsigned, rc_bary_result *);
+#endif
+
+/*
  * Scaling by powers of two is on every kernel's path, and libm's ldexp
  * and frexp are out-of-line calls that cost more than the arithmetic
  * they serve.  x * 2^k is the same correctly rounded result as

@@ -241,12 +241,14 @@ plane_textbook(const double *o, const double *d, const rc_plane *pl,
 }
 
 int
-rc_ray_plane(const rc_ray *ray, const rc_plane *pl0, unsigned need,
+RC_API(ray_plane)(const rc_ray *ray, const rc_plane *pl0, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
 	rc_plane pl;
 	int st;
+
+	RC_DISPATCH(ray_plane, (ray, pl0, need, method, res));
 
 	if (res == NULL || ray == NULL || pl0 == NULL)
 		return rc__fail(res, RC_ENULL);

@@ -416,11 +416,13 @@ sphere_naive(const double *o, const double *d, const double *c, double r,
 }
 
 int
-rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need, int method,
+RC_API(ray_sphere)(const rc_ray *ray, const rc_sphere *s, unsigned need, int method,
     rc_result *res)
 {
 	double o[3], d[3], c[3];
 	int st;
+
+	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
 
 	if (res == NULL || ray == NULL || s == NULL)
 		return rc__fail(res, RC_ENULL);

@@ -442,7 +442,7 @@ moller_trumbore(const double *o, const double *d, const double *A,
 }
 
 int
-rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	const double *A, *B, *C;
@@ -451,6 +451,8 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	int i, inside = 0, ovf = 0, s, kN = 0, notes;
 	rc_triangle_steps st;
 	rc_hit *h;
+
+	RC_DISPATCH(ray_triangle, (ray, tr, need, method, res));
 
 	if (res == NULL || ray == NULL || tr == NULL)
 		return rc__fail(res, RC_ENULL);
