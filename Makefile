@@ -256,24 +256,45 @@ LIBSRC = lib/status.c lib/numeric.c lib/sphere.c lib/cylinder.c \
 	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
 FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
+# The FMA copies of the kernels, as in the normal build: fuzzed too where
+# the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.
+FUZZ_FMA = `cat $(FB)/fma.flags` $(FB)/libfma.a
+
+$(FB)/libfma.a: $(LIBSRC) $(LIBH)
+	@mkdir -p $(FB)/lib
+	@rm -f $@ $(FB)/lib/*.o; \
+	if [ "$$(uname -m)" = x86_64 ] && printf '%s\n' \
+	    'int main(void) { return !__builtin_cpu_supports("fma"); }' | \
+	    $(FUZZCC) -mfma -x c -o /dev/null - >/dev/null 2>&1; then \
+		for f in numeric sphere cylinder plane triangle box barycentric; do \
+			echo "$(FUZZCC) ... -mfma -DRC_FMA_CLONE -c -o $(FB)/lib/$${f}_fma.o lib/$$f.c"; \
+			$(FUZZCC) $(FUZZ_ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c \
+			    -o $(FB)/lib/$${f}_fma.o lib/$$f.c || exit 1; \
+		done; \
+		echo -DRC_HAVE_FMA_CLONE >$(FB)/fma.flags; \
+	else \
+		printf 'typedef int rc_no_fma_copy;\n' | \
+		    $(FUZZCC) -x c -c -o $(FB)/lib/none.o -; \
+		: >$(FB)/fma.flags; \
+	fi; \
+	$(AR) $(ARFLAGS) $@ $(FB)/lib/*.o
 
 $(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/num.h
 	@mkdir -p $(FB)
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_num.c cli/num.c $(LDLIBS)
-$(FB)/fuzz_args: tests/fuzz/fuzz_args.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH)
-	@mkdir -p $(FB)
+$(FB)/fuzz_args: tests/fuzz/fuzz_args.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH) \
+    $(FB)/libfma.a
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_args.c \
-		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
-$(FB)/fuzz_line: tests/fuzz/fuzz_line.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH)
-	@mkdir -p $(FB)
+		$(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
+$(FB)/fuzz_line: tests/fuzz/fuzz_line.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH) \
+    $(FB)/libfma.a
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_line.c \
-		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
+		$(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
 
 $(FB)/fuzz_batch: tests/fuzz/fuzz_batch.c cli/batch.c $(FUZZ_CLISRC) $(LIBSRC) \
-    $(CLIH) $(LIBH)
-	@mkdir -p $(FB)
+    $(CLIH) $(LIBH) $(FB)/libfma.a
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_batch.c \
-		$(FUZZ_CLISRC) $(LIBSRC) $(LDLIBS)
+		$(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
 
 fuzz:
 	@if ! command -v $(FUZZCC) >/dev/null 2>&1; then \
