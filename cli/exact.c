@@ -531,7 +531,7 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 	if (ex->input.pv[i].word)
 		read_param(ex, i, q, n);
 	else
-		for (j = 0; j < 3; j++)
+		for (j = 0; j < n; j++)
 			q[j] = qi((int64_t)dflt[j]);
 	for (j = 0; j < n; j++) {
 		v[j] = S(q[j]);
@@ -548,7 +548,8 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 				    ex->input.pv[i].word);
 		}
 	}
-	for (; j < 3; j++)
+	/* a 2D vector's z is 0; a number (n == 1) has no more slots */
+	for (; n > 1 && j < 3; j++)
 		v[j] = S(qi(0));
 }
 

@@ -1126,6 +1126,13 @@ scene_main(int argc, char **argv)
 		show_scene_brief(&sc, &an, q, &ray, op.method);
 	else
 		show_scene_text(&sc, &an, q, &ray, &op);
+	free(an.all);
+	free(an.was_tested);
+	free(sc.p);
+	free(sc.idx);
+	free(sc.unb);
+	free(sc.nodes);
+	free(text);
 	if (out_finish() != 0) {
 		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
 		return 2;

@@ -619,6 +619,9 @@ main(int argc, char **argv)
 		run_file(argv[i]);
 	unlink(to.s);
 	unlink(te.s);
+	free(to.s);
+	free(te.s);
+	free(path.s);	/* setenv copied it */
 	fflush(stdout);
 	return nfailed != 0;
 }
