@@ -182,7 +182,7 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 		double big = fmax(fabs(tmin), fabs(tmax));
 
 		if (isfinite(big) && fabs(tmin - tmax) <= 2 *
-		    (nextafter(big, INFINITY) - big)) {
+		    (rc__next_up(big) - big)) {
 			res->flags |= RC_FLAG_REFINED;
 			for (i = 0; i < dim && !miss; i++)
 				for (j = 0; j < dim && !miss; j++) {
@@ -261,7 +261,7 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 
 			/* correctly rounded up to the dd quotient's 2^-100 */
 			res->hits[i].t_err = method == RC_METHOD_STABLE ?
-			    XD_UP(0.5 * (nextafter(t, INFINITY) - t) +
+			    XD_UP(0.5 * (rc__next_up(t) - t) +
 			    t * 0x1p-100) : 0;
 		}
 	rc__finish_hits(res);

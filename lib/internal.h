@@ -86,6 +86,21 @@ int rc__barycentric_fma(const double [3], const double [3],
     const double [3], const double [3], int, unsigned, rc_bary_result *);
 #endif
 
+/* frexp's exponent of a finite nonzero x: 2^(e-1) <= |x| < 2^e. */
+static inline int
+rc__expo_raw(double x)
+{
+	uint64_t b;
+	int e;
+
+	memcpy(&b, &x, sizeof b);
+	e = (int)((b >> 52) & 0x7ff);
+	if (e != 0)
+		return e - 1022;
+	(frexp)(x, &e);		/* subnormal; frexp sets no errno */
+	return e;
+}
+
 /*
  * Scaling by powers of two is on every kernel's path, and libm's ldexp
  * and frexp are out-of-line calls that cost more than the arithmetic
@@ -94,18 +109,61 @@ int rc__barycentric_fma(const double [3], const double [3],
  * is the call needed.
  */
 static inline double
+rc__pow2(int k)		/* 2^k for -1022 <= k <= 1023 */
+{
+	uint64_t b = (uint64_t)(k + 1023) << 52;
+	double p;
+
+	memcpy(&p, &b, sizeof p);
+	return p;
+}
+
+static inline double
 rc__ldexp(double x, int k)
 {
-	if (k >= -1022 && k <= 1023) {
-		uint64_t b = (uint64_t)(k + 1023) << 52;
-		double p;
+	int e;
 
-		memcpy(&p, &b, sizeof p);
-		return x * p;
-	}
-	return (ldexp)(x, k);
+	if (k >= -1022 && k <= 1023)
+		return x * rc__pow2(k);
+	/*
+	 * Farther: bring x to [1, 2) exactly, then one multiplication (or
+	 * two exact ones and a last, rounding one into the subnormals), so
+	 * the result is rounded once, as ldexp's, and errno, which libm's
+	 * ldexp may set on overflow, is never touched.
+	 */
+	if (x == 0 || !isfinite(x))
+		return x;
+	e = rc__expo_raw(x) - 1;	/* -1075 <= e <= 1023 */
+	/* x to [1, 2) in two exact steps, each 2^s a normal double */
+	x = x * rc__pow2(-e / 2) * rc__pow2(-e - (-e / 2));
+	/* k + e without overflowing int: |e| <= 1075 */
+	if (k > INT_MAX - 2048)
+		k = INT_MAX - 2048;
+	if (k < INT_MIN + 2048)
+		k = INT_MIN + 2048;
+	k += e;
+	if (k > 1023)
+		return x * rc__pow2(1023) * 2;		/* overflows to inf */
+	if (k >= -1022)
+		return x * rc__pow2(k);
+	if (k < -1076)
+		return x * 0;				/* signed zero */
+	return x * rc__pow2(-1022) * rc__pow2(k + 1022);
 }
 #define ldexp(x, k) rc__ldexp((x), (k))
+
+/* The next double above |x| (x finite), without libm's errno. */
+static inline double
+rc__next_up(double x)
+{
+	uint64_t b;
+
+	x = fabs(x);
+	memcpy(&b, &x, sizeof b);
+	b++;
+	memcpy(&x, &b, sizeof x);
+	return x;
+}
 
 /* frexp's exponent: 2^(e-1) <= |x| < 2^e; RC_EXP_ZERO for 0. */
 #define RC_EXP_ZERO (INT_MIN / 4)
@@ -476,7 +534,7 @@ xd_to_double(xd a, int k, double *err)
 		if (v53 == a.hi)
 			r = fabs(a.lo) * (1 + 2 * RC_U);
 		else
-			r = 0.5 * (nextafter(fabs(v53), INFINITY) - fabs(v53));
+			r = 0.5 * (rc__next_up(v53) - fabs(v53));
 		e = ldexp(a.e + r, k);
 		/* a subnormal result, or bound, was rounded once more */
 		if (ldexp(v, -k) != v53 || fabs(v) < DBL_MIN || e < 0x1p-1000)

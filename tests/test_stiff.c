@@ -31,6 +31,7 @@
 #include <string.h>
 
 #include "raycalc.h"
+#include "internal.h"	/* the scaling helpers are tested directly */
 #include "check.h"
 #include "ref.h"
 
@@ -2263,11 +2264,66 @@ test_overflow(void)
 	fam_end(&F);
 }
 
+/*
+ * The library scales by powers of two with its own rc__ldexp (no libm
+ * call, no errno) and steps to the next double with rc__next_up: both
+ * must agree bit for bit with libm's ldexp and nextafter, subnormals,
+ * overflow and signed zeros included.
+ */
+static void
+test_scaling(void)
+{
+	static const double xs[] = { 1, 1.5, -3, 0x1p-1074, 0x1.8p-1073,
+		-0x1p-1022, 0x1.fffffffffffffp1023, -7.25e-310, 1e300, 1e-300,
+		0.1, -0x1.fffffffffffffp-1 };
+	long bad = 0, n = 0, badn = 0;
+	char buf[200];
+	int i, k;
+
+	for (i = 0; i < (int)(sizeof xs / sizeof xs[0]); i++)
+		for (k = -2300; k <= 2300; k++) {
+			double a = (ldexp)(xs[i], k), b = rc__ldexp(xs[i], k);
+
+			n++;
+			if (memcmp(&a, &b, sizeof a) != 0 && bad++ == 0)
+				snprintf(buf, sizeof buf, "x=%a k=%d: ldexp %a, "
+				    "rc__ldexp %a", xs[i], k, a, b);
+		}
+	ref_seed(77);
+	for (i = 0; i < 200000; i++) {
+		double x = (ldexp)(ref_urange(-1, 1), (int)(ref_xs64() % 2150) -
+		    1075);
+		double a, b;
+
+		k = (int)(ref_xs64() % 4400) - 2200;
+		a = (ldexp)(x, k);
+		b = rc__ldexp(x, k);
+		n++;
+		if (memcmp(&a, &b, sizeof a) != 0 && bad++ == 0)
+			snprintf(buf, sizeof buf, "x=%a k=%d: ldexp %a, "
+			    "rc__ldexp %a", x, k, a, b);
+		if (isfinite(x) && x != DBL_MAX && -x != DBL_MAX) {
+			a = nextafter(fabs(x), INFINITY);
+			b = rc__next_up(x);
+			if (memcmp(&a, &b, sizeof a) != 0)
+				badn++;
+		}
+	}
+	if (bad == 0)
+		snprintf(buf, sizeof buf, "%ld cases", n);
+	check_report(bad == 0, "stiff-scale-1.1", "rc__ldexp equals libm "
+	    "ldexp bit for bit", buf);
+	snprintf(buf, sizeof buf, "%ld of 200000 differ", badn);
+	check_report(badn == 0, "stiff-scale-1.2", "rc__next_up equals "
+	    "nextafter(|x|, inf)", buf);
+}
+
 int
 main(void)
 {
 	int p;
 
+	test_scaling();
 	test_ref();
 	test_sphere_far();
 	test_sphere_textbook();
