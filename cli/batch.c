@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "exact.h"
 #include "num.h"
 #include "out.h"
 
@@ -207,7 +208,8 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 			if (parse_word(prim, w[i], &in, 1, err, sizeof err) != 0)
 				break;
 		if (i < n || exercise_build(prim, &in, &ex, err, sizeof err) ||
-		    exercise_run(&ex, op->method, need, err, sizeof err)) {
+		    exercise_run(&ex, op->method, need, err, sizeof err) ||
+		    (op->exact == 1 && exact_required(&ex, err, sizeof err))) {
 			bad_line(lineno, err, op);
 			bad = 1;
 			continue;

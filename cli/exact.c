@@ -1245,3 +1245,14 @@ exact_is_decimal(const xs *v, const char *s)
 	return QOK(q) && qcmp(q, v->a) == 0;
 }
 
+
+int
+exact_required(const struct exercise *ex, char *why, size_t n)
+{
+	static struct exact X;	/* large: not on the stack */
+
+	if (exact_compute(ex, &X) == 0)
+		return 0;
+	snprintf(why, n, "--exact: %s", X.why);
+	return -1;
+}

@@ -100,6 +100,13 @@ enum { XS_JSON, XS_UTF8, XS_ASCII };
  */
 int	exact_compute(const struct exercise *ex, struct exact *X);
 
+/*
+ * For --exact: 0 when the exercise is exact all the way, else -1 with the
+ * reason in why (n bytes).  Called before anything is printed, so that a
+ * refusal is an error like any other (exit 2, or one bad batch line).
+ */
+int	exact_required(const struct exercise *ex, char *why, size_t n);
+
 /* Is v a valid exact value? */
 int	exact_valid(const xs *v);
 

@@ -398,10 +398,8 @@ show_json(const struct exercise *ex, const struct opts *op)
 
 	X = NULL;
 	if (op->exact != 0) {
-		if (exact_compute(ex, &xx) != 0 && op->exact == 1) {
-			fprintf(stderr, "raycalc: --exact: %s\n", xx.why);
-			exit(2);
-		}
+		/* --exact was checked before printing (exact_required) */
+		(void)exact_compute(ex, &xx);
 		X = &xx;
 	}
 	open_obj();

@@ -13,6 +13,7 @@
 #include <strings.h>
 
 #include "cli.h"
+#include "exact.h"
 #include "num.h"
 #include "out.h"
 
@@ -167,7 +168,8 @@ main(int argc, char **argv)
 		return batch_main(prim, &in, &op);
 	}
 	if (exercise_build(prim, &in, &ex, err, sizeof err) != 0 ||
-	    exercise_run(&ex, op.method, need_for(&op), err, sizeof err) != 0)
+	    exercise_run(&ex, op.method, need_for(&op), err, sizeof err) != 0 ||
+	    (op.exact == 1 && exact_required(&ex, err, sizeof err) != 0))
 		die("%s", err);
 
 	/* Only the derivation has symbols: the locale is looked up (a file

@@ -98,10 +98,8 @@ exact_setup(const struct exercise *ex, const struct opts *op)
 	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
 	if (op->exact == 0)
 		return;
-	if (exact_compute(ex, &xx) != 0 && op->exact == 1) {
-		fprintf(stderr, "raycalc: --exact: %s\n", xx.why);
-		exit(2);
-	}
+	/* --exact was checked before printing (exact_required) */
+	(void)exact_compute(ex, &xx);
 	X = &xx;
 }
 
