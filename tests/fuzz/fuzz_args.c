@@ -6,8 +6,8 @@
  * Input layout: byte 0 picks the primitive (or, when the first word is a
  * primitive's name, that word does), byte 1 the method, byte 2 the
  * printer, --ascii and --digits, byte 3 the need mask and (bits 0-1)
- * the exact answers: automatic as main.c's default, --exact or
- * --no-exact (FUZZ_NO_EXACT in the environment forces --no-exact, to
+ * the exact answers: automatic as main.c's default or --no-exact
+ * (not --exact, whose refusal of a fallback exits) (FUZZ_NO_EXACT in the environment forces --no-exact, to
  * fuzz past a known bug there); the rest is split
  * at spaces, tabs, newlines and NULs into NAME=VALUE words.  stdout is
  * /dev/null, so the printers run fully but nothing is kept.
@@ -157,7 +157,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	(void)prim_title(&ex);
 
 	op.method = method;
-	op.exact = (data[3] & 3) == 2 ? 1 : (data[3] & 3) == 3 ? 0 : -1;
+	/* Not --exact: its refusal of a fallback is die(), an exit. */
+	op.exact = (data[3] & 3) == 3 ? 0 : -1;
 	if (getenv("FUZZ_NO_EXACT"))
 		op.exact = 0;
 	op.ascii = (mode >> 2) & 1;

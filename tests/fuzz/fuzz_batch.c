@@ -8,8 +8,8 @@
  * batch_main keeps its reader in a static and cannot run twice in one
  * process, so this file includes batch.c and drives its static
  * functions itself.  Input layout: byte 0 picks the primitive, byte 1
- * --json (bit 0), the exact answers (bits 1-2: automatic, --exact,
- * --no-exact; FUZZ_NO_EXACT in the environment forces --no-exact) and
+ * --json (bit 0), the exact answers (bits 1-2: automatic or --no-exact,
+ * not --exact, which exits; FUZZ_NO_EXACT in the environment forces --no-exact) and
  * --digits (bits 4-7); the rest is standard input,
  * given to the reader as a file on fd 0.  stdout is /dev/null.
  */
@@ -55,7 +55,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	prim = data[0] % P_NPRIM;
 	memset(&op, 0, sizeof op);
 	op.json = data[1] & 1;
-	op.exact = (data[1] >> 1 & 3) == 1 ? 1 : (data[1] >> 1 & 3) == 2 ? 0 : -1;
+	/* Not --exact: its refusal of a fallback is die(), an exit. */
+	op.exact = (data[1] >> 1 & 3) == 2 ? 0 : -1;
 	if (getenv("FUZZ_NO_EXACT"))
 		op.exact = 0;
 	op.digits = (data[1] >> 4) > 0 && (data[1] >> 4) <= 17 ? data[1] >> 4 : 0;
