@@ -137,42 +137,20 @@ static int
 cyl_stable(const double *o0, const double *d, const double *c0,
     const double *w, double r0, double h0, unsigned need, rc_result *res)
 {
-	double o[3], c[3], ds[3], ws[3], wu[3], r, h, R, H, m[3], errs;
+	double ds[3], ws[3], wu[3], r, h, R, H, errs;
 	dd f[3];
 	xd F[3], D[3], Fx[3], W, A, B, C, det, core, disc, R2, t[2], sF, sD;
 	xd Hw;
 	struct cand cd[4];
-	int k0 = 0, e, ef, ed, ew, i, j, k, sgn, csgn, amb = 0, ok, n = 0;
+	int k0 = 0, ef, ed, ew, i, j, k, sgn, csgn, amb = 0, ok, n = 0;
 	int nc = 0, parallel, ks, finite = h0 > 0, dsg;
 	rc_cylinder_steps *st = &res->steps.cylinder;
 
-	e = rc__exp3(o0);
-	if (rc__exp3(c0) > e)
-		e = rc__exp3(c0);
-	ef = rc__expo(fmax(r0, h0));
-	if (ef > e)
-		e = ef;
-	if (e > 1000)
-		k0 = e - 1000;
-	for (i = 0; i < 3; i++) {
-		o[i] = ldexp(o0[i], -k0);
-		c[i] = ldexp(c0[i], -k0);
-	}
+	rc__center(o0, c0, fmax(r0, h0), f, &k0, &ef);
+	for (i = 0; i < 3; i++)
+		F[i] = xd_dd(f[i], 0);
 	r = ldexp(r0, -k0);
 	h = ldexp(h0, -k0);
-	for (i = 0; i < 3; i++) {
-		f[i] = dd_two_sum(o[i], -c[i]);
-		m[i] = f[i].hi;
-	}
-	ef = rc__exp3(m);
-	e = rc__expo(fmax(r, h));
-	if (e > ef)
-		ef = e;
-	for (i = 0; i < 3; i++) {
-		f[i].hi = ldexp(f[i].hi, -ef);
-		f[i].lo = ldexp(f[i].lo, -ef);
-		F[i] = xd_dd(f[i], 0);
-	}
 	R = ldexp(r, -ef);
 	H = ldexp(h, -ef);
 	ed = rc__exp3(d);

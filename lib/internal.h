@@ -579,6 +579,41 @@ rc__zero3(const double *v)
 	return v[0] == 0 && v[1] == 0 && v[2] == 0;
 }
 
+/*
+ * How the sphere and the cylinder begin: f = o - c exactly, as dd, times
+ * 2^-(k0 + ef).  k0 > 0 only when a value is near the top of the range
+ * (then o - c could overflow); ef brings max(|f|, len) into [1/2, 1),
+ * len being the primitive's largest length (radius, height), which the
+ * caller scales by the same 2^-k0 then 2^-ef.
+ */
+static inline void
+rc__center(const double *o0, const double *c0, double len0, dd f[3],
+    int *k0p, int *efp)
+{
+	double m[3];
+	int e = rc__exp3(o0), k0 = 0, ef, i;
+
+	if (rc__exp3(c0) > e)
+		e = rc__exp3(c0);
+	if (rc__expo(len0) > e)
+		e = rc__expo(len0);
+	if (e > 1000)
+		k0 = e - 1000;
+	for (i = 0; i < 3; i++) {
+		f[i] = dd_two_sum(ldexp(o0[i], -k0), -ldexp(c0[i], -k0));
+		m[i] = f[i].hi;
+	}
+	ef = rc__exp3(m);
+	if (rc__expo(ldexp(len0, -k0)) > ef)
+		ef = rc__expo(ldexp(len0, -k0));
+	for (i = 0; i < 3; i++) {
+		f[i].hi = ldexp(f[i].hi, -ef);
+		f[i].lo = ldexp(f[i].lo, -ef);
+	}
+	*k0p = k0;
+	*efp = ef;
+}
+
 /* Zero the result and record the status, so callers never read garbage. */
 static inline int
 rc__fail(rc_result *res, int status)

@@ -211,7 +211,7 @@ static int
 sphere_stable(const double *o0, const double *d, const double *c0, double r0,
     unsigned need, rc_result *res)
 {
-	double o[3], c[3], ds[3], r, R, Rl;
+	double ds[3], r, R, Rl;
 	dd f[3];
 	xd F[3], A, B, C, cr[3], L2, R2, disc, t[2];
 	int k0 = 0, ef, ed, e, i, sgn, csgn, amb = 0, ok, n, k, kl;
@@ -225,37 +225,11 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		}
 	}
 
-	/* Pre-scale so that o - c cannot overflow. */
-	e = rc__exp3(o0);
-	if (rc__exp3(c0) > e)
-		e = rc__exp3(c0);
-	ef = rc__expo(r0);
-	if (ef > e)
-		e = ef;
-	if (e > 1000)
-		k0 = e - 1000;
-	for (i = 0; i < 3; i++) {
-		o[i] = ldexp(o0[i], -k0);
-		c[i] = ldexp(c0[i], -k0);
-	}
-	r = ldexp(r0, -k0);
-
-	/* Translate to the centre exactly, then scale f, r and d into [1/2, 1). */
+	/* Translate to the centre exactly; f, r and d into [1/2, 1). */
+	rc__center(o0, c0, r0, f, &k0, &ef);
 	for (i = 0; i < 3; i++)
-		f[i] = dd_two_sum(o[i], -c[i]);
-	{
-		double m[3] = { f[0].hi, f[1].hi, f[2].hi };
-
-		ef = rc__exp3(m);
-		e = rc__expo(r);
-		if (e > ef)
-			ef = e;
-	}
-	for (i = 0; i < 3; i++) {
-		f[i].hi = ldexp(f[i].hi, -ef);
-		f[i].lo = ldexp(f[i].lo, -ef);
 		F[i] = xd_dd(f[i], 0);
-	}
+	r = ldexp(r0, -k0);
 	R = ldexp(r, -ef);
 	ed = rc__exp3(d);
 	for (i = 0; i < 3; i++)
