@@ -98,99 +98,6 @@ static const int bench_prims[] = {
 /* Random vectors (the generator is ref.c's, shared with test_stiff) */
 
 
-static void
-set3(double v[3], double x, double y, double z)
-{
-	v[0] = x;
-	v[1] = y;
-	v[2] = z;
-}
-
-static void
-scale3(double v[3], double s)
-{
-	v[0] *= s;
-	v[1] *= s;
-	v[2] *= s;
-}
-
-static void
-normalize(double v[3])
-{
-	double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-
-	scale3(v, 1 / n);
-}
-
-static void
-unitvec(double v[3])
-{
-	double n2;
-
-	do {
-		set3(v, ref_urange(-1, 1), ref_urange(-1, 1), ref_urange(-1, 1));
-		n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-	} while (n2 < 0.01 || n2 > 1);
-	normalize(v);
-}
-
-static void
-cross(const double a[3], const double b[3], double r[3])
-{
-	double x = a[1] * b[2] - a[2] * b[1];
-	double y = a[2] * b[0] - a[0] * b[2];
-	double z = a[0] * b[1] - a[1] * b[0];
-
-	set3(r, x, y, z);
-}
-
-/* two unit vectors perpendicular to v and to each other */
-static void
-perp(const double v[3], double e1[3], double e2[3])
-{
-	double a[3] = {0, 0, 0}, u[3];
-
-	memcpy(u, v, sizeof u);
-	normalize(u);
-	if (fabs(u[0]) <= fabs(u[1]) && fabs(u[0]) <= fabs(u[2]))
-		a[0] = 1;
-	else if (fabs(u[1]) <= fabs(u[2]))
-		a[1] = 1;
-	else
-		a[2] = 1;
-	cross(u, a, e1);
-	normalize(e1);
-	cross(u, e1, e2);
-	normalize(e2);
-}
-
-/* a ray from o aimed at the silhouette of the sphere (c, r) at s*r */
-static void
-aim(const double o[3], const double c[3], double r, double s, double d[3])
-{
-	double v[3], e1[3], e2[3], th = ref_urange(0, 6.283185307179586);
-	int i;
-
-	for (i = 0; i < 3; i++)
-		v[i] = c[i] - o[i];
-	perp(v, e1, e2);
-	for (i = 0; i < 3; i++)
-		d[i] = (c[i] + r * s * (cos(th) * e1[i] + sin(th) * e2[i])) -
-		    o[i];
-}
-
-/* a mix of clear hits, near-rim hits and misses */
-static double
-pick_s(int k)
-{
-	switch (k % 4) {
-	case 0: return ref_urange(0, 0.99);
-	case 1: return ref_urange(0.999, 0.9999999);
-	case 2: return ref_urange(1.0000001, 1.001);
-	default: return ref_urange(1.001, 1.5);
-	}
-}
-
 /* a grazing s: 1 -+ 2^-10 .. 2^-50 */
 static double
 graze_s(int k)
@@ -218,15 +125,15 @@ base_sphere(double s, double o[3], double d[3], double c[3], double *r)
 	double u[3], dist;
 	int i;
 
-	unitvec(c);
-	scale3(c, ref_urange(0, 2));
+	ref_unitvec(c);
+	ref_scale3(c, ref_urange(0, 2));
 	*r = ref_urange(0.5, 2);
 	dist = *r * ref_urange(1.5, 6);
-	unitvec(u);
+	ref_unitvec(u);
 	for (i = 0; i < 3; i++)
 		o[i] = c[i] + dist * u[i];
-	aim(o, c, *r, s, d);
-	scale3(d, ref_urange(0.5, 2));
+	ref_aim(o, c, *r, s, d);
+	ref_scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -240,47 +147,47 @@ gen_sphere(int fam, int k, struct bcase *bc)
 	switch (fam) {
 	case F_FAR: {	/* unit sphere 1e4..1e16 away, aimed at the rim */
 		double R = pow(10, 4 + k % 13);
-		unitvec(o);
-		unitvec(u);
+		ref_unitvec(o);
+		ref_unitvec(u);
 		for (i = 0; i < 3; i++)
 			c[i] = o[i] + R * u[i];
-		aim(o, c, 1, pick_s(k), d);
-		normalize(d);
+		ref_aim(o, c, 1, ref_pick_s(k), d);
+		ref_normalize(d);
 		break;
 	}
 	case F_SURFACE:
 		if (k % 2 == 0) {	/* origin rounded onto a huge sphere */
 			r = k % 4 ? 1e12 : 0x1p60;
-			unitvec(c);
-			scale3(c, ref_urange(0, 1e3));
-			unitvec(o);
-			scale3(o, r);
+			ref_unitvec(c);
+			ref_scale3(c, ref_urange(0, 1e3));
+			ref_unitvec(o);
+			ref_scale3(o, r);
 			for (i = 0; i < 3; i++)
 				o[i] += c[i];
-			unitvec(d);
+			ref_unitvec(d);
 		} else {	/* exactly on it, or a few units off */
 			r = ldexp(1, 10 + (k / 2) % 40);
 			ax = (k / 2) % 3;
-			set3(c, 0, 0, 0);
-			set3(o, 0, 0, 0);
+			ref_set3(c, 0, 0, 0);
+			ref_set3(o, 0, 0, 0);
 			o[ax] = r + (double)((k / 6) % 8);
-			unitvec(d);
+			ref_unitvec(d);
 			d[ax] = -fabs(d[ax]) - 0.25;
 		}
 		break;
 	case F_HUGE:
-		base_sphere(pick_s(k), o, d, c, &r);
-		scale3(o, huge[k % 4]);
-		scale3(c, huge[k % 4]);
+		base_sphere(ref_pick_s(k), o, d, c, &r);
+		ref_scale3(o, huge[k % 4]);
+		ref_scale3(c, huge[k % 4]);
 		r *= huge[k % 4];
 		break;
 	case F_TINY: {	/* tiny spheres near 0, rays from distance 1 */
-		double th = ref_urange(0, 6.283185307179586), s = pick_s(k);
+		double th = ref_urange(0, 6.283185307179586), s = ref_pick_s(k);
 		r = tiny[(k / 4) % 4];
 		ax = k % 3;
-		unitvec(c);
-		scale3(c, r * ref_urange(0, 3));
-		set3(o, 0, 0, 0);
+		ref_unitvec(c);
+		ref_scale3(c, r * ref_urange(0, 3));
+		ref_set3(o, 0, 0, 0);
 		o[ax] = (k & 4 ? -1 : 1) * ref_urange(1, 2);
 		for (i = 0; i < 3; i++)
 			d[i] = c[i] - o[i];
@@ -292,22 +199,22 @@ gen_sphere(int fam, int k, struct bcase *bc)
 		base_sphere(graze_s(k), o, d, c, &r);
 		break;
 	case F_ZERODIR: {	/* axis-parallel rays (+0 and -0 components) */
-		double th = ref_urange(0, 6.283185307179586), s = pick_s(k);
+		double th = ref_urange(0, 6.283185307179586), s = ref_pick_s(k);
 		double z = k & 8 ? -0.0 : 0.0;
 		ax = k % 3;
-		unitvec(c);
-		scale3(c, ref_urange(0, 2));
+		ref_unitvec(c);
+		ref_scale3(c, ref_urange(0, 2));
 		r = ref_urange(0.5, 2);
 		memcpy(o, c, sizeof o);
 		o[ax] -= (k & 4 ? -1 : 1) * r * ref_urange(1.5, 6);
 		o[(ax + 1) % 3] += r * s * cos(th);
 		o[(ax + 2) % 3] += r * s * sin(th);
-		set3(d, z, z, z);
+		ref_set3(d, z, z, z);
 		d[ax] = (k & 4 ? -1 : 1) * ref_urange(0.5, 2);
 		break;
 	}
 	default:
-		base_sphere(pick_s(k), o, d, c, &r);
+		base_sphere(ref_pick_s(k), o, d, c, &r);
 		break;
 	}
 	mkray(&bc->ray, o, d);
@@ -321,56 +228,56 @@ gen_plane(int fam, int k, struct bcase *bc)
 	double n[3], o[3], d[3], p[3], D;
 	int i;
 
-	unitvec(n);
-	scale3(n, ref_urange(0.5, 2));
-	unitvec(o);
-	scale3(o, ref_urange(0, 5));
-	unitvec(p);
-	scale3(p, ref_urange(0, 2));
-	unitvec(d);
+	ref_unitvec(n);
+	ref_scale3(n, ref_urange(0.5, 2));
+	ref_unitvec(o);
+	ref_scale3(o, ref_urange(0, 5));
+	ref_unitvec(p);
+	ref_scale3(p, ref_urange(0, 2));
+	ref_unitvec(d);
 	switch (fam) {
 	case F_FAR:
-		scale3(o, pow(10, ref_urange(8, 16)));
+		ref_scale3(o, pow(10, ref_urange(8, 16)));
 		break;
 	case F_SURFACE:	/* origin rounded onto the plane: t tiny */
-		scale3(o, pow(10, ref_urange(0, 6)));
+		ref_scale3(o, pow(10, ref_urange(0, 6)));
 		memcpy(p, o, sizeof p);
 		break;
 	case F_HUGE:
 		if (k % 2)
-			scale3(n, 1e300);
+			ref_scale3(n, 1e300);
 		else {
-			scale3(o, 1e200);
-			scale3(p, 1e200);
+			ref_scale3(o, 1e200);
+			ref_scale3(p, 1e200);
 		}
 		break;
 	case F_TINY:
-		scale3(n, k % 2 ? 1e-300 : 0x1p-1070);
+		ref_scale3(n, k % 2 ? 1e-300 : 0x1p-1070);
 		break;
 	case F_GRAZING:	/* d.n = eps n_z exactly tiny */
-		set3(d, n[1], -n[0], pow(10, ref_urange(-300, -10)));
+		ref_set3(d, n[1], -n[0], pow(10, ref_urange(-300, -10)));
 		break;
 	case F_ZERODIR:
 		switch (k % 4) {
 		case 0:	/* n along z, d in the xy plane: parallel */
-			set3(n, 0, 0, ref_urange(0.5, 2));
-			set3(d, ref_urange(-1, 1), ref_urange(-1, 1), k & 4 ? -0.0 : 0.0);
+			ref_set3(n, 0, 0, ref_urange(0.5, 2));
+			ref_set3(d, ref_urange(-1, 1), ref_urange(-1, 1), k & 4 ? -0.0 : 0.0);
 			break;
 		case 1:	/* exact integers, parallel or contained */
-			set3(n, 1, 2, 2);
-			set3(d, 2, -1, 0);
-			set3(o, (double)(k % 7), -(double)(k % 5), 3);
-			set3(p, o[0], o[1], o[2] + (k & 4 ? 1 : 0));
+			ref_set3(n, 1, 2, 2);
+			ref_set3(d, 2, -1, 0);
+			ref_set3(o, (double)(k % 7), -(double)(k % 5), 3);
+			ref_set3(p, o[0], o[1], o[2] + (k & 4 ? 1 : 0));
 			break;
 		case 2:	/* axis normal, one zero direction component */
-			set3(n, 0, 0, 0);
+			ref_set3(n, 0, 0, 0);
 			n[k % 3] = ref_urange(0.5, 2);
 			d[(k + 1) % 3] = k & 4 ? -0.0 : 0.0;
 			break;
 		default:	/* along the normal */
-			set3(n, 0, 0, 0);
+			ref_set3(n, 0, 0, 0);
 			n[k % 3] = ref_urange(0.5, 2);
-			set3(d, 0, 0, 0);
+			ref_set3(d, 0, 0, 0);
 			d[k % 3] = k & 4 ? -ref_urange(0.5, 2) : ref_urange(0.5, 2);
 			break;
 		}
@@ -397,15 +304,15 @@ base_tri(double A[3], double B[3], double C[3])
 
 	do {
 		double e[3], f[3], nn[3];
-		unitvec(A);
-		unitvec(B);
+		ref_unitvec(A);
+		ref_unitvec(B);
 		for (i = 0; i < 3; i++)
 			C[i] = ref_urange(-1, 1);
 		for (i = 0; i < 3; i++) {
 			e[i] = B[i] - A[i];
 			f[i] = C[i] - A[i];
 		}
-		cross(e, f, nn);
+		ref_cross(e, f, nn);
 		if (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2] > 1e-4)
 			break;
 	} while (1);
@@ -422,8 +329,8 @@ tri_normal(const double A[3], const double B[3], const double C[3],
 		e[i] = B[i] - A[i];
 		f[i] = C[i] - A[i];
 	}
-	cross(e, f, nn);
-	normalize(nn);
+	ref_cross(e, f, nn);
+	ref_normalize(nn);
 }
 
 static void
@@ -442,7 +349,7 @@ gen_triangle(int fam, int k, struct bcase *bc)
 	base_tri(A, B, C);
 	if (fam == F_NEEDLE) {	/* C within 1e-9..4e-9 of AB's midpoint */
 		double e[3];
-		unitvec(e);
+		ref_unitvec(e);
 		for (i = 0; i < 3; i++)
 			C[i] = (A[i] + B[i]) / 2 + 1e-9 * (1 + k % 4) * e[i];
 	}
@@ -467,7 +374,7 @@ gen_triangle(int fam, int k, struct bcase *bc)
 		for (i = 0; i < 3; i++)
 			P[i] = l1 * A[i] + l2 * B[i] + l3 * C[i];
 	tri_normal(A, B, C, nn);
-	unitvec(dir);
+	ref_unitvec(dir);
 	if (k & 1)
 		c0 = -c0;
 	if (fam == F_GRAZING)	/* nearly in the plane */
@@ -489,10 +396,10 @@ gen_triangle(int fam, int k, struct bcase *bc)
 				d[i] = k & 8 ? -0.0 : 0.0;
 	if (fam == F_HUGE || fam == F_TINY) {
 		double sc = fam == F_HUGE ? 1e200 : 1e-200;
-		scale3(A, sc);
-		scale3(B, sc);
-		scale3(C, sc);
-		scale3(o, sc);
+		ref_scale3(A, sc);
+		ref_scale3(B, sc);
+		ref_scale3(C, sc);
+		ref_scale3(o, sc);
 	}
 	mkray(&bc->ray, o, d);
 	memcpy(bc->g.tri.A, A, sizeof A);
@@ -517,7 +424,7 @@ gen_box(int fam, int k, struct bcase *bc)
 		q[i] = c + h * ref_urange(-1.5, 1.5);
 	}
 	dist = fam == F_FAR ? pow(10, 4 + k % 13) : ref_urange(3, 10);
-	unitvec(u);
+	ref_unitvec(u);
 	for (i = 0; i < 3; i++)
 		o[i] = q[i] + dist * u[i];
 	switch (fam) {
@@ -553,9 +460,9 @@ gen_box(int fam, int k, struct bcase *bc)
 		s = k % 2 ? 1e300 : 1e200;
 	if (fam == F_TINY)
 		s = k % 2 ? 1e-300 : 0x1p-1060;
-	scale3(mn, s);
-	scale3(mx, s);
-	scale3(o, s);
+	ref_scale3(mn, s);
+	ref_scale3(mx, s);
+	ref_scale3(o, s);
 	mkray(&bc->ray, o, d);
 	memcpy(bc->g.bx.min, mn, sizeof mn);
 	memcpy(bc->g.bx.max, mx, sizeof mx);
@@ -570,19 +477,19 @@ base_cyl(double s, int tilt, double dist, double o[3], double d[3],
 	int i;
 
 	if (tilt) {
-		unitvec(w);
-		scale3(w, ref_urange(0.5, 3));
+		ref_unitvec(w);
+		ref_scale3(w, ref_urange(0.5, 3));
 	} else
-		set3(w, 0, 0, ref_urange(0.5, 3));
+		ref_set3(w, 0, 0, ref_urange(0.5, 3));
 	memcpy(wu, w, sizeof wu);
-	normalize(wu);
-	perp(wu, e, tmp);
+	ref_normalize(wu);
+	ref_perp(wu, e, tmp);
 	th = ref_urange(0, 6.283185307179586);
 	for (i = 0; i < 3; i++)
 		e[i] = cos(th) * e[i] + sin(th) * tmp[i];
-	cross(wu, e, g);
-	unitvec(c);
-	scale3(c, ref_urange(0, 2));
+	ref_cross(wu, e, g);
+	ref_unitvec(c);
+	ref_scale3(c, ref_urange(0, 2));
 	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
 	if (dist <= 0)
 		dist = *r * ref_urange(1.5, 6);
@@ -592,7 +499,7 @@ base_cyl(double s, int tilt, double dist, double o[3], double d[3],
 		o[i] = c[i] + dist * e[i] + zeta * wu[i];
 		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
 	}
-	scale3(d, ref_urange(0.5, 2));
+	ref_scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -605,40 +512,40 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 
 	switch (fam) {
 	case F_FAR:
-		base_cyl(pick_s(k), k & 1, pow(10, 4 + k % 13), o, d, c, w, &r);
+		base_cyl(ref_pick_s(k), k & 1, pow(10, 4 + k % 13), o, d, c, w, &r);
 		break;
 	case F_SURFACE:
 		if (k % 2 == 0) {	/* origin rounded onto a huge cylinder */
-			base_cyl(pick_s(k), 1, 0, o, d, c, w, &r);
+			base_cyl(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 			r = k % 4 ? 1e12 : 0x1p60;
 			memcpy(wu, w, sizeof wu);
-			normalize(wu);
-			perp(wu, e1, e2);
+			ref_normalize(wu);
+			ref_perp(wu, e1, e2);
 			for (i = 0; i < 3; i++)
 				o[i] = c[i] + r * e1[i] + ref_urange(-3, 3) * wu[i];
-			unitvec(d);
+			ref_unitvec(d);
 		} else {	/* axis z, on the surface or (m, 4m/3) off */
 			double kk = ldexp(1, 2 + (k / 2) % 40);
 			double m = (double)((k / 2) % 4);
-			set3(c, 0, 0, 0);
-			set3(w, 0, 0, k & 2 ? -2 : 1);
+			ref_set3(c, 0, 0, 0);
+			ref_set3(w, 0, 0, k & 2 ? -2 : 1);
 			r = 5 * kk;
-			set3(o, 3 * (kk + m), 4 * (kk + m), ref_urange(-5, 5));
-			unitvec(d);
+			ref_set3(o, 3 * (kk + m), 4 * (kk + m), ref_urange(-5, 5));
+			ref_unitvec(d);
 			d[0] = -fabs(d[0]) - 0.1;
 		}
 		break;
 	case F_HUGE:
 	case F_TINY:
-		base_cyl(pick_s(k), k & 1, 0, o, d, c, w, &r);
+		base_cyl(ref_pick_s(k), k & 1, 0, o, d, c, w, &r);
 		{
 			double f = sc[(fam == F_HUGE ? 0 : 3) + k % (fam ==
 			    F_HUGE ? 3 : 4)];
-			scale3(o, f);
-			scale3(c, f);
+			ref_scale3(o, f);
+			ref_scale3(c, f);
 			r *= f;
 			if (k & 2)
-				scale3(w, f);
+				ref_scale3(w, f);
 		}
 		break;
 	case F_GRAZING:
@@ -646,9 +553,9 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		break;
 	case F_ZERODIR: {	/* axis along x, y or z; zero components in d */
 		int ax = k % 3;
-		set3(w, 0, 0, 0);
+		ref_set3(w, 0, 0, 0);
 		w[ax] = ref_urange(0.5, 3);
-		unitvec(c);
+		ref_unitvec(c);
 		r = ref_urange(0.5, 2);
 		for (i = 0; i < 3; i++)
 			o[i] = c[i] + ref_urange(-3, 3) * r;
@@ -657,28 +564,28 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 			d[i] = c[i] - o[i] + ref_urange(-1.2, 1.2) * r;
 		d[ax] = k & 8 ? -0.0 : 0.0;
 		if (k % 4 == 3) {	/* parallel to the axis */
-			set3(d, 0, 0, 0);
+			ref_set3(d, 0, 0, 0);
 			d[ax] = k & 8 ? -1 : 1;
 		}
 		break;
 	}
 	case F_CAPPED:
-		base_cyl(pick_s(k), 1, 0, o, d, c, w, &r);
+		base_cyl(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		h = ref_urange(0.5, 4);
 		if (k % 3 == 0) {	/* aim at a cap instead */
 			double th = ref_urange(0, 6.3), rho = r * (k % 2 ?
 			    ref_urange(0, 0.99) : ref_urange(1.01, 1.3));
 			double cap = k % 4 ? 0 : h;
 			memcpy(wu, w, sizeof wu);
-			normalize(wu);
-			perp(wu, e1, e2);
+			ref_normalize(wu);
+			ref_perp(wu, e1, e2);
 			for (i = 0; i < 3; i++)
 				d[i] = c[i] + cap * wu[i] + rho * (cos(th) *
 				    e1[i] + sin(th) * e2[i]) - o[i];
 		}
 		break;
 	default:
-		base_cyl(pick_s(k), 1, 0, o, d, c, w, &r);
+		base_cyl(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		break;
 	}
 	mkray(&bc->ray, o, d);

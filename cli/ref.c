@@ -792,3 +792,107 @@ ref_urange(double lo, double hi)
 {
 	return lo + (hi - lo) * ref_urand();
 }
+
+/* Vectors for the generators of the benchmark and the stiff tests. */
+
+void
+ref_set3(double v[3], double x, double y, double z)
+{
+	v[0] = x;
+	v[1] = y;
+	v[2] = z;
+}
+
+void
+ref_scale3(double v[3], double s)
+{
+	v[0] *= s;
+	v[1] *= s;
+	v[2] *= s;
+}
+
+void
+ref_cross(const double a[3], const double b[3], double r[3])
+{
+	double x = a[1] * b[2] - a[2] * b[1];
+	double y = a[2] * b[0] - a[0] * b[2];
+	double z = a[0] * b[1] - a[1] * b[0];
+
+	r[0] = x;
+	r[1] = y;
+	r[2] = z;
+}
+
+void
+ref_normalize(double v[3])
+{
+	double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+
+	v[0] /= n;
+	v[1] /= n;
+	v[2] /= n;
+}
+
+void
+ref_unitvec(double v[3])
+{
+	double n2;
+
+	do {
+		v[0] = ref_urange(-1, 1);
+		v[1] = ref_urange(-1, 1);
+		v[2] = ref_urange(-1, 1);
+		n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+	} while (n2 < 0.01 || n2 > 1);
+	n2 = sqrt(n2);
+	v[0] /= n2;
+	v[1] /= n2;
+	v[2] /= n2;
+}
+
+/* two unit vectors perpendicular to v and to each other */
+void
+ref_perp(const double v[3], double e1[3], double e2[3])
+{
+	double a[3] = {0, 0, 0}, u[3];
+
+	memcpy(u, v, sizeof u);
+	ref_normalize(u);
+	if (fabs(u[0]) <= fabs(u[1]) && fabs(u[0]) <= fabs(u[2]))
+		a[0] = 1;
+	else if (fabs(u[1]) <= fabs(u[2]))
+		a[1] = 1;
+	else
+		a[2] = 1;
+	ref_cross(u, a, e1);
+	ref_normalize(e1);
+	ref_cross(u, e1, e2);
+	ref_normalize(e2);
+}
+
+/* a ray from o aimed at the silhouette of the sphere (c, r) at s*r */
+void
+ref_aim(const double o[3], const double c[3], double r, double s, double d[3])
+{
+	double v[3], e1[3], e2[3], th = ref_urange(0, 6.283185307179586);
+	int i;
+
+	for (i = 0; i < 3; i++)
+		v[i] = c[i] - o[i];
+	ref_perp(v, e1, e2);
+	for (i = 0; i < 3; i++)
+		d[i] = (c[i] + r * s * (cos(th) * e1[i] + sin(th) * e2[i])) -
+		    o[i];
+}
+
+/* an s for ref_aim(): a mix of clear hits, near-rim and misses */
+double
+ref_pick_s(int k)
+{
+	switch (k % 4) {
+	case 0: return ref_urange(0, 0.99);
+	case 1: return ref_urange(0.999, 0.9999999);
+	case 2: return ref_urange(1.0000001, 1.001);
+	default: return ref_urange(1.001, 1.5);
+	}
+}

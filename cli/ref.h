@@ -135,5 +135,17 @@ void	ref_seed(uint64_t s);
 uint64_t ref_xs64(void);
 double	ref_urand(void);			/* [0, 1) */
 double	ref_urange(double lo, double hi);	/* [lo, hi) */
+void	ref_set3(double v[3], double x, double y, double z);
+void	ref_scale3(double v[3], double s);
+void	ref_cross(const double a[3], const double b[3], double r[3]);
+void	ref_normalize(double v[3]);
+void	ref_unitvec(double v[3]);		/* random, uniform on the sphere */
+/* Two unit vectors spanning the plane perpendicular to u. */
+void	ref_perp(const double u[3], double e1[3], double e2[3]);
+/* d from o at the silhouette of the sphere (c, r), at s*r off its centre. */
+void	ref_aim(const double o[3], const double c[3], double r, double s,
+	    double d[3]);
+/* an s for ref_aim: clear hits, near-rim hits and misses, by k % 4 */
+double	ref_pick_s(int k);
 
 #endif /* REF_H */

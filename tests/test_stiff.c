@@ -41,81 +41,6 @@
 /* Random vectors (the generator is cli/ref.c's, shared with raycalc bench) */
 
 
-static void
-unitvec(double v[3])
-{
-	double n2;
-
-	do {
-		v[0] = ref_urange(-1, 1);
-		v[1] = ref_urange(-1, 1);
-		v[2] = ref_urange(-1, 1);
-		n2 = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-	} while (n2 < 0.01 || n2 > 1);
-	n2 = sqrt(n2);
-	v[0] /= n2;
-	v[1] /= n2;
-	v[2] /= n2;
-}
-
-static void
-cross(const double a[3], const double b[3], double r[3])
-{
-	double x = a[1] * b[2] - a[2] * b[1];
-	double y = a[2] * b[0] - a[0] * b[2];
-	double z = a[0] * b[1] - a[1] * b[0];
-
-	r[0] = x;
-	r[1] = y;
-	r[2] = z;
-}
-
-static void
-normalize(double v[3])
-{
-	double n = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-
-	v[0] /= n;
-	v[1] /= n;
-	v[2] /= n;
-}
-
-/* two unit vectors perpendicular to v and to each other */
-static void
-perp(const double v[3], double e1[3], double e2[3])
-{
-	double a[3] = {0, 0, 0}, u[3];
-
-	memcpy(u, v, sizeof u);
-	normalize(u);
-	if (fabs(u[0]) <= fabs(u[1]) && fabs(u[0]) <= fabs(u[2]))
-		a[0] = 1;
-	else if (fabs(u[1]) <= fabs(u[2]))
-		a[1] = 1;
-	else
-		a[2] = 1;
-	cross(u, a, e1);
-	normalize(e1);
-	cross(u, e1, e2);
-	normalize(e2);
-}
-
-static void
-set3(double v[3], double x, double y, double z)
-{
-	v[0] = x;
-	v[1] = y;
-	v[2] = z;
-}
-
-static void
-scale3(double v[3], double s)
-{
-	v[0] *= s;
-	v[1] *= s;
-	v[2] *= s;
-}
-
 /* ------------------------------------------------------------------ */
 /* Families, worst errors */
 
@@ -590,52 +515,52 @@ test_ref(void)
 		CHECK(id, "sqrt(3*2^k)^2 over the exponent range",
 		    ref_fabsq(s * s / p - 3) < (ref_q)0x1p-110);
 	}
-	set3(o, 0, 0, -5);
-	set3(d, 0, 0, 1);
-	set3(c, 0, 0, 0);
+	ref_set3(o, 0, 0, -5);
+	ref_set3(d, 0, 0, 1);
+	ref_set3(c, 0, 0, 0);
 	ref_sphere(o, d, c, 1, &q);
 	CHECK("stiff-ref-2.1", "sphere o=(0,0,-5) d=(0,0,1) r=1: t=4,6",
 	    q.n == 2 && !q.ill_case && !q.ill_t && q.t[0] == 4 &&
 	    q.t[1] == 6);
-	set3(o, 0, 0, 1e12 + 1);
-	set3(d, 0, 0, -1);
+	ref_set3(o, 0, 0, 1e12 + 1);
+	ref_set3(d, 0, 0, -1);
 	ref_sphere(o, d, c, 1e12, &q);
 	CHECK("stiff-ref-2.2", "sphere r=1e12 o=(0,0,1e12+1): t=1, 2e12+1",
 	    q.n == 2 && !q.ill_t && q.t[0] == 1 && q.t[1] == 2e12 + 1);
-	set3(o, 1, 0, -5);
-	set3(d, 0, 0, 1);
+	ref_set3(o, 1, 0, -5);
+	ref_set3(d, 0, 0, 1);
 	ref_sphere(o, d, c, 1, &q);
 	CHECK("stiff-ref-2.3", "exact tangent: reference flags ill_case",
 	    q.ill_case && q.disc == 0);
-	set3(o, nextafter(1, 0), 0, -5);
+	ref_set3(o, nextafter(1, 0), 0, -5);
 	ref_sphere(o, d, c, 1, &q);
 	CHECK("stiff-ref-2.4", "one ulp inside the tangent: two roots",
 	    q.n == 2 && !q.ill_case);
-	set3(o, nextafter(1, 2), 0, -5);
+	ref_set3(o, nextafter(1, 2), 0, -5);
 	ref_sphere(o, d, c, 1, &q);
 	CHECK("stiff-ref-2.5", "one ulp outside the tangent: none",
 	    q.n == 0 && !q.ill_case);
 	/* cylinder axis (0,1,1) radius 1 through 0: o=(1,0,-5) tangent */
-	set3(w, 0, 1, 1);
-	set3(o, -3, 0, 0);
-	set3(d, 1, 0, 0);
+	ref_set3(w, 0, 1, 1);
+	ref_set3(o, -3, 0, 0);
+	ref_set3(d, 1, 0, 0);
 	ref_cylinder(o, d, c, w, 1, &q);
 	CHECK("stiff-ref-3.1", "cylinder axis (0,1,1) r=1, ray along x "
 	    "from -3: t=2,4", q.n == 2 && !q.ill_t && q.t[0] == 2 &&
 	    q.t[1] == 4);
-	set3(o, 1, 0, -5);
-	set3(d, 0, 0, 1);
+	ref_set3(o, 1, 0, -5);
+	ref_set3(d, 0, 0, 1);
 	ref_cylinder(o, d, c, w, 1, &q);
 	CHECK("stiff-ref-3.2", "tilted tangent: disc exactly 0",
 	    q.ill_case && q.disc == 0);
-	set3(d, 0, 2, 2);
+	ref_set3(d, 0, 2, 2);
 	ref_cylinder(o, d, c, w, 1, &q);
 	CHECK("stiff-ref-3.3", "parallel to the axis", q.parallel);
 	{
 		ref_plane_r p;
 		double n[3] = {0, 0, 1e-300};
-		set3(o, 0, 0, -1);
-		set3(d, 1, 0, 1e-300);
+		ref_set3(o, 0, 0, -1);
+		ref_set3(d, 1, 0, 1e-300);
 		ref_plane(o, d, n, 0, &p);
 		CHECK("stiff-ref-4.1", "plane: case one", p.kase == 1);
 		check_ulp("stiff-ref-4.2", "plane: t = 1e300 within 1 ulp",
@@ -644,8 +569,8 @@ test_ref(void)
 	{
 		ref_box_r b;
 		double mn[3] = {-1, -1, -1}, mx[3] = {1, 1, 1};
-		set3(o, 2, 0, 0);
-		set3(d, -1, 1, 1);
+		ref_set3(o, 2, 0, 0);
+		ref_set3(d, -1, 1, 1);
 		ref_box(o, d, mn, mx, &b);
 		CHECK("stiff-ref-5.1", "box: corner touch at t=1 is a hit",
 		    b.kase == 0 && b.tmin == 1 && b.tmax == 1);
@@ -653,8 +578,8 @@ test_ref(void)
 	{
 		ref_tri t;
 		double A[3] = {0, 0, 0}, B[3] = {1, 0, 0}, C[3] = {0, 1, 0};
-		set3(o, 0.25, 0.25, -2);
-		set3(d, 0, 0, 0.5);
+		ref_set3(o, 0.25, 0.25, -2);
+		ref_set3(d, 0, 0, 0.5);
 		ref_triangle(o, d, A, B, C, &t);
 		CHECK("stiff-ref-6.1", "triangle: t=4, bary (.5,.25,.25)",
 		    !t.ill && t.inside && t.t == 4 && t.bary[0] == 0.5 &&
@@ -664,33 +589,6 @@ test_ref(void)
 
 /* ------------------------------------------------------------------ */
 /* Sphere families */
-
-/* a ray from o aimed at the silhouette of the sphere (c, r) at s*r */
-static void
-aim(const double o[3], const double c[3], double r, double s, double d[3])
-{
-	double v[3], e1[3], e2[3], th = ref_urange(0, 6.283185307179586);
-	int i;
-
-	for (i = 0; i < 3; i++)
-		v[i] = c[i] - o[i];
-	perp(v, e1, e2);
-	for (i = 0; i < 3; i++)
-		d[i] = (c[i] + r * s * (cos(th) * e1[i] + sin(th) * e2[i])) -
-		    o[i];
-}
-
-/* an s for aim(): a mix of clear hits, near-rim and misses */
-static double
-pick_s(int k)
-{
-	switch (k % 4) {
-	case 0: return ref_urange(0, 0.99);
-	case 1: return ref_urange(0.999, 0.9999999);
-	case 2: return ref_urange(1.0000001, 1.001);
-	default: return ref_urange(1.001, 1.5);
-	}
-}
 
 static void
 test_sphere_far(void)
@@ -705,12 +603,12 @@ test_sphere_far(void)
 		for (k = 0; k < 24; k++) {
 			double o[3], u[3], c[3], d[3], R = pow(10, e);
 			int i;
-			unitvec(o);
-			unitvec(u);
+			ref_unitvec(o);
+			ref_unitvec(u);
 			for (i = 0; i < 3; i++)
 				c[i] = o[i] + R * u[i];
-			aim(o, c, 1, pick_s(k), d);
-			normalize(d);
+			ref_aim(o, c, 1, ref_pick_s(k), d);
+			ref_normalize(d);
 			snprintf(id, sizeof id, "stiff-sphere-far-%d.%d",
 			    e - 3, k + 1);
 			sphere_case(&F, id, o, d, c, 1);
@@ -735,12 +633,12 @@ test_sphere_textbook(void)
 		rc_result res;
 		ref_quad ref;
 		int i, st, rc;
-		unitvec(o);
-		unitvec(u);
+		ref_unitvec(o);
+		ref_unitvec(u);
 		for (i = 0; i < 3; i++)
 			c[i] = o[i] + R * u[i];
-		aim(o, c, 1, pick_s(k), d);
-		normalize(d);
+		ref_aim(o, c, 1, ref_pick_s(k), d);
+		ref_normalize(d);
 		mkray(&ray, o, d);
 		memset(&s, 0, sizeof s);
 		memcpy(s.c, c, sizeof s.c);
@@ -778,15 +676,15 @@ base_sphere(int k, double o[3], double d[3], double c[3], double *r)
 	double u[3], dist;
 	int i;
 
-	unitvec(c);
-	scale3(c, ref_urange(0, 2));
+	ref_unitvec(c);
+	ref_scale3(c, ref_urange(0, 2));
 	*r = ref_urange(0.5, 2);
 	dist = *r * ref_urange(1.5, 6);
-	unitvec(u);
+	ref_unitvec(u);
 	for (i = 0; i < 3; i++)
 		o[i] = c[i] + dist * u[i];
-	aim(o, c, *r, pick_s(k), d);
-	scale3(d, ref_urange(0.5, 2));
+	ref_aim(o, c, *r, ref_pick_s(k), d);
+	ref_scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -805,10 +703,10 @@ test_sphere_scaled(void)
 		static const double rr[] = {1e-10, 1e-50, 1e-100, 1e-200};
 		for (k = 0; k < 24; k++) {
 			double o[3] = {0, 0, 0}, d[3], c[3], r = rr[g];
-			double th = ref_urange(0, 6.283185307179586), s = pick_s(k);
+			double th = ref_urange(0, 6.283185307179586), s = ref_pick_s(k);
 			int ax = k % 3, i;
-			unitvec(c);
-			scale3(c, r * ref_urange(0, 3));
+			ref_unitvec(c);
+			ref_scale3(c, r * ref_urange(0, 3));
 			o[ax] = (k & 4 ? -1 : 1) * ref_urange(1, 2);
 			/* aim laterally: the lateral offsets survive in d */
 			for (i = 0; i < 3; i++)
@@ -829,8 +727,8 @@ test_sphere_scaled(void)
 		for (k = 0; k < 24; k++) {
 			double o[3], d[3], c[3], r;
 			base_sphere(k, o, d, c, &r);
-			scale3(o, huge[g]);
-			scale3(c, huge[g]);
+			ref_scale3(o, huge[g]);
+			ref_scale3(c, huge[g]);
 			r *= huge[g];
 			snprintf(id, sizeof id, "stiff-sphere-huge-%d.%d",
 			    g + 1, k + 1);
@@ -846,11 +744,11 @@ test_sphere_scaled(void)
 			double o[3], d[3], c[3], r;
 			double sc = g == 2 ? 0x1p-1070 : 0x1p-1060;
 			base_sphere(k, o, d, c, &r);
-			scale3(o, sc);
-			scale3(c, sc);
+			ref_scale3(o, sc);
+			ref_scale3(c, sc);
 			r *= sc;
 			if (g != 1)
-				scale3(d, sc);
+				ref_scale3(d, sc);
 			snprintf(id, sizeof id, "stiff-sphere-sub-%d.%d",
 			    g + 1, k + 1);
 			sphere_case(&F, id, o, d, c, r);
@@ -864,7 +762,7 @@ test_sphere_scaled(void)
 		for (k = 0; k < 24; k++) {
 			double o[3], d[3], c[3], r;
 			base_sphere(k, o, d, c, &r);
-			scale3(d, dirs[g]);
+			ref_scale3(d, dirs[g]);
 			snprintf(id, sizeof id, "stiff-sphere-dir-%d.%d",
 			    g + 1, k + 1);
 			sphere_case(&F, id, o, d, c, r);
@@ -933,7 +831,7 @@ test_sphere_surface(void)
 		double o[3] = {0, 0, 1e12 + 1}, d[3] = {0, 0, -1};
 		mkray(&ray, o, d);
 		memset(&s, 0, sizeof s);
-		set3(s.c, 0, 0, 0);
+		ref_set3(s.c, 0, 0, 0);
 		s.r = 1e12;
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
@@ -946,14 +844,14 @@ test_sphere_surface(void)
 		double o[3] = {0, 0, r + m}, d[3] = {0, 0, -1};
 		int ax = j % 3;
 		if (ax) {	/* rotate the axes */
-			set3(o, 0, 0, 0);
-			set3(d, 0, 0, 0);
+			ref_set3(o, 0, 0, 0);
+			ref_set3(d, 0, 0, 0);
 			o[ax] = r + m;
 			d[ax] = -1;
 		}
 		mkray(&ray, o, d);
 		memset(&s, 0, sizeof s);
-		set3(s.c, 0, 0, 0);
+		ref_set3(s.c, 0, 0, 0);
 		s.r = r;
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
@@ -968,23 +866,23 @@ test_sphere_surface(void)
 		    pow(10, (double)(j - 4));	/* 1e4..1e11, exact */
 		double o[3], d[3], z0 = 3 * kk + 7;
 		memset(&s, 0, sizeof s);
-		set3(s.c, 0, 0, 0);
+		ref_set3(s.c, 0, 0, 0);
 		s.r = 5 * kk;
-		set3(o, 3 * kk, 4 * kk, 0);
-		set3(d, -3, -4, 0);
+		ref_set3(o, 3 * kk, 4 * kk, 0);
+		ref_set3(d, -3, -4, 0);
 		mkray(&ray, o, d);
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
 		snprintf(id, sizeof id, "stiff-sphere-surf-2.%d", j + 1);
 		check_exact2(&F, P_SPHERE, id, in, &res, st, 0, 2 * kk);
-		set3(o, 3 * (kk + 1), 4 * (kk + 1), 0);
+		ref_set3(o, 3 * (kk + 1), 4 * (kk + 1), 0);
 		mkray(&ray, o, d);
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
 		snprintf(id, sizeof id, "stiff-sphere-surf-3.%d", j + 1);
 		check_exact2(&F, P_SPHERE, id, in, &res, st, 1, 2 * kk + 1);
-		set3(o, 3 * kk, 0, z0);
-		set3(d, 0, 0, -1);
+		ref_set3(o, 3 * kk, 0, z0);
+		ref_set3(d, 0, 0, -1);
 		mkray(&ray, o, d);
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
@@ -996,14 +894,14 @@ test_sphere_surface(void)
 	ref_seed(7);
 	for (k = 0; k < 48; k++) {
 		double o[3], d[3], c[3], r = k < 24 ? 1e12 : 0x1p60;
-		unitvec(c);
-		scale3(c, ref_urange(0, 1e3));
-		unitvec(o);
-		scale3(o, r);
+		ref_unitvec(c);
+		ref_scale3(c, ref_urange(0, 1e3));
+		ref_unitvec(o);
+		ref_scale3(o, r);
 		o[0] += c[0];
 		o[1] += c[1];
 		o[2] += c[2];
-		unitvec(d);
+		ref_unitvec(d);
 		snprintf(id, sizeof id, "stiff-sphere-surf-5.%d", k + 1);
 		sphere_case(&F, id, o, d, c, r);
 	}
@@ -1033,7 +931,7 @@ test_sphere_tangent(void)
 		d[q] = ldexp(1, b);
 		mkray(&ray, o, d);
 		memset(&s, 0, sizeof s);
-		set3(s.c, 0, 0, 0);
+		ref_set3(s.c, 0, 0, 0);
 		s.r = ldexp(1, a);
 		st = rc_ray_sphere(&ray, &s, NE, RC_METHOD_STABLE, &res);
 		sphere_inputs(in, sizeof in, &ray, &s);
@@ -1087,25 +985,25 @@ static void
 base_cyl(int k, int tilt, double dist, double o[3], double d[3],
     double c[3], double w[3], double *r)
 {
-	double wu[3], e[3], g[3], tmp[3], s = pick_s(k), tau, zeta;
+	double wu[3], e[3], g[3], tmp[3], s = ref_pick_s(k), tau, zeta;
 	int i;
 
 	if (tilt) {
-		unitvec(w);
-		scale3(w, ref_urange(0.5, 3));
+		ref_unitvec(w);
+		ref_scale3(w, ref_urange(0.5, 3));
 	} else
-		set3(w, 0, 0, ref_urange(0.5, 3));
+		ref_set3(w, 0, 0, ref_urange(0.5, 3));
 	memcpy(wu, w, sizeof wu);
-	normalize(wu);
-	perp(wu, e, tmp);
+	ref_normalize(wu);
+	ref_perp(wu, e, tmp);
 	{	/* random direction perpendicular to the axis */
 		double th = ref_urange(0, 6.283185307179586);
 		for (i = 0; i < 3; i++)
 			e[i] = cos(th) * e[i] + sin(th) * tmp[i];
 	}
-	cross(wu, e, g);
-	unitvec(c);
-	scale3(c, ref_urange(0, 2));
+	ref_cross(wu, e, g);
+	ref_unitvec(c);
+	ref_scale3(c, ref_urange(0, 2));
 	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
 	if (dist <= 0)
 		dist = *r * ref_urange(1.5, 6);
@@ -1115,7 +1013,7 @@ base_cyl(int k, int tilt, double dist, double o[3], double d[3],
 		o[i] = c[i] + dist * e[i] + zeta * wu[i];
 		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
 	}
-	scale3(d, ref_urange(0.5, 2));
+	ref_scale3(d, ref_urange(0.5, 2));
 }
 
 static void
@@ -1186,16 +1084,16 @@ test_cylinder(void)
 			double o[3], d[3], c[3], w[3], r;
 			base_cyl(k, k & 1, 0, o, d, c, w, &r);
 			if (g < 8) {	/* positions and radius */
-				scale3(o, sc[g]);
-				scale3(c, sc[g]);
+				ref_scale3(o, sc[g]);
+				ref_scale3(c, sc[g]);
 				r *= sc[g];
 			}
 			if (g == 6 || g >= 8)	/* direction */
-				scale3(d, sc[g]);
+				ref_scale3(d, sc[g]);
 			if (g == 2 && (k & 2))	/* axis length too */
-				scale3(w, 1e-200);
+				ref_scale3(w, 1e-200);
 			if (g == 5 && (k & 2))
-				scale3(w, 1e200);
+				ref_scale3(w, 1e200);
 			snprintf(id, sizeof id, "stiff-cyl-scaled-%d.%d",
 			    g + 1, k + 1);
 			cyl_case(&F, id, o, d, c, w, r);
@@ -1208,18 +1106,18 @@ test_cylinder(void)
 	for (j = 0; j < 12; j++) {
 		double kk = ldexp(1, 4 * j + 2), o[3], d[3];
 		memset(&cy, 0, sizeof cy);
-		set3(cy.c, 0, 0, 0);
-		set3(cy.axis, 0, 0, j & 1 ? -2 : 1);
+		ref_set3(cy.c, 0, 0, 0);
+		ref_set3(cy.axis, 0, 0, j & 1 ? -2 : 1);
 		cy.r = 5 * kk;
 		cy.h = 0;
-		set3(o, 3 * kk, 4 * kk, j * 3.0);
-		set3(d, -3, -4, j - 5.0);
+		ref_set3(o, 3 * kk, 4 * kk, j * 3.0);
+		ref_set3(d, -3, -4, j - 5.0);
 		mkray(&ray, o, d);
 		st = rc_ray_cylinder(&ray, &cy, NE, RC_METHOD_STABLE, &res);
 		cyl_inputs(in, sizeof in, &ray, &cy);
 		snprintf(id, sizeof id, "stiff-cyl-exact-1.%d", j + 1);
 		check_exact2(&F, P_CYL, id, in, &res, st, 0, 2 * kk);
-		set3(o, 3 * (kk + 1), 4 * (kk + 1), j * 3.0);
+		ref_set3(o, 3 * (kk + 1), 4 * (kk + 1), j * 3.0);
 		mkray(&ray, o, d);
 		st = rc_ray_cylinder(&ray, &cy, NE, RC_METHOD_STABLE, &res);
 		cyl_inputs(in, sizeof in, &ray, &cy);
@@ -1232,8 +1130,8 @@ test_cylinder(void)
 		int a = j * 20 - 80;
 		double o[3] = {ldexp(-3, a), 0, 0}, d[3] = {ldexp(1, a), 0, 0};
 		memset(&cy, 0, sizeof cy);
-		set3(cy.c, 0, 0, 0);
-		set3(cy.axis, 0, ldexp(1, -a), ldexp(1, -a));
+		ref_set3(cy.c, 0, 0, 0);
+		ref_set3(cy.axis, 0, ldexp(1, -a), ldexp(1, -a));
 		cy.r = ldexp(1, a);
 		cy.h = 0;
 		mkray(&ray, o, d);
@@ -1251,8 +1149,8 @@ test_cylinder(void)
 		double kk = ldexp(1, 5 * j - 20), L = 100.0 + j;
 		double o[3] = {5 * kk, -L, j * 1.0}, d[3] = {0, 1, j - 4.0};
 		memset(&cy, 0, sizeof cy);
-		set3(cy.c, 0, 0, 0);
-		set3(cy.axis, 0, 0, 1);
+		ref_set3(cy.c, 0, 0, 0);
+		ref_set3(cy.axis, 0, 0, 1);
 		cy.r = 5 * kk;
 		cy.h = 0;
 		mkray(&ray, o, d);
@@ -1265,8 +1163,8 @@ test_cylinder(void)
 		int a = j * 30 - 150;
 		double o[3] = {ldexp(1, a), 0, ldexp(-5, a)}, d[3] = {0, 0, 1};
 		memset(&cy, 0, sizeof cy);
-		set3(cy.c, 0, 0, 0);
-		set3(cy.axis, 0, 3, 3);
+		ref_set3(cy.c, 0, 0, 0);
+		ref_set3(cy.axis, 0, 3, 3);
 		cy.r = ldexp(1, a);
 		cy.h = 0;
 		mkray(&ray, o, d);
@@ -1295,14 +1193,14 @@ test_cylinder(void)
 		double w[3], o[3], d[3], c[3] = {0, 0, 0};
 		int i;
 		if (j < 8)
-			set3(w, 0, 0, 1);
+			ref_set3(w, 0, 0, 1);
 		else
-			set3(w, (double)(j % 5 + 1), -(double)(j % 3),
+			ref_set3(w, (double)(j % 5 + 1), -(double)(j % 3),
 			    (double)(j % 7 - 3));
 		for (i = 0; i < 3; i++)
 			d[i] = w[i] * ldexp(j & 1 ? -1 : 1, j * 7 - 80);
-		unitvec(o);
-		scale3(o, ref_urange(0, 4));
+		ref_unitvec(o);
+		ref_scale3(o, ref_urange(0, 4));
 		snprintf(id, sizeof id, "stiff-cyl-par-1.%d", j + 1);
 		cyl_case(&F, id, o, d, c, w, 1.5);
 	}
@@ -1331,8 +1229,8 @@ test_cylinder(void)
 			int ok, i;
 			double uw = 0;
 			memset(&cy, 0, sizeof cy);
-			set3(cy.c, 0, 0, 0);
-			set3(cy.axis, 0, 0, 4);
+			ref_set3(cy.c, 0, 0, 0);
+			ref_set3(cy.axis, 0, 0, 4);
 			cy.r = 1;
 			cy.h = 2;
 			mkray(&ray, cs[j].o, cs[j].d);
@@ -1372,8 +1270,8 @@ test_cylinder(void)
 			double rho = r * (k % 2 ? ref_urange(0, 0.99) :
 			    ref_urange(1.01, 1.3)), cap = k % 4 ? 0 : h;
 			memcpy(wu, w, sizeof wu);
-			normalize(wu);
-			perp(wu, e1, e2);
+			ref_normalize(wu);
+			ref_perp(wu, e1, e2);
 			for (i = 0; i < 3; i++)
 				d[i] = c[i] + cap * wu[i] + rho * (cos(th) *
 				    e1[i] + sin(th) * e2[i]) - o[i];
@@ -1524,15 +1422,15 @@ test_plane(void)
 			    1};
 			double nn[3], o[3], d[3], p[3], D;
 			int i;
-			unitvec(nn);
-			scale3(nn, ns[g] * ref_urange(0.5, 2));
-			unitvec(o);
-			scale3(o, pow(10, ref_urange(0, 15)));
-			unitvec(p);
+			ref_unitvec(nn);
+			ref_scale3(nn, ns[g] * ref_urange(0.5, 2));
+			ref_unitvec(o);
+			ref_scale3(o, pow(10, ref_urange(0, 15)));
+			ref_unitvec(p);
 			D = 0;
 			for (i = 0; i < 3; i++)
 				D += p[i] * nn[i];
-			unitvec(d);
+			ref_unitvec(d);
 			snprintf(id, sizeof id, "stiff-plane-%d.%d", g + 1,
 			    k + 1);
 			plane_case(&F, id, o, d, nn, D, 2);
@@ -1542,9 +1440,9 @@ test_plane(void)
 	for (k = 0; k < 40; k++) {
 		double nn[3], o[3], d[3], D;
 		double eps = pow(10, ref_urange(-300, -250));
-		unitvec(nn);
-		unitvec(o);
-		set3(d, nn[1], -nn[0], eps);
+		ref_unitvec(nn);
+		ref_unitvec(o);
+		ref_set3(d, nn[1], -nn[0], eps);
 		D = o[0] * nn[0] + o[1] * nn[1] + o[2] * nn[2];
 		if (k % 2)	/* exact num: o.n computed exactly below */
 			D = nextafter(D, k % 4 == 1 ? 1e300 : -1e300);
@@ -1557,10 +1455,10 @@ test_plane(void)
 		double nn[3] = {1, 2, 2}, o[3] = {1, 2, 1}, d[3] = {2, -1, 0};
 		plane_case(&F, "stiff-plane-6.1", o, d, nn, 7, 0);
 		plane_case(&F, "stiff-plane-6.2", o, d, nn, 9, 0);
-		set3(d, 0, 0x1p-1074, -0x1p-1074);
+		ref_set3(d, 0, 0x1p-1074, -0x1p-1074);
 		plane_case(&F, "stiff-plane-6.3", o, d, nn, 7, 0);
 		plane_case(&F, "stiff-plane-6.4", o, d, nn, 9, 0);
-		set3(d, 0x1p-1074, 0, 0);	/* d.n = 2^-1074: not parallel */
+		ref_set3(d, 0x1p-1074, 0, 0);	/* d.n = 2^-1074: not parallel */
 		plane_case(&F, "stiff-plane-6.5", o, d, nn, 9, 0);
 	}
 	fam_end(&F);
@@ -1750,7 +1648,7 @@ test_box(void)
 		box_case(&F, "stiff-box-7.3", o3, d3, a, b, 0, RC_CASE_MISS);
 		box_case(&F, "stiff-box-7.4", o4, d4, a, b, 0, RC_CASE_MISS);
 		box_case(&F, "stiff-box-7.5", o1, d1, p, q, 0, RC_CASE_MISS);
-		set3(o1, -5, 0, 0);
+		ref_set3(o1, -5, 0, 0);
 		box_case(&F, "stiff-box-7.6", o1, d1, p, q, 0, RC_CASE_HIT);
 	}
 	/* 8.x: coordinates near 1e300 and the double limit: (max - o)
@@ -1872,8 +1770,8 @@ test_tri_crack(void)
 					double f[3];
 					for (i = 0; i < 3; i++)
 						f[i] = C[i] - A[i];
-					cross(e, f, nrm);
-					normalize(nrm);
+					ref_cross(e, f, nrm);
+					ref_normalize(nrm);
 				}
 			}
 			{
@@ -1881,7 +1779,7 @@ test_tri_crack(void)
 				double c0 = ref_urange(0.3, 1);
 				for (i = 0; i < 3; i++)
 					P[i] = A[i] + s * (B[i] - A[i]);
-				unitvec(dir);
+				ref_unitvec(dir);
 				L = sc[g] * ref_urange(0.5, 20);
 				if (k & 1)
 					c0 = -c0;
@@ -1969,8 +1867,8 @@ test_tri_fan(void)
 		int h = 0, ht = 0, hm = 0;
 		double sc = k < 10000 ? 1 : 1e6;
 		if (k % 200 == 0) {
-			unitvec(nrm);
-			perp(nrm, e1, e2);
+			ref_unitvec(nrm);
+			ref_perp(nrm, e1, e2);
 			/*
 			 * V and every origin lie on a grid q fine enough
 			 * for 53 bits and coarse enough that d = V - o is
@@ -1995,7 +1893,7 @@ test_tri_fan(void)
 		{
 			double dir[3], c0 = ref_urange(0.3, 1) * (k & 1 ? -1 : 1);
 			double L = ref_urange(0.5, 20) * (sc > 1 ? 1 : 1);
-			unitvec(dir);
+			ref_unitvec(dir);
 			for (i = 0; i < 3; i++) {
 				o[i] = V[i] + L * (c0 * nrm[i] + (1 - fabs(c0)) *
 				    dir[i]);
@@ -2159,11 +2057,11 @@ test_tri_misc(void)
 				l2 = ref_urange(-0.2, 1.2);
 			}
 			l3 = 1 - l1 - l2;
-			unitvec(A);
-			unitvec(B);
+			ref_unitvec(A);
+			ref_unitvec(B);
 			for (i = 0; i < 3; i++)
 				m[i] = (A[i] + B[i]) / 2;
-			unitvec(e);
+			ref_unitvec(e);
 			for (i = 0; i < 3; i++) {
 				if (g == 1)	/* needle: C near AB */
 					C[i] = m[i] + 1e-9 * (1 + k % 4) *
@@ -2180,16 +2078,16 @@ test_tri_misc(void)
 			}
 			for (i = 0; i < 3; i++)
 				P[i] = l1 * A[i] + l2 * B[i] + l3 * C[i];
-			unitvec(o);
-			scale3(o, ref_urange(1, 10) * (g == 4 ? 1e4 : 1));
+			ref_unitvec(o);
+			ref_scale3(o, ref_urange(1, 10) * (g == 4 ? 1e4 : 1));
 			for (i = 0; i < 3; i++) {
 				o[i] += P[i];
 				d[i] = P[i] - o[i];
 			}
-			scale3(A, sc[g]);
-			scale3(B, sc[g]);
-			scale3(C, sc[g]);
-			scale3(o, sc[g]);
+			ref_scale3(A, sc[g]);
+			ref_scale3(B, sc[g]);
+			ref_scale3(C, sc[g]);
+			ref_scale3(o, sc[g]);
 			snprintf(id, sizeof id, "stiff-tri-%d.%d", g + 1, k + 1);
 			tri_case(&F, id, o, d, A, B, C);
 		}
@@ -2213,9 +2111,9 @@ test_overflow(void)
 		double nn[3] = {0, 0, 1}, o[3] = {0, 0, -1e300};
 		double d[3] = {1, 0, 1e-300};
 		plane_case(&F, "stiff-overflow-1.1", o, d, nn, 0, 2);
-		set3(nn, 0, 0, 1e300);
+		ref_set3(nn, 0, 0, 1e300);
 		plane_case(&F, "stiff-overflow-1.2", o, d, nn, 0, 2);
-		set3(o, 0, 0, 1e300);	/* behind: t = -1e600 */
+		ref_set3(o, 0, 0, 1e300);	/* behind: t = -1e600 */
 		plane_case(&F, "stiff-overflow-1.3", o, d, nn, 0, 2);
 	}
 	{	/* sphere: d = 1e-300, sphere 1e10 away: t ~ 1e310 */
