@@ -468,40 +468,6 @@ gen_box(int fam, int k, struct bcase *bc)
 	memcpy(bc->g.bx.max, mx, sizeof mx);
 }
 
-/* an infinite cylinder case (as test_stiff's base_cyl), aimed at s*r */
-static void
-base_cyl(double s, int tilt, double dist, double o[3], double d[3],
-    double c[3], double w[3], double *r)
-{
-	double wu[3], e[3], g[3], tmp[3], th, tau, zeta;
-	int i;
-
-	if (tilt) {
-		ref_unitvec(w);
-		ref_scale3(w, ref_urange(0.5, 3));
-	} else
-		ref_set3(w, 0, 0, ref_urange(0.5, 3));
-	memcpy(wu, w, sizeof wu);
-	ref_normalize(wu);
-	ref_perp(wu, e, tmp);
-	th = ref_urange(0, 6.283185307179586);
-	for (i = 0; i < 3; i++)
-		e[i] = cos(th) * e[i] + sin(th) * tmp[i];
-	ref_cross(wu, e, g);
-	ref_unitvec(c);
-	ref_scale3(c, ref_urange(0, 2));
-	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
-	if (dist <= 0)
-		dist = *r * ref_urange(1.5, 6);
-	tau = ref_urange(-3, 3);
-	zeta = ref_urange(-3, 3);
-	for (i = 0; i < 3; i++) {
-		o[i] = c[i] + dist * e[i] + zeta * wu[i];
-		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
-	}
-	ref_scale3(d, ref_urange(0.5, 2));
-}
-
 static void
 gen_cylinder(int fam, int k, struct bcase *bc)
 {
@@ -512,11 +478,12 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 
 	switch (fam) {
 	case F_FAR:
-		base_cyl(ref_pick_s(k), k & 1, pow(10, 4 + k % 13), o, d, c, w, &r);
+		ref_aim_cylinder(ref_pick_s(k), k & 1, pow(10, 4 + k % 13),
+		    o, d, c, w, &r);
 		break;
 	case F_SURFACE:
 		if (k % 2 == 0) {	/* origin rounded onto a huge cylinder */
-			base_cyl(ref_pick_s(k), 1, 0, o, d, c, w, &r);
+			ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 			r = k % 4 ? 1e12 : 0x1p60;
 			memcpy(wu, w, sizeof wu);
 			ref_normalize(wu);
@@ -537,7 +504,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		break;
 	case F_HUGE:
 	case F_TINY:
-		base_cyl(ref_pick_s(k), k & 1, 0, o, d, c, w, &r);
+		ref_aim_cylinder(ref_pick_s(k), k & 1, 0, o, d, c, w, &r);
 		{
 			double f = sc[(fam == F_HUGE ? 0 : 3) + k % (fam ==
 			    F_HUGE ? 3 : 4)];
@@ -549,7 +516,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		}
 		break;
 	case F_GRAZING:
-		base_cyl(graze_s(k), k & 1, 0, o, d, c, w, &r);
+		ref_aim_cylinder(graze_s(k), k & 1, 0, o, d, c, w, &r);
 		break;
 	case F_ZERODIR: {	/* axis along x, y or z; zero components in d */
 		int ax = k % 3;
@@ -570,7 +537,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		break;
 	}
 	case F_CAPPED:
-		base_cyl(ref_pick_s(k), 1, 0, o, d, c, w, &r);
+		ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		h = ref_urange(0.5, 4);
 		if (k % 3 == 0) {	/* aim at a cap instead */
 			double th = ref_urange(0, 6.3), rho = r * (k % 2 ?
@@ -585,7 +552,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		}
 		break;
 	default:
-		base_cyl(ref_pick_s(k), 1, 0, o, d, c, w, &r);
+		ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		break;
 	}
 	mkray(&bc->ray, o, d);

@@ -896,3 +896,41 @@ ref_pick_s(int k)
 	default: return ref_urange(1.001, 1.5);
 	}
 }
+
+/*
+ * An infinite cylinder around c along w (axis z, or random when tilt), a
+ * ray from dist (a radius 1 cylinder; 0: radius and distance random)
+ * aimed across the axis at s*r from it.
+ */
+void
+ref_aim_cylinder(double s, int tilt, double dist, double o[3], double d[3],
+    double c[3], double w[3], double *r)
+{
+	double wu[3], e[3], g[3], tmp[3], th, tau, zeta;
+	int i;
+
+	if (tilt) {
+		ref_unitvec(w);
+		ref_scale3(w, ref_urange(0.5, 3));
+	} else
+		ref_set3(w, 0, 0, ref_urange(0.5, 3));
+	memcpy(wu, w, sizeof wu);
+	ref_normalize(wu);
+	ref_perp(wu, e, tmp);
+	th = ref_urange(0, 6.283185307179586);
+	for (i = 0; i < 3; i++)
+		e[i] = cos(th) * e[i] + sin(th) * tmp[i];
+	ref_cross(wu, e, g);
+	ref_unitvec(c);
+	ref_scale3(c, ref_urange(0, 2));
+	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
+	if (dist <= 0)
+		dist = *r * ref_urange(1.5, 6);
+	tau = ref_urange(-3, 3);
+	zeta = ref_urange(-3, 3);
+	for (i = 0; i < 3; i++) {
+		o[i] = c[i] + dist * e[i] + zeta * wu[i];
+		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
+	}
+	ref_scale3(d, ref_urange(0.5, 2));
+}

@@ -147,5 +147,7 @@ void	ref_aim(const double o[3], const double c[3], double r, double s,
 	    double d[3]);
 /* an s for ref_aim: clear hits, near-rim hits and misses, by k % 4 */
 double	ref_pick_s(int k);
+void	ref_aim_cylinder(double s, int tilt, double dist, double o[3],
+	    double d[3], double c[3], double w[3], double *r);
 
 #endif /* REF_H */

@@ -59,6 +59,26 @@ firstdiff() {
 	}'
 }
 
+# UNESC: an awk function unesc(s) undoing mdoc's escapes (\e a
+# backslash, \- a minus, \& nothing), for the man page sections below.
+UNESC='
+function unesc(s,    r, c, i) {
+	r = ""
+	for (i = 1; i <= length(s); i++) {
+		c = substr(s, i, 1)
+		if (c == "\\" && i < length(s)) {
+			c = substr(s, i + 1, 1)
+			if (c == "e") { r = r "\\"; i++; continue }
+			if (c == "-") { r = r "-"; i++; continue }
+			if (c == "&") { i++; continue }
+			c = "\\"
+		}
+		r = r c
+	}
+	return r
+}
+'
+
 # indent FILE: a file as "#  " detail lines.
 indent() {
 	sed 's/^/#  /' "$1"
@@ -144,22 +164,7 @@ if [ ! -f "$MAN" ]; then
 	echo "FAIL man: $MAN does not exist" >"$out"
 else
 	mkdir "$TMP/man"
-	awk -v dir="$TMP/man" '
-	function unesc(s,    r, c, i) {
-		r = ""
-		for (i = 1; i <= length(s); i++) {
-			c = substr(s, i, 1)
-			if (c == "\\" && i < length(s)) {
-				c = substr(s, i + 1, 1)
-				if (c == "e") { r = r "\\"; i++; continue }
-				if (c == "-") { r = r "-"; i++; continue }
-				if (c == "&") { i++; continue }
-				c = "\\"
-			}
-			r = r c
-		}
-		return r
-	}
+	awk -v dir="$TMP/man" "$UNESC"'
 	/^\.Bd[ \t]+-literal/ { inbd = 1; first = 1; next }
 	inbd && /^\.Ed/ {
 		if (cur != "") { close(cur); close(cmdf) }
@@ -273,22 +278,7 @@ MAN3=man/raycalc.3
 if [ ! -f "$MAN3" ]; then
 	echo "FAIL man3-example: $MAN3 does not exist" >"$out"
 else
-	awk -v dir="$TMP" '
-	function unesc(s,    r, c, i) {
-		r = ""
-		for (i = 1; i <= length(s); i++) {
-			c = substr(s, i, 1)
-			if (c == "\\" && i < length(s)) {
-				c = substr(s, i + 1, 1)
-				if (c == "e") { r = r "\\"; i++; continue }
-				if (c == "-") { r = r "-"; i++; continue }
-				if (c == "&") { i++; continue }
-				c = "\\"
-			}
-			r = r c
-		}
-		return r
-	}
+	awk -v dir="$TMP" "$UNESC"'
 	/^\.Sh / { ex = ($0 ~ /^\.Sh EXAMPLES/) }
 	ex && /^\.Bd[ \t]+-literal/ { n++; inbd = 1; next }
 	inbd && /^\.Ed/ { inbd = 0; next }

@@ -980,42 +980,6 @@ test_sphere_tangent(void)
 /* ------------------------------------------------------------------ */
 /* Cylinder families */
 
-/* a base infinite-cylinder case, axis z (tilt 0) or random */
-static void
-base_cyl(int k, int tilt, double dist, double o[3], double d[3],
-    double c[3], double w[3], double *r)
-{
-	double wu[3], e[3], g[3], tmp[3], s = ref_pick_s(k), tau, zeta;
-	int i;
-
-	if (tilt) {
-		ref_unitvec(w);
-		ref_scale3(w, ref_urange(0.5, 3));
-	} else
-		ref_set3(w, 0, 0, ref_urange(0.5, 3));
-	memcpy(wu, w, sizeof wu);
-	ref_normalize(wu);
-	ref_perp(wu, e, tmp);
-	{	/* random direction perpendicular to the axis */
-		double th = ref_urange(0, 6.283185307179586);
-		for (i = 0; i < 3; i++)
-			e[i] = cos(th) * e[i] + sin(th) * tmp[i];
-	}
-	ref_cross(wu, e, g);
-	ref_unitvec(c);
-	ref_scale3(c, ref_urange(0, 2));
-	*r = dist > 0 ? 1 : ref_urange(0.5, 2);
-	if (dist <= 0)
-		dist = *r * ref_urange(1.5, 6);
-	tau = ref_urange(-3, 3);
-	zeta = ref_urange(-3, 3);
-	for (i = 0; i < 3; i++) {
-		o[i] = c[i] + dist * e[i] + zeta * wu[i];
-		d[i] = (c[i] + tau * wu[i] + *r * s * g[i]) - o[i];
-	}
-	ref_scale3(d, ref_urange(0.5, 2));
-}
-
 static void
 test_cylinder(void)
 {
@@ -1033,7 +997,8 @@ test_cylinder(void)
 		for (e = 4; e <= 16; e += 2)
 			for (k = 0; k < 16; k++) {
 				double o[3], d[3], c[3], w[3], r;
-				base_cyl(k, g, pow(10, e), o, d, c, w, &r);
+				ref_aim_cylinder(ref_pick_s(k), g, pow(10, e),
+				    o, d, c, w, &r);
 				snprintf(id, sizeof id, "stiff-cyl-far-%d.%d",
 				    g * 10 + (e - 2) / 2, k + 1);
 				cyl_case(&F, id, o, d, c, w, r);
@@ -1049,7 +1014,8 @@ test_cylinder(void)
 			double o[3], d[3], c[3], w[3], r, uerr;
 			ref_quad ref;
 			int rc;
-			base_cyl(k, k & 1, 1e8, o, d, c, w, &r);
+			ref_aim_cylinder(ref_pick_s(k), k & 1, 1e8,
+			    o, d, c, w, &r);
 			mkray(&ray, o, d);
 			memset(&cy, 0, sizeof cy);
 			memcpy(cy.c, c, sizeof cy.c);
@@ -1082,7 +1048,8 @@ test_cylinder(void)
 			    1e200, 1e250, 1e300, 0x1p-1060, 0x1p-1060,
 			    1e-200, 1e200};
 			double o[3], d[3], c[3], w[3], r;
-			base_cyl(k, k & 1, 0, o, d, c, w, &r);
+			ref_aim_cylinder(ref_pick_s(k), k & 1, 0,
+			    o, d, c, w, &r);
 			if (g < 8) {	/* positions and radius */
 				ref_scale3(o, sc[g]);
 				ref_scale3(c, sc[g]);
@@ -1264,7 +1231,7 @@ test_cylinder(void)
 		char buf[1200];
 		int ok, i, n = 0;
 		double uw = 0;
-		base_cyl(k, 1, 0, o, d, c, w, &r);
+		ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		if (k % 3 == 0) {	/* aim at a cap instead */
 			double wu[3], e1[3], e2[3], th = ref_urange(0, 6.3);
 			double rho = r * (k % 2 ? ref_urange(0, 0.99) :
