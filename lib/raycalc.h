@@ -9,16 +9,24 @@
  *
  * Conventions that hold for every function below:
  *
- *  - A ray is r(t) = o + t*d.  Vectors are double[3]; a 2D exercise sets
- *    ray.dim = 2 and ignores (treats as 0) every z component.
- *  - Inputs must be finite.  A NaN or an infinity anywhere in the inputs
- *    gives RC_ENONFINITE and leaves the result zeroed.
+ *  - A ray is r(t) = o + t*d for t in its interval [tmin, tmax] (0 and
+ *    +inf by default: rc_ray_init).  Vectors are double[3]; a 2D exercise
+ *    sets ray.dim = 2 and ignores (treats as 0) every z component.
+ *  - Inputs must be finite, but for tmax, which may be +inf.  A NaN or an
+ *    infinity in the inputs gives RC_ENONFINITE; an infinite tmin or
+ *    tmin > tmax gives RC_EINTERVAL.
  *  - A NULL pointer for any argument gives RC_ENULL.
- *  - On any status other than RC_OK the result is zeroed (hit = 0,
- *    nhits = 0), so a caller that ignores the status never reads garbage.
- *  - hits[] lists the intersections of the whole line, ascending in t;
- *    "hit" is true when one of them has t >= 0 (the ray's front), and
- *    "nearest" indexes the smallest such t (or is -1).
+ *  - On any status other than RC_OK the result's header is zeroed
+ *    (hit = 0, nhits = 0, nearest = -1, kase = 0, flags = 0), so a caller
+ *    that ignores the status never reads a hit.
+ *  - On RC_OK the header is set and hits[0 .. nhits-1] are filled; within
+ *    a filled hit every field the need mask did not ask for is zero.
+ *    Hits past nhits, and steps unless RC_NEED_STEPS, are not written.
+ *  - hits[] lists the intersections of the whole line, ascending in t
+ *    (where the line enters and leaves the solid, for the solids); a hit
+ *    is "front" when tmin <= t <= tmax, decided on the exact t, never on
+ *    its rounding; "hit" is true when some hit is front, and "nearest"
+ *    indexes the first such (or is -1).
  *  - No NaN ever reaches a result of the default method (RC_METHOD_STABLE).
  *    A t whose exact value lies beyond the double range is not reported as
  *    a hit: RC_FLAG_OVERFLOW is set instead.
@@ -26,7 +34,13 @@
 #ifndef RAYCALC_H
 #define RAYCALC_H
 
-#define RC_VERSION "0.1.0"
+#define RC_VERSION "0.2.0"
+/* 10000 * major + 100 * minor + patch, for #if tests. */
+#define RC_VERSION_NUMBER 200
+
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /* Status codes.  rc_strerror() gives a short English phrase for each. */
 enum rc_status {
@@ -42,6 +56,7 @@ enum rc_status {
 	RC_EHEIGHT,	/* cylinder height not positive */
 	RC_EBOX,	/* box min > max on some axis */
 	RC_EDEGENERATE,	/* triangle vertices collinear or coincident */
+	RC_EINTERVAL,	/* tmin infinite, or tmin > tmax */
 	RC_NSTATUS
 };
 
@@ -87,6 +102,19 @@ const char *rc_method_name(int method);
 /* Method number for a name, or -1. */
 int rc_method_lookup(const char *name);
 
+/* The primitives, for rc_method_ok. */
+enum rc_prim {
+	RC_PRIM_SPHERE = 0, RC_PRIM_PLANE, RC_PRIM_TRIANGLE, RC_PRIM_BOX,
+	RC_PRIM_CYLINDER, RC_PRIM_BARYCENTRIC, RC_NPRIM
+};
+
+/*
+ * 1 when the kernel of primitive prim (enum rc_prim) accepts method,
+ * else 0 (then the kernel would fail with RC_EMETHOD).  The one list of
+ * which methods exist for which primitive.
+ */
+int rc_method_ok(int prim, int method);
+
 /* Short phrase for a status ("radius must be positive"). Never NULL. */
 const char *rc_strerror(int status);
 
@@ -97,7 +125,12 @@ typedef struct rc_ray {
 	double o[3];	/* origin */
 	double d[3];	/* direction: need not be unit length, not zero */
 	int dim;	/* 2 or 3 */
+	double tmin;	/* the interval of t that counts: finite, <= tmax */
+	double tmax;	/* may be +inf */
 } rc_ray;
+
+/* o, d and dim as given, the interval [0, +inf): the whole ray. */
+void rc_ray_init(rc_ray *ray, const double o[3], const double d[3], int dim);
 
 typedef struct rc_sphere {
 	double c[3];	/* centre */
@@ -156,7 +189,7 @@ typedef struct rc_hit {
 	double point[3];	/* o + t*d */
 	double normal[3];	/* unit outward normal (see each kernel) */
 	double bary[3];		/* triangle: lambda for A, B, C */
-	int front;		/* t >= 0 */
+	int front;		/* tmin <= t <= tmax (exactly) */
 	int part;		/* enum rc_part */
 } rc_hit;
 
@@ -169,9 +202,11 @@ enum rc_case {
 	RC_CASE_CONTAINED,	/* plane: the ray lies in the plane */
 	RC_CASE_INSIDE,		/* triangle: line meets the triangle */
 	RC_CASE_OUTSIDE,	/* triangle: line meets the plane outside */
-	RC_CASE_HIT,		/* box: t_min <= t_max and t_max >= 0 */
-	RC_CASE_MISS,		/* box: t_min > t_max */
-	RC_CASE_BEHIND,		/* box: t_max < 0 */
+	RC_CASE_HIT,		/* box: a hit within [tmin, tmax] */
+	RC_CASE_MISS,		/* box: t_min > t_max, the line misses */
+	RC_CASE_BEHIND,		/* box: the line meets the box outside
+				   [tmin, tmax] (behind the origin, by
+				   default) */
 	RC_NCASE
 };
 
@@ -180,16 +215,18 @@ const char *rc_case_name(int kase);
 
 /* Result flags. */
 enum rc_flag {
-	RC_FLAG_AMBIGUOUS = 1u << 0,	/* the deciding sign is within its
-					   error bound even after refinement */
-	RC_FLAG_REFINED = 1u << 1,	/* the deciding sign needed the
-					   higher-precision refinement */
+	RC_FLAG_AMBIGUOUS = 1u << 0,	/* (being removed) */
+	RC_FLAG_REFINED = 1u << 1,	/* some deciding sign needed exact
+					   arithmetic */
 	RC_FLAG_OVERFLOW = 1u << 2,	/* some t is beyond the double range */
 	RC_FLAG_NONFINITE = 1u << 3,	/* a non-default method produced NaN
 					   or infinity; such hits are dropped */
-	RC_FLAG_DISAGREE = 1u << 4	/* triangle: the notes' cross-product
+	RC_FLAG_DISAGREE = 1u << 4,	/* triangle: the notes' cross-product
 					   signs disagree with the robust
 					   verdict (only within rounding) */
+	RC_FLAG_FALLBACK = 1u << 5	/* stable: the fast filtered path
+					   could not certify its answer, and
+					   the double-double path ran */
 };
 
 /*
@@ -353,5 +390,9 @@ typedef struct rc_bary_result {
  */
 int rc_barycentric(const double A[3], const double B[3], const double C[3],
     const double P[3], int dim, unsigned need, rc_bary_result *res);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* RAYCALC_H */

@@ -20,6 +20,7 @@ static const char *const status_text[RC_NSTATUS] = {
 	[RC_EHEIGHT] = "height must be positive",
 	[RC_EBOX] = "min must not exceed max on any axis",
 	[RC_EDEGENERATE] = "triangle is degenerate (collinear or coincident vertices)",
+	[RC_EINTERVAL] = "tmin must be finite and not exceed tmax",
 };
 
 const char *
@@ -58,6 +59,45 @@ rc_method_lookup(const char *name)
 		if (strcmp(name, method_names[i]) == 0)
 			return i;
 	return -1;
+}
+
+/* Which methods each primitive has (bit m for method m). */
+#define M(m) (1u << (m))
+static const unsigned prim_methods[RC_NPRIM] = {
+	[RC_PRIM_SPHERE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
+	    M(RC_METHOD_QROOTS) | M(RC_METHOD_HAINES),
+	[RC_PRIM_PLANE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK),
+	[RC_PRIM_TRIANGLE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
+	    M(RC_METHOD_MT),
+	[RC_PRIM_BOX] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
+	    M(RC_METHOD_INVERSE),
+	[RC_PRIM_CYLINDER] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
+	    M(RC_METHOD_QROOTS),
+	[RC_PRIM_BARYCENTRIC] = M(RC_METHOD_STABLE),
+};
+#undef M
+
+int
+rc_method_ok(int prim, int method)
+{
+	if (prim < 0 || prim >= RC_NPRIM || method < 0 ||
+	    method >= RC_NMETHOD)
+		return 0;
+	return (prim_methods[prim] >> method) & 1;
+}
+
+void
+rc_ray_init(rc_ray *ray, const double o[3], const double d[3], int dim)
+{
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		ray->o[i] = o[i];
+		ray->d[i] = d[i];
+	}
+	ray->dim = dim;
+	ray->tmin = 0;
+	ray->tmax = INFINITY;
 }
 
 static const char *const case_names[RC_NCASE] = {
