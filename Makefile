@@ -3,7 +3,7 @@
 .POSIX:
 .SUFFIXES:
 
-VERSION = 0.1.0
+VERSION = 0.2.0
 PREFIX = /usr/local
 BINDIR = $(PREFIX)/bin
 LIBDIR = $(PREFIX)/lib
@@ -25,8 +25,8 @@ ARFLAGS = rcs
 LDLIBS = -lm
 
 B = build
-LIBH = lib/raycalc.h lib/internal.h lib/numeric.h
-LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/sphere.o \
+LIBH = lib/raycalc.h lib/internal.h lib/numeric.h lib/bz.h
+LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/bz.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
 	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
 # The FMA copies of the kernels (lib/internal.h, RC_DISPATCH): built with
@@ -62,6 +62,8 @@ $(B)/lib/status.o: lib/status.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/status.c
 $(B)/lib/numeric.o: lib/numeric.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/numeric.c
+$(B)/lib/bz.o: lib/bz.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/bz.c
 $(B)/lib/sphere.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/sphere.c
 $(B)/lib/cylinder.o: lib/cylinder.c $(LIBH) $(B)/lib/fma.flags
@@ -252,7 +254,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch
-LIBSRC = lib/status.c lib/numeric.c lib/sphere.c lib/cylinder.c \
+LIBSRC = lib/status.c lib/numeric.c lib/bz.c lib/sphere.c lib/cylinder.c \
 	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
 FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)

@@ -5,6 +5,7 @@
  * "raycalc: " prefix) in the caller's buffer, and a -1 return.
  */
 #include <errno.h>
+#include <math.h>
 #include <langinfo.h>
 #include <locale.h>
 #include <stdarg.h>
@@ -259,6 +260,7 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 		memcpy(ex->ray.o, pv[0].v, sizeof ex->ray.o);
 		memcpy(ex->ray.d, pv[1].v, sizeof ex->ray.d);
 		ex->ray.dim = ndim;
+		ex->ray.tmax = INFINITY;
 		if (is_zero(ex->ray.d))
 			return fail(err, n, "%.*s: direction must not be the zero "
 			    "vector", W(pv[1].word));

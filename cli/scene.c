@@ -240,7 +240,7 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
     int method)
 {
 	char *end = text + len;
-	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3 };
+	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3, 0, INFINITY };
 	struct exercise ex;
 	struct input in;
 	struct sprim *sp;
@@ -1096,6 +1096,7 @@ scene_main(int argc, char **argv)
 	memcpy(ray.o, base.pv[0].v, sizeof ray.o);
 	memcpy(ray.d, base.pv[1].v, sizeof ray.d);
 	ray.dim = base.pv[0].dim;
+	ray.tmax = INFINITY;
 
 	memset(&an, 0, sizeof an);
 	an.was_tested = xrealloc(NULL, (size_t)(sc.n ? sc.n : 1));

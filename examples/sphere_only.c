@@ -22,6 +22,7 @@
  * 4.1339745962155614 (17 digits), whose nearest double prints as
  * 4.1339745962155616; the point is o + t*d with that t, rounded once.
  */
+#include <math.h>
 #include <stdio.h>
 
 #include "raycalc.h"
@@ -57,12 +58,12 @@ int
 main(void)
 {
 	static const rc_ray rays[] = {
-		{ { 0, 0, -5 }, { 0, 0, 1 }, 3 },	/* two hits: t = 4, 6 */
-		{ { 0, 0, 0 }, { 0, 0.5, 0 }, 3 },	/* from the centre */
-		{ { -2, 1, 0 }, { 1, 0, 0 }, 3 },	/* tangent at (0, 1, 0) */
-		{ { 0, 2, -5 }, { 0, 0, 1 }, 3 },	/* passes beside */
-		{ { 0, 0, 5 }, { 0, 0, 1 }, 3 },	/* sphere behind */
-		{ { 0, 0.5, -5 }, { 0, 0, 1 }, 3 },	/* t = 5 - sqrt(3)/2 */
+		{ { 0, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY },	/* two hits: t = 4, 6 */
+		{ { 0, 0, 0 }, { 0, 0.5, 0 }, 3, 0, INFINITY },	/* from the centre */
+		{ { -2, 1, 0 }, { 1, 0, 0 }, 3, 0, INFINITY },	/* tangent at (0, 1, 0) */
+		{ { 0, 2, -5 }, { 0, 0, 1 }, 3, 0, INFINITY },	/* passes beside */
+		{ { 0, 0, 5 }, { 0, 0, 1 }, 3, 0, INFINITY },	/* sphere behind */
+		{ { 0, 0.5, -5 }, { 0, 0, 1 }, 3, 0, INFINITY },	/* t = 5 - sqrt(3)/2 */
 	};
 	const rc_sphere unit = { { 0, 0, 0 }, 1 };
 	const rc_sphere bad = { { 0, 0, 0 }, -1 };

@@ -214,12 +214,12 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 	}
 	if (nonfinite && (isnan(tmin) || isnan(tmax))) {
 		res->kase = RC_CASE_MISS;
-		rc__finish_hits(res);
+		rc__finish_t0(res);
 		return RC_OK;
 	}
 	if (miss) {
 		res->kase = RC_CASE_MISS;
-		rc__finish_hits(res);
+		rc__finish_t0(res);
 		return RC_OK;
 	}
 	/* t_max < 0 decided by the exact sign of its numerator. */
@@ -241,7 +241,7 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 	if (!isfinite(tmin) || !isfinite(tmax)) {
 		res->flags |= method == RC_METHOD_STABLE ? RC_FLAG_OVERFLOW :
 		    RC_FLAG_NONFINITE;
-		rc__finish_hits(res);
+		rc__finish_t0(res);
 		return RC_OK;
 	}
 	res->hits[0].t = tmin;
@@ -264,7 +264,7 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 			    XD_UP(0.5 * (rc__next_up(t) - t) +
 			    t * 0x1p-100) : 0;
 		}
-	rc__finish_hits(res);
+	rc__finish_t0(res);
 	return RC_OK;
 }
 
@@ -272,6 +272,7 @@ int
 RC_API(ray_box)(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
     rc_result *res)
 {
+	uint64_t amax;
 	double o[3], d[3];
 	rc_box bx;
 	int i, st;
@@ -281,7 +282,9 @@ RC_API(ray_box)(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 	if (res == NULL || ray == NULL || bx0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 0, o, d)) != RC_OK)
+	memset(res->hits, 0, sizeof res->hits);
+	(void)amax;
+	if ((st = rc__ray_in(ray, 0, o, d, &amax)) != RC_OK)
 		return rc__fail(res, st);
 	rc__vec_in(bx0->min, ray->dim, bx.min);
 	rc__vec_in(bx0->max, ray->dim, bx.max);

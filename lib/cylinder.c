@@ -224,7 +224,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		} else
 			res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ?
 			    RC_CASE_ONE : RC_CASE_NONE;
-		n = rc__quad_roots(A, B, C, disc, 0, amb ? 0 : sgn, amb, csgn == 0,
+		n = rc__quad_roots(A, B, C, disc, 0, amb ? 0 : sgn, csgn == 0,
 		    t);
 	}
 	if (need & RC_NEED_STEPS) {
@@ -330,7 +330,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		cd[nc++].part = RC_PART_SURFACE;
 	}
 	cyl_hits(res, cd, nc, finite, o0, d, c0, wu, need);
-	rc__finish_hits(res);
+	rc__finish_t0(res);
 	return RC_OK;
 }
 
@@ -422,7 +422,7 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 		cd[nc++].part = RC_PART_SURFACE;
 	}
 	cyl_hits(res, cd, nc, finite, o, d, c, wu, need);
-	rc__finish_hits(res);
+	rc__finish_t0(res);
 	return RC_OK;
 }
 
@@ -430,6 +430,7 @@ int
 RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
+	uint64_t amax;
 	double o[3], d[3];
 	int st;
 
@@ -438,7 +439,9 @@ RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	if (res == NULL || ray == NULL || cy == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 1, o, d)) != RC_OK)
+	memset(res->hits, 0, sizeof res->hits);
+	(void)amax;
+	if ((st = rc__ray_in(ray, 1, o, d, &amax)) != RC_OK)
 		return rc__fail(res, st);
 	if (!rc__finite3(cy->c) || !rc__finite3(cy->axis) ||
 	    !isfinite(cy->r) || !isfinite(cy->h))

@@ -51,6 +51,17 @@
  * (RC_DISPATCH).  Both copies give the same bits, as the two-product is
  * exact either way: answers never depend on the CPU.
  */
+/*
+ * Keeps a cold path out of its caller: the hot path's frame then stays
+ * small (every callee-saved register a big function spills is paid on
+ * every call, before the first test).
+ */
+#if defined(__GNUC__)
+#define RC_NOINLINE __attribute__((noinline))
+#else
+#define RC_NOINLINE
+#endif
+
 #if defined(RC_FMA_CLONE)
 #define RC_API(name) rc__##name##_fma
 #define rc__exp_add_prod rc__exp_add_prod_fma
@@ -614,15 +625,89 @@ rc__center(const double *o0, const double *c0, double len0, dd f[3],
 	*efp = ef;
 }
 
-/* Zero the result and record the status, so callers never read garbage. */
+/* ------------------------------------------------------------------ */
+/* Entry checks and result bookkeeping, shared by every kernel. */
+
+/*
+ * |x| as its bit pattern: for doubles of one sign the integer order is
+ * the order of magnitudes, and NaN and the infinities come above every
+ * finite value.  One integer max over all inputs therefore both rejects
+ * the non-finite ones and tells the fast paths whether every input is
+ * small enough for their a-priori bounds (RC_FAST_MAX).
+ */
+static inline uint64_t
+rc__abits(double x)
+{
+	uint64_t b;
+
+	memcpy(&b, &x, sizeof b);
+	return b & 0x7fffffffffffffffull;
+}
+
+#define RC_BITS_INF	0x7ff0000000000000ull	/* |x| >= this: not finite */
+#define RC_BITS_2P100	0x4630000000000000ull	/* 2^100 */
+#define RC_BITS_2M100	0x39b0000000000000ull	/* 2^-100 */
+
+static inline uint64_t
+rc__amax3(const double *v)
+{
+	uint64_t a = rc__abits(v[0]), b = rc__abits(v[1]), c = rc__abits(v[2]);
+
+	a = a > b ? a : b;
+	return a > c ? a : c;
+}
+
+/* Zero the result's header and record the status: no hit is readable. */
 static inline int
 rc__fail(rc_result *res, int status)
 {
 	if (res) {
-		memset(res, 0, sizeof *res);
+		res->hit = 0;
 		res->nearest = -1;
+		res->nhits = 0;
+		res->kase = 0;
+		res->flags = 0;
 	}
 	return status;
+}
+
+/* The next hit, zeroed: unrequested fields of a filled hit read zero. */
+static inline rc_hit *
+rc__new_hit(rc_result *res)
+{
+	rc_hit *h = &res->hits[res->nhits++];
+
+	memset(h, 0, sizeof *h);
+	return h;
+}
+
+/*
+ * The ray's interval.  A hit counts when tmin <= t <= min(tmax, DBL_MAX):
+ * a t beyond the double range cannot be reported (RC_FLAG_OVERFLOW), so
+ * the verdict must not count it either, whichever path decides it.
+ */
+static inline double
+rc__hi(const rc_ray *ray)
+{
+	return ray->tmax < DBL_MAX ? ray->tmax : DBL_MAX;
+}
+
+/*
+ * t >= x and t <= x decided from a t known to within err (t finite,
+ * err >= 0): 1 or 0 when the bound settles it, -1 when only an exact
+ * comparison can.  fl(t - x) is within u of t - x (exact when small,
+ * Sterbenz), so fl(t - x) > err (1 + 2u) proves t - x > err.
+ */
+static inline int
+rc__ge_bound(double t, double err, double x)
+{
+	double m = err * (1 + 2 * RC_U) + 0x1p-1074;
+
+	if (t - x > m)
+		return 1;
+	if (x - t > m)
+		return 0;
+	return -1;
 }
 
 /*
@@ -676,9 +761,21 @@ rc__vec_in(const double *v, int dim, double out[3])
 	out[2] = dim == 2 ? 0 : v[2];
 }
 
-/* Insert hits in ascending t and set hit / nearest. */
+/* Interim, until every kernel decides front on its interval: t >= 0. */
+#define rc__finish_t0(res) do { int i_; \
+	for (i_ = 0; i_ < (res)->nhits; i_++) \
+		(res)->hits[i_].front = (res)->hits[i_].t >= 0; \
+	rc__finish_hits(res); } while (0)
+/* Order the hits by t (their front flags set) and set hit / nearest. */
 void rc__finish_hits(rc_result *res);
-/* The common checks of a ray (status.c). */
-int rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3]);
+/*
+ * The common checks of a ray (status.c): the dimension, a finite origin
+ * and direction, a valid interval.  Copies o and d with z = 0 in 2D.
+ * *amax gets the largest |component| of o, d, tmin and of tmax when
+ * finite, as rc__abits; the caller folds in its primitive's inputs and
+ * rejects >= RC_BITS_INF as RC_ENONFINITE.
+ */
+int rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3],
+    uint64_t *amax);
 
 #endif /* RC_INTERNAL_H */

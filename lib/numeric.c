@@ -96,35 +96,25 @@ rc__exp_sign(const double *e, int n)
 
 /*
  * Roots of A t^2 + 2 B t + C = 0, A > 0, in the caller's scaled domain.
- * disc * 2^(2 kd) is B^2 - A C as the caller computed it (accurately: never as the
- * difference of B^2 and A C, which cancels); sgn is its sign as decided
- * (exactly, where the bound could not).  ambiguous says the sign is not
- * known: then the one reported root carries the whole uncertainty.
- * cz says C is exactly zero: the origin is on the surface and the root
- * C/q is exactly 0.
+ * disc * 2^(2 kd) is B^2 - A C as the caller computed it (accurately:
+ * never as the difference of B^2 and A C, which cancels); sgn is its
+ * sign, decided exactly where the bound could not.  cz says C is
+ * exactly zero: the origin is on the surface and the root C/q is
+ * exactly 0.
  *
  * The roots are q/A and C/q with q = -(B + sign(B) sqrt(disc)): the two
  * terms of q never cancel, and C/q gives the small root without the
  * cancellation of -B + sqrt(disc) (the notes' formula, numerically).
  */
 int
-rc__quad_roots(xd A, xd B, xd C, xd disc, int kd, int sgn, int ambiguous,
-    int cz, xd t[2])
+rc__quad_roots(xd A, xd B, xd C, xd disc, int kd, int sgn, int cz, xd t[2])
 {
 	xd sq, q, u;
 
-	if (sgn < 0 && !ambiguous)
+	if (sgn < 0)
 		return 0;
-	if (sgn <= 0) {
-		/* The tangent: -B/A, plus sqrt(|disc| + err)/A if unsure. */
-		t[0] = xd_div(xd_neg(B), A);
-		if (ambiguous) {
-			double w = ldexp(sqrt(fabs(disc.hi) + disc.e), kd) *
-			    (1 + 4 * RC_U);
-
-			t[0].e = XD_UP(t[0].e + w / (fabs(A.hi) *
-			    (1 - 2 * RC_U) - A.e));
-		}
+	if (sgn == 0) {
+		t[0] = xd_div(xd_neg(B), A);	/* the tangent */
 		return 1;
 	}
 	sq = xd_ldexp(xd_sqrt(disc), kd);

@@ -18,8 +18,8 @@ xd rc__exp_to_xd(const double *e, int n);
 /* Sign of an expansion (its largest component). */
 int rc__exp_sign(const double *e, int n);
 
-int rc__quad_roots(xd A, xd B, xd C, xd disc, int kd, int sgn,
-    int ambiguous, int cz, xd t[2]);
+int rc__quad_roots(xd A, xd B, xd C, xd disc, int kd, int sgn, int cz,
+    xd t[2]);
 
 
 

@@ -181,7 +181,7 @@ plane_stable(const double *o, const double *d, const rc_plane *pl,
 		for (i = 0; i < 3; i++)
 			h->normal[i] = ns[i] / len;
 	}
-	rc__finish_hits(res);
+	rc__finish_t0(res);
 	return RC_OK;
 }
 
@@ -206,13 +206,13 @@ plane_textbook(const double *o, const double *d, const rc_plane *pl,
 	if (!isfinite(num) || !isfinite(den)) {
 		res->flags |= RC_FLAG_NONFINITE;
 		res->kase = RC_CASE_ONE;
-		rc__finish_hits(res);
+		rc__finish_t0(res);
 		return RC_OK;
 	}
 	if (den == 0) {
 		res->kase = num == 0 ? RC_CASE_CONTAINED : RC_CASE_PARALLEL;
 		if (num != 0) {
-			rc__finish_hits(res);
+			rc__finish_t0(res);
 			return RC_OK;
 		}
 		t = 0;
@@ -221,7 +221,7 @@ plane_textbook(const double *o, const double *d, const rc_plane *pl,
 		t = num / den;
 		if (!isfinite(t)) {
 			res->flags |= RC_FLAG_NONFINITE;
-			rc__finish_hits(res);
+			rc__finish_t0(res);
 			return RC_OK;
 		}
 	}
@@ -236,7 +236,7 @@ plane_textbook(const double *o, const double *d, const rc_plane *pl,
 		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
 			h->normal[i] = n[i] / len;
 	}
-	rc__finish_hits(res);
+	rc__finish_t0(res);
 	return RC_OK;
 }
 
@@ -244,6 +244,7 @@ int
 RC_API(ray_plane)(const rc_ray *ray, const rc_plane *pl0, unsigned need,
     int method, rc_result *res)
 {
+	uint64_t amax;
 	double o[3], d[3];
 	rc_plane pl;
 	int st;
@@ -253,7 +254,9 @@ RC_API(ray_plane)(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 	if (res == NULL || ray == NULL || pl0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 0, o, d)) != RC_OK)
+	memset(res->hits, 0, sizeof res->hits);
+	(void)amax;
+	if ((st = rc__ray_in(ray, 0, o, d, &amax)) != RC_OK)
 		return rc__fail(res, st);
 	pl = *pl0;
 	rc__vec_in(pl0->n, ray->dim, pl.n);

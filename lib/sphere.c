@@ -8,113 +8,606 @@
  * small (Haines, Gunther, Akenine-Moller, "Precision improvements for
  * ray/sphere intersection", Ray Tracing Gems 2019); -b + sqrt(disc)
  * cancels for the near root; and squaring unscaled inputs overflows past
- * 1e154.  The stable method translates to the centre exactly, scales by
- * powers of two, and works in double-double with the discriminant in
- * Lagrange's form b'^2 - a c' = a r^2 - |d x f|^2 (f = o - c), which is
- * Haines et al.'s r^2 - |f - (f.d^)d^|^2 times a, without the rounding of
- * d^; a sign its bound cannot decide is decided exactly.
+ * 1e154.  Below, with f = o - c, A = d.d, B = d.f (half the notes' b),
+ * C = c', the quadratic is q(t) = A t^2 + 2 B t + C and its quarter
+ * discriminant B^2 - A C is computed in Lagrange's form A r^2 - |d x f|^2,
+ * which is Haines et al.'s r^2 - |f - (f.d^)d^|^2 times A without the
+ * rounding of d^, and never cancels like B^2 - A C.
+ *
+ * The stable method has three layers:
+ *  1. a fast path in plain double (sphere_fast) whose every sign is
+ *     certified by an a-priori bound, and whose t is certified to 4 ulp
+ *     by an exact-residual correction step;
+ *  2. where a bound leaves a sign or a t open, the double-double kernel
+ *     with running error bounds (sphere_dd), which also fills the
+ *     derivation and t_err;
+ *  3. where even that bound leaves a sign open, exact arithmetic on the
+ *     input doubles (bz.h), right over the whole double range.
  */
+#include <assert.h>
+
 #include "internal.h"
 #include "numeric.h"
+#include "bz.h"
 
-/* Exact sign of a r^2 - |d x f|^2 with f = fh + fl; *ok = 0 if unsure. */
-static int
-exact_disc_sign(const double *d, const dd *f, double r, int kl, int *ok)
+/* ------------------------------------------------------------------ */
+/* Exact predicates on the input doubles (layer 3). */
+
+/*
+ * Signs of q(x) = |f + x d|^2 - r^2 and of q'(x)/2 = d.(f + x d), f = o - c,
+ * exactly: where these vanish the root is x itself.  Degree 4 and 3.
+ */
+static void
+ex_shift(const double *o, const double *d, const double *c, double r,
+    double x, int *qs, int *vs)
 {
-	double e[RC_EXP_MAX], cr[RC_EXP_MAX], sq[RC_EXP_MAX], d2[2], r2[2];
-	int n = 0, m, k, i, j0, j1;
-	dd p;
+	RC_BZ(g, 2);
+	RC_BZ(f, 1);
+	RC_BZ(t, 4);
+	RC_BZ(q, 4);
+	RC_BZ(q2, 4);
+	RC_BZ(v, 3);
+	RC_BZ(v2, 3);
+	RC_BZ(dz, 1);
+	int i;
 
-	/* r and each term of d x f scaled by 2^-kl: exact, as they are
-	   normal numbers, and the squares no longer underflow */
-	r = ldexp(r, -kl);
-	p = dd_two_prod(r, r);
-	r2[0] = p.lo;
-	r2[1] = p.hi;
+	rc__bz_set(&q, 0);
+	rc__bz_set(&v, 0);
 	for (i = 0; i < 3; i++) {
-		p = dd_two_prod(d[i], d[i]);
-		d2[0] = p.lo;
-		d2[1] = p.hi;
-		m = rc__exp_mul(d2, 2, r2, 2, sq);
-		n = n >= 0 ? rc__exp_add(e, n, sq, m, 1) : -1;
+		rc__bz_diff(&f, o[i], c[i]);
+		rc__bz_add_prod(&g, &f, x, d[i]);	/* f_i + x d_i */
+		rc__bz_mul(&t, &g, &g);
+		rc__bz_add(&q2, &q, &t);
+		rc__bz_copy(&q, &q2);
+		rc__bz_set(&dz, d[i]);
+		rc__bz_mul(&t, &g, &dz);
+		rc__bz_add(&v2, &v, &t);
+		rc__bz_copy(&v, &v2);
 	}
-	for (i = 0; i < 3; i++) {
-		j0 = (i + 1) % 3;
-		j1 = (i + 2) % 3;
-		/* (d x f)_i = d_j0 f_j1 - d_j1 f_j0 */
-		k = rc__exp_add_prod(cr, 0, d[j0], f[j1].hi);
-		k = rc__exp_add_prod(cr, k, d[j0], f[j1].lo);
-		k = rc__exp_add_prod(cr, k, -d[j1], f[j0].hi);
-		k = rc__exp_add_prod(cr, k, -d[j1], f[j0].lo);
-		for (m = 0; m < k; m++)
-			cr[m] = ldexp(cr[m], -kl);
-		m = rc__exp_mul(cr, k, cr, k, sq);
-		n = n >= 0 && m >= 0 ? rc__exp_add(e, n, sq, m, -1) : -1;
-	}
-	*ok = n >= 0;
-	return rc__exp_sign(e, n);
+	rc__bz_set(&dz, 0);
+	rc__bz_add_prod(&t, &dz, -r, r);
+	rc__bz_add(&q2, &q, &t);
+	*qs = rc__bz_sign(&q2);
+	*vs = rc__bz_sign(&v);
 }
 
-/* |f|^2 - r^2 exactly: its sign, and its value as an xd in *c. */
+/* Sign of A r^2 - |d x f|^2 = B^2 - A C exactly.  Degree 4. */
 static int
-exact_c(const dd *f, double r, int *ok, xd *c)
+ex_disc(const double *o, const double *d, const double *c, double r)
 {
-	double e[RC_EXP_MAX];
-	int n = 0, i;
+	RC_BZ(f0, 1);
+	RC_BZ(f1, 1);
+	RC_BZ(k, 2);
+	RC_BZ(k2, 2);
+	RC_BZ(t, 4);
+	RC_BZ(s, 4);
+	RC_BZ(s2, 4);
+	RC_BZ(a, 2);
+	RC_BZ(a2, 2);
+	RC_BZ(rr, 2);
+	RC_BZ(z, 1);
+	int i, j, l;
 
+	rc__bz_set(&s, 0);
+	rc__bz_set(&a, 0);
 	for (i = 0; i < 3; i++) {
-		n = rc__exp_add_prod(e, n, f[i].hi, f[i].hi);
-		n = rc__exp_add_prod(e, n, 2 * f[i].hi, f[i].lo);
-		n = rc__exp_add_prod(e, n, f[i].lo, f[i].lo);
+		j = (i + 1) % 3;
+		l = (i + 2) % 3;
+		/* (d x f)_i = d_j f_l - d_l f_j */
+		rc__bz_diff(&f0, o[l], c[l]);
+		rc__bz_diff(&f1, o[j], c[j]);
+		rc__bz_mul_d(&k, &f0, d[j]);
+		rc__bz_mul_d(&k2, &f1, d[l]);
+		rc__bz_sub(&t, &k, &k2);
+		rc__bz_copy(&k, &t);
+		rc__bz_mul(&t, &k, &k);
+		rc__bz_add(&s2, &s, &t);
+		rc__bz_copy(&s, &s2);
+		rc__bz_add_prod(&a2, &a, d[i], d[i]);
+		rc__bz_copy(&a, &a2);
 	}
-	n = rc__exp_add_prod(e, n, -r, r);
-	*ok = n >= 0;
-	if (*ok)
-		*c = rc__exp_to_xd(e, n);
-	return rc__exp_sign(e, n);
+	rc__bz_set(&z, 0);
+	rc__bz_add_prod(&rr, &z, r, r);
+	rc__bz_mul(&t, &a, &rr);
+	rc__bz_sub(&s2, &t, &s);
+	return rc__bz_sign(&s2);
+}
+
+/* |o - c|^2 - r^2 exactly, times 2^k. */
+static xd
+ex_c(const double *o, const double *c, double r, int k)
+{
+	RC_BZ(f, 1);
+	RC_BZ(t, 2);
+	RC_BZ(s, 2);
+	RC_BZ(s2, 2);
+	int i;
+
+	rc__bz_set(&s, 0);
+	for (i = 0; i < 3; i++) {
+		rc__bz_diff(&f, o[i], c[i]);
+		rc__bz_mul(&t, &f, &f);
+		rc__bz_add(&s2, &s, &t);
+		rc__bz_copy(&s, &s2);
+	}
+	rc__bz_add_prod(&s2, &s, -r, r);
+	rc__bz_scale(&s, &s2, k);
+	return rc__bz_to_xd(&s);
 }
 
 /*
- * Exact expansions lose bits only when a product underflows: trust them
- * when every nonzero scaled input is at least 2^-240.
+ * Is root i of n (n = 2: 0 the smaller; n = 1: the tangent -B/A) >= x,
+ * exactly?  The roots bracket the vertex -B/A: the smaller is >= x iff x
+ * lies left of the vertex with q(x) >= 0, the larger iff x lies left of
+ * the vertex or q(x) <= 0.  le: the same for <= x, mirrored.
  */
 static int
-exact_trusted(const double *d, const dd *f, double r, int kl)
+ex_root_vs(const double *o, const double *d, const double *c, double r,
+    int i, int n, double x, int le)
 {
+	int qs, vs;
+
+	ex_shift(o, d, c, r, x, &qs, &vs);
+	if (le) {
+		vs = -vs;
+		i = n == 2 ? 1 - i : i;
+	}
+	if (n == 1)
+		return vs <= 0;
+	return i == 0 ? vs <= 0 && qs >= 0 : vs <= 0 || qs <= 0;
+}
+
+/* lo <= root i of n <= hi, from its value t within err, else exactly. */
+static int
+front(const double *o, const double *d, const double *c, double r,
+    const rc_ray *ray, int i, int n, double t, double err, unsigned *flags)
+{
+	double lo = ray->tmin, hi = rc__hi(ray);
+	int ge = rc__ge_bound(t, err, lo), le = rc__ge_bound(hi, err, t);
+
+	if (ge < 0 || le < 0)
+		*flags |= RC_FLAG_REFINED;
+	if (ge < 0)
+		ge = ex_root_vs(o, d, c, r, i, n, lo, 0);
+	if (ge && le < 0)
+		le = ex_root_vs(o, d, c, r, i, n, hi, 1);
+	return ge && le;
+}
+
+/* ------------------------------------------------------------------ */
+/* The fast path (layer 1). */
+
+/*
+ * Rounding-error bounds.  u = 2^-53 and gamma(n) = n u/(1 - n u) as in
+ * Higham and pbrt-v4: a sum of n rounded products of exact doubles is
+ * within gamma(n) times the sum of their magnitudes.  The constants below
+ * round each gamma(n) up with room for the rounding of the bound's own
+ * few operations (each bound is a sum of nonnegative terms, computed
+ * with relative error below gamma(4) < 4.01u, absorbed into the next
+ * integer).
+ *
+ * The fast path runs only when every input is at most 2^100 in magnitude
+ * and the direction has a component of at least 2^-100, so nothing below
+ * overflows: |f| < 2^102, a root computed as q/A or C/q is below 2^303
+ * (|q| >= sqrt(disc) > 2^-400), and every product formed from these stays
+ * below 2^900.  (A NaN or infinity would fail every comparison and fall
+ * back anyway.)  What may happen is underflow: a product or FMA below
+ * 2^-1022 carries an absolute error of at most 2^-1075 besides its
+ * relative one.  Such an error is multiplied by at most 2^210 on its
+ * way into any quantity bounded here (|d x f| < 2^204, |g| < 2^104) and
+ * fewer than 2^6 of them add up: below 2^-859.  FAST_SLACK covers that
+ * with room and is added to every bound; a quantity smaller than it is
+ * left to the slower layers.
+ */
+#define FAST_SLACK 0x1p-800
+
+/* Three-valued logic: 1 true, 0 false, -1 not certified. */
+static int
+and3(int a, int b)
+{
+	return a == 0 || b == 0 ? 0 : a == 1 && b == 1 ? 1 : -1;
+}
+
+static int
+or3(int a, int b)
+{
+	return a == 1 || b == 1 ? 1 : a == 0 && b == 0 ? 0 : -1;
+}
+
+/* x <= 0 / x >= 0 for x = v within e: 1, 0, or -1 (unknown). */
+static int
+le0(double v, double e)
+{
+	return v < -e ? 1 : v > e ? 0 : -1;
+}
+
+static int
+ge0(double v, double e)
+{
+	return v > e ? 1 : v < -e ? 0 : -1;
+}
+
+/*
+ * q(x) and q'(x)/2 at x (the origin moved to o + x d, g = f + x d),
+ * each within its bound.  With g_i computed as fl(f_i + fl(x d_i)) and
+ * f_i = fl(o_i - c_i), |g^_i - g_i| <= gamma(2) m_i, m_i = |f_i| + |x d_i|.
+ *   q = |g|^2 - r^2: |sum g^_i^2 - sum g_i^2| <= sum gamma(2) m_i (2|g^_i| +
+ *     gamma(2) m_i) <= 6.1u sum m_i^2, and the rounding of the sum of squares
+ *     and r^2 adds 1.01u |q^| + 3.01u (|g^|^2 + r^2): bound 2u|q^| +
+ *     4u (G2 + R2) + 7u M2.
+ *   v = d.g: gamma(3) sum |d_i g^_i| for the dot, plus sum |d_i| gamma(2) m_i:
+ *     bound 4u sum |d_i| (|g^_i| + m_i).
+ */
+struct shift {
+	double q, eq, v, ev;
+};
+
+static void
+shifted(const double *f, const double *d, double R2, double x,
+    struct shift *s)
+{
+	double g, m, G2 = 0, M2 = 0, v = 0, vm = 0;
 	int i;
 
-	if (kl != 0)
-		return 0;	/* d_i^2 r^2 terms may have underflowed */
-	if (r < 0x1p-240)
+	for (i = 0; i < 3; i++) {
+		double xdi = x * d[i];
+
+		g = f[i] + xdi;
+		m = fabs(f[i]) + fabs(xdi);
+		G2 += g * g;
+		M2 += m * m;
+		v += d[i] * g;
+		vm += fabs(d[i]) * (fabs(g) + m);
+	}
+	s->q = G2 - R2;
+	s->eq = 2 * RC_U * fabs(s->q) + 4 * RC_U * (G2 + R2) + 7 * RC_U * M2 +
+	    FAST_SLACK;
+	s->v = v;
+	s->ev = 4 * RC_U * vm + FAST_SLACK;
+}
+
+/*
+ * Certify and correct an approximate root tt of q, the one on the side
+ * of the vertex that sgn (-1 left: the smaller root, +1 right) names.
+ * For any t^, the roots of q are t^ + delta with
+ *   A delta^2 + 2 v delta + q(t^) = 0,  v = q'(t^)/2 = d.(f + t^ d),
+ * whose discriminant is v^2 - A q(t^) = B^2 - A C: so the root on t^'s
+ * side of the vertex is exactly
+ *   t^ + delta,  delta = -q(t^) / (v + sgn sqrt(disc)),
+ * as long as v has the sign sgn (then the denominator does not cancel).
+ * The residual q(t^) = |g|^2 - r^2, g = f + t^ d, cancels to nothing near
+ * the root, so g is formed exactly (f = o - c by TwoSum, t^ d by
+ * TwoProduct) and |g|^2 - r^2 compensated (Ogita, Rump and Oishi's Sum2
+ * over the TwoProduct squares): its error is a few u^2 of the squares'
+ * size, delta is good to a few u of itself, and t = fl(t^ + delta) is
+ * within u|t| plus that of the exact root.  Returns 1 and the corrected
+ * t when the bound proves 4 ulp (4u|t| < 4 ulp(t)), else 0.
+ *
+ * s, es: sqrt(disc) as computed and its error bound; gh: g^ for the
+ * normal.
+ */
+static int
+certify(const double *o, const double *c, const double *d, double r,
+    double tt, int sgn, double s, double es, double *t, double *gh)
+{
+	double Ws = 0, dW = 0, v = 0, lowx = 0, hh[3], rr, re, x1, y1, x2, y2;
+	double x3, y3, rho, erho, den, eden, del, edel;
+	int i;
+
+	/* a root this large is garbage of a cancelled q: not certifiable,
+	   and the magnitudes FAST_SLACK assumes would not hold */
+	if (!(fabs(tt) <= 0x1p210))
 		return 0;
 	for (i = 0; i < 3; i++) {
-		if ((d[i] != 0 && fabs(d[i]) < 0x1p-240) ||
-		    (f[i].hi != 0 && fabs(f[i].hi) < 0x1p-240) ||
-		    (f[i].lo != 0 && fabs(f[i].lo) < 0x1p-600))
+		/* g_i = gh_i + gl_i: f = fh + fl exactly, t d = ph + pl */
+		double fh = o[i] - c[i], z = fh - o[i];
+		double fl = (o[i] - (fh - z)) - (c[i] + z);
+		double ph = tt * d[i], pl = fma(tt, d[i], -ph);
+		double sh = fh + ph, y = sh - fh;
+		double sl = (fh - (sh - y)) + (ph - y), gl = (sl + fl) + pl;
+		double w = fabs(fh) + fabs(ph);
+
+		gh[i] = sh;
+		hh[i] = sh * sh;
+		/* the squares' rounding errors, and 2 g_h g_l */
+		lowx += fma(sh, sh, -hh[i]) + 2 * sh * gl;
+		Ws += w;
+		dW += fabs(d[i]) * w;
+		v += d[i] * sh;
+	}
+	rr = r * r;
+	re = fma(r, r, -rr);
+	/* Sum2 of hh0 + hh1 + hh2 - rr: x3 + y1 + y2 + y3 exactly */
+	x1 = hh[0] + hh[1];
+	y1 = x1 - hh[0];
+	y1 = (hh[0] - (x1 - y1)) + (hh[1] - y1);
+	x2 = x1 + hh[2];
+	y2 = x2 - x1;
+	y2 = (x1 - (x2 - y2)) + (hh[2] - y2);
+	x3 = x2 - rr;
+	y3 = x3 - x2;
+	y3 = (x2 - (x3 - y3)) + (-rr - y3);
+	rho = x3 + ((((y1 + y2) + y3) - re) + lowx);
+	/*
+	 * Error of rho.  With W_i = |fh_i| + |ph_i|: |sl_i|, |fl_i|, |pl_i| are
+	 * at most u of |sh_i|, |fh_i|, |ph_i|, so |gl_i| <= 2.01u W_i, and gl_i's
+	 * own rounding is at most 4.05u^2 W_i.  The dropped gl_i^2 is at most
+	 * 4.1u^2 W_i^2; 2 sh gl misses 8.2u^2 W_i^2 through gl's rounding; the
+	 * low sum's 10 terms, each at most u (x2 + rr) or 4.1u W_i^2, round with
+	 * gamma(10); the last addition u |rho|.  Altogether below 2u|rho| +
+	 * 45u^2 (x2 + rr) + 64u^2 sum W_i^2, and sum W_i^2 <= (sum W_i)^2.
+	 */
+	erho = 2 * RC_U * fabs(rho) + 45 * RC_U2 * (x2 + rr) +
+	    64 * RC_U2 * (Ws * Ws) + FAST_SLACK;
+	/*
+	 * v = d.g^ misses d.gl (<= 2.01u sum |d_i| W_i) and rounds gamma(3)
+	 * of sum |d_i sh_i| <= 1.01 sum |d_i| W_i: within 5.1u dW.  It must be
+	 * certified on sgn's side: then |v| + sqrt(disc) does not cancel.
+	 */
+	if ((v > 0) - (v < 0) != sgn || fabs(v) <= 6 * RC_U * dW + FAST_SLACK)
+		return 0;
+	den = fabs(v) + s;
+	eden = 6 * RC_U * dW + es + RC_U * den + FAST_SLACK;
+	if (!(den > 2 * eden))
+		return 0;
+	del = -sgn * rho / den;
+	/* |del^ - delta| <= u|del^| + erho/den + (|rho| + erho) eden/(den (den - eden)) */
+	edel = 1.01 * RC_U * fabs(del) + 1.01 * erho / den +
+	    1.01 * (fabs(rho) + erho) * eden / (den * (den - eden));
+	*t = tt + del;
+	return 1.01 * RC_U * fabs(*t) + edel <= 4 * RC_U * fabs(*t) &&
+	    *t != 0;
+}
+
+/*
+ * Which roots lie in [lo, hi] (fr[0] the smaller, fr[1] the larger: 1,
+ * 0, or -1 when a bound leaves it open), from the signs of q and q' at
+ * the ends; lo = 0 uses C and B themselves.  The larger root is >= lo
+ * iff lo lies left of the vertex or q(lo) <= 0; the smaller iff lo lies
+ * left of the vertex and q(lo) >= 0; mirrored for hi.
+ */
+static void
+fronts(const double *f, const double *d, double R2, double lo, double hi,
+    double B, double eB, double C, double eC, int fr[2])
+{
+	struct shift sl, sh;
+
+	if (lo == 0 && hi == INFINITY) {
+		/* the default interval: the signs of B and C say it all */
+		int bn = B < -eB, bp = B > eB, cn = C < -eC, cp = C > eC;
+
+		fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
+		fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
+		return;
+	}
+	if (lo == 0) {
+		sl.q = C;
+		sl.eq = eC;
+		sl.v = B;
+		sl.ev = eB;
+	} else
+		shifted(f, d, R2, lo, &sl);
+	fr[0] = and3(le0(sl.v, sl.ev), ge0(sl.q, sl.eq));
+	fr[1] = or3(le0(sl.v, sl.ev), le0(sl.q, sl.eq));
+	if (hi < INFINITY) {
+		shifted(f, d, R2, hi, &sh);
+		fr[0] = and3(fr[0], or3(ge0(sh.v, sh.ev), le0(sh.q, sh.eq)));
+		fr[1] = and3(fr[1], and3(ge0(sh.v, sh.ev), ge0(sh.q, sh.eq)));
+	}
+}
+
+/*
+ * The fast path's t (layer 1, continued): the roots that need asks for,
+ * each computed in double and then certified and corrected by certify.
+ */
+RC_NOINLINE static int
+sphere_fast_t(const double *o, const double *d, const double *c, double r,
+    double B, double C, double A, double disc, double edisc, const int *fr,
+    unsigned need, rc_result *res)
+{
+	double s, es, q, t[2], gh[2][3];
+	int i, lo, hi;
+	rc_hit *h;
+
+	/* The roots asked for: all, or the nearest front one. */
+	if (need & RC_NEED_ALL) {
+		lo = 0;
+		hi = 1;
+	} else if (fr[0] || fr[1])
+		lo = hi = fr[0] ? 0 : 1;
+	else {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_TWO;
+		return 1;
+	}
+	/*
+	 * q = -(B + sign(B) sqrt(disc)), roots q/A and C/q: they never cancel;
+	 * with B >= 0 q/A is the smaller.  |sqrt(disc^) - sqrt(disc)| <=
+	 * edisc / sqrt(disc^), then sqrt's own u.
+	 */
+	s = sqrt(disc);
+	es = 1.01 * edisc / s + RC_U * s;
+	q = B >= 0 ? -(B + s) : s - B;
+	for (i = lo; i <= hi; i++)
+		if (!certify(o, c, d, r, (i == 0) == (B >= 0) ? q / A : C / q,
+		    i == 0 ? -1 : 1, s, es, &t[i], gh[i]))
 			return 0;
+	rc__fail(res, RC_OK);
+	res->kase = RC_CASE_TWO;
+	for (i = lo; i <= hi; i++) {
+		int j;
+
+		h = rc__new_hit(res);
+		h->t = t[i];
+		h->front = fr[i];
+		if (need & RC_NEED_POINT)
+			for (j = 0; j < 3; j++)
+				h->point[j] = fma(t[i], d[j], o[j]);
+		if (need & RC_NEED_NORMAL) {
+			double len = sqrt(gh[i][0] * gh[i][0] + gh[i][1] *
+			    gh[i][1] + gh[i][2] * gh[i][2]);
+
+			for (j = 0; j < 3; j++)
+				h->normal[j] = gh[i][j] / len;
+		}
+		if (fr[i] && res->nearest < 0) {
+			res->nearest = res->nhits - 1;
+			res->hit = 1;
+		}
 	}
 	return 1;
 }
 
+static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
+    rc_result *);
+
+/*
+ * Layer 1, and the entry of every call.  It runs on unchecked input: the
+ * checks that make the fast path valid are folded into its first results
+ * (see "valid" below), and a NaN fails every comparison.  Whatever it
+ * cannot decide, and every call it is not for (2D, another method, the
+ * derivation or t_err asked for), goes on to sphere_general, which
+ * checks everything in full.
+ */
+RC_NOINLINE static int
+sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d, *c;
+	double f0, f1, f2, A, F2, R2, FR, B, Bm, C, eB, eC, disc, edisc, r, lo;
+	double hi;
+	int fr[2], valid;
+
+	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
+	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+		return sphere_general(ray, sp, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	c = sp->c;
+	r = sp->r;
+	lo = ray->tmin;
+	hi = ray->tmax;
+	f0 = o[0] - c[0];
+	f1 = o[1] - c[1];
+	f2 = o[2] - c[2];
+	A = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+	F2 = f0 * f0 + f1 * f1 + f2 * f2;
+	R2 = r * r;
+	B = d[0] * f0 + d[1] * f1 + d[2] * f2;
+	Bm = fabs(d[0] * f0) + fabs(d[1] * f1) + fabs(d[2] * f2);
+	FR = F2 + R2;
+	/*
+	 * Valid input in the fast path's range, in one test: F2, A and R2 are
+	 * finite only when o - c, d and r are (o and c themselves may be huge
+	 * as long as their difference is not: fl(o - c) is then still within
+	 * u of it), and the bounds on them are the ones the error analysis
+	 * assumes.  d = 0, r <= 0, a bad interval or anything NaN fails here,
+	 * and sphere_general's checks then say why.
+	 */
+	valid = (FR + A + lo * lo <= 0x1p200) & (A >= 0x1p-200) & (r > 0) &
+	    (lo <= hi) & ((hi == INFINITY) | (hi * hi <= 0x1p200));
+	if (!valid)
+		return sphere_general(ray, sp, need, method, res);
+	/*
+	 * B = d.f, C = |f|^2 - r^2 and the quarter discriminant B^2 - A C, in
+	 * double.  f^_i = fl(o_i - c_i) is within u of f_i, so B sums 3
+	 * products of 4 roundings each: within gamma(4) sum |d_i f_i| <=
+	 * 5u Bm.  F2 sums 3 squares of rounded values (gamma(5) F2), and
+	 * C = F2 - R2 adds u r^2 and u |C|: within 7u FR.  Then
+	 * |B^2 - B^^2| <= eB (2|B| + eB) <= 8.05u Bm^2, |A C - A^ C^| <=
+	 * gamma(3) A |C^| + A eC <= 9.1u A FR, and the three roundings of the
+	 * discriminant add at most 2.02u (Bm^2 + A FR): within 12u (Bm^2 + A FR).
+	 */
+	C = F2 - R2;
+	eB = 5 * RC_U * Bm + FAST_SLACK;
+	eC = 7 * RC_U * FR + FAST_SLACK;
+	disc = B * B - A * C;
+	edisc = 12 * RC_U * (Bm * Bm + A * FR) + FAST_SLACK;
+	if (!(fabs(disc) > edisc)) {
+		/*
+		 * It cancels (a far or small sphere, a grazing ray): Lagrange's
+		 * form A r^2 - |d x f|^2 of the same number.  (d x f)_i is within
+		 * gamma(3) p_i (p_i = |d_j f_k| + |d_k f_j|) of the exact one, so
+		 * |L2^ - L2| <= (3 gamma(3) + O(u^2)) sum p_i^2 <= 9.1u P2; A r^2
+		 * rounds gamma(5); the difference u: 2u|disc| + 7u AR + 11u P2.
+		 */
+		double x0 = d[1] * f2, y0 = d[2] * f1, x1 = d[2] * f0;
+		double y1 = d[0] * f2, x2 = d[0] * f1, y2 = d[1] * f0;
+		double k0 = x0 - y0, k1 = x1 - y1, k2 = x2 - y2;
+		double p0 = fabs(x0) + fabs(y0), p1 = fabs(x1) + fabs(y1);
+		double p2 = fabs(x2) + fabs(y2), AR = A * R2;
+
+		disc = AR - ((k0 * k0 + k1 * k1) + k2 * k2);
+		edisc = 2 * RC_U * fabs(disc) + 7 * RC_U * AR + 11 * RC_U *
+		    ((p0 * p0 + p1 * p1) + p2 * p2) + FAST_SLACK;
+		if (!(fabs(disc) > edisc))
+			return sphere_general(ray, sp, need, method, res);
+	}
+	if (disc < 0) {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_NONE;
+		return RC_OK;
+	}
+	if (lo == 0 && hi == INFINITY) {
+		/*
+		 * The default interval: the smaller root is >= 0 iff B <= 0 and
+		 * C >= 0, the larger iff B <= 0 or C <= 0.
+		 */
+		int bn = B < -eB, bp = B > eB, cn = C < -eC, cp = C > eC;
+
+		fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
+		fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
+	} else {
+		double f[3];
+
+		f[0] = f0;
+		f[1] = f1;
+		f[2] = f2;
+		fronts(f, d, R2, lo, hi, B, eB, C, eC, fr);
+	}
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
+		int v = fr[1] == 1 || fr[0] == 1 ? 1 : fr[0] == 0 && fr[1] == 0 ?
+		    0 : -1;
+
+		if (v < 0)
+			return sphere_general(ray, sp, need, method, res);
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_TWO;
+		res->hit = v;
+		return RC_OK;
+	}
+	if (fr[0] < 0 || fr[1] < 0 || !sphere_fast_t(o, d, c, r, B, C, A, disc,
+	    edisc, fr, need, res))
+		return sphere_general(ray, sp, need, method, res);
+	return RC_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* The double-double kernel (layer 2). */
+
 /* Fill a hit from the scaled root ts (t = ts * 2^k). */
 static void
-sphere_hit(rc_result *res, const double *o, const double *d,
-    const xd *F, const double *ds, xd ts, int k, unsigned need)
+sphere_hit(rc_result *res, const double *o, const double *d, const double *c,
+    double r0, const rc_ray *ray, const xd *F, const double *ds, xd ts,
+    int k, int i, int n, unsigned need)
 {
-	rc_hit *h = &res->hits[res->nhits];
-	double err, t = xd_to_double(ts, k, &err), len;
-	int i;
+	rc_hit *h;
+	double err, t = xd_to_double(ts, k, &err), len, v[3];
+	int j, kv, fr;
 
 	if (!isfinite(t)) {
 		res->flags |= RC_FLAG_OVERFLOW;
 		return;
 	}
+	fr = front(o, d, c, r0, ray, i, n, t, err, &res->flags);
+	h = rc__new_hit(res);
 	h->t = t;
+	h->front = fr;
 	if (need & RC_NEED_ERR)
 		h->t_err = err;
 	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
-		for (i = 0; i < 3; i++)
-			h->point[i] = fma(t, d[i], o[i]);
+		for (j = 0; j < 3; j++)
+			h->point[j] = fma(t, d[j], o[j]);
 	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
 		/*
 		 * (p - c)/r, as the direction of f + t d: no division by a
@@ -122,108 +615,30 @@ sphere_hit(rc_result *res, const double *o, const double *d,
 		 * its point gives the zero vector; then the normal faces the
 		 * ray (-d for the entry, d for the exit).
 		 */
-		double v[3];
-		int kv;
-
-		for (i = 0; i < 3; i++)
-			v[i] = (F[i].hi + ts.hi * ds[i]) + F[i].lo;
+		for (j = 0; j < 3; j++)
+			v[j] = (F[j].hi + ts.hi * ds[j]) + F[j].lo;
 		kv = rc__exp3(v);
-		for (i = 0; i < 3; i++)
-			v[i] = ldexp(v[i], -kv);
+		for (j = 0; j < 3; j++)
+			v[j] = ldexp(v[j], -kv);
 		len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 		if (!(len > 0) || !isfinite(len)) {
 			len = sqrt(ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2]);
-			for (i = 0; i < 3; i++)
-				v[i] = res->nhits == 0 ? -ds[i] : ds[i];
+			for (j = 0; j < 3; j++)
+				v[j] = i == 0 ? -ds[j] : ds[j];
 		}
-		for (i = 0; i < 3; i++)
-			h->normal[i] = v[i] / len;
+		for (j = 0; j < 3; j++)
+			h->normal[j] = v[j] / len;
 	}
-	res->nhits++;
 }
 
-/* |x| within [2^-400, 2^400] or zero: products of four cannot leave the
-   normal range. */
-static int
-moderate(double x)
-{
-	double a = fabs(x);
-
-	return a == 0 || (a > 0x1p-400 && a < 0x1p400);
-}
-
-/*
- * The verdict alone (a shadow ray) in plain double, with a-priori bounds
- * on the rounding of each sign it needs: the discriminant's (Lagrange's
- * form), |f|^2 - r^2 and d.f.  Returns 1 hit, 0 miss, -1 when a bound
- * leaves a sign open (the caller then runs the double-double kernel).
- * Each bound is a few u times the magnitudes it comes from (u = 2^-53):
- * f = o - c rounds once, each product and sum once more.
- */
-static int
-sphere_hit_filter(const double *o, const double *d, const double *c,
-    double r)
-{
-	double f[3], cr[3], bc[3], A = 0, B = 0, Bb = 0, L2 = 0, L2b = 0;
-	double F2 = 0, R2 = r * r, AR2, disc, db, C, cb;
-	int i, j, k;
-
-	if (!moderate(r))
-		return -1;
-	for (i = 0; i < 3; i++) {
-		if (!moderate(o[i]) || !moderate(c[i]) || !moderate(d[i]))
-			return -1;
-		f[i] = o[i] - c[i];
-	}
-	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		k = (i + 2) % 3;
-		cr[i] = d[j] * f[k] - d[k] * f[j];
-		bc[i] = 4 * RC_U * (fabs(d[j] * f[k]) + fabs(d[k] * f[j]));
-		A += d[i] * d[i];
-		B += d[i] * f[i];
-		Bb += fabs(d[i] * f[i]);
-		F2 += f[i] * f[i];
-	}
-	for (i = 0; i < 3; i++) {
-		L2 += cr[i] * cr[i];
-		L2b += (2 * fabs(cr[i]) + bc[i]) * bc[i];
-	}
-	AR2 = A * R2;
-	disc = AR2 - L2;
-	db = 8 * RC_U * (AR2 + L2) + 1.01 * L2b;
-	if (fabs(disc) <= db)
-		return -1;
-	if (disc < 0)
-		return 0;
-	C = F2 - R2;
-	cb = 7 * RC_U * (F2 + R2);
-	if (fabs(C) <= cb)
-		return -1;
-	if (C < 0)
-		return 1;	/* inside: the exit point is ahead */
-	if (fabs(B) <= 5 * RC_U * Bb)
-		return -1;
-	return B < 0;
-}
-
-static int
-sphere_stable(const double *o0, const double *d, const double *c0, double r0,
-    unsigned need, rc_result *res)
+static void
+sphere_dd(const double *o0, const double *d, const double *c0, double r0,
+    const rc_ray *ray, unsigned need, rc_result *res)
 {
 	double ds[3], r, R, Rl;
 	dd f[3];
 	xd F[3], A, B, C, cr[3], L2, R2, disc, t[2];
-	int k0 = 0, ef, ed, e, i, sgn, csgn, amb = 0, ok, n, k, kl;
-
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
-		int v = sphere_hit_filter(o0, d, c0, r0);
-
-		if (v >= 0) {
-			res->hit = v;
-			return RC_OK;
-		}
-	}
+	int k0 = 0, ef, ed, e, i, sgn, cz = 0, n, k, kl;
 
 	/* Translate to the centre exactly; f, r and d into [1/2, 1). */
 	rc__center(o0, c0, r0, f, &k0, &ef);
@@ -266,38 +681,27 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 	sgn = xd_sign(disc);
 	if (sgn == 0) {
 		res->flags |= RC_FLAG_REFINED;
-		sgn = exact_disc_sign(ds, f, R, kl, &ok);
-		if (!ok || !exact_trusted(ds, f, R, kl))
-			amb = 1;
+		sgn = ex_disc(o0, d, c0, r0);
 	}
 	/*
 	 * The origin near the surface: |f|^2 - r^2 cancels, and the small
-	 * root c/q inherits dd's error relative to |f|^2.  Then compute c
-	 * exactly (Haines et al. do the same with a compensated product).
+	 * root c/q inherits dd's error relative to |f|^2.  Then take c exact
+	 * (Haines et al. do the same with a compensated product); an exact
+	 * zero makes the root C/q exactly 0.
 	 */
-	csgn = xd_sign(C);
-	if (csgn == 0 || fabs(C.hi) < 0x1p-24 * R2.hi) {
-		xd Cx;
-		int s = exact_c(f, R, &ok, &Cx);
-
-		if (ok && exact_trusted(ds, f, R, 0)) {
-			csgn = s;
-			C = Cx;
-		} else if (csgn == 0)
-			csgn = C.hi > 0 ? 1 : C.hi < 0 ? -1 : 0;
+	if (xd_sign(C) == 0 || fabs(C.hi) < 0x1p-24 * R2.hi) {
+		C = ex_c(o0, c0, r0, -2 * (ef + k0));
+		cz = XD_ZERO(C);
 	}
-	if (amb) {
-		res->flags |= RC_FLAG_AMBIGUOUS;
-		res->kase = RC_CASE_ONE;
-	} else
-		res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ? RC_CASE_ONE :
-		    RC_CASE_NONE;
+	res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ? RC_CASE_ONE :
+	    RC_CASE_NONE;
 
 	if (need & RC_NEED_STEPS) {
 		rc_quad_steps *s = &res->steps.sphere;
 		int kb = ed + ef + k0, kc = 2 * (ef + k0);
 		dd b2 = dd_mul(xd_v(B), xd_v(B)), ac = dd_mul(xd_v(A), xd_v(C));
 
+		memset(s, 0, sizeof *s);
 		for (i = 0; i < 3; i++)
 			s->f[i] = ldexp(dd_round(f[i]), ef + k0);
 		s->a = ldexp(dd_round(xd_v(A)), 2 * ed);
@@ -307,31 +711,24 @@ sphere_stable(const double *o0, const double *d, const double *c0, double r0,
 		s->ac4 = ldexp(dd_round(ac), 2 * ed + kc + 2);
 		s->disc = ldexp(dd_round(xd_v(disc)), 2 * kb + 2 + 2 * kl);
 		s->disc_err = XD_UP(ldexp(disc.e, 2 * kb + 2 + 2 * kl));
-		if (sgn == 0 && !amb)
+		if (sgn == 0)
 			s->disc = s->disc_err = 0;
 	}
-
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
-		/* Verdict only: a front root exists iff the origin is inside
-		   or on the sphere, or the roots lie ahead (b < 0). */
-		res->hit = (sgn >= 0 || amb) && (csgn <= 0 || B.hi < 0);
-		return RC_OK;
-	}
-	n = rc__quad_roots(A, B, C, disc, kl, amb ? 0 : sgn, amb, csgn == 0,
-	    t);
+	n = rc__quad_roots(A, B, C, disc, kl, sgn, cz, t);
 	for (i = 0; i < n; i++)
-		sphere_hit(res, o0, d, F, ds, t[i], k, need);
+		sphere_hit(res, o0, d, c0, r0, ray, F, ds, t[i], k, i, n, need);
 	if (need & RC_NEED_STEPS)
 		for (i = 0; i < res->nhits; i++)
 			res->steps.sphere.t[i] = res->hits[i].t;
 	rc__finish_hits(res);
-	return RC_OK;
 }
+
+/* ------------------------------------------------------------------ */
 
 /* textbook, qroots, haines: plain double, as a student would code them. */
 static int
 sphere_naive(const double *o, const double *d, const double *c, double r,
-    unsigned need, int method, rc_result *res)
+    const rc_ray *ray, unsigned need, int method, rc_result *res)
 {
 	double f[3], a, b, cc, disc, t[2];
 	int i, n;
@@ -356,6 +753,7 @@ sphere_naive(const double *o, const double *d, const double *c, double r,
 	if (need & RC_NEED_STEPS) {
 		rc_quad_steps *s = &res->steps.sphere;
 
+		memset(s, 0, sizeof *s);
 		memcpy(s->f, f, sizeof f);
 		s->a = a;
 		s->b = b;
@@ -368,56 +766,86 @@ sphere_naive(const double *o, const double *d, const double *c, double r,
 	if (n < 0) {
 		res->flags |= RC_FLAG_NONFINITE;
 		res->kase = RC_CASE_NONE;
-		rc__finish_hits(res);
 		return RC_OK;
 	}
 	res->kase = n == 2 ? RC_CASE_TWO : n == 1 ? RC_CASE_ONE : RC_CASE_NONE;
 	for (i = 0; i < n; i++) {
-		rc_hit *h = &res->hits[i];
+		rc_hit *h = rc__new_hit(res);
 		int j;
 
 		h->t = t[i];
-		for (j = 0; j < 3; j++) {
-			h->point[j] = o[j] + t[i] * d[j];
-			h->normal[j] = (h->point[j] - c[j]) / r;
-		}
+		h->front = t[i] >= ray->tmin && t[i] <= ray->tmax;
+		if (need & (RC_NEED_POINT | RC_NEED_NORMAL | RC_NEED_STEPS))
+			for (j = 0; j < 3; j++) {
+				h->point[j] = o[j] + t[i] * d[j];
+				h->normal[j] = (h->point[j] - c[j]) / r;
+			}
 		if (need & RC_NEED_STEPS)
 			res->steps.sphere.t[i] = t[i];
 	}
-	res->nhits = n;
 	rc__finish_hits(res);
 	return RC_OK;
 }
 
-int
-RC_API(ray_sphere)(const rc_ray *ray, const rc_sphere *s, unsigned need, int method,
-    rc_result *res)
+/*
+ * Everything the fast path leaves: full checks first (the first failing
+ * one names the status), then the fast path once more for a 2D
+ * exercise (as the 3D one with z = 0), then the double-double kernel.
+ */
+RC_NOINLINE static int
+sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
+    int method, rc_result *res)
 {
 	double o[3], d[3], c[3];
+	uint64_t m, a;
 	int st;
-
-	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
 
 	if (res == NULL || ray == NULL || s == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 0, o, d)) != RC_OK)
+	if ((st = rc__ray_in(ray, 0, o, d, &m)) != RC_OK)
 		return rc__fail(res, st);
 	rc__vec_in(s->c, ray->dim, c);
-	if (!rc__finite3(c) || !isfinite(s->r))
+	a = rc__amax3(c);
+	m = m > a ? m : a;
+	a = rc__abits(s->r);
+	m = m > a ? m : a;
+	if (m >= RC_BITS_INF)
 		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
+	if (d[0] == 0 && d[1] == 0 && d[2] == 0)
 		return rc__fail(res, RC_EDIRECTION);
 	if (!(s->r > 0))
 		return rc__fail(res, RC_ERADIUS);
 	switch (method) {
 	case RC_METHOD_STABLE:
-		return sphere_stable(o, d, c, s->r, need, res);
+		if (!(need & (RC_NEED_STEPS | RC_NEED_ERR))) {
+			if (ray->dim == 2) {
+				rc_ray r3 = *ray;
+				rc_sphere s3 = *s;
+
+				memcpy(r3.o, o, sizeof o);
+				memcpy(r3.d, d, sizeof d);
+				memcpy(s3.c, c, sizeof c);
+				r3.dim = 3;
+				return sphere_fast(&r3, &s3, need, method, res);
+			}
+			res->flags = RC_FLAG_FALLBACK;
+		}
+		sphere_dd(o, d, c, s->r, ray, need, res);
+		return RC_OK;
 	case RC_METHOD_TEXTBOOK:
 	case RC_METHOD_QROOTS:
 	case RC_METHOD_HAINES:
-		return sphere_naive(o, d, c, s->r, need, method, res);
+		return sphere_naive(o, d, c, s->r, ray, need, method, res);
 	default:
 		return rc__fail(res, RC_EMETHOD);
 	}
+}
+
+int
+RC_API(ray_sphere)(const rc_ray *ray, const rc_sphere *s, unsigned need,
+    int method, rc_result *res)
+{
+	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
+	return sphere_fast(ray, s, need, method, res);
 }

@@ -122,8 +122,8 @@ rc_case_name(int kase)
 }
 
 /*
- * Order the hits by t (there are at most two), mark which lie in front of
- * the origin and pick the nearest of those.  Ties keep their order.
+ * Order the hits by t (there are at most two; ties keep their order) and
+ * pick the first front one, whose front flag the kernel decided exactly.
  */
 void
 rc__finish_hits(rc_result *res)
@@ -138,29 +138,37 @@ rc__finish_hits(rc_result *res)
 	}
 	res->nearest = -1;
 	res->hit = 0;
-	for (i = 0; i < res->nhits; i++) {
-		res->hits[i].front = res->hits[i].t >= 0;
-		if (res->hits[i].front && res->nearest < 0) {
+	for (i = 0; i < res->nhits; i++)
+		if (res->hits[i].front) {
 			res->nearest = i;
 			res->hit = 1;
+			break;
 		}
-	}
 }
 
-/*
- * The checks every ray kernel starts with: the dimension, then a finite
- * origin and direction.  Copies o and d with z = 0 in 2D.  need3: the
- * primitive is 3D only.  The zero direction is checked by the kernel
- * after its own inputs, so that a NaN anywhere wins (raycalc.h).
- */
 int
-rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3])
+rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3],
+    uint64_t *amax)
 {
+	uint64_t m, a;
+
 	if (ray->dim != 3 && (need3 || ray->dim != 2))
 		return RC_EDIM;
 	rc__vec_in(ray->o, ray->dim, o);
 	rc__vec_in(ray->d, ray->dim, d);
-	if (!rc__finite3(o) || !rc__finite3(d))
+	m = rc__amax3(o);
+	a = rc__amax3(d);
+	m = m > a ? m : a;
+	if (m >= RC_BITS_INF || isnan(ray->tmin) || isnan(ray->tmax))
 		return RC_ENONFINITE;
+	if (isinf(ray->tmin) || ray->tmin > ray->tmax)
+		return RC_EINTERVAL;
+	a = rc__abits(ray->tmin);
+	m = m > a ? m : a;
+	if (ray->tmax < INFINITY) {
+		a = rc__abits(ray->tmax);
+		m = m > a ? m : a;
+	}
+	*amax = m;
 	return RC_OK;
 }

@@ -445,6 +445,7 @@ int
 RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
+	uint64_t amax;
 	const double *A, *B, *C;
 	double o[3], d[3], N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nb[3], unit[3];
 	double Ns[3];
@@ -457,7 +458,9 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	if (res == NULL || ray == NULL || tr == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((s = rc__ray_in(ray, 1, o, d)) != RC_OK)
+	memset(res->hits, 0, sizeof res->hits);
+	(void)amax;
+	if ((s = rc__ray_in(ray, 1, o, d, &amax)) != RC_OK)
 		return rc__fail(res, s);
 	A = tr->A;
 	B = tr->B;
@@ -509,7 +512,7 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		}
 		if (need & RC_NEED_STEPS)
 			res->steps.triangle = st;
-		rc__finish_hits(res);
+		rc__finish_t0(res);
 		return RC_OK;
 	}
 	st.t = t;
@@ -583,6 +586,6 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		if (need & (RC_NEED_BARY | RC_NEED_STEPS))
 			memcpy(h->bary, st.bary, sizeof st.bary);
 	}
-	rc__finish_hits(res);
+	rc__finish_t0(res);
 	return RC_OK;
 }

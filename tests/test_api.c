@@ -59,7 +59,7 @@ static void
 base(struct args *a)
 {
 	static const struct args b = {
-		{ { 0, 0, -5 }, { 0, 0, 1 }, 3 },
+		{ { 0, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY },
 		{ { 0, 0, 0 }, 1 },
 		{ { 0, 0, 0 }, { 1, 0, 0 }, 1, 0 },
 		{ { 0, 0, 1 }, 2, { 0, 0, 2 }, 0 },
@@ -117,6 +117,24 @@ has_nan(const double *v, int n)
 }
 
 /*
+ * What a failed call promises (raycalc.h): the header zeroed, with
+ * nearest = -1, so that no hit can be read; for barycentric the lambdas,
+ * the verdict and the flags zeroed.
+ */
+static int
+failed_header(int prim, const void *res)
+{
+	const rc_result *r = res;
+	const rc_bary_result *b = res;
+
+	if (prim == BARY)
+		return b->lambda[0] == 0 && b->lambda[1] == 0 &&
+		    b->lambda[2] == 0 && b->inside == 0 && b->flags == 0;
+	return r->hit == 0 && r->nhits == 0 && r->nearest == -1 &&
+	    r->kase == 0 && r->flags == 0;
+}
+
+/*
  * Run one row over every method; 0 if all behave, else -1 with why.
  * want RC_OK also asks for no NaN in the hits (or the lambdas) of the
  * default method.
@@ -129,11 +147,8 @@ run(int prim, const struct args *a, unsigned nul, int want, int only,
 		rc_result r;
 		rc_bary_result b;
 	} res;
-	unsigned char zero[sizeof res];
-	size_t sz = prim == BARY ? sizeof res.b : sizeof res.r;
 	int i, m, st;
 
-	memset(zero, 0, sizeof zero);
 	for (i = 0; (m = methods[prim][i]) >= 0; i++) {
 		if (only >= 0 && m != only)
 			continue;
@@ -145,17 +160,12 @@ run(int prim, const struct args *a, unsigned nul, int want, int only,
 			    rc_strerror(want));
 			return -1;
 		}
-		/* "Zeroed" allows nearest = -1, the header's "no front hit". */
-		if (st != RC_OK && prim != BARY && res.r.nearest == -1)
-			res.r.nearest = 0;
-		if (st != RC_OK && !(nul & NUL_RES) && memcmp(&res, zero, sz)) {
-			size_t k;
-
-			for (k = 0; k < sz && ((unsigned char *)&res)[k] == 0; k++)
-				;
-			snprintf(why, n, "method %s: status %d but result not "
-			    "zeroed (byte %zu of %zu; hit %d nhits %d)",
-			    rc_method_name(m), st, k, sz, res.r.hit, res.r.nhits);
+		if (st != RC_OK && !(nul & NUL_RES) && !failed_header(prim,
+		    &res)) {
+			snprintf(why, n, "method %s: status %d but the result's "
+			    "header is not zeroed (hit %d nhits %d nearest %d)",
+			    rc_method_name(m), st, res.r.hit, res.r.nhits,
+			    res.r.nearest);
 			return -1;
 		}
 		if (st == RC_OK && m == RC_METHOD_STABLE && prim == BARY &&
@@ -290,7 +300,7 @@ null_rows(int prim)
 
 	for (k = 0; k < nptr; k++) {
 		base(&a);
-		snprintf(what, sizeof what, "NULL %s: RC_ENULL, result zeroed",
+		snprintf(what, sizeof what, "NULL %s: RC_ENULL, header zeroed",
 		    prim == BARY ? bname[k] : kname[k]);
 		row(prim, &a, 1u << k, RC_ENULL, -1, what);
 	}
@@ -357,20 +367,16 @@ ray_rows(int prim)
 		st = call(prim, &a, m, 0, &res);
 		snprintf(id, sizeof id, "api-%s-%d", pname[prim], ++seq[prim]);
 		snprintf(what, sizeof what, "method %d (%s): RC_EMETHOD, "
-		    "result zeroed", m, rc_method_name(m) ? rc_method_name(m) :
+		    "header zeroed", m, rc_method_name(m) ? rc_method_name(m) :
 		    "out of range");
 		{
-			unsigned char z[sizeof res];
 			char why[128];
 
-			memset(z, 0, sizeof z);
-			if (res.r.nearest == -1)
-				res.r.nearest = 0;
 			snprintf(why, sizeof why, "status %d (%s)%s", st,
-			    rc_strerror(st), memcmp(&res, z, sizeof z) ?
-			    ", result not zeroed" : "");
+			    rc_strerror(st), failed_header(prim, &res) ? "" :
+			    ", header not zeroed");
 			check_report(st == RC_EMETHOD &&
-			    memcmp(&res, z, sizeof z) == 0, id, what, why);
+			    failed_header(prim, &res), id, what, why);
 		}
 	}
 	base(&a);

@@ -113,30 +113,35 @@ veq(const char *what, const double *got, const double *want, double ulp,
 	check_report(ok, nid(), what, buf);
 }
 
+/* Every byte of p[0 .. n-1] still b: the kernel did not write there. */
 static int
-allzero(const void *p, size_t n)
+allbyte(const void *p, size_t n, int b)
 {
 	const unsigned char *c = p;
 	size_t i;
 
 	for (i = 0; i < n; i++)
-		if (c[i])
+		if (c[i] != (unsigned char)b)
 			return 0;
 	return 1;
 }
 
-/* No NaN anywhere in the result (the default method's promise). */
+/*
+ * No NaN in what the kernel filled (the default method's promise): the
+ * hits it reports, and the primitive's steps (nsteps bytes; the rest of
+ * the union, and the hits past nhits, are not written).
+ */
 static int
-nonan(const rc_result *r)
+nonan(const rc_result *r, size_t nsteps)
 {
 	const double *p = (const double *)(const void *)&r->steps;
-	size_t i, n = sizeof r->steps / sizeof(double);
+	size_t i, n = nsteps / sizeof(double);
 	int j, k;
 
 	for (i = 0; i < n; i++)
 		if (isnan(p[i]))
 			return 0;
-	for (j = 0; j < RC_MAX_HITS; j++) {
+	for (j = 0; j < r->nhits; j++) {
 		const rc_hit *h = &r->hits[j];
 
 		if (isnan(h->t) || isnan(h->t_err))
@@ -149,7 +154,7 @@ nonan(const rc_result *r)
 	return 1;
 }
 
-/* A failed call leaves the result zeroed (nearest = -1). */
+/* A failed call leaves the result's header zeroed (nearest = -1). */
 static void
 zeroed(const rc_result *r)
 {
@@ -158,10 +163,8 @@ zeroed(const rc_result *r)
 	snprintf(buf, sizeof buf, "hit %d nhits %d nearest %d kase %d flags %u",
 	    r->hit, r->nhits, r->nearest, r->kase, r->flags);
 	check_report(r->hit == 0 && r->nhits == 0 && r->nearest == -1 &&
-	    r->kase == 0 && r->flags == 0 &&
-	    allzero(r->hits, sizeof r->hits) &&
-	    allzero(&r->steps, sizeof r->steps), nid(),
-	    "failed call leaves the result zeroed", buf);
+	    r->kase == 0 && r->flags == 0, nid(),
+	    "failed call leaves the result's header zeroed", buf);
 }
 
 /* Expected hits of a kernel call. */
@@ -216,6 +219,8 @@ mkray(const double o[3], const double d[3], int dim)
 	memcpy(r.o, o, sizeof r.o);
 	memcpy(r.d, d, sizeof r.d);
 	r.dim = dim;
+	r.tmin = 0;
+	r.tmax = INFINITY;
 	return r;
 }
 
@@ -353,7 +358,7 @@ test_sphere(void)
 		    W("disc_err %a", q->disc_err));
 		for (j = 0; j < s->x.nhits; j++)
 			deq(W("steps.t[%d]", j), q->t[j], s->x.h[j].t, 0);
-		bcheck("no NaN in the result", nonan(&r), "NaN found");
+		bcheck("no NaN in the result", nonan(&r, sizeof r.steps.sphere), "NaN found");
 
 		if (!s->tb)
 			continue;
@@ -385,8 +390,8 @@ test_sphere(void)
 			ieq(W("NEED_HIT only, %s: status", s->desc), st, RC_OK);
 			ieq(W("NEED_HIT only, %s: verdict", s->desc), r.hit,
 			    hv[i].hit);
-			bcheck("NEED_HIT only: no steps filled",
-			    allzero(&r.steps, sizeof r.steps), "steps nonzero");
+			bcheck("NEED_HIT only: steps not written",
+			    allbyte(&r.steps, sizeof r.steps, 0xff), "steps written");
 		}
 		/* NEED_T | NEED_POINT: nearest t and point, no steps */
 		for (i = 0; i < sizeof sph_rows / sizeof sph_rows[0]; i++) {
@@ -398,22 +403,22 @@ test_sphere(void)
 			ieq(W("NEED_T|NEED_POINT, %s: status", s->desc), st,
 			    RC_OK);
 			ieq("hit", r.hit, s->x.hit);
-			ieq("nearest", r.nearest, k);
-			if (k >= 0 && r.nearest == k) {
-				deq("hits[nearest].t", r.hits[k].t,
+			/* without RC_NEED_ALL only the nearest hit need be listed */
+			bcheck("a nearest hit iff one is expected", (r.nearest >= 0) == (k >= 0),
+			    W("nearest %d", r.nearest));
+			if (k >= 0 && r.nearest >= 0) {
+				deq("hits[nearest].t", r.hits[r.nearest].t,
 				    s->x.h[k].t, 0);
-				veq("hits[nearest].point", r.hits[k].point,
+				veq("hits[nearest].point", r.hits[r.nearest].point,
 				    s->x.h[k].p, 0, 0);
 				veq("unrequested normal left zero",
-				    r.hits[k].normal, (double[3]){0, 0, 0}, 0,
+				    r.hits[r.nearest].normal, (double[3]){0, 0, 0}, 0,
 				    0);
 				deq("unrequested t_err left zero",
-				    r.hits[k].t_err, 0, 0);
+				    r.hits[r.nearest].t_err, 0, 0);
 			}
-			deq("steps.sphere.a == 0 (steps not requested)",
-			    r.steps.sphere.a, 0, 0);
-			bcheck("steps memory stays zero",
-			    allzero(&r.steps, sizeof r.steps), "steps nonzero");
+			bcheck("steps memory not written",
+			    allbyte(&r.steps, sizeof r.steps, 0xff), "steps written");
 		}
 		/* NEED_ERR on the exact rows: t_err > 0 or t exact */
 		for (i = 0; i < sizeof sph_rows / sizeof sph_rows[0]; i++) {
@@ -550,7 +555,7 @@ test_sphere(void)
 		    rc_ray_sphere(&rb, &sb, NE, 0, &r), RC_OK);
 		ieq("2D: NaN in z ignored: nhits", r.nhits, 2);
 		deq("2D: NaN in z ignored: t0 = 4", r.hits[0].t, 4, 0);
-		bcheck("2D: NaN in z ignored: no NaN in result", nonan(&r),
+		bcheck("2D: NaN in z ignored: no NaN in result", nonan(&r, sizeof r.steps.sphere),
 		    "NaN found");
 		row("sphere-4.5");
 		for (j = 0; j < (int)(sizeof bad_methods / sizeof bad_methods[0]);
@@ -730,7 +735,7 @@ test_cylinder(void)
 			deq("steps.fw = (o-c).w", q->fw, s->fw, 0);
 		ieq("steps.finite", q->finite, s->h > 0);
 		deq("steps.h", q->h, s->h, 0);
-		bcheck("no NaN in the result", nonan(&r), "NaN found");
+		bcheck("no NaN in the result", nonan(&r, sizeof r.steps.cylinder), "NaN found");
 
 		if (!s->tb)
 			continue;
@@ -840,20 +845,20 @@ test_cylinder(void)
 			ieq(W("NEED_T|NEED_POINT, %s: status", s->desc), st,
 			    RC_OK);
 			ieq("hit", r.hit, s->x.hit);
-			ieq("nearest", r.nearest, k);
-			if (k >= 0 && r.nearest == k) {
-				deq("hits[nearest].t", r.hits[k].t,
+			/* without RC_NEED_ALL only the nearest hit need be listed */
+			bcheck("a nearest hit iff one is expected", (r.nearest >= 0) == (k >= 0),
+			    W("nearest %d", r.nearest));
+			if (k >= 0 && r.nearest >= 0) {
+				deq("hits[nearest].t", r.hits[r.nearest].t,
 				    s->x.h[k].t, 0);
-				veq("hits[nearest].point", r.hits[k].point,
+				veq("hits[nearest].point", r.hits[r.nearest].point,
 				    s->x.h[k].p, 0, 0);
 				veq("unrequested normal left zero",
-				    r.hits[k].normal, (double[3]){0, 0, 0}, 0,
+				    r.hits[r.nearest].normal, (double[3]){0, 0, 0}, 0,
 				    0);
 			}
-			deq("steps.cylinder.q.a == 0 (steps not requested)",
-			    r.steps.cylinder.q.a, 0, 0);
-			bcheck("steps memory stays zero",
-			    allzero(&r.steps, sizeof r.steps), "steps nonzero");
+			bcheck("steps memory not written",
+			    allbyte(&r.steps, sizeof r.steps, 0xff), "steps written");
 		}
 		for (i = 0; i < n; i++) {
 			const struct cyl_row *s = &cyl_rows[i];
@@ -877,7 +882,7 @@ test_cylinder(void)
 
 	/* cyl-4: every status */
 	{
-		rc_ray ray = { {-5, 0, 0}, {1, 0, 0}, 3 }, rb;
+		rc_ray ray = { {-5, 0, 0}, {1, 0, 0}, 3, 0, INFINITY }, rb;
 		rc_cylinder cy = { {0, 0, 0}, {0, 0, 1}, 1, 2 }, cb;
 		struct { const char *what; int field, k; double v; int want; }
 		    bad[] = {
@@ -1084,7 +1089,7 @@ test_plane(void)
 			if (s->x.kase == RC_CASE_ONE)
 				deq("steps.t", q->t, s->x.h[0].t, 0);
 			if (m == 0)
-				bcheck("no NaN in the result", nonan(&r),
+				bcheck("no NaN in the result", nonan(&r, sizeof r.steps.plane),
 				    "NaN found");
 		}
 	}
@@ -1114,21 +1119,21 @@ test_plane(void)
 				ieq(W("NEED_T|NEED_POINT, %s, %s: status",
 				    s->desc, rc_method_name(m)), st, RC_OK);
 				ieq("hit", r.hit, s->x.hit);
-				ieq("nearest", r.nearest, k);
-				if (k >= 0 && r.nearest == k) {
-					deq("hits[nearest].t", r.hits[k].t,
+				/* without RC_NEED_ALL only the nearest hit need be listed */
+				bcheck("a nearest hit iff one is expected", (r.nearest >= 0) == (k >= 0),
+				    W("nearest %d", r.nearest));
+				if (k >= 0 && r.nearest >= 0) {
+					deq("hits[nearest].t", r.hits[r.nearest].t,
 					    s->x.h[k].t, 0);
 					veq("hits[nearest].point",
-					    r.hits[k].point, s->x.h[k].p, 0, 0);
+					    r.hits[r.nearest].point, s->x.h[k].p, 0, 0);
 					if (m == 0)
 						veq("unrequested normal left "
-						    "zero", r.hits[k].normal,
+						    "zero", r.hits[r.nearest].normal,
 						    (double[3]){0, 0, 0}, 0, 0);
 				}
-				deq("steps.plane.D == 0 (steps not requested)",
-				    r.steps.plane.D, 0, 0);
-				bcheck("steps memory stays zero",
-				    allzero(&r.steps, sizeof r.steps),
+				bcheck("steps memory not written",
+				    allbyte(&r.steps, sizeof r.steps, 0xff),
 				    W("steps.plane.t = %a", r.steps.plane.t));
 			}
 		for (i = 0; i < n; i++) {
@@ -1167,12 +1172,12 @@ test_plane(void)
 		ieq("t = 1e600: hit", r.hit, 0);
 		bcheck("t = 1e600: RC_FLAG_OVERFLOW", (r.flags &
 		    RC_FLAG_OVERFLOW) != 0, W("flags %#x", r.flags));
-		bcheck("t = 1e600: no NaN", nonan(&r), "NaN found");
+		bcheck("t = 1e600: no NaN", nonan(&r, sizeof r.steps.plane), "NaN found");
 	}
 
 	/* plane-4: every status */
 	{
-		rc_ray ray = { {0, 0, 0}, {0, 0, 1}, 3 }, rb;
+		rc_ray ray = { {0, 0, 0}, {0, 0, 1}, 3, 0, INFINITY }, rb;
 		rc_plane pl = { {0, 0, 1}, 2, {0, 0, 0}, 0 }, pb;
 
 		row("plane-4.1");
@@ -1408,7 +1413,7 @@ test_triangle(void)
 			ieq("steps.inside", q->inside, s->inside);
 			veq("steps.bary", q->bary, s->bary, 0, 0);
 			if (m == 0) {
-				bcheck("no NaN in the result", nonan(&r),
+				bcheck("no NaN in the result", nonan(&r, sizeof r.steps.triangle),
 				    "NaN found");
 				bcheck("no RC_FLAG_DISAGREE on exact input",
 				    !(r.flags & RC_FLAG_DISAGREE),
@@ -1465,22 +1470,22 @@ test_triangle(void)
 			ieq(W("NEED_T|NEED_POINT, %s: status", s->desc), st,
 			    RC_OK);
 			ieq("hit", r.hit, s->x.hit);
-			ieq("nearest", r.nearest, k);
-			if (k >= 0 && r.nearest == k) {
-				deq("hits[nearest].t", r.hits[k].t,
+			/* without RC_NEED_ALL only the nearest hit need be listed */
+			bcheck("a nearest hit iff one is expected", (r.nearest >= 0) == (k >= 0),
+			    W("nearest %d", r.nearest));
+			if (k >= 0 && r.nearest >= 0) {
+				deq("hits[nearest].t", r.hits[r.nearest].t,
 				    s->x.h[k].t, 0);
-				veq("hits[nearest].point", r.hits[k].point,
+				veq("hits[nearest].point", r.hits[r.nearest].point,
 				    s->x.h[k].p, 0, 0);
 				veq("unrequested normal left zero",
-				    r.hits[k].normal, (double[3]){0, 0, 0}, 0,
+				    r.hits[r.nearest].normal, (double[3]){0, 0, 0}, 0,
 				    0);
 				veq("unrequested bary left zero",
-				    r.hits[k].bary, (double[3]){0, 0, 0}, 0, 0);
+				    r.hits[r.nearest].bary, (double[3]){0, 0, 0}, 0, 0);
 			}
-			deq("steps.triangle.normal[2] == 0 (not requested)",
-			    r.steps.triangle.normal[2], 0, 0);
-			bcheck("steps memory stays zero",
-			    allzero(&r.steps, sizeof r.steps), "steps nonzero");
+			bcheck("steps memory not written",
+			    allbyte(&r.steps, sizeof r.steps, 0xff), "steps written");
 		}
 		for (i = 0; i < n; i++) {
 			const struct tri_row *s = &tri_rows[i];
@@ -1510,7 +1515,7 @@ test_triangle(void)
 
 	/* tri-4: every status */
 	{
-		rc_ray ray = { {1, 1, -2}, {0, 0, 1}, 3 }, rb;
+		rc_ray ray = { {1, 1, -2}, {0, 0, 1}, 3, 0, INFINITY }, rb;
 		rc_triangle tr = { {0, 0, 0}, {4, 0, 0}, {0, 4, 0} }, tb;
 		double *f[5];
 
@@ -1796,7 +1801,7 @@ test_box(void)
 			ieq("steps.tmin_axis", q->tmin_axis, s->tmin_axis);
 			ieq("steps.tmax_axis", q->tmax_axis, s->tmax_axis);
 		}
-		bcheck("no NaN in the result", nonan(&r), "NaN found");
+		bcheck("no NaN in the result", nonan(&r, sizeof r.steps.box), "NaN found");
 		if (!s->chkn)
 			for (j = 0; j < r.nhits; j++) {
 				const double *v = r.hits[j].normal;
@@ -1860,20 +1865,20 @@ test_box(void)
 			ieq(W("NEED_T|NEED_POINT, %s: status", s->desc), st,
 			    RC_OK);
 			ieq("hit", r.hit, s->x.hit);
-			ieq("nearest", r.nearest, k);
-			if (k >= 0 && r.nearest == k) {
-				deq("hits[nearest].t", r.hits[k].t,
+			/* without RC_NEED_ALL only the nearest hit need be listed */
+			bcheck("a nearest hit iff one is expected", (r.nearest >= 0) == (k >= 0),
+			    W("nearest %d", r.nearest));
+			if (k >= 0 && r.nearest >= 0) {
+				deq("hits[nearest].t", r.hits[r.nearest].t,
 				    s->x.h[k].t, 0);
-				veq("hits[nearest].point", r.hits[k].point,
+				veq("hits[nearest].point", r.hits[r.nearest].point,
 				    s->x.h[k].p, 0, 0);
 				veq("unrequested normal left zero",
-				    r.hits[k].normal, (double[3]){0, 0, 0}, 0,
+				    r.hits[r.nearest].normal, (double[3]){0, 0, 0}, 0,
 				    0);
 			}
-			deq("steps.box.tmin == 0 (steps not requested)",
-			    r.steps.box.tmin, 0, 0);
-			bcheck("steps memory stays zero",
-			    allzero(&r.steps, sizeof r.steps), "steps nonzero");
+			bcheck("steps memory not written",
+			    allbyte(&r.steps, sizeof r.steps, 0xff), "steps written");
 		}
 		for (i = 0; i < n; i++) {
 			const struct box_row *s = &box_rows[i];
@@ -1911,12 +1916,12 @@ test_box(void)
 		ieq("t = 1e600: hit", r.hit, 0);
 		bcheck("t = 1e600: RC_FLAG_OVERFLOW", (r.flags &
 		    RC_FLAG_OVERFLOW) != 0, W("flags %#x", r.flags));
-		bcheck("t = 1e600: no NaN", nonan(&r), "NaN found");
+		bcheck("t = 1e600: no NaN", nonan(&r, sizeof r.steps.box), "NaN found");
 	}
 
 	/* box-4: every status */
 	{
-		rc_ray ray = { {-2, 1, 1}, {4, 1, 1}, 3 }, rb;
+		rc_ray ray = { {-2, 1, 1}, {4, 1, 1}, 3, 0, INFINITY }, rb;
 		rc_box bx = { {0, 0, 0}, {4, 4, 4} }, bb;
 
 		row("box-4.1");
@@ -2110,7 +2115,7 @@ test_bary(void)
 	{
 		static const double A[3] = {0, 0, 0}, B[3] = {4, 0, 0},
 		    C[3] = {0, 4, 0}, P[3] = {1, 1, 0};
-		rc_ray ray = { {1, 1, -2}, {0, 0, 1}, 3 };
+		rc_ray ray = { {1, 1, -2}, {0, 0, 1}, 3, 0, INFINITY };
 		rc_triangle tr = { {0, 0, 0}, {4, 0, 0}, {0, 4, 0} };
 		rc_result r;
 
@@ -2277,8 +2282,16 @@ test_names(void)
 	    "not NULL");
 	bcheck("rc_case_name(RC_NCASE) is NULL", rc_case_name(RC_NCASE) ==
 	    NULL, "not NULL");
-	bcheck("RC_VERSION is \"0.1.0\"", strcmp(RC_VERSION, "0.1.0") == 0,
+	bcheck("RC_VERSION is \"0.2.0\"", strcmp(RC_VERSION, "0.2.0") == 0,
 	    RC_VERSION);
+	{
+		int ma = -1, mi = -1, pa = -1;
+
+		sscanf(RC_VERSION, "%d.%d.%d", &ma, &mi, &pa);
+		bcheck("RC_VERSION_NUMBER spells RC_VERSION",
+		    RC_VERSION_NUMBER == 10000 * ma + 100 * mi + pa,
+		    W("%d", RC_VERSION_NUMBER));
+	}
 }
 
 int

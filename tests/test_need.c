@@ -51,49 +51,49 @@ static const rc_cylinder cylinf = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0 };
 
 static const struct tcase cases[] = {
 	/* unit sphere from z = -5: b = -10, c' = 24, disc = 4, t = 4, 6 */
-	{ "need-1.1", SPHERE, { { 0, 0, -5 }, { 0, 0, 1 }, 3 }, 1, 4,
+	{ "need-1.1", SPHERE, { { 0, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 1, 4,
 	    { 0, 0, -1 } },
 	/* from (0,5,-5): c' = 49, disc = 100 - 196 < 0 */
-	{ "need-1.2", SPHERE, { { 0, 5, -5 }, { 0, 0, 1 }, 3 }, 0, 0,
+	{ "need-1.2", SPHERE, { { 0, 5, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 	/* circle from (0,-5): t = 4 at (0,-1) */
-	{ "need-1.3", SPHERE, { { 0, -5, 0 }, { 0, 1, 0 }, 2 }, 1, 4,
+	{ "need-1.3", SPHERE, { { 0, -5, 0 }, { 0, 1, 0 }, 2, 0, INFINITY }, 1, 4,
 	    { 0, -1, 0 } },
 	/* plane z = 2: t = (2 - (-5))/1 = 7 */
-	{ "need-2.1", PLANE, { { 0, 0, -5 }, { 0, 0, 1 }, 3 }, 1, 7,
+	{ "need-2.1", PLANE, { { 0, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 1, 7,
 	    { 0, 0, 2 } },
 	/* away from it: t = -7, behind */
-	{ "need-2.2", PLANE, { { 0, 0, -5 }, { 0, 0, -1 }, 3 }, 0, 0,
+	{ "need-2.2", PLANE, { { 0, 0, -5 }, { 0, 0, -1 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 	/* parallel: d.n = 0 */
-	{ "need-2.3", PLANE, { { 0, 0, -5 }, { 1, 0, 0 }, 3 }, 0, 0,
+	{ "need-2.3", PLANE, { { 0, 0, -5 }, { 1, 0, 0 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 	/* triangle in z = 3: t = 8 at (0,0,3), inside */
-	{ "need-3.1", TRIANGLE, { { 0, 0, -5 }, { 0, 0, 1 }, 3 }, 1, 8,
+	{ "need-3.1", TRIANGLE, { { 0, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 1, 8,
 	    { 0, 0, 3 } },
 	/* the plane at (5,5,3), outside */
-	{ "need-3.2", TRIANGLE, { { 5, 5, -5 }, { 0, 0, 1 }, 3 }, 0, 0,
+	{ "need-3.2", TRIANGLE, { { 5, 5, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 	/* box [-1,1]^3 from x = -5: t_near = 4 at (-1,0,0) */
-	{ "need-4.1", BOX, { { -5, 0, 0 }, { 1, 0, 0 }, 3 }, 1, 4,
+	{ "need-4.1", BOX, { { -5, 0, 0 }, { 1, 0, 0 }, 3, 0, INFINITY }, 1, 4,
 	    { -1, 0, 0 } },
 	/* y = 3 is outside the y slab (zero direction component) */
-	{ "need-4.2", BOX, { { -5, 3, 0 }, { 1, 0, 0 }, 3 }, 0, 0,
+	{ "need-4.2", BOX, { { -5, 3, 0 }, { 1, 0, 0 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 	/* capped cylinder r = 1, z in [0,2]: side at x = -1, t = 4 */
-	{ "need-5.1", CYLINDER, { { -5, 0, 1 }, { 1, 0, 0 }, 3 }, 1, 4,
+	{ "need-5.1", CYLINDER, { { -5, 0, 1 }, { 1, 0, 0 }, 3, 0, INFINITY }, 1, 4,
 	    { -1, 0, 1 } },
 	/* above the cap: z = 3 */
-	{ "need-5.2", CYLINDER, { { -5, 0, 3 }, { 1, 0, 0 }, 3 }, 0, 0,
+	{ "need-5.2", CYLINDER, { { -5, 0, 3 }, { 1, 0, 0 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 	/* down the axis onto the top cap z = 2: t = 3 at (0,0,2) */
-	{ "need-5.3", CYLINDER, { { 0, 0, 5 }, { 0, 0, -1 }, 3 }, 1, 3,
+	{ "need-5.3", CYLINDER, { { 0, 0, 5 }, { 0, 0, -1 }, 3, 0, INFINITY }, 1, 3,
 	    { 0, 0, 2 } },
 	/* infinite: z = 3 is on it too */
-	{ "need-6.1", CYLINDER_INF, { { -5, 0, 3 }, { 1, 0, 0 }, 3 }, 1, 4,
+	{ "need-6.1", CYLINDER_INF, { { -5, 0, 3 }, { 1, 0, 0 }, 3, 0, INFINITY }, 1, 4,
 	    { -1, 0, 3 } },
 	/* y = 3 > r */
-	{ "need-6.2", CYLINDER_INF, { { -5, 3, 0 }, { 1, 0, 0 }, 3 }, 0, 0,
+	{ "need-6.2", CYLINDER_INF, { { -5, 3, 0 }, { 1, 0, 0 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
 };
 
@@ -125,14 +125,15 @@ run(const struct tcase *c, unsigned need, rc_result *res)
 	}
 }
 
+/* Every byte still 0xab (what run() filled it with): never written. */
 static int
-all_zero(const void *p, size_t n)
+untouched(const void *p, size_t n)
 {
 	const unsigned char *b = p;
 	size_t i;
 
 	for (i = 0; i < n; i++)
-		if (b[i])
+		if (b[i] != 0xab)
 			return 0;
 	return 1;
 }
@@ -159,10 +160,10 @@ check_case(const struct tcase *c)
 	snprintf(detail, sizeof detail, "status %d hit %d", st, r.hit);
 	check_report(st == RC_OK && r.hit == c->hit, id, what, detail);
 	snprintf(id, sizeof id, "%s.2", c->id);
-	snprintf(what, sizeof what, "%s, RC_NEED_HIT: steps stay zero",
+	snprintf(what, sizeof what, "%s, RC_NEED_HIT: steps not written",
 	    kname[c->prim]);
-	check_report(st == RC_OK && all_zero(&r.steps, sizeof r.steps), id, what,
-	    "result.steps has nonzero bytes");
+	check_report(st == RC_OK && untouched(&r.steps, sizeof r.steps), id, what,
+	    "result.steps was written");
 	snprintf(id, sizeof id, "%s.3", c->id);
 	snprintf(what, sizeof what, "%s, RC_NEED_HIT: nhits in range",
 	    kname[c->prim]);
@@ -193,10 +194,10 @@ check_case(const struct tcase *c)
 	}
 	check_report(ok, id, what, detail);
 	snprintf(id, sizeof id, "%s.5", c->id);
-	snprintf(what, sizeof what, "%s, RC_NEED_T|RC_NEED_POINT: steps stay "
-	    "zero", kname[c->prim]);
-	check_report(st == RC_OK && all_zero(&r.steps, sizeof r.steps), id, what,
-	    "result.steps has nonzero bytes");
+	snprintf(what, sizeof what, "%s, RC_NEED_T|RC_NEED_POINT: steps not "
+	    "written", kname[c->prim]);
+	check_report(st == RC_OK && untouched(&r.steps, sizeof r.steps), id, what,
+	    "result.steps was written");
 	for (i = 0; st == RC_OK && i < r.nhits && i < RC_MAX_HITS; i++)
 		if (!vec_zero(r.hits[i].normal) || !vec_zero(r.hits[i].bary) ||
 		    r.hits[i].t_err != 0)
@@ -211,13 +212,13 @@ check_case(const struct tcase *c)
 	    "filled", kname[c->prim]);
 	ok = st == RC_OK && r.hit == c->hit &&
 	    (!c->hit || (h != NULL && h->t == c->t)) &&
-	    !all_zero(&r.steps, sizeof r.steps);
+	    !untouched(&r.steps, sizeof r.steps);
 	snprintf(detail, sizeof detail, "status %d hit %d t %a", st, r.hit,
 	    h ? h->t : 0);
 	check_report(ok, id, what, detail);
 }
 
-/* Barycentric: without RC_NEED_STEPS the steps stay zero. */
+/* Barycentric: without RC_NEED_STEPS the steps are not written. */
 static void
 check_bary(void)
 {
@@ -233,15 +234,12 @@ check_bary(void)
 	    st == RC_OK && b.lambda[0] == 0.5 && b.lambda[1] == 0.25 &&
 	    b.lambda[2] == 0.25 && b.inside);
 	CHECK("need-7.2", "barycentric, RC_NEED_BARY: status", st == RC_OK);
-	/* rc_barycentric's contract does not say its steps are optional;
-	   computing them is work a caller of the lambdas does not need */
-	if (!all_zero(&b.steps, sizeof b.steps))
-		printf("# note: barycentric: RC_NEED_BARY without RC_NEED_STEPS "
-		    "still fills steps\n");
+	CHECK("need-7.4", "barycentric, RC_NEED_BARY: steps not written",
+	    untouched(&b.steps, sizeof b.steps));
 	memset(&b, 0xab, sizeof b);
 	st = rc_barycentric(A, B, C, P, 2, RC_NEED_EVERYTHING, &b);
 	CHECK("need-7.3", "barycentric, RC_NEED_EVERYTHING: steps filled",
-	    st == RC_OK && !all_zero(&b.steps, sizeof b.steps));
+	    st == RC_OK && !untouched(&b.steps, sizeof b.steps));
 }
 
 int

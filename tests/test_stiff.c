@@ -243,6 +243,7 @@ mkray(rc_ray *ray, const double o[3], const double d[3])
 	memcpy(ray->o, o, sizeof ray->o);
 	memcpy(ray->d, d, sizeof ray->d);
 	ray->dim = 3;
+	ray->tmax = INFINITY;
 }
 
 /* ------------------------------------------------------------------ */

@@ -2,7 +2,7 @@
 
 test options-1.1 --version
 $ raycalc --version
-> raycalc 0.1.0
+> raycalc 0.2.0
 ? 0
 
 # The usage line equals the SYNOPSIS.

@@ -1,0 +1,80 @@
+/*
+ * bz.h: exact arithmetic on doubles for the kernels' last word (not
+ * installed).
+ *
+ * A double is an integer times a power of two, and every sign a kernel
+ * must decide is the sign of a polynomial in its input doubles.  A
+ * "bz" holds such a value exactly: (-1)^neg * W * 2^exp, W an unsigned
+ * integer of n 32-bit limbs.  Unlike floating-point expansions (Shewchuk),
+ * nothing here can underflow or overflow, so a sign computed with bz is
+ * right over the whole double range, subnormals and 1e308 mixed in one
+ * product.  The price is width: the caller gives each value its storage,
+ * sized by RC_BZ_CAP below from the degree of the polynomial.
+ *
+ * Capacity.  A nonzero double is m * 2^e with m < 2^53 and
+ * -1074 <= e <= 971, so its value bits lie in [-1074, 1024).  A product of
+ * k doubles has its bits in [-1074 k, 1024 k), and a sum of at most 2^s
+ * such products in [-1074 k, 1024 k + s): at most 2098 k + s bits, that
+ * is (2098 k + s) / 32 limbs, plus one limb for the alignment of the
+ * lowest bit inside its limb and one for a carry.  RC_BZ_CAP(k) takes
+ * s <= 32 (no kernel sums 2^32 products).
+ *
+ * Everything here is plain C11 (32-bit limbs, 64-bit intermediates), no
+ * allocation; assert() guards every capacity, which the derivation above
+ * says can never be exceeded.
+ */
+#ifndef RC_BZ_H
+#define RC_BZ_H
+
+#include <stdint.h>
+
+#include "internal.h"
+
+#define RC_BZ_CAP(k) ((2098 * (k) + 32) / 32 + 3)
+
+typedef struct rc_bz {
+	int neg;		/* 1 when negative (never for zero) */
+	int n;			/* limbs in use; 0 for zero */
+	int cap;		/* limbs of storage */
+	int exp;		/* the value is W * 2^exp */
+	uint32_t *w;		/* W, least significant limb first */
+} rc_bz;
+
+/* Declare a bz named name with storage for a degree-k polynomial. */
+#define RC_BZ(name, k) \
+	uint32_t name##_w_[RC_BZ_CAP(k)]; \
+	rc_bz name = { 0, 0, RC_BZ_CAP(k), 0, name##_w_ }
+
+/* z = x (x finite). */
+void rc__bz_set(rc_bz *z, double x);
+/* z = a + b, z = a - b, z = a * b.  z must not be a or b. */
+void rc__bz_add(rc_bz *z, const rc_bz *a, const rc_bz *b);
+void rc__bz_sub(rc_bz *z, const rc_bz *a, const rc_bz *b);
+void rc__bz_mul(rc_bz *z, const rc_bz *a, const rc_bz *b);
+/* z = a; z = a * x, z = a + x * y (x, y finite; z not a). */
+void rc__bz_copy(rc_bz *z, const rc_bz *a);
+void rc__bz_mul_d(rc_bz *z, const rc_bz *a, double x);
+void rc__bz_add_prod(rc_bz *z, const rc_bz *a, double x, double y);
+/* z = x - y exactly. */
+void rc__bz_diff(rc_bz *z, double x, double y);
+/* -1, 0 or 1. */
+int rc__bz_sign(const rc_bz *a);
+/* sign of a - b */
+int rc__bz_cmp(const rc_bz *a, const rc_bz *b);
+/*
+ * The nearest double to a, with *err >= |a - result| (0 when exact); +-inf
+ * beyond the double range (then *err is inf).
+ */
+double rc__bz_to_double(const rc_bz *a, double *err);
+/* a as a double-double with a bound on its error (a dd's worth of bits). */
+xd rc__bz_to_xd(const rc_bz *a);
+/* z = a * 2^k exactly (z may be a). */
+void rc__bz_scale(rc_bz *z, const rc_bz *a, int k);
+/*
+ * Sign of x + y sqrt(w), w >= 0: the signs when they agree, else the sign
+ * of x^2 - y^2 w, which needs storage for their degree (tmp1, tmp2).
+ */
+int rc__bz_sign_surd(const rc_bz *x, const rc_bz *y, const rc_bz *w,
+    rc_bz *tmp1, rc_bz *tmp2);
+
+#endif /* RC_BZ_H */
