@@ -5,21 +5,70 @@
  * t = (min_i - o_i)/d_i and (max_i - o_i)/d_i; ordered, they give the
  * slab [t_near, t_far] (swapped when d_i < 0: the notes forget this).
  * A zero d_i has no division: the slab is all of t or nothing
- * (DESIGN.md).  The inverse-direction form (Williams et al. 2005) computes
- * 0 * inf = NaN when the origin lies on a face plane; Ize ("Robust BVH
- * ray traversal", JCGT 2013) widens t_far by 1 + 2 gamma(3) to survive
- * rounding.  The stable method instead computes each t as the correctly
- * rounded quotient of an exact difference, and decides near-ties between
- * t_min and t_max by an exact cross-multiplied comparison, so faces,
- * edges and corners are inclusive without any widening.
+ * (DESIGN.md).  The line meets the box on [t_min, t_max], the largest
+ * t_near and the smallest t_far; its hits are t_min and t_max.  The
+ * inverse-direction form (Williams et al. 2005) computes 0 * inf = NaN
+ * when the origin lies on a face plane; Ize ("Robust BVH ray traversal",
+ * JCGT 2013) widens t_far by 1 + 2 gamma(3) to survive rounding.
+ *
+ * The stable method never widens: every comparison it makes is exact.
+ *  1. box_fast: each slab value in double is within 2 roundings of the
+ *     exact quotient, so comparisons whose difference exceeds both
+ *     bounds are certified; the reported t is the exact difference's
+ *     quotient, correctly rounded;
+ *  2. box_dd: every slab value correctly rounded, near-ties compared by
+ *     exact cross-multiplication (bz.h), and each hit's place in the
+ *     ray's interval decided exactly.
  */
 #include "internal.h"
 #include "numeric.h"
+#include "bz.h"
+
+/* ------------------------------------------------------------------ */
+/* Exact comparisons (bz.h). */
 
 /*
- * (m - o)/d rounded, from the exact difference; sign exact.  Numerator
- * and divisor are scaled into [1/2, 1) first, so the error-free products
- * inside the division cannot overflow for coordinates near 1e308.
+ * Sign of (m1 - o1)/d1 - (m2 - o2)/d2 (d1, d2 nonzero): cross-multiplied
+ * by d1 d2, whose sign then flips it.  Degree 2.
+ */
+static int
+ex_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
+{
+	RC_BZ(a, 1);
+	RC_BZ(b, 1);
+	RC_BZ(p, 2);
+	RC_BZ(q, 2);
+	RC_BZ(r, 2);
+	int s;
+
+	rc__bz_diff(&a, m1, o1);
+	rc__bz_diff(&b, m2, o2);
+	rc__bz_mul_d(&p, &a, d2);
+	rc__bz_mul_d(&q, &b, d1);
+	rc__bz_sub(&r, &p, &q);
+	s = rc__bz_sign(&r);
+	return (d1 < 0) != (d2 < 0) ? -s : s;
+}
+
+/* Sign of (m - o)/d - x: of (m - o) - x d, times d's sign.  Degree 2. */
+static int
+ex_vs(double m, double o, double d, double x)
+{
+	RC_BZ(a, 1);
+	RC_BZ(p, 2);
+	int s;
+
+	rc__bz_diff(&a, m, o);
+	rc__bz_add_prod(&p, &a, -x, d);
+	s = rc__bz_sign(&p);
+	return d < 0 ? -s : s;
+}
+
+/*
+ * (m - o)/d correctly rounded (but in a halfway case 2^-100 close), from
+ * the exact difference.  Numerator and divisor are scaled into [1/2, 1)
+ * first, so the error-free products inside the division cannot overflow
+ * for coordinates near 1e308.  *sign: the exact sign of the quotient.
  */
 static double
 slab_t(double m, double o, double d, int *sign)
@@ -44,50 +93,19 @@ slab_t(double m, double o, double d, int *sign)
 	return ldexp(dd_div_d_round(diff, ldexp(d, -ed)), en - ed + h);
 }
 
-/*
- * Exact comparison of (m1 - o1)/d1 and (m2 - o2)/d2 (d1, d2 nonzero):
- * the sign of their difference.  Cross-multiplying by d1*d2 flips the
- * sign when that product is negative.  The numerators share one scale
- * and the divisors another (powers of two), so the products stay exact.
- */
-static int
-slab_cmp(double m1, double o1, double d1, double m2, double o2, double d2)
-{
-	double v[4] = { m1, o1, m2, o2 };
-	int h = rc__big(v, 4);
-	dd a = dd_diff(m1, o1, h), b = dd_diff(m2, o2, h);
-	int ea = rc__expo(fmax(fabs(a.hi), fabs(b.hi))), ed = rc__expo(fmax(fabs(d1),
-	    fabs(d2)));
-	double s1 = ldexp(d1, -ed), s2 = ldexp(d2, -ed);
-	dd p[4];
-	double t[8];
-	int i, s;
-
-	a.hi = ldexp(a.hi, -ea);
-	a.lo = ldexp(a.lo, -ea);
-	b.hi = ldexp(b.hi, -ea);
-	b.lo = ldexp(b.lo, -ea);
-	p[0] = dd_two_prod(a.hi, s2);
-	p[1] = dd_two_prod(a.lo, s2);
-	p[2] = dd_two_prod(b.hi, -s1);
-	p[3] = dd_two_prod(b.lo, -s1);
-	for (i = 0; i < 4; i++) {
-		t[2 * i] = p[i].lo;
-		t[2 * i + 1] = p[i].hi;
-	}
-	s = rc__sign_sum(t, 8);
-	return (d1 < 0) != (d2 < 0) ? -s : s;
-}
-
+/* A hit on the face of axis (< dim), point and normal as asked. */
 static void
-box_point(rc_hit *h, const double *o, const double *d, int axis,
-    double face, int dim, int entering, unsigned need)
+box_hit(rc_result *res, const double *o, const double *d, double t,
+    int axis, double face, int dim, int entering, int front, unsigned need)
 {
+	rc_hit *h = rc__new_hit(res);
 	int i;
 
+	h->t = t;
+	h->front = front;
 	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
 		for (i = 0; i < 3; i++)
-			h->point[i] = fma(h->t, d[i], o[i]);
+			h->point[i] = fma(t, d[i], o[i]);
 	if (axis >= 0 && axis < dim) {
 		/* The point lies on that face by construction. */
 		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
@@ -98,14 +116,188 @@ box_point(rc_hit *h, const double *o, const double *d, int axis,
 	}
 }
 
+/* ------------------------------------------------------------------ */
+/* The fast path (layer 1). */
+
+static int box_general(const rc_ray *, const rc_box *, unsigned, int,
+    rc_result *);
+
+/*
+ * x >= y for x within ex and y within ey of their exact values: 1, 0,
+ * or -1 when the bounds overlap.  fl(x - y) is within u of x - y.
+ */
 static int
-box_run(const double *o, const double *d, const rc_box *bx, int dim,
-    unsigned need, int method, rc_result *res)
+ge2(double x, double ex, double y, double ey)
+{
+	double m = (ex + ey) * (1 + 2 * RC_U) + 0x1p-1070;
+
+	return x - y > m ? 1 : y - x > m ? 0 : -1;
+}
+
+/*
+ * Layer 1, and the entry of every call (see sphere.c's sphere_fast).
+ * Each slab value fl(fl(m - o)/d) is the exact quotient times
+ * (1 + e1)(1 + e2), |e| <= u: within 2.01u of itself (and, when it is
+ * subnormal, 2^-1075 more, which ge2's absolute slack covers).  The max
+ * and min of such values are within the same bounds of the exact max and
+ * min.  Comparing t_min with t_max, and both with the interval's ends,
+ * is then certified unless they are within the bounds of each other.
+ */
+RC_NOINLINE static int
+box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d;
+	double tn = -INFINITY, tf = INFINITY, lo, hi, en = 0, ef = 0;
+	double mn = 0, mf = 0, fn = 0, ff = 0, t, s;
+	int i, an = -1, af = -1, meets, frn, frf, st;
+
+	if (res == NULL || ray == NULL || bx == NULL || ray->dim != 3 ||
+	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+		return box_general(ray, bx, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	lo = ray->tmin;
+	hi = ray->tmax;
+	/*
+	 * Valid input: every slab value finite (so are o, d, min, max), and
+	 * min <= max, and the interval, in the tests below; d = 0 leaves
+	 * no axis to divide by (an = -1).  Anything else: box_general says why.
+	 */
+	s = fabs(lo) + (hi == INFINITY ? 0 : fabs(hi));
+	if (!(s <= DBL_MAX) || !(lo <= hi) || (d[0] == 0 && d[1] == 0 &&
+	    d[2] == 0))
+		return box_general(ray, bx, need, method, res);
+	hi = hi < DBL_MAX ? hi : DBL_MAX;
+	for (i = 0; i < 3; i++) {
+		double a, b;
+
+		if (!(bx->min[i] <= bx->max[i]) || !(fabs(d[i]) <= DBL_MAX))
+			return box_general(ray, bx, need, method, res);
+		if (d[i] == 0) {
+			/* all of t, or nothing: exact comparisons */
+			if (!(bx->min[i] <= o[i] && o[i] <= bx->max[i])) {
+				if (!isfinite(o[i]))
+					return box_general(ray, bx, need, method,
+					    res);
+				an = -2;	/* the line misses */
+			}
+			continue;
+		}
+		a = (bx->min[i] - o[i]) / d[i];
+		b = (bx->max[i] - o[i]) / d[i];
+		if (d[i] < 0) {
+			double x = a;
+
+			a = b;
+			b = x;
+		}
+		if (!(fabs(a) <= DBL_MAX && fabs(b) <= DBL_MAX))
+			return box_general(ray, bx, need, method, res);
+		mn = fmax(mn, fabs(a));
+		mf = fmax(mf, fabs(b));
+		if (an != -2 && a > tn) {
+			tn = a;
+			an = i;
+		}
+		if (af != -2 && b < tf) {
+			tf = b;
+			af = i;
+		}
+	}
+	if (an == -2) {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_MISS;
+		return RC_OK;
+	}
+	/* the max of values each within 2.01u of itself is within 2.01u of
+	   the largest of them in magnitude of the exact max; so the min */
+	en = 2.01 * RC_U * mn;
+	ef = 2.01 * RC_U * mf;
+	meets = ge2(tf, ef, tn, en);
+	if (meets < 0)
+		return box_general(ray, bx, need, method, res);
+	if (!meets) {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_MISS;
+		return RC_OK;
+	}
+	/* each end in [lo, hi], hi clipped to the double range */
+	frn = ge2(tn, en, lo, 0);
+	frf = ge2(tf, ef, lo, 0);
+	{
+		int a = ge2(hi, 0, tn, en), b = ge2(hi, 0, tf, ef);
+
+		frn = frn == 0 || a == 0 ? 0 : frn < 0 || a < 0 ? -1 : 1;
+		frf = frf == 0 || b == 0 ? 0 : frf < 0 || b < 0 ? -1 : 1;
+	}
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
+		int v = frn == 1 || frf == 1 ? 1 : frn == 0 && frf == 0 ? 0 : -1;
+
+		if (v < 0)
+			return box_general(ray, bx, need, method, res);
+		rc__fail(res, RC_OK);
+		res->kase = v ? RC_CASE_HIT : RC_CASE_BEHIND;
+		res->hit = v;
+		return RC_OK;
+	}
+	if (frn < 0 || frf < 0)
+		return box_general(ray, bx, need, method, res);
+	rc__fail(res, RC_OK);
+	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
+	/* the hits asked for, each the correctly rounded quotient */
+	if ((need & RC_NEED_ALL) || frn) {
+		fn = d[an] < 0 ? bx->max[an] : bx->min[an];
+		t = slab_t(fn, o[an], d[an], &st);
+		box_hit(res, o, d, t, an, fn, 3, 1, frn, need);
+	}
+	if ((need & RC_NEED_ALL) || (frf && !frn)) {
+		ff = d[af] < 0 ? bx->min[af] : bx->max[af];
+		t = slab_t(ff, o[af], d[af], &st);
+		box_hit(res, o, d, t, af, ff, 3, 0, frf, need);
+	}
+	rc__finish_hits(res);
+	return RC_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* Layer 2, and the other methods. */
+
+/*
+ * Is the slab value (m - o)/d, correctly rounded to t (but in a halfway
+ * case), within [lo, hi] of the ray?  Rounding is monotone, so t on the
+ * far side of an end by more than half an ulp and 2^-100 decides it; a
+ * near-tie is decided exactly.  sign: the exact sign of the value, which
+ * settles a t that rounded to zero from either side.
+ */
+static int
+slab_front(double m, double o, double d, double t, int sign,
+    const rc_ray *ray, unsigned *flags)
+{
+	double err = XD_UP(0.5 * (rc__next_up(t) - fabs(t)) + fabs(t) *
+	    0x1p-100) + 0x1p-1074, hi = rc__hi(ray);
+	int ge = rc__ge_bound(t, err, ray->tmin), le = rc__ge_bound(hi, err, t);
+
+	if (ray->tmin == 0 && ge < 0)
+		ge = sign >= 0;
+	if (ge < 0 || le < 0)
+		*flags |= RC_FLAG_REFINED;
+	if (ge < 0)
+		ge = ex_vs(m, o, d, ray->tmin) >= 0;
+	if (ge && le < 0)
+		le = ex_vs(m, o, d, hi) <= 0;
+	return ge && le;
+}
+
+static int
+box_run(const double *o, const double *d, const rc_box *bx,
+    const rc_ray *ray, unsigned need, int method, rc_result *res)
 {
 	rc_slab sl[3];
-	double tmin = -INFINITY, tmax = INFINITY;
-	int i, j, imin = -1, imax = -1, s0, s1, miss = 0, nonfinite = 0;
-	int near_sign = 0, far_sign = 0;
+	double tmin = -INFINITY, tmax = INFINITY, mn, mf;
+	int i, j, dim = ray->dim, imin = -1, imax = -1, s0, s1, miss = 0;
+	int nonfinite = 0, near_sign = 0, far_sign = 0, frn, frf;
+	int stable = method == RC_METHOD_STABLE;
 
 	memset(sl, 0, sizeof sl);
 	for (i = 0; i < dim; i++) {
@@ -173,7 +365,7 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 			tmax = -INFINITY;
 		}
 	}
-	if (method == RC_METHOD_STABLE && !miss && imin >= 0) {
+	if (stable && !miss && imin >= 0) {
 		/*
 		 * Rounding is monotone, so rounded t_min > t_max proves the
 		 * exact one; only a near-tie can hide the other verdict.
@@ -192,8 +384,7 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 						continue;
 					mi = sl[i].swapped ? bx->max[i] : bx->min[i];
 					mj = sl[j].swapped ? bx->min[j] : bx->max[j];
-					if (slab_cmp(mi, o[i], d[i], mj, o[j],
-					    d[j]) > 0)
+					if (ex_cmp(mi, o[i], d[i], mj, o[j], d[j]) > 0)
 						miss = 1;
 				}
 			/* An exact tie that rounding split: one point. */
@@ -212,91 +403,102 @@ box_run(const double *o, const double *d, const rc_box *bx, int dim,
 		res->steps.box.tmin_axis = imin;
 		res->steps.box.tmax_axis = imax;
 	}
-	if (nonfinite && (isnan(tmin) || isnan(tmax))) {
+	if (miss || (nonfinite && (isnan(tmin) || isnan(tmax)))) {
 		res->kase = RC_CASE_MISS;
-		rc__finish_t0(res);
+		rc__finish_hits(res);
 		return RC_OK;
 	}
-	if (miss) {
-		res->kase = RC_CASE_MISS;
-		rc__finish_t0(res);
-		return RC_OK;
-	}
-	/* t_max < 0 decided by the exact sign of its numerator. */
-	if (method == RC_METHOD_STABLE ? far_sign < 0 : tmax < 0)
-		res->kase = RC_CASE_BEHIND;
-	else
-		res->kase = RC_CASE_HIT;
-	if (method == RC_METHOD_STABLE) {
-		/* Signed zeros of exact zeros: t = 0 is in front. */
+	if (stable) {
+		/* Signed zeros of exact zeros: t = 0 is a t of 0. */
 		if (near_sign == 0 && imin >= 0)
 			tmin = 0;
 		if (far_sign == 0 && imax >= 0)
 			tmax = 0;
+		if (need & RC_NEED_STEPS) {
+			res->steps.box.tmin = tmin;
+			res->steps.box.tmax = tmax;
+		}
 	}
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
-		res->hit = res->kase == RC_CASE_HIT;
-		return RC_OK;
+	/* a t beyond the double range is no hit (raycalc.h): the others are */
+	if (!isfinite(tmin) || !isfinite(tmax))
+		res->flags |= stable ? RC_FLAG_OVERFLOW : RC_FLAG_NONFINITE;
+	mn = sl[imin].swapped ? bx->max[imin] : bx->min[imin];
+	mf = sl[imax].swapped ? bx->min[imax] : bx->max[imax];
+	if (stable) {
+		frn = isfinite(tmin) && slab_front(mn, o[imin], d[imin], tmin,
+		    near_sign, ray, &res->flags);
+		frf = isfinite(tmax) && slab_front(mf, o[imax], d[imax], tmax,
+		    far_sign, ray, &res->flags);
+	} else {
+		frn = isfinite(tmin) && tmin >= ray->tmin && tmin <= ray->tmax;
+		frf = isfinite(tmax) && tmax >= ray->tmin && tmax <= ray->tmax;
 	}
-	if (!isfinite(tmin) || !isfinite(tmax)) {
-		res->flags |= method == RC_METHOD_STABLE ? RC_FLAG_OVERFLOW :
-		    RC_FLAG_NONFINITE;
-		rc__finish_t0(res);
-		return RC_OK;
-	}
-	res->hits[0].t = tmin;
-	box_point(&res->hits[0], o, d, imin,
-	    sl[imin].swapped ? bx->max[imin] : bx->min[imin], dim, 1, need);
-	res->nhits = 1;
-	if (tmax != tmin) {
-		res->hits[1].t = tmax;
-		box_point(&res->hits[1], o, d, imax,
-		    sl[imax].swapped ? bx->min[imax] : bx->max[imax], dim, 0,
-		    need);
-		res->nhits = 2;
-	}
+	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
+	if (isfinite(tmin))
+		box_hit(res, o, d, tmin, imin, mn, dim, 1, frn, need);
+	if (isfinite(tmax) && tmax != tmin)
+		box_hit(res, o, d, tmax, imax, mf, dim, 0, frf, need);
 	if (need & RC_NEED_ERR)
 		for (i = 0; i < res->nhits; i++) {
 			double t = fabs(res->hits[i].t);
 
 			/* correctly rounded up to the dd quotient's 2^-100 */
-			res->hits[i].t_err = method == RC_METHOD_STABLE ?
-			    XD_UP(0.5 * (rc__next_up(t) - t) +
-			    t * 0x1p-100) : 0;
+			res->hits[i].t_err = stable ?
+			    XD_UP(0.5 * (rc__next_up(t) - t) + t * 0x1p-100) : 0;
 		}
-	rc__finish_t0(res);
+	rc__finish_hits(res);
 	return RC_OK;
 }
 
-int
-RC_API(ray_box)(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
+/* Everything the fast path leaves: full checks first. */
+RC_NOINLINE static int
+box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
     rc_result *res)
 {
-	uint64_t amax;
 	double o[3], d[3];
+	uint64_t m, a;
 	rc_box bx;
 	int i, st;
-
-	RC_DISPATCH(ray_box, (ray, bx0, need, method, res));
 
 	if (res == NULL || ray == NULL || bx0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	memset(res->hits, 0, sizeof res->hits);
-	(void)amax;
-	if ((st = rc__ray_in(ray, 0, o, d, &amax)) != RC_OK)
+	if ((st = rc__ray_in(ray, 0, o, d, &m)) != RC_OK)
 		return rc__fail(res, st);
 	rc__vec_in(bx0->min, ray->dim, bx.min);
 	rc__vec_in(bx0->max, ray->dim, bx.max);
-	if (!rc__finite3(bx.min) || !rc__finite3(bx.max))
+	a = rc__amax3(bx.min);
+	m = m > a ? m : a;
+	a = rc__amax3(bx.max);
+	m = m > a ? m : a;
+	if (m >= RC_BITS_INF)
 		return rc__fail(res, RC_ENONFINITE);
 	if (rc__zero3(d))
 		return rc__fail(res, RC_EDIRECTION);
 	for (i = 0; i < 3; i++)
 		if (bx.min[i] > bx.max[i])
 			return rc__fail(res, RC_EBOX);
-	if (method != RC_METHOD_STABLE && method != RC_METHOD_TEXTBOOK &&
-	    method != RC_METHOD_INVERSE)
+	if (!rc_method_ok(RC_PRIM_BOX, method))
 		return rc__fail(res, RC_EMETHOD);
-	return box_run(o, d, &bx, ray->dim, need, method, res);
+	if (method == RC_METHOD_STABLE && !(need & (RC_NEED_STEPS |
+	    RC_NEED_ERR))) {
+		if (ray->dim == 2) {
+			rc_ray r3 = *ray;
+
+			memcpy(r3.o, o, sizeof o);
+			memcpy(r3.d, d, sizeof d);
+			r3.dim = 3;
+			return box_fast(&r3, &bx, need, method, res);
+		}
+		res->flags = RC_FLAG_FALLBACK;
+	}
+	return box_run(o, d, &bx, ray, need, method, res);
+}
+
+int
+RC_API(ray_box)(const rc_ray *ray, const rc_box *bx, unsigned need,
+    int method, rc_result *res)
+{
+	RC_DISPATCH(ray_box, (ray, bx, need, method, res));
+	return box_fast(ray, bx, need, method, res);
 }
