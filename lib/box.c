@@ -135,6 +135,39 @@ ge2(double x, double ex, double y, double ey)
 }
 
 /*
+ * t_min (near) or t_max, correctly rounded.  The axis whose rounded slab
+ * value won may not be the one whose exact value is the max: every axis
+ * within twice the bound e of the winner t may be, so each is taken
+ * correctly rounded, and rounding is monotone: the max of the rounded
+ * values is the rounded max.  *axis: the winner.
+ */
+static double
+end_t(const double *o, const double *d, const rc_box *bx, double t, double e,
+    int near, int *axis)
+{
+	double best = 0;
+	int i, st, first = 1;
+
+	for (i = 0; i < 3; i++) {
+		double m, a, v;
+
+		if (d[i] == 0)
+			continue;
+		m = (d[i] < 0) == near ? bx->max[i] : bx->min[i];
+		a = (m - o[i]) / d[i];
+		if (!(fabs(a - t) <= 2 * e * (1 + 4 * RC_U) + 0x1p-1069))
+			continue;
+		v = slab_t(m, o[i], d[i], &st);
+		if (first || (near ? v > best : v < best)) {
+			best = v;
+			*axis = i;
+			first = 0;
+		}
+	}
+	return best;
+}
+
+/*
  * Layer 1, and the entry of every call (see sphere.c's sphere_fast).
  * Each slab value fl(fl(m - o)/d) is the exact quotient times
  * (1 + e1)(1 + e2), |e| <= u: within 2.01u of itself (and, when it is
@@ -150,7 +183,7 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	const double *o, *d;
 	double tn = -INFINITY, tf = INFINITY, lo, hi, en = 0, ef = 0;
 	double mn = 0, mf = 0, fn = 0, ff = 0, t, s;
-	int i, an = -1, af = -1, meets, frn, frf, st;
+	int i, an = -1, af = -1, meets, frn, frf;
 
 	if (res == NULL || ray == NULL || bx == NULL || ray->dim != 3 ||
 	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
@@ -247,13 +280,13 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
 	/* the hits asked for, each the correctly rounded quotient */
 	if ((need & RC_NEED_ALL) || frn) {
+		t = end_t(o, d, bx, tn, en, 1, &an);
 		fn = d[an] < 0 ? bx->max[an] : bx->min[an];
-		t = slab_t(fn, o[an], d[an], &st);
 		box_hit(res, o, d, t, an, fn, 3, 1, frn, need);
 	}
 	if ((need & RC_NEED_ALL) || (frf && !frn)) {
+		t = end_t(o, d, bx, tf, ef, 0, &af);
 		ff = d[af] < 0 ? bx->min[af] : bx->max[af];
-		t = slab_t(ff, o[af], d[af], &st);
 		box_hit(res, o, d, t, af, ff, 3, 0, frf, need);
 	}
 	rc__finish_hits(res);
