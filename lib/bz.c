@@ -344,6 +344,17 @@ rc__bz_to_xd(const rc_bz *a)
 	return r;
 }
 
+int
+rc__bz_ilogb(const rc_bz *a)
+{
+	int k = 0;
+
+	assert(a->n > 0);
+	while (k < 32 && (a->w[a->n - 1] >> k) != 0)
+		k++;
+	return a->exp + 32 * (a->n - 1) + k - 1;
+}
+
 void
 rc__bz_scale(rc_bz *z, const rc_bz *a, int k)
 {

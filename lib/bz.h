@@ -68,6 +68,8 @@ int rc__bz_cmp(const rc_bz *a, const rc_bz *b);
 double rc__bz_to_double(const rc_bz *a, double *err);
 /* a as a double-double with a bound on its error (a dd's worth of bits). */
 xd rc__bz_to_xd(const rc_bz *a);
+/* floor(log2 |a|) for a != 0 (the position of its top bit). */
+int rc__bz_ilogb(const rc_bz *a);
 /* z = a * 2^k exactly (z may be a). */
 void rc__bz_scale(rc_bz *z, const rc_bz *a, int k);
 /*

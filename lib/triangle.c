@@ -6,15 +6,27 @@
  * >= 0 (DESIGN.md: >= so that edges and vertices count).  Both that test
  * and Moller-Trumbore round P or their edge terms differently in two
  * triangles that share an edge, so a ray through the edge can slip
- * between them.  The stable verdict is the watertight test of Woop,
- * Benthin and Wald ("Watertight ray/triangle intersection", JCGT 2013):
- * shear the vertices into the ray's frame, where the edge functions of a
- * shared edge are computed from the same numbers with opposite signs;
- * where one is zero its sign is decided exactly.  t comes from the plane
- * equation in double-double, the lambdas from the edge functions.
+ * between them (Woop, Benthin and Wald, "Watertight ray/triangle
+ * intersection", JCGT 2013).
+ *
+ * The stable verdict is exact, and so watertight without a shear: with
+ * a = A - o, b = B - o, c = C - o the line meets the closed triangle iff
+ * the three edge functions (Plucker's side products)
+ *   E_A = d.(b x c),  E_B = d.(c x a),  E_C = d.(a x b)
+ * have no two strict signs that differ; their sum is d.N, zero exactly
+ * when the ray is parallel.  A shared edge has the same exact function,
+ * up to sign, in both of its triangles, so no ray passes between them.
+ * The lambdas of the hit are E_A, E_B, E_C over d.N, and
+ * t = det(a, b, c)/(d.N) = ((A - o).N)/(d.N).
+ *
+ * Layers, as for the sphere: triangle_fast decides the signs in double
+ * with a-priori bounds, and certifies t from compensated products;
+ * triangle_dd is the double-double kernel with the notes' steps; bz.h
+ * decides every sign they leave open.
  */
 #include "internal.h"
 #include "numeric.h"
+#include "bz.h"
 
 static void
 cross(const double *a, const double *b, double *c)
@@ -30,66 +42,138 @@ dot(const double *a, const double *b)
 	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/* The exact edge function d.((P - o) x (Q - o)), as a bz (degree 3). */
+static void
+ex_edge(const double *o, const double *d, const double *P, const double *Q,
+    rc_bz *e)
+{
+	RC_BZ(p0, 1);
+	RC_BZ(p1, 1);
+	RC_BZ(q0, 1);
+	RC_BZ(q1, 1);
+	RC_BZ(x, 2);
+	RC_BZ(y, 2);
+	RC_BZ(z, 2);
+	RC_BZ(w, 3);
+	RC_BZ(acc, 3);
+	int i;
+
+	rc__bz_set(&acc, 0);
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+
+		/* (P - o) x (Q - o), component i: p_j q_k - p_k q_j */
+		rc__bz_diff(&p0, P[j], o[j]);
+		rc__bz_diff(&q0, Q[k], o[k]);
+		rc__bz_diff(&p1, P[k], o[k]);
+		rc__bz_diff(&q1, Q[j], o[j]);
+		rc__bz_mul(&x, &p0, &q0);
+		rc__bz_mul(&y, &p1, &q1);
+		rc__bz_sub(&z, &x, &y);
+		rc__bz_mul_d(&w, &z, d[i]);
+		rc__bz_add(e, &acc, &w);
+		rc__bz_copy(&acc, e);
+	}
+}
+
 /*
- * Exact test of AB x AC = 0 (collinear or coincident vertices): each
- * component is a 2x2 determinant of exact differences.
+ * (A - o - x d).N with N = (B - A) x (C - A), exactly: num - x den
+ * (degree 4), whose sign against den's says t >= x.
+ */
+static int
+ex_plane_vs(const double *o, const double *d, const double *A,
+    const double *B, const double *C, double x)
+{
+	RC_BZ(u0, 1);
+	RC_BZ(u1, 1);
+	RC_BZ(v0, 1);
+	RC_BZ(v1, 1);
+	RC_BZ(n1, 2);
+	RC_BZ(n2, 2);
+	RC_BZ(ni, 2);
+	RC_BZ(g, 2);
+	RC_BZ(g2, 2);
+	RC_BZ(t, 4);
+	RC_BZ(acc, 4);
+	RC_BZ(acc2, 4);
+	int i;
+
+	rc__bz_set(&acc, 0);
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+
+		rc__bz_diff(&u0, B[j], A[j]);
+		rc__bz_diff(&v0, C[k], A[k]);
+		rc__bz_diff(&u1, B[k], A[k]);
+		rc__bz_diff(&v1, C[j], A[j]);
+		rc__bz_mul(&n1, &u0, &v0);
+		rc__bz_mul(&n2, &u1, &v1);
+		rc__bz_sub(&ni, &n1, &n2);
+		rc__bz_diff(&g, A[i], o[i]);
+		rc__bz_add_prod(&g2, &g, -x, d[i]);
+		rc__bz_mul(&t, &g2, &ni);
+		rc__bz_add(&acc2, &acc, &t);
+		rc__bz_copy(&acc, &acc2);
+	}
+	return rc__bz_sign(&acc);
+}
+
+/* AB x AC = 0 exactly (collinear or coincident vertices)? */
+static int
+ex_degenerate(const double *A, const double *B, const double *C)
+{
+	RC_BZ(u0, 1);
+	RC_BZ(u1, 1);
+	RC_BZ(v0, 1);
+	RC_BZ(v1, 1);
+	RC_BZ(n1, 2);
+	RC_BZ(n2, 2);
+	RC_BZ(ni, 2);
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+
+		rc__bz_diff(&u0, B[j], A[j]);
+		rc__bz_diff(&v0, C[k], A[k]);
+		rc__bz_diff(&u1, B[k], A[k]);
+		rc__bz_diff(&v1, C[j], A[j]);
+		rc__bz_mul(&n1, &u0, &v0);
+		rc__bz_mul(&n2, &u1, &v1);
+		rc__bz_sub(&ni, &n1, &n2);
+		if (rc__bz_sign(&ni) != 0)
+			return 0;
+	}
+	return 1;
+}
+
+/*
+ * Degenerate?  A component of AB x AC clearly away from zero in double
+ * (its two products and three roundings are within 5u of their
+ * magnitudes) settles it without the exact test.
  */
 static int
 degenerate(const double *A, const double *B, const double *C)
 {
-	double e[RC_EXP_MAX], m[3], ab[3], ac[3], N[3], w;
-	dd u[3], v[3];
-	int i, j, k, n, s, h;
+	double ab[3], ac[3];
+	int i, j, k;
 
-	/*
-	 * Filter: in double, with a bound on the rounding of B - A, C - A
-	 * and the cross product (5u of the products' magnitudes is ample),
-	 * a component clearly away from zero settles it without the exact
-	 * expansions.  Inputs whose products under- or overflow go exact.
-	 */
 	for (i = 0; i < 3; i++) {
 		ab[i] = B[i] - A[i];
 		ac[i] = C[i] - A[i];
 	}
 	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		k = (i + 2) % 3;
-		N[i] = ab[j] * ac[k] - ab[k] * ac[j];
-		w = fabs(ab[j] * ac[k]) + fabs(ab[k] * ac[j]);
-		if (isfinite(w) && w > 0x1p-900 && fabs(N[i]) > 5 * RC_U * w)
-			return 0;
-	}
+		double x, y;
 
-	h = rc__big(A, 3) || rc__big(B, 3) || rc__big(C, 3);
-	for (i = 0; i < 3; i++) {
-		u[i] = dd_diff(B[i], A[i], h);
-		v[i] = dd_diff(C[i], A[i], h);
-		m[i] = fmax(fabs(u[i].hi), fabs(v[i].hi));
-	}
-	/* one power-of-two scale: the products then cannot underflow */
-	s = rc__exp3(m);
-	for (i = 0; i < 3; i++) {
-		u[i].hi = ldexp(u[i].hi, -s);
-		u[i].lo = ldexp(u[i].lo, -s);
-		v[i].hi = ldexp(v[i].hi, -s);
-		v[i].lo = ldexp(v[i].lo, -s);
-	}
-	for (i = 0; i < 3; i++) {
 		j = (i + 1) % 3;
 		k = (i + 2) % 3;
-		/* u_j v_k - u_k v_j */
-		n = rc__exp_add_prod(e, 0, u[j].hi, v[k].hi);
-		n = rc__exp_add_prod(e, n, u[j].hi, v[k].lo);
-		n = rc__exp_add_prod(e, n, u[j].lo, v[k].hi);
-		n = rc__exp_add_prod(e, n, u[j].lo, v[k].lo);
-		n = rc__exp_add_prod(e, n, -u[k].hi, v[j].hi);
-		n = rc__exp_add_prod(e, n, -u[k].hi, v[j].lo);
-		n = rc__exp_add_prod(e, n, -u[k].lo, v[j].hi);
-		n = rc__exp_add_prod(e, n, -u[k].lo, v[j].lo);
-		if (n != 0)
+		x = ab[j] * ac[k];
+		y = ab[k] * ac[j];
+		if (isfinite(x) && isfinite(y) && fabs(x - y) > 5 * RC_U *
+		    (fabs(x) + fabs(y)) + 0x1p-1000)
 			return 0;
 	}
-	return 1;
+	return ex_degenerate(A, B, C);
 }
 
 /*
@@ -149,33 +233,26 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 	*denout = ldexp(dd_round(xd_v(den)), ed + 2 * h + k1 + k2);
 	s = xd_sign(den);
 	if (s == 0) {
-		/* d.N exactly: sum over i of d_i (e1_j e2_k - e1_k e2_j). */
-		double ex[RC_EXP_MAX];
-		int n = 0;
+		/* d.N = E_A + E_B + E_C exactly */
+		RC_BZ(ea, 3);
+		RC_BZ(eb, 3);
+		RC_BZ(ec, 3);
+		RC_BZ(t1, 3);
+		RC_BZ(t2, 3);
 
-		for (i = 0; i < 3; i++) {
-			xd ua = e1[(i + 1) % 3], vb = e2[(i + 2) % 3];
-			xd uc = e1[(i + 2) % 3], vd = e2[(i + 1) % 3];
-			double pa[2] = { ua.hi, ua.lo }, pb[2] = { vb.hi, vb.lo };
-			double pc[2] = { uc.hi, uc.lo }, pd[2] = { vd.hi, vd.lo };
-			int x, y;
-
-			for (x = 0; x < 2; x++)
-				for (y = 0; y < 2; y++) {
-					dd p = dd_two_prod(pa[x], pb[y]);
-					dd q = dd_two_prod(pc[x], pd[y]);
-
-					n = rc__exp_add_prod(ex, n, p.hi, ds[i]);
-					n = rc__exp_add_prod(ex, n, p.lo, ds[i]);
-					n = rc__exp_add_prod(ex, n, -q.hi, ds[i]);
-					n = rc__exp_add_prod(ex, n, -q.lo, ds[i]);
-				}
-		}
-		s = rc__exp_sign(ex, n);
+		ex_edge(o, d, B, C, &ea);
+		ex_edge(o, d, C, A, &eb);
+		ex_edge(o, d, A, B, &ec);
+		rc__bz_add(&t1, &ea, &eb);
+		rc__bz_add(&t2, &t1, &ec);
+		s = rc__bz_sign(&t2);
 		if (s == 0) {
 			*denout = 0;
 			return 0;
 		}
+		/* its value, for t: in den's scale, 2^-(ed + 2h + k1 + k2) */
+		rc__bz_scale(&t1, &t2, -(ed + 2 * h + k1 + k2));
+		den = rc__bz_to_xd(&t1);
 	}
 	*t = xd_to_double(xd_div(num, den), h + k3 - ed, terr);
 	*ovf = !isfinite(*t);
@@ -189,163 +266,6 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 		*Dout = ldexp(dd_round(xd_v(Dx)), ka + 2 * h + k1 + k2);
 	}
 	return s;
-}
-
-/*
- * Exact signs of the three edge functions d.((B-o) x (C-o)),
- * d.((C-o) x (A-o)), d.((A-o) x (B-o)): the ray's side of each edge line,
- * in exact expansion arithmetic.  The last word where the sheared,
- * rounded test leaves a ray near an edge or vertex outside every
- * triangle: a vertex's shear may round it off the ray, and a non-planar
- * fan seen edge-on need not cover the rounded neighbourhood.  Returns 0
- * when an expansion did not fit (the caller keeps its verdict).
- */
-static int
-exact_edges(const double *o, const double *d, const double *A,
-    const double *B, const double *C, int *sg)
-{
-	const double *V[3] = { A, B, C };
-	dd p[3][3];
-	double m[3], ds[3], ex[RC_EXP_MAX], cx[64];
-	int i, j, k, n, nc, e, ed, v, a, b, x, y, h;
-
-	h = rc__big(A, 3) || rc__big(B, 3) || rc__big(C, 3) || rc__big(o, 3);
-	for (v = 0; v < 3; v++)
-		for (i = 0; i < 3; i++)
-			p[v][i] = dd_diff(V[v][i], o[i], h);
-	for (i = 0; i < 3; i++)
-		m[i] = fmax(fabs(p[0][i].hi), fmax(fabs(p[1][i].hi),
-		    fabs(p[2][i].hi)));
-	e = rc__exp3(m);
-	ed = rc__exp3(d);
-	for (v = 0; v < 3; v++)
-		for (i = 0; i < 3; i++) {
-			p[v][i].hi = ldexp(p[v][i].hi, -e);
-			p[v][i].lo = ldexp(p[v][i].lo, -e);
-		}
-	for (i = 0; i < 3; i++)
-		ds[i] = ldexp(d[i], -ed);
-	for (v = 0; v < 3; v++) {
-		const dd *P = p[(v + 1) % 3], *Q = p[(v + 2) % 3];
-
-		n = 0;
-		for (i = 0; i < 3; i++) {
-			double pj[2], pk[2], qj[2], qk[2];
-
-			j = (i + 1) % 3;
-			k = (i + 2) % 3;
-			pj[0] = P[j].hi; pj[1] = P[j].lo;
-			pk[0] = P[k].hi; pk[1] = P[k].lo;
-			qj[0] = Q[j].hi; qj[1] = Q[j].lo;
-			qk[0] = Q[k].hi; qk[1] = Q[k].lo;
-			/* (P x Q)_i = P_j Q_k - P_k Q_j, then times d_i */
-			nc = 0;
-			for (x = 0; x < 2; x++)
-				for (y = 0; y < 2; y++) {
-					nc = rc__exp_add_prod(cx, nc, pj[x], qk[y]);
-					nc = rc__exp_add_prod(cx, nc, -pk[x], qj[y]);
-				}
-			if (nc < 0)
-				return 0;
-			for (a = 0; a < nc; a++) {
-				b = rc__exp_add_prod(ex, n, cx[a], ds[i]);
-				if (b < 0)
-					return 0;
-				n = b;
-			}
-		}
-		sg[v] = rc__exp_sign(ex, n);
-	}
-	return 1;
-}
-
-/*
- * Woop et al.'s watertight edge functions.  Returns 1 inside (edges and
- * vertices included), 0 outside; fills U, V, W (for A, B, C) and their
- * sum det.
- */
-static int
-watertight(const double *o, const double *d, const double *A,
-    const double *B, const double *C, double *uvw, double *detp,
-    int *refined)
-{
-	int kz = 0, kx, ky, i, su, sv, sw;
-	double Sx, Sy, a[3], b[3], c[3], ax, ay, bx, by, cx, cy, U, V, W;
-
-	for (i = 1; i < 3; i++)
-		if (fabs(d[i]) > fabs(d[kz]))
-			kz = i;
-	kx = (kz + 1) % 3;
-	ky = (kx + 1) % 3;
-	if (d[kz] < 0) {
-		i = kx;
-		kx = ky;
-		ky = i;
-	}
-	Sx = d[kx] / d[kz];
-	Sy = d[ky] / d[kz];
-	/*
-	 * Halved so that A - o cannot overflow.  Every step below depends
-	 * on one vertex only (watertightness needs a shared vertex to give
-	 * the same numbers in every triangle); the per-triangle power-of-two
-	 * scale before the products changes no sign.
-	 */
-	for (i = 0; i < 3; i++) {
-		a[i] = 0.5 * A[i] - 0.5 * o[i];
-		b[i] = 0.5 * B[i] - 0.5 * o[i];
-		c[i] = 0.5 * C[i] - 0.5 * o[i];
-	}
-	ax = a[kx] - Sx * a[kz];
-	ay = a[ky] - Sy * a[kz];
-	bx = b[kx] - Sx * b[kz];
-	by = b[ky] - Sy * b[kz];
-	cx = c[kx] - Sx * c[kz];
-	cy = c[ky] - Sy * c[kz];
-	{
-		double m[3] = { fmax(fabs(ax), fabs(ay)), fmax(fabs(bx), fabs(by)),
-		    fmax(fabs(cx), fabs(cy)) };
-		int k = rc__exp3(m);
-
-		ax = ldexp(ax, -k);
-		ay = ldexp(ay, -k);
-		bx = ldexp(bx, -k);
-		by = ldexp(by, -k);
-		cx = ldexp(cx, -k);
-		cy = ldexp(cy, -k);
-	}
-	U = cx * by - cy * bx;
-	V = ax * cy - ay * cx;
-	W = bx * ay - by * ax;
-	/* A rounded zero may hide a sign: decide it exactly (the paper
-	   falls back to double from float; we go to exact). */
-	su = U == 0 ? rc__sign_det2(cx, by, cy, bx) : (U > 0) - (U < 0);
-	sv = V == 0 ? rc__sign_det2(ax, cy, ay, cx) : (V > 0) - (V < 0);
-	sw = W == 0 ? rc__sign_det2(bx, ay, by, ax) : (W > 0) - (W < 0);
-	uvw[0] = U;
-	uvw[1] = V;
-	uvw[2] = W;
-	*detp = U + V + W;
-	/*
-	 * Within rounding of an edge or a vertex (an edge function tiny:
-	 * the coordinates are in [-1, 1)), the shear's rounding may put the
-	 * ray on either side: ask the exact test, which is both watertight
-	 * and right.  Two triangles sharing that edge see the same tiny
-	 * function, so both are asked.
-	 */
-	if (fabs(U) <= 0x1p-40 || fabs(V) <= 0x1p-40 || fabs(W) <= 0x1p-40) {
-		int sg[3];
-
-		if (exact_edges(o, d, A, B, C, sg)) {
-			*refined = 1;
-			if ((sg[0] < 0 || sg[1] < 0 || sg[2] < 0) &&
-			    (sg[0] > 0 || sg[1] > 0 || sg[2] > 0))
-				return 0;
-			return sg[0] != 0 || sg[1] != 0 || sg[2] != 0;
-		}
-	}
-	if ((su < 0 || sv < 0 || sw < 0) && (su > 0 || sv > 0 || sw > 0))
-		return 0;
-	return *detp != 0;
 }
 
 /* N/|N| from N = Ns * 2^kN without overflow: the scale cancels. */
@@ -441,39 +361,309 @@ moller_trumbore(const double *o, const double *d, const double *A,
 	return u >= 0 && v >= 0 && u + v <= 1;
 }
 
-int
-RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+/* ------------------------------------------------------------------ */
+/* The edge functions in double, with their bounds (layers 1 and 2). */
+
+/*
+ * a^ = fl(A - o) etc. are within u of the exact differences; a product
+ * of two of them within 3 roundings, their difference 4, times d_i 5,
+ * the sum of three 7: E^ is within gamma(7) sum |d_i| (|P_j Q_k| +
+ * |P_k Q_j|) of the exact E, below 8u m with m that sum of the computed
+ * magnitudes.  The cross product b x c is also kept for
+ * det(a, b, c) = a.(b x c), within gamma(8) of its magnitudes: 9u.
+ */
+struct edges {
+	double E[3], e[3];	/* E_A, E_B, E_C and their bounds */
+	double den, eden;	/* d.N = E_A + E_B + E_C */
+	double num, enm;	/* det(a, b, c) = (A - o).N */
+	double mag;		/* sum of every magnitude: range check */
+};
+
+#define FAST_SLACK 0x1p-800	/* as in sphere.c: underflow, with room */
+
+static double
+edge_fn(const double *d, const double *P, const double *Q, double *k,
+    double *km, double *m)
+{
+	double E = 0, M = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, l = (i + 2) % 3;
+		double x = P[j] * Q[l], y = P[l] * Q[j];
+
+		k[i] = x - y;
+		km[i] = fabs(x) + fabs(y);
+		E += d[i] * k[i];
+		M += fabs(d[i]) * km[i];
+	}
+	*m = M;
+	return E;
+}
+
+static void
+edges(const double *o, const double *d, const double *A, const double *B,
+    const double *C, struct edges *g)
+{
+	double a[3], b[3], c[3], k[3], km[3], m[3], nm = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		a[i] = A[i] - o[i];
+		b[i] = B[i] - o[i];
+		c[i] = C[i] - o[i];
+	}
+	g->E[0] = edge_fn(d, b, c, k, km, &m[0]);
+	g->num = a[0] * k[0] + a[1] * k[1] + a[2] * k[2];
+	for (i = 0; i < 3; i++)
+		nm += fabs(a[i]) * km[i];
+	g->E[1] = edge_fn(d, c, a, k, km, &m[1]);
+	g->E[2] = edge_fn(d, a, b, k, km, &m[2]);
+	for (i = 0; i < 3; i++)
+		g->e[i] = 8 * RC_U * m[i] + FAST_SLACK;
+	g->enm = 9 * RC_U * nm + FAST_SLACK;
+	g->den = (g->E[0] + g->E[1]) + g->E[2];
+	g->eden = (g->e[0] + g->e[1] + g->e[2]) * (1 + 4 * RC_U) +
+	    2.01 * RC_U * (fabs(g->E[0]) + fabs(g->E[1]) + fabs(g->E[2]));
+	g->mag = m[0] + m[1] + m[2] + nm;
+}
+
+/*
+ * The verdict from the edge functions: 1 inside, 0 outside, -1 when a
+ * bound leaves it open.  Two strict signs that differ prove outside
+ * whatever the third; three of den's sign prove inside.
+ */
+static int
+inside_fast(const struct edges *g)
+{
+	int s[3], i, pos = 0, neg = 0, open = 0;
+
+	for (i = 0; i < 3; i++) {
+		s[i] = g->E[i] > g->e[i] ? 1 : g->E[i] < -g->e[i] ? -1 : 0;
+		pos += s[i] > 0;
+		neg += s[i] < 0;
+		open += s[i] == 0;
+	}
+	if (pos && neg)
+		return 0;
+	return open ? -1 : 1;
+}
+
+/* The exact verdict, where inside_fast leaves it open (bz.h). */
+static int
+inside_exact(const double *o, const double *d, const double *A,
+    const double *B, const double *C, const struct edges *g, int *sg)
+{
+	RC_BZ(e, 3);
+	int i, pos = 0, neg = 0;
+	const double *V[3] = { A, B, C };
+
+	for (i = 0; i < 3; i++) {
+		sg[i] = g->E[i] > g->e[i] ? 1 : g->E[i] < -g->e[i] ? -1 : 2;
+		if (sg[i] == 2) {
+			ex_edge(o, d, V[(i + 1) % 3], V[(i + 2) % 3], &e);
+			sg[i] = rc__bz_sign(&e);
+		}
+		pos += sg[i] > 0;
+		neg += sg[i] < 0;
+	}
+	return !(pos && neg) && (pos || neg);
+}
+
+/* t = num/den >= x (le: <= x) for t within err, else exactly. */
+static int
+tri_front(const double *o, const double *d, const double *A,
+    const double *B, const double *C, int dsgn, const rc_ray *ray,
+    double t, double err, unsigned *flags)
+{
+	double hi = rc__hi(ray);
+	int ge = rc__ge_bound(t, err, ray->tmin), le = rc__ge_bound(hi, err, t);
+
+	if (ge < 0 || le < 0)
+		*flags |= RC_FLAG_REFINED;
+	if (ge < 0)
+		ge = ex_plane_vs(o, d, A, B, C, ray->tmin) * dsgn >= 0;
+	if (ge && le < 0)
+		le = ex_plane_vs(o, d, A, B, C, hi) * dsgn <= 0;
+	return ge && le;
+}
+
+/* ------------------------------------------------------------------ */
+/* The fast path (layer 1). */
+
+/*
+ * t certified to 4 ulp: t = ((A - o).N)/(d.N) with every difference
+ * exact (TwoSum) and N = (B - A) x (C - A) compensated: each component
+ * is hi + lo within 44u^2 M_i (M_i = |p| + |q| of its two products: the
+ * TwoProduct and TwoSum errors and the first-order lo cross terms are
+ * each at most u M_i, their sum rounds with gamma(10), the dropped lo*lo
+ * terms 2u^2 M_i).  Then d.N by Dot2 is within 80u^2 sum |d_i| M_i, and
+ * (A - o).N within 94u^2 sum |g_i| M_i (the same, plus the first-order
+ * g_lo and N_lo products rounded with gamma(6)).  The quotient with one
+ * correction, as in plane.c.  Fills N (hi) for the normal.
+ */
+static int
+tri_fast_t(const double *o, const double *d, const double *A,
+    const double *B, const double *C, double *tp, double *Nh)
+{
+	double e1h[3], e1l[3], e2h[3], e2l[3], gh[3], gl[3], Nl[3], M[3];
+	double dh, dl, nh, nl, gm = 0, dm = 0, eD, eN, t0, rho, t, ext;
+	double cr = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		double z;
+
+		e1h[i] = B[i] - A[i];
+		z = e1h[i] - B[i];
+		e1l[i] = (B[i] - (e1h[i] - z)) - (A[i] + z);
+		e2h[i] = C[i] - A[i];
+		z = e2h[i] - C[i];
+		e2l[i] = (C[i] - (e2h[i] - z)) - (A[i] + z);
+		gh[i] = A[i] - o[i];
+		z = gh[i] - A[i];
+		gl[i] = (A[i] - (gh[i] - z)) - (o[i] + z);
+	}
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		double p = e1h[j] * e2h[k], pe = fma(e1h[j], e2h[k], -p);
+		double q = e1h[k] * e2h[j], qe = fma(e1h[k], e2h[j], -q);
+		double s = p - q, y = s - p, se = (p - (s - y)) + (-q - y);
+
+		Nh[i] = s;
+		Nl[i] = (se + (pe - qe)) + ((e1h[j] * e2l[k] + e1l[j] * e2h[k]) -
+		    (e1h[k] * e2l[j] + e1l[k] * e2h[j]));
+		M[i] = fabs(p) + fabs(q);
+	}
+	/* d.N: Dot2 on the hi parts, the lo parts in double */
+	dh = d[0] * Nh[0];
+	dl = fma(d[0], Nh[0], -dh);
+	nh = gh[0] * Nh[0];
+	nl = fma(gh[0], Nh[0], -nh);
+	for (i = 1; i < 3; i++) {
+		double h = d[i] * Nh[i], r = fma(d[i], Nh[i], -h);
+		double x = dh + h, z = x - dh;
+
+		dl += ((dh - (x - z)) + (h - z)) + r;
+		dh = x;
+		h = gh[i] * Nh[i];
+		r = fma(gh[i], Nh[i], -h);
+		x = nh + h;
+		z = x - nh;
+		nl += ((nh - (x - z)) + (h - z)) + r;
+		nh = x;
+	}
+	for (i = 0; i < 3; i++) {
+		dl += d[i] * Nl[i];
+		cr += gh[i] * Nl[i] + gl[i] * Nh[i];
+		dm += fabs(d[i]) * M[i];
+		gm += fabs(gh[i]) * M[i];
+	}
+	nl += cr;
+	eD = 80 * RC_U2 * dm + FAST_SLACK;
+	eN = 94 * RC_U2 * gm + FAST_SLACK;
+	if (!(fabs(nh + nl) > 0x1p20 * eN) || !(fabs(dh + dl) > 0x1p20 * eD))
+		return 0;
+	t0 = nh / dh;
+	rho = (fma(-t0, dh, nh) + nl) - t0 * dl;
+	t = t0 + rho / dh;
+	ext = 1.01 * RC_U * fabs(t) + fabs(t) * (1.01 * (eN / fabs(nh + nl) +
+	    eD / fabs(dh + dl)) + 16 * RC_U2);
+	*tp = t;
+	return isfinite(t) && t != 0 && ext <= 4 * RC_U * fabs(t);
+}
+
+static int triangle_general(const rc_ray *, const rc_triangle *, unsigned,
+    int, rc_result *);
+
+/*
+ * Layer 1, and the entry of every call (see sphere.c's sphere_fast).
+ * A certified "inside" implies d.N != 0, so the triangle is not
+ * degenerate; "outside" is only trusted with d.N certified nonzero too.
+ */
+RC_NOINLINE static int
+triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
-	uint64_t amax;
-	const double *A, *B, *C;
-	double o[3], d[3], N[3], D, num, den, t = 0, terr = 0, uvw[3], det, nb[3], unit[3];
-	double Ns[3];
-	int i, inside = 0, ovf = 0, s, kN = 0, notes;
-	rc_triangle_steps st;
+	struct edges g;
+	double lo, hi, t, Nh[3], x, ex;
+	int in, fr, sd, i;
 	rc_hit *h;
 
-	RC_DISPATCH(ray_triangle, (ray, tr, need, method, res));
-
-	if (res == NULL || ray == NULL || tr == NULL)
-		return rc__fail(res, RC_ENULL);
+	if (res == NULL || ray == NULL || tr == NULL || ray->dim != 3 ||
+	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+		return triangle_general(ray, tr, need, method, res);
+	lo = ray->tmin;
+	hi = ray->tmax;
+	edges(ray->o, ray->d, tr->A, tr->B, tr->C, &g);
+	/* finite in range (every input is in some magnitude, and x * 0 is
+	   NaN for an infinite x), and a nonzero d.N */
+	if (!(g.mag <= 0x1p200) || !(fabs(lo) <= 0x1p100) || !(lo <= hi) ||
+	    !(hi == INFINITY || fabs(hi) <= 0x1p100) ||
+	    !(fabs(g.den) > g.eden))
+		return triangle_general(ray, tr, need, method, res);
+	in = inside_fast(&g);
+	if (in < 0)
+		return triangle_general(ray, tr, need, method, res);
+	sd = g.den > 0 ? 1 : -1;
+	fr = 0;
+	if (in) {
+		/* lo <= t: num - lo den has den's sign; so for hi */
+		x = g.num - lo * g.den;
+		ex = g.enm + fabs(lo) * g.eden + 2.01 * RC_U * (fabs(lo *
+		    g.den) + fabs(x));
+		if (!(fabs(x) > ex))
+			return triangle_general(ray, tr, need, method, res);
+		fr = (x > 0 ? 1 : -1) == sd;
+		if (fr && hi < INFINITY) {
+			x = hi * g.den - g.num;
+			ex = g.enm + fabs(hi) * g.eden + 2.01 * RC_U *
+			    (fabs(hi * g.den) + fabs(x));
+			if (!(fabs(x) > ex))
+				return triangle_general(ray, tr, need, method,
+				    res);
+			fr = (x > 0 ? 1 : -1) == sd;
+		}
+	}
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
+	    (!fr && !(need & RC_NEED_ALL))) {
+		rc__fail(res, RC_OK);
+		res->kase = in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+		res->hit = fr;
+		return RC_OK;
+	}
+	if (!tri_fast_t(ray->o, ray->d, tr->A, tr->B, tr->C, &t, Nh))
+		return triangle_general(ray, tr, need, method, res);
 	rc__fail(res, RC_OK);
-	memset(res->hits, 0, sizeof res->hits);
-	(void)amax;
-	if ((s = rc__ray_in(ray, 1, o, d, &amax)) != RC_OK)
-		return rc__fail(res, s);
-	A = tr->A;
-	B = tr->B;
-	C = tr->C;
-	if (!rc__finite3(A) || !rc__finite3(B) || !rc__finite3(C))
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
-	if (degenerate(A, B, C))
-		return rc__fail(res, RC_EDEGENERATE);
-	if (method != RC_METHOD_STABLE && method != RC_METHOD_TEXTBOOK &&
-	    method != RC_METHOD_MT)
-		return rc__fail(res, RC_EMETHOD);
+	res->kase = RC_CASE_INSIDE;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = fr;
+	if (need & RC_NEED_POINT)
+		for (i = 0; i < 3; i++)
+			h->point[i] = fma(t, ray->d[i], ray->o[i]);
+	if (need & RC_NEED_NORMAL)
+		unit_normal(Nh, h->normal);
+	if (need & RC_NEED_BARY)
+		for (i = 0; i < 3; i++)
+			h->bary[i] = fmax(g.E[i] / g.den, 0);
+	res->hit = fr;
+	res->nearest = fr ? 0 : -1;
+	return RC_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* Layer 2 and the other methods. */
+
+static int
+triangle_run(const double *o, const double *d, const rc_triangle *tr,
+    const rc_ray *ray, unsigned need, int method, rc_result *res)
+{
+	const double *A = tr->A, *B = tr->B, *C = tr->C;
+	double N[3], D, num, den, t = 0, terr = 0, nb[3], unit[3], Ns[3];
+	int i, inside = 0, ovf = 0, s, kN = 0, notes, fr = 0;
+	rc_triangle_steps st;
+	rc_hit *h;
 
 	memset(&st, 0, sizeof st);
 	if (method == RC_METHOD_STABLE) {
@@ -504,15 +694,10 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	st.D = D;
 	st.num = num;
 	st.den = den;
-	if (s == 0 || ovf) {
+	if (s == 0) {
 		res->kase = RC_CASE_PARALLEL;
-		if (ovf) {
-			res->kase = RC_CASE_OUTSIDE;
-			res->flags |= RC_FLAG_OVERFLOW;
-		}
 		if (need & RC_NEED_STEPS)
 			res->steps.triangle = st;
-		rc__finish_t0(res);
 		return RC_OK;
 	}
 	st.t = t;
@@ -522,27 +707,56 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	/* The notes' steps: for the derivation, and as the textbook test. */
 	notes = (need & (RC_NEED_STEPS | RC_NEED_BARY)) ||
 	    method == RC_METHOD_TEXTBOOK;
-	if (notes)
+	if (notes && !ovf)
 		notes_steps(&st, A, B, C, Ns, kN, nb, unit);
 	if (method == RC_METHOD_STABLE) {
-		int refined = 0;
+		struct edges g;
+		int sg[3];
 
-		inside = watertight(o, d, A, B, C, uvw, &det, &refined);
-		if (refined)
+		edges(o, d, A, B, C, &g);
+		inside = inside_fast(&g);
+		if (inside < 0) {
 			res->flags |= RC_FLAG_REFINED;
-		/*
-		 * The lambdas from the edge functions (they sum to det); where
-		 * the exact test settled a verdict the rounded functions
-		 * missed, a lambda of the wrong sign is a rounded zero.
-		 */
-		if (inside && det != 0)
+			inside = inside_exact(o, d, A, B, C, &g, sg);
+		}
+		if (inside && (need & (RC_NEED_BARY | RC_NEED_STEPS))) {
+			/* lambda_i = E_i / d.N, from their exact values, all
+			   scaled so that d.N is near 1 (no overflow) */
+			RC_BZ(e0, 3);
+			RC_BZ(e1, 3);
+			RC_BZ(e2, 3);
+			RC_BZ(sum, 3);
+			RC_BZ(tmp, 3);
+			rc_bz *e[3] = { &e0, &e1, &e2 };
+			const double *V[3] = { A, B, C };
+			double ev[3], dv, err;
+			int k;
+
+			rc__bz_set(&sum, 0);
 			for (i = 0; i < 3; i++) {
-				st.bary[i] = uvw[i] / det;
-				if (refined && st.bary[i] < 0)
-					st.bary[i] = 0;
+				ex_edge(o, d, V[(i + 1) % 3], V[(i + 2) % 3], e[i]);
+				rc__bz_add(&tmp, &sum, e[i]);
+				rc__bz_copy(&sum, &tmp);
 			}
-		else if (notes)
+			k = rc__bz_ilogb(&sum);
+			for (i = 0; i < 3; i++) {
+				rc__bz_scale(e[i], e[i], -k);
+				ev[i] = rc__bz_to_double(e[i], &err);
+			}
+			rc__bz_scale(&sum, &sum, -k);
+			dv = rc__bz_to_double(&sum, &err);
+			for (i = 0; i < 3; i++) {
+				double l = ev[i] / dv;
+
+				st.bary[i] = l > 0 && isfinite(l) ? l : 0;
+			}
+		} else if (notes)
 			memcpy(st.bary, nb, sizeof nb);
+		if (inside && ovf)
+			res->flags |= RC_FLAG_OVERFLOW;
+		if (inside && !ovf)
+			fr = tri_front(o, d, A, B, C, s, ray, t, terr,
+			    &res->flags);
 	} else if (method == RC_METHOD_MT) {
 		double uv[2] = { 0, 0 }, tm = 0;
 		int r = moller_trumbore(o, d, A, B, C, &tm, uv);
@@ -556,11 +770,13 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		st.bary[0] = 1 - uv[0] - uv[1];
 		st.bary[1] = uv[0];
 		st.bary[2] = uv[1];
+		fr = t >= ray->tmin && t <= ray->tmax;
 	} else {
 		inside = st.dots[0] >= 0 && st.dots[1] >= 0 && st.dots[2] >= 0;
 		memcpy(st.bary, nb, sizeof nb);
+		fr = t >= ray->tmin && t <= ray->tmax;
 	}
-	if (method != RC_METHOD_TEXTBOOK && (need & RC_NEED_STEPS)) {
+	if (method != RC_METHOD_TEXTBOOK && (need & RC_NEED_STEPS) && !ovf) {
 		int sides = st.dots[0] >= 0 && st.dots[1] >= 0 &&
 		    st.dots[2] >= 0;
 
@@ -571,9 +787,10 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	res->kase = inside ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
 	if (need & RC_NEED_STEPS)
 		res->steps.triangle = st;
-	if (inside) {
-		h = &res->hits[res->nhits++];
+	if (inside && !ovf) {
+		h = rc__new_hit(res);
 		h->t = t;
+		h->front = fr;
 		h->t_err = (need & RC_NEED_ERR) && method == RC_METHOD_STABLE ?
 		    terr : 0;
 		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
@@ -586,6 +803,48 @@ RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		if (need & (RC_NEED_BARY | RC_NEED_STEPS))
 			memcpy(h->bary, st.bary, sizeof st.bary);
 	}
-	rc__finish_t0(res);
+	rc__finish_hits(res);
 	return RC_OK;
+}
+
+/* Everything the fast path leaves: full checks first. */
+RC_NOINLINE static int
+triangle_general(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+    int method, rc_result *res)
+{
+	double o[3], d[3];
+	uint64_t m, a;
+	int st;
+
+	if (res == NULL || ray == NULL || tr == NULL)
+		return rc__fail(res, RC_ENULL);
+	rc__fail(res, RC_OK);
+	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
+		return rc__fail(res, st);
+	a = rc__amax3(tr->A);
+	m = m > a ? m : a;
+	a = rc__amax3(tr->B);
+	m = m > a ? m : a;
+	a = rc__amax3(tr->C);
+	m = m > a ? m : a;
+	if (m >= RC_BITS_INF)
+		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
+	if (degenerate(tr->A, tr->B, tr->C))
+		return rc__fail(res, RC_EDEGENERATE);
+	if (!rc_method_ok(RC_PRIM_TRIANGLE, method))
+		return rc__fail(res, RC_EMETHOD);
+	if (method == RC_METHOD_STABLE && !(need & (RC_NEED_STEPS |
+	    RC_NEED_ERR)))
+		res->flags = RC_FLAG_FALLBACK;
+	return triangle_run(o, d, tr, ray, need, method, res);
+}
+
+int
+RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+    int method, rc_result *res)
+{
+	RC_DISPATCH(ray_triangle, (ray, tr, need, method, res));
+	return triangle_fast(ray, tr, need, method, res);
 }
