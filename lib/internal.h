@@ -255,6 +255,16 @@ dd_two_prod(double a, double b)
 	return r;
 }
 
+/* (*hi, *lo) renormalized: the same exact sum, |lo| <= ulp(hi)/2. */
+static inline void
+rc__renorm(double *hi, double *lo)
+{
+	dd s = dd_two_sum(*hi, *lo);
+
+	*hi = s.hi;
+	*lo = s.lo;
+}
+
 static inline dd
 dd_d(double a)
 {

@@ -247,6 +247,10 @@ plane_fast_t(const double *o, const double *d, const rc_plane *pl,
 	   1.01 below covers (1 + 2^-19)^2) */
 	if (!(fabs(nh + nl) > 0x1p20 * eN) || !(fabs(dh + dl) > 0x1p20 * eD))
 		return 0;
+	/* renormalize (TwoSum, exact): Dot2's lo part need not be small
+	   against its hi part, and the correction below divides by dh */
+	rc__renorm(&nh, &nl);
+	rc__renorm(&dh, &dl);
 	t0 = nh / dh;
 	rho = (fma(-t0, dh, nh) + nl) - t0 * dl;
 	t = t0 + rho / dh;
