@@ -7,145 +7,518 @@
  * an axis w through c the same holds for the components across the axis.
  * The stable method uses the cross products with w, which need no unit
  * axis and no division: with f = o - c, D = d x w and F = f x w,
- *   |D|^2 t^2 + 2 (D.F) t + |F|^2 - r^2 |w|^2 = 0,
+ *   q(t) = |D|^2 t^2 + 2 (D.F) t + |F|^2 - r^2 |w|^2 = 0,
  * whose quarter discriminant is |w|^2 (|D|^2 r^2 - (d.F)^2): the ray hits
  * iff its distance |d.(f x w)|/|d x w| from the axis is at most r.  That
- * form does not cancel like b^2 - 4ac; a sign its bound leaves open is
- * decided exactly.  a = 0 (d parallel to w) is the parallel case.
+ * form does not cancel like b^2 - 4ac.  a = 0 (d parallel to w) is the
+ * parallel case.
+ *
+ * A finite cylinder is the solid 0 <= (p - c).w <= h |w| of the infinite
+ * one: the line meets it where the side's interval [t1, t2] overlaps the
+ * slab between the cap planes, t = -f.w/d.w and (h |w| - f.w)/d.w, and
+ * its hits are that overlap's ends.  |w| is irrational in general, so the
+ * far cap's exact comparisons are signs of x + y sqrt(|w|^2) (bz.h).
+ *
+ * Layers, as for the sphere: cyl_fast (a-priori filters, the t of a side
+ * root certified by an exact-residual correction; caps left to layer
+ * 2), cyl_dd (double-double, the derivation, every comparison of ends
+ * settled by bounds or exactly), and the exact predicates below.
  */
 #include "internal.h"
 #include "numeric.h"
+#include "bz.h"
 
-struct cand {
-	double t, err;
-	int part;
+/* ------------------------------------------------------------------ */
+/* Exact predicates (layer 3). */
+
+/*
+ * The exact inputs of every predicate, built once: f = o - c, D = d x w,
+ * F = f x w, W = w.w, RW = r^2 W, A = |D|^2, dw = d.w, fw = f.w, and h.
+ * Storage per degree (bz.h's RC_BZ_CAP).
+ */
+#define C1 RC_BZ_CAP(1)
+#define C2 RC_BZ_CAP(2)
+#define C4 RC_BZ_CAP(4)
+struct cx {
+	const double *o, *d, *c, *w;
+	double r, h;
+	rc_bz f[3], D[3], F[3], W, RW, A, dw, fw;
+	uint32_t sf[3][C1], sD[3][C2], sF[3][C2], sW[C2], sRW[C4], sA[C4];
+	uint32_t sdw[C2], sfw[C2];
 };
 
-/* Exact sign of |D|^2 R^2 - (d.F)^2, D = d x w, F = f x w. */
-static int
-exact_core_sign(const double *d, const double *w, const dd *f, double R,
-    int *ok)
+static void
+bz_init(rc_bz *z, uint32_t *w, int cap)
 {
-	double e[RC_EXP_MAX], A[RC_EXP_MAX], Di[8], Fi[8], det[RC_EXP_MAX];
-	double r2[2], t[RC_EXP_MAX], s[RC_EXP_MAX];
-	int i, j, k, nA = 0, nd = 0, n, m, nD, nF;
-	dd p = dd_two_prod(R, R);
-
-	r2[0] = p.lo;
-	r2[1] = p.hi;
-	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		k = (i + 2) % 3;
-		nD = rc__exp_add_prod(Di, 0, d[j], w[k]);
-		nD = rc__exp_add_prod(Di, nD, -d[k], w[j]);
-		m = rc__exp_mul(Di, nD, Di, nD, t);
-		nA = nA >= 0 ? rc__exp_add(A, nA, t, m, 1) : -1;
-		nF = rc__exp_add_prod(Fi, 0, f[j].hi, w[k]);
-		nF = rc__exp_add_prod(Fi, nF, f[j].lo, w[k]);
-		nF = rc__exp_add_prod(Fi, nF, -f[k].hi, w[j]);
-		nF = rc__exp_add_prod(Fi, nF, -f[k].lo, w[j]);
-		m = rc__exp_mul(Fi, nF, &d[i], 1, t);
-		nd = nd >= 0 ? rc__exp_add(det, nd, t, m, 1) : -1;
-	}
-	n = rc__exp_mul(A, nA, r2, 2, e);
-	m = rc__exp_mul(det, nd, det, nd, s);
-	n = n >= 0 ? rc__exp_add(e, n, s, m, -1) : -1;
-	*ok = n >= 0 && m >= 0;
-	return rc__exp_sign(e, n);
+	z->neg = z->n = z->exp = 0;
+	z->cap = cap;
+	z->w = w;
 }
 
-/* Exact sign of |f x w|^2 - R^2 |w|^2 (the origin's side of the surface). */
-static int
-exact_c_sign(const double *w, const dd *f, double R, int *ok)
+/* out = a + b, a += b through a temporary, in z's storage class */
+static void
+acc(rc_bz *a, const rc_bz *b, rc_bz *tmp)
 {
-	double e[RC_EXP_MAX], Fi[8], t[RC_EXP_MAX], rw[4];
-	int i, j, k, n = 0, m, nF, nr;
+	rc__bz_add(tmp, a, b);
+	rc__bz_copy(a, tmp);
+}
+
+/* out_i = (v x w)_i = v_j w_k - v_k w_j, v of degree < 8 */
+static void
+ex_cross(const rc_bz *v, const double *w, rc_bz *out)
+{
+	int i;
 
 	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		k = (i + 2) % 3;
-		nF = rc__exp_add_prod(Fi, 0, f[j].hi, w[k]);
-		nF = rc__exp_add_prod(Fi, nF, f[j].lo, w[k]);
-		nF = rc__exp_add_prod(Fi, nF, -f[k].hi, w[j]);
-		nF = rc__exp_add_prod(Fi, nF, -f[k].lo, w[j]);
-		m = rc__exp_mul(Fi, nF, Fi, nF, t);
-		n = n >= 0 ? rc__exp_add(e, n, t, m, 1) : -1;
-		nr = rc__exp_add_prod(rw, 0, R, w[i]);
-		m = rc__exp_mul(rw, nr, rw, nr, t);
-		n = n >= 0 ? rc__exp_add(e, n, t, m, -1) : -1;
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		RC_BZ(x, 8);
+		RC_BZ(y, 8);
+
+		rc__bz_mul_d(&x, &v[j], w[k]);
+		rc__bz_mul_d(&y, &v[k], w[j]);
+		rc__bz_sub(&out[i], &x, &y);
 	}
-	*ok = n >= 0;
-	return rc__exp_sign(e, n);
+}
+
+/* out = a.b, the result of degree <= 16 */
+static void
+ex_dot(const rc_bz *a, const rc_bz *b, rc_bz *out)
+{
+	RC_BZ(p, 16);
+	RC_BZ(s, 16);
+	int i;
+
+	rc__bz_set(out, 0);
+	for (i = 0; i < 3; i++) {
+		rc__bz_mul(&p, &a[i], &b[i]);
+		acc(out, &p, &s);
+	}
+}
+
+static void
+cx_init(struct cx *x, const double *o, const double *d, const double *c,
+    const double *w, double r, double h)
+{
+	RC_BZ(dv0, 1);
+	RC_BZ(dv1, 1);
+	RC_BZ(dv2, 1);
+	RC_BZ(rr, 2);
+	RC_BZ(z, 1);
+	rc_bz dv[3];
+	int i;
+
+	x->o = o;
+	x->d = d;
+	x->c = c;
+	x->w = w;
+	x->r = r;
+	x->h = h;
+	dv[0] = dv0;
+	dv[1] = dv1;
+	dv[2] = dv2;
+	for (i = 0; i < 3; i++) {
+		bz_init(&x->f[i], x->sf[i], C1);
+		bz_init(&x->D[i], x->sD[i], C2);
+		bz_init(&x->F[i], x->sF[i], C2);
+		rc__bz_diff(&x->f[i], o[i], c[i]);
+		rc__bz_set(&dv[i], d[i]);
+	}
+	bz_init(&x->W, x->sW, C2);
+	bz_init(&x->RW, x->sRW, C4);
+	bz_init(&x->A, x->sA, C4);
+	bz_init(&x->dw, x->sdw, C2);
+	bz_init(&x->fw, x->sfw, C2);
+	ex_cross(dv, w, x->D);
+	ex_cross(x->f, w, x->F);
+	rc__bz_set(&x->W, 0);
+	rc__bz_set(&x->dw, 0);
+	rc__bz_set(&x->fw, 0);
+	for (i = 0; i < 3; i++) {
+		RC_BZ(t, 2);
+
+		rc__bz_add_prod(&t, &x->W, w[i], w[i]);
+		rc__bz_copy(&x->W, &t);
+		rc__bz_add_prod(&t, &x->dw, d[i], w[i]);
+		rc__bz_copy(&x->dw, &t);
+		{
+			RC_BZ(p, 2);
+
+			rc__bz_mul_d(&p, &x->f[i], w[i]);
+			acc(&x->fw, &p, &t);
+		}
+	}
+	rc__bz_set(&z, 0);
+	rc__bz_add_prod(&rr, &z, r, r);
+	rc__bz_mul(&x->RW, &rr, &x->W);
+	ex_dot(x->D, x->D, &x->A);
+}
+
+/* d x w = 0: the ray runs parallel to the axis */
+static int
+cx_parallel(const struct cx *x)
+{
+	return rc__bz_sign(&x->A) == 0;
+}
+
+/* sign of |D|^2 r^2 - (d.F)^2: two, one or no side roots (degree 6) */
+static int
+cx_core(const struct cx *x)
+{
+	RC_BZ(dF, 3);
+	RC_BZ(t, 3);
+	RC_BZ(p, 6);
+	RC_BZ(a, 6);
+	RC_BZ(rr, 2);
+	RC_BZ(z, 1);
+	int i;
+
+	rc__bz_set(&dF, 0);
+	for (i = 0; i < 3; i++) {
+		RC_BZ(m, 3);
+
+		rc__bz_mul_d(&m, &x->F[i], x->d[i]);
+		acc(&dF, &m, &t);
+	}
+	rc__bz_set(&z, 0);
+	rc__bz_add_prod(&rr, &z, x->r, x->r);
+	rc__bz_mul(&a, &x->A, &rr);
+	rc__bz_mul(&p, &dF, &dF);
+	{
+		RC_BZ(s, 6);
+
+		rc__bz_sub(&s, &a, &p);
+		return rc__bz_sign(&s);
+	}
+}
+
+/* sign of |F|^2 - r^2 W: the origin outside, on, inside (degree 4) */
+static int
+cx_c(const struct cx *x)
+{
+	RC_BZ(F2, 4);
+	RC_BZ(s, 4);
+
+	ex_dot(x->F, x->F, &F2);
+	rc__bz_sub(&s, &F2, &x->RW);
+	return rc__bz_sign(&s);
 }
 
 /*
- * Turn the candidates (side roots within the height, cap hits) into the
- * hits of the line: a finite cylinder is convex, so the line meets its
- * boundary where it enters and where it leaves the solid.
+ * Where root i of n (0 the smaller; n = 1 the tangent) lies against a
+ * point whose q and q'/2 have the signs qs and vs: sign(t_i - point).
+ * q < 0 between the roots; q > 0 outside, left of the vertex when
+ * q' < 0; q = 0 at a root, the smaller when q' < 0.
+ */
+static int
+root_vs(int i, int n, int qs, int vs)
+{
+	if (qs == 0) {
+		if (n == 1 || vs == 0)
+			return 0;
+		return i == 0 ? (vs < 0 ? 0 : -1) : (vs > 0 ? 0 : 1);
+	}
+	if (qs > 0)
+		return vs < 0 ? 1 : -1;
+	return i == 0 ? -1 : 1;
+}
+
+/* q and q'/2 at the double x (degrees 6 and 5): g = f + x d, G = g x w */
+static void
+cx_at_x(const struct cx *x, double t, int *qs, int *vs)
+{
+	RC_BZ(g0, 2); RC_BZ(g1, 2); RC_BZ(g2, 2);
+	RC_BZ(G0, 3); RC_BZ(G1, 3); RC_BZ(G2, 3);
+	RC_BZ(q, 6);
+	RC_BZ(s, 6);
+	RC_BZ(v, 5);
+	rc_bz g[3], G[3];
+	int i;
+
+	g[0] = g0; g[1] = g1; g[2] = g2;
+	G[0] = G0; G[1] = G1; G[2] = G2;
+	for (i = 0; i < 3; i++)
+		rc__bz_add_prod(&g[i], &x->f[i], t, x->d[i]);
+	ex_cross(g, x->w, G);
+	ex_dot(G, G, &q);
+	rc__bz_sub(&s, &q, &x->RW);
+	ex_dot(x->D, G, &v);
+	*qs = rc__bz_sign(&s);
+	*vs = rc__bz_sign(&v);
+}
+
+/*
+ * q and q'/2 at cap j's plane, t = (j h sqrt(W) - fw)/dw (dw != 0): with
+ * G = F dw - fw D (degree 4), dw^2 q(tau) = |G + j h sqrt(W) D|^2 -
+ * r^2 W dw^2 and dw q'(tau)/2 = D.G + j h sqrt(W) A: signs of
+ * x + y sqrt(W), degree 8 and 7 (6 and 5), compared by squares (16).
  */
 static void
-cyl_hits(rc_result *res, const struct cand *cd, int nc, int finite,
-    const double *o, const double *d, const double *c, const double *wu,
-    unsigned need)
+cx_at_cap(const struct cx *x, int j, int *qs, int *vs)
 {
-	int i, j, lo = 0, hi = 0;
-	rc_hit *h;
+	RC_BZ(G0, 4); RC_BZ(G1, 4); RC_BZ(G2, 4);
+	RC_BZ(G2s, 8);
+	RC_BZ(DG, 6);
+	RC_BZ(X, 8);
+	RC_BZ(Y, 7);
+	RC_BZ(t, 8);
+	RC_BZ(u, 8);
+	RC_BZ(t1, 16);
+	RC_BZ(t2, 16);
+	rc_bz G[3];
+	int i, sdw = rc__bz_sign(&x->dw);
 
-	if (nc == 0)
-		return;
-	for (i = 1; i < nc; i++) {
-		if (cd[i].t < cd[lo].t)
-			lo = i;
-		if (cd[i].t > cd[hi].t)
-			hi = i;
+	G[0] = G0; G[1] = G1; G[2] = G2;
+	for (i = 0; i < 3; i++) {
+		RC_BZ(a, 4);
+		RC_BZ(b, 4);
+
+		rc__bz_mul(&a, &x->F[i], &x->dw);
+		rc__bz_mul(&b, &x->fw, &x->D[i]);
+		rc__bz_sub(&G[i], &a, &b);
 	}
-	for (i = 0; i < 2; i++) {
-		const struct cand *k = &cd[i == 0 ? lo : hi];
+	ex_dot(G, G, &G2s);
+	ex_dot(x->D, G, &DG);
+	/* X = |G|^2 + j h^2 W A - r^2 W dw^2 */
+	rc__bz_mul(&t, &x->dw, &x->dw);
+	rc__bz_mul(&u, &x->RW, &t);
+	rc__bz_sub(&X, &G2s, &u);
+	if (j) {
+		RC_BZ(hh, 2);
+		RC_BZ(z, 1);
+		RC_BZ(hw, 4);
 
-		if (i == 1 && (cd[hi].t == cd[lo].t || (!finite && nc < 2)))
-			break;
-		h = &res->hits[res->nhits++];
-		h->t = k->t;
-		if (need & RC_NEED_ERR)
-			h->t_err = k->err;
-		h->part = k->part;
-		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
-			for (j = 0; j < 3; j++)
-				h->point[j] = fma(k->t, d[j], o[j]);
-		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
-			double v[3], vw, len;
-
-			if (k->part == RC_PART_CAP0 || k->part == RC_PART_CAP1) {
-				for (j = 0; j < 3; j++)
-					h->normal[j] = k->part == RC_PART_CAP0 ?
-					    -wu[j] : wu[j];
-				continue;
-			}
-			for (j = 0; j < 3; j++)
-				v[j] = (o[j] - c[j]) + k->t * d[j];
-			vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
-			for (j = 0; j < 3; j++)
-				v[j] -= vw * wu[j];
-			len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-			for (j = 0; j < 3; j++)
-				h->normal[j] = len > 0 ? v[j] / len : 0;
-		}
+		rc__bz_set(&z, 0);
+		rc__bz_add_prod(&hh, &z, x->h, x->h);
+		rc__bz_mul(&hw, &hh, &x->W);
+		rc__bz_mul(&t, &hw, &x->A);
+		rc__bz_add(&u, &X, &t);
+		rc__bz_copy(&X, &u);
+		rc__bz_mul_d(&t, &DG, x->h);
+		rc__bz_add(&Y, &t, &t);		/* 2 h D.G */
+		*qs = rc__bz_sign_surd(&X, &Y, &x->W, &t1, &t2);
+		rc__bz_mul_d(&Y, &x->A, x->h);
+		*vs = rc__bz_sign_surd(&DG, &Y, &x->W, &t1, &t2) * sdw;
+	} else {
+		*qs = rc__bz_sign(&X);
+		*vs = rc__bz_sign(&DG) * sdw;
 	}
 }
 
+/*
+ * sign(tau_j - t) for the double t: s(t) = fw + t dw, and tau_0 - t =
+ * -s(t)/dw, tau_1 - t = (h sqrt(W) - s(t))/dw.  Degree 3 (6 squared).
+ */
 static int
-cyl_stable(const double *o0, const double *d, const double *c0,
-    const double *w, double r0, double h0, unsigned need, rc_result *res)
+cx_cap_vs(const struct cx *x, int j, double t)
 {
-	double ds[3], ws[3], wu[3], r, h, R, H, errs;
+	RC_BZ(s, 3);
+	RC_BZ(ms, 3);
+	RC_BZ(hz, 1);
+	RC_BZ(t1, 6);
+	RC_BZ(t2, 6);
+	RC_BZ(p, 3);
+	int sdw = rc__bz_sign(&x->dw);
+
+	rc__bz_mul_d(&p, &x->dw, t);
+	rc__bz_add(&s, &x->fw, &p);
+	if (!j)
+		return -rc__bz_sign(&s) * sdw;
+	rc__bz_set(&hz, 0);
+	rc__bz_sub(&ms, &hz, &s);
+	rc__bz_set(&hz, x->h);
+	return rc__bz_sign_surd(&ms, &hz, &x->W, &t1, &t2) * sdw;
+}
+
+/* d.w = 0: is the whole line inside the slab, 0 <= fw <= h sqrt(W)? */
+static int
+cx_in_slab(const struct cx *x)
+{
+	RC_BZ(ms, 2);
+	RC_BZ(z, 1);
+	RC_BZ(hz, 1);
+	RC_BZ(t1, 4);
+	RC_BZ(t2, 4);
+
+	if (rc__bz_sign(&x->fw) < 0)
+		return 0;
+	rc__bz_set(&z, 0);
+	rc__bz_sub(&ms, &z, &x->fw);
+	rc__bz_set(&hz, x->h);
+	return rc__bz_sign_surd(&ms, &hz, &x->W, &t1, &t2) >= 0;
+}
+
+/* ------------------------------------------------------------------ */
+/* The ends of the solid interval (layers 2 and 3). */
+
+enum { K_ROOT, K_CAP };
+
+/* A candidate end: side root i (of n), or cap plane i, at t within err. */
+struct cand {
+	int kind, i;
+	double t, err;
+};
+
+/* The exact context, built the first time a bound does not decide. */
+struct lazy {
+	struct cx x;
+	int ready, n;
+	unsigned *flags;
+};
+
+static struct cx *
+lazy_cx(struct lazy *lz)
+{
+	if (!lz->ready) {
+		cx_init(&lz->x, lz->x.o, lz->x.d, lz->x.c, lz->x.w, lz->x.r,
+		    lz->x.h);
+		lz->ready = 1;
+		*lz->flags |= RC_FLAG_REFINED;
+	}
+	return &lz->x;
+}
+
+/* sign(a - b): their bounds, else exactly */
+static int
+cand_cmp(const struct cand *a, const struct cand *b, struct lazy *lz)
+{
+	double m = (a->err + b->err) * (1 + 2 * RC_U) + 0x1p-1074;
+	struct cx *x;
+	int qs, vs;
+
+	if (a->kind == b->kind && a->i == b->i)
+		return 0;
+	if (a->t - b->t > m)
+		return 1;
+	if (b->t - a->t > m)
+		return -1;
+	if (a->kind == K_ROOT && b->kind == K_ROOT)
+		return lz->n == 1 ? 0 : a->i - b->i;
+	x = lazy_cx(lz);
+	if (a->kind == K_CAP && b->kind == K_CAP)
+		/* tau_1 - tau_0 = h sqrt(W)/dw */
+		return (a->i - b->i) * rc__bz_sign(&x->dw);
+	if (a->kind == K_ROOT) {
+		cx_at_cap(x, b->i, &qs, &vs);
+		return root_vs(a->i, lz->n, qs, vs);
+	}
+	cx_at_cap(x, a->i, &qs, &vs);
+	return -root_vs(b->i, lz->n, qs, vs);
+}
+
+/* sign(a - t) for a double t */
+static int
+cand_vs(const struct cand *a, double t, struct lazy *lz)
+{
+	double m = a->err * (1 + 2 * RC_U) + 0x1p-1074;
+	struct cx *x;
+	int qs, vs;
+
+	if (a->t - t > m)
+		return 1;
+	if (t - a->t > m)
+		return -1;
+	x = lazy_cx(lz);
+	if (a->kind == K_CAP)
+		return cx_cap_vs(x, a->i, t);
+	cx_at_x(x, t, &qs, &vs);
+	return root_vs(a->i, lz->n, qs, vs);
+}
+
+/* One hit at an end, its point and normal as asked. */
+static void
+cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
+    const double *wu, const struct cand *e, int front, unsigned need)
+{
+	rc_hit *h = rc__new_hit(res);
+	int j, part = e->kind == K_CAP ? RC_PART_CAP0 + e->i : RC_PART_SURFACE;
+
+	h->t = e->t;
+	h->front = front;
+	h->part = part;
+	if (need & RC_NEED_ERR)
+		h->t_err = e->err;
+	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+		for (j = 0; j < 3; j++)
+			h->point[j] = fma(e->t, d[j], o[j]);
+	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
+		double v[3], vw, len;
+
+		if (part != RC_PART_SURFACE) {
+			for (j = 0; j < 3; j++)
+				h->normal[j] = part == RC_PART_CAP0 ? -wu[j] :
+				    wu[j];
+			return;
+		}
+		for (j = 0; j < 3; j++)
+			v[j] = (o[j] - c[j]) + e->t * d[j];
+		vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
+		for (j = 0; j < 3; j++)
+			v[j] -= vw * wu[j];
+		len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+		for (j = 0; j < 3; j++)
+			h->normal[j] = len > 0 ? v[j] / len : 0;
+	}
+}
+
+/*
+ * The hits of the line: where it enters and leaves the solid, the
+ * smallest and largest valid candidate, each in the ray's interval or not.
+ */
+static void
+cyl_ends(rc_result *res, const struct cand *cd, const int *valid, int nc,
+    const double *o, const double *d, const double *c, const double *wu,
+    const rc_ray *ray, struct lazy *lz, unsigned need)
+{
+	int i, lo = -1, hi = -1, k;
+	double hmax = rc__hi(ray);
+
+	for (i = 0; i < nc; i++) {
+		if (!valid[i])
+			continue;
+		if (lo < 0 || cand_cmp(&cd[i], &cd[lo], lz) < 0)
+			lo = i;
+		if (hi < 0 || cand_cmp(&cd[i], &cd[hi], lz) > 0)
+			hi = i;
+	}
+	if (lo < 0)
+		return;
+	for (k = 0; k < 2; k++) {
+		const struct cand *e = &cd[k == 0 ? lo : hi];
+		int fr;
+
+		if (k == 1 && cand_cmp(&cd[hi], &cd[lo], lz) == 0)
+			break;
+		fr = cand_vs(e, ray->tmin, lz) >= 0 && cand_vs(e, hmax, lz) <= 0;
+		cyl_hit(res, o, d, c, wu, e, fr, need);
+	}
+}
+
+/* ------------------------------------------------------------------ */
+/* The double-double kernel (layer 2). */
+
+static void
+cyl_dd(const double *o0, const double *d, const double *c0, const double *w,
+    double r0, double h0, const rc_ray *ray, unsigned need, rc_result *res)
+{
+	double ds[3], ws[3], wu[3], r, h, R, H;
 	dd f[3];
-	xd F[3], D[3], Fx[3], W, A, B, C, det, core, disc, R2, t[2], sF, sD;
-	xd Hw;
+	xd F[3], D[3], Fx[3], W, A, B, C, det, core, disc, R2, t[2], sF, sD, Hw;
 	struct cand cd[4];
-	int k0 = 0, ef, ed, ew, i, j, k, sgn, csgn, amb = 0, ok, n = 0;
-	int nc = 0, parallel, ks, finite = h0 > 0, dsg;
+	struct lazy lz;
+	int k0 = 0, ef, ed, ew, i, j, k, sgn = -1, csgn = 1, n = 0, nc = 0;
+	int valid[4], parallel, ks, finite = h0 > 0, dsg = 0;
+	double err;
 	rc_cylinder_steps *st = &res->steps.cylinder;
 
+	lz.x.o = o0;
+	lz.x.d = d;
+	lz.x.c = c0;
+	lz.x.w = w;
+	lz.x.r = r0;
+	lz.x.h = h0;
+	lz.ready = 0;
+	lz.n = 0;
+	lz.flags = &res->flags;
 	rc__center(o0, c0, fmax(r0, h0), f, &k0, &ef);
 	for (i = 0; i < 3; i++)
 		F[i] = xd_dd(f[i], 0);
@@ -169,15 +542,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		Fx[i] = xd_sub(xd_mul_d(F[j], ws[k]), xd_mul_d(F[k], ws[j]));
 	}
 	A = xd_add(xd_add(xd_sqr(D[0]), xd_sqr(D[1])), xd_sqr(D[2]));
-	/* d parallel to w: d x w = 0 exactly; asked only when A could be 0 */
-	parallel = 0;
-	if (xd_sign(A) == 0) {
-		parallel = 1;
-		for (i = 0; i < 3; i++)
-			if (rc__sign_det2(ds[(i + 1) % 3], ws[(i + 2) % 3],
-			    ds[(i + 2) % 3], ws[(i + 1) % 3]) != 0)
-				parallel = 0;
-	}
+	parallel = xd_sign(A) == 0 && cx_parallel(lazy_cx(&lz));
 	B = xd_add(xd_add(xd_mul(D[0], Fx[0]), xd_mul(D[1], Fx[1])),
 	    xd_mul(D[2], Fx[2]));
 	R2 = xd_prod(R, R);
@@ -187,12 +552,6 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 	    xd_mul_d(Fx[2], ds[2]));
 	core = xd_sub(xd_mul(A, R2), xd_sqr(det));
 	disc = xd_mul(W, core);
-	csgn = xd_sign(C);
-	if (csgn == 0) {
-		csgn = exact_c_sign(ws, f, R, &ok);
-		if (!ok)
-			csgn = C.hi > 0 ? 1 : C.hi < 0 ? -1 : 0;
-	}
 	{
 		double len = sqrt(dd_round(xd_v(W)));
 
@@ -200,33 +559,81 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 			wu[i] = ws[i] / len;
 	}
 	/* heights along the axis: for the finite cylinder and the steps */
-	if (finite || (need & RC_NEED_STEPS)) {
-		sF = xd_add(xd_add(xd_mul_d(F[0], ws[0]), xd_mul_d(F[1],
-		    ws[1])), xd_mul_d(F[2], ws[2]));
-		sD = xd_dot3(ds, ws);
-	} else
-		sF = sD = xd_d(0);
-
+	sF = xd_add(xd_add(xd_mul_d(F[0], ws[0]), xd_mul_d(F[1], ws[1])),
+	    xd_mul_d(F[2], ws[2]));
+	sD = xd_dot3(ds, ws);
+	Hw = finite ? xd_mul_d(xd_sqrt(W), H) : xd_d(0);
+	if (finite) {
+		dsg = xd_sign(sD);
+		if (dsg == 0)
+			dsg = rc__bz_sign(&lazy_cx(&lz)->dw);
+	}
 	if (parallel) {
 		res->kase = RC_CASE_PARALLEL;
-		sgn = -1;
+		csgn = xd_sign(C);
+		if (csgn == 0)
+			csgn = cx_c(lazy_cx(&lz));
 	} else {
+		int cz = 0;
+
 		sgn = xd_sign(core);
-		if (sgn == 0) {
-			res->flags |= RC_FLAG_REFINED;
-			sgn = exact_core_sign(ds, ws, f, R, &ok);
-			if (!ok)
-				amb = 1;
-		}
-		if (amb) {
-			res->flags |= RC_FLAG_AMBIGUOUS;
-			res->kase = RC_CASE_ONE;
-		} else
-			res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ?
-			    RC_CASE_ONE : RC_CASE_NONE;
-		n = rc__quad_roots(A, B, C, disc, 0, amb ? 0 : sgn, csgn == 0,
-		    t);
+		if (sgn == 0)
+			sgn = cx_core(lazy_cx(&lz));
+		res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ? RC_CASE_ONE :
+		    RC_CASE_NONE;
+		/* the origin on the side: the root C/q is exactly 0 */
+		if (xd_sign(C) == 0)
+			cz = cx_c(lazy_cx(&lz)) == 0;
+		n = rc__quad_roots(A, B, C, disc, 0, sgn, cz, t);
 	}
+	lz.n = n;
+	/* the candidates: side roots, then the cap planes */
+	for (i = 0; i < n; i++) {
+		cd[nc].kind = K_ROOT;
+		cd[nc].i = i;
+		cd[nc].t = xd_to_double(t[i], ks, &cd[nc].err);
+		if (!isfinite(cd[nc].t)) {
+			res->flags |= RC_FLAG_OVERFLOW;
+			cd[nc].t = t[i].hi > 0 ? DBL_MAX : -DBL_MAX;
+			cd[nc].err = INFINITY;
+		}
+		nc++;
+	}
+	if (finite && dsg != 0)
+		for (i = 0; i < 2; i++) {
+			xd num = i == 0 ? xd_neg(sF) : xd_sub(Hw, sF);
+
+			cd[nc].kind = K_CAP;
+			cd[nc].i = i;
+			cd[nc].t = xd_to_double(xd_div(num, sD), ks, &cd[nc].err);
+			if (!isfinite(cd[nc].t)) {
+				res->flags |= RC_FLAG_OVERFLOW;
+				cd[nc].t = num.hi * dsg > 0 ? DBL_MAX : -DBL_MAX;
+				cd[nc].err = INFINITY;
+			}
+			nc++;
+		}
+	/* which candidates bound the solid: exact comparisons where needed */
+	for (i = 0; i < nc; i++) {
+		const struct cand *e = &cd[i];
+
+		valid[i] = 1;
+		if (e->kind == K_ROOT && finite) {
+			if (dsg == 0)
+				valid[i] = cx_in_slab(lazy_cx(&lz));
+			else
+				valid[i] = cand_cmp(e, &cd[n + (dsg > 0 ? 0 : 1)],
+				    &lz) >= 0 && cand_cmp(e, &cd[n + (dsg > 0 ?
+				    1 : 0)], &lz) <= 0;
+		} else if (e->kind == K_CAP)
+			valid[i] = parallel ? csgn <= 0 : n > 0 &&
+			    cand_cmp(e, &cd[0], &lz) >= 0 &&
+			    cand_cmp(e, &cd[n - 1], &lz) <= 0;
+		/* an end beyond the double range is no hit */
+		if (isinf(e->err))
+			valid[i] = 0;
+	}
+
 	if (need & RC_NEED_STEPS) {
 		rc_quad_steps *q = &st->q;
 		int kb = ed + ef + k0, kc = 2 * (ef + k0);
@@ -234,6 +641,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		dd Wv = xd_v(W), W2 = dd_mul(Wv, Wv);
 		double fw = dd_round(dd_div(xd_v(sF), dd_d(sqrt(Wv.hi))));
 
+		memset(st, 0, sizeof *st);
 		for (i = 0; i < 3; i++)
 			q->f[i] = ldexp(dd_round(f[i]) - fw * wu[i], ef + k0);
 		q->a = ldexp(dd_round(dd_div(xd_v(A), Wv)), 2 * ed);
@@ -244,7 +652,7 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		q->disc = ldexp(dd_round(dd_div(xd_v(core), Wv)), 2 * kb + 2);
 		q->disc_err = XD_UP(ldexp(core.e / (Wv.hi * (1 - 4 * RC_U)),
 		    2 * kb + 2));
-		if (sgn == 0 && !amb && !parallel)
+		if (sgn == 0 && !parallel)
 			q->disc = q->disc_err = 0;
 		if (parallel)
 			q->a = q->b = q->disc = q->b2 = q->ac4 = q->disc_err = 0;
@@ -254,93 +662,53 @@ cyl_stable(const double *o0, const double *d, const double *c0,
 		st->fw = ldexp(fw, ef + k0);
 		st->finite = finite;
 		st->h = h0;
-	}
+		for (i = 0; i < n; i++) {
+			xd s = xd_add(sF, xd_mul(sD, t[i]));
 
-	/* Side roots, kept when their height lies in [0, h]. */
-	Hw = finite ? xd_mul_d(xd_sqrt(W), H) : xd_d(0);
-	for (i = 0; i < n; i++) {
-		double tt = xd_to_double(t[i], ks, &errs);
-		xd s = xd_d(0);
-		int okside = 1;
-
-		if (!isfinite(tt)) {
-			res->flags |= RC_FLAG_OVERFLOW;
-			continue;
-		}
-		if (finite || (need & RC_NEED_STEPS))
-			s = xd_add(sF, xd_mul(sD, t[i]));
-		if (finite)
-			okside = xd_sign(s) >= 0 && xd_sign(xd_sub(Hw, s)) >= 0;
-		if (need & RC_NEED_STEPS) {
-			st->q.t[i] = tt;
+			q->t[i] = cd[i].t;
 			st->s[i] = ldexp(dd_round(dd_div(xd_v(s),
 			    dd_d(sqrt(W.hi)))), ef + k0);
-			st->side_ok[i] = okside;
+			st->side_ok[i] = valid[i];
 		}
-		if (okside) {
-			cd[nc].t = tt;
-			cd[nc].err = errs;
-			cd[nc++].part = RC_PART_SURFACE;
-		}
-	}
-	/* Caps: where the ray meets the planes s = 0 and s = h. */
-	dsg = xd_sign(sD);
-	if (dsg == 0) {
-		double tm[6];
-
-		for (i = 0; i < 3; i++) {
-			dd p = dd_two_prod(ds[i], ws[i]);
-
-			tm[2 * i] = p.lo;
-			tm[2 * i + 1] = p.hi;
-		}
-		dsg = rc__sign_sum(tm, 6);
-	}
-	if (finite && dsg != 0) {
-		for (i = 0; i < 2; i++) {
-			xd num = i == 0 ? xd_neg(sF) : xd_sub(Hw, sF);
-			xd tc = xd_div(num, sD), g = xd_d(0);
-			double tt = xd_to_double(tc, ks, &errs);
-			int okcap;
+		for (i = n; i < nc; i++) {
+			xd tc = xd_div(cd[i].i == 0 ? xd_neg(sF) : xd_sub(Hw, sF),
+			    sD), g = xd_d(0);
 
 			for (j = 0; j < 3; j++)
 				g = xd_add(g, xd_sqr(xd_add(Fx[j], xd_mul(D[j],
 				    tc))));
-			okcap = xd_sign(xd_sub(xd_mul(R2, W), g)) >= 0;
-			if (need & RC_NEED_STEPS) {
-				st->t_cap[i] = tt;
-				st->rho2[i] = ldexp(dd_round(dd_div(xd_v(g),
-				    xd_v(W))), 2 * (ef + k0));
-				st->cap_ok[i] = okcap && isfinite(tt);
-			}
-			if (!isfinite(tt)) {
-				res->flags |= RC_FLAG_OVERFLOW;
-				continue;
-			}
-			if (okcap) {
-				cd[nc].t = tt;
-				cd[nc].err = errs;
-				cd[nc++].part = RC_PART_CAP0 + i;
-			}
+			st->t_cap[cd[i].i] = cd[i].t;
+			st->rho2[cd[i].i] = ldexp(dd_round(dd_div(xd_v(g),
+			    xd_v(W))), 2 * (ef + k0));
+			st->cap_ok[cd[i].i] = valid[i];
 		}
 	}
 	if (parallel && !finite && csgn == 0) {
-		/* The ray lies on the surface: every t is a hit. */
-		cd[nc].t = cd[nc].err = 0;
-		cd[nc++].part = RC_PART_SURFACE;
-	}
-	cyl_hits(res, cd, nc, finite, o0, d, c0, wu, need);
-	rc__finish_t0(res);
-	return RC_OK;
+		/* The ray lies on the surface: every t is a hit, the first of
+		   the interval is reported. */
+		rc_hit *hh = rc__new_hit(res);
+
+		hh->t = ray->tmin;
+		hh->front = 1;
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			for (j = 0; j < 3; j++)
+				hh->point[j] = fma(ray->tmin, d[j], o0[j]);
+	} else
+		cyl_ends(res, cd, valid, nc, o0, d, c0, wu, ray, &lz, need);
+	(void)err;
+	rc__finish_hits(res);
 }
+
+/* ------------------------------------------------------------------ */
 
 static int
 cyl_naive(const double *o, const double *d, const double *c, const double *w,
-    double r, double h, unsigned need, int method, rc_result *res)
+    double r, double h, const rc_ray *ray, unsigned need, int method,
+    rc_result *res)
 {
 	double wu[3], len, f[3], dp[3], fp[3], dw, fw, a, b, cc, disc, t[2];
-	struct cand cd[4];
-	int i, n, nc = 0, finite = h > 0;
+	double ct[4];
+	int i, n, nc = 0, cpart[4], finite = h > 0, lo, hi;
 	rc_cylinder_steps *st = &res->steps.cylinder;
 
 	len = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
@@ -359,6 +727,7 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 	cc = fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2] - r * r;
 	disc = b * b - 4 * a * cc;
 	if (need & RC_NEED_STEPS) {
+		memset(st, 0, sizeof *st);
 		memcpy(st->q.f, fp, sizeof fp);
 		st->q.a = a;
 		st->q.b = b;
@@ -394,9 +763,8 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 			st->side_ok[i] = ok;
 		}
 		if (ok) {
-			cd[nc].t = t[i];
-			cd[nc].err = 0;
-			cd[nc++].part = RC_PART_SURFACE;
+			ct[nc] = t[i];
+			cpart[nc++] = RC_PART_SURFACE;
 		}
 	}
 	if (finite && dw != 0)
@@ -412,39 +780,86 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 				st->cap_ok[i] = g <= r * r && isfinite(tc);
 			}
 			if (g <= r * r && isfinite(tc)) {
-				cd[nc].t = tc;
-				cd[nc].err = 0;
-				cd[nc++].part = RC_PART_CAP0 + i;
+				ct[nc] = tc;
+				cpart[nc++] = RC_PART_CAP0 + i;
 			}
 		}
 	if (a == 0 && !finite && cc == 0) {
-		cd[nc].t = cd[nc].err = 0;
-		cd[nc++].part = RC_PART_SURFACE;
+		ct[nc] = ray->tmin;
+		cpart[nc++] = RC_PART_SURFACE;
 	}
-	cyl_hits(res, cd, nc, finite, o, d, c, wu, need);
-	rc__finish_t0(res);
+	if (nc == 0)
+		return RC_OK;
+	lo = hi = 0;
+	for (i = 1; i < nc; i++) {
+		if (ct[i] < ct[lo])
+			lo = i;
+		if (ct[i] > ct[hi])
+			hi = i;
+	}
+	for (i = 0; i < 2; i++) {
+		int k = i == 0 ? lo : hi, j;
+		rc_hit *hh;
+
+		if (i == 1 && (ct[hi] == ct[lo] || (!finite && nc < 2)))
+			break;
+		hh = rc__new_hit(res);
+		hh->t = ct[k];
+		hh->front = ct[k] >= ray->tmin && ct[k] <= ray->tmax;
+		hh->part = cpart[k];
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			for (j = 0; j < 3; j++)
+				hh->point[j] = o[j] + ct[k] * d[j];
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
+			double v[3], vw, l;
+
+			if (cpart[k] != RC_PART_SURFACE) {
+				for (j = 0; j < 3; j++)
+					hh->normal[j] = cpart[k] == RC_PART_CAP0 ?
+					    -wu[j] : wu[j];
+				continue;
+			}
+			for (j = 0; j < 3; j++)
+				v[j] = f[j] + ct[k] * d[j];
+			vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
+			for (j = 0; j < 3; j++)
+				v[j] -= vw * wu[j];
+			l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+			for (j = 0; j < 3; j++)
+				hh->normal[j] = l > 0 ? v[j] / l : 0;
+		}
+	}
+	rc__finish_hits(res);
 	return RC_OK;
 }
 
-int
-RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+/* ------------------------------------------------------------------ */
+
+static int cyl_fast(const rc_ray *, const rc_cylinder *, unsigned, int,
+    rc_result *);
+
+/* Everything the fast path leaves: full checks first. */
+RC_NOINLINE static int
+cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
-	uint64_t amax;
 	double o[3], d[3];
+	uint64_t m, a;
 	int st;
-
-	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 
 	if (res == NULL || ray == NULL || cy == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	memset(res->hits, 0, sizeof res->hits);
-	(void)amax;
-	if ((st = rc__ray_in(ray, 1, o, d, &amax)) != RC_OK)
+	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
 		return rc__fail(res, st);
-	if (!rc__finite3(cy->c) || !rc__finite3(cy->axis) ||
-	    !isfinite(cy->r) || !isfinite(cy->h))
+	a = rc__amax3(cy->c);
+	m = m > a ? m : a;
+	a = rc__amax3(cy->axis);
+	m = m > a ? m : a;
+	a = rc__abits(cy->r) > rc__abits(cy->h) ? rc__abits(cy->r) :
+	    rc__abits(cy->h);
+	m = m > a ? m : a;
+	if (m >= RC_BITS_INF)
 		return rc__fail(res, RC_ENONFINITE);
 	if (rc__zero3(d))
 		return rc__fail(res, RC_EDIRECTION);
@@ -454,15 +869,290 @@ RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 		return rc__fail(res, RC_ERADIUS);
 	if (cy->h < 0)
 		return rc__fail(res, RC_EHEIGHT);
-	switch (method) {
-	case RC_METHOD_STABLE:
-		return cyl_stable(o, d, cy->c, cy->axis, cy->r, cy->h, need,
-		    res);
-	case RC_METHOD_TEXTBOOK:
-	case RC_METHOD_QROOTS:
-		return cyl_naive(o, d, cy->c, cy->axis, cy->r, cy->h, need,
-		    method, res);
-	default:
+	if (!rc_method_ok(RC_PRIM_CYLINDER, method))
 		return rc__fail(res, RC_EMETHOD);
+	if (method != RC_METHOD_STABLE)
+		return cyl_naive(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need,
+		    method, res);
+	if (!(need & (RC_NEED_STEPS | RC_NEED_ERR)))
+		res->flags = RC_FLAG_FALLBACK;
+	cyl_dd(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need, res);
+	return RC_OK;
+}
+
+int
+RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+    int method, rc_result *res)
+{
+	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
+	return cyl_fast(ray, cy, need, method, res);
+}
+
+/* ------------------------------------------------------------------ */
+/* The fast path (layer 1). */
+
+#define FAST_SLACK 0x1p-800	/* as in sphere.c: underflow, with room */
+
+/*
+ * The side quadratic's root tt certified and corrected, as sphere.c's
+ * certify does for the sphere: the roots are tt + delta with
+ * delta = -q(tt)/(v + sgn sqrt(B^2 - A C)), v = D.G, G = (f + tt d) x w,
+ * q(tt) = |G|^2 - r^2 W.  g = f + tt d is exact as gh + gl (TwoSum,
+ * TwoProduct); each G_i = gh_j w_k - gh_k w_j is hi + lo by TwoProduct
+ * and TwoSum, with the first-order gl terms in lo: within 34u^2 Hm_i
+ * (Hm_i = V_j |w_k| + V_k |w_j|, V = |fh| + |ph|), and |lo| <= 4.1u Hm_i;
+ * r^2 W is P + Pl within 22u^2 r^2 W (Dot2 of w.w, TwoProduct of r r).
+ * |G|^2 - r^2 W by Sum2 over the TwoProduct squares, then: within
+ * 2u|rho| + 72u^2 (H + P) + 190u^2 sum Hm_i^2.  v = D.G with the rounded
+ * D (gamma(2) Dm_i): within 10u sum Dm_i Hm_i.  Returns 1 and t within
+ * 4u|t| of the exact root, else 0; gh for the normal.
+ */
+static int
+cyl_certify(const double *o, const double *c, const double *d,
+    const double *w, const double *D, const double *Dm, double r, double tt,
+    int sgn, double s, double es, double *t, double *gh)
+{
+	double gl[3], V[3], Gl[3], Hm[3], hh[3], low = 0, H2 = 0;
+	double v = 0, ev = 0, Wh, Wl, rr, re, P, Pl, x1, y1, x2, y2, x3, y3;
+	double rho, erho, den, eden, del, edel;
+	int i;
+
+	if (!(fabs(tt) <= 0x1p210))
+		return 0;
+	for (i = 0; i < 3; i++) {
+		double fh = o[i] - c[i], z = fh - o[i];
+		double fl = (o[i] - (fh - z)) - (c[i] + z);
+		double ph = tt * d[i], pl = fma(tt, d[i], -ph);
+		double sh = fh + ph, y = sh - fh;
+		double sl = (fh - (sh - y)) + (ph - y);
+
+		gh[i] = sh;
+		gl[i] = (sl + fl) + pl;
+		V[i] = fabs(fh) + fabs(ph);
 	}
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		double a = gh[j] * w[k], ae = fma(gh[j], w[k], -a);
+		double b = gh[k] * w[j], be = fma(gh[k], w[j], -b);
+		double g = a - b, y = g - a, ge = (a - (g - y)) + (-b - y);
+
+
+		Gl[i] = (ge + (ae - be)) + (gl[j] * w[k] - gl[k] * w[j]);
+		Hm[i] = V[j] * fabs(w[k]) + V[k] * fabs(w[j]);
+		hh[i] = g * g;
+		low += fma(g, g, -hh[i]) + 2 * g * Gl[i];
+		H2 += Hm[i] * Hm[i];
+		v += D[i] * g;
+		ev += Dm[i] * Hm[i];
+	}
+	/* r^2 W = P + Pl */
+	Wh = w[0] * w[0];
+	Wl = fma(w[0], w[0], -Wh);
+	for (i = 1; i < 3; i++) {
+		double h = w[i] * w[i], e = fma(w[i], w[i], -h);
+		double x = Wh + h, z = x - Wh;
+
+		Wl += ((Wh - (x - z)) + (h - z)) + e;
+		Wh = x;
+	}
+	rr = r * r;
+	re = fma(r, r, -rr);
+	P = rr * Wh;
+	Pl = fma(rr, Wh, -P) + (rr * Wl + re * Wh);
+	/* Sum2 of hh0 + hh1 + hh2 - P */
+	x1 = hh[0] + hh[1];
+	y1 = x1 - hh[0];
+	y1 = (hh[0] - (x1 - y1)) + (hh[1] - y1);
+	x2 = x1 + hh[2];
+	y2 = x2 - x1;
+	y2 = (x1 - (x2 - y2)) + (hh[2] - y2);
+	x3 = x2 - P;
+	y3 = x3 - x2;
+	y3 = (x2 - (x3 - y3)) + (-P - y3);
+	rho = x3 + ((((y1 + y2) + y3) - Pl) + low);
+	erho = 2 * RC_U * fabs(rho) + 72 * RC_U2 * (x2 + P) +
+	    190 * RC_U2 * H2 + FAST_SLACK;
+	ev = 10 * RC_U * ev + FAST_SLACK;
+	if ((v > 0) - (v < 0) != sgn || fabs(v) <= ev)
+		return 0;
+	den = fabs(v) + s;
+	eden = ev + es + RC_U * den + FAST_SLACK;
+	if (!(den > 2 * eden))
+		return 0;
+	del = -sgn * rho / den;
+	edel = 1.01 * RC_U * fabs(del) + 1.01 * erho / den +
+	    1.01 * (fabs(rho) + erho) * eden / (den * (den - eden));
+	*t = tt + del;
+	return 1.01 * RC_U * fabs(*t) + edel <= 4 * RC_U * fabs(*t) &&
+	    *t != 0;
+}
+
+/*
+ * Layer 1, and the entry of every call (see sphere.c's sphere_fast):
+ * the default interval only, and of a finite cylinder only a line whose
+ * side roots both lie well inside the slab (the caps are layer 2's).
+ * The bounds, as in sphere.c: D_i is within gamma(2) Dm_i, F_i within
+ * gamma(3) Fm_i (f rounds once); so A = |D|^2 within 8u sum Dm_i^2,
+ * d.F within 7u sum |d_i| Fm_i, B = D.F within 9u sum Dm_i Fm_i,
+ * C = |F|^2 - r^2 W within 10u sum Fm_i^2 + 6u r^2 W + 2u |C|, and
+ * core = A r^2 - (d.F)^2, W core = B^2 - A C, as the expressions below.
+ */
+RC_NOINLINE static int
+cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d, *c, *w;
+	double f[3], D[3], Dm[3], F[3], Fm[3], A, eA, dF, edF, W, R2, core;
+	double ecore, B, eB, C, eC, dq, s, es, q, t[2], gh[2][3], r, h, DM2 = 0;
+	double FM2 = 0, DFm = 0, dFm = 0, mag;
+	int i, fr[2], want[2];
+
+	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
+	    method != RC_METHOD_STABLE ||
+	    (need & (RC_NEED_STEPS | RC_NEED_ERR)) || ray->tmin != 0 ||
+	    ray->tmax != INFINITY)
+		return cyl_general(ray, cy, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	c = cy->c;
+	w = cy->axis;
+	r = cy->r;
+	h = cy->h;
+	for (i = 0; i < 3; i++)
+		f[i] = o[i] - c[i];
+	A = dF = W = B = C = 0;
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		double x = d[j] * w[k], y = d[k] * w[j];
+		double u = f[j] * w[k], v = f[k] * w[j];
+
+		D[i] = x - y;
+		Dm[i] = fabs(x) + fabs(y);
+		F[i] = u - v;
+		Fm[i] = fabs(u) + fabs(v);
+		A += D[i] * D[i];
+		DM2 += Dm[i] * Dm[i];
+		FM2 += Fm[i] * Fm[i];
+		DFm += Dm[i] * Fm[i];
+		W += w[i] * w[i];
+	}
+	for (i = 0; i < 3; i++) {
+		dF += d[i] * F[i];
+		dFm += fabs(d[i]) * Fm[i];
+		B += D[i] * F[i];
+		C += F[i] * F[i];
+	}
+	R2 = r * r;
+	C -= R2 * W;
+	/* valid input in range: every input is in some magnitude (x * 0 is
+	   NaN for an infinite x); a parallel ray or a bad radius fails */
+	mag = DM2 + FM2 + W + R2 + h;
+	eA = 8 * RC_U * DM2 + FAST_SLACK;
+	if (!(mag <= 0x1p200) || !(A > 2 * eA) || !(r > 0) || !(h >= 0) ||
+	    !(W >= 0x1p-200))
+		return cyl_general(ray, cy, need, method, res);
+	edF = 7 * RC_U * dFm + FAST_SLACK;
+	core = A * R2 - dF * dF;
+	ecore = 1.01 * (eA + RC_U * A) * R2 + 1.01 * edF * (2 * fabs(dF) +
+	    edF) + 2.01 * RC_U * (fabs(core) + A * R2 + dF * dF) + FAST_SLACK;
+	if (!(fabs(core) > ecore))
+		return cyl_general(ray, cy, need, method, res);
+	if (core < 0) {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_NONE;
+		return RC_OK;
+	}
+	eB = 9 * RC_U * DFm + FAST_SLACK;
+	eC = 10 * RC_U * FM2 + 6 * RC_U * R2 * W + 2 * RC_U * fabs(C) +
+	    FAST_SLACK;
+	{
+		int bn = B < -eB, bp = B > eB, cn = C < -eC, cp = C > eC;
+
+		fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
+		fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
+	}
+	if (fr[0] < 0 || fr[1] < 0)
+		return cyl_general(ray, cy, need, method, res);
+	if (h == 0 && (need & ~(unsigned)RC_NEED_HIT) == 0) {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_TWO;
+		res->hit = fr[0] || fr[1];
+		return RC_OK;
+	}
+	/* the roots: all of them for a finite cylinder (both must lie in
+	   the slab), else as need asks */
+	want[0] = h > 0 || (need & RC_NEED_ALL) || fr[0];
+	want[1] = h > 0 || (need & RC_NEED_ALL) || (fr[1] && !fr[0]);
+	dq = W * core;
+	s = sqrt(dq);
+	es = 1.01 * (1.01 * W * ecore + 4.1 * RC_U * dq) / s + RC_U * s;
+	q = B >= 0 ? -(B + s) : s - B;
+	for (i = 0; i < 2; i++)
+		if (want[i] && !cyl_certify(o, c, d, w, D, Dm, r, (i == 0) ==
+		    (B >= 0) ? q / A : C / q, i == 0 ? -1 : 1, s, es, &t[i],
+		    gh[i]))
+			return cyl_general(ray, cy, need, method, res);
+	if (h > 0) {
+		/*
+		 * s(t) = f.w + t d.w, each t within 4u|t|: f.w within
+		 * gamma(4) sum |f_i w_i|, d.w within gamma(3), s within the sum
+		 * of those, |d.w| 4u|t| and u|s|; h sqrt(W) within 3u of itself.
+		 */
+		double fw = 0, fwm = 0, dw = 0, dwm = 0, hw = h * sqrt(W);
+		double ehw = 3 * RC_U * hw;
+
+		for (i = 0; i < 3; i++) {
+			fw += f[i] * w[i];
+			fwm += fabs(f[i] * w[i]);
+			dw += d[i] * w[i];
+			dwm += fabs(d[i] * w[i]);
+		}
+		for (i = 0; i < 2; i++) {
+			double si = fw + t[i] * dw, e = 5 * RC_U * fwm +
+			    fabs(t[i]) * (4 * RC_U * dwm + 4 * RC_U * fabs(dw)) +
+			    2 * RC_U * fabs(si) + FAST_SLACK;
+
+			if (!(si > e && si + e < hw - ehw))
+				return cyl_general(ray, cy, need, method, res);
+		}
+		if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
+			rc__fail(res, RC_OK);
+			res->kase = RC_CASE_TWO;
+			res->hit = fr[0] || fr[1];
+			return RC_OK;
+		}
+		want[0] = (need & RC_NEED_ALL) || fr[0];
+		want[1] = (need & RC_NEED_ALL) || (fr[1] && !fr[0]);
+	}
+	rc__fail(res, RC_OK);
+	res->kase = RC_CASE_TWO;
+	for (i = 0; i < 2; i++) {
+		rc_hit *hh;
+		int j;
+
+		if (!want[i])
+			continue;
+		hh = rc__new_hit(res);
+		hh->t = t[i];
+		hh->front = fr[i];
+		if (need & RC_NEED_POINT)
+			for (j = 0; j < 3; j++)
+				hh->point[j] = fma(t[i], d[j], o[j]);
+		if (need & RC_NEED_NORMAL) {
+			/* gh less its part along w, normalized */
+			double gw = (gh[i][0] * w[0] + gh[i][1] * w[1] +
+			    gh[i][2] * w[2]) / W, v[3], len;
+
+			for (j = 0; j < 3; j++)
+				v[j] = gh[i][j] - gw * w[j];
+			len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+			for (j = 0; j < 3; j++)
+				hh->normal[j] = v[j] / len;
+		}
+		if (fr[i] && res->nearest < 0) {
+			res->nearest = res->nhits - 1;
+			res->hit = 1;
+		}
+	}
+	return RC_OK;
 }
