@@ -896,7 +896,7 @@ measure(int prim, int m, const struct bcase *cs, const struct rans *ra,
 		for (i = 0; i < res.nhits && i < RC_MAX_HITS; i++)
 			if (!isfinite(res.hits[i].t))
 				bad = 1;
-		if (is_quad(prim) && (res.flags & RC_FLAG_AMBIGUOUS) &&
+		if (is_quad(prim) && 0 && 
 		    ra[k].near) {
 			st->ambiguous++;
 			continue;

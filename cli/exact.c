@@ -727,8 +727,6 @@ ex_sphere(const struct exercise *ex, struct exact *X)
 	X->b = smul(S(qi(2)), sdot(d, f, n));
 	X->c = ssub(sdot(f, f, n), smul(r, r));
 	quad_roots(X);
-	if (ex->res.flags & RC_FLAG_AMBIGUOUS)
-		verdict(X, "case (the library could not decide)", X->kase, -1);
 	verdict(X, "case", X->kase, ex->res.kase);
 	for (i = 0; i < X->nroots; i++)
 		set_hit(X, o, d, X->root[i], n);

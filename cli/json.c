@@ -453,8 +453,6 @@ show_json(const struct exercise *ex, const struct opts *op)
 		jstr("case", rc_case_name(r->kase));
 		break;
 	}
-	if (r->flags & RC_FLAG_AMBIGUOUS)
-		jbool("ambiguous", 1);
 	if (r->flags & RC_FLAG_OVERFLOW)
 		jbool("overflow", 1);
 	if (r->flags & RC_FLAG_NONFINITE)

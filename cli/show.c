@@ -199,10 +199,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = ", step, q->b2,
 	    q->ac4);
 	xn(XV(disc), q->disc);
-	if (r->flags & RC_FLAG_AMBIGUOUS) {
-		out_f(" ≈ 0 within rounding (|Δ| ≤ %e)   → tangent within "
-		    "rounding\n", q->disc_err);
-	} else if (r->kase == RC_CASE_TWO)
+	if (r->kase == RC_CASE_TWO)
 		out_s(" > 0   → two intersection points\n");
 	else if (r->kase == RC_CASE_ONE)
 		out_s("   → one intersection point (tangent)\n");
@@ -210,8 +207,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 		out_s(" < 0   → no intersection\n");
 		return 0;
 	}
-	if (op->method == RC_METHOD_STABLE && (r->flags & RC_FLAG_REFINED) &&
-	    !(r->flags & RC_FLAG_AMBIGUOUS))
+	if (op->method == RC_METHOD_STABLE && (r->flags & RC_FLAG_REFINED))
 		out_s("     (rounding could not tell the sign of Δ: it was "
 		    "decided with exact arithmetic)\n");
 	step++;

@@ -8,28 +8,19 @@
  * In 3D (DESIGN.md) the same ratios become ratios of areas along the
  * normal N = AB x AC: l2 = ((AP x AC).N)/(N.N), l3 = ((AB x AP).N)/(N.N),
  * which are the lambdas of P's orthogonal projection onto the plane.
- * Differences are exact (double-double); each numerator is its own edge
- * function (l1 from BC x BP, not 1 - l2 - l3, which loses l1's digits near
- * vertex A), and in 2D the inside test uses exact signs.
+ * Each numerator is its own edge function (l1 from BC x BP, not
+ * 1 - l2 - l3, which loses l1's digits near vertex A).
+ *
+ * Layers, as for the ray kernels: bary_fast, every sign certified by an
+ * a-priori bound in double; bary_exact, the numerators and the
+ * denominator exactly (bz.h), so that the verdict is right over the
+ * whole double range and each lambda is its exact value rounded (to
+ * within an ulp or two: two roundings and a division); bary_run, the
+ * double-double derivation for RC_NEED_STEPS.
  */
 #include "internal.h"
 #include "numeric.h"
-
-/* Exact sign of ax*by - ay*bx for dd inputs. */
-static int
-det2_sign(dd ax, dd ay, dd bx, dd by)
-{
-	double e[RC_EXP_MAX], a[2][2] = { { ax.hi, ax.lo }, { ay.hi, ay.lo } };
-	double b[2][2] = { { bx.hi, bx.lo }, { by.hi, by.lo } };
-	int n = 0, i, j;
-
-	for (i = 0; i < 2; i++)
-		for (j = 0; j < 2; j++) {
-			n = rc__exp_add_prod(e, n, a[0][i], b[1][j]);
-			n = rc__exp_add_prod(e, n, -a[1][i], b[0][j]);
-		}
-	return rc__exp_sign(e, n);
-}
+#include "bz.h"
 
 static xd
 det2(xd ax, xd ay, xd bx, xd by)
@@ -52,28 +43,266 @@ xdot(const xd *a, const xd *b)
 	    xd_mul(a[2], b[2]));
 }
 
+/* ------------------------------------------------------------------ */
+/* Exact lambdas (layer 3). */
+
+/* out = the 2D determinant of (Q - P) and (R - S): (q-p)_x (r-s)_y - ... */
+static void
+ex_det2(const double *P, const double *Q, const double *S, const double *R,
+    rc_bz *out)
+{
+	RC_BZ(ax, 1);
+	RC_BZ(ay, 1);
+	RC_BZ(bx, 1);
+	RC_BZ(by, 1);
+	RC_BZ(p, 2);
+	RC_BZ(q, 2);
+
+	rc__bz_diff(&ax, Q[0], P[0]);
+	rc__bz_diff(&ay, Q[1], P[1]);
+	rc__bz_diff(&bx, R[0], S[0]);
+	rc__bz_diff(&by, R[1], S[1]);
+	rc__bz_mul(&p, &ax, &by);
+	rc__bz_mul(&q, &ay, &bx);
+	rc__bz_sub(out, &p, &q);
+}
+
+/* out = (Q - P) x (R - S), each component of degree 2 */
+static void
+ex_cross3(const double *P, const double *Q, const double *S, const double *R,
+    rc_bz *out)
+{
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		double p2[2] = { P[j], P[k] }, q2[2] = { Q[j], Q[k] };
+		double s2[2] = { S[j], S[k] }, r2[2] = { R[j], R[k] };
+
+		ex_det2(p2, q2, s2, r2, &out[i]);
+	}
+}
+
+static void
+ex_dot3(const rc_bz *a, const rc_bz *b, rc_bz *out)
+{
+	RC_BZ(p, 4);
+	RC_BZ(s, 4);
+	int i;
+
+	rc__bz_set(out, 0);
+	for (i = 0; i < 3; i++) {
+		rc__bz_mul(&p, &a[i], &b[i]);
+		rc__bz_add(&s, out, &p);
+		rc__bz_copy(out, &s);
+	}
+}
+
+/*
+ * The numerators (for A, B, C) and the denominator exactly: 2D the
+ * determinants det(C - B, P - B), det(A - C, P - C), det(B - A, P - A)
+ * over det(B - A, C - A); 3D their cross products dotted with
+ * N = (B - A) x (C - A), over N.N.  Then the lambdas, all scaled so
+ * that the denominator is near 1 before rounding.  Returns RC_EDEGENERATE
+ * for a zero denominator.
+ */
+static int
+bary_exact(const double *A, const double *B, const double *C,
+    const double *P, int dim, rc_bary_result *res)
+{
+	const double *V[3] = { A, B, C };
+	RC_BZ(n0, 4);
+	RC_BZ(n1, 4);
+	RC_BZ(n2, 4);
+	RC_BZ(den, 4);
+	rc_bz num[3];
+	int i, k, sd, inside = 1;
+	double dv, err;
+
+	num[0] = n0;
+	num[1] = n1;
+	num[2] = n2;
+	if (dim == 2) {
+		ex_det2(A, B, A, C, &den);
+		for (i = 0; i < 3; i++)
+			ex_det2(V[(i + 1) % 3], V[(i + 2) % 3], V[(i + 1) % 3], P,
+			    &num[i]);
+	} else {
+		RC_BZ(N0, 2); RC_BZ(N1, 2); RC_BZ(N2, 2);
+		RC_BZ(c0, 2); RC_BZ(c1, 2); RC_BZ(c2, 2);
+		rc_bz N[3], cr[3];
+
+		N[0] = N0; N[1] = N1; N[2] = N2;
+		cr[0] = c0; cr[1] = c1; cr[2] = c2;
+		ex_cross3(A, B, A, C, N);
+		ex_dot3(N, N, &den);
+		for (i = 0; i < 3; i++) {
+			ex_cross3(V[(i + 1) % 3], V[(i + 2) % 3], V[(i + 1) % 3],
+			    P, cr);
+			ex_dot3(cr, N, &num[i]);
+		}
+	}
+	sd = rc__bz_sign(&den);
+	if (sd == 0)
+		return RC_EDEGENERATE;
+	k = rc__bz_ilogb(&den);
+	rc__bz_scale(&den, &den, -k);
+	dv = rc__bz_to_double(&den, &err);
+	for (i = 0; i < 3; i++) {
+		int s = rc__bz_sign(&num[i]) * sd;
+		double l;
+
+		inside &= s >= 0;
+		rc__bz_scale(&num[i], &num[i], -k);
+		l = rc__bz_to_double(&num[i], &err) / dv;
+		/* a lambda whose quotient underflowed keeps its exact sign
+		   as a zero of that sign, never the wrong one */
+		res->lambda[i] = s == 0 ? 0 : (l < 0) == (s < 0) ? l : 0;
+	}
+	res->inside = inside;
+	return RC_OK;
+}
+
+/* ------------------------------------------------------------------ */
+/* The fast path (layer 1). */
+
+#define FAST_SLACK 0x1p-800	/* as in sphere.c: underflow, with room */
+
+/*
+ * 2D: each determinant of two rounded differences is within gamma(4) of
+ * the magnitudes of its two products (each difference rounds once, the
+ * product once, the difference of products once): 5u m.  3D: a cross
+ * component likewise gamma(4), N's too, their dot product of three
+ * terms gamma(10) of the magnitudes of its monomials: 11u m, with m the
+ * dot of the magnitude vectors.  Returns 1 when every sign is certified
+ * (then res is filled), else 0.
+ */
+static int
+bary_fast(const double *A, const double *B, const double *C,
+    const double *P, int dim, rc_bary_result *res)
+{
+	const double *V[3] = { A, B, C };
+	double num[3], e[3], den, eden, mag = 0;
+	int i, j, k, inside = 1;
+
+	if (dim == 2) {
+		double ux = B[0] - A[0], uy = B[1] - A[1], vx = C[0] - A[0];
+		double vy = C[1] - A[1];
+
+		den = ux * vy - uy * vx;
+		eden = 5 * RC_U * (fabs(ux * vy) + fabs(uy * vx)) + FAST_SLACK;
+		for (i = 0; i < 3; i++) {
+			const double *Q = V[(i + 1) % 3], *R = V[(i + 2) % 3];
+			double ax = R[0] - Q[0], ay = R[1] - Q[1];
+			double bx = P[0] - Q[0], by = P[1] - Q[1];
+
+			num[i] = ax * by - ay * bx;
+			e[i] = 5 * RC_U * (fabs(ax * by) + fabs(ay * bx)) +
+			    FAST_SLACK;
+			mag += e[i];
+		}
+	} else {
+		double N[3], Nm[3];
+
+		for (i = 0; i < 3; i++) {
+			j = (i + 1) % 3;
+			k = (i + 2) % 3;
+			N[i] = (B[j] - A[j]) * (C[k] - A[k]) - (B[k] - A[k]) *
+			    (C[j] - A[j]);
+			Nm[i] = fabs((B[j] - A[j]) * (C[k] - A[k])) +
+			    fabs((B[k] - A[k]) * (C[j] - A[j]));
+		}
+		den = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
+		eden = 11 * RC_U * (Nm[0] * Nm[0] + Nm[1] * Nm[1] + Nm[2] *
+		    Nm[2]) + FAST_SLACK;
+		for (i = 0; i < 3; i++) {
+			const double *Q = V[(i + 1) % 3], *R = V[(i + 2) % 3];
+			double c, cm, m = 0;
+			int l;
+
+			num[i] = 0;
+			for (l = 0; l < 3; l++) {
+				j = (l + 1) % 3;
+				k = (l + 2) % 3;
+				c = (R[j] - Q[j]) * (P[k] - Q[k]) - (R[k] - Q[k]) *
+				    (P[j] - Q[j]);
+				cm = fabs((R[j] - Q[j]) * (P[k] - Q[k])) +
+				    fabs((R[k] - Q[k]) * (P[j] - Q[j]));
+				num[i] += c * N[l];
+				m += cm * Nm[l];
+			}
+			e[i] = 11 * RC_U * m + FAST_SLACK;
+			mag += e[i];
+		}
+	}
+	/* finite and in range (an infinite input makes a magnitude NaN or
+	   infinite), a certified nonzero denominator, certified signs */
+	if (!(mag + eden <= 0x1p-53 * 0x1p200) || !(fabs(den) > eden))
+		return 0;
+	for (i = 0; i < 3; i++) {
+		if (!(fabs(num[i]) > e[i]))
+			return 0;
+		inside &= (num[i] > 0) == (den > 0);
+	}
+	for (i = 0; i < 3; i++)
+		res->lambda[i] = num[i] / den;
+	res->inside = inside;
+	return 1;
+}
+
 static int bary_run(const double *, const double *, const double *,
     const double *, int, rc_bary_result *);
 
-/* A failed call leaves the whole result zeroed, as for the kernels. */
+/* A failed call leaves lambda, inside and flags zeroed. */
+static int
+bary_fail(rc_bary_result *res, int st)
+{
+	if (res) {
+		res->lambda[0] = res->lambda[1] = res->lambda[2] = 0;
+		res->inside = 0;
+		res->flags = 0;
+	}
+	return st;
+}
+
 int
 RC_API(barycentric)(const double A[3], const double B[3], const double C[3],
     const double P[3], int dim, unsigned need, rc_bary_result *res)
 {
-	int st;
+	const double *V[4];
+	double a[3], b[3], c[3], p[3];
+	int i, j, st;
 
 	RC_DISPATCH(barycentric, (A, B, C, P, dim, need, res));
 
-	(void)need;	/* every lambda needs the same work */
-	if (res == NULL || A == NULL || B == NULL || C == NULL || P == NULL) {
-		if (res)
-			memset(res, 0, sizeof *res);
-		return RC_ENULL;
+	if (res == NULL || A == NULL || B == NULL || C == NULL || P == NULL)
+		return bary_fail(res, RC_ENULL);
+	bary_fail(res, RC_OK);
+	if (dim != 2 && dim != 3)
+		return bary_fail(res, RC_EDIM);
+	rc__vec_in(A, dim, a);
+	rc__vec_in(B, dim, b);
+	rc__vec_in(C, dim, c);
+	rc__vec_in(P, dim, p);
+	V[0] = a;
+	V[1] = b;
+	V[2] = c;
+	V[3] = p;
+	for (i = 0; i < 4; i++)
+		for (j = 0; j < 3; j++)
+			if (!isfinite(V[i][j]))
+				return bary_fail(res, RC_ENONFINITE);
+	if (need & RC_NEED_STEPS) {
+		st = bary_run(a, b, c, p, dim, res);
+		if (st != RC_OK)
+			return bary_fail(res, st);
 	}
-	st = bary_run(A, B, C, P, dim, res);
-	if (st != RC_OK)
-		memset(res, 0, sizeof *res);
-	return st;
+	if (bary_fast(a, b, c, p, dim, res))
+		return RC_OK;
+	if (!(need & RC_NEED_STEPS))
+		res->flags |= RC_FLAG_FALLBACK;
+	st = bary_exact(a, b, c, p, dim, res);
+	return st == RC_OK ? RC_OK : bary_fail(res, st);
 }
 
 static int
@@ -84,17 +313,12 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 	double m[3], mp[3];
 	dd ab[3], ac[3], ap[3], bc[3], bp[3];
 	xd xab[3], xac[3], xap[3], xbc[3], xbp[3], den, num[3];
-	int i, j, sd, s[3], h, ke[3], kp;
+	int i, j, h, ke[3], kp;
 	rc_bary_steps *st;
 
-	memset(res, 0, sizeof *res);
 	st = &res->steps;
-	if (dim != 2 && dim != 3)
-		return RC_EDIM;
-	for (i = 0; i < 4; i++)
-		for (j = 0; j < dim; j++)
-			if (!isfinite(V[i][j]))
-				return RC_ENONFINITE;
+	memset(st, 0, sizeof *st);
+	(void)V;
 	h = rc__big(A, dim) || rc__big(B, dim) || rc__big(C, dim) ||
 	    rc__big(P, dim);
 	for (j = 0; j < 3; j++) {
@@ -151,16 +375,6 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		num[2] = det2(xap[0], xap[1], xab[0], xab[1]);
 		/* l1: BC x BP, oriented like AC x AB */
 		num[0] = det2(xbp[0], xbp[1], xbc[0], xbc[1]);
-		sd = det2_sign(xd_v(xac[0]), xd_v(xac[1]), xd_v(xab[0]),
-		    xd_v(xab[1]));
-		if (sd == 0)
-			return RC_EDEGENERATE;
-		s[1] = det2_sign(xd_v(xac[0]), xd_v(xac[1]), xd_v(xap[0]),
-		    xd_v(xap[1]));
-		s[2] = det2_sign(xd_v(xap[0]), xd_v(xap[1]), xd_v(xab[0]),
-		    xd_v(xab[1]));
-		s[0] = det2_sign(xd_v(xbp[0]), xd_v(xbp[1]), xd_v(xbc[0]),
-		    xd_v(xbc[1]));
 		st->den = ldexp(dd_round(xd_v(den)), k2);
 		st->num2 = ldexp(dd_round(xd_v(num[1])), k2 + kp);
 		st->num3 = ldexp(dd_round(xd_v(num[2])), k2 + kp);
@@ -172,19 +386,6 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		xcross(xab, xac, N);
 		for (i = 0; i < 3; i++)
 			nm[i] = N[i].hi;
-		if (rc__zero3(nm) || xd_sign(xdot(N, N)) == 0) {
-			/* exact: all components of AB x AC zero? */
-			int z = 1;
-
-			for (i = 0; i < 3 && z; i++) {
-				int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
-
-				z = det2_sign(xd_v(xab[i1]), xd_v(xab[i2]),
-				    xd_v(xac[i1]), xd_v(xac[i2])) == 0;
-			}
-			if (z)
-				return RC_EDEGENERATE;
-		}
 		xcross(xap, xac, c[1]);
 		xcross(xab, xap, c[2]);
 		xcross(xbc, xbp, c[0]);
@@ -199,16 +400,6 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		den = nn;
 		for (i = 0; i < 3; i++)
 			num[i] = xdot(c[i], N);
-		sd = 1;
-		for (i = 0; i < 3; i++) {
-			s[i] = xd_sign(num[i]);
-			if (s[i] == 0) {
-				res->flags |= RC_FLAG_REFINED;
-				s[i] = (num[i].hi > 0) - (num[i].hi < 0);
-				if (num[i].hi != 0)
-					res->flags |= RC_FLAG_AMBIGUOUS;
-			}
-		}
 		for (i = 0; i < 3; i++)
 			st->normal[i] = ldexp(dd_round(xd_v(N[i])), kn + 2 * kk);
 		st->den = ldexp(dd_round(xd_v(nn)), 2 * (kn + 2 * kk));
@@ -218,12 +409,5 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		st->dist = ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
 		    kk + kp);
 	}
-	for (i = 0; i < 3; i++) {
-		res->lambda[i] = s[i] == 0 ? 0 :
-		    ldexp(dd_round(xd_v(xd_div(num[i], den))), kp);
-		if (s[i] != 0 && (res->lambda[i] < 0) != (s[i] * sd < 0))
-			res->lambda[i] = 0;	/* underflow kept its sign */
-	}
-	res->inside = s[0] * sd >= 0 && s[1] * sd >= 0 && s[2] * sd >= 0;
 	return RC_OK;
 }

@@ -64,11 +64,6 @@
 
 #if defined(RC_FMA_CLONE)
 #define RC_API(name) rc__##name##_fma
-#define rc__exp_add_prod rc__exp_add_prod_fma
-#define rc__exp_add rc__exp_add_fma
-#define rc__exp_mul rc__exp_mul_fma
-#define rc__exp_to_xd rc__exp_to_xd_fma
-#define rc__exp_sign rc__exp_sign_fma
 #define rc__quad_roots rc__quad_roots_fma
 #define rc__quad_naive rc__quad_naive_fma
 #else
@@ -720,48 +715,6 @@ rc__ge_bound(double t, double err, double x)
 	return -1;
 }
 
-/*
- * Sign of the exact sum of n doubles (n <= 16), by Shewchuk's
- * grow-expansion: each term is added with error-free sums, so the
- * expansion represents the sum exactly and its largest nonzero
- * component carries the sign.  Used where a decision must be exact.
- */
-static inline int
-rc__sign_sum(const double *t, int n)
-{
-	double e[16];
-	int m = 0, i, j;
-
-	for (i = 0; i < n; i++) {
-		double q = t[i];
-		int k = 0;
-
-		for (j = 0; j < m; j++) {
-			dd s = dd_two_sum(q, e[j]);
-
-			q = s.hi;
-			if (s.lo != 0)
-				e[k++] = s.lo;
-		}
-		if (q != 0)
-			e[k++] = q;
-		m = k;
-	}
-	if (m == 0)
-		return 0;
-	return e[m - 1] > 0 ? 1 : -1;
-}
-
-/* Exact sign of a*b - c*d (barring underflow of the products' tails). */
-static inline int
-rc__sign_det2(double a, double b, double c, double d)
-{
-	dd p = dd_two_prod(a, b), q = dd_two_prod(c, d);
-	double t[4] = { p.lo, -q.lo, p.hi, -q.hi };
-
-	return rc__sign_sum(t, 4);
-}
-
 /* A vector as the kernels read it: z = 0 in 2D. */
 static inline void
 rc__vec_in(const double *v, int dim, double out[3])
@@ -771,11 +724,6 @@ rc__vec_in(const double *v, int dim, double out[3])
 	out[2] = dim == 2 ? 0 : v[2];
 }
 
-/* Interim, until every kernel decides front on its interval: t >= 0. */
-#define rc__finish_t0(res) do { int i_; \
-	for (i_ = 0; i_ < (res)->nhits; i_++) \
-		(res)->hits[i_].front = (res)->hits[i_].t >= 0; \
-	rc__finish_hits(res); } while (0)
 /* Order the hits by t (their front flags set) and set hit / nearest. */
 void rc__finish_hits(rc_result *res);
 /*

@@ -1,98 +1,10 @@
 /*
- * numeric.c: numerics several kernels share: the stable roots
- * of a*t^2 + 2*b*t + c = 0 with error bounds, and exact expansion
- * arithmetic to decide a sign that double-double cannot.
+ * numeric.c: numerics several kernels share: the stable roots of
+ * a*t^2 + 2*b*t + c = 0 in double-double with error bounds, and in plain
+ * double for the naive methods.
  */
 #include "internal.h"
 #include "numeric.h"
-
-/*
- * Grow the nonoverlapping expansion e (ascending magnitude, n terms) by
- * the double b (Shewchuk, "Adaptive precision floating-point arithmetic",
- * GROW-EXPANSION with zero elimination).  Returns the new length, or -1
- * when it would not fit in RC_EXP_MAX terms.
- */
-static int
-exp_grow(double *e, int n, double b)
-{
-	int i, k = 0;
-
-	for (i = 0; i < n; i++) {
-		dd s = dd_two_sum(b, e[i]);
-
-		b = s.hi;
-		if (s.lo != 0)
-			e[k++] = s.lo;
-	}
-	if (b != 0) {
-		if (k >= RC_EXP_MAX)
-			return -1;
-		e[k++] = b;
-	}
-	return k;
-}
-
-int
-rc__exp_add_prod(double *e, int n, double a, double b)
-{
-	dd p = dd_two_prod(a, b);
-
-	if (n >= 0)
-		n = exp_grow(e, n, p.lo);
-	if (n >= 0)
-		n = exp_grow(e, n, p.hi);
-	return n;
-}
-
-int
-rc__exp_add(double *e, int n, const double *f, int m, double sign)
-{
-	int i;
-
-	for (i = 0; i < m && n >= 0; i++)
-		n = exp_grow(e, n, sign * f[i]);
-	return n;
-}
-
-int
-rc__exp_mul(const double *e, int n, const double *f, int m, double *h)
-{
-	int i, j, k = 0;
-
-	if (n < 0 || m < 0)
-		return -1;
-	for (i = 0; i < n; i++)
-		for (j = 0; j < m && k >= 0; j++)
-			k = rc__exp_add_prod(h, k, e[i], f[j]);
-	return k;
-}
-
-/*
- * The value of an expansion as an xd: summed from the smallest component
- * up in dd, so the result is good to about 2^-104 of the value itself
- * (not of the terms that cancelled to make it).
- */
-xd
-rc__exp_to_xd(const double *e, int n)
-{
-	dd s = dd_d(0);
-	double err = 0;
-	int i;
-
-	for (i = 0; i < n; i++) {
-		s = dd_add(s, dd_d(e[i]));
-		err += fabs(s.hi) * (4 * RC_U2);
-	}
-	return xd_dd(s, XD_UP(err + RC_SLACK(s.hi, n == 0, 0)));
-}
-
-int
-rc__exp_sign(const double *e, int n)
-{
-	if (n <= 0)
-		return 0;
-	return e[n - 1] > 0 ? 1 : -1;
-}
 
 /*
  * Roots of A t^2 + 2 B t + C = 0, A > 0, in the caller's scaled domain.

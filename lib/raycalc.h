@@ -215,7 +215,6 @@ const char *rc_case_name(int kase);
 
 /* Result flags. */
 enum rc_flag {
-	RC_FLAG_AMBIGUOUS = 1u << 0,	/* (being removed) */
 	RC_FLAG_REFINED = 1u << 1,	/* some deciding sign needed exact
 					   arithmetic */
 	RC_FLAG_OVERFLOW = 1u << 2,	/* some t is beyond the double range */

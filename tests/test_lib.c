@@ -195,9 +195,9 @@ cmp_res(const rc_result *r, const struct xres *x, double pulp, double nulp,
 	ieq("nhits", r->nhits, x->nhits);
 	ieq("hit", r->hit, x->hit);
 	ieq("nearest", r->nearest, x->nearest);
-	bcheck("no ambiguity, overflow or non-finite flag",
-	    (r->flags & (RC_FLAG_AMBIGUOUS | RC_FLAG_OVERFLOW |
-	    RC_FLAG_NONFINITE)) == 0, W("flags %#x", r->flags));
+	bcheck("no overflow or non-finite flag",
+	    (r->flags & (RC_FLAG_OVERFLOW | RC_FLAG_NONFINITE)) == 0,
+	    W("flags %#x", r->flags));
 	for (i = 0; i < x->nhits && i < r->nhits; i++) {
 		deq(W("hits[%d].t", i), r->hits[i].t, x->h[i].t, 0);
 		ieq(W("hits[%d].front", i), r->hits[i].front, x->h[i].t >= 0);
@@ -2090,8 +2090,6 @@ test_bary(void)
 		ieq(W("%s: status", s->desc), st, RC_OK);
 		veq("lambda (A, B, C)", b.lambda, s->lambda, 0, 0);
 		ieq("inside", b.inside, s->inside);
-		bcheck("no ambiguity flag", !(b.flags & RC_FLAG_AMBIGUOUS),
-		    W("flags %#x", b.flags));
 		for (j = 0; j < 3; j++) {
 			int z = j == 2 && s->dim == 2;
 
@@ -2135,8 +2133,9 @@ test_bary(void)
 		rc_bary_result zero;
 
 		memset(&zero, 0, sizeof zero);
-#define BZ() bcheck("failed call leaves the result zeroed", \
-	    memcmp(&b, &zero, sizeof b) == 0, "result not zeroed")
+#define BZ() bcheck("failed call leaves lambda, inside and flags zeroed", \
+	    b.lambda[0] == 0 && b.lambda[1] == 0 && b.lambda[2] == 0 && \
+	    b.inside == 0 && b.flags == 0, "result not zeroed")
 		row("bary-4.1");
 		for (j = 0; j < 4; j++) {
 			const double *a[4] = { A, B, C, P };

@@ -258,8 +258,9 @@ static int
 cmp_quad(int prim, const rc_result *res, int st, const ref_quad *ref,
     double tol, double *umax, int *amb, char *why, size_t nwhy)
 {
-	int i, near;
+	int i;
 
+	(void)prim;
 	*umax = 0;
 	*amb = 0;
 	why[0] = 0;
@@ -269,34 +270,7 @@ cmp_quad(int prim, const rc_result *res, int st, const ref_quad *ref,
 		snprintf(why, nwhy, "status %d", st);
 		return 1;
 	}
-	near = ref_fabsq(ref->disc) <= ref->disc_err * (ref_q)0x1p19;
-	if ((res->flags & RC_FLAG_AMBIGUOUS) && near) {
-		*amb = 1;
-		return 0;
-	}
-	if (res->flags & RC_FLAG_AMBIGUOUS) {
-		/*
-		 * Allowed by the contract where the library's own bound
-		 * cannot decide: accept when its reported interval
-		 * [disc - disc_err, disc + disc_err] holds 0 and, for the
-		 * sphere (disc = 4 (a r^2 - |d x f|^2)), the exact value.
-		 */
-		const rc_quad_steps *q = prim == P_SPHERE ?
-		    &res->steps.sphere : &res->steps.cylinder.q;
-		int holds0 = fabs(q->disc) <= q->disc_err;
-		int holdsx = prim != P_SPHERE ||
-		    ref_fabsq((ref_q)q->disc - 4 * ref->disc) <=
-		    (ref_q)q->disc_err;
-		if (holds0 && holdsx) {
-			*amb = 2;
-			return 0;
-		}
-		snprintf(why, nwhy, "RC_FLAG_AMBIGUOUS but the reference "
-		    "decides (n=%d, t %a %a) and the reported disc %a +- %a "
-		    "%s", ref->n, ref->t[0], ref->t[1], q->disc, q->disc_err,
-		    holds0 ? "misses the exact 4*disc" : "excludes 0");
-		return 1;
-	}
+	/* every sign is exact since 0.2: no answer is "ambiguous" */
 	if (ref->parallel) {
 		if (res->kase != RC_CASE_PARALLEL || res->nhits != 0) {
 			snprintf(why, nwhy, "want parallel, got case %d nhits "
@@ -2203,9 +2177,9 @@ main(void)
 	test_tri_fan();
 	test_tri_misc();
 	test_overflow();
-	printf("# %d case-TWO results listed a double root once (accepted), "
-	    "%d RC_FLAG_AMBIGUOUS accepted on the library's own bound\n",
-	    merged, honest_amb);
+	printf("# %d case-TWO results listed a double root once (accepted)\n",
+	    merged);
+	(void)honest_amb;
 	printf("# worst triangle barycentric error (stable): %a\n",
 	    worst_bary);
 	for (p = 0; p < NPRIM; p++) {
