@@ -41,7 +41,7 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o
 TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/test_need \
-	$(B)/test_api $(B)/tgolden $(B)/example_sphere
+	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere
 
 all: $(B)/raycalc $(B)/libraycalc.a
 
@@ -161,6 +161,15 @@ $(B)/test_lib: tests/test_lib.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ tests/test_lib.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_stiff: tests/test_stiff.c cli/ref.c cli/ref.h tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_stiff.c cli/ref.c $(B)/libraycalc.a $(LDLIBS)
+# The verdict sweep: the exact oracle tests/xv.c (none of lib/ but
+# raycalc.h), the case generator tests/xvgen.c, and cli/ref.c as a second
+# reference for the oracle itself.
+XVSRC = tests/xv.c tests/xvgen.c
+XVH = tests/xv.h tests/xvgen.h
+$(B)/test_verdict: tests/test_verdict.c $(XVSRC) $(XVH) cli/ref.c cli/ref.h \
+    tests/check.h $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_verdict.c $(XVSRC) cli/ref.c \
+		$(B)/libraycalc.a $(LDLIBS)
 $(B)/test_need: tests/test_need.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -o $@ tests/test_need.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_api: tests/test_api.c tests/check.h $(B)/libraycalc.a
@@ -184,8 +193,12 @@ demo: $(B)/raycalc
 CHECK_B = build-check
 SAN_CFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined \
 	-fno-omit-frame-pointer -g
+# The verdict sweep (tests/test_verdict.c) runs 1000000 cases in make
+# test; under the sanitizers a tenth of that (RC_SWEEP_CASES overrides).
+CHECK_SWEEP_CASES = 100000
 SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=99 \
-	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99
+	UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1:exitcode=99 \
+	RC_SWEEP_CASES=$${RC_SWEEP_CASES:-$(CHECK_SWEEP_CASES)}
 
 check:
 	@mkdir -p $(CHECK_B)

@@ -5,8 +5,9 @@
 #
 # Every check prints "ok ID description" or "FAIL ID description: why"
 # (tests/check.h).  In order: the unit tests (test_num, test_lib,
-# test_stiff), the golden CLI tests (tgolden on tests/cli/*.t), the
-# examples (examples/*.sh: "# expect: " lines are the --brief stdout,
+# test_stiff, test_need, test_api, and test_verdict: the exact-arithmetic
+# sweep of RC_SWEEP_CASES cases), the golden CLI tests (tgolden on
+# tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
 # page lint (groff, if installed), the link-time leave-out check (nm,
 # if installed) and the benchmark check (tests/bench_check.sh).  A test
@@ -86,7 +87,7 @@ indent() {
 
 # 1. Unit tests.  Each program prints ok/FAIL lines; a crash or a failing
 # exit status without a FAIL line is reported too.
-for t in test_num test_lib test_stiff test_need test_api; do
+for t in test_num test_lib test_stiff test_need test_api test_verdict; do
 	out=$TMP/$t.out
 	if [ ! -x "$B/$t" ]; then
 		echo "FAIL $t: $B/$t was not built" >"$out"

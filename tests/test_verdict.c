@@ -1,0 +1,1049 @@
+/*
+ * test_verdict.c: every verdict of the default method (RC_METHOD_STABLE)
+ * against exact arithmetic.
+ *
+ * The judge is tests/xv.c: its own integer arithmetic, none of lib/.
+ * In order (IDs verdict-GROUP-N):
+ *   xv-*      the bignum against identities and known values (TwoSum and
+ *             TwoProduct of doubles, int64 products, binomials on numbers
+ *             of thousands of bits, the conversion of 2^-1074, DBL_MAX, 0.1)
+ *   oracle-*  the oracle on hand-derived cases (sphere hits 4 and 6, box
+ *             hits 0.25 and 0.75, rays through a triangle's edge, ...)
+ *   ref-*     the oracle against the __float128 reference of cli/ref.c
+ *             on well-conditioned random cases (an independent second
+ *             implementation; skipped without __float128)
+ *   reg-*     named regression inputs, each a case that must agree
+ *   PRIM-FAM  the sweep: RC_SWEEP_CASES cases (default 1000000) from the
+ *             generator of tests/xvgen.c, fixed seed, every primitive,
+ *             each kernel called with 5 need masks and checked by family
+ *             (status, verdict, case, nhits, front, nearest, t, err, nan;
+ *             barycentric: inside, sign).  A FAIL line gives the number
+ *             of disagreeing checks and the first inputs as C
+ *             initializers of xv_input (doubles in %a), the need mask,
+ *             what the kernel said and what is exact.
+ */
+#include <float.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "raycalc.h"
+#include "check.h"
+#include "ref.h"
+#include "xv.h"
+#include "xvgen.h"
+
+static char buf[512];
+
+/* ------------------------------------------------------------------ */
+/* The bignum */
+
+static xv_t
+pow2(long k)
+{
+	return xv_shl(xv_i(1), k);
+}
+
+static int
+eq(xv_t a, xv_t b)
+{
+	return xv_cmp(a, b) == 0;
+}
+
+/* a random double over the whole range, subnormals included */
+static double
+any_double(xvg *g)
+{
+	uint64_t b;
+	double x;
+
+	do {
+		b = xvg_u64(g);
+		memcpy(&x, &b, sizeof x);
+	} while (!isfinite(x));
+	return x;
+}
+
+/* a random double of exponent in [lo, hi] */
+static double
+exp_double(xvg *g, int lo, int hi)
+{
+	double m = 1 + (double)(xvg_u64(g) >> 12) * 0x1p-52;
+
+	return (xvg_int(g, 0, 1) ? -1 : 1) * ldexp(m, (int)xvg_int(g, lo, hi));
+}
+
+/* a wide number: a sum of n random doubles of any exponent */
+static xv_t
+wide(xvg *g, int n)
+{
+	xv_t s = xv_i(0);
+
+	while (n-- > 0)
+		s = xv_add(s, xv_d(any_double(g)));
+	return s;
+}
+
+static void
+test_conversion(void)
+{
+	xv_pos m = xv_mark();
+	int64_t v;
+
+	CHECK("verdict-xv-1.1", "2^-1074 is 2^-1074 (one bit)",
+	    eq(xv_d(0x1p-1074), pow2(-1074)) && xv_width(xv_d(0x1p-1074)) == 1);
+	CHECK("verdict-xv-1.2", "DBL_MAX is (2^53 - 1) 2^971",
+	    eq(xv_d(DBL_MAX), xv_mul(xv_i((INT64_C(1) << 53) - 1), pow2(971))));
+	CHECK("verdict-xv-1.3", "DBL_MIN is 2^-1022; the largest subnormal is (2^52 - 1) 2^-1074",
+	    eq(xv_d(DBL_MIN), pow2(-1022)) &&
+	    eq(xv_d(0x0.fffffffffffffp-1022),
+	    xv_mul(xv_i((INT64_C(1) << 52) - 1), pow2(-1074))));
+	CHECK("verdict-xv-1.4", "0.1 is 0x1999999999999a 2^-56",
+	    eq(xv_d(0.1), xv_mul(xv_i(INT64_C(0x1999999999999a)), pow2(-56))));
+	CHECK("verdict-xv-1.5", "-0.0 and 0.0 are zero, 1.0 is one, -3 is -3",
+	    xv_sgn(xv_d(-0.0)) == 0 && xv_sgn(xv_d(0.0)) == 0 &&
+	    eq(xv_d(1.0), xv_i(1)) && eq(xv_d(-3.0), xv_i(-3)));
+	CHECK("verdict-xv-1.6", "int64 round trip of -2^63 and 2^63 - 1",
+	    xv_to_i64(xv_i(INT64_MIN), &v) && v == INT64_MIN &&
+	    xv_to_i64(xv_i(INT64_MAX), &v) && v == INT64_MAX &&
+	    !xv_to_i64(xv_d(0x1p64), &v) && !xv_to_i64(xv_d(0.5), &v));
+	xv_release(m);
+}
+
+/* x*y (exactly, as an int64 when it fits) against the bignum */
+static void
+test_small(xvg *g)
+{
+	int i, bad = 0;
+
+	for (i = 0; i < 100000; i++) {
+		xv_pos m = xv_mark();
+		int64_t a = (int32_t)xvg_u64(g), b = (int32_t)xvg_u64(g), v;
+		xv_t p = xv_mul(xv_i(a), xv_i(b));
+
+		if (!xv_to_i64(p, &v) || v != a * b ||
+		    !eq(xv_add(xv_i(a), xv_i(b)), xv_i(a + b)) ||
+		    !eq(xv_sub(xv_i(a), xv_i(b)), xv_i(a - b)) ||
+		    xv_cmp(xv_i(a), xv_i(b)) != (a > b) - (a < b))
+			bad++;
+		xv_release(m);
+	}
+	snprintf(buf, sizeof buf, "%d of 100000 disagree", bad);
+	check_report(bad == 0, "verdict-xv-2.1",
+	    "32-bit products, sums, differences, comparisons agree with int64",
+	    buf);
+}
+
+/*
+ * Error-free transformations of doubles are exact identities: a + b =
+ * s + e (TwoSum, any doubles), a b = p + e (p = a*b, e = fma(a, b, -p),
+ * when the product neither overflows nor underflows).
+ */
+static void
+test_eft(xvg *g)
+{
+	int i, bad_cmp = 0, bad_sum = 0, bad_prod = 0;
+
+	for (i = 0; i < 100000; i++) {
+		xv_pos m = xv_mark();
+		double a = any_double(g), b = i % 2 ? any_double(g) :
+		    exp_double(g, -1074, 1023), s, bv, av, e, p;
+
+		if (xv_cmp(xv_d(a), xv_d(b)) != (a > b) - (a < b))
+			bad_cmp++;
+		s = a + b;
+		if (isfinite(s)) {
+			bv = s - a;
+			av = s - bv;
+			e = (a - av) + (b - bv);
+			if (!eq(xv_add(xv_d(a), xv_d(b)), xv_add(xv_d(s), xv_d(e))))
+				bad_sum++;
+		}
+		a = exp_double(g, -480, 500);
+		b = exp_double(g, -480, 500);
+		p = a * b;
+		e = fma(a, b, -p);
+		if (!eq(xv_mul(xv_d(a), xv_d(b)), xv_add(xv_d(p), xv_d(e))))
+			bad_prod++;
+		xv_release(m);
+	}
+	snprintf(buf, sizeof buf, "%d of 100000 disagree", bad_cmp);
+	check_report(bad_cmp == 0, "verdict-xv-3.1",
+	    "comparisons of random doubles (subnormals too) agree with <", buf);
+	snprintf(buf, sizeof buf, "%d of 100000 disagree", bad_sum);
+	check_report(bad_sum == 0, "verdict-xv-3.2",
+	    "a + b = s + e (TwoSum) over the whole range", buf);
+	snprintf(buf, sizeof buf, "%d of 100000 disagree", bad_prod);
+	check_report(bad_prod == 0, "verdict-xv-3.3",
+	    "a b = p + fma(a, b, -p) (TwoProduct)", buf);
+}
+
+/* Ring identities on numbers thousands of bits wide. */
+static void
+test_identities(xvg *g)
+{
+	int i, bad = 0;
+	long widest = 0;
+
+	for (i = 0; i < 2000; i++) {
+		xv_pos m = xv_mark();
+		xv_t a = wide(g, 4), b = wide(g, 4), c = wide(g, 3), a2, b2;
+		long k = (long)xvg_int(g, -3000, 3000);
+
+		if (xv_width(a) > widest)
+			widest = xv_width(a);
+		a2 = xv_mul(a, a);
+		b2 = xv_mul(b, b);
+		if (!eq(xv_mul(xv_add(a, b), xv_add(a, b)),
+		    xv_add(xv_add(a2, xv_shl(xv_mul(a, b), 1)), b2)) ||
+		    !eq(xv_mul(xv_sub(a, b), xv_add(a, b)), xv_sub(a2, b2)) ||
+		    !eq(xv_mul(xv_mul(a, b), c), xv_mul(a, xv_mul(b, c))) ||
+		    !eq(xv_mul(a, xv_add(b, c)),
+		    xv_add(xv_mul(a, b), xv_mul(a, c))) ||
+		    xv_sgn(xv_sub(a, a)) != 0 ||
+		    !eq(xv_shl(xv_shl(a, k), -k), a) ||
+		    !eq(xv_neg(xv_neg(b)), b) ||
+		    (xv_sgn(a) != 0 && xv_cmp(xv_add(a, pow2(-5000)), a) <= 0))
+			bad++;
+		xv_release(m);
+	}
+	snprintf(buf, sizeof buf, "%d of 2000 disagree", bad);
+	check_report(bad == 0, "verdict-xv-4.1",
+	    "(a+b)^2, (a-b)(a+b), associativity, distributivity, shifts on wide numbers",
+	    buf);
+	snprintf(buf, sizeof buf, "widest operand %ld bits", widest);
+	check_report(widest > 1900, "verdict-xv-4.2",
+	    "the identities reached numbers of over 1900 bits", buf);
+}
+
+/* Products of 16 doubles at both ends of the range: ~34000 bits. */
+static void
+test_extremes(void)
+{
+	xv_pos m = xv_mark();
+	xv_t big = xv_i(1), tiny = xv_i(1), sum, q = xv_i(1);
+	int i;
+
+	for (i = 0; i < 16; i++) {
+		big = xv_mul(big, xv_d(DBL_MAX));
+		tiny = xv_mul(tiny, xv_d(0x1p-1074));
+		q = xv_mul(q, xv_i((INT64_C(1) << 53) - 1));
+	}
+	sum = xv_add(big, tiny);
+	CHECK("verdict-xv-5.1", "DBL_MAX^16 is (2^53-1)^16 2^15536",
+	    eq(big, xv_mul(q, pow2(971L * 16))));
+	CHECK("verdict-xv-5.2", "(2^-1074)^16 is 2^-17184",
+	    eq(tiny, pow2(-1074L * 16)));
+	snprintf(buf, sizeof buf, "width %ld", xv_width(sum));
+	check_report(xv_width(sum) == 16383 + 17184 + 1, "verdict-xv-5.3",
+	    "DBL_MAX^16 + 2^-17184 is 33568 bits wide", buf);
+	CHECK("verdict-xv-5.4", "(DBL_MAX^16 + tiny) - DBL_MAX^16 is tiny",
+	    eq(xv_sub(sum, big), tiny) && xv_cmp(sum, big) > 0);
+	xv_release(m);
+}
+
+static void
+test_approx(xvg *g)
+{
+	int i, bad = 0;
+
+	for (i = 0; i < 20000; i++) {
+		xv_pos m = xv_mark();
+		double x = any_double(g), y;
+		long e;
+		int fe;
+
+		y = xv_approx(xv_d(x), &e);
+		if (x == 0 ? y != 0 : (y != frexp(x, &fe) || e != fe))
+			bad++;
+		xv_release(m);
+	}
+	snprintf(buf, sizeof buf, "%d of 20000 disagree", bad);
+	check_report(bad == 0, "verdict-xv-6.1",
+	    "xv_approx of a double is its frexp", buf);
+}
+
+/* ------------------------------------------------------------------ */
+/* The oracle on hand-derived cases */
+
+static rc_ray
+ray3(double ox, double oy, double oz, double dx, double dy, double dz)
+{
+	rc_ray r;
+
+	r.o[0] = ox;
+	r.o[1] = oy;
+	r.o[2] = oz;
+	r.d[0] = dx;
+	r.d[1] = dy;
+	r.d[2] = dz;
+	r.dim = 3;
+	r.tmin = 0;
+	r.tmax = INFINITY;
+	return r;
+}
+
+/* kase, the hits' exact values (NAN: not a double) and front flags */
+static int
+is_case(const xv_case *k, int kase, int n, double t0, int f0, double t1,
+    int f1)
+{
+	double t[2] = { t0, t1 };
+	int f[2] = { f0, f1 }, i;
+
+	if (k->status != RC_OK || k->kase != kase || k->nhits != n)
+		return 0;
+	for (i = 0; i < n; i++) {
+		if (!isnan(t[i]) && (xv_hit_cmp(k, i, t[i]) != 0 ||
+		    xv_hit_round(k, i) != t[i] || !xv_hit_exact(k, i)))
+			return 0;
+		if (k->front[i] != f[i])
+			return 0;
+	}
+	return 1;
+}
+
+static void
+oracle_sphere(void)
+{
+	xv_pos m = xv_mark();
+	rc_sphere s = { { 0, 0, 0 }, 1 };
+	rc_ray r = ray3(0, 0, -5, 0, 0, 1);
+	xv_case k;
+	double want;
+
+	/* A = 1, B = -5, C = 24: disc = 1, t = 5 -+ 1 */
+	xv_sphere(&r, &s, &k);
+	CHECK("verdict-oracle-1.1", "sphere o=0,0,-5 d=0,0,1 r=1: hits 4 and 6, both front",
+	    is_case(&k, RC_CASE_TWO, 2, 4, 1, 6, 1) && k.verdict);
+	r.o[0] = 1;		/* B = -5, C = 25: disc = 0, t = 5 */
+	xv_sphere(&r, &s, &k);
+	CHECK("verdict-oracle-1.2", "from x = 1 the ray is tangent at t = 5",
+	    is_case(&k, RC_CASE_ONE, 1, 5, 1, 0, 0));
+	r.o[0] = nextafter(1, 2);
+	xv_sphere(&r, &s, &k);
+	CHECK("verdict-oracle-1.3", "one ulp outside the tangent: no hit",
+	    is_case(&k, RC_CASE_NONE, 0, 0, 0, 0, 0) && !k.verdict);
+	r.o[0] = nextafter(1, 0);
+	xv_sphere(&r, &s, &k);
+	/* disc = 2^-52 - 2^-106: t = 5 -+ (just under 2^-26) */
+	CHECK("verdict-oracle-1.4", "one ulp inside: two hits 5 -+ ~2^-26, not doubles",
+	    is_case(&k, RC_CASE_TWO, 2, NAN, 1, NAN, 1) &&
+	    xv_hit_in(&k, 0, 5 - 0x1p-26, 5 - 0x1p-27) &&
+	    xv_hit_in(&k, 1, 5 + 0x1p-27, 5 + 0x1p-26));
+	r = ray3(0, 0, 0, 0, 0, 1);	/* from the centre: -1 behind, 1 */
+	xv_sphere(&r, &s, &k);
+	CHECK("verdict-oracle-1.5", "from the centre: hits -1 (behind) and 1",
+	    is_case(&k, RC_CASE_TWO, 2, -1, 0, 1, 1));
+	/* o = (0.5, 0, -5): t = 5 -+ sqrt(0.75), irrational */
+	r = ray3(0.5, 0, -5, 0, 0, 1);
+	xv_sphere(&r, &s, &k);
+	want = 5 - sqrt(0.75);
+	CHECK("verdict-oracle-1.6", "t = 5 - sqrt(0.75) rounds as libm's sqrt gives it (within 1 ulp)",
+	    k.nhits == 2 && fabs(xv_hit_round(&k, 0) - want) <= xv_ulp(want) &&
+	    xv_hit_near(&k, 0, want, 1) && !xv_hit_near(&k, 0, want + 1e-9, 4));
+	/* intervals: [4, 4] holds the hit 4; from just past 4 the hit is 6 */
+	r = ray3(0, 0, -5, 0, 0, 1);
+	r.tmin = r.tmax = 4;
+	xv_sphere(&r, &s, &k);
+	CHECK("verdict-oracle-1.7", "interval [4, 4]: the hit 4 is front, 6 is not",
+	    is_case(&k, RC_CASE_TWO, 2, 4, 1, 6, 0) && k.verdict);
+	xv_interval(&k, nextafter(4, 5), INFINITY);
+	CHECK("verdict-oracle-1.8", "interval [4+ulp, inf): only 6",
+	    k.front[0] == 0 && k.front[1] == 1 && k.verdict);
+	xv_interval(&k, 7, INFINITY);
+	CHECK("verdict-oracle-1.9", "interval [7, inf): no front hit",
+	    !k.front[0] && !k.front[1] && !k.verdict);
+	/* 2D: z is ignored */
+	r = ray3(0, -5, 123, 0, 1, -7);
+	r.dim = 2;
+	s.c[2] = 1e300;
+	xv_sphere(&r, &s, &k);
+	CHECK("verdict-oracle-1.10", "circle o=0,-5 d=0,1 (z junk ignored): hits 4 and 6",
+	    is_case(&k, RC_CASE_TWO, 2, 4, 1, 6, 1));
+	xv_release(m);
+}
+
+static void
+oracle_box(void)
+{
+	xv_pos m = xv_mark();
+	rc_box b = { { 0, 0, 0 }, { 2, 2, 2 } }, u = { { 0, 0, 0 }, { 1, 1, 1 } };
+	rc_ray r = ray3(3, 0.5, 1.5, -4, 0, 0);
+	xv_case k;
+
+	/* x slab: (2 - 3)/-4 = 0.25 to (0 - 3)/-4 = 0.75 */
+	xv_box(&r, &b, &k);
+	CHECK("verdict-oracle-2.1", "box o=3,0.5,1.5 d=-4,0,0 [0,2]^3: hits 0.25 and 0.75",
+	    is_case(&k, RC_CASE_HIT, 2, 0.25, 1, 0.75, 1));
+	r.o[1] = 3;		/* y slab empty: d_y = 0, o_y > max */
+	xv_box(&r, &b, &k);
+	CHECK("verdict-oracle-2.2", "outside the y slab with d_y = 0: miss",
+	    is_case(&k, RC_CASE_MISS, 0, 0, 0, 0, 0));
+	r.o[1] = 2;		/* on the face y = max: inclusive */
+	xv_box(&r, &b, &k);
+	CHECK("verdict-oracle-2.3", "along the face y = 2: hits 0.25 and 0.75",
+	    is_case(&k, RC_CASE_HIT, 2, 0.25, 1, 0.75, 1));
+	r = ray3(3, 0.5, 1.5, 4, 0, 0);
+	xv_box(&r, &b, &k);
+	CHECK("verdict-oracle-2.4", "pointing away: hits -0.75 and -0.25, behind",
+	    is_case(&k, RC_CASE_BEHIND, 2, -0.75, 0, -0.25, 0));
+	r = ray3(-1, -1, -1, 1, 1, 1);
+	xv_box(&r, &u, &k);
+	CHECK("verdict-oracle-2.5", "through two corners of [0,1]^3: hits 1 and 2",
+	    is_case(&k, RC_CASE_HIT, 2, 1, 1, 2, 1));
+	/* x = -1 + t in [0,1] for t in [1,2], y = t for t in [0,1] */
+	r = ray3(-1, 0, 0.5, 1, 1, 0);
+	xv_box(&r, &u, &k);
+	CHECK("verdict-oracle-2.6", "through the edge x=0, y=1 only: one hit at t = 1",
+	    is_case(&k, RC_CASE_HIT, 1, 1, 1, 0, 0));
+	xv_release(m);
+}
+
+static void
+oracle_plane_triangle(void)
+{
+	xv_pos m = xv_mark();
+	rc_plane p = { { 0, 0, 1 }, 2, { 0, 0, 0 }, 0 };
+	rc_triangle t = { { 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 } };
+	rc_ray r = ray3(0, 0, -5, 0, 0, 1);
+	xv_case k;
+
+	xv_plane(&r, &p, &k);
+	CHECK("verdict-oracle-3.1", "plane z = 2 from z = -5: t = 7",
+	    is_case(&k, RC_CASE_ONE, 1, 7, 1, 0, 0));
+	r = ray3(0, 0, -5, 1, 0, 0);
+	xv_plane(&r, &p, &k);
+	CHECK("verdict-oracle-3.2", "d.n = 0, off the plane: parallel",
+	    is_case(&k, RC_CASE_PARALLEL, 0, 0, 0, 0, 0));
+	r = ray3(0, 0, 2, 1, 0, 0);
+	r.tmin = -3;
+	xv_plane(&r, &p, &k);
+	CHECK("verdict-oracle-3.3", "in the plane: contained, the hit at tmin = -3, front",
+	    is_case(&k, RC_CASE_CONTAINED, 1, -3, 1, 0, 0) && k.verdict);
+	p.has_point = 1;
+	p.D = 12345;		/* not read */
+	p.p[2] = 2;
+	r = ray3(0, 0, -5, 0, 0, -1);
+	xv_plane(&r, &p, &k);
+	CHECK("verdict-oracle-3.4", "with a point: away from it, t = -7 behind",
+	    is_case(&k, RC_CASE_ONE, 1, -7, 0, 0, 0) && !k.verdict);
+	/* the triangle z = 0: (1,1,2) + t (1,1,-2) meets it at (2,2,0), t = 1,
+	   on the edge BC (x + y = 4) */
+	r = ray3(1, 1, 2, 1, 1, -2);
+	xv_triangle(&r, &t, &k);
+	CHECK("verdict-oracle-3.5", "triangle: through the edge BC at t = 1: inside",
+	    is_case(&k, RC_CASE_INSIDE, 1, 1, 1, 0, 0));
+	r = ray3(1, 1, 2, 2, 2, -2);	/* (3,3,0): x + y = 6 */
+	xv_triangle(&r, &t, &k);
+	CHECK("verdict-oracle-3.6", "past the edge: outside",
+	    is_case(&k, RC_CASE_OUTSIDE, 0, 0, 0, 0, 0));
+	r = ray3(0, 0, 5, 0, 0, -1);
+	xv_triangle(&r, &t, &k);
+	CHECK("verdict-oracle-3.7", "through the vertex A at t = 5: inside",
+	    is_case(&k, RC_CASE_INSIDE, 1, 5, 1, 0, 0));
+	r = ray3(1, 1, 0, 1, 0, 0);
+	xv_triangle(&r, &t, &k);
+	CHECK("verdict-oracle-3.8", "in the triangle's plane: parallel, no hit",
+	    is_case(&k, RC_CASE_PARALLEL, 0, 0, 0, 0, 0));
+	t.A[0] = 0;
+	t.B[0] = 0;
+	t.B[1] = 0;
+	t.B[2] = 0;
+	xv_triangle(&r, &t, &k);
+	CHECK("verdict-oracle-3.9", "A = B: degenerate",
+	    k.status == RC_EDEGENERATE);
+	xv_release(m);
+}
+
+static void
+oracle_cylinder(void)
+{
+	xv_pos m = xv_mark();
+	rc_cylinder c = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0 };
+	rc_ray r = ray3(-5, 0, 0, 1, 0, 0);
+	xv_case k;
+	double want;
+
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.1", "infinite cylinder from x = -5: hits 4 and 6",
+	    is_case(&k, RC_CASE_TWO, 2, 4, 1, 6, 1));
+	r.o[1] = 1;
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.2", "tangent at t = 5",
+	    is_case(&k, RC_CASE_ONE, 1, 5, 1, 0, 0));
+	r = ray3(1, 0, 0, 0, 0, 3);
+	r.tmin = -2;
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.3", "parallel in the surface: one hit at tmin",
+	    is_case(&k, RC_CASE_PARALLEL, 1, -2, 1, 0, 0));
+	r.o[0] = 0.5;
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.4", "parallel inside an infinite cylinder: no hit",
+	    is_case(&k, RC_CASE_PARALLEL, 0, 0, 0, 0, 0));
+	c.h = 2;
+	r = ray3(0.5, 0, -5, 0, 0, 1);
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.5", "parallel inside a finite one: the caps, 5 and 7",
+	    is_case(&k, RC_CASE_PARALLEL, 2, 5, 1, 7, 1));
+	r = ray3(0, 0, -1, 0.5, 0, 1);	/* cap z = 0 at t = 1, side at t = 2 */
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.6", "in through the cap at t = 1, out through the side at t = 2",
+	    is_case(&k, RC_CASE_TWO, 2, 1, 1, 2, 1));
+	r = ray3(1, -1, 2, 0, 1, 0);	/* grazes the rim point (1, 0, 2) */
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.7", "touching the rim only: one hit at t = 1",
+	    is_case(&k, RC_CASE_ONE, 1, 1, 1, 0, 0));
+	r.o[2] = nextafter(2, 3);
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.8", "one ulp above the rim: no hit (the side still touches)",
+	    is_case(&k, RC_CASE_ONE, 0, 0, 0, 0, 0));
+	/* axis (1,1,0), |w| = sqrt 2: the far cap at (p.w) = h sqrt 2 */
+	c.axis[0] = 1;
+	c.axis[1] = 1;
+	c.axis[2] = 0;
+	c.h = 1;
+	r = ray3(0, 0, 0, 1, 1, 0);
+	xv_cylinder(&r, &c, &k);
+	want = sqrt(0.5);
+	CHECK("verdict-oracle-4.9", "along the axis (1,1,0), h = 1: caps at 0 and sqrt(1/2)",
+	    k.kase == RC_CASE_PARALLEL && k.nhits == 2 &&
+	    xv_hit_cmp(&k, 0, 0) == 0 && xv_hit_round(&k, 1) == want &&
+	    !xv_hit_exact(&k, 1));
+	xv_release(m);
+}
+
+static void
+oracle_bary(void)
+{
+	xv_pos m = xv_mark();
+	double A[3] = { 0, 0, 99 }, B[3] = { 4, 0, -1 }, C[3] = { 0, 4, 7 };
+	double P[3] = { 1, 1, 0 };
+	xv_bcase k;
+
+	xv_barycentric(A, B, C, P, 2, &k);
+	CHECK("verdict-oracle-5.1", "2D (1,1) in (0,0) (4,0) (0,4): all positive",
+	    k.status == RC_OK && k.inside && k.sign[0] > 0 && k.sign[1] > 0 &&
+	    k.sign[2] > 0);
+	P[0] = P[1] = 2;
+	xv_barycentric(A, B, C, P, 2, &k);
+	CHECK("verdict-oracle-5.2", "(2,2) on the edge BC: lambda_A = 0, inside",
+	    k.inside && k.sign[0] == 0 && k.sign[1] > 0 && k.sign[2] > 0);
+	P[0] = P[1] = 3;
+	xv_barycentric(A, B, C, P, 2, &k);
+	CHECK("verdict-oracle-5.3", "(3,3): lambda_A < 0, outside",
+	    !k.inside && k.sign[0] < 0);
+	A[2] = B[2] = C[2] = 0;
+	P[0] = 4;
+	P[1] = 0;
+	P[2] = 3;
+	xv_barycentric(A, B, C, P, 3, &k);
+	CHECK("verdict-oracle-5.4", "3D: above the vertex B: (0, 1, 0)",
+	    k.inside && k.sign[0] == 0 && k.sign[1] > 0 && k.sign[2] == 0);
+	xv_release(m);
+}
+
+/* ------------------------------------------------------------------ */
+/* The __float128 reference, on well-conditioned random cases */
+
+#if REF_HAVE_Q
+/* a double in [-4, 4) with a full mantissa */
+static double
+r4(xvg *g)
+{
+	return (double)(int64_t)(xvg_u64(g) >> 1) * 0x1p-60 - 4;
+}
+
+static void
+rv(xvg *g, double v[3])
+{
+	v[0] = r4(g);
+	v[1] = r4(g);
+	v[2] = r4(g);
+}
+
+/* kept: cases the reference could decide; bad: disagreements */
+typedef struct tally {
+	int kept, bad;
+	char first[900];
+} tally;
+
+static void
+tally_bad(tally *t, const xv_input *in, const char *why)
+{
+	if (t->bad++ == 0) {
+		char s[700];
+
+		xvc_format_input(s, sizeof s, in);
+		snprintf(t->first, sizeof t->first, "%s: %s", why, s);
+	}
+}
+
+static void
+tally_report(const tally *t, const char *id, const char *what)
+{
+	snprintf(buf, sizeof buf, "%d of %d disagree; first %.400s", t->bad,
+	    t->kept, t->first);
+	check_report(t->bad == 0 && t->kept > 1000, id, what, buf);
+}
+
+/* the oracle's hits against reference t values (1 ulp: ref is 2^-60) */
+static int
+same_hits(const xv_case *k, int n, const double *t)
+{
+	int i;
+
+	if (k->nhits != n)
+		return 0;
+	for (i = 0; i < n; i++)
+		if (!xv_hit_near(k, i, t[i], 1))
+			return 0;
+	return 1;
+}
+
+static void
+ref_compare(xvg *g)
+{
+	tally ts = { 0 }, tc = { 0 }, tf = { 0 }, tp = { 0 }, tb = { 0 },
+	    tt = { 0 };
+	int i;
+
+	for (i = 0; i < 6000; i++) {
+		xv_pos m = xv_mark();
+		xv_input in;
+		xv_case k;
+		ref_quad q;
+		ref_fcyl fc;
+		ref_plane_r pr;
+		ref_box_r br;
+		ref_tri tr;
+
+		memset(&in, 0, sizeof in);
+		in.ray = ray3(r4(g), r4(g), r4(g), r4(g), r4(g), r4(g));
+		/* sphere */
+		in.prim = RC_PRIM_SPHERE;
+		rv(g, in.u.sphere.c);
+		in.u.sphere.r = fabs(r4(g)) + 0x1p-10;
+		xv_eval(&in, &k);
+		ref_sphere(in.ray.o, in.ray.d, in.u.sphere.c, in.u.sphere.r, &q);
+		if (!q.ill_case && !q.ill_t) {
+			ts.kept++;
+			if ((q.n == 2) != (k.kase == RC_CASE_TWO) ||
+			    (q.n == 0) != (k.kase == RC_CASE_NONE) ||
+			    !same_hits(&k, q.n, q.t))
+				tally_bad(&ts, &in, "sphere");
+		}
+		/* infinite and finite cylinder */
+		in.prim = RC_PRIM_CYLINDER;
+		rv(g, in.u.cyl.c);
+		rv(g, in.u.cyl.axis);
+		in.u.cyl.r = fabs(r4(g)) + 0x1p-10;
+		in.u.cyl.h = 0;
+		xv_eval(&in, &k);
+		ref_cylinder(in.ray.o, in.ray.d, in.u.cyl.c, in.u.cyl.axis,
+		    in.u.cyl.r, &q);
+		if (!q.ill_case && !q.ill_t && !q.parallel) {
+			tc.kept++;
+			if ((q.n == 2) != (k.kase == RC_CASE_TWO) ||
+			    !same_hits(&k, q.n, q.t))
+				tally_bad(&tc, &in, "cylinder");
+		}
+		in.u.cyl.h = fabs(r4(g)) + 0x1p-10;
+		xv_eval(&in, &k);
+		ref_cylinder_finite(in.ray.o, in.ray.d, in.u.cyl.c,
+		    in.u.cyl.axis, in.u.cyl.r, in.u.cyl.h, &fc);
+		if (!fc.ill && fc.n <= 2) {
+			tf.kept++;
+			if (!same_hits(&k, fc.n, fc.t))
+				tally_bad(&tf, &in, "finite cylinder");
+		}
+		/* plane p.n = D */
+		in.prim = RC_PRIM_PLANE;
+		rv(g, in.u.plane.n);
+		in.u.plane.D = r4(g);
+		in.u.plane.has_point = 0;
+		xv_eval(&in, &k);
+		ref_plane(in.ray.o, in.ray.d, in.u.plane.n, in.u.plane.D, &pr);
+		if (!pr.ill) {
+			tp.kept++;
+			if (pr.kase != 1 || k.kase != RC_CASE_ONE ||
+			    !same_hits(&k, 1, &pr.t))
+				tally_bad(&tp, &in, "plane");
+		}
+		/* box */
+		in.prim = RC_PRIM_BOX;
+		rv(g, in.u.box.min);
+		rv(g, in.u.box.max);
+		{
+			int j;
+
+			for (j = 0; j < 3; j++)
+				if (in.u.box.min[j] > in.u.box.max[j]) {
+					double x = in.u.box.min[j];
+					in.u.box.min[j] = in.u.box.max[j];
+					in.u.box.max[j] = x;
+				}
+		}
+		xv_eval(&in, &k);
+		ref_box(in.ray.o, in.ray.d, in.u.box.min, in.u.box.max, &br);
+		if (!br.ill) {
+			double t[2];
+
+			tb.kept++;
+			t[0] = ref_todouble(br.tmin);
+			t[1] = ref_todouble(br.tmax);
+			if (br.kase != (k.kase == RC_CASE_HIT ? 0 :
+			    k.kase == RC_CASE_MISS ? 1 : 2) ||
+			    (br.kase != 1 && !same_hits(&k, 2, t)))
+				tally_bad(&tb, &in, "box");
+		}
+		/* triangle */
+		in.prim = RC_PRIM_TRIANGLE;
+		rv(g, in.u.tri.A);
+		rv(g, in.u.tri.B);
+		rv(g, in.u.tri.C);
+		xv_eval(&in, &k);
+		ref_triangle(in.ray.o, in.ray.d, in.u.tri.A, in.u.tri.B,
+		    in.u.tri.C, &tr);
+		if (!tr.ill && !tr.parallel && k.status == RC_OK) {
+			tt.kept++;
+			if (tr.inside != (k.kase == RC_CASE_INSIDE) ||
+			    (tr.inside && !same_hits(&k, 1, &tr.t)))
+				tally_bad(&tt, &in, "triangle");
+		}
+		xv_release(m);
+	}
+	tally_report(&ts, "verdict-ref-1", "sphere: case and hits (1 ulp) agree with __float128");
+	tally_report(&tc, "verdict-ref-2", "infinite cylinder: case and hits agree with __float128");
+	tally_report(&tf, "verdict-ref-3", "finite cylinder: hits agree with __float128");
+	tally_report(&tp, "verdict-ref-4", "plane: t agrees with __float128");
+	tally_report(&tb, "verdict-ref-5", "box: case and hits agree with __float128");
+	tally_report(&tt, "verdict-ref-6", "triangle: inside and t agree with __float128");
+}
+#endif
+
+/* ------------------------------------------------------------------ */
+/* Regressions: each input a case that must agree */
+
+#define R3(x, y, z) { x, y, z }
+#define RAY(o, d, dim, tmin, tmax) { o, d, dim, tmin, tmax }
+
+static const struct reg {
+	const char *name;
+	xv_input in;
+} regs[] = {
+	/* the line passes ~9 units from a subnormal triangle */
+	{ "triangle-subnormal-miss", { RC_PRIM_TRIANGLE,
+	    RAY(R3(8, 4, -4), R3(-2, -1, -2), 3, 0, INFINITY),
+	    .u.tri = { R3(8e-323, -1.6e-322, 3.16e-322),
+	    R3(3.16e-322, 2.37e-322, -8e-323), R3(8e-323, 0, 3.16e-322) } } },
+	/* a miss by 0.13e100 of a sphere of radius 1e100 (verdict only) */
+	{ "sphere-1e100-miss", { RC_PRIM_SPHERE,
+	    RAY(R3(-3e100, 0.8e100, 0.8e100), R3(1e100, 0, 0), 3, 0, INFINITY),
+	    .u.sphere = { R3(0, 0, 0), 1e100 } } },
+	{ "cylinder-1e100", { RC_PRIM_CYLINDER,
+	    RAY(R3(0, 0, 0), R3(0, 1, 1e90), 3, 0, INFINITY),
+	    .u.cyl = { R3(0, 1e20, 1e100), R3(0, 0, 1), 1, 1e20 } } },
+	/* the exact lambda_1 is negative */
+	{ "barycentric-2d-1e300", { RC_PRIM_BARYCENTRIC,
+	    RAY(R3(0, 0, 0), R3(0, 0, 0), 0, 0, 0),
+	    .u.bary = { R3(1e300, 1, 0), R3(1, 0, 0), R3(0, 1e-300, 0),
+	    R3(0, 0, 0), 2 } } },
+	/* the exact t ~ -4e-352 < 0: not a hit */
+	{ "plane-2d-t-below-zero", { RC_PRIM_PLANE,
+	    RAY(R3(1e-323, 3e-323, 0), R3(3.75e83, 8.4e83, 0), 2, 0, INFINITY),
+	    .u.plane = { R3(7.7e-7, -3.5e-7, 0), 1.41e-278, R3(0, 0, 0), 0 } } },
+	/* the box analogue: the exit t = -1e-323/1e300 rounds to -0 */
+	{ "box-t-rounds-to-minus-0", { RC_PRIM_BOX,
+	    RAY(R3(1e-323, 0, 0), R3(1e300, 0, 0), 3, 0, INFINITY),
+	    .u.box = { R3(-1, -1, -1), R3(0, 1, 1) } } },
+	{ "box-2d-t-rounds-to-minus-0", { RC_PRIM_BOX,
+	    RAY(R3(1e-323, 0.5, 0), R3(1e300, 0, 0), 2, 0, INFINITY),
+	    .u.box = { R3(-1, 0, 0), R3(0, 1, 0) } } },
+	/* hits 4 and 6 against intervals at, just past and after them */
+	{ "sphere-interval-4-4", { RC_PRIM_SPHERE,
+	    RAY(R3(0, 0, -5), R3(0, 0, 1), 3, 4, 4),
+	    .u.sphere = { R3(0, 0, 0), 1 } } },
+	{ "sphere-interval-past-4", { RC_PRIM_SPHERE,
+	    RAY(R3(0, 0, -5), R3(0, 0, 1), 3, 4.000000000000001, INFINITY),
+	    .u.sphere = { R3(0, 0, 0), 1 } } },
+	{ "sphere-interval-7", { RC_PRIM_SPHERE,
+	    RAY(R3(0, 0, -5), R3(0, 0, 1), 3, 7, INFINITY),
+	    .u.sphere = { R3(0, 0, 0), 1 } } },
+};
+
+/* what the brief says of each regression input, derived by hand */
+static int
+reg_expect(int i, const xv_case *k, const xv_bcase *bk)
+{
+	switch (i) {
+	case 0:
+		return k->kase == RC_CASE_OUTSIDE && !k->verdict;
+	case 1:
+		return k->kase == RC_CASE_NONE && !k->verdict;
+	case 2:		/* side roots 1e20 -+ 1, the slab near t = 1e10 */
+		return k->kase == RC_CASE_TWO && k->nhits == 0;
+	case 3:
+		return bk->sign[0] < 0 && !bk->inside;
+	case 4:
+		return k->kase == RC_CASE_ONE && xv_hit_cmp(k, 0, 0) < 0 &&
+		    xv_hit_cmp(k, 0, -0x1p-1074) > 0 && !k->verdict;
+	case 5:
+	case 6:
+		return k->nhits == 2 && xv_hit_cmp(k, 1, 0) < 0 &&
+		    k->kase == RC_CASE_BEHIND && !k->verdict;
+	case 7:
+		return k->verdict && k->front[0] && !k->front[1];
+	case 8:
+		return k->verdict && !k->front[0] && k->front[1];
+	default:
+		return !k->verdict;
+	}
+}
+
+static xvc_stats st;
+
+/* The kept disagreements of family f as "#  " lines. */
+static void
+print_kept(const xvc_stats *s, int p, int f, const char *label)
+{
+	int c, i;
+
+	for (c = 0; c < 2; c++)
+		for (i = 0; i < s->kept[p][f][c]; i++) {
+			const char *t = s->text[p][f][c][i], *nl;
+
+			printf("#  %s", label);
+			for (; (nl = strchr(t, '\n')) != NULL; t = nl + 1)
+				printf("%.*s\n#  ", (int)(nl - t), t);
+			printf("%s\n", t);
+		}
+}
+
+static void
+report_fails(const xvc_stats *s, const char *id, const char *what, int p,
+    long ncalls)
+{
+	int f;
+	long n = 0;
+
+	for (f = 0; f < XVC_NFAM; f++)
+		n += s->fails[p][f];
+	snprintf(buf, sizeof buf, "%ld of %ld checks disagree", n, ncalls);
+	check_report(n == 0, id, what, buf);
+	for (f = 0; f < XVC_NFAM; f++) {
+		char label[32];
+
+		snprintf(label, sizeof label, "%s: ", xvc_fam_id(f));
+		print_kept(s, p, f, label);
+	}
+}
+
+static void
+test_regressions(void)
+{
+	size_t i;
+
+	for (i = 0; i < sizeof regs / sizeof regs[0]; i++) {
+		xv_pos m = xv_mark();
+		const xv_input *in = &regs[i].in;
+		xv_case k;
+		xv_bcase bk;
+		long calls = 0;
+		int f;
+		char id[64], what[160];
+
+		memset(&k, 0, sizeof k);
+		memset(&bk, 0, sizeof bk);
+		xvc_init(&st, 0);
+		if (in->prim == RC_PRIM_BARYCENTRIC) {
+			xv_barycentric(in->u.bary.A, in->u.bary.B, in->u.bary.C,
+			    in->u.bary.P, in->u.bary.dim, &bk);
+			xvc_check_bary(&st, in, &bk, regs[i].name);
+		} else {
+			xv_eval(in, &k);
+			xvc_check(&st, in, &k, regs[i].name);
+		}
+		snprintf(id, sizeof id, "verdict-reg-%d.1", (int)i + 1);
+		snprintf(what, sizeof what, "%s: the oracle says what was derived by hand",
+		    regs[i].name);
+		CHECK(id, what, reg_expect((int)i, &k, &bk));
+		for (f = 0; f < XVC_NFAM; f++)
+			calls += st.checks[in->prim][f];
+		snprintf(id, sizeof id, "verdict-reg-%d.2", (int)i + 1);
+		snprintf(what, sizeof what, "%s: the kernel agrees with the oracle, every need mask",
+		    regs[i].name);
+		report_fails(&st, id, what, in->prim, calls);
+		xv_release(m);
+	}
+}
+
+/* ------------------------------------------------------------------ */
+/* The sweep */
+
+/* share of the cases per primitive, per mille */
+static const int share[RC_NPRIM] = { 200, 150, 200, 170, 160, 120 };
+
+#define NKIND 64
+static struct kindstat {
+	const char *name;
+	long cases, bad;
+} kinds[RC_NPRIM][NKIND];
+
+static struct kindstat *
+kind_of(int p, const char *name)
+{
+	int i;
+
+	for (i = 0; i < NKIND - 1 && kinds[p][i].name; i++)
+		if (strcmp(kinds[p][i].name, name) == 0)
+			return &kinds[p][i];
+	kinds[p][i].name = name;
+	return &kinds[p][i];
+}
+
+static long
+total_fails(const xvc_stats *s, int p)
+{
+	long n = 0;
+	int f;
+
+	for (f = 0; f < XVC_NFAM; f++)
+		n += s->fails[p][f];
+	return n;
+}
+
+static void
+sweep_one(xvg *g, int p)
+{
+	xv_pos m = xv_mark();
+	xv_input in;
+	const char *name = xvg_geometry(g, p, &in);
+	struct kindstat *ks = kind_of(p, name);
+	long before = total_fails(&st, p);
+
+	if (p == RC_PRIM_BARYCENTRIC) {
+		xv_bcase bk;
+
+		xv_barycentric(in.u.bary.A, in.u.bary.B, in.u.bary.C,
+		    in.u.bary.P, in.u.bary.dim, &bk);
+		xvc_check_bary(&st, &in, &bk, name);
+	} else {
+		xv_case k;
+
+		xv_eval(&in, &k);
+		xvg_interval(g, &in, &k);
+		xvc_check(&st, &in, &k, name);
+	}
+	ks->cases++;
+	ks->bad += total_fails(&st, p) != before;
+	xv_release(m);
+}
+
+static void
+sweep_report(void)
+{
+	int p, f, i;
+
+	for (p = 0; p < RC_NPRIM; p++)
+		for (f = 0; f < XVC_NFAM; f++) {
+			char id[64];
+
+			if (st.checks[p][f] == 0)
+				continue;
+			snprintf(id, sizeof id, "verdict-%s-%s", xvc_prim_name(p),
+			    xvc_fam_id(f));
+			snprintf(buf, sizeof buf, "%ld of %ld checks disagree "
+			    "(%ld with the default interval [0, inf), %ld with "
+			    "another); the first inputs of each:", st.fails[p][f],
+			    st.checks[p][f], st.fails[p][f] - st.fails_other[p][f],
+			    st.fails_other[p][f]);
+			check_report(st.fails[p][f] == 0, id, xvc_fam_what(f), buf);
+			print_kept(&st, p, f, "");
+		}
+	for (p = 0; p < RC_NPRIM; p++) {
+		printf("# %s: %ld cases;", xvc_prim_name(p), st.cases[p]);
+		for (i = 0; i < NKIND && kinds[p][i].name; i++)
+			printf(" %s %ld (%ld disagree)", kinds[p][i].name,
+			    kinds[p][i].cases, kinds[p][i].bad);
+		printf("\n");
+	}
+}
+
+static void
+sweep(void)
+{
+	const char *env = getenv("RC_SWEEP_CASES");
+	long total = 1000000, n[RC_NPRIM], i, all = 0;
+	struct timespec t0, t1;
+	int p;
+	xvg g;
+
+	if (env && *env) {
+		char *end;
+
+		total = strtol(env, &end, 10);
+		if (*end || total < 0)
+			total = 1000000;
+	}
+	printf("# sweep: %ld cases%s, %d need masks each, seed 20240601\n",
+	    total, env && *env ? " (RC_SWEEP_CASES)" : "", XVC_NMASK);
+	xvc_init(&st, 0);
+	xvg_seed(&g, 20240601);
+	clock_gettime(CLOCK_MONOTONIC, &t0);
+	for (p = 0; p < RC_NPRIM; p++) {
+		n[p] = total * share[p] / 1000;
+		all += n[p];
+	}
+	n[0] += total - all;
+	/* interleaved, so that a shortened run still sees every primitive */
+	for (i = 0; i < total; i++) {
+		p = (int)(i % RC_NPRIM);
+		if (st.cases[p] >= n[p]) {
+			for (p = 0; p < RC_NPRIM && st.cases[p] >= n[p]; p++)
+				;
+			if (p == RC_NPRIM)
+				break;
+		}
+		sweep_one(&g, p);
+	}
+	clock_gettime(CLOCK_MONOTONIC, &t1);
+	sweep_report();
+	printf("# sweep: %ld cases in %.1f s:", total,
+	    (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
+	for (p = 0; p < RC_NPRIM; p++)
+		printf(" %s %ld (%ld disagreeing checks)", xvc_prim_name(p),
+		    st.cases[p], total_fails(&st, p));
+	printf("\n");
+}
+
+int
+main(void)
+{
+	xvg g;
+
+	xvg_seed(&g, 1);
+	test_conversion();
+	test_small(&g);
+	test_eft(&g);
+	test_identities(&g);
+	test_extremes();
+	test_approx(&g);
+	oracle_sphere();
+	oracle_box();
+	oracle_plane_triangle();
+	oracle_cylinder();
+	oracle_bary();
+#if REF_HAVE_Q
+	ref_compare(&g);
+#else
+	printf("# skip: verdict-ref-*: no __float128 in this compiler\n");
+#endif
+	test_regressions();
+	sweep();
+	xv_arena_free();
+	CHECK_EXIT();
+}
