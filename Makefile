@@ -264,7 +264,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
-FUZZ_TARGETS = num args line batch
+FUZZ_TARGETS = num args line batch verdict
 LIBSRC = lib/status.c lib/numeric.c lib/sphere.c lib/cylinder.c \
 	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
 FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c
@@ -309,6 +309,12 @@ $(FB)/fuzz_batch: tests/fuzz/fuzz_batch.c cli/batch.c $(FUZZ_CLISRC) $(LIBSRC) \
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_batch.c \
 		$(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
 
+# The verdicts against the exact oracle of the sweep (tests/xv.c, xvgen.c).
+$(FB)/fuzz_verdict: tests/fuzz/fuzz_verdict.c $(XVSRC) $(XVH) $(LIBSRC) \
+    $(LIBH) $(FB)/libfma.a
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -Itests -o $@ tests/fuzz/fuzz_verdict.c \
+		$(XVSRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
+
 fuzz:
 	@if ! command -v $(FUZZCC) >/dev/null 2>&1; then \
 		echo "make fuzz: $(FUZZCC) not found: the libFuzzer targets" \
@@ -316,7 +322,7 @@ fuzz:
 		exit 2; \
 	fi
 	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line \
-	    $(FB)/fuzz_batch
+	    $(FB)/fuzz_batch $(FB)/fuzz_verdict
 	@fail=0; \
 	for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/regress/$$t/*; \

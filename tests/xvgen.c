@@ -40,22 +40,32 @@ xvg_seed(xvg *g, uint64_t seed)
 	g->s = seed ? seed : UINT64_C(0x9e3779b97f4a7c15);
 }
 
+/* The state after the bytes: FNV-1a of them (never 0). */
 void
 xvg_bytes(xvg *g, const uint8_t *b, size_t n)
 {
+	uint64_t h = UINT64_C(0xcbf29ce484222325);
+	size_t i;
+
 	memset(g, 0, sizeof *g);
 	g->b = b;
 	g->n = n;
+	for (i = 0; i < n; i++)
+		h = (h ^ b[i]) * UINT64_C(0x100000001b3);
+	g->s = h ? h : 1;
 }
 
-/* nb random bytes' worth: the fuzzer's bytes, or xorshift64 */
+/*
+ * nb random bytes' worth: the fuzzer's bytes while they last, then (and
+ * for the sweep) xorshift64, so that every retry loop ends.
+ */
 static uint64_t
 draw(xvg *g, int nb)
 {
 	uint64_t v = 0;
 	int i;
 
-	if (g->b != NULL) {
+	if (g->b != NULL && g->i < g->n) {
 		for (i = 0; i < nb; i++)
 			v = v << 8 | (g->i < g->n ? g->b[g->i++] : 0);
 		return v;
@@ -92,7 +102,7 @@ irand(xvg *g, int lo, int hi)
 	return (int)xvg_int(g, lo, hi);
 }
 
-/* true with pct per cent (false on an exhausted fuzz input) */
+/* true with pct per cent */
 static int
 chance(xvg *g, int pct)
 {
@@ -2115,39 +2125,57 @@ want_verdict(const xv_case *k)
 	return rep == k->verdict ? k->verdict : -1;
 }
 
+/* One call with one need mask; *first: the verdict of the first call. */
+static void
+check_one(xvc_stats *st, const xv_input *in, const xv_case *k,
+    const char *kind, unsigned need, int *first)
+{
+	rc_result res;
+	ctx c;
+	int want = want_verdict(k);
+
+	memset(&c, 0, sizeof c);
+	c.st = st;
+	c.in = in;
+	c.k = k;
+	c.kind = kind;
+	c.need = need;
+	c.status = call_kernel(in, need, &res);
+	c.res = &res;
+	if (!check_status(&c, k->status, k->nviol, res.hit == 0 &&
+	    res.nhits == 0 && res.nearest == -1 && res.kase == 0 &&
+	    res.flags == 0))
+		return;
+	note(&c, XVC_VERDICT, want < 0 || !!res.hit == want,
+	    "hit %d, exact verdict %d", res.hit, k->verdict);
+	if (*first < 0)
+		*first = !!res.hit;
+	else
+		note(&c, XVC_PATHS, !!res.hit == *first,
+		    "hit %d, but %d with RC_NEED_HIT", res.hit, *first);
+	if (need & ~(unsigned)RC_NEED_HIT)
+		check_hits(&c);
+}
+
 void
 xvc_check(xvc_stats *st, const xv_input *in, const xv_case *k,
     const char *kind)
 {
-	rc_result res;
-	ctx c;
-	int m, first = -1, want = want_verdict(k);
+	int m, first = -1;
 
 	st->serial++;
 	st->cases[in->prim]++;
-	for (m = 0; m < XVC_NMASK; m++) {
-		memset(&c, 0, sizeof c);
-		c.st = st;
-		c.in = in;
-		c.k = k;
-		c.kind = kind;
-		c.need = xvc_masks[m];
-		c.status = call_kernel(in, c.need, &res);
-		c.res = &res;
-		if (!check_status(&c, k->status, k->nviol, res.hit == 0 &&
-		    res.nhits == 0 && res.nearest == -1 && res.kase == 0 &&
-		    res.flags == 0))
-			continue;
-		note(&c, XVC_VERDICT, want < 0 || !!res.hit == want,
-		    "hit %d, exact verdict %d", res.hit, k->verdict);
-		if (first < 0)
-			first = !!res.hit;
-		else
-			note(&c, XVC_PATHS, !!res.hit == first,
-			    "hit %d, but %d with RC_NEED_HIT", res.hit, first);
-		if (c.need != RC_NEED_HIT)
-			check_hits(&c);
-	}
+	for (m = 0; m < XVC_NMASK; m++)
+		check_one(st, in, k, kind, xvc_masks[m], &first);
+}
+
+void
+xvc_check_need(xvc_stats *st, const xv_input *in, const xv_case *k,
+    const char *kind, unsigned need)
+{
+	int first = -1;
+
+	check_one(st, in, k, kind, need, &first);
 }
 
 static int

@@ -40,8 +40,9 @@ void	xv_eval(const xv_input *in, xv_case *k);
 
 /*
  * Its randomness: xorshift64 from a seed, or the bytes of a fuzzer's
- * input (then every draw takes as few bytes as its range needs, and an
- * exhausted input draws zeros: the simplest choice everywhere).
+ * input (then every draw takes as few bytes as its range needs, so that
+ * a mutated byte changes one choice; past the end, xorshift64 seeded
+ * from a hash of the bytes).
  */
 typedef struct xvg {
 	uint64_t s;
@@ -114,6 +115,9 @@ void	xvc_check(xvc_stats *st, const xv_input *in, const xv_case *k,
 	    const char *kind);
 void	xvc_check_bary(xvc_stats *st, const xv_input *in, const xv_bcase *k,
 	    const char *kind);
+/* One more need mask (any bits) against k, after xvc_check of the case. */
+void	xvc_check_need(xvc_stats *st, const xv_input *in, const xv_case *k,
+	    const char *kind, unsigned need);
 
 const char *xvc_prim_name(int prim);
 const char *xvc_fam_id(int fam);
