@@ -1846,12 +1846,31 @@ xvc_format_need(char *buf, size_t n, unsigned need)
 		}
 }
 
+/*
+ * The names of cases and statuses, the judge's own (the library's
+ * rc_case_name and rc_strerror are code under test).
+ */
 static const char *
 case_name(int kase)
 {
-	const char *s = rc_case_name(kase);
+	static const char *const names[RC_NCASE] = {
+		"none", "one", "two", "parallel", "contained", "inside",
+		"outside", "hit", "miss", "behind"
+	};
 
-	return s ? s : "?";
+	return kase >= 0 && kase < RC_NCASE ? names[kase] : "?";
+}
+
+static const char *
+status_name(int status)
+{
+	static const char *const names[RC_NSTATUS] = {
+		"RC_OK", "RC_ENULL", "RC_ENONFINITE", "RC_EDIM", "RC_EMETHOD",
+		"RC_EDIRECTION", "RC_ERADIUS", "RC_ENORMAL", "RC_EAXIS",
+		"RC_EHEIGHT", "RC_EBOX", "RC_EDEGENERATE", "RC_EINTERVAL"
+	};
+
+	return status >= 0 && status < RC_NSTATUS ? names[status] : "?";
 }
 
 /* One call of a kernel, and what it is checked against. */
@@ -2018,7 +2037,7 @@ check_status(ctx *c, int expect, int nviol, int zeroed)
 		ok = c->status != RC_OK && (nviol > 1 || c->status == expect)
 		    && zeroed;
 	note(c, XVC_STATUS, ok, "status %d (%s), expected %d (%s)%s",
-	    c->status, rc_strerror(c->status), expect, rc_strerror(expect),
+	    c->status, status_name(c->status), expect, status_name(expect),
 	    zeroed ? "" : ", header not zeroed");
 	return ok && expect == RC_OK;
 }
