@@ -380,3 +380,147 @@ rc__bz_sign_surd(const rc_bz *x, const rc_bz *y, const rc_bz *w, rc_bz *t1,
 	rc__bz_mul(t1, x, x);		/* x^2 */
 	return rc__bz_cmp(t1, t2) * sx;
 }
+
+/* ------------------------------------------------------------------ */
+/* xe: double-double with its own exponent. */
+
+/* m to [1/2, 1), the exponent to match (exact scaling). */
+static xe
+xe_norm(xd m, int e)
+{
+	xe r;
+	int k;
+
+	if (m.hi == 0 && m.lo == 0) {
+		r.m = m;
+		r.e = 0;
+		return r;
+	}
+	k = rc__expo(m.hi);
+	r.m = xd_ldexp(m, -k);
+	r.e = e + k;
+	return r;
+}
+
+xe
+rc__xe_bz(const rc_bz *a)
+{
+	uint32_t w[RC_BZ_CAP(16)];
+	rc_bz s = { 0, 0, RC_BZ_CAP(16), 0, w };
+	int k;
+
+	if (a->n == 0)
+		return xe_norm(xd_d(0), 0);
+	k = rc__bz_ilogb(a);
+	rc__bz_scale(&s, a, -k);
+	return xe_norm(rc__bz_to_xd(&s), k);
+}
+
+xe
+rc__xe_d(double x)
+{
+	int k;
+
+	if (x == 0)
+		return xe_norm(xd_d(0), 0);
+	k = rc__expo(x);
+	return xe_norm(xd_d(ldexp(x, -k)), k);
+}
+
+xe
+rc__xe_neg(xe a)
+{
+	a.m = xd_neg(a.m);
+	return a;
+}
+
+/*
+ * b brought to a's exponent: exact unless it drops below the subnormals
+ * there, when the whole of it (less than 2^(b.e - a.e)) joins the bound.
+ */
+static xd
+xe_align(xe b, int e)
+{
+	int s = b.e - e;
+
+	if (b.m.hi == 0 && b.m.lo == 0)
+		return b.m;
+	if (s >= -900)
+		return xd_ldexp(b.m, s);
+	return xd_dd(dd_d(0), 0x1p-900);
+}
+
+xe
+rc__xe_add(xe a, xe b)
+{
+	int e;
+
+	if (a.m.hi == 0 && a.m.lo == 0 && a.m.e == 0)
+		return b;
+	if (b.m.hi == 0 && b.m.lo == 0 && b.m.e == 0)
+		return a;
+	e = a.e > b.e ? a.e : b.e;
+	return xe_norm(xd_add(xe_align(a, e), xe_align(b, e)), e);
+}
+
+xe
+rc__xe_mul(xe a, xe b)
+{
+	return xe_norm(xd_mul(a.m, b.m), a.e + b.e);
+}
+
+xe
+rc__xe_div(xe a, xe b)
+{
+	return xe_norm(xd_div(a.m, b.m), a.e - b.e);
+}
+
+xe
+rc__xe_sqrt(xe a)
+{
+	if (a.e % 2) {
+		a.m = xd_ldexp(a.m, 1);
+		a.e--;
+	}
+	return xe_norm(xd_sqrt(a.m), a.e / 2);
+}
+
+int
+rc__xe_sign(xe a)
+{
+	int s = xd_sign(a.m);
+
+	return s != 0 ? s : (a.m.hi == 0 && a.m.lo == 0 && a.m.e == 0) ? 0 : 2;
+}
+
+double
+rc__xe_to_double(xe a, double *err)
+{
+	double e;
+	double v = xd_to_double(a.m, a.e, &e);
+
+	*err = isfinite(v) ? e : INFINITY;
+	return v;
+}
+
+int
+rc__xe_quad(const rc_bz *A, const rc_bz *B, const rc_bz *C,
+    const rc_bz *disc, xe t[2])
+{
+	xe a = rc__xe_bz(A), b = rc__xe_bz(B), s, q;
+	int sb = rc__bz_sign(B);
+
+	assert(rc__bz_sign(A) > 0 && rc__bz_sign(disc) >= 0);
+	if (rc__bz_sign(disc) == 0) {
+		t[0] = rc__xe_div(rc__xe_neg(b), a);
+		return 1;
+	}
+	s = rc__xe_sqrt(rc__xe_bz(disc));
+	/* q = -(B + sign(B) s): the two terms never cancel */
+	q = sb >= 0 ? rc__xe_neg(rc__xe_add(b, s)) : rc__xe_add(s,
+	    rc__xe_neg(b));
+	t[sb >= 0 ? 0 : 1] = rc__xe_div(q, a);
+	t[sb >= 0 ? 1 : 0] = rc__bz_sign(C) == 0 ? rc__xe_d(0) :
+	    rc__xe_div(rc__xe_bz(C), q);
+	return 2;
+}

@@ -79,4 +79,39 @@ void rc__bz_scale(rc_bz *z, const rc_bz *a, int k);
 int rc__bz_sign_surd(const rc_bz *x, const rc_bz *y, const rc_bz *w,
     rc_bz *tmp1, rc_bz *tmp2);
 
+/*
+ * xe: a double-double with a rigorous error bound (an xd) times its own
+ * power of two, so that values of any size, each computed from exact bz
+ * inputs, combine without underflow or overflow: m * 2^e with
+ * 1/2 <= |m.hi| < 1 (or m = 0).  The operations are xd's (Joldes, Muller
+ * and Popescu's bounds), the exponents plain integers.
+ */
+typedef struct xe {
+	xd m;
+	int e;
+} xe;
+
+/* a, within 2^-104 of itself (two roundings of a bz). */
+xe rc__xe_bz(const rc_bz *a);
+xe rc__xe_d(double x);
+xe rc__xe_add(xe a, xe b);
+xe rc__xe_neg(xe a);
+xe rc__xe_mul(xe a, xe b);
+/* a / b; b must be bounded away from zero (|b.m.hi| > 2 b.m.e). */
+xe rc__xe_div(xe a, xe b);
+xe rc__xe_sqrt(xe a);		/* a >= 0 */
+int rc__xe_sign(xe a);		/* -1, 0, 1, or 2 when its bound holds 0 */
+/* The nearest double, and a bound on |value - result| (inf beyond range). */
+double rc__xe_to_double(xe a, double *err);
+
+/*
+ * The roots of A t^2 + 2 B t + C = 0 (A > 0) from their exact
+ * coefficients and the exact quarter discriminant B^2 - A C = disc >= 0
+ * (the caller's form, which need not cancel): q = -(B + sign(B) sqrt(disc)),
+ * roots q/A and C/q, ascending; one root -B/A when disc = 0.  Returns the
+ * number of roots, each as xe.
+ */
+int rc__xe_quad(const rc_bz *A, const rc_bz *B, const rc_bz *C,
+    const rc_bz *disc, xe t[2]);
+
 #endif /* RC_BZ_H */

@@ -18,11 +18,12 @@
  *  1. a fast path in plain double (sphere_fast) whose every sign is
  *     certified by an a-priori bound, and whose t is certified to 4 ulp
  *     by an exact-residual correction step;
- *  2. where a bound leaves a sign or a t open, the double-double kernel
- *     with running error bounds (sphere_dd), which also fills the
- *     derivation and t_err;
- *  3. where even that bound leaves a sign open, exact arithmetic on the
- *     input doubles (bz.h), right over the whole double range.
+ *  2. where a bound leaves a sign or a t open, and for the derivation and
+ *     t_err, the exact-input kernel (sphere_ex): the coefficients exactly
+ *     (bz.h), the roots from them in double-double with exponents of
+ *     their own, right over the whole double range;
+ *  3. the exact predicates below, for a root against the ray's interval
+ *     when its bound leaves it open.
  */
 #include <assert.h>
 
@@ -69,70 +70,6 @@ ex_shift(const double *o, const double *d, const double *c, double r,
 	rc__bz_add(&q2, &q, &t);
 	*qs = rc__bz_sign(&q2);
 	*vs = rc__bz_sign(&v);
-}
-
-/* Sign of A r^2 - |d x f|^2 = B^2 - A C exactly.  Degree 4. */
-static int
-ex_disc(const double *o, const double *d, const double *c, double r)
-{
-	RC_BZ(f0, 1);
-	RC_BZ(f1, 1);
-	RC_BZ(k, 2);
-	RC_BZ(k2, 2);
-	RC_BZ(t, 4);
-	RC_BZ(s, 4);
-	RC_BZ(s2, 4);
-	RC_BZ(a, 2);
-	RC_BZ(a2, 2);
-	RC_BZ(rr, 2);
-	RC_BZ(z, 1);
-	int i, j, l;
-
-	rc__bz_set(&s, 0);
-	rc__bz_set(&a, 0);
-	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		l = (i + 2) % 3;
-		/* (d x f)_i = d_j f_l - d_l f_j */
-		rc__bz_diff(&f0, o[l], c[l]);
-		rc__bz_diff(&f1, o[j], c[j]);
-		rc__bz_mul_d(&k, &f0, d[j]);
-		rc__bz_mul_d(&k2, &f1, d[l]);
-		rc__bz_sub(&t, &k, &k2);
-		rc__bz_copy(&k, &t);
-		rc__bz_mul(&t, &k, &k);
-		rc__bz_add(&s2, &s, &t);
-		rc__bz_copy(&s, &s2);
-		rc__bz_add_prod(&a2, &a, d[i], d[i]);
-		rc__bz_copy(&a, &a2);
-	}
-	rc__bz_set(&z, 0);
-	rc__bz_add_prod(&rr, &z, r, r);
-	rc__bz_mul(&t, &a, &rr);
-	rc__bz_sub(&s2, &t, &s);
-	return rc__bz_sign(&s2);
-}
-
-/* |o - c|^2 - r^2 exactly, times 2^k. */
-static xd
-ex_c(const double *o, const double *c, double r, int k)
-{
-	RC_BZ(f, 1);
-	RC_BZ(t, 2);
-	RC_BZ(s, 2);
-	RC_BZ(s2, 2);
-	int i;
-
-	rc__bz_set(&s, 0);
-	for (i = 0; i < 3; i++) {
-		rc__bz_diff(&f, o[i], c[i]);
-		rc__bz_mul(&t, &f, &f);
-		rc__bz_add(&s2, &s, &t);
-		rc__bz_copy(&s, &s2);
-	}
-	rc__bz_add_prod(&s2, &s, -r, r);
-	rc__bz_scale(&s, &s2, k);
-	return rc__bz_to_xd(&s);
 }
 
 /*
@@ -583,143 +520,195 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 }
 
 /* ------------------------------------------------------------------ */
-/* The double-double kernel (layer 2). */
+/* The exact-input kernel (layer 2). */
 
-/* Fill a hit from the scaled root ts (t = ts * 2^k). */
+/*
+ * Everything the fast path leaves, and the derivation: the coefficients
+ * exactly (bz.h), f = o - c, A = d.d, B = d.f, C = |f|^2 - r^2 and the
+ * quarter discriminant in Lagrange's form A r^2 - |d x f|^2, so the case
+ * is exact; then the roots from them in double-double, each value with
+ * its own power of two (rc__xe_quad), so that none under- or overflows
+ * whatever the inputs' magnitudes: every t within 2^-100 of itself, and
+ * t_err the bound carried through.  Degree 4 at most.
+ */
+struct sph_ex {
+	rc_bz f[3], A, B, C, disc;
+	uint32_t sf[3][RC_BZ_CAP(1)], sA[RC_BZ_CAP(2)], sB[RC_BZ_CAP(2)];
+	uint32_t sC[RC_BZ_CAP(2)], sdisc[RC_BZ_CAP(4)];
+};
+
 static void
-sphere_hit(rc_result *res, const double *o, const double *d, const double *c,
-    double r0, const rc_ray *ray, const xd *F, const double *ds, xd ts,
-    int k, int i, int n, unsigned need)
+bzi(rc_bz *z, uint32_t *w, int cap)
 {
-	rc_hit *h;
-	double err, t = xd_to_double(ts, k, &err), len, v[3];
-	int j, kv, fr;
-
-	if (!isfinite(t)) {
-		res->flags |= RC_FLAG_OVERFLOW;
-		return;
-	}
-	fr = front(o, d, c, r0, ray, i, n, t, err, &res->flags);
-	h = rc__new_hit(res);
-	h->t = t;
-	h->front = fr;
-	if (need & RC_NEED_ERR)
-		h->t_err = err;
-	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
-		for (j = 0; j < 3; j++)
-			h->point[j] = fma(t, d[j], o[j]);
-	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
-		/*
-		 * (p - c)/r, as the direction of f + t d: no division by a
-		 * radius that may be subnormal.  A sphere too small to resolve
-		 * its point gives the zero vector; then the normal faces the
-		 * ray (-d for the entry, d for the exit).
-		 */
-		for (j = 0; j < 3; j++)
-			v[j] = (F[j].hi + ts.hi * ds[j]) + F[j].lo;
-		kv = rc__exp3(v);
-		for (j = 0; j < 3; j++)
-			v[j] = ldexp(v[j], -kv);
-		len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-		if (!(len > 0) || !isfinite(len)) {
-			len = sqrt(ds[0] * ds[0] + ds[1] * ds[1] + ds[2] * ds[2]);
-			for (j = 0; j < 3; j++)
-				v[j] = i == 0 ? -ds[j] : ds[j];
-		}
-		for (j = 0; j < 3; j++)
-			h->normal[j] = v[j] / len;
-	}
+	z->neg = z->n = z->exp = 0;
+	z->cap = cap;
+	z->w = w;
 }
 
 static void
-sphere_dd(const double *o0, const double *d, const double *c0, double r0,
+sph_ex_init(struct sph_ex *x, const double *o, const double *d,
+    const double *c, double r)
+{
+	RC_BZ(t, 4);
+	RC_BZ(k, 2);
+	RC_BZ(k1, 2);
+	RC_BZ(k2, 2);
+	RC_BZ(L, 4);
+	RC_BZ(p, 4);
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		bzi(&x->f[i], x->sf[i], RC_BZ_CAP(1));
+		rc__bz_diff(&x->f[i], o[i], c[i]);
+	}
+	bzi(&x->A, x->sA, RC_BZ_CAP(2));
+	bzi(&x->B, x->sB, RC_BZ_CAP(2));
+	bzi(&x->C, x->sC, RC_BZ_CAP(2));
+	bzi(&x->disc, x->sdisc, RC_BZ_CAP(4));
+	rc__bz_set(&x->A, 0);
+	rc__bz_set(&x->B, 0);
+	rc__bz_set(&x->C, 0);
+	rc__bz_set(&L, 0);
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, l = (i + 2) % 3;
+
+		rc__bz_add_prod(&t, &x->A, d[i], d[i]);
+		rc__bz_copy(&x->A, &t);
+		rc__bz_mul_d(&k, &x->f[i], d[i]);
+		rc__bz_add(&t, &x->B, &k);
+		rc__bz_copy(&x->B, &t);
+		rc__bz_mul(&k, &x->f[i], &x->f[i]);
+		rc__bz_add(&t, &x->C, &k);
+		rc__bz_copy(&x->C, &t);
+		/* (d x f)_i = d_j f_l - d_l f_j */
+		rc__bz_mul_d(&k1, &x->f[l], d[j]);
+		rc__bz_mul_d(&k2, &x->f[j], d[l]);
+		rc__bz_sub(&k, &k1, &k2);
+		rc__bz_mul(&p, &k, &k);
+		rc__bz_add(&t, &L, &p);
+		rc__bz_copy(&L, &t);
+	}
+	rc__bz_add_prod(&t, &x->C, -r, r);
+	rc__bz_copy(&x->C, &t);
+	rc__bz_set(&k1, 0);
+	rc__bz_add_prod(&k, &k1, r, r);
+	rc__bz_mul(&p, &x->A, &k);
+	rc__bz_sub(&x->disc, &p, &L);
+}
+
+/* The nearest double to a bz, and to k times it. */
+static double
+bz_d(const rc_bz *a)
+{
+	double e;
+
+	return rc__bz_to_double(a, &e);
+}
+
+static double
+bz_dk(const rc_bz *a, int k)
+{
+	uint32_t w[RC_BZ_CAP(8)];
+	rc_bz s = { 0, 0, RC_BZ_CAP(8), 0, w };
+	double e;
+
+	rc__bz_scale(&s, a, k);
+	return rc__bz_to_double(&s, &e);
+}
+
+/*
+ * The unit outward normal at t: the direction of f + t d, exactly formed
+ * and scaled to near 1 before rounding (no division by a radius that may
+ * be subnormal).  A zero vector (t rounded onto the centre of a sphere
+ * too small to resolve) faces the ray: -d entering, d leaving.
+ */
+static void
+sph_normal(const struct sph_ex *x, const double *d, double t, int leaving,
+    double *nv)
+{
+	RC_BZ(g0, 2);
+	RC_BZ(g1, 2);
+	RC_BZ(g2, 2);
+	rc_bz g[3];
+	double v[3], len;
+	int i, k = INT_MIN;
+
+	g[0] = g0;
+	g[1] = g1;
+	g[2] = g2;
+	for (i = 0; i < 3; i++) {
+		rc__bz_add_prod(&g[i], &x->f[i], t, d[i]);
+		if (rc__bz_sign(&g[i]) != 0 && rc__bz_ilogb(&g[i]) > k)
+			k = rc__bz_ilogb(&g[i]);
+	}
+	if (k == INT_MIN) {
+		for (i = 0; i < 3; i++)
+			v[i] = leaving ? d[i] : -d[i];
+		k = rc__exp3(v);
+		for (i = 0; i < 3; i++)
+			v[i] = ldexp(v[i], -k);
+	} else
+		for (i = 0; i < 3; i++)
+			v[i] = bz_dk(&g[i], -k);
+	len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+	for (i = 0; i < 3; i++)
+		nv[i] = v[i] / len;
+}
+
+static void
+sphere_ex(const double *o, const double *d, const double *c, double r,
     const rc_ray *ray, unsigned need, rc_result *res)
 {
-	double ds[3], r, R, Rl;
-	dd f[3];
-	xd F[3], A, B, C, cr[3], L2, R2, disc, t[2];
-	int k0 = 0, ef, ed, e, i, sgn, cz = 0, n, k, kl;
+	struct sph_ex x;
+	xe t[2];
+	int i, n = 0, sgn;
 
-	/* Translate to the centre exactly; f, r and d into [1/2, 1). */
-	rc__center(o0, c0, r0, f, &k0, &ef);
-	for (i = 0; i < 3; i++)
-		F[i] = xd_dd(f[i], 0);
-	r = ldexp(r0, -k0);
-	R = ldexp(r, -ef);
-	ed = rc__exp3(d);
-	for (i = 0; i < 3; i++)
-		ds[i] = ldexp(d[i], -ed);
-	k = ef + k0 - ed;	/* t = ts * 2^k */
-
-	A = xd_dot3(ds, ds);
-	B = xd_add(xd_add(xd_mul_d(F[0], ds[0]), xd_mul_d(F[1], ds[1])),
-	    xd_mul_d(F[2], ds[2]));
-	for (i = 0; i < 3; i++)
-		cr[i] = xd_sub(xd_mul_d(F[(i + 2) % 3], ds[(i + 1) % 3]),
-		    xd_mul_d(F[(i + 1) % 3], ds[(i + 2) % 3]));
-	/*
-	 * A small sphere passed closely, seen from far away: |d x f| and r
-	 * may be 2^-600 while |f| is 1, and their squares, which decide the
-	 * case, would underflow.  Scale them together (disc * 2^(2 kl)).
-	 */
-	kl = rc__expo(fmax(fmax(fabs(cr[0].hi), fabs(cr[1].hi)),
-	    fabs(cr[2].hi)));
-	e = rc__expo(r) - ef;		/* R's exponent, even if R underflowed */
-	if (e > kl)
-		kl = e;
-	if (kl > -300)
-		kl = 0;
-	Rl = ldexp(r, -ef - kl);
-	for (i = 0; i < 3; i++)
-		cr[i] = xd_ldexp(cr[i], -kl);
-	L2 = xd_add(xd_add(xd_sqr(cr[0]), xd_sqr(cr[1])), xd_sqr(cr[2]));
-	R2 = xd_prod(R, R);
-	disc = xd_sub(xd_mul(A, xd_prod(Rl, Rl)), L2);
-	C = xd_sub(xd_add(xd_add(xd_sqr(F[0]), xd_sqr(F[1])), xd_sqr(F[2])),
-	    R2);
-
-	sgn = xd_sign(disc);
-	if (sgn == 0) {
-		res->flags |= RC_FLAG_REFINED;
-		sgn = ex_disc(o0, d, c0, r0);
-	}
-	/*
-	 * The origin near the surface: |f|^2 - r^2 cancels, and the small
-	 * root c/q inherits dd's error relative to |f|^2.  Then take c exact
-	 * (Haines et al. do the same with a compensated product); an exact
-	 * zero makes the root C/q exactly 0.
-	 */
-	if (xd_sign(C) == 0 || fabs(C.hi) < 0x1p-24 * R2.hi) {
-		C = ex_c(o0, c0, r0, -2 * (ef + k0));
-		cz = XD_ZERO(C);
-	}
+	sph_ex_init(&x, o, d, c, r);
+	sgn = rc__bz_sign(&x.disc);
 	res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ? RC_CASE_ONE :
 	    RC_CASE_NONE;
-
+	if (sgn >= 0)
+		n = rc__xe_quad(&x.A, &x.B, &x.C, &x.disc, t);
 	if (need & RC_NEED_STEPS) {
 		rc_quad_steps *s = &res->steps.sphere;
-		int kb = ed + ef + k0, kc = 2 * (ef + k0);
-		dd b2 = dd_mul(xd_v(B), xd_v(B)), ac = dd_mul(xd_v(A), xd_v(C));
+		RC_BZ(p, 4);
 
 		memset(s, 0, sizeof *s);
 		for (i = 0; i < 3; i++)
-			s->f[i] = ldexp(dd_round(f[i]), ef + k0);
-		s->a = ldexp(dd_round(xd_v(A)), 2 * ed);
-		s->b = ldexp(dd_round(xd_v(B)), kb + 1);
-		s->c = ldexp(dd_round(xd_v(C)), kc);
-		s->b2 = ldexp(dd_round(b2), 2 * kb + 2);
-		s->ac4 = ldexp(dd_round(ac), 2 * ed + kc + 2);
-		s->disc = ldexp(dd_round(xd_v(disc)), 2 * kb + 2 + 2 * kl);
-		s->disc_err = XD_UP(ldexp(disc.e, 2 * kb + 2 + 2 * kl));
-		if (sgn == 0)
-			s->disc = s->disc_err = 0;
+			s->f[i] = bz_d(&x.f[i]);
+		s->a = bz_d(&x.A);
+		s->b = bz_dk(&x.B, 1);
+		s->c = bz_d(&x.C);
+		rc__bz_mul(&p, &x.B, &x.B);
+		s->b2 = bz_dk(&p, 2);
+		rc__bz_mul(&p, &x.A, &x.C);
+		s->ac4 = bz_dk(&p, 2);
+		s->disc = bz_dk(&x.disc, 2);
+		s->disc_err = 0;	/* exact, then rounded once */
 	}
-	n = rc__quad_roots(A, B, C, disc, kl, sgn, cz, t);
-	for (i = 0; i < n; i++)
-		sphere_hit(res, o0, d, c0, r0, ray, F, ds, t[i], k, i, n, need);
-	if (need & RC_NEED_STEPS)
-		for (i = 0; i < res->nhits; i++)
-			res->steps.sphere.t[i] = res->hits[i].t;
+	for (i = 0; i < n; i++) {
+		double err, tv = rc__xe_to_double(t[i], &err);
+		rc_hit *h;
+		int fr;
+
+		if (!isfinite(tv)) {
+			res->flags |= RC_FLAG_OVERFLOW;
+			continue;
+		}
+		fr = front(o, d, c, r, ray, i, n, tv, err, &res->flags);
+		h = rc__new_hit(res);
+		h->t = tv;
+		h->front = fr;
+		if (need & RC_NEED_ERR)
+			h->t_err = err;
+		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+			for (int j = 0; j < 3; j++)
+				h->point[j] = fma(tv, d[j], o[j]);
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
+			sph_normal(&x, d, tv, i == n - 1 && n == 2, h->normal);
+		if (need & RC_NEED_STEPS)
+			res->steps.sphere.t[res->nhits - 1] = tv;
+	}
 	rc__finish_hits(res);
 }
 
@@ -831,7 +820,7 @@ sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
 			}
 			res->flags = RC_FLAG_FALLBACK;
 		}
-		sphere_dd(o, d, c, s->r, ray, need, res);
+		sphere_ex(o, d, c, s->r, ray, need, res);
 		return RC_OK;
 	case RC_METHOD_TEXTBOOK:
 	case RC_METHOD_QROOTS:

@@ -2073,6 +2073,19 @@ hit_map(ctx *c, int map[RC_MAX_HITS])
 			if (!k->over[i])
 				map[n++] = i;
 		n = 1;
+	} else if (!(c->need & RC_NEED_ALL) && r->nhits <= 1) {
+		/* raycalc.h: without RC_NEED_ALL, hits[] may hold only the
+		   nearest front hit (or nothing when there is none) */
+		int f = -1;
+
+		for (i = 0; i < k->nhits && f < 0; i++)
+			if (k->front[i] && !k->over[i])
+				f = i;
+		if (r->nhits == 1 && f >= 0) {
+			map[0] = f;
+			n = 1;
+		} else if (r->nhits == 0 && f < 0)
+			n = 1;
 	}
 	note(c, XVC_NHITS, n, "nhits %d, exact %d (%d of them beyond DBL_MAX)%s",
 	    r->nhits, k->nhits, nover,
