@@ -1,6 +1,5 @@
 /*
- * bz.c: the exact arithmetic of bz.h.  Schoolbook algorithms on 32-bit
- * limbs; values are normalized so that the top limb is nonzero and the
+ * bz.c: the exact arithmetic of bz.h.  Schoolbook algorithms on limbs; values are normalized so that the top limb is nonzero and the
  * lowest limb is nonzero (its zero limbs folded into exp), which keeps
  * the common case (a few doubles of similar size) at a few limbs.
  */
@@ -11,6 +10,13 @@
 #include "internal.h"
 #include "bz.h"
 
+#define LB RC_LIMB_BITS
+
+/*
+ * The exponent counts whole limbs: the value is W * 2^(LB exp).  So
+ * aligning two values for a sum is an offset of whole limbs, never a
+ * bit shift; only the conversions from and to double shift bits.
+ */
 static void
 norm(rc_bz *z)
 {
@@ -24,12 +30,35 @@ norm(rc_bz *z)
 		for (i = lo; i < z->n; i++)
 			z->w[i - lo] = z->w[i];
 		z->n -= lo;
-		z->exp += 32 * lo;
+		z->exp += lo;
 	}
 	if (z->n == 0) {
 		z->neg = 0;
 		z->exp = 0;
 	}
+}
+
+/* z = m 2^e, m < 2^53: on the limb grid it takes at most 3 limbs */
+static void
+set_me(rc_bz *z, uint64_t m, int e, int neg)
+{
+	int q = e >= 0 ? e / LB : -((-e + LB - 1) / LB), r = e - LB * q, i;
+	uint64_t lo = m << r, hi = r ? m >> (64 - r) : 0;
+
+	assert(z->cap >= 3 && r >= 0 && r < LB);
+	if (LB == 64) {
+		z->w[0] = (rc_limb)lo;
+		z->w[1] = (rc_limb)hi;
+		z->n = 2;
+	} else {
+		for (i = 0; i < 2; i++)
+			z->w[i] = (rc_limb)(lo >> (32 * i));
+		z->w[2] = (rc_limb)hi;
+		z->n = 3;
+	}
+	z->exp = q;
+	z->neg = neg && m != 0;
+	norm(z);
 }
 
 void
@@ -38,7 +67,7 @@ rc__bz_set(rc_bz *z, double x)
 	uint64_t b, m;
 	int e;
 
-	assert(isfinite(x) && z->cap >= 2);
+	assert(isfinite(x));
 	memcpy(&b, &x, sizeof b);
 	e = (int)((b >> 52) & 0x7ff);
 	m = b & 0xfffffffffffffull;
@@ -46,12 +75,7 @@ rc__bz_set(rc_bz *z, double x)
 		e = 1;		/* subnormal: m * 2^-1074 */
 	else
 		m |= 1ull << 52;
-	z->neg = (int)(b >> 63) && m != 0;
-	z->exp = e - 1075;
-	z->w[0] = (uint32_t)m;
-	z->w[1] = (uint32_t)(m >> 32);
-	z->n = 2;
-	norm(z);
+	set_me(z, m, e - 1075, (int)(b >> 63));
 }
 
 void
@@ -66,34 +90,23 @@ rc__bz_copy(rc_bz *z, const rc_bz *a)
 	}
 }
 
-/* Limb k of the magnitude of a times 2^s (s >= 0). */
-static uint32_t
-limb(const rc_bz *a, int s, int k)
+/* limb k of |a| placed at exponent e (a->exp >= e) */
+static rc_limb
+at(const rc_bz *a, int e, int k)
 {
-	int q = s / 32, r = s % 32, i = k - q;
-	uint32_t hi = i >= 0 && i < a->n ? a->w[i] : 0;
-	uint32_t lo = i - 1 >= 0 && i - 1 < a->n ? a->w[i - 1] : 0;
+	int i = k - (a->exp - e);
 
-	if (r == 0)
-		return hi;
-	return (uint32_t)(hi << r) | (lo >> (32 - r));
+	return i >= 0 && i < a->n ? a->w[i] : 0;
 }
 
-/* Limbs of a times 2^s. */
+/* Compare |a| and |b| (their exponents aligned at e). */
 static int
-len(const rc_bz *a, int s)
+cmp_mag(const rc_bz *a, const rc_bz *b, int e, int n)
 {
-	return a->n == 0 ? 0 : a->n + (s + 31) / 32;
-}
-
-/* Compare |a| 2^sa with |b| 2^sb. */
-static int
-cmp_mag(const rc_bz *a, int sa, const rc_bz *b, int sb)
-{
-	int k = len(a, sa) > len(b, sb) ? len(a, sa) : len(b, sb);
+	int k = n;
 
 	while (k-- > 0) {
-		uint32_t x = limb(a, sa, k), y = limb(b, sb, k);
+		rc_limb x = at(a, e, k), y = at(b, e, k);
 
 		if (x != y)
 			return x < y ? -1 : 1;
@@ -105,10 +118,9 @@ cmp_mag(const rc_bz *a, int sa, const rc_bz *b, int sb)
 static void
 addsub(rc_bz *z, const rc_bz *a, const rc_bz *b, int sub)
 {
-	int bneg = b->neg ^ sub, e, sa, sb, n, k, c;
+	int bneg = b->neg ^ sub, e, n, k, c;
 	const rc_bz *x, *y;
-	int sx, sy;
-	uint64_t carry = 0;
+	rc_limb2 carry = 0;
 
 	assert(z != a && z != b);
 	if (b->n == 0) {
@@ -121,21 +133,20 @@ addsub(rc_bz *z, const rc_bz *a, const rc_bz *b, int sub)
 		return;
 	}
 	e = a->exp < b->exp ? a->exp : b->exp;
-	sa = a->exp - e;
-	sb = b->exp - e;
-	n = (len(a, sa) > len(b, sb) ? len(a, sa) : len(b, sb)) + 1;
+	n = (a->exp + a->n > b->exp + b->n ? a->exp + a->n : b->exp + b->n) -
+	    e + 1;
 	assert(n <= z->cap);
 	z->exp = e;
 	if (a->neg == bneg) {
 		for (k = 0; k < n; k++) {
-			carry += (uint64_t)limb(a, sa, k) + limb(b, sb, k);
-			z->w[k] = (uint32_t)carry;
-			carry >>= 32;
+			carry += (rc_limb2)at(a, e, k) + at(b, e, k);
+			z->w[k] = (rc_limb)carry;
+			carry >>= LB;
 		}
 		z->neg = a->neg;
 	} else {
 		/* |x| >= |y|: z = x - y, with x's sign */
-		c = cmp_mag(a, sa, b, sb);
+		c = cmp_mag(a, b, e, n);
 		if (c == 0) {
 			z->n = 0;
 			norm(z);
@@ -143,15 +154,12 @@ addsub(rc_bz *z, const rc_bz *a, const rc_bz *b, int sub)
 		}
 		x = c > 0 ? a : b;
 		y = c > 0 ? b : a;
-		sx = c > 0 ? sa : sb;
-		sy = c > 0 ? sb : sa;
 		z->neg = c > 0 ? a->neg : bneg;
 		for (k = 0; k < n; k++) {
-			uint64_t d = (uint64_t)limb(x, sx, k) -
-			    limb(y, sy, k) - carry;
+			rc_limb2 d = (rc_limb2)at(x, e, k) - at(y, e, k) - carry;
 
-			z->w[k] = (uint32_t)d;
-			carry = (d >> 32) & 1;
+			z->w[k] = (rc_limb)d;
+			carry = (d >> LB) & 1;
 		}
 	}
 	z->n = n;
@@ -184,18 +192,14 @@ rc__bz_mul(rc_bz *z, const rc_bz *a, const rc_bz *b)
 	assert(n <= z->cap);
 	memset(z->w, 0, (size_t)n * sizeof *z->w);
 	for (i = 0; i < a->n; i++) {
-		uint64_t carry = 0;
+		rc_limb2 carry = 0, ai = a->w[i];
 
 		for (j = 0; j < b->n; j++) {
-			carry += (uint64_t)a->w[i] * b->w[j] + z->w[i + j];
-			z->w[i + j] = (uint32_t)carry;
-			carry >>= 32;
+			carry += ai * b->w[j] + z->w[i + j];
+			z->w[i + j] = (rc_limb)carry;
+			carry >>= LB;
 		}
-		for (j = i + b->n; carry; j++) {
-			carry += z->w[j];
-			z->w[j] = (uint32_t)carry;
-			carry >>= 32;
-		}
+		z->w[i + b->n] = (rc_limb)carry;
 	}
 	z->n = n;
 	z->neg = a->neg ^ b->neg;
@@ -245,7 +249,7 @@ rc__bz_sign(const rc_bz *a)
 int
 rc__bz_cmp(const rc_bz *a, const rc_bz *b)
 {
-	int e, sa, sb, c;
+	int e, n, c;
 
 	if (a->neg != b->neg || a->n == 0 || b->n == 0) {
 		int x = rc__bz_sign(a), y = rc__bz_sign(b);
@@ -253,9 +257,8 @@ rc__bz_cmp(const rc_bz *a, const rc_bz *b)
 		return x != y ? (x > y) - (x < y) : 0;
 	}
 	e = a->exp < b->exp ? a->exp : b->exp;
-	sa = a->exp - e;
-	sb = b->exp - e;
-	c = cmp_mag(a, sa, b, sb);
+	n = (a->exp + a->n > b->exp + b->n ? a->exp + a->n : b->exp + b->n) - e;
+	c = cmp_mag(a, b, e, n);
 	return a->neg ? -c : c;
 }
 
@@ -263,7 +266,8 @@ rc__bz_cmp(const rc_bz *a, const rc_bz *b)
 static unsigned
 bit(const rc_bz *a, int i)
 {
-	return i >= 0 && i / 32 < a->n ? (a->w[i / 32] >> (i % 32)) & 1 : 0;
+	return i >= 0 && i / LB < a->n ? (unsigned)(a->w[i / LB] >> (i % LB)) &
+	    1 : 0;
 }
 
 /*
@@ -285,18 +289,18 @@ rc__bz_to_double(const rc_bz *a, double *err)
 		*err = 0;
 		return 0;
 	}
-	bits = 32 * (a->n - 1);
-	for (i = 0; i < 32 && (a->w[a->n - 1] >> i) != 0; i++)
+	bits = LB * (a->n - 1);
+	for (i = 0; i < LB && (a->w[a->n - 1] >> i) != 0; i++)
 		;
 	bits += i;
-	q = a->exp + bits - 53;
+	q = LB * a->exp + bits - 53;
 	if (q < -1074)
 		q = -1074;
-	s = q - a->exp;			/* low bits of W to drop */
+	s = q - LB * a->exp;		/* low bits of W to drop */
 	if (s <= 0) {
 		for (i = bits - 1; i >= 0; i--)
 			m = (m << 1) | bit(a, i);
-		v = ldexp((double)m, a->exp);
+		v = ldexp((double)m, LB * a->exp);
 	} else {
 		for (i = bits - 1; i >= s; i--)
 			m = (m << 1) | bit(a, i);
@@ -326,7 +330,7 @@ rc__bz_to_double(const rc_bz *a, double *err)
 xd
 rc__bz_to_xd(const rc_bz *a)
 {
-	uint32_t w[RC_BZ_CAP(16)];
+	rc_limb w[RC_BZ_CAP(16)];
 	rc_bz rest = { 0, 0, RC_BZ_CAP(16), 0, w };
 	RC_BZ(hi, 0);
 	double e1, e2, v1, v2;
@@ -350,17 +354,33 @@ rc__bz_ilogb(const rc_bz *a)
 	int k = 0;
 
 	assert(a->n > 0);
-	while (k < 32 && (a->w[a->n - 1] >> k) != 0)
+	while (k < LB && (a->w[a->n - 1] >> k) != 0)
 		k++;
-	return a->exp + 32 * (a->n - 1) + k - 1;
+	return LB * (a->exp + a->n - 1) + k - 1;
 }
 
+/* z = a * 2^k: whole limbs by the exponent, the rest by a bit shift. */
 void
 rc__bz_scale(rc_bz *z, const rc_bz *a, int k)
 {
+	int q = k >= 0 ? k / LB : -((-k + LB - 1) / LB), r = k - LB * q, i;
+	rc_limb carry = 0;
+
 	rc__bz_copy(z, a);
-	if (z->n)
-		z->exp += k;
+	if (z->n == 0)
+		return;
+	z->exp += q;
+	if (r == 0)
+		return;
+	assert(z->n + 1 <= z->cap);
+	for (i = 0; i < z->n; i++) {
+		rc_limb w = z->w[i];
+
+		z->w[i] = (w << r) | carry;
+		carry = w >> (LB - r);
+	}
+	z->w[z->n++] = carry;
+	norm(z);
 }
 
 int
@@ -405,7 +425,7 @@ xe_norm(xd m, int e)
 xe
 rc__xe_bz(const rc_bz *a)
 {
-	uint32_t w[RC_BZ_CAP(16)];
+	rc_limb w[RC_BZ_CAP(16)];
 	rc_bz s = { 0, 0, RC_BZ_CAP(16), 0, w };
 	int k;
 

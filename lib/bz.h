@@ -4,8 +4,9 @@
  *
  * A double is an integer times a power of two, and every sign a kernel
  * must decide is the sign of a polynomial in its input doubles.  A
- * "bz" holds such a value exactly: (-1)^neg * W * 2^exp, W an unsigned
- * integer of n 32-bit limbs.  Unlike floating-point expansions (Shewchuk),
+ * "bz" holds such a value exactly: (-1)^neg * W * 2^(L exp), W an unsigned
+ * integer of n L-bit limbs (L = RC_LIMB_BITS: 64 where the compiler has
+ * a 128-bit integer for the products, else 32).  Unlike floating-point expansions (Shewchuk),
  * nothing here can underflow or overflow, so a sign computed with bz is
  * right over the whole double range, subnormals and 1e308 mixed in one
  * product.  The price is width: the caller gives each value its storage,
@@ -15,13 +16,13 @@
  * -1074 <= e <= 971, so its value bits lie in [-1074, 1024).  A product of
  * k doubles has its bits in [-1074 k, 1024 k), and a sum of at most 2^s
  * such products in [-1074 k, 1024 k + s): at most 2098 k + s bits, that
- * is (2098 k + s) / 32 limbs, plus one limb for the alignment of the
- * lowest bit inside its limb and one for a carry.  RC_BZ_CAP(k) takes
- * s <= 32 (no kernel sums 2^32 products).
+ * is (2098 k + s) / L limbs, plus one limb for the alignment of the
+ * lowest bit inside its limb, one for the highest and one for a carry.
+ * RC_BZ_CAP(k) takes s <= 32 (no kernel sums 2^32 products).
  *
- * Everything here is plain C11 (32-bit limbs, 64-bit intermediates), no
- * allocation; assert() guards every capacity, which the derivation above
- * says can never be exceeded.
+ * Everything here is C11 (with GCC's and Clang's unsigned __int128 where
+ * they have it), no allocation; assert() guards every capacity, which
+ * the derivation above says can never be exceeded.
  */
 #ifndef RC_BZ_H
 #define RC_BZ_H
@@ -30,19 +31,29 @@
 
 #include "internal.h"
 
-#define RC_BZ_CAP(k) ((2098 * (k) + 32) / 32 + 3)
+#if defined(__SIZEOF_INT128__)
+typedef uint64_t rc_limb;
+__extension__ typedef unsigned __int128 rc_limb2;
+#define RC_LIMB_BITS 64
+#else
+typedef uint32_t rc_limb;
+typedef uint64_t rc_limb2;
+#define RC_LIMB_BITS 32
+#endif
+
+#define RC_BZ_CAP(k) ((2098 * (k) + 32) / RC_LIMB_BITS + 4)
 
 typedef struct rc_bz {
 	int neg;		/* 1 when negative (never for zero) */
 	int n;			/* limbs in use; 0 for zero */
 	int cap;		/* limbs of storage */
-	int exp;		/* the value is W * 2^exp */
-	uint32_t *w;		/* W, least significant limb first */
+	int exp;		/* the value is W * 2^(RC_LIMB_BITS exp) */
+	rc_limb *w;		/* W, least significant limb first */
 } rc_bz;
 
 /* Declare a bz named name with storage for a degree-k polynomial. */
 #define RC_BZ(name, k) \
-	uint32_t name##_w_[RC_BZ_CAP(k)]; \
+	rc_limb name##_w_[RC_BZ_CAP(k)]; \
 	rc_bz name = { 0, 0, RC_BZ_CAP(k), 0, name##_w_ }
 
 /* z = x (x finite). */

@@ -43,12 +43,12 @@ struct cx {
 	const double *o, *d, *c, *w;
 	double r, h;
 	rc_bz f[3], D[3], F[3], W, RW, A, dw, fw;
-	uint32_t sf[3][C1], sD[3][C2], sF[3][C2], sW[C2], sRW[C4], sA[C4];
-	uint32_t sdw[C2], sfw[C2];
+	rc_limb sf[3][C1], sD[3][C2], sF[3][C2], sW[C2], sRW[C4], sA[C4];
+	rc_limb sdw[C2], sfw[C2];
 };
 
 static void
-bz_init(rc_bz *z, uint32_t *w, int cap)
+bz_init(rc_bz *z, rc_limb *w, int cap)
 {
 	z->neg = z->n = z->exp = 0;
 	z->cap = cap;

@@ -533,12 +533,12 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
  */
 struct sph_ex {
 	rc_bz f[3], A, B, C, disc;
-	uint32_t sf[3][RC_BZ_CAP(1)], sA[RC_BZ_CAP(2)], sB[RC_BZ_CAP(2)];
-	uint32_t sC[RC_BZ_CAP(2)], sdisc[RC_BZ_CAP(4)];
+	rc_limb sf[3][RC_BZ_CAP(1)], sA[RC_BZ_CAP(2)], sB[RC_BZ_CAP(2)];
+	rc_limb sC[RC_BZ_CAP(2)], sdisc[RC_BZ_CAP(4)];
 };
 
 static void
-bzi(rc_bz *z, uint32_t *w, int cap)
+bzi(rc_bz *z, rc_limb *w, int cap)
 {
 	z->neg = z->n = z->exp = 0;
 	z->cap = cap;
@@ -608,7 +608,7 @@ bz_d(const rc_bz *a)
 static double
 bz_dk(const rc_bz *a, int k)
 {
-	uint32_t w[RC_BZ_CAP(8)];
+	rc_limb w[RC_BZ_CAP(8)];
 	rc_bz s = { 0, 0, RC_BZ_CAP(8), 0, w };
 	double e;
 
