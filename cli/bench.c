@@ -3,7 +3,9 @@
  *
  * Error against run time, measured in one run, for every ray primitive
  * and every method the CLI accepts for it (method_ok(), so the bench and
- * the CLI run the same kernels).
+ * the CLI run the same kernels), and for "bare": the textbook formulas as
+ * plain functions with nothing around them, the floor that the library's
+ * validation, result struct and certified answers are measured against.
  *
  * Inputs are pre-generated per (primitive, input family) from fixed seeds
  * (xorshift64), so every run measures the same cases.  Families: "well"
@@ -12,25 +14,34 @@
  * huge, tiny, grazing, zerodir (zero direction components), and for the
  * triangle edges, vertices and needle, for the cylinder capped.
  *
- * Time: ns per call with need = RC_NEED_T (the nearest front hit), the
- * median of >= 5 batches of >= 1e5 calls (2e4 with --quick) cycling over
- * up to 512 of the family's cases; each result goes to a volatile sink.
- * The same loop without the kernel call is timed in every repetition and
- * its median subtracted (and shown as ns_loop).  The cost of asking for
- * less is timed on the well family for RC_NEED_HIT, RC_NEED_T and
- * RC_NEED_EVERYTHING.
+ * Rows: one per (primitive, method, family, need).  On the well family
+ * every method and bare is run for each need (hit: RC_NEED_HIT, the
+ * verdict; t: RC_NEED_T, the nearest front hit; everything:
+ * RC_NEED_EVERYTHING, for bare the t, point and normal); on the stiff
+ * families every method for need t.  The rows of the default method carry
+ * the fraction of the family's cases whose result has RC_FLAG_FALLBACK.
+ *
+ * Time: ns per call, the median of >= 5 batches of 1e5 calls (1e4 with
+ * --quick) over the family's first NTIME cases.  Every batch visits them
+ * in the order of one precomputed stream of NSTREAM random indices
+ * (concatenated random permutations, seeded apart from the cases), so
+ * the branch predictor cannot learn the hit/miss pattern as it would a
+ * short cycle.  Each result goes to a volatile sink; the kernels, the
+ * library's and bare's alike, are called through pointers the compiler
+ * cannot see through, so none is inlined into its loop.  The same loop
+ * without the call (same stream, same data) is timed in every repetition
+ * and its median subtracted (shown as ns_loop).  The rows of a family are
+ * timed round robin, each repetition once each, so that a change of the
+ * machine's load moves the rows of a ratio together.
  *
  * Error: against the __float128 reference of cli/ref.c (the stiff tests'
  * one).  A case the reference calls ill-conditioned (or whose t is beyond
  * the double range) is skipped.  The verdict compared is "hit": a hit with
  * t >= 0 exists; a wrong one is a false hit or a false miss and has no
- * ulp error.  Otherwise, when there is a hit, the error of the nearest
- * front t is |t - ref| / ulp(ref) with ulp(x) = nextafter(|x|, inf) - |x|
- * of the reference rounded to double, computed in __float128 and capped
- * at 2^53 (no correct digit left).  A sphere or cylinder answer flagged
- * RC_FLAG_AMBIGUOUS where the reference's discriminant is itself within
- * 2^19 of its bound (a tangent no double computation can decide, the
- * stiff tests' rule) is counted as "ambiguous", not as a case.
+ * ulp error.  Otherwise, when there is a hit and the need has a t, the
+ * error of the nearest front t is |t - ref| / ulp(ref) with
+ * ulp(x) = nextafter(|x|, inf) - |x| of the reference rounded to double,
+ * computed in __float128 and capped at 2^53 (no correct digit left).
  * Percentiles are nearest-rank.  Without __float128 every error column
  * is null (JSON) or n/a (table).
  */
@@ -47,7 +58,10 @@
 #include "ref.h"
 
 #define ULP_CAP 0x1p53		/* an error of 2^53 ulp leaves no digit */
-#define NTIME 512		/* cases cycled over in a timing batch */
+#define NTIME 512		/* the cases a timing batch visits */
+#define NSTREAM 65536		/* random indices into them, walked in turn */
+#define STREAM_SEED 0x5ca7	/* not a family's (prim * 100 + fam + 1) */
+#define NX 16			/* doubles per flattened case: o, d, the rest */
 
 /* ------------------------------------------------------------------ */
 /* Cases and families */
@@ -576,7 +590,476 @@ gen(int prim, int fam, int k, struct bcase *bc)
 	}
 }
 
-#if REF_HAVE_Q
+/* Every case as plain doubles, for bare: o, d, then the primitive's. */
+struct flat {
+	double x[NX];
+};
+
+static void
+flatten(int prim, const struct bcase *bc, struct flat *f)
+{
+	double *x = f->x;
+
+	memset(f, 0, sizeof *f);
+	memcpy(x, bc->ray.o, 3 * sizeof *x);
+	memcpy(x + 3, bc->ray.d, 3 * sizeof *x);
+	switch (prim) {
+	case P_SPHERE:
+		memcpy(x + 6, bc->g.s.c, 3 * sizeof *x);
+		x[9] = bc->g.s.r;
+		break;
+	case P_PLANE:
+		memcpy(x + 6, bc->g.pl.n, 3 * sizeof *x);
+		x[9] = bc->g.pl.D;
+		break;
+	case P_TRIANGLE:
+		memcpy(x + 6, bc->g.tri.A, 3 * sizeof *x);
+		memcpy(x + 9, bc->g.tri.B, 3 * sizeof *x);
+		memcpy(x + 12, bc->g.tri.C, 3 * sizeof *x);
+		break;
+	case P_BOX:
+		memcpy(x + 6, bc->g.bx.min, 3 * sizeof *x);
+		memcpy(x + 9, bc->g.bx.max, 3 * sizeof *x);
+		break;
+	default:
+		memcpy(x + 6, bc->g.cy.c, 3 * sizeof *x);
+		memcpy(x + 9, bc->g.cy.axis, 3 * sizeof *x);
+		x[12] = bc->g.cy.r;
+		break;
+	}
+}
+
+/* ------------------------------------------------------------------ */
+/*
+ * "bare": the floor.  The notes' formulas, corrected as DESIGN.md says,
+ * the way one writes them for speed: static functions on double arrays
+ * (o, d and g = the primitive's numbers as flatten() lays them out), no
+ * validation, no result struct, nothing the need does not ask for.  They
+ * are right only where the well family's inputs are: the ray [0, inf),
+ * valid geometry, infinite cylinders.  A hit function returns 1 or 0, a t
+ * function the nearest t >= 0 or -1 (a miss), an everything function the
+ * same t and, on a hit, out = point, unit outward normal.
+ */
+typedef double bare_fn(const double *o, const double *d, const double *g,
+    double *out);
+
+/* The helpers are inlined into each bare function, as one would write
+   them by hand: the floor pays no call but its own. */
+#if defined(__GNUC__)
+#define BARE_INLINE static inline __attribute__((always_inline))
+#else
+#define BARE_INLINE static inline
+#endif
+
+BARE_INLINE double
+dot3(const double *a, const double *b)
+{
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+BARE_INLINE void
+cross3(const double *a, const double *b, double *r)
+{
+	r[0] = a[1] * b[2] - a[2] * b[1];
+	r[1] = a[2] * b[0] - a[0] * b[2];
+	r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+/* The nearest root >= 0 of a t^2 + b t + c (a > 0), the notes' roots
+   (-b -+ sqrt(disc)) / 2a, or -1. */
+BARE_INLINE double
+quad_front(double a, double b, double c)
+{
+	double disc = b * b - 4 * a * c, s, t;
+
+	if (disc < 0)
+		return -1;
+	s = sqrt(disc);
+	t = (-b - s) / (2 * a);
+	if (t >= 0)
+		return t;
+	t = (-b + s) / (2 * a);
+	return t >= 0 ? t : -1;
+}
+
+/* The same verdict with no root and no sqrt: real roots, and either their
+   product c/a <= 0 or both positive (their sum -b/a > 0). */
+BARE_INLINE int
+quad_hit(double a, double b, double c)
+{
+	return b * b - 4 * a * c >= 0 && (b <= 0 || c <= 0);
+}
+
+/* The three points of a hit that everything asks for besides t. */
+BARE_INLINE void
+put_point(const double *o, const double *d, double t, double *out)
+{
+	int i;
+
+	for (i = 0; i < 3; i++)
+		out[i] = o[i] + t * d[i];
+}
+
+/* sphere: g = c, r.  a = d.d, b = 2 d.(o - c), c = |o - c|^2 - r^2 */
+BARE_INLINE void
+sphere_abc(const double *o, const double *d, const double *g, double *q)
+{
+	double f[3];
+	int i;
+
+	for (i = 0; i < 3; i++)
+		f[i] = o[i] - g[i];
+	q[0] = dot3(d, d);
+	q[1] = 2 * dot3(d, f);
+	q[2] = dot3(f, f) - g[3] * g[3];
+}
+
+static double
+bare_sphere_hit(const double *o, const double *d, const double *g,
+    double *out)
+{
+	double q[3];
+
+	(void)out;
+	sphere_abc(o, d, g, q);
+	return quad_hit(q[0], q[1], q[2]);
+}
+
+static double
+bare_sphere_t(const double *o, const double *d, const double *g, double *out)
+{
+	double q[3];
+
+	(void)out;
+	sphere_abc(o, d, g, q);
+	return quad_front(q[0], q[1], q[2]);
+}
+
+static double
+bare_sphere_all(const double *o, const double *d, const double *g,
+    double *out)
+{
+	double q[3], t;
+	int i;
+
+	sphere_abc(o, d, g, q);
+	t = quad_front(q[0], q[1], q[2]);
+	if (t >= 0) {
+		put_point(o, d, t, out);
+		for (i = 0; i < 3; i++)
+			out[3 + i] = (out[i] - g[i]) / g[3];
+	}
+	return t;
+}
+
+/* plane p.n = D: g = n, D.  t = (D - o.n) / d.n */
+BARE_INLINE double
+plane_t(const double *o, const double *d, const double *g)
+{
+	double num = g[3] - dot3(o, g), den = dot3(d, g), t;
+
+	if (den == 0)	/* contained (every t, so 0) or parallel */
+		return num == 0 ? 0 : -1;
+	t = num / den;
+	return t >= 0 ? t : -1;
+}
+
+static double
+bare_plane_hit(const double *o, const double *d, const double *g,
+    double *out)
+{
+	double num = g[3] - dot3(o, g), den = dot3(d, g);
+
+	(void)out;
+	/* t = num/den >= 0 read off the signs: no division */
+	if (den == 0)
+		return num == 0;
+	return num == 0 || (num > 0) == (den > 0);
+}
+
+static double
+bare_plane_t(const double *o, const double *d, const double *g, double *out)
+{
+	(void)out;
+	return plane_t(o, d, g);
+}
+
+static double
+bare_plane_all(const double *o, const double *d, const double *g,
+    double *out)
+{
+	double t = plane_t(o, d, g), len;
+	int i;
+
+	if (t >= 0) {
+		put_point(o, d, t, out);
+		len = sqrt(dot3(g, g));
+		for (i = 0; i < 3; i++)
+			out[3 + i] = g[i] / len;
+	}
+	return t;
+}
+
+/* (V - U) x (p - U) . N: >= 0 when p lies on the inner side of edge UV */
+BARE_INLINE double
+edge_side(const double *U, const double *V, const double *p, const double *N)
+{
+	double e[3], q[3], c[3];
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		e[i] = V[i] - U[i];
+		q[i] = p[i] - U[i];
+	}
+	cross3(e, q, c);
+	return dot3(c, N);
+}
+
+/*
+ * triangle: g = A, B, C.  The notes' method: N = AB x AC, t from the
+ * plane p.N = A.N, p = o + t d, then the side of each edge (>= 0 counts,
+ * so that edges and vertices are inside).  N is left for the normal.
+ */
+BARE_INLINE double
+tri_t(const double *o, const double *d, const double *g, double *N)
+{
+	const double *A = g, *B = g + 3, *C = g + 6;
+	double ab[3], ac[3], p[3], den, t;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		ab[i] = B[i] - A[i];
+		ac[i] = C[i] - A[i];
+	}
+	cross3(ab, ac, N);
+	den = dot3(d, N);
+	if (den == 0)
+		return -1;
+	t = (dot3(A, N) - dot3(o, N)) / den;
+	if (!(t >= 0))
+		return -1;
+	put_point(o, d, t, p);
+	if (edge_side(A, B, p, N) < 0 || edge_side(B, C, p, N) < 0 ||
+	    edge_side(C, A, p, N) < 0)
+		return -1;
+	return t;
+}
+
+static double
+bare_tri_hit(const double *o, const double *d, const double *g, double *out)
+{
+	double N[3];
+
+	(void)out;
+	return tri_t(o, d, g, N) >= 0;
+}
+
+static double
+bare_tri_t(const double *o, const double *d, const double *g, double *out)
+{
+	double N[3];
+
+	(void)out;
+	return tri_t(o, d, g, N);
+}
+
+static double
+bare_tri_all(const double *o, const double *d, const double *g, double *out)
+{
+	double N[3], t = tri_t(o, d, g, N), len;
+	int i;
+
+	if (t >= 0) {
+		put_point(o, d, t, out);
+		len = sqrt(dot3(N, N));
+		for (i = 0; i < 3; i++)
+			out[3 + i] = N[i] / len;
+	}
+	return t;
+}
+
+/*
+ * box: g = min, max.  The slab test with divisions: per axis the ordered
+ * t_near, t_far (a zero component divides nothing: all t or none), then
+ * t_min = max t_near, t_max = min t_far; a miss when t_min > t_max or
+ * t_max < 0.  *face: the axis of the answer's face, + 3 when it is the
+ * exit (the origin inside).
+ */
+BARE_INLINE double
+box_t(const double *o, const double *d, const double *g, int *face)
+{
+	double tn = -INFINITY, tf = INFINITY, t1, t2, u;
+	int i, an = 0, af = 0;
+
+	for (i = 0; i < 3; i++) {
+		if (d[i] == 0) {
+			if (o[i] < g[i] || o[i] > g[3 + i])
+				return -1;
+			continue;
+		}
+		t1 = (g[i] - o[i]) / d[i];
+		t2 = (g[3 + i] - o[i]) / d[i];
+		if (d[i] < 0) {
+			u = t1;
+			t1 = t2;
+			t2 = u;
+		}
+		if (t1 > tn) {
+			tn = t1;
+			an = i;
+		}
+		if (t2 < tf) {
+			tf = t2;
+			af = i;
+		}
+	}
+	if (tn > tf || tf < 0)
+		return -1;
+	*face = tn >= 0 ? an : 3 + af;
+	return tn >= 0 ? tn : tf;
+}
+
+static double
+bare_box_hit(const double *o, const double *d, const double *g, double *out)
+{
+	int face;
+
+	(void)out;
+	return box_t(o, d, g, &face) >= 0;
+}
+
+static double
+bare_box_t(const double *o, const double *d, const double *g, double *out)
+{
+	int face;
+
+	(void)out;
+	return box_t(o, d, g, &face);
+}
+
+static double
+bare_box_all(const double *o, const double *d, const double *g, double *out)
+{
+	int face = 0, ax;
+	double t = box_t(o, d, g, &face);
+
+	if (t >= 0) {
+		put_point(o, d, t, out);
+		ax = face % 3;
+		out[3] = out[4] = out[5] = 0;
+		/* entering, the face looks against d; leaving, along it */
+		out[3 + ax] = (d[ax] > 0) == (face >= 3) ? 1 : -1;
+	}
+	return t;
+}
+
+/*
+ * infinite cylinder: g = c, w, r.  The quadratic across the axis: d and
+ * f = o - c less their components along w (projected with w/(w.w), which
+ * needs no unit axis), a = |d'|^2, b = 2 d'.f', c = |f'|^2 - r^2.
+ */
+BARE_INLINE void
+cyl_abc(const double *o, const double *d, const double *g, double *q,
+    double *dp, double *fp)
+{
+	const double *w = g + 3;
+	double f[3], k, dw, fw;
+	int i;
+
+	for (i = 0; i < 3; i++)
+		f[i] = o[i] - g[i];
+	k = 1 / dot3(w, w);
+	dw = dot3(d, w) * k;
+	fw = dot3(f, w) * k;
+	for (i = 0; i < 3; i++) {
+		dp[i] = d[i] - dw * w[i];
+		fp[i] = f[i] - fw * w[i];
+	}
+	q[0] = dot3(dp, dp);
+	q[1] = 2 * dot3(dp, fp);
+	q[2] = dot3(fp, fp) - g[6] * g[6];
+}
+
+/* a = 0: the ray runs parallel to the axis, on the surface or never on it */
+BARE_INLINE double
+cyl_t(const double *o, const double *d, const double *g, double *dp,
+    double *fp)
+{
+	double q[3];
+
+	cyl_abc(o, d, g, q, dp, fp);
+	if (q[0] == 0)
+		return q[2] == 0 ? 0 : -1;
+	return quad_front(q[0], q[1], q[2]);
+}
+
+static double
+bare_cyl_hit(const double *o, const double *d, const double *g, double *out)
+{
+	double q[3], dp[3], fp[3];
+
+	(void)out;
+	cyl_abc(o, d, g, q, dp, fp);
+	if (q[0] == 0)
+		return q[2] == 0;
+	return quad_hit(q[0], q[1], q[2]);
+}
+
+static double
+bare_cyl_t(const double *o, const double *d, const double *g, double *out)
+{
+	double dp[3], fp[3];
+
+	(void)out;
+	return cyl_t(o, d, g, dp, fp);
+}
+
+static double
+bare_cyl_all(const double *o, const double *d, const double *g, double *out)
+{
+	double dp[3], fp[3], t = cyl_t(o, d, g, dp, fp);
+	int i;
+
+	if (t >= 0) {
+		put_point(o, d, t, out);
+		/* p - c across the axis, whose length is r on the surface */
+		for (i = 0; i < 3; i++)
+			out[3 + i] = (fp[i] + t * dp[i]) / g[6];
+	}
+	return t;
+}
+
+enum { N_HIT, N_T, N_EVERY, NNEED };
+
+static const unsigned need_masks[NNEED] = {
+	RC_NEED_HIT, RC_NEED_T, RC_NEED_EVERYTHING
+};
+static const char *const need_names[NNEED] = { "hit", "t", "everything" };
+
+static bare_fn *const bare_fns[P_NPRIM][NNEED] = {
+	[P_SPHERE] = { bare_sphere_hit, bare_sphere_t, bare_sphere_all },
+	[P_PLANE] = { bare_plane_hit, bare_plane_t, bare_plane_all },
+	[P_TRIANGLE] = { bare_tri_hit, bare_tri_t, bare_tri_all },
+	[P_BOX] = { bare_box_hit, bare_box_t, bare_box_all },
+	[P_CYLINDER] = { bare_cyl_hit, bare_cyl_t, bare_cyl_all },
+};
+
+/* bare is a method of the bench only, numbered after the library's */
+#define M_BARE RC_NMETHOD
+
+static const char *
+meth_name(int m)
+{
+	return m == M_BARE ? "bare" : rc_method_name(m);
+}
+
+/* The methods of a row: the CLI's for the primitive; bare on well only. */
+static int
+has_method(int prim, int fam, int m)
+{
+	return m == M_BARE ? fam == F_WELL : method_ok(prim, m);
+}
+
 static int
 call(int prim, const struct bcase *bc, unsigned need, int method,
     rc_result *res)
@@ -594,7 +1077,37 @@ call(int prim, const struct bcase *bc, unsigned need, int method,
 		return rc_ray_cylinder(&bc->ray, &bc->g.cy, need, method, res);
 	}
 }
-#endif
+
+/* ------------------------------------------------------------------ */
+/* The order of visits */
+
+static uint16_t stream[NSTREAM];
+
+/*
+ * Concatenated random permutations of the NTIME timed cases: each case is
+ * visited equally often (so the mix of hits and misses is the family's),
+ * and the hit/miss pattern repeats only after NSTREAM calls, far more
+ * than a branch predictor can hold.
+ */
+static void
+make_stream(void)
+{
+	int b, i, j;
+	uint16_t u, *p;
+
+	ref_seed(STREAM_SEED);
+	for (b = 0; b < NSTREAM; b += NTIME) {
+		p = stream + b;
+		for (i = 0; i < NTIME; i++)
+			p[i] = (uint16_t)i;
+		for (i = NTIME - 1; i > 0; i--) {
+			j = (int)(ref_xs64() % (uint64_t)(i + 1));
+			u = p[i];
+			p[i] = p[j];
+			p[j] = u;
+		}
+	}
+}
 
 /* ------------------------------------------------------------------ */
 /* Timing */
@@ -610,46 +1123,112 @@ now_ns(void)
 	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
 }
 
-/* One loop per primitive so that no dispatch is timed; prim < 0 times
-   the loop alone. */
-#define LOOP(CALL) do { \
+typedef int sphere_api(const rc_ray *, const rc_sphere *, unsigned, int,
+    rc_result *);
+typedef int plane_api(const rc_ray *, const rc_plane *, unsigned, int,
+    rc_result *);
+typedef int triangle_api(const rc_ray *, const rc_triangle *, unsigned, int,
+    rc_result *);
+typedef int box_api(const rc_ray *, const rc_box *, unsigned, int,
+    rc_result *);
+typedef int cylinder_api(const rc_ray *, const rc_cylinder *, unsigned, int,
+    rc_result *);
+
+/*
+ * Every timed call goes through one of these: a volatile pointer is read
+ * at run time, so the compiler can neither inline bare's static functions
+ * into their loop nor treat the library's calls any differently.
+ */
+static sphere_api *volatile api_sphere = rc_ray_sphere;
+static plane_api *volatile api_plane = rc_ray_plane;
+static triangle_api *volatile api_triangle = rc_ray_triangle;
+static box_api *volatile api_box = rc_ray_box;
+static cylinder_api *volatile api_cylinder = rc_ray_cylinder;
+static bare_fn *volatile bare_ptr;
+
+/* One loop per primitive so that no dispatch is timed. */
+#define API_LOOP(F, G) do { \
 	for (i = 0; i < n; i++) { \
-		const struct bcase *bc = &cs[i & (NTIME - 1)]; \
-		(void)CALL; \
+		const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
+		(void)F(&bc->ray, &bc->g.G, need, m, &res); \
 		sink = res.hits[0].t + (double)res.hit; \
 	} \
 } while (0)
 
 static double
-batch(int prim, const struct bcase *cs, long n, unsigned need, int m)
+api_batch(int prim, const struct bcase *cs, long n, unsigned need, int m)
 {
 	rc_result res;
+	double t0;
+	long i;
+
+	/* the sink reads hits[0].t, which a need may leave unwritten */
+	memset(&res, 0, sizeof res);
+	t0 = now_ns();
+	switch (prim) {
+	case P_SPHERE: {
+		sphere_api *f = api_sphere;
+		API_LOOP(f, s);
+		break;
+	}
+	case P_PLANE: {
+		plane_api *f = api_plane;
+		API_LOOP(f, pl);
+		break;
+	}
+	case P_TRIANGLE: {
+		triangle_api *f = api_triangle;
+		API_LOOP(f, tri);
+		break;
+	}
+	case P_BOX: {
+		box_api *f = api_box;
+		API_LOOP(f, bx);
+		break;
+	}
+	default: {
+		cylinder_api *f = api_cylinder;
+		API_LOOP(f, cy);
+		break;
+	}
+	}
+	return (now_ns() - t0) / (double)n;
+}
+
+static double
+bare_batch(bare_fn *fn, const struct flat *fx, long n)
+{
+	bare_fn *f;
+	double out[6] = { 0, 0, 0, 0, 0, 0 }, t0;
+	long i;
+
+	bare_ptr = fn;
+	f = bare_ptr;
+	t0 = now_ns();
+	for (i = 0; i < n; i++) {
+		const double *x = fx[stream[i & (NSTREAM - 1)]].x;
+		sink = f(x, x + 3, x + 6, out);
+	}
+	return (now_ns() - t0) / (double)n;
+}
+
+/* The loop alone: the same stream, the same data, no call. */
+static double
+empty_batch(int bare, const struct bcase *cs, const struct flat *fx, long n)
+{
 	double t0 = now_ns();
 	long i;
 
-	switch (prim) {
-	case P_SPHERE:
-		LOOP(rc_ray_sphere(&bc->ray, &bc->g.s, need, m, &res));
-		break;
-	case P_PLANE:
-		LOOP(rc_ray_plane(&bc->ray, &bc->g.pl, need, m, &res));
-		break;
-	case P_TRIANGLE:
-		LOOP(rc_ray_triangle(&bc->ray, &bc->g.tri, need, m, &res));
-		break;
-	case P_BOX:
-		LOOP(rc_ray_box(&bc->ray, &bc->g.bx, need, m, &res));
-		break;
-	case P_CYLINDER:
-		LOOP(rc_ray_cylinder(&bc->ray, &bc->g.cy, need, m, &res));
-		break;
-	default:
+	if (bare)
 		for (i = 0; i < n; i++) {
-			const struct bcase *bc = &cs[i & (NTIME - 1)];
+			const double *x = fx[stream[i & (NSTREAM - 1)]].x;
+			sink = x[0] + x[3];
+		}
+	else
+		for (i = 0; i < n; i++) {
+			const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]];
 			sink = bc->ray.o[0] + bc->ray.d[0];
 		}
-		break;
-	}
 	return (now_ns() - t0) / (double)n;
 }
 
@@ -662,7 +1241,8 @@ cmp_double(const void *a, const void *b)
 }
 
 struct timing {
-	double ns, loop;	/* kernel minus loop, and the loop alone */
+	double ns, loop;	/* medians: kernel minus loop, the loop alone */
+	double spread;		/* (max - min) / median of the kernel batches */
 };
 
 struct config {
@@ -671,52 +1251,113 @@ struct config {
 	int ncases;		/* per family for the error measurement */
 };
 
-static struct timing
-time_kernel(const struct config *cf, int prim, const struct bcase *cs,
-    unsigned need, int m)
-{
-	double tk[16], tl[16];
-	struct timing tm;
-	int r;
-
-	batch(prim, cs, cf->calls / 4, need, m);	/* warm up */
-	for (r = 0; r < cf->reps; r++) {
-		tl[r] = batch(-1, cs, cf->calls, need, m);
-		tk[r] = batch(prim, cs, cf->calls, need, m);
-	}
-	qsort(tk, (size_t)cf->reps, sizeof tk[0], cmp_double);
-	qsort(tl, (size_t)cf->reps, sizeof tl[0], cmp_double);
-	tm.loop = tl[cf->reps / 2];
-	tm.ns = tk[cf->reps / 2] - tm.loop;
-	if (tm.ns < 0)
-		tm.ns = 0;
-	return tm;
-}
-
 /* ------------------------------------------------------------------ */
 /* Errors against the reference */
 
 struct stats {
-	int cases, skipped, ambiguous, false_hits, false_misses, nonfinite;
+	int cases, skipped, false_hits, false_misses, nonfinite;
 	int tcases, have;	/* have: the reference exists */
 	double median, p99, max;
 	char first[480];	/* the first wrong verdict or worst t, in %a */
 	double first_u;		/* its ulps (-1: a wrong verdict) */
 };
 
-#if REF_HAVE_Q
-struct rans {
-	int skip, hit, near;	/* near: a tangent the reference barely
-				   decides */
-	ref_q t;		/* nearest front t when hit */
+struct row {
+	int prim, method, fam, need;	/* method: enum rc_method or M_BARE */
+	struct timing tm;
+	struct stats st;
+	double fallback;	/* stable: the fraction of the family's cases
+				   with RC_FLAG_FALLBACK; -1 for the others */
 };
 
-static int
-quad_near(const ref_quad *q)
+#if REF_HAVE_Q
+struct rans {
+	int skip, hit;
+	ref_q t;		/* nearest front t when hit */
+};
+#endif
+
+/* One family's cases, as the library and as bare take them. */
+struct famdata {
+	int prim, fam, n;
+	struct bcase *cs;
+	struct flat *fx;
+	double *u;		/* scratch: the ulps of one row */
+#if REF_HAVE_Q
+	struct rans *ra;
+#endif
+};
+
+/* One batch of a row's kernel, or with empty set its loop alone. */
+static double
+row_batch(const struct row *rw, const struct famdata *fd, long n, int empty)
 {
-	return ref_fabsq(q->disc) <= q->disc_err * (ref_q)0x1p19;
+	if (empty)
+		return empty_batch(rw->method == M_BARE, fd->cs, fd->fx, n);
+	if (rw->method == M_BARE)
+		return bare_batch(bare_fns[rw->prim][rw->need], fd->fx, n);
+	return api_batch(rw->prim, fd->cs, n, need_masks[rw->need],
+	    rw->method);
 }
 
+static struct timing
+summarize(double *tk, double *tl, int reps)
+{
+	struct timing tm;
+	double mk;
+
+	qsort(tk, (size_t)reps, sizeof tk[0], cmp_double);
+	qsort(tl, (size_t)reps, sizeof tl[0], cmp_double);
+	mk = tk[reps / 2];
+	tm.loop = tl[reps / 2];
+	tm.ns = mk > tm.loop ? mk - tm.loop : 0;
+	tm.spread = mk > 0 ? (tk[reps - 1] - tk[0]) / mk : 0;
+	return tm;
+}
+
+#define MAXREPS 9
+#define MAXFROWS 16	/* rows of one family: 5 methods x 3 needs at most */
+
+/*
+ * The rows of one family, timed round robin: each repetition times every
+ * row once (its empty loop, then its kernel), so that a change in the
+ * machine's load shifts all the rows of a ratio alike.
+ */
+static void
+time_rows(const struct config *cf, const struct famdata *fd, struct row *rw,
+    int n)
+{
+	double tk[MAXFROWS][MAXREPS], tl[MAXFROWS][MAXREPS];
+	int r, j;
+
+	for (j = 0; j < n; j++)
+		row_batch(&rw[j], fd, cf->calls / 4, 0);	/* warm up */
+	for (r = 0; r < cf->reps; r++)
+		for (j = 0; j < n; j++) {
+			tl[j][r] = row_batch(&rw[j], fd, cf->calls, 1);
+			tk[j][r] = row_batch(&rw[j], fd, cf->calls, 0);
+		}
+	for (j = 0; j < n; j++)
+		rw[j].tm = summarize(tk[j], tl[j], cf->reps);
+}
+
+/* The fraction of the family's cases that the default's filter passed
+   to the double-double path, for the row's need. */
+static double
+fallback_rate(const struct row *rw, const struct famdata *fd)
+{
+	rc_result res;
+	int k, n = 0;
+
+	for (k = 0; k < fd->n; k++)
+		if (call(rw->prim, &fd->cs[k], need_masks[rw->need],
+		    RC_METHOD_STABLE, &res) == RC_OK &&
+		    (res.flags & RC_FLAG_FALLBACK))
+			n++;
+	return (double)n / fd->n;
+}
+
+#if REF_HAVE_Q
 /* the nearest front root of an ascending list */
 static void
 front(const ref_q *tq, int n, struct rans *ra)
@@ -733,6 +1374,25 @@ front(const ref_q *tq, int n, struct rans *ra)
 }
 
 static void
+ref_cyl(const struct bcase *bc, struct rans *ra)
+{
+	const double *o = bc->ray.o, *d = bc->ray.d;
+	const rc_cylinder *cy = &bc->g.cy;
+
+	if (cy->h > 0) {
+		ref_fcyl f;
+		ref_cylinder_finite(o, d, cy->c, cy->axis, cy->r, cy->h, &f);
+		ra->skip = f.ill || f.overflow;
+		front(f.tq, f.n, ra);
+	} else {
+		ref_quad q;
+		ref_cylinder(o, d, cy->c, cy->axis, cy->r, &q);
+		ra->skip = q.ill_case || q.ill_t || q.overflow;
+		front(q.tq, q.parallel ? 0 : q.n, ra);
+	}
+}
+
+static void
 reference(int prim, const struct bcase *bc, struct rans *ra)
 {
 	const double *o = bc->ray.o, *d = bc->ray.d;
@@ -743,27 +1403,12 @@ reference(int prim, const struct bcase *bc, struct rans *ra)
 		ref_quad q;
 		ref_sphere(o, d, bc->g.s.c, bc->g.s.r, &q);
 		ra->skip = q.ill_case || q.ill_t || q.overflow;
-		ra->near = quad_near(&q);
 		front(q.tq, q.n, ra);
 		break;
 	}
-	case P_CYLINDER: {
-		const rc_cylinder *cy = &bc->g.cy;
-		if (cy->h > 0) {
-			ref_fcyl f;
-			ref_cylinder_finite(o, d, cy->c, cy->axis, cy->r, cy->h,
-			    &f);
-			ra->skip = f.ill || f.overflow;
-			front(f.tq, f.n, ra);
-		} else {
-			ref_quad q;
-			ref_cylinder(o, d, cy->c, cy->axis, cy->r, &q);
-			ra->skip = q.ill_case || q.ill_t || q.overflow;
-			ra->near = !q.parallel && quad_near(&q);
-			front(q.tq, q.parallel ? 0 : q.n, ra);
-		}
+	case P_CYLINDER:
+		ref_cyl(bc, ra);
 		break;
-	}
 	case P_PLANE: {
 		ref_plane_r p;
 		ref_plane(o, d, bc->g.pl.n, bc->g.pl.D, &p);
@@ -808,12 +1453,6 @@ ulps(double t, ref_q ref)
 	u = a < 0x1p1023 ? nextafter(a, INFINITY) - a : a - nextafter(a, 0);
 	e = ref_fabsq((ref_q)t - ref) / (ref_q)u;
 	return e > (ref_q)ULP_CAP ? ULP_CAP : (double)e;
-}
-
-static int
-is_quad(int prim)
-{
-	return prim == P_SPHERE || prim == P_CYLINDER;
 }
 
 static double
@@ -872,77 +1511,125 @@ describe(int prim, const struct bcase *bc, const char *what, char *b,
 	snprintf(b + k, n - (size_t)k, ": %s", what);
 }
 
+/* What a row's kernel answered for one case. */
+struct ans {
+	int hit, nonfinite;
+	double t;		/* the nearest front t, when hit and the need
+				   has one */
+	unsigned flags;
+};
+
 static void
-measure(int prim, int m, const struct bcase *cs, const struct rans *ra,
-    int n, double *u, struct stats *st)
+api_answer(const struct row *rw, const struct bcase *bc, struct ans *a)
 {
 	rc_result res;
+	int i;
+
+	memset(a, 0, sizeof *a);
+	if (call(rw->prim, bc, need_masks[rw->need], rw->method, &res) !=
+	    RC_OK)
+		return;
+	a->flags = res.flags;
+	a->nonfinite = (res.flags & RC_FLAG_NONFINITE) != 0;
+	for (i = 0; i < res.nhits && i < RC_MAX_HITS; i++)
+		if (!isfinite(res.hits[i].t))
+			a->nonfinite = 1;
+	if (rw->need == N_HIT) {
+		a->hit = res.hit != 0;
+		return;
+	}
+	a->hit = res.hit && res.nearest >= 0 && res.nearest < RC_MAX_HITS;
+	if (a->hit)
+		a->t = res.hits[res.nearest].t;
+}
+
+static void
+bare_answer(const struct row *rw, const struct flat *fx, struct ans *a)
+{
+	double out[6], v;
+
+	v = bare_fns[rw->prim][rw->need](fx->x, fx->x + 3, fx->x + 6, out);
+	memset(a, 0, sizeof *a);
+	if (rw->need == N_HIT) {
+		a->hit = v != 0;
+		return;
+	}
+	a->hit = v >= 0;
+	a->t = v;
+	a->nonfinite = a->hit && !isfinite(v);
+}
+
+static void
+note_wrong(const struct row *rw, const struct bcase *bc, const struct rans *ra,
+    const struct ans *a, struct stats *st)
+{
 	char what[120];
-	int k, i;
+
+	if (a->hit)
+		st->false_hits++;
+	else
+		st->false_misses++;
+	if (st->first_u < 0)
+		return;
+	if (ra->hit)
+		snprintf(what, sizeof what, "false miss (reference t %a), "
+		    "flags %#x", ref_todouble(ra->t), a->flags);
+	else if (rw->need == N_HIT)
+		snprintf(what, sizeof what, "false hit, flags %#x", a->flags);
+	else
+		snprintf(what, sizeof what, "false hit (t %a), flags %#x",
+		    a->t, a->flags);
+	describe(rw->prim, bc, what, st->first, sizeof st->first);
+	st->first_u = -1;
+}
+
+static void
+note_t(const struct row *rw, const struct bcase *bc, const struct rans *ra,
+    const struct ans *a, double *u, struct stats *st)
+{
+	char what[120];
+	double e = ulps(a->t, ra->t);
+
+	u[st->tcases++] = e;
+	if (e > 4 && st->first_u >= 0 && e > st->first_u) {
+		snprintf(what, sizeof what, "t %a, reference %a: %.3g ulp",
+		    a->t, ref_todouble(ra->t), e);
+		describe(rw->prim, bc, what, st->first, sizeof st->first);
+		st->first_u = e;
+	}
+}
+
+static void
+measure(const struct row *rw, const struct famdata *fd, struct stats *st)
+{
+	struct ans a;
+	int k;
 
 	memset(st, 0, sizeof *st);
 	st->have = 1;
-	for (k = 0; k < n; k++) {
-		int s, bad = 0, hit;
-		if (ra[k].skip) {
+	for (k = 0; k < fd->n; k++) {
+		const struct rans *ra = &fd->ra[k];
+
+		if (ra->skip) {
 			st->skipped++;
 			continue;
 		}
-		s = call(prim, &cs[k], RC_NEED_T, m, &res);
-		if (s != RC_OK)
-			memset(&res, 0, sizeof res);
-		if (res.flags & RC_FLAG_NONFINITE)
-			bad = 1;
-		for (i = 0; i < res.nhits && i < RC_MAX_HITS; i++)
-			if (!isfinite(res.hits[i].t))
-				bad = 1;
-		if (is_quad(prim) && (res.flags & RC_FLAG_AMBIGUOUS) &&
-		    ra[k].near) {
-			st->ambiguous++;
-			continue;
-		}
+		if (rw->method == M_BARE)
+			bare_answer(rw, &fd->fx[k], &a);
+		else
+			api_answer(rw, &fd->cs[k], &a);
 		st->cases++;
-		st->nonfinite += bad;
-		hit = s == RC_OK && res.hit && res.nearest >= 0 &&
-		    res.nearest < RC_MAX_HITS;
-		if (hit != ra[k].hit) {
-			if (hit)
-				st->false_hits++;
-			else
-				st->false_misses++;
-			if (st->first_u >= 0) {
-				if (ra[k].hit)
-					snprintf(what, sizeof what, "false miss "
-					    "(reference t %a), flags %#x",
-					    ref_todouble(ra[k].t), res.flags);
-				else
-					snprintf(what, sizeof what, "false hit "
-					    "(t %a), flags %#x", res.hits[
-					    res.nearest].t, res.flags);
-				describe(prim, &cs[k], what, st->first,
-				    sizeof st->first);
-				st->first_u = -1;
-			}
-			continue;
-		}
-		if (hit && isfinite(res.hits[res.nearest].t)) {
-			double e = ulps(res.hits[res.nearest].t, ra[k].t);
-			u[st->tcases++] = e;
-			if (e > 4 && st->first_u >= 0 && e > st->first_u) {
-				snprintf(what, sizeof what, "t %a, reference "
-				    "%a: %.3g ulp", res.hits[res.nearest].t,
-				    ref_todouble(ra[k].t), e);
-				describe(prim, &cs[k], what, st->first,
-				    sizeof st->first);
-				st->first_u = e;
-			}
-		}
+		st->nonfinite += a.nonfinite;
+		if (a.hit != ra->hit)
+			note_wrong(rw, &fd->cs[k], ra, &a, st);
+		else if (a.hit && rw->need != N_HIT && isfinite(a.t))
+			note_t(rw, &fd->cs[k], ra, &a, fd->u, st);
 	}
 	if (st->tcases > 0) {
-		qsort(u, (size_t)st->tcases, sizeof u[0], cmp_double);
-		st->median = rank(u, st->tcases, 0.5);
-		st->p99 = rank(u, st->tcases, 0.99);
-		st->max = u[st->tcases - 1];
+		qsort(fd->u, (size_t)st->tcases, sizeof fd->u[0], cmp_double);
+		st->median = rank(fd->u, st->tcases, 0.5);
+		st->p99 = rank(fd->u, st->tcases, 0.99);
+		st->max = fd->u[st->tcases - 1];
 	}
 }
 #endif
@@ -950,91 +1637,183 @@ measure(int prim, int m, const struct bcase *cs, const struct rans *ra,
 /* ------------------------------------------------------------------ */
 /* The run */
 
-struct row {
-	int prim, method, fam;
-	struct timing tm;
-	struct stats st;
-};
-
-struct needrow {
-	int prim, method;
-	struct timing tm[3];	/* hit, t, everything */
-};
-
-static const unsigned need_masks[3] = {
-	RC_NEED_HIT, RC_NEED_T, RC_NEED_EVERYTHING
-};
-static const char *const need_names[3] = { "hit", "t", "everything" };
-
-#define MAXROWS 160
-#define MAXNEED 24
+#define MAXROWS 256
 
 struct run {
 	struct row rows[MAXROWS];
 	int nrows;
-	struct needrow need[MAXNEED];
-	int nneed;
 };
+
+static void
+add_row(const struct famdata *fd, int m, int need, struct run *R)
+{
+	struct row *rw;
+
+	if (R->nrows >= MAXROWS)
+		return;
+	rw = &R->rows[R->nrows++];
+	memset(rw, 0, sizeof *rw);
+	rw->prim = fd->prim;
+	rw->method = m;
+	rw->fam = fd->fam;
+	rw->need = need;
+#if REF_HAVE_Q
+	measure(rw, fd, &rw->st);
+#else
+	rw->st.cases = fd->n;
+#endif
+	rw->fallback = m == RC_METHOD_STABLE ? fallback_rate(rw, fd) : -1;
+}
+
+/*
+ * The rows of a family: on the well family every need of every method
+ * and of bare, need by need (so that the methods of a need stand
+ * together); on a stiff family need t of every method.
+ */
+static void
+run_family(const struct config *cf, const struct famdata *fd, struct run *R)
+{
+	int first = R->nrows, k, m;
+
+	for (k = 0; k < NNEED; k++) {
+		if (fd->fam != F_WELL && k != N_T)
+			continue;
+		for (m = 0; m <= M_BARE; m++)
+			if (has_method(fd->prim, fd->fam, m) &&
+			    R->nrows - first < MAXFROWS)
+				add_row(fd, m, k, R);
+	}
+	time_rows(cf, fd, R->rows + first, R->nrows - first);
+}
+
+static void *
+xmalloc(size_t n)
+{
+	void *p = malloc(n);
+
+	if (p == NULL) {
+		fputs("raycalc: bench: out of memory\n", stderr);
+		exit(2);
+	}
+	return p;
+}
+
+static void
+fam_fill(struct famdata *fd, int fam)
+{
+	int k;
+
+	fd->fam = fam;
+	ref_seed((uint64_t)(fd->prim * 100 + fam + 1));
+	for (k = 0; k < fd->n; k++) {
+		gen(fd->prim, fam, k, &fd->cs[k]);
+		flatten(fd->prim, &fd->cs[k], &fd->fx[k]);
+	}
+#if REF_HAVE_Q
+	for (k = 0; k < fd->n; k++)
+		reference(fd->prim, &fd->cs[k], &fd->ra[k]);
+#endif
+}
 
 static void
 run_prim(const struct config *cf, int prim, struct run *R)
 {
-	struct bcase *cs = malloc((size_t)cf->ncases * sizeof *cs);
-	double *u = malloc((size_t)cf->ncases * sizeof *u);
-#if REF_HAVE_Q
-	struct rans *ra = malloc((size_t)cf->ncases * sizeof *ra);
-#endif
-	int f, k, m;
+	struct famdata fd;
+	size_t n = (size_t)cf->ncases;
+	int f;
 
-	if (!cs || !u
+	fd.prim = prim;
+	fd.n = cf->ncases;
+	fd.cs = xmalloc(n * sizeof *fd.cs);
+	fd.fx = xmalloc(n * sizeof *fd.fx);
+	fd.u = xmalloc(n * sizeof *fd.u);
 #if REF_HAVE_Q
-	    || !ra
+	fd.ra = xmalloc(n * sizeof *fd.ra);
 #endif
-	    ) {
-		fputs("raycalc: bench: out of memory\n", stderr);
-		exit(2);
-	}
 	for (f = 0; prim_fams[prim][f] >= 0; f++) {
-		int fam = prim_fams[prim][f];
-		ref_seed((uint64_t)(prim * 100 + fam + 1));
-		for (k = 0; k < cf->ncases; k++)
-			gen(prim, fam, k, &cs[k]);
-#if REF_HAVE_Q
-		for (k = 0; k < cf->ncases; k++)
-			reference(prim, &cs[k], &ra[k]);
-#endif
-		for (m = 0; m < RC_NMETHOD; m++) {
-			struct row *rw;
-			if (!method_ok(prim, m) || R->nrows >= MAXROWS)
-				continue;
-			rw = &R->rows[R->nrows++];
-			memset(rw, 0, sizeof *rw);
-			rw->prim = prim;
-			rw->method = m;
-			rw->fam = fam;
-#if REF_HAVE_Q
-			measure(prim, m, cs, ra, cf->ncases, u, &rw->st);
-#else
-			rw->st.cases = cf->ncases;
-#endif
-			rw->tm = time_kernel(cf, prim, cs, RC_NEED_T, m);
-			if (fam == F_WELL && R->nneed < MAXNEED) {
-				struct needrow *nr = &R->need[R->nneed++];
-				int j;
-				nr->prim = prim;
-				nr->method = m;
-				for (j = 0; j < 3; j++)
-					nr->tm[j] = j == 1 ? rw->tm :
-					    time_kernel(cf, prim, cs,
-					    need_masks[j], m);
-			}
-		}
+		fam_fill(&fd, prim_fams[prim][f]);
+		run_family(cf, &fd, R);
 	}
-	free(cs);
-	free(u);
+	free(fd.cs);
+	free(fd.fx);
+	free(fd.u);
 #if REF_HAVE_Q
-	free(ra);
+	free(fd.ra);
 #endif
+}
+
+static const struct row *
+find_row(const struct run *R, int prim, int m, int fam, int need)
+{
+	int i;
+
+	for (i = 0; i < R->nrows; i++)
+		if (R->rows[i].prim == prim && R->rows[i].method == m &&
+		    R->rows[i].fam == fam && R->rows[i].need == need)
+			return &R->rows[i];
+	return NULL;
+}
+
+/* The ratios of ns per call on the well family, each of two rows. */
+static const struct ratio {
+	const char *key;
+	int m1, n1, m2, n2;
+	int line;		/* of the table's summary: 0 or 1 */
+} ratios[] = {
+	{ "stable_hit_over_bare_hit", RC_METHOD_STABLE, N_HIT, M_BARE,
+	    N_HIT, 0 },
+	{ "stable_t_over_bare_t", RC_METHOD_STABLE, N_T, M_BARE, N_T, 0 },
+	{ "stable_hit_over_bare_t", RC_METHOD_STABLE, N_HIT, M_BARE, N_T, 0 },
+	{ "stable_everything_over_bare_everything", RC_METHOD_STABLE,
+	    N_EVERY, M_BARE, N_EVERY, 0 },
+	{ "textbook_hit_over_bare_hit", RC_METHOD_TEXTBOOK, N_HIT, M_BARE,
+	    N_HIT, 1 },
+	{ "textbook_t_over_bare_t", RC_METHOD_TEXTBOOK, N_T, M_BARE, N_T, 1 },
+	{ "textbook_everything_over_bare_everything", RC_METHOD_TEXTBOOK,
+	    N_EVERY, M_BARE, N_EVERY, 1 },
+	{ "stable_t_over_textbook_t", RC_METHOD_STABLE, N_T,
+	    RC_METHOD_TEXTBOOK, N_T, 1 },
+};
+#define NRATIO ((int)(sizeof ratios / sizeof ratios[0]))
+
+/* -1 when a row is missing or the denominator took no measurable time */
+static double
+ratio_of(const struct run *R, int prim, const struct ratio *q)
+{
+	const struct row *a = find_row(R, prim, q->m1, F_WELL, q->n1);
+	const struct row *b = find_row(R, prim, q->m2, F_WELL, q->n2);
+
+	if (a == NULL || b == NULL || !(b->tm.ns > 0))
+		return -1;
+	return a->tm.ns / b->tm.ns;
+}
+
+static int
+prim_ran(const struct run *R, int prim)
+{
+	int i;
+
+	for (i = 0; i < R->nrows; i++)
+		if (R->rows[i].prim == prim)
+			return 1;
+	return 0;
+}
+
+/* The spread of the batches over the rows: their median and maximum. */
+static void
+spread_stats(const struct run *R, double *med, double *max)
+{
+	double s[MAXROWS];
+	int i;
+
+	*med = *max = 0;
+	if (R->nrows == 0)
+		return;
+	for (i = 0; i < R->nrows; i++)
+		s[i] = R->rows[i].tm.spread;
+	qsort(s, (size_t)R->nrows, sizeof s[0], cmp_double);
+	*med = s[R->nrows / 2];
+	*max = s[R->nrows - 1];
 }
 
 /* ------------------------------------------------------------------ */
@@ -1135,12 +1914,68 @@ jcount(const char *key, const struct stats *st, int x)
 		printf(", \"%s\": null", key);
 }
 
+
+static void
+json_row(const struct row *rw)
+{
+	const struct stats *st = &rw->st;
+	char b[NUM_BUFSZ];
+
+	printf("{\"primitive\": \"%s\", \"method\": \"%s\", \"family\": "
+	    "\"%s\", \"need\": \"%s\", \"default\": %s", prim_names[rw->prim],
+	    meth_name(rw->method), fam_names[rw->fam], need_names[rw->need],
+	    rw->method == RC_METHOD_STABLE ? "true" : "false");
+	printf(", \"ns_per_call\": %s", fmt(b, rw->tm.ns, 4));
+	printf(", \"ns_loop\": %s", fmt(b, rw->tm.loop, 3));
+	printf(", \"ns_spread\": %s", fmt(b, rw->tm.spread, 2));
+	jerr("median_ulp", st, st->median);
+	jerr("p99_ulp", st, st->p99);
+	jerr("max_ulp", st, st->max);
+	jcount("wrong_verdicts", st, st->false_hits + st->false_misses);
+	jcount("false_hits", st, st->false_hits);
+	jcount("false_misses", st, st->false_misses);
+	jcount("nonfinite", st, st->nonfinite);
+	printf(", \"cases\": %d", st->cases);
+	jcount("t_cases", st, st->tcases);
+	jcount("skipped", st, st->skipped);
+	if (rw->fallback >= 0)
+		printf(", \"fallback_rate\": %s", fmt(b, rw->fallback, 4));
+	if (st->first[0]) {
+		printf(", \"problem\": ");
+		jstr(st->first);
+	}
+	putchar('}');
+}
+
+static void
+json_ratios(const struct run *R)
+{
+	char b[NUM_BUFSZ];
+	int p, q, n = 0;
+
+	printf("\"ratios\": {\n");
+	for (p = 0; p < NBPRIM; p++) {
+		if (!prim_ran(R, bench_prims[p]))
+			continue;
+		printf("%s\"%s\": {\"family\": \"well\"", n++ ? ",\n" : "",
+		    prim_names[bench_prims[p]]);
+		for (q = 0; q < NRATIO; q++) {
+			double x = ratio_of(R, bench_prims[p], &ratios[q]);
+			printf(", \"%s\": %s", ratios[q].key, x < 0 ? "null" :
+			    fmt(b, x, 3));
+		}
+		putchar('}');
+	}
+	printf("\n}}\n");
+}
+
 static void
 print_json(const struct config *cf, const struct machine *mc,
     const struct run *R)
 {
-	char b[NUM_BUFSZ];
-	int i, j;
+	char b[NUM_BUFSZ], b2[NUM_BUFSZ];
+	double smed, smax;
+	int i;
 
 	printf("{\"bench\": \"raycalc\", \"version\": \"%s\",\n", RC_VERSION);
 	printf("\"machine\": {\"sysname\": ");
@@ -1164,49 +1999,22 @@ print_json(const struct config *cf, const struct machine *mc,
 	jstr(flags_text);
 	printf(", \"date\": ");
 	jstr(mc->date);
+	spread_stats(R, &smed, &smax);
 	printf(",\n\"quick\": %s, \"calls_per_batch\": %ld, \"repetitions\": "
-	    "%d, \"need\": \"t\", \"reference\": %s, \"ulp_cap\": %s,\n",
-	    cf->quick ? "true" : "false", cf->calls, cf->reps,
-	    REF_HAVE_Q ? "\"__float128\"" : "null", fmt(b, ULP_CAP, 0));
+	    "%d, \"order\": \"random\", \"index_stream\": %d, \"timed_cases\": "
+	    "%d, \"cases_per_family\": %d, \"spread_median\": %s, "
+	    "\"spread_max\": %s,\n", cf->quick ? "true" : "false", cf->calls,
+	    cf->reps, NSTREAM, NTIME, cf->ncases, fmt(b, smed, 2),
+	    fmt(b2, smax, 2));
+	printf("\"reference\": %s, \"ulp_cap\": %s,\n", REF_HAVE_Q ?
+	    "\"__float128\"" : "null", fmt(b, ULP_CAP, 0));
 	printf("\"results\": [\n");
 	for (i = 0; i < R->nrows; i++) {
-		const struct row *rw = &R->rows[i];
-		const struct stats *st = &rw->st;
-		printf("{\"primitive\": \"%s\", \"method\": \"%s\", \"family\": "
-		    "\"%s\", \"default\": %s", prim_names[rw->prim],
-		    rc_method_name(rw->method), fam_names[rw->fam],
-		    rw->method == RC_METHOD_STABLE ? "true" : "false");
-		printf(", \"ns_per_call\": %s", fmt(b, rw->tm.ns, 4));
-		printf(", \"ns_loop\": %s", fmt(b, rw->tm.loop, 3));
-		jerr("median_ulp", st, st->median);
-		jerr("p99_ulp", st, st->p99);
-		jerr("max_ulp", st, st->max);
-		jcount("wrong_verdicts", st, st->false_hits + st->false_misses);
-		jcount("false_hits", st, st->false_hits);
-		jcount("false_misses", st, st->false_misses);
-		jcount("nonfinite", st, st->nonfinite);
-		printf(", \"cases\": %d", st->cases);
-		jcount("t_cases", st, st->tcases);
-		jcount("skipped", st, st->skipped);
-		jcount("ambiguous", st, st->ambiguous);
-		if (st->first[0]) {
-			printf(", \"problem\": ");
-			jstr(st->first);
-		}
-		printf("}%s\n", i + 1 < R->nrows ? "," : "");
+		json_row(&R->rows[i]);
+		printf("%s\n", i + 1 < R->nrows ? "," : "");
 	}
-	printf("],\n\"need_cost\": [\n");
-	for (i = 0; i < R->nneed; i++) {
-		const struct needrow *nr = &R->need[i];
-		printf("{\"primitive\": \"%s\", \"method\": \"%s\", \"input\": "
-		    "\"well\"", prim_names[nr->prim],
-		    rc_method_name(nr->method));
-		for (j = 0; j < 3; j++)
-			printf(", \"ns_%s\": %s", need_names[j],
-			    fmt(b, nr->tm[j].ns, 4));
-		printf("}%s\n", i + 1 < R->nneed ? "," : "");
-	}
-	printf("]}\n");
+	printf("],\n");
+	json_ratios(R);
 }
 
 /* a table cell: an error statistic or n/a */
@@ -1220,26 +2028,9 @@ cell(char *b, const struct stats *st, double x)
 	return fmt(b, x, 3);
 }
 
-static const struct row *
-find_row(const struct run *R, int prim, int m, int fam)
-{
-	int i;
-
-	for (i = 0; i < R->nrows; i++)
-		if (R->rows[i].prim == prim && R->rows[i].method == m &&
-		    R->rows[i].fam == fam)
-			return &R->rows[i];
-	return NULL;
-}
-
 static void
-print_table(const struct config *cf, const struct machine *mc,
-    const struct run *R)
+print_header(const struct config *cf, const struct machine *mc)
 {
-	char b1[NUM_BUFSZ], b2[NUM_BUFSZ], b3[NUM_BUFSZ], b4[NUM_BUFSZ];
-	char b5[NUM_BUFSZ];
-	int p, i, j;
-
 	printf("raycalc bench%s, %s\n", cf->quick ? " --quick" : "", mc->date);
 	printf("machine: %s %s %s, node %s, cpu %s\n",
 	    mc->have_un ? mc->un.sysname : "?",
@@ -1250,9 +2041,20 @@ print_table(const struct config *cf, const struct machine *mc,
 	printf("compiler: %s, %s, flags: %s\n", __VERSION__, OPTIMIZED ?
 	    "optimized (__OPTIMIZE__)" : "NOT optimized", flags_text);
 #endif
-	printf("time: ns per call (need = RC_NEED_T), median of %d batches of "
-	    "%ld calls over %d cases, minus the empty loop (loop column)\n",
-	    cf->reps, cf->calls, NTIME);
+	printf("time: ns per call, median of %d batches of %ld calls, minus "
+	    "the empty loop (loop column); cases visited in random order (a "
+	    "stream of %d random indices over the family's first %d cases), "
+	    "so the branch predictor cannot learn the hit/miss pattern; "
+	    "spread = (max - min)/median of the batches\n", cf->reps,
+	    cf->calls, NSTREAM, NTIME);
+	printf("need: hit = RC_NEED_HIT (the verdict), t = RC_NEED_T (the "
+	    "nearest front t), everything = RC_NEED_EVERYTHING; bare = the "
+	    "textbook formula as a plain function on double arrays, no "
+	    "validation, no result struct (everything = t, point, normal): "
+	    "the floor\n");
+	printf("fallback: the fraction of the family's cases whose stable "
+	    "result has RC_FLAG_FALLBACK (the fast filter passed them to the "
+	    "double-double path)\n");
 	if (REF_HAVE_Q)
 		printf("error: nearest front t against the __float128 "
 		    "reference, in ulps (capped at 2^53); wrong = false hits + "
@@ -1261,85 +2063,119 @@ print_table(const struct config *cf, const struct machine *mc,
 	else
 		printf("error: n/a (this compiler has no __float128: no "
 		    "reference)\n");
-	for (p = 0; p < NBPRIM; p++) {
-		int prim = bench_prims[p], any = 0;
-		for (i = 0; i < R->nrows; i++)
-			any |= R->rows[i].prim == prim;
-		if (!any)
-			continue;
-		printf("\n%s\n%-9s %-9s %8s %6s %8s %8s %8s %6s %6s %6s %5s\n",
-		    prim_names[prim], "method", "family", "ns/call", "loop",
-		    "med ulp", "p99 ulp", "max ulp", "wrong", "nonfin",
-		    "cases", "skip");
-		for (i = 0; i < R->nrows; i++) {
-			const struct row *rw = &R->rows[i];
-			const struct stats *st = &rw->st;
-			char w[16], nf[16], sk[16];
-			if (rw->prim != prim)
-				continue;
-			if (st->have) {
-				snprintf(w, sizeof w, "%d", st->false_hits +
-				    st->false_misses);
-				snprintf(nf, sizeof nf, "%d", st->nonfinite);
-				snprintf(sk, sizeof sk, "%d", st->skipped +
-				    st->ambiguous);
-			} else {
-				strcpy(w, "n/a");
-				strcpy(nf, "n/a");
-				strcpy(sk, "n/a");
-			}
-			printf("%-9s %-9s %8s %6s %8s %8s %8s %6s %6s %6d %5s\n",
-			    rc_method_name(rw->method), fam_names[rw->fam],
-			    fmt(b1, rw->tm.ns, 4), fmt(b2, rw->tm.loop, 2),
-			    cell(b3, st, st->median), cell(b4, st, st->p99),
-			    cell(b5, st, st->max), w, nf, st->cases, sk);
-		}
-		for (i = 0; i < R->nrows; i++) {
-			const struct row *rw = &R->rows[i];
-			if (rw->prim == prim && rw->method == RC_METHOD_STABLE &&
-			    rw->st.first[0])
-				printf("stable %s: %s %s\n", fam_names[rw->fam],
-				    rw->st.first_u < 0 ? "wrong verdict:" :
-				    "worst t:", rw->st.first);
-		}
-		printf("need (well, ns/call): ");
-		for (i = 0, j = 0; i < R->nneed; i++) {
-			const struct needrow *nr = &R->need[i];
-			if (nr->prim != prim)
-				continue;
-			printf("%s%s hit %s / t %s / everything %s", j++ ? "; " :
-			    "", rc_method_name(nr->method),
-			    fmt(b1, nr->tm[0].ns, 3), fmt(b2, nr->tm[1].ns, 3),
-			    fmt(b3, nr->tm[2].ns, 3));
-		}
+}
+
+static void
+print_row(const struct row *rw)
+{
+	const struct stats *st = &rw->st;
+	char b1[NUM_BUFSZ], b2[NUM_BUFSZ], b3[NUM_BUFSZ], b4[NUM_BUFSZ];
+	char b5[NUM_BUFSZ], b6[NUM_BUFSZ], sp[NUM_BUFSZ + 1];
+	char w[16] = "n/a", nf[16] = "n/a", sk[16] = "n/a";
+
+	if (st->have) {
+		snprintf(w, sizeof w, "%d", st->false_hits + st->false_misses);
+		snprintf(nf, sizeof nf, "%d", st->nonfinite);
+		snprintf(sk, sizeof sk, "%d", st->skipped);
+	}
+	snprintf(sp, sizeof sp, "%s%%", fmt(b6, 100 * rw->tm.spread, 2));
+	printf("%-9s %-8s %-10s %8s %5s %6s %8s %8s %8s %5s %6s %8s %6d %5s\n",
+	    meth_name(rw->method), fam_names[rw->fam], need_names[rw->need],
+	    fmt(b1, rw->tm.ns, 4), fmt(b2, rw->tm.loop, 2), sp,
+	    cell(b3, st, st->median), cell(b4, st, st->p99),
+	    cell(b5, st, st->max), w, nf, rw->fallback < 0 ? "-" :
+	    fmt(b6, rw->fallback, 3), st->cases, sk);
+}
+
+/* "stable hit / bare hit 2.41x" from "stable_hit_over_bare_hit" */
+static void
+print_ratio(const struct run *R, int prim, const struct ratio *q, int first)
+{
+	char b[NUM_BUFSZ];
+	double x = ratio_of(R, prim, q);
+
+	printf("%s %s %s / %s %s ", first ? "" : ",", meth_name(q->m1),
+	    need_names[q->n1], meth_name(q->m2), need_names[q->n2]);
+	if (x < 0)
+		printf("n/a");
+	else
+		printf("%sx", fmt(b, x, 3));
+}
+
+static void
+print_prim(const struct run *R, int prim)
+{
+	int i, j, line;
+
+	printf("\n%s\n%-9s %-8s %-10s %8s %5s %6s %8s %8s %8s %5s %6s %8s "
+	    "%6s %5s\n", prim_names[prim], "method", "family", "need",
+	    "ns/call", "loop", "spread", "med ulp", "p99 ulp", "max ulp",
+	    "wrong", "nonfin", "fallback", "cases", "skip");
+	for (i = 0; i < R->nrows; i++)
+		if (R->rows[i].prim == prim)
+			print_row(&R->rows[i]);
+	for (i = 0; i < R->nrows; i++) {
+		const struct row *rw = &R->rows[i];
+		if (rw->prim == prim && rw->method == RC_METHOD_STABLE &&
+		    rw->st.first[0])
+			printf("stable %s %s: %s %s\n", fam_names[rw->fam],
+			    need_names[rw->need], rw->st.first_u < 0 ?
+			    "wrong verdict:" : "worst t:", rw->st.first);
+	}
+	for (line = 0; line < 2; line++) {
+		printf("ratios, well, ns per call:");
+		for (i = 0, j = 0; i < NRATIO; i++)
+			if (ratios[i].line == line)
+				print_ratio(R, prim, &ratios[i], j++ == 0);
 		printf("\n");
-		{
-			const struct row *s = find_row(R, prim,
-			    RC_METHOD_STABLE, F_WELL);
-			const struct row *t = find_row(R, prim,
-			    RC_METHOD_TEXTBOOK, F_WELL);
-			if (s && t && t->tm.ns > 0)
-				printf("default/textbook time on well: %sx\n",
-				    fmt(b1, s->tm.ns / t->tm.ns, 3));
-		}
 	}
 }
 
-/* ------------------------------------------------------------------ */
-/* SVG: max ulp error (log scale) against ns per call */
+static void
+print_table(const struct config *cf, const struct machine *mc,
+    const struct run *R)
+{
+	char b1[NUM_BUFSZ], b2[NUM_BUFSZ];
+	double smed, smax;
+	int p;
 
-static const char *const method_color[RC_NMETHOD] = {
-	"#1b7837", "#d73027", "#4575b4", "#984ea3", "#ff7f00", "#a6761d"
+	print_header(cf, mc);
+	for (p = 0; p < NBPRIM; p++)
+		if (prim_ran(R, bench_prims[p]))
+			print_prim(R, bench_prims[p]);
+	spread_stats(R, &smed, &smax);
+	printf("\nnoise: the batches of a row spread by %s%% of their median "
+	    "(the median over the rows), %s%% at worst\n",
+	    fmt(b1, 100 * smed, 2), fmt(b2, 100 * smax, 2));
+}
+
+/* ------------------------------------------------------------------ */
+/*
+ * SVG: max ulp error (log) against ns per call (log, so that a ratio is
+ * a distance), one panel per primitive.  Circles are need t, squares need
+ * everything; the verdict-only rows (need hit), which have no t error,
+ * are triangles in a strip under the plot.  Dashed lines: bare's hit and
+ * t, the floor.
+ */
+
+static const char *const method_color[RC_NMETHOD + 1] = {
+	"#1b7837", "#d73027", "#4575b4", "#984ea3", "#ff7f00", "#a6761d",
+	"#000000"
 };
 
 #define PW 520		/* panel size */
-#define PH 360
+#define PH 380
 #define ML 62		/* margins inside a panel */
 #define MR 18
 #define MT 28
-#define MB 42
+#define MB 58		/* the hit strip, the ticks and the axis label */
+#define STRIP 16	/* height of the hit strip */
 #define YLO (-1.0)	/* log10 range of the error axis */
 #define YHI 16.0
+
+struct panel {
+	double lo, hi;	/* log10 of the ns range */
+};
 
 static double
 svg_y(double ulp)
@@ -1351,18 +2187,166 @@ svg_y(double ulp)
 	return MT + (PH - MT - MB) * (YHI - l) / (YHI - YLO);
 }
 
+static double
+svg_x(const struct panel *pn, double ns)
+{
+	double l = ns > 0 ? log10(ns) : pn->lo;
+
+	if (l < pn->lo)
+		l = pn->lo;
+	return ML + (PW - ML - MR) * (l - pn->lo) / (pn->hi - pn->lo);
+}
+
+static void
+panel_range(const struct run *R, int prim, struct panel *pn)
+{
+	double mn = INFINITY, mx = 0;
+	int i;
+
+	for (i = 0; i < R->nrows; i++)
+		if (R->rows[i].prim == prim && R->rows[i].tm.ns > 0) {
+			mn = fmin(mn, R->rows[i].tm.ns);
+			mx = fmax(mx, R->rows[i].tm.ns);
+		}
+	if (!(mx > 0)) {
+		mn = 1;
+		mx = 10;
+	}
+	pn->lo = log10(mn / 1.5);
+	pn->hi = log10(mx * 1.5);
+	if (pn->hi - pn->lo < 1)
+		pn->hi = pn->lo + 1;
+}
+
+static void
+svg_axes(FILE *fp, const struct panel *pn, int prim)
+{
+	char b[NUM_BUFSZ];
+	static const int mant[] = { 1, 2, 5 };
+	int i, k, j;
+
+	fprintf(fp, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" "
+	    "fill=\"none\" stroke=\"#444\"/>\n", ML, MT, PW - ML - MR,
+	    PH - MT - MB);
+	fprintf(fp, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" "
+	    "fill=\"#f4f4f4\" stroke=\"#444\"/><text x=\"%d\" y=\"%d\" "
+	    "text-anchor=\"end\">hit</text>\n", ML, PH - MB, PW - ML - MR,
+	    STRIP, ML - 4, PH - MB + 12);
+	fprintf(fp, "<text x=\"%d\" y=\"%d\" font-size=\"13\" "
+	    "font-weight=\"bold\">%s</text>\n", ML, MT - 8, prim_names[prim]);
+	for (i = 0; i <= 16; i += 2)
+		fprintf(fp, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" "
+		    "stroke=\"#ddd\"/><text x=\"%d\" y=\"%.1f\" text-anchor="
+		    "\"end\">1e%d</text>\n", ML, svg_y(pow(10, i)), PW - MR,
+		    svg_y(pow(10, i)), ML - 4, svg_y(pow(10, i)) + 4, i);
+	fprintf(fp, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">0</text>\n",
+	    ML - 4, svg_y(0) + 4);
+	for (k = (int)floor(pn->lo); k <= (int)ceil(pn->hi); k++)
+		for (j = 0; j < 3; j++) {
+			double v = mant[j] * pow(10, k), x;
+			if (log10(v) < pn->lo || log10(v) > pn->hi)
+				continue;
+			x = svg_x(pn, v);
+			fprintf(fp, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" "
+			    "y2=\"%d\" stroke=\"#ddd\"/><text x=\"%.1f\" y=\"%d\" "
+			    "text-anchor=\"middle\">%s</text>\n", x, MT, x,
+			    PH - MB, x, PH - MB + STRIP + 14, fmt(b, v, 3));
+		}
+	fprintf(fp, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">ns per "
+	    "call (log)</text>\n", (ML + PW - MR) / 2, PH - 10);
+	fprintf(fp, "<text transform=\"translate(14,%d) rotate(-90)\" "
+	    "text-anchor=\"middle\">max ulp</text>\n", (MT + PH - MB) / 2);
+}
+
+static void
+svg_legend(FILE *fp, int prim)
+{
+	int m, leg = 0;
+
+	for (m = 0; m <= M_BARE; m++) {
+		if (!has_method(prim, F_WELL, m))
+			continue;
+		fprintf(fp, "<circle cx=\"%d\" cy=\"%d\" r=\"4\" fill=\"%s\"/>"
+		    "<text x=\"%d\" y=\"%d\">%s</text>\n", PW - MR - 80,
+		    MT + 12 + 14 * leg, method_color[m], PW - MR - 72,
+		    MT + 16 + 14 * leg, meth_name(m));
+		leg++;
+	}
+}
+
+/* bare's hit and t: dashed lines across the plot and the strip */
+static void
+svg_floor(FILE *fp, const struct panel *pn, const struct run *R, int prim)
+{
+	int k;
+
+	for (k = 0; k < 2; k++) {
+		const struct row *rw = find_row(R, prim, M_BARE, F_WELL,
+		    k ? N_T : N_HIT);
+		double x;
+		if (rw == NULL)
+			continue;
+		x = svg_x(pn, rw->tm.ns);
+		fprintf(fp, "<line x1=\"%.1f\" y1=\"%d\" x2=\"%.1f\" y2=\"%d\" "
+		    "stroke=\"#000\" stroke-dasharray=\"4 3\"/><text x=\"%.1f\" "
+		    "y=\"%d\" font-size=\"9\">bare %s</text>\n", x, MT, x,
+		    PH - MB + STRIP, x + 3, MT + 10 + 11 * k,
+		    need_names[rw->need]);
+	}
+}
+
+static void
+svg_point(FILE *fp, const struct panel *pn, const struct row *rw)
+{
+	const struct stats *st = &rw->st;
+	const char *col = method_color[rw->method];
+	double x = svg_x(pn, rw->tm.ns), y;
+
+	y = rw->need == N_HIT ? PH - MB + STRIP / 2 :
+	    svg_y(st->have && st->tcases ? st->max : 0);
+	if (st->have && st->false_hits + st->false_misses > 0)
+		fprintf(fp, "<path d=\"M%.1f %.1fl8 8m0 -8l-8 8\" stroke=\"%s\" "
+		    "stroke-width=\"2\"/>\n", x - 4, y - 4, col);
+	else if (rw->need == N_HIT)
+		fprintf(fp, "<path d=\"M%.1f %.1fl4 7h-8z\" fill=\"%s\"/>\n", x,
+		    y - 4, col);
+	else if (rw->need == N_EVERY)
+		fprintf(fp, "<rect x=\"%.1f\" y=\"%.1f\" width=\"7\" "
+		    "height=\"7\" fill=\"%s\"/>\n", x - 3.5, y - 3.5, col);
+	else
+		fprintf(fp, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3.5\" "
+		    "fill=\"%s\"/>\n", x, y, col);
+	if (rw->need != N_HIT)
+		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"8\" "
+		    "fill=\"%s\">%s/%s</text>\n", x + 5, y - 3, col,
+		    meth_name(rw->method), rw->need == N_T ?
+		    fam_names[rw->fam] : "everything");
+}
+
+static void
+svg_panel(FILE *fp, const struct run *R, int prim, double x0, double y0)
+{
+	struct panel pn;
+	int i;
+
+	panel_range(R, prim, &pn);
+	fprintf(fp, "<g transform=\"translate(%g,%g)\">\n", x0, y0);
+	svg_axes(fp, &pn, prim);
+	svg_legend(fp, prim);
+	svg_floor(fp, &pn, R, prim);
+	for (i = 0; i < R->nrows; i++)
+		if (R->rows[i].prim == prim)
+			svg_point(fp, &pn, &R->rows[i]);
+	fprintf(fp, "</g>\n");
+}
+
 static int
 write_svg(FILE *fp, const struct machine *mc, const struct run *R)
 {
-	int p, i, np = 0, idx = 0, cols = 2, rows;
-	char b[NUM_BUFSZ];
+	int p, np = 0, idx = 0, cols = 2, rows;
 
 	for (p = 0; p < NBPRIM; p++)
-		for (i = 0; i < R->nrows; i++)
-			if (R->rows[i].prim == bench_prims[p]) {
-				np++;
-				break;
-			}
+		np += prim_ran(R, bench_prims[p]);
 	if (np == 1)
 		cols = 1;
 	rows = (np + cols - 1) / cols;
@@ -1370,86 +2354,21 @@ write_svg(FILE *fp, const struct machine *mc, const struct run *R)
 	    "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" "
 	    "height=\"%d\" font-family=\"sans-serif\" font-size=\"11\">\n"
 	    "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
-	    cols * PW, rows * PH + 30);
+	    cols * PW, rows * PH + 44);
 	fprintf(fp, "<text x=\"10\" y=\"18\" font-size=\"13\">raycalc bench: "
-	    "max error (ulps of t, log scale; wrong verdicts as a cross) "
-	    "against ns per call, %s, %s%s</text>\n",
-	    mc->have_un ? mc->un.machine : "?", mc->date,
+	    "max error (ulps of t, log) against ns per call (log), %s, "
+	    "%s%s</text>\n", mc->have_un ? mc->un.machine : "?", mc->date,
 	    REF_HAVE_Q ? "" : " (no __float128: errors n/a)");
+	fprintf(fp, "<text x=\"10\" y=\"34\">circle: need t (every family), "
+	    "square: need everything (well), triangle in the strip: need hit "
+	    "(well), cross: wrong verdicts; dashed: bare, the textbook "
+	    "formula as a plain function (the floor)</text>\n");
 	for (p = 0; p < NBPRIM; p++) {
-		int prim = bench_prims[p], any = 0, m, leg = 0;
-		double xmax = 0, x0, y0;
-		for (i = 0; i < R->nrows; i++)
-			if (R->rows[i].prim == prim) {
-				any = 1;
-				if (R->rows[i].tm.ns > xmax)
-					xmax = R->rows[i].tm.ns;
-			}
-		if (!any)
+		if (!prim_ran(R, bench_prims[p]))
 			continue;
-		xmax = xmax > 0 ? xmax * 1.15 : 1;
-		x0 = (idx % cols) * PW;
-		y0 = 30 + (idx / cols) * PH;
+		svg_panel(fp, R, bench_prims[p], (idx % cols) * PW,
+		    44 + (idx / cols) * PH);
 		idx++;
-		fprintf(fp, "<g transform=\"translate(%g,%g)\">\n", x0, y0);
-		fprintf(fp, "<rect x=\"%d\" y=\"%d\" width=\"%d\" height=\"%d\" "
-		    "fill=\"none\" stroke=\"#444\"/>\n", ML, MT, PW - ML - MR,
-		    PH - MT - MB);
-		fprintf(fp, "<text x=\"%d\" y=\"%d\" font-size=\"13\" "
-		    "font-weight=\"bold\">%s</text>\n", ML, MT - 8,
-		    prim_names[prim]);
-		for (i = 0; i <= 16; i += 2) {
-			double y = svg_y(pow(10, i));
-			fprintf(fp, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" "
-			    "y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"%d\" "
-			    "y=\"%.1f\" text-anchor=\"end\">1e%d</text>\n", ML,
-			    y, PW - MR, y, ML - 4, y + 4, i);
-		}
-		fprintf(fp, "<text x=\"%d\" y=\"%.1f\" text-anchor=\"end\">"
-		    "0</text>\n", ML - 4, svg_y(0) + 4);
-		for (i = 0; i <= 4; i++) {
-			double v = xmax * i / 4, x = ML + (PW - ML - MR) * i /
-			    4.0;
-			fprintf(fp, "<text x=\"%.1f\" y=\"%d\" text-anchor="
-			    "\"middle\">%s</text>\n", x, PH - MB + 14,
-			    fmt(b, v, 3));
-		}
-		fprintf(fp, "<text x=\"%d\" y=\"%d\" text-anchor=\"middle\">"
-		    "ns per call</text>\n", (ML + PW - MR) / 2, PH - 12);
-		fprintf(fp, "<text transform=\"translate(14,%d) rotate(-90)\" "
-		    "text-anchor=\"middle\">max ulp</text>\n",
-		    (MT + PH - MB) / 2);
-		for (m = 0; m < RC_NMETHOD; m++) {
-			if (!method_ok(prim, m))
-				continue;
-			fprintf(fp, "<circle cx=\"%d\" cy=\"%d\" r=\"4\" "
-			    "fill=\"%s\"/><text x=\"%d\" y=\"%d\">%s</text>\n",
-			    PW - MR - 80, MT + 12 + 14 * leg, method_color[m],
-			    PW - MR - 72, MT + 16 + 14 * leg, rc_method_name(m));
-			leg++;
-		}
-		for (i = 0; i < R->nrows; i++) {
-			const struct row *rw = &R->rows[i];
-			const struct stats *st = &rw->st;
-			double x, y;
-			if (rw->prim != prim)
-				continue;
-			x = ML + (PW - ML - MR) * rw->tm.ns / xmax;
-			y = svg_y(st->have && st->tcases ? st->max : 0);
-			if (st->have && st->false_hits + st->false_misses > 0)
-				fprintf(fp, "<path d=\"M%.1f %.1fl8 8m0 -8l-8 8\" "
-				    "stroke=\"%s\" stroke-width=\"2\"/>\n",
-				    x - 4, y - 4, method_color[rw->method]);
-			else
-				fprintf(fp, "<circle cx=\"%.1f\" cy=\"%.1f\" "
-				    "r=\"3.5\" fill=\"%s\"/>\n", x, y,
-				    method_color[rw->method]);
-			fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"8\" "
-			    "fill=\"%s\">%s/%s</text>\n", x + 5, y - 3,
-			    method_color[rw->method], rc_method_name(rw->method),
-			    fam_names[rw->fam]);
-		}
-		fprintf(fp, "</g>\n");
 	}
 	fprintf(fp, "</svg>\n");
 	return ferror(fp) ? -1 : 0;
@@ -1459,30 +2378,34 @@ write_svg(FILE *fp, const struct machine *mc, const struct run *R)
 
 static const char bench_usage[] =
     "usage: raycalc bench [--quick] [--json] [--svg=FILE] "
-    "[--primitive=NAME]\n";
+    "[--primitive=NAME]\n"
+    "Times every method of every ray primitive, and bare (the textbook\n"
+    "formula as a plain function: the floor), against the error of each\n"
+    "against a __float128 reference; one row per primitive, method, input\n"
+    "family and need (hit, t, everything), cases visited in random order.\n"
+    "  --quick           fewer, shorter batches and fewer cases\n"
+    "  --json            one JSON document instead of the table\n"
+    "  --svg=FILE        also draw error against time into FILE\n"
+    "  --primitive=NAME  sphere, plane, triangle, box or cylinder only\n"
+    "See BENCHMARK in raycalc(1).\n";
 
-int
-bench_main(int argc, char **argv)
+static int
+parse_args(int argc, char **argv, struct config *cf, const char **svg,
+    int *only)
 {
-	struct config cf;
-	struct machine mc;
-	static struct run R;
-	const char *svg = NULL;
-	FILE *sfp = NULL;
-	int i, p, only = -1;
+	int i;
 
-	memset(&cf, 0, sizeof cf);
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		if (strcmp(a, "--quick") == 0)
-			cf.quick = 1;
+			cf->quick = 1;
 		else if (strcmp(a, "--json") == 0)
-			cf.json = 1;
+			cf->json = 1;
 		else if (strncmp(a, "--svg=", 6) == 0 && a[6])
-			svg = a + 6;
+			*svg = a + 6;
 		else if (strncmp(a, "--primitive=", 12) == 0) {
-			only = prim_lookup(a + 12);
-			if (only < 0 || prim_fams[only][0] < 0) {
+			*only = prim_lookup(a + 12);
+			if (*only < 0 || prim_fams[*only][0] < 0) {
 				fprintf(stderr, "raycalc: %s: not a ray primitive "
 				    "(sphere, plane, triangle, box, cylinder)\n",
 				    a);
@@ -1497,16 +2420,33 @@ bench_main(int argc, char **argv)
 			return 2;
 		}
 	}
+	return -1;
+}
+
+int
+bench_main(int argc, char **argv)
+{
+	struct config cf;
+	struct machine mc;
+	static struct run R;
+	const char *svg = NULL;
+	FILE *sfp = NULL;
+	int p, only = -1, st;
+
+	memset(&cf, 0, sizeof cf);
+	if ((st = parse_args(argc, argv, &cf, &svg, &only)) >= 0)
+		return st;
 	cf.reps = cf.quick ? 5 : 7;
 	cf.calls = cf.quick ? 10000 : 100000;
-	cf.ncases = cf.quick ? NTIME : 2048;
+	cf.ncases = cf.quick ? NTIME : 4 * NTIME;
 	if (svg && (sfp = fopen(svg, "w")) == NULL) {
 		fprintf(stderr, "raycalc: --svg=%s: cannot open for writing\n",
 		    svg);
 		return 2;
 	}
 	machine_get(&mc);
-	R.nrows = R.nneed = 0;
+	make_stream();
+	R.nrows = 0;
 	for (p = 0; p < NBPRIM; p++)
 		if (only < 0 || bench_prims[p] == only)
 			run_prim(&cf, bench_prims[p], &R);

@@ -1,24 +1,37 @@
 #!/bin/sh
 # bench_check.sh: check "raycalc bench --quick --json" for structure and
-# for the relations that hold on every machine; never absolute timings.
+# for the relations that hold on every machine; never absolute timings
+# (how fast a method is, is the benchmark's business, not a test's).
 #
 #	sh tests/bench_check.sh BUILD_DIR
 #
 # Prints "ok bench-N.M ..." / "FAIL bench-N.M ...: why" lines (run.sh
 # counts them):
-#   bench-1.*  the run: exit status 0, one JSON document, machine keys
-#   bench-2.*  every (primitive, method) the CLI accepts is present, and
-#              nothing else: the methods come from the CLI's own error
-#              message for --method=none
-#   bench-3.*  every result object has all keys, numbers or null
+#   bench-1.*  the run: exit status 0, one JSON document, machine keys,
+#              cases visited in random order
+#   bench-2.*  every (primitive, method) the CLI accepts is present, plus
+#              bare, and nothing else: the methods come from the CLI's
+#              own error message for --method=none; no row twice
+#   bench-3.*  every result object has all keys, numbers or null, and a
+#              need of hit, t or everything
 #   bench-4.*  counts consistent: cases > 0, wrong_verdicts and nonfinite
 #              <= cases, false hits + false misses = wrong_verdicts,
-#              median <= p99 <= max, ns_per_call >= 0
-#   bench-5.*  the default method (stable), each family: max_ulp <= 4, no
-#              wrong verdict, no NaN/inf answer
+#              median <= p99 <= max, ns_per_call >= 0; a need=hit row
+#              has no t error
+#   bench-5.*  the default method (stable), each family and need:
+#              max_ulp <= 4, no wrong verdict, no NaN/inf answer
 #   bench-6.*  the default never less accurate than textbook, each
-#              family: max_ulp <= max(textbook's, 1) (below one ulp both
-#              are rounding) and wrong_verdicts <= textbook's
+#              family and need: max_ulp <= max(textbook's, 1) (below one
+#              ulp both are rounding) and wrong_verdicts <= textbook's
+#   bench-7.*  each primitive: bare, stable and textbook rows for the
+#              needs hit, t and everything on the well family; bare on
+#              no other family
+#   bench-8.*  each primitive: fallback_rate in [0, 1] on every stable
+#              row and on no other row
+#   bench-9.*  each primitive: the ratios object has every documented
+#              ratio, each a positive number that is the quotient of its
+#              two rows' ns_per_call (within their printed rounding), or
+#              null only where the denominator took 0 ns
 # A null error (no t was compared, or no __float128 reference) counts as
 # nothing to compare.  Without a reference (JSON "reference": null) the
 # accuracy checks 5 and 6 are skipped with a note.
@@ -61,6 +74,7 @@ for p in sphere plane triangle box cylinder; do
 	sed -n 's/.*unknown method for [a-z]* (\(.*\)).*/\1/p' "$TMP/m.err" |
 	    tr ',' '\n' | sed 's/^ *//; s/ *$//' | sed '/^$/d' |
 	    sed "s/^/$p /" >>"$TMP/methods"
+	echo "$p bare" >>"$TMP/methods"
 done
 
 awk -v mf="$TMP/methods" '
@@ -90,36 +104,56 @@ BEGIN {
 		want[a[1] " " a[2]] = 1
 		nwant++
 	}
-	nkeys = split("primitive method family ns_per_call median_ulp " \
-	    "p99_ulp max_ulp wrong_verdicts nonfinite cases", keys, " ")
+	nkeys = split("primitive method family need ns_per_call ns_loop " \
+	    "median_ulp p99_ulp max_ulp wrong_verdicts nonfinite cases",
+	    keys, " ")
+	nprim = split("sphere plane triangle box cylinder", prims, " ")
+	nneed = split("hit t everything", needs, " ")
+	nratio = split("stable_hit_over_bare_hit stable_t_over_bare_t " \
+	    "stable_hit_over_bare_t stable_everything_over_bare_everything " \
+	    "textbook_hit_over_bare_hit textbook_t_over_bare_t " \
+	    "textbook_everything_over_bare_everything " \
+	    "stable_t_over_textbook_t", ratios, " ")
 }
 NR == 1 { first = $0 }
 { last = $0 }
 /^\{"bench": / { hdr = $0 }
 /"machine": / { mach = $0 }
 /"compiler": / { comp = $0 }
+/"quick": / { run = $0 }
 /"reference": / { refl = $0 }
-/^\{"primitive": / && /"family": / {
+/^\{"primitive": / && /"method": / {
 	n++
 	line[n] = $0
 	pm = val($0, "primitive") " " val($0, "method")
 	have[pm] = 1
-	key[n] = pm " " val($0, "family")
-	byfam[key[n]] = n
+	key[n] = pm " " val($0, "family") " " val($0, "need")
+	seen[key[n]]++
+	byrow[key[n]] = n
+}
+/^"[a-z]+": \{"family": / {
+	p = $0
+	sub(/^"/, "", p)
+	sub(/".*/, "", p)
+	ratio[p] = $0
 }
 END {
-	report(first ~ /^\{"bench": "raycalc"/ && last == "]}", "bench-1.2",
-	    "one JSON document: {\"bench\": \"raycalc\", ... ]}",
+	report(first ~ /^\{"bench": "raycalc"/ && last == "}}", "bench-1.2",
+	    "one JSON document: {\"bench\": \"raycalc\", ... }}",
 	    "first line " substr(first, 1, 40) ", last line " last)
 	report(mach ~ /"arch": "[^"]+"/ && mach ~ /"cpu": / &&
 	    comp ~ /"compiler": "[^"]+"/ && comp ~ /"date": "[0-9-]+T/ &&
 	    comp ~ /"flags": "/, "bench-1.3",
 	    "machine, compiler, flags and date are printed",
 	    "machine line: " mach)
+	ns = z(val(run, "index_stream")); nt = z(val(run, "timed_cases"))
+	report(val(run, "order") == "random" && ns > nt && nt > 0,
+	    "bench-1.4", "cases visited in random order, a stream longer " \
+	    "than the cases", "run line: " run)
 	noref = refl ~ /"reference": null/
 
 	# 2: presence
-	report(nwant >= 10, "bench-2.0", "the CLI lists the methods of " \
+	report(nwant >= 15, "bench-2.0", "the CLI lists the methods of " \
 	    "each ray primitive", nwant " (primitive, method) pairs found")
 	k = 0
 	for (pm in want) {
@@ -133,6 +167,11 @@ END {
 			extra = extra " (" pm ")"
 	report(extra == "", "bench-2." (k + 1), "no method the CLI does " \
 	    "not accept", "extra:" extra)
+	twice = ""
+	for (r in seen)
+		if (seen[r] > 1)
+			twice = twice " (" r ")"
+	report(twice == "", "bench-2." (k + 2), "no row twice", "twice:" twice)
 
 	# 3, 4: keys and counts, one check per object
 	for (i = 1; i <= n; i++) {
@@ -142,9 +181,12 @@ END {
 			v = val(l, keys[j])
 			if (v == "")
 				miss = miss " " keys[j]
-			else if (j >= 4 && !isnum(v) && v != "null")
+			else if (j >= 5 && !isnum(v) && v != "null")
 				miss = miss " " keys[j] "=" v
 		}
+		nd = val(l, "need")
+		if (nd != "hit" && nd != "t" && nd != "everything")
+			miss = miss " need=" nd
 		if (val(l, "ns_per_call") == "null" || val(l, "cases") == "null")
 			miss = miss " (ns_per_call and cases are never null)"
 		report(miss == "", "bench-3." i, key[i] ": every key, a " \
@@ -168,9 +210,80 @@ END {
 		else if (md != "null" && !(z(md) >= 0 && z(md) <= z(p9) &&
 		    z(p9) <= z(mx)))
 			why = why " median/p99/max " md "/" p9 "/" mx
+		if (nd == "hit" && mx != "null")
+			why = why " need=hit with a t error " mx
 		if (!(z(ns) >= 0)) why = why " ns_per_call=" ns
 		report(why == "", "bench-4." i, key[i] ": counts consistent",
 		    why)
+	}
+
+	# 7: the rows of the comparison, on the well family
+	for (q = 1; q <= nprim; q++) {
+		p = prims[q]
+		miss = ""
+		split("bare stable textbook", cmp, " ")
+		for (j = 1; j <= 3; j++)
+			for (h = 1; h <= nneed; h++)
+				if (!((p " " cmp[j] " well " needs[h]) in byrow))
+					miss = miss " " cmp[j] "/" needs[h]
+		for (i = 1; i <= n; i++)
+			if (val(line[i], "primitive") == p &&
+			    val(line[i], "method") == "bare" &&
+			    val(line[i], "family") != "well")
+				miss = miss " bare on " val(line[i], "family")
+		report(miss == "", "bench-7." q, p ": bare, stable and " \
+		    "textbook for hit, t and everything on well", "missing " \
+		    "or extra:" miss)
+	}
+
+	# 8: fallback_rate where the default is measured, and only there
+	for (q = 1; q <= nprim; q++) {
+		p = prims[q]
+		why = ""
+		for (i = 1; i <= n; i++) {
+			l = line[i]
+			if (val(l, "primitive") != p)
+				continue
+			f = val(l, "fallback_rate")
+			if (val(l, "method") == "stable") {
+				if (!isnum(f) || z(f) < 0 || z(f) > 1)
+					why = why " (" key[i] ": " f ")"
+			} else if (f != "")
+				why = why " (" key[i] " has one)"
+		}
+		report(why == "", "bench-8." q, p ": fallback_rate in [0, 1] " \
+		    "on every stable row, on no other", why)
+	}
+
+	# 9: the ratios, from the rows of the same run
+	for (q = 1; q <= nprim; q++) {
+		p = prims[q]
+		why = ""
+		if (!(p in ratio))
+			why = " no ratios object"
+		for (j = 1; j <= nratio && why != " no ratios object"; j++) {
+			x = val(ratio[p], ratios[j])
+			split(ratios[j], ab, "_over_")
+			m1 = ab[1]; sub(/_.*/, "", m1); n1 = ab[1]; sub(/^[a-z]*_/, "", n1)
+			m2 = ab[2]; sub(/_.*/, "", m2); n2 = ab[2]; sub(/^[a-z]*_/, "", n2)
+			r1 = p " " m1 " well " n1; r2 = p " " m2 " well " n2
+			if (!(r1 in byrow) || !(r2 in byrow)) {
+				why = why " " ratios[j] ": no rows"
+				continue
+			}
+			a1 = z(val(line[byrow[r1]], "ns_per_call"))
+			a2 = z(val(line[byrow[r2]], "ns_per_call"))
+			if (x == "null") {
+				if (a2 > 0)
+					why = why " " ratios[j] ": null"
+			} else if (!isnum(x) || !(z(x) > 0))
+				why = why " " ratios[j] "=" x
+			else if (a2 > 0 && (z(x) - a1 / a2 > 0.01 * z(x) ||
+			    a1 / a2 - z(x) > 0.01 * z(x)))
+				why = why " " ratios[j] "=" x " but " a1 "/" a2
+		}
+		report(why == "", "bench-9." q, p ": every ratio, positive " \
+		    "and the quotient of its rows", why)
 	}
 
 	# 5, 6: accuracy of the default method
@@ -202,11 +315,11 @@ END {
 		if (val(l, "method") != "stable")
 			continue
 		split(key[i], a, " ")
-		tk = a[1] " textbook " a[3]
-		if (!(tk in byfam))
+		tk = a[1] " textbook " a[3] " " a[4]
+		if (!(tk in byrow))
 			continue
 		k++
-		t = line[byfam[tk]]
+		t = line[byrow[tk]]
 		ms = z(val(l, "max_ulp")); mt = z(val(t, "max_ulp"))
 		ws = z(val(l, "wrong_verdicts")); wt = z(val(t, "wrong_verdicts"))
 		why = ""
@@ -214,8 +327,8 @@ END {
 			why = why " max_ulp " ms " > textbook " mt
 		if (ws > wt)
 			why = why " wrong_verdicts " ws " > textbook " wt
-		report(why == "", "bench-6." k, a[1] " " a[3] ": stable at " \
-		    "least as accurate as textbook", why)
+		report(why == "", "bench-6." k, a[1] " " a[3] " " a[4] ": " \
+		    "stable at least as accurate as textbook", why)
 	}
 }
 ' "$TMP/out"
