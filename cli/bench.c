@@ -21,8 +21,9 @@
  * families every method for need t.  The rows of the default method carry
  * the fraction of the family's cases whose result has RC_FLAG_FALLBACK.
  *
- * Time: ns per call, the median of >= 5 batches of 1e5 calls (1e4 with
- * --quick) over the family's first NTIME cases.  Every batch visits them
+ * Time: ns of the thread's CPU time per call (time slices given to other
+ * programs do not count), the median of >= 5 batches of 1e5 calls (1e4
+ * with --quick) over the family's first NTIME cases.  Every batch visits them
  * in the order of one precomputed stream of NSTREAM random indices
  * (concatenated random permutations, seeded apart from the cases), so
  * the branch predictor cannot learn the hit/miss pattern as it would a
@@ -1114,12 +1115,25 @@ make_stream(void)
 
 static volatile double sink;
 
+/*
+ * The thread's CPU time: on a machine shared with other work, the time
+ * slices the scheduler gives to others do not count (contention for the
+ * caches and the memory still does).  A wall clock where there is none.
+ */
+#if defined(CLOCK_THREAD_CPUTIME_ID)
+#define BENCH_CLOCK CLOCK_THREAD_CPUTIME_ID
+#define BENCH_CLOCK_NAME "thread CPU time"
+#else
+#define BENCH_CLOCK CLOCK_MONOTONIC
+#define BENCH_CLOCK_NAME "wall clock"
+#endif
+
 static double
 now_ns(void)
 {
 	struct timespec ts;
 
-	clock_gettime(CLOCK_MONOTONIC, &ts);
+	clock_gettime(BENCH_CLOCK, &ts);
 	return (double)ts.tv_sec * 1e9 + (double)ts.tv_nsec;
 }
 
@@ -2006,7 +2020,8 @@ print_json(const struct config *cf, const struct machine *mc,
 	    "\"spread_max\": %s,\n", cf->quick ? "true" : "false", cf->calls,
 	    cf->reps, NSTREAM, NTIME, cf->ncases, fmt(b, smed, 2),
 	    fmt(b2, smax, 2));
-	printf("\"reference\": %s, \"ulp_cap\": %s,\n", REF_HAVE_Q ?
+	printf("\"clock\": \"%s\", \"reference\": %s, \"ulp_cap\": %s,\n",
+	    BENCH_CLOCK_NAME, REF_HAVE_Q ?
 	    "\"__float128\"" : "null", fmt(b, ULP_CAP, 0));
 	printf("\"results\": [\n");
 	for (i = 0; i < R->nrows; i++) {
@@ -2041,12 +2056,12 @@ print_header(const struct config *cf, const struct machine *mc)
 	printf("compiler: %s, %s, flags: %s\n", __VERSION__, OPTIMIZED ?
 	    "optimized (__OPTIMIZE__)" : "NOT optimized", flags_text);
 #endif
-	printf("time: ns per call, median of %d batches of %ld calls, minus "
-	    "the empty loop (loop column); cases visited in random order (a "
-	    "stream of %d random indices over the family's first %d cases), "
-	    "so the branch predictor cannot learn the hit/miss pattern; "
-	    "spread = (max - min)/median of the batches\n", cf->reps,
-	    cf->calls, NSTREAM, NTIME);
+	printf("time: ns per call (%s), median of %d batches of %ld calls, "
+	    "minus the empty loop (loop column); cases visited in random "
+	    "order (a stream of %d random indices over the family's first %d "
+	    "cases), so the branch predictor cannot learn the hit/miss "
+	    "pattern; spread = (max - min)/median of the batches\n",
+	    BENCH_CLOCK_NAME, cf->reps, cf->calls, NSTREAM, NTIME);
 	printf("need: hit = RC_NEED_HIT (the verdict), t = RC_NEED_T (the "
 	    "nearest front t), everything = RC_NEED_EVERYTHING; bare = the "
 	    "textbook formula as a plain function on double arrays, no "
