@@ -155,9 +155,10 @@ bary_exact(const double *A, const double *B, const double *C,
 		inside &= s >= 0;
 		rc__bz_scale(&num[i], &num[i], -k);
 		l = rc__bz_to_double(&num[i], &err) / dv;
-		/* a lambda whose quotient underflowed keeps its exact sign
-		   as a zero of that sign, never the wrong one */
-		res->lambda[i] = s == 0 ? 0 : (l < 0) == (s < 0) ? l : 0;
+		/* a lambda whose quotient underflowed is a zero that keeps
+		   the exact sign in its sign bit, never the wrong sign */
+		res->lambda[i] = s == 0 ? 0 : (l < 0) == (s < 0) && l != 0 ? l :
+		    copysign(0.0, (double)s);
 	}
 	res->inside = inside;
 	return RC_OK;
@@ -244,8 +245,13 @@ bary_fast(const double *A, const double *B, const double *C,
 			return 0;
 		inside &= (num[i] > 0) == (den > 0);
 	}
-	for (i = 0; i < 3; i++)
-		res->lambda[i] = num[i] / den;
+	for (i = 0; i < 3; i++) {
+		double l = num[i] / den;
+
+		/* an underflow keeps the certified sign in the sign bit */
+		res->lambda[i] = l != 0 ? l : copysign(0.0, (num[i] > 0) ==
+		    (den > 0) ? 1.0 : -1.0);
+	}
 	res->inside = inside;
 	return 1;
 }

@@ -322,6 +322,10 @@ slab_front(double m, double o, double d, double t, int sign,
 	return ge && le;
 }
 
+/* the planes of axis i's near and far ends */
+#define NEAR(i) (d[i] < 0 ? bx->max[i] : bx->min[i])
+#define FAR(i) (d[i] < 0 ? bx->min[i] : bx->max[i])
+
 static int
 box_run(const double *o, const double *d, const rc_box *bx,
     const rc_ray *ray, unsigned need, int method, rc_result *res)
@@ -329,7 +333,7 @@ box_run(const double *o, const double *d, const rc_box *bx,
 	rc_slab sl[3];
 	double tmin = -INFINITY, tmax = INFINITY, mn, mf;
 	int i, j, dim = ray->dim, imin = -1, imax = -1, s0, s1, miss = 0;
-	int nonfinite = 0, near_sign = 0, far_sign = 0, frn, frf;
+	int nonfinite = 0, near_sign = 0, far_sign = 0, frn, frf, two;
 	int stable = method == RC_METHOD_STABLE;
 
 	memset(sl, 0, sizeof sl);
@@ -382,12 +386,18 @@ box_run(const double *o, const double *d, const rc_box *bx,
 		s->swapped = d[i] < 0;
 		s->t_near = s->swapped ? s->t_at_max : s->t_at_min;
 		s->t_far = s->swapped ? s->t_at_min : s->t_at_max;
-		if (s->t_near > tmin || imin < 0) {
+		/* rounded ties (both 0, say) are settled exactly, so that the
+		   axis of t_min is that of the exact max */
+		if (imin < 0 || s->t_near > tmin || (stable &&
+		    s->t_near == tmin && ex_cmp(NEAR(i), o[i], d[i],
+		    NEAR(imin), o[imin], d[imin]) > 0)) {
 			tmin = s->t_near;
 			imin = i;
 			near_sign = s->swapped ? s1 : s0;
 		}
-		if (s->t_far < tmax || imax < 0) {
+		if (imax < 0 || s->t_far < tmax || (stable &&
+		    s->t_far == tmax && ex_cmp(FAR(i), o[i], d[i],
+		    FAR(imax), o[imax], d[imax]) < 0)) {
 			tmax = s->t_far;
 			imax = i;
 			far_sign = s->swapped ? s0 : s1;
@@ -406,7 +416,9 @@ box_run(const double *o, const double *d, const rc_box *bx,
 		 */
 		double big = fmax(fabs(tmin), fabs(tmax));
 
-		if (isfinite(big) && fabs(tmin - tmax) <= 2 *
+		/* a near-tie, or an end beyond the double range, whose
+		   infinities say nothing about the order */
+		if (!isfinite(big) || fabs(tmin - tmax) <= 2 *
 		    (rc__next_up(big) - big)) {
 			res->flags |= RC_FLAG_REFINED;
 			for (i = 0; i < dim && !miss; i++)
@@ -467,17 +479,21 @@ box_run(const double *o, const double *d, const rc_box *bx,
 		frf = isfinite(tmax) && tmax >= ray->tmin && tmax <= ray->tmax;
 	}
 	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
+	/* two hits unless t_min = t_max exactly (rounding may merge two) */
+	two = tmax != tmin || (stable && imin >= 0 && imax >= 0 &&
+	    ex_cmp(mn, o[imin], d[imin], mf, o[imax], d[imax]) != 0);
 	if (isfinite(tmin))
 		box_hit(res, o, d, tmin, imin, mn, dim, 1, frn, need);
-	if (isfinite(tmax) && tmax != tmin)
+	if (isfinite(tmax) && two)
 		box_hit(res, o, d, tmax, imax, mf, dim, 0, frf, need);
 	if (need & RC_NEED_ERR)
 		for (i = 0; i < res->nhits; i++) {
 			double t = fabs(res->hits[i].t);
 
-			/* correctly rounded up to the dd quotient's 2^-100 */
-			res->hits[i].t_err = stable ?
-			    XD_UP(0.5 * (rc__next_up(t) - t) + t * 0x1p-100) : 0;
+			/* correctly rounded up to the dd quotient's 2^-100; a
+			   zero or subnormal t may be a whole spacing off */
+			res->hits[i].t_err = stable ? XD_UP((t < 0x1p-1021 ? 1 :
+			    0.5) * (rc__next_up(t) - t) + t * 0x1p-100) : 0;
 		}
 	rc__finish_hits(res);
 	return RC_OK;

@@ -891,7 +891,8 @@ RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 /* ------------------------------------------------------------------ */
 /* The fast path (layer 1). */
 
-#define FAST_SLACK 0x1p-800	/* as in sphere.c: underflow, with room */
+#define FAST_SLACK 0x1p-600	/* as in sphere.c: underflow (here up to
+				   2^400 times 2^-1075 times 2^6 terms) */
 
 /*
  * The side quadratic's root tt certified and corrected, as sphere.c's
@@ -1044,9 +1045,14 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	}
 	R2 = r * r;
 	C -= R2 * W;
-	/* valid input in range: every input is in some magnitude (x * 0 is
-	   NaN for an infinite x); a parallel ray or a bad radius fails */
-	mag = DM2 + FM2 + W + R2 + h;
+	/*
+	 * Valid input in range: |d|^2, |f|^2, W, r^2 and h^2 at most 2^200
+	 * bound every component by 2^100, so an underflowed product (2^-1075)
+	 * is magnified by at most 2^400 into any bounded value, below
+	 * FAST_SLACK; a parallel ray or a bad radius fails the tests below.
+	 */
+	mag = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + f[0] * f[0] +
+	    f[1] * f[1] + f[2] * f[2] + W + R2 + h * h;
 	eA = 8 * RC_U * DM2 + FAST_SLACK;
 	if (!(mag <= 0x1p200) || !(A > 2 * eA) || !(r > 0) || !(h >= 0) ||
 	    !(W >= 0x1p-200))

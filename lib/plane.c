@@ -11,8 +11,9 @@
  *     plain double with a-priori bounds (a shadow ray), and for t both as
  *     compensated dot products (Ogita, Rump and Oishi's Dot2), whose
  *     quotient is certified to 4 ulp;
- *  2. plane_dd: double-double with running bounds, scaled by powers of
- *     two (the derivation, t_err, and whatever layer 1 leaves);
+ *  2. plane_ex: the numerator and denominator exactly, t their quotient
+ *     in double-double with exponents of its own (the derivation, t_err,
+ *     and whatever layer 1 leaves);
  *  3. exact arithmetic (bz.h) for every sign the bounds leave open.
  */
 #include "internal.h"
@@ -319,137 +320,64 @@ plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 }
 
 /* ------------------------------------------------------------------ */
-/* The double-double kernel (layer 2). */
+/* The exact-input kernel (layer 2). */
 
 /*
- * The numerator (D - o.n, or (p - o).n with has_point) as xd times
- * 2^*kn.  Where the bound leaves its sign open, or it cancels against
- * its terms (an origin far off a plane it nearly touches), it is
- * replaced by the exact value, rounded to dd.
+ * Everything the fast path leaves, and the derivation: the numerator
+ * and the denominator exactly (bz.h), so the case is exact, then t as
+ * their quotient in double-double, each with its own power of two
+ * (nothing under- or overflows, as a scaled computation did for a tiny
+ * d.n beside a huge D): t within 2^-100 of itself, t_err carried.
  */
-static xd
-numerator(const double *o, const double *ns, int en, const rc_plane *pl,
-    int *kn, int *sgn)
-{
-	double big = 0;
-	xd s;
-	int i, eo, k;
-
-	if (pl->has_point) {
-		dd f[3];
-		double fh[3];
-		int h = rc__big(pl->p, 3) || rc__big(o, 3);
-
-		for (i = 0; i < 3; i++) {
-			f[i] = dd_diff(pl->p[i], o[i], h);
-			fh[i] = f[i].hi;
-		}
-		eo = rc__exp3(fh);
-		s = xd_d(0);
-		for (i = 0; i < 3; i++) {
-			xd fi = { ldexp(f[i].hi, -eo), ldexp(f[i].lo, -eo), 0 };
-
-			s = xd_add(s, xd_mul_d(fi, ns[i]));
-			big = fmax(big, fabs(fi.hi * ns[i]));
-		}
-		*kn = eo + h + en;
-	} else {
-		double os[3];
-		int eD = rc__expo(pl->D);
-
-		eo = rc__exp3(o);
-		k = eo > eD - en ? eo : eD - en;	/* common exponent */
-		for (i = 0; i < 3; i++)
-			os[i] = ldexp(o[i], -k);
-		s = xd_d(ldexp(pl->D, -k - en));
-		big = fabs(s.hi);
-		for (i = 0; i < 3; i++) {
-			dd p = dd_two_prod(os[i], ns[i]);
-
-			s = xd_sub(s, xd_dd(p, RC_SLACK(p.hi, os[i] == 0,
-			    ns[i] == 0)));
-			big = fmax(big, fabs(p.hi));
-		}
-		*kn = k + en;
-	}
-	*sgn = xd_sign(s);
-	if (*sgn == 0 || fabs(s.hi) < 0x1p-40 * big) {
-		RC_BZ(num, 2);
-		RC_BZ(t, 2);
-		RC_BZ(f, 1);
-		RC_BZ(fn, 2);
-
-		/* the exact value, from the unscaled inputs, times 2^-kn */
-		rc__bz_set(&num, pl->has_point ? 0 : pl->D);
-		for (i = 0; i < 3; i++) {
-			if (pl->has_point) {
-				rc__bz_diff(&f, pl->p[i], o[i]);
-				rc__bz_mul_d(&fn, &f, pl->n[i]);
-				rc__bz_add(&t, &num, &fn);
-			} else
-				rc__bz_add_prod(&t, &num, -o[i], pl->n[i]);
-			rc__bz_copy(&num, &t);
-		}
-		*sgn = rc__bz_sign(&num);
-		rc__bz_scale(&t, &num, -*kn);
-		s = rc__bz_to_xd(&t);
-	}
-	return s;
-}
-
 static void
-plane_dd(const double *o, const double *d, const rc_plane *pl,
+plane_ex(const double *o, const double *d, const rc_plane *pl,
     const rc_ray *ray, unsigned need, rc_result *res)
 {
-	double ns[3], ds[3], err, t;
-	int en = rc__exp3(pl->n), ed = rc__exp3(d), kn, i, nsgn, dsgn;
-	xd num, den;
+	RC_BZ(num, 2);
+	RC_BZ(den, 2);
+	RC_BZ(t1, 2);
+	RC_BZ(f, 1);
+	RC_BZ(fn, 2);
+	double err, t, ns[3], len;
+	int i, sn, sd, en = rc__exp3(pl->n);
 	rc_hit *h = NULL;
 
+	rc__bz_set(&num, pl->has_point ? 0 : pl->D);
+	rc__bz_set(&den, 0);
 	for (i = 0; i < 3; i++) {
-		ns[i] = ldexp(pl->n[i], -en);
-		ds[i] = ldexp(d[i], -ed);
+		if (pl->has_point) {
+			rc__bz_diff(&f, pl->p[i], o[i]);
+			rc__bz_mul_d(&fn, &f, pl->n[i]);
+			rc__bz_add(&t1, &num, &fn);
+		} else
+			rc__bz_add_prod(&t1, &num, -o[i], pl->n[i]);
+		rc__bz_copy(&num, &t1);
+		rc__bz_add_prod(&t1, &den, d[i], pl->n[i]);
+		rc__bz_copy(&den, &t1);
 	}
-	num = numerator(o, ns, en, pl, &kn, &nsgn);
-	den = xd_dot3(ds, ns);
-	dsgn = xd_sign(den);
-	if (dsgn == 0 || fabs(den.hi) < 0x1p-40 * (fabs(ds[0] * ns[0]) +
-	    fabs(ds[1] * ns[1]) + fabs(ds[2] * ns[2]))) {
-		/* a grazing ray: d.n exactly (it may be 0: parallel), from the
-		   unscaled inputs (scaling a subnormal down may lose a bit) */
-		RC_BZ(e, 2);
-		RC_BZ(e2, 2);
-
-		if (dsgn == 0)
-			res->flags |= RC_FLAG_REFINED;
-		rc__bz_set(&e, 0);
-		for (i = 0; i < 3; i++) {
-			rc__bz_add_prod(&e2, &e, d[i], pl->n[i]);
-			rc__bz_copy(&e, &e2);
-		}
-		dsgn = rc__bz_sign(&e);
-		rc__bz_scale(&e2, &e, -(ed + en));
-		den = rc__bz_to_xd(&e2);
-	}
+	sn = rc__bz_sign(&num);
+	sd = rc__bz_sign(&den);
 	if (need & RC_NEED_STEPS) {
 		rc_plane_steps *s = &res->steps.plane;
 
 		memset(s, 0, sizeof *s);
-		s->num = nsgn == 0 ? 0 : ldexp(dd_round(xd_v(num)), kn);
-		s->den = dsgn == 0 ? 0 : ldexp(dd_round(xd_v(den)), ed + en);
+		s->num = rc__bz_to_double(&num, &err);
+		s->den = rc__bz_to_double(&den, &err);
 		if (pl->has_point) {
-			xd D = xd_d(0);
-			int ep = rc__exp3(pl->p);
+			RC_BZ(D, 2);
 
-			for (i = 0; i < 3; i++)
-				D = xd_add(D, xd_prod(ldexp(pl->p[i], -ep), ns[i]));
-			s->D = ldexp(dd_round(xd_v(D)), ep + en);
+			rc__bz_set(&D, 0);
+			for (i = 0; i < 3; i++) {
+				rc__bz_add_prod(&t1, &D, pl->p[i], pl->n[i]);
+				rc__bz_copy(&D, &t1);
+			}
+			s->D = rc__bz_to_double(&D, &err);
 		} else
 			s->D = pl->D;
 	}
-	if (dsgn == 0) {
-		res->kase = nsgn == 0 ? RC_CASE_CONTAINED : RC_CASE_PARALLEL;
-		if (res->kase == RC_CASE_CONTAINED) {
+	if (sd == 0) {
+		res->kase = sn == 0 ? RC_CASE_CONTAINED : RC_CASE_PARALLEL;
+		if (sn == 0) {
 			/* every t is a hit: the first of the interval is reported */
 			h = rc__new_hit(res);
 			h->t = ray->tmin;
@@ -463,21 +391,14 @@ plane_dd(const double *o, const double *d, const rc_plane *pl,
 		}
 	} else {
 		res->kase = RC_CASE_ONE;
-		if (nsgn == 0) {
-			t = 0;
+		t = sn == 0 ? 0 : rc__xe_to_double(rc__xe_div(rc__xe_bz(&num),
+		    rc__xe_bz(&den)), &err);
+		if (sn == 0)
 			err = 0;
-		} else {
-			/* Both near 1 before dividing: an exact den of 2^-940
-			   (a grazing ray) keeps its bound finite. */
-			int kq = rc__expo(num.hi), kd = rc__expo(den.hi);
-
-			t = xd_to_double(xd_div(xd_ldexp(num, -kq),
-			    xd_ldexp(den, -kd)), kn - ed - en + kq - kd, &err);
-		}
 		if (!isfinite(t))
 			res->flags |= RC_FLAG_OVERFLOW;
 		else {
-			int fr = nsgn == 0 ? ray->tmin <= 0 && 0 <= ray->tmax :
+			int fr = sn == 0 ? ray->tmin <= 0 && 0 <= ray->tmax :
 			    front(o, d, pl, ray, t, err, &res->flags);
 
 			h = rc__new_hit(res);
@@ -493,8 +414,9 @@ plane_dd(const double *o, const double *d, const rc_plane *pl,
 		}
 	}
 	if (h && (need & (RC_NEED_NORMAL | RC_NEED_STEPS))) {
-		double len = sqrt(ns[0] * ns[0] + ns[1] * ns[1] + ns[2] * ns[2]);
-
+		for (i = 0; i < 3; i++)
+			ns[i] = ldexp(pl->n[i], -en);
+		len = sqrt(ns[0] * ns[0] + ns[1] * ns[1] + ns[2] * ns[2]);
 		for (i = 0; i < 3; i++)
 			h->normal[i] = ns[i] / len;
 	}
@@ -601,7 +523,7 @@ plane_general(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 			}
 			res->flags = RC_FLAG_FALLBACK;
 		}
-		plane_dd(o, d, &pl, ray, need, res);
+		plane_ex(o, d, &pl, ray, need, res);
 		return RC_OK;
 	case RC_METHOD_TEXTBOOK:
 		return plane_textbook(o, d, &pl, ray, need, res);

@@ -177,94 +177,83 @@ degenerate(const double *A, const double *B, const double *C)
 }
 
 /*
- * The plane in double-double: t = ((A - o).N)/(d.N), N = AB x AC, all
- * scaled by powers of two.  Returns the sign of d.N (exact where the
- * bound leaves it open); fills *t (and its bound) when nonzero.
+ * The plane exactly: N = (B - A) x (C - A) (degree 2), D = A.N,
+ * num = (A - o).N and den = d.N (degree 3), then t = num/den in
+ * double-double with exponents of its own (no under- or overflow, as a
+ * scaled computation had for a tiny numerator beside a huge normal):
+ * within 2^-100 of itself, *terr its bound.  Ns: N scaled by 2^-kN to
+ * near 1.  Returns den's sign (0: parallel).
  */
 static int
 plane_t(const double *o, const double *d, const double *A, const double *B,
     const double *C, double *t, double *terr, double *Nout, double *Ns,
     int *kN, double *Dout, double *numout, double *denout, int *ovf)
 {
-	dd ab[3], ac[3], ao[3];
-	xd e1[3], e2[3], f[3], N[3], num, den;
-	double m1[3], m2[3], m3[3], ds[3];
-	int i, j, k, k1, k2, k3, ed, s, h;
+	RC_BZ(u0, 1); RC_BZ(u1, 1); RC_BZ(v0, 1); RC_BZ(v1, 1);
+	RC_BZ(p, 2); RC_BZ(q, 2);
+	RC_BZ(N0, 2); RC_BZ(N1, 2); RC_BZ(N2, 2);
+	RC_BZ(g, 1);
+	RC_BZ(x, 3);
+	RC_BZ(y, 3);
+	RC_BZ(D, 3);
+	RC_BZ(num, 3);
+	RC_BZ(den, 3);
+	rc_bz N[3];
+	double err;
+	int i, k = INT_MIN, s;
 
-	h = rc__big(A, 3) || rc__big(B, 3) || rc__big(C, 3) || rc__big(o, 3);
+	N[0] = N0;
+	N[1] = N1;
+	N[2] = N2;
+	rc__bz_set(&D, 0);
+	rc__bz_set(&num, 0);
+	rc__bz_set(&den, 0);
 	for (i = 0; i < 3; i++) {
-		ab[i] = dd_diff(B[i], A[i], h);
-		ac[i] = dd_diff(C[i], A[i], h);
-		ao[i] = dd_diff(A[i], o[i], h);
-		m1[i] = ab[i].hi;
-		m2[i] = ac[i].hi;
-		m3[i] = ao[i].hi;
-	}
-	k1 = rc__exp3(m1);
-	k2 = rc__exp3(m2);
-	k3 = rc__exp3(m3);
-	ed = rc__exp3(d);
-	for (i = 0; i < 3; i++) {
-		e1[i] = xd_dd(ab[i], 0);
-		e1[i] = xd_ldexp(e1[i], -k1);
-		e2[i] = xd_ldexp(xd_dd(ac[i], 0), -k2);
-		f[i] = xd_ldexp(xd_dd(ao[i], 0), -k3);
-		ds[i] = ldexp(d[i], -ed);
-	}
-	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		k = (i + 2) % 3;
-		N[i] = xd_sub(xd_mul(e1[j], e2[k]), xd_mul(e1[k], e2[j]));
-	}
-	num = xd_d(0);
-	den = xd_d(0);
-	for (i = 0; i < 3; i++) {
-		num = xd_add(num, xd_mul(f[i], N[i]));
-		den = xd_add(den, xd_mul_d(N[i], ds[i]));
-	}
-	/* N is (AB x AC)/2^(2h + k1 + k2) */
-	for (i = 0; i < 3; i++) {
-		Ns[i] = dd_round(xd_v(N[i]));
-		Nout[i] = ldexp(Ns[i], 2 * h + k1 + k2);
-	}
-	*kN = 2 * h + k1 + k2;
-	*Dout = 0;
-	*numout = ldexp(dd_round(xd_v(num)), h + k3 + 2 * h + k1 + k2);
-	*denout = ldexp(dd_round(xd_v(den)), ed + 2 * h + k1 + k2);
-	s = xd_sign(den);
-	if (s == 0) {
-		/* d.N = E_A + E_B + E_C exactly */
-		RC_BZ(ea, 3);
-		RC_BZ(eb, 3);
-		RC_BZ(ec, 3);
-		RC_BZ(t1, 3);
-		RC_BZ(t2, 3);
+		int j = (i + 1) % 3, l = (i + 2) % 3;
 
-		ex_edge(o, d, B, C, &ea);
-		ex_edge(o, d, C, A, &eb);
-		ex_edge(o, d, A, B, &ec);
-		rc__bz_add(&t1, &ea, &eb);
-		rc__bz_add(&t2, &t1, &ec);
-		s = rc__bz_sign(&t2);
-		if (s == 0) {
-			*denout = 0;
-			return 0;
-		}
-		/* its value, for t: in den's scale, 2^-(ed + 2h + k1 + k2) */
-		rc__bz_scale(&t1, &t2, -(ed + 2 * h + k1 + k2));
-		den = rc__bz_to_xd(&t1);
+		rc__bz_diff(&u0, B[j], A[j]);
+		rc__bz_diff(&v0, C[l], A[l]);
+		rc__bz_diff(&u1, B[l], A[l]);
+		rc__bz_diff(&v1, C[j], A[j]);
+		rc__bz_mul(&p, &u0, &v0);
+		rc__bz_mul(&q, &u1, &v1);
+		rc__bz_sub(&N[i], &p, &q);
+		if (rc__bz_sign(&N[i]) != 0 && rc__bz_ilogb(&N[i]) > k)
+			k = rc__bz_ilogb(&N[i]);
 	}
-	*t = xd_to_double(xd_div(num, den), h + k3 - ed, terr);
+	for (i = 0; i < 3; i++) {
+		rc__bz_mul_d(&x, &N[i], A[i]);
+		rc__bz_add(&y, &D, &x);
+		rc__bz_copy(&D, &y);
+		rc__bz_diff(&g, A[i], o[i]);
+		rc__bz_mul(&x, &g, &N[i]);
+		rc__bz_add(&y, &num, &x);
+		rc__bz_copy(&num, &y);
+		rc__bz_mul_d(&x, &N[i], d[i]);
+		rc__bz_add(&y, &den, &x);
+		rc__bz_copy(&den, &y);
+	}
+	*kN = k == INT_MIN ? 0 : k;
+	for (i = 0; i < 3; i++) {
+		Nout[i] = rc__bz_to_double(&N[i], &err);
+		rc__bz_scale(&p, &N[i], -*kN);
+		Ns[i] = rc__bz_to_double(&p, &err);
+	}
+	*Dout = rc__bz_to_double(&D, &err);
+	*numout = rc__bz_to_double(&num, &err);
+	*denout = rc__bz_to_double(&den, &err);
+	s = rc__bz_sign(&den);
+	*ovf = 0;
+	if (s == 0)
+		return 0;
+	if (rc__bz_sign(&num) == 0) {
+		*t = 0;
+		*terr = 0;
+		return s;
+	}
+	*t = rc__xe_to_double(rc__xe_div(rc__xe_bz(&num), rc__xe_bz(&den)),
+	    terr);
 	*ovf = !isfinite(*t);
-	{
-		/* D = A.N for the derivation, rounded from a dd dot product */
-		xd Dx = xd_d(0);
-		int ka = rc__exp3(A);
-
-		for (i = 0; i < 3; i++)
-			Dx = xd_add(Dx, xd_mul_d(N[i], ldexp(A[i], -ka)));
-		*Dout = ldexp(dd_round(xd_v(Dx)), ka + 2 * h + k1 + k2);
-	}
 	return s;
 }
 
@@ -377,6 +366,7 @@ struct edges {
 	double den, eden;	/* d.N = E_A + E_B + E_C */
 	double num, enm;	/* det(a, b, c) = (A - o).N */
 	double mag;		/* sum of every magnitude: range check */
+	double in;		/* sum of |a_i|, |b_i|, |c_i|, |d_i| */
 };
 
 #define FAST_SLACK 0x1p-800	/* as in sphere.c: underflow, with room */
@@ -405,14 +395,16 @@ static void
 edges(const double *o, const double *d, const double *A, const double *B,
     const double *C, struct edges *g)
 {
-	double a[3], b[3], c[3], k[3], km[3], m[3], nm = 0;
+	double a[3], b[3], c[3], k[3], km[3], m[3], nm = 0, in = 0;
 	int i;
 
 	for (i = 0; i < 3; i++) {
 		a[i] = A[i] - o[i];
 		b[i] = B[i] - o[i];
 		c[i] = C[i] - o[i];
+		in += fabs(a[i]) + fabs(b[i]) + fabs(c[i]) + fabs(d[i]);
 	}
+	g->in = in;
 	g->E[0] = edge_fn(d, b, c, k, km, &m[0]);
 	g->num = a[0] * k[0] + a[1] * k[1] + a[2] * k[2];
 	for (i = 0; i < 3; i++)
@@ -449,17 +441,23 @@ inside_fast(const struct edges *g)
 	return open ? -1 : 1;
 }
 
-/* The exact verdict, where inside_fast leaves it open (bz.h). */
+/*
+ * The exact verdict, where inside_fast leaves it open (bz.h); an edge
+ * function its bound decides keeps that sign when trust says the bounds
+ * hold (triangle_fast's range).
+ */
 static int
 inside_exact(const double *o, const double *d, const double *A,
-    const double *B, const double *C, const struct edges *g, int *sg)
+    const double *B, const double *C, const struct edges *g, int trust,
+    int *sg)
 {
 	RC_BZ(e, 3);
 	int i, pos = 0, neg = 0;
 	const double *V[3] = { A, B, C };
 
 	for (i = 0; i < 3; i++) {
-		sg[i] = g->E[i] > g->e[i] ? 1 : g->E[i] < -g->e[i] ? -1 : 2;
+		sg[i] = !trust ? 2 : g->E[i] > g->e[i] ? 1 : g->E[i] < -g->e[i] ?
+		    -1 : 2;
 		if (sg[i] == 2) {
 			ex_edge(o, d, V[(i + 1) % 3], V[(i + 2) % 3], &e);
 			sg[i] = rc__bz_sign(&e);
@@ -600,9 +598,13 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	lo = ray->tmin;
 	hi = ray->tmax;
 	edges(ray->o, ray->d, tr->A, tr->B, tr->C, &g);
-	/* finite in range (every input is in some magnitude, and x * 0 is
-	   NaN for an infinite x), and a nonzero d.N */
-	if (!(g.mag <= 0x1p200) || !(fabs(lo) <= 0x1p100) || !(lo <= hi) ||
+	/*
+	 * Finite and in range: every difference and d at most 2^100, so an
+	 * underflowed product (an absolute 2^-1075) is magnified by at most
+	 * 2^200 into any bounded value, below FAST_SLACK; x * 0 is NaN for an
+	 * infinite x.  And a nonzero d.N.
+	 */
+	if (!(g.in <= 0x1p100) || !(fabs(lo) <= 0x1p100) || !(lo <= hi) ||
 	    !(hi == INFINITY || fabs(hi) <= 0x1p100) ||
 	    !(fabs(g.den) > g.eden))
 		return triangle_general(ray, tr, need, method, res);
@@ -718,10 +720,12 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 		int sg[3];
 
 		edges(o, d, A, B, C, &g);
-		inside = inside_fast(&g);
+		/* the bounds hold only in triangle_fast's range */
+		inside = g.in <= 0x1p100 ? inside_fast(&g) : -1;
 		if (inside < 0) {
 			res->flags |= RC_FLAG_REFINED;
-			inside = inside_exact(o, d, A, B, C, &g, sg);
+			inside = inside_exact(o, d, A, B, C, &g,
+			    g.in <= 0x1p100, sg);
 		}
 		if (inside && (need & (RC_NEED_BARY | RC_NEED_STEPS))) {
 			/* lambda_i = E_i / d.N, from their exact values, all

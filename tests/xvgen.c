@@ -2108,6 +2108,17 @@ check_t(ctx *c, int j, int i)
 		    j, h->t, h->t_err, i, xv_hit_round(c->k, i));
 }
 
+/* The exact verdict, or -1 when only hits beyond DBL_MAX are front. */
+static int
+want_verdict(const xv_case *k)
+{
+	int i, rep = 0;
+
+	for (i = 0; i < k->nhits; i++)
+		rep |= k->front[i] && !k->over[i];
+	return rep == k->verdict ? k->verdict : -1;
+}
+
 static void
 check_hits(ctx *c)
 {
@@ -2115,8 +2126,9 @@ check_hits(ctx *c)
 	const rc_result *r = c->res;
 	int map[RC_MAX_HITS], j, want = -1;
 
-	note(c, XVC_CASE, r->kase == k->kase, "case %s, exact %s",
-	    case_name(r->kase), case_name(k->kase));
+	note(c, XVC_CASE, r->kase == k->kase || (k->kase == RC_CASE_HIT &&
+	    r->kase == RC_CASE_BEHIND && want_verdict(k) < 0),
+	    "case %s, exact %s", case_name(r->kase), case_name(k->kase));
 	if (r->nhits < 0 || r->nhits > RC_MAX_HITS) {
 		note(c, XVC_NHITS, 0, "nhits %d out of range", r->nhits);
 		return;
@@ -2144,17 +2156,6 @@ check_hits(ctx *c)
 			check_t(c, j, map[j]);
 	} else if (r->nearest >= 0 && r->nearest < r->nhits)
 		check_t(c, r->nearest, map[r->nearest]);
-}
-
-/* The exact verdict, or -1 when only hits beyond DBL_MAX are front. */
-static int
-want_verdict(const xv_case *k)
-{
-	int i, rep = 0;
-
-	for (i = 0; i < k->nhits; i++)
-		rep |= k->front[i] && !k->over[i];
-	return rep == k->verdict ? k->verdict : -1;
 }
 
 /* One call with one need mask; *first: the verdict of the first call. */
@@ -2245,7 +2246,11 @@ xvc_check_bary(xvc_stats *st, const xv_input *in, const xv_bcase *k,
 		note(&c, XVC_INSIDE, !!br.inside == k->inside,
 		    "inside %d, exact %d", br.inside, k->inside);
 		for (i = 0; i < 3; i++)
-			note(&c, XVC_SIGN, dsign(br.lambda[i]) == k->sign[i] &&
+			/* a lambda too small for a double rounds to a zero
+			   that keeps the exact sign in its sign bit */
+			note(&c, XVC_SIGN, (dsign(br.lambda[i]) == k->sign[i] ||
+			    (br.lambda[i] == 0 && k->sign[i] != 0 &&
+			    !!signbit(br.lambda[i]) == (k->sign[i] < 0))) &&
 			    !isnan(br.lambda[i]),
 			    "lambda[%d] = %a, exact sign %d", i, br.lambda[i],
 			    k->sign[i]);
