@@ -21,7 +21,8 @@
  *
  * Layers, as for the sphere: cyl_fast (a-priori filters, the t of a side
  * root certified by an exact-residual correction; caps left to layer
- * 2), cyl_dd (double-double, the derivation, every comparison of ends
+ * 2), cyl_ex (exact coefficients, roots and cap planes in double-double
+ * with exponents of their own, the derivation, every comparison of ends
  * settled by bounds or exactly), and the exact predicates below.
  */
 #include "internal.h"
@@ -158,49 +159,6 @@ static int
 cx_parallel(const struct cx *x)
 {
 	return rc__bz_sign(&x->A) == 0;
-}
-
-/* sign of |D|^2 r^2 - (d.F)^2: two, one or no side roots (degree 6) */
-static int
-cx_core(const struct cx *x)
-{
-	RC_BZ(dF, 3);
-	RC_BZ(t, 3);
-	RC_BZ(p, 6);
-	RC_BZ(a, 6);
-	RC_BZ(rr, 2);
-	RC_BZ(z, 1);
-	int i;
-
-	rc__bz_set(&dF, 0);
-	for (i = 0; i < 3; i++) {
-		RC_BZ(m, 3);
-
-		rc__bz_mul_d(&m, &x->F[i], x->d[i]);
-		acc(&dF, &m, &t);
-	}
-	rc__bz_set(&z, 0);
-	rc__bz_add_prod(&rr, &z, x->r, x->r);
-	rc__bz_mul(&a, &x->A, &rr);
-	rc__bz_mul(&p, &dF, &dF);
-	{
-		RC_BZ(s, 6);
-
-		rc__bz_sub(&s, &a, &p);
-		return rc__bz_sign(&s);
-	}
-}
-
-/* sign of |F|^2 - r^2 W: the origin outside, on, inside (degree 4) */
-static int
-cx_c(const struct cx *x)
-{
-	RC_BZ(F2, 4);
-	RC_BZ(s, 4);
-
-	ex_dot(x->F, x->F, &F2);
-	rc__bz_sub(&s, &F2, &x->RW);
-	return rc__bz_sign(&s);
 }
 
 /*
@@ -372,7 +330,6 @@ lazy_cx(struct lazy *lz)
 		cx_init(&lz->x, lz->x.o, lz->x.d, lz->x.c, lz->x.w, lz->x.r,
 		    lz->x.h);
 		lz->ready = 1;
-		*lz->flags |= RC_FLAG_REFINED;
 	}
 	return &lz->x;
 }
@@ -393,6 +350,7 @@ cand_cmp(const struct cand *a, const struct cand *b, struct lazy *lz)
 		return -1;
 	if (a->kind == K_ROOT && b->kind == K_ROOT)
 		return lz->n == 1 ? 0 : a->i - b->i;
+	*lz->flags |= RC_FLAG_REFINED;
 	x = lazy_cx(lz);
 	if (a->kind == K_CAP && b->kind == K_CAP)
 		/* tau_1 - tau_0 = h sqrt(W)/dw */
@@ -417,6 +375,7 @@ cand_vs(const struct cand *a, double t, struct lazy *lz)
 		return 1;
 	if (t - a->t > m)
 		return -1;
+	*lz->flags |= RC_FLAG_REFINED;
 	x = lazy_cx(lz);
 	if (a->kind == K_CAP)
 		return cx_cap_vs(x, a->i, t);
@@ -494,121 +453,229 @@ cyl_ends(rc_result *res, const struct cand *cd, const int *valid, int nc,
 }
 
 /* ------------------------------------------------------------------ */
-/* The double-double kernel (layer 2). */
+/* The exact-input kernel (layer 2). */
 
-static void
-cyl_dd(const double *o0, const double *d, const double *c0, const double *w,
-    double r0, double h0, const rc_ray *ray, unsigned need, rc_result *res)
+/* v as xe from a bz; the nearest double of a/b for bz a, b */
+static double
+xe_q(xe a, xe b)
 {
-	double ds[3], ws[3], wu[3], r, h, R, H;
-	dd f[3];
-	xd F[3], D[3], Fx[3], W, A, B, C, det, core, disc, R2, t[2], sF, sD, Hw;
-	struct cand cd[4];
-	struct lazy lz;
-	int k0 = 0, ef, ed, ew, i, j, k, sgn = -1, csgn = 1, n = 0, nc = 0;
-	int valid[4], parallel, ks, finite = h0 > 0, dsg = 0;
-	double err;
-	rc_cylinder_steps *st = &res->steps.cylinder;
+	double e;
 
-	lz.x.o = o0;
-	lz.x.d = d;
-	lz.x.c = c0;
-	lz.x.w = w;
-	lz.x.r = r0;
-	lz.x.h = h0;
-	lz.ready = 0;
-	lz.n = 0;
-	lz.flags = &res->flags;
-	rc__center(o0, c0, fmax(r0, h0), f, &k0, &ef);
-	for (i = 0; i < 3; i++)
-		F[i] = xd_dd(f[i], 0);
-	r = ldexp(r0, -k0);
-	h = ldexp(h0, -k0);
-	R = ldexp(r, -ef);
-	H = ldexp(h, -ef);
-	ed = rc__exp3(d);
-	ew = rc__exp3(w);
-	for (i = 0; i < 3; i++) {
-		ds[i] = ldexp(d[i], -ed);
-		ws[i] = ldexp(w[i], -ew);
-	}
-	ks = ef + k0 - ed;
+	return rc__xe_to_double(rc__xe_div(a, b), &e);
+}
 
-	W = xd_dot3(ws, ws);
-	for (i = 0; i < 3; i++) {
-		j = (i + 1) % 3;
-		k = (i + 2) % 3;
-		D[i] = xd_sub(xd_prod(ds[j], ws[k]), xd_prod(ds[k], ws[j]));
-		Fx[i] = xd_sub(xd_mul_d(F[j], ws[k]), xd_mul_d(F[k], ws[j]));
-	}
-	A = xd_add(xd_add(xd_sqr(D[0]), xd_sqr(D[1])), xd_sqr(D[2]));
-	parallel = xd_sign(A) == 0 && cx_parallel(lazy_cx(&lz));
-	B = xd_add(xd_add(xd_mul(D[0], Fx[0]), xd_mul(D[1], Fx[1])),
-	    xd_mul(D[2], Fx[2]));
-	R2 = xd_prod(R, R);
-	C = xd_sub(xd_add(xd_add(xd_sqr(Fx[0]), xd_sqr(Fx[1])), xd_sqr(Fx[2])),
-	    xd_mul(R2, W));
-	det = xd_add(xd_add(xd_mul_d(Fx[0], ds[0]), xd_mul_d(Fx[1], ds[1])),
-	    xd_mul_d(Fx[2], ds[2]));
-	core = xd_sub(xd_mul(A, R2), xd_sqr(det));
-	disc = xd_mul(W, core);
+static double
+bz_q(const rc_bz *a, const rc_bz *b)
+{
+	return rc__bz_sign(a) == 0 ? 0 : xe_q(rc__xe_bz(a), rc__xe_bz(b));
+}
+
+/*
+ * The cap planes' t from exact inputs: tau_0 = -fw/dw, and tau_1 =
+ * (h sqrt(W) - fw)/dw, whose numerator would cancel near the far cap:
+ * with fw > 0 it is taken as (h^2 W - fw^2)/(h sqrt(W) + fw), the first
+ * exact and the second a sum of positives.
+ */
+static xe
+cap_t(const struct cx *x, int j)
+{
+	xe fw = rc__xe_bz(&x->fw), dw = rc__xe_bz(&x->dw), num;
+
+	if (j == 0)
+		return rc__xe_div(rc__xe_neg(fw), dw);
 	{
-		double len = sqrt(dd_round(xd_v(W)));
+		xe hw = rc__xe_mul(rc__xe_d(x->h), rc__xe_sqrt(rc__xe_bz(&x->W)));
+
+		if (rc__bz_sign(&x->fw) > 0) {
+			RC_BZ(hh, 2);
+			RC_BZ(z, 1);
+			RC_BZ(hw2, 4);
+			RC_BZ(f2, 4);
+			RC_BZ(df, 4);
+
+			rc__bz_set(&z, 0);
+			rc__bz_add_prod(&hh, &z, x->h, x->h);
+			rc__bz_mul(&hw2, &hh, &x->W);
+			rc__bz_mul(&f2, &x->fw, &x->fw);
+			rc__bz_sub(&df, &hw2, &f2);
+			num = rc__xe_div(rc__xe_bz(&df), rc__xe_add(hw, fw));
+		} else
+			num = rc__xe_add(hw, rc__xe_neg(fw));
+	}
+	return rc__xe_div(num, dw);
+}
+
+/* the derivation's values across and along the axis (bz.h, rounded) */
+static void
+cyl_steps(const struct cx *x, const rc_bz *B, const rc_bz *C,
+    const rc_bz *core, const struct cand *cd, const int *valid, int n,
+    int nc, int parallel, int sgn, rc_cylinder_steps *st)
+{
+	rc_quad_steps *q = &st->q;
+	xe W = rc__xe_bz(&x->W), sW = rc__xe_sqrt(W);
+	RC_BZ(p, 8);
+	RC_BZ(t, 4);
+	RC_BZ(u, 4);
+	int i, j;
+
+	memset(st, 0, sizeof *st);
+	/* f less its part along w: (f W - fw w)/W */
+	for (i = 0; i < 3; i++) {
+		rc__bz_mul(&t, &x->f[i], &x->W);
+		rc__bz_mul_d(&u, &x->fw, x->w[i]);
+		rc__bz_sub(&p, &t, &u);
+		q->f[i] = bz_q(&p, &x->W);
+		st->w[i] = xe_q(rc__xe_d(x->w[i]), sW);
+	}
+	if (!parallel) {
+		q->a = bz_q(&x->A, &x->W);
+		q->b = 2 * bz_q(B, &x->W);
+		q->c = bz_q(C, &x->W);
+		rc__bz_mul(&p, B, B);
+		q->b2 = 4 * xe_q(rc__xe_bz(&p), rc__xe_mul(W, W));
+		rc__bz_mul(&p, &x->A, C);
+		q->ac4 = 4 * xe_q(rc__xe_bz(&p), rc__xe_mul(W, W));
+		q->disc = sgn == 0 ? 0 : 4 * bz_q(core, &x->W);
+		q->disc_err = 0;
+	}
+	st->dw = xe_q(rc__xe_bz(&x->dw), sW);
+	st->fw = xe_q(rc__xe_bz(&x->fw), sW);
+	st->finite = x->h > 0;
+	st->h = x->h;
+	for (i = 0; i < nc; i++) {
+		const struct cand *e = &cd[i];
+		RC_BZ(s, 3);
+		RC_BZ(g0, 2); RC_BZ(g1, 2); RC_BZ(g2, 2);
+		RC_BZ(G0, 3); RC_BZ(G1, 3); RC_BZ(G2, 3);
+		RC_BZ(G2s, 6);
+		rc_bz g[3], G[3];
+
+		if (e->kind == K_ROOT) {
+			/* height (fw + t dw)/sqrt(W) */
+			rc__bz_mul_d(&t, &x->dw, e->t);
+			rc__bz_add(&s, &x->fw, &t);
+			q->t[e->i] = e->t;
+			st->s[e->i] = rc__bz_sign(&s) == 0 ? 0 :
+			    xe_q(rc__xe_bz(&s), sW);
+			st->side_ok[e->i] = valid[i];
+			continue;
+		}
+		/* distance^2 from the axis at the cap point, |G|^2 / W */
+		g[0] = g0; g[1] = g1; g[2] = g2;
+		G[0] = G0; G[1] = G1; G[2] = G2;
+		for (j = 0; j < 3; j++)
+			rc__bz_add_prod(&g[j], &x->f[j], e->t, x->d[j]);
+		ex_cross(g, x->w, G);
+		ex_dot(G, G, &G2s);
+		(void)n;
+		st->t_cap[e->i] = e->t;
+		st->rho2[e->i] = bz_q(&G2s, &x->W);
+		st->cap_ok[e->i] = valid[i];
+	}
+}
+
+/*
+ * Everything the fast path leaves, and the derivation: the coefficients
+ * of the side quadratic exactly (A = |D|^2, B = D.F, C = |F|^2 - r^2 W,
+ * the quarter discriminant W (A r^2 - (d.F)^2)), its roots in
+ * double-double with exponents of their own (rc__xe_quad), the cap
+ * planes likewise; then the solid's ends compared by bounds or exactly.
+ */
+static void
+cyl_ex(const double *o, const double *d, const double *c, const double *w,
+    double r, double h, const rc_ray *ray, unsigned need, rc_result *res)
+{
+	struct lazy lz;
+	struct cx *x;
+	struct cand cd[4];
+	double wu[3], err;
+	xe t[2];
+	int i, n = 0, nc = 0, sgn = -1, csgn = 1, parallel, finite = h > 0;
+	int dsg = 0, valid[4];
+	RC_BZ(B, 4);
+	RC_BZ(C, 4);
+	RC_BZ(core, 6);
+	RC_BZ(Wcore, 8);
+	RC_BZ(tmp, 6);
+
+	lz.x.o = o;
+	lz.x.d = d;
+	lz.x.c = c;
+	lz.x.w = w;
+	lz.x.r = r;
+	lz.x.h = h;
+	lz.ready = 0;
+	lz.flags = &res->flags;
+	x = lazy_cx(&lz);
+	ex_dot(x->D, x->F, &B);
+	ex_dot(x->F, x->F, &tmp);
+	rc__bz_sub(&C, &tmp, &x->RW);
+	parallel = cx_parallel(x);
+	{
+		int k = rc__exp3(w);
 
 		for (i = 0; i < 3; i++)
-			wu[i] = ws[i] / len;
+			wu[i] = ldexp(w[i], -k);
+		err = sqrt(wu[0] * wu[0] + wu[1] * wu[1] + wu[2] * wu[2]);
+		for (i = 0; i < 3; i++)
+			wu[i] /= err;
 	}
-	/* heights along the axis: for the finite cylinder and the steps */
-	sF = xd_add(xd_add(xd_mul_d(F[0], ws[0]), xd_mul_d(F[1], ws[1])),
-	    xd_mul_d(F[2], ws[2]));
-	sD = xd_dot3(ds, ws);
-	Hw = finite ? xd_mul_d(xd_sqrt(W), H) : xd_d(0);
-	if (finite) {
-		dsg = xd_sign(sD);
-		if (dsg == 0)
-			dsg = rc__bz_sign(&lazy_cx(&lz)->dw);
-	}
+	if (finite)
+		dsg = rc__bz_sign(&x->dw);
 	if (parallel) {
 		res->kase = RC_CASE_PARALLEL;
-		csgn = xd_sign(C);
-		if (csgn == 0)
-			csgn = cx_c(lazy_cx(&lz));
+		csgn = rc__bz_sign(&C);
 	} else {
-		int cz = 0;
+		/* core = A r^2 - (d.F)^2: the case; W core the discriminant */
+		RC_BZ(dF, 3);
+		RC_BZ(rr, 2);
+		RC_BZ(z, 1);
+		RC_BZ(a, 6);
+		RC_BZ(pp, 6);
 
-		sgn = xd_sign(core);
-		if (sgn == 0)
-			sgn = cx_core(lazy_cx(&lz));
+		rc__bz_set(&dF, 0);
+		for (i = 0; i < 3; i++) {
+			RC_BZ(m, 3);
+
+			rc__bz_mul_d(&m, &x->F[i], d[i]);
+			rc__bz_add(&tmp, &dF, &m);
+			rc__bz_copy(&dF, &tmp);
+		}
+		rc__bz_set(&z, 0);
+		rc__bz_add_prod(&rr, &z, r, r);
+		rc__bz_mul(&a, &x->A, &rr);
+		rc__bz_mul(&pp, &dF, &dF);
+		rc__bz_sub(&core, &a, &pp);
+		sgn = rc__bz_sign(&core);
 		res->kase = sgn > 0 ? RC_CASE_TWO : sgn == 0 ? RC_CASE_ONE :
 		    RC_CASE_NONE;
-		/* the origin on the side: the root C/q is exactly 0 */
-		if (xd_sign(C) == 0)
-			cz = cx_c(lazy_cx(&lz)) == 0;
-		n = rc__quad_roots(A, B, C, disc, 0, sgn, cz, t);
+		if (sgn >= 0) {
+			rc__bz_mul(&Wcore, &core, &x->W);
+			n = rc__xe_quad(&x->A, &B, &C, &Wcore, t);
+		}
 	}
 	lz.n = n;
-	/* the candidates: side roots, then the cap planes */
 	for (i = 0; i < n; i++) {
 		cd[nc].kind = K_ROOT;
 		cd[nc].i = i;
-		cd[nc].t = xd_to_double(t[i], ks, &cd[nc].err);
+		cd[nc].t = rc__xe_to_double(t[i], &cd[nc].err);
 		if (!isfinite(cd[nc].t)) {
 			res->flags |= RC_FLAG_OVERFLOW;
-			cd[nc].t = t[i].hi > 0 ? DBL_MAX : -DBL_MAX;
+			cd[nc].t = t[i].m.hi > 0 ? DBL_MAX : -DBL_MAX;
 			cd[nc].err = INFINITY;
 		}
 		nc++;
 	}
 	if (finite && dsg != 0)
 		for (i = 0; i < 2; i++) {
-			xd num = i == 0 ? xd_neg(sF) : xd_sub(Hw, sF);
+			xe tc = cap_t(x, i);
 
 			cd[nc].kind = K_CAP;
 			cd[nc].i = i;
-			cd[nc].t = xd_to_double(xd_div(num, sD), ks, &cd[nc].err);
+			cd[nc].t = rc__xe_to_double(tc, &cd[nc].err);
 			if (!isfinite(cd[nc].t)) {
 				res->flags |= RC_FLAG_OVERFLOW;
-				cd[nc].t = num.hi * dsg > 0 ? DBL_MAX : -DBL_MAX;
+				cd[nc].t = tc.m.hi > 0 ? DBL_MAX : -DBL_MAX;
 				cd[nc].err = INFINITY;
 			}
 			nc++;
@@ -620,7 +687,7 @@ cyl_dd(const double *o0, const double *d, const double *c0, const double *w,
 		valid[i] = 1;
 		if (e->kind == K_ROOT && finite) {
 			if (dsg == 0)
-				valid[i] = cx_in_slab(lazy_cx(&lz));
+				valid[i] = cx_in_slab(x);
 			else
 				valid[i] = cand_cmp(e, &cd[n + (dsg > 0 ? 0 : 1)],
 				    &lz) >= 0 && cand_cmp(e, &cd[n + (dsg > 0 ?
@@ -633,69 +700,22 @@ cyl_dd(const double *o0, const double *d, const double *c0, const double *w,
 		if (isinf(e->err))
 			valid[i] = 0;
 	}
-
-	if (need & RC_NEED_STEPS) {
-		rc_quad_steps *q = &st->q;
-		int kb = ed + ef + k0, kc = 2 * (ef + k0);
-		dd b2 = dd_mul(xd_v(B), xd_v(B)), ac = dd_mul(xd_v(A), xd_v(C));
-		dd Wv = xd_v(W), W2 = dd_mul(Wv, Wv);
-		double fw = dd_round(dd_div(xd_v(sF), dd_d(sqrt(Wv.hi))));
-
-		memset(st, 0, sizeof *st);
-		for (i = 0; i < 3; i++)
-			q->f[i] = ldexp(dd_round(f[i]) - fw * wu[i], ef + k0);
-		q->a = ldexp(dd_round(dd_div(xd_v(A), Wv)), 2 * ed);
-		q->b = ldexp(dd_round(dd_div(xd_v(B), Wv)), kb + 1);
-		q->c = ldexp(dd_round(dd_div(xd_v(C), Wv)), kc);
-		q->b2 = ldexp(dd_round(dd_div(b2, W2)), 2 * kb + 2);
-		q->ac4 = ldexp(dd_round(dd_div(ac, W2)), 2 * ed + kc + 2);
-		q->disc = ldexp(dd_round(dd_div(xd_v(core), Wv)), 2 * kb + 2);
-		q->disc_err = XD_UP(ldexp(core.e / (Wv.hi * (1 - 4 * RC_U)),
-		    2 * kb + 2));
-		if (sgn == 0 && !parallel)
-			q->disc = q->disc_err = 0;
-		if (parallel)
-			q->a = q->b = q->disc = q->b2 = q->ac4 = q->disc_err = 0;
-		memcpy(st->w, wu, sizeof wu);
-		st->dw = ldexp(dd_round(dd_div(xd_v(sD), dd_d(sqrt(Wv.hi)))),
-		    ed);
-		st->fw = ldexp(fw, ef + k0);
-		st->finite = finite;
-		st->h = h0;
-		for (i = 0; i < n; i++) {
-			xd s = xd_add(sF, xd_mul(sD, t[i]));
-
-			q->t[i] = cd[i].t;
-			st->s[i] = ldexp(dd_round(dd_div(xd_v(s),
-			    dd_d(sqrt(W.hi)))), ef + k0);
-			st->side_ok[i] = valid[i];
-		}
-		for (i = n; i < nc; i++) {
-			xd tc = xd_div(cd[i].i == 0 ? xd_neg(sF) : xd_sub(Hw, sF),
-			    sD), g = xd_d(0);
-
-			for (j = 0; j < 3; j++)
-				g = xd_add(g, xd_sqr(xd_add(Fx[j], xd_mul(D[j],
-				    tc))));
-			st->t_cap[cd[i].i] = cd[i].t;
-			st->rho2[cd[i].i] = ldexp(dd_round(dd_div(xd_v(g),
-			    xd_v(W))), 2 * (ef + k0));
-			st->cap_ok[cd[i].i] = valid[i];
-		}
-	}
+	if (need & RC_NEED_STEPS)
+		cyl_steps(x, &B, &C, &core, cd, valid, n, nc, parallel, sgn,
+		    &res->steps.cylinder);
 	if (parallel && !finite && csgn == 0) {
 		/* The ray lies on the surface: every t is a hit, the first of
 		   the interval is reported. */
 		rc_hit *hh = rc__new_hit(res);
+		int j;
 
 		hh->t = ray->tmin;
 		hh->front = 1;
 		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
 			for (j = 0; j < 3; j++)
-				hh->point[j] = fma(ray->tmin, d[j], o0[j]);
+				hh->point[j] = fma(ray->tmin, d[j], o[j]);
 	} else
-		cyl_ends(res, cd, valid, nc, o0, d, c0, wu, ray, &lz, need);
-	(void)err;
+		cyl_ends(res, cd, valid, nc, o, d, c, wu, ray, &lz, need);
 	rc__finish_hits(res);
 }
 
@@ -876,7 +896,7 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 		    method, res);
 	if (!(need & (RC_NEED_STEPS | RC_NEED_ERR)))
 		res->flags = RC_FLAG_FALLBACK;
-	cyl_dd(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need, res);
+	cyl_ex(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need, res);
 	return RC_OK;
 }
 
