@@ -399,6 +399,92 @@ static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
     rc_result *);
 
 /*
+ * The textbook method's common case without a detour (3D, no derivation
+ * asked): the notes' formulas in plain double as sphere_naive computes
+ * them, the validity checks folded into their results (a finite a > 0
+ * needs a finite nonzero d, a finite c' finite o, c and r), and no more
+ * than asked: the verdict alone by the signs of b and c' (a root is
+ * >= 0 iff b <= 0 or c' <= 0), the far root only when the near one is
+ * not in the interval.  Anything else goes to sphere_general.
+ */
+RC_NOINLINE static int
+sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d, *c;
+	double r, lo, hi, f0, f1, f2, a, b, cc, disc, s, t;
+	int i, k, fr;
+	rc_hit *h;
+
+	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
+	    (need & RC_NEED_STEPS))
+		return sphere_general(ray, sp, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	c = sp->c;
+	r = sp->r;
+	lo = ray->tmin;
+	hi = ray->tmax;
+	f0 = o[0] - c[0];
+	f1 = o[1] - c[1];
+	f2 = o[2] - c[2];
+	a = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+	b = 2 * (d[0] * f0 + d[1] * f1 + d[2] * f2);
+	cc = f0 * f0 + f1 * f1 + f2 * f2 - r * r;
+	disc = b * b - 4 * a * cc;
+	/* one branch: the sum is finite only when each term is */
+	if (!((a + fabs(b) + fabs(cc) + fabs(disc) + fabs(lo) <= DBL_MAX) &
+	    (a > 0) & (r > 0) & (lo <= hi)))
+		return sphere_general(ray, sp, need, method, res);
+	res->hit = 0;
+	res->nearest = -1;
+	res->nhits = 0;
+	res->flags = 0;
+	res->kase = disc < 0 ? RC_CASE_NONE : disc == 0 ? RC_CASE_ONE :
+	    RC_CASE_TWO;
+	if (disc < 0)
+		return RC_OK;
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
+	    hi == INFINITY) {
+		res->hit = b <= 0 || cc <= 0;
+		return RC_OK;
+	}
+	s = sqrt(disc);
+	for (i = 0; i < 2; i++) {
+		if (i == 1 && disc == 0)
+			break;
+		t = (i == 0 ? -b - s : -b + s) / (2 * a);
+		fr = t >= lo && t <= hi;
+		if (!(fabs(t) <= DBL_MAX))
+			return sphere_general(ray, sp, need, method, res);
+		if (!(need & RC_NEED_ALL) && !fr)
+			continue;
+		if (!(need & ~(unsigned)RC_NEED_HIT) && fr) {
+			res->hit = 1;
+			return RC_OK;
+		}
+		h = rc__new_hit(res);
+		h->t = t;
+		h->front = fr;
+		if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
+			for (k = 0; k < 3; k++) {
+				h->point[k] = o[k] + t * d[k];
+				if (need & RC_NEED_NORMAL)
+					h->normal[k] = (h->point[k] - c[k]) / r;
+			}
+		if (fr && !res->hit) {
+			res->hit = 1;
+			res->nearest = res->nhits - 1;
+			if (!(need & RC_NEED_ALL))
+				return RC_OK;
+		}
+	}
+	return RC_OK;
+}
+
+
+
+/*
  * Layer 1, and the entry of every call.  It runs on unchecked input: the
  * checks that make the fast path valid are folded into its first results
  * (see "valid" below), and a NaN fails every comparison.  Whatever it
@@ -416,8 +502,9 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	int fr[2], valid;
 
 	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR))) {
 		return sphere_general(ray, sp, need, method, res);
+	}
 	o = ray->o;
 	d = ray->d;
 	c = sp->c;
@@ -836,5 +923,7 @@ RC_API(ray_sphere)(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
+	if (method == RC_METHOD_TEXTBOOK)
+		return sphere_tb(ray, s, need, method, res);
 	return sphere_fast(ray, s, need, method, res);
 }
