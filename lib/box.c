@@ -544,10 +544,87 @@ box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 	return box_run(o, d, &bx, ray, need, method, res);
 }
 
+/*
+ * The textbook method's common case from the entry (3D, no derivation):
+ * the slabs by division as box_run's textbook branch computes them, a
+ * zero direction component by the origin's place; the checks folded in
+ * (finite slab ends need finite inputs; min <= max tested as such).
+ */
+RC_NOINLINE static int
+box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d;
+	double tn = -INFINITY, tf = INFINITY, lo, hi;
+	int i, an = -1, af = -1, ok = 1, frn, frf;
+
+	if (res == NULL || ray == NULL || bx == NULL || ray->dim != 3 ||
+	    (need & RC_NEED_STEPS))
+		return box_general(ray, bx, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	lo = ray->tmin;
+	hi = ray->tmax;
+	for (i = 0; i < 3; i++) {
+		double a, b;
+
+		ok &= (bx->min[i] <= bx->max[i]) & (fabs(o[i]) <= DBL_MAX) &
+		    (fabs(d[i]) <= DBL_MAX);
+		if (d[i] == 0) {
+			if (!(bx->min[i] <= o[i] && o[i] <= bx->max[i]))
+				tn = INFINITY;	/* an empty slab */
+			continue;
+		}
+		a = (bx->min[i] - o[i]) / d[i];
+		b = (bx->max[i] - o[i]) / d[i];
+		if (d[i] < 0) {
+			double x = a;
+
+			a = b;
+			b = x;
+		}
+		ok &= (fabs(a) <= DBL_MAX) & (fabs(b) <= DBL_MAX);
+		if (a > tn || an < 0) {
+			tn = tn == INFINITY ? tn : a;
+			an = i;
+		}
+		if (b < tf || af < 0) {
+			tf = b;
+			af = i;
+		}
+	}
+	if (!(ok & (an >= 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
+		return box_general(ray, bx, need, method, res);
+	res->nhits = 0;
+	res->flags = 0;
+	res->nearest = -1;
+	res->hit = 0;
+	if (tn > tf) {
+		res->kase = RC_CASE_MISS;
+		return RC_OK;
+	}
+	frn = tn >= lo && tn <= hi;
+	frf = tf >= lo && tf <= hi;
+	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
+	res->hit = frn || frf;
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+		return RC_OK;
+	if ((need & RC_NEED_ALL) || frn)
+		box_hit(res, o, d, tn, an, d[an] < 0 ? bx->max[an] :
+		    bx->min[an], 3, 1, frn, need);
+	if (((need & RC_NEED_ALL) && tf != tn) || (frf && !frn))
+		box_hit(res, o, d, tf, af, d[af] < 0 ? bx->min[af] :
+		    bx->max[af], 3, 0, frf, need);
+	rc__finish_hits(res);
+	return RC_OK;
+}
+
 int
 RC_API(ray_box)(const rc_ray *ray, const rc_box *bx, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_box, (ray, bx, need, method, res));
+	if (method == RC_METHOD_TEXTBOOK)
+		return box_tb(ray, bx, need, method, res);
 	return box_fast(ray, bx, need, method, res);
 }

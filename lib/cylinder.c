@@ -900,11 +900,111 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	return RC_OK;
 }
 
+/*
+ * The textbook method's common case from the entry (3D, infinite, no
+ * derivation): cyl_naive's projection across the unit axis and the
+ * notes' roots in plain double, the checks folded in.
+ */
+RC_NOINLINE static int
+cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d, *c, *w;
+	double wu[3], len, f[3], dp[3], fp[3], dw, fw, a, b, cc, disc, s, t, r;
+	double lo, hi;
+	int i, k, fr;
+	rc_hit *h;
+
+	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
+	    (need & RC_NEED_STEPS) || cy->h != 0)
+		return cyl_general(ray, cy, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	c = cy->c;
+	w = cy->axis;
+	r = cy->r;
+	lo = ray->tmin;
+	hi = ray->tmax;
+	len = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+	for (i = 0; i < 3; i++) {
+		wu[i] = w[i] / len;
+		f[i] = o[i] - c[i];
+	}
+	dw = d[0] * wu[0] + d[1] * wu[1] + d[2] * wu[2];
+	fw = f[0] * wu[0] + f[1] * wu[1] + f[2] * wu[2];
+	for (i = 0; i < 3; i++) {
+		dp[i] = d[i] - dw * wu[i];
+		fp[i] = f[i] - fw * wu[i];
+	}
+	a = dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2];
+	b = 2 * (dp[0] * fp[0] + dp[1] * fp[1] + dp[2] * fp[2]);
+	cc = fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2] - r * r;
+	disc = b * b - 4 * a * cc;
+	if (!((a + fabs(b) + fabs(cc) + fabs(disc) + fabs(lo) + len <=
+	    DBL_MAX) & (a > 0) & (r > 0) & (lo <= hi)))
+		return cyl_general(ray, cy, need, method, res);
+	res->hit = 0;
+	res->nearest = -1;
+	res->nhits = 0;
+	res->flags = 0;
+	res->kase = disc < 0 ? RC_CASE_NONE : disc == 0 ? RC_CASE_ONE :
+	    RC_CASE_TWO;
+	if (disc < 0)
+		return RC_OK;
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
+	    hi == INFINITY) {
+		res->hit = b <= 0 || cc <= 0;
+		return RC_OK;
+	}
+	s = sqrt(disc);
+	for (i = 0; i < 2; i++) {
+		if (i == 1 && disc == 0)
+			break;
+		t = (i == 0 ? -b - s : -b + s) / (2 * a);
+		fr = t >= lo && t <= hi;
+		if (!(fabs(t) <= DBL_MAX))
+			return cyl_general(ray, cy, need, method, res);
+		if (!(need & RC_NEED_ALL) && !fr)
+			continue;
+		if (!(need & ~(unsigned)RC_NEED_HIT) && fr) {
+			res->hit = 1;
+			return RC_OK;
+		}
+		h = rc__new_hit(res);
+		h->t = t;
+		h->front = fr;
+		if (need & RC_NEED_POINT)
+			for (k = 0; k < 3; k++)
+				h->point[k] = o[k] + t * d[k];
+		if (need & RC_NEED_NORMAL) {
+			double v[3], vw, l;
+
+			for (k = 0; k < 3; k++)
+				v[k] = f[k] + t * d[k];
+			vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
+			for (k = 0; k < 3; k++)
+				v[k] -= vw * wu[k];
+			l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+			for (k = 0; k < 3; k++)
+				h->normal[k] = l > 0 ? v[k] / l : 0;
+		}
+		if (fr && !res->hit) {
+			res->hit = 1;
+			res->nearest = res->nhits - 1;
+			if (!(need & RC_NEED_ALL))
+				return RC_OK;
+		}
+	}
+	return RC_OK;
+}
+
 int
 RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
+	if (method == RC_METHOD_TEXTBOOK)
+		return cyl_tb(ray, cy, need, method, res);
 	return cyl_fast(ray, cy, need, method, res);
 }
 

@@ -532,10 +532,65 @@ plane_general(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 	}
 }
 
+/*
+ * The textbook method's common case from the entry (3D, no derivation):
+ * the notes' t = (D - o.n)/(d.n) in plain double as plane_textbook
+ * computes it, the checks folded in (a finite nonzero d.n and a finite
+ * numerator need finite inputs and nonzero d and n).  Anything else,
+ * d.n = 0 included, goes to plane_general.
+ */
+RC_NOINLINE static int
+plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
+    rc_result *res)
+{
+	const double *o, *d, *n;
+	double D, num, den, t, len;
+	int i, fr;
+	rc_hit *h;
+
+	if (res == NULL || ray == NULL || pl == NULL || ray->dim != 3 ||
+	    (need & RC_NEED_STEPS))
+		return plane_general(ray, pl, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	n = pl->n;
+	D = pl->has_point ? pl->p[0] * n[0] + pl->p[1] * n[1] +
+	    pl->p[2] * n[2] : pl->D;
+	num = D - (o[0] * n[0] + o[1] * n[1] + o[2] * n[2]);
+	den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+	t = num / den;
+	if (!((fabs(num) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
+	    (den != 0) & (ray->tmin <= ray->tmax)))
+		return plane_general(ray, pl, need, method, res);
+	fr = t >= ray->tmin && t <= ray->tmax;
+	res->hit = fr;
+	res->nearest = fr ? 0 : -1;
+	res->nhits = 0;
+	res->flags = 0;
+	res->kase = RC_CASE_ONE;
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 ||
+	    (!fr && !(need & RC_NEED_ALL)))
+		return RC_OK;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = fr;
+	if (need & RC_NEED_POINT)
+		for (i = 0; i < 3; i++)
+			h->point[i] = o[i] + t * d[i];
+	if (need & RC_NEED_NORMAL) {
+		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+		for (i = 0; i < 3; i++)
+			h->normal[i] = n[i] / len;
+	}
+	return RC_OK;
+}
+
 int
 RC_API(ray_plane)(const rc_ray *ray, const rc_plane *pl, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
+	if (method == RC_METHOD_TEXTBOOK)
+		return plane_tb(ray, pl, need, method, res);
 	return plane_fast(ray, pl, need, method, res);
 }

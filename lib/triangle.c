@@ -849,10 +849,115 @@ triangle_general(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	return triangle_run(o, d, tr, ray, need, method, res);
 }
 
+/*
+ * The textbook method's common case from the entry (3D, no derivation):
+ * the notes' plane t and their three cross products with N, in plain
+ * double.  N certified nonzero (5u of its products, as in degenerate())
+ * rules out a degenerate triangle; finite values need finite inputs.
+ */
+RC_NOINLINE static int
+triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+    int method, rc_result *res)
+{
+	const double *o, *d, *A, *B, *C;
+	double ab[3], ac[3], N[3], P[3], num, den, t, nm = 0, dots = 0;
+	int i, in = 1, fr;
+	rc_hit *h;
+
+	if (res == NULL || ray == NULL || tr == NULL || ray->dim != 3 ||
+	    (need & RC_NEED_STEPS))
+		return triangle_general(ray, tr, need, method, res);
+	o = ray->o;
+	d = ray->d;
+	A = tr->A;
+	B = tr->B;
+	C = tr->C;
+	for (i = 0; i < 3; i++) {
+		ab[i] = B[i] - A[i];
+		ac[i] = C[i] - A[i];
+	}
+	cross(ab, ac, N);
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+
+		nm += fabs(N[i]) > 5 * RC_U * (fabs(ab[j] * ac[k]) +
+		    fabs(ab[k] * ac[j])) + 0x1p-1000;
+	}
+	num = dot(A, N) - dot(o, N);
+	den = dot(d, N);
+	t = num / den;
+	if (!((fabs(num) + fabs(den) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
+	    (nm > 0) & (den != 0) & (ray->tmin <= ray->tmax)))
+		return triangle_general(ray, tr, need, method, res);
+	for (i = 0; i < 3; i++)
+		P[i] = fma(t, d[i], o[i]);	/* as triangle_run has it */
+	{
+		const double *V[3] = { A, B, C };
+
+		for (i = 0; i < 3 && in; i++) {
+			const double *Q = V[i], *R = V[(i + 1) % 3];
+			double e[3], q[3], c[3];
+			int j;
+
+			for (j = 0; j < 3; j++) {
+				e[j] = R[j] - Q[j];
+				q[j] = P[j] - Q[j];
+			}
+			cross(e, q, c);
+			dots = dot(c, N);
+			in = dots >= 0;
+		}
+	}
+	if (!(fabs(dots) <= DBL_MAX))
+		return triangle_general(ray, tr, need, method, res);
+	fr = in && t >= ray->tmin && t <= ray->tmax;
+	res->hit = fr;
+	res->nearest = fr ? 0 : -1;
+	res->nhits = 0;
+	res->flags = 0;
+	res->kase = in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
+	    (!fr && !(need & RC_NEED_ALL)))
+		return RC_OK;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = fr;
+	if (need & RC_NEED_POINT)
+		memcpy(h->point, P, sizeof P);
+	if (need & RC_NEED_NORMAL) {
+		double len = sqrt(dot(N, N));
+
+		for (i = 0; i < 3; i++)
+			h->normal[i] = N[i] / len;
+	}
+	if (need & RC_NEED_BARY) {
+		/* the notes' lambdas: the cross products over N.N */
+		double nn = dot(N, N), l[3];
+		const double *V[3] = { A, B, C };
+
+		for (i = 0; i < 3; i++) {
+			const double *Q = V[(i + 1) % 3], *R = V[(i + 2) % 3];
+			double e[3], q[3], c[3];
+			int j;
+
+			for (j = 0; j < 3; j++) {
+				e[j] = R[j] - Q[j];
+				q[j] = P[j] - Q[j];
+			}
+			cross(e, q, c);
+			l[i] = dot(c, N) / nn;
+		}
+		memcpy(h->bary, l, sizeof l);
+	}
+	return RC_OK;
+}
+
 int
 RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_triangle, (ray, tr, need, method, res));
+	if (method == RC_METHOD_TEXTBOOK)
+		return triangle_tb(ray, tr, need, method, res);
 	return triangle_fast(ray, tr, need, method, res);
 }

@@ -23,6 +23,8 @@
 #include <string.h>
 
 #include "check.h"
+#include <stdint.h>
+
 #include "raycalc.h"
 
 enum { SPHERE, PLANE, TRIANGLE, BOX, CYLINDER, CYLINDER_INF };
@@ -242,6 +244,122 @@ check_bary(void)
 	    st == RC_OK && !untouched(&b.steps, sizeof b.steps));
 }
 
+/*
+ * need-8: the textbook method answers a query without the derivation
+ * from a shortcut at the entry; with RC_NEED_STEPS it takes the full
+ * path.  Both evaluate the same formulas in the same order, so on random
+ * well-conditioned exercises their verdicts, nearest t and points must
+ * be equal bit for bit (xorshift64, fixed seed).
+ */
+static uint64_t rng = 0x9e3779b97f4a7c15ull;
+
+static double
+urand(void)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return (double)(rng >> 11) * 0x1p-53 * 4 - 2;
+}
+
+static int
+tb_run(int k, const rc_ray *ray, const double *g, unsigned need,
+    rc_result *res)
+{
+	switch (k) {
+	case SPHERE: {
+		rc_sphere s = { { g[0], g[1], g[2] }, 0.5 + fabs(g[3]) };
+
+		return rc_ray_sphere(ray, &s, need, RC_METHOD_TEXTBOOK, res);
+	}
+	case PLANE: {
+		rc_plane p = { { g[0], g[1], g[2] }, g[3], { 0, 0, 0 }, 0 };
+
+		return rc_ray_plane(ray, &p, need, RC_METHOD_TEXTBOOK, res);
+	}
+	case TRIANGLE: {
+		rc_triangle t = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
+		    { g[6], g[7], g[8] } };
+
+		return rc_ray_triangle(ray, &t, need, RC_METHOD_TEXTBOOK, res);
+	}
+	case BOX: {
+		rc_box b = { { -fabs(g[0]), -fabs(g[1]), -fabs(g[2]) },
+		    { fabs(g[3]), fabs(g[4]), fabs(g[5]) } };
+
+		return rc_ray_box(ray, &b, need, RC_METHOD_TEXTBOOK, res);
+	}
+	default: {
+		rc_cylinder c = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
+		    0.5 + fabs(g[6]), 0 };
+
+		return rc_ray_cylinder(ray, &c, need, RC_METHOD_TEXTBOOK, res);
+	}
+	}
+}
+
+static void
+check_textbook_paths(void)
+{
+	static const unsigned needs[] = { RC_NEED_HIT, RC_NEED_T,
+	    RC_NEED_T | RC_NEED_POINT | RC_NEED_NORMAL };
+	int k, i, j, bad;
+	char id[32], what[128], detail[256];
+
+	for (k = SPHERE; k <= CYLINDER_INF; k++) {
+		bad = 0;
+		detail[0] = 0;
+		for (i = 0; i < 3000; i++) {
+			double o[3], d[3], g[9];
+			rc_ray ray;
+			rc_result full, fast;
+			int m;
+
+			for (j = 0; j < 3; j++) {
+				o[j] = 3 * urand();
+				d[j] = urand();
+			}
+			for (j = 0; j < 9; j++)
+				g[j] = urand();
+			rc_ray_init(&ray, o, d, 3);
+			if (i % 7 == 0)
+				ray.tmin = urand() + 1;
+			if (tb_run(k, &ray, g, RC_NEED_EVERYTHING, &full) != RC_OK)
+				continue;
+			for (m = 0; m < 3; m++) {
+				const rc_hit *a, *b;
+
+				if (tb_run(k, &ray, g, needs[m], &fast) != RC_OK ||
+				    fast.hit != full.hit) {
+					if (!bad++)
+						snprintf(detail, sizeof detail,
+						    "case %d need %#x: hit %d, full path %d",
+						    i, needs[m], fast.hit, full.hit);
+					continue;
+				}
+				if (m == 0 || !full.hit)
+					continue;
+				a = &fast.hits[fast.nearest];
+				b = &full.hits[full.nearest];
+				if (a->t != b->t || (m == 2 &&
+				    (a->point[0] != b->point[0] ||
+				    a->point[1] != b->point[1] ||
+				    a->point[2] != b->point[2] ||
+				    a->normal[0] != b->normal[0]))) {
+					if (!bad++)
+						snprintf(detail, sizeof detail,
+						    "case %d need %#x: t %a, full path %a",
+						    i, needs[m], a->t, b->t);
+				}
+			}
+		}
+		snprintf(id, sizeof id, "need-8.%d", k + 1);
+		snprintf(what, sizeof what, "%s, textbook: the shortcut without "
+		    "steps equals the full path on 3000 exercises", kname[k]);
+		check_report(bad == 0, id, what, detail);
+	}
+}
+
 int
 main(void)
 {
@@ -251,6 +369,7 @@ main(void)
 	for (i = 0; i < NCASES; i++)
 		check_case(&cases[i]);
 	check_bary();
+	check_textbook_paths();
 	for (k = SPHERE; k <= CYLINDER_INF; k++) {
 		if (extra_hits & (1u << k))
 			printf("# note: %s: RC_NEED_HIT alone still fills hits[] "
