@@ -93,6 +93,18 @@ slab_t(double m, double o, double d, int *sign)
 	return ldexp(dd_div_d_round(diff, ldexp(d, -ed)), en - ed + h);
 }
 
+/*
+ * The bound of a slab value from slab_t: correctly rounded up to the dd
+ * quotient's 2^-100; a zero or subnormal t may be a whole spacing off.
+ */
+static double
+slab_err(double t)
+{
+	t = fabs(t);
+	return XD_UP((t < 0x1p-1021 ? 1 : 0.5) * (rc__next_up(t) - t) + t *
+	    0x1p-100);
+}
+
 /* A hit on the face of axis (< dim), point and normal as asked. */
 static void
 box_hit(rc_result *res, const double *o, const double *d, double t,
@@ -186,7 +198,7 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	int i, an = -1, af = -1, meets, frn, frf;
 
 	if (res == NULL || ray == NULL || bx == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
 		return box_general(ray, bx, need, method, res);
 	o = ray->o;
 	d = ray->d;
@@ -278,7 +290,8 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 		return box_general(ray, bx, need, method, res);
 	rc__fail(res, RC_OK);
 	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
-	/* the hits asked for, each the correctly rounded quotient */
+	/* the hits asked for, each the correctly rounded quotient (t_err
+	   below, as box_run's) */
 	if ((need & RC_NEED_ALL) || frn) {
 		t = end_t(o, d, bx, tn, en, 1, &an);
 		fn = d[an] < 0 ? bx->max[an] : bx->min[an];
@@ -289,6 +302,9 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 		ff = d[af] < 0 ? bx->min[af] : bx->max[af];
 		box_hit(res, o, d, t, af, ff, 3, 0, frf, need);
 	}
+	if (need & RC_NEED_ERR)
+		for (i = 0; i < res->nhits; i++)
+			res->hits[i].t_err = slab_err(res->hits[i].t);
 	rc__finish_hits(res);
 	return RC_OK;
 }
@@ -490,10 +506,7 @@ box_run(const double *o, const double *d, const rc_box *bx,
 		for (i = 0; i < res->nhits; i++) {
 			double t = fabs(res->hits[i].t);
 
-			/* correctly rounded up to the dd quotient's 2^-100; a
-			   zero or subnormal t may be a whole spacing off */
-			res->hits[i].t_err = stable ? XD_UP((t < 0x1p-1021 ? 1 :
-			    0.5) * (rc__next_up(t) - t) + t * 0x1p-100) : 0;
+			res->hits[i].t_err = stable ? slab_err(t) : 0;
 		}
 	rc__finish_hits(res);
 	return RC_OK;
@@ -529,8 +542,7 @@ box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 			return rc__fail(res, RC_EBOX);
 	if (!rc_method_ok(RC_PRIM_BOX, method))
 		return rc__fail(res, RC_EMETHOD);
-	if (method == RC_METHOD_STABLE && !(need & (RC_NEED_STEPS |
-	    RC_NEED_ERR))) {
+	if (method == RC_METHOD_STABLE && !(need & RC_NEED_STEPS)) {
 		if (ray->dim == 2) {
 			rc_ray r3 = *ray;
 

@@ -894,7 +894,7 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	if (method != RC_METHOD_STABLE)
 		return cyl_naive(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need,
 		    method, res);
-	if (!(need & (RC_NEED_STEPS | RC_NEED_ERR)))
+	if (!(need & RC_NEED_STEPS))
 		res->flags = RC_FLAG_FALLBACK;
 	cyl_ex(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need, res);
 	return RC_OK;
@@ -1031,7 +1031,7 @@ RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 static int
 cyl_certify(const double *o, const double *c, const double *d,
     const double *w, const double *D, const double *Dm, double r, double tt,
-    int sgn, double s, double es, double *t, double *gh)
+    int sgn, double s, double es, double *t, double *terr, double *gh)
 {
 	double gl[3], V[3], Gl[3], Hm[3], hh[3], low = 0, H2 = 0;
 	double v = 0, ev = 0, Wh, Wl, rr, re, P, Pl, x1, y1, x2, y2, x3, y3;
@@ -1104,8 +1104,8 @@ cyl_certify(const double *o, const double *c, const double *d,
 	edel = 1.01 * RC_U * fabs(del) + 1.01 * erho / den +
 	    1.01 * (fabs(rho) + erho) * eden / (den * (den - eden));
 	*t = tt + del;
-	return 1.01 * RC_U * fabs(*t) + edel <= 4 * RC_U * fabs(*t) &&
-	    *t != 0;
+	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
+	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;
 }
 
 /*
@@ -1124,13 +1124,14 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 {
 	const double *o, *d, *c, *w;
 	double f[3], D[3], Dm[3], F[3], Fm[3], A, eA, dF, edF, W, R2, core;
-	double ecore, B, eB, C, eC, dq, s, es, q, t[2], gh[2][3], r, h, DM2 = 0;
+	double ecore, B, eB, C, eC, dq, s, es, q, t[2], te[2], gh[2][3], r, h;
+	double DM2 = 0;
 	double FM2 = 0, DFm = 0, dFm = 0, mag;
 	int i, fr[2], want[2];
 
 	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
 	    method != RC_METHOD_STABLE ||
-	    (need & (RC_NEED_STEPS | RC_NEED_ERR)) || ray->tmin != 0 ||
+	    (need & RC_NEED_STEPS) || ray->tmin != 0 ||
 	    ray->tmax != INFINITY)
 		return cyl_general(ray, cy, need, method, res);
 	o = ray->o;
@@ -1216,7 +1217,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	for (i = 0; i < 2; i++)
 		if (want[i] && !cyl_certify(o, c, d, w, D, Dm, r, (i == 0) ==
 		    (B >= 0) ? q / A : C / q, i == 0 ? -1 : 1, s, es, &t[i],
-		    gh[i]))
+		    &te[i], gh[i]))
 			return cyl_general(ray, cy, need, method, res);
 	if (h > 0) {
 		/*
@@ -1261,6 +1262,8 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 		hh = rc__new_hit(res);
 		hh->t = t[i];
 		hh->front = fr[i];
+		if (need & RC_NEED_ERR)
+			hh->t_err = te[i];
 		if (need & RC_NEED_POINT)
 			for (j = 0; j < 3; j++)
 				hh->point[j] = fma(t[i], d[j], o[j]);

@@ -211,7 +211,7 @@ plane_fast_hit(const double *o, const double *d, const rc_plane *pl,
  */
 static int
 plane_fast_t(const double *o, const double *d, const rc_plane *pl,
-    double *tp)
+    double *tp, double *terr)
 {
 	const double *n = pl->n;
 	double x[4], y[4], nh, nl, om, dh, dl, dm, eN, eD, t0, rho, t, ext;
@@ -258,6 +258,7 @@ plane_fast_t(const double *o, const double *d, const rc_plane *pl,
 	ext = 1.01 * RC_U * fabs(t) + fabs(t) * (1.01 * (eN / fabs(nh + nl) +
 	    eD / fabs(dh + dl)) + 16 * RC_U2);
 	*tp = t;
+	*terr = XD_UP(ext);
 	return isfinite(t) && t != 0 && ext <= 4 * RC_U * fabs(t);
 }
 
@@ -271,12 +272,12 @@ plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d;
-	double t, lo, hi, n2;
+	double t, terr, lo, hi, n2;
 	rc_hit *h;
 	int i, v;
 
 	if (res == NULL || ray == NULL || pl == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
 		return plane_general(ray, pl, need, method, res);
 	o = ray->o;
 	d = ray->d;
@@ -297,7 +298,7 @@ plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 		return RC_OK;
 	}
 	n2 = pl->n[0] * pl->n[0] + pl->n[1] * pl->n[1] + pl->n[2] * pl->n[2];
-	if (!plane_fast_t(o, d, pl, &t) || ((need & RC_NEED_NORMAL) &&
+	if (!plane_fast_t(o, d, pl, &t, &terr) || ((need & RC_NEED_NORMAL) &&
 	    !(n2 >= 0x1p-900 && n2 <= 0x1p900)))
 		return plane_general(ray, pl, need, method, res);
 	rc__fail(res, RC_OK);
@@ -305,6 +306,8 @@ plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	h = rc__new_hit(res);
 	h->t = t;
 	h->front = v;
+	if (need & RC_NEED_ERR)
+		h->t_err = terr;
 	if (need & RC_NEED_POINT)
 		for (i = 0; i < 3; i++)
 			h->point[i] = fma(t, d[i], o[i]);
@@ -512,7 +515,7 @@ plane_general(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 		return rc__fail(res, RC_ENORMAL);
 	switch (method) {
 	case RC_METHOD_STABLE:
-		if (!(need & (RC_NEED_STEPS | RC_NEED_ERR))) {
+		if (!(need & RC_NEED_STEPS)) {
 			if (ray->dim == 2) {
 				rc_ray r3 = *ray;
 

@@ -225,7 +225,8 @@ shifted(const double *f, const double *d, double R2, double x,
  */
 static int
 certify(const double *o, const double *c, const double *d, double r,
-    double tt, int sgn, double s, double es, double *t, double *gh)
+    double tt, int sgn, double s, double es, double *t, double *terr,
+    double *gh)
 {
 	double Ws = 0, dW = 0, v = 0, lowx = 0, hh[3], rr, re, x1, y1, x2, y2;
 	double x3, y3, rho, erho, den, eden, del, edel;
@@ -292,8 +293,8 @@ certify(const double *o, const double *c, const double *d, double r,
 	edel = 1.01 * RC_U * fabs(del) + 1.01 * erho / den +
 	    1.01 * (fabs(rho) + erho) * eden / (den * (den - eden));
 	*t = tt + del;
-	return 1.01 * RC_U * fabs(*t) + edel <= 4 * RC_U * fabs(*t) &&
-	    *t != 0;
+	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
+	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;
 }
 
 /*
@@ -342,7 +343,7 @@ sphere_fast_t(const double *o, const double *d, const double *c, double r,
     double B, double C, double A, double disc, double edisc, const int *fr,
     unsigned need, rc_result *res)
 {
-	double s, es, q, t[2], gh[2][3];
+	double s, es, q, t[2], te[2], gh[2][3];
 	int i, lo, hi;
 	rc_hit *h;
 
@@ -367,7 +368,7 @@ sphere_fast_t(const double *o, const double *d, const double *c, double r,
 	q = B >= 0 ? -(B + s) : s - B;
 	for (i = lo; i <= hi; i++)
 		if (!certify(o, c, d, r, (i == 0) == (B >= 0) ? q / A : C / q,
-		    i == 0 ? -1 : 1, s, es, &t[i], gh[i]))
+		    i == 0 ? -1 : 1, s, es, &t[i], &te[i], gh[i]))
 			return 0;
 	rc__fail(res, RC_OK);
 	res->kase = RC_CASE_TWO;
@@ -377,6 +378,8 @@ sphere_fast_t(const double *o, const double *d, const double *c, double r,
 		h = rc__new_hit(res);
 		h->t = t[i];
 		h->front = fr[i];
+		if (need & RC_NEED_ERR)
+			h->t_err = te[i];
 		if (need & RC_NEED_POINT)
 			for (j = 0; j < 3; j++)
 				h->point[j] = fma(t[i], d[j], o[j]);
@@ -502,7 +505,7 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	int fr[2], valid;
 
 	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR))) {
+	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS)) {
 		return sphere_general(ray, sp, need, method, res);
 	}
 	o = ray->o;
@@ -894,7 +897,7 @@ sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
 		return rc__fail(res, RC_ERADIUS);
 	switch (method) {
 	case RC_METHOD_STABLE:
-		if (!(need & (RC_NEED_STEPS | RC_NEED_ERR))) {
+		if (!(need & RC_NEED_STEPS)) {
 			if (ray->dim == 2) {
 				rc_ray r3 = *ray;
 				rc_sphere s3 = *s;

@@ -502,7 +502,7 @@ tri_front(const double *o, const double *d, const double *A,
  */
 static int
 tri_fast_t(const double *o, const double *d, const double *A,
-    const double *B, const double *C, double *tp, double *Nh)
+    const double *B, const double *C, double *tp, double *terr, double *Nh)
 {
 	double e1h[3], e1l[3], e2h[3], e2l[3], gh[3], gl[3], Nl[3], M[3];
 	double dh, dl, nh, nl, gm = 0, dm = 0, eD, eN, t0, rho, t, ext;
@@ -572,6 +572,7 @@ tri_fast_t(const double *o, const double *d, const double *A,
 	ext = 1.01 * RC_U * fabs(t) + fabs(t) * (1.01 * (eN / fabs(nh + nl) +
 	    eD / fabs(dh + dl)) + 16 * RC_U2);
 	*tp = t;
+	*terr = XD_UP(ext);
 	return isfinite(t) && t != 0 && ext <= 4 * RC_U * fabs(t);
 }
 
@@ -588,12 +589,12 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	struct edges g;
-	double lo, hi, t, Nh[3], x, ex;
+	double lo, hi, t, terr, Nh[3], x, ex;
 	int in, fr, sd, i;
 	rc_hit *h;
 
 	if (res == NULL || ray == NULL || tr == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & (RC_NEED_STEPS | RC_NEED_ERR)))
+	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
 		return triangle_general(ray, tr, need, method, res);
 	lo = ray->tmin;
 	hi = ray->tmax;
@@ -638,13 +639,15 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		res->hit = fr;
 		return RC_OK;
 	}
-	if (!tri_fast_t(ray->o, ray->d, tr->A, tr->B, tr->C, &t, Nh))
+	if (!tri_fast_t(ray->o, ray->d, tr->A, tr->B, tr->C, &t, &terr, Nh))
 		return triangle_general(ray, tr, need, method, res);
 	rc__fail(res, RC_OK);
 	res->kase = RC_CASE_INSIDE;
 	h = rc__new_hit(res);
 	h->t = t;
 	h->front = fr;
+	if (need & RC_NEED_ERR)
+		h->t_err = terr;
 	if (need & RC_NEED_POINT)
 		for (i = 0; i < 3; i++)
 			h->point[i] = fma(t, ray->d[i], ray->o[i]);
@@ -843,8 +846,7 @@ triangle_general(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		return rc__fail(res, RC_EDEGENERATE);
 	if (!rc_method_ok(RC_PRIM_TRIANGLE, method))
 		return rc__fail(res, RC_EMETHOD);
-	if (method == RC_METHOD_STABLE && !(need & (RC_NEED_STEPS |
-	    RC_NEED_ERR)))
+	if (method == RC_METHOD_STABLE && !(need & RC_NEED_STEPS))
 		res->flags = RC_FLAG_FALLBACK;
 	return triangle_run(o, d, tr, ray, need, method, res);
 }
