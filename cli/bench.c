@@ -17,7 +17,9 @@
  * Rows: one per (primitive, method, family, need).  On the well family
  * every method and bare is run for each need (hit: RC_NEED_HIT, the
  * verdict; t: RC_NEED_T, the nearest front hit; everything:
- * RC_NEED_EVERYTHING, for bare the t, point and normal); on the stiff
+ * RC_NEED_EVERYTHING less RC_NEED_STEPS, every field of every hit with
+ * its error bound but not the derivation, which only the CLI's
+ * explanation needs; for bare the t, point and normal); on the stiff
  * families every method for need t.  The rows of the default method carry
  * the fraction of the family's cases whose result has RC_FLAG_FALLBACK.
  *
@@ -1033,7 +1035,7 @@ bare_cyl_all(const double *o, const double *d, const double *g, double *out)
 enum { N_HIT, N_T, N_EVERY, NNEED };
 
 static const unsigned need_masks[NNEED] = {
-	RC_NEED_HIT, RC_NEED_T, RC_NEED_EVERYTHING
+	RC_NEED_HIT, RC_NEED_T, RC_NEED_EVERYTHING & ~(unsigned)RC_NEED_STEPS
 };
 static const char *const need_names[NNEED] = { "hit", "t", "everything" };
 
