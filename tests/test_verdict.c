@@ -882,6 +882,147 @@ test_regressions(void)
 }
 
 /* ------------------------------------------------------------------ */
+/* The failures the issue that asked for this sweep listed, as families */
+
+/* every need mask of one input against the oracle, counted in s */
+static void
+check_input(xvc_stats *s, xv_input *in, const char *kind)
+{
+	xv_pos m = xv_mark();
+	xv_case k;
+
+	memset(&k, 0, sizeof k);
+	xv_eval(in, &k);
+	xvc_check(s, in, &k, kind);
+	xv_release(m);
+}
+
+static double
+urand(xvg *g, double lo, double hi)
+{
+	return lo + (hi - lo) * (double)xvg_int(g, 0, 1 << 30) * 0x1p-30;
+}
+
+/*
+ * issue-1: a triangle 1e-6 across at distance 1e8, rays from the origin
+ * through points of its edges and a few ulps beside them (a fixed
+ * threshold once settled 3 of 192 wrongly).  issue-2: a unit sphere with
+ * the origin an ulp off its surface and the ray nearly tangent (a t once
+ * came out 4.78 ulp off, against the promised 4).  issue-3: every need
+ * of every primitive at mixed magnitudes near 1e+-300, where t_err was
+ * once NaN: the checks' "no NaN" and t_err families cover it.
+ */
+static void
+test_issue_cases(xvg *g)
+{
+	static const char *const what[3] = {
+		"a 1e-6 triangle at 1e8, rays through and beside its edges",
+		"an origin an ulp off a unit sphere, nearly tangent rays",
+		"mixed magnitudes near 1e+-300, every primitive",
+	};
+	int f, i, j;
+
+	for (f = 0; f < 3; f++) {
+		long calls = 0;
+		int p, q;
+		char id[32];
+
+		xvc_init(&st, 0);
+		for (i = 0; i < 3000; i++) {
+			xv_input in;
+
+			memset(&in, 0, sizeof in);
+			if (f == 0) {
+				double V[3][3], w = urand(g, 0, 1), e;
+				int a = i % 3, b = (i + 1) % 3;
+
+				for (j = 0; j < 3; j++) {
+					V[j][0] = urand(g, -5e-7, 5e-7);
+					V[j][1] = urand(g, -5e-7, 5e-7);
+					V[j][2] = 1e8 + urand(g, -1e-7, 1e-7);
+				}
+				in.prim = RC_PRIM_TRIANGLE;
+				memcpy(in.u.tri.A, V[0], sizeof V[0]);
+				memcpy(in.u.tri.B, V[1], sizeof V[1]);
+				memcpy(in.u.tri.C, V[2], sizeof V[2]);
+				e = (double)xvg_int(g, -4, 4) * 0x1p-52;
+				for (j = 0; j < 3; j++)
+					in.ray.d[j] = (V[a][j] + w * (V[b][j] -
+					    V[a][j])) * (1 + e);
+				rc_ray_init(&in.ray, in.ray.o, in.ray.d, 3);
+			} else if (f == 1) {
+				double ang = urand(g, 0, 6.283), off;
+				int k = (int)xvg_int(g, -3, 3);
+
+				in.prim = RC_PRIM_SPHERE;
+				in.u.sphere.r = 1;
+				in.ray.o[0] = cos(ang);
+				in.ray.o[1] = sin(ang);
+				in.ray.o[2] = 0;
+				for (j = 0; j < k; j++)
+					in.ray.o[0] = nextafter(in.ray.o[0], 2);
+				for (j = 0; j > k; j--)
+					in.ray.o[0] = nextafter(in.ray.o[0], -2);
+				/* nearly along the tangent -sin, cos */
+				off = (double)xvg_int(g, -8, 8) *
+				    ldexp(1, -(int)xvg_int(g, 20, 52));
+				in.ray.d[0] = -sin(ang) + off * cos(ang);
+				in.ray.d[1] = cos(ang) + off * sin(ang);
+				in.ray.d[2] = urand(g, -1e-9, 1e-9);
+				rc_ray_init(&in.ray, in.ray.o, in.ray.d, 3);
+			} else {
+				double *v = (double *)(void *)&in.u;
+				size_t nv = sizeof in.u / sizeof(double);
+
+				in.prim = (int)(i % 5);
+				for (j = 0; j < 3; j++) {
+					in.ray.o[j] = ldexp(urand(g, -1, 1),
+					    (int)xvg_int(g, -1000, 1000));
+					in.ray.d[j] = ldexp(urand(g, -1, 1),
+					    (int)xvg_int(g, -1000, 1000));
+				}
+				for (j = 0; j < (int)nv; j++)
+					v[j] = ldexp(urand(g, -1, 1),
+					    (int)xvg_int(g, -1000, 1000));
+				if (in.prim == RC_PRIM_SPHERE)
+					in.u.sphere.r = fabs(in.u.sphere.r);
+				if (in.prim == RC_PRIM_CYLINDER) {
+					in.u.cyl.r = fabs(in.u.cyl.r);
+					in.u.cyl.h = i % 2 ? fabs(in.u.cyl.h) : 0;
+				}
+				if (in.prim == RC_PRIM_PLANE)
+					in.u.plane.has_point = i % 2;
+				if (in.prim == RC_PRIM_BOX)
+					for (j = 0; j < 3; j++)
+						if (in.u.box.min[j] > in.u.box.max[j]) {
+							double x = in.u.box.min[j];
+
+							in.u.box.min[j] = in.u.box.max[j];
+							in.u.box.max[j] = x;
+						}
+				rc_ray_init(&in.ray, in.ray.o, in.ray.d, 3);
+			}
+			check_input(&st, &in, "issue");
+		}
+		for (p = 0; p < RC_NPRIM; p++)
+			for (q = 0; q < XVC_NFAM; q++)
+				calls += st.checks[p][q];
+		snprintf(id, sizeof id, "verdict-issue-%d", f + 1);
+		for (p = 0; p < RC_NPRIM; p++) {
+			long n = 0;
+
+			for (q = 0; q < XVC_NFAM; q++)
+				n += st.fails[p][q];
+			if (n || p == RC_NPRIM - 1) {
+				report_fails(&st, id, what[f], p, calls);
+				if (n)
+					break;
+			}
+		}
+	}
+}
+
+/* ------------------------------------------------------------------ */
 /* The sweep */
 
 /* share of the cases per primitive, per mille */
@@ -1043,6 +1184,7 @@ main(void)
 	printf("# skip: verdict-ref-*: no __float128 in this compiler\n");
 #endif
 	test_regressions();
+	test_issue_cases(&g);
 	sweep();
 	xv_arena_free();
 	CHECK_EXIT();
