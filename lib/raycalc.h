@@ -63,9 +63,12 @@ enum rc_status {
 /*
  * What the caller needs.  A kernel computes at least what is asked and
  * skips what is not; RC_NEED_HIT alone is the cheapest query (a shadow
- * ray).  Unrequested points, normals, lambdas, error bounds and steps are
- * left zero; with RC_NEED_HIT alone, hits[] may still hold the t values
- * that the verdict needed (or be empty).
+ * ray).  Within a filled hit, unrequested fields are zero.  Without
+ * RC_NEED_ALL, hits[] may hold only the nearest front hit (or nothing
+ * when there is none); with RC_NEED_HIT alone it may be empty.
+ * RC_NEED_STEPS (the derivation) is the one request that takes the
+ * exact-input path of the default method (microseconds, not tens of
+ * nanoseconds); RC_NEED_ERR does not.
  */
 enum rc_need {
 	RC_NEED_HIT = 1u << 0,		/* hit (verdict) only */
@@ -84,6 +87,24 @@ enum rc_need {
  * the only one that promises the accuracy documented here; the others are
  * kept so that their errors can be shown (the benchmark compares them).
  * A method that does not exist for a primitive gives RC_EMETHOD.
+ *
+ * RC_METHOD_STABLE, for every primitive, in three layers:
+ *  1. a fast path in plain double: every sign it decides (a
+ *     discriminant, an edge function, the place of a root against tmin
+ *     and tmax) is certified by an a-priori error bound derived in the
+ *     source; t is certified to within 4 ulp by a compensated
+ *     (error-free) correction step.  It runs when every input is within
+ *     2^+-100 or so of 1 and the bounds decide;
+ *  2. otherwise, and for the derivation, an exact-input path: the
+ *     coefficients computed exactly with big integers on the input
+ *     doubles, then t in double-double with an exponent of its own;
+ *  3. every sign a bound leaves open decided exactly.
+ * So: the verdict, the case and every hit's front flag are exact over the
+ * whole double range, subnormals and 1e308 mixed; every t is within
+ * 4 ulp of its exact value (in practice within 0.5 ulp); t_err is a
+ * rigorous bound.  RC_FLAG_FALLBACK says that layer 1 did not decide.
+ * The exact layer uses up to about 40 KiB of stack (the far cap of a
+ * tilted finite cylinder), nothing else.
  */
 enum rc_method {
 	RC_METHOD_STABLE = 0,	/* all: the robust default */
@@ -225,15 +246,19 @@ enum rc_flag {
 					   verdict (only within rounding) */
 	RC_FLAG_FALLBACK = 1u << 5	/* stable: the fast filtered path
 					   could not certify its answer, and
-					   the double-double path ran */
+					   the exact-input path ran */
 };
 
 /*
  * Sphere and cylinder: the quadratic a t^2 + b t + c = 0 of the notes, as
  * the method computed it.  b2 and ac4 are the two terms of the
  * discriminant b^2 - 4ac as printed; disc is the discriminant the method
- * used to decide the case (for the stable method computed as
- * 4*(a*r^2 - |d x f|^2) and its bound, which never cancels like b2 - ac4).
+ * used to decide the case (for the stable method computed exactly, in the
+ * form 4*(a*r^2 - |d x f|^2), which never cancels like b2 - ac4, and
+ * rounded once: disc_err is then 0).  The stable method's a, b, c, b2,
+ * ac4 and disc are their exact values rounded once (the cylinder's, being
+ * quotients by |w|^2, to within an ulp), infinite where they exceed the
+ * double range, never NaN.
  */
 typedef struct rc_quad_steps {
 	double f[3];		/* o - c (cylinder: component across the axis) */
@@ -313,13 +338,9 @@ typedef struct rc_result {
 /*
  * rc_ray_sphere: ray against a sphere (a circle in 2D).
  * Fails with RC_EDIRECTION (d = 0), RC_ERADIUS (r <= 0), RC_EDIM,
- * RC_ENONFINITE, RC_EMETHOD (methods: STABLE, TEXTBOOK, QROOTS, HAINES).
- * Cases NONE, ONE (tangent), TWO.  A ray from inside has one front hit,
- * the exit point.  Normals are (p - c)/r.
- * STABLE: translated to the centre, scaled by powers of two, evaluated in
- * double-double: verdict and case right and every t within 4 ulp of the
- * exact value wherever the double-double bound decides the case; where it
- * cannot, RC_FLAG_AMBIGUOUS is set and the tangent case is reported.
+ * RC_ENONFINITE, RC_EINTERVAL, RC_EMETHOD (methods: STABLE, TEXTBOOK,
+ * QROOTS, HAINES).  Cases NONE, ONE (tangent), TWO.  A ray from inside
+ * has one front hit, the exit point.  Normals are (p - c)/r.
  */
 int rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res);
@@ -327,9 +348,11 @@ int rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
 /*
  * rc_ray_cylinder: ray against a cylinder, infinite (h == 0) or capped.
  * Fails as rc_ray_sphere, plus RC_EAXIS, RC_EHEIGHT (h < 0), RC_EDIM (dim 2).
- * Cases NONE, ONE, TWO, PARALLEL (the ray runs parallel to the axis:
- * a = 0; a finite cylinder is then hit on its caps if within the radius).
- * Methods STABLE, TEXTBOOK, QROOTS.
+ * Cases NONE, ONE, TWO (of the side's quadratic), PARALLEL (the ray runs
+ * parallel to the axis: a = 0; a finite cylinder is then hit on its caps
+ * if within the radius, and a ray on the surface of an infinite one has
+ * its one hit at tmin).  The hits are where the line enters and leaves
+ * the solid.  Methods STABLE, TEXTBOOK, QROOTS.
  */
 int rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res);
@@ -337,8 +360,9 @@ int rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 /*
  * rc_ray_plane: ray against the plane p.n = D (a line in 2D).
  * Fails with RC_ENORMAL (n = 0) and as above.  Cases ONE, PARALLEL (no
- * hit), CONTAINED (the ray lies in the plane: one hit at t = 0).  The
- * normal is n/|n|.  Methods STABLE, TEXTBOOK.
+ * hit), CONTAINED (the ray lies in the plane: every t is a hit, and the
+ * one reported is at t = tmin).  The normal is n/|n|.  Methods STABLE,
+ * TEXTBOOK.
  */
 int rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
     int method, rc_result *res);
@@ -347,9 +371,10 @@ int rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
  * rc_ray_triangle: ray against triangle ABC (3D only; both sides count).
  * Fails with RC_EDEGENERATE (AB x AC = 0) and as above.  Cases INSIDE,
  * OUTSIDE, PARALLEL (d.N = 0).  Points on an edge or a vertex are inside.
- * The normal is the unit AB x AC.  Methods STABLE (watertight: Woop,
- * Benthin and Wald 2013), TEXTBOOK (the notes' plane and cross products),
- * MT (Moller-Trumbore).
+ * The normal is the unit AB x AC.  Methods STABLE (the exact signs of the
+ * three edge functions d.((B-o) x (C-o)) etc., and so watertight: a ray
+ * never passes between two triangles that share an edge), TEXTBOOK (the
+ * notes' plane and cross products), MT (Moller-Trumbore).
  */
 int rc_ray_triangle(const rc_ray *ray, const rc_triangle *tri, unsigned need,
     int method, rc_result *res);
@@ -357,8 +382,9 @@ int rc_ray_triangle(const rc_ray *ray, const rc_triangle *tri, unsigned need,
 /*
  * rc_ray_box: ray against the axis-aligned box [min, max] (a rectangle in
  * 2D).  Fails with RC_EBOX (min > max) and as above; zero-thickness boxes
- * are allowed.  Cases HIT, MISS, BEHIND.  Faces, edges and corners are
- * inclusive.  Methods STABLE, TEXTBOOK, INVERSE.
+ * are allowed.  Cases HIT, MISS, BEHIND (the line meets the box outside
+ * [tmin, tmax]).  Faces, edges and corners are inclusive.  Methods
+ * STABLE, TEXTBOOK, INVERSE.
  */
 int rc_ray_box(const rc_ray *ray, const rc_box *box, unsigned need,
     int method, rc_result *res);
@@ -385,7 +411,10 @@ typedef struct rc_bary_result {
  * rc_barycentric: lambda1..3 with P = l1 A + l2 B + l3 C, l1+l2+l3 = 1.
  * dim 2: the notes' formulas.  dim 3: the lambdas of P's orthogonal
  * projection onto the plane of ABC (area ratios (cross . N)/(N . N)).
- * Fails with RC_EDEGENERATE, RC_EDIM, RC_ENONFINITE, RC_ENULL.
+ * The sign of each lambda, and so inside, is exact; a lambda too small
+ * for a double is a zero with that sign in its sign bit.  need: steps
+ * only under RC_NEED_STEPS.  Fails with RC_EDEGENERATE, RC_EDIM,
+ * RC_ENONFINITE, RC_ENULL, leaving lambda, inside and flags zero.
  */
 int rc_barycentric(const double A[3], const double B[3], const double C[3],
     const double P[3], int dim, unsigned need, rc_bary_result *res);
