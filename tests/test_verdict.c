@@ -1062,9 +1062,14 @@ sweep_one(xvg *g, int p)
 {
 	xv_pos m = xv_mark();
 	xv_input in;
-	const char *name = xvg_geometry(g, p, &in);
-	struct kindstat *ks = kind_of(p, name);
-	long before = total_fails(&st, p);
+	const char *name;
+	struct kindstat *ks;
+	long before;
+
+	while ((name = xvg_geometry(g, p, &in)) == NULL)
+		;	/* out of range: never with the sweep's seed, but safe */
+	ks = kind_of(p, name);
+	before = total_fails(&st, p);
 
 	if (p == RC_PRIM_BARYCENTRIC) {
 		xv_bcase bk;

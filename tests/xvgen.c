@@ -149,11 +149,23 @@ typedef int64_t iv[3];
 
 #define IMAX ((int64_t)1 << 50)	/* kept below 2^53 with room */
 
+/*
+ * The constructions stay below 2^50 for the sweep's seeds; the fuzzer's
+ * bytes can steer them past it.  Products are formed in 128 bits, and a
+ * value out of range marks the case as not made (xvg_geometry then
+ * returns NULL) instead of aborting.
+ */
+__extension__ typedef __int128 wide;
+static int bad_case;
+
 static int64_t
-ichk(int64_t v)
+ichk(wide v)
 {
-	assert(v > -IMAX && v < IMAX);
-	return v;
+	if (!(v > -IMAX && v < IMAX)) {
+		bad_case = 1;
+		return 0;
+	}
+	return (int64_t)v;
 }
 
 static void
@@ -177,7 +189,7 @@ iaxpy(iv r, const iv a, int64_t s, const iv b)
 	int i;
 
 	for (i = 0; i < 3; i++)
-		r[i] = ichk(a[i] + s * b[i]);
+		r[i] = ichk((wide)a[i] + (wide)s * b[i]);
 }
 
 static void
@@ -185,16 +197,16 @@ icross(iv r, const iv a, const iv b)
 {
 	iv t;
 
-	t[0] = ichk(a[1] * b[2] - a[2] * b[1]);
-	t[1] = ichk(a[2] * b[0] - a[0] * b[2]);
-	t[2] = ichk(a[0] * b[1] - a[1] * b[0]);
+	t[0] = ichk((wide)a[1] * b[2] - (wide)a[2] * b[1]);
+	t[1] = ichk((wide)a[2] * b[0] - (wide)a[0] * b[2]);
+	t[2] = ichk((wide)a[0] * b[1] - (wide)a[1] * b[0]);
 	icopy(r, t);
 }
 
 static int64_t
 idot(const iv a, const iv b)
 {
-	return ichk(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+	return ichk((wide)a[0] * b[0] + (wide)a[1] * b[1] + (wide)a[2] * b[2]);
 }
 
 static int
@@ -322,7 +334,7 @@ signed_perm(xvg *g, iv r, const int base[3], int dim, int64_t m)
 	for (i = 0; i < dim; i++) {
 		int src = dim == 3 ? perm3[p][i] : (p ? 1 - i : i);
 
-		r[i] = ichk((irand(g, 0, 1) ? -1 : 1) * base[src] * m);
+		r[i] = ichk((wide)(irand(g, 0, 1) ? -1 : 1) * base[src] * m);
 	}
 }
 
@@ -412,8 +424,8 @@ rot_apply(const irot *R, iv v)
 	int i;
 
 	for (i = 0; i < 3; i++)
-		t[i] = ichk(R->m[i][0] * v[0] + R->m[i][1] * v[1] +
-		    R->m[i][2] * v[2]);
+		t[i] = ichk((wide)R->m[i][0] * v[0] + (wide)R->m[i][1] * v[1] +
+		    (wide)R->m[i][2] * v[2]);
 	icopy(v, t);
 }
 
@@ -727,7 +739,7 @@ gen_sphere(xvg *g, xv_input *in)
 	rot_pick(g, &R, dim);
 	rot_apply(&R, o);
 	rot_apply(&R, d);
-	r = ichk(r * R.s);
+	r = ichk((wide)r * R.s);
 	itrans(g, T, ibits(o) > bitlen64(r) ? ibits(o) : bitlen64(r), dim, 40);
 	iaxpy(o, o, 1, T);
 	iaxpy(c, c, 1, T);
@@ -938,11 +950,11 @@ tri_point(xvg *g, iv a, iv b, iv c, iv p, int64_t m, int dim)
 		memcpy(w, t, sizeof t);
 	}
 	for (i = 0; i < 3; i++)
-		p[i] = ichk(w[0] * a[i] + w[1] * b[i] + w[2] * c[i]);
+		p[i] = ichk((wide)w[0] * a[i] + (wide)w[1] * b[i] + (wide)w[2] * c[i]);
 	for (i = 0; i < 3; i++) {
-		a[i] = ichk(a[i] * m);
-		b[i] = ichk(b[i] * m);
-		c[i] = ichk(c[i] * m);
+		a[i] = ichk((wide)a[i] * m);
+		b[i] = ichk((wide)b[i] * m);
+		c[i] = ichk((wide)c[i] * m);
 	}
 	return names[pat];
 }
@@ -1361,8 +1373,8 @@ gen_cylinder(xvg *g, xv_input *in)
 	rot_apply(&R, w);
 	rot_apply(&R, o);
 	rot_apply(&R, d);
-	r = ichk(r * R.s);
-	h = ichk(h * R.s);
+	r = ichk((wide)r * R.s);
+	h = ichk((wide)h * R.s);
 	itrans(g, T, ibits(o) + 2, 3, 30);
 	iaxpy(o, o, 1, T);
 	iaxpy(c, c, 1, T);
@@ -1503,10 +1515,9 @@ gen_bary(xvg *g, xv_input *in)
 	return name;
 }
 
-const char *
-xvg_geometry(xvg *g, int prim, xv_input *in)
+static const char *
+gen_any(xvg *g, int prim, xv_input *in)
 {
-	memset(in, 0, sizeof *in);
 	switch (prim) {
 	case RC_PRIM_SPHERE:
 		return gen_sphere(g, in);
@@ -1522,6 +1533,17 @@ xvg_geometry(xvg *g, int prim, xv_input *in)
 		assert(prim == RC_PRIM_BARYCENTRIC);
 		return gen_bary(g, in);
 	}
+}
+
+const char *
+xvg_geometry(xvg *g, int prim, xv_input *in)
+{
+	const char *name;
+
+	memset(in, 0, sizeof *in);
+	bad_case = 0;
+	name = gen_any(g, prim, in);
+	return bad_case ? NULL : name;
 }
 
 /* ------------------------------------------------------------------ */

@@ -171,6 +171,10 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 		xvg_bytes(&g, data + 2, size - 2);
 		kind = xvg_geometry(&g, prim, &in);
+		if (kind == NULL) {	/* the bytes steered it out of range */
+			xv_release(m);
+			return 0;
+		}
 		if (prim != RC_PRIM_BARYCENTRIC) {
 			xv_eval(&in, &k);
 			if (!no_interval)
