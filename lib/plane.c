@@ -173,8 +173,8 @@ plane_fast_hit(const double *o, const double *d, const rc_plane *pl,
 	 * so dm and om are finite only when every input is.  d = 0 or n = 0
 	 * make den = 0, which no bound certifies: plane_general then says why.
 	 */
-	valid = (dm <= 0x1p200) & (om <= 0x1p200) & (fabs(lo) <= 0x1p100) &
-	    (lo <= hi) & ((hi == INFINITY) | (fabs(hi) <= 0x1p100));
+	valid = (dm + om + fabs(lo) <= 0x1p100) & (lo <= hi) &
+	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100));
 	eden = 4 * RC_U * dm + FAST_SLACK;
 	enm = 6 * RC_U * om + FAST_SLACK;
 	if (!valid || !(fabs(den) > eden))
@@ -209,7 +209,7 @@ plane_fast_hit(const double *o, const double *d, const rc_plane *pl,
  * the exact quotient when both are more than 2^20 times their bounds.
  * Returns 1 when that is at most 4u|t|.
  */
-static int
+RC_NOINLINE static int
 plane_fast_t(const double *o, const double *d, const rc_plane *pl,
     double *tp, double *terr)
 {
