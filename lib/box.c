@@ -464,7 +464,8 @@ box_run(const double *o, const double *d, const rc_box *bx,
 		res->steps.box.tmin_axis = imin;
 		res->steps.box.tmax_axis = imax;
 	}
-	if (miss || (nonfinite && (isnan(tmin) || isnan(tmax)))) {
+	if (miss || imin < 0 || imax < 0 || (nonfinite && (isnan(tmin) ||
+	    isnan(tmax)))) {
 		res->kase = RC_CASE_MISS;
 		rc__finish_hits(res);
 		return RC_OK;
