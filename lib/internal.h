@@ -676,13 +676,26 @@ rc__fail(rc_result *res, int status)
 	return status;
 }
 
-/* The next hit, zeroed: unrequested fields of a filled hit read zero. */
+/*
+ * The next hit, zeroed: unrequested fields of a filled hit read zero.
+ * Field by field: a memset of the 96 bytes compiles to rep stos at -O2,
+ * which costs more than a fast path's whole arithmetic.
+ */
 static inline rc_hit *
 rc__new_hit(rc_result *res)
 {
 	rc_hit *h = &res->hits[res->nhits++];
+	int i;
 
-	memset(h, 0, sizeof *h);
+	h->t = 0;
+	h->t_err = 0;
+	for (i = 0; i < 3; i++) {
+		h->point[i] = 0;
+		h->normal[i] = 0;
+		h->bary[i] = 0;
+	}
+	h->front = 0;
+	h->part = 0;
 	return h;
 }
 

@@ -320,9 +320,10 @@ typedef struct rc_result {
 	int hit;		/* a hit with t >= 0 exists */
 	int nearest;		/* index in hits of the nearest front hit */
 	int nhits;
-	rc_hit hits[RC_MAX_HITS];
 	int kase;		/* enum rc_case */
 	unsigned flags;		/* enum rc_flag */
+	rc_hit hits[RC_MAX_HITS];	/* the header above is what every
+					   call writes: one cache line */
 	union {
 		rc_quad_steps sphere;
 		rc_cylinder_steps cylinder;

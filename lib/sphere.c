@@ -404,19 +404,21 @@ static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
 /*
  * The textbook method's common case without a detour (3D, no derivation
  * asked): the notes' formulas in plain double as sphere_naive computes
- * them, the validity checks folded into their results (a finite a > 0
- * needs a finite nonzero d, a finite c' finite o, c and r), and no more
- * than asked: the verdict alone by the signs of b and c' (a root is
- * >= 0 iff b <= 0 or c' <= 0), the far root only when the near one is
- * not in the interval.  Anything else goes to sphere_general.
+ * them and no more than asked, giving the bits sphere_naive gives.  Its
+ * checks are folded into one test: a finite discriminant needs finite
+ * a, b and c', so finite o, c, d and r (an infinity or NaN anywhere makes
+ * it infinite or NaN); a >= 2^-400 keeps both roots finite, as sphere_naive
+ * requires (|b| and sqrt(disc) are below 2^513 when disc is finite, so
+ * |t| <= 2^513 / 2^-399), and excludes d = 0.  Anything else goes to
+ * sphere_general, which says why.
  */
 RC_NOINLINE static int
 sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d, *c;
-	double r, lo, hi, f0, f1, f2, a, b, cc, disc, s, t;
-	int i, k, fr;
+	double r, lo, hi, f0, f1, f2, a, b, cc, disc, s, t0, t1, t;
+	int k, fr0, fr1;
 	rc_hit *h;
 
 	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
@@ -435,53 +437,60 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	b = 2 * (d[0] * f0 + d[1] * f1 + d[2] * f2);
 	cc = f0 * f0 + f1 * f1 + f2 * f2 - r * r;
 	disc = b * b - 4 * a * cc;
-	/* one branch: the sum is finite only when each term is */
-	if (!((a + fabs(b) + fabs(cc) + fabs(disc) + fabs(lo) <= DBL_MAX) &
-	    (a > 0) & (r > 0) & (lo <= hi)))
+	if (!((fabs(disc) <= DBL_MAX) & (a >= 0x1p-400) & (r > 0) &
+	    (fabs(lo) <= DBL_MAX) & (lo <= hi)))
 		return sphere_general(ray, sp, need, method, res);
 	res->hit = 0;
 	res->nearest = -1;
 	res->nhits = 0;
+	res->kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
 	res->flags = 0;
-	res->kase = disc < 0 ? RC_CASE_NONE : disc == 0 ? RC_CASE_ONE :
-	    RC_CASE_TWO;
 	if (disc < 0)
 		return RC_OK;
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
 	    hi == INFINITY) {
-		res->hit = b <= 0 || cc <= 0;
+		/*
+		 * The larger root (-b + s)/2a, the one that can be >= 0, has
+		 * the sign of -b + s, and fl(s - b) >= 0 iff s >= b: no
+		 * division, and no root at all when b <= 0.
+		 */
+		res->hit = b <= 0 || sqrt(disc) >= b;
 		return RC_OK;
 	}
 	s = sqrt(disc);
-	for (i = 0; i < 2; i++) {
-		if (i == 1 && disc == 0)
-			break;
-		t = (i == 0 ? -b - s : -b + s) / (2 * a);
-		fr = t >= lo && t <= hi;
-		if (!(fabs(t) <= DBL_MAX))
-			return sphere_general(ray, sp, need, method, res);
-		if (!(need & RC_NEED_ALL) && !fr)
-			continue;
-		if (!(need & ~(unsigned)RC_NEED_HIT) && fr) {
-			res->hit = 1;
-			return RC_OK;
+	t0 = (-b - s) / (2 * a);
+	t1 = (-b + s) / (2 * a);
+	fr0 = (t0 >= lo) & (t0 <= hi);
+	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
+	if (need & RC_NEED_ALL) {
+		for (k = 0; k <= (disc > 0); k++) {
+			h = rc__new_hit(res);
+			h->t = k ? t1 : t0;
+			h->front = k ? fr1 : fr0;
 		}
+		res->hit = fr0 | fr1;
+		res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
+	} else {
+		/* the nearest front root alone */
+		if (!(fr0 | fr1))
+			return RC_OK;
+		res->hit = 1;
+		if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+			return RC_OK;
+		res->nearest = 0;
 		h = rc__new_hit(res);
-		h->t = t;
-		h->front = fr;
-		if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
+		h->t = fr0 ? t0 : t1;
+		h->front = 1;
+	}
+	if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
+		for (h = res->hits; h < res->hits + res->nhits; h++) {
+			t = h->t;
 			for (k = 0; k < 3; k++) {
 				h->point[k] = o[k] + t * d[k];
 				if (need & RC_NEED_NORMAL)
 					h->normal[k] = (h->point[k] - c[k]) / r;
 			}
-		if (fr && !res->hit) {
-			res->hit = 1;
-			res->nearest = res->nhits - 1;
-			if (!(need & RC_NEED_ALL))
-				return RC_OK;
 		}
-	}
 	return RC_OK;
 }
 
