@@ -81,11 +81,16 @@ finish(int status)
 	return status;
 }
 
-/* What the chosen output needs from the kernel, and no more. */
+/*
+ * What the chosen output needs from the kernel, and no more.  --json
+ * wins over --brief (as it does in batch mode and for scenes): the JSON
+ * object is the whole derivation whatever else was asked, so a script
+ * that adds -q to a --json command still gets every step and bound.
+ */
 static unsigned
 need_for(const struct opts *op)
 {
-	if (op->brief)
+	if (op->brief && !op->json)
 		return RC_NEED_T | RC_NEED_POINT;
 	return RC_NEED_EVERYTHING;
 }

@@ -364,3 +364,49 @@ test json-7.2 bad input with --json prints nothing on stdout
 $ raycalc --json box o=0,0,0 d=1,0,0 min=0,3,0 max=2,2,2
 !~ raycalc: 
 ? 2
+
+# --- 8. --json with --brief ------------------------------------------
+# --json wins over --brief (-q): the object is the whole derivation, as
+# without -q.  sphere-1.1's values: a=1 b=-10 c=24 disc=4, hits t=4 at
+# (0,0,-1) with the outward normal (p-c)/r = (0,0,-1), and t=6 at (0,0,1)
+# with normal (0,0,1); every step and hit agrees with exact arithmetic.
+# (Before, -q made the kernel skip all but t and the point: "a":0,
+# "normal":[0,0,0], "exact_agrees":false.)
+test json-8.1 --json -q: the whole derivation, not the brief need
+$ raycalc --json -q sphere o=0,0,-5 d=0,0,1
+~ "hits":[{"t":4,
+~ "point":[0,0,-1],"normal":[0,0,-1],"front":true}
+~ {"t":6,
+~ "point":[0,0,1],"normal":[0,0,1],"front":true}
+~ "steps":{"a":1,"b":-10,"c":24,"discriminant":4,
+~ "case":"two"
+~ "exact_agrees":true
+? 0
+
+# The same JSON with -q as without it, whatever the order of the options.
+test json-8.2 --json --brief prints what --json alone prints
+$ a=$(raycalc --json sphere o=0,0,-5 d=0,0,1); b=$(raycalc --brief --json sphere o=0,0,-5 d=0,0,1); [ "$a" = "$b" ] && echo same
+> same
+? 0
+
+# Triangle (json-3.x's exercise, as hand-derived in triangle.t): A=0
+# B=(4,0,0) C=(0,4,0), o=(1,1,2) d=(0,0,-1): N = AB x AC = (0,0,16),
+# D = 0, D - o.N = -32, d.N = -16, t = 2, P = (1,1,0); AB x AP =
+# (4,0,0)x(1,1,0) = (0,0,4), dot 64; BC x BP = (-4,4,0)x(-3,1,0) =
+# (0,0,8), dot 128; CA x CP = (0,-4,0)x(1,-3,0) = (0,0,4), dot 64:
+# inside, lambda = (128, 64, 64)/256 = (1/2, 1/4, 1/4); the unit normal
+# of the hit is (0,0,1).
+test json-8.3 --json --brief triangle: steps, inside and normal filled
+$ raycalc --json --brief triangle o=1,1,2 d=0,0,-1 A=0,0,0 B=4,0,0 C=0,4,0
+~ "normal":[0,0,1],"front":true
+~ "steps":{"normal":[0,0,16],"D":0,"numerator":-32,"denominator":-16,"case":"inside","t":2,"point":[1,1,0]
+~ "dots":[64,128,64],"inside":true,"barycentric":[0.5,0.25,0.25]
+~ "exact_agrees":true
+? 0
+
+# Batch mode already did this: --json --brief is JSON Lines.
+test json-8.4 --json --brief --batch: JSON Lines
+$ printf 'o=0,0,-5 d=0,0,1\n' | raycalc --json --brief --batch sphere
+~ "steps":{"a":1,"b":-10,"c":24,"discriminant":4,
+~ "exact_agrees":true
+? 0
