@@ -350,10 +350,12 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		out_s("miss: the ray does not meet the cylinder\n");
 		return;
 	}
-	if (s->finite)
-		out_f("     the line enters and leaves the solid at t = %g%s%g\n",
-		    r->hits[0].t, r->nhits > 1 ? " and " : "",
-		    r->nhits > 1 ? r->hits[1].t : 0.0);
+	if (s->finite && r->nhits > 1)
+		out_f("     the line enters and leaves the solid at t = %g and "
+		    "%g\n", r->hits[0].t, r->hits[1].t);
+	else if (s->finite)
+		out_f("     the line enters and leaves the solid at t = %g\n",
+		    r->hits[0].t);
 	if (s->finite && r->nhits == 1)
 		out_s("     (a single point: the line touches the cylinder)\n");
 	points(r, step++);

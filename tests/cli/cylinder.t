@@ -158,3 +158,69 @@ $ raycalc --ascii cylinder o=5,0,0 d=0,0,1
 ~ parallel
 ~ miss
 ? 1
+
+# --- 7. derivation of the finite cylinder ------------------------------
+# Tangent to the side of a finite cylinder: r=1 h=10 on the z axis,
+# o=(-5,1,5) d=(1,0,0): (o-c)_perp = (-5,1,0), d.w = 0, a = 1,
+# b = 2*(-5) = -10, c' = 25+1-1 = 25, disc = 100-100 = 0: t = 10/2 = 5,
+# p = (0,1,5), height s = 5 in [0, 10]; d.w = 0: no cap.  One point, at
+# t = 5 (the text once said "t = 50": a placeholder 0 printed after it).
+test cylinder-7.1 finite tangent: one point, at t = 5
+$ raycalc --ascii cylinder o=-5,1,5 d=1,0,0 h=10
+> ray-cylinder   r(t) = o + t*d,  o = (-5, 1, 5),  d = (1, 0, 0),  axis through c = (0, 0, 0) along (0, 0, 1),  r = 1,  h = 10
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
+>      (o - c)_perp = (-5, 1, 0),   d*w^ = 0
+>      a = d_perp*d_perp              = 1
+>      b = 2*d_perp*(o - c)_perp      = -10
+>      c = |(o - c)_perp|^2 - r^2   = 25
+> 2. discriminant  disc = b^2 - 4*a*c = 100 - 100 = 0   -> one intersection point (tangent)
+> 3. t = -b / (2*a)      t = 5
+> 4. height along the axis  s = (r(t) - c)*w^, kept when 0 <= s <= h = 10
+>      t = 5:  s = 5  in [0, h] ok
+> 5. caps: d*w^ = 0, the ray never meets the cap planes
+>      the line enters and leaves the solid at t = 5
+>      (a single point: the line touches the cylinder)
+> 6. point r(t)     p = (0, 1, 5)
+> hit: t = 5 at (0, 1, 5)
+? 0
+
+# cylinder-4.1 in full: r=2 h=4, o=(-5,0,1) d=(1,0,1/2): (o-c)_perp =
+# (-5,0,0), d.w = 1/2; a = 1, b = -10, c' = 25-4 = 21, disc = 100-84 =
+# 16, t = (10-+4)/2 = 3, 7; heights 1 + t/2 = 5/2 (in) and 9/2 (out).
+# Caps: t = -(f.w)/(d.w) = -1/(1/2) = -2 at (-7,0,0), rho^2 = 49 > 4;
+# t = (4-1)/(1/2) = 6 at (1,0,4), rho^2 = 1 <= 4.  Enters at 3, leaves
+# at 6: p1 = (-2,0,5/2), p2 = (1,0,4).
+test cylinder-7.2 finite, side then top cap: enters at 3, leaves at 6
+$ raycalc --ascii cylinder o=-5,0,1 d=1,0,1/2 r=2 h=4
+> ray-cylinder   r(t) = o + t*d,  o = (-5, 0, 1),  d = (1, 0, 0.5),  axis through c = (0, 0, 0) along (0, 0, 1),  r = 2,  h = 4
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
+>      (o - c)_perp = (-5, 0, 0),   d*w^ = 1/2 = 0.5
+>      a = d_perp*d_perp              = 1
+>      b = 2*d_perp*(o - c)_perp      = -10
+>      c = |(o - c)_perp|^2 - r^2   = 21
+> 2. discriminant  disc = b^2 - 4*a*c = 100 - 84 = 16 > 0   -> two intersection points
+> 3. t1,2 = (-b -+ sqrt(disc)) / (2*a)        t1 = 3   t2 = 7
+>      (computed stably: q = -(b + sign(b)*sqrt(disc))/2, t = q/a and c/q)
+> 4. height along the axis  s = (r(t) - c)*w^, kept when 0 <= s <= h = 4
+>      t1 = 3:  s = 5/2 = 2.5  in [0, h] ok
+>      t2 = 7:  s = 9/2 = 4.5  not in [0, h] no
+> 5. caps: t where (r(t) - c)*w^ = 0 and = h, kept when the distance^2 from the axis <= r^2 = 4
+>      cap at c:  t = -2,  |(r(t) - c)_perp|^2 = 49  > r^2 no
+>      cap at c + h*w^:  t = 6,  |(r(t) - c)_perp|^2 = 1  <= r^2 ok
+>      the line enters and leaves the solid at t = 3 and 6
+> 6. points r(t)     p1 = (-2, 0, 5/2) = (-2, 0, 2.5)   p2 = (1, 0, 4)
+> hit: t = 3 at (-2, 0, 2.5)
+? 0
+
+# Parallel to the axis, inside the radius: r=2 h=4, o=(1/2,0,10)
+# d=(0,0,-2): a = 0; caps t = -(f.w)/(d.w) = -10/-2 = 5 at (1/2,0,0) and
+# t = (4-10)/-2 = 3 at (1/2,0,4), rho^2 = 1/4 <= 4 at both.  Enters at 3
+# through the top cap, leaves at 5 through the bottom one.
+test cylinder-7.3 finite, parallel: enters at 3, leaves at 5
+$ raycalc --ascii cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
+~ 2. a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed
+~      cap at c:  t = 5,  |(r(t) - c)_perp|^2 = 1/4 = 0.25  <= r^2 ok
+~      cap at c + h*w^:  t = 3,  |(r(t) - c)_perp|^2 = 1/4 = 0.25  <= r^2 ok
+~      the line enters and leaves the solid at t = 3 and 5
+~ hit: t = 3 at (0.5, 0, 4)
+? 0
