@@ -21,15 +21,22 @@ struct opts {
 	int exact;		/* --exact 1, --no-exact 0, automatic -1 */
 };
 
-/* A parameter of a primitive: NAME (ALIAS), a vector or a number. */
+/*
+ * A parameter of a primitive: NAME (ALIAS), a vector or a number, and
+ * its flags: PF_OPT when it may be left out (exercise_build fills in the
+ * default), PF_TMIN and PF_TMAX for the ray's interval [tmin, tmax]
+ * (defaults 0 and inf; tmax alone may be the word "inf").
+ */
 enum kind { K_VEC, K_NUM };
+enum { PF_OPT = 1, PF_TMIN = 2, PF_TMAX = 4 };
 struct pdef {
 	const char *name, *alias;
 	int kind;
+	int flags;
 };
 extern const struct pdef *const prim_params[P_NPRIM];
 
-#define MAXP 6
+#define MAXP 8
 
 /* A parameter's value as typed. */
 struct pval {
@@ -69,6 +76,17 @@ void	list_methods(char *buf, size_t n, int prim);
    same layer is an error, a later layer overrides an earlier one. */
 int	parse_word(int prim, const char *word, struct input *in, int layer,
 	    char *err, size_t n);
+/* Index of the parameter NAME (not an alias) of prim, or -1. */
+int	param_index(int prim, const char *name);
+/*
+ * The interval [tmin, tmax] of the words lo and hi (NULL or not given:
+ * the defaults 0 and inf) into *tmin and *tmax; -1 with the message in
+ * err when tmin > tmax.  (Each word alone was checked by parse_word.)
+ */
+int	interval_build(const struct pval *lo, const struct pval *hi,
+	    double *tmin, double *tmax, char *err, size_t n);
+/* 1 when the ray's interval is not the default [0, inf). */
+int	interval_set(const rc_ray *ray);
 /* Check the words, fill in defaults and build the exercise. */
 int	exercise_build(int prim, const struct input *in, struct exercise *ex,
 	    char *err, size_t n);
@@ -107,6 +125,10 @@ int	scene_main(int argc, char **argv);
 /* bench.c: raycalc bench [OPTION]...; argv[0] is "bench". */
 int	bench_main(int argc, char **argv);
 
+/* "r(t) = o + t·d,  o = ...,  d = ..." with "t ∈ [tmin, tmax]" when the
+   interval is not the default; the interval alone, "[4.5, ∞)". */
+void	show_ray(const rc_ray *ray);
+void	show_interval(const rc_ray *ray);
 void	show_text(const struct exercise *ex, const struct opts *op);
 void	show_brief(const struct exercise *ex);
 void	show_json(const struct exercise *ex, const struct opts *op);

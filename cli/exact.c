@@ -652,6 +652,33 @@ sgn(struct exact *X, xs v)
 	return s;
 }
 
+/*
+ * Is t in the ray's interval?  The library decides "front" on the exact
+ * t for the given doubles; here both t and the ends are the exact values
+ * as typed, so the two agree wherever the typed numbers are doubles.
+ */
+static int
+in_interval(struct exact *X, xs t)
+{
+	return sgn(X, ssub(t, X->ray_lo)) >= 0 &&
+	    (X->ray_hi_inf || sgn(X, ssub(X->ray_hi, t)) >= 0);
+}
+
+/* The interval's ends from the words tmin and tmax (defaults 0, inf). */
+static void
+ray_interval(const struct exercise *ex, struct exact *X)
+{
+	int lo = param_index(ex->prim, "tmin"), hi = param_index(ex->prim,
+	    "tmax");
+
+	param(ex, lo, &ex->ray.tmin, &X->ray_lo, 1, X->why, sizeof X->why);
+	X->ray_hi_inf = ex->ray.tmax == INFINITY;
+	X->ray_hi = S(qi(0));
+	if (!X->ray_hi_inf)
+		param(ex, hi, &ex->ray.tmax, &X->ray_hi, 1, X->why,
+		    sizeof X->why);
+}
+
 /* Compare the exact hits with ex->res.hits. */
 static void
 pair_hits(const struct exercise *ex, struct exact *X)
@@ -672,7 +699,7 @@ pair_hits(const struct exercise *ex, struct exact *X)
 		for (j = 0; j < ex->dim; j++)
 			check(X, "point", &X->hit[i].p[j], h->point[j],
 			    fabs(ex->ray.d[j]) * h->t_err);
-		verdict(X, "front", sgn(X, X->hit[i].t) >= 0, h->front);
+		verdict(X, "front", in_interval(X, X->hit[i].t), h->front);
 	}
 }
 
@@ -805,8 +832,9 @@ ex_cylinder(const struct exercise *ex, struct exact *X)
 				cand[nc++] = t;
 		}
 	}
+	/* the ray lies in the surface: its one hit is at tmin */
 	if (X->kase == RC_CASE_PARALLEL && !finite && sgn(X, X->c) == 0)
-		cand[nc++] = S(qi(0));
+		cand[nc++] = X->ray_lo;
 	if (nc == 0)
 		return pair_hits(ex, X);
 	lo = hi = 0;
@@ -846,8 +874,9 @@ ex_plane(const struct exercise *ex, struct exact *X)
 		set_hit(X, o, d, X->t, dim);
 		memcpy(X->P, X->hit[0].p, sizeof X->P);
 	} else if (sn == 0) {
+		/* every t is a hit: the one reported is tmin */
 		X->kase = RC_CASE_CONTAINED;
-		set_hit(X, o, d, S(qi(0)), dim);
+		set_hit(X, o, d, X->ray_lo, dim);
 	} else
 		X->kase = RC_CASE_PARALLEL;
 	verdict(X, "case", X->kase, ex->res.kase);
@@ -972,12 +1001,15 @@ ex_box(const struct exercise *ex, struct exact *X)
 		if (ecmp(X, &X->t_far[i], &X->tmax) < 0)
 			X->tmax = X->t_far[i];
 	}
+	/* a hit when the line enters or leaves the box inside the ray's
+	   interval; else it meets the box outside it ("behind") */
 	if (ecmp(X, &X->tmin, &X->tmax) > 0)
 		X->kase = RC_CASE_MISS;
-	else if (X->tmax.inf < 0 || (!X->tmax.inf && sgn(X, X->tmax.v) < 0))
-		X->kase = RC_CASE_BEHIND;
-	else
+	else if ((!X->tmin.inf && in_interval(X, X->tmin.v)) ||
+	    (!X->tmax.inf && in_interval(X, X->tmax.v)))
 		X->kase = RC_CASE_HIT;
+	else
+		X->kase = RC_CASE_BEHIND;
 	verdict(X, "case", X->kase, ex->res.kase);
 	if (!X->tmin.inf && !X->tmax.inf) {
 		check(X, "tmin", &X->tmin.v, st->tmin, 0);
@@ -1056,6 +1088,8 @@ exact_compute(const struct exercise *ex, struct exact *X)
 	memset(X, 0, sizeof *X);
 	xerr = xund = 0;
 	X->agree = 1;
+	if (ex->prim != P_BARYCENTRIC)
+		ray_interval(ex, X);
 	switch (ex->prim) {
 	case P_SPHERE:
 		ex_sphere(ex, X);

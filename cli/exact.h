@@ -88,6 +88,9 @@ struct exact {
 	xe t_at_min[3], t_at_max[3], t_near[3], t_far[3], tmin, tmax;
 	/* barycentric */
 	xs ab[3], ac[3], ap[3], bden, num2, num3, bN[3], dist;
+	/* the ray's interval [tmin, tmax] as typed (ray_hi_inf: tmax = inf) */
+	xs ray_lo, ray_hi;
+	int ray_hi_inf;
 };
 
 /* Output styles of exact_str. */

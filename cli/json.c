@@ -406,6 +406,11 @@ show_json(const struct exercise *ex, const struct opts *op)
 	jstr("primitive", prim_names[ex->prim]);
 	jnum("dimension", ex->dim);
 	jstr("method", rc_method_name(op->method));
+	/* the ray's interval, when it is not the default [0, inf) */
+	if (ex->prim != P_BARYCENTRIC && interval_set(&ex->ray)) {
+		jnum("tmin", ex->ray.tmin);
+		jnum("tmax", ex->ray.tmax);
+	}
 	jbool("hit", exercise_hit(ex));
 	if (ex->prim == P_BARYCENTRIC) {
 		key("hits");

@@ -21,33 +21,43 @@ const char *const prim_names[P_NPRIM] = {
 	"sphere", "plane", "triangle", "box", "cylinder", "barycentric"
 };
 
-/* Parameter tables; the index order is what exercise_build reads. */
+/*
+ * Parameter tables; the index order is what exercise_build (and exact.c)
+ * reads.  Every ray primitive ends with the ray's interval, RAY_T.
+ */
+#define RAY_T { "tmin", NULL, K_NUM, PF_OPT | PF_TMIN }, \
+	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX }
 static const struct pdef params_sphere[] = {
-	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
-	{ "c", "center", K_VEC }, { "r", "radius", K_NUM }, { NULL, NULL, 0 }
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "c", "center", K_VEC, PF_OPT }, { "r", "radius", K_NUM, PF_OPT },
+	RAY_T, { NULL, NULL, 0, 0 }
 };
+/* D and p: exactly one of them (checked in exercise_build) */
 static const struct pdef params_plane[] = {
-	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
-	{ "n", "normal", K_VEC }, { "D", "dist", K_NUM },
-	{ "p", "point", K_VEC }, { NULL, NULL, 0 }
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "n", "normal", K_VEC, 0 }, { "D", "dist", K_NUM, PF_OPT },
+	{ "p", "point", K_VEC, PF_OPT }, RAY_T, { NULL, NULL, 0, 0 }
 };
 static const struct pdef params_triangle[] = {
-	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
-	{ "A", "vertexA", K_VEC }, { "B", "vertexB", K_VEC },
-	{ "C", "vertexC", K_VEC }, { NULL, NULL, 0 }
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "A", "vertexA", K_VEC, 0 }, { "B", "vertexB", K_VEC, 0 },
+	{ "C", "vertexC", K_VEC, 0 }, RAY_T, { NULL, NULL, 0, 0 }
 };
 static const struct pdef params_box[] = {
-	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
-	{ "min", NULL, K_VEC }, { "max", NULL, K_VEC }, { NULL, NULL, 0 }
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "min", NULL, K_VEC, 0 }, { "max", NULL, K_VEC, 0 }, RAY_T,
+	{ NULL, NULL, 0, 0 }
 };
 static const struct pdef params_cylinder[] = {
-	{ "o", "origin", K_VEC }, { "d", "direction", K_VEC },
-	{ "r", "radius", K_NUM }, { "c", "center", K_VEC },
-	{ "axis", NULL, K_VEC }, { "h", "height", K_NUM }, { NULL, NULL, 0 }
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "r", "radius", K_NUM, PF_OPT }, { "c", "center", K_VEC, PF_OPT },
+	{ "axis", NULL, K_VEC, PF_OPT }, { "h", "height", K_NUM, PF_OPT },
+	RAY_T, { NULL, NULL, 0, 0 }
 };
 static const struct pdef params_bary[] = {
-	{ "A", "vertexA", K_VEC }, { "B", "vertexB", K_VEC },
-	{ "C", "vertexC", K_VEC }, { "p", "point", K_VEC }, { NULL, NULL, 0 }
+	{ "A", "vertexA", K_VEC, 0 }, { "B", "vertexB", K_VEC, 0 },
+	{ "C", "vertexC", K_VEC, 0 }, { "p", "point", K_VEC, 0 },
+	{ NULL, NULL, 0, 0 }
 };
 const struct pdef *const prim_params[P_NPRIM] = {
 	params_sphere, params_plane, params_triangle, params_box,
@@ -160,6 +170,47 @@ why(const char *value, int st)
 #define W(s) (int)(strlen(s) > 80 ? 80 : strlen(s)), (s)
 
 int
+param_index(int prim, const char *name)
+{
+	const struct pdef *pd = prim_params[prim];
+	int i;
+
+	for (i = 0; pd[i].name; i++)
+		if (strcmp(pd[i].name, name) == 0)
+			return i;
+	return -1;
+}
+
+/*
+ * An end of the ray's interval.  tmin is a finite number like any other;
+ * tmax may also be "inf", the default spelled out (the number reader
+ * rejects infinities everywhere else, so this is the only place one is
+ * accepted).  A NaN is refused for both.
+ */
+static int
+parse_end(const struct pdef *pd, const char *a, const char *v, double *x,
+    char *err, size_t n)
+{
+	int st;
+
+	if ((pd->flags & PF_TMAX) && strcmp(v, "inf") == 0) {
+		*x = INFINITY;
+		return 0;
+	}
+	st = num_parse(v, strlen(v), x);
+	if (st == NUM_OK)
+		return 0;
+	if (strchr(v, ','))
+		return fail(err, n, "%.*s: expected a number, not a vector",
+		    W(a));
+	if (!nonfinite_word(v))
+		return fail(err, n, "%.*s: %s", W(a), num_strerror(st));
+	if (pd->flags & PF_TMIN)
+		return fail(err, n, "%.*s: tmin must be a finite number", W(a));
+	return fail(err, n, "%.*s: expected a number or inf", W(a));
+}
+
+int
 parse_word(int prim, const char *a, struct input *in, int layer, char *err,
     size_t n)
 {
@@ -181,7 +232,12 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 	if (v->word && v->layer == layer)
 		return fail(err, n, "%.*s: %s given twice (also as %.*s)", W(a),
 		    pd[j].name, W(v->word));
-	if (pd[j].kind == K_NUM) {
+	if (pd[j].flags & (PF_TMIN | PF_TMAX)) {
+		if (parse_end(&pd[j], a, eq + 1, &v->v[0], err, n) != 0)
+			return -1;
+		v->v[1] = v->v[2] = 0;
+		v->dim = 0;
+	} else if (pd[j].kind == K_NUM) {
 		double x;
 
 		st = num_parse(eq + 1, strlen(eq + 1), &x);
@@ -216,6 +272,32 @@ is_zero(const double *v)
 }
 
 int
+interval_build(const struct pval *lo, const struct pval *hi, double *tmin,
+    double *tmax, char *err, size_t n)
+{
+	int has_lo = lo && lo->word, has_hi = hi && hi->word;
+
+	*tmin = has_lo ? lo->v[0] : 0;
+	*tmax = has_hi ? hi->v[0] : INFINITY;
+	if (*tmin <= *tmax)
+		return 0;
+	if (has_lo && has_hi)
+		return fail(err, n, "%.*s: tmin must not exceed tmax (%.*s)",
+		    W(lo->word), W(hi->word));
+	if (has_hi)
+		return fail(err, n, "%.*s: tmax must not be less than tmin "
+		    "(0 when not given)", W(hi->word));
+	/* tmin > inf cannot be: parse_word keeps tmin finite */
+	return fail(err, n, "%.*s: tmin must not exceed tmax", W(lo->word));
+}
+
+int
+interval_set(const rc_ray *ray)
+{
+	return !(ray->tmin == 0 && ray->tmax == INFINITY);
+}
+
+int
 exercise_build(int prim, const struct input *in, struct exercise *ex,
     char *err, size_t n)
 {
@@ -245,10 +327,7 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 
 	/* Required parameters; defaults are filled per primitive below. */
 	for (i = 0; pd[i].name; i++) {
-		int optional = (prim == P_SPHERE && i >= 2) ||
-		    (prim == P_PLANE && i >= 3) || (prim == P_CYLINDER && i >= 2);
-
-		if (!optional && pv[i].word == NULL) {
+		if (!(pd[i].flags & PF_OPT) && pv[i].word == NULL) {
 			if (pd[i].alias)
 				return fail(err, n, "%s: missing parameter %s (%s)",
 				    prim_names[prim], pd[i].name, pd[i].alias);
@@ -260,10 +339,13 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 		memcpy(ex->ray.o, pv[0].v, sizeof ex->ray.o);
 		memcpy(ex->ray.d, pv[1].v, sizeof ex->ray.d);
 		ex->ray.dim = ndim;
-		ex->ray.tmax = INFINITY;
 		if (is_zero(ex->ray.d))
 			return fail(err, n, "%.*s: direction must not be the zero "
 			    "vector", W(pv[1].word));
+		if (interval_build(&pv[param_index(prim, "tmin")],
+		    &pv[param_index(prim, "tmax")], &ex->ray.tmin,
+		    &ex->ray.tmax, err, n) != 0)
+			return -1;
 	}
 	switch (prim) {
 	case P_SPHERE:

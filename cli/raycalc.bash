@@ -11,12 +11,14 @@
 # The parameters of a primitive, as NAME|ALIAS (or NAME when it has none).
 _raycalc_params() {
 	case $1 in
-	sphere) echo "o|origin d|direction c|center r|radius" ;;
-	plane) echo "o|origin d|direction n|normal D|dist p|point" ;;
-	triangle) echo "o|origin d|direction A|vertexA B|vertexB C|vertexC" ;;
-	box) echo "o|origin d|direction min max" ;;
-	cylinder) echo "o|origin d|direction r|radius c|center axis h|height" ;;
+	sphere) echo "o|origin d|direction c|center r|radius tmin tmax" ;;
+	plane) echo "o|origin d|direction n|normal D|dist p|point tmin tmax" ;;
+	triangle) echo "o|origin d|direction A|vertexA B|vertexB C|vertexC tmin tmax" ;;
+	box) echo "o|origin d|direction min max tmin tmax" ;;
+	cylinder) echo "o|origin d|direction r|radius c|center axis h|height tmin tmax" ;;
 	barycentric) echo "A|vertexA B|vertexB C|vertexC p|point" ;;
+	# the ray of "raycalc scene FILE ..."
+	scene) echo "o|origin d|direction tmin tmax" ;;
 	esac
 }
 
@@ -86,6 +88,8 @@ _raycalc() {
 			COMPREPLY=($(compgen -f -- "$cur"))
 			return
 		fi
+		# after "scene FILE": the ray's words
+		[[ -z $prim && -n $scene ]] && prim=scene
 		if [[ -z $prim ]]; then
 			reply+=($primitives scene)
 		else

@@ -149,17 +149,79 @@ flags_notes(const struct exercise *ex)
 		    "1.8e308): it is not reported as a hit\n");
 }
 
+void
+show_interval(const rc_ray *ray)
+{
+	out_f("[%g, %g%s", ray->tmin, ray->tmax, ray->tmax == INFINITY ?
+	    ")" : "]");
+}
+
+void
+show_ray(const rc_ray *ray)
+{
+	out_s("r(t) = o + t·d,  ");
+	if (interval_set(ray)) {
+		out_s("t ∈ ");
+		show_interval(ray);
+		out_s(",  ");
+	}
+	out_f("o = %v,  d = %v", ray->o, ray->d);
+}
+
+/*
+ * With an interval other than [0, inf): each t of the line against it,
+ * as the library decided on the exact t.  A t that prints as an end of
+ * the interval but is not in it lies just outside (only its rounding is
+ * the end); say so, or the line would contradict itself.  labels[i]
+ * names hits[i].
+ */
+static void
+interval_step(const struct exercise *ex, int step, const char *const *labels)
+{
+	const rc_result *r = &ex->res;
+	int i;
+
+	out_f("%d. in the ray's interval ", step);
+	show_interval(&ex->ray);
+	out_s(" (tmin ≤ t ≤ tmax):");
+	for (i = 0; i < r->nhits; i++) {
+		const rc_hit *h = &r->hits[i];
+
+		out_f("   %s = %g %s", labels[i], h->t, h->front ? "✓" : "✗");
+		if (!h->front && (h->t == ex->ray.tmin || h->t == ex->ray.tmax))
+			out_s(" (exactly, just outside)");
+	}
+	out_s("\n");
+}
+
+/* The miss line of a ray that meets the primitive, but not in front. */
+static void
+miss_in_front(const struct exercise *ex)
+{
+	if (!interval_set(&ex->ray)) {
+		out_s("miss: no intersection in front of the origin\n");
+		return;
+	}
+	out_s("miss: no intersection in ");
+	show_interval(&ex->ray);
+	out_s("\n");
+}
+
 /*
  * The last step every ray primitive shares: which t is the answer.
- * first names the step number.
+ * step is the step number.
  */
 static void
 verdict(const struct exercise *ex, int step, const char *what)
 {
+	static const char *const l1[] = { "t" }, *const l2[] = { "t₁", "t₂" };
 	const rc_result *r = &ex->res;
 	const rc_hit *h;
 
-	if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
+	if (interval_set(&ex->ray)) {
+		if (r->nhits > 0)
+			interval_step(ex, step, r->nhits == 2 ? l2 : l1);
+	} else if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
 		out_f("%d. t₁ < 0 ≤ t₂: the origin is inside the %s; the exit "
 		    "point t₂ is the hit\n", step, what);
 	else if (r->nhits > 0 && !r->hit)
@@ -171,7 +233,17 @@ verdict(const struct exercise *ex, int step, const char *what)
 		h = &r->hits[r->nearest];
 		out_f("hit: t = %g at %v\n", h->t, h->point);
 	} else
-		out_f("miss: no intersection in front of the origin\n");
+		miss_in_front(ex);
+}
+
+/* What a ray that lies in the surface reports: its one hit at tmin. */
+static void
+reported_tmin(const struct exercise *ex)
+{
+	if (interval_set(&ex->ray))
+		out_f("reported: t = tmin = %g", ex->ray.tmin);
+	else
+		out_s("reported: t = 0");
 }
 
 static void
@@ -244,8 +316,9 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	int n;
 
-	out_f("ray–%s   r(t) = o + t·d,  o = %v,  d = %v,  c = %v,  r = %g",
-	    prim_title(ex), ex->ray.o, ex->ray.d, ex->sphere.c, ex->sphere.r);
+	out_f("ray–%s   ", prim_title(ex));
+	show_ray(&ex->ray);
+	out_f(",  c = %v,  r = %g", ex->sphere.c, ex->sphere.r);
 	method_line(op);
 	out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = 0\n");
 	out_s("     a = d·d              = ");
@@ -276,8 +349,9 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	int step = 2, i, n;
 
-	out_f("ray–cylinder   r(t) = o + t·d,  o = %v,  d = %v,  axis through "
-	    "c = %v along %v,  r = %g", ex->ray.o, ex->ray.d, ex->cyl.c,
+	out_s("ray–cylinder   ");
+	show_ray(&ex->ray);
+	out_f(",  axis through c = %v along %v,  r = %g", ex->cyl.c,
 	    ex->cyl.axis, ex->cyl.r);
 	if (s->finite)
 		out_f(",  h = %g", ex->cyl.h);
@@ -299,8 +373,12 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		out_f("%d. a = 0: the ray is parallel to the axis; the quadratic "
 		    "degenerates and the side is never crossed", step++);
 		if (!s->finite && r->nhits)
+		{
 			out_s(" (c = 0: the ray lies on the surface: every t is "
-			    "a hit; reported: t = 0)");
+			    "a hit; ");
+			reported_tmin(ex);
+			out_s(")");
+		}
 		else if (!s->finite)
 			out_s(q->c < 0 ? " (the ray runs inside the cylinder)" :
 			    " (the ray runs outside the cylinder)");
@@ -369,8 +447,9 @@ show_plane(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	const char *what = ex->dim == 2 ? "line" : "plane";
 
-	out_f("ray–%s   r(t) = o + t·d,  o = %v,  d = %v,  n = %v,  ", what,
-	    ex->ray.o, ex->ray.d, ex->plane.n);
+	out_f("ray–%s   ", what);
+	show_ray(&ex->ray);
+	out_f(",  n = %v,  ", ex->plane.n);
 	if (ex->plane.has_point)
 		out_f("p = %v", ex->plane.p);
 	else
@@ -397,8 +476,10 @@ show_plane(const struct exercise *ex, const struct opts *op)
 	}
 	if (r->kase == RC_CASE_CONTAINED) {
 		out_f("3. d·n = 0 and D − o·n = 0: the ray lies in the %s   → "
-		    "every t is a hit (reported: t = 0)\n", what);
-		out_f("hit: t = 0 at %v\n", r->hits[0].point);
+		    "every t is a hit (", what);
+		reported_tmin(ex);
+		out_s(")\n");
+		out_f("hit: t = %g at %v\n", r->hits[0].t, r->hits[0].point);
 		return;
 	}
 	if (r->nhits == 0) {
@@ -424,9 +505,9 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	rc_hit tmp;
 	int i;
 
-	out_f("ray–triangle   r(t) = o + t·d,  o = %v,  d = %v,  A = %v,  "
-	    "B = %v,  C = %v", ex->ray.o, ex->ray.d, ex->tri.A, ex->tri.B,
-	    ex->tri.C);
+	out_s("ray–triangle   ");
+	show_ray(&ex->ray);
+	out_f(",  A = %v,  B = %v,  C = %v", ex->tri.A, ex->tri.B, ex->tri.C);
 	method_line(op);
 	out_s("1. normal  N = AB × AC = ");
 	xvec(XV(N[0]), s->normal);
@@ -497,8 +578,9 @@ show_box(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	int i;
 
-	out_f("ray–%s   r(t) = o + t·d,  o = %v,  d = %v,  min = %v,  max = %v",
-	    prim_title(ex), ex->ray.o, ex->ray.d, ex->box.min, ex->box.max);
+	out_f("ray–%s   ", prim_title(ex));
+	show_ray(&ex->ray);
+	out_f(",  min = %v,  max = %v", ex->box.min, ex->box.max);
 	method_line(op);
 	out_s("1. slabs: t_at_min = (min − o)/d, t_at_max = (max − o)/d; "
 	    "t_near = the smaller, t_far = the larger\n");
@@ -549,13 +631,25 @@ show_box(const struct exercise *ex, const struct opts *op)
 		return;
 	}
 	if (r->kase == RC_CASE_BEHIND) {
-		out_s("3. t_min ≤ t_max but t_max < 0   → the box is behind "
-		    "the origin\n");
+		if (interval_set(&ex->ray)) {
+			out_s("3. t_min ≤ t_max, but neither lies in the ray's "
+			    "interval ");
+			show_interval(&ex->ray);
+			out_s("   → the box is met outside the interval\n");
+		} else
+			out_s("3. t_min ≤ t_max but t_max < 0   → the box is "
+			    "behind the origin\n");
 		flags_notes(ex);
-		out_s("miss: no intersection in front of the origin\n");
+		miss_in_front(ex);
 		return;
 	}
-	out_s("3. t_min ≤ t_max and t_max ≥ 0   → hit\n");
+	if (interval_set(&ex->ray)) {
+		out_s("3. t_min ≤ t_max, and t_min or t_max lies in the ray's "
+		    "interval ");
+		show_interval(&ex->ray);
+		out_s("   → hit\n");
+	} else
+		out_s("3. t_min ≤ t_max and t_max ≥ 0   → hit\n");
 	if (r->nhits == 0) {
 		flags_notes(ex);
 		out_s("miss: no representable intersection\n");
@@ -569,7 +663,12 @@ show_box(const struct exercise *ex, const struct opts *op)
 			out_s("\n");
 		}
 	points(r, 4);
-	if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
+	if (interval_set(&ex->ray)) {
+		static const char *const l1[] = { "t" },
+		    *const l2[] = { "t_min", "t_max" };
+
+		interval_step(ex, 5, r->nhits == 2 ? l2 : l1);
+	} else if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
 		out_s("5. t_min < 0 ≤ t_max: the origin is inside; the exit "
 		    "point is the hit\n");
 	flags_notes(ex);

@@ -144,7 +144,7 @@ $ printf '# one\n\nx=1\nd=0,0,0\no=1\n' | raycalc --batch sphere o=0,0,-5 d=0,0,
 > error
 > error
 > error
-! raycalc: line 3: x=1: unknown parameter for sphere (o, d, c, r)
+! raycalc: line 3: x=1: unknown parameter for sphere (o, d, c, r, tmin, tmax)
 ! raycalc: line 4: d=0,0,0: direction must not be the zero vector
 ! raycalc: line 5: o=1: expected 2 or 3 components
 ? 2
