@@ -6,10 +6,11 @@
  * lines.  Every line is checked before anything is computed; a bad one is
  * "raycalc: FILE:LINE: message" and exit status 2 with nothing on stdout.
  *
- * Queries: the nearest hit in front of the origin (default), --any (is
- * anything hit at t >= 0: exit status only, stopping at the first hit
- * found) and --all (every intersection of the line with every
- * primitive, sorted by t).
+ * Queries: the nearest hit in the ray's interval [tmin, tmax] (default
+ * [0, inf): in front of the origin), --any (is anything hit in the
+ * interval: exit status only, stopping at the first hit found) and --all
+ * (every intersection of the line with every primitive, sorted by t; the
+ * interval says which are "front").
  *
  * Cost: primitives with a finite bounding box go into a bounding volume
  * hierarchy, built top-down by splitting each node's primitives at the
@@ -17,8 +18,9 @@
  * (quickselect: O(n) per level, O(n log n) in all, 2n nodes).  Planes and
  * infinite cylinders have no finite box and sit in a list that every
  * query tests first.  A query walks the tree iteratively, the nearer
- * child first, and skips a node whose box the ray enters beyond the
- * nearest hit found so far (--any stops at the first hit), so it tests
+ * child first, and skips a node whose box the ray meets only outside
+ * [tmin, tmax], or enters beyond the nearest hit found so far (--any
+ * stops at the first hit), so it tests
  * about O(log n) boxes and few primitives for a ray in a spread-out
  * scene, O(n) at worst (every box on the ray, or --all).  Reading and
  * checking the file is O(n) and dominates for one ray.
@@ -286,7 +288,9 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
 				continue;
 			}
 			if (word_is(w[k], "o", "origin") ||
-			    word_is(w[k], "d", "direction"))
+			    word_is(w[k], "d", "direction") ||
+			    word_is(w[k], "tmin", NULL) ||
+			    word_is(w[k], "tmax", NULL))
 				die("%s:%ld: %.80s: the ray is given on the command "
 				    "line, not in the scene", sc->file, lineno, w[k]);
 			if (parse_word(prim, w[k], &in, 1, err, sizeof err) != 0)
@@ -602,7 +606,16 @@ query(struct ctx *cx)
 		int node;
 		double entry;
 	} stack[STACK_MAX];
-	double t0 = cx->q == Q_ALL ? -INFINITY : 0, tl, tr, e;
+	/*
+	 * A box is culled when the ray meets it only outside [t0, t1]: the
+	 * ray's interval (the whole line for --all), for the nearest query
+	 * also cut at the nearest hit so far.  The interval is the one the
+	 * kernels judge "front" by, so no primitive hit in it is culled; in
+	 * particular a tmin > 0 (a shadow ray leaving its own surface) or
+	 * a tmin < 0 (hits behind the origin that count) moves t0 with it.
+	 */
+	double t0 = cx->q == Q_ALL ? -INFINITY : cx->ray->tmin;
+	double t1 = cx->q == Q_ALL ? INFINITY : cx->ray->tmax, tl, tr, e;
 	int sp = 0, i, k, l, r, hl, hr;
 
 	an->best = -1;
@@ -611,7 +624,7 @@ query(struct ctx *cx)
 		if (test_prim(cx, sc->unb[i]))
 			return;
 	if (sc->nb == 0 || !ray_box(cx->ray, sc->nodes[0].lo, sc->nodes[0].hi,
-	    t0, INFINITY, &e))
+	    t0, t1, &e))
 		return;
 	stack[sp].node = 0;
 	stack[sp++].entry = e;
@@ -623,9 +636,10 @@ query(struct ctx *cx)
 		if (nd->count > 0) {
 			for (k = nd->first; k < nd->first + nd->count; k++) {
 				const struct sprim *p = &sc->p[sc->idx[k]];
-				double t1 = cx->q == Q_NEAREST ? an->best_t : INFINITY;
 
-				if (!ray_box(cx->ray, p->lo, p->hi, t0, t1, &e))
+				if (!ray_box(cx->ray, p->lo, p->hi, t0,
+				    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1,
+				    &e))
 					continue;
 				if (test_prim(cx, sc->idx[k]))
 					return;
@@ -635,9 +649,9 @@ query(struct ctx *cx)
 		l = stack[sp].node + 1;
 		r = nd->right;
 		hl = ray_box(cx->ray, sc->nodes[l].lo, sc->nodes[l].hi, t0,
-		    cx->q == Q_NEAREST ? an->best_t : INFINITY, &tl);
+		    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1, &tl);
 		hr = ray_box(cx->ray, sc->nodes[r].lo, sc->nodes[r].hi, t0,
-		    cx->q == Q_NEAREST ? an->best_t : INFINITY, &tr);
+		    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1, &tr);
 		/* push the farther first, so the nearer is visited first */
 		if (hl && hr && tr < tl) {
 			stack[sp].node = l;
@@ -680,15 +694,15 @@ why_skipped(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int i, double *entry)
 {
 	const struct sprim *sp = &sc->p[i];
-	double lo[3], hi[3];
+	double lo[3], hi[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
+	double t1 = q == Q_ALL ? INFINITY : ray->tmax;
 
-	/* the conservative test decides; the plain box gives the number */
-	if (!ray_box(ray, sp->lo, sp->hi, q == Q_ALL ? -INFINITY : 0,
-	    INFINITY, entry))
+	/* the conservative test decides (on query's interval); the plain
+	   box gives the number */
+	if (!ray_box(ray, sp->lo, sp->hi, t0, t1, entry))
 		return W_MISSED;
 	if (prim_bounds(sp, ray->dim, lo, hi, 0))
-		ray_box_eps(ray, lo, hi, q == Q_ALL ? -INFINITY : 0, INFINITY,
-		    entry, 0);
+		ray_box_eps(ray, lo, hi, t0, t1, entry, 0);
 	if (q == Q_ANY)
 		return W_ANY;
 	(void)an;
@@ -780,8 +794,14 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 	double entry;
 	int i, first;
 
-	out_f("{\"query\":\"%s\",\"hit\":%s,\"nearest\":", query_names[q],
-	    an->hit ? "true" : "false");
+	out_f("{\"query\":\"%s\"", query_names[q]);
+	if (interval_set(ray)) {
+		out_s(",\"tmin\":");
+		out_jnum(ray->tmin);
+		out_s(",\"tmax\":");
+		out_jnum(ray->tmax);
+	}
+	out_f(",\"hit\":%s,\"nearest\":", an->hit ? "true" : "false");
 	if (q != Q_ANY && an->hit) {
 		const rc_hit *h;
 
@@ -845,6 +865,18 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 	out_s("]}\n");
 }
 
+/* "in front of the origin", or "in [tmin, tmax]" for another interval */
+static void
+where(const rc_ray *ray)
+{
+	if (!interval_set(ray)) {
+		out_s("in front of the origin");
+		return;
+	}
+	out_s("in ");
+	show_interval(ray);
+}
+
 static void
 show_scene_text(const struct scene *sc, const struct answer *an,
     enum query q, const rc_ray *ray, const struct opts *op)
@@ -856,8 +888,9 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 	out_f("scene %s: %d primitives (%d in a bounding volume hierarchy of "
 	    "%d nodes, %d unbounded)\n", sc->file, sc->n, sc->nb, sc->nnodes,
 	    sc->nu);
-	out_f("ray r(t) = o + t·d,  o = %v,  d = %v;  query: %s\n", ray->o,
-	    ray->d, query_names[q]);
+	out_s("ray ");
+	show_ray(ray);
+	out_f(";  query: %s\n", query_names[q]);
 
 	/* The derivations that decide the answer. */
 	if (q == Q_ALL) {
@@ -905,14 +938,23 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 			if (res.hit)
 				out_f("tested: hit at t = %g, not nearer than "
 				    "t = %g\n", res.hits[res.nearest].t, an->best_t);
-			else
-				out_s("tested: no hit in front of the origin\n");
+			else {
+				out_s("tested: no hit ");
+				where(ray);
+				out_s("\n");
+			}
 			continue;
 		}
 		switch (why_skipped(sc, an, q, ray, i, &entry)) {
 		case W_MISSED:
-			out_s(q == Q_ALL ? "the line misses its bounding box\n" :
-			    "the ray misses its bounding box\n");
+			if (q == Q_ALL)
+				out_s("the line misses its bounding box\n");
+			else if (interval_set(ray)) {
+				out_s("the ray misses its bounding box in ");
+				show_interval(ray);
+				out_s("\n");
+			} else
+				out_s("the ray misses its bounding box\n");
 			break;
 		case W_ANY:
 			out_s("not needed for --any\n");
@@ -933,15 +975,25 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 
 			out_f("  t = %g  at %v  ", s->h.t, s->h.point);
 			show_who(&sc->p[s->prim]);
-			out_f(" %s%s\n", prim_names[sc->p[s->prim].prim],
-			    s->h.front ? "" : "  (behind the origin)");
+			out_f(" %s", prim_names[sc->p[s->prim].prim]);
+			if (!s->h.front && interval_set(ray)) {
+				out_s("  (outside ");
+				show_interval(ray);
+				out_s(")");
+			} else if (!s->h.front)
+				out_s("  (behind the origin)");
+			out_s("\n");
 		}
-	} else if (!an->hit)
-		out_s("no hit in front of the origin\n");
-	else if (q == Q_ANY) {
+	} else if (!an->hit) {
+		out_s("no hit ");
+		where(ray);
+		out_s("\n");
+	} else if (q == Q_ANY) {
 		out_s("hit: ");
 		show_who(&sc->p[an->best]);
-		out_s(" is hit in front of the origin\n");
+		out_s(" is hit ");
+		where(ray);
+		out_s("\n");
 	} else {
 		const rc_hit *h;
 
@@ -999,10 +1051,11 @@ show_scene_brief(const struct scene *sc, const struct answer *an,
 /* ------------------------------------------------------------------ */
 
 static const char scene_usage[] =
-    "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z\n"
+    "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z [tmin=T] [tmax=T]\n"
     "  FILE: one primitive per line (sphere, plane, triangle, box,\n"
     "  cylinder) with its NAME=VALUE words and an optional name=WORD;\n"
     "  '#' comments; '-' reads standard input.\n"
+    "  tmin, tmax: the interval of t that counts (default 0 and inf)\n"
     "  --any   is anything hit (exit status 0/1), stop at the first hit\n"
     "  --all   every intersection of every primitive, sorted by t\n"
     "  --json, --brief (-q), --ascii, --digits=N, --method=M, --errors\n";
@@ -1014,7 +1067,7 @@ scene_main(int argc, char **argv)
 	struct answer an;
 	struct ctx cx;
 	struct opts op;
-	struct input base;
+	struct input base, rin;
 	enum query q = Q_NEAREST;
 	const char *file = NULL, *method_word = NULL;
 	char err[512], *text;
@@ -1024,6 +1077,7 @@ scene_main(int argc, char **argv)
 
 	memset(&op, 0, sizeof op);
 	memset(&base, 0, sizeof base);
+	memset(&rin, 0, sizeof rin);
 	op.exact = -1;
 	for (i = 1; i < argc; i++) {
 		const char *a = argv[i];
@@ -1059,12 +1113,18 @@ scene_main(int argc, char **argv)
 			file = a;
 			continue;
 		}
-		if (!word_is(a, "o", "origin") && !word_is(a, "d", "direction"))
-			die("%.80s: unknown parameter for scene (o, d: the "
-			    "primitives are in the file)", a);
-		if (parse_word(P_SPHERE, a, &base, 0, err, sizeof err) != 0)
+		/* the ray's words, read as a sphere's (o, d, tmin, tmax) */
+		if (!word_is(a, "o", "origin") && !word_is(a, "d", "direction") &&
+		    !word_is(a, "tmin", NULL) && !word_is(a, "tmax", NULL))
+			die("%.80s: unknown parameter for scene (o, d, tmin, tmax: "
+			    "the primitives are in the file)", a);
+		if (parse_word(P_SPHERE, a, &rin, 0, err, sizeof err) != 0)
 			die("%s", err);
 	}
+	/* the primitives' lines are built over o and d only: their own
+	   tables put other parameters where the sphere has tmin, tmax */
+	base.pv[0] = rin.pv[0];
+	base.pv[1] = rin.pv[1];
 	if (file == NULL)
 		die("scene: missing FILE (usage: raycalc [OPTION]... scene FILE "
 		    "o=... d=...)");
@@ -1079,6 +1139,11 @@ scene_main(int argc, char **argv)
 	    base.pv[1].v[2] == 0)
 		die("%.80s: direction must not be the zero vector",
 		    base.pv[1].word);
+	rc_ray_init(&ray, base.pv[0].v, base.pv[1].v, base.pv[0].dim);
+	if (interval_build(&rin.pv[param_index(P_SPHERE, "tmin")],
+	    &rin.pv[param_index(P_SPHERE, "tmax")], &ray.tmin, &ray.tmax, err,
+	    sizeof err) != 0)
+		die("%s", err);
 	if (any && all)
 		die("--any and --all: choose one query");
 	q = any ? Q_ANY : all ? Q_ALL : Q_NEAREST;
@@ -1092,11 +1157,6 @@ scene_main(int argc, char **argv)
 	load(&sc, text, len, &base, op.method);
 	build_bvh(&sc);
 
-	memset(&ray, 0, sizeof ray);
-	memcpy(ray.o, base.pv[0].v, sizeof ray.o);
-	memcpy(ray.d, base.pv[1].v, sizeof ray.d);
-	ray.dim = base.pv[0].dim;
-	ray.tmax = INFINITY;
 
 	memset(&an, 0, sizeof an);
 	an.was_tested = xrealloc(NULL, (size_t)(sc.n ? sc.n : 1));

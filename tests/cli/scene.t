@@ -242,9 +242,9 @@ $ printf 'sphere\n' | raycalc scene - d=0,0,1
 ! raycalc: scene: missing parameter o (origin)
 ? 2
 
-test scene-5.13 only o and d on the command line
+test scene-5.13 only the ray (o, d, tmin, tmax) on the command line
 $ printf 'sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1 r=2
-! raycalc: r=2: unknown parameter for scene (o, d: the primitives are in the file)
+! raycalc: r=2: unknown parameter for scene (o, d, tmin, tmax: the primitives are in the file)
 ? 2
 
 test scene-5.14 --any and --all exclude each other
