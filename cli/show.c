@@ -147,6 +147,12 @@ flags_notes(const struct exercise *ex)
 	if (f & RC_FLAG_OVERFLOW)
 		out_s("note: a t lies beyond the double range (|t| > "
 		    "1.8e308): it is not reported as a hit\n");
+	/* the kernels set it for a t against an end of the interval and
+	   (cylinder) for two ts of the solid, never for the case */
+	if (ex->method == RC_METHOD_STABLE && (f & RC_FLAG_REFINED))
+		out_s("note: rounding could not tell where a t lies (against "
+		    "an end of the interval, or another t): exact arithmetic "
+		    "decided it\n");
 }
 
 void
@@ -279,9 +285,6 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 		out_s(" < 0   → no intersection\n");
 		return 0;
 	}
-	if (op->method == RC_METHOD_STABLE && (r->flags & RC_FLAG_REFINED))
-		out_s("     (rounding could not tell the sign of Δ: it was "
-		    "decided with exact arithmetic)\n");
 	step++;
 	memset(&tmp, 0, sizeof tmp);
 	if (nroots == 1 || r->kase == RC_CASE_ONE) {
