@@ -203,6 +203,11 @@ parse_end(const struct pdef *pd, const char *a, const char *v, double *x,
 	if (strchr(v, ','))
 		return fail(err, n, "%.*s: expected a number, not a vector",
 		    W(a));
+	/* an overflowing decimal tmax probably meant no bound */
+	if (st == NUM_ERANGE && (pd->flags & PF_TMAX) &&
+	    isinf(strtod(v, NULL)))
+		return fail(err, n, "%.*s: %s (tmax=inf for no upper bound)",
+		    W(a), num_strerror(st));
 	if (!nonfinite_word(v))
 		return fail(err, n, "%.*s: %s", W(a), num_strerror(st));
 	if (pd->flags & PF_TMIN)
