@@ -200,7 +200,8 @@ interval_step(const struct exercise *ex, int step, const char *const *labels)
 	out_s("\n");
 }
 
-/* The miss line of a ray that meets the primitive, but not in front. */
+/* The miss line of a ray whose line meets the primitive, but not in the
+   ray's interval ("in front of the origin" for the default one). */
 static void
 miss_in_front(const struct exercise *ex)
 {
@@ -375,14 +376,12 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_f("%d. a = 0: the ray is parallel to the axis; the quadratic "
 		    "degenerates and the side is never crossed", step++);
-		if (!s->finite && r->nhits)
-		{
+		if (!s->finite && r->nhits) {
 			out_s(" (c = 0: the ray lies on the surface: every t is "
 			    "a hit; ");
 			reported_tmin(ex);
 			out_s(")");
-		}
-		else if (!s->finite)
+		} else if (!s->finite)
 			out_s(q->c < 0 ? " (the ray runs inside the cylinder)" :
 			    " (the ray runs outside the cylinder)");
 		out_s("\n");
