@@ -517,35 +517,64 @@ read_param(const struct exercise *ex, int i, xq *v, int n)
 }
 
 /*
- * A parameter: the typed word when given, else the default the parser
- * filled in (0, 1, or the axis 0,0,1: small integers, so the double is
- * the value).
+ * The exact value of a finite double, n/2^k reduced, or invalid when it
+ * does not fit 64-bit integers.
+ */
+static xq
+qdouble(double x)
+{
+	int e, k;
+	int64_t m;
+
+	if (x == 0)
+		return qi(0);
+	/* x = m 2^(e - 53) with the integer |m| < 2^53 */
+	m = (int64_t)ldexp(frexp(x, &e), 53);
+	e -= 53;
+	while (m % 2 == 0) {
+		m /= 2;
+		e++;
+	}
+	k = e < 0 ? -e : e;
+	if (k > 62 || (e > 0 && (m > (INT64_MAX >> k) || -m > (INT64_MAX >> k))))
+		return bad(XE_OVERFLOW);
+	return e >= 0 ? mk((i128)m * ((i128)1 << k), 1) :
+	    mk(m, (i128)1 << k);
+}
+
+/*
+ * A parameter: the typed word when given, else the double itself: the
+ * default the parser filled in (0, 1, the axis 0,0,1, tmin 0), or a
+ * value without a word (a scene's primitives and ray are shown from
+ * their doubles).
  */
 static void
 param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
     char *why, size_t nwhy)
 {
+	const char *w = ex->input.pv[i].word;
 	xq q[3];
 	int j;
 
+	if (w == NULL)
+		w = prim_params[ex->prim][i].name;
 	if (ex->input.pv[i].word)
 		read_param(ex, i, q, n);
 	else
 		for (j = 0; j < n; j++)
-			q[j] = qi((int64_t)dflt[j]);
+			q[j] = qdouble(dflt[j]);
 	for (j = 0; j < n; j++) {
 		v[j] = S(q[j]);
 		if (!QOK(q[j]) && !*why)
 			snprintf(why, nwhy, "%.80s: does not fit 64-bit "
-			    "integers as a fraction", ex->input.pv[i].word);
+			    "integers as a fraction", w);
 		/* the double is the rounding of the rational, or a bug */
 		if (QOK(q[j]) && fabsl(qeval(q[j]) - dflt[j]) >
 		    4 * DBL_EPSILON * fabs(dflt[j]) + DBL_MIN) {
 			v[j] = SBAD(XE_OVERFLOW);
 			if (!*why)
 				snprintf(why, nwhy, "%.80s: the exact value "
-				    "does not match the parsed one",
-				    ex->input.pv[i].word);
+				    "does not match the parsed one", w);
 		}
 	}
 	/* a 2D vector's z is 0; a number (n == 1) has no more slots */

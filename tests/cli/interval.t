@@ -522,3 +522,21 @@ test interval-8.12 scene: the interval belongs to the ray, not to a line
 $ printf 'sphere tmin=1\n' | raycalc scene - o=0,0,-5 d=0,0,1
 ! raycalc: (standard input):1: tmin=1: the ray is given on the command line, not in the scene
 ? 2
+
+# The derivation of a scene's nearest hit is built from doubles, without
+# the typed words: its exact values come from the doubles themselves
+# (4.5 = 9/2), not "(null): the exact value does not match".  near with
+# o = (0,1/2,-9/2): f = o, b = 2*(-9/2) = -9, c' = 1/4 + 81/4 - 1 = 39/2,
+# disc = 81 - 78 = 3, t = (9 -+ sqrt(3))/2.
+test interval-8.13 a scene's derivation keeps its exact values
+$ raycalc --ascii scene tests/scenes/basic.scene o=0,0.5,-4.5 d=0,0,1 tmin=1/2
+~ ray-sphere   r(t) = o + t*d,  t in [0.5, inf),  o = (0, 0.5, -4.5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1
+~      c = |o - c|^2 - r^2    = 39/2 = 19.5
+~ t1 = (9 - sqrt(3))/2 ~ 3.633974596215561   t2 = (9 + sqrt(3))/2 ~ 5.366025403784438
+~ 5. in the ray's interval [0.5, inf) (tmin <= t <= tmax):   t1 = 3.633974596215561 ok   t2 = 5.366025403784438 ok
+? 0
+
+test interval-8.14 a scene's derivation: no exact-value note
+$ raycalc --ascii scene tests/scenes/basic.scene o=0,0.5,-4.5 d=0,0,1 tmin=1/2 | grep -c note
+> 0
+? 1
