@@ -42,13 +42,16 @@ static const char help_text[] =
     "               axis, default 0), axis (default 0,0,1), h (height: finite\n"
     "               and capped from c along axis); 3D only\n"
     "  barycentric  A, B, C, p (point): the lambdas of p in ABC\n"
+    "Every primitive but barycentric also takes tmin and tmax: a hit counts\n"
+    "when tmin <= t <= tmax (default 0 and inf; tmax=inf is allowed).\n"
     "A vector is 2 or 3 numbers: 0,0,-5 or (0,0,-5); a number may be a\n"
     "fraction p/q.\n"
     "\n"
     "Options:\n"
     "  --json         one JSON object instead of the derivation\n"
     "  -q, --brief    only the answer: t x y z of the nearest hit\n"
-    "                 (barycentric: l1 l2 l3); nothing on a miss\n"
+    "                 (barycentric: l1 l2 l3); nothing on a miss;\n"
+    "                 with --json, the JSON is printed whole\n"
     "  --method=M     stable (default), textbook; sphere also qroots and\n"
     "                 haines, cylinder qroots, triangle mt, box inverse\n"
     "  --errors       show the error bound of each t\n"
@@ -63,11 +66,13 @@ static const char help_text[] =
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
     "\n"
-    "'raycalc scene FILE o=... d=...' intersects one ray with a scene file\n"
-    "(one primitive per line, as on the command line; optional name=WORD).\n"
+    "'raycalc scene FILE o=... d=... [tmin=T] [tmax=T]' intersects one ray\n"
+    "with a scene file (one primitive per line, as on the command line;\n"
+    "optional name=WORD).\n"
     "'raycalc bench' measures each method's error against its run time.\n"
     "\n"
-    "Exit status: 0 hit (or inside), 1 miss (or outside), 2 bad input.\n"
+    "Exit status: 0 hit in [tmin, tmax] (or inside), 1 miss (or outside),\n"
+    "2 bad input.\n"
     "See raycalc(1) for the formulas.\n";
 
 /* Flush stdout: a failed write is an error like any other (exit 2). */
@@ -81,11 +86,16 @@ finish(int status)
 	return status;
 }
 
-/* What the chosen output needs from the kernel, and no more. */
+/*
+ * What the chosen output needs from the kernel, and no more.  --json
+ * wins over --brief (as it does in batch mode and for scenes): the JSON
+ * object is the whole derivation whatever else was asked, so a script
+ * that adds -q to a --json command still gets every step and bound.
+ */
 static unsigned
 need_for(const struct opts *op)
 {
-	if (op->brief)
+	if (op->brief && !op->json)
 		return RC_NEED_T | RC_NEED_POINT;
 	return RC_NEED_EVERYTHING;
 }
