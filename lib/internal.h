@@ -58,8 +58,11 @@
  */
 #if defined(__GNUC__)
 #define RC_NOINLINE __attribute__((noinline))
+/* a small helper whose loop must unroll into its caller's straight line */
+#define RC_INLINE static inline __attribute__((always_inline))
 #else
 #define RC_NOINLINE
+#define RC_INLINE static inline
 #endif
 
 #if defined(RC_FMA_CLONE)

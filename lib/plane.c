@@ -115,7 +115,7 @@ front(const double *o, const double *d, const rc_plane *pl,
  * gamma(2n): |hi + lo - x.y| <= 2 n^2 u^2 sum |x_i y_i| (1 + 4nu).
  * *mag gets sum |fl(x_i y_i)|, which is within u of sum |x_i y_i|.
  */
-static double
+RC_INLINE double
 dot2(const double *x, const double *y, int n, double *lo, double *mag)
 {
 	double p = x[0] * y[0], s = fma(x[0], y[0], -p), m = fabs(p);
@@ -173,18 +173,20 @@ plane_fast_hit(const double *o, const double *d, const rc_plane *pl,
 	 * so dm and om are finite only when every input is.  d = 0 or n = 0
 	 * make den = 0, which no bound certifies: plane_general then says why.
 	 */
-	valid = (dm + om + fabs(lo) <= 0x1p100) & (lo <= hi) &
-	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100));
 	eden = 4 * RC_U * dm + FAST_SLACK;
 	enm = 6 * RC_U * om + FAST_SLACK;
+	if (lo == 0 && hi == INFINITY) {
+		/* the default interval: t >= 0 iff num and den agree */
+		if (!((dm + om <= 0x1p100) & (fabs(den) > eden) &
+		    (fabs(num) > enm)))
+			return -1;
+		return (num > 0) == (den > 0);
+	}
+	valid = (dm + om + fabs(lo) <= 0x1p100) & (lo <= hi) &
+	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100));
 	if (!valid || !(fabs(den) > eden))
 		return -1;
 	sd = den > 0 ? 1 : -1;
-	if (lo == 0 && hi == INFINITY) {
-		if (!(fabs(num) > enm))
-			return -1;
-		return (num > 0) == (sd > 0);
-	}
 	x = num - lo * den;
 	ex = enm + fabs(lo) * eden + 2.01 * RC_U * (fabs(lo * den) + fabs(x));
 	if (!(fabs(x) > ex))
@@ -201,20 +203,26 @@ plane_fast_hit(const double *o, const double *d, const rc_plane *pl,
 }
 
 /*
- * t with a certified 4 ulp: num and den by Dot2 (bounds 32u^2 om and
- * 18u^2 dm, with point's p - o by TwoSum, whose low parts add below
+ * t with a certified 4 ulp: num and den by Dot2 (bounds 33u^2 om and
+ * 19u^2 dm, with point's p - o by TwoSum, whose low parts add below
  * 4u^2 om more), then t0 = nh/dh and one correction with the exact
  * remainder nh - t0 dh (an FMA): t is then within u|t| + 16u^2|t| of
  * (nh + nl)/(dh + dl), which is within |t| (eN/|N| + eD/|D|) (1.01) of
- * the exact quotient when both are more than 2^20 times their bounds.
- * Returns 1 when that is at most 4u|t|.
+ * the exact quotient N/D when both are more than 2^20 times their bounds
+ * (the 1.01 covers (1 + 2^-19)^2 and |fl(nh + nl)| against |N|).
+ * Altogether 1.01u|t| + |t| (1.01 (eN/|N| + eD/|D|) + 16u^2), which is
+ * at most 4u|t| when eN <= 1.4u|N| and eD <= 1.4u|D| (1.01 * 2.8u + 1.01u
+ * + 16u^2 < 3.9u): that test needs no division, and implies the 2^20.
+ * Returns 1 when it holds, with *terr the bound itself under want_err
+ * (else 4u|t|); *mag the magnitude sum the caller's range test needs
+ * (dm + om: finite and small only for valid input in range).
  */
 RC_NOINLINE static int
 plane_fast_t(const double *o, const double *d, const rc_plane *pl,
-    double *tp, double *terr)
+    int want_err, double *tp, double *terr, double *mag)
 {
 	const double *n = pl->n;
-	double x[4], y[4], nh, nl, om, dh, dl, dm, eN, eD, t0, rho, t, ext;
+	double x[4], y[4], nh, nl, om, dh, dl, dm, eN, eD, t0, rho, t, N, Dn;
 	int i, k = 0;
 
 	dh = dot2(d, n, 3, &dl, &dm);
@@ -244,9 +252,10 @@ plane_fast_t(const double *o, const double *d, const rc_plane *pl,
 		eN = 33 * RC_U2 * om + FAST_SLACK;
 	}
 	eD = 19 * RC_U2 * dm + FAST_SLACK;
-	/* far from zero, so that the relative errors stay linear (the
-	   1.01 below covers (1 + 2^-19)^2) */
-	if (!(fabs(nh + nl) > 0x1p20 * eN) || !(fabs(dh + dl) > 0x1p20 * eD))
+	*mag = dm + om;
+	N = fabs(nh + nl);
+	Dn = fabs(dh + dl);
+	if (!((eN <= 1.4 * RC_U * N) & (eD <= 1.4 * RC_U * Dn)))
 		return 0;
 	/* renormalize (TwoSum, exact): Dot2's lo part need not be small
 	   against its hi part, and the correction below divides by dh */
@@ -255,54 +264,69 @@ plane_fast_t(const double *o, const double *d, const rc_plane *pl,
 	t0 = nh / dh;
 	rho = (fma(-t0, dh, nh) + nl) - t0 * dl;
 	t = t0 + rho / dh;
-	ext = 1.01 * RC_U * fabs(t) + fabs(t) * (1.01 * (eN / fabs(nh + nl) +
-	    eD / fabs(dh + dl)) + 16 * RC_U2);
 	*tp = t;
-	*terr = XD_UP(ext);
-	return isfinite(t) && t != 0 && ext <= 4 * RC_U * fabs(t);
+	*terr = want_err ? XD_UP(1.01 * RC_U * fabs(t) + fabs(t) *
+	    (1.01 * (eN / N + eD / Dn) + 16 * RC_U2)) : 4 * RC_U * fabs(t);
+	return fabs(t) <= DBL_MAX && t != 0;
+}
+
+/* The verdict alone (need = RC_NEED_HIT), from plane_fast_hit's signs. */
+RC_NOINLINE static int
+plane_fast_v(const rc_ray *ray, const rc_plane *pl, unsigned need,
+    int method, rc_result *res)
+{
+	int v = plane_fast_hit(ray->o, ray->d, pl, ray->tmin, ray->tmax);
+
+	if (v < 0)
+		return plane_general(ray, pl, need, method, res);
+	res->hit = v;
+	res->nearest = -1;
+	res->nhits = 0;
+	res->kase = RC_CASE_ONE;
+	res->flags = 0;
+	return RC_OK;
 }
 
 /*
- * Layer 1, and the entry of every call: see sphere.c's sphere_fast for
- * the shape.  Falls back to plane_general for whatever it cannot certify
- * or is not for.
+ * A t: from plane_fast_t, and its verdict from that t and its bound (no
+ * second pass over the inputs).
  */
 RC_NOINLINE static int
-plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
-    rc_result *res)
+plane_fast_tv(const rc_ray *ray, const rc_plane *pl, unsigned need,
+    int method, rc_result *res)
 {
-	const double *o, *d;
-	double t, terr, lo, hi, n2;
+	const double *o = ray->o, *d = ray->d;
+	double t, terr, lo = ray->tmin, hi = ray->tmax, n2 = 0, mag;
 	rc_hit *h;
 	int i, v;
 
-	if (res == NULL || ray == NULL || pl == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
+	/*
+	 * The range test of plane_fast_hit on the magnitude sums (NaN or
+	 * infinite for invalid input), then the verdict: the exact t lies
+	 * within terr of t.
+	 */
+	if (!plane_fast_t(o, d, pl, need & RC_NEED_ERR, &t, &terr, &mag) ||
+	    !((mag + fabs(lo) <= 0x1p100) & (lo <= hi) &
+	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100))))
 		return plane_general(ray, pl, need, method, res);
-	o = ray->o;
-	d = ray->d;
-	lo = ray->tmin;
-	hi = ray->tmax;
-	v = plane_fast_hit(o, d, pl, lo, hi);
-	if (v < 0)
+	v = rc__ge_bound(t, terr, lo);
+	i = rc__ge_bound(hi < DBL_MAX ? hi : DBL_MAX, terr, t);
+	if ((v < 0) | (i < 0))
 		return plane_general(ray, pl, need, method, res);
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_ONE;
-		res->hit = v;
-		return RC_OK;
+	v &= i;
+	if (need & RC_NEED_NORMAL) {
+		n2 = pl->n[0] * pl->n[0] + pl->n[1] * pl->n[1] +
+		    pl->n[2] * pl->n[2];
+		if (!(n2 >= 0x1p-900 && n2 <= 0x1p900))
+			return plane_general(ray, pl, need, method, res);
 	}
-	if (!v && !(need & RC_NEED_ALL)) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_ONE;
-		return RC_OK;
-	}
-	n2 = pl->n[0] * pl->n[0] + pl->n[1] * pl->n[1] + pl->n[2] * pl->n[2];
-	if (!plane_fast_t(o, d, pl, &t, &terr) || ((need & RC_NEED_NORMAL) &&
-	    !(n2 >= 0x1p-900 && n2 <= 0x1p900)))
-		return plane_general(ray, pl, need, method, res);
-	rc__fail(res, RC_OK);
+	res->hit = v;
+	res->nearest = v - 1;
+	res->nhits = 0;
 	res->kase = RC_CASE_ONE;
+	res->flags = 0;
+	if (!v && !(need & RC_NEED_ALL))
+		return RC_OK;
 	h = rc__new_hit(res);
 	h->t = t;
 	h->front = v;
@@ -317,9 +341,25 @@ plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 		for (i = 0; i < 3; i++)
 			h->normal[i] = pl->n[i] / len;
 	}
-	res->hit = v;
-	res->nearest = v ? 0 : -1;
 	return RC_OK;
+}
+
+/*
+ * Layer 1, and the entry of every call: see sphere.c's sphere_fast for
+ * the shape.  Its two halves are functions of their own, so that the
+ * verdict's frame stays small.  Falls back to plane_general for whatever
+ * they cannot certify or are not for.
+ */
+static int
+plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
+    rc_result *res)
+{
+	if (res == NULL || ray == NULL || pl == NULL || ray->dim != 3 ||
+	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
+		return plane_general(ray, pl, need, method, res);
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+		return plane_fast_v(ray, pl, need, method, res);
+	return plane_fast_tv(ray, pl, need, method, res);
 }
 
 /* ------------------------------------------------------------------ */
@@ -561,6 +601,27 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	    pl->p[2] * n[2] : pl->D;
 	num = D - (o[0] * n[0] + o[1] * n[1] + o[2] * n[2]);
 	den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && ray->tmin == 0 &&
+	    ray->tmax == INFINITY) {
+		/*
+		 * The verdict alone, for [0, inf): fl(num/den) >= 0 iff num = 0
+		 * or num and den agree in sign, as long as the quotient can
+		 * neither overflow nor underflow to -0, which holds when
+		 * |num| and |den| lie in [2^-500, 2^500] (and implies finite
+		 * inputs, as a finite num and den do).  No division.
+		 */
+		double an = fabs(num), ad = fabs(den);
+
+		if ((ad >= 0x1p-500) & (ad <= 0x1p500) & ((an == 0) |
+		    ((an >= 0x1p-500) & (an <= 0x1p500)))) {
+			res->hit = (an == 0) | ((num > 0) == (den > 0));
+			res->nearest = -1;
+			res->nhits = 0;
+			res->kase = RC_CASE_ONE;
+			res->flags = 0;
+			return RC_OK;
+		}
+	}
 	t = num / den;
 	if (!((fabs(num) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
 	    (den != 0) & (ray->tmin <= ray->tmax)))
@@ -569,8 +630,8 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	res->hit = fr;
 	res->nearest = fr ? 0 : -1;
 	res->nhits = 0;
-	res->flags = 0;
 	res->kase = RC_CASE_ONE;
+	res->flags = 0;
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 ||
 	    (!fr && !(need & RC_NEED_ALL)))
 		return RC_OK;

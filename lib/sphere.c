@@ -204,6 +204,87 @@ shifted(const double *f, const double *d, double R2, double x,
 }
 
 /*
+ * certify's per-coordinate work, for g = f + tt d as gh + gl: f_i = fh +
+ * fl exactly (TwoSum), tt d_i = ph + pl (TwoProduct), gh = fl(fh + ph)
+ * with its error by TwoSum; then hh_i = fl(gh_i^2), the square's rounding
+ * error plus 2 gh gl (lx_i), w_i = |fh_i| + |ph_i|, |d_i| w_i and d_i gh_i.
+ * The sums over i are taken as (x_0 + x_1) + x_2 in both versions below,
+ * so the two give the same bits.
+ */
+struct cert_lanes {
+	double gh[3], hh[3], lowx, Ws, dW, v;
+};
+
+#if defined(RC_FMA_CLONE) && defined(__AVX__)
+#include <immintrin.h>
+
+/* The three coordinates as lanes of one AVX vector (the fourth is 0). */
+static void
+cert_coords(const double *o, const double *c, const double *d, double tt,
+    struct cert_lanes *L)
+{
+	const __m256d sign = _mm256_set1_pd(-0.0);
+	__m256d O = _mm256_setr_pd(o[0], o[1], o[2], 0);
+	__m256d C = _mm256_setr_pd(c[0], c[1], c[2], 0);
+	__m256d D = _mm256_setr_pd(d[0], d[1], d[2], 0);
+	__m256d T = _mm256_set1_pd(tt), two = _mm256_set1_pd(2);
+	__m256d fh = O - C, z = fh - O, fl = (O - (fh - z)) - (C + z);
+	__m256d ph = T * D, pl = _mm256_fmsub_pd(T, D, ph);
+	__m256d sh = fh + ph, y = sh - fh;
+	__m256d sl = (fh - (sh - y)) + (ph - y), gl = (sl + fl) + pl;
+	__m256d w = _mm256_andnot_pd(sign, fh) + _mm256_andnot_pd(sign, ph);
+	__m256d hh = sh * sh;
+	__m256d lx = _mm256_fmsub_pd(sh, sh, hh) + two * sh * gl;
+	__m256d dw = _mm256_andnot_pd(sign, D) * w, vv = D * sh;
+	double a[4], b[4], e[4], f[4], g[4], h[4];
+
+	_mm256_storeu_pd(a, sh);
+	_mm256_storeu_pd(b, hh);
+	_mm256_storeu_pd(e, lx);
+	_mm256_storeu_pd(f, w);
+	_mm256_storeu_pd(g, dw);
+	_mm256_storeu_pd(h, vv);
+	L->gh[0] = a[0];
+	L->gh[1] = a[1];
+	L->gh[2] = a[2];
+	L->hh[0] = b[0];
+	L->hh[1] = b[1];
+	L->hh[2] = b[2];
+	L->lowx = (e[0] + e[1]) + e[2];
+	L->Ws = (f[0] + f[1]) + f[2];
+	L->dW = (g[0] + g[1]) + g[2];
+	L->v = (h[0] + h[1]) + h[2];
+}
+#else
+static void
+cert_coords(const double *o, const double *c, const double *d, double tt,
+    struct cert_lanes *L)
+{
+	double lx[3], w[3], dw[3], vv[3];
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		double fh = o[i] - c[i], z = fh - o[i];
+		double fl = (o[i] - (fh - z)) - (c[i] + z);
+		double ph = tt * d[i], pl = fma(tt, d[i], -ph);
+		double sh = fh + ph, y = sh - fh;
+		double sl = (fh - (sh - y)) + (ph - y), gl = (sl + fl) + pl;
+
+		L->gh[i] = sh;
+		L->hh[i] = sh * sh;
+		lx[i] = fma(sh, sh, -L->hh[i]) + 2 * sh * gl;
+		w[i] = fabs(fh) + fabs(ph);
+		dw[i] = fabs(d[i]) * w[i];
+		vv[i] = d[i] * sh;
+	}
+	L->lowx = (lx[0] + lx[1]) + lx[2];
+	L->Ws = (w[0] + w[1]) + w[2];
+	L->dW = (dw[0] + dw[1]) + dw[2];
+	L->v = (vv[0] + vv[1]) + vv[2];
+}
+#endif
+
+/*
  * Certify and correct an approximate root tt of q, the one on the side
  * of the vertex that sgn (-1 left: the smaller root, +1 right) names.
  * For any t^, the roots of q are t^ + delta with
@@ -228,40 +309,34 @@ certify(const double *o, const double *c, const double *d, double r,
     double tt, int sgn, double s, double es, double *t, double *terr,
     double *gh)
 {
-	double Ws = 0, dW = 0, v = 0, lowx = 0, hh[3], rr, re, x1, y1, x2, y2;
-	double x3, y3, rho, erho, den, eden, del, edel;
-	int i;
+	struct cert_lanes L;
+	double Ws, dW, v, lowx, h0, h1, h2, rr, re, x1, y1;
+	double x2, y2, x3, y3, rho, erho, den, eden, inv, del, edel;
 
 	/* a root this large is garbage of a cancelled q: not certifiable,
 	   and the magnitudes FAST_SLACK assumes would not hold */
 	if (!(fabs(tt) <= 0x1p210))
 		return 0;
-	for (i = 0; i < 3; i++) {
-		/* g_i = gh_i + gl_i: f = fh + fl exactly, t d = ph + pl */
-		double fh = o[i] - c[i], z = fh - o[i];
-		double fl = (o[i] - (fh - z)) - (c[i] + z);
-		double ph = tt * d[i], pl = fma(tt, d[i], -ph);
-		double sh = fh + ph, y = sh - fh;
-		double sl = (fh - (sh - y)) + (ph - y), gl = (sl + fl) + pl;
-		double w = fabs(fh) + fabs(ph);
-
-		gh[i] = sh;
-		hh[i] = sh * sh;
-		/* the squares' rounding errors, and 2 g_h g_l */
-		lowx += fma(sh, sh, -hh[i]) + 2 * sh * gl;
-		Ws += w;
-		dW += fabs(d[i]) * w;
-		v += d[i] * sh;
-	}
+	cert_coords(o, c, d, tt, &L);
+	gh[0] = L.gh[0];
+	gh[1] = L.gh[1];
+	gh[2] = L.gh[2];
+	h0 = L.hh[0];
+	h1 = L.hh[1];
+	h2 = L.hh[2];
+	lowx = L.lowx;
+	Ws = L.Ws;
+	dW = L.dW;
+	v = L.v;
 	rr = r * r;
 	re = fma(r, r, -rr);
-	/* Sum2 of hh0 + hh1 + hh2 - rr: x3 + y1 + y2 + y3 exactly */
-	x1 = hh[0] + hh[1];
-	y1 = x1 - hh[0];
-	y1 = (hh[0] - (x1 - y1)) + (hh[1] - y1);
-	x2 = x1 + hh[2];
+	/* Sum2 of h0 + h1 + h2 - rr: x3 + y1 + y2 + y3 exactly */
+	x1 = h0 + h1;
+	y1 = x1 - h0;
+	y1 = (h0 - (x1 - y1)) + (h1 - y1);
+	x2 = x1 + h2;
 	y2 = x2 - x1;
-	y2 = (x1 - (x2 - y2)) + (hh[2] - y2);
+	y2 = (x1 - (x2 - y2)) + (h2 - y2);
 	x3 = x2 - rr;
 	y3 = x3 - x2;
 	y3 = (x2 - (x3 - y3)) + (-rr - y3);
@@ -288,10 +363,17 @@ certify(const double *o, const double *c, const double *d, double r,
 	eden = 6 * RC_U * dW + es + RC_U * den + FAST_SLACK;
 	if (!(den > 2 * eden))
 		return 0;
-	del = -sgn * rho / den;
-	/* |del^ - delta| <= u|del^| + erho/den + (|rho| + erho) eden/(den (den - eden)) */
-	edel = 1.01 * RC_U * fabs(del) + 1.01 * erho / den +
-	    1.01 * (fabs(rho) + erho) * eden / (den * (den - eden));
+	/*
+	 * delta = -sgn rho_exact / den_exact.  del^ = fl(-sgn rho fl(1/den))
+	 * is within 2.01u of -sgn rho/den (two roundings); rho/den is within
+	 * erho/den of rho_exact/den, and that within (|rho| + erho) eden /
+	 * (den (den - eden)) of delta.  With den > 2 eden, 1/(den - eden) <
+	 * 2/den, and 1/den <= inv (1 + 1.01u): one division for all of it.
+	 */
+	inv = 1 / den;
+	del = -sgn * rho * inv;
+	edel = 2.03 * RC_U * fabs(del) + 1.01 * erho * inv +
+	    2.03 * (fabs(rho) + erho) * eden * (inv * inv);
 	*t = tt + del;
 	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
 	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;
@@ -332,70 +414,6 @@ fronts(const double *f, const double *d, double R2, double lo, double hi,
 		fr[0] = and3(fr[0], or3(ge0(sh.v, sh.ev), le0(sh.q, sh.eq)));
 		fr[1] = and3(fr[1], and3(ge0(sh.v, sh.ev), ge0(sh.q, sh.eq)));
 	}
-}
-
-/*
- * The fast path's t (layer 1, continued): the roots that need asks for,
- * each computed in double and then certified and corrected by certify.
- */
-RC_NOINLINE static int
-sphere_fast_t(const double *o, const double *d, const double *c, double r,
-    double B, double C, double A, double disc, double edisc, const int *fr,
-    unsigned need, rc_result *res)
-{
-	double s, es, q, t[2], te[2], gh[2][3];
-	int i, lo, hi;
-	rc_hit *h;
-
-	/* The roots asked for: all, or the nearest front one. */
-	if (need & RC_NEED_ALL) {
-		lo = 0;
-		hi = 1;
-	} else if (fr[0] || fr[1])
-		lo = hi = fr[0] ? 0 : 1;
-	else {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_TWO;
-		return 1;
-	}
-	/*
-	 * q = -(B + sign(B) sqrt(disc)), roots q/A and C/q: they never cancel;
-	 * with B >= 0 q/A is the smaller.  |sqrt(disc^) - sqrt(disc)| <=
-	 * edisc / sqrt(disc^), then sqrt's own u.
-	 */
-	s = sqrt(disc);
-	es = 1.01 * edisc / s + RC_U * s;
-	q = B >= 0 ? -(B + s) : s - B;
-	for (i = lo; i <= hi; i++)
-		if (!certify(o, c, d, r, (i == 0) == (B >= 0) ? q / A : C / q,
-		    i == 0 ? -1 : 1, s, es, &t[i], &te[i], gh[i]))
-			return 0;
-	rc__fail(res, RC_OK);
-	res->kase = RC_CASE_TWO;
-	for (i = lo; i <= hi; i++) {
-		int j;
-
-		h = rc__new_hit(res);
-		h->t = t[i];
-		h->front = fr[i];
-		if (need & RC_NEED_ERR)
-			h->t_err = te[i];
-		if (need & RC_NEED_POINT)
-			for (j = 0; j < 3; j++)
-				h->point[j] = fma(t[i], d[j], o[j]);
-		if (need & RC_NEED_NORMAL) {
-			double len = sqrt(gh[i][0] * gh[i][0] + gh[i][1] *
-			    gh[i][1] + gh[i][2] * gh[i][2]);
-
-			for (j = 0; j < 3; j++)
-				h->normal[j] = gh[i][j] / len;
-		}
-		if (fr[i] && res->nearest < 0) {
-			res->nearest = res->nhits - 1;
-			res->hit = 1;
-		}
-	}
-	return 1;
 }
 
 static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
@@ -497,32 +515,26 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 
 
 /*
- * Layer 1, and the entry of every call.  It runs on unchecked input: the
- * checks that make the fast path valid are folded into its first results
- * (see "valid" below), and a NaN fails every comparison.  Whatever it
- * cannot decide, and every call it is not for (2D, another method, the
- * derivation or t_err asked for), goes on to sphere_general, which
- * checks everything in full.
+ * Layer 1's common part: the coefficients and the discriminant in double
+ * with their a-priori bounds, and which roots lie in the ray's interval.
+ * It runs on unchecked input: the checks that make the fast path valid
+ * are folded into its first results (see "valid" below), and a NaN fails
+ * every comparison.  Returns 1 with k filled (k->disc > 0 certified),
+ * 0 for a certain miss (disc < 0), -1 when a bound leaves the case open.
  */
-RC_NOINLINE static int
-sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
-    rc_result *res)
-{
-	const double *o, *d, *c;
-	double f0, f1, f2, A, F2, R2, FR, B, Bm, C, eB, eC, disc, edisc, r, lo;
-	double hi;
-	int fr[2], valid;
+struct sph_k {
+	double A, B, C, disc, edisc;
+	int fr[2];		/* fronts' verdicts: 1, 0, or -1 (open) */
+};
 
-	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS)) {
-		return sphere_general(ray, sp, need, method, res);
-	}
-	o = ray->o;
-	d = ray->d;
-	c = sp->c;
-	r = sp->r;
-	lo = ray->tmin;
-	hi = ray->tmax;
+RC_INLINE int
+sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
+{
+	const double *o = ray->o, *d = ray->d, *c = sp->c;
+	double f0, f1, f2, A, F2, R2, FR, B, Bm, C, eB, eC, disc, edisc;
+	double r = sp->r, lo = ray->tmin, hi = ray->tmax;
+	int valid;
+
 	f0 = o[0] - c[0];
 	f1 = o[1] - c[1];
 	f2 = o[2] - c[2];
@@ -543,7 +555,7 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	valid = (FR + A + lo * lo <= 0x1p200) & (A >= 0x1p-200) & (r > 0) &
 	    (lo <= hi) & ((hi == INFINITY) | (hi * hi <= 0x1p200));
 	if (!valid)
-		return sphere_general(ray, sp, need, method, res);
+		return -1;
 	/*
 	 * B = d.f, C = |f|^2 - r^2 and the quarter discriminant B^2 - A C, in
 	 * double.  f^_i = fl(o_i - c_i) is within u of f_i, so B sums 3
@@ -577,13 +589,15 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 		edisc = 2 * RC_U * fabs(disc) + 7 * RC_U * AR + 11 * RC_U *
 		    ((p0 * p0 + p1 * p1) + p2 * p2) + FAST_SLACK;
 		if (!(fabs(disc) > edisc))
-			return sphere_general(ray, sp, need, method, res);
+			return -1;
 	}
-	if (disc < 0) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_NONE;
-		return RC_OK;
-	}
+	if (disc < 0)
+		return 0;
+	k->A = A;
+	k->B = B;
+	k->C = C;
+	k->disc = disc;
+	k->edisc = edisc;
 	if (lo == 0 && hi == INFINITY) {
 		/*
 		 * The default interval: the smaller root is >= 0 iff B <= 0 and
@@ -591,31 +605,138 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 		 */
 		int bn = B < -eB, bp = B > eB, cn = C < -eC, cp = C > eC;
 
-		fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
-		fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
+		k->fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
+		k->fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
 	} else {
 		double f[3];
 
 		f[0] = f0;
 		f[1] = f1;
 		f[2] = f2;
-		fronts(f, d, R2, lo, hi, B, eB, C, eC, fr);
+		fronts(f, d, R2, lo, hi, B, eB, C, eC, k->fr);
 	}
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
-		int v = fr[1] == 1 || fr[0] == 1 ? 1 : fr[0] == 0 && fr[1] == 0 ?
-		    0 : -1;
+	return 1;
+}
 
-		if (v < 0)
-			return sphere_general(ray, sp, need, method, res);
+/* The verdict alone (need = RC_NEED_HIT). */
+RC_NOINLINE static int
+sphere_fast_v(const rc_ray *ray, const rc_sphere *sp, unsigned need,
+    int method, rc_result *res)
+{
+	struct sph_k k;
+	int v = sph_filter(ray, sp, &k), kase = RC_CASE_NONE;
+
+	if (v > 0) {
+		kase = RC_CASE_TWO;
+		v = k.fr[1] == 1 || k.fr[0] == 1 ? 1 : k.fr[0] == 0 &&
+		    k.fr[1] == 0 ? 0 : -1;
+	}
+	if (v < 0)
+		return sphere_general(ray, sp, need, method, res);
+	res->hit = v;
+	res->nearest = -1;
+	res->nhits = 0;
+	res->kase = kase;
+	res->flags = 0;
+	return RC_OK;
+}
+
+/* One certified root: its t, t_err and g^ = f + t d for the normal. */
+struct sph_root {
+	double t, te, gh[3];
+};
+
+/*
+ * The fast path's t (layer 1, continued): the roots that need asks for
+ * (all, or the nearest in the interval), each computed in double and
+ * then certified and corrected by certify.  q = -(B + sign(B)
+ * sqrt(disc)), roots q/A and C/q: they never cancel; with B >= 0 q/A is
+ * the smaller.  |sqrt(disc^) - sqrt(disc)| <= edisc / sqrt(disc^), then
+ * sqrt's own u.
+ */
+RC_NOINLINE static int
+sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
+    int method, rc_result *res)
+{
+	const double *o = ray->o, *d = ray->d, *c = sp->c;
+	struct sph_k k;
+	struct sph_root rt[2];
+	double s, es, q;
+	int i, lo, hi, v = sph_filter(ray, sp, &k);
+
+	if (v == 0) {
 		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_TWO;
-		res->hit = v;
 		return RC_OK;
 	}
-	if (fr[0] < 0 || fr[1] < 0 || !sphere_fast_t(o, d, c, r, B, C, A, disc,
-	    edisc, fr, need, res))
+	if (v < 0 || k.fr[0] < 0 || k.fr[1] < 0)
 		return sphere_general(ray, sp, need, method, res);
+	if (need & RC_NEED_ALL) {
+		lo = 0;
+		hi = 1;
+	} else if (k.fr[0] | k.fr[1])
+		lo = hi = k.fr[0] ? 0 : 1;
+	else {
+		rc__fail(res, RC_OK);
+		res->kase = RC_CASE_TWO;
+		return RC_OK;
+	}
+	s = sqrt(k.disc);
+	es = 1.01 * k.edisc / s + RC_U * s;
+	q = k.B >= 0 ? -(k.B + s) : s - k.B;
+	for (i = lo; i <= hi; i++)
+		if (!certify(o, c, d, sp->r, (i == 0) == (k.B >= 0) ? q / k.A :
+		    k.C / q, i == 0 ? -1 : 1, s, es, &rt[i].t, &rt[i].te,
+		    rt[i].gh))
+			return sphere_general(ray, sp, need, method, res);
+	res->hit = 0;
+	res->nearest = -1;
+	res->nhits = 0;
+	res->kase = RC_CASE_TWO;
+	res->flags = 0;
+	for (i = lo; i <= hi; i++) {
+		rc_hit *h = rc__new_hit(res);
+		const double *g = rt[i].gh;
+		int j;
+
+		h->t = rt[i].t;
+		h->front = k.fr[i];
+		if (need & RC_NEED_ERR)
+			h->t_err = rt[i].te;
+		if (need & RC_NEED_POINT)
+			for (j = 0; j < 3; j++)
+				h->point[j] = fma(h->t, d[j], o[j]);
+		if (need & RC_NEED_NORMAL) {
+			double len = sqrt(g[0] * g[0] + g[1] * g[1] +
+			    g[2] * g[2]);
+
+			for (j = 0; j < 3; j++)
+				h->normal[j] = g[j] / len;
+		}
+		if (k.fr[i] && res->nearest < 0) {
+			res->nearest = res->nhits - 1;
+			res->hit = 1;
+		}
+	}
 	return RC_OK;
+}
+
+/*
+ * The entry of every call of the stable method.  Whatever the fast path
+ * cannot decide, and every call it is not for (2D, another method, the
+ * derivation asked for), goes on to sphere_general, which checks
+ * everything in full.  The verdict and the t are functions of their own,
+ * so that each frame holds only what it needs.
+ */
+static int
+sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
+    rc_result *res)
+{
+	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
+	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
+		return sphere_general(ray, sp, need, method, res);
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+		return sphere_fast_v(ray, sp, need, method, res);
+	return sphere_fast_tv(ray, sp, need, method, res);
 }
 
 /* ------------------------------------------------------------------ */
