@@ -911,8 +911,8 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 {
 	const double *o, *d, *c, *w;
 	double wu[3], len, f[3], dp[3], fp[3], dw, fw, a, b, cc, disc, s, t, r;
-	double lo, hi;
-	int i, k, fr;
+	double lo, hi, t0, t1;
+	int i, k, fr0, fr1;
 	rc_hit *h;
 
 	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
@@ -940,61 +940,79 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	b = 2 * (dp[0] * fp[0] + dp[1] * fp[1] + dp[2] * fp[2]);
 	cc = fp[0] * fp[0] + fp[1] * fp[1] + fp[2] * fp[2] - r * r;
 	disc = b * b - 4 * a * cc;
-	if (!((a + fabs(b) + fabs(cc) + fabs(disc) + fabs(lo) + len <=
-	    DBL_MAX) & (a > 0) & (r > 0) & (lo <= hi)))
+	/*
+	 * One test for the checks, as in sphere_tb: a finite discriminant
+	 * needs finite a, b and c' (an infinity or NaN among the inputs, or
+	 * w = 0, makes it infinite or NaN); a >= 2^-400 keeps both roots
+	 * finite (|b| and sqrt(disc) below 2^513) and excludes a ray along
+	 * the axis; a finite len keeps the unit axis what it is.
+	 */
+	if (!((fabs(disc) <= DBL_MAX) & (a >= 0x1p-400) & (len <= DBL_MAX) &
+	    (r > 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
 		return cyl_general(ray, cy, need, method, res);
 	res->hit = 0;
 	res->nearest = -1;
 	res->nhits = 0;
+	res->kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
 	res->flags = 0;
-	res->kase = disc < 0 ? RC_CASE_NONE : disc == 0 ? RC_CASE_ONE :
-	    RC_CASE_TWO;
 	if (disc < 0)
 		return RC_OK;
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
 	    hi == INFINITY) {
-		res->hit = b <= 0 || cc <= 0;
+		/*
+		 * The larger root (-b + s)/2a, the one that can be >= 0: with
+		 * b <= 0 it is, and no root need be computed.  (With b > 0 a
+		 * sign test would not do: a negative quotient that underflows
+		 * to -0 counts as >= 0.)
+		 */
+		res->hit = b <= 0 || (-b + sqrt(disc)) / (2 * a) >= 0;
 		return RC_OK;
 	}
 	s = sqrt(disc);
-	for (i = 0; i < 2; i++) {
-		if (i == 1 && disc == 0)
-			break;
-		t = (i == 0 ? -b - s : -b + s) / (2 * a);
-		fr = t >= lo && t <= hi;
-		if (!(fabs(t) <= DBL_MAX))
-			return cyl_general(ray, cy, need, method, res);
-		if (!(need & RC_NEED_ALL) && !fr)
-			continue;
-		if (!(need & ~(unsigned)RC_NEED_HIT) && fr) {
-			res->hit = 1;
+	t0 = (-b - s) / (2 * a);
+	t1 = (-b + s) / (2 * a);
+	fr0 = (t0 >= lo) & (t0 <= hi);
+	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
+	if (need & RC_NEED_ALL) {
+		for (i = 0; i <= (disc > 0); i++) {
+			h = rc__new_hit(res);
+			h->t = i ? t1 : t0;
+			h->front = i ? fr1 : fr0;
+		}
+		res->hit = fr0 | fr1;
+		res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
+	} else {
+		/* the nearest front root alone */
+		if (!(fr0 | fr1))
 			return RC_OK;
-		}
+		res->hit = 1;
+		if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+			return RC_OK;
+		res->nearest = 0;
 		h = rc__new_hit(res);
-		h->t = t;
-		h->front = fr;
-		if (need & RC_NEED_POINT)
-			for (k = 0; k < 3; k++)
-				h->point[k] = o[k] + t * d[k];
-		if (need & RC_NEED_NORMAL) {
-			double v[3], vw, l;
-
-			for (k = 0; k < 3; k++)
-				v[k] = f[k] + t * d[k];
-			vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
-			for (k = 0; k < 3; k++)
-				v[k] -= vw * wu[k];
-			l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-			for (k = 0; k < 3; k++)
-				h->normal[k] = l > 0 ? v[k] / l : 0;
-		}
-		if (fr && !res->hit) {
-			res->hit = 1;
-			res->nearest = res->nhits - 1;
-			if (!(need & RC_NEED_ALL))
-				return RC_OK;
-		}
+		h->t = fr0 ? t0 : t1;
+		h->front = 1;
 	}
+	if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
+		for (h = res->hits; h < res->hits + res->nhits; h++) {
+			t = h->t;
+			if (need & RC_NEED_POINT)
+				for (k = 0; k < 3; k++)
+					h->point[k] = o[k] + t * d[k];
+			if (need & RC_NEED_NORMAL) {
+				double v[3], vw, l;
+
+				for (k = 0; k < 3; k++)
+					v[k] = f[k] + t * d[k];
+				vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
+				for (k = 0; k < 3; k++)
+					v[k] -= vw * wu[k];
+				l = sqrt(v[0] * v[0] + v[1] * v[1] +
+				    v[2] * v[2]);
+				for (k = 0; k < 3; k++)
+					h->normal[k] = l > 0 ? v[k] / l : 0;
+			}
+		}
 	return RC_OK;
 }
 

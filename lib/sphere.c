@@ -468,11 +468,12 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
 	    hi == INFINITY) {
 		/*
-		 * The larger root (-b + s)/2a, the one that can be >= 0, has
-		 * the sign of -b + s, and fl(s - b) >= 0 iff s >= b: no
-		 * division, and no root at all when b <= 0.
+		 * The larger root (-b + s)/2a, the one that can be >= 0: with
+		 * b <= 0 it is, and no root need be computed.  (With b > 0 a
+		 * sign test would not do: a negative quotient that underflows
+		 * to -0 counts as >= 0.)
 		 */
-		res->hit = b <= 0 || sqrt(disc) >= b;
+		res->hit = b <= 0 || (-b + sqrt(disc)) / (2 * a) >= 0;
 		return RC_OK;
 	}
 	s = sqrt(disc);

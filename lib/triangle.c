@@ -273,17 +273,79 @@ unit_normal(const double *Ns, double *unit)
 
 /*
  * The notes' edges, vectors to P, crosses and their dots with N, as the
- * derivation prints them.  Scaled by powers of two so that a product too
+ * derivation prints them.  The textbook method computes them in plain
+ * double (plain), as the notes do and as triangle_tb does without the
+ * derivation, wherever tb_plain says nothing can overflow (so the two
+ * agree bit for bit).  Elsewhere, and for the other methods'
+ * derivations, they are scaled by powers of two so that a product too
  * large or too small for a double becomes an infinity or a zero, never
  * inf - inf = NaN; the signs (the inside test) survive either way.
  */
+/*
+ * The textbook's plain-double range: every coordinate of A, B, C, o, d
+ * and P at most 2^100 in magnitude (their sum is), and N.N >= 2^-1000.
+ * Then nothing overflows: the crosses are below 2^203, the dots below
+ * 2^406, |n_i| <= sqrt(N.N), and a lambda = dot / N.N is below |e||q| /
+ * |N| <= 2^202 / 2^-500.  (What underflows, underflows as in the notes.)
+ */
+static int
+tb_plain(const double *A, const double *B, const double *C, const double *o,
+    const double *d, const double *P, double nn)
+{
+	double m = 0;
+	int i;
+
+	for (i = 0; i < 3; i++)
+		m += fabs(A[i]) + fabs(B[i]) + fabs(C[i]) + fabs(o[i]) +
+		    fabs(d[i]) + fabs(P[i]);
+	return (m <= 0x1p100) & (nn >= 0x1p-1000);
+}
+
+static int
+notes_scaled(rc_triangle_steps *st, const double *Ns, int kN, int ke, int kn,
+    double *lambda, double *unit)
+{
+	double e[3], t[3], c[3], n[3], ds[3], nn;
+	int i, j, fin = 1;
+
+	for (j = 0; j < 3; j++)
+		n[j] = ldexp(Ns[j], -kn);
+	kn += kN;
+	nn = dot(n, n);
+	for (j = 0; j < 3; j++) {
+		unit[j] = n[j] / sqrt(nn);
+		fin &= fabs(unit[j]) <= DBL_MAX;
+	}
+	for (i = 0; i < 3; i++) {
+		for (j = 0; j < 3; j++) {
+			e[j] = ldexp(st->edge[i][j], -ke);
+			t[j] = ldexp(st->top[i][j], -ke);
+		}
+		cross(e, t, c);
+		ds[i] = dot(c, n);
+		st->dots[i] = ldexp(ds[i], 2 * ke + kn);
+		fin &= fabs(st->dots[i]) <= DBL_MAX;
+		for (j = 0; j < 3; j++) {
+			st->cross[i][j] = ldexp(c[j], 2 * ke);
+			fin &= fabs(st->cross[i][j]) <= DBL_MAX;
+		}
+	}
+	/* lambda_A from BC x BP, lambda_B from CA x CP, lambda_C from AB x AP */
+	for (i = 0; i < 3; i++) {
+		lambda[i] = ldexp(ds[(i + 1) % 3] / nn, 2 * ke - kn);
+		fin &= fabs(lambda[i]) <= DBL_MAX;
+	}
+	return fin;
+}
+
 static void
 notes_steps(rc_triangle_steps *st, const double *A, const double *B,
-    const double *C, const double *Ns, int kN, double *lambda, double *unit)
+    const double *C, const double *Ns, int kN, int plain, double *lambda,
+    double *unit)
 {
 	const double *V[3] = { A, B, C };
-	double e[3], t[3], c[3], n[3], m[3], ds[3], nn;
-	int i, j, ke, kn;
+	double m[3];
+	int i, j;
 
 	for (i = 0; i < 3; i++) {
 		const double *P0 = V[i], *P1 = V[(i + 1) % 3];
@@ -293,6 +355,10 @@ notes_steps(rc_triangle_steps *st, const double *A, const double *B,
 			st->top[i][j] = st->p[j] - P0[j];
 		}
 	}
+	if (plain) {
+		(void)notes_scaled(st, Ns, kN, 0, 0, lambda, unit);
+		return;
+	}
 	for (i = 0; i < 3; i++) {
 		m[i] = 0;
 		for (j = 0; j < 3; j++)
@@ -300,28 +366,8 @@ notes_steps(rc_triangle_steps *st, const double *A, const double *B,
 			    fabs(st->top[j][i])));
 	}
 	/* N = Ns * 2^kN, finite even where N itself overflows */
-	ke = rc__exp3(m);
-	kn = rc__exp3(Ns);
-	for (j = 0; j < 3; j++)
-		n[j] = ldexp(Ns[j], -kn);
-	kn += kN;
-	nn = dot(n, n);
-	for (j = 0; j < 3; j++)
-		unit[j] = n[j] / sqrt(nn);
-	for (i = 0; i < 3; i++) {
-		for (j = 0; j < 3; j++) {
-			e[j] = ldexp(st->edge[i][j], -ke);
-			t[j] = ldexp(st->top[i][j], -ke);
-		}
-		cross(e, t, c);
-		ds[i] = dot(c, n);
-		st->dots[i] = ldexp(ds[i], 2 * ke + kn);
-		for (j = 0; j < 3; j++)
-			st->cross[i][j] = ldexp(c[j], 2 * ke);
-	}
-	/* lambda_A from BC x BP, lambda_B from CA x CP, lambda_C from AB x AP */
-	for (i = 0; i < 3; i++)
-		lambda[i] = ldexp(ds[(i + 1) % 3] / nn, 2 * ke - kn);
+	(void)notes_scaled(st, Ns, kN, rc__exp3(m), rc__exp3(Ns), lambda,
+	    unit);
 }
 
 static int
@@ -717,7 +763,8 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 	notes = (need & (RC_NEED_STEPS | RC_NEED_BARY)) ||
 	    method == RC_METHOD_TEXTBOOK;
 	if (notes && !ovf)
-		notes_steps(&st, A, B, C, Ns, kN, nb, unit);
+		notes_steps(&st, A, B, C, Ns, kN, method == RC_METHOD_TEXTBOOK &&
+		    tb_plain(A, B, C, o, d, st.p, dot(Ns, Ns)), nb, unit);
 	if (method == RC_METHOD_STABLE) {
 		struct edges g;
 		int sg[3];
@@ -857,13 +904,28 @@ triangle_general(const rc_ray *ray, const rc_triangle *tr, unsigned need,
  * double.  N certified nonzero (5u of its products, as in degenerate())
  * rules out a degenerate triangle; finite values need finite inputs.
  */
+/* (R - Q) x (P - Q) . N, as triangle_run computes it for the textbook */
+RC_INLINE double
+tb_edge(const double *Q, const double *R, const double *P, const double *N)
+{
+	double e[3], q[3], c[3];
+	int j;
+
+	for (j = 0; j < 3; j++) {
+		e[j] = R[j] - Q[j];
+		q[j] = P[j] - Q[j];
+	}
+	cross(e, q, c);
+	return dot(c, N);
+}
+
 RC_NOINLINE static int
 triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	const double *o, *d, *A, *B, *C;
-	double ab[3], ac[3], N[3], P[3], num, den, t, nm = 0, dots = 0;
-	int i, in = 1, fr;
+	double ab[3], ac[3], N[3], P[3], num, den, t, nm = 0, dots, nn;
+	int i, in, fr;
 	rc_hit *h;
 
 	if (res == NULL || ray == NULL || tr == NULL || ray->dim != 3 ||
@@ -888,28 +950,26 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	num = dot(A, N) - dot(o, N);
 	den = dot(d, N);
 	t = num / den;
-	if (!((fabs(num) + fabs(den) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
-	    (nm > 0) & (den != 0) & (ray->tmin <= ray->tmax)))
-		return triangle_general(ray, tr, need, method, res);
 	for (i = 0; i < 3; i++)
 		P[i] = fma(t, d[i], o[i]);	/* as triangle_run has it */
-	{
-		const double *V[3] = { A, B, C };
-
-		for (i = 0; i < 3 && in; i++) {
-			const double *Q = V[i], *R = V[(i + 1) % 3];
-			double e[3], q[3], c[3];
-			int j;
-
-			for (j = 0; j < 3; j++) {
-				e[j] = R[j] - Q[j];
-				q[j] = P[j] - Q[j];
-			}
-			cross(e, q, c);
-			dots = dot(c, N);
-			in = dots >= 0;
-		}
-	}
+	/*
+	 * The full path's plain-double range (tb_plain), where it computes
+	 * what this does; it implies finite inputs and a finite num and den
+	 * (products below 2^303).  N certainly nonzero (nm), as the full
+	 * path's degeneracy test needs.
+	 */
+	nn = dot(N, N);
+	if (!((fabs(t) <= DBL_MAX) & (fabs(ray->tmin) <= DBL_MAX) &
+	    (nm > 0) & (den != 0) & (ray->tmin <= ray->tmax)) ||
+	    !tb_plain(A, B, C, o, d, P, nn))
+		return triangle_general(ray, tr, need, method, res);
+	/* the edges AB, BC, CA in turn, up to the first outside */
+	dots = tb_edge(A, B, P, N);
+	if (dots >= 0)
+		dots = tb_edge(B, C, P, N);
+	if (dots >= 0)
+		dots = tb_edge(C, A, P, N);
+	in = dots >= 0;
 	if (!(fabs(dots) <= DBL_MAX))
 		return triangle_general(ray, tr, need, method, res);
 	fr = in && t >= ray->tmin && t <= ray->tmax;
@@ -927,14 +987,14 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	if (need & RC_NEED_POINT)
 		memcpy(h->point, P, sizeof P);
 	if (need & RC_NEED_NORMAL) {
-		double len = sqrt(dot(N, N));
+		double len = sqrt(nn);
 
 		for (i = 0; i < 3; i++)
 			h->normal[i] = N[i] / len;
 	}
 	if (need & RC_NEED_BARY) {
 		/* the notes' lambdas: the cross products over N.N */
-		double nn = dot(N, N), l[3];
+		double l[3];
 		const double *V[3] = { A, B, C };
 
 		for (i = 0; i < 3; i++) {

@@ -248,8 +248,11 @@ check_bary(void)
  * need-8: the textbook method answers a query without the derivation
  * from a shortcut at the entry; with RC_NEED_STEPS it takes the full
  * path.  Both evaluate the same formulas in the same order, so on random
- * well-conditioned exercises their verdicts, nearest t and points must
- * be equal bit for bit (xorshift64, fixed seed).
+ * exercises their verdicts, cases, nearest t and points must be equal
+ * bit for bit (xorshift64, fixed seed): half of them well-conditioned,
+ * half scaled by powers of two over the whole double range (lengths by
+ * 2^-1000..2^1000, d by 2^-600..2^600), where a shortcut's folded checks
+ * meet underflow, overflow and the full path's non-finite cases.
  */
 static uint64_t rng = 0x9e3779b97f4a7c15ull;
 
@@ -263,12 +266,12 @@ urand(void)
 }
 
 static int
-tb_run(int k, const rc_ray *ray, const double *g, unsigned need,
+tb_run(int k, const rc_ray *ray, const double *g, double sc, unsigned need,
     rc_result *res)
 {
 	switch (k) {
 	case SPHERE: {
-		rc_sphere s = { { g[0], g[1], g[2] }, 0.5 + fabs(g[3]) };
+		rc_sphere s = { { g[0], g[1], g[2] }, sc * (0.5 + fabs(g[3])) };
 
 		return rc_ray_sphere(ray, &s, need, RC_METHOD_TEXTBOOK, res);
 	}
@@ -291,7 +294,7 @@ tb_run(int k, const rc_ray *ray, const double *g, unsigned need,
 	}
 	default: {
 		rc_cylinder c = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
-		    0.5 + fabs(g[6]), 0 };
+		    sc * (0.5 + fabs(g[6])), 0 };
 
 		return rc_ray_cylinder(ray, &c, need, RC_METHOD_TEXTBOOK, res);
 	}
@@ -302,9 +305,9 @@ static void
 check_textbook_paths(void)
 {
 	static const unsigned needs[] = { RC_NEED_HIT, RC_NEED_T,
-	    RC_NEED_T | RC_NEED_POINT | RC_NEED_NORMAL };
+	    RC_NEED_T | RC_NEED_POINT | RC_NEED_NORMAL | RC_NEED_BARY };
 	int k, i, j, bad;
-	char id[32], what[128], detail[256];
+	char id[32], what[128], detail[512];
 
 	for (k = SPHERE; k <= CYLINDER_INF; k++) {
 		bad = 0;
@@ -315,26 +318,38 @@ check_textbook_paths(void)
 			rc_result full, fast;
 			int m;
 
+			double sc = 1, sd = 1;
+
+			if (i >= 1500) {
+				sc = ldexp(1, (int)(rng % 2001) - 1000);
+				sd = ldexp(1, (int)(rng >> 40 & 1023) % 1201 - 600);
+			}
 			for (j = 0; j < 3; j++) {
-				o[j] = 3 * urand();
-				d[j] = urand();
+				o[j] = 3 * urand() * sc;
+				d[j] = urand() * sd;
 			}
 			for (j = 0; j < 9; j++)
-				g[j] = urand();
+				g[j] = urand() * sc;
+			if (k == CYLINDER_INF)	/* the axis is a direction */
+				for (j = 3; j < 6; j++)
+					g[j] = g[j] / sc * sd;
 			rc_ray_init(&ray, o, d, 3);
 			if (i % 7 == 0)
 				ray.tmin = urand() + 1;
-			if (tb_run(k, &ray, g, RC_NEED_EVERYTHING, &full) != RC_OK)
+			if (tb_run(k, &ray, g, sc, RC_NEED_EVERYTHING, &full) !=
+			    RC_OK)
 				continue;
 			for (m = 0; m < 3; m++) {
 				const rc_hit *a, *b;
 
-				if (tb_run(k, &ray, g, needs[m], &fast) != RC_OK ||
-				    fast.hit != full.hit) {
+				if (tb_run(k, &ray, g, sc, needs[m], &fast) !=
+				    RC_OK || fast.hit != full.hit ||
+				    fast.kase != full.kase) {
 					if (!bad++)
 						snprintf(detail, sizeof detail,
-						    "case %d need %#x: hit %d, full path %d",
-						    i, needs[m], fast.hit, full.hit);
+						    "case %d need %#x: hit %d case %d, full "
+						    "path %d case %d", i, needs[m], fast.hit,
+						    fast.kase, full.hit, full.kase);
 					continue;
 				}
 				if (m == 0 || !full.hit)
@@ -342,14 +357,18 @@ check_textbook_paths(void)
 				a = &fast.hits[fast.nearest];
 				b = &full.hits[full.nearest];
 				if (a->t != b->t || (m == 2 &&
-				    (a->point[0] != b->point[0] ||
-				    a->point[1] != b->point[1] ||
-				    a->point[2] != b->point[2] ||
-				    a->normal[0] != b->normal[0]))) {
+				    (memcmp(a->point, b->point, sizeof a->point) ||
+				    memcmp(a->normal, b->normal,
+				    sizeof a->normal) || (k == TRIANGLE &&
+				    memcmp(a->bary, b->bary, sizeof a->bary))))) {
 					if (!bad++)
 						snprintf(detail, sizeof detail,
-						    "case %d need %#x: t %a, full path %a",
-						    i, needs[m], a->t, b->t);
+						    "case %d need %#x: t %a p %a %a %a n %a, "
+						    "full path t %a p %a %a %a n %a", i,
+						    needs[m], a->t, a->point[0], a->point[1],
+						    a->point[2], a->normal[0], b->t,
+						    b->point[0], b->point[1], b->point[2],
+						    b->normal[0]);
 				}
 			}
 		}
