@@ -28,7 +28,7 @@
 #include "numeric.h"
 #include "bz.h"
 
-static void
+RC_INLINE void
 cross(const double *a, const double *b, double *c)
 {
 	c[0] = a[1] * b[2] - a[2] * b[1];
@@ -36,7 +36,7 @@ cross(const double *a, const double *b, double *c)
 	c[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-static double
+RC_INLINE double
 dot(const double *a, const double *b)
 {
 	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -288,16 +288,19 @@ unit_normal(const double *Ns, double *unit)
  * 2^406, |n_i| <= sqrt(N.N), and a lambda = dot / N.N is below |e||q| /
  * |N| <= 2^202 / 2^-500.  (What underflows, underflows as in the notes.)
  */
-static int
+RC_INLINE double
+abs3(const double *v)
+{
+	return fabs(v[0]) + fabs(v[1]) + fabs(v[2]);
+}
+
+RC_INLINE int
 tb_plain(const double *A, const double *B, const double *C, const double *o,
     const double *d, const double *P, double nn)
 {
-	double m = 0;
-	int i;
+	double m = ((abs3(A) + abs3(B)) + (abs3(C) + abs3(o))) +
+	    (abs3(d) + abs3(P));
 
-	for (i = 0; i < 3; i++)
-		m += fabs(A[i]) + fabs(B[i]) + fabs(C[i]) + fabs(o[i]) +
-		    fabs(d[i]) + fabs(P[i]);
 	return (m <= 0x1p100) & (nn >= 0x1p-1000);
 }
 
@@ -417,48 +420,49 @@ struct edges {
 
 #define FAST_SLACK 0x1p-800	/* as in sphere.c: underflow, with room */
 
-static double
+/* one component of the edge function's cross product P x Q, and its size */
+#define EDGE_K(i, j, l) do { \
+	double x = P[j] * Q[l], y = P[l] * Q[j]; \
+	k[i] = x - y; \
+	km[i] = fabs(x) + fabs(y); \
+} while (0)
+
+RC_INLINE double
 edge_fn(const double *d, const double *P, const double *Q, double *k,
     double *km, double *m)
 {
-	double E = 0, M = 0;
-	int i;
-
-	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, l = (i + 2) % 3;
-		double x = P[j] * Q[l], y = P[l] * Q[j];
-
-		k[i] = x - y;
-		km[i] = fabs(x) + fabs(y);
-		E += d[i] * k[i];
-		M += fabs(d[i]) * km[i];
-	}
-	*m = M;
-	return E;
+	EDGE_K(0, 1, 2);
+	EDGE_K(1, 2, 0);
+	EDGE_K(2, 0, 1);
+	*m = (fabs(d[0]) * km[0] + fabs(d[1]) * km[1]) + fabs(d[2]) * km[2];
+	return (d[0] * k[0] + d[1] * k[1]) + d[2] * k[2];
 }
 
-static void
+#undef EDGE_K
+
+RC_INLINE void
 edges(const double *o, const double *d, const double *A, const double *B,
     const double *C, struct edges *g)
 {
-	double a[3], b[3], c[3], k[3], km[3], m[3], nm = 0, in = 0;
+	double a[3], b[3], c[3], k[3], km[3], m[3], nm;
 	int i;
 
 	for (i = 0; i < 3; i++) {
 		a[i] = A[i] - o[i];
 		b[i] = B[i] - o[i];
 		c[i] = C[i] - o[i];
-		in += fabs(a[i]) + fabs(b[i]) + fabs(c[i]) + fabs(d[i]);
 	}
-	g->in = in;
+	g->in = ((fabs(a[0]) + fabs(a[1])) + (fabs(a[2]) + fabs(b[0]))) +
+	    ((fabs(b[1]) + fabs(b[2])) + (fabs(c[0]) + fabs(c[1]))) +
+	    ((fabs(c[2]) + fabs(d[0])) + (fabs(d[1]) + fabs(d[2])));
 	g->E[0] = edge_fn(d, b, c, k, km, &m[0]);
 	g->num = a[0] * k[0] + a[1] * k[1] + a[2] * k[2];
-	for (i = 0; i < 3; i++)
-		nm += fabs(a[i]) * km[i];
+	nm = fabs(a[0]) * km[0] + fabs(a[1]) * km[1] + fabs(a[2]) * km[2];
 	g->E[1] = edge_fn(d, c, a, k, km, &m[1]);
 	g->E[2] = edge_fn(d, a, b, k, km, &m[2]);
-	for (i = 0; i < 3; i++)
-		g->e[i] = 8 * RC_U * m[i] + FAST_SLACK;
+	g->e[0] = 8 * RC_U * m[0] + FAST_SLACK;
+	g->e[1] = 8 * RC_U * m[1] + FAST_SLACK;
+	g->e[2] = 8 * RC_U * m[2] + FAST_SLACK;
 	g->enm = 9 * RC_U * nm + FAST_SLACK;
 	g->den = (g->E[0] + g->E[1]) + g->E[2];
 	g->eden = (g->e[0] + g->e[1] + g->e[2]) * (1 + 4 * RC_U) +
@@ -471,20 +475,16 @@ edges(const double *o, const double *d, const double *A, const double *B,
  * bound leaves it open.  Two strict signs that differ prove outside
  * whatever the third; three of den's sign prove inside.
  */
-static int
+RC_INLINE int
 inside_fast(const struct edges *g)
 {
-	int s[3], i, pos = 0, neg = 0, open = 0;
+	int p0 = g->E[0] > g->e[0], n0 = g->E[0] < -g->e[0];
+	int p1 = g->E[1] > g->e[1], n1 = g->E[1] < -g->e[1];
+	int p2 = g->E[2] > g->e[2], n2 = g->E[2] < -g->e[2];
 
-	for (i = 0; i < 3; i++) {
-		s[i] = g->E[i] > g->e[i] ? 1 : g->E[i] < -g->e[i] ? -1 : 0;
-		pos += s[i] > 0;
-		neg += s[i] < 0;
-		open += s[i] == 0;
-	}
-	if (pos && neg)
+	if ((p0 | p1 | p2) & (n0 | n1 | n2))
 		return 0;
-	return open ? -1 : 1;
+	return (p0 | n0) & (p1 | n1) & (p2 | n2) ? 1 : -1;
 }
 
 /*
@@ -909,12 +909,13 @@ RC_INLINE double
 tb_edge(const double *Q, const double *R, const double *P, const double *N)
 {
 	double e[3], q[3], c[3];
-	int j;
 
-	for (j = 0; j < 3; j++) {
-		e[j] = R[j] - Q[j];
-		q[j] = P[j] - Q[j];
-	}
+	e[0] = R[0] - Q[0];
+	e[1] = R[1] - Q[1];
+	e[2] = R[2] - Q[2];
+	q[0] = P[0] - Q[0];
+	q[1] = P[1] - Q[1];
+	q[2] = P[2] - Q[2];
 	cross(e, q, c);
 	return dot(c, N);
 }
@@ -924,8 +925,8 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	const double *o, *d, *A, *B, *C;
-	double ab[3], ac[3], N[3], P[3], num, den, t, nm = 0, dots, nn;
-	int i, in, fr;
+	double ab[3], ac[3], N[3], P[3], num, den, t, dots, nn;
+	int i, in, fr, nm;
 	rc_hit *h;
 
 	if (res == NULL || ray == NULL || tr == NULL || ray->dim != 3 ||
@@ -936,22 +937,27 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	A = tr->A;
 	B = tr->B;
 	C = tr->C;
-	for (i = 0; i < 3; i++) {
-		ab[i] = B[i] - A[i];
-		ac[i] = C[i] - A[i];
-	}
+	ab[0] = B[0] - A[0];
+	ab[1] = B[1] - A[1];
+	ab[2] = B[2] - A[2];
+	ac[0] = C[0] - A[0];
+	ac[1] = C[1] - A[1];
+	ac[2] = C[2] - A[2];
 	cross(ab, ac, N);
-	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-
-		nm += fabs(N[i]) > 5 * RC_U * (fabs(ab[j] * ac[k]) +
-		    fabs(ab[k] * ac[j])) + 0x1p-1000;
-	}
+	/* some N_i certainly nonzero: above its difference's rounding */
+	nm = (fabs(N[0]) > 5 * RC_U * (fabs(ab[1] * ac[2]) +
+	    fabs(ab[2] * ac[1])) + 0x1p-1000) |
+	    (fabs(N[1]) > 5 * RC_U * (fabs(ab[2] * ac[0]) +
+	    fabs(ab[0] * ac[2])) + 0x1p-1000) |
+	    (fabs(N[2]) > 5 * RC_U * (fabs(ab[0] * ac[1]) +
+	    fabs(ab[1] * ac[0])) + 0x1p-1000);
 	num = dot(A, N) - dot(o, N);
 	den = dot(d, N);
 	t = num / den;
-	for (i = 0; i < 3; i++)
-		P[i] = fma(t, d[i], o[i]);	/* as triangle_run has it */
+	/* as triangle_run has it */
+	P[0] = fma(t, d[0], o[0]);
+	P[1] = fma(t, d[1], o[1]);
+	P[2] = fma(t, d[2], o[2]);
 	/*
 	 * The full path's plain-double range (tb_plain), where it computes
 	 * what this does; it implies finite inputs and a finite num and den
