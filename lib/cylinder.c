@@ -420,6 +420,44 @@ cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
 }
 
 /*
+ * The outward normal of a line that lies in the surface (d x w = 0 and
+ * |F|^2 = r^2 W): (p - c) less its part along w is then (o - c) less its
+ * part along w for every t, (W f - fw w)/W, nonzero because |F| = r |w|.
+ * Its direction W f - fw w exactly, normalized in xe: no cancellation
+ * from a large t, no overflow or underflow; each component within an
+ * ulp or so.
+ */
+static void
+cx_surface_normal(const struct cx *x, double *n)
+{
+	RC_BZ(p0, 3); RC_BZ(p1, 3); RC_BZ(p2, 3);
+	RC_BZ(len2, 6);
+	RC_BZ(sq, 6);
+	RC_BZ(s, 6);
+	rc_bz p[3];
+	xe len;
+	double e;
+	int i;
+
+	p[0] = p0; p[1] = p1; p[2] = p2;
+	rc__bz_set(&len2, 0);
+	for (i = 0; i < 3; i++) {
+		RC_BZ(a, 3);
+		RC_BZ(b, 3);
+
+		rc__bz_mul(&a, &x->f[i], &x->W);
+		rc__bz_mul_d(&b, &x->fw, x->w[i]);
+		rc__bz_sub(&p[i], &a, &b);
+		rc__bz_mul(&sq, &p[i], &p[i]);
+		rc__bz_add(&s, &len2, &sq);
+		rc__bz_copy(&len2, &s);
+	}
+	len = rc__xe_sqrt(rc__xe_bz(&len2));
+	for (i = 0; i < 3; i++)
+		n[i] = rc__xe_to_double(rc__xe_div(rc__xe_bz(&p[i]), len), &e);
+}
+
+/*
  * The hits of the line: where it enters and leaves the solid, the
  * smallest and largest valid candidate, each in the ray's interval or not.
  */
@@ -714,6 +752,8 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 		if (need & (RC_NEED_POINT | RC_NEED_STEPS))
 			for (j = 0; j < 3; j++)
 				hh->point[j] = fma(ray->tmin, d[j], o[j]);
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
+			cx_surface_normal(x, hh->normal);
 	} else
 		cyl_ends(res, cd, valid, nc, o, d, c, wu, ray, &lz, need);
 	rc__finish_hits(res);
@@ -839,11 +879,18 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 					    -wu[j] : wu[j];
 				continue;
 			}
-			for (j = 0; j < 3; j++)
-				v[j] = f[j] + ct[k] * d[j];
-			vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
-			for (j = 0; j < 3; j++)
-				v[j] -= vw * wu[j];
+			/* a ray in the surface (a = 0): (p - c) less its part
+			   along the axis is fp for every t, where f + t d would
+			   lose it to rounding at a large t */
+			if (a == 0)
+				memcpy(v, fp, sizeof v);
+			else {
+				for (j = 0; j < 3; j++)
+					v[j] = f[j] + ct[k] * d[j];
+				vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
+				for (j = 0; j < 3; j++)
+					v[j] -= vw * wu[j];
+			}
 			l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 			for (j = 0; j < 3; j++)
 				hh->normal[j] = l > 0 ? v[j] / l : 0;

@@ -687,6 +687,22 @@ static const struct cyl_row cyl_rows[] = {
 	  {1, 2, 3}, {0, 0, 2}, 1, 2, 1, 1, 0, NAN, NAN, NAN, 1, -3, 0,
 	  { RC_CASE_PARALLEL, 2, 1, 0, { { 3, {1.5, 2, 3}, {0, 0, -1}, C0 },
 	    { 5, {1.5, 2, 5}, {0, 0, 1}, C1 } } } },
+	/* d = w: a = 0, f' = (1,0,0), c2 = 1 - 1 = 0: the line lies in the
+	   side; its one hit is at tmin = 0, p = o = (1,0,0), and the normal
+	   is f'/r = (1,0,0) (it was once (0,0,0)) */
+	{ "parallel in the surface, infinite", {1, 0, 0}, {0, 0, 1},
+	  {0, 0, 0}, {0, 0, 1}, 1, 0, 1, 1, 0, NAN, NAN, NAN, 1, 0, 0,
+	  { RC_CASE_PARALLEL, 1, 1, 0, { { 0, {1, 0, 0}, {1, 0, 0}, S } } } },
+	/* axis (3,4,0), |w| = 5, unit w = (3/5,4/5,0); d = -2 w: a = 0,
+	   d.w = (-18-32)/5 = -10; f = o, f.w = (45-20)/5 = 5, f' = (15,-5,20)
+	   - 5 (3/5,4/5,0) = (12,-9,20), |f'|^2 = 144+81+400 = 625 = r^2: in
+	   the side.  Hit at t = 0, p = o, normal f'/25 = (12,-9,20)/25 =
+	   (0.48,-0.36,0.8); the stable method rounds each component once.
+	   (Textbook: 3/5 and 4/5 round, so not exact: cyl-1.16.x.) */
+	{ "parallel in the surface, axis (3,4,0)", {15, -5, 20}, {-6, -8, 0},
+	  {0, 0, 0}, {3, 4, 0}, 25, 0, 0, 1, 0, NAN, NAN, NAN, -10, 5, 0,
+	  { RC_CASE_PARALLEL, 1, 1, 0, { { 0, {15, -5, 20}, {0.48, -0.36, 0.8},
+	    S } } } },
 };
 
 static void
@@ -769,6 +785,49 @@ test_cylinder(void)
 	ieq("tilted, textbook: nhits", r.nhits, 2);
 	deq("tilted, textbook: t0 = 4 (4 ulp)", r.hits[0].t, 4, 4);
 	deq("tilted, textbook: t1 = 6 (4 ulp)", r.hits[1].t, 6, 4);
+
+	/*
+	 * cyl-1.16.x: cyl-1.16's ray in the surface with tmin = 2^60: the
+	 * hit is at t = tmin, p = o + 2^60 d, and (p - c)_perp is f' for
+	 * every t, so the normal is still (12,-9,20)/25.  Computing it from
+	 * f + t d would lose f' (|t d| = 10 * 2^60) and give (0,0,1).  Stable:
+	 * each component rounded once.  Textbook and qroots: f' from the
+	 * rounded unit axis (3/5, 4/5 each within 2^-54): f.w within about
+	 * 20 * 2^-54 + 3 roundings of 9 or 5 (~2.5e-15), f' within 0.8 of
+	 * that plus a rounding (~4e-15), divided by 25 (~1.6e-16) plus the
+	 * normalization's roundings: 1e-15 absolute is a margin of 2 or more.
+	 */
+	for (m = 0; m < 3; m++) {
+		static const int mm[] = { RC_METHOD_STABLE, RC_METHOD_TEXTBOOK,
+		    RC_METHOD_QROOTS };
+		const struct cyl_row *s = &cyl_rows[15];
+		rc_ray ray = mkray(s->o, s->d, 3);
+		rc_cylinder cy;
+		double p[3] = { 15 - 6 * 0x1p60, -5 - 8 * 0x1p60, 20 };
+
+		row("cyl-1.16.x.%d", mm[m]);
+		memcpy(cy.c, s->c, sizeof cy.c);
+		memcpy(cy.axis, s->w, sizeof cy.axis);
+		cy.r = s->r;
+		cy.h = s->h;
+		ray.tmin = 0x1p60;
+		memset(&r, 0xff, sizeof r);
+		st = rc_ray_cylinder(&ray, &cy, NE, mm[m], &r);
+		ieq(W("surface, tmin = 2^60, %s: status", rc_method_name(mm[m])),
+		    st, RC_OK);
+		ieq("kase", r.kase, RC_CASE_PARALLEL);
+		ieq("nhits", r.nhits, 1);
+		ieq("hit", r.hit, 1);
+		ieq("nearest", r.nearest, 0);
+		deq("hits[0].t = tmin", r.hits[0].t, 0x1p60, 0);
+		ieq("hits[0].front", r.hits[0].front, 1);
+		ieq("hits[0].part", r.hits[0].part, RC_PART_SURFACE);
+		/* 15 - 6*2^60 etc. round to -6*2^60 and -8*2^60, exactly as the
+		   rounded o + t d */
+		veq("hits[0].point", r.hits[0].point, p, 0, 0);
+		veq("hits[0].normal = (12,-9,20)/25", r.hits[0].normal,
+		    s->x.h[0].n, 0, m == 0 ? 0 : 1e-15);
+	}
 
 	/* cyl-1.x.caps: heights, side_ok, cap t, rho^2, cap_ok */
 	{

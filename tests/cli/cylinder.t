@@ -224,3 +224,77 @@ $ raycalc --ascii cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
 ~      the line enters and leaves the solid at t = 3 and 5
 ~ hit: t = 3 at (0.5, 0, 4)
 ? 0
+
+# --- 8. a ray in the side: its normal ---------------------------------
+# The issue's ray: o=(1,0,0) d=(0,0,1), unit cylinder on the z axis:
+# d_perp = 0, a = 0 (parallel); (o - c)_perp = (1,0,0), c' = 1 - 1 = 0:
+# the line lies in the side, every t is a hit, the one reported is
+# t = tmin = 0 at p = o = (1,0,0).  The outward normal there is
+# (p - c)_perp / r = (1,0,0)/1 = (1,0,0); it was once printed as [0,0,0].
+test cylinder-8.1 a ray in the side: normal (p - c)_perp / r = (1,0,0)
+$ raycalc --json cylinder o=1,0,0 d=0,0,1 c=0,0,0 r=1
+~ "hit":true,"hits":[{"t":0,"t_err":0,"t_exact":"0","point_exact":["1","0","0"],"point":[1,0,0],"normal":[1,0,0],"front":true,"part":"side"}],"steps":{"case":"parallel","a":0,"b":0,"c":0,
+~ "exact_agrees":true
+? 0
+
+# The same with the textbook formulas and with qroots (exact here: the
+# axis is z, so d_perp = (0,0,0) and f_perp = (1,0,0) have no rounding).
+test cylinder-8.2 a ray in the side, textbook and qroots: the same normal
+$ raycalc --json --method=textbook cylinder o=1,0,0 d=0,0,1; raycalc --json --method=qroots cylinder o=1,0,0 d=0,0,1
+~ "hits":[{"t":0,"t_exact":"0","point_exact":["1","0","0"],"point":[1,0,0],"normal":[1,0,0],"front":true,"part":"side"}],"steps":{"case":"parallel"
+? 0
+
+# interval-5.1's ray with tmin = 3: the hit is at t = 3, p = (1,0,3);
+# (p - c)_perp is still (1,0,0), and so is the normal.
+test cylinder-8.3 a ray in the side, tmin=3: the normal does not depend on t
+$ raycalc --json cylinder o=1,0,0 d=0,0,1 tmin=3
+~ "point":[1,0,3],"normal":[1,0,0],"front":true,"part":"side"}]
+? 0
+
+# A tilted, non-unit axis w = (3,4,0) (|w| = 5, unit (3/5,4/5,0)),
+# r = 25, o = (15,-5,20), d = (-6,-8,0) = -2 w: d_perp = 0, a = 0;
+# d.w/|w| = (-18-32)/5 = -10; (o - c).w/|w| = (45-20)/5 = 5, so
+# (o - c)_perp = (15,-5,20) - 5 (3/5,4/5,0) = (12,-9,20), whose square
+# 144+81+400 = 625 = r^2: c' = 0, the ray lies in the side.  Hit at
+# t = 0, p = o; normal (12,-9,20)/25 = (0.48,-0.36,0.8).
+test cylinder-8.4 a ray in the side of a tilted cylinder: normal (0.48,-0.36,0.8)
+$ raycalc --json cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25
+~ "point":[15,-5,20],"normal":[0.48,-0.36,0.8],"front":true,"part":"side"}]
+~ "case":"parallel"
+~ "exact_agrees":true
+? 0
+
+# cylinder-8.4 far along the axis, tmin = 1e300: the hit is at t = 1e300,
+# p = o + 1e300 d is about (-6e300,-8e300,20), and the normal is still
+# (12,-9,20)/25: (p - c)_perp is (o - c)_perp for every t.  Taking it
+# from p (p - c less its part along the axis, |p - c| ~ 1e301) loses it
+# entirely: the textbook code once printed [0,0,1].  The textbook's f_perp
+# comes from the rounded unit axis, within about 5e-16 of (0.48,-0.36,0.8)
+# per component (tests/test_lib.c, cyl-1.16.x): with 12 digits, 0.48,
+# -0.36 and 0.8 exactly.
+test cylinder-8.5 a ray in the side, tmin=1e300: the normal stays (0.48,-0.36,0.8)
+$ raycalc --json cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25 tmin=1e300
+~ "hits":[{"t":1e300,"t_err":0,"point":[
+~ ,20],"normal":[0.48,-0.36,0.8],"front":true,"part":"side"}]
+? 0
+
+test cylinder-8.6 a ray in the side, tmin=1e300, textbook: the normal stays (0.48,-0.36,0.8)
+$ raycalc --json --digits=12 --method=textbook cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25 tmin=1e300
+~ "hits":[{"t":1e300,"point":[
+~ ,20],"normal":[0.48,-0.36,0.8],"front":true,"part":"side"}]
+? 0
+
+# The text output has no normal (for no primitive); the surface ray's
+# derivation ends at its hit, as in interval-5.1.
+test cylinder-8.7 a ray in the side of a tilted cylinder: the derivation
+$ raycalc --ascii cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25
+> ray-cylinder   r(t) = o + t*d,  o = (15, -5, 20),  d = (-6, -8, 0),  axis through c = (0, 0, 0) along (3, 4, 0),  r = 25
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
+>      (o - c)_perp = (12, -9, 20),   d*w^ = -10
+>      a = d_perp*d_perp              = 0
+>      b = 2*d_perp*(o - c)_perp      = 0
+>      c = |(o - c)_perp|^2 - r^2   = 0
+> 2. a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed (c = 0: the ray lies on the surface: every t is a hit; reported: t = 0)
+> 3. point r(t)     p = (15, -5, 20)
+> hit: t = 0 at (15, -5, 20)
+? 0
