@@ -46,7 +46,7 @@
 
 typedef struct fam {
 	const char *name;
-	int cases, skipped, amb, amb2, nan, nanfirst;
+	int cases, skipped, nan, nanfirst;
 	int eb_n, eb_bad;
 	char eb_first[600];
 	char nan_first[900];
@@ -60,7 +60,7 @@ static double worst[NPRIM][2];
 static char worst_id[NPRIM][2][64];
 static int wrong_tb[NPRIM], total_tb[NPRIM];
 static double worst_bary;
-static int merged, honest_amb;
+static int merged;
 
 static void
 note_worst(int prim, int m, double u, const char *id)
@@ -87,9 +87,7 @@ fam_end(fam *F)
 	char id[80], buf[1200];
 
 	printf("# %s: %d cases checked, %d skipped (reference "
-	    "ill-conditioned), %d ambiguous near a tangent, %d ambiguous "
-	    "where only the reference decides\n", F->name, F->cases,
-	    F->skipped, F->amb, F->amb2);
+	    "ill-conditioned)\n", F->name, F->cases, F->skipped);
 	snprintf(id, sizeof id, "stiff-%s-nan", F->name);
 	snprintf(buf, sizeof buf, "%d results with a NaN, first %s", F->nan,
 	    F->nan_first);
@@ -252,17 +250,20 @@ mkray(rc_ray *ray, const double o[3], const double d[3])
 /*
  * Compare a sphere/infinite-cylinder result with the reference.
  * Returns -1 skipped, 0 agreement, 1 wrong (verdict/count/t beyond tol).
- * The largest ulp distance over the compared roots goes to *umax.
+ * The largest ulp distance over the compared roots goes to *umax; *mrg
+ * is 1 when two roots that round to one double were reported once.
+ * Every sign is exact since 0.2 (RC_FLAG_AMBIGUOUS is gone), so every
+ * case is compared: none is set aside as undecided near a tangent.
  */
 static int
 cmp_quad(int prim, const rc_result *res, int st, const ref_quad *ref,
-    double tol, double *umax, int *amb, char *why, size_t nwhy)
+    double tol, double *umax, int *mrg, char *why, size_t nwhy)
 {
 	int i;
 
 	(void)prim;
 	*umax = 0;
-	*amb = 0;
+	*mrg = 0;
 	why[0] = 0;
 	if (ref->ill_case || ref->ill_t || ref->overflow)
 		return -1;
@@ -270,7 +271,6 @@ cmp_quad(int prim, const rc_result *res, int st, const ref_quad *ref,
 		snprintf(why, nwhy, "status %d", st);
 		return 1;
 	}
-	/* every sign is exact since 0.2: no answer is "ambiguous" */
 	if (ref->parallel) {
 		if (res->kase != RC_CASE_PARALLEL || res->nhits != 0) {
 			snprintf(why, nwhy, "want parallel, got case %d nhits "
@@ -293,7 +293,7 @@ cmp_quad(int prim, const rc_result *res, int st, const ref_quad *ref,
 		/* two roots that round to one double, reported once */
 		double u = check_ulps(res->hits[0].t, ref->t[0]);
 		*umax = u;
-		*amb = 3;
+		*mrg = 1;
 		snprintf(why, nwhy, "t got %a want %a (%.0f ulp), merged",
 		    res->hits[0].t, ref->t[0], u);
 		return u > tol;
@@ -334,27 +334,20 @@ check_quad_case(fam *F, int prim, const char *id, const char *inputs,
     const rc_result *res, int st, const ref_quad *ref)
 {
 	double u;
-	int amb, rc, i;
+	int mrg, rc, i;
 	char why[400], buf[1200];
 
 	fam_nan(F, res, prim, id, inputs);
-	rc = cmp_quad(prim, res, st, ref, 4, &u, &amb, why, sizeof why);
+	rc = cmp_quad(prim, res, st, ref, 4, &u, &mrg, why, sizeof why);
 	if (rc < 0) {
 		F->skipped++;
 		return;
 	}
 	F->cases++;
-	F->amb += amb == 1;
-	honest_amb += amb == 2;
-	merged += amb == 3;
-	if (amb == 2 && F->amb2++ == 0)
-		printf("# note: %s: RC_FLAG_AMBIGUOUS accepted (the library's "
-		    "bound holds 0) though the reference decides n=%d\n", id,
-		    ref->n);
-	if (amb != 1 && amb != 2)
-		note_worst(prim, 0, u, id);
-	if (rc == 0 && amb != 1 && amb != 2) {
-		if (amb == 3) {	/* merged double root: the nearer one */
+	merged += mrg;
+	note_worst(prim, 0, u, id);
+	if (rc == 0) {
+		if (mrg) {	/* merged double root: the nearer one */
 			ref_q d0 = ref_fabsq((ref_q)res->hits[0].t -
 			    ref->tq[0]);
 			ref_q d1 = ref_fabsq((ref_q)res->hits[0].t -
@@ -378,10 +371,10 @@ textbook_quad(int prim, const char *id, const rc_result *res, int st,
     const ref_quad *ref, double *uerr)
 {
 	double u;
-	int amb, rc;
+	int mrg, rc;
 	char why[400];
 
-	rc = cmp_quad(prim, res, st, ref, 4, &u, &amb, why, sizeof why);
+	rc = cmp_quad(prim, res, st, ref, 4, &u, &mrg, why, sizeof why);
 	*uerr = u;
 	if (rc < 0)
 		return -1;
@@ -2179,7 +2172,6 @@ main(void)
 	test_overflow();
 	printf("# %d case-TWO results listed a double root once (accepted)\n",
 	    merged);
-	(void)honest_amb;
 	printf("# worst triangle barycentric error (stable): %a\n",
 	    worst_bary);
 	for (p = 0; p < NPRIM; p++) {
