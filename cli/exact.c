@@ -639,6 +639,8 @@ struct agree {
  * Does the exact v agree with the double x to rounding?  Allowed: the
  * library's own bound err, 32 ulp of the larger of x and v's terms (the
  * inputs were rounded to double, the long double evaluation rounds).
+ * A NaN (a method other than stable) agrees with no exact value: every
+ * comparison with it is false, so it is tested first.
  */
 static void
 check(struct exact *X, const char *name, const xs *v, double x, double err)
@@ -650,7 +652,7 @@ check(struct exact *X, const char *name, const xs *v, double x, double err)
 	e = seval(*v);
 	tol = err + 32 * DBL_EPSILON * (fabsl(e) + sscale_of(*v) + fabs(x)) +
 	    DBL_MIN;
-	if (fabsl(e - (long double)x) > tol) {
+	if (isnan(x) || fabsl(e - (long double)x) > tol) {
 		X->agree = 0;
 		snprintf(X->disagree, sizeof X->disagree, "%s: exact %.17Lg, "
 		    "library %.17g", name, e, x);
@@ -992,6 +994,42 @@ einf(int s)
 	return e;
 }
 
+/*
+ * A slab whose d_i is exactly 0: the origin between its planes (all of
+ * t) or not (empty).  The stable and textbook methods say so (zero,
+ * between).  The inverse method divides by d_i all the same: with
+ * 1/d_i = +-inf its t_at_min and t_at_max are (min_i - o_i)*inf and
+ * (max_i - o_i)*inf, +-inf, or NaN (0*inf) for an origin on a plane;
+ * its slab is then judged by what it holds: all of t is [-inf, inf],
+ * and a NaN is no slab at all, whatever the method makes of it later.
+ */
+static void
+zero_slab(struct exact *X, const rc_slab *sl, int axis, int between)
+{
+	char what[48];
+	double tn = sl->t_near, tf = sl->t_far;
+
+	if (!X->agree || xund)
+		return;
+	snprintf(what, sizeof what, "slab %c between the planes", "xyz"[axis]);
+	if (sl->zero) {
+		verdict(X, what, between, sl->between);
+		return;
+	}
+	if (isnan(tn) || isnan(tf)) {
+		/* the exact ends: (-inf, inf) between, else (inf, -inf) */
+		int near = isnan(tn) != 0, sg = near == between ? -1 : 1;
+
+		X->agree = 0;
+		snprintf(X->disagree, sizeof X->disagree, "slab %c %s: exact "
+		    "%s, library nan, 0*inf: d_%c = 0 and the origin lies on "
+		    "a plane of the slab", "xyz"[axis], near ? "t_near" :
+		    "t_far", sg < 0 ? "-inf" : "inf", "xyz"[axis]);
+		return;
+	}
+	verdict(X, what, between, tn == -INFINITY && tf == INFINITY);
+}
+
 static void
 ex_box(const struct exercise *ex, struct exact *X)
 {
@@ -1014,7 +1052,7 @@ ex_box(const struct exercise *ex, struct exact *X)
 
 			X->t_near[i] = einf(between ? -1 : 1);
 			X->t_far[i] = einf(between ? 1 : -1);
-			verdict(X, "slab between", between, st->slab[i].between);
+			zero_slab(X, &st->slab[i], i, between);
 		} else {
 			X->t_at_min[i] = efin(sdiv(ssub(lo[i], o[i]), d[i]));
 			X->t_at_max[i] = efin(sdiv(ssub(hi[i], o[i]), d[i]));

@@ -578,14 +578,16 @@ show_box(const struct exercise *ex, const struct opts *op)
 {
 	const rc_box_steps *s = &ex->res.steps.box;
 	const rc_result *r = &ex->res;
-	int i;
+	/* the inverse method multiplies by 1/d, also where d = 0 */
+	int i, inv = ex->method == RC_METHOD_INVERSE;
+	const char *by = inv ? "·(1/" : "/", *end = inv ? ")" : "";
 
 	out_f("ray–%s   ", prim_title(ex));
 	show_ray(&ex->ray);
 	out_f(",  min = %v,  max = %v", ex->box.min, ex->box.max);
 	method_line(op);
-	out_s("1. slabs: t_at_min = (min − o)/d, t_at_max = (max − o)/d; "
-	    "t_near = the smaller, t_far = the larger\n");
+	out_f("1. slabs: t_at_min = (min − o)%sd%s, t_at_max = (max − o)%sd%s; "
+	    "t_near = the smaller, t_far = the larger\n", by, end, by, end);
 	for (i = 0; i < ex->dim; i++) {
 		const rc_slab *sl = &s->slab[i];
 		char ax = "xyz"[i];
@@ -600,19 +602,25 @@ show_box(const struct exercise *ex, const struct opts *op)
 			    "t_far = −∞ (empty)\n");
 			continue;
 		}
-		out_f("     %c:  t_at_min = (%g − %p)/%p = ", ax, ex->box.min[i],
-		    ex->ray.o[i], ex->ray.d[i]);
+		out_f("     %c:  t_at_min = (%g − %p)%s%p%s = ", ax,
+		    ex->box.min[i], ex->ray.o[i], by, ex->ray.d[i], end);
 		xn(XV(t_at_min[i].v), sl->t_at_min);
-		out_f("   t_at_max = (%g − %p)/%p = ", ex->box.max[i],
-		    ex->ray.o[i], ex->ray.d[i]);
+		out_f("   t_at_max = (%g − %p)%s%p%s = ", ex->box.max[i],
+		    ex->ray.o[i], by, ex->ray.d[i], end);
 		xn(XV(t_at_max[i].v), sl->t_at_max);
 		out_s("   t_near = ");
 		xn(XV(t_near[i].v), sl->t_near);
 		out_s("  t_far = ");
 		xn(XV(t_far[i].v), sl->t_far);
 		if (sl->swapped)
-			out_f("  (d_%c < 0: swapped)", ax);
+			out_f("  (%sd_%c < 0: swapped)", inv ? "1/" : "", ax);
 		out_s("\n");
+		/* lib/box.c compares t_near > t_min and t_far < t_max: false
+		   for a NaN, which so drops out of both */
+		if (isnan(sl->t_near) || isnan(sl->t_far))
+			out_f("        (d_%c = 0 and the origin lies on a plane of "
+			    "the slab: 0·∞ = NaN, which every comparison below "
+			    "passes over)\n", ax);
 	}
 	out_s("2. t_min = max(t_near) = ");
 	xn(XV(tmin.v), s->tmin);

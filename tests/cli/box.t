@@ -157,6 +157,75 @@ $ raycalc -q --method=inverse box o=3,0.5,1.5 d=-4,0,0 min=0,0,0 max=2,2,2
 > 0.25 2 0.5 1.5
 ? 0
 
+# box-6.2 in JSON.  Its slabs are those of the exact derivation: x
+# 0.75, 0.25 swapped to [0.25, 0.75] (exact 3/4, 1/4); y and z (d = 0):
+# (-inf, inf), the exact "all of t" (0 <= 0.5 <= 2, 0 <= 1.5 <= 2).  So
+# the exact check agrees (it once compared the "between" flag, which the
+# inverse method never sets, and said "slab between: exact 1, library 0").
+test box-6.3 --method=inverse, --json: the exact check agrees
+$ raycalc --json --method=inverse box o=3,0.5,1.5 d=-4,0,0 min=0,0,0 max=2,2,2
+~ {"axis":"y","t_at_min":"-inf","t_at_max":"inf","t_near":"-inf","t_far":"inf","swapped":false,"zero":false}
+~ "tmin":0.25,"tmax":0.75,"case":"hit",
+~ "exact_agrees":true}
+? 0
+
+# The ray o=(0,0) d=(1,0) along the edge y = 0 of [1,2]x[0,1].  Inverse:
+# x: 1/1 = 1, t_at_min = (1-0)*1 = 1, t_at_max = (2-0)*1 = 2; y: 1/0 = inf,
+# t_at_min = (0-0)*inf = NaN (JSON null), t_at_max = (1-0)*inf = inf,
+# t_near = NaN, t_far = inf.  NaN > 1 and inf < 2 are false: t_min = 1,
+# t_max = 2 from x: hits at t = 1, (1,0), normal (-1,0), and t = 2, (2,0),
+# normal (1,0), flagged nonfinite.  Exactly: d_y = 0 and 0 <= 0 <= 1 (the
+# faces count), so the y slab is all of t, (-inf, inf): the same t_min,
+# t_max and hits.  The answer is right; the y slab is NaN where the exact
+# one has t_near = -inf, and the exact check says so, not that the
+# library found the origin outside the slab ("slab between: exact 1,
+# library 0", as it once did).
+test box-6.4 --method=inverse, origin on a plane of a d = 0 slab: NaN, right answer
+$ raycalc --json box o=0,0 d=1,0 min=1,0 max=2,1 --method=inverse
+~ "hit":true,"hits":[{"t":1,"t_exact":"1","point_exact":["1","0"],"point":[1,0],"normal":[-1,0],"front":true},{"t":2,"t_exact":"2","point_exact":["2","0"],"point":[2,0],"normal":[1,0],"front":true}]
+~ {"axis":"y","t_at_min":null,"t_at_max":"inf","t_near":null,"t_far":"inf","swapped":false,"zero":false}
+~ "tmin":1,"tmax":2,"case":"hit","nonfinite":true,
+~ {"t_near":"-inf","t_far":"inf"}],"tmin":"1","tmax":"2","case":"hit"}
+~ "exact_agrees":false,"exact_disagreement":"slab y t_near: exact -inf, library nan, 0*inf: d_y = 0 and the origin lies on a plane of the slab"}
+? 0
+
+# The same in text: the method's own formula (min - o)*(1/d), the NaN
+# explained, the note on the exact check, the hit at 1.
+test box-6.5 --method=inverse, origin on a plane of a d = 0 slab: the derivation
+$ raycalc --ascii box o=0,0 d=1,0 min=1,0 max=2,1 --method=inverse
+> ray-rectangle   r(t) = o + t*d,  o = (0, 0),  d = (1, 0),  min = (1, 0),  max = (2, 1)   (method: inverse)
+> note: the exact values disagree with the floating-point ones (slab y t_near: exact -inf, library nan, 0*inf: d_y = 0 and the origin lies on a plane of the slab)
+> 1. slabs: t_at_min = (min - o)*(1/d), t_at_max = (max - o)*(1/d); t_near = the smaller, t_far = the larger
+>      x:  t_at_min = (1 - 0)*(1/1) = 1   t_at_max = (2 - 0)*(1/1) = 2   t_near = 1  t_far = 2
+>      y:  t_at_min = (0 - 0)*(1/0) = nan   t_at_max = (1 - 0)*(1/0) = inf   t_near = nan  t_far = inf
+>         (d_y = 0 and the origin lies on a plane of the slab: 0*inf = NaN, which every comparison below passes over)
+> 2. t_min = max(t_near) = 1 (x)     t_max = min(t_far) = 2 (x)
+> 3. t_min <= t_max and t_max >= 0   -> hit
+> 4. points r(t)     p1 = (1, 0)   p2 = (2, 0)
+> note: this method produced a non-finite value (NaN or inf); such values are not answers
+> hit: t = 1 at (1, 0)
+? 0
+
+# Inverse, the origin off a d = 0 slab: o=(0,5): y: (0-5)*inf = -inf,
+# (1-5)*inf = -inf, t_near = t_far = -inf: t_max = min(2, -inf) = -inf <
+# t_min = 1: a miss.  Exactly: 5 > 1, the slab is empty, (inf, -inf): a
+# miss.  No NaN; an empty slab either way: the exact check agrees.
+test box-6.6 --method=inverse, origin off a d = 0 slab: miss, agreed
+$ raycalc --json --method=inverse box o=0,5 d=1,0 min=1,0 max=2,1
+~ "hit":false,"hits":[]
+~ {"axis":"y","t_at_min":"-inf","t_at_max":"-inf","t_near":"-inf","t_far":"-inf","swapped":false,"zero":false}
+~ "case":"miss"
+~ "exact_agrees":true}
+? 1
+
+# The stable method on the ray of box-6.4: d_y = 0, no division, the
+# origin between (inclusive): all of t; the exact check compares that.
+test box-6.7 stable, origin on a plane of a d = 0 slab: between, agreed
+$ raycalc --json box o=0,0 d=1,0 min=1,0 max=2,1
+~ {"axis":"y","t_near":"-inf","t_far":"inf","swapped":false,"zero":true}
+~ "exact_agrees":true}
+? 0
+
 # --- 7. derivation ---------------------------------------------------
 test box-7.1 derivation: a swap is reported
 $ raycalc --ascii box o=3,0.5,1.5 d=-4,0,0 min=0,0,0 max=2,2,2
