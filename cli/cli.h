@@ -122,6 +122,8 @@ int	batch_main(int prim, const struct input *base, const struct opts *op);
 /* scene.c: raycalc [OPTION]... scene FILE NAME=VALUE...; argv as main's.
    Returns the exit status. */
 int	scene_main(int argc, char **argv);
+/* Print "raycalc VERSION" (main.c: the Makefile's VERSION) to stdout. */
+void	cli_version(void);
 /* bench.c: raycalc bench [OPTION]...; argv[0] is "bench". */
 int	bench_main(int argc, char **argv);
 

@@ -86,6 +86,13 @@ finish(int status)
 	return status;
 }
 
+/* --version, here and after "scene FILE" (scene.c): the build's version */
+void
+cli_version(void)
+{
+	puts("raycalc " RC_VERSION_STRING);
+}
+
 /*
  * What the chosen output needs from the kernel, and no more.  --json
  * wins over --brief (as it does in batch mode and for scenes): the JSON
@@ -142,7 +149,7 @@ main(int argc, char **argv)
 				fputs(help_text, stdout);
 				return finish(0);
 			} else if (strcmp(a, "--version") == 0) {
-				puts("raycalc " RC_VERSION_STRING);
+				cli_version();
 				return finish(0);
 			} else
 				die("%s: unknown option (try 'raycalc --help')", a);

@@ -3,10 +3,12 @@
 # Installed by "make install" as $(BASHCOMPDIR)/raycalc, where
 # bash-completion loads it on demand; or source it from ~/.bashrc.
 # Completes options (--method=M with the methods of the primitive typed,
-# --digits=N), primitive names, and NAME= for the parameters of that
-# primitive, under both names (o and origin), leaving out the parameters
-# already given.  The tables mirror cli/parse.c; tests/run.sh checks them
-# against raycalc's own error messages.
+# --digits=N; --batch only for a primitive, --any and --all only for a
+# scene, all three before either is typed; after "bench", bench's own),
+# primitive names, and NAME= for the parameters of that primitive, under
+# both names (o and origin), leaving out the parameters already given.
+# The tables mirror cli/parse.c; tests/run.sh checks them against
+# raycalc's own error messages and the options against raycalc --help.
 
 # The parameters of a primitive, as NAME|ALIAS (or NAME when it has none).
 _raycalc_params() {
@@ -47,8 +49,8 @@ _raycalc_names() {
 _raycalc() {
 	local primitives="sphere plane triangle box cylinder barycentric"
 	local options="--json --brief -q --method= --ascii --digits= --errors
-		--batch --exact --no-exact --help --version"
-	local line=${COMP_LINE:0:COMP_POINT} cur prim= scene= i w
+		--exact --no-exact --help --version"
+	local line=${COMP_LINE:0:COMP_POINT} cur prim= scene= bench= i w
 	local -a reply=()
 
 	# The word being completed, whole: bash splits "--method=st" at the
@@ -57,16 +59,32 @@ _raycalc() {
 	for ((i = 1; i < COMP_CWORD; i++)); do
 		w=${COMP_WORDS[i]}
 		case $w in
-		scene) scene=1 ;;
+		scene) [[ -z $prim$bench ]] && scene=1 ;;
+		bench) [[ $i -eq 1 ]] && bench=1 ;;	# a sub-command first only
 		sphere | plane | triangle | box | cylinder | barycentric)
-			[[ -z $prim ]] && prim=$w ;;
+			[[ -z $prim$scene$bench ]] && prim=$w ;;
 		esac
 	done
 	if [[ $COMP_CWORD -eq 1 && bench == "$cur"* ]]; then
 		reply+=(bench)
 	fi
 
-	case $cur in
+	case $bench$cur in
+	1--primitive=*)
+		for w in sphere plane triangle box cylinder; do
+			reply+=("--primitive=$w")
+		done
+		;;
+	1--svg=*)
+		for w in $(compgen -f -- "${cur#--svg=}"); do
+			reply+=("--svg=$w")
+		done
+		;;
+	1-*)
+		reply+=(--quick --json --svg= --primitive= --help)
+		;;
+	1*)
+		;;	# bench takes options only
 	--method=*)
 		for w in $(_raycalc_methods "$prim"); do
 			reply+=("--method=$w")
@@ -79,6 +97,9 @@ _raycalc() {
 		;;
 	-*)
 		reply+=($options)
+		# --batch is a primitive's, --any and --all a scene's
+		[[ -z $scene ]] && reply+=(--batch)
+		[[ -z $prim ]] && reply+=(--any --all)
 		;;
 	*=*)
 		;;	# a value: nothing to offer

@@ -1096,6 +1096,9 @@ scene_main(int argc, char **argv)
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				fputs(scene_usage, stdout);
 				return out_finish() ? 2 : 0;
+			} else if (strcmp(a, "--version") == 0) {
+				cli_version();
+				return out_finish() ? 2 : 0;
 			} else
 				die("%s: unknown option (try 'raycalc --help')", a);
 			continue;

@@ -446,6 +446,60 @@ else
 	else
 		echo "FAIL completion-$i every alias in the completion is a raycalc parameter:$bad" >>"$out"
 	fi
+	# The options: what _raycalc offers for the line "raycalc ... -",
+	# one a line, without the "=" of --method= and --digits=.
+	comp_opts() {
+		bash -c '. "$1"; COMP_LINE=$2; COMP_POINT=${#COMP_LINE}
+		    read -ra COMP_WORDS <<<"$COMP_LINE"; COMP_CWORD=$((${#COMP_WORDS[@]} - 1))
+		    _raycalc; printf "%s\n" "${COMPREPLY[@]}"' sh "$COMP" "$1" |
+		    sed 's/=$//' | awk 'NF' | sort -u
+	}
+	# Before a primitive or scene: every option of --help ($TMP/help.opts,
+	# section 8), --any and --all among them.
+	i=$((i + 1))
+	comp_opts "raycalc -" >"$TMP/comp.opts"
+	miss=$(comm -23 "$TMP/help.opts" "$TMP/comp.opts" | tr '\n' ' ')
+	if [ -s "$TMP/help.opts" ] && [ -z "$miss" ]; then
+		echo "ok completion-$i every option of --help is offered" >>"$out"
+	else
+		echo "FAIL completion-$i every option of --help is offered: missing $miss" >>"$out"
+	fi
+	# After a primitive, and after "scene FILE": every option offered is
+	# one raycalc accepts there (--any and --all are a scene's, --batch a
+	# primitive's).
+	for ctx in "sphere:sphere o=0,0,-5 d=0,0,1" \
+	    "scene F:scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1"; do
+		i=$((i + 1))
+		words=${ctx%%:*}
+		args=${ctx#*:}
+		bad=
+		for o in $(comp_opts "raycalc $words -"); do
+			case $o in
+			--method) o=--method=stable ;;
+			--digits) o=--digits=3 ;;
+			esac
+			# shellcheck disable=SC2086
+			"$B/raycalc" "$o" $args >/dev/null 2>"$TMP/comp.err" </dev/null
+			grep -q 'unknown option' "$TMP/comp.err" && bad="$bad $o"
+		done
+		if [ -z "$bad" ]; then
+			echo "ok completion-$i every option offered after \"raycalc $words\" is accepted there" >>"$out"
+		else
+			echo "FAIL completion-$i every option offered after \"raycalc $words\" is accepted there: unknown$bad" >>"$out"
+		fi
+	done
+	# After "bench": the options of its usage line and --help, no other.
+	i=$((i + 1))
+	"$B/raycalc" bench --help 2>&1 </dev/null | sed -n 1p | tr ' []' '\n\n\n' |
+	    sed -n 's/^\(--[a-z]*\).*/\1/p' >"$TMP/bench.opts"
+	echo --help >>"$TMP/bench.opts"
+	sort -u "$TMP/bench.opts" -o "$TMP/bench.opts"
+	comp_opts "raycalc bench -" >"$TMP/comp.opts"
+	if [ "$(wc -l <"$TMP/bench.opts")" -gt 1 ] && same "$TMP/bench.opts" "$TMP/comp.opts"; then
+		echo "ok completion-$i after bench, the options of raycalc bench --help" >>"$out"
+	else
+		echo "FAIL completion-$i after bench, the options of raycalc bench --help: want $(tr '\n' ' ' <"$TMP/bench.opts")got $(tr '\n' ' ' <"$TMP/comp.opts")" >>"$out"
+	fi
 fi
 section "$out"
 

@@ -281,3 +281,13 @@ test scene-5.17 a NUL byte in a scene
 $ printf 'sphere\n\0sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1
 ! raycalc: (standard input):2: a NUL byte (not a text file?)
 ? 2
+
+# --- 7. --version after "scene" -------------------------------------------
+
+# --version is an option like --help: also after "scene FILE" (the
+# completion offers it there), before the file is read.
+test scene-7.1 --version after scene FILE, and before scene
+$ raycalc scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1 --version | sed 's/[0-9][0-9]*\.[0-9][0-9]*\.[0-9][0-9]*$/VERSION/'; raycalc --version scene /nonexistent | sed 's/[0-9][0-9]*\.[0-9][0-9]*\.[0-9][0-9]*$/VERSION/'
+> raycalc VERSION
+> raycalc VERSION
+? 0
