@@ -885,9 +885,9 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 	double entry;
 	int i;
 
-	out_f("scene %s: %d primitives (%d in a bounding volume hierarchy of "
-	    "%d nodes, %d unbounded)\n", sc->file, sc->n, sc->nb, sc->nnodes,
-	    sc->nu);
+	out_f("scene %s: %d primitive%s (%d in a bounding volume hierarchy of "
+	    "%d node%s, %d unbounded)\n", sc->file, sc->n, sc->n == 1 ? "" :
+	    "s", sc->nb, sc->nnodes, sc->nnodes == 1 ? "" : "s", sc->nu);
 	out_s("ray ");
 	show_ray(ray);
 	out_f(";  query: %s\n", query_names[q]);

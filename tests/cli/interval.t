@@ -463,7 +463,7 @@ $ printf 'sphere c=0,0,0 r=1 name=ball\n' | raycalc --any -q scene - o=0,0,1 d=0
 
 test interval-8.6 --any with tmin and tmax: nothing in [0.001, 1]
 $ printf 'sphere c=0,0,0 r=1 name=ball\nbox min=-1,-1,3 max=1,1,4 name=lid\n' | raycalc --any --ascii scene - o=0,0,1 d=0,0,1 tmin=1/1000 tmax=1
-> scene (standard input): 2 primitives (2 in a bounding volume hierarchy of 1 nodes, 0 unbounded)
+> scene (standard input): 2 primitives (2 in a bounding volume hierarchy of 1 node, 0 unbounded)
 > ray r(t) = o + t*d,  t in [0.001, 1],  o = (0, 0, 1),  d = (0, 0, 1);  query: any
 > 
 > line 1 (ball): sphere: the ray misses its bounding box in [0.001, 1]

@@ -291,3 +291,21 @@ $ raycalc scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1 --version | sed 's/[0-
 > raycalc VERSION
 > raycalc VERSION
 ? 0
+
+# --- 8. the heading's counts ------------------------------------------------
+
+# One unit sphere: 1 primitive, bounded, so the hierarchy is its one leaf:
+# "1 primitive", "1 node" (it once said "1 primitives", "1 nodes").  The
+# ray o=(0,0,-5) d=(0,0,1) hits it at t = 4, (0,0,-1).
+test scene-8.1 one primitive: singular "primitive" and "node"
+$ printf 'sphere r=1 name=ball\n' | raycalc --ascii scene - o=0,0,-5 d=0,0,1
+~ scene (standard input): 1 primitive (1 in a bounding volume hierarchy of 1 node, 0 unbounded)
+~ hit: t = 4 at (0, 0, -1)
+? 0
+
+# A sphere and a plane: 2 primitives, the plane unbounded; 1 in the
+# hierarchy, again 1 node.
+test scene-8.2 two primitives, one unbounded: "1 node"
+$ printf 'sphere r=1\nplane n=0,0,1 D=3\n' | raycalc --ascii scene - o=0,0,-5 d=0,0,1
+~ scene (standard input): 2 primitives (1 in a bounding volume hierarchy of 1 node, 1 unbounded)
+? 0
