@@ -284,9 +284,16 @@ $ raycalc --json --digits=12 --method=textbook cylinder o=15,-5,20 d=-6,-8,0 axi
 ~ ,20],"normal":[0.48,-0.36,0.8],"front":true,"part":"side"}]
 ? 0
 
-# The text output has no normal (for no primitive); the surface ray's
-# derivation ends at its hit, as in interval-5.1.
-test cylinder-8.7 a ray in the side of a tilted cylinder: the derivation
+# The scene's text prints the nearest hit's normal: cylinder-8.1's ray
+# and cylinder in a scene, the hit at t = 0, (1,0,0), normal (1,0,0).
+test cylinder-8.7 a ray in the side, in a scene: the text shows the normal (1,0,0)
+$ printf 'cylinder r=1 name=tube\n' | raycalc --ascii scene - o=1,0,0 d=0,0,1
+~ nearest hit: line 1 (tube) cylinder at t = 0, point (1, 0, 0), normal (1, 0, 0)
+? 0
+
+# A single exercise's text output has no normal (for no primitive); the
+# surface ray's derivation ends at its hit, as in interval-5.1.
+test cylinder-8.8 a ray in the side of a tilted cylinder: the derivation
 $ raycalc --ascii cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25
 > ray-cylinder   r(t) = o + t*d,  o = (15, -5, 20),  d = (-6, -8, 0),  axis through c = (0, 0, 0) along (3, 4, 0),  r = 25
 > 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
