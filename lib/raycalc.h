@@ -304,7 +304,9 @@ typedef struct rc_triangle_steps {
 
 typedef struct rc_slab {
 	double t_at_min, t_at_max;	/* (min - o)/d, (max - o)/d */
-	double t_near, t_far;		/* ordered; +-inf when d_i == 0 */
+	double t_near, t_far;		/* ordered; +-inf when d_i == 0
+					   (inverse method: NaN where o_i
+					   is also min_i or max_i) */
 	int zero;			/* d_i == 0: no division */
 	int between;			/* zero: min <= o <= max */
 	int swapped;			/* d_i < 0: t_at_max came first */
@@ -352,7 +354,8 @@ int rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
  * Cases NONE, ONE, TWO (of the side's quadratic), PARALLEL (the ray runs
  * parallel to the axis: a = 0; a finite cylinder is then hit on its caps
  * if within the radius, and a ray on the surface of an infinite one has
- * its one hit at tmin).  The hits are where the line enters and leaves
+ * its one hit at tmin, with the normal (o - c) across the axis, over its
+ * length).  The hits are where the line enters and leaves
  * the solid.  Methods STABLE, TEXTBOOK, QROOTS.
  */
 int rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
