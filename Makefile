@@ -26,6 +26,8 @@ LDLIBS = -lm
 
 B = build
 LIBH = lib/raycalc.h lib/internal.h lib/numeric.h lib/bz.h
+LIBSRC = lib/status.c lib/numeric.c lib/bz.c lib/sphere.c lib/cylinder.c \
+	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
 LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/bz.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
 	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
@@ -41,7 +43,8 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o
 TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/test_need \
-	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere
+	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
+	$(B)/clone_dump $(B)/clone_dump_nofma
 
 all: $(B)/raycalc $(B)/libraycalc.a
 
@@ -172,6 +175,23 @@ $(B)/test_verdict: tests/test_verdict.c $(XVSRC) $(XVH) cli/ref.c cli/ref.h \
     tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_verdict.c $(XVSRC) cli/ref.c \
 		$(B)/libraycalc.a $(LDLIBS)
+# The FMA copies against the plain ones (tests/clone_dump.c): the same
+# program linked with the library as built and with one built without
+# the copies, whose outputs tests/run.sh compares.
+$(B)/nofma/libraycalc.a: $(LIBSRC) $(LIBH)
+	@mkdir -p $(B)/nofma
+	@rm -f $@ $(B)/nofma/*.o; for f in $(LIBSRC); do \
+		o=$(B)/nofma/$$(basename $$f .c).o; \
+		echo "$(CC) ... -c -o $$o $$f"; \
+		$(CC) $(ALL_CFLAGS) -c -o $$o $$f || exit 1; \
+	done; $(AR) $(ARFLAGS) $@ $(B)/nofma/*.o
+$(B)/clone_dump: tests/clone_dump.c $(XVSRC) $(XVH) $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -o $@ tests/clone_dump.c $(XVSRC) \
+		$(B)/libraycalc.a $(LDLIBS)
+$(B)/clone_dump_nofma: tests/clone_dump.c $(XVSRC) $(XVH) \
+    $(B)/nofma/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -o $@ tests/clone_dump.c $(XVSRC) \
+		$(B)/nofma/libraycalc.a $(LDLIBS)
 $(B)/test_need: tests/test_need.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -o $@ tests/test_need.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_api: tests/test_api.c tests/check.h $(B)/libraycalc.a
@@ -267,8 +287,6 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
-LIBSRC = lib/status.c lib/numeric.c lib/bz.c lib/sphere.c lib/cylinder.c \
-	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
 FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where

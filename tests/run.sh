@@ -6,7 +6,8 @@
 # Every check prints "ok ID description" or "FAIL ID description: why"
 # (tests/check.h).  In order: the unit tests (test_num, test_lib,
 # test_stiff, test_need, test_api, and test_verdict: the exact-arithmetic
-# sweep of RC_SWEEP_CASES cases), the golden CLI tests (tgolden on
+# sweep of RC_SWEEP_CASES cases), the FMA copies against the plain
+# kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
 # page lint (groff, if installed), the link-time leave-out check (nm,
@@ -103,6 +104,31 @@ for t in test_num test_lib test_stiff test_need test_api test_verdict; do
 	fi
 	section "$out"
 done
+
+# 1b. The FMA copies of the kernels against the plain ones: clone_dump
+# (tests/clone_dump.c) linked with the library as built and with one
+# built without the copies; every line (an input's results, hashed) must
+# agree.  Without FMA in the build or the CPU both run the same code.
+out=$TMP/clones.out
+if [ ! -x "$B/clone_dump" ] || [ ! -x "$B/clone_dump_nofma" ]; then
+	echo "FAIL clones: $B/clone_dump or $B/clone_dump_nofma was not built" >"$out"
+else
+	"$B/clone_dump" 20000 >"$TMP/clone.a" 2>&1 </dev/null
+	sa=$?
+	"$B/clone_dump_nofma" 20000 >"$TMP/clone.b" 2>&1 </dev/null
+	sb=$?
+	n=$(wc -l <"$TMP/clone.a" | tr -d ' ')
+	if [ "$sa" -ne 0 ] || [ "$sb" -ne 0 ]; then
+		echo "FAIL clones: clone_dump exited with $sa and $sb" >"$out"
+	elif [ "$n" -lt 100000 ]; then
+		echo "FAIL clones: only $n inputs" >"$out"
+	elif same "$TMP/clone.a" "$TMP/clone.b"; then
+		echo "ok clones the FMA copies give the bits of the plain kernels on $n inputs, every method and 5 need masks" >"$out"
+	else
+		echo "FAIL clones the FMA copies give the bits of the plain kernels: $(firstdiff "$TMP/clone.b" "$TMP/clone.a")" >"$out"
+	fi
+fi
+section "$out"
 
 # 2. Golden CLI tests.
 out=$TMP/tgolden.out
