@@ -179,6 +179,32 @@ end_t(const double *o, const double *d, const rc_box *bx, double t, double e,
 	return best;
 }
 
+
+/*
+ * One slab of box_fast in double: its entry a and exit b (a <= b), each
+ * a quotient of a rounded difference, so within 2.01u of itself; 0.  For
+ * d_i = 0 no division: 1 when o_i lies in the slab (all of t), 2 when it
+ * does not (no t).  -1: min_i > max_i, or a value not finite (anything
+ * NaN or infinite, or an overflowing quotient): box_general decides.
+ */
+RC_INLINE int
+slab1(double mn, double mx, double oi, double di, double *a, double *b)
+{
+	double x, y;
+
+	if (!(mn <= mx) || !(fabs(di) <= DBL_MAX))
+		return -1;
+	if (di == 0)
+		return mn <= oi && oi <= mx ? 1 : fabs(oi) <= DBL_MAX ? 2 : -1;
+	x = (mn - oi) / di;
+	y = (mx - oi) / di;
+	if (!(fabs(x) <= DBL_MAX && fabs(y) <= DBL_MAX))
+		return -1;
+	*a = di < 0 ? y : x;
+	*b = di < 0 ? x : y;
+	return 0;
+}
+
 /*
  * Layer 1, and the entry of every call (see sphere.c's sphere_fast).
  * Each slab value fl(fl(m - o)/d) is the exact quotient times
@@ -214,46 +240,52 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	    d[2] == 0))
 		return box_general(ray, bx, need, method, res);
 	hi = hi < DBL_MAX ? hi : DBL_MAX;
-	for (i = 0; i < 3; i++) {
-		double a, b;
+	{
+		double a[3] = { 0, 0, 0 }, b[3] = { 0, 0, 0 };
+		int s0 = slab1(bx->min[0], bx->max[0], o[0], d[0], &a[0], &b[0]);
+		int s1 = slab1(bx->min[1], bx->max[1], o[1], d[1], &a[1], &b[1]);
+		int s2 = slab1(bx->min[2], bx->max[2], o[2], d[2], &a[2], &b[2]);
 
-		if (!(bx->min[i] <= bx->max[i]) || !(fabs(d[i]) <= DBL_MAX))
+		if ((s0 | s1 | s2) < 0)
 			return box_general(ray, bx, need, method, res);
-		if (d[i] == 0) {
-			/* all of t, or nothing: exact comparisons */
-			if (!(bx->min[i] <= o[i] && o[i] <= bx->max[i])) {
-				if (!isfinite(o[i]))
-					return box_general(ray, bx, need, method,
-					    res);
-				an = -2;	/* the line misses */
+		if ((s0 == 2) | (s1 == 2) | (s2 == 2)) {
+			/* a zero component outside its slab: the line misses */
+			rc__fail(res, RC_OK);
+			res->kase = RC_CASE_MISS;
+			return RC_OK;
+		}
+		/* t_min the first largest entry, t_max the first smallest exit */
+		if (s0 == 0) {
+			tn = a[0];
+			tf = b[0];
+			an = af = 0;
+			mn = fabs(a[0]);
+			mf = fabs(b[0]);
+		}
+		if (s1 == 0) {
+			if (a[1] > tn || an < 0) {
+				tn = a[1];
+				an = 1;
 			}
-			continue;
+			if (b[1] < tf || af < 0) {
+				tf = b[1];
+				af = 1;
+			}
+			mn = fabs(a[1]) > mn ? fabs(a[1]) : mn;
+			mf = fabs(b[1]) > mf ? fabs(b[1]) : mf;
 		}
-		a = (bx->min[i] - o[i]) / d[i];
-		b = (bx->max[i] - o[i]) / d[i];
-		if (d[i] < 0) {
-			double x = a;
-
-			a = b;
-			b = x;
+		if (s2 == 0) {
+			if (a[2] > tn || an < 0) {
+				tn = a[2];
+				an = 2;
+			}
+			if (b[2] < tf || af < 0) {
+				tf = b[2];
+				af = 2;
+			}
+			mn = fabs(a[2]) > mn ? fabs(a[2]) : mn;
+			mf = fabs(b[2]) > mf ? fabs(b[2]) : mf;
 		}
-		if (!(fabs(a) <= DBL_MAX && fabs(b) <= DBL_MAX))
-			return box_general(ray, bx, need, method, res);
-		mn = fmax(mn, fabs(a));
-		mf = fmax(mf, fabs(b));
-		if (an != -2 && a > tn) {
-			tn = a;
-			an = i;
-		}
-		if (af != -2 && b < tf) {
-			tf = b;
-			af = i;
-		}
-	}
-	if (an == -2) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_MISS;
-		return RC_OK;
 	}
 	/* the max of values each within 2.01u of itself is within 2.01u of
 	   the largest of them in magnitude of the exact max; so the min */
@@ -563,13 +595,45 @@ box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
  * zero direction component by the origin's place; the checks folded in
  * (finite slab ends need finite inputs; min <= max tested as such).
  */
+/*
+ * One axis of box_tb, the notes' slab: the two quotients ordered, the
+ * largest entry and the smallest exit so far (the first on ties); a
+ * zero component divides nothing and leaves an empty slab as tn = inf.
+ */
+#define TB_AXIS(i) do { \
+	double a_, b_; \
+	ok &= (bx->min[i] <= bx->max[i]) & (fabs(o[i]) <= DBL_MAX) & \
+	    (fabs(d[i]) <= DBL_MAX); \
+	if (d[i] == 0) { \
+		if (!(bx->min[i] <= o[i] && o[i] <= bx->max[i])) \
+			tn = INFINITY;	/* an empty slab */ \
+		break; \
+	} \
+	a_ = (bx->min[i] - o[i]) / d[i]; \
+	b_ = (bx->max[i] - o[i]) / d[i]; \
+	if (d[i] < 0) { \
+		double x_ = a_; \
+		a_ = b_; \
+		b_ = x_; \
+	} \
+	ok &= (fabs(a_) <= DBL_MAX) & (fabs(b_) <= DBL_MAX); \
+	if (a_ > tn || an < 0) { \
+		tn = tn == INFINITY ? tn : a_; \
+		an = i; \
+	} \
+	if (b_ < tf || af < 0) { \
+		tf = b_; \
+		af = i; \
+	} \
+} while (0)
+
 RC_NOINLINE static int
 box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d;
 	double tn = -INFINITY, tf = INFINITY, lo, hi;
-	int i, an = -1, af = -1, ok = 1, frn, frf;
+	int an = -1, af = -1, ok = 1, frn, frf;
 
 	if (res == NULL || ray == NULL || bx == NULL || ray->dim != 3 ||
 	    (need & RC_NEED_STEPS))
@@ -578,34 +642,9 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	d = ray->d;
 	lo = ray->tmin;
 	hi = ray->tmax;
-	for (i = 0; i < 3; i++) {
-		double a, b;
-
-		ok &= (bx->min[i] <= bx->max[i]) & (fabs(o[i]) <= DBL_MAX) &
-		    (fabs(d[i]) <= DBL_MAX);
-		if (d[i] == 0) {
-			if (!(bx->min[i] <= o[i] && o[i] <= bx->max[i]))
-				tn = INFINITY;	/* an empty slab */
-			continue;
-		}
-		a = (bx->min[i] - o[i]) / d[i];
-		b = (bx->max[i] - o[i]) / d[i];
-		if (d[i] < 0) {
-			double x = a;
-
-			a = b;
-			b = x;
-		}
-		ok &= (fabs(a) <= DBL_MAX) & (fabs(b) <= DBL_MAX);
-		if (a > tn || an < 0) {
-			tn = tn == INFINITY ? tn : a;
-			an = i;
-		}
-		if (b < tf || af < 0) {
-			tf = b;
-			af = i;
-		}
-	}
+	TB_AXIS(0);
+	TB_AXIS(1);
+	TB_AXIS(2);
 	if (!(ok & (an >= 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
 		return box_general(ray, bx, need, method, res);
 	res->nhits = 0;
