@@ -160,6 +160,7 @@ end_t(const double *o, const double *d, const rc_box *bx, double t, double e,
 	double best = 0;
 	int i, st, first = 1;
 
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		double m, a, v;
 

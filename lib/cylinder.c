@@ -973,12 +973,14 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	lo = ray->tmin;
 	hi = ray->tmax;
 	len = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		wu[i] = w[i] / len;
 		f[i] = o[i] - c[i];
 	}
 	dw = d[0] * wu[0] + d[1] * wu[1] + d[2] * wu[2];
 	fw = f[0] * wu[0] + f[1] * wu[1] + f[2] * wu[2];
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		dp[i] = d[i] - dw * wu[i];
 		fp[i] = f[i] - fw * wu[i];
@@ -1105,6 +1107,7 @@ cyl_certify(const double *o, const double *c, const double *d,
 
 	if (!(fabs(tt) <= 0x1p210))
 		return 0;
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		double fh = o[i] - c[i], z = fh - o[i];
 		double fl = (o[i] - (fh - z)) - (c[i] + z);
@@ -1116,6 +1119,7 @@ cyl_certify(const double *o, const double *c, const double *d,
 		gl[i] = (sl + fl) + pl;
 		V[i] = fabs(fh) + fabs(ph);
 	}
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		int j = (i + 1) % 3, k = (i + 2) % 3;
 		double a = gh[j] * w[k], ae = fma(gh[j], w[k], -a);
@@ -1205,9 +1209,11 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	w = cy->axis;
 	r = cy->r;
 	h = cy->h;
+	RC_UNROLL3
 	for (i = 0; i < 3; i++)
 		f[i] = o[i] - c[i];
 	A = dF = W = B = C = 0;
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		int j = (i + 1) % 3, k = (i + 2) % 3;
 		double x = d[j] * w[k], y = d[k] * w[j];
@@ -1223,6 +1229,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 		DFm += Dm[i] * Fm[i];
 		W += w[i] * w[i];
 	}
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		dF += d[i] * F[i];
 		dFm += fabs(d[i]) * Fm[i];
@@ -1293,6 +1300,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 		double fw = 0, fwm = 0, dw = 0, dwm = 0, hw = h * sqrt(W);
 		double ehw = 3 * RC_U * hw;
 
+		RC_UNROLL3
 		for (i = 0; i < 3; i++) {
 			fw += f[i] * w[i];
 			fwm += fabs(f[i] * w[i]);

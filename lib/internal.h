@@ -60,9 +60,13 @@
 #define RC_NOINLINE __attribute__((noinline))
 /* a small helper whose loop must unroll into its caller's straight line */
 #define RC_INLINE static inline __attribute__((always_inline))
+/* before a loop over 3 coordinates on a hot path: -O2 does not unroll it,
+   and unrolled, (i + 1) % 3 and the like fold to constants */
+#define RC_UNROLL3 _Pragma("GCC unroll 3")
 #else
 #define RC_NOINLINE
 #define RC_INLINE static inline
+#define RC_UNROLL3
 #endif
 
 #if defined(RC_FMA_CLONE)

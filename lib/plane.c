@@ -121,6 +121,7 @@ dot2(const double *x, const double *y, int n, double *lo, double *mag)
 	double p = x[0] * y[0], s = fma(x[0], y[0], -p), m = fabs(p);
 	int i;
 
+	RC_UNROLL3
 	for (i = 1; i < n; i++) {
 		double h = x[i] * y[i], r = fma(x[i], y[i], -h);
 		double q = p + h, z = q - p;

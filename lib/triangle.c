@@ -447,6 +447,7 @@ edges(const double *o, const double *d, const double *A, const double *B,
 	double a[3], b[3], c[3], k[3], km[3], m[3], nm;
 	int i;
 
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		a[i] = A[i] - o[i];
 		b[i] = B[i] - o[i];
