@@ -75,7 +75,10 @@ slab_t(double m, double o, double d, int *sign)
 {
 	double mo[2] = { m, o };
 	int h = rc__big(mo, 2), en, ed;
-	dd diff = dd_diff(m, o, h);
+	dd diff;
+
+	assert(d != 0);
+	diff = dd_diff(m, o, h);
 
 	*sign = (diff.hi > 0) - (diff.hi < 0);
 	if (d < 0)
@@ -142,6 +145,8 @@ static int
 ge2(double x, double ex, double y, double ey)
 {
 	double m = (ex + ey) * (1 + 2 * RC_U) + 0x1p-1070;
+
+	assert(ex >= 0 && ey >= 0);
 
 	return x - y > m ? 1 : y - x > m ? 0 : -1;
 }

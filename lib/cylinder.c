@@ -1105,6 +1105,7 @@ cyl_certify(const double *o, const double *c, const double *d,
 	double rho, erho, den, eden, del, edel;
 	int i;
 
+	assert((sgn == 1 || sgn == -1) && s >= 0 && es >= 0);
 	if (!(fabs(tt) <= 0x1p210))
 		return 0;
 	RC_UNROLL3

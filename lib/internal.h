@@ -15,6 +15,8 @@
 #ifndef RC_INTERNAL_H
 #define RC_INTERNAL_H
 
+#include <assert.h>
+
 #include <float.h>
 #include <limits.h>
 #include <stdint.h>

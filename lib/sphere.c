@@ -25,8 +25,6 @@
  *  3. the exact predicates below, for a root against the ray's interval
  *     when its bound leaves it open.
  */
-#include <assert.h>
-
 #include "internal.h"
 #include "numeric.h"
 #include "bz.h"
@@ -313,6 +311,7 @@ certify(const double *o, const double *c, const double *d, double r,
 	double Ws, dW, v, lowx, h0, h1, h2, rr, re, x1, y1;
 	double x2, y2, x3, y3, rho, erho, den, eden, inv, del, edel;
 
+	assert((sgn == 1 || sgn == -1) && s >= 0 && es >= 0);
 	/* a root this large is garbage of a cancelled q: not certifiable,
 	   and the magnitudes FAST_SLACK assumes would not hold */
 	if (!(fabs(tt) <= 0x1p210))
@@ -671,6 +670,8 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	}
 	if (v < 0 || k.fr[0] < 0 || k.fr[1] < 0)
 		return sphere_general(ray, sp, need, method, res);
+	/* the filter certified both: a real quadratic with two roots */
+	assert(k.A > 0 && k.disc > 0);
 	if (need & RC_NEED_ALL) {
 		lo = 0;
 		hi = 1;

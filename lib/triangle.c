@@ -479,10 +479,16 @@ edges(const double *o, const double *d, const double *A, const double *B,
 RC_INLINE int
 inside_fast(const struct edges *g)
 {
-	int p0 = g->E[0] > g->e[0], n0 = g->E[0] < -g->e[0];
-	int p1 = g->E[1] > g->e[1], n1 = g->E[1] < -g->e[1];
-	int p2 = g->E[2] > g->e[2], n2 = g->E[2] < -g->e[2];
+	int p0, n0, p1, n1, p2, n2;
 
+	/* each bound at least FAST_SLACK: a zero is never a strict sign */
+	assert(g->e[0] > 0 && g->e[1] > 0 && g->e[2] > 0);
+	p0 = g->E[0] > g->e[0];
+	n0 = g->E[0] < -g->e[0];
+	p1 = g->E[1] > g->e[1];
+	n1 = g->E[1] < -g->e[1];
+	p2 = g->E[2] > g->e[2];
+	n2 = g->E[2] < -g->e[2];
 	if ((p0 | p1 | p2) & (n0 | n1 | n2))
 		return 0;
 	return (p0 | n0) & (p1 | n1) & (p2 | n2) ? 1 : -1;
