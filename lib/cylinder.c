@@ -957,9 +957,9 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d, *c, *w;
-	double wu[3], len, f[3], dp[3], fp[3], dw, fw, a, b, cc, disc, s, t, r;
-	double lo, hi, t0, t1;
-	int i, k, fr0, fr1;
+	double wu[3], len, f[3], dp[3], fp[3], dw, fw, a, b, cc, disc, t, r;
+	double lo, hi;
+	int i, k;
 	rc_hit *h;
 
 	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
@@ -999,49 +999,7 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	if (!((fabs(disc) <= DBL_MAX) & (a >= 0x1p-400) & (len <= DBL_MAX) &
 	    (r > 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
 		return cyl_general(ray, cy, need, method, res);
-	res->hit = 0;
-	res->nearest = -1;
-	res->nhits = 0;
-	res->kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
-	res->flags = 0;
-	if (disc < 0)
-		return RC_OK;
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
-	    hi == INFINITY) {
-		/*
-		 * The larger root (-b + s)/2a, the one that can be >= 0: with
-		 * b <= 0 it is, and no root need be computed.  (With b > 0 a
-		 * sign test would not do: a negative quotient that underflows
-		 * to -0 counts as >= 0.)
-		 */
-		res->hit = b <= 0 || (-b + sqrt(disc)) / (2 * a) >= 0;
-		return RC_OK;
-	}
-	s = sqrt(disc);
-	t0 = (-b - s) / (2 * a);
-	t1 = (-b + s) / (2 * a);
-	fr0 = (t0 >= lo) & (t0 <= hi);
-	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
-	if (need & RC_NEED_ALL) {
-		for (i = 0; i <= (disc > 0); i++) {
-			h = rc__new_hit(res);
-			h->t = i ? t1 : t0;
-			h->front = i ? fr1 : fr0;
-		}
-		res->hit = fr0 | fr1;
-		res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
-	} else {
-		/* the nearest front root alone */
-		if (!(fr0 | fr1))
-			return RC_OK;
-		res->hit = 1;
-		if ((need & ~(unsigned)RC_NEED_HIT) == 0)
-			return RC_OK;
-		res->nearest = 0;
-		h = rc__new_hit(res);
-		h->t = fr0 ? t0 : t1;
-		h->front = 1;
-	}
+	rc__tb_roots(a, b, disc, lo, hi, need, res);
 	if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
 		for (h = res->hits; h < res->hits + res->nhits; h++) {
 			t = h->t;

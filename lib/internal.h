@@ -709,6 +709,65 @@ rc__new_hit(rc_result *res)
 }
 
 /*
+ * The textbook shortcuts' roots of a t^2 + b t + c' (sphere_tb, cyl_tb):
+ * the notes' (-b -+ sqrt(disc)) / 2a in plain double, as rc__quad_naive
+ * computes them, and the header and hits' t and front they give; the
+ * caller fills points and normals.  Preconditions (the caller's folded
+ * checks): a >= 2^-400 and disc finite, so that both roots are finite.
+ */
+static inline void
+rc__tb_roots(double a, double b, double disc, double lo, double hi,
+    unsigned need, rc_result *res)
+{
+	double s, t0, t1;
+	int fr0, fr1, i;
+	rc_hit *h;
+
+	assert(a >= 0x1p-400 && fabs(disc) <= DBL_MAX);
+	res->hit = 0;
+	res->nearest = -1;
+	res->nhits = 0;
+	res->kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
+	res->flags = 0;
+	if (disc < 0)
+		return;
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
+	    hi == INFINITY) {
+		/*
+		 * The larger root (-b + s)/2a, the one that can be >= 0: with
+		 * b <= 0 it is, and no root need be computed.  (With b > 0 a
+		 * sign test would not do: a negative quotient that underflows
+		 * to -0 counts as >= 0.)
+		 */
+		res->hit = b <= 0 || (-b + sqrt(disc)) / (2 * a) >= 0;
+		return;
+	}
+	s = sqrt(disc);
+	t0 = (-b - s) / (2 * a);
+	t1 = (-b + s) / (2 * a);
+	fr0 = (t0 >= lo) & (t0 <= hi);
+	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
+	if (need & RC_NEED_ALL) {
+		for (i = 0; i <= (disc > 0); i++) {
+			h = rc__new_hit(res);
+			h->t = i ? t1 : t0;
+			h->front = i ? fr1 : fr0;
+		}
+		res->hit = fr0 | fr1;
+		res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
+	} else if (fr0 | fr1) {
+		/* the nearest front root alone */
+		res->hit = 1;
+		if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+			return;
+		res->nearest = 0;
+		h = rc__new_hit(res);
+		h->t = fr0 ? t0 : t1;
+		h->front = 1;
+	}
+}
+
+/*
  * The ray's interval.  A hit counts when tmin <= t <= min(tmax, DBL_MAX):
  * a t beyond the double range cannot be reported (RC_FLAG_OVERFLOW), so
  * the verdict must not count it either, whichever path decides it.
