@@ -261,37 +261,24 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 			return RC_OK;
 		}
 		/* t_min the first largest entry, t_max the first smallest exit */
-		if (s0 == 0) {
-			tn = a[0];
-			tf = b[0];
-			an = af = 0;
-			mn = fabs(a[0]);
-			mf = fabs(b[0]);
-		}
-		if (s1 == 0) {
-			if (a[1] > tn || an < 0) {
-				tn = a[1];
-				an = 1;
-			}
-			if (b[1] < tf || af < 0) {
-				tf = b[1];
-				af = 1;
-			}
-			mn = fabs(a[1]) > mn ? fabs(a[1]) : mn;
-			mf = fabs(b[1]) > mf ? fabs(b[1]) : mf;
-		}
-		if (s2 == 0) {
-			if (a[2] > tn || an < 0) {
-				tn = a[2];
-				an = 2;
-			}
-			if (b[2] < tf || af < 0) {
-				tf = b[2];
-				af = 2;
-			}
-			mn = fabs(a[2]) > mn ? fabs(a[2]) : mn;
-			mf = fabs(b[2]) > mf ? fabs(b[2]) : mf;
-		}
+#define BOX_AXIS(i, si) do { \
+	if ((si) == 0) { \
+		if (a[i] > tn || an < 0) { \
+			tn = a[i]; \
+			an = i; \
+		} \
+		if (b[i] < tf || af < 0) { \
+			tf = b[i]; \
+			af = i; \
+		} \
+		mn = fabs(a[i]) > mn ? fabs(a[i]) : mn; \
+		mf = fabs(b[i]) > mf ? fabs(b[i]) : mf; \
+	} \
+} while (0)
+		BOX_AXIS(0, s0);
+		BOX_AXIS(1, s1);
+		BOX_AXIS(2, s2);
+#undef BOX_AXIS
 	}
 	/* the max of values each within 2.01u of itself is within 2.01u of
 	   the largest of them in magnitude of the exact max; so the min */
