@@ -491,7 +491,7 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 	const double *o = ray->o, *d = ray->d, *c = sp->c;
 	double f0, f1, f2, A, F2, R2, FR, B, Bm, C, eB, eC, disc, edisc;
 	double r = sp->r, lo = ray->tmin, hi = ray->tmax;
-	int valid;
+	int valid, dflt;
 
 	f0 = o[0] - c[0];
 	f1 = o[1] - c[1];
@@ -510,8 +510,11 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 	 * assumes.  d = 0, r <= 0, a bad interval or anything NaN fails here,
 	 * and sphere_general's checks then say why.
 	 */
-	valid = (FR + A + lo * lo <= 0x1p200) & (A >= 0x1p-200) & (r > 0) &
-	    (lo <= hi) & ((hi == INFINITY) | (hi * hi <= 0x1p200));
+	dflt = (lo == 0) & (hi == INFINITY);	/* the default interval */
+	valid = (FR + A <= 0x1p200) & (A >= 0x1p-200) & (r > 0);
+	if (!dflt)
+		valid &= (lo * lo <= 0x1p200) & (lo <= hi) &
+		    ((hi == INFINITY) | (hi * hi <= 0x1p200));
 	if (!valid)
 		return -1;
 	/*
@@ -556,7 +559,7 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 	k->C = C;
 	k->disc = disc;
 	k->edisc = edisc;
-	if (lo == 0 && hi == INFINITY) {
+	if (dflt) {
 		/*
 		 * The default interval: the smaller root is >= 0 iff B <= 0 and
 		 * C >= 0, the larger iff B <= 0 or C <= 0.
@@ -603,6 +606,32 @@ sphere_fast_v(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 struct sph_root {
 	double t, te, gh[3];
 };
+
+/* A certified root as the hit h: t, t_err, point and normal as asked. */
+RC_INLINE void
+sph_hit(rc_hit *h, const struct sph_root *rt, int front, const double *o,
+    const double *d, unsigned need)
+{
+	const double *g = rt->gh;
+	int j;
+
+	h->t = rt->t;
+	h->front = front;
+	if (need & RC_NEED_ERR)
+		h->t_err = rt->te;
+	if (need & RC_NEED_POINT) {
+		RC_UNROLL3
+		for (j = 0; j < 3; j++)
+			h->point[j] = fma(rt->t, d[j], o[j]);
+	}
+	if (need & RC_NEED_NORMAL) {
+		double len = sqrt(g[0] * g[0] + g[1] * g[1] + g[2] * g[2]);
+
+		RC_UNROLL3
+		for (j = 0; j < 3; j++)
+			h->normal[j] = g[j] / len;
+	}
+}
 
 /*
  * The fast path's t (layer 1, continued): the roots that need asks for
@@ -654,24 +683,7 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	res->kase = RC_CASE_TWO;
 	res->flags = 0;
 	for (i = lo; i <= hi; i++) {
-		rc_hit *h = rc__new_hit(res);
-		const double *g = rt[i].gh;
-		int j;
-
-		h->t = rt[i].t;
-		h->front = k.fr[i];
-		if (need & RC_NEED_ERR)
-			h->t_err = rt[i].te;
-		if (need & RC_NEED_POINT)
-			for (j = 0; j < 3; j++)
-				h->point[j] = fma(h->t, d[j], o[j]);
-		if (need & RC_NEED_NORMAL) {
-			double len = sqrt(g[0] * g[0] + g[1] * g[1] +
-			    g[2] * g[2]);
-
-			for (j = 0; j < 3; j++)
-				h->normal[j] = g[j] / len;
-		}
+		sph_hit(rc__new_hit(res), &rt[i], k.fr[i], o, d, need);
 		if (k.fr[i] && res->nearest < 0) {
 			res->nearest = res->nhits - 1;
 			res->hit = 1;
