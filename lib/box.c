@@ -317,12 +317,20 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
 	/* the hits asked for, each the correctly rounded quotient (t_err
 	   below, as box_run's) */
-	if ((need & RC_NEED_ALL) || frn) {
+	if (!(need & RC_NEED_ALL)) {
+		/* the nearest front end alone, by selects (as box_tb) */
+		if (frn | frf) {
+			int ax = frn ? an : af;
+
+			t = end_t(o, d, bx, frn ? tn : tf, frn ? en : ef, frn,
+			    &ax);
+			fn = (d[ax] < 0) == frn ? bx->max[ax] : bx->min[ax];
+			box_hit(res, o, d, t, ax, fn, 3, frn, 1, need);
+		}
+	} else {
 		t = end_t(o, d, bx, tn, en, 1, &an);
 		fn = d[an] < 0 ? bx->max[an] : bx->min[an];
 		box_hit(res, o, d, t, an, fn, 3, 1, frn, need);
-	}
-	if ((need & RC_NEED_ALL) || (frf && !frn)) {
 		t = end_t(o, d, bx, tf, ef, 0, &af);
 		ff = d[af] < 0 ? bx->min[af] : bx->max[af];
 		box_hit(res, o, d, t, af, ff, 3, 0, frf, need);
@@ -654,10 +662,25 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	res->hit = frn || frf;
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
 		return RC_OK;
-	if ((need & RC_NEED_ALL) || frn)
-		box_hit(res, o, d, tn, an, d[an] < 0 ? bx->max[an] :
-		    bx->min[an], 3, 1, frn, need);
-	if (((need & RC_NEED_ALL) && tf != tn) || (frf && !frn))
+	if (!(need & RC_NEED_ALL)) {
+		/*
+		 * The nearest front end alone, chosen by selects rather than
+		 * branches: whether the origin is inside is the coin a well
+		 * family tosses on every call.
+		 */
+		int ax = frn ? an : af;
+		double t = frn ? tn : tf, lo_f = bx->min[ax], hi_f = bx->max[ax];
+
+		if (!(frn | frf))
+			return RC_OK;
+		res->nearest = 0;
+		box_hit(res, o, d, t, ax, (d[ax] < 0) == frn ? hi_f : lo_f, 3,
+		    frn, 1, need);
+		return RC_OK;
+	}
+	box_hit(res, o, d, tn, an, d[an] < 0 ? bx->max[an] : bx->min[an], 3,
+	    1, frn, need);
+	if (tf != tn)
 		box_hit(res, o, d, tf, af, d[af] < 0 ? bx->min[af] :
 		    bx->max[af], 3, 0, frf, need);
 	rc__finish_hits(res);
