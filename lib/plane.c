@@ -326,9 +326,13 @@ plane_fast_tv(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	res->nhits = 0;
 	res->kase = RC_CASE_ONE;
 	res->flags = 0;
-	if (!v && !(need & RC_NEED_ALL))
-		return RC_OK;
+	/*
+	 * The hit is filled either way and listed when it counts (or ALL
+	 * asks for it): no branch on the verdict, which is a coin flip per
+	 * call on a random stream of rays.
+	 */
 	h = rc__new_hit(res);
+	res->nhits = v | ((need & RC_NEED_ALL) != 0);
 	h->t = t;
 	h->front = v;
 	if (need & RC_NEED_ERR)
@@ -633,10 +637,11 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	res->nhits = 0;
 	res->kase = RC_CASE_ONE;
 	res->flags = 0;
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0 ||
-	    (!fr && !(need & RC_NEED_ALL)))
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
 		return RC_OK;
+	/* filled either way, listed when it counts (see plane_fast_tv) */
 	h = rc__new_hit(res);
+	res->nhits = fr | ((need & RC_NEED_ALL) != 0);
 	h->t = t;
 	h->front = fr;
 	if (need & RC_NEED_POINT)
