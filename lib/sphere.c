@@ -234,24 +234,27 @@ cert_coords(const double *o, const double *c, const double *d, double tt,
 	__m256d hh = sh * sh;
 	__m256d lx = _mm256_fmsub_pd(sh, sh, hh) + two * sh * gl;
 	__m256d dw = _mm256_andnot_pd(sign, D) * w, vv = D * sh;
-	double a[4], b[4], e[4], f[4], g[4], h[4];
+	/*
+	 * The sums (x_0 + x_1) + x_2, two at a time: hadd gives x_0 + x_1
+	 * and x_2 + x_3 = x_2 (lane 3 is 0) side by side, and the halves add.
+	 */
+	__m256d p = _mm256_hadd_pd(lx, w), q = _mm256_hadd_pd(dw, vv);
+	__m128d sp = _mm256_castpd256_pd128(p) + _mm256_extractf128_pd(p, 1);
+	__m128d sq = _mm256_castpd256_pd128(q) + _mm256_extractf128_pd(q, 1);
+	double a[4], b[4];
 
 	_mm256_storeu_pd(a, sh);
 	_mm256_storeu_pd(b, hh);
-	_mm256_storeu_pd(e, lx);
-	_mm256_storeu_pd(f, w);
-	_mm256_storeu_pd(g, dw);
-	_mm256_storeu_pd(h, vv);
 	L->gh[0] = a[0];
 	L->gh[1] = a[1];
 	L->gh[2] = a[2];
 	L->hh[0] = b[0];
 	L->hh[1] = b[1];
 	L->hh[2] = b[2];
-	L->lowx = (e[0] + e[1]) + e[2];
-	L->Ws = (f[0] + f[1]) + f[2];
-	L->dW = (g[0] + g[1]) + g[2];
-	L->v = (h[0] + h[1]) + h[2];
+	L->lowx = _mm_cvtsd_f64(sp);
+	L->Ws = _mm_cvtsd_f64(_mm_unpackhi_pd(sp, sp));
+	L->dW = _mm_cvtsd_f64(sq);
+	L->v = _mm_cvtsd_f64(_mm_unpackhi_pd(sq, sq));
 }
 #else
 static void
