@@ -245,7 +245,7 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	if (!(s <= DBL_MAX) || !(lo <= hi) || (d[0] == 0 && d[1] == 0 &&
 	    d[2] == 0))
 		return box_general(ray, bx, need, method, res);
-	hi = hi < DBL_MAX ? hi : DBL_MAX;
+	hi = rc__hi(ray);
 	{
 		double a[3] = { 0, 0, 0 }, b[3] = { 0, 0, 0 };
 		int s0 = slab1(bx->min[0], bx->max[0], o[0], d[0], &a[0], &b[0]);
@@ -256,8 +256,7 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 			return box_general(ray, bx, need, method, res);
 		if ((s0 == 2) | (s1 == 2) | (s2 == 2)) {
 			/* a zero component outside its slab: the line misses */
-			rc__fail(res, RC_OK);
-			res->kase = RC_CASE_MISS;
+			rc__head(res, 0, -1, RC_CASE_MISS);
 			return RC_OK;
 		}
 		/* t_min the first largest entry, t_max the first smallest exit */
@@ -288,8 +287,7 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	if (meets < 0)
 		return box_general(ray, bx, need, method, res);
 	if (!meets) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_MISS;
+		rc__head(res, 0, -1, RC_CASE_MISS);
 		return RC_OK;
 	}
 	/* each end in [lo, hi], hi clipped to the double range */
@@ -306,15 +304,12 @@ box_fast(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 
 		if (v < 0)
 			return box_general(ray, bx, need, method, res);
-		rc__fail(res, RC_OK);
-		res->kase = v ? RC_CASE_HIT : RC_CASE_BEHIND;
-		res->hit = v;
+		rc__head(res, v, -1, v ? RC_CASE_HIT : RC_CASE_BEHIND);
 		return RC_OK;
 	}
 	if (frn < 0 || frf < 0)
 		return box_general(ray, bx, need, method, res);
-	rc__fail(res, RC_OK);
-	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
+	rc__head(res, 0, -1, frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND);
 	/* the hits asked for, each the correctly rounded quotient (t_err
 	   below, as box_run's) */
 	if (!(need & RC_NEED_ALL)) {
@@ -648,10 +643,7 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	TB_AXIS(2);
 	if (!(ok & (an >= 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
 		return box_general(ray, bx, need, method, res);
-	res->nhits = 0;
-	res->flags = 0;
-	res->nearest = -1;
-	res->hit = 0;
+	rc__head(res, 0, -1, RC_CASE_MISS);
 	if (tn > tf) {
 		res->kase = RC_CASE_MISS;
 		return RC_OK;

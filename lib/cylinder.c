@@ -1216,8 +1216,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	if (!(fabs(core) > ecore))
 		return cyl_general(ray, cy, need, method, res);
 	if (core < 0) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_NONE;
+		rc__head(res, 0, -1, RC_CASE_NONE);
 		return RC_OK;
 	}
 	eB = 9 * RC_U * DFm + FAST_SLACK;
@@ -1232,9 +1231,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	if (fr[0] < 0 || fr[1] < 0)
 		return cyl_general(ray, cy, need, method, res);
 	if (h == 0 && (need & ~(unsigned)RC_NEED_HIT) == 0) {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_TWO;
-		res->hit = fr[0] || fr[1];
+		rc__head(res, fr[0] || fr[1], -1, RC_CASE_TWO);
 		return RC_OK;
 	}
 	/* the roots: all of them for a finite cylinder (both must lie in
@@ -1275,16 +1272,13 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 				return cyl_general(ray, cy, need, method, res);
 		}
 		if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
-			rc__fail(res, RC_OK);
-			res->kase = RC_CASE_TWO;
-			res->hit = fr[0] || fr[1];
+			rc__head(res, fr[0] || fr[1], -1, RC_CASE_TWO);
 			return RC_OK;
 		}
 		want[0] = (need & RC_NEED_ALL) || fr[0];
 		want[1] = (need & RC_NEED_ALL) || (fr[1] && !fr[0]);
 	}
-	rc__fail(res, RC_OK);
-	res->kase = RC_CASE_TWO;
+	rc__head(res, 0, -1, RC_CASE_TWO);
 	for (i = 0; i < 2; i++) {
 		rc_hit *hh;
 		int j;

@@ -45,15 +45,6 @@
 #define XD_ZERO(a) ((a).hi == 0 && (a).lo == 0 && (a).e == 0)
 
 /*
- * An FMA copy of each kernel.  Without a hardware FMA in the build target,
- * dd_two_prod below is Dekker's split, a dozen and a half operations;
- * where the Makefile finds that the compiler can target FMA, it builds
- * every kernel file a second time with -mfma -DRC_FMA_CLONE, under other
- * names, and the public functions call that copy when the CPU has FMA
- * (RC_DISPATCH).  Both copies give the same bits, as the two-product is
- * exact either way: answers never depend on the CPU.
- */
-/*
  * Keeps a cold path out of its caller: the hot path's frame then stays
  * small (every callee-saved register a big function spills is paid on
  * every call, before the first test).
@@ -70,6 +61,16 @@
 #define RC_INLINE static inline
 #define RC_UNROLL3
 #endif
+
+/*
+ * An FMA copy of each kernel.  Without a hardware FMA in the build target,
+ * dd_two_prod below is Dekker's split, a dozen and a half operations;
+ * where the Makefile finds that the compiler can target FMA, it builds
+ * every kernel file a second time with -mfma -DRC_FMA_CLONE, under other
+ * names, and the public functions call that copy when the CPU has FMA
+ * (RC_DISPATCH).  Both copies give the same bits, as the two-product is
+ * exact either way: answers never depend on the CPU.
+ */
 
 #if defined(RC_FMA_CLONE)
 #define RC_API(name) rc__##name##_fma
@@ -645,9 +646,8 @@ rc__center(const double *o0, const double *c0, double len0, dd f[3],
 /*
  * |x| as its bit pattern: for doubles of one sign the integer order is
  * the order of magnitudes, and NaN and the infinities come above every
- * finite value.  One integer max over all inputs therefore both rejects
- * the non-finite ones and tells the fast paths whether every input is
- * small enough for their a-priori bounds (RC_FAST_MAX).
+ * finite value, so one integer max over all inputs rejects the
+ * non-finite ones.
  */
 static inline uint64_t
 rc__abits(double x)
@@ -659,8 +659,6 @@ rc__abits(double x)
 }
 
 #define RC_BITS_INF	0x7ff0000000000000ull	/* |x| >= this: not finite */
-#define RC_BITS_2P100	0x4630000000000000ull	/* 2^100 */
-#define RC_BITS_2M100	0x39b0000000000000ull	/* 2^-100 */
 
 static inline uint64_t
 rc__amax3(const double *v)
@@ -671,17 +669,27 @@ rc__amax3(const double *v)
 	return a > c ? a : c;
 }
 
+/*
+ * The header every call writes, and all that a verdict-only answer
+ * writes: the verdict, the index of the nearest front hit, the case; no
+ * hit listed yet, no flag.
+ */
+static inline void
+rc__head(rc_result *res, int hit, int nearest, int kase)
+{
+	res->hit = hit;
+	res->nearest = nearest;
+	res->nhits = 0;
+	res->kase = kase;
+	res->flags = 0;
+}
+
 /* Zero the result's header and record the status: no hit is readable. */
 static inline int
 rc__fail(rc_result *res, int status)
 {
-	if (res) {
-		res->hit = 0;
-		res->nearest = -1;
-		res->nhits = 0;
-		res->kase = 0;
-		res->flags = 0;
-	}
+	if (res)
+		rc__head(res, 0, -1, 0);
 	return status;
 }
 
@@ -724,11 +732,7 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
 	rc_hit *h;
 
 	assert(a >= 0x1p-400 && fabs(disc) <= DBL_MAX);
-	res->hit = 0;
-	res->nearest = -1;
-	res->nhits = 0;
-	res->kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
-	res->flags = 0;
+	rc__head(res, 0, -1, (disc >= 0) + (disc > 0));	/* NONE, ONE, TWO */
 	if (disc < 0)
 		return;
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&

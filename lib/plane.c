@@ -280,11 +280,7 @@ plane_fast_v(const rc_ray *ray, const rc_plane *pl, unsigned need,
 
 	if (v < 0)
 		return plane_general(ray, pl, need, method, res);
-	res->hit = v;
-	res->nearest = -1;
-	res->nhits = 0;
-	res->kase = RC_CASE_ONE;
-	res->flags = 0;
+	rc__head(res, v, -1, RC_CASE_ONE);
 	return RC_OK;
 }
 
@@ -311,7 +307,7 @@ plane_fast_tv(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100))))
 		return plane_general(ray, pl, need, method, res);
 	v = rc__ge_bound(t, terr, lo);
-	i = rc__ge_bound(hi < DBL_MAX ? hi : DBL_MAX, terr, t);
+	i = rc__ge_bound(rc__hi(ray), terr, t);
 	if ((v < 0) | (i < 0))
 		return plane_general(ray, pl, need, method, res);
 	v &= i;
@@ -321,11 +317,7 @@ plane_fast_tv(const rc_ray *ray, const rc_plane *pl, unsigned need,
 		if (!(n2 >= 0x1p-900 && n2 <= 0x1p900))
 			return plane_general(ray, pl, need, method, res);
 	}
-	res->hit = v;
-	res->nearest = v - 1;
-	res->nhits = 0;
-	res->kase = RC_CASE_ONE;
-	res->flags = 0;
+	rc__head(res, v, v - 1, RC_CASE_ONE);
 	/*
 	 * The hit is filled either way and listed when it counts (or ALL
 	 * asks for it): no branch on the verdict, which is a coin flip per
@@ -619,11 +611,8 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 
 		if ((ad >= 0x1p-500) & (ad <= 0x1p500) & ((an == 0) |
 		    ((an >= 0x1p-500) & (an <= 0x1p500)))) {
-			res->hit = (an == 0) | ((num > 0) == (den > 0));
-			res->nearest = -1;
-			res->nhits = 0;
-			res->kase = RC_CASE_ONE;
-			res->flags = 0;
+			rc__head(res, (an == 0) | ((num > 0) == (den > 0)), -1,
+			    RC_CASE_ONE);
 			return RC_OK;
 		}
 	}
@@ -632,11 +621,7 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	    (den != 0) & (ray->tmin <= ray->tmax)))
 		return plane_general(ray, pl, need, method, res);
 	fr = t >= ray->tmin && t <= ray->tmax;
-	res->hit = fr;
-	res->nearest = fr ? 0 : -1;
-	res->nhits = 0;
-	res->kase = RC_CASE_ONE;
-	res->flags = 0;
+	rc__head(res, fr, fr - 1, RC_CASE_ONE);
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
 		return RC_OK;
 	/* filled either way, listed when it counts (see plane_fast_tv) */

@@ -394,14 +394,8 @@ fronts(const double *f, const double *d, double R2, double lo, double hi,
 {
 	struct shift sl, sh;
 
-	if (lo == 0 && hi == INFINITY) {
-		/* the default interval: the signs of B and C say it all */
-		int bn = B < -eB, bp = B > eB, cn = C < -eC, cp = C > eC;
-
-		fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
-		fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
-		return;
-	}
+	/* the default interval [0, inf) is sph_filter's, from B and C alone */
+	assert(!(lo == 0 && hi == INFINITY));
 	if (lo == 0) {
 		sl.q = C;
 		sl.eq = eC;
@@ -597,11 +591,7 @@ sphere_fast_v(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	}
 	if (v < 0)
 		return sphere_general(ray, sp, need, method, res);
-	res->hit = v;
-	res->nearest = -1;
-	res->nhits = 0;
-	res->kase = kase;
-	res->flags = 0;
+	rc__head(res, v, -1, kase);
 	return RC_OK;
 }
 
@@ -668,8 +658,7 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	} else if (k.fr[0] | k.fr[1])
 		lo = hi = k.fr[0] ? 0 : 1;
 	else {
-		rc__fail(res, RC_OK);
-		res->kase = RC_CASE_TWO;
+		rc__head(res, 0, -1, RC_CASE_TWO);
 		return RC_OK;
 	}
 	s = sqrt(k.disc);
@@ -680,11 +669,7 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		    k.C / q, i == 0 ? -1 : 1, s, es, &rt[i].t, &rt[i].te,
 		    rt[i].gh))
 			return sphere_general(ray, sp, need, method, res);
-	res->hit = 0;
-	res->nearest = -1;
-	res->nhits = 0;
-	res->kase = RC_CASE_TWO;
-	res->flags = 0;
+	rc__head(res, 0, -1, RC_CASE_TWO);
 	for (i = lo; i <= hi; i++) {
 		sph_hit(rc__new_hit(res), &rt[i], k.fr[i], o, d, need);
 		if (k.fr[i] && res->nearest < 0) {

@@ -687,15 +687,12 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	}
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
 	    (!fr && !(need & RC_NEED_ALL))) {
-		rc__fail(res, RC_OK);
-		res->kase = in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
-		res->hit = fr;
+		rc__head(res, fr, -1, in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE);
 		return RC_OK;
 	}
 	if (!tri_fast_t(ray->o, ray->d, tr->A, tr->B, tr->C, &t, &terr, Nh))
 		return triangle_general(ray, tr, need, method, res);
-	rc__fail(res, RC_OK);
-	res->kase = RC_CASE_INSIDE;
+	rc__head(res, 0, -1, RC_CASE_INSIDE);
 	h = rc__new_hit(res);
 	h->t = t;
 	h->front = fr;
@@ -986,11 +983,7 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	if (!(fabs(dots) <= DBL_MAX))
 		return triangle_general(ray, tr, need, method, res);
 	fr = in && t >= ray->tmin && t <= ray->tmax;
-	res->hit = fr;
-	res->nearest = fr ? 0 : -1;
-	res->nhits = 0;
-	res->flags = 0;
-	res->kase = in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	rc__head(res, fr, fr - 1, in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE);
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
 	    (!fr && !(need & RC_NEED_ALL)))
 		return RC_OK;
