@@ -171,26 +171,42 @@ $(B)/test_stiff: tests/test_stiff.c cli/ref.c cli/ref.h tests/check.h $(B)/libra
 # reference for the oracle itself.
 XVSRC = tests/xv.c tests/xvgen.c
 XVH = tests/xv.h tests/xvgen.h
-$(B)/test_verdict: tests/test_verdict.c $(XVSRC) $(XVH) cli/ref.c cli/ref.h \
+# compiled once for the three programs that link them
+XVOBJ = $(B)/tests/xv.o $(B)/tests/xvgen.o
+$(B)/tests/xv.o: tests/xv.c $(XVH) lib/raycalc.h
+	@mkdir -p $(B)/tests
+	$(CC) $(ALL_CFLAGS) -c -o $@ tests/xv.c
+$(B)/tests/xvgen.o: tests/xvgen.c $(XVH) lib/raycalc.h
+	@mkdir -p $(B)/tests
+	$(CC) $(ALL_CFLAGS) -c -o $@ tests/xvgen.c
+$(B)/test_verdict: tests/test_verdict.c $(XVOBJ) $(XVH) cli/ref.c cli/ref.h \
     tests/check.h $(B)/libraycalc.a
-	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_verdict.c $(XVSRC) cli/ref.c \
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_verdict.c $(XVOBJ) cli/ref.c \
 		$(B)/libraycalc.a $(LDLIBS)
 # The FMA copies against the plain ones (tests/clone_dump.c): the same
 # program linked with the library as built and with one built without
-# the copies, whose outputs tests/run.sh compares.
-$(B)/nofma/libraycalc.a: $(LIBSRC) $(LIBH)
+# the copies, whose outputs tests/run.sh compares.  Only the kernel files
+# that have an FMA copy are compiled again; status.o and bz.o dispatch
+# nothing and are the library's own.
+NOFMA_SRC = lib/numeric.c lib/sphere.c lib/cylinder.c lib/plane.c \
+	lib/triangle.c lib/box.c lib/barycentric.c
+$(B)/nofma/libraycalc.a: $(NOFMA_SRC) $(LIBH) $(B)/lib/status.o $(B)/lib/bz.o
 	@mkdir -p $(B)/nofma
-	@rm -f $@ $(B)/nofma/*.o; for f in $(LIBSRC); do \
+	@rm -f $@ $(B)/nofma/*.o; for f in $(NOFMA_SRC); do \
 		o=$(B)/nofma/$$(basename $$f .c).o; \
 		echo "$(CC) ... -c -o $$o $$f"; \
 		$(CC) $(ALL_CFLAGS) -c -o $$o $$f || exit 1; \
-	done; $(AR) $(ARFLAGS) $@ $(B)/nofma/*.o
-$(B)/clone_dump: tests/clone_dump.c $(XVSRC) $(XVH) $(B)/libraycalc.a
-	$(CC) $(ALL_CFLAGS) -o $@ tests/clone_dump.c $(XVSRC) \
+	done; $(AR) $(ARFLAGS) $@ $(B)/nofma/*.o $(B)/lib/status.o \
+	    $(B)/lib/bz.o
+$(B)/tests/clone_dump.o: tests/clone_dump.c $(XVH) lib/raycalc.h
+	@mkdir -p $(B)/tests
+	$(CC) $(ALL_CFLAGS) -c -o $@ tests/clone_dump.c
+$(B)/clone_dump: $(B)/tests/clone_dump.o $(XVOBJ) $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -o $@ $(B)/tests/clone_dump.o $(XVOBJ) \
 		$(B)/libraycalc.a $(LDLIBS)
-$(B)/clone_dump_nofma: tests/clone_dump.c $(XVSRC) $(XVH) \
+$(B)/clone_dump_nofma: $(B)/tests/clone_dump.o $(XVOBJ) \
     $(B)/nofma/libraycalc.a
-	$(CC) $(ALL_CFLAGS) -o $@ tests/clone_dump.c $(XVSRC) \
+	$(CC) $(ALL_CFLAGS) -o $@ $(B)/tests/clone_dump.o $(XVOBJ) \
 		$(B)/nofma/libraycalc.a $(LDLIBS)
 $(B)/test_need: tests/test_need.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -o $@ tests/test_need.c $(B)/libraycalc.a $(LDLIBS)

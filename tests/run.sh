@@ -5,14 +5,15 @@
 #
 # Every check prints "ok ID description" or "FAIL ID description: why"
 # (tests/check.h).  In order: the unit tests (test_num, test_lib,
-# test_stiff, test_need, test_api, and test_verdict: the exact-arithmetic
-# sweep of RC_SWEEP_CASES cases), the FMA copies against the plain
+# test_stiff, test_need, test_api), the FMA copies against the plain
 # kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
 # page lint (groff, if installed), the link-time leave-out check (nm,
-# if installed) and the benchmark check (tests/bench_check.sh).  A test
-# program that was not built is a FAIL, not a skip.
+# if installed), the benchmark check (tests/bench_check.sh) and the rest
+# numbered below; last, test_verdict: the exact-arithmetic sweep of
+# RC_SWEEP_CASES cases, which runs beside all of that from the start.  A
+# test program that was not built is a FAIL, not a skip.
 # The last line is "N passed, N failed"; the exit status is 1 if any
 # check failed or none ran.
 #
@@ -87,22 +88,31 @@ indent() {
 }
 
 # 1. Unit tests.  Each program prints ok/FAIL lines; a crash or a failing
-# exit status without a FAIL line is reported too.
-for t in test_num test_lib test_stiff test_need test_api test_verdict; do
-	out=$TMP/$t.out
-	if [ ! -x "$B/$t" ]; then
-		echo "FAIL $t: $B/$t was not built" >"$out"
+# exit status without a FAIL line is reported too.  unit T writes T's
+# checks to $TMP/T.out.
+unit() {
+	out=$TMP/$1.out
+	if [ ! -x "$B/$1" ]; then
+		echo "FAIL $1: $B/$1 was not built" >"$out"
 	else
-		"$B/$t" >"$out" 2>&1 </dev/null
+		"$B/$1" >"$out" 2>&1 </dev/null
 		st=$?
 		if [ "$st" -ne 0 ] && ! grep -q '^FAIL ' "$out"; then
-			echo "FAIL $t-status: $B/$t exited with status $st but printed no FAIL line" >>"$out"
+			echo "FAIL $1-status: $B/$1 exited with status $st but printed no FAIL line" >>"$out"
 		fi
 		if ! grep -q -e '^ok ' -e '^FAIL ' "$out"; then
-			echo "FAIL $t-empty: $B/$t printed no check" >>"$out"
+			echo "FAIL $1-empty: $B/$1 printed no check" >>"$out"
 		fi
 	fi
-	section "$out"
+}
+# The verdict sweep takes a third of the suite's time: it runs beside
+# the rest, on a second core where there is one, and its section comes
+# last.
+unit test_verdict &
+VPID=$!
+for t in test_num test_lib test_stiff test_need test_api; do
+	unit "$t"
+	section "$TMP/$t.out"
 done
 
 # 1b. The FMA copies of the kernels against the plain ones: clone_dump
@@ -614,6 +624,10 @@ else
 	fi
 fi
 section "$out"
+
+# 12. The verdict sweep of section 1, started there.
+wait "$VPID"
+section "$TMP/test_verdict.out"
 
 passed=$(grep -c '^ok ' "$LOG")
 failed=$(grep -c '^FAIL ' "$LOG")
