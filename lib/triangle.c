@@ -42,17 +42,38 @@ dot(const double *a, const double *b)
 	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
+/*
+ * Component i of (U - W) x (V - W), exactly (degree 2): ex_edge's
+ * (P - o) x (Q - o), and the normal AB x AC.  z needs RC_BZ_CAP(2).
+ */
+static void
+ex_cross_i(const double *U, const double *V, const double *W, int i,
+    rc_bz *z)
+{
+	RC_BZ(u0, 1);
+	RC_BZ(u1, 1);
+	RC_BZ(v0, 1);
+	RC_BZ(v1, 1);
+	RC_BZ(x, 2);
+	RC_BZ(y, 2);
+	int j = (i + 1) % 3, k = (i + 2) % 3;
+
+	assert(i >= 0 && i < 3);
+	/* u_j v_k - u_k v_j */
+	rc__bz_diff(&u0, U[j], W[j]);
+	rc__bz_diff(&v0, V[k], W[k]);
+	rc__bz_diff(&u1, U[k], W[k]);
+	rc__bz_diff(&v1, V[j], W[j]);
+	rc__bz_mul(&x, &u0, &v0);
+	rc__bz_mul(&y, &u1, &v1);
+	rc__bz_sub(z, &x, &y);
+}
+
 /* The exact edge function d.((P - o) x (Q - o)), as a bz (degree 3). */
 static void
 ex_edge(const double *o, const double *d, const double *P, const double *Q,
     rc_bz *e)
 {
-	RC_BZ(p0, 1);
-	RC_BZ(p1, 1);
-	RC_BZ(q0, 1);
-	RC_BZ(q1, 1);
-	RC_BZ(x, 2);
-	RC_BZ(y, 2);
 	RC_BZ(z, 2);
 	RC_BZ(w, 3);
 	RC_BZ(acc, 3);
@@ -60,16 +81,7 @@ ex_edge(const double *o, const double *d, const double *P, const double *Q,
 
 	rc__bz_set(&acc, 0);
 	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-
-		/* (P - o) x (Q - o), component i: p_j q_k - p_k q_j */
-		rc__bz_diff(&p0, P[j], o[j]);
-		rc__bz_diff(&q0, Q[k], o[k]);
-		rc__bz_diff(&p1, P[k], o[k]);
-		rc__bz_diff(&q1, Q[j], o[j]);
-		rc__bz_mul(&x, &p0, &q0);
-		rc__bz_mul(&y, &p1, &q1);
-		rc__bz_sub(&z, &x, &y);
+		ex_cross_i(P, Q, o, i, &z);
 		rc__bz_mul_d(&w, &z, d[i]);
 		rc__bz_add(e, &acc, &w);
 		rc__bz_copy(&acc, e);
@@ -84,12 +96,6 @@ static int
 ex_plane_vs(const double *o, const double *d, const double *A,
     const double *B, const double *C, double x)
 {
-	RC_BZ(u0, 1);
-	RC_BZ(u1, 1);
-	RC_BZ(v0, 1);
-	RC_BZ(v1, 1);
-	RC_BZ(n1, 2);
-	RC_BZ(n2, 2);
 	RC_BZ(ni, 2);
 	RC_BZ(g, 2);
 	RC_BZ(g2, 2);
@@ -100,15 +106,7 @@ ex_plane_vs(const double *o, const double *d, const double *A,
 
 	rc__bz_set(&acc, 0);
 	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-
-		rc__bz_diff(&u0, B[j], A[j]);
-		rc__bz_diff(&v0, C[k], A[k]);
-		rc__bz_diff(&u1, B[k], A[k]);
-		rc__bz_diff(&v1, C[j], A[j]);
-		rc__bz_mul(&n1, &u0, &v0);
-		rc__bz_mul(&n2, &u1, &v1);
-		rc__bz_sub(&ni, &n1, &n2);
+		ex_cross_i(B, C, A, i, &ni);
 		rc__bz_diff(&g, A[i], o[i]);
 		rc__bz_add_prod(&g2, &g, -x, d[i]);
 		rc__bz_mul(&t, &g2, &ni);
@@ -122,25 +120,11 @@ ex_plane_vs(const double *o, const double *d, const double *A,
 static int
 ex_degenerate(const double *A, const double *B, const double *C)
 {
-	RC_BZ(u0, 1);
-	RC_BZ(u1, 1);
-	RC_BZ(v0, 1);
-	RC_BZ(v1, 1);
-	RC_BZ(n1, 2);
-	RC_BZ(n2, 2);
 	RC_BZ(ni, 2);
 	int i;
 
 	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-
-		rc__bz_diff(&u0, B[j], A[j]);
-		rc__bz_diff(&v0, C[k], A[k]);
-		rc__bz_diff(&u1, B[k], A[k]);
-		rc__bz_diff(&v1, C[j], A[j]);
-		rc__bz_mul(&n1, &u0, &v0);
-		rc__bz_mul(&n2, &u1, &v1);
-		rc__bz_sub(&ni, &n1, &n2);
+		ex_cross_i(B, C, A, i, &ni);
 		if (rc__bz_sign(&ni) != 0)
 			return 0;
 	}
