@@ -38,11 +38,12 @@ LIBFMA = $(B)/lib/numeric_fma.o $(B)/lib/sphere_fma.o \
 	$(B)/lib/box_fma.o $(B)/lib/barycentric_fma.o
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
-CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h
+CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
-	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o
-TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/test_need \
+	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o \
+	$(B)/cli/prim.o
+TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff $(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
 	$(B)/clone_dump $(B)/clone_dump_nofma
 
@@ -151,6 +152,9 @@ $(B)/cli/num.o: cli/num.c cli/num.h
 $(B)/cli/out.o: cli/out.c cli/out.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/out.c
+$(B)/cli/prim.o: cli/prim.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/prim.c
 $(B)/cli/show.o: cli/show.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/show.c
@@ -162,6 +166,14 @@ $(B)/cli/json.o: cli/json.c $(CLIH)
 # their independent reference; the library itself never does.
 $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/num.h
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c $(LDLIBS)
+# the table of primitives, linked with the command line but its main
+TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
+	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
+	$(B)/cli/ref.o
+$(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
+    $(B)/libraycalc.a
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
+	    $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_lib: tests/test_lib.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ tests/test_lib.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_stiff: tests/test_stiff.c cli/ref.c cli/ref.h tests/check.h $(B)/libraycalc.a
@@ -303,7 +315,8 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
-FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c
+FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c \
+	cli/prim.c cli/bench.c cli/ref.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

@@ -144,27 +144,6 @@ bad_line(long lineno, const char *msg, const struct opts *op)
 		out_raw("error\n", 6);
 }
 
-/*
- * The --brief answer "t x y z" of a ray exercise as show_brief prints it
- * (num_format, so --digits applies), built in one buffer and written
- * with one call: per-number stdio calls were a tenth of the run time.
- */
-static void
-brief_line(const struct exercise *ex, int digits)
-{
-	char line[4 * NUM_BUFSZ + 4], *p = line;
-	const rc_hit *h = &ex->res.hits[ex->res.nearest];
-	int i;
-
-	p += num_format(p, h->t, digits);
-	for (i = 0; i < ex->dim; i++) {
-		*p++ = ' ';
-		p += num_format(p, h->point[i], digits);
-	}
-	*p++ = '\n';
-	out_raw(line, (size_t)(p - line));
-}
-
 int
 batch_main(int prim, const struct input *base, const struct opts *op)
 {
@@ -217,11 +196,7 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		out_set_dim(ex.dim);
 		if (op->json)
 			show_json(&ex, op);
-		else if (prim == P_BARYCENTRIC)
-			show_brief(&ex);
-		else if (ex.res.hit)
-			brief_line(&ex, op->digits);
-		else
+		else if (!prims[prim].brief(&ex, op->digits))
 			out_raw("miss\n", 5);
 	}
 	if (rd.err) {

@@ -71,13 +71,31 @@
 
 struct bcase {
 	rc_ray ray;
-	union {
-		rc_sphere s;
-		rc_plane pl;
-		rc_triangle tri;
-		rc_box bx;
-		rc_cylinder cy;
-	} g;
+	union geom g;
+};
+
+/* bare's functions (below): o, d, g the primitive's numbers, out its
+   answer; the return value is the sink */
+typedef double bare_fn(const double *o, const double *d, const double *g,
+    double *out);
+struct rans;
+enum { N_HIT, N_T, N_EVERY, NNEED };
+
+/*
+ * A primitive's bench hooks, reached through its row of the table
+ * (prims[].bench): its families, the generator of a family's cases,
+ * its numbers flattened for bare (after o and d), bare at each need, the
+ * timed loop through the library, the high-precision reference, and
+ * its words in %a for a report.
+ */
+struct bench_prim {
+	const int *fams;	/* enum fam, -1 terminated */
+	void	(*gen)(int fam, int k, struct bcase *bc);
+	void	(*flatten)(const union geom *g, double *x);
+	bare_fn *bare[NNEED];
+	double	(*api)(const struct bcase *cs, long n, unsigned need, int m);
+	void	(*reference)(const struct bcase *bc, struct rans *ra);
+	int	(*words)(const union geom *g, char *b, size_t n);
 };
 
 enum fam {
@@ -90,26 +108,22 @@ static const char *const fam_names[F_NFAM] = {
 	"edges", "vertices", "needle", "capped"
 };
 
-/* Families per primitive, -1 terminated (cli.h's enum prim order). */
-static const int prim_fams[P_NPRIM][F_NFAM + 1] = {
-	[P_SPHERE] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY, F_GRAZING,
-	    F_ZERODIR, -1 },
-	[P_PLANE] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY, F_GRAZING,
-	    F_ZERODIR, -1 },
-	[P_TRIANGLE] = { F_WELL, F_FAR, F_HUGE, F_TINY, F_GRAZING, F_EDGES,
-	    F_VERTICES, F_NEEDLE, F_ZERODIR, -1 },
-	[P_BOX] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY, F_GRAZING,
-	    F_ZERODIR, -1 },
-	[P_CYLINDER] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY, F_GRAZING,
-	    F_ZERODIR, F_CAPPED, -1 },
-	[P_BARYCENTRIC] = { -1 },
-};
+/* Families per primitive, -1 terminated. */
+static const int fams_sphere[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
+	F_GRAZING, F_ZERODIR, -1 };
+static const int fams_plane[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
+	F_GRAZING, F_ZERODIR, -1 };
+static const int fams_triangle[] = { F_WELL, F_FAR, F_HUGE, F_TINY,
+	F_GRAZING, F_EDGES, F_VERTICES, F_NEEDLE, F_ZERODIR, -1 };
+static const int fams_box[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
+	F_GRAZING, F_ZERODIR, -1 };
+static const int fams_cylinder[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE,
+	F_TINY, F_GRAZING, F_ZERODIR, F_CAPPED, -1 };
 
-/* The ray primitives, in the order the output lists them. */
-static const int bench_prims[] = {
-	P_SPHERE, P_PLANE, P_TRIANGLE, P_BOX, P_CYLINDER
-};
-#define NBPRIM ((int)(sizeof bench_prims / sizeof bench_prims[0]))
+/* The benchmarked primitives (those of the table with bench hooks), in
+   the table's order, which the output lists them in: bench_main fills it. */
+static int bench_prims[P_NPRIM];
+static int NBPRIM;
 
 /* ------------------------------------------------------------------ */
 /* Random vectors (the generator is ref.c's, shared with test_stiff) */
@@ -236,8 +250,8 @@ gen_sphere(int fam, int k, struct bcase *bc)
 		break;
 	}
 	mkray(&bc->ray, o, d);
-	memcpy(bc->g.s.c, c, sizeof bc->g.s.c);
-	bc->g.s.r = r;
+	memcpy(bc->g.sphere.c, c, sizeof bc->g.sphere.c);
+	bc->g.sphere.r = r;
 }
 
 static void
@@ -309,9 +323,9 @@ gen_plane(int fam, int k, struct bcase *bc)
 	if (fam == F_SURFACE && k % 3 == 1)
 		D = nextafter(D, k % 2 ? INFINITY : -INFINITY);
 	mkray(&bc->ray, o, d);
-	memset(&bc->g.pl, 0, sizeof bc->g.pl);
-	memcpy(bc->g.pl.n, n, sizeof bc->g.pl.n);
-	bc->g.pl.D = D;
+	memset(&bc->g.plane, 0, sizeof bc->g.plane);
+	memcpy(bc->g.plane.n, n, sizeof bc->g.plane.n);
+	bc->g.plane.D = D;
 }
 
 /* a random triangle around 0 with vertices A, B unit, C in [-1,1]^3 */
@@ -482,8 +496,8 @@ gen_box(int fam, int k, struct bcase *bc)
 	ref_scale3(mx, s);
 	ref_scale3(o, s);
 	mkray(&bc->ray, o, d);
-	memcpy(bc->g.bx.min, mn, sizeof mn);
-	memcpy(bc->g.bx.max, mx, sizeof mx);
+	memcpy(bc->g.box.min, mn, sizeof mn);
+	memcpy(bc->g.box.max, mx, sizeof mx);
 }
 
 static void
@@ -574,23 +588,17 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		break;
 	}
 	mkray(&bc->ray, o, d);
-	memcpy(bc->g.cy.c, c, sizeof c);
-	memcpy(bc->g.cy.axis, w, sizeof w);
-	bc->g.cy.r = r;
-	bc->g.cy.h = h;
+	memcpy(bc->g.cyl.c, c, sizeof c);
+	memcpy(bc->g.cyl.axis, w, sizeof w);
+	bc->g.cyl.r = r;
+	bc->g.cyl.h = h;
 }
 
 static void
 gen(int prim, int fam, int k, struct bcase *bc)
 {
 	memset(bc, 0, sizeof *bc);
-	switch (prim) {
-	case P_SPHERE: gen_sphere(fam, k, bc); break;
-	case P_PLANE: gen_plane(fam, k, bc); break;
-	case P_TRIANGLE: gen_triangle(fam, k, bc); break;
-	case P_BOX: gen_box(fam, k, bc); break;
-	default: gen_cylinder(fam, k, bc); break;
-	}
+	prims[prim].bench->gen(fam, k, bc);
 }
 
 /* Every case as plain doubles, for bare: o, d, then the primitive's. */
@@ -598,6 +606,7 @@ struct flat {
 	double x[NX];
 };
 
+/* o, d, then the primitive's numbers as its flatten hook lays them out */
 static void
 flatten(int prim, const struct bcase *bc, struct flat *f)
 {
@@ -606,30 +615,44 @@ flatten(int prim, const struct bcase *bc, struct flat *f)
 	memset(f, 0, sizeof *f);
 	memcpy(x, bc->ray.o, 3 * sizeof *x);
 	memcpy(x + 3, bc->ray.d, 3 * sizeof *x);
-	switch (prim) {
-	case P_SPHERE:
-		memcpy(x + 6, bc->g.s.c, 3 * sizeof *x);
-		x[9] = bc->g.s.r;
-		break;
-	case P_PLANE:
-		memcpy(x + 6, bc->g.pl.n, 3 * sizeof *x);
-		x[9] = bc->g.pl.D;
-		break;
-	case P_TRIANGLE:
-		memcpy(x + 6, bc->g.tri.A, 3 * sizeof *x);
-		memcpy(x + 9, bc->g.tri.B, 3 * sizeof *x);
-		memcpy(x + 12, bc->g.tri.C, 3 * sizeof *x);
-		break;
-	case P_BOX:
-		memcpy(x + 6, bc->g.bx.min, 3 * sizeof *x);
-		memcpy(x + 9, bc->g.bx.max, 3 * sizeof *x);
-		break;
-	default:
-		memcpy(x + 6, bc->g.cy.c, 3 * sizeof *x);
-		memcpy(x + 9, bc->g.cy.axis, 3 * sizeof *x);
-		x[12] = bc->g.cy.r;
-		break;
-	}
+	prims[prim].bench->flatten(&bc->g, x + 6);
+}
+
+static void
+flat_sphere(const union geom *g, double *x)
+{
+	memcpy(x, g->sphere.c, 3 * sizeof *x);
+	x[3] = g->sphere.r;
+}
+
+static void
+flat_plane(const union geom *g, double *x)
+{
+	memcpy(x, g->plane.n, 3 * sizeof *x);
+	x[3] = g->plane.D;
+}
+
+static void
+flat_triangle(const union geom *g, double *x)
+{
+	memcpy(x, g->tri.A, 3 * sizeof *x);
+	memcpy(x + 3, g->tri.B, 3 * sizeof *x);
+	memcpy(x + 6, g->tri.C, 3 * sizeof *x);
+}
+
+static void
+flat_box(const union geom *g, double *x)
+{
+	memcpy(x, g->box.min, 3 * sizeof *x);
+	memcpy(x + 3, g->box.max, 3 * sizeof *x);
+}
+
+static void
+flat_cylinder(const union geom *g, double *x)
+{
+	memcpy(x, g->cyl.c, 3 * sizeof *x);
+	memcpy(x + 3, g->cyl.axis, 3 * sizeof *x);
+	x[6] = g->cyl.r;
 }
 
 /* ------------------------------------------------------------------ */
@@ -643,9 +666,6 @@ flatten(int prim, const struct bcase *bc, struct flat *f)
  * function the nearest t >= 0 or -1 (a miss), an everything function the
  * same t and, on a hit, out = point, unit outward normal.
  */
-typedef double bare_fn(const double *o, const double *d, const double *g,
-    double *out);
-
 /* The helpers are inlined into each bare function, as one would write
    them by hand: the floor pays no call but its own. */
 #if defined(__GNUC__)
@@ -1032,20 +1052,11 @@ bare_cyl_all(const double *o, const double *d, const double *g, double *out)
 	return t;
 }
 
-enum { N_HIT, N_T, N_EVERY, NNEED };
-
 static const unsigned need_masks[NNEED] = {
 	RC_NEED_HIT, RC_NEED_T, RC_NEED_EVERYTHING & ~(unsigned)RC_NEED_STEPS
 };
 static const char *const need_names[NNEED] = { "hit", "t", "everything" };
 
-static bare_fn *const bare_fns[P_NPRIM][NNEED] = {
-	[P_SPHERE] = { bare_sphere_hit, bare_sphere_t, bare_sphere_all },
-	[P_PLANE] = { bare_plane_hit, bare_plane_t, bare_plane_all },
-	[P_TRIANGLE] = { bare_tri_hit, bare_tri_t, bare_tri_all },
-	[P_BOX] = { bare_box_hit, bare_box_t, bare_box_all },
-	[P_CYLINDER] = { bare_cyl_hit, bare_cyl_t, bare_cyl_all },
-};
 
 /* bare is a method of the bench only, numbered after the library's */
 #define M_BARE RC_NMETHOD
@@ -1067,18 +1078,7 @@ static int
 call(int prim, const struct bcase *bc, unsigned need, int method,
     rc_result *res)
 {
-	switch (prim) {
-	case P_SPHERE:
-		return rc_ray_sphere(&bc->ray, &bc->g.s, need, method, res);
-	case P_PLANE:
-		return rc_ray_plane(&bc->ray, &bc->g.pl, need, method, res);
-	case P_TRIANGLE:
-		return rc_ray_triangle(&bc->ray, &bc->g.tri, need, method, res);
-	case P_BOX:
-		return rc_ray_box(&bc->ray, &bc->g.bx, need, method, res);
-	default:
-		return rc_ray_cylinder(&bc->ray, &bc->g.cy, need, method, res);
-	}
+	return prims[prim].kernel(&bc->ray, &bc->g, need, method, res);
 }
 
 /* ------------------------------------------------------------------ */
@@ -1155,60 +1155,69 @@ typedef int cylinder_api(const rc_ray *, const rc_cylinder *, unsigned, int,
  * at run time, so the compiler can neither inline bare's static functions
  * into their loop nor treat the library's calls any differently.
  */
-static sphere_api *volatile api_sphere = rc_ray_sphere;
-static plane_api *volatile api_plane = rc_ray_plane;
-static triangle_api *volatile api_triangle = rc_ray_triangle;
-static box_api *volatile api_box = rc_ray_box;
-static cylinder_api *volatile api_cylinder = rc_ray_cylinder;
+static sphere_api *volatile vp_sphere = rc_ray_sphere;
+static plane_api *volatile vp_plane = rc_ray_plane;
+static triangle_api *volatile vp_triangle = rc_ray_triangle;
+static box_api *volatile vp_box = rc_ray_box;
+static cylinder_api *volatile vp_cylinder = rc_ray_cylinder;
 static bare_fn *volatile bare_ptr;
 
-/* One loop per primitive so that no dispatch is timed. */
-#define API_LOOP(F, G) do { \
+/*
+ * One timed loop per primitive (each its bench hook's api), so that no
+ * dispatch is timed.  The sink reads hits[0].t, which a need may leave
+ * unwritten: res starts zeroed.
+ */
+#define API_LOOP(F, G) \
+	rc_result res; \
+	double t0; \
+	long i; \
+	memset(&res, 0, sizeof res); \
+	t0 = now_ns(); \
 	for (i = 0; i < n; i++) { \
 		const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
 		(void)F(&bc->ray, &bc->g.G, need, m, &res); \
 		sink = res.hits[0].t + (double)res.hit; \
 	} \
-} while (0)
+	return (now_ns() - t0) / (double)n
 
 static double
-api_batch(int prim, const struct bcase *cs, long n, unsigned need, int m)
+api_sphere(const struct bcase *cs, long n, unsigned need, int m)
 {
-	rc_result res;
-	double t0;
-	long i;
+	sphere_api *f = vp_sphere;
 
-	/* the sink reads hits[0].t, which a need may leave unwritten */
-	memset(&res, 0, sizeof res);
-	t0 = now_ns();
-	switch (prim) {
-	case P_SPHERE: {
-		sphere_api *f = api_sphere;
-		API_LOOP(f, s);
-		break;
-	}
-	case P_PLANE: {
-		plane_api *f = api_plane;
-		API_LOOP(f, pl);
-		break;
-	}
-	case P_TRIANGLE: {
-		triangle_api *f = api_triangle;
-		API_LOOP(f, tri);
-		break;
-	}
-	case P_BOX: {
-		box_api *f = api_box;
-		API_LOOP(f, bx);
-		break;
-	}
-	default: {
-		cylinder_api *f = api_cylinder;
-		API_LOOP(f, cy);
-		break;
-	}
-	}
-	return (now_ns() - t0) / (double)n;
+	API_LOOP(f, sphere);
+}
+
+static double
+api_plane(const struct bcase *cs, long n, unsigned need, int m)
+{
+	plane_api *f = vp_plane;
+
+	API_LOOP(f, plane);
+}
+
+static double
+api_triangle(const struct bcase *cs, long n, unsigned need, int m)
+{
+	triangle_api *f = vp_triangle;
+
+	API_LOOP(f, tri);
+}
+
+static double
+api_box(const struct bcase *cs, long n, unsigned need, int m)
+{
+	box_api *f = vp_box;
+
+	API_LOOP(f, box);
+}
+
+static double
+api_cylinder(const struct bcase *cs, long n, unsigned need, int m)
+{
+	cylinder_api *f = vp_cylinder;
+
+	API_LOOP(f, cyl);
 }
 
 static double
@@ -1311,8 +1320,8 @@ row_batch(const struct row *rw, const struct famdata *fd, long n, int empty)
 	if (empty)
 		return empty_batch(rw->method == M_BARE, fd->cs, fd->fx, n);
 	if (rw->method == M_BARE)
-		return bare_batch(bare_fns[rw->prim][rw->need], fd->fx, n);
-	return api_batch(rw->prim, fd->cs, n, need_masks[rw->need],
+		return bare_batch(prims[rw->prim].bench->bare[rw->need], fd->fx, n);
+	return prims[rw->prim].bench->api(fd->cs, n, need_masks[rw->need],
 	    rw->method);
 }
 
@@ -1393,7 +1402,7 @@ static void
 ref_cyl(const struct bcase *bc, struct rans *ra)
 {
 	const double *o = bc->ray.o, *d = bc->ray.d;
-	const rc_cylinder *cy = &bc->g.cy;
+	const rc_cylinder *cy = &bc->g.cyl;
 
 	if (cy->h > 0) {
 		ref_fcyl f;
@@ -1409,54 +1418,60 @@ ref_cyl(const struct bcase *bc, struct rans *ra)
 }
 
 static void
+ref_sph(const struct bcase *bc, struct rans *ra)
+{
+	ref_quad q;
+
+	ref_sphere(bc->ray.o, bc->ray.d, bc->g.sphere.c, bc->g.sphere.r, &q);
+	ra->skip = q.ill_case || q.ill_t || q.overflow;
+	front(q.tq, q.n, ra);
+}
+
+static void
+ref_pl(const struct bcase *bc, struct rans *ra)
+{
+	ref_plane_r p;
+
+	ref_plane(bc->ray.o, bc->ray.d, bc->g.plane.n, bc->g.plane.D, &p);
+	ra->skip = p.ill || (p.kase == 1 && p.overflow);
+	if (p.kase == 1)
+		front(&p.tq, 1, ra);
+	else if (p.kase == 3) {
+		ra->hit = 1;
+		ra->t = 0;
+	}
+}
+
+static void
+ref_bx(const struct bcase *bc, struct rans *ra)
+{
+	ref_box_r b;
+
+	ref_box(bc->ray.o, bc->ray.d, bc->g.box.min, bc->g.box.max, &b);
+	ra->skip = b.ill || b.overflow;
+	if (b.kase == 0) {
+		ra->hit = 1;
+		ra->t = b.tmin >= 0 ? b.tmin : b.tmax;
+	}
+}
+
+static void
+ref_tr(const struct bcase *bc, struct rans *ra)
+{
+	const rc_triangle *t = &bc->g.tri;
+	ref_tri r;
+
+	ref_triangle(bc->ray.o, bc->ray.d, t->A, t->B, t->C, &r);
+	ra->skip = r.ill;
+	if (!r.parallel && r.inside)
+		front(&r.tq, 1, ra);
+}
+
+static void
 reference(int prim, const struct bcase *bc, struct rans *ra)
 {
-	const double *o = bc->ray.o, *d = bc->ray.d;
-
 	memset(ra, 0, sizeof *ra);
-	switch (prim) {
-	case P_SPHERE: {
-		ref_quad q;
-		ref_sphere(o, d, bc->g.s.c, bc->g.s.r, &q);
-		ra->skip = q.ill_case || q.ill_t || q.overflow;
-		front(q.tq, q.n, ra);
-		break;
-	}
-	case P_CYLINDER:
-		ref_cyl(bc, ra);
-		break;
-	case P_PLANE: {
-		ref_plane_r p;
-		ref_plane(o, d, bc->g.pl.n, bc->g.pl.D, &p);
-		ra->skip = p.ill || (p.kase == 1 && p.overflow);
-		if (p.kase == 1)
-			front(&p.tq, 1, ra);
-		else if (p.kase == 3) {
-			ra->hit = 1;
-			ra->t = 0;
-		}
-		break;
-	}
-	case P_BOX: {
-		ref_box_r b;
-		ref_box(o, d, bc->g.bx.min, bc->g.bx.max, &b);
-		ra->skip = b.ill || b.overflow;
-		if (b.kase == 0) {
-			ra->hit = 1;
-			ra->t = b.tmin >= 0 ? b.tmin : b.tmax;
-		}
-		break;
-	}
-	default: {
-		ref_tri r;
-		const rc_triangle *t = &bc->g.tri;
-		ref_triangle(o, d, t->A, t->B, t->C, &r);
-		ra->skip = r.ill;
-		if (!r.parallel && r.inside)
-			front(&r.tq, 1, ra);
-		break;
-	}
-	}
+	prims[prim].bench->reference(bc, ra);
 }
 
 /* |t - ref| in ulps of ref rounded to double, capped at ULP_CAP */
@@ -1481,6 +1496,45 @@ rank(const double *u, int n, double q)
 	return u[k - 1];
 }
 
+/* The primitive's words of a case, in %a (snprintf's count). */
+static int
+words_sphere(const union geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " c=%a,%a,%a r=%a", g->sphere.c[0],
+	    g->sphere.c[1], g->sphere.c[2], g->sphere.r);
+}
+
+static int
+words_plane(const union geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " n=%a,%a,%a D=%a", g->plane.n[0],
+	    g->plane.n[1], g->plane.n[2], g->plane.D);
+}
+
+static int
+words_triangle(const union geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " A=%a,%a,%a B=%a,%a,%a C=%a,%a,%a",
+	    g->tri.A[0], g->tri.A[1], g->tri.A[2], g->tri.B[0], g->tri.B[1],
+	    g->tri.B[2], g->tri.C[0], g->tri.C[1], g->tri.C[2]);
+}
+
+static int
+words_box(const union geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " min=%a,%a,%a max=%a,%a,%a", g->box.min[0],
+	    g->box.min[1], g->box.min[2], g->box.max[0], g->box.max[1],
+	    g->box.max[2]);
+}
+
+static int
+words_cylinder(const union geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " c=%a,%a,%a axis=%a,%a,%a r=%a h=%a",
+	    g->cyl.c[0], g->cyl.c[1], g->cyl.c[2], g->cyl.axis[0],
+	    g->cyl.axis[1], g->cyl.axis[2], g->cyl.r, g->cyl.h);
+}
+
 /* The inputs of a case as raycalc words, in %a, and what went wrong. */
 static void
 describe(int prim, const struct bcase *bc, const char *what, char *b,
@@ -1495,33 +1549,7 @@ describe(int prim, const struct bcase *bc, const char *what, char *b,
 		return;
 	b += k;
 	n -= (size_t)k;
-	switch (prim) {
-	case P_SPHERE:
-		k = snprintf(b, n, " c=%a,%a,%a r=%a", bc->g.s.c[0],
-		    bc->g.s.c[1], bc->g.s.c[2], bc->g.s.r);
-		break;
-	case P_PLANE:
-		k = snprintf(b, n, " n=%a,%a,%a D=%a", bc->g.pl.n[0],
-		    bc->g.pl.n[1], bc->g.pl.n[2], bc->g.pl.D);
-		break;
-	case P_TRIANGLE:
-		k = snprintf(b, n, " A=%a,%a,%a B=%a,%a,%a C=%a,%a,%a",
-		    bc->g.tri.A[0], bc->g.tri.A[1], bc->g.tri.A[2],
-		    bc->g.tri.B[0], bc->g.tri.B[1], bc->g.tri.B[2],
-		    bc->g.tri.C[0], bc->g.tri.C[1], bc->g.tri.C[2]);
-		break;
-	case P_BOX:
-		k = snprintf(b, n, " min=%a,%a,%a max=%a,%a,%a",
-		    bc->g.bx.min[0], bc->g.bx.min[1], bc->g.bx.min[2],
-		    bc->g.bx.max[0], bc->g.bx.max[1], bc->g.bx.max[2]);
-		break;
-	default:
-		k = snprintf(b, n, " c=%a,%a,%a axis=%a,%a,%a r=%a h=%a",
-		    bc->g.cy.c[0], bc->g.cy.c[1], bc->g.cy.c[2],
-		    bc->g.cy.axis[0], bc->g.cy.axis[1], bc->g.cy.axis[2],
-		    bc->g.cy.r, bc->g.cy.h);
-		break;
-	}
+	k = prims[prim].bench->words(&bc->g, b, n);
 	if (k < 0 || (size_t)k >= n)
 		return;
 	snprintf(b + k, n - (size_t)k, ": %s", what);
@@ -1564,7 +1592,7 @@ bare_answer(const struct row *rw, const struct flat *fx, struct ans *a)
 {
 	double out[6], v;
 
-	v = bare_fns[rw->prim][rw->need](fx->x, fx->x + 3, fx->x + 6, out);
+	v = prims[rw->prim].bench->bare[rw->need](fx->x, fx->x + 3, fx->x + 6, out);
 	memset(a, 0, sizeof *a);
 	if (rw->need == N_HIT) {
 		a->hit = v != 0;
@@ -1746,8 +1774,8 @@ run_prim(const struct config *cf, int prim, struct run *R)
 #if REF_HAVE_Q
 	fd.ra = xmalloc(n * sizeof *fd.ra);
 #endif
-	for (f = 0; prim_fams[prim][f] >= 0; f++) {
-		fam_fill(&fd, prim_fams[prim][f]);
+	for (f = 0; prims[prim].bench->fams[f] >= 0; f++) {
+		fam_fill(&fd, prims[prim].bench->fams[f]);
 		run_family(cf, &fd, R);
 	}
 	free(fd.cs);
@@ -1938,7 +1966,7 @@ json_row(const struct row *rw)
 	char b[NUM_BUFSZ];
 
 	printf("{\"primitive\": \"%s\", \"method\": \"%s\", \"family\": "
-	    "\"%s\", \"need\": \"%s\", \"default\": %s", prim_names[rw->prim],
+	    "\"%s\", \"need\": \"%s\", \"default\": %s", prims[rw->prim].name,
 	    meth_name(rw->method), fam_names[rw->fam], need_names[rw->need],
 	    rw->method == RC_METHOD_STABLE ? "true" : "false");
 	printf(", \"ns_per_call\": %s", fmt(b, rw->tm.ns, 4));
@@ -1974,7 +2002,7 @@ json_ratios(const struct run *R)
 		if (!prim_ran(R, bench_prims[p]))
 			continue;
 		printf("%s\"%s\": {\"family\": \"well\"", n++ ? ",\n" : "",
-		    prim_names[bench_prims[p]]);
+		    prims[bench_prims[p]].name);
 		for (q = 0; q < NRATIO; q++) {
 			double x = ratio_of(R, bench_prims[p], &ratios[q]);
 			printf(", \"%s\": %s", ratios[q].key, x < 0 ? "null" :
@@ -2125,7 +2153,7 @@ print_prim(const struct run *R, int prim)
 	int i, j, line;
 
 	printf("\n%s\n%-9s %-8s %-10s %8s %5s %6s %8s %8s %8s %5s %6s %8s "
-	    "%6s %5s\n", prim_names[prim], "method", "family", "need",
+	    "%6s %5s\n", prims[prim].name, "method", "family", "need",
 	    "ns/call", "loop", "spread", "med ulp", "p99 ulp", "max ulp",
 	    "wrong", "nonfin", "fallback", "cases", "skip");
 	for (i = 0; i < R->nrows; i++)
@@ -2250,7 +2278,7 @@ svg_axes(FILE *fp, const struct panel *pn, int prim)
 	    "text-anchor=\"end\">hit</text>\n", ML, PH - MB, PW - ML - MR,
 	    STRIP, ML - 4, PH - MB + 12);
 	fprintf(fp, "<text x=\"%d\" y=\"%d\" font-size=\"13\" "
-	    "font-weight=\"bold\">%s</text>\n", ML, MT - 8, prim_names[prim]);
+	    "font-weight=\"bold\">%s</text>\n", ML, MT - 8, prims[prim].name);
 	for (i = 0; i <= 16; i += 2)
 		fprintf(fp, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" "
 		    "stroke=\"#ddd\"/><text x=\"%d\" y=\"%.1f\" text-anchor="
@@ -2423,10 +2451,12 @@ parse_args(int argc, char **argv, struct config *cf, const char **svg,
 			*svg = a + 6;
 		else if (strncmp(a, "--primitive=", 12) == 0) {
 			*only = prim_lookup(a + 12);
-			if (*only < 0 || prim_fams[*only][0] < 0) {
+			if (*only < 0 || !prims[*only].bench) {
+				char list[128];
+
+				list_prims(list, sizeof list, 1);
 				fprintf(stderr, "raycalc: %s: not a ray primitive "
-				    "(sphere, plane, triangle, box, cylinder)\n",
-				    a);
+				    "(%s)\n", a, list);
 				return 2;
 			}
 		} else if (strcmp(a, "--help") == 0) {
@@ -2452,6 +2482,9 @@ bench_main(int argc, char **argv)
 	int p, only = -1, st;
 
 	memset(&cf, 0, sizeof cf);
+	for (p = NBPRIM = 0; p < P_NPRIM; p++)
+		if (prims[p].bench)
+			bench_prims[NBPRIM++] = p;
 	if ((st = parse_args(argc, argv, &cf, &svg, &only)) >= 0)
 		return st;
 	cf.reps = cf.quick ? 5 : 7;
@@ -2485,3 +2518,32 @@ bench_main(int argc, char **argv)
 	}
 	return 0;
 }
+
+/* ------------------------------------------------------------------ */
+/* The rows' bench hooks (cli.h declares them for prim.c's table). */
+
+const struct bench_prim bench_sphere = {
+	fams_sphere, gen_sphere, flat_sphere,
+	{ bare_sphere_hit, bare_sphere_t, bare_sphere_all },
+	api_sphere, ref_sph, words_sphere
+};
+const struct bench_prim bench_plane = {
+	fams_plane, gen_plane, flat_plane,
+	{ bare_plane_hit, bare_plane_t, bare_plane_all },
+	api_plane, ref_pl, words_plane
+};
+const struct bench_prim bench_triangle = {
+	fams_triangle, gen_triangle, flat_triangle,
+	{ bare_tri_hit, bare_tri_t, bare_tri_all },
+	api_triangle, ref_tr, words_triangle
+};
+const struct bench_prim bench_box = {
+	fams_box, gen_box, flat_box,
+	{ bare_box_hit, bare_box_t, bare_box_all },
+	api_box, ref_bx, words_box
+};
+const struct bench_prim bench_cylinder = {
+	fams_cylinder, gen_cylinder, flat_cylinder,
+	{ bare_cyl_hit, bare_cyl_t, bare_cyl_all },
+	api_cylinder, ref_cyl, words_cylinder
+};

@@ -34,7 +34,6 @@ struct pdef {
 	int kind;
 	int flags;
 };
-extern const struct pdef *const prim_params[P_NPRIM];
 
 #define MAXP 8
 
@@ -50,23 +49,101 @@ struct input {
 	struct pval pv[MAXP];	/* indexed like prim_params[prim] */
 };
 
+/* The numbers of a primitive, as the library takes them. */
+union geom {
+	rc_sphere sphere;
+	rc_plane plane;
+	rc_triangle tri;
+	rc_box box;
+	rc_cylinder cyl;
+};
+
 struct exercise {
 	int prim;		/* enum prim */
 	int dim;		/* 2 or 3 */
 	int method;
 	struct input input;	/* the words it was built from */
 	rc_ray ray;
-	rc_sphere sphere;
-	rc_plane plane;
-	rc_triangle tri;	/* also A, B, C of barycentric */
-	rc_box box;
-	rc_cylinder cyl;
+	union geom g;		/* the primitive (tri: also A, B, C of
+				   barycentric) */
 	double p[3];		/* barycentric: the point */
 	rc_result res;		/* all but barycentric */
 	rc_bary_result bres;	/* barycentric */
 };
 
-extern const char *const prim_names[P_NPRIM];
+struct exact;
+struct bench_prim;
+
+/*
+ * What the command line knows of a primitive: one row of the table in
+ * prim.c (prims[], indexed by enum prim).  Every mode dispatches through
+ * it: the parser, the printers, the exact engine, scenes and the bench.
+ * Every hook is required unless its comment says when it is NULL;
+ * tests/test_table.c checks that, and that --help, the man page and the
+ * bash completion name the same primitives, parameters and methods.
+ */
+struct prim_desc {
+	const char *name;	/* the word typed, and JSON's "primitive" */
+	const char *name2d;	/* the header's name in 2D ("circle"); NULL
+				   for a primitive that needs 3D vectors */
+	const struct pdef *params;	/* NULL-terminated; the order is the
+				   one struct input's pv[] and the hooks use */
+	int lib;		/* enum rc_prim: its methods are those
+				   rc_method_ok accepts, RC_METHOD_STABLE
+				   (0, the default) first */
+	int flags;		/* PD_* below */
+	/* the library's RC_EDEGENERATE in words, and the parameter named
+	   in the message (NULL for a primitive that cannot be degenerate) */
+	const char *degenerate, *degenerate_param;
+
+	/* The primitive's part of exercise_build: the checked words pv[]
+	   (required ones present, vectors of ex->dim components; ex->ray
+	   already built for a ray primitive) into ex->g and ex->p. */
+	int	(*build)(const struct pval *pv, struct exercise *ex, char *err,
+		    size_t n);
+	/* The library's kernel on one ray; NULL for barycentric, which has
+	   no ray (and so no tmin/tmax, scenes or bench). */
+	int	(*kernel)(const rc_ray *ray, const union geom *g, unsigned need,
+		    int method, rc_result *res);
+	/* Run the exercise (a ray primitive: through kernel). */
+	int	(*run)(struct exercise *ex, unsigned need);
+	/* The answer: a hit (or inside), which is exit status 0. */
+	int	(*hit)(const struct exercise *ex);
+	/* The derivation (show.c), once the exact values are set up. */
+	void	(*text)(const struct exercise *ex, const struct opts *op);
+	/* The --brief line with digits significant digits (0: shortest);
+	   0 when there is nothing to print (a miss). */
+	int	(*brief)(const struct exercise *ex, int digits);
+	/* JSON (json.c): "hits", the primitive's keys of "steps", and those
+	   of "steps.exact" (called only when there are exact values). */
+	void	(*json_hits)(const struct exercise *ex, const struct opts *op);
+	void	(*json_steps)(const struct exercise *ex);
+	void	(*json_exact)(const struct exercise *ex);
+	/* The exact derivation (exact.c) into X, which exact_compute set up. */
+	void	(*exact)(const struct exercise *ex, struct exact *X);
+	/* Scenes: the axis-aligned box of g (3D) into lo, hi, and in
+	   *slack an extra margin for the rounding of the box's own
+	   arithmetic; 0 when g is unbounded.  NULL: not allowed in a scene. */
+	int	(*bounds)(const union geom *g, double *lo, double *hi,
+		    double *slack);
+	/* The bench's generators, references and bare floor (bench.c);
+	   NULL: not benchmarked. */
+	const struct bench_prim *bench;
+};
+
+/* prim_desc.flags */
+enum {
+	PD_PARTS = 1,		/* a hit names its part (side or cap) */
+	PD_BARY = 2		/* a hit carries barycentric coordinates */
+};
+
+extern const struct prim_desc prims[P_NPRIM];
+extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
+    bench_box, bench_cylinder;
+
+/* The primitives' names, ", "-separated, into buf (rays_only: those that
+   take a ray, as a scene does). */
+void	list_prims(char *buf, size_t n, int rays_only);
 
 /* parse.c: each returns 0, or -1 with a one-line message in err. */
 int	prim_lookup(const char *name);
@@ -132,7 +209,7 @@ int	bench_main(int argc, char **argv);
 void	show_ray(const rc_ray *ray);
 void	show_interval(const rc_ray *ray);
 void	show_text(const struct exercise *ex, const struct opts *op);
-void	show_brief(const struct exercise *ex);
+void	show_brief(const struct exercise *ex, int digits);
 void	show_json(const struct exercise *ex, const struct opts *op);
 
 #endif

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "exact.h"
+#include "prim.h"
 
 __extension__ typedef __int128 i128;
 __extension__ typedef unsigned __int128 u128;
@@ -557,7 +558,7 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 	int j;
 
 	if (w == NULL)
-		w = prim_params[ex->prim][i].name;
+		w = prims[ex->prim].params[i].name;
 	if (ex->input.pv[i].word)
 		read_param(ex, i, q, n);
 	else
@@ -769,8 +770,8 @@ quad_roots(struct exact *X)
 	}
 }
 
-static void
-ex_sphere(const struct exercise *ex, struct exact *X)
+void
+exact_sphere(const struct exercise *ex, struct exact *X)
 {
 	xs o[3], d[3], c[3], r, f[3];
 	int n = ex->dim, i;
@@ -778,8 +779,8 @@ ex_sphere(const struct exercise *ex, struct exact *X)
 
 	param(ex, 0, ex->ray.o, o, n, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, n, X->why, sizeof X->why);
-	param(ex, 2, ex->sphere.c, c, n, X->why, sizeof X->why);
-	param(ex, 3, &ex->sphere.r, &r, 1, X->why, sizeof X->why);
+	param(ex, 2, ex->g.sphere.c, c, n, X->why, sizeof X->why);
+	param(ex, 3, &ex->g.sphere.r, &r, 1, X->why, sizeof X->why);
 	svsub(o, c, f, n);
 	X->a = sdot(d, d, n);
 	X->b = smul(S(qi(2)), sdot(d, f, n));
@@ -794,21 +795,21 @@ ex_sphere(const struct exercise *ex, struct exact *X)
 	pair_hits(ex, X);
 }
 
-static void
-ex_cylinder(const struct exercise *ex, struct exact *X)
+void
+exact_cylinder(const struct exercise *ex, struct exact *X)
 {
 	const rc_cylinder_steps *st = &ex->res.steps.cylinder;
 	xs o[3], d[3], c[3], w[3], r, h, f[3], dp[3], m, fw, dw, il, len;
 	xs cand[4];
-	int nc = 0, i, lo, hi, finite = ex->cyl.h > 0;
+	int nc = 0, i, lo, hi, finite = ex->g.cyl.h > 0;
 
 	param(ex, 0, ex->ray.o, o, 3, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, 3, X->why, sizeof X->why);
-	param(ex, 2, &ex->cyl.r, &r, 1, X->why, sizeof X->why);
-	param(ex, 3, ex->cyl.c, c, 3, X->why, sizeof X->why);
-	param(ex, 4, ex->cyl.axis, w, 3, X->why, sizeof X->why);
+	param(ex, 2, &ex->g.cyl.r, &r, 1, X->why, sizeof X->why);
+	param(ex, 3, ex->g.cyl.c, c, 3, X->why, sizeof X->why);
+	param(ex, 4, ex->g.cyl.axis, w, 3, X->why, sizeof X->why);
 	if (finite)
-		param(ex, 5, &ex->cyl.h, &h, 1, X->why, sizeof X->why);
+		param(ex, 5, &ex->g.cyl.h, &h, 1, X->why, sizeof X->why);
 	else
 		h = S(qi(0));
 	svsub(o, c, f, 3);
@@ -881,20 +882,20 @@ ex_cylinder(const struct exercise *ex, struct exact *X)
 	pair_hits(ex, X);
 }
 
-static void
-ex_plane(const struct exercise *ex, struct exact *X)
+void
+exact_plane(const struct exercise *ex, struct exact *X)
 {
 	xs o[3], d[3], n[3], p[3];
 	int dim = ex->dim, sd, sn;
 
 	param(ex, 0, ex->ray.o, o, dim, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, dim, X->why, sizeof X->why);
-	param(ex, 2, ex->plane.n, n, dim, X->why, sizeof X->why);
-	if (ex->plane.has_point) {
-		param(ex, 4, ex->plane.p, p, dim, X->why, sizeof X->why);
+	param(ex, 2, ex->g.plane.n, n, dim, X->why, sizeof X->why);
+	if (ex->g.plane.has_point) {
+		param(ex, 4, ex->g.plane.p, p, dim, X->why, sizeof X->why);
 		X->D = sdot(p, n, dim);
 	} else
-		param(ex, 3, &ex->plane.D, &X->D, 1, X->why, sizeof X->why);
+		param(ex, 3, &ex->g.plane.D, &X->D, 1, X->why, sizeof X->why);
 	X->num = ssub(X->D, sdot(o, n, dim));
 	X->den = sdot(d, n, dim);
 	sd = sgn(X, X->den);
@@ -914,8 +915,8 @@ ex_plane(const struct exercise *ex, struct exact *X)
 	pair_hits(ex, X);
 }
 
-static void
-ex_triangle(const struct exercise *ex, struct exact *X)
+void
+exact_triangle(const struct exercise *ex, struct exact *X)
 {
 	const rc_triangle_steps *st = &ex->res.steps.triangle;
 	xs o[3], d[3], V[3][3], NN;
@@ -923,9 +924,9 @@ ex_triangle(const struct exercise *ex, struct exact *X)
 
 	param(ex, 0, ex->ray.o, o, 3, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, 3, X->why, sizeof X->why);
-	param(ex, 2, ex->tri.A, V[0], 3, X->why, sizeof X->why);
-	param(ex, 3, ex->tri.B, V[1], 3, X->why, sizeof X->why);
-	param(ex, 4, ex->tri.C, V[2], 3, X->why, sizeof X->why);
+	param(ex, 2, ex->g.tri.A, V[0], 3, X->why, sizeof X->why);
+	param(ex, 3, ex->g.tri.B, V[1], 3, X->why, sizeof X->why);
+	param(ex, 4, ex->g.tri.C, V[2], 3, X->why, sizeof X->why);
 	for (i = 0; i < 3; i++)
 		svsub(V[(i + 1) % 3], V[i], X->edge[i], 3);
 	scross(X->edge[0], (xs[3]){ sneg(X->edge[2][0]), sneg(X->edge[2][1]),
@@ -1030,8 +1031,8 @@ zero_slab(struct exact *X, const rc_slab *sl, int axis, int between)
 	verdict(X, what, between, tn == -INFINITY && tf == INFINITY);
 }
 
-static void
-ex_box(const struct exercise *ex, struct exact *X)
+void
+exact_box(const struct exercise *ex, struct exact *X)
 {
 	const rc_box_steps *st = &ex->res.steps.box;
 	xs o[3], d[3], lo[3], hi[3];
@@ -1039,8 +1040,8 @@ ex_box(const struct exercise *ex, struct exact *X)
 
 	param(ex, 0, ex->ray.o, o, n, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, n, X->why, sizeof X->why);
-	param(ex, 2, ex->box.min, lo, n, X->why, sizeof X->why);
-	param(ex, 3, ex->box.max, hi, n, X->why, sizeof X->why);
+	param(ex, 2, ex->g.box.min, lo, n, X->why, sizeof X->why);
+	param(ex, 3, ex->g.box.max, hi, n, X->why, sizeof X->why);
 	X->tmin = einf(-1);
 	X->tmax = einf(1);
 	for (i = 0; i < n; i++) {
@@ -1090,16 +1091,16 @@ ex_box(const struct exercise *ex, struct exact *X)
 	pair_hits(ex, X);
 }
 
-static void
-ex_bary(const struct exercise *ex, struct exact *X)
+void
+exact_bary(const struct exercise *ex, struct exact *X)
 {
 	const rc_bary_result *br = &ex->bres;
 	xs A[3], B[3], C[3], P[3], c[3];
 	int n = ex->dim, i, inside = 1;
 
-	param(ex, 0, ex->tri.A, A, n, X->why, sizeof X->why);
-	param(ex, 1, ex->tri.B, B, n, X->why, sizeof X->why);
-	param(ex, 2, ex->tri.C, C, n, X->why, sizeof X->why);
+	param(ex, 0, ex->g.tri.A, A, n, X->why, sizeof X->why);
+	param(ex, 1, ex->g.tri.B, B, n, X->why, sizeof X->why);
+	param(ex, 2, ex->g.tri.C, C, n, X->why, sizeof X->why);
 	param(ex, 3, ex->p, P, n, X->why, sizeof X->why);
 	svsub(B, A, X->ab, n);
 	svsub(C, A, X->ac, n);
@@ -1155,28 +1156,9 @@ exact_compute(const struct exercise *ex, struct exact *X)
 	memset(X, 0, sizeof *X);
 	xerr = xund = 0;
 	X->agree = 1;
-	if (ex->prim != P_BARYCENTRIC)
+	if (prims[ex->prim].kernel)
 		ray_interval(ex, X);
-	switch (ex->prim) {
-	case P_SPHERE:
-		ex_sphere(ex, X);
-		break;
-	case P_CYLINDER:
-		ex_cylinder(ex, X);
-		break;
-	case P_PLANE:
-		ex_plane(ex, X);
-		break;
-	case P_TRIANGLE:
-		ex_triangle(ex, X);
-		break;
-	case P_BOX:
-		ex_box(ex, X);
-		break;
-	default:
-		ex_bary(ex, X);
-		break;
-	}
+	prims[ex->prim].exact(ex, X);
 	X->ok = all_valid(X);
 	if (!X->ok && !*X->why)
 		snprintf(X->why, sizeof X->why, "%s", reason[xerr]);

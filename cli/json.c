@@ -10,6 +10,7 @@
 #include "cli.h"
 #include "exact.h"
 #include "out.h"
+#include "prim.h"
 
 static int first;
 
@@ -136,95 +137,120 @@ xarr(const char *k, const xs *v, int n)
 	out_c(']');
 }
 
-/* steps.exact: the exact values of the scalar steps. */
+/*
+ * steps.exact: the exact values of the scalar steps, one hook per
+ * primitive (X is set whenever they are called).
+ */
 static void
-exact_steps(const struct exercise *ex)
+exact_quad(void)
+{
+	xstr("a", &X->a);
+	xstr("b", &X->b);
+	xstr("c", &X->c);
+	xstr("discriminant", &X->disc);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		jstr("case", rc_case_name(X->kase));
+	if (X->nroots)
+		xarr("t", X->root, X->nroots);
+}
+
+void
+json_exact_quadric(const struct exercise *ex)
+{
+	exact_quad();
+	if (!(prims[ex->prim].flags & PD_PARTS))
+		return;
+	/* the cylinder's: along the axis and at the caps */
+	xarr("perp", X->fperp, 3);
+	xstr("dw", &X->dw);
+	xstr("fw", &X->fw);
+	if (ex->g.cyl.h > 0 && X->nroots)
+		xarr("s", X->s, X->nroots);
+	if (X->caps) {
+		xarr("t_cap", X->t_cap, 2);
+		xarr("rho2", X->rho2, 2);
+	}
+}
+
+void
+json_exact_plane(const struct exercise *ex)
+{
+	(void)ex;
+	xstr("D", &X->D);
+	xstr("numerator", &X->num);
+	xstr("denominator", &X->den);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		jstr("case", rc_case_name(X->kase));
+	if (X->kase == RC_CASE_ONE)
+		xstr("t", &X->t);
+}
+
+void
+json_exact_triangle(const struct exercise *ex)
+{
+	(void)ex;
+	xarr("normal", X->N, 3);
+	xstr("D", &X->D);
+	xstr("numerator", &X->num);
+	xstr("denominator", &X->den);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		jstr("case", rc_case_name(X->kase));
+	if (X->kase == RC_CASE_PARALLEL)
+		return;
+	xstr("t", &X->t);
+	xarr("point", X->P, 3);
+	xarr("dots", X->dots, 3);
+	if (X->ok)
+		jbool("inside", X->inside);
+}
+
+void
+json_exact_box(const struct exercise *ex)
 {
 	int i;
 
+	key("slabs");
+	out_c('[');
+	for (i = 0; i < ex->dim; i++) {
+		if (i)
+			out_c(',');
+		open_obj();
+		if (!X->t_near[i].inf) {
+			xe_str("t_at_min", &X->t_at_min[i]);
+			xe_str("t_at_max", &X->t_at_max[i]);
+		}
+		xe_str("t_near", &X->t_near[i]);
+		xe_str("t_far", &X->t_far[i]);
+		close_obj();
+	}
+	out_c(']');
+	first = 0;
+	xe_str("tmin", &X->tmin);
+	xe_str("tmax", &X->tmax);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		jstr("case", rc_case_name(X->kase));
+}
+
+void
+json_exact_bary(const struct exercise *ex)
+{
+	xstr("denominator", &X->bden);
+	xstr("num2", &X->num2);
+	xstr("num3", &X->num3);
+	if (ex->dim == 3)
+		xstr("distance", &X->dist);
+	if (X->ok)
+		jbool("inside", X->inside);
+}
+
+static void
+exact_steps(const struct exercise *ex)
+{
 	if (!X)
 		return;
 	key("exact");
 	open_obj();
-	switch (ex->prim) {
-	case P_SPHERE:
-	case P_CYLINDER:
-		xstr("a", &X->a);
-		xstr("b", &X->b);
-		xstr("c", &X->c);
-		xstr("discriminant", &X->disc);
-		if (X->ok)	/* a verdict only from a whole exact run */
-			jstr("case", rc_case_name(X->kase));
-		if (X->nroots)
-			xarr("t", X->root, X->nroots);
-		if (ex->prim == P_SPHERE)
-			break;
-		xarr("perp", X->fperp, 3);
-		xstr("dw", &X->dw);
-		xstr("fw", &X->fw);
-		if (ex->cyl.h > 0 && X->nroots)
-			xarr("s", X->s, X->nroots);
-		if (X->caps) {
-			xarr("t_cap", X->t_cap, 2);
-			xarr("rho2", X->rho2, 2);
-		}
-		break;
-	case P_PLANE:
-		xstr("D", &X->D);
-		xstr("numerator", &X->num);
-		xstr("denominator", &X->den);
-		if (X->ok)	/* a verdict only from a whole exact run */
-			jstr("case", rc_case_name(X->kase));
-		if (X->kase == RC_CASE_ONE)
-			xstr("t", &X->t);
-		break;
-	case P_TRIANGLE:
-		xarr("normal", X->N, 3);
-		xstr("D", &X->D);
-		xstr("numerator", &X->num);
-		xstr("denominator", &X->den);
-		if (X->ok)	/* a verdict only from a whole exact run */
-			jstr("case", rc_case_name(X->kase));
-		if (X->kase == RC_CASE_PARALLEL)
-			break;
-		xstr("t", &X->t);
-		xarr("point", X->P, 3);
-		xarr("dots", X->dots, 3);
-		if (X->ok)
-			jbool("inside", X->inside);
-		break;
-	case P_BOX:
-		key("slabs");
-		out_c('[');
-		for (i = 0; i < ex->dim; i++) {
-			if (i)
-				out_c(',');
-			open_obj();
-			if (!X->t_near[i].inf) {
-				xe_str("t_at_min", &X->t_at_min[i]);
-				xe_str("t_at_max", &X->t_at_max[i]);
-			}
-			xe_str("t_near", &X->t_near[i]);
-			xe_str("t_far", &X->t_far[i]);
-			close_obj();
-		}
-		out_c(']');
-		first = 0;
-		xe_str("tmin", &X->tmin);
-		xe_str("tmax", &X->tmax);
-		if (X->ok)	/* a verdict only from a whole exact run */
-			jstr("case", rc_case_name(X->kase));
-		break;
-	default:
-		xstr("denominator", &X->bden);
-		xstr("num2", &X->num2);
-		xstr("num3", &X->num3);
-		if (ex->dim == 3)
-			xstr("distance", &X->dist);
-		if (X->ok)
-			jbool("inside", X->inside);
-		break;
-	}
+	prims[ex->prim].json_exact(ex);
 	close_obj();
 }
 
@@ -241,8 +267,8 @@ exact_tail(void)
 		jstr("exact_disagreement", X->disagree);
 }
 
-static void
-hits(const struct exercise *ex, const struct opts *op)
+void
+json_hits_ray(const struct exercise *ex, const struct opts *op)
 {
 	const rc_result *r = &ex->res;
 	int i;
@@ -265,7 +291,7 @@ hits(const struct exercise *ex, const struct opts *op)
 		jvec("point", h->point, ex->dim);
 		jvec("normal", h->normal, ex->dim);
 		jbool("front", h->front);
-		if (ex->prim == P_CYLINDER)
+		if (prims[ex->prim].flags & PD_PARTS)
 			jstr("part", h->part == RC_PART_CAP0 ? "cap0" :
 			    h->part == RC_PART_CAP1 ? "cap1" : "side");
 		close_obj();
@@ -284,8 +310,8 @@ quad(const rc_quad_steps *q)
 	jnum("discriminant_err", q->disc_err);
 }
 
-static void
-box_steps(const struct exercise *ex)
+void
+json_box(const struct exercise *ex)
 {
 	const rc_box_steps *s = &ex->res.steps.box;
 	char ax[2] = { 0, 0 };
@@ -315,14 +341,16 @@ box_steps(const struct exercise *ex)
 	first = 0;
 	jnum("tmin", s->tmin);
 	jnum("tmax", s->tmax);
+	jstr("case", rc_case_name(ex->res.kase));
 }
 
-static void
-cylinder_steps(const struct exercise *ex)
+void
+json_cylinder(const struct exercise *ex)
 {
 	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
 	int i, n;
 
+	jstr("case", rc_case_name(ex->res.kase));
 	quad(&s->q);
 	jvec("axis_unit", s->w, 3);
 	jbool("finite", s->finite);
@@ -360,8 +388,8 @@ cylinder_steps(const struct exercise *ex)
 	first = 0;
 }
 
-static void
-triangle_steps(const struct exercise *ex)
+void
+json_triangle(const struct exercise *ex)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
 	int i;
@@ -392,8 +420,50 @@ triangle_steps(const struct exercise *ex)
 }
 
 void
+json_sphere(const struct exercise *ex)
+{
+	quad(&ex->res.steps.sphere);
+	jstr("case", rc_case_name(ex->res.kase));
+}
+
+void
+json_plane(const struct exercise *ex)
+{
+	const rc_result *r = &ex->res;
+
+	jnum("D", r->steps.plane.D);
+	jnum("numerator", r->steps.plane.num);
+	jnum("denominator", r->steps.plane.den);
+	jstr("case", rc_case_name(r->kase));
+}
+
+/* barycentric answers no ray: no hits */
+void
+json_hits_bary(const struct exercise *ex, const struct opts *op)
+{
+	(void)ex;
+	(void)op;
+	key("hits");
+	out_raw("[]", 2);
+}
+
+void
+json_bary(const struct exercise *ex)
+{
+	jvec("barycentric", ex->bres.lambda, 3);
+	jbool("inside", ex->bres.inside);
+	if (ex->dim == 3) {
+		jvec("normal", ex->bres.steps.normal, 3);
+		jnum("distance", ex->bres.steps.dist);
+	}
+	if (X)
+		xarr("barycentric_exact", X->bary, 3);
+}
+
+void
 show_json(const struct exercise *ex, const struct opts *op)
 {
+	const struct prim_desc *pr = &prims[ex->prim];
 	const rc_result *r = &ex->res;
 
 	X = NULL;
@@ -403,61 +473,20 @@ show_json(const struct exercise *ex, const struct opts *op)
 		X = &xx;
 	}
 	open_obj();
-	jstr("primitive", prim_names[ex->prim]);
+	jstr("primitive", pr->name);
 	jnum("dimension", ex->dim);
 	jstr("method", rc_method_name(op->method));
 	/* the ray's interval, when it is not the default [0, inf) */
-	if (ex->prim != P_BARYCENTRIC && interval_set(&ex->ray)) {
+	if (pr->kernel && interval_set(&ex->ray)) {
 		jnum("tmin", ex->ray.tmin);
 		jnum("tmax", ex->ray.tmax);
 	}
 	jbool("hit", exercise_hit(ex));
-	if (ex->prim == P_BARYCENTRIC) {
-		key("hits");
-		out_raw("[]", 2);
-		key("steps");
-		open_obj();
-		jvec("barycentric", ex->bres.lambda, 3);
-		jbool("inside", ex->bres.inside);
-		if (ex->dim == 3) {
-			jvec("normal", ex->bres.steps.normal, 3);
-			jnum("distance", ex->bres.steps.dist);
-		}
-		if (X)
-			xarr("barycentric_exact", X->bary, 3);
-		exact_steps(ex);
-		close_obj();
-		exact_tail();
-		close_obj();
-		out_c('\n');
-		return;
-	}
-	hits(ex, op);
+	pr->json_hits(ex, op);
 	key("steps");
 	open_obj();
-	switch (ex->prim) {
-	case P_SPHERE:
-		quad(&r->steps.sphere);
-		jstr("case", rc_case_name(r->kase));
-		break;
-	case P_CYLINDER:
-		jstr("case", rc_case_name(r->kase));
-		cylinder_steps(ex);
-		break;
-	case P_PLANE:
-		jnum("D", r->steps.plane.D);
-		jnum("numerator", r->steps.plane.num);
-		jnum("denominator", r->steps.plane.den);
-		jstr("case", rc_case_name(r->kase));
-		break;
-	case P_TRIANGLE:
-		triangle_steps(ex);
-		break;
-	case P_BOX:
-		box_steps(ex);
-		jstr("case", rc_case_name(r->kase));
-		break;
-	}
+	pr->json_steps(ex);
+	/* (barycentric has no flags: its result has none) */
 	if (r->flags & RC_FLAG_OVERFLOW)
 		jbool("overflow", 1);
 	if (r->flags & RC_FLAG_NONFINITE)

@@ -35,15 +35,18 @@ static const char help_text[] =
     "the derivation.  PRIMITIVE and its parameters (alias):\n"
     "  sphere       o (origin), d (direction), c (center, default 0),\n"
     "               r (radius, default 1); 2D vectors give a circle\n"
-    "  plane        o, d, n (normal) and D (dist: p.n = D) or p (point)\n"
+    "  plane        o, d, n (normal) and D (dist: p.n = D) or p (point);\n"
+    "               2D vectors give a line\n"
     "  triangle     o, d, A (vertexA), B (vertexB), C (vertexC); 3D only\n"
     "  box          o, d, min, max; 2D vectors give a rectangle\n"
     "  cylinder     o, d, r (radius, default 1), c (center: a point on the\n"
     "               axis, default 0), axis (default 0,0,1), h (height: finite\n"
     "               and capped from c along axis); 3D only\n"
-    "  barycentric  A, B, C, p (point): the lambdas of p in ABC\n"
-    "Every primitive but barycentric also takes tmin and tmax: a hit counts\n"
-    "when tmin <= t <= tmax (default 0 and inf; tmax=inf is allowed).\n"
+    "  barycentric  A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
+    "               lambdas of p in ABC\n"
+    "Every primitive but barycentric takes the ray o (origin), d (direction),\n"
+    "and tmin and tmax: a hit counts when tmin <= t <= tmax (default 0 and\n"
+    "inf; tmax=inf is allowed).\n"
     "A vector is 2 or 3 numbers: 0,0,-5 or (0,0,-5); a number may be a\n"
     "fraction p/q.\n"
     "\n"
@@ -158,9 +161,10 @@ main(int argc, char **argv)
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
 			die("%s: unknown option (try 'raycalc --help')", a);
 		if (prim < 0) {
-			if ((prim = prim_lookup(a)) < 0)
-				die("%.80s: unknown primitive (sphere, plane, "
-				    "triangle, box, cylinder, barycentric)", a);
+			if ((prim = prim_lookup(a)) < 0) {
+				list_prims(list, sizeof list, 0);
+				die("%.80s: unknown primitive (%s)", a, list);
+			}
 			continue;
 		}
 		if (parse_word(prim, a, &in, 0, err, sizeof err) != 0)
@@ -175,7 +179,7 @@ main(int argc, char **argv)
 		if (op.method < 0 || !method_ok(prim, op.method)) {
 			list_methods(list, sizeof list, prim);
 			die("%s: unknown method for %s (%s)", method_word,
-			    prim_names[prim], list);
+			    prims[prim].name, list);
 		}
 	}
 	if (op.batch) {
@@ -198,7 +202,7 @@ main(int argc, char **argv)
 	if (op.json)
 		show_json(&ex, &op);
 	else if (op.brief)
-		show_brief(&ex);
+		show_brief(&ex, op.digits);
 	else
 		show_text(&ex, &op);
 	return finish(exercise_hit(&ex) ? 0 : 1);

@@ -17,64 +17,6 @@
 #include "cli.h"
 #include "num.h"
 
-const char *const prim_names[P_NPRIM] = {
-	"sphere", "plane", "triangle", "box", "cylinder", "barycentric"
-};
-
-/*
- * Parameter tables; the index order is what exercise_build (and exact.c)
- * reads.  Every ray primitive ends with the ray's interval, RAY_T.
- */
-#define RAY_T { "tmin", NULL, K_NUM, PF_OPT | PF_TMIN }, \
-	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX }
-static const struct pdef params_sphere[] = {
-	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
-	{ "c", "center", K_VEC, PF_OPT }, { "r", "radius", K_NUM, PF_OPT },
-	RAY_T, { NULL, NULL, 0, 0 }
-};
-/* D and p: exactly one of them (checked in exercise_build) */
-static const struct pdef params_plane[] = {
-	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
-	{ "n", "normal", K_VEC, 0 }, { "D", "dist", K_NUM, PF_OPT },
-	{ "p", "point", K_VEC, PF_OPT }, RAY_T, { NULL, NULL, 0, 0 }
-};
-static const struct pdef params_triangle[] = {
-	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
-	{ "A", "vertexA", K_VEC, 0 }, { "B", "vertexB", K_VEC, 0 },
-	{ "C", "vertexC", K_VEC, 0 }, RAY_T, { NULL, NULL, 0, 0 }
-};
-static const struct pdef params_box[] = {
-	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
-	{ "min", NULL, K_VEC, 0 }, { "max", NULL, K_VEC, 0 }, RAY_T,
-	{ NULL, NULL, 0, 0 }
-};
-static const struct pdef params_cylinder[] = {
-	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
-	{ "r", "radius", K_NUM, PF_OPT }, { "c", "center", K_VEC, PF_OPT },
-	{ "axis", NULL, K_VEC, PF_OPT }, { "h", "height", K_NUM, PF_OPT },
-	RAY_T, { NULL, NULL, 0, 0 }
-};
-static const struct pdef params_bary[] = {
-	{ "A", "vertexA", K_VEC, 0 }, { "B", "vertexB", K_VEC, 0 },
-	{ "C", "vertexC", K_VEC, 0 }, { "p", "point", K_VEC, 0 },
-	{ NULL, NULL, 0, 0 }
-};
-const struct pdef *const prim_params[P_NPRIM] = {
-	params_sphere, params_plane, params_triangle, params_box,
-	params_cylinder, params_bary
-};
-
-/* Methods each primitive accepts, default first. */
-static const int methods[P_NPRIM][5] = {
-	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_QROOTS,
-	    RC_METHOD_HAINES, -1 },
-	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, -1 },
-	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_MT, -1 },
-	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_INVERSE, -1 },
-	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_QROOTS, -1 },
-	{ RC_METHOD_STABLE, -1 },
-};
-
 static int
 fail(char *err, size_t n, const char *fmt, ...)
 {
@@ -92,7 +34,7 @@ prim_lookup(const char *name)
 	int k;
 
 	for (k = 0; k < P_NPRIM; k++)
-		if (strcmp(name, prim_names[k]) == 0)
+		if (strcmp(name, prims[k].name) == 0)
 			return k;
 	return -1;
 }
@@ -100,24 +42,20 @@ prim_lookup(const char *name)
 int
 method_ok(int prim, int m)
 {
-	int i;
-
-	for (i = 0; methods[prim][i] >= 0; i++)
-		if (methods[prim][i] == m)
-			return 1;
-	return 0;
+	return rc_method_ok(prims[prim].lib, m);
 }
 
 void
 list_methods(char *buf, size_t n, int prim)
 {
 	size_t k = 0;
-	int i;
+	int m;
 
 	buf[0] = '\0';
-	for (i = 0; methods[prim][i] >= 0 && k < n; i++)
-		k += (size_t)snprintf(buf + k, n - k, "%s%s", i ? ", " : "",
-		    rc_method_name(methods[prim][i]));
+	for (m = 0; m < RC_NMETHOD && k < n; m++)
+		if (rc_method_ok(prims[prim].lib, m))
+			k += (size_t)snprintf(buf + k, n - k, "%s%s",
+			    k ? ", " : "", rc_method_name(m));
 }
 
 static int
@@ -172,7 +110,7 @@ why(const char *value, int st)
 int
 param_index(int prim, const char *name)
 {
-	const struct pdef *pd = prim_params[prim];
+	const struct pdef *pd = prims[prim].params;
 	int i;
 
 	for (i = 0; pd[i].name; i++)
@@ -219,7 +157,7 @@ int
 parse_word(int prim, const char *a, struct input *in, int layer, char *err,
     size_t n)
 {
-	const struct pdef *pd = prim_params[prim];
+	const struct pdef *pd = prims[prim].params;
 	const char *eq = strchr(a, '=');
 	char list[128];
 	struct pval *v;
@@ -231,7 +169,7 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 	if (j < 0) {
 		list_params(list, sizeof list, pd);
 		return fail(err, n, "%.*s: unknown parameter for %s (%s)", W(a),
-		    prim_names[prim], list);
+		    prims[prim].name, list);
 	}
 	v = &in->pv[j];
 	if (v->word && v->layer == layer)
@@ -306,7 +244,8 @@ int
 exercise_build(int prim, const struct input *in, struct exercise *ex,
     char *err, size_t n)
 {
-	const struct pdef *pd = prim_params[prim];
+	const struct prim_desc *pr = &prims[prim];
+	const struct pdef *pd = pr->params;
 	const struct pval *pv = in->pv;
 	const char *dim_word = NULL;
 	int i, ndim = 0;
@@ -325,22 +264,23 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 	}
 	if (ndim == 0)
 		ndim = 3;
-	if ((prim == P_TRIANGLE || prim == P_CYLINDER) && ndim != 3)
+	if (pr->name2d == NULL && ndim != 3)
 		return fail(err, n, "%.*s: %s needs 3D vectors", W(dim_word),
-		    prim_names[prim]);
+		    pr->name);
 	ex->dim = ndim;
 
-	/* Required parameters; defaults are filled per primitive below. */
+	/* Required parameters; the hook fills in the defaults. */
 	for (i = 0; pd[i].name; i++) {
 		if (!(pd[i].flags & PF_OPT) && pv[i].word == NULL) {
 			if (pd[i].alias)
 				return fail(err, n, "%s: missing parameter %s (%s)",
-				    prim_names[prim], pd[i].name, pd[i].alias);
+				    pr->name, pd[i].name, pd[i].alias);
 			return fail(err, n, "%s: missing parameter %s",
-			    prim_names[prim], pd[i].name);
+			    pr->name, pd[i].name);
 		}
 	}
-	if (prim != P_BARYCENTRIC) {
+	if (pr->kernel) {
+		/* a ray primitive's parameters start with o and d */
 		memcpy(ex->ray.o, pv[0].v, sizeof ex->ray.o);
 		memcpy(ex->ray.d, pv[1].v, sizeof ex->ray.d);
 		ex->ray.dim = ndim;
@@ -352,72 +292,8 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 		    &ex->ray.tmax, err, n) != 0)
 			return -1;
 	}
-	switch (prim) {
-	case P_SPHERE:
-		memcpy(ex->sphere.c, pv[2].v, sizeof ex->sphere.c);
-		ex->sphere.r = pv[3].word ? pv[3].v[0] : 1;
-		if (!(ex->sphere.r > 0))
-			return fail(err, n, "%.*s: radius must be positive",
-			    W(pv[3].word));
-		break;
-	case P_PLANE:
-		memcpy(ex->plane.n, pv[2].v, sizeof ex->plane.n);
-		if (is_zero(ex->plane.n))
-			return fail(err, n, "%.*s: normal must not be the zero "
-			    "vector", W(pv[2].word));
-		if (pv[3].word && pv[4].word)
-			return fail(err, n, "%.*s: give either D or p, not both "
-			    "(D given as %.*s)", W(pv[4].word), W(pv[3].word));
-		if (!pv[3].word && !pv[4].word)
-			return fail(err, n, "plane: missing parameter D (dist) "
-			    "or p (point)");
-		if (pv[4].word) {
-			ex->plane.has_point = 1;
-			memcpy(ex->plane.p, pv[4].v, sizeof ex->plane.p);
-		} else
-			ex->plane.D = pv[3].v[0];
-		break;
-	case P_TRIANGLE:
-		memcpy(ex->tri.A, pv[2].v, sizeof ex->tri.A);
-		memcpy(ex->tri.B, pv[3].v, sizeof ex->tri.B);
-		memcpy(ex->tri.C, pv[4].v, sizeof ex->tri.C);
-		break;
-	case P_BOX:
-		memcpy(ex->box.min, pv[2].v, sizeof ex->box.min);
-		memcpy(ex->box.max, pv[3].v, sizeof ex->box.max);
-		for (i = 0; i < ndim; i++)
-			if (ex->box.min[i] > ex->box.max[i])
-				return fail(err, n, "%.*s: min exceeds max on the "
-				    "%c axis (%.*s)", W(pv[2].word), "xyz"[i],
-				    W(pv[3].word));
-		break;
-	case P_CYLINDER:
-		ex->cyl.r = pv[2].word ? pv[2].v[0] : 1;
-		if (!(ex->cyl.r > 0))
-			return fail(err, n, "%.*s: radius must be positive",
-			    W(pv[2].word));
-		memcpy(ex->cyl.c, pv[3].v, sizeof ex->cyl.c);
-		if (pv[4].word) {
-			memcpy(ex->cyl.axis, pv[4].v, sizeof ex->cyl.axis);
-			if (is_zero(ex->cyl.axis))
-				return fail(err, n, "%.*s: axis must not be the "
-				    "zero vector", W(pv[4].word));
-		} else
-			ex->cyl.axis[2] = 1;
-		if (pv[5].word) {
-			ex->cyl.h = pv[5].v[0];
-			if (!(ex->cyl.h > 0))
-				return fail(err, n, "%.*s: height must be positive",
-				    W(pv[5].word));
-		}
-		break;
-	default:
-		memcpy(ex->tri.A, pv[0].v, sizeof ex->tri.A);
-		memcpy(ex->tri.B, pv[1].v, sizeof ex->tri.B);
-		memcpy(ex->tri.C, pv[2].v, sizeof ex->tri.C);
-		memcpy(ex->p, pv[3].v, sizeof ex->p);
-		break;
-	}
+	if (pr->build(pv, ex, err, n) != 0)
+		return -1;
 	ex->input = *in;
 	return 0;
 }
@@ -426,59 +302,34 @@ int
 exercise_run(struct exercise *ex, int method, unsigned need, char *err,
     size_t n)
 {
+	const struct prim_desc *pr = &prims[ex->prim];
 	int st;
 
 	ex->method = method;
-	switch (ex->prim) {
-	case P_SPHERE:
-		st = rc_ray_sphere(&ex->ray, &ex->sphere, need, method, &ex->res);
-		break;
-	case P_PLANE:
-		st = rc_ray_plane(&ex->ray, &ex->plane, need, method, &ex->res);
-		break;
-	case P_TRIANGLE:
-		st = rc_ray_triangle(&ex->ray, &ex->tri, need, method, &ex->res);
-		break;
-	case P_BOX:
-		st = rc_ray_box(&ex->ray, &ex->box, need, method, &ex->res);
-		break;
-	case P_CYLINDER:
-		st = rc_ray_cylinder(&ex->ray, &ex->cyl, need, method, &ex->res);
-		break;
-	default:
-		st = rc_barycentric(ex->tri.A, ex->tri.B, ex->tri.C, ex->p,
-		    ex->dim, need, &ex->bres);
-		break;
-	}
-	if (st == RC_EDEGENERATE) {
-		const struct pval *c = &ex->input.pv[ex->prim == P_TRIANGLE ? 4 : 2];
+	st = pr->run(ex, need);
+	if (st == RC_EDEGENERATE && pr->degenerate) {
+		const struct pval *c =
+		    &ex->input.pv[param_index(ex->prim, pr->degenerate_param)];
 
-		return fail(err, n, "%.*s: triangle is degenerate (A, B and C "
-		    "are collinear or coincide)", W(c->word));
+		return fail(err, n, "%.*s: %s", W(c->word), pr->degenerate);
 	}
 	if (st != RC_OK)
-		return fail(err, n, "%s: %s", prim_names[ex->prim],
-		    rc_strerror(st));
+		return fail(err, n, "%s: %s", pr->name, rc_strerror(st));
 	return 0;
 }
 
 int
 exercise_hit(const struct exercise *ex)
 {
-	if (ex->prim == P_BARYCENTRIC)
-		return ex->bres.inside;
-	return ex->res.hit;
+	return prims[ex->prim].hit(ex);
 }
 
 const char *
 prim_title(const struct exercise *ex)
 {
-	static const char *const t2[P_NPRIM] = {
-		"circle", "line", "triangle", "rectangle", "cylinder",
-		"barycentric"
-	};
+	const struct prim_desc *pr = &prims[ex->prim];
 
-	return ex->dim == 2 ? t2[ex->prim] : prim_names[ex->prim];
+	return ex->dim == 2 && pr->name2d ? pr->name2d : pr->name;
 }
 
 /* ------------------------------------------------------------------ */

@@ -52,13 +52,7 @@ struct sprim {
 	long line;		/* 1-based line of the scene file */
 	const char *name;	/* name=WORD, or NULL */
 	double lo[3], hi[3];	/* bounding box (bounded only) */
-	union {
-		rc_sphere s;
-		rc_plane pl;
-		rc_triangle tri;
-		rc_box box;
-		rc_cylinder cyl;
-	} g;
+	union geom g;
 };
 
 /* A BVH node: its box, and either a leaf's primitives or its children
@@ -181,47 +175,11 @@ static int
 prim_bounds(const struct sprim *sp, int dim, double *lo, double *hi,
     int padded)
 {
-	double w[3], len, p1[3], slack = 0;
+	double slack;
 	int i;
 
-	switch (sp->prim) {
-	case P_SPHERE:
-		for (i = 0; i < 3; i++) {
-			lo[i] = sp->g.s.c[i] - sp->g.s.r;
-			hi[i] = sp->g.s.c[i] + sp->g.s.r;
-		}
-		break;
-	case P_BOX:
-		memcpy(lo, sp->g.box.min, 3 * sizeof *lo);
-		memcpy(hi, sp->g.box.max, 3 * sizeof *hi);
-		break;
-	case P_TRIANGLE:
-		for (i = 0; i < 3; i++) {
-			lo[i] = fmin(sp->g.tri.A[i],
-			    fmin(sp->g.tri.B[i], sp->g.tri.C[i]));
-			hi[i] = fmax(sp->g.tri.A[i],
-			    fmax(sp->g.tri.B[i], sp->g.tri.C[i]));
-		}
-		break;
-	case P_CYLINDER:
-		if (sp->g.cyl.h == 0)
-			return 0;
-		/* both end discs lie in the box of their centres +- r */
-		len = sqrt(sp->g.cyl.axis[0] * sp->g.cyl.axis[0] +
-		    sp->g.cyl.axis[1] * sp->g.cyl.axis[1] +
-		    sp->g.cyl.axis[2] * sp->g.cyl.axis[2]);
-		for (i = 0; i < 3; i++) {
-			w[i] = sp->g.cyl.axis[i] / len;
-			p1[i] = sp->g.cyl.c[i] + sp->g.cyl.h * w[i];
-			lo[i] = fmin(sp->g.cyl.c[i], p1[i]) - sp->g.cyl.r;
-			hi[i] = fmax(sp->g.cyl.c[i], p1[i]) + sp->g.cyl.r;
-		}
-		/* the unit axis itself was rounded */
-		slack = sp->g.cyl.h * 0x1p-40;
-		break;
-	default:
+	if (!prims[sp->prim].bounds(&sp->g, lo, hi, &slack))
 		return 0;
-	}
 	for (i = 0; i < 3; i++) {
 		if (i >= dim)
 			lo[i] = hi[i] = 0;
@@ -266,14 +224,16 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
 			continue;
 		if (n < 0)
 			die("%s:%ld: more than 64 words", sc->file, lineno);
-		if ((prim = prim_lookup(w[0])) < 0 || prim == P_BARYCENTRIC)
-			die("%s:%ld: %.80s: unknown primitive (sphere, plane, "
-			    "triangle, box, cylinder)", sc->file, lineno, w[0]);
+		if ((prim = prim_lookup(w[0])) < 0 || !prims[prim].bounds) {
+			list_prims(list, sizeof list, 1);
+			die("%s:%ld: %.80s: unknown primitive (%s)", sc->file,
+			    lineno, w[0], list);
+		}
 		if (!method_ok(prim, method)) {
 			list_methods(list, sizeof list, prim);
 			die("%s:%ld: --method=%s: unknown method for %s (%s)",
 			    sc->file, lineno, rc_method_name(method),
-			    prim_names[prim], list);
+			    prims[prim].name, list);
 		}
 		in = *base;
 		for (k = 1; k < n; k++) {
@@ -298,11 +258,14 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
 		}
 		if (exercise_build(prim, &in, &ex, err, sizeof err) != 0)
 			die("%s:%ld: %s", sc->file, lineno, err);
-		if (prim == P_TRIANGLE && rc_ray_triangle(&probe, &ex.tri,
+		/* the kernel's own checks, once, on a probe ray (a
+		   degenerate triangle is refused here, not at every ray) */
+		if (prims[prim].degenerate && prims[prim].kernel(&probe, &ex.g,
 		    RC_NEED_HIT, RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
-			die("%s:%ld: %.80s: triangle is degenerate (A, B and C "
-			    "are collinear or coincide)", sc->file, lineno,
-			    in.pv[4].word);
+			die("%s:%ld: %.80s: %s", sc->file, lineno,
+			    in.pv[param_index(prim,
+			    prims[prim].degenerate_param)].word,
+			    prims[prim].degenerate);
 		if (sc->n == sc->cap) {
 			sc->cap = sc->cap ? 2 * sc->cap : 1024;
 			sc->p = xrealloc(sc->p, (size_t)sc->cap * sizeof *sc->p);
@@ -312,23 +275,7 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
 		sp->prim = prim;
 		sp->line = lineno;
 		sp->name = name;
-		switch (prim) {
-		case P_SPHERE:
-			sp->g.s = ex.sphere;
-			break;
-		case P_PLANE:
-			sp->g.pl = ex.plane;
-			break;
-		case P_TRIANGLE:
-			sp->g.tri = ex.tri;
-			break;
-		case P_BOX:
-			sp->g.box = ex.box;
-			break;
-		default:
-			sp->g.cyl = ex.cyl;
-			break;
-		}
+		sp->g = ex.g;
 		sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
 	}
 }
@@ -527,18 +474,7 @@ static int
 run_kernel(const struct sprim *sp, const rc_ray *ray, unsigned need,
     int method, rc_result *res)
 {
-	switch (sp->prim) {
-	case P_SPHERE:
-		return rc_ray_sphere(ray, &sp->g.s, need, method, res);
-	case P_PLANE:
-		return rc_ray_plane(ray, &sp->g.pl, need, method, res);
-	case P_TRIANGLE:
-		return rc_ray_triangle(ray, &sp->g.tri, need, method, res);
-	case P_BOX:
-		return rc_ray_box(ray, &sp->g.box, need, method, res);
-	default:
-		return rc_ray_cylinder(ray, &sp->g.cyl, need, method, res);
-	}
+	return prims[sp->prim].kernel(ray, &sp->g, need, method, res);
 }
 
 struct ctx {
@@ -564,7 +500,7 @@ test_prim(struct ctx *cx, int i)
 	st = run_kernel(sp, cx->ray, cx->need, cx->method, &res);
 	if (st != RC_OK)
 		die("%s:%ld: %s: %s", cx->sc->file, sp->line,
-		    prim_names[sp->prim], rc_strerror(st));
+		    prims[sp->prim].name, rc_strerror(st));
 	/* 1 + the number of intersections (--all) */
 	an->was_tested[i] = (unsigned char)(1 + (cx->q == Q_ALL ? res.nhits : 0));
 	if (cx->q == Q_ALL) {
@@ -738,26 +674,10 @@ make_ex(const struct sprim *sp, const rc_ray *ray, int method,
 	ex->dim = ray->dim;
 	ex->method = method;
 	ex->ray = *ray;
-	switch (sp->prim) {
-	case P_SPHERE:
-		ex->sphere = sp->g.s;
-		break;
-	case P_PLANE:
-		ex->plane = sp->g.pl;
-		break;
-	case P_TRIANGLE:
-		ex->tri = sp->g.tri;
-		break;
-	case P_BOX:
-		ex->box = sp->g.box;
-		break;
-	default:
-		ex->cyl = sp->g.cyl;
-		break;
-	}
+	ex->g = sp->g;
 	st = run_kernel(sp, ray, RC_NEED_EVERYTHING, method, &ex->res);
 	if (st != RC_OK)
-		die("%s:%ld: %s: %s", sc->file, sp->line, prim_names[sp->prim],
+		die("%s:%ld: %s: %s", sc->file, sp->line, prims[sp->prim].name,
 		    rc_strerror(st));
 }
 
@@ -769,7 +689,7 @@ json_who(const struct sprim *sp)
 		out_f("\"%s\"", sp->name);
 	else
 		out_s("null");
-	out_f(",\"primitive\":\"%s\"", prim_names[sp->prim]);
+	out_f(",\"primitive\":\"%s\"", prims[sp->prim].name);
 }
 
 static void
@@ -815,7 +735,7 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 		json_vec(h->point, ray->dim);
 		out_s(",\"normal\":");
 		json_vec(h->normal, ray->dim);
-		if (ex.prim == P_TRIANGLE) {
+		if (prims[ex.prim].flags & PD_BARY) {
 			out_s(",\"barycentric\":");
 			json_vec(h->bary, 3);
 		}
@@ -920,7 +840,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		if (i == an->best && q != Q_ALL)
 			continue;
 		show_who(sp);
-		out_f(": %s: ", prim_names[sp->prim]);
+		out_f(": %s: ", prims[sp->prim].name);
 		if (an->was_tested[i]) {
 			rc_result res;
 
@@ -975,7 +895,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 
 			out_f("  t = %g  at %v  ", s->h.t, s->h.point);
 			show_who(&sc->p[s->prim]);
-			out_f(" %s", prim_names[sc->p[s->prim].prim]);
+			out_f(" %s", prims[sc->p[s->prim].prim].name);
 			if (!s->h.front && interval_set(ray)) {
 				out_s("  (outside ");
 				show_interval(ray);
@@ -1002,8 +922,8 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		out_s("nearest hit: ");
 		show_who(&sc->p[an->best]);
 		out_f(" %s at t = %g, point %v, normal %v",
-		    prim_names[ex.prim], h->t, h->point, h->normal);
-		if (ex.prim == P_TRIANGLE)
+		    prims[ex.prim].name, h->t, h->point, h->normal);
+		if (prims[ex.prim].flags & PD_BARY)
 			out_f(", λ = (%g, %g, %g)", h->bary[0], h->bary[1],
 			    h->bary[2]);
 		out_s("\n");

@@ -16,6 +16,7 @@
 #include "exact.h"
 #include "num.h"
 #include "out.h"
+#include "prim.h"
 
 static const char *const sub[3] = { "₁", "₂", "₃" };
 
@@ -313,7 +314,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	return 1;
 }
 
-static void
+void
 show_sphere(const struct exercise *ex, const struct opts *op)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
@@ -322,7 +323,7 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 
 	out_f("ray–%s   ", prim_title(ex));
 	show_ray(&ex->ray);
-	out_f(",  c = %v,  r = %g", ex->sphere.c, ex->sphere.r);
+	out_f(",  c = %v,  r = %g", ex->g.sphere.c, ex->g.sphere.r);
 	method_line(op);
 	out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = 0\n");
 	out_s("     a = d·d              = ");
@@ -345,7 +346,7 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	verdict(ex, 5, prim_title(ex));
 }
 
-static void
+void
 show_cylinder(const struct exercise *ex, const struct opts *op)
 {
 	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
@@ -355,10 +356,10 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 
 	out_s("ray–cylinder   ");
 	show_ray(&ex->ray);
-	out_f(",  axis through c = %v along %v,  r = %g", ex->cyl.c,
-	    ex->cyl.axis, ex->cyl.r);
+	out_f(",  axis through c = %v along %v,  r = %g", ex->g.cyl.c,
+	    ex->g.cyl.axis, ex->g.cyl.r);
 	if (s->finite)
-		out_f(",  h = %g", ex->cyl.h);
+		out_f(",  h = %g", ex->g.cyl.h);
 	method_line(op);
 	out_s("1. insert the ray into |(p − c)⊥|² = r² (⊥: the part across "
 	    "the axis ŵ):  a·t² + b·t + c = 0\n");
@@ -412,7 +413,7 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		else {
 			out_f("%d. caps: t where (r(t) − c)·ŵ = 0 and = h, kept "
 			    "when the distance² from the axis ≤ r² = %g\n", step++,
-			    ex->cyl.r * ex->cyl.r);
+			    ex->g.cyl.r * ex->g.cyl.r);
 			for (i = 0; i < 2; i++) {
 				int x = X && X->caps;
 
@@ -442,7 +443,7 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	verdict(ex, step, "cylinder");
 }
 
-static void
+void
 show_plane(const struct exercise *ex, const struct opts *op)
 {
 	const rc_plane_steps *s = &ex->res.steps.plane;
@@ -451,13 +452,13 @@ show_plane(const struct exercise *ex, const struct opts *op)
 
 	out_f("ray–%s   ", what);
 	show_ray(&ex->ray);
-	out_f(",  n = %v,  ", ex->plane.n);
-	if (ex->plane.has_point)
-		out_f("p = %v", ex->plane.p);
+	out_f(",  n = %v,  ", ex->g.plane.n);
+	if (ex->g.plane.has_point)
+		out_f("p = %v", ex->g.plane.p);
 	else
-		out_f("D = %g", ex->plane.D);
+		out_f("D = %g", ex->g.plane.D);
 	method_line(op);
-	if (ex->plane.has_point)
+	if (ex->g.plane.has_point)
 		out_f("1. %s p·n = D through p:  D = p·n = ", what);
 	else
 		out_f("1. %s p·n = D,  D = ", what);
@@ -497,7 +498,7 @@ show_plane(const struct exercise *ex, const struct opts *op)
 	verdict(ex, 5, what);
 }
 
-static void
+void
 show_triangle(const struct exercise *ex, const struct opts *op)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
@@ -509,7 +510,7 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 
 	out_s("ray–triangle   ");
 	show_ray(&ex->ray);
-	out_f(",  A = %v,  B = %v,  C = %v", ex->tri.A, ex->tri.B, ex->tri.C);
+	out_f(",  A = %v,  B = %v,  C = %v", ex->g.tri.A, ex->g.tri.B, ex->g.tri.C);
 	method_line(op);
 	out_s("1. normal  N = AB × AC = ");
 	xvec(XV(N[0]), s->normal);
@@ -573,7 +574,7 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	verdict(ex, 7, "triangle");
 }
 
-static void
+void
 show_box(const struct exercise *ex, const struct opts *op)
 {
 	const rc_box_steps *s = &ex->res.steps.box;
@@ -584,7 +585,7 @@ show_box(const struct exercise *ex, const struct opts *op)
 
 	out_f("ray–%s   ", prim_title(ex));
 	show_ray(&ex->ray);
-	out_f(",  min = %v,  max = %v", ex->box.min, ex->box.max);
+	out_f(",  min = %v,  max = %v", ex->g.box.min, ex->g.box.max);
 	method_line(op);
 	out_f("1. slabs: t_at_min = (min − o)%sd%s, t_at_max = (max − o)%sd%s; "
 	    "t_near = the smaller, t_far = the larger\n", by, end, by, end);
@@ -594,8 +595,8 @@ show_box(const struct exercise *ex, const struct opts *op)
 
 		if (sl->zero) {
 			out_f("     %c:  d_%c = 0: no division; ", ax, ax);
-			out_f("%g ≤ %g ≤ %g is %s   → ", ex->box.min[i],
-			    ex->ray.o[i], ex->box.max[i], sl->between ? "true" :
+			out_f("%g ≤ %g ≤ %g is %s   → ", ex->g.box.min[i],
+			    ex->ray.o[i], ex->g.box.max[i], sl->between ? "true" :
 			    "false");
 			out_s(sl->between ? "the slab is all of t: t_near = −∞, "
 			    "t_far = ∞\n" : "never inside the slab: t_near = ∞, "
@@ -603,9 +604,9 @@ show_box(const struct exercise *ex, const struct opts *op)
 			continue;
 		}
 		out_f("     %c:  t_at_min = (%g − %p)%s%p%s = ", ax,
-		    ex->box.min[i], ex->ray.o[i], by, ex->ray.d[i], end);
+		    ex->g.box.min[i], ex->ray.o[i], by, ex->ray.d[i], end);
 		xn(XV(t_at_min[i].v), sl->t_at_min);
-		out_f("   t_at_max = (%g − %p)%s%p%s = ", ex->box.max[i],
+		out_f("   t_at_max = (%g − %p)%s%p%s = ", ex->g.box.max[i],
 		    ex->ray.o[i], by, ex->ray.d[i], end);
 		xn(XV(t_at_max[i].v), sl->t_at_max);
 		out_s("   t_near = ");
@@ -686,15 +687,16 @@ show_box(const struct exercise *ex, const struct opts *op)
 	    r->hits[r->nearest].point);
 }
 
-static void
-show_bary(const struct exercise *ex)
+void
+show_bary(const struct exercise *ex, const struct opts *op)
 {
 	const rc_bary_steps *s = &ex->bres.steps;
 	const double *l = ex->bres.lambda;
 
+	(void)op;
 	out_f("barycentric   P = λ₁·A + λ₂·B + λ₃·C with λ₁ + λ₂ + λ₃ = 1,  "
-	    "A = %v,  B = %v,  C = %v,  P = %v\n", ex->tri.A, ex->tri.B,
-	    ex->tri.C, ex->p);
+	    "A = %v,  B = %v,  C = %v,  P = %v\n", ex->g.tri.A, ex->g.tri.B,
+	    ex->g.tri.C, ex->p);
 	exact_note();
 	out_s("1. AB = B − A = ");
 	xvec(XV(ab[0]), s->ab);
@@ -744,46 +746,11 @@ void
 show_text(const struct exercise *ex, const struct opts *op)
 {
 	exact_setup(ex, op);
-	switch (ex->prim) {
-	case P_SPHERE:
-		show_sphere(ex, op);
-		break;
-	case P_PLANE:
-		show_plane(ex, op);
-		break;
-	case P_TRIANGLE:
-		show_triangle(ex, op);
-		break;
-	case P_BOX:
-		show_box(ex, op);
-		break;
-	case P_CYLINDER:
-		show_cylinder(ex, op);
-		break;
-	default:
-		show_bary(ex);
-		break;
-	}
+	prims[ex->prim].text(ex, op);
 }
 
 void
-show_brief(const struct exercise *ex)
+show_brief(const struct exercise *ex, int digits)
 {
-	const rc_hit *h;
-	int i;
-
-	if (ex->prim == P_BARYCENTRIC) {
-		out_f("%g %g %g\n", ex->bres.lambda[0], ex->bres.lambda[1],
-		    ex->bres.lambda[2]);
-		return;
-	}
-	if (!ex->res.hit)
-		return;
-	h = &ex->res.hits[ex->res.nearest];
-	out_num(h->t);
-	for (i = 0; i < ex->dim; i++) {
-		out_c(' ');
-		out_num(h->point[i]);
-	}
-	out_c('\n');
+	(void)prims[ex->prim].brief(ex, digits);
 }

@@ -5,7 +5,8 @@
 #
 # Every check prints "ok ID description" or "FAIL ID description: why"
 # (tests/check.h).  In order: the unit tests (test_num, test_lib,
-# test_stiff, test_need, test_api), the FMA copies against the plain
+# test_stiff, test_need, test_api; test_table: the table of primitives
+# against --help and the man page), the FMA copies against the plain
 # kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
@@ -89,19 +90,21 @@ indent() {
 
 # 1. Unit tests.  Each program prints ok/FAIL lines; a crash or a failing
 # exit status without a FAIL line is reported too.  unit T writes T's
-# checks to $TMP/T.out.
+# checks to $TMP/T.out; unit T ARG... passes T the arguments.
 unit() {
-	out=$TMP/$1.out
-	if [ ! -x "$B/$1" ]; then
-		echo "FAIL $1: $B/$1 was not built" >"$out"
+	t=$1
+	shift
+	out=$TMP/$t.out
+	if [ ! -x "$B/$t" ]; then
+		echo "FAIL $t: $B/$t was not built" >"$out"
 	else
-		"$B/$1" >"$out" 2>&1 </dev/null
+		"$B/$t" "$@" >"$out" 2>&1 </dev/null
 		st=$?
 		if [ "$st" -ne 0 ] && ! grep -q '^FAIL ' "$out"; then
-			echo "FAIL $1-status: $B/$1 exited with status $st but printed no FAIL line" >>"$out"
+			echo "FAIL $t-status: $B/$t exited with status $st but printed no FAIL line" >>"$out"
 		fi
 		if ! grep -q -e '^ok ' -e '^FAIL ' "$out"; then
-			echo "FAIL $1-empty: $B/$1 printed no check" >>"$out"
+			echo "FAIL $t-empty: $B/$t printed no check" >>"$out"
 		fi
 	fi
 }
@@ -114,6 +117,9 @@ for t in test_num test_lib test_stiff test_need test_api; do
 	unit "$t"
 	section "$TMP/$t.out"
 done
+# the table of primitives against --help and the man page
+unit test_table "$B/raycalc" man/raycalc.1
+section "$TMP/test_table.out"
 
 # 1b. The FMA copies of the kernels against the plain ones: clone_dump
 # (tests/clone_dump.c) linked with the library as built and with one

@@ -183,7 +183,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		op.brief = 1;
 		if (need == RC_NEED_EVERYTHING ||
 		    need == (RC_NEED_T | RC_NEED_POINT))
-			show_brief(&ex);
+			show_brief(&ex, op.digits);
 		break;
 	}
 	(void)out_finish();

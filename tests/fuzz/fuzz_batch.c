@@ -1,8 +1,8 @@
 /*
  * fuzz_batch.c: libFuzzer target for batch mode's own code, cli/batch.c:
  * the read(2) line reader (next_line: buffer refills, over-long lines,
- * a last line without a newline), split_words, json_string and
- * brief_line, with each line run through parse_word, exercise_build and
+ * a last line without a newline), split_words, json_string and the
+ * rows' brief hooks, with each line run through parse_word, exercise_build and
  * exercise_run as batch_main does.
  *
  * batch_main keeps its reader in a static and cannot run twice in one
@@ -88,11 +88,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		out_set_dim(ex.dim);
 		if (op.json)
 			show_json(&ex, &op);
-		else if (prim == P_BARYCENTRIC)
-			show_brief(&ex);
-		else if (ex.res.hit)
-			brief_line(&ex, op.digits);
-		else
+		else if (!prims[prim].brief(&ex, op.digits))
 			out_raw("miss\n", 5);
 	}
 	(void)out_finish();

@@ -86,7 +86,7 @@ line(int prim, const struct input *base, char *s)
 	    isnan(ex.res.hits[ex.res.nearest].t)))
 		abort();
 	out_set_dim(ex.dim);
-	show_brief(&ex);
+	show_brief(&ex, 0);
 	return 0;
 }
 
