@@ -14,7 +14,7 @@ BASHCOMPDIR = $(PREFIX)/share/bash-completion/completions
 
 CC = cc
 CFLAGS = -O2 -g
-WARN = -Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+WARN = -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
 	-Wpointer-arith -Wcast-qual -Wwrite-strings -Wvla
 # Always on: C11, and no silent FMA contraction, so the last digit does not
 # depend on the compiler or the CPU (an FMA is written as fma() on purpose).
@@ -26,14 +26,14 @@ LDLIBS = -lm
 
 B = build
 LIBH = lib/raycalc.h lib/internal.h lib/numeric.h lib/bz.h
-LIBSRC = lib/status.c lib/numeric.c lib/bz.c lib/sphere.c lib/cylinder.c \
+LIBSRC = lib/status.c lib/bz.c lib/sphere.c lib/cylinder.c \
 	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
-LIBOBJ = $(B)/lib/status.o $(B)/lib/numeric.o $(B)/lib/bz.o $(B)/lib/sphere.o \
+LIBOBJ = $(B)/lib/status.o $(B)/lib/bz.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
 	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
 # The FMA copies of the kernels (lib/internal.h, RC_DISPATCH): built with
 # -mfma where the compiler targets x86-64 and can; otherwise empty.
-LIBFMA = $(B)/lib/numeric_fma.o $(B)/lib/sphere_fma.o \
+LIBFMA = $(B)/lib/sphere_fma.o \
 	$(B)/lib/cylinder_fma.o $(B)/lib/plane_fma.o $(B)/lib/triangle_fma.o \
 	$(B)/lib/box_fma.o $(B)/lib/barycentric_fma.o
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
@@ -64,8 +64,6 @@ $(B)/lib/fma.flags:
 	then echo yes; else echo no; fi > $@
 $(B)/lib/status.o: lib/status.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/status.c
-$(B)/lib/numeric.o: lib/numeric.c $(LIBH) $(B)/lib/fma.flags
-	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/numeric.c
 $(B)/lib/bz.o: lib/bz.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/bz.c
 $(B)/lib/sphere.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
@@ -80,12 +78,6 @@ $(B)/lib/box.o: lib/box.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/box.c
 $(B)/lib/barycentric.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/barycentric.c
-$(B)/lib/numeric_fma.o: lib/numeric.c $(LIBH) $(B)/lib/fma.flags
-	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
-	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/numeric.c"; \
-	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/numeric.c; \
-	else printf 'typedef int rc_no_fma_copy;\n' | \
-	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
 $(B)/lib/sphere_fma.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
 	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
 	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/sphere.c"; \
@@ -200,8 +192,8 @@ $(B)/test_verdict: tests/test_verdict.c $(XVOBJ) $(XVH) cli/ref.c cli/ref.h \
 # the copies, whose outputs tests/run.sh compares.  Only the kernel files
 # that have an FMA copy are compiled again; status.o and bz.o dispatch
 # nothing and are the library's own.
-NOFMA_SRC = lib/numeric.c lib/sphere.c lib/cylinder.c lib/plane.c \
-	lib/triangle.c lib/box.c lib/barycentric.c
+NOFMA_SRC = lib/sphere.c lib/cylinder.c lib/plane.c lib/triangle.c \
+	lib/box.c lib/barycentric.c
 $(B)/nofma/libraycalc.a: $(NOFMA_SRC) $(LIBH) $(B)/lib/status.o $(B)/lib/bz.o
 	@mkdir -p $(B)/nofma
 	@rm -f $@ $(B)/nofma/*.o; for f in $(NOFMA_SRC); do \
@@ -328,7 +320,7 @@ $(FB)/libfma.a: $(LIBSRC) $(LIBH)
 	if [ "$$(uname -m)" = x86_64 ] && printf '%s\n' \
 	    'int main(void) { return !__builtin_cpu_supports("fma"); }' | \
 	    $(FUZZCC) -mfma -x c -o /dev/null - >/dev/null 2>&1; then \
-		for f in numeric sphere cylinder plane triangle box barycentric; do \
+		for f in sphere cylinder plane triangle box barycentric; do \
 			echo "$(FUZZCC) ... -mfma -DRC_FMA_CLONE -c -o $(FB)/lib/$${f}_fma.o lib/$$f.c"; \
 			$(FUZZCC) $(FUZZ_ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c \
 			    -o $(FB)/lib/$${f}_fma.o lib/$$f.c || exit 1; \
@@ -437,6 +429,6 @@ uninstall:
 		$(DESTDIR)$(PKGCONFIGDIR)/raycalc.pc $(DESTDIR)$(BASHCOMPDIR)/raycalc
 
 clean:
-	rm -rf $(B) $(CHECK_B) $(FB)
+	rm -rf $(B) $(CHECK_B) $(FB) build-clang
 
 .PHONY: all test demo check valgrind fuzz install uninstall clean

@@ -5,8 +5,8 @@
  *   l2 = (AC_x AP_y - AC_y AP_x) / (AC_x AB_y - AC_y AB_x)
  *   l3 = (AP_x AB_y - AP_y AB_x) / (AC_x AB_y - AC_y AB_x)
  *   l1 = 1 - l2 - l3.
- * In 3D (DESIGN.md) the same ratios become ratios of areas along the
- * normal N = AB x AC: l2 = ((AP x AC).N)/(N.N), l3 = ((AB x AP).N)/(N.N),
+ * In 3D (raycalc(1), barycentric) the same ratios become ratios of areas
+ * along the normal N = AB x AC: l2 = ((AP x AC).N)/(N.N), l3 = ((AB x AP).N)/(N.N),
  * which are the lambdas of P's orthogonal projection onto the plane.
  * Each numerator is its own edge function (l1 from BC x BP, not
  * 1 - l2 - l3, which loses l1's digits near vertex A).
@@ -271,8 +271,14 @@ bary_fail(rc_bary_result *res, int st)
 	return st;
 }
 
+/* The FMA copy of this file (RC_FMA_CLONE) defines the function that
+   RC_DISPATCH calls, rc__barycentric_fma, instead. */
+#ifdef RC_FMA_CLONE
+#define rc_barycentric rc__barycentric_fma
+#endif
+
 int
-RC_API(barycentric)(const double A[3], const double B[3], const double C[3],
+rc_barycentric(const double A[3], const double B[3], const double C[3],
     const double P[3], int dim, unsigned need, rc_bary_result *res)
 {
 	const double *V[4];
@@ -369,9 +375,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -ke[j] - kp);
 		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -ke[j]);
 		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -ke[j] - kp);
-		st->ab[j] = ldexp(dd_round(ab[j]), h);
-		st->ac[j] = ldexp(dd_round(ac[j]), h);
-		st->ap[j] = ldexp(dd_round(ap[j]), h);
+		st->ab[j] = rc__ldexp(dd_round(ab[j]), h);
+		st->ac[j] = rc__ldexp(dd_round(ac[j]), h);
+		st->ap[j] = rc__ldexp(dd_round(ap[j]), h);
 	}
 	if (dim == 2) {
 		int k2 = ke[0] + ke[1] + 2 * h;
@@ -381,9 +387,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		num[2] = det2(xap[0], xap[1], xab[0], xab[1]);
 		/* l1: BC x BP, oriented like AC x AB */
 		num[0] = det2(xbp[0], xbp[1], xbc[0], xbc[1]);
-		st->den = ldexp(dd_round(xd_v(den)), k2);
-		st->num2 = ldexp(dd_round(xd_v(num[1])), k2 + kp);
-		st->num3 = ldexp(dd_round(xd_v(num[2])), k2 + kp);
+		st->den = rc__ldexp(dd_round(xd_v(den)), k2);
+		st->num2 = rc__ldexp(dd_round(xd_v(num[1])), k2 + kp);
+		st->num3 = rc__ldexp(dd_round(xd_v(num[2])), k2 + kp);
 	} else {
 		xd N[3], c[3][3], nn, len2;
 		double nm[3];
@@ -407,12 +413,12 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		for (i = 0; i < 3; i++)
 			num[i] = xdot(c[i], N);
 		for (i = 0; i < 3; i++)
-			st->normal[i] = ldexp(dd_round(xd_v(N[i])), kn + 2 * kk);
-		st->den = ldexp(dd_round(xd_v(nn)), 2 * (kn + 2 * kk));
-		st->num2 = ldexp(dd_round(xd_v(num[1])), 2 * (kn + 2 * kk) + kp);
-		st->num3 = ldexp(dd_round(xd_v(num[2])), 2 * (kn + 2 * kk) + kp);
+			st->normal[i] = rc__ldexp(dd_round(xd_v(N[i])), kn + 2 * kk);
+		st->den = rc__ldexp(dd_round(xd_v(nn)), 2 * (kn + 2 * kk));
+		st->num2 = rc__ldexp(dd_round(xd_v(num[1])), 2 * (kn + 2 * kk) + kp);
+		st->num3 = rc__ldexp(dd_round(xd_v(num[2])), 2 * (kn + 2 * kk) + kp);
 		len2 = xd_sqrt(nn);
-		st->dist = ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
+		st->dist = rc__ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
 		    kk + kp);
 	}
 	return RC_OK;

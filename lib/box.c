@@ -5,7 +5,7 @@
  * t = (min_i - o_i)/d_i and (max_i - o_i)/d_i; ordered, they give the
  * slab [t_near, t_far] (swapped when d_i < 0: the notes forget this).
  * A zero d_i has no division: the slab is all of t or nothing
- * (DESIGN.md).  The line meets the box on [t_min, t_max], the largest
+ * (raycalc(1), box).  The line meets the box on [t_min, t_max], the largest
  * t_near and the smallest t_far; its hits are t_min and t_max.  The
  * inverse-direction form (Williams et al. 2005) computes 0 * inf = NaN
  * when the origin lies on a face plane; Ize ("Robust BVH ray traversal",
@@ -91,9 +91,9 @@ slab_t(double m, double o, double d, int *sign)
 		return diff.hi / d;
 	en = rc__expo(diff.hi);
 	ed = rc__expo(d);
-	diff.hi = ldexp(diff.hi, -en);
-	diff.lo = ldexp(diff.lo, -en);
-	return ldexp(dd_div_d_round(diff, ldexp(d, -ed)), en - ed + h);
+	diff.hi = rc__ldexp(diff.hi, -en);
+	diff.lo = rc__ldexp(diff.lo, -en);
+	return rc__ldexp(dd_div_d_round(diff, rc__ldexp(d, -ed)), en - ed + h);
 }
 
 /*
@@ -679,8 +679,14 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	return RC_OK;
 }
 
+/* The FMA copy of this file (RC_FMA_CLONE) defines the function that
+   RC_DISPATCH calls, rc__ray_box_fma, instead. */
+#ifdef RC_FMA_CLONE
+#define rc_ray_box rc__ray_box_fma
+#endif
+
 int
-RC_API(ray_box)(const rc_ray *ray, const rc_box *bx, unsigned need,
+rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_box, (ray, bx, need, method, res));

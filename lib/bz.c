@@ -300,7 +300,7 @@ rc__bz_to_double(const rc_bz *a, double *err)
 	if (s <= 0) {
 		for (i = bits - 1; i >= 0; i--)
 			m = (m << 1) | bit(a, i);
-		v = ldexp((double)m, LB * a->exp);
+		v = rc__ldexp((double)m, LB * a->exp);
 	} else {
 		for (i = bits - 1; i >= s; i--)
 			m = (m << 1) | bit(a, i);
@@ -310,14 +310,14 @@ rc__bz_to_double(const rc_bz *a, double *err)
 		inexact = rnd || sticky;
 		if (rnd && (sticky || (m & 1)))
 			m++;
-		v = ldexp((double)m, q);
+		v = rc__ldexp((double)m, q);
 	}
 	if (a->neg)
 		v = -v;
 	if (!isfinite(v))
 		*err = INFINITY;
 	else
-		*err = inexact ? ldexp(1.0, q) : 0;
+		*err = inexact ? rc__ldexp(1.0, q) : 0;
 	return v;
 }
 
@@ -444,7 +444,7 @@ rc__xe_d(double x)
 	if (x == 0)
 		return xe_norm(xd_d(0), 0);
 	k = rc__expo(x);
-	return xe_norm(xd_d(ldexp(x, -k)), k);
+	return xe_norm(xd_d(rc__ldexp(x, -k)), k);
 }
 
 xe

@@ -3,8 +3,9 @@
  *
  * For the notes' cylinder x^2 + y^2 = r^2 (axis z through the origin)
  * the quadratic has a = d_x^2 + d_y^2, b = 2 (o_x d_x + o_y d_y) (the
- * notes write 2 (d_x + d_y): DESIGN.md) and c = o_x^2 + o_y^2 - r^2.  For
- * an axis w through c the same holds for the components across the axis.
+ * notes write 2 (d_x + d_y): raycalc(1), COMMON MISTAKES) and
+ * c = o_x^2 + o_y^2 - r^2.  For an axis w through c the same holds for
+ * the components across the axis.
  * The stable method uses the cross products with w, which need no unit
  * axis and no division: with f = o - c, D = d x w and F = f x w,
  *   q(t) = |D|^2 t^2 + 2 (D.F) t + |F|^2 - r^2 |w|^2 = 0,
@@ -653,7 +654,7 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 		int k = rc__exp3(w);
 
 		for (i = 0; i < 3; i++)
-			wu[i] = ldexp(w[i], -k);
+			wu[i] = rc__ldexp(w[i], -k);
 		err = sqrt(wu[0] * wu[0] + wu[1] * wu[1] + wu[2] * wu[2]);
 		for (i = 0; i < 3; i++)
 			wu[i] /= err;
@@ -1023,8 +1024,14 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	return RC_OK;
 }
 
+/* The FMA copy of this file (RC_FMA_CLONE) defines the function that
+   RC_DISPATCH calls, rc__ray_cylinder_fma, instead. */
+#ifdef RC_FMA_CLONE
+#define rc_ray_cylinder rc__ray_cylinder_fma
+#endif
+
 int
-RC_API(ray_cylinder)(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));

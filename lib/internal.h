@@ -72,13 +72,6 @@
  * exact either way: answers never depend on the CPU.
  */
 
-#if defined(RC_FMA_CLONE)
-#define RC_API(name) rc__##name##_fma
-#define rc__quad_roots rc__quad_roots_fma
-#define rc__quad_naive rc__quad_naive_fma
-#else
-#define RC_API(name) rc_##name
-#endif
 #if defined(RC_HAVE_FMA_CLONE) && !defined(RC_FMA_CLONE)
 #define RC_DISPATCH(name, args) do { \
 	if (__builtin_cpu_supports("fma")) \
@@ -166,7 +159,6 @@ rc__ldexp(double x, int k)
 		return x * 0;				/* signed zero */
 	return x * rc__pow2(-1022) * rc__pow2(k + 1022);
 }
-#define ldexp(x, k) rc__ldexp((x), (k))
 
 /* The next double above |x| (x finite), without libm's errno. */
 static inline double
@@ -537,9 +529,9 @@ xd_sign(xd a)
 static inline xd
 xd_ldexp(xd a, int k)
 {
-	a.hi = ldexp(a.hi, k);
-	a.lo = ldexp(a.lo, k);
-	a.e = ldexp(a.e, k);
+	a.hi = rc__ldexp(a.hi, k);
+	a.lo = rc__ldexp(a.lo, k);
+	a.e = rc__ldexp(a.e, k);
 	return a;
 }
 
@@ -554,16 +546,16 @@ xd_ldexp(xd a, int k)
 static inline double
 xd_to_double(xd a, int k, double *err)
 {
-	double v53 = dd_round(xd_v(a)), v = ldexp(v53, k), r, e;
+	double v53 = dd_round(xd_v(a)), v = rc__ldexp(v53, k), r, e;
 
 	if (err) {
 		if (v53 == a.hi)
 			r = fabs(a.lo) * (1 + 2 * RC_U);
 		else
 			r = 0.5 * (rc__next_up(v53) - fabs(v53));
-		e = ldexp(a.e + r, k);
+		e = rc__ldexp(a.e + r, k);
 		/* a subnormal result, or bound, was rounded once more */
-		if (ldexp(v, -k) != v53 || fabs(v) < DBL_MIN || e < 0x1p-1000)
+		if (rc__ldexp(v, -k) != v53 || fabs(v) < DBL_MIN || e < 0x1p-1000)
 			e += 0x1p-1074;
 		*err = XD_UP(e);
 	}
@@ -626,15 +618,15 @@ rc__center(const double *o0, const double *c0, double len0, dd f[3],
 	if (e > 1000)
 		k0 = e - 1000;
 	for (i = 0; i < 3; i++) {
-		f[i] = dd_two_sum(ldexp(o0[i], -k0), -ldexp(c0[i], -k0));
+		f[i] = dd_two_sum(rc__ldexp(o0[i], -k0), -rc__ldexp(c0[i], -k0));
 		m[i] = f[i].hi;
 	}
 	ef = rc__exp3(m);
-	if (rc__expo(ldexp(len0, -k0)) > ef)
-		ef = rc__expo(ldexp(len0, -k0));
+	if (rc__expo(rc__ldexp(len0, -k0)) > ef)
+		ef = rc__expo(rc__ldexp(len0, -k0));
 	for (i = 0; i < 3; i++) {
-		f[i].hi = ldexp(f[i].hi, -ef);
-		f[i].lo = ldexp(f[i].lo, -ef);
+		f[i].hi = rc__ldexp(f[i].hi, -ef);
+		f[i].lo = rc__ldexp(f[i].lo, -ef);
 	}
 	*k0p = k0;
 	*efp = ef;

@@ -2,7 +2,7 @@
  * plane.c: ray-plane (ray-line in 2D).
  *
  * The notes insert r(t) into p.n - D = 0: t = (D - o.n)/(d.n).  d.n = 0
- * has two cases (DESIGN.md): parallel, or the ray lies in the plane.
+ * has two cases (raycalc(1), plane): parallel, or the ray lies in the plane.
  * Naively, D - o.n cancels for far origins, o.n overflows for huge
  * inputs and d.n underflows for grazing rays with tiny normals.
  *
@@ -455,7 +455,7 @@ plane_ex(const double *o, const double *d, const rc_plane *pl,
 	}
 	if (h && (need & (RC_NEED_NORMAL | RC_NEED_STEPS))) {
 		for (i = 0; i < 3; i++)
-			ns[i] = ldexp(pl->n[i], -en);
+			ns[i] = rc__ldexp(pl->n[i], -en);
 		len = sqrt(ns[0] * ns[0] + ns[1] * ns[1] + ns[2] * ns[2]);
 		for (i = 0; i < 3; i++)
 			h->normal[i] = ns[i] / len;
@@ -640,8 +640,14 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	return RC_OK;
 }
 
+/* The FMA copy of this file (RC_FMA_CLONE) defines the function that
+   RC_DISPATCH calls, rc__ray_plane_fma, instead. */
+#ifdef RC_FMA_CLONE
+#define rc_ray_plane rc__ray_plane_fma
+#endif
+
 int
-RC_API(ray_plane)(const rc_ray *ray, const rc_plane *pl, unsigned need,
+rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));

@@ -214,7 +214,7 @@ typedef struct rc_hit {
 	int part;		/* enum rc_part */
 } rc_hit;
 
-/* Cases, as DESIGN.md names them in the JSON "case" key. */
+/* Cases, as raycalc(1) names them in the JSON "case" key. */
 enum rc_case {
 	RC_CASE_NONE = 0,	/* sphere/cylinder: no intersection */
 	RC_CASE_ONE,		/* one intersection (tangent; plane: one) */

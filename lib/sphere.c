@@ -3,8 +3,8 @@
  *
  * The notes insert r(t) into |p - c|^2 = r^2 and get the quadratic
  * a t^2 + b t + c' = 0 with a = d.d, b = 2 d.(o - c), c' = |o - c|^2 - r^2
- * (DESIGN.md corrects their simplification).  Evaluated naively this
- * fails three ways: b^2 - 4ac' cancels when the sphere is far away or
+ * (raycalc(1), COMMON MISTAKES, corrects their simplification).
+ * Evaluated naively this fails three ways: b^2 - 4ac' cancels when the sphere is far away or
  * small (Haines, Gunther, Akenine-Moller, "Precision improvements for
  * ray/sphere intersection", Ray Tracing Gems 2019); -b + sqrt(disc)
  * cancels for the near root; and squaring unscaled inputs overflows past
@@ -826,7 +826,7 @@ sph_normal(const struct sph_ex *x, const double *d, double t, int leaving,
 			v[i] = leaving ? d[i] : -d[i];
 		k = rc__exp3(v);
 		for (i = 0; i < 3; i++)
-			v[i] = ldexp(v[i], -k);
+			v[i] = rc__ldexp(v[i], -k);
 	} else
 		for (i = 0; i < 3; i++)
 			v[i] = bz_dk(&g[i], -k);
@@ -1011,8 +1011,14 @@ sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
 	}
 }
 
+/* The FMA copy of this file (RC_FMA_CLONE) defines the function that
+   RC_DISPATCH calls, rc__ray_sphere_fma, instead. */
+#ifdef RC_FMA_CLONE
+#define rc_ray_sphere rc__ray_sphere_fma
+#endif
+
 int
-RC_API(ray_sphere)(const rc_ray *ray, const rc_sphere *s, unsigned need,
+rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));

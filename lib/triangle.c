@@ -3,7 +3,7 @@
  *
  * The notes: intersect the plane N.p = D with N = AB x AC, D = A.N, then
  * the inside-outside test: AB x AP, BC x BP, CA x CP dotted with N all
- * >= 0 (DESIGN.md: >= so that edges and vertices count).  Both that test
+ * >= 0 (raycalc(1): >= so that edges and vertices count).  Both that test
  * and Moller-Trumbore round P or their edge terms differently in two
  * triangles that share an edge, so a ray through the edge can slip
  * between them (Woop, Benthin and Wald, "Watertight ray/triangle
@@ -249,7 +249,7 @@ unit_normal(const double *Ns, double *unit)
 	int j, k = rc__exp3(Ns);
 
 	for (j = 0; j < 3; j++)
-		n[j] = ldexp(Ns[j], -k);
+		n[j] = rc__ldexp(Ns[j], -k);
 	len = sqrt(dot(n, n));
 	for (j = 0; j < 3; j++)
 		unit[j] = n[j] / len;
@@ -296,7 +296,7 @@ notes_scaled(rc_triangle_steps *st, const double *Ns, int kN, int ke, int kn,
 	int i, j, fin = 1;
 
 	for (j = 0; j < 3; j++)
-		n[j] = ldexp(Ns[j], -kn);
+		n[j] = rc__ldexp(Ns[j], -kn);
 	kn += kN;
 	nn = dot(n, n);
 	for (j = 0; j < 3; j++) {
@@ -305,21 +305,21 @@ notes_scaled(rc_triangle_steps *st, const double *Ns, int kN, int ke, int kn,
 	}
 	for (i = 0; i < 3; i++) {
 		for (j = 0; j < 3; j++) {
-			e[j] = ldexp(st->edge[i][j], -ke);
-			t[j] = ldexp(st->top[i][j], -ke);
+			e[j] = rc__ldexp(st->edge[i][j], -ke);
+			t[j] = rc__ldexp(st->top[i][j], -ke);
 		}
 		cross(e, t, c);
 		ds[i] = dot(c, n);
-		st->dots[i] = ldexp(ds[i], 2 * ke + kn);
+		st->dots[i] = rc__ldexp(ds[i], 2 * ke + kn);
 		fin &= fabs(st->dots[i]) <= DBL_MAX;
 		for (j = 0; j < 3; j++) {
-			st->cross[i][j] = ldexp(c[j], 2 * ke);
+			st->cross[i][j] = rc__ldexp(c[j], 2 * ke);
 			fin &= fabs(st->cross[i][j]) <= DBL_MAX;
 		}
 	}
 	/* lambda_A from BC x BP, lambda_B from CA x CP, lambda_C from AB x AP */
 	for (i = 0; i < 3; i++) {
-		lambda[i] = ldexp(ds[(i + 1) % 3] / nn, 2 * ke - kn);
+		lambda[i] = rc__ldexp(ds[(i + 1) % 3] / nn, 2 * ke - kn);
 		fin &= fabs(lambda[i]) <= DBL_MAX;
 	}
 	return fin;
@@ -1004,8 +1004,14 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	return RC_OK;
 }
 
+/* The FMA copy of this file (RC_FMA_CLONE) defines the function that
+   RC_DISPATCH calls, rc__ray_triangle_fma, instead. */
+#ifdef RC_FMA_CLONE
+#define rc_ray_triangle rc__ray_triangle_fma
+#endif
+
 int
-RC_API(ray_triangle)(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_triangle, (ray, tr, need, method, res));
