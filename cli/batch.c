@@ -1,5 +1,5 @@
 /*
- * batch.c: --batch, one exercise per stdin line (DESIGN.md, Batch mode).
+ * batch.c: --batch, one exercise per stdin line (raycalc(1), BATCH MODE).
  *
  * Each line's NAME=VALUE words are read into a copy of the command
  * line's input at layer 1, so a line may override a command-line word

@@ -657,7 +657,7 @@ flat_cylinder(const union geom *g, double *x)
 
 /* ------------------------------------------------------------------ */
 /*
- * "bare": the floor.  The notes' formulas, corrected as DESIGN.md says,
+ * "bare": the floor.  The notes' formulas, corrected as raycalc(1) says,
  * the way one writes them for speed: static functions on double arrays
  * (o, d and g = the primitive's numbers as flatten() lays them out), no
  * validation, no result struct, nothing the need does not ask for.  They

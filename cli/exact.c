@@ -631,11 +631,6 @@ spoint(const xs *o, const xs *d, xs t, xs *p, int n)
 /* ------------------------------------------------------------------ */
 /* Agreement with the library's doubles */
 
-struct agree {
-	struct exact *X;
-	const char *name;
-};
-
 /*
  * Does the exact v agree with the double x to rounding?  Allowed: the
  * library's own bound err, 32 ulp of the larger of x and v's terms (the
@@ -867,8 +862,10 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 	/* the ray lies in the surface: its one hit is at tmin */
 	if (X->kase == RC_CASE_PARALLEL && !finite && sgn(X, X->c) == 0)
 		cand[nc++] = X->ray_lo;
-	if (nc == 0)
-		return pair_hits(ex, X);
+	if (nc == 0) {
+		pair_hits(ex, X);
+		return;
+	}
 	lo = hi = 0;
 	for (i = 1; i < nc; i++) {
 		if (sgn(X, ssub(cand[i], cand[lo])) < 0)
@@ -1083,8 +1080,10 @@ exact_box(const struct exercise *ex, struct exact *X)
 		check(X, "tmin", &X->tmin.v, st->tmin, 0);
 		check(X, "tmax", &X->tmax.v, st->tmax, 0);
 	}
-	if (X->kase == RC_CASE_MISS || X->tmin.inf || X->tmax.inf)
-		return pair_hits(ex, X);
+	if (X->kase == RC_CASE_MISS || X->tmin.inf || X->tmax.inf) {
+		pair_hits(ex, X);
+		return;
+	}
 	set_hit(X, o, d, X->tmin.v, n);
 	if (ecmp(X, &X->tmax, &X->tmin) != 0)
 		set_hit(X, o, d, X->tmax.v, n);
@@ -1197,16 +1196,9 @@ puti(struct sb *b, int64_t v)
 }
 
 /*
- * The minus of each style: a sign is "-" (as in the decimals), the
- * operator between two terms is "−" in UTF-8 text.
+ * The operator between two terms is "−" in UTF-8 text; a sign is always
+ * "-", as in the decimals.
  */
-static const char *
-minus(int style)
-{
-	(void)style;
-	return "-";
-}
-
 static const char *
 op_minus(int style)
 {
@@ -1250,7 +1242,7 @@ exact_str(char *buf, size_t n, const xs *v, int style)
 	}
 	if (!v->k) {
 		if (v->a.n < 0)
-			put(&b, minus(style));
+			put(&b, "-");
 		puti(&b, v->a.n < 0 ? -v->a.n : v->a.n);
 		if (v->a.d != 1) {
 			put(&b, "/");
@@ -1260,7 +1252,7 @@ exact_str(char *buf, size_t n, const xs *v, int style)
 	}
 	if (v->a.n == 0) {
 		if (v->b.n < 0)
-			put(&b, minus(style));
+			put(&b, "-");
 		put_rad(&b, v->b.n < 0 ? -v->b.n : v->b.n, v->k, style);
 		if (v->b.d != 1) {
 			put(&b, "/");
@@ -1298,7 +1290,7 @@ exact_str(char *buf, size_t n, const xs *v, int style)
 	if (den != 1)
 		put(&b, "(");
 	if (pa < 0)
-		put(&b, minus(style));
+		put(&b, "-");
 	puti(&b, (int64_t)(pa < 0 ? -pa : pa));
 	put(&b, sp);
 	put(&b, pb < 0 ? op_minus(style) : "+");

@@ -1,5 +1,5 @@
 /*
- * json.c: --json, one compact object per exercise (DESIGN.md, JSON).
+ * json.c: --json, one compact object per exercise (raycalc(1), JSON).
  * Keys are written in a fixed order; numbers use the shared shortest
  * round-trip formatter; infinities are the strings "inf" and "-inf".
  */

@@ -506,7 +506,7 @@ shortest_digits(double ax, char *dig, int *e10)
  *	pow5_inv[i] = floor(2^(bitlen(5^i) - 1 + 125) / 5^i) + 1
  *	pow5[i]     = 5^i shifted to its top 125 bits
  */
-typedef unsigned __int128 u128;
+__extension__ typedef unsigned __int128 u128;
 
 /* ceil(2^(bitlen(5^i) - 1 + 125) / 5^i) (+1 on the floor), i = 0..341 */
 static const uint64_t pow5_inv[342][2] = {

@@ -62,8 +62,8 @@ hit_ray(const struct exercise *ex)
 	return ex->res.hit;
 }
 
-/* "t x y z" of the nearest hit (num_format writes -0 as 0), built in one buffer and written with one
-   call (batch mode prints millions of them). */
+/* "t x y z" of the nearest hit (num_format writes -0 as 0), built in one
+   buffer and written with one call (batch mode prints millions). */
 static int
 brief_ray(const struct exercise *ex, int digits)
 {

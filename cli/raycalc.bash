@@ -7,7 +7,7 @@
 # scene, all three before either is typed; after "bench", bench's own),
 # primitive names, and NAME= for the parameters of that primitive, under
 # both names (o and origin), leaving out the parameters already given.
-# The tables mirror cli/parse.c; tests/run.sh checks them against
+# The tables mirror cli/prim.c; tests/run.sh checks them against
 # raycalc's own error messages and the options against raycalc --help.
 
 # The parameters of a primitive, as NAME|ALIAS (or NAME when it has none).

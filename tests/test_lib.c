@@ -3,7 +3,7 @@
  * libraycalc, against answers derived by hand.
  *
  * Every expected value below is derived in the comment next to its table
- * row, from the notes' formulas as DESIGN.md corrects them; none is copied
+ * row, from the notes' formulas as raycalc(1) corrects them; none is copied
  * from the program's output.  The exercises are chosen with dyadic (exactly
  * representable) answers, so the default method is held to exact equality
  * (0 ulp); the non-default methods are held to the same where their

@@ -1,4 +1,4 @@
-# batch.t: --batch, one exercise per stdin line (DESIGN.md, Batch mode).
+# batch.t: --batch, one exercise per stdin line (raycalc(1), BATCH MODE).
 # Expected values derived by hand as in sphere.t: a = d.d, b = 2 d.(o-c),
 # c' = |o-c|^2 - r^2, disc = b^2 - 4ac', t = (-b -+ sqrt(disc))/2a, the
 # nearest t >= 0, point o + t*d.  The output is --brief unless --json.
@@ -203,7 +203,7 @@ $ printf 'o=0,0,-5 d=0,0,1\n' | raycalc --batch sphere r=x
 
 # --- 5. JSON Lines -------------------------------------------------------
 
-# One object per line: the first keys are fixed by DESIGN.md; t = 4 and
+# One object per line: the first keys are fixed by raycalc(1), JSON; t = 4 and
 # the first hit's point (0,0,-1) as in 1.1; the miss has hit false and no
 # hits; the bad line is {"line":N,"error":MESSAGE}.
 test batch-5.1 --json: JSON Lines, one object per exercise line

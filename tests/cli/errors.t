@@ -1,4 +1,4 @@
-# errors.t: every bad-input class of DESIGN.md.  Exit status 2, nothing
+# errors.t: every bad-input class of raycalc(1), DIAGNOSTICS.  Exit status 2, nothing
 # on stdout (also with --json and --brief), one stderr line
 # "raycalc: NAME=VALUE: problem" naming the word at fault.  Each class is
 # checked in default (N.1), --json (N.2) and --brief (N.3) modes.

@@ -1,4 +1,4 @@
-# interval.t: the ray's interval, tmin= and tmax= (DESIGN.md, "Ray
+# interval.t: the ray's interval, tmin= and tmax= (raycalc(1), "Ray
 # interval"): a hit counts when tmin <= t <= tmax, judged on the exact t;
 # defaults 0 and inf; the exit status is 0 iff a hit lies in the interval.
 # Every expected value is derived by hand in the comment above its test.

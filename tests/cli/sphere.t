@@ -168,7 +168,7 @@ $ raycalc -q --method=stable sphere o=0,0,-5 d=0,0,1
 
 # --- 9. the derivation (default output) ------------------------------
 
-# Same exercise as 1.1: two points, the verdict line of DESIGN.md.
+# Same exercise as 1.1: two points, the verdict line of raycalc(1).
 test sphere-9.1 derivation: two intersection points, hit line
 $ raycalc --ascii sphere o=0,0,-5 d=0,0,1
 ~ two intersection points

@@ -8,7 +8,7 @@
  * first line names one); the first line holds the command line's words
  * (layer 0); every further line is one exercise (layer 1, over a copy of
  * the first line's words), blank lines and '#' comments skipped, as
- * DESIGN.md's batch mode says.  Words are split at spaces and tabs.
+ * raycalc(1)'s BATCH MODE says.  Words are split at spaces and tabs.
  * stdout is /dev/null.
  */
 #include <math.h>
