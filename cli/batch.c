@@ -102,33 +102,6 @@ next_line(struct reader *r, char **line, size_t *len)
 	}
 }
 
-/* A JSON string: quotes, backslashes and control characters escaped. */
-static void
-json_string(const char *s)
-{
-	static const char hex[] = "0123456789abcdef";
-	char esc[6];
-	const char *p;
-
-	out_c('"');
-	for (p = s; *p; p++) {
-		unsigned char c = (unsigned char)*p;
-
-		if (c == '"' || c == '\\') {
-			esc[0] = '\\';
-			esc[1] = (char)c;
-			out_raw(esc, 2);
-		} else if (c < 0x20) {
-			memcpy(esc, "\\u00", 4);
-			esc[4] = hex[c >> 4];
-			esc[5] = hex[c & 15];
-			out_raw(esc, 6);
-		} else
-			out_c(c);
-	}
-	out_c('"');
-}
-
 static void
 bad_line(long lineno, const char *msg, const struct opts *op)
 {
@@ -138,7 +111,7 @@ bad_line(long lineno, const char *msg, const struct opts *op)
 	if (op->json) {
 		out_raw(num, (size_t)snprintf(num, sizeof num,
 		    "{\"line\":%ld,\"error\":", lineno));
-		json_string(msg);
+		out_jstr(msg);
 		out_raw("}\n", 2);
 	} else
 		out_raw("error\n", 6);

@@ -58,6 +58,7 @@
 
 #include "cli.h"
 #include "num.h"
+#include "out.h"
 #include "ref.h"
 
 #define ULP_CAP 0x1p53		/* an error of 2^53 ulp leaves no digit */
@@ -1916,22 +1917,6 @@ static const char flags_text[] =
 /* ------------------------------------------------------------------ */
 /* Output */
 
-static void
-jstr(const char *s)
-{
-	putchar('"');
-	for (; *s; s++) {
-		unsigned char c = (unsigned char)*s;
-		if (c == '"' || c == '\\')
-			printf("\\%c", c);
-		else if (c < 0x20)
-			printf("\\u%04x", c);
-		else
-			putchar(c);
-	}
-	putchar('"');
-}
-
 static const char *
 fmt(char *buf, double x, int digits)
 {
@@ -1986,7 +1971,7 @@ json_row(const struct row *rw)
 		printf(", \"fallback_rate\": %s", fmt(b, rw->fallback, 4));
 	if (st->first[0]) {
 		printf(", \"problem\": ");
-		jstr(st->first);
+		out_jstr(st->first);
 	}
 	putchar('}');
 }
@@ -2023,26 +2008,26 @@ print_json(const struct config *cf, const struct machine *mc,
 
 	printf("{\"bench\": \"raycalc\", \"version\": \"%s\",\n", RC_VERSION);
 	printf("\"machine\": {\"sysname\": ");
-	jstr(mc->have_un ? mc->un.sysname : "unknown");
+	out_jstr(mc->have_un ? mc->un.sysname : "unknown");
 	printf(", \"release\": ");
-	jstr(mc->have_un ? mc->un.release : "unknown");
+	out_jstr(mc->have_un ? mc->un.release : "unknown");
 	printf(", \"arch\": ");
-	jstr(mc->have_un ? mc->un.machine : "unknown");
+	out_jstr(mc->have_un ? mc->un.machine : "unknown");
 	printf(", \"nodename\": ");
-	jstr(mc->have_un ? mc->un.nodename : "unknown");
+	out_jstr(mc->have_un ? mc->un.nodename : "unknown");
 	printf(", \"cpu\": ");
-	jstr(mc->cpu);
+	out_jstr(mc->cpu);
 	printf("},\n\"compiler\": ");
 #ifdef __VERSION__
-	jstr(__VERSION__);
+	out_jstr(__VERSION__);
 #else
-	jstr("unknown");
+	out_jstr("unknown");
 #endif
 	printf(", \"optimized\": %s, \"flags\": ", OPTIMIZED ? "true" :
 	    "false");
-	jstr(flags_text);
+	out_jstr(flags_text);
 	printf(", \"date\": ");
-	jstr(mc->date);
+	out_jstr(mc->date);
 	spread_stats(R, &smed, &smax);
 	printf(",\n\"quick\": %s, \"calls_per_batch\": %ld, \"repetitions\": "
 	    "%d, \"order\": \"random\", \"index_stream\": %d, \"timed_cases\": "

@@ -61,9 +61,7 @@ static void
 jstr(const char *k, const char *s)
 {
 	key(k);
-	out_c('"');
-	out_s(s);
-	out_c('"');
+	out_jstr(s);
 }
 
 static void

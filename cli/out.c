@@ -60,10 +60,31 @@ out_c(int c)
 	putchar(c);
 }
 
+/* The symbol at *s (a UTF-8 sequence) spelled in ASCII; *s moves past
+   it.  An unlisted symbol is a '?'. */
+static void
+put_ascii(const char **s)
+{
+	size_t i, k;
+
+	for (i = 0; i < sizeof translit / sizeof translit[0]; i++) {
+		k = strlen(translit[i].u);
+		if (strncmp(*s, translit[i].u, k) == 0) {
+			fputs(translit[i].a, stdout);
+			*s += k;
+			return;
+		}
+	}
+	putchar('?');
+	(*s)++;
+	while ((**s & 0xc0) == 0x80)
+		(*s)++;
+}
+
 void
 out_s(const char *s)
 {
-	size_t i, k, n;
+	size_t n;
 
 	if (!ascii) {
 		fputs(s, stdout);
@@ -74,24 +95,35 @@ out_s(const char *s)
 			;
 		out_raw(s, n);
 		s += n;
-		if (!*s)
-			break;
-		for (i = 0; i < sizeof translit / sizeof translit[0]; i++) {
-			k = strlen(translit[i].u);
-			if (strncmp(s, translit[i].u, k) == 0) {
-				fputs(translit[i].a, stdout);
-				s += k;
-				break;
-			}
-		}
-		if (i == sizeof translit / sizeof translit[0]) {
-			/* an unlisted symbol: skip the whole sequence */
-			putchar('?');
-			s++;
-			while ((*s & 0xc0) == 0x80)
-				s++;
-		}
+		if (*s)
+			put_ascii(&s);
 	}
+}
+
+void
+out_jstr(const char *s)
+{
+	static const char hex[] = "0123456789abcdef";
+	char esc[6];
+
+	putchar('"');
+	while (*s) {
+		unsigned char c = (unsigned char)*s;
+
+		if (c == '"' || c == '\\') {
+			esc[0] = '\\';
+			esc[1] = (char)c;
+			out_raw(esc, 2);
+		} else if (c < 0x20 || c == 0x7f) {
+			memcpy(esc, "\\u00", 4);
+			esc[4] = hex[c >> 4];
+			esc[5] = hex[c & 15];
+			out_raw(esc, 6);
+		} else
+			putchar(c);
+		s++;
+	}
+	putchar('"');
 }
 
 void

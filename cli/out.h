@@ -16,6 +16,10 @@ int	out_dim(void);
 /* Text in UTF-8; under --ascii each non-ASCII symbol is spelled out
    (- * ^2 sqrt D l1 -> x ...). */
 void	out_s(const char *utf8);
+/* A JSON string: s in quotes, with quotes, backslashes and control
+   characters escaped; other bytes as they are (JSON is UTF-8, and a
+   word the user typed is quoted as typed, even under --ascii). */
+void	out_jstr(const char *s);
 /* Bytes as they are (JSON, numbers). */
 void	out_raw(const char *s, size_t n);
 void	out_c(int c);

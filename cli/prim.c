@@ -68,11 +68,13 @@ static int
 brief_ray(const struct exercise *ex, int digits)
 {
 	char line[4 * NUM_BUFSZ + 4], *p = line;
-	const rc_hit *h = &ex->res.hits[ex->res.nearest];
+	const rc_hit *h;
 	int i;
 
+	/* nearest is -1 on a miss: no hit to point at */
 	if (!ex->res.hit)
 		return 0;
+	h = &ex->res.hits[ex->res.nearest];
 	p += num_format(p, h->t, digits);
 	for (i = 0; i < ex->dim; i++) {
 		*p++ = ' ';

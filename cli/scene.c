@@ -686,7 +686,7 @@ json_who(const struct sprim *sp)
 {
 	out_f("\"line\":%d,\"name\":", (int)sp->line);
 	if (sp->name)
-		out_f("\"%s\"", sp->name);
+		out_jstr(sp->name);
 	else
 		out_s("null");
 	out_f(",\"primitive\":\"%s\"", prims[sp->prim].name);

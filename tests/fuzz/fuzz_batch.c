@@ -1,7 +1,7 @@
 /*
  * fuzz_batch.c: libFuzzer target for batch mode's own code, cli/batch.c:
  * the read(2) line reader (next_line: buffer refills, over-long lines,
- * a last line without a newline), split_words, json_string and the
+ * a last line without a newline), split_words, out_jstr and the
  * rows' brief hooks, with each line run through parse_word, exercise_build and
  * exercise_run as batch_main does.
  *
@@ -82,7 +82,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		    exercise_run(&ex, RC_METHOD_STABLE, op.json ?
 		    RC_NEED_EVERYTHING : RC_NEED_T | RC_NEED_POINT, err,
 		    sizeof err)) {
-			json_string(err);
+			out_jstr(err);
 			continue;
 		}
 		out_set_dim(ex.dim);
