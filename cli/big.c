@@ -1,0 +1,1494 @@
+/*
+ * big.c: arbitrary-precision integers and rationals (see big.h).
+ *
+ * Sign and magnitude; the magnitude is n 32-bit limbs, least significant
+ * first, with no zero limb on top, so that zero is n == 0 and every
+ * value has one representation.  Products and carries are computed in
+ * uint64_t, which holds (2^32-1)^2 + 2·(2^32-1) exactly.
+ *
+ * Results are built in fresh storage or in place in an order that never
+ * reads a limb already written, so outputs may alias inputs; an
+ * allocation is always done before the output is touched, so a failure
+ * leaves it as it was.
+ */
+#include <assert.h>
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "big.h"
+
+/* The conversions read the fields of an IEEE 754 binary64. */
+_Static_assert(sizeof(double) == sizeof(uint64_t) && DBL_MANT_DIG == 53 &&
+    DBL_MAX_EXP == 1024 && DBL_MIN_EXP == -1021, "double is not binary64");
+
+#define LIMB_BITS 32
+#define LIMB_MAX 0xFFFFFFFFu
+#define TEN9 1000000000u	/* the largest power of ten in a limb */
+#define FIVE13 1220703125u	/* and of five */
+
+#ifdef BIG_TEST_ALLOC
+/*
+ * Test builds only: allocations left before each one fails (negative:
+ * never), so that a test can fail every allocation of an operation in
+ * turn and see BIG_ENOMEM each time.
+ */
+long big_test_alloc_left = -1;
+#endif
+
+/* The one allocator: realloc of bytes, NULL on failure or on overflow. */
+static void *
+xrealloc(void *p, size_t count, size_t size)
+{
+	if (count == 0)
+		count = 1;
+	if (count > SIZE_MAX / size)
+		return NULL;
+#ifdef BIG_TEST_ALLOC
+	if (big_test_alloc_left == 0)
+		return NULL;
+	if (big_test_alloc_left > 0)
+		big_test_alloc_left--;
+#endif
+	return realloc(p, count * size);
+}
+
+/* Room for n limbs in a; on failure a is unchanged. */
+static int
+grow(big *a, size_t n)
+{
+	uint32_t *d;
+
+	if (n <= a->cap)
+		return BIG_OK;
+	d = xrealloc(a->d, n, sizeof *d);
+	if (d == NULL)
+		return BIG_ENOMEM;
+	a->d = d;
+	a->cap = n;
+	return BIG_OK;
+}
+
+/* Drop zero limbs from the top, restoring the one representation. */
+static void
+trim(big *a)
+{
+	while (a->n > 0 && a->d[a->n - 1] == 0)
+		a->n--;
+	if (a->n == 0)
+		a->neg = 0;
+}
+
+/* Give r the limbs d (n of them, cap allocated), freeing r's own. */
+static void
+adopt(big *r, uint32_t *d, size_t n, size_t cap, int neg)
+{
+	free(r->d);
+	r->d = d;
+	r->n = n;
+	r->cap = cap;
+	r->neg = neg;
+	trim(r);
+}
+
+/* Leading zero bits of a nonzero limb (portable, no builtins). */
+static int
+clz32(uint32_t x)
+{
+	int n = 0;
+
+	assert(x != 0);
+	while (!(x & 0x80000000u)) {
+		x <<= 1;
+		n++;
+	}
+	return n;
+}
+
+/* An empty integer, zero; allocates nothing, so it cannot fail. */
+void
+big_init(big *a)
+{
+	a->d = NULL;
+	a->n = 0;
+	a->cap = 0;
+	a->neg = 0;
+}
+
+/* Release a's limbs; a is zero again and may be reused. */
+void
+big_free(big *a)
+{
+	free(a->d);
+	big_init(a);
+}
+
+/* r = a. */
+int
+big_copy(big *r, const big *a)
+{
+	if (r == a)
+		return BIG_OK;
+	if (grow(r, a->n))
+		return BIG_ENOMEM;
+	if (a->n > 0)
+		memcpy(r->d, a->d, a->n * sizeof *a->d);
+	r->n = a->n;
+	r->neg = a->neg;
+	return BIG_OK;
+}
+
+/* r = the magnitude v, with sign neg. */
+static int
+set_u64(big *r, uint64_t v, int neg)
+{
+	if (grow(r, 2))
+		return BIG_ENOMEM;
+	r->d[0] = (uint32_t)v;
+	r->d[1] = (uint32_t)(v >> 32);
+	r->n = 2;
+	r->neg = neg;
+	trim(r);
+	return BIG_OK;
+}
+
+/* r = v; INT64_MIN too (its magnitude is taken in unsigned). */
+int
+big_set_i64(big *r, int64_t v)
+{
+	uint64_t m = v < 0 ? 0 - (uint64_t)v : (uint64_t)v;
+
+	return set_u64(r, m, v < 0);
+}
+
+/* r = -a. */
+int
+big_neg(big *r, const big *a)
+{
+	if (big_copy(r, a))
+		return BIG_ENOMEM;
+	r->neg = r->n > 0 ? !r->neg : 0;
+	return BIG_OK;
+}
+
+/* -1, 0 or 1 as |a| <, =, > |b|. */
+int
+big_cmpabs(const big *a, const big *b)
+{
+	size_t i;
+
+	if (a->n != b->n)
+		return a->n < b->n ? -1 : 1;
+	for (i = a->n; i-- > 0;)
+		if (a->d[i] != b->d[i])
+			return a->d[i] < b->d[i] ? -1 : 1;
+	return 0;
+}
+
+/* -1, 0 or 1 as a <, =, > b. */
+int
+big_cmp(const big *a, const big *b)
+{
+	int c;
+
+	if (a->neg != b->neg)
+		return a->neg ? -1 : 1;
+	c = big_cmpabs(a, b);
+	return a->neg ? -c : c;
+}
+
+/* -1, 0 or 1: the sign of a. */
+int
+big_sign(const big *a)
+{
+	return a->n == 0 ? 0 : a->neg ? -1 : 1;
+}
+
+/* The number of bits of |a| (0 for zero): 2^(bits-1) <= |a| < 2^bits. */
+size_t
+big_bits(const big *a)
+{
+	if (a->n == 0)
+		return 0;
+	return a->n * LIMB_BITS - (size_t)clz32(a->d[a->n - 1]);
+}
+
+/*
+ * r = a + b with b's sign taken as bneg: the one routine behind add and
+ * sub.  Limb i of the result is written after limb i of the inputs is
+ * read, so r may be a or b.
+ */
+static int
+addsub(big *r, const big *a, const big *b, int bneg)
+{
+	const big *x = a, *y = b;
+	uint64_t t;
+	size_t i;
+	int neg = a->neg, c;
+
+	if (a->neg == bneg) {
+		if (x->n < y->n) {
+			x = b;
+			y = a;
+		}
+		if (grow(r, x->n + 1))
+			return BIG_ENOMEM;
+		for (i = 0, t = 0; i < x->n; i++) {
+			t += (uint64_t)x->d[i] + (i < y->n ? y->d[i] : 0);
+			r->d[i] = (uint32_t)t;
+			t >>= 32;
+		}
+		r->d[x->n] = (uint32_t)t;
+		r->n = x->n + 1;
+	} else {
+		c = big_cmpabs(a, b);
+		if (c < 0) {
+			x = b;
+			y = a;
+			neg = bneg;
+		}
+		if (grow(r, x->n))
+			return BIG_ENOMEM;
+		/* t is the borrow: 1 when the last limb went below 0 */
+		for (i = 0, t = 0; i < x->n; i++) {
+			uint64_t s = (uint64_t)x->d[i] -
+			    (i < y->n ? y->d[i] : 0) - t;
+
+			r->d[i] = (uint32_t)s;
+			t = s >> 63;
+		}
+		r->n = x->n;
+	}
+	r->neg = neg;
+	trim(r);
+	return BIG_OK;
+}
+
+/* r = a + b. */
+int
+big_add(big *r, const big *a, const big *b)
+{
+	return addsub(r, a, b, b->neg);
+}
+
+/* r = a - b. */
+int
+big_sub(big *r, const big *a, const big *b)
+{
+	return addsub(r, a, b, b->n > 0 ? !b->neg : 0);
+}
+
+/* r = a·b, schoolbook, into fresh limbs (so r may be a or b). */
+int
+big_mul(big *r, const big *a, const big *b)
+{
+	uint32_t *d;
+	size_t i, j, n;
+
+	if (a->n == 0 || b->n == 0) {
+		r->n = 0;
+		r->neg = 0;
+		return BIG_OK;
+	}
+	n = a->n + b->n;
+	if (n < a->n || (d = xrealloc(NULL, n, sizeof *d)) == NULL)
+		return BIG_ENOMEM;
+	memset(d, 0, n * sizeof *d);
+	for (i = 0; i < a->n; i++) {
+		uint64_t t = 0;
+
+		for (j = 0; j < b->n; j++) {
+			t += (uint64_t)a->d[i] * b->d[j] + d[i + j];
+			d[i + j] = (uint32_t)t;
+			t >>= 32;
+		}
+		d[i + b->n] = (uint32_t)t;
+	}
+	adopt(r, d, n, n, a->neg ^ b->neg);
+	return BIG_OK;
+}
+
+/* |a| = |a|·m + add in place; a's sign is kept (0 stays positive). */
+static int
+mul_small(big *a, uint32_t m, uint32_t add)
+{
+	uint64_t t = add;
+	size_t i;
+
+	if (grow(a, a->n + 1))
+		return BIG_ENOMEM;
+	for (i = 0; i < a->n; i++) {
+		t += (uint64_t)a->d[i] * m;
+		a->d[i] = (uint32_t)t;
+		t >>= 32;
+	}
+	a->d[a->n++] = (uint32_t)t;
+	trim(a);
+	return BIG_OK;
+}
+
+/* |a| = floor(|a| / m) in place; returns |a| mod m.  Cannot fail. */
+static uint32_t
+div_small(big *a, uint32_t m)
+{
+	uint64_t t = 0;
+	size_t i;
+
+	assert(m != 0);
+	for (i = a->n; i-- > 0;) {
+		t = t << 32 | a->d[i];
+		a->d[i] = (uint32_t)(t / m);
+		t %= m;
+	}
+	trim(a);
+	return (uint32_t)t;
+}
+
+/* |a| mod m, a untouched. */
+static uint32_t
+mod_small(const big *a, uint32_t m)
+{
+	uint64_t t = 0;
+	size_t i;
+
+	for (i = a->n; i-- > 0;)
+		t = (t << 32 | a->d[i]) % m;
+	return (uint32_t)t;
+}
+
+/*
+ * Knuth's algorithm D (TAOCP 4.3.1; the shape of Hacker's Delight's
+ * divmnu): u has m + 1 limbs (u[m] spare), v has n >= 2 limbs and its top
+ * bit set (normalized), m >= n.  Leaves the quotient's m - n + 1 limbs in
+ * q and the remainder in u[0..n-1].  The estimate qhat from the top two
+ * limbs of u over the top limb of v is at most 2 too big once corrected
+ * with v's second limb, and at most 1 too big after: the rare
+ * overshoot is repaired by adding v back.
+ */
+static void
+divknuth(uint32_t *q, uint32_t *u, size_t m, const uint32_t *v, size_t n)
+{
+	const uint64_t base = (uint64_t)1 << 32;
+	size_t i, j;
+
+	for (j = m - n + 1; j-- > 0;) {
+		uint64_t num = (uint64_t)u[j + n] << 32 | u[j + n - 1];
+		uint64_t qhat = num / v[n - 1], rhat = num % v[n - 1];
+		uint64_t carry = 0, borrow = 0, t;
+
+		while (qhat >= base ||
+		    qhat * v[n - 2] > (rhat << 32 | u[j + n - 2])) {
+			qhat--;
+			rhat += v[n - 1];
+			if (rhat >= base)
+				break;
+		}
+		/* u[j..j+n] -= qhat·v */
+		for (i = 0; i < n; i++) {
+			uint64_t p = qhat * v[i] + carry;
+
+			carry = p >> 32;
+			t = (uint64_t)u[i + j] - (uint32_t)p - borrow;
+			u[i + j] = (uint32_t)t;
+			borrow = t >> 63;
+		}
+		t = (uint64_t)u[j + n] - carry - borrow;
+		u[j + n] = (uint32_t)t;
+		if (t >> 63) {
+			/* qhat was one too big: add v back */
+			qhat--;
+			for (i = 0, carry = 0; i < n; i++) {
+				t = (uint64_t)u[i + j] + v[i] + carry;
+				u[i + j] = (uint32_t)t;
+				carry = t >> 32;
+			}
+			u[j + n] += (uint32_t)carry;
+		}
+		q[j] = (uint32_t)qhat;
+	}
+}
+
+/*
+ * Truncating division, as C's / and %: q = a / b rounded toward zero,
+ * rem = a - q·b, so rem has a's sign and |rem| < |b|.  Either output may
+ * be NULL; they must not be the same big.  b != 0 is a precondition.
+ * Quotient and remainder are built in fresh limbs and adopted at the end,
+ * so they may alias a or b, and a failure changes neither.
+ */
+int
+big_divmod(big *q, big *rem, const big *a, const big *b)
+{
+	uint32_t *u = NULL, *v = NULL, *qd = NULL;
+	size_t m = a->n, n = b->n, i;
+	int s, qneg = a->neg ^ b->neg, aneg = a->neg;
+
+	assert(b->n > 0 && "big_divmod: division by zero");
+	assert(q == NULL || q != rem);
+	if (big_cmpabs(a, b) < 0) {
+		if (rem != NULL && big_copy(rem, a))
+			return BIG_ENOMEM;
+		if (q != NULL) {
+			q->n = 0;
+			q->neg = 0;
+		}
+		return BIG_OK;
+	}
+	u = xrealloc(NULL, m + 1, sizeof *u);
+	v = xrealloc(NULL, n, sizeof *v);
+	qd = xrealloc(NULL, m - n + 1, sizeof *qd);
+	if (u == NULL || v == NULL || qd == NULL) {
+		free(u);
+		free(v);
+		free(qd);
+		return BIG_ENOMEM;
+	}
+	if (n == 1) {
+		uint64_t t = 0;
+
+		for (i = m; i-- > 0;) {
+			t = t << 32 | a->d[i];
+			qd[i] = (uint32_t)(t / b->d[0]);
+			t %= b->d[0];
+		}
+		u[0] = (uint32_t)t;
+	} else {
+		/* normalize: shift both so that v's top bit is set */
+		s = clz32(b->d[n - 1]);
+		for (i = n; i-- > 1;)
+			v[i] = b->d[i] << s |
+			    (s ? b->d[i - 1] >> (LIMB_BITS - s) : 0);
+		v[0] = b->d[0] << s;
+		u[m] = s ? a->d[m - 1] >> (LIMB_BITS - s) : 0;
+		for (i = m; i-- > 1;)
+			u[i] = a->d[i] << s |
+			    (s ? a->d[i - 1] >> (LIMB_BITS - s) : 0);
+		u[0] = a->d[0] << s;
+		divknuth(qd, u, m, v, n);
+		for (i = 0; i < n; i++)
+			u[i] = u[i] >> s |
+			    (s ? u[i + 1] << (LIMB_BITS - s) : 0);
+	}
+	free(v);
+	if (q != NULL)
+		adopt(q, qd, m - n + 1, m - n + 1, qneg);
+	else
+		free(qd);
+	if (rem != NULL)
+		adopt(rem, u, n, m + 1, aneg);
+	else
+		free(u);
+	return BIG_OK;
+}
+
+/*
+ * r = gcd(a, b) >= 0, with gcd(0, 0) = 0: Euclid's algorithm by
+ * big_divmod, which is quadratic overall (the quotients' lengths add up
+ * to the operands').
+ */
+int
+big_gcd(big *r, const big *a, const big *b)
+{
+	big x, y, t, s;
+	int st = BIG_ENOMEM;
+
+	big_init(&x);
+	big_init(&y);
+	big_init(&t);
+	if (big_copy(&x, a) || big_copy(&y, b))
+		goto out;
+	x.neg = y.neg = 0;
+	while (y.n > 0) {
+		if (big_divmod(NULL, &t, &x, &y))
+			goto out;
+		s = x;
+		x = y;
+		y = t;
+		t = s;
+	}
+	s = *r;
+	*r = x;
+	x = s;
+	st = BIG_OK;
+out:
+	big_free(&x);
+	big_free(&y);
+	big_free(&t);
+	return st;
+}
+
+/* r = a·2^bits, top limb first so that r may be a. */
+int
+big_shl(big *r, const big *a, size_t bits)
+{
+	size_t w = bits / LIMB_BITS, n = a->n, i;
+	int s = (int)(bits % LIMB_BITS);
+
+	if (n == 0) {
+		r->n = 0;
+		r->neg = 0;
+		return BIG_OK;
+	}
+	if (n + w + 1 < n || grow(r, n + w + 1))
+		return BIG_ENOMEM;
+	/* after grow: if r is a, a->d is the new array */
+	r->d[n + w] = s ? a->d[n - 1] >> (LIMB_BITS - s) : 0;
+	for (i = n; i-- > 0;)
+		r->d[i + w] = a->d[i] << s |
+		    (s && i > 0 ? a->d[i - 1] >> (LIMB_BITS - s) : 0);
+	for (i = 0; i < w; i++)
+		r->d[i] = 0;
+	r->n = n + w + 1;
+	r->neg = a->neg;
+	trim(r);
+	return BIG_OK;
+}
+
+/*
+ * r = a / 2^bits truncated toward zero (the magnitude is shifted, the
+ * sign kept), like big_divmod by a power of two; bottom limb first so
+ * that r may be a.
+ */
+int
+big_shr(big *r, const big *a, size_t bits)
+{
+	size_t w = bits / LIMB_BITS, n = a->n, i;
+	int s = (int)(bits % LIMB_BITS);
+
+	if (w >= n) {
+		r->n = 0;
+		r->neg = 0;
+		return BIG_OK;
+	}
+	if (grow(r, n - w))
+		return BIG_ENOMEM;
+	for (i = 0; i + w < n; i++)
+		r->d[i] = a->d[i + w] >> s |
+		    (s && i + w + 1 < n ? a->d[i + w + 1] << (LIMB_BITS - s) : 0);
+	r->n = n - w;
+	r->neg = a->neg;
+	trim(r);
+	return BIG_OK;
+}
+
+/*
+ * r = floor(sqrt(a)) for a >= 0 (a precondition); *exact (if not NULL)
+ * = 1 when a is a perfect square.  Newton's iteration x' = (x + a/x)/2
+ * from x = 2^ceil(bits/2) >= sqrt(a) decreases strictly until it reaches
+ * floor(sqrt(a)), where the next step does not decrease: stop there.
+ */
+int
+big_sqrt(big *r, int *exact, const big *a)
+{
+	big x, y, t;
+	int st = BIG_ENOMEM;
+
+	assert(a->neg == 0 && "big_sqrt: negative argument");
+	big_init(&x);
+	big_init(&y);
+	if (a->n > 0 && (big_set_i64(&x, 1) ||
+	    big_shl(&x, &x, (big_bits(a) + 1) / 2)))
+		goto out;
+	while (x.n > 0) {
+		if (big_divmod(&y, NULL, a, &x) || big_add(&y, &y, &x) ||
+		    big_shr(&y, &y, 1))
+			goto out;
+		if (big_cmp(&y, &x) >= 0)
+			break;
+		t = x;
+		x = y;
+		y = t;
+	}
+	if (exact != NULL) {
+		if (big_mul(&y, &x, &x))
+			goto out;
+		*exact = big_cmp(&y, a) == 0;
+	}
+	t = *r;
+	*r = x;
+	x = t;
+	st = BIG_OK;
+out:
+	big_free(&x);
+	big_free(&y);
+	return st;
+}
+
+/*
+ * *s = a in decimal ("-123", "0"), NUL-terminated, in storage from
+ * malloc that the caller frees.  Nine digits at a time by div_small by
+ * 10^9, written from the end of a buffer of 10 chars a limb (a limb has
+ * at most 9.64 digits) plus the sign, padding and the NUL.
+ */
+int
+big_to_dec(char **s, const big *a)
+{
+	big t;
+	char *buf, *p;
+	size_t size = a->n * 10 + 12;
+	int k;
+
+	big_init(&t);
+	buf = xrealloc(NULL, size, 1);
+	if (buf == NULL || big_copy(&t, a)) {
+		free(buf);
+		big_free(&t);
+		return BIG_ENOMEM;
+	}
+	p = buf + size;
+	*--p = '\0';
+	do {
+		uint32_t c = div_small(&t, TEN9);
+
+		for (k = 0; k < 9; k++) {
+			*--p = (char)('0' + c % 10);
+			c /= 10;
+		}
+	} while (t.n > 0);
+	while (p[0] == '0' && p[1] != '\0')
+		p++;
+	if (a->neg)
+		*--p = '-';
+	memmove(buf, p, strlen(p) + 1);
+	big_free(&t);
+	*s = buf;
+	return BIG_OK;
+}
+
+/* |r| = the decimal digits of s[from..to-1], skipping a '.'. */
+static int
+digits_to_big(big *r, const char *s, size_t from, size_t to)
+{
+	uint32_t chunk = 0, scale = 1;
+	size_t i;
+
+	r->n = 0;
+	r->neg = 0;
+	for (i = from; i < to; i++) {
+		if (s[i] == '.')
+			continue;
+		chunk = chunk * 10 + (uint32_t)(s[i] - '0');
+		scale *= 10;
+		if (scale == TEN9) {
+			if (mul_small(r, scale, chunk))
+				return BIG_ENOMEM;
+			chunk = 0;
+			scale = 1;
+		}
+	}
+	if (scale > 1 && mul_small(r, scale, chunk))
+		return BIG_ENOMEM;
+	return BIG_OK;
+}
+
+static int
+isdig(char c)
+{
+	return c >= '0' && c <= '9';
+}
+
+/*
+ * r = the integer s[0..len-1]: [sign] digit+, nothing else (no spaces,
+ * no point), at most BIG_DEC_DIGITS digits after leading zeros
+ * (BIG_ERANGE beyond).  s need not be NUL-terminated.  On an error r is
+ * unchanged.
+ */
+int
+big_from_dec(big *r, const char *s, size_t len)
+{
+	size_t i = 0, start;
+	int neg = 0;
+	big t;
+
+	if (i < len && (s[i] == '+' || s[i] == '-'))
+		neg = s[i++] == '-';
+	start = i;
+	while (i < len && isdig(s[i]))
+		i++;
+	if (i == start || i != len)
+		return BIG_ESYNTAX;
+	while (start < len - 1 && s[start] == '0')
+		start++;
+	if (len - start > BIG_DEC_DIGITS)
+		return BIG_ERANGE;
+	big_init(&t);
+	if (digits_to_big(&t, s, start, len)) {
+		big_free(&t);
+		return BIG_ENOMEM;
+	}
+	t.neg = t.n > 0 ? neg : 0;
+	big_free(r);
+	*r = t;
+	return BIG_OK;
+}
+
+/*
+ * A finite double as ±m·2^e exactly, m < 2^53 an integer: the fields of
+ * the binary64, so subnormals come out right (e = -1074, no hidden bit).
+ */
+static void
+split_double(double x, uint64_t *m, int *e, int *neg)
+{
+	uint64_t u;
+	int be;
+
+	memcpy(&u, &x, sizeof u);
+	*neg = (int)(u >> 63);
+	be = (int)(u >> 52 & 0x7FF);
+	*m = u & (((uint64_t)1 << 52) - 1);
+	if (be == 0) {
+		*e = -1074;
+	} else {
+		*m |= (uint64_t)1 << 52;
+		*e = be - 1075;
+	}
+}
+
+/*
+ * r = x exactly for a finite integral double x (-0 gives 0); BIG_EDOM
+ * for NaN, ±inf or a non-integer, with r unchanged.
+ */
+int
+big_from_double(big *r, double x)
+{
+	uint64_t m;
+	int e, neg;
+
+	if (!isfinite(x) || x != floor(x))
+		return BIG_EDOM;
+	split_double(x, &m, &e, &neg);
+	if (e < 0) {
+		/* an integer: the low -e bits of m are zero */
+		m = -e < 64 ? m >> -e : 0;
+		e = 0;
+	}
+	if (grow(r, 3 + (size_t)e / LIMB_BITS))
+		return BIG_ENOMEM;
+	(void)set_u64(r, m, neg);	/* cannot fail: room for 2 limbs */
+	return big_shl(r, r, (size_t)e);	/* cannot fail: room made */
+}
+
+/* Bit i of |a|. */
+static int
+bit(const big *a, size_t i)
+{
+	size_t w = i / LIMB_BITS;
+
+	return w < a->n && (a->d[w] >> (i % LIMB_BITS) & 1);
+}
+
+/* Whether any of bits 0..i-1 of |a| is set. */
+static int
+low_bits_nonzero(const big *a, size_t i)
+{
+	size_t w = i / LIMB_BITS, k;
+
+	for (k = 0; k < w && k < a->n; k++)
+		if (a->d[k] != 0)
+			return 1;
+	return w < a->n && (a->d[w] & ((1u << (i % LIMB_BITS)) - 1)) != 0;
+}
+
+/* Bits lo..lo+63 of |a| as an integer. */
+static uint64_t
+bits_from(const big *a, size_t lo)
+{
+	uint64_t v = 0;
+	int k;
+
+	for (k = 63; k >= 0; k--)
+		v = v << 1 | (uint64_t)bit(a, lo + (size_t)k);
+	return v;
+}
+
+/*
+ * *x = ±(m + δ)·2^e correctly rounded (to nearest, ties to even), where
+ * m > 0 is an integer and 0 <= δ < 1 is known only by sticky (δ > 0).
+ * The precision is 53 bits for a normal result and fewer below 2^-1022
+ * (the bits down to 2^-1074 are kept), so subnormal results round once,
+ * right.  When sticky, m must have more bits than are kept, so that δ
+ * lies wholly below the rounding bit.  BIG_ERANGE, *x = ±inf, when the
+ * rounded value is 2^1024 or more.
+ */
+static int
+round_double(double *x, const big *m, long e, int sticky, int neg)
+{
+	long nb = (long)big_bits(m), E = nb - 1 + e, p, shift;
+	uint64_t top;
+	int half = 0;
+	double v;
+
+	assert(nb > 0);
+	if (E > 1023) {
+		*x = neg ? -HUGE_VAL : HUGE_VAL;
+		return BIG_ERANGE;
+	}
+	/* 2^E <= value < 2^(E+1); keep the bits from 2^E down to
+	   2^-1074 in the subnormal range */
+	p = E >= -1022 ? 53 : E + 1075;
+	if (p < 0) {
+		/* value < 2^-1075, half the smallest subnormal */
+		*x = neg ? -0.0 : 0.0;
+		return BIG_OK;
+	}
+	shift = nb - p;
+	if (shift <= 0) {
+		assert(!sticky);
+		top = bits_from(m, 0) << -shift;
+	} else {
+		top = bits_from(m, (size_t)shift);
+		half = bit(m, (size_t)shift - 1);
+		sticky |= low_bits_nonzero(m, (size_t)shift - 1);
+	}
+	if (half && (sticky || (top & 1)))
+		top++;
+	v = ldexp((double)top, (int)(e + shift));
+	*x = neg ? -v : v;
+	return isinf(v) ? BIG_ERANGE : BIG_OK;
+}
+
+/*
+ * *x = a correctly rounded (to nearest, ties to even); BIG_ERANGE with
+ * *x = ±inf when |a| rounds to 2^1024 or more.  Cannot fail otherwise:
+ * it allocates nothing.
+ */
+int
+big_to_double(double *x, const big *a)
+{
+	if (a->n == 0) {
+		*x = 0;
+		return BIG_OK;
+	}
+	return round_double(x, a, 0, 0, a->neg);
+}
+
+/* Rationals. */
+
+/* a = 0/1; BIG_ENOMEM (a still freeable) if the 1 cannot be stored. */
+int
+rat_init(rat *a)
+{
+	big_init(&a->num);
+	big_init(&a->den);
+	return big_set_i64(&a->den, 1);
+}
+
+/* Release a's storage. */
+void
+rat_free(rat *a)
+{
+	big_free(&a->num);
+	big_free(&a->den);
+}
+
+/* r = a. */
+int
+rat_copy(rat *r, const rat *a)
+{
+	rat t;
+
+	if (r == a)
+		return BIG_OK;
+	big_init(&t.num);
+	big_init(&t.den);
+	if (big_copy(&t.num, &a->num) || big_copy(&t.den, &a->den)) {
+		rat_free(&t);
+		return BIG_ENOMEM;
+	}
+	rat_free(r);
+	*r = t;
+	return BIG_OK;
+}
+
+/*
+ * r = n/d in lowest terms with d > 0, taking ownership of n and d (freed
+ * whatever happens), so that every rat result goes through one
+ * reduction.  d == 0 is BIG_EZERODIV, r unchanged.
+ */
+static int
+make(rat *r, big *n, big *d)
+{
+	big g;
+	int st = BIG_ENOMEM;
+
+	big_init(&g);
+	if (d->n == 0) {
+		st = BIG_EZERODIV;
+		goto out;
+	}
+	if (big_gcd(&g, n, d))
+		goto out;
+	if (!(g.n == 1 && g.d[0] == 1) &&
+	    (big_divmod(n, NULL, n, &g) || big_divmod(d, NULL, d, &g)))
+		goto out;
+	if (d->neg) {
+		d->neg = 0;
+		n->neg = n->n > 0 ? !n->neg : 0;
+	}
+	if (n->n == 0 && big_set_i64(d, 1))
+		goto out;
+	rat_free(r);
+	r->num = *n;
+	r->den = *d;
+	big_init(n);
+	big_init(d);
+	st = BIG_OK;
+out:
+	big_free(&g);
+	big_free(n);
+	big_free(d);
+	return st;
+}
+
+/* r = num/den reduced; BIG_EZERODIV if den == 0. */
+int
+rat_set_i64(rat *r, int64_t num, int64_t den)
+{
+	big n, d;
+
+	big_init(&n);
+	big_init(&d);
+	if (big_set_i64(&n, num) || big_set_i64(&d, den)) {
+		big_free(&n);
+		big_free(&d);
+		return BIG_ENOMEM;
+	}
+	return make(r, &n, &d);
+}
+
+/* r = num/den reduced; BIG_EZERODIV if den == 0. */
+int
+rat_set_big(rat *r, const big *num, const big *den)
+{
+	big n, d;
+
+	big_init(&n);
+	big_init(&d);
+	if (big_copy(&n, num) || big_copy(&d, den)) {
+		big_free(&n);
+		big_free(&d);
+		return BIG_ENOMEM;
+	}
+	return make(r, &n, &d);
+}
+
+/* r = a ± b: (an·bd ± bn·ad) / (ad·bd), reduced once. */
+static int
+rat_addsub(rat *r, const rat *a, const rat *b, int sub)
+{
+	big n, d, t;
+
+	big_init(&n);
+	big_init(&d);
+	big_init(&t);
+	if (big_mul(&n, &a->num, &b->den) || big_mul(&t, &b->num, &a->den) ||
+	    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)) ||
+	    big_mul(&d, &a->den, &b->den)) {
+		big_free(&n);
+		big_free(&d);
+		big_free(&t);
+		return BIG_ENOMEM;
+	}
+	big_free(&t);
+	return make(r, &n, &d);
+}
+
+/* r = a + b. */
+int
+rat_add(rat *r, const rat *a, const rat *b)
+{
+	return rat_addsub(r, a, b, 0);
+}
+
+/* r = a - b. */
+int
+rat_sub(rat *r, const rat *a, const rat *b)
+{
+	return rat_addsub(r, a, b, 1);
+}
+
+/* r = (an·bn) / (ad·bd), or with b inverted; reduced once. */
+static int
+rat_muldiv(rat *r, const rat *a, const rat *b, int div)
+{
+	big n, d;
+
+	if (div && b->num.n == 0)
+		return BIG_EZERODIV;
+	big_init(&n);
+	big_init(&d);
+	if (big_mul(&n, &a->num, div ? &b->den : &b->num) ||
+	    big_mul(&d, &a->den, div ? &b->num : &b->den)) {
+		big_free(&n);
+		big_free(&d);
+		return BIG_ENOMEM;
+	}
+	return make(r, &n, &d);
+}
+
+/* r = a·b. */
+int
+rat_mul(rat *r, const rat *a, const rat *b)
+{
+	return rat_muldiv(r, a, b, 0);
+}
+
+/* r = a / b; BIG_EZERODIV, r unchanged, if b == 0. */
+int
+rat_div(rat *r, const rat *a, const rat *b)
+{
+	return rat_muldiv(r, a, b, 1);
+}
+
+/* -1, 0 or 1: the sign of a (the numerator's: den > 0). */
+int
+rat_sign(const rat *a)
+{
+	return big_sign(&a->num);
+}
+
+/*
+ * *c = -1, 0 or 1 as a <, =, > b.  A status because the cross products
+ * an·bd and bn·ad are allocated, except when the signs decide.
+ */
+int
+rat_cmp(int *c, const rat *a, const rat *b)
+{
+	big x, y;
+	int sa = rat_sign(a), sb = rat_sign(b);
+
+	if (sa != sb || sa == 0) {
+		*c = sa < sb ? -1 : sa > sb;
+		return BIG_OK;
+	}
+	big_init(&x);
+	big_init(&y);
+	if (big_mul(&x, &a->num, &b->den) || big_mul(&y, &b->num, &a->den)) {
+		big_free(&x);
+		big_free(&y);
+		return BIG_ENOMEM;
+	}
+	*c = big_cmp(&x, &y);
+	big_free(&x);
+	big_free(&y);
+	return BIG_OK;
+}
+
+/*
+ * r = x exactly: ±m·2^e with the common factors of two cancelled, so
+ * 0.1 is 3602879701896397/36028797018963968.  -0 gives 0.  BIG_EDOM for
+ * NaN or ±inf, r unchanged.
+ */
+int
+rat_from_double(rat *r, double x)
+{
+	uint64_t m;
+	int e, neg;
+	big n, d;
+
+	if (!isfinite(x))
+		return BIG_EDOM;
+	split_double(x, &m, &e, &neg);
+	if (m == 0)
+		e = 0;
+	while (e < 0 && !(m & 1)) {
+		m >>= 1;
+		e++;
+	}
+	big_init(&n);
+	big_init(&d);
+	if (set_u64(&n, m, neg) || big_set_i64(&d, 1) ||
+	    big_shl(e >= 0 ? &n : &d, e >= 0 ? &n : &d,
+	    (size_t)(e >= 0 ? e : -e))) {
+		big_free(&n);
+		big_free(&d);
+		return BIG_ENOMEM;
+	}
+	return make(r, &n, &d);
+}
+
+/*
+ * *x = a correctly rounded (to nearest, ties to even), subnormal results
+ * included; BIG_ERANGE with *x = ±inf when |a| rounds to 2^1024 or more.
+ * The quotient num·2^k / den is taken with k chosen so that it has 56 or
+ * 57 bits, and its remainder is the sticky bit: enough for round_double
+ * to round once, from the exact value.  Values far outside the double
+ * range are decided from the bit lengths alone.
+ */
+int
+rat_to_double(double *x, const rat *a)
+{
+	long dbits, k;
+	big n, d, q, rem;
+	int st = BIG_ENOMEM, neg = a->num.neg;
+
+	if (a->num.n == 0) {
+		*x = 0;
+		return BIG_OK;
+	}
+	/* 2^(dbits-1) < |a| < 2^(dbits+1) */
+	dbits = (long)big_bits(&a->num) - (long)big_bits(&a->den);
+	if (dbits > 1025) {
+		*x = neg ? -HUGE_VAL : HUGE_VAL;
+		return BIG_ERANGE;
+	}
+	if (dbits < -1077) {
+		*x = neg ? -0.0 : 0.0;
+		return BIG_OK;
+	}
+	k = 56 - dbits;
+	big_init(&n);
+	big_init(&d);
+	big_init(&q);
+	big_init(&rem);
+	if (big_shl(&n, &a->num, (size_t)(k > 0 ? k : 0)) ||
+	    big_shl(&d, &a->den, (size_t)(k < 0 ? -k : 0)) ||
+	    big_divmod(&q, &rem, &n, &d))
+		goto out;
+	st = round_double(x, &q, -k, rem.n > 0, neg);
+out:
+	big_free(&n);
+	big_free(&d);
+	big_free(&q);
+	big_free(&rem);
+	return st;
+}
+
+/* r = 10^k (k >= 0), nine zeros at a time. */
+static int
+pow10_big(big *r, long k)
+{
+	static const uint32_t p10[9] = {
+		1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000
+	};
+
+	if (big_set_i64(r, 1))
+		return BIG_ENOMEM;
+	for (; k >= 9; k -= 9)
+		if (mul_small(r, TEN9, 0))
+			return BIG_ENOMEM;
+	return mul_small(r, p10[k], 0);
+}
+
+/* r = 5^k (k >= 0), thirteen fives at a time. */
+static int
+pow5_big(big *r, long k)
+{
+	uint32_t p = 1;
+
+	if (big_set_i64(r, 1))
+		return BIG_ENOMEM;
+	for (; k >= 13; k -= 13)
+		if (mul_small(r, FIVE13, 0))
+			return BIG_ENOMEM;
+	while (k-- > 0)
+		p *= 5;
+	return mul_small(r, p, 0);
+}
+
+/*
+ * A decimal of s[0..len-1], [sign] (digit+ ["." digit*] | "." digit+)
+ * [("e"|"E") [sign] digit+], as its sign, the span [*from, *to) of its
+ * significant digits (leading and trailing zeros cut off; may contain
+ * the '.'; empty for zero) and the exponent *e10 of the last of them:
+ * the value is ±digits·10^e10.  The exponent saturates far beyond any
+ * limit, so no input overflows it.
+ */
+static int
+dec_scan(const char *s, size_t len, int *neg, size_t *from, size_t *to,
+    long long *e10)
+{
+	const long long sat = 1000000000000000LL;	/* 10^15 */
+	size_t i = 0, mfrom, mto, nfrac = 0, k;
+	long long ex = 0;
+	int eneg = 0, ndig = 0, point = 0;
+
+	*neg = 0;
+	if (i < len && (s[i] == '+' || s[i] == '-'))
+		*neg = s[i++] == '-';
+	mfrom = i;
+	for (; i < len && (isdig(s[i]) || (s[i] == '.' && !point)); i++) {
+		if (s[i] == '.')
+			point = 1;
+		else {
+			ndig = 1;
+			nfrac += point;
+		}
+	}
+	mto = i;
+	if (!ndig)
+		return BIG_ESYNTAX;
+	if (i < len && (s[i] == 'e' || s[i] == 'E')) {
+		i++;
+		if (i < len && (s[i] == '+' || s[i] == '-'))
+			eneg = s[i++] == '-';
+		if (i == len || !isdig(s[i]))
+			return BIG_ESYNTAX;
+		for (; i < len && isdig(s[i]); i++)
+			if (ex < sat)
+				ex = ex * 10 + (s[i] - '0');
+	}
+	if (i != len)
+		return BIG_ESYNTAX;
+	ex = eneg ? -ex : ex;
+	/* the fraction digits, then the cut trailing zeros, move e10 */
+	ex -= nfrac < (size_t)sat ? (long long)nfrac : sat;
+	while (mfrom < mto && (s[mfrom] == '0' || s[mfrom] == '.'))
+		mfrom++;
+	for (k = 0; mto > mfrom && (s[mto - 1] == '0' || s[mto - 1] == '.');
+	    mto--)
+		k += s[mto - 1] == '0';
+	ex += k < (size_t)sat ? (long long)k : sat;
+	*from = mfrom;
+	*to = mto;
+	*e10 = ex;
+	return BIG_OK;
+}
+
+/*
+ * r = the decimal s[0..len-1] exactly.  The value is digits·10^e10: for
+ * e10 < 0 the denominator is 10^-e10 = 2^k·5^k, and since the digits
+ * end in a nonzero one they are not divisible by 10, so the common
+ * factor is a power of two or a power of five alone: cancelled by a
+ * shift or by divisions by 5, not by a gcd of big numbers.
+ */
+static int
+dec_value(rat *r, const char *s, size_t len)
+{
+	size_t from, to, nd, i;
+	long long e10;
+	long k, k2, k5;
+	big n, d;
+	int neg, st;
+
+	if ((st = dec_scan(s, len, &neg, &from, &to, &e10)) != BIG_OK)
+		return st;
+	for (i = from, nd = 0; i < to; i++)
+		nd += s[i] != '.';
+	if (nd == 0)
+		return rat_set_i64(r, 0, 1);
+	if (nd > BIG_DEC_DIGITS || e10 > BIG_DEC_EXP || e10 < -BIG_DEC_EXP)
+		return BIG_ERANGE;
+	big_init(&n);
+	big_init(&d);
+	st = BIG_ENOMEM;
+	if (digits_to_big(&n, s, from, to))
+		goto fail;
+	k = (long)(e10 < 0 ? -e10 : e10);
+	if (e10 >= 0) {
+		if (pow10_big(&d, k) || big_mul(&n, &n, &d) ||
+		    big_set_i64(&d, 1))
+			goto fail;
+	} else {
+		k2 = k5 = k;
+		for (i = 0; (long)i < k2 && !bit(&n, i); i++)
+			;
+		if (big_shr(&n, &n, i))
+			goto fail;
+		k2 -= (long)i;
+		while (k5 >= 13 && mod_small(&n, FIVE13) == 0) {
+			(void)div_small(&n, FIVE13);
+			k5 -= 13;
+		}
+		while (k5 > 0 && mod_small(&n, 5) == 0) {
+			(void)div_small(&n, 5);
+			k5--;
+		}
+		if (pow5_big(&d, k5) || big_shl(&d, &d, (size_t)k2))
+			goto fail;
+	}
+	n.neg = neg;
+	rat_free(r);
+	r->num = n;
+	r->den = d;
+	return BIG_OK;
+fail:
+	big_free(&n);
+	big_free(&d);
+	return st;
+}
+
+/*
+ * r = the number s[0..len-1] exactly: a decimal, [sign] (digit+ ["."
+ * digit*] | "." digit+) [("e"|"E") [sign] digit+], or two of them as
+ * "p/q" (the syntax of num_parse in num.h).  "0.1" is 1/10, "-1.5e-3"
+ * -3/2000.  Beyond BIG_DEC_DIGITS or BIG_DEC_EXP: BIG_ERANGE; a bad
+ * number: BIG_ESYNTAX; q == 0: BIG_EZERODIV.  On an error r is
+ * unchanged.
+ */
+int
+rat_from_dec(rat *r, const char *s, size_t len)
+{
+	const char *slash = memchr(s, '/', len);
+	rat p, q;
+	int st;
+
+	if (rat_init(&p) || rat_init(&q)) {
+		st = BIG_ENOMEM;
+		goto out;
+	}
+	if (slash == NULL) {
+		if ((st = dec_value(&p, s, len)) == BIG_OK) {
+			rat_free(r);
+			*r = p;
+			big_init(&p.num);
+			big_init(&p.den);
+		}
+		goto out;
+	}
+	if ((st = dec_value(&p, s, (size_t)(slash - s))) != BIG_OK ||
+	    (st = dec_value(&q, slash + 1, len - (size_t)(slash - s) - 1)) !=
+	    BIG_OK)
+		goto out;
+	st = rat_div(r, &p, &q);
+out:
+	rat_free(&p);
+	rat_free(&q);
+	return st;
+}
+
+/*
+ * The n-digit integer q with 10^(n-1) <= q < 10^n nearest |a|·10^(n-1-x)
+ * (ties to even) and the exponent x, so that |a| rounds to q·10^(x-n+1)
+ * with q's first digit in the 10^x place; *exact when no rounding was
+ * needed.  x starts from the bit lengths (off by at most one) and is
+ * corrected until the quotient has n digits.
+ */
+static int
+dec_round(big *q, long *x, int *exact, const rat *a, int n)
+{
+	big lo, hi, num, den, rem;
+	long dbits = (long)big_bits(&a->num) - (long)big_bits(&a->den), k;
+	int st = BIG_ENOMEM, c, tries;
+
+	big_init(&lo);
+	big_init(&hi);
+	big_init(&num);
+	big_init(&den);
+	big_init(&rem);
+	if (pow10_big(&lo, n - 1) || pow10_big(&hi, n))
+		goto out;
+	/* 2^(dbits-1) < |a| < 2^(dbits+1) */
+	*x = (long)floor((double)dbits * 0.30102999566398120);
+	for (tries = 0;; tries++) {
+		assert(tries < 4);
+		/* q = floor(|a|·10^k), k = n - 1 - x */
+		k = n - 1 - *x;
+		if (k >= 0 ? pow10_big(&num, k) ||
+		    big_mul(&num, &num, &a->num) || big_copy(&den, &a->den) :
+		    pow10_big(&den, -k) || big_mul(&den, &den, &a->den) ||
+		    big_copy(&num, &a->num))
+			goto out;
+		if (big_divmod(q, &rem, &num, &den))
+			goto out;
+		q->neg = rem.neg = 0;
+		if (big_cmp(q, &lo) < 0)
+			(*x)--;
+		else if (big_cmp(q, &hi) >= 0)
+			(*x)++;
+		else
+			break;
+	}
+	*exact = rem.n == 0;
+	/* round half to even: compare 2·rem with den */
+	if (big_shl(&rem, &rem, 1))
+		goto out;
+	c = big_cmp(&rem, &den);
+	if (c > 0 || (c == 0 && (q->d[0] & 1))) {
+		if (mul_small(q, 1, 1))
+			goto out;
+		if (big_cmp(q, &hi) == 0) {
+			if (big_copy(q, &lo))
+				goto out;
+			(*x)++;
+		}
+	}
+	st = BIG_OK;
+out:
+	big_free(&lo);
+	big_free(&hi);
+	big_free(&num);
+	big_free(&den);
+	big_free(&rem);
+	return st;
+}
+
+/*
+ * *s = a rounded to `digits` significant digits (>= 1), half to even on
+ * the exact value, written as printf's "%.*g" writes a double: trailing
+ * zeros dropped; "1.25", "-0.001", "1e+100", "1.5e-07" (positional when
+ * the exponent x of the first digit is -4 <= x < digits, else d.ddde±xx
+ * with two exponent digits at least).  Zero is "0".  *exact (if not
+ * NULL) = 1 when the string is the value itself.  The string is from
+ * malloc; the caller frees it.
+ */
+int
+rat_to_dec(char **s, int *exact, const rat *a, int digits)
+{
+	big q;
+	char *dg = NULL, *buf, *p;
+	long x = 0, i, nd;
+	int ex = 1;
+	size_t size;
+
+	assert(digits >= 1);
+	big_init(&q);
+	if (a->num.n > 0 && dec_round(&q, &x, &ex, a, digits))
+		goto fail;
+	if (big_to_dec(&dg, &q))
+		goto fail;
+	for (nd = (long)strlen(dg); nd > 1 && dg[nd - 1] == '0'; nd--)
+		;
+	/* room: sign, "0.", -x-1 zeros or x+1 digits, point, digits,
+	   exponent, NUL */
+	size = (size_t)nd + (size_t)(x < 0 ? -x : x) + 32;
+	if ((buf = xrealloc(NULL, size, 1)) == NULL)
+		goto fail;
+	p = buf;
+	if (a->num.neg)
+		*p++ = '-';
+	if (a->num.n == 0) {
+		*p++ = '0';
+	} else if (x < -4 || x >= digits) {
+		*p++ = dg[0];
+		if (nd > 1) {
+			*p++ = '.';
+			memcpy(p, dg + 1, (size_t)nd - 1);
+			p += nd - 1;
+		}
+		*p++ = 'e';
+		*p++ = x < 0 ? '-' : '+';
+		i = x < 0 ? -x : x;
+		if (i < 10)
+			*p++ = '0';
+		p += sprintf(p, "%ld", i);
+	} else if (x < 0) {
+		*p++ = '0';
+		*p++ = '.';
+		for (i = -1; i > x; i--)
+			*p++ = '0';
+		memcpy(p, dg, (size_t)nd);
+		p += nd;
+	} else {
+		for (i = 0; i <= x; i++)
+			*p++ = i < nd ? dg[i] : '0';
+		if (nd > x + 1) {
+			*p++ = '.';
+			memcpy(p, dg + x + 1, (size_t)(nd - x - 1));
+			p += nd - x - 1;
+		}
+	}
+	*p = '\0';
+	free(dg);
+	big_free(&q);
+	if (exact != NULL)
+		*exact = ex;
+	*s = buf;
+	return BIG_OK;
+fail:
+	free(dg);
+	big_free(&q);
+	return BIG_ENOMEM;
+}
