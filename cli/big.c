@@ -1325,6 +1325,9 @@ rat_from_dec(rat *r, const char *s, size_t len)
 	rat p, q;
 	int st;
 
+	/* both freeable whichever rat_init fails */
+	big_init(&q.num);
+	big_init(&q.den);
 	if (rat_init(&p) || rat_init(&q)) {
 		st = BIG_ENOMEM;
 		goto out;
