@@ -41,10 +41,10 @@ FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
-	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o
+	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o
 TESTS = $(B)/test_num $(B)/test_lib $(B)/test_stiff $(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
-	$(B)/clone_dump $(B)/clone_dump_nofma
+	$(B)/clone_dump $(B)/clone_dump_nofma $(B)/test_big $(B)/test_bigoom
 
 all: $(B)/raycalc $(B)/libraycalc.a
 
@@ -157,11 +157,20 @@ $(B)/cli/show.o: cli/show.c $(CLIH)
 $(B)/cli/json.o: cli/json.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/json.c
+$(B)/cli/big.o: cli/big.c cli/big.h
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/big.c
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
 $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/num.h
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c $(LDLIBS)
+$(B)/test_big: tests/test_big.c tests/check.h cli/big.h $(B)/cli/big.o
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_big.c $(B)/cli/big.o $(LDLIBS)
+# big.c again, with the allocator that fails on demand (BIG_TEST_ALLOC).
+$(B)/test_bigoom: tests/test_bigoom.c tests/check.h cli/big.c cli/big.h
+	$(CC) $(ALL_CFLAGS) -DBIG_TEST_ALLOC -Icli -o $@ tests/test_bigoom.c \
+		cli/big.c $(LDLIBS)
 $(B)/test_lib: tests/test_lib.c tests/check.h $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Ilib -o $@ tests/test_lib.c $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_stiff: tests/test_stiff.c cli/ref.c cli/ref.h tests/check.h $(B)/libraycalc.a
@@ -269,7 +278,7 @@ valgrind: all $(TESTS)
 		echo "# skip: make valgrind: valgrind not installed"; exit 0; \
 	fi; \
 	fail=0; \
-	for t in test_num test_lib test_need test_api; do \
+	for t in test_num test_lib test_need test_api test_big test_bigoom; do \
 		st=0; $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/$$t \
 		    >/dev/null </dev/null || st=$$?; \
 		if [ $$st -ne 99 ] && [ ! -s $(B)/valgrind.log ]; then \

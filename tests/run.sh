@@ -5,8 +5,8 @@
 #
 # Every check prints "ok ID description" or "FAIL ID description: why"
 # (tests/check.h).  In order: the unit tests (test_num, test_lib,
-# test_stiff, test_need, test_api), the FMA copies against the plain
-# kernels (clone_dump), the golden CLI tests (tgolden on
+# test_stiff, test_need, test_api, test_big, test_bigoom), the FMA
+# copies against the plain kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
 # page lint (groff, if installed), the link-time leave-out check (nm,
@@ -110,7 +110,7 @@ unit() {
 # last.
 unit test_verdict &
 VPID=$!
-for t in test_num test_lib test_stiff test_need test_api; do
+for t in test_num test_lib test_stiff test_need test_api test_big test_bigoom; do
 	unit "$t"
 	section "$TMP/$t.out"
 done
