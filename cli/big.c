@@ -683,6 +683,7 @@ digits_to_big(big *r, const char *s, size_t from, size_t to)
 	return BIG_OK;
 }
 
+/* An ASCII digit, whatever the locale (isdigit() need not be). */
 static int
 isdig(char c)
 {
@@ -1419,55 +1420,28 @@ out:
 }
 
 /*
- * *s = a rounded to `digits` significant digits (>= 1), half to even on
- * the exact value, written as printf's "%.*g" writes a double: trailing
- * zeros dropped; "1.25", "-0.001", "1e+100", "1.5e-07" (positional when
- * the exponent x of the first digit is -4 <= x < digits, else d.ddde±xx
- * with two exponent digits at least).  Zero is "0".  *exact (if not
- * NULL) = 1 when the string is the value itself.  The string is from
- * malloc; the caller frees it.
+ * buf = the digits dg[0..nd-1] (nd >= 1, no trailing zero unless dg is
+ * "0") with the first in the 10^x place, laid out as printf's %.*g:
+ * positional for -4 <= x < digits, else d.ddde±xx.  buf has room for
+ * nd + |x| + 32 chars.
  */
-int
-rat_to_dec(char **s, int *exact, const rat *a, int digits)
+static void
+layout(char *buf, const char *dg, long nd, long x, int digits)
 {
-	big q;
-	char *dg = NULL, *buf, *p;
-	long x = 0, i, nd;
-	int ex = 1;
-	size_t size;
+	char *p = buf;
+	long i;
 
-	assert(digits >= 1);
-	big_init(&q);
-	if (a->num.n > 0 && dec_round(&q, &x, &ex, a, digits))
-		goto fail;
-	if (big_to_dec(&dg, &q))
-		goto fail;
-	for (nd = (long)strlen(dg); nd > 1 && dg[nd - 1] == '0'; nd--)
-		;
-	/* room: sign, "0.", -x-1 zeros or x+1 digits, point, digits,
-	   exponent, NUL */
-	size = (size_t)nd + (size_t)(x < 0 ? -x : x) + 32;
-	if ((buf = xrealloc(NULL, size, 1)) == NULL)
-		goto fail;
-	p = buf;
-	if (a->num.neg)
-		*p++ = '-';
-	if (a->num.n == 0) {
-		*p++ = '0';
-	} else if (x < -4 || x >= digits) {
+	if (x < -4 || x >= digits) {
 		*p++ = dg[0];
 		if (nd > 1) {
 			*p++ = '.';
 			memcpy(p, dg + 1, (size_t)nd - 1);
 			p += nd - 1;
 		}
-		*p++ = 'e';
-		*p++ = x < 0 ? '-' : '+';
-		i = x < 0 ? -x : x;
-		if (i < 10)
-			*p++ = '0';
-		p += sprintf(p, "%ld", i);
-	} else if (x < 0) {
+		sprintf(p, "e%c%02ld", x < 0 ? '-' : '+', x < 0 ? -x : x);
+		return;
+	}
+	if (x < 0) {
 		*p++ = '0';
 		*p++ = '.';
 		for (i = -1; i > x; i--)
@@ -1484,14 +1458,42 @@ rat_to_dec(char **s, int *exact, const rat *a, int digits)
 		}
 	}
 	*p = '\0';
-	free(dg);
+}
+
+/*
+ * *s = a rounded to `digits` significant digits (>= 1), half to even on
+ * the exact value (dec_round), laid out as printf's "%.*g" lays out a
+ * double (layout), with a '-' before a negative value.  *exact (if not
+ * NULL) = 1 when no rounding happened.  The string is from malloc.
+ */
+int
+rat_to_dec(char **s, int *exact, const rat *a, int digits)
+{
+	big q;
+	char *dg = NULL, *buf;
+	long x = 0, nd;
+	int ex = 1;
+
+	assert(digits >= 1);
+	big_init(&q);
+	if ((a->num.n > 0 && dec_round(&q, &x, &ex, a, digits)) ||
+	    big_to_dec(&dg, &q)) {
+		big_free(&q);
+		return BIG_ENOMEM;
+	}
 	big_free(&q);
+	for (nd = (long)strlen(dg); nd > 1 && dg[nd - 1] == '0'; nd--)
+		;
+	buf = xrealloc(NULL, (size_t)nd + (size_t)(x < 0 ? -x : x) + 32, 1);
+	if (buf == NULL) {
+		free(dg);
+		return BIG_ENOMEM;
+	}
+	buf[0] = '-';
+	layout(buf + a->num.neg, dg, nd, x, digits);
+	free(dg);
 	if (exact != NULL)
 		*exact = ex;
 	*s = buf;
 	return BIG_OK;
-fail:
-	free(dg);
-	big_free(&q);
-	return BIG_ENOMEM;
 }

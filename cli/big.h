@@ -157,7 +157,7 @@ int	rat_to_double(double *x, const rat *a);
  * so "0.1" is 1/10, "-1.5e-3" -3/2000, "1e-323" 1/10^323, "1/3" 1/3.
  * BIG_ESYNTAX for anything else (spaces, inf, nan, hex); BIG_ERANGE
  * beyond BIG_DEC_DIGITS or BIG_DEC_EXP ("1e999999999"), decided from
- * the text before anything is allocated; BIG_EZERODIV for p/0.  r is
+ * the text before any big number is built; BIG_EZERODIV for p/0.  r is
  * unchanged on an error.
  */
 int	rat_from_dec(rat *r, const char *s, size_t len);

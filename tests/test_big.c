@@ -878,6 +878,11 @@ test_rat_dec(void)
 			check_report(st == lim[i].st, id, what, detail);
 		}
 	}
+	/* not NUL-terminated: only len chars are read */
+	st = rat_from_dec(&r, "0.1259", 5);
+	check_report(st == BIG_OK && !strcmp(dec(&r.num), "1") &&
+	    !strcmp(dec(&r.den), "8"), "rat-1.5", "rat_from_dec reads only len "
+	    "chars (\"0.125\" of \"0.1259\")", dec(&r.den));
 	/* the limit on significant digits: BIG_DEC_DIGITS pass, one more
 	   does not; zeros around them do not count */
 	{
