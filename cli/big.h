@@ -11,14 +11,15 @@
  * after.  Every function that may allocate returns a status: BIG_OK (0)
  * or BIG_ENOMEM, never aborting.  After BIG_ENOMEM the output holds some
  * valid value (unspecified) and can still be freed or reused; the inputs
- * are unchanged.  Outputs may alias inputs (big_add(&a, &a, &b) is fine)
- * unless a function says otherwise.
+ * that are not also the output are unchanged.  Outputs may alias inputs
+ * (big_add(&a, &a, &b) is fine) unless a function says otherwise.
+ * tests/test_bigoom.c fails every allocation of every function in turn.
  *
- * Preconditions (an initialized argument, a nonzero divisor for
- * big_divmod, a nonnegative argument for big_sqrt, digits >= 1) are
- * assert()ed: they are the caller's bugs, not the data's.  What the data
- * can get wrong (a zero denominator from the user, a bad decimal, a
- * double that overflows) is a status.
+ * Preconditions (a nonzero divisor for big_divmod, a nonnegative
+ * argument for big_sqrt, digits >= 1 for rat_to_dec) are assert()ed:
+ * they are the caller's bugs, not the data's.  What the data can get
+ * wrong (a zero denominator from the user, a bad decimal, a double that
+ * overflows) is a status.  Arguments must have been initialized.
  */
 #ifndef BIG_H
 #define BIG_H
