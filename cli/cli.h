@@ -146,6 +146,12 @@ extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
 void	list_prims(char *buf, size_t n, int rays_only);
 
 /* parse.c: each returns 0, or -1 with a one-line message in err. */
+/* The message into err[n], and -1: the failure return of them all. */
+int	cli_fail(char *err, size_t n, const char *fmt, ...)
+	    __attribute__((format(printf, 3, 4)));
+/* Words shown in messages are cut to a readable length: "%.*s", WCUT(w). */
+#define WCUT(s) (int)(strlen(s) > 80 ? 80 : strlen(s)), (s)
+int	vec_is_zero(const double *v);
 int	prim_lookup(const char *name);
 int	method_ok(int prim, int method);
 void	list_methods(char *buf, size_t n, int prim);

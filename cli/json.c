@@ -170,15 +170,22 @@ json_exact_quadric(const struct exercise *ex)
 	}
 }
 
-void
-json_exact_plane(const struct exercise *ex)
+/* the plane's D, t = numerator/denominator and the case (plane, triangle) */
+static void
+exact_plane_eq(void)
 {
-	(void)ex;
 	xstr("D", &X->D);
 	xstr("numerator", &X->num);
 	xstr("denominator", &X->den);
 	if (X->ok)	/* a verdict only from a whole exact run */
 		jstr("case", rc_case_name(X->kase));
+}
+
+void
+json_exact_plane(const struct exercise *ex)
+{
+	(void)ex;
+	exact_plane_eq();
 	if (X->kase == RC_CASE_ONE)
 		xstr("t", &X->t);
 }
@@ -188,11 +195,7 @@ json_exact_triangle(const struct exercise *ex)
 {
 	(void)ex;
 	xarr("normal", X->N, 3);
-	xstr("D", &X->D);
-	xstr("numerator", &X->num);
-	xstr("denominator", &X->den);
-	if (X->ok)	/* a verdict only from a whole exact run */
-		jstr("case", rc_case_name(X->kase));
+	exact_plane_eq();
 	if (X->kase == RC_CASE_PARALLEL)
 		return;
 	xstr("t", &X->t);

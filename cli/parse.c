@@ -17,8 +17,8 @@
 #include "cli.h"
 #include "num.h"
 
-static int
-fail(char *err, size_t n, const char *fmt, ...)
+int
+cli_fail(char *err, size_t n, const char *fmt, ...)
 {
 	va_list ap;
 
@@ -104,8 +104,6 @@ why(const char *value, int st)
 	    num_strerror(st);
 }
 
-/* Words shown in messages are cut to a readable length. */
-#define W(s) (int)(strlen(s) > 80 ? 80 : strlen(s)), (s)
 
 int
 param_index(int prim, const char *name)
@@ -139,18 +137,18 @@ parse_end(const struct pdef *pd, const char *a, const char *v, double *x,
 	if (st == NUM_OK)
 		return 0;
 	if (strchr(v, ','))
-		return fail(err, n, "%.*s: expected a number, not a vector",
-		    W(a));
+		return cli_fail(err, n, "%.*s: expected a number, not a vector",
+		    WCUT(a));
 	/* an overflowing decimal tmax probably meant no bound */
 	if (st == NUM_ERANGE && (pd->flags & PF_TMAX) &&
 	    isinf(strtod(v, NULL)))
-		return fail(err, n, "%.*s: %s (tmax=inf for no upper bound)",
-		    W(a), num_strerror(st));
+		return cli_fail(err, n, "%.*s: %s (tmax=inf for no upper bound)",
+		    WCUT(a), num_strerror(st));
 	if (!nonfinite_word(v))
-		return fail(err, n, "%.*s: %s", W(a), num_strerror(st));
+		return cli_fail(err, n, "%.*s: %s", WCUT(a), num_strerror(st));
 	if (pd->flags & PF_TMIN)
-		return fail(err, n, "%.*s: tmin must be a finite number", W(a));
-	return fail(err, n, "%.*s: expected a number or inf", W(a));
+		return cli_fail(err, n, "%.*s: tmin must be a finite number", WCUT(a));
+	return cli_fail(err, n, "%.*s: expected a number or inf", WCUT(a));
 }
 
 int
@@ -164,17 +162,17 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 	int j, st;
 
 	if (eq == NULL || eq == a)
-		return fail(err, n, "%.*s: expected NAME=VALUE", W(a));
+		return cli_fail(err, n, "%.*s: expected NAME=VALUE", WCUT(a));
 	j = find_param(pd, a, (size_t)(eq - a));
 	if (j < 0) {
 		list_params(list, sizeof list, pd);
-		return fail(err, n, "%.*s: unknown parameter for %s (%s)", W(a),
+		return cli_fail(err, n, "%.*s: unknown parameter for %s (%s)", WCUT(a),
 		    prims[prim].name, list);
 	}
 	v = &in->pv[j];
 	if (v->word && v->layer == layer)
-		return fail(err, n, "%.*s: %s given twice (also as %.*s)", W(a),
-		    pd[j].name, W(v->word));
+		return cli_fail(err, n, "%.*s: %s given twice (also as %.*s)", WCUT(a),
+		    pd[j].name, WCUT(v->word));
 	if (pd[j].flags & (PF_TMIN | PF_TMAX)) {
 		if (parse_end(&pd[j], a, eq + 1, &v->v[0], err, n) != 0)
 			return -1;
@@ -186,9 +184,9 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 		st = num_parse(eq + 1, strlen(eq + 1), &x);
 		if (st != NUM_OK) {
 			if (strchr(eq + 1, ','))
-				return fail(err, n, "%.*s: expected a number, "
-				    "not a vector", W(a));
-			return fail(err, n, "%.*s: %s", W(a), why(eq + 1, st));
+				return cli_fail(err, n, "%.*s: expected a number, "
+				    "not a vector", WCUT(a));
+			return cli_fail(err, n, "%.*s: %s", WCUT(a), why(eq + 1, st));
 		}
 		v->v[0] = x;
 		v->v[1] = v->v[2] = 0;
@@ -199,7 +197,7 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 
 		st = vec_parse(eq + 1, x, &dim);
 		if (st != NUM_OK)
-			return fail(err, n, "%.*s: %s", W(a), why(eq + 1, st));
+			return cli_fail(err, n, "%.*s: %s", WCUT(a), why(eq + 1, st));
 		memcpy(v->v, x, sizeof x);
 		v->dim = dim;
 	}
@@ -208,8 +206,8 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 	return 0;
 }
 
-static int
-is_zero(const double *v)
+int
+vec_is_zero(const double *v)
 {
 	return v[0] == 0 && v[1] == 0 && v[2] == 0;
 }
@@ -225,13 +223,13 @@ interval_build(const struct pval *lo, const struct pval *hi, double *tmin,
 	if (*tmin <= *tmax)
 		return 0;
 	if (has_lo && has_hi)
-		return fail(err, n, "%.*s: tmin must not exceed tmax (%.*s)",
-		    W(lo->word), W(hi->word));
+		return cli_fail(err, n, "%.*s: tmin must not exceed tmax (%.*s)",
+		    WCUT(lo->word), WCUT(hi->word));
 	if (has_hi)
-		return fail(err, n, "%.*s: tmax must not be less than tmin "
-		    "(0 when not given)", W(hi->word));
+		return cli_fail(err, n, "%.*s: tmax must not be less than tmin "
+		    "(0 when not given)", WCUT(hi->word));
 	/* tmin > inf cannot be: parse_word keeps tmin finite */
-	return fail(err, n, "%.*s: tmin must not exceed tmax", W(lo->word));
+	return cli_fail(err, n, "%.*s: tmin must not exceed tmax", WCUT(lo->word));
 }
 
 int
@@ -259,13 +257,13 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 			ndim = pv[i].dim;
 			dim_word = pv[i].word;
 		} else if (pv[i].dim != ndim)
-			return fail(err, n, "%.*s: %d components, but %.*s has %d",
-			    W(pv[i].word), pv[i].dim, W(dim_word), ndim);
+			return cli_fail(err, n, "%.*s: %d components, but %.*s has %d",
+			    WCUT(pv[i].word), pv[i].dim, WCUT(dim_word), ndim);
 	}
 	if (ndim == 0)
 		ndim = 3;
 	if (pr->name2d == NULL && ndim != 3)
-		return fail(err, n, "%.*s: %s needs 3D vectors", W(dim_word),
+		return cli_fail(err, n, "%.*s: %s needs 3D vectors", WCUT(dim_word),
 		    pr->name);
 	ex->dim = ndim;
 
@@ -273,9 +271,9 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 	for (i = 0; pd[i].name; i++) {
 		if (!(pd[i].flags & PF_OPT) && pv[i].word == NULL) {
 			if (pd[i].alias)
-				return fail(err, n, "%s: missing parameter %s (%s)",
+				return cli_fail(err, n, "%s: missing parameter %s (%s)",
 				    pr->name, pd[i].name, pd[i].alias);
-			return fail(err, n, "%s: missing parameter %s",
+			return cli_fail(err, n, "%s: missing parameter %s",
 			    pr->name, pd[i].name);
 		}
 	}
@@ -284,9 +282,9 @@ exercise_build(int prim, const struct input *in, struct exercise *ex,
 		memcpy(ex->ray.o, pv[0].v, sizeof ex->ray.o);
 		memcpy(ex->ray.d, pv[1].v, sizeof ex->ray.d);
 		ex->ray.dim = ndim;
-		if (is_zero(ex->ray.d))
-			return fail(err, n, "%.*s: direction must not be the zero "
-			    "vector", W(pv[1].word));
+		if (vec_is_zero(ex->ray.d))
+			return cli_fail(err, n, "%.*s: direction must not be the zero "
+			    "vector", WCUT(pv[1].word));
 		if (interval_build(&pv[param_index(prim, "tmin")],
 		    &pv[param_index(prim, "tmax")], &ex->ray.tmin,
 		    &ex->ray.tmax, err, n) != 0)
@@ -311,10 +309,10 @@ exercise_run(struct exercise *ex, int method, unsigned need, char *err,
 		const struct pval *c =
 		    &ex->input.pv[param_index(ex->prim, pr->degenerate_param)];
 
-		return fail(err, n, "%.*s: %s", W(c->word), pr->degenerate);
+		return cli_fail(err, n, "%.*s: %s", WCUT(c->word), pr->degenerate);
 	}
 	if (st != RC_OK)
-		return fail(err, n, "%s: %s", pr->name, rc_strerror(st));
+		return cli_fail(err, n, "%s: %s", pr->name, rc_strerror(st));
 	return 0;
 }
 

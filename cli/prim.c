@@ -6,7 +6,6 @@
  * one row here, its hooks, and lib/'s kernel.
  */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -15,26 +14,6 @@
 #include "num.h"
 #include "out.h"
 #include "prim.h"
-
-/* Words shown in messages are cut to a readable length. */
-#define W(s) (int)(strlen(s) > 80 ? 80 : strlen(s)), (s)
-
-static int
-fail(char *err, size_t n, const char *fmt, ...)
-{
-	va_list ap;
-
-	va_start(ap, fmt);
-	vsnprintf(err, n, fmt, ap);
-	va_end(ap);
-	return -1;
-}
-
-static int
-is_zero(const double *v)
-{
-	return v[0] == 0 && v[1] == 0 && v[2] == 0;
-}
 
 /*
  * Parameter tables.  The index order is the one pv[] has in the hooks
@@ -99,8 +78,8 @@ build_sphere(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 	memcpy(ex->g.sphere.c, pv[2].v, sizeof ex->g.sphere.c);
 	ex->g.sphere.r = pv[3].word ? pv[3].v[0] : 1;
 	if (!(ex->g.sphere.r > 0))
-		return fail(err, n, "%.*s: radius must be positive",
-		    W(pv[3].word));
+		return cli_fail(err, n, "%.*s: radius must be positive",
+		    WCUT(pv[3].word));
 	return 0;
 }
 
@@ -138,14 +117,14 @@ build_plane(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 	rc_plane *pl = &ex->g.plane;
 
 	memcpy(pl->n, pv[2].v, sizeof pl->n);
-	if (is_zero(pl->n))
-		return fail(err, n, "%.*s: normal must not be the zero vector",
-		    W(pv[2].word));
+	if (vec_is_zero(pl->n))
+		return cli_fail(err, n, "%.*s: normal must not be the zero vector",
+		    WCUT(pv[2].word));
 	if (pv[3].word && pv[4].word)
-		return fail(err, n, "%.*s: give either D or p, not both "
-		    "(D given as %.*s)", W(pv[4].word), W(pv[3].word));
+		return cli_fail(err, n, "%.*s: give either D or p, not both "
+		    "(D given as %.*s)", WCUT(pv[4].word), WCUT(pv[3].word));
 	if (!pv[3].word && !pv[4].word)
-		return fail(err, n, "plane: missing parameter D (dist) or p "
+		return cli_fail(err, n, "plane: missing parameter D (dist) or p "
 		    "(point)");
 	if (pv[4].word) {
 		pl->has_point = 1;
@@ -232,9 +211,9 @@ build_box(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 	memcpy(b->max, pv[3].v, sizeof b->max);
 	for (i = 0; i < ex->dim; i++)
 		if (b->min[i] > b->max[i])
-			return fail(err, n, "%.*s: min exceeds max on the %c "
-			    "axis (%.*s)", W(pv[2].word), "xyz"[i],
-			    W(pv[3].word));
+			return cli_fail(err, n, "%.*s: min exceeds max on the %c "
+			    "axis (%.*s)", WCUT(pv[2].word), "xyz"[i],
+			    WCUT(pv[3].word));
 	return 0;
 }
 
@@ -272,21 +251,21 @@ build_cylinder(const struct pval *pv, struct exercise *ex, char *err,
 
 	cy->r = pv[2].word ? pv[2].v[0] : 1;
 	if (!(cy->r > 0))
-		return fail(err, n, "%.*s: radius must be positive",
-		    W(pv[2].word));
+		return cli_fail(err, n, "%.*s: radius must be positive",
+		    WCUT(pv[2].word));
 	memcpy(cy->c, pv[3].v, sizeof cy->c);
 	if (pv[4].word) {
 		memcpy(cy->axis, pv[4].v, sizeof cy->axis);
-		if (is_zero(cy->axis))
-			return fail(err, n, "%.*s: axis must not be the zero "
-			    "vector", W(pv[4].word));
+		if (vec_is_zero(cy->axis))
+			return cli_fail(err, n, "%.*s: axis must not be the zero "
+			    "vector", WCUT(pv[4].word));
 	} else
 		cy->axis[2] = 1;
 	if (pv[5].word) {
 		cy->h = pv[5].v[0];
 		if (!(cy->h > 0))
-			return fail(err, n, "%.*s: height must be positive",
-			    W(pv[5].word));
+			return cli_fail(err, n, "%.*s: height must be positive",
+			    WCUT(pv[5].word));
 	}
 	return 0;
 }
