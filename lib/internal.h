@@ -686,14 +686,66 @@ rc__fail(rc_result *res, int status)
 }
 
 /*
- * The next hit, zeroed: unrequested fields of a filled hit read zero.
- * Field by field: a memset of the 96 bytes compiles to rep stos at -O2,
- * which costs more than a fast path's whole arithmetic.
+ * The entry test of the shortcuts that answer a common call before any
+ * dispatch: nonzero when the call is 3D, of a method below lim (stable 0,
+ * textbook 1), for exactly the need want, over the default interval
+ * [0, inf) (tmin = +-0, tmax = +inf).  One integer test: each condition
+ * as bits ORed together, since every branch of an entry costs what an
+ * operation of the filter does.  The pointers are the caller's to test.
  */
+static inline int
+rc__plain(const rc_ray *ray, unsigned need, unsigned want, int method,
+    unsigned lim)
+{
+	uint64_t lo, hi;
+
+	memcpy(&lo, &ray->tmin, sizeof lo);
+	memcpy(&hi, &ray->tmax, sizeof hi);
+	return ((uint64_t)(need ^ want) | ((unsigned)method >= lim) |
+	    (uint64_t)(unsigned)(ray->dim ^ 3) | (lo << 1) |
+	    (hi ^ RC_BITS_INF)) == 0;
+}
+
+/* 1 when x and y have the same sign bit. */
+static inline int
+rc__same_sign(double x, double y)
+{
+	uint64_t a, b;
+
+	memcpy(&a, &x, sizeof a);
+	memcpy(&b, &y, sizeof b);
+	return ((a ^ b) >> 63) == 0;
+}
+
+/*
+ * The next hit, zeroed: unrequested fields of a filled hit read zero.
+ * Not by memset, which gcc compiles to rep stos at -O2 and costs more than
+ * a fast path's whole arithmetic, nor field by field (13 stores): with
+ * the GNU vector extension, six 16-byte stores (the hit is 8-aligned,
+ * hence aligned(8); may_alias, as they cover its ints too).
+ */
+#if defined(__GNUC__)
+typedef double rc__v2 __attribute__((vector_size(16), aligned(8),
+    may_alias));
+_Static_assert(sizeof(rc_hit) == 6 * sizeof(rc__v2),
+    "rc_hit is six 16-byte vectors: 11 doubles and 2 ints, no padding");
+#endif
+
 static inline rc_hit *
 rc__new_hit(rc_result *res)
 {
 	rc_hit *h = &res->hits[res->nhits++];
+#if defined(__GNUC__)
+	const rc__v2 z = { 0, 0 };
+	rc__v2 *p = (rc__v2 *)h;
+
+	p[0] = z;
+	p[1] = z;
+	p[2] = z;
+	p[3] = z;
+	p[4] = z;
+	p[5] = z;
+#else
 	int i;
 
 	h->t = 0;
@@ -705,6 +757,7 @@ rc__new_hit(rc_result *res)
 	}
 	h->front = 0;
 	h->part = 0;
+#endif
 	return h;
 }
 
