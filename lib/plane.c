@@ -646,10 +646,59 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 #define rc_ray_plane rc__ray_plane_fma
 #endif
 
+/*
+ * The verdict alone for [0, inf), the plane by D, in either method:
+ * t >= 0 iff num = D - o.n and den = d.n agree in sign (or num = 0).
+ * Returns 1 or 0, or -1 where this cannot decide.
+ *  - stable: plane_fast_hit's filter for this interval, straight-line:
+ *    den within 4u dm and num within 6u om (its comment derives them);
+ *    dm + om <= 2^100 also says every input is finite (x * 0 is NaN).
+ *  - textbook: plane_tb's sign reading, valid while no quotient num/den
+ *    can under- or overflow: |num| and |den| in [2^-500, 2^500] (or
+ *    num = 0), which also excludes a zero den and non-finite input.
+ */
+RC_INLINE int
+plane_hit0(const double *o, const double *d, const rc_plane *pl, int tb)
+{
+	const double *n = pl->n;
+	double p0 = o[0] * n[0], p1 = o[1] * n[1], p2 = o[2] * n[2];
+	double q0 = d[0] * n[0], q1 = d[1] * n[1], q2 = d[2] * n[2];
+	double num = pl->D - (p0 + p1 + p2), den = q0 + q1 + q2, dm, om;
+	double an = fabs(num), ad = fabs(den);
+
+	/* textbook: in that range num den neither under- nor overflows,
+	   and is >= 0 iff num = 0 or the signs agree */
+	if (tb)
+		return (ad >= 0x1p-500) & (ad <= 0x1p500) & ((an == 0) |
+		    ((an >= 0x1p-500) & (an <= 0x1p500))) ? num * den >= 0 :
+		    -1;
+	dm = fabs(q0) + fabs(q1) + fabs(q2);
+	om = fabs(pl->D) + fabs(p0) + fabs(p1) + fabs(p2);
+	return (dm + om <= 0x1p100) & (ad > 4 * RC_U * dm + FAST_SLACK) &
+	    (an > 6 * RC_U * om + FAST_SLACK) ? rc__same_sign(num, den) : -1;
+}
+
 int
 rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
     int method, rc_result *res)
 {
+	/*
+	 * The verdict alone over [0, inf) in 3D, the plane by D: decided
+	 * here when the filter can, before the dispatch to the FMA copy
+	 * (the filters have no FMA).
+	 */
+	if (res != NULL && ray != NULL && pl != NULL &&
+	    rc__plain(ray, need, RC_NEED_HIT, method, 2) & !pl->has_point) {
+		/* two calls, so that each inlined copy is specialized */
+		int v = method == RC_METHOD_TEXTBOOK ?
+		    plane_hit0(ray->o, ray->d, pl, 1) :
+		    plane_hit0(ray->o, ray->d, pl, 0);
+
+		if (v >= 0) {
+			rc__head(res, v, -1, RC_CASE_ONE);
+			return RC_OK;
+		}
+	}
 	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return plane_tb(ray, pl, need, method, res);
