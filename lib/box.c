@@ -587,73 +587,61 @@ box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 
 /*
  * The textbook method's common case from the entry (3D, no derivation):
- * the slabs by division as box_run's textbook branch computes them, a
- * zero direction component by the origin's place; the checks folded in
- * (finite slab ends need finite inputs; min <= max tested as such).
+ * the slabs by division as box_run's textbook branch computes them,
+ * straight-line, the checks folded in.  A zero direction component (the
+ * slab decided by the origin's place) and whatever fails a check go to
+ * box_general, which computes the same from validated input.
  */
-/*
- * One axis of box_tb, the notes' slab: the two quotients ordered, the
- * largest entry and the smallest exit so far (the first on ties); a
- * zero component divides nothing and leaves an empty slab as tn = inf.
- */
-#define TB_AXIS(i) do { \
-	double a_, b_; \
-	ok &= (bx->min[i] <= bx->max[i]) & (fabs(o[i]) <= DBL_MAX) & \
-	    (fabs(d[i]) <= DBL_MAX); \
-	if (d[i] == 0) { \
-		if (!(bx->min[i] <= o[i] && o[i] <= bx->max[i])) \
-			tn = INFINITY;	/* an empty slab */ \
-		break; \
-	} \
-	a_ = (bx->min[i] - o[i]) / d[i]; \
-	b_ = (bx->max[i] - o[i]) / d[i]; \
-	if (d[i] < 0) { \
-		double x_ = a_; \
-		a_ = b_; \
-		b_ = x_; \
-	} \
-	ok &= (fabs(a_) <= DBL_MAX) & (fabs(b_) <= DBL_MAX); \
-	if (a_ > tn || an < 0) { \
-		tn = tn == INFINITY ? tn : a_; \
-		an = i; \
-	} \
-	if (b_ < tf || af < 0) { \
-		tf = b_; \
-		af = i; \
-	} \
-} while (0)
-
 RC_NOINLINE static int
 box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d;
-	double tn = -INFINITY, tf = INFINITY, lo, hi;
-	int an = -1, af = -1, ok = 1, frn, frf;
+	double a, b, ln[3], hf[3], tn, tf, lo, hi, qs = 0;
+	int i, an, af, ok = 1, frn, frf;
 
-	if (res == NULL || ray == NULL || bx == NULL || ray->dim != 3 ||
-	    (need & RC_NEED_STEPS))
+	if (!((res != NULL) & (ray != NULL) & (bx != NULL)) ||
+	    ((ray->dim != 3) | ((need & RC_NEED_STEPS) != 0)))
 		return box_general(ray, bx, need, method, res);
 	o = ray->o;
 	d = ray->d;
 	lo = ray->tmin;
 	hi = ray->tmax;
-	TB_AXIS(0);
-	TB_AXIS(1);
-	TB_AXIS(2);
-	if (!(ok & (an >= 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
-		return box_general(ray, bx, need, method, res);
-	rc__head(res, 0, -1, RC_CASE_MISS);
-	if (tn > tf) {
-		res->kase = RC_CASE_MISS;
-		return RC_OK;
+	/*
+	 * Per axis the notes' two quotients, ordered (a min and a max: the
+	 * swap for d < 0, as both are finite when this path answers), and
+	 * the checks as one sum: a finite sum of the quotients' and of d's
+	 * magnitudes says that no quotient is infinite or NaN, so that no d
+	 * component is zero (x/0 is infinite or NaN) and every input finite
+	 * (an infinite d would make a quotient 0: hence d's own term).  A
+	 * huge finite sum only sends the call to box_general, as does a zero
+	 * d component (the slab then decided by the origin's place).
+	 */
+	RC_UNROLL3
+	for (i = 0; i < 3; i++) {
+		a = (bx->min[i] - o[i]) / d[i];
+		b = (bx->max[i] - o[i]) / d[i];
+		ln[i] = a < b ? a : b;
+		hf[i] = a > b ? a : b;
+		qs += (fabs(a) + fabs(b)) + fabs(d[i]);
+		ok &= bx->min[i] <= bx->max[i];
 	}
-	frn = tn >= lo && tn <= hi;
-	frf = tf >= lo && tf <= hi;
-	res->kase = frn || frf ? RC_CASE_HIT : RC_CASE_BEHIND;
-	res->hit = frn || frf;
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+	if (!(ok & (qs <= DBL_MAX) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
+		return box_general(ray, bx, need, method, res);
+	/* the largest entry and the smallest exit */
+	tn = ln[1] > ln[0] ? ln[1] : ln[0];
+	tn = ln[2] > tn ? ln[2] : tn;
+	tf = hf[1] < hf[0] ? hf[1] : hf[0];
+	tf = hf[2] < tf ? hf[2] : tf;
+	frn = (tn >= lo) & (tn <= hi) & (tn <= tf);
+	frf = (tf >= lo) & (tf <= hi) & (tn <= tf);
+	rc__head(res, frn | frf, -1, tn > tf ? RC_CASE_MISS : frn | frf ?
+	    RC_CASE_HIT : RC_CASE_BEHIND);
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || tn > tf)
 		return RC_OK;
+	/* the face of each end: the first axis that attains it */
+	an = (ln[0] != tn) * (1 + (ln[1] != tn));	/* as arithmetic: the */
+	af = (hf[0] != tf) * (1 + (hf[1] != tf));	/* axis is a coin flip */
 	if (!(need & RC_NEED_ALL)) {
 		/*
 		 * The nearest front end alone, chosen by selects rather than
