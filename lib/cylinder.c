@@ -893,8 +893,9 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 					v[j] -= vw * wu[j];
 			}
 			l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+			l = l > 0 ? 1 / l : 0;	/* one division (as cyl_tb) */
 			for (j = 0; j < 3; j++)
-				hh->normal[j] = l > 0 ? v[j] / l : 0;
+				hh->normal[j] = v[j] * l;
 		}
 	}
 	rc__finish_hits(res);
@@ -1017,8 +1018,9 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 					v[k] -= vw * wu[k];
 				l = sqrt(v[0] * v[0] + v[1] * v[1] +
 				    v[2] * v[2]);
+				l = l > 0 ? 1 / l : 0;	/* as cyl_naive */
 				for (k = 0; k < 3; k++)
-					h->normal[k] = l > 0 ? v[k] / l : 0;
+					h->normal[k] = v[k] * l;
 			}
 		}
 	return RC_OK;
@@ -1067,7 +1069,7 @@ cyl_certify(const double *o, const double *c, const double *d,
 {
 	double gl[3], V[3], Gl[3], Hm[3], hh[3], low = 0, H2 = 0;
 	double v = 0, ev = 0, Wh, Wl, rr, re, P, Pl, x1, y1, x2, y2, x3, y3;
-	double rho, erho, den, eden, del, edel;
+	double rho, erho, den, eden, iden, del, edel;
 	int i;
 
 	assert((sgn == 1 || sgn == -1) && s >= 0 && es >= 0);
@@ -1135,9 +1137,16 @@ cyl_certify(const double *o, const double *c, const double *d,
 	eden = ev + es + RC_U * den + FAST_SLACK;
 	if (!(den > 2 * eden))
 		return 0;
-	del = -sgn * rho / den;
-	edel = 1.01 * RC_U * fabs(del) + 1.01 * erho / den +
-	    1.01 * (fabs(rho) + erho) * eden / (den * (den - eden));
+	/*
+	 * One division: iden = fl(1/den) is within u of 1/den, so del =
+	 * fl(rho iden) is within (1 + u)^2 - 1 < 2.01u of rho/den, and the
+	 * bound's own products by iden lose one rounding more, which its
+	 * 1.01 factors cover.
+	 */
+	iden = 1 / den;
+	del = -sgn * rho * iden;
+	edel = 2.01 * RC_U * fabs(del) + 1.01 * erho * iden +
+	    1.01 * (fabs(rho) + erho) * eden * iden / (den - eden);
 	*t = tt + del;
 	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
 	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;
@@ -1213,8 +1222,8 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	mag = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + f[0] * f[0] +
 	    f[1] * f[1] + f[2] * f[2] + W + R2 + h * h;
 	eA = 8 * RC_U * DM2 + FAST_SLACK;
-	if (!(mag <= 0x1p200) || !(A > 2 * eA) || !(r > 0) || !(h >= 0) ||
-	    !(W >= 0x1p-200))
+	if (!((mag <= 0x1p200) & (A > 2 * eA) & (r > 0) & (h >= 0) &
+	    (W >= 0x1p-200)))
 		return cyl_general(ray, cy, need, method, res);
 	edF = 7 * RC_U * dFm + FAST_SLACK;
 	core = A * R2 - dF * dF;
