@@ -665,8 +665,11 @@ flat_cylinder(const union geom *g, double *x)
  * are right only where the well family's inputs are: the ray [0, inf),
  * valid geometry, infinite cylinders.  A hit function returns 1 or 0, a t
  * function the nearest t >= 0 or -1 (a miss), an everything function the
- * same t and, on a hit, out = point, unit outward normal.
+ * same t and, as the library's need everything does, every hit of the
+ * line, behind the origin or not: out = point, unit outward normal of
+ * each (entry then exit; BARE_OUT doubles).
  */
+#define BARE_OUT 12
 /* The helpers are inlined into each bare function, as one would write
    them by hand: the floor pays no call but its own. */
 #if defined(__GNUC__)
@@ -763,17 +766,22 @@ static double
 bare_sphere_all(const double *o, const double *d, const double *g,
     double *out)
 {
-	double q[3], t;
-	int i;
+	double q[3], disc, s, t[2];
+	int i, k;
 
 	sphere_abc(o, d, g, q);
-	t = quad_front(q[0], q[1], q[2]);
-	if (t >= 0) {
-		put_point(o, d, t, out);
+	disc = q[1] * q[1] - 4 * q[0] * q[2];
+	if (disc < 0)
+		return -1;
+	s = sqrt(disc);
+	t[0] = (-q[1] - s) / (2 * q[0]);
+	t[1] = (-q[1] + s) / (2 * q[0]);
+	for (k = 0; k < 2; k++) {
+		put_point(o, d, t[k], out + 6 * k);
 		for (i = 0; i < 3; i++)
-			out[3 + i] = (out[i] - g[i]) / g[3];
+			out[6 * k + 3 + i] = (out[6 * k + i] - g[i]) / g[3];
 	}
-	return t;
+	return t[0] >= 0 ? t[0] : t[1] >= 0 ? t[1] : -1;
 }
 
 /* plane p.n = D: g = n, D.  t = (D - o.n) / d.n */
@@ -909,8 +917,9 @@ bare_tri_all(const double *o, const double *d, const double *g, double *out)
  * t_max < 0.  *face: the axis of the answer's face, + 3 when it is the
  * exit (the origin inside).
  */
-BARE_INLINE double
-box_t(const double *o, const double *d, const double *g, int *face)
+BARE_INLINE int
+box_slabs(const double *o, const double *d, const double *g, double *tnp,
+    double *tfp, int *anp, int *afp)
 {
 	double tn = -INFINITY, tf = INFINITY, t1, t2, u;
 	int i, an = 0, af = 0;
@@ -918,7 +927,7 @@ box_t(const double *o, const double *d, const double *g, int *face)
 	for (i = 0; i < 3; i++) {
 		if (d[i] == 0) {
 			if (o[i] < g[i] || o[i] > g[3 + i])
-				return -1;
+				return 0;
 			continue;
 		}
 		t1 = (g[i] - o[i]) / d[i];
@@ -937,7 +946,20 @@ box_t(const double *o, const double *d, const double *g, int *face)
 			af = i;
 		}
 	}
-	if (tn > tf || tf < 0)
+	*tnp = tn;
+	*tfp = tf;
+	*anp = an;
+	*afp = af;
+	return tn <= tf && tf >= 0;
+}
+
+BARE_INLINE double
+box_t(const double *o, const double *d, const double *g, int *face)
+{
+	double tn, tf;
+	int an, af;
+
+	if (!box_slabs(o, d, g, &tn, &tf, &an, &af))
 		return -1;
 	*face = tn >= 0 ? an : 3 + af;
 	return tn >= 0 ? tn : tf;
@@ -964,17 +986,19 @@ bare_box_t(const double *o, const double *d, const double *g, double *out)
 static double
 bare_box_all(const double *o, const double *d, const double *g, double *out)
 {
-	int face = 0, ax;
-	double t = box_t(o, d, g, &face);
+	double tn, tf;
+	int an, af, k;
 
-	if (t >= 0) {
-		put_point(o, d, t, out);
-		ax = face % 3;
-		out[3] = out[4] = out[5] = 0;
-		/* entering, the face looks against d; leaving, along it */
-		out[3 + ax] = (d[ax] > 0) == (face >= 3) ? 1 : -1;
-	}
-	return t;
+	if (!box_slabs(o, d, g, &tn, &tf, &an, &af))
+		return -1;
+	/* the entry and the exit; entering, the face looks against d */
+	put_point(o, d, tn, out);
+	put_point(o, d, tf, out + 6);
+	for (k = 0; k < 3; k++)
+		out[3 + k] = out[9 + k] = 0;
+	out[3 + an] = d[an] > 0 ? -1 : 1;
+	out[9 + af] = d[af] > 0 ? 1 : -1;
+	return tn >= 0 ? tn : tf;
 }
 
 /*
@@ -1041,16 +1065,23 @@ bare_cyl_t(const double *o, const double *d, const double *g, double *out)
 static double
 bare_cyl_all(const double *o, const double *d, const double *g, double *out)
 {
-	double dp[3], fp[3], t = cyl_t(o, d, g, dp, fp);
-	int i;
+	double q[3], dp[3], fp[3], disc, s, t[2];
+	int i, k;
 
-	if (t >= 0) {
-		put_point(o, d, t, out);
+	cyl_abc(o, d, g, q, dp, fp);
+	disc = q[1] * q[1] - 4 * q[0] * q[2];
+	if (q[0] == 0 || disc < 0)	/* along the axis: no point to show */
+		return q[0] == 0 && q[2] == 0 ? 0 : -1;
+	s = sqrt(disc);
+	t[0] = (-q[1] - s) / (2 * q[0]);
+	t[1] = (-q[1] + s) / (2 * q[0]);
+	for (k = 0; k < 2; k++) {
+		put_point(o, d, t[k], out + 6 * k);
 		/* p - c across the axis, whose length is r on the surface */
 		for (i = 0; i < 3; i++)
-			out[3 + i] = (fp[i] + t * dp[i]) / g[6];
+			out[6 * k + 3 + i] = (fp[i] + t[k] * dp[i]) / g[6];
 	}
-	return t;
+	return t[0] >= 0 ? t[0] : t[1] >= 0 ? t[1] : -1;
 }
 
 static const unsigned need_masks[NNEED] = {
@@ -1225,7 +1256,7 @@ static double
 bare_batch(bare_fn *fn, const struct flat *fx, long n)
 {
 	bare_fn *f;
-	double out[6] = { 0, 0, 0, 0, 0, 0 }, t0;
+	double out[BARE_OUT] = { 0 }, t0;
 	long i;
 
 	bare_ptr = fn;
@@ -1591,7 +1622,7 @@ api_answer(const struct row *rw, const struct bcase *bc, struct ans *a)
 static void
 bare_answer(const struct row *rw, const struct flat *fx, struct ans *a)
 {
-	double out[6], v;
+	double out[BARE_OUT], v;
 
 	v = prims[rw->prim].bench->bare[rw->need](fx->x, fx->x + 3, fx->x + 6, out);
 	memset(a, 0, sizeof *a);
