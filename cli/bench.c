@@ -2111,8 +2111,8 @@ print_header(const struct config *cf, const struct machine *mc)
 	printf("need: hit = RC_NEED_HIT (the verdict), t = RC_NEED_T (the "
 	    "nearest front t), everything = RC_NEED_EVERYTHING; bare = the "
 	    "textbook formula as a plain function on double arrays, no "
-	    "validation, no result struct (everything = t, point, normal): "
-	    "the floor\n");
+	    "validation, no result struct (everything = every hit, point, "
+	    "normal): the floor\n");
 	printf("fallback: the fraction of the family's cases whose stable "
 	    "result has RC_FLAG_FALLBACK (the fast filter passed them to the "
 	    "double-double path)\n");
