@@ -541,6 +541,15 @@ box_run(const double *o, const double *d, const rc_box *bx,
 	return RC_OK;
 }
 
+/* The case from whether the line misses and whether a hit counts, as
+   arithmetic: a branch on either would be a coin flip per call. */
+RC_INLINE int
+box_kase(int miss, int hit)
+{
+	return miss * RC_CASE_MISS + !miss * (hit * RC_CASE_HIT + !hit *
+	    RC_CASE_BEHIND);
+}
+
 /* Everything the fast path leaves: full checks first. */
 RC_NOINLINE static int
 box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
@@ -635,8 +644,7 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	tf = hf[2] < tf ? hf[2] : tf;
 	frn = (tn >= lo) & (tn <= hi) & (tn <= tf);
 	frf = (tf >= lo) & (tf <= hi) & (tn <= tf);
-	rc__head(res, frn | frf, -1, tn > tf ? RC_CASE_MISS : frn | frf ?
-	    RC_CASE_HIT : RC_CASE_BEHIND);
+	rc__head(res, frn | frf, -1, box_kase(tn > tf, frn | frf));
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || tn > tf)
 		return RC_OK;
 	/* the face of each end: the first axis that attains it */
@@ -673,10 +681,71 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 #define rc_ray_box rc__ray_box_fma
 #endif
 
+/*
+ * The stable verdict alone over [0, inf), straight-line: box_fast's
+ * certificate for the common case, every d component nonzero.  The slab
+ * values as box_tb orders them (each within 2.01u of itself, as box_fast
+ * says), their checks as box_tb's one magnitude sum; t_min is within
+ * en = 2.01u max|entry| of the exact max, t_max within ef likewise.
+ * With hi clipped to DBL_MAX (rc__hi), the ray hits iff the line meets
+ * the box (t_min <= t_max) and t_max >= 0: given the first, t_min or
+ * t_max lies in [0, DBL_MAX] iff t_max >= 0 (the magnitude sum, at least
+ * |t_min| + |t_max|, is finite only when both are at most DBL_MAX / 2,
+ * exactly too).  The slab values of an axis keep their exact order
+ * (rounding is monotone), so the min of an axis' two is its entry.
+ * Each comparison is ge2's: certain beyond (ex + ey)(1 + 2u) + 2^-1070.
+ * 1 or 0 with *kase, or -1 for box_fast to decide (the case must be
+ * certain too, so that every need reports the same one).
+ */
+RC_INLINE int
+box_hit0(const double *o, const double *d, const rc_box *bx, int *kase)
+{
+	double a, b, ln[3], hf[3], tn, tf, mn, mf, qs = 0, m1, mf1;
+	int i, ok = 1, meet1, meet0, f1, f0;
+
+	RC_UNROLL3
+	for (i = 0; i < 3; i++) {
+		a = (bx->min[i] - o[i]) / d[i];
+		b = (bx->max[i] - o[i]) / d[i];
+		ln[i] = a < b ? a : b;
+		hf[i] = a > b ? a : b;
+		qs += (fabs(a) + fabs(b)) + fabs(d[i]);
+		ok &= bx->min[i] <= bx->max[i];
+	}
+	tn = ln[1] > ln[0] ? ln[1] : ln[0];
+	tn = ln[2] > tn ? ln[2] : tn;
+	tf = hf[1] < hf[0] ? hf[1] : hf[0];
+	tf = hf[2] < tf ? hf[2] : tf;
+	mn = fabs(ln[0]) > fabs(ln[1]) ? fabs(ln[0]) : fabs(ln[1]);
+	mn = fabs(ln[2]) > mn ? fabs(ln[2]) : mn;
+	mf = fabs(hf[0]) > fabs(hf[1]) ? fabs(hf[0]) : fabs(hf[1]);
+	mf = fabs(hf[2]) > mf ? fabs(hf[2]) : mf;
+	m1 = 2.01 * RC_U * (mn + mf) * (1 + 2 * RC_U) + 0x1p-1070;
+	mf1 = 2.01 * RC_U * mf * (1 + 2 * RC_U) + 0x1p-1070;
+	meet1 = tf - tn > m1;
+	meet0 = tn - tf > m1;
+	f1 = tf > mf1;
+	f0 = -tf > mf1;
+	if (!(ok & (qs <= DBL_MAX) & (meet1 | meet0) & (meet0 | f1 | f0)))
+		return -1;
+	*kase = box_kase(meet0, f1);
+	return meet1 & f1;
+}
+
 int
 rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
     int method, rc_result *res)
 {
+	/* the stable verdict alone, here: box_hit0 has no FMA */
+	if (method == RC_METHOD_STABLE && res != NULL && ray != NULL &&
+	    bx != NULL && rc__plain(ray, need, RC_NEED_HIT, method, 1)) {
+		int kase, v = box_hit0(ray->o, ray->d, bx, &kase);
+
+		if (v >= 0) {
+			rc__head(res, v, -1, kase);
+			return RC_OK;
+		}
+	}
 	RC_DISPATCH(ray_box, (ray, bx, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return box_tb(ray, bx, need, method, res);

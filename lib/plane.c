@@ -699,8 +699,9 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 			return RC_OK;
 		}
 	}
-	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
+	/* the textbook shortcut has no FMA: no dispatch */
 	if (method == RC_METHOD_TEXTBOOK)
 		return plane_tb(ray, pl, need, method, res);
+	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
 	return plane_fast(ray, pl, need, method, res);
 }
