@@ -1142,12 +1142,15 @@ cyl_certify(const double *o, const double *c, const double *d,
 	 * One division: iden = fl(1/den) is within u of 1/den, so del =
 	 * fl(rho iden) is within (1 + u)^2 - 1 < 2.01u of rho/den, and the
 	 * bound's own products by iden lose one rounding more, which its
-	 * 1.01 factors cover.
+	 * 1.01 factors cover.  The last term, the error of dividing by a
+	 * den known within eden, is (|rho| + erho) eden / (den (den - eden))
+	 * at most, and den - eden > den / 2 (tested above): 2 iden^2 bounds
+	 * the 1 / (den (den - eden)) without a second division.
 	 */
 	iden = 1 / den;
 	del = -sgn * rho * iden;
 	edel = 2.01 * RC_U * fabs(del) + 1.01 * erho * iden +
-	    1.01 * (fabs(rho) + erho) * eden * iden / (den - eden);
+	    2.02 * (fabs(rho) + erho) * eden * iden * iden;
 	*t = tt + del;
 	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
 	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;
