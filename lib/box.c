@@ -737,8 +737,9 @@ rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
     int method, rc_result *res)
 {
 	/* the stable verdict alone, here: box_hit0 has no FMA */
-	if (method == RC_METHOD_STABLE && res != NULL && ray != NULL &&
-	    bx != NULL && rc__plain(ray, need, RC_NEED_HIT, method, 1)) {
+	if (need == RC_NEED_HIT && method == RC_METHOD_STABLE && res != NULL &&
+	    ray != NULL && bx != NULL &&
+	    rc__plain(ray, need, RC_NEED_HIT, method, 1)) {
 		int kase, v = box_hit0(ray->o, ray->d, bx, &kase);
 
 		if (v >= 0) {

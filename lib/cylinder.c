@@ -1036,10 +1036,9 @@ int
 rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
-	/* the textbook shortcut has no FMA: no dispatch */
+	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return cyl_tb(ray, cy, need, method, res);
-	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 	return cyl_fast(ray, cy, need, method, res);
 }
 

@@ -687,7 +687,7 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	 * here when the filter can, before the dispatch to the FMA copy
 	 * (the filters have no FMA).
 	 */
-	if (res != NULL && ray != NULL && pl != NULL &&
+	if (need == RC_NEED_HIT && res != NULL && ray != NULL && pl != NULL &&
 	    rc__plain(ray, need, RC_NEED_HIT, method, 2) & !pl->has_point) {
 		/* two calls, so that each inlined copy is specialized */
 		int v = method == RC_METHOD_TEXTBOOK ?
@@ -699,9 +699,8 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 			return RC_OK;
 		}
 	}
-	/* the textbook shortcut has no FMA: no dispatch */
+	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return plane_tb(ray, pl, need, method, res);
-	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
 	return plane_fast(ray, pl, need, method, res);
 }

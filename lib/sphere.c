@@ -1021,9 +1021,8 @@ int
 rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res)
 {
-	/* the textbook shortcut has no FMA: no dispatch */
+	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return sphere_tb(ray, s, need, method, res);
-	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
 	return sphere_fast(ray, s, need, method, res);
 }
