@@ -200,8 +200,10 @@ slab1(double mn, double mx, double oi, double di, double *a, double *b)
 
 	if (!(mn <= mx) || !(fabs(di) <= DBL_MAX))
 		return -1;
-	if (di == 0)
-		return mn <= oi && oi <= mx ? 1 : fabs(oi) <= DBL_MAX ? 2 : -1;
+	if (di == 0)	/* no quotient to check: every input, then (an
+			   infinite min once let a ray through) */
+		return !((fabs(mn) <= DBL_MAX) & (fabs(mx) <= DBL_MAX) &
+		    (fabs(oi) <= DBL_MAX)) ? -1 : mn <= oi && oi <= mx ? 1 : 2;
 	x = (mn - oi) / di;
 	y = (mx - oi) / di;
 	if (!(fabs(x) <= DBL_MAX && fabs(y) <= DBL_MAX))
@@ -739,7 +741,7 @@ rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
 	/* the stable verdict alone, here: box_hit0 has no FMA */
 	if (need == RC_NEED_HIT && method == RC_METHOD_STABLE && res != NULL &&
 	    ray != NULL && bx != NULL &&
-	    rc__plain(ray, need, RC_NEED_HIT, method, 1)) {
+	    rc__plain(ray)) {
 		int kase, v = box_hit0(ray->o, ray->d, bx, &kase);
 
 		if (v >= 0) {

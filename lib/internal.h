@@ -687,23 +687,20 @@ rc__fail(rc_result *res, int status)
 
 /*
  * The entry test of the shortcuts that answer a common call before any
- * dispatch: nonzero when the call is 3D, of a method below lim (stable 0,
- * textbook 1), for exactly the need want, over the default interval
- * [0, inf) (tmin = +-0, tmax = +inf).  One integer test: each condition
- * as bits ORed together, since every branch of an entry costs what an
- * operation of the filter does.  The pointers are the caller's to test.
+ * dispatch (the caller tests the need and the method): nonzero for a 3D
+ * ray over the default interval [0, inf) (tmin = +-0, tmax = +inf).  One
+ * integer test, the conditions as bits ORed together: every branch of an
+ * entry costs what an operation of the filter does.
  */
 static inline int
-rc__plain(const rc_ray *ray, unsigned need, unsigned want, int method,
-    unsigned lim)
+rc__plain(const rc_ray *ray)
 {
 	uint64_t lo, hi;
 
 	memcpy(&lo, &ray->tmin, sizeof lo);
 	memcpy(&hi, &ray->tmax, sizeof hi);
-	return ((uint64_t)(need ^ want) | ((unsigned)method >= lim) |
-	    (uint64_t)(unsigned)(ray->dim ^ 3) | (lo << 1) |
-	    (hi ^ RC_BITS_INF)) == 0;
+	return ((lo << 1) | (hi ^ RC_BITS_INF) |
+	    (uint64_t)(unsigned)(ray->dim ^ 3)) == 0;
 }
 
 /* 1 when x and y have the same sign bit. */

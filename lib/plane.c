@@ -617,7 +617,9 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 		}
 	}
 	t = num / den;
-	if (!((fabs(num) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
+	/* a finite den too: an infinite d with n finite makes den infinite
+	   and num finite, and t = 0 (it once counted as a hit) */
+	if (!((fabs(num) + fabs(den) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
 	    (den != 0) & (ray->tmin <= ray->tmax)))
 		return plane_general(ray, pl, need, method, res);
 	fr = t >= ray->tmin && t <= ray->tmax;
@@ -653,9 +655,11 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
  *  - stable: plane_fast_hit's filter for this interval, straight-line:
  *    den within 4u dm and num within 6u om (its comment derives them);
  *    dm + om <= 2^100 also says every input is finite (x * 0 is NaN).
- *  - textbook: plane_tb's sign reading, valid while no quotient num/den
- *    can under- or overflow: |num| and |den| in [2^-500, 2^500] (or
- *    num = 0), which also excludes a zero den and non-finite input.
+ *  - textbook: t = num/den as plane_tb computes it, and its test: a
+ *    finite t excludes a zero den (num/0 is infinite or NaN), a finite
+ *    num and den exclude non-finite input (an infinite or NaN input
+ *    times a component, zero or not, is infinite or NaN, and o, D enter
+ *    num, d enters den, n both); t >= 0 is then the verdict.
  */
 RC_INLINE int
 plane_hit0(const double *o, const double *d, const rc_plane *pl, int tb)
@@ -666,12 +670,12 @@ plane_hit0(const double *o, const double *d, const rc_plane *pl, int tb)
 	double num = pl->D - (p0 + p1 + p2), den = q0 + q1 + q2, dm, om;
 	double an = fabs(num), ad = fabs(den);
 
-	/* textbook: in that range num den neither under- nor overflows,
-	   and is >= 0 iff num = 0 or the signs agree */
-	if (tb)
-		return (ad >= 0x1p-500) & (ad <= 0x1p500) & ((an == 0) |
-		    ((an >= 0x1p-500) & (an <= 0x1p500))) ? num * den >= 0 :
-		    -1;
+	/* textbook: plane_tb's own t and test (so every need agrees) */
+	if (tb) {
+		double t = num / den;
+
+		return an + ad + fabs(t) <= DBL_MAX ? t >= 0 : -1;
+	}
 	dm = fabs(q0) + fabs(q1) + fabs(q2);
 	om = fabs(pl->D) + fabs(p0) + fabs(p1) + fabs(p2);
 	return (dm + om <= 0x1p100) & (ad > 4 * RC_U * dm + FAST_SLACK) &
@@ -687,8 +691,9 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	 * here when the filter can, before the dispatch to the FMA copy
 	 * (the filters have no FMA).
 	 */
-	if (need == RC_NEED_HIT && res != NULL && ray != NULL && pl != NULL &&
-	    rc__plain(ray, need, RC_NEED_HIT, method, 2) & !pl->has_point) {
+	if (need == RC_NEED_HIT && (unsigned)method <= RC_METHOD_TEXTBOOK &&
+	    res != NULL && ray != NULL && pl != NULL &&
+	    rc__plain(ray) & !pl->has_point) {
 		/* two calls, so that each inlined copy is specialized */
 		int v = method == RC_METHOD_TEXTBOOK ?
 		    plane_hit0(ray->o, ray->d, pl, 1) :

@@ -239,31 +239,69 @@ at(struct args *a, const struct field *f, int k)
 	return (double *)((char *)a + f->off) + k;
 }
 
+/*
+ * The base inputs with no zero component where one multiplies another
+ * (the ray's direction, the plane's normal, the axis, the centres), so
+ * that an infinite component never meets a zero: inf * 0 is NaN, which
+ * any check catches, while inf * 2 is inf, and x / inf is 0, which a
+ * check on the quotient alone does not (the textbook plane once took an
+ * infinite d[0] against n = (1, 1, 1) for a hit at t = 0).  Still hits.
+ */
+static void
+dense(struct args *a)
+{
+	static const double o[3] = { 0.25, 0.5, -5 }, d[3] = { 0.0625, 0.125, 1 };
+	static const double n[3] = { 0.5, 0.25, 1 }, w[3] = { 0.25, 0.5, 1 };
+	int i;
+
+	base(a);
+	for (i = 0; i < 3; i++) {
+		a->ray.o[i] = o[i];
+		a->ray.d[i] = d[i];
+		a->s.c[i] = 0.125 * (i + 1);
+		a->cy.c[i] = 0.125 * (i + 1);
+		a->cy.axis[i] = w[i];
+		a->pl.n[i] = n[i];
+	}
+	a->pl.D = 1;
+}
+
+/*
+ * One non-finite value in each input component, of the base inputs and
+ * of the dense ones, for each need: RC_ENONFINITE from every method.
+ */
 static void
 nonfinite_rows(int prim, int dim)
 {
 	static const char *const vname[3] = { "NaN", "inf", "-inf" };
+	static const char *const bname[2] = { "", " dense" };
+	static const unsigned needs[3] = { RC_NEED_HIT, RC_NEED_T,
+	    RC_NEED_EVERYTHING };
 	const double val[3] = { NAN, INFINITY, -INFINITY };
 	const struct field *f;
 	struct args a;
-	char what[128];
-	int k, v;
+	char what[160];
+	int k, v, b, nd;
 
-	for (f = fields[prim]; f->name; f++)
-		for (k = 0; k < (f->n == 1 ? 1 : dim); k++)
-			for (v = 0; v < 3; v++) {
-				base(&a);
-				a.ray.dim = a.bdim = dim;
-				*at(&a, f, k) = val[v];
-				if (f->n == 1)
-					snprintf(what, sizeof what, "%dD %s = %s: "
-					    "RC_ENONFINITE", dim, f->name, vname[v]);
-				else
-					snprintf(what, sizeof what, "%dD %s[%d] = %s:"
-					    " RC_ENONFINITE", dim, f->name, k,
-					    vname[v]);
-				row(prim, &a, 0, RC_ENONFINITE, -1, what);
-			}
+	for (b = 0; b < 2; b++)
+		for (nd = 0; nd < 3; nd++)
+			for (f = fields[prim]; f->name; f++)
+				for (k = 0; k < (f->n == 1 ? 1 : dim); k++)
+					for (v = 0; v < 3; v++) {
+						if (b)
+							dense(&a);
+						else
+							base(&a);
+						a.need = needs[nd];
+						a.ray.dim = a.bdim = dim;
+						*at(&a, f, k) = val[v];
+						snprintf(what, sizeof what, "%dD%s need "
+						    "%#x %s[%d] = %s: RC_ENONFINITE",
+						    dim, bname[b], needs[nd], f->name,
+						    f->n == 1 ? 0 : k, vname[v]);
+						row(prim, &a, 0, RC_ENONFINITE, -1,
+						    what);
+					}
 }
 
 /* 2D ignores every z component (the header: "treats as 0"), NaN too. */
