@@ -13,11 +13,14 @@
  *
  * The loop is meant for millions of lines: stdin is read with read(2)
  * into one fixed buffer, lines are split in place, and nothing is
- * allocated per line.  A line longer than LINE_MAX_LEN bytes is an error
- * for that line (its bytes are skipped up to the next newline).
+ * allocated per line.  A line longer than the limit (line_max():
+ * RAYCALC_MAX_LINE, default 65536 bytes) is an error for that line,
+ * reported as soon as the limit is passed; its other bytes are skipped
+ * up to the next newline.  The reader (reader_next) is scenes' too.
  */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
@@ -26,29 +29,68 @@
 #include "num.h"
 #include "out.h"
 
-/* Longest accepted line, and the read buffer (which must hold one). */
-#define LINE_MAX_LEN	(64 * 1024)
+/* The read size (a line may be longer: the buffer grows to hold it). */
 #define BUF_SIZE	(256 * 1024)
 
 /* Most words on one line: every parameter twice is already an error. */
 #define MAX_WORDS	64
 
-struct reader {
-	char buf[BUF_SIZE + 1];
-	size_t start, end;	/* unread bytes are buf[start..end) */
-	int eof, err;
-};
+long
+env_limit(const char *name, long dflt, long lo, long hi)
+{
+	const char *s = getenv(name);
+	char *end;
+	long v;
+
+	if (s == NULL || *s == '\0')
+		return dflt;
+	errno = 0;
+	v = strtol(s, &end, 10);
+	if (errno || *end != '\0' || v < lo || v > hi)
+		cli_die("%s=%.80s: expected an integer from %ld to %ld", name, s,
+		    lo, hi);
+	return v;
+}
+
+size_t
+line_max(void)
+{
+	return (size_t)env_limit("RAYCALC_MAX_LINE", LINE_MAX_DEFAULT, 16,
+	    1L << 30);
+}
 
 /*
- * The next line, NUL-terminated in place without its newline, in *line
- * and its length in *len.  Returns 1 for a line, 0 at the end of input,
- * -1 for a line over LINE_MAX_LEN (already skipped).
+ * The buffer holds the longest line and its NUL, or one read's worth,
+ * whichever is larger, so that a line is always whole in it.
  */
-static int
-next_line(struct reader *r, char **line, size_t *len)
+int
+reader_open(struct line_reader *r, int fd, size_t max)
+{
+	memset(r, 0, sizeof *r);
+	r->fd = fd;
+	r->max = max;
+	r->size = (max > BUF_SIZE ? max : BUF_SIZE) + 1;
+	r->buf = malloc(r->size + 1);
+	return r->buf ? 0 : -1;
+}
+
+void
+reader_close(struct line_reader *r)
+{
+	free(r->buf);
+	r->buf = NULL;
+}
+
+/*
+ * An over-long line is reported as soon as it passes the limit, not at
+ * its newline: a stream without newlines (/dev/zero) gets its error at
+ * once, and the rest of the line is then read and dropped in fixed
+ * memory.
+ */
+int
+reader_next(struct line_reader *r, char **line, size_t *len)
 {
 	size_t scanned = 0;
-	int toolong = 0;
 	char *nl;
 	ssize_t k;
 
@@ -60,37 +102,40 @@ next_line(struct reader *r, char **line, size_t *len)
 			*line = r->buf + r->start;
 			*len = (size_t)(nl - *line);
 			r->start = (size_t)(nl - r->buf) + 1;
-			if (toolong || *len > LINE_MAX_LEN)
-				return -1;
-			return 1;
+			scanned = 0;
+			if (r->skipping) {
+				/* the end of a line already reported */
+				r->skipping = 0;
+				continue;
+			}
+			return *len > r->max ? -1 : 1;
+		}
+		if (r->skipping) {
+			r->start = r->end = 0;
+			scanned = 0;
+		} else if (r->end - r->start > r->max) {
+			r->skipping = 1;
+			r->start = r->end = 0;
+			return -1;
 		}
 		if (r->eof) {
 			if (r->start == r->end)
-				return toolong ? -1 : 0;
+				return 0;
 			/* a last line without a newline */
 			r->buf[r->end] = '\0';
 			*line = r->buf + r->start;
 			*len = r->end - r->start;
 			r->start = r->end;
-			if (toolong || *len > LINE_MAX_LEN)
-				return -1;
 			return 1;
 		}
-		if (r->end - r->start > LINE_MAX_LEN) {
-			/* drop the head of an over-long line, remember it */
-			toolong = 1;
-			r->start = r->end = 0;
-			scanned = 0;
-		} else {
-			scanned = r->end - r->start;
-			if (r->start > 0) {
-				memmove(r->buf, r->buf + r->start, scanned);
-				r->end = scanned;
-				r->start = 0;
-			}
+		scanned = r->end - r->start;
+		if (r->start > 0) {
+			memmove(r->buf, r->buf + r->start, scanned);
+			r->end = scanned;
+			r->start = 0;
 		}
 		do
-			k = read(0, r->buf + r->end, BUF_SIZE - r->end);
+			k = read(r->fd, r->buf + r->end, r->size - r->end);
 		while (k < 0 && errno == EINTR);
 		if (k < 0) {
 			r->err = errno;
@@ -102,25 +147,26 @@ next_line(struct reader *r, char **line, size_t *len)
 	}
 }
 
-static void
-bad_line(long lineno, const char *msg, const struct opts *op)
+void
+batch_error(long lineno, const char *msg, int json)
 {
 	char num[24];
 
 	fprintf(stderr, "raycalc: line %ld: %s\n", lineno, msg);
-	if (op->json) {
+	if (json) {
 		out_raw(num, (size_t)snprintf(num, sizeof num,
 		    "{\"line\":%ld,\"error\":", lineno));
 		out_jstr(msg);
 		out_raw("}\n", 2);
 	} else
 		out_raw("error\n", 6);
+	out_line_done();
 }
 
 int
 batch_main(int prim, const struct input *base, const struct opts *op)
 {
-	static struct reader rd;
+	struct line_reader rd;
 	struct exercise ex;
 	struct input in;
 	char err[512], *w[MAX_WORDS], *line;
@@ -131,17 +177,20 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 
 	/* --brief is the default: the answer only, as a script wants it. */
 	need = op->json ? RC_NEED_EVERYTHING : RC_NEED_T | RC_NEED_POINT;
-	while ((st = next_line(&rd, &line, &len)) != 0) {
+	out_set_unbuffered(op->unbuffered);
+	if (reader_open(&rd, 0, line_max()) != 0)
+		cli_die("out of memory for the line buffer of standard input");
+	while ((st = reader_next(&rd, &line, &len)) != 0) {
 		lineno++;
 		if (st < 0) {
-			snprintf(err, sizeof err, "line longer than %d bytes",
-			    LINE_MAX_LEN);
-			bad_line(lineno, err, op);
+			snprintf(err, sizeof err, "line longer than %zu bytes",
+			    rd.max);
+			batch_error(lineno, err, op->json);
 			bad = 1;
 			continue;
 		}
 		if (memchr(line, '\0', len)) {
-			bad_line(lineno, "a NUL byte in the line", op);
+			batch_error(lineno, "a NUL byte in the line", op->json);
 			bad = 1;
 			continue;
 		}
@@ -151,7 +200,7 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		if (n < 0) {
 			snprintf(err, sizeof err, "more than %d words",
 			    MAX_WORDS);
-			bad_line(lineno, err, op);
+			batch_error(lineno, err, op->json);
 			bad = 1;
 			continue;
 		}
@@ -162,7 +211,7 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		if (i < n || exercise_build(prim, &in, &ex, err, sizeof err) ||
 		    exercise_run(&ex, op->method, need, err, sizeof err) ||
 		    (op->exact == 1 && exact_required(&ex, err, sizeof err))) {
-			bad_line(lineno, err, op);
+			batch_error(lineno, err, op->json);
 			bad = 1;
 			continue;
 		}
@@ -171,7 +220,9 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 			show_json(&ex, op);
 		else if (!prims[prim].brief(&ex, op->digits))
 			out_raw("miss\n", 5);
+		out_line_done();
 	}
+	reader_close(&rd);
 	if (rd.err) {
 		fprintf(stderr, "raycalc: standard input: %s\n",
 		    strerror(rd.err));

@@ -19,6 +19,7 @@ struct opts {
 	int method;		/* enum rc_method */
 	int batch;		/* --batch */
 	int exact;		/* --exact 1, --no-exact 0, automatic -1 */
+	int unbuffered;		/* -u, --unbuffered: batch answers flushed */
 };
 
 /*
@@ -202,6 +203,38 @@ int	exercise_hit(const struct exercise *ex);
 /* batch.c: one exercise per stdin line over the command line's words;
    returns the exit status. */
 int	batch_main(int prim, const struct input *base, const struct opts *op);
+/* A bad batch line: "raycalc: line N: msg" on stderr, and "error" (with
+   json, {"line":N,"error":msg}) as its answer line on stdout. */
+void	batch_error(long lineno, const char *msg, int json);
+
+/*
+ * Lines from a file descriptor (batch mode's stdin, scene files), read
+ * with read(2) into one buffer: no allocation per line, and no more
+ * input is waited for than the line asked for (a co-process gets its
+ * answer).  A line is at most max bytes.
+ */
+#define LINE_MAX_DEFAULT	65536
+struct line_reader {
+	int fd;
+	size_t max;		/* longest line accepted */
+	char *buf;
+	size_t size;		/* of buf, without its NUL */
+	size_t start, end;	/* unread bytes are buf[start..end) */
+	int eof, err;		/* err: read(2)'s errno, or 0 */
+	int skipping;		/* the rest of an over-long line is dropped */
+};
+/* 0, or -1 when the buffer cannot be allocated. */
+int	reader_open(struct line_reader *r, int fd, size_t max);
+void	reader_close(struct line_reader *r);
+/* The next line, NUL-terminated in place without its newline: 1; 0 at
+   the end of input (or a read error, in r->err); -1 for a line over
+   max bytes, as soon as it is seen (its rest is skipped). */
+int	reader_next(struct line_reader *r, char **line, size_t *len);
+/* The environment's limit NAME (a decimal from lo to hi), or dflt when
+   unset or empty; a bad value exits with status 2. */
+long	env_limit(const char *name, long dflt, long lo, long hi);
+/* The longest input line: RAYCALC_MAX_LINE, default LINE_MAX_DEFAULT. */
+size_t	line_max(void);
 /* scene.c: raycalc [OPTION]... scene FILE NAME=VALUE...; argv as main's.
    Returns the exit status. */
 int	scene_main(int argc, char **argv);

@@ -60,6 +60,8 @@ static const char help_text[] =
     "  --errors       show the error bound of each t\n"
     "  --batch        one exercise per stdin line, over the command line's\n"
     "                 parameters; one answer line each (brief or JSON)\n"
+    "  -u, --unbuffered  batch: write each answer as soon as it is known\n"
+    "                 (for a co-process that writes a line and waits)\n"
     "  --any          scene: stop at the first hit (a shadow ray)\n"
     "  --all          scene: report every hit, sorted by t\n"
     "  --exact        insist on exact answers (fractions, square roots)\n"

@@ -2,15 +2,43 @@
  * out.c: buffered output with the --ascii transliteration and the one
  * number formatter shared by the text, brief and JSON printers.
  */
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <math.h>
 
 #include "num.h"
 #include "out.h"
 
-static int ascii, digits, dim = 3;
+static int ascii, digits, dim = 3, unbuffered;
+
+/*
+ * Every write is checked: a write error (EPIPE when the reader has gone
+ * and SIGPIPE is ignored, ENOSPC) ends the run at once instead of
+ * leaving a batch run writing into the void forever.
+ */
+static void
+write_failed(void)
+{
+	fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
+	exit(2);
+}
+
+static void
+put_c(int c)
+{
+	if (putchar(c) == EOF)
+		write_failed();
+}
+
+static void
+put_s(const char *s)
+{
+	if (fputs(s, stdout) == EOF)
+		write_failed();
+}
 
 /* UTF-8 symbols of the derivation and their ASCII spelling. */
 static const struct {
@@ -51,13 +79,14 @@ out_dim(void)
 void
 out_raw(const char *s, size_t n)
 {
-	fwrite(s, 1, n, stdout);
+	if (fwrite(s, 1, n, stdout) != n)
+		write_failed();
 }
 
 void
 out_c(int c)
 {
-	putchar(c);
+	put_c(c);
 }
 
 /* The symbol at *s (a UTF-8 sequence) spelled in ASCII; *s moves past
@@ -70,12 +99,12 @@ put_ascii(const char **s)
 	for (i = 0; i < sizeof translit / sizeof translit[0]; i++) {
 		k = strlen(translit[i].u);
 		if (strncmp(*s, translit[i].u, k) == 0) {
-			fputs(translit[i].a, stdout);
+			put_s(translit[i].a);
 			*s += k;
 			return;
 		}
 	}
-	putchar('?');
+	put_c('?');
 	(*s)++;
 	while ((**s & 0xc0) == 0x80)
 		(*s)++;
@@ -87,7 +116,7 @@ out_s(const char *s)
 	size_t n;
 
 	if (!ascii) {
-		fputs(s, stdout);
+		put_s(s);
 		return;
 	}
 	while (*s) {
@@ -106,7 +135,7 @@ out_jstr(const char *s)
 	static const char hex[] = "0123456789abcdef";
 	char esc[6];
 
-	putchar('"');
+	put_c('"');
 	while (*s) {
 		unsigned char c = (unsigned char)*s;
 
@@ -120,10 +149,10 @@ out_jstr(const char *s)
 			esc[5] = hex[c & 15];
 			out_raw(esc, 6);
 		} else
-			putchar(c);
+			put_c(c);
 		s++;
 	}
-	putchar('"');
+	put_c('"');
 }
 
 void
@@ -146,9 +175,9 @@ out_jnum(double x)
 	char buf[NUM_BUFSZ];
 
 	if (isnan(x))
-		fputs("null", stdout);
+		put_s("null");
 	else if (isinf(x))
-		fputs(x > 0 ? "\"inf\"" : "\"-inf\"", stdout);
+		put_s(x > 0 ? "\"inf\"" : "\"-inf\"");
 	else {
 		if (x == 0)
 			x = 0;
@@ -263,4 +292,17 @@ out_finish(void)
 	if (fflush(stdout) != 0 || ferror(stdout))
 		return -1;
 	return 0;
+}
+
+void
+out_set_unbuffered(int on)
+{
+	unbuffered = on;
+}
+
+void
+out_line_done(void)
+{
+	if ((unbuffered && fflush(stdout) != 0) || ferror(stdout))
+		write_failed();
 }

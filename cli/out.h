@@ -38,5 +38,15 @@ void	out_jnum(double x);
 void	out_f(const char *fmt, ...);
 /* Flush stdout; 0 on success, -1 on a write error. */
 int	out_finish(void);
+/*
+ * Batch mode: with on set (-u), every answer line is flushed when done.
+ * A failed write ends the run wherever it is noticed, "raycalc: write
+ * error: ..." and exit status 2, so that a reader gone away stops the
+ * run even when SIGPIPE is ignored.
+ */
+void	out_set_unbuffered(int on);
+/* The end of one batch answer line: flushed under -u; a write error
+   found so far ends the run as above. */
+void	out_line_done(void);
 
 #endif

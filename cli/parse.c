@@ -382,6 +382,8 @@ common_option(const char *a, struct opts *op, int *ascii,
 		*ascii = 1;
 	else if (strcmp(a, "--errors") == 0)
 		op->errors = 1;
+	else if (strcmp(a, "--unbuffered") == 0 || strcmp(a, "-u") == 0)
+		op->unbuffered = 1;
 	else if (strcmp(a, "--exact") == 0)
 		op->exact = 1;
 	else if (strcmp(a, "--no-exact") == 0)

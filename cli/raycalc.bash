@@ -49,7 +49,7 @@ _raycalc_names() {
 _raycalc() {
 	local primitives="sphere plane triangle box cylinder barycentric"
 	local options="--json --brief -q --method= --ascii --digits= --errors
-		--exact --no-exact --help --version"
+		--exact --no-exact -u --unbuffered --help --version"
 	local line=${COMP_LINE:0:COMP_POINT} cur prim= scene= bench= i w
 	local -a reply=()
 

@@ -631,7 +631,67 @@ else
 fi
 section "$out"
 
-# 12. The verdict sweep of section 1, started there.
+# 12. Streams: batch mode against a reader that goes away, and a
+# co-process.  The ray o=(0,0,-5) d=(0,0,1) meets the unit sphere at the
+# origin at t = 5 - 1 = 4, the point (0,0,-1): "4 0 0 -1".  Each run is
+# under timeout(1), so that a regression fails instead of hanging.
+out=$TMP/stream.out
+: >"$out"
+i=0
+if ! command -v timeout >/dev/null 2>&1; then
+	echo "# skip: streams: timeout not installed" >"$out"
+else
+	# stream_pipe ID WHAT RAYCALC-ARGS: yes(1) into raycalc with SIGPIPE
+	# ignored, head -1 reading one answer: raycalc must stop by itself
+	# with status 2 and a write error once head has gone.
+	stream_pipe() {
+		i=$((i + 1))
+		# shellcheck disable=SC2086
+		timeout 60 sh -c 'yes "o=0,0,-5 d=0,0,1" |
+		    (trap "" PIPE; "$1" $2 2>"$3.err"; echo $? >"$3.st") |
+		    head -n 1 >"$3.got"' sh "$B/raycalc" "$3" "$TMP/pipe$i"
+		if [ "$(cat "$TMP/pipe$i.got")" = "4 0 0 -1" ] &&
+		    [ "$(cat "$TMP/pipe$i.st" 2>/dev/null)" = 2 ] &&
+		    grep -q '^raycalc: write error: ' "$TMP/pipe$i.err"; then
+			echo "ok stream-$i $2" >>"$out"
+		else
+			echo "FAIL stream-$i $2: answer '$(cat "$TMP/pipe$i.got")', status '$(cat "$TMP/pipe$i.st" 2>/dev/null)'" >>"$out"
+			indent "$TMP/pipe$i.err" >>"$out"
+		fi
+	}
+	stream_pipe 1 "SIGPIPE ignored: a write error ends --batch (exit 2)" \
+	    "--batch sphere"
+	# stream_coproc ID WHAT RAYCALC-ARGS: one line written to raycalc
+	# through a FIFO that stays open, its answer read back before
+	# anything else is written; without -u the answer would wait for the
+	# end of input and read(1) would time out.
+	stream_coproc() {
+		i=$((i + 1))
+		rm -f "$TMP/in.fifo" "$TMP/out.fifo"
+		mkfifo "$TMP/in.fifo" "$TMP/out.fifo"
+		# shellcheck disable=SC2086
+		timeout 20 sh -c '"$1" $2 <"$3/in.fifo" >"$3/out.fifo" &
+		    exec 3>"$3/in.fifo" 4<"$3/out.fifo"
+		    echo "o=0,0,-5 d=0,0,1" >&3
+		    read -r a <&4; echo "$a"
+		    echo "o=0,0,-3 d=0,0,1" >&3
+		    read -r a <&4; echo "$a"
+		    exec 3>&-; wait' sh "$B/raycalc" "$3" "$TMP" >"$TMP/coproc$i.got" 2>&1
+		# the second ray from z = -3: t = 3 - 1 = 2, the same point
+		if [ "$(cat "$TMP/coproc$i.got")" = "4 0 0 -1
+2 0 0 -1" ]; then
+			echo "ok stream-$i $2" >>"$out"
+		else
+			echo "FAIL stream-$i $2" >>"$out"
+			indent "$TMP/coproc$i.got" >>"$out"
+		fi
+	}
+	stream_coproc 2 "-u: a co-process gets each answer before the next line" \
+	    "-u --batch sphere"
+fi
+section "$out"
+
+# 13. The verdict sweep of section 1, started there.
 wait "$VPID"
 section "$TMP/test_verdict.out"
 

@@ -188,6 +188,29 @@ $ awk 'BEGIN { s = "o=0,0,-5"; while (length(s) < 70000) s = s " "; print s " d=
 ! raycalc: line 1: line longer than 65536 bytes
 ? 2
 
+# RAYCALC_MAX_LINE=20: "o=0,0,-5 d=0,0,1" is 16 bytes and runs (t = 4 at
+# (0,0,-1), as everywhere); the 26-byte "o=0,0,-5 d=0,0,1 c=0,0,0" is
+# over the limit.  The limit counts the bytes before the newline.
+test batch-4.8.1 RAYCALC_MAX_LINE sets the limit
+$ printf 'o=0,0,-5 d=0,0,1\no=0,0,-5 d=0,0,1 c=0,0,0\n' | RAYCALC_MAX_LINE=20 raycalc --batch sphere
+> 4 0 0 -1
+> error
+! raycalc: line 2: line longer than 20 bytes
+? 2
+
+# A stream without a newline: its error comes once the limit is passed,
+# and the rest is read and dropped in fixed memory (200000 zero bytes).
+test batch-4.8.2 no newline at all: one error, bounded memory
+$ head -c 200000 /dev/zero | raycalc --batch sphere
+> error
+! raycalc: line 1: line longer than 65536 bytes
+? 2
+
+test batch-4.8.3 a bad RAYCALC_MAX_LINE is refused before any line
+$ printf 'o=0,0,-5 d=0,0,1\n' | RAYCALC_MAX_LINE=64k raycalc --batch sphere
+! raycalc: RAYCALC_MAX_LINE=64k: expected an integer from 16 to 1073741824
+? 2
+
 test batch-4.9 every line bad
 $ printf 'r=0\nr=-2\n' | raycalc --batch sphere o=0,0,-5 d=0,0,1
 > error

@@ -1,13 +1,14 @@
 /*
  * fuzz_batch.c: libFuzzer target for batch mode's own code, cli/batch.c:
- * the read(2) line reader (next_line: buffer refills, over-long lines,
+ * the read(2) line reader (reader_next: buffer refills, over-long lines,
  * a last line without a newline), split_words, out_jstr and the
  * rows' brief hooks, with each line run through parse_word, exercise_build and
  * exercise_run as batch_main does.
  *
- * batch_main keeps its reader in a static and cannot run twice in one
- * process, so this file includes batch.c and drives its static
- * functions itself.  Input layout: byte 0 picks the primitive, byte 1
+ * batch_main cannot run twice in one process (it exits on a write
+ * error and reads fd 0 to its end), so this file includes batch.c and
+ * drives the reader itself, with a small line limit (RAYCALC_MAX_LINE
+ * is not read) so that over-long lines are reached often.  Input layout: byte 0 picks the primitive, byte 1
  * --json (bit 0), the exact answers (bits 1-2: automatic or --no-exact,
  * not --exact, which exits; FUZZ_NO_EXACT in the environment forces --no-exact) and
  * --digits (bits 4-7); the rest is standard input,
@@ -42,7 +43,7 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
 int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	static struct reader rd;
+	struct line_reader rd;
 	struct exercise ex;
 	struct input in;
 	struct opts op;
@@ -64,12 +65,13 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	    (ssize_t)(size - 2) || lseek(infd, 0, SEEK_SET) != 0 ||
 	    dup2(infd, 0) != 0)
 		abort();
-	memset(&rd, 0, sizeof rd);
+	if (reader_open(&rd, 0, 4096) != 0)
+		abort();
 	out_init(0, op.digits);
-	while ((st = next_line(&rd, &line, &len)) != 0) {
+	while ((st = reader_next(&rd, &line, &len)) != 0) {
 		if (st < 0)
 			continue;
-		if (strlen(line) > len)
+		if (strlen(line) > len || len > rd.max)
 			abort();	/* the NUL is at or before len */
 		n = split_words(line, w, MAX_WORDS);
 		if (n <= 0)
@@ -91,6 +93,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		else if (!prims[prim].brief(&ex, op.digits))
 			out_raw("miss\n", 5);
 	}
+	reader_close(&rd);
 	(void)out_finish();
 	return 0;
 }
