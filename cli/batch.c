@@ -32,9 +32,6 @@
 /* The read size (a line may be longer: the buffer grows to hold it). */
 #define BUF_SIZE	(256 * 1024)
 
-/* Most words on one line: every parameter twice is already an error. */
-#define MAX_WORDS	64
-
 long
 env_limit(const char *name, long dflt, long lo, long hi)
 {

@@ -203,6 +203,9 @@ int	exercise_hit(const struct exercise *ex);
 /* batch.c: one exercise per stdin line over the command line's words;
    returns the exit status. */
 int	batch_main(int prim, const struct input *base, const struct opts *op);
+/* Most words on one batch or scene line: every parameter twice is
+   already an error. */
+#define MAX_WORDS	64
 /* A bad batch line: "raycalc: line N: msg" on stderr, and "error" (with
    json, {"line":N,"error":msg}) as its answer line on stdout. */
 void	batch_error(long lineno, const char *msg, int json);

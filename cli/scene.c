@@ -1,16 +1,28 @@
 /*
  * scene.c: raycalc [OPTION]... scene FILE o=... d=...
+ *	    raycalc [OPTION]... scene FILE --batch [o=...] [d=...] < rays
  *
  * A scene file holds one primitive per line in the command line's own
  * syntax ("sphere c=0,0,0 r=1 name=ball"), with '#' comments and blank
  * lines.  Every line is checked before anything is computed; a bad one is
  * "raycalc: FILE:LINE: message" and exit status 2 with nothing on stdout.
+ * The file is read a line at a time (the line reader of batch.c) and
+ * what it may take is bounded: a line by RAYCALC_MAX_LINE bytes, the
+ * scene by RAYCALC_MAX_PRIMS primitives, each past its limit a
+ * FILE:LINE: error, so that no input (/dev/zero, an endless pipe) makes
+ * raycalc grow until memory runs out.
  *
  * Queries: the nearest hit in the ray's interval [tmin, tmax] (default
  * [0, inf): in front of the origin), --any (is anything hit in the
  * interval: exit status only, stopping at the first hit found) and --all
  * (every intersection of the line with every primitive, sorted by t; the
  * interval says which are "front").
+ *
+ * With --batch the tree is built once and every line of standard input
+ * is a ray (o=, d=, tmin=, tmax=, name=, over the command line's), one
+ * answer line each, as in batch mode.  Nothing is O(n) per ray: the
+ * record of which primitives were tested, which only the report of one
+ * ray needs, is not kept.
  *
  * Cost: primitives with a finite bounding box go into a bounding volume
  * hierarchy, built top-down by splitting each node's primitives at the
@@ -26,6 +38,7 @@
  * checking the file is O(n) and dominates for one ray.
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <float.h>
 #include <langinfo.h>
 #include <locale.h>
@@ -34,6 +47,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli.h"
 #include "num.h"
@@ -50,7 +64,7 @@ struct sprim {
 	int prim;		/* enum prim */
 	int bounded;		/* has a finite bounding box */
 	long line;		/* 1-based line of the scene file */
-	const char *name;	/* name=WORD, or NULL */
+	long name;		/* name=WORD at names + name, or -1 */
 	double lo[3], hi[3];	/* bounding box (bounded only) */
 	union geom g;
 };
@@ -72,10 +86,25 @@ struct shit {
 #define LEAF_SIZE	4
 #define STACK_MAX	128	/* median splits: depth <= log2(n) + 1 */
 
+/*
+ * The most primitives a scene may have unless RAYCALC_MAX_PRIMS says
+ * otherwise: about 300 bytes each (the primitive, its place in the
+ * hierarchy, two nodes), so 1.2 GB at the limit.
+ */
+#define MAX_PRIMS_DEFAULT	4000000
+#define MAX_PRIMS_LIMIT		1000000000	/* 2n + 1 nodes fit an int */
+
+/* A scene of at most this many primitives is reported one primitive a
+   line by default (an exercise's scene); a larger one by counts. */
+#define LIST_MAX	20
+
 struct scene {
 	const char *file;	/* as shown in messages */
+	int dim;		/* of every primitive; 0 while empty */
 	struct sprim *p;
-	int n, cap;
+	int n, cap, max;	/* max: RAYCALC_MAX_PRIMS */
+	char *names;		/* the name=WORDs, NUL-terminated, in a row */
+	size_t nnames, capnames;
 	int *idx;		/* bounded primitives, in BVH leaf order */
 	int nb;
 	struct node *nodes;
@@ -91,48 +120,34 @@ struct answer {
 	int best;		/* nearest (or --any's first) hit, or -1 */
 	double best_t;
 	int tested;
-	unsigned char *was_tested;	/* per primitive */
+	/* per primitive, for the report of one ray only (NULL in batch
+	   mode): 0 not tested, else 1 + its number of intersections */
+	unsigned char *was_tested;
 	struct shit *all;
 	int nall, capall;
 };
 
+/* realloc, or exit with "raycalc: WHAT: out of memory", WHAT naming
+   what was being read or built. */
 static void *
-xrealloc(void *p, size_t n)
+grow(void *p, size_t n, const char *fmt, ...)
 {
-	p = realloc(p, n ? n : 1);
-	if (p == NULL)
-		die("out of memory");
-	return p;
+	char what[512];
+	va_list ap;
+
+	if ((p = realloc(p, n ? n : 1)) != NULL)
+		return p;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	die("%s: out of memory", what);
+	return NULL;
 }
 
-/* The whole of a file (or stdin for "-"), NUL-terminated. */
-static char *
-slurp(const char *path, size_t *len)
+static const char *
+name_of(const struct scene *sc, const struct sprim *sp)
 {
-	FILE *f = strcmp(path, "-") == 0 ? stdin : fopen(path, "r");
-	size_t n = 0, cap = 1 << 16, k;
-	char *buf;
-
-	if (f == NULL)
-		die("%s: %s", path, strerror(errno));
-	buf = xrealloc(NULL, cap);
-	for (;;) {
-		if (cap - n < 2) {
-			cap *= 2;
-			buf = xrealloc(buf, cap);
-		}
-		k = fread(buf + n, 1, cap - n - 1, f);
-		n += k;
-		if (k == 0)
-			break;
-	}
-	if (ferror(f))
-		die("%s: %s", path, strerror(errno));
-	if (f != stdin)
-		fclose(f);
-	buf[n] = '\0';
-	*len = n;
-	return buf;
+	return sp->name < 0 ? NULL : sc->names + sp->name;
 }
 
 static int
@@ -156,6 +171,29 @@ word_is(const char *w, const char *a, const char *b)
 
 	return w[k] == '=' && ((strlen(a) == k && strncmp(w, a, k) == 0) ||
 	    (b && strlen(b) == k && strncmp(w, b, k) == 0));
+}
+
+static int
+ray_word_is(const char *w)
+{
+	return word_is(w, "o", "origin") || word_is(w, "d", "direction") ||
+	    word_is(w, "tmin", NULL) || word_is(w, "tmax", NULL);
+}
+
+/*
+ * A name=WORD word into *name (the caller's buffer, a scene line or a
+ * ray line): 0, or -1 with the message in err.
+ */
+static int
+name_word(const char *w, const char **name, char *err, size_t n)
+{
+	if (*name)
+		return cli_fail(err, n, "%.*s: name given twice", WCUT(w));
+	if (!name_ok(w + 5))
+		return cli_fail(err, n, "%.*s: a name is letters, digits, '_', "
+		    "'-' and '.'", WCUT(w));
+	*name = w + 5;
+	return 0;
 }
 
 /* Pad a box outward so that rounding in its corners never loses a hit. */
@@ -192,92 +230,166 @@ prim_bounds(const struct sprim *sp, int dim, double *lo, double *hi,
 }
 
 /*
- * Read and check every line of the scene.  base holds the command line's
- * o and d at layer 0; each line's words go on top at layer 1.
+ * In batch mode without o= and d= on the command line a scene line has
+ * no ray to be built over: it gets o = 0 and d along the last axis, of
+ * the dimension of the line's first vector (else the scene's, else 3),
+ * only so that exercise_build checks the primitive's own words.
  */
 static void
-load(struct scene *sc, char *text, size_t len, const struct input *base,
-    int method)
+stand_in_ray(int prim, struct input *in, int scene_dim)
 {
-	char *end = text + len;
+	static const char *const words[2][2] = {
+		{ "o=0,0", "d=0,1" }, { "o=0,0,0", "d=0,0,1" }
+	};
+	const struct pdef *pd = prims[prim].params;
+	int j, dim = 0;
+
+	for (j = 0; pd[j].name && dim == 0; j++)
+		if (pd[j].kind == K_VEC && in->pv[j].word)
+			dim = in->pv[j].dim;
+	if (dim == 0)
+		dim = scene_dim ? scene_dim : 3;
+	for (j = 0; j < 2; j++) {
+		if (in->pv[j].word)
+			continue;
+		memset(&in->pv[j], 0, sizeof in->pv[j]);
+		in->pv[j].word = words[dim == 3][j];
+		in->pv[j].dim = dim;
+		if (j == 1)
+			in->pv[j].v[dim - 1] = 1;
+	}
+}
+
+/* A copy of name in the scene's names; its offset. */
+static long
+keep_name(struct scene *sc, const char *name, long lineno)
+{
+	size_t k = strlen(name) + 1;
+	long at = (long)sc->nnames;
+
+	if (sc->capnames - sc->nnames < k) {
+		sc->capnames = 2 * sc->capnames + k + 4096;
+		sc->names = grow(sc->names, sc->capnames, "%s:%ld: the names "
+		    "of %d primitives", sc->file, lineno, sc->n);
+	}
+	memcpy(sc->names + sc->nnames, name, k);
+	sc->nnames += k;
+	return at;
+}
+
+/* The next slot of sc->p, grown by doubling up to the limit. */
+static struct sprim *
+new_prim(struct scene *sc, long lineno)
+{
+	if (sc->n == sc->max)
+		die("%s:%ld: more than %d primitives (RAYCALC_MAX_PRIMS sets "
+		    "the limit)", sc->file, lineno, sc->max);
+	if (sc->n == sc->cap) {
+		sc->cap = sc->cap ? 2 * sc->cap : 1024;
+		if (sc->cap > sc->max)
+			sc->cap = sc->max;
+		sc->p = grow(sc->p, (size_t)sc->cap * sizeof *sc->p,
+		    "%s:%ld: reading the scene (%d primitives so far)",
+		    sc->file, lineno, sc->n);
+	}
+	return &sc->p[sc->n++];
+}
+
+/* One line of the scene (not blank), checked, into a new primitive. */
+static void
+load_line(struct scene *sc, char **w, int n, long lineno,
+    const struct input *base, int method)
+{
 	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3, 0, INFINITY };
 	struct exercise ex;
 	struct input in;
 	struct sprim *sp;
 	rc_result res;
-	char err[512], list[128], *w[64], *line, *nl;
+	const char *name = NULL;
+	char err[512], list[128];
+	int k, prim;
+
+	if ((prim = prim_lookup(w[0])) < 0 || !prims[prim].bounds) {
+		list_prims(list, sizeof list, 1);
+		die("%s:%ld: %.80s: unknown primitive (%s)", sc->file, lineno,
+		    w[0], list);
+	}
+	if (!method_ok(prim, method)) {
+		list_methods(list, sizeof list, prim);
+		die("%s:%ld: --method=%s: unknown method for %s (%s)", sc->file,
+		    lineno, rc_method_name(method), prims[prim].name, list);
+	}
+	in = *base;
+	for (k = 1; k < n; k++) {
+		if (strncmp(w[k], "name=", 5) == 0) {
+			if (name_word(w[k], &name, err, sizeof err) != 0)
+				die("%s:%ld: %s", sc->file, lineno, err);
+			continue;
+		}
+		if (ray_word_is(w[k]))
+			die("%s:%ld: %.80s: the ray is given on the command line, "
+			    "not in the scene", sc->file, lineno, w[k]);
+		if (parse_word(prim, w[k], &in, 1, err, sizeof err) != 0)
+			die("%s:%ld: %s", sc->file, lineno, err);
+	}
+	stand_in_ray(prim, &in, sc->dim);
+	if (exercise_build(prim, &in, &ex, err, sizeof err) != 0)
+		die("%s:%ld: %s", sc->file, lineno, err);
+	if (sc->dim && ex.dim != sc->dim)
+		die("%s:%ld: a %dD %s in a %dD scene (every primitive has the "
+		    "dimension of the first)", sc->file, lineno, ex.dim,
+		    prims[prim].name, sc->dim);
+	sc->dim = ex.dim;
+	/* the kernel's own checks, once, on a probe ray (a degenerate
+	   triangle is refused here, not at every ray) */
+	if (prims[prim].degenerate && prims[prim].kernel(&probe, &ex.g,
+	    RC_NEED_HIT, RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
+		die("%s:%ld: %.80s: %s", sc->file, lineno,
+		    in.pv[param_index(prim, prims[prim].degenerate_param)].word,
+		    prims[prim].degenerate);
+	sp = new_prim(sc, lineno);
+	memset(sp, 0, sizeof *sp);
+	sp->prim = prim;
+	sp->line = lineno;
+	sp->name = name ? keep_name(sc, name, lineno) : -1;
+	sp->g = ex.g;
+	sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
+}
+
+/*
+ * Read and check every line of the scene from fd.  base holds the
+ * command line's o and d at layer 0 (either may be missing in batch
+ * mode); each line's words go on top at layer 1.
+ */
+static void
+load(struct scene *sc, int fd, const struct input *base, int method)
+{
+	struct line_reader rd;
+	char *w[MAX_WORDS], *line;
+	size_t len;
 	long lineno = 0;
-	int k, n, prim;
+	int n, st;
 
-	for (line = text; line != NULL; line = nl ? nl + 1 : NULL) {
-		const char *name = NULL;
-
-		nl = memchr(line, '\n', (size_t)(end - line));
+	if (reader_open(&rd, fd, line_max()) != 0)
+		die("%s: out of memory for the line buffer", sc->file);
+	while ((st = reader_next(&rd, &line, &len)) != 0) {
 		lineno++;
-		if (memchr(line, '\0', (size_t)((nl ? nl : end) - line)))
+		if (st < 0)
+			die("%s:%ld: line longer than %zu bytes (RAYCALC_MAX_LINE "
+			    "sets the limit)", sc->file, lineno, rd.max);
+		if (memchr(line, '\0', len))
 			die("%s:%ld: a NUL byte (not a text file?)", sc->file,
 			    lineno);
-		if (nl)
-			*nl = '\0';
-		n = split_words(line, w, 64);
-		if (n == 0)
-			continue;
+		n = split_words(line, w, MAX_WORDS);
 		if (n < 0)
-			die("%s:%ld: more than 64 words", sc->file, lineno);
-		if ((prim = prim_lookup(w[0])) < 0 || !prims[prim].bounds) {
-			list_prims(list, sizeof list, 1);
-			die("%s:%ld: %.80s: unknown primitive (%s)", sc->file,
-			    lineno, w[0], list);
-		}
-		if (!method_ok(prim, method)) {
-			list_methods(list, sizeof list, prim);
-			die("%s:%ld: --method=%s: unknown method for %s (%s)",
-			    sc->file, lineno, rc_method_name(method),
-			    prims[prim].name, list);
-		}
-		in = *base;
-		for (k = 1; k < n; k++) {
-			if (strncmp(w[k], "name=", 5) == 0) {
-				if (name)
-					die("%s:%ld: %.80s: name given twice", sc->file,
-					    lineno, w[k]);
-				if (!name_ok(w[k] + 5))
-					die("%s:%ld: %.80s: a name is letters, digits, "
-					    "'_', '-' and '.'", sc->file, lineno, w[k]);
-				name = w[k] + 5;
-				continue;
-			}
-			if (word_is(w[k], "o", "origin") ||
-			    word_is(w[k], "d", "direction") ||
-			    word_is(w[k], "tmin", NULL) ||
-			    word_is(w[k], "tmax", NULL))
-				die("%s:%ld: %.80s: the ray is given on the command "
-				    "line, not in the scene", sc->file, lineno, w[k]);
-			if (parse_word(prim, w[k], &in, 1, err, sizeof err) != 0)
-				die("%s:%ld: %s", sc->file, lineno, err);
-		}
-		if (exercise_build(prim, &in, &ex, err, sizeof err) != 0)
-			die("%s:%ld: %s", sc->file, lineno, err);
-		/* the kernel's own checks, once, on a probe ray (a
-		   degenerate triangle is refused here, not at every ray) */
-		if (prims[prim].degenerate && prims[prim].kernel(&probe, &ex.g,
-		    RC_NEED_HIT, RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
-			die("%s:%ld: %.80s: %s", sc->file, lineno,
-			    in.pv[param_index(prim,
-			    prims[prim].degenerate_param)].word,
-			    prims[prim].degenerate);
-		if (sc->n == sc->cap) {
-			sc->cap = sc->cap ? 2 * sc->cap : 1024;
-			sc->p = xrealloc(sc->p, (size_t)sc->cap * sizeof *sc->p);
-		}
-		sp = &sc->p[sc->n++];
-		memset(sp, 0, sizeof *sp);
-		sp->prim = prim;
-		sp->line = lineno;
-		sp->name = name;
-		sp->g = ex.g;
-		sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
+			die("%s:%ld: more than %d words", sc->file, lineno,
+			    MAX_WORDS);
+		if (n > 0)
+			load_line(sc, w, n, lineno, base, method);
 	}
+	if (rd.err)
+		die("%s: %s", sc->file, strerror(rd.err));
+	reader_close(&rd);
 }
 
 /* ------------------------------------------------------------------ */
@@ -397,11 +509,15 @@ build(struct scene *sc, int first, int count)
 static void
 build_bvh(struct scene *sc)
 {
+	static const char what[] = "%s: the hierarchy of %d primitives";
 	int i, j;
 
-	sc->idx = xrealloc(NULL, (size_t)(sc->n ? sc->n : 1) * sizeof *sc->idx);
-	sc->unb = xrealloc(NULL, (size_t)(sc->n ? sc->n : 1) * sizeof *sc->unb);
-	sc->cen = xrealloc(NULL, (size_t)(sc->n ? sc->n : 1) * sizeof *sc->cen);
+	sc->idx = grow(NULL, (size_t)sc->n * sizeof *sc->idx, what, sc->file,
+	    sc->n);
+	sc->unb = grow(NULL, (size_t)sc->n * sizeof *sc->unb, what, sc->file,
+	    sc->n);
+	sc->cen = grow(NULL, (size_t)sc->n * sizeof *sc->cen, what, sc->file,
+	    sc->n);
 	sc->nb = sc->nu = 0;
 	for (i = 0; i < sc->n; i++) {
 		if (sc->p[i].bounded) {
@@ -412,7 +528,8 @@ build_bvh(struct scene *sc)
 		} else
 			sc->unb[sc->nu++] = i;
 	}
-	sc->nodes = xrealloc(NULL, (size_t)(2 * sc->nb + 1) * sizeof *sc->nodes);
+	sc->nodes = grow(NULL, (size_t)(2 * sc->nb + 1) * sizeof *sc->nodes,
+	    what, sc->file, sc->n);
 	sc->nnodes = 0;
 	if (sc->nb > 0)
 		build(sc, 0, sc->nb);
@@ -502,13 +619,16 @@ test_prim(struct ctx *cx, int i)
 		die("%s:%ld: %s: %s", cx->sc->file, sp->line,
 		    prims[sp->prim].name, rc_strerror(st));
 	/* 1 + the number of intersections (--all) */
-	an->was_tested[i] = (unsigned char)(1 + (cx->q == Q_ALL ? res.nhits : 0));
+	if (an->was_tested)
+		an->was_tested[i] =
+		    (unsigned char)(1 + (cx->q == Q_ALL ? res.nhits : 0));
 	if (cx->q == Q_ALL) {
 		for (k = 0; k < res.nhits; k++) {
 			if (an->nall == an->capall) {
 				an->capall = an->capall ? 2 * an->capall : 64;
-				an->all = xrealloc(an->all,
-				    (size_t)an->capall * sizeof *an->all);
+				an->all = grow(an->all, (size_t)an->capall *
+				    sizeof *an->all, "the %d hits of the ray",
+				    an->nall);
 			}
 			an->all[an->nall].prim = i;
 			an->all[an->nall++].h = res.hits[k];
@@ -619,46 +739,114 @@ cmp_hit(const void *a, const void *b)
 	return (x->prim > y->prim) - (x->prim < y->prim);
 }
 
+
+/*
+ * One query on ray: the answer in an, which is reset first (its buffers,
+ * an->all and an->was_tested, are kept for the next ray).
+ */
+static void
+run_query(const struct scene *sc, struct answer *an, enum query q,
+    const rc_ray *ray, int method)
+{
+	struct ctx cx;
+	int i;
+
+	an->hit = 0;
+	an->tested = 0;
+	an->nall = 0;
+	cx.sc = sc;
+	cx.ray = ray;
+	cx.method = method;
+	cx.q = q;
+	cx.an = an;
+	cx.need = q == Q_ANY ? RC_NEED_HIT : q == Q_ALL ?
+	    RC_NEED_T | RC_NEED_ALL | RC_NEED_POINT : RC_NEED_T;
+	query(&cx);
+	if (q == Q_ALL) {
+		qsort(an->all, (size_t)an->nall, sizeof *an->all, cmp_hit);
+		for (i = 0; i < an->nall; i++)
+			if (an->all[i].h.front) {
+				an->hit = 1;
+				break;
+			}
+	}
+}
+
 /* ------------------------------------------------------------------ */
 /* Output */
 
-/* Why an untested primitive needed no work. */
-enum why { W_MISSED, W_BEYOND, W_ANY };
+/*
+ * What became of a primitive that is not the answer: tested (hit, but
+ * not nearer; no hit; --all: intersections or none) or culled (the ray
+ * misses its box; the box is entered beyond the nearest hit; --any had
+ * its hit already).
+ */
+enum fate {
+	F_FARTHER, F_NOHIT, F_INTER, F_NOINTER, F_MISSED, F_BEYOND, F_ANY,
+	F_NFATE
+};
 
-static enum why
-why_skipped(const struct scene *sc, const struct answer *an, enum query q,
-    const rc_ray *ray, int i, double *entry)
+static const char *const fate_json[F_NFATE] = {
+	NULL, NULL, NULL, NULL, "missed", "beyond", "any"
+};
+
+/*
+ * The fate of primitive i (not the answer), and in *x its number: the t
+ * of its hit (F_FARTHER), the t its unpadded box is entered at
+ * (F_BEYOND) or its number of intersections (F_INTER).
+ */
+static enum fate
+fate_of(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method, int i, double *x)
 {
 	const struct sprim *sp = &sc->p[i];
 	double lo[3], hi[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
 	double t1 = q == Q_ALL ? INFINITY : ray->tmax;
+	rc_result res;
 
+	if (an->was_tested[i]) {
+		*x = an->was_tested[i] - 1;
+		if (q == Q_ALL)
+			return *x > 0 ? F_INTER : F_NOINTER;
+		run_kernel(sp, ray, RC_NEED_T, method, &res);
+		if (!res.hit)
+			return F_NOHIT;
+		*x = res.hits[res.nearest].t;
+		return F_FARTHER;
+	}
+	/* an unbounded primitive is untested only when --any stopped */
+	if (!sp->bounded)
+		return F_ANY;
 	/* the conservative test decides (on query's interval); the plain
 	   box gives the number */
-	if (!ray_box(ray, sp->lo, sp->hi, t0, t1, entry))
-		return W_MISSED;
+	if (!ray_box(ray, sp->lo, sp->hi, t0, t1, x))
+		return F_MISSED;
 	if (prim_bounds(sp, ray->dim, lo, hi, 0))
-		ray_box_eps(ray, lo, hi, t0, t1, entry, 0);
-	if (q == Q_ANY)
-		return W_ANY;
-	(void)an;
-	return W_BEYOND;
+		ray_box_eps(ray, lo, hi, t0, t1, x, 0);
+	return q == Q_ANY ? F_ANY : F_BEYOND;
+}
+
+/* Is primitive i the answer, whose derivation was shown? */
+static int
+is_answer(const struct answer *an, enum query q, int i)
+{
+	return q != Q_ALL && i == an->best;
 }
 
 static void
-show_who(const struct sprim *sp)
+show_who(const struct scene *sc, const struct sprim *sp)
 {
 	out_f("line %d", (int)sp->line);
-	if (sp->name)
-		out_f(" (%s)", sp->name);
+	if (name_of(sc, sp))
+		out_f(" (%s)", name_of(sc, sp));
 }
 
 /* "NAME-or-line" of --brief */
 static void
-brief_who(const struct sprim *sp)
+brief_who(const struct scene *sc, const struct sprim *sp)
 {
-	if (sp->name)
-		out_s(sp->name);
+	if (name_of(sc, sp))
+		out_s(name_of(sc, sp));
 	else
 		out_f("%d", (int)sp->line);
 }
@@ -682,11 +870,11 @@ make_ex(const struct sprim *sp, const rc_ray *ray, int method,
 }
 
 static void
-json_who(const struct sprim *sp)
+json_who(const struct scene *sc, const struct sprim *sp)
 {
 	out_f("\"line\":%d,\"name\":", (int)sp->line);
-	if (sp->name)
-		out_jstr(sp->name);
+	if (name_of(sc, sp))
+		out_jstr(name_of(sc, sp));
 	else
 		out_s("null");
 	out_f(",\"primitive\":\"%s\"", prims[sp->prim].name);
@@ -706,15 +894,25 @@ json_vec(const double *v, int dim)
 	out_c(']');
 }
 
+/*
+ * The JSON object of one ray as far as "tested" and "culled", which is
+ * all that batch mode prints (the rest is O(n) a ray); rayname is a
+ * batch line's name=, or NULL.
+ */
 static void
-show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
-    const rc_ray *ray, int method)
+json_answer(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method, const char *rayname)
 {
 	struct exercise ex;
-	double entry;
-	int i, first;
+	int i;
 
-	out_f("{\"query\":\"%s\"", query_names[q]);
+	out_c('{');
+	if (rayname) {
+		out_s("\"ray\":");
+		out_jstr(rayname);
+		out_c(',');
+	}
+	out_f("\"query\":\"%s\"", query_names[q]);
 	if (interval_set(ray)) {
 		out_s(",\"tmin\":");
 		out_jnum(ray->tmin);
@@ -728,7 +926,7 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 		make_ex(&sc->p[an->best], ray, method, &ex, sc);
 		h = &ex.res.hits[ex.res.nearest];
 		out_c('{');
-		json_who(&sc->p[an->best]);
+		json_who(sc, &sc->p[an->best]);
 		out_s(",\"t\":");
 		out_jnum(h->t);
 		out_s(",\"point\":");
@@ -744,7 +942,7 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 		out_s("null");
 	if (q == Q_ANY && an->hit) {
 		out_s(",\"first\":{");
-		json_who(&sc->p[an->best]);
+		json_who(sc, &sc->p[an->best]);
 		out_c('}');
 	}
 	out_s(",\"hits\":[");
@@ -754,35 +952,52 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 		if (i)
 			out_c(',');
 		out_c('{');
-		json_who(&sc->p[s->prim]);
+		json_who(sc, &sc->p[s->prim]);
 		out_s(",\"t\":");
 		out_jnum(s->h.t);
 		out_s(",\"point\":");
 		json_vec(s->h.point, ray->dim);
 		out_f(",\"front\":%s}", s->h.front ? "true" : "false");
 	}
-	out_f("],\"tested\":%d,\"culled\":%d,\"skipped\":[", an->tested,
-	    sc->n - an->tested);
-	first = 1;
-	for (i = 0; i < sc->n; i++) {
-		static const char *const reason[] = { "missed", "beyond", "any" };
-		enum why w;
+	out_f("],\"tested\":%d,\"culled\":%d", an->tested, sc->n - an->tested);
+}
 
-		if (an->was_tested[i])
-			continue;
-		w = why_skipped(sc, an, q, ray, i, &entry);
-		if (!first)
-			out_c(',');
-		first = 0;
-		out_f("{\"line\":%d,\"reason\":\"%s\"", (int)sc->p[i].line,
-		    reason[w]);
-		if (w == W_BEYOND) {
-			out_s(",\"entry\":");
-			out_jnum(entry);
+/* One ray's JSON: the counts of culled primitives by reason; with
+   explain, each of them. */
+static void
+show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method, int explain)
+{
+	int count[F_NFATE] = { 0 }, i, first = 1;
+	enum fate f;
+	double x;
+
+	json_answer(sc, an, q, ray, method, NULL);
+	for (i = 0; i < sc->n; i++)
+		if (!an->was_tested[i])
+			count[fate_of(sc, an, q, ray, method, i, &x)]++;
+	out_f(",\"culled_by\":{\"missed\":%d,\"beyond\":%d,\"any\":%d}",
+	    count[F_MISSED], count[F_BEYOND], count[F_ANY]);
+	if (explain) {
+		out_s(",\"skipped\":[");
+		for (i = 0; i < sc->n; i++) {
+			if (an->was_tested[i])
+				continue;
+			f = fate_of(sc, an, q, ray, method, i, &x);
+			if (!first)
+				out_c(',');
+			first = 0;
+			out_f("{\"line\":%d,\"reason\":\"%s\"",
+			    (int)sc->p[i].line, fate_json[f]);
+			if (f == F_BEYOND) {
+				out_s(",\"entry\":");
+				out_jnum(x);
+			}
+			out_c('}');
 		}
-		out_c('}');
+		out_c(']');
 	}
-	out_s("]}\n");
+	out_s("}\n");
 }
 
 /* "in front of the origin", or "in [tmin, tmax]" for another interval */
@@ -797,12 +1012,106 @@ where(const rc_ray *ray)
 	show_interval(ray);
 }
 
+/* A fate in words, after "tested: " or "culled: "; x as fate_of's
+   (NAN in a count, where each primitive has its own). */
+static void
+fate_words(enum fate f, double x, enum query q, const rc_ray *ray,
+    double best_t)
+{
+	switch (f) {
+	case F_FARTHER:
+		out_s("hit");
+		if (!isnan(x))
+			out_f(" at t = %g", x);
+		out_f(", not nearer than t = %g", best_t);
+		break;
+	case F_NOHIT:
+		out_s("no hit ");
+		where(ray);
+		break;
+	case F_INTER:
+		if (isnan(x))
+			out_s("intersections (derived above)");
+		else
+			out_f("%d intersection%s", (int)x, x > 1 ? "s" : "");
+		break;
+	case F_NOINTER:
+		out_s("no intersection");
+		break;
+	case F_MISSED:
+		if (q == Q_ALL)
+			out_s("the line misses its bounding box");
+		else if (interval_set(ray)) {
+			out_s("the ray misses its bounding box in ");
+			show_interval(ray);
+		} else
+			out_s("the ray misses its bounding box");
+		break;
+	case F_BEYOND:
+		out_s("bounding box entered ");
+		if (!isnan(x))
+			out_f("at t = %g ", x);
+		out_f("beyond the nearest hit t = %g", best_t);
+		break;
+	default:
+		out_s("not needed for --any");
+		break;
+	}
+}
+
+/* Each primitive but the answer, one a line: what was done with it. */
+static void
+list_each(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method)
+{
+	enum fate f;
+	double x;
+	int i;
+
+	for (i = 0; i < sc->n; i++) {
+		const struct sprim *sp = &sc->p[i];
+
+		if (is_answer(an, q, i))
+			continue;
+		f = fate_of(sc, an, q, ray, method, i, &x);
+		show_who(sc, sp);
+		out_f(": %s: %s", prims[sp->prim].name, f < F_MISSED ?
+		    "tested: " : "");
+		fate_words(f, x, q, ray, an->best_t);
+		out_s("\n");
+	}
+}
+
+/* The same as counts, a line for each fate that some primitive has:
+   the length of the report does not grow with the scene. */
+static void
+list_counts(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method)
+{
+	int count[F_NFATE] = { 0 }, i, others = 0;
+	double x;
+
+	for (i = 0; i < sc->n; i++)
+		if (!is_answer(an, q, i)) {
+			count[fate_of(sc, an, q, ray, method, i, &x)]++;
+			others++;
+		}
+	out_f("%d %sprimitive%s (--explain lists each):\n", others,
+	    q == Q_ALL ? "" : "other ", others == 1 ? "" : "s");
+	for (i = 0; i < F_NFATE; i++) {
+		if (count[i] == 0)
+			continue;
+		out_f("  %d %s: ", count[i], i < F_MISSED ? "tested" : "culled");
+		fate_words((enum fate)i, NAN, q, ray, an->best_t);
+		out_s("\n");
+	}
+}
+
 static void
 show_scene_text(const struct scene *sc, const struct answer *an,
-    enum query q, const rc_ray *ray, const struct opts *op)
+    enum query q, const rc_ray *ray, const struct opts *op, int explain)
 {
 	struct exercise ex;
-	double entry;
 	int i;
 
 	out_f("scene %s: %d primitive%s (%d in a bounding volume hierarchy of "
@@ -818,14 +1127,14 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 			if (an->was_tested[i] < 2)
 				continue;
 			out_s("\n== ");
-			show_who(&sc->p[i]);
+			show_who(sc, &sc->p[i]);
 			out_s("\n");
 			make_ex(&sc->p[i], ray, op->method, &ex, sc);
 			show_text(&ex, op);
 		}
 	} else if (an->hit) {
 		out_s("\n== ");
-		show_who(&sc->p[an->best]);
+		show_who(sc, &sc->p[an->best]);
 		out_s(q == Q_ANY ? ": the first hit found\n" :
 		    ": the nearest hit\n");
 		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
@@ -834,57 +1143,10 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 
 	/* Why nothing more was computed for the others. */
 	out_s("\n");
-	for (i = 0; i < sc->n; i++) {
-		const struct sprim *sp = &sc->p[i];
-
-		if (i == an->best && q != Q_ALL)
-			continue;
-		show_who(sp);
-		out_f(": %s: ", prims[sp->prim].name);
-		if (an->was_tested[i]) {
-			rc_result res;
-
-			if (q == Q_ALL) {
-				int cnt = an->was_tested[i] - 1;
-
-				if (cnt)
-					out_f("tested: %d intersection%s\n", cnt,
-					    cnt > 1 ? "s" : "");
-				else
-					out_s("tested: no intersection\n");
-				continue;
-			}
-			run_kernel(sp, ray, RC_NEED_T, op->method, &res);
-			if (res.hit)
-				out_f("tested: hit at t = %g, not nearer than "
-				    "t = %g\n", res.hits[res.nearest].t, an->best_t);
-			else {
-				out_s("tested: no hit ");
-				where(ray);
-				out_s("\n");
-			}
-			continue;
-		}
-		switch (why_skipped(sc, an, q, ray, i, &entry)) {
-		case W_MISSED:
-			if (q == Q_ALL)
-				out_s("the line misses its bounding box\n");
-			else if (interval_set(ray)) {
-				out_s("the ray misses its bounding box in ");
-				show_interval(ray);
-				out_s("\n");
-			} else
-				out_s("the ray misses its bounding box\n");
-			break;
-		case W_ANY:
-			out_s("not needed for --any\n");
-			break;
-		default:
-			out_f("bounding box entered at t = %g beyond the nearest "
-			    "hit t = %g\n", entry, an->best_t);
-			break;
-		}
-	}
+	if (explain || sc->n <= LIST_MAX)
+		list_each(sc, an, q, ray, op->method);
+	else
+		list_counts(sc, an, q, ray, op->method);
 
 	out_s("\n");
 	if (q == Q_ALL) {
@@ -894,7 +1156,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 			const struct shit *s = &an->all[i];
 
 			out_f("  t = %g  at %v  ", s->h.t, s->h.point);
-			show_who(&sc->p[s->prim]);
+			show_who(sc, &sc->p[s->prim]);
 			out_f(" %s", prims[sc->p[s->prim].prim].name);
 			if (!s->h.front && interval_set(ray)) {
 				out_s("  (outside ");
@@ -910,7 +1172,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		out_s("\n");
 	} else if (q == Q_ANY) {
 		out_s("hit: ");
-		show_who(&sc->p[an->best]);
+		show_who(sc, &sc->p[an->best]);
 		out_s(" is hit ");
 		where(ray);
 		out_s("\n");
@@ -920,7 +1182,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
 		h = &ex.res.hits[ex.res.nearest];
 		out_s("nearest hit: ");
-		show_who(&sc->p[an->best]);
+		show_who(sc, &sc->p[an->best]);
 		out_f(" %s at t = %g, point %v, normal %v",
 		    prims[ex.prim].name, h->t, h->point, h->normal);
 		if (prims[ex.prim].flags & PD_BARY)
@@ -932,52 +1194,213 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 	    sc->n);
 }
 
+/* "t x y z NAME-or-line" of a hit of primitive i */
+static void
+brief_hit(const struct scene *sc, const rc_hit *h, int i, int dim)
+{
+	int k;
+
+	out_num(h->t);
+	for (k = 0; k < dim; k++) {
+		out_c(' ');
+		out_num(h->point[k]);
+	}
+	out_c(' ');
+	brief_who(sc, &sc->p[i]);
+}
+
+/* The nearest hit's point (the query kept only its t). */
+static void
+brief_nearest(const struct scene *sc, const struct answer *an,
+    const rc_ray *ray, int method)
+{
+	rc_result res;
+	int st;
+
+	st = run_kernel(&sc->p[an->best], ray, RC_NEED_T | RC_NEED_POINT,
+	    method, &res);
+	if (st != RC_OK)
+		die("%s:%ld: %s: %s", sc->file, sc->p[an->best].line,
+		    prims[sc->p[an->best].prim].name, rc_strerror(st));
+	brief_hit(sc, &res.hits[res.nearest], an->best, ray->dim);
+}
+
 static void
 show_scene_brief(const struct scene *sc, const struct answer *an,
     enum query q, const rc_ray *ray, int method)
 {
-	struct exercise ex;
-	const rc_hit *h;
-	int i, k;
+	int k;
 
 	if (q == Q_ALL) {
 		for (k = 0; k < an->nall; k++) {
-			h = &an->all[k].h;
-			out_num(h->t);
-			for (i = 0; i < ray->dim; i++) {
-				out_c(' ');
-				out_num(h->point[i]);
-			}
-			out_c(' ');
-			brief_who(&sc->p[an->all[k].prim]);
+			brief_hit(sc, &an->all[k].h, an->all[k].prim, ray->dim);
 			out_c('\n');
 		}
 		return;
 	}
 	if (q == Q_ANY || !an->hit)
 		return;
-	make_ex(&sc->p[an->best], ray, method, &ex, sc);
-	h = &ex.res.hits[ex.res.nearest];
-	out_num(h->t);
-	for (i = 0; i < ray->dim; i++) {
-		out_c(' ');
-		out_num(h->point[i]);
-	}
-	out_c(' ');
-	brief_who(&sc->p[an->best]);
+	brief_nearest(sc, an, ray, method);
 	out_c('\n');
+}
+
+/*
+ * The answer line of one batch ray, [NAME ]ANSWER: nearest "t x y z
+ * WHO" or "miss"; --any "hit" or "miss"; --all every intersection's
+ * "t x y z WHO", by t, separated by "; ", or "miss" when there is none.
+ */
+static void
+batch_brief(const struct scene *sc, const struct answer *an, enum query q,
+    const rc_ray *ray, int method, const char *rayname)
+{
+	int k;
+
+	if (rayname) {
+		out_s(rayname);
+		out_c(' ');
+	}
+	if (q == Q_ALL) {
+		for (k = 0; k < an->nall; k++) {
+			if (k)
+				out_s("; ");
+			brief_hit(sc, &an->all[k].h, an->all[k].prim, ray->dim);
+		}
+		if (an->nall == 0)
+			out_s("miss");
+	} else if (!an->hit)
+		out_s("miss");
+	else if (q == Q_ANY)
+		out_s("hit");
+	else
+		brief_nearest(sc, an, ray, method);
+	out_c('\n');
+}
+
+/* ------------------------------------------------------------------ */
+/* The ray */
+
+/*
+ * A ray word of the command line or of a batch line into rin (read as
+ * a sphere's o, d, tmin, tmax); with name (batch lines) also name=WORD.
+ */
+static int
+ray_word(const char *w, struct input *rin, int layer, const char **name,
+    char *err, size_t n)
+{
+	if (name && strncmp(w, "name=", 5) == 0)
+		return name_word(w, name, err, n);
+	if (!ray_word_is(w))
+		return cli_fail(err, n, "%.*s: unknown parameter for scene (o, d, "
+		    "tmin, tmax%s: the primitives are in the file)", WCUT(w),
+		    name ? ", name" : "");
+	return parse_word(P_SPHERE, w, rin, layer, err, n);
+}
+
+/* The ray of the words in rin, checked (against the scene's dimension
+   when dim is not 0). */
+static int
+ray_build(const struct input *rin, int dim, rc_ray *ray, char *err,
+    size_t n)
+{
+	const struct pval *o = &rin->pv[0], *d = &rin->pv[1];
+
+	if (o->word == NULL)
+		return cli_fail(err, n, "scene: missing parameter o (origin)");
+	if (d->word == NULL)
+		return cli_fail(err, n, "scene: missing parameter d (direction)");
+	if (o->dim != d->dim)
+		return cli_fail(err, n, "%.*s: %d components, but %.*s has %d",
+		    WCUT(d->word), d->dim, WCUT(o->word), o->dim);
+	if (dim && o->dim != dim)
+		return cli_fail(err, n, "%.*s: %d components, but the scene is "
+		    "%dD", WCUT(o->word), o->dim, dim);
+	if (vec_is_zero(d->v))
+		return cli_fail(err, n, "%.*s: direction must not be the zero "
+		    "vector", WCUT(d->word));
+	rc_ray_init(ray, o->v, d->v, o->dim);
+	return interval_build(&rin->pv[param_index(P_SPHERE, "tmin")],
+	    &rin->pv[param_index(P_SPHERE, "tmax")], &ray->tmin, &ray->tmax,
+	    err, n);
+}
+
+/*
+ * --batch: a ray a line of standard input over the command line's ray
+ * words (cmd), one answer line each; the exit status of batch mode.
+ */
+static int
+scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
+    const struct opts *op)
+{
+	struct line_reader rd;
+	struct answer an;
+	struct input in;
+	rc_ray ray;
+	const char *name;
+	char err[512], *w[MAX_WORDS], *line;
+	size_t len;
+	long lineno = 0;
+	int k, n, st, bad = 0;
+
+	out_set_unbuffered(op->unbuffered);
+	if (reader_open(&rd, 0, line_max()) != 0)
+		die("out of memory for the line buffer of standard input");
+	memset(&an, 0, sizeof an);
+	while ((st = reader_next(&rd, &line, &len)) != 0) {
+		lineno++;
+		n = 0;
+		if (st < 0)
+			snprintf(err, sizeof err, "line longer than %zu bytes",
+			    rd.max);
+		else if (memchr(line, '\0', len))
+			snprintf(err, sizeof err, "a NUL byte in the line");
+		else if ((n = split_words(line, w, MAX_WORDS)) < 0)
+			snprintf(err, sizeof err, "more than %d words", MAX_WORDS);
+		else if (n == 0)
+			continue;
+		in = *cmd;
+		name = NULL;
+		for (k = 0; k < n; k++)
+			if (ray_word(w[k], &in, 1, &name, err, sizeof err) != 0)
+				break;
+		if (n <= 0 || k < n || ray_build(&in, sc->dim, &ray, err,
+		    sizeof err) != 0) {
+			batch_error(lineno, err, op->json);
+			bad = 1;
+			continue;
+		}
+		run_query(sc, &an, q, &ray, op->method);
+		out_set_dim(ray.dim);
+		if (op->json) {
+			json_answer(sc, &an, q, &ray, op->method, name);
+			out_s("}\n");
+		} else
+			batch_brief(sc, &an, q, &ray, op->method, name);
+		out_line_done();
+	}
+	reader_close(&rd);
+	free(an.all);
+	if (rd.err) {
+		fprintf(stderr, "raycalc: standard input: %s\n",
+		    strerror(rd.err));
+		bad = 1;
+	}
+	return bad ? 2 : 0;
 }
 
 /* ------------------------------------------------------------------ */
 
 static const char scene_usage[] =
     "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z [tmin=T] [tmax=T]\n"
+    "       raycalc [OPTION]... scene FILE --batch [o=...] [d=...] < rays\n"
     "  FILE: one primitive per line (sphere, plane, triangle, box,\n"
     "  cylinder) with its NAME=VALUE words and an optional name=WORD;\n"
-    "  '#' comments; '-' reads standard input.\n"
+    "  '#' comments; '-' reads standard input (not with --batch).\n"
     "  tmin, tmax: the interval of t that counts (default 0 and inf)\n"
-    "  --any   is anything hit (exit status 0/1), stop at the first hit\n"
-    "  --all   every intersection of every primitive, sorted by t\n"
+    "  --any      is anything hit (exit status 0/1), stop at the first hit\n"
+    "  --all      every intersection of every primitive, sorted by t\n"
+    "  --explain  one ray: each primitive and why it was culled, not counts\n"
+    "  --batch    a ray per stdin line (o=, d=, tmin=, tmax=, name=), one\n"
+    "             answer line each; -u writes each answer at once\n"
     "  --json, --brief (-q), --ascii, --digits=N, --method=M, --errors\n";
 
 int
@@ -985,14 +1408,13 @@ scene_main(int argc, char **argv)
 {
 	struct scene sc;
 	struct answer an;
-	struct ctx cx;
 	struct opts op;
 	struct input base, rin;
 	enum query q = Q_NEAREST;
 	const char *file = NULL, *method_word = NULL;
-	char err[512], *text;
-	size_t len;
-	int i, seen_scene = 0, nopt_end = 0, ascii_opt = 0, any = 0, all = 0;
+	char err[512];
+	int i, fd, st, seen_scene = 0, nopt_end = 0, ascii_opt = 0, any = 0,
+	    all = 0, batch = 0, explain = 0;
 	rc_ray ray;
 
 	memset(&op, 0, sizeof op);
@@ -1013,6 +1435,10 @@ scene_main(int argc, char **argv)
 				any = 1;
 			else if (strcmp(a, "--all") == 0)
 				all = 1;
+			else if (strcmp(a, "--batch") == 0)
+				batch = 1;
+			else if (strcmp(a, "--explain") == 0)
+				explain = 1;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				fputs(scene_usage, stdout);
 				return out_finish() ? 2 : 0;
@@ -1036,37 +1462,19 @@ scene_main(int argc, char **argv)
 			file = a;
 			continue;
 		}
-		/* the ray's words, read as a sphere's (o, d, tmin, tmax) */
-		if (!word_is(a, "o", "origin") && !word_is(a, "d", "direction") &&
-		    !word_is(a, "tmin", NULL) && !word_is(a, "tmax", NULL))
-			die("%.80s: unknown parameter for scene (o, d, tmin, tmax: "
-			    "the primitives are in the file)", a);
-		if (parse_word(P_SPHERE, a, &rin, 0, err, sizeof err) != 0)
+		if (ray_word(a, &rin, 0, NULL, err, sizeof err) != 0)
 			die("%s", err);
 	}
-	/* the primitives' lines are built over o and d only: their own
-	   tables put other parameters where the sphere has tmin, tmax */
-	base.pv[0] = rin.pv[0];
-	base.pv[1] = rin.pv[1];
 	if (file == NULL)
 		die("scene: missing FILE (usage: raycalc [OPTION]... scene FILE "
 		    "o=... d=...)");
-	if (base.pv[0].word == NULL)
-		die("scene: missing parameter o (origin)");
-	if (base.pv[1].word == NULL)
-		die("scene: missing parameter d (direction)");
-	if (base.pv[0].dim != base.pv[1].dim)
-		die("%.80s: %d components, but %.80s has %d", base.pv[1].word,
-		    base.pv[1].dim, base.pv[0].word, base.pv[0].dim);
-	if (base.pv[1].v[0] == 0 && base.pv[1].v[1] == 0 &&
-	    base.pv[1].v[2] == 0)
-		die("%.80s: direction must not be the zero vector",
-		    base.pv[1].word);
-	rc_ray_init(&ray, base.pv[0].v, base.pv[1].v, base.pv[0].dim);
-	if (interval_build(&rin.pv[param_index(P_SPHERE, "tmin")],
-	    &rin.pv[param_index(P_SPHERE, "tmax")], &ray.tmin, &ray.tmax, err,
-	    sizeof err) != 0)
+	if (!batch && ray_build(&rin, 0, &ray, err, sizeof err) != 0)
 		die("%s", err);
+	if (batch && strcmp(file, "-") == 0)
+		die("scene -: with --batch the rays are on standard input; give "
+		    "the scene as a file");
+	if (batch && explain)
+		die("--explain and --batch: --explain reports on one ray");
 	if (any && all)
 		die("--any and --all: choose one query");
 	q = any ? Q_ANY : all ? Q_ALL : Q_NEAREST;
@@ -1074,52 +1482,54 @@ scene_main(int argc, char **argv)
 	if (method_word && (op.method = rc_method_lookup(method_word + 9)) < 0)
 		die("%s: unknown method", method_word);
 
+	/* the primitives' lines are built over o and d only: their own
+	   tables put other parameters where the sphere has tmin, tmax */
+	base.pv[0] = rin.pv[0];
+	base.pv[1] = rin.pv[1];
 	memset(&sc, 0, sizeof sc);
 	sc.file = strcmp(file, "-") == 0 ? "(standard input)" : file;
-	text = slurp(file, &len);
-	load(&sc, text, len, &base, op.method);
+	sc.max = (int)env_limit("RAYCALC_MAX_PRIMS", MAX_PRIMS_DEFAULT, 1,
+	    MAX_PRIMS_LIMIT);
+	if (strcmp(file, "-") == 0)
+		fd = 0;
+	else if ((fd = open(file, O_RDONLY)) < 0)
+		die("%s: %s", file, strerror(errno));
+	load(&sc, fd, &base, op.method);
+	if (fd != 0)
+		close(fd);
 	build_bvh(&sc);
 
-
-	memset(&an, 0, sizeof an);
-	an.was_tested = xrealloc(NULL, (size_t)(sc.n ? sc.n : 1));
-	memset(an.was_tested, 0, (size_t)(sc.n ? sc.n : 1));
-	cx.sc = &sc;
-	cx.ray = &ray;
-	cx.method = op.method;
-	cx.q = q;
-	cx.an = &an;
-	cx.need = q == Q_ANY ? RC_NEED_HIT : q == Q_ALL ?
-	    RC_NEED_T | RC_NEED_ALL | RC_NEED_POINT : RC_NEED_T;
-	query(&cx);
-	if (q == Q_ALL) {
-		qsort(an.all, (size_t)an.nall, sizeof *an.all, cmp_hit);
-		for (i = 0; i < an.nall; i++)
-			if (an.all[i].h.front) {
-				an.hit = 1;
-				break;
-			}
+	if (batch) {
+		/* brief or JSON Lines: no symbols */
+		out_init(1, op.digits);
+		st = scene_batch(&sc, q, &rin, &op);
+	} else {
+		memset(&an, 0, sizeof an);
+		an.was_tested = grow(NULL, (size_t)sc.n, "%s: the report of "
+		    "%d primitives", sc.file, sc.n);
+		memset(an.was_tested, 0, (size_t)sc.n);
+		run_query(&sc, &an, q, &ray, op.method);
+		out_init(ascii_opt || !locale_is_utf8(), op.digits);
+		op.ascii = ascii_opt;
+		out_set_dim(ray.dim);
+		if (op.json)
+			show_scene_json(&sc, &an, q, &ray, op.method, explain);
+		else if (op.brief)
+			show_scene_brief(&sc, &an, q, &ray, op.method);
+		else
+			show_scene_text(&sc, &an, q, &ray, &op, explain);
+		st = an.hit ? 0 : 1;
+		free(an.all);
+		free(an.was_tested);
 	}
-
-	out_init(ascii_opt || !locale_is_utf8(), op.digits);
-	op.ascii = ascii_opt;
-	out_set_dim(ray.dim);
-	if (op.json)
-		show_scene_json(&sc, &an, q, &ray, op.method);
-	else if (op.brief)
-		show_scene_brief(&sc, &an, q, &ray, op.method);
-	else
-		show_scene_text(&sc, &an, q, &ray, &op);
-	free(an.all);
-	free(an.was_tested);
 	free(sc.p);
+	free(sc.names);
 	free(sc.idx);
 	free(sc.unb);
 	free(sc.nodes);
-	free(text);
 	if (out_finish() != 0) {
 		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
 		return 2;
 	}
-	return an.hit ? 0 : 1;
+	return st;
 }

@@ -631,40 +631,45 @@ else
 fi
 section "$out"
 
-# 12. Streams: batch mode against a reader that goes away, and a
-# co-process.  The ray o=(0,0,-5) d=(0,0,1) meets the unit sphere at the
-# origin at t = 5 - 1 = 4, the point (0,0,-1): "4 0 0 -1".  Each run is
-# under timeout(1), so that a regression fails instead of hanging.
+# 12. Streams: batch mode against a reader that goes away, a co-process,
+# and endless input.  The ray o=(0,0,-5) d=(0,0,1) meets the unit sphere
+# at the origin at t = 5 - 1 = 4, the point (0,0,-1): "4 0 0 -1", and
+# from (0,0,-3) at t = 3 - 1 = 2, the same point; a scene's answers add
+# the primitive's name.  Each run is under timeout(1), so that a
+# regression fails instead of hanging.
 out=$TMP/stream.out
 : >"$out"
 i=0
+printf 'sphere name=ball\n' >"$TMP/ball.scene"
 if ! command -v timeout >/dev/null 2>&1; then
 	echo "# skip: streams: timeout not installed" >"$out"
 else
-	# stream_pipe ID WHAT RAYCALC-ARGS: yes(1) into raycalc with SIGPIPE
-	# ignored, head -1 reading one answer: raycalc must stop by itself
-	# with status 2 and a write error once head has gone.
+	# stream_pipe WHAT RAYCALC-ARGS ANSWER: yes(1) into raycalc with
+	# SIGPIPE ignored, head -1 reading one answer: raycalc must stop by
+	# itself with status 2 and a write error once head has gone.
 	stream_pipe() {
 		i=$((i + 1))
 		# shellcheck disable=SC2086
 		timeout 60 sh -c 'yes "o=0,0,-5 d=0,0,1" |
 		    (trap "" PIPE; "$1" $2 2>"$3.err"; echo $? >"$3.st") |
-		    head -n 1 >"$3.got"' sh "$B/raycalc" "$3" "$TMP/pipe$i"
-		if [ "$(cat "$TMP/pipe$i.got")" = "4 0 0 -1" ] &&
+		    head -n 1 >"$3.got"' sh "$B/raycalc" "$2" "$TMP/pipe$i"
+		if [ "$(cat "$TMP/pipe$i.got")" = "$3" ] &&
 		    [ "$(cat "$TMP/pipe$i.st" 2>/dev/null)" = 2 ] &&
 		    grep -q '^raycalc: write error: ' "$TMP/pipe$i.err"; then
-			echo "ok stream-$i $2" >>"$out"
+			echo "ok stream-$i $1" >>"$out"
 		else
-			echo "FAIL stream-$i $2: answer '$(cat "$TMP/pipe$i.got")', status '$(cat "$TMP/pipe$i.st" 2>/dev/null)'" >>"$out"
+			echo "FAIL stream-$i $1: answer '$(cat "$TMP/pipe$i.got")', status '$(cat "$TMP/pipe$i.st" 2>/dev/null)'" >>"$out"
 			indent "$TMP/pipe$i.err" >>"$out"
 		fi
 	}
-	stream_pipe 1 "SIGPIPE ignored: a write error ends --batch (exit 2)" \
-	    "--batch sphere"
-	# stream_coproc ID WHAT RAYCALC-ARGS: one line written to raycalc
-	# through a FIFO that stays open, its answer read back before
-	# anything else is written; without -u the answer would wait for the
-	# end of input and read(1) would time out.
+	stream_pipe "SIGPIPE ignored: a write error ends --batch (exit 2)" \
+	    "--batch sphere" "4 0 0 -1"
+	stream_pipe "SIGPIPE ignored: a write error ends scene --batch (exit 2)" \
+	    "scene $TMP/ball.scene --batch" "4 0 0 -1 ball"
+	# stream_coproc WHAT RAYCALC-ARGS ANSWERS: two lines written to
+	# raycalc, one at a time, through a FIFO that stays open, each answer
+	# read back before the next line is written; without -u the answer
+	# would wait for the end of input and read(1) would time out.
 	stream_coproc() {
 		i=$((i + 1))
 		rm -f "$TMP/in.fifo" "$TMP/out.fifo"
@@ -676,18 +681,58 @@ else
 		    read -r a <&4; echo "$a"
 		    echo "o=0,0,-3 d=0,0,1" >&3
 		    read -r a <&4; echo "$a"
-		    exec 3>&-; wait' sh "$B/raycalc" "$3" "$TMP" >"$TMP/coproc$i.got" 2>&1
-		# the second ray from z = -3: t = 3 - 1 = 2, the same point
-		if [ "$(cat "$TMP/coproc$i.got")" = "4 0 0 -1
-2 0 0 -1" ]; then
-			echo "ok stream-$i $2" >>"$out"
+		    exec 3>&-; wait' sh "$B/raycalc" "$2" "$TMP" >"$TMP/coproc$i.got" 2>&1
+		if [ "$(cat "$TMP/coproc$i.got")" = "$3" ]; then
+			echo "ok stream-$i $1" >>"$out"
 		else
-			echo "FAIL stream-$i $2" >>"$out"
+			echo "FAIL stream-$i $1" >>"$out"
 			indent "$TMP/coproc$i.got" >>"$out"
 		fi
 	}
-	stream_coproc 2 "-u: a co-process gets each answer before the next line" \
-	    "-u --batch sphere"
+	stream_coproc "-u: a co-process gets each answer before the next line" \
+	    "-u --batch sphere" "4 0 0 -1
+2 0 0 -1"
+	stream_coproc "scene --batch -u: a co-process gets each answer" \
+	    "scene $TMP/ball.scene --batch -u" "4 0 0 -1 ball
+2 0 0 -1 ball"
+	# The issue's endless scene, at the default limit of 4000000
+	# primitives (about 2 s; not under the sanitizers of make check,
+	# where scene-11.2 checks the same with a small limit).
+	i=$((i + 1))
+	if [ -n "${RC_CHECK_CFLAGS:-}" ]; then
+		echo "# skip: stream-$i: the default scene limit under the sanitizers" >>"$out"
+	else
+		timeout 120 sh -c 'yes "sphere r=1" | "$1" scene - o=0,0,-5 d=0,0,1' \
+		    sh "$B/raycalc" >"$TMP/endless.got" 2>&1
+		if [ "$(cat "$TMP/endless.got")" = "raycalc: (standard input):4000001: more than 4000000 primitives (RAYCALC_MAX_PRIMS sets the limit)" ]; then
+			echo "ok stream-$i an endless scene ends at the default limit" >>"$out"
+		else
+			echo "FAIL stream-$i an endless scene ends at the default limit" >>"$out"
+			indent "$TMP/endless.got" >>"$out"
+		fi
+	fi
+fi
+# scene --batch answers as one raycalc per ray does (--brief; "miss" for
+# the empty answer), on 300 spheres and 200 rays made by awk's own
+# generator: the tree is built once, and nothing of one ray leaks into
+# the next.
+i=$((i + 1))
+awk 'BEGIN { srand(7); for (k = 0; k < 300; k++)
+	printf "sphere c=%.3f,%.3f,%.3f r=%.3f\n", rand() * 20, rand() * 20,
+	    rand() * 20, 0.2 + rand() }' >"$TMP/rand.scene"
+awk 'BEGIN { srand(8); for (k = 0; k < 200; k++)
+	printf "o=%.3f,%.3f,-5 d=%.3f,%.3f,1\n", rand() * 20, rand() * 20,
+	    rand() - 0.5, rand() - 0.5 }' >"$TMP/rand.rays"
+"$B/raycalc" scene "$TMP/rand.scene" --batch <"$TMP/rand.rays" >"$TMP/rand.batch" 2>&1
+while read -r o d; do
+	a=$("$B/raycalc" -q scene "$TMP/rand.scene" "$o" "$d" 2>&1 </dev/null)
+	echo "${a:-miss}"
+done <"$TMP/rand.rays" >"$TMP/rand.one"
+if same "$TMP/rand.one" "$TMP/rand.batch" &&
+    [ "$(grep -c miss "$TMP/rand.one")" -lt 200 ]; then
+	echo "ok stream-$i scene --batch answers as one run per ray" >>"$out"
+else
+	echo "FAIL stream-$i scene --batch answers as one run per ray: $(firstdiff "$TMP/rand.one" "$TMP/rand.batch")" >>"$out"
 fi
 section "$out"
 

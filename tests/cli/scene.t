@@ -34,15 +34,25 @@ $ raycalc --ascii scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
 ~ tested 2, culled 4 of 6
 ? 0
 
-test scene-1.3 nearest, --json
+# JSON counts the culled by reason: far (entered at 9), box2 (14) and the
+# triangle (8) beyond t = 4, line 7 missed; near and the plane tested.
+test scene-1.3 nearest, --json: culled primitives counted by reason
 $ raycalc --json scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
-> {"query":"nearest","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":4,"point":[0,0,-1],"normal":[0,0,-1]},"hits":[],"tested":2,"culled":4,"skipped":[{"line":3,"reason":"beyond","entry":9},{"line":5,"reason":"beyond","entry":14},{"line":6,"reason":"beyond","entry":8},{"line":7,"reason":"missed"}]}
+> {"query":"nearest","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":4,"point":[0,0,-1],"normal":[0,0,-1]},"hits":[],"tested":2,"culled":4,"culled_by":{"missed":1,"beyond":3,"any":0}}
+? 0
+
+test scene-1.3.1 nearest, --json --explain: each culled primitive too
+$ raycalc --json --explain scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+> {"query":"nearest","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":4,"point":[0,0,-1],"normal":[0,0,-1]},"hits":[],"tested":2,"culled":4,"culled_by":{"missed":1,"beyond":3,"any":0},"skipped":[{"line":3,"reason":"beyond","entry":9},{"line":5,"reason":"beyond","entry":14},{"line":6,"reason":"beyond","entry":8},{"line":7,"reason":"missed"}]}
 ? 0
 
 # From o=(0,0,2): the triangle (z = 3) at t = 1 is nearest, normal
 # AB x AC = (2,0,0) x (1,2,0) = (0,0,4) -> (0,0,1); "near" lies behind.
+# With --explain: near's box (z in [-1,1]) is met only for t in [-3,-1],
+# behind the origin, so missed, as is line 7's; box2's (z in [9,10]) is
+# entered at t = 7, beyond t = 1.
 test scene-1.4 a triangle is nearest: its lambdas are reported
-$ raycalc --json scene tests/scenes/basic.scene o=0,0,2 d=0,0,1
+$ raycalc --json --explain scene tests/scenes/basic.scene o=0,0,2 d=0,0,1
 ~ "nearest":{"line":6,"name":null,"primitive":"triangle","t":1,"point":[0,0,3],"normal":[0,0,1],"barycentric":[0.25,0.25,0.5]}
 ~ {"line":2,"reason":"missed"}
 ~ {"line":5,"reason":"beyond","entry":7}
@@ -87,8 +97,8 @@ $ raycalc -q --any scene tests/scenes/basic.scene o=5,5,-5 d=0,0,-1
 
 # The unbounded plane is tested first; it is hit, so the search stops.
 test scene-2.3 --any --json: the first hit found, the rest not needed
-$ raycalc --any --json scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
-> {"query":"any","hit":true,"nearest":null,"first":{"line":8,"name":"wall","primitive":"plane"},"hits":[],"tested":1,"culled":5,"skipped":[{"line":2,"reason":"any"},{"line":3,"reason":"any"},{"line":5,"reason":"any"},{"line":6,"reason":"any"},{"line":7,"reason":"missed"}]}
+$ raycalc --any --json --explain scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+> {"query":"any","hit":true,"nearest":null,"first":{"line":8,"name":"wall","primitive":"plane"},"hits":[],"tested":1,"culled":5,"culled_by":{"missed":1,"beyond":0,"any":4},"skipped":[{"line":2,"reason":"any"},{"line":3,"reason":"any"},{"line":5,"reason":"any"},{"line":6,"reason":"any"},{"line":7,"reason":"missed"}]}
 ? 0
 
 test scene-2.4 --any, text
@@ -131,7 +141,7 @@ $ raycalc -q --all scene tests/scenes/basic.scene o=0,0,0 d=0,0,1
 test scene-3.3 --all --json
 $ raycalc --all --json scene tests/scenes/basic.scene o=0,0,0 d=0,0,1
 ~ {"query":"all","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":1,"point":[0,0,1],"normal":[0,0,1]},"hits":[{"line":2,"name":"near","primitive":"sphere","t":-1,"point":[0,0,-1],"front":false},{"line":2,"name":"near","primitive":"sphere","t":1,"point":[0,0,1],"front":true},{"line":6,"name":null,"primitive":"triangle","t":3,"point":[0,0,3],"front":true},
-~ {"line":8,"name":"wall","primitive":"plane","t":20,"point":[0,0,20],"front":true}],"tested":5,"culled":1,"skipped":[{"line":7,"reason":"missed"}]}
+~ {"line":8,"name":"wall","primitive":"plane","t":20,"point":[0,0,20],"front":true}],"tested":5,"culled":1,"culled_by":{"missed":1,"beyond":0,"any":0}}
 ? 0
 
 test scene-3.4 --all, text
@@ -172,7 +182,7 @@ $ printf '# from stdin\nsphere r=2 name=a\n' | raycalc -q scene - o=0,0,-5 d=0,0
 
 test scene-4.2 an empty scene hits nothing
 $ printf '# nothing\n\n' | raycalc --json scene - o=0,0,-5 d=0,0,1
-> {"query":"nearest","hit":false,"nearest":null,"hits":[],"tested":0,"culled":0,"skipped":[]}
+> {"query":"nearest","hit":false,"nearest":null,"hits":[],"tested":0,"culled":0,"culled_by":{"missed":0,"beyond":0,"any":0}}
 ? 1
 
 test scene-4.3 options after the ray
@@ -309,3 +319,193 @@ test scene-8.2 two primitives, one unbounded: "1 node"
 $ printf 'sphere r=1\nplane n=0,0,1 D=3\n' | raycalc --ascii scene - o=0,0,-5 d=0,0,1
 ~ scene (standard input): 2 primitives (1 in a bounding volume hierarchy of 1 node, 1 unbounded)
 ? 0
+
+# --- 9. --batch: many rays against one scene ---------------------------------
+
+# The rays of the file's header: from (0,0,-5) along +z "near" at t = 4,
+# (0,0,-1); from (0,0,2) the triangle (line 6, unnamed) at t = 1, (0,0,3);
+# from (5,5,-5) along -z nothing (the plane z = 20 is behind).
+test scene-9.1 --batch after FILE: one answer a line, brief by default
+$ printf 'o=0,0,-5 d=0,0,1\no=0,0,2 d=0,0,1\no=5,5,-5 d=0,0,-1\n' | raycalc scene tests/scenes/basic.scene --batch
+> 4 0 0 -1 near
+> 1 0 0 3 6
+> miss
+? 0
+
+test scene-9.2 --batch before scene, as for a primitive
+$ printf 'o=0,0,-5 d=0,0,1\n' | raycalc --batch scene tests/scenes/basic.scene
+> 4 0 0 -1 near
+? 0
+
+# Blank and comment lines give no answer; name= comes first on its answer
+# line; a zero direction and a primitive's word are bad lines (5 and 6):
+# "error", the message on stderr, the run goes on, exit status 2.
+test scene-9.3 names, comments, bad lines
+$ printf 'o=0,0,-5 d=0,0,1\n\n# a comment\no=0,0,2 d=0,0,1 name=up\no=0,0,-5 d=0,0,0\nr=2\no=5,5,-5 d=0,0,-1 name=away\n' | raycalc scene tests/scenes/basic.scene --batch
+> 4 0 0 -1 near
+> up 1 0 0 3 6
+> error
+> error
+> away miss
+! raycalc: line 5: d=0,0,0: direction must not be the zero vector
+! raycalc: line 6: r=2: unknown parameter for scene (o, d, tmin, tmax, name: the primitives are in the file)
+? 2
+
+# The command line's ray words are every line's defaults, which a line
+# may override.  near's t are 4 and 6: with tmin=5 the nearest hit is
+# near's far side, t = 6 at (0,0,1) (the triangle is at t = 8); with
+# tmax=3 there is none.
+test scene-9.4 the command line's o, d, tmin, tmax under each line's
+$ printf 'o=0,0,-5\no=0,0,2\no=0,0,-5 tmin=5\no=0,0,-5 tmax=3\n' | raycalc scene tests/scenes/basic.scene --batch d=0,0,1
+> 4 0 0 -1 near
+> 1 0 0 3 6
+> 6 0 0 1 near
+> miss
+? 0
+
+test scene-9.5 --batch --any: hit or miss
+$ printf 'o=0,0,-5 d=0,0,1\no=5,5,-5 d=0,0,-1\n' | raycalc --any scene tests/scenes/basic.scene --batch
+> hit
+> miss
+? 0
+
+# The first line's intersections are those of scene-3.1.  From
+# (10,10,-10) along +z: line 7's sphere (centre (10,10,10), r = 1) at
+# t = 20 -+ 1 = 19, 21 and the plane z = 20 at t = 30; everything else is
+# at x, y within 1 of 0.  From (50,50,50) along +x nothing at all.
+test scene-9.6 --batch --all: every intersection on one line, "; " apart
+$ printf 'o=0,0,-5 d=0,0,1\no=10,10,-10 d=0,0,1 name=side\no=50,50,50 d=1,0,0\n' | raycalc --all scene tests/scenes/basic.scene --batch
+> 4 0 0 -1 near; 6 0 0 1 near; 8 0 0 3 6; 9 0 0 4 far; 11 0 0 6 far; 14 0 0 9 box2; 15 0 0 10 box2; 25 0 0 20 wall
+> side 19 10 10 9 7; 21 10 10 11 7; 30 10 10 20 wall
+> miss
+? 0
+
+# JSON Lines: the object of one ray without the per-primitive reasons
+# (culled_by, skipped: O(n) a ray), "ray" for a named one; a bad line is
+# {"line":N,"error":...} as in batch mode.
+test scene-9.7 --batch --json: JSON Lines
+$ printf 'o=0,0,-5 d=0,0,1 name=a\no=0,0,-5 d=0,0,0\n' | raycalc --json scene tests/scenes/basic.scene --batch
+~ {"ray":"a","query":"nearest","hit":true,"nearest":{"line":2,"name":"near","primitive":"sphere","t":4,"point":[0,0,-1],"normal":[0,0,-1]},"hits":[],"tested":
+~ 
+~ {"line":2,"error":"d=0,0,0: direction must not be the zero vector"}
+! raycalc: line 2: d=0,0,0: direction must not be the zero vector
+? 2
+
+# flat.scene is 2D: the circle (line 2) from (-5,0) along +x at t = 4,
+# (-1,0); a 3D ray is a bad line.
+test scene-9.8 a 2D scene: rays of its dimension only
+$ printf 'o=-5,0 d=1,0\no=-5,0,0 d=1,0,0\n' | raycalc --batch scene tests/scenes/flat.scene
+> 4 -1 0 2
+> error
+! raycalc: line 2: o=-5,0,0: 3 components, but the scene is 2D
+? 2
+
+# Without a ray on the command line each primitive's dimension is its
+# own; they must agree (the scene is read from fd 3, stdin being rays).
+test scene-9.9 --batch: every primitive has the first one's dimension
+$ printf 'sphere c=0,0 r=1\nsphere c=0,0,0\n' | raycalc scene /dev/fd/3 --batch 3<&0 </dev/null
+! raycalc: /dev/fd/3:2: a 3D sphere in a 2D scene (every primitive has the dimension of the first)
+? 2
+
+test scene-9.10 --batch: a bad scene stops before any ray is read
+$ printf 'o=0,0,-5 d=0,0,1\n' | raycalc scene tests/scenes/bad.scene --batch
+! raycalc: tests/scenes/bad.scene:4: r=-1: radius must be positive
+? 2
+
+test scene-9.11 --batch: the scene cannot be standard input
+$ printf 'o=0,0,-5 d=0,0,1\n' | raycalc scene - --batch
+! raycalc: scene -: with --batch the rays are on standard input; give the scene as a file
+? 2
+
+test scene-9.12 --explain is for one ray
+$ printf 'o=0,0,-5 d=0,0,1\n' | raycalc --explain scene tests/scenes/basic.scene --batch
+! raycalc: --explain and --batch: --explain reports on one ray
+? 2
+
+# The limit holds for the scene's lines too: the scene "sphere name=ball"
+# (16 bytes; from fd 3) and the rays "o=0,0,-5 d=0,0,1" (16 bytes: t = 4
+# at (0,0,-1)) fit in 20 bytes, the second ray's 31 do not.
+test scene-9.13 a line over RAYCALC_MAX_LINE is a bad line
+$ printf 'sphere name=ball\n' | { printf 'o=0,0,-5 d=0,0,1\no=0,0,-5 d=0,0,1 tmin=0 tmax=10\n' | RAYCALC_MAX_LINE=20 raycalc scene /dev/fd/3 --batch; } 3<&0
+> 4 0 0 -1 ball
+> error
+! raycalc: line 2: line longer than 20 bytes
+? 2
+
+# --- 10. the report of one ray does not grow with the scene ----------------
+
+# 33 primitives, more than the 20 listed one by one: the unit sphere
+# "target", the plane z = 20 (unbounded: always tested; hit at
+# t = (20 + 5)/1 = 25, not nearer), the plane x = 5 (parallel to the ray:
+# d.n = 0, o.n = 0 != 5, no hit) and 30 unit spheres at (0, 3i, 0),
+# i = 1..30, whose boxes (y in [3i-1, 3i+1]) the ray x = y = 0 misses.
+test scene-10.1 a larger scene: counts by reason, not a line each
+$ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "plane n=1,0,0 D=5"; for (i = 1; i <= 30; i++) print "sphere c=0," 3 * i ",0" }' | raycalc --ascii scene - o=0,0,-5 d=0,0,1 | sed -n '/other primitives/,$p'
+> 32 other primitives (--explain lists each):
+>   1 tested: hit, not nearer than t = 4
+>   1 tested: no hit in front of the origin
+>   30 culled: the ray misses its bounding box
+> 
+> nearest hit: line 1 (target) sphere at t = 4, point (0, 0, -1), normal (0, 0, -1)
+> tested 3, culled 30 of 33
+? 0
+
+test scene-10.2 --explain lists each primitive of a larger scene
+$ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "plane n=1,0,0 D=5"; for (i = 1; i <= 30; i++) print "sphere c=0," 3 * i ",0" }' | raycalc --ascii --explain scene - o=0,0,-5 d=0,0,1 | grep -c '^line '
+> 32
+? 0
+
+test scene-10.3 --explain: the lines are today's
+$ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "plane n=1,0,0 D=5"; for (i = 1; i <= 30; i++) print "sphere c=0," 3 * i ",0" }' | raycalc --ascii --explain scene - o=0,0,-5 d=0,0,1
+~ line 2: plane: tested: hit at t = 25, not nearer than t = 4
+~ line 3: plane: tested: no hit in front of the origin
+~ line 33: sphere: the ray misses its bounding box
+? 0
+
+test scene-10.4 JSON: the same counts
+$ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "plane n=1,0,0 D=5"; for (i = 1; i <= 30; i++) print "sphere c=0," 3 * i ",0" }' | raycalc --json scene - o=0,0,-5 d=0,0,1
+~ "tested":3,"culled":30,"culled_by":{"missed":30,"beyond":0,"any":0}}
+? 0
+
+# --any: the unbounded planes come first, and z = 20 (t = 25) is a hit,
+# so the search stops there: the other plane and target, whose box is
+# on the ray, were not needed; the 30 boxes off the ray are missed.
+test scene-10.5 --any on the larger scene
+$ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "plane n=1,0,0 D=5"; for (i = 1; i <= 30; i++) print "sphere c=0," 3 * i ",0" }' | raycalc --ascii --any scene - o=0,0,-5 d=0,0,1 | sed -n '/other primitives/,$p'
+> 32 other primitives (--explain lists each):
+>   30 culled: the ray misses its bounding box
+>   2 culled: not needed for --any
+> 
+> hit: line 2 is hit in front of the origin
+> tested 1, culled 32 of 33
+? 0
+
+# --- 11. bounded input: FILE:LINE past a limit ------------------------------
+
+# basic.scene's primitives are on lines 2, 3, 5 (line 4 is blank), and
+# the 4th, the triangle, on line 6.
+test scene-11.1 RAYCALC_MAX_PRIMS: one more is an error at its line
+$ RAYCALC_MAX_PRIMS=3 raycalc scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+! raycalc: tests/scenes/basic.scene:6: more than 3 primitives (RAYCALC_MAX_PRIMS sets the limit)
+? 2
+
+test scene-11.2 an endless scene on standard input ends at the limit
+$ yes 'sphere r=1' | RAYCALC_MAX_PRIMS=1000 raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1001: more than 1000 primitives (RAYCALC_MAX_PRIMS sets the limit)
+? 2
+
+test scene-11.3 a file without newlines ends at the line limit
+$ raycalc scene /dev/zero o=0,0,-5 d=0,0,1
+! raycalc: /dev/zero:1: line longer than 65536 bytes (RAYCALC_MAX_LINE sets the limit)
+? 2
+
+# basic.scene's first line, a comment, is 72 bytes.
+test scene-11.4 RAYCALC_MAX_LINE applies to scene files
+$ RAYCALC_MAX_LINE=16 raycalc scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+! raycalc: tests/scenes/basic.scene:1: line longer than 16 bytes (RAYCALC_MAX_LINE sets the limit)
+? 2
+
+test scene-11.5 a bad RAYCALC_MAX_PRIMS
+$ RAYCALC_MAX_PRIMS=0 raycalc scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
+! raycalc: RAYCALC_MAX_PRIMS=0: expected an integer from 1 to 1000000000
+? 2
