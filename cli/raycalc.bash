@@ -3,8 +3,8 @@
 # Installed by "make install" as $(BASHCOMPDIR)/raycalc, where
 # bash-completion loads it on demand; or source it from ~/.bashrc.
 # Completes options (--method=M with the methods of the primitive typed,
-# --digits=N; --batch only for a primitive, --any and --all only for a
-# scene, all three before either is typed; after "bench", bench's own),
+# --digits=N; --any, --all and --explain only for a scene, also before
+# either a primitive or a scene is typed; after "bench", bench's own),
 # primitive names, and NAME= for the parameters of that primitive, under
 # both names (o and origin), leaving out the parameters already given.
 # The tables mirror cli/prim.c; tests/run.sh checks them against
@@ -97,9 +97,10 @@ _raycalc() {
 		;;
 	-*)
 		reply+=($options)
-		# --batch is a primitive's, --any and --all a scene's
-		[[ -z $scene ]] && reply+=(--batch)
-		[[ -z $prim ]] && reply+=(--any --all)
+		# --batch is a primitive's and a scene's, --any, --all and
+		# --explain a scene's
+		reply+=(--batch)
+		[[ -z $prim ]] && reply+=(--any --all --explain)
 		;;
 	*=*)
 		;;	# a value: nothing to offer
