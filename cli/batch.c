@@ -161,42 +161,48 @@ batch_error(long lineno, const char *msg, int json)
 }
 
 int
+batch_next(struct line_reader *r, long *lineno, char **w, int *n,
+    char *err, size_t errsz)
+{
+	char *line;
+	size_t len;
+	int st;
+
+	while ((st = reader_next(r, &line, &len)) != 0) {
+		++*lineno;
+		*n = -1;
+		if (st < 0)
+			snprintf(err, errsz, "line longer than %zu bytes "
+			    "(RAYCALC_MAX_LINE sets the limit)", r->max);
+		else if (memchr(line, '\0', len))
+			snprintf(err, errsz, "a NUL byte (not a text file?)");
+		else if ((*n = split_words(line, w, MAX_WORDS)) < 0)
+			snprintf(err, errsz, "more than %d words", MAX_WORDS);
+		else if (*n == 0)
+			continue;
+		return 1;
+	}
+	return 0;
+}
+
+int
 batch_main(int prim, const struct input *base, const struct opts *op)
 {
 	struct line_reader rd;
 	struct exercise ex;
 	struct input in;
-	char err[512], *w[MAX_WORDS], *line;
+	char err[512], *w[MAX_WORDS];
 	unsigned need;
-	size_t len;
 	long lineno = 0;
-	int i, n, st, bad = 0;
+	int i, n, bad = 0;
 
 	/* --brief is the default: the answer only, as a script wants it. */
 	need = op->json ? RC_NEED_EVERYTHING : RC_NEED_T | RC_NEED_POINT;
 	out_set_unbuffered(op->unbuffered);
 	if (reader_open(&rd, 0, line_max()) != 0)
 		cli_die("out of memory for the line buffer of standard input");
-	while ((st = reader_next(&rd, &line, &len)) != 0) {
-		lineno++;
-		if (st < 0) {
-			snprintf(err, sizeof err, "line longer than %zu bytes",
-			    rd.max);
-			batch_error(lineno, err, op->json);
-			bad = 1;
-			continue;
-		}
-		if (memchr(line, '\0', len)) {
-			batch_error(lineno, "a NUL byte in the line", op->json);
-			bad = 1;
-			continue;
-		}
-		n = split_words(line, w, MAX_WORDS);
-		if (n == 0)
-			continue;
+	while (batch_next(&rd, &lineno, w, &n, err, sizeof err)) {
 		if (n < 0) {
-			snprintf(err, sizeof err, "more than %d words",
-			    MAX_WORDS);
 			batch_error(lineno, err, op->json);
 			bad = 1;
 			continue;

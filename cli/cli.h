@@ -233,6 +233,14 @@ void	reader_close(struct line_reader *r);
    the end of input (or a read error, in r->err); -1 for a line over
    max bytes, as soon as it is seen (its rest is skipped). */
 int	reader_next(struct line_reader *r, char **line, size_t *len);
+/*
+ * The next batch line that is not blank or a comment: 1 with its words
+ * in w[0..*n) (split in place), or 1 with *n = -1 and the message in
+ * err for a line bad as a line (too long, a NUL byte, more than
+ * MAX_WORDS words); 0 at the end of input.  *lineno counts every line.
+ */
+int	batch_next(struct line_reader *r, long *lineno, char **w, int *n,
+	    char *err, size_t errsz);
 /* The environment's limit NAME (a decimal from lo to hi), or dflt when
    unset or empty; a bad value exits with status 2. */
 long	env_limit(const char *name, long dflt, long lo, long hi);

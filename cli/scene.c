@@ -365,27 +365,16 @@ static void
 load(struct scene *sc, int fd, const struct input *base, int method)
 {
 	struct line_reader rd;
-	char *w[MAX_WORDS], *line;
-	size_t len;
+	char err[512], *w[MAX_WORDS];
 	long lineno = 0;
-	int n, st;
+	int n;
 
 	if (reader_open(&rd, fd, line_max()) != 0)
 		die("%s: out of memory for the line buffer", sc->file);
-	while ((st = reader_next(&rd, &line, &len)) != 0) {
-		lineno++;
-		if (st < 0)
-			die("%s:%ld: line longer than %zu bytes (RAYCALC_MAX_LINE "
-			    "sets the limit)", sc->file, lineno, rd.max);
-		if (memchr(line, '\0', len))
-			die("%s:%ld: a NUL byte (not a text file?)", sc->file,
-			    lineno);
-		n = split_words(line, w, MAX_WORDS);
+	while (batch_next(&rd, &lineno, w, &n, err, sizeof err)) {
 		if (n < 0)
-			die("%s:%ld: more than %d words", sc->file, lineno,
-			    MAX_WORDS);
-		if (n > 0)
-			load_line(sc, w, n, lineno, base, method);
+			die("%s:%ld: %s", sc->file, lineno, err);
+		load_line(sc, w, n, lineno, base, method);
 	}
 	if (rd.err)
 		die("%s: %s", sc->file, strerror(rd.err));
@@ -1336,33 +1325,21 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 	struct input in;
 	rc_ray ray;
 	const char *name;
-	char err[512], *w[MAX_WORDS], *line;
-	size_t len;
+	char err[512], *w[MAX_WORDS];
 	long lineno = 0;
-	int k, n, st, bad = 0;
+	int k, n, bad = 0;
 
 	out_set_unbuffered(op->unbuffered);
 	if (reader_open(&rd, 0, line_max()) != 0)
 		die("out of memory for the line buffer of standard input");
 	memset(&an, 0, sizeof an);
-	while ((st = reader_next(&rd, &line, &len)) != 0) {
-		lineno++;
-		n = 0;
-		if (st < 0)
-			snprintf(err, sizeof err, "line longer than %zu bytes",
-			    rd.max);
-		else if (memchr(line, '\0', len))
-			snprintf(err, sizeof err, "a NUL byte in the line");
-		else if ((n = split_words(line, w, MAX_WORDS)) < 0)
-			snprintf(err, sizeof err, "more than %d words", MAX_WORDS);
-		else if (n == 0)
-			continue;
+	while (batch_next(&rd, &lineno, w, &n, err, sizeof err)) {
 		in = *cmd;
 		name = NULL;
 		for (k = 0; k < n; k++)
 			if (ray_word(w[k], &in, 1, &name, err, sizeof err) != 0)
 				break;
-		if (n <= 0 || k < n || ray_build(&in, sc->dim, &ray, err,
+		if (n < 0 || k < n || ray_build(&in, sc->dim, &ray, err,
 		    sizeof err) != 0) {
 			batch_error(lineno, err, op->json);
 			bad = 1;

@@ -185,7 +185,7 @@ test batch-4.8 an over-long line is an error for that line only
 $ awk 'BEGIN { s = "o=0,0,-5"; while (length(s) < 70000) s = s " "; print s " d=0,0,1"; print "o=0,0,-5 d=0,0,1" }' | raycalc --batch sphere
 > error
 > 4 0 0 -1
-! raycalc: line 1: line longer than 65536 bytes
+! raycalc: line 1: line longer than 65536 bytes (RAYCALC_MAX_LINE sets the limit)
 ? 2
 
 # RAYCALC_MAX_LINE=20: "o=0,0,-5 d=0,0,1" is 16 bytes and runs (t = 4 at
@@ -195,7 +195,7 @@ test batch-4.8.1 RAYCALC_MAX_LINE sets the limit
 $ printf 'o=0,0,-5 d=0,0,1\no=0,0,-5 d=0,0,1 c=0,0,0\n' | RAYCALC_MAX_LINE=20 raycalc --batch sphere
 > 4 0 0 -1
 > error
-! raycalc: line 2: line longer than 20 bytes
+! raycalc: line 2: line longer than 20 bytes (RAYCALC_MAX_LINE sets the limit)
 ? 2
 
 # A stream without a newline: its error comes once the limit is passed,
@@ -203,7 +203,7 @@ $ printf 'o=0,0,-5 d=0,0,1\no=0,0,-5 d=0,0,1 c=0,0,0\n' | RAYCALC_MAX_LINE=20 ra
 test batch-4.8.2 no newline at all: one error, bounded memory
 $ head -c 200000 /dev/zero | raycalc --batch sphere
 > error
-! raycalc: line 1: line longer than 65536 bytes
+! raycalc: line 1: line longer than 65536 bytes (RAYCALC_MAX_LINE sets the limit)
 ? 2
 
 test batch-4.8.3 a bad RAYCALC_MAX_LINE is refused before any line
@@ -260,5 +260,5 @@ test batch-4.11 a NUL byte makes the line bad, not shorter
 $ printf 'o=0,0,-5 d=0,0,1\0 r=-1\no=0,0,-5 d=0,0,1\n' | raycalc --batch sphere
 > error
 > 4 0 0 -1
-! raycalc: line 1: a NUL byte in the line
+! raycalc: line 1: a NUL byte (not a text file?)
 ? 2

@@ -429,7 +429,7 @@ test scene-9.13 a line over RAYCALC_MAX_LINE is a bad line
 $ printf 'sphere name=ball\n' | { printf 'o=0,0,-5 d=0,0,1\no=0,0,-5 d=0,0,1 tmin=0 tmax=10\n' | RAYCALC_MAX_LINE=20 raycalc scene /dev/fd/3 --batch; } 3<&0
 > 4 0 0 -1 ball
 > error
-! raycalc: line 2: line longer than 20 bytes
+! raycalc: line 2: line longer than 20 bytes (RAYCALC_MAX_LINE sets the limit)
 ? 2
 
 # --- 10. the report of one ray does not grow with the scene ----------------
