@@ -711,6 +711,24 @@ else
 			indent "$TMP/endless.got" >>"$out"
 		fi
 	fi
+	# Out of memory (a 300 MB address space, the limit lifted): the
+	# message names the file, the line and what was being read.  Not
+	# under the sanitizers, whose shadow memory needs more.
+	i=$((i + 1))
+	if [ -n "${RC_CHECK_CFLAGS:-}" ]; then
+		echo "# skip: stream-$i: ulimit -v under the sanitizers" >>"$out"
+	else
+		timeout 120 sh -c 'ulimit -v 300000 && yes "sphere r=1" |
+		    RAYCALC_MAX_PRIMS=100000000 "$1" scene - o=0,0,-5 d=0,0,1
+		    echo "status $?"' sh "$B/raycalc" >"$TMP/oom.got" 2>&1
+		if grep -q '^raycalc: (standard input):[0-9]*: reading the scene ([0-9]* primitives so far): out of memory$' "$TMP/oom.got" &&
+		    grep -q '^status 2$' "$TMP/oom.got"; then
+			echo "ok stream-$i out of memory: the message names what was read" >>"$out"
+		else
+			echo "FAIL stream-$i out of memory: the message names what was read" >>"$out"
+			indent "$TMP/oom.got" >>"$out"
+		fi
+	fi
 fi
 # scene --batch answers as one raycalc per ray does (--brief; "miss" for
 # the empty answer), on 300 spheres and 200 rays made by awk's own
