@@ -631,7 +631,130 @@ else
 fi
 section "$out"
 
-# 12. The verdict sweep of section 1, started there.
+# 12. Streams: batch mode against a reader that goes away, a co-process,
+# and endless input.  The ray o=(0,0,-5) d=(0,0,1) meets the unit sphere
+# at the origin at t = 5 - 1 = 4, the point (0,0,-1): "4 0 0 -1", and
+# from (0,0,-3) at t = 3 - 1 = 2, the same point; a scene's answers add
+# the primitive's name.  Each run is under timeout(1), so that a
+# regression fails instead of hanging.
+out=$TMP/stream.out
+: >"$out"
+i=0
+printf 'sphere name=ball\n' >"$TMP/ball.scene"
+if ! command -v timeout >/dev/null 2>&1; then
+	echo "# skip: streams: timeout not installed" >"$out"
+else
+	# stream_pipe WHAT RAYCALC-ARGS ANSWER: yes(1) into raycalc with
+	# SIGPIPE ignored, head -1 reading one answer: raycalc must stop by
+	# itself with status 2 and a write error once head has gone.
+	stream_pipe() {
+		i=$((i + 1))
+		# shellcheck disable=SC2086
+		timeout 60 sh -c 'yes "o=0,0,-5 d=0,0,1" |
+		    (trap "" PIPE; "$1" $2 2>"$3.err"; echo $? >"$3.st") |
+		    head -n 1 >"$3.got"' sh "$B/raycalc" "$2" "$TMP/pipe$i"
+		if [ "$(cat "$TMP/pipe$i.got")" = "$3" ] &&
+		    [ "$(cat "$TMP/pipe$i.st" 2>/dev/null)" = 2 ] &&
+		    grep -q '^raycalc: write error: ' "$TMP/pipe$i.err"; then
+			echo "ok stream-$i $1" >>"$out"
+		else
+			echo "FAIL stream-$i $1: answer '$(cat "$TMP/pipe$i.got")', status '$(cat "$TMP/pipe$i.st" 2>/dev/null)'" >>"$out"
+			indent "$TMP/pipe$i.err" >>"$out"
+		fi
+	}
+	stream_pipe "SIGPIPE ignored: a write error ends --batch (exit 2)" \
+	    "--batch sphere" "4 0 0 -1"
+	stream_pipe "SIGPIPE ignored: a write error ends scene --batch (exit 2)" \
+	    "scene $TMP/ball.scene --batch" "4 0 0 -1 ball"
+	# stream_coproc WHAT RAYCALC-ARGS ANSWERS: two lines written to
+	# raycalc, one at a time, through a FIFO that stays open, each answer
+	# read back before the next line is written; without -u the answer
+	# would wait for the end of input and read(1) would time out.
+	stream_coproc() {
+		i=$((i + 1))
+		rm -f "$TMP/in.fifo" "$TMP/out.fifo"
+		mkfifo "$TMP/in.fifo" "$TMP/out.fifo"
+		# shellcheck disable=SC2086
+		timeout 20 sh -c '"$1" $2 <"$3/in.fifo" >"$3/out.fifo" &
+		    exec 3>"$3/in.fifo" 4<"$3/out.fifo"
+		    echo "o=0,0,-5 d=0,0,1" >&3
+		    read -r a <&4; echo "$a"
+		    echo "o=0,0,-3 d=0,0,1" >&3
+		    read -r a <&4; echo "$a"
+		    exec 3>&-; wait' sh "$B/raycalc" "$2" "$TMP" >"$TMP/coproc$i.got" 2>&1
+		if [ "$(cat "$TMP/coproc$i.got")" = "$3" ]; then
+			echo "ok stream-$i $1" >>"$out"
+		else
+			echo "FAIL stream-$i $1" >>"$out"
+			indent "$TMP/coproc$i.got" >>"$out"
+		fi
+	}
+	stream_coproc "-u: a co-process gets each answer before the next line" \
+	    "-u --batch sphere" "4 0 0 -1
+2 0 0 -1"
+	stream_coproc "scene --batch -u: a co-process gets each answer" \
+	    "scene $TMP/ball.scene --batch -u" "4 0 0 -1 ball
+2 0 0 -1 ball"
+	# The issue's endless scene, at the default limit of 4000000
+	# primitives (about 2 s; not under the sanitizers of make check,
+	# where scene-11.2 checks the same with a small limit).
+	i=$((i + 1))
+	if [ -n "${RC_CHECK_CFLAGS:-}" ]; then
+		echo "# skip: stream-$i: the default scene limit under the sanitizers" >>"$out"
+	else
+		timeout 120 sh -c 'yes "sphere r=1" | "$1" scene - o=0,0,-5 d=0,0,1' \
+		    sh "$B/raycalc" >"$TMP/endless.got" 2>&1
+		if [ "$(cat "$TMP/endless.got")" = "raycalc: (standard input):4000001: more than 4000000 primitives (RAYCALC_MAX_PRIMS sets the limit)" ]; then
+			echo "ok stream-$i an endless scene ends at the default limit" >>"$out"
+		else
+			echo "FAIL stream-$i an endless scene ends at the default limit" >>"$out"
+			indent "$TMP/endless.got" >>"$out"
+		fi
+	fi
+	# Out of memory (a 300 MB address space, the limit lifted): the
+	# message names the file, the line and what was being read.  Not
+	# under the sanitizers, whose shadow memory needs more.
+	i=$((i + 1))
+	if [ -n "${RC_CHECK_CFLAGS:-}" ]; then
+		echo "# skip: stream-$i: ulimit -v under the sanitizers" >>"$out"
+	else
+		timeout 120 sh -c 'ulimit -v 300000 && yes "sphere r=1" |
+		    RAYCALC_MAX_PRIMS=100000000 "$1" scene - o=0,0,-5 d=0,0,1
+		    echo "status $?"' sh "$B/raycalc" >"$TMP/oom.got" 2>&1
+		if grep -q '^raycalc: (standard input):[0-9]*: reading the scene ([0-9]* primitives so far): out of memory$' "$TMP/oom.got" &&
+		    grep -q '^status 2$' "$TMP/oom.got"; then
+			echo "ok stream-$i out of memory: the message names what was read" >>"$out"
+		else
+			echo "FAIL stream-$i out of memory: the message names what was read" >>"$out"
+			indent "$TMP/oom.got" >>"$out"
+		fi
+	fi
+fi
+# scene --batch answers as one raycalc per ray does (--brief; "miss" for
+# the empty answer), on 300 spheres and 200 rays made by awk's own
+# generator: the tree is built once, and nothing of one ray leaks into
+# the next.
+i=$((i + 1))
+awk 'BEGIN { srand(7); for (k = 0; k < 300; k++)
+	printf "sphere c=%.3f,%.3f,%.3f r=%.3f\n", rand() * 20, rand() * 20,
+	    rand() * 20, 0.2 + rand() }' >"$TMP/rand.scene"
+awk 'BEGIN { srand(8); for (k = 0; k < 200; k++)
+	printf "o=%.3f,%.3f,-5 d=%.3f,%.3f,1\n", rand() * 20, rand() * 20,
+	    rand() - 0.5, rand() - 0.5 }' >"$TMP/rand.rays"
+"$B/raycalc" scene "$TMP/rand.scene" --batch <"$TMP/rand.rays" >"$TMP/rand.batch" 2>&1
+while read -r o d; do
+	a=$("$B/raycalc" -q scene "$TMP/rand.scene" "$o" "$d" 2>&1 </dev/null)
+	echo "${a:-miss}"
+done <"$TMP/rand.rays" >"$TMP/rand.one"
+if same "$TMP/rand.one" "$TMP/rand.batch" &&
+    [ "$(grep -c miss "$TMP/rand.one")" -lt 200 ]; then
+	echo "ok stream-$i scene --batch answers as one run per ray" >>"$out"
+else
+	echo "FAIL stream-$i scene --batch answers as one run per ray: $(firstdiff "$TMP/rand.one" "$TMP/rand.batch")" >>"$out"
+fi
+section "$out"
+
+# 13. The verdict sweep of section 1, started there.
 wait "$VPID"
 section "$TMP/test_verdict.out"
 
