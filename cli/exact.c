@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "exact.h"
+#include "num.h"
 #include "prim.h"
 
 __extension__ typedef __int128 i128;
@@ -439,8 +440,7 @@ read_decimal(const char *s, size_t len)
 	int neg = 0, eneg = 0, seen = 0;
 	size_t i = 0;
 
-	if (i < len && (s[i] == '+' || s[i] == '-'))
-		neg = s[i++] == '-';
+	i = num_sign(s, len, &neg);
 	for (; i < len && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.'); i++) {
 		if (s[i] == '.') {
 			seen = 1;
@@ -454,8 +454,7 @@ read_decimal(const char *s, size_t len)
 	}
 	if (i < len && (s[i] == 'e' || s[i] == 'E')) {
 		i++;
-		if (i < len && (s[i] == '+' || s[i] == '-'))
-			eneg = s[i++] == '-';
+		i += num_sign(s + i, len - i, &eneg);
 		for (; i < len && s[i] >= '0' && s[i] <= '9'; i++) {
 			if (ex > 100000)
 				continue;

@@ -112,8 +112,7 @@ fast_decimal(const char *s, size_t len, double *out)
 	int neg = 0, nd = 0, any = 0, e = 0, ee, eneg;
 	double d;
 
-	if (p < end && (*p == '+' || *p == '-'))
-		neg = *p++ == '-';
+	p += num_sign(p, (size_t)(end - p), &neg);
 	for (; p < end && ISDIGIT(*p); p++) {
 		any = 1;
 		if (m == 0 && *p == '0')
@@ -138,8 +137,7 @@ fast_decimal(const char *s, size_t len, double *out)
 	if (p < end && (*p == 'e' || *p == 'E')) {
 		p++;
 		eneg = 0;
-		if (p < end && (*p == '+' || *p == '-'))
-			eneg = *p++ == '-';
+		p += num_sign(p, (size_t)(end - p), &eneg);
 		if (p == end || !ISDIGIT(*p))
 			return 0;
 		for (ee = 0; p < end && ISDIGIT(*p); p++) {
@@ -164,6 +162,21 @@ fast_decimal(const char *s, size_t len, double *out)
 }
 #endif
 
+size_t
+num_sign(const char *s, size_t len, int *neg)
+{
+	if (len >= 1 && (s[0] == '+' || s[0] == '-')) {
+		if (s[0] == '-')
+			*neg = 1;
+		return 1;
+	}
+	if (len >= 3 && memcmp(s, "\xe2\x88\x92", 3) == 0) {
+		*neg = 1;
+		return 3;
+	}
+	return 0;
+}
+
 /* One decimal (no fraction bar) occupying exactly s[0..len-1]. */
 static int
 parse_decimal(const char *s, size_t len, double *out)
@@ -179,10 +192,8 @@ parse_decimal(const char *s, size_t len, double *out)
 	if (fast_decimal(s, len, out))
 		return NUM_OK;
 #endif
-	i = 0;
 	neg = 0;
-	if (i < len && (s[i] == '+' || s[i] == '-'))
-		neg = s[i++] == '-';
+	i = num_sign(s, len, &neg);
 	run[0] = s + i;
 	while (i < len && ISDIGIT(s[i]))
 		i++;
@@ -201,8 +212,7 @@ parse_decimal(const char *s, size_t len, double *out)
 	if (i < len && (s[i] == 'e' || s[i] == 'E')) {
 		i++;
 		eneg = 0;
-		if (i < len && (s[i] == '+' || s[i] == '-'))
-			eneg = s[i++] == '-';
+		i += num_sign(s + i, len - i, &eneg);
 		j = i;
 		for (; i < len && ISDIGIT(s[i]); i++)
 			if (e < EXP_SAT)

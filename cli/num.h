@@ -29,7 +29,7 @@ enum num_status {
  *	number   = decimal | decimal "/" decimal
  *	decimal  = [sign] mantissa [("e" | "E") [sign] digit+]
  *	mantissa = digit+ ["." digit*] | "." digit+
- *	sign     = "+" | "-"
+ *	sign     = "+" | "-" | U+2212 (the minus sign, UTF-8 E2 88 92)
  * for example "4", "-1.5", ".5", "5.", "+2e-3", "2E+3", "1/2", "1/-4".
  * Rejected with NUM_ESYNTAX: the empty string, spaces anywhere, trailing
  * junk, "inf", "nan", hex ("0x10", "0x1p3"), "1/2/3", "/2", "1/".
@@ -49,6 +49,14 @@ enum num_status {
  * On NUM_OK the value is stored in *out; on error *out is left alone.
  */
 int	num_parse(const char *s, size_t len, double *out);
+
+/*
+ * The sign at s[0..len-1], if any: its length in bytes (1 for '+' and
+ * '-', 3 for U+2212, which raycalc prints and PDFs use), 0 for none; *neg
+ * is set to 1 for a minus sign, else left alone.  The one definition of
+ * "sign" for every reader of numbers (num.c, exact.c).
+ */
+size_t	num_sign(const char *s, size_t len, int *neg);
 
 /*
  * Parse a NUL-terminated vector: 2 or 3 numbers (as num_parse) separated
