@@ -42,7 +42,8 @@ CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
-	$(B)/cli/prim.o
+	$(B)/cli/prim.o \
+	$(B)/cli/diag.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
@@ -122,6 +123,9 @@ $(B)/cli/main.o: cli/main.c $(CLIH)
 $(B)/cli/parse.o: cli/parse.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/parse.c
+$(B)/cli/diag.o: cli/diag.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/diag.c
 $(B)/cli/batch.o: cli/batch.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/batch.c
@@ -165,7 +169,7 @@ $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/num.h
 # the table of primitives, linked with the command line but its main
 TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
-	$(B)/cli/ref.o
+	$(B)/cli/ref.o $(B)/cli/diag.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
     $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
@@ -318,7 +322,7 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
 FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c \
-	cli/prim.c cli/bench.c cli/ref.c
+	cli/prim.c cli/bench.c cli/ref.c cli/diag.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

@@ -107,7 +107,7 @@ bad_line(long lineno, const char *msg, const struct opts *op)
 {
 	char num[24];
 
-	fprintf(stderr, "raycalc: line %ld: %s\n", lineno, msg);
+	cli_msg("line %ld: %s", lineno, msg);
 	if (op->json) {
 		out_raw(num, (size_t)snprintf(num, sizeof num,
 		    "{\"line\":%ld,\"error\":", lineno));
@@ -157,7 +157,8 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		}
 		in = *base;
 		for (i = 0; i < n; i++)
-			if (parse_word(prim, w[i], &in, 1, err, sizeof err) != 0)
+			if (parse_arg(prim, w + i, n - i, &in, 1, err,
+			    sizeof err) != 0)
 				break;
 		if (i < n || exercise_build(prim, &in, &ex, err, sizeof err) ||
 		    exercise_run(&ex, op->method, need, err, sizeof err) ||

@@ -153,12 +153,20 @@ int	cli_fail(char *err, size_t n, const char *fmt, ...)
 #define WCUT(s) (int)(strlen(s) > 80 ? 80 : strlen(s)), (s)
 int	vec_is_zero(const double *v);
 int	prim_lookup(const char *name);
+/* prim_lookup, or -1 with "NAME: unknown primitive" and the nearest
+   name or the list in err. */
+int	prim_find(const char *name, char *err, size_t n);
 int	method_ok(int prim, int method);
 void	list_methods(char *buf, size_t n, int prim);
 /* Read one NAME=VALUE word into in; a parameter given twice within the
    same layer is an error, a later layer overrides an earlier one. */
 int	parse_word(int prim, const char *word, struct input *in, int layer,
 	    char *err, size_t n);
+/* parse_word of w[0], where w[1..nw-1] are the words that follow it:
+   when w[0] is a vector that the shell split at spaces ("o=0," "0,"
+   "-5"), the message shows the words joined and the accepted form. */
+int	parse_arg(int prim, char *const *w, int nw, struct input *in,
+	    int layer, char *err, size_t n);
 /* Index of the parameter NAME (not an alias) of prim, or -1. */
 int	param_index(int prim, const char *name);
 /*
@@ -177,8 +185,33 @@ int	exercise_build(int prim, const struct input *in, struct exercise *ex,
 int	exercise_run(struct exercise *ex, int method, unsigned need,
 	    char *err, size_t n);
 
-/* The one error path of the command line: "raycalc: ..." and exit 2. */
-void	cli_die(const char *fmt, ...);
+/*
+ * diag.c: the messages.  The one error path of the command line,
+ * "raycalc: ..." and exit 2 (cli_die), and a message without the exit
+ * (cli_msg: batch mode's "line N: ..."); both show control bytes and
+ * invalid UTF-8 of the text escaped as \xHH, since it echoes what the
+ * user or a file typed.
+ */
+void	cli_die(const char *fmt, ...)
+	    __attribute__((format(printf, 1, 2), noreturn));
+void	cli_msg(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+/* The index of the names[i] (NULL ones skipped) nearest to w[0..len-1]
+   in edit distance, ignoring case, if it is near enough to be a slip of
+   the keyboard; else -1. */
+int	nearest_name(const char *w, size_t len, const char *const *names,
+	    int n);
+/* An unknown option a: the message, with the nearest option's name if
+   there is one (--any and --all outside a scene: what they are for);
+   exits 2.  scene: the options of raycalc scene. */
+void	unknown_option(const char *a, int scene)
+	    __attribute__((noreturn));
+/* A NAME=VALUE word whose vector vec_parse refused (or words the shell
+   split, joined with spaces): -1 with a message in err that shows the
+   accepted form, when one can be told; else 0. */
+int	vec_teach(const char *word, char *err, size_t n);
+/* Options that contradict each other once all are read (--errors with
+   the brief answer): the message, exit 2. */
+void	opts_check(const struct opts *op);
 /* Is the locale's codeset UTF-8?  (Only the derivation needs to know.) */
 int	locale_is_utf8(void);
 /*
@@ -190,7 +223,8 @@ int	locale_is_utf8(void);
  */
 int	common_option(const char *a, struct opts *op, int *ascii,
 	    const char **method_word);
-/* Split a line in place at blanks; '#' starts a comment.  The number of
+/* Split a line in place at blanks; '#' starts a comment, also inside a
+   word ("d=0,0,1#x" is d=0,0,1).  The number of
    words, or -1 when there are more than max. */
 int	split_words(char *s, char **w, int max);
 

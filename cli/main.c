@@ -155,21 +155,21 @@ main(int argc, char **argv)
 				cli_version();
 				return finish(0);
 			} else
-				die("%s: unknown option (try 'raycalc --help')", a);
+				unknown_option(a, 0);
 			continue;
 		}
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
-			die("%s: unknown option (try 'raycalc --help')", a);
+			unknown_option(a, 0);
 		if (prim < 0) {
-			if ((prim = prim_lookup(a)) < 0) {
-				list_prims(list, sizeof list, 0);
-				die("%.80s: unknown primitive (%s)", a, list);
-			}
+			if ((prim = prim_find(a, err, sizeof err)) < 0)
+				die("%s", err);
 			continue;
 		}
-		if (parse_word(prim, a, &in, 0, err, sizeof err) != 0)
+		if (parse_arg(prim, argv + i, argc - i, &in, 0, err,
+		    sizeof err) != 0)
 			die("%s", err);
 	}
+	opts_check(&op);
 	if (prim < 0)
 		die("missing primitive (usage: raycalc [OPTION]... PRIMITIVE "
 		    "NAME=VALUE...; try 'raycalc --help')");

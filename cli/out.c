@@ -100,11 +100,34 @@ out_s(const char *s)
 	}
 }
 
+size_t
+utf8_seq(const char *s)
+{
+	const unsigned char *u = (const unsigned char *)s;
+	unsigned c = u[0];
+	size_t k, i;
+
+	if (c < 0x80)
+		return c != 0;
+	if (c < 0xc2 || c > 0xf4)	/* a continuation byte, or overlong */
+		return 0;
+	k = c < 0xe0 ? 2 : c < 0xf0 ? 3 : 4;
+	for (i = 1; i < k; i++)
+		if ((u[i] & 0xc0) != 0x80)
+			return 0;
+	/* overlong 3- and 4-byte forms, surrogates, beyond U+10FFFF */
+	if ((c == 0xe0 && u[1] < 0xa0) || (c == 0xed && u[1] >= 0xa0) ||
+	    (c == 0xf0 && u[1] < 0x90) || (c == 0xf4 && u[1] >= 0x90))
+		return 0;
+	return k;
+}
+
 void
 out_jstr(const char *s)
 {
 	static const char hex[] = "0123456789abcdef";
 	char esc[6];
+	size_t k;
 
 	putchar('"');
 	while (*s) {
@@ -114,13 +137,23 @@ out_jstr(const char *s)
 			esc[0] = '\\';
 			esc[1] = (char)c;
 			out_raw(esc, 2);
-		} else if (c < 0x20 || c == 0x7f) {
+		} else if (c < 0x20 || c == 0x7f || (c == 0xc2 &&
+		    (unsigned char)s[1] >= 0x80 && (unsigned char)s[1] < 0xa0)) {
+			/* C0, DEL and the C1 controls (U+0080..U+009F) */
+			if (c == 0xc2)
+				c = (unsigned char)*++s;
 			memcpy(esc, "\\u00", 4);
 			esc[4] = hex[c >> 4];
 			esc[5] = hex[c & 15];
 			out_raw(esc, 6);
-		} else
-			putchar(c);
+		} else if ((k = utf8_seq(s)) == 0)
+			/* JSON is UTF-8: a byte that is not becomes U+FFFD */
+			out_raw("\\ufffd", 6);
+		else {
+			out_raw(s, k);
+			s += k;
+			continue;
+		}
 		s++;
 	}
 	putchar('"');

@@ -17,9 +17,15 @@ int	out_dim(void);
    (- * ^2 sqrt D l1 -> x ...). */
 void	out_s(const char *utf8);
 /* A JSON string: s in quotes, with quotes, backslashes and control
-   characters escaped; other bytes as they are (JSON is UTF-8, and a
-   word the user typed is quoted as typed, even under --ascii). */
+   characters (C0, DEL, C1) escaped, and each byte that is not part of
+   valid UTF-8 replaced by \ufffd, so that any JSON reader takes it;
+   other characters as they are (a word the user typed is quoted as
+   typed, even under --ascii). */
 void	out_jstr(const char *s);
+/* The length (1 to 4) of the valid UTF-8 character that starts s, or 0
+   when s starts none (a stray, overlong, surrogate or truncated
+   sequence) or is empty. */
+size_t	utf8_seq(const char *s);
 /* Bytes as they are (JSON, numbers). */
 void	out_raw(const char *s, size_t n);
 void	out_c(int c);

@@ -40,6 +40,32 @@ prim_lookup(const char *name)
 }
 
 int
+prim_find(const char *name, char *err, size_t n)
+{
+	const char *names[2 * P_NPRIM];
+	char list[128];
+	int k;
+
+	if ((k = prim_lookup(name)) >= 0)
+		return k;
+	/* the 2D names too: "circle" is a sphere with 2D vectors */
+	for (k = 0; k < P_NPRIM; k++) {
+		names[2 * k] = prims[k].name;
+		names[2 * k + 1] = prims[k].name2d;
+	}
+	k = nearest_name(name, strlen(name), names, 2 * P_NPRIM);
+	if (k >= 0 && k % 2)
+		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
+		    "%s (with 2D vectors, a %s)?", WCUT(name), prims[k / 2].name,
+		    prims[k / 2].name2d);
+	if (k >= 0)
+		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
+		    "%s?", WCUT(name), prims[k / 2].name);
+	list_prims(list, sizeof list, 0);
+	return cli_fail(err, n, "%.*s: unknown primitive (%s)", WCUT(name), list);
+}
+
+int
 method_ok(int prim, int m)
 {
 	return rc_method_ok(prims[prim].lib, m);
@@ -151,24 +177,48 @@ parse_end(const struct pdef *pd, const char *a, const char *v, double *x,
 	return cli_fail(err, n, "%.*s: expected a number or inf", WCUT(a));
 }
 
+/* "raduis=2: unknown parameter for sphere: did you mean r (radius)?",
+   or the list of the parameters when none is near. */
+static int
+unknown_param(int prim, const char *a, size_t len, char *err, size_t n)
+{
+	const struct pdef *pd = prims[prim].params;
+	const char *names[2 * MAXP];
+	char list[128];
+	int i, k;
+
+	for (i = 0; pd[i].name; i++) {
+		names[2 * i] = pd[i].name;
+		names[2 * i + 1] = pd[i].alias;
+	}
+	if ((k = nearest_name(a, len, names, 2 * i)) >= 0) {
+		k /= 2;
+		if (pd[k].alias)
+			return cli_fail(err, n, "%.*s: unknown parameter for %s: "
+			    "did you mean %s (%s)?", WCUT(a), prims[prim].name,
+			    pd[k].name, pd[k].alias);
+		return cli_fail(err, n, "%.*s: unknown parameter for %s: did "
+		    "you mean %s?", WCUT(a), prims[prim].name, pd[k].name);
+	}
+	list_params(list, sizeof list, pd);
+	return cli_fail(err, n, "%.*s: unknown parameter for %s (%s)", WCUT(a),
+	    prims[prim].name, list);
+}
+
 int
 parse_word(int prim, const char *a, struct input *in, int layer, char *err,
     size_t n)
 {
 	const struct pdef *pd = prims[prim].params;
 	const char *eq = strchr(a, '=');
-	char list[128];
 	struct pval *v;
 	int j, st;
 
 	if (eq == NULL || eq == a)
 		return cli_fail(err, n, "%.*s: expected NAME=VALUE", WCUT(a));
 	j = find_param(pd, a, (size_t)(eq - a));
-	if (j < 0) {
-		list_params(list, sizeof list, pd);
-		return cli_fail(err, n, "%.*s: unknown parameter for %s (%s)", WCUT(a),
-		    prims[prim].name, list);
-	}
+	if (j < 0)
+		return unknown_param(prim, a, (size_t)(eq - a), err, n);
 	v = &in->pv[j];
 	if (v->word && v->layer == layer)
 		return cli_fail(err, n, "%.*s: %s given twice (also as %.*s)", WCUT(a),
@@ -196,6 +246,8 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 		int dim;
 
 		st = vec_parse(eq + 1, x, &dim);
+		if (st != NUM_OK && vec_teach(a, err, n) != 0)
+			return -1;
 		if (st != NUM_OK)
 			return cli_fail(err, n, "%.*s: %s", WCUT(a), why(eq + 1, st));
 		memcpy(v->v, x, sizeof x);
@@ -204,6 +256,48 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 	v->word = a;
 	v->layer = layer;
 	return 0;
+}
+
+/* A piece of a vector that the shell split off: "0," or "-5" or "5)". */
+static int
+vec_piece(const char *w)
+{
+	int neg;
+
+	if (*w == '\0')
+		return 0;
+	for (; *w; w++)
+		if (!strchr("0123456789.eE+-/(),", *w) &&
+		    num_sign(w, 3, &neg) != 3)
+			return 0;
+	return 1;
+}
+
+int
+parse_arg(int prim, char *const *w, int nw, struct input *in, int layer,
+    char *err, size_t n)
+{
+	const struct pdef *pd = prims[prim].params;
+	const char *eq = strchr(w[0], '=');
+	char joined[256];
+	size_t k;
+	double x[3];
+	int i, j, dim;
+
+	if (parse_word(prim, w[0], in, layer, err, n) == 0)
+		return 0;
+	/* a vector's value was at fault, and number pieces follow */
+	if (eq == NULL || (j = find_param(pd, w[0], (size_t)(eq - w[0]))) < 0 ||
+	    pd[j].kind != K_VEC || (pd[j].flags & (PF_TMIN | PF_TMAX)) ||
+	    vec_parse(eq + 1, x, &dim) == NUM_OK || nw < 2 || !vec_piece(w[1]))
+		return -1;
+	k = (size_t)snprintf(joined, sizeof joined, "%s", w[0]);
+	for (i = 1; i < nw && i < 4 && vec_piece(w[i]) && k < sizeof joined;
+	    i++)
+		k += (size_t)snprintf(joined + k, sizeof joined - k, " %s", w[i]);
+	if (k < sizeof joined)
+		(void)vec_teach(joined, err, n);
+	return -1;
 }
 
 int
@@ -333,19 +427,6 @@ prim_title(const struct exercise *ex)
 /* ------------------------------------------------------------------ */
 /* What the command line, batch mode and scenes share beyond parsing. */
 
-void
-cli_die(const char *fmt, ...)
-{
-	va_list ap;
-
-	fputs("raycalc: ", stderr);
-	va_start(ap, fmt);
-	vfprintf(stderr, fmt, ap);
-	va_end(ap);
-	fputc('\n', stderr);
-	exit(2);
-}
-
 int
 locale_is_utf8(void)
 {
@@ -382,18 +463,46 @@ common_option(const char *a, struct opts *op, int *ascii,
 		*ascii = 1;
 	else if (strcmp(a, "--errors") == 0)
 		op->errors = 1;
-	else if (strcmp(a, "--exact") == 0)
-		op->exact = 1;
-	else if (strcmp(a, "--no-exact") == 0)
-		op->exact = 0;
-	else if (strncmp(a, "--method=", 9) == 0)
+	else if (strcmp(a, "--exact") == 0 || strcmp(a, "--no-exact") == 0) {
+		int x = a[2] == 'e';
+
+		if (op->exact == !x)
+			cli_die("%s and %s: choose one", x ? "--no-exact" :
+			    "--exact", a);
+		op->exact = x;
+	} else if (strncmp(a, "--method=", 9) == 0) {
+		if (*method_word && strcmp(*method_word, a) != 0)
+			cli_die("%.80s and %.80s: choose one method",
+			    *method_word, a);
 		*method_word = a;
-	else if (strncmp(a, "--digits=", 9) == 0) {
-		if ((op->digits = parse_digits(a + 9)) < 0)
-			cli_die("%s: expected an integer from 1 to 17", a);
+	} else if (strncmp(a, "--digits=", 9) == 0) {
+		int d = parse_digits(a + 9);
+
+		if (d < 0)
+			cli_die("%.80s: expected an integer from 1 to 17", a);
+		if (op->digits && op->digits != d)
+			cli_die("--digits=%d and %.80s: choose one", op->digits,
+			    a);
+		op->digits = d;
 	} else
 		return 0;
 	return 1;
+}
+
+/*
+ * The brief answer (--brief, and batch mode's lines) has no room for the
+ * error bounds that --errors asks for; JSON carries them ("t_err"), so
+ * with --json there is no conflict.
+ */
+void
+opts_check(const struct opts *op)
+{
+	if (op->errors && !op->json && op->brief)
+		cli_die("--errors and --brief: the brief answer has no error "
+		    "bounds (--json gives them as t_err)");
+	if (op->errors && !op->json && op->batch)
+		cli_die("--errors and --batch: a batch answer has no error "
+		    "bounds (--json gives them as t_err)");
 }
 
 static int
@@ -415,10 +524,14 @@ split_words(char *s, char **w, int max)
 		if (n == max)
 			return -1;
 		w[n++] = s;
-		while (*s && !is_blank(*s))
+		while (*s && !is_blank(*s) && *s != '#')
 			s++;
 		if (*s == '\0')
 			return n;
+		if (*s == '#') {
+			*s = '\0';
+			return n;
+		}
 		*s++ = '\0';
 	}
 }

@@ -1020,11 +1020,11 @@ scene_main(int argc, char **argv)
 				cli_version();
 				return out_finish() ? 2 : 0;
 			} else
-				die("%s: unknown option (try 'raycalc --help')", a);
+				unknown_option(a, 1);
 			continue;
 		}
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
-			die("%s: unknown option (try 'raycalc --help')", a);
+			unknown_option(a, 1);
 		if (!seen_scene) {
 			if (strcmp(a, "scene") != 0)
 				die("%.80s: unexpected before 'scene' (usage: raycalc "
@@ -1067,6 +1067,7 @@ scene_main(int argc, char **argv)
 	    &rin.pv[param_index(P_SPHERE, "tmax")], &ray.tmin, &ray.tmax, err,
 	    sizeof err) != 0)
 		die("%s", err);
+	opts_check(&op);
 	if (any && all)
 		die("--any and --all: choose one query");
 	q = any ? Q_ANY : all ? Q_ALL : Q_NEAREST;

@@ -28,3 +28,349 @@ test diag-1.5 two minus signs are still not a number
 $ raycalc sphere o=0,0,−−5 d=0,0,1
 ! raycalc: o=0,0,−−5: not a number
 ? 2
+
+# --- 2. a malformed vector: what was seen, and the accepted form --------
+test diag-2.1 the shell split o=0, 0, -5 into three words: joined again
+$ raycalc sphere o=0, 0, -5 d=0,0,1
+! raycalc: o=0, 0, -5: a vector is written without spaces: o=0,0,-5
+? 2
+
+test diag-2.2 one quoted word with spaces after the commas
+$ raycalc sphere "o=0, 0, -5" d=0,0,1
+! raycalc: o=0, 0, -5: a vector is written without spaces: o=0,0,-5
+? 2
+
+test diag-2.3 spaces instead of commas, in parentheses
+$ raycalc sphere "o=(0 0 -5)" d=0,0,1
+! raycalc: o=(0 0 -5): a vector's numbers are separated by commas, not spaces: o=(0,0,-5)
+? 2
+
+test diag-2.4 spaces instead of commas, split by the shell
+$ raycalc sphere o=0 0 -5 d=0,0,1
+! raycalc: o=0 0 -5: a vector's numbers are separated by commas, not spaces: o=0,0,-5
+? 2
+
+test diag-2.5 spaces inside the parentheses
+$ raycalc sphere "o=( 0, 0 ,-5 )" d=0,0,1
+! raycalc: o=( 0, 0 ,-5 ): a vector is written without spaces: o=(0,0,-5)
+? 2
+
+test diag-2.6 a 2D vector split by the shell, before another word
+$ raycalc sphere o=0,-5 d=0, 1
+! raycalc: d=0, 1: a vector is written without spaces: d=0,1
+? 2
+
+test diag-2.7 square brackets
+$ raycalc sphere o=[0,0,-5] d=0,0,1
+! raycalc: o=[0,0,-5]: a vector is written without brackets: o=0,0,-5 (or in parentheses)
+? 2
+
+test diag-2.8 braces
+$ raycalc sphere 'o={0,0,-5}' d=0,0,1
+! raycalc: o={0,0,-5}: a vector is written without brackets: o=0,0,-5 (or in parentheses)
+? 2
+
+test diag-2.9 an empty component in the middle
+$ raycalc sphere o=0,,-5 d=0,0,1
+! raycalc: o=0,,-5: component 2 is empty (a vector is 2 or 3 numbers: o=X,Y,Z or o=X,Y)
+? 2
+
+test diag-2.10 a trailing comma is an empty last component
+$ raycalc sphere o=0,0, d=0,0,1
+! raycalc: o=0,0,: component 3 is empty (a vector is 2 or 3 numbers: o=X,Y,Z or o=X,Y)
+? 2
+
+test diag-2.11 empty parentheses
+$ raycalc sphere 'o=()' d=0,0,1
+! raycalc: o=(): component 1 is empty (a vector is 2 or 3 numbers: o=X,Y,Z or o=X,Y)
+? 2
+
+test diag-2.12 four components keep the documented message
+$ raycalc sphere o=1,2,3,4 d=0,0,1
+! raycalc: o=1,2,3,4: expected 2 or 3 components
+? 2
+
+test diag-2.13 a split vector in a batch line
+$ printf 'o=0, 0, -5 d=0,0,1\n' | raycalc --batch sphere
+> error
+! raycalc: line 1: o=0, 0, -5: a vector is written without spaces: o=0,0,-5
+? 2
+
+test diag-2.14 spaces that do not make a vector keep the plain message
+$ raycalc sphere "o=0 x" d=0,0,1
+! raycalc: o=0 x: expected 2 or 3 components
+? 2
+
+# --- 3. the nearest name ------------------------------------------------
+test diag-3.1 a misspelt parameter: its name and alias
+$ raycalc sphere o=0,0,-5 d=0,0,1 raduis=2
+! raycalc: raduis=2: unknown parameter for sphere: did you mean r (radius)?
+? 2
+
+test diag-3.2 a misspelt alias, in another case
+$ raycalc sphere o=0,0,-5 Direction=0,0,1
+! raycalc: Direction=0,0,1: unknown parameter for sphere: did you mean d (direction)?
+? 2
+
+test diag-3.3 a name not near any: the list
+$ raycalc sphere o=0,0,-5 d=0,0,1 x=1
+! raycalc: x=1: unknown parameter for sphere (o, d, c, r, tmin, tmax)
+? 2
+
+test diag-3.4 two letters swapped in a primitive
+$ raycalc spehre o=0,0,-5 d=0,0,1
+! raycalc: spehre: unknown primitive: did you mean sphere?
+? 2
+
+test diag-3.5 a capital letter
+$ raycalc Sphere o=0,0,-5 d=0,0,1
+! raycalc: Sphere: unknown primitive: did you mean sphere?
+? 2
+
+test diag-3.6 a 2D name of the notes
+$ raycalc circle o=0,-5 d=0,1
+! raycalc: circle: unknown primitive: did you mean sphere (with 2D vectors, a circle)?
+? 2
+
+test diag-3.7 a word near no primitive: the list
+$ raycalc torus o=0,0,-5 d=0,0,1
+! raycalc: torus: unknown primitive (sphere, plane, triangle, box, cylinder, barycentric)
+? 2
+
+test diag-3.8 a misspelt option
+$ raycalc --jsno sphere o=0,0,-5 d=0,0,1
+! raycalc: --jsno: unknown option: did you mean --json?
+? 2
+
+test diag-3.9 a misspelt option with a value keeps the value
+$ raycalc --metod=mt triangle o=0,0,-5 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0
+! raycalc: --metod=mt: unknown option: did you mean --method=mt?
+? 2
+
+test diag-3.10 an option that needs a value, without one
+$ raycalc --digits sphere o=0,0,-5 d=0,0,1
+! raycalc: --digits: unknown option: did you mean --digits=N?
+? 2
+
+test diag-3.11 an option near none
+$ raycalc --frobnicate sphere o=0,0,-5 d=0,0,1
+! raycalc: --frobnicate: unknown option (try 'raycalc --help')
+? 2
+
+test diag-3.12 a misspelt option of a scene
+$ raycalc scene tests/scenes/basic.scene --anny o=0,0,-10 d=0,0,1
+! raycalc: --anny: unknown option: did you mean --any?
+? 2
+
+# --- 4. --any and --all are scene queries -------------------------------
+test diag-4.1 --any without scene
+$ raycalc --any sphere o=0,0,-5 d=0,0,1
+! raycalc: --any: a query for scenes only (raycalc --any scene FILE o=... d=...)
+? 2
+
+test diag-4.2 --all without scene
+$ raycalc sphere o=0,0,-5 d=0,0,1 --all
+! raycalc: --all: a query for scenes only (raycalc --all scene FILE o=... d=...)
+? 2
+
+# --- 5. options that contradict each other ------------------------------
+test diag-5.1 --exact --no-exact
+$ raycalc --exact --no-exact sphere o=0,0,-5 d=0,0,1
+! raycalc: --exact and --no-exact: choose one
+? 2
+
+test diag-5.2 --no-exact --exact, in the order typed
+$ raycalc --no-exact sphere o=0,0,-5 d=0,0,1 --exact
+! raycalc: --no-exact and --exact: choose one
+? 2
+
+test diag-5.3 the same option twice is no conflict
+$ raycalc --exact --exact -q sphere o=0,0,-5 d=0,0,1
+> 4 0 0 -1
+? 0
+
+test diag-5.4 --errors --brief: the brief line has no bounds
+$ raycalc --errors --brief sphere o=0,0,-5 d=0,0,1
+! raycalc: --errors and --brief: the brief answer has no error bounds (--json gives them as t_err)
+? 2
+
+test diag-5.5 -q --errors, either order
+$ raycalc -q --errors sphere o=0,0,-5 d=0,0,1
+! raycalc: --errors and --brief: the brief answer has no error bounds (--json gives them as t_err)
+? 2
+
+test diag-5.6 --errors --brief --json: JSON wins and carries the bounds
+$ raycalc --errors --brief --json sphere o=0,0,-5 d=0,0,1
+~ "t_err":
+? 0
+
+test diag-5.7 --errors --batch
+$ printf 'o=0,0,-5 d=0,0,1\n' | raycalc --errors --batch sphere
+! raycalc: --errors and --batch: a batch answer has no error bounds (--json gives them as t_err)
+? 2
+
+test diag-5.8 two different methods
+$ raycalc --method=mt --method=stable triangle o=0,0,-5 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0
+! raycalc: --method=mt and --method=stable: choose one method
+? 2
+
+test diag-5.9 two different digit counts
+$ raycalc --digits=3 --digits=4 sphere o=0,0,-5 d=0,0,1
+! raycalc: --digits=3 and --digits=4: choose one
+? 2
+
+test diag-5.10 a scene refuses --exact --no-exact too
+$ raycalc --exact --no-exact scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
+! raycalc: --exact and --no-exact: choose one
+? 2
+
+test diag-5.11 a scene refuses --errors --brief
+$ raycalc --errors --brief scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
+! raycalc: --errors and --brief: the brief answer has no error bounds (--json gives them as t_err)
+? 2
+
+# --- 6. '#' starts a comment, also right after a word -------------------
+test diag-6.1 a batch line with a comment glued to the last word
+$ printf 'o=0,0,-5 d=0,0,1#x\n' | raycalc --batch sphere
+> 4 0 0 -1
+? 0
+
+test diag-6.2 a comment glued to the first word leaves that word
+$ printf 'o=0,0,-5#d=9,9,9\n' | raycalc --batch sphere d=0,0,1
+> 4 0 0 -1
+? 0
+
+test diag-6.3 a scene line with a glued comment
+$ printf 'sphere c=0,0,0 r=1 name=near#far\n' | raycalc --brief scene - o=0,0,-10 d=0,0,1
+> 9 0 0 -1 near
+? 0
+
+# --- 7. untrusted bytes are shown escaped --------------------------------
+# Each bad byte through argv, a batch line and a scene file: ESC (1b), CR
+# (0d), LF (0a), ff (never UTF-8), e2 88 (U+2212 cut short), and c2 9b
+# (the C1 control CSI).  In a message each is \xHH; in JSON \u00HH for a
+# control character and \ufffd for a byte that is not UTF-8.  A batch or
+# scene line ends at LF and is split at CR, so those two reach a message
+# only through argv.
+test diag-7.1 argv: ESC
+$ raycalc sphere o=0,0,-5 d=0,0,1 "r=1$(printf '\033')[2J"
+! raycalc: r=1\x1b[2J: not a number
+? 2
+
+test diag-7.2 argv: CR
+$ raycalc sphere o=0,0,-5 d=0,0,1 "r=1$(printf '\r')x"
+! raycalc: r=1\x0dx: not a number
+? 2
+
+test diag-7.3 argv: LF, and the message stays one line
+$ raycalc sphere o=0,0,-5 d=0,0,1 "$(printf 'r=1\nx')"
+! raycalc: r=1\x0ax: not a number
+? 2
+
+test diag-7.4 argv: a byte ff
+$ raycalc sphere o=0,0,-5 d=0,0,1 "r=1$(printf '\377')"
+! raycalc: r=1\xff: not a number
+? 2
+
+test diag-7.5 argv: a truncated UTF-8 sequence
+$ raycalc sphere o=0,0,-5 d=0,0,1 "r=$(printf '\342\210')1"
+! raycalc: r=\xe2\x881: not a number
+? 2
+
+test diag-7.6 argv: the C1 control CSI (c2 9b)
+$ raycalc sphere o=0,0,-5 d=0,0,1 "r=1$(printf '\302\233')2J"
+! raycalc: r=1\xc2\x9b2J: not a number
+? 2
+
+test diag-7.7 argv: valid UTF-8 stays as typed
+$ raycalc sphere o=0,0,-5 d=0,0,1 r=λ
+! raycalc: r=λ: not a number
+? 2
+
+test diag-7.8 argv: an unknown primitive with ESC
+$ raycalc "$(printf 'sp\033here')" o=0,0,-5 d=0,0,1
+!~ raycalc: sp\x1bhere: unknown primitive
+? 2
+
+test diag-7.9 argv: an unknown option with ESC
+$ raycalc "$(printf -- '--js\033on')" sphere o=0,0,-5 d=0,0,1
+!~ raycalc: --js\x1bon: unknown option
+? 2
+
+test diag-7.10 batch: ESC
+$ printf 'o=0,0,-5 d=0,0,1 r=1\033[2J\n' | raycalc --batch sphere
+> error
+! raycalc: line 1: r=1\x1b[2J: not a number
+? 2
+
+test diag-7.11 batch: a byte ff
+$ printf 'o=0,0,-5 d=0,0,1 r=1\377\n' | raycalc --batch sphere
+> error
+! raycalc: line 1: r=1\xff: not a number
+? 2
+
+test diag-7.12 batch: a truncated UTF-8 sequence
+$ printf 'o=0,0,-5 d=0,0,1 r=\342\2101\n' | raycalc --batch sphere
+> error
+! raycalc: line 1: r=\xe2\x881: not a number
+? 2
+
+test diag-7.13 batch: CR is a blank, so CRLF lines work
+$ printf 'o=0,0,-5 d=0,0,1\r\n' | raycalc --batch sphere
+> 4 0 0 -1
+? 0
+
+test diag-7.14 batch: LF ends the line, each half is its own line
+$ printf 'o=0,0,-5\nd=0,0,1\n' | raycalc --batch sphere
+> error
+> error
+! raycalc: line 1: sphere: missing parameter d (direction)
+! raycalc: line 2: sphere: missing parameter o (origin)
+? 2
+
+test diag-7.15 batch --json: ESC and C1 are \u escapes
+$ printf 'r=1\033[2J\nr=1\302\2332J\n' | raycalc --json --batch sphere o=0,0,-5 d=0,0,1 2>/dev/null
+> {"line":1,"error":"r=1\u001b[2J: not a number"}
+> {"line":2,"error":"r=1\u009b2J: not a number"}
+? 2
+
+test diag-7.16 batch --json: a byte ff and a truncated sequence are U+FFFD
+$ printf 'r=1\377\nr=\342\2101\n' | raycalc --json --batch sphere o=0,0,-5 d=0,0,1 2>/dev/null
+> {"line":1,"error":"r=1\ufffd: not a number"}
+> {"line":2,"error":"r=\ufffd\ufffd1: not a number"}
+? 2
+
+test diag-7.17 batch --json: valid UTF-8 stays
+$ printf 'r=λ\n' | raycalc --json --batch sphere o=0,0,-5 d=0,0,1 2>/dev/null
+> {"line":1,"error":"r=λ: not a number"}
+? 2
+
+test diag-7.18 scene: ESC
+$ printf 'sphere r=1\033[2J\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: r=1\x1b[2J: not a number
+? 2
+
+test diag-7.19 scene: a byte ff
+$ printf 'sphere r=1\377\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: r=1\xff: not a number
+? 2
+
+test diag-7.20 scene: a truncated UTF-8 sequence
+$ printf 'sphere r=\342\2101\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: r=\xe2\x881: not a number
+? 2
+
+test diag-7.21 scene: an unknown primitive with ESC
+$ printf 'sp\033here r=1\n' | raycalc scene - o=0,0,-10 d=0,0,1
+!~ raycalc: (standard input):1: sp\x1bhere: unknown primitive
+? 2
+
+test diag-7.22 scene: a file name with ESC
+$ raycalc scene "$(printf 'no\033such')" o=0,0,-10 d=0,0,1
+!~ raycalc: no\x1bsuch: 
+? 2
+
+test diag-7.23 scene: CR is a blank, so CRLF files work
+$ printf 'sphere c=0,0,0 r=1 name=near\r\n' | raycalc --brief scene - o=0,0,-10 d=0,0,1
+> 9 0 0 -1 near
+? 0

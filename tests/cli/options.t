@@ -99,10 +99,10 @@ $ raycalc --ascii --errors sphere o=0,0,-5 d=0,0,1
 ~ hit: t = 4
 ? 0
 
-test options-4.2 --errors does not change --brief
+test options-4.2 --errors with --brief is refused: no bound to show (diag-5.*)
 $ raycalc -q --errors sphere o=0,0,-5 d=0,0,1
-> 4 0 0 -1
-? 0
+! raycalc: --errors and --brief: the brief answer has no error bounds (--json gives them as t_err)
+? 2
 
 # --- 5. numbers ------------------------------------------------------
 test options-5.1 vectors in parentheses
