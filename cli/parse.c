@@ -262,15 +262,17 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 static int
 vec_piece(const char *w)
 {
+	size_t len = strlen(w), i = 0, k;
 	int neg;
 
-	if (*w == '\0')
-		return 0;
-	for (; *w; w++)
-		if (!strchr("0123456789.eE+-/(),", *w) &&
-		    num_sign(w, 3, &neg) != 3)
+	while (i < len) {
+		if ((k = num_sign(w + i, len - i, &neg)) == 0)
+			k = strchr("0123456789.eE/(),", w[i]) ? 1 : 0;
+		if (k == 0)
 			return 0;
-	return 1;
+		i += k;
+	}
+	return len > 0;
 }
 
 int

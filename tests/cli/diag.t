@@ -374,3 +374,13 @@ test diag-7.23 scene: CR is a blank, so CRLF files work
 $ printf 'sphere c=0,0,0 r=1 name=near\r\n' | raycalc --brief scene - o=0,0,-10 d=0,0,1
 > 9 0 0 -1 near
 ? 0
+
+test diag-2.15 a split piece with U+2212 is joined too
+$ raycalc sphere o=0, 0, −5 d=0,0,1
+! raycalc: o=0, 0, −5: a vector is written without spaces: o=0,0,−5
+? 2
+
+test diag-2.16 a split vector at the end of the command line (fuzz_args)
+$ raycalc sphere d=0,0,1 o=0, 1,0
+! raycalc: o=0, 1,0: a vector is written without spaces: o=0,1,0
+? 2

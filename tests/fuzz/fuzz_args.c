@@ -1,6 +1,6 @@
 /*
  * fuzz_args.c: libFuzzer target for the whole argument path of
- * raycalc(1) after option parsing: cli/parse.c (parse_word,
+ * raycalc(1) after option parsing: cli/parse.c (parse_arg, parse_word,
  * exercise_build, exercise_run) and the three printers.
  *
  * Input layout: byte 0 picks the primitive (or, when the first word is a
@@ -131,7 +131,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	memset(&op, 0, sizeof op);
 	for (i = first; i < nw; i++) {
 		err[0] = '\0';
-		if (parse_word(prim, w[i], &in, 0, err, sizeof err) != 0) {
+		if (parse_arg(prim, w + i, nw - i, &in, 0, err, sizeof err) != 0) {
 			if (err[0] == '\0')
 				abort();
 			goto out;
