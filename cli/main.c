@@ -76,7 +76,11 @@ static const char help_text[] =
     "\n"
     "Exit status: 0 hit in [tmin, tmax] (or inside), 1 miss (or outside),\n"
     "2 bad input.\n"
-    "See raycalc(1) for the formulas.\n";
+    "See raycalc(1) for the formulas.\n"
+    "\n"
+    "Examples:\n"
+    "  raycalc sphere o=0,0,-5 d=0,0,1 c=0,0,0 r=1\n"
+    "  raycalc --brief triangle o=0.2,0.2,-1 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0\n";
 
 /* Flush stdout: a failed write is an error like any other (exit 2). */
 static int

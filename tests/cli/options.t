@@ -11,6 +11,24 @@ $ raycalc --help
 ~ raycalc [OPTION]... PRIMITIVE NAME=VALUE...
 ? 0
 
+# --help ends with two example commands (issue 12, item 9), and each of
+# them works: a unit sphere 5 ahead is hit at t = 4, (0, 0, -1); the
+# triangle in z = 0 is met 1 ahead at (0.2, 0.2, 0), inside since
+# 0.2 + 0.2 <= 1.
+test options-1.5 --help ends with two examples
+$ raycalc --help | tail -3
+> Examples:
+>   raycalc sphere o=0,0,-5 d=0,0,1 c=0,0,0 r=1
+>   raycalc --brief triangle o=0.2,0.2,-1 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0
+? 0
+
+test options-1.6 the examples of --help run, with the answers derived above
+$ raycalc --help | awk 'f { print } /^Examples:/ { f = 1 }' |
+$ while read -r c; do sh -c "$c" | tail -1; done
+> hit: t = 4 at (0, 0, -1)
+> 1 0.2 0.2 0
+? 0
+
 # Options may come anywhere on the command line (man page).
 test options-1.3 option after the parameters
 $ raycalc sphere o=0,0,-5 d=0,0,1 --brief
