@@ -43,15 +43,10 @@ msg_put(const char *s, FILE *f)
 	size_t k;
 
 	while (*s) {
-		unsigned char c = (unsigned char)*s;
-
-		k = utf8_seq(s);
-		if (k == 0 || c < 0x20 || c == 0x7f ||
-		    (c == 0xc2 && (unsigned char)s[1] < 0xa0)) {
-			put_hex(c, f);
-			if (k == 2)	/* a C1 control: both bytes */
-				put_hex((unsigned char)s[1], f);
-			s += k ? k : 1;
+		if ((k = ctl_seq(s)) > 0 || (k = utf8_seq(s)) == 0) {
+			/* a control (all its bytes), or one stray byte */
+			for (k = k ? k : 1; k > 0; k--)
+				put_hex((unsigned char)*s++, f);
 			continue;
 		}
 		fwrite(s, 1, k, f);

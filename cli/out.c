@@ -122,6 +122,16 @@ utf8_seq(const char *s)
 	return k;
 }
 
+size_t
+ctl_seq(const char *s)
+{
+	unsigned char c = (unsigned char)s[0], c1 = (unsigned char)s[1];
+
+	if ((c > 0 && c < 0x20) || c == 0x7f)
+		return 1;
+	return c == 0xc2 && c1 >= 0x80 && c1 < 0xa0 ? 2 : 0;
+}
+
 void
 out_jstr(const char *s)
 {
@@ -137,11 +147,10 @@ out_jstr(const char *s)
 			esc[0] = '\\';
 			esc[1] = (char)c;
 			out_raw(esc, 2);
-		} else if (c < 0x20 || c == 0x7f || (c == 0xc2 &&
-		    (unsigned char)s[1] >= 0x80 && (unsigned char)s[1] < 0xa0)) {
-			/* C0, DEL and the C1 controls (U+0080..U+009F) */
-			if (c == 0xc2)
-				c = (unsigned char)*++s;
+		} else if ((k = ctl_seq(s)) > 0) {
+			/* C0, DEL and C1 as \u00XX: the code point's last byte */
+			s += k - 1;
+			c = (unsigned char)*s;
 			memcpy(esc, "\\u00", 4);
 			esc[4] = hex[c >> 4];
 			esc[5] = hex[c & 15];

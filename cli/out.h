@@ -26,6 +26,10 @@ void	out_jstr(const char *s);
    when s starts none (a stray, overlong, surrogate or truncated
    sequence) or is empty. */
 size_t	utf8_seq(const char *s);
+/* The length of the control character that starts s: 1 for C0 (but NUL)
+   and DEL, 2 for a C1 control (U+0080..U+009F, bytes c2 80..c2 9f),
+   which a terminal acts on as well; 0 for anything else. */
+size_t	ctl_seq(const char *s);
 /* Bytes as they are (JSON, numbers). */
 void	out_raw(const char *s, size_t n);
 void	out_c(int c);
