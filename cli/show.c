@@ -137,6 +137,48 @@ method_line(const struct opts *op)
 	exact_note();
 }
 
+/*
+ * The refinement note, when the exact values show that nothing was left
+ * to rounding: a t that is exactly an end of the interval (the origin on
+ * the surface, t = 0 = tmin; tmin=4 with t = 4).  The filter could not
+ * certify t - tmin = 0 from its error bound, but the numbers were exact,
+ * and a student who sees "4 = 4" should not read that rounding was in
+ * doubt.  Says which t is on which end and returns 1; 0 (nothing said)
+ * when there are no exact values or no t is exactly an end.
+ */
+static int
+exact_on_end(const struct exercise *ex)
+{
+	static const char *const l1[] = { "t" }, *const l2[] = { "t₁", "t₂" };
+	const rc_result *r = &ex->res;
+	char t[160], lo[160], hi[160];
+	int i, said = 0;
+
+	if (X == NULL || !X->ok || !X->agree || !X->hits_paired ||
+	    X->nhits != r->nhits)
+		return 0;
+	exact_str(lo, sizeof lo, &X->ray_lo, XS_JSON);
+	hi[0] = '\0';
+	if (!X->ray_hi_inf)
+		exact_str(hi, sizeof hi, &X->ray_hi, XS_JSON);
+	for (i = 0; i < r->nhits; i++) {
+		int on_lo, on_hi;
+
+		/* canonical strings: equal exactly when the values are */
+		exact_str(t, sizeof t, &X->hit[i].t, XS_JSON);
+		on_lo = strcmp(t, lo) == 0;
+		on_hi = hi[0] && strcmp(t, hi) == 0;
+		if (!on_lo && !on_hi)
+			continue;
+		out_f("note: %s = %g is exactly %s = %g, an end of the "
+		    "interval, which counts (tmin ≤ t ≤ tmax)\n",
+		    (r->nhits == 2 ? l2 : l1)[i], r->hits[i].t,
+		    on_lo ? "tmin" : "tmax", on_lo ? ex->ray.tmin : ex->ray.tmax);
+		said = 1;
+	}
+	return said;
+}
+
 static void
 flags_notes(const struct exercise *ex)
 {
@@ -150,7 +192,9 @@ flags_notes(const struct exercise *ex)
 		    "1.8e308): it is not reported as a hit\n");
 	/* the kernels set it for a t against an end of the interval and
 	   (cylinder) for two ts of the solid, never for the case */
-	if (ex->method == RC_METHOD_STABLE && (f & RC_FLAG_REFINED))
+	if (ex->method != RC_METHOD_STABLE || !(f & RC_FLAG_REFINED))
+		return;
+	if (!exact_on_end(ex))
 		out_s("note: rounding could not tell where a t lies (against "
 		    "an end of the interval, or another t): exact arithmetic "
 		    "decided it\n");

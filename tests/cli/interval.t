@@ -540,3 +540,43 @@ test interval-8.14 a scene's derivation: no exact-value note
 $ raycalc --ascii scene tests/scenes/basic.scene o=0,0.5,-4.5 d=0,0,1 tmin=1/2 | grep -c note
 > 0
 ? 1
+
+# --- 9. a t exactly on an end of the interval (issue 12, item 7) --------
+# The filter cannot certify t - tmin = 0 from its error bound, so exact
+# arithmetic decides; but when the numbers are exact, rounding was never
+# in doubt and the note says what was found: the end, which counts.
+# Unit sphere, o = (0,0,-1) on it, d = (0,0,1): a = 1, b = -2, c' = 0,
+# disc = 4, t = (2 -+ 2)/2 = 0 and 2.
+test interval-9.1 origin on the sphere: t1 = 0 is exactly tmin = 0
+$ raycalc sphere o=0,0,-1 d=0,0,1 | grep -e note -e hit
+> note: t₁ = 0 is exactly tmin = 0, an end of the interval, which counts (tmin ≤ t ≤ tmax)
+> hit: t = 0 at (0, 0, -1)
+? 0
+
+# o = (0,0,-5): t = 4 and 6 (b = -10, c' = 24, disc = 4).
+test interval-9.2 tmin=4: t1 = 4 is exactly tmin
+$ raycalc sphere o=0,0,-5 d=0,0,1 tmin=4 | grep -e note -e hit
+> note: t₁ = 4 is exactly tmin = 4, an end of the interval, which counts (tmin ≤ t ≤ tmax)
+> hit: t = 4 at (0, 0, -1)
+? 0
+
+test interval-9.3 tmin=4 tmax=6: each t on an end, each said
+$ raycalc sphere o=0,0,-5 d=0,0,1 tmin=4 tmax=6 | grep -e note -e hit
+> note: t₁ = 4 is exactly tmin = 4, an end of the interval, which counts (tmin ≤ t ≤ tmax)
+> note: t₂ = 6 is exactly tmax = 6, an end of the interval, which counts (tmin ≤ t ≤ tmax)
+> hit: t = 4 at (0, 0, -1)
+? 0
+
+# tmax=4.0000000000000001 reads as the double 4, but its exact value is
+# not 4: only the rounding of the input made t and tmax equal, and the
+# note says so.
+test interval-9.4 a tmax that rounds onto t keeps the rounding note
+$ raycalc sphere o=0,0,-5 d=0,0,1 tmax=4.0000000000000001 | grep -e note: -e hit
+> note: rounding could not tell where a t lies (against an end of the interval, or another t): exact arithmetic decided it
+> hit: t = 4 at (0, 0, -1)
+? 0
+
+test interval-9.5 the issue's tangent, 100 − 100 = 0, has no rounding note
+$ raycalc sphere o=1,0,-5 d=0,0,1 | grep -c -e note -e rounding
+> 0
+? 1
