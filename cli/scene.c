@@ -253,7 +253,8 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
 			    word_is(w[k], "tmax", NULL))
 				die("%s:%ld: %.80s: the ray is given on the command "
 				    "line, not in the scene", sc->file, lineno, w[k]);
-			if (parse_word(prim, w[k], &in, 1, err, sizeof err) != 0)
+			if (parse_arg(prim, w + k, n - k, &in, 1, err,
+			    sizeof err) != 0)
 				die("%s:%ld: %s", sc->file, lineno, err);
 		}
 		if (exercise_build(prim, &in, &ex, err, sizeof err) != 0)
@@ -1041,7 +1042,8 @@ scene_main(int argc, char **argv)
 		    !word_is(a, "tmin", NULL) && !word_is(a, "tmax", NULL))
 			die("%.80s: unknown parameter for scene (o, d, tmin, tmax: "
 			    "the primitives are in the file)", a);
-		if (parse_word(P_SPHERE, a, &rin, 0, err, sizeof err) != 0)
+		if (parse_arg(P_SPHERE, argv + i, argc - i, &rin, 0, err,
+		    sizeof err) != 0)
 			die("%s", err);
 	}
 	/* the primitives' lines are built over o and d only: their own

@@ -384,3 +384,14 @@ test diag-2.16 a split vector at the end of the command line (fuzz_args)
 $ raycalc sphere d=0,0,1 o=0, 1,0
 ! raycalc: o=0, 1,0: a vector is written without spaces: o=0,1,0
 ? 2
+
+# --- 8. split vectors in scenes -----------------------------------------
+test diag-8.1 a scene's ray, split by the shell
+$ raycalc scene tests/scenes/basic.scene o=0, 0, -10 d=0,0,1
+! raycalc: o=0, 0, -10: a vector is written without spaces: o=0,0,-10
+? 2
+
+test diag-8.2 a scene line with spaces in a vector
+$ printf 'sphere c=0, 0, 1\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: c=0, 0, 1: a vector is written without spaces: c=0,0,1
+? 2
