@@ -209,8 +209,9 @@ void	unknown_option(const char *a, int scene)
    split, joined with spaces): -1 with a message in err that shows the
    accepted form, when one can be told; else 0. */
 int	vec_teach(const char *word, char *err, size_t n);
-/* Options that contradict each other once all are read (--errors with
-   the brief answer): the message, exit 2. */
+/* Options that contradict each other once all are read and the method
+   is known (--errors with the brief answer, or with a method that has
+   no error bounds): the message, exit 2. */
 void	opts_check(const struct opts *op);
 /* Is the locale's codeset UTF-8?  (Only the derivation needs to know.) */
 int	locale_is_utf8(void);

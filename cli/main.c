@@ -57,13 +57,14 @@ static const char help_text[] =
     "                 with --json, the JSON is printed whole\n"
     "  --method=M     stable (default), textbook; sphere also qroots and\n"
     "                 haines, cylinder qroots, triangle mt, box inverse\n"
-    "  --errors       show the error bound of each t\n"
+    "  --errors       show the error bound of each t (method stable; not\n"
+    "                 with --brief or --batch unless --json)\n"
     "  --batch        one exercise per stdin line, over the command line's\n"
     "                 parameters; one answer line each (brief or JSON)\n"
     "  --any          scene: stop at the first hit (a shadow ray)\n"
     "  --all          scene: report every hit, sorted by t\n"
     "  --exact        insist on exact answers (fractions, square roots)\n"
-    "  --no-exact     leave the exact answers out\n"
+    "  --no-exact     leave the exact answers out (not with --exact)\n"
     "  --digits=N     print N significant digits (1-17)\n"
     "  --ascii        ASCII symbols only (default in a non-UTF-8 locale)\n"
     "  --help         show this help and exit\n"
@@ -173,7 +174,6 @@ main(int argc, char **argv)
 		    sizeof err) != 0)
 			die("%s", err);
 	}
-	opts_check(&op);
 	if (prim < 0)
 		die("missing primitive (usage: raycalc [OPTION]... PRIMITIVE "
 		    "NAME=VALUE...; try 'raycalc --help')");
@@ -186,6 +186,7 @@ main(int argc, char **argv)
 			    prims[prim].name, list);
 		}
 	}
+	opts_check(&op);
 	if (op.batch) {
 		/* batch prints --brief or JSON Lines: no symbols */
 		out_init(1, op.digits);

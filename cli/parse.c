@@ -494,7 +494,7 @@ common_option(const char *a, struct opts *op, int *ascii,
 /*
  * The brief answer (--brief, and batch mode's lines) has no room for the
  * error bounds that --errors asks for; JSON carries them ("t_err"), so
- * with --json there is no conflict.
+ * with --json there is no conflict.  op->method must be resolved.
  */
 void
 opts_check(const struct opts *op)
@@ -505,6 +505,11 @@ opts_check(const struct opts *op)
 	if (op->errors && !op->json && op->batch)
 		cli_die("--errors and --batch: a batch answer has no error "
 		    "bounds (--json gives them as t_err)");
+	/* the other methods reproduce formulas; they bound nothing, and
+	   "t = 1e8 +- 0" for a wrong t would be a lie */
+	if (op->errors && op->method != RC_METHOD_STABLE)
+		cli_die("--errors and --method=%s: only the stable method "
+		    "has error bounds", rc_method_name(op->method));
 }
 
 static int

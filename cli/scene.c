@@ -1069,13 +1069,13 @@ scene_main(int argc, char **argv)
 	    &rin.pv[param_index(P_SPHERE, "tmax")], &ray.tmin, &ray.tmax, err,
 	    sizeof err) != 0)
 		die("%s", err);
-	opts_check(&op);
 	if (any && all)
 		die("--any and --all: choose one query");
 	q = any ? Q_ANY : all ? Q_ALL : Q_NEAREST;
 	op.method = RC_METHOD_STABLE;
 	if (method_word && (op.method = rc_method_lookup(method_word + 9)) < 0)
 		die("%s: unknown method", method_word);
+	opts_check(&op);
 
 	memset(&sc, 0, sizeof sc);
 	sc.file = strcmp(file, "-") == 0 ? "(standard input)" : file;

@@ -395,3 +395,27 @@ test diag-8.2 a scene line with spaces in a vector
 $ printf 'sphere c=0, 0, 1\n' | raycalc scene - o=0,0,-10 d=0,0,1
 ! raycalc: (standard input):1: c=0, 0, 1: a vector is written without spaces: c=0,0,1
 ? 2
+
+# --- 9. --errors with a method that has no bounds -----------------------
+# Only the stable method computes error bounds; the textbook method on
+# the far sphere of README gets t wrong (a tangent for two hits), so
+# "t = 100000000 +- 0" was a lie.
+test diag-9.1 --errors --method=textbook is refused
+$ raycalc --errors --method=textbook sphere o=0,0,-1e8 d=1e-8,0,1
+! raycalc: --errors and --method=textbook: only the stable method has error bounds
+? 2
+
+test diag-9.2 --errors --method=mt, with --json too
+$ raycalc --json --errors --method=mt triangle o=0.2,0.2,-1 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0
+! raycalc: --errors and --method=mt: only the stable method has error bounds
+? 2
+
+test diag-9.3 --errors --method=stable, said explicitly, is fine
+$ raycalc --ascii --errors --method=stable sphere o=0,0,-5 d=0,0,1
+~ +-
+? 0
+
+test diag-9.4 a scene refuses --errors with --method=textbook
+$ raycalc --errors --method=textbook scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
+! raycalc: --errors and --method=textbook: only the stable method has error bounds
+? 2
