@@ -154,8 +154,9 @@ int	cli_fail(char *err, size_t n, const char *fmt, ...)
 int	vec_is_zero(const double *v);
 int	prim_lookup(const char *name);
 /* prim_lookup, or -1 with "NAME: unknown primitive" and the nearest
-   name or the list in err. */
-int	prim_find(const char *name, char *err, size_t n);
+   name or the list in err; scene: only the primitives a scene takes
+   (those with bounds). */
+int	prim_find(const char *name, int scene, char *err, size_t n);
 int	method_ok(int prim, int method);
 void	list_methods(char *buf, size_t n, int prim);
 /* Read one NAME=VALUE word into in; a parameter given twice within the

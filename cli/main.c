@@ -166,7 +166,7 @@ main(int argc, char **argv)
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
 			unknown_option(a, 0);
 		if (prim < 0) {
-			if ((prim = prim_find(a, err, sizeof err)) < 0)
+			if ((prim = prim_find(a, 0, err, sizeof err)) < 0)
 				die("%s", err);
 			continue;
 		}

@@ -40,18 +40,24 @@ prim_lookup(const char *name)
 }
 
 int
-prim_find(const char *name, char *err, size_t n)
+prim_find(const char *name, int scene, char *err, size_t n)
 {
 	const char *names[2 * P_NPRIM];
 	char list[128];
 	int k;
 
-	if ((k = prim_lookup(name)) >= 0)
+	if ((k = prim_lookup(name)) >= 0 && (!scene || prims[k].bounds))
 		return k;
+	list_prims(list, sizeof list, scene);
+	if (k >= 0)
+		return cli_fail(err, n, "%.*s: not a primitive of scenes, which "
+		    "take a ray (%s)", WCUT(name), list);
 	/* the 2D names too: "circle" is a sphere with 2D vectors */
 	for (k = 0; k < P_NPRIM; k++) {
-		names[2 * k] = prims[k].name;
-		names[2 * k + 1] = prims[k].name2d;
+		int ok = !scene || prims[k].bounds;
+
+		names[2 * k] = ok ? prims[k].name : NULL;
+		names[2 * k + 1] = ok ? prims[k].name2d : NULL;
 	}
 	k = nearest_name(name, strlen(name), names, 2 * P_NPRIM);
 	if (k >= 0 && k % 2)
@@ -61,7 +67,6 @@ prim_find(const char *name, char *err, size_t n)
 	if (k >= 0)
 		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
 		    "%s?", WCUT(name), prims[k / 2].name);
-	list_prims(list, sizeof list, 0);
 	return cli_fail(err, n, "%.*s: unknown primitive (%s)", WCUT(name), list);
 }
 

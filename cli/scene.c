@@ -224,11 +224,8 @@ load(struct scene *sc, char *text, size_t len, const struct input *base,
 			continue;
 		if (n < 0)
 			die("%s:%ld: more than 64 words", sc->file, lineno);
-		if ((prim = prim_lookup(w[0])) < 0 || !prims[prim].bounds) {
-			list_prims(list, sizeof list, 1);
-			die("%s:%ld: %.80s: unknown primitive (%s)", sc->file,
-			    lineno, w[0], list);
-		}
+		if ((prim = prim_find(w[0], 1, err, sizeof err)) < 0)
+			die("%s:%ld: %s", sc->file, lineno, err);
 		if (!method_ok(prim, method)) {
 			list_methods(list, sizeof list, prim);
 			die("%s:%ld: --method=%s: unknown method for %s (%s)",

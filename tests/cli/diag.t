@@ -419,3 +419,24 @@ test diag-9.4 a scene refuses --errors with --method=textbook
 $ raycalc --errors --method=textbook scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
 ! raycalc: --errors and --method=textbook: only the stable method has error bounds
 ? 2
+
+# --- 10. the nearest name in a scene file --------------------------------
+test diag-10.1 a misspelt primitive in a scene file
+$ printf 'spehre r=1\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: spehre: unknown primitive: did you mean sphere?
+? 2
+
+test diag-10.2 a capital letter in a scene file
+$ printf 'Box min=0,0,0 max=1,1,1\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: Box: unknown primitive: did you mean box?
+? 2
+
+test diag-10.3 a misspelt parameter in a scene file
+$ printf 'sphere raduis=2\n' | raycalc scene - o=0,0,-10 d=0,0,1
+! raycalc: (standard input):1: raduis=2: unknown parameter for sphere: did you mean r (radius)?
+? 2
+
+test diag-10.4 barycentric, which takes no ray, is never suggested in a scene
+$ printf 'barycentrc A=0,0 B=1,0 C=0,1 p=0,0\n' | raycalc scene - o=0,0,-5 d=0,0,1
+! raycalc: (standard input):1: barycentrc: unknown primitive (sphere, plane, triangle, box, cylinder)
+? 2
