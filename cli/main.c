@@ -58,7 +58,8 @@ static const char help_text[] =
     "                 with --json, the JSON is printed whole\n"
     "  --method=M     stable (default), textbook; sphere also qroots and\n"
     "                 haines, cylinder qroots, triangle mt, box inverse\n"
-    "  --errors       show the error bound of each t\n"
+    "  --errors       show the error bound of each t (method stable; not\n"
+    "                 with --brief or --batch unless --json)\n"
     "  --batch        one exercise per stdin line, over the command line's\n"
     "                 parameters; one answer line each (brief or JSON);\n"
     "                 for a scene, one ray per line\n"
@@ -69,7 +70,7 @@ static const char help_text[] =
     "  --explain      scene: list every primitive and why it was culled\n"
     "                 (above 20 primitives the default is counts by reason)\n"
     "  --exact        insist on exact answers (fractions, square roots)\n"
-    "  --no-exact     leave the exact answers out\n"
+    "  --no-exact     leave the exact answers out (not with --exact)\n"
     "  --digits=N     print N significant digits (1-17)\n"
     "  --ascii        ASCII symbols only (default in a non-UTF-8 locale)\n"
     "  --help         show this help and exit\n"
@@ -84,7 +85,11 @@ static const char help_text[] =
     "\n"
     "Exit status: 0 hit in [tmin, tmax] (or inside), 1 miss (or outside),\n"
     "2 bad input.\n"
-    "See raycalc(1) for the formulas.\n";
+    "See raycalc(1) for the formulas.\n"
+    "\n"
+    "Examples:\n"
+    "  raycalc sphere o=0,0,-5 d=0,0,1 c=0,0,0 r=1\n"
+    "  raycalc --brief triangle o=0.2,0.2,-1 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0\n";
 
 /* Flush stdout: a failed write is an error like any other (exit 2). */
 static int
@@ -163,19 +168,18 @@ main(int argc, char **argv)
 				cli_version();
 				return finish(0);
 			} else
-				die("%s: unknown option (try 'raycalc --help')", a);
+				unknown_option(a, 0);
 			continue;
 		}
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
-			die("%s: unknown option (try 'raycalc --help')", a);
+			unknown_option(a, 0);
 		if (prim < 0) {
-			if ((prim = prim_lookup(a)) < 0) {
-				list_prims(list, sizeof list, 0);
-				die("%.80s: unknown primitive (%s)", a, list);
-			}
+			if ((prim = prim_find(a, 0, err, sizeof err)) < 0)
+				die("%s", err);
 			continue;
 		}
-		if (parse_word(prim, a, &in, 0, err, sizeof err) != 0)
+		if (parse_arg(prim, argv + i, argc - i, &in, 0, err,
+		    sizeof err) != 0)
 			die("%s", err);
 	}
 	if (prim < 0)
@@ -190,6 +194,7 @@ main(int argc, char **argv)
 			    prims[prim].name, list);
 		}
 	}
+	opts_check(&op);
 	if (op.batch) {
 		/* batch prints --brief or JSON Lines: no symbols */
 		out_init(1, op.digits);

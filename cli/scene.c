@@ -309,11 +309,8 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 	char err[512], list[128];
 	int k, prim;
 
-	if ((prim = prim_lookup(w[0])) < 0 || !prims[prim].bounds) {
-		list_prims(list, sizeof list, 1);
-		die("%s:%ld: %.80s: unknown primitive (%s)", sc->file, lineno,
-		    w[0], list);
-	}
+	if ((prim = prim_find(w[0], 1, err, sizeof err)) < 0)
+		die("%s:%ld: %s", sc->file, lineno, err);
 	if (!method_ok(prim, method)) {
 		list_methods(list, sizeof list, prim);
 		die("%s:%ld: --method=%s: unknown method for %s (%s)", sc->file,
@@ -329,7 +326,7 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 		if (ray_word_is(w[k]))
 			die("%s:%ld: %.80s: the ray is given on the command line, "
 			    "not in the scene", sc->file, lineno, w[k]);
-		if (parse_word(prim, w[k], &in, 1, err, sizeof err) != 0)
+		if (parse_arg(prim, w + k, n - k, &in, 1, err, sizeof err) != 0)
 			die("%s:%ld: %s", sc->file, lineno, err);
 	}
 	stand_in_ray(prim, &in, sc->dim);
@@ -1269,20 +1266,22 @@ batch_brief(const struct scene *sc, const struct answer *an, enum query q,
 /* The ray */
 
 /*
- * A ray word of the command line or of a batch line into rin (read as
- * a sphere's o, d, tmin, tmax); with name (batch lines) also name=WORD.
+ * The ray word w[0] (of nw words) of the command line or of a batch line
+ * into rin (read as a sphere's o, d, tmin, tmax); with name (batch lines)
+ * also name=WORD.  The words after it only rejoin a vector the shell
+ * split, for the message.
  */
 static int
-ray_word(const char *w, struct input *rin, int layer, const char **name,
-    char *err, size_t n)
+ray_word(char *const *w, int nw, struct input *rin, int layer,
+    const char **name, char *err, size_t n)
 {
-	if (name && strncmp(w, "name=", 5) == 0)
-		return name_word(w, name, err, n);
-	if (!ray_word_is(w))
+	if (name && strncmp(w[0], "name=", 5) == 0)
+		return name_word(w[0], name, err, n);
+	if (!ray_word_is(w[0]))
 		return cli_fail(err, n, "%.*s: unknown parameter for scene (o, d, "
-		    "tmin, tmax%s: the primitives are in the file)", WCUT(w),
+		    "tmin, tmax%s: the primitives are in the file)", WCUT(w[0]),
 		    name ? ", name" : "");
-	return parse_word(P_SPHERE, w, rin, layer, err, n);
+	return parse_arg(P_SPHERE, w, nw, rin, layer, err, n);
 }
 
 /* The ray of the words in rin, checked (against the scene's dimension
@@ -1337,7 +1336,8 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 		in = *cmd;
 		name = NULL;
 		for (k = 0; k < n; k++)
-			if (ray_word(w[k], &in, 1, &name, err, sizeof err) != 0)
+			if (ray_word(w + k, n - k, &in, 1, &name, err,
+			    sizeof err) != 0)
 				break;
 		if (n < 0 || k < n || ray_build(&in, sc->dim, &ray, err,
 		    sizeof err) != 0) {
@@ -1423,11 +1423,11 @@ scene_main(int argc, char **argv)
 				cli_version();
 				return out_finish() ? 2 : 0;
 			} else
-				die("%s: unknown option (try 'raycalc --help')", a);
+				unknown_option(a, 1);
 			continue;
 		}
 		if (!nopt_end && a[0] == '-' && a[1] == '-')
-			die("%s: unknown option (try 'raycalc --help')", a);
+			unknown_option(a, 1);
 		if (!seen_scene) {
 			if (strcmp(a, "scene") != 0)
 				die("%.80s: unexpected before 'scene' (usage: raycalc "
@@ -1439,7 +1439,8 @@ scene_main(int argc, char **argv)
 			file = a;
 			continue;
 		}
-		if (ray_word(a, &rin, 0, NULL, err, sizeof err) != 0)
+		if (ray_word(argv + i, argc - i, &rin, 0, NULL, err,
+		    sizeof err) != 0)
 			die("%s", err);
 	}
 	if (file == NULL)
@@ -1458,6 +1459,7 @@ scene_main(int argc, char **argv)
 	op.method = RC_METHOD_STABLE;
 	if (method_word && (op.method = rc_method_lookup(method_word + 9)) < 0)
 		die("%s: unknown method", method_word);
+	opts_check(&op);
 
 	/* the primitives' lines are built over o and d only: their own
 	   tables put other parameters where the sphere has tmin, tmax */
