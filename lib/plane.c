@@ -678,8 +678,8 @@ plane_hit0(const double *o, const double *d, const rc_plane *pl, int tb)
 	}
 	dm = fabs(q0) + fabs(q1) + fabs(q2);
 	om = fabs(pl->D) + fabs(p0) + fabs(p1) + fabs(p2);
-	return (dm + om <= 0x1p100) & (ad > 4 * RC_U * dm + FAST_SLACK) &
-	    (an > 6 * RC_U * om + FAST_SLACK) ? rc__same_sign(num, den) : -1;
+	return ((dm + om <= 0x1p100) & (ad > 4 * RC_U * dm + FAST_SLACK) &
+	    (an > 6 * RC_U * om + FAST_SLACK)) ? rc__same_sign(num, den) : -1;
 }
 
 int
