@@ -741,7 +741,7 @@ rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
 	/* the stable verdict alone, here: box_hit0 has no FMA */
 	if (need == RC_NEED_HIT && method == RC_METHOD_STABLE && res != NULL &&
 	    ray != NULL && bx != NULL &&
-	    rc__plain(ray)) {
+	    rc__plain(ray, 0)) {
 		int kase, v = box_hit0(ray->o, ray->d, bx, &kase);
 
 		if (v >= 0) {

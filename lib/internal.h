@@ -688,19 +688,20 @@ rc__fail(rc_result *res, int status)
 /*
  * The entry test of the shortcuts that answer a common call before any
  * dispatch (the caller tests the need and the method): nonzero for a 3D
- * ray over the default interval [0, inf) (tmin = +-0, tmax = +inf).  One
+ * ray over the default interval [0, inf) (tmin = +-0, tmax = +inf) when
+ * other, the caller's own condition as bits, is 0.  One
  * integer test, the conditions as bits ORed together: every branch of an
  * entry costs what an operation of the filter does.
  */
 static inline int
-rc__plain(const rc_ray *ray)
+rc__plain(const rc_ray *ray, unsigned other)
 {
 	uint64_t lo, hi;
 
 	memcpy(&lo, &ray->tmin, sizeof lo);
 	memcpy(&hi, &ray->tmax, sizeof hi);
 	return ((lo << 1) | (hi ^ RC_BITS_INF) |
-	    (uint64_t)(unsigned)(ray->dim ^ 3)) == 0;
+	    (uint64_t)((unsigned)(ray->dim ^ 3) | other)) == 0;
 }
 
 /* 1 when x and y have the same sign bit. */

@@ -693,7 +693,7 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	 */
 	if (need == RC_NEED_HIT && (unsigned)method <= RC_METHOD_TEXTBOOK &&
 	    res != NULL && ray != NULL && pl != NULL &&
-	    rc__plain(ray) & !pl->has_point) {
+	    rc__plain(ray, (unsigned)pl->has_point)) {
 		/* two calls, so that each inlined copy is specialized */
 		int v = method == RC_METHOD_TEXTBOOK ?
 		    plane_hit0(ray->o, ray->d, pl, 1) :
