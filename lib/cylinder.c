@@ -1172,10 +1172,8 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	double FM2 = 0, DFm = 0, dFm = 0, mag;
 	int i, fr[2], want[2];
 
-	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
-	    method != RC_METHOD_STABLE ||
-	    (need & RC_NEED_STEPS) || ray->tmin != 0 ||
-	    ray->tmax != INFINITY)
+	if (res == NULL || ray == NULL || cy == NULL || !rc__plain(ray,
+	    (unsigned)method | (need & RC_NEED_STEPS)))
 		return cyl_general(ray, cy, need, method, res);
 	o = ray->o;
 	d = ray->d;
