@@ -872,7 +872,7 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 			for (j = 0; j < 3; j++)
 				hh->point[j] = o[j] + ct[k] * d[j];
 		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
-			double v[3], l;
+			double v[3];
 
 			if (cpart[k] != RC_PART_SURFACE) {
 				for (j = 0; j < 3; j++)
@@ -880,19 +880,18 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 					    -wu[j] : wu[j];
 				continue;
 			}
-			/* (p - c) less its part along the axis: fp + t dp,
-			   the notes' projection of f + t d; for a ray in the
-			   surface (a = 0) fp itself, for every t, where the
-			   sum would lose it to rounding at a large t */
+			/* (p - c) less its part along the axis over r, the
+			   notes' normal (as the sphere's (p - c)/r): fp + t dp,
+			   the projection of f + t d; for a ray in the surface
+			   (a = 0) fp itself, for every t, where the sum would
+			   lose it to rounding at a large t */
 			if (a == 0)
 				memcpy(v, fp, sizeof v);
 			else
 				for (j = 0; j < 3; j++)
 					v[j] = fp[j] + ct[k] * dp[j];
-			l = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-			l = l > 0 ? 1 / l : 0;	/* one division (as cyl_tb) */
 			for (j = 0; j < 3; j++)
-				hh->normal[j] = v[j] * l;
+				hh->normal[j] = v[j] / r;
 		}
 	}
 	rc__finish_hits(res);
@@ -1005,19 +1004,11 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 			if (need & RC_NEED_POINT)
 				for (k = 0; k < 3; k++)
 					h->point[k] = o[k] + t * d[k];
-			if (need & RC_NEED_NORMAL) {
-				double v[3], l;
-
-				/* (p - c) across the axis: fp + t dp (as
-				   cyl_naive) */
+			if (need & RC_NEED_NORMAL)
+				/* (p - c) across the axis, fp + t dp, over r:
+				   the notes' normal (as cyl_naive) */
 				for (k = 0; k < 3; k++)
-					v[k] = fp[k] + t * dp[k];
-				l = sqrt(v[0] * v[0] + v[1] * v[1] +
-				    v[2] * v[2]);
-				l = l > 0 ? 1 / l : 0;
-				for (k = 0; k < 3; k++)
-					h->normal[k] = v[k] * l;
-			}
+					h->normal[k] = (fp[k] + t * dp[k]) / r;
 		}
 	return RC_OK;
 }
