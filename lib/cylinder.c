@@ -960,8 +960,8 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	int i, k;
 	rc_hit *h;
 
-	if (res == NULL || ray == NULL || cy == NULL || ray->dim != 3 ||
-	    (need & RC_NEED_STEPS) || cy->h != 0)
+	if (res == NULL || ray == NULL || cy == NULL ||
+	    ((unsigned)(ray->dim ^ 3) | (need & RC_NEED_STEPS)) || cy->h != 0)
 		return cyl_general(ray, cy, need, method, res);
 	o = ray->o;
 	d = ray->d;
