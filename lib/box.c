@@ -738,7 +738,9 @@ int
 rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
     int method, rc_result *res)
 {
-	/* the stable verdict alone, here: box_hit0 has no FMA */
+	/* the stable (0) verdict alone, here: box_hit0 has no FMA (and the
+	   FMA copy leaves it out: the base copy's entry tried it) */
+#ifndef RC_FMA_CLONE
 	if (need == RC_NEED_HIT && method == RC_METHOD_STABLE && res != NULL &&
 	    ray != NULL && bx != NULL &&
 	    rc__plain(ray, 0)) {
@@ -749,6 +751,7 @@ rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,
 			return RC_OK;
 		}
 	}
+#endif
 	RC_DISPATCH(ray_box, (ray, bx, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return box_tb(ray, bx, need, method, res);

@@ -573,6 +573,36 @@ plane_general(const rc_ray *ray, const rc_plane *pl0, unsigned need,
 }
 
 /*
+ * The textbook's answer from its t and whether it counts (fr): the
+ * header, and unless the verdict alone is asked, the one hit, filled
+ * either way and listed when it counts (see plane_fast_tv).
+ */
+RC_INLINE void
+plane_tb_fill(rc_result *res, const double *o, const double *d,
+    const double *n, double t, int fr, unsigned need)
+{
+	double len;
+	rc_hit *h;
+	int i;
+
+	rc__head(res, fr, fr - 1, RC_CASE_ONE);
+	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+		return;
+	h = rc__new_hit(res);
+	res->nhits = fr | ((need & RC_NEED_ALL) != 0);
+	h->t = t;
+	h->front = fr;
+	if (need & RC_NEED_POINT)
+		for (i = 0; i < 3; i++)
+			h->point[i] = o[i] + t * d[i];
+	if (need & RC_NEED_NORMAL) {
+		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+		for (i = 0; i < 3; i++)
+			h->normal[i] = n[i] / len;
+	}
+}
+
+/*
  * The textbook method's common case from the entry (3D, no derivation):
  * the notes' t = (D - o.n)/(d.n) in plain double as plane_textbook
  * computes it, the checks folded in (a finite nonzero d.n and a finite
@@ -584,9 +614,7 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d, *n;
-	double D, num, den, t, len;
-	int i, fr;
-	rc_hit *h;
+	double D, num, den, t;
 
 	if (res == NULL || ray == NULL || pl == NULL || ray->dim != 3 ||
 	    (need & RC_NEED_STEPS))
@@ -622,23 +650,7 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	if (!((fabs(num) + fabs(den) + fabs(t) + fabs(ray->tmin) <= DBL_MAX) &
 	    (den != 0) & (ray->tmin <= ray->tmax)))
 		return plane_general(ray, pl, need, method, res);
-	fr = t >= ray->tmin && t <= ray->tmax;
-	rc__head(res, fr, fr - 1, RC_CASE_ONE);
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
-		return RC_OK;
-	/* filled either way, listed when it counts (see plane_fast_tv) */
-	h = rc__new_hit(res);
-	res->nhits = fr | ((need & RC_NEED_ALL) != 0);
-	h->t = t;
-	h->front = fr;
-	if (need & RC_NEED_POINT)
-		for (i = 0; i < 3; i++)
-			h->point[i] = o[i] + t * d[i];
-	if (need & RC_NEED_NORMAL) {
-		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-		for (i = 0; i < 3; i++)
-			h->normal[i] = n[i] / len;
-	}
+	plane_tb_fill(res, o, d, n, t, t >= ray->tmin && t <= ray->tmax, need);
 	return RC_OK;
 }
 
@@ -649,37 +661,35 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 #endif
 
 /*
- * The verdict alone for [0, inf), the plane by D, in either method:
- * t >= 0 iff num = D - o.n and den = d.n agree in sign (or num = 0).
- * Returns 1 or 0, or -1 where this cannot decide.
- *  - stable: plane_fast_hit's filter for this interval, straight-line:
- *    den within 4u dm and num within 6u om (its comment derives them);
- *    dm + om <= 2^100 also says every input is finite (x * 0 is NaN).
- *  - textbook: t = num/den as plane_tb computes it, and its test: a
- *    finite t excludes a zero den (num/0 is infinite or NaN), a finite
- *    num and den exclude non-finite input (an infinite or NaN input
- *    times a component, zero or not, is infinite or NaN, and o, D enter
- *    num, d enters den, n both); t >= 0 is then the verdict.
+ * The stable verdict alone for [0, inf), the plane by D: t >= 0 iff
+ * num = D - o.n and den = d.n agree in sign (num = 0 is no certificate
+ * here).  plane_fast_hit's filter for this interval, straight-line: den
+ * within 4u dm and num within 6u om (its comment derives them); dm + om
+ * <= 2^100 also says every input is finite (x * 0 is NaN).  Returns 1 or
+ * 0, or -1 where the filter cannot decide.
  */
 RC_INLINE int
-plane_hit0(const double *o, const double *d, const rc_plane *pl, int tb)
+plane_hit0(const double *o, const double *d, const rc_plane *pl)
 {
 	const double *n = pl->n;
 	double p0 = o[0] * n[0], p1 = o[1] * n[1], p2 = o[2] * n[2];
 	double q0 = d[0] * n[0], q1 = d[1] * n[1], q2 = d[2] * n[2];
-	double num = pl->D - (p0 + p1 + p2), den = q0 + q1 + q2, dm, om;
-	double an = fabs(num), ad = fabs(den);
+	double num = pl->D - (p0 + p1 + p2), den = q0 + q1 + q2;
+	double dm = fabs(q0) + fabs(q1) + fabs(q2);
+	double om = fabs(pl->D) + fabs(p0) + fabs(p1) + fabs(p2);
 
-	/* textbook: plane_tb's own t and test (so every need agrees) */
-	if (tb) {
-		double t = num / den;
+	return ((dm + om <= 0x1p100) & (fabs(den) > 4 * RC_U * dm +
+	    FAST_SLACK) & (fabs(num) > 6 * RC_U * om + FAST_SLACK)) ?
+	    rc__same_sign(num, den) : -1;
+}
 
-		return an + ad + fabs(t) <= DBL_MAX ? t >= 0 : -1;
-	}
-	dm = fabs(q0) + fabs(q1) + fabs(q2);
-	om = fabs(pl->D) + fabs(p0) + fabs(p1) + fabs(p2);
-	return ((dm + om <= 0x1p100) & (ad > 4 * RC_U * dm + FAST_SLACK) &
-	    (an > 6 * RC_U * om + FAST_SLACK)) ? rc__same_sign(num, den) : -1;
+/* The shortcuts' common condition: see rc_ray_plane. */
+RC_INLINE int
+plane_plain(const rc_ray *ray, const rc_plane *pl, unsigned need,
+    const rc_result *res)
+{
+	return res != NULL && ray != NULL && pl != NULL && rc__plain(ray,
+	    (unsigned)pl->has_point | (need & RC_NEED_STEPS));
 }
 
 int
@@ -687,23 +697,39 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
     int method, rc_result *res)
 {
 	/*
-	 * The verdict alone over [0, inf) in 3D, the plane by D: decided
-	 * here when the filter can, before the dispatch to the FMA copy
-	 * (the filters have no FMA).
+	 * The common calls, 3D over [0, inf) with the plane by D and no
+	 * derivation, answered here before the dispatch to the FMA copy
+	 * (neither has an FMA), without a call:
+	 *  - textbook, any need: plane_tb's t and test.  A finite t excludes
+	 *    a zero den (num/0 is infinite or NaN), a finite num and den
+	 *    non-finite input (an infinite or NaN input times a component,
+	 *    zero or not, is infinite or NaN; o and D enter num, d den, n
+	 *    both).  The verdict costs a division here, no more.
+	 *  - stable, the verdict alone: plane_hit0's filter.
+	 * The FMA copy leaves them out: the entry of the base copy tried
+	 * them before it dispatched.
 	 */
-	if (need == RC_NEED_HIT && (unsigned)method <= RC_METHOD_TEXTBOOK &&
-	    res != NULL && ray != NULL && pl != NULL &&
-	    rc__plain(ray, (unsigned)pl->has_point)) {
-		/* two calls, so that each inlined copy is specialized */
-		int v = method == RC_METHOD_TEXTBOOK ?
-		    plane_hit0(ray->o, ray->d, pl, 1) :
-		    plane_hit0(ray->o, ray->d, pl, 0);
+#ifndef RC_FMA_CLONE
+	if (method == RC_METHOD_TEXTBOOK && plane_plain(ray, pl, need, res)) {
+		const double *o = ray->o, *d = ray->d, *n = pl->n;
+		double num = pl->D - (o[0] * n[0] + o[1] * n[1] + o[2] * n[2]);
+		double den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+		double t = num / den;
+
+		if (fabs(num) + fabs(den) + fabs(t) <= DBL_MAX) {
+			plane_tb_fill(res, o, d, n, t, t >= 0, need);
+			return RC_OK;
+		}
+	} else if (method == RC_METHOD_STABLE && need == RC_NEED_HIT &&
+	    plane_plain(ray, pl, need, res)) {
+		int v = plane_hit0(ray->o, ray->d, pl);
 
 		if (v >= 0) {
 			rc__head(res, v, -1, RC_CASE_ONE);
 			return RC_OK;
 		}
 	}
+#endif
 	RC_DISPATCH(ray_plane, (ray, pl, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return plane_tb(ray, pl, need, method, res);
