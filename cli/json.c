@@ -311,6 +311,57 @@ quad(const rc_quad_steps *q)
 	jnum("discriminant_err", q->disc_err);
 }
 
+/*
+ * The stable roots' own values (methods qroots and haines), after the
+ * case: q = -(b + sign(b) sqrt(disc))/2 and the roots q/a and c/q as
+ * computed (two roots only: a tangent's is -b/2a).
+ */
+static void
+quad_q(const struct exercise *ex, const rc_quad_steps *q)
+{
+	if ((ex->method != RC_METHOD_QROOTS && ex->method != RC_METHOD_HAINES)
+	    || ex->res.kase != RC_CASE_TWO)
+		return;
+	jnum("q", q->q);
+	jnum("q_over_a", q->t_qa);
+	jnum("c_over_q", q->t_cq);
+}
+
+/* Haines et al.'s intermediate values, after the quadratic's. */
+static void
+haines(const rc_quad_steps *q, int n)
+{
+	jvec("f", q->f, n);
+	jnum("b_prime", -0.5 * q->b);
+	jnum("fd_over_a", q->h_s);
+	jvec("l", q->h_l, 3);
+	jnum("l2", q->h_l2);
+}
+
+/* Moller-Trumbore's steps under its own names, up to its exit. */
+static void
+json_mt(const struct exercise *ex)
+{
+	const rc_triangle_steps *s = &ex->res.steps.triangle;
+	const struct rc_mt_steps *m = &s->mt;
+
+	jvec("e1", m->e1, 3);
+	jvec("e2", m->e2, 3);
+	jvec("P", m->P, 3);
+	jnum("det", m->det);
+	jstr("case", rc_case_name(ex->res.kase));
+	if (ex->res.kase == RC_CASE_PARALLEL || m->det == 0)
+		return;
+	jnum("inv_det", m->inv_det);
+	jvec("T", m->T, 3);
+	jnum("u", m->u);
+	jvec("Q", m->Q, 3);
+	jnum("v", m->v);
+	jnum("t", m->t);
+	jbool("inside", s->inside);
+	jvec("barycentric", s->bary, 3);
+}
+
 void
 json_box(const struct exercise *ex)
 {
@@ -340,6 +391,13 @@ json_box(const struct exercise *ex)
 	}
 	out_c(']');
 	first = 0;
+	if (ex->method == RC_METHOD_INVERSE) {
+		double inv[3];
+
+		for (i = 0; i < ex->dim; i++)
+			inv[i] = s->slab[i].inv;
+		jvec("inv", inv, ex->dim);
+	}
 	jnum("tmin", s->tmin);
 	jnum("tmax", s->tmax);
 	jstr("case", rc_case_name(ex->res.kase));
@@ -353,6 +411,7 @@ json_cylinder(const struct exercise *ex)
 
 	jstr("case", rc_case_name(ex->res.kase));
 	quad(&s->q);
+	quad_q(ex, &s->q);
 	jvec("axis_unit", s->w, 3);
 	jbool("finite", s->finite);
 	if (!s->finite)
@@ -395,6 +454,10 @@ json_triangle(const struct exercise *ex)
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
 	int i;
 
+	if (ex->method == RC_METHOD_MT) {
+		json_mt(ex);
+		return;
+	}
 	jvec("normal", s->normal, 3);
 	jnum("D", s->D);
 	jnum("numerator", s->num);
@@ -423,8 +486,13 @@ json_triangle(const struct exercise *ex)
 void
 json_sphere(const struct exercise *ex)
 {
-	quad(&ex->res.steps.sphere);
+	const rc_quad_steps *q = &ex->res.steps.sphere;
+
+	quad(q);
 	jstr("case", rc_case_name(ex->res.kase));
+	if (ex->method == RC_METHOD_HAINES)
+		haines(q, ex->dim);
+	quad_q(ex, q);
 }
 
 void

@@ -267,6 +267,42 @@ points(const rc_result *r, int step)
 	out_s("\n");
 }
 
+/*
+ * A symbol that out.c's --ascii table does not spell (b′): its
+ * ASCII form under the same style the exact values use.
+ */
+static const char *
+sym(const char *utf8, const char *ascii)
+{
+	return xstyle == XS_ASCII ? ascii : utf8;
+}
+
+/* The methods whose roots are q/a and c/q, shown with their q. */
+static int
+stable_q(int method)
+{
+	return method == RC_METHOD_QROOTS || method == RC_METHOD_HAINES;
+}
+
+/*
+ * Haines et al.'s discriminant (Ray Tracing Gems, ch. 7): from the
+ * squared distance |l|^2 of the centre to the line, l = f - ((f·d)/a)·d,
+ * as lib/sphere.c computes it, instead of the cancelling b² − 4·a·c.
+ * The case and the rest of the line are quadratic()'s.
+ */
+static void
+haines_disc(const struct exercise *ex, const rc_quad_steps *q, int step)
+{
+	out_f("%d. discriminant from the centre's distance to the line (no "
+	    "b² − 4·a·c):\n", step);
+	out_f("     (f·d)/a = −%s/a          = %g\n", sym("b′", "b'"),
+	    q->h_s);
+	out_f("     l = f − ((f·d)/a)·d      = %v\n", q->h_l);
+	out_f("     |l|²                     = %g\n", q->h_l2);
+	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(%g − %p) = %g", q->a,
+	    ex->g.sphere.r * ex->g.sphere.r, q->h_l2, q->disc);
+}
+
 /* Steps 2 and 3 of a quadratic: the discriminant, its case, the roots. */
 static int
 quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
@@ -276,9 +312,13 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	rc_hit tmp;
 	int i;
 
-	out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = ", step, q->b2,
-	    q->ac4);
-	xn(XV(disc), q->disc);
+	if (ex->method == RC_METHOD_HAINES)
+		haines_disc(ex, q, step);
+	else {
+		out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = ", step,
+		    q->b2, q->ac4);
+		xn(XV(disc), q->disc);
+	}
 	if (r->kase == RC_CASE_TWO)
 		out_s(" > 0   → two intersection points\n");
 	else if (r->kase == RC_CASE_ONE)
@@ -296,7 +336,12 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 		show_t("t", &tmp, op, X && X->nroots == 1 ? &X->root[0] : NULL);
 		out_s("\n");
 	} else {
-		out_f("%d. t₁,₂ = (−b ∓ √Δ) / (2·a)     ", step);
+		if (stable_q(ex->method))
+			out_f("%d. stable roots  q = −(b + sign(b)·√Δ)/2 = %g,   "
+			    "t = q/a = %g and c/q = %g, in order:", step, q->q,
+			    q->t_qa, q->t_cq);
+		else
+			out_f("%d. t₁,₂ = (−b ∓ √Δ) / (2·a)     ", step);
 		for (i = 0; i < nroots; i++) {
 			tmp.t = roots[i];
 			tmp.t_err = 0;
@@ -307,11 +352,26 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 			    &X->root[i] : NULL);
 		}
 		out_s("\n");
-		if (op->method != RC_METHOD_TEXTBOOK)
+		if (op->method == RC_METHOD_STABLE)
 			out_s("     (computed stably: q = −(b + sign(b)·√Δ)/2, "
 			    "t = q/a and c/q)\n");
 	}
 	return 1;
+}
+
+/* Haines et al.'s step 1: f = o − c and the coefficients with b′ = −f·d. */
+static void
+haines_coefficients(const rc_quad_steps *q)
+{
+	const char *bp = sym("b′", "b'");
+
+	out_f("1. Haines et al. (Ray Tracing Gems, ch. 7):  a·t² − 2·%s·t + c "
+	    "= 0  with f = o − c\n", bp);
+	out_f("     f = o − c                = %v\n", q->f);
+	out_f("     a = d·d                  = %g\n", q->a);
+	out_f("     %s = −f·d                = %g   (the notes' b = −2·%s = "
+	    "%g)\n", bp, -0.5 * q->b, bp, q->b);
+	out_f("     c = |f|² − r²            = %g\n", q->c);
 }
 
 void
@@ -325,14 +385,19 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	show_ray(&ex->ray);
 	out_f(",  c = %v,  r = %g", ex->g.sphere.c, ex->g.sphere.r);
 	method_line(op);
-	out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = 0\n");
-	out_s("     a = d·d              = ");
-	xn(XV(a), q->a);
-	out_s("\n     b = 2·d·(o − c)      = ");
-	xn(XV(b), q->b);
-	out_s("\n     c = |o − c|² − r²    = ");
-	xn(XV(c), q->c);
-	out_s("\n");
+	if (ex->method == RC_METHOD_HAINES)
+		haines_coefficients(q);
+	else {
+		out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = "
+		    "0\n");
+		out_s("     a = d·d              = ");
+		xn(XV(a), q->a);
+		out_s("\n     b = 2·d·(o − c)      = ");
+		xn(XV(b), q->b);
+		out_s("\n     c = |o − c|² − r²    = ");
+		xn(XV(c), q->c);
+		out_s("\n");
+	}
 	n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
 	if (!quadratic(ex, q, 2, op, n, q->t)) {
 		flags_notes(ex);
@@ -498,6 +563,58 @@ show_plane(const struct exercise *ex, const struct opts *op)
 	verdict(ex, 5, what);
 }
 
+/*
+ * Moller-Trumbore's derivation (lib's struct rc_mt_steps): the edges,
+ * P and det (0: parallel), then u, v and t with their early exits as
+ * the method is written (u outside [0, 1]; v < 0 or u + v > 1).
+ * The negated tests also stop at a NaN, as the library's do.
+ */
+static void
+show_mt(const struct exercise *ex)
+{
+	const struct rc_mt_steps *m = &ex->res.steps.triangle.mt;
+	const rc_result *r = &ex->res;
+
+	out_f("1. edges  E1 = B − A = %v,   E2 = C − A = %v\n", m->e1, m->e2);
+	out_f("2. P = d × E2 = %v,   det = E1·P = %g", m->P, m->det);
+	if (m->det == 0 || r->kase == RC_CASE_PARALLEL) {
+		out_s(m->det == 0 ? "   → det = 0: " : "   → d·N = 0: ");
+		out_s("the ray is parallel to the triangle's plane   → no "
+		    "intersection\n");
+		out_s("miss: the ray never meets the triangle's plane\n");
+		return;
+	}
+	out_f("\n3. inv_det = 1/det = %g,   T = o − A = %v\n", m->inv_det, m->T);
+	out_f("4. u = (T·P)·inv_det = %g", m->u);
+	if (!(m->u >= 0 && m->u <= 1)) {
+		out_s(m->u < 0 ? "   u < 0" : m->u > 1 ? "   u > 1" :
+		    "   u is not a number");
+		out_s("   → outside the triangle\n");
+		out_s("miss: the ray meets the plane outside the triangle\n");
+		return;
+	}
+	out_s("   0 ≤ u ≤ 1 ✓\n");
+	out_f("5. Q = T × E1 = %v,   v = (d·Q)·inv_det = %g", m->Q, m->v);
+	if (!(m->v >= 0 && m->u + m->v <= 1)) {
+		if (m->v < 0)
+			out_s("   v < 0");
+		else if (m->u + m->v > 1)
+			out_f("   u + v = %g > 1", m->u + m->v);
+		else
+			out_s("   v is not a number");
+		out_s("   → outside the triangle\n");
+		out_s("miss: the ray meets the plane outside the triangle\n");
+		return;
+	}
+	out_f("   v ≥ 0 and u + v = %g ≤ 1 ✓   → inside\n", m->u + m->v);
+	out_f("6. t = (E2·Q)·inv_det = %g\n", m->t);
+	out_f("     u and v are λ₂ and λ₃ (the barycentric coordinates of B "
+	    "and C);  λ₁ = 1 − u − v = %g\n", r->steps.triangle.bary[0]);
+	if (r->nhits)
+		points(r, 7);
+	verdict(ex, 8, "triangle");
+}
+
 void
 show_triangle(const struct exercise *ex, const struct opts *op)
 {
@@ -512,6 +629,10 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	show_ray(&ex->ray);
 	out_f(",  A = %v,  B = %v,  C = %v", ex->g.tri.A, ex->g.tri.B, ex->g.tri.C);
 	method_line(op);
+	if (ex->method == RC_METHOD_MT) {
+		show_mt(ex);
+		return;
+	}
 	out_s("1. normal  N = AB × AC = ");
 	xvec(XV(N[0]), s->normal);
 	out_s("\n2. plane  N·p = D,  D = A·N = ");

@@ -391,6 +391,7 @@ box_run(const double *o, const double *d, const rc_box *bx,
 			s->t_at_min = (bx->min[i] - o[i]) * inv;
 			s->t_at_max = (bx->max[i] - o[i]) * inv;
 			s->swapped = inv < 0;
+			s->inv = inv;
 			s->t_near = s->swapped ? s->t_at_max : s->t_at_min;
 			s->t_far = s->swapped ? s->t_at_min : s->t_at_max;
 			if (isnan(s->t_near) || isnan(s->t_far))

@@ -807,6 +807,8 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 		n = 0;
 	} else {
 		n = rc__quad_naive(a, b, cc, disc, method == RC_METHOD_QROOTS, t);
+		if ((need & RC_NEED_STEPS) && method == RC_METHOD_QROOTS)
+			rc__quad_q(a, b, cc, disc, &st->q);
 		if (n < 0) {
 			res->flags |= RC_FLAG_NONFINITE;
 			n = 0;

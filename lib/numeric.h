@@ -94,4 +94,24 @@ rc__quad_naive(double a, double b, double c, double disc, int stable_roots,
 			return -1;
 	return disc == 0 ? 1 : 2;
 }
+/*
+ * The derivation of rc__quad_naive's stable roots (methods qroots and
+ * haines): q and the two quotients, with its arithmetic, so that the
+ * steps show the numbers the roots came from.  Only for disc > 0 (with
+ * disc = 0 the root is -b/2a); left zero otherwise.
+ */
+static inline void
+rc__quad_q(double a, double b, double c, double disc, rc_quad_steps *st)
+{
+	double s;
+
+	st->q = st->t_qa = st->t_cq = 0;
+	if (!(disc > 0) || !isfinite(a) || !isfinite(b) || !isfinite(c) ||
+	    !isfinite(disc))
+		return;
+	s = sqrt(disc);
+	st->q = -0.5 * (b + (b >= 0 ? s : -s));
+	st->t_qa = st->q / a;
+	st->t_cq = c / st->q;
+}
 #endif

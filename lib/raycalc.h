@@ -266,7 +266,21 @@ typedef struct rc_quad_steps {
 	double b2, ac4, disc;
 	double disc_err;	/* |disc - disc_exact| <= disc_err */
 	double t[2];		/* the roots, ascending, when disc >= 0 */
+	/*
+	 * qroots and haines, when disc > 0: the stable root formula
+	 * q = -(b + sign(b) sqrt(disc))/2, and the two roots as computed,
+	 * t_qa = q/a and t_cq = c/q (t[] holds them in ascending order).
+	 */
+	double q, t_qa, t_cq;
+	/*
+	 * haines (sphere): Haines et al.'s discriminant, with f = o - c:
+	 * h_s = (f.d)/a = -b'/a (b' = -f.d = -b/2), h_l = f - h_s d (the
+	 * vector from the centre to the line's nearest point), h_l2 = |h_l|^2;
+	 * disc = 4 a (r^2 - h_l2).
+	 */
+	double h_s, h_l[3], h_l2;
 } rc_quad_steps;
+
 
 typedef struct rc_cylinder_steps {
 	rc_quad_steps q;	/* the side: infinite cylinder */
@@ -300,6 +314,17 @@ typedef struct rc_triangle_steps {
 	double dots[3];		/* cross[i] . N */
 	int inside;		/* the verdict the method used */
 	double bary[3];		/* lambda for A, B, C */
+	/*
+	 * Method MT (Moller and Trumbore 1997), as computed: E1 = B - A,
+	 * E2 = C - A, P = d x E2, det = E1.P (0: parallel, and nothing
+	 * after it is computed), inv_det = 1/det, T = o - A,
+	 * u = (T.P) inv_det, Q = T x E1, v = (d.Q) inv_det,
+	 * t = (E2.Q) inv_det.  u and v are lambda2 and lambda3.
+	 */
+	struct rc_mt_steps {
+		double e1[3], e2[3], P[3], det, inv_det;
+		double T[3], u, Q[3], v, t;
+	} mt;
 } rc_triangle_steps;
 
 typedef struct rc_slab {
@@ -310,6 +335,8 @@ typedef struct rc_slab {
 	int zero;			/* d_i == 0: no division */
 	int between;			/* zero: min <= o <= max */
 	int swapped;			/* d_i < 0: t_at_max came first */
+	double inv;			/* inverse method: 1/d_i (+-inf
+					   for d_i = +-0), else 0 */
 } rc_slab;
 
 typedef struct rc_box_steps {

@@ -917,12 +917,22 @@ sphere_naive(const double *o, const double *d, const double *c, double r,
 			l2 += li * li;
 		}
 		disc = 4 * a * (r * r - l2);
+		if (need & RC_NEED_STEPS) {
+			rc_quad_steps *hs = &res->steps.sphere;
+
+			memset(hs, 0, sizeof *hs);
+			hs->h_s = s;
+			for (i = 0; i < 3; i++)
+				hs->h_l[i] = f[i] - s * d[i];
+			hs->h_l2 = l2;
+		}
 	} else
 		disc = b * b - 4 * a * cc;
 	if (need & RC_NEED_STEPS) {
 		rc_quad_steps *s = &res->steps.sphere;
 
-		memset(s, 0, sizeof *s);
+		if (method != RC_METHOD_HAINES)
+			memset(s, 0, sizeof *s);
 		memcpy(s->f, f, sizeof f);
 		s->a = a;
 		s->b = b;
@@ -930,6 +940,8 @@ sphere_naive(const double *o, const double *d, const double *c, double r,
 		s->b2 = b * b;
 		s->ac4 = 4 * a * cc;
 		s->disc = disc;
+		if (method != RC_METHOD_TEXTBOOK)
+			rc__quad_q(a, b, cc, disc, s);
 	}
 	n = rc__quad_naive(a, b, cc, disc, method != RC_METHOD_TEXTBOOK, t);
 	if (n < 0) {

@@ -357,9 +357,15 @@ notes_steps(rc_triangle_steps *st, const double *A, const double *B,
 	    unit);
 }
 
+/*
+ * Moller and Trumbore (1997).  -1 when det = 0 (parallel), else whether
+ * u, v is inside.  ms, when not NULL, gets every value as computed (the
+ * derivation); nothing after det when it is 0.
+ */
 static int
 moller_trumbore(const double *o, const double *d, const double *A,
-    const double *B, const double *C, double *t, double *uv)
+    const double *B, const double *C, double *t, double *uv,
+    struct rc_mt_steps *ms)
 {
 	double e1[3], e2[3], p[3], s[3], q[3], det, inv, u, v;
 	int i;
@@ -371,6 +377,13 @@ moller_trumbore(const double *o, const double *d, const double *A,
 	}
 	cross(d, e2, p);
 	det = dot(e1, p);
+	if (ms) {
+		memset(ms, 0, sizeof *ms);
+		memcpy(ms->e1, e1, sizeof e1);
+		memcpy(ms->e2, e2, sizeof e2);
+		memcpy(ms->P, p, sizeof p);
+		ms->det = det;
+	}
 	if (det == 0)
 		return -1;
 	inv = 1 / det;
@@ -380,6 +393,14 @@ moller_trumbore(const double *o, const double *d, const double *A,
 	*t = dot(e2, q) * inv;
 	uv[0] = u;
 	uv[1] = v;
+	if (ms) {
+		ms->inv_det = inv;
+		memcpy(ms->T, s, sizeof s);
+		ms->u = u;
+		memcpy(ms->Q, q, sizeof q);
+		ms->v = v;
+		ms->t = *t;
+	}
 	return u >= 0 && v >= 0 && u + v <= 1;
 }
 
@@ -739,6 +760,12 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 	st.den = den;
 	if (s == 0) {
 		res->kase = RC_CASE_PARALLEL;
+		if ((need & RC_NEED_STEPS) && method == RC_METHOD_MT) {
+			double tm, uv[2];
+
+			/* its own steps, up to its det */
+			(void)moller_trumbore(o, d, A, B, C, &tm, uv, &st.mt);
+		}
 		if (need & RC_NEED_STEPS)
 			res->steps.triangle = st;
 		return RC_OK;
@@ -805,7 +832,8 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 			    &res->flags);
 	} else if (method == RC_METHOD_MT) {
 		double uv[2] = { 0, 0 }, tm = 0;
-		int r = moller_trumbore(o, d, A, B, C, &tm, uv);
+		int r = moller_trumbore(o, d, A, B, C, &tm, uv,
+		    (need & RC_NEED_STEPS) ? &st.mt : NULL);
 
 		inside = r == 1;
 		if (r >= 0 && isfinite(tm)) {
