@@ -1373,7 +1373,8 @@ summarize(double *tk, double *tl, int reps)
 }
 
 #define MAXREPS 9
-#define MAXFROWS 16	/* rows of one family: 5 methods x 3 needs at most */
+#define MAXFROWS 18	/* rows of one family: 6 methods x 3 needs at most
+			   (sphere: 5 of the library's and bare) */
 
 /*
  * The rows of one family, timed round robin: each repetition times every
@@ -2221,7 +2222,7 @@ print_table(const struct config *cf, const struct machine *mc,
 
 static const char *const method_color[RC_NMETHOD + 1] = {
 	"#1b7837", "#d73027", "#4575b4", "#984ea3", "#ff7f00", "#a6761d",
-	"#000000"
+	[RC_METHOD_GEOMETRIC] = "#666666", [M_BARE] = "#000000"
 };
 
 #define PW 520		/* panel size */

@@ -781,12 +781,24 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 	X->b = smul(S(qi(2)), sdot(d, f, n));
 	X->c = ssub(sdot(f, f, n), smul(r, r));
 	quad_roots(X);
+	/*
+	 * The geometric method stops early where the origin is outside
+	 * (c' > 0) and the centre behind it (t_ca < 0, b > 0): no hits,
+	 * case "behind".  It has no a, b, c' of its own to check.
+	 */
+	if (ex->method == RC_METHOD_GEOMETRIC && ex->ray.tmin >= 0 &&
+	    sgn(X, X->c) > 0 && sgn(X, X->b) > 0)
+		X->kase = RC_CASE_BEHIND;
 	verdict(X, "case", X->kase, ex->res.kase);
+	if (X->kase == RC_CASE_BEHIND)
+		return;
 	for (i = 0; i < X->nroots; i++)
 		set_hit(X, o, d, X->root[i], n);
-	check(X, "a", &X->a, q->a, 0);
-	check(X, "b", &X->b, q->b, 0);
-	check(X, "discriminant", &X->disc, q->disc, q->disc_err);
+	if (ex->method != RC_METHOD_GEOMETRIC) {
+		check(X, "a", &X->a, q->a, 0);
+		check(X, "b", &X->b, q->b, 0);
+		check(X, "discriminant", &X->disc, q->disc, q->disc_err);
+	}
 	pair_hits(ex, X);
 }
 

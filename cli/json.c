@@ -338,6 +338,29 @@ haines(const rc_quad_steps *q, int n)
 	jnum("l2", q->h_l2);
 }
 
+/* The geometric method's steps under its own names, then the case. */
+static void
+json_geometric(const struct exercise *ex)
+{
+	const rc_geo_steps *g = &ex->res.steps.geometric;
+	int n = ex->dim, k = ex->res.kase;
+
+	jvec("L", g->L, n);
+	jnum("d_length", g->len);
+	jvec("d_unit", g->dhat, n);
+	jnum("LL", g->LL);
+	jnum("r2", g->r2);
+	jbool("outside", g->outside);
+	jnum("t_ca", g->tca);
+	if (k != RC_CASE_BEHIND && !(ex->res.flags & RC_FLAG_NONFINITE))
+		jnum("d2", g->d2);
+	if (k == RC_CASE_ONE || k == RC_CASE_TWO) {
+		jnum("t_hc", g->thc);
+		jvec("t", g->t, k == RC_CASE_TWO ? 2 : 1);
+	}
+	jstr("case", rc_case_name(k));
+}
+
 /* Moller-Trumbore's steps under its own names, up to its exit. */
 static void
 json_mt(const struct exercise *ex)
@@ -488,6 +511,10 @@ json_sphere(const struct exercise *ex)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
 
+	if (ex->method == RC_METHOD_GEOMETRIC) {
+		json_geometric(ex);
+		return;
+	}
 	quad(q);
 	jstr("case", rc_case_name(ex->res.kase));
 	if (ex->method == RC_METHOD_HAINES)

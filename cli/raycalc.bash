@@ -26,13 +26,13 @@ _raycalc_params() {
 
 _raycalc_methods() {
 	case $1 in
-	sphere) echo "stable textbook qroots haines" ;;
+	sphere) echo "stable textbook qroots haines geometric" ;;
 	plane) echo "stable textbook" ;;
 	triangle) echo "stable textbook mt" ;;
 	box) echo "stable textbook inverse" ;;
 	cylinder) echo "stable textbook qroots" ;;
 	barycentric) echo "stable" ;;
-	*) echo "stable textbook qroots haines mt inverse" ;;
+	*) echo "stable textbook qroots haines mt inverse geometric" ;;
 	esac
 }
 

@@ -268,7 +268,7 @@ points(const rc_result *r, int step)
 }
 
 /*
- * A symbol that out.c's --ascii table does not spell (b′): its
+ * A symbol that out.c's --ascii table does not spell (d̂, b′): its
  * ASCII form under the same style the exact values use.
  */
 static const char *
@@ -374,6 +374,65 @@ haines_coefficients(const rc_quad_steps *q)
 	out_f("     c = |f|² − r²            = %g\n", q->c);
 }
 
+/*
+ * The geometric method (lib's rc_geo_steps): L, the unit direction,
+ * where the origin is, t_ca, d², t_hc and the roots, stopping at its
+ * two early exits.
+ */
+static void
+show_geometric(const struct exercise *ex)
+{
+	const rc_geo_steps *g = &ex->res.steps.geometric;
+	const rc_result *r = &ex->res;
+	const char *dh = sym("d̂", "d^");
+
+	out_f("1. L = c − o                  = %v\n", g->L);
+	out_f("2. unit direction  %s = d / |d|,  |d| = %g:   %s = %v\n", dh,
+	    g->len, dh, g->dhat);
+	out_f("3. L·L = %g,  r² = %g   → the origin is %s the %s\n", g->LL,
+	    g->r2, g->outside ? "outside" : g->LL == g->r2 ? "on" : "inside",
+	    prim_title(ex));
+	out_f("4. t_ca = L·%s                = %g\n", dh, g->tca);
+	if (r->kase == RC_CASE_BEHIND) {
+		out_s("     t_ca < 0 and the origin is outside: the centre lies "
+		    "behind the origin   → no intersection in front\n");
+		flags_notes(ex);
+		out_f("miss: the %s lies behind the origin\n", prim_title(ex));
+		return;
+	}
+	if (g->outside && g->tca < 0)
+		out_s("     (t_ca < 0 with the origin outside, but the interval "
+		    "starts behind the origin, tmin < 0: no early exit)\n");
+	out_f("5. d² = L·L − t_ca² = %g − %g = %g", g->LL, g->tca * g->tca,
+	    g->d2);
+	if (r->flags & RC_FLAG_NONFINITE) {
+		out_s("\n");
+		flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	if (!(g->d2 <= g->r2)) {
+		out_f(" > r² = %g   → the line passes the %s: no intersection\n",
+		    g->r2, prim_title(ex));
+		flags_notes(ex);
+		out_f("miss: the ray does not meet the %s\n", prim_title(ex));
+		return;
+	}
+	out_f(" ≤ r² = %g\n", g->r2);
+	out_f("6. t_hc = √(r² − d²) = √(%g − %p) = %g", g->r2, g->d2, g->thc);
+	if (r->kase == RC_CASE_ONE) {
+		out_s("   → one intersection point (tangent)\n");
+		out_f("7. t = t_ca / |d| = %g\n", g->t[0]);
+	} else {
+		out_s(" > 0   → two intersection points\n");
+		out_f("7. t₁,₂ = (t_ca ∓ t_hc) / |d|      t₁ = %g   t₂ = %g\n",
+		    g->t[0], g->t[1]);
+	}
+	if (r->nhits)
+		points(r, 8);
+	verdict(ex, 9, prim_title(ex));
+}
+
 void
 show_sphere(const struct exercise *ex, const struct opts *op)
 {
@@ -385,6 +444,10 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	show_ray(&ex->ray);
 	out_f(",  c = %v,  r = %g", ex->g.sphere.c, ex->g.sphere.r);
 	method_line(op);
+	if (ex->method == RC_METHOD_GEOMETRIC) {
+		show_geometric(ex);
+		return;
+	}
 	if (ex->method == RC_METHOD_HAINES)
 		haines_coefficients(q);
 	else {

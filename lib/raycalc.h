@@ -115,6 +115,8 @@ enum rc_method {
 				   plus stable roots */
 	RC_METHOD_MT,		/* triangle: Moller-Trumbore */
 	RC_METHOD_INVERSE,	/* box: slab test with 1/d and IEEE infinities */
+	RC_METHOD_GEOMETRIC,	/* sphere: the geometric method, L = c - o,
+				   t_ca = L.d^, d^2 = L.L - t_ca^2, in double */
 	RC_NMETHOD
 };
 
@@ -227,7 +229,9 @@ enum rc_case {
 	RC_CASE_MISS,		/* box: t_min > t_max, the line misses */
 	RC_CASE_BEHIND,		/* box: the line meets the box outside
 				   [tmin, tmax] (behind the origin, by
-				   default) */
+				   default); sphere, geometric method:
+				   the early exit, origin outside and
+				   centre behind it */
 	RC_NCASE
 };
 
@@ -281,6 +285,29 @@ typedef struct rc_quad_steps {
 	double h_s, h_l[3], h_l2;
 } rc_quad_steps;
 
+/*
+ * Sphere, method GEOMETRIC: the geometric derivation (Scratchapixel, and
+ * Haines' "Essential ray tracing algorithms").  A direction of any
+ * length is first made a unit vector, so that t_ca and t_hc are
+ * distances; the roots are divided by |d| at the end, so that t is in
+ * units of d as with every other method (with a unit d that division
+ * is exact, and nothing changes).  The method stops early: when the
+ * origin is outside (L.L > r^2) and the centre behind it (t_ca < 0),
+ * with tmin >= 0 (case BEHIND: no hit, the roots not computed); and
+ * when d^2 > r^2 (case NONE).
+ */
+typedef struct rc_geo_steps {
+	double L[3];		/* c - o */
+	double len;		/* |d| = sqrt(d.d) */
+	double dhat[3];		/* d/|d| */
+	double LL;		/* L.L */
+	double r2;		/* r^2 */
+	int outside;		/* LL > r2 (strictly) */
+	double tca;		/* L.d^: the centre's projection on the ray */
+	double d2;		/* LL - tca^2: squared distance from the line */
+	double thc;		/* sqrt(r2 - d2), when d2 <= r2 */
+	double t[2];		/* (tca -+ thc)/len, ascending */
+} rc_geo_steps;
 
 typedef struct rc_cylinder_steps {
 	rc_quad_steps q;	/* the side: infinite cylinder */
@@ -359,6 +386,7 @@ typedef struct rc_result {
 		rc_plane_steps plane;
 		rc_triangle_steps triangle;
 		rc_box_steps box;
+		rc_geo_steps geometric;	/* sphere, method GEOMETRIC */
 	} steps;		/* RC_NEED_STEPS */
 } rc_result;
 
@@ -369,7 +397,9 @@ typedef struct rc_result {
  * rc_ray_sphere: ray against a sphere (a circle in 2D).
  * Fails with RC_EDIRECTION (d = 0), RC_ERADIUS (r <= 0), RC_EDIM,
  * RC_ENONFINITE, RC_EINTERVAL, RC_EMETHOD (methods: STABLE, TEXTBOOK,
- * QROOTS, HAINES).  Cases NONE, ONE (tangent), TWO.  A ray from inside
+ * QROOTS, HAINES, GEOMETRIC).  Cases NONE, ONE (tangent), TWO; and, for
+ * GEOMETRIC alone, BEHIND (its early exit: origin outside, centre behind
+ * it, tmin >= 0; no hits listed).  A ray from inside
  * has one front hit, the exit point.  Normals are (p - c)/r.
  */
 int rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,

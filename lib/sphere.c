@@ -969,6 +969,77 @@ sphere_naive(const double *o, const double *d, const double *c, double r,
 }
 
 /*
+ * The geometric method (rc_geo_steps in raycalc.h), in plain double as
+ * it is taught: L = c - o, t_ca = L.d^, d^2 = L.L - t_ca^2,
+ * t_hc = sqrt(r^2 - d^2), t = t_ca -+ t_hc, each over |d| to be in
+ * units of d.  Its two early exits are the method's own: the origin
+ * outside with the centre behind it (both roots then lie behind the
+ * origin, so only when tmin >= 0), and d^2 > r^2.
+ */
+static int
+sphere_geometric(const double *o, const double *d, const double *c,
+    double r, const rc_ray *ray, unsigned need, rc_result *res)
+{
+	rc_geo_steps g;
+	int i, n;
+
+	assert(r > 0 && !(d[0] == 0 && d[1] == 0 && d[2] == 0));
+	memset(&g, 0, sizeof g);
+	for (i = 0; i < 3; i++)
+		g.L[i] = c[i] - o[i];
+	g.len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+	for (i = 0; i < 3; i++)
+		g.dhat[i] = d[i] / g.len;
+	g.LL = g.L[0] * g.L[0] + g.L[1] * g.L[1] + g.L[2] * g.L[2];
+	g.r2 = r * r;
+	g.outside = g.LL > g.r2;
+	g.tca = g.L[0] * g.dhat[0] + g.L[1] * g.dhat[1] + g.L[2] * g.dhat[2];
+	g.d2 = g.LL - g.tca * g.tca;
+	if (need & RC_NEED_STEPS)
+		res->steps.geometric = g;
+	if (!isfinite(g.d2) || !isfinite(g.r2) || !(g.len > 0)) {
+		res->flags |= RC_FLAG_NONFINITE;
+		res->kase = RC_CASE_NONE;
+		return RC_OK;
+	}
+	if (g.outside && g.tca < 0 && ray->tmin >= 0) {
+		res->kase = RC_CASE_BEHIND;
+		rc__finish_hits(res);
+		return RC_OK;
+	}
+	if (g.d2 > g.r2) {
+		res->kase = RC_CASE_NONE;
+		rc__finish_hits(res);
+		return RC_OK;
+	}
+	g.thc = sqrt(g.r2 - g.d2);
+	g.t[0] = (g.tca - g.thc) / g.len;
+	g.t[1] = (g.tca + g.thc) / g.len;
+	n = g.thc == 0 ? 1 : 2;
+	if (!isfinite(g.t[0]) || !isfinite(g.t[1])) {
+		res->flags |= RC_FLAG_NONFINITE;
+		n = 0;
+	}
+	if (need & RC_NEED_STEPS)
+		res->steps.geometric = g;
+	res->kase = n == 2 ? RC_CASE_TWO : n == 1 ? RC_CASE_ONE : RC_CASE_NONE;
+	for (i = 0; i < n; i++) {
+		rc_hit *h = rc__new_hit(res);
+		int j;
+
+		h->t = g.t[i];
+		h->front = g.t[i] >= ray->tmin && g.t[i] <= ray->tmax;
+		if (need & (RC_NEED_POINT | RC_NEED_NORMAL | RC_NEED_STEPS))
+			for (j = 0; j < 3; j++) {
+				h->point[j] = o[j] + g.t[i] * d[j];
+				h->normal[j] = (h->point[j] - c[j]) / r;
+			}
+	}
+	rc__finish_hits(res);
+	return RC_OK;
+}
+
+/*
  * Everything the fast path leaves: full checks first (the first failing
  * one names the status), then the fast path once more for a 2D
  * exercise (as the 3D one with z = 0), then the double-double kernel.
@@ -1018,6 +1089,8 @@ sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
 	case RC_METHOD_QROOTS:
 	case RC_METHOD_HAINES:
 		return sphere_naive(o, d, c, s->r, ray, need, method, res);
+	case RC_METHOD_GEOMETRIC:
+		return sphere_geometric(o, d, c, s->r, ray, need, res);
 	default:
 		return rc__fail(res, RC_EMETHOD);
 	}

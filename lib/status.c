@@ -38,6 +38,7 @@ static const char *const method_names[RC_NMETHOD] = {
 	[RC_METHOD_HAINES] = "haines",
 	[RC_METHOD_MT] = "mt",
 	[RC_METHOD_INVERSE] = "inverse",
+	[RC_METHOD_GEOMETRIC] = "geometric",
 };
 
 const char *
@@ -65,7 +66,7 @@ rc_method_lookup(const char *name)
 #define M(m) (1u << (m))
 static const unsigned prim_methods[RC_NPRIM] = {
 	[RC_PRIM_SPHERE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
-	    M(RC_METHOD_QROOTS) | M(RC_METHOD_HAINES),
+	    M(RC_METHOD_QROOTS) | M(RC_METHOD_HAINES) | M(RC_METHOD_GEOMETRIC),
 	[RC_PRIM_PLANE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK),
 	[RC_PRIM_TRIANGLE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
 	    M(RC_METHOD_MT),

@@ -31,9 +31,9 @@ static const char *const pname[NPRIM] = {
 	"sphere", "cylinder", "plane", "triangle", "box", "bary"
 };
 /* Methods each kernel documents, -1 ended. */
-static const int methods[NPRIM][5] = {
+static const int methods[NPRIM][6] = {
 	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_QROOTS,
-	    RC_METHOD_HAINES, -1 },
+	    RC_METHOD_HAINES, RC_METHOD_GEOMETRIC, -1 },
 	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_QROOTS, -1 },
 	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, -1 },
 	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_MT, -1 },

@@ -2279,7 +2279,7 @@ static void
 test_names(void)
 {
 	static const char *mnames[RC_NMETHOD] = { "stable", "textbook",
-	    "qroots", "haines", "mt", "inverse" };
+	    "qroots", "haines", "mt", "inverse", "geometric" };
 	static const char *cnames[RC_NCASE] = { "none", "one", "two",
 	    "parallel", "contained", "inside", "outside", "hit", "miss",
 	    "behind" };

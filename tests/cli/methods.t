@@ -4,6 +4,168 @@
 # is derived by hand in the comment above its test; the inputs are small
 # integers, so every step is exact in double and prints as derived.
 
+# === geometric (sphere) =============================================
+# L = c - o, d^ = d/|d|, t_ca = L.d^, d^2 = L.L - t_ca^2,
+# t_hc = sqrt(r^2 - d^2), t = (t_ca -+ t_hc)/|d|.  Early exits: origin
+# outside (L.L > r^2) with t_ca < 0 (and tmin >= 0): "behind"; d^2 > r^2:
+# "none".
+
+# o=(0,0,-5) d=(0,0,1), unit sphere: L = (0,0,5), |d| = 1, d^ = (0,0,1),
+# L.L = 25 > 1 = r^2: outside; t_ca = 5; d^2 = 25 - 25 = 0 <= 1;
+# t_hc = sqrt(1 - 0) = 1; t = 5 -+ 1 = 4, 6; p = (0,0,-1), (0,0,1).
+test methods-1.1 geometric: hit, the whole derivation
+$ raycalc --ascii --method=geometric sphere o=0,0,-5 d=0,0,1
+> ray-sphere   r(t) = o + t*d,  o = (0, 0, -5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1   (method: geometric)
+> 1. L = c - o                  = (0, 0, 5)
+> 2. unit direction  d^ = d / |d|,  |d| = 1:   d^ = (0, 0, 1)
+> 3. L*L = 25,  r^2 = 1   -> the origin is outside the sphere
+> 4. t_ca = L*d^                = 5
+> 5. d^2 = L*L - t_ca^2 = 25 - 25 = 0 <= r^2 = 1
+> 6. t_hc = sqrt(r^2 - d^2) = sqrt(1 - 0) = 1 > 0   -> two intersection points
+> 7. t1,2 = (t_ca -+ t_hc) / |d|      t1 = 4   t2 = 6
+> 8. points r(t)     p1 = (0, 0, -1)   p2 = (0, 0, 1)
+> hit: t = 4 at (0, 0, -1)
+? 0
+
+# The same in JSON, under the method's names.
+test methods-1.2 geometric: hit, JSON steps
+$ raycalc --json --method=geometric sphere o=0,0,-5 d=0,0,1
+~ "method":"geometric"
+~ "steps":{"L":[0,0,5],"d_length":1,"d_unit":[0,0,1],"LL":25,"r2":1,"outside":true,"t_ca":5,"d2":0,"t_hc":1,"t":[4,6],"case":"two",
+~ "exact_agrees":true
+? 0
+
+# A non-unit direction d=(0,0,2): |d| = 2, d^ = (0,0,1); t_ca = 5 and
+# t_hc = 1 are distances; t = (5 -+ 1)/2 = 2, 3, in units of d as with
+# every method: p = (0,0,-5) + 2*(0,0,2) = (0,0,-1).
+test methods-1.3 geometric: a non-unit direction keeps t in units of d
+$ raycalc --json --method=geometric sphere o=0,0,-5 d=0,0,2
+~ "hits":[{"t":2,
+~ "L":[0,0,5],"d_length":2,"d_unit":[0,0,1],"LL":25,"r2":1,"outside":true,"t_ca":5,"d2":0,"t_hc":1,"t":[2,3],"case":"two"
+~ "exact_agrees":true
+? 0
+
+test methods-1.4 geometric: a non-unit direction, the text divides by |d|
+$ raycalc --ascii --method=geometric sphere o=0,0,-5 d=0,0,2
+~ 2. unit direction  d^ = d / |d|,  |d| = 2:   d^ = (0, 0, 1)
+~ 7. t1,2 = (t_ca -+ t_hc) / |d|      t1 = 2   t2 = 3
+~ hit: t = 2 at (0, 0, -1)
+? 0
+
+# Tangent: o=(0,1,-5): L = (0,-1,5), L.L = 26, t_ca = 5, d^2 = 26 - 25 =
+# 1 = r^2, t_hc = 0: one point, t = 5, p = (0,1,0).
+test methods-1.5 geometric: tangent
+$ raycalc --ascii --method=geometric sphere o=0,1,-5 d=0,0,1
+~ 5. d^2 = L*L - t_ca^2 = 26 - 25 = 1 <= r^2 = 1
+~ 6. t_hc = sqrt(r^2 - d^2) = sqrt(1 - 1) = 0   -> one intersection point (tangent)
+~ 7. t = t_ca / |d| = 5
+~ hit: t = 5 at (0, 1, 0)
+? 0
+
+test methods-1.6 geometric: tangent, JSON
+$ raycalc --json --method=geometric sphere o=0,1,-5 d=0,0,1
+~ "t_ca":5,"d2":1,"t_hc":0,"t":[5],"case":"one"
+? 0
+
+# Miss (the second exit): o=(0,2,-5): L = (0,-2,5), L.L = 29, t_ca = 5,
+# d^2 = 29 - 25 = 4 > 1: no t_hc, no roots.
+test methods-1.7 geometric: miss, d^2 > r^2
+$ raycalc --ascii --method=geometric sphere o=0,2,-5 d=0,0,1
+~ 5. d^2 = L*L - t_ca^2 = 29 - 25 = 4 > r^2 = 1   -> the line passes the sphere: no intersection
+~ miss: the ray does not meet the sphere
+? 1
+
+test methods-1.8 geometric: miss, JSON
+$ raycalc --json --method=geometric sphere o=0,2,-5 d=0,0,1
+~ "hit":false,"hits":[]
+~ "t_ca":5,"d2":4,"case":"none"
+~ "exact_agrees":true
+? 1
+
+# Behind (the first exit): o=(0,0,5) d=(0,0,1): L = (0,0,-5), L.L = 25 >
+# 1 (outside), t_ca = -5 < 0: the method stops; no d^2, no roots.  (The
+# line's roots, -6 and -4, are both behind: the exact check agrees.)
+test methods-1.9 geometric: behind, the early exit
+$ raycalc --ascii --method=geometric sphere o=0,0,5 d=0,0,1
+> ray-sphere   r(t) = o + t*d,  o = (0, 0, 5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1   (method: geometric)
+> 1. L = c - o                  = (0, 0, -5)
+> 2. unit direction  d^ = d / |d|,  |d| = 1:   d^ = (0, 0, 1)
+> 3. L*L = 25,  r^2 = 1   -> the origin is outside the sphere
+> 4. t_ca = L*d^                = -5
+>      t_ca < 0 and the origin is outside: the centre lies behind the origin   -> no intersection in front
+> miss: the sphere lies behind the origin
+? 1
+
+test methods-1.10 geometric: behind, JSON
+$ raycalc --json --method=geometric sphere o=0,0,5 d=0,0,1
+~ "hit":false,"hits":[]
+~ "L":[0,0,-5],"d_length":1,"d_unit":[0,0,1],"LL":25,"r2":1,"outside":true,"t_ca":-5,"case":"behind"
+~ "exact_agrees":true
+? 1
+
+# The first exit needs tmin >= 0: with tmin=-10 the roots behind count.
+# t_ca = -5, d^2 = 25 - 25 = 0, t_hc = 1, t = -6, -4, both in [-10, inf):
+# the hit is t = -6 at (0,0,-1).
+test methods-1.11 geometric: t_ca < 0 but tmin < 0: no early exit
+$ raycalc --ascii --method=geometric sphere o=0,0,5 d=0,0,1 tmin=-10
+~      (t_ca < 0 with the origin outside, but the interval starts behind the origin, tmin < 0: no early exit)
+~ 7. t1,2 = (t_ca -+ t_hc) / |d|      t1 = -6   t2 = -4
+~ hit: t = -6 at (0, 0, -1)
+? 0
+
+# Inside with t_ca < 0 (where "t_ca < 0: miss" alone would be wrong):
+# o=(0,0,0.5): L = (0,0,-0.5), L.L = 0.25 < 1, inside; t_ca = -0.5;
+# d^2 = 0.25 - 0.25 = 0; t_hc = 1; t = -0.5 -+ 1 = -1.5, 0.5; the exit
+# point t = 0.5 at (0,0,1).
+test methods-1.12 geometric: inside, the centre behind: no early exit
+$ raycalc --ascii --method=geometric sphere o=0,0,0.5 d=0,0,1
+~ 3. L*L = 0.25,  r^2 = 1   -> the origin is inside the sphere
+~ 4. t_ca = L*d^                = -0.5
+~ 7. t1,2 = (t_ca -+ t_hc) / |d|      t1 = -1.5   t2 = 0.5
+~ t1 < 0 <= t2: the origin is inside the sphere; the exit point t2 is the hit
+~ hit: t = 0.5 at (0, 0, 1)
+? 0
+
+# Offset centre c=(1,2,3) r=2, o=(1,2,-10): L = (0,0,13), L.L = 169 > 4,
+# t_ca = 13, d^2 = 0, t_hc = 2, t = 11, 15; p = (1,2,1).
+test methods-1.13 geometric: offset centre, brief
+$ raycalc -q --method=geometric sphere o=1,2,-10 d=0,0,1 c=1,2,3 r=2
+> 11 1 2 1
+? 0
+
+# A circle (2D): o=(0,-5) d=(0,1): L = (0,5), t_ca = 5, d^2 = 0, t = 4, 6.
+test methods-1.14 geometric: a circle
+$ raycalc --json --method=geometric sphere o=0,-5 d=0,1
+~ "L":[0,5],"d_length":1,"d_unit":[0,1],"LL":25,"r2":1,"outside":true,"t_ca":5,"d2":0,"t_hc":1,"t":[4,6],"case":"two"
+? 0
+
+test methods-1.14.1 geometric: a circle, the text names it
+$ raycalc --ascii --method=geometric sphere o=0,-5 d=0,1
+~ 3. L*L = 25,  r^2 = 1   -> the origin is outside the circle
+~ hit: t = 4 at (0, -1)
+? 0
+
+# The origin on the sphere: o=(0,0,-1): L = (0,0,1), L.L = 1 = r^2 (not
+# outside: no early exit whatever t_ca), t_ca = 1, d^2 = 1 - 1 = 0,
+# t_hc = 1, t = 0, 2: the hit at t = 0, the origin itself.
+test methods-1.14.2 geometric: the origin on the sphere
+$ raycalc --ascii --method=geometric sphere o=0,0,-1 d=0,0,1
+~ 3. L*L = 1,  r^2 = 1   -> the origin is on the sphere
+~ 7. t1,2 = (t_ca -+ t_hc) / |d|      t1 = 0   t2 = 2
+~ hit: t = 0 at (0, 0, -1)
+? 0
+
+# geometric is a sphere method only: the usual error, exit 2.
+test methods-1.15 geometric for a triangle: not its method
+$ raycalc --method=geometric triangle o=1,1,5 d=0,0,-1 A=0,0,0 B=4,0,0 C=0,4,0
+! raycalc: --method=geometric: unknown method for triangle (stable, textbook, mt)
+? 2
+
+test methods-1.16 geometric for a box, --json: stdout stays empty
+$ raycalc --json --method=geometric box o=-2,1,1 d=1,0,0 min=0,0,0 max=2,2,2
+! raycalc: --method=geometric: unknown method for box (stable, textbook, inverse)
+? 2
+
 # === haines (sphere) ================================================
 # f = o - c, a = d.d, b' = -f.d, c' = |f|^2 - r^2; l = f - ((f.d)/a) d,
 # disc = 4 a (r^2 - |l|^2); q = -(b + sign(b) sqrt(disc))/2 with b = -2 b',

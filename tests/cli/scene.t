@@ -229,7 +229,7 @@ $ printf 'sphere c=0,0,0\n' | raycalc scene - o=0,-5 d=0,1
 
 test scene-5.10 a method a primitive does not have
 $ printf 'sphere\n' | raycalc --method=mt scene - o=0,0,-5 d=0,0,1
-! raycalc: (standard input):1: --method=mt: unknown method for sphere (stable, textbook, qroots, haines)
+! raycalc: (standard input):1: --method=mt: unknown method for sphere (stable, textbook, qroots, haines, geometric)
 ? 2
 
 test scene-5.11 a missing file
