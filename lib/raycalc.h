@@ -115,6 +115,8 @@ enum rc_method {
 				   plus stable roots */
 	RC_METHOD_MT,		/* triangle: Moller-Trumbore */
 	RC_METHOD_INVERSE,	/* box: slab test with 1/d and IEEE infinities */
+	RC_METHOD_GEOMETRIC,	/* sphere: the geometric method, L = c - o,
+				   t_ca = L.d^, d^2 = L.L - t_ca^2, in double */
 	RC_NMETHOD
 };
 
@@ -227,7 +229,9 @@ enum rc_case {
 	RC_CASE_MISS,		/* box: t_min > t_max, the line misses */
 	RC_CASE_BEHIND,		/* box: the line meets the box outside
 				   [tmin, tmax] (behind the origin, by
-				   default) */
+				   default); sphere, geometric method:
+				   the early exit, origin outside and
+				   centre behind it */
 	RC_NCASE
 };
 
@@ -266,7 +270,44 @@ typedef struct rc_quad_steps {
 	double b2, ac4, disc;
 	double disc_err;	/* |disc - disc_exact| <= disc_err */
 	double t[2];		/* the roots, ascending, when disc >= 0 */
+	/*
+	 * qroots and haines, when disc > 0: the stable root formula
+	 * q = -(b + sign(b) sqrt(disc))/2, and the two roots as computed,
+	 * t_qa = q/a and t_cq = c/q (t[] holds them in ascending order).
+	 */
+	double q, t_qa, t_cq;
+	/*
+	 * haines (sphere): Haines et al.'s discriminant, with f = o - c:
+	 * h_s = (f.d)/a = -b'/a (b' = -f.d = -b/2), h_l = f - h_s d (the
+	 * vector from the centre to the line's nearest point), h_l2 = |h_l|^2;
+	 * disc = 4 a (r^2 - h_l2).
+	 */
+	double h_s, h_l[3], h_l2;
 } rc_quad_steps;
+
+/*
+ * Sphere, method GEOMETRIC: the geometric derivation (Scratchapixel, and
+ * Haines' "Essential ray tracing algorithms").  A direction of any
+ * length is first made a unit vector, so that t_ca and t_hc are
+ * distances; the roots are divided by |d| at the end, so that t is in
+ * units of d as with every other method (with a unit d that division
+ * is exact, and nothing changes).  The method stops early: when the
+ * origin is outside (L.L > r^2) and the centre behind it (t_ca < 0),
+ * with tmin >= 0 (case BEHIND: no hit, the roots not computed); and
+ * when d^2 > r^2 (case NONE).
+ */
+typedef struct rc_geo_steps {
+	double L[3];		/* c - o */
+	double len;		/* |d| = sqrt(d.d) */
+	double dhat[3];		/* d/|d| */
+	double LL;		/* L.L */
+	double r2;		/* r^2 */
+	int outside;		/* LL > r2 (strictly) */
+	double tca;		/* L.d^: the centre's projection on the ray */
+	double d2;		/* LL - tca^2: squared distance from the line */
+	double thc;		/* sqrt(r2 - d2), when d2 <= r2 */
+	double t[2];		/* (tca -+ thc)/len, ascending */
+} rc_geo_steps;
 
 typedef struct rc_cylinder_steps {
 	rc_quad_steps q;	/* the side: infinite cylinder */
@@ -300,6 +341,17 @@ typedef struct rc_triangle_steps {
 	double dots[3];		/* cross[i] . N */
 	int inside;		/* the verdict the method used */
 	double bary[3];		/* lambda for A, B, C */
+	/*
+	 * Method MT (Moller and Trumbore 1997), as computed: E1 = B - A,
+	 * E2 = C - A, P = d x E2, det = E1.P (0: parallel, and nothing
+	 * after it is computed), inv_det = 1/det, T = o - A,
+	 * u = (T.P) inv_det, Q = T x E1, v = (d.Q) inv_det,
+	 * t = (E2.Q) inv_det.  u and v are lambda2 and lambda3.
+	 */
+	struct rc_mt_steps {
+		double e1[3], e2[3], P[3], det, inv_det;
+		double T[3], u, Q[3], v, t;
+	} mt;
 } rc_triangle_steps;
 
 typedef struct rc_slab {
@@ -310,6 +362,8 @@ typedef struct rc_slab {
 	int zero;			/* d_i == 0: no division */
 	int between;			/* zero: min <= o <= max */
 	int swapped;			/* d_i < 0: t_at_max came first */
+	double inv;			/* inverse method: 1/d_i (+-inf
+					   for d_i = +-0), else 0 */
 } rc_slab;
 
 typedef struct rc_box_steps {
@@ -332,6 +386,7 @@ typedef struct rc_result {
 		rc_plane_steps plane;
 		rc_triangle_steps triangle;
 		rc_box_steps box;
+		rc_geo_steps geometric;	/* sphere, method GEOMETRIC */
 	} steps;		/* RC_NEED_STEPS */
 } rc_result;
 
@@ -342,7 +397,9 @@ typedef struct rc_result {
  * rc_ray_sphere: ray against a sphere (a circle in 2D).
  * Fails with RC_EDIRECTION (d = 0), RC_ERADIUS (r <= 0), RC_EDIM,
  * RC_ENONFINITE, RC_EINTERVAL, RC_EMETHOD (methods: STABLE, TEXTBOOK,
- * QROOTS, HAINES).  Cases NONE, ONE (tangent), TWO.  A ray from inside
+ * QROOTS, HAINES, GEOMETRIC).  Cases NONE, ONE (tangent), TWO; and, for
+ * GEOMETRIC alone, BEHIND (its early exit: origin outside, centre behind
+ * it, tmin >= 0; no hits listed).  A ray from inside
  * has one front hit, the exit point.  Normals are (p - c)/r.
  */
 int rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
