@@ -684,6 +684,7 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 #define rc_ray_box rc__ray_box_fma
 #endif
 
+#ifndef RC_FMA_CLONE	/* the shortcut of the base copy's entry */
 /*
  * The stable verdict alone over [0, inf), straight-line: box_fast's
  * certificate for the common case, every d component nonzero.  The slab
@@ -734,6 +735,8 @@ box_hit0(const double *o, const double *d, const rc_box *bx, int *kase)
 	*kase = box_kase(meet0, f1);
 	return meet1 & f1;
 }
+
+#endif
 
 int
 rc_ray_box(const rc_ray *ray, const rc_box *bx, unsigned need,

@@ -660,6 +660,7 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 #define rc_ray_plane rc__ray_plane_fma
 #endif
 
+#ifndef RC_FMA_CLONE	/* the shortcuts of the base copy's entry */
 /*
  * The stable verdict alone for [0, inf), the plane by D: t >= 0 iff
  * num = D - o.n and den = d.n agree in sign (num = 0 is no certificate
@@ -691,6 +692,8 @@ plane_plain(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	return res != NULL && ray != NULL && pl != NULL && rc__plain(ray,
 	    (unsigned)pl->has_point | (need & RC_NEED_STEPS));
 }
+
+#endif
 
 int
 rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
