@@ -359,6 +359,23 @@ mod_small(const big *a, uint32_t m)
 	return (uint32_t)t;
 }
 
+uint32_t
+big_rem_u32(const big *a, uint32_t m)
+{
+	assert(m != 0);
+	return mod_small(a, m);
+}
+
+uint32_t
+big_div_u32(big *a, uint32_t m)
+{
+	uint32_t r = div_small(a, m);
+
+	if (a->n == 0)
+		a->neg = 0;
+	return r;
+}
+
 /*
  * Knuth's algorithm D (TAOCP 4.3.1; the shape of Hacker's Delight's
  * divmnu): u has m + 1 limbs (u[m] spare), v has n >= 2 limbs and its top

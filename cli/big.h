@@ -99,6 +99,11 @@ size_t	big_bits(const big *a);
    shifted, the sign kept: -5 >> 1 is -2), as big_divmod would give. */
 int	big_shl(big *r, const big *a, size_t bits);
 int	big_shr(big *r, const big *a, size_t bits);
+/* |a| mod m, and |a| = floor(|a|/m) in place returning |a| mod m (the
+   sign kept; 0 stays 0): for trial division by small numbers, one pass
+   over the limbs.  m >= 1 is a precondition; neither can fail. */
+uint32_t big_rem_u32(const big *a, uint32_t m);
+uint32_t big_div_u32(big *a, uint32_t m);
 /* r = floor(sqrt(a)) for a >= 0 (a precondition); *exact (unless NULL)
    = 1 when a is a perfect square, else 0. */
 int	big_sqrt(big *r, int *exact, const big *a);

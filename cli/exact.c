@@ -1,165 +1,213 @@
 /*
  * exact.c: the exercise redone in exact arithmetic (see exact.h).
  *
- * Rationals are int64 over int64, reduced, with every intermediate in
- * __int128: a sum or product of two int64 products cannot overflow
- * there, so the only overflow is the final fit into int64, which mk()
- * checks.  An invalid value (d == 0) propagates through every operation
- * like a NaN; the first reason is kept in xerr for the one-line message.
+ * Rationals are big.h's, each result a fresh read-only value in the
+ * arena of the struct exact being computed, so that the functions below
+ * take and return values (xq, xs) as plain numbers would, and the whole
+ * computation is released at once (exact_free, or the next run).  An
+ * invalid value (r == NULL) propagates through every operation like a
+ * NaN; the first reason is kept in cx->err for the one-line message.
+ *
+ * cx is the run in progress: the arithmetic has no context argument, to
+ * read like the formulas.  Not reentrant, as the printers are not.
  */
+#include <assert.h>
 #include <float.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "exact.h"
 #include "num.h"
 #include "prim.h"
 
-__extension__ typedef __int128 i128;
 __extension__ typedef unsigned __int128 u128;
 
-#define I64MAX ((i128)INT64_MAX)
+/* Reasons, kept in cx->err. */
+enum { XE_SIZE = 1, XE_RADICALS, XE_DIVZERO, XE_NOMEM };
 
-/* Reasons, kept in the n of an invalid xq. */
-enum { XE_OVERFLOW = 1, XE_RADICALS, XE_DIVZERO };
+struct xnode {
+	struct xnode *next;
+	rat r;
+};
 
-static int xerr;		/* first reason in this computation */
-static int xund;		/* some sign could not be decided */
+static struct exact *cx;	/* the run in progress */
+
+/*
+ * The constants 0 to 4, allocation-free and shared: read-only rats
+ * whose limbs are these statics (a zero has no limbs).
+ */
+static uint32_t small_limb[5] = { 0, 1, 2, 3, 4 };
+static rat small_rat[5] = {
+	{ { NULL, 0, 0, 0 }, { &small_limb[1], 1, 1, 0 } },
+	{ { &small_limb[1], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
+	{ { &small_limb[2], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
+	{ { &small_limb[3], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
+	{ { &small_limb[4], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
+};
+#define ONE (&small_rat[1].num)
 
 static xq
 bad(int why)
 {
-	xq r;
+	xq r = { NULL };
 
-	if (!xerr)
-		xerr = why;
-	r.n = why;
-	r.d = 0;
+	assert(cx != NULL);
+	if (!cx->err)
+		cx->err = why;
 	return r;
 }
 
-static u128
-gcd128(u128 a, u128 b)
+/* A fresh 0/1 in the arena, or NULL when out of memory. */
+static rat *
+fresh(void)
 {
-	while (b) {
-		u128 t = a % b;
+	struct xnode *n = malloc(sizeof *n);
 
-		a = b;
-		b = t;
+	assert(cx != NULL);
+	if (n == NULL)
+		return NULL;
+	if (rat_init(&n->r)) {
+		rat_free(&n->r);
+		free(n);
+		return NULL;
 	}
-	return a;
+	n->next = cx->arena;
+	cx->arena = n;
+	return &n->r;
 }
 
-static int64_t
-gcd64(int64_t a, int64_t b)
+void
+exact_free(struct exact *X)
 {
-	if (a < 0)
-		a = -a;
-	if (b < 0)
-		b = -b;
-	while (b) {
-		int64_t t = a % b;
+	struct xnode *n, *next;
 
-		a = b;
-		b = t;
+	assert(X != NULL);
+	for (n = X->arena; n; n = next) {
+		next = n->next;
+		rat_free(&n->r);
+		free(n);
 	}
-	return a;
+	X->arena = NULL;
 }
 
-/* n/d reduced, or invalid when it does not fit. */
+/* Seal r, the result of an operation with status st, as a value. */
 static xq
-mk(i128 n, i128 d)
+done(const rat *r, int st)
 {
-	xq r;
-	u128 g;
+	xq q;
 
-	if (d == 0)
+	if (r == NULL || st == BIG_ENOMEM)
+		return bad(XE_NOMEM);
+	if (st == BIG_EZERODIV)
 		return bad(XE_DIVZERO);
-	if (d < 0) {
-		n = -n;
-		d = -d;
-	}
-	g = gcd128((u128)(n < 0 ? -n : n), (u128)d);
-	if (g > 1) {
-		n /= (i128)g;
-		d /= (i128)g;
-	}
-	if (n > I64MAX || n < -I64MAX || d > I64MAX)
-		return bad(XE_OVERFLOW);
-	r.n = (int64_t)n;
-	r.d = (int64_t)d;
-	return r;
+	assert(st == BIG_OK);
+	if (big_bits(&r->num) > EXACT_BITS || big_bits(&r->den) > EXACT_BITS)
+		return bad(XE_SIZE);
+	q.r = r;
+	return q;
 }
 
 static xq
 qi(int64_t n)
 {
-	xq r = { n, 1 };
+	xq r;
+	rat *f;
 
+	if (n >= 0 && n <= 4) {
+		r.r = &small_rat[n];
+		return r;
+	}
+	f = fresh();
+	return done(f, f ? rat_set_i64(f, n, 1) : BIG_ENOMEM);
+}
+
+/* The integer k as a value (an intermediate: its size is not limited). */
+static xq
+qbig(const big *k)
+{
+	rat *f = fresh();
+	xq r;
+
+	if (f == NULL || rat_set_big(f, k, ONE))
+		return bad(XE_NOMEM);
+	r.r = f;
 	return r;
 }
 
-#define QOK(x) ((x).d != 0)
+#define QOK(x) ((x).r != NULL)
+
+typedef int ratop(rat *, const rat *, const rat *);
 
 static xq
-qadd(xq x, xq y)
+qop(ratop *f, xq x, xq y)
 {
+	rat *r;
+
 	if (!QOK(x))
 		return x;
 	if (!QOK(y))
 		return y;
-	return mk((i128)x.n * y.d + (i128)y.n * x.d, (i128)x.d * y.d);
+	r = fresh();
+	return done(r, r ? f(r, x.r, y.r) : BIG_ENOMEM);
+}
+
+static int
+qzero(xq x)
+{
+	return QOK(x) && x.r->num.n == 0;
 }
 
 static xq
-qneg(xq x)
+qadd(xq x, xq y)
 {
-	if (QOK(x))
-		x.n = -x.n;
-	return x;
+	if (qzero(x))
+		return y;
+	if (qzero(y))
+		return x;
+	return qop(rat_add, x, y);
 }
 
 static xq
 qsub(xq x, xq y)
 {
-	return qadd(x, qneg(y));
+	return qzero(y) ? x : qop(rat_sub, x, y);
+}
+
+static xq
+qneg(xq x)
+{
+	rat *r;
+
+	if (!QOK(x) || qzero(x))
+		return x;
+	r = fresh();
+	if (r == NULL || rat_copy(r, x.r))
+		return bad(XE_NOMEM);
+	r->num.neg = !r->num.neg;
+	return done(r, BIG_OK);
 }
 
 static xq
 qmul(xq x, xq y)
 {
-	if (!QOK(x))
-		return x;
-	if (!QOK(y))
-		return y;
-	return mk((i128)x.n * y.n, (i128)x.d * y.d);
+	if (qzero(x) || qzero(y))
+		return QOK(x) ? (QOK(y) ? qi(0) : y) : x;
+	return qop(rat_mul, x, y);
 }
 
 static xq
 qdiv(xq x, xq y)
 {
-	if (!QOK(x))
-		return x;
-	if (!QOK(y))
-		return y;
-	return mk((i128)x.n * y.d, (i128)x.d * y.n);
+	return qop(rat_div, x, y);
 }
 
 /* Sign of x, exact; 0 for an invalid x (callers check validity). */
 static int
 qsign(xq x)
 {
-	return QOK(x) ? (x.n > 0) - (x.n < 0) : 0;
-}
-
-/* x <=> y: -1, 0, 1; exact in 128 bits. */
-static int
-qcmp(xq x, xq y)
-{
-	i128 l = (i128)x.n * y.d, r = (i128)y.n * x.d;
-
-	return (l > r) - (l < r);
+	return QOK(x) ? rat_sign(x.r) : 0;
 }
 
 /* ------------------------------------------------------------------ */
@@ -172,7 +220,7 @@ S(xq a)
 
 	r.a = a;
 	r.b = qi(0);
-	r.k = 0;
+	r.k = NULL;
 	return r;
 }
 
@@ -193,9 +241,16 @@ exact_valid(const xs *v)
 static xs
 snorm(xs r)
 {
-	if (SOK(r) && r.b.n == 0)
-		r.k = 0;
+	if (SOK(r) && qzero(r.b))
+		r.k = NULL;
 	return r;
+}
+
+/* Do x and y have the same radical (or none)? */
+static int
+same_k(const big *x, const big *y)
+{
+	return x == y || (x && y && big_cmp(x, y) == 0);
 }
 
 static xs
@@ -207,7 +262,7 @@ sadd(xs x, xs y)
 		return x;
 	if (!SOK(y))
 		return y;
-	if (x.k && y.k && x.k != y.k)
+	if (x.k && y.k && !same_k(x.k, y.k))
 		return SBAD(XE_RADICALS);
 	r.a = qadd(x.a, y.a);
 	r.b = qadd(x.b, y.b);
@@ -237,6 +292,32 @@ sscale(xs x, xq q)
 	return snorm(x);
 }
 
+/* b1 sqrt(k1) b2 sqrt(k2) = b1 b2 g sqrt(k1/g k2/g), g = gcd(k1, k2) */
+static xs
+smul_radicals(xs x, xs y)
+{
+	big g, k1, k2;
+	rat *kk = fresh();
+	xs r;
+	int st;
+
+	big_init(&g);
+	big_init(&k1);
+	big_init(&k2);
+	st = kk == NULL || big_gcd(&g, x.k, y.k) ||
+	    big_divmod(&k1, NULL, x.k, &g) || big_divmod(&k2, NULL, y.k, &g) ||
+	    big_mul(&kk->num, &k1, &k2);
+	r.a = qi(0);
+	r.b = st ? bad(XE_NOMEM) : qmul(qmul(x.b, y.b), qbig(&g));
+	r.k = st ? NULL : &kk->num;
+	big_free(&g);
+	big_free(&k1);
+	big_free(&k2);
+	if (!st && big_bits(r.k) > 2 * EXACT_BITS)
+		return SBAD(XE_SIZE);
+	return snorm(r);
+}
+
 static xs
 smul(xs x, xs y)
 {
@@ -250,24 +331,14 @@ smul(xs x, xs y)
 		return sscale(y, x.a);
 	if (!y.k)
 		return sscale(x, y.a);
-	if (x.k == y.k) {
-		r.a = qadd(qmul(x.a, y.a), qmul(qmul(x.b, y.b), qi(x.k)));
+	if (same_k(x.k, y.k)) {
+		r.a = qadd(qmul(x.a, y.a), qmul(qmul(x.b, y.b), qbig(x.k)));
 		r.b = qadd(qmul(x.a, y.b), qmul(x.b, y.a));
 		r.k = x.k;
 		return snorm(r);
 	}
-	if (x.a.n == 0 && y.a.n == 0) {
-		/* b1 sqrt(k1) b2 sqrt(k2) = b1 b2 g sqrt(k1/g k2/g) */
-		int64_t g = gcd64(x.k, y.k);
-		i128 k = (i128)(x.k / g) * (y.k / g);
-
-		if (k > I64MAX)
-			return SBAD(XE_OVERFLOW);
-		r.a = qi(0);
-		r.b = qmul(qmul(x.b, y.b), qi(g));
-		r.k = (int64_t)k;
-		return snorm(r);
-	}
+	if (qzero(x.a) && qzero(y.a))
+		return smul_radicals(x, y);
 	return SBAD(XE_RADICALS);
 }
 
@@ -292,20 +363,21 @@ sdiv(xs x, xs y)
 		return sdivq(x, y.a);
 	c = y;
 	c.b = qneg(c.b);
-	n = qsub(qmul(y.a, y.a), qmul(qmul(y.b, y.b), qi(y.k)));
+	n = qsub(qmul(y.a, y.a), qmul(qmul(y.b, y.b), qbig(y.k)));
 	return sdivq(smul(x, c), n);
 }
 
 /*
  * Exact sign of a + b sqrt(k).  With opposite signs compare a^2 and
- * b^2 k, never equal because k is not a square.  *ok = 0 if a product
- * overflows.
+ * b^2 k, never equal because k is not a square: an^2 bd^2 against
+ * bn^2 k ad^2, in temporaries past the size limit (the inputs are
+ * bounded, so are these).  *ok = 0 when out of memory.
  */
 static int
 ssign(xs x, int *ok)
 {
-	int sa, sb, c;
-	xq l, r;
+	big l, r, t;
+	int sa, sb, c = 0, st;
 
 	if (!SOK(x)) {
 		*ok = 0;
@@ -317,33 +389,69 @@ ssign(xs x, int *ok)
 		return sa;
 	if (sa == 0 || sa == sb)
 		return sb;
-	l = qmul(x.a, x.a);
-	r = qmul(qmul(x.b, x.b), qi(x.k));
-	if (!QOK(l) || !QOK(r)) {
+	big_init(&l);
+	big_init(&r);
+	big_init(&t);
+	st = big_mul(&l, &x.a.r->num, &x.b.r->den) || big_mul(&l, &l, &l) ||
+	    big_mul(&r, &x.b.r->num, &x.a.r->den) || big_mul(&r, &r, &r) ||
+	    big_mul(&r, &r, x.k);
+	if (st)
 		*ok = 0;
-		return 0;
-	}
-	c = qcmp(l, r);
+	else
+		c = big_cmpabs(&l, &r);
+	big_free(&l);
+	big_free(&r);
+	big_free(&t);
 	return c > 0 ? sa : sb;
+}
+
+/* |a| ~ m 2^e from its top three limbs: 64 bits and more, no allocation. */
+static long double
+bld(const big *a, long *e)
+{
+	long double m = 0;
+	size_t i, lo = a->n > 3 ? a->n - 3 : 0;
+
+	for (i = a->n; i > lo; i--)
+		m = m * 4294967296.0L + a->d[i - 1];
+	*e = (long)(32 * lo);
+	return a->neg ? -m : m;
 }
 
 static long double
 qeval(xq x)
 {
-	return (long double)x.n / (long double)x.d;
+	long en, ed;
+	long double n = bld(&x.r->num, &en), d = bld(&x.r->den, &ed);
+
+	return ldexpl(n / d, (int)(en - ed));
+}
+
+static long double
+keval(const big *k)
+{
+	long e;
+	long double m = bld(k, &e);
+
+	/* sqrt(m 2^e) with e even */
+	if (e % 2) {
+		m *= 2;
+		e--;
+	}
+	return ldexpl(sqrtl(m), (int)(e / 2));
 }
 
 static long double
 seval(xs x)
 {
-	return qeval(x.a) + qeval(x.b) * sqrtl((long double)x.k);
+	return x.k ? qeval(x.a) + qeval(x.b) * keval(x.k) : qeval(x.a);
 }
 
 /* The magnitude of the terms, for the rounding allowance. */
 static long double
 sscale_of(xs x)
 {
-	return fabsl(qeval(x.a)) + fabsl(qeval(x.b)) * sqrtl((long double)x.k);
+	return fabsl(qeval(x.a)) + (x.k ? fabsl(qeval(x.b)) * keval(x.k) : 0);
 }
 
 /* floor(sqrt(n)) for n < 2^127. */
@@ -365,12 +473,12 @@ isqrt128(u128 n)
  * below TRIAL^3 with no factor up to TRIAL is a prime, a product of two
  * (a square only if it passes the square test), so every n < 10^18 is
  * simplified completely; a larger one may keep a square factor (still
- * correct, not simplest).
+ * correct, not simplest: *partial = 1).  For n < 2^127.
  */
 #define TRIAL 1000000u
 
 static void
-squarefree(u128 n, u128 *s, u128 *k)
+squarefree128(u128 n, u128 *s, u128 *k, int *partial)
 {
 	u128 sq = 1, kk = 1, r;
 	uint64_t p, step = 4;
@@ -398,148 +506,231 @@ squarefree(u128 n, u128 *s, u128 *k)
 	r = isqrt128(n);
 	if (r * r == n)
 		sq *= r;
-	else
+	else {
 		kk *= n;
+		if (n >= (u128)TRIAL * TRIAL * TRIAL)
+			*partial = 1;
+	}
 	*s = sq;
 	*k = kk;
 }
 
+/* r = v (< 2^128), 32 bits at a time. */
+static int
+big_set_u128(big *r, u128 v)
+{
+	big t;
+	int i, st = big_set_i64(r, 0);
+
+	big_init(&t);
+	for (i = 3; i >= 0 && !st; i--)
+		st = big_shl(r, r, 32) ||
+		    big_set_i64(&t, (int64_t)(uint32_t)(v >> (32 * i))) ||
+		    big_add(r, r, &t);
+	big_free(&t);
+	return st;
+}
+
 /*
- * sqrt(p/q) = sqrt(p q)/q = s sqrt(k)/q, for p/q >= 0.
+ * The primes below XS_TRIAL_BIG in products below 2^32, so that one pass
+ * over a big number's limbs tests several (0 ends the list).
+ */
+static const uint32_t *
+prime_groups(void)
+{
+	static uint32_t g[XS_TRIAL_BIG / 2];
+	static int made;
+	uint32_t p, q, prod = 1;
+	size_t n = 0;
+
+	if (made)
+		return g;
+	for (p = 2; p < XS_TRIAL_BIG; p++) {
+		for (q = 2; q * q <= p && p % q; q++)
+			;
+		if (q * q <= p)
+			continue;
+		if ((uint64_t)prod * p > UINT32_MAX) {
+			g[n++] = prod;
+			prod = 1;
+		}
+		prod *= p;
+	}
+	g[n++] = prod;
+	g[n] = 0;
+	made = 1;
+	return g;
+}
+
+/* n = n / p^e with e maximal; s *= p^(e/2), k *= p^(e%2).  n != 0. */
+static int
+take_prime(big *n, big *s, big *k, uint32_t p)
+{
+	big t;
+	int e = 0, st = 0;
+
+	big_init(&t);
+	while (!st && big_rem_u32(n, p) == 0) {
+		(void)big_div_u32(n, p);
+		e++;
+		if (e % 2 == 0)
+			st = big_set_i64(&t, p) || big_mul(s, s, &t);
+	}
+	if (!st && e % 2)
+		st = big_set_i64(&t, p) || big_mul(k, k, &t);
+	big_free(&t);
+	return st;
+}
+
+/*
+ * n = s^2 k as far as trial division tells (exact.h), n >= 1: the u128
+ * one below 2^127, else the primes below XS_TRIAL_BIG and a square test.
+ * s and k are fresh; a status.
+ */
+static int
+squarefree(const big *n, big *s, big *k, int *partial)
+{
+	const uint32_t *g;
+	big m, r;
+	int st, perfect;
+
+	assert(big_sign(n) > 0);
+	if (big_bits(n) < 127) {
+		u128 v = 0, vs, vk;
+		size_t i;
+
+		for (i = n->n; i-- > 0;)
+			v = v << 32 | n->d[i];
+		squarefree128(v, &vs, &vk, partial);
+		return big_set_u128(s, vs) || big_set_u128(k, vk);
+	}
+	big_init(&m);
+	big_init(&r);
+	st = big_copy(&m, n) || big_set_i64(s, 1) || big_set_i64(k, 1);
+	for (g = prime_groups(); !st && *g; g++) {
+		uint32_t rem = big_rem_u32(&m, *g), p;
+
+		for (p = 2; !st && p < XS_TRIAL_BIG && p <= *g; p++)
+			if (*g % p == 0 && rem % p == 0)
+				st = take_prime(&m, s, k, p);
+	}
+	if (!st)
+		st = big_sqrt(&r, &perfect, &m);
+	if (!st && perfect)
+		st = big_mul(s, s, &r);
+	else if (!st) {
+		st = big_mul(k, k, &m);
+		big_set_i64(&r, (int64_t)XS_TRIAL_BIG * XS_TRIAL_BIG *
+		    XS_TRIAL_BIG);
+		if (big_cmp(&m, &r) >= 0)
+			*partial = 1;
+	}
+	big_free(&m);
+	big_free(&r);
+	return st;
+}
+
+/*
+ * sqrt(p/q) for p/q >= 0 (p, q coprime): with p = s1^2 k1, q = s2^2 k2,
+ * sqrt(p/q) = s1 sqrt(k1 k2) / (s2 k2), k1 k2 squarefree as k1 and k2
+ * are and coprime.  The parts are simplified apart, as each is smaller
+ * than p q (and q is mostly 2s and 5s for typed decimals).
  */
 static xs
 ssqrt(xq x)
 {
+	rat *s1 = fresh(), *k1 = fresh(), *s2 = fresh(), *k2 = fresh();
+	rat *k = fresh();
 	xs r;
-	u128 s, k;
 
 	if (!QOK(x))
 		return S(x);
-	if (x.n < 0)
+	if (qsign(x) < 0)
 		return SBAD(XE_DIVZERO);
-	squarefree((u128)x.n * (u128)x.d, &s, &k);
-	if (s > (u128)INT64_MAX || k > (u128)INT64_MAX)
-		return SBAD(XE_OVERFLOW);
-	if (k == 1)
-		return S(mk((i128)s, x.d));
+	if (qzero(x))
+		return S(x);
+	if (!s1 || !k1 || !s2 || !k2 || !k ||
+	    squarefree(&x.r->num, &s1->num, &k1->num, &cx->unsimplified) ||
+	    squarefree(&x.r->den, &s2->num, &k2->num, &cx->unsimplified) ||
+	    big_mul(&k->num, &k1->num, &k2->num) ||
+	    big_mul(&s2->num, &s2->num, &k2->num))
+		return SBAD(XE_NOMEM);
+	if (big_bits(&k->num) > 2 * EXACT_BITS)
+		return SBAD(XE_SIZE);
 	r.a = qi(0);
-	r.b = mk((i128)s, x.d);
-	r.k = (int64_t)k;
+	r.b = qdiv(done(s1, BIG_OK), done(s2, BIG_OK));
+	r.k = &k->num;
+	if (big_cmp(r.k, ONE) == 0)
+		return S(r.b);
 	return snorm(r);
 }
 
 /* ------------------------------------------------------------------ */
 /* Reading the words as typed */
 
-/* One decimal s[0..len-1] (num.h's grammar, already checked by parse.c). */
+/*
+ * The number s[0..len-1] (num.h's grammar, already checked by parse.c);
+ * *st the status of rat_from_dec.  Its signs may be U+2212 (num_sign),
+ * which rat_from_dec does not take: those are rewritten as "-" first.
+ */
 static xq
-read_decimal(const char *s, size_t len)
+read_number(const char *s, size_t len, int *st)
 {
-	i128 m = 0, p = 1;
-	long e = 0, fd = 0, ex = 0;
-	int neg = 0, eneg = 0, seen = 0;
-	size_t i = 0;
+	rat *r = fresh();
+	char *t = malloc(len + 1);
+	size_t i, n = 0;
 
-	i = num_sign(s, len, &neg);
-	for (; i < len && ((s[i] >= '0' && s[i] <= '9') || s[i] == '.'); i++) {
-		if (s[i] == '.') {
-			seen = 1;
-			continue;
+	*st = BIG_ENOMEM;
+	if (r && t) {
+		for (i = 0; i < len; i++) {
+			int neg = 0;
+			size_t k = num_sign(s + i, len - i, &neg);
+
+			t[n++] = k == 3 ? '-' : s[i];
+			i += k == 3 ? 2 : 0;
 		}
-		if (m > I64MAX * 1000)
-			return bad(XE_OVERFLOW);
-		m = m * 10 + (s[i] - '0');
-		if (seen)
-			fd++;
+		*st = rat_from_dec(r, t, n);
 	}
-	if (i < len && (s[i] == 'e' || s[i] == 'E')) {
-		i++;
-		i += num_sign(s + i, len - i, &eneg);
-		for (; i < len && s[i] >= '0' && s[i] <= '9'; i++) {
-			if (ex > 100000)
-				continue;
-			ex = ex * 10 + (s[i] - '0');
-		}
-	}
-	if (i != len)
-		return bad(XE_DIVZERO);
-	e = (eneg ? -ex : ex) - fd;
-	if (m == 0)
-		return qi(0);
-	/* strip trailing zeros so that 1.50000e3 needs no large power */
-	while (m % 10 == 0) {
-		m /= 10;
-		e++;
-	}
-	for (; e > 0; e--) {
-		if (m > I64MAX)
-			return bad(XE_OVERFLOW);
-		m *= 10;
-	}
-	for (; e < 0; e++) {
-		if (p > I64MAX)
-			return bad(XE_OVERFLOW);
-		p *= 10;
-	}
-	return mk(neg ? -m : m, p);
+	free(t);
+	if (*st == BIG_ESYNTAX || *st == BIG_EZERODIV)
+		return bad(XE_DIVZERO);	/* parse.c let a bad word through */
+	return done(r, *st == BIG_ERANGE ? BIG_OK : *st);
 }
 
-static xq
-read_number(const char *s, size_t len)
-{
-	const char *bar = memchr(s, '/', len);
-
-	if (bar == NULL)
-		return read_decimal(s, len);
-	return qdiv(read_decimal(s, (size_t)(bar - s)),
-	    read_decimal(bar + 1, len - (size_t)(bar - s) - 1));
-}
-
-/* The value of parameter i as typed: n components into v. */
+/* The value of parameter i as typed: n components into v; the first
+   failing status into *st. */
 static void
-read_param(const struct exercise *ex, int i, xq *v, int n)
+read_param(const struct exercise *ex, int i, xq *v, int n, int *st)
 {
 	const char *w = ex->input.pv[i].word, *s, *e;
-	int j;
+	int j, sj;
 
 	s = strchr(w, '=') + 1;
 	if (*s == '(')
 		s++;
 	for (j = 0; j < 3; j++)
 		v[j] = qi(0);
+	*st = BIG_OK;
 	for (j = 0; j < n && *s; j++) {
 		e = s;
 		while (*e && *e != ',' && *e != ')')
 			e++;
-		v[j] = read_number(s, (size_t)(e - s));
+		v[j] = read_number(s, (size_t)(e - s), &sj);
+		if (sj == BIG_ERANGE)
+			v[j] = bad(XE_SIZE);
+		if (!*st)
+			*st = sj;
 		s = *e == ',' ? e + 1 : e;
 	}
 }
 
-/*
- * The exact value of a finite double, n/2^k reduced, or invalid when it
- * does not fit 64-bit integers.
- */
+/* The exact value of a finite double. */
 static xq
 qdouble(double x)
 {
-	int e, k;
-	int64_t m;
+	rat *r = fresh();
 
-	if (x == 0)
-		return qi(0);
-	/* x = m 2^(e - 53) with the integer |m| < 2^53 */
-	m = (int64_t)ldexp(frexp(x, &e), 53);
-	e -= 53;
-	while (m % 2 == 0) {
-		m /= 2;
-		e++;
-	}
-	k = e < 0 ? -e : e;
-	if (k > 62 || (e > 0 && (m > (INT64_MAX >> k) || -m > (INT64_MAX >> k))))
-		return bad(XE_OVERFLOW);
-	return e >= 0 ? mk((i128)m * ((i128)1 << k), 1) :
-	    mk(m, (i128)1 << k);
+	return done(r, r ? rat_from_double(r, x) : BIG_ENOMEM);
 }
 
 /*
@@ -554,24 +745,32 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 {
 	const char *w = ex->input.pv[i].word;
 	xq q[3];
-	int j;
+	int j, st = BIG_OK;
 
 	if (w == NULL)
 		w = prims[ex->prim].params[i].name;
 	if (ex->input.pv[i].word)
-		read_param(ex, i, q, n);
+		read_param(ex, i, q, n, &st);
 	else
 		for (j = 0; j < n; j++)
 			q[j] = qdouble(dflt[j]);
 	for (j = 0; j < n; j++) {
 		v[j] = S(q[j]);
-		if (!QOK(q[j]) && !*why)
-			snprintf(why, nwhy, "%.80s: does not fit 64-bit "
-			    "integers as a fraction", w);
+		if (!QOK(q[j]) && !*why) {
+			if (st == BIG_ERANGE)
+				snprintf(why, nwhy, "%.80s: more digits or a "
+				    "larger exponent than exact arithmetic "
+				    "takes", w);
+			else if (cx->err == XE_SIZE)
+				snprintf(why, nwhy, "%.80s: beyond the exact "
+				    "size limit of %d bits", w, EXACT_BITS);
+			else
+				snprintf(why, nwhy, "%.80s: out of memory", w);
+		}
 		/* the double is the rounding of the rational, or a bug */
 		if (QOK(q[j]) && fabsl(qeval(q[j]) - dflt[j]) >
 		    4 * DBL_EPSILON * fabs(dflt[j]) + DBL_MIN) {
-			v[j] = SBAD(XE_OVERFLOW);
+			v[j] = SBAD(XE_SIZE);
 			if (!*why)
 				snprintf(why, nwhy, "%.80s: the exact value "
 				    "does not match the parsed one", w);
@@ -642,7 +841,7 @@ check(struct exact *X, const char *name, const xs *v, double x, double err)
 {
 	long double e, tol;
 
-	if (!X->agree || !SOK(*v) || xund)
+	if (!X->agree || !SOK(*v) || cx->und)
 		return;
 	e = seval(*v);
 	tol = err + 32 * DBL_EPSILON * (fabsl(e) + sscale_of(*v) + fabs(x)) +
@@ -657,7 +856,7 @@ check(struct exact *X, const char *name, const xs *v, double x, double err)
 static void
 verdict(struct exact *X, const char *what, int exact, int lib)
 {
-	if (X->agree && !xund && exact != lib) {
+	if (X->agree && !cx->und && exact != lib) {
 		X->agree = 0;
 		snprintf(X->disagree, sizeof X->disagree, "%s: exact %d, "
 		    "library %d", what, exact, lib);
@@ -670,10 +869,10 @@ sgn(struct exact *X, xs v)
 	int ok = 1, s = ssign(v, &ok);
 
 	if (!ok) {
-		xund = 1;
+		cx->und = 1;
 		if (SOK(v) && !*X->why)
-			snprintf(X->why, sizeof X->why, "a comparison outgrows "
-			    "64-bit integers");
+			snprintf(X->why, sizeof X->why, "out of memory for "
+			    "an exact comparison");
 	}
 	return s;
 }
@@ -712,7 +911,7 @@ pair_hits(const struct exercise *ex, struct exact *X)
 	const rc_result *r = &ex->res;
 	int i, j;
 
-	if ((r->flags & RC_FLAG_OVERFLOW) || xund)
+	if ((r->flags & RC_FLAG_OVERFLOW) || cx->und)
 		return;
 	verdict(X, "number of hits", X->nhits, r->nhits);
 	if (X->nhits != r->nhits)
@@ -1006,7 +1205,7 @@ zero_slab(struct exact *X, const rc_slab *sl, int axis, int between)
 	char what[48];
 	double tn = sl->t_near, tf = sl->t_far;
 
-	if (!X->agree || xund)
+	if (!X->agree || cx->und)
 		return;
 	snprintf(what, sizeof what, "slab %c between the planes", "xyz"[axis]);
 	if (sl->zero) {
@@ -1138,28 +1337,34 @@ exact_bary(const struct exercise *ex, struct exact *X)
 static int
 all_valid(const struct exact *X)
 {
-	return xerr == 0 && !*X->why;
+	return X->err == 0 && !*X->why;
 }
 
 int
 exact_compute(const struct exercise *ex, struct exact *X)
 {
-	static const char *const reason[] = {
-		"", "the numbers outgrow 64-bit integers",
+	static char size[80];
+	const char *reason[] = {
+		"", size,
 		("the heights along the axis need sqrt(|axis|^2) beside "
 		"sqrt(D): two different square roots"),
-		"a division by zero"
+		"a division by zero", "out of memory for the exact values"
 	};
 
+	assert(ex != NULL && X != NULL);
+	snprintf(size, sizeof size, "the numbers outgrow the exact size "
+	    "limit of %d bits", EXACT_BITS);
+	exact_free(X);
 	memset(X, 0, sizeof *X);
-	xerr = xund = 0;
+	cx = X;
 	X->agree = 1;
 	if (prims[ex->prim].kernel)
 		ray_interval(ex, X);
 	prims[ex->prim].exact(ex, X);
 	X->ok = all_valid(X);
 	if (!X->ok && !*X->why)
-		snprintf(X->why, sizeof X->why, "%s", reason[xerr]);
+		snprintf(X->why, sizeof X->why, "%s", reason[X->err]);
+	cx = NULL;
 	return X->ok ? 0 : -1;
 }
 
@@ -1169,6 +1374,7 @@ exact_compute(const struct exercise *ex, struct exact *X)
 struct sb {
 	char *s;
 	size_t n, len;
+	int nomem;		/* a temporary could not be allocated */
 };
 
 static void
@@ -1185,13 +1391,18 @@ put(struct sb *b, const char *s)
 	b->len += k;
 }
 
+/* |v| in decimal */
 static void
-puti(struct sb *b, int64_t v)
+put_abs(struct sb *b, const big *v)
 {
-	char t[32];
+	char *s;
 
-	snprintf(t, sizeof t, "%lld", (long long)v);
-	put(b, t);
+	if (big_to_dec(&s, v)) {
+		b->nomem = 1;
+		return;
+	}
+	put(b, s + (s[0] == '-'));
+	free(s);
 }
 
 /*
@@ -1205,126 +1416,162 @@ op_minus(int style)
 }
 
 static void
-put_rad(struct sb *b, int64_t coef, int64_t k, int style)
+put_rad(struct sb *b, const big *coef, const big *k, int style)
 {
-	char t[32];
-
-	if (coef != 1) {
-		puti(b, coef);
+	if (big_cmpabs(coef, ONE) != 0) {
+		put_abs(b, coef);
 		if (style != XS_UTF8)
 			put(b, "*");
 	}
-	if (style == XS_UTF8) {
-		snprintf(t, sizeof t, "√%lld", (long long)k);
-		put(b, t);
-	} else {
-		snprintf(t, sizeof t, "sqrt(%lld)", (long long)k);
-		put(b, t);
+	put(b, style == XS_UTF8 ? "√" : "sqrt(");
+	put_abs(b, k);
+	if (style != XS_UTF8)
+		put(b, ")");
+}
+
+/* A rational: ["-"] n ["/" d] */
+static void
+put_rat(struct sb *b, const rat *q)
+{
+	if (q->num.neg)
+		put(b, "-");
+	put_abs(b, &q->num);
+	if (big_cmp(&q->den, ONE) != 0) {
+		put(b, "/");
+		put_abs(b, &q->den);
 	}
+}
+
+/* "(pa ± pb sqrt(k))/den" over the common denominator lcm(ad, bd). */
+static void
+put_surd(struct sb *b, const xs *v, int style)
+{
+	const rat *a = v->a.r, *c = v->b.r;
+	const char *sp = style == XS_JSON ? "" : " ";
+	big g, den, pa, pb;
+
+	big_init(&g);
+	big_init(&den);
+	big_init(&pa);
+	big_init(&pb);
+	if (big_gcd(&g, &a->den, &c->den) ||
+	    big_divmod(&den, NULL, &a->den, &g) ||
+	    big_mul(&den, &den, &c->den) ||
+	    big_divmod(&pa, NULL, &den, &a->den) ||
+	    big_mul(&pa, &pa, &a->num) ||
+	    big_divmod(&pb, NULL, &den, &c->den) ||
+	    big_mul(&pb, &pb, &c->num))
+		b->nomem = 1;
+	else {
+		int whole = big_cmp(&den, ONE) == 0;
+
+		put(b, whole ? "" : "(");
+		put(b, pa.neg ? "-" : "");
+		put_abs(b, &pa);
+		put(b, sp);
+		put(b, pb.neg ? op_minus(style) : "+");
+		put(b, sp);
+		put_rad(b, &pb, v->k, style);
+		if (!whole) {
+			put(b, ")/");
+			put_abs(b, &den);
+		}
+	}
+	big_free(&g);
+	big_free(&den);
+	big_free(&pa);
+	big_free(&pb);
 }
 
 size_t
 exact_str(char *buf, size_t n, const xs *v, int style)
 {
 	struct sb b;
-	const char *sp = style == XS_JSON ? "" : " ";
-	i128 den, pa, pb;
 
 	b.s = buf;
 	b.n = n;
 	b.len = 0;
+	b.nomem = 0;
 	if (n)
 		buf[0] = '\0';
 	if (!SOK(*v)) {
 		put(&b, "?");
 		return b.len;
 	}
-	if (!v->k) {
-		if (v->a.n < 0)
-			put(&b, "-");
-		puti(&b, v->a.n < 0 ? -v->a.n : v->a.n);
-		if (v->a.d != 1) {
-			put(&b, "/");
-			puti(&b, v->a.d);
-		}
-		return b.len;
-	}
-	if (v->a.n == 0) {
-		if (v->b.n < 0)
-			put(&b, "-");
-		put_rad(&b, v->b.n < 0 ? -v->b.n : v->b.n, v->k, style);
-		if (v->b.d != 1) {
-			put(&b, "/");
-			puti(&b, v->b.d);
-		}
-		return b.len;
-	}
-	/* common denominator: lcm of the two */
-	den = (i128)v->a.d / gcd64(v->a.d, v->b.d) * v->b.d;
-	pa = pb = 0;
-	if (den <= I64MAX) {
-		pa = v->a.n * (den / v->a.d);
-		pb = v->b.n * (den / v->b.d);
-	}
-	if (den > I64MAX || pa > I64MAX || pa < -I64MAX || pb > I64MAX ||
-	    pb < -I64MAX) {
-		/* write the two terms apart */
-		xs t = *v;
+	if (!v->k)
+		put_rat(&b, v->a.r);
+	else if (v->a.r->num.n == 0) {
+		const rat *c = v->b.r;
 
-		t.b = qi(0);
-		t.k = 0;
-		b.len += exact_str(buf + (b.len < n ? b.len : n),
-		    b.len < n ? n - b.len : 0, &t, style);
-		put(&b, sp);
-		put(&b, v->b.n < 0 ? op_minus(style) : "+");
-		put(&b, sp);
-		t.a = qi(0);
-		t.b = v->b;
-		t.b.n = t.b.n < 0 ? -t.b.n : t.b.n;
-		t.k = v->k;
-		b.len += exact_str(buf + (b.len < n ? b.len : n),
-		    b.len < n ? n - b.len : 0, &t, style);
-		return b.len;
-	}
-	if (den != 1)
-		put(&b, "(");
-	if (pa < 0)
-		put(&b, "-");
-	puti(&b, (int64_t)(pa < 0 ? -pa : pa));
-	put(&b, sp);
-	put(&b, pb < 0 ? op_minus(style) : "+");
-	put(&b, sp);
-	put_rad(&b, (int64_t)(pb < 0 ? -pb : pb), v->k, style);
-	if (den != 1) {
-		put(&b, ")/");
-		puti(&b, (int64_t)den);
+		put(&b, c->num.neg ? "-" : "");
+		put_rad(&b, &c->num, v->k, style);
+		if (big_cmp(&c->den, ONE) != 0) {
+			put(&b, "/");
+			put_abs(&b, &c->den);
+		}
+	} else
+		put_surd(&b, v, style);
+	if (b.nomem) {
+		b.len = 0;
+		if (n)
+			buf[0] = '\0';
+		put(&b, "?");
 	}
 	return b.len;
+}
+
+char *
+exact_strdup(const xs *v, int style)
+{
+	size_t n = exact_str(NULL, 0, v, style) + 1;
+	char *s = malloc(n);
+
+	if (s != NULL && exact_str(s, n, v, style) + 1 > n) {
+		/* out of memory in the first pass only: not this string */
+		free(s);
+		s = NULL;
+	}
+	return s;
+}
+
+int
+exact_equal(const xs *u, const xs *v)
+{
+	int ca = 1, cb = 1;
+
+	if (!SOK(*u) || !SOK(*v) || !same_k(u->k, v->k))
+		return 0;
+	/* after a failed comparison (no memory) c stays 1: not equal */
+	(void)rat_cmp(&ca, u->a.r, v->a.r);
+	(void)rat_cmp(&cb, u->b.r, v->b.r);
+	return ca == 0 && cb == 0;
 }
 
 int
 exact_is_decimal(const xs *v, const char *s)
 {
-	xq q;
-	int save = xerr;
+	rat q;
+	int c = 1;
 
 	if (!SOK(*v) || v->k)
 		return 0;
 	if (strchr(s, 'n') || strchr(s, 'i'))
 		return 0;
-	q = read_number(s, strlen(s));
-	xerr = save;
-	return QOK(q) && qcmp(q, v->a) == 0;
+	if (rat_init(&q) == 0 && rat_from_dec(&q, s, strlen(s)) == 0 &&
+	    rat_cmp(&c, &q, v->a.r) != 0)
+		c = 1;
+	rat_free(&q);
+	return c == 0;
 }
-
 
 int
 exact_required(const struct exercise *ex, char *why, size_t n)
 {
 	static struct exact X;	/* large: not on the stack */
+	int st = exact_compute(ex, &X);
 
-	if (exact_compute(ex, &X) == 0)
-		return 0;
-	snprintf(why, n, "--exact: %s", X.why);
-	return -1;
+	if (st != 0)
+		snprintf(why, n, "--exact: %s", X.why);
+	exact_free(&X);
+	return st;
 }

@@ -1,20 +1,25 @@
 /*
- * exact.h: exact answers for exam-style input (issue 6): rational
- * arithmetic over 64-bit integers (128-bit intermediates, every overflow
- * detected) and quadratic surds a + b*sqrt(k) with one simplified
- * radical.
+ * exact.h: exact answers for every valid input (issues 6 and 13):
+ * rational arithmetic over arbitrary-precision integers (big.h) and
+ * quadratic surds a + b*sqrt(k) with one radical k, a big integer.
  *
  * The exercise's words are read again, as typed: an integer, a
- * terminating decimal (0.25 = 1/4, 1e-3 = 1/1000) or a fraction p/q is
- * an exact rational.  exact_compute() then redoes the derivation of
- * lib/ step by step with those rationals, decides every case and sign
- * exactly and compares the verdict and every reported number with the
- * library's (exact_agrees).
+ * terminating decimal (0.25 = 1/4, 1e-3 = 1/1000, 1e-323 = 1/10^323) or
+ * a fraction p/q is an exact rational; a value without a word (a
+ * default, a scene's) is its double's exact value.  exact_compute() then
+ * redoes the derivation of lib/ step by step with those rationals,
+ * decides every case and sign exactly and compares the verdict and every
+ * reported number with the library's (exact_agrees).
  *
- * A value that does not fit, or that would need two different square
+ * Limits, so that a short input cannot take minutes or gigabytes: the
+ * numerator and the denominator of every value have at most EXACT_BITS
+ * bits (a radicand at most 2*EXACT_BITS), and an input word at most
+ * BIG_DEC_DIGITS significant digits and exponents within +-BIG_DEC_EXP
+ * (big.h).  A value past them, one that would need two different square
  * roots (the heights along a cylinder axis of non-square |axis|^2 when
- * the roots are irrational), is marked invalid; the printers then show
- * the decimal alone.
+ * the roots are irrational), or an allocation that fails, is marked
+ * invalid; the printers then show the decimal alone.  A value is never
+ * approximate.
  *
  * Canonical strings (JSON; the text uses the same shape with spaces, −
  * and √6, or sqrt(6) under --ascii):
@@ -27,9 +32,15 @@
  *	term     = [int "*"] "sqrt(" int ")"	after the common denominator
  *	           ["/" int]			(only when the rational part is 0)
  *	whole    = ["-"] int
- * with the radicand squarefree (>= 2) as far as trial division by every
- * number up to 10^6 can tell, e.g. "5-sqrt(6)", "(3+2*sqrt(2))/7",
- * "(-1+sqrt(3))/2", "sqrt(3)/2", "-2*sqrt(2)", "3/2".
+ * e.g. "5-sqrt(6)", "(3+2*sqrt(2))/7", "(-1+sqrt(3))/2", "sqrt(3)/2",
+ * "-2*sqrt(2)", "3/2".  The radicand k >= 2 is the squarefree part of
+ * the numerator and of the denominator, each found by trial division:
+ * by every number up to 10^6 for a part below 2^128, by the primes
+ * below XS_TRIAL_BIG for a larger one, then a perfect-square test of
+ * what is left.  A cofactor left that is not proven squarefree (it is
+ * proven when below the cube of the trial bound) may keep a square
+ * factor: the value is exact all the same, only not in its simplest
+ * form, and X->unsimplified says so.
  */
 #ifndef EXACT_H
 #define EXACT_H
@@ -37,18 +48,27 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "big.h"
 #include "cli.h"
 
-/* n/d with d > 0 and gcd(n, d) = 1; d == 0 marks an invalid value. */
+/* Bits of a numerator or denominator at most (documented in raycalc(1)). */
+#define EXACT_BITS 16384
+/* Trial division of radicands above 2^128: the primes below this. */
+#define XS_TRIAL_BIG 1000
+
+/*
+ * A rational in lowest terms, read-only, owned by the struct exact that
+ * computed it (its arena); r == NULL marks an invalid value.
+ */
 typedef struct xq {
-	int64_t n, d;
+	const rat *r;
 } xq;
 
-/* a + b*sqrt(k); k == 0 (and b == 0) for a rational.  Invalid when a or
-   b is. */
+/* a + b*sqrt(k); k == NULL (and b == 0) for a rational.  Invalid when a
+   or b is. */
 typedef struct xs {
 	xq a, b;
-	int64_t k;
+	const big *k;
 } xs;
 
 /* An extended value for box slabs: inf = -1, +1 for -inf, +inf. */
@@ -61,6 +81,12 @@ struct xhit {
 	xs t, p[3];
 };
 
+struct xnode;			/* one value of the arena (exact.c) */
+
+/*
+ * Zero-initialize before the first exact_compute (a static is); every
+ * value stays valid until the next exact_compute or exact_free on it.
+ */
 struct exact {
 	int ok;			/* every value below is valid */
 	char why[200];		/* otherwise the first reason, one line */
@@ -91,6 +117,13 @@ struct exact {
 	/* the ray's interval [tmin, tmax] as typed (ray_hi_inf: tmax = inf) */
 	xs ray_lo, ray_hi;
 	int ray_hi_inf;
+	/* a radicand may keep a square factor (see the header comment) */
+	int unsimplified;
+
+	/* private to exact.c: the arena and the run's state */
+	struct xnode *arena;
+	int err;		/* first reason a value became invalid */
+	int und;		/* some sign could not be decided */
 };
 
 /* Output styles of exact_str. */
@@ -102,6 +135,9 @@ enum { XS_JSON, XS_UTF8, XS_ASCII };
  * are still valid (exact_valid).  The verdict comparison is in X->agree.
  */
 int	exact_compute(const struct exercise *ex, struct exact *X);
+
+/* Release X's values (X stays reusable). */
+void	exact_free(struct exact *X);
 
 /*
  * For --exact: 0 when the exercise is exact all the way, else -1 with the
@@ -115,6 +151,12 @@ int	exact_valid(const xs *v);
 
 /* Write v in style into buf (n bytes, truncated safely); the length. */
 size_t	exact_str(char *buf, size_t n, const xs *v, int style);
+
+/* v in style as a string from malloc, or NULL when out of memory. */
+char	*exact_strdup(const xs *v, int style);
+
+/* Are u and v the same valid value?  (Their canonical forms are equal.) */
+int	exact_equal(const xs *u, const xs *v);
 
 /* Does the decimal string s (as num_format writes it) equal v exactly? */
 int	exact_is_decimal(const xs *v, const char *s);

@@ -89,12 +89,12 @@ jvec(const char *k, const double *v, int n)
 static void
 xraw(const xs *v)
 {
-	char b[200];
+	char *b = exact_strdup(v, XS_JSON);
 
 	out_c('"');
-	out_raw(b, exact_str(b, sizeof b, v, XS_JSON) < sizeof b ?
-	    strlen(b) : strlen(b));
+	out_raw(b ? b : "?", b ? strlen(b) : 1);
 	out_c('"');
+	free(b);
 }
 
 static void

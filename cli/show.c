@@ -31,6 +31,16 @@ static int xstyle, xdigits;
 #define XV(f) (X ? &X->f : NULL)
 #define XH(i, f) (X && X->hits_paired ? &X->hit[i].f : NULL)
 
+/* v's exact form, whatever its length (e[] below only compares). */
+static void
+out_exact(const xs *v)
+{
+	char *e = exact_strdup(v, xstyle);
+
+	out_s(e ? e : "?");
+	free(e);
+}
+
 /*
  * A value with its exact form in front when that reads differently:
  * "3/2 = 1.5" (the decimal is the same number), "5 − √6 ≈ 2.5505102572168";
@@ -50,7 +60,7 @@ xn(const xs *v, double x)
 	num_format(d, x, xdigits);
 	exact_str(e, sizeof e, v, xstyle);
 	if (strcmp(e, d) != 0) {
-		out_s(e);
+		out_exact(v);
 		out_s(exact_is_decimal(v, d) ? " = " : " ≈ ");
 	}
 	out_raw(d, strlen(d));
@@ -78,9 +88,8 @@ xvec(const xs *v, const double *x)
 	if (v && !same) {
 		out_c('(');
 		for (i = 0; i < n; i++) {
-			exact_str(e, sizeof e, &v[i], xstyle);
 			out_s(i ? ", " : "");
-			out_s(e);
+			out_exact(&v[i]);
 		}
 		out_s(dec ? ") = " : ") ≈ ");
 	}
@@ -151,23 +160,17 @@ exact_on_end(const struct exercise *ex)
 {
 	static const char *const l1[] = { "t" }, *const l2[] = { "t₁", "t₂" };
 	const rc_result *r = &ex->res;
-	char t[160], lo[160], hi[160];
 	int i, said = 0;
 
 	if (X == NULL || !X->ok || !X->agree || !X->hits_paired ||
 	    X->nhits != r->nhits)
 		return 0;
-	exact_str(lo, sizeof lo, &X->ray_lo, XS_JSON);
-	hi[0] = '\0';
-	if (!X->ray_hi_inf)
-		exact_str(hi, sizeof hi, &X->ray_hi, XS_JSON);
 	for (i = 0; i < r->nhits; i++) {
 		int on_lo, on_hi;
 
-		/* canonical strings: equal exactly when the values are */
-		exact_str(t, sizeof t, &X->hit[i].t, XS_JSON);
-		on_lo = strcmp(t, lo) == 0;
-		on_hi = hi[0] && strcmp(t, hi) == 0;
+		on_lo = exact_equal(&X->hit[i].t, &X->ray_lo);
+		on_hi = !X->ray_hi_inf && exact_equal(&X->hit[i].t,
+		    &X->ray_hi);
 		if (!on_lo && !on_hi)
 			continue;
 		out_f("note: %s = %g is exactly %s = %g, an end of the "

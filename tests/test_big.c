@@ -328,6 +328,20 @@ test_known(void)
 		CHECK("big-2.11", "isqrt(s^2) = s, exact",
 		    big_cmp(&r, &q) == 0 && ex == 1);
 	}
+	/* small divisors (python: n % 4294967291, n // 4294967291 for the
+	   60-digit n; math.factorial(100) % 999999937) */
+	setdec("big-2.17", &a, N);
+	CHECK("big-2.17.1", "n mod 4294967291 (the largest 32-bit prime)",
+	    big_rem_u32(&a, 4294967291u) == 1814133895u);
+	CHECK("big-2.17.2", "n / 4294967291 returns the remainder",
+	    big_div_u32(&a, 4294967291u) == 1814133895u);
+	check_big("big-2.17.3", "n / 4294967291 in place", &a,
+	    "28744523682647453927079177816752192069025082984945");
+	CHECK("big-2.17.4", "100! mod 999999937",
+	    big_rem_u32(&b, 999999937u) == 311613153u);
+	big_set_i64(&t, -7);
+	CHECK("big-2.17.5", "|-7| / 8 = 0, remainder 7, zero not negative",
+	    big_div_u32(&t, 8) == 7 && t.n == 0 && t.neg == 0);
 	big_set_i64(&t, 0);
 	if (ok("big-2.12", big_sqrt(&q, &ex, &t)))
 		CHECK("big-2.12", "isqrt(0) = 0, exact", q.n == 0 && ex == 1);

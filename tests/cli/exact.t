@@ -217,35 +217,75 @@ $ raycalc --exact cylinder o=-5,0,0 d=1,0,1 r=4 axis=0,1,1 h=3
 !~ raycalc: --exact: the heights along the axis need
 ? 2
 
-# --- 7. overflow, --exact, --no-exact ---------------------------------------
+# --- 7. the size limit, --exact, --no-exact -----------------------------------
 
-# d.n = (123456789123456789/987654321987654323)(987654321987654321/
-# 123456789123456787): the numerator and denominator have no common
-# factor to cancel and are ~1.2e35 > 2^63.
-test exact-7.1 --exact: overflow is exit 2, nothing on stdout
-$ raycalc --exact plane o=0,0,0 d=0,0,123456789123456789/987654321987654323 n=0,0,987654321987654321/123456789123456787 D=1
-!~ raycalc: --exact: the numbers outgrow 64-bit integers
-? 2
-
-test exact-7.2 --exact --json: overflow is exit 2, nothing on stdout
+# Issue 13: what outgrew 64-bit fractions is now exact.  d.n =
+# (123456789123456789/987654321987654323)(987654321987654321/
+# 123456789123456787), no common factor, and t = D/(d.n) with D = 1;
+# python3: from fractions import Fraction as F;
+# dz = F(123456789123456789, 987654321987654323);
+# nz = F(987654321987654321, 123456789123456787); 1/(dz*nz) is
+# 121932631356500529618808103384240201/121932631356500531347203169112635269
+# and the point's z, dz/(dz*nz), is 123456789123456787/987654321987654321.
+test exact-7.1 --exact: fractions beyond 64 bits are exact now
 $ raycalc --exact --json plane o=0,0,0 d=0,0,123456789123456789/987654321987654323 n=0,0,987654321987654321/123456789123456787 D=1
-!~ raycalc: --exact:
+~ "t_exact":"121932631356500529618808103384240201/121932631356500531347203169112635269","point_exact":["0","0","123456789123456787/987654321987654321"]
+~ "denominator":"121932631356500531347203169112635269/121932631356500529618808103384240201"
+~ "exact_agrees":true}
+? 0
+
+# d_z = 1.(2999 zeros)1 has the denominator 10^3000 (9966 bits) and a = d.d
+# 10^6000 (19932 bits), past EXACT_BITS = 16384 (cli/exact.h).
+test exact-7.2 --exact --json: past the size limit is exit 2, nothing on stdout
+$ raycalc --exact --json sphere o=0,0,-5 d=0,0,1.$(printf '%03000d' 1)
+! raycalc: --exact: the numbers outgrow the exact size limit of 16384 bits
 ? 2
 
 test exact-7.3 automatic: one note line, the derivation goes on
-$ raycalc plane o=0,0,0 d=0,0,123456789123456789/987654321987654323 n=0,0,987654321987654321/123456789123456787 D=1
-~ note: exact values stop here: the numbers outgrow 64-bit integers; the derivation goes on in floating point
-~ hit: t = 
+$ raycalc sphere o=0,0,-5 d=0,0,1.$(printf '%03000d' 1)
+~ note: exact values stop here: the numbers outgrow the exact size limit of 16384 bits; the derivation goes on in floating point
+~ hit: t = 4 at (0, 0, -1)
 ? 0
 
 test exact-7.4 automatic JSON: exact_fallback
-$ raycalc --json plane o=0,0,0 d=0,0,123456789123456789/987654321987654323 n=0,0,987654321987654321/123456789123456787 D=1
-~ "exact_fallback":"the numbers outgrow 64-bit integers"
+$ raycalc --json sphere o=0,0,-5 d=0,0,1.$(printf '%03000d' 1)
+~ "exact_fallback":"the numbers outgrow the exact size limit of 16384 bits"
 ? 0
 
-test exact-7.5 an input too long for 64 bits
-$ raycalc --exact sphere o=0,0,-5.00000000000000000000001 d=0,0,1
-!~ raycalc: --exact: o=0,0,-5.00000000000000000000001: does not fit 64-bit integers
+# -5.00000000000000000000001 = -500000000000000000000001/10^23 (23 decimals):
+# a = 1, b = 2 o_z, c = o_z^2 - 1, disc = 4, t = -o_z -+ 1; python3:
+# F('-5.00000000000000000000001') + 1 = -400000000000000000000001/10^23.
+test exact-7.5 an input too long for 64 bits is exact now
+$ raycalc --exact --json sphere o=0,0,-5.00000000000000000000001 d=0,0,1
+~ "t_exact":"400000000000000000000001/100000000000000000000000"
+~ "t_exact":"600000000000000000000001/100000000000000000000000"
+~ "discriminant":"4"
+? 0
+
+# Bounded work on huge words: 10^5 digits are past BIG_DEC_DIGITS (20000),
+# refused from the text before any big number is built; 19000 digits are
+# read (about 63000 bits) and refused by the size limit.  timeout: never
+# more than a moment.
+test exact-7.5.1 --exact: a number with 10^5 digits, refused at once
+$ timeout 10 raycalc --exact sphere o=0,0,-5 d=0,0,1.$(printf '%0100000d' 3)
+!~ raycalc: --exact: d=0,0,1.000000000
+!~ more digits or a larger exponent than exact arithmetic takes
+? 2
+
+test exact-7.5.2 --exact: 19000 digits, past the size limit
+$ timeout 10 raycalc --exact sphere o=0,0,-5 d=0,0,1.$(printf '%019000d' 3)
+!~ : beyond the exact size limit of 16384 bits
+? 2
+
+test exact-7.5.3 without --exact: 10^5 digits give the note, and an answer
+$ timeout 10 raycalc sphere o=0,0,-5 d=0,0,1.$(printf '%0100000d' 3)
+~ note: exact values stop here: d=0,0,1.0000
+~ hit: t = 4 at (0, 0, -1)
+? 0
+
+test exact-7.5.4 a tiny exponent in a fraction is out of the doubles' range
+$ timeout 10 raycalc --exact sphere o=0,0,-5 d=0,0,1/1e-300000
+! raycalc: d=0,0,1/1e-300000: number out of range
 ? 2
 
 test exact-7.6 --exact succeeds when everything is exact
