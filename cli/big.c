@@ -500,39 +500,95 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 	return BIG_OK;
 }
 
+/* The number of trailing zero bits of a != 0. */
+static size_t
+low_zeros(const big *a)
+{
+	size_t i = 0, z = 0;
+	uint32_t v;
+
+	while (a->d[i] == 0)
+		i++;
+	for (v = a->d[i]; !(v & 1); v >>= 1)
+		z++;
+	return i * LIMB_BITS + z;
+}
+
+/* |a| < 2^64 as an integer */
+static uint64_t
+to_u64(const big *a)
+{
+	return a->n == 0 ? 0 : a->n == 1 ? a->d[0] :
+	    (uint64_t)a->d[1] << 32 | a->d[0];
+}
+
+/* gcd of two words, x odd, y != 0: the binary algorithm on registers */
+static uint64_t
+gcd_u64(uint64_t x, uint64_t y)
+{
+	while (y) {
+		while (!(y & 1))
+			y >>= 1;
+		if (x > y) {
+			uint64_t t = x;
+
+			x = y;
+			y = t;
+		}
+		y -= x;
+	}
+	return x;
+}
+
 /*
- * r = gcd(a, b) >= 0, with gcd(0, 0) = 0: Euclid's algorithm by
- * big_divmod, which is quadratic overall (the quotients' lengths add up
- * to the operands').
+ * r = gcd(|a|, |b|): the binary algorithm (Stein; TAOCP 4.5.2 algorithm
+ * B), in place on two copies: shifts and subtractions need no memory
+ * beyond the copies, where Euclid's remainders would allocate at every
+ * step, and the last 64 bits of it in registers.  O(bits^2 / 32) limb
+ * operations.
  */
 int
 big_gcd(big *r, const big *a, const big *b)
 {
-	big x, y, t, s;
+	big x, y, t;
+	size_t k;
 	int st = BIG_ENOMEM;
 
 	big_init(&x);
 	big_init(&y);
-	big_init(&t);
 	if (big_copy(&x, a) || big_copy(&y, b))
 		goto out;
 	x.neg = y.neg = 0;
-	while (y.n > 0) {
-		if (big_divmod(NULL, &t, &x, &y))
-			goto out;
-		s = x;
-		x = y;
-		y = t;
-		t = s;
+	if (x.n == 0 || y.n == 0) {
+		st = big_copy(r, x.n == 0 ? &y : &x);
+		goto out;
 	}
-	s = *r;
+	k = low_zeros(&x) < low_zeros(&y) ? low_zeros(&x) : low_zeros(&y);
+	(void)big_shr(&x, &x, low_zeros(&x));	/* in place: cannot fail */
+	while (y.n > 2 || x.n > 2) {
+		if (y.n == 0)
+			break;
+		(void)big_shr(&y, &y, low_zeros(&y));
+		if (big_cmpabs(&x, &y) > 0) {
+			t = x;
+			x = y;
+			y = t;
+		}
+		(void)big_sub(&y, &y, &x);	/* in place, y >= x */
+	}
+	if (y.n > 0 && (st = set_u64(&x, gcd_u64(to_u64(&x), to_u64(&y)),
+	    0)) != BIG_OK)
+		goto out;
+	st = BIG_ENOMEM;
+	if (big_shl(&x, &x, k))
+		goto out;
+	t = *r;
 	*r = x;
-	x = s;
+	x = t;
 	st = BIG_OK;
 out:
 	big_free(&x);
 	big_free(&y);
-	big_free(&t);
 	return st;
 }
 
@@ -936,9 +992,10 @@ make(rat *r, big *n, big *d)
 		st = BIG_EZERODIV;
 		goto out;
 	}
-	if (big_gcd(&g, n, d))
+	/* an integer (d = +-1) is in lowest terms: no gcd to take */
+	if (!(d->n == 1 && d->d[0] == 1) && big_gcd(&g, n, d))
 		goto out;
-	if (!(g.n == 1 && g.d[0] == 1) &&
+	if (g.n > 0 && !(g.n == 1 && g.d[0] == 1) &&
 	    (big_divmod(n, NULL, n, &g) || big_divmod(d, NULL, d, &g)))
 		goto out;
 	if (d->neg) {

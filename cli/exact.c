@@ -533,30 +533,36 @@ big_set_u128(big *r, u128 v)
 
 /*
  * The primes below XS_TRIAL_BIG in products below 2^32, so that one pass
- * over a big number's limbs tests several (0 ends the list).
+ * over a big number's limbs tests several: a list of groups, each its
+ * product, its count and its primes; a product 0 ends it.
  */
 static const uint32_t *
 prime_groups(void)
 {
-	static uint32_t g[XS_TRIAL_BIG / 2];
+	static uint32_t g[2 * XS_TRIAL_BIG];
 	static int made;
-	uint32_t p, q, prod = 1;
-	size_t n = 0;
+	uint32_t p, q;
+	size_t n = 0, head = 0;
 
 	if (made)
 		return g;
+	g[0] = 1;
+	g[1] = 0;
 	for (p = 2; p < XS_TRIAL_BIG; p++) {
 		for (q = 2; q * q <= p && p % q; q++)
 			;
 		if (q * q <= p)
 			continue;
-		if ((uint64_t)prod * p > UINT32_MAX) {
-			g[n++] = prod;
-			prod = 1;
+		if ((uint64_t)g[head] * p > UINT32_MAX) {
+			head += 2 + g[head + 1];
+			g[head] = 1;
+			g[head + 1] = 0;
 		}
-		prod *= p;
+		g[head] *= p;
+		g[head + 2 + g[head + 1]++] = p;
 	}
-	g[n++] = prod;
+	n = head + 2 + g[head + 1];
+	assert(n < sizeof g / sizeof g[0]);
 	g[n] = 0;
 	made = 1;
 	return g;
@@ -607,12 +613,12 @@ squarefree(const big *n, big *s, big *k, int *partial)
 	big_init(&m);
 	big_init(&r);
 	st = big_copy(&m, n) || big_set_i64(s, 1) || big_set_i64(k, 1);
-	for (g = prime_groups(); !st && *g; g++) {
-		uint32_t rem = big_rem_u32(&m, *g), p;
+	for (g = prime_groups(); !st && *g; g += 2 + g[1]) {
+		uint32_t rem = big_rem_u32(&m, g[0]), i;
 
-		for (p = 2; !st && p < XS_TRIAL_BIG && p <= *g; p++)
-			if (*g % p == 0 && rem % p == 0)
-				st = take_prime(&m, s, k, p);
+		for (i = 0; !st && i < g[1]; i++)
+			if (rem % g[2 + i] == 0)
+				st = take_prime(&m, s, k, g[2 + i]);
 	}
 	if (!st)
 		st = big_sqrt(&r, &perfect, &m);
