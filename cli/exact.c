@@ -739,6 +739,16 @@ qdouble(double x)
 	return done(r, r ? rat_from_double(r, x) : BIG_ENOMEM);
 }
 
+/* Is q not the double x exactly (the typed number was rounded)? */
+static int
+rounded_input(xq q, double x)
+{
+	xq e = qdouble(x);
+	int c = 1;
+
+	return QOK(e) && rat_cmp(&c, q.r, e.r) == 0 && c != 0;
+}
+
 /*
  * A parameter: the typed word when given, else the double itself: the
  * default the parser filled in (0, 1, the axis 0,0,1, tmin 0), or a
@@ -773,6 +783,10 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 			else
 				snprintf(why, nwhy, "%.80s: out of memory", w);
 		}
+		/* is the typed number a double itself? */
+		if (ex->input.pv[i].word && QOK(q[j]) && rounded_input(q[j],
+		    dflt[j]))
+			cx->rounded = 1;
 		/* the double is the rounding of the rational, or a bug */
 		if (QOK(q[j]) && fabsl(qeval(q[j]) - dflt[j]) >
 		    4 * DBL_EPSILON * fabs(dflt[j]) + DBL_MIN) {
@@ -975,6 +989,7 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 	xs o[3], d[3], c[3], r, f[3];
 	int n = ex->dim, i;
 	const rc_quad_steps *q = &ex->res.steps.sphere;
+	double mb = 0, mc = 0, round_b, round_disc;
 
 	param(ex, 0, ex->ray.o, o, n, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, n, X->why, sizeof X->why);
@@ -985,12 +1000,32 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 	X->b = smul(S(qi(2)), sdot(d, f, n));
 	X->c = ssub(sdot(f, f, n), smul(r, r));
 	quad_roots(X);
+	/*
+	 * The typed numbers reach the library rounded to doubles, each by
+	 * a relative u = DBL_EPSILON/2: b = 2 d.(o - c) moves by up to
+	 * about 3u 2 sum |d_i| (|o_i| + |c_i|), c by 3u (sum (|o_i| +
+	 * |c_i|)^2 + r^2), and the discriminant by 2|b| db + 4|c| da +
+	 * 4a dc (first order; computed from the library's doubles, with a
+	 * factor 2 to spare).  That is allowed beside the library's own
+	 * error, as cancellation in b or the discriminant makes it large
+	 * next to the value itself.
+	 */
+	for (i = 0; i < n; i++) {
+		double m = fabs(ex->ray.o[i]) + fabs(ex->g.sphere.c[i]);
+
+		mb += 2 * fabs(ex->ray.d[i]) * m;
+		mc += m * m;
+	}
+	mc += ex->g.sphere.r * ex->g.sphere.r;
+	round_b = 3 * DBL_EPSILON * mb;
+	round_disc = 3 * DBL_EPSILON * (2 * fabs(q->b) * mb +
+	    4 * fabs(q->c) * q->a + 4 * q->a * mc);
 	verdict(X, "case", X->kase, ex->res.kase);
 	for (i = 0; i < X->nroots; i++)
 		set_hit(X, o, d, X->root[i], n);
 	check(X, "a", &X->a, q->a, 0);
-	check(X, "b", &X->b, q->b, 0);
-	check(X, "discriminant", &X->disc, q->disc, q->disc_err);
+	check(X, "b", &X->b, q->b, round_b);
+	check(X, "discriminant", &X->disc, q->disc, q->disc_err + round_disc);
 	pair_hits(ex, X);
 }
 
@@ -1368,6 +1403,13 @@ exact_compute(const struct exercise *ex, struct exact *X)
 		ray_interval(ex, X);
 	prims[ex->prim].exact(ex, X);
 	X->ok = all_valid(X);
+	if (!X->agree && X->rounded) {
+		size_t k = strlen(X->disagree);
+
+		snprintf(X->disagree + k, sizeof X->disagree - k, "; the typed "
+		    "inputs were rounded to doubles, and the library computes "
+		    "with those");
+	}
 	if (!X->ok && !*X->why)
 		snprintf(X->why, sizeof X->why, "%s", reason[X->err]);
 	cx = NULL;

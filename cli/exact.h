@@ -91,7 +91,7 @@ struct exact {
 	int ok;			/* every value below is valid */
 	char why[200];		/* otherwise the first reason, one line */
 	int agree;		/* verdict and numbers agree with lib/ */
-	char disagree[200];	/* otherwise what differs */
+	char disagree[300];	/* otherwise what differs */
 	int kase;		/* enum rc_case, decided exactly */
 	int nhits;
 	struct xhit hit[2];	/* in the order of ex->res.hits */
@@ -119,6 +119,9 @@ struct exact {
 	int ray_hi_inf;
 	/* a radicand may keep a square factor (see the header comment) */
 	int unsimplified;
+	/* some typed number is not a double: the library sees it rounded,
+	   and the two readings may differ (said in disagree) */
+	int rounded;
 
 	/* private to exact.c: the arena and the run's state */
 	struct xnode *arena;

@@ -200,7 +200,7 @@ test interval-2.5 judged on the exact t: tmin=0.1 excludes t = 1/10
 $ raycalc --ascii plane o=0,0,0 d=10,0,0 n=1,0,0 D=1 tmin=0.1
 ~ 3. t = 1 / 10 = 1/10 = 0.1
 ~ 5. in the ray's interval [0.1, inf) (tmin <= t <= tmax):   t = 0.1 no (exactly, just outside)
-~ note: the exact values disagree with the floating-point ones (front: exact 1, library 0)
+~ note: the exact values disagree with the floating-point ones (front: exact 1, library 0; the typed inputs were rounded to doubles, and the library computes with those)
 ~ miss: no intersection in [0.1, inf)
 ? 1
 
