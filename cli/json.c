@@ -263,6 +263,9 @@ exact_tail(void)
 		return;
 	if (!X->ok)
 		jstr("exact_fallback", X->why);
+	/* a radicand may keep a square factor (exact.h): exact, not simplest */
+	if (X->unsimplified)
+		jbool("exact_radicand_unsimplified", 1);
 	jbool("exact_agrees", X->agree);
 	if (!X->agree)
 		jstr("exact_disagreement", X->disagree);
