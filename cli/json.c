@@ -89,12 +89,12 @@ jvec(const char *k, const double *v, int n)
 static void
 xraw(const xs *v)
 {
-	char b[200];
+	char *b = exact_strdup(v, XS_JSON);
 
 	out_c('"');
-	out_raw(b, exact_str(b, sizeof b, v, XS_JSON) < sizeof b ?
-	    strlen(b) : strlen(b));
+	out_raw(b ? b : "?", b ? strlen(b) : 1);
 	out_c('"');
+	free(b);
 }
 
 static void
@@ -263,6 +263,9 @@ exact_tail(void)
 		return;
 	if (!X->ok)
 		jstr("exact_fallback", X->why);
+	/* a radicand may keep a square factor (exact.h): exact, not simplest */
+	if (X->unsimplified)
+		jbool("exact_radicand_unsimplified", 1);
 	jbool("exact_agrees", X->agree);
 	if (!X->agree)
 		jstr("exact_disagreement", X->disagree);
