@@ -800,8 +800,11 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
 		*x = res.hits[res.nearest].t;
 		return F_FARTHER;
 	}
-	/* an unbounded primitive is untested only when --any stopped */
-	if (!sp->bounded)
+	/* --any stops at its first hit, and the unbounded primitives come
+	   first: what it did not test it may never have looked at, not even
+	   its box, so no box is tested here after the fact (an unbounded
+	   primitive is untested only then) */
+	if ((q == Q_ANY && an->hit) || !sp->bounded)
 		return F_ANY;
 	/* the conservative test decides (on query's interval); the plain
 	   box gives the number */

@@ -450,12 +450,13 @@ $ raycalc -q scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1 tmax=3
 # Without tmin the start hits ball (status 0 either way).  With
 # tmin=1/1000 ball's t = -2, 0 do not count and its bounding box, met for
 # t in [-2, 0] (plus a padding far below 1/1000), is missed; lid is hit:
-# the first and only hit.  With tmax=1 as well lid's box (t in [2, 3]) is
+# the first and only hit.  Once --any has its hit, what it did not test
+# is reported as not needed ("any"), not by a box test made afterwards.  With tmax=1 as well lid's box (t in [2, 3]) is
 # missed too: no hit.  (--explain: each culled primitive and its reason,
 # besides the counts.)
 test interval-8.4 --any with tmin: the shadow ray leaves its own surface
 $ printf 'sphere c=0,0,0 r=1 name=ball\nbox min=-1,-1,3 max=1,1,4 name=lid\n' | raycalc --any --json --explain scene - o=0,0,1 d=0,0,1 tmin=1/1000
-> {"query":"any","tmin":0.001,"tmax":"inf","hit":true,"nearest":null,"first":{"line":2,"name":"lid","primitive":"box"},"hits":[],"tested":1,"culled":1,"culled_by":{"missed":1,"beyond":0,"any":0},"skipped":[{"line":1,"reason":"missed"}]}
+> {"query":"any","tmin":0.001,"tmax":"inf","hit":true,"nearest":null,"first":{"line":2,"name":"lid","primitive":"box"},"hits":[],"tested":1,"culled":1,"culled_by":{"missed":0,"beyond":0,"any":1},"skipped":[{"line":1,"reason":"any"}]}
 ? 0
 
 test interval-8.5 --any without tmin: the start point hits ball

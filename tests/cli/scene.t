@@ -95,17 +95,20 @@ test scene-2.2 --any, nothing hit
 $ raycalc -q --any scene tests/scenes/basic.scene o=5,5,-5 d=0,0,-1
 ? 1
 
-# The unbounded plane is tested first; it is hit, so the search stops.
+# The unbounded plane is tested first; it is hit, so the search stops
+# before the bounding volume hierarchy: no other primitive, and no box,
+# was looked at, so all five are "any" (not needed), none "missed"
+# (line 7's box is off the ray, but nothing tested it: issue 12, 7).
 test scene-2.3 --any --json: the first hit found, the rest not needed
 $ raycalc --any --json --explain scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
-> {"query":"any","hit":true,"nearest":null,"first":{"line":8,"name":"wall","primitive":"plane"},"hits":[],"tested":1,"culled":5,"culled_by":{"missed":1,"beyond":0,"any":4},"skipped":[{"line":2,"reason":"any"},{"line":3,"reason":"any"},{"line":5,"reason":"any"},{"line":6,"reason":"any"},{"line":7,"reason":"missed"}]}
+> {"query":"any","hit":true,"nearest":null,"first":{"line":8,"name":"wall","primitive":"plane"},"hits":[],"tested":1,"culled":5,"culled_by":{"missed":0,"beyond":0,"any":5},"skipped":[{"line":2,"reason":"any"},{"line":3,"reason":"any"},{"line":5,"reason":"any"},{"line":6,"reason":"any"},{"line":7,"reason":"any"}]}
 ? 0
 
 test scene-2.4 --any, text
 $ raycalc --ascii --any scene tests/scenes/basic.scene o=0,0,-5 d=0,0,1
 ~ == line 8 (wall): the first hit found
 ~ line 2 (near): sphere: not needed for --any
-~ line 7: sphere: the ray misses its bounding box
+~ line 7: sphere: not needed for --any
 ~ hit: line 8 (wall) is hit in front of the origin
 ~ tested 1, culled 5 of 6
 ? 0
@@ -468,14 +471,13 @@ $ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "pl
 ? 0
 
 # --any: the unbounded planes come first, and z = 20 (t = 25) is a hit,
-# so the search stops there: the other plane and target, whose box is
-# on the ray, were not needed; the 30 boxes off the ray are missed.
+# so the search stops there, before any box is tested: all 32 others
+# were not needed (the 30 boxes off the ray were never looked at).
 test scene-10.5 --any on the larger scene
 $ awk 'BEGIN { print "sphere name=target"; print "plane n=0,0,1 D=20"; print "plane n=1,0,0 D=5"; for (i = 1; i <= 30; i++) print "sphere c=0," 3 * i ",0" }' | raycalc --ascii --any scene - o=0,0,-5 d=0,0,1 | sed -n '/other primitives/,$p'
 > 32 other primitives (--explain lists each):
->   30 culled: the ray misses its bounding box
->   2 culled: not needed for --any
-> 
+>   32 culled: not needed for --any
+>
 > hit: line 2 is hit in front of the origin
 > tested 1, culled 32 of 33
 ? 0
