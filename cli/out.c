@@ -52,6 +52,7 @@ static const struct {
 	{ "±", "+-" }, { "≈", "~" }, { "⊥", "_perp" }, { "∈", "in" },
 	{ "∉", "not in" }, { "≠", "!=" }, { "ŵ", "w^" }, { "⇒", "=>" },
 	{ "✓", "ok" }, { "✗", "no" }, { "‖", "|" }, { "ö", "o" },
+	{ "′", "'" }, { "\xcc\x82", "^" },	/* U+0302, the hat of d̂ */
 };
 
 void
@@ -127,6 +128,59 @@ out_s(const char *s)
 		if (*s)
 			put_ascii(&s);
 	}
+}
+
+/*
+ * The columns s takes as out_s prints it: a character a column, but a
+ * combining accent (U+0300..U+036F: the hat of d̂) none; under --ascii
+ * each symbol as long as its spelling.  The derivation's "=" columns
+ * are aligned with it, so that they line up in both modes.
+ */
+size_t
+out_width(const char *s)
+{
+	const unsigned char *u = (const unsigned char *)s;
+	size_t w = 0, i, k;
+
+	while (*u) {
+		if (*u < 0x80) {
+			w++;
+			u++;
+			continue;
+		}
+		if (ascii) {
+			for (i = 0; i < sizeof translit / sizeof translit[0]; i++) {
+				k = strlen(translit[i].u);
+				if (strncmp((const char *)u, translit[i].u, k) == 0)
+					break;
+			}
+			if (i < sizeof translit / sizeof translit[0]) {
+				w += strlen(translit[i].a);
+				u += k;
+				continue;
+			}
+		}
+		/* U+0300..U+036F are cc 80 .. cd af */
+		if (!ascii && (u[0] == 0xcc || (u[0] == 0xcd && u[1] < 0xb0))) {
+			u += 2;
+			continue;
+		}
+		w++;
+		u++;
+		while ((*u & 0xc0) == 0x80)
+			u++;
+	}
+	return w;
+}
+
+void
+out_pad(const char *s, size_t width)
+{
+	size_t w = out_width(s);
+
+	out_s(s);
+	for (; w < width; w++)
+		put_c(' ');
 }
 
 size_t

@@ -22,6 +22,10 @@ void	out_s(const char *utf8);
    other characters as they are (a word the user typed is quoted as
    typed, even under --ascii). */
 void	out_jstr(const char *s);
+/* The columns out_s(s) takes on the terminal, in the current mode; and
+   s followed by blanks up to width columns (none when it is wider). */
+size_t	out_width(const char *s);
+void	out_pad(const char *s, size_t width);
 /* The length (1 to 4) of the valid UTF-8 character that starts s, or 0
    when s starts none (a stray, overlong, surrogate or truncated
    sequence) or is empty. */
