@@ -116,6 +116,204 @@ exact_note(void)
 		    "ones (%s)\n", X->disagree);
 }
 
+/*
+ * The derivation's "=" columns: "     LABEL   = ", the label padded to w
+ * columns as out.c prints it (so --ascii, where ² is "^2", lines up as
+ * well); eq_width is the w that fits every label of a group, at least w.
+ */
+static size_t
+eq_width(const char *const *label, int n, size_t w)
+{
+	int i;
+
+	for (i = 0; i < n; i++)
+		if (out_width(label[i]) + 1 > w)
+			w = out_width(label[i]) + 1;
+	return w;
+}
+
+static void
+eq_col(const char *label, size_t w)
+{
+	out_s("     ");
+	out_pad(label, w);
+	out_s("= ");
+}
+
+/*
+ * The sign of a value: its exact one when v is a valid rational (the
+ * exact engine decided it), else that of the double f.
+ */
+static int
+xsgn(const xs *v, double f)
+{
+	if (v && exact_valid(v) && v->b.n == 0)
+		return (v->a.n > 0) - (v->a.n < 0);
+	return (f > 0) - (f < 0);
+}
+
+/*
+ * The value of parameter name as the user typed it ("2/3", "(2/3,0,1)"
+ * as "(2/3, 0, 1)"), so that the header echoes the exercise as it is
+ * written; the double (v, a vector when vec) when it was not typed (a
+ * default, or a scene's ray).  A word that parsed holds only the
+ * characters of numbers (the U+2212 minus included), so it is safe to
+ * print.
+ */
+static void
+echo_val(const struct exercise *ex, const char *name, const double *v,
+    int vec)
+{
+	int i = param_index(ex->prim, name);
+	const char *w = i >= 0 ? ex->input.pv[i].word : NULL, *s, *e;
+	size_t n;
+
+	if (w == NULL || (s = strchr(w, '=')) == NULL) {
+		if (vec)
+			out_f("%v", v);
+		else
+			out_num(*v);
+		return;
+	}
+	s++;
+	if (!vec) {
+		out_s(s);
+		return;
+	}
+	if (*s == '(')
+		s++;
+	n = strlen(s);
+	if (n > 0 && s[n - 1] == ')')
+		n--;
+	out_c('(');
+	for (;;) {
+		char part[NUM_BUFSZ];
+
+		for (e = s; e < s + n && *e != ','; e++)
+			;
+		snprintf(part, sizeof part, "%.*s", (int)(e - s), s);
+		out_s(part);
+		if (e >= s + n)
+			break;
+		out_s(", ");
+		n -= (size_t)(e + 1 - s);
+		s = e + 1;
+	}
+	out_c(')');
+}
+
+/* ",  NAME = VALUE" of the header, the value as typed. */
+static void
+echo(const struct exercise *ex, const char *name, const double *v, int vec)
+{
+	out_f(",  %s = ", name);
+	echo_val(ex, name, v, vec);
+}
+
+/*
+ * The header's "r(t) = o + t·d,  o = ...,  d = ..." (show_ray) with the
+ * words as typed, and the interval when it is not [0, inf).
+ */
+static void
+header_ray(const struct exercise *ex)
+{
+	const rc_ray *ray = &ex->ray;
+
+	out_s("r(t) = o + t·d");
+	if (interval_set(ray)) {
+		out_s(",  t ∈ [");
+		echo_val(ex, "tmin", &ray->tmin, 0);
+		out_s(", ");
+		if (ray->tmax == INFINITY)
+			out_s("∞)");
+		else {
+			echo_val(ex, "tmax", &ray->tmax, 0);
+			out_s("]");
+		}
+	}
+	echo(ex, "o", ray->o, 1);
+	echo(ex, "d", ray->d, 1);
+}
+
+/*
+ * What the ray does where it meets the surface, told by the sign of
+ * d·n (n the unit normal at the hit): enters or leaves a solid, meets
+ * the front or the back face of a plane or a triangle, or neither.
+ */
+enum face {
+	FACE_ENTER, FACE_LEAVE, FACE_GRAZE, FACE_ALONG, FACE_ONCE,
+	FACE_FRONT, FACE_BACK, FACE_IN
+};
+
+static const char *const face_words[] = {
+	"d·n̂ < 0: front face, the ray enters",
+	"d·n̂ > 0: back face, the ray leaves",
+	("d·n̂ = 0: the ray touches the surface here (tangent), neither "
+	    "entering nor leaving"),
+	"d·n̂ = 0: the ray runs along the surface",
+	"the ray enters and leaves at this one point",
+	"d·n̂ < 0: front face (the side n̂ points to)",
+	"d·n̂ > 0: back face (the side n̂ points away from)",
+	"d·n̂ = 0: the ray lies in the surface, on neither face"
+};
+
+/*
+ * The step after the points: the unit normal at each hit of the line
+ * (the library's, formula says how it is made) and the face, face[i]
+ * for hits[i].  The faces are decided by the case, not by the rounded
+ * d·n: of two hits of a convex solid the first enters and the second
+ * leaves, a single one is a tangent.
+ */
+static void
+normals(const struct exercise *ex, int step, const char *formula,
+    const enum face *face)
+{
+	const rc_result *r = &ex->res;
+	int i;
+
+	out_f("%d. unit normal  %s\n", step, formula);
+	for (i = 0; i < r->nhits; i++)
+		out_f("     n̂%s = %v   %s\n", r->nhits > 1 ? sub[i] : "",
+		    r->hits[i].normal, face_words[face[i]]);
+}
+
+/* Faces of a convex solid's hits: in, out; one hit is a tangent. */
+static void
+solid_faces(const rc_result *r, enum face *face)
+{
+	face[0] = r->nhits == 1 ? FACE_GRAZE : FACE_ENTER;
+	face[1] = FACE_LEAVE;
+}
+
+/* A plane's or a triangle's face from the sign of d·n, sg. */
+static void
+flat_faces(int sg, enum face *face)
+{
+	face[0] = face[1] = sg < 0 ? FACE_FRONT : sg > 0 ? FACE_BACK : FACE_IN;
+}
+
+/*
+ * The verdict's line, after the note that t is in units of |d| when d
+ * is not a unit vector (|d| computed in floating point, shortest form
+ * not 1): the distance along the ray is then |d|·t, not t.
+ */
+static void
+hit_line(const struct exercise *ex)
+{
+	const rc_hit *h = &ex->res.hits[ex->res.nearest];
+	double dd = 0, len;
+	int i;
+
+	for (i = 0; i < ex->dim; i++)
+		dd += ex->ray.d[i] * ex->ray.d[i];
+	len = sqrt(dd);
+	if (len != 1)
+		out_f("note: |d| = %g ≠ 1: t counts in units of |d|; the "
+		    "distance along the ray is |d|·t = %g·%p = %g\n", len, len,
+		    h->t, len * h->t);
+	out_f("hit: t = %g at %v\n", h->t, h->point);
+}
+
 /* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16"; v its exact value */
 static void
 show_t(const char *label, const rc_hit *h, const struct opts *op,
@@ -268,7 +466,6 @@ verdict(const struct exercise *ex, int step, const char *what)
 {
 	static const char *const l1[] = { "t" }, *const l2[] = { "t₁", "t₂" };
 	const rc_result *r = &ex->res;
-	const rc_hit *h;
 
 	if (interval_set(&ex->ray)) {
 		if (r->nhits > 0)
@@ -281,10 +478,9 @@ verdict(const struct exercise *ex, int step, const char *what)
 		    r->nhits == 2 ? "t₁, t₂" : "t",
 		    r->nhits == 2 ? "both intersections lie" : "the intersection lies");
 	flags_notes(ex);
-	if (r->hit) {
-		h = &r->hits[r->nearest];
-		out_f("hit: t = %g at %v\n", h->t, h->point);
-	} else
+	if (r->hit)
+		hit_line(ex);
+	else
 		miss_in_front(ex);
 }
 
@@ -337,12 +533,18 @@ stable_q(int method)
 static void
 haines_disc(const struct exercise *ex, const rc_quad_steps *q, int step)
 {
+	static const char *const lab[3] = { "(f·d)/a = −b′/a",
+	    "l = f − ((f·d)/a)·d", "|l|²" };
+	size_t w = eq_width(lab, 3, 25);
+
 	out_f("%d. discriminant from the centre's distance to the line (no "
-	    "b² − 4·a·c):\n", step);
-	out_f("     (f·d)/a = −%s/a          = %g\n", sym("b′", "b'"),
-	    q->h_s);
-	out_f("     l = f − ((f·d)/a)·d      = %v\n", q->h_l);
-	out_f("     |l|²                     = %g\n", q->h_l2);
+	    "b² − 4·a·c′):\n", step);
+	eq_col(lab[0], w);
+	out_f("%g\n", q->h_s);
+	eq_col(lab[1], w);
+	out_f("%v\n", q->h_l);
+	eq_col(lab[2], w);
+	out_f("%g\n", q->h_l2);
 	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(%g − %p) = %g", q->a,
 	    ex->g.sphere.r * ex->g.sphere.r, q->h_l2, q->disc);
 }
@@ -359,7 +561,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	if (ex->method == RC_METHOD_HAINES)
 		haines_disc(ex, q, step);
 	else {
-		out_f("%d. discriminant  Δ = b² − 4·a·c = %g − %p = ", step,
+		out_f("%d. discriminant  Δ = b² − 4·a·c′ = %g − %p = ", step,
 		    q->b2, q->ac4);
 		xn(XV(disc), q->disc);
 	}
@@ -382,7 +584,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	} else {
 		if (stable_q(ex->method))
 			out_f("%d. stable roots  q = −(b + sign(b)·√Δ)/2 = %g,   "
-			    "t = q/a = %g and c/q = %g, in order:", step, q->q,
+			    "t = q/a = %g and c′/q = %g, in order:", step, q->q,
 			    q->t_qa, q->t_cq);
 		else
 			out_f("%d. t₁,₂ = (−b ∓ √Δ) / (2·a)     ", step);
@@ -398,7 +600,7 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 		out_s("\n");
 		if (op->method == RC_METHOD_STABLE)
 			out_s("     (computed stably: q = −(b + sign(b)·√Δ)/2, "
-			    "t = q/a and c/q)\n");
+			    "t = q/a and c′/q)\n");
 	}
 	return 1;
 }
@@ -407,15 +609,20 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 static void
 haines_coefficients(const rc_quad_steps *q)
 {
-	const char *bp = sym("b′", "b'");
+	static const char *const lab[4] = { "f = o − c", "a = d·d",
+	    "b′ = −f·d", "c′ = |f|² − r²" };
+	size_t w = eq_width(lab, 4, 25);
 
-	out_f("1. Haines et al. (Ray Tracing Gems, ch. 7):  a·t² − 2·%s·t + c "
-	    "= 0  with f = o − c\n", bp);
-	out_f("     f = o − c                = %v\n", q->f);
-	out_f("     a = d·d                  = %g\n", q->a);
-	out_f("     %s = −f·d                = %g   (the notes' b = −2·%s = "
-	    "%g)\n", bp, -0.5 * q->b, bp, q->b);
-	out_f("     c = |f|² − r²            = %g\n", q->c);
+	out_s("1. Haines et al. (Ray Tracing Gems, ch. 7):  a·t² − 2·b′·t + c′ "
+	    "= 0  with f = o − c\n");
+	eq_col(lab[0], w);
+	out_f("%v\n", q->f);
+	eq_col(lab[1], w);
+	out_f("%g\n", q->a);
+	eq_col(lab[2], w);
+	out_f("%g   (the notes' b = −2·b′ = %g)\n", -0.5 * q->b, q->b);
+	eq_col(lab[3], w);
+	out_f("%g\n", q->c);
 }
 
 /*
@@ -429,14 +636,20 @@ show_geometric(const struct exercise *ex)
 	const rc_geo_steps *g = &ex->res.steps.geometric;
 	const rc_result *r = &ex->res;
 	const char *dh = sym("d̂", "d^");
+	char tca[32];
+	enum face face[2];
 
-	out_f("1. L = c − o                  = %v\n", g->L);
+	/* the two "=" at one column: d̂ is one column (a combining hat) */
+	snprintf(tca, sizeof tca, "4. t_ca = L·%s", dh);
+	out_pad("1. L = c − o", 30);
+	out_f("= %v\n", g->L);
 	out_f("2. unit direction  %s = d / |d|,  |d| = %g:   %s = %v\n", dh,
 	    g->len, dh, g->dhat);
 	out_f("3. L·L = %g,  r² = %g   → the origin is %s the %s\n", g->LL,
 	    g->r2, g->outside ? "outside" : g->LL == g->r2 ? "on" : "inside",
 	    prim_title(ex));
-	out_f("4. t_ca = L·%s                = %g\n", dh, g->tca);
+	out_pad(tca, 30);
+	out_f("= %g\n", g->tca);
 	if (r->kase == RC_CASE_BEHIND) {
 		out_s("     t_ca < 0 and the origin is outside: the centre lies "
 		    "behind the origin   → no intersection in front\n");
@@ -472,9 +685,12 @@ show_geometric(const struct exercise *ex)
 		out_f("7. t₁,₂ = (t_ca ∓ t_hc) / |d|      t₁ = %g   t₂ = %g\n",
 		    g->t[0], g->t[1]);
 	}
-	if (r->nhits)
+	if (r->nhits) {
 		points(r, 8);
-	verdict(ex, 9, prim_title(ex));
+		solid_faces(r, face);
+		normals(ex, 9, "n̂ = (p − c)/r  (outward)", face);
+	}
+	verdict(ex, 10, prim_title(ex));
 }
 
 void
@@ -482,11 +698,13 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
 	const rc_result *r = &ex->res;
+	enum face face[2];
 	int n;
 
 	out_f("ray–%s   ", prim_title(ex));
-	show_ray(&ex->ray);
-	out_f(",  c = %v,  r = %g", ex->g.sphere.c, ex->g.sphere.r);
+	header_ray(ex);
+	echo(ex, "c", ex->g.sphere.c, 1);
+	echo(ex, "r", &ex->g.sphere.r, 0);
 	method_line(op);
 	if (ex->method == RC_METHOD_GEOMETRIC) {
 		show_geometric(ex);
@@ -495,13 +713,19 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	if (ex->method == RC_METHOD_HAINES)
 		haines_coefficients(q);
 	else {
-		out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c = "
+		static const char *const lab[3] = { "a = d·d",
+		    "b = 2·d·(o − c)", "c′ = |o − c|² − r²" };
+		size_t w = eq_width(lab, 3, 21);
+
+		out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c′ = "
 		    "0\n");
-		out_s("     a = d·d              = ");
+		eq_col(lab[0], w);
 		xn(XV(a), q->a);
-		out_s("\n     b = 2·d·(o − c)      = ");
+		out_s("\n");
+		eq_col(lab[1], w);
 		xn(XV(b), q->b);
-		out_s("\n     c = |o − c|² − r²    = ");
+		out_s("\n");
+		eq_col(lab[2], w);
 		xn(XV(c), q->c);
 		out_s("\n");
 	}
@@ -513,9 +737,12 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 		out_s("\n");
 		return;
 	}
-	if (r->nhits)
+	if (r->nhits) {
 		points(r, 4);
-	verdict(ex, 5, prim_title(ex));
+		solid_faces(r, face);
+		normals(ex, 5, "n̂ = (p − c)/r  (outward)", face);
+	}
+	verdict(ex, 6, prim_title(ex));
 }
 
 void
@@ -524,40 +751,63 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
 	const rc_quad_steps *q = &s->q;
 	const rc_result *r = &ex->res;
+	static const char *const lab[3] = { "a = d⊥·d⊥", "b = 2·d⊥·(o − c)⊥",
+	    "c′ = |(o − c)⊥|² − r²" };
+	enum face face[2];
+	size_t w;
 	int step = 2, i, n;
 
 	out_s("ray–cylinder   ");
-	show_ray(&ex->ray);
-	out_f(",  axis through c = %v along %v,  r = %g", ex->g.cyl.c,
-	    ex->g.cyl.axis, ex->g.cyl.r);
+	header_ray(ex);
+	out_s(",  axis through c = ");
+	echo_val(ex, "c", ex->g.cyl.c, 1);
+	out_s(" along ");
+	echo_val(ex, "axis", ex->g.cyl.axis, 1);
+	echo(ex, "r", &ex->g.cyl.r, 0);
 	if (s->finite)
-		out_f(",  h = %g", ex->g.cyl.h);
+		echo(ex, "h", &ex->g.cyl.h, 0);
 	method_line(op);
 	out_s("1. insert the ray into |(p − c)⊥|² = r² (⊥: the part across "
-	    "the axis ŵ):  a·t² + b·t + c = 0\n");
+	    "the axis ŵ):  a·t² + b·t + c′ = 0\n");
 	out_s("     (o − c)⊥ = ");
 	xvec(XV(fperp[0]), q->f);
 	out_s(",   d·ŵ = ");
 	xn(XV(dw), s->dw);
-	out_s("\n     a = d⊥·d⊥              = ");
+	out_s("\n");
+	w = eq_width(lab, 3, 23);
+	eq_col(lab[0], w);
 	xn(XV(a), q->a);
-	out_s("\n     b = 2·d⊥·(o − c)⊥      = ");
+	out_s("\n");
+	eq_col(lab[1], w);
 	xn(XV(b), q->b);
-	out_s("\n     c = |(o − c)⊥|² − r²   = ");
+	out_s("\n");
+	eq_col(lab[2], w);
 	xn(XV(c), q->c);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
-		out_f("%d. a = 0: the ray is parallel to the axis; the quadratic "
-		    "degenerates and the side is never crossed", step++);
-		if (!s->finite && r->nhits) {
-			out_s(" (c = 0: the ray lies on the surface: every t is "
-			    "a hit; ");
-			reported_tmin(ex);
-			out_s(")");
-		} else if (!s->finite)
-			out_s(q->c < 0 ? " (the ray runs inside the cylinder)" :
-			    " (the ray runs outside the cylinder)");
-		out_s("\n");
+		out_f("%d. a = 0: the ray is parallel to the axis (so b = 0 too) "
+		    "and the quadratic is just c′ = 0", step++);
+		if (s->finite)
+			out_s(": the ray never crosses the side; only the caps "
+			    "can be met\n");
+		else if (r->nhits) {
+			out_s(", true for every t: the ray runs along the side "
+			    "and touches the cylinder at every point\n");
+			out_s("     convention (as for a ray in a plane): it is "
+			    "reported as one hit, the first point of the ray, ");
+			if (interval_set(&ex->ray))
+				out_f("t = tmin = %g\n", ex->ray.tmin);
+			else
+				out_s("t = 0\n");
+		} else
+			/* the stable kernel leaves q->c at 0 when a = 0: the
+			   sign from the exact c′, else from (o − c)⊥ */
+			out_s(xsgn(XV(c), q->f[0] * q->f[0] + q->f[1] * q->f[1] +
+			    q->f[2] * q->f[2] - ex->g.cyl.r * ex->g.cyl.r) < 0 ?
+			    ", false for every t (c′ < 0): the ray "
+			    "runs inside the cylinder and never meets it\n" :
+			    ", false for every t (c′ > 0): the ray runs outside "
+			    "the cylinder and never meets it\n");
 	} else {
 		n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
 		if (!quadratic(ex, q, step, op, n, q->t)) {
@@ -612,6 +862,15 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	if (s->finite && r->nhits == 1)
 		out_s("     (a single point: the line touches the cylinder)\n");
 	points(r, step++);
+	if (r->kase == RC_CASE_PARALLEL && !s->finite)
+		face[0] = FACE_ALONG;
+	else if (r->nhits == 2 && r->hits[0].t == r->hits[1].t)
+		face[0] = face[1] = FACE_ONCE;
+	else
+		solid_faces(r, face);
+	normals(ex, step++, s->finite ? "n̂ = (p − c)⊥/r on the side, −ŵ on the "
+	    "cap at c, ŵ on the cap at c + h·ŵ  (outward)" :
+	    "n̂ = (p − c)⊥/r  (outward)", face);
 	verdict(ex, step, "cylinder");
 }
 
@@ -621,14 +880,15 @@ show_plane(const struct exercise *ex, const struct opts *op)
 	const rc_plane_steps *s = &ex->res.steps.plane;
 	const rc_result *r = &ex->res;
 	const char *what = ex->dim == 2 ? "line" : "plane";
+	enum face face[2];
 
 	out_f("ray–%s   ", what);
-	show_ray(&ex->ray);
-	out_f(",  n = %v,  ", ex->g.plane.n);
+	header_ray(ex);
+	echo(ex, "n", ex->g.plane.n, 1);
 	if (ex->g.plane.has_point)
-		out_f("p = %v", ex->g.plane.p);
+		echo(ex, "p", ex->g.plane.p, 1);
 	else
-		out_f("D = %g", ex->g.plane.D);
+		echo(ex, "D", &ex->g.plane.D, 0);
 	method_line(op);
 	if (ex->g.plane.has_point)
 		out_f("1. %s p·n = D through p:  D = p·n = ", what);
@@ -654,7 +914,9 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		    "every t is a hit (", what);
 		reported_tmin(ex);
 		out_s(")\n");
-		out_f("hit: t = %g at %v\n", r->hits[0].t, r->hits[0].point);
+		flat_faces(0, face);
+		normals(ex, 4, "n̂ = n/|n|", face);
+		hit_line(ex);
 		return;
 	}
 	if (r->nhits == 0) {
@@ -667,7 +929,9 @@ show_plane(const struct exercise *ex, const struct opts *op)
 	show_t("", &r->hits[0], op, XH(0, t));
 	out_s("\n");
 	points(r, 4);
-	verdict(ex, 5, what);
+	flat_faces(xsgn(XV(den), s->den), face);
+	normals(ex, 5, "n̂ = n/|n|", face);
+	verdict(ex, 6, what);
 }
 
 /*
@@ -717,9 +981,68 @@ show_mt(const struct exercise *ex)
 	out_f("6. t = (E2·Q)·inv_det = %g\n", m->t);
 	out_f("     u and v are λ₂ and λ₃ (the barycentric coordinates of B "
 	    "and C);  λ₁ = 1 − u − v = %g\n", r->steps.triangle.bary[0]);
-	if (r->nhits)
+	if (r->nhits) {
+		enum face face[2];
+
 		points(r, 7);
-	verdict(ex, 8, "triangle");
+		/* det = E1·(d × E2) = −d·N */
+		flat_faces(m->det > 0 ? -1 : 1, face);
+		normals(ex, 8, "n̂ = N/|N|,  N = E1 × E2 = AB × AC", face);
+	}
+	verdict(ex, 9, "triangle");
+}
+
+/* The edge opposite each vertex: lambda_i is 0 on it (BC for lambda1). */
+static const char *const opp_edge[3] = { "BC", "CA", "AB" };
+
+/*
+ * Where on the boundary P lies, from the λs that are exactly 0: "on
+ * edge BC" (one), "at vertex A" (two) into buf, the zeros in z[], and
+ * 1; 0 when no λ is 0 or when that cannot be told exactly.  The zeros
+ * are the exact engine's (xl, when it agrees with the library), else
+ * the library's λs l when lib_exact says they are the exact values
+ * rounded (a 0 is then a 0).
+ */
+static int
+on_boundary(const xs *xl, const double *l, int lib_exact, char *buf,
+    size_t n, int *z)
+{
+	int i, nz = 0, ex = xl && X && X->agree;
+
+	for (i = 0; i < 3; i++)
+		if (ex && !exact_valid(&xl[i]))
+			ex = 0;
+	if (!ex && !lib_exact)
+		return 0;
+	for (i = 0; i < 3; i++) {
+		z[i] = ex ? xl[i].a.n == 0 && xl[i].b.n == 0 : l[i] == 0;
+		nz += z[i];
+	}
+	if (nz == 1)
+		for (i = 0; i < 3; i++)
+			if (z[i])
+				snprintf(buf, n, "on edge %s", opp_edge[i]);
+	if (nz == 2)
+		for (i = 0; i < 3; i++)
+			if (!z[i])
+				snprintf(buf, n, "at vertex %c", "ABC"[i]);
+	return nz == 1 || nz == 2;
+}
+
+/* The edges beyond which P lies (its λ < 0) after "beyond ": "edge BC",
+   "edges BC and CA"; sg[i] the sign of λ_i. */
+static void
+beyond_edges(const int *sg)
+{
+	int i, k = 0, n = (sg[0] < 0) + (sg[1] < 0) + (sg[2] < 0);
+
+	out_s(n > 1 ? "edges " : "edge ");
+	for (i = 0; i < 3; i++)
+		if (sg[i] < 0) {
+			out_s(k == 0 ? "" : " and ");
+			out_s(opp_edge[i]);
+			k++;
+		}
 }
 
 void
@@ -729,12 +1052,16 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	static const char *const en[3] = { "AB", "BC", "CA" };
 	static const char *const pn[3] = { "AP", "BP", "CP" };
+	char where[32];
+	enum face face[2];
 	rc_hit tmp;
-	int i;
+	int i, k, sg[3], z[3];
 
 	out_s("ray–triangle   ");
-	show_ray(&ex->ray);
-	out_f(",  A = %v,  B = %v,  C = %v", ex->g.tri.A, ex->g.tri.B, ex->g.tri.C);
+	header_ray(ex);
+	echo(ex, "A", ex->g.tri.A, 1);
+	echo(ex, "B", ex->g.tri.B, 1);
+	echo(ex, "C", ex->g.tri.C, 1);
 	method_line(op);
 	if (ex->method == RC_METHOD_MT) {
 		show_mt(ex);
@@ -785,13 +1112,34 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 		    "test decides it is %s, which the signs above do not "
 		    "show\n", op->method == RC_METHOD_MT ? "Möller–Trumbore" :
 		    "watertight (Woop et al.)", s->inside ? "inside" : "outside");
+	/* lambda_i goes with the dot of the edge opposite vertex i */
+	for (i = 0; i < 3; i++)
+		sg[i] = xsgn(XV(dots[(i + 1) % 3]), s->dots[(i + 1) % 3]);
 	if (!s->inside) {
-		out_s("     a dot is < 0   → P is outside the triangle\n");
-		out_s("miss: the ray meets the plane outside the triangle\n");
-		return;
-	}
-	out_s("     all ≥ 0   → P is inside the triangle (edges and "
-	    "vertices count)\n");
+		if (sg[0] < 0 || sg[1] < 0 || sg[2] < 0) {
+			out_s("     ");
+			for (i = 0, k = 0; i < 3; i++)
+				if (sg[i] < 0)
+					out_f("%s(%s × %s)·N", k++ ? " and " : "",
+					    opp_edge[i], pn[(i + 1) % 3]);
+			out_s(" < 0   → P lies beyond ");
+			beyond_edges(sg);
+			out_s(": outside the triangle\n");
+		} else
+			out_s("     a dot is < 0   → P is outside the "
+			    "triangle\n");
+	} else if (on_boundary(XV(bary[0]), s->bary, ex->method ==
+	    RC_METHOD_STABLE, where, sizeof where, z)) {
+		out_s("     all ≥ 0, and ");
+		for (i = 0, k = 0; i < 3; i++)
+			if (z[i])
+				out_f("%s(%s × %s)·N", k++ ? " = " : "",
+				    opp_edge[i], pn[(i + 1) % 3]);
+		out_f(" = 0 exactly   → P is %s (%s counts as inside)\n",
+		    where, k == 1 ? "a point of an edge" : "a vertex");
+	} else
+		out_s("     all ≥ 0   → P is inside the triangle (edges and "
+		    "vertices count)\n");
 	out_s("6. barycentric  λ₁ = (BC × BP)·N / N·N = ");
 	xn(XV(bary[0]), s->bary[0]);
 	out_s(",  λ₂ = (CA × CP)·N / N·N = ");
@@ -799,7 +1147,15 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	out_s(",  λ₃ = (AB × AP)·N / N·N = ");
 	xn(XV(bary[2]), s->bary[2]);
 	out_s("\n");
-	verdict(ex, 7, "triangle");
+	if (!s->inside) {
+		out_s("miss: the ray meets the plane outside the triangle\n");
+		return;
+	}
+	if (r->nhits) {
+		flat_faces(xsgn(XV(den), s->den), face);
+		normals(ex, 7, "n̂ = N/|N|", face);
+	}
+	verdict(ex, 8, "triangle");
 }
 
 void
@@ -809,11 +1165,13 @@ show_box(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	/* the inverse method multiplies by 1/d, also where d = 0 */
 	int i, inv = ex->method == RC_METHOD_INVERSE;
+	enum face face[2];
 	const char *by = inv ? "·(1/" : "/", *end = inv ? ")" : "";
 
 	out_f("ray–%s   ", prim_title(ex));
-	show_ray(&ex->ray);
-	out_f(",  min = %v,  max = %v", ex->g.box.min, ex->g.box.max);
+	header_ray(ex);
+	echo(ex, "min", ex->g.box.min, 1);
+	echo(ex, "max", ex->g.box.max, 1);
 	method_line(op);
 	out_f("1. slabs: t_at_min = (min − o)%sd%s, t_at_max = (max − o)%sd%s; "
 	    "t_near = the smaller, t_far = the larger\n", by, end, by, end);
@@ -902,17 +1260,21 @@ show_box(const struct exercise *ex, const struct opts *op)
 			out_s("\n");
 		}
 	points(r, 4);
+	for (i = 0; i < r->nhits; i++)
+		face[i] = s->tmin == s->tmax ? FACE_ONCE :
+		    r->hits[i].t == s->tmin ? FACE_ENTER : FACE_LEAVE;
+	normals(ex, 5, "n̂ = ± the axis of the face crossed: the slab of t_min "
+	    "(entry) or of t_max (exit)", face);
 	if (interval_set(&ex->ray)) {
 		static const char *const l1[] = { "t" },
 		    *const l2[] = { "t_min", "t_max" };
 
-		interval_step(ex, 5, r->nhits == 2 ? l2 : l1);
+		interval_step(ex, 6, r->nhits == 2 ? l2 : l1);
 	} else if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
-		out_s("5. t_min < 0 ≤ t_max: the origin is inside; the exit "
+		out_s("6. t_min < 0 ≤ t_max: the origin is inside; the exit "
 		    "point is the hit\n");
 	flags_notes(ex);
-	out_f("hit: t = %g at %v\n", r->hits[r->nearest].t,
-	    r->hits[r->nearest].point);
+	hit_line(ex);
 }
 
 void
@@ -920,11 +1282,18 @@ show_bary(const struct exercise *ex, const struct opts *op)
 {
 	const rc_bary_steps *s = &ex->bres.steps;
 	const double *l = ex->bres.lambda;
+	static const char *const lam[3] = { "λ₁", "λ₂", "λ₃" };
+	char where[32];
+	int i, k, sg[3], z[3];
 
 	(void)op;
-	out_f("barycentric   P = λ₁·A + λ₂·B + λ₃·C with λ₁ + λ₂ + λ₃ = 1,  "
-	    "A = %v,  B = %v,  C = %v,  P = %v\n", ex->g.tri.A, ex->g.tri.B,
-	    ex->g.tri.C, ex->p);
+	out_s("barycentric   P = λ₁·A + λ₂·B + λ₃·C with λ₁ + λ₂ + λ₃ = 1");
+	echo(ex, "A", ex->g.tri.A, 1);
+	echo(ex, "B", ex->g.tri.B, 1);
+	echo(ex, "C", ex->g.tri.C, 1);
+	out_s(",  P = ");
+	echo_val(ex, "p", ex->p, 1);
+	out_s("\n");
 	exact_note();
 	out_s("1. AB = B − A = ");
 	xvec(XV(ab[0]), s->ab);
@@ -962,12 +1331,31 @@ show_bary(const struct exercise *ex, const struct opts *op)
 	out_s("4. λ₁ = 1 − λ₂ − λ₃ = ");
 	xn(XV(bary[0]), l[0]);
 	out_s("\n");
-	if (ex->bres.inside)
+	if (ex->bres.inside && on_boundary(XV(bary[0]), l, 1, where,
+	    sizeof where, z)) {
+		out_s("5. all λ ≥ 0, and ");
+		for (i = 0, k = 0; i < 3; i++)
+			if (z[i])
+				out_f("%s%s", k++ ? " = " : "", lam[i]);
+		out_f(" = 0 exactly   → P is %s (%s counts as inside)\n"
+		    "inside (%s): λ = (%g, %g, %g)\n", where, k == 1 ?
+		    "a point of an edge" : "a vertex", where, l[0], l[1], l[2]);
+	} else if (ex->bres.inside)
 		out_f("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = "
 		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
-	else
-		out_f("5. some λ < 0   → P is outside the triangle\noutside: λ = "
-		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
+	else {
+		for (i = 0; i < 3; i++)
+			sg[i] = xsgn(XV(bary[i]), l[i]);
+		out_s("5. ");
+		for (i = 0, k = 0; i < 3; i++)
+			if (sg[i] < 0)
+				out_f("%s%s", k++ ? ", " : "", lam[i]);
+		out_s(k ? " < 0   → P is outside the triangle, beyond " :
+		    "some λ < 0   → P is outside the triangle");
+		if (k)
+			beyond_edges(sg);
+		out_f("\noutside: λ = (%g, %g, %g)\n", l[0], l[1], l[2]);
+	}
 }
 
 void

@@ -202,6 +202,9 @@ $ raycalc --ascii box o=0,0 d=1,0 min=1,0 max=2,1 --method=inverse
 > 2. t_min = max(t_near) = 1 (x)     t_max = min(t_far) = 2 (x)
 > 3. t_min <= t_max and t_max >= 0   -> hit
 > 4. points r(t)     p1 = (1, 0)   p2 = (2, 0)
+> 5. unit normal  n^ = +- the axis of the face crossed: the slab of t_min (entry) or of t_max (exit)
+>      n^1 = (-1, 0)   d*n^ < 0: front face, the ray enters
+>      n^2 = (1, 0)   d*n^ > 0: back face, the ray leaves
 > note: this method produced a non-finite value (NaN or inf); such values are not answers
 > hit: t = 1 at (1, 0)
 ? 0

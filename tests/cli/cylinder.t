@@ -168,12 +168,12 @@ $ raycalc --ascii cylinder o=5,0,0 d=0,0,1
 test cylinder-7.1 finite tangent: one point, at t = 5
 $ raycalc --ascii cylinder o=-5,1,5 d=1,0,0 h=10
 > ray-cylinder   r(t) = o + t*d,  o = (-5, 1, 5),  d = (1, 0, 0),  axis through c = (0, 0, 0) along (0, 0, 1),  r = 1,  h = 10
-> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c' = 0
 >      (o - c)_perp = (-5, 1, 0),   d*w^ = 0
->      a = d_perp*d_perp              = 1
->      b = 2*d_perp*(o - c)_perp      = -10
->      c = |(o - c)_perp|^2 - r^2   = 25
-> 2. discriminant  disc = b^2 - 4*a*c = 100 - 100 = 0   -> one intersection point (tangent)
+>      a = d_perp*d_perp           = 1
+>      b = 2*d_perp*(o - c)_perp   = -10
+>      c' = |(o - c)_perp|^2 - r^2 = 25
+> 2. discriminant  disc = b^2 - 4*a*c' = 100 - 100 = 0   -> one intersection point (tangent)
 > 3. t = -b / (2*a)      t = 5
 > 4. height along the axis  s = (r(t) - c)*w^, kept when 0 <= s <= h = 10
 >      t = 5:  s = 5  in [0, h] ok
@@ -181,6 +181,8 @@ $ raycalc --ascii cylinder o=-5,1,5 d=1,0,0 h=10
 >      the line enters and leaves the solid at t = 5
 >      (a single point: the line touches the cylinder)
 > 6. point r(t)     p = (0, 1, 5)
+> 7. unit normal  n^ = (p - c)_perp/r on the side, -w^ on the cap at c, w^ on the cap at c + h*w^  (outward)
+>      n^ = (0, 1, 0)   d*n^ = 0: the ray touches the surface here (tangent), neither entering nor leaving
 > hit: t = 5 at (0, 1, 5)
 ? 0
 
@@ -192,15 +194,15 @@ $ raycalc --ascii cylinder o=-5,1,5 d=1,0,0 h=10
 # at 6: p1 = (-2,0,5/2), p2 = (1,0,4).
 test cylinder-7.2 finite, side then top cap: enters at 3, leaves at 6
 $ raycalc --ascii cylinder o=-5,0,1 d=1,0,1/2 r=2 h=4
-> ray-cylinder   r(t) = o + t*d,  o = (-5, 0, 1),  d = (1, 0, 0.5),  axis through c = (0, 0, 0) along (0, 0, 1),  r = 2,  h = 4
-> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
+> ray-cylinder   r(t) = o + t*d,  o = (-5, 0, 1),  d = (1, 0, 1/2),  axis through c = (0, 0, 0) along (0, 0, 1),  r = 2,  h = 4
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c' = 0
 >      (o - c)_perp = (-5, 0, 0),   d*w^ = 1/2 = 0.5
->      a = d_perp*d_perp              = 1
->      b = 2*d_perp*(o - c)_perp      = -10
->      c = |(o - c)_perp|^2 - r^2   = 21
-> 2. discriminant  disc = b^2 - 4*a*c = 100 - 84 = 16 > 0   -> two intersection points
+>      a = d_perp*d_perp           = 1
+>      b = 2*d_perp*(o - c)_perp   = -10
+>      c' = |(o - c)_perp|^2 - r^2 = 21
+> 2. discriminant  disc = b^2 - 4*a*c' = 100 - 84 = 16 > 0   -> two intersection points
 > 3. t1,2 = (-b -+ sqrt(disc)) / (2*a)        t1 = 3   t2 = 7
->      (computed stably: q = -(b + sign(b)*sqrt(disc))/2, t = q/a and c/q)
+>      (computed stably: q = -(b + sign(b)*sqrt(disc))/2, t = q/a and c'/q)
 > 4. height along the axis  s = (r(t) - c)*w^, kept when 0 <= s <= h = 4
 >      t1 = 3:  s = 5/2 = 2.5  in [0, h] ok
 >      t2 = 7:  s = 9/2 = 4.5  not in [0, h] no
@@ -209,6 +211,10 @@ $ raycalc --ascii cylinder o=-5,0,1 d=1,0,1/2 r=2 h=4
 >      cap at c + h*w^:  t = 6,  |(r(t) - c)_perp|^2 = 1  <= r^2 ok
 >      the line enters and leaves the solid at t = 3 and 6
 > 6. points r(t)     p1 = (-2, 0, 5/2) = (-2, 0, 2.5)   p2 = (1, 0, 4)
+> 7. unit normal  n^ = (p - c)_perp/r on the side, -w^ on the cap at c, w^ on the cap at c + h*w^  (outward)
+>      n^1 = (-1, 0, 0)   d*n^ < 0: front face, the ray enters
+>      n^2 = (0, 0, 1)   d*n^ > 0: back face, the ray leaves
+> note: |d| = 1.118033988749895 != 1: t counts in units of |d|; the distance along the ray is |d|*t = 1.118033988749895*3 = 3.3541019662496847
 > hit: t = 3 at (-2, 0, 2.5)
 ? 0
 
@@ -218,7 +224,7 @@ $ raycalc --ascii cylinder o=-5,0,1 d=1,0,1/2 r=2 h=4
 # through the top cap, leaves at 5 through the bottom one.
 test cylinder-7.3 finite, parallel: enters at 3, leaves at 5
 $ raycalc --ascii cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
-~ 2. a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed
+~ 2. a = 0: the ray is parallel to the axis (so b = 0 too) and the quadratic is just c' = 0: the ray never crosses the side; only the caps can be met
 ~      cap at c:  t = 5,  |(r(t) - c)_perp|^2 = 1/4 = 0.25  <= r^2 ok
 ~      cap at c + h*w^:  t = 3,  |(r(t) - c)_perp|^2 = 1/4 = 0.25  <= r^2 ok
 ~      the line enters and leaves the solid at t = 3 and 5
@@ -296,12 +302,16 @@ $ printf 'cylinder r=1 name=tube\n' | raycalc --ascii scene - o=1,0,0 d=0,0,1
 test cylinder-8.8 a ray in the side of a tilted cylinder: the derivation
 $ raycalc --ascii cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25
 > ray-cylinder   r(t) = o + t*d,  o = (15, -5, 20),  d = (-6, -8, 0),  axis through c = (0, 0, 0) along (3, 4, 0),  r = 25
-> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c = 0
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c' = 0
 >      (o - c)_perp = (12, -9, 20),   d*w^ = -10
->      a = d_perp*d_perp              = 0
->      b = 2*d_perp*(o - c)_perp      = 0
->      c = |(o - c)_perp|^2 - r^2   = 0
-> 2. a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed (c = 0: the ray lies on the surface: every t is a hit; reported: t = 0)
+>      a = d_perp*d_perp           = 0
+>      b = 2*d_perp*(o - c)_perp   = 0
+>      c' = |(o - c)_perp|^2 - r^2 = 0
+> 2. a = 0: the ray is parallel to the axis (so b = 0 too) and the quadratic is just c' = 0, true for every t: the ray runs along the side and touches the cylinder at every point
+>      convention (as for a ray in a plane): it is reported as one hit, the first point of the ray, t = 0
 > 3. point r(t)     p = (15, -5, 20)
+> 4. unit normal  n^ = (p - c)_perp/r  (outward)
+>      n^ = (0.48, -0.36, 0.8)   d*n^ = 0: the ray runs along the surface
+> note: |d| = 10 != 1: t counts in units of |d|; the distance along the ray is |d|*t = 10*0 = 0
 > hit: t = 0 at (15, -5, 20)
 ? 0

@@ -65,7 +65,7 @@ $ raycalc --json sphere o=0,0,-5 d=1,1,7 r=2
 # = 9/2, 11/2.
 test exact-2.1 decimal radius: c = 99/4, perfect-square disc, t = 9/2
 $ raycalc sphere o=0,0,-5 d=0,0,1 r=0.5
-~ c = |o − c|² − r²    = 99/4 = 24.75
+~ c′ = |o − c|² − r²   = 99/4 = 24.75
 ~ t₁ = 9/2 = 4.5   t₂ = 11/2 = 5.5
 ? 0
 

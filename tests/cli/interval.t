@@ -78,22 +78,25 @@ $ raycalc -q sphere o=0,0,0 d=0,0,2 r=3 tmin=-2
 test interval-1.11 text: header, the interval step and the hit
 $ raycalc --ascii sphere o=0,0,-5 d=0,0,1 tmin=4.5
 > ray-sphere   r(t) = o + t*d,  t in [4.5, inf),  o = (0, 0, -5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1
-> 1. insert the ray into |p - c|^2 = r^2:  a*t^2 + b*t + c = 0
+> 1. insert the ray into |p - c|^2 = r^2:  a*t^2 + b*t + c' = 0
 >      a = d*d              = 1
 >      b = 2*d*(o - c)      = -10
->      c = |o - c|^2 - r^2    = 24
-> 2. discriminant  disc = b^2 - 4*a*c = 100 - 96 = 4 > 0   -> two intersection points
+>      c' = |o - c|^2 - r^2 = 24
+> 2. discriminant  disc = b^2 - 4*a*c' = 100 - 96 = 4 > 0   -> two intersection points
 > 3. t1,2 = (-b -+ sqrt(disc)) / (2*a)        t1 = 4   t2 = 6
->      (computed stably: q = -(b + sign(b)*sqrt(disc))/2, t = q/a and c/q)
+>      (computed stably: q = -(b + sign(b)*sqrt(disc))/2, t = q/a and c'/q)
 > 4. points r(t)     p1 = (0, 0, -1)   p2 = (0, 0, 1)
-> 5. in the ray's interval [4.5, inf) (tmin <= t <= tmax):   t1 = 4 no   t2 = 6 ok
+> 5. unit normal  n^ = (p - c)/r  (outward)
+>      n^1 = (0, 0, -1)   d*n^ < 0: front face, the ray enters
+>      n^2 = (0, 0, 1)   d*n^ > 0: back face, the ray leaves
+> 6. in the ray's interval [4.5, inf) (tmin <= t <= tmax):   t1 = 4 no   t2 = 6 ok
 > hit: t = 6 at (0, 0, 1)
 ? 0
 
 test interval-1.12 text: a miss names the interval
 $ raycalc --ascii sphere o=0,0,-5 d=0,0,1 tmin=7
 ~ r(t) = o + t*d,  t in [7, inf),  o = (0, 0, -5)
-~ 5. in the ray's interval [7, inf) (tmin <= t <= tmax):   t1 = 4 no   t2 = 6 no
+~ 6. in the ray's interval [7, inf) (tmin <= t <= tmax):   t1 = 4 no   t2 = 6 no
 ~ miss: no intersection in [7, inf)
 ? 1
 
@@ -109,7 +112,7 @@ $ raycalc --ascii sphere o=0,0,-5 d=0,0,1 tmax=3
 test interval-1.14 tmin=0 tmax=inf: the default text, unchanged
 $ a=$(raycalc sphere o=0,0,-5 d=0,0,1); b=$(raycalc sphere o=0,0,-5 d=0,0,1 tmin=0 tmax=inf); [ "$a" = "$b" ] && echo same; raycalc --ascii sphere o=0,0,5 d=0,0,1 tmin=0 | grep -e behind -e miss
 > same
-> 5. t1, t2 < 0: both intersections lie behind the origin
+> 6. t1, t2 < 0: both intersections lie behind the origin
 > miss: no intersection in front of the origin
 ? 0
 
@@ -199,7 +202,7 @@ $ raycalc -q plane o=0,0,0 d=0,0,1 n=0,0,1 D=5 tmax=4; echo $?; raycalc -q plane
 test interval-2.5 judged on the exact t: tmin=0.1 excludes t = 1/10
 $ raycalc --ascii plane o=0,0,0 d=10,0,0 n=1,0,0 D=1 tmin=0.1
 ~ 3. t = 1 / 10 = 1/10 = 0.1
-~ 5. in the ray's interval [0.1, inf) (tmin <= t <= tmax):   t = 0.1 no (exactly, just outside)
+~ 6. in the ray's interval [0.1, inf) (tmin <= t <= tmax):   t = 0.1 no (exactly, just outside)
 ~ note: the exact values disagree with the floating-point ones (front: exact 1, library 0)
 ~ miss: no intersection in [0.1, inf)
 ? 1
@@ -230,7 +233,7 @@ $ raycalc -q triangle o=1,1,-2 d=0,0,-1 A=0,0,0 B=4,0,0 C=0,4,0; echo $?; raycal
 
 test interval-3.3 triangle text: the interval step
 $ raycalc --ascii triangle o=1,1,2 d=0,0,-1 A=0,0,0 B=4,0,0 C=0,4,0 tmax=1
-~ 7. in the ray's interval [0, 1] (tmin <= t <= tmax):   t = 2 no
+~ 8. in the ray's interval [0, 1] (tmin <= t <= tmax):   t = 2 no
 ~ miss: no intersection in [0, 1]
 ? 1
 
@@ -248,7 +251,7 @@ test interval-4.2 box text: which of t_min, t_max is in the interval
 $ raycalc --ascii box o=-5,1,1 d=1,0,0 min=0,0,0 max=4,4,4 tmin=6
 ~ 2. t_min = max(t_near) = 5 (x)     t_max = min(t_far) = 9 (x)
 ~ 3. t_min <= t_max, and t_min or t_max lies in the ray's interval [6, inf)   -> hit
-~ 5. in the ray's interval [6, inf) (tmin <= t <= tmax):   t_min = 5 no   t_max = 9 ok
+~ 6. in the ray's interval [6, inf) (tmin <= t <= tmax):   t_min = 5 no   t_max = 9 ok
 ~ hit: t = 9 at (4, 1, 1)
 ? 0
 
@@ -295,7 +298,7 @@ $ raycalc --ascii box o=5,1,1 d=1,0,0 min=0,0,0 max=4,4,4
 test interval-5.1 a ray in the cylinder's surface: the hit is at tmin
 $ raycalc -q cylinder o=1,0,0 d=0,0,1 tmin=3; raycalc --ascii cylinder o=1,0,0 d=0,0,1 tmin=3 | grep reported
 > 3 1 0 3
-> 2. a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed (c = 0: the ray lies on the surface: every t is a hit; reported: t = tmin = 3)
+>      convention (as for a ray in a plane): it is reported as one hit, the first point of the ray, t = tmin = 3
 ? 0
 
 # The exact check puts the surface ray's hit at tmin too (t = 3, the
@@ -490,7 +493,7 @@ test interval-8.8 nearest with tmin < 0, text: why ahead needed no work
 $ printf 'box min=-1,-1,-4 max=1,1,-3 name=back\nsphere c=0,0,10 r=1 name=ahead\n' | raycalc --ascii scene - o=0,0,0 d=0,0,1 tmin=-10
 ~ ray r(t) = o + t*d,  t in [-10, inf),  o = (0, 0, 0),  d = (0, 0, 1);  query: nearest
 ~ == line 1 (back): the nearest hit
-~ 5. in the ray's interval [-10, inf) (tmin <= t <= tmax):   t_min = -4 ok   t_max = -3 ok
+~ 6. in the ray's interval [-10, inf) (tmin <= t <= tmax):   t_min = -4 ok   t_max = -3 ok
 ~ line 2 (ahead): sphere: bounding box entered at t = 9 beyond the nearest hit t = -4
 ~ nearest hit: line 1 (back) box at t = -4, point (0, 0, -4), normal (0, 0, -1)
 ? 0
@@ -533,9 +536,9 @@ $ printf 'sphere tmin=1\n' | raycalc scene - o=0,0,-5 d=0,0,1
 test interval-8.13 a scene's derivation keeps its exact values
 $ raycalc --ascii scene tests/scenes/basic.scene o=0,0.5,-4.5 d=0,0,1 tmin=1/2
 ~ ray-sphere   r(t) = o + t*d,  t in [0.5, inf),  o = (0, 0.5, -4.5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1
-~      c = |o - c|^2 - r^2    = 39/2 = 19.5
+~      c' = |o - c|^2 - r^2 = 39/2 = 19.5
 ~ t1 = (9 - sqrt(3))/2 ~ 3.633974596215561   t2 = (9 + sqrt(3))/2 ~ 5.366025403784438
-~ 5. in the ray's interval [0.5, inf) (tmin <= t <= tmax):   t1 = 3.633974596215561 ok   t2 = 5.366025403784438 ok
+~ 6. in the ray's interval [0.5, inf) (tmin <= t <= tmax):   t1 = 3.633974596215561 ok   t2 = 5.366025403784438 ok
 ? 0
 
 test interval-8.14 a scene's derivation: no exact-value note

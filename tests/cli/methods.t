@@ -24,6 +24,9 @@ $ raycalc --ascii --method=geometric sphere o=0,0,-5 d=0,0,1
 > 6. t_hc = sqrt(r^2 - d^2) = sqrt(1 - 0) = 1 > 0   -> two intersection points
 > 7. t1,2 = (t_ca -+ t_hc) / |d|      t1 = 4   t2 = 6
 > 8. points r(t)     p1 = (0, 0, -1)   p2 = (0, 0, 1)
+> 9. unit normal  n^ = (p - c)/r  (outward)
+>      n^1 = (0, 0, -1)   d*n^ < 0: front face, the ray enters
+>      n^2 = (0, 0, 1)   d*n^ > 0: back face, the ray leaves
 > hit: t = 4 at (0, 0, -1)
 ? 0
 
@@ -177,18 +180,21 @@ $ raycalc --json --method=geometric box o=-2,1,1 d=1,0,0 min=0,0,0 max=2,2,2
 test methods-2.1 haines: hit, the whole derivation
 $ raycalc --ascii --method=haines sphere o=0,0,-5 d=0,0,1
 > ray-sphere   r(t) = o + t*d,  o = (0, 0, -5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1   (method: haines)
-> 1. Haines et al. (Ray Tracing Gems, ch. 7):  a*t^2 - 2*b'*t + c = 0  with f = o - c
+> 1. Haines et al. (Ray Tracing Gems, ch. 7):  a*t^2 - 2*b'*t + c' = 0  with f = o - c
 >      f = o - c                = (0, 0, -5)
 >      a = d*d                  = 1
 >      b' = -f*d                = 5   (the notes' b = -2*b' = -10)
->      c = |f|^2 - r^2            = 24
-> 2. discriminant from the centre's distance to the line (no b^2 - 4*a*c):
+>      c' = |f|^2 - r^2         = 24
+> 2. discriminant from the centre's distance to the line (no b^2 - 4*a*c'):
 >      (f*d)/a = -b'/a          = -5
 >      l = f - ((f*d)/a)*d      = (0, 0, 0)
->      |l|^2                     = 0
+>      |l|^2                    = 0
 >      disc = 4*a*(r^2 - |l|^2) = 4*1*(1 - 0) = 4 > 0   -> two intersection points
-> 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = 6,   t = q/a = 6 and c/q = 4, in order:   t1 = 4   t2 = 6
+> 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = 6,   t = q/a = 6 and c'/q = 4, in order:   t1 = 4   t2 = 6
 > 4. points r(t)     p1 = (0, 0, -1)   p2 = (0, 0, 1)
+> 5. unit normal  n^ = (p - c)/r  (outward)
+>      n^1 = (0, 0, -1)   d*n^ < 0: front face, the ray enters
+>      n^2 = (0, 0, 1)   d*n^ > 0: back face, the ray leaves
 > hit: t = 4 at (0, 0, -1)
 ? 0
 
@@ -220,7 +226,7 @@ $ raycalc --ascii --method=haines sphere o=0,1,-5 d=0,0,1
 # Miss o=(0,2,-5): l = (0,2,0), |l|^2 = 4, disc = 4*1*(1 - 4) = -12.
 test methods-2.5 haines: miss
 $ raycalc --ascii --method=haines sphere o=0,2,-5 d=0,0,1
-~      |l|^2                     = 4
+~      |l|^2                    = 4
 ~      disc = 4*a*(r^2 - |l|^2) = 4*1*(1 - 4) = -12 < 0   -> no intersection
 ~ miss: the ray does not meet the sphere
 ? 1
@@ -237,8 +243,8 @@ $ raycalc --json --method=haines sphere o=0,0,0 d=0,0,1
 # disc = 4; q = -(10 + 2)/2 = -6, q/a = -6, c'/q = -4: both behind.
 test methods-2.7 haines: behind
 $ raycalc --ascii --method=haines sphere o=0,0,5 d=0,0,1
-~ 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = -6,   t = q/a = -6 and c/q = -4, in order:   t1 = -6   t2 = -4
-~ 5. t1, t2 < 0: both intersections lie behind the origin
+~ 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = -6,   t = q/a = -6 and c'/q = -4, in order:   t1 = -6   t2 = -4
+~ 6. t1, t2 < 0: both intersections lie behind the origin
 ? 1
 
 # === qroots (sphere, cylinder) ======================================
@@ -250,13 +256,16 @@ $ raycalc --ascii --method=haines sphere o=0,0,5 d=0,0,1
 test methods-3.1 qroots: hit, the whole derivation
 $ raycalc --ascii --method=qroots sphere o=0,0,-5 d=0,0,1
 > ray-sphere   r(t) = o + t*d,  o = (0, 0, -5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1   (method: qroots)
-> 1. insert the ray into |p - c|^2 = r^2:  a*t^2 + b*t + c = 0
+> 1. insert the ray into |p - c|^2 = r^2:  a*t^2 + b*t + c' = 0
 >      a = d*d              = 1
 >      b = 2*d*(o - c)      = -10
->      c = |o - c|^2 - r^2    = 24
-> 2. discriminant  disc = b^2 - 4*a*c = 100 - 96 = 4 > 0   -> two intersection points
-> 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = 6,   t = q/a = 6 and c/q = 4, in order:   t1 = 4   t2 = 6
+>      c' = |o - c|^2 - r^2 = 24
+> 2. discriminant  disc = b^2 - 4*a*c' = 100 - 96 = 4 > 0   -> two intersection points
+> 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = 6,   t = q/a = 6 and c'/q = 4, in order:   t1 = 4   t2 = 6
 > 4. points r(t)     p1 = (0, 0, -1)   p2 = (0, 0, 1)
+> 5. unit normal  n^ = (p - c)/r  (outward)
+>      n^1 = (0, 0, -1)   d*n^ < 0: front face, the ray enters
+>      n^2 = (0, 0, 1)   d*n^ > 0: back face, the ray leaves
 > hit: t = 4 at (0, 0, -1)
 ? 0
 
@@ -268,21 +277,21 @@ $ raycalc --json --method=qroots sphere o=0,0,-5 d=0,0,1
 # Tangent o=(0,1,-5): c' = 25, disc = 100 - 100 = 0: t = 10/2 = 5.
 test methods-3.3 qroots: tangent
 $ raycalc --ascii --method=qroots sphere o=0,1,-5 d=0,0,1
-~ 2. discriminant  disc = b^2 - 4*a*c = 100 - 100 = 0   -> one intersection point (tangent)
+~ 2. discriminant  disc = b^2 - 4*a*c' = 100 - 100 = 0   -> one intersection point (tangent)
 ~ 3. t = -b / (2*a)      t = 5
 ? 0
 
 # Miss o=(0,2,-5): c' = 28, disc = 100 - 112 = -12.
 test methods-3.4 qroots: miss
 $ raycalc --ascii --method=qroots sphere o=0,2,-5 d=0,0,1
-~ 2. discriminant  disc = b^2 - 4*a*c = 100 - 112 = -12 < 0   -> no intersection
+~ 2. discriminant  disc = b^2 - 4*a*c' = 100 - 112 = -12 < 0   -> no intersection
 ? 1
 
 # Inside o=0: a = 1, b = 0, c' = -1, disc = 4; q = -(0 + 2)/2 = -1,
 # q/a = -1, c'/q = 1: t = -1, 1, the exit point at 1.
 test methods-3.5 qroots: inside
 $ raycalc --ascii --method=qroots sphere o=0,0,0 d=0,0,1
-~ 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = -1,   t = q/a = -1 and c/q = 1, in order:   t1 = -1   t2 = 1
+~ 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = -1,   t = q/a = -1 and c'/q = 1, in order:   t1 = -1   t2 = 1
 ~ hit: t = 1 at (0, 0, 1)
 ? 0
 
@@ -299,8 +308,8 @@ $ raycalc --json --method=qroots sphere o=0,0,5 d=0,0,1
 # disc = 144 - 128 = 16; q = -(-12 - 4)/2 = 8, q/a = 2, c'/q = 1.
 test methods-3.7 qroots cylinder: hit
 $ raycalc --ascii --method=qroots cylinder o=0,-3,7 d=0,2,0
-~ 2. discriminant  disc = b^2 - 4*a*c = 144 - 128 = 16 > 0   -> two intersection points
-~ 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = 8,   t = q/a = 2 and c/q = 1, in order:   t1 = 1   t2 = 2
+~ 2. discriminant  disc = b^2 - 4*a*c' = 144 - 128 = 16 > 0   -> two intersection points
+~ 3. stable roots  q = -(b + sign(b)*sqrt(disc))/2 = 8,   t = q/a = 2 and c'/q = 1, in order:   t1 = 1   t2 = 2
 ~ hit: t = 1 at (0, -1, 7)
 ? 0
 
@@ -320,21 +329,21 @@ $ raycalc --ascii --method=qroots cylinder o=1,-3,0 d=0,1,0
 # Miss o=(2,-3,0) d=(0,1,0): c' = 4 + 9 - 1 = 12, disc = 36 - 48 = -12.
 test methods-3.10 qroots cylinder: miss
 $ raycalc --ascii --method=qroots cylinder o=2,-3,0 d=0,1,0
-~ disc = b^2 - 4*a*c = 36 - 48 = -12 < 0   -> no intersection
+~ disc = b^2 - 4*a*c' = 36 - 48 = -12 < 0   -> no intersection
 ? 1
 
 # Parallel o=(0.5,0,0) d=(0,0,1): d_perp = 0, a = 0: no quadratic, no q;
 # the ray runs inside (c' = 0.25 - 1 < 0) and never crosses the side.
 test methods-3.11 qroots cylinder: parallel
 $ raycalc --ascii --method=qroots cylinder o=0.5,0,0 d=0,0,1
-~ a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed (the ray runs inside the cylinder)
+~ a = 0: the ray is parallel to the axis (so b = 0 too) and the quadratic is just c' = 0, false for every t (c' < 0): the ray runs inside the cylinder and never meets it
 ? 1
 
 # Inside o=0 d=(1,0,0): a = 1, b = 0, c' = -1, disc = 4; q = -1,
 # q/a = -1, c'/q = 1: t = -1, 1; the hit at 1, (1,0,0).
 test methods-3.12 qroots cylinder: inside
 $ raycalc --ascii --method=qroots cylinder o=0,0,0 d=1,0,0
-~ = -1,   t = q/a = -1 and c/q = 1, in order:   t1 = -1   t2 = 1
+~ = -1,   t = q/a = -1 and c'/q = 1, in order:   t1 = -1   t2 = 1
 ~ hit: t = 1 at (1, 0, 0)
 ? 0
 
@@ -359,6 +368,8 @@ $ raycalc --ascii --method=mt triangle o=1,1,5 d=0,0,-1 A=0,0,0 B=4,0,0 C=0,4,0
 > 6. t = (E2*Q)*inv_det = 5
 >      u and v are l2 and l3 (the barycentric coordinates of B and C);  l1 = 1 - u - v = 0.5
 > 7. point r(t)     p = (1, 1, 0)
+> 8. unit normal  n^ = N/|N|,  N = E1 x E2 = AB x AC
+>      n^ = (0, 0, 1)   d*n^ < 0: front face (the side n^ points to)
 > hit: t = 5 at (1, 1, 0)
 ? 0
 
@@ -417,7 +428,7 @@ $ raycalc --json --method=mt triangle o=1,1,5 d=1,0,0 A=0,0,0 B=4,0,0 C=0,4,0
 test methods-4.9 mt: behind
 $ raycalc --ascii --method=mt triangle o=1,1,-5 d=0,0,-1 A=0,0,0 B=4,0,0 C=0,4,0
 ~ 6. t = (E2*Q)*inv_det = -5
-~ 8. t < 0: the intersection lies behind the origin
+~ 9. t < 0: the intersection lies behind the origin
 ~ miss: no intersection in front of the origin
 ? 1
 
@@ -495,13 +506,16 @@ $ raycalc -q --method=inverse box o=-1,1,5 d=1,0,0 min=0,0,0 max=2,2,2
 test methods-6.1 textbook sphere: hit, the whole derivation
 $ raycalc --ascii --method=textbook sphere o=0,0,-5 d=0,0,1
 > ray-sphere   r(t) = o + t*d,  o = (0, 0, -5),  d = (0, 0, 1),  c = (0, 0, 0),  r = 1   (method: textbook)
-> 1. insert the ray into |p - c|^2 = r^2:  a*t^2 + b*t + c = 0
+> 1. insert the ray into |p - c|^2 = r^2:  a*t^2 + b*t + c' = 0
 >      a = d*d              = 1
 >      b = 2*d*(o - c)      = -10
->      c = |o - c|^2 - r^2    = 24
-> 2. discriminant  disc = b^2 - 4*a*c = 100 - 96 = 4 > 0   -> two intersection points
+>      c' = |o - c|^2 - r^2 = 24
+> 2. discriminant  disc = b^2 - 4*a*c' = 100 - 96 = 4 > 0   -> two intersection points
 > 3. t1,2 = (-b -+ sqrt(disc)) / (2*a)        t1 = 4   t2 = 6
 > 4. points r(t)     p1 = (0, 0, -1)   p2 = (0, 0, 1)
+> 5. unit normal  n^ = (p - c)/r  (outward)
+>      n^1 = (0, 0, -1)   d*n^ < 0: front face, the ray enters
+>      n^2 = (0, 0, 1)   d*n^ > 0: back face, the ray leaves
 > hit: t = 4 at (0, 0, -1)
 ? 0
 
@@ -515,7 +529,7 @@ $ raycalc --ascii --method=textbook sphere o=0,1,-5 d=0,0,1
 
 test methods-6.3 textbook sphere: miss
 $ raycalc --ascii --method=textbook sphere o=0,2,-5 d=0,0,1
-~ disc = b^2 - 4*a*c = 100 - 112 = -12 < 0   -> no intersection
+~ disc = b^2 - 4*a*c' = 100 - 112 = -12 < 0   -> no intersection
 ? 1
 
 test methods-6.4 textbook sphere: inside
@@ -527,7 +541,7 @@ $ raycalc --ascii --method=textbook sphere o=0,0,0 d=0,0,1
 test methods-6.5 textbook sphere: behind
 $ raycalc --ascii --method=textbook sphere o=0,0,5 d=0,0,1
 ~ 3. t1,2 = (-b -+ sqrt(disc)) / (2*a)        t1 = -6   t2 = -4
-~ 5. t1, t2 < 0: both intersections lie behind the origin
+~ 6. t1, t2 < 0: both intersections lie behind the origin
 ? 1
 
 # Triangle, o=(1,1,5) d=(0,0,-1): N = AB x AC = (0,0,16), D = A.N = 0,
@@ -580,5 +594,5 @@ $ raycalc --ascii --method=textbook box o=-2,1,1 d=1,0,0 min=0,0,0 max=2,2,2
 # c' = 25 - 1 = 24 > 0.
 test methods-6.11 textbook cylinder: parallel, outside
 $ raycalc --ascii --method=textbook cylinder o=5,0,0 d=0,0,1
-~ a = 0: the ray is parallel to the axis; the quadratic degenerates and the side is never crossed (the ray runs outside the cylinder)
+~ a = 0: the ray is parallel to the axis (so b = 0 too) and the quadratic is just c' = 0, false for every t (c' > 0): the ray runs outside the cylinder and never meets it
 ? 1
