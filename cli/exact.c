@@ -1596,6 +1596,20 @@ exact_strdup(const xs *v, int style)
 }
 
 int
+exact_sign(const xs *v, int *sign)
+{
+	int ok = 1, sg;
+
+	if (!exact_valid(v))
+		return -1;
+	sg = ssign(*v, &ok);
+	if (!ok)
+		return -1;
+	*sign = sg;
+	return 0;
+}
+
+int
 exact_equal(const xs *u, const xs *v)
 {
 	int ca = 1, cb = 1;

@@ -161,6 +161,12 @@ char	*exact_strdup(const xs *v, int style);
 /* Are u and v the same valid value?  (Their canonical forms are equal.) */
 int	exact_equal(const xs *u, const xs *v);
 
+/*
+ * The exact sign of a valid value v (-1, 0, 1), into *sign; 0, or -1
+ * when v is not valid or memory ran out (then *sign is not set).
+ */
+int	exact_sign(const xs *v, int *sign);
+
 /* Does the decimal string s (as num_format writes it) equal v exactly? */
 int	exact_is_decimal(const xs *v, const char *s);
 
