@@ -576,7 +576,10 @@ cyl_steps(const struct cx *x, const rc_bz *B, const rc_bz *C,
 		q->ac4 = 4 * xe_q(rc__xe_bz(&p), rc__xe_mul(W, W));
 		q->disc = sgn == 0 ? 0 : 4 * bz_q(core, &x->W);
 		q->disc_err = 0;
-	}
+	} else
+		/* a = b = 0 exactly, and the quadratic is c' = 0: c' says
+		   whether the line runs in, on or off the surface */
+		q->c = bz_q(C, &x->W);
 	st->dw = xe_q(rc__xe_bz(&x->dw), sW);
 	st->fw = xe_q(rc__xe_bz(&x->fw), sW);
 	st->finite = x->h > 0;

@@ -318,3 +318,13 @@ $ raycalc --ascii cylinder o=15,-5,20 d=-6,-8,0 axis=3,4,0 r=25
 > note: |d| = 10 != 1: t counts in units of |d|; the distance along the ray is |d|*t = 10*0 = 0
 > hit: t = 0 at (15, -5, 20)
 ? 0
+
+# A ray parallel to the axis inside the cylinder: f = o - c = (1/2, 0, 0),
+# its part across the axis (0, 0, 1) is f itself, so c' = |f_perp|^2 - r^2
+# = 1/4 - 1 = -3/4 exactly, while a = |d_perp|^2 = 0 and b = 0.  The
+# stable method's JSON once gave "c":0 there (the a = 0 branch of its
+# steps left c' unset).
+test cylinder-8.9 a ray along the axis inside: the stable steps' c' is -0.75
+$ raycalc --json cylinder o=0.5,0,0 d=0,0,1
+~ "case":"parallel","a":0,"b":0,"c":-0.75,
+? 1
