@@ -169,6 +169,11 @@ base_sphere(double s, double o[3], double d[3], double c[3], double *r)
 	ref_scale3(d, ref_urange(0.5, 2));
 }
 
+/*
+ * Case k of family fam for the sphere (one switch over the families,
+ * each a few lines: as gen_cylinder, a table of recipes rather than one
+ * long computation).
+ */
 static void
 gen_sphere(int fam, int k, struct bcase *bc)
 {
@@ -501,6 +506,10 @@ gen_box(int fam, int k, struct bcase *bc)
 	memcpy(bc->g.box.max, mx, sizeof mx);
 }
 
+/*
+ * Case k of family fam for the cylinder: one switch over the families,
+ * each a short recipe of its own (see gen_sphere).
+ */
 static void
 gen_cylinder(int fam, int k, struct bcase *bc)
 {

@@ -124,6 +124,13 @@ need_for(const struct opts *op)
 	return RC_NEED_EVERYTHING;
 }
 
+/*
+ * The command line: options in any order before the primitive, then its
+ * NAME=VALUE words, then one exercise or batch mode.  One function: the
+ * option loop and the checks of their combinations read as the usage
+ * text does; each mode is a function of its own (batch_main,
+ * scene_main, bench_main).
+ */
 int
 main(int argc, char **argv)
 {

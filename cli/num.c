@@ -177,7 +177,11 @@ num_sign(const char *s, size_t len, int *neg)
 	return 0;
 }
 
-/* One decimal (no fraction bar) occupying exactly s[0..len-1]. */
+/*
+ * One decimal (no fraction bar) occupying exactly s[0..len-1].  One
+ * function: the sign, the digits, the point and the exponent are read in
+ * one pass whose states share the digit count and the scale.
+ */
 static int
 parse_decimal(const char *s, size_t len, double *out)
 {
@@ -1248,6 +1252,13 @@ mulshift(uint64_t m, const uint64_t *mul, int j)
 	return (uint64_t)(((b0 >> 64) + b2) >> (j - 64));
 }
 
+/*
+ * The shortest decimal digits of ax > 0 that read back as ax: Ulf
+ * Adams' Ryu (PLDI 2018), written here from the paper.  One function, as
+ * the algorithm is one: the interval, the table lookups and the digit
+ * removal share every variable, and splitting it would only pass them
+ * around.
+ */
 static size_t
 ryu_digits(double ax, char *dig, int *e10out)
 {

@@ -1096,6 +1096,11 @@ list_counts(const struct scene *sc, const struct answer *an, enum query q,
 	}
 }
 
+/*
+ * The text report of one ray: the ray, each primitive tested (or the
+ * counts by reason above the listing limit), the answer.  One function:
+ * its parts share the listing decision and the ray's words.
+ */
 static void
 show_scene_text(const struct scene *sc, const struct answer *an,
     enum query q, const rc_ray *ray, const struct opts *op, int explain)
@@ -1383,6 +1388,12 @@ static const char scene_usage[] =
     "             answer line each; -u writes each answer at once\n"
     "  --json, --brief (-q), --ascii, --digits=N, --method=M, --errors\n";
 
+/*
+ * raycalc [OPTION]... scene FILE [RAY WORDS]: the options (the shared
+ * ones through common_option), the file, the ray's words, the checks of
+ * their combinations, then one ray or --batch.  One function, as main:
+ * the argument loop follows the usage text above it.
+ */
 int
 scene_main(int argc, char **argv)
 {

@@ -750,6 +750,14 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	verdict(ex, 6, prim_title(ex));
 }
 
+/*
+ * The ray-cylinder derivation, every step in the order it is printed.
+ * One function on purpose (as show_box, show_triangle): the steps share
+ * the step counter and the values of the steps before them, and the
+ * code read top to bottom is the derivation read top to bottom; the
+ * pieces that repeat across primitives (points, faces, normals, the
+ * verdict) are functions of their own.
+ */
 void
 show_cylinder(const struct exercise *ex, const struct opts *op)
 {
@@ -1052,6 +1060,10 @@ beyond_edges(const int *sg)
 		}
 }
 
+/*
+ * The ray-triangle derivation, every step in the order it is printed
+ * (one function: see show_cylinder).
+ */
 void
 show_triangle(const struct exercise *ex, const struct opts *op)
 {
@@ -1165,6 +1177,10 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	verdict(ex, 8, "triangle");
 }
 
+/*
+ * The slab-test derivation, every step in the order it is printed (one
+ * function: see show_cylinder).
+ */
 void
 show_box(const struct exercise *ex, const struct opts *op)
 {
