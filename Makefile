@@ -40,7 +40,8 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
 	cli/big.h
-CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
+CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/numfmt.o \
+	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o \
@@ -147,6 +148,9 @@ $(B)/cli/ref.o: cli/ref.c cli/ref.h
 $(B)/cli/num.o: cli/num.c cli/num.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/num.c
+$(B)/cli/numfmt.o: cli/numfmt.c cli/num.h cli/ryu_tables.h
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/numfmt.c
 $(B)/cli/out.o: cli/out.c cli/out.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/out.c
@@ -165,10 +169,13 @@ $(B)/cli/big.o: cli/big.c cli/big.h
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
-$(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/num.h
-	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c $(LDLIBS)
+$(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/numfmt.c \
+    cli/num.h cli/ryu_tables.h
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c cli/numfmt.c \
+		$(LDLIBS)
 # the table of primitives, linked with the command line but its main
-TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
+TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/numfmt.o \
+	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
 	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
@@ -322,7 +329,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
-FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c \
+FUZZ_CLISRC = cli/parse.c cli/num.c cli/numfmt.c cli/out.c cli/show.c cli/json.c cli/exact.c \
 	cli/prim.c cli/bench.c cli/ref.c cli/diag.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
@@ -348,9 +355,10 @@ $(FB)/libfma.a: $(LIBSRC) $(LIBH)
 	fi; \
 	$(AR) $(ARFLAGS) $@ $(FB)/lib/*.o
 
-$(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/num.h
+$(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/numfmt.c cli/num.h
 	@mkdir -p $(FB)
-	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_num.c cli/num.c $(LDLIBS)
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_num.c cli/num.c \
+		cli/numfmt.c $(LDLIBS)
 $(FB)/fuzz_args: tests/fuzz/fuzz_args.c $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH) \
     $(FB)/libfma.a
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_args.c \

@@ -1,5 +1,5 @@
 /*
- * test_num.c: unit tests of cli/num.c (number reading and printing).
+ * test_num.c: unit tests of cli/num.c and cli/numfmt.c (number reading and printing).
  *
  * Expected values come from outside the code under test: hex literals
  * checked against Python's correctly rounded float() and float.hex(),
