@@ -145,7 +145,7 @@ $(B)/cli/bench.o: cli/bench.c $(CLIH) cli/ref.h
 $(B)/cli/ref.o: cli/ref.c cli/ref.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/ref.c
-$(B)/cli/num.o: cli/num.c cli/num.h
+$(B)/cli/num.o: cli/num.c cli/num.h cli/lemire_tables.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/num.c
 $(B)/cli/numfmt.o: cli/numfmt.c cli/num.h cli/ryu_tables.h
@@ -170,7 +170,7 @@ $(B)/cli/big.o: cli/big.c cli/big.h
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
 $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/numfmt.c \
-    cli/num.h cli/ryu_tables.h
+    cli/num.h cli/ryu_tables.h cli/lemire_tables.h
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c cli/numfmt.c \
 		$(LDLIBS)
 # the table of primitives, linked with the command line but its main
@@ -355,7 +355,8 @@ $(FB)/libfma.a: $(LIBSRC) $(LIBH)
 	fi; \
 	$(AR) $(ARFLAGS) $@ $(FB)/lib/*.o
 
-$(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/numfmt.c cli/num.h
+$(FB)/fuzz_num: tests/fuzz/fuzz_num.c cli/num.c cli/numfmt.c cli/num.h \
+    cli/lemire_tables.h
 	@mkdir -p $(FB)
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_num.c cli/num.c \
 		cli/numfmt.c $(LDLIBS)

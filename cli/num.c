@@ -7,6 +7,7 @@
  * cannot matter) and handed to strtod, which glibc rounds correctly,
  * unless the fast path below can round them itself.
  */
+#include <assert.h>
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -91,6 +92,87 @@ decode(const char *dig, size_t n, long long e)
 	return strtod(buf, NULL);
 }
 
+#ifdef __SIZEOF_INT128__
+#include "lemire_tables.h"
+
+__extension__ typedef unsigned __int128 u128;
+
+/* floor(x / 2^16) for any sign (>> of a negative number is the
+   implementation's business in C). */
+static int
+floor_shr16(int64_t x)
+{
+	return x >= 0 ? (int)(x >> 16) : -(int)((-x + 65535) >> 16);
+}
+
+/*
+ * Eisel and Lemire's reader (Lemire 2021, "Number parsing at a gigabyte
+ * per second", sections 5 and 6), written here from the paper: the
+ * double nearest to w * 10^q for every significant digit in the integer
+ * w (nonzero, so at most 19 digits), -342 <= q <= 308.  w, normalized to
+ * bit 63, times the 128-bit truncated power of five T (lemire_tables.h)
+ * gives the product's top bits; T is within one unit of its last bit of
+ * 5^q (scaled), so the true product lies in [w T, w (T + 1)), and when
+ * the 9 bits below the 55 kept (52 + the hidden bit + a rounding bit +
+ * a possible leading zero) are not all ones, no carry from the missing
+ * part can reach the kept ones; else a second product with T's low
+ * half refines them.  An all-ones low word after that could still take a
+ * carry from beyond T's 128 bits, unless the product is exact enough
+ * there: T is 5^q itself for 0 <= q <= 55 (5^55 < 2^128), and the paper
+ * shows the same for -27 <= q < 0; elsewhere such a number is left to
+ * strtod.  The binary exponent is floor(q log2(10)), from 217706/2^16
+ * (exact over the range), plus the normalization.  An exact tie (possible only for -4 <= q <=
+ * 23, where w 5^q is exact in the product) rounds to even.  Returns 1
+ * with *out, or 0 to leave the number to strtod: the tie test undecided,
+ * a subnormal or zero result, or an overflow.
+ */
+static int
+eisel_lemire(uint64_t w, int q, double *out)
+{
+	const uint64_t *t;
+	u128 p;
+	uint64_t hi, lo, m, bits;
+	int lz, up, e2;
+
+	assert(w != 0);
+	if (q < -342 || q > 308)
+		return 0;
+	t = pow10_128[q + 342];
+	lz = __builtin_clzll(w);
+	w <<= lz;
+	p = (u128)w * t[0];
+	hi = (uint64_t)(p >> 64);
+	lo = (uint64_t)p;
+	if ((hi & 0x1ff) == 0x1ff) {
+		uint64_t c = (uint64_t)(((u128)w * t[1]) >> 64);
+
+		lo += c;
+		hi += lo < c;	/* w T < 2^192: no carry out of hi */
+	}
+	if (lo == UINT64_MAX && (q < -27 || q > 55))
+		return 0;
+	up = (int)(hi >> 63);
+	m = hi >> (up + 9);
+	e2 = floor_shr16((int64_t)q * 217706) + 63 + up - lz + 1023;
+	if (e2 <= 0)
+		return 0;
+	if (lo <= 1 && q >= -4 && q <= 23 && (m & 3) == 1 &&
+	    (m << (up + 9)) == hi)
+		m &= ~(uint64_t)1;	/* exactly halfway: to even */
+	m += m & 1;
+	m >>= 1;
+	if (m >= (2ull << 52)) {	/* rounding carried into bit 53 */
+		m = 1ull << 52;
+		e2++;
+	}
+	if (e2 >= 0x7ff)
+		return 0;
+	bits = (m & ~(1ull << 52)) | (uint64_t)e2 << 52;
+	memcpy(out, &bits, sizeof *out);
+	return 1;
+}
+#endif
+
 #if FLT_EVAL_METHOD == 0
 /*
  * The common short decimal ("-1.25", "0.5", "3e-2") in one pass: at most
@@ -150,8 +232,17 @@ fast_decimal(const char *s, size_t len, double *out)
 		*out = neg ? -0.0 : 0.0;
 		return 1;
 	}
-	if (m > (1ull << 53) || e < -22 || e > 22)
+	if (m > (1ull << 53) || e < -22 || e > 22) {
+#ifdef __SIZEOF_INT128__
+		/* every significant digit is in m: Eisel-Lemire decides */
+		if (!eisel_lemire(m, e, &d))
+			return 0;
+		*out = neg ? -d : d;
+		return 1;
+#else
 		return 0;
+#endif
+	}
 	d = (double)m;
 	d = e < 0 ? d / pow10tab[-e] : d * pow10tab[e];
 	*out = neg ? -d : d;

@@ -724,7 +724,7 @@ test_fast(void)
 {
 	char s[64], why[160];
 	double got, want;
-	int i, bad, nd, e, k;
+	int i, bad, nd, e, k, st;
 
 	parse_ok("num-10.1", "9007199254740992", 0x1p53);
 	/* 2^53 + 1: halfway between 2^53 and 2^53 + 2, to even */
@@ -780,6 +780,100 @@ test_fast(void)
 	snprintf(detail, sizeof detail, "%d bad, first: %s", bad, why);
 	check_report(bad == 0, "num-10.17",
 	    "200000 random decimals of 1-19 digits match strtod", detail);
+
+	/*
+	 * The Eisel-Lemire range: 1-19 significant digits with exponents
+	 * over the whole double range and past it (-360 .. 330), and the
+	 * 17-digit forms of random doubles, every one against strtod.
+	 */
+	bad = 0;
+	why[0] = '\0';
+	for (i = 0; i < 400000; i++) {
+		uint64_t u = xorshift();
+		int n;
+
+		if (i % 2) {
+			nd = 1 + (int)(u % 19);
+			e = (int)((u >> 8) % 691) - 360;
+			n = 0;
+			for (k = 0; k < nd; k++)
+				s[n++] = (char)('0' + (xorshift() % 10));
+			n += snprintf(s + n, sizeof s - (size_t)n, "e%d", e);
+		} else
+			n = snprintf(s, sizeof s, "%.*g", 15 + (int)(u % 5),
+			    random_double(i / 2));
+		want = strtod(s, NULL);
+		got = 12345;
+		st = num_parse(s, (size_t)n, &got);
+		/* num.h: a nonzero decimal that over- or underflows to 0 or
+		   inf is NUM_ERANGE (every digit string here is nonzero but
+		   for all zeros, which strtod reads as 0 too) */
+		if ((want == 0 && strspn(s, "0") < strcspn(s, "e")) ||
+		    isinf(want) ? st != NUM_ERANGE : (st != NUM_OK ||
+		    memcmp(&got, &want, sizeof got) != 0)) {
+			if (bad++ == 0)
+				snprintf(why, sizeof why, "\"%s\": status %d got "
+				    "%a want %a", s, st, got, want);
+		}
+	}
+	snprintf(detail, sizeof detail, "%d bad, first: %s", bad, why);
+	check_report(bad == 0, "num-10.26", "400000 random decimals of 1-19 "
+	    "digits at every exponent, and 15-19 digit forms of random doubles,"
+	    " match strtod", detail);
+
+	/*
+	 * Hard cases for the fast reader: the decimal midpoints between
+	 * adjacent doubles, cut to 19 digits and nudged a unit either way
+	 * (so each lies just off a tie and must round to its side), and
+	 * exact ties of small exponents (2^53 + 1 times a power of ten
+	 * that keeps it exact: to even).
+	 */
+	bad = 0;
+	why[0] = '\0';
+	for (i = 0; i < 20000; i++) {
+		double x = fabs(random_double(i)), y = nextafter(x, INFINITY);
+		char mid[64];
+		int n, j;
+
+		if (!isfinite(y) || x < 0x1p-1000)
+			continue;
+		/* (x + y)/2 in 19 significant digits: %.18e of the long
+		   double midpoint is not exact, so go through both ends */
+		snprintf(mid, sizeof mid, "%.18e", x / 2 + y / 2);
+		for (j = -1; j <= 1; j++) {
+			n = snprintf(s, sizeof s, "%s", mid);
+			if (j != 0) {
+				/* the last mantissa digit moved by one */
+				char *ep = strchr(s, 'e');
+
+				if (ep == NULL || ep[-1] == '.' ||
+				    (j < 0 && ep[-1] == '0') ||
+				    (j > 0 && ep[-1] == '9'))
+					continue;
+				ep[-1] = (char)(ep[-1] + j);
+			}
+			want = strtod(s, NULL);
+			got = 12345;
+			if (num_parse(s, (size_t)n, &got) != NUM_OK ||
+			    memcmp(&got, &want, sizeof got) != 0) {
+				if (bad++ == 0)
+					snprintf(why, sizeof why, "\"%s\": got %a "
+					    "want %a", s, got, want);
+			}
+		}
+	}
+	/* exact ties through the fast reader's range (num-10.2 and 10.3
+	   read the same values as plain integers): 2^53 + 1 = 9007199254740993
+	   is halfway between 2^53 and 2^53 + 2, to even 2^53; 2^53 + 3 to
+	   2^53 + 4; DBL_MAX's neighbourhood; the smallest normal */
+	parse_ok("num-10.27", "90071992547409930e-1", 0x1p53);
+	parse_ok("num-10.28", "9007199254740995000e-3", 0x1p53 + 4);
+	parse_ok("num-10.29", "1.7976931348623157e308", DBL_MAX);
+	parse_ok("num-10.30", "2.2250738585072014e-308", 0x1p-1022);
+	parse_ok("num-10.31", "1.7976931348623158e308", DBL_MAX);
+	snprintf(detail, sizeof detail, "%d bad, first: %s", bad, why);
+	check_report(bad == 0, "num-10.32", "near-midpoints of 20000 random "
+	    "double pairs, 19 digits, match strtod", detail);
 
 	/* Subnormal and boundary printing, from Python's repr(). */
 	fmt("num-10.18", 0x0.8p-1022, 0, "1.1125369292536007e-308");
