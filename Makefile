@@ -40,7 +40,8 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
 	cli/big.h
-CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/numfmt.o \
+CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
+	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
@@ -125,6 +126,9 @@ $(B)/cli/main.o: cli/main.c $(CLIH)
 $(B)/cli/parse.o: cli/parse.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/parse.c
+$(B)/cli/options.o: cli/options.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/options.c
 $(B)/cli/diag.o: cli/diag.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/diag.c
@@ -174,7 +178,8 @@ $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/numfmt.c \
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c cli/numfmt.c \
 		$(LDLIBS)
 # the table of primitives, linked with the command line but its main
-TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/numfmt.o \
+TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/options.o \
+	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
 	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o
@@ -329,7 +334,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
-FUZZ_CLISRC = cli/parse.c cli/num.c cli/numfmt.c cli/out.c cli/show.c cli/json.c cli/exact.c \
+FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c cli/show.c cli/json.c cli/exact.c \
 	cli/prim.c cli/bench.c cli/ref.c cli/diag.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
