@@ -44,7 +44,7 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o \
-	$(B)/cli/diag.o
+	$(B)/cli/diag.o $(B)/cli/svg.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
@@ -159,6 +159,9 @@ $(B)/cli/show.o: cli/show.c $(CLIH)
 $(B)/cli/json.o: cli/json.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/json.c
+$(B)/cli/svg.o: cli/svg.c cli/svg.h $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/svg.c
 $(B)/cli/big.o: cli/big.c cli/big.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/big.c
@@ -170,7 +173,7 @@ $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/num.h
 # the table of primitives, linked with the command line but its main
 TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/num.o $(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
-	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o
+	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
     $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
@@ -323,7 +326,7 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
 FUZZ_CLISRC = cli/parse.c cli/num.c cli/out.c cli/show.c cli/json.c cli/exact.c \
-	cli/prim.c cli/bench.c cli/ref.c cli/diag.c
+	cli/prim.c cli/bench.c cli/ref.c cli/diag.c cli/svg.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

@@ -74,6 +74,7 @@ struct exercise {
 
 struct exact;
 struct bench_prim;
+struct svg;
 
 /*
  * What the command line knows of a primitive: one row of the table in
@@ -130,6 +131,9 @@ struct prim_desc {
 	/* The bench's generators, references and bare floor (bench.c);
 	   NULL: not benchmarked. */
 	const struct bench_prim *bench;
+	/* --svg=FILE: the picture (svg.c) of ex, run with everything
+	   needed; NULL: the primitive has no picture (--svg is refused). */
+	void	(*svg)(const struct exercise *ex, struct svg *sv);
 };
 
 /* prim_desc.flags */

@@ -172,6 +172,7 @@ static const struct {
 	{ "--method=M", OM_MAIN | OM_SCENE },
 	{ "--digits=N", OM_MAIN | OM_SCENE }, { "--batch", OM_MAIN },
 	{ "--any", OM_SCENE }, { "--all", OM_SCENE },
+	{ "--svg=FILE", OM_MAIN },
 	{ "--help", OM_MAIN | OM_SCENE }, { "--version", OM_MAIN | OM_SCENE },
 };
 #define NOPTIONS (int)(sizeof options / sizeof options[0])
@@ -186,6 +187,10 @@ unknown_option(const char *a, int scene)
 	if (!scene && (strcmp(a, "--any") == 0 || strcmp(a, "--all") == 0))
 		cli_die("%s: a query for scenes only (raycalc %s scene FILE "
 		    "o=... d=...)", a, a);
+	if (scene && strncmp(a, "--svg", 5) == 0)
+		cli_die("%.80s: a picture is of one exercise, not in scene "
+		    "mode (draw the primitive alone: raycalc --svg=FILE "
+		    "PRIMITIVE ...)", a);
 	/* the names compared without their "=X", as the word without its
 	   "=value" */
 	for (i = 0; i < NOPTIONS; i++) {

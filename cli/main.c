@@ -16,6 +16,7 @@
 #include "exact.h"
 #include "num.h"
 #include "out.h"
+#include "svg.h"
 
 #define die cli_die
 
@@ -74,6 +75,9 @@ static const char help_text[] =
     "  --no-exact     leave the exact answers out (not with --exact)\n"
     "  --digits=N     print N significant digits (1-17)\n"
     "  --ascii        ASCII symbols only (default in a non-UTF-8 locale)\n"
+    "  --svg=FILE     also draw the exercise as an SVG picture into FILE;\n"
+    "                 --svg=- writes it to stdout instead of the derivation\n"
+    "                 (not with --json or --brief; not in batch or scene mode)\n"
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
     "\n"
@@ -117,9 +121,9 @@ cli_version(void)
  * that adds -q to a --json command still gets every step and bound.
  */
 static unsigned
-need_for(const struct opts *op)
+need_for(const struct opts *op, const char *svg)
 {
-	if (op->brief && !op->json)
+	if (op->brief && !op->json && svg == NULL)
 		return RC_NEED_T | RC_NEED_POINT;
 	return RC_NEED_EVERYTHING;
 }
@@ -130,7 +134,7 @@ main(int argc, char **argv)
 	struct opts op;
 	struct exercise ex;
 	struct input in;
-	const char *method_word = NULL;
+	const char *method_word = NULL, *svg = NULL;
 	char err[512], list[128];
 	int i, prim = -1, ascii_opt = 0, nopt_end = 0;
 
@@ -155,6 +159,16 @@ main(int argc, char **argv)
 		if (!nopt_end && a[0] == '-' && common_option(a, &op, &ascii_opt,
 		    &method_word))
 			continue;
+		if (!nopt_end && strncmp(a, "--svg", 5) == 0 &&
+		    (a[5] == '=' || a[5] == '\0')) {
+			if (a[5] == '\0' || a[6] == '\0')
+				die("%s: give the picture's file, --svg=FILE "
+				    "(--svg=- for stdout)", a);
+			if (svg && strcmp(svg, a + 6) != 0)
+				die("--svg=%.80s and %.80s: choose one", svg, a);
+			svg = a + 6;
+			continue;
+		}
 		if (!nopt_end && a[0] == '-' && strchr(a, '=') == NULL) {
 			if (strcmp(a, "--") == 0)
 				nopt_end = 1;
@@ -196,6 +210,14 @@ main(int argc, char **argv)
 		}
 	}
 	opts_check(&op);
+	if (svg && op.batch)
+		die("--svg and --batch: a picture is of one exercise, not of "
+		    "a batch");
+	if (svg && strcmp(svg, "-") == 0 && (op.json || op.brief))
+		die("--svg=- and %s: both would write stdout (give --svg a "
+		    "file)", op.json ? "--json" : "--brief");
+	if (svg && prims[prim].svg == NULL)
+		die("--svg: no picture for %s", prims[prim].name);
 	if (op.batch) {
 		/* batch prints --brief or JSON Lines: no symbols */
 		out_init(1, op.digits);
@@ -203,7 +225,8 @@ main(int argc, char **argv)
 		return batch_main(prim, &in, &op);
 	}
 	if (exercise_build(prim, &in, &ex, err, sizeof err) != 0 ||
-	    exercise_run(&ex, op.method, need_for(&op), err, sizeof err) != 0 ||
+	    exercise_run(&ex, op.method, need_for(&op, svg), err,
+	    sizeof err) != 0 ||
 	    (op.exact == 1 && exact_required(&ex, err, sizeof err) != 0))
 		die("%s", err);
 
@@ -213,6 +236,12 @@ main(int argc, char **argv)
 	    op.digits);
 	op.ascii = ascii_opt;
 	out_set_dim(ex.dim);
+	/* the picture first: a file that cannot be written is an error
+	   before anything reaches stdout */
+	if (svg && svg_write(&ex, &op, svg, err, sizeof err) != 0)
+		die("%s", err);
+	if (svg && strcmp(svg, "-") == 0)
+		return finish(exercise_hit(&ex) ? 0 : 1);
 	if (op.json)
 		show_json(&ex, &op);
 	else if (op.brief)

@@ -363,13 +363,13 @@ const struct prim_desc prims[P_NPRIM] = {
 		NULL, NULL,
 		build_sphere, kernel_sphere, run_ray, hit_ray, show_sphere,
 		brief_ray, json_hits_ray, json_sphere, json_exact_quadric,
-		exact_sphere, bounds_sphere, &bench_sphere
+		exact_sphere, bounds_sphere, &bench_sphere, svg_sphere
 	},
 	[P_PLANE] = {
 		"plane", "line", params_plane, RC_PRIM_PLANE, 0, NULL, NULL,
 		build_plane, kernel_plane, run_ray, hit_ray, show_plane,
 		brief_ray, json_hits_ray, json_plane, json_exact_plane,
-		exact_plane, bounds_plane, &bench_plane
+		exact_plane, bounds_plane, &bench_plane, svg_plane
 	},
 	[P_TRIANGLE] = {
 		"triangle", NULL, params_triangle, RC_PRIM_TRIANGLE, PD_BARY,
@@ -377,13 +377,13 @@ const struct prim_desc prims[P_NPRIM] = {
 		build_triangle, kernel_triangle, run_ray, hit_ray,
 		show_triangle, brief_ray, json_hits_ray, json_triangle,
 		json_exact_triangle, exact_triangle, bounds_triangle,
-		&bench_triangle
+		&bench_triangle, svg_triangle
 	},
 	[P_BOX] = {
 		"box", "rectangle", params_box, RC_PRIM_BOX, 0, NULL, NULL,
 		build_box, kernel_box, run_ray, hit_ray, show_box, brief_ray,
 		json_hits_ray, json_box, json_exact_box, exact_box, bounds_box,
-		&bench_box
+		&bench_box, svg_box
 	},
 	[P_CYLINDER] = {
 		"cylinder", NULL, params_cylinder, RC_PRIM_CYLINDER, PD_PARTS,
@@ -391,14 +391,14 @@ const struct prim_desc prims[P_NPRIM] = {
 		build_cylinder, kernel_cylinder, run_ray, hit_ray,
 		show_cylinder, brief_ray, json_hits_ray, json_cylinder,
 		json_exact_quadric, exact_cylinder, bounds_cylinder,
-		&bench_cylinder
+		&bench_cylinder, svg_cylinder
 	},
 	[P_BARYCENTRIC] = {
 		"barycentric", "barycentric", params_bary, RC_PRIM_BARYCENTRIC, 0,
 		TRI_DEGENERATE, "C",
 		build_bary, NULL, run_bary, hit_bary, show_bary, brief_bary,
 		json_hits_bary, json_bary, json_exact_bary, exact_bary, NULL,
-		NULL
+		NULL, svg_bary
 	},
 };
 

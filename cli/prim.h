@@ -1,7 +1,7 @@
 /*
  * prim.h: the hooks of the primitives' table rows (prim.c) that live
  * with their kind of output: the derivations (show.c), the JSON
- * (json.c) and the exact engine (exact.c).  Only prim.c calls them
+ * (json.c), the exact engine (exact.c) and the pictures (svg.c).  Only prim.c calls them
  * directly; everything else goes through prims[].
  */
 #ifndef PRIM_H
@@ -30,6 +30,14 @@ void	json_exact_plane(const struct exercise *ex);
 void	json_exact_triangle(const struct exercise *ex);
 void	json_exact_box(const struct exercise *ex);
 void	json_exact_bary(const struct exercise *ex);
+
+/* the pictures (svg.c): the views of each, in raycalc(1) */
+void	svg_sphere(const struct exercise *ex, struct svg *sv);
+void	svg_plane(const struct exercise *ex, struct svg *sv);
+void	svg_triangle(const struct exercise *ex, struct svg *sv);
+void	svg_box(const struct exercise *ex, struct svg *sv);
+void	svg_cylinder(const struct exercise *ex, struct svg *sv);
+void	svg_bary(const struct exercise *ex, struct svg *sv);
 
 void	exact_sphere(const struct exercise *ex, struct exact *X);
 void	exact_plane(const struct exercise *ex, struct exact *X);
