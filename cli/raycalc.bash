@@ -98,9 +98,10 @@ _raycalc() {
 	-*)
 		reply+=($options)
 		# --batch is a primitive's and a scene's, --any, --all and
-		# --explain a scene's
+		# --explain a scene's, --svg= not a scene's
 		reply+=(--batch)
 		[[ -z $prim ]] && reply+=(--any --all --explain)
+		[[ -z $scene ]] && reply+=(--svg=)
 		;;
 	*=*)
 		;;	# a value: nothing to offer
