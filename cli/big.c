@@ -30,6 +30,10 @@ _Static_assert(sizeof(double) == sizeof(uint64_t) && DBL_MANT_DIG == 53 &&
 #define TEN9 1000000000u	/* the largest power of ten in a limb */
 #define FIVE13 1220703125u	/* and of five */
 
+/* Double words for the gcd (GCC's and Clang's, as lib/bz.h uses). */
+__extension__ typedef unsigned __int128 u128;
+__extension__ typedef __int128 i128;
+
 #ifdef BIG_TEST_ALLOC
 /*
  * Test builds only: allocations left before each one fails (negative:
@@ -500,20 +504,6 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 	return BIG_OK;
 }
 
-/* The number of trailing zero bits of a != 0. */
-static size_t
-low_zeros(const big *a)
-{
-	size_t i = 0, z = 0;
-	uint32_t v;
-
-	while (a->d[i] == 0)
-		i++;
-	for (v = a->d[i]; !(v & 1); v >>= 1)
-		z++;
-	return i * LIMB_BITS + z;
-}
-
 /* |a| < 2^64 as an integer */
 static uint64_t
 to_u64(const big *a)
@@ -522,13 +512,37 @@ to_u64(const big *a)
 	    (uint64_t)a->d[1] << 32 | a->d[0];
 }
 
-/* gcd of two words, x odd, y != 0: the binary algorithm on registers */
+/* Trailing zero bits of x != 0: a byte at a time, then a bit. */
+static int
+ctz64(uint64_t x)
+{
+	int n = 0;
+
+	assert(x != 0);
+	while (!(x & 0xFF)) {
+		x >>= 8;
+		n += 8;
+	}
+	while (!(x & 1)) {
+		x >>= 1;
+		n++;
+	}
+	return n;
+}
+
+/* gcd of two words, gcd(0, y) = y: the binary algorithm on registers
+   (Stein; TAOCP 4.5.2 algorithm B). */
 static uint64_t
 gcd_u64(uint64_t x, uint64_t y)
 {
+	int k;
+
+	if (x == 0 || y == 0)
+		return x | y;
+	k = ctz64(x | y);
+	x >>= ctz64(x);
 	while (y) {
-		while (!(y & 1))
-			y >>= 1;
+		y >>= ctz64(y);
 		if (x > y) {
 			uint64_t t = x;
 
@@ -537,51 +551,163 @@ gcd_u64(uint64_t x, uint64_t y)
 		}
 		y -= x;
 	}
-	return x;
+	return x << k;
+}
+
+/* 64 bits of |a| from bit pos up: floor(|a| / 2^pos) mod 2^64. */
+static uint64_t
+bits64_at(const big *a, size_t pos)
+{
+	size_t w = pos / LIMB_BITS, i;
+	int s = (int)(pos % LIMB_BITS);
+	uint64_t v = 0;
+	uint32_t l[3];
+
+	for (i = 0; i < 3; i++)
+		l[i] = w + i < a->n ? a->d[w + i] : 0;
+	v = (uint64_t)l[1] << 32 | l[0];
+	if (s)
+		v = v >> s | (uint64_t)l[2] << (64 - s);
+	return v;
+}
+
+/* |x| mod y for 0 < y < 2^64: one pass, as mod_small. */
+static uint64_t
+mod_u64(const big *x, uint64_t y)
+{
+	u128 t = 0;
+	size_t i;
+
+	assert(y != 0);
+	for (i = x->n; i-- > 0;)
+		t = (t << 32 | x->d[i]) % y;
+	return (uint64_t)t;
 }
 
 /*
- * r = gcd(|a|, |b|): the binary algorithm (Stein; TAOCP 4.5.2 algorithm
- * B), in place on two copies: shifts and subtractions need no memory
- * beyond the copies, where Euclid's remainders would allocate at every
- * step, and the last 64 bits of it in registers.  O(bits^2 / 32) limb
- * operations.
+ * One step of Lehmer's algorithm (TAOCP 4.5.2 algorithm L, in the form
+ * of HAC 14.57 with Collins's test) on x >= y > 0: the quotients of
+ * Euclid's algorithm on the top LEHMER_BITS bits of x (and the same
+ * bits of y), taken while the two bounds (xh + A)/(yh + C) and
+ * (xh + B)/(yh + D) agree, are those of x and y themselves, so the
+ * cofactors A, B, C, D they build take x, y to A x + B y, C x + D y,
+ * two consecutive remainders.  Returns 0 with the matrix in m[] when at
+ * least one quotient was found, -1 when none was (then the caller does
+ * one division step).  With xh < 2^61 every cofactor, and every
+ * intermediate sum, stays below 2^62 in magnitude.
+ */
+#define LEHMER_BITS 61
+static int
+lehmer_matrix(const big *x, const big *y, int64_t m[4])
+{
+	size_t bits = big_bits(x);
+	size_t pos = bits > LEHMER_BITS ? bits - LEHMER_BITS : 0;
+	int64_t xh = (int64_t)bits64_at(x, pos), yh = (int64_t)bits64_at(y, pos);
+	int64_t A = 1, B = 0, C = 0, D = 1, q, t;
+
+	assert(big_cmpabs(x, y) >= 0 && y->n > 0);
+	while (yh + C != 0 && yh + D != 0) {
+		q = (xh + A) / (yh + C);
+		if (q != (xh + B) / (yh + D))
+			break;
+		t = A - q * C;
+		A = C;
+		C = t;
+		t = B - q * D;
+		B = D;
+		D = t;
+		t = xh - q * yh;
+		xh = yh;
+		yh = t;
+	}
+	if (B == 0)
+		return -1;
+	m[0] = A;
+	m[1] = B;
+	m[2] = C;
+	m[3] = D;
+	return 0;
+}
+
+/* (x, y) = (m0 x + m1 y, m2 x + m3 y) in place, limb by limb; y has
+   room for x->n limbs.  Both results are known to be >= 0. */
+static void
+lehmer_apply(big *x, big *y, const int64_t m[4])
+{
+	i128 s = 0, t = 0;
+	size_t i, n = x->n;
+
+	for (i = y->n; i < n; i++)
+		y->d[i] = 0;
+	for (i = 0; i < n; i++) {
+		i128 xi = x->d[i], yi = y->d[i];
+
+		s += m[0] * xi + m[1] * yi;
+		t += m[2] * xi + m[3] * yi;
+		x->d[i] = (uint32_t)(s & LIMB_MAX);
+		y->d[i] = (uint32_t)(t & LIMB_MAX);
+		/* exact divisions: floor(s / 2^32) without a signed shift */
+		s = (s - (s & LIMB_MAX)) / ((i128)1 << 32);
+		t = (t - (t & LIMB_MAX)) / ((i128)1 << 32);
+	}
+	assert(s == 0 && t == 0);
+	y->n = n;
+	trim(x);
+	trim(y);
+}
+
+/*
+ * r = gcd(|a|, |b|): Lehmer's algorithm on two copies while the larger
+ * has more than 64 bits, a division step where its matrix is trivial
+ * (the quotient is too large for the leading words), then the binary
+ * algorithm in registers.  Each Lehmer step removes about 30 bits at
+ * the cost of one pass over the limbs.
  */
 int
 big_gcd(big *r, const big *a, const big *b)
 {
 	big x, y, t;
-	size_t k;
+	int64_t m[4];
 	int st = BIG_ENOMEM;
 
 	big_init(&x);
 	big_init(&y);
-	if (big_copy(&x, a) || big_copy(&y, b))
-		goto out;
-	x.neg = y.neg = 0;
-	if (x.n == 0 || y.n == 0) {
-		st = big_copy(r, x.n == 0 ? &y : &x);
+	if (big_cmpabs(a, b) < 0) {
+		const big *c = a;
+
+		a = b;
+		b = c;
+	}
+	/* |a| >= |b| */
+	if (b->n <= 2 && a->n <= 2) {
+		st = set_u64(r, gcd_u64(to_u64(a), to_u64(b)), 0);
 		goto out;
 	}
-	k = low_zeros(&x) < low_zeros(&y) ? low_zeros(&x) : low_zeros(&y);
-	(void)big_shr(&x, &x, low_zeros(&x));	/* in place: cannot fail */
-	while (y.n > 2 || x.n > 2) {
-		if (y.n == 0)
+	if (big_copy(&x, a) || big_copy(&y, b) || grow(&y, x.n))
+		goto out;
+	x.neg = y.neg = 0;
+	while (x.n > 2 && y.n > 0) {
+		if (y.n <= 2) {
+			/* one pass: x mod y fits in registers */
+			uint64_t v = to_u64(&y);
+
+			(void)set_u64(&x, gcd_u64(v, mod_u64(&x, v)), 0);
+			y.n = 0;
 			break;
-		(void)big_shr(&y, &y, low_zeros(&y));
-		if (big_cmpabs(&x, &y) > 0) {
+		}
+		if (lehmer_matrix(&x, &y, m) == 0)
+			lehmer_apply(&x, &y, m);
+		else {
+			/* x mod y, then swap: |rem| < |y| */
+			if (big_divmod(NULL, &x, &x, &y))
+				goto out;
 			t = x;
 			x = y;
 			y = t;
 		}
-		(void)big_sub(&y, &y, &x);	/* in place, y >= x */
 	}
-	if (y.n > 0 && (st = set_u64(&x, gcd_u64(to_u64(&x), to_u64(&y)),
-	    0)) != BIG_OK)
-		goto out;
-	st = BIG_ENOMEM;
-	if (big_shl(&x, &x, k))
-		goto out;
+	if (y.n > 0 && set_u64(&x, gcd_u64(to_u64(&x), to_u64(&y)), 0))
+		goto out;	/* cannot fail: x has room for 2 limbs */
 	t = *r;
 	*r = x;
 	x = t;

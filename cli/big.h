@@ -86,7 +86,8 @@ int	big_mul(big *r, const big *a, const big *b);
  * Schoolbook (Knuth's algorithm D): O(len(a)·len(b)).
  */
 int	big_divmod(big *q, big *rem, const big *a, const big *b);
-/* r = gcd(|a|, |b|) >= 0; gcd(0, 0) = 0.  Euclid, quadratic. */
+/* r = gcd(|a|, |b|) >= 0; gcd(0, 0) = 0.  Lehmer's algorithm on 61-bit
+   leading words, then binary in registers: quadratic, ~30 bits a pass. */
 int	big_gcd(big *r, const big *a, const big *b);
 /* -1, 0 or 1 as a <, =, > b (big_cmpabs: as |a| <, =, > |b|).  These
    and big_sign and big_bits cannot fail. */

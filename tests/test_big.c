@@ -634,6 +634,176 @@ test_gcd(void)
 	big_free(&r);
 }
 
+/* Trailing zero bits of a != 0, from the limbs. */
+static size_t
+tz(const big *a)
+{
+	size_t i = 0, z = 0;
+	uint32_t v;
+
+	while (a->d[i] == 0)
+		i++;
+	for (v = a->d[i]; !(v & 1); v >>= 1)
+		z++;
+	return i * 32 + z;
+}
+
+/*
+ * The oracle: gcd(|a|, |b|) by the plain binary algorithm (Stein) on
+ * the public operations alone, one bit at a time: slow, obviously
+ * right, and independent of big_gcd.
+ */
+static int
+slow_gcd(big *r, const big *a, const big *b)
+{
+	big x, y, t;
+	size_t k;
+	int st;
+
+	big_init(&x);
+	big_init(&y);
+	if ((st = big_copy(&x, a)) || (st = big_copy(&y, b)))
+		goto out;
+	x.neg = y.neg = 0;
+	if (x.n == 0 || y.n == 0) {
+		st = big_copy(r, x.n == 0 ? &y : &x);
+		goto out;
+	}
+	k = tz(&x) < tz(&y) ? tz(&x) : tz(&y);
+	if ((st = big_shr(&x, &x, tz(&x))))
+		goto out;
+	while (y.n > 0) {
+		if ((st = big_shr(&y, &y, tz(&y))))
+			goto out;
+		if (big_cmp(&x, &y) > 0) {
+			t = x;
+			x = y;
+			y = t;
+		}
+		if ((st = big_sub(&y, &y, &x)))
+			goto out;
+	}
+	st = big_shl(r, &x, k);
+out:
+	big_free(&x);
+	big_free(&y);
+	return st;
+}
+
+/* x = 2^k */
+static int
+pow2(big *x, size_t k)
+{
+	return big_set_i64(x, 1) || big_shl(x, x, k);
+}
+
+/*
+ * 4b. big_gcd against slow_gcd, each order and sign: random operands of
+ * 0 to 20 limbs; planted common factors of up to 12 limbs; equal
+ * operands; 1; powers of two (alone and as factors); consecutive
+ * Fibonacci numbers (every quotient 1: the longest Euclid); a and
+ * a·q + 1 and a + 1 (large or tiny quotients, equal leading words); and
+ * operands of 1 to 4 limbs (the register paths).
+ */
+static void
+test_gcd_oracle(void)
+{
+	big a, b, c, g, h, f0, f1;
+	char id[32];
+	int i, kind, good, nfail = 0, ncase = 0;
+
+	big_init(&a);
+	big_init(&b);
+	big_init(&c);
+	big_init(&g);
+	big_init(&h);
+	big_init(&f0);
+	big_init(&f1);
+	for (i = 0; i < 3000; i++) {
+		int st = 0;
+
+		kind = i % 10;
+		snprintf(id, sizeof id, "big-4b.%d", kind + 1);
+		switch (kind) {
+		case 0:	/* random, any sizes */
+			st = rand_big(&a, 20) || rand_big(&b, 20);
+			break;
+		case 1:	/* a planted large factor */
+			st = rand_big(&a, 8) || rand_big(&b, 8) ||
+			    rand_big(&c, 12) || big_mul(&a, &a, &c) ||
+			    big_mul(&b, &b, &c);
+			break;
+		case 2:	/* equal, or equal up to the sign */
+			st = rand_big(&a, 16) || big_copy(&b, &a) ||
+			    (i & 16 ? big_neg(&b, &b) : 0);
+			break;
+		case 3:	/* 1 and something */
+			st = rand_big(&a, 16) || big_set_i64(&b, i & 16 ? -1 : 1);
+			break;
+		case 4:	/* powers of two, and times them */
+			st = pow2(&a, (size_t)(rnd() % 700)) ||
+			    pow2(&b, (size_t)(rnd() % 700)) ||
+			    (i & 16 ? rand_big(&c, 6) || big_mul(&b, &b, &c) : 0);
+			break;
+		case 5:	/* consecutive Fibonacci numbers, F(n), F(n+1) */
+			st = big_set_i64(&f0, 0) || big_set_i64(&f1, 1);
+			for (int j = (int)(rnd() % 900); !st && j > 0; j--)
+				st = big_add(&g, &f0, &f1) ||
+				    big_copy(&f0, &f1) || big_copy(&f1, &g);
+			st = st || big_copy(&a, &f0) || big_copy(&b, &f1) ||
+			    (i & 16 ? rand_big(&c, 4) || big_mul(&a, &a, &c) ||
+			    big_mul(&b, &b, &c) : 0);
+			break;
+		case 6:	/* a and a·q + 1, q of 1 to 3 limbs */
+			st = rand_big(&a, 14) || rand_big(&c, 3) ||
+			    big_mul(&b, &a, &c) || big_set_i64(&g, 1) ||
+			    big_add(&b, &b, &g);
+			break;
+		case 7:	/* a and a + 1, a + 2^k: equal leading words */
+			st = rand_big(&a, 14) || pow2(&g, (size_t)(rnd() % 64)) ||
+			    big_add(&b, &a, &g);
+			break;
+		case 8:	/* small: the register paths */
+			st = rand_big(&a, 4) || rand_big(&b, 4);
+			break;
+		default: /* one large, one small, and a shared factor */
+			st = rand_big(&a, 18) || rand_big(&b, 3) ||
+			    rand_big(&c, 2) || big_mul(&a, &a, &c) ||
+			    big_mul(&b, &b, &c);
+			break;
+		}
+		if (!ok(id, st ? BIG_ENOMEM : BIG_OK) ||
+		    !ok(id, slow_gcd(&h, &a, &b)))
+			continue;
+		ncase++;
+		good = 1;
+		/* both orders, and b aliased as the result */
+		if (ok(id, big_gcd(&g, &a, &b)))
+			good &= big_cmp(&g, &h) == 0;
+		if (ok(id, big_gcd(&g, &b, &a)))
+			good &= big_cmp(&g, &h) == 0;
+		if (ok(id, big_copy(&c, &b)) && ok(id, big_gcd(&c, &a, &c)))
+			good &= big_cmp(&c, &h) == 0;
+		if (!good && nfail++ < 5) {
+			snprintf(detail, sizeof detail, "a %.400s b %.400s "
+			    "want %.300s got %.300s", dec(&a), dec(&b), dec(&h),
+			    dec(&g));
+			check_report(0, id, "big_gcd = the binary gcd", detail);
+		}
+	}
+	snprintf(detail, sizeof detail, "%d of %d cases differ", nfail, ncase);
+	check_report(nfail == 0 && ncase == 3000, "big-4b",
+	    "big_gcd equals an independent binary gcd on 3000 operand pairs "
+	    "of ten kinds", detail);
+	big_free(&a);
+	big_free(&b);
+	big_free(&c);
+	big_free(&g);
+	big_free(&h);
+	big_free(&f0);
+	big_free(&f1);
+}
+
 /*
  * 5. isqrt on random n >= 0, and on s^2, s^2 - 1 and s^2 + 1 of random s:
  * r^2 <= n < (r+1)^2, and the perfect-square flag exactly when r^2 = n.
@@ -1428,6 +1598,7 @@ main(void)
 #endif
 	test_identities();
 	test_gcd();
+	test_gcd_oracle();
 	test_sqrt();
 	test_big_double();
 	test_rat_dec();
