@@ -512,22 +512,29 @@ to_u64(const big *a)
 	    (uint64_t)a->d[1] << 32 | a->d[0];
 }
 
-/* Trailing zero bits of x != 0: a byte at a time, then a bit. */
+/* Trailing zero bits of x != 0: the instruction under GCC and Clang,
+   else a byte at a time, then a bit. */
 static int
 ctz64(uint64_t x)
 {
-	int n = 0;
-
 	assert(x != 0);
-	while (!(x & 0xFF)) {
-		x >>= 8;
-		n += 8;
+#if defined(__GNUC__) || defined(__clang__)
+	return __builtin_ctzll(x);
+#else
+	{
+		int n = 0;
+
+		while (!(x & 0xFF)) {
+			x >>= 8;
+			n += 8;
+		}
+		while (!(x & 1)) {
+			x >>= 1;
+			n++;
+		}
+		return n;
 	}
-	while (!(x & 1)) {
-		x >>= 1;
-		n++;
-	}
-	return n;
+#endif
 }
 
 /* gcd of two words, gcd(0, y) = y: the binary algorithm on registers
@@ -1102,15 +1109,74 @@ rat_copy(rat *r, const rat *a)
 	return BIG_OK;
 }
 
+/* Is |a| 1? */
+static int
+is_one(const big *a)
+{
+	return a->n == 1 && a->d[0] == 1;
+}
+
+/* Trailing zero bits of a != 0. */
+static size_t
+low_zeros(const big *a)
+{
+	size_t i = 0;
+
+	assert(a->n > 0);
+	while (a->d[i] == 0)
+		i++;
+	return i * LIMB_BITS + (size_t)ctz64(a->d[i]);
+}
+
+/* Is |a| a power of two (a != 0)? */
+static int
+is_pow2(const big *a)
+{
+	size_t z = low_zeros(a);
+
+	return z / LIMB_BITS == a->n - 1 &&
+	    a->d[a->n - 1] == (uint32_t)1 << (z % LIMB_BITS);
+}
+
+/*
+ * r = n/d, known to be in lowest terms (gcd(n, d) = 1, d != 0), taking
+ * ownership of n and d: only the sign moves to the numerator, and zero
+ * becomes 0/1.  Cannot fail but for that 1.
+ */
+static int
+adopt_rat(rat *r, big *n, big *d)
+{
+	int st = BIG_OK;
+
+	assert(d->n > 0);
+	if (d->neg) {
+		d->neg = 0;
+		n->neg = n->n > 0 ? !n->neg : 0;
+	}
+	if (n->n == 0 && (st = big_set_i64(d, 1)) != BIG_OK) {
+		big_free(n);
+		big_free(d);
+		return st;
+	}
+	rat_free(r);
+	r->num = *n;
+	r->den = *d;
+	big_init(n);
+	big_init(d);
+	return BIG_OK;
+}
+
 /*
  * r = n/d in lowest terms with d > 0, taking ownership of n and d (freed
- * whatever happens), so that every rat result goes through one
- * reduction.  d == 0 is BIG_EZERODIV, r unchanged.
+ * whatever happens).  d == 0 is BIG_EZERODIV, r unchanged.  A
+ * denominator 1 needs no gcd, and a power of two only a shift (the
+ * exact values of doubles).
  */
 static int
 make(rat *r, big *n, big *d)
 {
 	big g;
+	size_t z;
 	int st = BIG_ENOMEM;
 
 	big_init(&g);
@@ -1118,24 +1184,21 @@ make(rat *r, big *n, big *d)
 		st = BIG_EZERODIV;
 		goto out;
 	}
-	/* an integer (d = +-1) is in lowest terms: no gcd to take */
-	if (!(d->n == 1 && d->d[0] == 1) && big_gcd(&g, n, d))
+	if (n->n == 0 || is_one(d))
+		return adopt_rat(r, n, d);
+	if (is_pow2(d)) {
+		z = low_zeros(n) < low_zeros(d) ? low_zeros(n) : low_zeros(d);
+		(void)big_shr(n, n, z);		/* in place: cannot fail */
+		(void)big_shr(d, d, z);
+		return adopt_rat(r, n, d);
+	}
+	if (big_gcd(&g, n, d))
 		goto out;
-	if (g.n > 0 && !(g.n == 1 && g.d[0] == 1) &&
+	if (!is_one(&g) &&
 	    (big_divmod(n, NULL, n, &g) || big_divmod(d, NULL, d, &g)))
 		goto out;
-	if (d->neg) {
-		d->neg = 0;
-		n->neg = n->n > 0 ? !n->neg : 0;
-	}
-	if (n->n == 0 && big_set_i64(d, 1))
-		goto out;
-	rat_free(r);
-	r->num = *n;
-	r->den = *d;
-	big_init(n);
-	big_init(d);
-	st = BIG_OK;
+	big_free(&g);
+	return adopt_rat(r, n, d);
 out:
 	big_free(&g);
 	big_free(n);
@@ -1175,25 +1238,85 @@ rat_set_big(rat *r, const big *num, const big *den)
 	return make(r, &n, &d);
 }
 
-/* r = a ± b: (an·bd ± bn·ad) / (ad·bd), reduced once. */
+/*
+ * r = a ± b as in TAOCP 4.5.1: with g = gcd(ad, bd), the sum is
+ * t/(ad/g · bd) where t = an·(bd/g) ± bn·(ad/g), and gcd(t, ad/g · bd)
+ * = gcd(t, g), so the one gcd taken is of t with g, not of the full
+ * numerator and denominator; none at all when g = 1 (coprime
+ * denominators, an integer among them).  Equal denominators are the
+ * case g = ad.
+ */
 static int
 rat_addsub(rat *r, const rat *a, const rat *b, int sub)
 {
-	big n, d, t;
+	big n, d, t, g, s;
+	int st = BIG_ENOMEM;
 
 	big_init(&n);
 	big_init(&d);
 	big_init(&t);
-	if (big_mul(&n, &a->num, &b->den) || big_mul(&t, &b->num, &a->den) ||
-	    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)) ||
-	    big_mul(&d, &a->den, &b->den)) {
-		big_free(&n);
-		big_free(&d);
-		big_free(&t);
-		return BIG_ENOMEM;
+	big_init(&g);
+	big_init(&s);
+	if (is_one(&a->den) || is_one(&b->den)) {
+		/* an + bn·ad over ad, or an·bd + bn over bd: reduced, as
+		   gcd(an + bn·ad, ad) = gcd(an, ad) = 1 */
+		const rat *x = is_one(&a->den) ? b : a;
+
+		if (big_mul(&t, is_one(&a->den) ? &a->num : &b->num, &x->den) ||
+		    (x == a ? (sub ? big_sub(&n, &a->num, &t) :
+		    big_add(&n, &a->num, &t)) : (sub ? big_sub(&n, &t, &b->num) :
+		    big_add(&n, &t, &b->num))) || big_copy(&d, &x->den))
+			goto fail;
+		goto reduced;
 	}
+	if (big_cmp(&a->den, &b->den) == 0) {
+		if ((sub ? big_sub(&n, &a->num, &b->num) :
+		    big_add(&n, &a->num, &b->num)) || big_copy(&d, &a->den))
+			goto fail;
+		goto unreduced;
+	}
+	if (big_gcd(&g, &a->den, &b->den))
+		goto fail;
+	if (is_one(&g)) {
+		if (big_mul(&n, &a->num, &b->den) ||
+		    big_mul(&t, &b->num, &a->den) ||
+		    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)) ||
+		    big_mul(&d, &a->den, &b->den))
+			goto fail;
+		goto reduced;
+	}
+	/* s = ad/g, t = bd/g; n = an·t ± bn·s; then gcd(n, g) */
+	if (big_divmod(&s, NULL, &a->den, &g) ||
+	    big_divmod(&t, NULL, &b->den, &g) ||
+	    big_mul(&n, &a->num, &t) || big_mul(&t, &b->num, &s) ||
+	    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)))
+		goto fail;
+	if (n.n == 0)
+		goto reduced;	/* 0, and d is set to 1 */
+	if (big_gcd(&t, &n, &g))
+		goto fail;
+	if (is_one(&t)) {
+		if (big_mul(&d, &s, &b->den))
+			goto fail;
+	} else if (big_divmod(&n, NULL, &n, &t) ||
+	    big_divmod(&d, NULL, &b->den, &t) || big_mul(&d, &d, &s))
+		goto fail;
+reduced:
+	if (d.n == 0 && big_set_i64(&d, 1))
+		goto fail;
+	st = adopt_rat(r, &n, &d);
+	goto out;
+unreduced:
+	st = make(r, &n, &d);
+	goto out;
+fail:
+	big_free(&n);
+	big_free(&d);
+out:
 	big_free(&t);
-	return make(r, &n, &d);
+	big_free(&g);
+	big_free(&s);
+	return st;
 }
 
 /* r = a + b. */
@@ -1210,23 +1333,75 @@ rat_sub(rat *r, const rat *a, const rat *b)
 	return rat_addsub(r, a, b, 1);
 }
 
-/* r = (an·bn) / (ad·bd), or with b inverted; reduced once. */
+/*
+ * The cross cancellation: *xp = p / gcd(p, q) and *yq = q / gcd(p, q),
+ * signs kept; no gcd when |p| or |q| is 1.
+ */
+static int
+cancel(big *xp, big *yq, const big *p, const big *q)
+{
+	big g;
+	int st = BIG_ENOMEM;
+
+	if (is_one(q) || is_one(p))
+		return big_copy(xp, p) || big_copy(yq, q) ? BIG_ENOMEM : BIG_OK;
+	big_init(&g);
+	if (big_gcd(&g, p, q) == BIG_OK && (is_one(&g) ?
+	    big_copy(xp, p) == BIG_OK && big_copy(yq, q) == BIG_OK :
+	    big_divmod(xp, NULL, p, &g) == BIG_OK &&
+	    big_divmod(yq, NULL, q, &g) == BIG_OK))
+		st = BIG_OK;
+	big_free(&g);
+	return st;
+}
+
+/*
+ * r = (an·bn) / (ad·bd), or with b inverted, as in TAOCP 4.5.1: with
+ * g1 = gcd(an, bd) and g2 = gcd(bn, ad), (an/g1 · bn/g2) / (ad/g2 ·
+ * bd/g1) is in lowest terms, both gcds of operands half the size of the
+ * product's.  A square (b is a) needs none: an^2/ad^2 is reduced.
+ */
 static int
 rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 {
-	big n, d;
+	const big *bn = div ? &b->den : &b->num, *bd = div ? &b->num : &b->den;
+	big n1, d1, n2, d2;
+	int st = BIG_ENOMEM;
 
 	if (div && b->num.n == 0)
 		return BIG_EZERODIV;
-	big_init(&n);
-	big_init(&d);
-	if (big_mul(&n, &a->num, div ? &b->den : &b->num) ||
-	    big_mul(&d, &a->den, div ? &b->num : &b->den)) {
-		big_free(&n);
-		big_free(&d);
-		return BIG_ENOMEM;
+	big_init(&n1);
+	big_init(&d1);
+	big_init(&n2);
+	big_init(&d2);
+	if (a == b && !div) {
+		if (big_mul(&n1, &a->num, &a->num) ||
+		    big_mul(&d1, &a->den, &a->den))
+			goto fail;
+		return adopt_rat(r, &n1, &d1);
 	}
-	return make(r, &n, &d);
+	if (a->num.n == 0 || bn->n == 0) {
+		if (big_set_i64(&d1, 1))
+			goto fail;
+		return adopt_rat(r, &n1, &d1);
+	}
+	/* an/g1 -> n1, bd/g1 -> d2; bn/g2 -> n2, ad/g2 -> d1 */
+	if (cancel(&n1, &d2, &a->num, bd) || cancel(&n2, &d1, bn, &a->den) ||
+	    big_mul(&n1, &n1, &n2) || big_mul(&d1, &d1, &d2))
+		goto fail;
+	n1.neg = a->num.neg ^ bn->neg ^ bd->neg;
+	if (n1.n == 0)
+		n1.neg = 0;
+	d1.neg = 0;
+	big_free(&n2);
+	big_free(&d2);
+	return adopt_rat(r, &n1, &d1);
+fail:
+	big_free(&n1);
+	big_free(&d1);
+	big_free(&n2);
+	big_free(&d2);
+	return st;
 }
 
 /* r = a·b. */
