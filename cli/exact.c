@@ -59,25 +59,46 @@ bad(int why)
 	return r;
 }
 
+/*
+ * Nodes released by exact_free, with their limbs, for the next run's
+ * values: in batch use every exercise builds about as many values as
+ * the last, so after the first line fresh() rarely calls malloc.  The
+ * pool holds at most the largest run's nodes; it stays reachable, so it
+ * is not a leak, and it lasts until the process exits.
+ */
+static struct xnode *pool;
+
 /* A fresh 0/1 in the arena, or NULL when out of memory. */
 static rat *
 fresh(void)
 {
-	struct xnode *n = malloc(sizeof *n);
+	struct xnode *n = pool;
 
 	assert(cx != NULL);
-	if (n == NULL)
-		return NULL;
-	if (rat_init(&n->r)) {
-		rat_free(&n->r);
-		free(n);
-		return NULL;
+	if (n != NULL) {
+		pool = n->next;
+		n->r.num.n = 0;
+		n->r.num.neg = 0;
+		if (big_set_i64(&n->r.den, 1)) {
+			rat_free(&n->r);
+			free(n);
+			return NULL;
+		}
+	} else {
+		if ((n = malloc(sizeof *n)) == NULL)
+			return NULL;
+		if (rat_init(&n->r)) {
+			rat_free(&n->r);
+			free(n);
+			return NULL;
+		}
 	}
 	n->next = cx->arena;
 	cx->arena = n;
 	return &n->r;
 }
 
+/* Release X's values to the pool, their limbs kept for reuse. */
 void
 exact_free(struct exact *X)
 {
@@ -86,8 +107,8 @@ exact_free(struct exact *X)
 	assert(X != NULL);
 	for (n = X->arena; n; n = next) {
 		next = n->next;
-		rat_free(&n->r);
-		free(n);
+		n->next = pool;
+		pool = n;
 	}
 	X->arena = NULL;
 }
@@ -1584,9 +1605,17 @@ exact_str(char *buf, size_t n, const xs *v, int style)
 char *
 exact_strdup(const xs *v, int style)
 {
-	size_t n = exact_str(NULL, 0, v, style) + 1;
-	char *s = malloc(n);
+	char buf[1024];
+	size_t n = exact_str(buf, sizeof buf, v, style) + 1;
+	char *s;
 
+	/* one pass when the string fits the buffer (the usual case) */
+	if (n <= sizeof buf) {
+		if ((s = malloc(n)) != NULL)
+			memcpy(s, buf, n);
+		return s;
+	}
+	s = malloc(n);
 	if (s != NULL && exact_str(s, n, v, style) + 1 > n) {
 		/* out of memory in the first pass only: not this string */
 		free(s);
