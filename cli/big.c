@@ -30,6 +30,10 @@ _Static_assert(sizeof(double) == sizeof(uint64_t) && DBL_MANT_DIG == 53 &&
 #define TEN9 1000000000u	/* the largest power of ten in a limb */
 #define FIVE13 1220703125u	/* and of five */
 
+/* Double words for the gcd (GCC's and Clang's, as lib/bz.h uses). */
+__extension__ typedef unsigned __int128 u128;
+__extension__ typedef __int128 i128;
+
 #ifdef BIG_TEST_ALLOC
 /*
  * Test builds only: allocations left before each one fails (negative:
@@ -500,20 +504,6 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 	return BIG_OK;
 }
 
-/* The number of trailing zero bits of a != 0. */
-static size_t
-low_zeros(const big *a)
-{
-	size_t i = 0, z = 0;
-	uint32_t v;
-
-	while (a->d[i] == 0)
-		i++;
-	for (v = a->d[i]; !(v & 1); v >>= 1)
-		z++;
-	return i * LIMB_BITS + z;
-}
-
 /* |a| < 2^64 as an integer */
 static uint64_t
 to_u64(const big *a)
@@ -522,13 +512,44 @@ to_u64(const big *a)
 	    (uint64_t)a->d[1] << 32 | a->d[0];
 }
 
-/* gcd of two words, x odd, y != 0: the binary algorithm on registers */
+/* Trailing zero bits of x != 0: the instruction under GCC and Clang,
+   else a byte at a time, then a bit. */
+static int
+ctz64(uint64_t x)
+{
+	assert(x != 0);
+#if defined(__GNUC__) || defined(__clang__)
+	return __builtin_ctzll(x);
+#else
+	{
+		int n = 0;
+
+		while (!(x & 0xFF)) {
+			x >>= 8;
+			n += 8;
+		}
+		while (!(x & 1)) {
+			x >>= 1;
+			n++;
+		}
+		return n;
+	}
+#endif
+}
+
+/* gcd of two words, gcd(0, y) = y: the binary algorithm on registers
+   (Stein; TAOCP 4.5.2 algorithm B). */
 static uint64_t
 gcd_u64(uint64_t x, uint64_t y)
 {
+	int k;
+
+	if (x == 0 || y == 0)
+		return x | y;
+	k = ctz64(x | y);
+	x >>= ctz64(x);
 	while (y) {
-		while (!(y & 1))
-			y >>= 1;
+		y >>= ctz64(y);
 		if (x > y) {
 			uint64_t t = x;
 
@@ -537,51 +558,163 @@ gcd_u64(uint64_t x, uint64_t y)
 		}
 		y -= x;
 	}
-	return x;
+	return x << k;
+}
+
+/* 64 bits of |a| from bit pos up: floor(|a| / 2^pos) mod 2^64. */
+static uint64_t
+bits64_at(const big *a, size_t pos)
+{
+	size_t w = pos / LIMB_BITS, i;
+	int s = (int)(pos % LIMB_BITS);
+	uint64_t v = 0;
+	uint32_t l[3];
+
+	for (i = 0; i < 3; i++)
+		l[i] = w + i < a->n ? a->d[w + i] : 0;
+	v = (uint64_t)l[1] << 32 | l[0];
+	if (s)
+		v = v >> s | (uint64_t)l[2] << (64 - s);
+	return v;
+}
+
+/* |x| mod y for 0 < y < 2^64: one pass, as mod_small. */
+static uint64_t
+mod_u64(const big *x, uint64_t y)
+{
+	u128 t = 0;
+	size_t i;
+
+	assert(y != 0);
+	for (i = x->n; i-- > 0;)
+		t = (t << 32 | x->d[i]) % y;
+	return (uint64_t)t;
 }
 
 /*
- * r = gcd(|a|, |b|): the binary algorithm (Stein; TAOCP 4.5.2 algorithm
- * B), in place on two copies: shifts and subtractions need no memory
- * beyond the copies, where Euclid's remainders would allocate at every
- * step, and the last 64 bits of it in registers.  O(bits^2 / 32) limb
- * operations.
+ * One step of Lehmer's algorithm (TAOCP 4.5.2 algorithm L, in the form
+ * of HAC 14.57 with Collins's test) on x >= y > 0: the quotients of
+ * Euclid's algorithm on the top LEHMER_BITS bits of x (and the same
+ * bits of y), taken while the two bounds (xh + A)/(yh + C) and
+ * (xh + B)/(yh + D) agree, are those of x and y themselves, so the
+ * cofactors A, B, C, D they build take x, y to A x + B y, C x + D y,
+ * two consecutive remainders.  Returns 0 with the matrix in m[] when at
+ * least one quotient was found, -1 when none was (then the caller does
+ * one division step).  With xh < 2^61 every cofactor, and every
+ * intermediate sum, stays below 2^62 in magnitude.
+ */
+#define LEHMER_BITS 61
+static int
+lehmer_matrix(const big *x, const big *y, int64_t m[4])
+{
+	size_t bits = big_bits(x);
+	size_t pos = bits > LEHMER_BITS ? bits - LEHMER_BITS : 0;
+	int64_t xh = (int64_t)bits64_at(x, pos), yh = (int64_t)bits64_at(y, pos);
+	int64_t A = 1, B = 0, C = 0, D = 1, q, t;
+
+	assert(big_cmpabs(x, y) >= 0 && y->n > 0);
+	while (yh + C != 0 && yh + D != 0) {
+		q = (xh + A) / (yh + C);
+		if (q != (xh + B) / (yh + D))
+			break;
+		t = A - q * C;
+		A = C;
+		C = t;
+		t = B - q * D;
+		B = D;
+		D = t;
+		t = xh - q * yh;
+		xh = yh;
+		yh = t;
+	}
+	if (B == 0)
+		return -1;
+	m[0] = A;
+	m[1] = B;
+	m[2] = C;
+	m[3] = D;
+	return 0;
+}
+
+/* (x, y) = (m0 x + m1 y, m2 x + m3 y) in place, limb by limb; y has
+   room for x->n limbs.  Both results are known to be >= 0. */
+static void
+lehmer_apply(big *x, big *y, const int64_t m[4])
+{
+	i128 s = 0, t = 0;
+	size_t i, n = x->n;
+
+	for (i = y->n; i < n; i++)
+		y->d[i] = 0;
+	for (i = 0; i < n; i++) {
+		i128 xi = x->d[i], yi = y->d[i];
+
+		s += m[0] * xi + m[1] * yi;
+		t += m[2] * xi + m[3] * yi;
+		x->d[i] = (uint32_t)(s & LIMB_MAX);
+		y->d[i] = (uint32_t)(t & LIMB_MAX);
+		/* exact divisions: floor(s / 2^32) without a signed shift */
+		s = (s - (s & LIMB_MAX)) / ((i128)1 << 32);
+		t = (t - (t & LIMB_MAX)) / ((i128)1 << 32);
+	}
+	assert(s == 0 && t == 0);
+	y->n = n;
+	trim(x);
+	trim(y);
+}
+
+/*
+ * r = gcd(|a|, |b|): Lehmer's algorithm on two copies while the larger
+ * has more than 64 bits, a division step where its matrix is trivial
+ * (the quotient is too large for the leading words), then the binary
+ * algorithm in registers.  Each Lehmer step removes about 30 bits at
+ * the cost of one pass over the limbs.
  */
 int
 big_gcd(big *r, const big *a, const big *b)
 {
 	big x, y, t;
-	size_t k;
+	int64_t m[4];
 	int st = BIG_ENOMEM;
 
 	big_init(&x);
 	big_init(&y);
-	if (big_copy(&x, a) || big_copy(&y, b))
-		goto out;
-	x.neg = y.neg = 0;
-	if (x.n == 0 || y.n == 0) {
-		st = big_copy(r, x.n == 0 ? &y : &x);
+	if (big_cmpabs(a, b) < 0) {
+		const big *c = a;
+
+		a = b;
+		b = c;
+	}
+	/* |a| >= |b| */
+	if (b->n <= 2 && a->n <= 2) {
+		st = set_u64(r, gcd_u64(to_u64(a), to_u64(b)), 0);
 		goto out;
 	}
-	k = low_zeros(&x) < low_zeros(&y) ? low_zeros(&x) : low_zeros(&y);
-	(void)big_shr(&x, &x, low_zeros(&x));	/* in place: cannot fail */
-	while (y.n > 2 || x.n > 2) {
-		if (y.n == 0)
+	if (big_copy(&x, a) || big_copy(&y, b) || grow(&y, x.n))
+		goto out;
+	x.neg = y.neg = 0;
+	while (x.n > 2 && y.n > 0) {
+		if (y.n <= 2) {
+			/* one pass: x mod y fits in registers */
+			uint64_t v = to_u64(&y);
+
+			(void)set_u64(&x, gcd_u64(v, mod_u64(&x, v)), 0);
+			y.n = 0;
 			break;
-		(void)big_shr(&y, &y, low_zeros(&y));
-		if (big_cmpabs(&x, &y) > 0) {
+		}
+		if (lehmer_matrix(&x, &y, m) == 0)
+			lehmer_apply(&x, &y, m);
+		else {
+			/* x mod y, then swap: |rem| < |y| */
+			if (big_divmod(NULL, &x, &x, &y))
+				goto out;
 			t = x;
 			x = y;
 			y = t;
 		}
-		(void)big_sub(&y, &y, &x);	/* in place, y >= x */
 	}
-	if (y.n > 0 && (st = set_u64(&x, gcd_u64(to_u64(&x), to_u64(&y)),
-	    0)) != BIG_OK)
-		goto out;
-	st = BIG_ENOMEM;
-	if (big_shl(&x, &x, k))
-		goto out;
+	if (y.n > 0 && set_u64(&x, gcd_u64(to_u64(&x), to_u64(&y)), 0))
+		goto out;	/* cannot fail: x has room for 2 limbs */
 	t = *r;
 	*r = x;
 	x = t;
@@ -976,15 +1109,74 @@ rat_copy(rat *r, const rat *a)
 	return BIG_OK;
 }
 
+/* Is |a| 1? */
+static int
+is_one(const big *a)
+{
+	return a->n == 1 && a->d[0] == 1;
+}
+
+/* Trailing zero bits of a != 0. */
+static size_t
+low_zeros(const big *a)
+{
+	size_t i = 0;
+
+	assert(a->n > 0);
+	while (a->d[i] == 0)
+		i++;
+	return i * LIMB_BITS + (size_t)ctz64(a->d[i]);
+}
+
+/* Is |a| a power of two (a != 0)? */
+static int
+is_pow2(const big *a)
+{
+	size_t z = low_zeros(a);
+
+	return z / LIMB_BITS == a->n - 1 &&
+	    a->d[a->n - 1] == (uint32_t)1 << (z % LIMB_BITS);
+}
+
+/*
+ * r = n/d, known to be in lowest terms (gcd(n, d) = 1, d != 0), taking
+ * ownership of n and d: only the sign moves to the numerator, and zero
+ * becomes 0/1.  Cannot fail but for that 1.
+ */
+static int
+adopt_rat(rat *r, big *n, big *d)
+{
+	int st = BIG_OK;
+
+	assert(d->n > 0);
+	if (d->neg) {
+		d->neg = 0;
+		n->neg = n->n > 0 ? !n->neg : 0;
+	}
+	if (n->n == 0 && (st = big_set_i64(d, 1)) != BIG_OK) {
+		big_free(n);
+		big_free(d);
+		return st;
+	}
+	rat_free(r);
+	r->num = *n;
+	r->den = *d;
+	big_init(n);
+	big_init(d);
+	return BIG_OK;
+}
+
 /*
  * r = n/d in lowest terms with d > 0, taking ownership of n and d (freed
- * whatever happens), so that every rat result goes through one
- * reduction.  d == 0 is BIG_EZERODIV, r unchanged.
+ * whatever happens).  d == 0 is BIG_EZERODIV, r unchanged.  A
+ * denominator 1 needs no gcd, and a power of two only a shift (the
+ * exact values of doubles).
  */
 static int
 make(rat *r, big *n, big *d)
 {
 	big g;
+	size_t z;
 	int st = BIG_ENOMEM;
 
 	big_init(&g);
@@ -992,24 +1184,21 @@ make(rat *r, big *n, big *d)
 		st = BIG_EZERODIV;
 		goto out;
 	}
-	/* an integer (d = +-1) is in lowest terms: no gcd to take */
-	if (!(d->n == 1 && d->d[0] == 1) && big_gcd(&g, n, d))
+	if (n->n == 0 || is_one(d))
+		return adopt_rat(r, n, d);
+	if (is_pow2(d)) {
+		z = low_zeros(n) < low_zeros(d) ? low_zeros(n) : low_zeros(d);
+		(void)big_shr(n, n, z);		/* in place: cannot fail */
+		(void)big_shr(d, d, z);
+		return adopt_rat(r, n, d);
+	}
+	if (big_gcd(&g, n, d))
 		goto out;
-	if (g.n > 0 && !(g.n == 1 && g.d[0] == 1) &&
+	if (!is_one(&g) &&
 	    (big_divmod(n, NULL, n, &g) || big_divmod(d, NULL, d, &g)))
 		goto out;
-	if (d->neg) {
-		d->neg = 0;
-		n->neg = n->n > 0 ? !n->neg : 0;
-	}
-	if (n->n == 0 && big_set_i64(d, 1))
-		goto out;
-	rat_free(r);
-	r->num = *n;
-	r->den = *d;
-	big_init(n);
-	big_init(d);
-	st = BIG_OK;
+	big_free(&g);
+	return adopt_rat(r, n, d);
 out:
 	big_free(&g);
 	big_free(n);
@@ -1049,25 +1238,85 @@ rat_set_big(rat *r, const big *num, const big *den)
 	return make(r, &n, &d);
 }
 
-/* r = a ± b: (an·bd ± bn·ad) / (ad·bd), reduced once. */
+/*
+ * r = a ± b as in TAOCP 4.5.1: with g = gcd(ad, bd), the sum is
+ * t/(ad/g · bd) where t = an·(bd/g) ± bn·(ad/g), and gcd(t, ad/g · bd)
+ * = gcd(t, g), so the one gcd taken is of t with g, not of the full
+ * numerator and denominator; none at all when g = 1 (coprime
+ * denominators, an integer among them).  Equal denominators are the
+ * case g = ad.
+ */
 static int
 rat_addsub(rat *r, const rat *a, const rat *b, int sub)
 {
-	big n, d, t;
+	big n, d, t, g, s;
+	int st = BIG_ENOMEM;
 
 	big_init(&n);
 	big_init(&d);
 	big_init(&t);
-	if (big_mul(&n, &a->num, &b->den) || big_mul(&t, &b->num, &a->den) ||
-	    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)) ||
-	    big_mul(&d, &a->den, &b->den)) {
-		big_free(&n);
-		big_free(&d);
-		big_free(&t);
-		return BIG_ENOMEM;
+	big_init(&g);
+	big_init(&s);
+	if (is_one(&a->den) || is_one(&b->den)) {
+		/* an + bn·ad over ad, or an·bd + bn over bd: reduced, as
+		   gcd(an + bn·ad, ad) = gcd(an, ad) = 1 */
+		const rat *x = is_one(&a->den) ? b : a;
+
+		if (big_mul(&t, is_one(&a->den) ? &a->num : &b->num, &x->den) ||
+		    (x == a ? (sub ? big_sub(&n, &a->num, &t) :
+		    big_add(&n, &a->num, &t)) : (sub ? big_sub(&n, &t, &b->num) :
+		    big_add(&n, &t, &b->num))) || big_copy(&d, &x->den))
+			goto fail;
+		goto reduced;
 	}
+	if (big_cmp(&a->den, &b->den) == 0) {
+		if ((sub ? big_sub(&n, &a->num, &b->num) :
+		    big_add(&n, &a->num, &b->num)) || big_copy(&d, &a->den))
+			goto fail;
+		goto unreduced;
+	}
+	if (big_gcd(&g, &a->den, &b->den))
+		goto fail;
+	if (is_one(&g)) {
+		if (big_mul(&n, &a->num, &b->den) ||
+		    big_mul(&t, &b->num, &a->den) ||
+		    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)) ||
+		    big_mul(&d, &a->den, &b->den))
+			goto fail;
+		goto reduced;
+	}
+	/* s = ad/g, t = bd/g; n = an·t ± bn·s; then gcd(n, g) */
+	if (big_divmod(&s, NULL, &a->den, &g) ||
+	    big_divmod(&t, NULL, &b->den, &g) ||
+	    big_mul(&n, &a->num, &t) || big_mul(&t, &b->num, &s) ||
+	    (sub ? big_sub(&n, &n, &t) : big_add(&n, &n, &t)))
+		goto fail;
+	if (n.n == 0)
+		goto reduced;	/* 0, and d is set to 1 */
+	if (big_gcd(&t, &n, &g))
+		goto fail;
+	if (is_one(&t)) {
+		if (big_mul(&d, &s, &b->den))
+			goto fail;
+	} else if (big_divmod(&n, NULL, &n, &t) ||
+	    big_divmod(&d, NULL, &b->den, &t) || big_mul(&d, &d, &s))
+		goto fail;
+reduced:
+	if (d.n == 0 && big_set_i64(&d, 1))
+		goto fail;
+	st = adopt_rat(r, &n, &d);
+	goto out;
+unreduced:
+	st = make(r, &n, &d);
+	goto out;
+fail:
+	big_free(&n);
+	big_free(&d);
+out:
 	big_free(&t);
-	return make(r, &n, &d);
+	big_free(&g);
+	big_free(&s);
+	return st;
 }
 
 /* r = a + b. */
@@ -1084,23 +1333,75 @@ rat_sub(rat *r, const rat *a, const rat *b)
 	return rat_addsub(r, a, b, 1);
 }
 
-/* r = (an·bn) / (ad·bd), or with b inverted; reduced once. */
+/*
+ * The cross cancellation: *xp = p / gcd(p, q) and *yq = q / gcd(p, q),
+ * signs kept; no gcd when |p| or |q| is 1.
+ */
+static int
+cancel(big *xp, big *yq, const big *p, const big *q)
+{
+	big g;
+	int st = BIG_ENOMEM;
+
+	if (is_one(q) || is_one(p))
+		return big_copy(xp, p) || big_copy(yq, q) ? BIG_ENOMEM : BIG_OK;
+	big_init(&g);
+	if (big_gcd(&g, p, q) == BIG_OK && (is_one(&g) ?
+	    big_copy(xp, p) == BIG_OK && big_copy(yq, q) == BIG_OK :
+	    big_divmod(xp, NULL, p, &g) == BIG_OK &&
+	    big_divmod(yq, NULL, q, &g) == BIG_OK))
+		st = BIG_OK;
+	big_free(&g);
+	return st;
+}
+
+/*
+ * r = (an·bn) / (ad·bd), or with b inverted, as in TAOCP 4.5.1: with
+ * g1 = gcd(an, bd) and g2 = gcd(bn, ad), (an/g1 · bn/g2) / (ad/g2 ·
+ * bd/g1) is in lowest terms, both gcds of operands half the size of the
+ * product's.  A square (b is a) needs none: an^2/ad^2 is reduced.
+ */
 static int
 rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 {
-	big n, d;
+	const big *bn = div ? &b->den : &b->num, *bd = div ? &b->num : &b->den;
+	big n1, d1, n2, d2;
+	int st = BIG_ENOMEM;
 
 	if (div && b->num.n == 0)
 		return BIG_EZERODIV;
-	big_init(&n);
-	big_init(&d);
-	if (big_mul(&n, &a->num, div ? &b->den : &b->num) ||
-	    big_mul(&d, &a->den, div ? &b->num : &b->den)) {
-		big_free(&n);
-		big_free(&d);
-		return BIG_ENOMEM;
+	big_init(&n1);
+	big_init(&d1);
+	big_init(&n2);
+	big_init(&d2);
+	if (a == b && !div) {
+		if (big_mul(&n1, &a->num, &a->num) ||
+		    big_mul(&d1, &a->den, &a->den))
+			goto fail;
+		return adopt_rat(r, &n1, &d1);
 	}
-	return make(r, &n, &d);
+	if (a->num.n == 0 || bn->n == 0) {
+		if (big_set_i64(&d1, 1))
+			goto fail;
+		return adopt_rat(r, &n1, &d1);
+	}
+	/* an/g1 -> n1, bd/g1 -> d2; bn/g2 -> n2, ad/g2 -> d1 */
+	if (cancel(&n1, &d2, &a->num, bd) || cancel(&n2, &d1, bn, &a->den) ||
+	    big_mul(&n1, &n1, &n2) || big_mul(&d1, &d1, &d2))
+		goto fail;
+	n1.neg = a->num.neg ^ bn->neg ^ bd->neg;
+	if (n1.n == 0)
+		n1.neg = 0;
+	d1.neg = 0;
+	big_free(&n2);
+	big_free(&d2);
+	return adopt_rat(r, &n1, &d1);
+fail:
+	big_free(&n1);
+	big_free(&d1);
+	big_free(&n2);
+	big_free(&d2);
+	return st;
 }
 
 /* r = a·b. */
