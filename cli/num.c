@@ -173,6 +173,41 @@ eisel_lemire(uint64_t w, int q, double *out)
 }
 #endif
 
+/*
+ * Eight decimal digits at once, when p[0..7] (within end) are all
+ * digits: *m = *m * 10^8 + their value, and 1; else 0 and *m unchanged.
+ * The eight bytes as one little-endian word: a byte is a digit iff its
+ * high nibble is 3 and adding 6 does not carry into it; then pairs,
+ * quads and the eight are combined by three multiplications (the
+ * "SWAR" reading of Lemire's fast_float, written here from the idea).
+ * Only where the byte order is known to be little-endian.
+ */
+static int
+eight_digits(const char *p, const char *end, uint64_t *m)
+{
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+	uint64_t v;
+
+	if (end - p < 8)
+		return 0;
+	memcpy(&v, p, sizeof v);
+	if (((v & 0xf0f0f0f0f0f0f0f0u) | (((v + 0x0606060606060606u) &
+	    0xf0f0f0f0f0f0f0f0u) >> 4)) != 0x3333333333333333u)
+		return 0;
+	v -= 0x3030303030303030u;	/* eight values 0..9, first lowest */
+	v = v * 10 + (v >> 8);		/* byte 2k: the pair 10 a + b */
+	v = ((v & 0x000000ff000000ffu) * (100 + (1000000ull << 32)) +
+	    ((v >> 16) & 0x000000ff000000ffu) * (1 + (10000ull << 32))) >> 32;
+	*m = *m * 100000000u + (v & 0xffffffffu);
+	return 1;
+#else
+	(void)p;
+	(void)end;
+	(void)m;
+	return 0;
+#endif
+}
+
 #if FLT_EVAL_METHOD == 0
 /*
  * The common short decimal ("-1.25", "0.5", "3e-2") in one pass: at most
@@ -196,6 +231,11 @@ fast_decimal(const char *s, size_t len, double *out)
 		any = 1;
 		if (m == 0 && *p == '0')
 			continue;
+		if (nd + 8 <= 19 && eight_digits(p, end, &m)) {
+			nd += 8;
+			p += 7;
+			continue;
+		}
 		if (++nd > 19)
 			return 0;
 		m = m * 10 + (uint64_t)(*p - '0');
@@ -203,6 +243,12 @@ fast_decimal(const char *s, size_t len, double *out)
 	if (p < end && *p == '.') {
 		for (p++; p < end && ISDIGIT(*p); p++) {
 			any = 1;
+			if (m != 0 && nd + 8 <= 19 && eight_digits(p, end, &m)) {
+				nd += 8;
+				e -= 8;
+				p += 7;
+				continue;
+			}
 			e--;
 			if (m == 0 && *p == '0')
 				continue;
