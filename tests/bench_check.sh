@@ -7,13 +7,21 @@
 #
 # Prints "ok bench-N.M ..." / "FAIL bench-N.M ...: why" lines (run.sh
 # counts them):
-#   bench-1.*  the run: exit status 0, one JSON document, machine keys,
-#              cases visited in random order
+#   bench-1.*  the run: exit status 0, nothing on stderr, every line of
+#              stdout one of the document's line shapes (bench-1.1); one
+#              JSON document, machine keys, cases visited in random
+#              order; the rows are exactly the (primitive, method,
+#              family, need) that raycalc.1 documents (bench-1.5): on
+#              the well family every method and bare for each need, on
+#              each stiff family every method for need t
 #   bench-2.*  every (primitive, method) the CLI accepts is present, plus
 #              bare, and nothing else: the methods come from the CLI's
 #              own error message for --method=none; no row twice
 #   bench-3.*  every result object has all keys, numbers or null, and a
-#              need of hit, t or everything
+#              need of hit, t or everything; with a reference the counts
+#              are numbers, never null, and the ulp statistics are null
+#              exactly when no t was compared (t_cases 0): always for
+#              need hit, never for need t or everything
 #   bench-4.*  counts consistent: cases > 0, wrong_verdicts and nonfinite
 #              <= cases, false hits + false misses = wrong_verdicts,
 #              median <= p99 <= max, ns_per_call >= 0; a need=hit row
@@ -32,9 +40,11 @@
 #              ratio, each a positive number that is the quotient of its
 #              two rows' ns_per_call (within their printed rounding), or
 #              null only where the denominator took 0 ns
-# A null error (no t was compared, or no __float128 reference) counts as
-# nothing to compare.  Without a reference (JSON "reference": null) the
-# accuracy checks 5 and 6 are skipped with a note.
+# A null where a number is expected fails (bench-3); the accuracy checks
+# 5 and 6 read a null ulp statistic only where bench-3 has established
+# that no t was compared.  Without a reference (JSON "reference": null,
+# no __float128) the accuracy checks 5 and 6 are a counted skip, and a
+# FAIL under CI=true.
 #
 # POSIX sh (dash), grep, sed and awk (mawk) only.
 
@@ -51,10 +61,8 @@ fi
 
 "$RC" bench --quick --json >"$TMP/out" 2>"$TMP/err" </dev/null
 st=$?
-if [ "$st" -eq 0 ] && [ -s "$TMP/out" ]; then
-	echo "ok bench-1.1 raycalc bench --quick --json exits 0 with output"
-else
-	echo "FAIL bench-1.1 raycalc bench --quick --json exits 0 with output: status $st, $(sed -n 1p "$TMP/err")"
+if [ "$st" -ne 0 ] || [ ! -s "$TMP/out" ]; then
+	echo "FAIL bench-1.1 raycalc bench --quick --json: status $st, $(sed -n 1p "$TMP/err")"
 	exit 1
 fi
 
@@ -77,7 +85,8 @@ for p in sphere plane triangle box cylinder; do
 	echo "$p bare" >>"$TMP/methods"
 done
 
-awk -v mf="$TMP/methods" '
+awk -v mf="$TMP/methods" -v errsz="$(wc -c <"$TMP/err" | tr -d ' ')" \
+    -v ci="${CI:-}" '
 function val(line, key,    s) {
 	# the value of "key": as text (a number, null, true, false or a
 	# quoted string without embedded quotes); "" when the key is absent
@@ -91,6 +100,8 @@ function val(line, key,    s) {
 function isnum(s) {
 	return s ~ /^-?[0-9]+(\.[0-9]+)?(e-?[0-9]+)?$/
 }
+# z: a number already checked to be one (bench-3, bench-4), or a
+# count that bench-4 reports when null
 function z(s) { return s == "null" ? 0 : s + 0 }
 function report(ok, id, what, why) {
 	if (ok)
@@ -108,6 +119,13 @@ BEGIN {
 	    "median_ulp p99_ulp max_ulp wrong_verdicts nonfinite cases",
 	    keys, " ")
 	nprim = split("sphere plane triangle box cylinder", prims, " ")
+	# the stiff families of each primitive (raycalc.1, bench: far,
+	# near-surface, huge, tiny, grazing, zero direction components,
+	# shared triangle edges and vertices, needles, capped cylinders)
+	stiff["sphere"] = stiff["plane"] = stiff["box"] = \
+	    "far surface huge tiny grazing zerodir"
+	stiff["triangle"] = "far huge tiny grazing edges vertices needle zerodir"
+	stiff["cylinder"] = "far surface huge tiny grazing zerodir capped"
 	nneed = split("hit t everything", needs, " ")
 	nratio = split("stable_hit_over_bare_hit stable_t_over_bare_t " \
 	    "stable_hit_over_bare_t stable_everything_over_bare_everything " \
@@ -117,6 +135,17 @@ BEGIN {
 }
 NR == 1 { first = $0 }
 { last = $0 }
+# every line is one of the shapes of the document (the header, machine,
+# compiler, run, clock lines, the results and ratios brackets, a row, a
+# primitive'"'"'s ratios, the end)
+!/^\{"bench": "raycalc", "version": "[^"]+",$/ &&
+    !/^"machine": \{.*\},$/ && !/^"compiler": ".*",$/ &&
+    !/^"quick": (true|false), .*,$/ && !/^"clock": "[^"]+", "reference": /  &&
+    !/^"results": \[$/ && !/^\],$/ && !/^"ratios": \{$/ &&
+    !/^\{"primitive": "[a-z]+", "method": "[a-z]+", "family": "[a-z]+", "need": "[a-z]+", .*\},?$/ &&
+    !/^"[a-z]+": \{"family": "well", .*\},?$/ && !/^\}\}$/ {
+	badline = badline (badline == "" ? "" : "; ") "line " NR ": " substr($0, 1, 60)
+}
 /^\{"bench": / { hdr = $0 }
 /"machine": / { mach = $0 }
 /"compiler": / { comp = $0 }
@@ -138,6 +167,10 @@ NR == 1 { first = $0 }
 	ratio[p] = $0
 }
 END {
+	report(badline == "" && errsz == 0 && n > 0, "bench-1.1",
+	    "raycalc bench --quick --json exits 0, nothing on stderr, " \
+	    "every line a row or a line of the document", (errsz ? \
+	    "stderr not empty; " : "") (n ? "" : "no row; ") badline)
 	report(first ~ /^\{"bench": "raycalc"/ && last == "}}", "bench-1.2",
 	    "one JSON document: {\"bench\": \"raycalc\", ... }}",
 	    "first line " substr(first, 1, 40) ", last line " last)
@@ -151,6 +184,30 @@ END {
 	    "bench-1.4", "cases visited in random order, a stream longer " \
 	    "than the cases", "run line: " run)
 	noref = refl ~ /"reference": null/
+
+	# 1.5: the rows are the documented set, each once: for each
+	# primitive, every method and bare for each need on well, and every
+	# method (not bare) for need t on each of its stiff families
+	nexp = 0; miss = ""
+	for (pm in want) {
+		split(pm, a, " ")
+		for (h = 1; h <= nneed; h++) {
+			nexp++
+			if (!((pm " well " needs[h]) in byrow))
+				miss = miss " (" pm " well " needs[h] ")"
+		}
+		if (a[2] == "bare")
+			continue
+		nf = split(stiff[a[1]], fl, " ")
+		for (j = 1; j <= nf; j++) {
+			nexp++
+			if (!((pm " " fl[j] " t") in byrow))
+				miss = miss " (" pm " " fl[j] " t)"
+		}
+	}
+	report(miss == "" && n == nexp, "bench-1.5", "the rows are the " \
+	    nexp " documented (primitive, method, family, need), no other",
+	    n " rows;" (miss == "" ? "" : " missing" miss))
 
 	# 2: presence
 	report(nwant >= 15, "bench-2.0", "the CLI lists the methods of " \
@@ -189,6 +246,28 @@ END {
 			miss = miss " need=" nd
 		if (val(l, "ns_per_call") == "null" || val(l, "cases") == "null")
 			miss = miss " (ns_per_call and cases are never null)"
+		tc = val(l, "t_cases")
+		if (!noref) {
+			# with a reference, no null where a number is expected
+			split("wrong_verdicts false_hits false_misses nonfinite " \
+			    "t_cases skipped", cnt, " ")
+			for (j = 1; j <= 6; j++)
+				if (!isnum(val(l, cnt[j])))
+					miss = miss " " cnt[j] "=" val(l, cnt[j])
+			if (isnum(tc) && (tc + 0 == 0) != (val(l, "max_ulp") == "null"))
+				miss = miss " t_cases=" tc " but max_ulp=" \
+				    val(l, "max_ulp")
+			if (nd == "hit" && tc != "0")
+				miss = miss " need=hit with t_cases=" tc
+			# a need with t compares one wherever both answers
+			# hit: none only if every case missed, or was wrong or
+			# not finite (textbook on huge), never for the default
+			bad = z(val(l, "wrong_verdicts")) + z(val(l, "nonfinite"))
+			if (nd != "hit" && !(tc + 0 > 0) &&
+			    (val(l, "method") == "stable" || bad == 0))
+				miss = miss " need=" nd " with t_cases=" tc
+		} else if (val(l, "max_ulp") != "null" || val(l, "wrong_verdicts") != "null")
+			miss = miss " (a number without a reference)"
 		report(miss == "", "bench-3." i, key[i] ": every key, a " \
 		    "number or null", "missing or bad:" miss)
 
@@ -288,7 +367,11 @@ END {
 
 	# 5, 6: accuracy of the default method
 	if (noref) {
-		print "# skip bench-5, bench-6: no __float128 reference"
+		if (ci == "true")
+			print "FAIL bench-5 accuracy of the default: no __float128 " \
+			    "reference (CI=true: a check that cannot run fails)"
+		else
+			print "skip bench-5 accuracy of the default: no __float128 reference"
 		exit
 	}
 	k = 0
