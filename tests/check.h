@@ -2,9 +2,11 @@
  * check.h: the unit-test protocol shared by every tests/test_*.c.
  *
  * Each check prints one line: "ok ID description" or
- * "FAIL ID description: details".  tests/run.sh counts these lines over
- * all test programs and prints the closing "N passed, N failed".  IDs are
- * numbered like SQLite's (sphere-2.3) so that a failure names its case.
+ * "FAIL ID description: details", or "skip ID description: why" for a
+ * check that cannot run here.  tests/run.sh counts these lines over all
+ * test programs and prints the closing "N passed, N failed, N skipped".
+ * IDs are numbered like SQLite's (sphere-2.3) so that a failure names its
+ * case.
  */
 #ifndef CHECK_H
 #define CHECK_H
@@ -12,6 +14,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int check_failed;
@@ -44,6 +47,25 @@ check_report(int ok, const char *id, const char *what, const char *detail)
 		printf("FAIL %s %s: %s\n", id, what, detail);
 		check_failed++;
 	}
+}
+
+/*
+ * A check that cannot run because the compiler or the machine lacks what
+ * it needs (__int128, __float128).  Outside CI it is a counted skip; with
+ * CI=true in the environment it is a failure, so that CI cannot pass
+ * without running it (issue 12, item 10).
+ */
+static inline void
+check_skip(const char *id, const char *what, const char *why)
+{
+	const char *ci = getenv("CI");
+
+	if (ci != NULL && strcmp(ci, "true") == 0) {
+		printf("FAIL %s %s: %s (CI=true: a check that cannot run "
+		    "fails)\n", id, what, why);
+		check_failed++;
+	} else
+		printf("skip %s %s: %s\n", id, what, why);
 }
 
 /* Check a boolean; detail is printed on failure. */

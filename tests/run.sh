@@ -10,12 +10,23 @@
 # against the plain kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the man
-# page lint (groff, if installed), the link-time leave-out check (nm,
-# if installed), the benchmark check (tests/bench_check.sh) and the rest
+# page lint (groff), the link-time leave-out check (nm), the
+# benchmark check (tests/bench_check.sh) and the rest
 # numbered below; last, test_verdict: the exact-arithmetic sweep of
 # RC_SWEEP_CASES cases, which runs beside all of that from the start.  A
 # test program that was not built is a FAIL, not a skip.
-# The last line is "N passed, N failed"; the exit status is 1 if any
+#
+# Skips are counted, never silent: a check that cannot run prints "skip
+# ID description: why".  When the reason is a missing tool (groff, nm,
+# pkg-config, bash, make, timeout) or a missing compiler feature
+# (__int128, __float128), CI=true in the environment turns the skip into
+# a FAIL, so that CI cannot pass without running every check.  The two
+# stream checks that make check leaves out (ulimit -v and the default
+# scene limit, too much memory under the sanitizers) stay skips in CI.
+# RAYCALC_TEST_MISSING="groff nm ..." makes run.sh act as if those tools
+# were not installed (to test the above).
+# The last line is "N passed, N failed, N skipped" (its start is the
+# "N passed, N failed" that tooling matches); the exit status is 1 if any
 # check failed or none ran.
 #
 # POSIX sh (dash), coreutils, grep, sed and awk (mawk) only.
@@ -23,7 +34,7 @@
 B=${1:-build}
 if [ ! -d "$B" ]; then
 	echo "FAIL run.sh: build directory $B does not exist"
-	echo "0 passed, 1 failed"
+	echo "0 passed, 1 failed, 0 skipped"
 	exit 1
 fi
 BABS=$(cd "$B" && pwd) || exit 1
@@ -82,6 +93,25 @@ function unesc(s,    r, c, i) {
 	return r
 }
 '
+
+# have TOOL: true if TOOL is installed and not named in
+# RAYCALC_TEST_MISSING.
+have() {
+	case " ${RAYCALC_TEST_MISSING:-} " in
+	*" $1 "*) return 1 ;;
+	esac
+	command -v "$1" >/dev/null 2>&1
+}
+
+# skip_tool ID TOOL WHAT: the check ID (WHAT) cannot run without TOOL: a
+# counted skip, or a FAIL under CI=true.
+skip_tool() {
+	if [ "${CI:-}" = true ]; then
+		echo "FAIL $1 $3: $2 not installed (CI=true: a check that cannot run fails)"
+	else
+		echo "skip $1 $3: $2 not installed"
+	fi
+}
 
 # indent FILE: a file as "#  " detail lines.
 indent() {
@@ -249,9 +279,9 @@ else
 fi
 section "$out"
 
-# 5. Man page lint, when groff is installed: no warning at all.
+# 5. Man page lint with groff: no warning at all.
 out=$TMP/lint.out
-if command -v groff >/dev/null 2>&1; then
+if have groff; then
 	groff -ww -z -mdoc "$MAN" >"$TMP/lint.got" 2>&1
 	st=$?
 	if [ "$st" -eq 0 ] && [ ! -s "$TMP/lint.got" ]; then
@@ -270,7 +300,7 @@ if command -v groff >/dev/null 2>&1; then
 		indent "$TMP/lint3.got" >>"$out"
 	fi
 else
-	echo "# skip: groff not installed" >"$out"
+	skip_tool man-lint groff "groff -ww -z on man/raycalc.1 and raycalc.3" >"$out"
 fi
 section "$out"
 
@@ -278,8 +308,8 @@ section "$out"
 # of the other primitives from libraycalc.a.
 out=$TMP/nm.out
 : >"$out"
-if ! command -v nm >/dev/null 2>&1; then
-	echo "# skip: nm not installed" >"$out"
+if ! have nm; then
+	skip_tool link nm "example_sphere leaves out the other primitives" >"$out"
 elif [ ! -x "$B/example_sphere" ]; then
 	echo "FAIL link-1 $B/example_sphere: not built (from examples/sphere_only.c)" >"$out"
 else
@@ -362,7 +392,7 @@ if [ "$(cat "$TMP/version.got")" = "raycalc $vers" ]; then
 else
 	echo "FAIL usage-1 --version prints raycalc $vers: got \"$(sed -n 1p "$TMP/version.got")\"" >>"$out"
 fi
-if command -v groff >/dev/null 2>&1; then
+if have groff; then
 	groff -mandoc -Tascii -P-c -P-b -P-u man/raycalc.1 2>/dev/null |
 	    awk '/^SYNOPSIS/ { s = 1; next } /^[A-Z]/ { s = 0 } s && NF' |
 	    sed 's/^ *//; s/ *$//' >"$TMP/synopsis"
@@ -375,7 +405,7 @@ if command -v groff >/dev/null 2>&1; then
 		indent "$TMP/usage" >>"$out"
 	fi
 else
-	echo "# skip: usage-2: groff not installed" >>"$out"
+	skip_tool usage-2 groff "the usage lines of --help are the SYNOPSIS of raycalc.1" >>"$out"
 fi
 # Options: "-x" and "--word" at the start of a help line (after spaces,
 # or after "-x, "); in the man page, ".It Fl" items of OPTIONS.
@@ -443,8 +473,8 @@ section "$out"
 out=$TMP/completion.out
 : >"$out"
 COMP=cli/raycalc.bash
-if ! command -v bash >/dev/null 2>&1; then
-	echo "# skip: bash not installed" >"$out"
+if ! have bash; then
+	skip_tool completion bash "the bash completion" >"$out"
 elif ! bash -n "$COMP" >"$TMP/comp.err" 2>&1; then
 	echo "FAIL completion-1 bash -n $COMP" >"$out"
 	indent "$TMP/comp.err" >>"$out"
@@ -552,8 +582,8 @@ section "$out"
 # make uninstall leaves no file behind.
 out=$TMP/install.out
 : >"$out"
-if ! command -v make >/dev/null 2>&1; then
-	echo "# skip: make not installed" >"$out"
+if ! have make; then
+	skip_tool install make "make install and make uninstall" >"$out"
 else
 	D=$TMP/destdir
 	P=/opt/raycalc-test
@@ -598,8 +628,8 @@ else
 			indent "$D$P/lib/pkgconfig/raycalc.pc" >>"$out"
 		fi
 		i=$((i + 1))
-		if ! command -v pkg-config >/dev/null 2>&1; then
-			echo "# skip: install-$i pkg-config not installed" >>"$out"
+		if ! have pkg-config; then
+			skip_tool install-$i pkg-config "examples/sphere_only.c builds with pkg-config and runs" >>"$out"
 		else
 			flags=$(PKG_CONFIG_PATH=$D$P/lib/pkgconfig PKG_CONFIG_SYSROOT_DIR=$D \
 			    pkg-config --cflags --libs raycalc 2>"$TMP/pc.err")
@@ -641,8 +671,8 @@ out=$TMP/stream.out
 : >"$out"
 i=0
 printf 'sphere name=ball\n' >"$TMP/ball.scene"
-if ! command -v timeout >/dev/null 2>&1; then
-	echo "# skip: streams: timeout not installed" >"$out"
+if ! have timeout; then
+	skip_tool stream timeout "batch mode against pipes, co-processes and endless input" >"$out"
 else
 	# stream_pipe WHAT RAYCALC-ARGS ANSWER: yes(1) into raycalc with
 	# SIGPIPE ignored, head -1 reading one answer: raycalc must stop by
@@ -700,7 +730,7 @@ else
 	# where scene-11.2 checks the same with a small limit).
 	i=$((i + 1))
 	if [ -n "${RC_CHECK_CFLAGS:-}" ]; then
-		echo "# skip: stream-$i: the default scene limit under the sanitizers" >>"$out"
+		echo "skip stream-$i an endless scene ends at the default limit: too much memory under the sanitizers (the limit is checked small in scene-11.2)" >>"$out"
 	else
 		timeout 120 sh -c 'yes "sphere r=1" | "$1" scene - o=0,0,-5 d=0,0,1' \
 		    sh "$B/raycalc" >"$TMP/endless.got" 2>&1
@@ -716,7 +746,7 @@ else
 	# under the sanitizers, whose shadow memory needs more.
 	i=$((i + 1))
 	if [ -n "${RC_CHECK_CFLAGS:-}" ]; then
-		echo "# skip: stream-$i: ulimit -v under the sanitizers" >>"$out"
+		echo "skip stream-$i out of memory: the message names what was read: ulimit -v is too small for the sanitizers' shadow memory" >>"$out"
 	else
 		timeout 120 sh -c 'ulimit -v 300000 && yes "sphere r=1" |
 		    RAYCALC_MAX_PRIMS=100000000 "$1" scene - o=0,0,-5 d=0,0,1
@@ -760,5 +790,6 @@ section "$TMP/test_verdict.out"
 
 passed=$(grep -c '^ok ' "$LOG")
 failed=$(grep -c '^FAIL ' "$LOG")
-echo "$passed passed, $failed failed"
+skipped=$(grep -c '^skip ' "$LOG")
+echo "$passed passed, $failed failed, $skipped skipped"
 [ "$failed" -eq 0 ] && [ "$passed" -gt 0 ]

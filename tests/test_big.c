@@ -1424,7 +1424,8 @@ main(void)
 #ifdef __SIZEOF_INT128__
 	test_vs_int128();
 #else
-	printf("# skip: big-3.1, big-3.2: no __int128\n");
+	check_skip("big-3", "products and quotients against __int128",
+	    "no __int128 in this compiler");
 #endif
 	test_identities();
 	test_gcd();

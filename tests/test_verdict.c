@@ -1186,7 +1186,8 @@ main(void)
 #if REF_HAVE_Q
 	ref_compare(&g);
 #else
-	printf("# skip: verdict-ref-*: no __float128 in this compiler\n");
+	check_skip("verdict-ref", "the sweep against a __float128 reference",
+	    "no __float128 in this compiler");
 #endif
 	test_regressions();
 	test_issue_cases(&g);
