@@ -245,8 +245,11 @@ demo: $(B)/raycalc
 # make check: the whole suite again, built with AddressSanitizer and
 # UndefinedBehaviorSanitizer (and LeakSanitizer, part of ASan on Linux)
 # in $(CHECK_B), so that build/ is left alone.  The user's CFLAGS are
-# kept and the sanitizer flags added; a compiler without the sanitizer
-# runtimes (libasan, libubsan) gives a skip line, not a failure.
+# kept and the sanitizer flags added.  A compiler without the sanitizer
+# runtimes (libasan, libubsan) is a failure, not a skip: a check target
+# that passes without checking would let CI pass without it.
+# RAYCALC_TEST_MISSING="sanitizers" (or "valgrind" for make valgrind)
+# acts as if they were missing, to test that.
 CHECK_B = build-check
 SAN_CFLAGS = -fsanitize=address,undefined -fno-sanitize-recover=undefined \
 	-fno-omit-frame-pointer -g
@@ -260,20 +263,24 @@ SAN_ENV = ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:exitcode=99 \
 check:
 	@mkdir -p $(CHECK_B)
 	@printf 'int main(void) { return 0; }\n' >$(CHECK_B)/probe.c
-	@if $(CC) $(SAN_CFLAGS) -o $(CHECK_B)/probe $(CHECK_B)/probe.c \
+	@case " $${RAYCALC_TEST_MISSING:-} " in *" sanitizers "*) \
+		echo "FAIL make check: RAYCALC_TEST_MISSING has sanitizers"; \
+		exit 1 ;; esac; \
+	if $(CC) $(SAN_CFLAGS) -o $(CHECK_B)/probe $(CHECK_B)/probe.c \
 	    >/dev/null 2>&1 && $(CHECK_B)/probe; then \
 		$(SAN_ENV) RC_CHECK_CFLAGS="$(SAN_CFLAGS)" $(MAKE) B=$(CHECK_B) \
 		    CFLAGS="$(CFLAGS) $(SAN_CFLAGS)" test; \
 	else \
-		echo "# skip: make check: $(CC) cannot build and run a" \
+		echo "FAIL make check: $(CC) cannot build and run a" \
 		    "-fsanitize=address,undefined program (libasan/libubsan missing?)"; \
+		exit 1; \
 	fi
 
 # (.POSIX makes the recipe shell run with -e: "|| st=$$?" keeps a
 # command's failing status from ending the recipe.)
 # make valgrind: the unit tests and some CLI runs of build/ under
 # valgrind's memcheck; any memory error or leak fails (a failing check is
-# make test's business, not this target's).  A skip if no valgrind.
+# make test's business, not this target's).  No valgrind is a failure.
 VALGRIND = valgrind --quiet --error-exitcode=99 --leak-check=full \
 	--errors-for-leak-kinds=definite,indirect
 VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,5" \
@@ -284,8 +291,11 @@ VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,
 	"--help" "--version"
 
 valgrind: all $(TESTS)
-	@if ! command -v valgrind >/dev/null 2>&1; then \
-		echo "# skip: make valgrind: valgrind not installed"; exit 0; \
+	@case " $${RAYCALC_TEST_MISSING:-} " in *" valgrind "*) \
+		echo "FAIL make valgrind: RAYCALC_TEST_MISSING has valgrind"; \
+		exit 1 ;; esac; \
+	if ! command -v valgrind >/dev/null 2>&1; then \
+		echo "FAIL make valgrind: valgrind not installed"; exit 1; \
 	fi; \
 	fail=0; \
 	for t in test_num test_lib test_need test_api test_big test_bigoom; do \
