@@ -1775,8 +1775,16 @@ test_tri_crack(void)
 		char buf[100];
 		snprintf(buf, sizeof buf, "textbook %d gaps, mt %d gaps", tb,
 		    mt);
-		check_report(1, "stiff-tri-crack-4.1", "demonstration: "
-		    "textbook and MT leave gaps (count printed)", buf);
+		/*
+		 * The rays must be able to find a crack, or crack-1.1 to
+		 * 3.1 prove nothing: textbook (not watertight) must leave a
+		 * gap in each of the three sets, MT in one at least (it has
+		 * none at offset 1e6, where its rounding happens to agree).
+		 */
+		check_report(gaps[0][1] > 0 && gaps[1][1] > 0 &&
+		    gaps[2][1] > 0 && mt > 0, "stiff-tri-crack-4.1",
+		    "the rays find cracks: textbook leaves gaps in each set, "
+		    "MT in one at least", buf);
 		printf("# tri crack totals: %s (stable %d)\n", buf,
 		    gaps[0][0] + gaps[1][0] + gaps[2][0]);
 	}

@@ -199,9 +199,13 @@ $ raycalc -q --errors sphere o=0,0,-5 d=0,0,1
 ! raycalc: --errors and --brief: the brief answer has no error bounds (--json gives them as t_err)
 ? 2
 
+# The same object as --json alone (json-1.1 and json-1.1b pin its values:
+# t = 4 and 6, each t_err a number below an ulp of t), so both bounds
+# are there and numbers.
 test diag-5.6 --errors --brief --json: JSON wins and carries the bounds
-$ raycalc --errors --brief --json sphere o=0,0,-5 d=0,0,1
-~ "t_err":
+$ a=$(raycalc --json sphere o=0,0,-5 d=0,0,1); b=$(raycalc --errors --brief --json sphere o=0,0,-5 d=0,0,1); [ "$a" = "$b" ] && echo same; echo "$b" | grep -o '"t_err":[0-9][0-9.e+-]*,' | wc -l | tr -d ' '
+> same
+> 2
 ? 0
 
 test diag-5.7 --errors --batch

@@ -17,7 +17,18 @@ $ raycalc --json sphere o=0,0,-5 d=0,0,1
 ~ "c":24
 ~ "discriminant":4
 ~ "case":"two"
-~ "t_err":
+~ "exact":{"a":"1","b":"-10","c":"24","discriminant":"4","case":"two","t":["4","6"]}
+~ "exact_agrees":true
+? 0
+
+# t_err bounds |t - exact t|.  The roots are the integers 4 and 6, exact
+# in double, so the bound must be below an ulp of each (ulp(4) = 2^-50,
+# ulp(6) = 2^-50): a t_err that is absent, null, negative or at least an
+# ulp fails.  Its value itself is the error analysis's, not hand-derived.
+test json-1.1b sphere: t_err is a number below an ulp of t
+$ raycalc --json sphere o=0,0,-5 d=0,0,1 | sed 's/{"t":/\n&/g' | sed -n 's/^{"t":\([46]\),"t_err":\([^,]*\),"t_exact":"\([^"]*\)".*/\1 \2 \3/p' | awk '{ u = 2 ^ -50; print $1, ($2 ~ /^[0-9.e+-]+$/ && $2 + 0 >= 0 && $2 + 0 < u) ? "bounded" : "t_err=" $2, "exact", $3 }'
+> 4 bounded exact 4
+> 6 bounded exact 6
 ? 0
 
 test json-1.2 one line
@@ -301,7 +312,9 @@ $ raycalc --json cylinder o=5,0,0 d=0,0,1
 ? 1
 
 # cylinder-4.2: caps at t = 3 (top, normal (0,0,1)) and 5 (bottom,
-# normal (0,0,-1)).
+# normal (0,0,-1)).  The caps list is bottom (w = 0) then top (w = h):
+# o.w = 10, d.w = -2, so t = (0 - 10)/-2 = 5 and (4 - 10)/-2 = 3; the
+# offset from the axis is (1/2, 0), rho2 = 1/4 <= r^2 = 4 on both: hit.
 test json-5.3 finite cylinder hit through the caps
 $ raycalc --json cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
 ~ "case":"parallel"
@@ -310,7 +323,7 @@ $ raycalc --json cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
 ~ "point":[0.5,0,4],"normal":[0,0,1]
 ~ {"t":5,
 ~ "point":[0.5,0,0],"normal":[0,0,-1]
-~ "caps":
+~ "caps":[{"t":5,"rho2":0.25,"hit":true},{"t":3,"rho2":0.25,"hit":true}]
 ? 0
 
 # cylinder-4.1: side at 3, top cap at 6 (point (1,0,4)).
