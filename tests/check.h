@@ -4,7 +4,7 @@
  * Each check prints one line: "ok ID description" or
  * "FAIL ID description: details", or "skip ID description: why" for a
  * check that cannot run here.  tests/run.sh counts these lines over all
- * test programs and prints the closing "N passed, N failed, N skipped".
+ * test programs and prints the closing "N skipped" and "N passed, N failed".
  * IDs are numbered like SQLite's (sphere-2.3) so that a failure names its
  * case.
  */

@@ -25,8 +25,8 @@
 # scene limit, too much memory under the sanitizers) stay skips in CI.
 # RAYCALC_TEST_MISSING="groff nm ..." makes run.sh act as if those tools
 # were not installed (to test the above).
-# The last line is "N passed, N failed, N skipped" (its start is the
-# "N passed, N failed" that tooling matches); the exit status is 1 if any
+# The summary is two lines: "N skipped", then last "N passed, N failed"
+# (exactly that form, which tooling matches); the exit status is 1 if any
 # check failed or none ran.
 #
 # POSIX sh (dash), coreutils, grep, sed and awk (mawk) only.
@@ -34,7 +34,8 @@
 B=${1:-build}
 if [ ! -d "$B" ]; then
 	echo "FAIL run.sh: build directory $B does not exist"
-	echo "0 passed, 1 failed, 0 skipped"
+	echo "0 skipped"
+	echo "0 passed, 1 failed"
 	exit 1
 fi
 BABS=$(cd "$B" && pwd) || exit 1
@@ -791,5 +792,6 @@ section "$TMP/test_verdict.out"
 passed=$(grep -c '^ok ' "$LOG")
 failed=$(grep -c '^FAIL ' "$LOG")
 skipped=$(grep -c '^skip ' "$LOG")
-echo "$passed passed, $failed failed, $skipped skipped"
+echo "$skipped skipped"
+echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ] && [ "$passed" -gt 0 ]
