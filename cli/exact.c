@@ -1063,6 +1063,12 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 	pair_hits(ex, X);
 }
 
+/*
+ * The cylinder's derivation redone exactly, step for step as the library
+ * and show_cylinder take it: the projection across the axis, the side's
+ * quadratic and roots, their heights, the caps.  One function, as
+ * show_cylinder is one: each step uses the values of the steps before.
+ */
 void
 exact_cylinder(const struct exercise *ex, struct exact *X)
 {
