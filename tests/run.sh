@@ -305,6 +305,76 @@ else
 fi
 section "$out"
 
+# 5b. The step lists of DESCRIPTION against the derivation as printed:
+# for each primitive, the numbers of the steps the man page lists (lines
+# "N." in the literal blocks of its .Ss section) and those the program
+# prints (--ascii lines "N."), on a case per outcome.  One case per
+# primitive must print exactly the listed steps, every other case a
+# subset, so a step added to one and not the other fails here.
+out=$TMP/steps.out
+: >"$out"
+man_steps() {
+	awk -v P="$1" '/^\.Ss /{ s = ($2 == P) } s && /^\.Bd -literal/ { b = 1; next }
+	    s && /^\.Ed/ { b = 0 } s && b { n = split($0, w, /[.] /)
+	    for (i = 1; i < n; i++) if (w[i] ~ /(^|[ ,])[0-9]+$/) {
+		x = w[i]; sub(/.*[ ,]/, "", x); print x } }' "$MAN" | sort -n -u | tr '\n' ' '
+}
+got_steps() {
+	"$B/raycalc" --ascii "$@" 2>/dev/null | sed -n 's/^\([0-9][0-9]*\)\. .*/\1/p' |
+	    sort -n -u | tr '\n' ' '
+}
+# step_case ID PRIM full|part WORDS...: the case's steps against the list
+step_case() {
+	id=$1 prim=$2 kind=$3
+	shift 3
+	want=$(man_steps "$prim")
+	got=$(got_steps "$prim" "$@")
+	if [ -z "$got" ]; then
+		echo "FAIL $id $prim $*: no numbered step printed" >>"$out"
+		return
+	fi
+	if [ "$kind" = full ]; then
+		if [ "$got" = "$want" ]; then
+			echo "ok $id $prim $*: steps $got as the man page lists" >>"$out"
+		else
+			echo "FAIL $id $prim $*: prints steps $got, the man page lists $want" >>"$out"
+		fi
+		return
+	fi
+	for k in $got; do
+		case " $want " in
+		*" $k "*) ;;
+		*) echo "FAIL $id $prim $*: prints step $k, the man page lists $want" >>"$out"
+		   return ;;
+		esac
+	done
+	echo "ok $id $prim $*: steps $got among the man page's $want" >>"$out"
+}
+step_case manstep-1.1 sphere full o=0,0,0 d=0,0,1
+step_case manstep-1.5 sphere part o=0,0,-5 d=0,0,1
+step_case manstep-1.2 sphere part o=1,0,-5 d=0,0,1
+step_case manstep-1.3 sphere part o=3,0,-5 d=0,0,1
+step_case manstep-1.4 sphere part o=0,0,5 d=0,0,1
+step_case manstep-2.1 plane full o=0,0,-5 d=0,0,1 n=0,0,1 D=0 tmin=1
+step_case manstep-2.4 plane part o=0,0,-5 d=0,0,1 n=0,0,1 D=0
+step_case manstep-2.2 plane part o=0,0,-5 d=1,0,0 n=0,0,1 D=0
+step_case manstep-2.3 plane part o=0,0,5 d=0,0,1 n=0,0,1 D=0
+step_case manstep-3.1 triangle full o=0.2,0.2,-5 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0
+step_case manstep-3.2 triangle part o=2,2,-5 d=0,0,1 A=0,0,0 B=1,0,0 C=0,1,0
+step_case manstep-3.3 triangle part o=0,0,-5 d=1,0,0 A=0,0,0 B=1,0,0 C=0,1,0
+step_case manstep-4.1 box full o=-5,0.5,0.5 d=1,0,0 min=0,0,0 max=1,1,1
+step_case manstep-4.2 box part o=-5,3,0.5 d=1,0,0 min=0,0,0 max=1,1,1
+step_case manstep-4.3 box part o=5,0.5,0.5 d=1,0,0 min=0,0,0 max=1,1,1
+step_case manstep-5.1 cylinder full o=-5,0,1 d=1,0,0 h=2
+step_case manstep-5.2 cylinder part o=-5,0,0 d=1,0,0
+step_case manstep-5.3 cylinder part o=-5,3,0 d=1,0,0
+step_case manstep-5.4 cylinder part o=0,0,-5 d=0,0,1 h=2
+step_case manstep-5.5 cylinder part o=0.5,0,0 d=0,0,1
+step_case manstep-6.1 barycentric full A=0,0 B=1,0 C=0,1 p=0.2,0.2
+step_case manstep-6.2 barycentric full A=0,0,0 B=1,0,0 C=0,1,0 p=0.2,0.2,1
+step_case manstep-6.3 barycentric part A=0,0 B=1,0 C=0,1 p=2,2
+section "$out"
+
 # 6. Link-time leave-out: a sphere-only program must not pull in the code
 # of the other primitives from libraycalc.a.
 out=$TMP/nm.out
