@@ -563,11 +563,48 @@ ray_box_eps(const rc_ray *r, const double *lo, const double *hi, double t0,
 	return 1;
 }
 
+/*
+ * The traversal's slab test, as ray_box_eps with eps = 4 DBL_EPSILON but
+ * with the ray's reciprocal direction inv (1/d_i, computed once per
+ * ray; 0 where d_i = 0, which compares the origin instead): no division
+ * per box.  Each slab value fl(fl(m - o_i) inv_i), inv_i itself rounded,
+ * is within (1 + u)^3 - 1 < 3.01u of (m - o_i)/d_i (u = DBL_EPSILON/2),
+ * well inside the 8u widening; an underflow to 0 or a subnormal there is
+ * covered as in ray_box_eps, the value being compared only after the
+ * widening (|t| eps) and against t0 and t1 that bound the ray's own
+ * interval.  The ends of a slab are ordered by inv's sign.
+ */
 static int
-ray_box(const rc_ray *r, const double *lo, const double *hi, double t0,
-    double t1, double *entry)
+ray_box(const rc_ray *r, const double *inv, const double *lo,
+    const double *hi, double t0, double t1, double *entry)
 {
-	return ray_box_eps(r, lo, hi, t0, t1, entry, 4 * DBL_EPSILON);
+	const double eps = 4 * DBL_EPSILON;
+	double tn, tf;
+	int i;
+
+	for (i = 0; i < r->dim; i++) {
+		if (r->d[i] == 0) {
+			if (r->o[i] < lo[i] || r->o[i] > hi[i])
+				return 0;
+			continue;
+		}
+		tn = (lo[i] - r->o[i]) * inv[i];
+		tf = (hi[i] - r->o[i]) * inv[i];
+		if (inv[i] < 0) {
+			double x = tn;
+
+			tn = tf;
+			tf = x;
+		}
+		tn -= fabs(tn) * eps;
+		tf += fabs(tf) * eps;
+		t0 = tn > t0 ? tn : t0;
+		t1 = tf < t1 ? tf : t1;
+		if (t0 > t1)
+			return 0;
+	}
+	*entry = t0;
+	return 1;
 }
 
 /* ------------------------------------------------------------------ */
@@ -583,6 +620,7 @@ run_kernel(const struct sprim *sp, const rc_ray *ray, unsigned need,
 struct ctx {
 	const struct scene *sc;
 	const rc_ray *ray;
+	double inv[3];		/* 1/d_i, 0 where d_i = 0 (ray_box) */
 	int method;
 	enum query q;
 	unsigned need;
@@ -665,8 +703,11 @@ query(struct ctx *cx)
 	for (i = 0; i < sc->nu; i++)
 		if (test_prim(cx, sc->unb[i]))
 			return;
-	if (sc->nb == 0 || !ray_box(cx->ray, sc->nodes[0].lo, sc->nodes[0].hi,
-	    t0, t1, &e))
+	for (i = 0; i < 3; i++)
+		cx->inv[i] = i < cx->ray->dim && cx->ray->d[i] != 0 ?
+		    1 / cx->ray->d[i] : 0;
+	if (sc->nb == 0 || !ray_box(cx->ray, cx->inv, sc->nodes[0].lo,
+	    sc->nodes[0].hi, t0, t1, &e))
 		return;
 	stack[sp].node = 0;
 	stack[sp++].entry = e;
@@ -679,7 +720,7 @@ query(struct ctx *cx)
 			for (k = nd->first; k < nd->first + nd->count; k++) {
 				const struct sprim *p = &sc->p[sc->idx[k]];
 
-				if (!ray_box(cx->ray, p->lo, p->hi, t0,
+				if (!ray_box(cx->ray, cx->inv, p->lo, p->hi, t0,
 				    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1,
 				    &e))
 					continue;
@@ -690,9 +731,9 @@ query(struct ctx *cx)
 		}
 		l = stack[sp].node + 1;
 		r = nd->right;
-		hl = ray_box(cx->ray, sc->nodes[l].lo, sc->nodes[l].hi, t0,
+		hl = ray_box(cx->ray, cx->inv, sc->nodes[l].lo, sc->nodes[l].hi, t0,
 		    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1, &tl);
-		hr = ray_box(cx->ray, sc->nodes[r].lo, sc->nodes[r].hi, t0,
+		hr = ray_box(cx->ray, cx->inv, sc->nodes[r].lo, sc->nodes[r].hi, t0,
 		    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1, &tr);
 		/* push the farther first, so the nearer is visited first */
 		if (hl && hr && tr < tl) {
@@ -786,8 +827,9 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int method, int i, double *x)
 {
 	const struct sprim *sp = &sc->p[i];
-	double lo[3], hi[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
+	double lo[3], hi[3], inv[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
 	double t1 = q == Q_ALL ? INFINITY : ray->tmax;
+	int k;
 	rc_result res;
 
 	if (an->was_tested[i]) {
@@ -808,7 +850,9 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
 		return F_ANY;
 	/* the conservative test decides (on query's interval); the plain
 	   box gives the number */
-	if (!ray_box(ray, sp->lo, sp->hi, t0, t1, x))
+	for (k = 0; k < 3; k++)		/* as query's: the same test */
+		inv[k] = k < ray->dim && ray->d[k] != 0 ? 1 / ray->d[k] : 0;
+	if (!ray_box(ray, inv, sp->lo, sp->hi, t0, t1, x))
 		return F_MISSED;
 	if (prim_bounds(sp, ray->dim, lo, hi, 0))
 		ray_box_eps(ray, lo, hi, t0, t1, x, 0);
