@@ -574,6 +574,16 @@ ray_box_eps(const rc_ray *r, const double *lo, const double *hi, double t0,
  * widening (|t| eps) and against t0 and t1 that bound the ray's own
  * interval.  The ends of a slab are ordered by inv's sign.
  */
+/* inv for ray_box: 1/d_i, 0 where d_i = 0 or beyond the dimension. */
+static void
+ray_inv(const rc_ray *r, double *inv)
+{
+	int i;
+
+	for (i = 0; i < 3; i++)
+		inv[i] = i < r->dim && r->d[i] != 0 ? 1 / r->d[i] : 0;
+}
+
 static int
 ray_box(const rc_ray *r, const double *inv, const double *lo,
     const double *hi, double t0, double t1, double *entry)
@@ -703,9 +713,7 @@ query(struct ctx *cx)
 	for (i = 0; i < sc->nu; i++)
 		if (test_prim(cx, sc->unb[i]))
 			return;
-	for (i = 0; i < 3; i++)
-		cx->inv[i] = i < cx->ray->dim && cx->ray->d[i] != 0 ?
-		    1 / cx->ray->d[i] : 0;
+	ray_inv(cx->ray, cx->inv);
 	if (sc->nb == 0 || !ray_box(cx->ray, cx->inv, sc->nodes[0].lo,
 	    sc->nodes[0].hi, t0, t1, &e))
 		return;
@@ -829,7 +837,6 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
 	const struct sprim *sp = &sc->p[i];
 	double lo[3], hi[3], inv[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
 	double t1 = q == Q_ALL ? INFINITY : ray->tmax;
-	int k;
 	rc_result res;
 
 	if (an->was_tested[i]) {
@@ -850,8 +857,7 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
 		return F_ANY;
 	/* the conservative test decides (on query's interval); the plain
 	   box gives the number */
-	for (k = 0; k < 3; k++)		/* as query's: the same test */
-		inv[k] = k < ray->dim && ray->d[k] != 0 ? 1 / ray->d[k] : 0;
+	ray_inv(ray, inv);		/* as query's: the same test */
 	if (!ray_box(ray, inv, sp->lo, sp->hi, t0, t1, x))
 		return F_MISSED;
 	if (prim_bounds(sp, ray->dim, lo, hi, 0))

@@ -631,6 +631,23 @@ haines_coefficients(const rc_quad_steps *q)
 }
 
 /*
+ * The end of a sphere's derivation, from step k on: the points, the
+ * unit normals with the faces, then the verdict.
+ */
+static void
+sphere_end(const struct exercise *ex, int k)
+{
+	enum face face[2];
+
+	if (ex->res.nhits) {
+		points(&ex->res, k);
+		solid_faces(&ex->res, face);
+		normals(ex, k + 1, "n̂ = (p − c)/r  (outward)", face);
+	}
+	verdict(ex, k + 2, prim_title(ex));
+}
+
+/*
  * The geometric method (lib's rc_geo_steps): L, the unit direction,
  * where the origin is, t_ca, d², t_hc and the roots, stopping at its
  * two early exits.
@@ -642,7 +659,6 @@ show_geometric(const struct exercise *ex)
 	const rc_result *r = &ex->res;
 	const char *dh = sym("d̂", "d^");
 	char tca[32];
-	enum face face[2];
 
 	/* the two "=" at one column: d̂ is one column (a combining hat) */
 	snprintf(tca, sizeof tca, "4. t_ca = L·%s", dh);
@@ -690,12 +706,7 @@ show_geometric(const struct exercise *ex)
 		out_f("7. t₁,₂ = (t_ca ∓ t_hc) / |d|      t₁ = %g   t₂ = %g\n",
 		    g->t[0], g->t[1]);
 	}
-	if (r->nhits) {
-		points(r, 8);
-		solid_faces(r, face);
-		normals(ex, 9, "n̂ = (p − c)/r  (outward)", face);
-	}
-	verdict(ex, 10, prim_title(ex));
+	sphere_end(ex, 8);
 }
 
 void
@@ -703,7 +714,6 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
 	const rc_result *r = &ex->res;
-	enum face face[2];
 	int n;
 
 	out_f("ray–%s   ", prim_title(ex));
@@ -742,12 +752,7 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 		out_s("\n");
 		return;
 	}
-	if (r->nhits) {
-		points(r, 4);
-		solid_faces(r, face);
-		normals(ex, 5, "n̂ = (p − c)/r  (outward)", face);
-	}
-	verdict(ex, 6, prim_title(ex));
+	sphere_end(ex, 4);
 }
 
 /*

@@ -598,6 +598,41 @@ box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
 }
 
 /*
+ * The notes' slabs straight-line, for box_tb and box_hit0: per axis the
+ * two quotients ordered (ln the entry, hf the exit: a min and a max, the
+ * swap for d < 0 while both are finite), *tn the largest entry and *tf
+ * the smallest exit.  Returns 1 when they may be used: min <= max on
+ * every axis, and a finite sum of the quotients' and of d's magnitudes,
+ * which says that no quotient is infinite or NaN, so that no d component
+ * is zero (x/0 is infinite or NaN) and every input is finite (an
+ * infinite d would make a quotient 0: hence d's own term).  A huge finite
+ * sum, or a zero d component (the slab decided by the origin's place),
+ * returns 0 for the caller's general path.
+ */
+RC_INLINE int
+tb_slabs(const double *o, const double *d, const rc_box *bx, double *ln,
+    double *hf, double *tn, double *tf)
+{
+	double a, b, qs = 0;
+	int i, ok = 1;
+
+	RC_UNROLL3
+	for (i = 0; i < 3; i++) {
+		a = (bx->min[i] - o[i]) / d[i];
+		b = (bx->max[i] - o[i]) / d[i];
+		ln[i] = a < b ? a : b;
+		hf[i] = a > b ? a : b;
+		qs += (fabs(a) + fabs(b)) + fabs(d[i]);
+		ok &= bx->min[i] <= bx->max[i];
+	}
+	*tn = ln[1] > ln[0] ? ln[1] : ln[0];
+	*tn = ln[2] > *tn ? ln[2] : *tn;
+	*tf = hf[1] < hf[0] ? hf[1] : hf[0];
+	*tf = hf[2] < *tf ? hf[2] : *tf;
+	return ok & (qs <= DBL_MAX);
+}
+
+/*
  * The textbook method's common case from the entry (3D, no derivation):
  * the slabs by division as box_run's textbook branch computes them,
  * straight-line, the checks folded in.  A zero direction component (the
@@ -609,8 +644,8 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
     rc_result *res)
 {
 	const double *o, *d;
-	double a, b, ln[3], hf[3], tn, tf, lo, hi, qs = 0;
-	int i, an, af, ok = 1, frn, frf;
+	double ln[3], hf[3], tn, tf, lo, hi;
+	int an, af, frn, frf;
 
 	if (!((res != NULL) & (ray != NULL) & (bx != NULL)) ||
 	    ((ray->dim != 3) | ((need & RC_NEED_STEPS) != 0)))
@@ -619,32 +654,9 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	d = ray->d;
 	lo = ray->tmin;
 	hi = ray->tmax;
-	/*
-	 * Per axis the notes' two quotients, ordered (a min and a max: the
-	 * swap for d < 0, as both are finite when this path answers), and
-	 * the checks as one sum: a finite sum of the quotients' and of d's
-	 * magnitudes says that no quotient is infinite or NaN, so that no d
-	 * component is zero (x/0 is infinite or NaN) and every input finite
-	 * (an infinite d would make a quotient 0: hence d's own term).  A
-	 * huge finite sum only sends the call to box_general, as does a zero
-	 * d component (the slab then decided by the origin's place).
-	 */
-	RC_UNROLL3
-	for (i = 0; i < 3; i++) {
-		a = (bx->min[i] - o[i]) / d[i];
-		b = (bx->max[i] - o[i]) / d[i];
-		ln[i] = a < b ? a : b;
-		hf[i] = a > b ? a : b;
-		qs += (fabs(a) + fabs(b)) + fabs(d[i]);
-		ok &= bx->min[i] <= bx->max[i];
-	}
-	if (!(ok & (qs <= DBL_MAX) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
+	if (!(tb_slabs(o, d, bx, ln, hf, &tn, &tf) & (fabs(lo) <= DBL_MAX) &
+	    (lo <= hi)))
 		return box_general(ray, bx, need, method, res);
-	/* the largest entry and the smallest exit */
-	tn = ln[1] > ln[0] ? ln[1] : ln[0];
-	tn = ln[2] > tn ? ln[2] : tn;
-	tf = hf[1] < hf[0] ? hf[1] : hf[0];
-	tf = hf[2] < tf ? hf[2] : tf;
 	frn = (tn >= lo) & (tn <= hi) & (tn <= tf);
 	frf = (tf >= lo) & (tf <= hi) & (tn <= tf);
 	rc__head(res, frn | frf, -1, box_kase(tn > tf, frn | frf));
@@ -688,8 +700,8 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 /*
  * The stable verdict alone over [0, inf), straight-line: box_fast's
  * certificate for the common case, every d component nonzero.  The slab
- * values as box_tb orders them (each within 2.01u of itself, as box_fast
- * says), their checks as box_tb's one magnitude sum; t_min is within
+ * values and their checks are tb_slabs' (each value within 2.01u of
+ * itself, as box_fast says); t_min is within
  * en = 2.01u max|entry| of the exact max, t_max within ef likewise.
  * With hi clipped to DBL_MAX (rc__hi), the ray hits iff the line meets
  * the box (t_min <= t_max) and t_max >= 0: given the first, t_min or
@@ -704,22 +716,10 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 RC_INLINE int
 box_hit0(const double *o, const double *d, const rc_box *bx, int *kase)
 {
-	double a, b, ln[3], hf[3], tn, tf, mn, mf, qs = 0, m1, mf1;
-	int i, ok = 1, meet1, meet0, f1, f0;
+	double ln[3], hf[3], tn, tf, mn, mf, m1, mf1;
+	int ok, meet1, meet0, f1, f0;
 
-	RC_UNROLL3
-	for (i = 0; i < 3; i++) {
-		a = (bx->min[i] - o[i]) / d[i];
-		b = (bx->max[i] - o[i]) / d[i];
-		ln[i] = a < b ? a : b;
-		hf[i] = a > b ? a : b;
-		qs += (fabs(a) + fabs(b)) + fabs(d[i]);
-		ok &= bx->min[i] <= bx->max[i];
-	}
-	tn = ln[1] > ln[0] ? ln[1] : ln[0];
-	tn = ln[2] > tn ? ln[2] : tn;
-	tf = hf[1] < hf[0] ? hf[1] : hf[0];
-	tf = hf[2] < tf ? hf[2] : tf;
+	ok = tb_slabs(o, d, bx, ln, hf, &tn, &tf);
 	mn = fabs(ln[0]) > fabs(ln[1]) ? fabs(ln[0]) : fabs(ln[1]);
 	mn = fabs(ln[2]) > mn ? fabs(ln[2]) : mn;
 	mf = fabs(hf[0]) > fabs(hf[1]) ? fabs(hf[0]) : fabs(hf[1]);
@@ -730,7 +730,7 @@ box_hit0(const double *o, const double *d, const rc_box *bx, int *kase)
 	meet0 = tn - tf > m1;
 	f1 = tf > mf1;
 	f0 = -tf > mf1;
-	if (!(ok & (qs <= DBL_MAX) & (meet1 | meet0) & (meet0 | f1 | f0)))
+	if (!(ok & (meet1 | meet0) & (meet0 | f1 | f0)))
 		return -1;
 	*kase = box_kase(meet0, f1);
 	return meet1 & f1;

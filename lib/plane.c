@@ -139,6 +139,20 @@ static int plane_general(const rc_ray *, const rc_plane *, unsigned, int,
     rc_result *);
 
 /*
+ * The default interval's certificate, t >= 0 iff num and den agree in
+ * sign: den within 4u dm and num within 6u om (plane_fast_hit derives
+ * them), dm + om <= 2^100 saying that every input is finite (x * 0 is
+ * NaN).  1 or 0, or -1 where the bounds do not decide.
+ */
+RC_INLINE int
+plane_sign0(double num, double den, double dm, double om)
+{
+	return ((dm + om <= 0x1p100) & (fabs(den) > 4 * RC_U * dm +
+	    FAST_SLACK) & (fabs(num) > 6 * RC_U * om + FAST_SLACK)) ?
+	    rc__same_sign(num, den) : -1;
+}
+
+/*
  * The verdict alone: num and den in double, their signs certified.
  * den = d.n is within gamma(3) dm; num = D - o.n within gamma(4) om
  * (with a point, each p_i - o_i rounds once more: gamma(5)).  t >= x iff
@@ -174,15 +188,10 @@ plane_fast_hit(const double *o, const double *d, const rc_plane *pl,
 	 * so dm and om are finite only when every input is.  d = 0 or n = 0
 	 * make den = 0, which no bound certifies: plane_general then says why.
 	 */
+	if (lo == 0 && hi == INFINITY)
+		return plane_sign0(num, den, dm, om);
 	eden = 4 * RC_U * dm + FAST_SLACK;
 	enm = 6 * RC_U * om + FAST_SLACK;
-	if (lo == 0 && hi == INFINITY) {
-		/* the default interval: t >= 0 iff num and den agree */
-		if (!((dm + om <= 0x1p100) & (fabs(den) > eden) &
-		    (fabs(num) > enm)))
-			return -1;
-		return (num > 0) == (den > 0);
-	}
 	valid = (dm + om + fabs(lo) <= 0x1p100) & (lo <= hi) &
 	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100));
 	if (!valid || !(fabs(den) > eden))
@@ -626,24 +635,6 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	    pl->p[2] * n[2] : pl->D;
 	num = D - (o[0] * n[0] + o[1] * n[1] + o[2] * n[2]);
 	den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && ray->tmin == 0 &&
-	    ray->tmax == INFINITY) {
-		/*
-		 * The verdict alone, for [0, inf): fl(num/den) >= 0 iff num = 0
-		 * or num and den agree in sign, as long as the quotient can
-		 * neither overflow nor underflow to -0, which holds when
-		 * |num| and |den| lie in [2^-500, 2^500] (and implies finite
-		 * inputs, as a finite num and den do).  No division.
-		 */
-		double an = fabs(num), ad = fabs(den);
-
-		if ((ad >= 0x1p-500) & (ad <= 0x1p500) & ((an == 0) |
-		    ((an >= 0x1p-500) & (an <= 0x1p500)))) {
-			rc__head(res, (an == 0) | ((num > 0) == (den > 0)), -1,
-			    RC_CASE_ONE);
-			return RC_OK;
-		}
-	}
 	t = num / den;
 	/* a finite den too: an infinite d with n finite makes den infinite
 	   and num finite, and t = 0 (it once counted as a hit) */
@@ -662,12 +653,9 @@ plane_tb(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 
 #ifndef RC_FMA_CLONE	/* the shortcuts of the base copy's entry */
 /*
- * The stable verdict alone for [0, inf), the plane by D: t >= 0 iff
- * num = D - o.n and den = d.n agree in sign (num = 0 is no certificate
- * here).  plane_fast_hit's filter for this interval, straight-line: den
- * within 4u dm and num within 6u om (its comment derives them); dm + om
- * <= 2^100 also says every input is finite (x * 0 is NaN).  Returns 1 or
- * 0, or -1 where the filter cannot decide.
+ * The stable verdict alone for [0, inf), the plane by D: plane_fast_hit's
+ * num, den and their magnitude sums, straight-line for this case (its
+ * has_point and interval branches left out), and plane_sign0.
  */
 RC_INLINE int
 plane_hit0(const double *o, const double *d, const rc_plane *pl)
@@ -679,9 +667,7 @@ plane_hit0(const double *o, const double *d, const rc_plane *pl)
 	double dm = fabs(q0) + fabs(q1) + fabs(q2);
 	double om = fabs(pl->D) + fabs(p0) + fabs(p1) + fabs(p2);
 
-	return ((dm + om <= 0x1p100) & (fabs(den) > 4 * RC_U * dm +
-	    FAST_SLACK) & (fabs(num) > 6 * RC_U * om + FAST_SLACK)) ?
-	    rc__same_sign(num, den) : -1;
+	return plane_sign0(num, den, dm, om);
 }
 
 /* The shortcuts' common condition: see rc_ray_plane. */

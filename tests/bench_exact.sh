@@ -16,30 +16,8 @@ N=${2:-20000}
 test -x "$RC" || { echo "bench_exact.sh: no $RC (make first)" >&2; exit 2; }
 tmp=${TMPDIR:-/tmp}/bench_exact.$$
 trap 'rm -f "$tmp".rays "$tmp".t1 "$tmp".t2 "$tmp".o1 "$tmp".o2' EXIT INT TERM
-awk -v n="$N" 'BEGIN {
-	srand(13)
-	for (i = 0; i < n; i++) {
-		for (k = 0; k < 3; k++) o[k] = 20 * rand() - 10
-		for (k = 0; k < 3; k++) d[k] = 2 * rand() - 1
-		printf "o=%.17g,%.17g,%.17g d=%.17g,%.17g,%.17g\n", \
-		    o[0], o[1], o[2], d[0], d[1], d[2]
-	}
-}' > "$tmp".rays
-# seconds of user+system time of one run of "$@" < rays, via times(1)
-run() {
-	out=$1
-	shift
-	sh -c 'r=$0 o=$1; shift; "$@" < "$r" > "$o"; times' "$tmp".rays "$out" "$@" |
-	    awk 'NR == 2 {
-		t = 0
-		for (i = 1; i <= 2; i++) {
-			split($i, p, "m")
-			sub("s", "", p[2])
-			t += p[1] * 60 + p[2]
-		}
-		printf "%.3f\n", t
-	}'
-}
+. "$(dirname "$0")/bench_common.sh"
+rays "$N" 13
 te=$(run "$tmp".o1 "$RC" --json --batch sphere r=3)
 tf=$(run "$tmp".o2 "$RC" --json --batch --no-exact sphere r=3)
 lines=$(wc -l < "$tmp".o1)
