@@ -33,7 +33,11 @@
 /* before a loop over 3 coordinates on a hot path: -O2 does not unroll it,
    and unrolled, (i + 1) % 3 and the like fold to constants */
 #define RC_UNROLL3 _Pragma("GCC unroll 3")
+/* the branch of an entry's shortcut that the common call takes: laid out
+   as the fall-through, so that the shortcut runs without a taken jump */
+#define RC_LIKELY(x) __builtin_expect(!!(x), 1)
 #else
+#define RC_LIKELY(x) (x)
 #define RC_NOINLINE
 #define RC_INLINE static inline
 #define RC_UNROLL3

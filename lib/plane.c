@@ -690,32 +690,39 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	 * derivation, answered here before the dispatch to the FMA copy
 	 * (neither has an FMA), without a call:
 	 *  - textbook, any need: plane_tb's t and test.  A finite t excludes
-	 *    a zero den (num/0 is infinite or NaN), a finite num and den
-	 *    non-finite input (an infinite or NaN input times a component,
-	 *    zero or not, is infinite or NaN; o and D enter num, d den, n
-	 *    both).  The verdict costs a division here, no more.
+	 *    a zero den (num/0 is infinite or NaN) and a non-finite num
+	 *    (inf/den and NaN/den are not finite); a finite den then
+	 *    excludes the one case left, an infinite den with t = 0.  A
+	 *    finite num and den exclude non-finite input (an infinite or NaN
+	 *    input times a component, zero or not, is infinite or NaN; o and
+	 *    D enter num, d den, n both).  The verdict costs a division
+	 *    here, no more.
 	 *  - stable, the verdict alone: plane_hit0's filter.
 	 * The FMA copy leaves them out: the entry of the base copy tried
 	 * them before it dispatched.
 	 */
 #ifndef RC_FMA_CLONE
-	if (method == RC_METHOD_TEXTBOOK && plane_plain(ray, pl, need, res)) {
+	if (RC_LIKELY(plane_plain(ray, pl, need, res))) {
 		const double *o = ray->o, *d = ray->d, *n = pl->n;
-		double num = pl->D - (o[0] * n[0] + o[1] * n[1] + o[2] * n[2]);
-		double den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-		double t = num / den;
 
-		if (fabs(num) + fabs(den) + fabs(t) <= DBL_MAX) {
-			plane_tb_fill(res, o, d, n, t, t >= 0, need);
-			return RC_OK;
-		}
-	} else if (method == RC_METHOD_STABLE && need == RC_NEED_HIT &&
-	    plane_plain(ray, pl, need, res)) {
-		int v = plane_hit0(ray->o, ray->d, pl);
+		if (RC_LIKELY(method == RC_METHOD_TEXTBOOK)) {
+			double num = pl->D - (o[0] * n[0] + o[1] * n[1] +
+			    o[2] * n[2]);
+			double den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+			double t = num / den;
 
-		if (v >= 0) {
-			rc__head(res, v, -1, RC_CASE_ONE);
-			return RC_OK;
+			if (RC_LIKELY(fabs(den) + fabs(t) <= DBL_MAX)) {
+				plane_tb_fill(res, o, d, n, t, t >= 0, need);
+				return RC_OK;
+			}
+		} else if (method == RC_METHOD_STABLE &&
+		    need == RC_NEED_HIT) {
+			int v = plane_hit0(o, d, pl);
+
+			if (v >= 0) {
+				rc__head(res, v, -1, RC_CASE_ONE);
+				return RC_OK;
+			}
 		}
 	}
 #endif
