@@ -24,7 +24,7 @@
  * the fraction of the family's cases whose result has RC_FLAG_FALLBACK.
  *
  * Time: ns of the thread's CPU time per call (time slices given to other
- * programs do not count), the median of >= 5 batches of 1e5 calls (1e4
+ * programs do not count), the median of 15 batches of 5e4 calls (5 of 1e4
  * with --quick) over the family's first NTIME cases.  Every batch visits them
  * in the order of one precomputed stream of NSTREAM random indices
  * (concatenated random permutations, seeded apart from the cases), so
@@ -1205,8 +1205,11 @@ static bare_fn *volatile bare_ptr;
 
 /*
  * One timed loop per primitive (each its bench hook's api), so that no
- * dispatch is timed.  The sink reads hits[0].t, which a need may leave
- * unwritten: res starts zeroed.
+ * dispatch is timed.  The sink reads what the need returns, as bare's
+ * functions return it: the verdict alone for need=hit (one int, as bare's
+ * hit returns one value), else hits[0].t, which a miss leaves unwritten
+ * (res starts zeroed), and the verdict.  Two loops, so that the choice is
+ * not made in the timed one.
  */
 #define API_LOOP(F, G) \
 	rc_result res; \
@@ -1214,11 +1217,18 @@ static bare_fn *volatile bare_ptr;
 	long i; \
 	memset(&res, 0, sizeof res); \
 	t0 = now_ns(); \
-	for (i = 0; i < n; i++) { \
-		const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
-		(void)F(&bc->ray, &bc->g.G, need, m, &res); \
-		sink = res.hits[0].t + (double)res.hit; \
-	} \
+	if (need == RC_NEED_HIT) \
+		for (i = 0; i < n; i++) { \
+			const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
+			(void)F(&bc->ray, &bc->g.G, need, m, &res); \
+			sink = (double)res.hit; \
+		} \
+	else \
+		for (i = 0; i < n; i++) { \
+			const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
+			(void)F(&bc->ray, &bc->g.G, need, m, &res); \
+			sink = res.hits[0].t + (double)res.hit; \
+		} \
 	return (now_ns() - t0) / (double)n
 
 static double
@@ -1381,7 +1391,7 @@ summarize(double *tk, double *tl, int reps)
 	return tm;
 }
 
-#define MAXREPS 9
+#define MAXREPS 21
 #define MAXFROWS 18	/* rows of one family: 6 methods x 3 needs at most
 			   (sphere: 5 of the library's and bare) */
 
@@ -2513,8 +2523,11 @@ bench_main(int argc, char **argv)
 			bench_prims[NBPRIM++] = p;
 	if ((st = parse_args(argc, argv, &cf, &svg, &only)) >= 0)
 		return st;
-	cf.reps = cf.quick ? 5 : 7;
-	cf.calls = cf.quick ? 10000 : 100000;
+	/* 15 batches of 5e4 rather than 7 of 1e5: the same calls, but a
+	   median of 15 is moved less by the bursts of a shared machine (the
+	   plane's rows, at 3-5 ns, moved by 30% between runs with 7) */
+	cf.reps = cf.quick ? 5 : 15;
+	cf.calls = cf.quick ? 10000 : 50000;
 	cf.ncases = cf.quick ? NTIME : 4 * NTIME;
 	if (svg && (sfp = fopen(svg, "w")) == NULL) {
 		fprintf(stderr, "raycalc: --svg=%s: cannot open for writing\n",
