@@ -9,7 +9,8 @@
 # table of primitives against --help and the man page), the FMA copies
 # against the plain kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
-# "# status: N" the exit status), the EXAMPLES of the man page, the man
+# "# status: N" the exit status), the EXAMPLES of the man page, the
+# README's examples, the man
 # page lint (groff), the link-time leave-out check (nm), the
 # benchmark check (tests/bench_check.sh) and the rest
 # numbered below; last, test_verdict: the exact-arithmetic sweep of
@@ -276,6 +277,92 @@ else
 			indent "$TMP/man/$i.err" >>"$out"
 		fi
 		i=$((i + 1))
+	done
+fi
+section "$out"
+
+# 4b. The README's examples: in every ``` block, a line "$ CMD" (with
+# the lines that follow while CMD ends in | or \) is a test and the lines
+# up to the next "$ " or the block's end its stdout, where a line "..."
+# stands for any lines (the README shows the derivation's end alone).
+# "$ make" and "$ export ..." are the setup the README describes, already
+# done here.  The commands run in a scratch directory with tests/ linked
+# in (the README's paths are from the top of the tree), so that
+# --svg=examples/sphere.svg writes there; that file must then be the
+# picture committed under examples/.
+out=$TMP/readme.out
+: >"$out"
+if [ ! -f README.md ]; then
+	echo "FAIL readme: README.md does not exist" >"$out"
+else
+	mkdir "$TMP/readme" "$TMP/readme/run" "$TMP/readme/run/examples"
+	ln -s "$(pwd)/tests" "$TMP/readme/run/tests"
+	awk -v dir="$TMP/readme" '
+	function endcmd() { printf "%s\n", cmd > (dir "/" k ".cmd")
+		close(dir "/" k ".cmd"); incmd = 0 }
+	/^```/ { inb = !inb; if (cur != "") close(cur); cur = ""; next }
+	!inb { next }
+	incmd { cmd = cmd "\n" $0; if ($0 !~ /[|\\]$/) endcmd(); next }
+	/^\$ / {
+		if (cur != "") close(cur)
+		cur = ""
+		c = substr($0, 3)
+		if (c ~ /^(make|export)( |$)/)
+			next
+		k++
+		cur = dir "/" k ".exp"
+		printf "" > cur
+		cmd = c
+		if (c ~ /[|\\]$/) incmd = 1; else endcmd()
+		next
+	}
+	cur != "" { print > cur }
+	END { print k + 0 > (dir "/count") }
+	' README.md
+	k=$(cat "$TMP/readme/count" 2>/dev/null)
+	k=${k:-0}
+	if [ "$k" -eq 0 ]; then
+		echo "FAIL readme: no \"\$ raycalc\" example in README.md" >>"$out"
+	fi
+	i=1
+	while [ "$i" -le "$k" ]; do
+		cmd=$(cat "$TMP/readme/$i.cmd")
+		(cd "$TMP/readme/run" && PATH=$BABS:$PATH sh -c "$cmd") \
+		    >"$TMP/readme/$i.got" 2>"$TMP/readme/$i.err" </dev/null
+		st=$?
+		# a glob match of lines, "..." the star (the classic
+		# backtracking to the last star)
+		if awk 'FILENAME == ARGV[1] { e[++ne] = $0; next }
+		    { g[++ng] = $0 }
+		    END {
+			i = 1; j = 1; star = 0
+			while (j <= ng) {
+				if (i <= ne && e[i] == "...") {
+					star = 1; si = ++i; sj = j; continue
+				}
+				if (i <= ne && e[i] == g[j]) { i++; j++; continue }
+				if (star) { i = si; j = ++sj; continue }
+				exit 1
+			}
+			while (i <= ne && e[i] == "...") i++
+			exit i <= ne
+		    }' "$TMP/readme/$i.exp" "$TMP/readme/$i.got"; then
+			echo "ok readme-$i $(head -n 1 "$TMP/readme/$i.cmd")" >>"$out"
+		else
+			echo "FAIL readme-$i $(head -n 1 "$TMP/readme/$i.cmd"): stdout $(firstdiff "$TMP/readme/$i.exp" "$TMP/readme/$i.got") (exit status $st)" >>"$out"
+			indent "$TMP/readme/$i.got" >>"$out"
+			indent "$TMP/readme/$i.err" >>"$out"
+		fi
+		i=$((i + 1))
+	done
+	for f in "$TMP"/readme/run/examples/*.svg; do
+		[ -f "$f" ] || continue
+		b=${f##*/}
+		if same "examples/$b" "$f"; then
+			echo "ok readme-svg-$b README's --svg example writes examples/$b as committed" >>"$out"
+		else
+			echo "FAIL readme-svg-$b README's --svg example: examples/$b is not what it writes: $(firstdiff "examples/$b" "$f")" >>"$out"
+		fi
 	done
 fi
 section "$out"
