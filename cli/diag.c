@@ -187,6 +187,9 @@ unknown_option(const char *a, int scene)
 	if (!scene && (strcmp(a, "--any") == 0 || strcmp(a, "--all") == 0))
 		cli_die("%s: a query for scenes only (raycalc %s scene FILE "
 		    "o=... d=...)", a, a);
+	if (!scene && strcmp(a, "--explain") == 0)
+		cli_die("--explain: the report of a scene query (raycalc "
+		    "--explain scene FILE o=... d=...)");
 	if (scene && strncmp(a, "--svg", 5) == 0)
 		cli_die("%.80s: a picture is of one exercise, not in scene "
 		    "mode (draw the primitive alone: raycalc --svg=FILE "

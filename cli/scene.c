@@ -1523,6 +1523,14 @@ scene_main(int argc, char **argv)
 	op.method = RC_METHOD_STABLE;
 	if (method_word && (op.method = rc_method_lookup(method_word + 9)) < 0)
 		die("%s: unknown method", method_word);
+	/* the bounds are in the derivation of one ray; a scene's JSON, brief
+	   and batch answers have none (opts_check would point to JSON) */
+	if (op.errors && (op.json || op.brief || batch))
+		die("--errors and %s: a scene's %s answer has no error bounds "
+		    "(the derivation of one ray has them: raycalc --errors "
+		    "scene FILE o=... d=...)", op.json ? "--json" : op.brief ?
+		    "--brief" : "--batch", op.json ? "JSON" : op.brief ?
+		    "brief" : "batch");
 	opts_check(&op);
 
 	/* the primitives' lines are built over o and d only: their own

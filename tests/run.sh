@@ -367,6 +367,113 @@ else
 fi
 section "$out"
 
+# 4c. Every pair of options, both orders, on one exercise and one scene
+# (issue 12: options that never lie).  A pair is refused (exit 2, one
+# "raycalc: " line on stderr, nothing on stdout) exactly when OPTIONS in
+# raycalc(1) says it contradicts itself, or when one of the two has no
+# meaning there (--any, --all, --explain outside a scene; --svg in a
+# scene).  Any other pair must give the same stdout and status in both
+# orders, status 0 (both exercises hit), something on stdout, nothing on
+# stderr, no nan (and something on stdout but for the status-only brief
+# answer of --any); and --json with --brief, -q, --ascii or -u (or, for
+# the exercise, --errors) must print the JSON of --json alone: the JSON
+# object wins.
+out=$TMP/pairs.out
+: >"$out"
+mkdir "$TMP/pairs"
+PO="--json --brief -q --ascii --errors -u --exact --no-exact --method=textbook --method=stable --digits=3 --digits=5 --svg=- --svg=p.svg --any --all --explain --batch"
+# refused MODE A B: true if the pair must be refused (MODE ex or scene)
+refused() {
+	for o in "$2" "$3"; do
+		case $1:$o in
+		ex:--any|ex:--all|ex:--explain|scene:--svg=*) return 0 ;;
+		esac
+	done
+	case "$2 $3" in
+	"--exact --no-exact"|"--method=textbook --method=stable"|\
+	"--digits=3 --digits=5"|"--svg=- --svg=p.svg"|\
+	"--errors --brief"|"--errors -q"|"--errors --method=textbook"|\
+	"--errors --batch")
+		return 0 ;;
+	esac
+	case $1:$2:$3 in
+	ex:--json:--svg=-|ex:--brief:--svg=-|ex:-q:--svg=-|\
+	ex:--svg=*:--batch|scene:--any:--all|scene:--explain:--batch|\
+	scene:--json:--errors)
+		return 0 ;;
+	esac
+	return 1
+}
+prun() {	# prun FILE OPTION... : run raycalc in the scratch directory
+	f=$1
+	shift
+	(cd "$TMP/pairs" && printf 'o=0,0,-10 d=0,0,1\n' |
+	    "$BABS/raycalc" "$@" $PEX) >"$f.o" 2>"$f.e"
+	echo $? >"$f.s"
+}
+np=0
+for mode in ex scene; do
+	if [ $mode = ex ]; then
+		PEX="sphere o=0,0,-5 d=0,0,1"
+	else
+		PEX="scene $(pwd)/tests/scenes/basic.scene o=0,0,-10 d=0,0,1"
+	fi
+	prun "$TMP/pairs/json" --json
+	i=0
+	for a in $PO; do
+		i=$((i + 1))
+		j=0
+		for b in $PO; do
+			j=$((j + 1))
+			[ "$j" -gt "$i" ] || continue
+			np=$((np + 1))
+			prun "$TMP/pairs/1" "$a" "$b"
+			prun "$TMP/pairs/2" "$b" "$a"
+			s1=$(cat "$TMP/pairs/1.s")
+			s2=$(cat "$TMP/pairs/2.s")
+			why=
+			if refused $mode "$a" "$b" || refused $mode "$b" "$a"; then
+				for k in 1 2; do
+					e=$TMP/pairs/$k
+					if [ "$(cat "$e.s")" != 2 ] || [ -s "$e.o" ] ||
+					    [ "$(wc -l <"$e.e")" -ne 1 ] ||
+					    ! grep -q '^raycalc: ' "$e.e"; then
+						why="$why; order $k: not refused with one message (status $(cat "$e.s"), $(wc -c <"$e.o") bytes out, stderr $(head -c 200 "$e.e"))"
+					fi
+				done
+				what="refused"
+			else
+				what="accepted"
+				same "$TMP/pairs/1.o" "$TMP/pairs/2.o" ||
+				    why="$why; the two orders differ: $(firstdiff "$TMP/pairs/1.o" "$TMP/pairs/2.o")"
+				[ "$s1" = "$s2" ] || why="$why; statuses $s1 and $s2"
+				[ "$s1" = 0 ] || why="$why; status $s1, not 0 (a hit): $(head -c 200 "$TMP/pairs/1.e")"
+				# (the brief answer of an occlusion query is its
+				# status alone, as grep -q's)
+				case $mode:$a:$b in
+				scene:--brief:--any|scene:-q:--any) ;;
+				*) [ -s "$TMP/pairs/1.o" ] ||
+				    why="$why; nothing on stdout" ;;
+				esac
+				[ -s "$TMP/pairs/1.e" ] && why="$why; stderr: $(head -c 200 "$TMP/pairs/1.e")"
+				grep -qiw 'nan' "$TMP/pairs/1.o" && why="$why; nan on stdout"
+				case $mode:$a:$b in
+				*:--json:--brief|*:--json:-q|*:--json:--ascii|\
+				*:--json:-u|ex:--json:--errors)
+					same "$TMP/pairs/json.o" "$TMP/pairs/1.o" ||
+					    why="$why; not the JSON of --json alone: $(firstdiff "$TMP/pairs/json.o" "$TMP/pairs/1.o")" ;;
+				esac
+			fi
+			if [ -n "$why" ]; then
+				echo "FAIL pairs-$mode $a $b ($what)${why}" >>"$out"
+			fi
+		done
+	done
+done
+grep -q FAIL "$out" ||
+    echo "ok pairs every pair of $(echo $PO | wc -w) options in both orders, on an exercise and a scene ($((np / 2)) pairs each): refused exactly as raycalc(1) says, else order-free and the JSON winning" >>"$out"
+section "$out"
+
 # 5. Man page lint with groff: no warning at all.
 out=$TMP/lint.out
 if have groff; then

@@ -228,10 +228,36 @@ $ raycalc --exact --no-exact scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
 ! raycalc: --exact and --no-exact: choose one
 ? 2
 
+# A scene's JSON has no t_err, unlike an exercise's, so the message
+# cannot point to --json there; the one-ray derivation has the bounds.
 test diag-5.11 a scene refuses --errors --brief
 $ raycalc --errors --brief scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
-! raycalc: --errors and --brief: the brief answer has no error bounds (--json gives them as t_err)
+! raycalc: --errors and --brief: a scene's brief answer has no error bounds (the derivation of one ray has them: raycalc --errors scene FILE o=... d=...)
 ? 2
+
+test diag-5.12 a scene refuses --errors --json: its JSON has no t_err
+$ raycalc --errors --json scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1
+! raycalc: --errors and --json: a scene's JSON answer has no error bounds (the derivation of one ray has them: raycalc --errors scene FILE o=... d=...)
+? 2
+
+# It once ignored --errors there (opts_check saw no batch flag).
+test diag-5.13 a scene's batch refuses --errors
+$ echo o=0,0,-10 d=0,0,1 | raycalc --errors --batch scene tests/scenes/basic.scene
+! raycalc: --errors and --batch: a scene's batch answer has no error bounds (the derivation of one ray has them: raycalc --errors scene FILE o=... d=...)
+? 2
+
+# --explain is an option of scenes: outside one it was "unknown option".
+test diag-5.14 --explain outside a scene
+$ raycalc --explain sphere o=0,0,-5 d=0,0,1
+! raycalc: --explain: the report of a scene query (raycalc --explain scene FILE o=... d=...)
+? 2
+
+# With --errors the derivation of the nearest hit has its bounds: the
+# unit sphere 10 ahead is met at t = 9 and 11, each "± bound".
+test diag-5.15 a scene's one-ray derivation takes --errors
+$ raycalc --errors scene tests/scenes/basic.scene o=0,0,-10 d=0,0,1 | grep -c '^3\..* t₁ = 9 ± [0-9.e-]*   t₂ = 11 ± [0-9.e-]*$'
+> 1
+? 0
 
 # --- 6. '#' starts a comment, also right after a word -------------------
 test diag-6.1 a batch line with a comment glued to the last word
