@@ -181,9 +181,24 @@ put_raw(struct svg *sv, double x)
 }
 
 /*
+ * A number of the legend's answer line: as the derivation's hit line
+ * prints it (the shortest exact form, or --digits), not rounded to a
+ * label's 6 digits, which made t = 99999999 read "t = 100000000".
+ */
+static void
+put_ans(struct svg *sv, double x)
+{
+	char b[NUM_BUFSZ];
+
+	assert(isfinite(x));
+	put(sv, b, num_format(b, x, sv->digits));
+}
+
+/*
  * Formatted body text: %c a pixel coordinate (double), %g a number in a
- * label, %r a number exactly (data-*), %s markup as it is, %e text to
- * escape, %d an int, %% a percent sign.
+ * label, %a a number of the answer (put_ans), %r a number exactly
+ * (data-*), %s markup as it is, %e text to escape, %d an int, %% a
+ * percent sign.
  */
 static void
 sv_f(struct svg *sv, const char *fmt, ...)
@@ -211,6 +226,9 @@ sv_f(struct svg *sv, const char *fmt, ...)
 			break;
 		case 'r':
 			put_raw(sv, va_arg(ap, double));
+			break;
+		case 'a':
+			put_ans(sv, va_arg(ap, double));
 			break;
 		case 's':
 			q = va_arg(ap, const char *);
@@ -1448,18 +1466,18 @@ legend(const struct svg *sv, struct svg *tmp0, double *y)
 	sv_f(tmp, "</text>\n");
 	*y += 18;
 	if (ex->prim == P_BARYCENTRIC)
-		sv_f(tmp, "<text x=\"8\" y=\"%c\">%s: %s1 = %g, %s2 = %g, "
-		    "%s3 = %g</text>\n", *y, ex->bres.inside ? "inside" :
+		sv_f(tmp, "<text x=\"8\" y=\"%c\">%s: %s1 = %a, %s2 = %a, "
+		    "%s3 = %a</text>\n", *y, ex->bres.inside ? "inside" :
 		    "outside", sv->ascii ? "l" : "\xce\xbb", ex->bres.lambda[0],
 		    sv->ascii ? "l" : "\xce\xbb", ex->bres.lambda[1], sv->ascii ?
 		    "l" : "\xce\xbb", ex->bres.lambda[2]);
 	else if (ex->res.hit) {
 		const rc_hit *h = &ex->res.hits[ex->res.nearest];
 
-		sv_f(tmp, "<text x=\"8\" y=\"%c\">hit: t = %g at (%g, %g", *y,
+		sv_f(tmp, "<text x=\"8\" y=\"%c\">hit: t = %a at (%a, %a", *y,
 		    h->t, h->point[0], h->point[1]);
 		if (ex->dim == 3)
-			sv_f(tmp, ", %g", h->point[2]);
+			sv_f(tmp, ", %a", h->point[2]);
 		sv_f(tmp, ")</text>\n");
 	} else
 		sv_f(tmp, "<text x=\"8\" y=\"%c\">miss: %s</text>\n", *y,

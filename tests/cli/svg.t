@@ -159,3 +159,17 @@ test svg-3.4 --svg without a file
 $ raycalc --svg sphere o=0,0,-5 d=0,0,1
 ! raycalc: --svg: give the picture's file, --svg=FILE (--svg=- for stdout)
 ? 2
+
+# The legend's answer is the derivation's, not a label's 6 digits: the
+# unit sphere 1e8 ahead is met at t = 1e8 - 1 = 99999999 exactly (which
+# 6 digits once printed as 100000000), at (0, 0, -1).
+test svg-4.1 the legend's hit line has every digit
+$ raycalc --svg=- sphere o=0,0,-1e8 d=0,0,1 | grep '>hit: '
+> <text x="8" y="40">hit: t = 99999999 at (0, 0, -1)</text>
+? 0
+
+# With --digits=3 it is rounded as the derivation is: 1.00e8.
+test svg-4.2 the legend follows --digits
+$ raycalc --svg=- --digits=3 sphere o=0,0,-1e8 d=0,0,1 | grep -c '>hit: t = 100000000 at (0, 0, -1)<'
+> 1
+? 0
