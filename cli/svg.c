@@ -663,12 +663,37 @@ draw_hit(struct svg *sv, const struct panel *pn, int i)
 	    "stroke-width=\"1.5\"/>\n", xy[0], xy[1], h->front ? "#06c" :
 	    "#fff");
 	if (!pn->crowded && !pn->inset) {
+		/* 18 px off the ray, square to it, and 14 px along it
+		   (back towards o for the first hit, on for the second),
+		   off the surface that the point is on; where that is
+		   sideways the text starts (or ends) there, so that it runs
+		   away from the point instead of across it */
+		double ox = -18 * side * d[1] - 14 * side * d[0];
+		double oy = 18 * side * d[0] - 14 * side * d[1];
+		double lx = xy[0] + ox, half;
+		const char *anchor = fabs(ox) <= 2 * fabs(oy) ? "middle" :
+		    ox > 0 ? "start" : "end";
+
 		snprintf(name, sizeof name, "t%s = ", ex->res.nhits > 1 ?
 		    sub(sv, i + 1) : "");
-		sv_f(sv, "<text x=\"%c\" y=\"%c\" text-anchor=\"middle\" "
-		    "fill=\"#06c\">%e%g%s</text>\n", xy[0] - 18 * side * d[1],
-		    xy[1] + 18 * side * d[0] + 4, name, h->t,
-		    h->front ? "" : " (not counted)");
+		/* kept inside the panel: "t2 = 5.86603" is about 90 px
+		   wide at 12 px type (7 px a character, 13 characters) */
+		half = 45;
+		if (strcmp(anchor, "middle") == 0)
+			lx = fmin(fmax(lx, pn->x0 + 4 + half),
+			    pn->x0 + pn->w - 4 - half);
+		else if (strcmp(anchor, "start") == 0 &&
+		    lx + 2 * half > pn->x0 + pn->w - 4) {
+			lx = xy[0] - ox;
+			anchor = "end";
+		} else if (strcmp(anchor, "end") == 0 &&
+		    lx - 2 * half < pn->x0 + 4) {
+			lx = xy[0] - ox;
+			anchor = "start";
+		}
+		sv_f(sv, "<text x=\"%c\" y=\"%c\" text-anchor=\"%s\" "
+		    "fill=\"#06c\">%e%g%s</text>\n", lx, xy[1] + oy + 4,
+		    anchor, name, h->t, h->front ? "" : " (not counted)");
 	}
 	project_dir(&pn->v, h->normal, n);
 	n[1] = -n[1];
