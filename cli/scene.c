@@ -37,6 +37,7 @@
  * scene, O(n) at worst (every box on the ray, or --all).  Reading and
  * checking the file is O(n) and dominates for one ray.
  */
+#include <assert.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <float.h>
@@ -47,13 +48,18 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <unistd.h>
 
 #include "cli.h"
 #include "num.h"
+#include "obj.h"
 #include "out.h"
 
 #define die cli_die
+
+/* sc->file of a scene on standard input */
+static const char stdin_name[] = "(standard input)";
 
 enum query { Q_NEAREST, Q_ANY, Q_ALL };
 
@@ -98,6 +104,15 @@ struct shit {
    line by default (an exercise's scene); a larger one by counts. */
 #define LIST_MAX	20
 
+/* A mesh read from a Wavefront OBJ file (obj.c): what the report says
+   of it. */
+struct mesh {
+	char *file;		/* the path opened, as in messages */
+	long line;		/* the scene's mesh line; 0: the OBJ is the scene */
+	long vertices, faces, triangles;
+	long ignored[OBJ_NKIND];
+};
+
 struct scene {
 	const char *file;	/* as shown in messages */
 	int dim;		/* of every primitive; 0 while empty */
@@ -112,6 +127,8 @@ struct scene {
 	int *unb;		/* unbounded primitives */
 	int nu;
 	double (*cen)[3];	/* centroids while building */
+	struct mesh *meshes;
+	int nmeshes;
 };
 
 /* What a query found. */
@@ -148,6 +165,14 @@ static const char *
 name_of(const struct scene *sc, const struct sprim *sp)
 {
 	return sp->name < 0 ? NULL : sc->names + sp->name;
+}
+
+/* Is sp a triangle of a mesh?  Their names, and only theirs, have a
+   '#' (mesh_tri's "NAME#K"; name_ok refuses it in a name= word). */
+static int
+from_mesh(const struct scene *sc, const struct sprim *sp)
+{
+	return name_of(sc, sp) && strchr(name_of(sc, sp), '#') != NULL;
 }
 
 static int
@@ -277,22 +302,211 @@ keep_name(struct scene *sc, const char *name, long lineno)
 	return at;
 }
 
-/* The next slot of sc->p, grown by doubling up to the limit. */
+/* The next slot of sc->p, grown by doubling up to the limit; file and
+   lineno are where the primitive is read (a scene's or a mesh's). */
 static struct sprim *
-new_prim(struct scene *sc, long lineno)
+new_prim(struct scene *sc, const char *file, long lineno)
 {
 	if (sc->n == sc->max)
 		die("%s:%ld: more than %d primitives (RAYCALC_MAX_PRIMS sets "
-		    "the limit)", sc->file, lineno, sc->max);
+		    "the limit)", file, lineno, sc->max);
 	if (sc->n == sc->cap) {
 		sc->cap = sc->cap ? 2 * sc->cap : 1024;
 		if (sc->cap > sc->max)
 			sc->cap = sc->max;
 		sc->p = grow(sc->p, (size_t)sc->cap * sizeof *sc->p,
 		    "%s:%ld: reading the scene (%d primitives so far)",
-		    sc->file, lineno, sc->n);
+		    file, lineno, sc->n);
 	}
 	return &sc->p[sc->n++];
+}
+
+/* ------------------------------------------------------------------ */
+/* Meshes: Wavefront OBJ files (obj.c) */
+
+/* What a triangle of the mesh being read needs to become a primitive. */
+struct meshload {
+	struct scene *sc;
+	const char *path;	/* the OBJ file, as in messages */
+	const char *prefix;	/* the mesh line's name=, or NULL */
+	long scene_line;	/* the mesh line, or 0 when the OBJ is the scene */
+	char *buf;		/* a triangle's name */
+};
+
+/* A file named *.obj (any case) is read as a Wavefront OBJ mesh. */
+static int
+is_obj(const char *file)
+{
+	size_t k = strlen(file);
+
+	return k > 4 && strcasecmp(file + k - 4, ".obj") == 0 &&
+	    file[k - 5] != '/';
+}
+
+/*
+ * A triangle of the mesh (obj_tri_fn): checked as a scene's triangle
+ * line is, by the kernel on a probe ray (a degenerate one is refused),
+ * and named [PREFIX.][NAME]#K, K its number in the mesh, NAME the o/g
+ * name it is under: so every triangle of a mesh has a name of its own.
+ */
+static int
+mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
+    size_t n)
+{
+	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3, 0, INFINITY };
+	struct meshload *ml = arg;
+	struct scene *sc = ml->sc;
+	struct sprim *sp;
+	union geom g;
+	rc_result res;
+
+	assert(vi[0] >= 0 && vi[0] < o->nv && vi[1] >= 0 && vi[1] < o->nv &&
+	    vi[2] >= 0 && vi[2] < o->nv);
+	memset(&g, 0, sizeof g);
+	memcpy(g.tri.A, o->v[vi[0]], sizeof g.tri.A);
+	memcpy(g.tri.B, o->v[vi[1]], sizeof g.tri.B);
+	memcpy(g.tri.C, o->v[vi[2]], sizeof g.tri.C);
+	if (prims[P_TRIANGLE].kernel(&probe, &g, RC_NEED_HIT,
+	    RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
+		return cli_fail(err, n, "f: vertices %ld, %ld, %ld: %s",
+		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[P_TRIANGLE].degenerate);
+	sp = new_prim(sc, ml->path, o->line);
+	memset(sp, 0, sizeof *sp);
+	sp->prim = P_TRIANGLE;
+	sp->line = ml->scene_line ? ml->scene_line : o->line;
+	sprintf(ml->buf, "%s%s%s#%ld", ml->prefix ? ml->prefix : "",
+	    ml->prefix && o->name[0] ? "." : "", o->name, o->ntris);
+	sp->name = keep_name(sc, ml->buf, o->line);
+	sp->g = g;
+	sp->bounded = prim_bounds(sp, 3, sp->lo, sp->hi, 1);
+	return 0;
+}
+
+/*
+ * Read the OBJ file path into triangles of the scene.  scene_line is
+ * the scene's mesh line (0 when the OBJ is the scene), where the
+ * messages about the mesh as a whole point; prefix its name=, or NULL.
+ * base holds the command line's ray words, whose dimension must be 3.
+ */
+static void
+load_mesh(struct scene *sc, const char *path, const char *prefix,
+    long scene_line, const struct input *base, int method)
+{
+	struct line_reader rd;
+	struct meshload ml;
+	struct mesh *m;
+	struct obj o;
+	char err[512], at[64], list[128], *line;
+	size_t len, max = line_max();
+	long lineno = 0;
+	int fd, st;
+
+	at[0] = '\0';
+	if (scene_line)
+		snprintf(at, sizeof at, ":%ld", scene_line);
+	if (!method_ok(P_TRIANGLE, method)) {
+		list_methods(list, sizeof list, P_TRIANGLE);
+		die("%s%s: --method=%s: unknown method for triangle, which a "
+		    "mesh is made of (%s)", sc->file, at, rc_method_name(method),
+		    list);
+	}
+	if (base->pv[0].word && base->pv[0].dim != 3)
+		die("%s%s: a mesh is 3D, but %.80s has %d components", sc->file,
+		    at, base->pv[0].word, base->pv[0].dim);
+	if (sc->dim && sc->dim != 3)
+		die("%s%s: a 3D mesh in a %dD scene (every primitive has the "
+		    "dimension of the first)", sc->file, at, sc->dim);
+	sc->dim = 3;
+	if ((fd = open(path, O_RDONLY)) < 0) {
+		if (scene_line)
+			die("%s:%ld: mesh file=%s: %s", sc->file, scene_line,
+			    path, strerror(errno));
+		die("%s: %s", path, strerror(errno));
+	}
+	ml.sc = sc;
+	ml.path = path;
+	ml.prefix = prefix;
+	ml.scene_line = scene_line;
+	ml.buf = grow(NULL, (prefix ? strlen(prefix) : 0) + 2 * max + 32,
+	    "%s: the names of the triangles", path);
+	if (reader_open(&rd, fd, max) != 0 ||
+	    obj_init(&o, sc->max, max, mesh_tri, &ml) != 0)
+		die("%s: out of memory for the line buffer", path);
+	while ((st = reader_next(&rd, &line, &len)) != 0) {
+		lineno++;
+		if (st < 0)
+			die("%s:%ld: line longer than %zu bytes (RAYCALC_MAX_LINE "
+			    "sets the limit)", path, lineno, max);
+		if (memchr(line, '\0', len))
+			die("%s:%ld: a NUL byte (not a text file?)", path, lineno);
+		if (obj_line(&o, line, len, lineno, err, sizeof err) != 0)
+			die("%s:%ld: %s", path, o.line, err);
+	}
+	if (rd.err)
+		die("%s: %s", path, strerror(rd.err));
+	if (obj_end(&o, err, sizeof err) != 0)
+		die("%s:%ld: %s", path, o.line, err);
+	reader_close(&rd);
+	close(fd);
+
+	sc->meshes = grow(sc->meshes, (size_t)(sc->nmeshes + 1) *
+	    sizeof *sc->meshes, "%s: the list of meshes", path);
+	m = &sc->meshes[sc->nmeshes++];
+	m->file = grow(NULL, strlen(path) + 1, "%s: its name", path);
+	strcpy(m->file, path);
+	m->line = scene_line;
+	m->vertices = o.nv;
+	m->faces = o.nfaces;
+	m->triangles = o.ntris;
+	memcpy(m->ignored, o.ignored, sizeof m->ignored);
+	obj_free(&o);
+	free(ml.buf);
+}
+
+/*
+ * A scene's line "mesh file=PATH [name=WORD]": the OBJ file PATH, which
+ * when relative is relative to the scene file's directory (to the
+ * working directory for a scene on standard input).
+ */
+static void
+mesh_line(struct scene *sc, char **w, int n, long lineno,
+    const struct input *base, int method)
+{
+	const char *file = NULL, *name = NULL, *slash;
+	char err[512], *path;
+	size_t dir;
+	int k;
+
+	for (k = 1; k < n; k++) {
+		if (strncmp(w[k], "name=", 5) == 0) {
+			if (name_word(w[k], &name, err, sizeof err) != 0)
+				die("%s:%ld: %s", sc->file, lineno, err);
+		} else if (strncmp(w[k], "file=", 5) == 0) {
+			if (file)
+				die("%s:%ld: %.80s: file given twice", sc->file,
+				    lineno, w[k]);
+			if (w[k][5] == '\0')
+				die("%s:%ld: file=: the path is empty", sc->file,
+				    lineno);
+			file = w[k] + 5;
+		} else if (ray_word_is(w[k]))
+			die("%s:%ld: %.80s: the ray is given on the command line, "
+			    "not in the scene", sc->file, lineno, w[k]);
+		else
+			die("%s:%ld: %.80s: unknown word for mesh (file, name)",
+			    sc->file, lineno, w[k]);
+	}
+	if (file == NULL)
+		die("%s:%ld: mesh: missing file=PATH", sc->file, lineno);
+	slash = strrchr(sc->file, '/');
+	dir = file[0] == '/' || sc->file == stdin_name || slash == NULL ? 0 :
+	    (size_t)(slash - sc->file) + 1;
+	path = grow(NULL, dir + strlen(file) + 1, "%s:%ld: the mesh's path",
+	    sc->file, lineno);
+	memcpy(path, sc->file, dir);
+	strcpy(path + dir, file);
+	load_mesh(sc, path, name, lineno, base, method);
+	free(path);
 }
 
 /* One line of the scene (not blank), checked, into a new primitive. */
@@ -309,6 +523,10 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 	char err[512], list[128];
 	int k, prim;
 
+	if (strcmp(w[0], "mesh") == 0) {
+		mesh_line(sc, w, n, lineno, base, method);
+		return;
+	}
 	if ((prim = prim_find(w[0], 1, err, sizeof err)) < 0)
 		die("%s:%ld: %s", sc->file, lineno, err);
 	if (!method_ok(prim, method)) {
@@ -344,7 +562,7 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 		die("%s:%ld: %.80s: %s", sc->file, lineno,
 		    in.pv[param_index(prim, prims[prim].degenerate_param)].word,
 		    prims[prim].degenerate);
-	sp = new_prim(sc, lineno);
+	sp = new_prim(sc, sc->file, lineno);
 	memset(sp, 0, sizeof *sp);
 	sp->prim = prim;
 	sp->line = lineno;
@@ -676,9 +894,9 @@ test_prim(struct ctx *cx, int i)
 		return 1;
 	}
 	t = res.hits[res.nearest].t;
-	/* equal t: the earlier line wins, whatever the visiting order */
-	if (!an->hit || t < an->best_t || (t == an->best_t &&
-	    sp->line < cx->sc->p[an->best].line)) {
+	/* equal t: the earlier primitive (line, or triangle of a mesh)
+	   wins, whatever the visiting order */
+	if (!an->hit || t < an->best_t || (t == an->best_t && i < an->best)) {
 		an->hit = 1;
 		an->best = i;
 		an->best_t = t;
@@ -1001,6 +1219,79 @@ json_answer(const struct scene *sc, const struct answer *an, enum query q,
 	out_f("],\"tested\":%d,\"culled\":%d", an->tested, sc->n - an->tested);
 }
 
+/* A count (out_f's %d is an int's) */
+static void
+out_count(long k)
+{
+	char buf[24];
+
+	out_raw(buf, (size_t)snprintf(buf, sizeof buf, "%ld", k));
+}
+
+/* Each mesh of the scene: where it was read, what it became, and the
+   statements it ignored, by kind ("ignored: vt 8, comment 2"). */
+static void
+show_meshes_text(const struct scene *sc)
+{
+	const struct mesh *m;
+	int i, k, none;
+
+	for (i = 0; i < sc->nmeshes; i++) {
+		m = &sc->meshes[i];
+		out_f("mesh %s", m->file);
+		if (m->line)
+			out_f(" (line %d)", (int)m->line);
+		out_s(": ");
+		out_count(m->vertices);
+		out_s(m->vertices == 1 ? " vertex, " : " vertices, ");
+		out_count(m->faces);
+		out_s(m->faces == 1 ? " face, " : " faces, ");
+		out_count(m->triangles);
+		out_s(m->triangles == 1 ? " triangle; ignored:" :
+		    " triangles; ignored:");
+		none = 1;
+		for (k = 0; k < OBJ_NKIND; k++)
+			if (m->ignored[k]) {
+				out_f("%s %s ", none ? "" : ",", obj_kind_names[k]);
+				out_count(m->ignored[k]);
+				none = 0;
+			}
+		out_s(none ? " nothing\n" : "\n");
+	}
+}
+
+/* "meshes": each mesh as show_meshes_text, every kind counted. */
+static void
+json_meshes(const struct scene *sc)
+{
+	const struct mesh *m;
+	int i, k;
+
+	out_s(",\"meshes\":[");
+	for (i = 0; i < sc->nmeshes; i++) {
+		m = &sc->meshes[i];
+		out_s(i ? ",{\"file\":" : "{\"file\":");
+		out_jstr(m->file);
+		if (m->line)
+			out_f(",\"line\":%d", (int)m->line);
+		else
+			out_s(",\"line\":null");
+		out_s(",\"vertices\":");
+		out_count(m->vertices);
+		out_s(",\"faces\":");
+		out_count(m->faces);
+		out_s(",\"triangles\":");
+		out_count(m->triangles);
+		out_s(",\"ignored\":{");
+		for (k = 0; k < OBJ_NKIND; k++) {
+			out_f("%s\"%s\":", k ? "," : "", obj_kind_names[k]);
+			out_count(m->ignored[k]);
+		}
+		out_s("}}");
+	}
+	out_c(']');
+}
+
 /* One ray's JSON: the counts of culled primitives by reason; with
    explain, each of them. */
 static void
@@ -1017,6 +1308,8 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 			count[fate_of(sc, an, q, ray, method, i, &x)]++;
 	out_f(",\"culled_by\":{\"missed\":%d,\"beyond\":%d,\"any\":%d}",
 	    count[F_MISSED], count[F_BEYOND], count[F_ANY]);
+	if (sc->nmeshes > 0)
+		json_meshes(sc);
 	if (explain) {
 		out_s(",\"skipped\":[");
 		for (i = 0; i < sc->n; i++) {
@@ -1026,8 +1319,13 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 			if (!first)
 				out_c(',');
 			first = 0;
-			out_f("{\"line\":%d,\"reason\":\"%s\"",
-			    (int)sc->p[i].line, fate_json[f]);
+			out_f("{\"line\":%d", (int)sc->p[i].line);
+			if (from_mesh(sc, &sc->p[i])) {
+				/* its line is the mesh's, shared */
+				out_s(",\"name\":");
+				out_jstr(name_of(sc, &sc->p[i]));
+			}
+			out_f(",\"reason\":\"%s\"", fate_json[f]);
 			if (f == F_BEYOND) {
 				out_s(",\"entry\":");
 				out_jnum(x);
@@ -1161,6 +1459,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 	out_f("scene %s: %d primitive%s (%d in a bounding volume hierarchy of "
 	    "%d node%s, %d unbounded)\n", sc->file, sc->n, sc->n == 1 ? "" :
 	    "s", sc->nb, sc->nnodes, sc->nnodes == 1 ? "" : "s", sc->nu);
+	show_meshes_text(sc);
 	out_s("ray ");
 	show_ray(ray);
 	out_f(";  query: %s\n", query_names[q]);
@@ -1530,16 +1829,20 @@ scene_main(int argc, char **argv)
 	base.pv[0] = rin.pv[0];
 	base.pv[1] = rin.pv[1];
 	memset(&sc, 0, sizeof sc);
-	sc.file = strcmp(file, "-") == 0 ? "(standard input)" : file;
+	sc.file = strcmp(file, "-") == 0 ? stdin_name : file;
 	sc.max = (int)env_limit("RAYCALC_MAX_PRIMS", MAX_PRIMS_DEFAULT, 1,
 	    MAX_PRIMS_LIMIT);
-	if (strcmp(file, "-") == 0)
-		fd = 0;
-	else if ((fd = open(file, O_RDONLY)) < 0)
-		die("%s: %s", file, strerror(errno));
-	load(&sc, fd, &base, op.method);
-	if (fd != 0)
-		close(fd);
+	if (strcmp(file, "-") != 0 && is_obj(file))
+		load_mesh(&sc, file, NULL, 0, &base, op.method);
+	else {
+		if (strcmp(file, "-") == 0)
+			fd = 0;
+		else if ((fd = open(file, O_RDONLY)) < 0)
+			die("%s: %s", file, strerror(errno));
+		load(&sc, fd, &base, op.method);
+		if (fd != 0)
+			close(fd);
+	}
 	build_bvh(&sc);
 
 	if (batch) {
@@ -1570,6 +1873,9 @@ scene_main(int argc, char **argv)
 	free(sc.idx);
 	free(sc.unb);
 	free(sc.nodes);
+	for (i = 0; i < sc.nmeshes; i++)
+		free(sc.meshes[i].file);
+	free(sc.meshes);
 	if (out_finish() != 0) {
 		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
 		return 2;
