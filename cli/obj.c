@@ -115,7 +115,8 @@ vertex(struct obj *o, char *p, char *err, size_t n)
 
 	while ((len = next_word(&p, &w)) > 0) {
 		if (k == 4)
-			return fail(err, n, "v: more than 4 numbers (x y z [w])");
+			return fail(err, n, "v: more than 4 numbers (expected x y "
+			    "z [w])");
 		if (memchr(w, '/', len) != NULL)
 			return fail(err, n, "v: %.*s: not a number", (int)(len >
 			    80 ? 80 : len), w);
@@ -125,11 +126,11 @@ vertex(struct obj *o, char *p, char *err, size_t n)
 		k++;
 	}
 	if (k < 3)
-		return fail(err, n, "v: %d number%s (x y z [w])", k, k == 1 ?
-		    "" : "s");
+		return fail(err, n, "v: %d number%s (expected x y z [w])", k,
+		    k == 1 ? "" : "s");
 	if (o->nv == o->max_vertices)
-		return fail(err, n, "more than %ld vertices (RAYCALC_MAX_PRIMS "
-		    "sets the limit)", o->max_vertices);
+		return fail(err, n, "more than %ld vertices (3 times "
+		    "RAYCALC_MAX_PRIMS, which sets the limit)", o->max_vertices);
 	if (o->nv == o->capv) {
 		long cap = o->capv ? 2 * o->capv : 1024;
 		void *q;

@@ -42,6 +42,7 @@
 #include <fcntl.h>
 #include <float.h>
 #include <langinfo.h>
+#include <limits.h>
 #include <locale.h>
 #include <math.h>
 #include <stdarg.h>
@@ -383,14 +384,29 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 }
 
 /*
+ * The most vertices a mesh may have: three a primitive, so that a
+ * triangle soup (no vertex shared) of up to RAYCALC_MAX_PRIMS triangles
+ * is read, at 24 bytes a vertex against about 300 a primitive.
+ */
+static long
+max_vertices(const struct scene *sc)
+{
+	long m = sc->max;
+
+	return m <= LONG_MAX / 3 ? 3 * m : LONG_MAX;
+}
+
+/*
  * Read the OBJ file path into triangles of the scene.  scene_line is
  * the scene's mesh line (0 when the OBJ is the scene), where the
- * messages about the mesh as a whole point; prefix its name=, or NULL.
- * base holds the command line's ray words, whose dimension must be 3.
+ * messages about the mesh as a whole point; typed its file= as typed
+ * (NULL for an OBJ scene), prefix its name= (or NULL).  base holds the
+ * command line's ray words, whose dimension must be 3.
  */
 static void
-load_mesh(struct scene *sc, const char *path, const char *prefix,
-    long scene_line, const struct input *base, int method)
+load_mesh(struct scene *sc, const char *path, const char *typed,
+    const char *prefix, long scene_line, const struct input *base,
+    int method)
 {
 	struct line_reader rd;
 	struct meshload ml;
@@ -418,9 +434,12 @@ load_mesh(struct scene *sc, const char *path, const char *prefix,
 		    "dimension of the first)", sc->file, at, sc->dim);
 	sc->dim = 3;
 	if ((fd = open(path, O_RDONLY)) < 0) {
-		if (scene_line)
-			die("%s:%ld: mesh file=%s: %s", sc->file, scene_line,
-			    path, strerror(errno));
+		if (typed && strcmp(typed, path) != 0)
+			die("%s%s: file=%.80s: %s: %s", sc->file, at, typed, path,
+			    strerror(errno));
+		if (typed)
+			die("%s%s: file=%s: %s", sc->file, at, path,
+			    strerror(errno));
 		die("%s: %s", path, strerror(errno));
 	}
 	ml.sc = sc;
@@ -430,7 +449,7 @@ load_mesh(struct scene *sc, const char *path, const char *prefix,
 	ml.buf = grow(NULL, (prefix ? strlen(prefix) : 0) + 2 * max + 32,
 	    "%s: the names of the triangles", path);
 	if (reader_open(&rd, fd, max) != 0 ||
-	    obj_init(&o, sc->max, max, mesh_tri, &ml) != 0)
+	    obj_init(&o, max_vertices(sc), max, mesh_tri, &ml) != 0)
 		die("%s: out of memory for the line buffer", path);
 	while ((st = reader_next(&rd, &line, &len)) != 0) {
 		lineno++;
@@ -505,7 +524,7 @@ mesh_line(struct scene *sc, char **w, int n, long lineno,
 	    sc->file, lineno);
 	memcpy(path, sc->file, dir);
 	strcpy(path + dir, file);
-	load_mesh(sc, path, name, lineno, base, method);
+	load_mesh(sc, path, file, name, lineno, base, method);
 	free(path);
 }
 
@@ -1833,7 +1852,7 @@ scene_main(int argc, char **argv)
 	sc.max = (int)env_limit("RAYCALC_MAX_PRIMS", MAX_PRIMS_DEFAULT, 1,
 	    MAX_PRIMS_LIMIT);
 	if (strcmp(file, "-") != 0 && is_obj(file))
-		load_mesh(&sc, file, NULL, 0, &base, op.method);
+		load_mesh(&sc, file, NULL, NULL, 0, &base, op.method);
 	else {
 		if (strcmp(file, "-") == 0)
 			fd = 0;
