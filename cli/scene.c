@@ -344,6 +344,35 @@ is_obj(const char *file)
 	    file[k - 5] != '/';
 }
 
+/* [PREFIX.][NAME]#K into ml->buf: by hand, as sprintf took an eighth
+   of the time of reading a mesh. */
+static void
+tri_name(struct meshload *ml, const struct obj *o)
+{
+	char digits[24], *p = ml->buf;
+	size_t k;
+	long x = o->ntris;
+	int nd = 0;
+
+	assert(x > 0);
+	if (ml->prefix) {
+		k = strlen(ml->prefix);
+		memcpy(p, ml->prefix, k);
+		p += k;
+		if (o->name[0])
+			*p++ = '.';
+	}
+	k = strlen(o->name);
+	memcpy(p, o->name, k);
+	p += k;
+	*p++ = '#';
+	for (; x > 0; x /= 10)
+		digits[nd++] = (char)('0' + x % 10);
+	while (nd > 0)
+		*p++ = digits[--nd];
+	*p = '\0';
+}
+
 /*
  * A triangle of the mesh (obj_tri_fn): checked as a scene's triangle
  * line is, by the kernel on a probe ray (a degenerate one is refused),
@@ -375,8 +404,7 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	memset(sp, 0, sizeof *sp);
 	sp->prim = P_TRIANGLE;
 	sp->line = ml->scene_line ? ml->scene_line : o->line;
-	sprintf(ml->buf, "%s%s%s#%ld", ml->prefix ? ml->prefix : "",
-	    ml->prefix && o->name[0] ? "." : "", o->name, o->ntris);
+	tri_name(ml, o);
 	sp->name = keep_name(sc, ml->buf, o->line);
 	sp->g = g;
 	sp->bounded = prim_bounds(sp, 3, sp->lo, sp->hi, 1);
