@@ -4,7 +4,9 @@
  *
  * A scene file holds one primitive per line in the command line's own
  * syntax ("sphere c=0,0,0 r=1 name=ball"), with '#' comments and blank
- * lines.  Every line is checked before anything is computed; a bad one is
+ * lines, or a line "mesh file=F.obj [name=WORD]" that reads a Wavefront
+ * OBJ mesh (obj.c) into triangles; a FILE named *.obj (any case) is
+ * read as an OBJ file, the whole scene.  Every line is checked before anything is computed; a bad one is
  * "raycalc: FILE:LINE: message" and exit status 2 with nothing on stdout.
  * The file is read a line at a time (the line reader of batch.c) and
  * what it may take is bounded: a line by RAYCALC_MAX_LINE bytes, the
@@ -1774,8 +1776,12 @@ static const char scene_usage[] =
     "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z [tmin=T] [tmax=T]\n"
     "       raycalc [OPTION]... scene FILE --batch [o=...] [d=...] < rays\n"
     "  FILE: one primitive per line (sphere, plane, triangle, box,\n"
-    "  cylinder) with its NAME=VALUE words and an optional name=WORD;\n"
+    "  cylinder) with its NAME=VALUE words and an optional name=WORD, or\n"
+    "  'mesh file=F.obj [name=WORD]' (F relative to FILE's directory);\n"
     "  '#' comments; '-' reads standard input (not with --batch).\n"
+    "  A FILE ending in .obj (any case) is a Wavefront OBJ mesh: v, f\n"
+    "  (v, v/vt, v//vn, v/vt/vn; negative indices; polygons fanned), o, g;\n"
+    "  the rest is counted and ignored.  Triangle K is named NAME#K.\n"
     "  tmin, tmax: the interval of t that counts (default 0 and inf)\n"
     "  --any      is anything hit (exit status 0/1), stop at the first hit\n"
     "  --all      every intersection of every primitive, sorted by t\n"
