@@ -349,7 +349,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
-FUZZ_TARGETS = num args line batch verdict
+FUZZ_TARGETS = num args line batch verdict obj
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c
@@ -396,6 +396,13 @@ $(FB)/fuzz_batch: tests/fuzz/fuzz_batch.c cli/batch.c $(FUZZ_CLISRC) $(LIBSRC) \
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_batch.c \
 		$(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
 
+# The OBJ reader of scenes (obj.c), which does no I/O: lines fed to it.
+$(FB)/fuzz_obj: tests/fuzz/fuzz_obj.c cli/obj.c cli/obj.h cli/num.c \
+    cli/numfmt.c cli/num.h cli/lemire_tables.h
+	@mkdir -p $(FB)
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_obj.c cli/obj.c \
+		cli/num.c cli/numfmt.c $(LDLIBS)
+
 # The verdicts against the exact oracle of the sweep (tests/xv.c, xvgen.c).
 $(FB)/fuzz_verdict: tests/fuzz/fuzz_verdict.c $(XVSRC) $(XVH) $(LIBSRC) \
     $(LIBH) $(FB)/libfma.a
@@ -409,7 +416,7 @@ fuzz:
 		exit 2; \
 	fi
 	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line \
-	    $(FB)/fuzz_batch $(FB)/fuzz_verdict
+	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj
 	@fail=0; \
 	for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/regress/$$t/*; \
