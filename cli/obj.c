@@ -162,6 +162,7 @@ face_index(const char *w, size_t len, long count, const char *what,
 	int big = 0;
 	const int shown = (int)(len > 40 ? 40 : len);
 
+	assert(count >= 0 && out != NULL);
 	if (len > 0 && w[0] == '-')
 		i = 1;
 	if (i == len)
@@ -194,6 +195,7 @@ vertex_ref(const struct obj *o, const char *w, size_t len, long *vi,
 	const char *s1, *s2, *end = w + len;
 	long unused;
 
+	assert(len > 0);
 	s1 = memchr(w, '/', len);
 	if (face_index(w, (size_t)((s1 ? s1 : end) - w), o->nv, "vertex",
 	    "vertices", vi, err, n) != 0)
@@ -318,7 +320,8 @@ obj_line(struct obj *o, char *s, size_t len, long lineno, char *err,
 {
 	int cont;
 
-	assert(s != NULL && s[len] == '\0' && lineno > 0);
+	assert(s != NULL && s[len] == '\0' && len <= o->max_line);
+	assert(lineno > 0 && o->name != NULL);
 	while (len > 0 && s[len - 1] == '\r')
 		len--;
 	s[len] = '\0';

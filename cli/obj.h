@@ -70,8 +70,9 @@ void	obj_free(struct obj *o);
 
 /*
  * Physical line lineno (1-based), s[0..len-1] without its newline
- * (NUL-terminated, and s may be written to): 0, or -1 with a one-line
- * message in err, to be shown after "FILE:o->line: ".
+ * (NUL-terminated, at most max_line bytes, and s may be written to):
+ * 0, or -1 with a one-line message in err, to be shown after
+ * "FILE:o->line: ".  After -1 the reader is only to be freed.
  */
 int	obj_line(struct obj *o, char *s, size_t len, long lineno, char *err,
 	    size_t n);

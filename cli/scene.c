@@ -288,9 +288,11 @@ stand_in_ray(int prim, struct input *in, int scene_dim)
 	}
 }
 
-/* A copy of name in the scene's names; its offset. */
+/* A copy of name, read at file:lineno, in the scene's names; its
+   offset. */
 static long
-keep_name(struct scene *sc, const char *name, long lineno)
+keep_name(struct scene *sc, const char *file, const char *name,
+    long lineno)
 {
 	size_t k = strlen(name) + 1;
 	long at = (long)sc->nnames;
@@ -298,7 +300,7 @@ keep_name(struct scene *sc, const char *name, long lineno)
 	if (sc->capnames - sc->nnames < k) {
 		sc->capnames = 2 * sc->capnames + k + 4096;
 		sc->names = grow(sc->names, sc->capnames, "%s:%ld: the names "
-		    "of %d primitives", sc->file, lineno, sc->n);
+		    "of %d primitives", file, lineno, sc->n);
 	}
 	memcpy(sc->names + sc->nnames, name, k);
 	sc->nnames += k;
@@ -407,7 +409,7 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	sp->prim = P_TRIANGLE;
 	sp->line = ml->scene_line ? ml->scene_line : o->line;
 	tri_name(ml, o);
-	sp->name = keep_name(sc, ml->buf, o->line);
+	sp->name = keep_name(sc, ml->path, ml->buf, o->line);
 	sp->g = g;
 	sp->bounded = prim_bounds(sp, 3, sp->lo, sp->hi, 1);
 	return 0;
@@ -447,6 +449,8 @@ load_mesh(struct scene *sc, const char *path, const char *typed,
 	long lineno = 0;
 	int fd, st;
 
+	assert(sc != NULL && path != NULL && base != NULL);
+	assert(scene_line > 0 || (typed == NULL && prefix == NULL));
 	at[0] = '\0';
 	if (scene_line)
 		snprintf(at, sizeof at, ":%ld", scene_line);
@@ -615,7 +619,7 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 	memset(sp, 0, sizeof *sp);
 	sp->prim = prim;
 	sp->line = lineno;
-	sp->name = name ? keep_name(sc, name, lineno) : -1;
+	sp->name = name ? keep_name(sc, sc->file, name, lineno) : -1;
 	sp->g = ex.g;
 	sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
 }
