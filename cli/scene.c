@@ -93,12 +93,23 @@ struct shit {
 };
 
 #define LEAF_SIZE	4
-#define STACK_MAX	128	/* median splits: depth <= log2(n) + 1 */
+/*
+ * The tree is split by a binned surface area heuristic (SAH_BINS bins of
+ * the centroids a node, on each axis) down to DEPTH_MAX, by the median
+ * below it, whose depth is log2(n) + 1 more at most (n <= 2^30, so 31):
+ * a path is never longer than DEPTH_MAX + 31 nodes, and the traversal's
+ * stack, one entry a level plus the sibling pushed beside it, fits
+ * STACK_MAX.
+ */
+#define SAH_BINS	16
+#define DEPTH_MAX	64
+#define STACK_MAX	(DEPTH_MAX + 31 + 2)
 
 /*
  * The most primitives a scene may have unless RAYCALC_MAX_PRIMS says
  * otherwise: about 300 bytes each (the primitive, its place in the
- * hierarchy, two nodes), so 1.2 GB at the limit.
+ * hierarchy, two nodes), so 1.2 GB at the limit, and 80 more while the
+ * tree is built (struct bref).
  */
 #define MAX_PRIMS_DEFAULT	4000000
 #define MAX_PRIMS_LIMIT		1000000000	/* 2n + 1 nodes fit an int */
@@ -124,12 +135,13 @@ struct scene {
 	char *names;		/* the name=WORDs, NUL-terminated, in a row */
 	size_t nnames, capnames;
 	int *idx;		/* bounded primitives, in BVH leaf order */
+	double (*lbox)[6];	/* their boxes (lo, hi) in that order: a leaf's
+				   are read in a row, not from p[] */
 	int nb;
 	struct node *nodes;
 	int nnodes;
 	int *unb;		/* unbounded primitives */
 	int nu;
-	double (*cen)[3];	/* centroids while building */
 	struct mesh *meshes;
 	int nmeshes;
 };
@@ -652,8 +664,25 @@ load(struct scene *sc, int fd, const struct input *base, int method)
 /* ------------------------------------------------------------------ */
 /* The hierarchy */
 
+/*
+ * A bounded primitive while the tree is built: its box, its centroid and
+ * its index, in one array that the splits reorder in place.  Reading
+ * each through idx from the scene's large primitives missed the cache at
+ * every level (the binned SAH took 2.5 s of 3 for 10^6 spheres); this
+ * array is read in order.
+ */
+struct bref {
+	double lo[3], hi[3], c[3];
+	int id;
+};
+
+/* min and max of box coordinates, never NaN (fmin and fmax are calls
+   at -O2, which tripled the binning's time) */
+#define MIN(x, y) ((x) < (y) ? (x) : (y))
+#define MAX(x, y) ((x) > (y) ? (x) : (y))
+
 static void
-box_of(const struct scene *sc, int first, int count, double *lo, double *hi)
+box_of(const struct bref *br, int first, int count, double *lo, double *hi)
 {
 	int i, j;
 
@@ -661,47 +690,46 @@ box_of(const struct scene *sc, int first, int count, double *lo, double *hi)
 		lo[j] = INFINITY;
 		hi[j] = -INFINITY;
 	}
-	for (i = first; i < first + count; i++) {
-		const struct sprim *sp = &sc->p[sc->idx[i]];
-
+	for (i = first; i < first + count; i++)
 		for (j = 0; j < 3; j++) {
-			if (sp->lo[j] < lo[j])
-				lo[j] = sp->lo[j];
-			if (sp->hi[j] > hi[j])
-				hi[j] = sp->hi[j];
+			lo[j] = MIN(lo[j], br[i].lo[j]);
+			hi[j] = MAX(hi[j], br[i].hi[j]);
 		}
-	}
 }
 
-/* Reorder idx[lo..hi) so that idx[k] has the k-th centroid on axis. */
 static void
-select_kth(struct scene *sc, int lo, int hi, int k, int axis)
+swap_bref(struct bref *br, int i, int j)
 {
-	int *a = sc->idx, i, j, t;
+	struct bref t = br[i];
+
+	br[i] = br[j];
+	br[j] = t;
+}
+
+/* Reorder br[lo..hi) so that br[k] has the k-th centroid on axis. */
+static void
+select_kth(struct bref *br, int lo, int hi, int k, int axis)
+{
+	int i, j;
 	double piv;
 
 	hi--;
 	while (lo < hi) {
 		/* median of three as the pivot value */
-		double x = sc->cen[a[lo]][axis], y = sc->cen[a[(lo + hi) / 2]][axis],
-		    z = sc->cen[a[hi]][axis];
+		double x = br[lo].c[axis], y = br[(lo + hi) / 2].c[axis],
+		    z = br[hi].c[axis];
 
 		piv = x < y ? (y < z ? y : (x < z ? z : x)) :
 		    (x < z ? x : (y < z ? z : y));
 		i = lo;
 		j = hi;
 		while (i <= j) {
-			while (sc->cen[a[i]][axis] < piv)
+			while (br[i].c[axis] < piv)
 				i++;
-			while (sc->cen[a[j]][axis] > piv)
+			while (br[j].c[axis] > piv)
 				j--;
-			if (i <= j) {
-				t = a[i];
-				a[i] = a[j];
-				a[j] = t;
-				i++;
-				j--;
-			}
+			if (i <= j)
+				swap_bref(br, i++, j--);
 		}
 		if (k <= j)
 			hi = j;
@@ -712,11 +740,115 @@ select_kth(struct scene *sc, int lo, int hi, int k, int axis)
 	}
 }
 
+/* Half the surface area of the box [lo, hi] (the SAH's weight). */
+static double
+half_area(const double *lo, const double *hi)
+{
+	double x = hi[0] - lo[0], y = hi[1] - lo[1], z = hi[2] - lo[2];
+
+	return x * y + y * z + z * x;
+}
+
+/* The bin of centroid coordinate c, for sah_split's counting and its
+   partition alike (the same expression, so the two agree). */
 static int
-build(struct scene *sc, int first, int count)
+bin_of(double c, double lo, double scale)
+{
+	int b = (int)((c - lo) * scale);
+
+	return b < 0 ? 0 : b >= SAH_BINS ? SAH_BINS - 1 : b;
+}
+
+/*
+ * The binned SAH split of br[first .. first+count), the centroids within
+ * [clo, chi]: on the axis of their widest extent (the three axes cost
+ * three times the build for a few percent of a ray's time), the
+ * primitives are counted into SAH_BINS bins of equal width with the box
+ * of each bin, and the split between bins s-1 and s minimizing
+ * area(left)*n(left) + area(right)*n(right) is taken (the expected cost
+ * of a ray's visit up to a constant; Wald 2007).  br is partitioned
+ * there; the first index of the right side is returned, or -1 when no
+ * split leaves both sides non-empty (the centroids in one bin).
+ */
+static int
+sah_split(struct bref *br, int first, int count, const double *clo,
+    const double *chi)
+{
+	double blo[SAH_BINS][3], bhi[SAH_BINS][3], rlo[3], rhi[3], llo[3];
+	double lhi[3], rcost[SAH_BINS], best = INFINITY, scale;
+	int cnt[SAH_BINS], axis = 0, bs = -1, i, j, b, s, nl, nr;
+
+	for (j = 1; j < 3; j++)
+		if (chi[j] - clo[j] > chi[axis] - clo[axis])
+			axis = j;
+	if (!(chi[axis] > clo[axis]))
+		return -1;
+	scale = SAH_BINS / (chi[axis] - clo[axis]);
+	for (b = 0; b < SAH_BINS; b++) {
+		cnt[b] = 0;
+		for (j = 0; j < 3; j++) {
+			blo[b][j] = INFINITY;
+			bhi[b][j] = -INFINITY;
+		}
+	}
+	for (i = first; i < first + count; i++) {
+		b = bin_of(br[i].c[axis], clo[axis], scale);
+		cnt[b]++;
+		for (j = 0; j < 3; j++) {
+			blo[b][j] = MIN(blo[b][j], br[i].lo[j]);
+			bhi[b][j] = MAX(bhi[b][j], br[i].hi[j]);
+		}
+	}
+	/* right to left: the cost of bins s.. as the right side */
+	for (j = 0; j < 3; j++) {
+		rlo[j] = llo[j] = INFINITY;
+		rhi[j] = lhi[j] = -INFINITY;
+	}
+	for (s = SAH_BINS - 1, nr = 0; s > 0; s--) {
+		nr += cnt[s];
+		for (j = 0; j < 3; j++) {
+			rlo[j] = MIN(rlo[j], blo[s][j]);
+			rhi[j] = MAX(rhi[j], bhi[s][j]);
+		}
+		rcost[s] = nr ? half_area(rlo, rhi) * nr : INFINITY;
+	}
+	for (s = 1, nl = 0; s < SAH_BINS; s++) {
+		double c;
+
+		nl += cnt[s - 1];
+		for (j = 0; j < 3; j++) {
+			llo[j] = MIN(llo[j], blo[s - 1][j]);
+			lhi[j] = MAX(lhi[j], bhi[s - 1][j]);
+		}
+		if (nl == 0 || nl == count)
+			continue;
+		/* a NaN or infinite area (boxes near the end of the double
+		   range) is never taken: the median is */
+		c = half_area(llo, lhi) * nl + rcost[s];
+		if (c < best) {
+			best = c;
+			bs = s;
+		}
+	}
+	if (bs < 0)
+		return -1;
+	/* partition: bins < bs to the left */
+	i = first;
+	j = first + count - 1;
+	while (i <= j)
+		if (bin_of(br[i].c[axis], clo[axis], scale) < bs)
+			i++;
+		else
+			swap_bref(br, i, j--);
+	assert(i > first && i < first + count);
+	return i;
+}
+
+static int
+build(struct scene *sc, struct bref *br, int first, int count, int depth)
 {
 	struct node *nd;
-	double clo[3], chi[3], ext;
+	double clo[3], chi[3];
 	int k = sc->nnodes++, i, j, axis, mid;
 
 	nd = &sc->nodes[k];
@@ -724,7 +856,7 @@ build(struct scene *sc, int first, int count)
 	nd->count = count;
 	nd->right = -1;
 	if (count <= LEAF_SIZE) {
-		box_of(sc, first, count, nd->lo, nd->hi);
+		box_of(br, first, count, nd->lo, nd->hi);
 		return k;
 	}
 	for (j = 0; j < 3; j++) {
@@ -733,32 +865,29 @@ build(struct scene *sc, int first, int count)
 	}
 	for (i = first; i < first + count; i++)
 		for (j = 0; j < 3; j++) {
-			double c = sc->cen[sc->idx[i]][j];
-
-			if (c < clo[j])
-				clo[j] = c;
-			if (c > chi[j])
-				chi[j] = c;
+			clo[j] = MIN(clo[j], br[i].c[j]);
+			chi[j] = MAX(chi[j], br[i].c[j]);
 		}
-	axis = 0;
-	ext = chi[0] - clo[0];
-	for (j = 1; j < 3; j++)
-		if (chi[j] - clo[j] > ext) {
-			ext = chi[j] - clo[j];
-			axis = j;
-		}
-	mid = first + count / 2;
-	select_kth(sc, first, first + count, mid, axis);
+	mid = depth < DEPTH_MAX ? sah_split(br, first, count, clo, chi) : -1;
+	if (mid < 0) {
+		/* the median of the widest axis: depth log2(count) at most */
+		axis = 0;
+		for (j = 1; j < 3; j++)
+			if (chi[j] - clo[j] > chi[axis] - clo[axis])
+				axis = j;
+		mid = first + count / 2;
+		select_kth(br, first, first + count, mid, axis);
+	}
 	sc->nodes[k].count = 0;
-	build(sc, first, mid - first);
-	i = build(sc, mid, first + count - mid);
+	build(sc, br, first, mid - first, depth + 1);
+	i = build(sc, br, mid, first + count - mid, depth + 1);
 	/* an inner box is the union of its children's (sc->nodes may not
 	   move: it was sized for all 2n - 1 nodes) */
 	nd = &sc->nodes[k];
 	nd->right = i;
 	for (j = 0; j < 3; j++) {
-		nd->lo[j] = fmin(sc->nodes[k + 1].lo[j], sc->nodes[i].lo[j]);
-		nd->hi[j] = fmax(sc->nodes[k + 1].hi[j], sc->nodes[i].hi[j]);
+		nd->lo[j] = MIN(sc->nodes[k + 1].lo[j], sc->nodes[i].lo[j]);
+		nd->hi[j] = MAX(sc->nodes[k + 1].hi[j], sc->nodes[i].hi[j]);
 	}
 	return k;
 }
@@ -767,21 +896,27 @@ static void
 build_bvh(struct scene *sc)
 {
 	static const char what[] = "%s: the hierarchy of %d primitives";
+	struct bref *br;
 	int i, j;
 
 	sc->idx = grow(NULL, (size_t)sc->n * sizeof *sc->idx, what, sc->file,
 	    sc->n);
 	sc->unb = grow(NULL, (size_t)sc->n * sizeof *sc->unb, what, sc->file,
 	    sc->n);
-	sc->cen = grow(NULL, (size_t)sc->n * sizeof *sc->cen, what, sc->file,
-	    sc->n);
+	br = grow(NULL, (size_t)sc->n * sizeof *br, what, sc->file, sc->n);
 	sc->nb = sc->nu = 0;
 	for (i = 0; i < sc->n; i++) {
-		if (sc->p[i].bounded) {
-			sc->idx[sc->nb++] = i;
-			for (j = 0; j < 3; j++)
-				sc->cen[i][j] = sc->p[i].lo[j] / 2 +
-				    sc->p[i].hi[j] / 2;
+		const struct sprim *sp = &sc->p[i];
+
+		if (sp->bounded) {
+			struct bref *b = &br[sc->nb++];
+
+			for (j = 0; j < 3; j++) {
+				b->lo[j] = sp->lo[j];
+				b->hi[j] = sp->hi[j];
+				b->c[j] = sp->lo[j] / 2 + sp->hi[j] / 2;
+			}
+			b->id = i;
 		} else
 			sc->unb[sc->nu++] = i;
 	}
@@ -789,9 +924,17 @@ build_bvh(struct scene *sc)
 	    what, sc->file, sc->n);
 	sc->nnodes = 0;
 	if (sc->nb > 0)
-		build(sc, 0, sc->nb);
-	free(sc->cen);
-	sc->cen = NULL;
+		build(sc, br, 0, sc->nb, 0);
+	sc->lbox = grow(NULL, (size_t)(sc->nb + 1) * sizeof *sc->lbox, what,
+	    sc->file, sc->n);
+	for (i = 0; i < sc->nb; i++) {
+		sc->idx[i] = br[i].id;
+		for (j = 0; j < 3; j++) {
+			sc->lbox[i][j] = br[i].lo[j];
+			sc->lbox[i][3 + j] = br[i].hi[j];
+		}
+	}
+	free(br);
 }
 
 /*
@@ -845,37 +988,81 @@ ray_box_eps(const rc_ray *r, const double *lo, const double *hi, double t0,
  * widening (|t| eps) and against t0 and t1 that bound the ray's own
  * interval.  The ends of a slab are ordered by inv's sign.
  */
-/* inv for ray_box: 1/d_i, 0 where d_i = 0 or beyond the dimension. */
+/* The ray's reciprocal direction for ray_box, computed once per ray. */
+struct rinv {
+	double inv[3];	/* 1/d_i, 0 where d_i = 0 or beyond the dimension */
+	int nr[3], fr[3];	/* the near and far end of slab i: lo[nr[i]]
+			   and lo[fr[i]] of a box whose hi follows lo */
+	int plain;	/* 3D without a zero d_i: ray_box's straight line */
+};
+
 static void
-ray_inv(const rc_ray *r, double *inv)
+ray_inv(const rc_ray *r, struct rinv *x)
 {
 	int i;
 
-	for (i = 0; i < 3; i++)
-		inv[i] = i < r->dim && r->d[i] != 0 ? 1 / r->d[i] : 0;
+	x->plain = r->dim == 3;
+	for (i = 0; i < 3; i++) {
+		x->inv[i] = i < r->dim && r->d[i] != 0 ? 1 / r->d[i] : 0;
+		x->plain &= x->inv[i] != 0;
+		x->nr[i] = i + 3 * (x->inv[i] < 0);
+		x->fr[i] = i + 3 * (x->inv[i] >= 0);
+	}
 }
 
 static int
-ray_box(const rc_ray *r, const double *inv, const double *lo,
+ray_box(const rc_ray *r, const struct rinv *x, const double *lo,
     const double *hi, double t0, double t1, double *entry)
 {
 	const double eps = 4 * DBL_EPSILON;
 	double tn, tf;
 	int i;
 
+	/*
+	 * The common case, 3D with no zero d_i and the box's hi right after
+	 * its lo (a node's, a primitive's): each slab's near and far end
+	 * chosen by the ray's signs, the three slabs met with min and max,
+	 * one test at the end.  No branch on the data: which slab ends the
+	 * interval first is a coin flip to a branch predictor, and this
+	 * test is most of a scene query's time.
+	 */
+	if (x->plain && hi == lo + 3) {
+		const double *o = r->o, *v = x->inv;
+		double n0 = (lo[x->nr[0]] - o[0]) * v[0];
+		double n1 = (lo[x->nr[1]] - o[1]) * v[1];
+		double n2 = (lo[x->nr[2]] - o[2]) * v[2];
+		double f0 = (lo[x->fr[0]] - o[0]) * v[0];
+		double f1 = (lo[x->fr[1]] - o[1]) * v[1];
+		double f2 = (lo[x->fr[2]] - o[2]) * v[2];
+
+		n0 -= fabs(n0) * eps;
+		n1 -= fabs(n1) * eps;
+		n2 -= fabs(n2) * eps;
+		f0 += fabs(f0) * eps;
+		f1 += fabs(f1) * eps;
+		f2 += fabs(f2) * eps;
+		n0 = n0 > n1 ? n0 : n1;
+		n2 = n2 > t0 ? n2 : t0;
+		t0 = n0 > n2 ? n0 : n2;
+		f0 = f0 < f1 ? f0 : f1;
+		f2 = f2 < t1 ? f2 : t1;
+		t1 = f0 < f2 ? f0 : f2;
+		*entry = t0;
+		return t0 <= t1;
+	}
 	for (i = 0; i < r->dim; i++) {
 		if (r->d[i] == 0) {
 			if (r->o[i] < lo[i] || r->o[i] > hi[i])
 				return 0;
 			continue;
 		}
-		tn = (lo[i] - r->o[i]) * inv[i];
-		tf = (hi[i] - r->o[i]) * inv[i];
-		if (inv[i] < 0) {
-			double x = tn;
+		tn = (lo[i] - r->o[i]) * x->inv[i];
+		tf = (hi[i] - r->o[i]) * x->inv[i];
+		if (x->inv[i] < 0) {
+			double y = tn;
 
 			tn = tf;
-			tf = x;
+			tf = y;
 		}
 		tn -= fabs(tn) * eps;
 		tf += fabs(tf) * eps;
@@ -901,7 +1088,7 @@ run_kernel(const struct sprim *sp, const rc_ray *ray, unsigned need,
 struct ctx {
 	const struct scene *sc;
 	const rc_ray *ray;
-	double inv[3];		/* 1/d_i, 0 where d_i = 0 (ray_box) */
+	struct rinv inv;	/* the ray's reciprocal direction (ray_box) */
 	int method;
 	enum query q;
 	unsigned need;
@@ -984,8 +1171,8 @@ query(struct ctx *cx)
 	for (i = 0; i < sc->nu; i++)
 		if (test_prim(cx, sc->unb[i]))
 			return;
-	ray_inv(cx->ray, cx->inv);
-	if (sc->nb == 0 || !ray_box(cx->ray, cx->inv, sc->nodes[0].lo,
+	ray_inv(cx->ray, &cx->inv);
+	if (sc->nb == 0 || !ray_box(cx->ray, &cx->inv, sc->nodes[0].lo,
 	    sc->nodes[0].hi, t0, t1, &e))
 		return;
 	stack[sp].node = 0;
@@ -997,10 +1184,10 @@ query(struct ctx *cx)
 		nd = &sc->nodes[stack[sp].node];
 		if (nd->count > 0) {
 			for (k = nd->first; k < nd->first + nd->count; k++) {
-				const struct sprim *p = &sc->p[sc->idx[k]];
+				const double *b = sc->lbox[k];
 
-				if (!ray_box(cx->ray, cx->inv, p->lo, p->hi, t0,
-				    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1,
+				if (!ray_box(cx->ray, &cx->inv, b, b + 3, t0,
+				    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1,
 				    &e))
 					continue;
 				if (test_prim(cx, sc->idx[k]))
@@ -1010,10 +1197,12 @@ query(struct ctx *cx)
 		}
 		l = stack[sp].node + 1;
 		r = nd->right;
-		hl = ray_box(cx->ray, cx->inv, sc->nodes[l].lo, sc->nodes[l].hi, t0,
-		    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1, &tl);
-		hr = ray_box(cx->ray, cx->inv, sc->nodes[r].lo, sc->nodes[r].hi, t0,
-		    cx->q == Q_NEAREST ? fmin(t1, an->best_t) : t1, &tr);
+		hl = ray_box(cx->ray, &cx->inv, sc->nodes[l].lo, sc->nodes[l].hi, t0,
+		    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1, &tl);
+		hr = ray_box(cx->ray, &cx->inv, sc->nodes[r].lo, sc->nodes[r].hi, t0,
+		    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1, &tr);
+		/* a path is at most DEPTH_MAX + 31 nodes (see STACK_MAX) */
+		assert(sp + 2 <= STACK_MAX);
 		/* push the farther first, so the nearer is visited first */
 		if (hl && hr && tr < tl) {
 			stack[sp].node = l;
@@ -1106,7 +1295,8 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int method, int i, double *x)
 {
 	const struct sprim *sp = &sc->p[i];
-	double lo[3], hi[3], inv[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
+	struct rinv inv;
+	double lo[3], hi[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
 	double t1 = q == Q_ALL ? INFINITY : ray->tmax;
 	rc_result res;
 
@@ -1128,8 +1318,8 @@ fate_of(const struct scene *sc, const struct answer *an, enum query q,
 		return F_ANY;
 	/* the conservative test decides (on query's interval); the plain
 	   box gives the number */
-	ray_inv(ray, inv);		/* as query's: the same test */
-	if (!ray_box(ray, inv, sp->lo, sp->hi, t0, t1, x))
+	ray_inv(ray, &inv);		/* as query's: the same test */
+	if (!ray_box(ray, &inv, sp->lo, sp->hi, t0, t1, x))
 		return F_MISSED;
 	if (prim_bounds(sp, ray->dim, lo, hi, 0))
 		ray_box_eps(ray, lo, hi, t0, t1, x, 0);
@@ -1936,6 +2126,7 @@ scene_main(int argc, char **argv)
 	free(sc.p);
 	free(sc.names);
 	free(sc.idx);
+	free(sc.lbox);
 	free(sc.unb);
 	free(sc.nodes);
 	for (i = 0; i < sc.nmeshes; i++)
