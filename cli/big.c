@@ -285,12 +285,17 @@ big_sub(big *r, const big *a, const big *b)
 	return addsub(r, a, b, b->n > 0 ? !b->neg : 0);
 }
 
-/* r = a·b, schoolbook, into fresh limbs (so r may be a or b). */
+/*
+ * r = a·b, schoolbook.  When r is a or b the product goes to fresh limbs
+ * that r adopts; otherwise into r's own, grown if need be, so that a
+ * result reused from one exercise to the next allocates nothing.
+ */
 int
 big_mul(big *r, const big *a, const big *b)
 {
 	uint32_t *d;
 	size_t i, j, n;
+	int alias = r == a || r == b;
 
 	if (a->n == 0 || b->n == 0) {
 		r->n = 0;
@@ -298,7 +303,13 @@ big_mul(big *r, const big *a, const big *b)
 		return BIG_OK;
 	}
 	n = a->n + b->n;
-	if (n < a->n || (d = xrealloc(NULL, n, sizeof *d)) == NULL)
+	if (n < a->n)
+		return BIG_ENOMEM;
+	if (!alias) {
+		if (grow(r, n))
+			return BIG_ENOMEM;
+		d = r->d;
+	} else if ((d = xrealloc(NULL, n, sizeof *d)) == NULL)
 		return BIG_ENOMEM;
 	memset(d, 0, n * sizeof *d);
 	for (i = 0; i < a->n; i++) {
@@ -311,7 +322,12 @@ big_mul(big *r, const big *a, const big *b)
 		}
 		d[i + b->n] = (uint32_t)t;
 	}
-	adopt(r, d, n, n, a->neg ^ b->neg);
+	if (!alias) {
+		r->n = n;
+		r->neg = a->neg ^ b->neg;
+		trim(r);
+	} else
+		adopt(r, d, n, n, a->neg ^ b->neg);
 	return BIG_OK;
 }
 
@@ -1079,7 +1095,23 @@ rat_init(rat *a)
 {
 	big_init(&a->num);
 	big_init(&a->den);
+	a->d25 = 1;
+	a->e2 = a->e5 = 0;
 	return big_set_i64(&a->den, 1);
+}
+
+/* a = 0/1 in place: a valid rat's den has a limb to hold the 1. */
+void
+rat_set_zero(rat *a)
+{
+	assert(a->den.cap >= 1);
+	a->num.n = 0;
+	a->num.neg = 0;
+	a->den.d[0] = 1;
+	a->den.n = 1;
+	a->den.neg = 0;
+	a->d25 = 1;
+	a->e2 = a->e5 = 0;
 }
 
 /* Release a's storage. */
@@ -1104,6 +1136,9 @@ rat_copy(rat *r, const rat *a)
 		rat_free(&t);
 		return BIG_ENOMEM;
 	}
+	t.d25 = a->d25;
+	t.e2 = a->e2;
+	t.e5 = a->e5;
 	rat_free(r);
 	*r = t;
 	return BIG_OK;
@@ -1139,6 +1174,22 @@ is_pow2(const big *a)
 }
 
 /*
+ * r->d25 from what a glance at the denominator tells: 1 and the powers
+ * of two (the doubles' denominators) are tagged, anything else is left
+ * unclaimed rather than factored.
+ */
+static void
+tag_den(rat *r)
+{
+	r->d25 = 0;
+	if (is_one(&r->den) || is_pow2(&r->den)) {
+		r->d25 = 1;
+		r->e2 = (int)low_zeros(&r->den);
+		r->e5 = 0;
+	}
+}
+
+/*
  * r = n/d, known to be in lowest terms (gcd(n, d) = 1, d != 0), taking
  * ownership of n and d: only the sign moves to the numerator, and zero
  * becomes 0/1.  Cannot fail but for that 1.
@@ -1163,6 +1214,7 @@ adopt_rat(rat *r, big *n, big *d)
 	r->den = *d;
 	big_init(n);
 	big_init(d);
+	tag_den(r);
 	return BIG_OK;
 }
 
@@ -1239,6 +1291,170 @@ rat_set_big(rat *r, const big *num, const big *den)
 }
 
 /*
+ * Rationals whose denominators are 2^e2 5^e5 (d25, big.h): a sum or a
+ * product has a denominator of the same kind, and gcd(n, 2^E2 5^E5) is
+ * made of 2s and 5s only, so lowest terms take a count of trailing zero
+ * bits and a few divisions by 5 instead of a gcd.  The exponents are
+ * kept below E25_MAX so that a sum of two stays an int; a denominator
+ * that large (2^28 bits, 32 MiB) is far beyond the exact engine's
+ * EXACT_BITS, and past it the general code takes over.
+ */
+#define E25_MAX (1 << 28)
+
+/* 5^k for k <= 27, the largest power of five below 2^63 (5^27 < 2^62.7) */
+static uint64_t
+pow5_u64(int k)
+{
+	uint64_t p = 1;
+
+	assert(k >= 0 && k <= 27);
+	while (k-- > 0)
+		p *= 5;
+	return p;
+}
+
+/* |a| *= 5^k in place, thirteen fives a pass (5^13 < 2^32). */
+static int
+mul_pow5(big *a, long k)
+{
+	for (; k >= 13; k -= 13)
+		if (mul_small(a, FIVE13, 0))
+			return BIG_ENOMEM;
+	return k > 0 ? mul_small(a, (uint32_t)pow5_u64((int)k), 0) : BIG_OK;
+}
+
+/* r = a·2^s2·5^s5 (sign kept), in r's storage; r is not a. */
+static int
+scale25(big *r, const big *a, long s2, long s5)
+{
+	assert(r != a && s2 >= 0 && s5 >= 0);
+	return big_copy(r, a) || big_shl(r, r, (size_t)s2) ||
+	    mul_pow5(r, s5) ? BIG_ENOMEM : BIG_OK;
+}
+
+/*
+ * r = r->num / (2^e2 5^e5) in lowest terms, tagged: the common 2s by a
+ * shift, the common 5s by divisions (one test of the remainder mod 5
+ * settles the usual case, a numerator that 5 does not divide), then
+ * den built in place.  On BIG_ENOMEM r is 0/1.
+ */
+static int
+seal25(rat *r, long e2, long e5)
+{
+	size_t z;
+
+	assert(e2 >= 0 && e5 >= 0);
+	if (r->num.n == 0)
+		e2 = e5 = 0;
+	else {
+		z = low_zeros(&r->num);
+		if (z > (size_t)e2)
+			z = (size_t)e2;
+		(void)big_shr(&r->num, &r->num, z);	/* in place: no allocation */
+		e2 -= (long)z;
+		if (e5 > 0 && mod_small(&r->num, 5) == 0) {
+			while (e5 >= 13 && mod_small(&r->num, FIVE13) == 0) {
+				(void)div_small(&r->num, FIVE13);
+				e5 -= 13;
+			}
+			while (e5 > 0 && mod_small(&r->num, 5) == 0) {
+				(void)div_small(&r->num, 5);
+				e5--;
+			}
+		}
+	}
+	if ((e5 <= 27 ? set_u64(&r->den, pow5_u64((int)e5), 0) :
+	    set_u64(&r->den, 1, 0) || mul_pow5(&r->den, e5)) ||
+	    big_shl(&r->den, &r->den, (size_t)e2)) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	r->d25 = 1;
+	r->e2 = (int)e2;
+	r->e5 = (int)e5;
+	return BIG_OK;
+}
+
+/* Both tagged, with exponents that the sums below keep within an int. */
+static int
+both25(const rat *a, const rat *b)
+{
+	return a->d25 && b->d25 && a->e2 < E25_MAX && a->e5 < E25_MAX &&
+	    b->e2 < E25_MAX && b->e5 < E25_MAX;
+}
+
+/*
+ * r = a ± b (op '+', '-') or a·b (op '*') for both25 operands, r not
+ * one of them.  A sum is taken over the denominator 2^max(e2) 5^max(e5):
+ * at most one operand needs scaling in each prime, so a temporary is
+ * needed only when each needs some.  On BIG_ENOMEM r is 0/1.
+ */
+static int
+rat25(rat *r, const rat *a, const rat *b, int op)
+{
+	long E2, E5, a2, a5, b2, b5;
+	big t;
+	int st;
+
+	assert(r != a && r != b && both25(a, b));
+	if (op == '*') {
+		if (big_mul(&r->num, &a->num, &b->num)) {
+			rat_set_zero(r);
+			return BIG_ENOMEM;
+		}
+		return seal25(r, (long)a->e2 + b->e2, (long)a->e5 + b->e5);
+	}
+	E2 = a->e2 > b->e2 ? a->e2 : b->e2;
+	E5 = a->e5 > b->e5 ? a->e5 : b->e5;
+	a2 = E2 - a->e2;
+	a5 = E5 - a->e5;
+	b2 = E2 - b->e2;
+	b5 = E5 - b->e5;
+	if (a2 == 0 && a5 == 0 && b2 == 0 && b5 == 0)
+		st = op == '-' ? big_sub(&r->num, &a->num, &b->num) :
+		    big_add(&r->num, &a->num, &b->num);
+	else if (a2 == 0 && a5 == 0)
+		/* addsub lets its output be its second operand */
+		st = scale25(&r->num, &b->num, b2, b5) || (op == '-' ?
+		    big_sub(&r->num, &a->num, &r->num) :
+		    big_add(&r->num, &a->num, &r->num));
+	else if (b2 == 0 && b5 == 0)
+		st = scale25(&r->num, &a->num, a2, a5) || (op == '-' ?
+		    big_sub(&r->num, &r->num, &b->num) :
+		    big_add(&r->num, &r->num, &b->num));
+	else {
+		big_init(&t);
+		st = scale25(&t, &b->num, b2, b5) ||
+		    scale25(&r->num, &a->num, a2, a5) || (op == '-' ?
+		    big_sub(&r->num, &r->num, &t) :
+		    big_add(&r->num, &r->num, &t));
+		big_free(&t);
+	}
+	if (st) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	return seal25(r, E2, E5);
+}
+
+/* rat25 for any r, an alias of an operand included (via a temporary). */
+static int
+rat25_any(rat *r, const rat *a, const rat *b, int op)
+{
+	rat t;
+
+	if (r != a && r != b)
+		return rat25(r, a, b, op);
+	if (rat_init(&t) || rat25(&t, a, b, op)) {
+		rat_free(&t);
+		return BIG_ENOMEM;
+	}
+	rat_free(r);
+	*r = t;
+	return BIG_OK;
+}
+
+/*
  * r = a ± b as in TAOCP 4.5.1: with g = gcd(ad, bd), the sum is
  * t/(ad/g · bd) where t = an·(bd/g) ± bn·(ad/g), and gcd(t, ad/g · bd)
  * = gcd(t, g), so the one gcd taken is of t with g, not of the full
@@ -1252,6 +1468,8 @@ rat_addsub(rat *r, const rat *a, const rat *b, int sub)
 	big n, d, t, g, s;
 	int st = BIG_ENOMEM;
 
+	if (both25(a, b))
+		return rat25_any(r, a, b, sub ? '-' : '+');
 	big_init(&n);
 	big_init(&d);
 	big_init(&t);
@@ -1370,6 +1588,8 @@ rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 
 	if (div && b->num.n == 0)
 		return BIG_EZERODIV;
+	if (!div && both25(a, b))
+		return rat25_any(r, a, b, '*');
 	big_init(&n1);
 	big_init(&d1);
 	big_init(&n2);
@@ -1635,7 +1855,7 @@ dec_value(rat *r, const char *s, size_t len)
 {
 	size_t from, to, nd, i;
 	long long e10;
-	long k, k2, k5;
+	long k, k2 = 0, k5 = 0;
 	big n, d;
 	int neg, st;
 
@@ -1679,6 +1899,9 @@ dec_value(rat *r, const char *s, size_t len)
 	rat_free(r);
 	r->num = n;
 	r->den = d;
+	r->d25 = 1;
+	r->e2 = e10 < 0 ? (int)k2 : 0;
+	r->e5 = e10 < 0 ? (int)k5 : 0;
 	return BIG_OK;
 fail:
 	big_free(&n);

@@ -58,10 +58,22 @@ typedef struct {
 	int neg;	/* 1 if negative */
 } big;
 
-/* A rational num/den in lowest terms with den > 0 (zero is 0/1). */
+/*
+ * A rational num/den in lowest terms with den > 0 (zero is 0/1).
+ *
+ * d25 caches what the arithmetic below mostly meets: d25 = 1 says that
+ * den = 2^e2 * 5^e5 exactly (e2, e5 >= 0), as for every typed decimal
+ * and every double.  Sums and products of two such rationals are such
+ * rationals again, reduced by stripping 2s and 5s instead of a gcd, so
+ * they are computed without one.  d25 = 0 claims nothing (always safe:
+ * a zero-initialized rat claims nothing).  Only big.c sets it, and
+ * rat_set_zero and rat_init.
+ */
 typedef struct {
 	big num;
 	big den;
+	int d25;	/* den == 2^e2 * 5^e5 is known */
+	int e2, e5;
 } rat;
 
 /*
@@ -131,6 +143,9 @@ int	big_to_double(double *x, const big *a);
 int	rat_init(rat *a);		/* a = 0/1; rat_free-able even
 					   after BIG_ENOMEM */
 void	rat_free(rat *a);
+/* a = 0/1 in a's own storage (kept for reuse); a must be valid or just
+   rat_init-ed.  Cannot fail. */
+void	rat_set_zero(rat *a);
 int	rat_copy(rat *r, const rat *a);
 /* r = num/den reduced; BIG_EZERODIV, r unchanged, if den == 0. */
 int	rat_set_i64(rat *r, int64_t num, int64_t den);

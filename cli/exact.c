@@ -36,15 +36,16 @@ static struct exact *cx;	/* the run in progress */
 
 /*
  * The constants 0 to 4, allocation-free and shared: read-only rats
- * whose limbs are these statics (a zero has no limbs).
+ * whose limbs are these statics (a zero has no limbs), tagged with
+ * their denominator 1 = 2^0 5^0 (big.h's d25).
  */
 static uint32_t small_limb[5] = { 0, 1, 2, 3, 4 };
 static rat small_rat[5] = {
-	{ { NULL, 0, 0, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[1], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[2], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[3], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[4], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
+	{ { NULL, 0, 0, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[1], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[2], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[3], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[4], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
 };
 #define ONE (&small_rat[1].num)
 
@@ -77,13 +78,7 @@ fresh(void)
 	assert(cx != NULL);
 	if (n != NULL) {
 		pool = n->next;
-		n->r.num.n = 0;
-		n->r.num.neg = 0;
-		if (big_set_i64(&n->r.den, 1)) {
-			rat_free(&n->r);
-			free(n);
-			return NULL;
-		}
+		rat_set_zero(&n->r);	/* a pooled rat is valid: no allocation */
 	} else {
 		if ((n = malloc(sizeof *n)) == NULL)
 			return NULL;

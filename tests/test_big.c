@@ -1374,6 +1374,112 @@ canonical(const rat *r)
 	return good;
 }
 
+/* A random decimal word: up to 20 digits, some ending in 5s and 0s, a
+   point somewhere, an exponent sometimes; or a double's exact value. */
+static int
+rand_dec25(rat *r)
+{
+	char buf[64];
+	int nd = 1 + (int)(rnd() % 20), i, k = 0, pt = (int)(rnd() % 22);
+
+	if (rnd() % 5 == 0)
+		return rat_from_double(r, ldexp((double)(int64_t)rnd(),
+		    -(int)(rnd() % 140)));
+	if (rnd() & 1)
+		buf[k++] = '-';
+	for (i = 0; i < nd; i++) {
+		if (i == pt)
+			buf[k++] = '.';
+		buf[k++] = (char)(i == nd - 1 && rnd() % 3 == 0 ? '5' :
+		    '0' + (int)(rnd() % 10));
+	}
+	if (rnd() % 4 == 0)
+		k += snprintf(buf + k, sizeof buf - (size_t)k, "e%d",
+		    (int)(rnd() % 41) - 20);
+	return rat_from_dec(r, buf, (size_t)k);
+}
+
+/* Does r's tag tell the truth: den = 2^e2 5^e5? */
+static int
+tag_true(const rat *r)
+{
+	big p, f;
+	int i, good;
+
+	if (!r->d25)
+		return 1;
+	big_init(&p);
+	big_init(&f);
+	good = r->e2 >= 0 && r->e5 >= 0 && big_set_i64(&p, 1) == BIG_OK &&
+	    big_set_i64(&f, 5) == BIG_OK;
+	for (i = 0; good && i < r->e5; i++)
+		good = big_mul(&p, &p, &f) == BIG_OK;
+	good = good && big_shl(&p, &p, (size_t)r->e2) == BIG_OK &&
+	    big_cmp(&p, &r->den) == 0;
+	big_free(&p);
+	big_free(&f);
+	return good;
+}
+
+/*
+ * 10b. The 2^e2 5^e5 denominators (big.h's d25): a sum, difference or
+ * product of two typed decimals or doubles is computed by the tagged
+ * path, and must be the same rational, in lowest terms, as the general
+ * path gives for the same operands untagged; its own tag must be true;
+ * in place too.
+ */
+static void
+test_rat_d25(void)
+{
+	rat a, b, c, ua, ub, uc;
+	char id[32];
+	int i, k, good, st = 0;
+	static const char ops[] = "+-*";
+
+	st |= rat_init(&a) | rat_init(&b) | rat_init(&c);
+	st |= rat_init(&ua) | rat_init(&ub) | rat_init(&uc);
+	if (!ok("rat-5b", st))
+		goto out;
+	for (i = 0; i < 3000; i++) {
+		snprintf(id, sizeof id, "rat-5b.%d", i + 1);
+		if (!ok(id, rand_dec25(&a)) || !ok(id, rand_dec25(&b)) ||
+		    !ok(id, rat_copy(&ua, &a)) || !ok(id, rat_copy(&ub, &b)))
+			continue;
+		ua.d25 = ub.d25 = 0;
+		k = i % 3;
+		good = a.d25 && b.d25 && tag_true(&a) && tag_true(&b);
+		st = k == 0 ? rat_add(&c, &a, &b) : k == 1 ?
+		    rat_sub(&c, &a, &b) : rat_mul(&c, &a, &b);
+		st |= k == 0 ? rat_add(&uc, &ua, &ub) : k == 1 ?
+		    rat_sub(&uc, &ua, &ub) : rat_mul(&uc, &ua, &ub);
+		good = good && st == BIG_OK && canonical(&c) && c.d25 &&
+		    tag_true(&c) && big_cmp(&c.num, &uc.num) == 0 &&
+		    big_cmp(&c.den, &uc.den) == 0;
+		/* in place: a op= b */
+		st = k == 0 ? rat_add(&a, &a, &b) : k == 1 ?
+		    rat_sub(&a, &a, &b) : rat_mul(&a, &a, &b);
+		good = good && st == BIG_OK && tag_true(&a) &&
+		    big_cmp(&a.num, &c.num) == 0 && big_cmp(&a.den, &c.den) == 0;
+		/* dec() has four buffers: two calls of four */
+		k = snprintf(detail, sizeof detail, "a %s/%s b %s/%s: ",
+		    dec(&ua.num), dec(&ua.den), dec(&ub.num), dec(&ub.den));
+		snprintf(detail + k, sizeof detail - (size_t)k, "got %s/%s, "
+		    "untagged %s/%s", dec(&c.num), dec(&c.den), dec(&uc.num),
+		    dec(&uc.den));
+		k = i % 3;
+		snprintf(what, sizeof what, "a %c b tagged = untagged, lowest "
+		    "terms, tag true, in place too", ops[k]);
+		check_report(good, id, what, detail);
+	}
+out:
+	rat_free(&a);
+	rat_free(&b);
+	rat_free(&c);
+	rat_free(&ua);
+	rat_free(&ub);
+	rat_free(&uc);
+}
+
 /*
  * 10. Rational arithmetic: the harmonic number H30 (Python:
  * sum(Fraction(1, k) for k in range(1, 31))); then identities on random
@@ -1606,6 +1712,7 @@ main(void)
 	test_rat_double();
 	test_rat_round();
 	test_rat_arith();
+	test_rat_d25();
 	test_rat_to_dec();
 	CHECK_EXIT();
 }

@@ -89,6 +89,11 @@ seti(big *a, const char *s)
 	(void)big_from_dec(a, s, strlen(s));
 }
 
+static int op_rat_add25(void);
+static int op_rat_add25_alias(void);
+static int op_rat_mul25(void);
+static int (*cur)(void);	/* the operation that setup prepares for */
+
 /* Fixed operands of several limbs, so that every operation allocates
    more than once. */
 static void
@@ -103,6 +108,11 @@ setup(void)
 	(void)rat_set_i64(&RA, -123456789012345678LL, 98765432109LL);
 	(void)rat_set_i64(&RB, 31415926535897932LL, -2718281828459LL);
 	(void)rat_set_i64(&RR, 1, 3);
+	if (cur == op_rat_add25 || cur == op_rat_add25_alias ||
+	    cur == op_rat_mul25) {
+		(void)rat_from_dec(&RA, "-1234567.8901234567890125", 24);
+		(void)rat_from_dec(&RB, "0.0031415926535897932384626", 26);
+	}
 	free(S);
 	S = NULL;
 }
@@ -161,6 +171,11 @@ static int op_rat_from_dec_frac(void)
 
 	return rat_from_dec(&RR, s, sizeof s - 1);
 }
+/* The 2^e2 5^e5 denominators' own path (big.h's d25): RA and RB are
+   decimals for these (setup). */
+static int op_rat_add25(void) { return rat_add(&RR, &RA, &RB); }
+static int op_rat_add25_alias(void) { return rat_sub(&RA, &RA, &RB); }
+static int op_rat_mul25(void) { return rat_mul(&RR, &RA, &RB); }
 static int op_rat_to_dec(void) { return rat_to_dec(&S, NULL, &RA, 30); }
 
 static const struct {
@@ -195,6 +210,9 @@ static const struct {
 	{ "rat_add in place", op_rat_add_alias, oRA },
 	{ "rat_sub", op_rat_sub, oRR },
 	{ "rat_mul", op_rat_mul, oRR },
+	{ "rat_add of decimals", op_rat_add25, oRR },
+	{ "rat_sub of decimals in place", op_rat_add25_alias, oRA },
+	{ "rat_mul of decimals", op_rat_mul25, oRR },
 	{ "rat_div", op_rat_div, oRR },
 	{ "rat_cmp", op_rat_cmp, 0 },
 	{ "rat_from_double", op_rat_from_double, oRR },
@@ -225,6 +243,7 @@ main(void)
 	(void)rat_init(&RR);
 	for (i = 0; i < sizeof ops / sizeof ops[0]; i++) {
 		snprintf(id, sizeof id, "bigoom-1.%zu", i + 1);
+		cur = ops[i].op;
 		setup();
 		refst = ops[i].op();
 		state(ref, sizeof ref, ALL);
