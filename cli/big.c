@@ -98,18 +98,25 @@ adopt(big *r, uint32_t *d, size_t n, size_t cap, int neg)
 	trim(r);
 }
 
-/* Leading zero bits of a nonzero limb (portable, no builtins). */
+/* Leading zero bits of a nonzero limb: the instruction under GCC and
+   Clang (big_bits runs for every exact value), else bit by bit. */
 static int
 clz32(uint32_t x)
 {
-	int n = 0;
-
 	assert(x != 0);
-	while (!(x & 0x80000000u)) {
-		x <<= 1;
-		n++;
+#if defined(__GNUC__) || defined(__clang__)
+	return __builtin_clz(x) - (int)(CHAR_BIT * sizeof(unsigned) - 32);
+#else
+	{
+		int n = 0;
+
+		while (!(x & 0x80000000u)) {
+			x <<= 1;
+			n++;
+		}
+		return n;
 	}
-	return n;
+#endif
 }
 
 /* An empty integer, zero; allocates nothing, so it cannot fail. */
@@ -839,42 +846,109 @@ out:
 }
 
 /*
+ * The decimal digits of the magnitude q[0..n-1] (destroyed), written
+ * backwards ending just before end; returns their count (1 for zero,
+ * no leading zeros).  Nine digits a division pass by 10^9, each nine
+ * written two at a time from a table of "00" to "99".
+ */
+static size_t
+dec_digits(char *end, uint32_t *q, size_t n)
+{
+	static const char two[] =
+	    "00010203040506070809101112131415161718192021222324252627282930"
+	    "31323334353637383940414243444546474849505152535455565758596061"
+	    "62636465666768697071727374757677787980818283848586878889909192"
+	    "93949596979899";
+	char *p = end;
+	size_t i;
+	int k;
+
+	while (n > 0 && q[n - 1] == 0)
+		n--;
+	do {
+		uint64_t t = 0;
+		uint32_t c;
+
+		for (i = n; i-- > 0;) {
+			t = t << 32 | q[i];
+			q[i] = (uint32_t)(t / TEN9);
+			t %= TEN9;
+		}
+		while (n > 0 && q[n - 1] == 0)
+			n--;
+		c = (uint32_t)t;
+		for (k = 0; k < 4; k++) {
+			p -= 2;
+			memcpy(p, two + 2 * (c % 100), 2);
+			c /= 100;
+		}
+		*--p = (char)('0' + c);
+	} while (n > 0);
+	while (*p == '0' && p + 1 < end)
+		p++;
+	return (size_t)(end - p);
+}
+
+/* Limbs of a copied to the stack for dec_digits, beyond them malloc. */
+#define DEC_STACK_LIMBS 64
+
+/*
+ * The decimal of a ("-123", "0") into buf (size bytes, NUL-terminated,
+ * cut short if it must); returns its whole length, as snprintf does, or
+ * (size_t)-1 when a scratch copy of a's limbs could not be allocated.
+ */
+size_t
+big_to_dec_buf(char *buf, size_t size, const big *a)
+{
+	uint32_t stack[DEC_STACK_LIMBS], *q = stack;
+	/* 10 chars a limb: 2^32 < 10^10; 9 more for the last pass's pad */
+	char sdig[DEC_STACK_LIMBS * 10 + 10], *dig = sdig, *end;
+	size_t len, neg = a->neg != 0, k;
+
+	if (a->n > DEC_STACK_LIMBS) {
+		q = xrealloc(NULL, a->n, sizeof *q);
+		dig = xrealloc(NULL, a->n * 10 + 10, 1);
+		if (q == NULL || dig == NULL) {
+			free(q);
+			free(dig);
+			return (size_t)-1;
+		}
+	}
+	if (a->n > 0)
+		memcpy(q, a->d, a->n * sizeof *q);
+	end = dig + (a->n > DEC_STACK_LIMBS ? a->n * 10 + 10 : sizeof sdig);
+	len = dec_digits(end, q, a->n);
+	if (size > 0) {
+		k = neg < size - 1 ? neg : size - 1;
+		memcpy(buf, "-", k);
+		if (len > size - 1 - k)
+			memcpy(buf + k, end - len, size - 1 - k);
+		else
+			memcpy(buf + k, end - len, len);
+		buf[k + len < size - 1 ? k + len : size - 1] = '\0';
+	}
+	if (q != stack) {
+		free(q);
+		free(dig);
+	}
+	return neg + len;
+}
+
+/*
  * *s = a in decimal ("-123", "0"), NUL-terminated, in storage from
- * malloc that the caller frees.  Nine digits at a time by div_small by
- * 10^9, written from the end of a buffer of 10 chars a limb (a limb has
- * at most 9.64 digits) plus the sign, padding and the NUL.
+ * malloc that the caller frees: big_to_dec_buf into a buffer of 10
+ * chars a limb (a limb has at most 9.64 digits) plus the sign and NUL.
  */
 int
 big_to_dec(char **s, const big *a)
 {
-	big t;
-	char *buf, *p;
 	size_t size = a->n * 10 + 12;
-	int k;
+	char *buf = xrealloc(NULL, size, 1);
 
-	big_init(&t);
-	buf = xrealloc(NULL, size, 1);
-	if (buf == NULL || big_copy(&t, a)) {
+	if (buf == NULL || big_to_dec_buf(buf, size, a) == (size_t)-1) {
 		free(buf);
-		big_free(&t);
 		return BIG_ENOMEM;
 	}
-	p = buf + size;
-	*--p = '\0';
-	do {
-		uint32_t c = div_small(&t, TEN9);
-
-		for (k = 0; k < 9; k++) {
-			*--p = (char)('0' + c % 10);
-			c /= 10;
-		}
-	} while (t.n > 0);
-	while (p[0] == '0' && p[1] != '\0')
-		p++;
-	if (a->neg)
-		*--p = '-';
-	memmove(buf, p, strlen(p) + 1);
-	big_free(&t);
 	*s = buf;
 	return BIG_OK;
 }
@@ -1333,6 +1407,60 @@ scale25(big *r, const big *a, long s2, long s5)
 }
 
 /*
+ * 5^k for k <= P5_MAX, the denominators' fives of the values an exercise
+ * with 17-digit decimals meets (a discriminant's 10^-68 has 5^68; their
+ * products twice that): built once, by repeated multiplication by 5, in
+ * a table of P5_LIMBS limbs a row: 5^P5_MAX < 2^(P5_MAX log2 5) =
+ * 2^371.5 needs 12 limbs.  Not reentrant on its first use, as the CLI
+ * and the exact engine are not.
+ */
+#define P5_MAX 160
+#define P5_LIMBS 12
+static uint32_t p5_tab[P5_MAX + 1][P5_LIMBS];
+static size_t p5_len[P5_MAX + 1];
+
+static void
+p5_init(void)
+{
+	uint64_t t;
+	size_t k, i, n = 1;
+
+	p5_tab[0][0] = 1;
+	p5_len[0] = 1;
+	for (k = 1; k <= P5_MAX; k++) {
+		for (i = 0, t = 0; i < n; i++) {
+			t += (uint64_t)p5_tab[k - 1][i] * 5;
+			p5_tab[k][i] = (uint32_t)t;
+			t >>= 32;
+		}
+		if (t) {
+			assert(n < P5_LIMBS);
+			p5_tab[k][n++] = (uint32_t)t;
+		}
+		p5_len[k] = n;
+	}
+}
+
+/* r = 2^e2 5^e5: 5^e5 from the table (or built) and shifted. */
+int
+big_set_pow25(big *r, long e2, long e5)
+{
+	big p;
+
+	assert(e2 >= 0 && e5 >= 0);
+	if (e5 > P5_MAX)
+		return set_u64(r, 1, 0) || mul_pow5(r, e5) ||
+		    big_shl(r, r, (size_t)e2) ? BIG_ENOMEM : BIG_OK;
+	if (p5_len[0] == 0)
+		p5_init();
+	/* a read-only view of the row: big_shl only reads its operand */
+	p.d = p5_tab[e5];
+	p.n = p.cap = p5_len[e5];
+	p.neg = 0;
+	return big_shl(r, &p, (size_t)e2);
+}
+
+/*
  * r = r->num / (2^e2 5^e5) in lowest terms, tagged: the common 2s by a
  * shift, the common 5s by divisions (one test of the remainder mod 5
  * settles the usual case, a numerator that 5 does not divide), then
@@ -1363,9 +1491,7 @@ seal25(rat *r, long e2, long e5)
 			}
 		}
 	}
-	if ((e5 <= 27 ? set_u64(&r->den, pow5_u64((int)e5), 0) :
-	    set_u64(&r->den, 1, 0) || mul_pow5(&r->den, e5)) ||
-	    big_shl(&r->den, &r->den, (size_t)e2)) {
+	if (big_set_pow25(&r->den, e2, e5)) {
 		rat_set_zero(r);
 		return BIG_ENOMEM;
 	}
@@ -1768,20 +1894,18 @@ pow10_big(big *r, long k)
 	return mul_small(r, p10[k], 0);
 }
 
-/* r = 5^k (k >= 0), thirteen fives at a time. */
+/* |a| *= 10^k (k >= 0) in place, nine zeros at a time. */
 static int
-pow5_big(big *r, long k)
+mul_pow10(big *a, long k)
 {
-	uint32_t p = 1;
+	static const uint32_t p10[9] = {
+		1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000
+	};
 
-	if (big_set_i64(r, 1))
-		return BIG_ENOMEM;
-	for (; k >= 13; k -= 13)
-		if (mul_small(r, FIVE13, 0))
+	for (; k >= 9; k -= 9)
+		if (mul_small(a, TEN9, 0))
 			return BIG_ENOMEM;
-	while (k-- > 0)
-		p *= 5;
-	return mul_small(r, p, 0);
+	return k > 0 ? mul_small(a, p10[k], 0) : BIG_OK;
 }
 
 /*
@@ -1848,65 +1972,36 @@ dec_scan(const char *s, size_t len, int *neg, size_t *from, size_t *to,
  * e10 < 0 the denominator is 10^-e10 = 2^k·5^k, and since the digits
  * end in a nonzero one they are not divisible by 10, so the common
  * factor is a power of two or a power of five alone: cancelled by a
- * shift or by divisions by 5, not by a gcd of big numbers.
+ * shift or by divisions by 5 (seal25), not by a gcd of big numbers.
+ * Built in r's own storage once the text is known good, so a syntax or
+ * range error leaves r unchanged; after BIG_ENOMEM r is 0/1.
  */
 static int
 dec_value(rat *r, const char *s, size_t len)
 {
 	size_t from, to, nd, i;
 	long long e10;
-	long k, k2 = 0, k5 = 0;
-	big n, d;
+	long k;
 	int neg, st;
 
 	if ((st = dec_scan(s, len, &neg, &from, &to, &e10)) != BIG_OK)
 		return st;
 	for (i = from, nd = 0; i < to; i++)
 		nd += s[i] != '.';
-	if (nd == 0)
-		return rat_set_i64(r, 0, 1);
+	if (nd == 0) {
+		rat_set_zero(r);	/* zero, whatever its exponent */
+		return BIG_OK;
+	}
 	if (nd > BIG_DEC_DIGITS || e10 > BIG_DEC_EXP || e10 < -BIG_DEC_EXP)
 		return BIG_ERANGE;
-	big_init(&n);
-	big_init(&d);
-	st = BIG_ENOMEM;
-	if (digits_to_big(&n, s, from, to))
-		goto fail;
 	k = (long)(e10 < 0 ? -e10 : e10);
-	if (e10 >= 0) {
-		if (pow10_big(&d, k) || big_mul(&n, &n, &d) ||
-		    big_set_i64(&d, 1))
-			goto fail;
-	} else {
-		k2 = k5 = k;
-		for (i = 0; (long)i < k2 && !bit(&n, i); i++)
-			;
-		if (big_shr(&n, &n, i))
-			goto fail;
-		k2 -= (long)i;
-		while (k5 >= 13 && mod_small(&n, FIVE13) == 0) {
-			(void)div_small(&n, FIVE13);
-			k5 -= 13;
-		}
-		while (k5 > 0 && mod_small(&n, 5) == 0) {
-			(void)div_small(&n, 5);
-			k5--;
-		}
-		if (pow5_big(&d, k5) || big_shl(&d, &d, (size_t)k2))
-			goto fail;
+	if (digits_to_big(&r->num, s, from, to) ||
+	    (e10 > 0 && mul_pow10(&r->num, k))) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
 	}
-	n.neg = neg;
-	rat_free(r);
-	r->num = n;
-	r->den = d;
-	r->d25 = 1;
-	r->e2 = e10 < 0 ? (int)k2 : 0;
-	r->e5 = e10 < 0 ? (int)k5 : 0;
-	return BIG_OK;
-fail:
-	big_free(&n);
-	big_free(&d);
-	return st;
+	r->num.neg = neg;
+	return seal25(r, e10 < 0 ? k : 0, e10 < 0 ? k : 0);
 }
 
 /*
@@ -1924,20 +2019,14 @@ rat_from_dec(rat *r, const char *s, size_t len)
 	rat p, q;
 	int st;
 
+	/* a plain decimal straight into r (dec_value) */
+	if (slash == NULL)
+		return dec_value(r, s, len);
 	/* both freeable whichever rat_init fails */
 	big_init(&q.num);
 	big_init(&q.den);
 	if (rat_init(&p) || rat_init(&q)) {
 		st = BIG_ENOMEM;
-		goto out;
-	}
-	if (slash == NULL) {
-		if ((st = dec_value(&p, s, len)) == BIG_OK) {
-			rat_free(r);
-			*r = p;
-			big_init(&p.num);
-			big_init(&p.den);
-		}
 		goto out;
 	}
 	if ((st = dec_value(&p, s, (size_t)(slash - s))) != BIG_OK ||

@@ -112,6 +112,8 @@ size_t	big_bits(const big *a);
    shifted, the sign kept: -5 >> 1 is -2), as big_divmod would give. */
 int	big_shl(big *r, const big *a, size_t bits);
 int	big_shr(big *r, const big *a, size_t bits);
+/* r = 2^e2 5^e5 (e2, e5 >= 0, a precondition), in r's own storage. */
+int	big_set_pow25(big *r, long e2, long e5);
 /* |a| mod m, and |a| = floor(|a|/m) in place returning |a| mod m (the
    sign kept; 0 stays 0): for trial division by small numbers, one pass
    over the limbs.  m >= 1 is a precondition; neither can fail. */
@@ -123,6 +125,10 @@ int	big_sqrt(big *r, int *exact, const big *a);
 /* *s = a in decimal ("-123", "0"): a NUL-terminated string from
    malloc, which the caller frees. */
 int	big_to_dec(char **s, const big *a);
+/* The same decimal into buf (size bytes, NUL-terminated, cut short if
+   it must); returns its whole length, as snprintf does, or (size_t)-1
+   when out of memory (only for a of more than 64 limbs). */
+size_t	big_to_dec_buf(char *buf, size_t size, const big *a);
 /*
  * r = the integer s[0..len-1]: [+-]digit+, the whole of it (s need not
  * be NUL-terminated).  BIG_ESYNTAX for anything else; BIG_ERANGE beyond
@@ -180,7 +186,8 @@ int	rat_to_double(double *x, const rat *a);
  * BIG_ESYNTAX for anything else (spaces, inf, nan, hex); BIG_ERANGE
  * beyond BIG_DEC_DIGITS or BIG_DEC_EXP ("1e999999999"), decided from
  * the text before any big number is built; BIG_EZERODIV for p/0.  r is
- * unchanged on an error.
+ * unchanged after those three; after BIG_ENOMEM it holds some valid
+ * value, as everywhere (a plain decimal is built in r's own storage).
  */
 int	rat_from_dec(rat *r, const char *s, size_t len);
 /*

@@ -653,6 +653,19 @@ squarefree(const big *n, big *s, big *k, int *partial)
 }
 
 /*
+ * x's denominator 2^e2 5^e5 (its d25 tag) = s^2 k with s = 2^(e2/2)
+ * 5^(e5/2) and k = 2^(e2%2) 5^(e5%2), squarefree: what squarefree()
+ * finds by trial division, read off the tag.  s and k are fresh.
+ */
+static int
+squarefree25(const rat *x, big *s, big *k)
+{
+	assert(x->d25);
+	return big_set_pow25(s, x->e2 / 2, x->e5 / 2) ||
+	    big_set_pow25(k, x->e2 % 2, x->e5 % 2);
+}
+
+/*
  * sqrt(p/q) for p/q >= 0 (p, q coprime): with p = s1^2 k1, q = s2^2 k2,
  * sqrt(p/q) = s1 sqrt(k1 k2) / (s2 k2), k1 k2 squarefree as k1 and k2
  * are and coprime.  The parts are simplified apart, as each is smaller
@@ -673,7 +686,8 @@ ssqrt(xq x)
 		return S(x);
 	if (!s1 || !k1 || !s2 || !k2 || !k ||
 	    squarefree(&x.r->num, &s1->num, &k1->num, &cx->unsimplified) ||
-	    squarefree(&x.r->den, &s2->num, &k2->num, &cx->unsimplified) ||
+	    (x.r->d25 ? squarefree25(x.r, &s2->num, &k2->num) :
+	    squarefree(&x.r->den, &s2->num, &k2->num, &cx->unsimplified)) ||
 	    big_mul(&k->num, &k1->num, &k2->num) ||
 	    big_mul(&s2->num, &s2->num, &k2->num))
 		return SBAD(XE_NOMEM);
@@ -699,9 +713,17 @@ static xq
 read_number(const char *s, size_t len, int *st)
 {
 	rat *r = fresh();
-	char *t = malloc(len + 1);
+	char *t;
 	size_t i, n = 0;
 
+	/* U+2212 is the bytes E2 88 92: without an E2 the word is as typed */
+	if (r != NULL && memchr(s, 0xE2, len) == NULL) {
+		*st = rat_from_dec(r, s, len);
+		if (*st == BIG_ESYNTAX || *st == BIG_EZERODIV)
+			return bad(XE_DIVZERO);
+		return done(r, *st == BIG_ERANGE ? BIG_OK : *st);
+	}
+	t = malloc(len + 1);
 	*st = BIG_ENOMEM;
 	if (r && t) {
 		for (i = 0; i < len; i++) {
@@ -746,22 +768,34 @@ read_param(const struct exercise *ex, int i, xq *v, int n, int *st)
 	}
 }
 
-/* The exact value of a finite double. */
+/* The exact value of a finite double; the defaults 0 and 1 (and the
+   other shared constants) without an allocation. */
 static xq
 qdouble(double x)
 {
-	rat *r = fresh();
+	rat *r;
 
+	if (x == 0 || x == 1 || x == 2 || x == 3 || x == 4)
+		return qi((int64_t)x);
+	r = fresh();
 	return done(r, r ? rat_from_double(r, x) : BIG_ENOMEM);
 }
 
-/* Is q not the double x exactly (the typed number was rounded)? */
+/*
+ * Is q not the double x exactly (the typed number was rounded)?  Every
+ * double is m 2^e, so a q whose reduced denominator has a factor 5 (as
+ * most typed decimals have: 0.1 = 1/(2 5)) is no double at all, and
+ * that is read from its tag without building x's value.
+ */
 static int
 rounded_input(xq q, double x)
 {
-	xq e = qdouble(x);
+	xq e;
 	int c = 1;
 
+	if (q.r->d25 && q.r->e5 > 0)
+		return 1;
+	e = qdouble(x);
 	return QOK(e) && rat_cmp(&c, q.r, e.r) == 0 && c != 0;
 }
 
@@ -1474,17 +1508,25 @@ put(struct sb *b, const char *s)
 	b->len += k;
 }
 
-/* |v| in decimal */
+/* |v| in decimal: on the stack up to 64 limbs (617 digits), the usual
+   case, else from malloc. */
 static void
 put_abs(struct sb *b, const big *v)
 {
-	char *s;
+	char buf[64 * 10 + 12], *s;
+	big m = *v;		/* a view of |v|: only read */
 
-	if (big_to_dec(&s, v)) {
+	m.neg = 0;
+	if (v->n <= 64) {
+		(void)big_to_dec_buf(buf, sizeof buf, &m);	/* no allocation */
+		put(b, buf);
+		return;
+	}
+	if (big_to_dec(&s, &m)) {
 		b->nomem = 1;
 		return;
 	}
-	put(b, s + (s[0] == '-'));
+	put(b, s);
 	free(s);
 }
 

@@ -135,6 +135,42 @@ rand_big(big *r, int maxlimbs)
 	return st;
 }
 
+/* big_to_dec_buf: the same string as big_to_dec, cut short safely. */
+static void
+test_to_dec_buf(void)
+{
+	big a;
+	char *s = NULL, buf[800];
+	int i, good;
+	size_t len, n, k;
+
+	big_init(&a);
+	for (i = 0; i < 200; i++) {
+		char id[32];
+
+		snprintf(id, sizeof id, "big-1.9.%d", i + 1);
+		if (!ok(id, rand_big(&a, i < 100 ? 8 : 70)) ||
+		    !ok(id, big_to_dec(&s, &a)))
+			continue;
+		len = strlen(s);
+		good = big_to_dec_buf(buf, sizeof buf, &a) == len &&
+		    (len >= sizeof buf || strcmp(buf, s) == 0);
+		for (n = 0; good && n < 30 && n < sizeof buf; n++) {
+			memset(buf, 'x', sizeof buf);
+			k = big_to_dec_buf(buf, n, &a);
+			good = k == len && (n == 0 ? buf[0] == 'x' :
+			    strncmp(buf, s, n - 1) == 0 &&
+			    buf[(n - 1 < len ? n - 1 : len)] == '\0');
+		}
+		snprintf(detail, sizeof detail, "%.200s", s);
+		check_report(good, id, "big_to_dec_buf = big_to_dec, cut short "
+		    "to 0..29 bytes", detail);
+		free(s);
+		s = NULL;
+	}
+	big_free(&a);
+}
+
 /* 1. Small values, decimal in and out, syntax. */
 static void
 test_basic(void)
@@ -1696,6 +1732,7 @@ int
 main(void)
 {
 	test_basic();
+	test_to_dec_buf();
 	test_known();
 #ifdef __SIZEOF_INT128__
 	test_vs_int128();
