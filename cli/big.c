@@ -459,12 +459,18 @@ divknuth(uint32_t *q, uint32_t *u, size_t m, const uint32_t *v, size_t n)
  * Truncating division, as C's / and %: q = a / b rounded toward zero,
  * rem = a - q·b, so rem has a's sign and |rem| < |b|.  Either output may
  * be NULL; they must not be the same big.  b != 0 is a precondition.
- * Quotient and remainder are built in fresh limbs and adopted at the end,
- * so they may alias a or b, and a failure changes neither.
+ * Quotient and remainder are built apart from a and b, in stack buffers
+ * for a dividend of at most DIV_STACK limbs (then copied into the
+ * outputs' own storage, so that a value reused allocates nothing), else
+ * in fresh limbs that the outputs adopt; so they may alias a or b, and
+ * a failure changes neither.
  */
+#define DIV_STACK 64
+
 int
 big_divmod(big *q, big *rem, const big *a, const big *b)
 {
+	uint32_t su[DIV_STACK + 1], sv[DIV_STACK], sq[DIV_STACK];
 	uint32_t *u = NULL, *v = NULL, *qd = NULL;
 	size_t m = a->n, n = b->n, i;
 	int s, qneg = a->neg ^ b->neg, aneg = a->neg;
@@ -480,14 +486,20 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 		}
 		return BIG_OK;
 	}
-	u = xrealloc(NULL, m + 1, sizeof *u);
-	v = xrealloc(NULL, n, sizeof *v);
-	qd = xrealloc(NULL, m - n + 1, sizeof *qd);
-	if (u == NULL || v == NULL || qd == NULL) {
-		free(u);
-		free(v);
-		free(qd);
-		return BIG_ENOMEM;
+	if (m > DIV_STACK) {
+		u = xrealloc(NULL, m + 1, sizeof *u);
+		v = xrealloc(NULL, n, sizeof *v);
+		qd = xrealloc(NULL, m - n + 1, sizeof *qd);
+		if (u == NULL || v == NULL || qd == NULL) {
+			free(u);
+			free(v);
+			free(qd);
+			return BIG_ENOMEM;
+		}
+	} else {
+		u = su;
+		v = sv;
+		qd = sq;
 	}
 	if (n == 1) {
 		uint64_t t = 0;
@@ -515,15 +527,34 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 			u[i] = u[i] >> s |
 			    (s ? u[i + 1] << (LIMB_BITS - s) : 0);
 	}
-	free(v);
-	if (q != NULL)
-		adopt(q, qd, m - n + 1, m - n + 1, qneg);
-	else
-		free(qd);
-	if (rem != NULL)
-		adopt(rem, u, n, m + 1, aneg);
-	else
-		free(u);
+	if (u != su) {
+		free(v);
+		if (q != NULL)
+			adopt(q, qd, m - n + 1, m - n + 1, qneg);
+		else
+			free(qd);
+		if (rem != NULL)
+			adopt(rem, u, n, m + 1, aneg);
+		else
+			free(u);
+		return BIG_OK;
+	}
+	/* a and b are read: the outputs may be grown (both before either
+	   is written, so that a failure changes neither) and filled */
+	if ((q != NULL && grow(q, m - n + 1)) || (rem != NULL && grow(rem, n)))
+		return BIG_ENOMEM;
+	if (q != NULL) {
+		memcpy(q->d, qd, (m - n + 1) * sizeof *qd);
+		q->n = m - n + 1;
+		q->neg = qneg;
+		trim(q);
+	}
+	if (rem != NULL) {
+		memcpy(rem->d, u, n * sizeof *u);
+		rem->n = n;
+		rem->neg = aneg;
+		trim(rem);
+	}
 	return BIG_OK;
 }
 
@@ -709,8 +740,12 @@ big_gcd(big *r, const big *a, const big *b)
 		b = c;
 	}
 	/* |a| >= |b| */
-	if (b->n <= 2 && a->n <= 2) {
-		st = set_u64(r, gcd_u64(to_u64(a), to_u64(b)), 0);
+	if (b->n > 0 && b->n <= 2) {
+		/* one pass: |a| mod b fits in registers (so no copies) */
+		uint64_t v = to_u64(b);
+
+		st = set_u64(r, gcd_u64(v, a->n <= 2 ? to_u64(a) :
+		    mod_u64(a, v)), 0);
 		goto out;
 	}
 	if (big_copy(&x, a) || big_copy(&y, b) || grow(&y, x.n))

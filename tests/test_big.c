@@ -171,6 +171,48 @@ test_to_dec_buf(void)
 	big_free(&a);
 }
 
+/* big_divmod onto its own operands, in the stack buffers (small) and in
+   fresh limbs (above 64 limbs): the same as into separate outputs. */
+static void
+test_divmod_alias(void)
+{
+	big a, b, q, r, x, y;
+	int i, good;
+	char id[32];
+
+	big_init(&a);
+	big_init(&b);
+	big_init(&q);
+	big_init(&r);
+	big_init(&x);
+	big_init(&y);
+	for (i = 0; i < 300; i++) {
+		snprintf(id, sizeof id, "big-2.9.%d", i + 1);
+		if (!ok(id, rand_big(&a, i % 2 ? 8 : 90)) ||
+		    !ok(id, rand_big(&b, i % 2 ? 5 : 70)))
+			continue;
+		if (b.n == 0 && !ok(id, big_set_i64(&b, 7)))
+			continue;
+		good = big_divmod(&q, &r, &a, &b) == BIG_OK &&
+		    big_copy(&x, &a) == BIG_OK && big_copy(&y, &b) == BIG_OK &&
+		    big_divmod(&x, &y, &x, &y) == BIG_OK &&
+		    big_cmp(&x, &q) == 0 && big_cmp(&y, &r) == 0 &&
+		    big_copy(&x, &a) == BIG_OK && big_copy(&y, &b) == BIG_OK &&
+		    big_divmod(&y, &x, &x, &y) == BIG_OK &&
+		    big_cmp(&y, &q) == 0 && big_cmp(&x, &r) == 0;
+		snprintf(detail, sizeof detail, "a %.300s b %.300s", dec(&a),
+		    dec(&b));
+		check_report(good, id, "big_divmod(a, b, a, b) and (b, a, a, b) "
+		    "= big_divmod(q, r, a, b)", detail);
+	}
+	big_free(&a);
+	big_free(&b);
+	big_free(&q);
+	big_free(&r);
+	big_free(&x);
+	big_free(&y);
+}
+
 /* 1. Small values, decimal in and out, syntax. */
 static void
 test_basic(void)
@@ -1733,6 +1775,7 @@ main(void)
 {
 	test_basic();
 	test_to_dec_buf();
+	test_divmod_alias();
 	test_known();
 #ifdef __SIZEOF_INT128__
 	test_vs_int128();

@@ -89,6 +89,7 @@ seti(big *a, const char *s)
 	(void)big_from_dec(a, s, strlen(s));
 }
 
+static int op_divmod_alias(void);
 static int op_rat_add25(void);
 static int op_rat_add25_alias(void);
 static int op_rat_mul25(void);
@@ -108,6 +109,11 @@ setup(void)
 	(void)rat_set_i64(&RA, -123456789012345678LL, 98765432109LL);
 	(void)rat_set_i64(&RB, 31415926535897932LL, -2718281828459LL);
 	(void)rat_set_i64(&RR, 1, 3);
+	/* onto its operands, a quotient and remainder that fit them are
+	   built on the stack (no allocation) below 65 limbs: A^8, 80 */
+	if (cur == op_divmod_alias)
+		(void)(big_mul(&A, &A, &A) || big_mul(&A, &A, &A) ||
+		    big_mul(&A, &A, &A));
 	if (cur == op_rat_add25 || cur == op_rat_add25_alias ||
 	    cur == op_rat_mul25) {
 		(void)rat_from_dec(&RA, "-1234567.8901234567890125", 24);
