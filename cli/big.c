@@ -1698,6 +1698,48 @@ out:
 	return st;
 }
 
+/*
+ * r = ±x[0]·y[0] ± ... ± x[n-1]·y[n-1] over the one denominator
+ * 2^max(e2) 5^max(e5) of the products, reduced once at the end (seal25):
+ * integer products, shifts and multiplications by 5 into r->num, each
+ * term built in r->den (a scratch until seal25 rebuilds it).  For d25
+ * operands only: BIG_EDOM, r unchanged, otherwise.  On BIG_ENOMEM r is
+ * 0/1.
+ */
+int
+rat_dot(rat *r, const rat *const x[], const rat *const y[],
+    const signed char neg[], int n)
+{
+	long E2 = 0, E5 = 0, e2, e5;
+	int i;
+
+	assert(n >= 1);
+	for (i = 0; i < n; i++) {
+		assert(x[i] != r && y[i] != r);
+		if (!both25(x[i], y[i]))
+			return BIG_EDOM;
+		e2 = (long)x[i]->e2 + y[i]->e2;
+		e5 = (long)x[i]->e5 + y[i]->e5;
+		E2 = e2 > E2 ? e2 : E2;
+		E5 = e5 > E5 ? e5 : E5;
+	}
+	r->num.n = 0;
+	r->num.neg = 0;
+	for (i = 0; i < n; i++) {
+		big *t = &r->den;
+
+		if (big_mul(t, &x[i]->num, &y[i]->num) ||
+		    big_shl(t, t, (size_t)(E2 - x[i]->e2 - y[i]->e2)) ||
+		    mul_pow5(t, E5 - x[i]->e5 - y[i]->e5) ||
+		    (neg != NULL && neg[i] ? big_sub(&r->num, &r->num, t) :
+		    big_add(&r->num, &r->num, t))) {
+			rat_set_zero(r);
+			return BIG_ENOMEM;
+		}
+	}
+	return seal25(r, E2, E5);
+}
+
 /* r = a + b. */
 int
 rat_add(rat *r, const rat *a, const rat *b)

@@ -161,6 +161,16 @@ int	rat_sub(rat *r, const rat *a, const rat *b);
 int	rat_mul(rat *r, const rat *a, const rat *b);
 /* r = a/b; BIG_EZERODIV, r unchanged, if b == 0. */
 int	rat_div(rat *r, const rat *a, const rat *b);
+/*
+ * r = sum of (neg[i] ? -1 : 1)·x[i]·y[i] for i < n (n >= 1; neg may be
+ * NULL: all +), the dot products and 2x2 determinants of the exact
+ * engine, over one common denominator and reduced once.  Only for
+ * operands with d25 denominators: BIG_EDOM, r unchanged, when one has
+ * not (the caller then adds the products itself).  r must not be an
+ * operand.
+ */
+int	rat_dot(rat *r, const rat *const x[], const rat *const y[],
+	    const signed char neg[], int n);
 /* *c = -1, 0 or 1 as a <, =, > b; a status, as the cross products
    are allocated (not when the signs decide). */
 int	rat_cmp(int *c, const rat *a, const rat *b);

@@ -216,6 +216,10 @@ qmul(xq x, xq y)
 static xq
 qdiv(xq x, xq y)
 {
+	/* x/1 = x (the cylinder's |axis|^2 of a unit axis) */
+	if (QOK(x) && QOK(y) && !y.r->num.neg && big_cmp(&y.r->num, ONE) == 0 &&
+	    big_cmp(&y.r->den, ONE) == 0)
+		return x;
 	return qop(rat_div, x, y);
 }
 
@@ -854,12 +858,64 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 /* ------------------------------------------------------------------ */
 /* Vectors of surds (rational here) */
 
+/*
+ * Operands that rat_dot takes in one pass, no result of it can differ
+ * from the step-by-step sum's: valid rationals, d25-tagged, of at most
+ * FAST_BITS bits a numerator or denominator.  With FAST_BITS =
+ * EXACT_BITS/8 a product has at most EXACT_BITS/4 bits a part, a sum of
+ * up to four over their lcm (2^max a 5^max b, at most the product of
+ * two such denominators) at most EXACT_BITS/2 + 2: no partial sum the
+ * step-by-step code seals can reach the size limit, so both ways give
+ * the same value and the same validity.
+ */
+#define FAST_BITS (EXACT_BITS / 8)
+
+static int
+fast_q(const xs *v)
+{
+	return SOK(*v) && v->k == NULL && v->a.r->d25 &&
+	    big_bits(&v->a.r->num) <= FAST_BITS &&
+	    big_bits(&v->a.r->den) <= FAST_BITS;
+}
+
+/*
+ * *out = sum of (neg[i] ? -1 : 1) x[i] y[i], i < n <= 4, as one rat_dot
+ * (big.h) when every operand is fast_q: the products and sums without a
+ * value, a reduction or a size check each.  0 when it does not apply
+ * (the caller adds step by step), else 1.
+ */
+static int
+qdot(const xs *x, const xs *y, const signed char *neg, int n, xs *out)
+{
+	const rat *xr[4], *yr[4];
+	rat *f;
+	int i, st;
+
+	assert(n >= 1 && n <= 4);
+	for (i = 0; i < n; i++) {
+		if (!fast_q(&x[i]) || !fast_q(&y[i]))
+			return 0;
+		xr[i] = x[i].a.r;
+		yr[i] = y[i].a.r;
+	}
+	if ((f = fresh()) == NULL) {
+		*out = SBAD(XE_NOMEM);
+		return 1;
+	}
+	st = rat_dot(f, xr, yr, neg, n);
+	assert(st != BIG_EDOM);		/* fast_q checked the tags */
+	*out = S(done(f, st));
+	return 1;
+}
+
 static xs
 sdot(const xs *x, const xs *y, int n)
 {
 	xs r = S(qi(0));
 	int i;
 
+	if (n >= 1 && qdot(x, y, NULL, n, &r))
+		return r;
 	for (i = 0; i < n; i++)
 		r = sadd(r, smul(x[i], y[i]));
 	return r;
@@ -880,9 +936,18 @@ scross(const xs *x, const xs *y, xs *r)
 	xs t[3];
 	int i;
 
-	for (i = 0; i < 3; i++)
-		t[i] = ssub(smul(x[(i + 1) % 3], y[(i + 2) % 3]),
-		    smul(x[(i + 2) % 3], y[(i + 1) % 3]));
+	static const signed char minus[2] = { 0, 1 };
+
+	for (i = 0; i < 3; i++) {
+		xs u[2], v[2];
+
+		u[0] = x[(i + 1) % 3];
+		v[0] = y[(i + 2) % 3];
+		u[1] = x[(i + 2) % 3];
+		v[1] = y[(i + 1) % 3];
+		if (!qdot(u, v, minus, 2, &t[i]))
+			t[i] = ssub(smul(u[0], v[0]), smul(u[1], v[1]));
+	}
 	memcpy(r, t, sizeof t);
 }
 
@@ -1048,7 +1113,17 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 	svsub(o, c, f, n);
 	X->a = sdot(d, d, n);
 	X->b = smul(S(qi(2)), sdot(d, f, n));
-	X->c = ssub(sdot(f, f, n), smul(r, r));
+	{
+		/* c = f.f - r r in one pass where it can be */
+		xs u[4];
+		signed char ng[4] = { 0, 0, 0, 0 };
+
+		memcpy(u, f, (size_t)n * sizeof *u);
+		u[n] = r;
+		ng[n] = 1;
+		if (!qdot(u, u, ng, n + 1, &X->c))
+			X->c = ssub(sdot(f, f, n), smul(r, r));
+	}
 	quad_roots(X);
 	/*
 	 * The typed numbers reach the library rounded to doubles, each by

@@ -1549,6 +1549,58 @@ test_rat_d25(void)
 		    "terms, tag true, in place too", ops[k]);
 		check_report(good, id, what, detail);
 	}
+	/* rat_dot: the sum of signed products, against rat_mul and rat_add */
+	for (i = 0; i < 1000; i++) {
+		rat x[4], y[4], want, t;
+		const rat *xp[4], *yp[4];
+		signed char ng[4];
+		int n = 1 + i % 4, j;
+
+		snprintf(id, sizeof id, "rat-5b.d.%d", i + 1);
+		st = rat_init(&want) | rat_init(&t);
+		for (j = 0; j < n; j++) {
+			st |= rat_init(&x[j]) | rat_init(&y[j]);
+			st |= rand_dec25(&x[j]) | rand_dec25(&y[j]);
+			ng[j] = (signed char)(rnd() & 1);
+			xp[j] = &x[j];
+			yp[j] = &y[j];
+			st |= rat_mul(&t, &x[j], &y[j]);
+			st |= ng[j] ? rat_sub(&want, &want, &t) :
+			    rat_add(&want, &want, &t);
+		}
+		good = st == BIG_OK && rat_dot(&c, xp, yp, i % 5 ? ng : NULL,
+		    n) == BIG_OK;
+		if (good && i % 5 == 0) {
+			/* neg NULL: all added */
+			rat_set_zero(&want);
+			for (j = 0; j < n; j++)
+				good = good && rat_mul(&t, &x[j], &y[j]) == BIG_OK &&
+				    rat_add(&want, &want, &t) == BIG_OK;
+		}
+		good = good && canonical(&c) && tag_true(&c) &&
+		    big_cmp(&c.num, &want.num) == 0 &&
+		    big_cmp(&c.den, &want.den) == 0;
+		snprintf(detail, sizeof detail, "n %d: got %s/%s want %s/%s", n,
+		    dec(&c.num), dec(&c.den), dec(&want.num), dec(&want.den));
+		check_report(good, id, "rat_dot = the products added one by one",
+		    detail);
+		for (j = 0; j < n; j++) {
+			rat_free(&x[j]);
+			rat_free(&y[j]);
+		}
+		rat_free(&want);
+		rat_free(&t);
+	}
+	/* an untagged operand: BIG_EDOM, the result unchanged */
+	if (ok("rat-5b.e", rat_set_i64(&a, 1, 3)) &&
+	    ok("rat-5b.e", rat_set_i64(&c, 5, 8))) {
+		const rat *xp[1] = { &a }, *yp[1] = { &a };
+
+		st = rat_dot(&c, xp, yp, NULL, 1);
+		check_report(st == BIG_EDOM && !strcmp(dec(&c.num), "5") &&
+		    !strcmp(dec(&c.den), "8"), "rat-5b.e", "rat_dot of 1/3: "
+		    "BIG_EDOM, the result unchanged", "");
+	}
 out:
 	rat_free(&a);
 	rat_free(&b);

@@ -93,6 +93,7 @@ static int op_divmod_alias(void);
 static int op_rat_add25(void);
 static int op_rat_add25_alias(void);
 static int op_rat_mul25(void);
+static int op_rat_dot(void);
 static int (*cur)(void);	/* the operation that setup prepares for */
 
 /* Fixed operands of several limbs, so that every operation allocates
@@ -115,7 +116,7 @@ setup(void)
 		(void)(big_mul(&A, &A, &A) || big_mul(&A, &A, &A) ||
 		    big_mul(&A, &A, &A));
 	if (cur == op_rat_add25 || cur == op_rat_add25_alias ||
-	    cur == op_rat_mul25) {
+	    cur == op_rat_mul25 || cur == op_rat_dot) {
 		(void)rat_from_dec(&RA, "-1234567.8901234567890125", 24);
 		(void)rat_from_dec(&RB, "0.0031415926535897932384626", 26);
 	}
@@ -182,6 +183,13 @@ static int op_rat_from_dec_frac(void)
 static int op_rat_add25(void) { return rat_add(&RR, &RA, &RB); }
 static int op_rat_add25_alias(void) { return rat_sub(&RA, &RA, &RB); }
 static int op_rat_mul25(void) { return rat_mul(&RR, &RA, &RB); }
+static int op_rat_dot(void)
+{
+	const rat *x[2] = { &RA, &RB }, *y[2] = { &RB, &RB };
+	static const signed char ng[2] = { 0, 1 };
+
+	return rat_dot(&RR, x, y, ng, 2);
+}
 static int op_rat_to_dec(void) { return rat_to_dec(&S, NULL, &RA, 30); }
 
 static const struct {
@@ -219,6 +227,7 @@ static const struct {
 	{ "rat_add of decimals", op_rat_add25, oRR },
 	{ "rat_sub of decimals in place", op_rat_add25_alias, oRA },
 	{ "rat_mul of decimals", op_rat_mul25, oRR },
+	{ "rat_dot of decimals", op_rat_dot, oRR },
 	{ "rat_div", op_rat_div, oRR },
 	{ "rat_cmp", op_rat_cmp, 0 },
 	{ "rat_from_double", op_rat_from_double, oRR },
