@@ -795,6 +795,8 @@ big_shl(big *r, const big *a, size_t bits)
 		r->neg = 0;
 		return BIG_OK;
 	}
+	if (bits == 0 && r == a)
+		return BIG_OK;
 	if (n + w + 1 < n || grow(r, n + w + 1))
 		return BIG_ENOMEM;
 	/* after grow: if r is a, a->d is the new array */
@@ -821,6 +823,8 @@ big_shr(big *r, const big *a, size_t bits)
 	size_t w = bits / LIMB_BITS, n = a->n, i;
 	int s = (int)(bits % LIMB_BITS);
 
+	if (bits == 0 && r == a)
+		return BIG_OK;
 	if (w >= n) {
 		r->n = 0;
 		r->neg = 0;
@@ -1777,6 +1781,71 @@ cancel(big *xp, big *yq, const big *p, const big *q)
 }
 
 /*
+ * r = a/b for both25 operands, a != 0, b != 0, r not one of them:
+ * (an/2^i 5^j) / (bn/2^k 5^l) = (an/g 2^(k-m) 5^(l-n)) / (bn/g 2^(i-m)
+ * 5^(j-n)) with g = gcd(an, bn), m = min(i, k), n = min(j, l): in
+ * lowest terms, as an and bn are prime to their own denominators.  The
+ * gcd of the denominators' side is read off the tags, so the one gcd
+ * taken is gcd(an, bn) (one pass when bn has one or two limbs), built in
+ * r's own storage (r->den holds g meanwhile).  The denominator is
+ * tagged when bn/g is 1.  On BIG_ENOMEM r is 0/1.
+ */
+static int
+rat_div25(rat *r, const rat *a, const rat *b)
+{
+	long m2 = a->e2 < b->e2 ? a->e2 : b->e2;
+	long m5 = a->e5 < b->e5 ? a->e5 : b->e5;
+	int neg = a->num.neg ^ b->num.neg;
+
+	assert(r != a && r != b && both25(a, b));
+	assert(a->num.n > 0 && b->num.n > 0);
+	if (big_gcd(&r->den, &a->num, &b->num))
+		goto fail;
+	if (is_one(&r->den)) {
+		if (big_copy(&r->num, &a->num) || big_copy(&r->den, &b->num))
+			goto fail;
+	} else if (big_divmod(&r->num, NULL, &a->num, &r->den) ||
+	    big_divmod(&r->den, NULL, &b->num, &r->den))
+		goto fail;
+	r->num.neg = neg;
+	r->den.neg = 0;
+	r->d25 = 0;
+	if (is_one(&r->den)) {
+		r->d25 = 1;
+		r->e2 = (int)(a->e2 - m2);
+		r->e5 = (int)(a->e5 - m5);
+	}
+	if (big_shl(&r->num, &r->num, (size_t)(b->e2 - m2)) ||
+	    mul_pow5(&r->num, b->e5 - m5) ||
+	    big_shl(&r->den, &r->den, (size_t)(a->e2 - m2)) ||
+	    mul_pow5(&r->den, a->e5 - m5))
+		goto fail;
+	if (!r->d25)
+		tag_den(r);
+	return BIG_OK;
+fail:
+	rat_set_zero(r);
+	return BIG_ENOMEM;
+}
+
+/* rat_div25 for any r, an alias of an operand included. */
+static int
+rat_div25_any(rat *r, const rat *a, const rat *b)
+{
+	rat t;
+
+	if (r != a && r != b)
+		return rat_div25(r, a, b);
+	if (rat_init(&t) || rat_div25(&t, a, b)) {
+		rat_free(&t);
+		return BIG_ENOMEM;
+	}
+	rat_free(r);
+	*r = t;
+	return BIG_OK;
+}
+
+/*
  * r = (an·bn) / (ad·bd), or with b inverted, as in TAOCP 4.5.1: with
  * g1 = gcd(an, bd) and g2 = gcd(bn, ad), (an/g1 · bn/g2) / (ad/g2 ·
  * bd/g1) is in lowest terms, both gcds of operands half the size of the
@@ -1797,6 +1866,8 @@ rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 	big_init(&d1);
 	big_init(&n2);
 	big_init(&d2);
+	if (div && both25(a, b) && a->num.n > 0)
+		return rat_div25_any(r, a, b);
 	if (a == b && !div) {
 		if (big_mul(&n1, &a->num, &a->num) ||
 		    big_mul(&d1, &a->den, &a->den))

@@ -799,6 +799,20 @@ rounded_input(xq q, double x)
 
 	if (q.r->d25 && q.r->e5 > 0)
 		return 1;
+	/*
+	 * q = n/2^e2 with |n| < 2^53 and e2 <= 1074 is n 2^(1074-e2)
+	 * 2^-1074, a multiple of the smallest subnormal with at most 53
+	 * significant bits: a double, so ldexp makes it exactly, and the
+	 * comparison with x is exact.
+	 */
+	if (q.r->d25 && q.r->e2 <= 1074 && big_bits(&q.r->num) <= 53) {
+		const big *n = &q.r->num;
+		uint64_t m = n->n == 0 ? 0 : n->n == 1 ? n->d[0] :
+		    (uint64_t)n->d[1] << 32 | n->d[0];
+		double v = ldexp((double)m, -q.r->e2);
+
+		return (n->neg ? -v : v) != x;
+	}
 	e = qdouble(x);
 	return QOK(e) && rat_cmp(&c, q.r, e.r) == 0 && c != 0;
 }
@@ -1013,6 +1027,38 @@ sgn(struct exact *X, xs v)
 }
 
 /*
+ * The sign of x - y, as sgn(X, ssub(x, y)) gives it: for two rationals
+ * small enough that their difference could not reach the size limit
+ * (small_q: at most EXACT_BITS/8 bits a part, so the difference has at
+ * most EXACT_BITS/4 + 1), by rat_cmp's cross products, without making
+ * the difference a value.
+ */
+static int
+small_q(const xs *v)
+{
+	return SOK(*v) && v->k == NULL &&
+	    big_bits(&v->a.r->num) <= FAST_BITS &&
+	    big_bits(&v->a.r->den) <= FAST_BITS;
+}
+
+static int
+scmp(struct exact *X, xs x, xs y)
+{
+	int c;
+
+	if (small_q(&x) && small_q(&y)) {
+		if (rat_cmp(&c, x.a.r, y.a.r) == BIG_OK)
+			return c;
+		/* as the difference that could not be made: no value, and
+		   no sign */
+		(void)bad(XE_NOMEM);
+		cx->und = 1;
+		return 0;
+	}
+	return sgn(X, ssub(x, y));
+}
+
+/*
  * Is t in the ray's interval?  The library decides "front" on the exact
  * t for the given doubles; here both t and the ends are the exact values
  * as typed, so the two agree wherever the typed numbers are doubles.
@@ -1020,8 +1066,8 @@ sgn(struct exact *X, xs v)
 static int
 in_interval(struct exact *X, xs t)
 {
-	return sgn(X, ssub(t, X->ray_lo)) >= 0 &&
-	    (X->ray_hi_inf || sgn(X, ssub(X->ray_hi, t)) >= 0);
+	return scmp(X, t, X->ray_lo) >= 0 &&
+	    (X->ray_hi_inf || scmp(X, X->ray_hi, t) >= 0);
 }
 
 /* The interval's ends from the words tmin and tmax (defaults 0, inf). */
@@ -1086,6 +1132,8 @@ quad_roots(struct exact *X)
 	X->disc = ssub(X->b2, X->ac4);
 	s = sgn(X, X->disc);
 	X->kase = s > 0 ? RC_CASE_TWO : s == 0 ? RC_CASE_ONE : RC_CASE_NONE;
+	if (s < 0)
+		return;		/* no roots: 2a is not needed */
 	two_a = smul(S(qi(2)), X->a);
 	if (s == 0) {
 		X->nroots = 1;
@@ -1217,7 +1265,7 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			/* s = (p - c).w/|w| = (fw + t dw)/|w| */
 			X->s[i] = smul(sadd(fw, smul(X->root[i], dw)), il);
 			X->side_ok[i] = sgn(X, X->s[i]) >= 0 &&
-			    sgn(X, ssub(h, X->s[i])) >= 0;
+			    scmp(X, h, X->s[i]) >= 0;
 			check(X, "s", &X->s[i], st->s[i], 0);
 			verdict(X, "side in [0, h]", X->side_ok[i],
 			    st->side_ok[i]);
@@ -1235,7 +1283,7 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			/* |f_perp + t d_perp|^2 = a t^2 + b t + c + r^2 */
 			X->rho2[i] = sadd(sadd(smul(X->a, smul(t, t)),
 			    smul(X->b, t)), sadd(X->c, smul(r, r)));
-			X->cap_ok[i] = sgn(X, ssub(smul(r, r), X->rho2[i])) >= 0;
+			X->cap_ok[i] = scmp(X, smul(r, r), X->rho2[i]) >= 0;
 			check(X, "cap t", &X->t_cap[i], st->t_cap[i], 0);
 			verdict(X, "cap within r", X->cap_ok[i], st->cap_ok[i]);
 			if (X->cap_ok[i])
@@ -1251,13 +1299,13 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 	}
 	lo = hi = 0;
 	for (i = 1; i < nc; i++) {
-		if (sgn(X, ssub(cand[i], cand[lo])) < 0)
+		if (scmp(X, cand[i], cand[lo]) < 0)
 			lo = i;
-		if (sgn(X, ssub(cand[i], cand[hi])) > 0)
+		if (scmp(X, cand[i], cand[hi]) > 0)
 			hi = i;
 	}
 	set_hit(X, o, d, cand[lo], 3);
-	if (sgn(X, ssub(cand[hi], cand[lo])) != 0 && (finite || nc >= 2))
+	if (scmp(X, cand[hi], cand[lo]) != 0 && (finite || nc >= 2))
 		set_hit(X, o, d, cand[hi], 3);
 	pair_hits(ex, X);
 }
@@ -1352,7 +1400,7 @@ ecmp(struct exact *X, const xe *x, const xe *y)
 {
 	if (x->inf || y->inf)
 		return (x->inf > y->inf) - (x->inf < y->inf);
-	return sgn(X, ssub(x->v, y->v));
+	return scmp(X, x->v, y->v);
 }
 
 static xe
@@ -1428,8 +1476,8 @@ exact_box(const struct exercise *ex, struct exact *X)
 		int s = sgn(X, d[i]);
 
 		if (s == 0) {
-			int between = sgn(X, ssub(o[i], lo[i])) >= 0 &&
-			    sgn(X, ssub(hi[i], o[i])) >= 0;
+			int between = scmp(X, o[i], lo[i]) >= 0 &&
+			    scmp(X, hi[i], o[i]) >= 0;
 
 			X->t_near[i] = einf(between ? -1 : 1);
 			X->t_far[i] = einf(between ? 1 : -1);
@@ -1629,6 +1677,46 @@ put_rad(struct sb *b, const big *coef, const big *k, int style)
 		put(b, ")");
 }
 
+/*
+ * The decimals of the denominators 2^e2 5^e5 (d25) written last, by
+ * (e2, e5): the same few come back on every line of a batch (10^-34 for
+ * the products of two 17-digit decimals), and a string is a pure
+ * function of the pair.  A direct-mapped table of DCACHE strings of up
+ * to DCACHE_LEN - 1 digits (10^126, the discriminant of 32-digit
+ * inputs); longer ones are not kept.
+ */
+#define DCACHE 64
+#define DCACHE_LEN 128
+
+static void
+put_den(struct sb *b, const rat *q)
+{
+	static struct {
+		int e2, e5;
+		char s[DCACHE_LEN];	/* "" when empty */
+	} c[DCACHE];
+	size_t h;
+
+	if (!q->d25) {
+		put_abs(b, &q->den);
+		return;
+	}
+	h = ((size_t)q->e2 * 31 + (size_t)q->e5) % DCACHE;
+	if (c[h].s[0] == '\0' || c[h].e2 != q->e2 || c[h].e5 != q->e5) {
+		if (q->den.n > 13 || big_to_dec_buf(c[h].s, sizeof c[h].s,
+		    &q->den) >= sizeof c[h].s) {
+			/* 13 limbs have up to 126 digits; the rest, or a
+			   string cut short, is not kept */
+			c[h].s[0] = '\0';
+			put_abs(b, &q->den);
+			return;
+		}
+		c[h].e2 = q->e2;
+		c[h].e5 = q->e5;
+	}
+	put(b, c[h].s);
+}
+
 /* A rational: ["-"] n ["/" d] */
 static void
 put_rat(struct sb *b, const rat *q)
@@ -1638,7 +1726,7 @@ put_rat(struct sb *b, const rat *q)
 	put_abs(b, &q->num);
 	if (big_cmp(&q->den, ONE) != 0) {
 		put(b, "/");
-		put_abs(b, &q->den);
+		put_den(b, q);
 	}
 }
 

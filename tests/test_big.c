@@ -1512,7 +1512,7 @@ test_rat_d25(void)
 	rat a, b, c, ua, ub, uc;
 	char id[32];
 	int i, k, good, st = 0;
-	static const char ops[] = "+-*";
+	static const char ops[] = "+-*/";
 
 	st |= rat_init(&a) | rat_init(&b) | rat_init(&c);
 	st |= rat_init(&ua) | rat_init(&ub) | rat_init(&uc);
@@ -1524,18 +1524,22 @@ test_rat_d25(void)
 		    !ok(id, rat_copy(&ua, &a)) || !ok(id, rat_copy(&ub, &b)))
 			continue;
 		ua.d25 = ub.d25 = 0;
-		k = i % 3;
+		k = rat_sign(&b) ? i % 4 : i % 3;
 		good = a.d25 && b.d25 && tag_true(&a) && tag_true(&b);
 		st = k == 0 ? rat_add(&c, &a, &b) : k == 1 ?
-		    rat_sub(&c, &a, &b) : rat_mul(&c, &a, &b);
+		    rat_sub(&c, &a, &b) : k == 2 ? rat_mul(&c, &a, &b) :
+		    rat_div(&c, &a, &b);
 		st |= k == 0 ? rat_add(&uc, &ua, &ub) : k == 1 ?
-		    rat_sub(&uc, &ua, &ub) : rat_mul(&uc, &ua, &ub);
-		good = good && st == BIG_OK && canonical(&c) && c.d25 &&
+		    rat_sub(&uc, &ua, &ub) : k == 2 ? rat_mul(&uc, &ua, &ub) :
+		    rat_div(&uc, &ua, &ub);
+		good = good && st == BIG_OK && canonical(&c) &&
+		    (c.d25 || k == 3) &&
 		    tag_true(&c) && big_cmp(&c.num, &uc.num) == 0 &&
 		    big_cmp(&c.den, &uc.den) == 0;
 		/* in place: a op= b */
 		st = k == 0 ? rat_add(&a, &a, &b) : k == 1 ?
-		    rat_sub(&a, &a, &b) : rat_mul(&a, &a, &b);
+		    rat_sub(&a, &a, &b) : k == 2 ? rat_mul(&a, &a, &b) :
+		    rat_div(&a, &a, &b);
 		good = good && st == BIG_OK && tag_true(&a) &&
 		    big_cmp(&a.num, &c.num) == 0 && big_cmp(&a.den, &c.den) == 0;
 		/* dec() has four buffers: two calls of four */
@@ -1544,7 +1548,7 @@ test_rat_d25(void)
 		snprintf(detail + k, sizeof detail - (size_t)k, "got %s/%s, "
 		    "untagged %s/%s", dec(&c.num), dec(&c.den), dec(&uc.num),
 		    dec(&uc.den));
-		k = i % 3;
+		k = rat_sign(&b) ? i % 4 : i % 3;
 		snprintf(what, sizeof what, "a %c b tagged = untagged, lowest "
 		    "terms, tag true, in place too", ops[k]);
 		check_report(good, id, what, detail);

@@ -94,6 +94,7 @@ static int op_rat_add25(void);
 static int op_rat_add25_alias(void);
 static int op_rat_mul25(void);
 static int op_rat_dot(void);
+static int op_rat_div25(void);
 static int (*cur)(void);	/* the operation that setup prepares for */
 
 /* Fixed operands of several limbs, so that every operation allocates
@@ -116,7 +117,7 @@ setup(void)
 		(void)(big_mul(&A, &A, &A) || big_mul(&A, &A, &A) ||
 		    big_mul(&A, &A, &A));
 	if (cur == op_rat_add25 || cur == op_rat_add25_alias ||
-	    cur == op_rat_mul25 || cur == op_rat_dot) {
+	    cur == op_rat_mul25 || cur == op_rat_dot || cur == op_rat_div25) {
 		(void)rat_from_dec(&RA, "-1234567.8901234567890125", 24);
 		(void)rat_from_dec(&RB, "0.0031415926535897932384626", 26);
 	}
@@ -183,6 +184,7 @@ static int op_rat_from_dec_frac(void)
 static int op_rat_add25(void) { return rat_add(&RR, &RA, &RB); }
 static int op_rat_add25_alias(void) { return rat_sub(&RA, &RA, &RB); }
 static int op_rat_mul25(void) { return rat_mul(&RR, &RA, &RB); }
+static int op_rat_div25(void) { return rat_div(&RR, &RA, &RB); }
 static int op_rat_dot(void)
 {
 	const rat *x[2] = { &RA, &RB }, *y[2] = { &RB, &RB };
@@ -228,6 +230,7 @@ static const struct {
 	{ "rat_sub of decimals in place", op_rat_add25_alias, oRA },
 	{ "rat_mul of decimals", op_rat_mul25, oRR },
 	{ "rat_dot of decimals", op_rat_dot, oRR },
+	{ "rat_div of decimals", op_rat_div25, oRR },
 	{ "rat_div", op_rat_div, oRR },
 	{ "rat_cmp", op_rat_cmp, 0 },
 	{ "rat_from_double", op_rat_from_double, oRR },
