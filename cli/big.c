@@ -1235,25 +1235,19 @@ rat_free(rat *a)
 	big_free(&a->den);
 }
 
-/* r = a. */
+/* r = a, in r's own storage (grown if need be); on BIG_ENOMEM r is 0/1. */
 int
 rat_copy(rat *r, const rat *a)
 {
-	rat t;
-
 	if (r == a)
 		return BIG_OK;
-	big_init(&t.num);
-	big_init(&t.den);
-	if (big_copy(&t.num, &a->num) || big_copy(&t.den, &a->den)) {
-		rat_free(&t);
+	if (big_copy(&r->num, &a->num) || big_copy(&r->den, &a->den)) {
+		rat_set_zero(r);
 		return BIG_ENOMEM;
 	}
-	t.d25 = a->d25;
-	t.e2 = a->e2;
-	t.e5 = a->e5;
-	rat_free(r);
-	*r = t;
+	r->d25 = a->d25;
+	r->e2 = a->e2;
+	r->e5 = a->e5;
 	return BIG_OK;
 }
 
@@ -1742,6 +1736,78 @@ rat_dot(rat *r, const rat *const x[], const rat *const y[],
 		}
 	}
 	return seal25(r, E2, E5);
+}
+
+/*
+ * r = o + t·d, a point of a ray, for d25 operands o and d and any t:
+ * with L = 2^x 5^y the lcm of their denominators and M = dn·L/Dd,
+ * o + t·d = N/(td·L), N = on·(L/Do)·td + tn·M.  As N = tn·M (mod td)
+ * and tn is prime to td, g = gcd(N, td) = gcd(M, td), of which M is
+ * small (the direction's numerator): one gcd, mostly a one-limb pass.
+ * N/g is then prime to td/g, so what it shares with td/g·L is only 2s
+ * and 5s of L, stripped as seal25 strips.  BIG_EDOM, r unchanged, for
+ * untagged o or d.  r must not be an operand.  On BIG_ENOMEM r is 0/1.
+ */
+int
+rat_axpy(rat *r, const rat *o, const rat *t, const rat *d)
+{
+	big m, g, p;
+	long x, y;
+	size_t z;
+	int st = BIG_ENOMEM;
+
+	assert(r != o && r != t && r != d);
+	if (!both25(o, d))
+		return BIG_EDOM;
+	if (d->num.n == 0 || t->num.n == 0)
+		return rat_copy(r, o);
+	x = o->e2 > d->e2 ? o->e2 : d->e2;
+	y = o->e5 > d->e5 ? o->e5 : d->e5;
+	big_init(&m);
+	big_init(&g);
+	big_init(&p);
+	if (scale25(&m, &d->num, x - d->e2, y - d->e5) ||
+	    big_gcd(&g, &t->den, &m) ||
+	    scale25(&r->num, &o->num, x - o->e2, y - o->e5) ||
+	    big_mul(&r->num, &r->num, &t->den) ||
+	    big_mul(&p, &t->num, &m) || big_add(&r->num, &r->num, &p))
+		goto fail;
+	if (is_one(&g) ? big_copy(&r->den, &t->den) :
+	    big_divmod(&r->num, NULL, &r->num, &g) ||
+	    big_divmod(&r->den, NULL, &t->den, &g))
+		goto fail;
+	if (r->num.n == 0) {
+		rat_set_zero(r);
+		st = BIG_OK;
+		goto out;
+	}
+	z = low_zeros(&r->num);
+	if (z > (size_t)x)
+		z = (size_t)x;
+	(void)big_shr(&r->num, &r->num, z);	/* in place: no allocation */
+	x -= (long)z;
+	while (y > 0 && mod_small(&r->num, 5) == 0) {
+		(void)div_small(&r->num, 5);
+		y--;
+	}
+	r->d25 = is_one(&r->den);
+	if (big_shl(&r->den, &r->den, (size_t)x) || mul_pow5(&r->den, y))
+		goto fail;
+	r->den.neg = 0;
+	if (r->d25) {
+		r->e2 = (int)x;
+		r->e5 = (int)y;
+	} else
+		tag_den(r);
+	st = BIG_OK;
+	goto out;
+fail:
+	rat_set_zero(r);
+out:
+	big_free(&m);
+	big_free(&g);
+	big_free(&p);
+	return st;
 }
 
 /* r = a + b. */

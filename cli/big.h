@@ -171,6 +171,10 @@ int	rat_div(rat *r, const rat *a, const rat *b);
  */
 int	rat_dot(rat *r, const rat *const x[], const rat *const y[],
 	    const signed char neg[], int n);
+/* r = o + t·d (a point of a ray), reduced by one gcd: for o and d with
+   d25 denominators, t any; BIG_EDOM, r unchanged, otherwise.  r must
+   not be an operand. */
+int	rat_axpy(rat *r, const rat *o, const rat *t, const rat *d);
 /* *c = -1, 0 or 1 as a <, =, > b; a status, as the cross products
    are allocated (not when the signs decide). */
 int	rat_cmp(int *c, const rat *a, const rat *b);

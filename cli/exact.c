@@ -301,6 +301,9 @@ sneg(xs x)
 static xs
 ssub(xs x, xs y)
 {
+	/* two rationals: one difference, not a negated copy and a sum */
+	if (SOK(x) && SOK(y) && !x.k && !y.k)
+		return S(qsub(x.a, y.a));
 	return sadd(x, sneg(y));
 }
 
@@ -965,6 +968,33 @@ scross(const xs *x, const xs *y, xs *r)
 	memcpy(r, t, sizeof t);
 }
 
+/*
+ * o + t d, as sadd(o, smul(t, d)): for rational o and d (fast_q) and a
+ * t whose parts are at most FAST_BITS bits (so that no partial result
+ * of the step-by-step code reaches the size limit), the rational part
+ * is rat_axpy's one pass and the radical part tb d a product.
+ */
+static xs
+saxpy(xs o, xs t, xs d)
+{
+	xs r;
+	rat *f;
+	int st;
+
+	if (!fast_q(&o) || !fast_q(&d) || !SOK(t) ||
+	    big_bits(&t.a.r->num) > FAST_BITS ||
+	    big_bits(&t.a.r->den) > FAST_BITS)
+		return sadd(o, smul(t, d));
+	if ((f = fresh()) == NULL)
+		return SBAD(XE_NOMEM);
+	st = rat_axpy(f, o.a.r, t.a.r, d.a.r);
+	assert(st != BIG_EDOM);		/* fast_q checked the tags */
+	r.a = done(f, st);
+	r.b = qmul(t.b, d.a);
+	r.k = t.k;
+	return snorm(r);
+}
+
 /* o + t d */
 static void
 spoint(const xs *o, const xs *d, xs t, xs *p, int n)
@@ -972,7 +1002,7 @@ spoint(const xs *o, const xs *d, xs t, xs *p, int n)
 	int i;
 
 	for (i = 0; i < 3; i++)
-		p[i] = i < n ? sadd(o[i], smul(t, d[i])) : S(qi(0));
+		p[i] = i < n ? saxpy(o[i], t, d[i]) : S(qi(0));
 }
 
 /* ------------------------------------------------------------------ */

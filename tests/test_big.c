@@ -1595,6 +1595,27 @@ test_rat_d25(void)
 		rat_free(&want);
 		rat_free(&t);
 	}
+	/* rat_axpy: o + t d against rat_mul and rat_add, t any rational */
+	for (i = 0; i < 1000; i++) {
+		rat t, want;
+
+		snprintf(id, sizeof id, "rat-5b.p.%d", i + 1);
+		st = rat_init(&t) | rat_init(&want);
+		st |= rand_dec25(&a) | rand_dec25(&b);
+		st |= i % 3 ? rand_rat(&t) : rand_dec25(&t);
+		if (i % 7 == 0)
+			rat_set_zero(i % 2 ? &t : &b);
+		st |= rat_mul(&want, &t, &b) | rat_add(&want, &want, &a);
+		good = st == BIG_OK && rat_axpy(&c, &a, &t, &b) == BIG_OK &&
+		    canonical(&c) && tag_true(&c) &&
+		    big_cmp(&c.num, &want.num) == 0 &&
+		    big_cmp(&c.den, &want.den) == 0;
+		snprintf(detail, sizeof detail, "got %s/%s want %s/%s",
+		    dec(&c.num), dec(&c.den), dec(&want.num), dec(&want.den));
+		check_report(good, id, "rat_axpy(o, t, d) = o + t*d", detail);
+		rat_free(&t);
+		rat_free(&want);
+	}
 	/* an untagged operand: BIG_EDOM, the result unchanged */
 	if (ok("rat-5b.e", rat_set_i64(&a, 1, 3)) &&
 	    ok("rat-5b.e", rat_set_i64(&c, 5, 8))) {

@@ -22,7 +22,7 @@
 extern long big_test_alloc_left;
 
 static big A, B, R, Q;
-static rat RA, RB, RR;
+static rat RA, RB, RR, TT;
 static char *S;
 static double X;
 static int C;
@@ -90,11 +90,13 @@ seti(big *a, const char *s)
 }
 
 static int op_divmod_alias(void);
+static int op_rat_copy(void);
 static int op_rat_add25(void);
 static int op_rat_add25_alias(void);
 static int op_rat_mul25(void);
 static int op_rat_dot(void);
 static int op_rat_div25(void);
+static int op_rat_axpy(void);
 static int (*cur)(void);	/* the operation that setup prepares for */
 
 /* Fixed operands of several limbs, so that every operation allocates
@@ -113,11 +115,18 @@ setup(void)
 	(void)rat_set_i64(&RR, 1, 3);
 	/* onto its operands, a quotient and remainder that fit them are
 	   built on the stack (no allocation) below 65 limbs: A^8, 80 */
+	/* rat_copy copies into the room its output has: give it more to
+	   copy than RR holds, -3^200/B */
+	if (cur == op_rat_copy)
+		(void)rat_set_big(&RA, &A, &B);
+	if (cur == op_rat_axpy)
+		(void)rat_set_big(&TT, &A, &B);
 	if (cur == op_divmod_alias)
 		(void)(big_mul(&A, &A, &A) || big_mul(&A, &A, &A) ||
 		    big_mul(&A, &A, &A));
 	if (cur == op_rat_add25 || cur == op_rat_add25_alias ||
-	    cur == op_rat_mul25 || cur == op_rat_dot || cur == op_rat_div25) {
+	    cur == op_rat_mul25 || cur == op_rat_dot || cur == op_rat_div25 ||
+	    cur == op_rat_axpy) {
 		(void)rat_from_dec(&RA, "-1234567.8901234567890125", 24);
 		(void)rat_from_dec(&RB, "0.0031415926535897932384626", 26);
 	}
@@ -185,6 +194,8 @@ static int op_rat_add25(void) { return rat_add(&RR, &RA, &RB); }
 static int op_rat_add25_alias(void) { return rat_sub(&RA, &RA, &RB); }
 static int op_rat_mul25(void) { return rat_mul(&RR, &RA, &RB); }
 static int op_rat_div25(void) { return rat_div(&RR, &RA, &RB); }
+/* o + t d with t = -3^200/B, o = RA, d = RB */
+static int op_rat_axpy(void) { return rat_axpy(&RR, &RA, &TT, &RB); }
 static int op_rat_dot(void)
 {
 	const rat *x[2] = { &RA, &RB }, *y[2] = { &RB, &RB };
@@ -231,6 +242,7 @@ static const struct {
 	{ "rat_mul of decimals", op_rat_mul25, oRR },
 	{ "rat_dot of decimals", op_rat_dot, oRR },
 	{ "rat_div of decimals", op_rat_div25, oRR },
+	{ "rat_axpy of decimals", op_rat_axpy, oRR },
 	{ "rat_div", op_rat_div, oRR },
 	{ "rat_cmp", op_rat_cmp, 0 },
 	{ "rat_from_double", op_rat_from_double, oRR },
@@ -259,6 +271,7 @@ main(void)
 	(void)rat_init(&RA);
 	(void)rat_init(&RB);
 	(void)rat_init(&RR);
+	(void)rat_init(&TT);
 	for (i = 0; i < sizeof ops / sizeof ops[0]; i++) {
 		snprintf(id, sizeof id, "bigoom-1.%zu", i + 1);
 		cur = ops[i].op;
@@ -324,6 +337,7 @@ main(void)
 	rat_free(&RA);
 	rat_free(&RB);
 	rat_free(&RR);
+	rat_free(&TT);
 	free(S);
 	CHECK_EXIT();
 }
