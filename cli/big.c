@@ -98,18 +98,25 @@ adopt(big *r, uint32_t *d, size_t n, size_t cap, int neg)
 	trim(r);
 }
 
-/* Leading zero bits of a nonzero limb (portable, no builtins). */
+/* Leading zero bits of a nonzero limb: the instruction under GCC and
+   Clang (big_bits runs for every exact value), else bit by bit. */
 static int
 clz32(uint32_t x)
 {
-	int n = 0;
-
 	assert(x != 0);
-	while (!(x & 0x80000000u)) {
-		x <<= 1;
-		n++;
+#if defined(__GNUC__) || defined(__clang__)
+	return __builtin_clz(x) - (int)(CHAR_BIT * sizeof(unsigned) - 32);
+#else
+	{
+		int n = 0;
+
+		while (!(x & 0x80000000u)) {
+			x <<= 1;
+			n++;
+		}
+		return n;
 	}
-	return n;
+#endif
 }
 
 /* An empty integer, zero; allocates nothing, so it cannot fail. */
@@ -285,12 +292,17 @@ big_sub(big *r, const big *a, const big *b)
 	return addsub(r, a, b, b->n > 0 ? !b->neg : 0);
 }
 
-/* r = a·b, schoolbook, into fresh limbs (so r may be a or b). */
+/*
+ * r = a·b, schoolbook.  When r is a or b the product goes to fresh limbs
+ * that r adopts; otherwise into r's own, grown if need be, so that a
+ * result reused from one exercise to the next allocates nothing.
+ */
 int
 big_mul(big *r, const big *a, const big *b)
 {
 	uint32_t *d;
 	size_t i, j, n;
+	int alias = r == a || r == b;
 
 	if (a->n == 0 || b->n == 0) {
 		r->n = 0;
@@ -298,7 +310,13 @@ big_mul(big *r, const big *a, const big *b)
 		return BIG_OK;
 	}
 	n = a->n + b->n;
-	if (n < a->n || (d = xrealloc(NULL, n, sizeof *d)) == NULL)
+	if (n < a->n)
+		return BIG_ENOMEM;
+	if (!alias) {
+		if (grow(r, n))
+			return BIG_ENOMEM;
+		d = r->d;
+	} else if ((d = xrealloc(NULL, n, sizeof *d)) == NULL)
 		return BIG_ENOMEM;
 	memset(d, 0, n * sizeof *d);
 	for (i = 0; i < a->n; i++) {
@@ -311,7 +329,12 @@ big_mul(big *r, const big *a, const big *b)
 		}
 		d[i + b->n] = (uint32_t)t;
 	}
-	adopt(r, d, n, n, a->neg ^ b->neg);
+	if (!alias) {
+		r->n = n;
+		r->neg = a->neg ^ b->neg;
+		trim(r);
+	} else
+		adopt(r, d, n, n, a->neg ^ b->neg);
 	return BIG_OK;
 }
 
@@ -436,12 +459,18 @@ divknuth(uint32_t *q, uint32_t *u, size_t m, const uint32_t *v, size_t n)
  * Truncating division, as C's / and %: q = a / b rounded toward zero,
  * rem = a - q·b, so rem has a's sign and |rem| < |b|.  Either output may
  * be NULL; they must not be the same big.  b != 0 is a precondition.
- * Quotient and remainder are built in fresh limbs and adopted at the end,
- * so they may alias a or b, and a failure changes neither.
+ * Quotient and remainder are built apart from a and b, in stack buffers
+ * for a dividend of at most DIV_STACK limbs (then copied into the
+ * outputs' own storage, so that a value reused allocates nothing), else
+ * in fresh limbs that the outputs adopt; so they may alias a or b, and
+ * a failure changes neither.
  */
+#define DIV_STACK 64
+
 int
 big_divmod(big *q, big *rem, const big *a, const big *b)
 {
+	uint32_t su[DIV_STACK + 1], sv[DIV_STACK], sq[DIV_STACK];
 	uint32_t *u = NULL, *v = NULL, *qd = NULL;
 	size_t m = a->n, n = b->n, i;
 	int s, qneg = a->neg ^ b->neg, aneg = a->neg;
@@ -457,14 +486,20 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 		}
 		return BIG_OK;
 	}
-	u = xrealloc(NULL, m + 1, sizeof *u);
-	v = xrealloc(NULL, n, sizeof *v);
-	qd = xrealloc(NULL, m - n + 1, sizeof *qd);
-	if (u == NULL || v == NULL || qd == NULL) {
-		free(u);
-		free(v);
-		free(qd);
-		return BIG_ENOMEM;
+	if (m > DIV_STACK) {
+		u = xrealloc(NULL, m + 1, sizeof *u);
+		v = xrealloc(NULL, n, sizeof *v);
+		qd = xrealloc(NULL, m - n + 1, sizeof *qd);
+		if (u == NULL || v == NULL || qd == NULL) {
+			free(u);
+			free(v);
+			free(qd);
+			return BIG_ENOMEM;
+		}
+	} else {
+		u = su;
+		v = sv;
+		qd = sq;
 	}
 	if (n == 1) {
 		uint64_t t = 0;
@@ -492,15 +527,34 @@ big_divmod(big *q, big *rem, const big *a, const big *b)
 			u[i] = u[i] >> s |
 			    (s ? u[i + 1] << (LIMB_BITS - s) : 0);
 	}
-	free(v);
-	if (q != NULL)
-		adopt(q, qd, m - n + 1, m - n + 1, qneg);
-	else
-		free(qd);
-	if (rem != NULL)
-		adopt(rem, u, n, m + 1, aneg);
-	else
-		free(u);
+	if (u != su) {
+		free(v);
+		if (q != NULL)
+			adopt(q, qd, m - n + 1, m - n + 1, qneg);
+		else
+			free(qd);
+		if (rem != NULL)
+			adopt(rem, u, n, m + 1, aneg);
+		else
+			free(u);
+		return BIG_OK;
+	}
+	/* a and b are read: the outputs may be grown (both before either
+	   is written, so that a failure changes neither) and filled */
+	if ((q != NULL && grow(q, m - n + 1)) || (rem != NULL && grow(rem, n)))
+		return BIG_ENOMEM;
+	if (q != NULL) {
+		memcpy(q->d, qd, (m - n + 1) * sizeof *qd);
+		q->n = m - n + 1;
+		q->neg = qneg;
+		trim(q);
+	}
+	if (rem != NULL) {
+		memcpy(rem->d, u, n * sizeof *u);
+		rem->n = n;
+		rem->neg = aneg;
+		trim(rem);
+	}
 	return BIG_OK;
 }
 
@@ -686,8 +740,12 @@ big_gcd(big *r, const big *a, const big *b)
 		b = c;
 	}
 	/* |a| >= |b| */
-	if (b->n <= 2 && a->n <= 2) {
-		st = set_u64(r, gcd_u64(to_u64(a), to_u64(b)), 0);
+	if (b->n > 0 && b->n <= 2) {
+		/* one pass: |a| mod b fits in registers (so no copies) */
+		uint64_t v = to_u64(b);
+
+		st = set_u64(r, gcd_u64(v, a->n <= 2 ? to_u64(a) :
+		    mod_u64(a, v)), 0);
 		goto out;
 	}
 	if (big_copy(&x, a) || big_copy(&y, b) || grow(&y, x.n))
@@ -737,6 +795,8 @@ big_shl(big *r, const big *a, size_t bits)
 		r->neg = 0;
 		return BIG_OK;
 	}
+	if (bits == 0 && r == a)
+		return BIG_OK;
 	if (n + w + 1 < n || grow(r, n + w + 1))
 		return BIG_ENOMEM;
 	/* after grow: if r is a, a->d is the new array */
@@ -763,6 +823,8 @@ big_shr(big *r, const big *a, size_t bits)
 	size_t w = bits / LIMB_BITS, n = a->n, i;
 	int s = (int)(bits % LIMB_BITS);
 
+	if (bits == 0 && r == a)
+		return BIG_OK;
 	if (w >= n) {
 		r->n = 0;
 		r->neg = 0;
@@ -823,42 +885,109 @@ out:
 }
 
 /*
+ * The decimal digits of the magnitude q[0..n-1] (destroyed), written
+ * backwards ending just before end; returns their count (1 for zero,
+ * no leading zeros).  Nine digits a division pass by 10^9, each nine
+ * written two at a time from a table of "00" to "99".
+ */
+static size_t
+dec_digits(char *end, uint32_t *q, size_t n)
+{
+	static const char two[] =
+	    "00010203040506070809101112131415161718192021222324252627282930"
+	    "31323334353637383940414243444546474849505152535455565758596061"
+	    "62636465666768697071727374757677787980818283848586878889909192"
+	    "93949596979899";
+	char *p = end;
+	size_t i;
+	int k;
+
+	while (n > 0 && q[n - 1] == 0)
+		n--;
+	do {
+		uint64_t t = 0;
+		uint32_t c;
+
+		for (i = n; i-- > 0;) {
+			t = t << 32 | q[i];
+			q[i] = (uint32_t)(t / TEN9);
+			t %= TEN9;
+		}
+		while (n > 0 && q[n - 1] == 0)
+			n--;
+		c = (uint32_t)t;
+		for (k = 0; k < 4; k++) {
+			p -= 2;
+			memcpy(p, two + 2 * (c % 100), 2);
+			c /= 100;
+		}
+		*--p = (char)('0' + c);
+	} while (n > 0);
+	while (*p == '0' && p + 1 < end)
+		p++;
+	return (size_t)(end - p);
+}
+
+/* Limbs of a copied to the stack for dec_digits, beyond them malloc. */
+#define DEC_STACK_LIMBS 64
+
+/*
+ * The decimal of a ("-123", "0") into buf (size bytes, NUL-terminated,
+ * cut short if it must); returns its whole length, as snprintf does, or
+ * (size_t)-1 when a scratch copy of a's limbs could not be allocated.
+ */
+size_t
+big_to_dec_buf(char *buf, size_t size, const big *a)
+{
+	uint32_t stack[DEC_STACK_LIMBS], *q = stack;
+	/* 10 chars a limb: 2^32 < 10^10; 9 more for the last pass's pad */
+	char sdig[DEC_STACK_LIMBS * 10 + 10], *dig = sdig, *end;
+	size_t len, neg = a->neg != 0, k;
+
+	if (a->n > DEC_STACK_LIMBS) {
+		q = xrealloc(NULL, a->n, sizeof *q);
+		dig = xrealloc(NULL, a->n * 10 + 10, 1);
+		if (q == NULL || dig == NULL) {
+			free(q);
+			free(dig);
+			return (size_t)-1;
+		}
+	}
+	if (a->n > 0)
+		memcpy(q, a->d, a->n * sizeof *q);
+	end = dig + (a->n > DEC_STACK_LIMBS ? a->n * 10 + 10 : sizeof sdig);
+	len = dec_digits(end, q, a->n);
+	if (size > 0) {
+		k = neg < size - 1 ? neg : size - 1;
+		memcpy(buf, "-", k);
+		if (len > size - 1 - k)
+			memcpy(buf + k, end - len, size - 1 - k);
+		else
+			memcpy(buf + k, end - len, len);
+		buf[k + len < size - 1 ? k + len : size - 1] = '\0';
+	}
+	if (q != stack) {
+		free(q);
+		free(dig);
+	}
+	return neg + len;
+}
+
+/*
  * *s = a in decimal ("-123", "0"), NUL-terminated, in storage from
- * malloc that the caller frees.  Nine digits at a time by div_small by
- * 10^9, written from the end of a buffer of 10 chars a limb (a limb has
- * at most 9.64 digits) plus the sign, padding and the NUL.
+ * malloc that the caller frees: big_to_dec_buf into a buffer of 10
+ * chars a limb (a limb has at most 9.64 digits) plus the sign and NUL.
  */
 int
 big_to_dec(char **s, const big *a)
 {
-	big t;
-	char *buf, *p;
 	size_t size = a->n * 10 + 12;
-	int k;
+	char *buf = xrealloc(NULL, size, 1);
 
-	big_init(&t);
-	buf = xrealloc(NULL, size, 1);
-	if (buf == NULL || big_copy(&t, a)) {
+	if (buf == NULL || big_to_dec_buf(buf, size, a) == (size_t)-1) {
 		free(buf);
-		big_free(&t);
 		return BIG_ENOMEM;
 	}
-	p = buf + size;
-	*--p = '\0';
-	do {
-		uint32_t c = div_small(&t, TEN9);
-
-		for (k = 0; k < 9; k++) {
-			*--p = (char)('0' + c % 10);
-			c /= 10;
-		}
-	} while (t.n > 0);
-	while (p[0] == '0' && p[1] != '\0')
-		p++;
-	if (a->neg)
-		*--p = '-';
-	memmove(buf, p, strlen(p) + 1);
-	big_free(&t);
 	*s = buf;
 	return BIG_OK;
 }
@@ -1079,7 +1208,23 @@ rat_init(rat *a)
 {
 	big_init(&a->num);
 	big_init(&a->den);
+	a->d25 = 1;
+	a->e2 = a->e5 = 0;
 	return big_set_i64(&a->den, 1);
+}
+
+/* a = 0/1 in place: a valid rat's den has a limb to hold the 1. */
+void
+rat_set_zero(rat *a)
+{
+	assert(a->den.cap >= 1);
+	a->num.n = 0;
+	a->num.neg = 0;
+	a->den.d[0] = 1;
+	a->den.n = 1;
+	a->den.neg = 0;
+	a->d25 = 1;
+	a->e2 = a->e5 = 0;
 }
 
 /* Release a's storage. */
@@ -1090,22 +1235,19 @@ rat_free(rat *a)
 	big_free(&a->den);
 }
 
-/* r = a. */
+/* r = a, in r's own storage (grown if need be); on BIG_ENOMEM r is 0/1. */
 int
 rat_copy(rat *r, const rat *a)
 {
-	rat t;
-
 	if (r == a)
 		return BIG_OK;
-	big_init(&t.num);
-	big_init(&t.den);
-	if (big_copy(&t.num, &a->num) || big_copy(&t.den, &a->den)) {
-		rat_free(&t);
+	if (big_copy(&r->num, &a->num) || big_copy(&r->den, &a->den)) {
+		rat_set_zero(r);
 		return BIG_ENOMEM;
 	}
-	rat_free(r);
-	*r = t;
+	r->d25 = a->d25;
+	r->e2 = a->e2;
+	r->e5 = a->e5;
 	return BIG_OK;
 }
 
@@ -1139,6 +1281,22 @@ is_pow2(const big *a)
 }
 
 /*
+ * r->d25 from what a glance at the denominator tells: 1 and the powers
+ * of two (the doubles' denominators) are tagged, anything else is left
+ * unclaimed rather than factored.
+ */
+static void
+tag_den(rat *r)
+{
+	r->d25 = 0;
+	if (is_one(&r->den) || is_pow2(&r->den)) {
+		r->d25 = 1;
+		r->e2 = (int)low_zeros(&r->den);
+		r->e5 = 0;
+	}
+}
+
+/*
  * r = n/d, known to be in lowest terms (gcd(n, d) = 1, d != 0), taking
  * ownership of n and d: only the sign moves to the numerator, and zero
  * becomes 0/1.  Cannot fail but for that 1.
@@ -1163,6 +1321,7 @@ adopt_rat(rat *r, big *n, big *d)
 	r->den = *d;
 	big_init(n);
 	big_init(d);
+	tag_den(r);
 	return BIG_OK;
 }
 
@@ -1239,6 +1398,222 @@ rat_set_big(rat *r, const big *num, const big *den)
 }
 
 /*
+ * Rationals whose denominators are 2^e2 5^e5 (d25, big.h): a sum or a
+ * product has a denominator of the same kind, and gcd(n, 2^E2 5^E5) is
+ * made of 2s and 5s only, so lowest terms take a count of trailing zero
+ * bits and a few divisions by 5 instead of a gcd.  The exponents are
+ * kept below E25_MAX so that a sum of two stays an int; a denominator
+ * that large (2^28 bits, 32 MiB) is far beyond the exact engine's
+ * EXACT_BITS, and past it the general code takes over.
+ */
+#define E25_MAX (1 << 28)
+
+/* 5^k for k <= 27, the largest power of five below 2^63 (5^27 < 2^62.7) */
+static uint64_t
+pow5_u64(int k)
+{
+	uint64_t p = 1;
+
+	assert(k >= 0 && k <= 27);
+	while (k-- > 0)
+		p *= 5;
+	return p;
+}
+
+/* |a| *= 5^k in place, thirteen fives a pass (5^13 < 2^32). */
+static int
+mul_pow5(big *a, long k)
+{
+	for (; k >= 13; k -= 13)
+		if (mul_small(a, FIVE13, 0))
+			return BIG_ENOMEM;
+	return k > 0 ? mul_small(a, (uint32_t)pow5_u64((int)k), 0) : BIG_OK;
+}
+
+/* r = a·2^s2·5^s5 (sign kept), in r's storage; r is not a. */
+static int
+scale25(big *r, const big *a, long s2, long s5)
+{
+	assert(r != a && s2 >= 0 && s5 >= 0);
+	return big_copy(r, a) || big_shl(r, r, (size_t)s2) ||
+	    mul_pow5(r, s5) ? BIG_ENOMEM : BIG_OK;
+}
+
+/*
+ * 5^k for k <= P5_MAX, the denominators' fives of the values an exercise
+ * with 17-digit decimals meets (a discriminant's 10^-68 has 5^68; their
+ * products twice that): built once, by repeated multiplication by 5, in
+ * a table of P5_LIMBS limbs a row: 5^P5_MAX < 2^(P5_MAX log2 5) =
+ * 2^371.5 needs 12 limbs.  Not reentrant on its first use, as the CLI
+ * and the exact engine are not.
+ */
+#define P5_MAX 160
+#define P5_LIMBS 12
+static uint32_t p5_tab[P5_MAX + 1][P5_LIMBS];
+static size_t p5_len[P5_MAX + 1];
+
+static void
+p5_init(void)
+{
+	uint64_t t;
+	size_t k, i, n = 1;
+
+	p5_tab[0][0] = 1;
+	p5_len[0] = 1;
+	for (k = 1; k <= P5_MAX; k++) {
+		for (i = 0, t = 0; i < n; i++) {
+			t += (uint64_t)p5_tab[k - 1][i] * 5;
+			p5_tab[k][i] = (uint32_t)t;
+			t >>= 32;
+		}
+		if (t) {
+			assert(n < P5_LIMBS);
+			p5_tab[k][n++] = (uint32_t)t;
+		}
+		p5_len[k] = n;
+	}
+}
+
+/* r = 2^e2 5^e5: 5^e5 from the table (or built) and shifted. */
+int
+big_set_pow25(big *r, long e2, long e5)
+{
+	big p;
+
+	assert(e2 >= 0 && e5 >= 0);
+	if (e5 > P5_MAX)
+		return set_u64(r, 1, 0) || mul_pow5(r, e5) ||
+		    big_shl(r, r, (size_t)e2) ? BIG_ENOMEM : BIG_OK;
+	if (p5_len[0] == 0)
+		p5_init();
+	/* a read-only view of the row: big_shl only reads its operand */
+	p.d = p5_tab[e5];
+	p.n = p.cap = p5_len[e5];
+	p.neg = 0;
+	return big_shl(r, &p, (size_t)e2);
+}
+
+/*
+ * r = r->num / (2^e2 5^e5) in lowest terms, tagged: the common 2s by a
+ * shift, the common 5s by divisions (one test of the remainder mod 5
+ * settles the usual case, a numerator that 5 does not divide), then
+ * den built in place.  On BIG_ENOMEM r is 0/1.
+ */
+static int
+seal25(rat *r, long e2, long e5)
+{
+	size_t z;
+
+	assert(e2 >= 0 && e5 >= 0);
+	if (r->num.n == 0)
+		e2 = e5 = 0;
+	else {
+		z = low_zeros(&r->num);
+		if (z > (size_t)e2)
+			z = (size_t)e2;
+		(void)big_shr(&r->num, &r->num, z);	/* in place: no allocation */
+		e2 -= (long)z;
+		if (e5 > 0 && mod_small(&r->num, 5) == 0) {
+			while (e5 >= 13 && mod_small(&r->num, FIVE13) == 0) {
+				(void)div_small(&r->num, FIVE13);
+				e5 -= 13;
+			}
+			while (e5 > 0 && mod_small(&r->num, 5) == 0) {
+				(void)div_small(&r->num, 5);
+				e5--;
+			}
+		}
+	}
+	if (big_set_pow25(&r->den, e2, e5)) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	r->d25 = 1;
+	r->e2 = (int)e2;
+	r->e5 = (int)e5;
+	return BIG_OK;
+}
+
+/* Both tagged, with exponents that the sums below keep within an int. */
+static int
+both25(const rat *a, const rat *b)
+{
+	return a->d25 && b->d25 && a->e2 < E25_MAX && a->e5 < E25_MAX &&
+	    b->e2 < E25_MAX && b->e5 < E25_MAX;
+}
+
+/*
+ * r = a ± b (op '+', '-') or a·b (op '*') for both25 operands, r not
+ * one of them.  A sum is taken over the denominator 2^max(e2) 5^max(e5):
+ * at most one operand needs scaling in each prime, so a temporary is
+ * needed only when each needs some.  On BIG_ENOMEM r is 0/1.
+ */
+static int
+rat25(rat *r, const rat *a, const rat *b, int op)
+{
+	long E2, E5, a2, a5, b2, b5;
+	big t;
+	int st;
+
+	assert(r != a && r != b && both25(a, b));
+	if (op == '*') {
+		if (big_mul(&r->num, &a->num, &b->num)) {
+			rat_set_zero(r);
+			return BIG_ENOMEM;
+		}
+		return seal25(r, (long)a->e2 + b->e2, (long)a->e5 + b->e5);
+	}
+	E2 = a->e2 > b->e2 ? a->e2 : b->e2;
+	E5 = a->e5 > b->e5 ? a->e5 : b->e5;
+	a2 = E2 - a->e2;
+	a5 = E5 - a->e5;
+	b2 = E2 - b->e2;
+	b5 = E5 - b->e5;
+	if (a2 == 0 && a5 == 0 && b2 == 0 && b5 == 0)
+		st = op == '-' ? big_sub(&r->num, &a->num, &b->num) :
+		    big_add(&r->num, &a->num, &b->num);
+	else if (a2 == 0 && a5 == 0)
+		/* addsub lets its output be its second operand */
+		st = scale25(&r->num, &b->num, b2, b5) || (op == '-' ?
+		    big_sub(&r->num, &a->num, &r->num) :
+		    big_add(&r->num, &a->num, &r->num));
+	else if (b2 == 0 && b5 == 0)
+		st = scale25(&r->num, &a->num, a2, a5) || (op == '-' ?
+		    big_sub(&r->num, &r->num, &b->num) :
+		    big_add(&r->num, &r->num, &b->num));
+	else {
+		big_init(&t);
+		st = scale25(&t, &b->num, b2, b5) ||
+		    scale25(&r->num, &a->num, a2, a5) || (op == '-' ?
+		    big_sub(&r->num, &r->num, &t) :
+		    big_add(&r->num, &r->num, &t));
+		big_free(&t);
+	}
+	if (st) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	return seal25(r, E2, E5);
+}
+
+/* rat25 for any r, an alias of an operand included (via a temporary). */
+static int
+rat25_any(rat *r, const rat *a, const rat *b, int op)
+{
+	rat t;
+
+	if (r != a && r != b)
+		return rat25(r, a, b, op);
+	if (rat_init(&t) || rat25(&t, a, b, op)) {
+		rat_free(&t);
+		return BIG_ENOMEM;
+	}
+	rat_free(r);
+	*r = t;
+	return BIG_OK;
+}
+
+/*
  * r = a ± b as in TAOCP 4.5.1: with g = gcd(ad, bd), the sum is
  * t/(ad/g · bd) where t = an·(bd/g) ± bn·(ad/g), and gcd(t, ad/g · bd)
  * = gcd(t, g), so the one gcd taken is of t with g, not of the full
@@ -1252,6 +1627,8 @@ rat_addsub(rat *r, const rat *a, const rat *b, int sub)
 	big n, d, t, g, s;
 	int st = BIG_ENOMEM;
 
+	if (both25(a, b))
+		return rat25_any(r, a, b, sub ? '-' : '+');
 	big_init(&n);
 	big_init(&d);
 	big_init(&t);
@@ -1319,6 +1696,120 @@ out:
 	return st;
 }
 
+/*
+ * r = ±x[0]·y[0] ± ... ± x[n-1]·y[n-1] over the one denominator
+ * 2^max(e2) 5^max(e5) of the products, reduced once at the end (seal25):
+ * integer products, shifts and multiplications by 5 into r->num, each
+ * term built in r->den (a scratch until seal25 rebuilds it).  For d25
+ * operands only: BIG_EDOM, r unchanged, otherwise.  On BIG_ENOMEM r is
+ * 0/1.
+ */
+int
+rat_dot(rat *r, const rat *const x[], const rat *const y[],
+    const signed char neg[], int n)
+{
+	long E2 = 0, E5 = 0, e2, e5;
+	int i;
+
+	assert(n >= 1);
+	for (i = 0; i < n; i++) {
+		assert(x[i] != r && y[i] != r);
+		if (!both25(x[i], y[i]))
+			return BIG_EDOM;
+		e2 = (long)x[i]->e2 + y[i]->e2;
+		e5 = (long)x[i]->e5 + y[i]->e5;
+		E2 = e2 > E2 ? e2 : E2;
+		E5 = e5 > E5 ? e5 : E5;
+	}
+	r->num.n = 0;
+	r->num.neg = 0;
+	for (i = 0; i < n; i++) {
+		big *t = &r->den;
+
+		if (big_mul(t, &x[i]->num, &y[i]->num) ||
+		    big_shl(t, t, (size_t)(E2 - x[i]->e2 - y[i]->e2)) ||
+		    mul_pow5(t, E5 - x[i]->e5 - y[i]->e5) ||
+		    (neg != NULL && neg[i] ? big_sub(&r->num, &r->num, t) :
+		    big_add(&r->num, &r->num, t))) {
+			rat_set_zero(r);
+			return BIG_ENOMEM;
+		}
+	}
+	return seal25(r, E2, E5);
+}
+
+/*
+ * r = o + t·d, a point of a ray, for d25 operands o and d and any t:
+ * with L = 2^x 5^y the lcm of their denominators and M = dn·L/Dd,
+ * o + t·d = N/(td·L), N = on·(L/Do)·td + tn·M.  As N = tn·M (mod td)
+ * and tn is prime to td, g = gcd(N, td) = gcd(M, td), of which M is
+ * small (the direction's numerator): one gcd, mostly a one-limb pass.
+ * N/g is then prime to td/g, so what it shares with td/g·L is only 2s
+ * and 5s of L, stripped as seal25 strips.  BIG_EDOM, r unchanged, for
+ * untagged o or d.  r must not be an operand.  On BIG_ENOMEM r is 0/1.
+ */
+int
+rat_axpy(rat *r, const rat *o, const rat *t, const rat *d)
+{
+	big m, g, p;
+	long x, y;
+	size_t z;
+	int st = BIG_ENOMEM;
+
+	assert(r != o && r != t && r != d);
+	if (!both25(o, d))
+		return BIG_EDOM;
+	if (d->num.n == 0 || t->num.n == 0)
+		return rat_copy(r, o);
+	x = o->e2 > d->e2 ? o->e2 : d->e2;
+	y = o->e5 > d->e5 ? o->e5 : d->e5;
+	big_init(&m);
+	big_init(&g);
+	big_init(&p);
+	if (scale25(&m, &d->num, x - d->e2, y - d->e5) ||
+	    big_gcd(&g, &t->den, &m) ||
+	    scale25(&r->num, &o->num, x - o->e2, y - o->e5) ||
+	    big_mul(&r->num, &r->num, &t->den) ||
+	    big_mul(&p, &t->num, &m) || big_add(&r->num, &r->num, &p))
+		goto fail;
+	if (is_one(&g) ? big_copy(&r->den, &t->den) :
+	    big_divmod(&r->num, NULL, &r->num, &g) ||
+	    big_divmod(&r->den, NULL, &t->den, &g))
+		goto fail;
+	if (r->num.n == 0) {
+		rat_set_zero(r);
+		st = BIG_OK;
+		goto out;
+	}
+	z = low_zeros(&r->num);
+	if (z > (size_t)x)
+		z = (size_t)x;
+	(void)big_shr(&r->num, &r->num, z);	/* in place: no allocation */
+	x -= (long)z;
+	while (y > 0 && mod_small(&r->num, 5) == 0) {
+		(void)div_small(&r->num, 5);
+		y--;
+	}
+	r->d25 = is_one(&r->den);
+	if (big_shl(&r->den, &r->den, (size_t)x) || mul_pow5(&r->den, y))
+		goto fail;
+	r->den.neg = 0;
+	if (r->d25) {
+		r->e2 = (int)x;
+		r->e5 = (int)y;
+	} else
+		tag_den(r);
+	st = BIG_OK;
+	goto out;
+fail:
+	rat_set_zero(r);
+out:
+	big_free(&m);
+	big_free(&g);
+	big_free(&p);
+	return st;
+}
+
 /* r = a + b. */
 int
 rat_add(rat *r, const rat *a, const rat *b)
@@ -1356,6 +1847,71 @@ cancel(big *xp, big *yq, const big *p, const big *q)
 }
 
 /*
+ * r = a/b for both25 operands, a != 0, b != 0, r not one of them:
+ * (an/2^i 5^j) / (bn/2^k 5^l) = (an/g 2^(k-m) 5^(l-n)) / (bn/g 2^(i-m)
+ * 5^(j-n)) with g = gcd(an, bn), m = min(i, k), n = min(j, l): in
+ * lowest terms, as an and bn are prime to their own denominators.  The
+ * gcd of the denominators' side is read off the tags, so the one gcd
+ * taken is gcd(an, bn) (one pass when bn has one or two limbs), built in
+ * r's own storage (r->den holds g meanwhile).  The denominator is
+ * tagged when bn/g is 1.  On BIG_ENOMEM r is 0/1.
+ */
+static int
+rat_div25(rat *r, const rat *a, const rat *b)
+{
+	long m2 = a->e2 < b->e2 ? a->e2 : b->e2;
+	long m5 = a->e5 < b->e5 ? a->e5 : b->e5;
+	int neg = a->num.neg ^ b->num.neg;
+
+	assert(r != a && r != b && both25(a, b));
+	assert(a->num.n > 0 && b->num.n > 0);
+	if (big_gcd(&r->den, &a->num, &b->num))
+		goto fail;
+	if (is_one(&r->den)) {
+		if (big_copy(&r->num, &a->num) || big_copy(&r->den, &b->num))
+			goto fail;
+	} else if (big_divmod(&r->num, NULL, &a->num, &r->den) ||
+	    big_divmod(&r->den, NULL, &b->num, &r->den))
+		goto fail;
+	r->num.neg = neg;
+	r->den.neg = 0;
+	r->d25 = 0;
+	if (is_one(&r->den)) {
+		r->d25 = 1;
+		r->e2 = (int)(a->e2 - m2);
+		r->e5 = (int)(a->e5 - m5);
+	}
+	if (big_shl(&r->num, &r->num, (size_t)(b->e2 - m2)) ||
+	    mul_pow5(&r->num, b->e5 - m5) ||
+	    big_shl(&r->den, &r->den, (size_t)(a->e2 - m2)) ||
+	    mul_pow5(&r->den, a->e5 - m5))
+		goto fail;
+	if (!r->d25)
+		tag_den(r);
+	return BIG_OK;
+fail:
+	rat_set_zero(r);
+	return BIG_ENOMEM;
+}
+
+/* rat_div25 for any r, an alias of an operand included. */
+static int
+rat_div25_any(rat *r, const rat *a, const rat *b)
+{
+	rat t;
+
+	if (r != a && r != b)
+		return rat_div25(r, a, b);
+	if (rat_init(&t) || rat_div25(&t, a, b)) {
+		rat_free(&t);
+		return BIG_ENOMEM;
+	}
+	rat_free(r);
+	*r = t;
+	return BIG_OK;
+}
+
+/*
  * r = (an·bn) / (ad·bd), or with b inverted, as in TAOCP 4.5.1: with
  * g1 = gcd(an, bd) and g2 = gcd(bn, ad), (an/g1 · bn/g2) / (ad/g2 ·
  * bd/g1) is in lowest terms, both gcds of operands half the size of the
@@ -1370,10 +1926,14 @@ rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 
 	if (div && b->num.n == 0)
 		return BIG_EZERODIV;
+	if (!div && both25(a, b))
+		return rat25_any(r, a, b, '*');
 	big_init(&n1);
 	big_init(&d1);
 	big_init(&n2);
 	big_init(&d2);
+	if (div && both25(a, b) && a->num.n > 0)
+		return rat_div25_any(r, a, b);
 	if (a == b && !div) {
 		if (big_mul(&n1, &a->num, &a->num) ||
 		    big_mul(&d1, &a->den, &a->den))
@@ -1548,20 +2108,18 @@ pow10_big(big *r, long k)
 	return mul_small(r, p10[k], 0);
 }
 
-/* r = 5^k (k >= 0), thirteen fives at a time. */
+/* |a| *= 10^k (k >= 0) in place, nine zeros at a time. */
 static int
-pow5_big(big *r, long k)
+mul_pow10(big *a, long k)
 {
-	uint32_t p = 1;
+	static const uint32_t p10[9] = {
+		1, 10, 100, 1000, 10000, 100000, 1000000, 10000000, 100000000
+	};
 
-	if (big_set_i64(r, 1))
-		return BIG_ENOMEM;
-	for (; k >= 13; k -= 13)
-		if (mul_small(r, FIVE13, 0))
+	for (; k >= 9; k -= 9)
+		if (mul_small(a, TEN9, 0))
 			return BIG_ENOMEM;
-	while (k-- > 0)
-		p *= 5;
-	return mul_small(r, p, 0);
+	return k > 0 ? mul_small(a, p10[k], 0) : BIG_OK;
 }
 
 /*
@@ -1628,62 +2186,36 @@ dec_scan(const char *s, size_t len, int *neg, size_t *from, size_t *to,
  * e10 < 0 the denominator is 10^-e10 = 2^k·5^k, and since the digits
  * end in a nonzero one they are not divisible by 10, so the common
  * factor is a power of two or a power of five alone: cancelled by a
- * shift or by divisions by 5, not by a gcd of big numbers.
+ * shift or by divisions by 5 (seal25), not by a gcd of big numbers.
+ * Built in r's own storage once the text is known good, so a syntax or
+ * range error leaves r unchanged; after BIG_ENOMEM r is 0/1.
  */
 static int
 dec_value(rat *r, const char *s, size_t len)
 {
 	size_t from, to, nd, i;
 	long long e10;
-	long k, k2, k5;
-	big n, d;
+	long k;
 	int neg, st;
 
 	if ((st = dec_scan(s, len, &neg, &from, &to, &e10)) != BIG_OK)
 		return st;
 	for (i = from, nd = 0; i < to; i++)
 		nd += s[i] != '.';
-	if (nd == 0)
-		return rat_set_i64(r, 0, 1);
+	if (nd == 0) {
+		rat_set_zero(r);	/* zero, whatever its exponent */
+		return BIG_OK;
+	}
 	if (nd > BIG_DEC_DIGITS || e10 > BIG_DEC_EXP || e10 < -BIG_DEC_EXP)
 		return BIG_ERANGE;
-	big_init(&n);
-	big_init(&d);
-	st = BIG_ENOMEM;
-	if (digits_to_big(&n, s, from, to))
-		goto fail;
 	k = (long)(e10 < 0 ? -e10 : e10);
-	if (e10 >= 0) {
-		if (pow10_big(&d, k) || big_mul(&n, &n, &d) ||
-		    big_set_i64(&d, 1))
-			goto fail;
-	} else {
-		k2 = k5 = k;
-		for (i = 0; (long)i < k2 && !bit(&n, i); i++)
-			;
-		if (big_shr(&n, &n, i))
-			goto fail;
-		k2 -= (long)i;
-		while (k5 >= 13 && mod_small(&n, FIVE13) == 0) {
-			(void)div_small(&n, FIVE13);
-			k5 -= 13;
-		}
-		while (k5 > 0 && mod_small(&n, 5) == 0) {
-			(void)div_small(&n, 5);
-			k5--;
-		}
-		if (pow5_big(&d, k5) || big_shl(&d, &d, (size_t)k2))
-			goto fail;
+	if (digits_to_big(&r->num, s, from, to) ||
+	    (e10 > 0 && mul_pow10(&r->num, k))) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
 	}
-	n.neg = neg;
-	rat_free(r);
-	r->num = n;
-	r->den = d;
-	return BIG_OK;
-fail:
-	big_free(&n);
-	big_free(&d);
-	return st;
+	r->num.neg = neg;
+	return seal25(r, e10 < 0 ? k : 0, e10 < 0 ? k : 0);
 }
 
 /*
@@ -1701,20 +2233,14 @@ rat_from_dec(rat *r, const char *s, size_t len)
 	rat p, q;
 	int st;
 
+	/* a plain decimal straight into r (dec_value) */
+	if (slash == NULL)
+		return dec_value(r, s, len);
 	/* both freeable whichever rat_init fails */
 	big_init(&q.num);
 	big_init(&q.den);
 	if (rat_init(&p) || rat_init(&q)) {
 		st = BIG_ENOMEM;
-		goto out;
-	}
-	if (slash == NULL) {
-		if ((st = dec_value(&p, s, len)) == BIG_OK) {
-			rat_free(r);
-			*r = p;
-			big_init(&p.num);
-			big_init(&p.den);
-		}
 		goto out;
 	}
 	if ((st = dec_value(&p, s, (size_t)(slash - s))) != BIG_OK ||

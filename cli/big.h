@@ -58,10 +58,22 @@ typedef struct {
 	int neg;	/* 1 if negative */
 } big;
 
-/* A rational num/den in lowest terms with den > 0 (zero is 0/1). */
+/*
+ * A rational num/den in lowest terms with den > 0 (zero is 0/1).
+ *
+ * d25 caches what the arithmetic below mostly meets: d25 = 1 says that
+ * den = 2^e2 * 5^e5 exactly (e2, e5 >= 0), as for every typed decimal
+ * and every double.  Sums and products of two such rationals are such
+ * rationals again, reduced by stripping 2s and 5s instead of a gcd, so
+ * they are computed without one.  d25 = 0 claims nothing (always safe:
+ * a zero-initialized rat claims nothing).  Only big.c sets it, and
+ * rat_set_zero and rat_init.
+ */
 typedef struct {
 	big num;
 	big den;
+	int d25;	/* den == 2^e2 * 5^e5 is known */
+	int e2, e5;
 } rat;
 
 /*
@@ -100,6 +112,8 @@ size_t	big_bits(const big *a);
    shifted, the sign kept: -5 >> 1 is -2), as big_divmod would give. */
 int	big_shl(big *r, const big *a, size_t bits);
 int	big_shr(big *r, const big *a, size_t bits);
+/* r = 2^e2 5^e5 (e2, e5 >= 0, a precondition), in r's own storage. */
+int	big_set_pow25(big *r, long e2, long e5);
 /* |a| mod m, and |a| = floor(|a|/m) in place returning |a| mod m (the
    sign kept; 0 stays 0): for trial division by small numbers, one pass
    over the limbs.  m >= 1 is a precondition; neither can fail. */
@@ -111,6 +125,10 @@ int	big_sqrt(big *r, int *exact, const big *a);
 /* *s = a in decimal ("-123", "0"): a NUL-terminated string from
    malloc, which the caller frees. */
 int	big_to_dec(char **s, const big *a);
+/* The same decimal into buf (size bytes, NUL-terminated, cut short if
+   it must); returns its whole length, as snprintf does, or (size_t)-1
+   when out of memory (only for a of more than 64 limbs). */
+size_t	big_to_dec_buf(char *buf, size_t size, const big *a);
 /*
  * r = the integer s[0..len-1]: [+-]digit+, the whole of it (s need not
  * be NUL-terminated).  BIG_ESYNTAX for anything else; BIG_ERANGE beyond
@@ -131,6 +149,9 @@ int	big_to_double(double *x, const big *a);
 int	rat_init(rat *a);		/* a = 0/1; rat_free-able even
 					   after BIG_ENOMEM */
 void	rat_free(rat *a);
+/* a = 0/1 in a's own storage (kept for reuse); a must be valid or just
+   rat_init-ed.  Cannot fail. */
+void	rat_set_zero(rat *a);
 int	rat_copy(rat *r, const rat *a);
 /* r = num/den reduced; BIG_EZERODIV, r unchanged, if den == 0. */
 int	rat_set_i64(rat *r, int64_t num, int64_t den);
@@ -140,6 +161,20 @@ int	rat_sub(rat *r, const rat *a, const rat *b);
 int	rat_mul(rat *r, const rat *a, const rat *b);
 /* r = a/b; BIG_EZERODIV, r unchanged, if b == 0. */
 int	rat_div(rat *r, const rat *a, const rat *b);
+/*
+ * r = sum of (neg[i] ? -1 : 1)·x[i]·y[i] for i < n (n >= 1; neg may be
+ * NULL: all +), the dot products and 2x2 determinants of the exact
+ * engine, over one common denominator and reduced once.  Only for
+ * operands with d25 denominators: BIG_EDOM, r unchanged, when one has
+ * not (the caller then adds the products itself).  r must not be an
+ * operand.
+ */
+int	rat_dot(rat *r, const rat *const x[], const rat *const y[],
+	    const signed char neg[], int n);
+/* r = o + t·d (a point of a ray), reduced by one gcd: for o and d with
+   d25 denominators, t any; BIG_EDOM, r unchanged, otherwise.  r must
+   not be an operand. */
+int	rat_axpy(rat *r, const rat *o, const rat *t, const rat *d);
 /* *c = -1, 0 or 1 as a <, =, > b; a status, as the cross products
    are allocated (not when the signs decide). */
 int	rat_cmp(int *c, const rat *a, const rat *b);
@@ -165,7 +200,8 @@ int	rat_to_double(double *x, const rat *a);
  * BIG_ESYNTAX for anything else (spaces, inf, nan, hex); BIG_ERANGE
  * beyond BIG_DEC_DIGITS or BIG_DEC_EXP ("1e999999999"), decided from
  * the text before any big number is built; BIG_EZERODIV for p/0.  r is
- * unchanged on an error.
+ * unchanged after those three; after BIG_ENOMEM it holds some valid
+ * value, as everywhere (a plain decimal is built in r's own storage).
  */
 int	rat_from_dec(rat *r, const char *s, size_t len);
 /*

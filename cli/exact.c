@@ -36,15 +36,16 @@ static struct exact *cx;	/* the run in progress */
 
 /*
  * The constants 0 to 4, allocation-free and shared: read-only rats
- * whose limbs are these statics (a zero has no limbs).
+ * whose limbs are these statics (a zero has no limbs), tagged with
+ * their denominator 1 = 2^0 5^0 (big.h's d25).
  */
 static uint32_t small_limb[5] = { 0, 1, 2, 3, 4 };
 static rat small_rat[5] = {
-	{ { NULL, 0, 0, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[1], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[2], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[3], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
-	{ { &small_limb[4], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 } },
+	{ { NULL, 0, 0, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[1], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[2], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[3], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
+	{ { &small_limb[4], 1, 1, 0 }, { &small_limb[1], 1, 1, 0 }, 1, 0, 0 },
 };
 #define ONE (&small_rat[1].num)
 
@@ -77,13 +78,7 @@ fresh(void)
 	assert(cx != NULL);
 	if (n != NULL) {
 		pool = n->next;
-		n->r.num.n = 0;
-		n->r.num.neg = 0;
-		if (big_set_i64(&n->r.den, 1)) {
-			rat_free(&n->r);
-			free(n);
-			return NULL;
-		}
+		rat_set_zero(&n->r);	/* a pooled rat is valid: no allocation */
 	} else {
 		if ((n = malloc(sizeof *n)) == NULL)
 			return NULL;
@@ -221,6 +216,10 @@ qmul(xq x, xq y)
 static xq
 qdiv(xq x, xq y)
 {
+	/* x/1 = x (the cylinder's |axis|^2 of a unit axis) */
+	if (QOK(x) && QOK(y) && !y.r->num.neg && big_cmp(&y.r->num, ONE) == 0 &&
+	    big_cmp(&y.r->den, ONE) == 0)
+		return x;
 	return qop(rat_div, x, y);
 }
 
@@ -302,6 +301,9 @@ sneg(xs x)
 static xs
 ssub(xs x, xs y)
 {
+	/* two rationals: one difference, not a negated copy and a sum */
+	if (SOK(x) && SOK(y) && !x.k && !y.k)
+		return S(qsub(x.a, y.a));
 	return sadd(x, sneg(y));
 }
 
@@ -658,6 +660,19 @@ squarefree(const big *n, big *s, big *k, int *partial)
 }
 
 /*
+ * x's denominator 2^e2 5^e5 (its d25 tag) = s^2 k with s = 2^(e2/2)
+ * 5^(e5/2) and k = 2^(e2%2) 5^(e5%2), squarefree: what squarefree()
+ * finds by trial division, read off the tag.  s and k are fresh.
+ */
+static int
+squarefree25(const rat *x, big *s, big *k)
+{
+	assert(x->d25);
+	return big_set_pow25(s, x->e2 / 2, x->e5 / 2) ||
+	    big_set_pow25(k, x->e2 % 2, x->e5 % 2);
+}
+
+/*
  * sqrt(p/q) for p/q >= 0 (p, q coprime): with p = s1^2 k1, q = s2^2 k2,
  * sqrt(p/q) = s1 sqrt(k1 k2) / (s2 k2), k1 k2 squarefree as k1 and k2
  * are and coprime.  The parts are simplified apart, as each is smaller
@@ -678,7 +693,8 @@ ssqrt(xq x)
 		return S(x);
 	if (!s1 || !k1 || !s2 || !k2 || !k ||
 	    squarefree(&x.r->num, &s1->num, &k1->num, &cx->unsimplified) ||
-	    squarefree(&x.r->den, &s2->num, &k2->num, &cx->unsimplified) ||
+	    (x.r->d25 ? squarefree25(x.r, &s2->num, &k2->num) :
+	    squarefree(&x.r->den, &s2->num, &k2->num, &cx->unsimplified)) ||
 	    big_mul(&k->num, &k1->num, &k2->num) ||
 	    big_mul(&s2->num, &s2->num, &k2->num))
 		return SBAD(XE_NOMEM);
@@ -704,9 +720,17 @@ static xq
 read_number(const char *s, size_t len, int *st)
 {
 	rat *r = fresh();
-	char *t = malloc(len + 1);
+	char *t;
 	size_t i, n = 0;
 
+	/* U+2212 is the bytes E2 88 92: without an E2 the word is as typed */
+	if (r != NULL && memchr(s, 0xE2, len) == NULL) {
+		*st = rat_from_dec(r, s, len);
+		if (*st == BIG_ESYNTAX || *st == BIG_EZERODIV)
+			return bad(XE_DIVZERO);
+		return done(r, *st == BIG_ERANGE ? BIG_OK : *st);
+	}
+	t = malloc(len + 1);
 	*st = BIG_ENOMEM;
 	if (r && t) {
 		for (i = 0; i < len; i++) {
@@ -751,22 +775,48 @@ read_param(const struct exercise *ex, int i, xq *v, int n, int *st)
 	}
 }
 
-/* The exact value of a finite double. */
+/* The exact value of a finite double; the defaults 0 and 1 (and the
+   other shared constants) without an allocation. */
 static xq
 qdouble(double x)
 {
-	rat *r = fresh();
+	rat *r;
 
+	if (x == 0 || x == 1 || x == 2 || x == 3 || x == 4)
+		return qi((int64_t)x);
+	r = fresh();
 	return done(r, r ? rat_from_double(r, x) : BIG_ENOMEM);
 }
 
-/* Is q not the double x exactly (the typed number was rounded)? */
+/*
+ * Is q not the double x exactly (the typed number was rounded)?  Every
+ * double is m 2^e, so a q whose reduced denominator has a factor 5 (as
+ * most typed decimals have: 0.1 = 1/(2 5)) is no double at all, and
+ * that is read from its tag without building x's value.
+ */
 static int
 rounded_input(xq q, double x)
 {
-	xq e = qdouble(x);
+	xq e;
 	int c = 1;
 
+	if (q.r->d25 && q.r->e5 > 0)
+		return 1;
+	/*
+	 * q = n/2^e2 with |n| < 2^53 and e2 <= 1074 is n 2^(1074-e2)
+	 * 2^-1074, a multiple of the smallest subnormal with at most 53
+	 * significant bits: a double, so ldexp makes it exactly, and the
+	 * comparison with x is exact.
+	 */
+	if (q.r->d25 && q.r->e2 <= 1074 && big_bits(&q.r->num) <= 53) {
+		const big *n = &q.r->num;
+		uint64_t m = n->n == 0 ? 0 : n->n == 1 ? n->d[0] :
+		    (uint64_t)n->d[1] << 32 | n->d[0];
+		double v = ldexp((double)m, -q.r->e2);
+
+		return (n->neg ? -v : v) != x;
+	}
+	e = qdouble(x);
 	return QOK(e) && rat_cmp(&c, q.r, e.r) == 0 && c != 0;
 }
 
@@ -825,12 +875,64 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 /* ------------------------------------------------------------------ */
 /* Vectors of surds (rational here) */
 
+/*
+ * Operands that rat_dot takes in one pass, no result of it can differ
+ * from the step-by-step sum's: valid rationals, d25-tagged, of at most
+ * FAST_BITS bits a numerator or denominator.  With FAST_BITS =
+ * EXACT_BITS/8 a product has at most EXACT_BITS/4 bits a part, a sum of
+ * up to four over their lcm (2^max a 5^max b, at most the product of
+ * two such denominators) at most EXACT_BITS/2 + 2: no partial sum the
+ * step-by-step code seals can reach the size limit, so both ways give
+ * the same value and the same validity.
+ */
+#define FAST_BITS (EXACT_BITS / 8)
+
+static int
+fast_q(const xs *v)
+{
+	return SOK(*v) && v->k == NULL && v->a.r->d25 &&
+	    big_bits(&v->a.r->num) <= FAST_BITS &&
+	    big_bits(&v->a.r->den) <= FAST_BITS;
+}
+
+/*
+ * *out = sum of (neg[i] ? -1 : 1) x[i] y[i], i < n <= 4, as one rat_dot
+ * (big.h) when every operand is fast_q: the products and sums without a
+ * value, a reduction or a size check each.  0 when it does not apply
+ * (the caller adds step by step), else 1.
+ */
+static int
+qdot(const xs *x, const xs *y, const signed char *neg, int n, xs *out)
+{
+	const rat *xr[4], *yr[4];
+	rat *f;
+	int i, st;
+
+	assert(n >= 1 && n <= 4);
+	for (i = 0; i < n; i++) {
+		if (!fast_q(&x[i]) || !fast_q(&y[i]))
+			return 0;
+		xr[i] = x[i].a.r;
+		yr[i] = y[i].a.r;
+	}
+	if ((f = fresh()) == NULL) {
+		*out = SBAD(XE_NOMEM);
+		return 1;
+	}
+	st = rat_dot(f, xr, yr, neg, n);
+	assert(st != BIG_EDOM);		/* fast_q checked the tags */
+	*out = S(done(f, st));
+	return 1;
+}
+
 static xs
 sdot(const xs *x, const xs *y, int n)
 {
 	xs r = S(qi(0));
 	int i;
 
+	if (n >= 1 && qdot(x, y, NULL, n, &r))
+		return r;
 	for (i = 0; i < n; i++)
 		r = sadd(r, smul(x[i], y[i]));
 	return r;
@@ -851,10 +953,46 @@ scross(const xs *x, const xs *y, xs *r)
 	xs t[3];
 	int i;
 
-	for (i = 0; i < 3; i++)
-		t[i] = ssub(smul(x[(i + 1) % 3], y[(i + 2) % 3]),
-		    smul(x[(i + 2) % 3], y[(i + 1) % 3]));
+	static const signed char minus[2] = { 0, 1 };
+
+	for (i = 0; i < 3; i++) {
+		xs u[2], v[2];
+
+		u[0] = x[(i + 1) % 3];
+		v[0] = y[(i + 2) % 3];
+		u[1] = x[(i + 2) % 3];
+		v[1] = y[(i + 1) % 3];
+		if (!qdot(u, v, minus, 2, &t[i]))
+			t[i] = ssub(smul(u[0], v[0]), smul(u[1], v[1]));
+	}
 	memcpy(r, t, sizeof t);
+}
+
+/*
+ * o + t d, as sadd(o, smul(t, d)): for rational o and d (fast_q) and a
+ * t whose parts are at most FAST_BITS bits (so that no partial result
+ * of the step-by-step code reaches the size limit), the rational part
+ * is rat_axpy's one pass and the radical part tb d a product.
+ */
+static xs
+saxpy(xs o, xs t, xs d)
+{
+	xs r;
+	rat *f;
+	int st;
+
+	if (!fast_q(&o) || !fast_q(&d) || !SOK(t) ||
+	    big_bits(&t.a.r->num) > FAST_BITS ||
+	    big_bits(&t.a.r->den) > FAST_BITS)
+		return sadd(o, smul(t, d));
+	if ((f = fresh()) == NULL)
+		return SBAD(XE_NOMEM);
+	st = rat_axpy(f, o.a.r, t.a.r, d.a.r);
+	assert(st != BIG_EDOM);		/* fast_q checked the tags */
+	r.a = done(f, st);
+	r.b = qmul(t.b, d.a);
+	r.k = t.k;
+	return snorm(r);
 }
 
 /* o + t d */
@@ -864,7 +1002,7 @@ spoint(const xs *o, const xs *d, xs t, xs *p, int n)
 	int i;
 
 	for (i = 0; i < 3; i++)
-		p[i] = i < n ? sadd(o[i], smul(t, d[i])) : S(qi(0));
+		p[i] = i < n ? saxpy(o[i], t, d[i]) : S(qi(0));
 }
 
 /* ------------------------------------------------------------------ */
@@ -919,6 +1057,38 @@ sgn(struct exact *X, xs v)
 }
 
 /*
+ * The sign of x - y, as sgn(X, ssub(x, y)) gives it: for two rationals
+ * small enough that their difference could not reach the size limit
+ * (small_q: at most EXACT_BITS/8 bits a part, so the difference has at
+ * most EXACT_BITS/4 + 1), by rat_cmp's cross products, without making
+ * the difference a value.
+ */
+static int
+small_q(const xs *v)
+{
+	return SOK(*v) && v->k == NULL &&
+	    big_bits(&v->a.r->num) <= FAST_BITS &&
+	    big_bits(&v->a.r->den) <= FAST_BITS;
+}
+
+static int
+scmp(struct exact *X, xs x, xs y)
+{
+	int c;
+
+	if (small_q(&x) && small_q(&y)) {
+		if (rat_cmp(&c, x.a.r, y.a.r) == BIG_OK)
+			return c;
+		/* as the difference that could not be made: no value, and
+		   no sign */
+		(void)bad(XE_NOMEM);
+		cx->und = 1;
+		return 0;
+	}
+	return sgn(X, ssub(x, y));
+}
+
+/*
  * Is t in the ray's interval?  The library decides "front" on the exact
  * t for the given doubles; here both t and the ends are the exact values
  * as typed, so the two agree wherever the typed numbers are doubles.
@@ -926,8 +1096,8 @@ sgn(struct exact *X, xs v)
 static int
 in_interval(struct exact *X, xs t)
 {
-	return sgn(X, ssub(t, X->ray_lo)) >= 0 &&
-	    (X->ray_hi_inf || sgn(X, ssub(X->ray_hi, t)) >= 0);
+	return scmp(X, t, X->ray_lo) >= 0 &&
+	    (X->ray_hi_inf || scmp(X, X->ray_hi, t) >= 0);
 }
 
 /* The interval's ends from the words tmin and tmax (defaults 0, inf). */
@@ -992,6 +1162,8 @@ quad_roots(struct exact *X)
 	X->disc = ssub(X->b2, X->ac4);
 	s = sgn(X, X->disc);
 	X->kase = s > 0 ? RC_CASE_TWO : s == 0 ? RC_CASE_ONE : RC_CASE_NONE;
+	if (s < 0)
+		return;		/* no roots: 2a is not needed */
 	two_a = smul(S(qi(2)), X->a);
 	if (s == 0) {
 		X->nroots = 1;
@@ -1019,7 +1191,17 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 	svsub(o, c, f, n);
 	X->a = sdot(d, d, n);
 	X->b = smul(S(qi(2)), sdot(d, f, n));
-	X->c = ssub(sdot(f, f, n), smul(r, r));
+	{
+		/* c = f.f - r r in one pass where it can be */
+		xs u[4];
+		signed char ng[4] = { 0, 0, 0, 0 };
+
+		memcpy(u, f, (size_t)n * sizeof *u);
+		u[n] = r;
+		ng[n] = 1;
+		if (!qdot(u, u, ng, n + 1, &X->c))
+			X->c = ssub(sdot(f, f, n), smul(r, r));
+	}
 	quad_roots(X);
 	/*
 	 * The typed numbers reach the library rounded to doubles, each by
@@ -1113,7 +1295,7 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			/* s = (p - c).w/|w| = (fw + t dw)/|w| */
 			X->s[i] = smul(sadd(fw, smul(X->root[i], dw)), il);
 			X->side_ok[i] = sgn(X, X->s[i]) >= 0 &&
-			    sgn(X, ssub(h, X->s[i])) >= 0;
+			    scmp(X, h, X->s[i]) >= 0;
 			check(X, "s", &X->s[i], st->s[i], 0);
 			verdict(X, "side in [0, h]", X->side_ok[i],
 			    st->side_ok[i]);
@@ -1131,7 +1313,7 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			/* |f_perp + t d_perp|^2 = a t^2 + b t + c + r^2 */
 			X->rho2[i] = sadd(sadd(smul(X->a, smul(t, t)),
 			    smul(X->b, t)), sadd(X->c, smul(r, r)));
-			X->cap_ok[i] = sgn(X, ssub(smul(r, r), X->rho2[i])) >= 0;
+			X->cap_ok[i] = scmp(X, smul(r, r), X->rho2[i]) >= 0;
 			check(X, "cap t", &X->t_cap[i], st->t_cap[i], 0);
 			verdict(X, "cap within r", X->cap_ok[i], st->cap_ok[i]);
 			if (X->cap_ok[i])
@@ -1147,13 +1329,13 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 	}
 	lo = hi = 0;
 	for (i = 1; i < nc; i++) {
-		if (sgn(X, ssub(cand[i], cand[lo])) < 0)
+		if (scmp(X, cand[i], cand[lo]) < 0)
 			lo = i;
-		if (sgn(X, ssub(cand[i], cand[hi])) > 0)
+		if (scmp(X, cand[i], cand[hi]) > 0)
 			hi = i;
 	}
 	set_hit(X, o, d, cand[lo], 3);
-	if (sgn(X, ssub(cand[hi], cand[lo])) != 0 && (finite || nc >= 2))
+	if (scmp(X, cand[hi], cand[lo]) != 0 && (finite || nc >= 2))
 		set_hit(X, o, d, cand[hi], 3);
 	pair_hits(ex, X);
 }
@@ -1248,7 +1430,7 @@ ecmp(struct exact *X, const xe *x, const xe *y)
 {
 	if (x->inf || y->inf)
 		return (x->inf > y->inf) - (x->inf < y->inf);
-	return sgn(X, ssub(x->v, y->v));
+	return scmp(X, x->v, y->v);
 }
 
 static xe
@@ -1324,8 +1506,8 @@ exact_box(const struct exercise *ex, struct exact *X)
 		int s = sgn(X, d[i]);
 
 		if (s == 0) {
-			int between = sgn(X, ssub(o[i], lo[i])) >= 0 &&
-			    sgn(X, ssub(hi[i], o[i])) >= 0;
+			int between = scmp(X, o[i], lo[i]) >= 0 &&
+			    scmp(X, hi[i], o[i]) >= 0;
 
 			X->t_near[i] = einf(between ? -1 : 1);
 			X->t_far[i] = einf(between ? 1 : -1);
@@ -1479,17 +1661,25 @@ put(struct sb *b, const char *s)
 	b->len += k;
 }
 
-/* |v| in decimal */
+/* |v| in decimal: on the stack up to 64 limbs (617 digits), the usual
+   case, else from malloc. */
 static void
 put_abs(struct sb *b, const big *v)
 {
-	char *s;
+	char buf[64 * 10 + 12], *s;
+	big m = *v;		/* a view of |v|: only read */
 
-	if (big_to_dec(&s, v)) {
+	m.neg = 0;
+	if (v->n <= 64) {
+		(void)big_to_dec_buf(buf, sizeof buf, &m);	/* no allocation */
+		put(b, buf);
+		return;
+	}
+	if (big_to_dec(&s, &m)) {
 		b->nomem = 1;
 		return;
 	}
-	put(b, s + (s[0] == '-'));
+	put(b, s);
 	free(s);
 }
 
@@ -1517,6 +1707,46 @@ put_rad(struct sb *b, const big *coef, const big *k, int style)
 		put(b, ")");
 }
 
+/*
+ * The decimals of the denominators 2^e2 5^e5 (d25) written last, by
+ * (e2, e5): the same few come back on every line of a batch (10^-34 for
+ * the products of two 17-digit decimals), and a string is a pure
+ * function of the pair.  A direct-mapped table of DCACHE strings of up
+ * to DCACHE_LEN - 1 digits (10^126, the discriminant of 32-digit
+ * inputs); longer ones are not kept.
+ */
+#define DCACHE 64
+#define DCACHE_LEN 128
+
+static void
+put_den(struct sb *b, const rat *q)
+{
+	static struct {
+		int e2, e5;
+		char s[DCACHE_LEN];	/* "" when empty */
+	} c[DCACHE];
+	size_t h;
+
+	if (!q->d25) {
+		put_abs(b, &q->den);
+		return;
+	}
+	h = ((size_t)q->e2 * 31 + (size_t)q->e5) % DCACHE;
+	if (c[h].s[0] == '\0' || c[h].e2 != q->e2 || c[h].e5 != q->e5) {
+		if (q->den.n > 13 || big_to_dec_buf(c[h].s, sizeof c[h].s,
+		    &q->den) >= sizeof c[h].s) {
+			/* 13 limbs have up to 126 digits; the rest, or a
+			   string cut short, is not kept */
+			c[h].s[0] = '\0';
+			put_abs(b, &q->den);
+			return;
+		}
+		c[h].e2 = q->e2;
+		c[h].e5 = q->e5;
+	}
+	put(b, c[h].s);
+}
+
 /* A rational: ["-"] n ["/" d] */
 static void
 put_rat(struct sb *b, const rat *q)
@@ -1526,7 +1756,7 @@ put_rat(struct sb *b, const rat *q)
 	put_abs(b, &q->num);
 	if (big_cmp(&q->den, ONE) != 0) {
 		put(b, "/");
-		put_abs(b, &q->den);
+		put_den(b, q);
 	}
 }
 

@@ -135,6 +135,84 @@ rand_big(big *r, int maxlimbs)
 	return st;
 }
 
+/* big_to_dec_buf: the same string as big_to_dec, cut short safely. */
+static void
+test_to_dec_buf(void)
+{
+	big a;
+	char *s = NULL, buf[800];
+	int i, good;
+	size_t len, n, k;
+
+	big_init(&a);
+	for (i = 0; i < 200; i++) {
+		char id[32];
+
+		snprintf(id, sizeof id, "big-1.9.%d", i + 1);
+		if (!ok(id, rand_big(&a, i < 100 ? 8 : 70)) ||
+		    !ok(id, big_to_dec(&s, &a)))
+			continue;
+		len = strlen(s);
+		good = big_to_dec_buf(buf, sizeof buf, &a) == len &&
+		    (len >= sizeof buf || strcmp(buf, s) == 0);
+		for (n = 0; good && n < 30 && n < sizeof buf; n++) {
+			memset(buf, 'x', sizeof buf);
+			k = big_to_dec_buf(buf, n, &a);
+			good = k == len && (n == 0 ? buf[0] == 'x' :
+			    strncmp(buf, s, n - 1) == 0 &&
+			    buf[(n - 1 < len ? n - 1 : len)] == '\0');
+		}
+		snprintf(detail, sizeof detail, "%.200s", s);
+		check_report(good, id, "big_to_dec_buf = big_to_dec, cut short "
+		    "to 0..29 bytes", detail);
+		free(s);
+		s = NULL;
+	}
+	big_free(&a);
+}
+
+/* big_divmod onto its own operands, in the stack buffers (small) and in
+   fresh limbs (above 64 limbs): the same as into separate outputs. */
+static void
+test_divmod_alias(void)
+{
+	big a, b, q, r, x, y;
+	int i, good;
+	char id[32];
+
+	big_init(&a);
+	big_init(&b);
+	big_init(&q);
+	big_init(&r);
+	big_init(&x);
+	big_init(&y);
+	for (i = 0; i < 300; i++) {
+		snprintf(id, sizeof id, "big-2.9.%d", i + 1);
+		if (!ok(id, rand_big(&a, i % 2 ? 8 : 90)) ||
+		    !ok(id, rand_big(&b, i % 2 ? 5 : 70)))
+			continue;
+		if (b.n == 0 && !ok(id, big_set_i64(&b, 7)))
+			continue;
+		good = big_divmod(&q, &r, &a, &b) == BIG_OK &&
+		    big_copy(&x, &a) == BIG_OK && big_copy(&y, &b) == BIG_OK &&
+		    big_divmod(&x, &y, &x, &y) == BIG_OK &&
+		    big_cmp(&x, &q) == 0 && big_cmp(&y, &r) == 0 &&
+		    big_copy(&x, &a) == BIG_OK && big_copy(&y, &b) == BIG_OK &&
+		    big_divmod(&y, &x, &x, &y) == BIG_OK &&
+		    big_cmp(&y, &q) == 0 && big_cmp(&x, &r) == 0;
+		snprintf(detail, sizeof detail, "a %.300s b %.300s", dec(&a),
+		    dec(&b));
+		check_report(good, id, "big_divmod(a, b, a, b) and (b, a, a, b) "
+		    "= big_divmod(q, r, a, b)", detail);
+	}
+	big_free(&a);
+	big_free(&b);
+	big_free(&q);
+	big_free(&r);
+	big_free(&x);
+	big_free(&y);
+}
+
 /* 1. Small values, decimal in and out, syntax. */
 static void
 test_basic(void)
@@ -1374,6 +1452,189 @@ canonical(const rat *r)
 	return good;
 }
 
+/* A random decimal word: up to 20 digits, some ending in 5s and 0s, a
+   point somewhere, an exponent sometimes; or a double's exact value. */
+static int
+rand_dec25(rat *r)
+{
+	char buf[64];
+	int nd = 1 + (int)(rnd() % 20), i, k = 0, pt = (int)(rnd() % 22);
+
+	if (rnd() % 5 == 0)
+		return rat_from_double(r, ldexp((double)(int64_t)rnd(),
+		    -(int)(rnd() % 140)));
+	if (rnd() & 1)
+		buf[k++] = '-';
+	for (i = 0; i < nd; i++) {
+		if (i == pt)
+			buf[k++] = '.';
+		buf[k++] = (char)(i == nd - 1 && rnd() % 3 == 0 ? '5' :
+		    '0' + (int)(rnd() % 10));
+	}
+	if (rnd() % 4 == 0)
+		k += snprintf(buf + k, sizeof buf - (size_t)k, "e%d",
+		    (int)(rnd() % 41) - 20);
+	return rat_from_dec(r, buf, (size_t)k);
+}
+
+/* Does r's tag tell the truth: den = 2^e2 5^e5? */
+static int
+tag_true(const rat *r)
+{
+	big p, f;
+	int i, good;
+
+	if (!r->d25)
+		return 1;
+	big_init(&p);
+	big_init(&f);
+	good = r->e2 >= 0 && r->e5 >= 0 && big_set_i64(&p, 1) == BIG_OK &&
+	    big_set_i64(&f, 5) == BIG_OK;
+	for (i = 0; good && i < r->e5; i++)
+		good = big_mul(&p, &p, &f) == BIG_OK;
+	good = good && big_shl(&p, &p, (size_t)r->e2) == BIG_OK &&
+	    big_cmp(&p, &r->den) == 0;
+	big_free(&p);
+	big_free(&f);
+	return good;
+}
+
+/*
+ * 10b. The 2^e2 5^e5 denominators (big.h's d25): a sum, difference or
+ * product of two typed decimals or doubles is computed by the tagged
+ * path, and must be the same rational, in lowest terms, as the general
+ * path gives for the same operands untagged; its own tag must be true;
+ * in place too.
+ */
+static void
+test_rat_d25(void)
+{
+	rat a, b, c, ua, ub, uc;
+	char id[32];
+	int i, k, good, st = 0;
+	static const char ops[] = "+-*/";
+
+	st |= rat_init(&a) | rat_init(&b) | rat_init(&c);
+	st |= rat_init(&ua) | rat_init(&ub) | rat_init(&uc);
+	if (!ok("rat-5b", st))
+		goto out;
+	for (i = 0; i < 3000; i++) {
+		snprintf(id, sizeof id, "rat-5b.%d", i + 1);
+		if (!ok(id, rand_dec25(&a)) || !ok(id, rand_dec25(&b)) ||
+		    !ok(id, rat_copy(&ua, &a)) || !ok(id, rat_copy(&ub, &b)))
+			continue;
+		ua.d25 = ub.d25 = 0;
+		k = rat_sign(&b) ? i % 4 : i % 3;
+		good = a.d25 && b.d25 && tag_true(&a) && tag_true(&b);
+		st = k == 0 ? rat_add(&c, &a, &b) : k == 1 ?
+		    rat_sub(&c, &a, &b) : k == 2 ? rat_mul(&c, &a, &b) :
+		    rat_div(&c, &a, &b);
+		st |= k == 0 ? rat_add(&uc, &ua, &ub) : k == 1 ?
+		    rat_sub(&uc, &ua, &ub) : k == 2 ? rat_mul(&uc, &ua, &ub) :
+		    rat_div(&uc, &ua, &ub);
+		good = good && st == BIG_OK && canonical(&c) &&
+		    (c.d25 || k == 3) &&
+		    tag_true(&c) && big_cmp(&c.num, &uc.num) == 0 &&
+		    big_cmp(&c.den, &uc.den) == 0;
+		/* in place: a op= b */
+		st = k == 0 ? rat_add(&a, &a, &b) : k == 1 ?
+		    rat_sub(&a, &a, &b) : k == 2 ? rat_mul(&a, &a, &b) :
+		    rat_div(&a, &a, &b);
+		good = good && st == BIG_OK && tag_true(&a) &&
+		    big_cmp(&a.num, &c.num) == 0 && big_cmp(&a.den, &c.den) == 0;
+		/* dec() has four buffers: two calls of four */
+		k = snprintf(detail, sizeof detail, "a %s/%s b %s/%s: ",
+		    dec(&ua.num), dec(&ua.den), dec(&ub.num), dec(&ub.den));
+		snprintf(detail + k, sizeof detail - (size_t)k, "got %s/%s, "
+		    "untagged %s/%s", dec(&c.num), dec(&c.den), dec(&uc.num),
+		    dec(&uc.den));
+		k = rat_sign(&b) ? i % 4 : i % 3;
+		snprintf(what, sizeof what, "a %c b tagged = untagged, lowest "
+		    "terms, tag true, in place too", ops[k]);
+		check_report(good, id, what, detail);
+	}
+	/* rat_dot: the sum of signed products, against rat_mul and rat_add */
+	for (i = 0; i < 1000; i++) {
+		rat x[4], y[4], want, t;
+		const rat *xp[4], *yp[4];
+		signed char ng[4];
+		int n = 1 + i % 4, j;
+
+		snprintf(id, sizeof id, "rat-5b.d.%d", i + 1);
+		st = rat_init(&want) | rat_init(&t);
+		for (j = 0; j < n; j++) {
+			st |= rat_init(&x[j]) | rat_init(&y[j]);
+			st |= rand_dec25(&x[j]) | rand_dec25(&y[j]);
+			ng[j] = (signed char)(rnd() & 1);
+			xp[j] = &x[j];
+			yp[j] = &y[j];
+			st |= rat_mul(&t, &x[j], &y[j]);
+			st |= ng[j] ? rat_sub(&want, &want, &t) :
+			    rat_add(&want, &want, &t);
+		}
+		good = st == BIG_OK && rat_dot(&c, xp, yp, i % 5 ? ng : NULL,
+		    n) == BIG_OK;
+		if (good && i % 5 == 0) {
+			/* neg NULL: all added */
+			rat_set_zero(&want);
+			for (j = 0; j < n; j++)
+				good = good && rat_mul(&t, &x[j], &y[j]) == BIG_OK &&
+				    rat_add(&want, &want, &t) == BIG_OK;
+		}
+		good = good && canonical(&c) && tag_true(&c) &&
+		    big_cmp(&c.num, &want.num) == 0 &&
+		    big_cmp(&c.den, &want.den) == 0;
+		snprintf(detail, sizeof detail, "n %d: got %s/%s want %s/%s", n,
+		    dec(&c.num), dec(&c.den), dec(&want.num), dec(&want.den));
+		check_report(good, id, "rat_dot = the products added one by one",
+		    detail);
+		for (j = 0; j < n; j++) {
+			rat_free(&x[j]);
+			rat_free(&y[j]);
+		}
+		rat_free(&want);
+		rat_free(&t);
+	}
+	/* rat_axpy: o + t d against rat_mul and rat_add, t any rational */
+	for (i = 0; i < 1000; i++) {
+		rat t, want;
+
+		snprintf(id, sizeof id, "rat-5b.p.%d", i + 1);
+		st = rat_init(&t) | rat_init(&want);
+		st |= rand_dec25(&a) | rand_dec25(&b);
+		st |= i % 3 ? rand_rat(&t) : rand_dec25(&t);
+		if (i % 7 == 0)
+			rat_set_zero(i % 2 ? &t : &b);
+		st |= rat_mul(&want, &t, &b) | rat_add(&want, &want, &a);
+		good = st == BIG_OK && rat_axpy(&c, &a, &t, &b) == BIG_OK &&
+		    canonical(&c) && tag_true(&c) &&
+		    big_cmp(&c.num, &want.num) == 0 &&
+		    big_cmp(&c.den, &want.den) == 0;
+		snprintf(detail, sizeof detail, "got %s/%s want %s/%s",
+		    dec(&c.num), dec(&c.den), dec(&want.num), dec(&want.den));
+		check_report(good, id, "rat_axpy(o, t, d) = o + t*d", detail);
+		rat_free(&t);
+		rat_free(&want);
+	}
+	/* an untagged operand: BIG_EDOM, the result unchanged */
+	if (ok("rat-5b.e", rat_set_i64(&a, 1, 3)) &&
+	    ok("rat-5b.e", rat_set_i64(&c, 5, 8))) {
+		const rat *xp[1] = { &a }, *yp[1] = { &a };
+
+		st = rat_dot(&c, xp, yp, NULL, 1);
+		check_report(st == BIG_EDOM && !strcmp(dec(&c.num), "5") &&
+		    !strcmp(dec(&c.den), "8"), "rat-5b.e", "rat_dot of 1/3: "
+		    "BIG_EDOM, the result unchanged", "");
+	}
+out:
+	rat_free(&a);
+	rat_free(&b);
+	rat_free(&c);
+	rat_free(&ua);
+	rat_free(&ub);
+	rat_free(&uc);
+}
+
 /*
  * 10. Rational arithmetic: the harmonic number H30 (Python:
  * sum(Fraction(1, k) for k in range(1, 31))); then identities on random
@@ -1590,6 +1851,8 @@ int
 main(void)
 {
 	test_basic();
+	test_to_dec_buf();
+	test_divmod_alias();
 	test_known();
 #ifdef __SIZEOF_INT128__
 	test_vs_int128();
@@ -1606,6 +1869,7 @@ main(void)
 	test_rat_double();
 	test_rat_round();
 	test_rat_arith();
+	test_rat_d25();
 	test_rat_to_dec();
 	CHECK_EXIT();
 }

@@ -22,7 +22,7 @@
 extern long big_test_alloc_left;
 
 static big A, B, R, Q;
-static rat RA, RB, RR;
+static rat RA, RB, RR, TT;
 static char *S;
 static double X;
 static int C;
@@ -89,6 +89,16 @@ seti(big *a, const char *s)
 	(void)big_from_dec(a, s, strlen(s));
 }
 
+static int op_divmod_alias(void);
+static int op_rat_copy(void);
+static int op_rat_add25(void);
+static int op_rat_add25_alias(void);
+static int op_rat_mul25(void);
+static int op_rat_dot(void);
+static int op_rat_div25(void);
+static int op_rat_axpy(void);
+static int (*cur)(void);	/* the operation that setup prepares for */
+
 /* Fixed operands of several limbs, so that every operation allocates
    more than once. */
 static void
@@ -103,6 +113,23 @@ setup(void)
 	(void)rat_set_i64(&RA, -123456789012345678LL, 98765432109LL);
 	(void)rat_set_i64(&RB, 31415926535897932LL, -2718281828459LL);
 	(void)rat_set_i64(&RR, 1, 3);
+	/* onto its operands, a quotient and remainder that fit them are
+	   built on the stack (no allocation) below 65 limbs: A^8, 80 */
+	/* rat_copy copies into the room its output has: give it more to
+	   copy than RR holds, -3^200/B */
+	if (cur == op_rat_copy)
+		(void)rat_set_big(&RA, &A, &B);
+	if (cur == op_rat_axpy)
+		(void)rat_set_big(&TT, &A, &B);
+	if (cur == op_divmod_alias)
+		(void)(big_mul(&A, &A, &A) || big_mul(&A, &A, &A) ||
+		    big_mul(&A, &A, &A));
+	if (cur == op_rat_add25 || cur == op_rat_add25_alias ||
+	    cur == op_rat_mul25 || cur == op_rat_dot || cur == op_rat_div25 ||
+	    cur == op_rat_axpy) {
+		(void)rat_from_dec(&RA, "-1234567.8901234567890125", 24);
+		(void)rat_from_dec(&RB, "0.0031415926535897932384626", 26);
+	}
 	free(S);
 	S = NULL;
 }
@@ -161,6 +188,21 @@ static int op_rat_from_dec_frac(void)
 
 	return rat_from_dec(&RR, s, sizeof s - 1);
 }
+/* The 2^e2 5^e5 denominators' own path (big.h's d25): RA and RB are
+   decimals for these (setup). */
+static int op_rat_add25(void) { return rat_add(&RR, &RA, &RB); }
+static int op_rat_add25_alias(void) { return rat_sub(&RA, &RA, &RB); }
+static int op_rat_mul25(void) { return rat_mul(&RR, &RA, &RB); }
+static int op_rat_div25(void) { return rat_div(&RR, &RA, &RB); }
+/* o + t d with t = -3^200/B, o = RA, d = RB */
+static int op_rat_axpy(void) { return rat_axpy(&RR, &RA, &TT, &RB); }
+static int op_rat_dot(void)
+{
+	const rat *x[2] = { &RA, &RB }, *y[2] = { &RB, &RB };
+	static const signed char ng[2] = { 0, 1 };
+
+	return rat_dot(&RR, x, y, ng, 2);
+}
 static int op_rat_to_dec(void) { return rat_to_dec(&S, NULL, &RA, 30); }
 
 static const struct {
@@ -195,6 +237,12 @@ static const struct {
 	{ "rat_add in place", op_rat_add_alias, oRA },
 	{ "rat_sub", op_rat_sub, oRR },
 	{ "rat_mul", op_rat_mul, oRR },
+	{ "rat_add of decimals", op_rat_add25, oRR },
+	{ "rat_sub of decimals in place", op_rat_add25_alias, oRA },
+	{ "rat_mul of decimals", op_rat_mul25, oRR },
+	{ "rat_dot of decimals", op_rat_dot, oRR },
+	{ "rat_div of decimals", op_rat_div25, oRR },
+	{ "rat_axpy of decimals", op_rat_axpy, oRR },
 	{ "rat_div", op_rat_div, oRR },
 	{ "rat_cmp", op_rat_cmp, 0 },
 	{ "rat_from_double", op_rat_from_double, oRR },
@@ -223,8 +271,10 @@ main(void)
 	(void)rat_init(&RA);
 	(void)rat_init(&RB);
 	(void)rat_init(&RR);
+	(void)rat_init(&TT);
 	for (i = 0; i < sizeof ops / sizeof ops[0]; i++) {
 		snprintf(id, sizeof id, "bigoom-1.%zu", i + 1);
+		cur = ops[i].op;
 		setup();
 		refst = ops[i].op();
 		state(ref, sizeof ref, ALL);
@@ -287,6 +337,7 @@ main(void)
 	rat_free(&RA);
 	rat_free(&RB);
 	rat_free(&RR);
+	rat_free(&TT);
 	free(S);
 	CHECK_EXIT();
 }
