@@ -78,12 +78,13 @@ struct sprim {
 	union geom g;
 };
 
-/* A BVH node: its box, and either a leaf's primitives or its children
-   (the left child follows the node; right is the index of the other). */
+/* A BVH node: its box, and either a leaf's primitives or its children,
+   side by side at kids and kids + 1 (so that the two boxes a visit tests
+   are adjacent in memory: one fetch of 128 bytes, not two far apart). */
 struct node {
 	double lo[3], hi[3];
 	int first, count;	/* leaf: idx[first .. first+count) */
-	int right;
+	int kids;
 };
 
 /* A hit of --all. */
@@ -844,20 +845,22 @@ sah_split(struct bref *br, int first, int count, const double *clo,
 	return i;
 }
 
-static int
-build(struct scene *sc, struct bref *br, int first, int count, int depth)
+/* Node k (allocated by the caller) over br[first .. first+count). */
+static void
+build(struct scene *sc, struct bref *br, int k, int first, int count,
+    int depth)
 {
 	struct node *nd;
 	double clo[3], chi[3];
-	int k = sc->nnodes++, i, j, axis, mid;
+	int i, j, axis, mid, c;
 
 	nd = &sc->nodes[k];
 	nd->first = first;
 	nd->count = count;
-	nd->right = -1;
+	nd->kids = -1;
 	if (count <= LEAF_SIZE) {
 		box_of(br, first, count, nd->lo, nd->hi);
-		return k;
+		return;
 	}
 	for (j = 0; j < 3; j++) {
 		clo[j] = INFINITY;
@@ -878,18 +881,20 @@ build(struct scene *sc, struct bref *br, int first, int count, int depth)
 		mid = first + count / 2;
 		select_kth(br, first, first + count, mid, axis);
 	}
-	sc->nodes[k].count = 0;
-	build(sc, br, first, mid - first, depth + 1);
-	i = build(sc, br, mid, first + count - mid, depth + 1);
-	/* an inner box is the union of its children's (sc->nodes may not
-	   move: it was sized for all 2n - 1 nodes) */
+	/* the two children side by side (sc->nodes may not move: it was
+	   sized for all 2n - 1 nodes) */
+	c = sc->nnodes;
+	sc->nnodes += 2;
+	build(sc, br, c, first, mid - first, depth + 1);
+	build(sc, br, c + 1, mid, first + count - mid, depth + 1);
+	/* an inner box is the union of its children's */
 	nd = &sc->nodes[k];
-	nd->right = i;
+	nd->count = 0;
+	nd->kids = c;
 	for (j = 0; j < 3; j++) {
-		nd->lo[j] = MIN(sc->nodes[k + 1].lo[j], sc->nodes[i].lo[j]);
-		nd->hi[j] = MAX(sc->nodes[k + 1].hi[j], sc->nodes[i].hi[j]);
+		nd->lo[j] = MIN(sc->nodes[c].lo[j], sc->nodes[c + 1].lo[j]);
+		nd->hi[j] = MAX(sc->nodes[c].hi[j], sc->nodes[c + 1].hi[j]);
 	}
-	return k;
 }
 
 static void
@@ -922,9 +927,9 @@ build_bvh(struct scene *sc)
 	}
 	sc->nodes = grow(NULL, (size_t)(2 * sc->nb + 1) * sizeof *sc->nodes,
 	    what, sc->file, sc->n);
-	sc->nnodes = 0;
+	sc->nnodes = 1;
 	if (sc->nb > 0)
-		build(sc, br, 0, sc->nb, 0);
+		build(sc, br, 0, 0, sc->nb, 0);
 	sc->lbox = grow(NULL, (size_t)(sc->nb + 1) * sizeof *sc->lbox, what,
 	    sc->file, sc->n);
 	for (i = 0; i < sc->nb; i++) {
@@ -1195,8 +1200,8 @@ query(struct ctx *cx)
 			}
 			continue;
 		}
-		l = stack[sp].node + 1;
-		r = nd->right;
+		l = nd->kids;
+		r = l + 1;
 		hl = ray_box(cx->ray, &cx->inv, sc->nodes[l].lo, sc->nodes[l].hi, t0,
 		    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1, &tl);
 		hr = ray_box(cx->ray, &cx->inv, sc->nodes[r].lo, sc->nodes[r].hi, t0,
