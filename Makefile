@@ -349,7 +349,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
-FUZZ_TARGETS = num args line batch verdict obj
+FUZZ_TARGETS = num args line batch verdict obj exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c
@@ -409,6 +409,13 @@ $(FB)/fuzz_verdict: tests/fuzz/fuzz_verdict.c $(XVSRC) $(XVH) $(LIBSRC) \
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -Itests -o $@ tests/fuzz/fuzz_verdict.c \
 		$(XVSRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
 
+# The exact engine against the library, on the generator's doubles
+# written exactly (tests/fuzz/fuzz_exact.c).
+$(FB)/fuzz_exact: tests/fuzz/fuzz_exact.c $(XVSRC) $(XVH) $(FUZZ_CLISRC) \
+    $(LIBSRC) $(CLIH) $(LIBH) $(FB)/libfma.a
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -Itests -o $@ tests/fuzz/fuzz_exact.c \
+		$(XVSRC) $(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
+
 fuzz:
 	@if ! command -v $(FUZZCC) >/dev/null 2>&1; then \
 		echo "make fuzz: $(FUZZCC) not found: the libFuzzer targets" \
@@ -416,7 +423,7 @@ fuzz:
 		exit 2; \
 	fi
 	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line \
-	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj
+	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj $(FB)/fuzz_exact
 	@fail=0; \
 	for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/regress/$$t/*; \

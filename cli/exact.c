@@ -1015,31 +1015,37 @@ spoint(const xs *o, const xs *d, xs t, xs *p, int n)
  * A NaN (a method other than stable) agrees with no exact value: every
  * comparison with it is false, so it is tested first.
  */
-static void
+static int
 check(struct exact *X, const char *name, const xs *v, double x, double err)
 {
 	long double e, tol;
 
-	if (!X->agree || !SOK(*v) || cx->und)
-		return;
+	if (!SOK(*v) || cx->und)
+		return 0;
 	e = seval(*v);
 	tol = err + 32 * DBL_EPSILON * (fabsl(e) + sscale_of(*v) + fabs(x)) +
 	    DBL_MIN;
-	if (isnan(x) || fabsl(e - (long double)x) > tol) {
-		X->agree = 0;
+	if (!isnan(x) && fabsl(e - (long double)x) <= tol)
+		return 0;
+	/* the first disagreement is the one said */
+	if (X->agree)
 		snprintf(X->disagree, sizeof X->disagree, "%s: exact %.17Lg, "
 		    "library %.17g", name, e, x);
-	}
+	X->agree = 0;
+	return 1;
 }
 
+/* A verdict differs: X->vagree too (whatever a step said before). */
 static void
 verdict(struct exact *X, const char *what, int exact, int lib)
 {
-	if (X->agree && !cx->und && exact != lib) {
-		X->agree = 0;
+	if (cx->und || exact == lib)
+		return;
+	if (X->vagree)
 		snprintf(X->disagree, sizeof X->disagree, "%s: exact %d, "
 		    "library %d", what, exact, lib);
-	}
+	X->agree = 0;
+	X->vagree = 0;
 }
 
 static int
@@ -1131,7 +1137,13 @@ pair_hits(const struct exercise *ex, struct exact *X)
 	for (i = 0; i < r->nhits; i++) {
 		const rc_hit *h = &r->hits[i];
 
-		check(X, "t", &X->hit[i].t, h->t, h->t_err);
+		if (check(X, "t", &X->hit[i].t, h->t, h->t_err)) {
+			/* the promise broken is said, over a step's */
+			if (X->vagree && strncmp(X->disagree, "t: ", 3) != 0)
+				snprintf(X->disagree, sizeof X->disagree,
+				    "t: beyond t_err of the exact value");
+			X->vagree = 0;
+		}
 		for (j = 0; j < ex->dim; j++)
 			check(X, "point", &X->hit[i].p[j], h->point[j],
 			    fabs(ex->ray.d[j]) * h->t_err);
@@ -1246,6 +1258,40 @@ exact_sphere(const struct exercise *ex, struct exact *X)
 }
 
 /*
+ * What the library's height s = ((o - c).w + t d.w)/|w| of a root may be
+ * off by beside its own rounding: s cancels where the hit is near the
+ * plane through c across the axis, so its error is relative to the terms'
+ * magnitudes (sum |o_i - c_i||w_i| + |t| sum |d_i||w_i|)/|w|, not to s.
+ * Each dot product and the sum round by a few u of those (u =
+ * DBL_EPSILON/2; 6 roundings at most on a term's path, and |w| one
+ * more); 32 DBL_EPSILON of them is 64u, ten times that, the same spare
+ * as check's own 32 ulp.  (fuzz_exact found s = 6.4e-231 exactly, the
+ * library's 3.5e-230: a cancellation, not a wrong side.)
+ */
+static double
+s_scale(const struct exercise *ex, double t)
+{
+	const double *o = ex->ray.o, *d = ex->ray.d, *c = ex->g.cyl.c;
+	const double *w = ex->g.cyl.axis;
+	double mf = 0, md = 0, len;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		mf += fabs(o[i] - c[i]) * fabs(w[i]);
+		md += fabs(d[i]) * fabs(w[i]);
+	}
+	len = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+	if (!(len > 0) || !isfinite(t))
+		return 0;
+	/* and t's own error, at least the spacing of doubles at 0 where the
+	   exact root is below it and t = 0 (then s uses 0: fuzz_exact found
+	   s = -9.2e-169 exactly, the library's 6.7e-171 from t = 0 for an
+	   exact 1e-401, with |d.w| = 1e234) */
+	return (32 * DBL_EPSILON * (mf + fabs(t) * md) + 0x1p-1074 * md) /
+	    len;
+}
+
+/*
  * The cylinder's derivation redone exactly, step for step as the library
  * and show_cylinder take it: the projection across the axis, the side's
  * quadratic and roots, their heights, the caps.  One function, as
@@ -1296,9 +1342,15 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			X->s[i] = smul(sadd(fw, smul(X->root[i], dw)), il);
 			X->side_ok[i] = sgn(X, X->s[i]) >= 0 &&
 			    scmp(X, h, X->s[i]) >= 0;
-			check(X, "s", &X->s[i], st->s[i], 0);
-			verdict(X, "side in [0, h]", X->side_ok[i],
-			    st->side_ok[i]);
+			/* a root beyond the double range is an overflow (the
+			   library's t is DBL_MAX, its s that t's): nothing of
+			   it to compare */
+			if (fabs(st->q.t[i]) < DBL_MAX) {
+				check(X, "s", &X->s[i], st->s[i], s_scale(ex,
+				    st->q.t[i]));
+				verdict(X, "side in [0, h]", X->side_ok[i],
+				    st->side_ok[i]);
+			}
 		}
 		if (X->side_ok[i])
 			cand[nc++] = X->root[i];
@@ -1314,8 +1366,14 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			X->rho2[i] = sadd(sadd(smul(X->a, smul(t, t)),
 			    smul(X->b, t)), sadd(X->c, smul(r, r)));
 			X->cap_ok[i] = scmp(X, smul(r, r), X->rho2[i]) >= 0;
-			check(X, "cap t", &X->t_cap[i], st->t_cap[i], 0);
-			verdict(X, "cap within r", X->cap_ok[i], st->cap_ok[i]);
+			/* as a side root's: beyond the double range, the
+			   library's DBL_MAX is an overflow, not a value */
+			if (fabs(st->t_cap[i]) < DBL_MAX) {
+				check(X, "cap t", &X->t_cap[i], st->t_cap[i],
+				    0);
+				verdict(X, "cap within r", X->cap_ok[i],
+				    st->cap_ok[i]);
+			}
 			if (X->cap_ok[i])
 				cand[nc++] = t;
 		}
@@ -1536,6 +1594,26 @@ exact_box(const struct exercise *ex, struct exact *X)
 		X->kase = RC_CASE_HIT;
 	else
 		X->kase = RC_CASE_BEHIND;
+	if (ex->res.flags & RC_FLAG_OVERFLOW) {
+		/*
+		 * The library's convention (raycalc(1), NUMERICAL ACCURACY):
+		 * a t beyond the double range is an overflow, not a hit, and
+		 * its slab ends are infinite.  The exact run checks the claim
+		 * instead of the case: an end of the exact interval is beyond
+		 * DBL_MAX (long double holds it; found by fuzz_exact).
+		 */
+		long double elo = X->tmin.inf ? 0 : fabsl(seval(X->tmin.v));
+		long double ehi = X->tmax.inf ? 0 : fabsl(seval(X->tmax.v));
+
+		if (X->agree && !cx->und && !(elo > DBL_MAX || ehi > DBL_MAX)) {
+			X->agree = 0;
+			snprintf(X->disagree, sizeof X->disagree, "overflow: "
+			    "exact t_min %.6Lg, t_max %.6Lg are doubles", elo,
+			    ehi);
+		}
+		pair_hits(ex, X);
+		return;
+	}
 	verdict(X, "case", X->kase, ex->res.kase);
 	if (!X->tmin.inf && !X->tmax.inf) {
 		check(X, "tmin", &X->tmin.v, st->tmin, 0);
@@ -1582,7 +1660,22 @@ exact_bary(const struct exercise *ex, struct exact *X)
 		/* (AP.N)/|N| = (AP.N) sqrt(1/N.N) */
 		X->dist = smul(sdot(X->ap, X->bN, 3),
 		    ssqrt(sdiv(S(qi(1)), X->bden).a));
-		check(X, "distance", &X->dist, br->steps.dist, 0);
+		/* it cancels for a point near the plane: its error is
+		   relative to sum |AP_i N_i| / |N| (the library's is a few
+		   ulp of that; 32 DBL_EPSILON is check's spare), not to the
+		   distance (fuzz_exact: exact 2.6e-222, the library's 0) */
+		{
+			const double *nv = br->steps.normal;
+			double m = 0, nl = sqrt(nv[0] * nv[0] + nv[1] * nv[1] +
+			    nv[2] * nv[2]);
+
+			for (i = 0; i < 3; i++)
+				m += fabs(ex->p[i] - ex->g.tri.A[i]) *
+				    fabs(nv[i]);
+			check(X, "distance", &X->dist, br->steps.dist,
+			    nl > 0 && isfinite(m / nl) ? 32 * DBL_EPSILON * m /
+			    nl : 0);
+		}
 	}
 	X->bary[1] = sdiv(X->num2, X->bden);
 	X->bary[2] = sdiv(X->num3, X->bden);
@@ -1621,6 +1714,7 @@ exact_compute(const struct exercise *ex, struct exact *X)
 	memset(X, 0, sizeof *X);
 	cx = X;
 	X->agree = 1;
+	X->vagree = 1;
 	if (prims[ex->prim].kernel)
 		ray_interval(ex, X);
 	prims[ex->prim].exact(ex, X);

@@ -91,6 +91,10 @@ struct exact {
 	int ok;			/* every value below is valid */
 	char why[200];		/* otherwise the first reason, one line */
 	int agree;		/* verdict and numbers agree with lib/ */
+	int vagree;		/* what lib/ promises agrees: every verdict
+				   and case, and each hit's t within t_err
+				   (a step's value may not, where it cancels
+				   past lib/'s precision) */
 	char disagree[300];	/* otherwise what differs */
 	int kase;		/* enum rc_case, decided exactly */
 	int nhits;
