@@ -39,18 +39,19 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
-	cli/big.h
+	cli/big.h cli/xround.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o \
-	$(B)/cli/diag.o $(B)/cli/svg.o
+	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
-	$(B)/clone_dump $(B)/clone_dump_nofma $(B)/test_big $(B)/test_bigoom
+	$(B)/clone_dump $(B)/clone_dump_nofma $(B)/test_big $(B)/test_bigoom \
+	$(B)/test_xround
 
 all: $(B)/raycalc $(B)/libraycalc.a
 
@@ -173,6 +174,9 @@ $(B)/cli/svg.o: cli/svg.c cli/svg.h $(CLIH)
 $(B)/cli/big.o: cli/big.c cli/big.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/big.c
+$(B)/cli/xround.o: cli/xround.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/xround.c
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
@@ -185,13 +189,20 @@ TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
-	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o
+	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o \
+	$(B)/cli/xround.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
     $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
 	    $(B)/libraycalc.a $(LDLIBS)
 $(B)/test_big: tests/test_big.c tests/check.h cli/big.h $(B)/cli/big.o
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_big.c $(B)/cli/big.o $(LDLIBS)
+# The exact values' correct rounding against tests/xround_table.py's.
+$(B)/test_xround: tests/test_xround.c tests/check.h tests/xround_cases.h \
+    cli/xround.h cli/exact.h cli/big.h cli/num.h $(B)/cli/xround.o \
+    $(B)/cli/big.o $(B)/cli/numfmt.o
+	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_xround.c $(B)/cli/xround.o \
+		$(B)/cli/big.o $(B)/cli/numfmt.o $(LDLIBS)
 # big.c again, with the allocator that fails on demand (BIG_TEST_ALLOC).
 $(B)/test_bigoom: tests/test_bigoom.c tests/check.h cli/big.c cli/big.h
 	$(CC) $(ALL_CFLAGS) -DBIG_TEST_ALLOC -Icli -o $@ tests/test_bigoom.c \
@@ -349,7 +360,7 @@ FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
-	cli/diag.c cli/svg.c cli/big.c
+	cli/diag.c cli/svg.c cli/big.c cli/xround.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

@@ -102,4 +102,12 @@ const char *num_strerror(int status);
 #define NUM_BUFSZ	40
 size_t	num_format(char *buf, double x, int digits);
 
+/*
+ * The layout of num_format for digits found elsewhere (the exact
+ * values' correct rounding, xround.c): dig[0..n-1], 1 <= n <= 20 digits
+ * with no trailing zero and dig[0] != '0', the leading one at 10^e10,
+ * negative when neg, into buf (NUM_BUFSZ bytes); the length.
+ */
+size_t	num_layout(char *buf, int neg, const char *dig, size_t n, int e10);
+
 #endif

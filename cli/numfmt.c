@@ -9,6 +9,7 @@
  * shortest digits come from Ryu where the compiler has 128-bit integers
  * (its tables in ryu_tables.h), else from a search that reads back.
  */
+#include <assert.h>
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
@@ -367,14 +368,15 @@ ryu_digits(double ax, char *dig, int *e10out)
 #endif
 
 /* Lay out dig[0..n-1] (leading digit at 10^e10) as num.h describes. */
-static size_t
-layout(char *buf, int neg, const char *dig, size_t n, int e10)
+size_t
+num_layout(char *buf, int neg, const char *dig, size_t n, int e10)
 {
 	char rev[8];
 	char *p = buf;
 	size_t k;
 	int i;
 
+	assert(n >= 1 && n <= 20 && dig[0] != '0' && dig[n - 1] != '0');
 	if (neg)
 		*p++ = '-';
 	if (e10 >= -6 && e10 <= 20) {
@@ -459,5 +461,5 @@ num_format(char *buf, double x, int digits)
 #endif
 	else
 		n = trim_zeros(dig, round_digits(ax, digits, dig, &e10));
-	return layout(buf, x < 0, dig, n, e10);
+	return num_layout(buf, x < 0, dig, n, e10);
 }

@@ -5,7 +5,8 @@
 #
 # Every check prints "ok ID description" or "FAIL ID description: why"
 # (tests/check.h).  In order: the unit tests (test_num, test_lib,
-# test_stiff, test_need, test_api, test_big, test_bigoom; test_table: the
+# test_stiff, test_need, test_api, test_big, test_bigoom, test_xround;
+# test_table: the
 # table of primitives against --help and the man page), the FMA copies
 # against the plain kernels (clone_dump), the golden CLI tests (tgolden on
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
@@ -144,7 +145,7 @@ unit() {
 # last.
 unit test_verdict &
 VPID=$!
-for t in test_num test_lib test_stiff test_need test_api test_big test_bigoom; do
+for t in test_num test_lib test_stiff test_need test_api test_big test_bigoom test_xround; do
 	unit "$t"
 	section "$TMP/$t.out"
 done

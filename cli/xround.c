@@ -1,0 +1,427 @@
+/*
+ * xround.c: exact values correctly rounded to doubles and decimals (see
+ * xround.h).
+ *
+ * Everything reduces to one exact question, the sign of v - m for a
+ * rational m, asked with big.h's arithmetic: for v = a + b*sqrt(k),
+ * a - m and b*sqrt(k) either share a sign, or the larger of
+ * (a - m)^2 and b^2*k decides it.  Nothing is approximate but the
+ * starting guesses, and a bad guess only costs more questions.
+ */
+#include <assert.h>
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "num.h"
+#include "xround.h"
+
+/* Bit patterns of the nonnegative doubles are ordered as the values. */
+#define INF_BITS 0x7FF0000000000000u
+
+static double
+from_bits(uint64_t u)
+{
+	double x;
+
+	memcpy(&x, &u, sizeof x);
+	return x;
+}
+
+static uint64_t
+to_bits(double x)
+{
+	uint64_t u;
+
+	memcpy(&u, &x, sizeof u);
+	return u;
+}
+
+/* As exact_valid (exact.c), which this file does not link: both parts
+   are there. */
+static int
+valid(const xs *v)
+{
+	return v->a.r != NULL && v->b.r != NULL;
+}
+
+/* Is v a rational (no radical, or a zero coefficient of it)? */
+static int
+is_rat(const xs *v)
+{
+	return v->k == NULL || rat_sign(v->b.r) == 0;
+}
+
+int
+xr_cmp(const xs *v, const rat *m, int *c)
+{
+	rat d;
+	big l, r;
+	int st, sa, sb, cc;
+
+	assert(v != NULL && c != NULL);
+	if (!valid(v))
+		return -1;
+	if (rat_init(&d) != BIG_OK) {
+		rat_free(&d);
+		return -1;
+	}
+	st = m ? rat_sub(&d, v->a.r, m) : rat_copy(&d, v->a.r);
+	sa = rat_sign(&d);
+	sb = is_rat(v) ? 0 : rat_sign(v->b.r);
+	if (st == BIG_OK) {
+		if (sb == 0)
+			*c = sa;
+		else if (sa == 0 || sa == sb)
+			*c = sb;
+		else {
+			/* |a - m| against |b| sqrt(k), both squared */
+			big_init(&l);
+			big_init(&r);
+			st = big_mul(&l, &d.num, &v->b.r->den) ||
+			    big_mul(&l, &l, &l) ||
+			    big_mul(&r, &v->b.r->num, &d.den) ||
+			    big_mul(&r, &r, &r) || big_mul(&r, &r, v->k);
+			cc = big_cmpabs(&l, &r);
+			*c = cc > 0 ? sa : cc < 0 ? sb : 0;
+			big_free(&l);
+			big_free(&r);
+		}
+	}
+	rat_free(&d);
+	return st == BIG_OK ? 0 : -1;
+}
+
+/*
+ * The sign of |v| - m for m >= 0, where s = sign(v) != 0:
+ * s * sign(v - s*m).
+ */
+static int
+cmp_abs(const xs *v, int s, rat *m, int *c)
+{
+	int st = 0;
+
+	assert(s == 1 || s == -1);
+	if (s < 0)
+		st = big_neg(&m->num, &m->num);
+	if (st == BIG_OK && xr_cmp(v, m, c) == 0) {
+		*c *= s;
+		st = s < 0 ? big_neg(&m->num, &m->num) : 0;
+		return st == BIG_OK ? 0 : -1;
+	}
+	return -1;
+}
+
+/* sign(|v| - x) for the finite double x >= 0. */
+static int
+cmp_abs_dbl(const xs *v, int s, double x, int *c)
+{
+	rat m;
+	int st;
+
+	assert(x >= 0 && isfinite(x));
+	st = rat_init(&m) || rat_from_double(&m, x) || cmp_abs(v, s, &m, c);
+	rat_free(&m);
+	return st ? -1 : 0;
+}
+
+/* |v| ~ from its parts, in long double: a guess, however rough. */
+static long double
+guess_part(const big *a, long *e)
+{
+	long double m = 0;
+	size_t i, lo = a->n > 3 ? a->n - 3 : 0;
+
+	for (i = a->n; i > lo; i--)
+		m = m * 4294967296.0L + a->d[i - 1];
+	*e = (long)(32 * lo);
+	return a->neg ? -m : m;
+}
+
+static long double
+guess_rat(const rat *q)
+{
+	long en, ed;
+	long double n = guess_part(&q->num, &en), d = guess_part(&q->den, &ed);
+
+	return ldexpl(n / d, (int)(en - ed));
+}
+
+static double
+guess(const xs *v)
+{
+	long e;
+	long double k, x = guess_rat(v->a.r);
+
+	if (!is_rat(v)) {
+		k = guess_part(v->k, &e);
+		if (e % 2) {
+			k *= 2;
+			e--;
+		}
+		x += guess_rat(v->b.r) * ldexpl(sqrtl(k), (int)(e / 2));
+	}
+	return (double)fabsl(x);
+}
+
+/*
+ * The double nearest to |v| (s = sign(v) != 0), for a surd: find lo, hi
+ * adjacent patterns with lo <= |v| < hi (hi = INF_BITS standing for
+ * 2^1024), galloping from the guess and bisecting, then compare |v|
+ * with their midpoint.  *u its bit pattern (INF_BITS: beyond range).
+ */
+static int
+nearest_abs(const xs *v, int s, uint64_t *u)
+{
+	uint64_t lo, hi, t, step, u0;
+	double g = guess(v);
+	rat m, h;
+	int c, st;
+
+	u0 = !isfinite(g) ? INF_BITS - 1 : g == 0 ? 1 : to_bits(g);
+	if (cmp_abs_dbl(v, s, from_bits(u0), &c))
+		return -1;
+	if (c == 0) {
+		*u = u0;
+		return 0;
+	}
+	if (c > 0) {
+		lo = u0;
+		for (step = 1;; step *= 2) {
+			t = INF_BITS - lo > step ? lo + step : INF_BITS;
+			if (t == INF_BITS) {
+				hi = t;
+				break;
+			}
+			if (cmp_abs_dbl(v, s, from_bits(t), &c))
+				return -1;
+			if (c == 0) {
+				*u = t;
+				return 0;
+			}
+			if (c < 0) {
+				hi = t;
+				break;
+			}
+			lo = t;
+		}
+	} else {
+		hi = u0;
+		/* |v| > 0 = the double of pattern 0 */
+		for (step = 1;; step *= 2) {
+			t = hi > step ? hi - step : 0;
+			if (t == 0) {
+				lo = 0;
+				break;
+			}
+			if (cmp_abs_dbl(v, s, from_bits(t), &c))
+				return -1;
+			if (c == 0) {
+				*u = t;
+				return 0;
+			}
+			if (c > 0) {
+				lo = t;
+				break;
+			}
+			hi = t;
+		}
+	}
+	while (hi - lo > 1) {
+		t = lo + (hi - lo) / 2;
+		if (cmp_abs_dbl(v, s, from_bits(t), &c))
+			return -1;
+		if (c == 0) {
+			*u = t;
+			return 0;
+		}
+		if (c > 0)
+			lo = t;
+		else
+			hi = t;
+	}
+	/* the midpoint (lo + hi)/2, with 2^1024 for INF_BITS */
+	rat_init(&m);
+	rat_init(&h);
+	st = rat_from_double(&m, from_bits(lo));
+	if (st == BIG_OK && hi == INF_BITS) {
+		st = big_set_i64(&h.num, 1) || big_shl(&h.num, &h.num, 1024);
+		st = st || rat_add(&m, &m, &h);
+	} else if (st == BIG_OK)
+		st = rat_from_double(&h, from_bits(hi)) || rat_add(&m, &m, &h);
+	st = st || rat_set_i64(&h, 1, 2) || rat_mul(&m, &m, &h) ||
+	    cmp_abs(v, s, &m, &c);
+	rat_free(&m);
+	rat_free(&h);
+	if (st)
+		return -1;
+	*u = c < 0 || (c == 0 && lo % 2 == 0) ? lo : hi;
+	return 0;
+}
+
+int
+xr_double(const xs *v, double *x)
+{
+	uint64_t u;
+	int s;
+
+	assert(v != NULL && x != NULL);
+	if (!valid(v))
+		return -1;
+	if (is_rat(v)) {
+		int st = rat_to_double(x, v->a.r);
+
+		return st == BIG_OK || st == BIG_ERANGE ? 0 : -1;
+	}
+	if (xr_cmp(v, NULL, &s))
+		return -1;
+	if (s == 0) {
+		*x = 0;
+		return 0;
+	}
+	if (nearest_abs(v, s, &u))
+		return -1;
+	*x = s * (u == INF_BITS ? INFINITY : from_bits(u));
+	return 0;
+}
+
+/* m = num/den * 10^e (num, den > 0 small). */
+static int
+scaled(rat *m, int64_t num, int64_t den, int e)
+{
+	big n, d, ten;
+	int i, st;
+
+	big_init(&n);
+	big_init(&d);
+	big_init(&ten);
+	st = big_set_i64(&n, num) || big_set_i64(&d, den) ||
+	    big_set_i64(&ten, 10);
+	for (i = 0; !st && i < (e < 0 ? -e : e); i++)
+		st = big_mul(e < 0 ? &d : &n, e < 0 ? &d : &n, &ten);
+	st = st || rat_set_big(m, &n, &d);
+	big_free(&n);
+	big_free(&d);
+	big_free(&ten);
+	return st;
+}
+
+/* sign(|v| - num * 10^e), num > 0 (s = sign(v) != 0). */
+static int
+cmp_pow(const xs *v, int s, int64_t num, int64_t den, int e, int *c)
+{
+	rat m;
+	int st;
+
+	if (rat_init(&m) != BIG_OK) {
+		rat_free(&m);
+		return -1;
+	}
+	st = scaled(&m, num, den, e) || cmp_abs(v, s, &m, c);
+	rat_free(&m);
+	return st ? -1 : 0;
+}
+
+/*
+ * |v| (s = sign(v)) rounded half to even to n <= 17 significant
+ * digits, as M (n digits) times 10^(*e10 - n + 1).  Exactly, in three
+ * steps, each started from the rounding of v's double x (which is close
+ * to v, but not within a digit where x is subnormal): the decade
+ * 10^E <= |v| < 10^(E+1); F = floor(|v| / 10^(E-n+1)), from the guess
+ * or else by bisection over the n-digit integers; then F or F + 1 by
+ * the midpoint, ties to the even one.  F + 1 = 10^n is 10^(n-1) in the
+ * next decade.
+ */
+static int
+round_dec(const xs *v, int s, double x, int n, uint64_t *mant, int *e10)
+{
+	char tmp[64], *p;
+	uint64_t M = 0, lo10 = 1, lo, hi, mid;
+	int i, e, c, c2;
+
+	assert(n >= 1 && n <= 17 && x != 0 && isfinite(x));
+	for (i = 1; i < n; i++)
+		lo10 *= 10;
+	snprintf(tmp, sizeof tmp, "%.*e", n - 1, fabs(x));
+	for (p = tmp; *p && *p != 'e'; p++)
+		if (*p >= '0' && *p <= '9')
+			M = M * 10 + (uint64_t)(*p - '0');
+	e = (int)strtol(p + 1, NULL, 10);
+	/* the decade: x is within a factor 2 of v, so a step or two */
+	for (;;) {
+		if (cmp_pow(v, s, 1, 1, e, &c))
+			return -1;
+		if (c < 0) {
+			e--;
+			continue;
+		}
+		if (cmp_pow(v, s, 1, 1, e + 1, &c))
+			return -1;
+		if (c >= 0) {
+			e++;
+			continue;
+		}
+		break;
+	}
+	/* F: the guess M when M <= |v|/10^g < M + 1, else bisect */
+	if (M < lo10 || M >= 10 * lo10)
+		M = lo10;
+	if (cmp_pow(v, s, (int64_t)M, 1, e - n + 1, &c) ||
+	    cmp_pow(v, s, (int64_t)M + 1, 1, e - n + 1, &c2))
+		return -1;
+	if (c < 0 || c2 >= 0) {
+		/* lo <= |v|/10^g < hi */
+		lo = lo10;
+		hi = 10 * lo10;
+		while (hi - lo > 1) {
+			mid = lo + (hi - lo) / 2;
+			if (cmp_pow(v, s, (int64_t)mid, 1, e - n + 1, &c))
+				return -1;
+			if (c >= 0)
+				lo = mid;
+			else
+				hi = mid;
+		}
+		M = lo;
+	}
+	/* the midpoint M + 1/2 */
+	if (cmp_pow(v, s, (int64_t)(2 * M + 1), 2, e - n + 1, &c))
+		return -1;
+	if (c > 0 || (c == 0 && M % 2 == 1)) {
+		if (++M == 10 * lo10) {
+			M = lo10;
+			e++;
+		}
+	}
+	*mant = M;
+	*e10 = e;
+	return 0;
+}
+
+size_t
+xr_format(char *buf, const xs *v, int digits)
+{
+	char dig[24];
+	uint64_t M;
+	double x;
+	int s, e10, i, n;
+
+	assert(buf != NULL && v != NULL);
+	if (xr_double(v, &x))
+		return 0;
+	if (digits <= 0 || x == 0 || !isfinite(x))
+		return num_format(buf, x, digits);
+	n = digits > 17 ? 17 : digits;
+	s = x < 0 ? -1 : 1;
+	if (round_dec(v, s, x, n, &M, &e10))
+		return 0;
+	for (i = n - 1; i >= 0; i--) {
+		dig[i] = (char)('0' + M % 10);
+		M /= 10;
+	}
+	while (n > 1 && dig[n - 1] == '0')
+		n--;
+	return num_layout(buf, s < 0, dig, (size_t)n, e10);
+}
