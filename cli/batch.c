@@ -197,7 +197,8 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 	int i, n, bad = 0;
 
 	/* --brief is the default: the answer only, as a script wants it. */
-	need = op->json ? RC_NEED_EVERYTHING : RC_NEED_T | RC_NEED_POINT;
+	need = op->json || op->exact == 1 ? RC_NEED_EVERYTHING :
+	    RC_NEED_T | RC_NEED_POINT;
 	out_set_unbuffered(op->unbuffered);
 	if (reader_open(&rd, 0, line_max()) != 0)
 		cli_die("out of memory for the line buffer of standard input");
@@ -222,7 +223,10 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		out_set_dim(ex.dim);
 		if (op->json)
 			show_json(&ex, op);
-		else if (!prims[prim].brief(&ex, op->digits))
+		else if (op->exact == 1 ? !show_brief(&ex, op, NULL) :
+		    !prims[prim].brief(&ex, op->digits))
+			/* the doubles' answer, for speed, unless --exact asks
+			   for the exercise as typed */
 			out_raw("miss\n", 5);
 		out_line_done();
 	}

@@ -298,8 +298,14 @@ int	bench_main(int argc, char **argv);
    interval is not the default; the interval alone, "[4.5, ∞)". */
 void	show_ray(const rc_ray *ray);
 void	show_interval(const rc_ray *ray);
-void	show_text(const struct exercise *ex, const struct opts *op);
-void	show_brief(const struct exercise *ex, int digits);
+/*
+ * The derivation, and the --brief line (1 when one was printed); both
+ * follow the exercise as typed when the exact run (unless op->exact is
+ * 0) is complete, else the library's answer, and return or set in *hit
+ * the truth of exit status 0 for the reading they showed.
+ */
+int	show_text(const struct exercise *ex, const struct opts *op);
+int	show_brief(const struct exercise *ex, const struct opts *op, int *hit);
 void	show_json(const struct exercise *ex, const struct opts *op);
 
 #endif

@@ -3,6 +3,7 @@
  * Keys are written in a fixed order; numbers use the shared shortest
  * round-trip formatter; infinities are the strings "inf" and "-inf".
  */
+#include <assert.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -10,13 +11,16 @@
 #include "cli.h"
 #include "exact.h"
 #include "out.h"
+#include "num.h"
 #include "prim.h"
+#include "xround.h"
 
 static int first;
 
 /* The exact values (NULL under --no-exact): exact.h has the grammar. */
 static struct exact xx;
 static const struct exact *X;
+static int jdigits;		/* --digits */
 
 static void
 key(const char *k)
@@ -83,6 +87,61 @@ jvec(const char *k, const double *v, int n)
 {
 	key(k);
 	jvec_raw(v, n);
+}
+
+/*
+ * The exact value v correctly rounded (xround.h), the decimal the text
+ * prints for it, into d (NUM_BUFSZ bytes); its length, 0 when v is not
+ * valid (or memory ran out).
+ */
+static size_t
+xfmt(char *d, const xs *v)
+{
+	return exact_valid(v) ? xr_format(d, v, jdigits) : 0;
+}
+
+/* d as a JSON number; "inf"/"-inf" beyond the range of doubles. */
+static void
+xnum_out(const char *d, size_t n)
+{
+	if (strcmp(d, "inf") == 0 || strcmp(d, "-inf") == 0)
+		out_jstr(d);
+	else
+		out_raw(d, n);
+}
+
+static void
+xnum(const char *k, const xs *v)
+{
+	char d[NUM_BUFSZ];
+	size_t n = xfmt(d, v);
+
+	if (n == 0)
+		return;
+	key(k);
+	xnum_out(d, n);
+}
+
+/* An array of n <= 3 rounded exact values, or nothing if one is not. */
+static void
+xnum_arr(const char *k, const xs *v, int n)
+{
+	char d[3][NUM_BUFSZ];
+	size_t len[3];
+	int i;
+
+	assert(n >= 1 && n <= 3);
+	for (i = 0; i < n; i++)
+		if ((len[i] = xfmt(d[i], &v[i])) == 0)
+			return;
+	key(k);
+	out_c('[');
+	for (i = 0; i < n; i++) {
+		if (i)
+			out_c(',');
+		xnum_out(d[i], len[i]);
+	}
+	out_c(']');
 }
 
 /* A string of the exact value; "inf"/"-inf" for an infinite slab end. */
@@ -266,9 +325,17 @@ exact_tail(void)
 	/* a radicand may keep a square factor (exact.h): exact, not simplest */
 	if (X->unsimplified)
 		jbool("exact_radicand_unsimplified", 1);
+	/* an agreement is claimed only from a complete exact run */
+	if (!X->ok)
+		return;
 	jbool("exact_agrees", X->agree);
-	if (!X->agree)
+	if (!X->agree) {
 		jstr("exact_disagreement", X->disagree);
+		/* why, for a script: the typed numbers are not all doubles,
+		   or else the library's own arithmetic */
+		jstr("exact_disagreement_reason", X->rounded ?
+		    "inputs_rounded" : "computation");
+	}
 }
 
 void
@@ -291,6 +358,9 @@ json_hits_ray(const struct exercise *ex, const struct opts *op)
 		if (X && X->hits_paired) {
 			xstr("t_exact", &X->hit[i].t);
 			xarr("point_exact", X->hit[i].p, ex->dim);
+			/* the decimals of the text: those rounded */
+			xnum("t_rounded", &X->hit[i].t);
+			xnum_arr("point_rounded", X->hit[i].p, ex->dim);
 		}
 		jvec("point", h->point, ex->dim);
 		jvec("normal", h->normal, ex->dim);
@@ -505,8 +575,10 @@ json_triangle(const struct exercise *ex)
 	jvec("dots", s->dots, 3);
 	jbool("inside", s->inside);
 	jvec("barycentric", s->bary, 3);
-	if (X && X->kase == RC_CASE_INSIDE)
+	if (X && X->kase == RC_CASE_INSIDE) {
 		xarr("barycentric_exact", X->bary, 3);
+		xnum_arr("barycentric_rounded", X->bary, 3);
+	}
 }
 
 void
@@ -555,8 +627,10 @@ json_bary(const struct exercise *ex)
 		jvec("normal", ex->bres.steps.normal, 3);
 		jnum("distance", ex->bres.steps.dist);
 	}
-	if (X)
+	if (X) {
 		xarr("barycentric_exact", X->bary, 3);
+		xnum_arr("barycentric_rounded", X->bary, 3);
+	}
 }
 
 void
@@ -566,6 +640,7 @@ show_json(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 
 	X = NULL;
+	jdigits = op->digits;
 	if (op->exact != 0) {
 		/* --exact was checked before printing (exact_required) */
 		(void)exact_compute(ex, &xx);

@@ -123,7 +123,8 @@ cli_version(void)
 static unsigned
 need_for(const struct opts *op, const char *svg)
 {
-	if (op->brief && !op->json && svg == NULL)
+	/* the exact engine and the typed answer read the steps */
+	if (op->brief && !op->json && svg == NULL && op->exact == 0)
 		return RC_NEED_T | RC_NEED_POINT;
 	return RC_NEED_EVERYTHING;
 }
@@ -143,7 +144,7 @@ main(int argc, char **argv)
 	struct input in;
 	const char *method_word = NULL, *svg = NULL;
 	char err[512], list[128];
-	int i, prim = -1, ascii_opt = 0, nopt_end = 0;
+	int i, prim = -1, ascii_opt = 0, nopt_end = 0, hit;
 
 	memset(&op, 0, sizeof op);
 	memset(&in, 0, sizeof in);
@@ -249,11 +250,14 @@ main(int argc, char **argv)
 		die("%s", err);
 	if (svg && strcmp(svg, "-") == 0)
 		return finish(exercise_hit(&ex) ? 0 : 1);
+	/* JSON's "hit" and hits are the library's, and so its status is;
+	   the text and --brief follow the exercise as typed (show.c) */
+	hit = exercise_hit(&ex);
 	if (op.json)
 		show_json(&ex, &op);
 	else if (op.brief)
-		show_brief(&ex, op.digits);
+		(void)show_brief(&ex, &op, &hit);
 	else
-		show_text(&ex, &op);
-	return finish(exercise_hit(&ex) ? 0 : 1);
+		hit = show_text(&ex, &op);
+	return finish(hit ? 0 : 1);
 }

@@ -6,6 +6,7 @@
  * exercise is decided.  Symbols are UTF-8 here and spelled out by out.c
  * under --ascii.
  */
+#include <assert.h>
 #include <langinfo.h>
 #include <math.h>
 #include <stdio.h>
@@ -17,6 +18,7 @@
 #include "num.h"
 #include "out.h"
 #include "prim.h"
+#include "xround.h"
 
 static const char *const sub[3] = { "₁", "₂", "₃" };
 
@@ -27,9 +29,89 @@ static const char *const sub[3] = { "₁", "₂", "₃" };
 static struct exact xx;
 static const struct exact *X;
 static int xstyle, xdigits;
+/*
+ * The exercise shown: the one given, or (typed set) the exercise as
+ * typed, whose answer and hits are the exact engine's (typed.c), when
+ * its run was complete.  Its hits are then X->hit[] one to one.
+ */
+static struct exercise tx;
+static int typed;
 
 #define XV(f) (X ? &X->f : NULL)
-#define XH(i, f) (X && X->hits_paired ? &X->hit[i].f : NULL)
+#define XH(i, f) (X && (X->hits_paired || typed) ? &X->hit[i].f : NULL)
+
+/*
+ * The decimal of a number into d (NUM_BUFSZ bytes): its exact value v
+ * correctly rounded when v is valid (xround.h), else the double x, to
+ * --digits.  One quantity is so printed the same way in every step.
+ */
+static size_t
+dec(char *d, const xs *v, double x)
+{
+	size_t n = v && exact_valid(v) ? xr_format(d, v, xdigits) : 0;
+
+	return n ? n : num_format(d, x == 0 ? 0 : x, xdigits);
+}
+
+/* The decimal alone (as %g, infinities as out_num writes them). */
+static void
+xd(const xs *v, double x)
+{
+	char d[NUM_BUFSZ];
+
+	if (!isfinite(x)) {
+		out_num(x);
+		return;
+	}
+	out_raw(d, dec(d, v, x));
+}
+
+/* As xd, in parentheses when negative (as %p). */
+static void
+xd_p(const xs *v, double x)
+{
+	char d[NUM_BUFSZ];
+	size_t n;
+
+	if (!isfinite(x)) {
+		out_f("%p", x);
+		return;
+	}
+	n = dec(d, v, x);
+	if (d[0] == '-')
+		out_c('(');
+	out_raw(d, n);
+	if (d[0] == '-')
+		out_c(')');
+}
+
+/* The three λs as decimals, "(l1, l2, l3)", and the line's end. */
+static void
+xdvec3(const xs *v, const double *x)
+{
+	int i;
+
+	out_c('(');
+	for (i = 0; i < 3; i++) {
+		out_s(i ? ", " : "");
+		xd(v ? &v[i] : NULL, x[i]);
+	}
+	out_s(")\n");
+}
+
+/* A vector of decimals, "(x, y, z)" in the current dimension (as %v). */
+static void
+xdvec(const xs *v, const double *x)
+{
+	int i;
+
+	out_c('(');
+	for (i = 0; i < out_dim(); i++) {
+		out_s(i ? ", " : "");
+		xd(v ? &v[i] : NULL, x[i]);
+	}
+	out_c(')');
+}
 
 /* v's exact form, whatever its length (e[] below only compares). */
 static void
@@ -55,9 +137,7 @@ xn(const xs *v, double x)
 		out_num(x);
 		return;
 	}
-	if (x == 0)
-		x = 0;
-	num_format(d, x, xdigits);
+	dec(d, v, x);
 	exact_str(e, sizeof e, v, xstyle);
 	if (strcmp(e, d) != 0) {
 		out_exact(v);
@@ -71,19 +151,19 @@ static void
 xvec(const xs *v, const double *x)
 {
 	char e[200], d[NUM_BUFSZ];
-	int i, same = 1, dec = 1, n = out_dim();
+	int i, same = 1, isdec = 1, n = out_dim();
 
 	for (i = 0; v && i < n; i++) {
 		if (!exact_valid(&v[i]) || !isfinite(x[i])) {
 			v = NULL;
 			break;
 		}
-		num_format(d, x[i] == 0 ? 0 : x[i], xdigits);
+		dec(d, &v[i], x[i]);
 		exact_str(e, sizeof e, &v[i], xstyle);
 		if (strcmp(e, d) != 0)
 			same = 0;
 		if (!exact_is_decimal(&v[i], d))
-			dec = 0;
+			isdec = 0;
 	}
 	if (v && !same) {
 		out_c('(');
@@ -91,9 +171,9 @@ xvec(const xs *v, const double *x)
 			out_s(i ? ", " : "");
 			out_exact(&v[i]);
 		}
-		out_s(dec ? ") = " : ") ≈ ");
+		out_s(isdec ? ") = " : ") ≈ ");
 	}
-	out_f("%v", x);
+	xdvec(v, x);
 }
 
 /* Work out the exact values; --exact insists on them (nothing printed yet). */
@@ -106,11 +186,14 @@ exact_setup(const struct exercise *ex, const struct opts *op)
 	X = NULL;
 	xdigits = op->digits;
 	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
+	typed = 0;
+	tx = *ex;
 	if (op->exact == 0)
 		return;
 	/* --exact was checked before printing (exact_required) */
 	(void)exact_compute(ex, &xx);
 	X = &xx;
+	typed = typed_exercise(ex, X, &tx);
 }
 
 /* The one line saying where exact arithmetic stopped, or disagrees. */
@@ -120,7 +203,11 @@ exact_note(void)
 	if (X && !X->ok)
 		out_f("note: exact values stop here: %s; the derivation goes "
 		    "on in floating point\n", X->why);
-	if (X && !X->agree)
+	if (X && !X->agree && typed && X->rounded)
+		out_f("note: the exercise as typed and the doubles the library "
+		    "computes with disagree (%s); shown: the exercise as "
+		    "typed\n", X->disagree);
+	else if (X && !X->agree)
 		out_f("note: the exact values disagree with the floating-point "
 		    "ones (%s)\n", X->disagree);
 }
@@ -311,18 +398,25 @@ flat_faces(int sg, enum face *face)
 static void
 hit_line(const struct exercise *ex)
 {
-	const rc_hit *h = &ex->res.hits[ex->res.nearest];
+	int k = ex->res.nearest;
+	const rc_hit *h = &ex->res.hits[k];
 	double dd = 0, len;
 	int i;
 
 	for (i = 0; i < ex->dim; i++)
 		dd += ex->ray.d[i] * ex->ray.d[i];
 	len = sqrt(dd);
-	if (len != 1)
+	if (len != 1) {
 		out_f("note: |d| = %g ≠ 1: t counts in units of |d|; the "
-		    "distance along the ray is |d|·t = %g·%p = %g\n", len, len,
-		    h->t, len * h->t);
-	out_f("hit: t = %g at %v\n", h->t, h->point);
+		    "distance along the ray is |d|·t = %g·", len, len);
+		xd_p(XH(k, t), h->t);
+		out_f(" = %g\n", len * h->t);
+	}
+	out_s("hit: t = ");
+	xd(XH(k, t), h->t);
+	out_s(" at ");
+	xdvec(XH(k, p[0]), h->point);
+	out_s("\n");
 }
 
 /* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16"; v its exact value */
@@ -362,8 +456,10 @@ exact_on_end(const struct exercise *ex)
 	const rc_result *r = &ex->res;
 	int i, said = 0;
 
-	if (X == NULL || !X->ok || !X->agree || !X->hits_paired ||
-	    X->nhits != r->nhits)
+	/* the exercise as typed is shown (typed) even where the readings
+	   disagree, and its hits are X's */
+	if (X == NULL || !X->ok || !(X->agree || typed) ||
+	    !(X->hits_paired || typed) || X->nhits != r->nhits)
 		return 0;
 	for (i = 0; i < r->nhits; i++) {
 		int on_lo, on_hi;
@@ -441,7 +537,9 @@ interval_step(const struct exercise *ex, int step, const char *const *labels)
 	for (i = 0; i < r->nhits; i++) {
 		const rc_hit *h = &r->hits[i];
 
-		out_f("   %s = %g %s", labels[i], h->t, h->front ? "✓" : "✗");
+		out_f("   %s = ", labels[i]);
+		xd(XH(i, t), h->t);
+		out_s(h->front ? " ✓" : " ✗");
 		if (!h->front && (h->t == ex->ray.tmin || h->t == ex->ray.tmax))
 			out_s(" (exactly, just outside)");
 	}
@@ -566,8 +664,11 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	if (ex->method == RC_METHOD_HAINES)
 		haines_disc(ex, q, step);
 	else {
-		out_f("%d. discriminant  Δ = b² − 4·a·c′ = %g − %p = ", step,
-		    q->b2, q->ac4);
+		out_f("%d. discriminant  Δ = b² − 4·a·c′ = ", step);
+		xd(XV(b2), q->b2);
+		out_s(" − ");
+		xd_p(XV(ac4), q->ac4);
+		out_s(" = ");
 		xn(XV(disc), q->disc);
 	}
 	if (r->kase == RC_CASE_TWO)
@@ -838,8 +939,10 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			out_f("%d. height along the axis  s = (r(t) − c)·ŵ, kept "
 			    "when 0 ≤ s ≤ h = %g\n", step++, s->h);
 			for (i = 0; i < n; i++) {
-				out_f("     t%s = %g:  s = ", n > 1 ? sub[i] : "",
+				out_f("     t%s = ", n > 1 ? sub[i] : "");
+				xd(X && X->nroots == n ? &X->root[i] : NULL,
 				    q->t[i]);
+				out_s(":  s = ");
 				xn(XV(s[i]), s->s[i]);
 				out_f("  %s\n", s->side_ok[i] ? "∈ [0, h] ✓" :
 				    "∉ [0, h] ✗");
@@ -871,12 +974,15 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		out_s("miss: the ray does not meet the cylinder\n");
 		return;
 	}
-	if (s->finite && r->nhits > 1)
-		out_f("     the line enters and leaves the solid at t = %g and "
-		    "%g\n", r->hits[0].t, r->hits[1].t);
-	else if (s->finite)
-		out_f("     the line enters and leaves the solid at t = %g\n",
-		    r->hits[0].t);
+	if (s->finite) {
+		out_s("     the line enters and leaves the solid at t = ");
+		xd(XH(0, t), r->hits[0].t);
+		if (r->nhits > 1) {
+			out_s(" and ");
+			xd(XH(1, t), r->hits[1].t);
+		}
+		out_s("\n");
+	}
 	if (s->finite && r->nhits == 1)
 		out_s("     (a single point: the line touches the cylinder)\n");
 	points(r, step++);
@@ -938,12 +1044,20 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		return;
 	}
 	if (r->nhits == 0) {
-		out_f("3. t = %g / %g\n", s->num, s->den);
+		out_s("3. t = ");
+		xd(XV(num), s->num);
+		out_s(" / ");
+		xd(XV(den), s->den);
+		out_s("\n");
 		flags_notes(ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
-	out_f("3. t = %g / %p = ", s->num, s->den);
+	out_s("3. t = ");
+	xd(XV(num), s->num);
+	out_s(" / ");
+	xd_p(XV(den), s->den);
+	out_s(" = ");
 	show_t("", &r->hits[0], op, XH(0, t));
 	out_s("\n");
 	points(r, 4);
@@ -1129,7 +1243,8 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 		xvec(XV(cross[i][0]), s->cross[i]);
 		out_s("   ·N = ");
 		xn(XV(dots[i]), s->dots[i]);
-		out_f("  %s\n", s->dots[i] >= 0 ? "≥ 0" : "< 0");
+		out_f("  %s\n", xsgn(XV(dots[i]), s->dots[i]) >= 0 ? "≥ 0" :
+		    "< 0");
 	}
 	if (r->flags & RC_FLAG_DISAGREE)
 		out_f("     note: P lies within rounding of an edge; the %s "
@@ -1331,11 +1446,19 @@ show_bary(const struct exercise *ex, const struct opts *op)
 	xvec(XV(ap[0]), s->ap);
 	out_s("\n");
 	if (ex->dim == 2) {
-		out_f("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %p = ", s->num2, s->den);
+		out_s("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= ");
+		xd(XV(num2), s->num2);
+		out_s(" / ");
+		xd_p(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[1]), l[1]);
-		out_f("\n3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %p = ", s->num3, s->den);
+		out_s("\n3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= ");
+		xd(XV(num3), s->num3);
+		out_s(" / ");
+		xd_p(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[2]), l[2]);
 		out_s("\n");
 	} else {
@@ -1348,11 +1471,17 @@ show_bary(const struct exercise *ex, const struct opts *op)
 			    "orthogonal projection");
 		}
 		out_s("\n");
-		out_f("2. λ₂ = ((AP × AC)·N) / (N·N) = %g / %g = ", s->num2,
-		    s->den);
+		out_s("2. λ₂ = ((AP × AC)·N) / (N·N) = ");
+		xd(XV(num2), s->num2);
+		out_s(" / ");
+		xd(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[1]), l[1]);
-		out_f("\n3. λ₃ = ((AB × AP)·N) / (N·N) = %g / %g = ", s->num3,
-		    s->den);
+		out_s("\n3. λ₃ = ((AB × AP)·N) / (N·N) = ");
+		xd(XV(num3), s->num3);
+		out_s(" / ");
+		xd(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[2]), l[2]);
 		out_s("\n");
 	}
@@ -1366,12 +1495,13 @@ show_bary(const struct exercise *ex, const struct opts *op)
 			if (z[i])
 				out_f("%s%s", k++ ? " = " : "", lam[i]);
 		out_f(" = 0 exactly   → P is %s (%s counts as inside)\n"
-		    "inside (%s): λ = (%g, %g, %g)\n", where, k == 1 ?
-		    "a point of an edge" : "a vertex", where, l[0], l[1], l[2]);
-	} else if (ex->bres.inside)
-		out_f("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = "
-		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
-	else {
+		    "inside (%s): λ = ", where, k == 1 ?
+		    "a point of an edge" : "a vertex", where);
+		xdvec3(XV(bary[0]), l);
+	} else if (ex->bres.inside) {
+		out_s("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = ");
+		xdvec3(XV(bary[0]), l);
+	} else {
 		for (i = 0; i < 3; i++)
 			sg[i] = xsgn(XV(bary[i]), l[i]);
 		out_s("5. ");
@@ -1382,19 +1512,63 @@ show_bary(const struct exercise *ex, const struct opts *op)
 		    "some λ < 0   → P is outside the triangle");
 		if (k)
 			beyond_edges(sg);
-		out_f("\noutside: λ = (%g, %g, %g)\n", l[0], l[1], l[2]);
+		out_s("\noutside: λ = ");
+		xdvec3(XV(bary[0]), l);
 	}
 }
 
-void
+int
 show_text(const struct exercise *ex, const struct opts *op)
 {
 	exact_setup(ex, op);
-	prims[ex->prim].text(ex, op);
+	prims[tx.prim].text(&tx, op);
+	return exercise_hit(&tx);
 }
 
-void
-show_brief(const struct exercise *ex, int digits)
+/*
+ * The --brief line of the exercise as typed: "t x y z" of the nearest
+ * hit in front (nothing on a miss), or "l1 l2 l3", each the exact value
+ * correctly rounded.  1 when a line was printed.
+ */
+static int
+brief_typed(const struct exercise *ex)
 {
-	(void)prims[ex->prim].brief(ex, digits);
+	int i, k = ex->res.nearest;
+
+	if (prims[ex->prim].kernel == NULL) {
+		for (i = 0; i < 3; i++) {
+			out_s(i ? " " : "");
+			xd(&X->bary[i], ex->bres.lambda[i]);
+		}
+		out_s("\n");
+		return 1;
+	}
+	if (!ex->res.hit)
+		return 0;
+	assert(k >= 0 && k < X->nhits);
+	xd(&X->hit[k].t, ex->res.hits[k].t);
+	for (i = 0; i < ex->dim; i++) {
+		out_s(" ");
+		xd(&X->hit[k].p[i], ex->res.hits[k].point[i]);
+	}
+	out_s("\n");
+	return 1;
+}
+
+int
+show_brief(const struct exercise *ex, const struct opts *op, int *hit)
+{
+	struct opts o = *op;
+	int printed;
+
+	/* no symbols in the brief line: the exact engine's style unused */
+	o.ascii = 1;
+	exact_setup(ex, &o);
+	if (typed)
+		printed = brief_typed(&tx);
+	else
+		printed = prims[ex->prim].brief(ex, op->digits);
+	if (hit)
+		*hit = exercise_hit(&tx);
+	return printed;
 }

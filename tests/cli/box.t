@@ -179,14 +179,16 @@ $ raycalc --json --method=inverse box o=3,0.5,1.5 d=-4,0,0 min=0,0,0 max=2,2,2
 # t_max and hits.  The answer is right; the y slab is NaN where the exact
 # one has t_near = -inf, and the exact check says so, not that the
 # library found the origin outside the slab ("slab between: exact 1,
-# library 0", as it once did).
+# library 0", as it once did).  Every input is a double, so the reason
+# is the computation (the method's NaN), not rounded inputs.  The exact
+# ts and points are integers: rounded, they are 1, (1,0) and 2, (2,0).
 test box-6.4 --method=inverse, origin on a plane of a d = 0 slab: NaN, right answer
 $ raycalc --json box o=0,0 d=1,0 min=1,0 max=2,1 --method=inverse
-~ "hit":true,"hits":[{"t":1,"t_exact":"1","point_exact":["1","0"],"point":[1,0],"normal":[-1,0],"front":true},{"t":2,"t_exact":"2","point_exact":["2","0"],"point":[2,0],"normal":[1,0],"front":true}]
+~ "hit":true,"hits":[{"t":1,"t_exact":"1","point_exact":["1","0"],"t_rounded":1,"point_rounded":[1,0],"point":[1,0],"normal":[-1,0],"front":true},{"t":2,"t_exact":"2","point_exact":["2","0"],"t_rounded":2,"point_rounded":[2,0],"point":[2,0],"normal":[1,0],"front":true}]
 ~ {"axis":"y","t_at_min":null,"t_at_max":"inf","t_near":null,"t_far":"inf","swapped":false,"zero":false}
 ~ "tmin":1,"tmax":2,"case":"hit","nonfinite":true,
 ~ {"t_near":"-inf","t_far":"inf"}],"tmin":"1","tmax":"2","case":"hit"}
-~ "exact_agrees":false,"exact_disagreement":"slab y t_near: exact -inf, library nan, 0*inf: d_y = 0 and the origin lies on a plane of the slab"}
+~ "exact_agrees":false,"exact_disagreement":"slab y t_near: exact -inf, library nan, 0*inf: d_y = 0 and the origin lies on a plane of the slab","exact_disagreement_reason":"computation"}
 ? 0
 
 # The same in text: the method's own formula (min - o)*(1/d), the NaN

@@ -239,7 +239,7 @@ $ raycalc --ascii cylinder o=1/2,0,10 d=0,0,-2 r=2 h=4
 # (p - c)_perp / r = (1,0,0)/1 = (1,0,0); it was once printed as [0,0,0].
 test cylinder-8.1 a ray in the side: normal (p - c)_perp / r = (1,0,0)
 $ raycalc --json cylinder o=1,0,0 d=0,0,1 c=0,0,0 r=1
-~ "hit":true,"hits":[{"t":0,"t_err":0,"t_exact":"0","point_exact":["1","0","0"],"point":[1,0,0],"normal":[1,0,0],"front":true,"part":"side"}],"steps":{"case":"parallel","a":0,"b":0,"c":0,
+~ "hit":true,"hits":[{"t":0,"t_err":0,"t_exact":"0","point_exact":["1","0","0"],"t_rounded":0,"point_rounded":[1,0,0],"point":[1,0,0],"normal":[1,0,0],"front":true,"part":"side"}],"steps":{"case":"parallel","a":0,"b":0,"c":0,
 ~ "exact_agrees":true
 ? 0
 
@@ -247,7 +247,7 @@ $ raycalc --json cylinder o=1,0,0 d=0,0,1 c=0,0,0 r=1
 # axis is z, so d_perp = (0,0,0) and f_perp = (1,0,0) have no rounding).
 test cylinder-8.2 a ray in the side, textbook and qroots: the same normal
 $ raycalc --json --method=textbook cylinder o=1,0,0 d=0,0,1; raycalc --json --method=qroots cylinder o=1,0,0 d=0,0,1
-~ "hits":[{"t":0,"t_exact":"0","point_exact":["1","0","0"],"point":[1,0,0],"normal":[1,0,0],"front":true,"part":"side"}],"steps":{"case":"parallel"
+~ "hits":[{"t":0,"t_exact":"0","point_exact":["1","0","0"],"t_rounded":0,"point_rounded":[1,0,0],"point":[1,0,0],"normal":[1,0,0],"front":true,"part":"side"}],"steps":{"case":"parallel"
 ? 0
 
 # interval-5.1's ray with tmin = 3: the hit is at t = 3, p = (1,0,3);

@@ -193,17 +193,26 @@ $ raycalc -q plane o=0,0,0 d=0,0,1 n=0,0,1 D=5 tmax=4; echo $?; raycalc -q plane
 > 5 0 0 5
 ? 0
 
-# Judged on the exact t: o = 0, d = (10,0,0), n = (1,0,0), D = 1 give
-# t = 1/10 exactly (1 and 10 are doubles, the quotient is not).  tmin=0.1
-# is the double nearest 0.1, 0.1000000000000000055511151231257827 > 1/10:
-# the exact t lies just below it, so it is no hit, though t prints as
-# 0.1 (it rounds to the same double).  The exact check reads the typed 0.1
-# as 1/10, in which t is, and says they disagree.  tmax=0.1 holds t.
-test interval-2.5 judged on the exact t: tmin=0.1 excludes t = 1/10
+# The exercise as typed decides (issue 13 item 3): o = 0, d = (10,0,0),
+# n = (1,0,0), D = 1 give t = 1/10 exactly.  Typed, tmin=0.1 is 1/10 too:
+# t = tmin, an end of the interval, which counts, so it is a hit (exit
+# 0) with p = (1,0,0).  The library sees tmin as the double nearest 0.1,
+# 0.1000000000000000055511151231257827 > 1/10, and its exact t lies just
+# below: no hit for the doubles, which the note says in one line.  (Until
+# the typed reading decided, this was the doubles' miss, exit 1.)  Under
+# --no-exact the doubles decide: the miss, "exactly, just outside".
+test interval-2.5 the exercise as typed: tmin=0.1 holds t = 1/10
 $ raycalc --ascii plane o=0,0,0 d=10,0,0 n=1,0,0 D=1 tmin=0.1
 ~ 3. t = 1 / 10 = 1/10 = 0.1
+~ 6. in the ray's interval [0.1, inf) (tmin <= t <= tmax):   t = 0.1 ok
+~ note: the exercise as typed and the doubles the library computes with disagree (front: exact 1, library 0; the typed inputs were rounded to doubles, and the library computes with those); shown: the exercise as typed
+~ note: t = 0.1 is exactly tmin = 0.1, an end of the interval, which counts (tmin <= t <= tmax)
+~ hit: t = 0.1 at (1, 0, 0)
+? 0
+
+test interval-2.5b --no-exact: the doubles exclude t = 1/10 from tmin=0.1
+$ raycalc --ascii --no-exact plane o=0,0,0 d=10,0,0 n=1,0,0 D=1 tmin=0.1
 ~ 6. in the ray's interval [0.1, inf) (tmin <= t <= tmax):   t = 0.1 no (exactly, just outside)
-~ note: the exact values disagree with the floating-point ones (front: exact 1, library 0; the typed inputs were rounded to doubles, and the library computes with those)
 ~ miss: no intersection in [0.1, inf)
 ? 1
 
@@ -306,7 +315,7 @@ $ raycalc -q cylinder o=1,0,0 d=0,0,1 tmin=3; raycalc --ascii cylinder o=1,0,0 d
 test interval-5.1b a ray in the cylinder's surface: JSON, exact agreement
 $ raycalc --json cylinder o=1,0,0 d=0,0,1 tmin=3
 ~ "tmin":3,"tmax":"inf","hit":true,"hits":[{"t":3,
-~ "t_exact":"3","point_exact":["1","0","3"],"point":[1,0,3],
+~ "t_exact":"3","point_exact":["1","0","3"],"t_rounded":3,"point_rounded":[1,0,3],"point":[1,0,3],
 ~ "front":true,"part":"side"}]
 ~ "case":"parallel"
 ~ "exact_agrees":true

@@ -54,9 +54,11 @@ $ raycalc -q --digits=3 plane o=0,0,0 d=0,0,3 n=0,0,1 D=1
 > 0.333 0 0 1
 ? 0
 
+# --digits rounds the exact value, t = 1/3, to 17 digits: 0.3...3 (17
+# threes); the double nearest 1/3 would give 0.33333333333333331.
 test options-2.3 --digits=17
 $ raycalc -q --digits=17 plane o=0,0,0 d=0,0,3 n=0,0,1 D=1
-> 0.33333333333333331 0 0 1
+> 0.33333333333333333 0 0 1
 ? 0
 
 # Display only: the exit status stays (a hit) and so does the verdict.

@@ -1,0 +1,246 @@
+/*
+ * typed.c: the exercise as typed (issue 13 item 3).  When the exact
+ * engine finished (X->ok), the derivation, --brief and the exit status
+ * follow its reading of the words as typed, not the library's of their
+ * nearest doubles: 0.3 means 3/10.  typed_exercise makes a copy of the
+ * exercise whose answer is the exact one, every number in it the exact
+ * value correctly rounded (xround.c), so that the printers, which read
+ * an exercise, show that reading without knowing it.
+ *
+ * What the exact engine does not hold (the unit normals, a hit's part)
+ * is the library's where the two readings have the same hits, else
+ * computed here from the rounded point by the kernel's own formula.
+ */
+#include <assert.h>
+#include <math.h>
+#include <string.h>
+
+#include "cli.h"
+#include "xround.h"
+
+/* *x = v rounded, if v is valid and its double finite; else unchanged.
+   1 when set. */
+static int
+rnd(const xs *v, double *x)
+{
+	double y;
+
+	if (xr_double(v, &y) != 0 || !isfinite(y))
+		return 0;
+	*x = y;
+	return 1;
+}
+
+static void
+unit(double *v, int n)
+{
+	double s = 0;
+	int i;
+
+	for (i = 0; i < n; i++)
+		s += v[i] * v[i];
+	s = sqrt(s);
+	for (i = 0; s > 0 && i < n; i++)
+		v[i] /= s;
+}
+
+/* Is the exact t inside the typed interval [tmin, tmax]? */
+static int
+in_interval(const struct exact *X, const xs *t, int *in)
+{
+	int lo, hi = -1;
+
+	assert(X->ray_lo.k == NULL && (X->ray_hi_inf || X->ray_hi.k == NULL));
+	if (xr_cmp(t, X->ray_lo.a.r, &lo) != 0 ||
+	    (!X->ray_hi_inf && xr_cmp(t, X->ray_hi.a.r, &hi) != 0))
+		return -1;
+	*in = lo >= 0 && hi <= 0;
+	return 0;
+}
+
+/*
+ * The normal and part of typed hit i at point p, where the library has
+ * no hit paired with it: the kernels' formulas (raycalc.h), on the
+ * library's doubles of the primitive.
+ */
+static void
+normal_of(const struct exercise *ex, const struct exact *X, int i,
+    rc_hit *h)
+{
+	const rc_result *r = &ex->res;
+	const double *w = r->steps.cylinder.w;
+	double f[3], fw = 0;
+	int j, n = ex->dim;
+
+	memset(h->normal, 0, sizeof h->normal);
+	h->part = RC_PART_SURFACE;
+	switch (ex->prim) {
+	case P_SPHERE:
+		for (j = 0; j < n; j++)
+			h->normal[j] = (h->point[j] - ex->g.sphere.c[j]) /
+			    ex->g.sphere.r;
+		break;
+	case P_CYLINDER:
+		for (j = 0; j < 2 && X->caps; j++)
+			if (exact_equal(&X->hit[i].t, &X->t_cap[j])) {
+				h->part = j ? RC_PART_CAP1 : RC_PART_CAP0;
+				for (n = 0; n < 3; n++)
+					h->normal[n] = j ? w[n] : -w[n];
+				return;
+			}
+		for (j = 0; j < 3; j++) {
+			f[j] = h->point[j] - ex->g.cyl.c[j];
+			fw += f[j] * w[j];
+		}
+		for (j = 0; j < 3; j++)
+			h->normal[j] = (f[j] - fw * w[j]) / ex->g.cyl.r;
+		break;
+	case P_PLANE:
+		memcpy(h->normal, ex->g.plane.n, sizeof h->normal);
+		unit(h->normal, n);
+		break;
+	case P_TRIANGLE:
+		memcpy(h->normal, r->steps.triangle.normal, sizeof h->normal);
+		unit(h->normal, 3);
+		break;
+	case P_BOX:
+		/* the face of the slab whose t_near (entry) or t_far (exit)
+		   this t is */
+		for (j = 0; j < n; j++) {
+			double s = ex->ray.d[j] > 0 ? 1 : -1;
+
+			if (X->t_near[j].inf || X->t_far[j].inf)
+				continue;
+			if (exact_equal(&X->hit[i].t, &X->t_near[j].v))
+				h->normal[j] = -s;
+			else if (exact_equal(&X->hit[i].t, &X->t_far[j].v))
+				h->normal[j] = s;
+			else
+				continue;
+			h->part = RC_PART_FACE_X + j;
+			break;
+		}
+		break;
+	default:
+		break;
+	}
+}
+
+/* The steps that the derivation branches on or prints beside the case. */
+static void
+typed_steps(const struct exercise *ex, const struct exact *X, rc_result *r)
+{
+	int i;
+
+	switch (ex->prim) {
+	case P_SPHERE:
+		if (ex->method == RC_METHOD_GEOMETRIC)
+			break;
+		for (i = 0; i < X->nroots; i++)
+			(void)rnd(&X->root[i], &r->steps.sphere.t[i]);
+		break;
+	case P_CYLINDER:
+		for (i = 0; i < X->nroots; i++) {
+			(void)rnd(&X->root[i], &r->steps.cylinder.q.t[i]);
+			(void)rnd(&X->s[i], &r->steps.cylinder.s[i]);
+			r->steps.cylinder.side_ok[i] = X->side_ok[i];
+		}
+		for (i = 0; i < 2 && X->caps; i++) {
+			(void)rnd(&X->t_cap[i], &r->steps.cylinder.t_cap[i]);
+			(void)rnd(&X->rho2[i], &r->steps.cylinder.rho2[i]);
+			r->steps.cylinder.cap_ok[i] = X->cap_ok[i];
+		}
+		break;
+	case P_PLANE:
+		if (X->kase == RC_CASE_ONE)
+			(void)rnd(&X->t, &r->steps.plane.t);
+		break;
+	case P_TRIANGLE:
+		if (ex->method == RC_METHOD_MT || X->kase == RC_CASE_PARALLEL)
+			break;
+		r->steps.triangle.inside = X->inside;
+		(void)rnd(&X->t, &r->steps.triangle.t);
+		for (i = 0; i < 3; i++) {
+			(void)rnd(&X->P[i], &r->steps.triangle.p[i]);
+			(void)rnd(&X->bary[i], &r->steps.triangle.bary[i]);
+			(void)rnd(&X->dots[i], &r->steps.triangle.dots[i]);
+		}
+		break;
+	case P_BOX:
+		if (!X->tmin.inf)
+			(void)rnd(&X->tmin.v, &r->steps.box.tmin);
+		if (!X->tmax.inf)
+			(void)rnd(&X->tmax.v, &r->steps.box.tmax);
+		break;
+	default:
+		break;
+	}
+}
+
+static int
+typed_ray(const struct exercise *ex, const struct exact *X,
+    struct exercise *t)
+{
+	rc_result *r = &t->res;
+	int i, j, in;
+
+	assert(X->nhits >= 0 && X->nhits <= RC_MAX_HITS);
+	r->kase = X->kase;
+	r->nhits = X->nhits;
+	r->hit = 0;
+	r->nearest = -1;
+	for (i = 0; i < X->nhits; i++) {
+		rc_hit *h = &r->hits[i];
+
+		if (X->hits_paired)
+			*h = ex->res.hits[i];
+		else
+			memset(h, 0, sizeof *h);
+		if (!rnd(&X->hit[i].t, &h->t) ||
+		    in_interval(X, &X->hit[i].t, &in) != 0)
+			return -1;
+		for (j = 0; j < ex->dim; j++)
+			if (!rnd(&X->hit[i].p[j], &h->point[j]))
+				return -1;
+		/* the library has no t of its own here: the bound is that
+		   of the correct rounding, half an ulp */
+		if (!X->hits_paired) {
+			normal_of(ex, X, i, h);
+			h->t_err = (nextafter(fabs(h->t), INFINITY) -
+			    fabs(h->t)) / 2;
+		}
+		if (!X->hits_paired && ex->prim == P_TRIANGLE)
+			for (j = 0; j < 3; j++)
+				(void)rnd(&X->bary[j], &h->bary[j]);
+		h->front = in;
+		if (in && !r->hit) {
+			r->hit = 1;
+			r->nearest = i;
+		}
+	}
+	typed_steps(ex, X, r);
+	return 0;
+}
+
+int
+typed_exercise(const struct exercise *ex, const struct exact *X,
+    struct exercise *t)
+{
+	int i, st = 0;
+
+	assert(ex != NULL && t != NULL);
+	*t = *ex;
+	if (X == NULL || !X->ok)
+		return 0;
+	if (prims[ex->prim].kernel == NULL) {
+		t->bres.inside = X->inside;
+		for (i = 0; i < 3; i++)
+			(void)rnd(&X->bary[i], &t->bres.lambda[i]);
+	} else
+		st = typed_ray(ex, X, t);
+	if (st != 0) {
+		*t = *ex;
+		return 0;
+	}
+	return 1;
+}
