@@ -181,9 +181,11 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		break;
 	case 2:
 		op.brief = 1;
+		/* main.c asks for the brief need only under --no-exact: the
+		   exact engine and the typed answer read the steps */
 		if (need == RC_NEED_EVERYTHING ||
-		    need == (RC_NEED_T | RC_NEED_POINT))
-			show_brief(&ex, op.digits);
+		    (need == (RC_NEED_T | RC_NEED_POINT) && op.exact == 0))
+			(void)show_brief(&ex, &op, NULL);
 		break;
 	}
 	(void)out_finish();

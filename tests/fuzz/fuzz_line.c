@@ -58,6 +58,7 @@ static int
 line(int prim, const struct input *base, char *s)
 {
 	struct exercise ex;
+	struct opts op;
 	struct input in = *base;
 	char err[512], *w[MAXW];
 	int i, nw;
@@ -86,7 +87,9 @@ line(int prim, const struct input *base, char *s)
 	    isnan(ex.res.hits[ex.res.nearest].t)))
 		abort();
 	out_set_dim(ex.dim);
-	show_brief(&ex, 0);
+	/* a batch line without --exact: the doubles' answer */
+	memset(&op, 0, sizeof op);
+	(void)show_brief(&ex, &op, NULL);
 	return 0;
 }
 
