@@ -1685,3 +1685,30 @@ exact_required(const struct exercise *ex, char *why, size_t n)
 	exact_free(&X);
 	return st;
 }
+
+/*
+ * The outward unit normal (p - c)/r of sphere hit i, exactly (added for
+ * the correctly rounded decimals of issue 12 item 3; the run's other
+ * values are untouched).
+ */
+int
+exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
+    xs *n)
+{
+	char why[200] = "";
+	xs c[3], r;
+	int j, ok = 1;
+
+	assert(ex != NULL && X != NULL && n != NULL);
+	assert(ex->prim == P_SPHERE && i >= 0 && i < X->nhits);
+	cx = X;
+	param(ex, 2, ex->g.sphere.c, c, ex->dim, why, sizeof why);
+	param(ex, 3, &ex->g.sphere.r, &r, 1, why, sizeof why);
+	for (j = 0; j < 3; j++) {
+		n[j] = j < ex->dim ? sdiv(ssub(X->hit[i].p[j], c[j]), r) :
+		    S(qi(0));
+		ok = ok && SOK(n[j]);
+	}
+	cx = NULL;
+	return ok ? 0 : -1;
+}

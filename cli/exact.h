@@ -170,4 +170,14 @@ int	exact_sign(const xs *v, int *sign);
 /* Does the decimal string s (as num_format writes it) equal v exactly? */
 int	exact_is_decimal(const xs *v, const char *s);
 
+/*
+ * The outward unit normal (p - c)/r of sphere hit i (0 <= i < X->nhits)
+ * exactly, into n[0..2] (n[2] = 0 in 2D), for the printers, after a run
+ * of exact_compute(ex, X) on the sphere ex; the values are X's, valid
+ * until its next run.  0, or -1 when one is not exact (out of memory,
+ * past the size limit).
+ */
+int	exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
+	    xs *n);
+
 #endif

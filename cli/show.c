@@ -370,9 +370,19 @@ normals(const struct exercise *ex, int step, const char *formula,
 	int i;
 
 	out_f("%d. unit normal  %s\n", step, formula);
-	for (i = 0; i < r->nhits; i++)
-		out_f("     n̂%s = %v   %s\n", r->nhits > 1 ? sub[i] : "",
-		    r->hits[i].normal, face_words[face[i]]);
+	for (i = 0; i < r->nhits; i++) {
+		xs n[3];
+
+		out_f("     n̂%s = ", r->nhits > 1 ? sub[i] : "");
+		/* a sphere's (p - c)/r has an exact value: shown rounded, as
+		   p is (the other primitives' normals are the library's) */
+		if (ex->prim == P_SPHERE && XH(i, t) != NULL &&
+		    exact_sphere_normal(ex, &xx, i, n) == 0)
+			xvec(n, r->hits[i].normal);
+		else
+			out_f("%v", r->hits[i].normal);
+		out_f("   %s\n", face_words[face[i]]);
+	}
 }
 
 /* Faces of a convex solid's hits: in, out; one hit is a tangent. */

@@ -201,6 +201,22 @@ $ raycalc --ascii sphere o=1,2,-19 d=0,0,1.1 c=-2,-2,0 r=8
 ~ hit: t = 11.595456365092366 at (1, 2, -6.244997998398398)
 ? 0
 
+# The unit normals (p - c)/r: p1 - c = (1 + 2, 2 + 2, -sqrt(39)), over 8:
+# (3/8, 1/2, -sqrt(39)/8), and sqrt(39)/8 = 0.78062474979979975... rounds
+# to 0.7806247497997998 for both (the library printed ...7999 for one).
+test exactdec-4.3 a sphere's normals exactly, rounded alike
+$ raycalc --ascii sphere o=1,2,-19 d=0,0,1.1 c=-2,-2,0 r=8
+~ n^1 = (3/8, 1/2, -sqrt(39)/8) ~ (0.375, 0.5, -0.7806247497997998)
+~ n^2 = (3/8, 1/2, sqrt(39)/8) ~ (0.375, 0.5, 0.7806247497997998)
+? 0
+
+# The typed tangent's normal: (p - c)/r = (0, 0.3 - 0.1, 0)/0.2 = (0, 1, 0)
+# (it printed 0.9999999999999999, the doubles' 0.19999999999999998/0.2).
+test exactdec-4.4 the tangent's normal is (0, 1, 0)
+$ raycalc --ascii sphere o=0,0.3,-5 d=0,0,1 c=0,0.1,0 r=0.2
+~      n^ = (0, 1, 0)   d*n^ = 0: the ray touches the surface here (tangent)
+? 0
+
 test exactdec-4.2 the same in JSON: t is the library's, t_rounded the exact one's
 $ raycalc --json sphere o=1,2,-19 d=0,0,1.1 c=-2,-2,0 r=8
 ~ {"t":11.595456365092364,
