@@ -9,6 +9,7 @@
  * starting guesses, and a bad guess only costs more questions.
  */
 #include <assert.h>
+#include <float.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -114,16 +115,117 @@ cmp_abs(const xs *v, int s, rat *m, int *c)
 	return -1;
 }
 
-/* sign(|v| - x) for the finite double x >= 0. */
+/*
+ * The nonnegative dyadic M 2^E of the double with bit pattern u, or
+ * 2^1024 for INF_BITS (the next power past DBL_MAX, for the midpoint).
+ */
 static int
-cmp_abs_dbl(const xs *v, int s, double x, int *c)
+dyadic(uint64_t u, big *M, long *E)
 {
-	rat m;
+	uint64_t frac = u & ((UINT64_C(1) << 52) - 1);
+	int ex = (int)(u >> 52);
+
+	assert(u <= INF_BITS);
+	if (u == INF_BITS) {
+		*E = 1024;
+		return big_set_i64(M, 1);
+	}
+	*E = ex == 0 ? -1074 : ex - 1075;
+	return big_set_i64(M, (int64_t)(ex == 0 ? frac :
+	    frac | UINT64_C(1) << 52));
+}
+
+/*
+ * sign(|v| - M 2^E) (s = sign(v) != 0), in integers alone, the question
+ * the rounding to a double asks most: with v = an/ad + (bn/bd) sqrt(k),
+ * v - s M 2^E = A/D + (bn/bd) sqrt(k) over D = ad 2^max(-E, 0) > 0, so
+ * its sign is that of A bd + bn D sqrt(k), found as xr_cmp finds it but
+ * with no fraction reduced.
+ */
+static int
+cmp_abs_dy(const xs *v, int s, const big *M, long E, int *c)
+{
+	const rat *a = v->a.r, *b = v->b.r;
+	big A, D, t, L, R;
+	int st, sl, sr, cc;
+
+	assert(s == 1 || s == -1);
+	big_init(&A);
+	big_init(&D);
+	big_init(&t);
+	big_init(&L);
+	big_init(&R);
+	if (E >= 0)
+		st = big_shl(&t, M, (size_t)E) || big_mul(&t, &t, &a->den) ||
+		    big_copy(&A, &a->num) || big_copy(&D, &a->den);
+	else
+		st = big_mul(&t, M, &a->den) ||
+		    big_shl(&A, &a->num, (size_t)-E) ||
+		    big_shl(&D, &a->den, (size_t)-E);
+	st = st || (s > 0 ? big_sub(&A, &A, &t) : big_add(&A, &A, &t));
+	st = st || big_mul(&L, &A, &b->den);
+	if (!st && !is_rat(v))
+		st = big_mul(&R, &b->num, &D);
+	if (!st) {
+		sl = big_sign(&L);
+		sr = is_rat(v) ? 0 : big_sign(&R);
+		if (sr == 0 || sl == sr)
+			cc = sl ? sl : sr;
+		else if (sl == 0)
+			cc = sr;
+		else {
+			/* L^2 against R^2 k */
+			st = big_mul(&L, &L, &L) || big_mul(&R, &R, &R) ||
+			    big_mul(&R, &R, v->k);
+			cc = big_cmpabs(&L, &R) > 0 ? sl :
+			    big_cmpabs(&L, &R) < 0 ? sr : 0;
+		}
+		*c = s * cc;
+	}
+	big_free(&A);
+	big_free(&D);
+	big_free(&t);
+	big_free(&L);
+	big_free(&R);
+	return st ? -1 : 0;
+}
+
+/* sign(|v| - x) for the double of bit pattern u < INF_BITS. */
+static int
+cmp_abs_dbl(const xs *v, int s, uint64_t u, int *c)
+{
+	big M;
+	long E;
 	int st;
 
-	assert(x >= 0 && isfinite(x));
-	st = rat_init(&m) || rat_from_double(&m, x) || cmp_abs(v, s, &m, c);
-	rat_free(&m);
+	big_init(&M);
+	st = dyadic(u, &M, &E) || cmp_abs_dy(v, s, &M, E, c);
+	big_free(&M);
+	return st ? -1 : 0;
+}
+
+/* sign(|v| - (x_lo + x_hi)/2) for adjacent patterns lo < hi. */
+static int
+cmp_abs_mid(const xs *v, int s, uint64_t lo, uint64_t hi, int *c)
+{
+	big M, H;
+	long E, EH;
+	int st;
+
+	assert(hi == lo + 1);
+	big_init(&M);
+	big_init(&H);
+	/* align to the smaller exponent, add, halve */
+	st = dyadic(lo, &M, &E) || dyadic(hi, &H, &EH);
+	if (!st && EH > E)
+		st = big_shl(&H, &H, (size_t)(EH - E));
+	else if (!st && E > EH) {
+		st = big_shl(&M, &M, (size_t)(E - EH));
+		E = EH;
+	}
+	st = st || big_add(&M, &M, &H) || cmp_abs_dy(v, s, &M, E - 1, c);
+	big_free(&M);
+	big_free(&H);
 	return st ? -1 : 0;
 }
 
@@ -177,11 +279,27 @@ nearest_abs(const xs *v, int s, uint64_t *u)
 {
 	uint64_t lo, hi, t, step, u0;
 	double g = guess(v);
-	rat m, h;
-	int c, st;
+	int c;
 
 	u0 = !isfinite(g) ? INF_BITS - 1 : g == 0 ? 1 : to_bits(g);
-	if (cmp_abs_dbl(v, s, from_bits(u0), &c))
+	/*
+	 * The common case, two questions: the guess's double is the
+	 * answer when |v| lies between its midpoints with the doubles on
+	 * either side (a tie at one goes to the even pattern).
+	 */
+	if (u0 > 0 && u0 < INF_BITS - 1) {
+		int up, down;
+
+		if (cmp_abs_mid(v, s, u0, u0 + 1, &up) ||
+		    cmp_abs_mid(v, s, u0 - 1, u0, &down))
+			return -1;
+		if ((up < 0 || (up == 0 && u0 % 2 == 0)) &&
+		    (down > 0 || (down == 0 && u0 % 2 == 0))) {
+			*u = u0;
+			return 0;
+		}
+	}
+	if (cmp_abs_dbl(v, s, u0, &c))
 		return -1;
 	if (c == 0) {
 		*u = u0;
@@ -195,7 +313,7 @@ nearest_abs(const xs *v, int s, uint64_t *u)
 				hi = t;
 				break;
 			}
-			if (cmp_abs_dbl(v, s, from_bits(t), &c))
+			if (cmp_abs_dbl(v, s, t, &c))
 				return -1;
 			if (c == 0) {
 				*u = t;
@@ -216,7 +334,7 @@ nearest_abs(const xs *v, int s, uint64_t *u)
 				lo = 0;
 				break;
 			}
-			if (cmp_abs_dbl(v, s, from_bits(t), &c))
+			if (cmp_abs_dbl(v, s, t, &c))
 				return -1;
 			if (c == 0) {
 				*u = t;
@@ -231,7 +349,7 @@ nearest_abs(const xs *v, int s, uint64_t *u)
 	}
 	while (hi - lo > 1) {
 		t = lo + (hi - lo) / 2;
-		if (cmp_abs_dbl(v, s, from_bits(t), &c))
+		if (cmp_abs_dbl(v, s, t, &c))
 			return -1;
 		if (c == 0) {
 			*u = t;
@@ -243,22 +361,62 @@ nearest_abs(const xs *v, int s, uint64_t *u)
 			hi = t;
 	}
 	/* the midpoint (lo + hi)/2, with 2^1024 for INF_BITS */
-	rat_init(&m);
-	rat_init(&h);
-	st = rat_from_double(&m, from_bits(lo));
-	if (st == BIG_OK && hi == INF_BITS) {
-		st = big_set_i64(&h.num, 1) || big_shl(&h.num, &h.num, 1024);
-		st = st || rat_add(&m, &m, &h);
-	} else if (st == BIG_OK)
-		st = rat_from_double(&h, from_bits(hi)) || rat_add(&m, &m, &h);
-	st = st || rat_set_i64(&h, 1, 2) || rat_mul(&m, &m, &h) ||
-	    cmp_abs(v, s, &m, &c);
-	rat_free(&m);
-	rat_free(&h);
-	if (st)
+	if (cmp_abs_mid(v, s, lo, hi, &c))
 		return -1;
 	*u = c < 0 || (c == 0 && lo % 2 == 0) ? lo : hi;
 	return 0;
+}
+
+/*
+ * The filter: *x from v's long double guess when the guess's error bound
+ * leaves one double possible; 1 then, else 0 (ask exactly).  The bound,
+ * to first order in u = LDBL_EPSILON/2: a part of a big read from its
+ * top 96 bits (guess_part) is within ep = 2u + 2^-64 of it relatively
+ * (two roundings, and the limbs left out); a quotient within 2 ep + u,
+ * sqrt(k) within ep/2 + u, b sqrt(k) within 2.5 ep + 3u, so g = a +
+ * b sqrt(k) is within (2.5 ep + 3u)(|a| + |b sqrt(k)|) + u|g| of v; eps
+ * is twice that, for the second-order terms.  The nearest double x0 of
+ * g is then v's when g -+ eps stay strictly inside the midpoints x0 -+
+ * ulp/2, which long double holds exactly with 64 bits (so the filter
+ * needs them); |g - x0| is exact (Sterbenz), and the margin 2 eps' of
+ * the comparison covers its own rounding.  Normal doubles only.
+ */
+static int
+round_filter(const xs *v, double *x)
+{
+#if LDBL_MANT_DIG >= 64
+	const long double u = LDBL_EPSILON / 2, ep = 2 * u + 0x1p-64L;
+	long double a = guess_rat(v->a.r), bk = 0, g, eps, d, up, down, m;
+	double x0;
+	long e;
+
+	if (!is_rat(v)) {
+		long double k = guess_part(v->k, &e);
+
+		if (e % 2) {
+			k *= 2;
+			e--;
+		}
+		bk = guess_rat(v->b.r) * ldexpl(sqrtl(k), (int)(e / 2));
+	}
+	g = a + bk;
+	eps = 2 * ((2.5L * ep + 3 * u) * (fabsl(a) + fabsl(bk)) + u * fabsl(g));
+	x0 = (double)g;
+	if (!isfinite(eps) || !isnormal(x0) || fabs(x0) >= DBL_MAX / 2)
+		return 0;
+	d = g - x0;
+	up = (long double)nextafter(x0, INFINITY) - x0;
+	down = x0 - (long double)nextafter(x0, -INFINITY);
+	m = (up < down ? up : down) / 2;
+	if (!(fabsl(d) + eps < m * (1 - 4 * u)))
+		return 0;
+	*x = x0;
+	return 1;
+#else
+	(void)v;
+	(void)x;
+	return 0;
+#endif
 }
 
 int
@@ -270,6 +428,8 @@ xr_double(const xs *v, double *x)
 	assert(v != NULL && x != NULL);
 	if (!valid(v))
 		return -1;
+	if (round_filter(v, x))
+		return 0;
 	if (is_rat(v)) {
 		int st = rat_to_double(x, v->a.r);
 
