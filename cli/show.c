@@ -209,7 +209,8 @@ exact_note(void)
 		    "typed\n", X->disagree);
 	else if (X && !X->agree)
 		out_f("note: the exact values disagree with the floating-point "
-		    "ones (%s)\n", X->disagree);
+		    "ones (%s)%s\n", X->disagree, typed ? "; the answer shown is "
+		    "the exact one" : "");
 }
 
 /*
@@ -1141,7 +1142,8 @@ static const char *const opp_edge[3] = { "BC", "CA", "AB" };
  * Where on the boundary P lies, from the λs that are exactly 0: "on
  * edge BC" (one), "at vertex A" (two) into buf, the zeros in z[], and
  * 1; 0 when no λ is 0 or when that cannot be told exactly.  The zeros
- * are the exact engine's (xl, when it agrees with the library), else
+ * are the exact engine's (xl, when it agrees with the library or the
+ * exercise as typed is shown), else
  * the library's λs l when lib_exact says they are the exact values
  * rounded (a 0 is then a 0).
  */
@@ -1149,7 +1151,7 @@ static int
 on_boundary(const xs *xl, const double *l, int lib_exact, char *buf,
     size_t n, int *z)
 {
-	int i, nz = 0, ex = xl && X && X->agree;
+	int i, nz = 0, ex = xl && X && (X->agree || typed);
 
 	for (i = 0; i < 3; i++)
 		if (ex && !exact_valid(&xl[i]))

@@ -219,6 +219,12 @@ typed_ray(const struct exercise *ex, const struct exact *X,
 		}
 	}
 	typed_steps(ex, X, r);
+	/* the doubles' signs against their robust verdict: the typed
+	   signs and verdict are one exact computation */
+	r->flags &= ~(unsigned)RC_FLAG_DISAGREE;
+	/* the library's refinement was of its own hits, not of these */
+	if (!X->hits_paired)
+		r->flags &= ~(unsigned)RC_FLAG_REFINED;
 	return 0;
 }
 

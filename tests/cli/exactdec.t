@@ -98,6 +98,26 @@ $ raycalc -q --no-exact plane o=0,0,0 d=0.1,0.2,0.3 n=1,1,-1 D=1
 > 36028797018963970 3602879701896397 7205759403792794 10808639105689190
 ? 0
 
+# A triangle hit on its edge as typed: N = (1,0,0) x (0,1,0) = (0,0,1),
+# D = 0, t = (0 - 1)/(-1) = 1, P = (0.1, 0.9, 0) and BC x BP =
+# (-1,1,0) x (-0.9,0.9,0) = (0, 0, -0.9 + 0.9) = 0: on edge BC, inside,
+# lambda = (0, 0.1, 0.9).  In doubles 0.1 + 0.9 = 1 + 2.8e-17 (0.1 is
+# 0.1000000000000000055511, 0.9 is 0.9000000000000000222045): just
+# beyond BC, a miss (exit 1 under --no-exact).  The doubles' "within
+# rounding of an edge" note is not the typed exercise's.
+test exactdec-2.9 a triangle's edge as typed: on edge BC, a hit
+$ raycalc --ascii triangle o=0.1,0.9,1 d=0,0,-1 A=0,0,0 B=1,0,0 C=0,1,0; raycalc -q --no-exact triangle o=0.1,0.9,1 d=0,0,-1 A=0,0,0 B=1,0,0 C=0,1,0; echo $?
+~ (BC x BP)*N = 0 exactly   -> P is on edge BC (a point of an edge counts as inside)
+~ l1 = (BC x BP)*N / N*N = 0,  l2 = (CA x CP)*N / N*N = 1/10 = 0.1,  l3 = (AB x AP)*N / N*N = 9/10 = 0.9
+~ hit: t = 1 at (0.1, 0.9, 0)
+~ 1
+? 0
+
+test exactdec-2.10 no doubles' note on a typed answer
+$ raycalc --ascii triangle o=0.1,0.9,1 d=0,0,-1 A=0,0,0 B=1,0,0 C=0,1,0 | grep -c -e 'within rounding' -e 'rounding could not'
+> 0
+? 1
+
 # --- 3. decimals of rationals -------------------------------------------
 
 # The issue's plane: d.n = 1, t = 4/1 = 4, P = (4, 4*0.2, 4) = (4, 4/5, 4).
