@@ -1712,3 +1712,24 @@ exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
 	cx = NULL;
 	return ok ? 0 : -1;
 }
+
+/*
+ * The square of the number parameter name (r^2 of a radius) as typed,
+ * exactly, into *sq; dflt its double (a default or a scene's value).
+ */
+int
+exact_param_sq(const struct exercise *ex, struct exact *X, const char *name,
+    const double *dflt, xs *sq)
+{
+	char why[200] = "";
+	int i = param_index(ex->prim, name);
+	xs v;
+
+	assert(ex != NULL && X != NULL && name != NULL && sq != NULL);
+	assert(i >= 0 && dflt != NULL);
+	cx = X;
+	param(ex, i, dflt, &v, 1, why, sizeof why);
+	*sq = smul(v, v);
+	cx = NULL;
+	return SOK(*sq) ? 0 : -1;
+}

@@ -180,4 +180,12 @@ int	exact_is_decimal(const xs *v, const char *s);
 int	exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
 	    xs *n);
 
+/*
+ * The square of ex's number parameter name (param_index finds it; dflt
+ * is its double) as typed, exactly, into *sq, in X's arena as above:
+ * r^2 for the printers.  0, or -1 when it is not exact.
+ */
+int	exact_param_sq(const struct exercise *ex, struct exact *X,
+	    const char *name, const double *dflt, xs *sq);
+
 #endif

@@ -85,6 +85,18 @@ xd_p(const xs *v, double x)
 		out_c(')');
 }
 
+/* r² of the radius r (as typed: its exact square rounded), as %g. */
+static void
+r2(const struct exercise *ex, const double *r)
+{
+	xs sq;
+
+	if (X && exact_param_sq(ex, &xx, "r", r, &sq) == 0)
+		xd(&sq, *r * *r);
+	else
+		out_num(*r * *r);
+}
+
 /* The three λs as decimals, "(l1, l2, l3)", and the line's end. */
 static void
 xdvec3(const xs *v, const double *x)
@@ -659,8 +671,10 @@ haines_disc(const struct exercise *ex, const rc_quad_steps *q, int step)
 	out_f("%v\n", q->h_l);
 	eq_col(lab[2], w);
 	out_f("%g\n", q->h_l2);
-	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(%g − %p) = %g", q->a,
-	    ex->g.sphere.r * ex->g.sphere.r, q->h_l2, q->disc);
+	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(", q->a);
+	r2(ex, &ex->g.sphere.r);
+	out_f(" − %p) = ", q->h_l2);
+	xn(XV(disc), q->disc);
 }
 
 /* Steps 2 and 3 of a quadratic: the discriminant, its case, the roots. */
@@ -966,8 +980,9 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			    "planes\n", step++);
 		else {
 			out_f("%d. caps: t where (r(t) − c)·ŵ = 0 and = h, kept "
-			    "when the distance² from the axis ≤ r² = %g\n", step++,
-			    ex->g.cyl.r * ex->g.cyl.r);
+			    "when the distance² from the axis ≤ r² = ", step++);
+			r2(ex, &ex->g.cyl.r);
+			out_s("\n");
 			for (i = 0; i < 2; i++) {
 				int x = X && X->caps;
 

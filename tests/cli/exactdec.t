@@ -270,3 +270,23 @@ $ raycalc --json --digits=17 plane o=0,0,0 d=0,0,3 n=0,0,1 D=1
 ~ "t":0.33333333333333331,
 ~ "t_rounded":0.33333333333333333,"point_rounded":[0,0,1]
 ? 0
+
+# --- 6. r^2 as typed ------------------------------------------------------
+
+# Cylinder r = 0.1: the caps' test is against r^2 = 1/100 = 0.01 (the
+# double 0.1 squared is 0.010000000000000002).  o=(0.1,0,-5) d=(0,0.1,1):
+# (o - c)_perp = (0.1,0,0), d_perp = (0,0.1,0), a = 0.01, b = 0, c' =
+# 0.01 - 0.01 = 0: a tangent at t = 0, height s = -5, not in [0, 10]; the
+# cap at c is met at t = 5, (0.1, 0.5, 0), distance^2 0.01 + 0.25 = 0.26.
+test exactdec-6.1 cylinder caps: r^2 = 0.01
+$ raycalc --ascii cylinder o=0.1,0,-5 d=0,0.1,1 r=0.1 h=10
+~ kept when the distance^2 from the axis <= r^2 = 0.01
+~ cap at c:  t = 5,  |(r(t) - c)_perp|^2 = 13/50 = 0.26  > r^2 no
+? 1
+
+# Haines' discriminant 4 a (r^2 - |l|^2) with r = 0.1, l = 0: 4*(1/100) =
+# 1/25 = 0.04 (the method's double is 0.04000000000000001).
+test exactdec-6.2 haines: r^2 = 0.01, disc = 1/25 = 0.04
+$ raycalc --ascii --method=haines sphere o=0,0,-5 d=0,0,1 r=0.1
+~ disc = 4*a*(r^2 - |l|^2) = 4*1*(0.01 - 0) = 1/25 = 0.04 > 0
+? 0
