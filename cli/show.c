@@ -36,6 +36,12 @@ static int xstyle, xdigits;
  */
 static struct exercise tx;
 static int typed;
+/*
+ * The decimals are the exact values' (rounded) for the default method;
+ * another method's derivation shows the numbers that method computes
+ * (its rounding is what it is shown for), beside the exact forms.
+ */
+static int xround;
 
 #define XV(f) (X ? &X->f : NULL)
 #define XH(i, f) (X && (X->hits_paired || typed) ? &X->hit[i].f : NULL)
@@ -48,7 +54,8 @@ static int typed;
 static size_t
 dec(char *d, const xs *v, double x)
 {
-	size_t n = v && exact_valid(v) ? xr_format(d, v, xdigits) : 0;
+	size_t n = xround && v && exact_valid(v) ? xr_format(d, v, xdigits) :
+	    0;
 
 	return n ? n : num_format(d, x == 0 ? 0 : x, xdigits);
 }
@@ -91,7 +98,7 @@ r2(const struct exercise *ex, const double *r)
 {
 	xs sq;
 
-	if (X && exact_param_sq(ex, &xx, "r", r, &sq) == 0)
+	if (xround && X && exact_param_sq(ex, &xx, "r", r, &sq) == 0)
 		xd(&sq, *r * *r);
 	else
 		out_num(*r * *r);
@@ -199,13 +206,17 @@ exact_setup(const struct exercise *ex, const struct opts *op)
 	xdigits = op->digits;
 	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
 	typed = 0;
+	xround = op->method == RC_METHOD_STABLE;
 	tx = *ex;
 	if (op->exact == 0)
 		return;
 	/* --exact was checked before printing (exact_required) */
 	(void)exact_compute(ex, &xx);
 	X = &xx;
-	typed = typed_exercise(ex, X, &tx);
+	/* the exercise as typed is the default method's answer; another
+	   method's is its own (with the note where they differ) */
+	if (xround)
+		typed = typed_exercise(ex, X, &tx);
 }
 
 /* The one line saying where exact arithmetic stopped, or disagrees. */
@@ -389,7 +400,7 @@ normals(const struct exercise *ex, int step, const char *formula,
 		out_f("     n̂%s = ", r->nhits > 1 ? sub[i] : "");
 		/* a sphere's (p - c)/r has an exact value: shown rounded, as
 		   p is (the other primitives' normals are the library's) */
-		if (ex->prim == P_SPHERE && XH(i, t) != NULL &&
+		if (xround && ex->prim == P_SPHERE && XH(i, t) != NULL &&
 		    exact_sphere_normal(ex, &xx, i, n) == 0)
 			xvec(n, r->hits[i].normal);
 		else

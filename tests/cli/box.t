@@ -196,7 +196,7 @@ $ raycalc --json box o=0,0 d=1,0 min=1,0 max=2,1 --method=inverse
 test box-6.5 --method=inverse, origin on a plane of a d = 0 slab: the derivation
 $ raycalc --ascii box o=0,0 d=1,0 min=1,0 max=2,1 --method=inverse
 > ray-rectangle   r(t) = o + t*d,  o = (0, 0),  d = (1, 0),  min = (1, 0),  max = (2, 1)   (method: inverse)
-> note: the exact values disagree with the floating-point ones (slab y t_near: exact -inf, library nan, 0*inf: d_y = 0 and the origin lies on a plane of the slab); the answer shown is the exact one
+> note: the exact values disagree with the floating-point ones (slab y t_near: exact -inf, library nan, 0*inf: d_y = 0 and the origin lies on a plane of the slab)
 > 1. slabs: t_at_min = (min - o)*(1/d), t_at_max = (max - o)*(1/d); t_near = the smaller, t_far = the larger
 >      x:  t_at_min = (1 - 0)*(1/1) = 1   t_at_max = (2 - 0)*(1/1) = 2   t_near = 1  t_far = 2
 >      y:  t_at_min = (0 - 0)*(1/0) = nan   t_at_max = (1 - 0)*(1/0) = inf   t_near = nan  t_far = inf

@@ -284,9 +284,33 @@ $ raycalc --ascii cylinder o=0.1,0,-5 d=0,0.1,1 r=0.1 h=10
 ~ cap at c:  t = 5,  |(r(t) - c)_perp|^2 = 13/50 = 0.26  > r^2 no
 ? 1
 
-# Haines' discriminant 4 a (r^2 - |l|^2) with r = 0.1, l = 0: 4*(1/100) =
-# 1/25 = 0.04 (the method's double is 0.04000000000000001).
-test exactdec-6.2 haines: r^2 = 0.01, disc = 1/25 = 0.04
+# Another method shows the numbers it computes, beside the exact forms:
+# Haines' 4 a (r^2 - |l|^2) with r = 0.1, l = 0 is, in its doubles,
+# 0.1^2 = 0.010000000000000002 (0.1 is 0.1000000000000000055511; its
+# square 0.0100000000000000011102 rounds up) and 4 times that,
+# 0.04000000000000001, beside the exact 1/25.  The default method shows
+# 1/25 = 0.04 (exactdec-6.3).
+test exactdec-6.2 haines: the method's doubles beside the exact 1/25
 $ raycalc --ascii --method=haines sphere o=0,0,-5 d=0,0,1 r=0.1
-~ disc = 4*a*(r^2 - |l|^2) = 4*1*(0.01 - 0) = 1/25 = 0.04 > 0
+~ disc = 4*a*(r^2 - |l|^2) = 4*1*(0.010000000000000002 - 0) = 1/25 ~ 0.04000000000000001 > 0
+? 0
+
+# The default method: b = -10, c' = 25 - 0.01 = 24.99, disc = 100 - 99.96
+# = 0.04 = 1/25.
+test exactdec-6.3 stable: disc = 1/25 = 0.04
+$ raycalc --ascii sphere o=0,0,-5 d=0,0,1 r=0.1
+~ disc = b^2 - 4*a*c' = 100 - 99.96 = 1/25 = 0.04 > 0
+? 0
+
+# The textbook method on a sphere 1e8 away (README): its b^2 - 4ac'
+# cancels to 0 in doubles, a tangent, where the exact discriminant is
+# 4e-16 = 1/2500000000000000 (a = 1 + 1e-16, b = -2e8, c' = 1e16 - 1:
+# 4e16 - 4(1e16 - 1e-16) = 4e-16).  The method's answer is shown, with
+# the note; the default method shows the exercise as typed: t1 = (1e8 -
+# 1e-8)/(1 + 1e-16) = 99999999.99999999, p = (t1*1e-8, 0, -1e8 + t1) =
+# (0.9999999999999998, 0, -1.9999999999999997e-8) (python fractions).
+test exactdec-6.4 textbook shows its own tangent; stable the typed answer
+$ raycalc --ascii --method=textbook sphere o=0,0,-1e8 d=1e-8,0,1; raycalc -q sphere o=0,0,-1e8 d=1e-8,0,1
+~ = 1/2500000000000000 ~ 0   -> one intersection point (tangent)
+~ 99999999.99999999 0.9999999999999998 0 -1.9999999999999997e-8
 ? 0
