@@ -223,14 +223,20 @@ exact_setup(const struct exercise *ex, const struct opts *op)
 static void
 exact_note(void)
 {
-	if (X && !X->ok)
+	if (X == NULL)
+		return;
+	/* a disagreement is claimed only from a complete run, as JSON's
+	   exact_agrees is */
+	if (!X->ok) {
 		out_f("note: exact values stop here: %s; the derivation goes "
 		    "on in floating point\n", X->why);
-	if (X && !X->agree && typed && X->rounded)
+		return;
+	}
+	if (!X->agree && typed && X->rounded)
 		out_f("note: the exercise as typed and the doubles the library "
 		    "computes with disagree (%s); shown: the exercise as "
 		    "typed\n", X->disagree);
-	else if (X && !X->agree)
+	else if (!X->agree)
 		out_f("note: the exact values disagree with the floating-point "
 		    "ones (%s)%s\n", X->disagree, typed ? "; the answer shown is "
 		    "the exact one" : "");

@@ -314,3 +314,16 @@ $ raycalc --ascii --method=textbook sphere o=0,0,-1e8 d=1e-8,0,1; raycalc -q sph
 ~ = 1/2500000000000000 ~ 0   -> one intersection point (tangent)
 ~ 99999999.99999999 0.9999999999999998 0 -1.9999999999999997e-8
 ? 0
+
+# --- 7. agreement only from a complete exact run --------------------------
+
+# exact-7.3's sphere: d_z = 1.(2999 zeros)1 makes a = d.d's denominator
+# 10^6000 (19932 bits), past the 16384-bit limit: the exact run stops.
+# JSON then gives the reason and claims no agreement (it printed
+# "exact_agrees":true beside the fallback); the text says where it
+# stopped and nothing about agreeing.
+test exactdec-7.1 a fallback claims no agreement, in JSON and text
+$ raycalc --json sphere o=0,0,-5 d=0,0,1.$(printf '%03000d' 1) | grep -o -e exact_fallback -e exact_agrees; raycalc sphere o=0,0,-5 d=0,0,1.$(printf '%03000d' 1) | grep -c -e 'stop here' -e disagree
+> exact_fallback
+> 1
+? 0
