@@ -2009,3 +2009,51 @@ exact_required(const struct exercise *ex, char *why, size_t n)
 	exact_free(&X);
 	return st;
 }
+
+/*
+ * The outward unit normal (p - c)/r of sphere hit i, exactly (added for
+ * the correctly rounded decimals of issue 12 item 3; the run's other
+ * values are untouched).
+ */
+int
+exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
+    xs *n)
+{
+	char why[200] = "";
+	xs c[3], r;
+	int j, ok = 1;
+
+	assert(ex != NULL && X != NULL && n != NULL);
+	assert(ex->prim == P_SPHERE && i >= 0 && i < X->nhits);
+	cx = X;
+	param(ex, 2, ex->g.sphere.c, c, ex->dim, why, sizeof why);
+	param(ex, 3, &ex->g.sphere.r, &r, 1, why, sizeof why);
+	for (j = 0; j < 3; j++) {
+		n[j] = j < ex->dim ? sdiv(ssub(X->hit[i].p[j], c[j]), r) :
+		    S(qi(0));
+		ok = ok && SOK(n[j]);
+	}
+	cx = NULL;
+	return ok ? 0 : -1;
+}
+
+/*
+ * The square of the number parameter name (r^2 of a radius) as typed,
+ * exactly, into *sq; dflt its double (a default or a scene's value).
+ */
+int
+exact_param_sq(const struct exercise *ex, struct exact *X, const char *name,
+    const double *dflt, xs *sq)
+{
+	char why[200] = "";
+	int i = param_index(ex->prim, name);
+	xs v;
+
+	assert(ex != NULL && X != NULL && name != NULL && sq != NULL);
+	assert(i >= 0 && dflt != NULL);
+	cx = X;
+	param(ex, i, dflt, &v, 1, why, sizeof why);
+	*sq = smul(v, v);
+	cx = NULL;
+	return SOK(*sq) ? 0 : -1;
+}

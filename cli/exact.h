@@ -174,4 +174,22 @@ int	exact_sign(const xs *v, int *sign);
 /* Does the decimal string s (as num_format writes it) equal v exactly? */
 int	exact_is_decimal(const xs *v, const char *s);
 
+/*
+ * The outward unit normal (p - c)/r of sphere hit i (0 <= i < X->nhits)
+ * exactly, into n[0..2] (n[2] = 0 in 2D), for the printers, after a run
+ * of exact_compute(ex, X) on the sphere ex; the values are X's, valid
+ * until its next run.  0, or -1 when one is not exact (out of memory,
+ * past the size limit).
+ */
+int	exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
+	    xs *n);
+
+/*
+ * The square of ex's number parameter name (param_index finds it; dflt
+ * is its double) as typed, exactly, into *sq, in X's arena as above:
+ * r^2 for the printers.  0, or -1 when it is not exact.
+ */
+int	exact_param_sq(const struct exercise *ex, struct exact *X,
+	    const char *name, const double *dflt, xs *sq);
+
 #endif

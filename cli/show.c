@@ -6,6 +6,7 @@
  * exercise is decided.  Symbols are UTF-8 here and spelled out by out.c
  * under --ascii.
  */
+#include <assert.h>
 #include <langinfo.h>
 #include <math.h>
 #include <stdio.h>
@@ -17,6 +18,7 @@
 #include "num.h"
 #include "out.h"
 #include "prim.h"
+#include "xround.h"
 
 static const char *const sub[3] = { "₁", "₂", "₃" };
 
@@ -27,9 +29,108 @@ static const char *const sub[3] = { "₁", "₂", "₃" };
 static struct exact xx;
 static const struct exact *X;
 static int xstyle, xdigits;
+/*
+ * The exercise shown: the one given, or (typed set) the exercise as
+ * typed, whose answer and hits are the exact engine's (typed.c), when
+ * its run was complete.  Its hits are then X->hit[] one to one.
+ */
+static struct exercise tx;
+static int typed;
+/*
+ * The decimals are the exact values' (rounded) for the default method;
+ * another method's derivation shows the numbers that method computes
+ * (its rounding is what it is shown for), beside the exact forms.
+ */
+static int xround;
 
 #define XV(f) (X ? &X->f : NULL)
-#define XH(i, f) (X && X->hits_paired ? &X->hit[i].f : NULL)
+#define XH(i, f) (X && (X->hits_paired || typed) ? &X->hit[i].f : NULL)
+
+/*
+ * The decimal of a number into d (NUM_BUFSZ bytes): its exact value v
+ * correctly rounded when v is valid (xround.h), else the double x, to
+ * --digits.  One quantity is so printed the same way in every step.
+ */
+static size_t
+dec(char *d, const xs *v, double x)
+{
+	size_t n = xround && v && exact_valid(v) ? xr_format(d, v, xdigits) :
+	    0;
+
+	return n ? n : num_format(d, x == 0 ? 0 : x, xdigits);
+}
+
+/* The decimal alone (as %g, infinities as out_num writes them). */
+static void
+xd(const xs *v, double x)
+{
+	char d[NUM_BUFSZ];
+
+	if (!isfinite(x)) {
+		out_num(x);
+		return;
+	}
+	out_raw(d, dec(d, v, x));
+}
+
+/* As xd, in parentheses when negative (as %p). */
+static void
+xd_p(const xs *v, double x)
+{
+	char d[NUM_BUFSZ];
+	size_t n;
+
+	if (!isfinite(x)) {
+		out_f("%p", x);
+		return;
+	}
+	n = dec(d, v, x);
+	if (d[0] == '-')
+		out_c('(');
+	out_raw(d, n);
+	if (d[0] == '-')
+		out_c(')');
+}
+
+/* r² of the radius r (as typed: its exact square rounded), as %g. */
+static void
+r2(const struct exercise *ex, const double *r)
+{
+	xs sq;
+
+	if (xround && X && exact_param_sq(ex, &xx, "r", r, &sq) == 0)
+		xd(&sq, *r * *r);
+	else
+		out_num(*r * *r);
+}
+
+/* The three λs as decimals, "(l1, l2, l3)", and the line's end. */
+static void
+xdvec3(const xs *v, const double *x)
+{
+	int i;
+
+	out_c('(');
+	for (i = 0; i < 3; i++) {
+		out_s(i ? ", " : "");
+		xd(v ? &v[i] : NULL, x[i]);
+	}
+	out_s(")\n");
+}
+
+/* A vector of decimals, "(x, y, z)" in the current dimension (as %v). */
+static void
+xdvec(const xs *v, const double *x)
+{
+	int i;
+
+	out_c('(');
+	for (i = 0; i < out_dim(); i++) {
+		out_s(i ? ", " : "");
+		xd(v ? &v[i] : NULL, x[i]);
+	}
+	out_c(')');
+}
 
 /* v's exact form, whatever its length (e[] below only compares). */
 static void
@@ -55,9 +156,7 @@ xn(const xs *v, double x)
 		out_num(x);
 		return;
 	}
-	if (x == 0)
-		x = 0;
-	num_format(d, x, xdigits);
+	dec(d, v, x);
 	exact_str(e, sizeof e, v, xstyle);
 	if (strcmp(e, d) != 0) {
 		out_exact(v);
@@ -71,19 +170,19 @@ static void
 xvec(const xs *v, const double *x)
 {
 	char e[200], d[NUM_BUFSZ];
-	int i, same = 1, dec = 1, n = out_dim();
+	int i, same = 1, isdec = 1, n = out_dim();
 
 	for (i = 0; v && i < n; i++) {
 		if (!exact_valid(&v[i]) || !isfinite(x[i])) {
 			v = NULL;
 			break;
 		}
-		num_format(d, x[i] == 0 ? 0 : x[i], xdigits);
+		dec(d, &v[i], x[i]);
 		exact_str(e, sizeof e, &v[i], xstyle);
 		if (strcmp(e, d) != 0)
 			same = 0;
 		if (!exact_is_decimal(&v[i], d))
-			dec = 0;
+			isdec = 0;
 	}
 	if (v && !same) {
 		out_c('(');
@@ -91,9 +190,9 @@ xvec(const xs *v, const double *x)
 			out_s(i ? ", " : "");
 			out_exact(&v[i]);
 		}
-		out_s(dec ? ") = " : ") ≈ ");
+		out_s(isdec ? ") = " : ") ≈ ");
 	}
-	out_f("%v", x);
+	xdvec(v, x);
 }
 
 /* Work out the exact values; --exact insists on them (nothing printed yet). */
@@ -106,23 +205,41 @@ exact_setup(const struct exercise *ex, const struct opts *op)
 	X = NULL;
 	xdigits = op->digits;
 	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
+	typed = 0;
+	xround = op->method == RC_METHOD_STABLE;
+	tx = *ex;
 	if (op->exact == 0)
 		return;
 	/* --exact was checked before printing (exact_required) */
 	(void)exact_compute(ex, &xx);
 	X = &xx;
+	/* the exercise as typed is the default method's answer; another
+	   method's is its own (with the note where they differ) */
+	if (xround)
+		typed = typed_exercise(ex, X, &tx);
 }
 
 /* The one line saying where exact arithmetic stopped, or disagrees. */
 static void
 exact_note(void)
 {
-	if (X && !X->ok)
+	if (X == NULL)
+		return;
+	/* a disagreement is claimed only from a complete run, as JSON's
+	   exact_agrees is */
+	if (!X->ok) {
 		out_f("note: exact values stop here: %s; the derivation goes "
 		    "on in floating point\n", X->why);
-	if (X && !X->agree)
+		return;
+	}
+	if (!X->agree && typed && X->rounded)
+		out_f("note: the exercise as typed and the doubles the library "
+		    "computes with disagree (%s); shown: the exercise as "
+		    "typed\n", X->disagree);
+	else if (!X->agree)
 		out_f("note: the exact values disagree with the floating-point "
-		    "ones (%s)\n", X->disagree);
+		    "ones (%s)%s\n", X->disagree, typed ? "; the answer shown is "
+		    "the exact one" : "");
 }
 
 /*
@@ -283,9 +400,19 @@ normals(const struct exercise *ex, int step, const char *formula,
 	int i;
 
 	out_f("%d. unit normal  %s\n", step, formula);
-	for (i = 0; i < r->nhits; i++)
-		out_f("     n̂%s = %v   %s\n", r->nhits > 1 ? sub[i] : "",
-		    r->hits[i].normal, face_words[face[i]]);
+	for (i = 0; i < r->nhits; i++) {
+		xs n[3];
+
+		out_f("     n̂%s = ", r->nhits > 1 ? sub[i] : "");
+		/* a sphere's (p - c)/r has an exact value: shown rounded, as
+		   p is (the other primitives' normals are the library's) */
+		if (xround && ex->prim == P_SPHERE && XH(i, t) != NULL &&
+		    exact_sphere_normal(ex, &xx, i, n) == 0)
+			xvec(n, r->hits[i].normal);
+		else
+			out_f("%v", r->hits[i].normal);
+		out_f("   %s\n", face_words[face[i]]);
+	}
 }
 
 /* Faces of a convex solid's hits: in, out; one hit is a tangent. */
@@ -311,18 +438,25 @@ flat_faces(int sg, enum face *face)
 static void
 hit_line(const struct exercise *ex)
 {
-	const rc_hit *h = &ex->res.hits[ex->res.nearest];
+	int k = ex->res.nearest;
+	const rc_hit *h = &ex->res.hits[k];
 	double dd = 0, len;
 	int i;
 
 	for (i = 0; i < ex->dim; i++)
 		dd += ex->ray.d[i] * ex->ray.d[i];
 	len = sqrt(dd);
-	if (len != 1)
+	if (len != 1) {
 		out_f("note: |d| = %g ≠ 1: t counts in units of |d|; the "
-		    "distance along the ray is |d|·t = %g·%p = %g\n", len, len,
-		    h->t, len * h->t);
-	out_f("hit: t = %g at %v\n", h->t, h->point);
+		    "distance along the ray is |d|·t = %g·", len, len);
+		xd_p(XH(k, t), h->t);
+		out_f(" = %g\n", len * h->t);
+	}
+	out_s("hit: t = ");
+	xd(XH(k, t), h->t);
+	out_s(" at ");
+	xdvec(XH(k, p[0]), h->point);
+	out_s("\n");
 }
 
 /* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16"; v its exact value */
@@ -362,8 +496,10 @@ exact_on_end(const struct exercise *ex)
 	const rc_result *r = &ex->res;
 	int i, said = 0;
 
-	if (X == NULL || !X->ok || !X->agree || !X->hits_paired ||
-	    X->nhits != r->nhits)
+	/* the exercise as typed is shown (typed) even where the readings
+	   disagree, and its hits are X's */
+	if (X == NULL || !X->ok || !(X->agree || typed) ||
+	    !(X->hits_paired || typed) || X->nhits != r->nhits)
 		return 0;
 	for (i = 0; i < r->nhits; i++) {
 		int on_lo, on_hi;
@@ -441,7 +577,9 @@ interval_step(const struct exercise *ex, int step, const char *const *labels)
 	for (i = 0; i < r->nhits; i++) {
 		const rc_hit *h = &r->hits[i];
 
-		out_f("   %s = %g %s", labels[i], h->t, h->front ? "✓" : "✗");
+		out_f("   %s = ", labels[i]);
+		xd(XH(i, t), h->t);
+		out_s(h->front ? " ✓" : " ✗");
 		if (!h->front && (h->t == ex->ray.tmin || h->t == ex->ray.tmax))
 			out_s(" (exactly, just outside)");
 	}
@@ -550,8 +688,10 @@ haines_disc(const struct exercise *ex, const rc_quad_steps *q, int step)
 	out_f("%v\n", q->h_l);
 	eq_col(lab[2], w);
 	out_f("%g\n", q->h_l2);
-	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(%g − %p) = %g", q->a,
-	    ex->g.sphere.r * ex->g.sphere.r, q->h_l2, q->disc);
+	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(", q->a);
+	r2(ex, &ex->g.sphere.r);
+	out_f(" − %p) = ", q->h_l2);
+	xn(XV(disc), q->disc);
 }
 
 /* Steps 2 and 3 of a quadratic: the discriminant, its case, the roots. */
@@ -566,8 +706,11 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 	if (ex->method == RC_METHOD_HAINES)
 		haines_disc(ex, q, step);
 	else {
-		out_f("%d. discriminant  Δ = b² − 4·a·c′ = %g − %p = ", step,
-		    q->b2, q->ac4);
+		out_f("%d. discriminant  Δ = b² − 4·a·c′ = ", step);
+		xd(XV(b2), q->b2);
+		out_s(" − ");
+		xd_p(XV(ac4), q->ac4);
+		out_s(" = ");
 		xn(XV(disc), q->disc);
 	}
 	if (r->kase == RC_CASE_TWO)
@@ -838,8 +981,10 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			out_f("%d. height along the axis  s = (r(t) − c)·ŵ, kept "
 			    "when 0 ≤ s ≤ h = %g\n", step++, s->h);
 			for (i = 0; i < n; i++) {
-				out_f("     t%s = %g:  s = ", n > 1 ? sub[i] : "",
+				out_f("     t%s = ", n > 1 ? sub[i] : "");
+				xd(X && X->nroots == n ? &X->root[i] : NULL,
 				    q->t[i]);
+				out_s(":  s = ");
 				xn(XV(s[i]), s->s[i]);
 				out_f("  %s\n", s->side_ok[i] ? "∈ [0, h] ✓" :
 				    "∉ [0, h] ✗");
@@ -852,8 +997,9 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			    "planes\n", step++);
 		else {
 			out_f("%d. caps: t where (r(t) − c)·ŵ = 0 and = h, kept "
-			    "when the distance² from the axis ≤ r² = %g\n", step++,
-			    ex->g.cyl.r * ex->g.cyl.r);
+			    "when the distance² from the axis ≤ r² = ", step++);
+			r2(ex, &ex->g.cyl.r);
+			out_s("\n");
 			for (i = 0; i < 2; i++) {
 				int x = X && X->caps;
 
@@ -871,12 +1017,15 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		out_s("miss: the ray does not meet the cylinder\n");
 		return;
 	}
-	if (s->finite && r->nhits > 1)
-		out_f("     the line enters and leaves the solid at t = %g and "
-		    "%g\n", r->hits[0].t, r->hits[1].t);
-	else if (s->finite)
-		out_f("     the line enters and leaves the solid at t = %g\n",
-		    r->hits[0].t);
+	if (s->finite) {
+		out_s("     the line enters and leaves the solid at t = ");
+		xd(XH(0, t), r->hits[0].t);
+		if (r->nhits > 1) {
+			out_s(" and ");
+			xd(XH(1, t), r->hits[1].t);
+		}
+		out_s("\n");
+	}
 	if (s->finite && r->nhits == 1)
 		out_s("     (a single point: the line touches the cylinder)\n");
 	points(r, step++);
@@ -938,12 +1087,20 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		return;
 	}
 	if (r->nhits == 0) {
-		out_f("3. t = %g / %g\n", s->num, s->den);
+		out_s("3. t = ");
+		xd(XV(num), s->num);
+		out_s(" / ");
+		xd(XV(den), s->den);
+		out_s("\n");
 		flags_notes(ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
-	out_f("3. t = %g / %p = ", s->num, s->den);
+	out_s("3. t = ");
+	xd(XV(num), s->num);
+	out_s(" / ");
+	xd_p(XV(den), s->den);
+	out_s(" = ");
 	show_t("", &r->hits[0], op, XH(0, t));
 	out_s("\n");
 	points(r, 4);
@@ -1017,7 +1174,8 @@ static const char *const opp_edge[3] = { "BC", "CA", "AB" };
  * Where on the boundary P lies, from the λs that are exactly 0: "on
  * edge BC" (one), "at vertex A" (two) into buf, the zeros in z[], and
  * 1; 0 when no λ is 0 or when that cannot be told exactly.  The zeros
- * are the exact engine's (xl, when it agrees with the library), else
+ * are the exact engine's (xl, when it agrees with the library or the
+ * exercise as typed is shown), else
  * the library's λs l when lib_exact says they are the exact values
  * rounded (a 0 is then a 0).
  */
@@ -1025,7 +1183,7 @@ static int
 on_boundary(const xs *xl, const double *l, int lib_exact, char *buf,
     size_t n, int *z)
 {
-	int i, nz = 0, ex = xl && X && X->agree;
+	int i, nz = 0, ex = xl && X && (X->agree || typed);
 
 	for (i = 0; i < 3; i++)
 		if (ex && !exact_valid(&xl[i]))
@@ -1129,7 +1287,8 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 		xvec(XV(cross[i][0]), s->cross[i]);
 		out_s("   ·N = ");
 		xn(XV(dots[i]), s->dots[i]);
-		out_f("  %s\n", s->dots[i] >= 0 ? "≥ 0" : "< 0");
+		out_f("  %s\n", xsgn(XV(dots[i]), s->dots[i]) >= 0 ? "≥ 0" :
+		    "< 0");
 	}
 	if (r->flags & RC_FLAG_DISAGREE)
 		out_f("     note: P lies within rounding of an edge; the %s "
@@ -1331,11 +1490,19 @@ show_bary(const struct exercise *ex, const struct opts *op)
 	xvec(XV(ap[0]), s->ap);
 	out_s("\n");
 	if (ex->dim == 2) {
-		out_f("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %p = ", s->num2, s->den);
+		out_s("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= ");
+		xd(XV(num2), s->num2);
+		out_s(" / ");
+		xd_p(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[1]), l[1]);
-		out_f("\n3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
-		    "= %g / %p = ", s->num3, s->den);
+		out_s("\n3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
+		    "= ");
+		xd(XV(num3), s->num3);
+		out_s(" / ");
+		xd_p(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[2]), l[2]);
 		out_s("\n");
 	} else {
@@ -1348,11 +1515,17 @@ show_bary(const struct exercise *ex, const struct opts *op)
 			    "orthogonal projection");
 		}
 		out_s("\n");
-		out_f("2. λ₂ = ((AP × AC)·N) / (N·N) = %g / %g = ", s->num2,
-		    s->den);
+		out_s("2. λ₂ = ((AP × AC)·N) / (N·N) = ");
+		xd(XV(num2), s->num2);
+		out_s(" / ");
+		xd(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[1]), l[1]);
-		out_f("\n3. λ₃ = ((AB × AP)·N) / (N·N) = %g / %g = ", s->num3,
-		    s->den);
+		out_s("\n3. λ₃ = ((AB × AP)·N) / (N·N) = ");
+		xd(XV(num3), s->num3);
+		out_s(" / ");
+		xd(XV(bden), s->den);
+		out_s(" = ");
 		xn(XV(bary[2]), l[2]);
 		out_s("\n");
 	}
@@ -1366,12 +1539,13 @@ show_bary(const struct exercise *ex, const struct opts *op)
 			if (z[i])
 				out_f("%s%s", k++ ? " = " : "", lam[i]);
 		out_f(" = 0 exactly   → P is %s (%s counts as inside)\n"
-		    "inside (%s): λ = (%g, %g, %g)\n", where, k == 1 ?
-		    "a point of an edge" : "a vertex", where, l[0], l[1], l[2]);
-	} else if (ex->bres.inside)
-		out_f("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = "
-		    "(%g, %g, %g)\n", l[0], l[1], l[2]);
-	else {
+		    "inside (%s): λ = ", where, k == 1 ?
+		    "a point of an edge" : "a vertex", where);
+		xdvec3(XV(bary[0]), l);
+	} else if (ex->bres.inside) {
+		out_s("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = ");
+		xdvec3(XV(bary[0]), l);
+	} else {
 		for (i = 0; i < 3; i++)
 			sg[i] = xsgn(XV(bary[i]), l[i]);
 		out_s("5. ");
@@ -1382,19 +1556,63 @@ show_bary(const struct exercise *ex, const struct opts *op)
 		    "some λ < 0   → P is outside the triangle");
 		if (k)
 			beyond_edges(sg);
-		out_f("\noutside: λ = (%g, %g, %g)\n", l[0], l[1], l[2]);
+		out_s("\noutside: λ = ");
+		xdvec3(XV(bary[0]), l);
 	}
 }
 
-void
+int
 show_text(const struct exercise *ex, const struct opts *op)
 {
 	exact_setup(ex, op);
-	prims[ex->prim].text(ex, op);
+	prims[tx.prim].text(&tx, op);
+	return exercise_hit(&tx);
 }
 
-void
-show_brief(const struct exercise *ex, int digits)
+/*
+ * The --brief line of the exercise as typed: "t x y z" of the nearest
+ * hit in front (nothing on a miss), or "l1 l2 l3", each the exact value
+ * correctly rounded.  1 when a line was printed.
+ */
+static int
+brief_typed(const struct exercise *ex)
 {
-	(void)prims[ex->prim].brief(ex, digits);
+	int i, k = ex->res.nearest;
+
+	if (prims[ex->prim].kernel == NULL) {
+		for (i = 0; i < 3; i++) {
+			out_s(i ? " " : "");
+			xd(&X->bary[i], ex->bres.lambda[i]);
+		}
+		out_s("\n");
+		return 1;
+	}
+	if (!ex->res.hit)
+		return 0;
+	assert(k >= 0 && k < X->nhits);
+	xd(&X->hit[k].t, ex->res.hits[k].t);
+	for (i = 0; i < ex->dim; i++) {
+		out_s(" ");
+		xd(&X->hit[k].p[i], ex->res.hits[k].point[i]);
+	}
+	out_s("\n");
+	return 1;
+}
+
+int
+show_brief(const struct exercise *ex, const struct opts *op, int *hit)
+{
+	struct opts o = *op;
+	int printed;
+
+	/* no symbols in the brief line: the exact engine's style unused */
+	o.ascii = 1;
+	exact_setup(ex, &o);
+	if (typed)
+		printed = brief_typed(&tx);
+	else
+		printed = prims[ex->prim].brief(ex, op->digits);
+	if (hit)
+		*hit = exercise_hit(&tx);
+	return printed;
 }
