@@ -227,6 +227,18 @@ big_bits(const big *a)
 	return a->n * LIMB_BITS - (size_t)clz32(a->d[a->n - 1]);
 }
 
+long double
+big_top_ld(const big *a, long *e)
+{
+	long double m = 0;
+	size_t i, lo = a->n > 3 ? a->n - 3 : 0;
+
+	for (i = a->n; i > lo; i--)
+		m = m * 4294967296.0L + a->d[i - 1];
+	*e = (long)(LIMB_BITS * lo);
+	return a->neg ? -m : m;
+}
+
 /*
  * r = a + b with b's sign taken as bneg: the one routine behind add and
  * sub.  Limb i of the result is written after limb i of the inputs is

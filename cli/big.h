@@ -108,6 +108,9 @@ int	big_cmpabs(const big *a, const big *b);
 int	big_sign(const big *a);		/* -1, 0 or 1 */
 /* Bits of |a|: 2^(bits-1) <= |a| < 2^bits; 0 for a = 0. */
 size_t	big_bits(const big *a);
+/* a ~ m 2^*e from its top three limbs (64 bits and more, no allocation):
+   m, a long double of a's sign; a guess for filters and searches. */
+long double big_top_ld(const big *a, long *e);
 /* r = a·2^bits; r = a/2^bits truncated toward zero (the magnitude is
    shifted, the sign kept: -5 >> 1 is -2), as big_divmod would give. */
 int	big_shl(big *r, const big *a, size_t bits);

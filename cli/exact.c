@@ -428,24 +428,11 @@ ssign(xs x, int *ok)
 	return c > 0 ? sa : sb;
 }
 
-/* |a| ~ m 2^e from its top three limbs: 64 bits and more, no allocation. */
-static long double
-bld(const big *a, long *e)
-{
-	long double m = 0;
-	size_t i, lo = a->n > 3 ? a->n - 3 : 0;
-
-	for (i = a->n; i > lo; i--)
-		m = m * 4294967296.0L + a->d[i - 1];
-	*e = (long)(32 * lo);
-	return a->neg ? -m : m;
-}
-
 static long double
 qeval(xq x)
 {
 	long en, ed;
-	long double n = bld(&x.r->num, &en), d = bld(&x.r->den, &ed);
+	long double n = big_top_ld(&x.r->num, &en), d = big_top_ld(&x.r->den, &ed);
 
 	return ldexpl(n / d, (int)(en - ed));
 }
@@ -454,7 +441,7 @@ static long double
 keval(const big *k)
 {
 	long e;
-	long double m = bld(k, &e);
+	long double m = big_top_ld(k, &e);
 
 	/* sqrt(m 2^e) with e even */
 	if (e % 2) {

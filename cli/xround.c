@@ -229,24 +229,11 @@ cmp_abs_mid(const xs *v, int s, uint64_t lo, uint64_t hi, int *c)
 	return st ? -1 : 0;
 }
 
-/* |v| ~ from its parts, in long double: a guess, however rough. */
-static long double
-guess_part(const big *a, long *e)
-{
-	long double m = 0;
-	size_t i, lo = a->n > 3 ? a->n - 3 : 0;
-
-	for (i = a->n; i > lo; i--)
-		m = m * 4294967296.0L + a->d[i - 1];
-	*e = (long)(32 * lo);
-	return a->neg ? -m : m;
-}
-
 static long double
 guess_rat(const rat *q)
 {
 	long en, ed;
-	long double n = guess_part(&q->num, &en), d = guess_part(&q->den, &ed);
+	long double n = big_top_ld(&q->num, &en), d = big_top_ld(&q->den, &ed);
 
 	return ldexpl(n / d, (int)(en - ed));
 }
@@ -258,7 +245,7 @@ guess(const xs *v)
 	long double k, x = guess_rat(v->a.r);
 
 	if (!is_rat(v)) {
-		k = guess_part(v->k, &e);
+		k = big_top_ld(v->k, &e);
 		if (e % 2) {
 			k *= 2;
 			e--;
@@ -391,7 +378,7 @@ round_filter(const xs *v, double *x)
 	long e;
 
 	if (!is_rat(v)) {
-		long double k = guess_part(v->k, &e);
+		long double k = big_top_ld(v->k, &e);
 
 		if (e % 2) {
 			k *= 2;
