@@ -145,18 +145,29 @@ reader_next(struct line_reader *r, char **line, size_t *len)
 }
 
 void
-batch_error(long lineno, const char *msg, int json)
+batch_error(long lineno, const char *name, const char *msg, int json)
 {
 	char num[24];
 
 	cli_msg("line %ld: %s", lineno, msg);
 	if (json) {
+		out_c('{');
+		if (name) {
+			out_s("\"ray\":");
+			out_jstr(name);
+			out_c(',');
+		}
 		out_raw(num, (size_t)snprintf(num, sizeof num,
-		    "{\"line\":%ld,\"error\":", lineno));
+		    "\"line\":%ld,\"error\":", lineno));
 		out_jstr(msg);
 		out_raw("}\n", 2);
-	} else
+	} else {
+		if (name) {
+			out_s(name);
+			out_c(' ');
+		}
 		out_raw("error\n", 6);
+	}
 	out_line_done();
 }
 
@@ -204,7 +215,7 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		cli_die("out of memory for the line buffer of standard input");
 	while (batch_next(&rd, &lineno, w, &n, err, sizeof err)) {
 		if (n < 0) {
-			batch_error(lineno, err, op->json);
+			batch_error(lineno, NULL, err, op->json);
 			bad = 1;
 			continue;
 		}
@@ -216,7 +227,7 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		if (i < n || exercise_build(prim, &in, &ex, err, sizeof err) ||
 		    exercise_run(&ex, op->method, need, err, sizeof err) ||
 		    (op->exact == 1 && exact_required(&ex, err, sizeof err))) {
-			batch_error(lineno, err, op->json);
+			batch_error(lineno, NULL, err, op->json);
 			bad = 1;
 			continue;
 		}

@@ -247,8 +247,10 @@ int	batch_main(int prim, const struct input *base, const struct opts *op);
    already an error. */
 #define MAX_WORDS	64
 /* A bad batch line: "raycalc: line N: msg" on stderr, and "error" (with
-   json, {"line":N,"error":msg}) as its answer line on stdout. */
-void	batch_error(long lineno, const char *msg, int json);
+   json, {"line":N,"error":msg}) as its answer line on stdout; a scene
+   ray's name (or NULL) first, "NAME error" and {"ray":NAME,...}. */
+void	batch_error(long lineno, const char *name, const char *msg,
+	    int json);
 
 /*
  * Lines from a file descriptor (batch mode's stdin, scene files), read

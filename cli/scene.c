@@ -1946,7 +1946,13 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 				break;
 		if (n < 0 || k < n || ray_build(&in, sc->dim, &ray, err,
 		    sizeof err) != 0) {
-			batch_error(lineno, err, op->json);
+			/* a bad line keeps its name, if it has a good one
+			   anywhere, so that a reader can match the answer */
+			for (k = 0; name == NULL && k < n; k++)
+				if (strncmp(w[k], "name=", 5) == 0 &&
+				    name_ok(w[k] + 5))
+					name = w[k] + 5;
+			batch_error(lineno, name, err, op->json);
 			bad = 1;
 			continue;
 		}

@@ -394,6 +394,23 @@ $ printf 'o=0,0,-5 d=0,0,1 name=a\no=0,0,-5 d=0,0,0\n' | raycalc --json scene te
 ! raycalc: line 2: d=0,0,0: direction must not be the zero vector
 ? 2
 
+# A bad line keeps its name, so that a co-process can match the answer:
+# line 2's 2D origin against a 3D direction is an error, answered under
+# its name=bad (placed before or after the bad word alike); line 3 has a
+# bad name itself and gets a bare "error".  Line 1: the unit sphere 10
+# ahead, t = 9 at (0, 0, -1).
+test scene-9.7b a bad batch line answers under its name
+$ printf 'o=0,0,-10 d=0,0,1 name=a\no=0,0 d=0,0,1 name=bad\nname=b@d o=0,0,-10 d=0,0,1\n' | raycalc --batch scene tests/scenes/basic.scene 2>/dev/null
+> a 9 0 0 -1 near
+> bad error
+> error
+? 2
+
+test scene-9.7c the same in JSON Lines
+$ printf 'name=bad o=0,0 d=0,0,1\n' | raycalc --json --batch scene tests/scenes/basic.scene 2>/dev/null
+> {"ray":"bad","line":1,"error":"d=0,0,1: 3 components, but o=0,0 has 2"}
+? 2
+
 # flat.scene is 2D: the circle (line 2) from (-5,0) along +x at t = 4,
 # (-1,0); a 3D ray is a bad line.
 test scene-9.8 a 2D scene: rays of its dimension only
