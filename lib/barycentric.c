@@ -164,6 +164,62 @@ bary_exact(const double *A, const double *B, const double *C,
 	return RC_OK;
 }
 
+/*
+ * The steps that bary_run's double-double cannot bound well enough
+ * (STEP_OK), exactly: den, num2, num3, and in 3D N and N.N, from the
+ * input doubles themselves (no scaling: bz neither under- nor
+ * overflows), each rounded once to the nearest double (+-inf beyond the
+ * range); dist = (AP.N) / sqrt(N.N) from the exact AP.N and N.N in xe,
+ * its error below 2^-100 relative before the one last rounding.  The
+ * cost, a few microseconds, is paid only where a cross product or a dot
+ * product cancels past 2^-106.
+ */
+static void
+steps_exact(const double *A, const double *B, const double *C,
+    const double *P, int dim, rc_bary_steps *st)
+{
+	RC_BZ(den, 4);
+	RC_BZ(n2, 4);
+	RC_BZ(n3, 4);
+	double err;
+	int i;
+
+	if (dim == 2) {
+		/* AC_x AB_y - AC_y AB_x, AC_x AP_y - AC_y AP_x, AP_x AB_y - ... */
+		ex_det2(A, C, A, B, &den);
+		ex_det2(A, C, A, P, &n2);
+		ex_det2(A, P, A, B, &n3);
+	} else {
+		RC_BZ(N0, 2); RC_BZ(N1, 2); RC_BZ(N2, 2);
+		RC_BZ(c0, 2); RC_BZ(c1, 2); RC_BZ(c2, 2);
+		RC_BZ(a0, 1); RC_BZ(a1, 1); RC_BZ(a2, 1);
+		RC_BZ(apn, 4);
+		rc_bz N[3], cr[3], ap[3];
+
+		N[0] = N0; N[1] = N1; N[2] = N2;
+		cr[0] = c0; cr[1] = c1; cr[2] = c2;
+		ap[0] = a0; ap[1] = a1; ap[2] = a2;
+		ex_cross3(A, B, A, C, N);		/* AB x AC */
+		ex_dot3(N, N, &den);
+		ex_cross3(A, P, A, C, cr);		/* AP x AC */
+		ex_dot3(cr, N, &n2);
+		ex_cross3(A, B, A, P, cr);		/* AB x AP */
+		ex_dot3(cr, N, &n3);
+		for (i = 0; i < 3; i++) {
+			rc__bz_diff(&ap[i], P[i], A[i]);
+			st->normal[i] = rc__bz_to_double(&N[i], &err);
+		}
+		ex_dot3(ap, N, &apn);
+		/* a degenerate triangle (N = 0) fails later; no NaN meanwhile */
+		st->dist = rc__bz_sign(&den) == 0 || rc__bz_sign(&apn) == 0 ? 0 :
+		    rc__xe_to_double(rc__xe_div(rc__xe_bz(&apn),
+		    rc__xe_sqrt(rc__xe_bz(&den))), &err);
+	}
+	st->den = rc__bz_to_double(&den, &err);
+	st->num2 = rc__bz_to_double(&n2, &err);
+	st->num3 = rc__bz_to_double(&n3, &err);
+}
+
 /* ------------------------------------------------------------------ */
 /* The fast path (layer 1). */
 
@@ -317,20 +373,33 @@ rc_barycentric(const double A[3], const double B[3], const double C[3],
 	return st == RC_OK ? RC_OK : bary_fail(res, st);
 }
 
+/*
+ * The filter on a step value v of bary_run (the cheap path): accept it
+ * when its running bound is v.e <= 2^-58 |v.hi|.  Every xd result is
+ * normalized (a fast two-sum last), so hi = fl(hi + lo) = y is the
+ * double reported (times 2^k); |exact - (hi + lo)| <= v.e and
+ * |hi + lo - y| <= ulp(y)/2; and u |y| < ulp(y), so v.e < 2^-5 ulp(y):
+ * y is within 1/2 + 1/32 ulp of the exact value.  When 2^k takes y
+ * below DBL_MIN it is rounded once more, by at most half a subnormal
+ * ulp, and the error is below 1 + 1/32 of those.  An exact zero
+ * (hi = lo = e = 0) passes; hi = 0 with e > 0 does not, nor a NaN.
+ * A value that fails (a cancellation past the 2^-106 of double-double)
+ * sends all of den, num2, num3, normal and dist to steps_exact.
+ */
+#define STEP_OK(v) ((v).e <= 0x1p-58 * fabs((v).hi))
+
 static int
 bary_run(const double *A, const double *B, const double *C, const double *P,
     int dim, rc_bary_result *res)
 {
-	const double *V[4] = { A, B, C, P };
 	double m[3], mp[3];
 	dd ab[3], ac[3], ap[3], bc[3], bp[3];
 	xd xab[3], xac[3], xap[3], xbc[3], xbp[3], den, num[3];
-	int i, j, h, ke[3], kp;
+	int i, j, h, ke[3], kp, ok = 1;
 	rc_bary_steps *st;
 
 	st = &res->steps;
 	memset(st, 0, sizeof *st);
-	(void)V;
 	h = rc__big(A, dim) || rc__big(B, dim) || rc__big(C, dim) ||
 	    rc__big(P, dim);
 	for (j = 0; j < 3; j++) {
@@ -338,6 +407,20 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 
 		if (j >= dim)
 			a = b = c = p = 0;
+		/*
+		 * Halving (h) is exact but for an odd subnormal, whose last
+		 * bit it drops: then the differences below are not the
+		 * exact ones their zero error bound claims, and only the
+		 * exact path is right.
+		 */
+		if (h && (0.5 * a * 2 != a || 0.5 * b * 2 != b ||
+		    0.5 * c * 2 != c || 0.5 * p * 2 != p))
+			ok = 0;
+		/* the correctly rounded differences, as steps (inf beyond
+		   the range, as the exact difference rounds) */
+		st->ab[j] = b - a;
+		st->ac[j] = c - a;
+		st->ap[j] = p - a;
 		ab[j] = dd_diff(b, a, h);
 		ac[j] = dd_diff(c, a, h);
 		ap[j] = dd_diff(p, a, h);
@@ -375,9 +458,6 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -ke[j] - kp);
 		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -ke[j]);
 		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -ke[j] - kp);
-		st->ab[j] = rc__ldexp(dd_round(ab[j]), h);
-		st->ac[j] = rc__ldexp(dd_round(ac[j]), h);
-		st->ap[j] = rc__ldexp(dd_round(ap[j]), h);
 	}
 	if (dim == 2) {
 		int k2 = ke[0] + ke[1] + 2 * h;
@@ -390,8 +470,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		st->den = rc__ldexp(dd_round(xd_v(den)), k2);
 		st->num2 = rc__ldexp(dd_round(xd_v(num[1])), k2 + kp);
 		st->num3 = rc__ldexp(dd_round(xd_v(num[2])), k2 + kp);
+		ok &= STEP_OK(den) & STEP_OK(num[1]) & STEP_OK(num[2]);
 	} else {
-		xd N[3], c[3][3], nn, len2;
+		xd N[3], c[3][3], nn, len2, dist;
 		double nm[3];
 		int kn, kk = ke[0] + h;
 
@@ -418,8 +499,14 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		st->num2 = rc__ldexp(dd_round(xd_v(num[1])), 2 * (kn + 2 * kk) + kp);
 		st->num3 = rc__ldexp(dd_round(xd_v(num[2])), 2 * (kn + 2 * kk) + kp);
 		len2 = xd_sqrt(nn);
-		st->dist = rc__ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
-		    kk + kp);
+		dist = xd_div(xdot(xap, N), len2);
+		st->dist = rc__ldexp(dd_round(xd_v(dist)), kk + kp);
+		for (i = 0; i < 3; i++)
+			ok &= STEP_OK(N[i]);
+		ok &= STEP_OK(nn) & STEP_OK(num[1]) & STEP_OK(num[2]) &
+		    STEP_OK(dist);
 	}
+	if (!ok)
+		steps_exact(A, B, C, P, dim, st);
 	return RC_OK;
 }
