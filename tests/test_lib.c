@@ -14,7 +14,8 @@
  * IDs (SQLite style, FAMILY-GROUP.ROW.CHECK):
  *   sphere-1 cases   sphere-2 methods   sphere-3 need   sphere-4 errors
  *   cyl-1..4, plane-1..4, tri-1..4, box-1..4 likewise
- *   bary-1 cases   bary-4 errors   names-1 strerror/method/case names
+ *   bary-1 cases   bary-4 errors   bary-5 cancelling steps
+ *   names-1 strerror/method/case names
  *   sphere-5, plane-5, box-5: error bounds (RC_NEED_ERR), overflow, rounding
  */
 #include <limits.h>
@@ -2272,6 +2273,113 @@ test_bary(void)
 	}
 }
 
+/*
+ * bary-5: steps that cancel past double-double (fuzz_exact found the
+ * first: a 3D normal whose z lost every digit), at mixed magnitudes,
+ * beside 2^1023 and in the subnormals.  The expectations are the exact
+ * values in rationals on the same doubles, each rounded to the nearest
+ * double (+-inf beyond the range), from
+ *	python3 tests/bary_steps_table.py c
+ * which prints these rows (Python's fractions; dist from an integer
+ * square root 300 bits deep).  The steps are promised within 1/2 + 1/32
+ * ulp (1 + 1/32 in the subnormals): at most one double away from the
+ * nearest; the lambdas within 2 ulps, as before.
+ */
+struct bary_steps_row {
+	const char *desc;
+	double A[3], B[3], C[3], P[3];
+	int dim;
+	double lambda[3];
+	double den, num2, num3, N[3], dist;
+};
+
+static const struct bary_steps_row bary_steps_rows[] = {
+	{ "reproducer (fuzz_exact)",
+	  {0x1.00000000db290p+642, 0x1.1a0bb43dd7efep+489, -0x0.0p+0},
+	  {-0x1.746d618810a2ep+383, 0x1.1dc72aaaf5e49p+345, 0x1.0b4b7fac3832ap+282},
+	  {0x1.965c1aafbd9dep+139, 0x1.d2c35db9dca92p+366, 0x1.ca280a97bac4bp+301},
+	  {0x1.df5b28a2f5b24p+640, 0x0.0p+0, -0x1.5572c266d0638p+642}, 3,
+	  {0x1.df5b28a15b56bp-2, 0x1.6fa239a3f971dp+210, -0x1.6fa239a3f971dp+210},
+	  INFINITY, INFINITY, -INFINITY,
+	  {-0x1.f8c4e926c1515p+790, 0x1.ca27e92fd308bp+943, -0x1.d2c354cd32ebap+1008}, 0x1.5572c266d0638p+642 },
+	{ "far A, small B and C: N_z cancels 1e380 to 1e200",
+	  {0x1.4e718d7d7625ap+664, 0x1.ed8d34e547314p+597, 0x0.0p+0},
+	  {0x1.0000000000000p+0, 0x1.0000000000000p+1, 0x1.8000000000000p+1},
+	  {-0x1.8000000000000p+1, 0x1.0000000000000p+0, 0x1.0000000000000p+1},
+	  {0x1.0000000000000p-1, 0x1.0000000000000p-2, 0x1.1f48eaf234ad4p+631}, 3,
+	  {-0x1.b7cdfd9d7bdbcp-33, 0x1.1f48eaf234ad4p+630, -0x1.1f48eaf234ad4p+630},
+	  INFINITY, INFINITY, -INFINITY,
+	  {0x1.ed8d34e547314p+597, -0x1.4e718d7d7625ap+664, 0x1.4e718d7d7625ap+664}, 0x1.9648385aebf31p+630 },
+	{ "subnormal beside 2^1023 (halving drops the odd bit)",
+	  {0x1.0000000000000p+1023, 0x0.0p+0, 0x0.0p+0},
+	  {0x0.0p+0, 0x0.0000000000001p-1022, 0x0.0p+0},
+	  {0x0.0p+0, 0x0.0p+0, 0x1.0000000000000p+0},
+	  {0x1.0000000000000p+0, 0x1.0000000000000p+0, 0x1.0000000000000p+0}, 3,
+	  {0x0.8000000000000p-1022, -0x0.7ffffffffffffp-1022, 0x1.0000000000000p+0},
+	  INFINITY, -0x1.ffffffffffffcp+1022, INFINITY,
+	  {0x0.0000000000001p-1022, 0x1.0000000000000p+1023, 0x1.0000000000000p-51}, 0x1.0000000000000p+0 },
+	{ "far A, 1e100: N_z cancels 1e180 to 1e100, den finite",
+	  {0x1.249ad2594c37dp+332, 0x1.afcef51f0fb5fp+265, 0x0.0p+0},
+	  {0x1.0000000000000p+0, 0x1.0000000000000p+1, 0x1.8000000000000p+1},
+	  {-0x1.8000000000000p+1, 0x1.0000000000000p+0, 0x1.0000000000000p+1},
+	  {0x1.0000000000000p-1, 0x1.0000000000000p-2, 0x1.f6b0f092959c7p+298}, 3,
+	  {-0x1.b7cdfd9d7bdbap-33, 0x1.f6b0f092959c7p+297, -0x1.f6b0f092959c7p+297},
+	  0x1.4e718d7d7625ap+665, 0x1.485ce9e7a065fp+963, -0x1.485ce9e7a065fp+963,
+	  {0x1.afcef51f0fb5fp+265, -0x1.249ad2594c37dp+332, 0x1.249ad2594c37dp+332}, 0x1.6374d26b6a53dp+298 },
+	{ "mixed 1e-300 and 1e150",
+	  {0x1.38d352e5096afp+498, 0x1.56e1fc2f8f359p-997, 0x0.03739a252b281p-1022},
+	  {-0x1.56e1fc2f8f359p-997, 0x1.38d352e5096afp+498, 0x0.0000000000001p-1022},
+	  {0x1.e0092ddc2ee49p-998, -0x1.56e1fc2f8f359p-996, 0x1.38d352e5096afp+498},
+	  {0x1.56e1fc2f8f359p-997, 0x1.56e1fc2f8f359p-997, 0x1.56e1fc2f8f359p-997}, 3,
+	  {0x1.5555555555555p-2, 0x1.5555555555555p-2, 0x1.5555555555555p-2},
+	  INFINITY, INFINITY, INFINITY,
+	  {0x1.7e43c8800759bp+996, 0x1.7e43c8800759bp+996, 0x1.7e43c8800759bp+996}, -0x1.693841d25290dp+497 },
+	{ "tiny: N cancels 1e-310 to subnormal",
+	  {0x1.a2fe76a3f9475p-499, 0x1.67e9c127b6e74p-532, 0x0.0p+0},
+	  {0x1.3529ba7d19eafp-565, 0x1.3529ba7d19eafp-564, 0x1.cfbe97bba6e07p-564},
+	  {-0x1.cfbe97bba6e07p-564, 0x1.3529ba7d19eafp-565, 0x1.3529ba7d19eafp-564},
+	  {0x1.eea92a61c3118p-569, 0x0.0p+0, 0x1.d7becc2f23ac2p-549}, 3,
+	  {-0x1.20379e7803b41p-49, 0x1.869d00029f11fp+15, -0x1.869b00029f11fp+15},
+	  0x0.0p+0, 0x0.0p+0, -0x0.0p+0,
+	  {0x0.0p+0, -0x0.00000000007e8p-1022, 0x0.00000000007e8p-1022}, 0x1.4d922ae4ce7dep-549 },
+	{ "2D: far A, den cancels 1e380 to 1e200",
+	  {0x1.4e718d7d7625ap+664, 0x1.ed8d34e547314p+597, 0x0.0p+0},
+	  {0x1.0000000000000p+0, 0x1.0000000000000p+1, 0x0.0p+0},
+	  {-0x1.8000000000000p+1, 0x1.0000000000000p+0, 0x0.0p+0},
+	  {0x1.0000000000000p-1, 0x1.0000000000000p-2, 0x0.0p+0}, 2,
+	  {0x1.3e6d6b150293cp-662, -0x1.8000000000000p-1, 0x1.c000000000000p+0},
+	  -0x1.4e718d7d7625ap+664, 0x1.f5aa543c31387p+663, -0x1.24a35bcdc760fp+665,
+	  {0x0.0p+0, 0x0.0p+0, 0x0.0p+0}, 0x0.0p+0 },
+};
+
+static void
+test_bary_steps(void)
+{
+	size_t i, n = sizeof bary_steps_rows / sizeof bary_steps_rows[0];
+	rc_bary_result b;
+	int j;
+
+	for (i = 0; i < n; i++) {
+		const struct bary_steps_row *s = &bary_steps_rows[i];
+
+		row("bary-5.%zu", i + 1);
+		memset(&b, 0xff, sizeof b);
+		ieq(W("%s: status", s->desc), rc_barycentric(s->A, s->B, s->C,
+		    s->P, s->dim, NE, &b), RC_OK);
+		for (j = 0; j < 3; j++)
+			deq(W("lambda[%d]", j), b.lambda[j], s->lambda[j], 2);
+		deq("steps.den", b.steps.den, s->den, 1);
+		deq("steps.num2", b.steps.num2, s->num2, 1);
+		deq("steps.num3", b.steps.num3, s->num3, 1);
+		if (s->dim == 3) {
+			for (j = 0; j < 3; j++)
+				deq(W("steps.normal[%d]", j), b.steps.normal[j],
+				    s->N[j], 1);
+			deq("steps.dist", b.steps.dist, s->dist, 1);
+		}
+	}
+}
+
 /* ------------------------------------------------------------------ */
 /* Names */
 
@@ -2361,6 +2469,7 @@ main(void)
 	test_triangle();
 	test_box();
 	test_bary();
+	test_bary_steps();
 	test_names();
 	CHECK_EXIT();
 }
