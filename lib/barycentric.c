@@ -388,6 +388,31 @@ rc_barycentric(const double A[3], const double B[3], const double C[3],
  */
 #define STEP_OK(v) ((v).e <= 0x1p-58 * fabs((v).hi))
 
+/*
+ * a * 2^k with its bound kept rigorous: xd_ldexp is exact but where a
+ * part lands in the subnormals (a component far below the largest one
+ * it is scaled with) and drops bits, each such part adds its loss, at
+ * most 2^-1074, to the bound (rounded up), so that STEP_OK never takes
+ * an underflowed value for an exact one.  A part that overflows fails
+ * the round trip too, and its infinity fails STEP_OK.
+ */
+static xd
+xd_scale(xd a, int k)
+{
+	xd r = xd_ldexp(a, k);
+	double loss = 0;
+
+	if (rc__ldexp(r.hi, -k) != a.hi)
+		loss += 0x1p-1074;
+	if (rc__ldexp(r.lo, -k) != a.lo)
+		loss += 0x1p-1074;
+	if (rc__ldexp(r.e, -k) != a.e)
+		loss += 0x1p-1074;
+	if (loss != 0)
+		r.e = XD_UP(r.e + loss);
+	return r;
+}
+
 static int
 bary_run(const double *A, const double *B, const double *C, const double *P,
     int dim, rc_bary_result *res)
@@ -453,11 +478,11 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		if (rc__expo(mp[j]) - ke[j] > kp)
 			kp = rc__expo(mp[j]) - ke[j];
 	for (j = 0; j < 3; j++) {
-		xab[j] = xd_ldexp(xd_dd(ab[j], 0), -ke[j]);
-		xac[j] = xd_ldexp(xd_dd(ac[j], 0), -ke[j]);
-		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -ke[j] - kp);
-		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -ke[j]);
-		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -ke[j] - kp);
+		xab[j] = xd_scale(xd_dd(ab[j], 0), -ke[j]);
+		xac[j] = xd_scale(xd_dd(ac[j], 0), -ke[j]);
+		xap[j] = xd_scale(xd_dd(ap[j], 0), -ke[j] - kp);
+		xbc[j] = xd_scale(xd_dd(bc[j], 0), -ke[j]);
+		xbp[j] = xd_scale(xd_dd(bp[j], 0), -ke[j] - kp);
 	}
 	if (dim == 2) {
 		int k2 = ke[0] + ke[1] + 2 * h;
@@ -485,9 +510,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		/* N and the crosses at a common scale near 1 */
 		kn = rc__exp3(nm);
 		for (i = 0; i < 3; i++) {
-			N[i] = xd_ldexp(N[i], -kn);
+			N[i] = xd_scale(N[i], -kn);
 			for (j = 0; j < 3; j++)
-				c[j][i] = xd_ldexp(c[j][i], -kn);
+				c[j][i] = xd_scale(c[j][i], -kn);
 		}
 		nn = xdot(N, N);
 		den = nn;
