@@ -1166,6 +1166,200 @@ sweep(void)
 	printf("\n");
 }
 
+/* ------------------------------------------------------------------ */
+/* The barycentric steps against their exact values */
+
+/*
+ * The tolerance of a reported step g, exactly: 17/32 ulp(g) (within
+ * 1/2 + 1/32 ulp, raycalc(3)), 33/32 of 2^-1074 below DBL_MIN.
+ */
+static xv_t
+step_tol(double g)
+{
+	int e;
+
+	if (fabs(g) < DBL_MIN)
+		return xv_shl(xv_i(33), -1074 - 5);
+	(void)frexp(g, &e);
+	return xv_shl(xv_i(17), e - 53 - 5);
+}
+
+/* g is x to within step_tol, or +-inf for an |x| beyond DBL_MAX */
+static int
+step_near(double g, xv_t x)
+{
+	if (isinf(g))
+		return xv_sgn(x) == (g > 0 ? 1 : -1) &&
+		    xv_cmp(xv_mul(x, x), xv_mul(xv_d(DBL_MAX), xv_d(DBL_MAX))) > 0;
+	if (!isfinite(g))
+		return 0;
+	return xv_cmp(xv_sub(xv_d(g), x), step_tol(g)) <= 0 &&
+	    xv_cmp(xv_sub(x, xv_d(g)), step_tol(g)) <= 0;
+}
+
+/* l sqrt(D) <= n, D >= 0, by squares (no root is taken) */
+static int
+le_sqrt(xv_t l, xv_t n, xv_t D)
+{
+	int sl = xv_sgn(l), sn = xv_sgn(n);
+
+	if (sl <= 0 && sn >= 0)
+		return 1;
+	if (sl > 0 && sn <= 0)
+		return sn == 0 && xv_sgn(D) == 0;
+	/* same strict sign: compare l^2 D with n^2 */
+	return sl > 0 ? xv_cmp(xv_mul(xv_mul(l, l), D), xv_mul(n, n)) <= 0 :
+	    xv_cmp(xv_mul(xv_mul(l, l), D), xv_mul(n, n)) >= 0;
+}
+
+/* g is n / sqrt(D) (D > 0) to within step_tol, or +-inf beyond DBL_MAX */
+static int
+step_near_q(double g, xv_t n, xv_t D)
+{
+	xv_t lo, hi;
+
+	if (isinf(g))
+		return xv_sgn(n) == (g > 0 ? 1 : -1) && xv_cmp(xv_mul(n, n),
+		    xv_mul(xv_mul(xv_d(DBL_MAX), xv_d(DBL_MAX)), D)) > 0;
+	if (!isfinite(g))
+		return 0;
+	lo = xv_sub(xv_d(g), step_tol(g));
+	hi = xv_add(xv_d(g), step_tol(g));
+	return le_sqrt(lo, n, D) && le_sqrt(xv_neg(hi), xv_neg(n), D);
+}
+
+static xv_t
+xdet2(xv_t ax, xv_t ay, xv_t bx, xv_t by)
+{
+	return xv_sub(xv_mul(ax, by), xv_mul(ay, bx));
+}
+
+/*
+ * One case: 1 when every step of rc_barycentric is within step_tol of
+ * its exact value (den, num2, num3; in 3D N, dist), else 0, the first
+ * bad step named in *what.
+ */
+static int
+bsteps_one(const double *A, const double *B, const double *C,
+    const double *P, int dim, const char **what)
+{
+	rc_bary_result r;
+	xv_t ab[3], ac[3], ap[3], N[3], den, n2, n3, apn;
+	int i, j, k;
+
+	*what = "status";
+	if (rc_barycentric(A, B, C, P, dim, RC_NEED_EVERYTHING, &r) != RC_OK)
+		return 1;	/* degenerate: no steps promised */
+	for (i = 0; i < 3; i++) {
+		int z = i >= dim;
+
+		ab[i] = z ? xv_i(0) : xv_sub(xv_d(B[i]), xv_d(A[i]));
+		ac[i] = z ? xv_i(0) : xv_sub(xv_d(C[i]), xv_d(A[i]));
+		ap[i] = z ? xv_i(0) : xv_sub(xv_d(P[i]), xv_d(A[i]));
+	}
+	if (dim == 2) {
+		den = xdet2(ac[0], ac[1], ab[0], ab[1]);
+		n2 = xdet2(ac[0], ac[1], ap[0], ap[1]);
+		n3 = xdet2(ap[0], ap[1], ab[0], ab[1]);
+	} else {
+		xv_t c2[3], c3[3];
+
+		for (i = 0; i < 3; i++) {
+			j = (i + 1) % 3;
+			k = (i + 2) % 3;
+			N[i] = xdet2(ab[j], ab[k], ac[j], ac[k]);
+			c2[i] = xdet2(ap[j], ap[k], ac[j], ac[k]);
+			c3[i] = xdet2(ab[j], ab[k], ap[j], ap[k]);
+		}
+		den = n2 = n3 = apn = xv_i(0);
+		for (i = 0; i < 3; i++) {
+			den = xv_add(den, xv_mul(N[i], N[i]));
+			n2 = xv_add(n2, xv_mul(c2[i], N[i]));
+			n3 = xv_add(n3, xv_mul(c3[i], N[i]));
+			apn = xv_add(apn, xv_mul(ap[i], N[i]));
+		}
+		for (i = 0; i < 3; i++) {
+			*what = i == 0 ? "normal[0]" : i == 1 ? "normal[1]" :
+			    "normal[2]";
+			if (!step_near(r.steps.normal[i], N[i]))
+				return 0;
+		}
+		*what = "dist";
+		if (!step_near_q(r.steps.dist, apn, den))
+			return 0;
+	}
+	*what = "den";
+	if (!step_near(r.steps.den, den))
+		return 0;
+	*what = "num2";
+	if (!step_near(r.steps.num2, n2))
+		return 0;
+	*what = "num3";
+	return step_near(r.steps.num3, n3);
+}
+
+/*
+ * verdict-bsteps: the steps on the sweep generator's barycentric cases
+ * (edges, vertices, every exponent) and on vertices whose coordinates
+ * each have a random exponent from the subnormals to 2^1023 (where the
+ * cross products cancel past double-double, as in the fuzz_exact case
+ * of test_lib bary-5).
+ */
+static void
+bsteps(void)
+{
+	long n = 0, bad = 0, i;
+	const char *what = "", *first = NULL;
+	double fv[4][3] = { { 0 } };
+	int fdim = 0;
+	xvg g;
+
+	xvg_seed(&g, 20261221);
+	for (i = 0; i < 40000; i++) {
+		xv_pos m = xv_mark();
+		double V[4][3];
+		int dim, j, c;
+		xv_input in;
+
+		if (i % 2 == 0) {
+			if (xvg_geometry(&g, RC_PRIM_BARYCENTRIC, &in) == NULL) {
+				xv_release(m);
+				continue;
+			}
+			memcpy(V[0], in.u.bary.A, sizeof V[0]);
+			memcpy(V[1], in.u.bary.B, sizeof V[1]);
+			memcpy(V[2], in.u.bary.C, sizeof V[2]);
+			memcpy(V[3], in.u.bary.P, sizeof V[3]);
+			dim = in.u.bary.dim;
+		} else {
+			int lo = (int)xvg_int(&g, -1074, 1023);
+			int hi = (int)xvg_int(&g, lo, 1023);
+
+			for (j = 0; j < 4; j++)
+				for (c = 0; c < 3; c++)
+					V[j][c] = xvg_int(&g, 0, 7) == 0 ? 0 :
+					    exp_double(&g, lo, hi);
+			dim = xvg_int(&g, 0, 3) == 0 ? 2 : 3;
+		}
+		n++;
+		if (!bsteps_one(V[0], V[1], V[2], V[3], dim, &what)) {
+			if (bad++ == 0) {
+				first = what;
+				memcpy(fv, V, sizeof fv);
+				fdim = dim;
+			}
+		}
+		xv_release(m);
+	}
+	snprintf(buf, sizeof buf, "%ld of %ld cases have a step off; the "
+	    "first: %s of A=%a,%a,%a B=%a,%a,%a C=%a,%a,%a P=%a,%a,%a dim %d",
+	    bad, n, first ? first : "-", fv[0][0], fv[0][1], fv[0][2],
+	    fv[1][0], fv[1][1], fv[1][2], fv[2][0], fv[2][1], fv[2][2],
+	    fv[3][0], fv[3][1], fv[3][2], fdim);
+	check_report(bad == 0, "verdict-bsteps", "barycentric steps within "
+	    "17/32 ulp of exact (den, num2, num3, normal, dist)", buf);
+}
+
 int
 main(void)
 {
@@ -1183,6 +1377,7 @@ main(void)
 	oracle_plane_triangle();
 	oracle_cylinder();
 	oracle_bary();
+	bsteps();
 #if REF_HAVE_Q
 	ref_compare(&g);
 #else
