@@ -474,7 +474,11 @@ typedef struct rc_bary_result {
  * projection onto the plane of ABC (area ratios (cross . N)/(N . N)).
  * The sign of each lambda, and so inside, is exact; a lambda too small
  * for a double is a zero with that sign in its sign bit.  need: steps
- * only under RC_NEED_STEPS.  Fails with RC_EDEGENERATE, RC_EDIM,
+ * only under RC_NEED_STEPS; then ab, ac, ap are the correctly rounded
+ * differences, and den, num2, num3, normal and dist are each within
+ * 1/2 + 1/32 ulp of their exact value on the given doubles (1 + 1/32 of
+ * 2^-1074 below DBL_MIN; +-inf beyond the double range), whatever the
+ * cancellation.  Fails with RC_EDEGENERATE, RC_EDIM,
  * RC_ENONFINITE, RC_ENULL, leaving lambda, inside and flags zero.
  */
 int rc_barycentric(const double A[3], const double B[3], const double C[3],
