@@ -22,10 +22,37 @@
 #include "numeric.h"
 #include "bz.h"
 
+/*
+ * xd_mul and xd_add, with the bound of an exact operation: two exact
+ * doubles (lo = 0, e = 0) multiply exactly in dd_two_prod and add
+ * exactly in dd_two_sum (barring underflow, which xd_prod's RC_SLACK
+ * covers), where xd_mul and xd_add would charge their relative 6u^2 and
+ * 4u^2.  The values are those of xd_mul and xd_add (their dd operations
+ * reduce to the same error-free transformations); only the bound is
+ * tighter, so that steps of small integers, and a sum of such products
+ * that cancels to an exact zero (a point in the plane of a tilted
+ * triangle: dist = 0), pass STEP_OK instead of taking steps_exact.
+ */
+static xd
+xmul(xd a, xd b)
+{
+	if (a.lo == 0 && b.lo == 0 && a.e == 0 && b.e == 0)
+		return xd_prod(a.hi, b.hi);
+	return xd_mul(a, b);
+}
+
+static xd
+xadd(xd a, xd b)
+{
+	if (a.lo == 0 && b.lo == 0 && a.e == 0 && b.e == 0)
+		return xd_dd(dd_two_sum(a.hi, b.hi), 0);
+	return xd_add(a, b);
+}
+
 static xd
 det2(xd ax, xd ay, xd bx, xd by)
 {
-	return xd_sub(xd_mul(ax, by), xd_mul(ay, bx));
+	return xadd(xmul(ax, by), xd_neg(xmul(ay, bx)));
 }
 
 static void
@@ -39,8 +66,8 @@ xcross(const xd *a, const xd *b, xd *c)
 static xd
 xdot(const xd *a, const xd *b)
 {
-	return xd_add(xd_add(xd_mul(a[0], b[0]), xd_mul(a[1], b[1])),
-	    xd_mul(a[2], b[2]));
+	return xadd(xadd(xmul(a[0], b[0]), xmul(a[1], b[1])),
+	    xmul(a[2], b[2]));
 }
 
 /* ------------------------------------------------------------------ */
@@ -184,6 +211,7 @@ steps_exact(const double *A, const double *B, const double *C,
 	double err;
 	int i;
 
+	assert(dim == 2 || dim == 3);
 	if (dim == 2) {
 		/* AC_x AB_y - AC_y AB_x, AC_x AP_y - AC_y AP_x, AP_x AB_y - ... */
 		ex_det2(A, C, A, B, &den);
@@ -375,7 +403,10 @@ rc_barycentric(const double A[3], const double B[3], const double C[3],
 
 /*
  * The filter on a step value v of bary_run (the cheap path): accept it
- * when its running bound is v.e <= 2^-58 |v.hi|.  Every xd result is
+ * when its running bound is v.e <= 2^-58 |v.hi|, tested as
+ * 2^58 v.e <= |v.hi|, which is exact (2^-58 |hi| could round in the
+ * subnormals; 2^58 e cannot, and an infinite or NaN e fails, as does
+ * an infinite hi: every value here is scaled near 1).  Every xd result is
  * normalized (a fast two-sum last), so hi = fl(hi + lo) = y is the
  * double reported (times 2^k); |exact - (hi + lo)| <= v.e and
  * |hi + lo - y| <= ulp(y)/2; and u |y| < ulp(y), so v.e < 2^-5 ulp(y):
@@ -386,30 +417,30 @@ rc_barycentric(const double A[3], const double B[3], const double C[3],
  * A value that fails (a cancellation past the 2^-106 of double-double)
  * sends all of den, num2, num3, normal and dist to steps_exact.
  */
-#define STEP_OK(v) ((v).e <= 0x1p-58 * fabs((v).hi))
+#define STEP_OK(v) ((v).e * 0x1p58 <= fabs((v).hi) && \
+    fabs((v).hi) <= DBL_MAX)
 
 /*
  * a * 2^k with its bound kept rigorous: xd_ldexp is exact but where a
  * part lands in the subnormals (a component far below the largest one
- * it is scaled with) and drops bits, each such part adds its loss, at
- * most 2^-1074, to the bound (rounded up), so that STEP_OK never takes
- * an underflowed value for an exact one.  A part that overflows fails
- * the round trip too, and its infinity fails STEP_OK.
+ * it is scaled with) and drops bits.  A nonzero part whose result is
+ * below DBL_MIN may have lost up to 2^-1074 (a normal result is exact);
+ * each adds that to the bound, rounded up, so that STEP_OK never takes
+ * an underflowed value for an exact one.  (Compares, not a round trip
+ * through rc__ldexp: this runs 27 times a call.)  An overflow to
+ * infinity fails STEP_OK.
  */
 static xd
 xd_scale(xd a, int k)
 {
 	xd r = xd_ldexp(a, k);
-	double loss = 0;
+	int n = (a.hi != 0 && fabs(r.hi) < DBL_MIN) +
+	    (a.lo != 0 && fabs(r.lo) < DBL_MIN) +
+	    (a.e != 0 && r.e < DBL_MIN);
 
-	if (rc__ldexp(r.hi, -k) != a.hi)
-		loss += 0x1p-1074;
-	if (rc__ldexp(r.lo, -k) != a.lo)
-		loss += 0x1p-1074;
-	if (rc__ldexp(r.e, -k) != a.e)
-		loss += 0x1p-1074;
-	if (loss != 0)
-		r.e = XD_UP(r.e + loss);
+	assert(a.e >= 0);
+	if (n != 0)
+		r.e = XD_UP(r.e + n * 0x1p-1074);
 	return r;
 }
 

@@ -23,9 +23,10 @@
  *    division by zero, out of memory), and nothing else;
  *  - a complete run agrees with the library on what it promises
  *    (X->vagree: every verdict and case exactly, each hit's t within
- *    t_err).  Other step values (X->agree) are not a promise: a 3D
- *    barycentric normal whose cross product cancels past double-double
- *    precision loses its digits while the lambdas stay right.
+ *    t_err).  Other step values (X->agree) are not checked here; the
+ *    barycentric ones, which once lost every digit where a 3D cross
+ *    product cancelled past double-double, are now promised within
+ *    17/32 ulp and checked by test_verdict (verdict-bsteps).
  * A failure prints the words and the engine's message, then abort()s.
  */
 #include <math.h>
