@@ -22,10 +22,37 @@
 #include "numeric.h"
 #include "bz.h"
 
+/*
+ * xd_mul and xd_add, with the bound of an exact operation: two exact
+ * doubles (lo = 0, e = 0) multiply exactly in dd_two_prod and add
+ * exactly in dd_two_sum (barring underflow, which xd_prod's RC_SLACK
+ * covers), where xd_mul and xd_add would charge their relative 6u^2 and
+ * 4u^2.  The values are those of xd_mul and xd_add (their dd operations
+ * reduce to the same error-free transformations); only the bound is
+ * tighter, so that steps of small integers, and a sum of such products
+ * that cancels to an exact zero (a point in the plane of a tilted
+ * triangle: dist = 0), pass STEP_OK instead of taking steps_exact.
+ */
+static xd
+xmul(xd a, xd b)
+{
+	if (a.lo == 0 && b.lo == 0 && a.e == 0 && b.e == 0)
+		return xd_prod(a.hi, b.hi);
+	return xd_mul(a, b);
+}
+
+static xd
+xadd(xd a, xd b)
+{
+	if (a.lo == 0 && b.lo == 0 && a.e == 0 && b.e == 0)
+		return xd_dd(dd_two_sum(a.hi, b.hi), 0);
+	return xd_add(a, b);
+}
+
 static xd
 det2(xd ax, xd ay, xd bx, xd by)
 {
-	return xd_sub(xd_mul(ax, by), xd_mul(ay, bx));
+	return xadd(xmul(ax, by), xd_neg(xmul(ay, bx)));
 }
 
 static void
@@ -39,8 +66,8 @@ xcross(const xd *a, const xd *b, xd *c)
 static xd
 xdot(const xd *a, const xd *b)
 {
-	return xd_add(xd_add(xd_mul(a[0], b[0]), xd_mul(a[1], b[1])),
-	    xd_mul(a[2], b[2]));
+	return xadd(xadd(xmul(a[0], b[0]), xmul(a[1], b[1])),
+	    xmul(a[2], b[2]));
 }
 
 /* ------------------------------------------------------------------ */
@@ -162,6 +189,63 @@ bary_exact(const double *A, const double *B, const double *C,
 	}
 	res->inside = inside;
 	return RC_OK;
+}
+
+/*
+ * The steps that bary_run's double-double cannot bound well enough
+ * (STEP_OK), exactly: den, num2, num3, and in 3D N and N.N, from the
+ * input doubles themselves (no scaling: bz neither under- nor
+ * overflows), each rounded once to the nearest double (+-inf beyond the
+ * range); dist = (AP.N) / sqrt(N.N) from the exact AP.N and N.N in xe,
+ * its error below 2^-100 relative before the one last rounding.  The
+ * cost, a few microseconds, is paid only where a cross product or a dot
+ * product cancels past 2^-106.
+ */
+static void
+steps_exact(const double *A, const double *B, const double *C,
+    const double *P, int dim, rc_bary_steps *st)
+{
+	RC_BZ(den, 4);
+	RC_BZ(n2, 4);
+	RC_BZ(n3, 4);
+	double err;
+	int i;
+
+	assert(dim == 2 || dim == 3);
+	if (dim == 2) {
+		/* AC_x AB_y - AC_y AB_x, AC_x AP_y - AC_y AP_x, AP_x AB_y - ... */
+		ex_det2(A, C, A, B, &den);
+		ex_det2(A, C, A, P, &n2);
+		ex_det2(A, P, A, B, &n3);
+	} else {
+		RC_BZ(N0, 2); RC_BZ(N1, 2); RC_BZ(N2, 2);
+		RC_BZ(c0, 2); RC_BZ(c1, 2); RC_BZ(c2, 2);
+		RC_BZ(a0, 1); RC_BZ(a1, 1); RC_BZ(a2, 1);
+		RC_BZ(apn, 4);
+		rc_bz N[3], cr[3], ap[3];
+
+		N[0] = N0; N[1] = N1; N[2] = N2;
+		cr[0] = c0; cr[1] = c1; cr[2] = c2;
+		ap[0] = a0; ap[1] = a1; ap[2] = a2;
+		ex_cross3(A, B, A, C, N);		/* AB x AC */
+		ex_dot3(N, N, &den);
+		ex_cross3(A, P, A, C, cr);		/* AP x AC */
+		ex_dot3(cr, N, &n2);
+		ex_cross3(A, B, A, P, cr);		/* AB x AP */
+		ex_dot3(cr, N, &n3);
+		for (i = 0; i < 3; i++) {
+			rc__bz_diff(&ap[i], P[i], A[i]);
+			st->normal[i] = rc__bz_to_double(&N[i], &err);
+		}
+		ex_dot3(ap, N, &apn);
+		/* a degenerate triangle (N = 0) fails later; no NaN meanwhile */
+		st->dist = rc__bz_sign(&den) == 0 || rc__bz_sign(&apn) == 0 ? 0 :
+		    rc__xe_to_double(rc__xe_div(rc__xe_bz(&apn),
+		    rc__xe_sqrt(rc__xe_bz(&den))), &err);
+	}
+	st->den = rc__bz_to_double(&den, &err);
+	st->num2 = rc__bz_to_double(&n2, &err);
+	st->num3 = rc__bz_to_double(&n3, &err);
 }
 
 /* ------------------------------------------------------------------ */
@@ -317,20 +401,61 @@ rc_barycentric(const double A[3], const double B[3], const double C[3],
 	return st == RC_OK ? RC_OK : bary_fail(res, st);
 }
 
+/*
+ * The filter on a step value v of bary_run (the cheap path): accept it
+ * when its running bound is v.e <= 2^-58 |v.hi|, tested as
+ * 2^58 v.e <= |v.hi|, which is exact (2^-58 |hi| could round in the
+ * subnormals; 2^58 e cannot, and an infinite or NaN e fails, as does
+ * an infinite hi: every value here is scaled near 1).  Every xd result is
+ * normalized (a fast two-sum last), so hi = fl(hi + lo) = y is the
+ * double reported (times 2^k); |exact - (hi + lo)| <= v.e and
+ * |hi + lo - y| <= ulp(y)/2; and u |y| < ulp(y), so v.e < 2^-5 ulp(y):
+ * y is within 1/2 + 1/32 ulp of the exact value.  When 2^k takes y
+ * below DBL_MIN it is rounded once more, by at most half a subnormal
+ * ulp, and the error is below 1 + 1/32 of those.  An exact zero
+ * (hi = lo = e = 0) passes; hi = 0 with e > 0 does not, nor a NaN.
+ * A value that fails (a cancellation past the 2^-106 of double-double)
+ * sends all of den, num2, num3, normal and dist to steps_exact.
+ */
+#define STEP_OK(v) ((v).e * 0x1p58 <= fabs((v).hi) && \
+    fabs((v).hi) <= DBL_MAX)
+
+/*
+ * a * 2^k with its bound kept rigorous: xd_ldexp is exact but where a
+ * part lands in the subnormals (a component far below the largest one
+ * it is scaled with) and drops bits.  A nonzero part whose result is
+ * below DBL_MIN may have lost up to 2^-1074 (a normal result is exact);
+ * each adds that to the bound, rounded up, so that STEP_OK never takes
+ * an underflowed value for an exact one.  (Compares, not a round trip
+ * through rc__ldexp: this runs 27 times a call.)  An overflow to
+ * infinity fails STEP_OK.
+ */
+static xd
+xd_scale(xd a, int k)
+{
+	xd r = xd_ldexp(a, k);
+	int n = (a.hi != 0 && fabs(r.hi) < DBL_MIN) +
+	    (a.lo != 0 && fabs(r.lo) < DBL_MIN) +
+	    (a.e != 0 && r.e < DBL_MIN);
+
+	assert(a.e >= 0);
+	if (n != 0)
+		r.e = XD_UP(r.e + n * 0x1p-1074);
+	return r;
+}
+
 static int
 bary_run(const double *A, const double *B, const double *C, const double *P,
     int dim, rc_bary_result *res)
 {
-	const double *V[4] = { A, B, C, P };
 	double m[3], mp[3];
 	dd ab[3], ac[3], ap[3], bc[3], bp[3];
 	xd xab[3], xac[3], xap[3], xbc[3], xbp[3], den, num[3];
-	int i, j, h, ke[3], kp;
+	int i, j, h, ke[3], kp, ok = 1;
 	rc_bary_steps *st;
 
 	st = &res->steps;
 	memset(st, 0, sizeof *st);
-	(void)V;
 	h = rc__big(A, dim) || rc__big(B, dim) || rc__big(C, dim) ||
 	    rc__big(P, dim);
 	for (j = 0; j < 3; j++) {
@@ -338,6 +463,20 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 
 		if (j >= dim)
 			a = b = c = p = 0;
+		/*
+		 * Halving (h) is exact but for an odd subnormal, whose last
+		 * bit it drops: then the differences below are not the
+		 * exact ones their zero error bound claims, and only the
+		 * exact path is right.
+		 */
+		if (h && (0.5 * a * 2 != a || 0.5 * b * 2 != b ||
+		    0.5 * c * 2 != c || 0.5 * p * 2 != p))
+			ok = 0;
+		/* the correctly rounded differences, as steps (inf beyond
+		   the range, as the exact difference rounds) */
+		st->ab[j] = b - a;
+		st->ac[j] = c - a;
+		st->ap[j] = p - a;
 		ab[j] = dd_diff(b, a, h);
 		ac[j] = dd_diff(c, a, h);
 		ap[j] = dd_diff(p, a, h);
@@ -370,14 +509,11 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		if (rc__expo(mp[j]) - ke[j] > kp)
 			kp = rc__expo(mp[j]) - ke[j];
 	for (j = 0; j < 3; j++) {
-		xab[j] = xd_ldexp(xd_dd(ab[j], 0), -ke[j]);
-		xac[j] = xd_ldexp(xd_dd(ac[j], 0), -ke[j]);
-		xap[j] = xd_ldexp(xd_dd(ap[j], 0), -ke[j] - kp);
-		xbc[j] = xd_ldexp(xd_dd(bc[j], 0), -ke[j]);
-		xbp[j] = xd_ldexp(xd_dd(bp[j], 0), -ke[j] - kp);
-		st->ab[j] = rc__ldexp(dd_round(ab[j]), h);
-		st->ac[j] = rc__ldexp(dd_round(ac[j]), h);
-		st->ap[j] = rc__ldexp(dd_round(ap[j]), h);
+		xab[j] = xd_scale(xd_dd(ab[j], 0), -ke[j]);
+		xac[j] = xd_scale(xd_dd(ac[j], 0), -ke[j]);
+		xap[j] = xd_scale(xd_dd(ap[j], 0), -ke[j] - kp);
+		xbc[j] = xd_scale(xd_dd(bc[j], 0), -ke[j]);
+		xbp[j] = xd_scale(xd_dd(bp[j], 0), -ke[j] - kp);
 	}
 	if (dim == 2) {
 		int k2 = ke[0] + ke[1] + 2 * h;
@@ -390,8 +526,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		st->den = rc__ldexp(dd_round(xd_v(den)), k2);
 		st->num2 = rc__ldexp(dd_round(xd_v(num[1])), k2 + kp);
 		st->num3 = rc__ldexp(dd_round(xd_v(num[2])), k2 + kp);
+		ok &= STEP_OK(den) & STEP_OK(num[1]) & STEP_OK(num[2]);
 	} else {
-		xd N[3], c[3][3], nn, len2;
+		xd N[3], c[3][3], nn, len2, dist;
 		double nm[3];
 		int kn, kk = ke[0] + h;
 
@@ -404,9 +541,9 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		/* N and the crosses at a common scale near 1 */
 		kn = rc__exp3(nm);
 		for (i = 0; i < 3; i++) {
-			N[i] = xd_ldexp(N[i], -kn);
+			N[i] = xd_scale(N[i], -kn);
 			for (j = 0; j < 3; j++)
-				c[j][i] = xd_ldexp(c[j][i], -kn);
+				c[j][i] = xd_scale(c[j][i], -kn);
 		}
 		nn = xdot(N, N);
 		den = nn;
@@ -418,8 +555,14 @@ bary_run(const double *A, const double *B, const double *C, const double *P,
 		st->num2 = rc__ldexp(dd_round(xd_v(num[1])), 2 * (kn + 2 * kk) + kp);
 		st->num3 = rc__ldexp(dd_round(xd_v(num[2])), 2 * (kn + 2 * kk) + kp);
 		len2 = xd_sqrt(nn);
-		st->dist = rc__ldexp(dd_round(xd_v(xd_div(xdot(xap, N), len2))),
-		    kk + kp);
+		dist = xd_div(xdot(xap, N), len2);
+		st->dist = rc__ldexp(dd_round(xd_v(dist)), kk + kp);
+		for (i = 0; i < 3; i++)
+			ok &= STEP_OK(N[i]);
+		ok &= STEP_OK(nn) & STEP_OK(num[1]) & STEP_OK(num[2]) &
+		    STEP_OK(dist);
 	}
+	if (!ok)
+		steps_exact(A, B, C, P, dim, st);
 	return RC_OK;
 }
