@@ -1028,9 +1028,20 @@ verdict(struct exact *X, const char *what, int exact, int lib)
 {
 	if (cx->und || exact == lib)
 		return;
-	if (X->vagree)
-		snprintf(X->disagree, sizeof X->disagree, "%s: exact %d, "
-		    "library %d", what, exact, lib);
+	if (X->vagree) {
+		/* in words: a case by its name, a yes-no test as one */
+		if (strcmp(what, "case") == 0)
+			snprintf(X->disagree, sizeof X->disagree, "case: "
+			    "exact %s, library %s", rc_case_name(exact),
+			    rc_case_name(lib));
+		else if (strcmp(what, "number of hits") == 0)
+			snprintf(X->disagree, sizeof X->disagree, "%s: exact "
+			    "%d, library %d", what, exact, lib);
+		else
+			snprintf(X->disagree, sizeof X->disagree, "%s: exact "
+			    "%s, library %s", what, exact ? "yes" : "no",
+			    lib ? "yes" : "no");
+	}
 	X->agree = 0;
 	X->vagree = 0;
 }

@@ -35,10 +35,10 @@ $ raycalc --ascii --no-exact sphere o=0,0,-5 d=0,0.6,0.8 c=0,0,0 r=1
 # b = 2*(-5) = -10, c' = 0.04 + 25 - 0.04 = 25, disc = 100 - 100 = 0: a
 # tangent at t = 10/2 = 5, p = (0, 0.3, 0).  In doubles f_y = 0.3 - 0.1
 # = 0.19999999999999998 < r = 0.2000000000000000111: two points, and the
-# library's case is "two" (case 2) against the typed one (case 1).
+# library's case is "two" (case 2, "two") against the typed one (case 1, "one").
 test exactdec-2.1 the typed tangent is a tangent
 $ raycalc --ascii sphere o=0,0.3,-5 d=0,0,1 c=0,0.1,0 r=0.2
-~ note: the exercise as typed and the doubles the library computes with disagree (case: exact 1, library 2; the typed inputs were rounded to doubles, and the library computes with those); shown: the exercise as typed
+~ note: the exercise as typed and the doubles the library computes with disagree (case: exact one, library two; the typed inputs were rounded to doubles, and the library computes with those); shown: the exercise as typed
 ~ 2. discriminant  disc = b^2 - 4*a*c' = 100 - 100 = 0   -> one intersection point (tangent)
 ~ 3. t = -b / (2*a)      t = 5
 ~ 4. point r(t)     p = (0, 3/10, 0) = (0, 0.3, 0)
@@ -70,7 +70,7 @@ test exactdec-2.5 JSON: the library's case, the typed one, the reason
 $ raycalc --json sphere o=0,0.3,-5 d=0,0,1 c=0,0.1,0 r=0.2
 ~ "case":"two"
 ~ "exact":{"a":"1","b":"-10","c":"25","discriminant":"0","case":"one","t":["5"]}
-~ "exact_agrees":false,"exact_disagreement":"case: exact 1, library 2; the typed inputs were rounded to doubles, and the library computes with those","exact_disagreement_reason":"inputs_rounded"}
+~ "exact_agrees":false,"exact_disagreement":"case: exact one, library two; the typed inputs were rounded to doubles, and the library computes with those","exact_disagreement_reason":"inputs_rounded"}
 ? 0
 
 # Batch lines are the doubles' answer (for speed) unless --exact asks for

@@ -205,7 +205,7 @@ test interval-2.5 the exercise as typed: tmin=0.1 holds t = 1/10
 $ raycalc --ascii plane o=0,0,0 d=10,0,0 n=1,0,0 D=1 tmin=0.1
 ~ 3. t = 1 / 10 = 1/10 = 0.1
 ~ 6. in the ray's interval [0.1, inf) (tmin <= t <= tmax):   t = 0.1 ok
-~ note: the exercise as typed and the doubles the library computes with disagree (front: exact 1, library 0; the typed inputs were rounded to doubles, and the library computes with those); shown: the exercise as typed
+~ note: the exercise as typed and the doubles the library computes with disagree (front: exact yes, library no; the typed inputs were rounded to doubles, and the library computes with those); shown: the exercise as typed
 ~ note: t = 0.1 is exactly tmin = 0.1, an end of the interval, which counts (tmin <= t <= tmax)
 ~ hit: t = 0.1 at (1, 0, 0)
 ? 0
