@@ -290,6 +290,35 @@ $ awk 'BEGIN { for (i = 0; i < 1000; i++) print "sphere c=" 3 * i ",0,0 r=1" }' 
 > 2000 3003
 ? 0
 
+# The tree's degenerate cases (binned SAH with a median fallback).
+# 3000 copies of one unit sphere at the origin: every centroid in one
+# bin, so every split is the median; the ray from (0,0,-5) meets them all
+# at t = 4, and the tie goes to the first line.
+test scene-6.3 3000 coincident spheres: the median splits, the first line wins
+$ awk 'BEGIN { for (i = 0; i < 3000; i++) print "sphere c=0,0,0 r=1" }' | raycalc -q scene - o=0,0,-5 d=0,0,1
+> 4 0 0 -1 1
+? 0
+
+# Spheres of radius 1/4 at x = 2^k, k = 0..60: each split cuts off the
+# farthest one, which would make a path 60 levels deep; the ray from
+# x = -1 along +x meets the first at t = 1 - 1/4 + 1 = 1.75, (0.75, 0,
+# 0), line 1; from x = 2^40 + 1 going back (-x) it meets the sphere at
+# 2^40 first, at t = 1 - 1/4 = 0.75, line 41.
+test scene-6.4 spheres at 2^k: a lopsided tree, nearest found both ways
+$ f=${TMPDIR:-/tmp}/raycalc-scene-6.4.$$; awk 'BEGIN { x = 1; for (k = 0; k <= 60; k++) { printf "sphere c=%.17g,0,0 r=0.25\n", x; x *= 2 } }' > "$f"; raycalc -q scene "$f" o=-1,0,0 d=1,0,0; raycalc -q scene "$f" o=1099511627777,0,0 d=-1,0,0; rm -f "$f"
+> 1.75 0.75 0 0 1
+> 0.75 1099511627776.25 0 0 41
+? 0
+
+# Boxes near the end of the double range: the SAH's areas overflow to
+# infinity (2e299 squared), so the median splits; the sphere of radius
+# 1e299 at x = 1e300, line 1 of 200 spread to 2e303, is met from the
+# origin along +x at x = 1e300 - 1e299 = 9e299, t = 9e299.
+test scene-6.5 a scene at 1e300: the median where areas overflow
+$ awk 'BEGIN { for (i = 0; i < 200; i++) printf "sphere c=%.17g,0,0 r=1e299\n", 1e300 * (1 + 10 * i) }' | raycalc -q scene - o=0,0,0 d=1,0,0
+> 9e299 9e299 0 0 1
+? 0
+
 test scene-5.17 a NUL byte in a scene
 $ printf 'sphere\n\0sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1
 ! raycalc: (standard input):2: a NUL byte (not a text file?)
