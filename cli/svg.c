@@ -1112,6 +1112,25 @@ draw_tri_plane(struct svg *sv, const struct panel *pn, const void *vctx)
 	if (cx->p == NULL)
 		return;
 	to_px(pn, cx->p, p);
+	/*
+	 * The three λ regions, shaded: λ of vertex i is the signed area of
+	 * the triangle of P and the other two vertices over the whole one's,
+	 * so its region is tinted in its own colour where λ >= 0 and red,
+	 * paler, where λ < 0 (P beyond the edge opposite that vertex: the
+	 * region then lies partly outside the triangle).
+	 */
+	for (i = 0; i < 3; i++) {
+		static const char *const tint[3] = { "#e07b39", "#4caf50",
+		    "#3b7dd8" };
+		const double *b = xy[(i + 1) % 3], *c = xy[(i + 2) % 3];
+		int neg = cx->lam[i] < 0;
+
+		sv_f(sv, "<path class=\"lambda%s\" data-vertex=\"%s\" "
+		    "d=\"M%c %cL%c %cL%c %cz\" fill=\"%s\" fill-opacity=\"%s\" "
+		    "stroke=\"none\"/>\n", neg ? " lambda-negative" : "",
+		    name[i], p[0], p[1], b[0], b[1], c[0], c[1], neg ? "#c00" :
+		    tint[i], neg ? "0.12" : "0.22");
+	}
 	for (i = 0; i < 3; i++)
 		sv_f(sv, "<line x1=\"%c\" y1=\"%c\" x2=\"%c\" y2=\"%c\" "
 		    "stroke=\"#777\" stroke-dasharray=\"3 3\"/>\n", p[0], p[1],

@@ -173,3 +173,20 @@ test svg-4.2 the legend follows --digits
 $ raycalc --svg=- --digits=3 sphere o=0,0,-1e8 d=0,0,1 | grep -c '>hit: t = 100000000 at (0, 0, -1)<'
 > 1
 ? 0
+
+# The three lambda regions are shaded, each in its own colour, and the
+# one of a negative lambda in red: p = (3, 2) in the triangle (0,0),
+# (4,0), (0,4) has lambda2 = 3/4 and lambda3 = 2/4 (x/4 and y/4), so
+# lambda1 = 1 - 3/4 - 2/4 = -1/4 < 0: the region opposite A.
+test svg-5.1 the lambda regions, one negative
+$ raycalc --svg=- barycentric A=0,0 B=4,0 C=0,4 p=3,2 | grep -o 'class="lambda[a-z -]*" data-vertex="[ABC]"'
+> class="lambda lambda-negative" data-vertex="A"
+> class="lambda" data-vertex="B"
+> class="lambda" data-vertex="C"
+? 0
+
+# Inside, at p = (1, 1): lambda = (1/2, 1/4, 1/4), none negative.
+test svg-5.2 the lambda regions of a point inside
+$ raycalc --svg=- barycentric A=0,0 B=4,0 C=0,4 p=1,1 | grep -c 'class="lambda"'
+> 3
+? 0
