@@ -41,12 +41,16 @@ prim_lookup(const char *name)
 int
 prim_find(const char *name, int scene, char *err, size_t n)
 {
-	const char *names[2 * P_NPRIM];
-	char list[128];
+	const char *names[2 * P_NPRIM + 1];
+	char list[160];
 	int k;
 
 	if ((k = prim_lookup(name)) >= 0 && (!scene || prims[k].bounds))
 		return k;
+	if (!scene && strcmp(name, "mesh") == 0)
+		return cli_fail(err, n, "mesh: a line of a scene file (mesh "
+		    "file=F.obj), not an exercise: raycalc scene F.obj o=... "
+		    "d=...");
 	list_prims(list, sizeof list, scene);
 	if (k >= 0)
 		return cli_fail(err, n, "%.*s: not a primitive of scenes, which "
@@ -58,7 +62,11 @@ prim_find(const char *name, int scene, char *err, size_t n)
 		names[2 * k] = ok ? prims[k].name : NULL;
 		names[2 * k + 1] = ok ? prims[k].name2d : NULL;
 	}
-	k = nearest_name(name, strlen(name), names, 2 * P_NPRIM);
+	names[2 * P_NPRIM] = scene ? "mesh" : NULL;
+	k = nearest_name(name, strlen(name), names, 2 * P_NPRIM + 1);
+	if (k == 2 * P_NPRIM)
+		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
+		    "mesh (mesh file=F.obj)?", WCUT(name));
 	if (k >= 0 && k % 2)
 		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
 		    "%s (with 2D vectors, a %s)?", WCUT(name), prims[k / 2].name,
@@ -66,7 +74,9 @@ prim_find(const char *name, int scene, char *err, size_t n)
 	if (k >= 0)
 		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
 		    "%s?", WCUT(name), prims[k / 2].name);
-	return cli_fail(err, n, "%.*s: unknown primitive (%s)", WCUT(name), list);
+	/* a scene's lines may also be meshes */
+	return cli_fail(err, n, "%.*s: unknown primitive (%s%s)", WCUT(name),
+	    list, scene ? "; or mesh file=F.obj" : "");
 }
 
 int

@@ -394,3 +394,20 @@ test obj-7.7 a continuation at the end of the file
 $ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 \\' | { printf 'mesh file=/dev/fd/3\n' | raycalc -q scene - o=0.25,0.25,5 d=0,0,-1; } 3<&0
 > 5 0.25 0.25 0 #1
 ? 0
+
+# A mesh line misspelt is a near name, and outside a scene "mesh" says
+# where it belongs.
+test obj-6.1 a misspelt mesh line: did you mean mesh
+$ printf 'mseh file=x.obj\n' | raycalc scene - o=0,0,0 d=0,0,1
+! raycalc: (standard input):1: mseh: unknown primitive: did you mean mesh (mesh file=F.obj)?
+? 2
+
+test obj-6.2 an unknown scene line lists mesh too
+$ printf 'blob r=1\n' | raycalc scene - o=0,0,0 d=0,0,1
+! raycalc: (standard input):1: blob: unknown primitive (sphere, plane, triangle, box, cylinder; or mesh file=F.obj)
+? 2
+
+test obj-6.3 mesh is not an exercise
+$ raycalc mesh file=x.obj
+! raycalc: mesh: a line of a scene file (mesh file=F.obj), not an exercise: raycalc scene F.obj o=... d=...
+? 2
