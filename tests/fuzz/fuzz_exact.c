@@ -23,10 +23,11 @@
  *    division by zero, out of memory), and nothing else;
  *  - a complete run agrees with the library on what it promises
  *    (X->vagree: every verdict and case exactly, each hit's t within
- *    t_err).  Other step values (X->agree) are not checked here; the
- *    barycentric ones, which once lost every digit where a 3D cross
- *    product cancelled past double-double, are now promised within
- *    17/32 ulp and checked by test_verdict (verdict-bsteps).
+ *    t_err).  Other step values (X->agree) are no promise, but
+ *  - a barycentric exercise's steps (den, num2, num3, and in 3D N and
+ *    the distance) are, within 17/32 ulp (test_verdict's verdict-bsteps
+ *    checks them too): the library's double is the exact value
+ *    correctly rounded or a neighbour of it.
  * A failure prints the words and the engine's message, then abort()s.
  */
 #include <math.h>
@@ -37,6 +38,7 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "xround.h"
 #include "xvgen.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
@@ -141,6 +143,45 @@ fail(const char *prim, const char *what, const char *detail)
 	abort();
 }
 
+/*
+ * A barycentric step against its exact value: rc_barycentric promises
+ * each within 1/2 + 1/32 ulp (raycalc(3)), so the library's double is
+ * the exact value correctly rounded (xr_double) or one of its two
+ * neighbours; an exact value beyond the double range is not compared.
+ */
+static void
+bary_step(const char *prim, const char *what, const xs *v, double lib)
+{
+	char msg[200];
+	double r;
+
+	if (!exact_valid(v) || xr_double(v, &r) != 0 || isinf(r))
+		return;
+	if (lib == r || lib == nextafter(r, INFINITY) ||
+	    lib == nextafter(r, -INFINITY))
+		return;
+	snprintf(msg, sizeof msg, "%s: library %.17g, exact rounded %.17g",
+	    what, lib, r);
+	fail(prim, "a barycentric step is not within its promise", msg);
+}
+
+static void
+bary_steps(const char *prim, const struct exercise *ex,
+    const struct exact *X)
+{
+	const rc_bary_steps *st = &ex->bres.steps;
+	int i;
+
+	bary_step(prim, "den", &X->bden, st->den);
+	bary_step(prim, "num2", &X->num2, st->num2);
+	bary_step(prim, "num3", &X->num3, st->num3);
+	if (ex->dim == 3) {
+		for (i = 0; i < 3; i++)
+			bary_step(prim, "normal", &X->bN[i], st->normal[i]);
+		bary_step(prim, "dist", &X->dist, st->dist);
+	}
+}
+
 /* The documented reasons for an exact run that stops short. */
 static int
 known_reason(const char *why)
@@ -202,6 +243,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	} else if (!X.vagree)
 		fail(names[rp], "the library and the exact run disagree",
 		    X.disagree);
+	else if (rp == RC_PRIM_BARYCENTRIC)
+		bary_steps(names[rp], &ex, &X);
 	exact_free(&X);
 	return 0;
 }
