@@ -1627,6 +1627,24 @@ exact_box(const struct exercise *ex, struct exact *X)
 	pair_hits(ex, X);
 }
 
+/*
+ * What a barycentric distance (AP.N)/|N| may be off by: it cancels for a
+ * point near the plane, so its error is relative to sum |AP_i N_i| / |N|
+ * (the library's is a few ulp of that; 32 DBL_EPSILON is check's spare),
+ * not to the distance (fuzz_exact: exact 2.6e-222, the library's 0).
+ */
+static double
+dist_scale(const struct exercise *ex)
+{
+	const double *nv = ex->bres.steps.normal;
+	double m = 0, nl = sqrt(nv[0] * nv[0] + nv[1] * nv[1] + nv[2] * nv[2]);
+	int i;
+
+	for (i = 0; i < 3; i++)
+		m += fabs(ex->p[i] - ex->g.tri.A[i]) * fabs(nv[i]);
+	return nl > 0 && isfinite(m / nl) ? 32 * DBL_EPSILON * m / nl : 0;
+}
+
 void
 exact_bary(const struct exercise *ex, struct exact *X)
 {
@@ -1658,22 +1676,8 @@ exact_bary(const struct exercise *ex, struct exact *X)
 		/* (AP.N)/|N| = (AP.N) sqrt(1/N.N) */
 		X->dist = smul(sdot(X->ap, X->bN, 3),
 		    ssqrt(sdiv(S(qi(1)), X->bden).a));
-		/* it cancels for a point near the plane: its error is
-		   relative to sum |AP_i N_i| / |N| (the library's is a few
-		   ulp of that; 32 DBL_EPSILON is check's spare), not to the
-		   distance (fuzz_exact: exact 2.6e-222, the library's 0) */
-		{
-			const double *nv = br->steps.normal;
-			double m = 0, nl = sqrt(nv[0] * nv[0] + nv[1] * nv[1] +
-			    nv[2] * nv[2]);
-
-			for (i = 0; i < 3; i++)
-				m += fabs(ex->p[i] - ex->g.tri.A[i]) *
-				    fabs(nv[i]);
-			check(X, "distance", &X->dist, br->steps.dist,
-			    nl > 0 && isfinite(m / nl) ? 32 * DBL_EPSILON * m /
-			    nl : 0);
-		}
+		check(X, "distance", &X->dist, br->steps.dist,
+		    dist_scale(ex));
 	}
 	X->bary[1] = sdiv(X->num2, X->bden);
 	X->bary[2] = sdiv(X->num3, X->bden);

@@ -670,30 +670,31 @@ draw_hit(struct svg *sv, const struct panel *pn, int i)
 		   away from the point instead of across it */
 		double ox = -18 * side * d[1] - 14 * side * d[0];
 		double oy = 18 * side * d[0] - 14 * side * d[1];
-		double lx = xy[0] + ox, half;
-		const char *anchor = fabs(ox) <= 2 * fabs(oy) ? "middle" :
-		    ox > 0 ? "start" : "end";
+		double lx = xy[0] + ox;
+		/* the way the text runs from lx: -1 left (anchor end), 0
+		   both ways (middle), 1 right (start) */
+		int dir = fabs(ox) <= 2 * fabs(oy) ? 0 : ox > 0 ? 1 : -1;
+		static const char *const anchor[3] = { "end", "middle",
+		    "start" };
+		/* kept inside the panel: "t2 = 5.86603" is about 90 px
+		   wide at 12 px type (7 px a character, 13 characters) */
+		const double half = 45, left = pn->x0 + 4,
+		    right = pn->x0 + pn->w - 4;
 
 		snprintf(name, sizeof name, "t%s = ", ex->res.nhits > 1 ?
 		    sub(sv, i + 1) : "");
-		/* kept inside the panel: "t2 = 5.86603" is about 90 px
-		   wide at 12 px type (7 px a character, 13 characters) */
-		half = 45;
-		if (strcmp(anchor, "middle") == 0)
-			lx = fmin(fmax(lx, pn->x0 + 4 + half),
-			    pn->x0 + pn->w - 4 - half);
-		else if (strcmp(anchor, "start") == 0 &&
-		    lx + 2 * half > pn->x0 + pn->w - 4) {
+		if (dir == 0)
+			lx = fmin(fmax(lx, left + half), right - half);
+		else if (dir > 0 ? lx + 2 * half > right :
+		    lx - 2 * half < left) {
+			/* the other side of the point, running the other way */
 			lx = xy[0] - ox;
-			anchor = "end";
-		} else if (strcmp(anchor, "end") == 0 &&
-		    lx - 2 * half < pn->x0 + 4) {
-			lx = xy[0] - ox;
-			anchor = "start";
+			dir = -dir;
 		}
 		sv_f(sv, "<text x=\"%c\" y=\"%c\" text-anchor=\"%s\" "
 		    "fill=\"#06c\">%e%g%s</text>\n", lx, xy[1] + oy + 4,
-		    anchor, name, h->t, h->front ? "" : " (not counted)");
+		    anchor[dir + 1], name, h->t, h->front ? "" :
+		    " (not counted)");
 	}
 	project_dir(&pn->v, h->normal, n);
 	n[1] = -n[1];
