@@ -101,12 +101,12 @@ struct bench_prim {
 
 enum fam {
 	F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY, F_GRAZING, F_ZERODIR,
-	F_EDGES, F_VERTICES, F_NEEDLE, F_CAPPED, F_NFAM
+	F_EDGES, F_VERTICES, F_NEEDLE, F_CAPPED, F_OPEN, F_NFAM
 };
 
 static const char *const fam_names[F_NFAM] = {
 	"well", "far", "surface", "huge", "tiny", "grazing", "zerodir",
-	"edges", "vertices", "needle", "capped"
+	"edges", "vertices", "needle", "capped", "open"
 };
 
 /* Families per primitive, -1 terminated. */
@@ -119,7 +119,7 @@ static const int fams_triangle[] = { F_WELL, F_FAR, F_HUGE, F_TINY,
 static const int fams_box[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
 	F_GRAZING, F_ZERODIR, -1 };
 static const int fams_cylinder[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE,
-	F_TINY, F_GRAZING, F_ZERODIR, F_CAPPED, -1 };
+	F_TINY, F_GRAZING, F_ZERODIR, F_CAPPED, F_OPEN, -1 };
 
 /* The benchmarked primitives (those of the table with bench hooks), in
    the table's order, which the output lists them in: bench_main fills it. */
@@ -579,6 +579,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		break;
 	}
 	case F_CAPPED:
+	case F_OPEN:	/* the same rays; open: caps=no, through the ends */
 		ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		h = ref_urange(0.5, 4);
 		if (k % 3 == 0) {	/* aim at a cap instead */
@@ -602,6 +603,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 	memcpy(bc->g.cyl.axis, w, sizeof w);
 	bc->g.cyl.r = r;
 	bc->g.cyl.h = h;
+	bc->g.cyl.open = fam == F_OPEN;
 }
 
 static void
@@ -1458,7 +1460,8 @@ ref_cyl(const struct bcase *bc, struct rans *ra)
 
 	if (cy->h > 0) {
 		ref_fcyl f;
-		ref_cylinder_finite(o, d, cy->c, cy->axis, cy->r, cy->h, &f);
+		ref_cylinder_finite(o, d, cy->c, cy->axis, cy->r, cy->h,
+		    cy->open, &f);
 		ra->skip = f.ill || f.overflow;
 		front(f.tq, f.n, ra);
 	} else {

@@ -23,12 +23,12 @@ struct opts {
 };
 
 /*
- * A parameter of a primitive: NAME (ALIAS), a vector or a number, and
- * its flags: PF_OPT when it may be left out (exercise_build fills in the
+ * A parameter of a primitive: NAME (ALIAS), a vector, a number or a yes/no
+ * switch (K_YESNO: v[0] is 1 for yes, 0 for no), and its flags: PF_OPT when it may be left out (exercise_build fills in the
  * default), PF_TMIN and PF_TMAX for the ray's interval [tmin, tmax]
  * (defaults 0 and inf; tmax alone may be the word "inf").
  */
-enum kind { K_VEC, K_NUM };
+enum kind { K_VEC, K_NUM, K_YESNO };
 enum { PF_OPT = 1, PF_TMIN = 2, PF_TMAX = 4 };
 struct pdef {
 	const char *name, *alias;
@@ -36,7 +36,7 @@ struct pdef {
 	int flags;
 };
 
-#define MAXP 8
+#define MAXP 10
 
 /* A parameter's value as typed. */
 struct pval {

@@ -1302,6 +1302,7 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 	xs o[3], d[3], c[3], w[3], r, h, f[3], dp[3], m, fw, dw, il, len;
 	xs cand[4];
 	int nc = 0, i, lo, hi, finite = ex->g.cyl.h > 0;
+	int open = finite && ex->g.cyl.open, wall;
 
 	param(ex, 0, ex->ray.o, o, 3, X->why, sizeof X->why);
 	param(ex, 1, ex->ray.d, d, 3, X->why, sizeof X->why);
@@ -1333,6 +1334,8 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 	} else
 		quad_roots(X);
 	verdict(X, "case", X->kase, ex->res.kase);
+	/* a line in the wall (parallel, c' = 0) */
+	wall = X->kase == RC_CASE_PARALLEL && sgn(X, X->c) == 0;
 	for (i = 0; i < X->nroots; i++) {
 		X->side_ok[i] = 1;
 		if (finite) {
@@ -1363,7 +1366,10 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 			/* |f_perp + t d_perp|^2 = a t^2 + b t + c + r^2 */
 			X->rho2[i] = sadd(sadd(smul(X->a, smul(t, t)),
 			    smul(X->b, t)), sadd(X->c, smul(r, r)));
-			X->cap_ok[i] = scmp(X, smul(r, r), X->rho2[i]) >= 0;
+			/* open: no cap to hit, but the rims end a line in
+			   the wall */
+			X->cap_ok[i] = !open && scmp(X, smul(r, r), X->rho2[i]) >=
+			    0;
 			/* as a side root's: beyond the double range, the
 			   library's DBL_MAX is an overflow, not a value */
 			if (fabs(st->t_cap[i]) < DBL_MAX) {
@@ -1372,12 +1378,12 @@ exact_cylinder(const struct exercise *ex, struct exact *X)
 				verdict(X, "cap within r", X->cap_ok[i],
 				    st->cap_ok[i]);
 			}
-			if (X->cap_ok[i])
+			if (X->cap_ok[i] || (open && wall))
 				cand[nc++] = t;
 		}
 	}
 	/* the ray lies in the surface: its one hit is at tmin */
-	if (X->kase == RC_CASE_PARALLEL && !finite && sgn(X, X->c) == 0)
+	if (!finite && wall)
 		cand[nc++] = X->ray_lo;
 	if (nc == 0) {
 		pair_hits(ex, X);

@@ -513,6 +513,7 @@ json_cylinder(const struct exercise *ex)
 	if (!s->finite)
 		return;
 	jnum("h", s->h);
+	jbool("open", s->open);
 	n = ex->res.kase == RC_CASE_TWO ? 2 : ex->res.kase == RC_CASE_ONE ?
 	    1 : 0;
 	key("side");

@@ -242,6 +242,13 @@ parse_word(int prim, const char *a, struct input *in, int layer, char *err,
 			return -1;
 		v->v[1] = v->v[2] = 0;
 		v->dim = 0;
+	} else if (pd[j].kind == K_YESNO) {
+		if (strcmp(eq + 1, "yes") != 0 && strcmp(eq + 1, "no") != 0)
+			return cli_fail(err, n, "%.*s: expected %s=yes or %s=no",
+			    WCUT(a), pd[j].name, pd[j].name);
+		v->v[0] = eq[1] == 'y';
+		v->v[1] = v->v[2] = 0;
+		v->dim = 0;
 	} else if (pd[j].kind == K_NUM) {
 		double x;
 

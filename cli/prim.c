@@ -240,7 +240,8 @@ bounds_box(const union geom *g, double *lo, double *hi, double *slack)
 static const struct pdef params_cylinder[] = {
 	RAY_OD, { "r", "radius", K_NUM, PF_OPT },
 	{ "c", "center", K_VEC, PF_OPT }, { "axis", NULL, K_VEC, PF_OPT },
-	{ "h", "height", K_NUM, PF_OPT }, RAY_T, END
+	{ "h", "height", K_NUM, PF_OPT }, { "caps", NULL, K_YESNO, PF_OPT },
+	RAY_T, END
 };
 
 static int
@@ -267,6 +268,12 @@ build_cylinder(const struct pval *pv, struct exercise *ex, char *err,
 			return cli_fail(err, n, "%.*s: height must be positive",
 			    WCUT(pv[5].word));
 	}
+	/* caps=no: the open tube (The Ray Tracer Challenge's truncated
+	   cylinder); an infinite one has no caps to keep or leave out */
+	if (pv[6].word && !pv[5].word)
+		return cli_fail(err, n, "%.*s: an infinite cylinder has no caps; "
+		    "give its height h", WCUT(pv[6].word));
+	cy->open = pv[6].word && pv[6].v[0] == 0;
 	return 0;
 }
 

@@ -17,7 +17,7 @@ _raycalc_params() {
 	plane) echo "o|origin d|direction n|normal D|dist p|point tmin tmax" ;;
 	triangle) echo "o|origin d|direction A|vertexA B|vertexB C|vertexC tmin tmax" ;;
 	box) echo "o|origin d|direction min max tmin tmax" ;;
-	cylinder) echo "o|origin d|direction r|radius c|center axis h|height tmin tmax" ;;
+	cylinder) echo "o|origin d|direction r|radius c|center axis h|height caps tmin tmax" ;;
 	barycentric) echo "A|vertexA B|vertexB C|vertexC p|point" ;;
 	# the ray of "raycalc scene FILE ..."
 	scene) echo "o|origin d|direction tmin tmax" ;;
@@ -102,6 +102,9 @@ _raycalc() {
 		reply+=(--batch)
 		[[ -z $prim ]] && reply+=(--any --all --explain)
 		[[ -z $scene ]] && reply+=(--svg=)
+		;;
+	caps=*)
+		[[ $prim == cylinder ]] && reply+=(caps=yes caps=no)
 		;;
 	*=*)
 		;;	# a value: nothing to offer

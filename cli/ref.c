@@ -473,7 +473,7 @@ ref_cylinder(const double o[3], const double d[3], const double c[3],
 
 void
 ref_cylinder_finite(const double o[3], const double d[3],
-    const double c[3], const double w[3], double r, double h,
+    const double c[3], const double w[3], double r, double h, int open,
     ref_fcyl *out)
 {
 	cyl_parts cp;
@@ -497,7 +497,7 @@ ref_cylinder_finite(const double o[3], const double d[3],
 			out->part[out->n++] = 0;
 		}
 	}
-	if (cp.dw != 0) {
+	if (cp.dw != 0 && !open) {
 		for (j = 0; j < 2; j++) {
 			ref_q t = ((j ? hq * cp.Wn : 0) - cp.fw) / cp.dw;
 			ref_q rho2 = 0;

@@ -66,8 +66,9 @@ typedef struct ref_fcyl {
 	int part[4];		/* 0 side, 1 cap at c, 2 cap at c + h w/|w| */
 } ref_fcyl;
 
+/* open: the tube without its caps (its side roots within [0, h] only) */
 void ref_cylinder_finite(const double o[3], const double d[3],
-    const double c[3], const double w[3], double r, double h,
+    const double c[3], const double w[3], double r, double h, int open,
     ref_fcyl *out);
 
 /* Plane p.n = D. */

@@ -423,6 +423,24 @@ solid_faces(const rc_result *r, enum face *face)
 	face[1] = FACE_LEAVE;
 }
 
+/*
+ * An open cylinder's: each hit is one of the side's roots, and the
+ * smaller root enters the infinite cylinder, the larger leaves it (one
+ * root: the tangent), whichever of them the heights kept.
+ */
+static void
+tube_faces(const struct exercise *ex, enum face *face)
+{
+	const rc_result *r = &ex->res;
+	const rc_cylinder_steps *s = &r->steps.cylinder;
+	int i;
+
+	for (i = 0; i < r->nhits && i < 2; i++)
+		face[i] = r->kase == RC_CASE_ONE ? FACE_GRAZE :
+		    r->nhits == 2 ? (i == 0 ? FACE_ENTER : FACE_LEAVE) :
+		    s->side_ok[0] ? FACE_ENTER : FACE_LEAVE;
+}
+
 /* A plane's or a triangle's face from the sign of d·n, sg. */
 static void
 flat_faces(int sg, enum face *face)
@@ -927,6 +945,8 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	echo(ex, "r", &ex->g.cyl.r, 0);
 	if (s->finite)
 		echo(ex, "h", &ex->g.cyl.h, 0);
+	if (s->open)
+		out_s(",  open: no caps");
 	method_line(op);
 	out_s("1. insert the ray into |(p − c)⊥|² = r² (⊥: the part across "
 	    "the axis ŵ):  a·t² + b·t + c′ = 0\n");
@@ -948,7 +968,13 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_f("%d. a = 0: the ray is parallel to the axis (so b = 0 too) "
 		    "and the quadratic is just c′ = 0", step++);
-		if (s->finite)
+		if (s->open && r->nhits)
+			out_s(", true for every t: the ray runs in the wall, "
+			    "from rim to rim\n");
+		else if (s->open)
+			out_s(": the ray never crosses the side, and the open "
+			    "cylinder has no caps\n");
+		else if (s->finite)
 			out_s(": the ray never crosses the side; only the caps "
 			    "can be met\n");
 		else if (r->nhits) {
@@ -991,7 +1017,17 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			}
 		}
 	}
-	if (s->finite) {
+	if (s->open && r->kase == RC_CASE_PARALLEL && r->nhits) {
+		out_f("%d. rims: t where (r(t) − c)·ŵ = 0 and = h\n", step++);
+		for (i = 0; i < 2; i++) {
+			out_f("     rim at %s:  t = ", i ? "c + h·ŵ" : "c");
+			xn(X && X->caps ? &X->t_cap[i] : NULL, s->t_cap[i]);
+			out_s("\n");
+		}
+	} else if (s->open && r->kase != RC_CASE_PARALLEL)
+		out_f("%d. caps: none (caps=no): the hits are the side's "
+		    "roots kept above\n", step++);
+	else if (s->finite) {
 		if (s->dw == 0 && r->kase != RC_CASE_PARALLEL)
 			out_f("%d. caps: d·ŵ = 0, the ray never meets the cap "
 			    "planes\n", step++);
@@ -1017,7 +1053,7 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		out_s("miss: the ray does not meet the cylinder\n");
 		return;
 	}
-	if (s->finite) {
+	if (s->finite && !s->open) {
 		out_s("     the line enters and leaves the solid at t = ");
 		xd(XH(0, t), r->hits[0].t);
 		if (r->nhits > 1) {
@@ -1026,18 +1062,21 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		}
 		out_s("\n");
 	}
-	if (s->finite && r->nhits == 1)
+	if (s->finite && !s->open && r->nhits == 1)
 		out_s("     (a single point: the line touches the cylinder)\n");
 	points(r, step++);
-	if (r->kase == RC_CASE_PARALLEL && !s->finite)
-		face[0] = FACE_ALONG;
+	if (r->kase == RC_CASE_PARALLEL && (!s->finite || s->open))
+		face[0] = face[1] = FACE_ALONG;
 	else if (r->nhits == 2 && r->hits[0].t == r->hits[1].t)
 		face[0] = face[1] = FACE_ONCE;
+	else if (s->open)
+		tube_faces(ex, face);
 	else
 		solid_faces(r, face);
-	normals(ex, step++, s->finite ? "n̂ = (p − c)⊥/r on the side, −ŵ on the "
-	    "cap at c, ŵ on the cap at c + h·ŵ  (outward)" :
-	    "n̂ = (p − c)⊥/r  (outward)", face);
+	normals(ex, step++, s->open ? "n̂ = (p − c)⊥/r  (outward; from "
+	    "inside the tube the ray meets its back face)" : s->finite ?
+	    "n̂ = (p − c)⊥/r on the side, −ŵ on the cap at c, ŵ on the cap "
+	    "at c + h·ŵ  (outward)" : "n̂ = (p − c)⊥/r  (outward)", face);
 	verdict(ex, step, "cylinder");
 }
 

@@ -1368,12 +1368,23 @@ draw_cyl_side(struct svg *sv, const struct panel *pn, const void *vctx)
 
 	project(&pn->v, cy->c, uv);
 	if (cy->h > 0) {
+		double x0, y0, x1, y1;
+
 		to_px(pn, cy->c, c);
+		x0 = c[0] - cy->r * pn->s;
+		y0 = c[1] - cy->h * pn->s;
+		x1 = x0 + fmax(2 * cy->r * pn->s, 1.5);
+		y1 = y0 + fmax(cy->h * pn->s, 1.5);
+		/* open (caps=no): the wall solid, the missing caps dashed */
 		sv_f(sv, "<rect class=\"primitive\" x=\"%c\" y=\"%c\" "
-		    "width=\"%c\" height=\"%c\" fill=\"#eef\" stroke=\"#225\" "
-		    "stroke-width=\"1.5\"/>\n", c[0] - cy->r * pn->s,
-		    c[1] - cy->h * pn->s, fmax(2 * cy->r * pn->s, 1.5),
-		    fmax(cy->h * pn->s, 1.5));
+		    "width=\"%c\" height=\"%c\" fill=\"#eef\" stroke=\"%s\" "
+		    "stroke-width=\"1.5\"/>\n", x0, y0, x1 - x0, y1 - y0,
+		    cy->open ? "none" : "#225");
+		if (cy->open)
+			sv_f(sv, "<path d=\"M%c %cV%cM%c %cV%c\" stroke=\"#225\" "
+			    "stroke-width=\"1.5\"/>\n<path d=\"M%c %cH%cM%c %cH%c\" "
+			    "stroke=\"#225\" stroke-dasharray=\"4 3\"/>\n", x0, y0,
+			    y1, x1, y0, y1, x0, y0, x1, x0, y1, x1);
 		if (!pn->inset)
 			sv_f(sv, "<text x=\"%c\" y=\"%c\" text-anchor=\"end\">"
 			    "h = %g</text>\n", c[0] - cy->r * pn->s - 6,
@@ -1407,8 +1418,10 @@ svg_cylinder(const struct exercise *ex, struct svg *sv)
 	memcpy(f[0].v.e1, e1, sizeof e1);
 	memcpy(f[0].v.e2, e2, sizeof e2);
 	/* from the side: the axis up, d's part across it to the right */
-	figure_init(&f[1], draw_cyl_side, &cx, cy->h > 0 ? "from the side, "
-	    "across d (h and the caps)" : "from the side, across d");
+	figure_init(&f[1], draw_cyl_side, &cx, cy->h > 0 && cy->open ?
+	    "from the side, across d (h; open, no caps)" : cy->h > 0 ?
+	    "from the side, across d (h and the caps)" : "from the side, "
+	    "across d");
 	view_make(&f[1].v, cy->c, cx.w, ex->ray.d);
 	memcpy(e1, f[1].v.e1, sizeof e1);
 	memcpy(f[1].v.e1, f[1].v.e2, sizeof e1);

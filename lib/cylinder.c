@@ -1,5 +1,5 @@
 /*
- * cylinder.c: ray-cylinder, infinite or finite with caps.
+ * cylinder.c: ray-cylinder, infinite, or finite with caps or open.
  *
  * For the notes' cylinder x^2 + y^2 = r^2 (axis z through the origin)
  * the quadratic has a = d_x^2 + d_y^2, b = 2 (o_x d_x + o_y d_y) (the
@@ -17,7 +17,10 @@
  * A finite cylinder is the solid 0 <= (p - c).w <= h |w| of the infinite
  * one: the line meets it where the side's interval [t1, t2] overlaps the
  * slab between the cap planes, t = -f.w/d.w and (h |w| - f.w)/d.w, and
- * its hits are that overlap's ends.  |w| is irrational in general, so the
+ * its hits are that overlap's ends.  An open one (no caps) is the tube
+ * alone: its hits are the side roots whose height lies in the slab, and
+ * a cap plane ends only a line that lies in the wall.
+ * |w| is irrational in general, so the
  * far cap's exact comparisons are signs of x + y sqrt(|w|^2) (bz.h).
  *
  * Layers, as for the sphere: cyl_fast (a-priori filters, the t of a side
@@ -321,6 +324,7 @@ struct cand {
 struct lazy {
 	struct cx x;
 	int ready, n;
+	int open;		/* a finite cylinder without caps */
 	unsigned *flags;
 };
 
@@ -384,13 +388,22 @@ cand_vs(const struct cand *a, double t, struct lazy *lz)
 	return root_vs(a->i, lz->n, qs, vs);
 }
 
-/* One hit at an end, its point and normal as asked. */
+static void cx_surface_normal(const struct cx *x, double *n);
+
+/*
+ * One hit at an end, its point and normal as asked.  An end at a cap
+ * plane of an open cylinder is a rim point of a line that lies in the
+ * wall (the only way such an end is valid): a point of the side, with
+ * the wall's normal for every t.
+ */
 static void
 cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
-    const double *wu, const struct cand *e, int front, unsigned need)
+    const double *wu, const struct cand *e, int front, unsigned need,
+    struct lazy *lz)
 {
 	rc_hit *h = rc__new_hit(res);
-	int j, part = e->kind == K_CAP ? RC_PART_CAP0 + e->i : RC_PART_SURFACE;
+	int j, part = e->kind == K_CAP && !lz->open ? RC_PART_CAP0 + e->i :
+	    RC_PART_SURFACE;
 
 	h->t = e->t;
 	h->front = front;
@@ -407,6 +420,10 @@ cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
 			for (j = 0; j < 3; j++)
 				h->normal[j] = part == RC_PART_CAP0 ? -wu[j] :
 				    wu[j];
+			return;
+		}
+		if (e->kind == K_CAP) {
+			cx_surface_normal(lazy_cx(lz), h->normal);
 			return;
 		}
 		for (j = 0; j < 3; j++)
@@ -487,7 +504,7 @@ cyl_ends(rc_result *res, const struct cand *cd, const int *valid, int nc,
 		if (k == 1 && cand_cmp(&cd[hi], &cd[lo], lz) == 0)
 			break;
 		fr = cand_vs(e, ray->tmin, lz) >= 0 && cand_vs(e, hmax, lz) <= 0;
-		cyl_hit(res, o, d, c, wu, e, fr, need);
+		cyl_hit(res, o, d, c, wu, e, fr, need, lz);
 	}
 }
 
@@ -625,7 +642,8 @@ cyl_steps(const struct cx *x, const rc_bz *B, const rc_bz *C,
  */
 static void
 cyl_ex(const double *o, const double *d, const double *c, const double *w,
-    double r, double h, const rc_ray *ray, unsigned need, rc_result *res)
+    double r, double h, int open, const rc_ray *ray, unsigned need,
+    rc_result *res)
 {
 	struct lazy lz;
 	struct cx *x;
@@ -647,6 +665,7 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 	lz.x.r = r;
 	lz.x.h = h;
 	lz.ready = 0;
+	lz.open = open && finite;
 	lz.flags = &res->flags;
 	x = lazy_cx(&lz);
 	ex_dot(x->D, x->F, &B);
@@ -734,7 +753,10 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 				valid[i] = cand_cmp(e, &cd[n + (dsg > 0 ? 0 : 1)],
 				    &lz) >= 0 && cand_cmp(e, &cd[n + (dsg > 0 ?
 				    1 : 0)], &lz) <= 0;
-		} else if (e->kind == K_CAP)
+		} else if (e->kind == K_CAP && lz.open)
+			/* no cap: a cap plane ends only a line in the wall */
+			valid[i] = parallel && csgn == 0;
+		else if (e->kind == K_CAP)
 			valid[i] = parallel ? csgn <= 0 : n > 0 &&
 			    cand_cmp(e, &cd[0], &lz) >= 0 &&
 			    cand_cmp(e, &cd[n - 1], &lz) <= 0;
@@ -742,9 +764,17 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 		if (isinf(e->err))
 			valid[i] = 0;
 	}
-	if (need & RC_NEED_STEPS)
+	if (need & RC_NEED_STEPS) {
 		cyl_steps(x, &B, &C, &core, cd, valid, n, nc, parallel, sgn,
 		    &res->steps.cylinder);
+		/* no cap is hit: a rim point of a line in the wall is a
+		   point of the side */
+		if (lz.open) {
+			res->steps.cylinder.open = 1;
+			res->steps.cylinder.cap_ok[0] = 0;
+			res->steps.cylinder.cap_ok[1] = 0;
+		}
+	}
 	if (parallel && !finite && csgn == 0) {
 		/* The ray lies on the surface: every t is a hit, the first of
 		   the interval is reported. */
@@ -767,8 +797,8 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 
 static int
 cyl_naive(const double *o, const double *d, const double *c, const double *w,
-    double r, double h, const rc_ray *ray, unsigned need, int method,
-    rc_result *res)
+    double r, double h, int open, const rc_ray *ray, unsigned need,
+    int method, rc_result *res)
 {
 	double wu[3], len, f[3], dp[3], fp[3], dw, fw, a, b, cc, disc, t[2];
 	double ct[4];
@@ -803,6 +833,7 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 		st->dw = dw;
 		st->fw = fw;
 		st->finite = finite;
+		st->open = open && finite;
 		st->h = h;
 	}
 	if (a == 0) {
@@ -843,9 +874,14 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 			if (need & RC_NEED_STEPS) {
 				st->t_cap[i] = tc;
 				st->rho2[i] = g;
-				st->cap_ok[i] = g <= r * r && isfinite(tc);
+				st->cap_ok[i] = !open && g <= r * r &&
+				    isfinite(tc);
 			}
-			if (g <= r * r && isfinite(tc)) {
+			/* open: the rims end only a line in the wall */
+			if (open && a == 0 && cc == 0 && isfinite(tc)) {
+				ct[nc] = tc;
+				cpart[nc++] = RC_PART_SURFACE;
+			} else if (!open && g <= r * r && isfinite(tc)) {
 				ct[nc] = tc;
 				cpart[nc++] = RC_PART_CAP0 + i;
 			}
@@ -942,11 +978,12 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	if (!rc_method_ok(RC_PRIM_CYLINDER, method))
 		return rc__fail(res, RC_EMETHOD);
 	if (method != RC_METHOD_STABLE)
-		return cyl_naive(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need,
-		    method, res);
+		return cyl_naive(o, d, cy->c, cy->axis, cy->r, cy->h,
+		    cy->open != 0, ray, need, method, res);
 	if (!(need & RC_NEED_STEPS))
 		res->flags = RC_FLAG_FALLBACK;
-	cyl_ex(o, d, cy->c, cy->axis, cy->r, cy->h, ray, need, res);
+	cyl_ex(o, d, cy->c, cy->axis, cy->r, cy->h, cy->open != 0, ray, need,
+	    res);
 	return RC_OK;
 }
 

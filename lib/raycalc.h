@@ -184,13 +184,16 @@ typedef struct rc_box {
 /*
  * Cylinder of radius r around the line c + s*axis.  h == 0 means infinite;
  * h > 0 means the finite cylinder from c to c + h*axis/|axis|, closed by
- * its two caps (discs).  3D only.
+ * its two caps (discs), or, with open = 1, the tube without them (its hits
+ * are the side's, each at a height within [0, h]).  open is ignored when
+ * h == 0; a zero-initialized open is the closed cylinder.  3D only.
  */
 typedef struct rc_cylinder {
 	double c[3];
 	double axis[3];
 	double r;
 	double h;
+	int open;		/* 1: no caps (h > 0 only) */
 } rc_cylinder;
 
 /* ------------------------------------------------------------------ */
@@ -316,6 +319,8 @@ typedef struct rc_cylinder_steps {
 	double s[2];		/* side roots: height (p - c).w of each */
 	int side_ok[2];		/* 0 <= s <= h (always 1 when infinite) */
 	int finite;
+	int open;		/* finite without caps: cap_ok stays 0, t_cap
+				   and rho2 are the rims' planes */
 	double h;
 	double t_cap[2];	/* caps: t where the ray meets each cap plane */
 	double rho2[2];		/* squared distance from the axis there */

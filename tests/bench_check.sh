@@ -121,11 +121,11 @@ BEGIN {
 	nprim = split("sphere plane triangle box cylinder", prims, " ")
 	# the stiff families of each primitive (raycalc.1, bench: far,
 	# near-surface, huge, tiny, grazing, zero direction components,
-	# shared triangle edges and vertices, needles, capped cylinders)
+	# shared triangle edges and vertices, needles, capped and open cylinders)
 	stiff["sphere"] = stiff["plane"] = stiff["box"] = \
 	    "far surface huge tiny grazing zerodir"
 	stiff["triangle"] = "far huge tiny grazing edges vertices needle zerodir"
-	stiff["cylinder"] = "far surface huge tiny grazing zerodir capped"
+	stiff["cylinder"] = "far surface huge tiny grazing zerodir capped open"
 	nneed = split("hit t everything", needs, " ")
 	nratio = split("stable_hit_over_bare_hit stable_t_over_bare_t " \
 	    "stable_hit_over_bare_t stable_everything_over_bare_everything " \

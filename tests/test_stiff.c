@@ -410,7 +410,8 @@ cyl_inputs(char *b, size_t n, const rc_ray *ray, const rc_cylinder *cy)
 	k = (int)strlen(b);
 	k += fmt3(b + k, n - (size_t)k, "c", cy->c);
 	k += fmt3(b + k, n - (size_t)k, "axis", cy->axis);
-	snprintf(b + k, n - (size_t)k, "r=%a h=%a", cy->r, cy->h);
+	snprintf(b + k, n - (size_t)k, "r=%a h=%a%s", cy->r, cy->h, cy->open ?
+	    " caps=no" : "");
 }
 
 /* run the default method on a sphere case and check it */
@@ -1191,14 +1192,21 @@ test_cylinder(void)
 				note_worst(P_CYL, 0, uw, id);
 		}
 	}
-	/* 2.x: random tilted capped cylinders against ref_cylinder_finite */
-	ref_seed(15);
-	for (k = 0; k < 120; k++) {
-		double o[3], d[3], c[3], w[3], r, h = ref_urange(0.5, 4);
+	/*
+	 * 2.x: random tilted capped cylinders against ref_cylinder_finite;
+	 * then the same rays (the same seed) against open ones, caps=no.
+	 */
+	for (k = 0; k < 240; k++) {
+		int open = k >= 120;
+		double o[3], d[3], c[3], w[3], r, h;
 		ref_fcyl fr;
 		char buf[1200];
 		int ok, i, n = 0;
 		double uw = 0;
+
+		if (k % 120 == 0)
+			ref_seed(15);
+		h = ref_urange(0.5, 4);
 		ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		if (k % 3 == 0) {	/* aim at a cap instead */
 			double wu[3], e1[3], e2[3], th = ref_urange(0, 6.3);
@@ -1225,10 +1233,12 @@ test_cylinder(void)
 		memcpy(cy.axis, w, sizeof cy.axis);
 		cy.r = r;
 		cy.h = h;
+		cy.open = open;
 		st = rc_ray_cylinder(&ray, &cy, NE, RC_METHOD_STABLE, &res);
-		ref_cylinder_finite(o, d, c, w, r, h, &fr);
+		ref_cylinder_finite(o, d, c, w, r, h, open, &fr);
 		cyl_inputs(in, sizeof in, &ray, &cy);
-		snprintf(id, sizeof id, "stiff-cyl-cap-2.%d", k + 1);
+		snprintf(id, sizeof id, open ? "stiff-cyl-open-2.%d" :
+		    "stiff-cyl-cap-2.%d", k % 120 + 1);
 		fam_nan(&F, &res, P_CYL, id, in);
 		if (fr.ill || fr.overflow) {
 			F.skipped++;
@@ -1252,7 +1262,8 @@ test_cylinder(void)
 		}
 		if (ok && res.hit != (fr.n > 0 && fr.tq[fr.n - 1] >= 0))
 			ok = 0;
-		check_report(ok, id, "capped cylinder: hits and parts as "
+		check_report(ok, id, open ? "open cylinder: hits as reference, "
+		    "t within 4 ulp" : "capped cylinder: hits and parts as "
 		    "reference, t within 4 ulp", buf);
 		if (ok) {
 			note_worst(P_CYL, 0, uw, id);

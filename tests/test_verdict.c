@@ -513,6 +513,31 @@ oracle_cylinder(void)
 	    k.kase == RC_CASE_PARALLEL && k.nhits == 2 &&
 	    xv_hit_cmp(&k, 0, 0) == 0 && xv_hit_round(&k, 1) == want &&
 	    !xv_hit_exact(&k, 1));
+	/*
+	 * The open tube x^2 + y^2 = 1, 0 <= z <= 2 (caps=no), by hand: the
+	 * side roots of each ray, kept when their z lies in [0, 2].
+	 */
+	c = (rc_cylinder){ { 0, 0, 0 }, { 0, 0, 1 }, 1, 2, 1 };
+	r = ray3(0.5, 0, -5, 0, 0, 1);
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.10", "open: parallel inside (4.5's ray): no cap to hit",
+	    is_case(&k, RC_CASE_PARALLEL, 0, 0, 0, 0, 0));
+	r = ray3(0, 0, -1, 0.5, 0, 1);	/* x = t/2 = +-1 at t = -+2: z = -3, 1 */
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.11", "open: 4.6's ray enters the open end, leaves the side at t = 2",
+	    is_case(&k, RC_CASE_TWO, 1, 2, 1, 0, 0));
+	r = ray3(1, 0, -5, 0, 0, 1);	/* in the wall from z = 0 to z = 2 */
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.12", "open: a ray in the wall meets it from rim to rim, t = 5 and 7",
+	    is_case(&k, RC_CASE_PARALLEL, 2, 5, 1, 7, 1));
+	r = ray3(-5, 0, 1, 1, 0, 0);	/* x = -5 + t = -+1 at t = 4, 6; z = 1 */
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.13", "open: across the tube at z = 1: the side at 4 and 6",
+	    is_case(&k, RC_CASE_TWO, 2, 4, 1, 6, 1));
+	r = ray3(-5, 0, 3, 1, 0, 0);
+	xv_cylinder(&r, &c, &k);
+	CHECK("verdict-oracle-4.14", "open: across above the tube (z = 3): no hit",
+	    is_case(&k, RC_CASE_TWO, 0, 0, 0, 0, 0));
 	xv_release(m);
 }
 
@@ -654,7 +679,7 @@ ref_compare(xvg *g)
 		in.u.cyl.h = fabs(r4(g)) + 0x1p-10;
 		xv_eval(&in, &k);
 		ref_cylinder_finite(in.ray.o, in.ray.d, in.u.cyl.c,
-		    in.u.cyl.axis, in.u.cyl.r, in.u.cyl.h, &fc);
+		    in.u.cyl.axis, in.u.cyl.r, in.u.cyl.h, in.u.cyl.open, &fc);
 		if (!fc.ill && fc.n <= 2) {
 			tf.kept++;
 			if (!same_hits(&k, fc.n, fc.t))

@@ -1036,12 +1036,14 @@ typedef struct cyl {
 	xv_t a, b, c;		/* side: a t^2 + 2 b t + c */
 	xv_t fw, dw, H;		/* (o-c).w, d.w, h */
 	int finite;
+	int open;		/* finite without caps: the side alone */
 } cyl;
 
 /*
  * Parallel (d x w = 0): the line is inside (c < 0), on (c = 0) or
  * outside the side for every t.  Infinite: no end points, but for the
- * line in the surface (one hit at tmin).  Finite: the cap points.
+ * line in the surface (one hit at tmin).  Finite: the cap points; open:
+ * the rims, of the line in the surface only.
  */
 static void
 cyl_parallel(xv_case *k, const cyl *q, double tmin)
@@ -1055,7 +1057,7 @@ cyl_parallel(xv_case *k, const cyl *q, double tmin)
 			add_hit(k, tmin_root(tmin));
 		return;
 	}
-	if (in > 0)
+	if (in > 0 || (q->open && in < 0))
 		return;
 	assert(xv_sgn(q->dw) != 0);
 	ta = lin(xv_neg(q->fw), NULL, q->dw);
@@ -1067,7 +1069,8 @@ cyl_parallel(xv_case *k, const cyl *q, double tmin)
 /*
  * Not parallel: the side interval [lo, hi] from the quadratic, cut by
  * the slab 0 <= (p-c).w <= h |w| of a finite cylinder, whose ends are
- * -fw/dw and (h sqrt(w.w) - fw)/dw.
+ * -fw/dw and (h sqrt(w.w) - fw)/dw.  Open: each root alone, kept when it
+ * lies in the slab.
  */
 static void
 cyl_side(xv_case *k, const cyl *q)
@@ -1097,6 +1100,18 @@ cyl_side(xv_case *k, const cyl *q)
 			in = slo;
 			slo = shi;
 			shi = in;
+		}
+		if (q->open) {
+			int klo = root_cmp(k, &lo, &slo) >= 0 &&
+			    root_cmp(k, &lo, &shi) <= 0;
+			int khi = sd > 0 && root_cmp(k, &hi, &slo) >= 0 &&
+			    root_cmp(k, &hi, &shi) <= 0;
+
+			if (klo)
+				add_hit(k, lo);
+			if (khi)
+				add_hit(k, hi);
+			return;
 		}
 		in = root_cmp(k, &lo, &slo) >= 0 ? lo : slo;
 		out = root_cmp(k, &hi, &shi) <= 0 ? hi : shi;
@@ -1156,6 +1171,7 @@ xv_cylinder(const rc_ray *ray, const rc_cylinder *cy, xv_case *k)
 	q.dw = v_dot(d, w);
 	q.H = xv_d(cy->h);
 	q.finite = cy->h > 0;
+	q.open = q.finite && cy->open;
 	if (xv_sgn(q.a) == 0)
 		cyl_parallel(k, &q, ray->tmin);
 	else

@@ -1281,6 +1281,7 @@ gen_cylinder(xvg *g, xv_input *in)
 		cy->h = chance(g, 50) ? 0 : fabs(rdouble(g, k + irand(g, -8, 4)));
 		if (chance(g, 50))
 			aim(&in->ray, cy->c, 3);
+		cy->open = cy->h > 0 && chance(g, 30);
 		return "cylinder-random";
 	}
 	/* canonical frame: axis z through 0, caps at z = 0 and z = h */
@@ -1407,6 +1408,9 @@ gen_cylinder(xvg *g, xv_input *in)
 		cy->h = 0;
 	if (cy->axis[0] == 0 && cy->axis[1] == 0 && cy->axis[2] == 0)
 		cy->axis[2] = 1;
+	/* the open tube (caps=no) in a third of the finite ones: its rims
+	   and the roots just inside or outside the slab */
+	cy->open = cy->h > 0 && chance(g, 33);
 	return name;
 }
 
@@ -1830,6 +1834,7 @@ xvc_format_input(char *buf, size_t n, const xv_input *in)
 		sb_d(&b, in->u.cyl.r);
 		sb_printf(&b, ", ");
 		sb_d(&b, in->u.cyl.h);
+		sb_printf(&b, ", %d", in->u.cyl.open);
 		break;
 	default:
 		sb_printf(&b, ".u.bary = { ");

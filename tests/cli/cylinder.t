@@ -328,3 +328,122 @@ test cylinder-8.9 a ray along the axis inside: the stable steps' c' is -0.75
 $ raycalc --json cylinder o=0.5,0,0 d=0,0,1
 ~ "case":"parallel","a":0,"b":0,"c":-0.75,
 ? 1
+
+# --- 9. the open cylinder (caps=no) ------------------------------------
+# The unit cylinder (axis z through 0, r = 1) with h = 2 and no caps: the
+# tube alone.  Its hits are the side roots whose height s = (p - c).w
+# lies in [0, 2], each on its own; a cap plane is no hit.
+
+# o=(-5,0,1) d=(1,0,0): a = 1, b = -10, c' = 25 - 1 = 24, disc = 4,
+# t = (10 -+ 2)/2 = 4, 6, both at height 1: the same two hits as the
+# closed cylinder; the nearest p = (-1,0,1).
+test cylinder-9.1 open: across the tube, both side points
+$ raycalc -q cylinder o=-5,0,1 d=1,0,0 h=2 caps=no
+> 4 -1 0 1
+? 0
+
+# o=(0,0,-1) d=(1/2,0,1): d_perp = (1/2,0,0), f_perp = 0: a = 1/4, b = 0,
+# c' = -1, disc = 0 + 1 = 1, t = (0 -+ 1)/(1/2) = -2, 2; heights
+# s = -1 + t = -3 (out) and 1 (in).  Closed, the bottom cap's plane
+# z = 0 at t = 1 is within the radius (x = 1/2) and enters the solid;
+# open, the ray goes in through the open end and the hit is the side
+# at t = 2, p = (1,0,1).
+test cylinder-9.2 closed: in through the bottom cap at t = 1
+$ raycalc -q cylinder o=0,0,-1 d=0.5,0,1 h=2
+> 1 0.5 0 0
+? 0
+
+test cylinder-9.3 open: in through the open end, out through the side at t = 2
+$ raycalc -q cylinder o=0,0,-1 d=0.5,0,1 h=2 caps=no
+> 2 1 0 1
+? 0
+
+test cylinder-9.4 open, textbook method: the same root kept
+$ raycalc -q --method=textbook cylinder o=0,0,-1 d=0.5,0,1 h=2 caps=no
+> 2 1 0 1
+? 0
+
+# 9.3's derivation: the numbers above, the rims' planes not listed
+# (there are no caps), and the face: n^ = (1,0,0), d.n^ = 1/2 > 0, the
+# back face, where the line leaves the infinite cylinder.  |d| =
+# sqrt(5/4) = 1.118033988749895 (to 16 digits), |d|*2 = 2.23606797749979.
+test cylinder-9.5 open: the derivation
+$ raycalc --ascii cylinder o=0,0,-1 d=0.5,0,1 h=2 caps=no
+> ray-cylinder   r(t) = o + t*d,  o = (0, 0, -1),  d = (0.5, 0, 1),  axis through c = (0, 0, 0) along (0, 0, 1),  r = 1,  h = 2,  open: no caps
+> 1. insert the ray into |(p - c)_perp|^2 = r^2 (_perp: the part across the axis w^):  a*t^2 + b*t + c' = 0
+>      (o - c)_perp = (0, 0, 0),   d*w^ = 1
+>      a = d_perp*d_perp           = 1/4 = 0.25
+>      b = 2*d_perp*(o - c)_perp   = 0
+>      c' = |(o - c)_perp|^2 - r^2 = -1
+> 2. discriminant  disc = b^2 - 4*a*c' = 0 - (-1) = 1 > 0   -> two intersection points
+> 3. t1,2 = (-b -+ sqrt(disc)) / (2*a)        t1 = -2   t2 = 2
+>      (computed stably: q = -(b + sign(b)*sqrt(disc))/2, t = q/a and c'/q)
+> 4. height along the axis  s = (r(t) - c)*w^, kept when 0 <= s <= h = 2
+>      t1 = -2:  s = -3  not in [0, h] no
+>      t2 = 2:  s = 1  in [0, h] ok
+> 5. caps: none (caps=no): the hits are the side's roots kept above
+> 6. point r(t)     p = (1, 0, 1)
+> 7. unit normal  n^ = (p - c)_perp/r  (outward; from inside the tube the ray meets its back face)
+>      n^ = (1, 0, 0)   d*n^ > 0: back face, the ray leaves
+> note: |d| = 1.118033988749895 != 1: t counts in units of |d|; the distance along the ray is |d|*t = 1.118033988749895*2 = 2.23606797749979
+> hit: t = 2 at (1, 0, 1)
+? 0
+
+# JSON: "open" beside "h", the side roots with their heights (-3 out, 1
+# in), and the rims' planes z = 0 and z = 2 at t = 1 and 3 (x = 1/2 and
+# 3/2 there, rho2 = 1/4 and 9/4), neither a hit.
+test cylinder-9.6 open: JSON
+$ raycalc --json cylinder o=0,0,-1 d=0.5,0,1 h=2 caps=no
+~ "finite":true,"h":2,"open":true,"side":[{"t":-2,"s":-3,"ok":false},{"t":2,"s":1,"ok":true}],"caps":[{"t":1,"rho2":0.25,"hit":false},{"t":3,"rho2":2.25,"hit":false}]
+? 0
+
+# Parallel inside, o=(1/2,0,-5) d=(0,0,1): a = 0, c' = 1/4 - 1 < 0.
+# Closed, the caps at t = 5 and 7; open, nothing to hit.
+test cylinder-9.7 open: parallel to the axis inside the tube: a miss
+$ raycalc -q cylinder o=0.5,0,-5 d=0,0,1 h=2 caps=no
+? 1
+
+# In the wall, o=(1,0,-5) d=(0,0,1): a = 0, c' = 1 - 1 = 0: the ray runs
+# in the tube's wall from the rim z = 0 (t = 5) to the rim z = 2 (t = 7).
+test cylinder-9.8 open: a ray in the wall meets it from rim to rim
+$ raycalc --json cylinder o=1,0,-5 d=0,0,1 h=2 caps=no
+~ "hits":[{"t":5,
+~ "part":"side"},{"t":7,
+? 0
+
+test cylinder-9.9 open, textbook method: the wall's first rim
+$ raycalc -q --method=textbook cylinder o=1,0,-5 d=0,0,1 h=2 caps=no
+> 5 1 0 0
+? 0
+
+# Above the tube, o=(-5,0,3) d=(1,0,0): the roots 4 and 6 are at height 3.
+test cylinder-9.10 open: passing above the tube: a miss
+$ raycalc -q cylinder o=-5,0,3 d=1,0,0 h=2 caps=no
+? 1
+
+test cylinder-9.11 caps=yes is the closed cylinder (9.2's ray)
+$ raycalc -q cylinder o=0,0,-1 d=0.5,0,1 h=2 caps=yes
+> 1 0.5 0 0
+? 0
+
+test cylinder-9.12 caps without h: an error
+$ raycalc cylinder o=0,0,0 d=0,0,1 caps=no
+! raycalc: caps=no: an infinite cylinder has no caps; give its height h
+? 2
+
+test cylinder-9.13 caps takes yes or no
+$ raycalc cylinder o=0,0,0 d=1,0,0 h=1 caps=maybe
+! raycalc: caps=maybe: expected caps=yes or caps=no
+? 2
+
+# Scenes and batch read the same words: 9.3's hit, and 9.7's miss.
+test cylinder-9.14 open cylinder in a scene
+$ printf 'cylinder h=2 caps=no name=tube\n' | raycalc -q scene - o=0,0,-1 d=0.5,0,1
+> 2 1 0 1 tube
+? 0
+
+test cylinder-9.15 open cylinder in batch mode
+$ printf 'o=0,0,-1 d=0.5,0,1\no=0.5,0,-5 d=0,0,1\n' | raycalc --batch -q cylinder h=2 caps=no
+> 2 1 0 1
+> miss
+? 0

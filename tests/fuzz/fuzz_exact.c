@@ -121,6 +121,8 @@ words_of(const xv_input *in)
 		word("r", &in->u.cyl.r, 1);
 		if (in->u.cyl.h > 0)
 			word("h", &in->u.cyl.h, 1);
+		if (in->u.cyl.h > 0 && in->u.cyl.open)
+			snprintf(words[nwords++], WORDMAX, "caps=no");
 		break;
 	default:
 		word("A", in->u.bary.A, dim);

@@ -16,7 +16,8 @@
  *           and chooses the interval around the exact hits (past the
  *           last byte it goes on pseudo-randomly, from a hash of them);
  *   mode 0, raw doubles: byte 2 flags (bit 0 dim 2 instead of 3, bit 1
- *           the plane's has_point, bit 2 tmax = +inf), then 8-byte
+ *           the plane's has_point, bit 2 tmax = +inf, bit 3 the
+ *           cylinder's open), then 8-byte
  *           doubles (little-endian IEEE bit patterns; missing ones are 0)
  *           in this order: o[3] d[3] tmin tmax and then
  *             sphere c[3] r; plane n[3] D p[3]; triangle A[3] B[3] C[3];
@@ -143,6 +144,7 @@ decode_raw(int prim, const uint8_t *p, size_t n, xv_input *in)
 		rd_vec(&r, in->u.cyl.axis);
 		in->u.cyl.r = rd_next(&r);
 		in->u.cyl.h = rd_next(&r);
+		in->u.cyl.open = (flags >> 3) & 1;
 		break;
 	}
 	return !r.bad;
