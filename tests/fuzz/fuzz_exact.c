@@ -30,6 +30,7 @@
  *    correctly rounded or a neighbour of it.
  * A failure prints the words and the engine's message, then abort()s.
  */
+#include <assert.h>
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -45,7 +46,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv);
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 
 #define WORDMAX 2600	/* "axis=" and three 775-byte numbers */
-#define NWORDS 8
+#define NWORDS 9	/* o d tmin tmax, and a cylinder's c axis r h caps */
 
 static char words[NWORDS][WORDMAX];
 static int nwords;
@@ -58,15 +59,18 @@ LLVMFuzzerInitialize(int *argc, char ***argv)
 	return 0;
 }
 
-/* name=v[0],...,v[n-1] as the next word, each number exactly. */
+/* name=v[0],...,v[n-1] as the next word, each number exactly (n = 0:
+   name is the whole word). */
 static void
 word(const char *name, const double *v, int n)
 {
-	char *w = words[nwords++];
+	char *w;
 	size_t k;
 	int i;
 
-	k = (size_t)snprintf(w, WORDMAX, "%s=", name);
+	assert(nwords < NWORDS);
+	w = words[nwords++];
+	k = (size_t)snprintf(w, WORDMAX, n ? "%s=" : "%s", name);
 	for (i = 0; i < n; i++) {
 		if (isinf(v[i]))
 			k += (size_t)snprintf(w + k, WORDMAX - k, "%s%s",
@@ -122,7 +126,7 @@ words_of(const xv_input *in)
 		if (in->u.cyl.h > 0)
 			word("h", &in->u.cyl.h, 1);
 		if (in->u.cyl.h > 0 && in->u.cyl.open)
-			snprintf(words[nwords++], WORDMAX, "caps=no");
+			word("caps=no", NULL, 0);
 		break;
 	default:
 		word("A", in->u.bary.A, dim);
