@@ -199,8 +199,10 @@ batch_next(struct line_reader *r, long *lineno, char **w, int *n,
 int
 batch_main(int prim, const struct input *base, const struct opts *op)
 {
+	static struct exact xstore;	/* large: not on the stack; reused */
 	struct line_reader rd;
 	struct exercise ex;
+	struct exact *X;
 	struct input in;
 	char err[512], *w[MAX_WORDS];
 	unsigned need;
@@ -226,15 +228,16 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 				break;
 		if (i < n || exercise_build(prim, &in, &ex, err, sizeof err) ||
 		    exercise_run(&ex, op->method, need, err, sizeof err) ||
-		    (op->exact == 1 && exact_required(&ex, err, sizeof err))) {
+		    exact_once(&ex, op->exact == 1 || op->json ? op->exact : 0,
+		    &xstore, &X, err, sizeof err)) {
 			batch_error(lineno, NULL, err, op->json);
 			bad = 1;
 			continue;
 		}
 		out_set_dim(ex.dim);
 		if (op->json)
-			show_json(&ex, op);
-		else if (op->exact == 1 ? !show_brief(&ex, op, NULL) :
+			show_json(&ex, op, X);
+		else if (op->exact == 1 ? !show_brief(&ex, op, X, NULL) :
 		    !prims[prim].brief(&ex, op->digits))
 			/* the doubles' answer, for speed, unless --exact asks
 			   for the exercise as typed */

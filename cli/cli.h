@@ -306,8 +306,16 @@ void	show_interval(const rc_ray *ray);
  * 0) is complete, else the library's answer, and return or set in *hit
  * the truth of exit status 0 for the reading they showed.
  */
-int	show_text(const struct exercise *ex, const struct opts *op);
-int	show_brief(const struct exercise *ex, const struct opts *op, int *hit);
-void	show_json(const struct exercise *ex, const struct opts *op);
+struct exact;
+/*
+ * X is the exercise's exact values, computed once by exact_once (exact.h)
+ * and handed to whichever printer runs; NULL under --no-exact.
+ */
+int	show_text(const struct exercise *ex, const struct opts *op,
+	    struct exact *X);
+int	show_brief(const struct exercise *ex, const struct opts *op,
+	    struct exact *X, int *hit);
+void	show_json(const struct exercise *ex, const struct opts *op,
+	    struct exact *X);
 
 #endif

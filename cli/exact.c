@@ -2007,15 +2007,19 @@ exact_is_decimal(const xs *v, const char *s)
 }
 
 int
-exact_required(const struct exercise *ex, char *why, size_t n)
+exact_once(const struct exercise *ex, int want, struct exact *X,
+    struct exact **out, char *why, size_t n)
 {
-	static struct exact X;	/* large: not on the stack */
-	int st = exact_compute(ex, &X);
-
-	if (st != 0)
-		snprintf(why, n, "--exact: %s", X.why);
-	exact_free(&X);
-	return st;
+	assert(ex != NULL && X != NULL && out != NULL);
+	*out = NULL;
+	if (want == 0)
+		return 0;
+	*out = X;
+	if (exact_compute(ex, X) != 0 && want == 1) {
+		snprintf(why, n, "--exact: %s", X->why);
+		return -1;
+	}
+	return 0;
 }
 
 /*

@@ -147,11 +147,15 @@ int	exact_compute(const struct exercise *ex, struct exact *X);
 void	exact_free(struct exact *X);
 
 /*
- * For --exact: 0 when the exercise is exact all the way, else -1 with the
- * reason in why (n bytes).  Called before anything is printed, so that a
- * refusal is an error like any other (exit 2, or one bad batch line).
+ * The exact values that every printer of ex reads, computed once per
+ * exercise: *out is X, filled by exact_compute, or NULL under --no-exact
+ * (want = opts.exact = 0).  With --exact (want = 1) an incomplete run is
+ * a refusal: -1 with "--exact: WHY" in why (n bytes).  Called before
+ * anything is printed, so that a refusal is an error like any other
+ * (exit 2, or one bad batch line).  Else 0.
  */
-int	exact_required(const struct exercise *ex, char *why, size_t n);
+int	exact_once(const struct exercise *ex, int want, struct exact *X,
+	    struct exact **out, char *why, size_t n);
 
 /* Is v a valid exact value? */
 int	exact_valid(const xs *v);

@@ -17,8 +17,8 @@
 
 static int first;
 
-/* The exact values (NULL under --no-exact): exact.h has the grammar. */
-static struct exact xx;
+/* The exact values, the caller's (NULL under --no-exact): exact.h has
+   the grammar. */
 static const struct exact *X;
 static int jdigits;		/* --digits */
 
@@ -635,18 +635,13 @@ json_bary(const struct exercise *ex)
 }
 
 void
-show_json(const struct exercise *ex, const struct opts *op)
+show_json(const struct exercise *ex, const struct opts *op, struct exact *x)
 {
 	const struct prim_desc *pr = &prims[ex->prim];
 	const rc_result *r = &ex->res;
 
-	X = NULL;
+	X = x;
 	jdigits = op->digits;
-	if (op->exact != 0) {
-		/* --exact was checked before printing (exact_required) */
-		(void)exact_compute(ex, &xx);
-		X = &xx;
-	}
 	open_obj();
 	jstr("primitive", pr->name);
 	jnum("dimension", ex->dim);

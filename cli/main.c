@@ -141,8 +141,10 @@ need_for(const struct opts *op, const char *svg)
 int
 main(int argc, char **argv)
 {
+	static struct exact xstore;	/* large: not on the stack */
 	struct opts op;
 	struct exercise ex;
+	struct exact *X;
 	struct input in;
 	const char *method_word = NULL, *svg = NULL;
 	char err[512], list[128];
@@ -237,7 +239,7 @@ main(int argc, char **argv)
 	if (exercise_build(prim, &in, &ex, err, sizeof err) != 0 ||
 	    exercise_run(&ex, op.method, need_for(&op, svg), err,
 	    sizeof err) != 0 ||
-	    (op.exact == 1 && exact_required(&ex, err, sizeof err) != 0))
+	    exact_once(&ex, op.exact, &xstore, &X, err, sizeof err) != 0)
 		die("%s", err);
 
 	/* Only the derivation has symbols: the locale is looked up (a file
@@ -256,10 +258,10 @@ main(int argc, char **argv)
 	   the text and --brief follow the exercise as typed (show.c) */
 	hit = exercise_hit(&ex);
 	if (op.json)
-		show_json(&ex, &op);
+		show_json(&ex, &op, X);
 	else if (op.brief)
-		(void)show_brief(&ex, &op, &hit);
+		(void)show_brief(&ex, &op, X, &hit);
 	else
-		hit = show_text(&ex, &op);
+		hit = show_text(&ex, &op, X);
 	return finish(hit ? 0 : 1);
 }

@@ -55,6 +55,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "exact.h"
 #include "num.h"
 #include "obj.h"
 #include "out.h"
@@ -1697,6 +1698,20 @@ list_counts(const struct scene *sc, const struct answer *an, enum query q,
  * counts by reason above the listing limit), the answer.  One function:
  * its parts share the listing decision and the ray's words.
  */
+/* One primitive's derivation, with its exact values (never refused
+   here: a scene's --exact is the derivation's best effort). */
+static void
+derivation(const struct exercise *ex, const struct opts *op)
+{
+	static struct exact xstore;	/* large: not on the stack; reused */
+	struct exact *X;
+	char why[200];
+
+	(void)exact_once(ex, op->exact != 0 ? -1 : 0, &xstore, &X, why,
+	    sizeof why);
+	(void)show_text(ex, op, X);
+}
+
 static void
 show_scene_text(const struct scene *sc, const struct answer *an,
     enum query q, const rc_ray *ray, const struct opts *op, int explain)
@@ -1721,7 +1736,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 			show_who(sc, &sc->p[i]);
 			out_s("\n");
 			make_ex(&sc->p[i], ray, op->method, &ex, sc);
-			show_text(&ex, op);
+			derivation(&ex, op);
 		}
 	} else if (an->hit) {
 		out_s("\n== ");
@@ -1729,7 +1744,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		out_s(q == Q_ANY ? ": the first hit found\n" :
 		    ": the nearest hit\n");
 		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
-		show_text(&ex, op);
+		derivation(&ex, op);
 	}
 
 	/* Why nothing more was computed for the others. */

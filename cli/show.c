@@ -23,11 +23,11 @@
 static const char *const sub[3] = { "₁", "₂", "₃" };
 
 /*
- * The exact values of the exercise being shown (NULL under --no-exact),
- * the style they are written in and the --digits of the decimals.
+ * The exact values of the exercise being shown, the caller's (NULL under
+ * --no-exact), the style they are written in and the --digits of the
+ * decimals.
  */
-static struct exact xx;
-static const struct exact *X;
+static struct exact *X;
 static int xstyle, xdigits;
 /*
  * The exercise shown: the one given, or (typed set) the exercise as
@@ -98,7 +98,7 @@ r2(const struct exercise *ex, const double *r)
 {
 	xs sq;
 
-	if (xround && X && exact_param_sq(ex, &xx, "r", r, &sq) == 0)
+	if (xround && X && exact_param_sq(ex, X, "r", r, &sq) == 0)
 		xd(&sq, *r * *r);
 	else
 		out_num(*r * *r);
@@ -197,22 +197,20 @@ xvec(const xs *v, const double *x)
 
 /* Work out the exact values; --exact insists on them (nothing printed yet). */
 static void
-exact_setup(const struct exercise *ex, const struct opts *op)
+exact_setup(const struct exercise *ex, const struct opts *op,
+    struct exact *x)
 {
 	const char *cs = nl_langinfo(CODESET);
 	int utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
 
-	X = NULL;
+	X = x;
 	xdigits = op->digits;
 	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
 	typed = 0;
 	xround = op->method == RC_METHOD_STABLE;
 	tx = *ex;
-	if (op->exact == 0)
+	if (X == NULL)
 		return;
-	/* --exact was checked before printing (exact_required) */
-	(void)exact_compute(ex, &xx);
-	X = &xx;
 	/* the exercise as typed is the default method's answer; another
 	   method's is its own (with the note where they differ) */
 	if (xround)
@@ -407,7 +405,7 @@ normals(const struct exercise *ex, int step, const char *formula,
 		/* a sphere's (p - c)/r has an exact value: shown rounded, as
 		   p is (the other primitives' normals are the library's) */
 		if (xround && ex->prim == P_SPHERE && XH(i, t) != NULL &&
-		    exact_sphere_normal(ex, &xx, i, n) == 0)
+		    exact_sphere_normal(ex, X, i, n) == 0)
 			xvec(n, r->hits[i].normal);
 		else
 			out_f("%v", r->hits[i].normal);
@@ -1601,9 +1599,9 @@ show_bary(const struct exercise *ex, const struct opts *op)
 }
 
 int
-show_text(const struct exercise *ex, const struct opts *op)
+show_text(const struct exercise *ex, const struct opts *op, struct exact *x)
 {
-	exact_setup(ex, op);
+	exact_setup(ex, op, x);
 	prims[tx.prim].text(&tx, op);
 	return exercise_hit(&tx);
 }
@@ -1639,14 +1637,15 @@ brief_typed(const struct exercise *ex)
 }
 
 int
-show_brief(const struct exercise *ex, const struct opts *op, int *hit)
+show_brief(const struct exercise *ex, const struct opts *op, struct exact *x,
+    int *hit)
 {
 	struct opts o = *op;
 	int printed;
 
 	/* no symbols in the brief line: the exact engine's style unused */
 	o.ascii = 1;
-	exact_setup(ex, &o);
+	exact_setup(ex, &o, x);
 	if (typed)
 		printed = brief_typed(&tx);
 	else

@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "exact.h"
 #include "out.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
@@ -102,6 +103,8 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		RC_NEED_EVERYTHING, RC_NEED_T | RC_NEED_POINT, RC_NEED_HIT,
 		RC_NEED_ALL | RC_NEED_STEPS, RC_NEED_STEPS
 	};
+	static struct exact xs;	/* large: not on the stack */
+	struct exact *X;
 	struct exercise ex;
 	struct input in;
 	struct opts op;
@@ -167,17 +170,20 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	fflush(stdout);
 	out_init(op.ascii, op.digits);
 	out_set_dim(ex.dim);
-	/* The printers are written for the need main.c asks for. */
+	/* The printers are written for the need main.c asks for, and read
+	   the exact values main.c computes once */
+	(void)exact_once(&ex, need == RC_NEED_EVERYTHING ? op.exact : 0, &xs,
+	    &X, err, sizeof err);
 	switch (mode & 3) {
 	case 0:
 	case 3:
 		if (need == RC_NEED_EVERYTHING)
-			show_text(&ex, &op);
+			show_text(&ex, &op, X);
 		break;
 	case 1:
 		op.json = 1;
 		if (need == RC_NEED_EVERYTHING)
-			show_json(&ex, &op);
+			show_json(&ex, &op, X);
 		break;
 	case 2:
 		op.brief = 1;
@@ -185,7 +191,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		   exact engine and the typed answer read the steps */
 		if (need == RC_NEED_EVERYTHING ||
 		    (need == (RC_NEED_T | RC_NEED_POINT) && op.exact == 0))
-			(void)show_brief(&ex, &op, NULL);
+			(void)show_brief(&ex, &op, X, NULL);
 		break;
 	}
 	(void)out_finish();

@@ -88,8 +88,14 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 			continue;
 		}
 		out_set_dim(ex.dim);
-		if (op.json)
-			show_json(&ex, &op);
+		if (op.json) {
+			static struct exact xs;
+			struct exact *X;
+
+			(void)exact_once(&ex, op.exact, &xs, &X, err,
+			    sizeof err);
+			show_json(&ex, &op, X);
+		}
 		else if (!prims[prim].brief(&ex, op.digits))
 			out_raw("miss\n", 5);
 	}

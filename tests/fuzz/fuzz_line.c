@@ -89,7 +89,7 @@ line(int prim, const struct input *base, char *s)
 	out_set_dim(ex.dim);
 	/* a batch line without --exact: the doubles' answer */
 	memset(&op, 0, sizeof op);
-	(void)show_brief(&ex, &op, NULL);
+	(void)show_brief(&ex, &op, NULL, NULL);
 	return 0;
 }
 
