@@ -39,10 +39,10 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
-	cli/big.h cli/obj.h cli/xround.h
+	cli/big.h cli/obj.h cli/xround.h cli/jw.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
-	$(B)/cli/out.o \
+	$(B)/cli/out.o $(B)/cli/jw.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/obj.o $(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o \
@@ -183,6 +183,9 @@ $(B)/cli/xround.o: cli/xround.c $(CLIH)
 $(B)/cli/typed.o: cli/typed.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/typed.c
+$(B)/cli/jw.o: cli/jw.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/jw.c
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
@@ -193,7 +196,7 @@ $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/numfmt.c \
 # the table of primitives, linked with the command line but its main
 TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
-	$(B)/cli/out.o \
+	$(B)/cli/out.o $(B)/cli/jw.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
 	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o \
 	$(B)/cli/xround.o $(B)/cli/typed.o
@@ -364,7 +367,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict obj exact
-FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c \
+FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c cli/jw.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)

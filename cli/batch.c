@@ -26,6 +26,7 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "jw.h"
 #include "num.h"
 #include "out.h"
 
@@ -147,20 +148,18 @@ reader_next(struct line_reader *r, char **line, size_t *len)
 void
 batch_error(long lineno, const char *name, const char *msg, int json)
 {
-	char num[24];
+	struct jw j;
 
 	cli_msg("line %ld: %s", lineno, msg);
 	if (json) {
-		out_c('{');
-		if (name) {
-			out_s("\"ray\":");
-			out_jstr(name);
-			out_c(',');
-		}
-		out_raw(num, (size_t)snprintf(num, sizeof num,
-		    "\"line\":%ld,\"error\":", lineno));
-		out_jstr(msg);
-		out_raw("}\n", 2);
+		jw_init(&j, 0);
+		jw_open(&j, NULL, '{');
+		if (name)
+			jw_str(&j, "ray", name);
+		jw_int(&j, "line", lineno);
+		jw_str(&j, "error", msg);
+		jw_close(&j);
+		out_c('\n');
 	} else {
 		if (name) {
 			out_s(name);

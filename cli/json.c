@@ -10,12 +10,14 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "jw.h"
 #include "out.h"
 #include "num.h"
 #include "prim.h"
 #include "xround.h"
 
-static int first;
+/* The object being written (jw.h has the writer). */
+static struct jw J;
 
 /* The exact values, the caller's (NULL under --no-exact): exact.h has
    the grammar. */
@@ -25,61 +27,58 @@ static int jdigits;		/* --digits */
 static void
 key(const char *k)
 {
-	if (!first)
-		out_c(',');
-	first = 0;
-	out_c('"');
-	out_raw(k, strlen(k));
-	out_raw("\":", 2);
+	jw_key(&J, k);
 }
 
 static void
 open_obj(void)
 {
-	out_c('{');
-	first = 1;
+	jw_open(&J, NULL, '{');
 }
 
+/* the end of the innermost object or array */
 static void
 close_obj(void)
 {
-	out_c('}');
-	first = 0;
+	jw_close(&J);
+}
+
+/* "k": [ ... ]: the array's elements are written as values (key NULL) */
+static void
+open_arr(const char *k)
+{
+	jw_open(&J, k, '[');
 }
 
 static void
 jnum(const char *k, double x)
 {
-	key(k);
-	out_jnum(x);
+	jw_num(&J, k, x);
 }
 
 static void
 jbool(const char *k, int b)
 {
-	key(k);
-	out_s(b ? "true" : "false");
+	jw_bool(&J, k, b);
 }
 
 static void
 jstr(const char *k, const char *s)
 {
-	key(k);
-	out_jstr(s);
+	jw_str(&J, k, s);
 }
 
+/* The array of v[0..n-1], as the value of the key just written or as an
+   array's element. */
 static void
 jvec_raw(const double *v, int n)
 {
 	int i;
 
-	out_c('[');
-	for (i = 0; i < n; i++) {
-		if (i)
-			out_c(',');
-		out_jnum(v[i]);
-	}
-	out_c(']');
+	jw_open(&J, NULL, '[');
+	for (i = 0; i < n; i++)
+		jw_num(&J, NULL, v[i]);
+	jw_close(&J);
 }
 
 static void
@@ -100,14 +99,15 @@ xfmt(char *d, const xs *v)
 	return exact_valid(v) ? xr_format(d, v, jdigits) : 0;
 }
 
-/* d as a JSON number; "inf"/"-inf" beyond the range of doubles. */
+/* d as a JSON number (the value of the key just written, or an array's
+   element); "inf"/"-inf" beyond the range of doubles. */
 static void
 xnum_out(const char *d, size_t n)
 {
 	if (strcmp(d, "inf") == 0 || strcmp(d, "-inf") == 0)
-		out_jstr(d);
+		jw_str(&J, NULL, d);
 	else
-		out_raw(d, n);
+		jw_raw(&J, NULL, d, n);
 }
 
 static void
@@ -134,25 +134,20 @@ xnum_arr(const char *k, const xs *v, int n)
 	for (i = 0; i < n; i++)
 		if ((len[i] = xfmt(d[i], &v[i])) == 0)
 			return;
-	key(k);
-	out_c('[');
-	for (i = 0; i < n; i++) {
-		if (i)
-			out_c(',');
+	open_arr(k);
+	for (i = 0; i < n; i++)
 		xnum_out(d[i], len[i]);
-	}
-	out_c(']');
+	close_obj();
 }
 
-/* A string of the exact value; "inf"/"-inf" for an infinite slab end. */
+/* A string of the exact value (the value of the key just written, or
+   an array's element); "inf"/"-inf" for an infinite slab end. */
 static void
 xraw(const xs *v)
 {
 	char *b = exact_strdup(v, XS_JSON);
 
-	out_c('"');
-	out_raw(b ? b : "?", b ? strlen(b) : 1);
-	out_c('"');
+	jw_str(&J, NULL, b ? b : "?");
 	free(b);
 }
 
@@ -184,14 +179,10 @@ xarr(const char *k, const xs *v, int n)
 	for (i = 0; i < n; i++)
 		if (!exact_valid(&v[i]))
 			return;
-	key(k);
-	out_c('[');
-	for (i = 0; i < n; i++) {
-		if (i)
-			out_c(',');
+	open_arr(k);
+	for (i = 0; i < n; i++)
 		xraw(&v[i]);
-	}
-	out_c(']');
+	close_obj();
 }
 
 /*
@@ -269,11 +260,8 @@ json_exact_box(const struct exercise *ex)
 {
 	int i;
 
-	key("slabs");
-	out_c('[');
+	open_arr("slabs");
 	for (i = 0; i < ex->dim; i++) {
-		if (i)
-			out_c(',');
 		open_obj();
 		if (!X->t_near[i].inf) {
 			xe_str("t_at_min", &X->t_at_min[i]);
@@ -283,8 +271,7 @@ json_exact_box(const struct exercise *ex)
 		xe_str("t_far", &X->t_far[i]);
 		close_obj();
 	}
-	out_c(']');
-	first = 0;
+	close_obj();
 	xe_str("tmin", &X->tmin);
 	xe_str("tmax", &X->tmax);
 	if (X->ok)	/* a verdict only from a whole exact run */
@@ -344,13 +331,10 @@ json_hits_ray(const struct exercise *ex, const struct opts *op)
 	const rc_result *r = &ex->res;
 	int i;
 
-	key("hits");
-	out_c('[');
+	open_arr("hits");
 	for (i = 0; i < r->nhits; i++) {
 		const rc_hit *h = &r->hits[i];
 
-		if (i)
-			out_c(',');
 		open_obj();
 		jnum("t", h->t);
 		if (op->method == RC_METHOD_STABLE)
@@ -370,8 +354,7 @@ json_hits_ray(const struct exercise *ex, const struct opts *op)
 			    h->part == RC_PART_CAP1 ? "cap1" : "side");
 		close_obj();
 	}
-	out_c(']');
-	first = 0;
+	close_obj();
 }
 
 static void
@@ -465,13 +448,10 @@ json_box(const struct exercise *ex)
 	char ax[2] = { 0, 0 };
 	int i;
 
-	key("slabs");
-	out_c('[');
+	open_arr("slabs");
 	for (i = 0; i < ex->dim; i++) {
 		const rc_slab *sl = &s->slab[i];
 
-		if (i)
-			out_c(',');
 		open_obj();
 		ax[0] = "xyz"[i];
 		jstr("axis", ax);
@@ -485,8 +465,7 @@ json_box(const struct exercise *ex)
 		jbool("zero", sl->zero);
 		close_obj();
 	}
-	out_c(']');
-	first = 0;
+	close_obj();
 	if (ex->method == RC_METHOD_INVERSE) {
 		double inv[3];
 
@@ -516,33 +495,25 @@ json_cylinder(const struct exercise *ex)
 	jbool("open", s->open);
 	n = ex->res.kase == RC_CASE_TWO ? 2 : ex->res.kase == RC_CASE_ONE ?
 	    1 : 0;
-	key("side");
-	out_c('[');
+	open_arr("side");
 	for (i = 0; i < n; i++) {
-		if (i)
-			out_c(',');
 		open_obj();
 		jnum("t", s->q.t[i]);
 		jnum("s", s->s[i]);
 		jbool("ok", s->side_ok[i]);
 		close_obj();
 	}
-	out_c(']');
-	first = 0;
-	key("caps");
-	out_c('[');
+	close_obj();
+	open_arr("caps");
 	if (s->dw != 0 || ex->res.kase == RC_CASE_PARALLEL)
 		for (i = 0; i < 2; i++) {
-			if (i)
-				out_c(',');
 			open_obj();
 			jnum("t", s->t_cap[i]);
 			jnum("rho2", s->rho2[i]);
 			jbool("hit", s->cap_ok[i]);
 			close_obj();
 		}
-	out_c(']');
-	first = 0;
+	close_obj();
 }
 
 void
@@ -564,15 +535,10 @@ json_triangle(const struct exercise *ex)
 		return;
 	jnum("t", s->t);
 	jvec("point", s->p, 3);
-	key("cross");
-	out_c('[');
-	for (i = 0; i < 3; i++) {
-		if (i)
-			out_c(',');
+	open_arr("cross");
+	for (i = 0; i < 3; i++)
 		jvec_raw(s->cross[i], 3);
-	}
-	out_c(']');
-	first = 0;
+	close_obj();
 	jvec("dots", s->dots, 3);
 	jbool("inside", s->inside);
 	jvec("barycentric", s->bary, 3);
@@ -615,8 +581,8 @@ json_hits_bary(const struct exercise *ex, const struct opts *op)
 {
 	(void)ex;
 	(void)op;
-	key("hits");
-	out_raw("[]", 2);
+	open_arr("hits");
+	close_obj();
 }
 
 void
@@ -642,6 +608,7 @@ show_json(const struct exercise *ex, const struct opts *op, struct exact *x)
 
 	X = x;
 	jdigits = op->digits;
+	jw_init(&J, 0);
 	open_obj();
 	jstr("primitive", pr->name);
 	jnum("dimension", ex->dim);

@@ -56,6 +56,7 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "jw.h"
 #include "num.h"
 #include "obj.h"
 #include "out.h"
@@ -1375,97 +1376,85 @@ make_ex(const struct sprim *sp, const rc_ray *ray, int method,
 		    rc_strerror(st));
 }
 
+/* line, name and primitive of a primitive, as members of the open object */
 static void
-json_who(const struct scene *sc, const struct sprim *sp)
+json_who(struct jw *w, const struct scene *sc, const struct sprim *sp)
 {
-	out_f("\"line\":%d,\"name\":", (int)sp->line);
+	jw_int(w, "line", sp->line);
 	if (name_of(sc, sp))
-		out_jstr(name_of(sc, sp));
+		jw_str(w, "name", name_of(sc, sp));
 	else
-		out_s("null");
-	out_f(",\"primitive\":\"%s\"", prims[sp->prim].name);
+		jw_null(w, "name");
+	jw_str(w, "primitive", prims[sp->prim].name);
 }
 
 static void
-json_vec(const double *v, int dim)
+json_vec(struct jw *w, const char *key, const double *v, int dim)
 {
 	int i;
 
-	out_c('[');
-	for (i = 0; i < dim; i++) {
-		if (i)
-			out_c(',');
-		out_jnum(v[i]);
-	}
-	out_c(']');
+	jw_open(w, key, '[');
+	for (i = 0; i < dim; i++)
+		jw_num(w, NULL, v[i]);
+	jw_close(w);
 }
 
 /*
  * The JSON object of one ray as far as "tested" and "culled", which is
- * all that batch mode prints (the rest is O(n) a ray); rayname is a
- * batch line's name=, or NULL.
+ * all that batch mode prints (the rest is O(n) a ray), left open for
+ * the caller's members; rayname is a batch line's name=, or NULL.
  */
 static void
-json_answer(const struct scene *sc, const struct answer *an, enum query q,
-    const rc_ray *ray, int method, const char *rayname)
+json_answer(struct jw *w, const struct scene *sc, const struct answer *an,
+    enum query q, const rc_ray *ray, int method, const char *rayname)
 {
 	struct exercise ex;
 	int i;
 
-	out_c('{');
-	if (rayname) {
-		out_s("\"ray\":");
-		out_jstr(rayname);
-		out_c(',');
-	}
-	out_f("\"query\":\"%s\"", query_names[q]);
+	jw_init(w, 0);
+	jw_open(w, NULL, '{');
+	if (rayname)
+		jw_str(w, "ray", rayname);
+	jw_str(w, "query", query_names[q]);
 	if (interval_set(ray)) {
-		out_s(",\"tmin\":");
-		out_jnum(ray->tmin);
-		out_s(",\"tmax\":");
-		out_jnum(ray->tmax);
+		jw_num(w, "tmin", ray->tmin);
+		jw_num(w, "tmax", ray->tmax);
 	}
-	out_f(",\"hit\":%s,\"nearest\":", an->hit ? "true" : "false");
+	jw_bool(w, "hit", an->hit);
 	if (q != Q_ANY && an->hit) {
 		const rc_hit *h;
 
 		make_ex(&sc->p[an->best], ray, method, &ex, sc);
 		h = &ex.res.hits[ex.res.nearest];
-		out_c('{');
-		json_who(sc, &sc->p[an->best]);
-		out_s(",\"t\":");
-		out_jnum(h->t);
-		out_s(",\"point\":");
-		json_vec(h->point, ray->dim);
-		out_s(",\"normal\":");
-		json_vec(h->normal, ray->dim);
-		if (prims[ex.prim].flags & PD_BARY) {
-			out_s(",\"barycentric\":");
-			json_vec(h->bary, 3);
-		}
-		out_c('}');
+		jw_open(w, "nearest", '{');
+		json_who(w, sc, &sc->p[an->best]);
+		jw_num(w, "t", h->t);
+		json_vec(w, "point", h->point, ray->dim);
+		json_vec(w, "normal", h->normal, ray->dim);
+		if (prims[ex.prim].flags & PD_BARY)
+			json_vec(w, "barycentric", h->bary, 3);
+		jw_close(w);
 	} else
-		out_s("null");
+		jw_null(w, "nearest");
 	if (q == Q_ANY && an->hit) {
-		out_s(",\"first\":{");
-		json_who(sc, &sc->p[an->best]);
-		out_c('}');
+		jw_open(w, "first", '{');
+		json_who(w, sc, &sc->p[an->best]);
+		jw_close(w);
 	}
-	out_s(",\"hits\":[");
+	jw_open(w, "hits", '[');
 	for (i = 0; i < an->nall; i++) {
 		const struct shit *s = &an->all[i];
 
-		if (i)
-			out_c(',');
-		out_c('{');
-		json_who(sc, &sc->p[s->prim]);
-		out_s(",\"t\":");
-		out_jnum(s->h.t);
-		out_s(",\"point\":");
-		json_vec(s->h.point, ray->dim);
-		out_f(",\"front\":%s}", s->h.front ? "true" : "false");
+		jw_open(w, NULL, '{');
+		json_who(w, sc, &sc->p[s->prim]);
+		jw_num(w, "t", s->h.t);
+		json_vec(w, "point", s->h.point, ray->dim);
+		jw_bool(w, "front", s->h.front);
+		jw_close(w);
 	}
-	out_f("],\"tested\":%d,\"culled\":%d", an->tested, sc->n - an->tested);
+	jw_close(w);
+	jw_int(w, "tested", an->tested);
+	jw_int(w, "culled", sc->n - an->tested);
 }
 
 /* A count (out_f's %d is an int's) */
@@ -1511,34 +1500,30 @@ show_meshes_text(const struct scene *sc)
 
 /* "meshes": each mesh as show_meshes_text, every kind counted. */
 static void
-json_meshes(const struct scene *sc)
+json_meshes(struct jw *w, const struct scene *sc)
 {
 	const struct mesh *m;
 	int i, k;
 
-	out_s(",\"meshes\":[");
+	jw_open(w, "meshes", '[');
 	for (i = 0; i < sc->nmeshes; i++) {
 		m = &sc->meshes[i];
-		out_s(i ? ",{\"file\":" : "{\"file\":");
-		out_jstr(m->file);
+		jw_open(w, NULL, '{');
+		jw_str(w, "file", m->file);
 		if (m->line)
-			out_f(",\"line\":%d", (int)m->line);
+			jw_int(w, "line", m->line);
 		else
-			out_s(",\"line\":null");
-		out_s(",\"vertices\":");
-		out_count(m->vertices);
-		out_s(",\"faces\":");
-		out_count(m->faces);
-		out_s(",\"triangles\":");
-		out_count(m->triangles);
-		out_s(",\"ignored\":{");
-		for (k = 0; k < OBJ_NKIND; k++) {
-			out_f("%s\"%s\":", k ? "," : "", obj_kind_names[k]);
-			out_count(m->ignored[k]);
-		}
-		out_s("}}");
+			jw_null(w, "line");
+		jw_int(w, "vertices", m->vertices);
+		jw_int(w, "faces", m->faces);
+		jw_int(w, "triangles", m->triangles);
+		jw_open(w, "ignored", '{');
+		for (k = 0; k < OBJ_NKIND; k++)
+			jw_int(w, obj_kind_names[k], m->ignored[k]);
+		jw_close(w);
+		jw_close(w);
 	}
-	out_c(']');
+	jw_close(w);
 }
 
 /* One ray's JSON: the counts of culled primitives by reason; with
@@ -1547,43 +1532,42 @@ static void
 show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int method, int explain)
 {
-	int count[F_NFATE] = { 0 }, i, first = 1;
+	int count[F_NFATE] = { 0 }, i;
+	struct jw w;
 	enum fate f;
 	double x;
 
-	json_answer(sc, an, q, ray, method, NULL);
+	json_answer(&w, sc, an, q, ray, method, NULL);
 	for (i = 0; i < sc->n; i++)
 		if (!an->was_tested[i])
 			count[fate_of(sc, an, q, ray, method, i, &x)]++;
-	out_f(",\"culled_by\":{\"missed\":%d,\"beyond\":%d,\"any\":%d}",
-	    count[F_MISSED], count[F_BEYOND], count[F_ANY]);
+	jw_open(&w, "culled_by", '{');
+	jw_int(&w, "missed", count[F_MISSED]);
+	jw_int(&w, "beyond", count[F_BEYOND]);
+	jw_int(&w, "any", count[F_ANY]);
+	jw_close(&w);
 	if (sc->nmeshes > 0)
-		json_meshes(sc);
+		json_meshes(&w, sc);
 	if (explain) {
-		out_s(",\"skipped\":[");
+		jw_open(&w, "skipped", '[');
 		for (i = 0; i < sc->n; i++) {
 			if (an->was_tested[i])
 				continue;
 			f = fate_of(sc, an, q, ray, method, i, &x);
-			if (!first)
-				out_c(',');
-			first = 0;
-			out_f("{\"line\":%d", (int)sc->p[i].line);
-			if (from_mesh(sc, &sc->p[i])) {
-				/* its line is the mesh's, shared */
-				out_s(",\"name\":");
-				out_jstr(name_of(sc, &sc->p[i]));
-			}
-			out_f(",\"reason\":\"%s\"", fate_json[f]);
-			if (f == F_BEYOND) {
-				out_s(",\"entry\":");
-				out_jnum(x);
-			}
-			out_c('}');
+			jw_open(&w, NULL, '{');
+			jw_int(&w, "line", sc->p[i].line);
+			/* a mesh's triangle: its line is the mesh's, shared */
+			if (from_mesh(sc, &sc->p[i]))
+				jw_str(&w, "name", name_of(sc, &sc->p[i]));
+			jw_str(&w, "reason", fate_json[f]);
+			if (f == F_BEYOND)
+				jw_num(&w, "entry", x);
+			jw_close(&w);
 		}
-		out_c(']');
+		jw_close(&w);
 	}
-	out_s("}\n");
+	jw_close(&w);
+	out_c('\n');
 }
 
 /* "in front of the origin", or "in [tmin, tmax]" for another interval */
@@ -1974,8 +1958,11 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 		run_query(sc, &an, q, &ray, op->method);
 		out_set_dim(ray.dim);
 		if (op->json) {
-			json_answer(sc, &an, q, &ray, op->method, name);
-			out_s("}\n");
+			struct jw jw;
+
+			json_answer(&jw, sc, &an, q, &ray, op->method, name);
+			jw_close(&jw);
+			out_c('\n');
 		} else
 			batch_brief(sc, &an, q, &ray, op->method, name);
 		out_line_done();

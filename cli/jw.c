@@ -1,0 +1,139 @@
+/*
+ * jw.c: the JSON writer (jw.h).
+ */
+#include <assert.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "jw.h"
+#include "out.h"
+
+void
+jw_init(struct jw *w, int spaced)
+{
+	assert(w != NULL);
+	memset(w, 0, sizeof *w);
+	w->spaced = spaced;
+}
+
+/* Before a member: the comma after the one before it, unless the member
+   is the value of the key just written. */
+static void
+sep(struct jw *w)
+{
+	if (w->keyed) {
+		w->keyed = 0;
+		return;
+	}
+	if (w->depth == 0)
+		return;
+	if (w->any[w->depth - 1])
+		out_raw(w->spaced && !w->brk ? ", " : ",", w->spaced &&
+		    !w->brk ? 2 : 1);
+	if (w->brk)
+		out_c('\n');
+	w->brk = 0;
+	w->any[w->depth - 1] = 1;
+}
+
+void
+jw_key(struct jw *w, const char *key)
+{
+	assert(w != NULL && key != NULL && !w->keyed);
+	assert(w->depth > 0 && w->open[w->depth - 1] == '{');
+	sep(w);
+	out_jstr(key);
+	out_raw(": ", w->spaced ? 2 : 1);
+	w->keyed = 1;
+}
+
+/* The key, or the separator of an array's element. */
+static void
+member(struct jw *w, const char *key)
+{
+	assert(w != NULL);
+	if (key) {
+		jw_key(w, key);
+		w->keyed = 0;	/* its value follows, here */
+	} else {
+		/* only an array takes a value without a key */
+		assert(w->keyed || w->depth == 0 ||
+		    w->open[w->depth - 1] == '[');
+		sep(w);
+	}
+}
+
+void
+jw_open(struct jw *w, const char *key, int c)
+{
+	assert(c == '{' || c == '[');
+	member(w, key);
+	assert(w->depth < JW_DEPTH);
+	out_c(c);
+	w->open[w->depth] = (char)c;
+	w->any[w->depth++] = 0;
+}
+
+void
+jw_close(struct jw *w)
+{
+	assert(w != NULL && w->depth > 0 && !w->keyed);
+	if (w->brk)
+		out_c('\n');
+	w->brk = 0;
+	w->depth--;
+	out_c(w->open[w->depth] == '{' ? '}' : ']');
+}
+
+void
+jw_num(struct jw *w, const char *key, double x)
+{
+	member(w, key);
+	out_jnum(x);
+}
+
+void
+jw_int(struct jw *w, const char *key, long x)
+{
+	char b[24];
+	int n;
+
+	member(w, key);
+	n = snprintf(b, sizeof b, "%ld", x);
+	out_raw(b, (size_t)n);
+}
+
+void
+jw_bool(struct jw *w, const char *key, int b)
+{
+	member(w, key);
+	out_raw(b ? "true" : "false", b ? 4 : 5);
+}
+
+void
+jw_str(struct jw *w, const char *key, const char *s)
+{
+	member(w, key);
+	out_jstr(s);
+}
+
+void
+jw_null(struct jw *w, const char *key)
+{
+	member(w, key);
+	out_raw("null", 4);
+}
+
+void
+jw_raw(struct jw *w, const char *key, const char *v, size_t n)
+{
+	member(w, key);
+	out_raw(v, n);
+}
+
+void
+jw_break(struct jw *w)
+{
+	assert(w != NULL);
+	w->brk = 1;
+}
