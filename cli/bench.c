@@ -59,6 +59,7 @@
 #include "cli.h"
 #include "num.h"
 #include "out.h"
+#include "jw.h"
 #include "ref.h"
 
 #define ULP_CAP 0x1p53		/* an error of 2^53 ulp leaves no digit */
@@ -1978,127 +1979,153 @@ fmt(char *buf, double x, int digits)
 	return buf;
 }
 
+/* x to digits significant digits, as a JSON number */
+static void
+jfmt(struct jw *w, const char *key, double x, int digits)
+{
+	char b[NUM_BUFSZ];
+
+	jw_raw(w, key, b, num_format(b, x, digits));
+}
+
 /* an error statistic: null when there is nothing to report */
 static void
-jerr(const char *key, const struct stats *st, double x)
+jerr(struct jw *w, const char *key, const struct stats *st, double x)
 {
-	char b[NUM_BUFSZ];
-
-	printf(", \"%s\": %s", key, st->have && st->tcases > 0 ?
-	    fmt(b, x, 3) : "null");
+	if (st->have && st->tcases > 0)
+		jfmt(w, key, x, 3);
+	else
+		jw_null(w, key);
 }
 
 static void
-jcount(const char *key, const struct stats *st, int x)
+jcount(struct jw *w, const char *key, const struct stats *st, int x)
 {
 	if (st->have)
-		printf(", \"%s\": %d", key, x);
+		jw_int(w, key, x);
 	else
-		printf(", \"%s\": null", key);
+		jw_null(w, key);
 }
 
-
 static void
-json_row(const struct row *rw)
+json_row(struct jw *w, const struct row *rw)
 {
 	const struct stats *st = &rw->st;
-	char b[NUM_BUFSZ];
 
-	printf("{\"primitive\": \"%s\", \"method\": \"%s\", \"family\": "
-	    "\"%s\", \"need\": \"%s\", \"default\": %s", prims[rw->prim].name,
-	    meth_name(rw->method), fam_names[rw->fam], need_names[rw->need],
-	    rw->method == RC_METHOD_STABLE ? "true" : "false");
-	printf(", \"ns_per_call\": %s", fmt(b, rw->tm.ns, 4));
-	printf(", \"ns_loop\": %s", fmt(b, rw->tm.loop, 3));
-	printf(", \"ns_spread\": %s", fmt(b, rw->tm.spread, 2));
-	jerr("median_ulp", st, st->median);
-	jerr("p99_ulp", st, st->p99);
-	jerr("max_ulp", st, st->max);
-	jcount("wrong_verdicts", st, st->false_hits + st->false_misses);
-	jcount("false_hits", st, st->false_hits);
-	jcount("false_misses", st, st->false_misses);
-	jcount("nonfinite", st, st->nonfinite);
-	printf(", \"cases\": %d", st->cases);
-	jcount("t_cases", st, st->tcases);
-	jcount("skipped", st, st->skipped);
+	jw_break(w);
+	jw_open(w, NULL, '{');
+	jw_str(w, "primitive", prims[rw->prim].name);
+	jw_str(w, "method", meth_name(rw->method));
+	jw_str(w, "family", fam_names[rw->fam]);
+	jw_str(w, "need", need_names[rw->need]);
+	jw_bool(w, "default", rw->method == RC_METHOD_STABLE);
+	jfmt(w, "ns_per_call", rw->tm.ns, 4);
+	jfmt(w, "ns_loop", rw->tm.loop, 3);
+	jfmt(w, "ns_spread", rw->tm.spread, 2);
+	jerr(w, "median_ulp", st, st->median);
+	jerr(w, "p99_ulp", st, st->p99);
+	jerr(w, "max_ulp", st, st->max);
+	jcount(w, "wrong_verdicts", st, st->false_hits + st->false_misses);
+	jcount(w, "false_hits", st, st->false_hits);
+	jcount(w, "false_misses", st, st->false_misses);
+	jcount(w, "nonfinite", st, st->nonfinite);
+	jw_int(w, "cases", st->cases);
+	jcount(w, "t_cases", st, st->tcases);
+	jcount(w, "skipped", st, st->skipped);
 	if (rw->fallback >= 0)
-		printf(", \"fallback_rate\": %s", fmt(b, rw->fallback, 4));
-	if (st->first[0]) {
-		printf(", \"problem\": ");
-		out_jstr(st->first);
-	}
-	putchar('}');
+		jfmt(w, "fallback_rate", rw->fallback, 4);
+	if (st->first[0])
+		jw_str(w, "problem", st->first);
+	jw_close(w);
 }
 
 static void
-json_ratios(const struct run *R)
+json_ratios(struct jw *w, const struct run *R)
 {
-	char b[NUM_BUFSZ];
-	int p, q, n = 0;
+	int p, q;
 
-	printf("\"ratios\": {\n");
+	jw_break(w);
+	jw_open(w, "ratios", '{');
 	for (p = 0; p < NBPRIM; p++) {
 		if (!prim_ran(R, bench_prims[p]))
 			continue;
-		printf("%s\"%s\": {\"family\": \"well\"", n++ ? ",\n" : "",
-		    prims[bench_prims[p]].name);
+		jw_break(w);
+		jw_open(w, prims[bench_prims[p]].name, '{');
+		jw_str(w, "family", "well");
 		for (q = 0; q < NRATIO; q++) {
 			double x = ratio_of(R, bench_prims[p], &ratios[q]);
-			printf(", \"%s\": %s", ratios[q].key, x < 0 ? "null" :
-			    fmt(b, x, 3));
+
+			if (x < 0)
+				jw_null(w, ratios[q].key);
+			else
+				jfmt(w, ratios[q].key, x, 3);
 		}
-		putchar('}');
+		jw_close(w);
 	}
-	printf("\n}}\n");
+	jw_break(w);
+	jw_close(w);
 }
 
+/*
+ * The document, through the JSON writer spaced for reading: a line for
+ * the header's groups, each row and each primitive's ratios.
+ */
 static void
 print_json(const struct config *cf, const struct machine *mc,
     const struct run *R)
 {
-	char b[NUM_BUFSZ], b2[NUM_BUFSZ];
+	struct jw w;
 	double smed, smax;
 	int i;
 
-	printf("{\"bench\": \"raycalc\", \"version\": \"%s\",\n", RC_VERSION);
-	printf("\"machine\": {\"sysname\": ");
-	out_jstr(mc->have_un ? mc->un.sysname : "unknown");
-	printf(", \"release\": ");
-	out_jstr(mc->have_un ? mc->un.release : "unknown");
-	printf(", \"arch\": ");
-	out_jstr(mc->have_un ? mc->un.machine : "unknown");
-	printf(", \"nodename\": ");
-	out_jstr(mc->have_un ? mc->un.nodename : "unknown");
-	printf(", \"cpu\": ");
-	out_jstr(mc->cpu);
-	printf("},\n\"compiler\": ");
+	jw_init(&w, 1);
+	jw_open(&w, NULL, '{');
+	jw_str(&w, "bench", "raycalc");
+	jw_str(&w, "version", RC_VERSION);
+	jw_break(&w);
+	jw_open(&w, "machine", '{');
+	jw_str(&w, "sysname", mc->have_un ? mc->un.sysname : "unknown");
+	jw_str(&w, "release", mc->have_un ? mc->un.release : "unknown");
+	jw_str(&w, "arch", mc->have_un ? mc->un.machine : "unknown");
+	jw_str(&w, "nodename", mc->have_un ? mc->un.nodename : "unknown");
+	jw_str(&w, "cpu", mc->cpu);
+	jw_close(&w);
+	jw_break(&w);
 #ifdef __VERSION__
-	out_jstr(__VERSION__);
+	jw_str(&w, "compiler", __VERSION__);
 #else
-	out_jstr("unknown");
+	jw_str(&w, "compiler", "unknown");
 #endif
-	printf(", \"optimized\": %s, \"flags\": ", OPTIMIZED ? "true" :
-	    "false");
-	out_jstr(flags_text);
-	printf(", \"date\": ");
-	out_jstr(mc->date);
+	jw_bool(&w, "optimized", OPTIMIZED);
+	jw_str(&w, "flags", flags_text);
+	jw_str(&w, "date", mc->date);
 	spread_stats(R, &smed, &smax);
-	printf(",\n\"quick\": %s, \"calls_per_batch\": %ld, \"repetitions\": "
-	    "%d, \"order\": \"random\", \"index_stream\": %d, \"timed_cases\": "
-	    "%d, \"cases_per_family\": %d, \"spread_median\": %s, "
-	    "\"spread_max\": %s,\n", cf->quick ? "true" : "false", cf->calls,
-	    cf->reps, NSTREAM, NTIME, cf->ncases, fmt(b, smed, 2),
-	    fmt(b2, smax, 2));
-	printf("\"clock\": \"%s\", \"reference\": %s, \"ulp_cap\": %s,\n",
-	    BENCH_CLOCK_NAME, REF_HAVE_Q ?
-	    "\"__float128\"" : "null", fmt(b, ULP_CAP, 0));
-	printf("\"results\": [\n");
-	for (i = 0; i < R->nrows; i++) {
-		json_row(&R->rows[i]);
-		printf("%s\n", i + 1 < R->nrows ? "," : "");
-	}
-	printf("],\n");
-	json_ratios(R);
+	jw_break(&w);
+	jw_bool(&w, "quick", cf->quick);
+	jw_int(&w, "calls_per_batch", cf->calls);
+	jw_int(&w, "repetitions", cf->reps);
+	jw_str(&w, "order", "random");
+	jw_int(&w, "index_stream", NSTREAM);
+	jw_int(&w, "timed_cases", NTIME);
+	jw_int(&w, "cases_per_family", cf->ncases);
+	jfmt(&w, "spread_median", smed, 2);
+	jfmt(&w, "spread_max", smax, 2);
+	jw_break(&w);
+	jw_str(&w, "clock", BENCH_CLOCK_NAME);
+	if (REF_HAVE_Q)
+		jw_str(&w, "reference", "__float128");
+	else
+		jw_null(&w, "reference");
+	jfmt(&w, "ulp_cap", ULP_CAP, 0);
+	jw_break(&w);
+	jw_open(&w, "results", '[');
+	for (i = 0; i < R->nrows; i++)
+		json_row(&w, &R->rows[i]);
+	jw_break(&w);
+	jw_close(&w);
+	json_ratios(&w, R);
+	jw_close(&w);
+	out_c('\n');
 }
 
 /* a table cell: an error statistic or n/a */
