@@ -123,6 +123,15 @@ struct prim_desc {
 	void	(*json_exact)(const struct exercise *ex);
 	/* The exact derivation (exact.c) into X, which exact_compute set up. */
 	void	(*exact)(const struct exercise *ex, struct exact *X);
+	/* The exercise as typed (typed.c), from the complete exact run X:
+	   the steps its derivation branches on, rounded into r; and the
+	   normal and part of a typed hit h (number i) that the library has
+	   none paired with (h->normal zero, h->part RC_PART_SURFACE on
+	   entry).  NULL exactly for a primitive without a ray. */
+	void	(*typed_steps)(const struct exercise *ex,
+		    const struct exact *X, rc_result *r);
+	void	(*typed_normal)(const struct exercise *ex,
+		    const struct exact *X, int i, rc_hit *h);
 	/* Scenes: the axis-aligned box of g (3D) into lo, hi, and in
 	   *slack an extra margin for the rounding of the box's own
 	   arithmetic; 0 when g is unbounded.  NULL: not allowed in a scene. */

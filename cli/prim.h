@@ -39,6 +39,29 @@ void	svg_box(const struct exercise *ex, struct svg *sv);
 void	svg_cylinder(const struct exercise *ex, struct svg *sv);
 void	svg_bary(const struct exercise *ex, struct svg *sv);
 
+/* the exercise as typed (typed.c): a typed hit's normal and part where
+   the library has none paired with it, and the steps rounded from X */
+void	typed_normal_sphere(const struct exercise *ex, const struct exact *X,
+	    int i, rc_hit *h);
+void	typed_normal_plane(const struct exercise *ex, const struct exact *X,
+	    int i, rc_hit *h);
+void	typed_normal_triangle(const struct exercise *ex, const struct exact *X,
+	    int i, rc_hit *h);
+void	typed_normal_box(const struct exercise *ex, const struct exact *X,
+	    int i, rc_hit *h);
+void	typed_normal_cylinder(const struct exercise *ex, const struct exact *X,
+	    int i, rc_hit *h);
+void	typed_steps_sphere(const struct exercise *ex, const struct exact *X,
+	    rc_result *r);
+void	typed_steps_plane(const struct exercise *ex, const struct exact *X,
+	    rc_result *r);
+void	typed_steps_triangle(const struct exercise *ex, const struct exact *X,
+	    rc_result *r);
+void	typed_steps_box(const struct exercise *ex, const struct exact *X,
+	    rc_result *r);
+void	typed_steps_cylinder(const struct exercise *ex, const struct exact *X,
+	    rc_result *r);
+
 void	exact_sphere(const struct exercise *ex, struct exact *X);
 void	exact_plane(const struct exercise *ex, struct exact *X);
 void	exact_triangle(const struct exercise *ex, struct exact *X);

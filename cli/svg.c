@@ -1523,7 +1523,7 @@ legend(const struct svg *sv, struct svg *tmp0, double *y)
 			sv_f(tmp, " %e", ex->input.pv[i].word);
 	sv_f(tmp, "</text>\n");
 	*y += 18;
-	if (ex->prim == P_BARYCENTRIC)
+	if (prims[ex->prim].kernel == NULL)	/* no ray: barycentric */
 		sv_f(tmp, "<text x=\"8\" y=\"%c\">%s: %s1 = %a, %s2 = %a, "
 		    "%s3 = %a</text>\n", *y, ex->bres.inside ? "inside" :
 		    "outside", sv->ascii ? "l" : "\xce\xbb", ex->bres.lambda[0],
@@ -1542,7 +1542,7 @@ legend(const struct svg *sv, struct svg *tmp0, double *y)
 		    ex->res.nhits ? "no intersection with t in the ray's "
 		    "interval" : "the line does not meet the primitive");
 	*y += 18;
-	if (ex->prim != P_BARYCENTRIC) {
+	if (prims[ex->prim].kernel != NULL) {
 		sv_f(tmp, "<text x=\"8\" y=\"%c\" font-size=\"10\" "
 		    "fill=\"#555\">red: the ray, dashed outside [tmin, tmax] "
 		    "(behind o); blue: hits (hollow: not counted); green: "

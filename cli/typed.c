@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "cli.h"
+#include "prim.h"
 #include "xround.h"
 
 /* *x = v rounded, if v is valid and its double finite; else unchanged.
@@ -59,122 +60,165 @@ in_interval(const struct exact *X, const xs *t, int *in)
 }
 
 /*
- * The normal and part of typed hit i at point p, where the library has
- * no hit paired with it: the kernels' formulas (raycalc.h), on the
- * library's doubles of the primitive.
+ * The normal and part of typed hit i, where the library has no hit
+ * paired with it (the prim_desc.typed_normal hooks): the kernels'
+ * formulas (raycalc.h), on the library's doubles of the primitive and
+ * the rounded point h->point.  h->normal is zero and h->part
+ * RC_PART_SURFACE on entry.
  */
-static void
-normal_of(const struct exercise *ex, const struct exact *X, int i,
+void
+typed_normal_sphere(const struct exercise *ex, const struct exact *X, int i,
     rc_hit *h)
 {
-	const rc_result *r = &ex->res;
-	const double *w = r->steps.cylinder.w;
+	int j;
+
+	(void)X;
+	(void)i;
+	for (j = 0; j < ex->dim; j++)
+		h->normal[j] = (h->point[j] - ex->g.sphere.c[j]) /
+		    ex->g.sphere.r;
+}
+
+void
+typed_normal_cylinder(const struct exercise *ex, const struct exact *X,
+    int i, rc_hit *h)
+{
+	const double *w = ex->res.steps.cylinder.w;
 	double f[3], fw = 0;
-	int j, n = ex->dim;
+	int j, k;
 
-	memset(h->normal, 0, sizeof h->normal);
-	h->part = RC_PART_SURFACE;
-	switch (ex->prim) {
-	case P_SPHERE:
-		for (j = 0; j < n; j++)
-			h->normal[j] = (h->point[j] - ex->g.sphere.c[j]) /
-			    ex->g.sphere.r;
-		break;
-	case P_CYLINDER:
-		for (j = 0; j < 2 && X->caps; j++)
-			if (exact_equal(&X->hit[i].t, &X->t_cap[j])) {
-				h->part = j ? RC_PART_CAP1 : RC_PART_CAP0;
-				for (n = 0; n < 3; n++)
-					h->normal[n] = j ? w[n] : -w[n];
-				return;
-			}
-		for (j = 0; j < 3; j++) {
-			f[j] = h->point[j] - ex->g.cyl.c[j];
-			fw += f[j] * w[j];
+	/* a cap's t: on it (an open cylinder's rims are its side's) */
+	for (j = 0; j < 2 && X->caps && !ex->g.cyl.open; j++)
+		if (exact_equal(&X->hit[i].t, &X->t_cap[j])) {
+			h->part = j ? RC_PART_CAP1 : RC_PART_CAP0;
+			for (k = 0; k < 3; k++)
+				h->normal[k] = j ? w[k] : -w[k];
+			return;
 		}
-		for (j = 0; j < 3; j++)
-			h->normal[j] = (f[j] - fw * w[j]) / ex->g.cyl.r;
-		break;
-	case P_PLANE:
-		memcpy(h->normal, ex->g.plane.n, sizeof h->normal);
-		unit(h->normal, n);
-		break;
-	case P_TRIANGLE:
-		memcpy(h->normal, r->steps.triangle.normal, sizeof h->normal);
-		unit(h->normal, 3);
-		break;
-	case P_BOX:
-		/* the face of the slab whose t_near (entry) or t_far (exit)
-		   this t is */
-		for (j = 0; j < n; j++) {
-			double s = ex->ray.d[j] > 0 ? 1 : -1;
+	for (j = 0; j < 3; j++) {
+		f[j] = h->point[j] - ex->g.cyl.c[j];
+		fw += f[j] * w[j];
+	}
+	for (j = 0; j < 3; j++)
+		h->normal[j] = (f[j] - fw * w[j]) / ex->g.cyl.r;
+}
 
-			if (X->t_near[j].inf || X->t_far[j].inf)
-				continue;
-			if (exact_equal(&X->hit[i].t, &X->t_near[j].v))
-				h->normal[j] = -s;
-			else if (exact_equal(&X->hit[i].t, &X->t_far[j].v))
-				h->normal[j] = s;
-			else
-				continue;
-			h->part = RC_PART_FACE_X + j;
-			break;
-		}
-		break;
-	default:
+void
+typed_normal_plane(const struct exercise *ex, const struct exact *X, int i,
+    rc_hit *h)
+{
+	(void)X;
+	(void)i;
+	memcpy(h->normal, ex->g.plane.n, sizeof h->normal);
+	unit(h->normal, ex->dim);
+}
+
+void
+typed_normal_triangle(const struct exercise *ex, const struct exact *X,
+    int i, rc_hit *h)
+{
+	int j;
+
+	memcpy(h->normal, ex->res.steps.triangle.normal, sizeof h->normal);
+	unit(h->normal, 3);
+	for (j = 0; j < 3; j++)
+		(void)rnd(&X->bary[j], &h->bary[j]);
+	(void)i;
+}
+
+/* the face of the slab whose t_near (entry) or t_far (exit) this t is */
+void
+typed_normal_box(const struct exercise *ex, const struct exact *X, int i,
+    rc_hit *h)
+{
+	int j;
+
+	for (j = 0; j < ex->dim; j++) {
+		double s = ex->ray.d[j] > 0 ? 1 : -1;
+
+		if (X->t_near[j].inf || X->t_far[j].inf)
+			continue;
+		if (exact_equal(&X->hit[i].t, &X->t_near[j].v))
+			h->normal[j] = -s;
+		else if (exact_equal(&X->hit[i].t, &X->t_far[j].v))
+			h->normal[j] = s;
+		else
+			continue;
+		h->part = RC_PART_FACE_X + j;
 		break;
 	}
 }
 
-/* The steps that the derivation branches on or prints beside the case. */
-static void
-typed_steps(const struct exercise *ex, const struct exact *X, rc_result *r)
+/*
+ * The steps that the derivation branches on or prints beside the case
+ * (the prim_desc.typed_steps hooks), rounded from X into r.
+ */
+void
+typed_steps_sphere(const struct exercise *ex, const struct exact *X,
+    rc_result *r)
 {
 	int i;
 
-	switch (ex->prim) {
-	case P_SPHERE:
-		if (ex->method == RC_METHOD_GEOMETRIC)
-			break;
-		for (i = 0; i < X->nroots; i++)
-			(void)rnd(&X->root[i], &r->steps.sphere.t[i]);
-		break;
-	case P_CYLINDER:
-		for (i = 0; i < X->nroots; i++) {
-			(void)rnd(&X->root[i], &r->steps.cylinder.q.t[i]);
-			(void)rnd(&X->s[i], &r->steps.cylinder.s[i]);
-			r->steps.cylinder.side_ok[i] = X->side_ok[i];
-		}
-		for (i = 0; i < 2 && X->caps; i++) {
-			(void)rnd(&X->t_cap[i], &r->steps.cylinder.t_cap[i]);
-			(void)rnd(&X->rho2[i], &r->steps.cylinder.rho2[i]);
-			r->steps.cylinder.cap_ok[i] = X->cap_ok[i];
-		}
-		break;
-	case P_PLANE:
-		if (X->kase == RC_CASE_ONE)
-			(void)rnd(&X->t, &r->steps.plane.t);
-		break;
-	case P_TRIANGLE:
-		if (ex->method == RC_METHOD_MT || X->kase == RC_CASE_PARALLEL)
-			break;
-		r->steps.triangle.inside = X->inside;
-		(void)rnd(&X->t, &r->steps.triangle.t);
-		for (i = 0; i < 3; i++) {
-			(void)rnd(&X->P[i], &r->steps.triangle.p[i]);
-			(void)rnd(&X->bary[i], &r->steps.triangle.bary[i]);
-			(void)rnd(&X->dots[i], &r->steps.triangle.dots[i]);
-		}
-		break;
-	case P_BOX:
-		if (!X->tmin.inf)
-			(void)rnd(&X->tmin.v, &r->steps.box.tmin);
-		if (!X->tmax.inf)
-			(void)rnd(&X->tmax.v, &r->steps.box.tmax);
-		break;
-	default:
-		break;
+	if (ex->method == RC_METHOD_GEOMETRIC)
+		return;
+	for (i = 0; i < X->nroots; i++)
+		(void)rnd(&X->root[i], &r->steps.sphere.t[i]);
+}
+
+void
+typed_steps_cylinder(const struct exercise *ex, const struct exact *X,
+    rc_result *r)
+{
+	int i;
+
+	(void)ex;
+	for (i = 0; i < X->nroots; i++) {
+		(void)rnd(&X->root[i], &r->steps.cylinder.q.t[i]);
+		(void)rnd(&X->s[i], &r->steps.cylinder.s[i]);
+		r->steps.cylinder.side_ok[i] = X->side_ok[i];
 	}
+	for (i = 0; i < 2 && X->caps; i++) {
+		(void)rnd(&X->t_cap[i], &r->steps.cylinder.t_cap[i]);
+		(void)rnd(&X->rho2[i], &r->steps.cylinder.rho2[i]);
+		r->steps.cylinder.cap_ok[i] = X->cap_ok[i];
+	}
+}
+
+void
+typed_steps_plane(const struct exercise *ex, const struct exact *X,
+    rc_result *r)
+{
+	(void)ex;
+	if (X->kase == RC_CASE_ONE)
+		(void)rnd(&X->t, &r->steps.plane.t);
+}
+
+void
+typed_steps_triangle(const struct exercise *ex, const struct exact *X,
+    rc_result *r)
+{
+	int i;
+
+	if (ex->method == RC_METHOD_MT || X->kase == RC_CASE_PARALLEL)
+		return;
+	r->steps.triangle.inside = X->inside;
+	(void)rnd(&X->t, &r->steps.triangle.t);
+	for (i = 0; i < 3; i++) {
+		(void)rnd(&X->P[i], &r->steps.triangle.p[i]);
+		(void)rnd(&X->bary[i], &r->steps.triangle.bary[i]);
+		(void)rnd(&X->dots[i], &r->steps.triangle.dots[i]);
+	}
+}
+
+void
+typed_steps_box(const struct exercise *ex, const struct exact *X,
+    rc_result *r)
+{
+	(void)ex;
+	if (!X->tmin.inf)
+		(void)rnd(&X->tmin.v, &r->steps.box.tmin);
+	if (!X->tmax.inf)
+		(void)rnd(&X->tmax.v, &r->steps.box.tmax);
 }
 
 static int
@@ -205,20 +249,21 @@ typed_ray(const struct exercise *ex, const struct exact *X,
 		/* the library has no t of its own here: the bound is that
 		   of the correct rounding, half an ulp */
 		if (!X->hits_paired) {
-			normal_of(ex, X, i, h);
+			memset(h->normal, 0, sizeof h->normal);
+			h->part = RC_PART_SURFACE;
+			if (prims[ex->prim].typed_normal)
+				prims[ex->prim].typed_normal(ex, X, i, h);
 			h->t_err = (nextafter(fabs(h->t), INFINITY) -
 			    fabs(h->t)) / 2;
 		}
-		if (!X->hits_paired && ex->prim == P_TRIANGLE)
-			for (j = 0; j < 3; j++)
-				(void)rnd(&X->bary[j], &h->bary[j]);
 		h->front = in;
 		if (in && !r->hit) {
 			r->hit = 1;
 			r->nearest = i;
 		}
 	}
-	typed_steps(ex, X, r);
+	if (prims[ex->prim].typed_steps)
+		prims[ex->prim].typed_steps(ex, X, r);
 	/* the doubles' signs against their robust verdict: the typed
 	   signs and verdict are one exact computation */
 	r->flags &= ~(unsigned)RC_FLAG_DISAGREE;

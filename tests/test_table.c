@@ -103,10 +103,12 @@ check_rows(void)
 		    pr->exact);
 		snprintf(id, sizeof id, "table-1.%d.1", p + 1);
 		snprintf(what, sizeof what, "%s: a ray primitive has scene "
-		    "bounds and bench hooks, a primitive without a ray neither",
-		    nm);
+		    "bounds, bench and typed hooks (typed_steps, typed_normal), "
+		    "a primitive without a ray none of them", nm);
 		CHECK(id, what, ray == (pr->bounds != NULL) &&
-		    ray == (pr->bench != NULL));
+		    ray == (pr->bench != NULL) &&
+		    ray == (pr->typed_steps != NULL) &&
+		    ray == (pr->typed_normal != NULL));
 		if (!pr->name || !pr->params)
 			continue;
 		snprintf(id, sizeof id, "table-1.%d.2", p + 1);
