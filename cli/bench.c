@@ -73,7 +73,7 @@
 
 struct bcase {
 	rc_ray ray;
-	union geom g;
+	rc_geom g;
 };
 
 /* bare's functions (below): o, d, g the primitive's numbers, out its
@@ -93,11 +93,11 @@ enum { N_HIT, N_T, N_EVERY, NNEED };
 struct bench_prim {
 	const int *fams;	/* enum fam, -1 terminated */
 	void	(*gen)(int fam, int k, struct bcase *bc);
-	void	(*flatten)(const union geom *g, double *x);
+	void	(*flatten)(const rc_geom *g, double *x);
 	bare_fn *bare[NNEED];
 	double	(*api)(const struct bcase *cs, long n, unsigned need, int m);
 	void	(*reference)(const struct bcase *bc, struct rans *ra);
-	int	(*words)(const union geom *g, char *b, size_t n);
+	int	(*words)(const rc_geom *g, char *b, size_t n);
 };
 
 enum fam {
@@ -124,7 +124,7 @@ static const int fams_cylinder[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE,
 
 /* The benchmarked primitives (those of the table with bench hooks), in
    the table's order, which the output lists them in: bench_main fills it. */
-static int bench_prims[P_NPRIM];
+static int bench_prims[RC_NPRIM];
 static int NBPRIM;
 
 /* ------------------------------------------------------------------ */
@@ -632,21 +632,21 @@ flatten(int prim, const struct bcase *bc, struct flat *f)
 }
 
 static void
-flat_sphere(const union geom *g, double *x)
+flat_sphere(const rc_geom *g, double *x)
 {
 	memcpy(x, g->sphere.c, 3 * sizeof *x);
 	x[3] = g->sphere.r;
 }
 
 static void
-flat_plane(const union geom *g, double *x)
+flat_plane(const rc_geom *g, double *x)
 {
 	memcpy(x, g->plane.n, 3 * sizeof *x);
 	x[3] = g->plane.D;
 }
 
 static void
-flat_triangle(const union geom *g, double *x)
+flat_triangle(const rc_geom *g, double *x)
 {
 	memcpy(x, g->tri.A, 3 * sizeof *x);
 	memcpy(x + 3, g->tri.B, 3 * sizeof *x);
@@ -654,14 +654,14 @@ flat_triangle(const union geom *g, double *x)
 }
 
 static void
-flat_box(const union geom *g, double *x)
+flat_box(const rc_geom *g, double *x)
 {
 	memcpy(x, g->box.min, 3 * sizeof *x);
 	memcpy(x + 3, g->box.max, 3 * sizeof *x);
 }
 
 static void
-flat_cylinder(const union geom *g, double *x)
+flat_cylinder(const rc_geom *g, double *x)
 {
 	memcpy(x, g->cyl.c, 3 * sizeof *x);
 	memcpy(x + 3, g->cyl.axis, 3 * sizeof *x);
@@ -1554,21 +1554,21 @@ rank(const double *u, int n, double q)
 
 /* The primitive's words of a case, in %a (snprintf's count). */
 static int
-words_sphere(const union geom *g, char *b, size_t n)
+words_sphere(const rc_geom *g, char *b, size_t n)
 {
 	return snprintf(b, n, " c=%a,%a,%a r=%a", g->sphere.c[0],
 	    g->sphere.c[1], g->sphere.c[2], g->sphere.r);
 }
 
 static int
-words_plane(const union geom *g, char *b, size_t n)
+words_plane(const rc_geom *g, char *b, size_t n)
 {
 	return snprintf(b, n, " n=%a,%a,%a D=%a", g->plane.n[0],
 	    g->plane.n[1], g->plane.n[2], g->plane.D);
 }
 
 static int
-words_triangle(const union geom *g, char *b, size_t n)
+words_triangle(const rc_geom *g, char *b, size_t n)
 {
 	return snprintf(b, n, " A=%a,%a,%a B=%a,%a,%a C=%a,%a,%a",
 	    g->tri.A[0], g->tri.A[1], g->tri.A[2], g->tri.B[0], g->tri.B[1],
@@ -1576,7 +1576,7 @@ words_triangle(const union geom *g, char *b, size_t n)
 }
 
 static int
-words_box(const union geom *g, char *b, size_t n)
+words_box(const rc_geom *g, char *b, size_t n)
 {
 	return snprintf(b, n, " min=%a,%a,%a max=%a,%a,%a", g->box.min[0],
 	    g->box.min[1], g->box.min[2], g->box.max[0], g->box.max[1],
@@ -1584,7 +1584,7 @@ words_box(const union geom *g, char *b, size_t n)
 }
 
 static int
-words_cylinder(const union geom *g, char *b, size_t n)
+words_cylinder(const rc_geom *g, char *b, size_t n)
 {
 	return snprintf(b, n, " c=%a,%a,%a axis=%a,%a,%a r=%a h=%a",
 	    g->cyl.c[0], g->cyl.c[1], g->cyl.c[2], g->cyl.axis[0],
@@ -2548,7 +2548,7 @@ bench_main(int argc, char **argv)
 	int p, only = -1, st;
 
 	memset(&cf, 0, sizeof cf);
-	for (p = NBPRIM = 0; p < P_NPRIM; p++)
+	for (p = NBPRIM = 0; p < RC_NPRIM; p++)
 		if (prims[p].bench)
 			bench_prims[NBPRIM++] = p;
 	if ((st = parse_args(argc, argv, &cf, &svg, &only)) >= 0)

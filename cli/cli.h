@@ -9,10 +9,6 @@
 
 #include "raycalc.h"
 
-enum prim {
-	P_SPHERE, P_PLANE, P_TRIANGLE, P_BOX, P_CYLINDER, P_BARYCENTRIC,
-	P_NPRIM
-};
 
 struct opts {
 	int json, brief, ascii, digits, errors;
@@ -50,22 +46,14 @@ struct input {
 	struct pval pv[MAXP];	/* indexed like prim_params[prim] */
 };
 
-/* The numbers of a primitive, as the library takes them. */
-union geom {
-	rc_sphere sphere;
-	rc_plane plane;
-	rc_triangle tri;
-	rc_box box;
-	rc_cylinder cyl;
-};
 
 struct exercise {
-	int prim;		/* enum prim */
+	int prim;		/* enum rc_prim */
 	int dim;		/* 2 or 3 */
 	int method;
 	struct input input;	/* the words it was built from */
 	rc_ray ray;
-	union geom g;		/* the primitive (tri: also A, B, C of
+	rc_geom g;		/* the primitive (tri: also A, B, C of
 				   barycentric) */
 	double p[3];		/* barycentric: the point */
 	rc_result res;		/* all but barycentric */
@@ -78,7 +66,7 @@ struct svg;
 
 /*
  * What the command line knows of a primitive: one row of the table in
- * prim.c (prims[], indexed by enum prim).  Every mode dispatches through
+ * prim.c (prims[], indexed by the library's enum rc_prim).  Every mode dispatches through
  * it: the parser, the printers, the exact engine, scenes and the bench.
  * Every hook is required unless its comment says when it is NULL;
  * tests/test_table.c checks that, and that --help, the man page and the
@@ -105,7 +93,7 @@ struct prim_desc {
 		    size_t n);
 	/* The library's kernel on one ray; NULL for barycentric, which has
 	   no ray (and so no tmin/tmax, scenes or bench). */
-	int	(*kernel)(const rc_ray *ray, const union geom *g, unsigned need,
+	int	(*kernel)(const rc_ray *ray, const rc_geom *g, unsigned need,
 		    int method, rc_result *res);
 	/* Run the exercise (a ray primitive: through kernel). */
 	int	(*run)(struct exercise *ex, unsigned need);
@@ -135,7 +123,7 @@ struct prim_desc {
 	/* Scenes: the axis-aligned box of g (3D) into lo, hi, and in
 	   *slack an extra margin for the rounding of the box's own
 	   arithmetic; 0 when g is unbounded.  NULL: not allowed in a scene. */
-	int	(*bounds)(const union geom *g, double *lo, double *hi,
+	int	(*bounds)(const rc_geom *g, double *lo, double *hi,
 		    double *slack);
 	/* The bench's generators, references and bare floor (bench.c);
 	   NULL: not benchmarked. */
@@ -151,9 +139,7 @@ enum {
 	PD_BARY = 2		/* a hit carries barycentric coordinates */
 };
 
-extern const struct prim_desc prims[P_NPRIM];
-extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
-    bench_box, bench_cylinder;
+extern const struct prim_desc prims[RC_NPRIM];
 
 /* The primitives' names, ", "-separated, into buf (rays_only: those that
    take a ray, as a scene does). */

@@ -2036,7 +2036,7 @@ exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
 	int j, ok = 1;
 
 	assert(ex != NULL && X != NULL && n != NULL);
-	assert(ex->prim == P_SPHERE && i >= 0 && i < X->nhits);
+	assert(ex->prim == RC_PRIM_SPHERE && i >= 0 && i < X->nhits);
 	cx = X;
 	param(ex, 2, ex->g.sphere.c, c, ex->dim, why, sizeof why);
 	param(ex, 3, &ex->g.sphere.r, &r, 1, why, sizeof why);

@@ -32,7 +32,7 @@ prim_lookup(const char *name)
 {
 	int k;
 
-	for (k = 0; k < P_NPRIM; k++)
+	for (k = 0; k < RC_NPRIM; k++)
 		if (strcmp(name, prims[k].name) == 0)
 			return k;
 	return -1;
@@ -41,7 +41,7 @@ prim_lookup(const char *name)
 int
 prim_find(const char *name, int scene, char *err, size_t n)
 {
-	const char *names[2 * P_NPRIM + 1];
+	const char *names[2 * RC_NPRIM + 1];
 	char list[160];
 	int k;
 
@@ -56,15 +56,15 @@ prim_find(const char *name, int scene, char *err, size_t n)
 		return cli_fail(err, n, "%.*s: not a primitive of scenes, which "
 		    "take a ray (%s)", WCUT(name), list);
 	/* the 2D names too: "circle" is a sphere with 2D vectors */
-	for (k = 0; k < P_NPRIM; k++) {
+	for (k = 0; k < RC_NPRIM; k++) {
 		int ok = !scene || prims[k].bounds;
 
 		names[2 * k] = ok ? prims[k].name : NULL;
 		names[2 * k + 1] = ok ? prims[k].name2d : NULL;
 	}
-	names[2 * P_NPRIM] = scene ? "mesh" : NULL;
-	k = nearest_name(name, strlen(name), names, 2 * P_NPRIM + 1);
-	if (k == 2 * P_NPRIM)
+	names[2 * RC_NPRIM] = scene ? "mesh" : NULL;
+	k = nearest_name(name, strlen(name), names, 2 * RC_NPRIM + 1);
+	if (k == 2 * RC_NPRIM)
 		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
 		    "mesh (mesh file=F.obj)?", WCUT(name));
 	if (k >= 0 && k % 2)

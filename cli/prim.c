@@ -84,14 +84,14 @@ build_sphere(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 }
 
 static int
-kernel_sphere(const rc_ray *ray, const union geom *g, unsigned need,
+kernel_sphere(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
 	return rc_ray_sphere(ray, &g->sphere, need, method, res);
 }
 
 static int
-bounds_sphere(const union geom *g, double *lo, double *hi, double *slack)
+bounds_sphere(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	int i;
 
@@ -135,7 +135,7 @@ build_plane(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 }
 
 static int
-kernel_plane(const rc_ray *ray, const union geom *g, unsigned need,
+kernel_plane(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
 	return rc_ray_plane(ray, &g->plane, need, method, res);
@@ -143,7 +143,7 @@ kernel_plane(const rc_ray *ray, const union geom *g, unsigned need,
 
 /* a plane has no bounding box: a scene tests it against every ray */
 static int
-bounds_plane(const union geom *g, double *lo, double *hi, double *slack)
+bounds_plane(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	(void)g;
 	(void)lo;
@@ -173,14 +173,14 @@ build_triangle(const struct pval *pv, struct exercise *ex, char *err,
 }
 
 static int
-kernel_triangle(const rc_ray *ray, const union geom *g, unsigned need,
+kernel_triangle(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
 	return rc_ray_triangle(ray, &g->tri, need, method, res);
 }
 
 static int
-bounds_triangle(const union geom *g, double *lo, double *hi, double *slack)
+bounds_triangle(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	const rc_triangle *t = &g->tri;
 	int i;
@@ -218,14 +218,14 @@ build_box(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 }
 
 static int
-kernel_box(const rc_ray *ray, const union geom *g, unsigned need,
+kernel_box(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
 	return rc_ray_box(ray, &g->box, need, method, res);
 }
 
 static int
-bounds_box(const union geom *g, double *lo, double *hi, double *slack)
+bounds_box(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	memcpy(lo, g->box.min, 3 * sizeof *lo);
 	memcpy(hi, g->box.max, 3 * sizeof *hi);
@@ -278,7 +278,7 @@ build_cylinder(const struct pval *pv, struct exercise *ex, char *err,
 }
 
 static int
-kernel_cylinder(const rc_ray *ray, const union geom *g, unsigned need,
+kernel_cylinder(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
 	return rc_ray_cylinder(ray, &g->cyl, need, method, res);
@@ -287,7 +287,7 @@ kernel_cylinder(const rc_ray *ray, const union geom *g, unsigned need,
 /* An infinite cylinder is unbounded; a finite one lies in the box of its
    end discs, each in the box of its centre +- r. */
 static int
-bounds_cylinder(const union geom *g, double *lo, double *hi, double *slack)
+bounds_cylinder(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	const rc_cylinder *cy = &g->cyl;
 	double w[3], len, p1[3];
@@ -364,13 +364,17 @@ brief_bary(const struct exercise *ex, int digits)
 #define TRI_DEGENERATE "triangle is degenerate (A, B and C are collinear " \
 	"or coincide)"
 
+/* the bench's rows of each primitive (bench.c) */
+extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
+    bench_box, bench_cylinder;
+
 /*
  * The rows, each by field name (cli.h documents every hook): a hook left
  * out is NULL, which tests/test_table.c accepts only where cli.h says a
  * NULL means something.
  */
-const struct prim_desc prims[P_NPRIM] = {
-	[P_SPHERE] = {
+const struct prim_desc prims[RC_NPRIM] = {
+	[RC_PRIM_SPHERE] = {
 		.name = "sphere",
 		.name2d = "circle",
 		.params = params_sphere,
@@ -392,7 +396,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		.bench = &bench_sphere,
 		.svg = svg_sphere
 	},
-	[P_PLANE] = {
+	[RC_PRIM_PLANE] = {
 		.name = "plane",
 		.name2d = "line",
 		.params = params_plane,
@@ -414,7 +418,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		.bench = &bench_plane,
 		.svg = svg_plane
 	},
-	[P_TRIANGLE] = {
+	[RC_PRIM_TRIANGLE] = {
 		.name = "triangle",
 		.name2d = NULL,
 		.params = params_triangle,
@@ -438,7 +442,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		.bench = &bench_triangle,
 		.svg = svg_triangle
 	},
-	[P_BOX] = {
+	[RC_PRIM_BOX] = {
 		.name = "box",
 		.name2d = "rectangle",
 		.params = params_box,
@@ -460,7 +464,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		.bench = &bench_box,
 		.svg = svg_box
 	},
-	[P_CYLINDER] = {
+	[RC_PRIM_CYLINDER] = {
 		.name = "cylinder",
 		.name2d = NULL,
 		.params = params_cylinder,
@@ -482,7 +486,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		.bench = &bench_cylinder,
 		.svg = svg_cylinder
 	},
-	[P_BARYCENTRIC] = {
+	[RC_PRIM_BARYCENTRIC] = {
 		.name = "barycentric",
 		.name2d = "barycentric",
 		.params = params_bary,
@@ -510,7 +514,7 @@ list_prims(char *buf, size_t n, int rays_only)
 	int i;
 
 	buf[0] = '\0';
-	for (i = 0; i < P_NPRIM && k < n; i++)
+	for (i = 0; i < RC_NPRIM && k < n; i++)
 		if (!rays_only || prims[i].kernel)
 			k += (size_t)snprintf(buf + k, n - k, "%s%s",
 			    k ? ", " : "", prims[i].name);

@@ -72,12 +72,12 @@ static const char *const query_names[] = { "nearest", "any", "all" };
 
 /* One primitive of the scene: only what the kernels need, kept small. */
 struct sprim {
-	int prim;		/* enum prim */
+	int prim;		/* enum rc_prim */
 	int bounded;		/* has a finite bounding box */
 	long line;		/* 1-based line of the scene file */
 	long name;		/* name=WORD at names + name, or -1 */
 	double lo[3], hi[3];	/* bounding box (bounded only) */
-	union geom g;
+	rc_geom g;
 };
 
 /* A BVH node: its box, and either a leaf's primitives or its children,
@@ -406,7 +406,7 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	struct meshload *ml = arg;
 	struct scene *sc = ml->sc;
 	struct sprim *sp;
-	union geom g;
+	rc_geom g;
 	rc_result res;
 
 	assert(vi[0] >= 0 && vi[0] < o->nv && vi[1] >= 0 && vi[1] < o->nv &&
@@ -415,13 +415,13 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	memcpy(g.tri.A, o->v[vi[0]], sizeof g.tri.A);
 	memcpy(g.tri.B, o->v[vi[1]], sizeof g.tri.B);
 	memcpy(g.tri.C, o->v[vi[2]], sizeof g.tri.C);
-	if (prims[P_TRIANGLE].kernel(&probe, &g, RC_NEED_HIT,
+	if (prims[RC_PRIM_TRIANGLE].kernel(&probe, &g, RC_NEED_HIT,
 	    RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
 		return cli_fail(err, n, "f: vertices %ld, %ld, %ld: %s",
-		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[P_TRIANGLE].degenerate);
+		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[RC_PRIM_TRIANGLE].degenerate);
 	sp = new_prim(sc, ml->path, o->line);
 	memset(sp, 0, sizeof *sp);
-	sp->prim = P_TRIANGLE;
+	sp->prim = RC_PRIM_TRIANGLE;
 	sp->line = ml->scene_line ? ml->scene_line : o->line;
 	tri_name(ml, o);
 	sp->name = keep_name(sc, ml->path, ml->buf, o->line);
@@ -469,8 +469,8 @@ load_mesh(struct scene *sc, const char *path, const char *typed,
 	at[0] = '\0';
 	if (scene_line)
 		snprintf(at, sizeof at, ":%ld", scene_line);
-	if (!method_ok(P_TRIANGLE, method)) {
-		list_methods(list, sizeof list, P_TRIANGLE);
+	if (!method_ok(RC_PRIM_TRIANGLE, method)) {
+		list_methods(list, sizeof list, RC_PRIM_TRIANGLE);
 		die("%s%s: --method=%s: unknown method for triangle, which a "
 		    "mesh is made of (%s)", sc->file, at, rc_method_name(method),
 		    list);
@@ -1885,7 +1885,7 @@ ray_word(char *const *w, int nw, struct input *rin, int layer,
 		return cli_fail(err, n, "%.*s: unknown parameter for scene (o, d, "
 		    "tmin, tmax%s: the primitives are in the file)", WCUT(w[0]),
 		    name ? ", name" : "");
-	return parse_arg(P_SPHERE, w, nw, rin, layer, err, n);
+	return parse_arg(RC_PRIM_SPHERE, w, nw, rin, layer, err, n);
 }
 
 /* The ray of the words in rin, checked (against the scene's dimension
@@ -1910,8 +1910,8 @@ ray_build(const struct input *rin, int dim, rc_ray *ray, char *err,
 		return cli_fail(err, n, "%.*s: direction must not be the zero "
 		    "vector", WCUT(d->word));
 	rc_ray_init(ray, o->v, d->v, o->dim);
-	return interval_build(&rin->pv[param_index(P_SPHERE, "tmin")],
-	    &rin->pv[param_index(P_SPHERE, "tmax")], &ray->tmin, &ray->tmax,
+	return interval_build(&rin->pv[param_index(RC_PRIM_SPHERE, "tmin")],
+	    &rin->pv[param_index(RC_PRIM_SPHERE, "tmax")], &ray->tmin, &ray->tmax,
 	    err, n);
 }
 

@@ -196,6 +196,20 @@ typedef struct rc_cylinder {
 	int open;		/* 1: no caps (h > 0 only) */
 } rc_cylinder;
 
+/*
+ * Any primitive's numbers, for a caller that keeps primitives of several
+ * kinds side by side (raycalc's scenes and bench): the member is the one
+ * its enum rc_prim names (barycentric coordinates use tri).  A type
+ * only: it links no kernel.
+ */
+typedef union rc_geom {
+	rc_sphere sphere;
+	rc_plane plane;
+	rc_triangle tri;
+	rc_box box;
+	rc_cylinder cyl;
+} rc_geom;
+
 /* ------------------------------------------------------------------ */
 /* Results */
 

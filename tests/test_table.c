@@ -89,7 +89,7 @@ check_rows(void)
 	char id[64], what[160];
 	int p, i, j;
 
-	for (p = 0; p < P_NPRIM; p++) {
+	for (p = 0; p < RC_NPRIM; p++) {
 		const struct prim_desc *pr = &prims[p];
 		const char *nm = pr->name ? pr->name : "(unnamed)";
 		int ray = pr->kernel != NULL, np = 0, found = 0;
@@ -203,7 +203,7 @@ check_help(const char *raycalc)
 	/* the --method=M paragraph */
 	m = help_entry(help, "--method=M", &mlen);
 	CHECK("help-0", "--help has a --method=M entry", m != NULL);
-	for (p = 0; p < P_NPRIM; p++) {
+	for (p = 0; p < RC_NPRIM; p++) {
 		const struct prim_desc *pr = &prims[p];
 
 		e = help_entry(help, pr->name, &len);
@@ -293,7 +293,7 @@ check_man(const char *path)
 	fclose(f);
 	desc = man_part(man, ".Sh", "DESCRIPTION", sec_end + 1, &dlen);
 	CHECK("man-0", "the man page has DESCRIPTION", desc != NULL);
-	for (p = 0; p < P_NPRIM; p++) {
+	for (p = 0; p < RC_NPRIM; p++) {
 		const struct prim_desc *pr = &prims[p];
 
 		sec = man_part(man, ".Ss", pr->name, sec_end, &len);
@@ -332,7 +332,7 @@ check_man(const char *path)
 		/* the primitives come first: "Sphere and cylinder: ..." */
 		if (it && memchr(it, ':', len))
 			len = (size_t)((const char *)memchr(it, ':', len) - it);
-		for (p = 0; it && i != RC_METHOD_STABLE && p < P_NPRIM; p++) {
+		for (p = 0; it && i != RC_METHOD_STABLE && p < RC_NPRIM; p++) {
 			snprintf(id, sizeof id, "man-m%d.%d", i, p + 1);
 			snprintf(what, sizeof what, "the man page's %s %s %s",
 			    rc_method_name(i), method_ok(p, i) ? "names" :

@@ -58,7 +58,7 @@ check_result(const struct exercise *ex, unsigned need)
 	const rc_result *r = &ex->res;
 	int i;
 
-	if (ex->prim == P_BARYCENTRIC) {
+	if (ex->prim == RC_PRIM_BARYCENTRIC) {
 		if (nan_in(ex->bres.lambda, 3))
 			abort();
 		return;
@@ -114,7 +114,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (size < 4)
 		return 0;
-	prim = data[0] % P_NPRIM;
+	prim = data[0] % RC_NPRIM;
 	method = data[1] % (RC_NMETHOD + 1);	/* one past: EMETHOD */
 	mode = data[2];
 	need = data[3] < 0xe0 ? RC_NEED_EVERYTHING :

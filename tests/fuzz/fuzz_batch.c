@@ -53,7 +53,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (size < 2)
 		return 0;
-	prim = data[0] % P_NPRIM;
+	prim = data[0] % RC_NPRIM;
 	memset(&op, 0, sizeof op);
 	op.json = data[1] & 1;
 	/* Not --exact: its refusal of a fallback is die(), an exit. */

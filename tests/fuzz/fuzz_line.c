@@ -82,7 +82,7 @@ line(int prim, const struct input *base, char *s)
 			abort();
 		return -1;
 	}
-	if (ex.prim != P_BARYCENTRIC && ex.res.hit &&
+	if (ex.prim != RC_PRIM_BARYCENTRIC && ex.res.hit &&
 	    (ex.res.nearest < 0 || ex.res.nearest >= ex.res.nhits ||
 	    isnan(ex.res.hits[ex.res.nearest].t)))
 		abort();
@@ -102,7 +102,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 
 	if (size < 1)
 		return 0;
-	prim = data[0] % P_NPRIM;
+	prim = data[0] % RC_NPRIM;
 	s = malloc(size);
 	if (s == NULL)
 		return 0;
