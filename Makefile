@@ -27,10 +27,10 @@ LDLIBS = -lm
 B = build
 LIBH = lib/raycalc.h lib/internal.h lib/dd.h lib/numeric.h lib/bz.h
 LIBSRC = lib/status.c lib/bz.c lib/sphere.c lib/cylinder.c \
-	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
+	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c lib/disk.c
 LIBOBJ = $(B)/lib/status.o $(B)/lib/bz.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
-	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
+	$(B)/lib/box.o $(B)/lib/barycentric.o $(B)/lib/disk.o $(LIBFMA)
 # The FMA copies of the kernels (lib/internal.h, RC_DISPATCH): built with
 # -mfma where the compiler targets x86-64 and can; otherwise empty.
 LIBFMA = $(B)/lib/sphere_fma.o \
@@ -84,6 +84,8 @@ $(B)/lib/box.o: lib/box.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/box.c
 $(B)/lib/barycentric.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/barycentric.c
+$(B)/lib/disk.o: lib/disk.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/disk.c
 $(B)/lib/sphere_fma.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
 	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
 	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/sphere.c"; \

@@ -128,7 +128,7 @@ int rc_method_lookup(const char *name);
 /* The primitives, for rc_method_ok. */
 enum rc_prim {
 	RC_PRIM_SPHERE = 0, RC_PRIM_PLANE, RC_PRIM_TRIANGLE, RC_PRIM_BOX,
-	RC_PRIM_CYLINDER, RC_PRIM_BARYCENTRIC, RC_NPRIM
+	RC_PRIM_CYLINDER, RC_PRIM_BARYCENTRIC, RC_PRIM_DISK, RC_NPRIM
 };
 
 /*
@@ -192,6 +192,16 @@ typedef struct rc_cylinder {
 	double r;
 	double h;
 } rc_cylinder;
+
+/*
+ * Disk: the points of the plane through c with normal n (any nonzero
+ * length) within distance r > 0 of c, the rim included.  3D only.
+ */
+typedef struct rc_disk {
+	double c[3];
+	double n[3];
+	double r;
+} rc_disk;
 
 /* ------------------------------------------------------------------ */
 /* Results */
@@ -329,6 +339,22 @@ typedef struct rc_plane_steps {
 	double t;		/* num/den (case one) */
 } rc_plane_steps;
 
+/*
+ * Disk: the plane's steps (through c: D = n.c, num = n.(c - o), den =
+ * d.n, t = num/den), then p = o + t d, p - c, |p - c|^2 against r^2.
+ * The stable method's D, num, den, p - c and dist2 are their exact values
+ * rounded once (p - c as q/den, q = n x ((o - c) x d)), t as the
+ * plane's; the textbook's are as computed in double.
+ */
+typedef struct rc_disk_steps {
+	rc_plane_steps plane;	/* first: rc_ray_plane fills it */
+	double point[3];	/* p = o + t d */
+	double pc[3];		/* p - c */
+	double dist2;		/* |p - c|^2 */
+	double r2;		/* r^2 */
+	int inside;		/* dist2 <= r2, as the method decided it */
+} rc_disk_steps;
+
 typedef struct rc_triangle_steps {
 	double normal[3];	/* N = AB x AC */
 	double D;		/* A.N: the plane p.N = D */
@@ -387,6 +413,7 @@ typedef struct rc_result {
 		rc_triangle_steps triangle;
 		rc_box_steps box;
 		rc_geo_steps geometric;	/* sphere, method GEOMETRIC */
+		rc_disk_steps disk;
 	} steps;		/* RC_NEED_STEPS */
 } rc_result;
 
@@ -448,6 +475,20 @@ int rc_ray_triangle(const rc_ray *ray, const rc_triangle *tri, unsigned need,
  * STABLE, TEXTBOOK, INVERSE.
  */
 int rc_ray_box(const rc_ray *ray, const rc_box *box, unsigned need,
+    int method, rc_result *res);
+
+/*
+ * rc_ray_disk: ray against the disk (3D only): the plane through c with
+ * normal n, then |p - c|^2 <= r^2 (the rim is inside).  Fails with
+ * RC_EDIM (dim 2), RC_ENORMAL (n = 0), RC_ERADIUS (r <= 0) and as
+ * above.  Cases INSIDE (the line meets the plane within the rim: one
+ * hit, front or not), OUTSIDE (beyond the rim: no hit), PARALLEL
+ * (d.n = 0, the ray in the plane included: no hit).  t, t_err and the
+ * front flag are rc_ray_plane's for the plane through c; the rim test
+ * is exact (a filter whose bound is derived in disk.c, then bz.h).  The
+ * normal is n/|n|, as the plane's.  Methods STABLE, TEXTBOOK.
+ */
+int rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
     int method, rc_result *res);
 
 /* ------------------------------------------------------------------ */

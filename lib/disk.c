@@ -1,0 +1,342 @@
+/*
+ * disk.c: ray-disk (3D only).
+ *
+ * A disk is the part of the plane through its centre c with normal n
+ * (D = n.c) within radius r of c.  The course's derivation: the plane's
+ * t = n.(c - o)/(n.d) (d.n = 0: parallel, no hit, even when the ray lies
+ * in the plane, as for the triangle), the point p = o + t d, then the
+ * test |p - c|^2 <= r^2 (the rim counts, as a triangle's edges do).
+ *
+ * The stable method: the plane part is rc_ray_plane's, with the plane
+ * through the point c, so that t, t_err, the case and the exact front
+ * flag are the plane kernel's own (a disk links the plane's member).
+ * The rim test needs no t: with f = o - c, num = n.(c - o) = -n.f and
+ * den = n.d, den (p - c) = f den + num d = n x (f x d) =: q exactly, so
+ *   |p - c|^2 <= r^2   iff   S = r^2 den^2 - |q|^2 >= 0   (den != 0),
+ * a polynomial of degree 6 in the inputs: a filter in double with the
+ * a-priori bound derived at disk_filter, and its exact sign (bz.h) where
+ * the bound cannot decide.  The hit's normal is n/|n|, as the plane's
+ * (it does not turn to face the ray).
+ *
+ * The textbook method: the same steps naively in double.
+ */
+#include "internal.h"
+#include "bz.h"
+
+/*
+ * Bounds: u = 2^-53, gamma(k) = k u/(1 - k u).  disk_filter evaluates
+ *   f = o - c, g = f x d, q = n x g, qq = q.q, rd = r (n.d), S = rd^2 - qq
+ * with at most 9 roundings on any path from an input to S (f 1, the
+ * products of g 2 and its difference 3, q 4 and 5, the squares 6 and
+ * their two sums 8; n.d 3, r times it 4, squared 5; S 9).  So (Higham,
+ * Lemma 3.4) |fl(S) - S| <= gamma(9) M, where M is the same expression
+ * with every input by its absolute value and every difference a sum,
+ * evaluated exactly.  Computed in double, M's terms are all >= 0 and
+ * each has at most 9 roundings, so fl(M) >= M (1 - gamma(9)): the error
+ * is below gamma(9)/(1 - gamma(9)) fl(M) < 9.001 u fl(M), and 10 u fl(M),
+ * rounded once more (a factor 1 - u), still exceeds it.
+ *
+ * Underflow: the model above holds for products that do not underflow;
+ * one that does adds an absolute error eta <= 2^-1075 (a sum or
+ * difference of doubles that underflows is exact).  The filter runs only
+ * when every input is at most 2^100 in magnitude (so |f| <= 2^101 and
+ * nothing overflows: M < 2^(6 * 101 + 8)), and an eta at one of the 20
+ * products is multiplied along its path by at most 5 more factors of at
+ * most 2^101 each (times 2 for a square): the sum of them all is below
+ * 20 * 2 * 2^-1075 * 2^505 * (1 + 2^-40) < 2^-564.  DISK_SLACK = 2^-500
+ * covers it.
+ */
+#define DISK_SLACK 0x1p-500
+#define DISK_BITS_MAX 0x4630000000000000ull	/* rc__abits(0x1p100) */
+
+/*
+ * The sign of S = r^2 (n.d)^2 - |n x ((o - c) x d)|^2 from doubles: 1
+ * (strictly inside the rim) or 0 (strictly outside), 2 when S = 0 is
+ * within the bound (then only the exact sign can tell; the rim is
+ * inside), and -1 outside the filter's range (NaN and infinities among
+ * them: their bits exceed DISK_BITS_MAX).
+ */
+RC_INLINE int
+disk_filter(const double *o, const double *d, const rc_disk *dk)
+{
+	const double *c = dk->c, *n = dk->n;
+	double f[3], af[3], g[3], ag[3], q[3], aq[3], den, aden, rd, ard, S,
+	    M;
+	uint64_t m;
+	int i;
+
+	m = rc__amax3(o);
+	m = m > rc__amax3(d) ? m : rc__amax3(d);
+	m = m > rc__amax3(c) ? m : rc__amax3(c);
+	m = m > rc__amax3(n) ? m : rc__amax3(n);
+	m = m > rc__abits(dk->r) ? m : rc__abits(dk->r);
+	if (m > DISK_BITS_MAX)
+		return -1;
+	RC_UNROLL3
+	for (i = 0; i < 3; i++) {
+		f[i] = o[i] - c[i];
+		af[i] = fabs(o[i]) + fabs(c[i]);
+	}
+	RC_UNROLL3
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+
+		g[i] = f[j] * d[k] - f[k] * d[j];
+		ag[i] = af[j] * fabs(d[k]) + af[k] * fabs(d[j]);
+	}
+	RC_UNROLL3
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+
+		q[i] = n[j] * g[k] - n[k] * g[j];
+		aq[i] = fabs(n[j]) * ag[k] + fabs(n[k]) * ag[j];
+	}
+	den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+	aden = fabs(n[0] * d[0]) + fabs(n[1] * d[1]) + fabs(n[2] * d[2]);
+	rd = dk->r * den;
+	ard = dk->r * aden;
+	S = rd * rd - (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+	M = ard * ard + (aq[0] * aq[0] + aq[1] * aq[1] + aq[2] * aq[2]);
+	M = 10 * RC_U * M + DISK_SLACK;
+	if (S > M)
+		return 1;
+	if (S < -M)
+		return 0;
+	return 2;
+}
+
+/*
+ * S exactly (bz.h): f_i = o_i - c_i (degree 1), den = n.d and
+ * num = -n.f (2), q_i = f_i den + num d_i (3), |q|^2 and (r den)^2 (6).
+ * Returns the sign of S; with steps, s gets |p - c|^2 = |q|^2/den^2 and
+ * p - c = q/den, each rounded once from a double-double (den != 0).
+ */
+static int
+disk_exact(const double *o, const double *d, const rc_disk *dk,
+    rc_disk_steps *s)
+{
+	RC_BZ(f0, 1);
+	RC_BZ(f1, 1);
+	RC_BZ(f2, 1);
+	RC_BZ(den, 2);
+	RC_BZ(num, 2);
+	RC_BZ(t2, 2);
+	RC_BZ(a3, 3);
+	RC_BZ(b3, 3);
+	RC_BZ(q0, 3);
+	RC_BZ(q1, 3);
+	RC_BZ(q2, 3);
+	RC_BZ(rd, 3);
+	RC_BZ(qq, 6);
+	RC_BZ(sq, 6);
+	RC_BZ(t6, 6);
+	rc_bz *f[3] = { &f0, &f1, &f2 }, *q[3] = { &q0, &q1, &q2 };
+	double err;
+	int i;
+
+	rc__bz_set(&den, 0);
+	rc__bz_set(&num, 0);
+	for (i = 0; i < 3; i++) {
+		rc__bz_diff(f[i], o[i], dk->c[i]);
+		rc__bz_add_prod(&t2, &den, dk->n[i], d[i]);
+		rc__bz_copy(&den, &t2);
+		rc__bz_mul_d(&a3, f[i], dk->n[i]);	/* degree 2 in a3 */
+		rc__bz_sub(&t2, &num, &a3);
+		rc__bz_copy(&num, &t2);
+	}
+	rc__bz_set(&qq, 0);
+	for (i = 0; i < 3; i++) {
+		rc__bz_mul(&a3, f[i], &den);
+		rc__bz_mul_d(&b3, &num, d[i]);
+		rc__bz_add(q[i], &a3, &b3);
+		rc__bz_mul(&sq, q[i], q[i]);
+		rc__bz_add(&t6, &qq, &sq);
+		rc__bz_copy(&qq, &t6);
+	}
+	rc__bz_mul_d(&rd, &den, dk->r);
+	rc__bz_mul(&sq, &rd, &rd);
+	if (s != NULL && rc__bz_sign(&den) != 0) {
+		xe de = rc__xe_bz(&den);
+
+		rc__bz_mul(&t6, &den, &den);
+		s->dist2 = rc__xe_to_double(rc__xe_div(rc__xe_bz(&qq),
+		    rc__xe_bz(&t6)), &err);
+		for (i = 0; i < 3; i++)
+			s->pc[i] = rc__xe_to_double(rc__xe_div(rc__xe_bz(q[i]),
+			    de), &err);
+	}
+	return rc__bz_cmp(&sq, &qq);
+}
+
+/* The hit of the plane kept when inside, else none: the disk's case. */
+static void
+disk_verdict(rc_result *res, int inside)
+{
+	if (res->kase != RC_CASE_ONE) {
+		/* parallel, or the ray in the plane: the disk's PARALLEL */
+		rc__head(res, 0, -1, RC_CASE_PARALLEL);
+		return;
+	}
+	res->kase = inside ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	if (!inside) {
+		res->hit = 0;
+		res->nearest = -1;
+		res->nhits = 0;
+	}
+}
+
+/*
+ * The stable method: the plane's kernel for t and the front flag (its
+ * steps, under RC_NEED_STEPS, are the first member of the disk's), the
+ * rim test by disk_filter or disk_exact.
+ */
+static int
+disk_stable(const rc_ray *ray, const rc_disk *dk, unsigned need,
+    rc_result *res)
+{
+	rc_plane pl;
+	int st, v, i;
+	unsigned fl;
+
+	memcpy(pl.n, dk->n, sizeof pl.n);
+	memcpy(pl.p, dk->c, sizeof pl.p);
+	pl.D = 0;
+	pl.has_point = 1;
+	st = rc_ray_plane(ray, &pl, need, RC_METHOD_STABLE, res);
+	if (st != RC_OK)
+		return st;
+	fl = res->flags;
+	v = (need & RC_NEED_STEPS) ? -1 : disk_filter(ray->o, ray->d, dk);
+	if (v < 0 || v == 2) {
+		/* the derivation, out of range, or S within the bound */
+		rc_disk_steps *s = (need & RC_NEED_STEPS) ? &res->steps.disk :
+		    NULL;
+
+		if (s != NULL) {
+			for (i = 0; i < 3; i++)
+				s->point[i] = s->pc[i] = 0;
+			s->dist2 = 0;
+			s->r2 = dk->r * dk->r;
+		}
+		if (s == NULL)
+			fl |= RC_FLAG_FALLBACK | (v == 2 ? RC_FLAG_REFINED : 0);
+		v = disk_exact(ray->o, ray->d, dk, s) >= 0;
+		if (s != NULL) {
+			if (res->kase == RC_CASE_ONE && res->nhits > 0)
+				memcpy(s->point, res->hits[0].point,
+				    sizeof s->point);
+			s->inside = res->kase == RC_CASE_ONE && v;
+		}
+	}
+	disk_verdict(res, v);
+	res->flags = fl;
+	return RC_OK;
+}
+
+/* The notes' steps naively in double: D, num, den, t, p, |p - c|^2. */
+static int
+disk_textbook(const double *o, const double *d, const rc_disk *dk,
+    const rc_ray *ray, unsigned need, rc_result *res)
+{
+	const double *n = dk->n, *c = dk->c;
+	double D, num, den, t, p[3], pc[3], dist2, r2, len;
+	int i, in, fr;
+	rc_hit *h;
+
+	D = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+	num = D - (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]);
+	den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+	r2 = dk->r * dk->r;
+	if (need & RC_NEED_STEPS) {
+		memset(&res->steps.disk, 0, sizeof res->steps.disk);
+		res->steps.disk.plane.D = D;
+		res->steps.disk.plane.num = num;
+		res->steps.disk.plane.den = den;
+		res->steps.disk.r2 = r2;
+	}
+	rc__head(res, 0, -1, RC_CASE_PARALLEL);
+	if (!isfinite(num) || !isfinite(den)) {
+		res->flags |= RC_FLAG_NONFINITE;
+		res->kase = RC_CASE_OUTSIDE;
+		return RC_OK;
+	}
+	if (den == 0)
+		return RC_OK;
+	t = num / den;
+	dist2 = 0;
+	for (i = 0; i < 3; i++) {
+		p[i] = o[i] + t * d[i];
+		pc[i] = p[i] - c[i];
+		dist2 += pc[i] * pc[i];
+	}
+	in = dist2 <= r2;
+	res->kase = in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	if (need & RC_NEED_STEPS) {
+		rc_disk_steps *s = &res->steps.disk;
+
+		s->plane.t = t;
+		memcpy(s->point, p, sizeof p);
+		memcpy(s->pc, pc, sizeof pc);
+		s->dist2 = dist2;
+		s->inside = in;
+	}
+	if (!isfinite(t) || !isfinite(dist2)) {
+		res->flags |= RC_FLAG_NONFINITE;
+		return RC_OK;
+	}
+	if (!in)
+		return RC_OK;
+	fr = t >= ray->tmin && t <= ray->tmax;
+	if (!fr && !(need & RC_NEED_ALL))
+		return RC_OK;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = fr;
+	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
+		memcpy(h->point, p, sizeof p);
+	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
+		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+		for (i = 0; i < 3; i++)
+			h->normal[i] = n[i] / len;
+	}
+	rc__finish_hits(res);
+	return RC_OK;
+}
+
+int
+rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
+    int method, rc_result *res)
+{
+	double o[3], d[3];
+	uint64_t m, a;
+	int st;
+
+	if (res == NULL || ray == NULL || dk == NULL)
+		return rc__fail(res, RC_ENULL);
+	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
+		return rc__fail(res, st);
+	a = rc__amax3(dk->c);
+	m = m > a ? m : a;
+	a = rc__amax3(dk->n);
+	m = m > a ? m : a;
+	a = rc__abits(dk->r);
+	m = m > a ? m : a;
+	if (m >= RC_BITS_INF)
+		return rc__fail(res, RC_ENONFINITE);
+	if (rc__zero3(d))
+		return rc__fail(res, RC_EDIRECTION);
+	if (rc__zero3(dk->n))
+		return rc__fail(res, RC_ENORMAL);
+	if (!(dk->r > 0))
+		return rc__fail(res, RC_ERADIUS);
+	if (!rc_method_ok(RC_PRIM_DISK, method))
+		return rc__fail(res, RC_EMETHOD);
+	switch (method) {
+	case RC_METHOD_STABLE:
+		return disk_stable(ray, dk, need, res);
+	case RC_METHOD_TEXTBOOK:
+		return disk_textbook(o, d, dk, ray, need, res);
+	default:
+		return rc__fail(res, RC_EMETHOD);
+	}
+}
