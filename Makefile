@@ -46,7 +46,8 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/obj.o $(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o \
-	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o $(B)/cli/typed.o
+	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o $(B)/cli/typed.o \
+	$(B)/cli/disk.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
@@ -185,6 +186,9 @@ $(B)/cli/xround.o: cli/xround.c $(CLIH)
 $(B)/cli/typed.o: cli/typed.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/typed.c
+$(B)/cli/disk.o: cli/disk.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/disk.c
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
@@ -198,7 +202,7 @@ TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
 	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o \
-	$(B)/cli/xround.o $(B)/cli/typed.o
+	$(B)/cli/xround.o $(B)/cli/typed.o $(B)/cli/disk.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
     $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
@@ -368,7 +372,8 @@ FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict obj exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
-	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c
+	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c \
+	cli/disk.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

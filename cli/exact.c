@@ -2059,3 +2059,97 @@ exact_param_sq(const struct exercise *ex, struct exact *X, const char *name,
 	cx = NULL;
 	return SOK(*sq) ? 0 : -1;
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The arithmetic above for a primitive's own file (exact.h, "for the
+ * hooks of a primitive's own file"): called from its exact hook, while
+ * exact_compute has X as the run in progress.
+ */
+
+void
+xs_param(const struct exercise *ex, struct exact *X, int i,
+    const double *dflt, xs *v, int n)
+{
+	assert(cx == X);
+	param(ex, i, dflt, v, n, X->why, sizeof X->why);
+}
+
+xs
+xs_int(int n)
+{
+	return S(qi(n));
+}
+
+xs
+xs_add(xs x, xs y)
+{
+	return sadd(x, y);
+}
+
+xs
+xs_sub(xs x, xs y)
+{
+	return ssub(x, y);
+}
+
+xs
+xs_mul(xs x, xs y)
+{
+	return smul(x, y);
+}
+
+xs
+xs_div(xs x, xs y)
+{
+	return sdiv(x, y);
+}
+
+xs
+xs_dot(const xs *x, const xs *y, int n)
+{
+	return sdot(x, y, n);
+}
+
+int
+xs_sgn(struct exact *X, xs v)
+{
+	assert(cx == X);
+	return sgn(X, v);
+}
+
+int
+xs_cmp(struct exact *X, xs x, xs y)
+{
+	assert(cx == X);
+	return scmp(X, x, y);
+}
+
+void
+xs_hit(struct exact *X, const xs *o, const xs *d, xs t, int n)
+{
+	assert(cx == X);
+	set_hit(X, o, d, t, n);
+}
+
+void
+xs_verdict(struct exact *X, const char *what, int exact, int lib)
+{
+	assert(cx == X);
+	verdict(X, what, exact, lib);
+}
+
+int
+xs_check(struct exact *X, const char *name, const xs *v, double x,
+    double err)
+{
+	assert(cx == X);
+	return check(X, name, v, x, err);
+}
+
+void
+xs_pair_hits(const struct exercise *ex, struct exact *X)
+{
+	assert(cx == X);
+	pair_hits(ex, X);
+}

@@ -118,6 +118,8 @@ struct exact {
 	xe t_at_min[3], t_at_max[3], t_near[3], t_far[3], tmin, tmax;
 	/* barycentric */
 	xs ab[3], ac[3], ap[3], bden, num2, num3, bN[3], dist;
+	/* disk (also D, num, den, t, P): p - c, |p - c|^2, r^2 */
+	xs pc[3], dist2, r2;
 	/* the ray's interval [tmin, tmax] as typed (ray_hi_inf: tmax = inf) */
 	xs ray_lo, ray_hi;
 	int ray_hi_inf;
@@ -191,5 +193,30 @@ int	exact_sphere_normal(const struct exercise *ex, struct exact *X, int i,
  */
 int	exact_param_sq(const struct exercise *ex, struct exact *X,
 	    const char *name, const double *dflt, xs *sq);
+
+/*
+ * For the hooks of a primitive's own file (cli/disk.c): exact.c's
+ * arithmetic, to be called only from a prim_desc.exact hook, while
+ * exact_compute runs X.  xs_param is parameter i of ex as typed (n
+ * components; its double dflt when not typed); xs_sgn and xs_cmp the
+ * exact sign of v and of x - y (an undecided one marks the run); xs_hit
+ * appends the hit o + t d; xs_verdict, xs_check and xs_pair_hits compare
+ * with the library's answer in ex->res as the built-in primitives do.
+ */
+void	xs_param(const struct exercise *ex, struct exact *X, int i,
+	    const double *dflt, xs *v, int n);
+xs	xs_int(int n);
+xs	xs_add(xs x, xs y);
+xs	xs_sub(xs x, xs y);
+xs	xs_mul(xs x, xs y);
+xs	xs_div(xs x, xs y);
+xs	xs_dot(const xs *x, const xs *y, int n);
+int	xs_sgn(struct exact *X, xs v);
+int	xs_cmp(struct exact *X, xs x, xs y);
+void	xs_hit(struct exact *X, const xs *o, const xs *d, xs t, int n);
+void	xs_verdict(struct exact *X, const char *what, int exact, int lib);
+int	xs_check(struct exact *X, const char *name, const xs *v, double x,
+	    double err);
+void	xs_pair_hits(const struct exercise *ex, struct exact *X);
 
 #endif

@@ -673,3 +673,54 @@ show_json(const struct exercise *ex, const struct opts *op)
 	close_obj();
 	out_c('\n');
 }
+
+/* ------------------------------------------------------------------ */
+/* The writers for a primitive's own file (prim.h). */
+
+void
+json_key(const char *k)
+{
+	key(k);
+}
+
+void
+json_num(const char *k, double x)
+{
+	jnum(k, x);
+}
+
+void
+json_bool(const char *k, int b)
+{
+	jbool(k, b);
+}
+
+void
+json_str(const char *k, const char *s)
+{
+	jstr(k, s);
+}
+
+void
+json_vec(const char *k, const double *v, int n)
+{
+	jvec(k, v, n);
+}
+
+const struct exact *
+json_exact(void)
+{
+	return X;
+}
+
+void
+json_xstr(const char *k, const xs *v)
+{
+	xstr(k, v);
+}
+
+void
+json_xarr(const char *k, const xs *v, int n)
+{
+	xarr(k, v, n);
+}

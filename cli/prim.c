@@ -353,6 +353,14 @@ brief_bary(const struct exercise *ex, int digits)
 }
 
 /* ------------------------------------------------------------------ */
+/* disk: centre c, normal n, radius r > 0 (3D; the hooks in disk.c) */
+
+static const struct pdef params_disk[] = {
+	RAY_OD, { "c", "center", K_VEC, 0 }, { "n", "normal", K_VEC, 0 },
+	{ "r", "radius", K_NUM, 0 }, RAY_T, END
+};
+
+/* ------------------------------------------------------------------ */
 
 #define TRI_DEGENERATE "triangle is degenerate (A, B and C are collinear " \
 	"or coincide)"
@@ -399,6 +407,12 @@ const struct prim_desc prims[P_NPRIM] = {
 		build_bary, NULL, run_bary, hit_bary, show_bary, brief_bary,
 		json_hits_bary, json_bary, json_exact_bary, exact_bary, NULL,
 		NULL, svg_bary
+	},
+	[P_DISK] = {
+		"disk", NULL, params_disk, RC_PRIM_DISK, 0, NULL, NULL,
+		build_disk, kernel_disk, run_ray, hit_ray, show_disk,
+		brief_ray, json_hits_ray, json_disk, json_exact_disk,
+		exact_disk, bounds_disk, NULL, NULL
 	},
 };
 

@@ -8,6 +8,7 @@
 #define PRIM_H
 
 #include "cli.h"
+#include "exact.h"
 
 void	show_sphere(const struct exercise *ex, const struct opts *op);
 void	show_plane(const struct exercise *ex, const struct opts *op);
@@ -45,5 +46,61 @@ void	exact_triangle(const struct exercise *ex, struct exact *X);
 void	exact_box(const struct exercise *ex, struct exact *X);
 void	exact_cylinder(const struct exercise *ex, struct exact *X);
 void	exact_bary(const struct exercise *ex, struct exact *X);
+
+/* disk (cli/disk.c: all its hooks but those every ray primitive shares) */
+int	build_disk(const struct pval *pv, struct exercise *ex, char *err,
+	    size_t n);
+int	kernel_disk(const rc_ray *ray, const union geom *g, unsigned need,
+	    int method, rc_result *res);
+int	bounds_disk(const union geom *g, double *lo, double *hi,
+	    double *slack);
+void	show_disk(const struct exercise *ex, const struct opts *op);
+void	json_disk(const struct exercise *ex);
+void	json_exact_disk(const struct exercise *ex);
+void	exact_disk(const struct exercise *ex, struct exact *X);
+
+/*
+ * For the hooks of a primitive's own file (cli/disk.c), the pieces the
+ * built-in ones are printed with.  show_*: from a text hook only (show.c
+ * has set up the exact values: show_exact, NULL under --no-exact, and
+ * show_xhit(i), the exact hit paired with ex->res.hits[i] or NULL); the
+ * header line "ray–TITLE   r(t) = ..." and ",  NAME = VALUE" as typed;
+ * a value with its exact form (xn), its decimal alone (xd, xd_p in
+ * parentheses when negative), a vector (xvec), an exact sign; a hit's
+ * t (with --errors its bound); the points step; the unit normal step of
+ * a flat primitive (sg the sign of d.n); the last step and the notes.
+ */
+const struct exact *show_exact(void);
+const struct xhit *show_xhit(int i);
+void	show_header(const struct exercise *ex, const char *title);
+void	show_echo(const struct exercise *ex, const char *name,
+	    const double *v, int vec);
+void	show_method_line(const struct opts *op);
+void	show_xn(const xs *v, double x);
+void	show_xd(const xs *v, double x);
+void	show_xd_p(const xs *v, double x);
+void	show_xvec(const xs *v, const double *x);
+int	show_xsgn(const xs *v, double f);
+void	show_hit_t(const rc_hit *h, const struct opts *op, const xs *v);
+void	show_points(const struct exercise *ex, int step);
+void	show_flat_normal(const struct exercise *ex, int step,
+	    const char *formula, int sg);
+void	show_verdict(const struct exercise *ex, int step, const char *what);
+void	show_flags_notes(const struct exercise *ex);
+/*
+ * json_*: from a json_steps or json_exact hook only: a key and its
+ * value, the commas kept as json.c keeps them (json_key alone opens a
+ * key for a value written with out_*); json_exact, the exact values
+ * (NULL under --no-exact); json_xstr and json_xarr, an exact value as
+ * its string and an array of n of them (nothing when one is not exact).
+ */
+void	json_key(const char *k);
+void	json_num(const char *k, double x);
+void	json_bool(const char *k, int b);
+void	json_str(const char *k, const char *s);
+void	json_vec(const char *k, const double *v, int n);
+const struct exact *json_exact(void);
+void	json_xstr(const char *k, const xs *v);
+void	json_xarr(const char *k, const xs *v, int n);
 
 #endif

@@ -1616,3 +1616,106 @@ show_brief(const struct exercise *ex, const struct opts *op, int *hit)
 		*hit = exercise_hit(&tx);
 	return printed;
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The derivation's helpers for a primitive's own file (prim.h): the
+ * same numbers, exact forms and lines as the built-in primitives print,
+ * to be called only from a prim_desc.text hook (exact_setup has run).
+ */
+
+const struct exact *
+show_exact(void)
+{
+	return X;
+}
+
+const struct xhit *
+show_xhit(int i)
+{
+	return X && (X->hits_paired || typed) ? &X->hit[i] : NULL;
+}
+
+void
+show_header(const struct exercise *ex, const char *title)
+{
+	out_f("ray–%s   ", title);
+	header_ray(ex);
+}
+
+void
+show_echo(const struct exercise *ex, const char *name, const double *v,
+    int vec)
+{
+	echo(ex, name, v, vec);
+}
+
+void
+show_method_line(const struct opts *op)
+{
+	method_line(op);
+}
+
+void
+show_xn(const xs *v, double x)
+{
+	xn(v, x);
+}
+
+void
+show_xd(const xs *v, double x)
+{
+	xd(v, x);
+}
+
+void
+show_xd_p(const xs *v, double x)
+{
+	xd_p(v, x);
+}
+
+void
+show_xvec(const xs *v, const double *x)
+{
+	xvec(v, x);
+}
+
+int
+show_xsgn(const xs *v, double f)
+{
+	return xsgn(v, f);
+}
+
+void
+show_hit_t(const rc_hit *h, const struct opts *op, const xs *v)
+{
+	show_t("", h, op, v);
+}
+
+void
+show_points(const struct exercise *ex, int step)
+{
+	points(&ex->res, step);
+}
+
+void
+show_flat_normal(const struct exercise *ex, int step, const char *formula,
+    int sg)
+{
+	enum face face[2];
+
+	flat_faces(sg, face);
+	normals(ex, step, formula, face);
+}
+
+void
+show_verdict(const struct exercise *ex, int step, const char *what)
+{
+	verdict(ex, step, what);
+}
+
+void
+show_flags_notes(const struct exercise *ex)
+{
+	flags_notes(ex);
+}

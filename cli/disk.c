@@ -1,0 +1,269 @@
+/*
+ * disk.c: everything the command line knows of the disk (its row in
+ * prim.c's table names these hooks): the words into an rc_disk, the
+ * derivation, the JSON steps, the exact engine's run and the scene
+ * bounds.  Printing goes through the helpers prim.h exports from show.c
+ * and json.c, the exact arithmetic through exact.h's xs_* functions, so
+ * that a disk's numbers read as every other primitive's do.
+ *
+ * The derivation is the course's: the plane through c with normal n
+ * (D = c.n), t = n.(c - o)/(n.d) (n.d = 0: parallel, no hit), the point
+ * p = o + t d, then |p - c|^2 <= r^2 (the rim counts).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "exact.h"
+#include "out.h"
+#include "prim.h"
+
+/* pv[] indices: the order of params_disk in prim.c */
+enum { DK_O, DK_D, DK_C, DK_N, DK_R };
+
+/* ------------------------------------------------------------------ */
+/* The words, the kernel, the box */
+
+int
+build_disk(const struct pval *pv, struct exercise *ex, char *err, size_t n)
+{
+	rc_disk *dk = &ex->g.disk;
+
+	memcpy(dk->c, pv[DK_C].v, sizeof dk->c);
+	memcpy(dk->n, pv[DK_N].v, sizeof dk->n);
+	dk->r = pv[DK_R].v[0];
+	if (vec_is_zero(dk->n))
+		return cli_fail(err, n, "%.*s: normal must not be the zero "
+		    "vector", WCUT(pv[DK_N].word));
+	if (!(dk->r > 0))
+		return cli_fail(err, n, "%.*s: radius must be positive",
+		    WCUT(pv[DK_R].word));
+	return 0;
+}
+
+int
+kernel_disk(const rc_ray *ray, const union geom *g, unsigned need,
+    int method, rc_result *res)
+{
+	return rc_ray_disk(ray, &g->disk, need, method, res);
+}
+
+/*
+ * The tight box: along axis i the disk reaches r sqrt(1 - n_i^2/|n|^2)
+ * = r sqrt(n_j^2 + n_k^2)/|n| from c.  n is first divided by its largest
+ * |component| (so that the squares neither overflow nor underflow; one
+ * rounding each), then the squares (1), the sums (1 and 2), the
+ * quotient (1), the square root (half of what is under it, plus 1) and
+ * the product with r (1): at most about 7u relative, which
+ * slack = 16 u r covers with room for the rounding of the bound itself.
+ * (The scene pads c_i -+ e_i for their own rounding.)
+ */
+int
+bounds_disk(const union geom *g, double *lo, double *hi, double *slack)
+{
+	const rc_disk *dk = &g->disk;
+	double m, u[3], L;
+	int i;
+
+	m = fmax(fabs(dk->n[0]), fmax(fabs(dk->n[1]), fabs(dk->n[2])));
+	for (i = 0; i < 3; i++)
+		u[i] = dk->n[i] / m;
+	L = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+	for (i = 0; i < 3; i++) {
+		double s = u[(i + 1) % 3] * u[(i + 1) % 3] +
+		    u[(i + 2) % 3] * u[(i + 2) % 3];
+		double e = dk->r * sqrt(s / L);
+
+		lo[i] = dk->c[i] - e;
+		hi[i] = dk->c[i] + e;
+	}
+	*slack = 16 * 0x1p-53 * dk->r;
+	return 1;
+}
+
+/* ------------------------------------------------------------------ */
+/* The derivation */
+
+#define XV(f) (X ? &X->f : NULL)
+
+/* The rim step: |p - c|^2 against r^2, and where p lies. */
+static void
+show_rim(const struct exercise *ex, const struct exact *X, int inside)
+{
+	const rc_disk_steps *s = &ex->res.steps.disk;
+	int on;
+
+	out_s("5. inside the rim?  |p − c|² ≤ r²\n");
+	out_s("     p − c     = ");
+	show_xvec(XV(pc[0]), s->pc);
+	out_s("\n     |p − c|²  = ");
+	show_xn(XV(dist2), s->dist2);
+	out_s("\n     r²        = ");
+	show_xn(XV(r2), s->r2);
+	out_s("\n     ");
+	show_xd(XV(dist2), s->dist2);
+	on = X && exact_valid(&X->dist2) && exact_valid(&X->r2) ?
+	    exact_equal(&X->dist2, &X->r2) : s->dist2 == s->r2;
+	if (inside && on)
+		out_s(" = r²: p lies on the rim, which counts   → inside the "
+		    "disk\n");
+	else {
+		out_s(inside ? " ≤ " : " > ");
+		show_xd(XV(r2), s->r2);
+		out_s(inside ? "   → inside the disk\n" : "   → outside the "
+		    "disk\n");
+	}
+}
+
+void
+show_disk(const struct exercise *ex, const struct opts *op)
+{
+	const rc_disk_steps *s = &ex->res.steps.disk;
+	const rc_result *r = &ex->res;
+	const struct exact *X = show_exact();
+	const struct xhit *xh = r->nhits ? show_xhit(0) : NULL;
+
+	show_header(ex, "disk");
+	show_echo(ex, "c", ex->g.disk.c, 1);
+	show_echo(ex, "n", ex->g.disk.n, 1);
+	show_echo(ex, "r", &ex->g.disk.r, 0);
+	show_method_line(op);
+	out_s("1. the disk's plane through c:  p·n = D,  D = c·n = ");
+	show_xn(XV(D), s->plane.D);
+	out_s("\n2. insert the ray:  (o + t·d)·n = D   ⇒   t = n·(c − o) / "
+	    "(n·d)\n");
+	out_s("     numerator    n·(c − o) = ");
+	show_xn(XV(num), s->plane.num);
+	out_s("\n     denominator  n·d       = ");
+	show_xn(XV(den), s->plane.den);
+	out_s("\n");
+	if (r->kase == RC_CASE_PARALLEL) {
+		out_s("3. n·d = 0: the ray is parallel to the disk's plane");
+		if (show_xsgn(XV(num), s->plane.num) == 0)
+			out_s(" (it lies in it, and meets the disk edge-on: no "
+			    "hit, as for a triangle)");
+		out_s("   → no intersection\n");
+		out_s("miss: the ray never meets the disk's plane\n");
+		return;
+	}
+	if (!isfinite(s->plane.t) || (r->flags & (RC_FLAG_OVERFLOW |
+	    RC_FLAG_NONFINITE))) {
+		out_s("3. t = ");
+		show_xd(XV(num), s->plane.num);
+		out_s(" / ");
+		show_xd_p(XV(den), s->plane.den);
+		out_s("\n");
+		show_flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	out_s("3. t = ");
+	show_xd(XV(num), s->plane.num);
+	out_s(" / ");
+	show_xd_p(XV(den), s->plane.den);
+	out_s(" = ");
+	if (r->nhits)
+		show_hit_t(&r->hits[0], op, xh ? &xh->t : NULL);
+	else
+		show_xn(XV(t), s->plane.t);
+	out_s("\n4. point  p = o + t·d = ");
+	if (r->nhits)
+		show_xvec(xh ? xh->p : NULL, r->hits[0].point);
+	else
+		show_xvec(XV(P[0]), s->point);
+	out_s("\n");
+	show_rim(ex, X, r->kase == RC_CASE_INSIDE);
+	if (r->kase != RC_CASE_INSIDE) {
+		out_s("miss: the ray meets the plane outside the disk\n");
+		return;
+	}
+	show_flat_normal(ex, 6, "n̂ = n/|n|", show_xsgn(XV(den),
+	    s->plane.den));
+	show_verdict(ex, 7, "disk");
+}
+
+/* ------------------------------------------------------------------ */
+/* JSON: the plane's keys, then the point and the rim test */
+
+void
+json_disk(const struct exercise *ex)
+{
+	const rc_disk_steps *s = &ex->res.steps.disk;
+
+	json_num("D", s->plane.D);
+	json_num("numerator", s->plane.num);
+	json_num("denominator", s->plane.den);
+	json_str("case", rc_case_name(ex->res.kase));
+	if (ex->res.kase == RC_CASE_PARALLEL)
+		return;
+	json_num("t", s->plane.t);
+	json_vec("point", s->point, 3);
+	json_num("distance2", s->dist2);
+	json_num("r2", s->r2);
+	json_bool("inside", ex->res.kase == RC_CASE_INSIDE);
+}
+
+void
+json_exact_disk(const struct exercise *ex)
+{
+	const struct exact *X = json_exact();
+
+	(void)ex;
+	json_xstr("D", &X->D);
+	json_xstr("numerator", &X->num);
+	json_xstr("denominator", &X->den);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		json_str("case", rc_case_name(X->kase));
+	if (X->kase == RC_CASE_PARALLEL)
+		return;
+	json_xstr("t", &X->t);
+	json_xarr("point", X->P, 3);
+	json_xstr("distance2", &X->dist2);
+	json_xstr("r2", &X->r2);
+	if (X->ok)
+		json_bool("inside", X->kase == RC_CASE_INSIDE);
+}
+
+/* ------------------------------------------------------------------ */
+/* The exact run: the same steps in rationals (the disk is rational) */
+
+void
+exact_disk(const struct exercise *ex, struct exact *X)
+{
+	const rc_disk_steps *st = &ex->res.steps.disk;
+	xs o[3], d[3], c[3], n[3], r;
+	int i, sd;
+
+	xs_param(ex, X, DK_O, ex->ray.o, o, 3);
+	xs_param(ex, X, DK_D, ex->ray.d, d, 3);
+	xs_param(ex, X, DK_C, ex->g.disk.c, c, 3);
+	xs_param(ex, X, DK_N, ex->g.disk.n, n, 3);
+	xs_param(ex, X, DK_R, &ex->g.disk.r, &r, 1);
+	X->D = xs_dot(c, n, 3);
+	X->num = xs_sub(X->D, xs_dot(o, n, 3));
+	X->den = xs_dot(d, n, 3);
+	sd = xs_sgn(X, X->den);
+	if (sd == 0) {
+		X->kase = RC_CASE_PARALLEL;
+		xs_verdict(X, "case", X->kase, ex->res.kase);
+		return;
+	}
+	X->t = xs_div(X->num, X->den);
+	for (i = 0; i < 3; i++) {
+		X->P[i] = xs_add(o[i], xs_mul(X->t, d[i]));
+		X->pc[i] = xs_sub(X->P[i], c[i]);
+	}
+	X->dist2 = xs_dot(X->pc, X->pc, 3);
+	X->r2 = xs_mul(r, r);
+	X->kase = xs_cmp(X, X->dist2, X->r2) <= 0 ? RC_CASE_INSIDE :
+	    RC_CASE_OUTSIDE;
+	if (!(ex->res.flags & RC_FLAG_OVERFLOW))
+		xs_verdict(X, "case", X->kase, ex->res.kase);
+	xs_check(X, "t", &X->t, st->plane.t, ex->res.nhits ?
+	    ex->res.hits[0].t_err : 0);
+	xs_check(X, "distance2", &X->dist2, st->dist2, 0);
+	if (X->kase == RC_CASE_INSIDE)
+		xs_hit(X, o, d, X->t, 3);
+	xs_pair_hits(ex, X);
+}
