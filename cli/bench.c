@@ -60,6 +60,7 @@
 #include "num.h"
 #include "out.h"
 #include "ref.h"
+#include "prim.h"
 
 #define ULP_CAP 0x1p53		/* an error of 2^53 ulp leaves no digit */
 #define NTIME 512		/* the cases a timing batch visits */
@@ -120,6 +121,8 @@ static const int fams_box[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
 	F_GRAZING, F_ZERODIR, -1 };
 static const int fams_cylinder[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE,
 	F_TINY, F_GRAZING, F_ZERODIR, F_CAPPED, -1 };
+static const int fams_disk[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
+	F_GRAZING, F_ZERODIR, -1 };
 
 /* The benchmarked primitives (those of the table with bench hooks), in
    the table's order, which the output lists them in: bench_main fills it. */
@@ -2468,7 +2471,8 @@ static const char bench_usage[] =
     "  --quick           fewer, shorter batches and fewer cases\n"
     "  --json            one JSON document instead of the table\n"
     "  --svg=FILE        also draw error against time into FILE\n"
-    "  --primitive=NAME  sphere, plane, triangle, box or cylinder only\n"
+    "  --primitive=NAME  sphere, plane, triangle, box, cylinder or disk\n"
+    "                    only\n"
     "See BENCHMARK in raycalc(1).\n";
 
 static int
@@ -2585,4 +2589,59 @@ const struct bench_prim bench_cylinder = {
 	fams_cylinder, gen_cylinder, flat_cylinder,
 	{ bare_cyl_hit, bare_cyl_t, bare_cyl_all },
 	api_cylinder, ref_cyl, words_cylinder
+};
+
+/*
+ * The disk's row: its generator, bare and reference are in disk.c with
+ * the rest of the disk; here the glue that needs bench.c's types.
+ */
+static void
+gen_disk(int fam, int k, struct bcase *bc)
+{
+	disk_bench_gen(fam_names[fam], k, &bc->ray, &bc->g.disk);
+}
+
+static void
+flat_disk(const union geom *g, double *x)
+{
+	memcpy(x, g->disk.c, 3 * sizeof *x);
+	memcpy(x + 3, g->disk.n, 3 * sizeof *x);
+	x[6] = g->disk.r;
+}
+
+typedef int disk_api(const rc_ray *, const rc_disk *, unsigned, int,
+    rc_result *);
+static disk_api *volatile vp_disk = rc_ray_disk;
+
+static double
+api_disk(const struct bcase *cs, long n, unsigned need, int m)
+{
+	disk_api *f = vp_disk;
+
+	API_LOOP(f, disk);
+}
+
+static void
+ref_dk(const struct bcase *bc, struct rans *ra)
+{
+#if REF_HAVE_Q
+	ra->skip = disk_reference(&bc->ray, &bc->g.disk, &ra->hit, &ra->t);
+#else
+	(void)bc;
+	(void)ra;
+#endif
+}
+
+static int
+words_disk(const union geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " c=%a,%a,%a n=%a,%a,%a r=%a", g->disk.c[0],
+	    g->disk.c[1], g->disk.c[2], g->disk.n[0], g->disk.n[1],
+	    g->disk.n[2], g->disk.r);
+}
+
+const struct bench_prim bench_disk = {
+	fams_disk, gen_disk, flat_disk,
+	{ disk_bare_hit, disk_bare_t, disk_bare_all },
+	api_disk, ref_dk, words_disk
 };

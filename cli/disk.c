@@ -10,6 +10,7 @@
  * (D = c.n), t = n.(c - o)/(n.d) (n.d = 0: parallel, no hit), the point
  * p = o + t d, then |p - c|^2 <= r^2 (the rim counts).
  */
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -267,3 +268,184 @@ exact_disk(const struct exercise *ex, struct exact *X)
 		xs_hit(X, o, d, X->t, 3);
 	xs_pair_hits(ex, X);
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The bench (bench.c's bench_disk row calls these): the cases of each
+ * family, bare (the notes' formulas as plain functions on g = c, n, r)
+ * and the __float128 reference.
+ */
+
+static double
+dot(const double *a, const double *b)
+{
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/*
+ * A family's case k.  well: a random disk around 0 (|n| in [0.5, 2),
+ * r in [0.5, 2)), the ray from 2 to 6 away aimed at c + s r u (u a
+ * unit vector in the disk's plane, s in [0, 1.5): two thirds inside);
+ * far: the origin 1e8 to 1e16 away; surface: aimed at the rim (s = 1,
+ * rounded); huge and tiny: every length times 1e200 or 1e-300 (or n
+ * alone); grazing: d nearly in the plane; zerodir: axis-aligned n and
+ * d with zero components, small integers.
+ */
+void
+disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk)
+{
+	double c[3], n[3], o[3], d[3], u[3], w[3], q[3], r, s, sc = 1;
+	int i;
+
+	ref_unitvec(n);
+	ref_perp(n, u, w);
+	ref_scale3(n, ref_urange(0.5, 2));
+	ref_unitvec(c);
+	ref_scale3(c, ref_urange(0, 1));
+	r = ref_urange(0.5, 2);
+	s = strcmp(fam, "surface") == 0 ? 1 : ref_urange(0, 1.5);
+	ref_unitvec(o);
+	ref_scale3(o, strcmp(fam, "far") == 0 ? pow(10, ref_urange(8, 16)) :
+	    ref_urange(2, 6));
+	if (strcmp(fam, "grazing") == 0) {
+		/* from far along u, dropping by 2^-10 .. 2^-50 of the way */
+		for (i = 0; i < 3; i++)
+			o[i] = -4 * u[i] + ldexp(1, -(10 + k % 41)) * n[i];
+	}
+	if (strcmp(fam, "zerodir") == 0) {
+		ref_set3(n, 0, 0, 0);
+		n[k % 3] = 1 + k % 2;
+		ref_set3(c, k % 3, -(k % 2), 1);
+		r = 1 + k % 3;
+		ref_set3(o, c[0] + k % 4, c[1], c[2] + 3);
+		o[k % 3] = c[k % 3] + 3;
+		ref_set3(d, 0, 0, 0);
+		d[k % 3] = k & 4 ? 1 : -1;	/* along n: front or back */
+		if (k % 5 == 0)
+			d[(k + 1) % 3] = 1;	/* across it: parallel */
+	} else {
+		for (i = 0; i < 3; i++) {
+			q[i] = c[i] + s * r * u[i];
+			o[i] += c[i];
+			d[i] = q[i] - o[i];
+		}
+	}
+	if (strcmp(fam, "huge") == 0 || strcmp(fam, "tiny") == 0) {
+		sc = strcmp(fam, "huge") == 0 ? 1e200 : 1e-300;
+		if (k % 2)
+			ref_scale3(n, sc == 1e200 ? 1e300 : 1e-300);
+		else {
+			ref_scale3(c, sc);
+			ref_scale3(o, sc);
+			ref_scale3(d, sc);
+			r *= sc;
+		}
+	}
+	rc_ray_init(ray, o, d, 3);
+	memcpy(dk->c, c, sizeof dk->c);
+	memcpy(dk->n, n, sizeof dk->n);
+	dk->r = r;
+}
+
+/* The notes' t, or -1 for no hit in front: g = c, n, r. */
+static double
+bare_t(const double *o, const double *d, const double *g)
+{
+	const double *c = g, *n = g + 3;
+	double num = dot(n, c) - dot(n, o), den = dot(n, d), t, p, s = 0;
+	int i;
+
+	if (den == 0)
+		return -1;
+	t = num / den;
+	if (!(t >= 0))
+		return -1;
+	for (i = 0; i < 3; i++) {
+		p = o[i] + t * d[i] - c[i];
+		s += p * p;
+	}
+	return s <= g[6] * g[6] ? t : -1;
+}
+
+double
+disk_bare_hit(const double *o, const double *d, const double *g,
+    double *out)
+{
+	(void)out;
+	return bare_t(o, d, g) >= 0;
+}
+
+double
+disk_bare_t(const double *o, const double *d, const double *g, double *out)
+{
+	(void)out;
+	return bare_t(o, d, g);
+}
+
+double
+disk_bare_all(const double *o, const double *d, const double *g,
+    double *out)
+{
+	double t = bare_t(o, d, g), len;
+	int i;
+
+	if (t >= 0) {
+		len = sqrt(dot(g + 3, g + 3));
+		for (i = 0; i < 3; i++) {
+			out[i] = o[i] + t * d[i];
+			out[3 + i] = g[3 + i] / len;
+		}
+	}
+	return t;
+}
+
+#if REF_HAVE_Q
+/*
+ * The reference in __float128 (products of two doubles are exact, the
+ * sums rounded at 2^-113): den = n.d, num = -n.f (f = o - c), the rim's
+ * S = r^2 den^2 - |f den + num d|^2.  1 (skip) when den, num or S is
+ * within 2^-90 of its magnitude sum (the reference's own rounding could
+ * decide it) or t is beyond the double range; else *hit and *t, the
+ * nearest front t over [tmin, inf).
+ */
+int
+disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit, ref_q *t)
+{
+	const double *o = ray->o, *d = ray->d, *n = dk->n;
+	ref_q f[3], af[3], den = 0, aden = 0, num = 0, anum = 0, S, M, qq = 0,
+	    aqq = 0, r2;
+	int i;
+
+	*hit = 0;
+	for (i = 0; i < 3; i++) {
+		f[i] = (ref_q)o[i] - (ref_q)dk->c[i];
+		af[i] = ref_fabsq(f[i]);
+		den += (ref_q)n[i] * d[i];
+		aden += ref_fabsq((ref_q)n[i] * d[i]);
+		num -= (ref_q)n[i] * f[i];
+		anum += ref_fabsq((ref_q)n[i]) * af[i];
+	}
+	if (den == 0)
+		return 0;	/* parallel: no hit */
+	if (ref_fabsq(den) <= 0x1p-90 * aden ||
+	    ref_fabsq(num) <= 0x1p-90 * anum)
+		return 1;
+	for (i = 0; i < 3; i++) {
+		ref_q qi = f[i] * den + num * d[i];
+		ref_q ai = af[i] * aden + anum * ref_fabsq((ref_q)d[i]);
+
+		qq += qi * qi;
+		aqq += ai * ai;
+	}
+	r2 = (ref_q)dk->r * dk->r;
+	S = r2 * den * den - qq;
+	M = r2 * aden * aden + aqq;
+	if (ref_fabsq(S) <= 0x1p-90 * M)
+		return 1;
+	*t = num / den;
+	if (ref_fabsq(*t) > (ref_q)DBL_MAX)
+		return 1;
+	*hit = S >= 0 && *t >= ray->tmin;
+	return 0;
+}
+#endif

@@ -44,6 +44,8 @@ static const char help_text[] =
     "  cylinder     o, d, r (radius, default 1), c (center: a point on the\n"
     "               axis, default 0), axis (default 0,0,1), h (height: finite\n"
     "               and capped from c along axis); 3D only\n"
+    "  disk         o, d, c (center), n (normal), r (radius): the plane\n"
+    "               through c within r of c; 3D only\n"
     "  barycentric  A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
     "               lambdas of p in ABC\n"
     "Every primitive but barycentric takes the ray o (origin), d (direction),\n"

@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "ref.h"
 
 void	show_sphere(const struct exercise *ex, const struct opts *op);
 void	show_plane(const struct exercise *ex, const struct opts *op);
@@ -58,6 +59,19 @@ void	show_disk(const struct exercise *ex, const struct opts *op);
 void	json_disk(const struct exercise *ex);
 void	json_exact_disk(const struct exercise *ex);
 void	exact_disk(const struct exercise *ex, struct exact *X);
+/* its bench (bench.c's bench_disk row): family fam's case k, bare on
+   g = c, n, r, and (with __float128) the reference: 1 to skip the case */
+void	disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk);
+double	disk_bare_hit(const double *o, const double *d, const double *g,
+	    double *out);
+double	disk_bare_t(const double *o, const double *d, const double *g,
+	    double *out);
+double	disk_bare_all(const double *o, const double *d, const double *g,
+	    double *out);
+#if REF_HAVE_Q
+int	disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit,
+	    ref_q *t);
+#endif
 
 /*
  * For the hooks of a primitive's own file (cli/disk.c), the pieces the
