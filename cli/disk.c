@@ -88,6 +88,20 @@ bounds_disk(const union geom *g, double *lo, double *hi, double *slack)
 
 #define XV(f) (X ? &X->f : NULL)
 
+/* "     LABEL     = " (a leading newline first), lined up as out.c
+   prints the label (--ascii spells ² as ^2) */
+static void
+rim_col(const char *label)
+{
+	if (*label == '\n') {
+		out_c('\n');
+		label++;
+	}
+	out_s("     ");
+	out_pad(label, 10);
+	out_s("= ");
+}
+
 /* The rim step: |p - c|^2 against r^2, and where p lies. */
 static void
 show_rim(const struct exercise *ex, const struct exact *X, int inside)
@@ -96,11 +110,11 @@ show_rim(const struct exercise *ex, const struct exact *X, int inside)
 	int on;
 
 	out_s("5. inside the rim?  |p − c|² ≤ r²\n");
-	out_s("     p − c     = ");
+	rim_col("p − c");
 	show_xvec(XV(pc[0]), s->pc);
-	out_s("\n     |p − c|²  = ");
+	rim_col("\n|p − c|²");
 	show_xn(XV(dist2), s->dist2);
-	out_s("\n     r²        = ");
+	rim_col("\nr²");
 	show_xn(XV(r2), s->r2);
 	out_s("\n     ");
 	show_xd(XV(dist2), s->dist2);
