@@ -246,7 +246,7 @@ $(B)/test_verdict: tests/test_verdict.c $(XVOBJ) $(XVH) cli/ref.c cli/ref.h \
 # that have an FMA copy are compiled again; status.o and bz.o dispatch
 # nothing and are the library's own.
 NOFMA_SRC = lib/sphere.c lib/cylinder.c lib/plane.c lib/triangle.c \
-	lib/box.c lib/barycentric.c
+	lib/box.c lib/barycentric.c lib/disk.c
 $(B)/nofma/libraycalc.a: $(NOFMA_SRC) $(LIBH) $(B)/lib/status.o $(B)/lib/bz.o
 	@mkdir -p $(B)/nofma
 	@rm -f $@ $(B)/nofma/*.o; for f in $(NOFMA_SRC); do \

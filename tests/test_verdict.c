@@ -1026,7 +1026,7 @@ test_issue_cases(xvg *g)
 /* The sweep */
 
 /* share of the cases per primitive, per mille */
-static const int share[RC_NPRIM] = { 200, 150, 200, 170, 160, 120 };
+static const int share[RC_NPRIM] = { 180, 140, 180, 150, 150, 100, 100 };
 
 #define NKIND 64
 static struct kindstat {

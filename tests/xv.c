@@ -914,6 +914,54 @@ xv_plane(const rc_ray *ray, const rc_plane *pl, xv_case *k)
 }
 
 /*
+ * Disk (3D only): the plane through c with normal n.  den = d.n,
+ * num = (c - o).n; den = 0 is parallel (no hit, the ray in the plane
+ * included).  Else the line meets the plane at num/den, inside (the rim
+ * included) when den^2 |p - c|^2 = |f den + num d|^2 <= r^2 den^2, with
+ * f = o - c: the same comparison multiplied out, with no division.
+ */
+void
+xv_disk(const rc_ray *ray, const rc_disk *dk, xv_case *k)
+{
+	vec o, d, n, f, q;
+	xv_t num, den, r2;
+	int i;
+
+	if (ray_rules(k, RC_PRIM_DISK, ray, 1)) {
+		if (!finite_n(dk->c, 3) || !finite_n(dk->n, 3) ||
+		    !isfinite(dk->r))
+			viol(k, RC_ENONFINITE);
+		direction_rule(k, ray);
+		if (dk->n[0] == 0 && dk->n[1] == 0 && dk->n[2] == 0)
+			viol(k, RC_ENORMAL);
+		if (isfinite(dk->r) && !(dk->r > 0))
+			viol(k, RC_ERADIUS);
+	}
+	if (k->nviol)
+		return;
+	o = v_in(ray->o, 3);
+	d = v_in(ray->d, 3);
+	n = v_in(dk->n, 3);
+	f = v_sub(o, v_in(dk->c, 3));
+	den = v_dot(d, n);
+	num = xv_neg(v_dot(f, n));
+	if (xv_sgn(den) == 0) {
+		k->kase = RC_CASE_PARALLEL;
+		case_finish(k);
+		return;
+	}
+	for (i = 0; i < 3; i++)
+		q.x[i] = xv_add(xv_mul(f.x[i], den), xv_mul(num, d.x[i]));
+	r2 = xv_mul(xv_d(dk->r), xv_d(dk->r));
+	if (xv_cmp(v_dot(q, q), xv_mul(r2, xv_mul(den, den))) <= 0) {
+		k->kase = RC_CASE_INSIDE;
+		add_hit(k, lin(num, NULL, den));
+	} else
+		k->kase = RC_CASE_OUTSIDE;
+	case_finish(k);
+}
+
+/*
  * Triangle: N = (B-A) x (C-A); d.N = 0 is parallel.  The line meets the
  * plane at ((A-o).N)/(d.N), inside (edges included) when the edge
  * functions d.((B-o)x(C-o)), d.((C-o)x(A-o)), d.((A-o)x(B-o)) -- whose

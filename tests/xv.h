@@ -94,6 +94,7 @@ void	xv_plane(const rc_ray *ray, const rc_plane *pl, xv_case *k);
 void	xv_triangle(const rc_ray *ray, const rc_triangle *tri, xv_case *k);
 void	xv_box(const rc_ray *ray, const rc_box *bx, xv_case *k);
 void	xv_cylinder(const rc_ray *ray, const rc_cylinder *cy, xv_case *k);
+void	xv_disk(const rc_ray *ray, const rc_disk *dk, xv_case *k);
 
 /* The same case over another interval (front flags and verdict anew). */
 void	xv_interval(xv_case *k, double tmin, double tmax);

@@ -1515,6 +1515,121 @@ gen_bary(xvg *g, xv_input *in)
 	return name;
 }
 
+/* ------------------------------------------------------------------ */
+/* Disk */
+
+/*
+ * A disk from an exact configuration: u at integer distance r = |u|
+ * from the centre (a Pythagorean quadruple times m) and the normal
+ * n = u x v across it, so that c + u lies on the rim exactly.  The ray
+ * goes through that rim point, or with r one more or less (just inside
+ * or outside by a unit), through the centre, through c + u + w with
+ * w = n x u in the plane (beyond the rim), starts on the rim, or runs in
+ * the plane (d across n: parallel, or the ray in it).  Then rotated,
+ * translated, scaled by powers of two over the whole range (subnormal
+ * to 1e300) and nudged by ulps, as the other primitives' cases.
+ */
+static const char *
+gen_disk(xvg *g, xv_input *in)
+{
+	rc_disk *dk = &in->u.disk;
+	int kind = irand(g, 0, 6);
+	iv u, v, w, n, p, o, d, c, T;
+	int64_t r, m = irand(g, 1, 16), st = irand(g, -6, 6);
+	const char *name;
+	scales sc;
+	irot R;
+
+	in->prim = RC_PRIM_DISK;
+	memset(dk, 0, sizeof *dk);
+	if (kind == 0) {
+		int k = rexp(g) - 4;
+
+		random_ray(g, &in->ray, 3, k);
+		rvec(g, dk->c, k, chance(g, 30));
+		rvec(g, dk->n, rexp(g), chance(g, 30));
+		if (dk->n[0] == 0 && dk->n[1] == 0 && dk->n[2] == 0)
+			dk->n[2] = 1;
+		dk->r = fabs(rdouble(g, k - irand(g, -2, 60)));
+		if (!(dk->r > 0))
+			dk->r = 1;
+		if (chance(g, 50))
+			aim(&in->ray, dk->c, 3);
+		return "disk-random";
+	}
+	(void)pyth_point(g, u, 3, m, &r);
+	do {
+		irnd(g, v, 8, 3);
+		icross(n, u, v);
+	} while (izero(n, 3));
+	iset(c, 0, 0, 0);
+	icopy(p, u);
+	irnd_dir(g, d, 8, 3);
+	switch (kind) {
+	case 1:		/* through the rim */
+		name = "disk-rim";
+		break;
+	case 2:		/* the rim a unit farther or nearer */
+		r += irand(g, 0, 1) || r == 1 ? 1 : -1;
+		name = "disk-rim-unit";
+		break;
+	case 3:		/* through the centre */
+		iset(p, 0, 0, 0);
+		name = "disk-centre";
+		break;
+	case 4:		/* in the plane: parallel, or the ray in it */
+		icross(d, n, u);
+		if (chance(g, 50))
+			icopy(d, u);
+		name = "disk-graze";
+		break;
+	case 5:		/* from the rim */
+		st = 0;
+		name = "disk-origin-rim";
+		break;
+	default:	/* beyond the rim, in the plane */
+		icross(w, n, u);
+		iaxpy(p, u, 1, w);
+		name = "disk-beyond";
+		break;
+	}
+	iaxpy(o, p, -st, d);
+	if (kind == 4 && chance(g, 50))
+		iaxpy(o, o, irand(g, 0, 1) ? 1 : -1, n);
+	rot_pick(g, &R, 3);
+	rot_apply(&R, o);
+	rot_apply(&R, d);
+	rot_apply(&R, n);
+	r = ichk((wide)r * R.s);
+	itrans(g, T, ibits(o) > bitlen64(r) ? ibits(o) : bitlen64(r), 3, 40);
+	iaxpy(o, o, 1, T);
+	iaxpy(c, c, 1, T);
+	{
+		int bp = ibits(o) > ibits(c) ? ibits(o) : ibits(c);
+
+		if (bitlen64(r) > bp)
+			bp = bitlen64(r);
+		scales_pick(g, &sc, 0, bp, ibits(d), ibits(n), 0);
+	}
+	int_ray(&in->ray, o, d, &sc, 3, g);
+	place(dk->c, c, sc.kp, sc.ax, 1);
+	place(dk->n, n, sc.kn, sc.ax, -1);
+	dk->r = ix(r, sc.kp);
+	{
+		double *slot[11] = { &in->ray.o[0], &in->ray.o[1],
+		    &in->ray.o[2], &in->ray.d[0], &in->ray.d[1],
+		    &in->ray.d[2], &dk->c[0], &dk->c[1], &dk->n[0],
+		    &dk->n[2], &dk->r };
+
+		perturb(g, slot, 11, 40);
+	}
+	if (dk->n[0] == 0 && dk->n[1] == 0 && dk->n[2] == 0)
+		dk->n[2] = 1;
+	if (!(dk->r > 0))
+		dk->r = ix(1, sc.kp);
+	return name;
+}
+
 static const char *
 gen_any(xvg *g, int prim, xv_input *in)
 {
@@ -1529,6 +1644,8 @@ gen_any(xvg *g, int prim, xv_input *in)
 		return gen_box(g, in);
 	case RC_PRIM_CYLINDER:
 		return gen_cylinder(g, in);
+	case RC_PRIM_DISK:
+		return gen_disk(g, in);
 	default:
 		assert(prim == RC_PRIM_BARYCENTRIC);
 		return gen_bary(g, in);
@@ -1646,6 +1763,9 @@ xv_eval(const xv_input *in, xv_case *k)
 	case RC_PRIM_BOX:
 		xv_box(&in->ray, &in->u.box, k);
 		break;
+	case RC_PRIM_DISK:
+		xv_disk(&in->ray, &in->u.disk, k);
+		break;
 	default:
 		assert(in->prim == RC_PRIM_CYLINDER);
 		xv_cylinder(&in->ray, &in->u.cyl, k);
@@ -1662,7 +1782,8 @@ const unsigned xvc_masks[XVC_NMASK] = {
 };
 
 static const char *const prim_names[RC_NPRIM] = {
-	"sphere", "plane", "triangle", "box", "cylinder", "barycentric"
+	"sphere", "plane", "triangle", "box", "cylinder", "barycentric",
+	"disk"
 };
 
 static const char *const fam_ids[XVC_NFAM] = {
@@ -1774,7 +1895,8 @@ xvc_format_input(char *buf, size_t n, const xv_input *in)
 	sbuf b = { buf, n, 0 };
 	static const char *const pn[RC_NPRIM] = {
 		"RC_PRIM_SPHERE", "RC_PRIM_PLANE", "RC_PRIM_TRIANGLE",
-		"RC_PRIM_BOX", "RC_PRIM_CYLINDER", "RC_PRIM_BARYCENTRIC"
+		"RC_PRIM_BOX", "RC_PRIM_CYLINDER", "RC_PRIM_BARYCENTRIC",
+		"RC_PRIM_DISK"
 	};
 
 	assert(n > 0 && in->prim >= 0 && in->prim < RC_NPRIM);
@@ -1830,6 +1952,14 @@ xvc_format_input(char *buf, size_t n, const xv_input *in)
 		sb_d(&b, in->u.cyl.r);
 		sb_printf(&b, ", ");
 		sb_d(&b, in->u.cyl.h);
+		break;
+	case RC_PRIM_DISK:
+		sb_printf(&b, ".u.disk = { ");
+		sb_v(&b, in->u.disk.c);
+		sb_printf(&b, ", ");
+		sb_v(&b, in->u.disk.n);
+		sb_printf(&b, ", ");
+		sb_d(&b, in->u.disk.r);
 		break;
 	default:
 		sb_printf(&b, ".u.bary = { ");
@@ -2039,6 +2169,9 @@ call_kernel(const xv_input *in, unsigned need, rc_result *res)
 		    RC_METHOD_STABLE, res);
 	case RC_PRIM_BOX:
 		return rc_ray_box(&in->ray, &in->u.box, need,
+		    RC_METHOD_STABLE, res);
+	case RC_PRIM_DISK:
+		return rc_ray_disk(&in->ray, &in->u.disk, need,
 		    RC_METHOD_STABLE, res);
 	default:
 		assert(in->prim == RC_PRIM_CYLINDER);

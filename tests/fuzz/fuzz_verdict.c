@@ -21,6 +21,7 @@
  *           in this order: o[3] d[3] tmin tmax and then
  *             sphere c[3] r; plane n[3] D p[3]; triangle A[3] B[3] C[3];
  *             box min[3] max[3]; cylinder c[3] axis[3] r h;
+ *             disk c[3] n[3] r;
  *             barycentric A[3] B[3] C[3] P[3] (no ray: o.. are skipped).
  *           Any exponent; a NaN or an infinity is rejected here (the
  *           kernels' refusal of those is test_api's business).  Inputs
@@ -137,6 +138,11 @@ decode_raw(int prim, const uint8_t *p, size_t n, xv_input *in)
 	case RC_PRIM_BOX:
 		rd_vec(&r, in->u.box.min);
 		rd_vec(&r, in->u.box.max);
+		break;
+	case RC_PRIM_DISK:
+		rd_vec(&r, in->u.disk.c);
+		rd_vec(&r, in->u.disk.n);
+		in->u.disk.r = rd_next(&r);
 		break;
 	default:
 		rd_vec(&r, in->u.cyl.c);
