@@ -1025,8 +1025,15 @@ test_issue_cases(xvg *g)
 /* ------------------------------------------------------------------ */
 /* The sweep */
 
-/* share of the cases per primitive, per mille */
-static const int share[RC_NPRIM] = { 180, 140, 180, 150, 150, 100, 100 };
+/*
+ * Share of the cases per primitive, per mille of RC_SWEEP_CASES.  The
+ * first six (sphere to barycentric) make up the total, interleaved, from
+ * one generator; a primitive added after them (the disk) draws its
+ * share on top from a generator of its own, so that adding it leaves
+ * every case of the others as it was.
+ */
+#define NSWEEP6 (RC_PRIM_BARYCENTRIC + 1)
+static const int share[RC_NPRIM] = { 200, 150, 200, 170, 160, 120, 100 };
 
 #define NKIND 64
 static struct kindstat {
@@ -1135,30 +1142,38 @@ sweep(void)
 		if (*end || total < 0)
 			total = 1000000;
 	}
-	printf("# sweep: %ld cases%s, %d need masks each, seed 20240601\n",
-	    total, env && *env ? " (RC_SWEEP_CASES)" : "", XVC_NMASK);
+	for (p = 0; p < RC_NPRIM; p++) {
+		n[p] = total * share[p] / 1000;
+		if (p < NSWEEP6)
+			all += n[p];
+	}
+	n[0] += total - all;
+	for (p = NSWEEP6; p < RC_NPRIM; p++)
+		all += n[p];
+	printf("# sweep: %ld cases%s, %d need masks each, seed 20240601 "
+	    "(the disk's 20240608)\n", all, env && *env ?
+	    " (RC_SWEEP_CASES)" : "", XVC_NMASK);
 	xvc_init(&st, 0);
 	xvg_seed(&g, 20240601);
 	clock_gettime(CLOCK_MONOTONIC, &t0);
-	for (p = 0; p < RC_NPRIM; p++) {
-		n[p] = total * share[p] / 1000;
-		all += n[p];
-	}
-	n[0] += total - all;
 	/* interleaved, so that a shortened run still sees every primitive */
 	for (i = 0; i < total; i++) {
-		p = (int)(i % RC_NPRIM);
+		p = (int)(i % NSWEEP6);
 		if (st.cases[p] >= n[p]) {
-			for (p = 0; p < RC_NPRIM && st.cases[p] >= n[p]; p++)
+			for (p = 0; p < NSWEEP6 && st.cases[p] >= n[p]; p++)
 				;
-			if (p == RC_NPRIM)
+			if (p == NSWEEP6)
 				break;
 		}
 		sweep_one(&g, p);
 	}
+	xvg_seed(&g, 20240608);
+	for (p = NSWEEP6; p < RC_NPRIM; p++)
+		while (st.cases[p] < n[p])
+			sweep_one(&g, p);
 	clock_gettime(CLOCK_MONOTONIC, &t1);
 	sweep_report();
-	printf("# sweep: %ld cases in %.1f s:", total,
+	printf("# sweep: %ld cases in %.1f s:", all,
 	    (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec));
 	for (p = 0; p < RC_NPRIM; p++)
 		printf(" %s %ld (%ld disagreeing checks)", xvc_prim_name(p),
