@@ -747,7 +747,7 @@ elif ! bash -n "$COMP" >"$TMP/comp.err" 2>&1; then
 else
 	echo "ok completion-1 bash -n $COMP" >"$out"
 	i=1
-	for prim in sphere plane triangle box cylinder barycentric; do
+	for prim in sphere plane triangle box cylinder barycentric disk; do
 		i=$((i + 1))
 		# The names, without aliases, as raycalc lists them.
 		want=$("$B/raycalc" "$prim" zzz=1 2>&1 >/dev/null </dev/null |
@@ -772,7 +772,7 @@ else
 	# Every alias the completion offers is one raycalc knows.
 	i=$((i + 1))
 	bad=
-	for prim in sphere plane triangle box cylinder barycentric; do
+	for prim in sphere plane triangle box cylinder barycentric disk; do
 		for a in $(bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
 		    tr ' ' '\n' | sed -n 's/.*|//p'); do
 			"$B/raycalc" "$prim" "$a=1" 2>&1 >/dev/null </dev/null |
