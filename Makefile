@@ -186,7 +186,7 @@ $(B)/cli/xround.o: cli/xround.c $(CLIH)
 $(B)/cli/typed.o: cli/typed.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/typed.c
-$(B)/cli/disk.o: cli/disk.c $(CLIH)
+$(B)/cli/disk.o: cli/disk.c cli/svg.h $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/disk.c
 

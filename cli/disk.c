@@ -19,6 +19,13 @@
 #include "exact.h"
 #include "out.h"
 #include "prim.h"
+#include "svg.h"
+
+static double
+dot(const double *a, const double *b)
+{
+	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
 
 /* pv[] indices: the order of params_disk in prim.c */
 enum { DK_O, DK_D, DK_C, DK_N, DK_R };
@@ -284,17 +291,156 @@ exact_disk(const struct exercise *ex, struct exact *X)
 }
 
 /* ------------------------------------------------------------------ */
+/* The picture: edge-on and in the disk's plane (svg.h's flat views) */
+
+#define NRIM 32		/* points of the rim, for the fit and the edge */
+
+struct disk_pic {
+	const struct exercise *ex;
+	double rim[NRIM][3];	/* c + r (cos a u1 + sin a u2) */
+	const double *p;	/* the line's point on the plane, or NULL */
+};
+
+/* Edge-on: the plane a dashed line, the disk a thick stretch of it. */
+static void
+disk_edge(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct disk_pic *dp = vctx;
+	const rc_disk *dk = &dp->ex->g.disk;
+	double xy[2], lo = INFINITY, hi = -INFINITY, y = 0;
+	int i;
+
+	svg_plane_line(sv, pn, dk->n, dot(dk->n, dk->c), "stroke=\"#99a\" "
+	    "stroke-dasharray=\"6 3\"");
+	for (i = 0; i < NRIM; i++) {
+		svg_to_px(pn, dp->rim[i], xy);
+		lo = fmin(lo, xy[0]);
+		hi = fmax(hi, xy[0]);
+		y += xy[1] / NRIM;
+	}
+	svg_printf(sv, "<line class=\"primitive\" x1=\"%c\" y1=\"%c\" "
+	    "x2=\"%c\" y2=\"%c\" stroke=\"#225\" stroke-width=\"4\"/>\n", lo, y,
+	    fmax(hi, lo + 1), y);
+}
+
+/* In its plane: the disk, c, and p with its distance from c. */
+static void
+disk_flat(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct disk_pic *dp = vctx;
+	const struct exercise *ex = dp->ex;
+	const rc_disk *dk = &ex->g.disk;
+	const rc_disk_steps *st = &ex->res.steps.disk;
+	double c[2], xy[2];
+	char text[96];
+	int in = ex->res.kase == RC_CASE_INSIDE, right;
+
+	svg_to_px(pn, dk->c, c);
+	svg_printf(sv, "<circle class=\"primitive\" cx=\"%c\" cy=\"%c\" "
+	    "r=\"%c\" fill=\"#eef\" stroke=\"#225\" stroke-width=\"1.5\"/>\n",
+	    c[0], c[1], fmax(dk->r * svg_scale(pn), 1.5));
+	svg_mark(sv, pn, dk->c, "c", "center");
+	if (dp->p == NULL)
+		return;
+	svg_to_px(pn, dp->p, xy);
+	svg_printf(sv, "<line x1=\"%c\" y1=\"%c\" x2=\"%c\" y2=\"%c\" "
+	    "stroke=\"#777\" stroke-dasharray=\"3 3\"/>\n", c[0], c[1], xy[0],
+	    xy[1]);
+	if (ex->res.nhits > 0) {
+		const rc_hit *h = &ex->res.hits[0];
+
+		svg_printf(sv, "<circle class=\"hit\" data-t=\"%r\" "
+		    "data-x=\"%r\" data-y=\"%r\" data-z=\"%r\" cx=\"%c\" "
+		    "cy=\"%c\" r=\"4\" fill=\"#06c\"/>\n", h->t, h->point[0],
+		    h->point[1], h->point[2], xy[0], xy[1]);
+	} else
+		svg_printf(sv, "<path class=\"p-outside\" d=\"M%c %cl8 8m0 "
+		    "-8l-8 8\" stroke=\"#c00\" stroke-width=\"2\"/>\n",
+		    xy[0] - 4, xy[1] - 4);
+	if (svg_inset(pn))
+		return;
+	/* the labels on the side of p away from c, so that they stay in */
+	right = xy[0] > c[0];
+	snprintf(text, sizeof text, "p (%s: |p - c|^2 %s r^2)", in ?
+	    "inside" : "outside", in ? "<=" : ">");
+	svg_label(sv, xy[0] + (right ? -8 : 8), xy[1] + 16, right ? "end" :
+	    "start", text);
+	svg_printf(sv, "<text x=\"%c\" y=\"%c\" text-anchor=\"%s\" "
+	    "font-size=\"10\" fill=\"#555\">|p - c|^2 = %g, r^2 = %g</text>\n",
+	    xy[0] + (right ? -8 : 8), xy[1] + 30, right ? "end" : "start",
+	    st->dist2, st->r2);
+}
+
+/* A unit vector in the plane across the unit nu: the coordinate axis
+   most across nu, its part along nu taken out. */
+static void
+in_plane(const double *nu, double *u)
+{
+	double l;
+	int k = 0, i;
+
+	for (i = 1; i < 3; i++)
+		if (fabs(nu[i]) < fabs(nu[k]))
+			k = i;
+	for (i = 0; i < 3; i++)
+		u[i] = (i == k) - nu[k] * nu[i];
+	l = sqrt(dot(u, u));
+	for (i = 0; i < 3; i++)
+		u[i] /= l;
+}
+
+void
+svg_disk(const struct exercise *ex, struct svg *sv)
+{
+	const rc_disk *dk = &ex->g.disk;
+	struct disk_pic dp;
+	struct svg_flat fl;
+	double nu[3], u1[3], u2[3], m, l;
+	int i, j;
+
+	m = fmax(fabs(dk->n[0]), fmax(fabs(dk->n[1]), fabs(dk->n[2])));
+	for (i = 0; i < 3; i++)
+		nu[i] = dk->n[i] / m;
+	l = sqrt(dot(nu, nu));
+	for (i = 0; i < 3; i++)
+		nu[i] /= l;
+	in_plane(nu, u1);
+	u2[0] = nu[1] * u1[2] - nu[2] * u1[1];
+	u2[1] = nu[2] * u1[0] - nu[0] * u1[2];
+	u2[2] = nu[0] * u1[1] - nu[1] * u1[0];
+	memset(&dp, 0, sizeof dp);
+	dp.ex = ex;
+	for (j = 0; j < NRIM; j++) {
+		double a = 6.283185307179586 * j / NRIM;	/* 2 pi */
+
+		for (i = 0; i < 3; i++)
+			dp.rim[j][i] = dk->c[i] + dk->r * (cos(a) * u1[i] +
+			    sin(a) * u2[i]);
+	}
+	if (ex->res.kase != RC_CASE_PARALLEL &&
+	    isfinite(ex->res.steps.disk.plane.t))
+		dp.p = ex->res.steps.disk.point;
+	memset(&fl, 0, sizeof fl);
+	fl.n = dk->n;
+	fl.q0 = dk->c;
+	fl.e1 = u1;
+	fl.fit = (const double (*)[3])dp.rim;
+	fl.nfit = NRIM;
+	fl.p = dp.p;
+	fl.edge = disk_edge;
+	fl.flat = disk_flat;
+	fl.ctx = &dp;
+	fl.edge_title = "edge-on: the ray meets the disk's plane";
+	fl.flat_title = "the disk's plane: |p - c| against r";
+	svg_flat_views(sv, ex, &fl);
+}
+
+/* ------------------------------------------------------------------ */
 /*
  * The bench (bench.c's bench_disk row calls these): the cases of each
  * family, bare (the notes' formulas as plain functions on g = c, n, r)
  * and the __float128 reference.
  */
-
-static double
-dot(const double *a, const double *b)
-{
-	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
 
 /*
  * A family's case k.  well: a random disk around 0 (|n| in [0.5, 2),

@@ -412,7 +412,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		"disk", NULL, params_disk, RC_PRIM_DISK, 0, NULL, NULL,
 		build_disk, kernel_disk, run_ray, hit_ray, show_disk,
 		brief_ray, json_hits_ray, json_disk, json_exact_disk,
-		exact_disk, bounds_disk, &bench_disk, NULL
+		exact_disk, bounds_disk, &bench_disk, svg_disk
 	},
 };
 

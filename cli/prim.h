@@ -59,6 +59,7 @@ void	show_disk(const struct exercise *ex, const struct opts *op);
 void	json_disk(const struct exercise *ex);
 void	json_exact_disk(const struct exercise *ex);
 void	exact_disk(const struct exercise *ex, struct exact *X);
+void	svg_disk(const struct exercise *ex, struct svg *sv);
 /* its bench (bench.c's bench_disk row): family fam's case k, bare on
    g = c, n, r, and (with __float128) the reference: 1 to skip the case */
 void	disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk);

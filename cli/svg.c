@@ -201,13 +201,11 @@ put_ans(struct svg *sv, double x)
  * percent sign.
  */
 static void
-sv_f(struct svg *sv, const char *fmt, ...)
+sv_vf(struct svg *sv, const char *fmt, va_list ap)
 {
-	va_list ap;
 	char b[32];
 	const char *p;
 
-	va_start(ap, fmt);
 	for (p = fmt; *p; p++) {
 		const char *q = strchr(p, '%');
 
@@ -247,6 +245,15 @@ sv_f(struct svg *sv, const char *fmt, ...)
 			break;
 		}
 	}
+}
+
+static void
+sv_f(struct svg *sv, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	sv_vf(sv, fmt, ap);
 	va_end(ap);
 }
 
@@ -1631,4 +1638,93 @@ svg_write(const struct exercise *ex, const struct opts *op, const char *path,
 	}
 	free(tmp);
 	return 0;
+}
+
+/* ------------------------------------------------------------------ */
+/*
+ * For a primitive's own file (svg.h): the two views of a flat
+ * primitive, as the triangle has them, and the pieces to draw in them.
+ */
+
+void
+svg_printf(struct svg *sv, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	sv_vf(sv, fmt, ap);
+	va_end(ap);
+}
+
+void
+svg_to_px(const struct panel *pn, const double *p, double *xy)
+{
+	to_px(pn, p, xy);
+}
+
+double
+svg_scale(const struct panel *pn)
+{
+	return pn->s;
+}
+
+int
+svg_inset(const struct panel *pn)
+{
+	return pn->inset;
+}
+
+void
+svg_mark(struct svg *sv, const struct panel *pn, const double *p,
+    const char *name, const char *cls)
+{
+	point_mark(sv, pn, p, name, cls);
+}
+
+void
+svg_label(struct svg *sv, double x, double y, const char *anchor,
+    const char *text)
+{
+	label(sv, x, y, anchor, text);
+}
+
+void
+svg_plane_line(struct svg *sv, const struct panel *pn, const double *n,
+    double k, const char *attrs)
+{
+	draw_plane_line(sv, pn, n, k, attrs);
+}
+
+/*
+ * Edge-on (the normal up, d across it to the right: the ray and its
+ * hits drawn) and in the plane (centred on fl->q0, with fl->e1 and
+ * n x e1 as its axes; only the hits of the ray), each fitted to the
+ * points fl->fit and the hits, and fl->p in the plane's view.
+ */
+void
+svg_flat_views(struct svg *sv, const struct exercise *ex,
+    const struct svg_flat *fl)
+{
+	struct figure f[2];
+	double nu[3], e2[3];
+	int i, j;
+
+	assert(fl->nfit >= 1);
+	(void)unit3(fl->n, nu);
+	figure_init(&f[0], fl->edge, fl->ctx, fl->edge_title);
+	view_edge_on(&f[0].v, &ex->ray, nu);
+	figure_init(&f[1], fl->flat, fl->ctx, fl->flat_title);
+	f[1].ray = 0;
+	cross3(nu, fl->e1, e2);
+	memcpy(f[1].v.q0, fl->q0, sizeof f[1].v.q0);
+	memcpy(f[1].v.e1, fl->e1, sizeof f[1].v.e1);
+	memcpy(f[1].v.e2, e2, sizeof e2);
+	for (i = 0; i < 2; i++) {
+		for (j = 0; j < fl->nfit; j++)
+			bb_point(&f[i].prim, &f[i].v, fl->fit[j]);
+		if (fl->p)
+			bb_point(&f[i].all, &f[i].v, fl->p);
+	}
+	figure_ray(&f[0], ex);
+	panels(sv, f, 2);
 }

@@ -19,4 +19,41 @@
 int	svg_write(const struct exercise *ex, const struct opts *op,
 	    const char *path, char *err, size_t n);
 
+/*
+ * For the svg hook of a primitive's own file (cli/disk.c): a flat
+ * primitive's two views, as the triangle's, and what to draw in them.
+ * A draw function is called per panel (and for an inset) with the
+ * panel; svg_to_px maps a point to its pixels there, svg_scale is its
+ * pixels per unit, svg_inset says the panel is the small inset;
+ * svg_printf writes SVG as svg.c's own writer does (%c a pixel, %g a
+ * label number, %r a number exactly, %s markup, %e escaped text, %d).
+ */
+struct panel;
+typedef void svg_draw_fn(struct svg *sv, const struct panel *pn,
+    const void *ctx);
+struct svg_flat {
+	const double *n;	/* the plane's normal, any length */
+	const double *q0;	/* a point of the plane: the plane view's centre */
+	const double *e1;	/* a unit vector in the plane: its x axis */
+	const double (*fit)[3];	/* nfit points of the primitive, fitted */
+	int nfit;
+	const double *p;	/* the line's point on the plane, or NULL */
+	svg_draw_fn *edge, *flat;	/* what each view draws */
+	const void *ctx;
+	const char *edge_title, *flat_title;
+};
+void	svg_flat_views(struct svg *sv, const struct exercise *ex,
+	    const struct svg_flat *fl);
+void	svg_printf(struct svg *sv, const char *fmt, ...);
+void	svg_to_px(const struct panel *pn, const double *p, double *xy);
+double	svg_scale(const struct panel *pn);
+int	svg_inset(const struct panel *pn);
+/* a dot with its name (class cls), a label, the plane n.p = k's line */
+void	svg_mark(struct svg *sv, const struct panel *pn, const double *p,
+	    const char *name, const char *cls);
+void	svg_label(struct svg *sv, double x, double y, const char *anchor,
+	    const char *text);
+void	svg_plane_line(struct svg *sv, const struct panel *pn,
+	    const double *n, double k, const char *attrs);
+
 #endif

@@ -347,3 +347,28 @@ test disk-9.7 non-finite number
 $ raycalc disk o=0,0,0 d=1,0,0 c=0,0,0 n=0,0,1 r=1e400
 !~ raycalc: r=1e400:
 ? 2
+
+# --- 10. the picture (--svg) ------------------------------------------------
+# As 1.1: the hit t = 4 at (1,1,1), drawn edge-on and in the disk's plane.
+test disk-10.1 svg: the hit carries its t and point, in both views
+$ raycalc --svg=- disk o=1,1,5 d=0,0,-1 c=1,2,1 n=0,0,1 r=2 | grep -c 'class="hit" data-t="4" data-x="1" data-y="1" data-z="1"'
+> 2
+? 0
+
+# As 2.1: p = (3,0,0) beyond the rim (9 > 4): no hit, p crossed out.
+test disk-10.2 svg: a point beyond the rim is crossed out, no hit drawn
+$ raycalc --svg=- disk o=3,0,5 d=0,0,-1 c=0,0,0 n=0,0,1 r=2
+~ class="p-outside"
+~ |p - c|^2 = 9, r^2 = 4
+? 1
+
+# As 4.1: parallel, no point on the plane to draw.
+test disk-10.3 svg: parallel, the disk alone
+$ raycalc --svg=- disk o=0,0,1 d=1,0,0 c=0,0,0 n=0,0,1 r=5 | grep -c -e 'class="hit"' -e 'p-outside'
+> 0
+? 1
+
+test disk-10.4 svg: the same bytes twice, no NaN
+$ a=$(raycalc --svg=- disk o=1,1,5 d=0,-0.2,-1 c=1,2,1 n=0,0.3,1 r=2); b=$(raycalc --svg=- disk o=1,1,5 d=0,-0.2,-1 c=1,2,1 n=0,0.3,1 r=2); [ "$a" = "$b" ] && printf '%s\n' "$a" | grep -c -i nan
+> 0
+? 1
