@@ -138,6 +138,34 @@ show_rim(const struct exercise *ex, const struct exact *X, int inside)
 	}
 }
 
+/*
+ * Step 6, the unit normal n/|n| of the hit, as the library makes it.
+ * The exercise as typed (typed.c) may have a hit that the library's
+ * doubles do not (a point on the rim as typed, 3/5 and 4/5, is just
+ * outside it for the doubles 0.6 and 0.8); typed.c fills in the normal
+ * of such a hit for the primitives it knows, not for the disk, so it is
+ * made here, on a copy.
+ */
+static void
+show_normal(const struct exercise *ex, int sg)
+{
+	struct exercise nx = *ex;
+	const double *n = ex->g.disk.n;
+	double m, u[3], l;
+	int i;
+
+	m = fmax(fabs(n[0]), fmax(fabs(n[1]), fabs(n[2])));
+	for (i = 0; i < 3; i++)
+		u[i] = n[i] / m;
+	l = sqrt(dot(u, u));
+	for (i = 0; i < 3; i++)
+		u[i] /= l;
+	if (nx.res.nhits > 0 && dot(nx.res.hits[0].normal,
+	    nx.res.hits[0].normal) == 0)
+		memcpy(nx.res.hits[0].normal, u, sizeof u);
+	show_flat_normal(&nx, 6, "n̂ = n/|n|", sg);
+}
+
 void
 show_disk(const struct exercise *ex, const struct opts *op)
 {
@@ -200,8 +228,7 @@ show_disk(const struct exercise *ex, const struct opts *op)
 		out_s("miss: the ray meets the plane outside the disk\n");
 		return;
 	}
-	show_flat_normal(ex, 6, "n̂ = n/|n|", show_xsgn(XV(den),
-	    s->plane.den));
+	show_normal(ex, show_xsgn(XV(den), s->plane.den));
 	show_verdict(ex, 7, "disk");
 }
 

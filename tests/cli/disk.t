@@ -127,6 +127,25 @@ $ raycalc --no-exact --method=textbook -q disk o=0.6,0.8,-5 d=0,0,1 c=0,0,0 n=0,
 > 5 0.6 0.8 0
 ? 0
 
+# The derivation follows the exercise as typed and says that the doubles
+# disagree; the hit the doubles do not have still gets its normal
+# n/|n| = (0,0,1).
+test disk-3.8 rim as typed: the note, and the normal of the typed hit
+$ raycalc --ascii disk o=0.6,0.8,-5 d=0,0,1 c=0,0,0 n=0,0,1 r=1
+~ (case: exact inside, library outside;
+~      p - c     = (3/5, 4/5, 0) = (0.6, 0.8, 0)
+~      1 = r^2: p lies on the rim, which counts   -> inside the disk
+~      n^ = (0, 0, 1)   d*n^ > 0: back face
+~ hit: t = 5 at (0.6, 0.8, 0)
+? 0
+
+test disk-3.9 rim as typed, JSON: the library's doubles, and the exact case
+$ raycalc --json disk o=0.6,0.8,-5 d=0,0,1 c=0,0,0 n=0,0,1 r=1
+~ "hit":false,"hits":[]
+~ "exact":{"D":"0","numerator":"5","denominator":"1","case":"inside","t":"5","point":["3/5","4/5","0"],"distance2":"1","r2":"1","inside":true}
+~ "exact_disagreement_reason":"inputs_rounded"
+? 1
+
 # 3,4,5 at 1e300 and at subnormal 1e-320: t = 1 (o_z = -1, d = z),
 # p = (3s, 4s, 0), |p|^2 = 25 s^2 = r^2 as typed; on the doubles too
 # (Python: F(3e300)**2 + F(4e300)**2 <= F(5e300)**2, and the same at
