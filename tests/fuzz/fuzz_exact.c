@@ -122,6 +122,11 @@ words_of(const xv_input *in)
 		if (in->u.cyl.h > 0)
 			word("h", &in->u.cyl.h, 1);
 		break;
+	case RC_PRIM_DISK:
+		word("c", in->u.disk.c, 3);
+		word("n", in->u.disk.n, 3);
+		word("r", &in->u.disk.r, 1);
+		break;
 	default:
 		word("A", in->u.bary.A, dim);
 		word("B", in->u.bary.B, dim);
@@ -196,7 +201,7 @@ int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	static const char *const names[RC_NPRIM] = { "sphere", "plane",
-	    "triangle", "box", "cylinder", "barycentric" };
+	    "triangle", "box", "cylinder", "barycentric", "disk" };
 	static struct exact X;
 	struct exercise ex;
 	struct input inp;
