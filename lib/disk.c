@@ -34,17 +34,24 @@
  * evaluated exactly.  Computed in double, M's terms are all >= 0 and
  * each has at most 9 roundings, so fl(M) >= M (1 - gamma(9)): the error
  * is below gamma(9)/(1 - gamma(9)) fl(M) < 9.001 u fl(M), and 10 u fl(M),
- * rounded once more (a factor 1 - u), still exceeds it.
+ * rounded twice more (the product and the sum with DISK_SLACK, each a
+ * factor of at least 1 - u), still exceeds it.
  *
  * Underflow: the model above holds for products that do not underflow;
  * one that does adds an absolute error eta <= 2^-1075 (a sum or
  * difference of doubles that underflows is exact).  The filter runs only
- * when every input is at most 2^100 in magnitude (so |f| <= 2^101 and
- * nothing overflows: M < 2^(6 * 101 + 8)), and an eta at one of the 20
- * products is multiplied along its path by at most 5 more factors of at
- * most 2^101 each (times 2 for a square): the sum of them all is below
- * 20 * 2 * 2^-1075 * 2^505 * (1 + 2^-40) < 2^-564.  DISK_SLACK = 2^-500
- * covers it.
+ * when every input is at most 2^100 in magnitude, so |f| <= 2^101, every
+ * magnitude is below 2^(101 k + 8) at a node of degree k, and nothing
+ * overflows (M < 2^(6 * 101 + 8)).  An eta at a product of degree k
+ * (there are 20: 6 in g, 6 in q, 3 squares, 3 in n.d, r n.d and its
+ * square) reaches S times the partial derivative of S by that node, a
+ * polynomial of degree 6 - k <= 5 whose magnitude is below
+ * 2^8 2^(101 (6 - k)) (for a node of g: 2 * 3 |q| |n| <= 2^(4 * 101 + 8)),
+ * to first order; the products of two etas, or of an eta and a
+ * rounding, are smaller still.  Altogether below
+ * 20 * 2^8 * 2^505 * 2^-1075 (1 + 2^-40) < 2^-557, and the same for the
+ * products of M that underflow (fl(M) can come out that much lower).
+ * DISK_SLACK = 2^-500 covers both.
  */
 #define DISK_SLACK 0x1p-500
 #define DISK_BITS_MAX 0x4630000000000000ull	/* rc__abits(0x1p100) */
