@@ -26,9 +26,9 @@
 #include "raycalc.h"
 #include "check.h"
 
-enum { SPHERE, CYLINDER, PLANE, TRIANGLE, BOX, BARY, NPRIM };
+enum { SPHERE, CYLINDER, PLANE, TRIANGLE, BOX, BARY, DISK, NPRIM };
 static const char *const pname[NPRIM] = {
-	"sphere", "cylinder", "plane", "triangle", "box", "bary"
+	"sphere", "cylinder", "plane", "triangle", "box", "bary", "disk"
 };
 /* Methods each kernel documents, -1 ended. */
 static const int methods[NPRIM][6] = {
@@ -39,6 +39,7 @@ static const int methods[NPRIM][6] = {
 	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_MT, -1 },
 	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, RC_METHOD_INVERSE, -1 },
 	{ RC_METHOD_STABLE, -1 },	/* rc_barycentric has no method */
+	{ RC_METHOD_STABLE, RC_METHOD_TEXTBOOK, -1 },
 };
 
 /* Every input of every kernel, so that a row can name a field. */
@@ -52,6 +53,7 @@ struct args {
 	double A[3], B[3], C[3], P[3];
 	int bdim;
 	unsigned need;
+	rc_disk dk;
 };
 
 /* Valid inputs that hit: each row changes one thing. */
@@ -66,7 +68,8 @@ base(struct args *a)
 		{ { -1, -1, 0 }, { 4, 0, 0 }, { 0, 4, 0 } },
 		{ { -1, -1, -1 }, { 1, 1, 1 } },
 		{ 0, 0, 0 }, { 4, 0, 0 }, { 0, 4, 0 }, { 1, 1, 0 },
-		3, RC_NEED_EVERYTHING
+		3, RC_NEED_EVERYTHING,
+		{ { 0, 0, 0 }, { 0, 0, 1 }, 1 }
 	};
 
 	*a = b;
@@ -96,6 +99,9 @@ call(int prim, const struct args *a, int method, unsigned nul, void *res)
 		    method, r);
 	case BOX:
 		return rc_ray_box(ray, (nul & 2) ? NULL : &a->box, a->need,
+		    method, r);
+	case DISK:
+		return rc_ray_disk(ray, (nul & 2) ? NULL : &a->dk, a->need,
 		    method, r);
 	default:
 		return rc_barycentric((nul & 1) ? NULL : a->A,
@@ -231,6 +237,8 @@ static const struct field fields[NPRIM][7] = {
 	{ F("o", ray.o, 3), F("d", ray.d, 3), F("min", box.min, 3),
 	    F("max", box.max, 3) },
 	{ F("A", A, 3), F("B", B, 3), F("C", C, 3), F("P", P, 3) },
+	{ F("o", ray.o, 3), F("d", ray.d, 3), F("c", dk.c, 3), F("n", dk.n, 3),
+	    F("r", dk.r, 1) },
 };
 
 static double *
@@ -262,8 +270,11 @@ dense(struct args *a)
 		a->cy.c[i] = 0.125 * (i + 1);
 		a->cy.axis[i] = w[i];
 		a->pl.n[i] = n[i];
+		a->dk.c[i] = 0.125 * (i + 1);
+		a->dk.n[i] = n[i];
 	}
 	a->pl.D = 1;
+	a->dk.r = 4;
 }
 
 /*
@@ -348,7 +359,7 @@ null_rows(int prim)
 	row(prim, &a, NUL_RES | 1, RC_ENULL, -1, "all NULL: RC_ENULL");
 }
 
-/* Rows common to the five ray kernels. */
+/* Rows common to the ray kernels. */
 static void
 ray_rows(int prim)
 {
@@ -686,6 +697,50 @@ bary_rows(void)
 }
 
 static void
+disk_rows(void)
+{
+	struct args a;
+
+	base(&a);
+	a.dk.r = 0;
+	row(DISK, &a, 0, RC_ERADIUS, -1, "r = 0: RC_ERADIUS");
+	base(&a);
+	a.dk.r = -0.0;
+	row(DISK, &a, 0, RC_ERADIUS, -1, "r = -0: RC_ERADIUS");
+	base(&a);
+	a.dk.r = -1;
+	row(DISK, &a, 0, RC_ERADIUS, -1, "r = -1: RC_ERADIUS");
+	base(&a);
+	a.dk.n[0] = a.dk.n[1] = a.dk.n[2] = 0;
+	row(DISK, &a, 0, RC_ENORMAL, -1, "n = 0: RC_ENORMAL");
+	base(&a);
+	a.dk.n[2] = -0.0;
+	row(DISK, &a, 0, RC_ENORMAL, -1, "n = (0, 0, -0): RC_ENORMAL");
+	base(&a);
+	a.dk.r = 4.9406564584124654e-324;
+	row(DISK, &a, 0, RC_OK, -1, "r subnormal: RC_OK, no NaN");
+	base(&a);
+	a.dk.r = DBL_MAX;
+	a.dk.n[2] = DBL_MAX;
+	row(DISK, &a, 0, RC_OK, -1, "r, n at DBL_MAX: RC_OK, no NaN");
+	base(&a);
+	a.dk.n[2] = 4.9406564584124654e-324;
+	row(DISK, &a, 0, RC_OK, -1, "n subnormal: RC_OK, no NaN");
+	base(&a);
+	a.ray.dim = 2;
+	row(DISK, &a, 0, RC_EDIM, -1, "dim 2: RC_EDIM (3D only)");
+	base(&a);
+	a.ray.d[2] = 0;
+	a.ray.d[0] = 1;
+	row(DISK, &a, 0, RC_OK, -1, "parallel: RC_OK");
+	base(&a);
+	a.ray.o[2] = 0;
+	a.ray.d[2] = 0;
+	a.ray.d[0] = 1;
+	row(DISK, &a, 0, RC_OK, -1, "the ray in the plane: RC_OK");
+}
+
+static void
 name_rows(void)
 {
 	static const int bad[] = { -1, INT_MIN, INT_MAX };
@@ -770,7 +825,7 @@ main(void)
 		if (p != BARY)
 			ray_rows(p);
 		nonfinite_rows(p, 3);
-		if (p != CYLINDER && p != TRIANGLE) {
+		if (p != CYLINDER && p != TRIANGLE && p != DISK) {
 			nonfinite_rows(p, 2);
 			ignored_z_rows(p);
 		}
@@ -781,6 +836,7 @@ main(void)
 	triangle_rows();
 	box_rows();
 	bary_rows();
+	disk_rows();
 	name_rows();
 	CHECK_EXIT();
 }
