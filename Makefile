@@ -27,10 +27,10 @@ LDLIBS = -lm
 B = build
 LIBH = lib/raycalc.h lib/internal.h lib/dd.h lib/numeric.h lib/bz.h
 LIBSRC = lib/status.c lib/bz.c lib/sphere.c lib/cylinder.c \
-	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
+	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c lib/disk.c
 LIBOBJ = $(B)/lib/status.o $(B)/lib/bz.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
-	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
+	$(B)/lib/box.o $(B)/lib/barycentric.o $(B)/lib/disk.o $(LIBFMA)
 # The FMA copies of the kernels (lib/internal.h, RC_DISPATCH): built with
 # -mfma where the compiler targets x86-64 and can; otherwise empty.
 LIBFMA = $(B)/lib/sphere_fma.o \
@@ -39,14 +39,15 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
-	cli/big.h cli/obj.h cli/xround.h cli/jw.h
+	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o $(B)/cli/jw.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/obj.o $(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o \
-	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o $(B)/cli/typed.o
+	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o $(B)/cli/typed.o \
+	$(B)/cli/disk.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
@@ -84,6 +85,8 @@ $(B)/lib/box.o: lib/box.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/box.c
 $(B)/lib/barycentric.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/barycentric.c
+$(B)/lib/disk.o: lib/disk.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/disk.c
 $(B)/lib/sphere_fma.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
 	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
 	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/sphere.c"; \
@@ -186,6 +189,9 @@ $(B)/cli/typed.o: cli/typed.c $(CLIH)
 $(B)/cli/jw.o: cli/jw.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/jw.c
+$(B)/cli/disk.o: cli/disk.c cli/svg.h $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/disk.c
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
@@ -199,7 +205,7 @@ TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/out.o $(B)/cli/jw.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
 	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o \
-	$(B)/cli/xround.o $(B)/cli/typed.o
+	$(B)/cli/xround.o $(B)/cli/typed.o $(B)/cli/disk.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
     $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
@@ -243,7 +249,7 @@ $(B)/test_verdict: tests/test_verdict.c $(XVOBJ) $(XVH) cli/ref.c cli/ref.h \
 # that have an FMA copy are compiled again; status.o and bz.o dispatch
 # nothing and are the library's own.
 NOFMA_SRC = lib/sphere.c lib/cylinder.c lib/plane.c lib/triangle.c \
-	lib/box.c lib/barycentric.c
+	lib/box.c lib/barycentric.c lib/disk.c
 $(B)/nofma/libraycalc.a: $(NOFMA_SRC) $(LIBH) $(B)/lib/status.o $(B)/lib/bz.o
 	@mkdir -p $(B)/nofma
 	@rm -f $@ $(B)/nofma/*.o; for f in $(NOFMA_SRC); do \
@@ -369,7 +375,8 @@ FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict obj exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c cli/jw.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
-	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c
+	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c \
+	cli/disk.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

@@ -360,13 +360,21 @@ brief_bary(const struct exercise *ex, int digits)
 }
 
 /* ------------------------------------------------------------------ */
+/* disk: centre c, normal n, radius r > 0 (3D; the hooks in disk.c) */
+
+static const struct pdef params_disk[] = {
+	RAY_OD, { "c", "center", K_VEC, 0 }, { "n", "normal", K_VEC, 0 },
+	{ "r", "radius", K_NUM, 0 }, RAY_T, END
+};
+
+/* ------------------------------------------------------------------ */
 
 #define TRI_DEGENERATE "triangle is degenerate (A, B and C are collinear " \
 	"or coincide)"
 
 /* the bench's rows of each primitive (bench.c) */
 extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
-    bench_box, bench_cylinder;
+    bench_box, bench_cylinder, bench_disk;
 
 /*
  * The rows, each by field name (cli.h documents every hook): a hook left
@@ -504,6 +512,26 @@ const struct prim_desc prims[RC_NPRIM] = {
 		.json_exact = json_exact_bary,
 		.exact = exact_bary,
 		.svg = svg_bary
+	},
+	[RC_PRIM_DISK] = {
+		.name = "disk",
+		.params = params_disk,
+		.lib = RC_PRIM_DISK,
+		.build = build_disk,
+		.kernel = kernel_disk,
+		.run = run_ray,
+		.hit = hit_ray,
+		.text = show_disk,
+		.brief = brief_ray,
+		.json_hits = json_hits_ray,
+		.json_steps = json_disk,
+		.json_exact = json_exact_disk,
+		.exact = exact_disk,
+		.typed_steps = typed_steps_disk,
+		.typed_normal = typed_normal_disk,
+		.bounds = bounds_disk,
+		.bench = &bench_disk,
+		.svg = svg_disk
 	},
 };
 

@@ -20,9 +20,9 @@
 #include "xround.h"
 
 /* *x = v rounded, if v is valid and its double finite; else unchanged.
-   1 when set. */
-static int
-rnd(const xs *v, double *x)
+   1 when set (prim.h: typed_round, for a primitive's own typed hooks). */
+int
+typed_round(const xs *v, double *x)
 {
 	double y;
 
@@ -122,7 +122,7 @@ typed_normal_triangle(const struct exercise *ex, const struct exact *X,
 	memcpy(h->normal, ex->res.steps.triangle.normal, sizeof h->normal);
 	unit(h->normal, 3);
 	for (j = 0; j < 3; j++)
-		(void)rnd(&X->bary[j], &h->bary[j]);
+		(void)typed_round(&X->bary[j], &h->bary[j]);
 	(void)i;
 }
 
@@ -162,7 +162,7 @@ typed_steps_sphere(const struct exercise *ex, const struct exact *X,
 	if (ex->method == RC_METHOD_GEOMETRIC)
 		return;
 	for (i = 0; i < X->nroots; i++)
-		(void)rnd(&X->root[i], &r->steps.sphere.t[i]);
+		(void)typed_round(&X->root[i], &r->steps.sphere.t[i]);
 }
 
 void
@@ -173,13 +173,13 @@ typed_steps_cylinder(const struct exercise *ex, const struct exact *X,
 
 	(void)ex;
 	for (i = 0; i < X->nroots; i++) {
-		(void)rnd(&X->root[i], &r->steps.cylinder.q.t[i]);
-		(void)rnd(&X->s[i], &r->steps.cylinder.s[i]);
+		(void)typed_round(&X->root[i], &r->steps.cylinder.q.t[i]);
+		(void)typed_round(&X->s[i], &r->steps.cylinder.s[i]);
 		r->steps.cylinder.side_ok[i] = X->side_ok[i];
 	}
 	for (i = 0; i < 2 && X->caps; i++) {
-		(void)rnd(&X->t_cap[i], &r->steps.cylinder.t_cap[i]);
-		(void)rnd(&X->rho2[i], &r->steps.cylinder.rho2[i]);
+		(void)typed_round(&X->t_cap[i], &r->steps.cylinder.t_cap[i]);
+		(void)typed_round(&X->rho2[i], &r->steps.cylinder.rho2[i]);
 		r->steps.cylinder.cap_ok[i] = X->cap_ok[i];
 	}
 }
@@ -190,7 +190,7 @@ typed_steps_plane(const struct exercise *ex, const struct exact *X,
 {
 	(void)ex;
 	if (X->kase == RC_CASE_ONE)
-		(void)rnd(&X->t, &r->steps.plane.t);
+		(void)typed_round(&X->t, &r->steps.plane.t);
 }
 
 void
@@ -202,11 +202,11 @@ typed_steps_triangle(const struct exercise *ex, const struct exact *X,
 	if (ex->method == RC_METHOD_MT || X->kase == RC_CASE_PARALLEL)
 		return;
 	r->steps.triangle.inside = X->inside;
-	(void)rnd(&X->t, &r->steps.triangle.t);
+	(void)typed_round(&X->t, &r->steps.triangle.t);
 	for (i = 0; i < 3; i++) {
-		(void)rnd(&X->P[i], &r->steps.triangle.p[i]);
-		(void)rnd(&X->bary[i], &r->steps.triangle.bary[i]);
-		(void)rnd(&X->dots[i], &r->steps.triangle.dots[i]);
+		(void)typed_round(&X->P[i], &r->steps.triangle.p[i]);
+		(void)typed_round(&X->bary[i], &r->steps.triangle.bary[i]);
+		(void)typed_round(&X->dots[i], &r->steps.triangle.dots[i]);
 	}
 }
 
@@ -216,9 +216,9 @@ typed_steps_box(const struct exercise *ex, const struct exact *X,
 {
 	(void)ex;
 	if (!X->tmin.inf)
-		(void)rnd(&X->tmin.v, &r->steps.box.tmin);
+		(void)typed_round(&X->tmin.v, &r->steps.box.tmin);
 	if (!X->tmax.inf)
-		(void)rnd(&X->tmax.v, &r->steps.box.tmax);
+		(void)typed_round(&X->tmax.v, &r->steps.box.tmax);
 }
 
 static int
@@ -240,11 +240,11 @@ typed_ray(const struct exercise *ex, const struct exact *X,
 			*h = ex->res.hits[i];
 		else
 			memset(h, 0, sizeof *h);
-		if (!rnd(&X->hit[i].t, &h->t) ||
+		if (!typed_round(&X->hit[i].t, &h->t) ||
 		    in_interval(X, &X->hit[i].t, &in) != 0)
 			return -1;
 		for (j = 0; j < ex->dim; j++)
-			if (!rnd(&X->hit[i].p[j], &h->point[j]))
+			if (!typed_round(&X->hit[i].p[j], &h->point[j]))
 				return -1;
 		/* the library has no t of its own here: the bound is that
 		   of the correct rounding, half an ulp */
@@ -286,7 +286,7 @@ typed_exercise(const struct exercise *ex, const struct exact *X,
 	if (prims[ex->prim].kernel == NULL) {
 		t->bres.inside = X->inside;
 		for (i = 0; i < 3; i++)
-			(void)rnd(&X->bary[i], &t->bres.lambda[i]);
+			(void)typed_round(&X->bary[i], &t->bres.lambda[i]);
 	} else
 		st = typed_ray(ex, X, t);
 	if (st != 0) {
