@@ -414,7 +414,8 @@ cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
 		for (j = 0; j < 3; j++)
 			h->point[j] = fma(e->t, d[j], o[j]);
 	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
-		double v[3], vw, len;
+		double v[3], vw, len, sc;
+		int k;
 
 		if (part != RC_PART_SURFACE) {
 			for (j = 0; j < 3; j++)
@@ -426,11 +427,27 @@ cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
 			cx_surface_normal(lazy_cx(lz), h->normal);
 			return;
 		}
+		/*
+		 * (p - c) less its part along w, normalized.  Near DBL_MAX
+		 * the sum (o - c) + t d and the dot with w can overflow:
+		 * they are then formed at 2^-8 (the three terms of a sum of
+		 * magnitudes below 2^1016 stay finite), and v is brought to
+		 * [1, 2) by a power of two before it is squared, so that
+		 * neither huge nor tiny v overflows or underflows there.
+		 */
+		sc = 1;
 		for (j = 0; j < 3; j++)
-			v[j] = (o[j] - c[j]) + e->t * d[j];
+			if (fabs(o[j]) > 0x1p1020 || fabs(c[j]) > 0x1p1020 ||
+			    fabs(e->t * d[j]) > 0x1p1020)
+				sc = 0x1p-8;
+		for (j = 0; j < 3; j++)
+			v[j] = (o[j] * sc - c[j] * sc) + e->t * (d[j] * sc);
 		vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
 		for (j = 0; j < 3; j++)
 			v[j] -= vw * wu[j];
+		k = rc__exp3(v);
+		for (j = 0; j < 3; j++)
+			v[j] = rc__ldexp(v[j], -k);
 		len = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
 		for (j = 0; j < 3; j++)
 			h->normal[j] = len > 0 ? v[j] / len : 0;
@@ -740,6 +757,17 @@ cyl_ex(const double *o, const double *d, const double *c, const double *w,
 				cd[nc].err = INFINITY;
 			}
 			nc++;
+		}
+	/*
+	 * A t that rounds to +-DBL_MAX may lie beyond it: then it is beyond
+	 * the double range, as one that rounds to an infinity (decided
+	 * exactly, as every comparison of an end).
+	 */
+	for (i = 0; i < nc; i++)
+		if (fabs(cd[i].t) == DBL_MAX && !isinf(cd[i].err) &&
+		    cand_vs(&cd[i], cd[i].t, &lz) * (cd[i].t > 0 ? 1 : -1) > 0) {
+			res->flags |= RC_FLAG_OVERFLOW;
+			cd[i].err = INFINITY;
 		}
 	/* which candidates bound the solid: exact comparisons where needed */
 	for (i = 0; i < nc; i++) {

@@ -463,7 +463,7 @@ static void
 oracle_cylinder(void)
 {
 	xv_pos m = xv_mark();
-	rc_cylinder c = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0 };
+	rc_cylinder c = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0, 0 };
 	rc_ray r = ray3(-5, 0, 0, 1, 0, 0);
 	xv_case k;
 	double want;
@@ -798,6 +798,21 @@ static const struct reg {
 	{ "sphere-interval-7", { RC_PRIM_SPHERE,
 	    RAY(R3(0, 0, -5), R3(0, 0, 1), 3, 7, INFINITY),
 	    .u.sphere = { R3(0, 0, 0), 1 } } },
+	/* found by the disk's reshuffled sweep: near DBL_MAX, (o - c) + t d
+	   and its dot with the axis overflowed into a NaN normal */
+	{ "cylinder-normal-near-dbl-max", { RC_PRIM_CYLINDER,
+	    RAY(R3(-0x1.2p+1022, -0x1.2000000000012p+1021, -0x1.2p+1022),
+	    R3(0x1p+1016, 0x1.cp+1017, 0x1p+1018), 3, 0, 0),
+	    .u.cyl = { R3(0, 0, 0), R3(-0x1p+1021, -0x1p+1020, -0x1p+1021),
+	    0x1.ep+1022, 0, 0 } } },
+	/* a cap's t rounds to DBL_MAX but lies beyond it: beyond the double
+	   range, as the other end that rounds to an infinity (it was kept
+	   as a hit of the line) */
+	{ "cylinder-end-rounds-to-dbl-max", { RC_PRIM_CYLINDER,
+	    RAY(R3(0, -0x1.2p+878, -0x1.2p+877),
+	    R3(0, 0x1.2p-146, 0x1.1ffffffffffffp-147), 3, DBL_MAX, DBL_MAX),
+	    .u.cyl = { R3(0, 0, 0), R3(8, 8, -4), 0x1.4dp+881, 0x1.38p+878,
+	    0 } } },
 };
 
 /* what the brief says of each regression input, derived by hand */
