@@ -27,15 +27,15 @@ LDLIBS = -lm
 B = build
 LIBH = lib/raycalc.h lib/internal.h lib/dd.h lib/numeric.h lib/bz.h
 LIBSRC = lib/status.c lib/bz.c lib/sphere.c lib/cylinder.c \
-	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c
+	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c lib/quad.c
 LIBOBJ = $(B)/lib/status.o $(B)/lib/bz.o $(B)/lib/sphere.o \
 	$(B)/lib/cylinder.o $(B)/lib/plane.o $(B)/lib/triangle.o \
-	$(B)/lib/box.o $(B)/lib/barycentric.o $(LIBFMA)
+	$(B)/lib/box.o $(B)/lib/barycentric.o $(B)/lib/quad.o $(LIBFMA)
 # The FMA copies of the kernels (lib/internal.h, RC_DISPATCH): built with
 # -mfma where the compiler targets x86-64 and can; otherwise empty.
 LIBFMA = $(B)/lib/sphere_fma.o \
 	$(B)/lib/cylinder_fma.o $(B)/lib/plane_fma.o $(B)/lib/triangle_fma.o \
-	$(B)/lib/box_fma.o $(B)/lib/barycentric_fma.o
+	$(B)/lib/box_fma.o $(B)/lib/barycentric_fma.o $(B)/lib/quad_fma.o
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
@@ -45,7 +45,7 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/batch.o $(B)/cli/scene.o \
 	$(B)/cli/obj.o $(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
-	$(B)/cli/prim.o \
+	$(B)/cli/prim.o $(B)/cli/quad.o \
 	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o $(B)/cli/typed.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
@@ -84,6 +84,14 @@ $(B)/lib/box.o: lib/box.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/box.c
 $(B)/lib/barycentric.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
 	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/barycentric.c
+$(B)/lib/quad.o: lib/quad.c $(LIBH) $(B)/lib/fma.flags
+	$(CC) $(ALL_CFLAGS) $(FMA_ON) -c -o $@ lib/quad.c
+$(B)/lib/quad_fma.o: lib/quad.c $(LIBH) $(B)/lib/fma.flags
+	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
+	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/quad.c"; \
+	    $(CC) $(ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c -o $@ lib/quad.c; \
+	else printf 'typedef int rc_no_fma_copy;\n' | \
+	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
 $(B)/lib/sphere_fma.o: lib/sphere.c $(LIBH) $(B)/lib/fma.flags
 	@if [ "$$(cat $(B)/lib/fma.flags)" = yes ]; then \
 	    echo "$(CC) ... -mfma -DRC_FMA_CLONE -c -o $@ lib/sphere.c"; \
@@ -162,6 +170,9 @@ $(B)/cli/numfmt.o: cli/numfmt.c cli/num.h cli/ryu_tables.h
 $(B)/cli/out.o: cli/out.c cli/out.h
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/out.c
+$(B)/cli/quad.o: cli/quad.c $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/quad.c
 $(B)/cli/prim.o: cli/prim.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/prim.c
@@ -191,7 +202,7 @@ $(B)/test_num: tests/test_num.c tests/check.h cli/num.c cli/numfmt.c \
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_num.c cli/num.c cli/numfmt.c \
 		$(LDLIBS)
 # the table of primitives, linked with the command line but its main
-TABLEOBJ = $(B)/cli/prim.o $(B)/cli/parse.o $(B)/cli/options.o \
+TABLEOBJ = $(B)/cli/prim.o $(B)/cli/quad.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
@@ -240,7 +251,7 @@ $(B)/test_verdict: tests/test_verdict.c $(XVOBJ) $(XVH) cli/ref.c cli/ref.h \
 # that have an FMA copy are compiled again; status.o and bz.o dispatch
 # nothing and are the library's own.
 NOFMA_SRC = lib/sphere.c lib/cylinder.c lib/plane.c lib/triangle.c \
-	lib/box.c lib/barycentric.c
+	lib/box.c lib/barycentric.c lib/quad.c
 $(B)/nofma/libraycalc.a: $(NOFMA_SRC) $(LIBH) $(B)/lib/status.o $(B)/lib/bz.o
 	@mkdir -p $(B)/nofma
 	@rm -f $@ $(B)/nofma/*.o; for f in $(NOFMA_SRC); do \
@@ -365,7 +376,7 @@ FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
 FUZZ_TARGETS = num args line batch verdict obj exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c \
-	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/bench.c cli/ref.c \
+	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/quad.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
@@ -378,7 +389,7 @@ $(FB)/libfma.a: $(LIBSRC) $(LIBH)
 	if [ "$$(uname -m)" = x86_64 ] && printf '%s\n' \
 	    'int main(void) { return !__builtin_cpu_supports("fma"); }' | \
 	    $(FUZZCC) -mfma -x c -o /dev/null - >/dev/null 2>&1; then \
-		for f in sphere cylinder plane triangle box barycentric; do \
+		for f in sphere cylinder plane triangle box barycentric quad; do \
 			echo "$(FUZZCC) ... -mfma -DRC_FMA_CLONE -c -o $(FB)/lib/$${f}_fma.o lib/$$f.c"; \
 			$(FUZZCC) $(FUZZ_ALL_CFLAGS) -mfma -DRC_FMA_CLONE -c \
 			    -o $(FB)/lib/$${f}_fma.o lib/$$f.c || exit 1; \

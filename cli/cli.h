@@ -11,7 +11,7 @@
 
 enum prim {
 	P_SPHERE, P_PLANE, P_TRIANGLE, P_BOX, P_CYLINDER, P_BARYCENTRIC,
-	P_NPRIM
+	P_QUAD, P_NPRIM
 };
 
 struct opts {
@@ -57,6 +57,7 @@ union geom {
 	rc_triangle tri;
 	rc_box box;
 	rc_cylinder cyl;
+	rc_parallelogram quad;
 };
 
 struct exercise {

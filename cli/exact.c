@@ -2059,3 +2059,90 @@ exact_param_sq(const struct exercise *ex, struct exact *X, const char *name,
 	cx = NULL;
 	return SOK(*sq) ? 0 : -1;
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The engine's pieces for a primitive whose exact hook lives in its own
+ * file (prim.h, "xk_"): thin names for the helpers above, so that a new
+ * primitive adds no code here.
+ */
+
+void
+xk_param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
+    struct exact *X)
+{
+	param(ex, i, dflt, v, n, X->why, sizeof X->why);
+}
+
+xs
+xk_int(int n)
+{
+	return S(qi(n));
+}
+
+xs
+xk_sub(xs x, xs y)
+{
+	return ssub(x, y);
+}
+
+xs
+xk_div(xs x, xs y)
+{
+	return sdiv(x, y);
+}
+
+xs
+xk_dot(const xs *x, const xs *y, int n)
+{
+	return sdot(x, y, n);
+}
+
+void
+xk_vsub(const xs *x, const xs *y, xs *r, int n)
+{
+	svsub(x, y, r, n);
+}
+
+void
+xk_cross(const xs *x, const xs *y, xs *r)
+{
+	scross(x, y, r);
+}
+
+void
+xk_point(const xs *o, const xs *d, xs t, xs *p, int n)
+{
+	spoint(o, d, t, p, n);
+}
+
+int
+xk_sgn(struct exact *X, xs v)
+{
+	return sgn(X, v);
+}
+
+void
+xk_verdict(struct exact *X, const char *what, int exact, int lib)
+{
+	verdict(X, what, exact, lib);
+}
+
+int
+xk_check(struct exact *X, const char *name, const xs *v, double x,
+    double err)
+{
+	return check(X, name, v, x, err);
+}
+
+void
+xk_set_hit(struct exact *X, const xs *o, const xs *d, xs t, int n)
+{
+	set_hit(X, o, d, t, n);
+}
+
+void
+xk_pair_hits(const struct exercise *ex, struct exact *X)
+{
+	pair_hits(ex, X);
+}

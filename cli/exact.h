@@ -118,6 +118,11 @@ struct exact {
 	xe t_at_min[3], t_at_max[3], t_near[3], t_far[3], tmin, tmax;
 	/* barycentric */
 	xs ab[3], ac[3], ap[3], bden, num2, num3, bN[3], dist;
+	/* quad (with N, D, num, den, t, P, inside; alpha, beta in bary):
+	   q = P - Q, N.N, w = N/(N.N), q x v, u x q, and the exact signs
+	   of alpha, 1 - alpha, beta, 1 - beta */
+	xs qq[3], qnn, qw[3], qxv[3], uxq[3];
+	int qsg[4];
 	/* the ray's interval [tmin, tmax] as typed (ray_hi_inf: tmax = inf) */
 	xs ray_lo, ray_hi;
 	int ray_hi_inf;

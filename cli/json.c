@@ -673,3 +673,57 @@ show_json(const struct exercise *ex, const struct opts *op)
 	close_obj();
 	out_c('\n');
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The writer's pieces for a primitive whose JSON hooks live in its own
+ * file (prim.h, "jk_"), on the exact values of the exercise written.
+ */
+
+const struct exact *
+jk_exact(void)
+{
+	return X;
+}
+
+void
+jk_num(const char *k, double x)
+{
+	jnum(k, x);
+}
+
+void
+jk_bool(const char *k, int b)
+{
+	jbool(k, b);
+}
+
+void
+jk_str(const char *k, const char *s)
+{
+	jstr(k, s);
+}
+
+void
+jk_vec(const char *k, const double *v, int n)
+{
+	jvec(k, v, n);
+}
+
+void
+jk_xstr(const char *k, const xs *v)
+{
+	xstr(k, v);
+}
+
+void
+jk_xarr(const char *k, const xs *v, int n)
+{
+	xarr(k, v, n);
+}
+
+void
+jk_xnum_arr(const char *k, const xs *v, int n)
+{
+	xnum_arr(k, v, n);
+}

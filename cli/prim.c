@@ -400,6 +400,14 @@ const struct prim_desc prims[P_NPRIM] = {
 		json_hits_bary, json_bary, json_exact_bary, exact_bary, NULL,
 		NULL, svg_bary
 	},
+	/* quad: its hooks are in quad.c */
+	[P_QUAD] = {
+		"quad", NULL, params_quad, RC_PRIM_QUAD, 0,
+		QUAD_DEGENERATE, "v",
+		quad_build, quad_kernel, run_ray, hit_ray, quad_show, brief_ray,
+		json_hits_ray, quad_json, quad_json_exact, quad_exact,
+		quad_bounds, NULL, NULL
+	},
 };
 
 void

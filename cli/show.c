@@ -1616,3 +1616,105 @@ show_brief(const struct exercise *ex, const struct opts *op, int *hit)
 		*hit = exercise_hit(&tx);
 	return printed;
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The derivation's pieces for a primitive whose text hook lives in its
+ * own file (prim.h, "sk_"): the helpers above under names of their own,
+ * on the exact values of the exercise being shown.
+ */
+
+const struct exact *
+sk_exact(void)
+{
+	return X;
+}
+
+const xs *
+sk_xh_t(int i)
+{
+	return XH(i, t);
+}
+
+void
+sk_header_ray(const struct exercise *ex)
+{
+	header_ray(ex);
+}
+
+void
+sk_echo(const struct exercise *ex, const char *name, const double *v, int vec)
+{
+	echo(ex, name, v, vec);
+}
+
+void
+sk_method_line(const struct opts *op)
+{
+	method_line(op);
+}
+
+void
+sk_xn(const xs *v, double x)
+{
+	xn(v, x);
+}
+
+void
+sk_xd(const xs *v, double x)
+{
+	xd(v, x);
+}
+
+void
+sk_xd_p(const xs *v, double x)
+{
+	xd_p(v, x);
+}
+
+void
+sk_xvec(const xs *v, const double *x)
+{
+	xvec(v, x);
+}
+
+int
+sk_xsgn(const xs *v, double f)
+{
+	return xsgn(v, f);
+}
+
+void
+sk_show_t(const char *label, const rc_hit *h, const struct opts *op,
+    const xs *v)
+{
+	show_t(label, h, op, v);
+}
+
+void
+sk_points(const struct exercise *ex, int step)
+{
+	points(&ex->res, step);
+}
+
+void
+sk_flat_normals(const struct exercise *ex, int step, const char *formula,
+    int sg)
+{
+	enum face face[2];
+
+	flat_faces(sg, face);
+	normals(ex, step, formula, face);
+}
+
+void
+sk_flags_notes(const struct exercise *ex)
+{
+	flags_notes(ex);
+}
+
+void
+sk_verdict(const struct exercise *ex, int step, const char *what)
+{
+	verdict(ex, step, what);
+}

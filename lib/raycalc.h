@@ -76,7 +76,7 @@ enum rc_need {
 	RC_NEED_ALL = 1u << 2,		/* every intersection of the line */
 	RC_NEED_POINT = 1u << 3,	/* hits[].point */
 	RC_NEED_NORMAL = 1u << 4,	/* hits[].normal (unit, outward) */
-	RC_NEED_BARY = 1u << 5,		/* triangle: hits[].bary */
+	RC_NEED_BARY = 1u << 5,		/* triangle, quad: hits[].bary */
 	RC_NEED_STEPS = 1u << 6,	/* result.steps: the derivation */
 	RC_NEED_ERR = 1u << 7,		/* hits[].t_err: error bounds */
 	RC_NEED_EVERYTHING = 0xffu
@@ -128,7 +128,7 @@ int rc_method_lookup(const char *name);
 /* The primitives, for rc_method_ok. */
 enum rc_prim {
 	RC_PRIM_SPHERE = 0, RC_PRIM_PLANE, RC_PRIM_TRIANGLE, RC_PRIM_BOX,
-	RC_PRIM_CYLINDER, RC_PRIM_BARYCENTRIC, RC_NPRIM
+	RC_PRIM_CYLINDER, RC_PRIM_BARYCENTRIC, RC_PRIM_QUAD, RC_NPRIM
 };
 
 /*
@@ -182,6 +182,16 @@ typedef struct rc_box {
 } rc_box;
 
 /*
+ * Parallelogram ("quad", Ray Tracing: The Next Week): the points
+ * Q + alpha u + beta v with 0 <= alpha, beta <= 1.  u x v must not be
+ * zero.  3D only.  (Not rc_quad: rc_quad_steps is the quadratic's.)
+ */
+typedef struct rc_parallelogram {
+	double Q[3];		/* a corner */
+	double u[3], v[3];	/* the edges from Q */
+} rc_parallelogram;
+
+/*
  * Cylinder of radius r around the line c + s*axis.  h == 0 means infinite;
  * h > 0 means the finite cylinder from c to c + h*axis/|axis|, closed by
  * its two caps (discs).  3D only.
@@ -211,7 +221,8 @@ typedef struct rc_hit {
 	double t_err;		/* |t - t_exact| <= t_err (RC_NEED_ERR) */
 	double point[3];	/* o + t*d */
 	double normal[3];	/* unit outward normal (see each kernel) */
-	double bary[3];		/* triangle: lambda for A, B, C */
+	double bary[3];		/* triangle: lambda for A, B, C; quad:
+				   alpha, beta (and 0) */
 	int front;		/* tmin <= t <= tmax (exactly) */
 	int part;		/* enum rc_part */
 } rc_hit;
@@ -354,6 +365,23 @@ typedef struct rc_triangle_steps {
 	} mt;
 } rc_triangle_steps;
 
+/*
+ * Quad: the book's steps.  n = u x v, D = n.Q, num = D - n.o, den = n.d,
+ * t = num/den, p = o + t d, q = p - Q, nn = n.n, w = n/nn,
+ * alpha = w.(q x v), beta = w.(u x q).  The stable method's n, D, num
+ * and den are their exact values rounded once, alpha and beta the exact
+ * -d.((Q - o) x v)/den and d.((Q - o) x u)/den rounded (within 2 ulp;
+ * clamped to [0, 1] inside); q, qxv, uxq are computed from the rounded
+ * p, scaled so that they are never NaN.
+ */
+typedef struct rc_parallelogram_steps {
+	double n[3], D, num, den, t;
+	double p[3], q[3], nn, w[3];
+	double qxv[3], uxq[3];		/* q x v, u x q */
+	double alpha, beta;
+	int inside;			/* the verdict the method used */
+} rc_parallelogram_steps;
+
 typedef struct rc_slab {
 	double t_at_min, t_at_max;	/* (min - o)/d, (max - o)/d */
 	double t_near, t_far;		/* ordered; +-inf when d_i == 0
@@ -387,6 +415,7 @@ typedef struct rc_result {
 		rc_triangle_steps triangle;
 		rc_box_steps box;
 		rc_geo_steps geometric;	/* sphere, method GEOMETRIC */
+		rc_parallelogram_steps parallelogram;	/* quad */
 	} steps;		/* RC_NEED_STEPS */
 } rc_result;
 
@@ -448,6 +477,21 @@ int rc_ray_triangle(const rc_ray *ray, const rc_triangle *tri, unsigned need,
  * STABLE, TEXTBOOK, INVERSE.
  */
 int rc_ray_box(const rc_ray *ray, const rc_box *box, unsigned need,
+    int method, rc_result *res);
+
+/*
+ * rc_ray_quad: ray against the parallelogram Q + alpha u + beta v,
+ * 0 <= alpha, beta <= 1 (3D only; both sides count).  Fails with
+ * RC_EDEGENERATE (u x v = 0) and as rc_ray_triangle.  Cases INSIDE,
+ * OUTSIDE, PARALLEL (n.d = 0, also for a ray in the plane: no hit).
+ * Edges and corners are inside.  A hit's bary[0], bary[1] are alpha and
+ * beta (RC_NEED_BARY); the normal is the unit u x v.  Methods STABLE
+ * (the exact signs of the four edge functions, alpha n.d, (1 - alpha)
+ * n.d, beta n.d, (1 - beta) n.d, polynomials in the inputs; so
+ * watertight: two quads sharing an edge exactly lose no ray between
+ * them), TEXTBOOK (the book's formulas in double).
+ */
+int rc_ray_quad(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
     int method, rc_result *res);
 
 /* ------------------------------------------------------------------ */

@@ -19,7 +19,7 @@ static const char *const status_text[RC_NSTATUS] = {
 	[RC_EAXIS] = "axis must not be the zero vector",
 	[RC_EHEIGHT] = "height must be positive",
 	[RC_EBOX] = "min must not exceed max on any axis",
-	[RC_EDEGENERATE] = "triangle is degenerate (collinear or coincident vertices)",
+	[RC_EDEGENERATE] = "triangle is degenerate (collinear or coincident vertices; quad: u x v = 0)",
 	[RC_EINTERVAL] = "tmin must be finite and not exceed tmax",
 };
 
@@ -75,6 +75,7 @@ static const unsigned prim_methods[RC_NPRIM] = {
 	[RC_PRIM_CYLINDER] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
 	    M(RC_METHOD_QROOTS),
 	[RC_PRIM_BARYCENTRIC] = M(RC_METHOD_STABLE),
+	[RC_PRIM_QUAD] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK),
 };
 #undef M
 

@@ -1,0 +1,331 @@
+/*
+ * quad.c: everything the command line knows of the quad (a
+ * parallelogram Q + alpha u + beta v, 0 <= alpha, beta <= 1, as in Ray
+ * Tracing: The Next Week): its parameters and checks, the derivation of
+ * both methods, its JSON steps, its exact values, its scene bounds, its
+ * picture and its bench generators.  prim.c's table row points here;
+ * the printing pieces are show.c's, json.c's and exact.c's (prim.h: the
+ * sk_, jk_ and xk_ functions).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "exact.h"
+#include "out.h"
+#include "prim.h"
+
+/* ------------------------------------------------------------------ */
+/* Parameters, build, kernel, bounds */
+
+const struct pdef params_quad[] = {
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "Q", "corner", K_VEC, 0 }, { "u", NULL, K_VEC, 0 },
+	{ "v", NULL, K_VEC, 0 },
+	{ "tmin", NULL, K_NUM, PF_OPT | PF_TMIN },
+	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX },
+	{ NULL, NULL, 0, 0 }
+};
+
+/* u x v = 0 is the library's exact test (RC_EDEGENERATE, named at v). */
+int
+quad_build(const struct pval *pv, struct exercise *ex, char *err, size_t n)
+{
+	(void)err;
+	(void)n;
+	memcpy(ex->g.quad.Q, pv[2].v, sizeof ex->g.quad.Q);
+	memcpy(ex->g.quad.u, pv[3].v, sizeof ex->g.quad.u);
+	memcpy(ex->g.quad.v, pv[4].v, sizeof ex->g.quad.v);
+	return 0;
+}
+
+int
+quad_kernel(const rc_ray *ray, const union geom *g, unsigned need,
+    int method, rc_result *res)
+{
+	return rc_ray_quad(ray, &g->quad, need, method, res);
+}
+
+/*
+ * The box of the four corners Q, Q + u, Q + v, Q + u + v.  Each is
+ * computed with at most two roundings: fl(fl(Q + u) + v) is within
+ * u |Q + u| + u |fl(Q + u) + v| <= 2u (1 + u) (|Q| + |u| + |v|) of the
+ * exact corner on its axis; slack is 2.01u times the largest such sum
+ * (an absolute margin, as the box is pushed out on every axis), which
+ * also covers a cancelling Q + u far smaller than Q.
+ */
+int
+quad_bounds(const union geom *g, double *lo, double *hi, double *slack)
+{
+	const rc_parallelogram *q = &g->quad;
+	double m = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		double a = q->Q[i], b = q->Q[i] + q->u[i], c = q->Q[i] + q->v[i];
+		double e = b + q->v[i];
+
+		lo[i] = fmin(fmin(a, b), fmin(c, e));
+		hi[i] = fmax(fmax(a, b), fmax(c, e));
+		m = fmax(m, fabs(q->Q[i]) + fabs(q->u[i]) + fabs(q->v[i]));
+	}
+	*slack = 2.01 * 0x1p-53 * m;
+	return 1;
+}
+
+/* ------------------------------------------------------------------ */
+/* The derivation */
+
+#define XV(f) (X ? &X->f : NULL)
+
+/* The edge on which alpha or beta is 0 or 1: index k of qsg[]. */
+static const char *const edge_name[4] = {
+	"α = 0, from Q to Q + v", "α = 1, from Q + u to Q + u + v",
+	"β = 0, from Q to Q + u", "β = 1, from Q + v to Q + u + v"
+};
+static const char *const test_name[4] = {
+	"α < 0", "α > 1", "β < 0", "β > 1"
+};
+
+/*
+ * The signs of alpha, 1 - alpha, beta, 1 - beta into sg[]: the exact
+ * ones when the exact run is complete and agrees, else those of the
+ * method's numbers.  Returns 1 when they are exact (a 0 is a 0).
+ */
+static int
+signs(const struct exercise *ex, const struct exact *X, int *sg)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+	int i;
+
+	if (X && X->ok && X->agree && ex->method == RC_METHOD_STABLE) {
+		for (i = 0; i < 4; i++)
+			sg[i] = X->qsg[i];
+		return 1;
+	}
+	sg[0] = (s->alpha > 0) - (s->alpha < 0);
+	sg[1] = (s->alpha < 1) - (s->alpha > 1);
+	sg[2] = (s->beta > 0) - (s->beta < 0);
+	sg[3] = (s->beta < 1) - (s->beta > 1);
+	return 0;
+}
+
+/* Step 5's verdict line: inside (on an edge, at a corner) or beyond. */
+static void
+inside_line(const struct exercise *ex, const struct exact *X)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+	int sg[4], exact = signs(ex, X, sg), i, k, nz = 0;
+
+	if (!s->inside) {
+		out_s("     ");
+		for (i = 0, k = 0; i < 4; i++)
+			if (sg[i] < 0)
+				out_f("%s%s", k++ ? " and " : "", test_name[i]);
+		if (k == 0) {
+			out_s("α or β is outside [0, 1] (within rounding of "
+			    "its end)   → p is outside the quad\n");
+			return;
+		}
+		out_s("   → p lies beyond the edge");
+		for (i = 0, k = 0; i < 4; i++)
+			if (sg[i] < 0)
+				out_f("%s %s", k++ ? " and" : "", edge_name[i]);
+		out_s(": outside the quad\n");
+		return;
+	}
+	for (i = 0; i < 4; i++)
+		nz += exact && sg[i] == 0;
+	if (nz == 0) {
+		out_s("     0 ≤ α ≤ 1 and 0 ≤ β ≤ 1 ✓   → p is inside the quad "
+		    "(edges and corners count)\n");
+		return;
+	}
+	out_s("     0 ≤ α ≤ 1 and 0 ≤ β ≤ 1 ✓, and exactly ");
+	for (i = 0, k = 0; i < 4; i++)
+		if (sg[i] == 0)
+			out_f("%s%s", k++ ? " and " : "", (const char *[]){ "α = 0",
+			    "α = 1", "β = 0", "β = 1" }[i]);
+	if (nz == 1) {
+		for (i = 0; i < 4; i++)
+			if (sg[i] == 0)
+				out_f("   → p is on the edge %s", edge_name[i]);
+		out_s(" (a point of an edge counts as inside)\n");
+		return;
+	}
+	/* two zeros, one of alpha's and one of beta's: a corner */
+	out_f("   → p is the corner %s (a corner counts as inside)\n",
+	    (const char *[]){ "Q", "Q + u", "Q + v", "Q + u + v" }[
+	    (sg[1] == 0) + 2 * (sg[3] == 0)]);
+}
+
+void
+quad_show(const struct exercise *ex, const struct opts *op)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+	const rc_result *r = &ex->res;
+	const struct exact *X = sk_exact();
+	rc_hit tmp;
+
+	out_s("ray–quad   ");
+	sk_header_ray(ex);
+	sk_echo(ex, "Q", ex->g.quad.Q, 1);
+	sk_echo(ex, "u", ex->g.quad.u, 1);
+	sk_echo(ex, "v", ex->g.quad.v, 1);
+	sk_method_line(op);
+	out_s("1. plane  n = u × v = ");
+	sk_xvec(XV(N[0]), s->n);
+	out_s(",   D = n·Q = ");
+	sk_xn(XV(D), s->D);
+	out_s("\n2. t = (D − n·o) / (n·d):   D − n·o = ");
+	sk_xn(XV(num), s->num);
+	out_s(",   n·d = ");
+	sk_xn(XV(den), s->den);
+	out_s("\n");
+	if (r->kase == RC_CASE_PARALLEL) {
+		out_s("     n·d = 0: the ray is parallel to the quad's plane   → "
+		    "no intersection\n");
+		sk_flags_notes(ex);
+		out_s("miss: the ray never meets the quad's plane\n");
+		return;
+	}
+	if (r->flags & RC_FLAG_OVERFLOW) {
+		sk_flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	memset(&tmp, 0, sizeof tmp);
+	tmp.t = s->t;
+	tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
+	out_s("     ");
+	sk_show_t("t", &tmp, op, XV(t));
+	out_s("\n3. point  p = r(t) = ");
+	sk_xvec(XV(P[0]), s->p);
+	out_s("\n4. in the plane  q = p − Q = ");
+	sk_xvec(XV(qq[0]), s->q);
+	out_s(",   w = n / (n·n) = ");
+	sk_xvec(XV(qw[0]), s->w);
+	out_s("\n5. α = w·(q × v),  q × v = ");
+	sk_xvec(XV(qxv[0]), s->qxv);
+	out_s("   α = ");
+	sk_xn(XV(bary[0]), s->alpha);
+	out_s("\n   β = w·(u × q),  u × q = ");
+	sk_xvec(XV(uxq[0]), s->uxq);
+	out_s("   β = ");
+	sk_xn(XV(bary[1]), s->beta);
+	out_s("\n");
+	inside_line(ex, X);
+	if (!s->inside) {
+		out_s("miss: the ray meets the plane outside the quad\n");
+		return;
+	}
+	if (r->nhits)
+		sk_flat_normals(ex, 6, "n̂ = n/|n|", sk_xsgn(XV(den), s->den));
+	sk_verdict(ex, 7, "quad");
+}
+
+/* ------------------------------------------------------------------ */
+/* JSON */
+
+void
+quad_json(const struct exercise *ex)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+
+	jk_vec("n", s->n, 3);
+	jk_num("D", s->D);
+	jk_num("numerator", s->num);
+	jk_num("denominator", s->den);
+	jk_str("case", rc_case_name(ex->res.kase));
+	if (ex->res.kase == RC_CASE_PARALLEL)
+		return;
+	jk_num("t", s->t);
+	jk_vec("point", s->p, 3);
+	jk_vec("q", s->q, 3);
+	jk_num("nn", s->nn);
+	jk_vec("w", s->w, 3);
+	jk_vec("q_cross_v", s->qxv, 3);
+	jk_vec("u_cross_q", s->uxq, 3);
+	jk_num("alpha", s->alpha);
+	jk_num("beta", s->beta);
+	jk_bool("inside", s->inside);
+}
+
+void
+quad_json_exact(const struct exercise *ex)
+{
+	const struct exact *X = jk_exact();
+
+	(void)ex;
+	jk_xarr("n", X->N, 3);
+	jk_xstr("D", &X->D);
+	jk_xstr("numerator", &X->num);
+	jk_xstr("denominator", &X->den);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		jk_str("case", rc_case_name(X->kase));
+	if (X->kase == RC_CASE_PARALLEL)
+		return;
+	jk_xstr("t", &X->t);
+	jk_xarr("point", X->P, 3);
+	jk_xstr("alpha", &X->bary[0]);
+	jk_xstr("beta", &X->bary[1]);
+	jk_xnum_arr("alpha_beta_rounded", X->bary, 2);
+	if (X->ok)
+		jk_bool("inside", X->inside);
+}
+
+/* ------------------------------------------------------------------ */
+/* The exact engine: the book's steps with rationals */
+
+void
+quad_exact(const struct exercise *ex, struct exact *X)
+{
+	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
+	xs o[3], d[3], Q[3], u[3], v[3], one = xk_int(1);
+	int i;
+
+	xk_param(ex, 0, ex->ray.o, o, 3, X);
+	xk_param(ex, 1, ex->ray.d, d, 3, X);
+	xk_param(ex, 2, ex->g.quad.Q, Q, 3, X);
+	xk_param(ex, 3, ex->g.quad.u, u, 3, X);
+	xk_param(ex, 4, ex->g.quad.v, v, 3, X);
+	xk_cross(u, v, X->N);
+	X->D = xk_dot(X->N, Q, 3);
+	X->num = xk_sub(X->D, xk_dot(X->N, o, 3));
+	X->den = xk_dot(X->N, d, 3);
+	if (xk_sgn(X, X->den) == 0) {
+		X->kase = RC_CASE_PARALLEL;
+		xk_verdict(X, "case", X->kase, ex->res.kase);
+		return;
+	}
+	X->t = xk_div(X->num, X->den);
+	xk_point(o, d, X->t, X->P, 3);
+	xk_vsub(X->P, Q, X->qq, 3);
+	X->qnn = xk_dot(X->N, X->N, 3);
+	for (i = 0; i < 3; i++)
+		X->qw[i] = xk_div(X->N[i], X->qnn);
+	xk_cross(X->qq, v, X->qxv);
+	xk_cross(u, X->qq, X->uxq);
+	X->bary[0] = xk_dot(X->qw, X->qxv, 3);
+	X->bary[1] = xk_dot(X->qw, X->uxq, 3);
+	X->qsg[0] = xk_sgn(X, X->bary[0]);
+	X->qsg[1] = xk_sgn(X, xk_sub(one, X->bary[0]));
+	X->qsg[2] = xk_sgn(X, X->bary[1]);
+	X->qsg[3] = xk_sgn(X, xk_sub(one, X->bary[1]));
+	X->inside = X->qsg[0] >= 0 && X->qsg[1] >= 0 && X->qsg[2] >= 0 &&
+	    X->qsg[3] >= 0;
+	X->kase = X->inside ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	if (!(ex->res.flags & RC_FLAG_OVERFLOW)) {
+		xk_verdict(X, "case", X->kase, ex->res.kase);
+		xk_verdict(X, "inside", X->inside, st->inside);
+	}
+	xk_check(X, "t", &X->t, st->t, ex->res.nhits ?
+	    ex->res.hits[0].t_err : 0);
+	if (X->inside) {
+		xk_set_hit(X, o, d, X->t, 3);
+		xk_check(X, "alpha", &X->bary[0], st->alpha, 0);
+		xk_check(X, "beta", &X->bary[1], st->beta, 0);
+	}
+	xk_pair_hits(ex, X);
+}
