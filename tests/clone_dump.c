@@ -89,6 +89,8 @@ call(const xv_input *in, unsigned need, int method, rc_result *r)
 		return rc_ray_triangle(&in->ray, &in->u.tri, need, method, r);
 	case RC_PRIM_BOX:
 		return rc_ray_box(&in->ray, &in->u.box, need, method, r);
+	case RC_PRIM_QUAD:
+		return rc_ray_quad(&in->ray, &in->u.quad, need, method, r);
 	default:
 		return rc_ray_cylinder(&in->ray, &in->u.cyl, need, method, r);
 	}

@@ -459,6 +459,125 @@ oracle_plane_triangle(void)
 	xv_release(m);
 }
 
+/*
+ * The quad's oracle on cases derived by hand: Q = 0, u = (4,0,0),
+ * v = (0,2,0) in z = 0 (n = u x v = (0,0,8)); a ray down from height 5
+ * meets the plane at t = 5, at (x, y), alpha = x/4, beta = y/2.
+ */
+static void
+oracle_quad(void)
+{
+	xv_pos m = xv_mark();
+	rc_parallelogram q = { { 0, 0, 0 }, { 4, 0, 0 }, { 0, 2, 0 } };
+	rc_ray r = ray3(1, 1, 5, 0, 0, -1);
+	xv_case k;
+
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.1", "quad: (1,1): alpha 1/4, beta 1/2, inside at t = 5",
+	    is_case(&k, RC_CASE_INSIDE, 1, 5, 1, 0, 0) && k.verdict);
+	r = ray3(5, 1, 5, 0, 0, -1);
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.2", "(5,1): alpha 5/4 > 1, outside",
+	    is_case(&k, RC_CASE_OUTSIDE, 0, 0, 0, 0, 0) && !k.verdict);
+	r = ray3(4, 1, 5, 0, 0, -1);
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.3", "(4,1): alpha = 1 exactly, the edge: inside",
+	    is_case(&k, RC_CASE_INSIDE, 1, 5, 1, 0, 0));
+	r = ray3(4, 2, 5, 0, 0, -1);
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.4", "(4,2): the corner Q + u + v: inside",
+	    is_case(&k, RC_CASE_INSIDE, 1, 5, 1, 0, 0));
+	r = ray3(1, 1, -5, 0, 0, -1);
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.5", "from below, going down: t = -5, behind",
+	    is_case(&k, RC_CASE_INSIDE, 1, -5, 0, 0, 0) && !k.verdict);
+	r = ray3(1, 1, 0, 1, 0, 0);
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.6", "in the plane: parallel, no hit",
+	    is_case(&k, RC_CASE_PARALLEL, 0, 0, 0, 0, 0));
+	q.v[0] = 2;
+	q.v[1] = 0;
+	xv_quad(&r, &q, &k);
+	CHECK("verdict-oracle-q.7", "v parallel to u: degenerate",
+	    k.status == RC_EDEGENERATE);
+	xv_release(m);
+}
+
+/*
+ * Watertight: the quads (Q, u, v) and (Q + u, u2, v) share the edge
+ * Q + u .. Q + u + v exactly (small integers, so Q + u is a double).
+ * A line through the point p = Q + u + s v of the shared edge's
+ * interior (s in (0, 1), a multiple of 1/256: exact) meets both closed
+ * quads there, at t = 3: both must hit.  Nudged off p by a few 2^-50
+ * (far less than the 1/256 from the edge's ends), it crosses the union
+ * near the edge: with d.(u x v) and d.(u2 x v) of one sign (coplanar
+ * neighbours, u2 = u, always; hinged ones, u2 out of the plane, when
+ * the line crosses the fold from one side), the shared edge function
+ * is E for one quad and -E for the other against the same sign, so one
+ * of them must hit.  (Of opposite signs, a line passing outside the
+ * fold truly misses both: not counted.)
+ */
+static void
+quad_watertight(xvg *g)
+{
+	long n = 0, bad = 0, exact = 0, i;
+
+	for (i = 0; i < 40000; i++) {
+		rc_parallelogram a, b;
+		rc_ray r;
+		rc_result ra, rb;
+		double s = (double)xvg_int(g, 1, 255) / 256, na = 0, nb = 0;
+		int j, hinge = (int)(i % 2), nudge = i % 4 >= 2;
+
+		for (j = 0; j < 3; j++) {
+			a.Q[j] = (double)xvg_int(g, -8, 8);
+			a.u[j] = (double)xvg_int(g, -8, 8);
+			a.v[j] = (double)xvg_int(g, -8, 8);
+		}
+		for (j = 0; j < 3; j++) {
+			b.Q[j] = a.Q[j] + a.u[j];
+			b.v[j] = a.v[j];
+			b.u[j] = hinge ? (double)xvg_int(g, -8, 8) : a.u[j];
+			r.d[j] = (double)xvg_int(g, -8, 8);
+			r.o[j] = b.Q[j] + s * b.v[j] - 3 * r.d[j];
+		}
+		if (nudge)
+			r.o[xvg_int(g, 0, 2)] += (double)xvg_int(g, -3, 3) *
+			    0x1p-50;
+		r.dim = 3;
+		r.tmin = 0;
+		r.tmax = INFINITY;
+		if (rc_ray_quad(&r, &a, RC_NEED_HIT, RC_METHOD_STABLE, &ra) !=
+		    RC_OK || rc_ray_quad(&r, &b, RC_NEED_HIT, RC_METHOD_STABLE,
+		    &rb) != RC_OK)
+			continue;	/* degenerate, or d = 0 */
+		/* d.(u x v) and d.(u2 x v): small integers, exact */
+		for (j = 0; j < 3; j++) {
+			int k = (j + 1) % 3, l = (j + 2) % 3;
+
+			na += r.d[j] * (a.u[k] * a.v[l] - a.u[l] * a.v[k]);
+			nb += r.d[j] * (b.u[k] * b.v[l] - b.u[l] * b.v[k]);
+		}
+		if (na == 0 || nb == 0)
+			continue;	/* parallel to a plane */
+		if (!nudge) {
+			exact++;
+			bad += !(ra.hit && rb.hit);
+			continue;
+		}
+		if ((na > 0) != (nb > 0))
+			continue;
+		n++;
+		bad += !ra.hit && !rb.hit;
+	}
+	snprintf(buf, sizeof buf, "%ld rays exactly through a shared edge, "
+	    "%ld nudged off it; %ld lost", exact, n, bad);
+	printf("# quad watertight: %s\n", buf);
+	check_report(n > 5000 && exact > 5000 && bad == 0,
+	    "verdict-quad-watertight", "two quads sharing an edge: a ray "
+	    "through it hits both, one nudged off it hits one", buf);
+}
+
 static void
 oracle_cylinder(void)
 {
@@ -773,6 +892,30 @@ static const struct reg {
 	{ "sphere-interval-7", { RC_PRIM_SPHERE,
 	    RAY(R3(0, 0, -5), R3(0, 0, 1), 3, 7, INFINITY),
 	    .u.sphere = { R3(0, 0, 0), 1 } } },
+	/* a subnormal quad u = (2^-1070, 0, 0), v = (0, 2^-1071, 0): the
+	   line x = 2^-1070, y = 2^-1072 meets it at alpha = 1 (its edge),
+	   beta = 1/2, t = 1 */
+	{ "quad-subnormal-edge", { RC_PRIM_QUAD,
+	    RAY(R3(0x1p-1070, 0x1p-1072, 1), R3(0, 0, -1), 3, 0, INFINITY),
+	    .u.quad = { R3(0, 0, 0), R3(0x1p-1070, 0, 0),
+	    R3(0, 0x1p-1071, 0) } } },
+	/* Q = (2^1000, 2^1000, 5), u = (2^1000, 0, 0), v = (0, 2^1000, 0):
+	   the corner Q + u + v = (2^1001, 2^1001, 5), reached at t = 5 */
+	{ "quad-1e301-corner", { RC_PRIM_QUAD,
+	    RAY(R3(0x1p1001, 0x1p1001, 0), R3(0, 0, 1), 3, 0, INFINITY),
+	    .u.quad = { R3(0x1p1000, 0x1p1000, 5), R3(0x1p1000, 0, 0),
+	    R3(0, 0x1p1000, 0) } } },
+	/* the same, x one ulp past the corner: alpha = 1 + 2^-52, outside */
+	{ "quad-1e301-past-corner", { RC_PRIM_QUAD,
+	    RAY(R3(0x1.0000000000001p1001, 0x1p1001, 0), R3(0, 0, 1), 3, 0,
+	    INFINITY),
+	    .u.quad = { R3(0x1p1000, 0x1p1000, 5), R3(0x1p1000, 0, 0),
+	    R3(0, 0x1p1000, 0) } } },
+	/* d = u + v lies in the plane z = 5: parallel, no hit */
+	{ "quad-in-plane", { RC_PRIM_QUAD,
+	    RAY(R3(0, 0, 5), R3(0x1p1000, 0x1p1000, 0), 3, 0, INFINITY),
+	    .u.quad = { R3(0x1p1000, 0x1p1000, 5), R3(0x1p1000, 0, 0),
+	    R3(0, 0x1p1000, 0) } } },
 };
 
 /* what the brief says of each regression input, derived by hand */
@@ -799,6 +942,16 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 		return k->verdict && k->front[0] && !k->front[1];
 	case 8:
 		return k->verdict && !k->front[0] && k->front[1];
+	case 10:
+		return k->kase == RC_CASE_INSIDE && k->verdict &&
+		    xv_hit_cmp(k, 0, 1) == 0;
+	case 11:
+		return k->kase == RC_CASE_INSIDE && k->verdict &&
+		    xv_hit_cmp(k, 0, 5) == 0;
+	case 12:
+		return k->kase == RC_CASE_OUTSIDE && !k->verdict;
+	case 13:
+		return k->kase == RC_CASE_PARALLEL && !k->verdict;
 	default:
 		return !k->verdict;
 	}
@@ -1026,7 +1179,7 @@ test_issue_cases(xvg *g)
 /* The sweep */
 
 /* share of the cases per primitive, per mille */
-static const int share[RC_NPRIM] = { 200, 150, 200, 170, 160, 120 };
+static const int share[RC_NPRIM] = { 185, 135, 180, 155, 145, 100, 100 };
 
 #define NKIND 64
 static struct kindstat {
@@ -1377,6 +1530,8 @@ main(void)
 	oracle_plane_triangle();
 	oracle_cylinder();
 	oracle_bary();
+	oracle_quad();
+	quad_watertight(&g);
 	bsteps();
 #if REF_HAVE_Q
 	ref_compare(&g);

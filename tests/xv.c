@@ -970,6 +970,65 @@ xv_triangle(const rc_ray *ray, const rc_triangle *tri, xv_case *k)
 }
 
 /*
+ * Quad: an independent formulation of the parallelogram's test.  The
+ * four corners P0 = Q, P1 = Q + u, P2 = Q + u + v, P3 = Q + v are exact
+ * here (dyadic sums), and the line meets the closed convex polygon iff
+ * its edge functions d.((P_i - o) x (P_i+1 - o)) have no two strict
+ * signs that differ, their sum being 2 d.N with N = u x v (zero:
+ * parallel, no hit).  t = ((Q - o).N)/(d.N).
+ */
+void
+xv_quad(const rc_ray *ray, const rc_parallelogram *q, xv_case *k)
+{
+	vec o, d, P[4], u, v, N;
+	xv_t dN, e, sum = ZERO;
+	int i, pos = 0, neg = 0;
+
+	if (ray_rules(k, RC_PRIM_QUAD, ray, 1)) {
+		if (!finite_n(q->Q, 3) || !finite_n(q->u, 3) ||
+		    !finite_n(q->v, 3))
+			viol(k, RC_ENONFINITE);
+		else if (v_zero(v_cross(v_in(q->u, 3), v_in(q->v, 3))))
+			viol(k, RC_EDEGENERATE);
+		direction_rule(k, ray);
+	}
+	if (k->nviol)
+		return;
+	o = v_in(ray->o, 3);
+	d = v_in(ray->d, 3);
+	u = v_in(q->u, 3);
+	v = v_in(q->v, 3);
+	P[0] = v_sub(v_in(q->Q, 3), o);
+	for (i = 0; i < 3; i++) {
+		P[1].x[i] = xv_add(P[0].x[i], u.x[i]);
+		P[2].x[i] = xv_add(P[1].x[i], v.x[i]);
+		P[3].x[i] = xv_add(P[0].x[i], v.x[i]);
+	}
+	N = v_cross(u, v);
+	dN = v_dot(d, N);
+	if (xv_sgn(dN) == 0) {
+		k->kase = RC_CASE_PARALLEL;
+		case_finish(k);
+		return;
+	}
+	for (i = 0; i < 4; i++) {
+		e = v_dot(d, v_cross(P[i], P[(i + 1) % 4]));
+		sum = xv_add(sum, e);
+		pos |= xv_sgn(e) > 0;
+		neg |= xv_sgn(e) < 0;
+	}
+	/* twice the area: a x u + (a + u) x v + (u x a + u x v) + v x a */
+	assert(xv_cmp(sum, xv_add(dN, dN)) == 0);
+	if (pos && neg)
+		k->kase = RC_CASE_OUTSIDE;
+	else {
+		k->kase = RC_CASE_INSIDE;
+		add_hit(k, lin(v_dot(P[0], N), NULL, dN));
+	}
+	case_finish(k);
+}
+
+/*
  * Box: slab by slab, [(min-o)/d, (max-o)/d] ordered, or the whole line
  * (d_i = 0, min_i <= o_i <= max_i) or nothing.  The hits are the largest
  * start and the smallest end, when the first does not pass the second.

@@ -92,6 +92,7 @@ typedef struct xv_case {
 void	xv_sphere(const rc_ray *ray, const rc_sphere *s, xv_case *k);
 void	xv_plane(const rc_ray *ray, const rc_plane *pl, xv_case *k);
 void	xv_triangle(const rc_ray *ray, const rc_triangle *tri, xv_case *k);
+void	xv_quad(const rc_ray *ray, const rc_parallelogram *q, xv_case *k);
 void	xv_box(const rc_ray *ray, const rc_box *bx, xv_case *k);
 void	xv_cylinder(const rc_ray *ray, const rc_cylinder *cy, xv_case *k);
 

@@ -1089,6 +1089,174 @@ gen_triangle(xvg *g, xv_input *in)
 }
 
 /* ------------------------------------------------------------------ */
+/* Quad */
+
+/*
+ * An integer quad Q, u, v (u x v != 0) scaled by m, and the point
+ * p = Q m + wa u + wb v of (alpha, beta) = (wa, wb)/m: inside, on an
+ * edge (a weight 0 or m), at a corner (both), outside, a unit off an
+ * edge or a corner.  Then a ray through p (or the kinds below), rotated,
+ * translated, and placed at any scale (1e+-300, subnormals): u and v as
+ * differences of positions.
+ */
+static const char *
+gen_quad(xvg *g, xv_input *in)
+{
+	rc_parallelogram *q = &in->u.quad;
+	int kind = irand(g, 0, 5), pat = irand(g, 0, 5), i;
+	iv Q, u, v, p, o, d, T, n, x;
+	int64_t m = (int64_t)1 << irand(g, 0, 4), st = irand(g, -6, 6), wa, wb;
+	const char *name;
+	static const char *const names[6] = {
+		"quad-inside", "quad-edge", "quad-corner", "quad-outside",
+		"quad-near-edge", "quad-near-corner"
+	};
+	scales sc;
+	irot R;
+
+	in->prim = RC_PRIM_QUAD;
+	if (kind == 0) {
+		int k = rexp(g) - 4;
+		double ctr[3];
+
+		random_ray(g, &in->ray, 3, k);
+		rvec(g, q->Q, k, chance(g, 30));
+		rvec(g, q->u, k, chance(g, 30));
+		rvec(g, q->v, k, chance(g, 30));
+		for (i = 0; i < 3; i++)
+			ctr[i] = q->Q[i] + q->u[i] / 2 + q->v[i] / 2;
+		if (chance(g, 60))
+			aim(&in->ray, chance(g, 50) ? ctr : q->Q, 3);
+		return "quad-random";
+	}
+	do {
+		irnd(g, Q, 12, 3);
+		irnd(g, u, 12, 3);
+		irnd(g, v, 12, 3);
+		icross(n, u, v);
+	} while (izero(n, 3));
+	switch (pat) {
+	case 0:
+		wa = irand(g, 0, (int)m);
+		wb = irand(g, 0, (int)m);
+		break;
+	case 1:		/* an edge */
+		wa = irand(g, 0, 1) ? m : 0;
+		wb = irand(g, 0, (int)m);
+		break;
+	case 2:		/* a corner */
+		wa = irand(g, 0, 1) ? m : 0;
+		wb = irand(g, 0, 1) ? m : 0;
+		break;
+	case 3:
+		wa = irand(g, 0, 1) ? -irand(g, 1, (int)m) : m + irand(g, 1,
+		    (int)m);
+		wb = irand(g, -(int)m, 2 * (int)m);
+		break;
+	case 4:		/* a unit off an edge, either way */
+		wa = irand(g, 0, 1) ? irand(g, -1, 1) : m + irand(g, -1, 1);
+		wb = irand(g, 0, (int)m);
+		break;
+	default:	/* a unit off a corner */
+		wa = (irand(g, 0, 1) ? m : 0) + irand(g, -1, 1);
+		wb = (irand(g, 0, 1) ? m : 0) + irand(g, -1, 1);
+		break;
+	}
+	if (irand(g, 0, 1)) {	/* the roles of alpha and beta swapped */
+		int64_t t = wa;
+
+		wa = wb;
+		wb = t;
+	}
+	name = names[pat];
+	for (i = 0; i < 3; i++) {
+		Q[i] = ichk((wide)Q[i] * m);
+		p[i] = ichk((wide)Q[i] + (wide)wa * u[i] + (wide)wb * v[i]);
+		u[i] = ichk((wide)u[i] * m);
+		v[i] = ichk((wide)v[i] * m);
+	}
+	irnd_dir(g, d, 8, 3);
+	iaxpy(o, p, -st, d);
+	switch (kind) {
+	case 1:
+		break;
+	case 2:		/* the neighbour across the edge Q + u .. Q + u + v:
+			   Q2 = Q + u, u2 any with u2 x v != 0, v shared;
+			   the ray through the shared edge */
+		iaxpy(Q, Q, 1, u);
+		do
+			irnd(g, u, 12, 3);
+		while (icross(n, u, v), izero(n, 3));
+		for (i = 0; i < 3; i++)
+			u[i] = ichk((wide)u[i] * m);
+		wb = irand(g, 0, (int)m);
+		for (i = 0; i < 3; i++)
+			p[i] = ichk((wide)Q[i] + (wide)wb * v[i] / m);
+		iaxpy(o, p, -st, d);
+		name = "quad-shared-edge";
+		break;
+	case 3:		/* d in the plane: parallel, or the ray in it */
+		iaxpy(d, u, irand(g, -2, 2), v);
+		if (izero(d, 3))
+			icopy(d, u);
+		if (chance(g, 50))
+			iaxpy(o, p, -st, d);
+		name = "quad-parallel";
+		break;
+	case 4:		/* aimed at a corner: d = corner - o, t = 1 */
+		irnd(g, o, 40, 3);
+		icopy(x, Q);
+		if (irand(g, 0, 1))
+			iaxpy(x, x, 1, u);
+		if (irand(g, 0, 1))
+			iaxpy(x, x, 1, v);
+		iaxpy(d, x, -1, o);
+		if (izero(d, 3))
+			d[2] = 1;
+		name = "quad-corner-aim";
+		break;
+	default:	/* p moved to 0: the quad and the ray scale apart */
+		iaxpy(Q, Q, -1, p);
+		iset(p, 0, 0, 0);
+		iaxpy(o, p, -st, d);
+		name = "quad-origin";
+		break;
+	}
+	rot_pick(g, &R, 3);
+	rot_apply(&R, Q);
+	rot_apply(&R, u);
+	rot_apply(&R, v);
+	rot_apply(&R, o);
+	rot_apply(&R, d);
+	{
+		int bp = imax4(ibits(Q), ibits(u), ibits(v), ibits(o));
+
+		itrans(g, T, bp + 1, 3, kind == 5 ? 0 : 30);
+		iaxpy(Q, Q, 1, T);
+		iaxpy(o, o, 1, T);
+		/* the corner Q + u + v must be exact after scaling too */
+		iaxpy(x, Q, 1, u);
+		iaxpy(x, x, 1, v);
+		bp = imax4(ibits(Q), ibits(x), ibits(o), ibits(u) + 1);
+		if (ibits(v) + 1 > bp)
+			bp = ibits(v) + 1;
+		scales_pick(g, &sc, 1, bp, ibits(d), 0, 0);
+	}
+	place(q->Q, Q, sc.kp, sc.ax, 1);
+	place(q->u, u, sc.kp, sc.ax, 1);
+	place(q->v, v, sc.kp, sc.ax, 1);
+	int_ray(&in->ray, o, d, &sc, 3, g);
+	{
+		double *slot[9] = { &in->ray.o[0], &in->ray.o[1],
+		    &in->ray.o[2], &in->ray.d[0], &in->ray.d[1],
+		    &in->ray.d[2], &q->Q[0], &q->u[1], &q->v[2] };
+
+		perturb(g, slot, 9, 35);
+	}
+	return name;
+}
+
+/* ------------------------------------------------------------------ */
 /* Box */
 
 static const char *
@@ -1529,6 +1697,8 @@ gen_any(xvg *g, int prim, xv_input *in)
 		return gen_box(g, in);
 	case RC_PRIM_CYLINDER:
 		return gen_cylinder(g, in);
+	case RC_PRIM_QUAD:
+		return gen_quad(g, in);
 	default:
 		assert(prim == RC_PRIM_BARYCENTRIC);
 		return gen_bary(g, in);
@@ -1646,6 +1816,9 @@ xv_eval(const xv_input *in, xv_case *k)
 	case RC_PRIM_BOX:
 		xv_box(&in->ray, &in->u.box, k);
 		break;
+	case RC_PRIM_QUAD:
+		xv_quad(&in->ray, &in->u.quad, k);
+		break;
 	default:
 		assert(in->prim == RC_PRIM_CYLINDER);
 		xv_cylinder(&in->ray, &in->u.cyl, k);
@@ -1662,7 +1835,8 @@ const unsigned xvc_masks[XVC_NMASK] = {
 };
 
 static const char *const prim_names[RC_NPRIM] = {
-	"sphere", "plane", "triangle", "box", "cylinder", "barycentric"
+	"sphere", "plane", "triangle", "box", "cylinder", "barycentric",
+	"quad"
 };
 
 static const char *const fam_ids[XVC_NFAM] = {
@@ -1774,7 +1948,8 @@ xvc_format_input(char *buf, size_t n, const xv_input *in)
 	sbuf b = { buf, n, 0 };
 	static const char *const pn[RC_NPRIM] = {
 		"RC_PRIM_SPHERE", "RC_PRIM_PLANE", "RC_PRIM_TRIANGLE",
-		"RC_PRIM_BOX", "RC_PRIM_CYLINDER", "RC_PRIM_BARYCENTRIC"
+		"RC_PRIM_BOX", "RC_PRIM_CYLINDER", "RC_PRIM_BARYCENTRIC",
+		"RC_PRIM_QUAD"
 	};
 
 	assert(n > 0 && in->prim >= 0 && in->prim < RC_NPRIM);
@@ -1820,6 +1995,14 @@ xvc_format_input(char *buf, size_t n, const xv_input *in)
 		sb_v(&b, in->u.box.min);
 		sb_printf(&b, ", ");
 		sb_v(&b, in->u.box.max);
+		break;
+	case RC_PRIM_QUAD:
+		sb_printf(&b, ".u.quad = { ");
+		sb_v(&b, in->u.quad.Q);
+		sb_printf(&b, ", ");
+		sb_v(&b, in->u.quad.u);
+		sb_printf(&b, ", ");
+		sb_v(&b, in->u.quad.v);
 		break;
 	case RC_PRIM_CYLINDER:
 		sb_printf(&b, ".u.cyl = { ");
@@ -2039,6 +2222,9 @@ call_kernel(const xv_input *in, unsigned need, rc_result *res)
 		    RC_METHOD_STABLE, res);
 	case RC_PRIM_BOX:
 		return rc_ray_box(&in->ray, &in->u.box, need,
+		    RC_METHOD_STABLE, res);
+	case RC_PRIM_QUAD:
+		return rc_ray_quad(&in->ray, &in->u.quad, need,
 		    RC_METHOD_STABLE, res);
 	default:
 		assert(in->prim == RC_PRIM_CYLINDER);

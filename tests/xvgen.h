@@ -29,6 +29,7 @@ typedef struct xv_input {
 		rc_box box;
 		rc_cylinder cyl;
 		xv_bary_in bary;
+		rc_parallelogram quad;
 	} u;
 } xv_input;
 

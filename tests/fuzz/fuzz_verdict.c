@@ -138,6 +138,11 @@ decode_raw(int prim, const uint8_t *p, size_t n, xv_input *in)
 		rd_vec(&r, in->u.box.min);
 		rd_vec(&r, in->u.box.max);
 		break;
+	case RC_PRIM_QUAD:
+		rd_vec(&r, in->u.quad.Q);
+		rd_vec(&r, in->u.quad.u);
+		rd_vec(&r, in->u.quad.v);
+		break;
 	default:
 		rd_vec(&r, in->u.cyl.c);
 		rd_vec(&r, in->u.cyl.axis);
