@@ -46,6 +46,8 @@ static const char help_text[] =
     "               and capped from c along axis); 3D only\n"
     "  barycentric  A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
     "               lambdas of p in ABC\n"
+    "  quad         o, d, Q (corner), u, v: the parallelogram\n"
+    "               Q + alpha u + beta v, 0 <= alpha, beta <= 1; 3D only\n"
     "Every primitive but barycentric takes the ray o (origin), d (direction),\n"
     "and tmin and tmax: a hit counts when tmin <= t <= tmax (default 0 and\n"
     "inf; tmax=inf is allowed).\n"

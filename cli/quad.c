@@ -81,8 +81,8 @@ quad_bounds(const union geom *g, double *lo, double *hi, double *slack)
 
 /* The edge on which alpha or beta is 0 or 1: index k of qsg[]. */
 static const char *const edge_name[4] = {
-	"α = 0, from Q to Q + v", "α = 1, from Q + u to Q + u + v",
-	"β = 0, from Q to Q + u", "β = 1, from Q + v to Q + u + v"
+	"α = 0 (Q to Q + v)", "α = 1 (Q + u to Q + u + v)",
+	"β = 0 (Q to Q + u)", "β = 1 (Q + v to Q + u + v)"
 };
 static const char *const test_name[4] = {
 	"α < 0", "α > 1", "β < 0", "β > 1"
@@ -128,7 +128,8 @@ inside_line(const struct exercise *ex, const struct exact *X)
 			    "its end)   → p is outside the quad\n");
 			return;
 		}
-		out_s("   → p lies beyond the edge");
+		out_s(k > 1 ? "   → p lies beyond the edges" :
+		    "   → p lies beyond the edge");
 		for (i = 0, k = 0; i < 4; i++)
 			if (sg[i] < 0)
 				out_f("%s %s", k++ ? " and" : "", edge_name[i]);
@@ -150,12 +151,12 @@ inside_line(const struct exercise *ex, const struct exact *X)
 	if (nz == 1) {
 		for (i = 0; i < 4; i++)
 			if (sg[i] == 0)
-				out_f("   → p is on the edge %s", edge_name[i]);
-		out_s(" (a point of an edge counts as inside)\n");
+				out_f("   → p is on the edge %s, which counts "
+				    "as inside\n", edge_name[i]);
 		return;
 	}
 	/* two zeros, one of alpha's and one of beta's: a corner */
-	out_f("   → p is the corner %s (a corner counts as inside)\n",
+	out_f("   → p is the corner %s, which counts as inside\n",
 	    (const char *[]){ "Q", "Q + u", "Q + v", "Q + u + v" }[
 	    (sg[1] == 0) + 2 * (sg[3] == 0)]);
 }

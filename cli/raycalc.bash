@@ -19,6 +19,7 @@ _raycalc_params() {
 	box) echo "o|origin d|direction min max tmin tmax" ;;
 	cylinder) echo "o|origin d|direction r|radius c|center axis h|height tmin tmax" ;;
 	barycentric) echo "A|vertexA B|vertexB C|vertexC p|point" ;;
+	quad) echo "o|origin d|direction Q|corner u v tmin tmax" ;;
 	# the ray of "raycalc scene FILE ..."
 	scene) echo "o|origin d|direction tmin tmax" ;;
 	esac
@@ -32,6 +33,7 @@ _raycalc_methods() {
 	box) echo "stable textbook inverse" ;;
 	cylinder) echo "stable textbook qroots" ;;
 	barycentric) echo "stable" ;;
+	quad) echo "stable textbook" ;;
 	*) echo "stable textbook qroots haines mt inverse geometric" ;;
 	esac
 }
@@ -47,7 +49,7 @@ _raycalc_names() {
 }
 
 _raycalc() {
-	local primitives="sphere plane triangle box cylinder barycentric"
+	local primitives="sphere plane triangle box cylinder barycentric quad"
 	local options="--json --brief -q --method= --ascii --digits= --errors
 		--exact --no-exact -u --unbuffered --help --version"
 	local line=${COMP_LINE:0:COMP_POINT} cur prim= scene= bench= i w
@@ -61,7 +63,7 @@ _raycalc() {
 		case $w in
 		scene) [[ -z $prim$bench ]] && scene=1 ;;
 		bench) [[ $i -eq 1 ]] && bench=1 ;;	# a sub-command first only
-		sphere | plane | triangle | box | cylinder | barycentric)
+		sphere | plane | triangle | box | cylinder | barycentric | quad)
 			[[ -z $prim$scene$bench ]] && prim=$w ;;
 		esac
 	done
@@ -71,7 +73,7 @@ _raycalc() {
 
 	case $bench$cur in
 	1--primitive=*)
-		for w in sphere plane triangle box cylinder; do
+		for w in sphere plane triangle box cylinder quad; do
 			reply+=("--primitive=$w")
 		done
 		;;

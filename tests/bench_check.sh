@@ -69,13 +69,14 @@ fi
 # The methods each ray primitive accepts, from the CLI itself:
 # "raycalc: --method=none: unknown method for sphere (stable, textbook)".
 : >"$TMP/methods"
-for p in sphere plane triangle box cylinder; do
+for p in sphere plane triangle box cylinder quad; do
 	case $p in
 	sphere) args="o=0,0,-5 d=0,0,1" ;;
 	plane) args="o=0,0,-5 d=0,0,1 n=0,0,1 D=0" ;;
 	triangle) args="o=0,0,-5 d=0,0,1 A=-1,-1,0 B=1,-1,0 C=0,1,0" ;;
 	box) args="o=0,0,-5 d=0,0,1 min=-1,-1,-1 max=1,1,1" ;;
 	cylinder) args="o=-5,0,0 d=1,0,0" ;;
+	quad) args="o=0,0,-5 d=0,0,1 Q=0,0,0 u=1,0,0 v=0,1,0" ;;
 	esac
 	# shellcheck disable=SC2086
 	"$RC" --method=none $p $args >/dev/null 2>"$TMP/m.err" </dev/null
@@ -118,7 +119,7 @@ BEGIN {
 	nkeys = split("primitive method family need ns_per_call ns_loop " \
 	    "median_ulp p99_ulp max_ulp wrong_verdicts nonfinite cases",
 	    keys, " ")
-	nprim = split("sphere plane triangle box cylinder", prims, " ")
+	nprim = split("sphere plane triangle box cylinder quad", prims, " ")
 	# the stiff families of each primitive (raycalc.1, bench: far,
 	# near-surface, huge, tiny, grazing, zero direction components,
 	# shared triangle edges and vertices, needles, capped cylinders)
@@ -126,6 +127,7 @@ BEGIN {
 	    "far surface huge tiny grazing zerodir"
 	stiff["triangle"] = "far huge tiny grazing edges vertices needle zerodir"
 	stiff["cylinder"] = "far surface huge tiny grazing zerodir capped"
+	stiff["quad"] = "far huge tiny grazing edges vertices zerodir"
 	nneed = split("hit t everything", needs, " ")
 	nratio = split("stable_hit_over_bare_hit stable_t_over_bare_t " \
 	    "stable_hit_over_bare_t stable_everything_over_bare_everything " \

@@ -134,7 +134,7 @@ $ raycalc circle o=0,-5 d=0,1
 
 test diag-3.7 a word near no primitive: the list
 $ raycalc torus o=0,0,-5 d=0,0,1
-! raycalc: torus: unknown primitive (sphere, plane, triangle, box, cylinder, barycentric)
+! raycalc: torus: unknown primitive (sphere, plane, triangle, box, cylinder, barycentric, quad)
 ? 2
 
 test diag-3.8 a misspelt option
@@ -468,5 +468,5 @@ $ printf 'sphere raduis=2\n' | raycalc scene - o=0,0,-10 d=0,0,1
 
 test diag-10.4 barycentric, which takes no ray, is never suggested in a scene
 $ printf 'barycentrc A=0,0 B=1,0 C=0,1 p=0,0\n' | raycalc scene - o=0,0,-5 d=0,0,1
-! raycalc: (standard input):1: barycentrc: unknown primitive (sphere, plane, triangle, box, cylinder; or mesh file=F.obj)
+! raycalc: (standard input):1: barycentrc: unknown primitive (sphere, plane, triangle, box, cylinder, quad; or mesh file=F.obj)
 ? 2

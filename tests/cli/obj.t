@@ -404,7 +404,7 @@ $ printf 'mseh file=x.obj\n' | raycalc scene - o=0,0,0 d=0,0,1
 
 test obj-6.2 an unknown scene line lists mesh too
 $ printf 'blob r=1\n' | raycalc scene - o=0,0,0 d=0,0,1
-! raycalc: (standard input):1: blob: unknown primitive (sphere, plane, triangle, box, cylinder; or mesh file=F.obj)
+! raycalc: (standard input):1: blob: unknown primitive (sphere, plane, triangle, box, cylinder, quad; or mesh file=F.obj)
 ? 2
 
 test obj-6.3 mesh is not an exercise

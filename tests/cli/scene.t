@@ -207,12 +207,12 @@ $ printf 'sphere\nsphere r=1 r=2\n' | raycalc scene - o=0,0,-5 d=0,0,1
 
 test scene-5.3 unknown and non-ray primitives
 $ printf '\ncone r=1\n' | raycalc scene - o=0,0,-5 d=0,0,1
-! raycalc: (standard input):2: cone: unknown primitive (sphere, plane, triangle, box, cylinder; or mesh file=F.obj)
+! raycalc: (standard input):2: cone: unknown primitive (sphere, plane, triangle, box, cylinder, quad; or mesh file=F.obj)
 ? 2
 
 test scene-5.4 barycentric is not a scene primitive
 $ printf 'barycentric A=0,0 B=1,0 C=0,1 p=0,0\n' | raycalc scene - o=0,0,-5 d=0,0,1
-! raycalc: (standard input):1: barycentric: not a primitive of scenes, which take a ray (sphere, plane, triangle, box, cylinder)
+! raycalc: (standard input):1: barycentric: not a primitive of scenes, which take a ray (sphere, plane, triangle, box, cylinder, quad)
 ? 2
 
 test scene-5.5 the ray belongs on the command line
