@@ -568,6 +568,10 @@ step_case manstep-5.5 cylinder part o=0.5,0,0 d=0,0,1
 step_case manstep-6.1 barycentric full A=0,0 B=1,0 C=0,1 p=0.2,0.2
 step_case manstep-6.2 barycentric full A=0,0,0 B=1,0,0 C=0,1,0 p=0.2,0.2,1
 step_case manstep-6.3 barycentric part A=0,0 B=1,0 C=0,1 p=2,2
+step_case manstep-7.1 quad full o=1,1,5 d=0,0,-1 Q=0,0,0 u=4,0,0 v=0,2,0 tmin=1
+step_case manstep-7.2 quad part o=5,1,5 d=0,0,-1 Q=0,0,0 u=4,0,0 v=0,2,0
+step_case manstep-7.3 quad part o=1,1,5 d=1,0,0 Q=0,0,0 u=4,0,0 v=0,2,0
+step_case manstep-7.4 quad part o=1,1,-5 d=0,0,-1 Q=0,0,0 u=4,0,0 v=0,2,0
 section "$out"
 
 # 6. Link-time leave-out: a sphere-only program must not pull in the code
