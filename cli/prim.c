@@ -406,7 +406,7 @@ const struct prim_desc prims[P_NPRIM] = {
 		QUAD_DEGENERATE, "v",
 		quad_build, quad_kernel, run_ray, hit_ray, quad_show, brief_ray,
 		json_hits_ray, quad_json, quad_json_exact, quad_exact,
-		quad_bounds, &bench_quad, NULL
+		quad_bounds, &bench_quad, quad_svg
 	},
 };
 

@@ -15,6 +15,7 @@
 #include "exact.h"
 #include "out.h"
 #include "prim.h"
+#include "svg.h"
 
 /* ------------------------------------------------------------------ */
 /* Parameters, build, kernel, bounds */
@@ -329,4 +330,171 @@ quad_exact(const struct exercise *ex, struct exact *X)
 		xk_check(X, "beta", &X->bary[1], st->beta, 0);
 	}
 	xk_pair_hits(ex, X);
+}
+
+/* ------------------------------------------------------------------ */
+/* The picture: edge-on, and the quad's own plane with alpha, beta */
+
+struct quad_ctx {
+	const struct exercise *ex;
+	double n[3], k;		/* the plane n.p = k */
+	double c[4][3];		/* corners Q, Q + u, Q + u + v, Q + v */
+	const double *p;	/* where the ray meets the plane, or NULL */
+	double alpha, beta;
+	int inside;
+};
+
+static void
+draw_quad_edge(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct quad_ctx *cx = vctx;
+
+	svk_edge_on(sv, pn, cx->n, cx->k, (const double (*)[3])cx->c, 4);
+}
+
+/*
+ * In its own plane: the strips 0 <= alpha <= 1 (along v) and
+ * 0 <= beta <= 1 (along u), each tinted, whose overlap is the quad;
+ * the quad, its corners, and through p the lines alpha = const and
+ * beta = const back to the edges alpha = 0 and beta = 0, with the
+ * values; p red-crossed when outside.
+ */
+static void
+draw_quad_plane(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct quad_ctx *cx = vctx;
+	const rc_parallelogram *q = &cx->ex->g.quad;
+	static const char *const name[4] = { "Q", "Q + u", "Q + u + v",
+	    "Q + v" };
+	double s[4][3], a0[3], b0[3], L = 50;
+	char txt[96];
+	int i;
+
+	/* the alpha strip: Q + a u + s v, a in [0, 1], s in [-L, L] */
+	for (i = 0; i < 3; i++) {
+		s[0][i] = q->Q[i] - L * q->v[i];
+		s[1][i] = q->Q[i] + q->u[i] - L * q->v[i];
+		s[2][i] = q->Q[i] + q->u[i] + L * q->v[i];
+		s[3][i] = q->Q[i] + L * q->v[i];
+	}
+	svk_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"alpha-strip\" "
+	    "fill=\"#e07b39\" fill-opacity=\"0.12\" stroke=\"none\"");
+	for (i = 0; i < 3; i++) {
+		s[0][i] = q->Q[i] - L * q->u[i];
+		s[1][i] = q->Q[i] - L * q->u[i] + q->v[i];
+		s[2][i] = q->Q[i] + L * q->u[i] + q->v[i];
+		s[3][i] = q->Q[i] + L * q->u[i];
+	}
+	svk_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"beta-strip\" "
+	    "fill=\"#3b7dd8\" fill-opacity=\"0.12\" stroke=\"none\"");
+	svk_polygon(sv, pn, (const double (*)[3])cx->c, 4, "class=\"primitive\" "
+	    "fill=\"#eef\" fill-opacity=\"0.6\" stroke=\"#225\" "
+	    "stroke-width=\"1.5\"");
+	/* the corners' names towards the quad's centre, inside the panel */
+	for (i = 0; i < 4; i++) {
+		double xy[2], mid[2], m[3];
+		int j, right;
+
+		for (j = 0; j < 3; j++)
+			m[j] = (cx->c[0][j] + cx->c[2][j]) / 2;
+		svk_to_px(pn, cx->c[i], xy);
+		svk_to_px(pn, m, mid);
+		right = xy[0] > mid[0];
+		svk_point(sv, pn, cx->c[i], NULL, "vertex");
+		svk_label(sv, pn, cx->c[i], right ? -6 : 6, xy[1] > mid[1] ? 14 :
+		    -6, right ? "end" : "start", name[i]);
+	}
+	if (cx->p == NULL)
+		return;
+	/* p - beta v is on beta = 0 at alpha; p - alpha u on alpha = 0 */
+	for (i = 0; i < 3; i++) {
+		a0[i] = cx->p[i] - cx->beta * q->v[i];
+		b0[i] = cx->p[i] - cx->alpha * q->u[i];
+	}
+	svk_segment(sv, pn, cx->p, a0, "class=\"alpha-line\" stroke=\"#e07b39\" "
+	    "stroke-dasharray=\"3 3\"");
+	svk_segment(sv, pn, cx->p, b0, "class=\"beta-line\" stroke=\"#3b7dd8\" "
+	    "stroke-dasharray=\"3 3\"");
+	snprintf(txt, sizeof txt, "%s = %.6g", svk_ascii(sv) ? "alpha" : "α",
+	    cx->alpha);
+	svk_label(sv, pn, a0, 0, 14, "middle", txt);
+	snprintf(txt, sizeof txt, "%s = %.6g", svk_ascii(sv) ? "beta" : "β",
+	    cx->beta);
+	svk_label(sv, pn, b0, 6, -4, "start", txt);
+	if (!cx->inside)
+		svk_outside_mark(sv, pn, cx->p);
+	{
+		double xy[2], mid[2], m[3];
+
+		for (i = 0; i < 3; i++)
+			m[i] = (cx->c[0][i] + cx->c[2][i]) / 2;
+		svk_to_px(pn, cx->p, xy);
+		svk_to_px(pn, m, mid);
+		svk_label(sv, pn, cx->p, xy[0] > mid[0] ? -8 : 8, 16,
+		    xy[0] > mid[0] ? "end" : "start", cx->inside ?
+		    "p (inside)" : "p (outside)");
+	}
+	svk_hit_dot(sv, pn);
+}
+
+static void
+unit(const double *a, double *u)
+{
+	double m = fmax(fabs(a[0]), fmax(fabs(a[1]), fabs(a[2]))), l;
+	int i;
+
+	for (i = 0; i < 3; i++)
+		u[i] = m > 0 ? a[i] / m : 0;
+	l = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+	for (i = 0; i < 3; i++)
+		u[i] = l > 0 ? u[i] / l : 0;
+}
+
+void
+quad_svg(const struct exercise *ex, struct svg *sv)
+{
+	const rc_parallelogram *q = &ex->g.quad;
+	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
+	struct quad_ctx cx;
+	struct svk_flat fl;
+	double nu[3], e1[3], e2[3];
+	int i;
+
+	memset(&cx, 0, sizeof cx);
+	cx.ex = ex;
+	for (i = 0; i < 3; i++) {
+		cx.c[0][i] = q->Q[i];
+		cx.c[1][i] = q->Q[i] + q->u[i];
+		cx.c[2][i] = q->Q[i] + q->u[i] + q->v[i];
+		cx.c[3][i] = q->Q[i] + q->v[i];
+	}
+	cx.n[0] = q->u[1] * q->v[2] - q->u[2] * q->v[1];
+	cx.n[1] = q->u[2] * q->v[0] - q->u[0] * q->v[2];
+	cx.n[2] = q->u[0] * q->v[1] - q->u[1] * q->v[0];
+	unit(cx.n, nu);
+	memcpy(cx.n, nu, sizeof nu);	/* the plane nu.p = k */
+	cx.k = nu[0] * q->Q[0] + nu[1] * q->Q[1] + nu[2] * q->Q[2];
+	if (ex->res.kase != RC_CASE_PARALLEL) {
+		cx.p = st->p;
+		cx.alpha = st->alpha;
+		cx.beta = st->beta;
+		cx.inside = st->inside;
+	}
+	unit(q->u, e1);
+	e2[0] = nu[1] * e1[2] - nu[2] * e1[1];
+	e2[1] = nu[2] * e1[0] - nu[0] * e1[2];
+	e2[2] = nu[0] * e1[1] - nu[1] * e1[0];
+	memset(&fl, 0, sizeof fl);
+	fl.nu = nu;
+	fl.q0 = q->Q;
+	fl.e1 = e1;
+	fl.e2 = e2;
+	fl.edge = draw_quad_edge;
+	fl.plane = draw_quad_plane;
+	fl.ctx = &cx;
+	fl.plane_title = "the quad's plane: alpha along u, beta along v";
+	fl.pts = (const double (*)[3])cx.c;
+	fl.npts = 4;
+	fl.p = cx.p;
+	svk_flat(sv, &fl);
 }

@@ -1632,3 +1632,158 @@ svg_write(const struct exercise *ex, const struct opts *op, const char *path,
 	free(tmp);
 	return 0;
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The pieces for a primitive whose picture lives in its own file
+ * (svg.h, "svk_"): the helpers above under names of their own, and the
+ * two views of a flat primitive that svg_triangle draws.
+ */
+
+int
+svk_ascii(const struct svg *sv)
+{
+	return sv->ascii;
+}
+
+int
+svk_inset(const struct panel *pn)
+{
+	return pn->inset;
+}
+
+void
+svk_to_px(const struct panel *pn, const double *p, double *xy)
+{
+	to_px(pn, p, xy);
+}
+
+void
+svk_point(struct svg *sv, const struct panel *pn, const double *p,
+    const char *name, const char *cls)
+{
+	point_mark(sv, pn, p, name, cls);
+}
+
+void
+svk_label(struct svg *sv, const struct panel *pn, const double *p,
+    double dx, double dy, const char *anchor, const char *text)
+{
+	double xy[2];
+
+	if (pn->inset)
+		return;
+	to_px(pn, p, xy);
+	label(sv, xy[0] + dx, xy[1] + dy, anchor, text);
+}
+
+void
+svk_polygon(struct svg *sv, const struct panel *pn, const double (*p)[3],
+    int n, const char *attrs)
+{
+	double xy[2];
+	int i;
+
+	assert(n >= 2);
+	sv_f(sv, "<path %s d=\"", attrs);
+	for (i = 0; i < n; i++) {
+		to_px(pn, p[i], xy);
+		sv_f(sv, "%s%c %c", i ? "L" : "M", xy[0], xy[1]);
+	}
+	sv_f(sv, "z\"/>\n");
+}
+
+void
+svk_segment(struct svg *sv, const struct panel *pn, const double *a,
+    const double *b, const char *attrs)
+{
+	double p[2], q[2];
+
+	to_px(pn, a, p);
+	to_px(pn, b, q);
+	sv_f(sv, "<line %s x1=\"%c\" y1=\"%c\" x2=\"%c\" y2=\"%c\"/>\n", attrs,
+	    p[0], p[1], q[0], q[1]);
+}
+
+void
+svk_outside_mark(struct svg *sv, const struct panel *pn, const double *p)
+{
+	double xy[2];
+
+	to_px(pn, p, xy);
+	sv_f(sv, "<path class=\"p-outside\" d=\"M%c %cl8 8m0 -8l-8 8\" "
+	    "stroke=\"#c00\" stroke-width=\"2\"/>\n", xy[0] - 4, xy[1] - 4);
+}
+
+/* Edge-on: the plane n.p = k as a dashed line, the primitive (its
+   points pts) a thick stretch of it. */
+void
+svk_edge_on(struct svg *sv, const struct panel *pn, const double *n,
+    double k, const double (*pts)[3], int npts)
+{
+	double lo = INFINITY, hi = -INFINITY, xy[2], y = 0;
+	int i;
+
+	draw_plane_line(sv, pn, n, k, "stroke=\"#99a\" "
+	    "stroke-dasharray=\"6 3\"");
+	for (i = 0; i < npts; i++) {
+		to_px(pn, pts[i], xy);
+		lo = fmin(lo, xy[0]);
+		hi = fmax(hi, xy[0]);
+		y = xy[1];
+	}
+	sv_f(sv, "<line class=\"primitive\" x1=\"%c\" y1=\"%c\" x2=\"%c\" "
+	    "y2=\"%c\" stroke=\"#225\" stroke-width=\"4\"/>\n", lo, y,
+	    fmax(hi, lo + 1), y);
+}
+
+/* The first hit as a dot with its data-* attributes (the plane view,
+   which draws no ray). */
+void
+svk_hit_dot(struct svg *sv, const struct panel *pn)
+{
+	const struct exercise *ex = sv->ex;
+	const rc_hit *h;
+	double xy[2];
+
+	if (ex->res.nhits == 0)
+		return;
+	h = &ex->res.hits[0];
+	to_px(pn, h->point, xy);
+	sv_f(sv, "<circle class=\"hit\" data-t=\"%r\" data-x=\"%r\" "
+	    "data-y=\"%r\" data-z=\"%r\" cx=\"%c\" cy=\"%c\" r=\"4\" "
+	    "fill=\"#06c\"/>\n", h->t, h->point[0], h->point[1], h->point[2],
+	    xy[0], xy[1]);
+}
+
+/*
+ * A flat primitive's two views, as svg_triangle's: edge-on (the plane's
+ * unit normal nu up, the ray across) with the ray and its hits, and the
+ * plane itself (axes e1, e2 from q0) without the ray; pts are the
+ * primitive's points that each view must show, p the point where the
+ * ray meets the plane (NULL: parallel).
+ */
+void
+svk_flat(struct svg *sv, const struct svk_flat *fl)
+{
+	const struct exercise *ex = sv->ex;
+	struct figure f[2];
+	int i, j;
+
+	figure_init(&f[0], fl->edge, fl->ctx, "edge-on: the ray meets the "
+	    "plane");
+	view_edge_on(&f[0].v, &ex->ray, fl->nu);
+	figure_init(&f[1], fl->plane, fl->ctx, fl->plane_title);
+	f[1].ray = 0;
+	memcpy(f[1].v.q0, fl->q0, sizeof f[1].v.q0);
+	memcpy(f[1].v.e1, fl->e1, sizeof f[1].v.e1);
+	memcpy(f[1].v.e2, fl->e2, sizeof f[1].v.e2);
+	for (i = 0; i < 2; i++) {
+		for (j = 0; j < fl->npts; j++)
+			bb_point(&f[i].prim, &f[i].v, fl->pts[j]);
+		if (fl->p)
+			bb_point(&f[i].all, &f[i].v, fl->p);
+	}
+	figure_ray(&f[0], ex);
+	panels(sv, f, 2);
+}

@@ -306,3 +306,22 @@ test quad-11.5 a zero direction
 $ raycalc quad o=1,1,5 d=0,0,0 Q=0,0,0 u=4,0,0 v=0,2,0
 !~ raycalc:
 ? 2
+
+# --- 12. the picture -------------------------------------------------------
+
+# 1.1's hit, t = 5 at (1,1,0), drawn in both views (edge-on with the ray,
+# and the quad's plane), with the alpha and beta strips.
+test quad-12.1 --svg: both views, the hit and the strips
+$ raycalc --svg=- quad o=1,1,5 d=0,0,-1 Q=0,0,0 u=4,0,0 v=0,2,0 | grep -o 'class="hit" data-t="5" data-x="1" data-y="1" data-z="0"\|class="alpha-strip"\|class="beta-strip"\|edge-on: the ray meets the plane\|the quad.s plane' | sort | uniq -c | sed 's/^ *//'
+> 1 class="alpha-strip"
+> 1 class="beta-strip"
+> 2 class="hit" data-t="5" data-x="1" data-y="1" data-z="0"
+> 1 edge-on: the ray meets the plane
+> 1 the quad's plane
+? 0
+
+# (5,1): alpha = 5/4, p outside: crossed out.
+test quad-12.2 --svg: a point outside is crossed out
+$ raycalc --svg=- quad o=5,1,5 d=0,0,-1 Q=0,0,0 u=4,0,0 v=0,2,0 | grep -c 'p-outside'
+> 1
+? 0
