@@ -115,6 +115,11 @@ words_of(const xv_input *in)
 		word("min", in->u.box.min, dim);
 		word("max", in->u.box.max, dim);
 		break;
+	case RC_PRIM_QUAD:
+		word("Q", in->u.quad.Q, 3);
+		word("u", in->u.quad.u, 3);
+		word("v", in->u.quad.v, 3);
+		break;
 	case RC_PRIM_CYLINDER:
 		word("c", in->u.cyl.c, 3);
 		word("axis", in->u.cyl.axis, 3);
@@ -196,7 +201,7 @@ int
 LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	static const char *const names[RC_NPRIM] = { "sphere", "plane",
-	    "triangle", "box", "cylinder", "barycentric" };
+	    "triangle", "box", "cylinder", "barycentric", "quad" };
 	static struct exact X;
 	struct exercise ex;
 	struct input inp;
