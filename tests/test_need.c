@@ -27,10 +27,11 @@
 
 #include "raycalc.h"
 
-enum { SPHERE, PLANE, TRIANGLE, BOX, CYLINDER, CYLINDER_INF };
+enum { SPHERE, PLANE, TRIANGLE, BOX, CYLINDER, CYLINDER_INF, QUAD };
 
 static const char *const kname[] = {
-	"sphere", "plane", "triangle", "box", "cylinder", "cylinder (infinite)"
+	"sphere", "plane", "triangle", "box", "cylinder", "cylinder (infinite)",
+	"quad"
 };
 
 struct tcase {
@@ -50,6 +51,10 @@ static const rc_triangle tri = {
 static const rc_box box = { { -1, -1, -1 }, { 1, 1, 1 } };
 static const rc_cylinder cyl = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 2 };
 static const rc_cylinder cylinf = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0 };
+/* the square -1 <= x, y <= 1 at z = 3 */
+static const rc_parallelogram quad = {
+	{ -1, -1, 3 }, { 2, 0, 0 }, { 0, 2, 0 }
+};
 
 static const struct tcase cases[] = {
 	/* unit sphere from z = -5: b = -10, c' = 24, disc = 4, t = 4, 6 */
@@ -97,6 +102,16 @@ static const struct tcase cases[] = {
 	/* y = 3 > r */
 	{ "need-6.2", CYLINDER_INF, { { -5, 3, 0 }, { 1, 0, 0 }, 3, 0, INFINITY }, 0, 0,
 	    { 0, 0, 0 } },
+	/* n = (0,0,4), D = 12; from (0,0,-5) up: n.o = -20, num = 32,
+	   n.d = 4, t = 8 at (0,0,3), alpha = beta = 1/2 */
+	{ "need-7.1", QUAD, { { 0, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 1, 8,
+	    { 0, 0, 3 } },
+	/* x = 2: alpha = 3/2 > 1, a miss */
+	{ "need-7.2", QUAD, { { 2, 0, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 0, 0,
+	    { 0, 0, 0 } },
+	/* the corner (1,1,3): alpha = beta = 1, a hit at t = 8 */
+	{ "need-7.3", QUAD, { { 1, 1, -5 }, { 0, 0, 1 }, 3, 0, INFINITY }, 1, 8,
+	    { 1, 1, 3 } },
 };
 
 #define NCASES (sizeof cases / sizeof cases[0])
@@ -121,6 +136,8 @@ run(const struct tcase *c, unsigned need, rc_result *res)
 	case CYLINDER:
 		return rc_ray_cylinder(&c->ray, &cyl, need, RC_METHOD_STABLE,
 		    res);
+	case QUAD:
+		return rc_ray_quad(&c->ray, &quad, need, RC_METHOD_STABLE, res);
 	default:
 		return rc_ray_cylinder(&c->ray, &cylinf, need, RC_METHOD_STABLE,
 		    res);
