@@ -145,7 +145,7 @@ enum {
 
 extern const struct prim_desc prims[P_NPRIM];
 extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
-    bench_box, bench_cylinder, bench_quad;
+    bench_box, bench_cylinder;
 
 /* The primitives' names, ", "-separated, into buf (rays_only: those that
    take a ray, as a scene does). */

@@ -54,6 +54,7 @@ void	exact_bary(const struct exercise *ex, struct exact *X);
  * are the exact values of the exercise being printed (NULL without).
  */
 extern const struct pdef params_quad[];
+extern const struct bench_prim bench_quad;	/* in bench.c (see there) */
 int	quad_build(const struct pval *pv, struct exercise *ex, char *err,
 	    size_t n);
 int	quad_kernel(const rc_ray *ray, const union geom *g, unsigned need,

@@ -218,6 +218,11 @@ quad_show(const struct exercise *ex, const struct opts *op)
 	sk_xn(XV(bary[1]), s->beta);
 	out_s("\n");
 	inside_line(ex, X);
+	if (r->flags & RC_FLAG_DISAGREE)
+		out_s("     note: p lies within rounding of an edge: the book's "
+		    "α, β computed from the rounded p give the other verdict; "
+		    "the exact signs of α n·d, (1 − α) n·d, β n·d, (1 − β) n·d "
+		    "decide it\n");
 	if (!s->inside) {
 		out_s("miss: the ray meets the plane outside the quad\n");
 		return;

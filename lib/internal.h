@@ -72,8 +72,6 @@ int rc__ray_triangle_fma(const rc_ray *, const rc_triangle *, unsigned, int,
     rc_result *);
 int rc__ray_box_fma(const rc_ray *, const rc_box *, unsigned, int,
     rc_result *);
-int rc__ray_quad_fma(const rc_ray *, const rc_parallelogram *, unsigned, int,
-    rc_result *);
 int rc__barycentric_fma(const double [3], const double [3],
     const double [3], const double [3], int, unsigned, rc_bary_result *);
 #endif

@@ -33,6 +33,13 @@
 #include "internal.h"
 #include "bz.h"
 
+/* The FMA copy's name (RC_DISPATCH), declared here rather than in
+   internal.h's list: only this file calls or defines it. */
+#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
+int rc__ray_quad_fma(const rc_ray *, const rc_parallelogram *, unsigned, int,
+    rc_result *);
+#endif
+
 RC_INLINE void
 cross(const double *a, const double *b, double *c)
 {
@@ -396,7 +403,13 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 	sd = g.N > 0 ? 1 : -1;
 	fr = 0;
 	if (in) {
-		/* tmin <= t: num - lo N has N's sign; tmax >= t likewise */
+		/*
+		 * tmin <= t: num - lo N has N's sign; tmax >= t likewise.
+		 * x^ = fl(num^ - fl(lo N^)) is within enm + |lo| eN of
+		 * num - lo N before its own two roundings, u |lo N^| and
+		 * u |x^|/(1 - u); 2.01u of their sum covers both and the
+		 * rounding of the bound itself (triangle.c's test).
+		 */
 		x = g.num - lo * g.N;
 		ex = g.enm + fabs(lo) * g.eN + 2.01 * RC_U * (fabs(lo * g.N) +
 		    fabs(x));
@@ -488,7 +501,7 @@ wdot_scaled(const double *ns, int kn, const double *c)
  */
 static int
 quad_stable(const double *o, const double *d, const rc_parallelogram *pg,
-    const rc_ray *ray, unsigned need, rc_parallelogram_steps *st,
+    unsigned need, rc_parallelogram_steps *st,
     int *inside, double *t, double *terr, double *ns, int *kb, int *ovf)
 {
 	RC_BZ(X, 3); RC_BZ(Y, 3); RC_BZ(N, 3); RC_BZ(num, 3);
@@ -498,7 +511,7 @@ quad_stable(const double *o, const double *d, const rc_parallelogram *pg,
 	RC_BZ(z, 4);
 	rc_bz n[3];
 	double err;
-	int i, sN, sg[4], kn = INT_MIN, k, pos = 0, neg = 0;
+	int i, sN, sg[4], kn = INT_MIN, k, neg = 0;
 
 	n[0] = n0;
 	n[1] = n1;
@@ -543,12 +556,9 @@ quad_stable(const double *o, const double *d, const rc_parallelogram *pg,
 	rc__bz_sub(&s, &N, &X);
 	sg[2] = rc__bz_sign(&s);
 	sg[3] = -rc__bz_sign(&Y);
-	for (i = 0; i < 4; i++) {
-		pos += sg[i] * sN > 0;
+	for (i = 0; i < 4; i++)
 		neg += sg[i] * sN < 0;
-	}
 	*inside = neg == 0;
-	(void)pos;
 	/* alpha = -Y/N, beta = X/N, both scaled so that N is near 1 */
 	k = rc__bz_ilogb(&N);
 	{
@@ -562,7 +572,6 @@ quad_stable(const double *o, const double *d, const rc_parallelogram *pg,
 			st->beta = fmin(fmax(st->beta, 0), 1);
 		}
 	}
-	(void)ray;
 	return sN;
 }
 
@@ -610,8 +619,8 @@ quad_run(const double *o, const double *d, const rc_parallelogram *pg,
 
 	memset(&st, 0, sizeof st);
 	if (method == RC_METHOD_STABLE) {
-		s = quad_stable(o, d, pg, ray, need, &st, &inside, &t, &terr, ns,
-		    &kn, &ovf);
+		s = quad_stable(o, d, pg, need, &st, &inside, &t, &terr, ns, &kn,
+		    &ovf);
 		st.nn = dot(st.n, st.n);
 		/* w = n/(n.n) = ns/(ns.ns) 2^-kn from the scaled n = ns 2^kn:
 		   no overflow into NaN */

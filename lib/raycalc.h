@@ -370,9 +370,13 @@ typedef struct rc_triangle_steps {
  * t = num/den, p = o + t d, q = p - Q, nn = n.n, w = n/nn,
  * alpha = w.(q x v), beta = w.(u x q).  The stable method's n, D, num
  * and den are their exact values rounded once, alpha and beta the exact
- * -d.((Q - o) x v)/den and d.((Q - o) x u)/den rounded (within 2 ulp;
- * clamped to [0, 1] inside); q, qxv, uxq are computed from the rounded
- * p, scaled so that they are never NaN.
+ * -d.((Q - o) x v)/den and d.((Q - o) x u)/den (within 2 ulp: the
+ * numerator and den each rounded once after a common scaling, then the
+ * quotient; clamped to [0, 1] inside, and to +-DBL_MAX beyond the range;
+ * a |alpha| below DBL_MIN is rounded as a subnormal, or to 0: the
+ * verdict never depends on it); q, qxv, uxq are computed from the
+ * rounded p, scaled so that they are never NaN.  RC_FLAG_DISAGREE: the book's alpha, beta from that rounded p
+ * give the other verdict (p within rounding of an edge).
  */
 typedef struct rc_parallelogram_steps {
 	double n[3], D, num, den, t;
