@@ -55,7 +55,8 @@ enum rc_status {
 	RC_EAXIS,	/* cylinder axis is the zero vector */
 	RC_EHEIGHT,	/* cylinder height not positive */
 	RC_EBOX,	/* box min > max on some axis */
-	RC_EDEGENERATE,	/* triangle vertices collinear or coincident */
+	RC_EDEGENERATE,	/* triangle vertices collinear or coincident;
+			   quad: u x v = 0 */
 	RC_EINTERVAL,	/* tmin infinite, or tmin > tmax */
 	RC_NSTATUS
 };

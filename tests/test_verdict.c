@@ -911,6 +911,18 @@ static const struct reg {
 	    INFINITY),
 	    .u.quad = { R3(0x1p1000, 0x1p1000, 5), R3(0x1p1000, 0, 0),
 	    R3(0, 0x1p1000, 0) } } },
+	/* bad input: a NaN edge (RC_ENONFINITE), a 2D ray (RC_EDIM), a
+	   zero edge (RC_EDEGENERATE); the oracle's status against the
+	   kernel's, every need mask */
+	{ "quad-nan-edge", { RC_PRIM_QUAD,
+	    RAY(R3(0, 0, 5), R3(0, 0, -1), 3, 0, INFINITY),
+	    .u.quad = { R3(0, 0, 0), R3(NAN, 0, 0), R3(0, 1, 0) } } },
+	{ "quad-2d", { RC_PRIM_QUAD,
+	    RAY(R3(0, 0, 0), R3(0, 1, 0), 2, 0, INFINITY),
+	    .u.quad = { R3(0, 0, 0), R3(1, 0, 0), R3(0, 1, 0) } } },
+	{ "quad-zero-edge", { RC_PRIM_QUAD,
+	    RAY(R3(0, 0, 5), R3(0, 0, -1), 3, 0, INFINITY),
+	    .u.quad = { R3(0, 0, 0), R3(0, 0, 0), R3(0, 1, 0) } } },
 	/* d = u + v lies in the plane z = 5: parallel, no hit */
 	{ "quad-in-plane", { RC_PRIM_QUAD,
 	    RAY(R3(0, 0, 5), R3(0x1p1000, 0x1p1000, 0), 3, 0, INFINITY),
@@ -951,6 +963,12 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 	case 12:
 		return k->kase == RC_CASE_OUTSIDE && !k->verdict;
 	case 13:
+		return k->status == RC_ENONFINITE;
+	case 14:
+		return k->status == RC_EDIM;
+	case 15:
+		return k->status == RC_EDEGENERATE;
+	case 16:
 		return k->kase == RC_CASE_PARALLEL && !k->verdict;
 	default:
 		return !k->verdict;
