@@ -456,22 +456,38 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 /* ------------------------------------------------------------------ */
 /* Layer 2, the derivation's steps and the textbook method */
 
+/* v with its infinities (a p beyond the double range) as +-DBL_MAX */
+static void
+sat3(const double *v, double *w)
+{
+	int i;
+
+	for (i = 0; i < 3; i++)
+		w[i] = fmax(fmin(v[i], DBL_MAX), -DBL_MAX);
+}
+
 /*
  * a x b for vectors of any size: each scaled by a power of two to near
  * 1 first, so that the products neither overflow into inf - inf = NaN
  * nor underflow to nothing; the result scaled back (an infinity where
- * it is beyond the double range, never a NaN).
+ * it is beyond the double range, never a NaN).  An infinite component
+ * (q of a p beyond the range) counts as DBL_MAX: such a step has no
+ * value of its own to show, and nothing is decided on it.
  */
 static void
-cross_scaled(const double *a, const double *b, double *c)
+cross_scaled(const double *a0, const double *b0, double *c)
 {
-	double as[3], bs[3];
-	int ka = rc__exp3(a), kb = rc__exp3(b), i;
+	double a[3], b[3], as[3], bs[3];
+	int ka, kb, i;
 
+	sat3(a0, a);
+	sat3(b0, b);
 	if (rc__zero3(a) || rc__zero3(b)) {
 		c[0] = c[1] = c[2] = 0;
 		return;
 	}
+	ka = rc__exp3(a);
+	kb = rc__exp3(b);
 	for (i = 0; i < 3; i++) {
 		as[i] = rc__ldexp(a[i], -ka);
 		bs[i] = rc__ldexp(b[i], -kb);
@@ -483,13 +499,15 @@ cross_scaled(const double *a, const double *b, double *c)
 
 /* w.c for w = ns 2^kn / (ns.ns 2^2kn), c of any size: no NaN. */
 static double
-wdot_scaled(const double *ns, int kn, const double *c)
+wdot_scaled(const double *ns, int kn, const double *c0)
 {
-	double cs[3];
-	int kc = rc__exp3(c), i;
+	double c[3], cs[3];
+	int kc, i;
 
+	sat3(c0, c);
 	if (rc__zero3(c))
 		return 0;
+	kc = rc__exp3(c);
 	for (i = 0; i < 3; i++)
 		cs[i] = rc__ldexp(c[i], -kc);
 	return rc__ldexp(dot(ns, cs) / dot(ns, ns), kc - kn);

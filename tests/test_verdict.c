@@ -25,6 +25,7 @@
 #include <float.h>
 #include <math.h>
 #include <stdint.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -576,6 +577,46 @@ quad_watertight(xvg *g)
 	check_report(n > 5000 && exact > 5000 && bad == 0,
 	    "verdict-quad-watertight", "two quads sharing an edge: a ray "
 	    "through it hits both, one nudged off it hits one", buf);
+}
+
+/*
+ * No NaN in the stable method's quad steps (raycalc.h: never NaN), on
+ * the generator's cases at every scale and their intervals: every
+ * double of steps.parallelogram after a call with RC_NEED_EVERYTHING.
+ */
+static void
+quad_steps_nan(void)
+{
+	xvg g;
+	long i, n = 0, bad = 0;
+
+	xvg_seed(&g, 0x9a4d);
+	for (i = 0; i < 20000; i++) {
+		xv_pos m = xv_mark();
+		xv_input in;
+		rc_result r;
+		const double *x = (const double *)&r.steps.parallelogram;
+		size_t j, nd = offsetof(rc_parallelogram_steps, inside) /
+		    sizeof(double);
+
+		if (xvg_geometry(&g, RC_PRIM_QUAD, &in) == NULL) {
+			xv_release(m);
+			continue;
+		}
+		xv_release(m);
+		if (rc_ray_quad(&in.ray, &in.u.quad, RC_NEED_EVERYTHING,
+		    RC_METHOD_STABLE, &r) != RC_OK)
+			continue;
+		n++;
+		for (j = 0; j < nd; j++)
+			if (isnan(x[j])) {
+				bad++;
+				break;
+			}
+	}
+	snprintf(buf, sizeof buf, "%ld of %ld calls with a NaN step", bad, n);
+	check_report(n > 10000 && bad == 0, "verdict-quad-steps-nan",
+	    "the stable quad's steps are never NaN", buf);
 }
 
 static void
@@ -1550,6 +1591,7 @@ main(void)
 	oracle_bary();
 	oracle_quad();
 	quad_watertight(&g);
+	quad_steps_nan();
 	bsteps();
 #if REF_HAVE_Q
 	ref_compare(&g);
