@@ -625,6 +625,11 @@ quad_front(const double *o, const double *d, const rc_parallelogram *pg,
 	return ge && le;
 }
 
+/*
+ * Layer 2 and the textbook method: the steps in the order of the
+ * derivation, both methods side by side (one function, as triangle_run,
+ * so that the two read against each other step by step).
+ */
 static int
 quad_run(const double *o, const double *d, const rc_parallelogram *pg,
     const rc_ray *ray, unsigned need, int method, rc_result *res)
