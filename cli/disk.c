@@ -239,7 +239,7 @@ show_disk(const struct exercise *ex, const struct opts *op)
 	show_xd_p(XV(den), s->plane.den);
 	out_s(" = ");
 	if (r->nhits)
-		show_hit_t(&r->hits[0], op, xh ? &xh->t : NULL);
+		show_hit_t("", &r->hits[0], op, xh ? &xh->t : NULL);
 	else
 		show_xn(XV(t), s->plane.t);
 	out_s("\n4. point  p = o + t·d = ");

@@ -2121,6 +2121,24 @@ xs_dot(const xs *x, const xs *y, int n)
 	return sdot(x, y, n);
 }
 
+void
+xs_vsub(const xs *x, const xs *y, xs *r, int n)
+{
+	svsub(x, y, r, n);
+}
+
+void
+xs_cross(const xs *x, const xs *y, xs *r)
+{
+	scross(x, y, r);
+}
+
+void
+xs_point(const xs *o, const xs *d, xs t, xs *p, int n)
+{
+	spoint(o, d, t, p, n);
+}
+
 int
 xs_sgn(struct exact *X, xs v)
 {

@@ -120,6 +120,11 @@ struct exact {
 	xs ab[3], ac[3], ap[3], bden, num2, num3, bN[3], dist;
 	/* disk (also D, num, den, t, P): p - c, |p - c|^2, r^2 */
 	xs pc[3], dist2, r2;
+	/* quad (with N, D, num, den, t, P, inside; alpha, beta in bary):
+	   q = P - Q, N.N, w = N/(N.N), q x v, u x q, and the exact signs
+	   of alpha, 1 - alpha, beta, 1 - beta */
+	xs qq[3], qnn, qw[3], qxv[3], uxq[3];
+	int qsg[4];
 	/* the ray's interval [tmin, tmax] as typed (ray_hi_inf: tmax = inf) */
 	xs ray_lo, ray_hi;
 	int ray_hi_inf;
@@ -215,6 +220,10 @@ xs	xs_sub(xs x, xs y);
 xs	xs_mul(xs x, xs y);
 xs	xs_div(xs x, xs y);
 xs	xs_dot(const xs *x, const xs *y, int n);
+/* r = x - y (n components), r = x cross y, p = o + t d (n components) */
+void	xs_vsub(const xs *x, const xs *y, xs *r, int n);
+void	xs_cross(const xs *x, const xs *y, xs *r);
+void	xs_point(const xs *o, const xs *d, xs t, xs *p, int n);
 int	xs_sgn(struct exact *X, xs v);
 int	xs_cmp(struct exact *X, xs x, xs y);
 void	xs_hit(struct exact *X, const xs *o, const xs *d, xs t, int n);

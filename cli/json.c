@@ -681,3 +681,9 @@ json_xarr(const char *k, const xs *v, int n)
 {
 	xarr(k, v, n);
 }
+
+void
+json_xnum_arr(const char *k, const xs *v, int n)
+{
+	xnum_arr(k, v, n);
+}

@@ -374,7 +374,7 @@ static const struct pdef params_disk[] = {
 
 /* the bench's rows of each primitive (bench.c) */
 extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
-    bench_box, bench_cylinder, bench_disk;
+    bench_box, bench_cylinder, bench_disk, bench_quad;
 
 /*
  * The rows, each by field name (cli.h documents every hook): a hook left
@@ -532,6 +532,29 @@ const struct prim_desc prims[RC_NPRIM] = {
 		.bounds = bounds_disk,
 		.bench = &bench_disk,
 		.svg = svg_disk
+	},
+	/* quad: its hooks are in quad.c */
+	[RC_PRIM_QUAD] = {
+		.name = "quad",
+		.params = params_quad,
+		.lib = RC_PRIM_QUAD,
+		.degenerate = QUAD_DEGENERATE,
+		.degenerate_param = "v",
+		.build = quad_build,
+		.kernel = quad_kernel,
+		.run = run_ray,
+		.hit = hit_ray,
+		.text = quad_show,
+		.brief = brief_ray,
+		.json_hits = json_hits_ray,
+		.json_steps = quad_json,
+		.json_exact = quad_json_exact,
+		.exact = quad_exact,
+		.typed_steps = quad_typed_steps,
+		.typed_normal = quad_typed_normal,
+		.bounds = quad_bounds,
+		.bench = &bench_quad,
+		.svg = quad_svg
 	},
 };
 

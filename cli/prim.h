@@ -118,6 +118,7 @@ int	disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit,
 const struct exact *show_exact(void);
 const struct xhit *show_xhit(int i);
 void	show_header(const struct exercise *ex, const char *title);
+void	show_header_ray(const struct exercise *ex);
 void	show_echo(const struct exercise *ex, const char *name,
 	    const double *v, int vec);
 void	show_method_line(const struct opts *op);
@@ -126,7 +127,8 @@ void	show_xd(const xs *v, double x);
 void	show_xd_p(const xs *v, double x);
 void	show_xvec(const xs *v, const double *x);
 int	show_xsgn(const xs *v, double f);
-void	show_hit_t(const rc_hit *h, const struct opts *op, const xs *v);
+void	show_hit_t(const char *label, const rc_hit *h, const struct opts *op,
+	    const xs *v);
 void	show_points(const struct exercise *ex, int step);
 void	show_flat_normal(const struct exercise *ex, int step,
 	    const char *formula, int sg);
@@ -145,5 +147,29 @@ void	json_vec(const char *k, const double *v, int n);
 const struct exact *json_exact(void);
 void	json_xstr(const char *k, const xs *v);
 void	json_xarr(const char *k, const xs *v, int n);
+void	json_xnum_arr(const char *k, const xs *v, int n);
+
+/*
+ * quad (cli/quad.c: all its hooks but those every ray primitive shares)
+ */
+extern const struct pdef params_quad[];
+int	quad_build(const struct pval *pv, struct exercise *ex, char *err,
+	    size_t n);
+int	quad_kernel(const rc_ray *ray, const rc_geom *g, unsigned need,
+	    int method, rc_result *res);
+void	quad_show(const struct exercise *ex, const struct opts *op);
+void	quad_json(const struct exercise *ex);
+void	quad_json_exact(const struct exercise *ex);
+void	quad_exact(const struct exercise *ex, struct exact *X);
+int	quad_bounds(const rc_geom *g, double *lo, double *hi,
+	    double *slack);
+void	quad_svg(const struct exercise *ex, struct svg *sv);
+void	quad_typed_steps(const struct exercise *ex, const struct exact *X,
+	    rc_result *r);
+void	quad_typed_normal(const struct exercise *ex, const struct exact *X,
+	    int i, rc_hit *h);
+#define QUAD_DEGENERATE "quad is degenerate (u and v are parallel, " \
+	"or one is zero: u x v = 0)"
+
 
 #endif

@@ -20,6 +20,7 @@ _raycalc_params() {
 	cylinder) echo "o|origin d|direction r|radius c|center axis h|height caps tmin tmax" ;;
 	barycentric) echo "A|vertexA B|vertexB C|vertexC p|point" ;;
 	disk) echo "o|origin d|direction c|center n|normal r|radius tmin tmax" ;;
+	quad) echo "o|origin d|direction Q|corner u v tmin tmax" ;;
 	# the ray of "raycalc scene FILE ..."
 	scene) echo "o|origin d|direction tmin tmax" ;;
 	esac
@@ -34,6 +35,7 @@ _raycalc_methods() {
 	cylinder) echo "stable textbook qroots" ;;
 	barycentric) echo "stable" ;;
 	disk) echo "stable textbook" ;;
+	quad) echo "stable textbook" ;;
 	*) echo "stable textbook qroots haines mt inverse geometric" ;;
 	esac
 }
@@ -49,7 +51,7 @@ _raycalc_names() {
 }
 
 _raycalc() {
-	local primitives="sphere plane triangle box cylinder barycentric disk"
+	local primitives="sphere plane triangle box cylinder barycentric disk quad"
 	local options="--json --brief -q --method= --ascii --digits= --errors
 		--exact --no-exact -u --unbuffered --help --version"
 	local line=${COMP_LINE:0:COMP_POINT} cur prim= scene= bench= i w
@@ -63,7 +65,7 @@ _raycalc() {
 		case $w in
 		scene) [[ -z $prim$bench ]] && scene=1 ;;
 		bench) [[ $i -eq 1 ]] && bench=1 ;;	# a sub-command first only
-		sphere | plane | triangle | box | cylinder | barycentric | disk)
+		sphere | plane | triangle | box | cylinder | barycentric | disk | quad)
 			[[ -z $prim$scene$bench ]] && prim=$w ;;
 		esac
 	done
@@ -73,7 +75,7 @@ _raycalc() {
 
 	case $bench$cur in
 	1--primitive=*)
-		for w in sphere plane triangle box cylinder disk; do
+		for w in sphere plane triangle box cylinder disk quad; do
 			reply+=("--primitive=$w")
 		done
 		;;

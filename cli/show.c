@@ -1675,6 +1675,12 @@ show_xhit(int i)
 }
 
 void
+show_header_ray(const struct exercise *ex)
+{
+	header_ray(ex);
+}
+
+void
 show_header(const struct exercise *ex, const char *title)
 {
 	out_f("ray–%s   ", title);
@@ -1725,9 +1731,10 @@ show_xsgn(const xs *v, double f)
 }
 
 void
-show_hit_t(const rc_hit *h, const struct opts *op, const xs *v)
+show_hit_t(const char *label, const rc_hit *h, const struct opts *op,
+    const xs *v)
 {
-	show_t("", h, op, v);
+	show_t(label, h, op, v);
 }
 
 void

@@ -69,7 +69,7 @@ fi
 # The methods each ray primitive accepts, from the CLI itself:
 # "raycalc: --method=none: unknown method for sphere (stable, textbook)".
 : >"$TMP/methods"
-for p in sphere plane triangle box cylinder disk; do
+for p in sphere plane triangle box cylinder disk quad; do
 	case $p in
 	sphere) args="o=0,0,-5 d=0,0,1" ;;
 	plane) args="o=0,0,-5 d=0,0,1 n=0,0,1 D=0" ;;
@@ -77,6 +77,7 @@ for p in sphere plane triangle box cylinder disk; do
 	box) args="o=0,0,-5 d=0,0,1 min=-1,-1,-1 max=1,1,1" ;;
 	cylinder) args="o=-5,0,0 d=1,0,0" ;;
 	disk) args="o=0,0,-5 d=0,0,1 c=0,0,0 n=0,0,1 r=1" ;;
+	quad) args="o=0,0,-5 d=0,0,1 Q=0,0,0 u=1,0,0 v=0,1,0" ;;
 	esac
 	# shellcheck disable=SC2086
 	"$RC" --method=none $p $args >/dev/null 2>"$TMP/m.err" </dev/null
@@ -119,7 +120,7 @@ BEGIN {
 	nkeys = split("primitive method family need ns_per_call ns_loop " \
 	    "median_ulp p99_ulp max_ulp wrong_verdicts nonfinite cases",
 	    keys, " ")
-	nprim = split("sphere plane triangle box cylinder disk", prims, " ")
+	nprim = split("sphere plane triangle box cylinder disk quad", prims, " ")
 	# the stiff families of each primitive (raycalc.1, bench: far,
 	# near-surface, huge, tiny, grazing, zero direction components,
 	# shared triangle edges and vertices, needles, capped and open cylinders)
@@ -127,6 +128,7 @@ BEGIN {
 	    "far surface huge tiny grazing zerodir"
 	stiff["triangle"] = "far huge tiny grazing edges vertices needle zerodir"
 	stiff["cylinder"] = "far surface huge tiny grazing zerodir capped open"
+	stiff["quad"] = "far huge tiny grazing edges vertices zerodir"
 	nneed = split("hit t everything", needs, " ")
 	nratio = split("stable_hit_over_bare_hit stable_t_over_bare_t " \
 	    "stable_hit_over_bare_t stable_everything_over_bare_everything " \

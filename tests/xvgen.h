@@ -30,6 +30,7 @@ typedef struct xv_input {
 		rc_cylinder cyl;
 		xv_bary_in bary;
 		rc_disk disk;
+		rc_parallelogram quad;
 	} u;
 } xv_input;
 

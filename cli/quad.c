@@ -1,0 +1,554 @@
+/*
+ * quad.c: everything the command line knows of the quad (a
+ * parallelogram Q + alpha u + beta v, 0 <= alpha, beta <= 1, as in Ray
+ * Tracing: The Next Week): its parameters and checks, the derivation of
+ * both methods, its JSON steps, its exact values, its scene bounds, its
+ * picture and its bench generators.  prim.c's table row points here;
+ * the printing pieces are show.c's, json.c's and exact.c's (prim.h: the
+ * sk_, jk_ and xk_ functions).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "cli.h"
+#include "exact.h"
+#include "out.h"
+#include "prim.h"
+#include "svg.h"
+
+/* ------------------------------------------------------------------ */
+/* Parameters, build, kernel, bounds */
+
+const struct pdef params_quad[] = {
+	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
+	{ "Q", "corner", K_VEC, 0 }, { "u", NULL, K_VEC, 0 },
+	{ "v", NULL, K_VEC, 0 },
+	{ "tmin", NULL, K_NUM, PF_OPT | PF_TMIN },
+	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX },
+	{ NULL, NULL, 0, 0 }
+};
+
+/* u x v = 0 is the library's exact test (RC_EDEGENERATE, named at v). */
+int
+quad_build(const struct pval *pv, struct exercise *ex, char *err, size_t n)
+{
+	(void)err;
+	(void)n;
+	memcpy(ex->g.quad.Q, pv[2].v, sizeof ex->g.quad.Q);
+	memcpy(ex->g.quad.u, pv[3].v, sizeof ex->g.quad.u);
+	memcpy(ex->g.quad.v, pv[4].v, sizeof ex->g.quad.v);
+	return 0;
+}
+
+int
+quad_kernel(const rc_ray *ray, const rc_geom *g, unsigned need,
+    int method, rc_result *res)
+{
+	return rc_ray_quad(ray, &g->quad, need, method, res);
+}
+
+/*
+ * The box of the four corners Q, Q + u, Q + v, Q + u + v.  Each is
+ * computed with at most two roundings: fl(fl(Q + u) + v) is within
+ * u |Q + u| + u |fl(Q + u) + v| <= 2u (1 + u) (|Q| + |u| + |v|) of the
+ * exact corner on its axis; slack is 2.01u times the largest such sum
+ * (an absolute margin, as the box is pushed out on every axis), which
+ * also covers a cancelling Q + u far smaller than Q.
+ */
+int
+quad_bounds(const rc_geom *g, double *lo, double *hi, double *slack)
+{
+	const rc_parallelogram *q = &g->quad;
+	double m = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		double a = q->Q[i], b = q->Q[i] + q->u[i], c = q->Q[i] + q->v[i];
+		double e = b + q->v[i];
+
+		lo[i] = fmin(fmin(a, b), fmin(c, e));
+		hi[i] = fmax(fmax(a, b), fmax(c, e));
+		m = fmax(m, fabs(q->Q[i]) + fabs(q->u[i]) + fabs(q->v[i]));
+	}
+	*slack = 2.01 * 0x1p-53 * m;
+	return 1;
+}
+
+/* ------------------------------------------------------------------ */
+/* The derivation */
+
+#define XV(f) (X ? &X->f : NULL)
+
+/* The edge on which alpha or beta is 0 or 1: index k of qsg[]. */
+static const char *const edge_name[4] = {
+	"α = 0 (Q to Q + v)", "α = 1 (Q + u to Q + u + v)",
+	"β = 0 (Q to Q + u)", "β = 1 (Q + v to Q + u + v)"
+};
+static const char *const test_name[4] = {
+	"α < 0", "α > 1", "β < 0", "β > 1"
+};
+
+/*
+ * The signs of alpha, 1 - alpha, beta, 1 - beta into sg[]: the exact
+ * ones when the exact run is complete and agrees, else those of the
+ * method's numbers.  Returns 1 when they are exact (a 0 is a 0).
+ */
+static int
+signs(const struct exercise *ex, const struct exact *X, int *sg)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+	int i;
+
+	if (X && X->ok && X->agree && ex->method == RC_METHOD_STABLE) {
+		for (i = 0; i < 4; i++)
+			sg[i] = X->qsg[i];
+		return 1;
+	}
+	sg[0] = (s->alpha > 0) - (s->alpha < 0);
+	sg[1] = (s->alpha < 1) - (s->alpha > 1);
+	sg[2] = (s->beta > 0) - (s->beta < 0);
+	sg[3] = (s->beta < 1) - (s->beta > 1);
+	return 0;
+}
+
+/* Step 5's verdict line: inside (on an edge, at a corner) or beyond. */
+static void
+inside_line(const struct exercise *ex, const struct exact *X)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+	int sg[4], exact = signs(ex, X, sg), i, k, nz = 0;
+
+	if (!s->inside) {
+		out_s("     ");
+		for (i = 0, k = 0; i < 4; i++)
+			if (sg[i] < 0)
+				out_f("%s%s", k++ ? " and " : "", test_name[i]);
+		if (k == 0) {
+			out_s("α or β is outside [0, 1] (within rounding of "
+			    "its end)   → p is outside the quad\n");
+			return;
+		}
+		out_s(k > 1 ? "   → p lies beyond the edges" :
+		    "   → p lies beyond the edge");
+		for (i = 0, k = 0; i < 4; i++)
+			if (sg[i] < 0)
+				out_f("%s %s", k++ ? " and" : "", edge_name[i]);
+		out_s(": outside the quad\n");
+		return;
+	}
+	for (i = 0; i < 4; i++)
+		nz += exact && sg[i] == 0;
+	if (nz == 0) {
+		out_s("     0 ≤ α ≤ 1 and 0 ≤ β ≤ 1 ✓   → p is inside the quad "
+		    "(edges and corners count)\n");
+		return;
+	}
+	out_s("     0 ≤ α ≤ 1 and 0 ≤ β ≤ 1 ✓, and exactly ");
+	for (i = 0, k = 0; i < 4; i++)
+		if (sg[i] == 0)
+			out_f("%s%s", k++ ? " and " : "", (const char *[]){ "α = 0",
+			    "α = 1", "β = 0", "β = 1" }[i]);
+	if (nz == 1) {
+		for (i = 0; i < 4; i++)
+			if (sg[i] == 0)
+				out_f("   → p is on the edge %s, which counts "
+				    "as inside\n", edge_name[i]);
+		return;
+	}
+	/* two zeros, one of alpha's and one of beta's: a corner */
+	out_f("   → p is the corner %s, which counts as inside\n",
+	    (const char *[]){ "Q", "Q + u", "Q + v", "Q + u + v" }[
+	    (sg[1] == 0) + 2 * (sg[3] == 0)]);
+}
+
+/*
+ * The exercise as typed (typed.c's hooks): a hit that the library's
+ * doubles lack gets the library's normal, the unit u x v (scaled by its
+ * largest component first, so that neither huge nor tiny u, v
+ * overflows), and its alpha, beta; the steps the derivation branches on
+ * are the exact run's, rounded.
+ */
+void
+quad_typed_normal(const struct exercise *ex, const struct exact *X, int i,
+    rc_hit *h)
+{
+	const rc_parallelogram *pg = &ex->g.quad;
+	double n[3], m, l;
+	int j;
+
+	(void)i;
+	for (j = 0; j < 3; j++)
+		n[j] = pg->u[(j + 1) % 3] * pg->v[(j + 2) % 3] -
+		    pg->u[(j + 2) % 3] * pg->v[(j + 1) % 3];
+	m = fmax(fabs(n[0]), fmax(fabs(n[1]), fabs(n[2])));
+	for (j = 0; m > 0 && j < 3; j++)
+		n[j] /= m;
+	l = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+	for (j = 0; l > 0 && j < 3; j++)
+		h->normal[j] = n[j] / l;
+	(void)typed_round(&X->bary[0], &h->bary[0]);
+	(void)typed_round(&X->bary[1], &h->bary[1]);
+}
+
+void
+quad_typed_steps(const struct exercise *ex, const struct exact *X,
+    rc_result *r)
+{
+	rc_parallelogram_steps *s = &r->steps.parallelogram;
+	int i;
+
+	(void)ex;
+	if (X->kase == RC_CASE_PARALLEL)
+		return;
+	(void)typed_round(&X->t, &s->t);
+	for (i = 0; i < 3; i++) {
+		(void)typed_round(&X->P[i], &s->p[i]);
+		(void)typed_round(&X->qq[i], &s->q[i]);
+	}
+	(void)typed_round(&X->bary[0], &s->alpha);
+	(void)typed_round(&X->bary[1], &s->beta);
+	s->inside = X->inside;
+}
+
+void
+quad_show(const struct exercise *ex, const struct opts *op)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+	const rc_result *r = &ex->res;
+	const struct exact *X = show_exact();
+	rc_hit tmp;
+
+	out_s("ray–quad   ");
+	show_header_ray(ex);
+	show_echo(ex, "Q", ex->g.quad.Q, 1);
+	show_echo(ex, "u", ex->g.quad.u, 1);
+	show_echo(ex, "v", ex->g.quad.v, 1);
+	show_method_line(op);
+	out_s("1. plane  n = u × v = ");
+	show_xvec(XV(N[0]), s->n);
+	out_s(",   D = n·Q = ");
+	show_xn(XV(D), s->D);
+	out_s("\n2. t = (D − n·o) / (n·d):   D − n·o = ");
+	show_xn(XV(num), s->num);
+	out_s(",   n·d = ");
+	show_xn(XV(den), s->den);
+	out_s("\n");
+	if (r->kase == RC_CASE_PARALLEL) {
+		out_s("     n·d = 0: the ray is parallel to the quad's plane   → "
+		    "no intersection\n");
+		show_flags_notes(ex);
+		out_s("miss: the ray never meets the quad's plane\n");
+		return;
+	}
+	if (r->flags & RC_FLAG_OVERFLOW) {
+		show_flags_notes(ex);
+		out_s("miss: no representable intersection\n");
+		return;
+	}
+	memset(&tmp, 0, sizeof tmp);
+	tmp.t = s->t;
+	tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
+	out_s("     ");
+	show_hit_t("t", &tmp, op, XV(t));
+	out_s("\n3. point  p = r(t) = ");
+	show_xvec(XV(P[0]), s->p);
+	out_s("\n4. in the plane  q = p − Q = ");
+	show_xvec(XV(qq[0]), s->q);
+	out_s(",   w = n / (n·n) = ");
+	show_xvec(XV(qw[0]), s->w);
+	out_s("\n5. α = w·(q × v),  q × v = ");
+	show_xvec(XV(qxv[0]), s->qxv);
+	out_s("   α = ");
+	show_xn(XV(bary[0]), s->alpha);
+	out_s("\n   β = w·(u × q),  u × q = ");
+	show_xvec(XV(uxq[0]), s->uxq);
+	out_s("   β = ");
+	show_xn(XV(bary[1]), s->beta);
+	out_s("\n");
+	inside_line(ex, X);
+	if (r->flags & RC_FLAG_DISAGREE)
+		out_s("     note: p lies within rounding of an edge: the book's "
+		    "α, β computed from the rounded p give the other verdict; "
+		    "the exact signs of α n·d, (1 − α) n·d, β n·d, (1 − β) n·d "
+		    "decide it\n");
+	if (!s->inside) {
+		out_s("miss: the ray meets the plane outside the quad\n");
+		return;
+	}
+	if (r->nhits)
+		show_flat_normal(ex, 6, "n̂ = n/|n|", show_xsgn(XV(den), s->den));
+	show_verdict(ex, 7, "quad");
+}
+
+/* ------------------------------------------------------------------ */
+/* JSON */
+
+void
+quad_json(const struct exercise *ex)
+{
+	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
+
+	json_vec("n", s->n, 3);
+	json_num("D", s->D);
+	json_num("numerator", s->num);
+	json_num("denominator", s->den);
+	json_str("case", rc_case_name(ex->res.kase));
+	if (ex->res.kase == RC_CASE_PARALLEL)
+		return;
+	json_num("t", s->t);
+	json_vec("point", s->p, 3);
+	json_vec("q", s->q, 3);
+	json_num("nn", s->nn);
+	json_vec("w", s->w, 3);
+	json_vec("q_cross_v", s->qxv, 3);
+	json_vec("u_cross_q", s->uxq, 3);
+	json_num("alpha", s->alpha);
+	json_num("beta", s->beta);
+	json_bool("inside", s->inside);
+}
+
+void
+quad_json_exact(const struct exercise *ex)
+{
+	const struct exact *X = json_exact();
+
+	(void)ex;
+	json_xarr("n", X->N, 3);
+	json_xstr("D", &X->D);
+	json_xstr("numerator", &X->num);
+	json_xstr("denominator", &X->den);
+	if (X->ok)	/* a verdict only from a whole exact run */
+		json_str("case", rc_case_name(X->kase));
+	if (X->kase == RC_CASE_PARALLEL)
+		return;
+	json_xstr("t", &X->t);
+	json_xarr("point", X->P, 3);
+	json_xstr("alpha", &X->bary[0]);
+	json_xstr("beta", &X->bary[1]);
+	json_xnum_arr("alpha_beta_rounded", X->bary, 2);
+	if (X->ok)
+		json_bool("inside", X->inside);
+}
+
+/* ------------------------------------------------------------------ */
+/* The exact engine: the book's steps with rationals */
+
+void
+quad_exact(const struct exercise *ex, struct exact *X)
+{
+	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
+	xs o[3], d[3], Q[3], u[3], v[3], one = xs_int(1);
+	int i;
+
+	xs_param(ex, X, 0, ex->ray.o, o, 3);
+	xs_param(ex, X, 1, ex->ray.d, d, 3);
+	xs_param(ex, X, 2, ex->g.quad.Q, Q, 3);
+	xs_param(ex, X, 3, ex->g.quad.u, u, 3);
+	xs_param(ex, X, 4, ex->g.quad.v, v, 3);
+	xs_cross(u, v, X->N);
+	X->D = xs_dot(X->N, Q, 3);
+	X->num = xs_sub(X->D, xs_dot(X->N, o, 3));
+	X->den = xs_dot(X->N, d, 3);
+	if (xs_sgn(X, X->den) == 0) {
+		X->kase = RC_CASE_PARALLEL;
+		xs_verdict(X, "case", X->kase, ex->res.kase);
+		return;
+	}
+	X->t = xs_div(X->num, X->den);
+	xs_point(o, d, X->t, X->P, 3);
+	xs_vsub(X->P, Q, X->qq, 3);
+	X->qnn = xs_dot(X->N, X->N, 3);
+	for (i = 0; i < 3; i++)
+		X->qw[i] = xs_div(X->N[i], X->qnn);
+	xs_cross(X->qq, v, X->qxv);
+	xs_cross(u, X->qq, X->uxq);
+	X->bary[0] = xs_dot(X->qw, X->qxv, 3);
+	X->bary[1] = xs_dot(X->qw, X->uxq, 3);
+	X->qsg[0] = xs_sgn(X, X->bary[0]);
+	X->qsg[1] = xs_sgn(X, xs_sub(one, X->bary[0]));
+	X->qsg[2] = xs_sgn(X, X->bary[1]);
+	X->qsg[3] = xs_sgn(X, xs_sub(one, X->bary[1]));
+	X->inside = X->qsg[0] >= 0 && X->qsg[1] >= 0 && X->qsg[2] >= 0 &&
+	    X->qsg[3] >= 0;
+	X->kase = X->inside ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
+	if (!(ex->res.flags & RC_FLAG_OVERFLOW)) {
+		xs_verdict(X, "case", X->kase, ex->res.kase);
+		xs_verdict(X, "inside", X->inside, st->inside);
+	}
+	xs_check(X, "t", &X->t, st->t, ex->res.nhits ?
+	    ex->res.hits[0].t_err : 0);
+	if (X->inside) {
+		xs_hit(X, o, d, X->t, 3);
+		xs_check(X, "alpha", &X->bary[0], st->alpha, 0);
+		xs_check(X, "beta", &X->bary[1], st->beta, 0);
+	}
+	xs_pair_hits(ex, X);
+}
+
+/* ------------------------------------------------------------------ */
+/* The picture: edge-on, and the quad's own plane with alpha, beta */
+
+struct quad_ctx {
+	const struct exercise *ex;
+	double n[3], k;		/* the plane n.p = k */
+	double c[4][3];		/* corners Q, Q + u, Q + u + v, Q + v */
+	const double *p;	/* where the ray meets the plane, or NULL */
+	double alpha, beta;
+	int inside;
+};
+
+static void
+draw_quad_edge(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct quad_ctx *cx = vctx;
+
+	svk_edge_on(sv, pn, cx->n, cx->k, (const double (*)[3])cx->c, 4);
+}
+
+/*
+ * In its own plane: the strips 0 <= alpha <= 1 (along v) and
+ * 0 <= beta <= 1 (along u), each tinted, whose overlap is the quad;
+ * the quad, its corners, and through p the lines alpha = const and
+ * beta = const back to the edges alpha = 0 and beta = 0, with the
+ * values; p red-crossed when outside.
+ */
+static void
+draw_quad_plane(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct quad_ctx *cx = vctx;
+	const rc_parallelogram *q = &cx->ex->g.quad;
+	static const char *const name[4] = { "Q", "Q + u", "Q + u + v",
+	    "Q + v" };
+	double s[4][3], a0[3], b0[3], L = 50;
+	char txt[96];
+	int i;
+
+	/* the alpha strip: Q + a u + s v, a in [0, 1], s in [-L, L] */
+	for (i = 0; i < 3; i++) {
+		s[0][i] = q->Q[i] - L * q->v[i];
+		s[1][i] = q->Q[i] + q->u[i] - L * q->v[i];
+		s[2][i] = q->Q[i] + q->u[i] + L * q->v[i];
+		s[3][i] = q->Q[i] + L * q->v[i];
+	}
+	svk_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"alpha-strip\" "
+	    "fill=\"#e07b39\" fill-opacity=\"0.12\" stroke=\"none\"");
+	for (i = 0; i < 3; i++) {
+		s[0][i] = q->Q[i] - L * q->u[i];
+		s[1][i] = q->Q[i] - L * q->u[i] + q->v[i];
+		s[2][i] = q->Q[i] + L * q->u[i] + q->v[i];
+		s[3][i] = q->Q[i] + L * q->u[i];
+	}
+	svk_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"beta-strip\" "
+	    "fill=\"#3b7dd8\" fill-opacity=\"0.12\" stroke=\"none\"");
+	svk_polygon(sv, pn, (const double (*)[3])cx->c, 4, "class=\"primitive\" "
+	    "fill=\"#eef\" fill-opacity=\"0.6\" stroke=\"#225\" "
+	    "stroke-width=\"1.5\"");
+	/* the corners' names towards the quad's centre, inside the panel */
+	for (i = 0; i < 4; i++) {
+		double xy[2], mid[2], m[3];
+		int j, right;
+
+		for (j = 0; j < 3; j++)
+			m[j] = (cx->c[0][j] + cx->c[2][j]) / 2;
+		svk_to_px(pn, cx->c[i], xy);
+		svk_to_px(pn, m, mid);
+		right = xy[0] > mid[0];
+		svk_point(sv, pn, cx->c[i], NULL, "vertex");
+		svk_label(sv, pn, cx->c[i], right ? -6 : 6, xy[1] > mid[1] ? 14 :
+		    -6, right ? "end" : "start", name[i]);
+	}
+	if (cx->p == NULL)
+		return;
+	/* p - beta v is on beta = 0 at alpha; p - alpha u on alpha = 0 */
+	for (i = 0; i < 3; i++) {
+		a0[i] = cx->p[i] - cx->beta * q->v[i];
+		b0[i] = cx->p[i] - cx->alpha * q->u[i];
+	}
+	svk_segment(sv, pn, cx->p, a0, "class=\"alpha-line\" stroke=\"#e07b39\" "
+	    "stroke-dasharray=\"3 3\"");
+	svk_segment(sv, pn, cx->p, b0, "class=\"beta-line\" stroke=\"#3b7dd8\" "
+	    "stroke-dasharray=\"3 3\"");
+	snprintf(txt, sizeof txt, "%s = %.6g", svk_ascii(sv) ? "alpha" : "α",
+	    cx->alpha);
+	svk_label(sv, pn, a0, 0, 14, "middle", txt);
+	snprintf(txt, sizeof txt, "%s = %.6g", svk_ascii(sv) ? "beta" : "β",
+	    cx->beta);
+	svk_label(sv, pn, b0, 6, -4, "start", txt);
+	if (!cx->inside)
+		svk_outside_mark(sv, pn, cx->p);
+	{
+		double xy[2], mid[2], m[3];
+
+		for (i = 0; i < 3; i++)
+			m[i] = (cx->c[0][i] + cx->c[2][i]) / 2;
+		svk_to_px(pn, cx->p, xy);
+		svk_to_px(pn, m, mid);
+		svk_label(sv, pn, cx->p, xy[0] > mid[0] ? -8 : 8, 16,
+		    xy[0] > mid[0] ? "end" : "start", cx->inside ?
+		    "p (inside)" : "p (outside)");
+	}
+	svk_hit_dot(sv, pn);
+}
+
+static void
+unit(const double *a, double *u)
+{
+	double m = fmax(fabs(a[0]), fmax(fabs(a[1]), fabs(a[2]))), l;
+	int i;
+
+	for (i = 0; i < 3; i++)
+		u[i] = m > 0 ? a[i] / m : 0;
+	l = sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+	for (i = 0; i < 3; i++)
+		u[i] = l > 0 ? u[i] / l : 0;
+}
+
+void
+quad_svg(const struct exercise *ex, struct svg *sv)
+{
+	const rc_parallelogram *q = &ex->g.quad;
+	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
+	struct quad_ctx cx;
+	struct svk_flat fl;
+	double nu[3], e1[3], e2[3];
+	int i;
+
+	memset(&cx, 0, sizeof cx);
+	cx.ex = ex;
+	for (i = 0; i < 3; i++) {
+		cx.c[0][i] = q->Q[i];
+		cx.c[1][i] = q->Q[i] + q->u[i];
+		cx.c[2][i] = q->Q[i] + q->u[i] + q->v[i];
+		cx.c[3][i] = q->Q[i] + q->v[i];
+	}
+	cx.n[0] = q->u[1] * q->v[2] - q->u[2] * q->v[1];
+	cx.n[1] = q->u[2] * q->v[0] - q->u[0] * q->v[2];
+	cx.n[2] = q->u[0] * q->v[1] - q->u[1] * q->v[0];
+	unit(cx.n, nu);
+	memcpy(cx.n, nu, sizeof nu);	/* the plane nu.p = k */
+	cx.k = nu[0] * q->Q[0] + nu[1] * q->Q[1] + nu[2] * q->Q[2];
+	if (ex->res.kase != RC_CASE_PARALLEL) {
+		cx.p = st->p;
+		cx.alpha = st->alpha;
+		cx.beta = st->beta;
+		cx.inside = st->inside;
+	}
+	unit(q->u, e1);
+	e2[0] = nu[1] * e1[2] - nu[2] * e1[1];
+	e2[1] = nu[2] * e1[0] - nu[0] * e1[2];
+	e2[2] = nu[0] * e1[1] - nu[1] * e1[0];
+	memset(&fl, 0, sizeof fl);
+	fl.nu = nu;
+	fl.q0 = q->Q;
+	fl.e1 = e1;
+	fl.e2 = e2;
+	fl.edge = draw_quad_edge;
+	fl.plane = draw_quad_plane;
+	fl.ctx = &cx;
+	fl.plane_title = "the quad's plane: alpha along u, beta along v";
+	fl.pts = (const double (*)[3])cx.c;
+	fl.npts = 4;
+	fl.p = cx.p;
+	svk_flat(sv, &fl);
+}
