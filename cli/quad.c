@@ -403,7 +403,7 @@ draw_quad_edge(struct svg *sv, const struct panel *pn, const void *vctx)
 {
 	const struct quad_ctx *cx = vctx;
 
-	svk_edge_on(sv, pn, cx->n, cx->k, (const double (*)[3])cx->c, 4);
+	svg_edge_on(sv, pn, cx->n, cx->k, (const double (*)[3])cx->c, 4);
 }
 
 /*
@@ -431,7 +431,7 @@ draw_quad_plane(struct svg *sv, const struct panel *pn, const void *vctx)
 		s[2][i] = q->Q[i] + q->u[i] + L * q->v[i];
 		s[3][i] = q->Q[i] + L * q->v[i];
 	}
-	svk_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"alpha-strip\" "
+	svg_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"alpha-strip\" "
 	    "fill=\"#e07b39\" fill-opacity=\"0.12\" stroke=\"none\"");
 	for (i = 0; i < 3; i++) {
 		s[0][i] = q->Q[i] - L * q->u[i];
@@ -439,9 +439,9 @@ draw_quad_plane(struct svg *sv, const struct panel *pn, const void *vctx)
 		s[2][i] = q->Q[i] + L * q->u[i] + q->v[i];
 		s[3][i] = q->Q[i] + L * q->u[i];
 	}
-	svk_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"beta-strip\" "
+	svg_polygon(sv, pn, (const double (*)[3])s, 4, "class=\"beta-strip\" "
 	    "fill=\"#3b7dd8\" fill-opacity=\"0.12\" stroke=\"none\"");
-	svk_polygon(sv, pn, (const double (*)[3])cx->c, 4, "class=\"primitive\" "
+	svg_polygon(sv, pn, (const double (*)[3])cx->c, 4, "class=\"primitive\" "
 	    "fill=\"#eef\" fill-opacity=\"0.6\" stroke=\"#225\" "
 	    "stroke-width=\"1.5\"");
 	/* the corners' names towards the quad's centre, inside the panel */
@@ -451,11 +451,11 @@ draw_quad_plane(struct svg *sv, const struct panel *pn, const void *vctx)
 
 		for (j = 0; j < 3; j++)
 			m[j] = (cx->c[0][j] + cx->c[2][j]) / 2;
-		svk_to_px(pn, cx->c[i], xy);
-		svk_to_px(pn, m, mid);
+		svg_to_px(pn, cx->c[i], xy);
+		svg_to_px(pn, m, mid);
 		right = xy[0] > mid[0];
-		svk_point(sv, pn, cx->c[i], NULL, "vertex");
-		svk_label(sv, pn, cx->c[i], right ? -6 : 6, xy[1] > mid[1] ? 14 :
+		svg_mark(sv, pn, cx->c[i], NULL, "vertex");
+		svg_label_at(sv, pn, cx->c[i], right ? -6 : 6, xy[1] > mid[1] ? 14 :
 		    -6, right ? "end" : "start", name[i]);
 	}
 	if (cx->p == NULL)
@@ -465,30 +465,30 @@ draw_quad_plane(struct svg *sv, const struct panel *pn, const void *vctx)
 		a0[i] = cx->p[i] - cx->beta * q->v[i];
 		b0[i] = cx->p[i] - cx->alpha * q->u[i];
 	}
-	svk_segment(sv, pn, cx->p, a0, "class=\"alpha-line\" stroke=\"#e07b39\" "
+	svg_segment(sv, pn, cx->p, a0, "class=\"alpha-line\" stroke=\"#e07b39\" "
 	    "stroke-dasharray=\"3 3\"");
-	svk_segment(sv, pn, cx->p, b0, "class=\"beta-line\" stroke=\"#3b7dd8\" "
+	svg_segment(sv, pn, cx->p, b0, "class=\"beta-line\" stroke=\"#3b7dd8\" "
 	    "stroke-dasharray=\"3 3\"");
-	snprintf(txt, sizeof txt, "%s = %.6g", svk_ascii(sv) ? "alpha" : "α",
+	snprintf(txt, sizeof txt, "%s = %.6g", svg_ascii(sv) ? "alpha" : "α",
 	    cx->alpha);
-	svk_label(sv, pn, a0, 0, 14, "middle", txt);
-	snprintf(txt, sizeof txt, "%s = %.6g", svk_ascii(sv) ? "beta" : "β",
+	svg_label_at(sv, pn, a0, 0, 14, "middle", txt);
+	snprintf(txt, sizeof txt, "%s = %.6g", svg_ascii(sv) ? "beta" : "β",
 	    cx->beta);
-	svk_label(sv, pn, b0, 6, -4, "start", txt);
+	svg_label_at(sv, pn, b0, 6, -4, "start", txt);
 	if (!cx->inside)
-		svk_outside_mark(sv, pn, cx->p);
+		svg_outside_mark(sv, pn, cx->p);
 	{
 		double xy[2], mid[2], m[3];
 
 		for (i = 0; i < 3; i++)
 			m[i] = (cx->c[0][i] + cx->c[2][i]) / 2;
-		svk_to_px(pn, cx->p, xy);
-		svk_to_px(pn, m, mid);
-		svk_label(sv, pn, cx->p, xy[0] > mid[0] ? -8 : 8, 16,
+		svg_to_px(pn, cx->p, xy);
+		svg_to_px(pn, m, mid);
+		svg_label_at(sv, pn, cx->p, xy[0] > mid[0] ? -8 : 8, 16,
 		    xy[0] > mid[0] ? "end" : "start", cx->inside ?
 		    "p (inside)" : "p (outside)");
 	}
-	svk_hit_dot(sv, pn);
+	svg_hit_dot(sv, pn);
 }
 
 static void
@@ -510,8 +510,8 @@ quad_svg(const struct exercise *ex, struct svg *sv)
 	const rc_parallelogram *q = &ex->g.quad;
 	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
 	struct quad_ctx cx;
-	struct svk_flat fl;
-	double nu[3], e1[3], e2[3];
+	struct svg_flat fl;
+	double nu[3], e1[3];
 	int i;
 
 	memset(&cx, 0, sizeof cx);
@@ -534,21 +534,18 @@ quad_svg(const struct exercise *ex, struct svg *sv)
 		cx.beta = st->beta;
 		cx.inside = st->inside;
 	}
-	unit(q->u, e1);
-	e2[0] = nu[1] * e1[2] - nu[2] * e1[1];
-	e2[1] = nu[2] * e1[0] - nu[0] * e1[2];
-	e2[2] = nu[0] * e1[1] - nu[1] * e1[0];
+	unit(q->u, e1);	/* svg_flat_views's second axis: nu x e1 */
 	memset(&fl, 0, sizeof fl);
-	fl.nu = nu;
+	fl.n = nu;
 	fl.q0 = q->Q;
 	fl.e1 = e1;
-	fl.e2 = e2;
 	fl.edge = draw_quad_edge;
-	fl.plane = draw_quad_plane;
+	fl.flat = draw_quad_plane;
 	fl.ctx = &cx;
-	fl.plane_title = "the quad's plane: alpha along u, beta along v";
-	fl.pts = (const double (*)[3])cx.c;
-	fl.npts = 4;
+	fl.edge_title = "edge-on: the ray meets the plane";
+	fl.flat_title = "the quad's plane: alpha along u, beta along v";
+	fl.fit = (const double (*)[3])cx.c;
+	fl.nfit = 4;
 	fl.p = cx.p;
-	svk_flat(sv, &fl);
+	svg_flat_views(sv, ex, &fl);
 }

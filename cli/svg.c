@@ -1744,38 +1744,22 @@ svg_flat_views(struct svg *sv, const struct exercise *ex,
 
 /* ------------------------------------------------------------------ */
 /*
- * The pieces for a primitive whose picture lives in its own file
- * (svg.h, "svk_"): the helpers above under names of their own, and the
- * two views of a flat primitive that svg_triangle draws.
+ * More pieces for a primitive's own file (svg.h): a label beside a
+ * point, polygons and segments, the cross of a point beyond the
+ * primitive, a flat primitive edge-on and the dot of its hit.
  */
 
 int
-svk_ascii(const struct svg *sv)
+svg_ascii(const struct svg *sv)
 {
 	return sv->ascii;
 }
 
-int
-svk_inset(const struct panel *pn)
-{
-	return pn->inset;
-}
+
+
 
 void
-svk_to_px(const struct panel *pn, const double *p, double *xy)
-{
-	to_px(pn, p, xy);
-}
-
-void
-svk_point(struct svg *sv, const struct panel *pn, const double *p,
-    const char *name, const char *cls)
-{
-	point_mark(sv, pn, p, name, cls);
-}
-
-void
-svk_label(struct svg *sv, const struct panel *pn, const double *p,
+svg_label_at(struct svg *sv, const struct panel *pn, const double *p,
     double dx, double dy, const char *anchor, const char *text)
 {
 	double xy[2];
@@ -1787,7 +1771,7 @@ svk_label(struct svg *sv, const struct panel *pn, const double *p,
 }
 
 void
-svk_polygon(struct svg *sv, const struct panel *pn, const double (*p)[3],
+svg_polygon(struct svg *sv, const struct panel *pn, const double (*p)[3],
     int n, const char *attrs)
 {
 	double xy[2];
@@ -1803,7 +1787,7 @@ svk_polygon(struct svg *sv, const struct panel *pn, const double (*p)[3],
 }
 
 void
-svk_segment(struct svg *sv, const struct panel *pn, const double *a,
+svg_segment(struct svg *sv, const struct panel *pn, const double *a,
     const double *b, const char *attrs)
 {
 	double p[2], q[2];
@@ -1815,7 +1799,7 @@ svk_segment(struct svg *sv, const struct panel *pn, const double *a,
 }
 
 void
-svk_outside_mark(struct svg *sv, const struct panel *pn, const double *p)
+svg_outside_mark(struct svg *sv, const struct panel *pn, const double *p)
 {
 	double xy[2];
 
@@ -1827,7 +1811,7 @@ svk_outside_mark(struct svg *sv, const struct panel *pn, const double *p)
 /* Edge-on: the plane n.p = k as a dashed line, the primitive (its
    points pts) a thick stretch of it. */
 void
-svk_edge_on(struct svg *sv, const struct panel *pn, const double *n,
+svg_edge_on(struct svg *sv, const struct panel *pn, const double *n,
     double k, const double (*pts)[3], int npts)
 {
 	double lo = INFINITY, hi = -INFINITY, xy[2], y = 0;
@@ -1849,7 +1833,7 @@ svk_edge_on(struct svg *sv, const struct panel *pn, const double *n,
 /* The first hit as a dot with its data-* attributes (the plane view,
    which draws no ray). */
 void
-svk_hit_dot(struct svg *sv, const struct panel *pn)
+svg_hit_dot(struct svg *sv, const struct panel *pn)
 {
 	const struct exercise *ex = sv->ex;
 	const rc_hit *h;
@@ -1872,27 +1856,3 @@ svk_hit_dot(struct svg *sv, const struct panel *pn)
  * primitive's points that each view must show, p the point where the
  * ray meets the plane (NULL: parallel).
  */
-void
-svk_flat(struct svg *sv, const struct svk_flat *fl)
-{
-	const struct exercise *ex = sv->ex;
-	struct figure f[2];
-	int i, j;
-
-	figure_init(&f[0], fl->edge, fl->ctx, "edge-on: the ray meets the "
-	    "plane");
-	view_edge_on(&f[0].v, &ex->ray, fl->nu);
-	figure_init(&f[1], fl->plane, fl->ctx, fl->plane_title);
-	f[1].ray = 0;
-	memcpy(f[1].v.q0, fl->q0, sizeof f[1].v.q0);
-	memcpy(f[1].v.e1, fl->e1, sizeof f[1].v.e1);
-	memcpy(f[1].v.e2, fl->e2, sizeof f[1].v.e2);
-	for (i = 0; i < 2; i++) {
-		for (j = 0; j < fl->npts; j++)
-			bb_point(&f[i].prim, &f[i].v, fl->pts[j]);
-		if (fl->p)
-			bb_point(&f[i].all, &f[i].v, fl->p);
-	}
-	figure_ray(&f[0], ex);
-	panels(sv, f, 2);
-}

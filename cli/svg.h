@@ -56,42 +56,24 @@ void	svg_label(struct svg *sv, double x, double y, const char *anchor,
 void	svg_plane_line(struct svg *sv, const struct panel *pn,
 	    const double *n, double k, const char *attrs);
 
-/*
- * The pieces of svg.c for a primitive whose picture hook lives in its
- * own file (cli/quad.c), each the svg.c helper of the same name: a
- * panel's drawing, in view coordinates turned into pixels (svk_to_px);
- * svk_inset is 1 in the small inset of a broken scale (no labels).
- */
-typedef void svk_draw_fn(struct svg *sv, const struct panel *pn,
-    const void *ctx);
-struct svk_flat {
-	const double *nu;		/* the plane's unit normal */
-	const double *q0, *e1, *e2;	/* the plane view's origin and axes */
-	svk_draw_fn *edge, *plane;	/* the two views' drawings */
-	const void *ctx;
-	const char *plane_title;
-	const double (*pts)[3];		/* the primitive's points */
-	int npts;
-	const double *p;		/* the ray's point in the plane, or NULL */
-};
-int	svk_ascii(const struct svg *sv);
-int	svk_inset(const struct panel *pn);
-void	svk_to_px(const struct panel *pn, const double *p, double *xy);
-void	svk_point(struct svg *sv, const struct panel *pn, const double *p,
-	    const char *name, const char *cls);
+/* whether labels are ASCII (--ascii) */
+int	svg_ascii(const struct svg *sv);
 /* text at p's pixel plus (dx, dy); nothing in an inset */
-void	svk_label(struct svg *sv, const struct panel *pn, const double *p,
+void	svg_label_at(struct svg *sv, const struct panel *pn, const double *p,
 	    double dx, double dy, const char *anchor, const char *text);
 /* a closed path through p[0..n-1]; attrs its SVG attributes */
-void	svk_polygon(struct svg *sv, const struct panel *pn,
+void	svg_polygon(struct svg *sv, const struct panel *pn,
 	    const double (*p)[3], int n, const char *attrs);
-void	svk_segment(struct svg *sv, const struct panel *pn, const double *a,
+void	svg_segment(struct svg *sv, const struct panel *pn, const double *a,
 	    const double *b, const char *attrs);
-void	svk_outside_mark(struct svg *sv, const struct panel *pn,
+/* the cross of a point of the plane beyond the primitive */
+void	svg_outside_mark(struct svg *sv, const struct panel *pn,
 	    const double *p);
-void	svk_edge_on(struct svg *sv, const struct panel *pn, const double *n,
+/* a flat primitive edge-on: the plane n.p = k, and the stretch of it
+   that the points pts[0..npts-1] cover */
+void	svg_edge_on(struct svg *sv, const struct panel *pn, const double *n,
 	    double k, const double (*pts)[3], int npts);
-void	svk_hit_dot(struct svg *sv, const struct panel *pn);
-void	svk_flat(struct svg *sv, const struct svk_flat *fl);
+/* the dot of the nearest hit in the panel */
+void	svg_hit_dot(struct svg *sv, const struct panel *pn);
 
 #endif
