@@ -943,7 +943,7 @@ test_cylinder(void)
 	/* cyl-4: every status */
 	{
 		rc_ray ray = { {-5, 0, 0}, {1, 0, 0}, 3, 0, INFINITY }, rb;
-		rc_cylinder cy = { {0, 0, 0}, {0, 0, 1}, 1, 2 }, cb;
+		rc_cylinder cy = { {0, 0, 0}, {0, 0, 1}, 1, 2, 0 }, cb;
 		struct { const char *what; int field, k; double v; int want; }
 		    bad[] = {
 			{ "NaN in o.x", 0, 0, NAN, RC_ENONFINITE },

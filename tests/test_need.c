@@ -49,8 +49,8 @@ static const rc_triangle tri = {
 	{ -1, -1, 3 }, { 1, -1, 3 }, { 0, 1, 3 }
 };
 static const rc_box box = { { -1, -1, -1 }, { 1, 1, 1 } };
-static const rc_cylinder cyl = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 2 };
-static const rc_cylinder cylinf = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0 };
+static const rc_cylinder cyl = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 2, 0 };
+static const rc_cylinder cylinf = { { 0, 0, 0 }, { 0, 0, 1 }, 1, 0, 0 };
 /* the square -1 <= x, y <= 1 at z = 3 */
 static const rc_parallelogram quad = {
 	{ -1, -1, 3 }, { 2, 0, 0 }, { 0, 2, 0 }
@@ -311,7 +311,7 @@ tb_run(int k, const rc_ray *ray, const double *g, double sc, unsigned need,
 	}
 	default: {
 		rc_cylinder c = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
-		    sc * (0.5 + fabs(g[6])), 0 };
+		    sc * (0.5 + fabs(g[6])), 0, 0 };
 
 		return rc_ray_cylinder(ray, &c, need, RC_METHOD_TEXTBOOK, res);
 	}

@@ -2086,7 +2086,7 @@ test_overflow(void)
 	}
 	{	/* cylinder */
 		double o[3] = {-1e10, 0, 0}, d[3] = {1e-300, 0, 0};
-		rc_cylinder cy = {{0, 0, 0}, {0, 0, 1}, 1, 0};
+		rc_cylinder cy = {{0, 0, 0}, {0, 0, 1}, 1, 0, 0};
 		mkray(&ray, o, d);
 		st = rc_ray_cylinder(&ray, &cy, NE, RC_METHOD_STABLE, &res);
 		cyl_inputs(in, sizeof in, &ray, &cy);
