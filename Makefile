@@ -25,7 +25,7 @@ ARFLAGS = rcs
 LDLIBS = -lm
 
 B = build
-LIBH = lib/raycalc.h lib/internal.h lib/dd.h lib/numeric.h lib/bz.h
+LIBH = lib/raycalc.h lib/internal.h lib/dd.h lib/numeric.h lib/bz.h lib/flat.h
 LIBSRC = lib/status.c lib/bz.c lib/sphere.c lib/cylinder.c \
 	lib/plane.c lib/triangle.c lib/box.c lib/barycentric.c lib/disk.c lib/quad.c
 LIBOBJ = $(B)/lib/status.o $(B)/lib/bz.o $(B)/lib/sphere.o \

@@ -32,6 +32,7 @@
  */
 #include "internal.h"
 #include "bz.h"
+#include "flat.h"
 
 /* The FMA copy's name (RC_DISPATCH), declared here rather than in
    internal.h's list: only this file calls or defines it. */
@@ -275,80 +276,16 @@ inside_fast(const struct qsigns *g)
 	return in ? 1 : -1;
 }
 
-/*
- * t certified to 4 ulp: t = ((Q - o).n)/(d.n), n = u x v: triangle.c's
- * tri_fast_t with its edges AB, AC the exact inputs u, v (their low
- * parts zero, so each term its bound counts for them vanishes and the
- * bound holds as derived there): g = Q - o exact (TwoSum), n compensated
- * within 44u^2 M_i, d.n by Dot2 within 80u^2 sum |d_i| M_i, g.n within
- * 94u^2 sum |g_i| M_i; then the quotient with one correction step.  Fills
- * n (hi) for the normal.
- */
+/* t certified to 4 ulp (flat.h): the corner Q and the edges u, v, exact
+   inputs (their lo parts zero).  Fills n (hi) for the normal. */
 static int
 quad_fast_t(const double *o, const double *d, const rc_parallelogram *pg,
     double *tp, double *terr, double *Nh)
 {
-	const double *u = pg->u, *v = pg->v, *Q = pg->Q;
-	double gh[3], gl[3], Nl[3], M[3];
-	double dh, dl, nh, nl, gm = 0, dm = 0, eD, eN, t0, rho, t, ext;
-	double cr = 0;
-	int i;
+	static const double zero[3];
 
-	for (i = 0; i < 3; i++) {
-		double z;
-
-		gh[i] = Q[i] - o[i];
-		z = gh[i] - Q[i];
-		gl[i] = (Q[i] - (gh[i] - z)) - (o[i] + z);
-	}
-	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-		double p = u[j] * v[k], pe = fma(u[j], v[k], -p);
-		double q = u[k] * v[j], qe = fma(u[k], v[j], -q);
-		double s = p - q, y = s - p, se = (p - (s - y)) + (-q - y);
-
-		Nh[i] = s;
-		Nl[i] = se + (pe - qe);
-		M[i] = fabs(p) + fabs(q);
-	}
-	dh = d[0] * Nh[0];
-	dl = fma(d[0], Nh[0], -dh);
-	nh = gh[0] * Nh[0];
-	nl = fma(gh[0], Nh[0], -nh);
-	for (i = 1; i < 3; i++) {
-		double h = d[i] * Nh[i], r = fma(d[i], Nh[i], -h);
-		double x = dh + h, z = x - dh;
-
-		dl += ((dh - (x - z)) + (h - z)) + r;
-		dh = x;
-		h = gh[i] * Nh[i];
-		r = fma(gh[i], Nh[i], -h);
-		x = nh + h;
-		z = x - nh;
-		nl += ((nh - (x - z)) + (h - z)) + r;
-		nh = x;
-	}
-	for (i = 0; i < 3; i++) {
-		dl += d[i] * Nl[i];
-		cr += gh[i] * Nl[i] + gl[i] * Nh[i];
-		dm += fabs(d[i]) * M[i];
-		gm += fabs(gh[i]) * M[i];
-	}
-	nl += cr;
-	eD = 80 * RC_U2 * dm + FAST_SLACK;
-	eN = 94 * RC_U2 * gm + FAST_SLACK;
-	if (!(fabs(nh + nl) > 0x1p20 * eN) || !(fabs(dh + dl) > 0x1p20 * eD))
-		return 0;
-	rc__renorm(&nh, &nl);
-	rc__renorm(&dh, &dl);
-	t0 = nh / dh;
-	rho = (fma(-t0, dh, nh) + nl) - t0 * dl;
-	t = t0 + rho / dh;
-	ext = 1.01 * RC_U * fabs(t) + fabs(t) * (1.01 * (eN / fabs(nh + nl) +
-	    eD / fabs(dh + dl)) + 16 * RC_U2);
-	*tp = t;
-	*terr = XD_UP(ext);
-	return isfinite(t) && t != 0 && ext <= 4 * RC_U * fabs(t);
+	return rc__flat_t(o, d, pg->Q, pg->u, zero, pg->v, zero, FAST_SLACK,
+	    tp, terr, Nh);
 }
 
 /* n/|n| from n = ns * 2^k without overflow: the scale cancels. */

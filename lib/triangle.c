@@ -27,6 +27,7 @@
 #include "internal.h"
 #include "numeric.h"
 #include "bz.h"
+#include "flat.h"
 
 RC_INLINE void
 cross(const double *a, const double *b, double *c)
@@ -547,24 +548,13 @@ tri_front(const double *o, const double *d, const double *A,
 /* ------------------------------------------------------------------ */
 /* The fast path (layer 1). */
 
-/*
- * t certified to 4 ulp: t = ((A - o).N)/(d.N) with every difference
- * exact (TwoSum) and N = (B - A) x (C - A) compensated: each component
- * is hi + lo within 44u^2 M_i (M_i = |p| + |q| of its two products: the
- * TwoProduct and TwoSum errors and the first-order lo cross terms are
- * each at most u M_i, their sum rounds with gamma(10), the dropped lo*lo
- * terms 2u^2 M_i).  Then d.N by Dot2 is within 80u^2 sum |d_i| M_i, and
- * (A - o).N within 94u^2 sum |g_i| M_i (the same, plus the first-order
- * g_lo and N_lo products rounded with gamma(6)).  The quotient with one
- * correction, as in plane.c.  Fills N (hi) for the normal.
- */
+/* t certified to 4 ulp (flat.h), with the edges B - A and C - A exact
+   (TwoSum).  Fills N (hi) for the normal. */
 static int
 tri_fast_t(const double *o, const double *d, const double *A,
     const double *B, const double *C, double *tp, double *terr, double *Nh)
 {
-	double e1h[3], e1l[3], e2h[3], e2l[3], gh[3], gl[3], Nl[3], M[3];
-	double dh, dl, nh, nl, gm = 0, dm = 0, eD, eN, t0, rho, t, ext;
-	double cr = 0;
+	double e1h[3], e1l[3], e2h[3], e2l[3];
 	int i;
 
 	for (i = 0; i < 3; i++) {
@@ -576,62 +566,9 @@ tri_fast_t(const double *o, const double *d, const double *A,
 		e2h[i] = C[i] - A[i];
 		z = e2h[i] - C[i];
 		e2l[i] = (C[i] - (e2h[i] - z)) - (A[i] + z);
-		gh[i] = A[i] - o[i];
-		z = gh[i] - A[i];
-		gl[i] = (A[i] - (gh[i] - z)) - (o[i] + z);
 	}
-	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-		double p = e1h[j] * e2h[k], pe = fma(e1h[j], e2h[k], -p);
-		double q = e1h[k] * e2h[j], qe = fma(e1h[k], e2h[j], -q);
-		double s = p - q, y = s - p, se = (p - (s - y)) + (-q - y);
-
-		Nh[i] = s;
-		Nl[i] = (se + (pe - qe)) + ((e1h[j] * e2l[k] + e1l[j] * e2h[k]) -
-		    (e1h[k] * e2l[j] + e1l[k] * e2h[j]));
-		M[i] = fabs(p) + fabs(q);
-	}
-	/* d.N: Dot2 on the hi parts, the lo parts in double */
-	dh = d[0] * Nh[0];
-	dl = fma(d[0], Nh[0], -dh);
-	nh = gh[0] * Nh[0];
-	nl = fma(gh[0], Nh[0], -nh);
-	for (i = 1; i < 3; i++) {
-		double h = d[i] * Nh[i], r = fma(d[i], Nh[i], -h);
-		double x = dh + h, z = x - dh;
-
-		dl += ((dh - (x - z)) + (h - z)) + r;
-		dh = x;
-		h = gh[i] * Nh[i];
-		r = fma(gh[i], Nh[i], -h);
-		x = nh + h;
-		z = x - nh;
-		nl += ((nh - (x - z)) + (h - z)) + r;
-		nh = x;
-	}
-	for (i = 0; i < 3; i++) {
-		dl += d[i] * Nl[i];
-		cr += gh[i] * Nl[i] + gl[i] * Nh[i];
-		dm += fabs(d[i]) * M[i];
-		gm += fabs(gh[i]) * M[i];
-	}
-	nl += cr;
-	eD = 80 * RC_U2 * dm + FAST_SLACK;
-	eN = 94 * RC_U2 * gm + FAST_SLACK;
-	if (!(fabs(nh + nl) > 0x1p20 * eN) || !(fabs(dh + dl) > 0x1p20 * eD))
-		return 0;
-	/* renormalize (TwoSum, exact): Dot2's lo part need not be small
-	   against its hi part, and the correction below divides by dh */
-	rc__renorm(&nh, &nl);
-	rc__renorm(&dh, &dl);
-	t0 = nh / dh;
-	rho = (fma(-t0, dh, nh) + nl) - t0 * dl;
-	t = t0 + rho / dh;
-	ext = 1.01 * RC_U * fabs(t) + fabs(t) * (1.01 * (eN / fabs(nh + nl) +
-	    eD / fabs(dh + dl)) + 16 * RC_U2);
-	*tp = t;
-	*terr = XD_UP(ext);
-	return isfinite(t) && t != 0 && ext <= 4 * RC_U * fabs(t);
+	return rc__flat_t(o, d, A, e1h, e1l, e2h, e2l, FAST_SLACK, tp, terr,
+	    Nh);
 }
 
 static int triangle_general(const rc_ray *, const rc_triangle *, unsigned,
