@@ -475,7 +475,9 @@ divknuth(uint32_t *q, uint32_t *u, size_t m, const uint32_t *v, size_t n)
  * for a dividend of at most DIV_STACK limbs (then copied into the
  * outputs' own storage, so that a value reused allocates nothing), else
  * in fresh limbs that the outputs adopt; so they may alias a or b, and
- * a failure changes neither.
+ * a failure changes neither.  One function: the long division's
+ * normalization, its buffers and the quotient digits' carries are shared
+ * by every step, which read top to bottom is Knuth's algorithm D.
  */
 #define DIV_STACK 64
 

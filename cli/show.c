@@ -1501,6 +1501,10 @@ show_box(const struct exercise *ex, const struct opts *op)
 	hit_line(ex);
 }
 
+/*
+ * The barycentric derivation, every step in the order it is printed (one
+ * function: see show_cylinder).
+ */
 void
 show_bary(const struct exercise *ex, const struct opts *op)
 {

@@ -260,6 +260,8 @@ guess(const xs *v)
  * adjacent patterns with lo <= |v| < hi (hi = INF_BITS standing for
  * 2^1024), galloping from the guess and bisecting, then compare |v|
  * with their midpoint.  *u its bit pattern (INF_BITS: beyond range).
+ * One function: the gallop, the bisection and the midpoint test share
+ * lo, hi and the exact comparisons' scratch values.
  */
 static int
 nearest_abs(const xs *v, int s, uint64_t *u)
