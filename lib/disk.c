@@ -310,6 +310,58 @@ disk_textbook(const double *o, const double *d, const rc_disk *dk,
 	return RC_OK;
 }
 
+/*
+ * The textbook method's common case (3D over [0, inf), no derivation):
+ * disk_textbook's formulas in the same order, the entry's checks folded
+ * into one test of the results.  Finite num, den, t and |p - c|^2 and a
+ * nonzero den need finite inputs (an infinite or NaN component of o, c,
+ * n or d times a component of n or d, zero or not, is infinite or NaN,
+ * and it reaches num, den or p) and nonzero d and n; r > 0 with a
+ * finite r^2 is a valid radius.  Then the answer is disk_textbook's,
+ * bit for bit.  0 when the test fails: the full path decides.
+ */
+static int
+disk_tb(const rc_ray *ray, const rc_disk *dk, unsigned need, rc_result *res)
+{
+	const double *o = ray->o, *d = ray->d, *n = dk->n, *c = dk->c;
+	double D, num, den, t, p[3], pc[3], dist2 = 0, r2, len;
+	int i, in, fr;
+	rc_hit *h;
+
+	D = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+	num = D - (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]);
+	den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+	r2 = dk->r * dk->r;
+	t = num / den;
+	for (i = 0; i < 3; i++) {
+		p[i] = o[i] + t * d[i];
+		pc[i] = p[i] - c[i];
+		dist2 += pc[i] * pc[i];
+	}
+	if (!((fabs(num) <= DBL_MAX) & (fabs(den) <= DBL_MAX) & (den != 0) &
+	    (fabs(t) <= DBL_MAX) & (dist2 <= DBL_MAX) & (dk->r > 0) &
+	    (r2 <= DBL_MAX)))
+		return 0;
+	in = dist2 <= r2;
+	fr = in & (t >= 0);
+	rc__head(res, fr, fr - 1, in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE);
+	if (!in || (!fr && !(need & RC_NEED_ALL)) ||
+	    (need & ~(unsigned)RC_NEED_HIT) == 0)
+		return 1;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = fr;
+	if (need & RC_NEED_POINT)
+		memcpy(h->point, p, sizeof p);
+	if (need & RC_NEED_NORMAL) {
+		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+		for (i = 0; i < 3; i++)
+			h->normal[i] = n[i] / len;
+	}
+	rc__finish_hits(res);
+	return 1;
+}
+
 int
 rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
     int method, rc_result *res)
@@ -318,6 +370,10 @@ rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
 	uint64_t m, a;
 	int st;
 
+	if (method == RC_METHOD_TEXTBOOK && res != NULL && ray != NULL &&
+	    dk != NULL && rc__plain(ray, need & RC_NEED_STEPS) &&
+	    disk_tb(ray, dk, need, res))
+		return RC_OK;
 	if (res == NULL || ray == NULL || dk == NULL)
 		return rc__fail(res, RC_ENULL);
 	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)

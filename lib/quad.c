@@ -306,6 +306,69 @@ static int quad_general(const rc_ray *, const rc_parallelogram *, unsigned,
     int, rc_result *);
 
 /*
+ * The textbook method's common case (3D over [0, inf), no derivation):
+ * quad_run's book formulas in the same order, the entry's checks folded
+ * into one test of the results.  Finite num, den, t, alpha and beta and
+ * a nonzero den need finite inputs (an infinite or NaN component of o,
+ * d, Q, u or v reaches num, den or p as an infinity or a NaN, whatever
+ * it is multiplied by) and a nonzero d; and a nonzero computed u x v
+ * (den != 0) is an exactly nonzero u x v (when u_j v_k = u_k v_j the
+ * two rounded products are equal and their difference is 0): not
+ * degenerate.  Then the answer is quad_run's, bit for bit.  0 when the
+ * test fails: the full path decides.
+ */
+static int
+quad_tb(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
+    rc_result *res)
+{
+	const double *o = ray->o, *d = ray->d, *u = pg->u, *v = pg->v;
+	double n[3], w[3], p[3], q[3], qxv[3], uxq[3], D, num, den, nn, t;
+	double a, b, unit[3];
+	int i, in, fr;
+	rc_hit *h;
+
+	cross(u, v, n);
+	D = dot(n, pg->Q);
+	num = D - dot(n, o);
+	den = dot(n, d);
+	nn = dot(n, n);
+	for (i = 0; i < 3; i++)
+		w[i] = n[i] / nn;
+	t = num / den;
+	for (i = 0; i < 3; i++) {
+		p[i] = o[i] + t * d[i];
+		q[i] = p[i] - pg->Q[i];
+	}
+	cross(q, v, qxv);
+	cross(u, q, uxq);
+	a = dot(w, qxv);
+	b = dot(w, uxq);
+	if (!((fabs(num) <= DBL_MAX) & (fabs(den) <= DBL_MAX) & (den != 0) &
+	    (fabs(t) <= DBL_MAX) & (fabs(a) <= DBL_MAX) & (fabs(b) <= DBL_MAX)))
+		return 0;
+	in = a >= 0 && a <= 1 && b >= 0 && b <= 1;
+	fr = in & (t >= 0);
+	rc__head(res, fr, fr - 1, in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE);
+	if (!in || (need & ~(unsigned)RC_NEED_HIT) == 0)
+		return 1;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = fr;
+	if (need & RC_NEED_POINT)
+		memcpy(h->point, p, sizeof p);
+	if (need & RC_NEED_NORMAL) {
+		unit_normal(n, unit);
+		memcpy(h->normal, unit, sizeof unit);
+	}
+	if (need & RC_NEED_BARY) {
+		h->bary[0] = a;
+		h->bary[1] = b;
+	}
+	rc__finish_hits(res);
+	return 1;
+}
+
+/*
  * Layer 1, and the entry of every call.  A certified nonzero N implies
  * u x v != 0 (not degenerate); the inputs within 2^100 are finite.
  */
@@ -318,6 +381,10 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 	int in, fr, sd, i;
 	rc_hit *h;
 
+	if (method == RC_METHOD_TEXTBOOK && res != NULL && ray != NULL &&
+	    pg != NULL && rc__plain(ray, need & RC_NEED_STEPS) &&
+	    quad_tb(ray, pg, need, res))
+		return RC_OK;
 	if (res == NULL || ray == NULL || pg == NULL || ray->dim != 3 ||
 	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
 		return quad_general(ray, pg, need, method, res);

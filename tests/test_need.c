@@ -27,11 +27,11 @@
 
 #include "raycalc.h"
 
-enum { SPHERE, PLANE, TRIANGLE, BOX, CYLINDER, CYLINDER_INF, QUAD };
+enum { SPHERE, PLANE, TRIANGLE, BOX, CYLINDER, CYLINDER_INF, QUAD, DISK };
 
 static const char *const kname[] = {
 	"sphere", "plane", "triangle", "box", "cylinder", "cylinder (infinite)",
-	"quad"
+	"quad", "disk"
 };
 
 struct tcase {
@@ -309,6 +309,18 @@ tb_run(int k, const rc_ray *ray, const double *g, double sc, unsigned need,
 
 		return rc_ray_box(ray, &b, need, RC_METHOD_TEXTBOOK, res);
 	}
+	case QUAD: {
+		rc_parallelogram q = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
+		    { g[6], g[7], g[8] } };
+
+		return rc_ray_quad(ray, &q, need, RC_METHOD_TEXTBOOK, res);
+	}
+	case DISK: {
+		rc_disk dk = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
+		    sc * (0.5 + fabs(g[6])) };
+
+		return rc_ray_disk(ray, &dk, need, RC_METHOD_TEXTBOOK, res);
+	}
 	default: {
 		rc_cylinder c = { { g[0], g[1], g[2] }, { g[3], g[4], g[5] },
 		    sc * (0.5 + fabs(g[6])), 0, 0 };
@@ -326,7 +338,7 @@ check_textbook_paths(void)
 	int k, i, j, bad;
 	char id[32], what[128], detail[512];
 
-	for (k = SPHERE; k <= CYLINDER_INF; k++) {
+	for (k = SPHERE; k <= DISK; k++) {
 		bad = 0;
 		detail[0] = 0;
 		for (i = 0; i < 3000; i++) {
