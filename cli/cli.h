@@ -74,6 +74,8 @@ struct svg;
  */
 struct prim_desc {
 	const char *name;	/* the word typed, and JSON's "primitive" */
+	const char *help;	/* its --help entry: the parameters (alias),
+				   defaults and dimensions, lines split by \n */
 	const char *name2d;	/* the header's name in 2D ("circle"); NULL
 				   for a primitive that needs 3D vectors */
 	const struct pdef *params;	/* NULL-terminated; the order is the

@@ -34,23 +34,10 @@ static const char usage_text[] =
 
 static const char help_text[] =
     "Intersect a ray r(t) = o + t*d with a primitive and show each step of\n"
-    "the derivation.  PRIMITIVE and its parameters (alias):\n"
-    "  sphere       o (origin), d (direction), c (center, default 0),\n"
-    "               r (radius, default 1); 2D vectors give a circle\n"
-    "  plane        o, d, n (normal) and D (dist: p.n = D) or p (point);\n"
-    "               2D vectors give a line\n"
-    "  triangle     o, d, A (vertexA), B (vertexB), C (vertexC); 3D only\n"
-    "  box          o, d, min, max; 2D vectors give a rectangle\n"
-    "  cylinder     o, d, r (radius, default 1), c (center: a point on the\n"
-    "               axis, default 0), axis (default 0,0,1), h (height: finite\n"
-    "               and capped from c along axis), caps (yes, or no for the\n"
-    "               open tube; with h only); 3D only\n"
-    "  disk         o, d, c (center), n (normal), r (radius): the plane\n"
-    "               through c within r of c; 3D only\n"
-    "  quad         o, d, Q (corner), u, v: the parallelogram\n"
-    "               Q + alpha u + beta v, 0 <= alpha, beta <= 1; 3D only\n"
-    "  barycentric  A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
-    "               lambdas of p in ABC\n"
+    "the derivation.  PRIMITIVE and its parameters (alias):\n";
+
+/* after the primitives (prim_desc.help) */
+static const char help_rest[] =
     "Every primitive but barycentric takes the ray o (origin), d (direction),\n"
     "and tmin and tmax: a hit counts when tmin <= t <= tmax (default 0 and\n"
     "inf; tmax=inf is allowed).\n"
@@ -142,6 +129,34 @@ need_for(const struct opts *op, const char *svg)
  * text does; each mode is a function of its own (batch_main,
  * scene_main, bench_main).
  */
+/*
+ * --help: the usage, then each primitive's entry from its table row (the
+ * ray primitives in the table's order, then those without a ray), then
+ * the rest.
+ */
+static void
+print_help(void)
+{
+	int pass, p;
+
+	fputs(usage_text, stdout);
+	fputs("\n", stdout);
+	fputs(help_text, stdout);
+	for (pass = 0; pass < 2; pass++)
+		for (p = 0; p < RC_NPRIM; p++) {
+			const char *h = prims[p].help, *nl;
+
+			if ((prims[p].kernel == NULL) != pass)
+				continue;
+			printf("  %-12s ", prims[p].name);
+			/* each line of the entry, the later ones indented */
+			for (; (nl = strchr(h, '\n')) != NULL; h = nl + 1)
+				printf("%.*s\n%15s", (int)(nl - h), h, "");
+			printf("%s\n", h);
+		}
+	fputs(help_rest, stdout);
+}
+
 int
 main(int argc, char **argv)
 {
@@ -191,9 +206,7 @@ main(int argc, char **argv)
 			else if (strcmp(a, "--batch") == 0)
 				op.batch = 1;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-				fputs(usage_text, stdout);
-				fputs("\n", stdout);
-				fputs(help_text, stdout);
+				print_help();
 				return finish(0);
 			} else if (strcmp(a, "--version") == 0) {
 				cli_version();

@@ -384,6 +384,8 @@ extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
 const struct prim_desc prims[RC_NPRIM] = {
 	[RC_PRIM_SPHERE] = {
 		.name = "sphere",
+		.help = "o (origin), d (direction), c (center, default 0),\n"
+		    "r (radius, default 1); 2D vectors give a circle",
 		.name2d = "circle",
 		.params = params_sphere,
 		.lib = RC_PRIM_SPHERE,
@@ -406,6 +408,8 @@ const struct prim_desc prims[RC_NPRIM] = {
 	},
 	[RC_PRIM_PLANE] = {
 		.name = "plane",
+		.help = "o, d, n (normal) and D (dist: p.n = D) or p (point);\n"
+		    "2D vectors give a line",
 		.name2d = "line",
 		.params = params_plane,
 		.lib = RC_PRIM_PLANE,
@@ -428,6 +432,7 @@ const struct prim_desc prims[RC_NPRIM] = {
 	},
 	[RC_PRIM_TRIANGLE] = {
 		.name = "triangle",
+		.help = "o, d, A (vertexA), B (vertexB), C (vertexC); 3D only",
 		.name2d = NULL,
 		.params = params_triangle,
 		.lib = RC_PRIM_TRIANGLE,
@@ -452,6 +457,7 @@ const struct prim_desc prims[RC_NPRIM] = {
 	},
 	[RC_PRIM_BOX] = {
 		.name = "box",
+		.help = "o, d, min, max; 2D vectors give a rectangle",
 		.name2d = "rectangle",
 		.params = params_box,
 		.lib = RC_PRIM_BOX,
@@ -474,6 +480,10 @@ const struct prim_desc prims[RC_NPRIM] = {
 	},
 	[RC_PRIM_CYLINDER] = {
 		.name = "cylinder",
+		.help = "o, d, r (radius, default 1), c (center: a point on the\n"
+		    "axis, default 0), axis (default 0,0,1), h (height: finite\n"
+		    "and capped from c along axis), caps (yes, or no for the\n"
+		    "open tube; with h only); 3D only",
 		.name2d = NULL,
 		.params = params_cylinder,
 		.lib = RC_PRIM_CYLINDER,
@@ -496,6 +506,8 @@ const struct prim_desc prims[RC_NPRIM] = {
 	},
 	[RC_PRIM_BARYCENTRIC] = {
 		.name = "barycentric",
+		.help = "A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
+		    "lambdas of p in ABC",
 		.name2d = "barycentric",
 		.params = params_bary,
 		.lib = RC_PRIM_BARYCENTRIC,
@@ -515,6 +527,8 @@ const struct prim_desc prims[RC_NPRIM] = {
 	},
 	[RC_PRIM_DISK] = {
 		.name = "disk",
+		.help = "o, d, c (center), n (normal), r (radius): the plane\n"
+		    "through c within r of c; 3D only",
 		.params = params_disk,
 		.lib = RC_PRIM_DISK,
 		.build = build_disk,
@@ -536,6 +550,8 @@ const struct prim_desc prims[RC_NPRIM] = {
 	/* quad: its hooks are in quad.c */
 	[RC_PRIM_QUAD] = {
 		.name = "quad",
+		.help = "o, d, Q (corner), u, v: the parallelogram\n"
+		    "Q + alpha u + beta v, 0 <= alpha, beta <= 1; 3D only",
 		.params = params_quad,
 		.lib = RC_PRIM_QUAD,
 		.degenerate = QUAD_DEGENERATE,

@@ -97,7 +97,7 @@ check_rows(void)
 		snprintf(id, sizeof id, "table-1.%d", p + 1);
 		snprintf(what, sizeof what, "%s: every required hook is set",
 		    nm);
-		CHECK(id, what, pr->name && pr->params && pr->build &&
+		CHECK(id, what, pr->name && pr->help && pr->params && pr->build &&
 		    pr->run && pr->hit && pr->text && pr->brief &&
 		    pr->json_hits && pr->json_steps && pr->json_exact &&
 		    pr->exact);
