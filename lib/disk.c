@@ -175,6 +175,49 @@ disk_exact(const double *o, const double *d, const rc_disk *dk,
 	return rc__bz_cmp(&sq, &qq);
 }
 
+/*
+ * The stable verdict alone over [0, inf) (a shadow ray), from doubles:
+ * 1 when decided (the header set), 0 to go the full way.  The rim is
+ * disk_filter's.  t >= 0 iff num = n.(c - o) and den = n.d agree in sign
+ * (num = 0: t = 0), each decided by its bound: every term of num is
+ * rounded four times (c - o, the product, two additions), so num is
+ * within gamma(4) <= 4.01u of sum |n_i| (|c_i| + |o_i|); den's three,
+ * gamma(3) <= 3.01u of sum |n_i d_i|; DISK_SLACK covers underflow (in
+ * disk_filter's range a product's absolute error is below 2^-1074).  A
+ * rim strictly inside (S > 0) needs n.d != 0; strictly outside, the
+ * case is OUTSIDE only when den is certified nonzero (else PARALLEL,
+ * for the full path).  r <= 0 and every bad input go the full way too
+ * (disk_filter's range excludes NaN and infinities; d = 0 or n = 0 makes
+ * S = 0, within its bound).
+ */
+static int
+disk_hit_fast(const rc_ray *ray, const rc_disk *dk, rc_result *res)
+{
+	const double *o = ray->o, *d = ray->d, *n = dk->n, *c = dk->c;
+	double num = 0, anum = 0, den = 0, aden = 0;
+	int v, i, fr;
+
+	if (!(dk->r > 0) || (v = disk_filter(o, d, dk)) < 0 || v == 2)
+		return 0;
+	for (i = 0; i < 3; i++) {
+		num += n[i] * (c[i] - o[i]);
+		anum += fabs(n[i]) * (fabs(c[i]) + fabs(o[i]));
+		den += n[i] * d[i];
+		aden += fabs(n[i] * d[i]);
+	}
+	if (!(fabs(den) > 3.01 * RC_U * aden + DISK_SLACK))
+		return 0;
+	if (v == 0) {
+		rc__head(res, 0, -1, RC_CASE_OUTSIDE);
+		return 1;
+	}
+	if (!(fabs(num) > 4.01 * RC_U * anum + DISK_SLACK))
+		return 0;
+	fr = (num > 0) == (den > 0);
+	rc__head(res, fr, fr - 1, RC_CASE_INSIDE);
+	return 1;
+}
+
 /* The hit of the plane kept when inside, else none: the disk's case. */
 static void
 disk_verdict(rc_result *res, int inside)
@@ -373,6 +416,10 @@ rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
 	if (method == RC_METHOD_TEXTBOOK && res != NULL && ray != NULL &&
 	    dk != NULL && rc__plain(ray, need & RC_NEED_STEPS) &&
 	    disk_tb(ray, dk, need, res))
+		return RC_OK;
+	if (method == RC_METHOD_STABLE && need == RC_NEED_HIT && res != NULL &&
+	    ray != NULL && dk != NULL && rc__plain(ray, 0) &&
+	    disk_hit_fast(ray, dk, res))
 		return RC_OK;
 	if (res == NULL || ray == NULL || dk == NULL)
 		return rc__fail(res, RC_ENULL);
