@@ -295,27 +295,34 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
 	}
 	s = sqrt(disc);
 	t0 = (-b - s) / (2 * a);
-	t1 = (-b + s) / (2 * a);
 	fr0 = (t0 >= lo) & (t0 <= hi);
-	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
-	if (need & RC_NEED_ALL) {
-		for (i = 0; i <= (disc > 0); i++) {
-			h = rc__new_hit(res);
-			h->t = i ? t1 : t0;
-			h->front = i ? fr1 : fr0;
+	if (!(need & RC_NEED_ALL)) {
+		/* the nearest front root alone: the larger one only when the
+		   smaller is not in the interval (one division, mostly) */
+		if (!fr0) {
+			t0 = (-b + s) / (2 * a);
+			if (!((disc > 0) & (t0 >= lo) & (t0 <= hi)))
+				return;
 		}
-		res->hit = fr0 | fr1;
-		res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
-	} else if (fr0 | fr1) {
-		/* the nearest front root alone */
 		res->hit = 1;
 		if ((need & ~(unsigned)RC_NEED_HIT) == 0)
 			return;
 		res->nearest = 0;
 		h = rc__new_hit(res);
-		h->t = fr0 ? t0 : t1;
+		h->t = t0;
 		h->front = 1;
+		return;
 	}
+	/* every root, front or not */
+	t1 = (-b + s) / (2 * a);
+	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
+	for (i = 0; i <= (disc > 0); i++) {
+		h = rc__new_hit(res);
+		h->t = i ? t1 : t0;
+		h->front = i ? fr1 : fr0;
+	}
+	res->hit = fr0 | fr1;
+	res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
 }
 
 /*
