@@ -585,7 +585,8 @@ elif [ ! -x "$B/example_sphere" ]; then
 else
 	if nm "$B/example_sphere" >"$TMP/nm.got" 2>"$TMP/nm.err"; then
 		i=1
-		for sym in rc_ray_triangle rc_ray_box rc_ray_cylinder rc_ray_plane rc_barycentric; do
+		for sym in rc_ray_triangle rc_ray_box rc_ray_cylinder rc_ray_plane rc_barycentric \
+		    rc_ray_disk rc_ray_quad; do
 			# defined symbols: any type but U (undefined) or w/v (weak undefined)
 			hits=$(awk -v s="$sym" 'index($NF, s) && $(NF-1) !~ /^[Uwv]$/ { print $NF }' "$TMP/nm.got" | tr '\n' ' ')
 			if [ -z "$hits" ]; then
