@@ -39,11 +39,19 @@ sep(struct jw *w)
 void
 jw_key(struct jw *w, const char *key)
 {
+	size_t n;
+
 	assert(w != NULL && key != NULL && !w->keyed);
 	assert(w->depth > 0 && w->open[w->depth - 1] == '{');
 	sep(w);
-	out_jstr(key);
-	out_raw(": ", w->spaced ? 2 : 1);
+	/* a key is one of the program's own names (a JSON key or an OBJ
+	   statement's kind): written as it is, no escape needed */
+	for (n = 0; key[n]; n++)
+		assert(key[n] != '"' && key[n] != '\\' &&
+		    (unsigned char)key[n] >= 0x20 && (unsigned char)key[n] < 0x7f);
+	out_c('"');
+	out_raw(key, n);
+	out_raw("\": ", w->spaced ? 3 : 2);
 	w->keyed = 1;
 }
 

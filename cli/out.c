@@ -225,8 +225,19 @@ out_jstr(const char *s)
 
 	put_c('"');
 	while (*s) {
-		unsigned char c = (unsigned char)*s;
+		const char *run = s;
+		unsigned char c;
 
+		/* a run of printable ASCII that needs no escape: one write (a
+		   JSON line is mostly such runs) */
+		while ((unsigned char)*s >= 0x20 && (unsigned char)*s < 0x7f &&
+		    *s != '"' && *s != '\\')
+			s++;
+		if (s > run)
+			out_raw(run, (size_t)(s - run));
+		if (*s == '\0')
+			break;
+		c = (unsigned char)*s;
 		if (c == '"' || c == '\\') {
 			esc[0] = '\\';
 			esc[1] = (char)c;
