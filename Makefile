@@ -333,7 +333,9 @@ check:
 # command's failing status from ending the recipe.)
 # make valgrind: the unit tests and some CLI runs of build/ under
 # valgrind's memcheck; any memory error or leak fails (a failing check is
-# make test's business, not this target's).  No valgrind is a failure.
+# make test's business, not this target's, but for test_xround: valgrind
+# computes long double in double, and the correct roundings must not
+# depend on that).  No valgrind is a failure.
 VALGRIND = valgrind --quiet --error-exitcode=99 --leak-check=full \
 	--errors-for-leak-kinds=definite,indirect
 VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,5" \
@@ -361,6 +363,15 @@ valgrind: all $(TESTS)
 			fail=1; \
 		fi; \
 	done; \
+	st=0; $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/test_xround \
+	    >$(B)/valgrind.out </dev/null || st=$$?; \
+	if [ $$st -eq 0 ] && [ ! -s $(B)/valgrind.log ]; then \
+		echo "ok valgrind test_xround (and its roundings right there)"; \
+	else \
+		echo "FAIL valgrind test_xround: status $$st"; \
+		grep '^FAIL' $(B)/valgrind.out | sed 's/^/#  /'; \
+		sed 's/^/#  /' $(B)/valgrind.log; fail=1; \
+	fi; \
 	for a in $(VG_RUNS); do \
 		st=0; $(VALGRIND) --log-file=$(B)/valgrind.log $(B)/raycalc $$a \
 		    >/dev/null 2>&1 </dev/null || st=$$?; \

@@ -39,19 +39,27 @@ sep(struct jw *w)
 void
 jw_key(struct jw *w, const char *key)
 {
+	char b[64];
 	size_t n;
 
 	assert(w != NULL && key != NULL && !w->keyed);
 	assert(w->depth > 0 && w->open[w->depth - 1] == '{');
 	sep(w);
 	/* a key is one of the program's own names (a JSON key or an OBJ
-	   statement's kind): written as it is, no escape needed */
-	for (n = 0; key[n]; n++)
+	   statement's kind): written as it is, no escape needed, in one
+	   write with its quotes and colon */
+	b[0] = '"';
+	for (n = 0; key[n]; n++) {
+		assert(n < sizeof b - 4);
 		assert(key[n] != '"' && key[n] != '\\' &&
 		    (unsigned char)key[n] >= 0x20 && (unsigned char)key[n] < 0x7f);
-	out_c('"');
-	out_raw(key, n);
-	out_raw("\": ", w->spaced ? 3 : 2);
+		b[n + 1] = key[n];
+	}
+	b[++n] = '"';
+	b[++n] = ':';
+	if (w->spaced)
+		b[++n] = ' ';
+	out_raw(b, n + 1);
 	w->keyed = 1;
 }
 
@@ -103,12 +111,17 @@ jw_num(struct jw *w, const char *key, double x)
 void
 jw_int(struct jw *w, const char *key, long x)
 {
-	char b[24];
-	int n;
+	char b[24], *p = b + sizeof b;
+	/* the magnitude as unsigned: -LONG_MIN overflows a long */
+	unsigned long u = x < 0 ? 0UL - (unsigned long)x : (unsigned long)x;
 
 	member(w, key);
-	n = snprintf(b, sizeof b, "%ld", x);
-	out_raw(b, (size_t)n);
+	do
+		*--p = (char)('0' + u % 10);
+	while ((u /= 10) != 0);
+	if (x < 0)
+		*--p = '-';
+	out_raw(p, (size_t)(b + sizeof b - p));
 }
 
 void

@@ -370,14 +370,40 @@ nearest_abs(const xs *v, int s, uint64_t *u)
  * needs them); |g - x0| is exact (Sterbenz), and the margin 2 eps' of
  * the comparison covers its own rounding.  Normal doubles only.
  */
+#if LDBL_MANT_DIG >= 64
+/*
+ * Does long double arithmetic carry the 64 bits its type promises?  Not
+ * when the x87's precision control is set to double, nor under valgrind,
+ * which computes long double in double: then the filter's bound is
+ * wrong, and it is left out (the exact path decides).  Asked once.
+ */
+static int
+ld_carries_64(void)
+{
+	static int known = -1;
+
+	if (known < 0) {
+		volatile long double one = 1, tiny = 0x1p-63L, sum;
+
+		sum = one + tiny;
+		known = sum - one == tiny;
+	}
+	return known;
+}
+#endif
+
 static int
 round_filter(const xs *v, double *x)
 {
 #if LDBL_MANT_DIG >= 64
 	const long double u = LDBL_EPSILON / 2, ep = 2 * u + 0x1p-64L;
-	long double a = guess_rat(v->a.r), bk = 0, g, eps, d, up, down, m;
+	long double a, bk = 0, g, eps, d, up, down, m;
 	double x0;
 	long e;
+
+	if (!ld_carries_64())
+		return 0;
+	a = guess_rat(v->a.r);
 
 	if (!is_rat(v)) {
 		long double k = big_top_ld(v->k, &e);
