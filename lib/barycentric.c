@@ -355,6 +355,13 @@ bary_fail(rc_bary_result *res, int st)
 	return st;
 }
 
+/* The FMA copy's name (RC_DISPATCH), declared in the file that calls
+   and defines it. */
+#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
+int rc__barycentric_fma(const double [3], const double [3],
+    const double [3], const double [3], int, unsigned, rc_bary_result *);
+#endif
+
 /* The FMA copy of this file (RC_FMA_CLONE) defines the function that
    RC_DISPATCH calls, rc__barycentric_fma, instead. */
 #ifdef RC_FMA_CLONE

@@ -690,6 +690,13 @@ box_tb(const rc_ray *ray, const rc_box *bx, unsigned need, int method,
 	return RC_OK;
 }
 
+/* The FMA copy's name (RC_DISPATCH), declared in the file that calls
+   and defines it. */
+#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
+int rc__ray_box_fma(const rc_ray *, const rc_box *, unsigned, int,
+    rc_result *);
+#endif
+
 /* The FMA copy of this file (RC_FMA_CLONE) defines the function that
    RC_DISPATCH calls, rc__ray_box_fma, instead. */
 #ifdef RC_FMA_CLONE

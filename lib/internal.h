@@ -61,20 +61,8 @@
 #else
 #define RC_DISPATCH(name, args) do { } while (0)
 #endif
-#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
-int rc__ray_sphere_fma(const rc_ray *, const rc_sphere *, unsigned, int,
-    rc_result *);
-int rc__ray_cylinder_fma(const rc_ray *, const rc_cylinder *, unsigned, int,
-    rc_result *);
-int rc__ray_plane_fma(const rc_ray *, const rc_plane *, unsigned, int,
-    rc_result *);
-int rc__ray_triangle_fma(const rc_ray *, const rc_triangle *, unsigned, int,
-    rc_result *);
-int rc__ray_box_fma(const rc_ray *, const rc_box *, unsigned, int,
-    rc_result *);
-int rc__barycentric_fma(const double [3], const double [3],
-    const double [3], const double [3], int, unsigned, rc_bary_result *);
-#endif
+/* Each kernel's FMA copy is declared in its own file, beside the
+   #define that renames it (RC_FMA_CLONE): no list to keep here. */
 
 #include "dd.h"
 

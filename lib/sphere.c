@@ -1096,6 +1096,13 @@ sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
 	}
 }
 
+/* The FMA copy's name (RC_DISPATCH), declared in the file that calls
+   and defines it. */
+#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
+int rc__ray_sphere_fma(const rc_ray *, const rc_sphere *, unsigned, int,
+    rc_result *);
+#endif
+
 /* The FMA copy of this file (RC_FMA_CLONE) defines the function that
    RC_DISPATCH calls, rc__ray_sphere_fma, instead. */
 #ifdef RC_FMA_CLONE

@@ -969,6 +969,13 @@ triangle_tb(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	return RC_OK;
 }
 
+/* The FMA copy's name (RC_DISPATCH), declared in the file that calls
+   and defines it. */
+#if defined(RC_HAVE_FMA_CLONE) || defined(RC_FMA_CLONE)
+int rc__ray_triangle_fma(const rc_ray *, const rc_triangle *, unsigned, int,
+    rc_result *);
+#endif
+
 /* The FMA copy of this file (RC_FMA_CLONE) defines the function that
    RC_DISPATCH calls, rc__ray_triangle_fma, instead. */
 #ifdef RC_FMA_CLONE
