@@ -138,7 +138,9 @@ struct prim_desc {
 /* prim_desc.flags */
 enum {
 	PD_PARTS = 1,		/* a hit names its part (side or cap) */
-	PD_BARY = 2		/* a hit carries barycentric coordinates */
+	PD_BARY = 2,		/* a hit carries barycentric coordinates */
+	PD_EXACT_NORMAL = 4	/* its unit normal has an exact value
+				   (exact_sphere_normal), shown rounded */
 };
 
 extern const struct prim_desc prims[RC_NPRIM];

@@ -404,7 +404,8 @@ normals(const struct exercise *ex, int step, const char *formula,
 		out_f("     n̂%s = ", r->nhits > 1 ? sub[i] : "");
 		/* a sphere's (p - c)/r has an exact value: shown rounded, as
 		   p is (the other primitives' normals are the library's) */
-		if (xround && ex->prim == RC_PRIM_SPHERE && XH(i, t) != NULL &&
+		if (xround && (prims[ex->prim].flags & PD_EXACT_NORMAL) &&
+		    XH(i, t) != NULL &&
 		    exact_sphere_normal(ex, X, i, n) == 0)
 			xvec(n, r->hits[i].normal);
 		else
