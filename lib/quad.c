@@ -428,6 +428,10 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 				return quad_general(ray, pg, need, method, res);
 			fr = (x > 0 ? 1 : -1) == sd;
 		}
+		/* a t beyond DBL_MAX is no hit: as triangle.c's test */
+		if (fr && hi == INFINITY && !(fabs(g.num) + g.enm < 0x1p1000 *
+		    (fabs(g.N) - g.eN)))
+			return quad_general(ray, pg, need, method, res);
 	}
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
 	    (!fr && !(need & RC_NEED_ALL))) {

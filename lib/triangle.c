@@ -626,6 +626,14 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 				    res);
 			fr = (x > 0 ? 1 : -1) == sd;
 		}
+		/*
+		 * tmax = inf still ends at DBL_MAX (rc__hi): a t beyond the
+		 * double range is no hit.  |num| + enm < 2^1000 (|den| -
+		 * eden) proves |t| < 2^1000; else the full path decides.
+		 */
+		if (fr && hi == INFINITY && !(fabs(g.num) + g.enm < 0x1p1000 *
+		    (fabs(g.den) - g.eden)))
+			return triangle_general(ray, tr, need, method, res);
 	}
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
 	    (!fr && !(need & RC_NEED_ALL))) {

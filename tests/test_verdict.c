@@ -1004,6 +1004,14 @@ static const struct reg {
 	/* a cap's t rounds to DBL_MAX but lies beyond it: beyond the double
 	   range, as the other end that rounds to an infinity (it was kept
 	   as a hit of the line) */
+	/* found by fuzz_verdict: d tiny, so the quad's one hit lies beyond
+	   DBL_MAX; the verdict-only path counted it (tmax = inf taken as no
+	   bound at all), the full path, rightly, not */
+	{ "quad-t-beyond-dbl-max", { RC_PRIM_QUAD,
+	    RAY(R3(0x1.2p+87, -0x1.b8p+88, -0x1.58p+89),
+	    R3(-0x1p-941, -0x1p-943, -0x1p-943), 3, 0, INFINITY),
+	    .u.quad = { R3(0x1p+86, -0x1.cp+88, -0x1.2p+89),
+	    R3(0x1.cp+88, 0x1.4p+88, 0), R3(-0x1p+87, -0x1p+87, -0x1p+87) } } },
 	{ "cylinder-end-rounds-to-dbl-max", { RC_PRIM_CYLINDER,
 	    RAY(R3(0, -0x1.2p+878, -0x1.2p+877),
 	    R3(0, 0x1.2p-146, 0x1.1ffffffffffffp-147), 3, DBL_MAX, DBL_MAX),
@@ -1051,6 +1059,9 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 		return k->status == RC_EDEGENERATE;
 	case 16:
 		return k->kase == RC_CASE_PARALLEL && !k->verdict;
+	case 18:	/* one hit of the line, |t| beyond DBL_MAX */
+		return k->kase == RC_CASE_INSIDE && k->nhits == 1 &&
+		    xv_hit_over(k, 0);
 	default:
 		return !k->verdict;
 	}
