@@ -61,10 +61,12 @@
  * (strictly inside the rim) or 0 (strictly outside), 2 when S = 0 is
  * within the bound (then only the exact sign can tell; the rim is
  * inside), and -1 outside the filter's range (NaN and infinities among
- * them: their bits exceed DISK_BITS_MAX).
+ * them: their bits exceed DISK_BITS_MAX).  Within the range it leaves
+ * n.d and sum |n_i d_i| in *pden and *paden, for the caller's signs.
  */
 RC_INLINE int
-disk_filter(const double *o, const double *d, const rc_disk *dk)
+disk_filter(const double *o, const double *d, const rc_disk *dk,
+    double *pden, double *paden)
 {
 	const double *c = dk->c, *n = dk->n;
 	double f[3], af[3], g[3], ag[3], q[3], aq[3], den, aden, rd, ard, S,
@@ -102,6 +104,8 @@ disk_filter(const double *o, const double *d, const rc_disk *dk)
 	aden = fabs(n[0] * d[0]) + fabs(n[1] * d[1]) + fabs(n[2] * d[2]);
 	rd = dk->r * den;
 	ard = dk->r * aden;
+	*pden = den;
+	*paden = aden;
 	S = rd * rd - (q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
 	M = ard * ard + (aq[0] * aq[0] + aq[1] * aq[1] + aq[2] * aq[2]);
 	M = 10 * RC_U * M + DISK_SLACK;
@@ -194,16 +198,15 @@ static int
 disk_hit_fast(const rc_ray *ray, const rc_disk *dk, rc_result *res)
 {
 	const double *o = ray->o, *d = ray->d, *n = dk->n, *c = dk->c;
-	double num = 0, anum = 0, den = 0, aden = 0;
+	double num = 0, anum = 0, den, aden;
 	int v, i, fr;
 
-	if (!(dk->r > 0) || (v = disk_filter(o, d, dk)) < 0 || v == 2)
+	if (!(dk->r > 0) || (v = disk_filter(o, d, dk, &den, &aden)) < 0 ||
+	    v == 2)
 		return 0;
 	for (i = 0; i < 3; i++) {
 		num += n[i] * (c[i] - o[i]);
 		anum += fabs(n[i]) * (fabs(c[i]) + fabs(o[i]));
-		den += n[i] * d[i];
-		aden += fabs(n[i] * d[i]);
 	}
 	if (!(fabs(den) > 3.01 * RC_U * aden + DISK_SLACK))
 		return 0;
@@ -245,6 +248,7 @@ disk_stable(const rc_ray *ray, const rc_disk *dk, unsigned need,
     rc_result *res)
 {
 	rc_plane pl;
+	double den, aden;
 	int st, v, i;
 	unsigned fl;
 
@@ -256,7 +260,8 @@ disk_stable(const rc_ray *ray, const rc_disk *dk, unsigned need,
 	if (st != RC_OK)
 		return st;
 	fl = res->flags;
-	v = (need & RC_NEED_STEPS) ? -1 : disk_filter(ray->o, ray->d, dk);
+	v = (need & RC_NEED_STEPS) ? -1 : disk_filter(ray->o, ray->d, dk, &den,
+	    &aden);
 	if (v < 0 || v == 2) {
 		/* the derivation, out of range, or S within the bound */
 		rc_disk_steps *s = (need & RC_NEED_STEPS) ? &res->steps.disk :
@@ -283,19 +288,59 @@ disk_stable(const rc_ray *ray, const rc_disk *dk, unsigned need,
 	return RC_OK;
 }
 
+/*
+ * The notes' formulas in double, in the one order that disk_textbook and
+ * its shortcut disk_tb share, so that their bits agree: the plane (D =
+ * n.c, num = D - n.o, den = n.d), the point and its distance (p = o + t d,
+ * p - c, |p - c|^2), the unit normal n/|n|.
+ */
+RC_INLINE void
+book_plane(const double *o, const double *d, const rc_disk *dk, double *D,
+    double *num, double *den)
+{
+	const double *n = dk->n, *c = dk->c;
+
+	*D = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
+	*num = *D - (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]);
+	*den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+}
+
+RC_INLINE double
+book_rim(const double *o, const double *d, const double *c, double t,
+    double *p, double *pc)
+{
+	double dist2 = 0;
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		p[i] = o[i] + t * d[i];
+		pc[i] = p[i] - c[i];
+		dist2 += pc[i] * pc[i];
+	}
+	return dist2;
+}
+
+RC_INLINE void
+book_normal(const double *n, double *u)
+{
+	double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+	int i;
+
+	for (i = 0; i < 3; i++)
+		u[i] = n[i] / len;
+}
+
 /* The notes' steps naively in double: D, num, den, t, p, |p - c|^2. */
 static int
 disk_textbook(const double *o, const double *d, const rc_disk *dk,
     const rc_ray *ray, unsigned need, rc_result *res)
 {
 	const double *n = dk->n, *c = dk->c;
-	double D, num, den, t, p[3], pc[3], dist2, r2, len;
-	int i, in, fr;
+	double D, num, den, t, p[3], pc[3], dist2, r2;
+	int in, fr;
 	rc_hit *h;
 
-	D = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
-	num = D - (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]);
-	den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+	book_plane(o, d, dk, &D, &num, &den);
 	r2 = dk->r * dk->r;
 	if (need & RC_NEED_STEPS) {
 		memset(&res->steps.disk, 0, sizeof res->steps.disk);
@@ -313,12 +358,7 @@ disk_textbook(const double *o, const double *d, const rc_disk *dk,
 	if (den == 0)
 		return RC_OK;
 	t = num / den;
-	dist2 = 0;
-	for (i = 0; i < 3; i++) {
-		p[i] = o[i] + t * d[i];
-		pc[i] = p[i] - c[i];
-		dist2 += pc[i] * pc[i];
-	}
+	dist2 = book_rim(o, d, c, t, p, pc);
 	in = dist2 <= r2;
 	res->kase = in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
 	if (need & RC_NEED_STEPS) {
@@ -344,11 +384,8 @@ disk_textbook(const double *o, const double *d, const rc_disk *dk,
 	h->front = fr;
 	if (need & (RC_NEED_POINT | RC_NEED_STEPS))
 		memcpy(h->point, p, sizeof p);
-	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
-		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-		for (i = 0; i < 3; i++)
-			h->normal[i] = n[i] / len;
-	}
+	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
+		book_normal(n, h->normal);
 	rc__finish_hits(res);
 	return RC_OK;
 }
@@ -367,20 +404,14 @@ static int
 disk_tb(const rc_ray *ray, const rc_disk *dk, unsigned need, rc_result *res)
 {
 	const double *o = ray->o, *d = ray->d, *n = dk->n, *c = dk->c;
-	double D, num, den, t, p[3], pc[3], dist2 = 0, r2, len;
-	int i, in, fr;
+	double D, num, den, t, p[3], pc[3], dist2, r2;
+	int in, fr;
 	rc_hit *h;
 
-	D = n[0] * c[0] + n[1] * c[1] + n[2] * c[2];
-	num = D - (n[0] * o[0] + n[1] * o[1] + n[2] * o[2]);
-	den = n[0] * d[0] + n[1] * d[1] + n[2] * d[2];
+	book_plane(o, d, dk, &D, &num, &den);
 	r2 = dk->r * dk->r;
 	t = num / den;
-	for (i = 0; i < 3; i++) {
-		p[i] = o[i] + t * d[i];
-		pc[i] = p[i] - c[i];
-		dist2 += pc[i] * pc[i];
-	}
+	dist2 = book_rim(o, d, c, t, p, pc);
 	if (!((fabs(num) <= DBL_MAX) & (fabs(den) <= DBL_MAX) & (den != 0) &
 	    (fabs(t) <= DBL_MAX) & (dist2 <= DBL_MAX) & (dk->r > 0) &
 	    (r2 <= DBL_MAX)))
@@ -396,11 +427,8 @@ disk_tb(const rc_ray *ray, const rc_disk *dk, unsigned need, rc_result *res)
 	h->front = fr;
 	if (need & RC_NEED_POINT)
 		memcpy(h->point, p, sizeof p);
-	if (need & RC_NEED_NORMAL) {
-		len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-		for (i = 0; i < 3; i++)
-			h->normal[i] = n[i] / len;
-	}
+	if (need & RC_NEED_NORMAL)
+		book_normal(n, h->normal);
 	rc__finish_hits(res);
 	return 1;
 }

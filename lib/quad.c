@@ -306,6 +306,44 @@ static int quad_general(const rc_ray *, const rc_parallelogram *, unsigned,
     int, rc_result *);
 
 /*
+ * The book's formulas in double, in the one order that quad_run's
+ * textbook method and its shortcut quad_tb share, so that their bits
+ * agree: the plane (n = u x v, D = n.Q, num = D - n.o, den = n.d, n.n,
+ * w = n/(n.n)), then for a t the point and alpha, beta (p = o + t d,
+ * q = p - Q, alpha = w.(q x v), beta = w.(u x q)).
+ */
+RC_INLINE void
+book_plane(const double *o, const double *d, const rc_parallelogram *pg,
+    rc_parallelogram_steps *st)
+{
+	int i;
+
+	cross(pg->u, pg->v, st->n);
+	st->D = dot(st->n, pg->Q);
+	st->num = st->D - dot(st->n, o);
+	st->den = dot(st->n, d);
+	st->nn = dot(st->n, st->n);
+	for (i = 0; i < 3; i++)
+		st->w[i] = st->n[i] / st->nn;
+}
+
+RC_INLINE void
+book_point(const double *o, const double *d, const rc_parallelogram *pg,
+    double t, rc_parallelogram_steps *st)
+{
+	int i;
+
+	for (i = 0; i < 3; i++) {
+		st->p[i] = o[i] + t * d[i];
+		st->q[i] = st->p[i] - pg->Q[i];
+	}
+	cross(st->q, pg->v, st->qxv);
+	cross(pg->u, st->q, st->uxq);
+	st->alpha = dot(st->w, st->qxv);
+	st->beta = dot(st->w, st->uxq);
+}
+
+/*
  * The textbook method's common case (3D over [0, inf), no derivation):
  * quad_run's book formulas in the same order, the entry's checks folded
  * into one test of the results.  Finite num, den, t, alpha and beta and
@@ -321,32 +359,19 @@ static int
 quad_tb(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
     rc_result *res)
 {
-	const double *o = ray->o, *d = ray->d, *u = pg->u, *v = pg->v;
-	double n[3], w[3], p[3], q[3], qxv[3], uxq[3], D, num, den, nn, t;
-	double a, b, unit[3];
-	int i, in, fr;
+	rc_parallelogram_steps st;
+	double t, unit[3];
+	int in, fr;
 	rc_hit *h;
 
-	cross(u, v, n);
-	D = dot(n, pg->Q);
-	num = D - dot(n, o);
-	den = dot(n, d);
-	nn = dot(n, n);
-	for (i = 0; i < 3; i++)
-		w[i] = n[i] / nn;
-	t = num / den;
-	for (i = 0; i < 3; i++) {
-		p[i] = o[i] + t * d[i];
-		q[i] = p[i] - pg->Q[i];
-	}
-	cross(q, v, qxv);
-	cross(u, q, uxq);
-	a = dot(w, qxv);
-	b = dot(w, uxq);
-	if (!((fabs(num) <= DBL_MAX) & (fabs(den) <= DBL_MAX) & (den != 0) &
-	    (fabs(t) <= DBL_MAX) & (fabs(a) <= DBL_MAX) & (fabs(b) <= DBL_MAX)))
+	book_plane(ray->o, ray->d, pg, &st);
+	t = st.num / st.den;
+	book_point(ray->o, ray->d, pg, t, &st);
+	if (!((fabs(st.num) <= DBL_MAX) & (fabs(st.den) <= DBL_MAX) &
+	    (st.den != 0) & (fabs(t) <= DBL_MAX) & (fabs(st.alpha) <=
+	    DBL_MAX) & (fabs(st.beta) <= DBL_MAX)))
 		return 0;
-	in = a >= 0 && a <= 1 && b >= 0 && b <= 1;
+	in = st.alpha >= 0 && st.alpha <= 1 && st.beta >= 0 && st.beta <= 1;
 	fr = in & (t >= 0);
 	rc__head(res, fr, fr - 1, in ? RC_CASE_INSIDE : RC_CASE_OUTSIDE);
 	if (!in || (need & ~(unsigned)RC_NEED_HIT) == 0)
@@ -355,14 +380,14 @@ quad_tb(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 	h->t = t;
 	h->front = fr;
 	if (need & RC_NEED_POINT)
-		memcpy(h->point, p, sizeof p);
+		memcpy(h->point, st.p, sizeof h->point);
 	if (need & RC_NEED_NORMAL) {
-		unit_normal(n, unit);
+		unit_normal(st.n, unit);
 		memcpy(h->normal, unit, sizeof unit);
 	}
 	if (need & RC_NEED_BARY) {
-		h->bary[0] = a;
-		h->bary[1] = b;
+		h->bary[0] = st.alpha;
+		h->bary[1] = st.beta;
 	}
 	rc__finish_hits(res);
 	return 1;
@@ -659,13 +684,7 @@ quad_run(const double *o, const double *d, const rc_parallelogram *pg,
 			st.w[i] = rc__ldexp(ns[i] / dot(ns, ns), -kn);
 	} else {
 		/* the book's formulas in double */
-		cross(u, v, st.n);
-		st.D = dot(st.n, Q);
-		st.num = st.D - dot(st.n, o);
-		st.den = dot(st.n, d);
-		st.nn = dot(st.n, st.n);
-		for (i = 0; i < 3; i++)
-			st.w[i] = st.n[i] / st.nn;
+		book_plane(o, d, pg, &st);
 		memcpy(ns, st.n, sizeof ns);
 		s = st.den != 0;
 		if (s) {
@@ -708,14 +727,7 @@ quad_run(const double *o, const double *d, const rc_parallelogram *pg,
 				res->flags |= RC_FLAG_DISAGREE;
 		}
 	} else {
-		for (i = 0; i < 3; i++) {
-			st.p[i] = o[i] + t * d[i];
-			st.q[i] = st.p[i] - Q[i];
-		}
-		cross(st.q, v, st.qxv);
-		cross(u, st.q, st.uxq);
-		st.alpha = dot(st.w, st.qxv);
-		st.beta = dot(st.w, st.uxq);
+		book_point(o, d, pg, t, &st);
 		inside = st.alpha >= 0 && st.alpha <= 1 && st.beta >= 0 &&
 		    st.beta <= 1;
 		fr = t >= ray->tmin && t <= ray->tmax;
