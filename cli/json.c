@@ -190,7 +190,7 @@ xarr(const char *k, const xs *v, int n)
  * primitive (X is set whenever they are called).
  */
 static void
-exact_quad(void)
+exact_quadratic(void)
 {
 	xstr("a", &X->a);
 	xstr("b", &X->b);
@@ -205,7 +205,7 @@ exact_quad(void)
 void
 json_exact_quadric(const struct exercise *ex)
 {
-	exact_quad();
+	exact_quadratic();
 	if (!(prims[ex->prim].flags & PD_PARTS))
 		return;
 	/* the cylinder's: along the axis and at the caps */

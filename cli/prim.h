@@ -153,20 +153,20 @@ void	json_xnum_arr(const char *k, const xs *v, int n);
  * quad (cli/quad.c: all its hooks but those every ray primitive shares)
  */
 extern const struct pdef params_quad[];
-int	quad_build(const struct pval *pv, struct exercise *ex, char *err,
+int	build_quad(const struct pval *pv, struct exercise *ex, char *err,
 	    size_t n);
-int	quad_kernel(const rc_ray *ray, const rc_geom *g, unsigned need,
+int	kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
 	    int method, rc_result *res);
-void	quad_show(const struct exercise *ex, const struct opts *op);
-void	quad_json(const struct exercise *ex);
-void	quad_json_exact(const struct exercise *ex);
-void	quad_exact(const struct exercise *ex, struct exact *X);
-int	quad_bounds(const rc_geom *g, double *lo, double *hi,
+void	show_quad(const struct exercise *ex, const struct opts *op);
+void	json_quad(const struct exercise *ex);
+void	json_exact_quad(const struct exercise *ex);
+void	exact_quad(const struct exercise *ex, struct exact *X);
+int	bounds_quad(const rc_geom *g, double *lo, double *hi,
 	    double *slack);
-void	quad_svg(const struct exercise *ex, struct svg *sv);
-void	quad_typed_steps(const struct exercise *ex, const struct exact *X,
+void	svg_quad(const struct exercise *ex, struct svg *sv);
+void	typed_steps_quad(const struct exercise *ex, const struct exact *X,
 	    rc_result *r);
-void	quad_typed_normal(const struct exercise *ex, const struct exact *X,
+void	typed_normal_quad(const struct exercise *ex, const struct exact *X,
 	    int i, rc_hit *h);
 #define QUAD_DEGENERATE "quad is degenerate (u and v are parallel, " \
 	"or one is zero: u x v = 0)"

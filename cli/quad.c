@@ -31,7 +31,7 @@ const struct pdef params_quad[] = {
 
 /* u x v = 0 is the library's exact test (RC_EDEGENERATE, named at v). */
 int
-quad_build(const struct pval *pv, struct exercise *ex, char *err, size_t n)
+build_quad(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 {
 	(void)err;
 	(void)n;
@@ -42,7 +42,7 @@ quad_build(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 }
 
 int
-quad_kernel(const rc_ray *ray, const rc_geom *g, unsigned need,
+kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
 	return rc_ray_quad(ray, &g->quad, need, method, res);
@@ -57,7 +57,7 @@ quad_kernel(const rc_ray *ray, const rc_geom *g, unsigned need,
  * also covers a cancelling Q + u far smaller than Q.
  */
 int
-quad_bounds(const rc_geom *g, double *lo, double *hi, double *slack)
+bounds_quad(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	const rc_parallelogram *q = &g->quad;
 	double m = 0;
@@ -170,7 +170,7 @@ inside_line(const struct exercise *ex, const struct exact *X)
  * are the exact run's, rounded.
  */
 void
-quad_typed_normal(const struct exercise *ex, const struct exact *X, int i,
+typed_normal_quad(const struct exercise *ex, const struct exact *X, int i,
     rc_hit *h)
 {
 	const rc_parallelogram *pg = &ex->g.quad;
@@ -192,7 +192,7 @@ quad_typed_normal(const struct exercise *ex, const struct exact *X, int i,
 }
 
 void
-quad_typed_steps(const struct exercise *ex, const struct exact *X,
+typed_steps_quad(const struct exercise *ex, const struct exact *X,
     rc_result *r)
 {
 	rc_parallelogram_steps *s = &r->steps.parallelogram;
@@ -212,7 +212,7 @@ quad_typed_steps(const struct exercise *ex, const struct exact *X,
 }
 
 void
-quad_show(const struct exercise *ex, const struct opts *op)
+show_quad(const struct exercise *ex, const struct opts *op)
 {
 	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
 	const rc_result *r = &ex->res;
@@ -285,7 +285,7 @@ quad_show(const struct exercise *ex, const struct opts *op)
 /* JSON */
 
 void
-quad_json(const struct exercise *ex)
+json_quad(const struct exercise *ex)
 {
 	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
 
@@ -309,7 +309,7 @@ quad_json(const struct exercise *ex)
 }
 
 void
-quad_json_exact(const struct exercise *ex)
+json_exact_quad(const struct exercise *ex)
 {
 	const struct exact *X = json_exact();
 
@@ -335,7 +335,7 @@ quad_json_exact(const struct exercise *ex)
 /* The exact engine: the book's steps with rationals */
 
 void
-quad_exact(const struct exercise *ex, struct exact *X)
+exact_quad(const struct exercise *ex, struct exact *X)
 {
 	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
 	xs o[3], d[3], Q[3], u[3], v[3], one = xs_int(1);
@@ -505,7 +505,7 @@ unit(const double *a, double *u)
 }
 
 void
-quad_svg(const struct exercise *ex, struct svg *sv)
+svg_quad(const struct exercise *ex, struct svg *sv)
 {
 	const rc_parallelogram *q = &ex->g.quad;
 	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
