@@ -27,17 +27,24 @@
  * ray needs, is not kept.
  *
  * Cost: primitives with a finite bounding box go into a bounding volume
- * hierarchy, built top-down by splitting each node's primitives at the
- * median centroid along the longest axis of their centroids' extent
- * (quickselect: O(n) per level, O(n log n) in all, 2n nodes).  Planes and
- * infinite cylinders have no finite box and sit in a list that every
- * query tests first.  A query walks the tree iteratively, the nearer
- * child first, and skips a node whose box the ray meets only outside
- * [tmin, tmax], or enters beyond the nearest hit found so far (--any
- * stops at the first hit), so it tests
- * about O(log n) boxes and few primitives for a ray in a spread-out
- * scene, O(n) at worst (every box on the ray, or --all).  Reading and
- * checking the file is O(n) and dominates for one ray.
+ * hierarchy, built top-down by a binned surface area heuristic (the
+ * median below DEPTH_MAX), 2n nodes at most.  Planes and infinite
+ * cylinders have no finite box and sit in a list that every query tests
+ * first.  A query walks the tree iteratively, the nearer child first,
+ * and skips a node whose box the ray meets only outside [tmin, tmax], or
+ * enters beyond the nearest hit found so far (--any stops at the first
+ * hit), so it tests about O(log n) boxes and few primitives for a ray in
+ * a spread-out scene, O(n) at worst (every box on the ray, or --all).
+ * Reading and checking the file is O(n) and dominates for one ray.
+ *
+ * Memory (issue 14: a mesh at most 48 bytes a triangle beyond its
+ * vertices): a mesh keeps its vertices once (24 bytes each) and a
+ * triangle is a struct item, its three vertex numbers and its number in
+ * the scene (16 bytes), plus its OBJ line (4 bytes) when the OBJ file is
+ * the scene; its name is made when a report needs it, from its mesh's
+ * runs of o/g names, and its box from its vertices.  A node is 32 bytes
+ * (float boxes rounded outward), about half a node a triangle.  The
+ * other primitives are a struct sprim each, about 200 bytes.
  */
 #include <assert.h>
 #include <errno.h>
@@ -48,6 +55,7 @@
 #include <locale.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -70,7 +78,10 @@ enum query { Q_NEAREST, Q_ANY, Q_ALL };
 
 static const char *const query_names[] = { "nearest", "any", "all" };
 
-/* One primitive of the scene: only what the kernels need, kept small. */
+/*
+ * A primitive of a scene line (not a mesh's triangle, see struct item):
+ * only what the kernels need.
+ */
 struct sprim {
 	int prim;		/* enum rc_prim */
 	int bounded;		/* has a finite bounding box */
@@ -80,13 +91,32 @@ struct sprim {
 	rc_geom g;
 };
 
-/* A BVH node: its box, and either a leaf's primitives or its children,
-   side by side at kids and kids + 1 (so that the two boxes a visit tests
-   are adjacent in memory: one fetch of 128 bytes, not two far apart). */
+/*
+ * A bounded primitive in the hierarchy, in leaf order: a mesh's
+ * triangle, its vertices A, B, C (the face's fan order, so that two
+ * faces sharing an edge give the kernel the same two points) in sc->v,
+ * or (v[0] == ITEM_PRIM) a scene line's primitive, sc->p[v[1]].  id is
+ * its number in the scene (the order of its line, or of its triangle in
+ * the mesh), which breaks ties and indexes the report.  Vertex numbers
+ * are below ITEM_PRIM (load_mesh checks), ids below 2^30.
+ */
+struct item {
+	uint32_t v[3];
+	uint32_t id;
+};
+
+#define ITEM_PRIM	UINT32_MAX
+
+/*
+ * A BVH node: its box, rounded outward to floats (to_float_box), and
+ * either a leaf's primitives, items[first .. first+count), or (count 0)
+ * its children, side by side at first and first + 1.  32 bytes: the
+ * two boxes a visit tests are one 64-byte line (the pairs are aligned,
+ * build_bvh).
+ */
 struct node {
-	double lo[3], hi[3];
-	int first, count;	/* leaf: idx[first .. first+count) */
-	int kids;
+	float lo[3], hi[3];
+	int first, count;
 };
 
 /* A hit of --all. */
@@ -110,9 +140,12 @@ struct shit {
 
 /*
  * The most primitives a scene may have unless RAYCALC_MAX_PRIMS says
- * otherwise: about 300 bytes each (the primitive, its place in the
- * hierarchy, two nodes), so 1.2 GB at the limit, and 80 more while the
- * tree is built (struct bref).
+ * otherwise.  A mesh's triangle takes 37 bytes (its item, its line,
+ * half a node; measured: peak RSS of a 10^6-triangle mesh less its
+ * vertices), another primitive about 260 (its struct sprim, its item,
+ * a float box and half a node, and 48 more while the tree is built), so
+ * at most 150 MB to 1 GB at the limit, with the vertices (24 bytes,
+ * three a triangle at most).
  */
 #define MAX_PRIMS_DEFAULT	4000000
 #define MAX_PRIMS_LIMIT		1000000000	/* 2n + 1 nodes fit an int */
@@ -121,38 +154,68 @@ struct shit {
    line by default (an exercise's scene); a larger one by counts. */
 #define LIST_MAX	20
 
-/* A mesh read from a Wavefront OBJ file (obj.c): what the report says
-   of it. */
+/* A run of a mesh's triangles under one o/g name, from triangle k on. */
+struct nrun {
+	long k;			/* 1-based, in the mesh */
+	long name;		/* at sc->names + name */
+};
+
+/*
+ * A mesh read from a Wavefront OBJ file (obj.c): what the report says
+ * of it, and what its triangles' names and lines are made from.  Its
+ * triangles are the scene's primitives first .. first + triangles - 1,
+ * after the psofar primitives of scene lines before it.
+ */
 struct mesh {
 	char *file;		/* the path opened, as in messages */
 	long line;		/* the scene's mesh line; 0: the OBJ is the scene */
 	long vertices, faces, triangles;
 	long ignored[OBJ_NKIND];
+	int first, psofar;
+	long prefix;		/* the mesh line's name=, at sc->names, or -1 */
+	struct nrun *runs;	/* by k; runs[0].k == 1 */
+	long nruns, capruns;
+	uint32_t *lines;	/* OBJ scene: each triangle's f line; else NULL */
+	long caplines;
 };
 
 struct scene {
 	const char *file;	/* as shown in messages */
 	int dim;		/* of every primitive; 0 while empty */
-	struct sprim *p;
-	int n, cap, max;	/* max: RAYCALC_MAX_PRIMS */
+	int n, max;		/* primitives, meshes' triangles included;
+				   max: RAYCALC_MAX_PRIMS */
+	struct sprim *p;	/* the primitives of scene lines */
+	int np, capp;
 	char *names;		/* the name=WORDs, NUL-terminated, in a row */
 	size_t nnames, capnames;
-	int *idx;		/* bounded primitives, in BVH leaf order */
-	double (*lbox)[6];	/* their boxes (lo, hi) in that order: a leaf's
-				   are read in a row, not from p[] */
-	int nb;
-	struct node *nodes;
+	double (*v)[3];		/* every mesh's vertices */
+	long nv;
+	struct item *items;	/* bounded primitives, in BVH leaf order
+				   once built, in the scene's before */
+	int nb, capitems;
+	float (*fbox)[6];	/* with a scene line's primitive among them:
+				   items[k]'s box, rounded outward (lo, hi),
+				   read in a row; NULL for meshes alone */
+	struct node *nodes;	/* nodemem + 1 (build_bvh) */
+	struct node *nodemem;
 	int nnodes;
-	int *unb;		/* unbounded primitives */
-	int nu;
+	struct uprim {		/* unbounded primitives */
+		int id, pi;	/* in the scene, in p */
+	} *unb;
+	int nu, capu;
 	struct mesh *meshes;
 	int nmeshes;
+	char *namebuf;		/* a mesh triangle's name (tri_name) */
+	size_t capnamebuf;
+	int *pos;		/* the report of one ray: primitive i is
+				   items[pos[i]] (-1: unbounded); else NULL */
 };
 
 /* What a query found. */
 struct answer {
 	int hit;
 	int best;		/* nearest (or --any's first) hit, or -1 */
+	int best_k;		/* its item, or -1 (unbounded) */
 	double best_t;
 	int tested;
 	/* per primitive, for the report of one ray only (NULL in batch
@@ -160,6 +223,11 @@ struct answer {
 	unsigned char *was_tested;
 	struct shit *all;
 	int nall, capall;
+#ifdef RAYCALC_SCENE_STATS
+	/* cc -DRAYCALC_SCENE_STATS: --batch ends with the averages a ray */
+	long st_rays, st_nodes, st_items;
+	long st_tested;
+#endif
 };
 
 /* realloc, or exit with "raycalc: WHAT: out of memory", WHAT naming
@@ -177,20 +245,6 @@ grow(void *p, size_t n, const char *fmt, ...)
 	va_end(ap);
 	die("%s: out of memory", what);
 	return NULL;
-}
-
-static const char *
-name_of(const struct scene *sc, const struct sprim *sp)
-{
-	return sp->name < 0 ? NULL : sc->names + sp->name;
-}
-
-/* Is sp a triangle of a mesh?  Their names, and only theirs, have a
-   '#' (mesh_tri's "NAME#K"; name_ok refuses it in a name= word). */
-static int
-from_mesh(const struct scene *sc, const struct sprim *sp)
-{
-	return name_of(sc, sp) && strchr(name_of(sc, sp), '#') != NULL;
 }
 
 static int
@@ -322,23 +376,222 @@ keep_name(struct scene *sc, const char *file, const char *name,
 	return at;
 }
 
-/* The next slot of sc->p, grown by doubling up to the limit; file and
-   lineno are where the primitive is read (a scene's or a mesh's). */
-static struct sprim *
-new_prim(struct scene *sc, const char *file, long lineno)
+/* One more primitive of the scene, read at file:lineno (a scene's line
+   or a mesh's), within RAYCALC_MAX_PRIMS: its number. */
+static int
+count_prim(struct scene *sc, const char *file, long lineno)
 {
 	if (sc->n == sc->max)
 		die("%s:%ld: more than %d primitives (RAYCALC_MAX_PRIMS sets "
 		    "the limit)", file, lineno, sc->max);
-	if (sc->n == sc->cap) {
-		sc->cap = sc->cap ? 2 * sc->cap : 1024;
-		if (sc->cap > sc->max)
-			sc->cap = sc->max;
-		sc->p = grow(sc->p, (size_t)sc->cap * sizeof *sc->p,
-		    "%s:%ld: reading the scene (%d primitives so far)",
-		    file, lineno, sc->n);
+	return sc->n++;
+}
+
+/* A bounded primitive's item, in the scene's order (build_bvh puts the
+   items in leaf order). */
+static void
+push_item(struct scene *sc, uint32_t a, uint32_t b, uint32_t c, int id,
+    const char *file, long lineno)
+{
+	struct item *it;
+
+	if (sc->nb == sc->capitems) {
+		sc->capitems = sc->capitems ? 2 * sc->capitems : 1024;
+		if (sc->capitems > sc->max)
+			sc->capitems = sc->max;
+		sc->items = grow(sc->items, (size_t)sc->capitems *
+		    sizeof *sc->items, "%s:%ld: reading the scene (%d "
+		    "primitives so far)", file, lineno, sc->n);
 	}
-	return &sc->p[sc->n++];
+	it = &sc->items[sc->nb++];
+	it->v[0] = a;
+	it->v[1] = b;
+	it->v[2] = c;
+	it->id = (uint32_t)id;
+}
+
+/* The next slot of sc->p, grown by doubling up to the limit, counted as
+   a primitive of the scene. */
+static struct sprim *
+new_prim(struct scene *sc, long lineno)
+{
+	(void)count_prim(sc, sc->file, lineno);
+	if (sc->np == sc->capp) {
+		sc->capp = sc->capp ? 2 * sc->capp : 1024;
+		if (sc->capp > sc->max)
+			sc->capp = sc->max;
+		sc->p = grow(sc->p, (size_t)sc->capp * sizeof *sc->p,
+		    "%s:%ld: reading the scene (%d primitives so far)",
+		    sc->file, lineno, sc->n);
+	}
+	return &sc->p[sc->np++];
+}
+
+/* Primitive sc->p[pi] just read, number id: into the hierarchy or the
+   list of unbounded ones. */
+static void
+place_prim(struct scene *sc, int pi, int id, long lineno)
+{
+	if (sc->p[pi].bounded) {
+		push_item(sc, ITEM_PRIM, (uint32_t)pi, 0, id, sc->file, lineno);
+		return;
+	}
+	if (sc->nu == sc->capu) {
+		sc->capu = sc->capu ? 2 * sc->capu : 64;
+		sc->unb = grow(sc->unb, (size_t)sc->capu * sizeof *sc->unb,
+		    "%s:%ld: reading the scene (%d primitives so far)",
+		    sc->file, lineno, sc->n);
+	}
+	sc->unb[sc->nu].id = id;
+	sc->unb[sc->nu++].pi = pi;
+}
+
+/* ------------------------------------------------------------------ */
+/* Primitives by number: a scene line's, or a mesh's triangle made one */
+
+/*
+ * The mesh whose triangle primitive i is, or NULL with *pi its index in
+ * sc->p.  The meshes are in the scene's order, each after the psofar
+ * scene-line primitives read before it: the last one starting at or
+ * before i holds i, or i is the (i - its end)-th scene-line primitive
+ * after it.
+ */
+static const struct mesh *
+locate(const struct scene *sc, int i, int *pi)
+{
+	int lo = 0, hi = sc->nmeshes, mid;
+	const struct mesh *m;
+
+	while (lo < hi) {	/* the first mesh starting after i */
+		mid = lo + (hi - lo) / 2;
+		if (sc->meshes[mid].first <= i)
+			lo = mid + 1;
+		else
+			hi = mid;
+	}
+	if (lo == 0) {
+		*pi = i;
+		return NULL;
+	}
+	m = &sc->meshes[lo - 1];
+	if (i < m->first + m->triangles)
+		return m;
+	*pi = m->psofar + (int)(i - m->first - m->triangles);
+	return NULL;
+}
+
+/* Triangle k (1-based) of mesh m: its line (the f line's in an OBJ
+   scene, else the mesh line's). */
+static long
+tri_line(const struct mesh *m, long k)
+{
+	return m->lines ? (long)m->lines[k - 1] : m->line;
+}
+
+/*
+ * Triangle k of mesh m: its name, [PREFIX.][NAME]#K (tri_name of the
+ * reader, where NAME is the o/g name it is under), in sc->namebuf, valid
+ * until the next call.  By hand, as sprintf took an eighth of the time
+ * of reading a mesh when every triangle was named as read.
+ */
+static const char *
+tri_name(const struct scene *sc, const struct mesh *m, long k)
+{
+	char digits[24], *p = sc->namebuf;
+	const char *name;
+	size_t len;
+	long lo = 0, hi = m->nruns, mid, x = k;
+	int nd = 0;
+
+	assert(k >= 1 && k <= m->triangles && m->nruns > 0);
+	while (hi - lo > 1) {	/* the last run starting at or before k */
+		mid = lo + (hi - lo) / 2;
+		if (m->runs[mid].k <= k)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	name = sc->names + m->runs[lo].name;
+	if (m->prefix >= 0) {
+		len = strlen(sc->names + m->prefix);
+		memcpy(p, sc->names + m->prefix, len);
+		p += len;
+		if (name[0])
+			*p++ = '.';
+	}
+	len = strlen(name);
+	memcpy(p, name, len);
+	p += len;
+	*p++ = '#';
+	for (; x > 0; x /= 10)
+		digits[nd++] = (char)('0' + x % 10);
+	while (nd > 0)
+		*p++ = digits[--nd];
+	*p = '\0';
+	return sc->namebuf;
+}
+
+/* Who primitive i is in a report: its kind, line and name (NULL when it
+   has none; a mesh triangle's is valid until the next call). */
+struct who {
+	int prim;
+	long line;
+	const char *name;
+	int mesh;		/* a mesh's triangle */
+};
+
+static void
+who_of(const struct scene *sc, int i, struct who *w)
+{
+	const struct mesh *m;
+	const struct sprim *sp;
+	int pi;
+
+	if ((m = locate(sc, i, &pi)) != NULL) {
+		w->prim = RC_PRIM_TRIANGLE;
+		w->line = tri_line(m, i - m->first + 1);
+		w->name = tri_name(sc, m, i - m->first + 1);
+		w->mesh = 1;
+		return;
+	}
+	sp = &sc->p[pi];
+	w->prim = sp->prim;
+	w->line = sp->line;
+	w->name = sp->name < 0 ? NULL : sc->names + sp->name;
+	w->mesh = 0;
+}
+
+/*
+ * Primitive i as a struct sprim: sc->p's, or a mesh's triangle made into
+ * *tmp from its item, items[k] (k < 0: found through sc->pos), with the
+ * box prim_bounds gives it, the one it had in the hierarchy.
+ */
+static const struct sprim *
+prim_get(const struct scene *sc, int i, int k, struct sprim *tmp)
+{
+	const struct item *it;
+	const struct mesh *m;
+	int pi, j;
+
+	if ((m = locate(sc, i, &pi)) == NULL)
+		return &sc->p[pi];
+	if (k < 0) {
+		assert(sc->pos != NULL);
+		k = sc->pos[i];
+	}
+	it = &sc->items[k];
+	assert(it->id == (uint32_t)i);
+	memset(tmp, 0, sizeof *tmp);
+	tmp->prim = RC_PRIM_TRIANGLE;
+	tmp->line = tri_line(m, i - m->first + 1);
+	tmp->name = -1;
+	for (j = 0; j < 3; j++) {
+		tmp->g.tri.A[j] = sc->v[it->v[0]][j];
+		tmp->g.tri.B[j] = sc->v[it->v[1]][j];
+		tmp->g.tri.C[j] = sc->v[it->v[2]][j];
+	}
+	tmp->bounded = prim_bounds(tmp, 3, tmp->lo, tmp->hi, 1);
+	return tmp;
 }
 
 /* ------------------------------------------------------------------ */
@@ -347,10 +600,9 @@ new_prim(struct scene *sc, const char *file, long lineno)
 /* What a triangle of the mesh being read needs to become a primitive. */
 struct meshload {
 	struct scene *sc;
+	struct mesh *m;		/* sc->meshes' last */
 	const char *path;	/* the OBJ file, as in messages */
-	const char *prefix;	/* the mesh line's name=, or NULL */
-	long scene_line;	/* the mesh line, or 0 when the OBJ is the scene */
-	char *buf;		/* a triangle's name */
+	long vbase;		/* its first vertex in sc->v */
 };
 
 /* A file named *.obj (any case) is read as a Wavefront OBJ mesh. */
@@ -363,40 +615,13 @@ is_obj(const char *file)
 	    file[k - 5] != '/';
 }
 
-/* [PREFIX.][NAME]#K into ml->buf: by hand, as sprintf took an eighth
-   of the time of reading a mesh. */
-static void
-tri_name(struct meshload *ml, const struct obj *o)
-{
-	char digits[24], *p = ml->buf;
-	size_t k;
-	long x = o->ntris;
-	int nd = 0;
-
-	assert(x > 0);
-	if (ml->prefix) {
-		k = strlen(ml->prefix);
-		memcpy(p, ml->prefix, k);
-		p += k;
-		if (o->name[0])
-			*p++ = '.';
-	}
-	k = strlen(o->name);
-	memcpy(p, o->name, k);
-	p += k;
-	*p++ = '#';
-	for (; x > 0; x /= 10)
-		digits[nd++] = (char)('0' + x % 10);
-	while (nd > 0)
-		*p++ = digits[--nd];
-	*p = '\0';
-}
-
 /*
  * A triangle of the mesh (obj_tri_fn): checked as a scene's triangle
  * line is, by the kernel on a probe ray (a degenerate one is refused),
- * and named [PREFIX.][NAME]#K, K its number in the mesh, NAME the o/g
- * name it is under: so every triangle of a mesh has a name of its own.
+ * and kept as an item of its vertices; named [PREFIX.][NAME]#K when a
+ * report shows it, K its number in the mesh, NAME the o/g name it is
+ * under (a new run of m->runs where that changes): so every triangle of
+ * a mesh has a name of its own.
  */
 static int
 mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
@@ -405,9 +630,10 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	static const rc_ray probe = { { 0, 0, 0 }, { 0, 0, 1 }, 3, 0, INFINITY };
 	struct meshload *ml = arg;
 	struct scene *sc = ml->sc;
-	struct sprim *sp;
+	struct mesh *m = ml->m;
 	rc_geom g;
 	rc_result res;
+	int id;
 
 	assert(vi[0] >= 0 && vi[0] < o->nv && vi[1] >= 0 && vi[1] < o->nv &&
 	    vi[2] >= 0 && vi[2] < o->nv);
@@ -419,21 +645,48 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	    RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
 		return cli_fail(err, n, "f: vertices %ld, %ld, %ld: %s",
 		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[RC_PRIM_TRIANGLE].degenerate);
-	sp = new_prim(sc, ml->path, o->line);
-	memset(sp, 0, sizeof *sp);
-	sp->prim = RC_PRIM_TRIANGLE;
-	sp->line = ml->scene_line ? ml->scene_line : o->line;
-	tri_name(ml, o);
-	sp->name = keep_name(sc, ml->path, ml->buf, o->line);
-	sp->g = g;
-	sp->bounded = prim_bounds(sp, 3, sp->lo, sp->hi, 1);
+	id = count_prim(sc, ml->path, o->line);
+	/* a vertex number is 32 bits (struct item), ITEM_PRIM excluded */
+	if (o->nv > (long)(ITEM_PRIM - 1) - ml->vbase)
+		return cli_fail(err, n, "more than %lu vertices in the scene's "
+		    "meshes", (unsigned long)(ITEM_PRIM - 1));
+	push_item(sc, (uint32_t)(ml->vbase + vi[0]),
+	    (uint32_t)(ml->vbase + vi[1]), (uint32_t)(ml->vbase + vi[2]), id,
+	    ml->path, o->line);
+	if (m->nruns == 0 || strcmp(o->name, sc->names +
+	    m->runs[m->nruns - 1].name) != 0) {
+		if (m->nruns == m->capruns) {
+			m->capruns = m->capruns ? 2 * m->capruns : 16;
+			m->runs = grow(m->runs, (size_t)m->capruns *
+			    sizeof *m->runs, "%s:%ld: the names of the "
+			    "triangles", ml->path, o->line);
+		}
+		m->runs[m->nruns].k = o->ntris;
+		m->runs[m->nruns++].name = keep_name(sc, ml->path, o->name,
+		    o->line);
+	}
+	if (m->line == 0) {
+		/* the f line of each triangle: 32 bits, as RAYCALC_MAX_LINE
+		   bytes a line would take 256 GB to pass them */
+		if (o->line > (long)UINT32_MAX)
+			return cli_fail(err, n, "a face beyond line %lu",
+			    (unsigned long)UINT32_MAX);
+		if (o->ntris > m->caplines) {
+			m->caplines = m->caplines ? 2 * m->caplines : 1024;
+			m->lines = grow(m->lines, (size_t)m->caplines *
+			    sizeof *m->lines, "%s:%ld: reading the scene (%d "
+			    "primitives so far)", ml->path, o->line, sc->n);
+		}
+		m->lines[o->ntris - 1] = (uint32_t)o->line;
+	}
 	return 0;
 }
 
 /*
  * The most vertices a mesh may have: three a primitive, so that a
  * triangle soup (no vertex shared) of up to RAYCALC_MAX_PRIMS triangles
- * is read, at 24 bytes a vertex against about 300 a primitive.
+ * is read, at 24 bytes a vertex against 20 a triangle and its share of
+ * the hierarchy.
  */
 static long
 max_vertices(const struct scene *sc)
@@ -491,12 +744,20 @@ load_mesh(struct scene *sc, const char *path, const char *typed,
 			    strerror(errno));
 		die("%s: %s", path, strerror(errno));
 	}
+	sc->meshes = grow(sc->meshes, (size_t)(sc->nmeshes + 1) *
+	    sizeof *sc->meshes, "%s: the list of meshes", path);
+	m = &sc->meshes[sc->nmeshes++];
+	memset(m, 0, sizeof *m);
+	m->file = grow(NULL, strlen(path) + 1, "%s: its name", path);
+	strcpy(m->file, path);
+	m->line = scene_line;
+	m->first = sc->n;
+	m->psofar = sc->np;
+	m->prefix = prefix ? keep_name(sc, sc->file, prefix, scene_line) : -1;
 	ml.sc = sc;
+	ml.m = m;
 	ml.path = path;
-	ml.prefix = prefix;
-	ml.scene_line = scene_line;
-	ml.buf = grow(NULL, (prefix ? strlen(prefix) : 0) + 2 * max + 32,
-	    "%s: the names of the triangles", path);
+	ml.vbase = sc->nv;
 	if (reader_open(&rd, fd, max) != 0 ||
 	    obj_init(&o, max_vertices(sc), max, mesh_tri, &ml) != 0)
 		die("%s: out of memory for the line buffer", path);
@@ -517,18 +778,28 @@ load_mesh(struct scene *sc, const char *path, const char *typed,
 	reader_close(&rd);
 	close(fd);
 
-	sc->meshes = grow(sc->meshes, (size_t)(sc->nmeshes + 1) *
-	    sizeof *sc->meshes, "%s: the list of meshes", path);
-	m = &sc->meshes[sc->nmeshes++];
-	m->file = grow(NULL, strlen(path) + 1, "%s: its name", path);
-	strcpy(m->file, path);
-	m->line = scene_line;
 	m->vertices = o.nv;
 	m->faces = o.nfaces;
 	m->triangles = o.ntris;
 	memcpy(m->ignored, o.ignored, sizeof m->ignored);
+	/* the vertices, stored once: the triangles' items point into them */
+	if (sc->v == NULL) {
+		sc->v = o.v;
+		o.v = NULL;
+	} else if (o.nv > 0) {
+		sc->v = grow(sc->v, (size_t)(sc->nv + o.nv) * sizeof *sc->v,
+		    "%s: the vertices of %d meshes", path, sc->nmeshes);
+		memcpy(sc->v + sc->nv, o.v, (size_t)o.nv * sizeof *sc->v);
+	}
+	sc->nv += o.nv;
+	/* a name: [PREFIX.][NAME]#K, NAME as long as a statement */
+	len = (prefix ? strlen(prefix) : 0) + 2 * max + 32;
+	if (len > sc->capnamebuf) {
+		sc->namebuf = grow(sc->namebuf, len, "%s: the names of the "
+		    "triangles", path);
+		sc->capnamebuf = len;
+	}
 	obj_free(&o);
-	free(ml.buf);
 }
 
 /*
@@ -630,13 +901,14 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 		die("%s:%ld: %.80s: %s", sc->file, lineno,
 		    in.pv[param_index(prim, prims[prim].degenerate_param)].word,
 		    prims[prim].degenerate);
-	sp = new_prim(sc, sc->file, lineno);
+	sp = new_prim(sc, lineno);
 	memset(sp, 0, sizeof *sp);
 	sp->prim = prim;
 	sp->line = lineno;
 	sp->name = name ? keep_name(sc, sc->file, name, lineno) : -1;
 	sp->g = ex.g;
 	sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
+	place_prim(sc, sc->np - 1, sc->n - 1, lineno);
 }
 
 /*
@@ -667,51 +939,117 @@ load(struct scene *sc, int fd, const struct input *base, int method)
 /* ------------------------------------------------------------------ */
 /* The hierarchy */
 
-/*
- * A bounded primitive while the tree is built: its box, its centroid and
- * its index, in one array that the splits reorder in place.  Reading
- * each through idx from the scene's large primitives missed the cache at
- * every level (the binned SAH took 2.5 s of 3 for 10^6 spheres); this
- * array is read in order.
- */
-struct bref {
-	double lo[3], hi[3], c[3];
-	int id;
-};
-
 /* min and max of box coordinates, never NaN (fmin and fmax are calls
    at -O2, which tripled the binning's time) */
 #define MIN(x, y) ((x) < (y) ? (x) : (y))
 #define MAX(x, y) ((x) > (y) ? (x) : (y))
 
+/*
+ * The padded box of a mesh's triangle from its vertices, lo then hi in
+ * b: the box prim_bounds gives its struct sprim (prim_get), bit for bit.
+ * MIN and MAX differ from bounds_triangle's fmin and fmax only in the
+ * sign of a zero, which the padding makes -2^-1000 and 2^-1000 either
+ * way.  Recomputed where it is needed rather than kept: 48 bytes a
+ * triangle more than the 48 the issue allows in all.
+ */
 static void
-box_of(const struct bref *br, int first, int count, double *lo, double *hi)
+tri_box(const struct scene *sc, const struct item *it, double *b)
 {
+	const double *A = sc->v[it->v[0]], *B = sc->v[it->v[1]];
+	const double *C = sc->v[it->v[2]];
+	double lo, hi;
+	int j;
+
+	for (j = 0; j < 3; j++) {
+		lo = MIN(A[j], MIN(B[j], C[j]));
+		hi = MAX(A[j], MAX(B[j], C[j]));
+		b[j] = lo - pad(lo);
+		b[3 + j] = hi + pad(hi);
+	}
+}
+
+/*
+ * The tree is built over sc->items, which the splits reorder in place
+ * (into leaf order), and the items' padded boxes: dbox, an array
+ * reordered with them, when some item is a scene line's primitive
+ * (reading each through the scene's large struct sprims missed the
+ * cache at every level: the binned SAH took 2.5 s of 3 for 10^6
+ * spheres when it did), else, for meshes alone, each triangle's box
+ * recomputed from its vertices (tri_box), so that building costs no
+ * memory beyond the items.  A centroid is lo/2 + hi/2 of the box.
+ */
+struct bstate {
+	struct scene *sc;
+	double (*dbox)[6];	/* or NULL */
+};
+
+static void
+item_box(const struct bstate *bs, int k, double *b)
+{
+	if (bs->dbox)
+		memcpy(b, bs->dbox[k], sizeof bs->dbox[k]);
+	else
+		tri_box(bs->sc, &bs->sc->items[k], b);
+}
+
+/* The centroid of item k on axis (that coordinate only). */
+static double
+centroid(const struct bstate *bs, int k, int axis)
+{
+	double (*v)[3] = bs->sc->v;
+	const struct item *it;
+	double lo, hi, x, y, z;
+
+	if (bs->dbox)
+		return bs->dbox[k][axis] / 2 + bs->dbox[k][3 + axis] / 2;
+	it = &bs->sc->items[k];
+	x = v[it->v[0]][axis];
+	y = v[it->v[1]][axis];
+	z = v[it->v[2]][axis];
+	lo = MIN(x, MIN(y, z));
+	hi = MAX(x, MAX(y, z));
+	return (lo - pad(lo)) / 2 + (hi + pad(hi)) / 2;
+}
+
+static void
+box_of(const struct bstate *bs, int first, int count, double *lo,
+    double *hi)
+{
+	double b[6];
 	int i, j;
 
 	for (j = 0; j < 3; j++) {
 		lo[j] = INFINITY;
 		hi[j] = -INFINITY;
 	}
-	for (i = first; i < first + count; i++)
+	for (i = first; i < first + count; i++) {
+		item_box(bs, i, b);
 		for (j = 0; j < 3; j++) {
-			lo[j] = MIN(lo[j], br[i].lo[j]);
-			hi[j] = MAX(hi[j], br[i].hi[j]);
+			lo[j] = MIN(lo[j], b[j]);
+			hi[j] = MAX(hi[j], b[3 + j]);
 		}
+	}
 }
 
 static void
-swap_bref(struct bref *br, int i, int j)
+swap_items(const struct bstate *bs, int i, int j)
 {
-	struct bref t = br[i];
+	struct item t = bs->sc->items[i];
+	double b[6];
 
-	br[i] = br[j];
-	br[j] = t;
+	bs->sc->items[i] = bs->sc->items[j];
+	bs->sc->items[j] = t;
+	if (bs->dbox) {
+		memcpy(b, bs->dbox[i], sizeof b);
+		memcpy(bs->dbox[i], bs->dbox[j], sizeof b);
+		memcpy(bs->dbox[j], b, sizeof b);
+	}
 }
 
-/* Reorder br[lo..hi) so that br[k] has the k-th centroid on axis. */
+/* Reorder items [lo..hi) so that the k-th has the k-th centroid on
+   axis. */
 static void
-select_kth(struct bref *br, int lo, int hi, int k, int axis)
+select_kth(const struct bstate *bs, int lo, int hi, int k, int axis)
 {
 	int i, j;
 	double piv;
@@ -719,20 +1057,21 @@ select_kth(struct bref *br, int lo, int hi, int k, int axis)
 	hi--;
 	while (lo < hi) {
 		/* median of three as the pivot value */
-		double x = br[lo].c[axis], y = br[(lo + hi) / 2].c[axis],
-		    z = br[hi].c[axis];
+		double x = centroid(bs, lo, axis);
+		double y = centroid(bs, (lo + hi) / 2, axis);
+		double z = centroid(bs, hi, axis);
 
 		piv = x < y ? (y < z ? y : (x < z ? z : x)) :
 		    (x < z ? x : (y < z ? z : y));
 		i = lo;
 		j = hi;
 		while (i <= j) {
-			while (br[i].c[axis] < piv)
+			while (centroid(bs, i, axis) < piv)
 				i++;
-			while (br[j].c[axis] > piv)
+			while (centroid(bs, j, axis) > piv)
 				j--;
 			if (i <= j)
-				swap_bref(br, i++, j--);
+				swap_items(bs, i++, j--);
 		}
 		if (k <= j)
 			hi = j;
@@ -763,23 +1102,24 @@ bin_of(double c, double lo, double scale)
 }
 
 /*
- * The binned SAH split of br[first .. first+count), the centroids within
- * [clo, chi]: on the axis of their widest extent (the three axes cost
- * three times the build for a few percent of a ray's time), the
+ * The binned SAH split of items [first .. first+count), the centroids
+ * within [clo, chi]: on the axis of their widest extent (the three axes
+ * cost three times the build for a few percent of a ray's time), the
  * primitives are counted into SAH_BINS bins of equal width with the box
  * of each bin, and the split between bins s-1 and s minimizing
  * area(left)*n(left) + area(right)*n(right) is taken (the expected cost
- * of a ray's visit up to a constant; Wald 2007).  br is partitioned
- * there; the first index of the right side is returned, or -1 when no
- * split leaves both sides non-empty (the centroids in one bin).
+ * of a ray's visit up to a constant; Wald 2007).  The items are
+ * partitioned there; the first index of the right side is returned, or
+ * -1 when no split leaves both sides non-empty (the centroids in one
+ * bin).
  */
 static int
-sah_split(struct bref *br, int first, int count, const double *clo,
+sah_split(const struct bstate *bs, int first, int count, const double *clo,
     const double *chi)
 {
 	double blo[SAH_BINS][3], bhi[SAH_BINS][3], rlo[3], rhi[3], llo[3];
-	double lhi[3], rcost[SAH_BINS], best = INFINITY, scale;
-	int cnt[SAH_BINS], axis = 0, bs = -1, i, j, b, s, nl, nr;
+	double lhi[3], rcost[SAH_BINS], best = INFINITY, scale, bx[6];
+	int cnt[SAH_BINS], axis = 0, split = -1, i, j, b, s, nl, nr;
 
 	for (j = 1; j < 3; j++)
 		if (chi[j] - clo[j] > chi[axis] - clo[axis])
@@ -795,11 +1135,12 @@ sah_split(struct bref *br, int first, int count, const double *clo,
 		}
 	}
 	for (i = first; i < first + count; i++) {
-		b = bin_of(br[i].c[axis], clo[axis], scale);
+		item_box(bs, i, bx);
+		b = bin_of(bx[axis] / 2 + bx[3 + axis] / 2, clo[axis], scale);
 		cnt[b]++;
 		for (j = 0; j < 3; j++) {
-			blo[b][j] = MIN(blo[b][j], br[i].lo[j]);
-			bhi[b][j] = MAX(bhi[b][j], br[i].hi[j]);
+			blo[b][j] = MIN(blo[b][j], bx[j]);
+			bhi[b][j] = MAX(bhi[b][j], bx[3 + j]);
 		}
 	}
 	/* right to left: the cost of bins s.. as the right side */
@@ -830,50 +1171,108 @@ sah_split(struct bref *br, int first, int count, const double *clo,
 		c = half_area(llo, lhi) * nl + rcost[s];
 		if (c < best) {
 			best = c;
-			bs = s;
+			split = s;
 		}
 	}
-	if (bs < 0)
+	if (split < 0)
 		return -1;
-	/* partition: bins < bs to the left */
+	/* partition: bins < split to the left */
 	i = first;
 	j = first + count - 1;
 	while (i <= j)
-		if (bin_of(br[i].c[axis], clo[axis], scale) < bs)
+		if (bin_of(centroid(bs, i, axis), clo[axis], scale) < split)
 			i++;
 		else
-			swap_bref(br, i, j--);
+			swap_items(bs, i, j--);
 	assert(i > first && i < first + count);
 	return i;
 }
 
-/* Node k (allocated by the caller) over br[first .. first+count). */
-static void
-build(struct scene *sc, struct bref *br, int k, int first, int count,
-    int depth)
+/*
+ * The float nearest below and above x: a node's box rounded outward, so
+ * that it holds the double box it stands for.  (float)x is one of the
+ * two floats around x (C11 6.3.1.5, x within the float range, as the
+ * tests before it make sure), compared exactly once widened back to a
+ * double; when it lies on the wrong side of x the other one, its
+ * neighbour, is taken.  Beyond the float range the box reaches the
+ * largest float or infinity: a larger box, still correct (ray_box
+ * meets an infinite coordinate only as a near -inf or a far +inf, which
+ * it takes as no bound).
+ */
+static float
+float_down(double x)
 {
+	float f;
+
+	if (x > FLT_MAX)
+		return FLT_MAX;
+	if (x < -FLT_MAX)
+		return -INFINITY;
+	f = (float)x;
+	return (double)f > x ? nextafterf(f, -INFINITY) : f;
+}
+
+static float
+float_up(double x)
+{
+	float f;
+
+	if (x < -FLT_MAX)
+		return -FLT_MAX;
+	if (x > FLT_MAX)
+		return INFINITY;
+	f = (float)x;
+	return (double)f < x ? nextafterf(f, INFINITY) : f;
+}
+
+static void
+to_float_box(float *flo, float *fhi, const double *lo, const double *hi)
+{
+	int j;
+
+	for (j = 0; j < 3; j++) {
+		flo[j] = float_down(lo[j]);
+		fhi[j] = float_up(hi[j]);
+	}
+}
+
+/*
+ * Node k (allocated by the caller) over items [first .. first+count):
+ * its box, in double, into lo and hi, so that the parent's box is the
+ * union of its children's exact boxes and the tree is the one the
+ * double boxes give (the float box of a node only culls).
+ */
+static void
+build(const struct bstate *bs, int k, int first, int count, int depth,
+    double *lo, double *hi)
+{
+	struct scene *sc = bs->sc;
 	struct node *nd;
-	double clo[3], chi[3];
+	double clo[3], chi[3], llo[3], lhi[3], rlo[3], rhi[3], bx[6];
 	int i, j, axis, mid, c;
 
 	nd = &sc->nodes[k];
 	nd->first = first;
 	nd->count = count;
-	nd->kids = -1;
 	if (count <= LEAF_SIZE) {
-		box_of(br, first, count, nd->lo, nd->hi);
+		box_of(bs, first, count, lo, hi);
+		to_float_box(nd->lo, nd->hi, lo, hi);
 		return;
 	}
 	for (j = 0; j < 3; j++) {
 		clo[j] = INFINITY;
 		chi[j] = -INFINITY;
 	}
-	for (i = first; i < first + count; i++)
+	for (i = first; i < first + count; i++) {
+		item_box(bs, i, bx);
 		for (j = 0; j < 3; j++) {
-			clo[j] = MIN(clo[j], br[i].c[j]);
-			chi[j] = MAX(chi[j], br[i].c[j]);
+			double x = bx[j] / 2 + bx[3 + j] / 2;
+
+			clo[j] = MIN(clo[j], x);
+			chi[j] = MAX(chi[j], x);
 		}
-	mid = depth < DEPTH_MAX ? sah_split(br, first, count, clo, chi) : -1;
+	}
+	mid = depth < DEPTH_MAX ? sah_split(bs, first, count, clo, chi) : -1;
 	if (mid < 0) {
 		/* the median of the widest axis: depth log2(count) at most */
 		axis = 0;
@@ -881,67 +1280,78 @@ build(struct scene *sc, struct bref *br, int k, int first, int count,
 			if (chi[j] - clo[j] > chi[axis] - clo[axis])
 				axis = j;
 		mid = first + count / 2;
-		select_kth(br, first, first + count, mid, axis);
+		select_kth(bs, first, first + count, mid, axis);
 	}
 	/* the two children side by side (sc->nodes may not move: it was
 	   sized for all 2n - 1 nodes) */
 	c = sc->nnodes;
 	sc->nnodes += 2;
-	build(sc, br, c, first, mid - first, depth + 1);
-	build(sc, br, c + 1, mid, first + count - mid, depth + 1);
+	build(bs, c, first, mid - first, depth + 1, llo, lhi);
+	build(bs, c + 1, mid, first + count - mid, depth + 1, rlo, rhi);
 	/* an inner box is the union of its children's */
 	nd = &sc->nodes[k];
 	nd->count = 0;
-	nd->kids = c;
+	nd->first = c;
 	for (j = 0; j < 3; j++) {
-		nd->lo[j] = MIN(sc->nodes[c].lo[j], sc->nodes[c + 1].lo[j]);
-		nd->hi[j] = MAX(sc->nodes[c].hi[j], sc->nodes[c + 1].hi[j]);
+		lo[j] = MIN(llo[j], rlo[j]);
+		hi[j] = MAX(lhi[j], rhi[j]);
 	}
+	to_float_box(nd->lo, nd->hi, lo, hi);
 }
 
+/*
+ * The hierarchy over sc->items.  The nodes are allocated for the most
+ * a tree of nb leaves may have, 2 nb - 1 (the pages never used cost
+ * nothing), with node 0 at an odd place of a 64-byte aligned block so
+ * that each pair of children (1 and 2, 3 and 4, ...) is one cache line.
+ * A scene line's primitive among the items gets each item a float box
+ * in leaf order (fbox), which a leaf tests before the exact box.
+ */
 static void
 build_bvh(struct scene *sc)
 {
 	static const char what[] = "%s: the hierarchy of %d primitives";
-	struct bref *br;
-	int i, j;
+	struct bstate bs;
+	double lo[3], hi[3];
+	size_t size;
+	int i, any = 0;
 
-	sc->idx = grow(NULL, (size_t)sc->n * sizeof *sc->idx, what, sc->file,
-	    sc->n);
-	sc->unb = grow(NULL, (size_t)sc->n * sizeof *sc->unb, what, sc->file,
-	    sc->n);
-	br = grow(NULL, (size_t)sc->n * sizeof *br, what, sc->file, sc->n);
-	sc->nb = sc->nu = 0;
-	for (i = 0; i < sc->n; i++) {
-		const struct sprim *sp = &sc->p[i];
+	bs.sc = sc;
+	bs.dbox = NULL;
+	for (i = 0; i < sc->nb && !any; i++)
+		any = sc->items[i].v[0] == ITEM_PRIM;
+	if (any) {
+		bs.dbox = grow(NULL, (size_t)sc->nb * sizeof *bs.dbox, what,
+		    sc->file, sc->n);
+		for (i = 0; i < sc->nb; i++) {
+			const struct item *it = &sc->items[i];
+			const struct sprim *sp = &sc->p[it->v[1]];
 
-		if (sp->bounded) {
-			struct bref *b = &br[sc->nb++];
-
-			for (j = 0; j < 3; j++) {
-				b->lo[j] = sp->lo[j];
-				b->hi[j] = sp->hi[j];
-				b->c[j] = sp->lo[j] / 2 + sp->hi[j] / 2;
+			if (it->v[0] != ITEM_PRIM)
+				tri_box(sc, it, bs.dbox[i]);
+			else {
+				memcpy(bs.dbox[i], sp->lo, sizeof sp->lo);
+				memcpy(bs.dbox[i] + 3, sp->hi, sizeof sp->hi);
 			}
-			b->id = i;
-		} else
-			sc->unb[sc->nu++] = i;
-	}
-	sc->nodes = grow(NULL, (size_t)(2 * sc->nb + 1) * sizeof *sc->nodes,
-	    what, sc->file, sc->n);
-	sc->nnodes = 1;
-	if (sc->nb > 0)
-		build(sc, br, 0, 0, sc->nb, 0);
-	sc->lbox = grow(NULL, (size_t)(sc->nb + 1) * sizeof *sc->lbox, what,
-	    sc->file, sc->n);
-	for (i = 0; i < sc->nb; i++) {
-		sc->idx[i] = br[i].id;
-		for (j = 0; j < 3; j++) {
-			sc->lbox[i][j] = br[i].lo[j];
-			sc->lbox[i][3 + j] = br[i].hi[j];
 		}
 	}
-	free(br);
+	/* 2 nb + 1 nodes, and one before node 0, a multiple of 64 bytes */
+	size = ((size_t)(2 * sc->nb + 2) * sizeof *sc->nodes + 63) / 64 * 64;
+	if ((sc->nodemem = aligned_alloc(64, size)) == NULL)
+		die("%s: the hierarchy of %d primitives: out of memory",
+		    sc->file, sc->n);
+	sc->nodes = sc->nodemem + 1;
+	sc->nnodes = 1;
+	if (sc->nb > 0)
+		build(&bs, 0, 0, sc->nb, 0, lo, hi);
+	if (any) {
+		sc->fbox = grow(NULL, (size_t)sc->nb * sizeof *sc->fbox, what,
+		    sc->file, sc->n);
+		for (i = 0; i < sc->nb; i++)
+			to_float_box(sc->fbox[i], sc->fbox[i] + 3, bs.dbox[i],
+			    bs.dbox[i] + 3);
+		free(bs.dbox);
+	}
 }
 
 /*
@@ -1082,6 +1492,30 @@ ray_box(const rc_ray *r, const struct rinv *x, const double *lo,
 	return 1;
 }
 
+/*
+ * ray_box on a float box (a node's, or fbox's): the same test on its
+ * corners widened to doubles, exactly; a box rounded outward holds the
+ * double box it stands for, and ray_box is monotone in the box (each
+ * slab end goes through rounded subtractions, products and widenings,
+ * all nondecreasing), so the float box passes whenever the double box
+ * would.  (Short of a product that overflows to infinity in the double
+ * box's slab and not in the larger float box's, which ray_box drops as
+ * no bound: a t beyond DBL_MAX, which no kernel reports as a hit.)
+ */
+static int
+ray_boxf(const rc_ray *r, const struct rinv *x, const float *lo,
+    const float *hi, double t0, double t1, double *entry)
+{
+	double b[6];
+	int j;
+
+	for (j = 0; j < 3; j++) {
+		b[j] = lo[j];
+		b[3 + j] = hi[j];
+	}
+	return ray_box(r, x, b, b + 3, t0, t1, entry);
+}
+
 /* ------------------------------------------------------------------ */
 /* Queries */
 
@@ -1102,51 +1536,107 @@ struct ctx {
 	struct answer *an;
 };
 
-/* Test primitive i; returns 1 when --any may stop. */
+/* Test primitive id, kind prim, geometry g, items[k] (-1: unbounded);
+   returns 1 when --any may stop. */
 static int
-test_prim(struct ctx *cx, int i)
+test_prim(struct ctx *cx, int id, int k, int prim, const rc_geom *g)
 {
-	const struct sprim *sp = &cx->sc->p[i];
 	struct answer *an = cx->an;
+	struct who w;
 	rc_result res;
 	double t;
-	int k, st;
+	int j, st;
 
 	an->tested++;
-	st = run_kernel(sp, cx->ray, cx->need, cx->method, &res);
-	if (st != RC_OK)
-		die("%s:%ld: %s: %s", cx->sc->file, sp->line,
-		    prims[sp->prim].name, rc_strerror(st));
+	st = prims[prim].kernel(cx->ray, g, cx->need, cx->method, &res);
+	if (st != RC_OK) {
+		who_of(cx->sc, id, &w);
+		die("%s:%ld: %s: %s", cx->sc->file, w.line, prims[prim].name,
+		    rc_strerror(st));
+	}
 	/* 1 + the number of intersections (--all) */
 	if (an->was_tested)
-		an->was_tested[i] =
+		an->was_tested[id] =
 		    (unsigned char)(1 + (cx->q == Q_ALL ? res.nhits : 0));
 	if (cx->q == Q_ALL) {
-		for (k = 0; k < res.nhits; k++) {
+		for (j = 0; j < res.nhits; j++) {
 			if (an->nall == an->capall) {
 				an->capall = an->capall ? 2 * an->capall : 64;
 				an->all = grow(an->all, (size_t)an->capall *
 				    sizeof *an->all, "the %d hits of the ray",
 				    an->nall);
 			}
-			an->all[an->nall].prim = i;
-			an->all[an->nall++].h = res.hits[k];
+			an->all[an->nall].prim = id;
+			an->all[an->nall++].h = res.hits[j];
 		}
 	}
 	if (!res.hit)
 		return 0;
 	if (cx->q == Q_ANY) {
 		an->hit = 1;
-		an->best = i;
+		an->best = id;
+		an->best_k = k;
 		return 1;
 	}
 	t = res.hits[res.nearest].t;
 	/* equal t: the earlier primitive (line, or triangle of a mesh)
 	   wins, whatever the visiting order */
-	if (!an->hit || t < an->best_t || (t == an->best_t && i < an->best)) {
+	if (!an->hit || t < an->best_t || (t == an->best_t && id < an->best)) {
 		an->hit = 1;
-		an->best = i;
+		an->best = id;
+		an->best_k = k;
 		an->best_t = t;
+	}
+	return 0;
+}
+
+/*
+ * The items of a leaf, [first, first+count): each whose box the ray
+ * meets in [t0, t1] (cut at the nearest hit so far) is tested; 1 when
+ * --any may stop.  A mesh's triangle has its box made from its vertices,
+ * which its test reads anyway; another primitive's float box (fbox) is
+ * tested first, in leaf order, and the exact one in its struct sprim
+ * only when the float box is met: the same verdict (ray_boxf) from the
+ * primitive's memory only when its kernel is likely to need it.
+ */
+static int
+test_leaf(struct ctx *cx, int first, int count, double t0, double t1)
+{
+	const struct scene *sc = cx->sc;
+	const struct item *it;
+	const struct sprim *sp;
+	rc_geom g;
+	double b[6], e, t;
+	int k, j;
+
+	for (k = first; k < first + count; k++) {
+		it = &sc->items[k];
+		t = cx->q == Q_NEAREST ? MIN(t1, cx->an->best_t) : t1;
+#ifdef RAYCALC_SCENE_STATS
+		cx->an->st_items++;
+#endif
+		if (sc->fbox && !ray_boxf(cx->ray, &cx->inv, sc->fbox[k],
+		    sc->fbox[k] + 3, t0, t, &e))
+			continue;
+		if (it->v[0] == ITEM_PRIM) {
+			sp = &sc->p[it->v[1]];
+			if (!ray_box(cx->ray, &cx->inv, sp->lo, sp->hi, t0, t,
+			    &e))
+				continue;
+			if (test_prim(cx, (int)it->id, k, sp->prim, &sp->g))
+				return 1;
+			continue;
+		}
+		tri_box(sc, it, b);
+		if (!ray_box(cx->ray, &cx->inv, b, b + 3, t0, t, &e))
+			continue;
+		for (j = 0; j < 3; j++) {
+			g.tri.A[j] = sc->v[it->v[0]][j];
+			g.tri.B[j] = sc->v[it->v[1]][j];
+			g.tri.C[j] = sc->v[it->v[2]][j];
+		}
+		if (test_prim(cx, (int)it->id, k, RC_PRIM_TRIANGLE, &g))
+			return 1;
 	}
 	return 0;
 }
@@ -1155,7 +1645,7 @@ static void
 query(struct ctx *cx)
 {
 	const struct scene *sc = cx->sc;
-	const struct node *nd;
+	const struct node *nd, *kid;
 	struct answer *an = cx->an;
 	struct {
 		int node;
@@ -1170,16 +1660,20 @@ query(struct ctx *cx)
 	 * a tmin < 0 (hits behind the origin that count) moves t0 with it.
 	 */
 	double t0 = cx->q == Q_ALL ? -INFINITY : cx->ray->tmin;
-	double t1 = cx->q == Q_ALL ? INFINITY : cx->ray->tmax, tl, tr, e;
-	int sp = 0, i, k, l, r, hl, hr;
+	double t1 = cx->q == Q_ALL ? INFINITY : cx->ray->tmax, tl, tr, e, tc;
+	int sp = 0, i, l, r, hl, hr;
 
 	an->best = -1;
+	an->best_k = -1;
 	an->best_t = INFINITY;
-	for (i = 0; i < sc->nu; i++)
-		if (test_prim(cx, sc->unb[i]))
+	for (i = 0; i < sc->nu; i++) {
+		const struct sprim *p = &sc->p[sc->unb[i].pi];
+
+		if (test_prim(cx, sc->unb[i].id, -1, p->prim, &p->g))
 			return;
+	}
 	ray_inv(cx->ray, &cx->inv);
-	if (sc->nb == 0 || !ray_box(cx->ray, &cx->inv, sc->nodes[0].lo,
+	if (sc->nb == 0 || !ray_boxf(cx->ray, &cx->inv, sc->nodes[0].lo,
 	    sc->nodes[0].hi, t0, t1, &e))
 		return;
 	stack[sp].node = 0;
@@ -1189,25 +1683,22 @@ query(struct ctx *cx)
 		if (cx->q == Q_NEAREST && stack[sp].entry > an->best_t)
 			continue;
 		nd = &sc->nodes[stack[sp].node];
+#ifdef RAYCALC_SCENE_STATS
+		an->st_nodes++;
+#endif
 		if (nd->count > 0) {
-			for (k = nd->first; k < nd->first + nd->count; k++) {
-				const double *b = sc->lbox[k];
-
-				if (!ray_box(cx->ray, &cx->inv, b, b + 3, t0,
-				    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1,
-				    &e))
-					continue;
-				if (test_prim(cx, sc->idx[k]))
-					return;
-			}
+			if (test_leaf(cx, nd->first, nd->count, t0, t1))
+				return;
 			continue;
 		}
-		l = nd->kids;
+		l = nd->first;
 		r = l + 1;
-		hl = ray_box(cx->ray, &cx->inv, sc->nodes[l].lo, sc->nodes[l].hi, t0,
-		    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1, &tl);
-		hr = ray_box(cx->ray, &cx->inv, sc->nodes[r].lo, sc->nodes[r].hi, t0,
-		    cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1, &tr);
+		kid = &sc->nodes[l];
+		tc = cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1;
+		hl = ray_boxf(cx->ray, &cx->inv, kid[0].lo, kid[0].hi, t0, tc,
+		    &tl);
+		hr = ray_boxf(cx->ray, &cx->inv, kid[1].lo, kid[1].hi, t0, tc,
+		    &tr);
 		/* a path is at most DEPTH_MAX + 31 nodes (see STACK_MAX) */
 		assert(sp + 2 <= STACK_MAX);
 		/* push the farther first, so the nearer is visited first */
@@ -1301,7 +1792,8 @@ static enum fate
 fate_of(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int method, int i, double *x)
 {
-	const struct sprim *sp = &sc->p[i];
+	struct sprim tmp;
+	const struct sprim *sp = prim_get(sc, i, -1, &tmp);
 	struct rinv inv;
 	double lo[3], hi[3], t0 = q == Q_ALL ? -INFINITY : ray->tmin;
 	double t1 = q == Q_ALL ? INFINITY : ray->tmax;
@@ -1341,27 +1833,37 @@ is_answer(const struct answer *an, enum query q, int i)
 }
 
 static void
-show_who(const struct scene *sc, const struct sprim *sp)
+show_who(const struct scene *sc, int i)
 {
-	out_f("line %d", (int)sp->line);
-	if (name_of(sc, sp))
-		out_f(" (%s)", name_of(sc, sp));
+	struct who w;
+
+	who_of(sc, i, &w);
+	out_f("line %d", (int)w.line);
+	if (w.name)
+		out_f(" (%s)", w.name);
 }
 
 /* "NAME-or-line" of --brief */
 static void
-brief_who(const struct scene *sc, const struct sprim *sp)
+brief_who(const struct scene *sc, int i)
 {
-	if (name_of(sc, sp))
-		out_s(name_of(sc, sp));
+	struct who w;
+
+	who_of(sc, i, &w);
+	if (w.name)
+		out_s(w.name);
 	else
-		out_f("%d", (int)sp->line);
+		out_f("%d", (int)w.line);
 }
 
+/* The exercise of primitive i (its item k, or -1: prim_get) on ray,
+   solved. */
 static void
-make_ex(const struct sprim *sp, const rc_ray *ray, int method,
-    struct exercise *ex, const struct scene *sc)
+make_ex(const struct scene *sc, int i, int k, const rc_ray *ray,
+    int method, struct exercise *ex)
 {
+	struct sprim tmp;
+	const struct sprim *sp = prim_get(sc, i, k, &tmp);
 	int st;
 
 	memset(ex, 0, sizeof *ex);
@@ -1378,14 +1880,17 @@ make_ex(const struct sprim *sp, const rc_ray *ray, int method,
 
 /* line, name and primitive of a primitive, as members of the open object */
 static void
-json_who(struct jw *w, const struct scene *sc, const struct sprim *sp)
+json_who(struct jw *w, const struct scene *sc, int i)
 {
-	jw_int(w, "line", sp->line);
-	if (name_of(sc, sp))
-		jw_str(w, "name", name_of(sc, sp));
+	struct who wh;
+
+	who_of(sc, i, &wh);
+	jw_int(w, "line", wh.line);
+	if (wh.name)
+		jw_str(w, "name", wh.name);
 	else
 		jw_null(w, "name");
-	jw_str(w, "primitive", prims[sp->prim].name);
+	jw_str(w, "primitive", prims[wh.prim].name);
 }
 
 static void
@@ -1424,10 +1929,10 @@ json_answer(struct jw *w, const struct scene *sc, const struct answer *an,
 	if (q != Q_ANY && an->hit) {
 		const rc_hit *h;
 
-		make_ex(&sc->p[an->best], ray, method, &ex, sc);
+		make_ex(sc, an->best, an->best_k, ray, method, &ex);
 		h = &ex.res.hits[ex.res.nearest];
 		jw_open(w, "nearest", '{');
-		json_who(w, sc, &sc->p[an->best]);
+		json_who(w, sc, an->best);
 		jw_num(w, "t", h->t);
 		json_vec(w, "point", h->point, ray->dim);
 		json_vec(w, "normal", h->normal, ray->dim);
@@ -1438,7 +1943,7 @@ json_answer(struct jw *w, const struct scene *sc, const struct answer *an,
 		jw_null(w, "nearest");
 	if (q == Q_ANY && an->hit) {
 		jw_open(w, "first", '{');
-		json_who(w, sc, &sc->p[an->best]);
+		json_who(w, sc, an->best);
 		jw_close(w);
 	}
 	jw_open(w, "hits", '[');
@@ -1446,7 +1951,7 @@ json_answer(struct jw *w, const struct scene *sc, const struct answer *an,
 		const struct shit *s = &an->all[i];
 
 		jw_open(w, NULL, '{');
-		json_who(w, sc, &sc->p[s->prim]);
+		json_who(w, sc, s->prim);
 		jw_num(w, "t", s->h.t);
 		json_vec(w, "point", s->h.point, ray->dim);
 		jw_bool(w, "front", s->h.front);
@@ -1533,6 +2038,7 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int method, int explain)
 {
 	int count[F_NFATE] = { 0 }, i;
+	struct who wh;
 	struct jw w;
 	enum fate f;
 	double x;
@@ -1554,11 +2060,12 @@ show_scene_json(const struct scene *sc, const struct answer *an, enum query q,
 			if (an->was_tested[i])
 				continue;
 			f = fate_of(sc, an, q, ray, method, i, &x);
+			who_of(sc, i, &wh);
 			jw_open(&w, NULL, '{');
-			jw_int(&w, "line", sc->p[i].line);
+			jw_int(&w, "line", wh.line);
 			/* a mesh's triangle: its line is the mesh's, shared */
-			if (from_mesh(sc, &sc->p[i]))
-				jw_str(&w, "name", name_of(sc, &sc->p[i]));
+			if (wh.mesh)
+				jw_str(&w, "name", wh.name);
 			jw_str(&w, "reason", fate_json[f]);
 			if (f == F_BEYOND)
 				jw_num(&w, "entry", x);
@@ -1634,18 +2141,18 @@ static void
 list_each(const struct scene *sc, const struct answer *an, enum query q,
     const rc_ray *ray, int method)
 {
+	struct who w;
 	enum fate f;
 	double x;
 	int i;
 
 	for (i = 0; i < sc->n; i++) {
-		const struct sprim *sp = &sc->p[i];
-
 		if (is_answer(an, q, i))
 			continue;
 		f = fate_of(sc, an, q, ray, method, i, &x);
-		show_who(sc, sp);
-		out_f(": %s: %s", prims[sp->prim].name, f < F_MISSED ?
+		who_of(sc, i, &w);
+		show_who(sc, i);
+		out_f(": %s: %s", prims[w.prim].name, f < F_MISSED ?
 		    "tested: " : "");
 		fate_words(f, x, q, ray, an->best_t);
 		out_s("\n");
@@ -1701,6 +2208,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
     enum query q, const rc_ray *ray, const struct opts *op, int explain)
 {
 	struct exercise ex;
+	struct who w;
 	int i;
 
 	out_f("scene %s: %d primitive%s (%d in a bounding volume hierarchy of "
@@ -1717,17 +2225,17 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 			if (an->was_tested[i] < 2)
 				continue;
 			out_s("\n== ");
-			show_who(sc, &sc->p[i]);
+			show_who(sc, i);
 			out_s("\n");
-			make_ex(&sc->p[i], ray, op->method, &ex, sc);
+			make_ex(sc, i, -1, ray, op->method, &ex);
 			derivation(&ex, op);
 		}
 	} else if (an->hit) {
 		out_s("\n== ");
-		show_who(sc, &sc->p[an->best]);
+		show_who(sc, an->best);
 		out_s(q == Q_ANY ? ": the first hit found\n" :
 		    ": the nearest hit\n");
-		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
+		make_ex(sc, an->best, an->best_k, ray, op->method, &ex);
 		derivation(&ex, op);
 	}
 
@@ -1746,8 +2254,9 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 			const struct shit *s = &an->all[i];
 
 			out_f("  t = %g  at %v  ", s->h.t, s->h.point);
-			show_who(sc, &sc->p[s->prim]);
-			out_f(" %s", prims[sc->p[s->prim].prim].name);
+			show_who(sc, s->prim);
+			who_of(sc, s->prim, &w);
+			out_f(" %s", prims[w.prim].name);
 			if (!s->h.front && interval_set(ray)) {
 				out_s("  (outside ");
 				show_interval(ray);
@@ -1762,17 +2271,17 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		out_s("\n");
 	} else if (q == Q_ANY) {
 		out_s("hit: ");
-		show_who(sc, &sc->p[an->best]);
+		show_who(sc, an->best);
 		out_s(" is hit ");
 		where(ray);
 		out_s("\n");
 	} else {
 		const rc_hit *h;
 
-		make_ex(&sc->p[an->best], ray, op->method, &ex, sc);
+		make_ex(sc, an->best, an->best_k, ray, op->method, &ex);
 		h = &ex.res.hits[ex.res.nearest];
 		out_s("nearest hit: ");
-		show_who(sc, &sc->p[an->best]);
+		show_who(sc, an->best);
 		out_f(" %s at t = %g, point %v, normal %v",
 		    prims[ex.prim].name, h->t, h->point, h->normal);
 		if (prims[ex.prim].flags & PD_BARY)
@@ -1796,7 +2305,7 @@ brief_hit(const struct scene *sc, const rc_hit *h, int i, int dim)
 		out_num(h->point[k]);
 	}
 	out_c(' ');
-	brief_who(sc, &sc->p[i]);
+	brief_who(sc, i);
 }
 
 /* The nearest hit's point (the query kept only its t). */
@@ -1804,14 +2313,15 @@ static void
 brief_nearest(const struct scene *sc, const struct answer *an,
     const rc_ray *ray, int method)
 {
+	struct sprim tmp;
+	const struct sprim *sp = prim_get(sc, an->best, an->best_k, &tmp);
 	rc_result res;
 	int st;
 
-	st = run_kernel(&sc->p[an->best], ray, RC_NEED_T | RC_NEED_POINT,
-	    method, &res);
+	st = run_kernel(sp, ray, RC_NEED_T | RC_NEED_POINT, method, &res);
 	if (st != RC_OK)
-		die("%s:%ld: %s: %s", sc->file, sc->p[an->best].line,
-		    prims[sc->p[an->best].prim].name, rc_strerror(st));
+		die("%s:%ld: %s: %s", sc->file, sp->line, prims[sp->prim].name,
+		    rc_strerror(st));
 	brief_hit(sc, &res.hits[res.nearest], an->best, ray->dim);
 }
 
@@ -1956,6 +2466,10 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 			continue;
 		}
 		run_query(sc, &an, q, &ray, op->method);
+#ifdef RAYCALC_SCENE_STATS
+		an.st_rays++;
+		an.st_tested += an.tested;
+#endif
 		out_set_dim(ray.dim);
 		if (op->json) {
 			struct jw jw;
@@ -1968,6 +2482,14 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 		out_line_done();
 	}
 	reader_close(&rd);
+#ifdef RAYCALC_SCENE_STATS
+	if (an.st_rays > 0)
+		fprintf(stderr, "raycalc: %ld rays: a ray %.2f nodes, %.2f item "
+		    "boxes, %.2f tested\n", an.st_rays,
+		    (double)an.st_nodes / an.st_rays,
+		    (double)an.st_items / an.st_rays,
+		    (double)an.st_tested / an.st_rays);
+#endif
 	free(an.all);
 	if (rd.err) {
 		fprintf(stderr, "raycalc: standard input: %s\n",
@@ -2123,6 +2645,16 @@ scene_main(int argc, char **argv)
 		    "%d primitives", sc.file, sc.n);
 		memset(an.was_tested, 0, (size_t)sc.n);
 		run_query(&sc, &an, q, &ray, op.method);
+		/* the text and JSON reports look at every primitive: a
+		   mesh's triangle by its item (prim_get) */
+		if (!op.brief && sc.nmeshes > 0) {
+			sc.pos = grow(NULL, (size_t)sc.n * sizeof *sc.pos,
+			    "%s: the report of %d primitives", sc.file, sc.n);
+			for (i = 0; i < sc.n; i++)
+				sc.pos[i] = -1;
+			for (i = 0; i < sc.nb; i++)
+				sc.pos[sc.items[i].id] = i;
+		}
 		out_init(ascii_opt || !locale_is_utf8(), op.digits);
 		op.ascii = ascii_opt;
 		out_set_dim(ray.dim);
@@ -2138,13 +2670,19 @@ scene_main(int argc, char **argv)
 	}
 	free(sc.p);
 	free(sc.names);
-	free(sc.idx);
-	free(sc.lbox);
+	free(sc.v);
+	free(sc.items);
+	free(sc.fbox);
+	free(sc.nodemem);
 	free(sc.unb);
-	free(sc.nodes);
-	for (i = 0; i < sc.nmeshes; i++)
+	for (i = 0; i < sc.nmeshes; i++) {
 		free(sc.meshes[i].file);
+		free(sc.meshes[i].runs);
+		free(sc.meshes[i].lines);
+	}
 	free(sc.meshes);
+	free(sc.namebuf);
+	free(sc.pos);
 	if (out_finish() != 0) {
 		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
 		return 2;
