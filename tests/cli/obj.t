@@ -395,6 +395,71 @@ $ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 \\' | { printf 'mesh file=/dev/fd/3
 > 5 0.25 0.25 0 #1
 ? 0
 
+# --- 8. scene lines and meshes interleaved -----------------------------------
+
+# mixed.scene: line 3 the sphere "top", c = (0.5, 0.25, 20), r = 1; line 4
+# square.obj named floor (4 vertices); line 5 the sphere "low", c = (0.5,
+# 0.25, -5), r = 1; line 6 names.obj (21 vertices, after square.obj's 4).
+# Up the line x = 0.5, y = 0.25 from z = -10: through low's centre, at
+# z = -6 and -4 (t = 4, 6); the floor at z = 0 (t = 10) in its half
+# y <= x, floor.square#1; names.obj's K-th triangle, (0,0) (1,0) (0,1) at
+# z = K, x + y = 0.75 < 1 inside, at t = 10 + K; top's centre, z = 19
+# and 21 (t = 29, 31).  floor.square#2 (y >= x) is met by its box only.
+test obj-8.1 interleaved: each mesh's triangles and the lines around them, by t
+$ raycalc -q --all scene tests/scenes/mixed.scene o=0.5,0.25,-10 d=0,0,1
+> 4 0.5 0.25 -6 low
+> 6 0.5 0.25 -4 low
+> 10 0.5 0.25 0 floor.square#1
+> 11 0.5 0.25 1 #1
+> 12 0.5 0.25 2 body#2
+> 13 0.5 0.25 3 body.left#3
+> 14 0.5 0.25 4 body#4
+> 15 0.5 0.25 5 #5
+> 16 0.5 0.25 6 solo#6
+> 17 0.5 0.25 7 odd_name_#7
+> 29 0.5 0.25 19 top
+> 31 0.5 0.25 21 top
+? 0
+
+# The 11 primitives: top, floor's 2, low, names.obj's 7; each box is on
+# the line, so --all tests all 11, and each mesh triangle is at its mesh
+# line.
+test obj-8.2 interleaved, JSON: each triangle at its own mesh's line
+$ raycalc --json --all scene tests/scenes/mixed.scene o=0.5,0.25,-10 d=0,0,1
+~ {"line":4,"name":"floor.square#1","primitive":"triangle","t":10,"point":[0.5,0.25,0],"front":true}
+~ {"line":5,"name":"low","primitive":"sphere","t":4,"point":[0.5,0.25,-6],"front":true}
+~ {"line":6,"name":"odd_name_#7","primitive":"triangle","t":17,"point":[0.5,0.25,7],"front":true}
+~ "tested":11,"culled":0,
+? 0
+
+test obj-8.3 interleaved, text: the triangle without an intersection is listed at its mesh line
+$ raycalc --ascii --all scene tests/scenes/mixed.scene o=0.5,0.25,-10 d=0,0,1
+~ scene tests/scenes/mixed.scene: 11 primitives (11 in a bounding volume hierarchy of
+~ line 4 (floor.square#2): triangle: tested: no intersection
+~ line 5 (low): sphere: tested: 2 intersections
+~ line 6 (body.left#3): triangle: tested: 1 intersection
+~ tested 11, culled 0 of 11
+? 0
+
+# From z = 3.5 up: names.obj's 4th triangle (z = 4) at t = 0.5, its
+# vertices those of the second mesh: A (0,0,4), B (1,0,4), C (0,1,4);
+# (0.5, 0.25) = A + l2 (B - A) + l3 (C - A) is l2 = 0.5, l3 = 0.25,
+# l1 = 0.25; AB x AC = (1,0,0) x (0,1,0) = (0,0,1).
+test obj-8.4 interleaved: the nearest is a triangle of the second mesh, from its own vertices
+$ raycalc --json scene tests/scenes/mixed.scene o=0.5,0.25,3.5 d=0,0,1
+~ "nearest":{"line":6,"name":"body#4","primitive":"triangle","t":0.5,"point":[0.5,0.25,4],"normal":[0,0,1],"barycentric":[0.25,0.5,0.25]}
+? 0
+
+# The same OBJ twice: a.square#1 and b.square#1 are the same triangle,
+# hit at the same t = 1 from (0.75, 0.25, 1) down; the tie goes to the
+# earlier, a's, and --all lists both by their order in the scene.
+test obj-8.5 one OBJ twice: equal t go to the earlier mesh
+$ printf 'mesh file=tests/scenes/square.obj name=a\nmesh file=tests/scenes/square.obj name=b\n' | raycalc -q scene - o=0.75,0.25,1 d=0,0,-1; printf 'mesh file=tests/scenes/square.obj name=a\nmesh file=tests/scenes/square.obj name=b\n' | raycalc -q --all scene - o=0.75,0.25,1 d=0,0,-1
+> 1 0.75 0.25 0 a.square#1
+> 1 0.75 0.25 0 a.square#1
+> 1 0.75 0.25 0 b.square#1
+? 0
+
 # A mesh line misspelt is a near name, and outside a scene "mesh" says
 # where it belongs.
 test obj-6.1 a misspelt mesh line: did you mean mesh
