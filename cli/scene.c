@@ -140,12 +140,13 @@ struct shit {
 
 /*
  * The most primitives a scene may have unless RAYCALC_MAX_PRIMS says
- * otherwise.  A mesh's triangle takes 37 bytes (its item, its line,
- * half a node; measured: peak RSS of a 10^6-triangle mesh less its
- * vertices), another primitive about 260 (its struct sprim, its item,
- * a float box and half a node, and 48 more while the tree is built), so
- * at most 150 MB to 1 GB at the limit, with the vertices (24 bytes,
- * three a triangle at most).
+ * otherwise.  Measured as the peak resident memory of --batch on 10^6
+ * of them: a mesh's triangle takes 37 bytes beyond its vertices (its
+ * item, its f line, half a node), a scene line's primitive about 250
+ * (its struct sprim, its item, its float box, half a node, and its
+ * dbox while the tree is built); so 160 MB to 1 GB at the limit, and
+ * the meshes' vertices (24 bytes each, three a triangle at most).  The
+ * report of one ray adds up to 5 bytes a primitive (was_tested, pos).
  */
 #define MAX_PRIMS_DEFAULT	4000000
 #define MAX_PRIMS_LIMIT		1000000000	/* 2n + 1 nodes fit an int */
