@@ -44,7 +44,7 @@
  * the scene; its name is made when a report needs it, from its mesh's
  * runs of o/g names, and its box from its vertices.  A node is 32 bytes
  * (float boxes rounded outward), about half a node a triangle.  The
- * other primitives are a struct sprim each, about 200 bytes.
+ * other primitives are a struct sprim each, 144 bytes.
  */
 #include <assert.h>
 #include <errno.h>
@@ -1501,7 +1501,8 @@ ray_box(const rc_ray *r, const struct rinv *x, const double *lo,
  * all nondecreasing), so the float box passes whenever the double box
  * would.  (Short of a product that overflows to infinity in the double
  * box's slab and not in the larger float box's, which ray_box drops as
- * no bound: a t beyond DBL_MAX, which no kernel reports as a hit.)
+ * no bound: then every t in the box is beyond DBL_MAX, where no kernel
+ * reports a hit, so that a tested count may change, never an answer.)
  */
 static int
 ray_boxf(const rc_ray *r, const struct rinv *x, const float *lo,
