@@ -199,6 +199,9 @@ struct scene {
 				   read in a row; NULL for meshes alone */
 	struct node *nodes;	/* nodemem + 1 (build_bvh) */
 	struct node *nodemem;
+	double (*nbox)[6];	/* the nodes' boxes in double, when the
+				   scene's do not fit floats (float_fits);
+				   else NULL */
 	int nnodes;
 	struct uprim {		/* unbounded primitives */
 		int id, pi;	/* in the scene, in p */
@@ -1237,6 +1240,46 @@ to_float_box(float *flo, float *fhi, const double *lo, const double *hi)
 	}
 }
 
+/* Node k's box: in floats, rounded outward, or kept in double. */
+static void
+set_box(struct scene *sc, int k, const double *lo, const double *hi)
+{
+	to_float_box(sc->nodes[k].lo, sc->nodes[k].hi, lo, hi);
+	if (sc->nbox) {
+		memcpy(sc->nbox[k], lo, 3 * sizeof *lo);
+		memcpy(sc->nbox[k] + 3, hi, 3 * sizeof *hi);
+	}
+}
+
+/*
+ * Do the items' boxes fit floats: every coordinate within the float
+ * range and, but for a zero's padding (+-2^-1000, prim_bounds), not
+ * below its normal numbers?  Where they do, a float box is the double
+ * box widened by a float's rounding, 2^-24 of it, and a ray enters the
+ * nodes in the same order as their double boxes but where two entries
+ * agree to that (not once in the 3.8 million answers of the benchmark's
+ * scenes, nearest, --any and --all).  Where they do not (a scene near
+ * 1e+-300), a float box can be infinite or swallow the scene, and the
+ * nodes keep their double boxes (nbox), so that --any's first hit and
+ * the counts of tested primitives are still those of the double tree.
+ */
+static int
+float_fits(const struct bstate *bs)
+{
+	double b[6], c;
+	int i, j;
+
+	for (i = 0; i < bs->sc->nb; i++) {
+		item_box(bs, i, b);
+		for (j = 0; j < 6; j++) {
+			c = fabs(b[j]);
+			if (!(c <= FLT_MAX) || (c < FLT_MIN && c != 0x1p-1000))
+				return 0;
+		}
+	}
+	return 1;
+}
+
 /*
  * Node k (allocated by the caller) over items [first .. first+count):
  * its box, in double, into lo and hi, so that the parent's box is the
@@ -1257,7 +1300,7 @@ build(const struct bstate *bs, int k, int first, int count, int depth,
 	nd->count = count;
 	if (count <= LEAF_SIZE) {
 		box_of(bs, first, count, lo, hi);
-		to_float_box(nd->lo, nd->hi, lo, hi);
+		set_box(sc, k, lo, hi);
 		return;
 	}
 	for (j = 0; j < 3; j++) {
@@ -1297,7 +1340,7 @@ build(const struct bstate *bs, int k, int first, int count, int depth,
 		lo[j] = MIN(llo[j], rlo[j]);
 		hi[j] = MAX(lhi[j], rhi[j]);
 	}
-	to_float_box(nd->lo, nd->hi, lo, hi);
+	set_box(sc, k, lo, hi);
 }
 
 /*
@@ -1306,7 +1349,8 @@ build(const struct bstate *bs, int k, int first, int count, int depth,
  * nothing), with node 0 at an odd place of a 64-byte aligned block so
  * that each pair of children (1 and 2, 3 and 4, ...) is one cache line.
  * A scene line's primitive among the items gets each item a float box
- * in leaf order (fbox), which a leaf tests before the exact box.
+ * in leaf order (fbox), which a leaf tests before the exact box, when
+ * the boxes fit floats.
  */
 static void
 build_bvh(struct scene *sc)
@@ -1315,7 +1359,7 @@ build_bvh(struct scene *sc)
 	struct bstate bs;
 	double lo[3], hi[3];
 	size_t size;
-	int i, any = 0;
+	int i, any = 0, fits;
 
 	bs.sc = sc;
 	bs.dbox = NULL;
@@ -1343,16 +1387,20 @@ build_bvh(struct scene *sc)
 		    sc->file, sc->n);
 	sc->nodes = sc->nodemem + 1;
 	sc->nnodes = 1;
+	fits = float_fits(&bs);
+	if (!fits)
+		sc->nbox = grow(NULL, (size_t)(2 * sc->nb + 1) *
+		    sizeof *sc->nbox, what, sc->file, sc->n);
 	if (sc->nb > 0)
 		build(&bs, 0, 0, sc->nb, 0, lo, hi);
-	if (any) {
+	if (any && fits) {
 		sc->fbox = grow(NULL, (size_t)sc->nb * sizeof *sc->fbox, what,
 		    sc->file, sc->n);
 		for (i = 0; i < sc->nb; i++)
 			to_float_box(sc->fbox[i], sc->fbox[i] + 3, bs.dbox[i],
 			    bs.dbox[i] + 3);
-		free(bs.dbox);
 	}
+	free(bs.dbox);
 }
 
 /*
@@ -1643,11 +1691,24 @@ test_leaf(struct ctx *cx, int first, int count, double t0, double t1)
 	return 0;
 }
 
+/* The ray against node k's box, as ray_box. */
+static int
+node_box(const struct ctx *cx, int k, double t0, double t1, double *entry)
+{
+	const struct scene *sc = cx->sc;
+
+	if (sc->nbox)
+		return ray_box(cx->ray, &cx->inv, sc->nbox[k], sc->nbox[k] + 3,
+		    t0, t1, entry);
+	return ray_boxf(cx->ray, &cx->inv, sc->nodes[k].lo, sc->nodes[k].hi,
+	    t0, t1, entry);
+}
+
 static void
 query(struct ctx *cx)
 {
 	const struct scene *sc = cx->sc;
-	const struct node *nd, *kid;
+	const struct node *nd;
 	struct answer *an = cx->an;
 	struct {
 		int node;
@@ -1675,8 +1736,7 @@ query(struct ctx *cx)
 			return;
 	}
 	ray_inv(cx->ray, &cx->inv);
-	if (sc->nb == 0 || !ray_boxf(cx->ray, &cx->inv, sc->nodes[0].lo,
-	    sc->nodes[0].hi, t0, t1, &e))
+	if (sc->nb == 0 || !node_box(cx, 0, t0, t1, &e))
 		return;
 	stack[sp].node = 0;
 	stack[sp++].entry = e;
@@ -1695,12 +1755,9 @@ query(struct ctx *cx)
 		}
 		l = nd->first;
 		r = l + 1;
-		kid = &sc->nodes[l];
 		tc = cx->q == Q_NEAREST ? MIN(t1, an->best_t) : t1;
-		hl = ray_boxf(cx->ray, &cx->inv, kid[0].lo, kid[0].hi, t0, tc,
-		    &tl);
-		hr = ray_boxf(cx->ray, &cx->inv, kid[1].lo, kid[1].hi, t0, tc,
-		    &tr);
+		hl = node_box(cx, l, t0, tc, &tl);
+		hr = node_box(cx, r, t0, tc, &tr);
 		/* a path is at most DEPTH_MAX + 31 nodes (see STACK_MAX) */
 		assert(sp + 2 <= STACK_MAX);
 		/* push the farther first, so the nearer is visited first */
@@ -2676,6 +2733,7 @@ scene_main(int argc, char **argv)
 	free(sc.items);
 	free(sc.fbox);
 	free(sc.nodemem);
+	free(sc.nbox);
 	free(sc.unb);
 	for (i = 0; i < sc.nmeshes; i++) {
 		free(sc.meshes[i].file);
