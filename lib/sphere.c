@@ -204,62 +204,18 @@ shifted(const double *f, const double *d, double R2, double x,
 /*
  * certify's per-coordinate work, for g = f + tt d as gh + gl: f_i = fh +
  * fl exactly (TwoSum), tt d_i = ph + pl (TwoProduct), gh = fl(fh + ph)
- * with its error by TwoSum; then hh_i = fl(gh_i^2), the square's rounding
- * error plus 2 gh gl (lx_i), w_i = |fh_i| + |ph_i|, |d_i| w_i and d_i gh_i.
- * The sums over i are taken as (x_0 + x_1) + x_2 in both versions below,
- * so the two give the same bits.
+ * with its error sl by TwoSum; gl = fl(sl + fl(fl + pl)) (fl and pl do
+ * not wait for the TwoSum); then hh_i = fl(gh_i^2) and lx_i = fl(2 gh_i
+ * gl_i + (gh_i^2 - hh_i)), the square's error exact by FMA; w_i = |fh_i| +
+ * |ph_i|, |d_i| w_i and d_i gh_i.  Sums over i are (x_0 + x_1) + x_2.
  */
-struct cert_lanes {
+struct cert_coords {
 	double gh[3], hh[3], lowx, Ws, dW, v;
 };
 
-#if defined(RC_FMA_CLONE) && defined(__AVX__)
-#include <immintrin.h>
-
-/* The three coordinates as lanes of one AVX vector (the fourth is 0). */
-static void
+RC_INLINE void
 cert_coords(const double *o, const double *c, const double *d, double tt,
-    struct cert_lanes *L)
-{
-	const __m256d sign = _mm256_set1_pd(-0.0);
-	__m256d O = _mm256_setr_pd(o[0], o[1], o[2], 0);
-	__m256d C = _mm256_setr_pd(c[0], c[1], c[2], 0);
-	__m256d D = _mm256_setr_pd(d[0], d[1], d[2], 0);
-	__m256d T = _mm256_set1_pd(tt), two = _mm256_set1_pd(2);
-	__m256d fh = O - C, z = fh - O, fl = (O - (fh - z)) - (C + z);
-	__m256d ph = T * D, pl = _mm256_fmsub_pd(T, D, ph);
-	__m256d sh = fh + ph, y = sh - fh;
-	__m256d sl = (fh - (sh - y)) + (ph - y), gl = (sl + fl) + pl;
-	__m256d w = _mm256_andnot_pd(sign, fh) + _mm256_andnot_pd(sign, ph);
-	__m256d hh = sh * sh;
-	__m256d lx = _mm256_fmsub_pd(sh, sh, hh) + two * sh * gl;
-	__m256d dw = _mm256_andnot_pd(sign, D) * w, vv = D * sh;
-	/*
-	 * The sums (x_0 + x_1) + x_2, two at a time: hadd gives x_0 + x_1
-	 * and x_2 + x_3 = x_2 (lane 3 is 0) side by side, and the halves add.
-	 */
-	__m256d p = _mm256_hadd_pd(lx, w), q = _mm256_hadd_pd(dw, vv);
-	__m128d sp = _mm256_castpd256_pd128(p) + _mm256_extractf128_pd(p, 1);
-	__m128d sq = _mm256_castpd256_pd128(q) + _mm256_extractf128_pd(q, 1);
-	double a[4], b[4];
-
-	_mm256_storeu_pd(a, sh);
-	_mm256_storeu_pd(b, hh);
-	L->gh[0] = a[0];
-	L->gh[1] = a[1];
-	L->gh[2] = a[2];
-	L->hh[0] = b[0];
-	L->hh[1] = b[1];
-	L->hh[2] = b[2];
-	L->lowx = _mm_cvtsd_f64(sp);
-	L->Ws = _mm_cvtsd_f64(_mm_unpackhi_pd(sp, sp));
-	L->dW = _mm_cvtsd_f64(sq);
-	L->v = _mm_cvtsd_f64(_mm_unpackhi_pd(sq, sq));
-}
-#else
-static void
-cert_coords(const double *o, const double *c, const double *d, double tt,
-    struct cert_lanes *L)
+    struct cert_coords *L)
 {
 	double lx[3], w[3], dw[3], vv[3];
 	int i;
@@ -269,11 +225,11 @@ cert_coords(const double *o, const double *c, const double *d, double tt,
 		double fl = (o[i] - (fh - z)) - (c[i] + z);
 		double ph = tt * d[i], pl = fma(tt, d[i], -ph);
 		double sh = fh + ph, y = sh - fh;
-		double sl = (fh - (sh - y)) + (ph - y), gl = (sl + fl) + pl;
+		double sl = (fh - (sh - y)) + (ph - y), gl = sl + (fl + pl);
 
 		L->gh[i] = sh;
 		L->hh[i] = sh * sh;
-		lx[i] = fma(sh, sh, -L->hh[i]) + 2 * sh * gl;
+		lx[i] = fma(2 * sh, gl, fma(sh, sh, -L->hh[i]));
 		w[i] = fabs(fh) + fabs(ph);
 		dw[i] = fabs(d[i]) * w[i];
 		vv[i] = d[i] * sh;
@@ -283,7 +239,6 @@ cert_coords(const double *o, const double *c, const double *d, double tt,
 	L->dW = (dw[0] + dw[1]) + dw[2];
 	L->v = (vv[0] + vv[1]) + vv[2];
 }
-#endif
 
 /*
  * Certify and correct an approximate root tt of q, the one on the side
@@ -305,14 +260,14 @@ cert_coords(const double *o, const double *c, const double *d, double tt,
  * s, es: sqrt(disc) as computed and its error bound; gh: g^ for the
  * normal.
  */
-static int
+RC_INLINE int
 certify(const double *o, const double *c, const double *d, double r,
     double tt, int sgn, double s, double es, double *t, double *terr,
     double *gh)
 {
-	struct cert_lanes L;
+	struct cert_coords L;
 	double Ws, dW, v, lowx, h0, h1, h2, rr, re, x1, y1;
-	double x2, y2, x3, y3, rho, erho, den, eden, inv, del, edel;
+	double x2, y2, x3, y3, rho, erho, den, eden, inv, del, edel, S;
 
 	assert((sgn == 1 || sgn == -1) && s >= 0 && es >= 0);
 	/* a root this large is garbage of a cancelled q: not certifiable,
@@ -332,27 +287,33 @@ certify(const double *o, const double *c, const double *d, double r,
 	v = L.v;
 	rr = r * r;
 	re = fma(r, r, -rr);
-	/* Sum2 of h0 + h1 + h2 - rr: x3 + y1 + y2 + y3 exactly */
+	/*
+	 * Sum2 of h0 + h1 + h2 - rr as a tree, so that the two first
+	 * TwoSums run side by side: h0 + h1 = x1 + y1, h2 - rr = x2 + y2,
+	 * x1 + x2 = x3 + y3, all exactly.
+	 */
 	x1 = h0 + h1;
 	y1 = x1 - h0;
 	y1 = (h0 - (x1 - y1)) + (h1 - y1);
-	x2 = x1 + h2;
-	y2 = x2 - x1;
-	y2 = (x1 - (x2 - y2)) + (h2 - y2);
-	x3 = x2 - rr;
-	y3 = x3 - x2;
-	y3 = (x2 - (x3 - y3)) + (-rr - y3);
+	x2 = h2 - rr;
+	y2 = x2 - h2;
+	y2 = (h2 - (x2 - y2)) + (-rr - y2);
+	x3 = x1 + x2;
+	y3 = x3 - x1;
+	y3 = (x1 - (x3 - y3)) + (x2 - y3);
 	rho = x3 + ((((y1 + y2) + y3) - re) + lowx);
+	S = (x1 + h2) + rr;
 	/*
 	 * Error of rho.  With W_i = |fh_i| + |ph_i|: |sl_i|, |fl_i|, |pl_i| are
 	 * at most u of |sh_i|, |fh_i|, |ph_i|, so |gl_i| <= 2.01u W_i, and gl_i's
 	 * own rounding is at most 4.05u^2 W_i.  The dropped gl_i^2 is at most
 	 * 4.1u^2 W_i^2; 2 sh gl misses 8.2u^2 W_i^2 through gl's rounding; the
-	 * low sum's 10 terms, each at most u (x2 + rr) or 4.1u W_i^2, round with
+	 * low sum's 10 terms, each at most u S (S = h0 + h1 + h2 + rr, which
+	 * S^ = fl((x1 + h2) + rr) is within 3.01u of) or 4.1u W_i^2, round with
 	 * gamma(10); the last addition u |rho|.  Altogether below 2u|rho| +
-	 * 45u^2 (x2 + rr) + 64u^2 sum W_i^2, and sum W_i^2 <= (sum W_i)^2.
+	 * 45u^2 S + 64u^2 sum W_i^2, and sum W_i^2 <= (sum W_i)^2.
 	 */
-	erho = 2 * RC_U * fabs(rho) + 45 * RC_U2 * (x2 + rr) +
+	erho = 2 * RC_U * fabs(rho) + 45 * RC_U2 * S +
 	    64 * RC_U2 * (Ws * Ws) + FAST_SLACK;
 	/*
 	 * v = d.g^ misses d.gl (<= 2.01u sum |d_i| W_i) and rounds gamma(3)
@@ -627,12 +588,25 @@ sph_hit(rc_hit *h, const struct sph_root *rt, int front, const double *o,
 }
 
 /*
+ * certify's second try at root i (0 the smaller), from the stable
+ * formula: q = -(B + sign(B) sqrt(disc)), roots q/A and C/q, which never
+ * cancel; with B >= 0 q/A is the smaller.
+ */
+RC_NOINLINE static int
+certify_stable(const double *o, const double *c, const double *d, double r,
+    const struct sph_k *k, int i, double s, double es, struct sph_root *rt)
+{
+	double q = k->B >= 0 ? -(k->B + s) : s - k->B;
+
+	return certify(o, c, d, r, (i == 0) == (k->B >= 0) ? q / k->A :
+	    k->C / q, i == 0 ? -1 : 1, s, es, &rt->t, &rt->te, rt->gh);
+}
+
+/*
  * The fast path's t (layer 1, continued): the roots that need asks for
- * (all, or the nearest in the interval), each computed in double and
- * then certified and corrected by certify.  q = -(B + sign(B)
- * sqrt(disc)), roots q/A and C/q: they never cancel; with B >= 0 q/A is
- * the smaller.  |sqrt(disc^) - sqrt(disc)| <= edisc / sqrt(disc^), then
- * sqrt's own u.
+ * (all, or the nearest in the interval), each approximated in double
+ * and then certified and corrected by certify.  |sqrt(disc^) -
+ * sqrt(disc)| <= edisc / sqrt(disc^), then sqrt's own u.
  */
 RC_NOINLINE static int
 sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
@@ -641,7 +615,7 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	const double *o = ray->o, *d = ray->d, *c = sp->c;
 	struct sph_k k;
 	struct sph_root rt[2];
-	double s, es, q;
+	double s, es, invA, mBA;
 	int i, lo, hi, v = sph_filter(ray, sp, &k);
 
 	if (v == 0) {
@@ -661,14 +635,27 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		rc__head(res, 0, -1, RC_CASE_TWO);
 		return RC_OK;
 	}
+	/*
+	 * certify takes any approximation on the root's side of the vertex
+	 * and proves or refuses the corrected t, so the first try is the one
+	 * that waits least: -B/A and 1/A are ready when the square root is,
+	 * and the root is one FMA away.  Where -B and -+sqrt(disc) cancel
+	 * (the root near 0 of an origin near the surface) that loses digits
+	 * and certify may refuse it; the second try is then the stable
+	 * formula, whose division waits for the square root.
+	 */
+	invA = 1 / k.A;
+	mBA = -k.B * invA;
 	s = sqrt(k.disc);
 	es = 1.01 * k.edisc / s + RC_U * s;
-	q = k.B >= 0 ? -(k.B + s) : s - k.B;
-	for (i = lo; i <= hi; i++)
-		if (!certify(o, c, d, sp->r, (i == 0) == (k.B >= 0) ? q / k.A :
-		    k.C / q, i == 0 ? -1 : 1, s, es, &rt[i].t, &rt[i].te,
-		    rt[i].gh))
+	for (i = lo; i <= hi; i++) {
+		int sgn = i == 0 ? -1 : 1;
+
+		if (!certify(o, c, d, sp->r, fma(sgn * s, invA, mBA), sgn, s,
+		    es, &rt[i].t, &rt[i].te, rt[i].gh) &&
+		    !certify_stable(o, c, d, sp->r, &k, i, s, es, &rt[i]))
 			return sphere_general(ray, sp, need, method, res);
+	}
 	rc__head(res, 0, -1, RC_CASE_TWO);
 	for (i = lo; i <= hi; i++) {
 		sph_hit(rc__new_hit(res), &rt[i], k.fr[i], o, d, need);
