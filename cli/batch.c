@@ -237,7 +237,7 @@ batch_main(int prim, const struct input *base, const struct opts *op)
 		if (op->json)
 			show_json(&ex, op, X);
 		else if (op->exact == 1 ? !show_brief(&ex, op, X, NULL) :
-		    !prims[prim].brief(&ex, op->digits))
+		    !prims[prim]->brief(&ex, op->digits))
 			/* the doubles' answer, for speed, unless --exact asks
 			   for the exercise as typed */
 			out_raw("miss\n", 5);

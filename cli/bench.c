@@ -86,7 +86,7 @@ enum { N_HIT, N_T, N_EVERY, NNEED };
 
 /*
  * A primitive's bench hooks, reached through its row of the table
- * (prims[].bench): its families, the generator of a family's cases,
+ * (prims[]->bench): its families, the generator of a family's cases,
  * its numbers flattened for bare (after o and d), bare at each need, the
  * timed loop through the library, the high-precision reference, and
  * its words in %a for a report.
@@ -706,7 +706,7 @@ static void
 gen(int prim, int fam, int k, struct bcase *bc)
 {
 	memset(bc, 0, sizeof *bc);
-	prims[prim].bench->gen(fam, k, bc);
+	prims[prim]->bench->gen(fam, k, bc);
 }
 
 /* Every case as plain doubles, for bare: o, d, then the primitive's. */
@@ -723,7 +723,7 @@ flatten(int prim, const struct bcase *bc, struct flat *f)
 	memset(f, 0, sizeof *f);
 	memcpy(x, bc->ray.o, 3 * sizeof *x);
 	memcpy(x + 3, bc->ray.d, 3 * sizeof *x);
-	prims[prim].bench->flatten(&bc->g, x + 6);
+	prims[prim]->bench->flatten(&bc->g, x + 6);
 }
 
 static void
@@ -1292,7 +1292,7 @@ static int
 call(int prim, const struct bcase *bc, unsigned need, int method,
     rc_result *res)
 {
-	return prims[prim].kernel(&bc->ray, &bc->g, need, method, res);
+	return prims[prim]->kernel(&bc->ray, &bc->g, need, method, res);
 }
 
 /* ------------------------------------------------------------------ */
@@ -1555,8 +1555,8 @@ row_batch(const struct row *rw, const struct famdata *fd, long n, int empty)
 	if (empty)
 		return empty_batch(rw->method == M_BARE, fd->cs, fd->fx, n);
 	if (rw->method == M_BARE)
-		return bare_batch(prims[rw->prim].bench->bare[rw->need], fd->fx, n);
-	return prims[rw->prim].bench->api(fd->cs, n, need_masks[rw->need],
+		return bare_batch(prims[rw->prim]->bench->bare[rw->need], fd->fx, n);
+	return prims[rw->prim]->bench->api(fd->cs, n, need_masks[rw->need],
 	    rw->method);
 }
 
@@ -1770,7 +1770,7 @@ static void
 reference(int prim, const struct bcase *bc, struct rans *ra)
 {
 	memset(ra, 0, sizeof *ra);
-	prims[prim].bench->reference(bc, ra);
+	prims[prim]->bench->reference(bc, ra);
 }
 
 /* |t - ref| in ulps of ref rounded to double, capped at ULP_CAP */
@@ -1857,7 +1857,7 @@ describe(int prim, const struct bcase *bc, const char *what, char *b,
 		return;
 	b += k;
 	n -= (size_t)k;
-	k = prims[prim].bench->words(&bc->g, b, n);
+	k = prims[prim]->bench->words(&bc->g, b, n);
 	if (k < 0 || (size_t)k >= n)
 		return;
 	snprintf(b + k, n - (size_t)k, ": %s", what);
@@ -1900,7 +1900,7 @@ bare_answer(const struct row *rw, const struct flat *fx, struct ans *a)
 {
 	double out[BARE_OUT], v;
 
-	v = prims[rw->prim].bench->bare[rw->need](fx->x, fx->x + 3, fx->x + 6, out);
+	v = prims[rw->prim]->bench->bare[rw->need](fx->x, fx->x + 3, fx->x + 6, out);
 	memset(a, 0, sizeof *a);
 	if (rw->need == N_HIT) {
 		a->hit = v != 0;
@@ -2082,8 +2082,8 @@ run_prim(const struct config *cf, int prim, struct run *R)
 #if REF_HAVE_Q
 	fd.ra = xmalloc(n * sizeof *fd.ra);
 #endif
-	for (f = 0; prims[prim].bench->fams[f] >= 0; f++) {
-		fam_fill(&fd, prims[prim].bench->fams[f]);
+	for (f = 0; prims[prim]->bench->fams[f] >= 0; f++) {
+		fam_fill(&fd, prims[prim]->bench->fams[f]);
 		run_family(cf, &fd, R);
 	}
 	free(fd.cs);
@@ -2266,7 +2266,7 @@ json_row(struct jw *w, const struct row *rw)
 
 	jw_break(w);
 	jw_open(w, NULL, '{');
-	jw_str(w, "primitive", prims[rw->prim].name);
+	jw_str(w, "primitive", prims[rw->prim]->name);
 	jw_str(w, "method", meth_name(rw->method));
 	jw_str(w, "family", fam_names[rw->fam]);
 	jw_str(w, "need", need_names[rw->need]);
@@ -2302,7 +2302,7 @@ json_ratios(struct jw *w, const struct run *R)
 		if (!prim_ran(R, bench_prims[p]))
 			continue;
 		jw_break(w);
-		jw_open(w, prims[bench_prims[p]].name, '{');
+		jw_open(w, prims[bench_prims[p]]->name, '{');
 		jw_str(w, "family", "well");
 		for (q = 0; q < NRATIO; q++) {
 			double x = ratio_of(R, bench_prims[p], &ratios[q]);
@@ -2471,7 +2471,7 @@ print_prim(const struct run *R, int prim)
 	int i, j, line;
 
 	printf("\n%s\n%-9s %-8s %-10s %8s %5s %6s %8s %8s %8s %5s %6s %8s "
-	    "%6s %5s\n", prims[prim].name, "method", "family", "need",
+	    "%6s %5s\n", prims[prim]->name, "method", "family", "need",
 	    "ns/call", "loop", "spread", "med ulp", "p99 ulp", "max ulp",
 	    "wrong", "nonfin", "fallback", "cases", "skip");
 	for (i = 0; i < R->nrows; i++)
@@ -2596,7 +2596,7 @@ svg_axes(FILE *fp, const struct panel *pn, int prim)
 	    "text-anchor=\"end\">hit</text>\n", ML, PH - MB, PW - ML - MR,
 	    STRIP, ML - 4, PH - MB + 12);
 	fprintf(fp, "<text x=\"%d\" y=\"%d\" font-size=\"13\" "
-	    "font-weight=\"bold\">%s</text>\n", ML, MT - 8, prims[prim].name);
+	    "font-weight=\"bold\">%s</text>\n", ML, MT - 8, prims[prim]->name);
 	for (i = 0; i <= 16; i += 2)
 		fprintf(fp, "<line x1=\"%d\" y1=\"%.1f\" x2=\"%d\" y2=\"%.1f\" "
 		    "stroke=\"#ddd\"/><text x=\"%d\" y=\"%.1f\" text-anchor="
@@ -2770,7 +2770,7 @@ parse_args(int argc, char **argv, struct config *cf, const char **svg,
 			*svg = a + 6;
 		else if (strncmp(a, "--primitive=", 12) == 0) {
 			*only = prim_lookup(a + 12);
-			if (*only < 0 || !prims[*only].bench) {
+			if (*only < 0 || !prims[*only]->bench) {
 				char list[128];
 
 				list_prims(list, sizeof list, 1);
@@ -2802,7 +2802,7 @@ bench_main(int argc, char **argv)
 
 	memset(&cf, 0, sizeof cf);
 	for (p = NBPRIM = 0; p < RC_NPRIM; p++)
-		if (prims[p].bench)
+		if (prims[p]->bench)
 			bench_prims[NBPRIM++] = p;
 	if ((st = parse_args(argc, argv, &cf, &svg, &only)) >= 0)
 		return st;

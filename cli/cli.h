@@ -32,6 +32,15 @@ struct pdef {
 	int flags;
 };
 
+/*
+ * A parameter table's common rows: every ray primitive starts with the
+ * ray, PD_RAY_OD, and ends with its interval, PD_RAY_T; PD_END ends it.
+ */
+#define PD_RAY_OD { "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 }
+#define PD_RAY_T { "tmin", NULL, K_NUM, PF_OPT | PF_TMIN }, \
+	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX }
+#define PD_END { NULL, NULL, 0, 0 }
+
 #define MAXP 10
 
 /* A parameter's value as typed. */
@@ -143,7 +152,13 @@ enum {
 				   (exact_sphere_normal), shown rounded */
 };
 
-extern const struct prim_desc prims[RC_NPRIM];
+extern const struct prim_desc *const prims[RC_NPRIM];
+
+/* The hooks every ray primitive's row shares (prim.c): run through the
+   row's kernel, hit = ex->res.hit, the --brief line "t x y z". */
+int	run_ray(struct exercise *ex, unsigned need);
+int	hit_ray(const struct exercise *ex);
+int	brief_ray(const struct exercise *ex, int digits);
 
 /* The primitives' names, ", "-separated, into buf (rays_only: those that
    take a ray, as a scene does). */

@@ -27,13 +27,17 @@ dot(const double *a, const double *b)
 	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* pv[] indices: the order of params_disk in prim.c */
+/* The parameters; the pv[] indices below are their order. */
+static const struct pdef params_disk[] = {
+	PD_RAY_OD, { "c", "center", K_VEC, 0 }, { "n", "normal", K_VEC, 0 },
+	{ "r", "radius", K_NUM, 0 }, PD_RAY_T, PD_END
+};
 enum { DK_O, DK_D, DK_C, DK_N, DK_R };
 
 /* ------------------------------------------------------------------ */
 /* The words, the kernel, the box */
 
-int
+static int
 build_disk(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 {
 	rc_disk *dk = &ex->g.disk;
@@ -50,7 +54,7 @@ build_disk(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 	return 0;
 }
 
-int
+static int
 kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
@@ -67,7 +71,7 @@ kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
  * slack = 16 u r covers with room for the rounding of the bound itself.
  * (The scene pads c_i -+ e_i for their own rounding.)
  */
-int
+static int
 bounds_disk(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	const rc_disk *dk = &g->disk;
@@ -146,7 +150,7 @@ show_rim(const struct exercise *ex, const struct exact *X, int inside)
  * nor tiny n overflows); the steps the derivation branches on are the
  * exact run's, rounded.
  */
-void
+static void
 typed_normal_disk(const struct exercise *ex, const struct exact *X, int i,
     rc_hit *h)
 {
@@ -164,7 +168,7 @@ typed_normal_disk(const struct exercise *ex, const struct exact *X, int i,
 		h->normal[j] /= l;
 }
 
-void
+static void
 typed_steps_disk(const struct exercise *ex, const struct exact *X,
     rc_result *r)
 {
@@ -191,7 +195,7 @@ show_normal(const struct exercise *ex, int sg)
 	show_flat_normal(ex, 6, "n̂ = n/|n|", sg);
 }
 
-void
+static void
 show_disk(const struct exercise *ex, const struct opts *op)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
@@ -260,7 +264,7 @@ show_disk(const struct exercise *ex, const struct opts *op)
 /* ------------------------------------------------------------------ */
 /* JSON: the plane's keys, then the point and the rim test */
 
-void
+static void
 json_disk(const struct exercise *ex)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
@@ -278,7 +282,7 @@ json_disk(const struct exercise *ex)
 	json_bool("inside", ex->res.kase == RC_CASE_INSIDE);
 }
 
-void
+static void
 json_exact_disk(const struct exercise *ex)
 {
 	const struct exact *X = json_exact();
@@ -302,7 +306,7 @@ json_exact_disk(const struct exercise *ex)
 /* ------------------------------------------------------------------ */
 /* The exact run: the same steps in rationals (the disk is rational) */
 
-void
+static void
 exact_disk(const struct exercise *ex, struct exact *X)
 {
 	const rc_disk_steps *st = &ex->res.steps.disk;
@@ -441,7 +445,7 @@ in_plane(const double *nu, double *u)
 		u[i] /= l;
 }
 
-void
+static void
 svg_disk(const struct exercise *ex, struct svg *sv)
 {
 	const rc_disk *dk = &ex->g.disk;
@@ -661,3 +665,29 @@ disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit, ref_q *t)
 	return 0;
 }
 #endif
+
+/* ------------------------------------------------------------------ */
+/* The disk's row of the table (prim.c's prims[] points to it) */
+
+const struct prim_desc prim_disk = {
+	.name = "disk",
+	.help = "o, d, c (center), n (normal), r (radius): the plane\n"
+	    "through c within r of c; 3D only",
+	.params = params_disk,
+	.lib = RC_PRIM_DISK,
+	.build = build_disk,
+	.kernel = kernel_disk,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_disk,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_disk,
+	.json_exact = json_exact_disk,
+	.exact = exact_disk,
+	.typed_steps = typed_steps_disk,
+	.typed_normal = typed_normal_disk,
+	.bounds = bounds_disk,
+	.bench = &bench_disk,
+	.svg = svg_disk
+};

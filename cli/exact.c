@@ -822,7 +822,7 @@ param(const struct exercise *ex, int i, const double *dflt, xs *v, int n,
 	int j, st = BIG_OK;
 
 	if (w == NULL)
-		w = prims[ex->prim].params[i].name;
+		w = prims[ex->prim]->params[i].name;
 	if (ex->input.pv[i].word)
 		read_param(ex, i, q, n, &st);
 	else
@@ -1723,9 +1723,9 @@ exact_compute(const struct exercise *ex, struct exact *X)
 	cx = X;
 	X->agree = 1;
 	X->vagree = 1;
-	if (prims[ex->prim].kernel)
+	if (prims[ex->prim]->kernel)
 		ray_interval(ex, X);
-	prims[ex->prim].exact(ex, X);
+	prims[ex->prim]->exact(ex, X);
 	X->ok = all_valid(X);
 	if (!X->agree && X->rounded) {
 		size_t k = strlen(X->disagree);

@@ -206,7 +206,7 @@ void
 json_exact_quadric(const struct exercise *ex)
 {
 	exact_quadratic();
-	if (!(prims[ex->prim].flags & PD_PARTS))
+	if (!(prims[ex->prim]->flags & PD_PARTS))
 		return;
 	/* the cylinder's: along the axis and at the caps */
 	xarr("perp", X->fperp, 3);
@@ -297,7 +297,7 @@ exact_steps(const struct exercise *ex)
 		return;
 	key("exact");
 	open_obj();
-	prims[ex->prim].json_exact(ex);
+	prims[ex->prim]->json_exact(ex);
 	close_obj();
 }
 
@@ -349,7 +349,7 @@ json_hits_ray(const struct exercise *ex, const struct opts *op)
 		jvec("point", h->point, ex->dim);
 		jvec("normal", h->normal, ex->dim);
 		jbool("front", h->front);
-		if (prims[ex->prim].flags & PD_PARTS)
+		if (prims[ex->prim]->flags & PD_PARTS)
 			jstr("part", h->part == RC_PART_CAP0 ? "cap0" :
 			    h->part == RC_PART_CAP1 ? "cap1" : "side");
 		close_obj();
@@ -603,7 +603,7 @@ json_bary(const struct exercise *ex)
 void
 show_json(const struct exercise *ex, const struct opts *op, struct exact *x)
 {
-	const struct prim_desc *pr = &prims[ex->prim];
+	const struct prim_desc *pr = prims[ex->prim];
 	const rc_result *r = &ex->res;
 
 	X = x;

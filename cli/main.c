@@ -144,11 +144,11 @@ print_help(void)
 	fputs(help_text, stdout);
 	for (pass = 0; pass < 2; pass++)
 		for (p = 0; p < RC_NPRIM; p++) {
-			const char *h = prims[p].help, *nl;
+			const char *h = prims[p]->help, *nl;
 
-			if ((prims[p].kernel == NULL) != pass)
+			if ((prims[p]->kernel == NULL) != pass)
 				continue;
-			printf("  %-12s ", prims[p].name);
+			printf("  %-12s ", prims[p]->name);
 			/* each line of the entry, the later ones indented */
 			for (; (nl = strchr(h, '\n')) != NULL; h = nl + 1)
 				printf("%.*s\n%15s", (int)(nl - h), h, "");
@@ -235,7 +235,7 @@ main(int argc, char **argv)
 		if (op.method < 0 || !method_ok(prim, op.method)) {
 			list_methods(list, sizeof list, prim);
 			die("%s: unknown method for %s (%s)", method_word,
-			    prims[prim].name, list);
+			    prims[prim]->name, list);
 		}
 	}
 	opts_check(&op);
@@ -245,8 +245,8 @@ main(int argc, char **argv)
 	if (svg && strcmp(svg, "-") == 0 && (op.json || op.brief))
 		die("--svg=- and %s: both would write stdout (give --svg a "
 		    "file)", op.json ? "--json" : "--brief");
-	if (svg && prims[prim].svg == NULL)
-		die("--svg: no picture for %s", prims[prim].name);
+	if (svg && prims[prim]->svg == NULL)
+		die("--svg: no picture for %s", prims[prim]->name);
 	if (op.batch) {
 		/* batch prints --brief or JSON Lines: no symbols */
 		out_init(1, op.digits);

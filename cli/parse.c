@@ -33,7 +33,7 @@ prim_lookup(const char *name)
 	int k;
 
 	for (k = 0; k < RC_NPRIM; k++)
-		if (strcmp(name, prims[k].name) == 0)
+		if (strcmp(name, prims[k]->name) == 0)
 			return k;
 	return -1;
 }
@@ -45,7 +45,7 @@ prim_find(const char *name, int scene, char *err, size_t n)
 	char list[160];
 	int k;
 
-	if ((k = prim_lookup(name)) >= 0 && (!scene || prims[k].bounds))
+	if ((k = prim_lookup(name)) >= 0 && (!scene || prims[k]->bounds))
 		return k;
 	if (!scene && strcmp(name, "mesh") == 0)
 		return cli_fail(err, n, "mesh: a line of a scene file (mesh "
@@ -57,10 +57,10 @@ prim_find(const char *name, int scene, char *err, size_t n)
 		    "take a ray (%s)", WCUT(name), list);
 	/* the 2D names too: "circle" is a sphere with 2D vectors */
 	for (k = 0; k < RC_NPRIM; k++) {
-		int ok = !scene || prims[k].bounds;
+		int ok = !scene || prims[k]->bounds;
 
-		names[2 * k] = ok ? prims[k].name : NULL;
-		names[2 * k + 1] = ok ? prims[k].name2d : NULL;
+		names[2 * k] = ok ? prims[k]->name : NULL;
+		names[2 * k + 1] = ok ? prims[k]->name2d : NULL;
 	}
 	names[2 * RC_NPRIM] = scene ? "mesh" : NULL;
 	k = nearest_name(name, strlen(name), names, 2 * RC_NPRIM + 1);
@@ -69,11 +69,11 @@ prim_find(const char *name, int scene, char *err, size_t n)
 		    "mesh (mesh file=F.obj)?", WCUT(name));
 	if (k >= 0 && k % 2)
 		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
-		    "%s (with 2D vectors, a %s)?", WCUT(name), prims[k / 2].name,
-		    prims[k / 2].name2d);
+		    "%s (with 2D vectors, a %s)?", WCUT(name), prims[k / 2]->name,
+		    prims[k / 2]->name2d);
 	if (k >= 0)
 		return cli_fail(err, n, "%.*s: unknown primitive: did you mean "
-		    "%s?", WCUT(name), prims[k / 2].name);
+		    "%s?", WCUT(name), prims[k / 2]->name);
 	/* a scene's lines may also be meshes */
 	return cli_fail(err, n, "%.*s: unknown primitive (%s%s)", WCUT(name),
 	    list, scene ? "; or mesh file=F.obj" : "");
@@ -82,7 +82,7 @@ prim_find(const char *name, int scene, char *err, size_t n)
 int
 method_ok(int prim, int m)
 {
-	return rc_method_ok(prims[prim].lib, m);
+	return rc_method_ok(prims[prim]->lib, m);
 }
 
 void
@@ -93,7 +93,7 @@ list_methods(char *buf, size_t n, int prim)
 
 	buf[0] = '\0';
 	for (m = 0; m < RC_NMETHOD && k < n; m++)
-		if (rc_method_ok(prims[prim].lib, m))
+		if (rc_method_ok(prims[prim]->lib, m))
 			k += (size_t)snprintf(buf + k, n - k, "%s%s",
 			    k ? ", " : "", rc_method_name(m));
 }
@@ -148,7 +148,7 @@ why(const char *value, int st)
 int
 param_index(int prim, const char *name)
 {
-	const struct pdef *pd = prims[prim].params;
+	const struct pdef *pd = prims[prim]->params;
 	int i;
 
 	for (i = 0; pd[i].name; i++)
@@ -196,7 +196,7 @@ parse_end(const struct pdef *pd, const char *a, const char *v, double *x,
 static int
 unknown_param(int prim, const char *a, size_t len, char *err, size_t n)
 {
-	const struct pdef *pd = prims[prim].params;
+	const struct pdef *pd = prims[prim]->params;
 	const char *names[2 * MAXP];
 	char list[128];
 	int i, k;
@@ -209,21 +209,21 @@ unknown_param(int prim, const char *a, size_t len, char *err, size_t n)
 		k /= 2;
 		if (pd[k].alias)
 			return cli_fail(err, n, "%.*s: unknown parameter for %s: "
-			    "did you mean %s (%s)?", WCUT(a), prims[prim].name,
+			    "did you mean %s (%s)?", WCUT(a), prims[prim]->name,
 			    pd[k].name, pd[k].alias);
 		return cli_fail(err, n, "%.*s: unknown parameter for %s: did "
-		    "you mean %s?", WCUT(a), prims[prim].name, pd[k].name);
+		    "you mean %s?", WCUT(a), prims[prim]->name, pd[k].name);
 	}
 	list_params(list, sizeof list, pd);
 	return cli_fail(err, n, "%.*s: unknown parameter for %s (%s)", WCUT(a),
-	    prims[prim].name, list);
+	    prims[prim]->name, list);
 }
 
 int
 parse_word(int prim, const char *a, struct input *in, int layer, char *err,
     size_t n)
 {
-	const struct pdef *pd = prims[prim].params;
+	const struct pdef *pd = prims[prim]->params;
 	const char *eq = strchr(a, '=');
 	struct pval *v;
 	int j, st;
@@ -300,7 +300,7 @@ int
 parse_arg(int prim, char *const *w, int nw, struct input *in, int layer,
     char *err, size_t n)
 {
-	const struct pdef *pd = prims[prim].params;
+	const struct pdef *pd = prims[prim]->params;
 	const char *eq = strchr(w[0], '=');
 	char joined[256];
 	size_t k;
@@ -359,7 +359,7 @@ int
 exercise_build(int prim, const struct input *in, struct exercise *ex,
     char *err, size_t n)
 {
-	const struct prim_desc *pr = &prims[prim];
+	const struct prim_desc *pr = prims[prim];
 	const struct pdef *pd = pr->params;
 	const struct pval *pv = in->pv;
 	const char *dim_word = NULL;
@@ -417,7 +417,7 @@ int
 exercise_run(struct exercise *ex, int method, unsigned need, char *err,
     size_t n)
 {
-	const struct prim_desc *pr = &prims[ex->prim];
+	const struct prim_desc *pr = prims[ex->prim];
 	int st;
 
 	ex->method = method;
@@ -436,13 +436,13 @@ exercise_run(struct exercise *ex, int method, unsigned need, char *err,
 int
 exercise_hit(const struct exercise *ex)
 {
-	return prims[ex->prim].hit(ex);
+	return prims[ex->prim]->hit(ex);
 }
 
 const char *
 prim_title(const struct exercise *ex)
 {
-	const struct prim_desc *pr = &prims[ex->prim];
+	const struct prim_desc *pr = prims[ex->prim];
 
 	return ex->dim == 2 && pr->name2d ? pr->name2d : pr->name;
 }

@@ -17,25 +17,23 @@
 
 /*
  * Parameter tables.  The index order is the one pv[] has in the hooks
- * below (and in exact.c).  Every ray primitive starts with the ray and
- * ends with its interval, RAY_T.
+ * below (and in exact.c).
  */
-#define RAY_OD { "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 }
-#define RAY_T { "tmin", NULL, K_NUM, PF_OPT | PF_TMIN }, \
-	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX }
-#define END { NULL, NULL, 0, 0 }
+#define RAY_OD PD_RAY_OD
+#define RAY_T PD_RAY_T
+#define END PD_END
 
 /* ------------------------------------------------------------------ */
 /* The kernel and the answer of every ray primitive */
 
-static int
+int
 run_ray(struct exercise *ex, unsigned need)
 {
-	return prims[ex->prim].kernel(&ex->ray, &ex->g, need, ex->method,
+	return prims[ex->prim]->kernel(&ex->ray, &ex->g, need, ex->method,
 	    &ex->res);
 }
 
-static int
+int
 hit_ray(const struct exercise *ex)
 {
 	return ex->res.hit;
@@ -43,7 +41,7 @@ hit_ray(const struct exercise *ex)
 
 /* "t x y z" of the nearest hit (num_format writes -0 as 0), built in one
    buffer and written with one call (batch mode prints millions). */
-static int
+int
 brief_ray(const struct exercise *ex, int digits)
 {
 	char line[4 * NUM_BUFSZ + 4], *p = line;
@@ -360,218 +358,181 @@ brief_bary(const struct exercise *ex, int digits)
 }
 
 /* ------------------------------------------------------------------ */
-/* disk: centre c, normal n, radius r > 0 (3D; the hooks in disk.c) */
-
-static const struct pdef params_disk[] = {
-	RAY_OD, { "c", "center", K_VEC, 0 }, { "n", "normal", K_VEC, 0 },
-	{ "r", "radius", K_NUM, 0 }, RAY_T, END
-};
-
-/* ------------------------------------------------------------------ */
 
 #define TRI_DEGENERATE "triangle is degenerate (A, B and C are collinear " \
 	"or coincide)"
 
 /* the bench's rows of each primitive (bench.c) */
 extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
-    bench_box, bench_cylinder, bench_disk, bench_quad;
+    bench_box, bench_cylinder;
 
 /*
  * The rows, each by field name (cli.h documents every hook): a hook left
  * out is NULL, which tests/test_table.c accepts only where cli.h says a
  * NULL means something.
  */
-const struct prim_desc prims[RC_NPRIM] = {
-	[RC_PRIM_SPHERE] = {
-		.name = "sphere",
-		.help = "o (origin), d (direction), c (center, default 0),\n"
-		    "r (radius, default 1); 2D vectors give a circle",
-		.name2d = "circle",
-		.params = params_sphere,
-		.lib = RC_PRIM_SPHERE,
-		.flags = PD_EXACT_NORMAL,
-		.build = build_sphere,
-		.kernel = kernel_sphere,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_sphere,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_sphere,
-		.json_exact = json_exact_quadric,
-		.exact = exact_sphere,
-		.typed_steps = typed_steps_sphere,
-		.typed_normal = typed_normal_sphere,
-		.bounds = bounds_sphere,
-		.bench = &bench_sphere,
-		.svg = svg_sphere
-	},
-	[RC_PRIM_PLANE] = {
-		.name = "plane",
-		.help = "o, d, n (normal) and D (dist: p.n = D) or p (point);\n"
-		    "2D vectors give a line",
-		.name2d = "line",
-		.params = params_plane,
-		.lib = RC_PRIM_PLANE,
-		.flags = 0,
-		.build = build_plane,
-		.kernel = kernel_plane,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_plane,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_plane,
-		.json_exact = json_exact_plane,
-		.exact = exact_plane,
-		.typed_steps = typed_steps_plane,
-		.typed_normal = typed_normal_plane,
-		.bounds = bounds_plane,
-		.bench = &bench_plane,
-		.svg = svg_plane
-	},
-	[RC_PRIM_TRIANGLE] = {
-		.name = "triangle",
-		.help = "o, d, A (vertexA), B (vertexB), C (vertexC); 3D only",
-		.name2d = NULL,
-		.params = params_triangle,
-		.lib = RC_PRIM_TRIANGLE,
-		.flags = PD_BARY,
-		.degenerate = TRI_DEGENERATE,
-		.degenerate_param = "C",
-		.build = build_triangle,
-		.kernel = kernel_triangle,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_triangle,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_triangle,
-		.json_exact = json_exact_triangle,
-		.exact = exact_triangle,
-		.typed_steps = typed_steps_triangle,
-		.typed_normal = typed_normal_triangle,
-		.bounds = bounds_triangle,
-		.bench = &bench_triangle,
-		.svg = svg_triangle
-	},
-	[RC_PRIM_BOX] = {
-		.name = "box",
-		.help = "o, d, min, max; 2D vectors give a rectangle",
-		.name2d = "rectangle",
-		.params = params_box,
-		.lib = RC_PRIM_BOX,
-		.flags = 0,
-		.build = build_box,
-		.kernel = kernel_box,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_box,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_box,
-		.json_exact = json_exact_box,
-		.exact = exact_box,
-		.typed_steps = typed_steps_box,
-		.typed_normal = typed_normal_box,
-		.bounds = bounds_box,
-		.bench = &bench_box,
-		.svg = svg_box
-	},
-	[RC_PRIM_CYLINDER] = {
-		.name = "cylinder",
-		.help = "o, d, r (radius, default 1), c (center: a point on the\n"
-		    "axis, default 0), axis (default 0,0,1), h (height: finite\n"
-		    "and capped from c along axis), caps (yes, or no for the\n"
-		    "open tube; with h only); 3D only",
-		.name2d = NULL,
-		.params = params_cylinder,
-		.lib = RC_PRIM_CYLINDER,
-		.flags = PD_PARTS,
-		.build = build_cylinder,
-		.kernel = kernel_cylinder,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_cylinder,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_cylinder,
-		.json_exact = json_exact_quadric,
-		.exact = exact_cylinder,
-		.typed_steps = typed_steps_cylinder,
-		.typed_normal = typed_normal_cylinder,
-		.bounds = bounds_cylinder,
-		.bench = &bench_cylinder,
-		.svg = svg_cylinder
-	},
-	[RC_PRIM_BARYCENTRIC] = {
-		.name = "barycentric",
-		.help = "A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
-		    "lambdas of p in ABC",
-		.name2d = "barycentric",
-		.params = params_bary,
-		.lib = RC_PRIM_BARYCENTRIC,
-		.flags = 0,
-		.degenerate = TRI_DEGENERATE,
-		.degenerate_param = "C",
-		.build = build_bary,
-		.run = run_bary,
-		.hit = hit_bary,
-		.text = show_bary,
-		.brief = brief_bary,
-		.json_hits = json_hits_bary,
-		.json_steps = json_bary,
-		.json_exact = json_exact_bary,
-		.exact = exact_bary,
-		.svg = svg_bary
-	},
-	[RC_PRIM_DISK] = {
-		.name = "disk",
-		.help = "o, d, c (center), n (normal), r (radius): the plane\n"
-		    "through c within r of c; 3D only",
-		.params = params_disk,
-		.lib = RC_PRIM_DISK,
-		.build = build_disk,
-		.kernel = kernel_disk,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_disk,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_disk,
-		.json_exact = json_exact_disk,
-		.exact = exact_disk,
-		.typed_steps = typed_steps_disk,
-		.typed_normal = typed_normal_disk,
-		.bounds = bounds_disk,
-		.bench = &bench_disk,
-		.svg = svg_disk
-	},
-	/* quad: its hooks are in quad.c */
-	[RC_PRIM_QUAD] = {
-		.name = "quad",
-		.help = "o, d, Q (corner), u, v: the parallelogram\n"
-		    "Q + alpha u + beta v, 0 <= alpha, beta <= 1; 3D only",
-		.params = params_quad,
-		.lib = RC_PRIM_QUAD,
-		.degenerate = QUAD_DEGENERATE,
-		.degenerate_param = "v",
-		.build = build_quad,
-		.kernel = kernel_quad,
-		.run = run_ray,
-		.hit = hit_ray,
-		.text = show_quad,
-		.brief = brief_ray,
-		.json_hits = json_hits_ray,
-		.json_steps = json_quad,
-		.json_exact = json_exact_quad,
-		.exact = exact_quad,
-		.typed_steps = typed_steps_quad,
-		.typed_normal = typed_normal_quad,
-		.bounds = bounds_quad,
-		.bench = &bench_quad,
-		.svg = svg_quad
-	},
+static const struct prim_desc row_sphere = {
+	.name = "sphere",
+	.help = "o (origin), d (direction), c (center, default 0),\n"
+	    "r (radius, default 1); 2D vectors give a circle",
+	.name2d = "circle",
+	.params = params_sphere,
+	.lib = RC_PRIM_SPHERE,
+	.flags = PD_EXACT_NORMAL,
+	.build = build_sphere,
+	.kernel = kernel_sphere,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_sphere,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_sphere,
+	.json_exact = json_exact_quadric,
+	.exact = exact_sphere,
+	.typed_steps = typed_steps_sphere,
+	.typed_normal = typed_normal_sphere,
+	.bounds = bounds_sphere,
+	.bench = &bench_sphere,
+	.svg = svg_sphere
+};
+
+static const struct prim_desc row_plane = {
+	.name = "plane",
+	.help = "o, d, n (normal) and D (dist: p.n = D) or p (point);\n"
+	    "2D vectors give a line",
+	.name2d = "line",
+	.params = params_plane,
+	.lib = RC_PRIM_PLANE,
+	.flags = 0,
+	.build = build_plane,
+	.kernel = kernel_plane,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_plane,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_plane,
+	.json_exact = json_exact_plane,
+	.exact = exact_plane,
+	.typed_steps = typed_steps_plane,
+	.typed_normal = typed_normal_plane,
+	.bounds = bounds_plane,
+	.bench = &bench_plane,
+	.svg = svg_plane
+};
+
+static const struct prim_desc row_triangle = {
+	.name = "triangle",
+	.help = "o, d, A (vertexA), B (vertexB), C (vertexC); 3D only",
+	.name2d = NULL,
+	.params = params_triangle,
+	.lib = RC_PRIM_TRIANGLE,
+	.flags = PD_BARY,
+	.degenerate = TRI_DEGENERATE,
+	.degenerate_param = "C",
+	.build = build_triangle,
+	.kernel = kernel_triangle,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_triangle,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_triangle,
+	.json_exact = json_exact_triangle,
+	.exact = exact_triangle,
+	.typed_steps = typed_steps_triangle,
+	.typed_normal = typed_normal_triangle,
+	.bounds = bounds_triangle,
+	.bench = &bench_triangle,
+	.svg = svg_triangle
+};
+
+static const struct prim_desc row_box = {
+	.name = "box",
+	.help = "o, d, min, max; 2D vectors give a rectangle",
+	.name2d = "rectangle",
+	.params = params_box,
+	.lib = RC_PRIM_BOX,
+	.flags = 0,
+	.build = build_box,
+	.kernel = kernel_box,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_box,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_box,
+	.json_exact = json_exact_box,
+	.exact = exact_box,
+	.typed_steps = typed_steps_box,
+	.typed_normal = typed_normal_box,
+	.bounds = bounds_box,
+	.bench = &bench_box,
+	.svg = svg_box
+};
+
+static const struct prim_desc row_cylinder = {
+	.name = "cylinder",
+	.help = "o, d, r (radius, default 1), c (center: a point on the\n"
+	    "axis, default 0), axis (default 0,0,1), h (height: finite\n"
+	    "and capped from c along axis), caps (yes, or no for the\n"
+	    "open tube; with h only); 3D only",
+	.name2d = NULL,
+	.params = params_cylinder,
+	.lib = RC_PRIM_CYLINDER,
+	.flags = PD_PARTS,
+	.build = build_cylinder,
+	.kernel = kernel_cylinder,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_cylinder,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_cylinder,
+	.json_exact = json_exact_quadric,
+	.exact = exact_cylinder,
+	.typed_steps = typed_steps_cylinder,
+	.typed_normal = typed_normal_cylinder,
+	.bounds = bounds_cylinder,
+	.bench = &bench_cylinder,
+	.svg = svg_cylinder
+};
+
+static const struct prim_desc row_barycentric = {
+	.name = "barycentric",
+	.help = "A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
+	    "lambdas of p in ABC",
+	.name2d = "barycentric",
+	.params = params_bary,
+	.lib = RC_PRIM_BARYCENTRIC,
+	.flags = 0,
+	.degenerate = TRI_DEGENERATE,
+	.degenerate_param = "C",
+	.build = build_bary,
+	.run = run_bary,
+	.hit = hit_bary,
+	.text = show_bary,
+	.brief = brief_bary,
+	.json_hits = json_hits_bary,
+	.json_steps = json_bary,
+	.json_exact = json_exact_bary,
+	.exact = exact_bary,
+	.svg = svg_bary
+};
+
+/* The rows defined in the primitive's own file (cli/disk.c, cli/quad.c):
+   a primitive added that way touches this file with these two lines. */
+extern const struct prim_desc prim_disk, prim_quad;
+
+const struct prim_desc *const prims[RC_NPRIM] = {
+	[RC_PRIM_SPHERE] = &row_sphere,
+	[RC_PRIM_PLANE] = &row_plane,
+	[RC_PRIM_TRIANGLE] = &row_triangle,
+	[RC_PRIM_BOX] = &row_box,
+	[RC_PRIM_CYLINDER] = &row_cylinder,
+	[RC_PRIM_BARYCENTRIC] = &row_barycentric,
+	[RC_PRIM_DISK] = &prim_disk,
+	[RC_PRIM_QUAD] = &prim_quad,
 };
 
 void
@@ -582,7 +543,7 @@ list_prims(char *buf, size_t n, int rays_only)
 
 	buf[0] = '\0';
 	for (i = 0; i < RC_NPRIM && k < n; i++)
-		if (!rays_only || prims[i].kernel)
+		if (!rays_only || prims[i]->kernel)
 			k += (size_t)snprintf(buf + k, n - k, "%s%s",
-			    k ? ", " : "", prims[i].name);
+			    k ? ", " : "", prims[i]->name);
 }

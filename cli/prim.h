@@ -74,22 +74,8 @@ void	exact_box(const struct exercise *ex, struct exact *X);
 void	exact_cylinder(const struct exercise *ex, struct exact *X);
 void	exact_bary(const struct exercise *ex, struct exact *X);
 
-/* disk (cli/disk.c: all its hooks but those every ray primitive shares) */
-int	build_disk(const struct pval *pv, struct exercise *ex, char *err,
-	    size_t n);
-int	kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
-	    int method, rc_result *res);
-int	bounds_disk(const rc_geom *g, double *lo, double *hi,
-	    double *slack);
-void	show_disk(const struct exercise *ex, const struct opts *op);
-void	json_disk(const struct exercise *ex);
-void	json_exact_disk(const struct exercise *ex);
-void	exact_disk(const struct exercise *ex, struct exact *X);
-void	typed_steps_disk(const struct exercise *ex, const struct exact *X,
-	    rc_result *r);
-void	typed_normal_disk(const struct exercise *ex, const struct exact *X,
-	    int i, rc_hit *h);
-void	svg_disk(const struct exercise *ex, struct svg *sv);
+/* disk (cli/disk.c) */
+extern const struct bench_prim bench_disk;
 /* its bench (bench.c's bench_disk row): family fam's case k, bare on
    g = c, n, r, and (with __float128) the reference: 1 to skip the case */
 void	disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk);
@@ -149,27 +135,7 @@ void	json_xstr(const char *k, const xs *v);
 void	json_xarr(const char *k, const xs *v, int n);
 void	json_xnum_arr(const char *k, const xs *v, int n);
 
-/*
- * quad (cli/quad.c: all its hooks but those every ray primitive shares)
- */
-extern const struct pdef params_quad[];
-int	build_quad(const struct pval *pv, struct exercise *ex, char *err,
-	    size_t n);
-int	kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
-	    int method, rc_result *res);
-void	show_quad(const struct exercise *ex, const struct opts *op);
-void	json_quad(const struct exercise *ex);
-void	json_exact_quad(const struct exercise *ex);
-void	exact_quad(const struct exercise *ex, struct exact *X);
-int	bounds_quad(const rc_geom *g, double *lo, double *hi,
-	    double *slack);
-void	svg_quad(const struct exercise *ex, struct svg *sv);
-void	typed_steps_quad(const struct exercise *ex, const struct exact *X,
-	    rc_result *r);
-void	typed_normal_quad(const struct exercise *ex, const struct exact *X,
-	    int i, rc_hit *h);
-#define QUAD_DEGENERATE "quad is degenerate (u and v are parallel, " \
-	"or one is zero: u x v = 0)"
-
+/* quad (cli/quad.c) */
+extern const struct bench_prim bench_quad;
 
 #endif

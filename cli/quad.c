@@ -20,17 +20,13 @@
 /* ------------------------------------------------------------------ */
 /* Parameters, build, kernel, bounds */
 
-const struct pdef params_quad[] = {
-	{ "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 },
-	{ "Q", "corner", K_VEC, 0 }, { "u", NULL, K_VEC, 0 },
-	{ "v", NULL, K_VEC, 0 },
-	{ "tmin", NULL, K_NUM, PF_OPT | PF_TMIN },
-	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX },
-	{ NULL, NULL, 0, 0 }
+static const struct pdef params_quad[] = {
+	PD_RAY_OD, { "Q", "corner", K_VEC, 0 }, { "u", NULL, K_VEC, 0 },
+	{ "v", NULL, K_VEC, 0 }, PD_RAY_T, PD_END
 };
 
 /* u x v = 0 is the library's exact test (RC_EDEGENERATE, named at v). */
-int
+static int
 build_quad(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 {
 	(void)err;
@@ -41,7 +37,7 @@ build_quad(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 	return 0;
 }
 
-int
+static int
 kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
     int method, rc_result *res)
 {
@@ -56,7 +52,7 @@ kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
  * (an absolute margin, as the box is pushed out on every axis), which
  * also covers a cancelling Q + u far smaller than Q.
  */
-int
+static int
 bounds_quad(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	const rc_parallelogram *q = &g->quad;
@@ -169,7 +165,7 @@ inside_line(const struct exercise *ex, const struct exact *X)
  * overflows), and its alpha, beta; the steps the derivation branches on
  * are the exact run's, rounded.
  */
-void
+static void
 typed_normal_quad(const struct exercise *ex, const struct exact *X, int i,
     rc_hit *h)
 {
@@ -191,7 +187,7 @@ typed_normal_quad(const struct exercise *ex, const struct exact *X, int i,
 	(void)typed_round(&X->bary[1], &h->bary[1]);
 }
 
-void
+static void
 typed_steps_quad(const struct exercise *ex, const struct exact *X,
     rc_result *r)
 {
@@ -211,7 +207,7 @@ typed_steps_quad(const struct exercise *ex, const struct exact *X,
 	s->inside = X->inside;
 }
 
-void
+static void
 show_quad(const struct exercise *ex, const struct opts *op)
 {
 	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
@@ -284,7 +280,7 @@ show_quad(const struct exercise *ex, const struct opts *op)
 /* ------------------------------------------------------------------ */
 /* JSON */
 
-void
+static void
 json_quad(const struct exercise *ex)
 {
 	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
@@ -308,7 +304,7 @@ json_quad(const struct exercise *ex)
 	json_bool("inside", s->inside);
 }
 
-void
+static void
 json_exact_quad(const struct exercise *ex)
 {
 	const struct exact *X = json_exact();
@@ -334,7 +330,7 @@ json_exact_quad(const struct exercise *ex)
 /* ------------------------------------------------------------------ */
 /* The exact engine: the book's steps with rationals */
 
-void
+static void
 exact_quad(const struct exercise *ex, struct exact *X)
 {
 	const rc_parallelogram_steps *st = &ex->res.steps.parallelogram;
@@ -504,7 +500,7 @@ unit(const double *a, double *u)
 		u[i] = l > 0 ? u[i] / l : 0;
 }
 
-void
+static void
 svg_quad(const struct exercise *ex, struct svg *sv)
 {
 	const rc_parallelogram *q = &ex->g.quad;
@@ -549,3 +545,32 @@ svg_quad(const struct exercise *ex, struct svg *sv)
 	fl.p = cx.p;
 	svg_flat_views(sv, ex, &fl);
 }
+
+/* ------------------------------------------------------------------ */
+/* The quad's row of the table (prim.c's prims[] points to it) */
+
+const struct prim_desc prim_quad = {
+	.name = "quad",
+	.help = "o, d, Q (corner), u, v: the parallelogram\n"
+	    "Q + alpha u + beta v, 0 <= alpha, beta <= 1; 3D only",
+	.params = params_quad,
+	.lib = RC_PRIM_QUAD,
+	.degenerate = "quad is degenerate (u and v are parallel, or one is "
+	    "zero: u x v = 0)",
+	.degenerate_param = "v",
+	.build = build_quad,
+	.kernel = kernel_quad,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_quad,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_quad,
+	.json_exact = json_exact_quad,
+	.exact = exact_quad,
+	.typed_steps = typed_steps_quad,
+	.typed_normal = typed_normal_quad,
+	.bounds = bounds_quad,
+	.bench = &bench_quad,
+	.svg = svg_quad
+};

@@ -259,7 +259,7 @@ prim_bounds(const struct sprim *sp, int dim, double *lo, double *hi,
 	double slack;
 	int i;
 
-	if (!prims[sp->prim].bounds(&sp->g, lo, hi, &slack))
+	if (!prims[sp->prim]->bounds(&sp->g, lo, hi, &slack))
 		return 0;
 	for (i = 0; i < 3; i++) {
 		if (i >= dim)
@@ -284,7 +284,7 @@ stand_in_ray(int prim, struct input *in, int scene_dim)
 	static const char *const words[2][2] = {
 		{ "o=0,0", "d=0,1" }, { "o=0,0,0", "d=0,0,1" }
 	};
-	const struct pdef *pd = prims[prim].params;
+	const struct pdef *pd = prims[prim]->params;
 	int j, dim = 0;
 
 	for (j = 0; pd[j].name && dim == 0; j++)
@@ -415,10 +415,10 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	memcpy(g.tri.A, o->v[vi[0]], sizeof g.tri.A);
 	memcpy(g.tri.B, o->v[vi[1]], sizeof g.tri.B);
 	memcpy(g.tri.C, o->v[vi[2]], sizeof g.tri.C);
-	if (prims[RC_PRIM_TRIANGLE].kernel(&probe, &g, RC_NEED_HIT,
+	if (prims[RC_PRIM_TRIANGLE]->kernel(&probe, &g, RC_NEED_HIT,
 	    RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
 		return cli_fail(err, n, "f: vertices %ld, %ld, %ld: %s",
-		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[RC_PRIM_TRIANGLE].degenerate);
+		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[RC_PRIM_TRIANGLE]->degenerate);
 	sp = new_prim(sc, ml->path, o->line);
 	memset(sp, 0, sizeof *sp);
 	sp->prim = RC_PRIM_TRIANGLE;
@@ -600,7 +600,7 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 	if (!method_ok(prim, method)) {
 		list_methods(list, sizeof list, prim);
 		die("%s:%ld: --method=%s: unknown method for %s (%s)", sc->file,
-		    lineno, rc_method_name(method), prims[prim].name, list);
+		    lineno, rc_method_name(method), prims[prim]->name, list);
 	}
 	in = *base;
 	for (k = 1; k < n; k++) {
@@ -621,15 +621,15 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 	if (sc->dim && ex.dim != sc->dim)
 		die("%s:%ld: a %dD %s in a %dD scene (every primitive has the "
 		    "dimension of the first)", sc->file, lineno, ex.dim,
-		    prims[prim].name, sc->dim);
+		    prims[prim]->name, sc->dim);
 	sc->dim = ex.dim;
 	/* the kernel's own checks, once, on a probe ray (a degenerate
 	   triangle is refused here, not at every ray) */
-	if (prims[prim].degenerate && prims[prim].kernel(&probe, &ex.g,
+	if (prims[prim]->degenerate && prims[prim]->kernel(&probe, &ex.g,
 	    RC_NEED_HIT, RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
 		die("%s:%ld: %.80s: %s", sc->file, lineno,
-		    in.pv[param_index(prim, prims[prim].degenerate_param)].word,
-		    prims[prim].degenerate);
+		    in.pv[param_index(prim, prims[prim]->degenerate_param)].word,
+		    prims[prim]->degenerate);
 	sp = new_prim(sc, sc->file, lineno);
 	memset(sp, 0, sizeof *sp);
 	sp->prim = prim;
@@ -1089,7 +1089,7 @@ static int
 run_kernel(const struct sprim *sp, const rc_ray *ray, unsigned need,
     int method, rc_result *res)
 {
-	return prims[sp->prim].kernel(ray, &sp->g, need, method, res);
+	return prims[sp->prim]->kernel(ray, &sp->g, need, method, res);
 }
 
 struct ctx {
@@ -1116,7 +1116,7 @@ test_prim(struct ctx *cx, int i)
 	st = run_kernel(sp, cx->ray, cx->need, cx->method, &res);
 	if (st != RC_OK)
 		die("%s:%ld: %s: %s", cx->sc->file, sp->line,
-		    prims[sp->prim].name, rc_strerror(st));
+		    prims[sp->prim]->name, rc_strerror(st));
 	/* 1 + the number of intersections (--all) */
 	if (an->was_tested)
 		an->was_tested[i] =
@@ -1372,7 +1372,7 @@ make_ex(const struct sprim *sp, const rc_ray *ray, int method,
 	ex->g = sp->g;
 	st = run_kernel(sp, ray, RC_NEED_EVERYTHING, method, &ex->res);
 	if (st != RC_OK)
-		die("%s:%ld: %s: %s", sc->file, sp->line, prims[sp->prim].name,
+		die("%s:%ld: %s: %s", sc->file, sp->line, prims[sp->prim]->name,
 		    rc_strerror(st));
 }
 
@@ -1385,7 +1385,7 @@ json_who(struct jw *w, const struct scene *sc, const struct sprim *sp)
 		jw_str(w, "name", name_of(sc, sp));
 	else
 		jw_null(w, "name");
-	jw_str(w, "primitive", prims[sp->prim].name);
+	jw_str(w, "primitive", prims[sp->prim]->name);
 }
 
 static void
@@ -1431,7 +1431,7 @@ json_answer(struct jw *w, const struct scene *sc, const struct answer *an,
 		jw_num(w, "t", h->t);
 		json_vec(w, "point", h->point, ray->dim);
 		json_vec(w, "normal", h->normal, ray->dim);
-		if (prims[ex.prim].flags & PD_BARY)
+		if (prims[ex.prim]->flags & PD_BARY)
 			json_vec(w, "barycentric", h->bary, 3);
 		jw_close(w);
 	} else
@@ -1645,7 +1645,7 @@ list_each(const struct scene *sc, const struct answer *an, enum query q,
 			continue;
 		f = fate_of(sc, an, q, ray, method, i, &x);
 		show_who(sc, sp);
-		out_f(": %s: %s", prims[sp->prim].name, f < F_MISSED ?
+		out_f(": %s: %s", prims[sp->prim]->name, f < F_MISSED ?
 		    "tested: " : "");
 		fate_words(f, x, q, ray, an->best_t);
 		out_s("\n");
@@ -1747,7 +1747,7 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 
 			out_f("  t = %g  at %v  ", s->h.t, s->h.point);
 			show_who(sc, &sc->p[s->prim]);
-			out_f(" %s", prims[sc->p[s->prim].prim].name);
+			out_f(" %s", prims[sc->p[s->prim].prim]->name);
 			if (!s->h.front && interval_set(ray)) {
 				out_s("  (outside ");
 				show_interval(ray);
@@ -1774,8 +1774,8 @@ show_scene_text(const struct scene *sc, const struct answer *an,
 		out_s("nearest hit: ");
 		show_who(sc, &sc->p[an->best]);
 		out_f(" %s at t = %g, point %v, normal %v",
-		    prims[ex.prim].name, h->t, h->point, h->normal);
-		if (prims[ex.prim].flags & PD_BARY)
+		    prims[ex.prim]->name, h->t, h->point, h->normal);
+		if (prims[ex.prim]->flags & PD_BARY)
 			out_f(", λ = (%g, %g, %g)", h->bary[0], h->bary[1],
 			    h->bary[2]);
 		out_s("\n");
@@ -1811,7 +1811,7 @@ brief_nearest(const struct scene *sc, const struct answer *an,
 	    method, &res);
 	if (st != RC_OK)
 		die("%s:%ld: %s: %s", sc->file, sc->p[an->best].line,
-		    prims[sc->p[an->best].prim].name, rc_strerror(st));
+		    prims[sc->p[an->best].prim]->name, rc_strerror(st));
 	brief_hit(sc, &res.hits[res.nearest], an->best, ray->dim);
 }
 

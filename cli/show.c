@@ -404,7 +404,7 @@ normals(const struct exercise *ex, int step, const char *formula,
 		out_f("     n̂%s = ", r->nhits > 1 ? sub[i] : "");
 		/* a sphere's (p - c)/r has an exact value: shown rounded, as
 		   p is (the other primitives' normals are the library's) */
-		if (xround && (prims[ex->prim].flags & PD_EXACT_NORMAL) &&
+		if (xround && (prims[ex->prim]->flags & PD_EXACT_NORMAL) &&
 		    XH(i, t) != NULL &&
 		    exact_sphere_normal(ex, X, i, n) == 0)
 			xvec(n, r->hits[i].normal);
@@ -1607,7 +1607,7 @@ int
 show_text(const struct exercise *ex, const struct opts *op, struct exact *x)
 {
 	exact_setup(ex, op, x);
-	prims[tx.prim].text(&tx, op);
+	prims[tx.prim]->text(&tx, op);
 	return exercise_hit(&tx);
 }
 
@@ -1621,7 +1621,7 @@ brief_typed(const struct exercise *ex)
 {
 	int i, k = ex->res.nearest;
 
-	if (prims[ex->prim].kernel == NULL) {
+	if (prims[ex->prim]->kernel == NULL) {
 		for (i = 0; i < 3; i++) {
 			out_s(i ? " " : "");
 			xd(&X->bary[i], ex->bres.lambda[i]);
@@ -1654,7 +1654,7 @@ show_brief(const struct exercise *ex, const struct opts *op, struct exact *x,
 	if (typed)
 		printed = brief_typed(&tx);
 	else
-		printed = prims[ex->prim].brief(ex, op->digits);
+		printed = prims[ex->prim]->brief(ex, op->digits);
 	if (hit)
 		*hit = exercise_hit(&tx);
 	return printed;

@@ -1519,18 +1519,18 @@ static void
 legend(const struct svg *sv, struct svg *tmp0, double *y)
 {
 	const struct exercise *ex = sv->ex;
-	const struct pdef *pd = prims[ex->prim].params;
+	const struct pdef *pd = prims[ex->prim]->params;
 	struct svg *tmp = tmp0;
 	int i;
 
 	sv_f(tmp, "<text x=\"8\" y=\"%c\" font-weight=\"bold\">raycalc %e",
-	    *y, prims[ex->prim].name);
+	    *y, prims[ex->prim]->name);
 	for (i = 0; pd[i].name; i++)
 		if (ex->input.pv[i].word)
 			sv_f(tmp, " %e", ex->input.pv[i].word);
 	sv_f(tmp, "</text>\n");
 	*y += 18;
-	if (prims[ex->prim].kernel == NULL)	/* no ray: barycentric */
+	if (prims[ex->prim]->kernel == NULL)	/* no ray: barycentric */
 		sv_f(tmp, "<text x=\"8\" y=\"%c\">%s: %s1 = %a, %s2 = %a, "
 		    "%s3 = %a</text>\n", *y, ex->bres.inside ? "inside" :
 		    "outside", sv->ascii ? "l" : "\xce\xbb", ex->bres.lambda[0],
@@ -1549,7 +1549,7 @@ legend(const struct svg *sv, struct svg *tmp0, double *y)
 		    ex->res.nhits ? "no intersection with t in the ray's "
 		    "interval" : "the line does not meet the primitive");
 	*y += 18;
-	if (prims[ex->prim].kernel != NULL) {
+	if (prims[ex->prim]->kernel != NULL) {
 		sv_f(tmp, "<text x=\"8\" y=\"%c\" font-size=\"10\" "
 		    "fill=\"#555\">red: the ray, dashed outside [tmin, tmax] "
 		    "(behind o); blue: hits (hollow: not counted); green: "
@@ -1575,7 +1575,7 @@ svg_emit(const struct exercise *ex, const struct opts *op, FILE *fp)
 	sv.ex = ex;
 	sv.ascii = op->ascii;
 	sv.digits = op->digits;
-	prims[ex->prim].svg(ex, &sv);
+	prims[ex->prim]->svg(ex, &sv);
 	/* the legend last: the drawing's notes go into it */
 	memset(&leg, 0, sizeof leg);
 	leg.ex = ex;
@@ -1610,7 +1610,7 @@ svg_write(const struct exercise *ex, const struct opts *op, const char *path,
 	int fd, e;
 
 	assert(path && *path);
-	assert(prims[ex->prim].svg != NULL);
+	assert(prims[ex->prim]->svg != NULL);
 	if (strcmp(path, "-") == 0) {
 		if (svg_emit(ex, op, stdout) != 0)
 			return cli_fail(err, n, "--svg=-: out of memory");

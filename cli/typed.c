@@ -251,8 +251,8 @@ typed_ray(const struct exercise *ex, const struct exact *X,
 		if (!X->hits_paired) {
 			memset(h->normal, 0, sizeof h->normal);
 			h->part = RC_PART_SURFACE;
-			if (prims[ex->prim].typed_normal)
-				prims[ex->prim].typed_normal(ex, X, i, h);
+			if (prims[ex->prim]->typed_normal)
+				prims[ex->prim]->typed_normal(ex, X, i, h);
 			h->t_err = (nextafter(fabs(h->t), INFINITY) -
 			    fabs(h->t)) / 2;
 		}
@@ -262,8 +262,8 @@ typed_ray(const struct exercise *ex, const struct exact *X,
 			r->nearest = i;
 		}
 	}
-	if (prims[ex->prim].typed_steps)
-		prims[ex->prim].typed_steps(ex, X, r);
+	if (prims[ex->prim]->typed_steps)
+		prims[ex->prim]->typed_steps(ex, X, r);
 	/* the doubles' signs against their robust verdict: the typed
 	   signs and verdict are one exact computation */
 	r->flags &= ~(unsigned)RC_FLAG_DISAGREE;
@@ -283,7 +283,7 @@ typed_exercise(const struct exercise *ex, const struct exact *X,
 	*t = *ex;
 	if (X == NULL || !X->ok)
 		return 0;
-	if (prims[ex->prim].kernel == NULL) {
+	if (prims[ex->prim]->kernel == NULL) {
 		t->bres.inside = X->inside;
 		for (i = 0; i < 3; i++)
 			(void)typed_round(&X->bary[i], &t->bres.lambda[i]);

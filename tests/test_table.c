@@ -90,7 +90,7 @@ check_rows(void)
 	int p, i, j;
 
 	for (p = 0; p < RC_NPRIM; p++) {
-		const struct prim_desc *pr = &prims[p];
+		const struct prim_desc *pr = prims[p];
 		const char *nm = pr->name ? pr->name : "(unnamed)";
 		int ray = pr->kernel != NULL, np = 0, found = 0;
 
@@ -204,7 +204,7 @@ check_help(const char *raycalc)
 	m = help_entry(help, "--method=M", &mlen);
 	CHECK("help-0", "--help has a --method=M entry", m != NULL);
 	for (p = 0; p < RC_NPRIM; p++) {
-		const struct prim_desc *pr = &prims[p];
+		const struct prim_desc *pr = prims[p];
 
 		e = help_entry(help, pr->name, &len);
 		snprintf(id, sizeof id, "help-%d", ++k);
@@ -294,7 +294,7 @@ check_man(const char *path)
 	desc = man_part(man, ".Sh", "DESCRIPTION", sec_end + 1, &dlen);
 	CHECK("man-0", "the man page has DESCRIPTION", desc != NULL);
 	for (p = 0; p < RC_NPRIM; p++) {
-		const struct prim_desc *pr = &prims[p];
+		const struct prim_desc *pr = prims[p];
 
 		sec = man_part(man, ".Ss", pr->name, sec_end, &len);
 		snprintf(id, sizeof id, "man-%d", ++k);
@@ -336,9 +336,9 @@ check_man(const char *path)
 			snprintf(id, sizeof id, "man-m%d.%d", i, p + 1);
 			snprintf(what, sizeof what, "the man page's %s %s %s",
 			    rc_method_name(i), method_ok(p, i) ? "names" :
-			    "does not name", prims[p].name);
+			    "does not name", prims[p]->name);
 			CHECK(id, what, method_ok(p, i) ==
-			    word_in(it, len, prims[p].name, 1));
+			    word_in(it, len, prims[p]->name, 1));
 		}
 	}
 	free(man);

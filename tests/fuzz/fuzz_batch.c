@@ -96,7 +96,7 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 			    sizeof err);
 			show_json(&ex, &op, X);
 		}
-		else if (!prims[prim].brief(&ex, op.digits))
+		else if (!prims[prim]->brief(&ex, op.digits))
 			out_raw("miss\n", 5);
 	}
 	reader_close(&rd);
