@@ -26,10 +26,10 @@
  * Time: ns of the thread's CPU time per call (time slices given to other
  * programs do not count), the median of 15 batches of 5e4 calls (5 of 1e4
  * with --quick) over the family's first NTIME cases.  Every batch visits them
- * in the order of one precomputed stream of NSTREAM random indices
+ * in the order of one precomputed stream of BENCH_NSTREAM random indices
  * (concatenated random permutations, seeded apart from the cases), so
  * the branch predictor cannot learn the hit/miss pattern as it would a
- * short cycle.  Each result goes to a volatile sink; the kernels, the
+ * short cycle.  Each result goes to a volatile bench_sink; the kernels, the
  * library's and bare's alike, are called through pointers the compiler
  * cannot see through, so none is inlined into its loop.  The same loop
  * without the call (same stream, same data) is timed in every repetition
@@ -62,51 +62,18 @@
 #include "jw.h"
 #include "ref.h"
 #include "prim.h"
+#include "bench.h"
 
 #define ULP_CAP 0x1p53		/* an error of 2^53 ulp leaves no digit */
 #define NTIME 512		/* the cases a timing batch visits */
-#define NSTREAM 65536		/* random indices into them, walked in turn */
 #define STREAM_SEED 0x5ca7	/* not a family's (prim * 100 + fam + 1) */
 #define NX 16			/* doubles per flattened case: o, d, the rest */
 
 /* ------------------------------------------------------------------ */
 /* Cases and families */
 
-struct bcase {
-	rc_ray ray;
-	rc_geom g;
-};
 
-/* bare's functions (below): o, d, g the primitive's numbers, out its
-   answer; the return value is the sink */
-typedef double bare_fn(const double *o, const double *d, const double *g,
-    double *out);
-struct rans;
-enum { N_HIT, N_T, N_EVERY, NNEED };
-
-/*
- * A primitive's bench hooks, reached through its row of the table
- * (prims[]->bench): its families, the generator of a family's cases,
- * its numbers flattened for bare (after o and d), bare at each need, the
- * timed loop through the library, the high-precision reference, and
- * its words in %a for a report.
- */
-struct bench_prim {
-	const int *fams;	/* enum fam, -1 terminated */
-	void	(*gen)(int fam, int k, struct bcase *bc);
-	void	(*flatten)(const rc_geom *g, double *x);
-	bare_fn *bare[NNEED];
-	double	(*api)(const struct bcase *cs, long n, unsigned need, int m);
-	void	(*reference)(const struct bcase *bc, struct rans *ra);
-	int	(*words)(const rc_geom *g, char *b, size_t n);
-};
-
-enum fam {
-	F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY, F_GRAZING, F_ZERODIR,
-	F_EDGES, F_VERTICES, F_NEEDLE, F_CAPPED, F_OPEN, F_NFAM
-};
-
-static const char *const fam_names[F_NFAM] = {
+const char *const bench_fam_names[F_NFAM] = {
 	"well", "far", "surface", "huge", "tiny", "grazing", "zerodir",
 	"edges", "vertices", "needle", "capped", "open"
 };
@@ -122,10 +89,6 @@ static const int fams_box[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
 	F_GRAZING, F_ZERODIR, -1 };
 static const int fams_cylinder[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE,
 	F_TINY, F_GRAZING, F_ZERODIR, F_CAPPED, F_OPEN, -1 };
-static const int fams_disk[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
-	F_GRAZING, F_ZERODIR, -1 };
-static const int fams_quad[] = { F_WELL, F_FAR, F_HUGE, F_TINY, F_GRAZING,
-	F_EDGES, F_VERTICES, F_ZERODIR, -1 };
 
 /* The benchmarked primitives (those of the table with bench hooks), in
    the table's order, which the output lists them in: bench_main fills it. */
@@ -145,8 +108,8 @@ graze_s(int k)
 	return k & 1 ? 1 + e : 1 - e;
 }
 
-static void
-mkray(rc_ray *ray, const double o[3], const double d[3])
+void
+bench_mkray(rc_ray *ray, const double o[3], const double d[3])
 {
 	memset(ray, 0, sizeof *ray);
 	memcpy(ray->o, o, sizeof ray->o);
@@ -261,7 +224,7 @@ gen_sphere(int fam, int k, struct bcase *bc)
 		base_sphere(ref_pick_s(k), o, d, c, &r);
 		break;
 	}
-	mkray(&bc->ray, o, d);
+	bench_mkray(&bc->ray, o, d);
 	memcpy(bc->g.sphere.c, c, sizeof bc->g.sphere.c);
 	bc->g.sphere.r = r;
 }
@@ -334,7 +297,7 @@ gen_plane(int fam, int k, struct bcase *bc)
 		D += p[i] * n[i];
 	if (fam == F_SURFACE && k % 3 == 1)
 		D = nextafter(D, k % 2 ? INFINITY : -INFINITY);
-	mkray(&bc->ray, o, d);
+	bench_mkray(&bc->ray, o, d);
 	memset(&bc->g.plane, 0, sizeof bc->g.plane);
 	memcpy(bc->g.plane.n, n, sizeof bc->g.plane.n);
 	bc->g.plane.D = D;
@@ -445,100 +408,10 @@ gen_triangle(int fam, int k, struct bcase *bc)
 		ref_scale3(C, sc);
 		ref_scale3(o, sc);
 	}
-	mkray(&bc->ray, o, d);
+	bench_mkray(&bc->ray, o, d);
 	memcpy(bc->g.tri.A, A, sizeof A);
 	memcpy(bc->g.tri.B, B, sizeof B);
 	memcpy(bc->g.tri.C, C, sizeof C);
-}
-
-/*
- * The quad: Q within [-1, 1]^3, u and v unit with |u x v| > 0.3 (well
- * conditioned), P = Q + alpha u + beta v with alpha, beta in [0, 1]
- * (every third case in [-0.2, 1.2]: a third of them outside), the ray
- * from a point L away towards P as the triangle's; the stiff families
- * as the triangle's: far (the quad at 1e6, or the origin 1e4..1e9
- * away), huge and tiny (everything times 1e200, 1e-200), grazing (the
- * ray within 1e-2..1e-12 of the plane), edges (alpha or beta 0 or 1),
- * vertices (a corner), zerodir (an axis-parallel ray, the quad in the
- * plane z = 1/2 for odd k).
- */
-static void
-gen_quad(int fam, int k, struct bcase *bc)
-{
-	double Q[3], u[3], v[3], P[3], o[3], d[3], nn[3], dir[3];
-	double al = ref_urand(), be = ref_urand(), L = ref_urange(1, 10);
-	double c0 = ref_urange(0.3, 1);
-	int i;
-
-	for (i = 0; i < 3; i++)
-		Q[i] = ref_urange(-1, 1);
-	do {
-		ref_unitvec(u);
-		ref_unitvec(v);
-		ref_cross(u, v, nn);
-	} while (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2] < 0.09);
-	if (k % 3 == 2) {	/* outside, some of them */
-		al = ref_urange(-0.2, 1.2);
-		be = ref_urange(-0.2, 1.2);
-	}
-	if (fam == F_ZERODIR && k % 2) {	/* the quad in z = 1/2 */
-		Q[2] = 0.5;
-		u[2] = v[2] = 0;
-		ref_normalize(u);
-		ref_normalize(v);
-		ref_cross(u, v, nn);
-		if (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2] < 0.09) {
-			ref_set3(u, 1, 0, 0);
-			ref_set3(v, 0.6, 0.8, 0);
-		}
-	}
-	if (fam == F_FAR && k % 2 == 0)
-		for (i = 0; i < 3; i++)
-			Q[i] += 1e6;
-	if (fam == F_EDGES) {
-		if (k % 2)
-			al = (k / 2) % 2;
-		else
-			be = (k / 2) % 2;
-	} else if (fam == F_VERTICES) {
-		al = k % 2;
-		be = (k / 2) % 2;
-	}
-	for (i = 0; i < 3; i++)
-		P[i] = Q[i] + al * u[i] + be * v[i];
-	ref_cross(u, v, nn);
-	ref_normalize(nn);
-	ref_unitvec(dir);
-	if (k & 1)
-		c0 = -c0;
-	if (fam == F_GRAZING)
-		c0 = (k & 1 ? -1 : 1) * pow(10, -ref_urange(2, 12));
-	if (fam == F_FAR)
-		L = k % 2 ? 1e4 * ref_urange(1, 10) : pow(10, ref_urange(6, 9));
-	for (i = 0; i < 3; i++)
-		o[i] = P[i] + L * (c0 * nn[i] + (1 - fabs(c0)) * dir[i]);
-	if (fam == F_ZERODIR) {
-		int ax = k % 2 ? 2 : (k / 2) % 3;
-		memcpy(o, P, sizeof o);
-		o[ax] -= (k & 4 ? -1 : 1) * L;
-	}
-	for (i = 0; i < 3; i++)
-		d[i] = P[i] - o[i];
-	if (fam == F_ZERODIR)
-		for (i = 0; i < 3; i++)
-			if (d[i] == 0)
-				d[i] = k & 8 ? -0.0 : 0.0;
-	if (fam == F_HUGE || fam == F_TINY) {
-		double sc = fam == F_HUGE ? 1e200 : 1e-200;
-		ref_scale3(Q, sc);
-		ref_scale3(u, sc);
-		ref_scale3(v, sc);
-		ref_scale3(o, sc);
-	}
-	mkray(&bc->ray, o, d);
-	memcpy(bc->g.quad.Q, Q, sizeof Q);
-	memcpy(bc->g.quad.u, u, sizeof u);
-	memcpy(bc->g.quad.v, v, sizeof v);
 }
 
 static void
@@ -597,7 +470,7 @@ gen_box(int fam, int k, struct bcase *bc)
 	ref_scale3(mn, s);
 	ref_scale3(mx, s);
 	ref_scale3(o, s);
-	mkray(&bc->ray, o, d);
+	bench_mkray(&bc->ray, o, d);
 	memcpy(bc->g.box.min, mn, sizeof mn);
 	memcpy(bc->g.box.max, mx, sizeof mx);
 }
@@ -694,7 +567,7 @@ gen_cylinder(int fam, int k, struct bcase *bc)
 		ref_aim_cylinder(ref_pick_s(k), 1, 0, o, d, c, w, &r);
 		break;
 	}
-	mkray(&bc->ray, o, d);
+	bench_mkray(&bc->ray, o, d);
 	memcpy(bc->g.cyl.c, c, sizeof c);
 	memcpy(bc->g.cyl.axis, w, sizeof w);
 	bc->g.cyl.r = r;
@@ -749,14 +622,6 @@ flat_triangle(const rc_geom *g, double *x)
 }
 
 static void
-flat_quad(const rc_geom *g, double *x)
-{
-	memcpy(x, g->quad.Q, 3 * sizeof *x);
-	memcpy(x + 3, g->quad.u, 3 * sizeof *x);
-	memcpy(x + 6, g->quad.v, 3 * sizeof *x);
-}
-
-static void
 flat_box(const rc_geom *g, double *x)
 {
 	memcpy(x, g->box.min, 3 * sizeof *x);
@@ -785,28 +650,6 @@ flat_cylinder(const rc_geom *g, double *x)
  * each (entry then exit; BARE_OUT doubles).
  */
 #define BARE_OUT 12
-/* The helpers are inlined into each bare function, as one would write
-   them by hand: the floor pays no call but its own. */
-#if defined(__GNUC__)
-#define BARE_INLINE static inline __attribute__((always_inline))
-#else
-#define BARE_INLINE static inline
-#endif
-
-BARE_INLINE double
-dot3(const double *a, const double *b)
-{
-	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-BARE_INLINE void
-cross3(const double *a, const double *b, double *r)
-{
-	r[0] = a[1] * b[2] - a[2] * b[1];
-	r[1] = a[2] * b[0] - a[0] * b[2];
-	r[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 /* The nearest root >= 0 of a t^2 + b t + c (a > 0), the notes' roots
    (-b -+ sqrt(disc)) / 2a, or -1. */
 BARE_INLINE double
@@ -830,16 +673,6 @@ BARE_INLINE int
 quad_hit(double a, double b, double c)
 {
 	return b * b - 4 * a * c >= 0 && (b <= 0 || c <= 0);
-}
-
-/* The three points of a hit that everything asks for besides t. */
-BARE_INLINE void
-put_point(const double *o, const double *d, double t, double *out)
-{
-	int i;
-
-	for (i = 0; i < 3; i++)
-		out[i] = o[i] + t * d[i];
 }
 
 /* sphere: g = c, r.  a = d.d, b = 2 d.(o - c), c = |o - c|^2 - r^2 */
@@ -1021,73 +854,6 @@ bare_tri_all(const double *o, const double *d, const double *g, double *out)
 		len = sqrt(dot3(N, N));
 		for (i = 0; i < 3; i++)
 			out[3 + i] = N[i] / len;
-	}
-	return t;
-}
-
-/*
- * quad: g = Q, u, v.  Ray Tracing: The Next Week's method: n = u x v,
- * t = (n.Q - n.o)/(n.d), p = o + t d, q = p - Q, w = n/(n.n),
- * alpha = w.(q x v), beta = w.(u x q), both in [0, 1].  n is left for
- * the normal.
- */
-BARE_INLINE double
-quad_t(const double *o, const double *d, const double *g, double *n)
-{
-	const double *Q = g, *u = g + 3, *v = g + 6;
-	double p[3], q[3], c[3], den, t, nn, a, b;
-	int i;
-
-	cross3(u, v, n);
-	den = dot3(n, d);
-	if (den == 0)
-		return -1;
-	t = (dot3(n, Q) - dot3(n, o)) / den;
-	if (!(t >= 0))
-		return -1;
-	put_point(o, d, t, p);
-	for (i = 0; i < 3; i++)
-		q[i] = p[i] - Q[i];
-	nn = dot3(n, n);
-	cross3(q, v, c);
-	a = dot3(n, c) / nn;
-	cross3(u, q, c);
-	b = dot3(n, c) / nn;
-	if (!(a >= 0 && a <= 1 && b >= 0 && b <= 1))
-		return -1;
-	return t;
-}
-
-static double
-bare_quad_hit(const double *o, const double *d, const double *g, double *out)
-{
-	double n[3];
-
-	(void)out;
-	return quad_t(o, d, g, n) >= 0;
-}
-
-static double
-bare_quad_t(const double *o, const double *d, const double *g, double *out)
-{
-	double n[3];
-
-	(void)out;
-	return quad_t(o, d, g, n);
-}
-
-static double
-bare_quad_all(const double *o, const double *d, const double *g,
-    double *out)
-{
-	double n[3], t = quad_t(o, d, g, n), len;
-	int i;
-
-	if (t >= 0) {
-		put_point(o, d, t, out);
-		len = sqrt(dot3(n, n));
-		for (i = 0; i < 3; i++)
-			out[3 + i] = n[i] / len;
 	}
 	return t;
 }
@@ -1298,12 +1064,12 @@ call(int prim, const struct bcase *bc, unsigned need, int method,
 /* ------------------------------------------------------------------ */
 /* The order of visits */
 
-static uint16_t stream[NSTREAM];
+uint16_t bench_stream[BENCH_NSTREAM];
 
 /*
  * Concatenated random permutations of the NTIME timed cases: each case is
  * visited equally often (so the mix of hits and misses is the family's),
- * and the hit/miss pattern repeats only after NSTREAM calls, far more
+ * and the hit/miss pattern repeats only after BENCH_NSTREAM calls, far more
  * than a branch predictor can hold.
  */
 static void
@@ -1313,8 +1079,8 @@ make_stream(void)
 	uint16_t u, *p;
 
 	ref_seed(STREAM_SEED);
-	for (b = 0; b < NSTREAM; b += NTIME) {
-		p = stream + b;
+	for (b = 0; b < BENCH_NSTREAM; b += NTIME) {
+		p = bench_stream + b;
 		for (i = 0; i < NTIME; i++)
 			p[i] = (uint16_t)i;
 		for (i = NTIME - 1; i > 0; i--) {
@@ -1329,7 +1095,7 @@ make_stream(void)
 /* ------------------------------------------------------------------ */
 /* Timing */
 
-static volatile double sink;
+volatile double bench_sink;
 
 /*
  * The thread's CPU time: on a machine shared with other work, the time
@@ -1344,8 +1110,8 @@ static volatile double sink;
 #define BENCH_CLOCK_NAME "wall clock"
 #endif
 
-static double
-now_ns(void)
+double
+bench_now_ns(void)
 {
 	struct timespec ts;
 
@@ -1363,8 +1129,6 @@ typedef int box_api(const rc_ray *, const rc_box *, unsigned, int,
     rc_result *);
 typedef int cylinder_api(const rc_ray *, const rc_cylinder *, unsigned, int,
     rc_result *);
-typedef int quad_api(const rc_ray *, const rc_parallelogram *, unsigned, int,
-    rc_result *);
 
 /*
  * Every timed call goes through one of these: a volatile pointer is read
@@ -1376,43 +1140,23 @@ static plane_api *volatile vp_plane = rc_ray_plane;
 static triangle_api *volatile vp_triangle = rc_ray_triangle;
 static box_api *volatile vp_box = rc_ray_box;
 static cylinder_api *volatile vp_cylinder = rc_ray_cylinder;
-static quad_api *volatile vp_quad = rc_ray_quad;
 static bare_fn *volatile bare_ptr;
 
 /*
  * One timed loop per primitive (each its bench hook's api), so that no
- * dispatch is timed.  The sink reads what the need returns, as bare's
+ * dispatch is timed.  The bench_sink reads what the need returns, as bare's
  * functions return it: the verdict alone for need=hit (one int, as bare's
  * hit returns one value), else hits[0].t, which a miss leaves unwritten
  * (res starts zeroed), and the verdict.  Two loops, so that the choice is
  * not made in the timed one.
  */
-#define API_LOOP(F, G) \
-	rc_result res; \
-	double t0; \
-	long i; \
-	memset(&res, 0, sizeof res); \
-	t0 = now_ns(); \
-	if (need == RC_NEED_HIT) \
-		for (i = 0; i < n; i++) { \
-			const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
-			(void)F(&bc->ray, &bc->g.G, need, m, &res); \
-			sink = (double)res.hit; \
-		} \
-	else \
-		for (i = 0; i < n; i++) { \
-			const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]]; \
-			(void)F(&bc->ray, &bc->g.G, need, m, &res); \
-			sink = res.hits[0].t + (double)res.hit; \
-		} \
-	return (now_ns() - t0) / (double)n
 
 static double
 api_sphere(const struct bcase *cs, long n, unsigned need, int m)
 {
 	sphere_api *f = vp_sphere;
 
-	API_LOOP(f, sphere);
+	BENCH_API_LOOP(f, sphere);
 }
 
 static double
@@ -1420,7 +1164,7 @@ api_plane(const struct bcase *cs, long n, unsigned need, int m)
 {
 	plane_api *f = vp_plane;
 
-	API_LOOP(f, plane);
+	BENCH_API_LOOP(f, plane);
 }
 
 static double
@@ -1428,15 +1172,7 @@ api_triangle(const struct bcase *cs, long n, unsigned need, int m)
 {
 	triangle_api *f = vp_triangle;
 
-	API_LOOP(f, tri);
-}
-
-static double
-api_quad(const struct bcase *cs, long n, unsigned need, int m)
-{
-	quad_api *f = vp_quad;
-
-	API_LOOP(f, quad);
+	BENCH_API_LOOP(f, tri);
 }
 
 static double
@@ -1444,7 +1180,7 @@ api_box(const struct bcase *cs, long n, unsigned need, int m)
 {
 	box_api *f = vp_box;
 
-	API_LOOP(f, box);
+	BENCH_API_LOOP(f, box);
 }
 
 static double
@@ -1452,7 +1188,7 @@ api_cylinder(const struct bcase *cs, long n, unsigned need, int m)
 {
 	cylinder_api *f = vp_cylinder;
 
-	API_LOOP(f, cyl);
+	BENCH_API_LOOP(f, cyl);
 }
 
 static double
@@ -1464,32 +1200,32 @@ bare_batch(bare_fn *fn, const struct flat *fx, long n)
 
 	bare_ptr = fn;
 	f = bare_ptr;
-	t0 = now_ns();
+	t0 = bench_now_ns();
 	for (i = 0; i < n; i++) {
-		const double *x = fx[stream[i & (NSTREAM - 1)]].x;
-		sink = f(x, x + 3, x + 6, out);
+		const double *x = fx[bench_stream[i & (BENCH_NSTREAM - 1)]].x;
+		bench_sink = f(x, x + 3, x + 6, out);
 	}
-	return (now_ns() - t0) / (double)n;
+	return (bench_now_ns() - t0) / (double)n;
 }
 
 /* The loop alone: the same stream, the same data, no call. */
 static double
 empty_batch(int bare, const struct bcase *cs, const struct flat *fx, long n)
 {
-	double t0 = now_ns();
+	double t0 = bench_now_ns();
 	long i;
 
 	if (bare)
 		for (i = 0; i < n; i++) {
-			const double *x = fx[stream[i & (NSTREAM - 1)]].x;
-			sink = x[0] + x[3];
+			const double *x = fx[bench_stream[i & (BENCH_NSTREAM - 1)]].x;
+			bench_sink = x[0] + x[3];
 		}
 	else
 		for (i = 0; i < n; i++) {
-			const struct bcase *bc = &cs[stream[i & (NSTREAM - 1)]];
-			sink = bc->ray.o[0] + bc->ray.d[0];
+			const struct bcase *bc = &cs[bench_stream[i & (BENCH_NSTREAM - 1)]];
+			bench_sink = bc->ray.o[0] + bc->ray.d[0];
 		}
-	return (now_ns() - t0) / (double)n;
+	return (bench_now_ns() - t0) / (double)n;
 }
 
 static int
@@ -1529,13 +1265,6 @@ struct row {
 	double fallback;	/* stable: the fraction of the family's cases
 				   with RC_FLAG_FALLBACK; -1 for the others */
 };
-
-#if REF_HAVE_Q
-struct rans {
-	int skip, hit;
-	ref_q t;		/* nearest front t when hit */
-};
-#endif
 
 /* One family's cases, as the library and as bare take them. */
 struct famdata {
@@ -1620,8 +1349,8 @@ fallback_rate(const struct row *rw, const struct famdata *fd)
 
 #if REF_HAVE_Q
 /* the nearest front root of an ascending list */
-static void
-front(const ref_q *tq, int n, struct rans *ra)
+void
+bench_front(const ref_q *tq, int n, struct rans *ra)
 {
 	int i;
 
@@ -1645,12 +1374,12 @@ ref_cyl(const struct bcase *bc, struct rans *ra)
 		ref_cylinder_finite(o, d, cy->c, cy->axis, cy->r, cy->h,
 		    cy->open, &f);
 		ra->skip = f.ill || f.overflow;
-		front(f.tq, f.n, ra);
+		bench_front(f.tq, f.n, ra);
 	} else {
 		ref_quad q;
 		ref_cylinder(o, d, cy->c, cy->axis, cy->r, &q);
 		ra->skip = q.ill_case || q.ill_t || q.overflow;
-		front(q.tq, q.parallel ? 0 : q.n, ra);
+		bench_front(q.tq, q.parallel ? 0 : q.n, ra);
 	}
 }
 
@@ -1661,7 +1390,7 @@ ref_sph(const struct bcase *bc, struct rans *ra)
 
 	ref_sphere(bc->ray.o, bc->ray.d, bc->g.sphere.c, bc->g.sphere.r, &q);
 	ra->skip = q.ill_case || q.ill_t || q.overflow;
-	front(q.tq, q.n, ra);
+	bench_front(q.tq, q.n, ra);
 }
 
 static void
@@ -1672,7 +1401,7 @@ ref_pl(const struct bcase *bc, struct rans *ra)
 	ref_plane(bc->ray.o, bc->ray.d, bc->g.plane.n, bc->g.plane.D, &p);
 	ra->skip = p.ill || (p.kase == 1 && p.overflow);
 	if (p.kase == 1)
-		front(&p.tq, 1, ra);
+		bench_front(&p.tq, 1, ra);
 	else if (p.kase == 3) {
 		ra->hit = 1;
 		ra->t = 0;
@@ -1701,69 +1430,7 @@ ref_tr(const struct bcase *bc, struct rans *ra)
 	ref_triangle(bc->ray.o, bc->ray.d, t->A, t->B, t->C, &r);
 	ra->skip = r.ill;
 	if (!r.parallel && r.inside)
-		front(&r.tq, 1, ra);
-}
-
-/*
- * The quad's reference in __float128 (113 bits): with a = Q - o (exact:
- * the bench's differences lose fewer than 60 bits), X = d.(a x u),
- * Y = d.(a x v), N = d.(u x v), num = a.(u x v), each a sum of
- * products of three doubles, within a relative 2^-105 or so of its
- * magnitudes; inside iff X, N - X, -Y, Y + N have no sign opposite to
- * N's (kernel's edge functions), t = num/N.  A case where one of them
- * is within 2^-90 of its magnitudes (a ray within rounding of an edge,
- * or of parallel) is ill-conditioned for the reference: skipped.
- */
-static void
-ref_qd(const struct bcase *bc, struct rans *ra)
-{
-	const double *o = bc->ray.o, *d = bc->ray.d;
-	const rc_parallelogram *g = &bc->g.quad;
-	ref_q a[3], X = 0, Y = 0, N = 0, num = 0, mX = 0, mY = 0, mN = 0, mn = 0;
-	ref_q e[4], tol = (ref_q)0x1p-90;
-	int i, sN, out = 0;
-
-	for (i = 0; i < 3; i++)
-		a[i] = (ref_q)g->Q[i] - (ref_q)o[i];
-	for (i = 0; i < 3; i++) {
-		int j = (i + 1) % 3, k = (i + 2) % 3;
-		ref_q xu = a[j] * g->u[k] - a[k] * g->u[j];
-		ref_q xv = a[j] * g->v[k] - a[k] * g->v[j];
-		ref_q nv = (ref_q)g->u[j] * g->v[k] - (ref_q)g->u[k] * g->v[j];
-		ref_q nm = ref_fabsq((ref_q)g->u[j] * g->v[k]) +
-		    ref_fabsq((ref_q)g->u[k] * g->v[j]);
-
-		X += d[i] * xu;
-		Y += d[i] * xv;
-		N += d[i] * nv;
-		num += a[i] * nv;
-		mX += ref_fabsq(d[i] * a[j] * g->u[k]) +
-		    ref_fabsq(d[i] * a[k] * g->u[j]);
-		mY += ref_fabsq(d[i] * a[j] * g->v[k]) +
-		    ref_fabsq(d[i] * a[k] * g->v[j]);
-		mN += ref_fabsq((ref_q)d[i]) * nm;
-		mn += ref_fabsq(a[i]) * nm;
-	}
-	e[0] = X;
-	e[1] = N - X;
-	e[2] = -Y;
-	e[3] = Y + N;
-	ra->skip = ref_fabsq(N) <= tol * mN || ref_fabsq(num) <= tol * mn;
-	if (ref_fabsq(e[0]) <= tol * (mX + mN) ||
-	    ref_fabsq(e[1]) <= tol * (mX + mN) ||
-	    ref_fabsq(e[2]) <= tol * (mY + mN) ||
-	    ref_fabsq(e[3]) <= tol * (mY + mN))
-		ra->skip = 1;
-	if (N == 0)
-		return;
-	sN = N > 0 ? 1 : -1;
-	for (i = 0; i < 4; i++)
-		out |= sN * e[i] < 0;
-	if (!out) {
-		ref_q t = num / N;
-
-		front(&t, 1, ra);
-	}
+		bench_front(&r.tq, 1, ra);
 }
 
 static void
@@ -1816,15 +1483,6 @@ words_triangle(const rc_geom *g, char *b, size_t n)
 	return snprintf(b, n, " A=%a,%a,%a B=%a,%a,%a C=%a,%a,%a",
 	    g->tri.A[0], g->tri.A[1], g->tri.A[2], g->tri.B[0], g->tri.B[1],
 	    g->tri.B[2], g->tri.C[0], g->tri.C[1], g->tri.C[2]);
-}
-
-static int
-words_quad(const rc_geom *g, char *b, size_t n)
-{
-	return snprintf(b, n, " Q=%a,%a,%a u=%a,%a,%a v=%a,%a,%a",
-	    g->quad.Q[0], g->quad.Q[1], g->quad.Q[2], g->quad.u[0],
-	    g->quad.u[1], g->quad.u[2], g->quad.v[0], g->quad.v[1],
-	    g->quad.v[2]);
 }
 
 static int
@@ -2268,7 +1926,7 @@ json_row(struct jw *w, const struct row *rw)
 	jw_open(w, NULL, '{');
 	jw_str(w, "primitive", prims[rw->prim]->name);
 	jw_str(w, "method", meth_name(rw->method));
-	jw_str(w, "family", fam_names[rw->fam]);
+	jw_str(w, "family", bench_fam_names[rw->fam]);
 	jw_str(w, "need", need_names[rw->need]);
 	jw_bool(w, "default", rw->method == RC_METHOD_STABLE);
 	jfmt(w, "ns_per_call", rw->tm.ns, 4);
@@ -2357,7 +2015,7 @@ print_json(const struct config *cf, const struct machine *mc,
 	jw_int(&w, "calls_per_batch", cf->calls);
 	jw_int(&w, "repetitions", cf->reps);
 	jw_str(&w, "order", "random");
-	jw_int(&w, "index_stream", NSTREAM);
+	jw_int(&w, "index_stream", BENCH_NSTREAM);
 	jw_int(&w, "timed_cases", NTIME);
 	jw_int(&w, "cases_per_family", cf->ncases);
 	jfmt(&w, "spread_median", smed, 2);
@@ -2409,7 +2067,7 @@ print_header(const struct config *cf, const struct machine *mc)
 	    "order (a stream of %d random indices over the family's first %d "
 	    "cases), so the branch predictor cannot learn the hit/miss "
 	    "pattern; spread = (max - min)/median of the batches\n",
-	    BENCH_CLOCK_NAME, cf->reps, cf->calls, NSTREAM, NTIME);
+	    BENCH_CLOCK_NAME, cf->reps, cf->calls, BENCH_NSTREAM, NTIME);
 	printf("need: hit = RC_NEED_HIT (the verdict), t = RC_NEED_T (the "
 	    "nearest front t), everything = RC_NEED_EVERYTHING; bare = the "
 	    "textbook formula as a plain function on double arrays, no "
@@ -2443,7 +2101,7 @@ print_row(const struct row *rw)
 	}
 	snprintf(sp, sizeof sp, "%s%%", fmt(b6, 100 * rw->tm.spread, 2));
 	printf("%-9s %-8s %-10s %8s %5s %6s %8s %8s %8s %5s %6s %8s %6d %5s\n",
-	    meth_name(rw->method), fam_names[rw->fam], need_names[rw->need],
+	    meth_name(rw->method), bench_fam_names[rw->fam], need_names[rw->need],
 	    fmt(b1, rw->tm.ns, 4), fmt(b2, rw->tm.loop, 2), sp,
 	    cell(b3, st, st->median), cell(b4, st, st->p99),
 	    cell(b5, st, st->max), w, nf, rw->fallback < 0 ? "-" :
@@ -2481,7 +2139,7 @@ print_prim(const struct run *R, int prim)
 		const struct row *rw = &R->rows[i];
 		if (rw->prim == prim && rw->method == RC_METHOD_STABLE &&
 		    rw->st.first[0])
-			printf("stable %s %s: %s %s\n", fam_names[rw->fam],
+			printf("stable %s %s: %s %s\n", bench_fam_names[rw->fam],
 			    need_names[rw->need], rw->st.first_u < 0 ?
 			    "wrong verdict:" : "worst t:", rw->st.first);
 	}
@@ -2683,7 +2341,7 @@ svg_point(FILE *fp, const struct panel *pn, const struct row *rw)
 		fprintf(fp, "<text x=\"%.1f\" y=\"%.1f\" font-size=\"8\" "
 		    "fill=\"%s\">%s/%s</text>\n", x + 5, y - 3, col,
 		    meth_name(rw->method), rw->need == N_T ?
-		    fam_names[rw->fam] : "everything");
+		    bench_fam_names[rw->fam] : "everything");
 }
 
 static void
@@ -2749,10 +2407,41 @@ static const char bench_usage[] =
     "random order, and the ratios of the times on the well family.\n"
     "  --quick           fewer, shorter batches and fewer cases\n"
     "  --json            one JSON document instead of the table\n"
-    "  --svg=FILE        also draw error against time into FILE\n"
-    "  --primitive=NAME  sphere, plane, triangle, box, cylinder, disk or\n"
-    "                    quad only\n"
-    "See BENCHMARK in raycalc(1).\n";
+    "  --svg=FILE        also draw error against time into FILE\n";
+
+/*
+ * The usage, with --primitive's names from the table (the primitives
+ * with a bench row), "a, b or c only", wrapped at 70 columns.
+ */
+static void
+bench_help(FILE *fp)
+{
+	const char *ind = "                    ";
+	size_t col;
+	int p, k = 0, n = 0;
+
+	fputs(bench_usage, fp);
+	for (p = 0; p < RC_NPRIM; p++)
+		n += prims[p]->bench != NULL;
+	col = (size_t)fprintf(fp, "  --primitive=NAME  ");
+	for (p = 0; p < RC_NPRIM; p++) {
+		char w[64];
+		size_t len;
+
+		if (!prims[p]->bench)
+			continue;
+		k++;
+		len = (size_t)snprintf(w, sizeof w, "%s%s", prims[p]->name,
+		    k == n ? " only" : k == n - 1 ? " or" : ",");
+		if (col > strlen(ind) && col + 1 + len > 70) {
+			fprintf(fp, "\n%s", ind);
+			col = strlen(ind);
+		} else if (col > strlen(ind))
+			col += (size_t)fprintf(fp, " ");
+		col += (size_t)fprintf(fp, "%s", w);
+	}
+	fputs("\nSee BENCHMARK in raycalc(1).\n", fp);
+}
 
 static int
 parse_args(int argc, char **argv, struct config *cf, const char **svg,
@@ -2779,7 +2468,7 @@ parse_args(int argc, char **argv, struct config *cf, const char **svg,
 				return 2;
 			}
 		} else if (strcmp(a, "--help") == 0) {
-			fputs(bench_usage, stdout);
+			bench_help(stdout);
 			return 0;
 		} else {
 			fprintf(stderr, "raycalc: bench: %s: unknown option "
@@ -2870,63 +2559,3 @@ const struct bench_prim bench_cylinder = {
 	api_cylinder, ref_cyl, words_cylinder
 };
 
-/*
- * The disk's row: its generator, bare and reference are in disk.c with
- * the rest of the disk; here the glue that needs bench.c's types.
- */
-static void
-gen_disk(int fam, int k, struct bcase *bc)
-{
-	disk_bench_gen(fam_names[fam], k, &bc->ray, &bc->g.disk);
-}
-
-static void
-flat_disk(const rc_geom *g, double *x)
-{
-	memcpy(x, g->disk.c, 3 * sizeof *x);
-	memcpy(x + 3, g->disk.n, 3 * sizeof *x);
-	x[6] = g->disk.r;
-}
-
-typedef int disk_api(const rc_ray *, const rc_disk *, unsigned, int,
-    rc_result *);
-static disk_api *volatile vp_disk = rc_ray_disk;
-
-static double
-api_disk(const struct bcase *cs, long n, unsigned need, int m)
-{
-	disk_api *f = vp_disk;
-
-	API_LOOP(f, disk);
-}
-
-static void
-ref_dk(const struct bcase *bc, struct rans *ra)
-{
-#if REF_HAVE_Q
-	ra->skip = disk_reference(&bc->ray, &bc->g.disk, &ra->hit, &ra->t);
-#else
-	(void)bc;
-	(void)ra;
-#endif
-}
-
-static int
-words_disk(const rc_geom *g, char *b, size_t n)
-{
-	return snprintf(b, n, " c=%a,%a,%a n=%a,%a,%a r=%a", g->disk.c[0],
-	    g->disk.c[1], g->disk.c[2], g->disk.n[0], g->disk.n[1],
-	    g->disk.n[2], g->disk.r);
-}
-
-const struct bench_prim bench_disk = {
-	fams_disk, gen_disk, flat_disk,
-	{ disk_bare_hit, disk_bare_t, disk_bare_all },
-	api_disk, ref_dk, words_disk
-};
-
-const struct bench_prim bench_quad = {
-	fams_quad, gen_quad, flat_quad,
-	{ bare_quad_hit, bare_quad_t, bare_quad_all },
-	api_quad, ref_qd, words_quad
-};

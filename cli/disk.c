@@ -20,6 +20,7 @@
 #include "out.h"
 #include "prim.h"
 #include "svg.h"
+#include "bench.h"
 
 static double
 dot(const double *a, const double *b)
@@ -493,9 +494,9 @@ svg_disk(const struct exercise *ex, struct svg *sv)
 
 /* ------------------------------------------------------------------ */
 /*
- * The bench (bench.c's bench_disk row calls these): the cases of each
- * family, bare (the notes' formulas as plain functions on g = c, n, r)
- * and the __float128 reference.
+ * The bench (bench.h): the cases of each family, bare (the notes'
+ * formulas as plain functions on g = c, n, r) and the __float128
+ * reference, and the row that hands them to bench.c.
  */
 
 /*
@@ -507,7 +508,7 @@ svg_disk(const struct exercise *ex, struct svg *sv)
  * alone); grazing: d nearly in the plane; zerodir: axis-aligned n and
  * d with zero components, small integers.
  */
-void
+static void
 disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk)
 {
 	double c[3], n[3], o[3], d[3], u[3], w[3], q[3], r, s, sc = 1;
@@ -583,7 +584,7 @@ bare_t(const double *o, const double *d, const double *g)
 	return s <= g[6] * g[6] ? t : -1;
 }
 
-double
+static double
 disk_bare_hit(const double *o, const double *d, const double *g,
     double *out)
 {
@@ -591,14 +592,14 @@ disk_bare_hit(const double *o, const double *d, const double *g,
 	return bare_t(o, d, g) >= 0;
 }
 
-double
+static double
 disk_bare_t(const double *o, const double *d, const double *g, double *out)
 {
 	(void)out;
 	return bare_t(o, d, g);
 }
 
-double
+static double
 disk_bare_all(const double *o, const double *d, const double *g,
     double *out)
 {
@@ -624,7 +625,7 @@ disk_bare_all(const double *o, const double *d, const double *g,
  * decide it) or t is beyond the double range; else *hit and *t, the
  * nearest front t over [tmin, inf).
  */
-int
+static int
 disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit, ref_q *t)
 {
 	const double *o = ray->o, *d = ray->d, *n = dk->n;
@@ -665,6 +666,62 @@ disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit, ref_q *t)
 	return 0;
 }
 #endif
+
+/* The bench's row of the disk: its families, and the hooks above in
+   bench.h's types. */
+static const int fams_disk[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
+	F_GRAZING, F_ZERODIR, -1 };
+
+static void
+gen_disk(int fam, int k, struct bcase *bc)
+{
+	disk_bench_gen(bench_fam_names[fam], k, &bc->ray, &bc->g.disk);
+}
+
+static void
+flat_disk(const rc_geom *g, double *x)
+{
+	memcpy(x, g->disk.c, 3 * sizeof *x);
+	memcpy(x + 3, g->disk.n, 3 * sizeof *x);
+	x[6] = g->disk.r;
+}
+
+typedef int disk_api(const rc_ray *, const rc_disk *, unsigned, int,
+    rc_result *);
+static disk_api *volatile vp_disk = rc_ray_disk;
+
+static double
+api_disk(const struct bcase *cs, long n, unsigned need, int m)
+{
+	disk_api *f = vp_disk;
+
+	BENCH_API_LOOP(f, disk);
+}
+
+static void
+ref_dk(const struct bcase *bc, struct rans *ra)
+{
+#if REF_HAVE_Q
+	ra->skip = disk_reference(&bc->ray, &bc->g.disk, &ra->hit, &ra->t);
+#else
+	(void)bc;
+	(void)ra;
+#endif
+}
+
+static int
+words_disk(const rc_geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " c=%a,%a,%a n=%a,%a,%a r=%a", g->disk.c[0],
+	    g->disk.c[1], g->disk.c[2], g->disk.n[0], g->disk.n[1],
+	    g->disk.n[2], g->disk.r);
+}
+
+static const struct bench_prim bench_disk = {
+	fams_disk, gen_disk, flat_disk,
+	{ disk_bare_hit, disk_bare_t, disk_bare_all },
+	api_disk, ref_dk, words_disk
+};
 
 /* ------------------------------------------------------------------ */
 /* The disk's row of the table (prim.c's prims[] points to it) */

@@ -74,21 +74,6 @@ void	exact_box(const struct exercise *ex, struct exact *X);
 void	exact_cylinder(const struct exercise *ex, struct exact *X);
 void	exact_bary(const struct exercise *ex, struct exact *X);
 
-/* disk (cli/disk.c) */
-extern const struct bench_prim bench_disk;
-/* its bench (bench.c's bench_disk row): family fam's case k, bare on
-   g = c, n, r, and (with __float128) the reference: 1 to skip the case */
-void	disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk);
-double	disk_bare_hit(const double *o, const double *d, const double *g,
-	    double *out);
-double	disk_bare_t(const double *o, const double *d, const double *g,
-	    double *out);
-double	disk_bare_all(const double *o, const double *d, const double *g,
-	    double *out);
-#if REF_HAVE_Q
-int	disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit,
-	    ref_q *t);
-#endif
 
 /*
  * For the hooks of a primitive's own file (cli/disk.c), the pieces the
@@ -134,8 +119,5 @@ const struct exact *json_exact(void);
 void	json_xstr(const char *k, const xs *v);
 void	json_xarr(const char *k, const xs *v, int n);
 void	json_xnum_arr(const char *k, const xs *v, int n);
-
-/* quad (cli/quad.c) */
-extern const struct bench_prim bench_quad;
 
 #endif

@@ -16,6 +16,7 @@
 #include "out.h"
 #include "prim.h"
 #include "svg.h"
+#include "bench.h"
 
 /* ------------------------------------------------------------------ */
 /* Parameters, build, kernel, bounds */
@@ -545,6 +546,271 @@ svg_quad(const struct exercise *ex, struct svg *sv)
 	fl.p = cx.p;
 	svg_flat_views(sv, ex, &fl);
 }
+
+/* ------------------------------------------------------------------ */
+/*
+ * The bench (bench.h): the cases of each family, bare (the book's
+ * formulas as plain functions on g = Q, u, v), the timed loop, the
+ * __float128 reference, and the row that hands them to bench.c.
+ */
+
+static const int fams_quad[] = { F_WELL, F_FAR, F_HUGE, F_TINY, F_GRAZING,
+	F_EDGES, F_VERTICES, F_ZERODIR, -1 };
+
+/*
+ * The quad: Q within [-1, 1]^3, u and v unit with |u x v| > 0.3 (well
+ * conditioned), P = Q + alpha u + beta v with alpha, beta in [0, 1]
+ * (every third case in [-0.2, 1.2]: a third of them outside), the ray
+ * from a point L away towards P as the triangle's; the stiff families
+ * as the triangle's: far (the quad at 1e6, or the origin 1e4..1e9
+ * away), huge and tiny (everything times 1e200, 1e-200), grazing (the
+ * ray within 1e-2..1e-12 of the plane), edges (alpha or beta 0 or 1),
+ * vertices (a corner), zerodir (an axis-parallel ray, the quad in the
+ * plane z = 1/2 for odd k).
+ */
+static void
+gen_quad(int fam, int k, struct bcase *bc)
+{
+	double Q[3], u[3], v[3], P[3], o[3], d[3], nn[3], dir[3];
+	double al = ref_urand(), be = ref_urand(), L = ref_urange(1, 10);
+	double c0 = ref_urange(0.3, 1);
+	int i;
+
+	for (i = 0; i < 3; i++)
+		Q[i] = ref_urange(-1, 1);
+	do {
+		ref_unitvec(u);
+		ref_unitvec(v);
+		ref_cross(u, v, nn);
+	} while (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2] < 0.09);
+	if (k % 3 == 2) {	/* outside, some of them */
+		al = ref_urange(-0.2, 1.2);
+		be = ref_urange(-0.2, 1.2);
+	}
+	if (fam == F_ZERODIR && k % 2) {	/* the quad in z = 1/2 */
+		Q[2] = 0.5;
+		u[2] = v[2] = 0;
+		ref_normalize(u);
+		ref_normalize(v);
+		ref_cross(u, v, nn);
+		if (nn[0] * nn[0] + nn[1] * nn[1] + nn[2] * nn[2] < 0.09) {
+			ref_set3(u, 1, 0, 0);
+			ref_set3(v, 0.6, 0.8, 0);
+		}
+	}
+	if (fam == F_FAR && k % 2 == 0)
+		for (i = 0; i < 3; i++)
+			Q[i] += 1e6;
+	if (fam == F_EDGES) {
+		if (k % 2)
+			al = (k / 2) % 2;
+		else
+			be = (k / 2) % 2;
+	} else if (fam == F_VERTICES) {
+		al = k % 2;
+		be = (k / 2) % 2;
+	}
+	for (i = 0; i < 3; i++)
+		P[i] = Q[i] + al * u[i] + be * v[i];
+	ref_cross(u, v, nn);
+	ref_normalize(nn);
+	ref_unitvec(dir);
+	if (k & 1)
+		c0 = -c0;
+	if (fam == F_GRAZING)
+		c0 = (k & 1 ? -1 : 1) * pow(10, -ref_urange(2, 12));
+	if (fam == F_FAR)
+		L = k % 2 ? 1e4 * ref_urange(1, 10) : pow(10, ref_urange(6, 9));
+	for (i = 0; i < 3; i++)
+		o[i] = P[i] + L * (c0 * nn[i] + (1 - fabs(c0)) * dir[i]);
+	if (fam == F_ZERODIR) {
+		int ax = k % 2 ? 2 : (k / 2) % 3;
+		memcpy(o, P, sizeof o);
+		o[ax] -= (k & 4 ? -1 : 1) * L;
+	}
+	for (i = 0; i < 3; i++)
+		d[i] = P[i] - o[i];
+	if (fam == F_ZERODIR)
+		for (i = 0; i < 3; i++)
+			if (d[i] == 0)
+				d[i] = k & 8 ? -0.0 : 0.0;
+	if (fam == F_HUGE || fam == F_TINY) {
+		double sc = fam == F_HUGE ? 1e200 : 1e-200;
+		ref_scale3(Q, sc);
+		ref_scale3(u, sc);
+		ref_scale3(v, sc);
+		ref_scale3(o, sc);
+	}
+	bench_mkray(&bc->ray, o, d);
+	memcpy(bc->g.quad.Q, Q, sizeof Q);
+	memcpy(bc->g.quad.u, u, sizeof u);
+	memcpy(bc->g.quad.v, v, sizeof v);
+}
+
+static void
+flat_quad(const rc_geom *g, double *x)
+{
+	memcpy(x, g->quad.Q, 3 * sizeof *x);
+	memcpy(x + 3, g->quad.u, 3 * sizeof *x);
+	memcpy(x + 6, g->quad.v, 3 * sizeof *x);
+}
+
+/*
+ * quad: g = Q, u, v.  Ray Tracing: The Next Week's method: n = u x v,
+ * t = (n.Q - n.o)/(n.d), p = o + t d, q = p - Q, w = n/(n.n),
+ * alpha = w.(q x v), beta = w.(u x q), both in [0, 1].  n is left for
+ * the normal.
+ */
+BARE_INLINE double
+quad_t(const double *o, const double *d, const double *g, double *n)
+{
+	const double *Q = g, *u = g + 3, *v = g + 6;
+	double p[3], q[3], c[3], den, t, nn, a, b;
+	int i;
+
+	cross3(u, v, n);
+	den = dot3(n, d);
+	if (den == 0)
+		return -1;
+	t = (dot3(n, Q) - dot3(n, o)) / den;
+	if (!(t >= 0))
+		return -1;
+	put_point(o, d, t, p);
+	for (i = 0; i < 3; i++)
+		q[i] = p[i] - Q[i];
+	nn = dot3(n, n);
+	cross3(q, v, c);
+	a = dot3(n, c) / nn;
+	cross3(u, q, c);
+	b = dot3(n, c) / nn;
+	if (!(a >= 0 && a <= 1 && b >= 0 && b <= 1))
+		return -1;
+	return t;
+}
+
+static double
+bare_quad_hit(const double *o, const double *d, const double *g, double *out)
+{
+	double n[3];
+
+	(void)out;
+	return quad_t(o, d, g, n) >= 0;
+}
+
+static double
+bare_quad_t(const double *o, const double *d, const double *g, double *out)
+{
+	double n[3];
+
+	(void)out;
+	return quad_t(o, d, g, n);
+}
+
+static double
+bare_quad_all(const double *o, const double *d, const double *g,
+    double *out)
+{
+	double n[3], t = quad_t(o, d, g, n), len;
+	int i;
+
+	if (t >= 0) {
+		put_point(o, d, t, out);
+		len = sqrt(dot3(n, n));
+		for (i = 0; i < 3; i++)
+			out[3 + i] = n[i] / len;
+	}
+	return t;
+}
+
+
+typedef int quad_api(const rc_ray *, const rc_parallelogram *, unsigned, int,
+    rc_result *);
+static quad_api *volatile vp_quad = rc_ray_quad;
+
+static double
+api_quad(const struct bcase *cs, long n, unsigned need, int m)
+{
+	quad_api *f = vp_quad;
+
+	BENCH_API_LOOP(f, quad);
+}
+
+/*
+ * The quad's reference in __float128 (113 bits): with a = Q - o (exact:
+ * the bench's differences lose fewer than 60 bits), X = d.(a x u),
+ * Y = d.(a x v), N = d.(u x v), num = a.(u x v), each a sum of
+ * products of three doubles, within a relative 2^-105 or so of its
+ * magnitudes; inside iff X, N - X, -Y, Y + N have no sign opposite to
+ * N's (kernel's edge functions), t = num/N.  A case where one of them
+ * is within 2^-90 of its magnitudes (a ray within rounding of an edge,
+ * or of parallel) is ill-conditioned for the reference: skipped.
+ */
+static void
+ref_qd(const struct bcase *bc, struct rans *ra)
+{
+	const double *o = bc->ray.o, *d = bc->ray.d;
+	const rc_parallelogram *g = &bc->g.quad;
+	ref_q a[3], X = 0, Y = 0, N = 0, num = 0, mX = 0, mY = 0, mN = 0, mn = 0;
+	ref_q e[4], tol = (ref_q)0x1p-90;
+	int i, sN, out = 0;
+
+	for (i = 0; i < 3; i++)
+		a[i] = (ref_q)g->Q[i] - (ref_q)o[i];
+	for (i = 0; i < 3; i++) {
+		int j = (i + 1) % 3, k = (i + 2) % 3;
+		ref_q xu = a[j] * g->u[k] - a[k] * g->u[j];
+		ref_q xv = a[j] * g->v[k] - a[k] * g->v[j];
+		ref_q nv = (ref_q)g->u[j] * g->v[k] - (ref_q)g->u[k] * g->v[j];
+		ref_q nm = ref_fabsq((ref_q)g->u[j] * g->v[k]) +
+		    ref_fabsq((ref_q)g->u[k] * g->v[j]);
+
+		X += d[i] * xu;
+		Y += d[i] * xv;
+		N += d[i] * nv;
+		num += a[i] * nv;
+		mX += ref_fabsq(d[i] * a[j] * g->u[k]) +
+		    ref_fabsq(d[i] * a[k] * g->u[j]);
+		mY += ref_fabsq(d[i] * a[j] * g->v[k]) +
+		    ref_fabsq(d[i] * a[k] * g->v[j]);
+		mN += ref_fabsq((ref_q)d[i]) * nm;
+		mn += ref_fabsq(a[i]) * nm;
+	}
+	e[0] = X;
+	e[1] = N - X;
+	e[2] = -Y;
+	e[3] = Y + N;
+	ra->skip = ref_fabsq(N) <= tol * mN || ref_fabsq(num) <= tol * mn;
+	if (ref_fabsq(e[0]) <= tol * (mX + mN) ||
+	    ref_fabsq(e[1]) <= tol * (mX + mN) ||
+	    ref_fabsq(e[2]) <= tol * (mY + mN) ||
+	    ref_fabsq(e[3]) <= tol * (mY + mN))
+		ra->skip = 1;
+	if (N == 0)
+		return;
+	sN = N > 0 ? 1 : -1;
+	for (i = 0; i < 4; i++)
+		out |= sN * e[i] < 0;
+	if (!out) {
+		ref_q t = num / N;
+
+		bench_front(&t, 1, ra);
+	}
+}
+
+static int
+words_quad(const rc_geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " Q=%a,%a,%a u=%a,%a,%a v=%a,%a,%a",
+	    g->quad.Q[0], g->quad.Q[1], g->quad.Q[2], g->quad.u[0],
+	    g->quad.u[1], g->quad.u[2], g->quad.v[0], g->quad.v[1],
+	    g->quad.v[2]);
+}
+
+static const struct bench_prim bench_quad = {
+	fams_quad, gen_quad, flat_quad,
+	{ bare_quad_hit, bare_quad_t, bare_quad_all },
+	api_quad, ref_qd, words_quad
+};
 
 /* ------------------------------------------------------------------ */
 /* The quad's row of the table (prim.c's prims[] points to it) */
