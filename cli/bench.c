@@ -1217,12 +1217,14 @@ empty_batch(int bare, const struct bcase *cs, const struct flat *fx, long n)
 
 	if (bare)
 		for (i = 0; i < n; i++) {
-			const double *x = fx[bench_stream[i & (BENCH_NSTREAM - 1)]].x;
+			const double *x =
+			    fx[bench_stream[i & (BENCH_NSTREAM - 1)]].x;
 			bench_sink = x[0] + x[3];
 		}
 	else
 		for (i = 0; i < n; i++) {
-			const struct bcase *bc = &cs[bench_stream[i & (BENCH_NSTREAM - 1)]];
+			const struct bcase *bc =
+			    &cs[bench_stream[i & (BENCH_NSTREAM - 1)]];
 			bench_sink = bc->ray.o[0] + bc->ray.d[0];
 		}
 	return (bench_now_ns() - t0) / (double)n;
@@ -1284,7 +1286,8 @@ row_batch(const struct row *rw, const struct famdata *fd, long n, int empty)
 	if (empty)
 		return empty_batch(rw->method == M_BARE, fd->cs, fd->fx, n);
 	if (rw->method == M_BARE)
-		return bare_batch(prims[rw->prim]->bench->bare[rw->need], fd->fx, n);
+		return bare_batch(prims[rw->prim]->bench->bare[rw->need],
+		    fd->fx, n);
 	return prims[rw->prim]->bench->api(fd->cs, n, need_masks[rw->need],
 	    rw->method);
 }
@@ -1558,7 +1561,8 @@ bare_answer(const struct row *rw, const struct flat *fx, struct ans *a)
 {
 	double out[BARE_OUT], v;
 
-	v = prims[rw->prim]->bench->bare[rw->need](fx->x, fx->x + 3, fx->x + 6, out);
+	v = prims[rw->prim]->bench->bare[rw->need](fx->x, fx->x + 3,
+	    fx->x + 6, out);
 	memset(a, 0, sizeof *a);
 	if (rw->need == N_HIT) {
 		a->hit = v != 0;
@@ -2101,7 +2105,8 @@ print_row(const struct row *rw)
 	}
 	snprintf(sp, sizeof sp, "%s%%", fmt(b6, 100 * rw->tm.spread, 2));
 	printf("%-9s %-8s %-10s %8s %5s %6s %8s %8s %8s %5s %6s %8s %6d %5s\n",
-	    meth_name(rw->method), bench_fam_names[rw->fam], need_names[rw->need],
+	    meth_name(rw->method), bench_fam_names[rw->fam],
+	    need_names[rw->need],
 	    fmt(b1, rw->tm.ns, 4), fmt(b2, rw->tm.loop, 2), sp,
 	    cell(b3, st, st->median), cell(b4, st, st->p99),
 	    cell(b5, st, st->max), w, nf, rw->fallback < 0 ? "-" :
@@ -2139,7 +2144,8 @@ print_prim(const struct run *R, int prim)
 		const struct row *rw = &R->rows[i];
 		if (rw->prim == prim && rw->method == RC_METHOD_STABLE &&
 		    rw->st.first[0])
-			printf("stable %s %s: %s %s\n", bench_fam_names[rw->fam],
+			printf("stable %s %s: %s %s\n",
+			    bench_fam_names[rw->fam],
 			    need_names[rw->need], rw->st.first_u < 0 ?
 			    "wrong verdict:" : "worst t:", rw->st.first);
 	}

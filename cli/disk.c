@@ -22,6 +22,14 @@
 #include "svg.h"
 #include "bench.h"
 
+/*
+ * The disk's exact values in struct exact's own slots: p - c (three),
+ * |p - c|^2, r^2.
+ */
+enum { XO_PC = 0, XO_DIST2 = 3, XO_R2 = 4, XO_N_ = 5 };
+_Static_assert(XO_N_ <= EXACT_OWN,
+    "the disk's exact values fit struct exact's own slots");
+
 static double
 dot(const double *a, const double *b)
 {
@@ -123,21 +131,22 @@ show_rim(const struct exercise *ex, const struct exact *X, int inside)
 
 	out_s("5. inside the rim?  |p − c|² ≤ r²\n");
 	rim_col("p − c");
-	show_xvec(XV(pc[0]), s->pc);
+	show_xvec(XV(own[XO_PC]), s->pc);
 	rim_col("\n|p − c|²");
-	show_xn(XV(dist2), s->dist2);
+	show_xn(XV(own[XO_DIST2]), s->dist2);
 	rim_col("\nr²");
-	show_xn(XV(r2), s->r2);
+	show_xn(XV(own[XO_R2]), s->r2);
 	out_s("\n     ");
-	show_xd(XV(dist2), s->dist2);
-	on = X && exact_valid(&X->dist2) && exact_valid(&X->r2) ?
-	    exact_equal(&X->dist2, &X->r2) : s->dist2 == s->r2;
+	show_xd(XV(own[XO_DIST2]), s->dist2);
+	on = X && exact_valid(&X->own[XO_DIST2]) &&
+	    exact_valid(&X->own[XO_R2]) ? exact_equal(&X->own[XO_DIST2],
+	    &X->own[XO_R2]) : s->dist2 == s->r2;
 	if (inside && on)
 		out_s(" = r²: p lies on the rim, which counts   → inside the "
 		    "disk\n");
 	else {
 		out_s(inside ? " ≤ " : " > ");
-		show_xd(XV(r2), s->r2);
+		show_xd(XV(own[XO_R2]), s->r2);
 		out_s(inside ? "   → inside the disk\n" : "   → outside the "
 		    "disk\n");
 	}
@@ -182,10 +191,10 @@ typed_steps_disk(const struct exercise *ex, const struct exact *X,
 	(void)typed_round(&X->t, &s->plane.t);
 	for (i = 0; i < 3; i++) {
 		(void)typed_round(&X->P[i], &s->point[i]);
-		(void)typed_round(&X->pc[i], &s->pc[i]);
+		(void)typed_round(&X->own[XO_PC + i], &s->pc[i]);
 	}
-	(void)typed_round(&X->dist2, &s->dist2);
-	(void)typed_round(&X->r2, &s->r2);
+	(void)typed_round(&X->own[XO_DIST2], &s->dist2);
+	(void)typed_round(&X->own[XO_R2], &s->r2);
 	s->inside = X->kase == RC_CASE_INSIDE;
 }
 
@@ -298,8 +307,8 @@ json_exact_disk(const struct exercise *ex)
 		return;
 	json_xstr("t", &X->t);
 	json_xarr("point", X->P, 3);
-	json_xstr("distance2", &X->dist2);
-	json_xstr("r2", &X->r2);
+	json_xstr("distance2", &X->own[XO_DIST2]);
+	json_xstr("r2", &X->own[XO_R2]);
 	if (X->ok)
 		json_bool("inside", X->kase == RC_CASE_INSIDE);
 }
@@ -331,17 +340,18 @@ exact_disk(const struct exercise *ex, struct exact *X)
 	X->t = xs_div(X->num, X->den);
 	for (i = 0; i < 3; i++) {
 		X->P[i] = xs_add(o[i], xs_mul(X->t, d[i]));
-		X->pc[i] = xs_sub(X->P[i], c[i]);
+		X->own[XO_PC + i] = xs_sub(X->P[i], c[i]);
 	}
-	X->dist2 = xs_dot(X->pc, X->pc, 3);
-	X->r2 = xs_mul(r, r);
-	X->kase = xs_cmp(X, X->dist2, X->r2) <= 0 ? RC_CASE_INSIDE :
+	X->own[XO_DIST2] = xs_dot(X->own + XO_PC, X->own + XO_PC, 3);
+	X->own[XO_R2] = xs_mul(r, r);
+	X->kase = xs_cmp(X, X->own[XO_DIST2], X->own[XO_R2]) <= 0 ?
+	    RC_CASE_INSIDE :
 	    RC_CASE_OUTSIDE;
 	if (!(ex->res.flags & RC_FLAG_OVERFLOW))
 		xs_verdict(X, "case", X->kase, ex->res.kase);
 	xs_check(X, "t", &X->t, st->plane.t, ex->res.nhits ?
 	    ex->res.hits[0].t_err : 0);
-	xs_check(X, "distance2", &X->dist2, st->dist2, 0);
+	xs_check(X, "distance2", &X->own[XO_DIST2], st->dist2, 0);
 	if (X->kase == RC_CASE_INSIDE)
 		xs_hit(X, o, d, X->t, 3);
 	xs_pair_hits(ex, X);

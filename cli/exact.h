@@ -83,6 +83,10 @@ struct xhit {
 
 struct xnode;			/* one value of the arena (exact.c) */
 
+/* struct exact's slots for a primitive's own values (own, own_i) */
+#define EXACT_OWN	16
+#define EXACT_OWN_I	8
+
 /*
  * Zero-initialize before the first exact_compute (a static is); every
  * value stays valid until the next exact_compute or exact_free on it.
@@ -118,13 +122,16 @@ struct exact {
 	xe t_at_min[3], t_at_max[3], t_near[3], t_far[3], tmin, tmax;
 	/* barycentric */
 	xs ab[3], ac[3], ap[3], bden, num2, num3, bN[3], dist;
-	/* disk (also D, num, den, t, P): p - c, |p - c|^2, r^2 */
-	xs pc[3], dist2, r2;
-	/* quad (with N, D, num, den, t, P, inside; alpha, beta in bary):
-	   q = P - Q, N.N, w = N/(N.N), q x v, u x q, and the exact signs
-	   of alpha, 1 - alpha, beta, 1 - beta */
-	xs qq[3], qnn, qw[3], qxv[3], uxq[3];
-	int qsg[4];
+	/*
+	 * A primitive's own values beyond those above, which the hooks of
+	 * its own file (cli/disk.c, cli/quad.c) name by slot and check fit
+	 * by a static assertion: the disk's p - c, |p - c|^2 and r^2 (with
+	 * D, num, den, t, P); the quad's q, N.N, w, q x v, u x q and the
+	 * signs of alpha, 1 - alpha, beta, 1 - beta (with N, D, num, den, t,
+	 * P, inside, and alpha, beta in bary).
+	 */
+	xs own[EXACT_OWN];
+	int own_i[EXACT_OWN_I];
 	/* the ray's interval [tmin, tmax] as typed (ray_hi_inf: tmax = inf) */
 	xs ray_lo, ray_hi;
 	int ray_hi_inf;

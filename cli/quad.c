@@ -18,6 +18,16 @@
 #include "svg.h"
 #include "bench.h"
 
+/*
+ * The quad's exact values in struct exact's own slots: q = P - Q, N.N,
+ * w = N/(N.N), q x v, u x q (three each but N.N); own_i: the exact signs
+ * of alpha, 1 - alpha, beta, 1 - beta.
+ */
+enum { XO_QQ = 0, XO_QNN = 3, XO_QW = 4, XO_QXV = 7, XO_UXQ = 10, XO_N_ = 13 };
+enum { XI_QSG = 0, XI_N_ = 4 };
+_Static_assert(XO_N_ <= EXACT_OWN && XI_N_ <= EXACT_OWN_I,
+    "the quad's exact values fit struct exact's own slots");
+
 /* ------------------------------------------------------------------ */
 /* Parameters, build, kernel, bounds */
 
@@ -99,7 +109,7 @@ signs(const struct exercise *ex, const struct exact *X, int *sg)
 
 	if (X && X->ok && X->agree && ex->method == RC_METHOD_STABLE) {
 		for (i = 0; i < 4; i++)
-			sg[i] = X->qsg[i];
+			sg[i] = X->own_i[XI_QSG + i];
 		return 1;
 	}
 	sg[0] = (s->alpha > 0) - (s->alpha < 0);
@@ -201,7 +211,7 @@ typed_steps_quad(const struct exercise *ex, const struct exact *X,
 	(void)typed_round(&X->t, &s->t);
 	for (i = 0; i < 3; i++) {
 		(void)typed_round(&X->P[i], &s->p[i]);
-		(void)typed_round(&X->qq[i], &s->q[i]);
+		(void)typed_round(&X->own[XO_QQ + i], &s->q[i]);
 	}
 	(void)typed_round(&X->bary[0], &s->alpha);
 	(void)typed_round(&X->bary[1], &s->beta);
@@ -251,15 +261,15 @@ show_quad(const struct exercise *ex, const struct opts *op)
 	out_s("\n3. point  p = r(t) = ");
 	show_xvec(XV(P[0]), s->p);
 	out_s("\n4. in the plane  q = p − Q = ");
-	show_xvec(XV(qq[0]), s->q);
+	show_xvec(XV(own[XO_QQ]), s->q);
 	out_s(",   w = n / (n·n) = ");
-	show_xvec(XV(qw[0]), s->w);
+	show_xvec(XV(own[XO_QW]), s->w);
 	out_s("\n5. α = w·(q × v),  q × v = ");
-	show_xvec(XV(qxv[0]), s->qxv);
+	show_xvec(XV(own[XO_QXV]), s->qxv);
 	out_s("   α = ");
 	show_xn(XV(bary[0]), s->alpha);
 	out_s("\n   β = w·(u × q),  u × q = ");
-	show_xvec(XV(uxq[0]), s->uxq);
+	show_xvec(XV(own[XO_UXQ]), s->uxq);
 	out_s("   β = ");
 	show_xn(XV(bary[1]), s->beta);
 	out_s("\n");
@@ -354,20 +364,21 @@ exact_quad(const struct exercise *ex, struct exact *X)
 	}
 	X->t = xs_div(X->num, X->den);
 	xs_point(o, d, X->t, X->P, 3);
-	xs_vsub(X->P, Q, X->qq, 3);
-	X->qnn = xs_dot(X->N, X->N, 3);
+	xs_vsub(X->P, Q, X->own + XO_QQ, 3);
+	X->own[XO_QNN] = xs_dot(X->N, X->N, 3);
 	for (i = 0; i < 3; i++)
-		X->qw[i] = xs_div(X->N[i], X->qnn);
-	xs_cross(X->qq, v, X->qxv);
-	xs_cross(u, X->qq, X->uxq);
-	X->bary[0] = xs_dot(X->qw, X->qxv, 3);
-	X->bary[1] = xs_dot(X->qw, X->uxq, 3);
-	X->qsg[0] = xs_sgn(X, X->bary[0]);
-	X->qsg[1] = xs_sgn(X, xs_sub(one, X->bary[0]));
-	X->qsg[2] = xs_sgn(X, X->bary[1]);
-	X->qsg[3] = xs_sgn(X, xs_sub(one, X->bary[1]));
-	X->inside = X->qsg[0] >= 0 && X->qsg[1] >= 0 && X->qsg[2] >= 0 &&
-	    X->qsg[3] >= 0;
+		X->own[XO_QW + i] = xs_div(X->N[i], X->own[XO_QNN]);
+	xs_cross(X->own + XO_QQ, v, X->own + XO_QXV);
+	xs_cross(u, X->own + XO_QQ, X->own + XO_UXQ);
+	X->bary[0] = xs_dot(X->own + XO_QW, X->own + XO_QXV, 3);
+	X->bary[1] = xs_dot(X->own + XO_QW, X->own + XO_UXQ, 3);
+	X->own_i[XI_QSG + 0] = xs_sgn(X, X->bary[0]);
+	X->own_i[XI_QSG + 1] = xs_sgn(X, xs_sub(one, X->bary[0]));
+	X->own_i[XI_QSG + 2] = xs_sgn(X, X->bary[1]);
+	X->own_i[XI_QSG + 3] = xs_sgn(X, xs_sub(one, X->bary[1]));
+	X->inside = X->own_i[XI_QSG + 0] >= 0 &&
+	    X->own_i[XI_QSG + 1] >= 0 && X->own_i[XI_QSG + 2] >= 0 &&
+	    X->own_i[XI_QSG + 3] >= 0;
 	X->kase = X->inside ? RC_CASE_INSIDE : RC_CASE_OUTSIDE;
 	if (!(ex->res.flags & RC_FLAG_OVERFLOW)) {
 		xs_verdict(X, "case", X->kase, ex->res.kase);
