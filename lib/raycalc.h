@@ -134,6 +134,26 @@ enum rc_prim {
 };
 
 /*
+ * The one list of which methods each primitive has: an initializer of
+ * an array indexed by enum rc_prim, bit m set for method m.
+ * rc_method_ok reads it (and so does every kernel, through that); a
+ * primitive added here is added everywhere.
+ */
+#define RC_M_(m) (1u << RC_METHOD_##m)
+#define RC_PRIM_METHODS { \
+	[RC_PRIM_SPHERE] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(QROOTS) | \
+	    RC_M_(HAINES) | RC_M_(GEOMETRIC), \
+	[RC_PRIM_PLANE] = RC_M_(STABLE) | RC_M_(TEXTBOOK), \
+	[RC_PRIM_TRIANGLE] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(MT), \
+	[RC_PRIM_BOX] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(INVERSE), \
+	[RC_PRIM_CYLINDER] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | \
+	    RC_M_(QROOTS), \
+	[RC_PRIM_BARYCENTRIC] = RC_M_(STABLE), \
+	[RC_PRIM_DISK] = RC_M_(STABLE) | RC_M_(TEXTBOOK), \
+	[RC_PRIM_QUAD] = RC_M_(STABLE) | RC_M_(TEXTBOOK) \
+}
+
+/*
  * 1 when the kernel of primitive prim (enum rc_prim) accepts method,
  * else 0 (then the kernel would fail with RC_EMETHOD).  The one list of
  * which methods exist for which primitive.

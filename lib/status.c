@@ -62,23 +62,9 @@ rc_method_lookup(const char *name)
 	return -1;
 }
 
-/* Which methods each primitive has (bit m for method m). */
-#define M(m) (1u << (m))
-static const unsigned prim_methods[RC_NPRIM] = {
-	[RC_PRIM_SPHERE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
-	    M(RC_METHOD_QROOTS) | M(RC_METHOD_HAINES) | M(RC_METHOD_GEOMETRIC),
-	[RC_PRIM_PLANE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK),
-	[RC_PRIM_TRIANGLE] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
-	    M(RC_METHOD_MT),
-	[RC_PRIM_BOX] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
-	    M(RC_METHOD_INVERSE),
-	[RC_PRIM_CYLINDER] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK) |
-	    M(RC_METHOD_QROOTS),
-	[RC_PRIM_BARYCENTRIC] = M(RC_METHOD_STABLE),
-	[RC_PRIM_DISK] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK),
-	[RC_PRIM_QUAD] = M(RC_METHOD_STABLE) | M(RC_METHOD_TEXTBOOK),
-};
-#undef M
+/* Which methods each primitive has (bit m for method m): raycalc.h's
+   one list. */
+static const unsigned prim_methods[RC_NPRIM] = RC_PRIM_METHODS;
 
 int
 rc_method_ok(int prim, int method)
