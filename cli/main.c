@@ -30,7 +30,7 @@ static const char usage_text[] =
     "       raycalc [OPTION]... scene FILE NAME=VALUE...\n"
     "       raycalc [OPTION]... scene FILE --batch [NAME=VALUE]... < rays\n"
     "       raycalc bench [--quick] [--json] [--svg=FILE] [--primitive=NAME]\n"
-    "       raycalc --help | --version\n";
+    "       raycalc --help | --version | --list\n";
 
 static const char help_text[] =
     "Intersect a ray r(t) = o + t*d with a primitive and show each step of\n"
@@ -72,6 +72,8 @@ static const char help_rest[] =
     "                 (not with --json or --brief; not in batch or scene mode)\n"
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
+    "  --list         list the primitives, their parameters and methods\n"
+    "                 (one a line, for scripts and completion) and exit\n"
     "\n"
     "'raycalc scene FILE o=... d=... [tmin=T] [tmax=T]' intersects one ray\n"
     "with a scene file (one primitive per line, as on the command line;\n"
@@ -157,6 +159,37 @@ print_help(void)
 	fputs(help_rest, stdout);
 }
 
+/*
+ * --list: the table for scripts and the bash completion, one primitive
+ * a line, the fields separated by spaces: its name; params=NAME|ALIAS,...
+ * in the table's order (an alias only where it has one); yesno=NAME,...
+ * when some parameter takes yes or no; methods=M,... (the default
+ * first); and the word bench when raycalc bench times it.
+ */
+static void
+print_list(void)
+{
+	int p, m, k;
+
+	for (p = 0; p < RC_NPRIM; p++) {
+		const struct prim_desc *pr = prims[p];
+		const struct pdef *pd;
+
+		printf("%s params=", pr->name);
+		for (pd = pr->params, k = 0; pd->name; pd++, k++)
+			printf("%s%s%s%s", k ? "," : "", pd->name,
+			    pd->alias ? "|" : "", pd->alias ? pd->alias : "");
+		for (pd = pr->params, k = 0; pd->name; pd++)
+			if (pd->kind == K_YESNO)
+				printf("%s%s", k++ ? "," : " yesno=", pd->name);
+		for (m = 0, k = 0; m < RC_NMETHOD; m++)
+			if (method_ok(p, m))
+				printf("%s%s", k++ ? "," : " methods=",
+				    rc_method_name(m));
+		printf("%s\n", pr->bench ? " bench" : "");
+	}
+}
+
 int
 main(int argc, char **argv)
 {
@@ -210,6 +243,9 @@ main(int argc, char **argv)
 				return finish(0);
 			} else if (strcmp(a, "--version") == 0) {
 				cli_version();
+				return finish(0);
+			} else if (strcmp(a, "--list") == 0) {
+				print_list();
 				return finish(0);
 			} else
 				unknown_option(a, 0);

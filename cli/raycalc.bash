@@ -7,37 +7,62 @@
 # either a primitive or a scene is typed; after "bench", bench's own),
 # primitive names, and NAME= for the parameters of that primitive, under
 # both names (o and origin), leaving out the parameters already given.
-# The tables mirror cli/prim.c; tests/run.sh checks them against
-# raycalc's own error messages and the options against raycalc --help.
+# The primitives, parameters and methods are raycalc's own, from
+# "raycalc --list"; tests/run.sh checks them against raycalc's error
+# messages and the options against raycalc --help.
+
+# The table, from raycalc itself ("raycalc --list": one primitive a line,
+# "NAME params=P|ALIAS,... [yesno=P,...] methods=M,... [bench]"), asked
+# of the command being completed once per completion.
+_raycalc_table=
+_raycalc_list() {
+	[[ -n $_raycalc_table ]] ||
+		_raycalc_table=$(command "${COMP_WORDS[0]:-raycalc}" --list \
+		    2>/dev/null </dev/null)
+	printf '%s\n' "$_raycalc_table"
+}
+
+# Field $2 (params, yesno, methods) of primitive $1, the commas as spaces.
+_raycalc_field() {
+	local name f
+	while read -r name f; do
+		[[ $name == "$1" ]] || continue
+		for f in $f; do
+			[[ $f == "$2="* ]] && echo "${f#*=}" | tr ',' ' '
+		done
+	done < <(_raycalc_list)
+}
 
 # The parameters of a primitive, as NAME|ALIAS (or NAME when it has none).
 _raycalc_params() {
-	case $1 in
-	sphere) echo "o|origin d|direction c|center r|radius tmin tmax" ;;
-	plane) echo "o|origin d|direction n|normal D|dist p|point tmin tmax" ;;
-	triangle) echo "o|origin d|direction A|vertexA B|vertexB C|vertexC tmin tmax" ;;
-	box) echo "o|origin d|direction min max tmin tmax" ;;
-	cylinder) echo "o|origin d|direction r|radius c|center axis h|height caps tmin tmax" ;;
-	barycentric) echo "A|vertexA B|vertexB C|vertexC p|point" ;;
-	disk) echo "o|origin d|direction c|center n|normal r|radius tmin tmax" ;;
-	quad) echo "o|origin d|direction Q|corner u v tmin tmax" ;;
-	# the ray of "raycalc scene FILE ..."
-	scene) echo "o|origin d|direction tmin tmax" ;;
-	esac
+	if [[ $1 == scene ]]; then	# the ray of "raycalc scene FILE ..."
+		echo "o|origin d|direction tmin tmax"
+	else
+		_raycalc_field "$1" params
+	fi
 }
 
+# The methods of a primitive (all of them for none).
 _raycalc_methods() {
-	case $1 in
-	sphere) echo "stable textbook qroots haines geometric" ;;
-	plane) echo "stable textbook" ;;
-	triangle) echo "stable textbook mt" ;;
-	box) echo "stable textbook inverse" ;;
-	cylinder) echo "stable textbook qroots" ;;
-	barycentric) echo "stable" ;;
-	disk) echo "stable textbook" ;;
-	quad) echo "stable textbook" ;;
-	*) echo "stable textbook qroots haines mt inverse geometric" ;;
-	esac
+	local name f m all=
+	if [[ -n $1 ]]; then
+		_raycalc_field "$1" methods
+		return
+	fi
+	while read -r name f; do
+		for m in $(_raycalc_field "$name" methods); do
+			[[ " $all " == *" $m "* ]] || all+="${all:+ }$m"
+		done
+	done < <(_raycalc_list)
+	echo "$all"
+}
+
+# The primitives; with bench, those raycalc bench times.
+_raycalc_prims() {
+	local name f
+	while read -r name f; do
+		[[ -z $1 || " $f " == *" bench "* ]] && echo "$name"
+	done < <(_raycalc_list)
 }
 
 # Both names of the parameter NAME or ALIAS $2 of primitive $1.
@@ -51,11 +76,13 @@ _raycalc_names() {
 }
 
 _raycalc() {
-	local primitives="sphere plane triangle box cylinder barycentric disk quad"
-	local options="--json --brief -q --method= --ascii --digits= --errors
-		--exact --no-exact -u --unbuffered --help --version"
+	local primitives options="--json --brief -q --method= --ascii --digits=
+		--errors --exact --no-exact -u --unbuffered --help --version"
 	local line=${COMP_LINE:0:COMP_POINT} cur prim= scene= bench= i w
 	local -a reply=()
+
+	_raycalc_table=
+	primitives=$(_raycalc_prims | tr '\n' ' ')
 
 	# The word being completed, whole: bash splits "--method=st" at the
 	# '=' (COMP_WORDBREAKS), so take it from the line itself.
@@ -65,8 +92,9 @@ _raycalc() {
 		case $w in
 		scene) [[ -z $prim$bench ]] && scene=1 ;;
 		bench) [[ $i -eq 1 ]] && bench=1 ;;	# a sub-command first only
-		sphere | plane | triangle | box | cylinder | barycentric | disk | quad)
-			[[ -z $prim$scene$bench ]] && prim=$w ;;
+		*)
+			[[ -z $prim$scene$bench && " $primitives " == *" $w "* ]] &&
+				prim=$w ;;
 		esac
 	done
 	if [[ $COMP_CWORD -eq 1 && bench == "$cur"* ]]; then
@@ -75,7 +103,7 @@ _raycalc() {
 
 	case $bench$cur in
 	1--primitive=*)
-		for w in sphere plane triangle box cylinder disk quad; do
+		for w in $(_raycalc_prims bench); do
 			reply+=("--primitive=$w")
 		done
 		;;
@@ -102,16 +130,17 @@ _raycalc() {
 	-*)
 		reply+=($options)
 		# --batch is a primitive's and a scene's, --any, --all and
-		# --explain a scene's, --svg= not a scene's
+		# --explain a scene's, --svg= and --list not a scene's
 		reply+=(--batch)
 		[[ -z $prim ]] && reply+=(--any --all --explain)
-		[[ -z $scene ]] && reply+=(--svg=)
-		;;
-	caps=*)
-		[[ $prim == cylinder ]] && reply+=(caps=yes caps=no)
+		[[ -z $scene ]] && reply+=(--svg= --list)
 		;;
 	*=*)
-		;;	# a value: nothing to offer
+		# a parameter that takes yes or no, else a value: nothing to offer
+		for w in $(_raycalc_field "$prim" yesno); do
+			[[ $cur == "$w="* ]] && reply+=("$w=yes" "$w=no")
+		done
+		;;
 	*)
 		if [[ -n $scene && ${COMP_WORDS[COMP_CWORD - 1]} == scene ]]; then
 			compopt -o filenames 2>/dev/null

@@ -752,12 +752,13 @@ elif ! bash -n "$COMP" >"$TMP/comp.err" 2>&1; then
 else
 	echo "ok completion-1 bash -n $COMP" >"$out"
 	i=1
-	for prim in sphere plane triangle box cylinder barycentric disk; do
+	PRIMS=$("$B/raycalc" --list | awk '{print $1}')
+	for prim in $PRIMS; do
 		i=$((i + 1))
 		# The names, without aliases, as raycalc lists them.
 		want=$("$B/raycalc" "$prim" zzz=1 2>&1 >/dev/null </dev/null |
 		    sed -n 's/.*unknown parameter for [a-z]* (\(.*\))$/\1/p' | tr -d ',')
-		got=$(bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
+		got=$(PATH="$B:$PATH" bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
 		    sed 's/|[a-zA-Z]*//g')
 		if [ -n "$want" ] && [ "$want" = "$got" ]; then
 			echo "ok completion-$i $prim parameters: $got" >>"$out"
@@ -767,7 +768,7 @@ else
 		i=$((i + 1))
 		want=$("$B/raycalc" --method=zzz "$prim" 2>&1 >/dev/null </dev/null |
 		    sed -n 's/.*unknown method for [a-z]* (\(.*\))$/\1/p' | tr -d ',')
-		got=$(bash -c '. "$1"; _raycalc_methods "$2"' sh "$COMP" "$prim")
+		got=$(PATH="$B:$PATH" bash -c '. "$1"; _raycalc_methods "$2"' sh "$COMP" "$prim")
 		if [ -n "$want" ] && [ "$want" = "$got" ]; then
 			echo "ok completion-$i $prim methods: $got" >>"$out"
 		else
@@ -777,8 +778,8 @@ else
 	# Every alias the completion offers is one raycalc knows.
 	i=$((i + 1))
 	bad=
-	for prim in sphere plane triangle box cylinder barycentric disk; do
-		for a in $(bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
+	for prim in $PRIMS; do
+		for a in $(PATH="$B:$PATH" bash -c '. "$1"; _raycalc_params "$2"' sh "$COMP" "$prim" |
 		    tr ' ' '\n' | sed -n 's/.*|//p'); do
 			"$B/raycalc" "$prim" "$a=1" 2>&1 >/dev/null </dev/null |
 			    grep -q 'unknown parameter' && bad="$bad $prim:$a"
@@ -792,7 +793,7 @@ else
 	# The options: what _raycalc offers for the line "raycalc ... -",
 	# one a line, without the "=" of --method= and --digits=.
 	comp_opts() {
-		bash -c '. "$1"; COMP_LINE=$2; COMP_POINT=${#COMP_LINE}
+		PATH="$B:$PATH" bash -c '. "$1"; COMP_LINE=$2; COMP_POINT=${#COMP_LINE}
 		    read -ra COMP_WORDS <<<"$COMP_LINE"; COMP_CWORD=$((${#COMP_WORDS[@]} - 1))
 		    _raycalc; printf "%s\n" "${COMPREPLY[@]}"' sh "$COMP" "$1" |
 		    sed 's/=$//' | awk 'NF' | sort -u
