@@ -70,6 +70,7 @@ struct exercise {
 };
 
 struct exact;
+struct show;
 struct bench_prim;
 struct svg;
 
@@ -110,8 +111,10 @@ struct prim_desc {
 	int	(*run)(struct exercise *ex, unsigned need);
 	/* The answer: a hit (or inside), which is exit status 0. */
 	int	(*hit)(const struct exercise *ex);
-	/* The derivation (show.c), once the exact values are set up. */
-	void	(*text)(const struct exercise *ex, const struct opts *op);
+	/* The derivation (show.c), once the exact values are set up in S,
+	   of the exercise ex (S's exercise as typed or the one given). */
+	void	(*text)(const struct show *S, const struct exercise *ex,
+		    const struct opts *op);
 	/* The --brief line with digits significant digits (0: shortest);
 	   0 when there is nothing to print (a miss). */
 	int	(*brief)(const struct exercise *ex, int digits);

@@ -64,8 +64,8 @@ build_disk(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 }
 
 static int
-kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
-    int method, rc_result *res)
+kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need, int method,
+    rc_result *res)
 {
 	return rc_ray_disk(ray, &g->disk, need, method, res);
 }
@@ -124,20 +124,21 @@ rim_col(const char *label)
 
 /* The rim step: |p - c|^2 against r^2, and where p lies. */
 static void
-show_rim(const struct exercise *ex, const struct exact *X, int inside)
+show_rim(const struct show *S, const struct exercise *ex, const struct exact *X,
+    int inside)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
 	int on;
 
 	out_s("5. inside the rim?  |p − c|² ≤ r²\n");
 	rim_col("p − c");
-	show_xvec(XV(own[XO_PC]), s->pc);
+	show_xvec(S, XV(own[XO_PC]), s->pc);
 	rim_col("\n|p − c|²");
-	show_xn(XV(own[XO_DIST2]), s->dist2);
+	show_xn(S, XV(own[XO_DIST2]), s->dist2);
 	rim_col("\nr²");
-	show_xn(XV(own[XO_R2]), s->r2);
+	show_xn(S, XV(own[XO_R2]), s->r2);
 	out_s("\n     ");
-	show_xd(XV(own[XO_DIST2]), s->dist2);
+	show_xd(S, XV(own[XO_DIST2]), s->dist2);
 	on = X && exact_valid(&X->own[XO_DIST2]) &&
 	    exact_valid(&X->own[XO_R2]) ? exact_equal(&X->own[XO_DIST2],
 	    &X->own[XO_R2]) : s->dist2 == s->r2;
@@ -146,7 +147,7 @@ show_rim(const struct exercise *ex, const struct exact *X, int inside)
 		    "disk\n");
 	else {
 		out_s(inside ? " ≤ " : " > ");
-		show_xd(XV(own[XO_R2]), s->r2);
+		show_xd(S, XV(own[XO_R2]), s->r2);
 		out_s(inside ? "   → inside the disk\n" : "   → outside the "
 		    "disk\n");
 	}
@@ -179,8 +180,7 @@ typed_normal_disk(const struct exercise *ex, const struct exact *X, int i,
 }
 
 static void
-typed_steps_disk(const struct exercise *ex, const struct exact *X,
-    rc_result *r)
+typed_steps_disk(const struct exercise *ex, const struct exact *X, rc_result *r)
 {
 	rc_disk_steps *s = &r->steps.disk;
 	int i;
@@ -200,32 +200,33 @@ typed_steps_disk(const struct exercise *ex, const struct exact *X,
 
 /* Step 6, the unit normal n/|n| of the hit, as the library makes it. */
 static void
-show_normal(const struct exercise *ex, int sg)
+show_normal(const struct show *S, const struct exercise *ex, int sg)
 {
-	show_flat_normal(ex, 6, "n̂ = n/|n|", sg);
+	show_flat_normal(S, ex, 6, "n̂ = n/|n|", sg);
 }
 
 static void
-show_disk(const struct exercise *ex, const struct opts *op)
+show_disk(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
 	const rc_result *r = &ex->res;
-	const struct exact *X = show_exact();
-	const struct xhit *xh = r->nhits ? show_xhit(0) : NULL;
+	const struct exact *X = show_exact(S);
+	const struct xhit *xh = r->nhits ? show_xhit(S, 0) : NULL;
 
 	show_header(ex, "disk");
 	show_echo(ex, "c", ex->g.disk.c, 1);
 	show_echo(ex, "n", ex->g.disk.n, 1);
 	show_echo(ex, "r", &ex->g.disk.r, 0);
-	show_method_line(op);
+	show_method_line(S, op);
 	out_s("1. the disk's plane through c:  p·n = D,  D = c·n = ");
-	show_xn(XV(D), s->plane.D);
+	show_xn(S, XV(D), s->plane.D);
 	out_s("\n2. insert the ray:  (o + t·d)·n = D   ⇒   t = n·(c − o) / "
 	    "(n·d)\n");
 	out_s("     numerator    n·(c − o) = ");
-	show_xn(XV(num), s->plane.num);
+	show_xn(S, XV(num), s->plane.num);
 	out_s("\n     denominator  n·d       = ");
-	show_xn(XV(den), s->plane.den);
+	show_xn(S, XV(den), s->plane.den);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_s("3. n·d = 0: the ray is parallel to the disk's plane");
@@ -239,36 +240,36 @@ show_disk(const struct exercise *ex, const struct opts *op)
 	if (!isfinite(s->plane.t) || (r->flags & (RC_FLAG_OVERFLOW |
 	    RC_FLAG_NONFINITE))) {
 		out_s("3. t = ");
-		show_xd(XV(num), s->plane.num);
+		show_xd(S, XV(num), s->plane.num);
 		out_s(" / ");
-		show_xd_p(XV(den), s->plane.den);
+		show_xd_p(S, XV(den), s->plane.den);
 		out_s("\n");
-		show_flags_notes(ex);
+		show_flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
 	out_s("3. t = ");
-	show_xd(XV(num), s->plane.num);
+	show_xd(S, XV(num), s->plane.num);
 	out_s(" / ");
-	show_xd_p(XV(den), s->plane.den);
+	show_xd_p(S, XV(den), s->plane.den);
 	out_s(" = ");
 	if (r->nhits)
-		show_hit_t("", &r->hits[0], op, xh ? &xh->t : NULL);
+		show_hit_t(S, "", &r->hits[0], op, xh ? &xh->t : NULL);
 	else
-		show_xn(XV(t), s->plane.t);
+		show_xn(S, XV(t), s->plane.t);
 	out_s("\n4. point  p = o + t·d = ");
 	if (r->nhits)
-		show_xvec(xh ? xh->p : NULL, r->hits[0].point);
+		show_xvec(S, xh ? xh->p : NULL, r->hits[0].point);
 	else
-		show_xvec(XV(P[0]), s->point);
+		show_xvec(S, XV(P[0]), s->point);
 	out_s("\n");
-	show_rim(ex, X, r->kase == RC_CASE_INSIDE);
+	show_rim(S, ex, X, r->kase == RC_CASE_INSIDE);
 	if (r->kase != RC_CASE_INSIDE) {
 		out_s("miss: the ray meets the plane outside the disk\n");
 		return;
 	}
-	show_normal(ex, show_xsgn(XV(den), s->plane.den));
-	show_verdict(ex, 7, "disk");
+	show_normal(S, ex, show_xsgn(XV(den), s->plane.den));
+	show_verdict(S, ex, 7, "disk");
 }
 
 /* ------------------------------------------------------------------ */
@@ -595,8 +596,7 @@ bare_t(const double *o, const double *d, const double *g)
 }
 
 static double
-disk_bare_hit(const double *o, const double *d, const double *g,
-    double *out)
+disk_bare_hit(const double *o, const double *d, const double *g, double *out)
 {
 	(void)out;
 	return bare_t(o, d, g) >= 0;
@@ -610,8 +610,7 @@ disk_bare_t(const double *o, const double *d, const double *g, double *out)
 }
 
 static double
-disk_bare_all(const double *o, const double *d, const double *g,
-    double *out)
+disk_bare_all(const double *o, const double *d, const double *g, double *out)
 {
 	double t = bare_t(o, d, g), len;
 	int i;

@@ -11,12 +11,37 @@
 #include "exact.h"
 #include "ref.h"
 
-void	show_sphere(const struct exercise *ex, const struct opts *op);
-void	show_plane(const struct exercise *ex, const struct opts *op);
-void	show_triangle(const struct exercise *ex, const struct opts *op);
-void	show_box(const struct exercise *ex, const struct opts *op);
-void	show_cylinder(const struct exercise *ex, const struct opts *op);
-void	show_bary(const struct exercise *ex, const struct opts *op);
+/*
+ * The printer context of a derivation (show.c sets it up for each
+ * exercise, and every text printer and helper takes it): the exact
+ * values (NULL under --no-exact) and the style and --digits they are
+ * written in; the exercise shown, the one given or (typed set) the
+ * exercise as typed, whose answer and hits are the exact engine's
+ * (typed.c) when its run was complete, its hits then X->hit[] one to
+ * one; and xround, set for the default method, whose decimals are the
+ * exact values rounded (another method's derivation shows the numbers
+ * that method computes, beside the exact forms).
+ */
+struct show {
+	struct exact *X;
+	int xstyle, xdigits;
+	struct exercise tx;
+	int typed;
+	int xround;
+};
+
+void	show_sphere(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_plane(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_triangle(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_box(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_cylinder(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_bary(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
 
 void	json_hits_ray(const struct exercise *ex, const struct opts *op);
 void	json_hits_bary(const struct exercise *ex, const struct opts *op);
@@ -77,34 +102,36 @@ void	exact_bary(const struct exercise *ex, struct exact *X);
 
 /*
  * For the hooks of a primitive's own file (cli/disk.c), the pieces the
- * built-in ones are printed with.  show_*: from a text hook only (show.c
- * has set up the exact values: show_exact, NULL under --no-exact, and
- * show_xhit(i), the exact hit paired with ex->res.hits[i] or NULL); the
+ * built-in ones are printed with.  show_*: from a text hook only, with
+ * the hook's S (show.c has set up the exact values: show_exact, NULL
+ * under --no-exact, and show_xhit(S, i), the exact hit paired with
+ * ex->res.hits[i] or NULL); the
  * header line "ray–TITLE   r(t) = ..." and ",  NAME = VALUE" as typed;
  * a value with its exact form (xn), its decimal alone (xd, xd_p in
  * parentheses when negative), a vector (xvec), an exact sign; a hit's
  * t (with --errors its bound); the points step; the unit normal step of
  * a flat primitive (sg the sign of d.n); the last step and the notes.
  */
-const struct exact *show_exact(void);
-const struct xhit *show_xhit(int i);
+const struct exact *show_exact(const struct show *S);
+const struct xhit *show_xhit(const struct show *S, int i);
 void	show_header(const struct exercise *ex, const char *title);
 void	show_header_ray(const struct exercise *ex);
-void	show_echo(const struct exercise *ex, const char *name,
-	    const double *v, int vec);
-void	show_method_line(const struct opts *op);
-void	show_xn(const xs *v, double x);
-void	show_xd(const xs *v, double x);
-void	show_xd_p(const xs *v, double x);
-void	show_xvec(const xs *v, const double *x);
+void	show_echo(const struct exercise *ex, const char *name, const double *v,
+	    int vec);
+void	show_method_line(const struct show *S, const struct opts *op);
+void	show_xn(const struct show *S, const xs *v, double x);
+void	show_xd(const struct show *S, const xs *v, double x);
+void	show_xd_p(const struct show *S, const xs *v, double x);
+void	show_xvec(const struct show *S, const xs *v, const double *x);
 int	show_xsgn(const xs *v, double f);
-void	show_hit_t(const char *label, const rc_hit *h, const struct opts *op,
-	    const xs *v);
-void	show_points(const struct exercise *ex, int step);
-void	show_flat_normal(const struct exercise *ex, int step,
-	    const char *formula, int sg);
-void	show_verdict(const struct exercise *ex, int step, const char *what);
-void	show_flags_notes(const struct exercise *ex);
+void	show_hit_t(const struct show *S, const char *label, const rc_hit *h,
+	    const struct opts *op, const xs *v);
+void	show_points(const struct show *S, const struct exercise *ex, int step);
+void	show_flat_normal(const struct show *S, const struct exercise *ex,
+	    int step, const char *formula, int sg);
+void	show_verdict(const struct show *S, const struct exercise *ex, int step,
+	    const char *what);
+void	show_flags_notes(const struct show *S, const struct exercise *ex);
 /*
  * json_*: from a json_steps or json_exact hook only: a key and its
  * value, written through json.c's writer (jw.h); json_exact, the exact values

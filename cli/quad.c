@@ -49,8 +49,8 @@ build_quad(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 }
 
 static int
-kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
-    int method, rc_result *res)
+kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need, int method,
+    rc_result *res)
 {
 	return rc_ray_quad(ray, &g->quad, need, method, res);
 }
@@ -199,8 +199,7 @@ typed_normal_quad(const struct exercise *ex, const struct exact *X, int i,
 }
 
 static void
-typed_steps_quad(const struct exercise *ex, const struct exact *X,
-    rc_result *r)
+typed_steps_quad(const struct exercise *ex, const struct exact *X, rc_result *r)
 {
 	rc_parallelogram_steps *s = &r->steps.parallelogram;
 	int i;
@@ -219,11 +218,12 @@ typed_steps_quad(const struct exercise *ex, const struct exact *X,
 }
 
 static void
-show_quad(const struct exercise *ex, const struct opts *op)
+show_quad(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
 	const rc_result *r = &ex->res;
-	const struct exact *X = show_exact();
+	const struct exact *X = show_exact(S);
 	rc_hit tmp;
 
 	out_s("ray–quad   ");
@@ -231,25 +231,25 @@ show_quad(const struct exercise *ex, const struct opts *op)
 	show_echo(ex, "Q", ex->g.quad.Q, 1);
 	show_echo(ex, "u", ex->g.quad.u, 1);
 	show_echo(ex, "v", ex->g.quad.v, 1);
-	show_method_line(op);
+	show_method_line(S, op);
 	out_s("1. plane  n = u × v = ");
-	show_xvec(XV(N[0]), s->n);
+	show_xvec(S, XV(N[0]), s->n);
 	out_s(",   D = n·Q = ");
-	show_xn(XV(D), s->D);
+	show_xn(S, XV(D), s->D);
 	out_s("\n2. t = (D − n·o) / (n·d):   D − n·o = ");
-	show_xn(XV(num), s->num);
+	show_xn(S, XV(num), s->num);
 	out_s(",   n·d = ");
-	show_xn(XV(den), s->den);
+	show_xn(S, XV(den), s->den);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_s("     n·d = 0: the ray is parallel to the quad's plane   → "
 		    "no intersection\n");
-		show_flags_notes(ex);
+		show_flags_notes(S, ex);
 		out_s("miss: the ray never meets the quad's plane\n");
 		return;
 	}
 	if (r->flags & RC_FLAG_OVERFLOW) {
-		show_flags_notes(ex);
+		show_flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
@@ -257,21 +257,21 @@ show_quad(const struct exercise *ex, const struct opts *op)
 	tmp.t = s->t;
 	tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
 	out_s("     ");
-	show_hit_t("t", &tmp, op, XV(t));
+	show_hit_t(S, "t", &tmp, op, XV(t));
 	out_s("\n3. point  p = r(t) = ");
-	show_xvec(XV(P[0]), s->p);
+	show_xvec(S, XV(P[0]), s->p);
 	out_s("\n4. in the plane  q = p − Q = ");
-	show_xvec(XV(own[XO_QQ]), s->q);
+	show_xvec(S, XV(own[XO_QQ]), s->q);
 	out_s(",   w = n / (n·n) = ");
-	show_xvec(XV(own[XO_QW]), s->w);
+	show_xvec(S, XV(own[XO_QW]), s->w);
 	out_s("\n5. α = w·(q × v),  q × v = ");
-	show_xvec(XV(own[XO_QXV]), s->qxv);
+	show_xvec(S, XV(own[XO_QXV]), s->qxv);
 	out_s("   α = ");
-	show_xn(XV(bary[0]), s->alpha);
+	show_xn(S, XV(bary[0]), s->alpha);
 	out_s("\n   β = w·(u × q),  u × q = ");
-	show_xvec(XV(own[XO_UXQ]), s->uxq);
+	show_xvec(S, XV(own[XO_UXQ]), s->uxq);
 	out_s("   β = ");
-	show_xn(XV(bary[1]), s->beta);
+	show_xn(S, XV(bary[1]), s->beta);
 	out_s("\n");
 	inside_line(ex, X);
 	if (r->flags & RC_FLAG_DISAGREE)
@@ -284,8 +284,9 @@ show_quad(const struct exercise *ex, const struct opts *op)
 		return;
 	}
 	if (r->nhits)
-		show_flat_normal(ex, 6, "n̂ = n/|n|", show_xsgn(XV(den), s->den));
-	show_verdict(ex, 7, "quad");
+		show_flat_normal(S, ex, 6, "n̂ = n/|n|", show_xsgn(XV(den),
+		    s->den));
+	show_verdict(S, ex, 7, "quad");
 }
 
 /* ------------------------------------------------------------------ */
@@ -718,8 +719,7 @@ bare_quad_t(const double *o, const double *d, const double *g, double *out)
 }
 
 static double
-bare_quad_all(const double *o, const double *d, const double *g,
-    double *out)
+bare_quad_all(const double *o, const double *d, const double *g, double *out)
 {
 	double n[3], t = quad_t(o, d, g, n), len;
 	int i;

@@ -22,29 +22,10 @@
 
 static const char *const sub[3] = { "₁", "₂", "₃" };
 
-/*
- * The exact values of the exercise being shown, the caller's (NULL under
- * --no-exact), the style they are written in and the --digits of the
- * decimals.
- */
-static struct exact *X;
-static int xstyle, xdigits;
-/*
- * The exercise shown: the one given, or (typed set) the exercise as
- * typed, whose answer and hits are the exact engine's (typed.c), when
- * its run was complete.  Its hits are then X->hit[] one to one.
- */
-static struct exercise tx;
-static int typed;
-/*
- * The decimals are the exact values' (rounded) for the default method;
- * another method's derivation shows the numbers that method computes
- * (its rounding is what it is shown for), beside the exact forms.
- */
-static int xround;
 
-#define XV(f) (X ? &X->f : NULL)
-#define XH(i, f) (X && (X->hits_paired || typed) ? &X->hit[i].f : NULL)
+#define XV(f) (S->X ? &S->X->f : NULL)
+#define XH(i, f) (S->X && (S->X->hits_paired || S->typed) ? \
+    &S->X->hit[i].f : NULL)
 
 /*
  * The decimal of a number into d (NUM_BUFSZ bytes): its exact value v
@@ -52,17 +33,17 @@ static int xround;
  * --digits.  One quantity is so printed the same way in every step.
  */
 static size_t
-dec(char *d, const xs *v, double x)
+dec(const struct show *S, char *d, const xs *v, double x)
 {
-	size_t n = xround && v && exact_valid(v) ? xr_format(d, v, xdigits) :
-	    0;
+	size_t n = S->xround && v && exact_valid(v) ?
+	    xr_format(d, v, S->xdigits) : 0;
 
-	return n ? n : num_format(d, x == 0 ? 0 : x, xdigits);
+	return n ? n : num_format(d, x == 0 ? 0 : x, S->xdigits);
 }
 
 /* The decimal alone (as %g, infinities as out_num writes them). */
 static void
-xd(const xs *v, double x)
+xd(const struct show *S, const xs *v, double x)
 {
 	char d[NUM_BUFSZ];
 
@@ -70,12 +51,12 @@ xd(const xs *v, double x)
 		out_num(x);
 		return;
 	}
-	out_raw(d, dec(d, v, x));
+	out_raw(d, dec(S, d, v, x));
 }
 
 /* As xd, in parentheses when negative (as %p). */
 static void
-xd_p(const xs *v, double x)
+xd_p(const struct show *S, const xs *v, double x)
 {
 	char d[NUM_BUFSZ];
 	size_t n;
@@ -84,7 +65,7 @@ xd_p(const xs *v, double x)
 		out_f("%p", x);
 		return;
 	}
-	n = dec(d, v, x);
+	n = dec(S, d, v, x);
 	if (d[0] == '-')
 		out_c('(');
 	out_raw(d, n);
@@ -94,49 +75,49 @@ xd_p(const xs *v, double x)
 
 /* r² of the radius r (as typed: its exact square rounded), as %g. */
 static void
-r2(const struct exercise *ex, const double *r)
+r2(const struct show *S, const struct exercise *ex, const double *r)
 {
 	xs sq;
 
-	if (xround && X && exact_param_sq(ex, X, "r", r, &sq) == 0)
-		xd(&sq, *r * *r);
+	if (S->xround && S->X && exact_param_sq(ex, S->X, "r", r, &sq) == 0)
+		xd(S, &sq, *r * *r);
 	else
 		out_num(*r * *r);
 }
 
 /* The three λs as decimals, "(l1, l2, l3)", and the line's end. */
 static void
-xdvec3(const xs *v, const double *x)
+xdvec3(const struct show *S, const xs *v, const double *x)
 {
 	int i;
 
 	out_c('(');
 	for (i = 0; i < 3; i++) {
 		out_s(i ? ", " : "");
-		xd(v ? &v[i] : NULL, x[i]);
+		xd(S, v ? &v[i] : NULL, x[i]);
 	}
 	out_s(")\n");
 }
 
 /* A vector of decimals, "(x, y, z)" in the current dimension (as %v). */
 static void
-xdvec(const xs *v, const double *x)
+xdvec(const struct show *S, const xs *v, const double *x)
 {
 	int i;
 
 	out_c('(');
 	for (i = 0; i < out_dim(); i++) {
 		out_s(i ? ", " : "");
-		xd(v ? &v[i] : NULL, x[i]);
+		xd(S, v ? &v[i] : NULL, x[i]);
 	}
 	out_c(')');
 }
 
 /* v's exact form, whatever its length (e[] below only compares). */
 static void
-out_exact(const xs *v)
+out_exact(const struct show *S, const xs *v)
 {
-	char *e = exact_strdup(v, xstyle);
+	char *e = exact_strdup(v, S->xstyle);
 
 	out_s(e ? e : "?");
 	free(e);
@@ -148,7 +129,7 @@ out_exact(const xs *v)
  * the decimal alone when v is NULL, not exact, or spelled the same ("4").
  */
 static void
-xn(const xs *v, double x)
+xn(const struct show *S, const xs *v, double x)
 {
 	char e[200], d[NUM_BUFSZ];
 
@@ -156,10 +137,10 @@ xn(const xs *v, double x)
 		out_num(x);
 		return;
 	}
-	dec(d, v, x);
-	exact_str(e, sizeof e, v, xstyle);
+	dec(S, d, v, x);
+	exact_str(e, sizeof e, v, S->xstyle);
 	if (strcmp(e, d) != 0) {
-		out_exact(v);
+		out_exact(S, v);
 		out_s(exact_is_decimal(v, d) ? " = " : " ≈ ");
 	}
 	out_raw(d, strlen(d));
@@ -167,7 +148,7 @@ xn(const xs *v, double x)
 
 /* A vector: "(1/2, 0, −√2) ≈ (0.5, 0, -1.4142135623731)" or as %v. */
 static void
-xvec(const xs *v, const double *x)
+xvec(const struct show *S, const xs *v, const double *x)
 {
 	char e[200], d[NUM_BUFSZ];
 	int i, same = 1, isdec = 1, n = out_dim();
@@ -177,8 +158,8 @@ xvec(const xs *v, const double *x)
 			v = NULL;
 			break;
 		}
-		dec(d, &v[i], x[i]);
-		exact_str(e, sizeof e, &v[i], xstyle);
+		dec(S, d, &v[i], x[i]);
+		exact_str(e, sizeof e, &v[i], S->xstyle);
 		if (strcmp(e, d) != 0)
 			same = 0;
 		if (!exact_is_decimal(&v[i], d))
@@ -188,56 +169,56 @@ xvec(const xs *v, const double *x)
 		out_c('(');
 		for (i = 0; i < n; i++) {
 			out_s(i ? ", " : "");
-			out_exact(&v[i]);
+			out_exact(S, &v[i]);
 		}
 		out_s(isdec ? ") = " : ") ≈ ");
 	}
-	xdvec(v, x);
+	xdvec(S, v, x);
 }
 
 /* Work out the exact values; --exact insists on them (nothing printed yet). */
 static void
-exact_setup(const struct exercise *ex, const struct opts *op,
+exact_setup(struct show *S, const struct exercise *ex, const struct opts *op,
     struct exact *x)
 {
 	const char *cs = nl_langinfo(CODESET);
 	int utf8 = cs && (strcmp(cs, "UTF-8") == 0 || strcmp(cs, "utf8") == 0);
 
-	X = x;
-	xdigits = op->digits;
-	xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
-	typed = 0;
-	xround = op->method == RC_METHOD_STABLE;
-	tx = *ex;
-	if (X == NULL)
+	S->X = x;
+	S->xdigits = op->digits;
+	S->xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
+	S->typed = 0;
+	S->xround = op->method == RC_METHOD_STABLE;
+	S->tx = *ex;
+	if (S->X == NULL)
 		return;
 	/* the exercise as typed is the default method's answer; another
 	   method's is its own (with the note where they differ) */
-	if (xround)
-		typed = typed_exercise(ex, X, &tx);
+	if (S->xround)
+		S->typed = typed_exercise(ex, S->X, &S->tx);
 }
 
 /* The one line saying where exact arithmetic stopped, or disagrees. */
 static void
-exact_note(void)
+exact_note(const struct show *S)
 {
-	if (X == NULL)
+	if (S->X == NULL)
 		return;
 	/* a disagreement is claimed only from a complete run, as JSON's
 	   exact_agrees is */
-	if (!X->ok) {
+	if (!S->X->ok) {
 		out_f("note: exact values stop here: %s; the derivation goes "
-		    "on in floating point\n", X->why);
+		    "on in floating point\n", S->X->why);
 		return;
 	}
-	if (!X->agree && typed && X->rounded)
+	if (!S->X->agree && S->typed && S->X->rounded)
 		out_f("note: the exercise as typed and the doubles the library "
 		    "computes with disagree (%s); shown: the exercise as "
-		    "typed\n", X->disagree);
-	else if (!X->agree)
+		    "typed\n", S->X->disagree);
+	else if (!S->X->agree)
 		out_f("note: the exact values disagree with the floating-point "
-		    "ones (%s)%s\n", X->disagree, typed ? "; the answer shown is "
-		    "the exact one" : "");
+		    "ones (%s)%s\n", S->X->disagree, S->typed ?
+		    "; the answer shown is the exact one" : "");
 }
 
 /*
@@ -287,8 +268,7 @@ xsgn(const xs *v, double f)
  * print.
  */
 static void
-echo_val(const struct exercise *ex, const char *name, const double *v,
-    int vec)
+echo_val(const struct exercise *ex, const char *name, const double *v, int vec)
 {
 	int i = param_index(ex->prim, name);
 	const char *w = i >= 0 ? ex->input.pv[i].word : NULL, *s, *e;
@@ -391,8 +371,8 @@ static const char *const face_words[] = {
  * leaves, a single one is a tangent.
  */
 static void
-normals(const struct exercise *ex, int step, const char *formula,
-    const enum face *face)
+normals(const struct show *S, const struct exercise *ex, int step,
+    const char *formula, const enum face *face)
 {
 	const rc_result *r = &ex->res;
 	int i;
@@ -404,10 +384,10 @@ normals(const struct exercise *ex, int step, const char *formula,
 		out_f("     n̂%s = ", r->nhits > 1 ? sub[i] : "");
 		/* a sphere's (p - c)/r has an exact value: shown rounded, as
 		   p is (the other primitives' normals are the library's) */
-		if (xround && (prims[ex->prim]->flags & PD_EXACT_NORMAL) &&
+		if (S->xround && (prims[ex->prim]->flags & PD_EXACT_NORMAL) &&
 		    XH(i, t) != NULL &&
-		    exact_sphere_normal(ex, X, i, n) == 0)
-			xvec(n, r->hits[i].normal);
+		    exact_sphere_normal(ex, S->X, i, n) == 0)
+			xvec(S, n, r->hits[i].normal);
 		else
 			out_f("%v", r->hits[i].normal);
 		out_f("   %s\n", face_words[face[i]]);
@@ -453,7 +433,7 @@ flat_faces(int sg, enum face *face)
  * not 1): the distance along the ray is then |d|·t, not t.
  */
 static void
-hit_line(const struct exercise *ex)
+hit_line(const struct show *S, const struct exercise *ex)
 {
 	int k = ex->res.nearest;
 	const rc_hit *h = &ex->res.hits[k];
@@ -466,35 +446,35 @@ hit_line(const struct exercise *ex)
 	if (len != 1) {
 		out_f("note: |d| = %g ≠ 1: t counts in units of |d|; the "
 		    "distance along the ray is |d|·t = %g·", len, len);
-		xd_p(XH(k, t), h->t);
+		xd_p(S, XH(k, t), h->t);
 		out_f(" = %g\n", len * h->t);
 	}
 	out_s("hit: t = ");
-	xd(XH(k, t), h->t);
+	xd(S, XH(k, t), h->t);
 	out_s(" at ");
-	xdvec(XH(k, p[0]), h->point);
+	xdvec(S, XH(k, p[0]), h->point);
 	out_s("\n");
 }
 
 /* "t₁ = 4" or, with --errors, "t₁ = 4 ± 4.4e-16"; v its exact value */
 static void
-show_t(const char *label, const rc_hit *h, const struct opts *op,
-    const xs *v)
+show_t(const struct show *S, const char *label, const rc_hit *h,
+    const struct opts *op, const xs *v)
 {
 	if (*label)
 		out_f("%s = ", label);
-	xn(v, h->t);
+	xn(S, v, h->t);
 	if (op->errors)
 		out_f(" ± %e", h->t_err);
 }
 
 static void
-method_line(const struct opts *op)
+method_line(const struct show *S, const struct opts *op)
 {
 	if (op->method != RC_METHOD_STABLE)
 		out_f("   (method: %s)", rc_method_name(op->method));
 	out_s("\n");
-	exact_note();
+	exact_note(S);
 }
 
 /*
@@ -507,7 +487,7 @@ method_line(const struct opts *op)
  * when there are no exact values or no t is exactly an end.
  */
 static int
-exact_on_end(const struct exercise *ex)
+exact_on_end(const struct show *S, const struct exercise *ex)
 {
 	static const char *const l1[] = { "t" }, *const l2[] = { "t₁", "t₂" };
 	const rc_result *r = &ex->res;
@@ -515,15 +495,15 @@ exact_on_end(const struct exercise *ex)
 
 	/* the exercise as typed is shown (typed) even where the readings
 	   disagree, and its hits are X's */
-	if (X == NULL || !X->ok || !(X->agree || typed) ||
-	    !(X->hits_paired || typed) || X->nhits != r->nhits)
+	if (S->X == NULL || !S->X->ok || !(S->X->agree || S->typed) ||
+	    !(S->X->hits_paired || S->typed) || S->X->nhits != r->nhits)
 		return 0;
 	for (i = 0; i < r->nhits; i++) {
 		int on_lo, on_hi;
 
-		on_lo = exact_equal(&X->hit[i].t, &X->ray_lo);
-		on_hi = !X->ray_hi_inf && exact_equal(&X->hit[i].t,
-		    &X->ray_hi);
+		on_lo = exact_equal(&S->X->hit[i].t, &S->X->ray_lo);
+		on_hi = !S->X->ray_hi_inf && exact_equal(&S->X->hit[i].t,
+		    &S->X->ray_hi);
 		if (!on_lo && !on_hi)
 			continue;
 		out_f("note: %s = %g is exactly %s = %g, an end of the "
@@ -536,7 +516,7 @@ exact_on_end(const struct exercise *ex)
 }
 
 static void
-flags_notes(const struct exercise *ex)
+flags_notes(const struct show *S, const struct exercise *ex)
 {
 	unsigned f = ex->res.flags;
 
@@ -550,7 +530,7 @@ flags_notes(const struct exercise *ex)
 	   (cylinder) for two ts of the solid, never for the case */
 	if (ex->method != RC_METHOD_STABLE || !(f & RC_FLAG_REFINED))
 		return;
-	if (!exact_on_end(ex))
+	if (!exact_on_end(S, ex))
 		out_s("note: rounding could not tell where a t lies (against "
 		    "an end of the interval, or another t): exact arithmetic "
 		    "decided it\n");
@@ -583,7 +563,8 @@ show_ray(const rc_ray *ray)
  * names hits[i].
  */
 static void
-interval_step(const struct exercise *ex, int step, const char *const *labels)
+interval_step(const struct show *S, const struct exercise *ex, int step,
+    const char *const *labels)
 {
 	const rc_result *r = &ex->res;
 	int i;
@@ -595,7 +576,7 @@ interval_step(const struct exercise *ex, int step, const char *const *labels)
 		const rc_hit *h = &r->hits[i];
 
 		out_f("   %s = ", labels[i]);
-		xd(XH(i, t), h->t);
+		xd(S, XH(i, t), h->t);
 		out_s(h->front ? " ✓" : " ✗");
 		if (!h->front && (h->t == ex->ray.tmin || h->t == ex->ray.tmax))
 			out_s(" (exactly, just outside)");
@@ -622,14 +603,15 @@ miss_in_front(const struct exercise *ex)
  * step is the step number.
  */
 static void
-verdict(const struct exercise *ex, int step, const char *what)
+verdict(const struct show *S, const struct exercise *ex, int step,
+    const char *what)
 {
 	static const char *const l1[] = { "t" }, *const l2[] = { "t₁", "t₂" };
 	const rc_result *r = &ex->res;
 
 	if (interval_set(&ex->ray)) {
 		if (r->nhits > 0)
-			interval_step(ex, step, r->nhits == 2 ? l2 : l1);
+			interval_step(S, ex, step, r->nhits == 2 ? l2 : l1);
 	} else if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
 		out_f("%d. t₁ < 0 ≤ t₂: the origin is inside the %s; the exit "
 		    "point t₂ is the hit\n", step, what);
@@ -637,9 +619,9 @@ verdict(const struct exercise *ex, int step, const char *what)
 		out_f("%d. %s < 0: %s behind the origin\n", step,
 		    r->nhits == 2 ? "t₁, t₂" : "t",
 		    r->nhits == 2 ? "both intersections lie" : "the intersection lies");
-	flags_notes(ex);
+	flags_notes(S, ex);
 	if (r->hit)
-		hit_line(ex);
+		hit_line(S, ex);
 	else
 		miss_in_front(ex);
 }
@@ -655,14 +637,14 @@ reported_tmin(const struct exercise *ex)
 }
 
 static void
-points(const rc_result *r, int step)
+points(const struct show *S, const rc_result *r, int step)
 {
 	int i;
 
 	out_f("%d. point%s r(t)  ", step, r->nhits > 1 ? "s" : "");
 	for (i = 0; i < r->nhits; i++) {
 		out_f("   p%s = ", r->nhits > 1 ? sub[i] : "");
-		xvec(XH(i, p[0]), r->hits[i].point);
+		xvec(S, XH(i, p[0]), r->hits[i].point);
 	}
 	out_s("\n");
 }
@@ -672,9 +654,9 @@ points(const rc_result *r, int step)
  * ASCII form under the same style the exact values use.
  */
 static const char *
-sym(const char *utf8, const char *ascii)
+sym(const struct show *S, const char *utf8, const char *ascii)
 {
-	return xstyle == XS_ASCII ? ascii : utf8;
+	return S->xstyle == XS_ASCII ? ascii : utf8;
 }
 
 /* The methods whose roots are q/a and c/q, shown with their q. */
@@ -691,7 +673,8 @@ stable_q(int method)
  * The case and the rest of the line are quadratic()'s.
  */
 static void
-haines_disc(const struct exercise *ex, const rc_quad_steps *q, int step)
+haines_disc(const struct show *S, const struct exercise *ex,
+    const rc_quad_steps *q, int step)
 {
 	static const char *const lab[3] = { "(f·d)/a = −b′/a",
 	    "l = f − ((f·d)/a)·d", "|l|²" };
@@ -706,29 +689,30 @@ haines_disc(const struct exercise *ex, const rc_quad_steps *q, int step)
 	eq_col(lab[2], w);
 	out_f("%g\n", q->h_l2);
 	out_f("     Δ = 4·a·(r² − |l|²) = 4·%p·(", q->a);
-	r2(ex, &ex->g.sphere.r);
+	r2(S, ex, &ex->g.sphere.r);
 	out_f(" − %p) = ", q->h_l2);
-	xn(XV(disc), q->disc);
+	xn(S, XV(disc), q->disc);
 }
 
 /* Steps 2 and 3 of a quadratic: the discriminant, its case, the roots. */
 static int
-quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
-    const struct opts *op, int nroots, const double *roots)
+quadratic(const struct show *S, const struct exercise *ex,
+    const rc_quad_steps *q, int step, const struct opts *op, int nroots,
+    const double *roots)
 {
 	const rc_result *r = &ex->res;
 	rc_hit tmp;
 	int i;
 
 	if (ex->method == RC_METHOD_HAINES)
-		haines_disc(ex, q, step);
+		haines_disc(S, ex, q, step);
 	else {
 		out_f("%d. discriminant  Δ = b² − 4·a·c′ = ", step);
-		xd(XV(b2), q->b2);
+		xd(S, XV(b2), q->b2);
 		out_s(" − ");
-		xd_p(XV(ac4), q->ac4);
+		xd_p(S, XV(ac4), q->ac4);
 		out_s(" = ");
-		xn(XV(disc), q->disc);
+		xn(S, XV(disc), q->disc);
 	}
 	if (r->kase == RC_CASE_TWO)
 		out_s(" > 0   → two intersection points\n");
@@ -744,7 +728,8 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 		tmp.t = roots[0];
 		tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
 		out_f("%d. t = −b / (2·a)      ", step);
-		show_t("t", &tmp, op, X && X->nroots == 1 ? &X->root[0] : NULL);
+		show_t(S, "t", &tmp, op, S->X && S->X->nroots == 1 ?
+		    &S->X->root[0] : NULL);
 		out_s("\n");
 	} else {
 		if (stable_q(ex->method))
@@ -759,8 +744,8 @@ quadratic(const struct exercise *ex, const rc_quad_steps *q, int step,
 			if (i < r->nhits && r->hits[i].t == roots[i])
 				tmp.t_err = r->hits[i].t_err;
 			out_s("   ");
-			show_t(i ? "t₂" : "t₁", &tmp, op, X && X->nroots == 2 ?
-			    &X->root[i] : NULL);
+			show_t(S, i ? "t₂" : "t₁", &tmp, op,
+			    S->X && S->X->nroots == 2 ? &S->X->root[i] : NULL);
 		}
 		out_s("\n");
 		if (op->method == RC_METHOD_STABLE)
@@ -795,16 +780,16 @@ haines_coefficients(const rc_quad_steps *q)
  * unit normals with the faces, then the verdict.
  */
 static void
-sphere_end(const struct exercise *ex, int k)
+sphere_end(const struct show *S, const struct exercise *ex, int k)
 {
 	enum face face[2];
 
 	if (ex->res.nhits) {
-		points(&ex->res, k);
+		points(S, &ex->res, k);
 		solid_faces(&ex->res, face);
-		normals(ex, k + 1, "n̂ = (p − c)/r  (outward)", face);
+		normals(S, ex, k + 1, "n̂ = (p − c)/r  (outward)", face);
 	}
-	verdict(ex, k + 2, prim_title(ex));
+	verdict(S, ex, k + 2, prim_title(ex));
 }
 
 /*
@@ -813,11 +798,11 @@ sphere_end(const struct exercise *ex, int k)
  * two early exits.
  */
 static void
-show_geometric(const struct exercise *ex)
+show_geometric(const struct show *S, const struct exercise *ex)
 {
 	const rc_geo_steps *g = &ex->res.steps.geometric;
 	const rc_result *r = &ex->res;
-	const char *dh = sym("d̂", "d^");
+	const char *dh = sym(S, "d̂", "d^");
 	char tca[32];
 
 	/* the two "=" at one column: d̂ is one column (a combining hat) */
@@ -834,7 +819,7 @@ show_geometric(const struct exercise *ex)
 	if (r->kase == RC_CASE_BEHIND) {
 		out_s("     t_ca < 0 and the origin is outside: the centre lies "
 		    "behind the origin   → no intersection in front\n");
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_f("miss: the %s lies behind the origin\n", prim_title(ex));
 		return;
 	}
@@ -845,14 +830,14 @@ show_geometric(const struct exercise *ex)
 	    g->d2);
 	if (r->flags & RC_FLAG_NONFINITE) {
 		out_s("\n");
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
 	if (!(g->d2 <= g->r2)) {
 		out_f(" > r² = %g   → the line passes the %s: no intersection\n",
 		    g->r2, prim_title(ex));
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_f("miss: the ray does not meet the %s\n", prim_title(ex));
 		return;
 	}
@@ -866,11 +851,12 @@ show_geometric(const struct exercise *ex)
 		out_f("7. t₁,₂ = (t_ca ∓ t_hc) / |d|      t₁ = %g   t₂ = %g\n",
 		    g->t[0], g->t[1]);
 	}
-	sphere_end(ex, 8);
+	sphere_end(S, ex, 8);
 }
 
 void
-show_sphere(const struct exercise *ex, const struct opts *op)
+show_sphere(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
 	const rc_result *r = &ex->res;
@@ -880,9 +866,9 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 	header_ray(ex);
 	echo(ex, "c", ex->g.sphere.c, 1);
 	echo(ex, "r", &ex->g.sphere.r, 0);
-	method_line(op);
+	method_line(S, op);
 	if (ex->method == RC_METHOD_GEOMETRIC) {
-		show_geometric(ex);
+		show_geometric(S, ex);
 		return;
 	}
 	if (ex->method == RC_METHOD_HAINES)
@@ -895,24 +881,24 @@ show_sphere(const struct exercise *ex, const struct opts *op)
 		out_s("1. insert the ray into |p − c|² = r²:  a·t² + b·t + c′ = "
 		    "0\n");
 		eq_col(lab[0], w);
-		xn(XV(a), q->a);
+		xn(S, XV(a), q->a);
 		out_s("\n");
 		eq_col(lab[1], w);
-		xn(XV(b), q->b);
+		xn(S, XV(b), q->b);
 		out_s("\n");
 		eq_col(lab[2], w);
-		xn(XV(c), q->c);
+		xn(S, XV(c), q->c);
 		out_s("\n");
 	}
 	n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
-	if (!quadratic(ex, q, 2, op, n, q->t)) {
-		flags_notes(ex);
+	if (!quadratic(S, ex, q, 2, op, n, q->t)) {
+		flags_notes(S, ex);
 		out_s("miss: the ray does not meet the ");
 		out_s(prim_title(ex));
 		out_s("\n");
 		return;
 	}
-	sphere_end(ex, 4);
+	sphere_end(S, ex, 4);
 }
 
 /*
@@ -924,7 +910,8 @@ show_sphere(const struct exercise *ex, const struct opts *op)
  * verdict) are functions of their own.
  */
 void
-show_cylinder(const struct exercise *ex, const struct opts *op)
+show_cylinder(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
 	const rc_quad_steps *q = &s->q;
@@ -946,23 +933,23 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		echo(ex, "h", &ex->g.cyl.h, 0);
 	if (s->open)
 		out_s(",  open: no caps");
-	method_line(op);
+	method_line(S, op);
 	out_s("1. insert the ray into |(p − c)⊥|² = r² (⊥: the part across "
 	    "the axis ŵ):  a·t² + b·t + c′ = 0\n");
 	out_s("     (o − c)⊥ = ");
-	xvec(XV(fperp[0]), q->f);
+	xvec(S, XV(fperp[0]), q->f);
 	out_s(",   d·ŵ = ");
-	xn(XV(dw), s->dw);
+	xn(S, XV(dw), s->dw);
 	out_s("\n");
 	w = eq_width(lab, 3, 23);
 	eq_col(lab[0], w);
-	xn(XV(a), q->a);
+	xn(S, XV(a), q->a);
 	out_s("\n");
 	eq_col(lab[1], w);
-	xn(XV(b), q->b);
+	xn(S, XV(b), q->b);
 	out_s("\n");
 	eq_col(lab[2], w);
-	xn(XV(c), q->c);
+	xn(S, XV(c), q->c);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_f("%d. a = 0: the ray is parallel to the axis (so b = 0 too) "
@@ -996,8 +983,8 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			    "the cylinder and never meets it\n");
 	} else {
 		n = r->kase == RC_CASE_TWO ? 2 : r->kase == RC_CASE_ONE ? 1 : 0;
-		if (!quadratic(ex, q, step, op, n, q->t)) {
-			flags_notes(ex);
+		if (!quadratic(S, ex, q, step, op, n, q->t)) {
+			flags_notes(S, ex);
 			out_s("miss: the ray does not meet the cylinder\n");
 			return;
 		}
@@ -1007,10 +994,10 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 			    "when 0 ≤ s ≤ h = %g\n", step++, s->h);
 			for (i = 0; i < n; i++) {
 				out_f("     t%s = ", n > 1 ? sub[i] : "");
-				xd(X && X->nroots == n ? &X->root[i] : NULL,
-				    q->t[i]);
+				xd(S, S->X && S->X->nroots == n ?
+				    &S->X->root[i] : NULL, q->t[i]);
 				out_s(":  s = ");
-				xn(XV(s[i]), s->s[i]);
+				xn(S, XV(s[i]), s->s[i]);
 				out_f("  %s\n", s->side_ok[i] ? "∈ [0, h] ✓" :
 				    "∉ [0, h] ✗");
 			}
@@ -1020,7 +1007,8 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		out_f("%d. rims: t where (r(t) − c)·ŵ = 0 and = h\n", step++);
 		for (i = 0; i < 2; i++) {
 			out_f("     rim at %s:  t = ", i ? "c + h·ŵ" : "c");
-			xn(X && X->caps ? &X->t_cap[i] : NULL, s->t_cap[i]);
+			xn(S, S->X && S->X->caps ? &S->X->t_cap[i] : NULL,
+			    s->t_cap[i]);
 			out_s("\n");
 		}
 	} else if (s->open && r->kase != RC_CASE_PARALLEL)
@@ -1033,37 +1021,37 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		else {
 			out_f("%d. caps: t where (r(t) − c)·ŵ = 0 and = h, kept "
 			    "when the distance² from the axis ≤ r² = ", step++);
-			r2(ex, &ex->g.cyl.r);
+			r2(S, ex, &ex->g.cyl.r);
 			out_s("\n");
 			for (i = 0; i < 2; i++) {
-				int x = X && X->caps;
+				int x = S->X && S->X->caps;
 
 				out_f("     cap at %s:  t = ", i ? "c + h·ŵ" : "c");
-				xn(x ? &X->t_cap[i] : NULL, s->t_cap[i]);
+				xn(S, x ? &S->X->t_cap[i] : NULL, s->t_cap[i]);
 				out_s(",  |(r(t) − c)⊥|² = ");
-				xn(x ? &X->rho2[i] : NULL, s->rho2[i]);
+				xn(S, x ? &S->X->rho2[i] : NULL, s->rho2[i]);
 				out_f("  %s\n", s->cap_ok[i] ? "≤ r² ✓" :
 				    "> r² ✗");
 			}
 		}
 	}
 	if (r->nhits == 0) {
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_s("miss: the ray does not meet the cylinder\n");
 		return;
 	}
 	if (s->finite && !s->open) {
 		out_s("     the line enters and leaves the solid at t = ");
-		xd(XH(0, t), r->hits[0].t);
+		xd(S, XH(0, t), r->hits[0].t);
 		if (r->nhits > 1) {
 			out_s(" and ");
-			xd(XH(1, t), r->hits[1].t);
+			xd(S, XH(1, t), r->hits[1].t);
 		}
 		out_s("\n");
 	}
 	if (s->finite && !s->open && r->nhits == 1)
 		out_s("     (a single point: the line touches the cylinder)\n");
-	points(r, step++);
+	points(S, r, step++);
 	if (r->kase == RC_CASE_PARALLEL && (!s->finite || s->open))
 		face[0] = face[1] = FACE_ALONG;
 	else if (r->nhits == 2 && r->hits[0].t == r->hits[1].t)
@@ -1072,15 +1060,16 @@ show_cylinder(const struct exercise *ex, const struct opts *op)
 		tube_faces(ex, face);
 	else
 		solid_faces(r, face);
-	normals(ex, step++, s->open ? "n̂ = (p − c)⊥/r  (outward; from "
+	normals(S, ex, step++, s->open ? "n̂ = (p − c)⊥/r  (outward; from "
 	    "inside the tube the ray meets its back face)" : s->finite ?
 	    "n̂ = (p − c)⊥/r on the side, −ŵ on the cap at c, ŵ on the cap "
 	    "at c + h·ŵ  (outward)" : "n̂ = (p − c)⊥/r  (outward)", face);
-	verdict(ex, step, "cylinder");
+	verdict(S, ex, step, "cylinder");
 }
 
 void
-show_plane(const struct exercise *ex, const struct opts *op)
+show_plane(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_plane_steps *s = &ex->res.steps.plane;
 	const rc_result *r = &ex->res;
@@ -1094,17 +1083,17 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		echo(ex, "p", ex->g.plane.p, 1);
 	else
 		echo(ex, "D", &ex->g.plane.D, 0);
-	method_line(op);
+	method_line(S, op);
 	if (ex->g.plane.has_point)
 		out_f("1. %s p·n = D through p:  D = p·n = ", what);
 	else
 		out_f("1. %s p·n = D,  D = ", what);
-	xn(XV(D), s->D);
+	xn(S, XV(D), s->D);
 	out_s("\n2. insert the ray:  (o + t·d)·n = D   ⇒   t = (D − o·n) / (d·n)\n");
 	out_s("     numerator    D − o·n = ");
-	xn(XV(num), s->num);
+	xn(S, XV(num), s->num);
 	out_s("\n     denominator  d·n     = ");
-	xn(XV(den), s->den);
+	xn(S, XV(den), s->den);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_f("3. d·n = 0 and D − o·n ≠ 0: the ray is parallel to the "
@@ -1120,31 +1109,31 @@ show_plane(const struct exercise *ex, const struct opts *op)
 		reported_tmin(ex);
 		out_s(")\n");
 		flat_faces(0, face);
-		normals(ex, 4, "n̂ = n/|n|", face);
-		hit_line(ex);
+		normals(S, ex, 4, "n̂ = n/|n|", face);
+		hit_line(S, ex);
 		return;
 	}
 	if (r->nhits == 0) {
 		out_s("3. t = ");
-		xd(XV(num), s->num);
+		xd(S, XV(num), s->num);
 		out_s(" / ");
-		xd(XV(den), s->den);
+		xd(S, XV(den), s->den);
 		out_s("\n");
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
 	out_s("3. t = ");
-	xd(XV(num), s->num);
+	xd(S, XV(num), s->num);
 	out_s(" / ");
-	xd_p(XV(den), s->den);
+	xd_p(S, XV(den), s->den);
 	out_s(" = ");
-	show_t("", &r->hits[0], op, XH(0, t));
+	show_t(S, "", &r->hits[0], op, XH(0, t));
 	out_s("\n");
-	points(r, 4);
+	points(S, r, 4);
 	flat_faces(xsgn(XV(den), s->den), face);
-	normals(ex, 5, "n̂ = n/|n|", face);
-	verdict(ex, 6, what);
+	normals(S, ex, 5, "n̂ = n/|n|", face);
+	verdict(S, ex, 6, what);
 }
 
 /*
@@ -1154,7 +1143,7 @@ show_plane(const struct exercise *ex, const struct opts *op)
  * The negated tests also stop at a NaN, as the library's do.
  */
 static void
-show_mt(const struct exercise *ex)
+show_mt(const struct show *S, const struct exercise *ex)
 {
 	const struct rc_mt_steps *m = &ex->res.steps.triangle.mt;
 	const rc_result *r = &ex->res;
@@ -1197,12 +1186,12 @@ show_mt(const struct exercise *ex)
 	if (r->nhits) {
 		enum face face[2];
 
-		points(r, 7);
+		points(S, r, 7);
 		/* det = E1·(d × E2) = −d·N */
 		flat_faces(m->det > 0 ? -1 : 1, face);
-		normals(ex, 8, "n̂ = N/|N|,  N = E1 × E2 = AB × AC", face);
+		normals(S, ex, 8, "n̂ = N/|N|,  N = E1 × E2 = AB × AC", face);
 	}
-	verdict(ex, 9, "triangle");
+	verdict(S, ex, 9, "triangle");
 }
 
 /* The edge opposite each vertex: lambda_i is 0 on it (BC for lambda1). */
@@ -1218,10 +1207,10 @@ static const char *const opp_edge[3] = { "BC", "CA", "AB" };
  * rounded (a 0 is then a 0).
  */
 static int
-on_boundary(const xs *xl, const double *l, int lib_exact, char *buf,
-    size_t n, int *z)
+on_boundary(const struct show *S, const xs *xl, const double *l, int lib_exact,
+    char *buf, size_t n, int *z)
 {
-	int i, nz = 0, ex = xl && X && (X->agree || typed);
+	int i, nz = 0, ex = xl && S->X && (S->X->agree || S->typed);
 
 	for (i = 0; i < 3; i++)
 		if (ex && !exact_valid(&xl[i]))
@@ -1266,7 +1255,8 @@ beyond_edges(const int *sg)
  * (one function: see show_cylinder).
  */
 void
-show_triangle(const struct exercise *ex, const struct opts *op)
+show_triangle(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
 	const rc_result *r = &ex->res;
@@ -1282,19 +1272,19 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	echo(ex, "A", ex->g.tri.A, 1);
 	echo(ex, "B", ex->g.tri.B, 1);
 	echo(ex, "C", ex->g.tri.C, 1);
-	method_line(op);
+	method_line(S, op);
 	if (ex->method == RC_METHOD_MT) {
-		show_mt(ex);
+		show_mt(S, ex);
 		return;
 	}
 	out_s("1. normal  N = AB × AC = ");
-	xvec(XV(N[0]), s->normal);
+	xvec(S, XV(N[0]), s->normal);
 	out_s("\n2. plane  N·p = D,  D = A·N = ");
-	xn(XV(D), s->D);
+	xn(S, XV(D), s->D);
 	out_s("\n3. t = (D − o·N) / (d·N):   D − o·N = ");
-	xn(XV(num), s->num);
+	xn(S, XV(num), s->num);
 	out_s(",   d·N = ");
-	xn(XV(den), s->den);
+	xn(S, XV(den), s->den);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_s("     d·N = 0: the ray is parallel to the triangle's "
@@ -1303,7 +1293,7 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 		return;
 	}
 	if (r->flags & RC_FLAG_OVERFLOW) {
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
@@ -1311,20 +1301,20 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	tmp.t = s->t;
 	tmp.t_err = r->nhits ? r->hits[0].t_err : 0;
 	out_s("     ");
-	show_t("t", &tmp, op, XV(t));
+	show_t(S, "t", &tmp, op, XV(t));
 	out_s("\n4. point  P = r(t) = ");
-	xvec(XV(P[0]), s->p);
+	xvec(S, XV(P[0]), s->p);
 	out_s("\n");
 	out_s("5. inside-outside test: every (edge × (P − its start))·N ≥ 0\n");
 	for (i = 0; i < 3; i++) {
 		out_f("     %s = ", en[i]);
-		xvec(XV(edge[i][0]), s->edge[i]);
+		xvec(S, XV(edge[i][0]), s->edge[i]);
 		out_f("   %s = ", pn[i]);
-		xvec(XV(top[i][0]), s->top[i]);
+		xvec(S, XV(top[i][0]), s->top[i]);
 		out_f("   %s × %s = ", en[i], pn[i]);
-		xvec(XV(cross[i][0]), s->cross[i]);
+		xvec(S, XV(cross[i][0]), s->cross[i]);
 		out_s("   ·N = ");
-		xn(XV(dots[i]), s->dots[i]);
+		xn(S, XV(dots[i]), s->dots[i]);
 		out_f("  %s\n", xsgn(XV(dots[i]), s->dots[i]) >= 0 ? "≥ 0" :
 		    "< 0");
 	}
@@ -1349,7 +1339,7 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 		} else
 			out_s("     a dot is < 0   → P is outside the "
 			    "triangle\n");
-	} else if (on_boundary(XV(bary[0]), s->bary, ex->method ==
+	} else if (on_boundary(S, XV(bary[0]), s->bary, ex->method ==
 	    RC_METHOD_STABLE, where, sizeof where, z)) {
 		out_s("     all ≥ 0, and ");
 		for (i = 0, k = 0; i < 3; i++)
@@ -1362,11 +1352,11 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 		out_s("     all ≥ 0   → P is inside the triangle (edges and "
 		    "vertices count)\n");
 	out_s("6. barycentric  λ₁ = (BC × BP)·N / N·N = ");
-	xn(XV(bary[0]), s->bary[0]);
+	xn(S, XV(bary[0]), s->bary[0]);
 	out_s(",  λ₂ = (CA × CP)·N / N·N = ");
-	xn(XV(bary[1]), s->bary[1]);
+	xn(S, XV(bary[1]), s->bary[1]);
 	out_s(",  λ₃ = (AB × AP)·N / N·N = ");
-	xn(XV(bary[2]), s->bary[2]);
+	xn(S, XV(bary[2]), s->bary[2]);
 	out_s("\n");
 	if (!s->inside) {
 		out_s("miss: the ray meets the plane outside the triangle\n");
@@ -1374,9 +1364,9 @@ show_triangle(const struct exercise *ex, const struct opts *op)
 	}
 	if (r->nhits) {
 		flat_faces(xsgn(XV(den), s->den), face);
-		normals(ex, 7, "n̂ = N/|N|", face);
+		normals(S, ex, 7, "n̂ = N/|N|", face);
 	}
-	verdict(ex, 8, "triangle");
+	verdict(S, ex, 8, "triangle");
 }
 
 /*
@@ -1384,7 +1374,7 @@ show_triangle(const struct exercise *ex, const struct opts *op)
  * function: see show_cylinder).
  */
 void
-show_box(const struct exercise *ex, const struct opts *op)
+show_box(const struct show *S, const struct exercise *ex, const struct opts *op)
 {
 	const rc_box_steps *s = &ex->res.steps.box;
 	const rc_result *r = &ex->res;
@@ -1397,7 +1387,7 @@ show_box(const struct exercise *ex, const struct opts *op)
 	header_ray(ex);
 	echo(ex, "min", ex->g.box.min, 1);
 	echo(ex, "max", ex->g.box.max, 1);
-	method_line(op);
+	method_line(S, op);
 	out_f("1. slabs: t_at_min = (min − o)%sd%s, t_at_max = (max − o)%sd%s; "
 	    "t_near = the smaller, t_far = the larger\n", by, end, by, end);
 	for (i = 0; i < ex->dim; i++) {
@@ -1416,14 +1406,14 @@ show_box(const struct exercise *ex, const struct opts *op)
 		}
 		out_f("     %c:  t_at_min = (%g − %p)%s%p%s = ", ax,
 		    ex->g.box.min[i], ex->ray.o[i], by, ex->ray.d[i], end);
-		xn(XV(t_at_min[i].v), sl->t_at_min);
+		xn(S, XV(t_at_min[i].v), sl->t_at_min);
 		out_f("   t_at_max = (%g − %p)%s%p%s = ", ex->g.box.max[i],
 		    ex->ray.o[i], by, ex->ray.d[i], end);
-		xn(XV(t_at_max[i].v), sl->t_at_max);
+		xn(S, XV(t_at_max[i].v), sl->t_at_max);
 		out_s("   t_near = ");
-		xn(XV(t_near[i].v), sl->t_near);
+		xn(S, XV(t_near[i].v), sl->t_near);
 		out_s("  t_far = ");
-		xn(XV(t_far[i].v), sl->t_far);
+		xn(S, XV(t_far[i].v), sl->t_far);
 		if (sl->swapped)
 			out_f("  (%sd_%c < 0: swapped)", inv ? "1/" : "", ax);
 		out_s("\n");
@@ -1435,18 +1425,18 @@ show_box(const struct exercise *ex, const struct opts *op)
 			    "passes over)\n", ax);
 	}
 	out_s("2. t_min = max(t_near) = ");
-	xn(XV(tmin.v), s->tmin);
+	xn(S, XV(tmin.v), s->tmin);
 	if (s->tmin_axis >= 0)
 		out_f(" (%c)", "xyz"[s->tmin_axis]);
 	out_s("     t_max = min(t_far) = ");
-	xn(XV(tmax.v), s->tmax);
+	xn(S, XV(tmax.v), s->tmax);
 	if (s->tmax_axis >= 0)
 		out_f(" (%c)", "xyz"[s->tmax_axis]);
 	out_s("\n");
 	if (r->kase == RC_CASE_MISS) {
 		out_s("3. t_min > t_max   → the slabs do not overlap: no "
 		    "intersection\n");
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_s("miss: the ray does not meet the ");
 		out_s(prim_title(ex));
 		out_s("\n");
@@ -1461,7 +1451,7 @@ show_box(const struct exercise *ex, const struct opts *op)
 		} else
 			out_s("3. t_min ≤ t_max but t_max < 0   → the box is "
 			    "behind the origin\n");
-		flags_notes(ex);
+		flags_notes(S, ex);
 		miss_in_front(ex);
 		return;
 	}
@@ -1473,33 +1463,34 @@ show_box(const struct exercise *ex, const struct opts *op)
 	} else
 		out_s("3. t_min ≤ t_max and t_max ≥ 0   → hit\n");
 	if (r->nhits == 0) {
-		flags_notes(ex);
+		flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
 	if (op->errors)
 		for (i = 0; i < r->nhits; i++) {
 			out_s("     ");
-			show_t(i ? "t_max" : "t_min", &r->hits[i], op,
+			show_t(S, i ? "t_max" : "t_min", &r->hits[i], op,
 			    XH(i, t));
 			out_s("\n");
 		}
-	points(r, 4);
+	points(S, r, 4);
 	for (i = 0; i < r->nhits; i++)
 		face[i] = s->tmin == s->tmax ? FACE_ONCE :
 		    r->hits[i].t == s->tmin ? FACE_ENTER : FACE_LEAVE;
-	normals(ex, 5, "n̂ = ± the axis of the face crossed: the slab of t_min "
+	normals(S, ex, 5,
+	    "n̂ = ± the axis of the face crossed: the slab of t_min "
 	    "(entry) or of t_max (exit)", face);
 	if (interval_set(&ex->ray)) {
 		static const char *const l1[] = { "t" },
 		    *const l2[] = { "t_min", "t_max" };
 
-		interval_step(ex, 6, r->nhits == 2 ? l2 : l1);
+		interval_step(S, ex, 6, r->nhits == 2 ? l2 : l1);
 	} else if (r->nhits == 2 && !r->hits[0].front && r->hits[1].front)
 		out_s("6. t_min < 0 ≤ t_max: the origin is inside; the exit "
 		    "point is the hit\n");
-	flags_notes(ex);
-	hit_line(ex);
+	flags_notes(S, ex);
+	hit_line(S, ex);
 }
 
 /*
@@ -1507,7 +1498,8 @@ show_box(const struct exercise *ex, const struct opts *op)
  * function: see show_cylinder).
  */
 void
-show_bary(const struct exercise *ex, const struct opts *op)
+show_bary(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_bary_steps *s = &ex->bres.steps;
 	const double *l = ex->bres.lambda;
@@ -1523,58 +1515,58 @@ show_bary(const struct exercise *ex, const struct opts *op)
 	out_s(",  P = ");
 	echo_val(ex, "p", ex->p, 1);
 	out_s("\n");
-	exact_note();
+	exact_note(S);
 	out_s("1. AB = B − A = ");
-	xvec(XV(ab[0]), s->ab);
+	xvec(S, XV(ab[0]), s->ab);
 	out_s(",   AC = C − A = ");
-	xvec(XV(ac[0]), s->ac);
+	xvec(S, XV(ac[0]), s->ac);
 	out_s(",   AP = P − A = ");
-	xvec(XV(ap[0]), s->ap);
+	xvec(S, XV(ap[0]), s->ap);
 	out_s("\n");
 	if (ex->dim == 2) {
 		out_s("2. λ₂ = (AC_x·AP_y − AC_y·AP_x) / (AC_x·AB_y − AC_y·AB_x) "
 		    "= ");
-		xd(XV(num2), s->num2);
+		xd(S, XV(num2), s->num2);
 		out_s(" / ");
-		xd_p(XV(bden), s->den);
+		xd_p(S, XV(bden), s->den);
 		out_s(" = ");
-		xn(XV(bary[1]), l[1]);
+		xn(S, XV(bary[1]), l[1]);
 		out_s("\n3. λ₃ = (AP_x·AB_y − AP_y·AB_x) / (AC_x·AB_y − AC_y·AB_x) "
 		    "= ");
-		xd(XV(num3), s->num3);
+		xd(S, XV(num3), s->num3);
 		out_s(" / ");
-		xd_p(XV(bden), s->den);
+		xd_p(S, XV(bden), s->den);
 		out_s(" = ");
-		xn(XV(bary[2]), l[2]);
+		xn(S, XV(bary[2]), l[2]);
 		out_s("\n");
 	} else {
 		out_s("   N = AB × AC = ");
-		xvec(XV(bN[0]), s->normal);
+		xvec(S, XV(bN[0]), s->normal);
 		if (s->dist != 0) {
 			out_s(";  P is ");
-			xn(XV(dist), s->dist);
+			xn(S, XV(dist), s->dist);
 			out_s(" off the plane: the λs are those of its "
 			    "orthogonal projection");
 		}
 		out_s("\n");
 		out_s("2. λ₂ = ((AP × AC)·N) / (N·N) = ");
-		xd(XV(num2), s->num2);
+		xd(S, XV(num2), s->num2);
 		out_s(" / ");
-		xd(XV(bden), s->den);
+		xd(S, XV(bden), s->den);
 		out_s(" = ");
-		xn(XV(bary[1]), l[1]);
+		xn(S, XV(bary[1]), l[1]);
 		out_s("\n3. λ₃ = ((AB × AP)·N) / (N·N) = ");
-		xd(XV(num3), s->num3);
+		xd(S, XV(num3), s->num3);
 		out_s(" / ");
-		xd(XV(bden), s->den);
+		xd(S, XV(bden), s->den);
 		out_s(" = ");
-		xn(XV(bary[2]), l[2]);
+		xn(S, XV(bary[2]), l[2]);
 		out_s("\n");
 	}
 	out_s("4. λ₁ = 1 − λ₂ − λ₃ = ");
-	xn(XV(bary[0]), l[0]);
+	xn(S, XV(bary[0]), l[0]);
 	out_s("\n");
-	if (ex->bres.inside && on_boundary(XV(bary[0]), l, 1, where,
+	if (ex->bres.inside && on_boundary(S, XV(bary[0]), l, 1, where,
 	    sizeof where, z)) {
 		out_s("5. all λ ≥ 0, and ");
 		for (i = 0, k = 0; i < 3; i++)
@@ -1583,10 +1575,10 @@ show_bary(const struct exercise *ex, const struct opts *op)
 		out_f(" = 0 exactly   → P is %s (%s counts as inside)\n"
 		    "inside (%s): λ = ", where, k == 1 ?
 		    "a point of an edge" : "a vertex", where);
-		xdvec3(XV(bary[0]), l);
+		xdvec3(S, XV(bary[0]), l);
 	} else if (ex->bres.inside) {
 		out_s("5. all λ ≥ 0   → P is inside the triangle\ninside: λ = ");
-		xdvec3(XV(bary[0]), l);
+		xdvec3(S, XV(bary[0]), l);
 	} else {
 		for (i = 0; i < 3; i++)
 			sg[i] = xsgn(XV(bary[i]), l[i]);
@@ -1599,16 +1591,18 @@ show_bary(const struct exercise *ex, const struct opts *op)
 		if (k)
 			beyond_edges(sg);
 		out_s("\noutside: λ = ");
-		xdvec3(XV(bary[0]), l);
+		xdvec3(S, XV(bary[0]), l);
 	}
 }
 
 int
 show_text(const struct exercise *ex, const struct opts *op, struct exact *x)
 {
-	exact_setup(ex, op, x);
-	prims[tx.prim]->text(&tx, op);
-	return exercise_hit(&tx);
+	struct show sc;
+
+	exact_setup(&sc, ex, op, x);
+	prims[sc.tx.prim]->text(&sc, &sc.tx, op);
+	return exercise_hit(&sc.tx);
 }
 
 /*
@@ -1617,25 +1611,25 @@ show_text(const struct exercise *ex, const struct opts *op, struct exact *x)
  * correctly rounded.  1 when a line was printed.
  */
 static int
-brief_typed(const struct exercise *ex)
+brief_typed(const struct show *S, const struct exercise *ex)
 {
 	int i, k = ex->res.nearest;
 
 	if (prims[ex->prim]->kernel == NULL) {
 		for (i = 0; i < 3; i++) {
 			out_s(i ? " " : "");
-			xd(&X->bary[i], ex->bres.lambda[i]);
+			xd(S, &S->X->bary[i], ex->bres.lambda[i]);
 		}
 		out_s("\n");
 		return 1;
 	}
 	if (!ex->res.hit)
 		return 0;
-	assert(k >= 0 && k < X->nhits);
-	xd(&X->hit[k].t, ex->res.hits[k].t);
+	assert(k >= 0 && k < S->X->nhits);
+	xd(S, &S->X->hit[k].t, ex->res.hits[k].t);
 	for (i = 0; i < ex->dim; i++) {
 		out_s(" ");
-		xd(&X->hit[k].p[i], ex->res.hits[k].point[i]);
+		xd(S, &S->X->hit[k].p[i], ex->res.hits[k].point[i]);
 	}
 	out_s("\n");
 	return 1;
@@ -1646,17 +1640,18 @@ show_brief(const struct exercise *ex, const struct opts *op, struct exact *x,
     int *hit)
 {
 	struct opts o = *op;
+	struct show sc;
 	int printed;
 
 	/* no symbols in the brief line: the exact engine's style unused */
 	o.ascii = 1;
-	exact_setup(ex, &o, x);
-	if (typed)
-		printed = brief_typed(&tx);
+	exact_setup(&sc, ex, &o, x);
+	if (sc.typed)
+		printed = brief_typed(&sc, &sc.tx);
 	else
 		printed = prims[ex->prim]->brief(ex, op->digits);
 	if (hit)
-		*hit = exercise_hit(&tx);
+		*hit = exercise_hit(&sc.tx);
 	return printed;
 }
 
@@ -1668,15 +1663,15 @@ show_brief(const struct exercise *ex, const struct opts *op, struct exact *x,
  */
 
 const struct exact *
-show_exact(void)
+show_exact(const struct show *S)
 {
-	return X;
+	return S->X;
 }
 
 const struct xhit *
-show_xhit(int i)
+show_xhit(const struct show *S, int i)
 {
-	return X && (X->hits_paired || typed) ? &X->hit[i] : NULL;
+	return S->X && (S->X->hits_paired || S->typed) ? &S->X->hit[i] : NULL;
 }
 
 void
@@ -1693,40 +1688,39 @@ show_header(const struct exercise *ex, const char *title)
 }
 
 void
-show_echo(const struct exercise *ex, const char *name, const double *v,
-    int vec)
+show_echo(const struct exercise *ex, const char *name, const double *v, int vec)
 {
 	echo(ex, name, v, vec);
 }
 
 void
-show_method_line(const struct opts *op)
+show_method_line(const struct show *S, const struct opts *op)
 {
-	method_line(op);
+	method_line(S, op);
 }
 
 void
-show_xn(const xs *v, double x)
+show_xn(const struct show *S, const xs *v, double x)
 {
-	xn(v, x);
+	xn(S, v, x);
 }
 
 void
-show_xd(const xs *v, double x)
+show_xd(const struct show *S, const xs *v, double x)
 {
-	xd(v, x);
+	xd(S, v, x);
 }
 
 void
-show_xd_p(const xs *v, double x)
+show_xd_p(const struct show *S, const xs *v, double x)
 {
-	xd_p(v, x);
+	xd_p(S, v, x);
 }
 
 void
-show_xvec(const xs *v, const double *x)
+show_xvec(const struct show *S, const xs *v, const double *x)
 {
-	xvec(v, x);
+	xvec(S, v, x);
 }
 
 int
@@ -1736,36 +1730,37 @@ show_xsgn(const xs *v, double f)
 }
 
 void
-show_hit_t(const char *label, const rc_hit *h, const struct opts *op,
-    const xs *v)
+show_hit_t(const struct show *S, const char *label, const rc_hit *h,
+    const struct opts *op, const xs *v)
 {
-	show_t(label, h, op, v);
+	show_t(S, label, h, op, v);
 }
 
 void
-show_points(const struct exercise *ex, int step)
+show_points(const struct show *S, const struct exercise *ex, int step)
 {
-	points(&ex->res, step);
+	points(S, &ex->res, step);
 }
 
 void
-show_flat_normal(const struct exercise *ex, int step, const char *formula,
-    int sg)
+show_flat_normal(const struct show *S, const struct exercise *ex, int step,
+    const char *formula, int sg)
 {
 	enum face face[2];
 
 	flat_faces(sg, face);
-	normals(ex, step, formula, face);
+	normals(S, ex, step, formula, face);
 }
 
 void
-show_verdict(const struct exercise *ex, int step, const char *what)
+show_verdict(const struct show *S, const struct exercise *ex, int step,
+    const char *what)
 {
-	verdict(ex, step, what);
+	verdict(S, ex, step, what);
 }
 
 void
-show_flags_notes(const struct exercise *ex)
+show_flags_notes(const struct show *S, const struct exercise *ex)
 {
-	flags_notes(ex);
+	flags_notes(S, ex);
 }
