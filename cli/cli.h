@@ -71,6 +71,7 @@ struct exercise {
 
 struct exact;
 struct show;
+struct jout;
 struct bench_prim;
 struct svg;
 
@@ -120,9 +121,10 @@ struct prim_desc {
 	int	(*brief)(const struct exercise *ex, int digits);
 	/* JSON (json.c): "hits", the primitive's keys of "steps", and those
 	   of "steps.exact" (called only when there are exact values). */
-	void	(*json_hits)(const struct exercise *ex, const struct opts *op);
-	void	(*json_steps)(const struct exercise *ex);
-	void	(*json_exact)(const struct exercise *ex);
+	void	(*json_hits)(struct jout *J, const struct exercise *ex,
+		    const struct opts *op);
+	void	(*json_steps)(struct jout *J, const struct exercise *ex);
+	void	(*json_exact)(struct jout *J, const struct exercise *ex);
 	/* The exact derivation (exact.c) into X, which exact_compute set up. */
 	void	(*exact)(const struct exercise *ex, struct exact *X);
 	/* The exercise as typed (typed.c), from the complete exact run X:

@@ -276,42 +276,42 @@ show_disk(const struct show *S, const struct exercise *ex,
 /* JSON: the plane's keys, then the point and the rim test */
 
 static void
-json_disk(const struct exercise *ex)
+json_disk(struct jout *J, const struct exercise *ex)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
 
-	json_num("D", s->plane.D);
-	json_num("numerator", s->plane.num);
-	json_num("denominator", s->plane.den);
-	json_str("case", rc_case_name(ex->res.kase));
+	json_num(J, "D", s->plane.D);
+	json_num(J, "numerator", s->plane.num);
+	json_num(J, "denominator", s->plane.den);
+	json_str(J, "case", rc_case_name(ex->res.kase));
 	if (ex->res.kase == RC_CASE_PARALLEL)
 		return;
-	json_num("t", s->plane.t);
-	json_vec("point", s->point, 3);
-	json_num("distance2", s->dist2);
-	json_num("r2", s->r2);
-	json_bool("inside", ex->res.kase == RC_CASE_INSIDE);
+	json_num(J, "t", s->plane.t);
+	json_vec(J, "point", s->point, 3);
+	json_num(J, "distance2", s->dist2);
+	json_num(J, "r2", s->r2);
+	json_bool(J, "inside", ex->res.kase == RC_CASE_INSIDE);
 }
 
 static void
-json_exact_disk(const struct exercise *ex)
+json_exact_disk(struct jout *J, const struct exercise *ex)
 {
-	const struct exact *X = json_exact();
+	const struct exact *X = json_exact(J);
 
 	(void)ex;
-	json_xstr("D", &X->D);
-	json_xstr("numerator", &X->num);
-	json_xstr("denominator", &X->den);
+	json_xstr(J, "D", &X->D);
+	json_xstr(J, "numerator", &X->num);
+	json_xstr(J, "denominator", &X->den);
 	if (X->ok)	/* a verdict only from a whole exact run */
-		json_str("case", rc_case_name(X->kase));
+		json_str(J, "case", rc_case_name(X->kase));
 	if (X->kase == RC_CASE_PARALLEL)
 		return;
-	json_xstr("t", &X->t);
-	json_xarr("point", X->P, 3);
-	json_xstr("distance2", &X->own[XO_DIST2]);
-	json_xstr("r2", &X->own[XO_R2]);
+	json_xstr(J, "t", &X->t);
+	json_xarr(J, "point", X->P, 3);
+	json_xstr(J, "distance2", &X->own[XO_DIST2]);
+	json_xstr(J, "r2", &X->own[XO_R2]);
 	if (X->ok)
-		json_bool("inside", X->kase == RC_CASE_INSIDE);
+		json_bool(J, "inside", X->kase == RC_CASE_INSIDE);
 }
 
 /* ------------------------------------------------------------------ */

@@ -16,76 +16,69 @@
 #include "prim.h"
 #include "xround.h"
 
-/* The object being written (jw.h has the writer). */
-static struct jw J;
-
-/* The exact values, the caller's (NULL under --no-exact): exact.h has
-   the grammar. */
-static const struct exact *X;
-static int jdigits;		/* --digits */
 
 static void
-key(const char *k)
+key(struct jout *J, const char *k)
 {
-	jw_key(&J, k);
+	jw_key(&J->w, k);
 }
 
 static void
-open_obj(void)
+open_obj(struct jout *J)
 {
-	jw_open(&J, NULL, '{');
+	jw_open(&J->w, NULL, '{');
 }
 
 /* the end of the innermost object or array */
 static void
-close_obj(void)
+close_obj(struct jout *J)
 {
-	jw_close(&J);
+	jw_close(&J->w);
 }
 
 /* "k": [ ... ]: the array's elements are written as values (key NULL) */
 static void
-open_arr(const char *k)
+open_arr(struct jout *J, const char *k)
 {
-	jw_open(&J, k, '[');
+	jw_open(&J->w, k, '[');
 }
 
 static void
-jnum(const char *k, double x)
+jnum(struct jout *J, const char *k, double x)
 {
-	jw_num(&J, k, x);
+	jw_num(&J->w, k, x);
 }
 
 static void
-jbool(const char *k, int b)
+jbool(struct jout *J, const char *k, int b)
 {
-	jw_bool(&J, k, b);
+	jw_bool(&J->w, k, b);
 }
 
 static void
-jstr(const char *k, const char *s)
+jstr(struct jout *J, const char *k, const char *s)
 {
-	jw_str(&J, k, s);
+	jw_str(&J->w, k, s);
 }
 
 /* The array of v[0..n-1], as the value of the key just written or as an
    array's element. */
 static void
-jvec_raw(const double *v, int n)
+jvec_raw(struct jout *J, const double *v, int n)
 {
 	int i;
 
-	jw_open(&J, NULL, '[');
+	jw_open(&J->w, NULL, '[');
 	for (i = 0; i < n; i++)
-		jw_num(&J, NULL, v[i]);
-	jw_close(&J);
+		jw_num(&J->w, NULL, v[i]);
+	jw_close(&J->w);
 }
 
 static void
-jvec(const char *k, const double *v, int n)
+jvec(struct jout *J, const char *k, const double *v, int n)
 {
-	key(k);
-	jvec_raw(v, n);
+	key(J, k);
+	jvec_raw(J, v, n);
 }
 
 /*
@@ -94,37 +87,37 @@ jvec(const char *k, const double *v, int n)
  * valid (or memory ran out).
  */
 static size_t
-xfmt(char *d, const xs *v)
+xfmt(struct jout *J, char *d, const xs *v)
 {
-	return exact_valid(v) ? xr_format(d, v, jdigits) : 0;
+	return exact_valid(v) ? xr_format(d, v, J->digits) : 0;
 }
 
 /* d as a JSON number (the value of the key just written, or an array's
    element); "inf"/"-inf" beyond the range of doubles. */
 static void
-xnum_out(const char *d, size_t n)
+xnum_out(struct jout *J, const char *d, size_t n)
 {
 	if (strcmp(d, "inf") == 0 || strcmp(d, "-inf") == 0)
-		jw_str(&J, NULL, d);
+		jw_str(&J->w, NULL, d);
 	else
-		jw_raw(&J, NULL, d, n);
+		jw_raw(&J->w, NULL, d, n);
 }
 
 static void
-xnum(const char *k, const xs *v)
+xnum(struct jout *J, const char *k, const xs *v)
 {
 	char d[NUM_BUFSZ];
-	size_t n = xfmt(d, v);
+	size_t n = xfmt(J, d, v);
 
 	if (n == 0)
 		return;
-	key(k);
-	xnum_out(d, n);
+	key(J, k);
+	xnum_out(J, d, n);
 }
 
 /* An array of n <= 3 rounded exact values, or nothing if one is not. */
 static void
-xnum_arr(const char *k, const xs *v, int n)
+xnum_arr(struct jout *J, const char *k, const xs *v, int n)
 {
 	char d[3][NUM_BUFSZ];
 	size_t len[3];
@@ -132,57 +125,57 @@ xnum_arr(const char *k, const xs *v, int n)
 
 	assert(n >= 1 && n <= 3);
 	for (i = 0; i < n; i++)
-		if ((len[i] = xfmt(d[i], &v[i])) == 0)
+		if ((len[i] = xfmt(J, d[i], &v[i])) == 0)
 			return;
-	open_arr(k);
+	open_arr(J, k);
 	for (i = 0; i < n; i++)
-		xnum_out(d[i], len[i]);
-	close_obj();
+		xnum_out(J, d[i], len[i]);
+	close_obj(J);
 }
 
 /* A string of the exact value (the value of the key just written, or
    an array's element); "inf"/"-inf" for an infinite slab end. */
 static void
-xraw(const xs *v)
+xraw(struct jout *J, const xs *v)
 {
 	char *b = exact_strdup(v, XS_JSON);
 
-	jw_str(&J, NULL, b ? b : "?");
+	jw_str(&J->w, NULL, b ? b : "?");
 	free(b);
 }
 
 static void
-xstr(const char *k, const xs *v)
+xstr(struct jout *J, const char *k, const xs *v)
 {
 	if (!exact_valid(v))
 		return;
-	key(k);
-	xraw(v);
+	key(J, k);
+	xraw(J, v);
 }
 
 static void
-xe_str(const char *k, const xe *v)
+xe_str(struct jout *J, const char *k, const xe *v)
 {
 	if (v->inf) {
-		jstr(k, v->inf > 0 ? "inf" : "-inf");
+		jstr(J, k, v->inf > 0 ? "inf" : "-inf");
 		return;
 	}
-	xstr(k, &v->v);
+	xstr(J, k, &v->v);
 }
 
 /* An array of n exact strings, or nothing if one is not exact. */
 static void
-xarr(const char *k, const xs *v, int n)
+xarr(struct jout *J, const char *k, const xs *v, int n)
 {
 	int i;
 
 	for (i = 0; i < n; i++)
 		if (!exact_valid(&v[i]))
 			return;
-	open_arr(k);
+	open_arr(J, k);
 	for (i = 0; i < n; i++)
-		xraw(&v[i]);
-	close_obj();
+		xraw(J, &v[i]);
+	close_obj(J);
 }
 
 /*
@@ -190,181 +183,181 @@ xarr(const char *k, const xs *v, int n)
  * primitive (X is set whenever they are called).
  */
 static void
-exact_quadratic(void)
+exact_quadratic(struct jout *J)
 {
-	xstr("a", &X->a);
-	xstr("b", &X->b);
-	xstr("c", &X->c);
-	xstr("discriminant", &X->disc);
-	if (X->ok)	/* a verdict only from a whole exact run */
-		jstr("case", rc_case_name(X->kase));
-	if (X->nroots)
-		xarr("t", X->root, X->nroots);
+	xstr(J, "a", &J->X->a);
+	xstr(J, "b", &J->X->b);
+	xstr(J, "c", &J->X->c);
+	xstr(J, "discriminant", &J->X->disc);
+	if (J->X->ok)	/* a verdict only from a whole exact run */
+		jstr(J, "case", rc_case_name(J->X->kase));
+	if (J->X->nroots)
+		xarr(J, "t", J->X->root, J->X->nroots);
 }
 
 void
-json_exact_quadric(const struct exercise *ex)
+json_exact_quadric(struct jout *J, const struct exercise *ex)
 {
-	exact_quadratic();
+	exact_quadratic(J);
 	if (!(prims[ex->prim]->flags & PD_PARTS))
 		return;
 	/* the cylinder's: along the axis and at the caps */
-	xarr("perp", X->fperp, 3);
-	xstr("dw", &X->dw);
-	xstr("fw", &X->fw);
-	if (ex->g.cyl.h > 0 && X->nroots)
-		xarr("s", X->s, X->nroots);
-	if (X->caps) {
-		xarr("t_cap", X->t_cap, 2);
-		xarr("rho2", X->rho2, 2);
+	xarr(J, "perp", J->X->fperp, 3);
+	xstr(J, "dw", &J->X->dw);
+	xstr(J, "fw", &J->X->fw);
+	if (ex->g.cyl.h > 0 && J->X->nroots)
+		xarr(J, "s", J->X->s, J->X->nroots);
+	if (J->X->caps) {
+		xarr(J, "t_cap", J->X->t_cap, 2);
+		xarr(J, "rho2", J->X->rho2, 2);
 	}
 }
 
 /* the plane's D, t = numerator/denominator and the case (plane, triangle) */
 static void
-exact_plane_eq(void)
+exact_plane_eq(struct jout *J)
 {
-	xstr("D", &X->D);
-	xstr("numerator", &X->num);
-	xstr("denominator", &X->den);
-	if (X->ok)	/* a verdict only from a whole exact run */
-		jstr("case", rc_case_name(X->kase));
+	xstr(J, "D", &J->X->D);
+	xstr(J, "numerator", &J->X->num);
+	xstr(J, "denominator", &J->X->den);
+	if (J->X->ok)	/* a verdict only from a whole exact run */
+		jstr(J, "case", rc_case_name(J->X->kase));
 }
 
 void
-json_exact_plane(const struct exercise *ex)
+json_exact_plane(struct jout *J, const struct exercise *ex)
 {
 	(void)ex;
-	exact_plane_eq();
-	if (X->kase == RC_CASE_ONE)
-		xstr("t", &X->t);
+	exact_plane_eq(J);
+	if (J->X->kase == RC_CASE_ONE)
+		xstr(J, "t", &J->X->t);
 }
 
 void
-json_exact_triangle(const struct exercise *ex)
+json_exact_triangle(struct jout *J, const struct exercise *ex)
 {
 	(void)ex;
-	xarr("normal", X->N, 3);
-	exact_plane_eq();
-	if (X->kase == RC_CASE_PARALLEL)
+	xarr(J, "normal", J->X->N, 3);
+	exact_plane_eq(J);
+	if (J->X->kase == RC_CASE_PARALLEL)
 		return;
-	xstr("t", &X->t);
-	xarr("point", X->P, 3);
-	xarr("dots", X->dots, 3);
-	if (X->ok)
-		jbool("inside", X->inside);
+	xstr(J, "t", &J->X->t);
+	xarr(J, "point", J->X->P, 3);
+	xarr(J, "dots", J->X->dots, 3);
+	if (J->X->ok)
+		jbool(J, "inside", J->X->inside);
 }
 
 void
-json_exact_box(const struct exercise *ex)
+json_exact_box(struct jout *J, const struct exercise *ex)
 {
 	int i;
 
-	open_arr("slabs");
+	open_arr(J, "slabs");
 	for (i = 0; i < ex->dim; i++) {
-		open_obj();
-		if (!X->t_near[i].inf) {
-			xe_str("t_at_min", &X->t_at_min[i]);
-			xe_str("t_at_max", &X->t_at_max[i]);
+		open_obj(J);
+		if (!J->X->t_near[i].inf) {
+			xe_str(J, "t_at_min", &J->X->t_at_min[i]);
+			xe_str(J, "t_at_max", &J->X->t_at_max[i]);
 		}
-		xe_str("t_near", &X->t_near[i]);
-		xe_str("t_far", &X->t_far[i]);
-		close_obj();
+		xe_str(J, "t_near", &J->X->t_near[i]);
+		xe_str(J, "t_far", &J->X->t_far[i]);
+		close_obj(J);
 	}
-	close_obj();
-	xe_str("tmin", &X->tmin);
-	xe_str("tmax", &X->tmax);
-	if (X->ok)	/* a verdict only from a whole exact run */
-		jstr("case", rc_case_name(X->kase));
+	close_obj(J);
+	xe_str(J, "tmin", &J->X->tmin);
+	xe_str(J, "tmax", &J->X->tmax);
+	if (J->X->ok)	/* a verdict only from a whole exact run */
+		jstr(J, "case", rc_case_name(J->X->kase));
 }
 
 void
-json_exact_bary(const struct exercise *ex)
+json_exact_bary(struct jout *J, const struct exercise *ex)
 {
-	xstr("denominator", &X->bden);
-	xstr("num2", &X->num2);
-	xstr("num3", &X->num3);
+	xstr(J, "denominator", &J->X->bden);
+	xstr(J, "num2", &J->X->num2);
+	xstr(J, "num3", &J->X->num3);
 	if (ex->dim == 3)
-		xstr("distance", &X->dist);
-	if (X->ok)
-		jbool("inside", X->inside);
+		xstr(J, "distance", &J->X->dist);
+	if (J->X->ok)
+		jbool(J, "inside", J->X->inside);
 }
 
 static void
-exact_steps(const struct exercise *ex)
+exact_steps(struct jout *J, const struct exercise *ex)
 {
-	if (!X)
+	if (!J->X)
 		return;
-	key("exact");
-	open_obj();
-	prims[ex->prim]->json_exact(ex);
-	close_obj();
+	key(J, "exact");
+	open_obj(J);
+	prims[ex->prim]->json_exact(J, ex);
+	close_obj(J);
 }
 
 /* After steps: whether the exact values agree, or why there are none. */
 static void
-exact_tail(void)
+exact_tail(struct jout *J)
 {
-	if (!X)
+	if (!J->X)
 		return;
-	if (!X->ok)
-		jstr("exact_fallback", X->why);
+	if (!J->X->ok)
+		jstr(J, "exact_fallback", J->X->why);
 	/* a radicand may keep a square factor (exact.h): exact, not simplest */
-	if (X->unsimplified)
-		jbool("exact_radicand_unsimplified", 1);
+	if (J->X->unsimplified)
+		jbool(J, "exact_radicand_unsimplified", 1);
 	/* an agreement is claimed only from a complete exact run */
-	if (!X->ok)
+	if (!J->X->ok)
 		return;
-	jbool("exact_agrees", X->agree);
-	if (!X->agree) {
-		jstr("exact_disagreement", X->disagree);
+	jbool(J, "exact_agrees", J->X->agree);
+	if (!J->X->agree) {
+		jstr(J, "exact_disagreement", J->X->disagree);
 		/* why, for a script: the typed numbers are not all doubles,
 		   or else the library's own arithmetic */
-		jstr("exact_disagreement_reason", X->rounded ?
+		jstr(J, "exact_disagreement_reason", J->X->rounded ?
 		    "inputs_rounded" : "computation");
 	}
 }
 
 void
-json_hits_ray(const struct exercise *ex, const struct opts *op)
+json_hits_ray(struct jout *J, const struct exercise *ex, const struct opts *op)
 {
 	const rc_result *r = &ex->res;
 	int i;
 
-	open_arr("hits");
+	open_arr(J, "hits");
 	for (i = 0; i < r->nhits; i++) {
 		const rc_hit *h = &r->hits[i];
 
-		open_obj();
-		jnum("t", h->t);
+		open_obj(J);
+		jnum(J, "t", h->t);
 		if (op->method == RC_METHOD_STABLE)
-			jnum("t_err", h->t_err);
-		if (X && X->hits_paired) {
-			xstr("t_exact", &X->hit[i].t);
-			xarr("point_exact", X->hit[i].p, ex->dim);
+			jnum(J, "t_err", h->t_err);
+		if (J->X && J->X->hits_paired) {
+			xstr(J, "t_exact", &J->X->hit[i].t);
+			xarr(J, "point_exact", J->X->hit[i].p, ex->dim);
 			/* the decimals of the text: those rounded */
-			xnum("t_rounded", &X->hit[i].t);
-			xnum_arr("point_rounded", X->hit[i].p, ex->dim);
+			xnum(J, "t_rounded", &J->X->hit[i].t);
+			xnum_arr(J, "point_rounded", J->X->hit[i].p, ex->dim);
 		}
-		jvec("point", h->point, ex->dim);
-		jvec("normal", h->normal, ex->dim);
-		jbool("front", h->front);
+		jvec(J, "point", h->point, ex->dim);
+		jvec(J, "normal", h->normal, ex->dim);
+		jbool(J, "front", h->front);
 		if (prims[ex->prim]->flags & PD_PARTS)
-			jstr("part", h->part == RC_PART_CAP0 ? "cap0" :
+			jstr(J, "part", h->part == RC_PART_CAP0 ? "cap0" :
 			    h->part == RC_PART_CAP1 ? "cap1" : "side");
-		close_obj();
+		close_obj(J);
 	}
-	close_obj();
+	close_obj(J);
 }
 
 static void
-quad(const rc_quad_steps *q)
+quad(struct jout *J, const rc_quad_steps *q)
 {
-	jnum("a", q->a);
-	jnum("b", q->b);
-	jnum("c", q->c);
-	jnum("discriminant", q->disc);
-	jnum("discriminant_err", q->disc_err);
+	jnum(J, "a", q->a);
+	jnum(J, "b", q->b);
+	jnum(J, "c", q->c);
+	jnum(J, "discriminant", q->disc);
+	jnum(J, "discriminant_err", q->disc_err);
 }
 
 /*
@@ -373,230 +366,230 @@ quad(const rc_quad_steps *q)
  * computed (two roots only: a tangent's is -b/2a).
  */
 static void
-quad_q(const struct exercise *ex, const rc_quad_steps *q)
+quad_q(struct jout *J, const struct exercise *ex, const rc_quad_steps *q)
 {
 	if ((ex->method != RC_METHOD_QROOTS && ex->method != RC_METHOD_HAINES)
 	    || ex->res.kase != RC_CASE_TWO)
 		return;
-	jnum("q", q->q);
-	jnum("q_over_a", q->t_qa);
-	jnum("c_over_q", q->t_cq);
+	jnum(J, "q", q->q);
+	jnum(J, "q_over_a", q->t_qa);
+	jnum(J, "c_over_q", q->t_cq);
 }
 
 /* Haines et al.'s intermediate values, after the quadratic's. */
 static void
-haines(const rc_quad_steps *q, int n)
+haines(struct jout *J, const rc_quad_steps *q, int n)
 {
-	jvec("f", q->f, n);
-	jnum("b_prime", -0.5 * q->b);
-	jnum("fd_over_a", q->h_s);
-	jvec("l", q->h_l, 3);
-	jnum("l2", q->h_l2);
+	jvec(J, "f", q->f, n);
+	jnum(J, "b_prime", -0.5 * q->b);
+	jnum(J, "fd_over_a", q->h_s);
+	jvec(J, "l", q->h_l, 3);
+	jnum(J, "l2", q->h_l2);
 }
 
 /* The geometric method's steps under its own names, then the case. */
 static void
-json_geometric(const struct exercise *ex)
+json_geometric(struct jout *J, const struct exercise *ex)
 {
 	const rc_geo_steps *g = &ex->res.steps.geometric;
 	int n = ex->dim, k = ex->res.kase;
 
-	jvec("L", g->L, n);
-	jnum("d_length", g->len);
-	jvec("d_unit", g->dhat, n);
-	jnum("LL", g->LL);
-	jnum("r2", g->r2);
-	jbool("outside", g->outside);
-	jnum("t_ca", g->tca);
+	jvec(J, "L", g->L, n);
+	jnum(J, "d_length", g->len);
+	jvec(J, "d_unit", g->dhat, n);
+	jnum(J, "LL", g->LL);
+	jnum(J, "r2", g->r2);
+	jbool(J, "outside", g->outside);
+	jnum(J, "t_ca", g->tca);
 	if (k != RC_CASE_BEHIND && !(ex->res.flags & RC_FLAG_NONFINITE))
-		jnum("d2", g->d2);
+		jnum(J, "d2", g->d2);
 	if (k == RC_CASE_ONE || k == RC_CASE_TWO) {
-		jnum("t_hc", g->thc);
-		jvec("t", g->t, k == RC_CASE_TWO ? 2 : 1);
+		jnum(J, "t_hc", g->thc);
+		jvec(J, "t", g->t, k == RC_CASE_TWO ? 2 : 1);
 	}
-	jstr("case", rc_case_name(k));
+	jstr(J, "case", rc_case_name(k));
 }
 
 /* Moller-Trumbore's steps under its own names, up to its exit. */
 static void
-json_mt(const struct exercise *ex)
+json_mt(struct jout *J, const struct exercise *ex)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
 	const struct rc_mt_steps *m = &s->mt;
 
-	jvec("e1", m->e1, 3);
-	jvec("e2", m->e2, 3);
-	jvec("P", m->P, 3);
-	jnum("det", m->det);
-	jstr("case", rc_case_name(ex->res.kase));
+	jvec(J, "e1", m->e1, 3);
+	jvec(J, "e2", m->e2, 3);
+	jvec(J, "P", m->P, 3);
+	jnum(J, "det", m->det);
+	jstr(J, "case", rc_case_name(ex->res.kase));
 	if (ex->res.kase == RC_CASE_PARALLEL || m->det == 0)
 		return;
-	jnum("inv_det", m->inv_det);
-	jvec("T", m->T, 3);
-	jnum("u", m->u);
-	jvec("Q", m->Q, 3);
-	jnum("v", m->v);
-	jnum("t", m->t);
-	jbool("inside", s->inside);
-	jvec("barycentric", s->bary, 3);
+	jnum(J, "inv_det", m->inv_det);
+	jvec(J, "T", m->T, 3);
+	jnum(J, "u", m->u);
+	jvec(J, "Q", m->Q, 3);
+	jnum(J, "v", m->v);
+	jnum(J, "t", m->t);
+	jbool(J, "inside", s->inside);
+	jvec(J, "barycentric", s->bary, 3);
 }
 
 void
-json_box(const struct exercise *ex)
+json_box(struct jout *J, const struct exercise *ex)
 {
 	const rc_box_steps *s = &ex->res.steps.box;
 	char ax[2] = { 0, 0 };
 	int i;
 
-	open_arr("slabs");
+	open_arr(J, "slabs");
 	for (i = 0; i < ex->dim; i++) {
 		const rc_slab *sl = &s->slab[i];
 
-		open_obj();
+		open_obj(J);
 		ax[0] = "xyz"[i];
-		jstr("axis", ax);
+		jstr(J, "axis", ax);
 		if (!sl->zero) {
-			jnum("t_at_min", sl->t_at_min);
-			jnum("t_at_max", sl->t_at_max);
+			jnum(J, "t_at_min", sl->t_at_min);
+			jnum(J, "t_at_max", sl->t_at_max);
 		}
-		jnum("t_near", sl->t_near);
-		jnum("t_far", sl->t_far);
-		jbool("swapped", sl->swapped);
-		jbool("zero", sl->zero);
-		close_obj();
+		jnum(J, "t_near", sl->t_near);
+		jnum(J, "t_far", sl->t_far);
+		jbool(J, "swapped", sl->swapped);
+		jbool(J, "zero", sl->zero);
+		close_obj(J);
 	}
-	close_obj();
+	close_obj(J);
 	if (ex->method == RC_METHOD_INVERSE) {
 		double inv[3];
 
 		for (i = 0; i < ex->dim; i++)
 			inv[i] = s->slab[i].inv;
-		jvec("inv", inv, ex->dim);
+		jvec(J, "inv", inv, ex->dim);
 	}
-	jnum("tmin", s->tmin);
-	jnum("tmax", s->tmax);
-	jstr("case", rc_case_name(ex->res.kase));
+	jnum(J, "tmin", s->tmin);
+	jnum(J, "tmax", s->tmax);
+	jstr(J, "case", rc_case_name(ex->res.kase));
 }
 
 void
-json_cylinder(const struct exercise *ex)
+json_cylinder(struct jout *J, const struct exercise *ex)
 {
 	const rc_cylinder_steps *s = &ex->res.steps.cylinder;
 	int i, n;
 
-	jstr("case", rc_case_name(ex->res.kase));
-	quad(&s->q);
-	quad_q(ex, &s->q);
-	jvec("axis_unit", s->w, 3);
-	jbool("finite", s->finite);
+	jstr(J, "case", rc_case_name(ex->res.kase));
+	quad(J, &s->q);
+	quad_q(J, ex, &s->q);
+	jvec(J, "axis_unit", s->w, 3);
+	jbool(J, "finite", s->finite);
 	if (!s->finite)
 		return;
-	jnum("h", s->h);
-	jbool("open", s->open);
+	jnum(J, "h", s->h);
+	jbool(J, "open", s->open);
 	n = ex->res.kase == RC_CASE_TWO ? 2 : ex->res.kase == RC_CASE_ONE ?
 	    1 : 0;
-	open_arr("side");
+	open_arr(J, "side");
 	for (i = 0; i < n; i++) {
-		open_obj();
-		jnum("t", s->q.t[i]);
-		jnum("s", s->s[i]);
-		jbool("ok", s->side_ok[i]);
-		close_obj();
+		open_obj(J);
+		jnum(J, "t", s->q.t[i]);
+		jnum(J, "s", s->s[i]);
+		jbool(J, "ok", s->side_ok[i]);
+		close_obj(J);
 	}
-	close_obj();
-	open_arr("caps");
+	close_obj(J);
+	open_arr(J, "caps");
 	if (s->dw != 0 || ex->res.kase == RC_CASE_PARALLEL)
 		for (i = 0; i < 2; i++) {
-			open_obj();
-			jnum("t", s->t_cap[i]);
-			jnum("rho2", s->rho2[i]);
-			jbool("hit", s->cap_ok[i]);
-			close_obj();
+			open_obj(J);
+			jnum(J, "t", s->t_cap[i]);
+			jnum(J, "rho2", s->rho2[i]);
+			jbool(J, "hit", s->cap_ok[i]);
+			close_obj(J);
 		}
-	close_obj();
+	close_obj(J);
 }
 
 void
-json_triangle(const struct exercise *ex)
+json_triangle(struct jout *J, const struct exercise *ex)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
 	int i;
 
 	if (ex->method == RC_METHOD_MT) {
-		json_mt(ex);
+		json_mt(J, ex);
 		return;
 	}
-	jvec("normal", s->normal, 3);
-	jnum("D", s->D);
-	jnum("numerator", s->num);
-	jnum("denominator", s->den);
-	jstr("case", rc_case_name(ex->res.kase));
+	jvec(J, "normal", s->normal, 3);
+	jnum(J, "D", s->D);
+	jnum(J, "numerator", s->num);
+	jnum(J, "denominator", s->den);
+	jstr(J, "case", rc_case_name(ex->res.kase));
 	if (ex->res.kase == RC_CASE_PARALLEL)
 		return;
-	jnum("t", s->t);
-	jvec("point", s->p, 3);
-	open_arr("cross");
+	jnum(J, "t", s->t);
+	jvec(J, "point", s->p, 3);
+	open_arr(J, "cross");
 	for (i = 0; i < 3; i++)
-		jvec_raw(s->cross[i], 3);
-	close_obj();
-	jvec("dots", s->dots, 3);
-	jbool("inside", s->inside);
-	jvec("barycentric", s->bary, 3);
-	if (X && X->kase == RC_CASE_INSIDE) {
-		xarr("barycentric_exact", X->bary, 3);
-		xnum_arr("barycentric_rounded", X->bary, 3);
+		jvec_raw(J, s->cross[i], 3);
+	close_obj(J);
+	jvec(J, "dots", s->dots, 3);
+	jbool(J, "inside", s->inside);
+	jvec(J, "barycentric", s->bary, 3);
+	if (J->X && J->X->kase == RC_CASE_INSIDE) {
+		xarr(J, "barycentric_exact", J->X->bary, 3);
+		xnum_arr(J, "barycentric_rounded", J->X->bary, 3);
 	}
 }
 
 void
-json_sphere(const struct exercise *ex)
+json_sphere(struct jout *J, const struct exercise *ex)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
 
 	if (ex->method == RC_METHOD_GEOMETRIC) {
-		json_geometric(ex);
+		json_geometric(J, ex);
 		return;
 	}
-	quad(q);
-	jstr("case", rc_case_name(ex->res.kase));
+	quad(J, q);
+	jstr(J, "case", rc_case_name(ex->res.kase));
 	if (ex->method == RC_METHOD_HAINES)
-		haines(q, ex->dim);
-	quad_q(ex, q);
+		haines(J, q, ex->dim);
+	quad_q(J, ex, q);
 }
 
 void
-json_plane(const struct exercise *ex)
+json_plane(struct jout *J, const struct exercise *ex)
 {
 	const rc_result *r = &ex->res;
 
-	jnum("D", r->steps.plane.D);
-	jnum("numerator", r->steps.plane.num);
-	jnum("denominator", r->steps.plane.den);
-	jstr("case", rc_case_name(r->kase));
+	jnum(J, "D", r->steps.plane.D);
+	jnum(J, "numerator", r->steps.plane.num);
+	jnum(J, "denominator", r->steps.plane.den);
+	jstr(J, "case", rc_case_name(r->kase));
 }
 
 /* barycentric answers no ray: no hits */
 void
-json_hits_bary(const struct exercise *ex, const struct opts *op)
+json_hits_bary(struct jout *J, const struct exercise *ex, const struct opts *op)
 {
 	(void)ex;
 	(void)op;
-	open_arr("hits");
-	close_obj();
+	open_arr(J, "hits");
+	close_obj(J);
 }
 
 void
-json_bary(const struct exercise *ex)
+json_bary(struct jout *J, const struct exercise *ex)
 {
-	jvec("barycentric", ex->bres.lambda, 3);
-	jbool("inside", ex->bres.inside);
+	jvec(J, "barycentric", ex->bres.lambda, 3);
+	jbool(J, "inside", ex->bres.inside);
 	if (ex->dim == 3) {
-		jvec("normal", ex->bres.steps.normal, 3);
-		jnum("distance", ex->bres.steps.dist);
+		jvec(J, "normal", ex->bres.steps.normal, 3);
+		jnum(J, "distance", ex->bres.steps.dist);
 	}
-	if (X) {
-		xarr("barycentric_exact", X->bary, 3);
-		xnum_arr("barycentric_rounded", X->bary, 3);
+	if (J->X) {
+		xarr(J, "barycentric_exact", J->X->bary, 3);
+		xnum_arr(J, "barycentric_rounded", J->X->bary, 3);
 	}
 }
 
@@ -605,35 +598,36 @@ show_json(const struct exercise *ex, const struct opts *op, struct exact *x)
 {
 	const struct prim_desc *pr = prims[ex->prim];
 	const rc_result *r = &ex->res;
+	struct jout jo, *J = &jo;
 
-	X = x;
-	jdigits = op->digits;
-	jw_init(&J, 0);
-	open_obj();
-	jstr("primitive", pr->name);
-	jnum("dimension", ex->dim);
-	jstr("method", rc_method_name(op->method));
+	J->X = x;
+	J->digits = op->digits;
+	jw_init(&J->w, 0);
+	open_obj(J);
+	jstr(J, "primitive", pr->name);
+	jnum(J, "dimension", ex->dim);
+	jstr(J, "method", rc_method_name(op->method));
 	/* the ray's interval, when it is not the default [0, inf) */
 	if (pr->kernel && interval_set(&ex->ray)) {
-		jnum("tmin", ex->ray.tmin);
-		jnum("tmax", ex->ray.tmax);
+		jnum(J, "tmin", ex->ray.tmin);
+		jnum(J, "tmax", ex->ray.tmax);
 	}
-	jbool("hit", exercise_hit(ex));
-	pr->json_hits(ex, op);
-	key("steps");
-	open_obj();
-	pr->json_steps(ex);
+	jbool(J, "hit", exercise_hit(ex));
+	pr->json_hits(J, ex, op);
+	key(J, "steps");
+	open_obj(J);
+	pr->json_steps(J, ex);
 	/* (barycentric has no flags: its result has none) */
 	if (r->flags & RC_FLAG_OVERFLOW)
-		jbool("overflow", 1);
+		jbool(J, "overflow", 1);
 	if (r->flags & RC_FLAG_NONFINITE)
-		jbool("nonfinite", 1);
+		jbool(J, "nonfinite", 1);
 	if (r->flags & RC_FLAG_DISAGREE)
-		jbool("notes_disagree", 1);
-	exact_steps(ex);
-	close_obj();
-	exact_tail();
-	close_obj();
+		jbool(J, "notes_disagree", 1);
+	exact_steps(J, ex);
+	close_obj(J);
+	exact_tail(J);
+	close_obj(J);
 	out_c('\n');
 }
 
@@ -641,49 +635,49 @@ show_json(const struct exercise *ex, const struct opts *op, struct exact *x)
 /* The writers for a primitive's own file (prim.h). */
 
 void
-json_num(const char *k, double x)
+json_num(struct jout *J, const char *k, double x)
 {
-	jnum(k, x);
+	jnum(J, k, x);
 }
 
 void
-json_bool(const char *k, int b)
+json_bool(struct jout *J, const char *k, int b)
 {
-	jbool(k, b);
+	jbool(J, k, b);
 }
 
 void
-json_str(const char *k, const char *s)
+json_str(struct jout *J, const char *k, const char *s)
 {
-	jstr(k, s);
+	jstr(J, k, s);
 }
 
 void
-json_vec(const char *k, const double *v, int n)
+json_vec(struct jout *J, const char *k, const double *v, int n)
 {
-	jvec(k, v, n);
+	jvec(J, k, v, n);
 }
 
 const struct exact *
-json_exact(void)
+json_exact(struct jout *J)
 {
-	return X;
+	return J->X;
 }
 
 void
-json_xstr(const char *k, const xs *v)
+json_xstr(struct jout *J, const char *k, const xs *v)
 {
-	xstr(k, v);
+	xstr(J, k, v);
 }
 
 void
-json_xarr(const char *k, const xs *v, int n)
+json_xarr(struct jout *J, const char *k, const xs *v, int n)
 {
-	xarr(k, v, n);
+	xarr(J, k, v, n);
 }
 
 void
-json_xnum_arr(const char *k, const xs *v, int n)
+json_xnum_arr(struct jout *J, const char *k, const xs *v, int n)
 {
-	xnum_arr(k, v, n);
+	xnum_arr(J, k, v, n);
 }

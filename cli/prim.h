@@ -9,6 +9,7 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "jw.h"
 #include "ref.h"
 
 /*
@@ -43,20 +44,34 @@ void	show_cylinder(const struct show *S, const struct exercise *ex,
 void	show_bary(const struct show *S, const struct exercise *ex,
 	    const struct opts *op);
 
-void	json_hits_ray(const struct exercise *ex, const struct opts *op);
-void	json_hits_bary(const struct exercise *ex, const struct opts *op);
-void	json_sphere(const struct exercise *ex);
-void	json_plane(const struct exercise *ex);
-void	json_triangle(const struct exercise *ex);
-void	json_box(const struct exercise *ex);
-void	json_cylinder(const struct exercise *ex);
-void	json_bary(const struct exercise *ex);
+/*
+ * The printer context of one JSON object (json.c sets it up for each
+ * exercise, and every JSON writer and hook takes it): the writer
+ * (jw.h), the exact values (NULL under --no-exact; exact.h has the
+ * grammar) and --digits.
+ */
+struct jout {
+	struct jw w;
+	const struct exact *X;
+	int digits;
+};
+
+void	json_hits_ray(struct jout *J, const struct exercise *ex,
+	    const struct opts *op);
+void	json_hits_bary(struct jout *J, const struct exercise *ex,
+	    const struct opts *op);
+void	json_sphere(struct jout *J, const struct exercise *ex);
+void	json_plane(struct jout *J, const struct exercise *ex);
+void	json_triangle(struct jout *J, const struct exercise *ex);
+void	json_box(struct jout *J, const struct exercise *ex);
+void	json_cylinder(struct jout *J, const struct exercise *ex);
+void	json_bary(struct jout *J, const struct exercise *ex);
 /* sphere and cylinder share the quadratic's exact keys */
-void	json_exact_quadric(const struct exercise *ex);
-void	json_exact_plane(const struct exercise *ex);
-void	json_exact_triangle(const struct exercise *ex);
-void	json_exact_box(const struct exercise *ex);
-void	json_exact_bary(const struct exercise *ex);
+void	json_exact_quadric(struct jout *J, const struct exercise *ex);
+void	json_exact_plane(struct jout *J, const struct exercise *ex);
+void	json_exact_triangle(struct jout *J, const struct exercise *ex);
+void	json_exact_box(struct jout *J, const struct exercise *ex);
+void	json_exact_bary(struct jout *J, const struct exercise *ex);
 
 /* the pictures (svg.c): the views of each, in raycalc(1) */
 void	svg_sphere(const struct exercise *ex, struct svg *sv);
@@ -133,18 +148,19 @@ void	show_verdict(const struct show *S, const struct exercise *ex, int step,
 	    const char *what);
 void	show_flags_notes(const struct show *S, const struct exercise *ex);
 /*
- * json_*: from a json_steps or json_exact hook only: a key and its
- * value, written through json.c's writer (jw.h); json_exact, the exact values
- * (NULL under --no-exact); json_xstr and json_xarr, an exact value as
- * its string and an array of n of them (nothing when one is not exact).
+ * json_*: from a json_steps or json_exact hook only, with the hook's J:
+ * a key and its value, written through J's writer (jw.h); json_exact,
+ * the exact values (NULL under --no-exact); json_xstr and json_xarr, an
+ * exact value as its string and an array of n of them (nothing when one
+ * is not exact).
  */
-void	json_num(const char *k, double x);
-void	json_bool(const char *k, int b);
-void	json_str(const char *k, const char *s);
-void	json_vec(const char *k, const double *v, int n);
-const struct exact *json_exact(void);
-void	json_xstr(const char *k, const xs *v);
-void	json_xarr(const char *k, const xs *v, int n);
-void	json_xnum_arr(const char *k, const xs *v, int n);
+void	json_num(struct jout *J, const char *k, double x);
+void	json_bool(struct jout *J, const char *k, int b);
+void	json_str(struct jout *J, const char *k, const char *s);
+void	json_vec(struct jout *J, const char *k, const double *v, int n);
+const struct exact *json_exact(struct jout *J);
+void	json_xstr(struct jout *J, const char *k, const xs *v);
+void	json_xarr(struct jout *J, const char *k, const xs *v, int n);
+void	json_xnum_arr(struct jout *J, const char *k, const xs *v, int n);
 
 #endif

@@ -293,50 +293,50 @@ show_quad(const struct show *S, const struct exercise *ex,
 /* JSON */
 
 static void
-json_quad(const struct exercise *ex)
+json_quad(struct jout *J, const struct exercise *ex)
 {
 	const rc_parallelogram_steps *s = &ex->res.steps.parallelogram;
 
-	json_vec("n", s->n, 3);
-	json_num("D", s->D);
-	json_num("numerator", s->num);
-	json_num("denominator", s->den);
-	json_str("case", rc_case_name(ex->res.kase));
+	json_vec(J, "n", s->n, 3);
+	json_num(J, "D", s->D);
+	json_num(J, "numerator", s->num);
+	json_num(J, "denominator", s->den);
+	json_str(J, "case", rc_case_name(ex->res.kase));
 	if (ex->res.kase == RC_CASE_PARALLEL)
 		return;
-	json_num("t", s->t);
-	json_vec("point", s->p, 3);
-	json_vec("q", s->q, 3);
-	json_num("nn", s->nn);
-	json_vec("w", s->w, 3);
-	json_vec("q_cross_v", s->qxv, 3);
-	json_vec("u_cross_q", s->uxq, 3);
-	json_num("alpha", s->alpha);
-	json_num("beta", s->beta);
-	json_bool("inside", s->inside);
+	json_num(J, "t", s->t);
+	json_vec(J, "point", s->p, 3);
+	json_vec(J, "q", s->q, 3);
+	json_num(J, "nn", s->nn);
+	json_vec(J, "w", s->w, 3);
+	json_vec(J, "q_cross_v", s->qxv, 3);
+	json_vec(J, "u_cross_q", s->uxq, 3);
+	json_num(J, "alpha", s->alpha);
+	json_num(J, "beta", s->beta);
+	json_bool(J, "inside", s->inside);
 }
 
 static void
-json_exact_quad(const struct exercise *ex)
+json_exact_quad(struct jout *J, const struct exercise *ex)
 {
-	const struct exact *X = json_exact();
+	const struct exact *X = json_exact(J);
 
 	(void)ex;
-	json_xarr("n", X->N, 3);
-	json_xstr("D", &X->D);
-	json_xstr("numerator", &X->num);
-	json_xstr("denominator", &X->den);
+	json_xarr(J, "n", X->N, 3);
+	json_xstr(J, "D", &X->D);
+	json_xstr(J, "numerator", &X->num);
+	json_xstr(J, "denominator", &X->den);
 	if (X->ok)	/* a verdict only from a whole exact run */
-		json_str("case", rc_case_name(X->kase));
+		json_str(J, "case", rc_case_name(X->kase));
 	if (X->kase == RC_CASE_PARALLEL)
 		return;
-	json_xstr("t", &X->t);
-	json_xarr("point", X->P, 3);
-	json_xstr("alpha", &X->bary[0]);
-	json_xstr("beta", &X->bary[1]);
-	json_xnum_arr("alpha_beta_rounded", X->bary, 2);
+	json_xstr(J, "t", &X->t);
+	json_xarr(J, "point", X->P, 3);
+	json_xstr(J, "alpha", &X->bary[0]);
+	json_xstr(J, "beta", &X->bary[1]);
+	json_xnum_arr(J, "alpha_beta_rounded", X->bary, 2);
 	if (X->ok)
-		json_bool("inside", X->inside);
+		json_bool(J, "inside", X->inside);
 }
 
 /* ------------------------------------------------------------------ */
