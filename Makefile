@@ -48,7 +48,7 @@ CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/obj.o $(B)/cli/exact.o $(B)/cli/bench.o $(B)/cli/ref.o $(B)/cli/big.o \
 	$(B)/cli/prim.o $(B)/cli/quad.o \
 	$(B)/cli/diag.o $(B)/cli/svg.o $(B)/cli/xround.o $(B)/cli/typed.o \
-	$(B)/cli/disk.o
+	$(B)/cli/disk.o $(B)/cli/latex.o
 TESTS = $(B)/test_num $(B)/test_table $(B)/test_lib $(B)/test_stiff \
 	$(B)/test_need \
 	$(B)/test_api $(B)/test_verdict $(B)/tgolden $(B)/example_sphere \
@@ -133,7 +133,7 @@ $(B)/lib/barycentric_fma.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
 	else printf 'typedef int rc_no_fma_copy;\n' | \
 	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
 
-$(B)/cli/main.o: cli/main.c $(CLIH)
+$(B)/cli/main.o: cli/main.c cli/latex.h cli/svg.h $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -DRC_VERSION_STRING='"$(VERSION)"' -c -o $@ cli/main.c
 $(B)/cli/parse.o: cli/parse.c $(CLIH)
@@ -204,6 +204,9 @@ $(B)/cli/jw.o: cli/jw.c $(CLIH)
 $(B)/cli/disk.o: cli/disk.c cli/svg.h $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/disk.c
+$(B)/cli/latex.o: cli/latex.c cli/latex.h $(CLIH)
+	@mkdir -p $(B)/cli
+	$(CC) $(ALL_CFLAGS) -c -o $@ cli/latex.c
 
 # Tests.  Test programs may use __float128 (gcc and clang on x86-64) for
 # their independent reference; the library itself never does.
@@ -217,7 +220,7 @@ TABLEOBJ = $(B)/cli/prim.o $(B)/cli/quad.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/out.o $(B)/cli/jw.o \
 	$(B)/cli/show.o $(B)/cli/json.o $(B)/cli/exact.o $(B)/cli/bench.o \
 	$(B)/cli/ref.o $(B)/cli/diag.o $(B)/cli/big.o $(B)/cli/svg.o \
-	$(B)/cli/xround.o $(B)/cli/typed.o $(B)/cli/disk.o
+	$(B)/cli/xround.o $(B)/cli/typed.o $(B)/cli/disk.o $(B)/cli/latex.o
 $(B)/test_table: tests/test_table.c tests/check.h $(TABLEOBJ) $(CLIH) \
     $(B)/libraycalc.a
 	$(CC) $(ALL_CFLAGS) -Icli -o $@ tests/test_table.c $(TABLEOBJ) \
@@ -399,7 +402,7 @@ FUZZ_TARGETS = num args line batch verdict obj exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c cli/jw.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/quad.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c \
-	cli/disk.c
+	cli/disk.c cli/latex.c
 FUZZ_ALL_CFLAGS = $(RC_CFLAGS) -Icli $(FUZZ_CFLAGS)
 # The FMA copies of the kernels, as in the normal build: fuzzed too where
 # the CPU runs them.  $(FB)/fma.flags holds -DRC_HAVE_FMA_CLONE or nothing.

@@ -16,6 +16,8 @@ struct opts {
 	int batch;		/* --batch */
 	int exact;		/* --exact 1, --no-exact 0, automatic -1 */
 	int unbuffered;		/* -u, --unbuffered: batch answers flushed */
+	int latex;		/* --latex: the text is read back (latex.c), in
+				   UTF-8 whatever the locale */
 };
 
 /*

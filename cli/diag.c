@@ -172,7 +172,8 @@ static const struct {
 	{ "--method=M", OM_MAIN | OM_SCENE },
 	{ "--digits=N", OM_MAIN | OM_SCENE }, { "--batch", OM_MAIN },
 	{ "--any", OM_SCENE }, { "--all", OM_SCENE },
-	{ "--svg=FILE", OM_MAIN },
+	{ "--svg=FILE", OM_MAIN }, { "--latex", OM_MAIN },
+	{ "--standalone", OM_MAIN },
 	{ "--help", OM_MAIN | OM_SCENE }, { "--version", OM_MAIN | OM_SCENE },
 };
 #define NOPTIONS (int)(sizeof options / sizeof options[0])
@@ -194,6 +195,10 @@ unknown_option(const char *a, int scene)
 		cli_die("%.80s: a picture is of one exercise, not in scene "
 		    "mode (draw the primitive alone: raycalc --svg=FILE "
 		    "PRIMITIVE ...)", a);
+	if (scene && (strcmp(a, "--latex") == 0 ||
+	    strcmp(a, "--standalone") == 0))
+		cli_die("%s: a write-up is of one exercise, not in scene mode "
+		    "(raycalc --latex PRIMITIVE ...)", a);
 	/* the names compared without their "=X", as the word without its
 	   "=value" */
 	for (i = 0; i < NOPTIONS; i++) {

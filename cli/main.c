@@ -16,6 +16,7 @@
 #include "exact.h"
 #include "num.h"
 #include "out.h"
+#include "latex.h"
 #include "svg.h"
 
 #define die cli_die
@@ -70,6 +71,10 @@ static const char help_rest[] =
     "  --svg=FILE     also draw the exercise as an SVG picture into FILE;\n"
     "                 --svg=- writes it to stdout instead of the derivation\n"
     "                 (not with --json or --brief; not in batch or scene mode)\n"
+    "  --latex        the derivation as LaTeX (amsmath align* blocks, one per\n"
+    "                 step; not with --json, --brief or --svg=-; not in batch\n"
+    "                 or scene mode)\n"
+    "  --standalone   with --latex: a whole document for pdflatex\n"
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
     "  --list         list the primitives, their parameters and methods\n"
@@ -200,7 +205,7 @@ main(int argc, char **argv)
 	struct input in;
 	const char *method_word = NULL, *svg = NULL;
 	char err[512], list[128];
-	int i, prim = -1, ascii_opt = 0, nopt_end = 0, hit;
+	int i, prim = -1, ascii_opt = 0, nopt_end = 0, hit, standalone = 0;
 
 	memset(&op, 0, sizeof op);
 	memset(&in, 0, sizeof in);
@@ -238,6 +243,10 @@ main(int argc, char **argv)
 				nopt_end = 1;
 			else if (strcmp(a, "--batch") == 0)
 				op.batch = 1;
+			else if (strcmp(a, "--latex") == 0)
+				op.latex = 1;
+			else if (strcmp(a, "--standalone") == 0)
+				standalone = 1;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				print_help();
 				return finish(0);
@@ -283,6 +292,17 @@ main(int argc, char **argv)
 		    "file)", op.json ? "--json" : "--brief");
 	if (svg && prims[prim]->svg == NULL)
 		die("--svg: no picture for %s", prims[prim]->name);
+	if (standalone && !op.latex)
+		die("--standalone: a whole LaTeX document, only with --latex");
+	if (op.latex && (op.json || op.brief))
+		die("--latex and %s: choose one output", op.json ? "--json" :
+		    "--brief");
+	if (op.latex && op.batch)
+		die("--latex and --batch: a write-up is of one exercise, not "
+		    "of a batch");
+	if (op.latex && svg && strcmp(svg, "-") == 0)
+		die("--latex and --svg=-: both would write stdout (give --svg "
+		    "a file)");
 	if (op.batch) {
 		/* batch prints --brief or JSON Lines: no symbols */
 		out_init(1, op.digits);
@@ -297,8 +317,8 @@ main(int argc, char **argv)
 
 	/* Only the derivation has symbols: the locale is looked up (a file
 	   read) only when it matters. */
-	out_init(ascii_opt || (!op.json && !op.brief && !locale_is_utf8()),
-	    op.digits);
+	out_init(!op.latex && (ascii_opt || (!op.json && !op.brief &&
+	    !locale_is_utf8())), op.digits);
 	op.ascii = ascii_opt;
 	out_set_dim(ex.dim);
 	/* the picture first: a file that cannot be written is an error
@@ -310,7 +330,9 @@ main(int argc, char **argv)
 	/* JSON's "hit" and hits are the library's, and so its status is;
 	   the text and --brief follow the exercise as typed (show.c) */
 	hit = exercise_hit(&ex);
-	if (op.json)
+	if (op.latex)
+		hit = latex_print(&ex, &op, X, standalone);
+	else if (op.json)
 		show_json(&ex, &op, X);
 	else if (op.brief)
 		(void)show_brief(&ex, &op, X, &hit);

@@ -13,6 +13,11 @@
 #include "out.h"
 
 static int ascii, digits, dim = 3, unbuffered;
+/* where the output goes: stdout, or the memory stream of --latex
+   (out_set_sink) */
+static FILE *sink;
+
+#define SINK (sink ? sink : stdout)
 
 /*
  * Every write is checked: a write error (EPIPE when the reader has gone
@@ -29,14 +34,14 @@ write_failed(void)
 static void
 put_c(int c)
 {
-	if (putchar(c) == EOF)
+	if (putc(c, SINK) == EOF)
 		write_failed();
 }
 
 static void
 put_s(const char *s)
 {
-	if (fputs(s, stdout) == EOF)
+	if (fputs(s, SINK) == EOF)
 		write_failed();
 }
 
@@ -72,6 +77,12 @@ out_set_dim(int d)
 	dim = d;
 }
 
+void
+out_set_sink(FILE *f)
+{
+	sink = f;
+}
+
 int
 out_dim(void)
 {
@@ -81,7 +92,7 @@ out_dim(void)
 void
 out_raw(const char *s, size_t n)
 {
-	if (fwrite(s, 1, n, stdout) != n)
+	if (fwrite(s, 1, n, SINK) != n)
 		write_failed();
 }
 

@@ -6,12 +6,16 @@
 #define OUT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 /* Settings: ASCII only, significant digits (0: shortest round trip), and
    the dimension in which %v prints vectors. */
 void	out_init(int ascii, int digits);
 void	out_set_dim(int dim);
 int	out_dim(void);
+/* Send everything printed to f instead of stdout (NULL: back to
+   stdout); --latex (latex.c) reads the text derivation back this way. */
+void	out_set_sink(FILE *f);
 
 /* Text in UTF-8; under --ascii each non-ASCII symbol is spelled out
    (- * ^2 sqrt D l1 -> x ...). */

@@ -186,7 +186,7 @@ exact_setup(struct show *S, const struct exercise *ex, const struct opts *op,
 
 	S->X = x;
 	S->xdigits = op->digits;
-	S->xstyle = op->ascii || !utf8 ? XS_ASCII : XS_UTF8;
+	S->xstyle = op->ascii || (!utf8 && !op->latex) ? XS_ASCII : XS_UTF8;
 	S->typed = 0;
 	S->xround = op->method == RC_METHOD_STABLE;
 	S->tx = *ex;
