@@ -130,10 +130,11 @@ _raycalc() {
 	-*)
 		reply+=($options)
 		# --batch is a primitive's and a scene's, --any, --all and
-		# --explain a scene's, --svg= and --list not a scene's
+		# --explain a scene's, --svg=, --latex, --standalone and --list
+		# not a scene's
 		reply+=(--batch)
 		[[ -z $prim ]] && reply+=(--any --all --explain)
-		[[ -z $scene ]] && reply+=(--svg= --list)
+		[[ -z $scene ]] && reply+=(--svg= --latex --standalone --list)
 		;;
 	*=*)
 		# a parameter that takes yes or no, else a value: nothing to offer

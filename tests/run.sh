@@ -12,7 +12,9 @@
 # tests/cli/*.t), the examples (examples/*.sh: "# expect: " lines are the --brief stdout,
 # "# status: N" the exit status), the EXAMPLES of the man page, the
 # README's examples, the man
-# page lint (groff), the link-time leave-out check (nm), the
+# page lint (groff), --latex on the examples (KaTeX through node and
+# npm, pdflatex where installed), every SVG well-formed (xmllint) and
+# rendered not blank (rsvg-convert, node), the link-time leave-out check (nm), the
 # benchmark check (tests/bench_check.sh) and the rest
 # numbered below; last, test_verdict: the exact-arithmetic sweep of
 # RC_SWEEP_CASES cases, which runs beside all of that from the start.  A
@@ -20,7 +22,8 @@
 #
 # Skips are counted, never silent: a check that cannot run prints "skip
 # ID description: why".  When the reason is a missing tool (groff, nm,
-# pkg-config, bash, make, timeout) or a missing compiler feature
+# pkg-config, bash, make, timeout, xmllint, rsvg-convert, node, npm) or a
+# missing compiler feature
 # (__int128, __float128), CI=true in the environment turns the skip into
 # a FAIL, so that CI cannot pass without running every check.  The two
 # stream checks that make check leaves out (ulimit -v and the default
@@ -372,8 +375,8 @@ section "$out"
 # (issue 12: options that never lie).  A pair is refused (exit 2, one
 # "raycalc: " line on stderr, nothing on stdout) exactly when OPTIONS in
 # raycalc(1) says it contradicts itself, or when one of the two has no
-# meaning there (--any, --all, --explain outside a scene; --svg in a
-# scene).  Any other pair must give the same stdout and status in both
+# meaning there (--any, --all, --explain outside a scene; --svg, --latex
+# and --standalone in a scene; --standalone without --latex).  Any other pair must give the same stdout and status in both
 # orders, status 0 (both exercises hit), something on stdout, nothing on
 # stderr, no nan (and something on stdout but for the status-only brief
 # answer of --any); and --json with --brief, -q, --ascii or -u (or, for
@@ -382,14 +385,20 @@ section "$out"
 out=$TMP/pairs.out
 : >"$out"
 mkdir "$TMP/pairs"
-PO="--json --brief -q --ascii --errors -u --exact --no-exact --method=textbook --method=stable --digits=3 --digits=5 --svg=- --svg=p.svg --any --all --explain --batch"
+PO="--json --brief -q --ascii --errors -u --exact --no-exact --method=textbook --method=stable --digits=3 --digits=5 --svg=- --svg=p.svg --latex --standalone --any --all --explain --batch"
 # refused MODE A B: true if the pair must be refused (MODE ex or scene)
 refused() {
 	for o in "$2" "$3"; do
 		case $1:$o in
-		ex:--any|ex:--all|ex:--explain|scene:--svg=*) return 0 ;;
+		ex:--any|ex:--all|ex:--explain|scene:--svg=*|scene:--latex|\
+		scene:--standalone) return 0 ;;
 		esac
 	done
+	# (--standalone is --latex's: with any other option, it has none)
+	case "$2 $3" in
+	"--standalone --latex"|"--latex --standalone") ;;
+	"--standalone "*|*" --standalone") return 0 ;;
+	esac
 	case "$2 $3" in
 	"--exact --no-exact"|"--method=textbook --method=stable"|\
 	"--digits=3 --digits=5"|"--svg=- --svg=p.svg"|\
@@ -400,6 +409,8 @@ refused() {
 	case $1:$2:$3 in
 	ex:--json:--svg=-|ex:--brief:--svg=-|ex:-q:--svg=-|\
 	ex:--svg=*:--batch|scene:--any:--all|scene:--explain:--batch|\
+	ex:--latex:--json|ex:--latex:--brief|ex:--latex:-q|ex:--latex:--svg=-|\
+	ex:--latex:--batch|\
 	scene:--json:--errors)
 		return 0 ;;
 	esac
@@ -473,6 +484,145 @@ for mode in ex scene; do
 done
 grep -q FAIL "$out" ||
     echo "ok pairs every pair of $(echo $PO | wc -w) options in both orders, on an exercise and a scene ($((np / 2)) pairs each): refused exactly as raycalc(1) says, else order-free and the JSON winning" >>"$out"
+section "$out"
+
+# 4d. --latex on every example (issue 15): each examples/X.sh run with
+# --latex, its exit status that of "# status:"; every align* block of
+# the output typeset by KaTeX with throwOnError (tests/katex_check.js),
+# and, where pdflatex is installed, the --latex --standalone document
+# compiled.  KaTeX is installed with npm into a test-only folder,
+# git-ignored: build/katex (RAYCALC_KATEX_DIR overrides), once.  Without
+# node or npm, or when npm cannot install katex, the KaTeX check is a
+# skip, and under CI=true a FAIL; without pdflatex (which CI does not
+# install) the compile is a counted skip, in CI too.
+out=$TMP/latex.out
+: >"$out"
+mkdir "$TMP/latex"
+nl=0
+for ex in examples/[0-9]*.sh; do
+	[ -f "$ex" ] || continue
+	name=${ex##*/}
+	name=${name%.sh}
+	want=$(sed -n 's/^# status: *\([0-9][0-9]*\) *$/\1/p' "$ex" | sed -n 1p)
+	[ -n "$want" ] || want=0
+	PATH=$BABS:$PATH sh "$ex" --latex >"$TMP/latex/$name.tex" 2>"$TMP/latex/$name.err" </dev/null
+	st=$?
+	PATH=$BABS:$PATH sh "$ex" --latex --standalone >"$TMP/latex/$name-doc.tex" 2>>"$TMP/latex/$name.err" </dev/null
+	if [ "$st" -ne "$want" ] || [ -s "$TMP/latex/$name.err" ] ||
+	    ! grep -q '^\\begin{align\*}$' "$TMP/latex/$name.tex"; then
+		echo "FAIL latex-$name $ex --latex: exit status $st (expected $want), $(head -c 200 "$TMP/latex/$name.err")" >>"$out"
+	else
+		echo "ok latex-$name $ex --latex: exit status $st, align* blocks" >>"$out"
+	fi
+	nl=$((nl + 1))
+done
+[ "$nl" -gt 0 ] || echo "FAIL latex: no examples/*.sh" >>"$out"
+KATEX_DIR=${RAYCALC_KATEX_DIR:-build/katex}
+if ! have node; then
+	skip_tool latex-katex node "KaTeX typesets the --latex output of every example" >>"$out"
+elif [ ! -f "$KATEX_DIR/node_modules/katex/package.json" ] && ! have npm; then
+	skip_tool latex-katex npm "KaTeX typesets the --latex output of every example (npm installs katex)" >>"$out"
+else
+	if [ ! -f "$KATEX_DIR/node_modules/katex/package.json" ]; then
+		mkdir -p "$KATEX_DIR"
+		(cd "$KATEX_DIR" && npm install --no-audit --no-fund --no-save \
+		    --silent katex) >"$TMP/npm.log" 2>&1 </dev/null
+	fi
+	if [ ! -f "$KATEX_DIR/node_modules/katex/package.json" ]; then
+		if [ "${CI:-}" = true ]; then
+			echo "FAIL latex-katex KaTeX typesets the --latex output of every example: npm could not install katex into $KATEX_DIR (CI=true: a check that cannot run fails)" >>"$out"
+		else
+			echo "skip latex-katex KaTeX typesets the --latex output of every example: npm could not install katex into $KATEX_DIR" >>"$out"
+		fi
+		indent "$TMP/npm.log" >>"$out"
+	else
+		ls "$TMP"/latex/*.tex | grep -v -e '-doc\.tex$' >"$TMP/latex.list"
+		# shellcheck disable=SC2046
+		node tests/katex_check.js "$KATEX_DIR" katex $(cat "$TMP/latex.list") \
+		    >>"$out" 2>&1 </dev/null
+	fi
+fi
+if have pdflatex; then
+	for f in "$TMP"/latex/*-doc.tex; do
+		name=${f##*/}
+		name=${name%-doc.tex}
+		if (cd "$TMP/latex" && pdflatex -interaction=nonstopmode \
+		    -halt-on-error "$name-doc.tex") >"$TMP/latex/$name.log" 2>&1 </dev/null &&
+		    [ -s "$TMP/latex/$name-doc.pdf" ]; then
+			echo "ok pdflatex-$name the --latex --standalone document of examples/$name.sh compiles" >>"$out"
+		else
+			echo "FAIL pdflatex-$name the --latex --standalone document of examples/$name.sh compiles: $(grep -m 1 '^!' "$TMP/latex/$name.log")" >>"$out"
+		fi
+	done
+else
+	echo "skip pdflatex the --latex --standalone documents of the examples compile: pdflatex not installed" >>"$out"
+fi
+section "$out"
+
+# 4e. Every SVG that the examples and the golden tests draw (issue 15):
+# well-formed XML (xmllint --noout), and rendered by a real renderer
+# (rsvg-convert) to a PNG that is not blank, more than one colour
+# (tests/png_check.js, node).  The examples draw with --svg=FILE; the
+# golden tests' pictures are those of each "$ raycalc ... --svg=- ..."
+# line of tests/cli/*.t (its command up to the first "|"), with the
+# committed examples/*.svg beside them.  A missing xmllint, rsvg-convert
+# or node is a skip, and under CI=true a FAIL.
+out=$TMP/svgcheck.out
+: >"$out"
+mkdir "$TMP/svg"
+for ex in examples/[0-9]*.sh; do
+	[ -f "$ex" ] || continue
+	name=${ex##*/}
+	name=${name%.sh}
+	PATH=$BABS:$PATH sh "$ex" --brief --svg="$TMP/svg/ex-$name.svg" \
+	    >/dev/null 2>"$TMP/svg/err" </dev/null
+	[ -s "$TMP/svg/ex-$name.svg" ] ||
+	    echo "FAIL svg-draw-$name $ex --svg=FILE writes no picture: $(head -c 200 "$TMP/svg/err")" >>"$out"
+done
+for f in examples/*.svg; do
+	[ -f "$f" ] || continue
+	b=${f##*/}
+	cp "$f" "$TMP/svg/committed-${b%.svg}.svg"
+done
+sed -n 's/^\$ \(raycalc [^|]*--svg=- [^|]*\).*/\1/p' tests/cli/*.t |
+    grep -v -e '--json' -e '--brief' -e '--latex' -e '-q ' | sort -u >"$TMP/svg/cmds"
+k=0
+while read -r cmd; do
+	k=$((k + 1))
+	(cd "$TMP/svg" && PATH=$BABS:$PATH sh -c "$cmd") >"$TMP/svg/golden-$k.svg" 2>/dev/null </dev/null
+	# (an input the tests refuse draws nothing: no picture to check)
+	[ -s "$TMP/svg/golden-$k.svg" ] || rm -f "$TMP/svg/golden-$k.svg"
+done <"$TMP/svg/cmds"
+nsvg=$(ls "$TMP"/svg/*.svg 2>/dev/null | wc -l)
+if ! have xmllint; then
+	skip_tool svg-xml xmllint "every SVG of the examples and golden tests is well-formed" >>"$out"
+else
+	bad=
+	for f in "$TMP"/svg/*.svg; do
+		xmllint --noout "$f" >"$TMP/svg/xml.err" 2>&1 ||
+		    bad="$bad ${f##*/}: $(head -n 1 "$TMP/svg/xml.err");"
+	done
+	if [ -z "$bad" ] && [ "$nsvg" -gt 0 ]; then
+		echo "ok svg-xml every SVG of the examples and golden tests is well-formed ($nsvg pictures, xmllint --noout)" >>"$out"
+	else
+		echo "FAIL svg-xml every SVG of the examples and golden tests is well-formed ($nsvg pictures):$bad" >>"$out"
+	fi
+fi
+if ! have rsvg-convert; then
+	skip_tool svg-render rsvg-convert "every SVG renders to a PNG that is not blank" >>"$out"
+elif ! have node; then
+	skip_tool svg-render node "every SVG renders to a PNG that is not blank" >>"$out"
+else
+	for f in "$TMP"/svg/*.svg; do
+		if ! rsvg-convert -f png -o "${f%.svg}.png" "$f" \
+		    >"$TMP/svg/rsvg.err" 2>&1 </dev/null; then
+			b=${f##*/}
+			echo "FAIL svg-render-${b%.svg} rsvg-convert $b: $(head -n 1 "$TMP/svg/rsvg.err")" >>"$out"
+			rm -f "${f%.svg}.png"
+		fi
+	done
+	node tests/png_check.js svg-render "$TMP"/svg/*.png >>"$out" 2>&1 </dev/null
+fi
 section "$out"
 
 # 5. Man page lint with groff: no warning at all.

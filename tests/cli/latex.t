@@ -240,7 +240,7 @@ $ raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed -n '1,5p;$p'
 ? 0
 
 test latex-2.3 the fragment is the document's body
-$ raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed '1,3d;$d' > doc.tex; raycalc --latex sphere o=0,0,-5 d=0,0,1 | cmp - doc.tex && echo same; rm -f doc.tex
+$ a=$(raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed '1,3d;$d'); b=$(raycalc --latex sphere o=0,0,-5 d=0,0,1); [ -n "$a" ] && [ "$a" = "$b" ] && echo same
 > same
 ? 0
 
@@ -252,7 +252,7 @@ $ raycalc --latex --errors sphere o=0,0,-5 d=0,0,1
 ? 0
 
 test latex-2.5 --ascii changes nothing: LaTeX is ASCII already
-$ raycalc --latex --ascii sphere o=0,0,-5 d=0,0,1 > a.tex; raycalc --latex sphere o=0,0,-5 d=0,0,1 | cmp - a.tex && echo same; LC_ALL=C raycalc --latex --exact sphere o=0,1/2,-5 d=0,0,1 r=5/2 | grep -c 'sqrt{6}'; rm -f a.tex
+$ a=$(raycalc --latex --ascii sphere o=0,0,-5 d=0,0,1); b=$(raycalc --latex sphere o=0,0,-5 d=0,0,1); [ -n "$a" ] && [ "$a" = "$b" ] && echo same; LC_ALL=C raycalc --latex --exact sphere o=0,1/2,-5 d=0,0,1 r=5/2 | grep -c 'sqrt{6}'
 > same
 > 4
 ? 0
