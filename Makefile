@@ -346,6 +346,7 @@ VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,
 	"--ascii box o=6,1,2 d=-2,1,1/2 min=0,0,0 max=4,4,4" \
 	"--json cylinder o=0,0,5 d=1/4,0,-1 h=2" \
 	"barycentric A=1,1 B=5,2 C=2,5 p=3,27/8" "sphere r=-1 o=0,0,0 d=1,0,0" \
+	"--latex --standalone --exact sphere o=0,1/2,-5 d=0,0,1 r=5/2" \
 	"--help" "--version"
 
 valgrind: all $(TESTS)

@@ -487,7 +487,8 @@ grep -q FAIL "$out" ||
 section "$out"
 
 # 4d. --latex on every example (issue 15): each examples/X.sh run with
-# --latex, its exit status that of "# status:"; every align* block of
+# --latex and with --latex --exact, the exit status that of "# status:";
+# every align* block of
 # the output typeset by KaTeX with throwOnError (tests/katex_check.js),
 # and, where pdflatex is installed, the --latex --standalone document
 # compiled.  KaTeX is installed with npm into a test-only folder,
@@ -507,12 +508,15 @@ for ex in examples/[0-9]*.sh; do
 	[ -n "$want" ] || want=0
 	PATH=$BABS:$PATH sh "$ex" --latex >"$TMP/latex/$name.tex" 2>"$TMP/latex/$name.err" </dev/null
 	st=$?
+	PATH=$BABS:$PATH sh "$ex" --latex --exact >"$TMP/latex/$name-exact.tex" 2>>"$TMP/latex/$name.err" </dev/null
+	st2=$?
+	[ "$st2" -eq "$st" ] || st="$st (--exact: $st2)"
 	PATH=$BABS:$PATH sh "$ex" --latex --standalone >"$TMP/latex/$name-doc.tex" 2>>"$TMP/latex/$name.err" </dev/null
-	if [ "$st" -ne "$want" ] || [ -s "$TMP/latex/$name.err" ] ||
+	if [ "$st" != "$want" ] || [ -s "$TMP/latex/$name.err" ] ||
 	    ! grep -q '^\\begin{align\*}$' "$TMP/latex/$name.tex"; then
 		echo "FAIL latex-$name $ex --latex: exit status $st (expected $want), $(head -c 200 "$TMP/latex/$name.err")" >>"$out"
 	else
-		echo "ok latex-$name $ex --latex: exit status $st, align* blocks" >>"$out"
+		echo "ok latex-$name $ex --latex (and --exact): exit status $st, align* blocks" >>"$out"
 	fi
 	nl=$((nl + 1))
 done
