@@ -40,7 +40,7 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
-	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h
+	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h cli/latex.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o $(B)/cli/jw.o \
@@ -133,7 +133,7 @@ $(B)/lib/barycentric_fma.o: lib/barycentric.c $(LIBH) $(B)/lib/fma.flags
 	else printf 'typedef int rc_no_fma_copy;\n' | \
 	    $(CC) $(ALL_CFLAGS) -x c -c -o $@ -; fi
 
-$(B)/cli/main.o: cli/main.c cli/latex.h cli/svg.h $(CLIH)
+$(B)/cli/main.o: cli/main.c cli/svg.h $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -DRC_VERSION_STRING='"$(VERSION)"' -c -o $@ cli/main.c
 $(B)/cli/parse.o: cli/parse.c $(CLIH)
@@ -204,7 +204,7 @@ $(B)/cli/jw.o: cli/jw.c $(CLIH)
 $(B)/cli/disk.o: cli/disk.c cli/svg.h $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/disk.c
-$(B)/cli/latex.o: cli/latex.c cli/latex.h $(CLIH)
+$(B)/cli/latex.o: cli/latex.c $(CLIH)
 	@mkdir -p $(B)/cli
 	$(CC) $(ALL_CFLAGS) -c -o $@ cli/latex.c
 

@@ -271,8 +271,8 @@ digits(const char *s)
 
 /*
  * The number at s, as the text prints it: [-]M[.F][eX] (shortest round
- * trip, --digits), a fraction p/q, and the exact forms k√m, k√m/q, √m/q
- * (exact.c).  0 when s starts none.
+ * trip, --digits; the header's as typed), a fraction p/q, and the exact
+ * forms k√m, k√m/q, √m/q (exact.c).  0 when s starts none.
  */
 static size_t
 number(struct sb *b, const char *s)
@@ -294,7 +294,9 @@ number(struct sb *b, const char *s)
 			sb_add(&num, s + i, k);
 			i += k;
 		}
-		if (s[i] == 'e' && (is_digit((unsigned char)s[i + 1]) ||
+		/* (the header echoes a number as typed: 1E3 too) */
+		if ((s[i] == 'e' || s[i] == 'E') &&
+		    (is_digit((unsigned char)s[i + 1]) ||
 		    ((s[i + 1] == '-' || s[i + 1] == '+') &&
 		    is_digit((unsigned char)s[i + 2])))) {
 			char buf[32];
@@ -364,7 +366,7 @@ vector(struct sb *b, const char *s)
 		if (starts(s + i, "√") || starts(s + i, "−") ||
 		    starts(s + i, "∞"))
 			i += 2;
-		else if (!strchr("0123456789.e+-/ ", s[i]))
+		else if (!strchr("0123456789.eE+-/ ", s[i]))
 			return 0;
 	}
 	(void)start;

@@ -304,3 +304,10 @@ $ raycalc --latex --svg=p.svg sphere o=0,0,-5 d=0,0,1 | sed -n 1p; grep -c 'clas
 > \begin{align*}
 > 2
 ? 0
+
+# The header echoes each value as typed: 1E3 and 1/2 stay what they
+# are, in LaTeX's notation (o = (0, 0, -5), d = (0, 0, 1000)).
+test latex-2.7 numbers as typed in the header
+$ raycalc --latex sphere o=0,0,-5 d=0,0,1E3 r=1/2 | sed -n 2p
+> &\text{ray--sphere}\quad r(t) = o + t\cdot d,\quad o = \begin{pmatrix}0\\ 0\\ -5\end{pmatrix},\quad d = \begin{pmatrix}0\\ 0\\ 1\times 10^{3}\end{pmatrix},\quad c = \begin{pmatrix}0\\ 0\\ 0\end{pmatrix},\quad r = \frac{1}{2}
+? 0

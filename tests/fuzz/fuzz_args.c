@@ -5,7 +5,7 @@
  *
  * Input layout: byte 0 picks the primitive (or, when the first word is a
  * primitive's name, that word does), byte 1 the method, byte 2 the
- * printer, --ascii and --digits, byte 3 the need mask and (bits 0-1)
+ * printer (text, JSON, brief or --latex), --ascii and --digits, byte 3 the need mask and (bits 0-1)
  * the exact answers: automatic as main.c's default or --no-exact
  * (not --exact, whose refusal of a fallback exits) (FUZZ_NO_EXACT in the environment forces --no-exact, to
  * fuzz past a known bug there); the rest is split
@@ -24,6 +24,7 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "latex.h"
 #include "out.h"
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
@@ -168,7 +169,9 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	op.errors = (mode >> 3) & 1;
 	op.digits = (mode >> 4) & 1 ? (mode >> 5) + 1 : 0;
 	fflush(stdout);
-	out_init(op.ascii, op.digits);
+	op.latex = (mode & 3) == 3;
+	/* --latex reads the text back in UTF-8, as main.c prints it */
+	out_init(op.latex ? 0 : op.ascii, op.digits);
 	out_set_dim(ex.dim);
 	/* The printers are written for the need main.c asks for, and read
 	   the exact values main.c computes once */
@@ -176,9 +179,13 @@ LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	    &X, err, sizeof err);
 	switch (mode & 3) {
 	case 0:
-	case 3:
 		if (need == RC_NEED_EVERYTHING)
 			show_text(&ex, &op, X);
+		break;
+	case 3:
+		/* --latex (--standalone by --ascii's bit) */
+		if (need == RC_NEED_EVERYTHING)
+			(void)latex_print(&ex, &op, X, (mode >> 2) & 1);
 		break;
 	case 1:
 		op.json = 1;
