@@ -706,9 +706,16 @@ row(struct sb *b, const char *s, size_t n)
 
 /* ------------------------------------------------------------------ */
 
+/* fleqn, no indent: the steps' blocks flush left, one under another,
+   instead of each centred by its own width; one-inch margins (with the
+   kernel's lengths, no package) for the long rows of a triangle */
 static const char doc_head[] =
-    "\\documentclass{article}\n"
+    "\\documentclass[fleqn]{article}\n"
     "\\usepackage{amsmath}\n"
+    "\\setlength{\\mathindent}{0pt}\n"
+    "\\setlength{\\oddsidemargin}{0pt}\n"
+    "\\setlength{\\textwidth}{\\paperwidth}\n"
+    "\\addtolength{\\textwidth}{-2in}\n"
     "\\begin{document}\n";
 static const char doc_tail[] = "\\end{document}\n";
 

@@ -230,9 +230,13 @@ $ raycalc --latex --exact sphere o=0,1/2,-5 d=0,0,1 r=5/2
 
 # The unit sphere from (0,0,-5): t = 4 and 6.
 test latex-2.2 --standalone: a whole document around the same blocks
-$ raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed -n '1,5p;$p'
-> \documentclass{article}
+$ raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed -n '1,9p;$p'
+> \documentclass[fleqn]{article}
 > \usepackage{amsmath}
+> \setlength{\mathindent}{0pt}
+> \setlength{\oddsidemargin}{0pt}
+> \setlength{\textwidth}{\paperwidth}
+> \addtolength{\textwidth}{-2in}
 > \begin{document}
 > \begin{align*}
 > &\text{ray--sphere}\quad r(t) = o + t\cdot d,\quad o = \begin{pmatrix}0\\ 0\\ -5\end{pmatrix},\quad d = \begin{pmatrix}0\\ 0\\ 1\end{pmatrix},\quad c = \begin{pmatrix}0\\ 0\\ 0\end{pmatrix},\quad r = 1
@@ -240,7 +244,7 @@ $ raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed -n '1,5p;$p'
 ? 0
 
 test latex-2.3 the fragment is the document's body
-$ a=$(raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed '1,3d;$d'); b=$(raycalc --latex sphere o=0,0,-5 d=0,0,1); [ -n "$a" ] && [ "$a" = "$b" ] && echo same
+$ a=$(raycalc --latex --standalone sphere o=0,0,-5 d=0,0,1 | sed '1,7d;$d'); b=$(raycalc --latex sphere o=0,0,-5 d=0,0,1); [ -n "$a" ] && [ "$a" = "$b" ] && echo same
 > same
 ? 0
 
