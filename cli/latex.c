@@ -16,7 +16,8 @@
  *				\cdot \times - \le \ge \rightarrow ...
  *	² ₁,₂ ⊥ n̂ ŵ		^2 _{1,2} ^{\perp} \hat{n} \hat{w}
  *	t_near, t_at_min	t_{\mathrm{near}}, t_{\mathrm{at\_min}}
- *	sign max min det	\operatorname{sign} \max \min \det
+ *	sign( max( min( det	\operatorname{sign} \max \min \det
+ *	min, max otherwise	\mathrm{min}, \mathrm{max} (the box's)
  *	two or more blanks	\quad (the text's column gaps)
  *
  * A word is prose when it has two letters or more and a lower-case one
@@ -107,13 +108,16 @@ static const struct {
 	{ "–", "\\text{--}" },
 };
 
-/* Words of the derivation that are functions or names, not prose. */
+/* Words of the derivation that are functions or names, not prose: a
+   function (fn) when a parenthesis follows, max(t_near); else a name,
+   the box's min and max. */
 static const struct {
 	const char *w, *tex;
+	int fn;
 } mword[] = {
-	{ "sign", "\\operatorname{sign}" }, { "max", "\\max " },
-	{ "min", "\\min " }, { "det", "\\det " }, { "tmin", "t_{\\min}" },
-	{ "tmax", "t_{\\max}" },
+	{ "sign", "\\operatorname{sign}", 1 }, { "max", "\\max ", 1 },
+	{ "min", "\\min ", 1 }, { "det", "\\det ", 0 },
+	{ "tmin", "t_{\\min}", 0 }, { "tmax", "t_{\\max}", 0 },
 };
 
 #define NELEM(a) (sizeof (a) / sizeof (a)[0])
@@ -198,14 +202,16 @@ mathrm(struct sb *b, const char *w, size_t n)
 	sb_puts(b, "}");
 }
 
-/* A name of the derivation: t, n̂, ŵ, c′, AB, E1, t_near, inv_det. */
+/* A name of the derivation: t, n̂, ŵ, c′, AB, E1, t_near, inv_det;
+   call: a parenthesis follows. */
 static void
-math_word(struct sb *b, const char *w, size_t n)
+math_word(struct sb *b, const char *w, size_t n, int call)
 {
 	size_t i, base, primes = 0;
 
 	for (i = 0; i < NELEM(mword); i++)
-		if (strlen(mword[i].w) == n && strncmp(w, mword[i].w, n) == 0) {
+		if (strlen(mword[i].w) == n && strncmp(w, mword[i].w, n) == 0 &&
+		    (call || !mword[i].fn)) {
 			sb_puts(b, mword[i].tex);
 			return;
 		}
@@ -654,7 +660,8 @@ convert(struct sb *b, const char *s, size_t n, int mathonly)
 			sb_puts(b, "\\quad ");
 			break;
 		case K_WORD:
-			math_word(b, v->src, v->n);
+			math_word(b, v->src, v->n, i + 1 < p.n &&
+			    p.v[i + 1].kind == K_PUNCT && p.v[i + 1].src[0] == '(');
 			lastsup = 0;
 			break;
 		case K_PUNCT:

@@ -81,10 +81,10 @@ $ raycalc --latex triangle o=0,0,1 d=1,1,0 A=0,0,0 B=4,0,0 C=0,4,0
 test latex-1.4 box: the slabs do not overlap
 $ raycalc --latex box o=0,0,0 d=1,1/2,1/4 min=1,1,1 max=3,3,3
 > \begin{align*}
-> &\text{ray--box}\quad r(t) = o + t\cdot d,\quad o = \begin{pmatrix}0\\ 0\\ 0\end{pmatrix},\quad d = \begin{pmatrix}1\\ \frac{1}{2}\\ \frac{1}{4}\end{pmatrix},\quad \min  = \begin{pmatrix}1\\ 1\\ 1\end{pmatrix},\quad \max  = \begin{pmatrix}3\\ 3\\ 3\end{pmatrix}
+> &\text{ray--box}\quad r(t) = o + t\cdot d,\quad o = \begin{pmatrix}0\\ 0\\ 0\end{pmatrix},\quad d = \begin{pmatrix}1\\ \frac{1}{2}\\ \frac{1}{4}\end{pmatrix},\quad \mathrm{min} = \begin{pmatrix}1\\ 1\\ 1\end{pmatrix},\quad \mathrm{max} = \begin{pmatrix}3\\ 3\\ 3\end{pmatrix}
 > \end{align*}
 > \begin{align*}
-> &\textbf{1.}\ \text{slabs: }t_{\mathrm{at\_min}} = (\min  - o)/d, t_{\mathrm{at\_max}} = (\max  - o)/d; t_{\mathrm{near}} =\text{ the smaller, }t_{\mathrm{far}} =\text{ the larger} \\
+> &\textbf{1.}\ \text{slabs: }t_{\mathrm{at\_min}} = (\mathrm{min} - o)/d, t_{\mathrm{at\_max}} = (\mathrm{max} - o)/d; t_{\mathrm{near}} =\text{ the smaller, }t_{\mathrm{far}} =\text{ the larger} \\
 > &\qquad x:\quad t_{\mathrm{at\_min}} = (1 - 0)/1 = 1\quad t_{\mathrm{at\_max}} = (3 - 0)/1 = 3\quad t_{\mathrm{near}} = 1\quad t_{\mathrm{far}} = 3 \\
 > &\qquad y:\quad t_{\mathrm{at\_min}} = (1 - 0)/0.5 = 2\quad t_{\mathrm{at\_max}} = (3 - 0)/0.5 = 6\quad t_{\mathrm{near}} = 2\quad t_{\mathrm{far}} = 6 \\
 > &\qquad z:\quad t_{\mathrm{at\_min}} = (1 - 0)/0.25 = 4\quad t_{\mathrm{at\_max}} = (3 - 0)/0.25 = 12\quad t_{\mathrm{near}} = 4\quad t_{\mathrm{far}} = 12
