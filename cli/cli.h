@@ -16,6 +16,8 @@ struct opts {
 	int batch;		/* --batch */
 	int exact;		/* --exact 1, --no-exact 0, automatic -1 */
 	int unbuffered;		/* -u, --unbuffered: batch answers flushed */
+	int latex;		/* --latex: the text is read back (latex.c), in
+				   UTF-8 whatever the locale */
 };
 
 /*
@@ -31,6 +33,15 @@ struct pdef {
 	int kind;
 	int flags;
 };
+
+/*
+ * A parameter table's common rows: every ray primitive starts with the
+ * ray, PD_RAY_OD, and ends with its interval, PD_RAY_T; PD_END ends it.
+ */
+#define PD_RAY_OD { "o", "origin", K_VEC, 0 }, { "d", "direction", K_VEC, 0 }
+#define PD_RAY_T { "tmin", NULL, K_NUM, PF_OPT | PF_TMIN }, \
+	{ "tmax", NULL, K_NUM, PF_OPT | PF_TMAX }
+#define PD_END { NULL, NULL, 0, 0 }
 
 #define MAXP 10
 
@@ -61,6 +72,8 @@ struct exercise {
 };
 
 struct exact;
+struct show;
+struct jout;
 struct bench_prim;
 struct svg;
 
@@ -101,16 +114,19 @@ struct prim_desc {
 	int	(*run)(struct exercise *ex, unsigned need);
 	/* The answer: a hit (or inside), which is exit status 0. */
 	int	(*hit)(const struct exercise *ex);
-	/* The derivation (show.c), once the exact values are set up. */
-	void	(*text)(const struct exercise *ex, const struct opts *op);
+	/* The derivation (show.c), once the exact values are set up in S,
+	   of the exercise ex (S's exercise as typed or the one given). */
+	void	(*text)(const struct show *S, const struct exercise *ex,
+		    const struct opts *op);
 	/* The --brief line with digits significant digits (0: shortest);
 	   0 when there is nothing to print (a miss). */
 	int	(*brief)(const struct exercise *ex, int digits);
 	/* JSON (json.c): "hits", the primitive's keys of "steps", and those
 	   of "steps.exact" (called only when there are exact values). */
-	void	(*json_hits)(const struct exercise *ex, const struct opts *op);
-	void	(*json_steps)(const struct exercise *ex);
-	void	(*json_exact)(const struct exercise *ex);
+	void	(*json_hits)(struct jout *J, const struct exercise *ex,
+		    const struct opts *op);
+	void	(*json_steps)(struct jout *J, const struct exercise *ex);
+	void	(*json_exact)(struct jout *J, const struct exercise *ex);
 	/* The exact derivation (exact.c) into X, which exact_compute set up. */
 	void	(*exact)(const struct exercise *ex, struct exact *X);
 	/* The exercise as typed (typed.c), from the complete exact run X:
@@ -143,7 +159,13 @@ enum {
 				   (exact_sphere_normal), shown rounded */
 };
 
-extern const struct prim_desc prims[RC_NPRIM];
+extern const struct prim_desc *const prims[RC_NPRIM];
+
+/* The hooks every ray primitive's row shares (prim.c): run through the
+   row's kernel, hit = ex->res.hit, the --brief line "t x y z". */
+int	run_ray(struct exercise *ex, unsigned need);
+int	hit_ray(const struct exercise *ex);
+int	brief_ray(const struct exercise *ex, int digits);
 
 /* The primitives' names, ", "-separated, into buf (rays_only: those that
    take a ray, as a scene does). */

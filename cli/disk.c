@@ -20,6 +20,15 @@
 #include "out.h"
 #include "prim.h"
 #include "svg.h"
+#include "bench.h"
+
+/*
+ * The disk's exact values in struct exact's own slots: p - c (three),
+ * |p - c|^2, r^2.
+ */
+enum { XO_PC = 0, XO_DIST2 = 3, XO_R2 = 4, XO_N_ = 5 };
+_Static_assert(XO_N_ <= EXACT_OWN,
+    "the disk's exact values fit struct exact's own slots");
 
 static double
 dot(const double *a, const double *b)
@@ -27,13 +36,17 @@ dot(const double *a, const double *b)
 	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 
-/* pv[] indices: the order of params_disk in prim.c */
+/* The parameters; the pv[] indices below are their order. */
+static const struct pdef params_disk[] = {
+	PD_RAY_OD, { "c", "center", K_VEC, 0 }, { "n", "normal", K_VEC, 0 },
+	{ "r", "radius", K_NUM, 0 }, PD_RAY_T, PD_END
+};
 enum { DK_O, DK_D, DK_C, DK_N, DK_R };
 
 /* ------------------------------------------------------------------ */
 /* The words, the kernel, the box */
 
-int
+static int
 build_disk(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 {
 	rc_disk *dk = &ex->g.disk;
@@ -50,9 +63,9 @@ build_disk(const struct pval *pv, struct exercise *ex, char *err, size_t n)
 	return 0;
 }
 
-int
-kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
-    int method, rc_result *res)
+static int
+kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need, int method,
+    rc_result *res)
 {
 	return rc_ray_disk(ray, &g->disk, need, method, res);
 }
@@ -67,7 +80,7 @@ kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
  * slack = 16 u r covers with room for the rounding of the bound itself.
  * (The scene pads c_i -+ e_i for their own rounding.)
  */
-int
+static int
 bounds_disk(const rc_geom *g, double *lo, double *hi, double *slack)
 {
 	const rc_disk *dk = &g->disk;
@@ -111,28 +124,30 @@ rim_col(const char *label)
 
 /* The rim step: |p - c|^2 against r^2, and where p lies. */
 static void
-show_rim(const struct exercise *ex, const struct exact *X, int inside)
+show_rim(const struct show *S, const struct exercise *ex, const struct exact *X,
+    int inside)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
 	int on;
 
 	out_s("5. inside the rim?  |p − c|² ≤ r²\n");
 	rim_col("p − c");
-	show_xvec(XV(pc[0]), s->pc);
+	show_xvec(S, XV(own[XO_PC]), s->pc);
 	rim_col("\n|p − c|²");
-	show_xn(XV(dist2), s->dist2);
+	show_xn(S, XV(own[XO_DIST2]), s->dist2);
 	rim_col("\nr²");
-	show_xn(XV(r2), s->r2);
+	show_xn(S, XV(own[XO_R2]), s->r2);
 	out_s("\n     ");
-	show_xd(XV(dist2), s->dist2);
-	on = X && exact_valid(&X->dist2) && exact_valid(&X->r2) ?
-	    exact_equal(&X->dist2, &X->r2) : s->dist2 == s->r2;
+	show_xd(S, XV(own[XO_DIST2]), s->dist2);
+	on = X && exact_valid(&X->own[XO_DIST2]) &&
+	    exact_valid(&X->own[XO_R2]) ? exact_equal(&X->own[XO_DIST2],
+	    &X->own[XO_R2]) : s->dist2 == s->r2;
 	if (inside && on)
 		out_s(" = r²: p lies on the rim, which counts   → inside the "
 		    "disk\n");
 	else {
 		out_s(inside ? " ≤ " : " > ");
-		show_xd(XV(r2), s->r2);
+		show_xd(S, XV(own[XO_R2]), s->r2);
 		out_s(inside ? "   → inside the disk\n" : "   → outside the "
 		    "disk\n");
 	}
@@ -146,7 +161,7 @@ show_rim(const struct exercise *ex, const struct exact *X, int inside)
  * nor tiny n overflows); the steps the derivation branches on are the
  * exact run's, rounded.
  */
-void
+static void
 typed_normal_disk(const struct exercise *ex, const struct exact *X, int i,
     rc_hit *h)
 {
@@ -164,9 +179,8 @@ typed_normal_disk(const struct exercise *ex, const struct exact *X, int i,
 		h->normal[j] /= l;
 }
 
-void
-typed_steps_disk(const struct exercise *ex, const struct exact *X,
-    rc_result *r)
+static void
+typed_steps_disk(const struct exercise *ex, const struct exact *X, rc_result *r)
 {
 	rc_disk_steps *s = &r->steps.disk;
 	int i;
@@ -177,41 +191,42 @@ typed_steps_disk(const struct exercise *ex, const struct exact *X,
 	(void)typed_round(&X->t, &s->plane.t);
 	for (i = 0; i < 3; i++) {
 		(void)typed_round(&X->P[i], &s->point[i]);
-		(void)typed_round(&X->pc[i], &s->pc[i]);
+		(void)typed_round(&X->own[XO_PC + i], &s->pc[i]);
 	}
-	(void)typed_round(&X->dist2, &s->dist2);
-	(void)typed_round(&X->r2, &s->r2);
+	(void)typed_round(&X->own[XO_DIST2], &s->dist2);
+	(void)typed_round(&X->own[XO_R2], &s->r2);
 	s->inside = X->kase == RC_CASE_INSIDE;
 }
 
 /* Step 6, the unit normal n/|n| of the hit, as the library makes it. */
 static void
-show_normal(const struct exercise *ex, int sg)
+show_normal(const struct show *S, const struct exercise *ex, int sg)
 {
-	show_flat_normal(ex, 6, "n̂ = n/|n|", sg);
+	show_flat_normal(S, ex, 6, "n̂ = n/|n|", sg);
 }
 
-void
-show_disk(const struct exercise *ex, const struct opts *op)
+static void
+show_disk(const struct show *S, const struct exercise *ex,
+    const struct opts *op)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
 	const rc_result *r = &ex->res;
-	const struct exact *X = show_exact();
-	const struct xhit *xh = r->nhits ? show_xhit(0) : NULL;
+	const struct exact *X = show_exact(S);
+	const struct xhit *xh = r->nhits ? show_xhit(S, 0) : NULL;
 
 	show_header(ex, "disk");
 	show_echo(ex, "c", ex->g.disk.c, 1);
 	show_echo(ex, "n", ex->g.disk.n, 1);
 	show_echo(ex, "r", &ex->g.disk.r, 0);
-	show_method_line(op);
+	show_method_line(S, op);
 	out_s("1. the disk's plane through c:  p·n = D,  D = c·n = ");
-	show_xn(XV(D), s->plane.D);
+	show_xn(S, XV(D), s->plane.D);
 	out_s("\n2. insert the ray:  (o + t·d)·n = D   ⇒   t = n·(c − o) / "
 	    "(n·d)\n");
 	out_s("     numerator    n·(c − o) = ");
-	show_xn(XV(num), s->plane.num);
+	show_xn(S, XV(num), s->plane.num);
 	out_s("\n     denominator  n·d       = ");
-	show_xn(XV(den), s->plane.den);
+	show_xn(S, XV(den), s->plane.den);
 	out_s("\n");
 	if (r->kase == RC_CASE_PARALLEL) {
 		out_s("3. n·d = 0: the ray is parallel to the disk's plane");
@@ -225,84 +240,84 @@ show_disk(const struct exercise *ex, const struct opts *op)
 	if (!isfinite(s->plane.t) || (r->flags & (RC_FLAG_OVERFLOW |
 	    RC_FLAG_NONFINITE))) {
 		out_s("3. t = ");
-		show_xd(XV(num), s->plane.num);
+		show_xd(S, XV(num), s->plane.num);
 		out_s(" / ");
-		show_xd_p(XV(den), s->plane.den);
+		show_xd_p(S, XV(den), s->plane.den);
 		out_s("\n");
-		show_flags_notes(ex);
+		show_flags_notes(S, ex);
 		out_s("miss: no representable intersection\n");
 		return;
 	}
 	out_s("3. t = ");
-	show_xd(XV(num), s->plane.num);
+	show_xd(S, XV(num), s->plane.num);
 	out_s(" / ");
-	show_xd_p(XV(den), s->plane.den);
+	show_xd_p(S, XV(den), s->plane.den);
 	out_s(" = ");
 	if (r->nhits)
-		show_hit_t("", &r->hits[0], op, xh ? &xh->t : NULL);
+		show_hit_t(S, "", &r->hits[0], op, xh ? &xh->t : NULL);
 	else
-		show_xn(XV(t), s->plane.t);
+		show_xn(S, XV(t), s->plane.t);
 	out_s("\n4. point  p = o + t·d = ");
 	if (r->nhits)
-		show_xvec(xh ? xh->p : NULL, r->hits[0].point);
+		show_xvec(S, xh ? xh->p : NULL, r->hits[0].point);
 	else
-		show_xvec(XV(P[0]), s->point);
+		show_xvec(S, XV(P[0]), s->point);
 	out_s("\n");
-	show_rim(ex, X, r->kase == RC_CASE_INSIDE);
+	show_rim(S, ex, X, r->kase == RC_CASE_INSIDE);
 	if (r->kase != RC_CASE_INSIDE) {
 		out_s("miss: the ray meets the plane outside the disk\n");
 		return;
 	}
-	show_normal(ex, show_xsgn(XV(den), s->plane.den));
-	show_verdict(ex, 7, "disk");
+	show_normal(S, ex, show_xsgn(XV(den), s->plane.den));
+	show_verdict(S, ex, 7, "disk");
 }
 
 /* ------------------------------------------------------------------ */
 /* JSON: the plane's keys, then the point and the rim test */
 
-void
-json_disk(const struct exercise *ex)
+static void
+json_disk(struct jout *J, const struct exercise *ex)
 {
 	const rc_disk_steps *s = &ex->res.steps.disk;
 
-	json_num("D", s->plane.D);
-	json_num("numerator", s->plane.num);
-	json_num("denominator", s->plane.den);
-	json_str("case", rc_case_name(ex->res.kase));
+	json_num(J, "D", s->plane.D);
+	json_num(J, "numerator", s->plane.num);
+	json_num(J, "denominator", s->plane.den);
+	json_str(J, "case", rc_case_name(ex->res.kase));
 	if (ex->res.kase == RC_CASE_PARALLEL)
 		return;
-	json_num("t", s->plane.t);
-	json_vec("point", s->point, 3);
-	json_num("distance2", s->dist2);
-	json_num("r2", s->r2);
-	json_bool("inside", ex->res.kase == RC_CASE_INSIDE);
+	json_num(J, "t", s->plane.t);
+	json_vec(J, "point", s->point, 3);
+	json_num(J, "distance2", s->dist2);
+	json_num(J, "r2", s->r2);
+	json_bool(J, "inside", ex->res.kase == RC_CASE_INSIDE);
 }
 
-void
-json_exact_disk(const struct exercise *ex)
+static void
+json_exact_disk(struct jout *J, const struct exercise *ex)
 {
-	const struct exact *X = json_exact();
+	const struct exact *X = json_exact(J);
 
 	(void)ex;
-	json_xstr("D", &X->D);
-	json_xstr("numerator", &X->num);
-	json_xstr("denominator", &X->den);
+	json_xstr(J, "D", &X->D);
+	json_xstr(J, "numerator", &X->num);
+	json_xstr(J, "denominator", &X->den);
 	if (X->ok)	/* a verdict only from a whole exact run */
-		json_str("case", rc_case_name(X->kase));
+		json_str(J, "case", rc_case_name(X->kase));
 	if (X->kase == RC_CASE_PARALLEL)
 		return;
-	json_xstr("t", &X->t);
-	json_xarr("point", X->P, 3);
-	json_xstr("distance2", &X->dist2);
-	json_xstr("r2", &X->r2);
+	json_xstr(J, "t", &X->t);
+	json_xarr(J, "point", X->P, 3);
+	json_xstr(J, "distance2", &X->own[XO_DIST2]);
+	json_xstr(J, "r2", &X->own[XO_R2]);
 	if (X->ok)
-		json_bool("inside", X->kase == RC_CASE_INSIDE);
+		json_bool(J, "inside", X->kase == RC_CASE_INSIDE);
 }
 
 /* ------------------------------------------------------------------ */
 /* The exact run: the same steps in rationals (the disk is rational) */
 
-void
+static void
 exact_disk(const struct exercise *ex, struct exact *X)
 {
 	const rc_disk_steps *st = &ex->res.steps.disk;
@@ -326,17 +341,18 @@ exact_disk(const struct exercise *ex, struct exact *X)
 	X->t = xs_div(X->num, X->den);
 	for (i = 0; i < 3; i++) {
 		X->P[i] = xs_add(o[i], xs_mul(X->t, d[i]));
-		X->pc[i] = xs_sub(X->P[i], c[i]);
+		X->own[XO_PC + i] = xs_sub(X->P[i], c[i]);
 	}
-	X->dist2 = xs_dot(X->pc, X->pc, 3);
-	X->r2 = xs_mul(r, r);
-	X->kase = xs_cmp(X, X->dist2, X->r2) <= 0 ? RC_CASE_INSIDE :
+	X->own[XO_DIST2] = xs_dot(X->own + XO_PC, X->own + XO_PC, 3);
+	X->own[XO_R2] = xs_mul(r, r);
+	X->kase = xs_cmp(X, X->own[XO_DIST2], X->own[XO_R2]) <= 0 ?
+	    RC_CASE_INSIDE :
 	    RC_CASE_OUTSIDE;
 	if (!(ex->res.flags & RC_FLAG_OVERFLOW))
 		xs_verdict(X, "case", X->kase, ex->res.kase);
 	xs_check(X, "t", &X->t, st->plane.t, ex->res.nhits ?
 	    ex->res.hits[0].t_err : 0);
-	xs_check(X, "distance2", &X->dist2, st->dist2, 0);
+	xs_check(X, "distance2", &X->own[XO_DIST2], st->dist2, 0);
 	if (X->kase == RC_CASE_INSIDE)
 		xs_hit(X, o, d, X->t, 3);
 	xs_pair_hits(ex, X);
@@ -441,7 +457,7 @@ in_plane(const double *nu, double *u)
 		u[i] /= l;
 }
 
-void
+static void
 svg_disk(const struct exercise *ex, struct svg *sv)
 {
 	const rc_disk *dk = &ex->g.disk;
@@ -489,9 +505,9 @@ svg_disk(const struct exercise *ex, struct svg *sv)
 
 /* ------------------------------------------------------------------ */
 /*
- * The bench (bench.c's bench_disk row calls these): the cases of each
- * family, bare (the notes' formulas as plain functions on g = c, n, r)
- * and the __float128 reference.
+ * The bench (bench.h): the cases of each family, bare (the notes'
+ * formulas as plain functions on g = c, n, r) and the __float128
+ * reference, and the row that hands them to bench.c.
  */
 
 /*
@@ -503,7 +519,7 @@ svg_disk(const struct exercise *ex, struct svg *sv)
  * alone); grazing: d nearly in the plane; zerodir: axis-aligned n and
  * d with zero components, small integers.
  */
-void
+static void
 disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk)
 {
 	double c[3], n[3], o[3], d[3], u[3], w[3], q[3], r, s, sc = 1;
@@ -579,24 +595,22 @@ bare_t(const double *o, const double *d, const double *g)
 	return s <= g[6] * g[6] ? t : -1;
 }
 
-double
-disk_bare_hit(const double *o, const double *d, const double *g,
-    double *out)
+static double
+disk_bare_hit(const double *o, const double *d, const double *g, double *out)
 {
 	(void)out;
 	return bare_t(o, d, g) >= 0;
 }
 
-double
+static double
 disk_bare_t(const double *o, const double *d, const double *g, double *out)
 {
 	(void)out;
 	return bare_t(o, d, g);
 }
 
-double
-disk_bare_all(const double *o, const double *d, const double *g,
-    double *out)
+static double
+disk_bare_all(const double *o, const double *d, const double *g, double *out)
 {
 	double t = bare_t(o, d, g), len;
 	int i;
@@ -620,7 +634,7 @@ disk_bare_all(const double *o, const double *d, const double *g,
  * decide it) or t is beyond the double range; else *hit and *t, the
  * nearest front t over [tmin, inf).
  */
-int
+static int
 disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit, ref_q *t)
 {
 	const double *o = ray->o, *d = ray->d, *n = dk->n;
@@ -661,3 +675,85 @@ disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit, ref_q *t)
 	return 0;
 }
 #endif
+
+/* The bench's row of the disk: its families, and the hooks above in
+   bench.h's types. */
+static const int fams_disk[] = { F_WELL, F_FAR, F_SURFACE, F_HUGE, F_TINY,
+	F_GRAZING, F_ZERODIR, -1 };
+
+static void
+gen_disk(int fam, int k, struct bcase *bc)
+{
+	disk_bench_gen(bench_fam_names[fam], k, &bc->ray, &bc->g.disk);
+}
+
+static void
+flat_disk(const rc_geom *g, double *x)
+{
+	memcpy(x, g->disk.c, 3 * sizeof *x);
+	memcpy(x + 3, g->disk.n, 3 * sizeof *x);
+	x[6] = g->disk.r;
+}
+
+typedef int disk_api(const rc_ray *, const rc_disk *, unsigned, int,
+    rc_result *);
+static disk_api *volatile vp_disk = rc_ray_disk;
+
+static double
+api_disk(const struct bcase *cs, long n, unsigned need, int m)
+{
+	disk_api *f = vp_disk;
+
+	BENCH_API_LOOP(f, disk);
+}
+
+static void
+ref_dk(const struct bcase *bc, struct rans *ra)
+{
+#if REF_HAVE_Q
+	ra->skip = disk_reference(&bc->ray, &bc->g.disk, &ra->hit, &ra->t);
+#else
+	(void)bc;
+	(void)ra;
+#endif
+}
+
+static int
+words_disk(const rc_geom *g, char *b, size_t n)
+{
+	return snprintf(b, n, " c=%a,%a,%a n=%a,%a,%a r=%a", g->disk.c[0],
+	    g->disk.c[1], g->disk.c[2], g->disk.n[0], g->disk.n[1],
+	    g->disk.n[2], g->disk.r);
+}
+
+static const struct bench_prim bench_disk = {
+	fams_disk, gen_disk, flat_disk,
+	{ disk_bare_hit, disk_bare_t, disk_bare_all },
+	api_disk, ref_dk, words_disk
+};
+
+/* ------------------------------------------------------------------ */
+/* The disk's row of the table (prim.c's prims[] points to it) */
+
+const struct prim_desc prim_disk = {
+	.name = "disk",
+	.help = "o, d, c (center), n (normal), r (radius): the plane\n"
+	    "through c within r of c; 3D only",
+	.params = params_disk,
+	.lib = RC_PRIM_DISK,
+	.build = build_disk,
+	.kernel = kernel_disk,
+	.run = run_ray,
+	.hit = hit_ray,
+	.text = show_disk,
+	.brief = brief_ray,
+	.json_hits = json_hits_ray,
+	.json_steps = json_disk,
+	.json_exact = json_exact_disk,
+	.exact = exact_disk,
+	.typed_steps = typed_steps_disk,
+	.typed_normal = typed_normal_disk,
+	.bounds = bounds_disk,
+	.bench = &bench_disk,
+	.svg = svg_disk
+};

@@ -16,6 +16,7 @@
 #include "exact.h"
 #include "num.h"
 #include "out.h"
+#include "latex.h"
 #include "svg.h"
 
 #define die cli_die
@@ -30,7 +31,7 @@ static const char usage_text[] =
     "       raycalc [OPTION]... scene FILE NAME=VALUE...\n"
     "       raycalc [OPTION]... scene FILE --batch [NAME=VALUE]... < rays\n"
     "       raycalc bench [--quick] [--json] [--svg=FILE] [--primitive=NAME]\n"
-    "       raycalc --help | --version\n";
+    "       raycalc --help | --version | --list\n";
 
 static const char help_text[] =
     "Intersect a ray r(t) = o + t*d with a primitive and show each step of\n"
@@ -70,8 +71,14 @@ static const char help_rest[] =
     "  --svg=FILE     also draw the exercise as an SVG picture into FILE;\n"
     "                 --svg=- writes it to stdout instead of the derivation\n"
     "                 (not with --json or --brief; not in batch or scene mode)\n"
+    "  --latex        the derivation as LaTeX (amsmath align* blocks, one per\n"
+    "                 step; not with --json, --brief or --svg=-; not in batch\n"
+    "                 or scene mode)\n"
+    "  --standalone   with --latex: a whole document for pdflatex\n"
     "  --help         show this help and exit\n"
     "  --version      show the version and exit\n"
+    "  --list         list the primitives, their parameters and methods\n"
+    "                 (one a line, for scripts and completion) and exit\n"
     "\n"
     "'raycalc scene FILE o=... d=... [tmin=T] [tmax=T]' intersects one ray\n"
     "with a scene file (one primitive per line, as on the command line;\n"
@@ -144,17 +151,48 @@ print_help(void)
 	fputs(help_text, stdout);
 	for (pass = 0; pass < 2; pass++)
 		for (p = 0; p < RC_NPRIM; p++) {
-			const char *h = prims[p].help, *nl;
+			const char *h = prims[p]->help, *nl;
 
-			if ((prims[p].kernel == NULL) != pass)
+			if ((prims[p]->kernel == NULL) != pass)
 				continue;
-			printf("  %-12s ", prims[p].name);
+			printf("  %-12s ", prims[p]->name);
 			/* each line of the entry, the later ones indented */
 			for (; (nl = strchr(h, '\n')) != NULL; h = nl + 1)
 				printf("%.*s\n%15s", (int)(nl - h), h, "");
 			printf("%s\n", h);
 		}
 	fputs(help_rest, stdout);
+}
+
+/*
+ * --list: the table for scripts and the bash completion, one primitive
+ * a line, the fields separated by spaces: its name; params=NAME|ALIAS,...
+ * in the table's order (an alias only where it has one); yesno=NAME,...
+ * when some parameter takes yes or no; methods=M,... (the default
+ * first); and the word bench when raycalc bench times it.
+ */
+static void
+print_list(void)
+{
+	int p, m, k;
+
+	for (p = 0; p < RC_NPRIM; p++) {
+		const struct prim_desc *pr = prims[p];
+		const struct pdef *pd;
+
+		printf("%s params=", pr->name);
+		for (pd = pr->params, k = 0; pd->name; pd++, k++)
+			printf("%s%s%s%s", k ? "," : "", pd->name,
+			    pd->alias ? "|" : "", pd->alias ? pd->alias : "");
+		for (pd = pr->params, k = 0; pd->name; pd++)
+			if (pd->kind == K_YESNO)
+				printf("%s%s", k++ ? "," : " yesno=", pd->name);
+		for (m = 0, k = 0; m < RC_NMETHOD; m++)
+			if (method_ok(p, m))
+				printf("%s%s", k++ ? "," : " methods=",
+				    rc_method_name(m));
+		printf("%s\n", pr->bench ? " bench" : "");
+	}
 }
 
 int
@@ -167,7 +205,7 @@ main(int argc, char **argv)
 	struct input in;
 	const char *method_word = NULL, *svg = NULL;
 	char err[512], list[128];
-	int i, prim = -1, ascii_opt = 0, nopt_end = 0, hit;
+	int i, prim = -1, ascii_opt = 0, nopt_end = 0, hit, standalone = 0;
 
 	memset(&op, 0, sizeof op);
 	memset(&in, 0, sizeof in);
@@ -205,11 +243,18 @@ main(int argc, char **argv)
 				nopt_end = 1;
 			else if (strcmp(a, "--batch") == 0)
 				op.batch = 1;
+			else if (strcmp(a, "--latex") == 0)
+				op.latex = 1;
+			else if (strcmp(a, "--standalone") == 0)
+				standalone = 1;
 			else if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
 				print_help();
 				return finish(0);
 			} else if (strcmp(a, "--version") == 0) {
 				cli_version();
+				return finish(0);
+			} else if (strcmp(a, "--list") == 0) {
+				print_list();
 				return finish(0);
 			} else
 				unknown_option(a, 0);
@@ -235,7 +280,7 @@ main(int argc, char **argv)
 		if (op.method < 0 || !method_ok(prim, op.method)) {
 			list_methods(list, sizeof list, prim);
 			die("%s: unknown method for %s (%s)", method_word,
-			    prims[prim].name, list);
+			    prims[prim]->name, list);
 		}
 	}
 	opts_check(&op);
@@ -245,8 +290,19 @@ main(int argc, char **argv)
 	if (svg && strcmp(svg, "-") == 0 && (op.json || op.brief))
 		die("--svg=- and %s: both would write stdout (give --svg a "
 		    "file)", op.json ? "--json" : "--brief");
-	if (svg && prims[prim].svg == NULL)
-		die("--svg: no picture for %s", prims[prim].name);
+	if (svg && prims[prim]->svg == NULL)
+		die("--svg: no picture for %s", prims[prim]->name);
+	if (standalone && !op.latex)
+		die("--standalone: a whole LaTeX document, only with --latex");
+	if (op.latex && (op.json || op.brief))
+		die("--latex and %s: choose one output", op.json ? "--json" :
+		    "--brief");
+	if (op.latex && op.batch)
+		die("--latex and --batch: a write-up is of one exercise, not "
+		    "of a batch");
+	if (op.latex && svg && strcmp(svg, "-") == 0)
+		die("--latex and --svg=-: both would write stdout (give --svg "
+		    "a file)");
 	if (op.batch) {
 		/* batch prints --brief or JSON Lines: no symbols */
 		out_init(1, op.digits);
@@ -261,8 +317,8 @@ main(int argc, char **argv)
 
 	/* Only the derivation has symbols: the locale is looked up (a file
 	   read) only when it matters. */
-	out_init(ascii_opt || (!op.json && !op.brief && !locale_is_utf8()),
-	    op.digits);
+	out_init(!op.latex && (ascii_opt || (!op.json && !op.brief &&
+	    !locale_is_utf8())), op.digits);
 	op.ascii = ascii_opt;
 	out_set_dim(ex.dim);
 	/* the picture first: a file that cannot be written is an error
@@ -274,7 +330,9 @@ main(int argc, char **argv)
 	/* JSON's "hit" and hits are the library's, and so its status is;
 	   the text and --brief follow the exercise as typed (show.c) */
 	hit = exercise_hit(&ex);
-	if (op.json)
+	if (op.latex)
+		hit = latex_print(&ex, &op, X, standalone);
+	else if (op.json)
 		show_json(&ex, &op, X);
 	else if (op.brief)
 		(void)show_brief(&ex, &op, X, &hit);

@@ -9,29 +9,69 @@
 
 #include "cli.h"
 #include "exact.h"
+#include "jw.h"
 #include "ref.h"
 
-void	show_sphere(const struct exercise *ex, const struct opts *op);
-void	show_plane(const struct exercise *ex, const struct opts *op);
-void	show_triangle(const struct exercise *ex, const struct opts *op);
-void	show_box(const struct exercise *ex, const struct opts *op);
-void	show_cylinder(const struct exercise *ex, const struct opts *op);
-void	show_bary(const struct exercise *ex, const struct opts *op);
+/*
+ * The printer context of a derivation (show.c sets it up for each
+ * exercise, and every text printer and helper takes it): the exact
+ * values (NULL under --no-exact) and the style and --digits they are
+ * written in; the exercise shown, the one given or (typed set) the
+ * exercise as typed, whose answer and hits are the exact engine's
+ * (typed.c) when its run was complete, its hits then X->hit[] one to
+ * one; and xround, set for the default method, whose decimals are the
+ * exact values rounded (another method's derivation shows the numbers
+ * that method computes, beside the exact forms).
+ */
+struct show {
+	struct exact *X;
+	int xstyle, xdigits;
+	struct exercise tx;
+	int typed;
+	int xround;
+};
 
-void	json_hits_ray(const struct exercise *ex, const struct opts *op);
-void	json_hits_bary(const struct exercise *ex, const struct opts *op);
-void	json_sphere(const struct exercise *ex);
-void	json_plane(const struct exercise *ex);
-void	json_triangle(const struct exercise *ex);
-void	json_box(const struct exercise *ex);
-void	json_cylinder(const struct exercise *ex);
-void	json_bary(const struct exercise *ex);
+void	show_sphere(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_plane(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_triangle(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_box(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_cylinder(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+void	show_bary(const struct show *S, const struct exercise *ex,
+	    const struct opts *op);
+
+/*
+ * The printer context of one JSON object (json.c sets it up for each
+ * exercise, and every JSON writer and hook takes it): the writer
+ * (jw.h), the exact values (NULL under --no-exact; exact.h has the
+ * grammar) and --digits.
+ */
+struct jout {
+	struct jw w;
+	const struct exact *X;
+	int digits;
+};
+
+void	json_hits_ray(struct jout *J, const struct exercise *ex,
+	    const struct opts *op);
+void	json_hits_bary(struct jout *J, const struct exercise *ex,
+	    const struct opts *op);
+void	json_sphere(struct jout *J, const struct exercise *ex);
+void	json_plane(struct jout *J, const struct exercise *ex);
+void	json_triangle(struct jout *J, const struct exercise *ex);
+void	json_box(struct jout *J, const struct exercise *ex);
+void	json_cylinder(struct jout *J, const struct exercise *ex);
+void	json_bary(struct jout *J, const struct exercise *ex);
 /* sphere and cylinder share the quadratic's exact keys */
-void	json_exact_quadric(const struct exercise *ex);
-void	json_exact_plane(const struct exercise *ex);
-void	json_exact_triangle(const struct exercise *ex);
-void	json_exact_box(const struct exercise *ex);
-void	json_exact_bary(const struct exercise *ex);
+void	json_exact_quadric(struct jout *J, const struct exercise *ex);
+void	json_exact_plane(struct jout *J, const struct exercise *ex);
+void	json_exact_triangle(struct jout *J, const struct exercise *ex);
+void	json_exact_box(struct jout *J, const struct exercise *ex);
+void	json_exact_bary(struct jout *J, const struct exercise *ex);
 
 /* the pictures (svg.c): the views of each, in raycalc(1) */
 void	svg_sphere(const struct exercise *ex, struct svg *sv);
@@ -74,102 +114,53 @@ void	exact_box(const struct exercise *ex, struct exact *X);
 void	exact_cylinder(const struct exercise *ex, struct exact *X);
 void	exact_bary(const struct exercise *ex, struct exact *X);
 
-/* disk (cli/disk.c: all its hooks but those every ray primitive shares) */
-int	build_disk(const struct pval *pv, struct exercise *ex, char *err,
-	    size_t n);
-int	kernel_disk(const rc_ray *ray, const rc_geom *g, unsigned need,
-	    int method, rc_result *res);
-int	bounds_disk(const rc_geom *g, double *lo, double *hi,
-	    double *slack);
-void	show_disk(const struct exercise *ex, const struct opts *op);
-void	json_disk(const struct exercise *ex);
-void	json_exact_disk(const struct exercise *ex);
-void	exact_disk(const struct exercise *ex, struct exact *X);
-void	typed_steps_disk(const struct exercise *ex, const struct exact *X,
-	    rc_result *r);
-void	typed_normal_disk(const struct exercise *ex, const struct exact *X,
-	    int i, rc_hit *h);
-void	svg_disk(const struct exercise *ex, struct svg *sv);
-/* its bench (bench.c's bench_disk row): family fam's case k, bare on
-   g = c, n, r, and (with __float128) the reference: 1 to skip the case */
-void	disk_bench_gen(const char *fam, int k, rc_ray *ray, rc_disk *dk);
-double	disk_bare_hit(const double *o, const double *d, const double *g,
-	    double *out);
-double	disk_bare_t(const double *o, const double *d, const double *g,
-	    double *out);
-double	disk_bare_all(const double *o, const double *d, const double *g,
-	    double *out);
-#if REF_HAVE_Q
-int	disk_reference(const rc_ray *ray, const rc_disk *dk, int *hit,
-	    ref_q *t);
-#endif
 
 /*
  * For the hooks of a primitive's own file (cli/disk.c), the pieces the
- * built-in ones are printed with.  show_*: from a text hook only (show.c
- * has set up the exact values: show_exact, NULL under --no-exact, and
- * show_xhit(i), the exact hit paired with ex->res.hits[i] or NULL); the
+ * built-in ones are printed with.  show_*: from a text hook only, with
+ * the hook's S (show.c has set up the exact values: show_exact, NULL
+ * under --no-exact, and show_xhit(S, i), the exact hit paired with
+ * ex->res.hits[i] or NULL); the
  * header line "ray–TITLE   r(t) = ..." and ",  NAME = VALUE" as typed;
  * a value with its exact form (xn), its decimal alone (xd, xd_p in
  * parentheses when negative), a vector (xvec), an exact sign; a hit's
  * t (with --errors its bound); the points step; the unit normal step of
  * a flat primitive (sg the sign of d.n); the last step and the notes.
  */
-const struct exact *show_exact(void);
-const struct xhit *show_xhit(int i);
+const struct exact *show_exact(const struct show *S);
+const struct xhit *show_xhit(const struct show *S, int i);
 void	show_header(const struct exercise *ex, const char *title);
 void	show_header_ray(const struct exercise *ex);
-void	show_echo(const struct exercise *ex, const char *name,
-	    const double *v, int vec);
-void	show_method_line(const struct opts *op);
-void	show_xn(const xs *v, double x);
-void	show_xd(const xs *v, double x);
-void	show_xd_p(const xs *v, double x);
-void	show_xvec(const xs *v, const double *x);
+void	show_echo(const struct exercise *ex, const char *name, const double *v,
+	    int vec);
+void	show_method_line(const struct show *S, const struct opts *op);
+void	show_xn(const struct show *S, const xs *v, double x);
+void	show_xd(const struct show *S, const xs *v, double x);
+void	show_xd_p(const struct show *S, const xs *v, double x);
+void	show_xvec(const struct show *S, const xs *v, const double *x);
 int	show_xsgn(const xs *v, double f);
-void	show_hit_t(const char *label, const rc_hit *h, const struct opts *op,
-	    const xs *v);
-void	show_points(const struct exercise *ex, int step);
-void	show_flat_normal(const struct exercise *ex, int step,
-	    const char *formula, int sg);
-void	show_verdict(const struct exercise *ex, int step, const char *what);
-void	show_flags_notes(const struct exercise *ex);
+void	show_hit_t(const struct show *S, const char *label, const rc_hit *h,
+	    const struct opts *op, const xs *v);
+void	show_points(const struct show *S, const struct exercise *ex, int step);
+void	show_flat_normal(const struct show *S, const struct exercise *ex,
+	    int step, const char *formula, int sg);
+void	show_verdict(const struct show *S, const struct exercise *ex, int step,
+	    const char *what);
+void	show_flags_notes(const struct show *S, const struct exercise *ex);
 /*
- * json_*: from a json_steps or json_exact hook only: a key and its
- * value, written through json.c's writer (jw.h); json_exact, the exact values
- * (NULL under --no-exact); json_xstr and json_xarr, an exact value as
- * its string and an array of n of them (nothing when one is not exact).
+ * json_*: from a json_steps or json_exact hook only, with the hook's J:
+ * a key and its value, written through J's writer (jw.h); json_exact,
+ * the exact values (NULL under --no-exact); json_xstr and json_xarr, an
+ * exact value as its string and an array of n of them (nothing when one
+ * is not exact).
  */
-void	json_num(const char *k, double x);
-void	json_bool(const char *k, int b);
-void	json_str(const char *k, const char *s);
-void	json_vec(const char *k, const double *v, int n);
-const struct exact *json_exact(void);
-void	json_xstr(const char *k, const xs *v);
-void	json_xarr(const char *k, const xs *v, int n);
-void	json_xnum_arr(const char *k, const xs *v, int n);
-
-/*
- * quad (cli/quad.c: all its hooks but those every ray primitive shares)
- */
-extern const struct pdef params_quad[];
-int	build_quad(const struct pval *pv, struct exercise *ex, char *err,
-	    size_t n);
-int	kernel_quad(const rc_ray *ray, const rc_geom *g, unsigned need,
-	    int method, rc_result *res);
-void	show_quad(const struct exercise *ex, const struct opts *op);
-void	json_quad(const struct exercise *ex);
-void	json_exact_quad(const struct exercise *ex);
-void	exact_quad(const struct exercise *ex, struct exact *X);
-int	bounds_quad(const rc_geom *g, double *lo, double *hi,
-	    double *slack);
-void	svg_quad(const struct exercise *ex, struct svg *sv);
-void	typed_steps_quad(const struct exercise *ex, const struct exact *X,
-	    rc_result *r);
-void	typed_normal_quad(const struct exercise *ex, const struct exact *X,
-	    int i, rc_hit *h);
-#define QUAD_DEGENERATE "quad is degenerate (u and v are parallel, " \
-	"or one is zero: u x v = 0)"
-
+void	json_num(struct jout *J, const char *k, double x);
+void	json_bool(struct jout *J, const char *k, int b);
+void	json_str(struct jout *J, const char *k, const char *s);
+void	json_vec(struct jout *J, const char *k, const double *v, int n);
+const struct exact *json_exact(struct jout *J);
+void	json_xstr(struct jout *J, const char *k, const xs *v);
+void	json_xarr(struct jout *J, const char *k, const xs *v, int n);
+void	json_xnum_arr(struct jout *J, const char *k, const xs *v, int n);
 
 #endif
