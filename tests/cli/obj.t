@@ -460,19 +460,20 @@ $ printf 'mesh file=tests/scenes/square.obj name=a\nmesh file=tests/scenes/squar
 > 1 0.75 0.25 0 b.square#1
 ? 0
 
+# --- 9. the word mesh ---------------------------------------------------------
 # A mesh line misspelt is a near name, and outside a scene "mesh" says
 # where it belongs.
-test obj-6.1 a misspelt mesh line: did you mean mesh
+test obj-9.1 a misspelt mesh line: did you mean mesh
 $ printf 'mseh file=x.obj\n' | raycalc scene - o=0,0,0 d=0,0,1
 ! raycalc: (standard input):1: mseh: unknown primitive: did you mean mesh (mesh file=F.obj)?
 ? 2
 
-test obj-6.2 an unknown scene line lists mesh too
+test obj-9.2 an unknown scene line lists mesh too
 $ printf 'blob r=1\n' | raycalc scene - o=0,0,0 d=0,0,1
 ! raycalc: (standard input):1: blob: unknown primitive (sphere, plane, triangle, box, cylinder, disk, quad; or mesh file=F.obj)
 ? 2
 
-test obj-6.3 mesh is not an exercise
+test obj-9.3 mesh is not an exercise
 $ raycalc mesh file=x.obj
 ! raycalc: mesh: a line of a scene file (mesh file=F.obj), not an exercise: raycalc scene F.obj o=... d=...
 ? 2
