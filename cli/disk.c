@@ -427,9 +427,15 @@ disk_flat(struct svg *sv, const struct panel *pn, const void *vctx)
 		    xy[0] - 4, xy[1] - 4);
 	if (svg_inset(pn))
 		return;
-	/* the labels on the side of p away from c, so that they stay in */
+	/*
+	 * "p" beside the point on the side away from c (one letter: it stays
+	 * in the panel), the test and its numbers below it, running towards
+	 * c so that they stay in too.
+	 */
 	right = xy[0] > c[0];
-	snprintf(text, sizeof text, "p (%s: |p - c|^2 %s r^2)", in ?
+	svg_label(sv, xy[0] + (right ? 8 : -8), xy[1] + 4, right ? "start" :
+	    "end", "p");
+	snprintf(text, sizeof text, "%s: |p - c|^2 %s r^2", in ?
 	    "inside" : "outside", in ? "<=" : ">");
 	svg_label(sv, xy[0] + (right ? -8 : 8), xy[1] + 16, right ? "end" :
 	    "start", text);
