@@ -349,6 +349,17 @@ VG_RUNS = "sphere o=0,0,-5 d=0,0,1" "--json plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,
 	"--latex --standalone --exact sphere o=0,1/2,-5 d=0,0,1 r=5/2" \
 	"--help" "--version"
 
+# The README's pictures (examples/*.svg), rewritten by the README's own
+# commands: every line "$ raycalc ... --svg=examples/F ..." of it, run
+# from the top of the tree (a hit or a miss, status 0 or 1).  tests/run.sh checks that they still write
+# what is committed.
+pictures: $(B)/raycalc
+	grep '^\$$ raycalc .*--svg=examples/' README.md | \
+	    sed 's/^\$$ raycalc //' | while read -r args; do \
+		$(B)/raycalc $$args >/dev/null; \
+		[ $$? -le 1 ] || exit 1; \
+	done
+
 valgrind: all $(TESTS)
 	@case " $${RAYCALC_TEST_MISSING:-} " in *" valgrind "*) \
 		echo "FAIL make valgrind: RAYCALC_TEST_MISSING has valgrind"; \
@@ -542,4 +553,4 @@ uninstall:
 clean:
 	rm -rf $(B) $(CHECK_B) $(FB) build-clang
 
-.PHONY: all test demo check valgrind fuzz install uninstall clean
+.PHONY: all test demo check valgrind fuzz pictures install uninstall clean
