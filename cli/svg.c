@@ -1029,21 +1029,143 @@ plane_foot(const rc_ray *ray, const double *n, double k, double *q)
 		q[i] = ray->o[i] + s * n[i];
 }
 
+/* |a - b|, scaled so that it neither overflows nor underflows */
+static double
+dist3(const double *a, const double *b)
+{
+	double v[3];
+	int i;
+
+	for (i = 0; i < 3; i++)
+		v[i] = a[i] - b[i];
+	return hypot(hypot(v[0], v[1]), v[2]);
+}
+
+/* The plane's own view: the foot of o, P, and the ray's shadow between. */
+struct plane_ctx {
+	const struct exercise *ex;
+	double foot[3];		/* the foot of the perpendicular from o */
+	const double *p;	/* P, where the line meets the plane, or NULL */
+};
+
+static void
+draw_plane_flat(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct plane_ctx *cx = vctx;
+	const struct exercise *ex = cx->ex;
+
+	if (cx->p) {
+		/* the ray's shadow on the plane runs from o's foot through P */
+		const rc_hit *h = &ex->res.hits[0];
+		double xy[2];
+
+		svg_segment(sv, pn, cx->foot, cx->p, "stroke=\"#c00\" "
+		    "stroke-dasharray=\"4 3\"");
+		/* P hollow when its t is outside the interval, as edge-on */
+		to_px(pn, h->point, xy);
+		sv_f(sv, "<circle class=\"hit\" data-t=\"%r\" data-x=\"%r\" "
+		    "data-y=\"%r\" data-z=\"%r\" cx=\"%c\" cy=\"%c\" r=\"4\" "
+		    "%s/>\n", h->t, h->point[0], h->point[1], h->point[2],
+		    xy[0], xy[1], h->front ? "fill=\"#06c\"" :
+		    "fill=\"#fff\" stroke=\"#06c\" stroke-width=\"2\"");
+	}
+	point_mark(sv, pn, cx->foot, "foot of o", "foot");
+	if (ex->g.plane.has_point)
+		point_mark(sv, pn, ex->g.plane.p, "p", "point");
+	if (cx->p && !pn->inset) {
+		double xy[2];
+
+		to_px(pn, cx->p, xy);
+		label(sv, xy[0] + 8, xy[1] + 16, "start", "P");
+	}
+}
+
+/* Edge-on: the plane's line (draw_plane, on the context's exercise). */
+static void
+draw_plane_edge(struct svg *sv, const struct panel *pn, const void *vctx)
+{
+	const struct plane_ctx *cx = vctx;
+
+	draw_plane(sv, pn, cx->ex);
+}
+
+/*
+ * 3D: edge-on (the plane a line, the ray meeting it) and the plane
+ * itself, centred on the foot of o with the ray's shadow as its x axis
+ * (any direction in the plane when d is along n), where P lies; 2D: the
+ * line in the xy plane.
+ */
 void
 svg_plane(const struct exercise *ex, struct svg *sv)
 {
 	struct figure f;
-	double nu[3], q[3];
+	struct plane_ctx cx;
+	struct svg_flat fl;
+	double nu[3], q[3], e1[3], e2[3], fit[5][3], dn, L;
 	int i;
 
-	figure_init(&f, draw_plane, ex, ex->dim == 2 ? "the xy plane" :
-	    "edge-on: the plane seen along its own direction across d");
-	if (ex->dim == 2)
-		view_2d(&f.v);
-	else {
+	if (ex->dim == 3) {
 		(void)unit3(ex->g.plane.n, nu);
-		view_edge_on(&f.v, &ex->ray, nu);
+		cx.ex = ex;
+		plane_foot(&ex->ray, ex->g.plane.n, plane_k(&ex->g.plane),
+		    cx.foot);
+		cx.p = ex->res.nhits > 0 ? ex->res.hits[0].point : NULL;
+		/* e1: d without its part along n, else an axis across n */
+		dn = dot3(ex->ray.d, nu);
+		for (i = 0; i < 3; i++)
+			e1[i] = ex->ray.d[i] - dn * nu[i];
+		if (!unit3(e1, e1)) {
+			int k = fabs(nu[0]) < fabs(nu[1]) ?
+			    (fabs(nu[0]) < fabs(nu[2]) ? 0 : 2) :
+			    (fabs(nu[1]) < fabs(nu[2]) ? 1 : 2);
+
+			memset(e1, 0, sizeof e1);
+			e1[k] = 1;
+			dn = dot3(e1, nu);
+			for (i = 0; i < 3; i++)
+				e1[i] -= dn * nu[i];
+			(void)unit3(e1, e1);
+		}
+		/*
+		 * The plane has no size of its own: the views fit a square of
+		 * it around the foot of o, as large as the largest of o's
+		 * distance to the plane, P's and p's distance to the foot (1
+		 * if all are 0), so that the scale is the exercise's and never
+		 * "broken" by a primitive of no extent.
+		 */
+		L = dist3(ex->ray.o, cx.foot);
+		if (cx.p)
+			L = fmax(L, dist3(cx.p, cx.foot));
+		if (ex->g.plane.has_point)
+			L = fmax(L, dist3(ex->g.plane.p, cx.foot));
+		if (!(L > 0) || !isfinite(L))
+			L = 1;
+		cross3(nu, e1, e2);
+		for (i = 0; i < 3; i++) {
+			fit[0][i] = cx.foot[i] - L * e1[i];
+			fit[1][i] = cx.foot[i] + L * e1[i];
+			fit[2][i] = cx.foot[i] - L * e2[i];
+			fit[3][i] = cx.foot[i] + L * e2[i];
+			fit[4][i] = ex->g.plane.has_point ? ex->g.plane.p[i] :
+			    cx.foot[i];
+		}
+		memset(&fl, 0, sizeof fl);
+		fl.n = ex->g.plane.n;
+		fl.q0 = cx.foot;
+		fl.e1 = e1;
+		fl.fit = (const double (*)[3])fit;
+		fl.nfit = 5;
+		fl.p = cx.p;
+		fl.edge = draw_plane_edge;
+		fl.flat = draw_plane_flat;
+		fl.ctx = &cx;
+		fl.edge_title = "edge-on: the ray meets the plane";
+		fl.flat_title = "the plane: P, and the foot of o";
+		svg_flat_views(sv, ex, &fl);
+		return;
 	}
+	figure_init(&f, draw_plane, ex, "the xy plane");
+	view_2d(&f.v);
 	figure_ray(&f, ex);
 	plane_foot(&ex->ray, ex->g.plane.n, plane_k(&ex->g.plane), q);
 	bb_point(&f.all, &f.v, q);

@@ -71,6 +71,14 @@ $ raycalc --svg=- plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,5
 ~ class="hit" data-t="0.5" data-x="0.5" data-y="1.5" data-z="0.5"
 ? 0
 
+# The same plane in its own view too: the hit in both panels (2), and
+# one foot of o: k = n.p = 2, |n|^2 = 2, so the foot is (2/2) n = (1,1,0),
+# whose dot carries the class "foot" (drawn once, in the plane's view).
+test svg-1.17 plane: the hit edge-on and in the plane, with the foot of o
+$ raycalc --svg=- plane o=0,0,0 d=1,3,1 n=1,1,0 p=2,0,5 | grep -c -e 'class="hit" data-t="0.5" data-x="0.5" data-y="1.5" data-z="0.5"' -e 'class="foot"'
+> 3
+? 0
+
 # Cylinder r=1, h=2, o=(0,0,5) d=(1/4,0,-1): the cap z=2 at t=3 (x=3/4,
 # inside), the side x=t/4=1 at t=4 (z=1 in [0,2]).
 test svg-1.11 cylinder: cap and side hits
