@@ -445,24 +445,6 @@ disk_flat(struct svg *sv, const struct panel *pn, const void *vctx)
 	    st->dist2, st->r2);
 }
 
-/* A unit vector in the plane across the unit nu: the coordinate axis
-   most across nu, its part along nu taken out. */
-static void
-in_plane(const double *nu, double *u)
-{
-	double l;
-	int k = 0, i;
-
-	for (i = 1; i < 3; i++)
-		if (fabs(nu[i]) < fabs(nu[k]))
-			k = i;
-	for (i = 0; i < 3; i++)
-		u[i] = (i == k) - nu[k] * nu[i];
-	l = sqrt(dot(u, u));
-	for (i = 0; i < 3; i++)
-		u[i] /= l;
-}
-
 static void
 svg_disk(const struct exercise *ex, struct svg *sv)
 {
@@ -478,7 +460,7 @@ svg_disk(const struct exercise *ex, struct svg *sv)
 	l = sqrt(dot(nu, nu));
 	for (i = 0; i < 3; i++)
 		nu[i] /= l;
-	in_plane(nu, u1);
+	svg_in_plane(nu, u1);
 	u2[0] = nu[1] * u1[2] - nu[2] * u1[1];
 	u2[1] = nu[2] * u1[0] - nu[0] * u1[2];
 	u2[2] = nu[0] * u1[1] - nu[1] * u1[0];

@@ -1114,18 +1114,8 @@ svg_plane(const struct exercise *ex, struct svg *sv)
 		dn = dot3(ex->ray.d, nu);
 		for (i = 0; i < 3; i++)
 			e1[i] = ex->ray.d[i] - dn * nu[i];
-		if (!unit3(e1, e1)) {
-			int k = fabs(nu[0]) < fabs(nu[1]) ?
-			    (fabs(nu[0]) < fabs(nu[2]) ? 0 : 2) :
-			    (fabs(nu[1]) < fabs(nu[2]) ? 1 : 2);
-
-			memset(e1, 0, sizeof e1);
-			e1[k] = 1;
-			dn = dot3(e1, nu);
-			for (i = 0; i < 3; i++)
-				e1[i] -= dn * nu[i];
-			(void)unit3(e1, e1);
-		}
+		if (!unit3(e1, e1))
+			svg_in_plane(nu, e1);
 		/*
 		 * The plane has no size of its own: the views fit a square of
 		 * it around the foot of o, as large as the largest of o's
@@ -1870,6 +1860,22 @@ svg_flat_views(struct svg *sv, const struct exercise *ex,
  * point, polygons and segments, the cross of a point beyond the
  * primitive, a flat primitive edge-on and the dot of its hit.
  */
+
+void
+svg_in_plane(const double *nu, double *u)
+{
+	double l;
+	int k = 0, i;
+
+	for (i = 1; i < 3; i++)
+		if (fabs(nu[i]) < fabs(nu[k]))
+			k = i;
+	for (i = 0; i < 3; i++)
+		u[i] = (i == k) - nu[k] * nu[i];
+	l = sqrt(dot3(u, u));
+	for (i = 0; i < 3; i++)
+		u[i] /= l;
+}
 
 int
 svg_ascii(const struct svg *sv)

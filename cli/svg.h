@@ -44,6 +44,9 @@ struct svg_flat {
 };
 void	svg_flat_views(struct svg *sv, const struct exercise *ex,
 	    const struct svg_flat *fl);
+/* A unit vector in the plane across the unit nu: the coordinate axis
+   most across nu, its part along nu taken out. */
+void	svg_in_plane(const double *nu, double *u);
 void	svg_printf(struct svg *sv, const char *fmt, ...);
 void	svg_to_px(const struct panel *pn, const double *p, double *xy);
 double	svg_scale(const struct panel *pn);
