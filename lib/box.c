@@ -559,25 +559,20 @@ box_general(const rc_ray *ray, const rc_box *bx0, unsigned need, int method,
     rc_result *res)
 {
 	double o[3], d[3];
-	uint64_t m, a;
+	struct rc__in in[2];
 	rc_box bx;
 	int i, st;
 
 	if (res == NULL || ray == NULL || bx0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 0, o, d, &m)) != RC_OK)
+	in[0].v = bx0->min;
+	in[0].n = in[1].n = ray->dim;	/* 2D: z is not read */
+	in[1].v = bx0->max;
+	if ((st = rc__ray_in(ray, 0, o, d, in, 2)) != RC_OK)
 		return rc__fail(res, st);
 	rc__vec_in(bx0->min, ray->dim, bx.min);
 	rc__vec_in(bx0->max, ray->dim, bx.max);
-	a = rc__amax3(bx.min);
-	m = m > a ? m : a;
-	a = rc__amax3(bx.max);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	for (i = 0; i < 3; i++)
 		if (bx.min[i] > bx.max[i])
 			return rc__fail(res, RC_EBOX);

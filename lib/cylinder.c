@@ -978,25 +978,18 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
-	uint64_t m, a;
+	struct rc__in in[4] = { { NULL, 3 }, { NULL, 3 }, { NULL, 1 }, { NULL, 1 } };
 	int st;
 
 	if (res == NULL || ray == NULL || cy == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
+	in[0].v = cy->c;
+	in[1].v = cy->axis;
+	in[2].v = &cy->r;
+	in[3].v = &cy->h;
+	if ((st = rc__ray_in(ray, 1, o, d, in, 4)) != RC_OK)
 		return rc__fail(res, st);
-	a = rc__amax3(cy->c);
-	m = m > a ? m : a;
-	a = rc__amax3(cy->axis);
-	m = m > a ? m : a;
-	a = rc__abits(cy->r) > rc__abits(cy->h) ? rc__abits(cy->r) :
-	    rc__abits(cy->h);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(cy->axis))
 		return rc__fail(res, RC_EAXIS);
 	if (!(cy->r > 0))

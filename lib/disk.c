@@ -438,7 +438,7 @@ rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
-	uint64_t m, a;
+	struct rc__in in[3] = { { NULL, 3 }, { NULL, 3 }, { NULL, 1 } };
 	int st;
 
 	if (method == RC_METHOD_TEXTBOOK && res != NULL && ray != NULL &&
@@ -451,18 +451,11 @@ rc_ray_disk(const rc_ray *ray, const rc_disk *dk, unsigned need,
 		return RC_OK;
 	if (res == NULL || ray == NULL || dk == NULL)
 		return rc__fail(res, RC_ENULL);
-	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
+	in[0].v = dk->c;
+	in[1].v = dk->n;
+	in[2].v = &dk->r;
+	if ((st = rc__ray_in(ray, 1, o, d, in, 3)) != RC_OK)
 		return rc__fail(res, st);
-	a = rc__amax3(dk->c);
-	m = m > a ? m : a;
-	a = rc__amax3(dk->n);
-	m = m > a ? m : a;
-	a = rc__abits(dk->r);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(dk->n))
 		return rc__fail(res, RC_ENORMAL);
 	if (!(dk->r > 0))

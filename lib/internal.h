@@ -354,13 +354,19 @@ rc__vec_in(const double *v, int dim, double out[3])
 /* Order the hits by t (their front flags set) and set hit / nearest. */
 void rc__finish_hits(rc_result *res);
 /*
- * The common checks of a ray (status.c): the dimension, a finite origin
- * and direction, a valid interval.  Copies o and d with z = 0 in 2D.
- * *amax gets the largest |component| of o, d, tmin and of tmax when
- * finite, as rc__abits; the caller folds in its primitive's inputs and
- * rejects >= RC_BITS_INF as RC_ENONFINITE.
+ * The common checks of a kernel's full path (status.c), in this order:
+ * the dimension (RC_EDIM), a finite origin, direction and interval
+ * (RC_ENONFINITE), a valid interval (RC_EINTERVAL), the primitive's own
+ * numbers finite (in[0..nin): in[k].n components at in[k].v each;
+ * RC_ENONFINITE) and a nonzero direction (RC_EDIRECTION).  Copies o and
+ * d with z = 0 in 2D.  The primitive's own checks (a positive radius, a
+ * nonzero normal, ...) follow in the caller.
  */
+struct rc__in {
+	const double *v;
+	int n;
+};
 int rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3],
-    uint64_t *amax);
+    const struct rc__in *in, int nin);
 
 #endif /* RC_INTERNAL_H */

@@ -537,26 +537,23 @@ plane_general(const rc_ray *ray, const rc_plane *pl0, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
-	uint64_t m, a;
+	struct rc__in in[2];
 	rc_plane pl;
 	int st;
 
 	if (res == NULL || ray == NULL || pl0 == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 0, o, d, &m)) != RC_OK)
+	/* n, and p or D (2D: z is not read) */
+	in[0].v = pl0->n;
+	in[0].n = ray->dim;
+	in[1].v = pl0->has_point ? pl0->p : &pl0->D;
+	in[1].n = pl0->has_point ? ray->dim : 1;
+	if ((st = rc__ray_in(ray, 0, o, d, in, 2)) != RC_OK)
 		return rc__fail(res, st);
 	pl = *pl0;
 	rc__vec_in(pl0->n, ray->dim, pl.n);
 	rc__vec_in(pl0->p, ray->dim, pl.p);
-	a = rc__amax3(pl.n);
-	m = m > a ? m : a;
-	a = pl.has_point ? rc__amax3(pl.p) : rc__abits(pl.D);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (rc__zero3(pl.n))
 		return rc__fail(res, RC_ENORMAL);
 	switch (method) {

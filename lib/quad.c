@@ -763,24 +763,17 @@ quad_general(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
-	uint64_t m, a;
+	struct rc__in in[3] = { { NULL, 3 }, { NULL, 3 }, { NULL, 3 } };
 	int st;
 
 	if (res == NULL || ray == NULL || pg == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
+	in[0].v = pg->Q;
+	in[1].v = pg->u;
+	in[2].v = pg->v;
+	if ((st = rc__ray_in(ray, 1, o, d, in, 3)) != RC_OK)
 		return rc__fail(res, st);
-	a = rc__amax3(pg->Q);
-	m = m > a ? m : a;
-	a = rc__amax3(pg->u);
-	m = m > a ? m : a;
-	a = rc__amax3(pg->v);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (degenerate(pg->u, pg->v))
 		return rc__fail(res, RC_EDEGENERATE);
 	if (!rc_method_ok(RC_PRIM_QUAD, method))

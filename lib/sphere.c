@@ -1036,23 +1036,19 @@ sphere_general(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3], c[3];
-	uint64_t m, a;
+	struct rc__in in[2];
 	int st;
 
 	if (res == NULL || ray == NULL || s == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 0, o, d, &m)) != RC_OK)
+	in[0].v = s->c;
+	in[0].n = ray->dim;	/* 2D: z is not read */
+	in[1].v = &s->r;
+	in[1].n = 1;
+	if ((st = rc__ray_in(ray, 0, o, d, in, 2)) != RC_OK)
 		return rc__fail(res, st);
 	rc__vec_in(s->c, ray->dim, c);
-	a = rc__amax3(c);
-	m = m > a ? m : a;
-	a = rc__abits(s->r);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (d[0] == 0 && d[1] == 0 && d[2] == 0)
-		return rc__fail(res, RC_EDIRECTION);
 	if (!(s->r > 0))
 		return rc__fail(res, RC_ERADIUS);
 	switch (method) {

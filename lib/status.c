@@ -137,9 +137,10 @@ rc__finish_hits(rc_result *res)
 
 int
 rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3],
-    uint64_t *amax)
+    const struct rc__in *in, int nin)
 {
 	uint64_t m, a;
+	int k, i;
 
 	if (ray->dim != 3 && (need3 || ray->dim != 2))
 		return RC_EDIM;
@@ -158,6 +159,14 @@ rc__ray_in(const rc_ray *ray, int need3, double o[3], double d[3],
 		a = rc__abits(ray->tmax);
 		m = m > a ? m : a;
 	}
-	*amax = m;
+	for (k = 0; k < nin; k++)
+		for (i = 0; i < in[k].n; i++) {
+			a = rc__abits(in[k].v[i]);
+			m = m > a ? m : a;
+		}
+	if (m >= RC_BITS_INF)
+		return RC_ENONFINITE;
+	if (rc__zero3(d))
+		return RC_EDIRECTION;
 	return RC_OK;
 }

@@ -832,24 +832,17 @@ triangle_general(const rc_ray *ray, const rc_triangle *tr, unsigned need,
     int method, rc_result *res)
 {
 	double o[3], d[3];
-	uint64_t m, a;
+	struct rc__in in[3] = { { NULL, 3 }, { NULL, 3 }, { NULL, 3 } };
 	int st;
 
 	if (res == NULL || ray == NULL || tr == NULL)
 		return rc__fail(res, RC_ENULL);
 	rc__fail(res, RC_OK);
-	if ((st = rc__ray_in(ray, 1, o, d, &m)) != RC_OK)
+	in[0].v = tr->A;
+	in[1].v = tr->B;
+	in[2].v = tr->C;
+	if ((st = rc__ray_in(ray, 1, o, d, in, 3)) != RC_OK)
 		return rc__fail(res, st);
-	a = rc__amax3(tr->A);
-	m = m > a ? m : a;
-	a = rc__amax3(tr->B);
-	m = m > a ? m : a;
-	a = rc__amax3(tr->C);
-	m = m > a ? m : a;
-	if (m >= RC_BITS_INF)
-		return rc__fail(res, RC_ENONFINITE);
-	if (rc__zero3(d))
-		return rc__fail(res, RC_EDIRECTION);
 	if (degenerate(tr->A, tr->B, tr->C))
 		return rc__fail(res, RC_EDEGENERATE);
 	if (!rc_method_ok(RC_PRIM_TRIANGLE, method))
