@@ -494,8 +494,8 @@ section "$out"
 # compiled.  KaTeX is installed with npm into a test-only folder,
 # git-ignored: build/katex (RAYCALC_KATEX_DIR overrides), once.  Without
 # node or npm, or when npm cannot install katex, the KaTeX check is a
-# skip, and under CI=true a FAIL; without pdflatex (which CI does not
-# install) the compile is a counted skip, in CI too.
+# skip, and under CI=true a FAIL; without pdflatex the compile is a
+# counted skip (.ci/run installs it, so CI compiles them).
 out=$TMP/latex.out
 : >"$out"
 mkdir "$TMP/latex"
