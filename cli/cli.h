@@ -159,7 +159,13 @@ enum {
 				   (exact_sphere_normal), shown rounded */
 };
 
+/* The table, indexed by enum rc_prim, and its rows: prim_NAME for each
+   primitive of raycalc.h's RC_PRIM_LIST, defined in prim.c or in the
+   primitive's own file. */
 extern const struct prim_desc *const prims[RC_NPRIM];
+#define PRIM_EXTERN_(N, n, m) extern const struct prim_desc prim_##n;
+RC_PRIM_LIST(PRIM_EXTERN_)
+#undef PRIM_EXTERN_
 
 /* The hooks every ray primitive's row shares (prim.c): run through the
    row's kernel, hit = ex->res.hit, the --brief line "t x y z". */

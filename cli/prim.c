@@ -371,7 +371,7 @@ extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
  * out is NULL, which tests/test_table.c accepts only where cli.h says a
  * NULL means something.
  */
-static const struct prim_desc row_sphere = {
+const struct prim_desc prim_sphere = {
 	.name = "sphere",
 	.help = "o (origin), d (direction), c (center, default 0),\n"
 	    "r (radius, default 1); 2D vectors give a circle",
@@ -396,7 +396,7 @@ static const struct prim_desc row_sphere = {
 	.svg = svg_sphere
 };
 
-static const struct prim_desc row_plane = {
+const struct prim_desc prim_plane = {
 	.name = "plane",
 	.help = "o, d, n (normal) and D (dist: p.n = D) or p (point);\n"
 	    "2D vectors give a line",
@@ -421,7 +421,7 @@ static const struct prim_desc row_plane = {
 	.svg = svg_plane
 };
 
-static const struct prim_desc row_triangle = {
+const struct prim_desc prim_triangle = {
 	.name = "triangle",
 	.help = "o, d, A (vertexA), B (vertexB), C (vertexC); 3D only",
 	.name2d = NULL,
@@ -447,7 +447,7 @@ static const struct prim_desc row_triangle = {
 	.svg = svg_triangle
 };
 
-static const struct prim_desc row_box = {
+const struct prim_desc prim_box = {
 	.name = "box",
 	.help = "o, d, min, max; 2D vectors give a rectangle",
 	.name2d = "rectangle",
@@ -471,7 +471,7 @@ static const struct prim_desc row_box = {
 	.svg = svg_box
 };
 
-static const struct prim_desc row_cylinder = {
+const struct prim_desc prim_cylinder = {
 	.name = "cylinder",
 	.help = "o, d, r (radius, default 1), c (center: a point on the\n"
 	    "axis, default 0), axis (default 0,0,1), h (height: finite\n"
@@ -498,7 +498,7 @@ static const struct prim_desc row_cylinder = {
 	.svg = svg_cylinder
 };
 
-static const struct prim_desc row_barycentric = {
+const struct prim_desc prim_barycentric = {
 	.name = "barycentric",
 	.help = "A (vertexA), B (vertexB), C (vertexC), p (point): the\n"
 	    "lambdas of p in ABC",
@@ -520,19 +520,12 @@ static const struct prim_desc row_barycentric = {
 	.svg = svg_bary
 };
 
-/* The rows defined in the primitive's own file (cli/disk.c, cli/quad.c):
-   a primitive added that way touches this file with these two lines. */
-extern const struct prim_desc prim_disk, prim_quad;
-
+/* Every row by its name, prim_NAME (declared in prim.h from the same
+   list): a primitive with its row in its own file (cli/disk.c,
+   cli/quad.c) does not touch this file. */
+#define PRIM_ROW_(N, n, m) [RC_PRIM_##N] = &prim_##n,
 const struct prim_desc *const prims[RC_NPRIM] = {
-	[RC_PRIM_SPHERE] = &row_sphere,
-	[RC_PRIM_PLANE] = &row_plane,
-	[RC_PRIM_TRIANGLE] = &row_triangle,
-	[RC_PRIM_BOX] = &row_box,
-	[RC_PRIM_CYLINDER] = &row_cylinder,
-	[RC_PRIM_BARYCENTRIC] = &row_barycentric,
-	[RC_PRIM_DISK] = &prim_disk,
-	[RC_PRIM_QUAD] = &prim_quad,
+	RC_PRIM_LIST(PRIM_ROW_)
 };
 
 void

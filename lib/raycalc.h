@@ -126,32 +126,36 @@ const char *rc_method_name(int method);
 /* Method number for a name, or -1. */
 int rc_method_lookup(const char *name);
 
-/* The primitives, for rc_method_ok. */
-enum rc_prim {
-	RC_PRIM_SPHERE = 0, RC_PRIM_PLANE, RC_PRIM_TRIANGLE, RC_PRIM_BOX,
-	RC_PRIM_CYLINDER, RC_PRIM_BARYCENTRIC, RC_PRIM_DISK, RC_PRIM_QUAD,
-	RC_NPRIM
-};
-
 /*
- * The one list of which methods each primitive has: an initializer of
- * an array indexed by enum rc_prim, bit m set for method m.
- * rc_method_ok reads it (and so does every kernel, through that); a
+ * The one list of the primitives: X(NAME, name, methods) a row, in the
+ * order of enum rc_prim (the numbers are the ABI: a new primitive goes
+ * at the end).  NAME makes RC_PRIM_NAME; name is the command line's
+ * word and the stem of its files (lib/name.c, cli/name.c, whose row of
+ * the command line's table is prim_name); methods has bit m set for
+ * each method m the kernel accepts.  enum rc_prim, rc_method_ok's table
+ * and the command line's table are all made from it, so that a
  * primitive added here is added everywhere.
  */
 #define RC_M_(m) (1u << RC_METHOD_##m)
-#define RC_PRIM_METHODS { \
-	[RC_PRIM_SPHERE] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(QROOTS) | \
-	    RC_M_(HAINES) | RC_M_(GEOMETRIC), \
-	[RC_PRIM_PLANE] = RC_M_(STABLE) | RC_M_(TEXTBOOK), \
-	[RC_PRIM_TRIANGLE] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(MT), \
-	[RC_PRIM_BOX] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(INVERSE), \
-	[RC_PRIM_CYLINDER] = RC_M_(STABLE) | RC_M_(TEXTBOOK) | \
-	    RC_M_(QROOTS), \
-	[RC_PRIM_BARYCENTRIC] = RC_M_(STABLE), \
-	[RC_PRIM_DISK] = RC_M_(STABLE) | RC_M_(TEXTBOOK), \
-	[RC_PRIM_QUAD] = RC_M_(STABLE) | RC_M_(TEXTBOOK) \
-}
+#define RC_PRIM_LIST(X) \
+	X(SPHERE, sphere, RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(QROOTS) | \
+	    RC_M_(HAINES) | RC_M_(GEOMETRIC)) \
+	X(PLANE, plane, RC_M_(STABLE) | RC_M_(TEXTBOOK)) \
+	X(TRIANGLE, triangle, RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(MT)) \
+	X(BOX, box, RC_M_(STABLE) | RC_M_(TEXTBOOK) | RC_M_(INVERSE)) \
+	X(CYLINDER, cylinder, RC_M_(STABLE) | RC_M_(TEXTBOOK) | \
+	    RC_M_(QROOTS)) \
+	X(BARYCENTRIC, barycentric, RC_M_(STABLE)) \
+	X(DISK, disk, RC_M_(STABLE) | RC_M_(TEXTBOOK)) \
+	X(QUAD, quad, RC_M_(STABLE) | RC_M_(TEXTBOOK))
+
+/* The primitives: RC_PRIM_SPHERE (0), RC_PRIM_PLANE, ... as listed. */
+#define RC_PRIM_ENUM_(N, n, m) RC_PRIM_##N,
+enum rc_prim {
+	RC_PRIM_LIST(RC_PRIM_ENUM_)
+	RC_NPRIM
+};
+#undef RC_PRIM_ENUM_
 
 /*
  * 1 when the kernel of primitive prim (enum rc_prim) accepts method,

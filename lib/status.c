@@ -62,9 +62,12 @@ rc_method_lookup(const char *name)
 	return -1;
 }
 
-/* Which methods each primitive has (bit m for method m): raycalc.h's
-   one list. */
-static const unsigned prim_methods[RC_NPRIM] = RC_PRIM_METHODS;
+/* Which methods each primitive has (bit m for method m), from
+   raycalc.h's one list. */
+#define PRIM_METHODS_(N, n, m) [RC_PRIM_##N] = (m),
+static const unsigned prim_methods[RC_NPRIM] = {
+	RC_PRIM_LIST(PRIM_METHODS_)
+};
 
 int
 rc_method_ok(int prim, int method)
