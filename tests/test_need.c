@@ -408,6 +408,69 @@ check_textbook_paths(void)
 	}
 }
 
+/*
+ * The textbook plane's verdict alone is read off the signs of num and
+ * den where the quotient can neither underflow to zero nor overflow
+ * (plane_tb_sign in lib/plane.c): at the edges of that range and past
+ * them, it must be the division's own t = num/den >= 0.  With o = 0,
+ * n = (1, 0, 0), D = num and d = (den, 0, 0), the kernel's num and den
+ * are these exactly (every other product is 0), so the expected verdict
+ * is the test's own division.  Magnitudes 2^e·m for e across the range
+ * (the filter's edges 2^-511 and 2^512 on both sides, subnormals, the
+ * largest finite), three mantissas, both signs and zero.
+ */
+static void
+check_plane_tb_signs(void)
+{
+	static const int ex[] = { -1074, -1073, -1060, -1022, -600, -513,
+	    -512, -511, -510, -1, 0, 1, 510, 511, 512, 513, 600, 1000, 1023 };
+	static const double mant[] = { 1, 1.5, 0x1.fffffffffffffp0 };
+	enum { NV = 2 * 19 * 3 + 2 };
+	double v[NV];
+	int i, j, nv = 0, bad = 0, n = 0;
+	char detail[256] = "";
+
+	for (i = 0; i < 19; i++)
+		for (j = 0; j < 3; j++) {
+			/* below 2^-1022 ldexp rounds the mantissa: still a
+			   double, and a subnormal one */
+			v[nv] = ldexp(mant[j], ex[i]);
+			v[nv + 1] = -v[nv];
+			nv += 2;
+		}
+	v[nv++] = 0;
+	v[nv++] = -0.0;
+	for (i = 0; i < nv; i++)
+		for (j = 0; j < nv; j++) {
+			double o[3] = { 0, 0, 0 }, d[3] = { v[j], 0, 0 }, t;
+			rc_plane p = { { 1, 0, 0 }, v[i], { 0, 0, 0 }, 0 };
+			rc_ray ray;
+			rc_result hit, full;
+			int rh, rf;
+
+			if (v[j] == 0)
+				continue;
+			rc_ray_init(&ray, o, d, 3);
+			rh = rc_ray_plane(&ray, &p, RC_NEED_HIT,
+			    RC_METHOD_TEXTBOOK, &hit);
+			rf = rc_ray_plane(&ray, &p, RC_NEED_EVERYTHING,
+			    RC_METHOD_TEXTBOOK, &full);
+			t = v[i] / v[j];
+			n++;
+			if (rh != rf || hit.hit != full.hit ||
+			    (rh == RC_OK && isfinite(t) && hit.hit != (t >= 0))) {
+				if (!bad++)
+					snprintf(detail, sizeof detail, "num %a den %a: "
+					    "verdict %d (status %d), full path %d "
+					    "(status %d), t = %a", v[i], v[j], hit.hit,
+					    rh, full.hit, rf, t);
+			}
+		}
+	check_report(bad == 0 && n > 10000, "need-8.9", "plane, textbook: the "
+	    "verdict alone is the division's t >= 0 at the exponent edges "
+	    "(num, den from 2^-1074 to 2^1024, both signs, zero)", detail);
+}
+
 int
 main(void)
 {
@@ -418,6 +481,7 @@ main(void)
 		check_case(&cases[i]);
 	check_bary();
 	check_textbook_paths();
+	check_plane_tb_signs();
 	for (k = SPHERE; k <= CYLINDER_INF; k++) {
 		if (extra_hits & (1u << k))
 			printf("# note: %s: RC_NEED_HIT alone still fills hits[] "
