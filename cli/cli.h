@@ -78,6 +78,22 @@ struct bench_prim;
 struct svg;
 
 /*
+ * A method taught with a derivation of its own (Moller-Trumbore's E1,
+ * E2, P, det, ..., the geometric sphere's L, t_ca, d², t_hc), listed in
+ * its primitive's row (prim_desc.methods): its library number, the body
+ * of its derivation after the row's header line (show.c), and its keys
+ * of "steps" (json.c).  The default method and the methods that are
+ * variants of its derivation (qroots, haines, inverse and textbook
+ * change a few lines of it) are not listed; they print through the
+ * row's text and json_steps.
+ */
+struct pmethod {
+	int	method;		/* enum rc_method; -1 ends the list */
+	void	(*text)(const struct show *S, const struct exercise *ex);
+	void	(*json_steps)(struct jout *J, const struct exercise *ex);
+};
+
+/*
  * What the command line knows of a primitive: one row of the table in
  * prim.c (prims[], indexed by the library's enum rc_prim).  Every mode dispatches through
  * it: the parser, the printers, the exact engine, scenes and the bench.
@@ -114,6 +130,10 @@ struct prim_desc {
 	int	(*run)(struct exercise *ex, unsigned need);
 	/* The answer: a hit (or inside), which is exit status 0. */
 	int	(*hit)(const struct exercise *ex);
+	/* The methods with a derivation of their own, ended by method -1;
+	   NULL: none.  The row's text and json_steps hand over to the
+	   method's (method_text, method_json) after the header. */
+	const struct pmethod *methods;
 	/* The derivation (show.c), once the exact values are set up in S,
 	   of the exercise ex (S's exercise as typed or the one given). */
 	void	(*text)(const struct show *S, const struct exercise *ex,
@@ -166,6 +186,9 @@ extern const struct prim_desc *const prims[RC_NPRIM];
 #define PRIM_EXTERN_(N, n, m) extern const struct prim_desc prim_##n;
 RC_PRIM_LIST(PRIM_EXTERN_)
 #undef PRIM_EXTERN_
+
+/* The row's entry for ex->method in its methods[], or NULL. */
+const struct pmethod *prim_method(const struct exercise *ex);
 
 /* The hooks every ray primitive's row shares (prim.c): run through the
    row's kernel, hit = ex->res.hit, the --brief line "t x y z". */

@@ -388,7 +388,7 @@ haines(struct jout *J, const rc_quad_steps *q, int n)
 }
 
 /* The geometric method's steps under its own names, then the case. */
-static void
+void
 json_geometric(struct jout *J, const struct exercise *ex)
 {
 	const rc_geo_steps *g = &ex->res.steps.geometric;
@@ -411,7 +411,7 @@ json_geometric(struct jout *J, const struct exercise *ex)
 }
 
 /* Moller-Trumbore's steps under its own names, up to its exit. */
-static void
+void
 json_mt(struct jout *J, const struct exercise *ex)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
@@ -509,16 +509,25 @@ json_cylinder(struct jout *J, const struct exercise *ex)
 	close_obj(J);
 }
 
+int
+method_json(struct jout *J, const struct exercise *ex)
+{
+	const struct pmethod *m = prim_method(ex);
+
+	if (m == NULL)
+		return 0;
+	m->json_steps(J, ex);
+	return 1;
+}
+
 void
 json_triangle(struct jout *J, const struct exercise *ex)
 {
 	const rc_triangle_steps *s = &ex->res.steps.triangle;
 	int i;
 
-	if (ex->method == RC_METHOD_MT) {
-		json_mt(J, ex);
+	if (method_json(J, ex))
 		return;
-	}
 	jvec(J, "normal", s->normal, 3);
 	jnum(J, "D", s->D);
 	jnum(J, "numerator", s->num);
@@ -546,10 +555,8 @@ json_sphere(struct jout *J, const struct exercise *ex)
 {
 	const rc_quad_steps *q = &ex->res.steps.sphere;
 
-	if (ex->method == RC_METHOD_GEOMETRIC) {
-		json_geometric(J, ex);
+	if (method_json(J, ex))
 		return;
-	}
 	quad(J, q);
 	jstr(J, "case", rc_case_name(ex->res.kase));
 	if (ex->method == RC_METHOD_HAINES)

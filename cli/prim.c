@@ -33,6 +33,17 @@ run_ray(struct exercise *ex, unsigned need)
 	    &ex->res);
 }
 
+const struct pmethod *
+prim_method(const struct exercise *ex)
+{
+	const struct pmethod *m = prims[ex->prim]->methods;
+
+	for (; m && m->method >= 0; m++)
+		if (m->method == ex->method)
+			return m;
+	return NULL;
+}
+
 int
 hit_ray(const struct exercise *ex)
 {
@@ -371,6 +382,16 @@ extern const struct bench_prim bench_sphere, bench_plane, bench_triangle,
  * out is NULL, which tests/test_table.c accepts only where cli.h says a
  * NULL means something.
  */
+/* The methods taught with a derivation of their own (struct pmethod). */
+static const struct pmethod methods_sphere[] = {
+	{ RC_METHOD_GEOMETRIC, show_geometric, json_geometric },
+	{ -1, NULL, NULL }
+};
+static const struct pmethod methods_triangle[] = {
+	{ RC_METHOD_MT, show_mt, json_mt },
+	{ -1, NULL, NULL }
+};
+
 const struct prim_desc prim_sphere = {
 	.name = "sphere",
 	.help = "o (origin), d (direction), c (center, default 0),\n"
@@ -383,6 +404,7 @@ const struct prim_desc prim_sphere = {
 	.kernel = kernel_sphere,
 	.run = run_ray,
 	.hit = hit_ray,
+	.methods = methods_sphere,
 	.text = show_sphere,
 	.brief = brief_ray,
 	.json_hits = json_hits_ray,
@@ -434,6 +456,7 @@ const struct prim_desc prim_triangle = {
 	.kernel = kernel_triangle,
 	.run = run_ray,
 	.hit = hit_ray,
+	.methods = methods_triangle,
 	.text = show_triangle,
 	.brief = brief_ray,
 	.json_hits = json_hits_ray,

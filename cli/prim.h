@@ -43,6 +43,12 @@ void	show_cylinder(const struct show *S, const struct exercise *ex,
 	    const struct opts *op);
 void	show_bary(const struct show *S, const struct exercise *ex,
 	    const struct opts *op);
+/* The methods with a derivation of their own (struct pmethod). */
+void	show_geometric(const struct show *S, const struct exercise *ex);
+void	show_mt(const struct show *S, const struct exercise *ex);
+/* In a row's text hook after its header: the derivation of ex's method
+   when it has one of its own (1), else 0 (the row's follows). */
+int	method_text(const struct show *S, const struct exercise *ex);
 
 /*
  * The printer context of one JSON object (json.c sets it up for each
@@ -58,6 +64,11 @@ struct jout {
 
 void	json_hits_ray(struct jout *J, const struct exercise *ex,
 	    const struct opts *op);
+void	json_geometric(struct jout *J, const struct exercise *ex);
+void	json_mt(struct jout *J, const struct exercise *ex);
+/* In a row's json_steps hook: the steps of ex's method when it has a
+   derivation of its own (1), else 0. */
+int	method_json(struct jout *J, const struct exercise *ex);
 void	json_hits_bary(struct jout *J, const struct exercise *ex,
 	    const struct opts *op);
 void	json_sphere(struct jout *J, const struct exercise *ex);

@@ -797,7 +797,7 @@ sphere_end(const struct show *S, const struct exercise *ex, int k)
  * where the origin is, t_ca, d², t_hc and the roots, stopping at its
  * two early exits.
  */
-static void
+void
 show_geometric(const struct show *S, const struct exercise *ex)
 {
 	const rc_geo_steps *g = &ex->res.steps.geometric;
@@ -867,10 +867,8 @@ show_sphere(const struct show *S, const struct exercise *ex,
 	echo(ex, "c", ex->g.sphere.c, 1);
 	echo(ex, "r", &ex->g.sphere.r, 0);
 	method_line(S, op);
-	if (ex->method == RC_METHOD_GEOMETRIC) {
-		show_geometric(S, ex);
+	if (method_text(S, ex))
 		return;
-	}
 	if (ex->method == RC_METHOD_HAINES)
 		haines_coefficients(q);
 	else {
@@ -1142,7 +1140,7 @@ show_plane(const struct show *S, const struct exercise *ex,
  * the method is written (u outside [0, 1]; v < 0 or u + v > 1).
  * The negated tests also stop at a NaN, as the library's do.
  */
-static void
+void
 show_mt(const struct show *S, const struct exercise *ex)
 {
 	const struct rc_mt_steps *m = &ex->res.steps.triangle.mt;
@@ -1273,10 +1271,8 @@ show_triangle(const struct show *S, const struct exercise *ex,
 	echo(ex, "B", ex->g.tri.B, 1);
 	echo(ex, "C", ex->g.tri.C, 1);
 	method_line(S, op);
-	if (ex->method == RC_METHOD_MT) {
-		show_mt(S, ex);
+	if (method_text(S, ex))
 		return;
-	}
 	out_s("1. normal  N = AB × AC = ");
 	xvec(S, XV(N[0]), s->normal);
 	out_s("\n2. plane  N·p = D,  D = A·N = ");
@@ -1319,10 +1315,10 @@ show_triangle(const struct show *S, const struct exercise *ex,
 		    "< 0");
 	}
 	if (r->flags & RC_FLAG_DISAGREE)
-		out_f("     note: P lies within rounding of an edge; the %s "
-		    "test decides it is %s, which the signs above do not "
-		    "show\n", op->method == RC_METHOD_MT ? "Möller–Trumbore" :
-		    "watertight (Woop et al.)", s->inside ? "inside" : "outside");
+		out_f("     note: P lies within rounding of an edge; the "
+		    "watertight (Woop et al.) test decides it is %s, which the "
+		    "signs above do not show\n", s->inside ? "inside" :
+		    "outside");
 	/* lambda_i goes with the dot of the edge opposite vertex i */
 	for (i = 0; i < 3; i++)
 		sg[i] = xsgn(XV(dots[(i + 1) % 3]), s->dots[(i + 1) % 3]);
@@ -1593,6 +1589,17 @@ show_bary(const struct show *S, const struct exercise *ex,
 		out_s("\noutside: λ = ");
 		xdvec3(S, XV(bary[0]), l);
 	}
+}
+
+int
+method_text(const struct show *S, const struct exercise *ex)
+{
+	const struct pmethod *m = prim_method(ex);
+
+	if (m == NULL)
+		return 0;
+	m->text(S, ex);
+	return 1;
 }
 
 int

@@ -146,6 +146,23 @@ check_rows(void)
 		    (pr->degenerate_param == NULL) && (!pr->degenerate ||
 		    param_index(p, pr->degenerate_param) >= 0));
 
+		snprintf(id, sizeof id, "table-1.%d.6", p + 1);
+		snprintf(what, sizeof what, "%s: each method with a derivation "
+		    "of its own is one of its methods, not the default, listed "
+		    "once, with both printers", nm);
+		found = 1;
+		for (i = 0; pr->methods && pr->methods[i].method >= 0; i++) {
+			const struct pmethod *m = &pr->methods[i];
+
+			if (m->method == RC_METHOD_STABLE || !m->text ||
+			    !m->json_steps || !rc_method_ok(pr->lib, m->method))
+				found = 0;
+			for (j = 0; j < i; j++)
+				if (pr->methods[j].method == m->method)
+					found = 0;
+		}
+		CHECK(id, what, found);
+
 		snprintf(id, sizeof id, "table-2.%d", p + 1);
 		if (ray) {
 			snprintf(what, sizeof what, "%s: o, d first, tmin, tmax "
