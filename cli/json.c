@@ -422,7 +422,7 @@ json_mt(struct jout *J, const struct exercise *ex)
 	jvec(J, "P", m->P, 3);
 	jnum(J, "det", m->det);
 	jstr(J, "case", rc_case_name(ex->res.kase));
-	if (ex->res.kase == RC_CASE_PARALLEL || m->det == 0)
+	if (ex->res.kase == RC_CASE_PARALLEL)	/* det = 0 */
 		return;
 	jnum(J, "inv_det", m->inv_det);
 	jvec(J, "T", m->T, 3);

@@ -1148,10 +1148,9 @@ show_mt(const struct show *S, const struct exercise *ex)
 
 	out_f("1. edges  E1 = B − A = %v,   E2 = C − A = %v\n", m->e1, m->e2);
 	out_f("2. P = d × E2 = %v,   det = E1·P = %g", m->P, m->det);
-	if (m->det == 0 || r->kase == RC_CASE_PARALLEL) {
-		out_s(m->det == 0 ? "   → det = 0: " : "   → d·N = 0: ");
-		out_s("the ray is parallel to the triangle's plane   → no "
-		    "intersection\n");
+	if (r->kase == RC_CASE_PARALLEL) {	/* det = 0: the library's */
+		out_s("   → det = 0: the ray is parallel to the triangle's "
+		    "plane   → no intersection\n");
 		out_s("miss: the ray never meets the triangle's plane\n");
 		return;
 	}

@@ -664,6 +664,61 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 /* ------------------------------------------------------------------ */
 /* Layer 2 and the other methods. */
 
+/*
+ * Moller-Trumbore as it is taught, in plain double: its own det =
+ * E1.(d x E2) decides that the ray is parallel (det = 0), u and v that
+ * it is outside, and t = (E2.Q)/det where it meets the triangle.  The
+ * notes' plane (N.p = D, d.N) is not consulted: in double the two can
+ * disagree (det = 2^-54 beside d.N = 0, or det = 0 beside d.N != 0),
+ * and the case, the verdict and the derivation must be the method's.
+ * N = E1 x E2 is computed for the normal of a hit only.
+ */
+static int
+triangle_mt(const double *o, const double *d, const rc_triangle *tr,
+    const rc_ray *ray, unsigned need, rc_result *res)
+{
+	rc_triangle_steps st;
+	double t = 0, uv[2] = { 0, 0 }, e1[3], e2[3];
+	int i, r, fr;
+	rc_hit *h;
+
+	memset(&st, 0, sizeof st);
+	r = moller_trumbore(o, d, tr->A, tr->B, tr->C, &t, uv,
+	    (need & RC_NEED_STEPS) ? &st.mt : NULL);
+	for (i = 0; i < 3; i++) {
+		e1[i] = tr->B[i] - tr->A[i];
+		e2[i] = tr->C[i] - tr->A[i];
+	}
+	cross(e1, e2, st.normal);
+	res->kase = r < 0 ? RC_CASE_PARALLEL : r ? RC_CASE_INSIDE :
+	    RC_CASE_OUTSIDE;
+	if (r >= 0) {
+		st.t = t;
+		for (i = 0; i < 3; i++)
+			st.p[i] = o[i] + t * d[i];
+		st.bary[0] = 1 - uv[0] - uv[1];
+		st.bary[1] = uv[0];
+		st.bary[2] = uv[1];
+	}
+	st.inside = r == 1;
+	if (r == 1 && !isfinite(t))
+		res->flags |= RC_FLAG_NONFINITE;
+	if (need & RC_NEED_STEPS)
+		res->steps.triangle = st;
+	if (r == 1 && isfinite(t)) {
+		fr = t >= ray->tmin && t <= ray->tmax;
+		h = rc__new_hit(res);
+		h->t = t;
+		h->front = fr;
+		memcpy(h->point, st.p, sizeof h->point);
+		if (need & (RC_NEED_NORMAL | RC_NEED_STEPS))
+			unit_normal(st.normal, h->normal);
+		memcpy(h->bary, st.bary, sizeof st.bary);
+	}
+	rc__finish_hits(res);
+	return RC_OK;
+}
+
 static int
 triangle_run(const double *o, const double *d, const rc_triangle *tr,
     const rc_ray *ray, unsigned need, int method, rc_result *res)
@@ -674,6 +729,8 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 	rc_triangle_steps st;
 	rc_hit *h;
 
+	if (method == RC_METHOD_MT)
+		return triangle_mt(o, d, tr, ray, need, res);
 	memset(&st, 0, sizeof st);
 	if (method == RC_METHOD_STABLE) {
 		s = plane_t(o, d, A, B, C, &t, &terr, N, Ns, &kN, &D, &num, &den,
@@ -705,12 +762,6 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 	st.den = den;
 	if (s == 0) {
 		res->kase = RC_CASE_PARALLEL;
-		if ((need & RC_NEED_STEPS) && method == RC_METHOD_MT) {
-			double tm, uv[2];
-
-			/* its own steps, up to its det */
-			(void)moller_trumbore(o, d, A, B, C, &tm, uv, &st.mt);
-		}
 		if (need & RC_NEED_STEPS)
 			res->steps.triangle = st;
 		return RC_OK;
@@ -775,21 +826,6 @@ triangle_run(const double *o, const double *d, const rc_triangle *tr,
 		if (inside && !ovf)
 			fr = tri_front(o, d, A, B, C, s, ray, t, terr,
 			    &res->flags);
-	} else if (method == RC_METHOD_MT) {
-		double uv[2] = { 0, 0 }, tm = 0;
-		int r = moller_trumbore(o, d, A, B, C, &tm, uv,
-		    (need & RC_NEED_STEPS) ? &st.mt : NULL);
-
-		inside = r == 1;
-		if (r >= 0 && isfinite(tm)) {
-			t = st.t = tm;
-			for (i = 0; i < 3; i++)
-				st.p[i] = o[i] + t * d[i];
-		}
-		st.bary[0] = 1 - uv[0] - uv[1];
-		st.bary[1] = uv[0];
-		st.bary[2] = uv[1];
-		fr = t >= ray->tmin && t <= ray->tmax;
 	} else {
 		inside = st.dots[0] >= 0 && st.dots[1] >= 0 && st.dots[2] >= 0;
 		memcpy(st.bary, nb, sizeof nb);

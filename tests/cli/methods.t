@@ -422,6 +422,38 @@ $ raycalc --json --method=mt triangle o=1,1,5 d=1,0,0 A=0,0,0 B=4,0,0 C=0,4,0
 ~ "steps":{"e1":[4,0,0],"e2":[0,4,0],"P":[0,0,4],"det":0,"case":"parallel",
 ? 1
 
+# MT's own det decides "parallel", not the notes' d.N: in double the two
+# can disagree, and the case must be the method's.  Both exercises are
+# parallel in decimal (d lies in the plane); the values below were
+# computed with Python's doubles in the kernel's order of operations
+# (cross: a1*b2 - a2*b1, ...; dot: a0*b0 + a1*b1 + a2*b2), no FMA.
+# det = 0 while d.N != 0: B=(0.8,-0.3,0), C=(-0.3,0,0.9), d=(0.4,-0.1,-0.4):
+# P = d x E2 = (-0.09000000000000001, -0.24000000000000005, -0.03),
+# det = 0.8*P0 + (-0.3)*P1 + 0*P2 = 0 exactly in double, while
+# N = (-0.27, -0.7200000000000001, -0.09) and d.N = -2^-57.  (This was
+# "outside" in JSON while the text said parallel.)
+test methods-4.12 mt: det = 0 with d.N != 0 is parallel, the method's case
+$ raycalc --json --method=mt triangle o=0.1,0.1,1 d=0.4,-0.1,-0.4 A=0,0,0 B=0.8,-0.3,0 C=-0.3,0,0.9
+~ "P":[-0.09000000000000001,-0.24000000000000005,-0.03],"det":0,"case":"parallel"
+? 1
+
+# det != 0 while d.N = 0: B=(0.6,0.9,-0.3), C=(0,-0.3,0.2), d=(0,-0.9,0.6),
+# o=(0.1,0.2,0.3): N = (0.09000000000000002, -0.12, -0.18), d.N = 0 in
+# double; P = (-2.7755575615628914e-17, 0, 0), det = 0.6*P0 =
+# -1.6653345369377347e-17, inv_det = -60047995031606616; T = o,
+# u = 0.1*P0*inv_det = 0.16666666666666669 in [0, 1]; Q = T x E1 =
+# (-0.33, 0.21, -0.029999999999999985), v = (d.Q)*inv_det =
+# 12429934971542568 > 1 - u: outside.  (This stopped at "d.N = 0" under
+# a det that is not 0.)
+test methods-4.13 mt: det != 0 with d.N = 0 goes on to u and v
+$ raycalc --ascii --method=mt triangle o=0.1,0.2,0.3 d=0,-0.9,0.6 A=0,0,0 B=0.6,0.9,-0.3 C=0,-0.3,0.2
+~ 2. P = d x E2 = (-2.7755575615628914e-17, 0, 0),   det = E1*P = -1.6653345369377347e-17
+~ 3. inv_det = 1/det = -60047995031606616,   T = o - A = (0.1, 0.2, 0.3)
+~ 4. u = (T*P)*inv_det = 0.16666666666666669   0 <= u <= 1 ok
+~ 5. Q = T x E1 = (-0.33, 0.21, -0.029999999999999985),   v = (d*Q)*inv_det = 12429934971542568   u + v = 12429934971542568 > 1   -> outside the triangle
+~ miss: the ray meets the plane outside the triangle
+? 1
+
 # Behind: o=(1,1,-5): T = (1,1,-5), u = 0.25; Q = (1*0 - (-5)*0,
 # (-5)*4 - 1*0, 1*0 - 1*4) = (0,-20,-4), v = (-1)(-4)/16 = 0.25;
 # t = 4*(-20)/16 = -5 < 0.
