@@ -649,6 +649,18 @@ if have groff; then
 		echo "FAIL man-lint-3 groff -ww -z -mandoc man/raycalc.3: status $st, $(sed -n 1p "$TMP/lint3.got")" >>"$out"
 		indent "$TMP/lint3.got" >>"$out"
 	fi
+	# Quotes that open and never close, as ".Pq Qq a , Qq b" renders
+	# them ("a, "b""): every quoted word of the rendered pages is
+	# closed before the next one opens.
+	for m in "$MAN" man/raycalc.3; do
+		groff -mandoc -Tutf8 -P-cbou "$m" 2>/dev/null |
+		    grep -n -E '"[A-Za-z_.]+, "|"""|[a-z]""' >"$TMP/quote.got"
+		if [ -s "$TMP/quote.got" ]; then
+			echo "FAIL man-quotes $m: a quote that opens and does not close: $(sed -n 1p "$TMP/quote.got")" >>"$out"
+		else
+			echo "ok man-quotes $m: every quotation renders closed" >>"$out"
+		fi
+	done
 else
 	skip_tool man-lint groff "groff -ww -z on man/raycalc.1 and raycalc.3" >"$out"
 fi
