@@ -259,15 +259,21 @@ steps_exact(const double *A, const double *B, const double *C,
  * product once, the difference of products once): 5u m.  3D: a cross
  * component likewise gamma(4), N's too, their dot product of three
  * terms gamma(10) of the magnitudes of its monomials: 11u m, with m the
- * dot of the magnitude vectors.  Returns 1 when every sign is certified
- * (then res is filled), else 0.
+ * dot of the magnitude vectors.  FAST_SLACK covers what underflow adds:
+ * at most 2^-1075 a product, each multiplied at most once more, by a
+ * factor below 2^201, which the test on fac (every cross component's
+ * and N's magnitude sum at most 2^200) makes sure of; fewer than 2^5 of
+ * them, so below 2^-869.  Without that test an N component that
+ * underflowed to 0 (its magnitude too, so m does not see it) times a
+ * cross component of 2^948 lost 2^-126, and a sign came out wrong.
+ * Returns 1 when every sign is certified (then res is filled), else 0.
  */
 static int
 bary_fast(const double *A, const double *B, const double *C,
     const double *P, int dim, rc_bary_result *res)
 {
 	const double *V[3] = { A, B, C };
-	double num[3], e[3], den, eden, mag = 0;
+	double num[3], e[3], den, eden, mag = 0, fac = 0;
 	int i, j, k, inside = 1;
 
 	if (dim == 2) {
@@ -296,6 +302,7 @@ bary_fast(const double *A, const double *B, const double *C,
 			    (C[j] - A[j]);
 			Nm[i] = fabs((B[j] - A[j]) * (C[k] - A[k])) +
 			    fabs((B[k] - A[k]) * (C[j] - A[j]));
+			fac += Nm[i];
 		}
 		den = N[0] * N[0] + N[1] * N[1] + N[2] * N[2];
 		eden = 11 * RC_U * (Nm[0] * Nm[0] + Nm[1] * Nm[1] + Nm[2] *
@@ -315,6 +322,7 @@ bary_fast(const double *A, const double *B, const double *C,
 				    fabs((R[k] - Q[k]) * (P[j] - Q[j]));
 				num[i] += c * N[l];
 				m += cm * Nm[l];
+				fac += cm;
 			}
 			e[i] = 11 * RC_U * m + FAST_SLACK;
 			mag += e[i];
@@ -322,7 +330,8 @@ bary_fast(const double *A, const double *B, const double *C,
 	}
 	/* finite and in range (an infinite input makes a magnitude NaN or
 	   infinite), a certified nonzero denominator, certified signs */
-	if (!(mag + eden <= 0x1p-53 * 0x1p200) || !(fabs(den) > eden))
+	if (!(mag + eden <= 0x1p-53 * 0x1p200) || !(fac <= 0x1p200) ||
+	    !(fabs(den) > eden))
 		return 0;
 	for (i = 0; i < 3; i++) {
 		if (!(fabs(num[i]) > e[i]))

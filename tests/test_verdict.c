@@ -1017,6 +1017,18 @@ static const struct reg {
 	    R3(0, 0x1.2p-146, 0x1.1ffffffffffffp-147), 3, DBL_MAX, DBL_MAX),
 	    .u.cyl = { R3(0, 0, 0), R3(8, 8, -4), 0x1.4dp+881, 0x1.38p+878,
 	    0 } } },
+	/* found by fuzz_verdict, 3D: N_y = -AB_x AC_z underflows to 0
+	   while the cross component it multiplies is ~2^948 (P_x), so the
+	   fast path's bound missed 2^-126 and certified lambda2 =
+	   +1.7e-184; exactly (Python fractions) lambda1 = -6.59e11,
+	   lambda2 = -4.66e-37, lambda3 = +6.59e11 */
+	{ "barycentric-3d-underflowed-normal", { RC_PRIM_BARYCENTRIC,
+	    RAY(R3(0, 0, 0), R3(0, 0, 0), 0, 0, 0),
+	    .u.bary = { R3(0x0.00000000001p-1022, 0, 0),
+	    R3(0, 0x1.000000000401p+1, 0), R3(0x0.0000000004p-1022,
+	    0x0.0000000004p-1022, -0x1.02518ca020072p-76),
+	    R3(0x1.3d6de2c136d1dp+947, 0x1.b1f723f1ed92ep-611,
+	    -0x1.c49d294441771p-556), 3 } } },
 };
 
 /* what the brief says of each regression input, derived by hand */
@@ -1062,6 +1074,9 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 	case 18:	/* one hit of the line, |t| beyond DBL_MAX */
 		return k->kase == RC_CASE_INSIDE && k->nhits == 1 &&
 		    xv_hit_over(k, 0);
+	case 20:	/* the signs Python's fractions give */
+		return bk->sign[0] < 0 && bk->sign[1] < 0 && bk->sign[2] > 0 &&
+		    !bk->inside;
 	default:
 		return !k->verdict;
 	}
