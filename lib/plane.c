@@ -674,30 +674,6 @@ plane_hit0(const double *o, const double *d, const rc_plane *pl)
 	return plane_sign0(num, den, dm, om);
 }
 
-/*
- * The textbook verdict, t = num/den >= 0, read off the signs where they
- * decide it, so that the verdict waits for no division: when |num| and
- * |den| both lie in [2^-511, 2^512) (biased exponents 0x200 to 0x5ff,
- * one unsigned test for both), the quotient lies in (2^-1023, 2^1023),
- * so it rounds to a finite nonzero double (2^-1023 is one, a subnormal)
- * of sign sign(num)·sign(den), and t >= 0 is what the division would
- * give, bit for bit.  Both finite and den nonzero also mean finite
- * inputs and nonzero d and n, as for the t of rc_ray_plane.  Else -1:
- * the division decides (zero, huge, tiny or non-finite values).
- */
-RC_INLINE int
-plane_tb_sign(double num, double den)
-{
-	uint64_t a, b;
-
-	memcpy(&a, &num, sizeof a);
-	memcpy(&b, &den, sizeof b);
-	if (((((a >> 52) & 0x7ff) - 0x200) | (((b >> 52) & 0x7ff) - 0x200)) >=
-	    0x400)
-		return -1;
-	return ((a ^ b) >> 63) == 0;
-}
-
 /* The shortcuts' common condition: see rc_ray_plane. */
 RC_INLINE int
 plane_plain(const rc_ray *ray, const rc_plane *pl, unsigned need,
@@ -723,9 +699,8 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	 *    excludes the one case left, an infinite den with t = 0.  A
 	 *    finite num and den exclude non-finite input (an infinite or NaN
 	 *    input times a component, zero or not, is infinite or NaN; o and
-	 *    D enter num, d den, n both).  The verdict alone is read off
-	 *    the signs of num and den where they decide it (plane_tb_sign)
-	 *    and costs a division only where they do not.
+	 *    D enter num, d den, n both).  The verdict costs a division
+	 *    here, no more.
 	 *  - stable, the verdict alone: plane_hit0's filter.
 	 * The FMA copy leaves them out: the entry of the base copy tried
 	 * them before it dispatched.
@@ -738,15 +713,8 @@ rc_ray_plane(const rc_ray *ray, const rc_plane *pl, unsigned need,
 			double num = pl->D - (o[0] * n[0] + o[1] * n[1] +
 			    o[2] * n[2]);
 			double den = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
-			double t;
-			int v;
+			double t = num / den;
 
-			if (need == RC_NEED_HIT &&
-			    RC_LIKELY((v = plane_tb_sign(num, den)) >= 0)) {
-				rc__head(res, v, v - 1, RC_CASE_ONE);
-				return RC_OK;
-			}
-			t = num / den;
 			if (RC_LIKELY(fabs(den) + fabs(t) <= DBL_MAX)) {
 				plane_tb_fill(res, o, d, n, t, t >= 0, need);
 				return RC_OK;

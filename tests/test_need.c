@@ -409,10 +409,10 @@ check_textbook_paths(void)
 }
 
 /*
- * The textbook plane's verdict alone is read off the signs of num and
- * den where the quotient can neither underflow to zero nor overflow
- * (plane_tb_sign in lib/plane.c): at the edges of that range and past
- * them, it must be the division's own t = num/den >= 0.  With o = 0,
+ * The textbook plane's verdict alone (the entry's shortcut, which skips
+ * the full path's checks) must be the division's own t = num/den >= 0
+ * at the edges of the double range too: where the quotient underflows
+ * to -0 (a hit: -0 >= 0), overflows, or num or den is subnormal.  With o = 0,
  * n = (1, 0, 0), D = num and d = (den, 0, 0), the kernel's num and den
  * are these exactly (every other product is 0), so the expected verdict
  * is the test's own division.  Magnitudes 2^e·m for e across the range
