@@ -1569,6 +1569,9 @@ xv_hit_round(const xv_case *k, int i)
 	x = root_approx(k, h);
 	if (isnan(x))
 		x = 0;
+	else if (isinf(x))	/* an approximation past DBL_MAX of a root
+				   within the range: start at the end */
+		x = copysign(DBL_MAX, x);
 	c = root_vs_d(k, h, x);
 	if (c == 0)
 		return x;
