@@ -12,7 +12,10 @@
  * what it may take is bounded: a line by RAYCALC_MAX_LINE bytes, the
  * scene by RAYCALC_MAX_PRIMS primitives, each past its limit a
  * FILE:LINE: error, so that no input (/dev/zero, an endless pipe) makes
- * raycalc grow until memory runs out.
+ * raycalc grow until memory runs out.  The reader (scene_read, scene.h)
+ * does not exit: each failure, a bad line or memory run out, returns
+ * its one-line message in sc->err, and scene_main exits with it, so
+ * that a fuzzer can read any bytes and free what was read.
  *
  * Queries: the nearest hit in the ray's interval [tmin, tmax] (default
  * [0, inf): in front of the origin), --any (is anything hit in the
@@ -68,8 +71,13 @@
 #include "num.h"
 #include "obj.h"
 #include "out.h"
+#include "scene.h"
 
 #define die cli_die
+
+/* A message's room: cli_die's own (diag.c), so that a message of the
+   reader is cut where cli_die cut it when the reader still exited. */
+#define MSG_SIZE	2048
 
 /* sc->file of a scene on standard input */
 static const char stdin_name[] = "(standard input)";
@@ -213,6 +221,9 @@ struct scene {
 	size_t capnamebuf;
 	int *pos;		/* the report of one ray: primitive i is
 				   items[pos[i]] (-1: unbounded); else NULL */
+	struct scene_io io;	/* how files are opened, the longest line */
+	size_t line_max;	/* io.line_max's answer, once asked; or 0 */
+	char err[MSG_SIZE];	/* why scene_read or scene_trace failed */
 };
 
 /* What a query found. */
@@ -235,7 +246,7 @@ struct answer {
 };
 
 /* realloc, or exit with "raycalc: WHAT: out of memory", WHAT naming
-   what was being read or built. */
+   what was being built or reported (a query's, the report's). */
 static void *
 grow(void *p, size_t n, const char *fmt, ...)
 {
@@ -249,6 +260,49 @@ grow(void *p, size_t n, const char *fmt, ...)
 	va_end(ap);
 	die("%s: out of memory", what);
 	return NULL;
+}
+
+/*
+ * The reader's failure: the message into sc->err, and -1.  The reader
+ * returns where raycalc used to exit, so every failure of it is one of
+ * these, and what it allocated hangs off sc for scene_free.
+ */
+static int
+sc_fail(struct scene *sc, const char *fmt, ...)
+{
+	va_list ap;
+
+	va_start(ap, fmt);
+	vsnprintf(sc->err, sizeof sc->err, fmt, ap);
+	va_end(ap);
+	return -1;
+}
+
+/* The reader's realloc: NULL with "WHAT: out of memory" in sc->err, p
+   kept (and still the caller's to free), as grow would have said it. */
+static void *
+sc_grow(struct scene *sc, void *p, size_t n, const char *fmt, ...)
+{
+	char what[512];
+	va_list ap;
+	void *q;
+
+	if ((q = realloc(p, n ? n : 1)) != NULL)
+		return q;
+	va_start(ap, fmt);
+	vsnprintf(what, sizeof what, fmt, ap);
+	va_end(ap);
+	sc_fail(sc, "%s: out of memory", what);
+	return NULL;
+}
+
+/* The longest line the reader takes, asked of io once. */
+static size_t
+sc_line_max(struct scene *sc)
+{
+	if (sc->line_max == 0)
+		sc->line_max = sc->io.line_max(sc->io.arg);
+	return sc->line_max;
 }
 
 static int
@@ -361,19 +415,23 @@ stand_in_ray(int prim, struct input *in, int scene_dim)
 	}
 }
 
-/* A copy of name, read at file:lineno, in the scene's names; its
-   offset. */
+/* A copy of name, read at file:lineno, in the scene's names: its
+   offset, or -1 (sc_fail). */
 static long
 keep_name(struct scene *sc, const char *file, const char *name,
     long lineno)
 {
-	size_t k = strlen(name) + 1;
+	size_t k = strlen(name) + 1, cap;
 	long at = (long)sc->nnames;
+	char *p;
 
 	if (sc->capnames - sc->nnames < k) {
-		sc->capnames = 2 * sc->capnames + k + 4096;
-		sc->names = grow(sc->names, sc->capnames, "%s:%ld: the names "
-		    "of %d primitives", file, lineno, sc->n);
+		cap = 2 * sc->capnames + k + 4096;
+		if ((p = sc_grow(sc, sc->names, cap, "%s:%ld: the names of %d "
+		    "primitives", file, lineno, sc->n)) == NULL)
+			return -1;
+		sc->names = p;
+		sc->capnames = cap;
 	}
 	memcpy(sc->names + sc->nnames, name, k);
 	sc->nnames += k;
@@ -381,73 +439,91 @@ keep_name(struct scene *sc, const char *file, const char *name,
 }
 
 /* One more primitive of the scene, read at file:lineno (a scene's line
-   or a mesh's), within RAYCALC_MAX_PRIMS: its number. */
+   or a mesh's), within RAYCALC_MAX_PRIMS: its number, or -1. */
 static int
 count_prim(struct scene *sc, const char *file, long lineno)
 {
 	if (sc->n == sc->max)
-		die("%s:%ld: more than %d primitives (RAYCALC_MAX_PRIMS sets "
-		    "the limit)", file, lineno, sc->max);
+		return sc_fail(sc, "%s:%ld: more than %d primitives "
+		    "(RAYCALC_MAX_PRIMS sets the limit)", file, lineno, sc->max);
 	return sc->n++;
 }
 
 /* A bounded primitive's item, in the scene's order (build_bvh puts the
-   items in leaf order). */
-static void
+   items in leaf order): 0 or -1. */
+static int
 push_item(struct scene *sc, uint32_t a, uint32_t b, uint32_t c, int id,
     const char *file, long lineno)
 {
 	struct item *it;
+	int cap;
 
 	if (sc->nb == sc->capitems) {
-		sc->capitems = sc->capitems ? 2 * sc->capitems : 1024;
-		if (sc->capitems > sc->max)
-			sc->capitems = sc->max;
-		sc->items = grow(sc->items, (size_t)sc->capitems *
-		    sizeof *sc->items, "%s:%ld: reading the scene (%d "
-		    "primitives so far)", file, lineno, sc->n);
+		cap = sc->capitems ? 2 * sc->capitems : 1024;
+		if (cap > sc->max)
+			cap = sc->max;
+		if ((it = sc_grow(sc, sc->items, (size_t)cap * sizeof *it,
+		    "%s:%ld: reading the scene (%d primitives so far)", file,
+		    lineno, sc->n)) == NULL)
+			return -1;
+		sc->items = it;
+		sc->capitems = cap;
 	}
 	it = &sc->items[sc->nb++];
 	it->v[0] = a;
 	it->v[1] = b;
 	it->v[2] = c;
 	it->id = (uint32_t)id;
+	return 0;
 }
 
 /* The next slot of sc->p, grown by doubling up to the limit, counted as
-   a primitive of the scene. */
+   a primitive of the scene; NULL (sc_fail) past the limit. */
 static struct sprim *
 new_prim(struct scene *sc, long lineno)
 {
-	(void)count_prim(sc, sc->file, lineno);
+	struct sprim *p;
+	int cap;
+
+	if (count_prim(sc, sc->file, lineno) < 0)
+		return NULL;
 	if (sc->np == sc->capp) {
-		sc->capp = sc->capp ? 2 * sc->capp : 1024;
-		if (sc->capp > sc->max)
-			sc->capp = sc->max;
-		sc->p = grow(sc->p, (size_t)sc->capp * sizeof *sc->p,
-		    "%s:%ld: reading the scene (%d primitives so far)",
-		    sc->file, lineno, sc->n);
+		cap = sc->capp ? 2 * sc->capp : 1024;
+		if (cap > sc->max)
+			cap = sc->max;
+		if ((p = sc_grow(sc, sc->p, (size_t)cap * sizeof *p, "%s:%ld: "
+		    "reading the scene (%d primitives so far)", sc->file,
+		    lineno, sc->n)) == NULL)
+			return NULL;
+		sc->p = p;
+		sc->capp = cap;
 	}
 	return &sc->p[sc->np++];
 }
 
 /* Primitive sc->p[pi] just read, number id: into the hierarchy or the
-   list of unbounded ones. */
-static void
+   list of unbounded ones.  0 or -1. */
+static int
 place_prim(struct scene *sc, int pi, int id, long lineno)
 {
-	if (sc->p[pi].bounded) {
-		push_item(sc, ITEM_PRIM, (uint32_t)pi, 0, id, sc->file, lineno);
-		return;
-	}
+	struct uprim *u;
+	int cap;
+
+	if (sc->p[pi].bounded)
+		return push_item(sc, ITEM_PRIM, (uint32_t)pi, 0, id, sc->file,
+		    lineno);
 	if (sc->nu == sc->capu) {
-		sc->capu = sc->capu ? 2 * sc->capu : 64;
-		sc->unb = grow(sc->unb, (size_t)sc->capu * sizeof *sc->unb,
+		cap = sc->capu ? 2 * sc->capu : 64;
+		if ((u = sc_grow(sc, sc->unb, (size_t)cap * sizeof *u,
 		    "%s:%ld: reading the scene (%d primitives so far)",
-		    sc->file, lineno, sc->n);
+		    sc->file, lineno, sc->n)) == NULL)
+			return -1;
+		sc->unb = u;
+		sc->capu = cap;
 	}
 	sc->unb[sc->nu].id = id;
 	sc->unb[sc->nu++].pi = pi;
+	return 0;
 }
 
 /* ------------------------------------------------------------------ */
@@ -607,6 +683,7 @@ struct meshload {
 	struct mesh *m;		/* sc->meshes' last */
 	const char *path;	/* the OBJ file, as in messages */
 	long vbase;		/* its first vertex in sc->v */
+	int failed;		/* mesh_tri failed, the message in sc->err */
 };
 
 /* A file named *.obj (any case) is read as a Wavefront OBJ mesh. */
@@ -617,6 +694,65 @@ is_obj(const char *file)
 
 	return k > 4 && strcasecmp(file + k - 4, ".obj") == 0 &&
 	    file[k - 5] != '/';
+}
+
+/* mesh_tri's failure of the scene's own (its limit, its memory): the
+   message is whole in sc->err, not one for "FILE:LINE: " before it. */
+static int
+mesh_failed(struct meshload *ml)
+{
+	ml->failed = 1;
+	return -1;
+}
+
+/* The f line of triangle o->ntris of an OBJ scene: 32 bits, as
+   RAYCALC_MAX_LINE bytes a line would take 256 GB to pass them. */
+static int
+keep_f_line(struct meshload *ml, const struct obj *o, char *err, size_t n)
+{
+	struct mesh *m = ml->m;
+	uint32_t *l;
+	long cap;
+
+	if (o->line > (long)UINT32_MAX)
+		return cli_fail(err, n, "a face beyond line %lu",
+		    (unsigned long)UINT32_MAX);
+	if (o->ntris > m->caplines) {
+		cap = m->caplines ? 2 * m->caplines : 1024;
+		if ((l = sc_grow(ml->sc, m->lines, (size_t)cap * sizeof *l,
+		    "%s:%ld: reading the scene (%d primitives so far)",
+		    ml->path, o->line, ml->sc->n)) == NULL)
+			return mesh_failed(ml);
+		m->lines = l;
+		m->caplines = cap;
+	}
+	m->lines[o->ntris - 1] = (uint32_t)o->line;
+	return 0;
+}
+
+/* A new run of the mesh's triangles, from o->ntris on, under the name
+   o->name. */
+static int
+new_run(struct meshload *ml, const struct obj *o)
+{
+	struct mesh *m = ml->m;
+	struct nrun *r;
+	long cap, at;
+
+	if (m->nruns == m->capruns) {
+		cap = m->capruns ? 2 * m->capruns : 16;
+		if ((r = sc_grow(ml->sc, m->runs, (size_t)cap * sizeof *r,
+		    "%s:%ld: the names of the triangles", ml->path,
+		    o->line)) == NULL)
+			return mesh_failed(ml);
+		m->runs = r;
+		m->capruns = cap;
+	}
+	if ((at = keep_name(ml->sc, ml->path, o->name, o->line)) < 0)
+		return mesh_failed(ml);
+	m->runs[m->nruns].k = o->ntris;
+	m->runs[m->nruns++].name = at;
+	return 0;
 }
 
 /*
@@ -649,40 +785,21 @@ mesh_tri(void *arg, const struct obj *o, const long *vi, char *err,
 	    RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
 		return cli_fail(err, n, "f: vertices %ld, %ld, %ld: %s",
 		    vi[0] + 1, vi[1] + 1, vi[2] + 1, prims[RC_PRIM_TRIANGLE]->degenerate);
-	id = count_prim(sc, ml->path, o->line);
+	if ((id = count_prim(sc, ml->path, o->line)) < 0)
+		return mesh_failed(ml);
 	/* a vertex number is 32 bits (struct item), ITEM_PRIM excluded */
 	if (o->nv > (long)(ITEM_PRIM - 1) - ml->vbase)
 		return cli_fail(err, n, "more than %lu vertices in the scene's "
 		    "meshes", (unsigned long)(ITEM_PRIM - 1));
-	push_item(sc, (uint32_t)(ml->vbase + vi[0]),
+	if (push_item(sc, (uint32_t)(ml->vbase + vi[0]),
 	    (uint32_t)(ml->vbase + vi[1]), (uint32_t)(ml->vbase + vi[2]), id,
-	    ml->path, o->line);
-	if (m->nruns == 0 || strcmp(o->name, sc->names +
-	    m->runs[m->nruns - 1].name) != 0) {
-		if (m->nruns == m->capruns) {
-			m->capruns = m->capruns ? 2 * m->capruns : 16;
-			m->runs = grow(m->runs, (size_t)m->capruns *
-			    sizeof *m->runs, "%s:%ld: the names of the "
-			    "triangles", ml->path, o->line);
-		}
-		m->runs[m->nruns].k = o->ntris;
-		m->runs[m->nruns++].name = keep_name(sc, ml->path, o->name,
-		    o->line);
-	}
-	if (m->line == 0) {
-		/* the f line of each triangle: 32 bits, as RAYCALC_MAX_LINE
-		   bytes a line would take 256 GB to pass them */
-		if (o->line > (long)UINT32_MAX)
-			return cli_fail(err, n, "a face beyond line %lu",
-			    (unsigned long)UINT32_MAX);
-		if (o->ntris > m->caplines) {
-			m->caplines = m->caplines ? 2 * m->caplines : 1024;
-			m->lines = grow(m->lines, (size_t)m->caplines *
-			    sizeof *m->lines, "%s:%ld: reading the scene (%d "
-			    "primitives so far)", ml->path, o->line, sc->n);
-		}
-		m->lines[o->ntris - 1] = (uint32_t)o->line;
-	}
+	    ml->path, o->line) != 0)
+		return mesh_failed(ml);
+	if ((m->nruns == 0 || strcmp(o->name, sc->names +
+	    m->runs[m->nruns - 1].name) != 0) && new_run(ml, o) != 0)
+		return -1;
+	if (m->line == 0)
+		return keep_f_line(ml, o, err, n);
 	return 0;
 }
 
@@ -701,24 +818,163 @@ max_vertices(const struct scene *sc)
 }
 
 /*
- * Read the OBJ file path into triangles of the scene.  scene_line is
- * the scene's mesh line (0 when the OBJ is the scene), where the
- * messages about the mesh as a whole point; typed its file= as typed
- * (NULL for an OBJ scene), prefix its name= (or NULL).  base holds the
- * command line's ray words, whose dimension must be 3.
+ * A mesh's checks before its file is read (the method, the ray's and
+ * the scene's dimension), then its file opened: the descriptor, or -1.
+ * at is ":LINE" of the scene's mesh line, or "" for an OBJ scene.
  */
-static void
+static int
+mesh_open(struct scene *sc, const char *path, const char *typed,
+    const char *at, const struct input *base, int method)
+{
+	char list[128];
+	int fd;
+
+	if (!method_ok(RC_PRIM_TRIANGLE, method)) {
+		list_methods(list, sizeof list, RC_PRIM_TRIANGLE);
+		return sc_fail(sc, "%s%s: --method=%s: unknown method for "
+		    "triangle, which a mesh is made of (%s)", sc->file, at,
+		    rc_method_name(method), list);
+	}
+	if (base->pv[0].word && base->pv[0].dim != 3)
+		return sc_fail(sc, "%s%s: a mesh is 3D, but %.80s has %d "
+		    "components", sc->file, at, base->pv[0].word,
+		    base->pv[0].dim);
+	if (sc->dim && sc->dim != 3)
+		return sc_fail(sc, "%s%s: a 3D mesh in a %dD scene (every "
+		    "primitive has the dimension of the first)", sc->file, at,
+		    sc->dim);
+	sc->dim = 3;
+	if ((fd = sc->io.open(sc->io.arg, path)) >= 0)
+		return fd;
+	if (typed && strcmp(typed, path) != 0)
+		return sc_fail(sc, "%s%s: file=%.80s: %s: %s", sc->file, at,
+		    typed, path, strerror(errno));
+	if (typed)
+		return sc_fail(sc, "%s%s: file=%s: %s", sc->file, at, path,
+		    strerror(errno));
+	return sc_fail(sc, "%s: %s", path, strerror(errno));
+}
+
+/* The scene's next mesh, from the OBJ file path, before its file is
+   read; NULL when out of memory. */
+static struct mesh *
+mesh_add(struct scene *sc, const char *path, const char *prefix,
+    long scene_line)
+{
+	struct mesh *m;
+
+	if ((m = sc_grow(sc, sc->meshes, (size_t)(sc->nmeshes + 1) *
+	    sizeof *sc->meshes, "%s: the list of meshes", path)) == NULL)
+		return NULL;
+	sc->meshes = m;
+	m = &sc->meshes[sc->nmeshes++];
+	memset(m, 0, sizeof *m);
+	m->prefix = -1;
+	if ((m->file = sc_grow(sc, NULL, strlen(path) + 1, "%s: its name",
+	    path)) == NULL)
+		return NULL;
+	strcpy(m->file, path);
+	m->line = scene_line;
+	m->first = sc->n;
+	m->psofar = sc->np;
+	if (prefix && (m->prefix = keep_name(sc, sc->file, prefix,
+	    scene_line)) < 0)
+		return NULL;
+	return m;
+}
+
+/* The OBJ file's lines from fd into o (and the scene's triangles,
+   mesh_tri): 0, or -1. */
+static int
+read_obj(struct meshload *ml, struct obj *o, int fd, size_t max)
+{
+	struct scene *sc = ml->sc;
+	struct line_reader rd;
+	const char *path = ml->path;
+	char err[512], *line;
+	size_t len;
+	long lineno = 0;
+	int st, r = 0;
+
+	if (reader_open(&rd, fd, max) != 0)
+		return sc_fail(sc, "%s: out of memory for the line buffer", path);
+	while (r == 0 && (st = reader_next(&rd, &line, &len)) != 0) {
+		lineno++;
+		if (st < 0)
+			r = sc_fail(sc, "%s:%ld: line longer than %zu bytes "
+			    "(RAYCALC_MAX_LINE sets the limit)", path, lineno,
+			    max);
+		else if (memchr(line, '\0', len))
+			r = sc_fail(sc, "%s:%ld: a NUL byte (not a text file?)",
+			    path, lineno);
+		else if (obj_line(o, line, len, lineno, err, sizeof err) != 0)
+			r = ml->failed ? -1 : sc_fail(sc, "%s:%ld: %s", path,
+			    o->line, err);
+	}
+	if (r == 0 && rd.err)
+		r = sc_fail(sc, "%s: %s", path, strerror(rd.err));
+	if (r == 0 && obj_end(o, err, sizeof err) != 0)
+		r = ml->failed ? -1 : sc_fail(sc, "%s:%ld: %s", path, o->line,
+		    err);
+	reader_close(&rd);
+	return r;
+}
+
+/* What the mesh read into o leaves the scene: its counts, its
+   vertices (stored once: the triangles' items point into them), room
+   for its triangles' names. */
+static int
+mesh_store(struct scene *sc, struct mesh *m, struct obj *o,
+    const char *prefix, size_t max, const char *path)
+{
+	double (*v)[3];
+	char *nb;
+	size_t len;
+
+	m->vertices = o->nv;
+	m->faces = o->nfaces;
+	m->triangles = o->ntris;
+	memcpy(m->ignored, o->ignored, sizeof m->ignored);
+	if (sc->v == NULL) {
+		sc->v = o->v;
+		o->v = NULL;
+	} else if (o->nv > 0) {
+		if ((v = sc_grow(sc, sc->v, (size_t)(sc->nv + o->nv) *
+		    sizeof *sc->v, "%s: the vertices of %d meshes", path,
+		    sc->nmeshes)) == NULL)
+			return -1;
+		sc->v = v;
+		memcpy(sc->v + sc->nv, o->v, (size_t)o->nv * sizeof *sc->v);
+	}
+	sc->nv += o->nv;
+	/* a name: [PREFIX.][NAME]#K, NAME as long as a statement */
+	len = (prefix ? strlen(prefix) : 0) + 2 * max + 32;
+	if (len > sc->capnamebuf) {
+		if ((nb = sc_grow(sc, sc->namebuf, len, "%s: the names of the "
+		    "triangles", path)) == NULL)
+			return -1;
+		sc->namebuf = nb;
+		sc->capnamebuf = len;
+	}
+	return 0;
+}
+
+/*
+ * Read the OBJ file path into triangles of the scene: 0, or -1.
+ * scene_line is the scene's mesh line (0 when the OBJ is the scene),
+ * where the messages about the mesh as a whole point; typed its file=
+ * as typed (NULL for an OBJ scene), prefix its name= (or NULL).  base
+ * holds the command line's ray words, whose dimension must be 3.
+ */
+static int
 load_mesh(struct scene *sc, const char *path, const char *typed,
     const char *prefix, long scene_line, const struct input *base,
     int method)
 {
-	struct line_reader rd;
 	struct meshload ml;
-	struct mesh *m;
 	struct obj o;
-	char err[512], at[64], list[128], *line;
-	size_t len, max = line_max();
-	long lineno = 0;
+	char at[64];
+	size_t max = sc_line_max(sc);
 	int fd, st;
 
 	assert(sc != NULL && path != NULL && base != NULL);
@@ -726,134 +982,83 @@ load_mesh(struct scene *sc, const char *path, const char *typed,
 	at[0] = '\0';
 	if (scene_line)
 		snprintf(at, sizeof at, ":%ld", scene_line);
-	if (!method_ok(RC_PRIM_TRIANGLE, method)) {
-		list_methods(list, sizeof list, RC_PRIM_TRIANGLE);
-		die("%s%s: --method=%s: unknown method for triangle, which a "
-		    "mesh is made of (%s)", sc->file, at, rc_method_name(method),
-		    list);
-	}
-	if (base->pv[0].word && base->pv[0].dim != 3)
-		die("%s%s: a mesh is 3D, but %.80s has %d components", sc->file,
-		    at, base->pv[0].word, base->pv[0].dim);
-	if (sc->dim && sc->dim != 3)
-		die("%s%s: a 3D mesh in a %dD scene (every primitive has the "
-		    "dimension of the first)", sc->file, at, sc->dim);
-	sc->dim = 3;
-	if ((fd = open(path, O_RDONLY)) < 0) {
-		if (typed && strcmp(typed, path) != 0)
-			die("%s%s: file=%.80s: %s: %s", sc->file, at, typed, path,
-			    strerror(errno));
-		if (typed)
-			die("%s%s: file=%s: %s", sc->file, at, path,
-			    strerror(errno));
-		die("%s: %s", path, strerror(errno));
-	}
-	sc->meshes = grow(sc->meshes, (size_t)(sc->nmeshes + 1) *
-	    sizeof *sc->meshes, "%s: the list of meshes", path);
-	m = &sc->meshes[sc->nmeshes++];
-	memset(m, 0, sizeof *m);
-	m->file = grow(NULL, strlen(path) + 1, "%s: its name", path);
-	strcpy(m->file, path);
-	m->line = scene_line;
-	m->first = sc->n;
-	m->psofar = sc->np;
-	m->prefix = prefix ? keep_name(sc, sc->file, prefix, scene_line) : -1;
+	if ((fd = mesh_open(sc, path, typed, at, base, method)) < 0)
+		return -1;
 	ml.sc = sc;
-	ml.m = m;
 	ml.path = path;
 	ml.vbase = sc->nv;
-	if (reader_open(&rd, fd, max) != 0 ||
-	    obj_init(&o, max_vertices(sc), max, mesh_tri, &ml) != 0)
-		die("%s: out of memory for the line buffer", path);
-	while ((st = reader_next(&rd, &line, &len)) != 0) {
-		lineno++;
-		if (st < 0)
-			die("%s:%ld: line longer than %zu bytes (RAYCALC_MAX_LINE "
-			    "sets the limit)", path, lineno, max);
-		if (memchr(line, '\0', len))
-			die("%s:%ld: a NUL byte (not a text file?)", path, lineno);
-		if (obj_line(&o, line, len, lineno, err, sizeof err) != 0)
-			die("%s:%ld: %s", path, o.line, err);
+	ml.failed = 0;
+	if ((ml.m = mesh_add(sc, path, prefix, scene_line)) == NULL) {
+		close(fd);
+		return -1;
 	}
-	if (rd.err)
-		die("%s: %s", path, strerror(rd.err));
-	if (obj_end(&o, err, sizeof err) != 0)
-		die("%s:%ld: %s", path, o.line, err);
-	reader_close(&rd);
+	if (obj_init(&o, max_vertices(sc), max, mesh_tri, &ml) != 0) {
+		close(fd);
+		return sc_fail(sc, "%s: out of memory for the line buffer",
+		    path);
+	}
+	st = read_obj(&ml, &o, fd, max);
 	close(fd);
-
-	m->vertices = o.nv;
-	m->faces = o.nfaces;
-	m->triangles = o.ntris;
-	memcpy(m->ignored, o.ignored, sizeof m->ignored);
-	/* the vertices, stored once: the triangles' items point into them */
-	if (sc->v == NULL) {
-		sc->v = o.v;
-		o.v = NULL;
-	} else if (o.nv > 0) {
-		sc->v = grow(sc->v, (size_t)(sc->nv + o.nv) * sizeof *sc->v,
-		    "%s: the vertices of %d meshes", path, sc->nmeshes);
-		memcpy(sc->v + sc->nv, o.v, (size_t)o.nv * sizeof *sc->v);
-	}
-	sc->nv += o.nv;
-	/* a name: [PREFIX.][NAME]#K, NAME as long as a statement */
-	len = (prefix ? strlen(prefix) : 0) + 2 * max + 32;
-	if (len > sc->capnamebuf) {
-		sc->namebuf = grow(sc->namebuf, len, "%s: the names of the "
-		    "triangles", path);
-		sc->capnamebuf = len;
-	}
+	if (st == 0)
+		st = mesh_store(sc, ml.m, &o, prefix, max, path);
 	obj_free(&o);
+	return st;
 }
 
 /*
  * A scene's line "mesh file=PATH [name=WORD]": the OBJ file PATH, which
  * when relative is relative to the scene file's directory (to the
- * working directory for a scene on standard input).
+ * working directory for a scene on standard input).  0, or -1.
  */
-static void
+static int
 mesh_line(struct scene *sc, char **w, int n, long lineno,
     const struct input *base, int method)
 {
 	const char *file = NULL, *name = NULL, *slash;
 	char err[512], *path;
 	size_t dir;
-	int k;
+	int k, st;
 
 	for (k = 1; k < n; k++) {
 		if (strncmp(w[k], "name=", 5) == 0) {
 			if (name_word(w[k], &name, err, sizeof err) != 0)
-				die("%s:%ld: %s", sc->file, lineno, err);
+				return sc_fail(sc, "%s:%ld: %s", sc->file,
+				    lineno, err);
 		} else if (strncmp(w[k], "file=", 5) == 0) {
 			if (file)
-				die("%s:%ld: %.80s: file given twice", sc->file,
-				    lineno, w[k]);
+				return sc_fail(sc, "%s:%ld: %.80s: file given "
+				    "twice", sc->file, lineno, w[k]);
 			if (w[k][5] == '\0')
-				die("%s:%ld: file=: the path is empty", sc->file,
-				    lineno);
+				return sc_fail(sc, "%s:%ld: file=: the path is "
+				    "empty", sc->file, lineno);
 			file = w[k] + 5;
 		} else if (ray_word_is(w[k]))
-			die("%s:%ld: %.80s: the ray is given on the command line, "
-			    "not in the scene", sc->file, lineno, w[k]);
+			return sc_fail(sc, "%s:%ld: %.80s: the ray is given on "
+			    "the command line, not in the scene", sc->file,
+			    lineno, w[k]);
 		else
-			die("%s:%ld: %.80s: unknown word for mesh (file, name)",
-			    sc->file, lineno, w[k]);
+			return sc_fail(sc, "%s:%ld: %.80s: unknown word for mesh "
+			    "(file, name)", sc->file, lineno, w[k]);
 	}
 	if (file == NULL)
-		die("%s:%ld: mesh: missing file=PATH", sc->file, lineno);
+		return sc_fail(sc, "%s:%ld: mesh: missing file=PATH", sc->file,
+		    lineno);
 	slash = strrchr(sc->file, '/');
 	dir = file[0] == '/' || sc->file == stdin_name || slash == NULL ? 0 :
 	    (size_t)(slash - sc->file) + 1;
-	path = grow(NULL, dir + strlen(file) + 1, "%s:%ld: the mesh's path",
-	    sc->file, lineno);
+	if ((path = sc_grow(sc, NULL, dir + strlen(file) + 1, "%s:%ld: the "
+	    "mesh's path", sc->file, lineno)) == NULL)
+		return -1;
 	memcpy(path, sc->file, dir);
 	strcpy(path + dir, file);
-	load_mesh(sc, path, file, name, lineno, base, method);
+	st = load_mesh(sc, path, file, name, lineno, base, method);
 	free(path);
+	return st;
 }
 
-/* One line of the scene (not blank), checked, into a new primitive. */
-static void
+/* One line of the scene (not blank), checked, into a new primitive:
+   0, or -1. */
+static int
 load_line(struct scene *sc, char **w, int n, long lineno,
     const struct input *base, int method)
 {
@@ -864,80 +1069,89 @@ load_line(struct scene *sc, char **w, int n, long lineno,
 	rc_result res;
 	const char *name = NULL;
 	char err[512], list[128];
+	long at = -1;
 	int k, prim;
 
-	if (strcmp(w[0], "mesh") == 0) {
-		mesh_line(sc, w, n, lineno, base, method);
-		return;
-	}
+	if (strcmp(w[0], "mesh") == 0)
+		return mesh_line(sc, w, n, lineno, base, method);
 	if ((prim = prim_find(w[0], 1, err, sizeof err)) < 0)
-		die("%s:%ld: %s", sc->file, lineno, err);
+		return sc_fail(sc, "%s:%ld: %s", sc->file, lineno, err);
 	if (!method_ok(prim, method)) {
 		list_methods(list, sizeof list, prim);
-		die("%s:%ld: --method=%s: unknown method for %s (%s)", sc->file,
-		    lineno, rc_method_name(method), prims[prim]->name, list);
+		return sc_fail(sc, "%s:%ld: --method=%s: unknown method for %s "
+		    "(%s)", sc->file, lineno, rc_method_name(method),
+		    prims[prim]->name, list);
 	}
 	in = *base;
 	for (k = 1; k < n; k++) {
 		if (strncmp(w[k], "name=", 5) == 0) {
 			if (name_word(w[k], &name, err, sizeof err) != 0)
-				die("%s:%ld: %s", sc->file, lineno, err);
+				return sc_fail(sc, "%s:%ld: %s", sc->file,
+				    lineno, err);
 			continue;
 		}
 		if (ray_word_is(w[k]))
-			die("%s:%ld: %.80s: the ray is given on the command line, "
-			    "not in the scene", sc->file, lineno, w[k]);
+			return sc_fail(sc, "%s:%ld: %.80s: the ray is given on "
+			    "the command line, not in the scene", sc->file,
+			    lineno, w[k]);
 		if (parse_arg(prim, w + k, n - k, &in, 1, err, sizeof err) != 0)
-			die("%s:%ld: %s", sc->file, lineno, err);
+			return sc_fail(sc, "%s:%ld: %s", sc->file, lineno, err);
 	}
 	stand_in_ray(prim, &in, sc->dim);
 	if (exercise_build(prim, &in, &ex, err, sizeof err) != 0)
-		die("%s:%ld: %s", sc->file, lineno, err);
+		return sc_fail(sc, "%s:%ld: %s", sc->file, lineno, err);
 	if (sc->dim && ex.dim != sc->dim)
-		die("%s:%ld: a %dD %s in a %dD scene (every primitive has the "
-		    "dimension of the first)", sc->file, lineno, ex.dim,
-		    prims[prim]->name, sc->dim);
+		return sc_fail(sc, "%s:%ld: a %dD %s in a %dD scene (every "
+		    "primitive has the dimension of the first)", sc->file,
+		    lineno, ex.dim, prims[prim]->name, sc->dim);
 	sc->dim = ex.dim;
 	/* the kernel's own checks, once, on a probe ray (a degenerate
 	   triangle is refused here, not at every ray) */
 	if (prims[prim]->degenerate && prims[prim]->kernel(&probe, &ex.g,
 	    RC_NEED_HIT, RC_METHOD_STABLE, &res) == RC_EDEGENERATE)
-		die("%s:%ld: %.80s: %s", sc->file, lineno,
+		return sc_fail(sc, "%s:%ld: %.80s: %s", sc->file, lineno,
 		    in.pv[param_index(prim, prims[prim]->degenerate_param)].word,
 		    prims[prim]->degenerate);
-	sp = new_prim(sc, lineno);
+	if ((sp = new_prim(sc, lineno)) == NULL)
+		return -1;
 	memset(sp, 0, sizeof *sp);
 	sp->prim = prim;
 	sp->line = lineno;
-	sp->name = name ? keep_name(sc, sc->file, name, lineno) : -1;
+	sp->name = -1;
+	if (name && (at = keep_name(sc, sc->file, name, lineno)) < 0)
+		return -1;
+	sp->name = at;
 	sp->g = ex.g;
 	sp->bounded = prim_bounds(sp, ex.dim, sp->lo, sp->hi, 1);
-	place_prim(sc, sc->np - 1, sc->n - 1, lineno);
+	return place_prim(sc, sc->np - 1, sc->n - 1, lineno);
 }
 
 /*
- * Read and check every line of the scene from fd.  base holds the
- * command line's o and d at layer 0 (either may be missing in batch
+ * Read and check every line of the scene from fd: 0, or -1.  base holds
+ * the command line's o and d at layer 0 (either may be missing in batch
  * mode); each line's words go on top at layer 1.
  */
-static void
-load(struct scene *sc, int fd, const struct input *base, int method)
+static int
+load_scene(struct scene *sc, int fd, const struct input *base, int method)
 {
 	struct line_reader rd;
 	char err[512], *w[MAX_WORDS];
 	long lineno = 0;
-	int n;
+	int n, r = 0;
 
-	if (reader_open(&rd, fd, line_max()) != 0)
-		die("%s: out of memory for the line buffer", sc->file);
-	while (batch_next(&rd, &lineno, w, &n, err, sizeof err)) {
+	if (reader_open(&rd, fd, sc_line_max(sc)) != 0)
+		return sc_fail(sc, "%s: out of memory for the line buffer",
+		    sc->file);
+	while (r == 0 && batch_next(&rd, &lineno, w, &n, err, sizeof err)) {
 		if (n < 0)
-			die("%s:%ld: %s", sc->file, lineno, err);
-		load_line(sc, w, n, lineno, base, method);
+			r = sc_fail(sc, "%s:%ld: %s", sc->file, lineno, err);
+		else
+			r = load_line(sc, w, n, lineno, base, method);
 	}
-	if (rd.err)
-		die("%s: %s", sc->file, strerror(rd.err));
+	if (r == 0 && rd.err)
+		r = sc_fail(sc, "%s: %s", sc->file, strerror(rd.err));
 	reader_close(&rd);
+	return r;
 }
 
 /* ------------------------------------------------------------------ */
@@ -1350,9 +1564,9 @@ build(const struct bstate *bs, int k, int first, int count, int depth,
  * that each pair of children (1 and 2, 3 and 4, ...) is one cache line.
  * A scene line's primitive among the items gets each item a float box
  * in leaf order (fbox), which a leaf tests before the exact box, when
- * the boxes fit floats.
+ * the boxes fit floats.  0, or -1 when out of memory.
  */
-static void
+static int
 build_bvh(struct scene *sc)
 {
 	static const char what[] = "%s: the hierarchy of %d primitives";
@@ -1366,8 +1580,9 @@ build_bvh(struct scene *sc)
 	for (i = 0; i < sc->nb && !any; i++)
 		any = sc->items[i].v[0] == ITEM_PRIM;
 	if (any) {
-		bs.dbox = grow(NULL, (size_t)sc->nb * sizeof *bs.dbox, what,
-		    sc->file, sc->n);
+		if ((bs.dbox = sc_grow(sc, NULL, (size_t)sc->nb *
+		    sizeof *bs.dbox, what, sc->file, sc->n)) == NULL)
+			return -1;
 		for (i = 0; i < sc->nb; i++) {
 			const struct item *it = &sc->items[i];
 			const struct sprim *sp = &sc->p[it->v[1]];
@@ -1382,25 +1597,33 @@ build_bvh(struct scene *sc)
 	}
 	/* 2 nb + 1 nodes, and one before node 0, a multiple of 64 bytes */
 	size = ((size_t)(2 * sc->nb + 2) * sizeof *sc->nodes + 63) / 64 * 64;
-	if ((sc->nodemem = aligned_alloc(64, size)) == NULL)
-		die("%s: the hierarchy of %d primitives: out of memory",
-		    sc->file, sc->n);
+	if ((sc->nodemem = aligned_alloc(64, size)) == NULL) {
+		free(bs.dbox);
+		return sc_fail(sc, "%s: the hierarchy of %d primitives: out of "
+		    "memory", sc->file, sc->n);
+	}
 	sc->nodes = sc->nodemem + 1;
 	sc->nnodes = 1;
 	fits = float_fits(&bs);
-	if (!fits)
-		sc->nbox = grow(NULL, (size_t)(2 * sc->nb + 1) *
-		    sizeof *sc->nbox, what, sc->file, sc->n);
+	if (!fits && (sc->nbox = sc_grow(sc, NULL, (size_t)(2 * sc->nb + 1) *
+	    sizeof *sc->nbox, what, sc->file, sc->n)) == NULL) {
+		free(bs.dbox);
+		return -1;
+	}
 	if (sc->nb > 0)
 		build(&bs, 0, 0, sc->nb, 0, lo, hi);
 	if (any && fits) {
-		sc->fbox = grow(NULL, (size_t)sc->nb * sizeof *sc->fbox, what,
-		    sc->file, sc->n);
+		if ((sc->fbox = sc_grow(sc, NULL, (size_t)sc->nb *
+		    sizeof *sc->fbox, what, sc->file, sc->n)) == NULL) {
+			free(bs.dbox);
+			return -1;
+		}
 		for (i = 0; i < sc->nb; i++)
 			to_float_box(sc->fbox[i], sc->fbox[i] + 3, bs.dbox[i],
 			    bs.dbox[i] + 3);
 	}
 	free(bs.dbox);
+	return 0;
 }
 
 /*
@@ -1584,10 +1807,14 @@ struct ctx {
 	enum query q;
 	unsigned need;
 	struct answer *an;
+	char *err;		/* a kernel's failure (failed set), and the */
+	size_t nerr;		/* room for it */
+	int failed;
 };
 
 /* Test primitive id, kind prim, geometry g, items[k] (-1: unbounded);
-   returns 1 when --any may stop. */
+   returns 1 when --any may stop, or when the kernel failed (cx->failed,
+   the message in cx->err: every query stops there). */
 static int
 test_prim(struct ctx *cx, int id, int k, int prim, const rc_geom *g)
 {
@@ -1601,8 +1828,10 @@ test_prim(struct ctx *cx, int id, int k, int prim, const rc_geom *g)
 	st = prims[prim]->kernel(cx->ray, g, cx->need, cx->method, &res);
 	if (st != RC_OK) {
 		who_of(cx->sc, id, &w);
-		die("%s:%ld: %s: %s", cx->sc->file, w.line, prims[prim]->name,
-		    rc_strerror(st));
+		cli_fail(cx->err, cx->nerr, "%s:%ld: %s: %s", cx->sc->file,
+		    w.line, prims[prim]->name, rc_strerror(st));
+		cx->failed = 1;
+		return 1;
 	}
 	/* 1 + the number of intersections (--all) */
 	if (an->was_tested)
@@ -1794,11 +2023,12 @@ cmp_hit(const void *a, const void *b)
 
 /*
  * One query on ray: the answer in an, which is reset first (its buffers,
- * an->all and an->was_tested, are kept for the next ray).
+ * an->all and an->was_tested, are kept for the next ray).  0, or -1
+ * with the message in err[n] when a kernel failed.
  */
-static void
+static int
 run_query(const struct scene *sc, struct answer *an, enum query q,
-    const rc_ray *ray, int method)
+    const rc_ray *ray, int method, char *err, size_t n)
 {
 	struct ctx cx;
 	int i;
@@ -1813,7 +2043,12 @@ run_query(const struct scene *sc, struct answer *an, enum query q,
 	cx.an = an;
 	cx.need = q == Q_ANY ? RC_NEED_HIT : q == Q_ALL ?
 	    RC_NEED_T | RC_NEED_ALL | RC_NEED_POINT : RC_NEED_T;
+	cx.err = err;
+	cx.nerr = n;
+	cx.failed = 0;
 	query(&cx);
+	if (cx.failed)
+		return -1;
 	if (q == Q_ALL) {
 		qsort(an->all, (size_t)an->nall, sizeof *an->all, cmp_hit);
 		for (i = 0; i < an->nall; i++)
@@ -1822,6 +2057,7 @@ run_query(const struct scene *sc, struct answer *an, enum query q,
 				break;
 			}
 	}
+	return 0;
 }
 
 /* ------------------------------------------------------------------ */
@@ -2497,7 +2733,7 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 	struct input in;
 	rc_ray ray;
 	const char *name;
-	char err[512], *w[MAX_WORDS];
+	char err[512], msg[MSG_SIZE], *w[MAX_WORDS];
 	long lineno = 0;
 	int k, n, bad = 0;
 
@@ -2524,7 +2760,9 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 			bad = 1;
 			continue;
 		}
-		run_query(sc, &an, q, &ray, op->method);
+		if (run_query(sc, &an, q, &ray, op->method, msg,
+		    sizeof msg) != 0)
+			die("%s", msg);
 #ifdef RAYCALC_SCENE_STATS
 		an.st_rays++;
 		an.st_tested += an.tested;
@@ -2559,6 +2797,366 @@ scene_batch(const struct scene *sc, enum query q, const struct input *cmd,
 }
 
 /* ------------------------------------------------------------------ */
+/* The reader's interface (scene.h) */
+
+static int
+sys_open(void *arg, const char *path)
+{
+	(void)arg;
+	return open(path, O_RDONLY);
+}
+
+static size_t
+env_line_max(void *arg)
+{
+	(void)arg;
+	return line_max();
+}
+
+struct scene *
+scene_new(int max, const struct scene_io *io)
+{
+	struct scene *sc;
+
+	assert(max >= 1 && max <= MAX_PRIMS_LIMIT);
+	if ((sc = calloc(1, sizeof *sc)) == NULL)
+		return NULL;
+	sc->max = max;
+	sc->io.open = io && io->open ? io->open : sys_open;
+	sc->io.line_max = io && io->line_max ? io->line_max : env_line_max;
+	sc->io.arg = io ? io->arg : NULL;
+	return sc;
+}
+
+void
+scene_free(struct scene *sc)
+{
+	int i;
+
+	if (sc == NULL)
+		return;
+	free(sc->p);
+	free(sc->names);
+	free(sc->v);
+	free(sc->items);
+	free(sc->fbox);
+	free(sc->nodemem);
+	free(sc->nbox);
+	free(sc->unb);
+	for (i = 0; i < sc->nmeshes; i++) {
+		free(sc->meshes[i].file);
+		free(sc->meshes[i].runs);
+		free(sc->meshes[i].lines);
+	}
+	free(sc->meshes);
+	free(sc->namebuf);
+	free(sc->pos);
+	free(sc);
+}
+
+int
+scene_read(struct scene *sc, const char *file, const struct input *base,
+    int method)
+{
+	int fd, st;
+
+	assert(sc->file == NULL && sc->n == 0);
+	sc->file = strcmp(file, "-") == 0 ? stdin_name : file;
+	if (sc->file == stdin_name)
+		st = load_scene(sc, 0, base, method);
+	else if (is_obj(file))
+		st = load_mesh(sc, file, NULL, NULL, 0, base, method);
+	else if ((fd = sc->io.open(sc->io.arg, file)) < 0)
+		return sc_fail(sc, "%s: %s", file, strerror(errno));
+	else {
+		st = load_scene(sc, fd, base, method);
+		close(fd);
+	}
+	return st != 0 ? st : build_bvh(sc);
+}
+
+const char *
+scene_error(const struct scene *sc)
+{
+	return sc->err;
+}
+
+int
+scene_size(const struct scene *sc)
+{
+	return sc->n;
+}
+
+int
+scene_dim(const struct scene *sc)
+{
+	return sc->dim;
+}
+
+/* sc->pos, for what looks at every primitive (a report, scene_prim):
+   0, or -1 when out of memory. */
+static int
+index_items(struct scene *sc)
+{
+	int i;
+
+	if (sc->pos)
+		return 0;
+	if ((sc->pos = sc_grow(sc, NULL, (size_t)sc->n * sizeof *sc->pos,
+	    "%s: the report of %d primitives", sc->file, sc->n)) == NULL)
+		return -1;
+	for (i = 0; i < sc->n; i++)
+		sc->pos[i] = -1;
+	for (i = 0; i < sc->nb; i++)
+		sc->pos[sc->items[i].id] = i;
+	return 0;
+}
+
+int
+scene_prim(struct scene *sc, int i, int *prim, rc_geom *g, long *line,
+    const char **name)
+{
+	struct sprim tmp;
+	const struct sprim *sp;
+	struct who w;
+
+	assert(i >= 0 && i < sc->n);
+	if (sc->nmeshes > 0 && index_items(sc) != 0)
+		return -1;
+	sp = prim_get(sc, i, -1, &tmp);
+	*prim = sp->prim;
+	*g = sp->g;
+	who_of(sc, i, &w);
+	*line = w.line;
+	*name = w.name;
+	return 0;
+}
+
+int
+scene_trace(struct scene *sc, const rc_ray *ray, int method,
+    enum scene_query q, struct scene_answer *a)
+{
+	struct answer an;
+	int st;
+
+	memset(&an, 0, sizeof an);
+	st = run_query(sc, &an, q == SCENE_ANY ? Q_ANY : q == SCENE_ALL ?
+	    Q_ALL : Q_NEAREST, ray, method, sc->err, sizeof sc->err);
+	a->hit = an.hit;
+	a->prim = q == SCENE_ALL || !an.hit ? -1 : an.best;
+	a->t = an.best_t;
+	a->tested = an.tested;
+	a->nall = an.nall;
+	free(an.all);
+	return st;
+}
+
+/* Does the float box [flo, fhi] hold the box b (lo then hi)? */
+static int
+holds(const float *flo, const float *fhi, const double *b)
+{
+	int j;
+
+	for (j = 0; j < 3; j++)
+		if (!(flo[j] <= b[j] && b[3 + j] <= fhi[j]))
+			return 0;
+	return 1;
+}
+
+/* Item k's padded box, lo then hi, as the tree was built over it. */
+static void
+check_box(const struct scene *sc, int k, double *b)
+{
+	const struct item *it = &sc->items[k];
+	const struct sprim *sp;
+
+	if (it->v[0] != ITEM_PRIM) {
+		tri_box(sc, it, b);
+		return;
+	}
+	sp = &sc->p[it->v[1]];
+	memcpy(b, sp->lo, sizeof sp->lo);
+	memcpy(b + 3, sp->hi, sizeof sp->hi);
+}
+
+/* scene_check's of the items and the unbounded list: every primitive
+   once, where locate finds it; seen is sc->n bytes of zeros. */
+static const char *
+check_items(const struct scene *sc, unsigned char *seen)
+{
+	const struct item *it;
+	long tris = 0;
+	int i, pi, j;
+
+	for (i = 0; i < sc->nmeshes; i++)
+		tris += sc->meshes[i].triangles;
+	if (sc->nb + sc->nu != sc->n || sc->np + tris != sc->n)
+		return "the counts of primitives disagree";
+	for (i = 0; i < sc->nb; i++) {
+		it = &sc->items[i];
+		if (it->id >= (uint32_t)sc->n || seen[it->id]++)
+			return "an item's number is out of range or repeated";
+		if ((locate(sc, (int)it->id, &pi) == NULL) !=
+		    (it->v[0] == ITEM_PRIM))
+			return "an item is not where locate finds it";
+		if (it->v[0] == ITEM_PRIM && (it->v[1] != (uint32_t)pi ||
+		    !sc->p[pi].bounded))
+			return "a scene line's item is not its primitive";
+		for (j = 0; j < 3 && it->v[0] != ITEM_PRIM; j++)
+			if (it->v[j] >= (uint64_t)sc->nv)
+				return "a triangle's vertex is out of range";
+		if (sc->fbox) {
+			double b[6];
+
+			check_box(sc, i, b);
+			if (!holds(sc->fbox[i], sc->fbox[i] + 3, b))
+				return "an item's float box does not hold it";
+		}
+	}
+	for (i = 0; i < sc->nu; i++)
+		if (sc->unb[i].id < 0 || sc->unb[i].id >= sc->n ||
+		    seen[sc->unb[i].id]++ || locate(sc, sc->unb[i].id, &pi) ||
+		    pi != sc->unb[i].pi || sc->p[pi].bounded)
+			return "an unbounded primitive is not once in its list";
+	return NULL;
+}
+
+/* Does the double box o (lo then hi) hold the box b? */
+static int
+dholds(const double *o, const double *b)
+{
+	int j;
+
+	for (j = 0; j < 3; j++)
+		if (!(o[j] <= b[j] && b[3 + j] <= o[3 + j]))
+			return 0;
+	return 1;
+}
+
+/* Does node k's box hold the box b: its float box, and its double box
+   where the nodes keep one? */
+static int
+node_holds(const struct scene *sc, int k, const double *b)
+{
+	return holds(sc->nodes[k].lo, sc->nodes[k].hi, b) &&
+	    (sc->nbox == NULL || dholds(sc->nbox[k], b));
+}
+
+/* Node k's box, lo then hi: its double box, or its float box widened. */
+static void
+node_dbox(const struct scene *sc, int k, double *b)
+{
+	int j;
+
+	for (j = 0; j < 3; j++) {
+		b[j] = sc->nbox ? sc->nbox[k][j] : sc->nodes[k].lo[j];
+		b[3 + j] = sc->nbox ? sc->nbox[k][3 + j] : sc->nodes[k].hi[j];
+	}
+}
+
+/*
+ * scene_check's of the tree, walked as query walks it (the left child
+ * first): the leaves in leaf order, at most LEAF_SIZE items each and
+ * together all of them, a path no longer than STACK_MAX allows, each
+ * pair of children at an odd index (one cache line, build_bvh), each
+ * box holding its children's or its items' (the float box, and the
+ * double one where kept).
+ */
+static const char *
+check_tree(const struct scene *sc)
+{
+	struct { int node, depth; } stack[STACK_MAX];
+	const struct node *nd;
+	double b[6];
+	int sp = 0, next = 0, k, d, i;
+
+	if (sc->nb == 0)
+		return NULL;
+	if (sc->nnodes < 1 || sc->nnodes > 2 * sc->nb - 1)
+		return "more nodes than a tree of its leaves has";
+	stack[sp].node = 0;
+	stack[sp++].depth = 1;
+	while (sp > 0) {
+		k = stack[--sp].node;
+		d = stack[sp].depth;
+		nd = &sc->nodes[k];
+		if (d > DEPTH_MAX + 32)
+			return "a path of the tree is too long";
+		if (nd->count > 0) {
+			if (nd->first != next || nd->count > LEAF_SIZE ||
+			    nd->first + nd->count > sc->nb)
+				return "a leaf is out of leaf order or too large";
+			next += nd->count;
+			for (i = nd->first; i < nd->first + nd->count; i++) {
+				check_box(sc, i, b);
+				if (!node_holds(sc, k, b))
+					return "a leaf's box does not hold an item";
+			}
+			continue;
+		}
+		/* children after their parent: no cycle */
+		if (nd->first % 2 != 1 || nd->first <= k ||
+		    nd->first + 1 >= sc->nnodes || sp + 2 > STACK_MAX)
+			return "an inner node's children are misplaced";
+		for (i = 1; i >= 0; i--) {
+			node_dbox(sc, nd->first + i, b);
+			if (!node_holds(sc, k, b))
+				return "a node's box does not hold a child's";
+			stack[sp].node = nd->first + i;
+			stack[sp++].depth = d + 1;
+		}
+	}
+	return next == sc->nb ? NULL : "the leaves do not hold every item";
+}
+
+/* scene_check's of the names: each one's offset inside sc->names and
+   its NUL there; a mesh's runs in order from its first triangle. */
+static const char *
+check_names(const struct scene *sc)
+{
+	const struct mesh *m;
+	int i;
+	long r;
+
+#define NAME_IN(off) ((off) >= 0 && (size_t)(off) < sc->nnames && \
+	memchr(sc->names + (off), '\0', sc->nnames - (size_t)(off)) != NULL)
+	for (i = 0; i < sc->np; i++)
+		if (sc->p[i].name != -1 && !NAME_IN(sc->p[i].name))
+			return "a primitive's name is outside the names";
+	for (i = 0; i < sc->nmeshes; i++) {
+		m = &sc->meshes[i];
+		if (m->prefix != -1 && !NAME_IN(m->prefix))
+			return "a mesh's name is outside the names";
+		if (m->triangles > 0 && (m->nruns == 0 || m->runs[0].k != 1))
+			return "a mesh's names do not start at its first triangle";
+		for (r = 0; r < m->nruns; r++)
+			if (!NAME_IN(m->runs[r].name) || (r > 0 &&
+			    m->runs[r].k <= m->runs[r - 1].k) ||
+			    m->runs[r].k > m->triangles)
+				return "a mesh's names are out of order or outside";
+	}
+#undef NAME_IN
+	return NULL;
+}
+
+const char *
+scene_check(const struct scene *sc)
+{
+	unsigned char *seen;
+	const char *why;
+
+	if ((seen = calloc((size_t)sc->n + 1, 1)) == NULL)
+		return "out of memory for the check";
+	why = check_items(sc, seen);
+	free(seen);
+	if (why == NULL)
+		why = check_tree(sc);
+	if (why == NULL)
+		why = check_names(sc);
+	return why;
+}
+
+/* ------------------------------------------------------------------ */
 
 static const char scene_usage[] =
     "usage: raycalc [OPTION]... scene FILE o=X,Y,Z d=X,Y,Z [tmin=T] [tmax=T]\n"
@@ -2587,14 +3185,14 @@ static const char scene_usage[] =
 int
 scene_main(int argc, char **argv)
 {
-	struct scene sc;
+	struct scene *sc;
 	struct answer an;
 	struct opts op;
 	struct input base, rin;
 	enum query q = Q_NEAREST;
 	const char *file = NULL, *method_word = NULL;
 	char err[512];
-	int i, fd, st, seen_scene = 0, nopt_end = 0, ascii_opt = 0, any = 0,
+	int i, st, seen_scene = 0, nopt_end = 0, ascii_opt = 0, any = 0,
 	    all = 0, batch = 0, explain = 0;
 	rc_ray ray;
 
@@ -2677,72 +3275,42 @@ scene_main(int argc, char **argv)
 	   tables put other parameters where the sphere has tmin, tmax */
 	base.pv[0] = rin.pv[0];
 	base.pv[1] = rin.pv[1];
-	memset(&sc, 0, sizeof sc);
-	sc.file = strcmp(file, "-") == 0 ? stdin_name : file;
-	sc.max = (int)env_limit("RAYCALC_MAX_PRIMS", MAX_PRIMS_DEFAULT, 1,
-	    MAX_PRIMS_LIMIT);
-	if (strcmp(file, "-") != 0 && is_obj(file))
-		load_mesh(&sc, file, NULL, NULL, 0, &base, op.method);
-	else {
-		if (strcmp(file, "-") == 0)
-			fd = 0;
-		else if ((fd = open(file, O_RDONLY)) < 0)
-			die("%s: %s", file, strerror(errno));
-		load(&sc, fd, &base, op.method);
-		if (fd != 0)
-			close(fd);
-	}
-	build_bvh(&sc);
+	if ((sc = scene_new((int)env_limit("RAYCALC_MAX_PRIMS",
+	    MAX_PRIMS_DEFAULT, 1, MAX_PRIMS_LIMIT), NULL)) == NULL)
+		die("%s: out of memory", file);
+	if (scene_read(sc, file, &base, op.method) != 0)
+		die("%s", sc->err);
 
 	if (batch) {
 		/* brief or JSON Lines: no symbols */
 		out_init(1, op.digits);
-		st = scene_batch(&sc, q, &rin, &op);
+		st = scene_batch(sc, q, &rin, &op);
 	} else {
 		memset(&an, 0, sizeof an);
-		an.was_tested = grow(NULL, (size_t)sc.n, "%s: the report of "
-		    "%d primitives", sc.file, sc.n);
-		memset(an.was_tested, 0, (size_t)sc.n);
-		run_query(&sc, &an, q, &ray, op.method);
+		an.was_tested = grow(NULL, (size_t)sc->n, "%s: the report of "
+		    "%d primitives", sc->file, sc->n);
+		memset(an.was_tested, 0, (size_t)sc->n);
+		if (run_query(sc, &an, q, &ray, op.method, sc->err,
+		    sizeof sc->err) != 0)
+			die("%s", sc->err);
 		/* the text and JSON reports look at every primitive: a
 		   mesh's triangle by its item (prim_get) */
-		if (!op.brief && sc.nmeshes > 0) {
-			sc.pos = grow(NULL, (size_t)sc.n * sizeof *sc.pos,
-			    "%s: the report of %d primitives", sc.file, sc.n);
-			for (i = 0; i < sc.n; i++)
-				sc.pos[i] = -1;
-			for (i = 0; i < sc.nb; i++)
-				sc.pos[sc.items[i].id] = i;
-		}
+		if (!op.brief && sc->nmeshes > 0 && index_items(sc) != 0)
+			die("%s", sc->err);
 		out_init(ascii_opt || !locale_is_utf8(), op.digits);
 		op.ascii = ascii_opt;
 		out_set_dim(ray.dim);
 		if (op.json)
-			show_scene_json(&sc, &an, q, &ray, op.method, explain);
+			show_scene_json(sc, &an, q, &ray, op.method, explain);
 		else if (op.brief)
-			show_scene_brief(&sc, &an, q, &ray, op.method);
+			show_scene_brief(sc, &an, q, &ray, op.method);
 		else
-			show_scene_text(&sc, &an, q, &ray, &op, explain);
+			show_scene_text(sc, &an, q, &ray, &op, explain);
 		st = an.hit ? 0 : 1;
 		free(an.all);
 		free(an.was_tested);
 	}
-	free(sc.p);
-	free(sc.names);
-	free(sc.v);
-	free(sc.items);
-	free(sc.fbox);
-	free(sc.nodemem);
-	free(sc.nbox);
-	free(sc.unb);
-	for (i = 0; i < sc.nmeshes; i++) {
-		free(sc.meshes[i].file);
-		free(sc.meshes[i].runs);
-		free(sc.meshes[i].lines);
-	}
-	free(sc.meshes);
-	free(sc.namebuf);
-	free(sc.pos);
+	scene_free(sc);
 	if (out_finish() != 0) {
 		fprintf(stderr, "raycalc: write error: %s\n", strerror(errno));
 		return 2;
