@@ -410,7 +410,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
-FUZZ_TARGETS = num args line batch verdict obj exact
+FUZZ_TARGETS = num args line batch verdict obj scene exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c cli/jw.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/quad.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c \
@@ -465,6 +465,13 @@ $(FB)/fuzz_obj: tests/fuzz/fuzz_obj.c cli/obj.c cli/obj.h cli/num.c \
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_obj.c cli/obj.c \
 		cli/num.c cli/numfmt.c $(LDLIBS)
 
+# The scene reader and its tree (scene.c through scene.h), which reads
+# its files through the fuzzer (tests/fuzz/fuzz_scene.c): no file opened.
+$(FB)/fuzz_scene: tests/fuzz/fuzz_scene.c cli/scene.c cli/batch.c \
+    $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH) $(FB)/libfma.a
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_scene.c cli/scene.c \
+		cli/batch.c $(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
+
 # The verdicts against the exact oracle of the sweep (tests/xv.c, xvgen.c).
 $(FB)/fuzz_verdict: tests/fuzz/fuzz_verdict.c $(XVSRC) $(XVH) $(LIBSRC) \
     $(LIBH) $(FB)/libfma.a
@@ -485,7 +492,8 @@ fuzz:
 		exit 2; \
 	fi
 	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line \
-	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj $(FB)/fuzz_exact
+	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj $(FB)/fuzz_scene \
+	    $(FB)/fuzz_exact
 	@fail=0; \
 	for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/regress/$$t/*; \
