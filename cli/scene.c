@@ -2050,7 +2050,11 @@ run_query(const struct scene *sc, struct answer *an, enum query q,
 	if (cx.failed)
 		return -1;
 	if (q == Q_ALL) {
-		qsort(an->all, (size_t)an->nall, sizeof *an->all, cmp_hit);
+		/* not qsort(NULL, 0, ...): its array must not be NULL even
+		   then (C11 7.1.4), and a line that meets nothing has none */
+		if (an->nall > 1)
+			qsort(an->all, (size_t)an->nall, sizeof *an->all,
+			    cmp_hit);
 		for (i = 0; i < an->nall; i++)
 			if (an->all[i].h.front) {
 				an->hit = 1;

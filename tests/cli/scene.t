@@ -175,6 +175,21 @@ $ raycalc -q --all scene tests/scenes/cyl.scene o=-5,0,1 d=1,0,0
 > 17 12 0 1 pole
 ? 0
 
+# A line that meets nothing (fuzz_scene): along x at y = z = 50 every
+# sphere and box lies below (z <= 11), the triangle is at z = 3, and the
+# plane z = 20 is parallel to it (d.n = 0, o.n = 50 != 20).  No
+# intersection at all, so the sort of none: once qsort(NULL, 0, ...),
+# undefined behaviour (UBSan under make check and the fuzzer).
+test scene-3.7 --all on a line that meets nothing: nothing, status 1
+$ raycalc -q --all scene tests/scenes/basic.scene o=50,50,50 d=1,0,0
+? 1
+
+test scene-3.8 --all --json on a line that meets nothing
+$ raycalc --json --all scene tests/scenes/basic.scene o=50,50,50 d=1,0,0
+~ {"query":"all","hit":false,
+~ "hits":[],
+? 1
+
 # --- 4. standard input ------------------------------------------------------
 
 # r=2: b=-10 c'=25-4=21 disc=16, t=(10-4)/2=3, p=(0,0,-2).
