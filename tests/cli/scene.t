@@ -334,6 +334,20 @@ $ awk 'BEGIN { for (i = 0; i < 200; i++) printf "sphere c=%.17g,0,0 r=1e299\n", 
 > 9e299 9e299 0 0 1
 ? 0
 
+# A method other than the default in a scene (raycalc(1) SCENES).  The
+# line from (1e10,1e10,1e10) along -(1,1,1) passes through the origin:
+# its distance to c = (0,0,5) is sqrt(|c|^2 - (c.u)^2) = sqrt(25 - 25/3)
+# = 4.08 > r = 1, so the ray misses the sphere, and its z = x stays
+# outside the sphere's box z in [4,6] while x, y are in [-1,1]: it misses
+# the box too.  The textbook quadratic's discriminant is -188 exactly
+# (b^2 = (6e10 - 10)^2 against 4ac' = 12 ((1e10)^2 + (1e10)^2 + (1e10 -
+# 5)^2 - 1)) but b^2 ~ 3.6e21 rounds by ~1e6 in double, so the textbook
+# kernel alone may call it a hit; the tree tests the box first, and the
+# scene's answer is the true one (fuzz_scene found the difference).
+test scene-6.6 --method=textbook: a hit off the primitive is culled with its box
+$ printf 'sphere c=0,0,5 r=1\n' | raycalc -q --method=textbook scene - o=1e10,1e10,1e10 d=-1,-1,-1
+? 1
+
 test scene-5.17 a NUL byte in a scene
 $ printf 'sphere\n\0sphere\n' | raycalc scene - o=0,0,-5 d=0,0,1
 ! raycalc: (standard input):2: a NUL byte (not a text file?)
