@@ -401,7 +401,8 @@ valgrind: all $(TESTS)
 
 # make fuzz: libFuzzer targets (tests/fuzz/fuzz_*.c), each run for
 # FUZZ_SECONDS from its seed corpus (tests/fuzz/corpus/TARGET; what the
-# fuzzer adds goes to $(FB)/corpus-TARGET), after replaying the saved
+# fuzzer adds goes to $(FB)/corpus-TARGET), with the dictionary
+# tests/fuzz/TARGET.dict where there is one, after replaying the saved
 # crashes of tests/fuzz/regress/TARGET.  Needs clang; crashes are written
 # to $(FB)/crash-*.  Exit status 1 if any target failed, 2 without clang.
 FUZZCC = clang
@@ -510,7 +511,9 @@ fuzz:
 		mkdir -p $(FB)/corpus-$$t; \
 		echo "# fuzz_$$t: $(FUZZ_SECONDS) s"; \
 		case $$t in batch) maxlen=300000 ;; *) maxlen=4096 ;; esac; \
-		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) -max_len=$$maxlen \
+		dict=; if [ -f tests/fuzz/$$t.dict ]; then \
+			dict=-dict=tests/fuzz/$$t.dict; fi; \
+		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) $$dict -max_len=$$maxlen \
 		    -max_total_time=$(FUZZ_SECONDS) \
 		    -artifact_prefix=$(FB)/ $(FB)/corpus-$$t tests/fuzz/corpus/$$t \
 		    >$(FB)/fuzz-$$t.log 2>&1; then \
