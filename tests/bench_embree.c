@@ -13,7 +13,11 @@
  * ray near a silhouette may be a hit for one and a miss for the other.
  *
  * stdout: "t line" (%.9g) or "miss" per ray; stderr, one line: the CPU
- * seconds of reading, building and tracing, each and in all.
+ * seconds of reading, building and tracing, each and in all, and the
+ * microseconds a ray of the tracing.  The answers are kept and printed
+ * after the rays, so that the tracing's clock holds Embree's work alone
+ * (raycalc's time a ray also reads the ray's line and writes its
+ * answer: a constant, of a few tenths of a microsecond).
  */
 #define _POSIX_C_SOURCE 200809L	/* clock_gettime under -std=c11 */
 #include <math.h>
@@ -41,13 +45,17 @@ fail(const char *what)
 	exit(2);
 }
 
+/* One function in the order of what is timed (read, build, trace, then
+   the answers printed), so that each clock reading sits between two
+   phases in plain sight. */
 int
 main(int argc, char **argv)
 {
 	struct sprim *p;
 	struct sray *r;
 	size_t np, nr, ns = 0, nt = 0, i, k, is = 0, it = 0;
-	size_t *line_s, *line_t;
+	size_t *line_s, *line_t, *ans;
+	float *tans;
 	double t0, t1, t2, t3;
 	RTCDevice dev;
 	RTCScene sc;
@@ -69,7 +77,9 @@ main(int argc, char **argv)
 	}
 	line_s = malloc((ns + 1) * sizeof *line_s);
 	line_t = malloc((nt + 1) * sizeof *line_t);
-	if (line_s == NULL || line_t == NULL)
+	ans = malloc((nr + 1) * sizeof *ans);
+	tans = malloc((nr + 1) * sizeof *tans);
+	if (line_s == NULL || line_t == NULL || ans == NULL || tans == NULL)
 		fail("out of memory");
 	/* one thread: the comparison is per core */
 	if ((dev = rtcNewDevice("threads=1")) == NULL)
@@ -134,17 +144,21 @@ main(int argc, char **argv)
 		rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
 		rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
 		rtcIntersect1(sc, &ctx, &rh);
-		if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID)
-			puts("miss");
-		else
-			printf("%.9g %zu\n", rh.ray.tfar, rh.hit.geomID == ids ?
-			    line_s[rh.hit.primID] : rh.hit.geomID == idt ?
-			    line_t[rh.hit.primID] : 0);
+		tans[k] = rh.ray.tfar;
+		ans[k] = rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? 0 :
+		    rh.hit.geomID == ids ? line_s[rh.hit.primID] :
+		    rh.hit.geomID == idt ? line_t[rh.hit.primID] : 0;
 	}
 	t3 = cpu_s();
-	fprintf(stderr, "embree: read %.3f s, build %.3f s, trace %.3f s, "
-	    "total %.3f s (%zu primitives, %zu rays)\n", t1 - t0, t2 - t1,
-	    t3 - t2, t3 - t0, np, nr);
+	for (k = 0; k < nr; k++)
+		if (ans[k] == 0)
+			puts("miss");
+		else
+			printf("%.9g %zu\n", tans[k], ans[k]);
+	fprintf(stderr, "embree: read %.3f s, build %.3f s, trace %.3f s "
+	    "(%.3f us a ray), total %.3f s (%zu primitives, %zu rays)\n",
+	    t1 - t0, t2 - t1, t3 - t2, nr ? 1e6 * (t3 - t2) / (double)nr : 0,
+	    t3 - t0, np, nr);
 	if (gs)
 		rtcReleaseGeometry(gs);
 	if (gt)
@@ -153,6 +167,8 @@ main(int argc, char **argv)
 	rtcReleaseDevice(dev);
 	free(line_s);
 	free(line_t);
+	free(ans);
+	free(tans);
 	free(p);
 	free(r);
 	return 0;
