@@ -40,7 +40,7 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
-	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h cli/latex.h
+	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h cli/latex.h cli/scene.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o $(B)/cli/jw.o \
@@ -401,7 +401,8 @@ valgrind: all $(TESTS)
 
 # make fuzz: libFuzzer targets (tests/fuzz/fuzz_*.c), each run for
 # FUZZ_SECONDS from its seed corpus (tests/fuzz/corpus/TARGET; what the
-# fuzzer adds goes to $(FB)/corpus-TARGET), after replaying the saved
+# fuzzer adds goes to $(FB)/corpus-TARGET), with the dictionary
+# tests/fuzz/TARGET.dict where there is one, after replaying the saved
 # crashes of tests/fuzz/regress/TARGET.  Needs clang; crashes are written
 # to $(FB)/crash-*.  Exit status 1 if any target failed, 2 without clang.
 FUZZCC = clang
@@ -410,7 +411,7 @@ FUZZ_CFLAGS = -g -O1 -fsanitize=fuzzer,address,undefined \
 	-fno-sanitize-recover=undefined
 FUZZ_FLAGS = -timeout=10 -rss_limit_mb=2048 -print_final_stats=1
 FB = build-fuzz
-FUZZ_TARGETS = num args line batch verdict obj exact
+FUZZ_TARGETS = num args line batch verdict obj scene exact
 FUZZ_CLISRC = cli/parse.c cli/options.c cli/num.c cli/numfmt.c cli/out.c cli/jw.c \
 	cli/show.c cli/json.c cli/exact.c cli/prim.c cli/quad.c cli/bench.c cli/ref.c \
 	cli/diag.c cli/svg.c cli/big.c cli/obj.c cli/xround.c cli/typed.c \
@@ -465,6 +466,13 @@ $(FB)/fuzz_obj: tests/fuzz/fuzz_obj.c cli/obj.c cli/obj.h cli/num.c \
 	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_obj.c cli/obj.c \
 		cli/num.c cli/numfmt.c $(LDLIBS)
 
+# The scene reader and its tree (scene.c through scene.h), which reads
+# its files through the fuzzer (tests/fuzz/fuzz_scene.c): no file opened.
+$(FB)/fuzz_scene: tests/fuzz/fuzz_scene.c cli/scene.c cli/batch.c \
+    $(FUZZ_CLISRC) $(LIBSRC) $(CLIH) $(LIBH) $(FB)/libfma.a
+	$(FUZZCC) $(FUZZ_ALL_CFLAGS) -o $@ tests/fuzz/fuzz_scene.c cli/scene.c \
+		cli/batch.c $(FUZZ_CLISRC) $(LIBSRC) $(FUZZ_FMA) $(LDLIBS)
+
 # The verdicts against the exact oracle of the sweep (tests/xv.c, xvgen.c).
 $(FB)/fuzz_verdict: tests/fuzz/fuzz_verdict.c $(XVSRC) $(XVH) $(LIBSRC) \
     $(LIBH) $(FB)/libfma.a
@@ -485,7 +493,8 @@ fuzz:
 		exit 2; \
 	fi
 	@$(MAKE) FUZZCC=$(FUZZCC) $(FB)/fuzz_num $(FB)/fuzz_args $(FB)/fuzz_line \
-	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj $(FB)/fuzz_exact
+	    $(FB)/fuzz_batch $(FB)/fuzz_verdict $(FB)/fuzz_obj $(FB)/fuzz_scene \
+	    $(FB)/fuzz_exact
 	@fail=0; \
 	for t in $(FUZZ_TARGETS); do \
 		set -- tests/fuzz/regress/$$t/*; \
@@ -502,7 +511,9 @@ fuzz:
 		mkdir -p $(FB)/corpus-$$t; \
 		echo "# fuzz_$$t: $(FUZZ_SECONDS) s"; \
 		case $$t in batch) maxlen=300000 ;; *) maxlen=4096 ;; esac; \
-		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) -max_len=$$maxlen \
+		dict=; if [ -f tests/fuzz/$$t.dict ]; then \
+			dict=-dict=tests/fuzz/$$t.dict; fi; \
+		if $(FB)/fuzz_$$t $(FUZZ_FLAGS) $$dict -max_len=$$maxlen \
 		    -max_total_time=$(FUZZ_SECONDS) \
 		    -artifact_prefix=$(FB)/ $(FB)/corpus-$$t tests/fuzz/corpus/$$t \
 		    >$(FB)/fuzz-$$t.log 2>&1; then \
