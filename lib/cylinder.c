@@ -414,8 +414,8 @@ cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
 		for (j = 0; j < 3; j++)
 			h->point[j] = fma(e->t, d[j], o[j]);
 	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
-		double v[3], vw, len, sc;
-		int k;
+		double v[3], vw, len;
+		int k, s;
 
 		if (part != RC_PART_SURFACE) {
 			for (j = 0; j < 3; j++)
@@ -429,19 +429,32 @@ cyl_hit(rc_result *res, const double *o, const double *d, const double *c,
 		}
 		/*
 		 * (p - c) less its part along w, normalized.  Near DBL_MAX
-		 * the sum (o - c) + t d and the dot with w can overflow:
-		 * they are then formed at 2^-8 (the three terms of a sum of
-		 * magnitudes below 2^1016 stay finite), and v is brought to
-		 * [1, 2) by a power of two before it is squared, so that
-		 * neither huge nor tiny v overflows or underflows there.
+		 * the sum (o - c) + t d and the dot with w can overflow, and
+		 * t d itself can lie beyond the double range (the point is
+		 * then reported infinite, but its normal is still a unit
+		 * vector).  So every term is formed at 2^s, s from the
+		 * exponents (|t d_j| < 2^(e(t) + e(d_j)), rc__expo), so that
+		 * each is below 2^1016, where the three terms of a sum and of
+		 * the dot with the unit w stay finite.  What the scaling
+		 * pushes into the subnormals loses at most 2^-1075 against
+		 * a largest term above 2^1000, far below the rounding of the
+		 * sum.  v is then brought to [1, 2) by a power of two before
+		 * it is squared, so that neither huge nor tiny v overflows
+		 * or underflows there.
 		 */
-		sc = 1;
+		s = 0;
+		for (j = 0; j < 3; j++) {
+			int m = rc__expo(o[j]), mc = rc__expo(c[j]);
+			int mt = rc__expo(e->t) + rc__expo(d[j]);
+
+			m = mc > m ? mc : m;
+			m = mt > m ? mt : m;
+			if (1016 - m < s)
+				s = 1016 - m;
+		}
 		for (j = 0; j < 3; j++)
-			if (fabs(o[j]) > 0x1p1020 || fabs(c[j]) > 0x1p1020 ||
-			    fabs(e->t * d[j]) > 0x1p1020)
-				sc = 0x1p-8;
-		for (j = 0; j < 3; j++)
-			v[j] = (o[j] * sc - c[j] * sc) + e->t * (d[j] * sc);
+			v[j] = (rc__ldexp(o[j], s) - rc__ldexp(c[j], s)) + e->t *
+			    rc__ldexp(d[j], s);
 		vw = v[0] * wu[0] + v[1] * wu[1] + v[2] * wu[2];
 		for (j = 0; j < 3; j++)
 			v[j] -= vw * wu[j];

@@ -1029,6 +1029,17 @@ static const struct reg {
 	    0x0.0000000004p-1022, -0x1.02518ca020072p-76),
 	    R3(0x1.3d6de2c136d1dp+947, 0x1.b1f723f1ed92ep-611,
 	    -0x1.c49d294441771p-556), 3 } } },
+	/* found by fuzz_verdict: both hits' t d lie beyond the double
+	   range (t ~ 2^62, d ~ 2^969), so the points are infinite, and the
+	   normal, formed at a fixed 2^-8, came out NaN and 0.  The
+	   origin is inside (c' = |f_perp|^2 - r^2 < 0 in Python's
+	   fractions), so the two roots, -6.58e18 and 1.10e19, have
+	   opposite signs */
+	{ "cylinder-points-beyond-range", { RC_PRIM_CYLINDER,
+	    RAY(R3(0x1p+991, 0x1p+989, -0x1.cp+990),
+	    R3(0x1p+969, 0x1p+969, -0x1p+968), 3, 0, INFINITY),
+	    .u.cyl = { R3(0, 0, 0), R3(0x1.0000000000f22p+2, 0x1p+2, -0x1p+1),
+	    0x1.8p+991, 0, 0 } } },
 };
 
 /* what the brief says of each regression input, derived by hand */
@@ -1074,6 +1085,10 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 	case 18:	/* one hit of the line, |t| beyond DBL_MAX */
 		return k->kase == RC_CASE_INSIDE && k->nhits == 1 &&
 		    xv_hit_over(k, 0);
+	case 21:	/* two hits of the line, the first behind */
+		return k->kase == RC_CASE_TWO && k->nhits == 2 &&
+		    xv_hit_cmp(k, 0, 0) < 0 && xv_hit_cmp(k, 1, 0) > 0 &&
+		    k->verdict;
 	case 20:	/* the signs Python's fractions give */
 		return bk->sign[0] < 0 && bk->sign[1] < 0 && bk->sign[2] > 0 &&
 		    !bk->inside;
