@@ -138,8 +138,23 @@ xnum_arr(struct jout *J, const char *k, const xs *v, int n)
 static void
 xraw(struct jout *J, const xs *v)
 {
-	char *b = exact_strdup(v, XS_JSON);
+	char buf[1024], *b;
+	size_t n;
 
+	/*
+	 * exact_str's JSON style is digits, "+-*()/", "sqrt" and "?" only
+	 * (exact.h): nothing that JSON escapes, so the string goes out
+	 * quoted as it is, in one write, from the stack when it fits (the
+	 * usual case: a batch line prints a dozen of them).
+	 */
+	buf[0] = '"';
+	n = exact_str(buf + 1, sizeof buf - 2, v, XS_JSON);
+	if (n + 2 < sizeof buf) {
+		buf[n + 1] = '"';
+		jw_raw(&J->w, NULL, buf, n + 2);
+		return;
+	}
+	b = exact_strdup(v, XS_JSON);
 	jw_str(&J->w, NULL, b ? b : "?");
 	free(b);
 }
