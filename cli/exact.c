@@ -428,13 +428,24 @@ ssign(xs x, int *ok)
 	return c > 0 ? sa : sb;
 }
 
+/*
+ * x 2^e.  The exponent is mostly 0 (numbers of at most three limbs, or
+ * a numerator and a denominator of one length), and ldexpl is a libm
+ * call of tens of cycles even then: x itself, exactly as ldexpl gives.
+ */
+static long double
+scale2(long double x, long e)
+{
+	return e == 0 ? x : ldexpl(x, (int)e);
+}
+
 static long double
 qeval(xq x)
 {
 	long en, ed;
 	long double n = big_top_ld(&x.r->num, &en), d = big_top_ld(&x.r->den, &ed);
 
-	return ldexpl(n / d, (int)(en - ed));
+	return scale2(n / d, en - ed);
 }
 
 static long double
@@ -448,7 +459,7 @@ keval(const big *k)
 		m *= 2;
 		e--;
 	}
-	return ldexpl(sqrtl(m), (int)(e / 2));
+	return scale2(sqrtl(m), e / 2);
 }
 
 static long double

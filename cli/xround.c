@@ -229,13 +229,24 @@ cmp_abs_mid(const xs *v, int s, uint64_t lo, uint64_t hi, int *c)
 	return st ? -1 : 0;
 }
 
+/*
+ * x 2^e.  The exponent is mostly 0 (numbers of at most three limbs, or
+ * a numerator and a denominator of one length), and ldexpl is a libm
+ * call of tens of cycles even then: x itself, exactly as ldexpl gives.
+ */
+static long double
+scale2(long double x, long e)
+{
+	return e == 0 ? x : ldexpl(x, (int)e);
+}
+
 static long double
 guess_rat(const rat *q)
 {
 	long en, ed;
 	long double n = big_top_ld(&q->num, &en), d = big_top_ld(&q->den, &ed);
 
-	return ldexpl(n / d, (int)(en - ed));
+	return scale2(n / d, en - ed);
 }
 
 static double
@@ -250,7 +261,7 @@ guess(const xs *v)
 			k *= 2;
 			e--;
 		}
-		x += guess_rat(v->b.r) * ldexpl(sqrtl(k), (int)(e / 2));
+		x += guess_rat(v->b.r) * scale2(sqrtl(k), e / 2);
 	}
 	return (double)fabsl(x);
 }
@@ -412,7 +423,7 @@ round_filter(const xs *v, double *x)
 			k *= 2;
 			e--;
 		}
-		bk = guess_rat(v->b.r) * ldexpl(sqrtl(k), (int)(e / 2));
+		bk = guess_rat(v->b.r) * scale2(sqrtl(k), e / 2);
 	}
 	g = a + bk;
 	eps = 2 * ((2.5L * ep + 3 * u) * (fabsl(a) + fabsl(bk)) + u * fabsl(g));
