@@ -2196,6 +2196,45 @@ dec_scan(const char *s, size_t len, int *neg, size_t *from, size_t *to,
 }
 
 /*
+ * dec_value for at most 19 digits over 10^k (k >= 0), the numbers an
+ * exercise types: the digits in a word (< 10^19 < 2^64), and lowest
+ * terms as seal25 finds them, the 2s by a shift and the 5s by word
+ * divisions, before any limb is written.  The same value in the same
+ * one representation as the general path, at a fraction of its cost
+ * (a batch line reads six such numbers).  On BIG_ENOMEM r is 0/1.
+ */
+static int
+dec_small(rat *r, const char *s, size_t from, size_t to, int neg, long k)
+{
+	uint64_t m = 0;
+	long e2 = k, e5 = k;
+	size_t i;
+	int z;
+
+	for (i = from; i < to; i++)
+		if (s[i] != '.')
+			m = m * 10 + (uint64_t)(s[i] - '0');
+	assert(m != 0);		/* the last significant digit is not 0 */
+	z = ctz64(m);
+	if (z > e2)
+		z = (int)e2;
+	m >>= z;
+	e2 -= z;
+	while (e5 > 0 && m % 5 == 0) {
+		m /= 5;
+		e5--;
+	}
+	if (set_u64(&r->num, m, neg) || big_set_pow25(&r->den, e2, e5)) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	r->d25 = 1;
+	r->e2 = (int)e2;
+	r->e5 = (int)e5;
+	return BIG_OK;
+}
+
+/*
  * r = the decimal s[0..len-1] exactly.  The value is digits·10^e10: for
  * e10 < 0 the denominator is 10^-e10 = 2^k·5^k, and since the digits
  * end in a nonzero one they are not divisible by 10, so the common
@@ -2223,6 +2262,8 @@ dec_value(rat *r, const char *s, size_t len)
 	if (nd > BIG_DEC_DIGITS || e10 > BIG_DEC_EXP || e10 < -BIG_DEC_EXP)
 		return BIG_ERANGE;
 	k = (long)(e10 < 0 ? -e10 : e10);
+	if (nd <= 19 && e10 <= 0)
+		return dec_small(r, s, from, to, neg, k);
 	if (digits_to_big(&r->num, s, from, to) ||
 	    (e10 > 0 && mul_pow10(&r->num, k))) {
 		rat_set_zero(r);

@@ -83,11 +83,19 @@ check_rat(const char *id, const char *desc, const rat *got,
     const char *wnum, const char *wden)
 {
 	const char *n = dec(&got->num), *d = dec(&got->den);
+	big p;
+	int tag = 1;
 
-	snprintf(detail, sizeof detail, "got %.500s/%.400s want %.500s/%.400s",
-	    n, d, wnum, wden);
-	check_report(strcmp(n, wnum) == 0 && strcmp(d, wden) == 0, id, desc,
-	    detail);
+	/* a d25 tag must tell the truth: den = 2^e2 5^e5 */
+	big_init(&p);
+	if (got->d25)
+		tag = big_set_pow25(&p, got->e2, got->e5) == BIG_OK &&
+		    big_cmp(&p, &got->den) == 0;
+	big_free(&p);
+	snprintf(detail, sizeof detail, "got %.500s/%.400s%s want "
+	    "%.500s/%.400s", n, d, tag ? "" : " (a wrong d25 tag)", wnum, wden);
+	check_report(tag && strcmp(n, wnum) == 0 && strcmp(d, wden) == 0, id,
+	    desc, detail);
 }
 
 /* Bit-for-bit equality of doubles (so -0 is not 0). */
@@ -1080,6 +1088,17 @@ test_rat_dec(void)
 		{ "7.000000000000000000000000000000000001",
 		    "7000000000000000000000000000000000001",
 		    "1000000000000000000000000000000000000" },
+		/* up to 19 digits over 10^k, read in a word (dec_small);
+		   Python's Fraction(s) */
+		{ "9999999999999999999", "9999999999999999999", "1" },
+		{ "-0.9999999999999999999", "-9999999999999999999",
+		    "10000000000000000000" },
+		{ "-1234567890123456.768", "-154320986265432096", "125" },
+		{ "1.220703125e-7", "1", "8192000" },
+		{ "0.0000000000000000000000000000000000000390625", "1",
+		    "25600000000000000000000000000000000000" },
+		{ "8.589934592e-10", "16384", "19073486328125" },
+		{ "99999999999999999.99e-3", "9999999999999999999", "100000" },
 	};
 	static const char *syntax[] = {
 		"", ".", "+", "-", "e5", "1e", "1e+", "1.2.3", " 1", "1 ", "inf",
