@@ -898,79 +898,125 @@ out:
 	return st;
 }
 
-/*
- * The decimal digits of the magnitude q[0..n-1] (destroyed), written
- * backwards ending just before end; returns their count (1 for zero,
- * no leading zeros).  Nine digits a division pass by 10^9, each nine
- * written two at a time from a table of "00" to "99".
- */
-static size_t
-dec_digits(char *end, uint32_t *q, size_t n)
+/* The digits "00" to "99", for writing two at a time. */
+static const char two_digits[] =
+    "00010203040506070809101112131415161718192021222324252627282930"
+    "31323334353637383940414243444546474849505152535455565758596061"
+    "62636465666768697071727374757677787980818283848586878889909192"
+    "93949596979899";
+
+/* The nine digits of c < 10^9, zeros in front, ending before p. */
+static char *
+nine_digits(char *p, uint32_t c)
 {
-	static const char two[] =
-	    "00010203040506070809101112131415161718192021222324252627282930"
-	    "31323334353637383940414243444546474849505152535455565758596061"
-	    "62636465666768697071727374757677787980818283848586878889909192"
-	    "93949596979899";
-	char *p = end;
-	size_t i;
 	int k;
 
-	while (n > 0 && q[n - 1] == 0)
-		n--;
-	do {
-		uint64_t t = 0;
-		uint32_t c;
+	for (k = 0; k < 4; k++) {
+		p -= 2;
+		memcpy(p, two_digits + 2 * (c % 100), 2);
+		c /= 100;
+	}
+	*--p = (char)('0' + c);
+	return p;
+}
 
-		for (i = n; i-- > 0;) {
-			t = t << 32 | q[i];
-			q[i] = (uint32_t)(t / TEN9);
-			t %= TEN9;
-		}
-		while (n > 0 && q[n - 1] == 0)
-			n--;
-		c = (uint32_t)t;
-		for (k = 0; k < 4; k++) {
-			p -= 2;
-			memcpy(p, two + 2 * (c % 100), 2);
-			c /= 100;
-		}
-		*--p = (char)('0' + c);
-	} while (n > 0);
+/*
+ * 10^19, the largest power of ten in a 64-bit word, and its reciprocal
+ * for Moeller and Granlund's division of a two-word number by a
+ * one-word constant ("Improved division by invariant integers", IEEE
+ * Trans. Computers 60 (2011), algorithm 4): DEC_V = floor((2^128 - 1)
+ * / 10^19) - 2^64.  10^19 > 2^63 is normalized as the algorithm needs.
+ */
+#define DEC_D UINT64_C(10000000000000000000)
+#define DEC_V UINT64_C(0xd83c94fb6d2ac34a)
+
+/* (u1 2^64 + u0) / DEC_D for u1 < DEC_D: the quotient, *r the remainder;
+   two multiplications instead of a 128-bit division call. */
+static uint64_t
+div_dec(uint64_t u1, uint64_t u0, uint64_t *r)
+{
+	u128 q = (u128)DEC_V * u1 + ((u128)u1 << 64 | u0);
+	uint64_t q1 = (uint64_t)(q >> 64) + 1, q0 = (uint64_t)q, rr;
+
+	rr = u0 - q1 * DEC_D;
+	if (rr > q0) {
+		q1--;
+		rr += DEC_D;
+	}
+	if (rr >= DEC_D) {
+		q1++;
+		rr -= DEC_D;
+	}
+	*r = rr;
+	return q1;
+}
+
+/* Limbs of a converted on the stack by big_to_dec_buf, beyond them in
+   scratch from malloc. */
+#define DEC_STACK_LIMBS 64
+
+/*
+ * The decimal digits of the magnitude q[0..n-1] (32-bit limbs), written
+ * backwards ending just before end, which has room for 10 n + 20 chars
+ * before it (19 a pass, the last pass padded with zeros); returns their
+ * count (1 for zero, no leading zeros).  x is scratch of (n + 1)/2
+ * words, q read as 64-bit words there.  Nineteen digits a division pass
+ * by 10^19: a quarter of the word steps of passes by 10^9 over 32-bit
+ * limbs, each step two multiplications (div_dec).
+ */
+static size_t
+dec_digits(char *end, const uint32_t *q, size_t n, uint64_t *x)
+{
+	size_t i, m = (n + 1) / 2;
+	char *p = end;
+
+	for (i = 0; i < m; i++)
+		x[i] = (uint64_t)q[2 * i] | (2 * i + 1 < n ?
+		    (uint64_t)q[2 * i + 1] << 32 : 0);
+	while (m > 0 && x[m - 1] == 0)
+		m--;
+	do {
+		uint64_t rem = 0;
+
+		for (i = m; i-- > 0;)
+			x[i] = div_dec(rem, x[i], &rem);
+		while (m > 0 && x[m - 1] == 0)
+			m--;
+		/* 19 digits: two runs of nine, then one */
+		p = nine_digits(p, (uint32_t)(rem % 1000000000));
+		rem /= 1000000000;
+		p = nine_digits(p, (uint32_t)(rem % 1000000000));
+		*--p = (char)('0' + rem / 1000000000);
+	} while (m > 0);
 	while (*p == '0' && p + 1 < end)
 		p++;
 	return (size_t)(end - p);
 }
 
-/* Limbs of a copied to the stack for dec_digits, beyond them malloc. */
-#define DEC_STACK_LIMBS 64
-
 /*
  * The decimal of a ("-123", "0") into buf (size bytes, NUL-terminated,
  * cut short if it must); returns its whole length, as snprintf does, or
- * (size_t)-1 when a scratch copy of a's limbs could not be allocated.
+ * (size_t)-1 when scratch for a's limbs could not be allocated.
  */
 size_t
 big_to_dec_buf(char *buf, size_t size, const big *a)
 {
-	uint32_t stack[DEC_STACK_LIMBS], *q = stack;
-	/* 10 chars a limb: 2^32 < 10^10; 9 more for the last pass's pad */
-	char sdig[DEC_STACK_LIMBS * 10 + 10], *dig = sdig, *end;
+	uint64_t stack[DEC_STACK_LIMBS / 2], *x = stack;
+	/* 10 chars a limb (2^32 < 10^10), and 19 for the last pass's pad */
+	char sdig[DEC_STACK_LIMBS * 10 + 20], *dig = sdig, *end;
 	size_t len, neg = a->neg != 0, k;
 
 	if (a->n > DEC_STACK_LIMBS) {
-		q = xrealloc(NULL, a->n, sizeof *q);
-		dig = xrealloc(NULL, a->n * 10 + 10, 1);
-		if (q == NULL || dig == NULL) {
-			free(q);
+		x = xrealloc(NULL, (a->n + 1) / 2, sizeof *x);
+		dig = xrealloc(NULL, a->n * 10 + 20, 1);
+		if (x == NULL || dig == NULL) {
+			free(x);
 			free(dig);
 			return (size_t)-1;
 		}
 	}
-	if (a->n > 0)
-		memcpy(q, a->d, a->n * sizeof *q);
-	end = dig + (a->n > DEC_STACK_LIMBS ? a->n * 10 + 10 : sizeof sdig);
-	len = dec_digits(end, q, a->n);
+	end = dig + (a->n > DEC_STACK_LIMBS ? a->n * 10 + 20 : sizeof sdig);
+	len = dec_digits(end, a->d, a->n, x);
 	if (size > 0) {
 		k = neg < size - 1 ? neg : size - 1;
 		memcpy(buf, "-", k);
@@ -980,8 +1026,8 @@ big_to_dec_buf(char *buf, size_t size, const big *a)
 			memcpy(buf + k, end - len, len);
 		buf[k + len < size - 1 ? k + len : size - 1] = '\0';
 	}
-	if (q != stack) {
-		free(q);
+	if (x != stack) {
+		free(x);
 		free(dig);
 	}
 	return neg + len;

@@ -143,6 +143,84 @@ rand_big(big *r, int maxlimbs)
 	return st;
 }
 
+/*
+ * big_to_dec on decimals built by big_from_dec (Horner by 10^9, an
+ * independent path): every length to 700 digits, so every place of the
+ * 19-digit passes of dec_digits and both sides of its 64 limbs on the
+ * stack; digits that are all 9s, a 1 and zeros, a 1 at both ends, and
+ * pseudo-random; and the word boundaries 2^64 - 1, 2^64, 2^128 - 1,
+ * 10^19 - 1, 10^19, 10^38 (Python's str(2**64 - 1) and the like).
+ */
+static void
+test_dec_round_trip(void)
+{
+	static const struct {
+		int shift;	/* 2^shift - sub */
+		int sub;
+		const char *want;
+	} pw[] = {
+		{ 64, 1, "18446744073709551615" },
+		{ 64, 0, "18446744073709551616" },
+		{ 128, 1, "340282366920938463463374607431768211455" },
+		{ 63, 0, "9223372036854775808" },
+	};
+	big a, one;
+	char in[720], id[40], *s = NULL;
+	int len, kind, i, good, bad = 0;
+
+	big_init(&a);
+	big_init(&one);
+	for (len = 1; len <= 700; len++)
+		for (kind = 0; kind < 4; kind++) {
+			for (i = 0; i < len; i++)
+				in[i] = kind == 0 ? '9' : kind == 3 ?
+				    (char)('0' + (i == 0 ? 1 + rnd() % 9 :
+				    rnd() % 10)) : i == 0 || (kind == 2 &&
+				    i == len - 1) ? '1' : '0';
+			in[len] = '\0';
+			snprintf(id, sizeof id, "big-1.10.%d.%d", len, kind);
+			good = big_from_dec(&a, in, (size_t)len) == BIG_OK &&
+			    big_to_dec(&s, &a) == BIG_OK && strcmp(s, in) == 0;
+			snprintf(detail, sizeof detail, "%.300s", good ? "" :
+			    s ? s : "(none)");
+			/* only the failures are reported, one by one */
+			if (!good && ++bad <= 10)
+				check_report(0, id, "big_to_dec(big_from_dec(s)) "
+				    "= s", detail);
+			free(s);
+			s = NULL;
+		}
+	snprintf(detail, sizeof detail, "%d of them differ", bad);
+	check_report(bad == 0, "big-1.10", "big_to_dec(big_from_dec(s)) = s, "
+	    "2800 strings", detail);
+	for (i = 0; i < 4; i++) {
+		snprintf(id, sizeof id, "big-1.11.%d", i + 1);
+		good = big_set_i64(&one, 1) == BIG_OK &&
+		    big_shl(&a, &one, (size_t)pw[i].shift) == BIG_OK &&
+		    big_set_i64(&one, pw[i].sub) == BIG_OK &&
+		    big_sub(&a, &a, &one) == BIG_OK &&
+		    big_to_dec(&s, &a) == BIG_OK && strcmp(s, pw[i].want) == 0;
+		check_report(good, id, "big_to_dec(2^k - j)", pw[i].want);
+		free(s);
+		s = NULL;
+	}
+	for (i = 0; i < 3; i++) {
+		static const char *const tens[] = { "9999999999999999999",
+		    "10000000000000000000",
+		    "100000000000000000000000000000000000000" };
+
+		snprintf(id, sizeof id, "big-1.12.%d", i + 1);
+		good = big_from_dec(&a, tens[i], strlen(tens[i])) == BIG_OK &&
+		    big_neg(&a, &a) == BIG_OK && big_to_dec(&s, &a) == BIG_OK &&
+		    s[0] == '-' && strcmp(s + 1, tens[i]) == 0;
+		check_report(good, id, "big_to_dec(-(10^k - j))", tens[i]);
+		free(s);
+		s = NULL;
+	}
+	big_free(&a);
+	big_free(&one);
+}
+
 /* big_to_dec_buf: the same string as big_to_dec, cut short safely. */
 static void
 test_to_dec_buf(void)
@@ -1871,6 +1949,7 @@ main(void)
 {
 	test_basic();
 	test_to_dec_buf();
+	test_dec_round_trip();
 	test_divmod_alias();
 	test_known();
 #ifdef __SIZEOF_INT128__
