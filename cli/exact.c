@@ -1760,11 +1760,11 @@ struct sb {
 	int nomem;		/* a temporary could not be allocated */
 };
 
+/* s[0..k-1] appended, cut short at the buffer's end (its length still
+   counted, for a second pass with room). */
 static void
-put(struct sb *b, const char *s)
+put_n(struct sb *b, const char *s, size_t k)
 {
-	size_t k = strlen(s);
-
 	if (b->len + 1 < b->n) {
 		size_t room = b->n - b->len - 1;
 
@@ -1774,18 +1774,25 @@ put(struct sb *b, const char *s)
 	b->len += k;
 }
 
-/* |v| in decimal: on the stack up to 64 limbs (617 digits), the usual
-   case, else from malloc. */
+static void
+put(struct sb *b, const char *s)
+{
+	put_n(b, s, strlen(s));
+}
+
+/* |v| in decimal, converted in place (cut short as put_n cuts) up to
+   64 limbs (617 digits), the usual case, else from malloc. */
 static void
 put_abs(struct sb *b, const big *v)
 {
-	char buf[64 * 10 + 12], *s;
+	char *s;
 	big m = *v;		/* a view of |v|: only read */
 
 	m.neg = 0;
 	if (v->n <= 64) {
-		(void)big_to_dec_buf(buf, sizeof buf, &m);	/* no allocation */
-		put(b, buf);
+		/* no allocation below 64 limbs */
+		b->len += b->len + 1 < b->n ? big_to_dec_buf(b->s + b->len,
+		    b->n - b->len, &m) : big_to_dec_buf(NULL, 0, &m);
 		return;
 	}
 	if (big_to_dec(&s, &m)) {
@@ -1821,43 +1828,41 @@ put_rad(struct sb *b, const big *coef, const big *k, int style)
 }
 
 /*
- * The decimals of the denominators 2^e2 5^e5 (d25) written last, by
- * (e2, e5): the same few come back on every line of a batch (10^-34 for
- * the products of two 17-digit decimals), and a string is a pure
- * function of the pair.  A direct-mapped table of DCACHE strings of up
- * to DCACHE_LEN - 1 digits (10^126, the discriminant of 32-digit
- * inputs); longer ones are not kept.
+ * The decimal of a denominator 2^e2 5^e5 (d25) is that of 2^(e2-e5) or
+ * 5^(e5-e2) followed by min(e2, e5) zeros: 10^-34 for the products of
+ * two 17-digit decimals, 2^3 10^31 or 5^2 10^32 after a reduction.  The
+ * powers that fit a word (2^63, 5^27) are written once, on first use,
+ * and then copied with the zeros: no conversion at all for the
+ * denominators of a batch line, which are about half of its exact
+ * digits.  Others are converted.
  */
-#define DCACHE 64
-#define DCACHE_LEN 128
+#define ZEROS 64
 
 static void
 put_den(struct sb *b, const rat *q)
 {
-	static struct {
-		int e2, e5;
-		char s[DCACHE_LEN];	/* "" when empty */
-	} c[DCACHE];
-	size_t h;
+	static char pow2[64][24], pow5[28][24];	/* "" until first used */
+	static const char zeros[ZEROS + 1] = "0000000000000000000000000000000"
+	    "000000000000000000000000000000000";
+	char *s;
+	int j, z;
+	uint64_t p;
 
-	if (!q->d25) {
+	if (!q->d25 || (q->e2 >= q->e5 ? q->e2 - q->e5 > 63 :
+	    q->e5 - q->e2 > 27)) {
 		put_abs(b, &q->den);
 		return;
 	}
-	h = ((size_t)q->e2 * 31 + (size_t)q->e5) % DCACHE;
-	if (c[h].s[0] == '\0' || c[h].e2 != q->e2 || c[h].e5 != q->e5) {
-		if (q->den.n > 13 || big_to_dec_buf(c[h].s, sizeof c[h].s,
-		    &q->den) >= sizeof c[h].s) {
-			/* 13 limbs have up to 126 digits; the rest, or a
-			   string cut short, is not kept */
-			c[h].s[0] = '\0';
-			put_abs(b, &q->den);
-			return;
-		}
-		c[h].e2 = q->e2;
-		c[h].e5 = q->e5;
+	j = q->e2 >= q->e5 ? q->e2 - q->e5 : q->e5 - q->e2;
+	s = q->e2 >= q->e5 ? pow2[j] : pow5[j];
+	if (s[0] == '\0') {
+		for (p = 1, z = 0; z < j; z++)
+			p *= q->e2 >= q->e5 ? 2 : 5;
+		snprintf(s, sizeof pow2[0], "%llu", (unsigned long long)p);
 	}
-	put(b, c[h].s);
+	put(b, s);
+	for (z = q->e2 < q->e5 ? q->e2 : q->e5; z > 0; z -= ZEROS)
+		put_n(b, zeros, (size_t)(z < ZEROS ? z : ZEROS));
 }
 
 /* A rational: ["-"] n ["/" d] */
