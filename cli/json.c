@@ -133,29 +133,30 @@ xnum_arr(struct jout *J, const char *k, const xs *v, int n)
 	close_obj(J);
 }
 
-/* A string of the exact value (the value of the key just written, or
-   an array's element); "inf"/"-inf" for an infinite slab end. */
+/*
+ * "k": and the string of the exact value v (k NULL: an array's element,
+ * or the value of the key just written); "?" when out of memory.
+ * exact_str's JSON style is digits, "+-*()/", "sqrt" and "?" only
+ * (exact.h): nothing that JSON escapes, so the string goes out quoted
+ * as it is, with its separator and key, in one write from the stack when
+ * it fits (the usual case: a batch line prints a dozen of them).
+ */
 static void
-xraw(struct jout *J, const xs *v)
+xval(struct jout *J, const char *k, const xs *v)
 {
-	char buf[1024], *b;
-	size_t n;
+	char buf[JW_PREFIX_MAX + 1024], *b;
+	size_t p = jw_prefix(&J->w, k, buf), room = sizeof buf - p - 2, n;
 
-	/*
-	 * exact_str's JSON style is digits, "+-*()/", "sqrt" and "?" only
-	 * (exact.h): nothing that JSON escapes, so the string goes out
-	 * quoted as it is, in one write, from the stack when it fits (the
-	 * usual case: a batch line prints a dozen of them).
-	 */
-	buf[0] = '"';
-	n = exact_str(buf + 1, sizeof buf - 2, v, XS_JSON);
-	if (n + 2 < sizeof buf) {
-		buf[n + 1] = '"';
-		jw_raw(&J->w, NULL, buf, n + 2);
+	buf[p] = '"';
+	n = exact_str(buf + p + 1, room, v, XS_JSON);
+	if (n < room) {
+		buf[p + 1 + n] = '"';
+		out_raw(buf, p + n + 2);
 		return;
 	}
+	out_raw(buf, p);
 	b = exact_strdup(v, XS_JSON);
-	jw_str(&J->w, NULL, b ? b : "?");
+	out_jstr(b ? b : "?");
 	free(b);
 }
 
@@ -164,8 +165,7 @@ xstr(struct jout *J, const char *k, const xs *v)
 {
 	if (!exact_valid(v))
 		return;
-	key(J, k);
-	xraw(J, v);
+	xval(J, k, v);
 }
 
 static void
@@ -189,7 +189,7 @@ xarr(struct jout *J, const char *k, const xs *v, int n)
 			return;
 	open_arr(J, k);
 	for (i = 0; i < n; i++)
-		xraw(J, &v[i]);
+		xval(J, NULL, &v[i]);
 	close_obj(J);
 }
 

@@ -36,6 +36,55 @@ sep(struct jw *w)
 	w->any[w->depth - 1] = 1;
 }
 
+/*
+ * sep's bytes (at most 3) into b instead, their count returned, for
+ * jw_prefix: the same decisions as sep, which writes its own at once
+ * (the path of every other member, kept as it was).
+ */
+static size_t
+sep_buf(struct jw *w, char *b)
+{
+	size_t n = 0;
+
+	if (w->keyed) {
+		w->keyed = 0;
+		return 0;
+	}
+	if (w->depth == 0)
+		return 0;
+	if (w->any[w->depth - 1]) {
+		b[n++] = ',';
+		if (w->spaced && !w->brk)
+			b[n++] = ' ';
+	}
+	if (w->brk)
+		b[n++] = '\n';
+	w->brk = 0;
+	w->any[w->depth - 1] = 1;
+	return n;
+}
+
+/* jw_key's "key": (": " when spaced) into b, which has room for it
+   (JW_KEY_MAX + 4 bytes), for jw_prefix. */
+static size_t
+key_buf(const struct jw *w, const char *key, char *b)
+{
+	size_t n;
+
+	b[0] = '"';
+	for (n = 0; key[n]; n++) {
+		assert(n < JW_KEY_MAX);
+		assert(key[n] != '"' && key[n] != '\\' &&
+		    (unsigned char)key[n] >= 0x20 && (unsigned char)key[n] < 0x7f);
+		b[n + 1] = key[n];
+	}
+	b[++n] = '"';
+	b[++n] = ':';
+	if (w->spaced)
+		b[++n] = ' ';
+	return n + 1;
+}
+
 void
 jw_key(struct jw *w, const char *key)
 {
@@ -61,6 +110,23 @@ jw_key(struct jw *w, const char *key)
 		b[++n] = ' ';
 	out_raw(b, n + 1);
 	w->keyed = 1;
+}
+
+size_t
+jw_prefix(struct jw *w, const char *key, char *b)
+{
+	size_t n;
+
+	assert(w != NULL);
+	if (key == NULL) {
+		/* as member(): only an array takes a value without a key */
+		assert(w->keyed || w->depth == 0 ||
+		    w->open[w->depth - 1] == '[');
+		return sep_buf(w, b);
+	}
+	assert(!w->keyed && w->depth > 0 && w->open[w->depth - 1] == '{');
+	n = sep_buf(w, b);
+	return n + key_buf(w, key, b + n);
 }
 
 /* The key, or the separator of an array's element. */

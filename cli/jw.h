@@ -18,6 +18,9 @@
 #include <stddef.h>
 
 #define JW_DEPTH 16		/* objects and arrays open at once */
+#define JW_KEY_MAX 60		/* bytes of a key at most (as jw_key takes) */
+/* Bytes of jw_prefix at most: a separator, a key, its quotes, ": ". */
+#define JW_PREFIX_MAX (JW_KEY_MAX + 8)
 
 struct jw {
 	int depth;			/* open objects and arrays */
@@ -49,6 +52,13 @@ void	jw_null(struct jw *w, const char *key);
 /* A value already in JSON form (n bytes): a number formatted to the
    bench's digits, an exact value's string. */
 void	jw_raw(struct jw *w, const char *key, const char *v, size_t n);
+/*
+ * What jw_raw(w, key, v, n) writes before v, into b (JW_PREFIX_MAX
+ * bytes), its length returned, the state changed as if it had been
+ * written: the caller writes b and v in one out_raw, as the exact
+ * values' strings are (json.c).
+ */
+size_t	jw_prefix(struct jw *w, const char *key, char *b);
 /* Start the next member on a new line (the bench's document). */
 void	jw_break(struct jw *w);
 
