@@ -2292,15 +2292,15 @@ dec_small(rat *r, const char *s, size_t from, size_t to, int neg, long k)
 static int
 dec_value(rat *r, const char *s, size_t len)
 {
-	size_t from, to, nd, i;
+	size_t from, to, nd;
 	long long e10;
 	long k;
 	int neg, st;
 
 	if ((st = dec_scan(s, len, &neg, &from, &to, &e10)) != BIG_OK)
 		return st;
-	for (i = from, nd = 0; i < to; i++)
-		nd += s[i] != '.';
+	/* the span's digits: its length, less a point inside it */
+	nd = to - from - (memchr(s + from, '.', to - from) != NULL);
 	if (nd == 0) {
 		rat_set_zero(r);	/* zero, whatever its exponent */
 		return BIG_OK;

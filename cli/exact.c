@@ -462,17 +462,26 @@ keval(const big *k)
 	return scale2(sqrtl(m), e / 2);
 }
 
+/*
+ * x in long double; *scale (unless NULL) the magnitude of its terms,
+ * |a| + |b| sqrt(k), for the rounding allowance: from the same
+ * evaluations of the parts (a long double division each, and a square
+ * root), not from a second round of them.
+ */
+static long double
+seval_scale(xs x, long double *scale)
+{
+	long double a = qeval(x.a), bk = x.k ? qeval(x.b) * keval(x.k) : 0;
+
+	if (scale != NULL)
+		*scale = fabsl(a) + (x.k ? fabsl(bk) : 0);
+	return x.k ? a + bk : a;
+}
+
 static long double
 seval(xs x)
 {
-	return x.k ? qeval(x.a) + qeval(x.b) * keval(x.k) : qeval(x.a);
-}
-
-/* The magnitude of the terms, for the rounding allowance. */
-static long double
-sscale_of(xs x)
-{
-	return fabsl(qeval(x.a)) + (x.k ? fabsl(qeval(x.b)) * keval(x.k) : 0);
+	return seval_scale(x, NULL);
 }
 
 /* floor(sqrt(n)) for n < 2^127. */
@@ -1016,13 +1025,12 @@ spoint(const xs *o, const xs *d, xs t, xs *p, int n)
 static int
 check(struct exact *X, const char *name, const xs *v, double x, double err)
 {
-	long double e, tol;
+	long double e, tol, scale;
 
 	if (!SOK(*v) || cx->und)
 		return 0;
-	e = seval(*v);
-	tol = err + 32 * DBL_EPSILON * (fabsl(e) + sscale_of(*v) + fabs(x)) +
-	    DBL_MIN;
+	e = seval_scale(*v, &scale);
+	tol = err + 32 * DBL_EPSILON * (fabsl(e) + scale + fabs(x)) + DBL_MIN;
 	if (!isnan(x) && fabsl(e - (long double)x) <= tol)
 		return 0;
 	/* the first disagreement is the one said */
@@ -1727,8 +1735,10 @@ exact_compute(const struct exercise *ex, struct exact *X)
 	};
 
 	assert(ex != NULL && X != NULL);
-	snprintf(size, sizeof size, "the numbers outgrow the exact size "
-	    "limit of %d bits", EXACT_BITS);
+	/* the one reason with a number in it, written once */
+	if (size[0] == '\0')
+		snprintf(size, sizeof size, "the numbers outgrow the exact "
+		    "size limit of %d bits", EXACT_BITS);
 	exact_free(X);
 	memset(X, 0, sizeof *X);
 	cx = X;
