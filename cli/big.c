@@ -304,17 +304,45 @@ big_sub(big *r, const big *a, const big *b)
 	return addsub(r, a, b, b->n > 0 ? !b->neg : 0);
 }
 
+/* Limbs of an aliased product built on the stack (big_mul), beyond
+   them in fresh storage. */
+#define MUL_STACK 64
+
+/* d[0..na+nb-1] = a·b, schoolbook (d zeroed here). */
+static void
+mul_limbs(uint32_t *d, const uint32_t *a, size_t na, const uint32_t *b,
+    size_t nb)
+{
+	size_t i, j;
+
+	memset(d, 0, (na + nb) * sizeof *d);
+	for (i = 0; i < na; i++) {
+		uint64_t t = 0;
+
+		for (j = 0; j < nb; j++) {
+			t += (uint64_t)a[i] * b[j] + d[i + j];
+			d[i + j] = (uint32_t)t;
+			t >>= 32;
+		}
+		d[i + nb] = (uint32_t)t;
+	}
+}
+
 /*
- * r = a·b, schoolbook.  When r is a or b the product goes to fresh limbs
- * that r adopts; otherwise into r's own, grown if need be, so that a
- * result reused from one exercise to the next allocates nothing.
+ * r = a·b, schoolbook.  Into r's own limbs, grown if need be, so that a
+ * result reused from one exercise to the next allocates nothing.  When
+ * r is a or b the product is built apart first: on the stack up to
+ * MUL_STACK limbs (the squares of the exact engine's comparisons, every
+ * few operations), then copied, and grown into only after, so that a
+ * failed allocation leaves r as it was; beyond that in fresh limbs
+ * that r adopts.
  */
 int
 big_mul(big *r, const big *a, const big *b)
 {
-	uint32_t *d;
-	size_t i, j, n;
-	int alias = r == a || r == b;
+	uint32_t stack[MUL_STACK], *d;
+	size_t n;
+	int alias = r == a || r == b, neg = a->neg ^ b->neg;
 
 	if (a->n == 0 || b->n == 0) {
 		r->n = 0;
@@ -327,26 +355,22 @@ big_mul(big *r, const big *a, const big *b)
 	if (!alias) {
 		if (grow(r, n))
 			return BIG_ENOMEM;
-		d = r->d;
-	} else if ((d = xrealloc(NULL, n, sizeof *d)) == NULL)
-		return BIG_ENOMEM;
-	memset(d, 0, n * sizeof *d);
-	for (i = 0; i < a->n; i++) {
-		uint64_t t = 0;
-
-		for (j = 0; j < b->n; j++) {
-			t += (uint64_t)a->d[i] * b->d[j] + d[i + j];
-			d[i + j] = (uint32_t)t;
-			t >>= 32;
-		}
-		d[i + b->n] = (uint32_t)t;
+		mul_limbs(r->d, a->d, a->n, b->d, b->n);
+	} else if (n <= MUL_STACK) {
+		mul_limbs(stack, a->d, a->n, b->d, b->n);
+		if (grow(r, n))
+			return BIG_ENOMEM;
+		memcpy(r->d, stack, n * sizeof *d);
+	} else {
+		if ((d = xrealloc(NULL, n, sizeof *d)) == NULL)
+			return BIG_ENOMEM;
+		mul_limbs(d, a->d, a->n, b->d, b->n);
+		adopt(r, d, n, n, neg);
+		return BIG_OK;
 	}
-	if (!alias) {
-		r->n = n;
-		r->neg = a->neg ^ b->neg;
-		trim(r);
-	} else
-		adopt(r, d, n, n, a->neg ^ b->neg);
+	r->n = n;
+	r->neg = neg;
+	trim(r);
 	return BIG_OK;
 }
 

@@ -257,6 +257,49 @@ test_to_dec_buf(void)
 	big_free(&a);
 }
 
+/*
+ * big_mul onto its own operands (r = a·b with r a, r b, r a = b), in the
+ * stack buffer (up to 64 limbs of product) and in fresh limbs (above):
+ * the same as into a separate output, which is checked apart against
+ * divisions (a·b / b = a in test_identities).
+ */
+static void
+test_mul_alias(void)
+{
+	big a, b, p, s, x;
+	int i, good;
+	char id[32];
+
+	big_init(&a);
+	big_init(&b);
+	big_init(&p);
+	big_init(&s);
+	big_init(&x);
+	for (i = 0; i < 300; i++) {
+		snprintf(id, sizeof id, "big-2.8.%d", i + 1);
+		if (!ok(id, rand_big(&a, i % 3 == 0 ? 50 : 1 + i % 33)) ||
+		    !ok(id, rand_big(&b, i % 3 == 0 ? 40 : 1 + i % 31)))
+			continue;
+		good = big_mul(&p, &a, &b) == BIG_OK &&
+		    big_mul(&s, &a, &a) == BIG_OK &&
+		    big_copy(&x, &a) == BIG_OK &&
+		    big_mul(&x, &x, &b) == BIG_OK && big_cmp(&x, &p) == 0 &&
+		    big_copy(&x, &b) == BIG_OK &&
+		    big_mul(&x, &a, &x) == BIG_OK && big_cmp(&x, &p) == 0 &&
+		    big_copy(&x, &a) == BIG_OK &&
+		    big_mul(&x, &x, &x) == BIG_OK && big_cmp(&x, &s) == 0;
+		snprintf(detail, sizeof detail, "a %.300s b %.300s", dec(&a),
+		    dec(&b));
+		check_report(good, id, "big_mul(a, a, b), (b, a, b) and (a, a, "
+		    "a) = big_mul into another", detail);
+	}
+	big_free(&a);
+	big_free(&b);
+	big_free(&p);
+	big_free(&s);
+	big_free(&x);
+}
+
 /* big_divmod onto its own operands, in the stack buffers (small) and in
    fresh limbs (above 64 limbs): the same as into separate outputs. */
 static void
@@ -1950,6 +1993,7 @@ main(void)
 	test_basic();
 	test_to_dec_buf();
 	test_dec_round_trip();
+	test_mul_alias();
 	test_divmod_alias();
 	test_known();
 #ifdef __SIZEOF_INT128__
