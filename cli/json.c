@@ -168,6 +168,31 @@ xstr(struct jout *J, const char *k, const xs *v)
 	xval(J, k, v);
 }
 
+/*
+ * The exact run's words and flags, each in one write (jw_raw): a case's
+ * name (rc_case_name: a plain word, nothing to escape) quoted, and true
+ * or false, the bytes jstr and jbool write.
+ */
+static void
+xcase(struct jout *J, int kase)
+{
+	char b[32];
+	const char *s = rc_case_name(kase);
+	size_t n = strlen(s);
+
+	assert(n + 2 <= sizeof b && strpbrk(s, "\"\\") == NULL);
+	b[0] = '"';
+	memcpy(b + 1, s, n);
+	b[n + 1] = '"';
+	jw_raw(&J->w, "case", b, n + 2);
+}
+
+static void
+xbool(struct jout *J, const char *k, int v)
+{
+	jw_raw(&J->w, k, v ? "true" : "false", v ? 4 : 5);
+}
+
 static void
 xe_str(struct jout *J, const char *k, const xe *v)
 {
@@ -205,7 +230,7 @@ exact_quadratic(struct jout *J)
 	xstr(J, "c", &J->X->c);
 	xstr(J, "discriminant", &J->X->disc);
 	if (J->X->ok)	/* a verdict only from a whole exact run */
-		jstr(J, "case", rc_case_name(J->X->kase));
+		xcase(J, J->X->kase);
 	if (J->X->nroots)
 		xarr(J, "t", J->X->root, J->X->nroots);
 }
@@ -236,7 +261,7 @@ exact_plane_eq(struct jout *J)
 	xstr(J, "numerator", &J->X->num);
 	xstr(J, "denominator", &J->X->den);
 	if (J->X->ok)	/* a verdict only from a whole exact run */
-		jstr(J, "case", rc_case_name(J->X->kase));
+		xcase(J, J->X->kase);
 }
 
 void
@@ -260,7 +285,7 @@ json_exact_triangle(struct jout *J, const struct exercise *ex)
 	xarr(J, "point", J->X->P, 3);
 	xarr(J, "dots", J->X->dots, 3);
 	if (J->X->ok)
-		jbool(J, "inside", J->X->inside);
+		xbool(J, "inside", J->X->inside);
 }
 
 void
@@ -283,7 +308,7 @@ json_exact_box(struct jout *J, const struct exercise *ex)
 	xe_str(J, "tmin", &J->X->tmin);
 	xe_str(J, "tmax", &J->X->tmax);
 	if (J->X->ok)	/* a verdict only from a whole exact run */
-		jstr(J, "case", rc_case_name(J->X->kase));
+		xcase(J, J->X->kase);
 }
 
 void
@@ -295,7 +320,7 @@ json_exact_bary(struct jout *J, const struct exercise *ex)
 	if (ex->dim == 3)
 		xstr(J, "distance", &J->X->dist);
 	if (J->X->ok)
-		jbool(J, "inside", J->X->inside);
+		xbool(J, "inside", J->X->inside);
 }
 
 static void
@@ -319,11 +344,11 @@ exact_tail(struct jout *J)
 		jstr(J, "exact_fallback", J->X->why);
 	/* a radicand may keep a square factor (exact.h): exact, not simplest */
 	if (J->X->unsimplified)
-		jbool(J, "exact_radicand_unsimplified", 1);
+		xbool(J, "exact_radicand_unsimplified", 1);
 	/* an agreement is claimed only from a complete exact run */
 	if (!J->X->ok)
 		return;
-	jbool(J, "exact_agrees", J->X->agree);
+	xbool(J, "exact_agrees", J->X->agree);
 	if (!J->X->agree) {
 		jstr(J, "exact_disagreement", J->X->disagree);
 		/* why, for a script: the typed numbers are not all doubles,

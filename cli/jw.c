@@ -211,11 +211,22 @@ jw_null(struct jw *w, const char *key)
 	out_raw("null", 4);
 }
 
+/* With its separator and key in one write when short (the exact values'
+   numbers and words, json.c), as jw_prefix tells them. */
 void
 jw_raw(struct jw *w, const char *key, const char *v, size_t n)
 {
-	member(w, key);
-	out_raw(v, n);
+	char b[JW_PREFIX_MAX + 32];
+	size_t p;
+
+	if (n > 32) {
+		member(w, key);
+		out_raw(v, n);
+		return;
+	}
+	p = jw_prefix(w, key, b);
+	memcpy(b + p, v, n);
+	out_raw(b, p + n);
 }
 
 void
