@@ -1814,6 +1814,50 @@ put_abs(struct sb *b, const big *v)
 }
 
 /*
+ * |v| as put_abs writes it, from a small table of the last few such
+ * numbers when v is one of them (its limbs compared): for the radicands
+ * and the surds' denominators, which a hit prints about ten times (its
+ * t twice, each point's coordinates, with the same sqrt(k) and often
+ * the same denominator), so each is converted once.  Only up to
+ * RCACHE_LIMBS limbs; the other numbers of a line are mostly new, and
+ * go straight to put_abs.
+ */
+#define RCACHE 4
+#define RCACHE_LIMBS 16
+
+static void
+put_abs_seen(struct sb *b, const big *v)
+{
+	static struct {
+		size_t n, len;		/* n == 0: empty */
+		uint32_t d[RCACHE_LIMBS];
+		char s[RCACHE_LIMBS * 10 + 1];
+	} c[RCACHE];
+	static int next;
+	big m = *v;
+	int i;
+
+	if (v->n == 0 || v->n > RCACHE_LIMBS) {
+		put_abs(b, v);
+		return;
+	}
+	for (i = 0; i < RCACHE; i++)
+		if (c[i].n == v->n && memcmp(c[i].d, v->d, v->n *
+		    sizeof *v->d) == 0) {
+			put_n(b, c[i].s, c[i].len);
+			return;
+		}
+	i = next;
+	next = (next + 1) % RCACHE;
+	m.neg = 0;
+	/* 16 limbs have at most 155 digits: the string fits */
+	c[i].len = big_to_dec_buf(c[i].s, sizeof c[i].s, &m);
+	c[i].n = v->n;
+	memcpy(c[i].d, v->d, v->n * sizeof *v->d);
+	put_n(b, c[i].s, c[i].len);
+}
+
+/*
  * The operator between two terms is "−" in UTF-8 text; a sign is always
  * "-", as in the decimals.
  */
@@ -1832,7 +1876,7 @@ put_rad(struct sb *b, const big *coef, const big *k, int style)
 			put(b, "*");
 	}
 	put(b, style == XS_UTF8 ? "√" : "sqrt(");
-	put_abs(b, k);
+	put_abs_seen(b, k);
 	if (style != XS_UTF8)
 		put(b, ")");
 }
@@ -1920,7 +1964,7 @@ put_surd(struct sb *b, const xs *v, int style)
 		put_rad(b, &pb, v->k, style);
 		if (!whole) {
 			put(b, ")/");
-			put_abs(b, &den);
+			put_abs_seen(b, &den);
 		}
 	}
 	big_free(&g);
@@ -1953,7 +1997,7 @@ exact_str(char *buf, size_t n, const xs *v, int style)
 		put_rad(&b, &c->num, v->k, style);
 		if (big_cmp(&c->den, ONE) != 0) {
 			put(&b, "/");
-			put_abs(&b, &c->den);
+			put_abs_seen(&b, &c->den);
 		}
 	} else
 		put_surd(&b, v, style);
