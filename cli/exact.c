@@ -506,32 +506,103 @@ isqrt128(u128 n)
  * correct, not simplest: *partial = 1).  For n < 2^127.
  */
 #define TRIAL 1000000u
+#define NTRIAL 78498		/* the odd primes up to TRIAL, and 2 */
+
+/*
+ * The odd primes up to TRIAL, each with its inverse mod 2^128 and
+ * floor((2^128 - 1)/p): n is a multiple of p exactly when n p^-1 mod
+ * 2^128 <= that bound, and a word n when n p^-1 mod 2^64 <= floor((2^64
+ * - 1)/p), the words' low and high halves (Granlund and Montgomery,
+ * "Division by invariant integers using multiplication", PLDI 1994,
+ * section 9): multiplications instead of a 128-bit division a prime.
+ * Sieved once, when a radicand first needs them (36 bytes a prime,
+ * 2.8 MiB, static: no allocation to fail).  Trying only primes finds
+ * what trying every 6j -+ 1 found: a composite's factors are divided
+ * out before it is reached.
+ */
+static struct {
+	uint32_t p[NTRIAL];
+	uint64_t inv_lo[NTRIAL], inv_hi[NTRIAL];
+	uint64_t lim_hi[NTRIAL], lim_lo[NTRIAL];
+	size_t n;
+} odd_primes;
+
+static void
+odd_primes_init(void)
+{
+	static unsigned char comp[TRIAL / 2 + 1];	/* 2i + 1 composite */
+	u128 x, lim;
+	uint64_t q;
+	size_t i, j;
+	int k;
+
+	for (i = 1; 2 * i + 1 <= TRIAL; i++) {
+		if (comp[i])
+			continue;
+		q = 2 * i + 1;
+		for (j = (size_t)(q * q / 2); j <= TRIAL / 2; j += q)
+			comp[j] = 1;
+		assert(odd_primes.n < NTRIAL);
+		/* Newton's x = x (2 - q x) doubles the good low bits:
+		   q q = 1 mod 8 gives 3, six steps 192 >= 128 */
+		for (x = q, k = 0; k < 6; k++)
+			x *= 2 - q * x;
+		lim = ~(u128)0 / q;
+		odd_primes.p[odd_primes.n] = (uint32_t)q;
+		odd_primes.inv_lo[odd_primes.n] = (uint64_t)x;
+		odd_primes.inv_hi[odd_primes.n] = (uint64_t)(x >> 64);
+		odd_primes.lim_hi[odd_primes.n] = (uint64_t)(lim >> 64);
+		odd_primes.lim_lo[odd_primes.n++] = (uint64_t)lim;
+	}
+	assert(odd_primes.n == NTRIAL - 1);
+}
+
+/* Does the odd prime i divide n?  (A word's test is the low half's.) */
+static int
+odd_prime_divides(u128 n, size_t i)
+{
+	u128 inv, lim;
+
+	/* floor((2^64 - 1)/p) is the high half of floor((2^128 - 1)/p) */
+	if (n <= UINT64_MAX)
+		return (uint64_t)n * odd_primes.inv_lo[i] <=
+		    odd_primes.lim_hi[i];
+	inv = (u128)odd_primes.inv_hi[i] << 64 | odd_primes.inv_lo[i];
+	lim = (u128)odd_primes.lim_hi[i] << 64 | odd_primes.lim_lo[i];
+	return n * inv <= lim;
+}
 
 static void
 squarefree128(u128 n, u128 *s, u128 *k, int *partial)
 {
 	u128 sq = 1, kk = 1, r;
-	uint64_t p, step = 4;
+	size_t i;
+	int e;
 
-	/* 2, 3, then 5, 7, 11, 13, ...: the numbers 6j -+ 1 */
-	for (p = 2; p <= TRIAL && (u128)p * p <= n;
-	    p += p < 5 ? (p == 2 ? 1 : 2) : (step = 6 - step)) {
-		if (n % p)
+	if (odd_primes.n == 0)
+		odd_primes_init();
+	/* 2, then the odd primes, while p^2 <= n (what is left) */
+	for (e = 0; n > 0 && n % 2 == 0; e++)
+		n /= 2;
+	for (; e >= 2; e -= 2)
+		sq *= 2;
+	if (e)
+		kk *= 2;
+	/* p <= floor(sqrt(n)) is p^2 <= n, the root taken again only when
+	   n shrinks */
+	r = isqrt128(n);
+	for (i = 0; i < odd_primes.n && odd_primes.p[i] <= r; i++) {
+		uint32_t p = odd_primes.p[i];
+
+		if (!odd_prime_divides(n, i))
 			continue;
-		{
-			int e = 0;
-
-			while (n % p == 0) {
-				n /= p;
-				e++;
-			}
-			while (e >= 2) {
-				sq *= p;
-				e -= 2;
-			}
-			if (e)
-				kk *= p;
-		}
+		for (e = 0; n % p == 0; e++)
+			n /= p;
+		for (; e >= 2; e -= 2)
+			sq *= p;
+		if (e)
+			kk *= p;
+		r = isqrt128(n);
 	}
 	r = isqrt128(n);
 	if (r * r == n)
