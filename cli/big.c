@@ -98,8 +98,8 @@ adopt(big *r, uint32_t *d, size_t n, size_t cap, int neg)
 	trim(r);
 }
 
-/* Leading zero bits of a nonzero limb: the instruction under GCC and
-   Clang (big_bits runs for every exact value), else bit by bit. */
+/* Leading zero bits of a nonzero limb (the normalization of big_divmod):
+   the instruction under GCC and Clang, else bit by bit. */
 static int
 clz32(uint32_t x)
 {
@@ -218,14 +218,6 @@ big_sign(const big *a)
 	return a->n == 0 ? 0 : a->neg ? -1 : 1;
 }
 
-/* The number of bits of |a| (0 for zero): 2^(bits-1) <= |a| < 2^bits. */
-size_t
-big_bits(const big *a)
-{
-	if (a->n == 0)
-		return 0;
-	return a->n * LIMB_BITS - (size_t)clz32(a->d[a->n - 1]);
-}
 
 long double
 big_top_ld(const big *a, long *e)

@@ -106,8 +106,28 @@ int	big_gcd(big *r, const big *a, const big *b);
 int	big_cmp(const big *a, const big *b);
 int	big_cmpabs(const big *a, const big *b);
 int	big_sign(const big *a);		/* -1, 0 or 1 */
-/* Bits of |a|: 2^(bits-1) <= |a| < 2^bits; 0 for a = 0. */
-size_t	big_bits(const big *a);
+/* Bits of |a|: 2^(bits-1) <= |a| < 2^bits; 0 for a = 0.  Inline (the
+   exact engine asks it of every operand and result, for the size
+   limit), with the instruction under GCC and Clang. */
+static inline size_t
+big_bits(const big *a)
+{
+	uint32_t x;
+	size_t n = 32;
+
+	if (a->n == 0)
+		return 0;
+	x = a->d[a->n - 1];
+#if defined(__GNUC__) || defined(__clang__)
+	n -= (size_t)(__builtin_clz(x) - (int)(8 * sizeof(unsigned) - 32));
+#else
+	while (!(x & 0x80000000u)) {
+		x <<= 1;
+		n--;
+	}
+#endif
+	return (a->n - 1) * 32 + n;
+}
 /* a ~ m 2^*e from its top three limbs (64 bits and more, no allocation):
    m, a long double of a's sign; a guess for filters and searches. */
 long double big_top_ld(const big *a, long *e);
