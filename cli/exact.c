@@ -1198,8 +1198,18 @@ in_interval(struct exact *X, xs t)
 static void
 ray_interval(const struct exercise *ex, struct exact *X)
 {
-	int lo = param_index(ex->prim, "tmin"), hi = param_index(ex->prim,
-	    "tmax");
+	/* the slots of tmin and tmax, looked up by name once a primitive */
+	static int slot[RC_NPRIM][2], known[RC_NPRIM];
+	int lo, hi;
+
+	assert(ex->prim >= 0 && ex->prim < RC_NPRIM);
+	if (!known[ex->prim]) {
+		slot[ex->prim][0] = param_index(ex->prim, "tmin");
+		slot[ex->prim][1] = param_index(ex->prim, "tmax");
+		known[ex->prim] = 1;
+	}
+	lo = slot[ex->prim][0];
+	hi = slot[ex->prim][1];
 
 	param(ex, lo, &ex->ray.tmin, &X->ray_lo, 1, X->why, sizeof X->why);
 	X->ray_hi_inf = ex->ray.tmax == INFINITY;
