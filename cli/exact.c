@@ -690,6 +690,36 @@ take_prime(big *n, big *s, big *k, uint32_t p)
 }
 
 /*
+ * Can m >= 0 be a perfect square?  0 when its residues mod 64, 63, 65
+ * and 11 are not squares' residues there (the classic filter: a
+ * non-square passes it with probability 12/64 16/63 21/65 6/11, under
+ * 1%), so that the cofactor left after trial division, a square almost
+ * never, takes its Newton square root only when it may be one.
+ */
+static int
+maybe_square(const big *m)
+{
+	static unsigned char sq64[64], sq63[63], sq65[65], sq11[11];
+	static int made;
+	uint32_t r;
+	unsigned i;
+
+	if (!made) {
+		for (i = 0; i < 65; i++) {
+			sq64[i * i % 64] = sq63[i * i % 63] = 1;
+			sq65[i * i % 65] = sq11[i * i % 11] = 1;
+		}
+		made = 1;
+	}
+	if (m->n == 0)
+		return 1;
+	if (!sq64[m->d[0] % 64])
+		return 0;
+	r = big_rem_u32(m, 63 * 65 * 11);
+	return sq63[r % 63] && sq65[r % 65] && sq11[r % 11];
+}
+
+/*
  * n = s^2 k as far as trial division tells (exact.h), n >= 1: the u128
  * one below 2^127, else the primes below XS_TRIAL_BIG and a square test.
  * s and k are fresh; a status.
@@ -721,7 +751,8 @@ squarefree(const big *n, big *s, big *k, int *partial)
 			if (rem % g[2 + i] == 0)
 				st = take_prime(&m, s, k, g[2 + i]);
 	}
-	if (!st)
+	perfect = 0;
+	if (!st && maybe_square(&m))
 		st = big_sqrt(&r, &perfect, &m);
 	if (!st && perfect)
 		st = big_mul(s, s, &r);
