@@ -1923,6 +1923,32 @@ cancel(big *xp, big *yq, const big *p, const big *q)
 }
 
 /*
+ * cancel(xp, yq, p, q) for q = 2^e2 5^e5 (a d25 denominator): gcd(p, q)
+ * is 2^min(v2(p), e2) 5^min(v5(p), e5), read off by a shift and
+ * divisions by 5, not by a gcd and two long divisions.  xp must not be
+ * p; p != 0.
+ */
+static int
+cancel25(big *xp, big *yq, const big *p, long e2, long e5)
+{
+	size_t z;
+
+	assert(xp != p && p->n > 0);
+	if (big_copy(xp, p))
+		return BIG_ENOMEM;
+	z = low_zeros(xp);
+	if (z > (size_t)e2)
+		z = (size_t)e2;
+	(void)big_shr(xp, xp, z);	/* in place: no allocation */
+	e2 -= (long)z;
+	while (e5 > 0 && mod_small(xp, 5) == 0) {
+		(void)div_small(xp, 5);
+		e5--;
+	}
+	return big_set_pow25(yq, e2, e5);
+}
+
+/*
  * r = a/b for both25 operands, a != 0, b != 0, r not one of them:
  * (an/2^i 5^j) / (bn/2^k 5^l) = (an/g 2^(k-m) 5^(l-n)) / (bn/g 2^(i-m)
  * 5^(j-n)) with g = gcd(an, bn), m = min(i, k), n = min(j, l): in
@@ -2021,8 +2047,12 @@ rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 			goto fail;
 		return adopt_rat(r, &n1, &d1);
 	}
-	/* an/g1 -> n1, bd/g1 -> d2; bn/g2 -> n2, ad/g2 -> d1 */
-	if (cancel(&n1, &d2, &a->num, bd) || cancel(&n2, &d1, bn, &a->den) ||
+	/* an/g1 -> n1, bd/g1 -> d2; bn/g2 -> n2, ad/g2 -> d1; a d25
+	   denominator's gcd from its tag (a point's t d, a t's d/2a) */
+	if ((!div && b->d25 ? cancel25(&n1, &d2, &a->num, b->e2, b->e5) :
+	    cancel(&n1, &d2, &a->num, bd)) ||
+	    (a->d25 ? cancel25(&n2, &d1, bn, a->e2, a->e5) :
+	    cancel(&n2, &d1, bn, &a->den)) ||
 	    big_mul(&n1, &n1, &n2) || big_mul(&d1, &d1, &d2))
 		goto fail;
 	n1.neg = a->num.neg ^ bn->neg ^ bd->neg;

@@ -1693,6 +1693,52 @@ test_rat_d25(void)
 		    "terms, tag true, in place too", ops[k]);
 		check_report(good, id, what, detail);
 	}
+	/*
+	 * One operand tagged, the other not (a point's t d, t's d/2a):
+	 * the tagged one's side of the cross cancellation is read off its
+	 * tag (cancel25); the same rational as both untagged.
+	 */
+	for (i = 0; i < 2000; i++) {
+		big n, d;
+
+		snprintf(id, sizeof id, "rat-5c.%d", i + 1);
+		big_init(&n);
+		big_init(&d);
+		good = ok(id, rand_dec25(&a)) && ok(id, rand_big(&n, 4)) &&
+		    ok(id, rand_big(&d, 3));
+		if (good && d.n == 0)
+			good = ok(id, big_set_i64(&d, 3));
+		/* b = n/d with factors 2 and 5 on both sides, some shared */
+		if (good && i % 2)
+			good = ok(id, big_shl(&n, &n, (size_t)(i % 7))) &&
+			    ok(id, big_set_i64(&c.num, 50)) &&
+			    ok(id, big_mul(&d, &d, &c.num));
+		good = good && ok(id, rat_set_big(&b, &n, &d)) &&
+		    ok(id, rat_copy(&ua, &a)) && ok(id, rat_copy(&ub, &b));
+		big_free(&n);
+		big_free(&d);
+		if (!good)
+			continue;
+		ua.d25 = ub.d25 = 0;
+		k = i % 4;
+		if (k >= 2 && (rat_sign(k == 2 ? &b : &a) == 0))
+			k -= 2;
+		st = k == 0 ? rat_mul(&c, &a, &b) : k == 1 ? rat_mul(&c, &b, &a) :
+		    k == 2 ? rat_div(&c, &a, &b) : rat_div(&c, &b, &a);
+		st |= k == 0 ? rat_mul(&uc, &ua, &ub) : k == 1 ?
+		    rat_mul(&uc, &ub, &ua) : k == 2 ? rat_div(&uc, &ua, &ub) :
+		    rat_div(&uc, &ub, &ua);
+		good = st == BIG_OK && canonical(&c) && tag_true(&c) &&
+		    big_cmp(&c.num, &uc.num) == 0 &&
+		    big_cmp(&c.den, &uc.den) == 0;
+		k = snprintf(detail, sizeof detail, "a %s/%s b %s/%s: ",
+		    dec(&ua.num), dec(&ua.den), dec(&ub.num), dec(&ub.den));
+		snprintf(detail + k, sizeof detail - (size_t)k, "got %s/%s, "
+		    "untagged %s/%s", dec(&c.num), dec(&c.den), dec(&uc.num),
+		    dec(&uc.den));
+		check_report(good, id, "a tagged times or over b untagged = "
+		    "both untagged, lowest terms, tag true", detail);
+	}
 	/* rat_dot: the sum of signed products, against rat_mul and rat_add */
 	for (i = 0; i < 1000; i++) {
 		rat x[4], y[4], want, t;
