@@ -506,24 +506,33 @@ isqrt128(u128 n)
  * correct, not simplest: *partial = 1).  For n < 2^127.
  */
 #define TRIAL 1000000u
-#define NTRIAL 78498		/* the odd primes up to TRIAL, and 2 */
+#define NTRIAL 78498		/* the primes up to TRIAL, 2 among them */
+/*
+ * squarefree128 tries the numbers 6j -+ 1 for a root up to WHEEL_MAX,
+ * and for the first WHEEL_RUNS longer ones: building the table of
+ * primes below takes about as long as one whole such run, so it pays
+ * only where many radicands come (a batch), and a single exercise does
+ * not wait for it.
+ */
+#define WHEEL_MAX 40000u
+#define WHEEL_RUNS 4
 
 /*
- * The odd primes up to TRIAL, each with its inverse mod 2^128 and
- * floor((2^128 - 1)/p): n is a multiple of p exactly when n p^-1 mod
- * 2^128 <= that bound, and a word n when n p^-1 mod 2^64 <= floor((2^64
- * - 1)/p), the words' low and high halves (Granlund and Montgomery,
+ * The odd primes up to TRIAL and their inverses mod 2^128, for the
+ * radicands whose trial division is long (a root above WHEEL_MAX).
+ * With q = n p^-1 mod 2^128 (mod 2^64 for a word n, the inverse's low
+ * half), p divides n exactly when q p < 2^128 (2^64), as q is then
+ * n/p, and otherwise q p = n + j 2^128 with j >= 1: two small products
+ * instead of a 128-bit division a prime (Granlund and Montgomery,
  * "Division by invariant integers using multiplication", PLDI 1994,
- * section 9): multiplications instead of a 128-bit division a prime.
- * Sieved once, when a radicand first needs them (36 bytes a prime,
- * 2.8 MiB, static: no allocation to fail).  Trying only primes finds
- * what trying every 6j -+ 1 found: a composite's factors are divided
- * out before it is reached.
+ * section 9).  Sieved once, when a radicand first needs them (20 bytes
+ * a prime, 1.5 MiB, static: no allocation to fail; about a
+ * millisecond).  Trying only primes finds what trying every 6j -+ 1
+ * finds: a composite's factors are divided out before it is reached.
  */
 static struct {
 	uint32_t p[NTRIAL];
 	uint64_t inv_lo[NTRIAL], inv_hi[NTRIAL];
-	uint64_t lim_hi[NTRIAL], lim_lo[NTRIAL];
 	size_t n;
 } odd_primes;
 
@@ -531,8 +540,8 @@ static void
 odd_primes_init(void)
 {
 	static unsigned char comp[TRIAL / 2 + 1];	/* 2i + 1 composite */
-	u128 x, lim;
-	uint64_t q;
+	uint64_t q, x;
+	u128 x2;
 	size_t i, j;
 	int k;
 
@@ -544,65 +553,76 @@ odd_primes_init(void)
 			comp[j] = 1;
 		assert(odd_primes.n < NTRIAL);
 		/* Newton's x = x (2 - q x) doubles the good low bits:
-		   q q = 1 mod 8 gives 3, six steps 192 >= 128 */
-		for (x = q, k = 0; k < 6; k++)
+		   q q = 1 mod 8 gives 3, five steps 96 >= 64, one more in
+		   128 bits */
+		for (x = q, k = 0; k < 5; k++)
 			x *= 2 - q * x;
-		lim = ~(u128)0 / q;
+		x2 = (u128)x * (2 - (u128)q * x);
 		odd_primes.p[odd_primes.n] = (uint32_t)q;
-		odd_primes.inv_lo[odd_primes.n] = (uint64_t)x;
-		odd_primes.inv_hi[odd_primes.n] = (uint64_t)(x >> 64);
-		odd_primes.lim_hi[odd_primes.n] = (uint64_t)(lim >> 64);
-		odd_primes.lim_lo[odd_primes.n++] = (uint64_t)lim;
+		odd_primes.inv_lo[odd_primes.n] = (uint64_t)x2;
+		odd_primes.inv_hi[odd_primes.n++] = (uint64_t)(x2 >> 64);
 	}
 	assert(odd_primes.n == NTRIAL - 1);
 }
 
-/* Does the odd prime i divide n?  (A word's test is the low half's.) */
+/* Does the odd prime i divide n? */
 static int
 odd_prime_divides(u128 n, size_t i)
 {
-	u128 inv, lim;
+	uint64_t p = odd_primes.p[i];
+	u128 q;
 
-	/* floor((2^64 - 1)/p) is the high half of floor((2^128 - 1)/p) */
 	if (n <= UINT64_MAX)
-		return (uint64_t)n * odd_primes.inv_lo[i] <=
-		    odd_primes.lim_hi[i];
-	inv = (u128)odd_primes.inv_hi[i] << 64 | odd_primes.inv_lo[i];
-	lim = (u128)odd_primes.lim_hi[i] << 64 | odd_primes.lim_lo[i];
-	return n * inv <= lim;
+		return ((u128)((uint64_t)n * odd_primes.inv_lo[i]) * p) >> 64 ==
+		    0;
+	q = n * ((u128)odd_primes.inv_hi[i] << 64 | odd_primes.inv_lo[i]);
+	/* q p < 2^128: its high word times p, and the carry of the low */
+	return (u128)(uint64_t)(q >> 64) * p +
+	    ((u128)(uint64_t)q * p >> 64) <= UINT64_MAX;
+}
+
+/* n /= p^e with e maximal; *sq *= p^(e/2), *kk *= p^(e%2). */
+static void
+take_u128(u128 *n, u128 *sq, u128 *kk, uint64_t p)
+{
+	int e;
+
+	for (e = 0; *n % p == 0; e++)
+		*n /= p;
+	for (; e >= 2; e -= 2)
+		*sq *= p;
+	if (e)
+		*kk *= p;
 }
 
 static void
 squarefree128(u128 n, u128 *s, u128 *k, int *partial)
 {
+	static int runs;	/* long ones by the wheel */
 	u128 sq = 1, kk = 1, r;
+	uint64_t p, step = 4;
 	size_t i;
-	int e;
 
-	if (odd_primes.n == 0)
-		odd_primes_init();
-	/* 2, then the odd primes, while p^2 <= n (what is left) */
-	for (e = 0; n > 0 && n % 2 == 0; e++)
-		n /= 2;
-	for (; e >= 2; e -= 2)
-		sq *= 2;
-	if (e)
-		kk *= 2;
-	/* p <= floor(sqrt(n)) is p^2 <= n, the root taken again only when
-	   n shrinks */
 	r = isqrt128(n);
-	for (i = 0; i < odd_primes.n && odd_primes.p[i] <= r; i++) {
-		uint32_t p = odd_primes.p[i];
-
-		if (!odd_prime_divides(n, i))
-			continue;
-		for (e = 0; n % p == 0; e++)
-			n /= p;
-		for (; e >= 2; e -= 2)
-			sq *= p;
-		if (e)
-			kk *= p;
+	if (r <= WHEEL_MAX || (odd_primes.n == 0 && runs++ < WHEEL_RUNS)) {
+		/* 2, 3, then 5, 7, 11, 13, ...: the numbers 6j -+ 1 */
+		for (p = 2; p <= TRIAL && (u128)p * p <= n;
+		    p += p < 5 ? (p == 2 ? 1 : 2) : (step = 6 - step))
+			if (n % p == 0)
+				take_u128(&n, &sq, &kk, p);
+	} else {
+		if (odd_primes.n == 0)
+			odd_primes_init();
+		/* 2, then the odd primes while p <= floor(sqrt(n)), that
+		   is p^2 <= n, the root taken again when n shrinks */
+		if (n % 2 == 0)
+			take_u128(&n, &sq, &kk, 2);
 		r = isqrt128(n);
+		for (i = 0; i < odd_primes.n && odd_primes.p[i] <= r; i++)
+			if (odd_prime_divides(n, i)) {
+				take_u128(&n, &sq, &kk, odd_primes.p[i]);
+				r = isqrt128(n);
+			}
 	}
 	r = isqrt128(n);
 	if (r * r == n)
