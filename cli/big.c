@@ -98,8 +98,8 @@ adopt(big *r, uint32_t *d, size_t n, size_t cap, int neg)
 	trim(r);
 }
 
-/* Leading zero bits of a nonzero limb: the instruction under GCC and
-   Clang (big_bits runs for every exact value), else bit by bit. */
+/* Leading zero bits of a nonzero limb (the normalization of big_divmod):
+   the instruction under GCC and Clang, else bit by bit. */
 static int
 clz32(uint32_t x)
 {
@@ -218,14 +218,6 @@ big_sign(const big *a)
 	return a->n == 0 ? 0 : a->neg ? -1 : 1;
 }
 
-/* The number of bits of |a| (0 for zero): 2^(bits-1) <= |a| < 2^bits. */
-size_t
-big_bits(const big *a)
-{
-	if (a->n == 0)
-		return 0;
-	return a->n * LIMB_BITS - (size_t)clz32(a->d[a->n - 1]);
-}
 
 long double
 big_top_ld(const big *a, long *e)
@@ -304,17 +296,45 @@ big_sub(big *r, const big *a, const big *b)
 	return addsub(r, a, b, b->n > 0 ? !b->neg : 0);
 }
 
+/* Limbs of an aliased product built on the stack (big_mul), beyond
+   them in fresh storage. */
+#define MUL_STACK 64
+
+/* d[0..na+nb-1] = a·b, schoolbook (d zeroed here). */
+static void
+mul_limbs(uint32_t *d, const uint32_t *a, size_t na, const uint32_t *b,
+    size_t nb)
+{
+	size_t i, j;
+
+	memset(d, 0, (na + nb) * sizeof *d);
+	for (i = 0; i < na; i++) {
+		uint64_t t = 0;
+
+		for (j = 0; j < nb; j++) {
+			t += (uint64_t)a[i] * b[j] + d[i + j];
+			d[i + j] = (uint32_t)t;
+			t >>= 32;
+		}
+		d[i + nb] = (uint32_t)t;
+	}
+}
+
 /*
- * r = a·b, schoolbook.  When r is a or b the product goes to fresh limbs
- * that r adopts; otherwise into r's own, grown if need be, so that a
- * result reused from one exercise to the next allocates nothing.
+ * r = a·b, schoolbook.  Into r's own limbs, grown if need be, so that a
+ * result reused from one exercise to the next allocates nothing.  When
+ * r is a or b the product is built apart first: on the stack up to
+ * MUL_STACK limbs (the squares of the exact engine's comparisons, every
+ * few operations), then copied, and grown into only after, so that a
+ * failed allocation leaves r as it was; beyond that in fresh limbs
+ * that r adopts.
  */
 int
 big_mul(big *r, const big *a, const big *b)
 {
-	uint32_t *d;
-	size_t i, j, n;
-	int alias = r == a || r == b;
+	uint32_t stack[MUL_STACK], *d;
+	size_t n;
+	int alias = r == a || r == b, neg = a->neg ^ b->neg;
 
 	if (a->n == 0 || b->n == 0) {
 		r->n = 0;
@@ -327,26 +347,22 @@ big_mul(big *r, const big *a, const big *b)
 	if (!alias) {
 		if (grow(r, n))
 			return BIG_ENOMEM;
-		d = r->d;
-	} else if ((d = xrealloc(NULL, n, sizeof *d)) == NULL)
-		return BIG_ENOMEM;
-	memset(d, 0, n * sizeof *d);
-	for (i = 0; i < a->n; i++) {
-		uint64_t t = 0;
-
-		for (j = 0; j < b->n; j++) {
-			t += (uint64_t)a->d[i] * b->d[j] + d[i + j];
-			d[i + j] = (uint32_t)t;
-			t >>= 32;
-		}
-		d[i + b->n] = (uint32_t)t;
+		mul_limbs(r->d, a->d, a->n, b->d, b->n);
+	} else if (n <= MUL_STACK) {
+		mul_limbs(stack, a->d, a->n, b->d, b->n);
+		if (grow(r, n))
+			return BIG_ENOMEM;
+		memcpy(r->d, stack, n * sizeof *d);
+	} else {
+		if ((d = xrealloc(NULL, n, sizeof *d)) == NULL)
+			return BIG_ENOMEM;
+		mul_limbs(d, a->d, a->n, b->d, b->n);
+		adopt(r, d, n, n, neg);
+		return BIG_OK;
 	}
-	if (!alias) {
-		r->n = n;
-		r->neg = a->neg ^ b->neg;
-		trim(r);
-	} else
-		adopt(r, d, n, n, a->neg ^ b->neg);
+	r->n = n;
+	r->neg = neg;
+	trim(r);
 	return BIG_OK;
 }
 
@@ -898,79 +914,125 @@ out:
 	return st;
 }
 
-/*
- * The decimal digits of the magnitude q[0..n-1] (destroyed), written
- * backwards ending just before end; returns their count (1 for zero,
- * no leading zeros).  Nine digits a division pass by 10^9, each nine
- * written two at a time from a table of "00" to "99".
- */
-static size_t
-dec_digits(char *end, uint32_t *q, size_t n)
+/* The digits "00" to "99", for writing two at a time. */
+static const char two_digits[] =
+    "00010203040506070809101112131415161718192021222324252627282930"
+    "31323334353637383940414243444546474849505152535455565758596061"
+    "62636465666768697071727374757677787980818283848586878889909192"
+    "93949596979899";
+
+/* The nine digits of c < 10^9, zeros in front, ending before p. */
+static char *
+nine_digits(char *p, uint32_t c)
 {
-	static const char two[] =
-	    "00010203040506070809101112131415161718192021222324252627282930"
-	    "31323334353637383940414243444546474849505152535455565758596061"
-	    "62636465666768697071727374757677787980818283848586878889909192"
-	    "93949596979899";
-	char *p = end;
-	size_t i;
 	int k;
 
-	while (n > 0 && q[n - 1] == 0)
-		n--;
-	do {
-		uint64_t t = 0;
-		uint32_t c;
+	for (k = 0; k < 4; k++) {
+		p -= 2;
+		memcpy(p, two_digits + 2 * (c % 100), 2);
+		c /= 100;
+	}
+	*--p = (char)('0' + c);
+	return p;
+}
 
-		for (i = n; i-- > 0;) {
-			t = t << 32 | q[i];
-			q[i] = (uint32_t)(t / TEN9);
-			t %= TEN9;
-		}
-		while (n > 0 && q[n - 1] == 0)
-			n--;
-		c = (uint32_t)t;
-		for (k = 0; k < 4; k++) {
-			p -= 2;
-			memcpy(p, two + 2 * (c % 100), 2);
-			c /= 100;
-		}
-		*--p = (char)('0' + c);
-	} while (n > 0);
+/*
+ * 10^19, the largest power of ten in a 64-bit word, and its reciprocal
+ * for Moeller and Granlund's division of a two-word number by a
+ * one-word constant ("Improved division by invariant integers", IEEE
+ * Trans. Computers 60 (2011), algorithm 4): DEC_V = floor((2^128 - 1)
+ * / 10^19) - 2^64.  10^19 > 2^63 is normalized as the algorithm needs.
+ */
+#define DEC_D UINT64_C(10000000000000000000)
+#define DEC_V UINT64_C(0xd83c94fb6d2ac34a)
+
+/* (u1 2^64 + u0) / DEC_D for u1 < DEC_D: the quotient, *r the remainder;
+   two multiplications instead of a 128-bit division call. */
+static uint64_t
+div_dec(uint64_t u1, uint64_t u0, uint64_t *r)
+{
+	u128 q = (u128)DEC_V * u1 + ((u128)u1 << 64 | u0);
+	uint64_t q1 = (uint64_t)(q >> 64) + 1, q0 = (uint64_t)q, rr;
+
+	rr = u0 - q1 * DEC_D;
+	if (rr > q0) {
+		q1--;
+		rr += DEC_D;
+	}
+	if (rr >= DEC_D) {
+		q1++;
+		rr -= DEC_D;
+	}
+	*r = rr;
+	return q1;
+}
+
+/* Limbs of a converted on the stack by big_to_dec_buf, beyond them in
+   scratch from malloc. */
+#define DEC_STACK_LIMBS 64
+
+/*
+ * The decimal digits of the magnitude q[0..n-1] (32-bit limbs), written
+ * backwards ending just before end, which has room for 10 n + 20 chars
+ * before it (19 a pass, the last pass padded with zeros); returns their
+ * count (1 for zero, no leading zeros).  x is scratch of (n + 1)/2
+ * words, q read as 64-bit words there.  Nineteen digits a division pass
+ * by 10^19: a quarter of the word steps of passes by 10^9 over 32-bit
+ * limbs, each step two multiplications (div_dec).
+ */
+static size_t
+dec_digits(char *end, const uint32_t *q, size_t n, uint64_t *x)
+{
+	size_t i, m = (n + 1) / 2;
+	char *p = end;
+
+	for (i = 0; i < m; i++)
+		x[i] = (uint64_t)q[2 * i] | (2 * i + 1 < n ?
+		    (uint64_t)q[2 * i + 1] << 32 : 0);
+	while (m > 0 && x[m - 1] == 0)
+		m--;
+	do {
+		uint64_t rem = 0;
+
+		for (i = m; i-- > 0;)
+			x[i] = div_dec(rem, x[i], &rem);
+		while (m > 0 && x[m - 1] == 0)
+			m--;
+		/* 19 digits: two runs of nine, then one */
+		p = nine_digits(p, (uint32_t)(rem % 1000000000));
+		rem /= 1000000000;
+		p = nine_digits(p, (uint32_t)(rem % 1000000000));
+		*--p = (char)('0' + rem / 1000000000);
+	} while (m > 0);
 	while (*p == '0' && p + 1 < end)
 		p++;
 	return (size_t)(end - p);
 }
 
-/* Limbs of a copied to the stack for dec_digits, beyond them malloc. */
-#define DEC_STACK_LIMBS 64
-
 /*
  * The decimal of a ("-123", "0") into buf (size bytes, NUL-terminated,
  * cut short if it must); returns its whole length, as snprintf does, or
- * (size_t)-1 when a scratch copy of a's limbs could not be allocated.
+ * (size_t)-1 when scratch for a's limbs could not be allocated.
  */
 size_t
 big_to_dec_buf(char *buf, size_t size, const big *a)
 {
-	uint32_t stack[DEC_STACK_LIMBS], *q = stack;
-	/* 10 chars a limb: 2^32 < 10^10; 9 more for the last pass's pad */
-	char sdig[DEC_STACK_LIMBS * 10 + 10], *dig = sdig, *end;
+	uint64_t stack[DEC_STACK_LIMBS / 2], *x = stack;
+	/* 10 chars a limb (2^32 < 10^10), and 19 for the last pass's pad */
+	char sdig[DEC_STACK_LIMBS * 10 + 20], *dig = sdig, *end;
 	size_t len, neg = a->neg != 0, k;
 
 	if (a->n > DEC_STACK_LIMBS) {
-		q = xrealloc(NULL, a->n, sizeof *q);
-		dig = xrealloc(NULL, a->n * 10 + 10, 1);
-		if (q == NULL || dig == NULL) {
-			free(q);
+		x = xrealloc(NULL, (a->n + 1) / 2, sizeof *x);
+		dig = xrealloc(NULL, a->n * 10 + 20, 1);
+		if (x == NULL || dig == NULL) {
+			free(x);
 			free(dig);
 			return (size_t)-1;
 		}
 	}
-	if (a->n > 0)
-		memcpy(q, a->d, a->n * sizeof *q);
-	end = dig + (a->n > DEC_STACK_LIMBS ? a->n * 10 + 10 : sizeof sdig);
-	len = dec_digits(end, q, a->n);
+	end = dig + (a->n > DEC_STACK_LIMBS ? a->n * 10 + 20 : sizeof sdig);
+	len = dec_digits(end, a->d, a->n, x);
 	if (size > 0) {
 		k = neg < size - 1 ? neg : size - 1;
 		memcpy(buf, "-", k);
@@ -980,8 +1042,8 @@ big_to_dec_buf(char *buf, size_t size, const big *a)
 			memcpy(buf + k, end - len, len);
 		buf[k + len < size - 1 ? k + len : size - 1] = '\0';
 	}
-	if (q != stack) {
-		free(q);
+	if (x != stack) {
+		free(x);
 		free(dig);
 	}
 	return neg + len;
@@ -1861,6 +1923,32 @@ cancel(big *xp, big *yq, const big *p, const big *q)
 }
 
 /*
+ * cancel(xp, yq, p, q) for q = 2^e2 5^e5 (a d25 denominator): gcd(p, q)
+ * is 2^min(v2(p), e2) 5^min(v5(p), e5), read off by a shift and
+ * divisions by 5, not by a gcd and two long divisions.  xp must not be
+ * p; p != 0.
+ */
+static int
+cancel25(big *xp, big *yq, const big *p, long e2, long e5)
+{
+	size_t z;
+
+	assert(xp != p && p->n > 0);
+	if (big_copy(xp, p))
+		return BIG_ENOMEM;
+	z = low_zeros(xp);
+	if (z > (size_t)e2)
+		z = (size_t)e2;
+	(void)big_shr(xp, xp, z);	/* in place: no allocation */
+	e2 -= (long)z;
+	while (e5 > 0 && mod_small(xp, 5) == 0) {
+		(void)div_small(xp, 5);
+		e5--;
+	}
+	return big_set_pow25(yq, e2, e5);
+}
+
+/*
  * r = a/b for both25 operands, a != 0, b != 0, r not one of them:
  * (an/2^i 5^j) / (bn/2^k 5^l) = (an/g 2^(k-m) 5^(l-n)) / (bn/g 2^(i-m)
  * 5^(j-n)) with g = gcd(an, bn), m = min(i, k), n = min(j, l): in
@@ -1959,8 +2047,12 @@ rat_muldiv(rat *r, const rat *a, const rat *b, int div)
 			goto fail;
 		return adopt_rat(r, &n1, &d1);
 	}
-	/* an/g1 -> n1, bd/g1 -> d2; bn/g2 -> n2, ad/g2 -> d1 */
-	if (cancel(&n1, &d2, &a->num, bd) || cancel(&n2, &d1, bn, &a->den) ||
+	/* an/g1 -> n1, bd/g1 -> d2; bn/g2 -> n2, ad/g2 -> d1; a d25
+	   denominator's gcd from its tag (a point's t d, a t's d/2a) */
+	if ((!div && b->d25 ? cancel25(&n1, &d2, &a->num, b->e2, b->e5) :
+	    cancel(&n1, &d2, &a->num, bd)) ||
+	    (a->d25 ? cancel25(&n2, &d1, bn, a->e2, a->e5) :
+	    cancel(&n2, &d1, bn, &a->den)) ||
 	    big_mul(&n1, &n1, &n2) || big_mul(&d1, &d1, &d2))
 		goto fail;
 	n1.neg = a->num.neg ^ bn->neg ^ bd->neg;
@@ -2196,6 +2288,45 @@ dec_scan(const char *s, size_t len, int *neg, size_t *from, size_t *to,
 }
 
 /*
+ * dec_value for at most 19 digits over 10^k (k >= 0), the numbers an
+ * exercise types: the digits in a word (< 10^19 < 2^64), and lowest
+ * terms as seal25 finds them, the 2s by a shift and the 5s by word
+ * divisions, before any limb is written.  The same value in the same
+ * one representation as the general path, at a fraction of its cost
+ * (a batch line reads six such numbers).  On BIG_ENOMEM r is 0/1.
+ */
+static int
+dec_small(rat *r, const char *s, size_t from, size_t to, int neg, long k)
+{
+	uint64_t m = 0;
+	long e2 = k, e5 = k;
+	size_t i;
+	int z;
+
+	for (i = from; i < to; i++)
+		if (s[i] != '.')
+			m = m * 10 + (uint64_t)(s[i] - '0');
+	assert(m != 0);		/* the last significant digit is not 0 */
+	z = ctz64(m);
+	if (z > e2)
+		z = (int)e2;
+	m >>= z;
+	e2 -= z;
+	while (e5 > 0 && m % 5 == 0) {
+		m /= 5;
+		e5--;
+	}
+	if (set_u64(&r->num, m, neg) || big_set_pow25(&r->den, e2, e5)) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	r->d25 = 1;
+	r->e2 = (int)e2;
+	r->e5 = (int)e5;
+	return BIG_OK;
+}
+
+/*
  * r = the decimal s[0..len-1] exactly.  The value is digits·10^e10: for
  * e10 < 0 the denominator is 10^-e10 = 2^k·5^k, and since the digits
  * end in a nonzero one they are not divisible by 10, so the common
@@ -2207,15 +2338,15 @@ dec_scan(const char *s, size_t len, int *neg, size_t *from, size_t *to,
 static int
 dec_value(rat *r, const char *s, size_t len)
 {
-	size_t from, to, nd, i;
+	size_t from, to, nd;
 	long long e10;
 	long k;
 	int neg, st;
 
 	if ((st = dec_scan(s, len, &neg, &from, &to, &e10)) != BIG_OK)
 		return st;
-	for (i = from, nd = 0; i < to; i++)
-		nd += s[i] != '.';
+	/* the span's digits: its length, less a point inside it */
+	nd = to - from - (memchr(s + from, '.', to - from) != NULL);
 	if (nd == 0) {
 		rat_set_zero(r);	/* zero, whatever its exponent */
 		return BIG_OK;
@@ -2223,6 +2354,8 @@ dec_value(rat *r, const char *s, size_t len)
 	if (nd > BIG_DEC_DIGITS || e10 > BIG_DEC_EXP || e10 < -BIG_DEC_EXP)
 		return BIG_ERANGE;
 	k = (long)(e10 < 0 ? -e10 : e10);
+	if (nd <= 19 && e10 <= 0)
+		return dec_small(r, s, from, to, neg, k);
 	if (digits_to_big(&r->num, s, from, to) ||
 	    (e10 > 0 && mul_pow10(&r->num, k))) {
 		rat_set_zero(r);

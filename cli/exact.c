@@ -428,13 +428,24 @@ ssign(xs x, int *ok)
 	return c > 0 ? sa : sb;
 }
 
+/*
+ * x 2^e.  The exponent is mostly 0 (numbers of at most three limbs, or
+ * a numerator and a denominator of one length), and ldexpl is a libm
+ * call of tens of cycles even then: x itself, exactly as ldexpl gives.
+ */
+static long double
+scale2(long double x, long e)
+{
+	return e == 0 ? x : ldexpl(x, (int)e);
+}
+
 static long double
 qeval(xq x)
 {
 	long en, ed;
 	long double n = big_top_ld(&x.r->num, &en), d = big_top_ld(&x.r->den, &ed);
 
-	return ldexpl(n / d, (int)(en - ed));
+	return scale2(n / d, en - ed);
 }
 
 static long double
@@ -448,20 +459,29 @@ keval(const big *k)
 		m *= 2;
 		e--;
 	}
-	return ldexpl(sqrtl(m), (int)(e / 2));
+	return scale2(sqrtl(m), e / 2);
+}
+
+/*
+ * x in long double; *scale (unless NULL) the magnitude of its terms,
+ * |a| + |b| sqrt(k), for the rounding allowance: from the same
+ * evaluations of the parts (a long double division each, and a square
+ * root), not from a second round of them.
+ */
+static long double
+seval_scale(xs x, long double *scale)
+{
+	long double a = qeval(x.a), bk = x.k ? qeval(x.b) * keval(x.k) : 0;
+
+	if (scale != NULL)
+		*scale = fabsl(a) + (x.k ? fabsl(bk) : 0);
+	return x.k ? a + bk : a;
 }
 
 static long double
 seval(xs x)
 {
-	return x.k ? qeval(x.a) + qeval(x.b) * keval(x.k) : qeval(x.a);
-}
-
-/* The magnitude of the terms, for the rounding allowance. */
-static long double
-sscale_of(xs x)
-{
-	return fabsl(qeval(x.a)) + (x.k ? fabsl(qeval(x.b)) * keval(x.k) : 0);
+	return seval_scale(x, NULL);
 }
 
 /* floor(sqrt(n)) for n < 2^127. */
@@ -486,32 +506,123 @@ isqrt128(u128 n)
  * correct, not simplest: *partial = 1).  For n < 2^127.
  */
 #define TRIAL 1000000u
+#define NTRIAL 78498		/* the primes up to TRIAL, 2 among them */
+/*
+ * squarefree128 tries the numbers 6j -+ 1 for a root up to WHEEL_MAX,
+ * and for the first WHEEL_RUNS longer ones: building the table of
+ * primes below takes about as long as one whole such run, so it pays
+ * only where many radicands come (a batch), and a single exercise does
+ * not wait for it.
+ */
+#define WHEEL_MAX 40000u
+#define WHEEL_RUNS 4
+
+/*
+ * The odd primes up to TRIAL and their inverses mod 2^128, for the
+ * radicands whose trial division is long (a root above WHEEL_MAX).
+ * With q = n p^-1 mod 2^128 (mod 2^64 for a word n, the inverse's low
+ * half), p divides n exactly when q p < 2^128 (2^64), as q is then
+ * n/p, and otherwise q p = n + j 2^128 with j >= 1: two small products
+ * instead of a 128-bit division a prime (Granlund and Montgomery,
+ * "Division by invariant integers using multiplication", PLDI 1994,
+ * section 9).  Sieved once, when a radicand first needs them (20 bytes
+ * a prime, 1.5 MiB, static: no allocation to fail; about a
+ * millisecond).  Trying only primes finds what trying every 6j -+ 1
+ * finds: a composite's factors are divided out before it is reached.
+ */
+static struct {
+	uint32_t p[NTRIAL];
+	uint64_t inv_lo[NTRIAL], inv_hi[NTRIAL];
+	size_t n;
+} odd_primes;
+
+static void
+odd_primes_init(void)
+{
+	static unsigned char comp[TRIAL / 2 + 1];	/* 2i + 1 composite */
+	uint64_t q, x;
+	u128 x2;
+	size_t i, j;
+	int k;
+
+	for (i = 1; 2 * i + 1 <= TRIAL; i++) {
+		if (comp[i])
+			continue;
+		q = 2 * i + 1;
+		for (j = (size_t)(q * q / 2); j <= TRIAL / 2; j += q)
+			comp[j] = 1;
+		assert(odd_primes.n < NTRIAL);
+		/* Newton's x = x (2 - q x) doubles the good low bits:
+		   q q = 1 mod 8 gives 3, five steps 96 >= 64, one more in
+		   128 bits */
+		for (x = q, k = 0; k < 5; k++)
+			x *= 2 - q * x;
+		x2 = (u128)x * (2 - (u128)q * x);
+		odd_primes.p[odd_primes.n] = (uint32_t)q;
+		odd_primes.inv_lo[odd_primes.n] = (uint64_t)x2;
+		odd_primes.inv_hi[odd_primes.n++] = (uint64_t)(x2 >> 64);
+	}
+	assert(odd_primes.n == NTRIAL - 1);
+}
+
+/* Does the odd prime i divide n? */
+static int
+odd_prime_divides(u128 n, size_t i)
+{
+	uint64_t p = odd_primes.p[i];
+	u128 q;
+
+	if (n <= UINT64_MAX)
+		return ((u128)((uint64_t)n * odd_primes.inv_lo[i]) * p) >> 64 ==
+		    0;
+	q = n * ((u128)odd_primes.inv_hi[i] << 64 | odd_primes.inv_lo[i]);
+	/* q p < 2^128: its high word times p, and the carry of the low */
+	return (u128)(uint64_t)(q >> 64) * p +
+	    ((u128)(uint64_t)q * p >> 64) <= UINT64_MAX;
+}
+
+/* n /= p^e with e maximal; *sq *= p^(e/2), *kk *= p^(e%2). */
+static void
+take_u128(u128 *n, u128 *sq, u128 *kk, uint64_t p)
+{
+	int e;
+
+	for (e = 0; *n % p == 0; e++)
+		*n /= p;
+	for (; e >= 2; e -= 2)
+		*sq *= p;
+	if (e)
+		*kk *= p;
+}
 
 static void
 squarefree128(u128 n, u128 *s, u128 *k, int *partial)
 {
+	static int runs;	/* long ones by the wheel */
 	u128 sq = 1, kk = 1, r;
 	uint64_t p, step = 4;
+	size_t i;
 
-	/* 2, 3, then 5, 7, 11, 13, ...: the numbers 6j -+ 1 */
-	for (p = 2; p <= TRIAL && (u128)p * p <= n;
-	    p += p < 5 ? (p == 2 ? 1 : 2) : (step = 6 - step)) {
-		if (n % p)
-			continue;
-		{
-			int e = 0;
-
-			while (n % p == 0) {
-				n /= p;
-				e++;
+	r = isqrt128(n);
+	if (r <= WHEEL_MAX || (odd_primes.n == 0 && runs++ < WHEEL_RUNS)) {
+		/* 2, 3, then 5, 7, 11, 13, ...: the numbers 6j -+ 1 */
+		for (p = 2; p <= TRIAL && (u128)p * p <= n;
+		    p += p < 5 ? (p == 2 ? 1 : 2) : (step = 6 - step))
+			if (n % p == 0)
+				take_u128(&n, &sq, &kk, p);
+	} else {
+		if (odd_primes.n == 0)
+			odd_primes_init();
+		/* 2, then the odd primes while p <= floor(sqrt(n)), that
+		   is p^2 <= n, the root taken again when n shrinks */
+		if (n % 2 == 0)
+			take_u128(&n, &sq, &kk, 2);
+		r = isqrt128(n);
+		for (i = 0; i < odd_primes.n && odd_primes.p[i] <= r; i++)
+			if (odd_prime_divides(n, i)) {
+				take_u128(&n, &sq, &kk, odd_primes.p[i]);
+				r = isqrt128(n);
 			}
-			while (e >= 2) {
-				sq *= p;
-				e -= 2;
-			}
-			if (e)
-				kk *= p;
-		}
 	}
 	r = isqrt128(n);
 	if (r * r == n)
@@ -599,6 +710,36 @@ take_prime(big *n, big *s, big *k, uint32_t p)
 }
 
 /*
+ * Can m >= 0 be a perfect square?  0 when its residues mod 64, 63, 65
+ * and 11 are not squares' residues there (the classic filter: a
+ * non-square passes it with probability 12/64 16/63 21/65 6/11, under
+ * 1%), so that the cofactor left after trial division, a square almost
+ * never, takes its Newton square root only when it may be one.
+ */
+static int
+maybe_square(const big *m)
+{
+	static unsigned char sq64[64], sq63[63], sq65[65], sq11[11];
+	static int made;
+	uint32_t r;
+	unsigned i;
+
+	if (!made) {
+		for (i = 0; i < 65; i++) {
+			sq64[i * i % 64] = sq63[i * i % 63] = 1;
+			sq65[i * i % 65] = sq11[i * i % 11] = 1;
+		}
+		made = 1;
+	}
+	if (m->n == 0)
+		return 1;
+	if (!sq64[m->d[0] % 64])
+		return 0;
+	r = big_rem_u32(m, 63 * 65 * 11);
+	return sq63[r % 63] && sq65[r % 65] && sq11[r % 11];
+}
+
+/*
  * n = s^2 k as far as trial division tells (exact.h), n >= 1: the u128
  * one below 2^127, else the primes below XS_TRIAL_BIG and a square test.
  * s and k are fresh; a status.
@@ -630,7 +771,8 @@ squarefree(const big *n, big *s, big *k, int *partial)
 			if (rem % g[2 + i] == 0)
 				st = take_prime(&m, s, k, g[2 + i]);
 	}
-	if (!st)
+	perfect = 0;
+	if (!st && maybe_square(&m))
 		st = big_sqrt(&r, &perfect, &m);
 	if (!st && perfect)
 		st = big_mul(s, s, &r);
@@ -1005,13 +1147,12 @@ spoint(const xs *o, const xs *d, xs t, xs *p, int n)
 static int
 check(struct exact *X, const char *name, const xs *v, double x, double err)
 {
-	long double e, tol;
+	long double e, tol, scale;
 
 	if (!SOK(*v) || cx->und)
 		return 0;
-	e = seval(*v);
-	tol = err + 32 * DBL_EPSILON * (fabsl(e) + sscale_of(*v) + fabs(x)) +
-	    DBL_MIN;
+	e = seval_scale(*v, &scale);
+	tol = err + 32 * DBL_EPSILON * (fabsl(e) + scale + fabs(x)) + DBL_MIN;
 	if (!isnan(x) && fabsl(e - (long double)x) <= tol)
 		return 0;
 	/* the first disagreement is the one said */
@@ -1108,8 +1249,18 @@ in_interval(struct exact *X, xs t)
 static void
 ray_interval(const struct exercise *ex, struct exact *X)
 {
-	int lo = param_index(ex->prim, "tmin"), hi = param_index(ex->prim,
-	    "tmax");
+	/* the slots of tmin and tmax, looked up by name once a primitive */
+	static int slot[RC_NPRIM][2], known[RC_NPRIM];
+	int lo, hi;
+
+	assert(ex->prim >= 0 && ex->prim < RC_NPRIM);
+	if (!known[ex->prim]) {
+		slot[ex->prim][0] = param_index(ex->prim, "tmin");
+		slot[ex->prim][1] = param_index(ex->prim, "tmax");
+		known[ex->prim] = 1;
+	}
+	lo = slot[ex->prim][0];
+	hi = slot[ex->prim][1];
 
 	param(ex, lo, &ex->ray.tmin, &X->ray_lo, 1, X->why, sizeof X->why);
 	X->ray_hi_inf = ex->ray.tmax == INFINITY;
@@ -1716,8 +1867,10 @@ exact_compute(const struct exercise *ex, struct exact *X)
 	};
 
 	assert(ex != NULL && X != NULL);
-	snprintf(size, sizeof size, "the numbers outgrow the exact size "
-	    "limit of %d bits", EXACT_BITS);
+	/* the one reason with a number in it, written once */
+	if (size[0] == '\0')
+		snprintf(size, sizeof size, "the numbers outgrow the exact "
+		    "size limit of %d bits", EXACT_BITS);
 	exact_free(X);
 	memset(X, 0, sizeof *X);
 	cx = X;
@@ -1749,11 +1902,11 @@ struct sb {
 	int nomem;		/* a temporary could not be allocated */
 };
 
+/* s[0..k-1] appended, cut short at the buffer's end (its length still
+   counted, for a second pass with room). */
 static void
-put(struct sb *b, const char *s)
+put_n(struct sb *b, const char *s, size_t k)
 {
-	size_t k = strlen(s);
-
 	if (b->len + 1 < b->n) {
 		size_t room = b->n - b->len - 1;
 
@@ -1763,18 +1916,25 @@ put(struct sb *b, const char *s)
 	b->len += k;
 }
 
-/* |v| in decimal: on the stack up to 64 limbs (617 digits), the usual
-   case, else from malloc. */
+static void
+put(struct sb *b, const char *s)
+{
+	put_n(b, s, strlen(s));
+}
+
+/* |v| in decimal, converted in place (cut short as put_n cuts) up to
+   64 limbs (617 digits), the usual case, else from malloc. */
 static void
 put_abs(struct sb *b, const big *v)
 {
-	char buf[64 * 10 + 12], *s;
+	char *s;
 	big m = *v;		/* a view of |v|: only read */
 
 	m.neg = 0;
 	if (v->n <= 64) {
-		(void)big_to_dec_buf(buf, sizeof buf, &m);	/* no allocation */
-		put(b, buf);
+		/* no allocation below 64 limbs */
+		b->len += b->len + 1 < b->n ? big_to_dec_buf(b->s + b->len,
+		    b->n - b->len, &m) : big_to_dec_buf(NULL, 0, &m);
 		return;
 	}
 	if (big_to_dec(&s, &m)) {
@@ -1783,6 +1943,50 @@ put_abs(struct sb *b, const big *v)
 	}
 	put(b, s);
 	free(s);
+}
+
+/*
+ * |v| as put_abs writes it, from a small table of the last few such
+ * numbers when v is one of them (its limbs compared): for the radicands
+ * and the surds' denominators, which a hit prints about ten times (its
+ * t twice, each point's coordinates, with the same sqrt(k) and often
+ * the same denominator), so each is converted once.  Only up to
+ * RCACHE_LIMBS limbs; the other numbers of a line are mostly new, and
+ * go straight to put_abs.
+ */
+#define RCACHE 4
+#define RCACHE_LIMBS 16
+
+static void
+put_abs_seen(struct sb *b, const big *v)
+{
+	static struct {
+		size_t n, len;		/* n == 0: empty */
+		uint32_t d[RCACHE_LIMBS];
+		char s[RCACHE_LIMBS * 10 + 1];
+	} c[RCACHE];
+	static int next;
+	big m = *v;
+	int i;
+
+	if (v->n == 0 || v->n > RCACHE_LIMBS) {
+		put_abs(b, v);
+		return;
+	}
+	for (i = 0; i < RCACHE; i++)
+		if (c[i].n == v->n && memcmp(c[i].d, v->d, v->n *
+		    sizeof *v->d) == 0) {
+			put_n(b, c[i].s, c[i].len);
+			return;
+		}
+	i = next;
+	next = (next + 1) % RCACHE;
+	m.neg = 0;
+	/* 16 limbs have at most 155 digits: the string fits */
+	c[i].len = big_to_dec_buf(c[i].s, sizeof c[i].s, &m);
+	c[i].n = v->n;
+	memcpy(c[i].d, v->d, v->n * sizeof *v->d);
+	put_n(b, c[i].s, c[i].len);
 }
 
 /*
@@ -1804,49 +2008,47 @@ put_rad(struct sb *b, const big *coef, const big *k, int style)
 			put(b, "*");
 	}
 	put(b, style == XS_UTF8 ? "√" : "sqrt(");
-	put_abs(b, k);
+	put_abs_seen(b, k);
 	if (style != XS_UTF8)
 		put(b, ")");
 }
 
 /*
- * The decimals of the denominators 2^e2 5^e5 (d25) written last, by
- * (e2, e5): the same few come back on every line of a batch (10^-34 for
- * the products of two 17-digit decimals), and a string is a pure
- * function of the pair.  A direct-mapped table of DCACHE strings of up
- * to DCACHE_LEN - 1 digits (10^126, the discriminant of 32-digit
- * inputs); longer ones are not kept.
+ * The decimal of a denominator 2^e2 5^e5 (d25) is that of 2^(e2-e5) or
+ * 5^(e5-e2) followed by min(e2, e5) zeros: 10^-34 for the products of
+ * two 17-digit decimals, 2^3 10^31 or 5^2 10^32 after a reduction.  The
+ * powers that fit a word (2^63, 5^27) are written once, on first use,
+ * and then copied with the zeros: no conversion at all for the
+ * denominators of a batch line, which are about half of its exact
+ * digits.  Others are converted.
  */
-#define DCACHE 64
-#define DCACHE_LEN 128
+#define ZEROS 64
 
 static void
 put_den(struct sb *b, const rat *q)
 {
-	static struct {
-		int e2, e5;
-		char s[DCACHE_LEN];	/* "" when empty */
-	} c[DCACHE];
-	size_t h;
+	static char pow2[64][24], pow5[28][24];	/* "" until first used */
+	static const char zeros[ZEROS + 1] = "0000000000000000000000000000000"
+	    "000000000000000000000000000000000";
+	char *s;
+	int j, z;
+	uint64_t p;
 
-	if (!q->d25) {
+	if (!q->d25 || (q->e2 >= q->e5 ? q->e2 - q->e5 > 63 :
+	    q->e5 - q->e2 > 27)) {
 		put_abs(b, &q->den);
 		return;
 	}
-	h = ((size_t)q->e2 * 31 + (size_t)q->e5) % DCACHE;
-	if (c[h].s[0] == '\0' || c[h].e2 != q->e2 || c[h].e5 != q->e5) {
-		if (q->den.n > 13 || big_to_dec_buf(c[h].s, sizeof c[h].s,
-		    &q->den) >= sizeof c[h].s) {
-			/* 13 limbs have up to 126 digits; the rest, or a
-			   string cut short, is not kept */
-			c[h].s[0] = '\0';
-			put_abs(b, &q->den);
-			return;
-		}
-		c[h].e2 = q->e2;
-		c[h].e5 = q->e5;
+	j = q->e2 >= q->e5 ? q->e2 - q->e5 : q->e5 - q->e2;
+	s = q->e2 >= q->e5 ? pow2[j] : pow5[j];
+	if (s[0] == '\0') {
+		for (p = 1, z = 0; z < j; z++)
+			p *= q->e2 >= q->e5 ? 2 : 5;
+		snprintf(s, sizeof pow2[0], "%llu", (unsigned long long)p);
 	}
-	put(b, c[h].s);
+	put(b, s);
+	for (z = q->e2 < q->e5 ? q->e2 : q->e5; z > 0; z -= ZEROS)
+		put_n(b, zeros, (size_t)(z < ZEROS ? z : ZEROS));
 }
 
 /* A rational: ["-"] n ["/" d] */
@@ -1894,7 +2096,7 @@ put_surd(struct sb *b, const xs *v, int style)
 		put_rad(b, &pb, v->k, style);
 		if (!whole) {
 			put(b, ")/");
-			put_abs(b, &den);
+			put_abs_seen(b, &den);
 		}
 	}
 	big_free(&g);
@@ -1927,7 +2129,7 @@ exact_str(char *buf, size_t n, const xs *v, int style)
 		put_rad(&b, &c->num, v->k, style);
 		if (big_cmp(&c->den, ONE) != 0) {
 			put(&b, "/");
-			put_abs(&b, &c->den);
+			put_abs_seen(&b, &c->den);
 		}
 	} else
 		put_surd(&b, v, style);

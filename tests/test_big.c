@@ -83,11 +83,19 @@ check_rat(const char *id, const char *desc, const rat *got,
     const char *wnum, const char *wden)
 {
 	const char *n = dec(&got->num), *d = dec(&got->den);
+	big p;
+	int tag = 1;
 
-	snprintf(detail, sizeof detail, "got %.500s/%.400s want %.500s/%.400s",
-	    n, d, wnum, wden);
-	check_report(strcmp(n, wnum) == 0 && strcmp(d, wden) == 0, id, desc,
-	    detail);
+	/* a d25 tag must tell the truth: den = 2^e2 5^e5 */
+	big_init(&p);
+	if (got->d25)
+		tag = big_set_pow25(&p, got->e2, got->e5) == BIG_OK &&
+		    big_cmp(&p, &got->den) == 0;
+	big_free(&p);
+	snprintf(detail, sizeof detail, "got %.500s/%.400s%s want "
+	    "%.500s/%.400s", n, d, tag ? "" : " (a wrong d25 tag)", wnum, wden);
+	check_report(tag && strcmp(n, wnum) == 0 && strcmp(d, wden) == 0, id,
+	    desc, detail);
 }
 
 /* Bit-for-bit equality of doubles (so -0 is not 0). */
@@ -135,6 +143,84 @@ rand_big(big *r, int maxlimbs)
 	return st;
 }
 
+/*
+ * big_to_dec on decimals built by big_from_dec (Horner by 10^9, an
+ * independent path): every length to 700 digits, so every place of the
+ * 19-digit passes of dec_digits and both sides of its 64 limbs on the
+ * stack; digits that are all 9s, a 1 and zeros, a 1 at both ends, and
+ * pseudo-random; and the word boundaries 2^64 - 1, 2^64, 2^128 - 1,
+ * 10^19 - 1, 10^19, 10^38 (Python's str(2**64 - 1) and the like).
+ */
+static void
+test_dec_round_trip(void)
+{
+	static const struct {
+		int shift;	/* 2^shift - sub */
+		int sub;
+		const char *want;
+	} pw[] = {
+		{ 64, 1, "18446744073709551615" },
+		{ 64, 0, "18446744073709551616" },
+		{ 128, 1, "340282366920938463463374607431768211455" },
+		{ 63, 0, "9223372036854775808" },
+	};
+	big a, one;
+	char in[720], id[40], *s = NULL;
+	int len, kind, i, good, bad = 0;
+
+	big_init(&a);
+	big_init(&one);
+	for (len = 1; len <= 700; len++)
+		for (kind = 0; kind < 4; kind++) {
+			for (i = 0; i < len; i++)
+				in[i] = kind == 0 ? '9' : kind == 3 ?
+				    (char)('0' + (i == 0 ? 1 + rnd() % 9 :
+				    rnd() % 10)) : i == 0 || (kind == 2 &&
+				    i == len - 1) ? '1' : '0';
+			in[len] = '\0';
+			snprintf(id, sizeof id, "big-1.10.%d.%d", len, kind);
+			good = big_from_dec(&a, in, (size_t)len) == BIG_OK &&
+			    big_to_dec(&s, &a) == BIG_OK && strcmp(s, in) == 0;
+			snprintf(detail, sizeof detail, "%.300s", good ? "" :
+			    s ? s : "(none)");
+			/* only the failures are reported, one by one */
+			if (!good && ++bad <= 10)
+				check_report(0, id, "big_to_dec(big_from_dec(s)) "
+				    "= s", detail);
+			free(s);
+			s = NULL;
+		}
+	snprintf(detail, sizeof detail, "%d of them differ", bad);
+	check_report(bad == 0, "big-1.10", "big_to_dec(big_from_dec(s)) = s, "
+	    "2800 strings", detail);
+	for (i = 0; i < 4; i++) {
+		snprintf(id, sizeof id, "big-1.11.%d", i + 1);
+		good = big_set_i64(&one, 1) == BIG_OK &&
+		    big_shl(&a, &one, (size_t)pw[i].shift) == BIG_OK &&
+		    big_set_i64(&one, pw[i].sub) == BIG_OK &&
+		    big_sub(&a, &a, &one) == BIG_OK &&
+		    big_to_dec(&s, &a) == BIG_OK && strcmp(s, pw[i].want) == 0;
+		check_report(good, id, "big_to_dec(2^k - j)", pw[i].want);
+		free(s);
+		s = NULL;
+	}
+	for (i = 0; i < 3; i++) {
+		static const char *const tens[] = { "9999999999999999999",
+		    "10000000000000000000",
+		    "100000000000000000000000000000000000000" };
+
+		snprintf(id, sizeof id, "big-1.12.%d", i + 1);
+		good = big_from_dec(&a, tens[i], strlen(tens[i])) == BIG_OK &&
+		    big_neg(&a, &a) == BIG_OK && big_to_dec(&s, &a) == BIG_OK &&
+		    s[0] == '-' && strcmp(s + 1, tens[i]) == 0;
+		check_report(good, id, "big_to_dec(-(10^k - j))", tens[i]);
+		free(s);
+		s = NULL;
+	}
+	big_free(&a);
+	big_free(&one);
+}
+
 /* big_to_dec_buf: the same string as big_to_dec, cut short safely. */
 static void
 test_to_dec_buf(void)
@@ -169,6 +255,49 @@ test_to_dec_buf(void)
 		s = NULL;
 	}
 	big_free(&a);
+}
+
+/*
+ * big_mul onto its own operands (r = a·b with r a, r b, r a = b), in the
+ * stack buffer (up to 64 limbs of product) and in fresh limbs (above):
+ * the same as into a separate output, which is checked apart against
+ * divisions (a·b / b = a in test_identities).
+ */
+static void
+test_mul_alias(void)
+{
+	big a, b, p, s, x;
+	int i, good;
+	char id[32];
+
+	big_init(&a);
+	big_init(&b);
+	big_init(&p);
+	big_init(&s);
+	big_init(&x);
+	for (i = 0; i < 300; i++) {
+		snprintf(id, sizeof id, "big-2.8.%d", i + 1);
+		if (!ok(id, rand_big(&a, i % 3 == 0 ? 50 : 1 + i % 33)) ||
+		    !ok(id, rand_big(&b, i % 3 == 0 ? 40 : 1 + i % 31)))
+			continue;
+		good = big_mul(&p, &a, &b) == BIG_OK &&
+		    big_mul(&s, &a, &a) == BIG_OK &&
+		    big_copy(&x, &a) == BIG_OK &&
+		    big_mul(&x, &x, &b) == BIG_OK && big_cmp(&x, &p) == 0 &&
+		    big_copy(&x, &b) == BIG_OK &&
+		    big_mul(&x, &a, &x) == BIG_OK && big_cmp(&x, &p) == 0 &&
+		    big_copy(&x, &a) == BIG_OK &&
+		    big_mul(&x, &x, &x) == BIG_OK && big_cmp(&x, &s) == 0;
+		snprintf(detail, sizeof detail, "a %.300s b %.300s", dec(&a),
+		    dec(&b));
+		check_report(good, id, "big_mul(a, a, b), (b, a, b) and (a, a, "
+		    "a) = big_mul into another", detail);
+	}
+	big_free(&a);
+	big_free(&b);
+	big_free(&p);
+	big_free(&s);
+	big_free(&x);
 }
 
 /* big_divmod onto its own operands, in the stack buffers (small) and in
@@ -1080,6 +1209,17 @@ test_rat_dec(void)
 		{ "7.000000000000000000000000000000000001",
 		    "7000000000000000000000000000000000001",
 		    "1000000000000000000000000000000000000" },
+		/* up to 19 digits over 10^k, read in a word (dec_small);
+		   Python's Fraction(s) */
+		{ "9999999999999999999", "9999999999999999999", "1" },
+		{ "-0.9999999999999999999", "-9999999999999999999",
+		    "10000000000000000000" },
+		{ "-1234567890123456.768", "-154320986265432096", "125" },
+		{ "1.220703125e-7", "1", "8192000" },
+		{ "0.0000000000000000000000000000000000000390625", "1",
+		    "25600000000000000000000000000000000000" },
+		{ "8.589934592e-10", "16384", "19073486328125" },
+		{ "99999999999999999.99e-3", "9999999999999999999", "100000" },
 	};
 	static const char *syntax[] = {
 		"", ".", "+", "-", "e5", "1e", "1e+", "1.2.3", " 1", "1 ", "inf",
@@ -1553,6 +1693,52 @@ test_rat_d25(void)
 		    "terms, tag true, in place too", ops[k]);
 		check_report(good, id, what, detail);
 	}
+	/*
+	 * One operand tagged, the other not (a point's t d, t's d/2a):
+	 * the tagged one's side of the cross cancellation is read off its
+	 * tag (cancel25); the same rational as both untagged.
+	 */
+	for (i = 0; i < 2000; i++) {
+		big n, d;
+
+		snprintf(id, sizeof id, "rat-5c.%d", i + 1);
+		big_init(&n);
+		big_init(&d);
+		good = ok(id, rand_dec25(&a)) && ok(id, rand_big(&n, 4)) &&
+		    ok(id, rand_big(&d, 3));
+		if (good && d.n == 0)
+			good = ok(id, big_set_i64(&d, 3));
+		/* b = n/d with factors 2 and 5 on both sides, some shared */
+		if (good && i % 2)
+			good = ok(id, big_shl(&n, &n, (size_t)(i % 7))) &&
+			    ok(id, big_set_i64(&c.num, 50)) &&
+			    ok(id, big_mul(&d, &d, &c.num));
+		good = good && ok(id, rat_set_big(&b, &n, &d)) &&
+		    ok(id, rat_copy(&ua, &a)) && ok(id, rat_copy(&ub, &b));
+		big_free(&n);
+		big_free(&d);
+		if (!good)
+			continue;
+		ua.d25 = ub.d25 = 0;
+		k = i % 4;
+		if (k >= 2 && (rat_sign(k == 2 ? &b : &a) == 0))
+			k -= 2;
+		st = k == 0 ? rat_mul(&c, &a, &b) : k == 1 ? rat_mul(&c, &b, &a) :
+		    k == 2 ? rat_div(&c, &a, &b) : rat_div(&c, &b, &a);
+		st |= k == 0 ? rat_mul(&uc, &ua, &ub) : k == 1 ?
+		    rat_mul(&uc, &ub, &ua) : k == 2 ? rat_div(&uc, &ua, &ub) :
+		    rat_div(&uc, &ub, &ua);
+		good = st == BIG_OK && canonical(&c) && tag_true(&c) &&
+		    big_cmp(&c.num, &uc.num) == 0 &&
+		    big_cmp(&c.den, &uc.den) == 0;
+		k = snprintf(detail, sizeof detail, "a %s/%s b %s/%s: ",
+		    dec(&ua.num), dec(&ua.den), dec(&ub.num), dec(&ub.den));
+		snprintf(detail + k, sizeof detail - (size_t)k, "got %s/%s, "
+		    "untagged %s/%s", dec(&c.num), dec(&c.den), dec(&uc.num),
+		    dec(&uc.den));
+		check_report(good, id, "a tagged times or over b untagged = "
+		    "both untagged, lowest terms, tag true", detail);
+	}
 	/* rat_dot: the sum of signed products, against rat_mul and rat_add */
 	for (i = 0; i < 1000; i++) {
 		rat x[4], y[4], want, t;
@@ -1852,6 +2038,8 @@ main(void)
 {
 	test_basic();
 	test_to_dec_buf();
+	test_dec_round_trip();
+	test_mul_alias();
 	test_divmod_alias();
 	test_known();
 #ifdef __SIZEOF_INT128__
