@@ -1569,6 +1569,22 @@ big_set_pow25(big *r, long e2, long e5)
 	return big_shl(r, &p, (size_t)e2);
 }
 
+/* r's den = 2^e2 5^e5 and its tag, the numerator already in lowest
+   terms against it: seal25's end and dec_small's.  On BIG_ENOMEM r is
+   0/1. */
+static int
+seal_den(rat *r, long e2, long e5)
+{
+	if (big_set_pow25(&r->den, e2, e5)) {
+		rat_set_zero(r);
+		return BIG_ENOMEM;
+	}
+	r->d25 = 1;
+	r->e2 = (int)e2;
+	r->e5 = (int)e5;
+	return BIG_OK;
+}
+
 /*
  * r = r->num / (2^e2 5^e5) in lowest terms, tagged: the common 2s by a
  * shift, the common 5s by divisions (one test of the remainder mod 5
@@ -1600,14 +1616,7 @@ seal25(rat *r, long e2, long e5)
 			}
 		}
 	}
-	if (big_set_pow25(&r->den, e2, e5)) {
-		rat_set_zero(r);
-		return BIG_ENOMEM;
-	}
-	r->d25 = 1;
-	r->e2 = (int)e2;
-	r->e5 = (int)e5;
-	return BIG_OK;
+	return seal_den(r, e2, e5);
 }
 
 /* Both tagged, with exponents that the sums below keep within an int. */
@@ -2316,14 +2325,11 @@ dec_small(rat *r, const char *s, size_t from, size_t to, int neg, long k)
 		m /= 5;
 		e5--;
 	}
-	if (set_u64(&r->num, m, neg) || big_set_pow25(&r->den, e2, e5)) {
+	if (set_u64(&r->num, m, neg)) {
 		rat_set_zero(r);
 		return BIG_ENOMEM;
 	}
-	r->d25 = 1;
-	r->e2 = (int)e2;
-	r->e5 = (int)e5;
-	return BIG_OK;
+	return seal_den(r, e2, e5);
 }
 
 /*

@@ -88,8 +88,7 @@ key_buf(const struct jw *w, const char *key, char *b)
 void
 jw_key(struct jw *w, const char *key)
 {
-	char b[64];
-	size_t n;
+	char b[JW_KEY_MAX + 4];
 
 	assert(w != NULL && key != NULL && !w->keyed);
 	assert(w->depth > 0 && w->open[w->depth - 1] == '{');
@@ -97,18 +96,7 @@ jw_key(struct jw *w, const char *key)
 	/* a key is one of the program's own names (a JSON key or an OBJ
 	   statement's kind): written as it is, no escape needed, in one
 	   write with its quotes and colon */
-	b[0] = '"';
-	for (n = 0; key[n]; n++) {
-		assert(n < sizeof b - 4);
-		assert(key[n] != '"' && key[n] != '\\' &&
-		    (unsigned char)key[n] >= 0x20 && (unsigned char)key[n] < 0x7f);
-		b[n + 1] = key[n];
-	}
-	b[++n] = '"';
-	b[++n] = ':';
-	if (w->spaced)
-		b[++n] = ' ';
-	out_raw(b, n + 1);
+	out_raw(b, key_buf(w, key, b));
 	w->keyed = 1;
 }
 
