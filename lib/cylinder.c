@@ -1218,8 +1218,11 @@ cyl_certify(const double *o, const double *c, const double *d,
 	 */
 	iden = 1 / den;
 	del = -sgn * rho * iden;
+	/* grouped, and 0x1p-1070 added, so that no underflow hides a term
+	   (see sphere.c's certify: (|rho| + erho) eden can underflow while
+	   the term itself is far above it) */
 	edel = 2.01 * RC_U * fabs(del) + 1.01 * erho * iden +
-	    2.02 * (fabs(rho) + erho) * eden * iden * iden;
+	    2.02 * ((fabs(rho) + erho) * iden) * (eden * iden) + 0x1p-1070;
 	*t = tt + del;
 	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
 	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;

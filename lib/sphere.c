@@ -335,8 +335,17 @@ certify(const double *o, const double *c, const double *d, double r,
 	 */
 	inv = 1 / den;
 	del = -sgn * rho * inv;
+	/*
+	 * The products are grouped so that none underflows to hide a term:
+	 * (|rho| + erho) eden (the old order) was 2^-1129 for a tiny sphere
+	 * near its tangent (rho 2^-741, eden 2^-388) and vanished, though
+	 * the term was 2^-366.  eden >= u den, so eden inv >= u(1 - u) never
+	 * underflows; whatever else does loses under 2^-1074 each, five
+	 * places at most, times factors of at most 1/2 or 2.03: 0x1p-1070
+	 * covers them (and sends a subnormal t to the exact path).
+	 */
 	edel = 2.03 * RC_U * fabs(del) + 1.01 * erho * inv +
-	    2.03 * (fabs(rho) + erho) * eden * (inv * inv);
+	    2.03 * ((fabs(rho) + erho) * inv) * (eden * inv) + 0x1p-1070;
 	*t = tt + del;
 	*terr = XD_UP(1.01 * RC_U * fabs(*t) + edel);
 	return *terr <= 4 * RC_U * fabs(*t) && *t != 0;

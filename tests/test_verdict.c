@@ -1040,6 +1040,17 @@ static const struct reg {
 	    R3(0x1p+969, 0x1p+969, -0x1p+968), 3, 0, INFINITY),
 	    .u.cyl = { R3(0, 0, 0), R3(0x1.0000000000f22p+2, 0x1p+2, -0x1p+1),
 	    0x1.8p+991, 0, 0 } } },
+	/* found by fuzz_verdict: a tiny sphere (r ~ 2^-351) near its
+	   tangent, where certify's bound term (|rho| + erho) eden underflowed
+	   (2^-1129) and vanished: t came out 869 ulp off, certified.  Roots,
+	   from Python's exact coefficients and an 80-digit square root:
+	   0x1.7ffff6ff5348fp-329 and 0x1.80000900af3f8p-329, both ahead
+	   (C > 0: the origin is outside) */
+	{ "sphere-tiny-near-tangent", { RC_PRIM_SPHERE,
+	    RAY(R3(0x1.a4p-347, 0x1.e94f8p-342, -0x1.c82d6fffff8dfp-341),
+	    R3(-0x1.26p-18, 0x1.cep-17, -0x1.5p-19), 3, 0, INFINITY),
+	    .u.sphere = { R3(0, 0x1.0a79cp-341, -0x1.cbc97p-341),
+	    0x1.f8p-351 } } },
 };
 
 /* what the brief says of each regression input, derived by hand */
@@ -1089,6 +1100,11 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 		return k->kase == RC_CASE_TWO && k->nhits == 2 &&
 		    xv_hit_cmp(k, 0, 0) < 0 && xv_hit_cmp(k, 1, 0) > 0 &&
 		    k->verdict;
+	case 22:	/* two roots, both ahead, the first as Python has it */
+		return k->kase == RC_CASE_TWO && k->nhits == 2 &&
+		    xv_hit_cmp(k, 0, 0) > 0 && k->verdict &&
+		    xv_hit_round(k, 0) == 0x1.7ffff6ff5348fp-329 &&
+		    xv_hit_round(k, 1) == 0x1.80000900af3f8p-329;
 	case 20:	/* the signs Python's fractions give */
 		return bk->sign[0] < 0 && bk->sign[1] < 0 && bk->sign[2] > 0 &&
 		    !bk->inside;
