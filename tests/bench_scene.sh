@@ -53,8 +53,8 @@ $CC -O2 -D_POSIX_C_SOURCE=200809L -I"$top"/lib -I"$top"/cli -o "$tmp".trace \
     "$top"/tests/bench_trace.c $(ls "$top"/build/cli/*.o | grep -v /main.o) \
     "$lib" -lm
 if $CC -O2 -o "$tmp".embree "$top"/tests/bench_embree.c -lembree3 -lm \
-    2>/dev/null && $CC -O2 -o "$tmp".ecount "$top"/tests/embree_count.c \
-    -lembree3 -lm 2>/dev/null; then
+    2>/dev/null && $CC -O2 -I"$top"/lib -o "$tmp".ecount \
+    "$top"/tests/embree_count.c "$lib" -lembree3 -lm 2>/dev/null; then
 	embree=1
 else
 	embree=0

@@ -8,9 +8,9 @@
  * intersection callback that counts its calls): its builder and
  * traversal then call back once for each primitive of each leaf a ray
  * reaches, nearest first, with tfar cut at the nearest hit so far.  The
- * callback's own test is in double (the sphere's quadratic, Moller-
- * Trumbore for a triangle): only the count is the point, its time is
- * not Embree's (bench_embree.c times Embree's own primitives).
+ * callback's own test is the library's kernel (link build/libraycalc.a):
+ * only the count is the point, its time is not Embree's (bench_embree.c
+ * times Embree's own primitives).
  *
  *	embree_count SCENE RAYS
  *
@@ -23,6 +23,7 @@
 
 #include <embree3/rtcore.h>
 
+#include "raycalc.h"
 #include "scene_io.h"
 
 static unsigned long long calls;
@@ -59,61 +60,32 @@ bounds(const struct RTCBoundsFunctionArguments *a)
 	b->upper_z = hi[2];
 }
 
-static double
-dot(const double *a, const double *b)
-{
-	return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-static void
-cross(const double *a, const double *b, double *c)
-{
-	c[0] = a[1] * b[2] - a[2] * b[1];
-	c[1] = a[2] * b[0] - a[0] * b[2];
-	c[2] = a[0] * b[1] - a[1] * b[0];
-}
-
 /* The nearest t of the ray o + t d on primitive p within [lo, hi], or
-   NAN. */
+   NAN: the library's own kernels (the default method), as
+   brute_scene.c uses them. */
 static double
 hit_t(const struct sprim *p, const double *o, const double *d, double lo,
     double hi)
 {
-	double e1[3], e2[3], s[3], q[3], h[3], a, f, u, v, t, b, c, disc, r;
-	int k;
+	rc_ray ray;
+	rc_result res;
+	int st;
 
+	rc_ray_init(&ray, o, d, 3);
+	ray.tmin = lo;
+	ray.tmax = hi;
 	if (p->kind == 's') {
-		for (k = 0; k < 3; k++)
-			s[k] = o[k] - p->v[k];
-		a = dot(d, d);
-		b = dot(d, s);
-		c = dot(s, s) - p->v[3] * p->v[3];
-		if ((disc = b * b - a * c) < 0)
-			return NAN;
-		r = -(b + copysign(sqrt(disc), b));
-		t = r / a;
-		u = r != 0 ? c / r : t;
-		if (t > u) {
-			v = t;
-			t = u;
-			u = v;
-		}
-		return t >= lo && t <= hi ? t : u >= lo && u <= hi ? u : NAN;
+		rc_sphere sp = { { p->v[0], p->v[1], p->v[2] }, p->v[3] };
+
+		st = rc_ray_sphere(&ray, &sp, RC_NEED_T, RC_METHOD_STABLE, &res);
+	} else {
+		rc_triangle tr = { { p->v[0], p->v[1], p->v[2] },
+		    { p->v[3], p->v[4], p->v[5] }, { p->v[6], p->v[7], p->v[8] } };
+
+		st = rc_ray_triangle(&ray, &tr, RC_NEED_T, RC_METHOD_STABLE,
+		    &res);
 	}
-	for (k = 0; k < 3; k++) {
-		e1[k] = p->v[3 + k] - p->v[k];
-		e2[k] = p->v[6 + k] - p->v[k];
-		s[k] = o[k] - p->v[k];
-	}
-	cross(d, e2, h);
-	if ((a = dot(e1, h)) == 0)
-		return NAN;
-	f = 1 / a;
-	u = f * dot(s, h);
-	cross(s, e1, q);
-	v = f * dot(d, q);
-	t = f * dot(e2, q);
-	return u >= 0 && v >= 0 && u + v <= 1 && t >= lo && t <= hi ? t : NAN;
+	return st == RC_OK && res.hit ? res.hits[res.nearest].t : NAN;
 }
 
 static void
