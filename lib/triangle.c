@@ -671,7 +671,7 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
  * notes' plane (N.p = D, d.N) is not consulted: in double the two can
  * disagree (det = 2^-54 beside d.N = 0, or det = 0 beside d.N != 0),
  * and the case, the verdict and the derivation must be the method's.
- * N = E1 x E2 is computed for the normal of a hit only.
+ * N = E1 x E2 is computed only for the normal of a hit and the steps.
  */
 static int
 triangle_mt(const double *o, const double *d, const rc_triangle *tr,
@@ -685,11 +685,13 @@ triangle_mt(const double *o, const double *d, const rc_triangle *tr,
 	memset(&st, 0, sizeof st);
 	r = moller_trumbore(o, d, tr->A, tr->B, tr->C, &t, uv,
 	    (need & RC_NEED_STEPS) ? &st.mt : NULL);
-	for (i = 0; i < 3; i++) {
-		e1[i] = tr->B[i] - tr->A[i];
-		e2[i] = tr->C[i] - tr->A[i];
+	if (need & (RC_NEED_NORMAL | RC_NEED_STEPS)) {
+		for (i = 0; i < 3; i++) {
+			e1[i] = tr->B[i] - tr->A[i];
+			e2[i] = tr->C[i] - tr->A[i];
+		}
+		cross(e1, e2, st.normal);
 	}
-	cross(e1, e2, st.normal);
 	res->kase = r < 0 ? RC_CASE_PARALLEL : r ? RC_CASE_INSIDE :
 	    RC_CASE_OUTSIDE;
 	if (r >= 0) {
