@@ -90,23 +90,20 @@ rc__bz_copy(rc_bz *z, const rc_bz *a)
 	}
 }
 
-/* limb k of |a| placed at exponent e (a->exp >= e) */
-static rc_limb
-at(const rc_bz *a, int e, int k)
-{
-	int i = k - (a->exp - e);
-
-	return i >= 0 && i < a->n ? a->w[i] : 0;
-}
-
-/* Compare |a| and |b| (their exponents aligned at e). */
+/*
+ * Compare |a| and |b| (their exponents aligned at e <= both, n limbs
+ * from e covering both): from the top limb down, each operand's limb
+ * read by its offset, 0 outside its n limbs.
+ */
 static int
 cmp_mag(const rc_bz *a, const rc_bz *b, int e, int n)
 {
-	int k = n;
+	int oa = a->exp - e, ob = b->exp - e, k;
 
-	while (k-- > 0) {
-		rc_limb x = at(a, e, k), y = at(b, e, k);
+	assert(oa >= 0 && ob >= 0);
+	for (k = n - 1; k >= 0; k--) {
+		rc_limb x = k >= oa && k - oa < a->n ? a->w[k - oa] : 0;
+		rc_limb y = k >= ob && k - ob < b->n ? b->w[k - ob] : 0;
 
 		if (x != y)
 			return x < y ? -1 : 1;
@@ -114,13 +111,58 @@ cmp_mag(const rc_bz *a, const rc_bz *b, int e, int n)
 	return 0;
 }
 
+/*
+ * z = x + y (sub 0) or x - y (sub 1, |x| >= |y|) in magnitude, aligned
+ * at e = min(x->exp, y->exp), n limbs: x's limbs copied into place, then
+ * y's added or subtracted at their offset, the carry or borrow run up
+ * only as far as it goes.  No limb is read through a bounds test.
+ */
+static void
+mag_addsub(rc_bz *z, const rc_bz *x, const rc_bz *y, int e, int n, int sub)
+{
+	int ox = x->exp - e, oy = y->exp - e, k;
+	rc_limb2 c = 0;
+
+	assert(ox >= 0 && oy >= 0 && ox + x->n <= n && oy + y->n <= n &&
+	    n <= z->cap);
+	memset(z->w, 0, (size_t)n * sizeof *z->w);
+	memcpy(z->w + ox, x->w, (size_t)x->n * sizeof *x->w);
+	if (!sub) {
+		for (k = 0; k < y->n; k++) {
+			c += (rc_limb2)z->w[oy + k] + y->w[k];
+			z->w[oy + k] = (rc_limb)c;
+			c >>= LB;
+		}
+		for (k = oy + y->n; c != 0 && k < n; k++) {
+			c += z->w[k];
+			z->w[k] = (rc_limb)c;
+			c >>= LB;
+		}
+		assert(c == 0);		/* the extra top limb takes it */
+	} else {
+		for (k = 0; k < y->n; k++) {
+			rc_limb2 d = (rc_limb2)z->w[oy + k] - y->w[k] - c;
+
+			z->w[oy + k] = (rc_limb)d;
+			c = (d >> LB) & 1;
+		}
+		for (k = oy + y->n; c != 0 && k < n; k++) {
+			rc_limb2 d = (rc_limb2)z->w[k] - c;
+
+			z->w[k] = (rc_limb)d;
+			c = (d >> LB) & 1;
+		}
+		assert(c == 0);		/* |x| >= |y| */
+	}
+	z->exp = e;
+	z->n = n;
+}
+
 /* z = a + (sub ? -b : b), no aliasing. */
 static void
 addsub(rc_bz *z, const rc_bz *a, const rc_bz *b, int sub)
 {
-	int bneg = b->neg ^ sub, e, n, k, c;
-	const rc_bz *x, *y;
-	rc_limb2 carry = 0;
+	int bneg = b->neg ^ sub, e, n, c;
 
 	assert(z != a && z != b);
 	if (b->n == 0) {
@@ -136,13 +178,8 @@ addsub(rc_bz *z, const rc_bz *a, const rc_bz *b, int sub)
 	n = (a->exp + a->n > b->exp + b->n ? a->exp + a->n : b->exp + b->n) -
 	    e + 1;
 	assert(n <= z->cap);
-	z->exp = e;
 	if (a->neg == bneg) {
-		for (k = 0; k < n; k++) {
-			carry += (rc_limb2)at(a, e, k) + at(b, e, k);
-			z->w[k] = (rc_limb)carry;
-			carry >>= LB;
-		}
+		mag_addsub(z, a, b, e, n, 0);
 		z->neg = a->neg;
 	} else {
 		/* |x| >= |y|: z = x - y, with x's sign */
@@ -152,17 +189,9 @@ addsub(rc_bz *z, const rc_bz *a, const rc_bz *b, int sub)
 			norm(z);
 			return;
 		}
-		x = c > 0 ? a : b;
-		y = c > 0 ? b : a;
+		mag_addsub(z, c > 0 ? a : b, c > 0 ? b : a, e, n, 1);
 		z->neg = c > 0 ? a->neg : bneg;
-		for (k = 0; k < n; k++) {
-			rc_limb2 d = (rc_limb2)at(x, e, k) - at(y, e, k) - carry;
-
-			z->w[k] = (rc_limb)d;
-			carry = (d >> LB) & 1;
-		}
 	}
-	z->n = n;
 	norm(z);
 }
 
@@ -262,12 +291,53 @@ rc__bz_cmp(const rc_bz *a, const rc_bz *b)
 	return a->neg ? -c : c;
 }
 
-/* Bit i of W. */
-static unsigned
-bit(const rc_bz *a, int i)
+/* Bits of the limb x != 0: 2^(bits-1) <= x < 2^bits. */
+static int
+limb_bits(rc_limb x)
 {
-	return i >= 0 && i / LB < a->n ? (unsigned)(a->w[i / LB] >> (i % LB)) &
-	    1 : 0;
+	int n = 0;
+
+	assert(x != 0);
+#if defined(__GNUC__) || defined(__clang__)
+	n = LB == 64 ? 64 - __builtin_clzll((unsigned long long)x) :
+	    32 - __builtin_clz((unsigned)x);
+#else
+	while (n < LB && (x >> n) != 0)
+		n++;
+#endif
+	return n;
+}
+
+/*
+ * Bits lo .. lo + k - 1 of W (k <= 64, lo >= 0) as an integer, the bits
+ * past W's top reading as 0: a word or two (three of 32-bit limbs), not
+ * a bit at a time.
+ */
+static uint64_t
+bits_at(const rc_bz *a, int lo, int k)
+{
+	uint64_t v = 0;
+	int i = lo / LB, off = lo % LB, got = 0;
+
+	assert(lo >= 0 && k >= 1 && k <= 64);
+	for (; got < k && i < a->n; i++, off = 0) {
+		v |= (uint64_t)(a->w[i] >> off) << got;
+		got += LB - off;
+	}
+	return k == 64 ? v : v & ((UINT64_C(1) << k) - 1);
+}
+
+/* Is any of bits 0 .. k - 1 of W set (k >= 0)? */
+static int
+any_below(const rc_bz *a, int k)
+{
+	int i, whole = k / LB;
+
+	for (i = 0; i < whole && i < a->n; i++)
+		if (a->w[i] != 0)
+			return 1;
+	return k % LB != 0 && whole < a->n &&
+	    (a->w[whole] & (((rc_limb)1 << (k % LB)) - 1)) != 0;
 }
 
 /*
@@ -275,38 +345,35 @@ bit(const rc_bz *a, int i)
  * 53 bits below the top, but never below 2^-1074 (the subnormals'
  * spacing); the bits under it give the round bit and the sticky bit.
  * The kept integer m <= 2^53 converts exactly, and m * 2^q is exact
- * unless it overflows, where RN gives inf as it should.
+ * unless it overflows, where RN gives inf as it should.  W's bits are
+ * read a word at a time (bits_at, any_below).
  */
 double
 rc__bz_to_double(const rc_bz *a, double *err)
 {
-	uint64_t m = 0;
-	int bits, q, s, i, inexact = 0;
-	unsigned rnd = 0, sticky = 0;
+	uint64_t m;
+	int bits, q, s, inexact = 0;
 	double v;
 
 	if (a->n == 0) {
 		*err = 0;
 		return 0;
 	}
-	bits = LB * (a->n - 1);
-	for (i = 0; i < LB && (a->w[a->n - 1] >> i) != 0; i++)
-		;
-	bits += i;
+	bits = LB * (a->n - 1) + limb_bits(a->w[a->n - 1]);
 	q = LB * a->exp + bits - 53;
 	if (q < -1074)
 		q = -1074;
 	s = q - LB * a->exp;		/* low bits of W to drop */
 	if (s <= 0) {
-		for (i = bits - 1; i >= 0; i--)
-			m = (m << 1) | bit(a, i);
+		/* bits <= 53 here: W itself, scaled exactly */
+		m = bits_at(a, 0, bits);
 		v = rc__ldexp((double)m, LB * a->exp);
 	} else {
-		for (i = bits - 1; i >= s; i--)
-			m = (m << 1) | bit(a, i);
-		rnd = bit(a, s - 1);
-		for (i = 0; i < s - 1 && !sticky; i++)
-			sticky = bit(a, i);
+		unsigned rnd = s - 1 < bits ? (unsigned)bits_at(a, s - 1, 1) :
+		    0;
+		int sticky = any_below(a, s - 1 < bits ? s - 1 : bits);
+
+		m = s < bits ? bits_at(a, s, bits - s) : 0;
 		inexact = rnd || sticky;
 		if (rnd && (sticky || (m & 1)))
 			m++;

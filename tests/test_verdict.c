@@ -32,6 +32,7 @@
 #include <time.h>
 
 #include "raycalc.h"
+#include "bz.h"
 #include "check.h"
 #include "ref.h"
 #include "xv.h"
@@ -112,6 +113,194 @@ test_conversion(void)
 	    xv_to_i64(xv_i(INT64_MAX), &v) && v == INT64_MAX &&
 	    !xv_to_i64(xv_d(0x1p64), &v) && !xv_to_i64(xv_d(0.5), &v));
 	xv_release(m);
+}
+
+/* ------------------------------------------------------------------ */
+/* lib/bz.c's rounding to double */
+
+/*
+ * The rounding as lib/bz.c did it up to 2026-12, a bit at a time (the
+ * plain reading of round-to-nearest-even, kept here as a second opinion
+ * on the word-at-a-time code that replaced it): the value and *err must
+ * be the same bits.
+ */
+static unsigned
+old_bit(const rc_bz *a, int i)
+{
+	return i >= 0 && i / RC_LIMB_BITS < a->n ?
+	    (unsigned)(a->w[i / RC_LIMB_BITS] >> (i % RC_LIMB_BITS)) & 1 : 0;
+}
+
+static double
+old_bz_to_double(const rc_bz *a, double *err)
+{
+	uint64_t m = 0;
+	int bits, q, s, i, inexact = 0, LB = RC_LIMB_BITS;
+	unsigned rnd = 0, sticky = 0;
+	double v;
+
+	if (a->n == 0) {
+		*err = 0;
+		return 0;
+	}
+	bits = LB * (a->n - 1);
+	for (i = 0; i < LB && (a->w[a->n - 1] >> i) != 0; i++)
+		;
+	bits += i;
+	q = LB * a->exp + bits - 53;
+	if (q < -1074)
+		q = -1074;
+	s = q - LB * a->exp;
+	if (s <= 0) {
+		for (i = bits - 1; i >= 0; i--)
+			m = (m << 1) | old_bit(a, i);
+		v = ldexp((double)m, LB * a->exp);
+	} else {
+		for (i = bits - 1; i >= s; i--)
+			m = (m << 1) | old_bit(a, i);
+		rnd = old_bit(a, s - 1);
+		for (i = 0; i < s - 1 && !sticky; i++)
+			sticky = old_bit(a, i);
+		inexact = rnd || sticky;
+		if (rnd && (sticky || (m & 1)))
+			m++;
+		v = ldexp((double)m, q);
+	}
+	if (a->neg)
+		v = -v;
+	if (!isfinite(v))
+		*err = INFINITY;
+	else
+		*err = inexact ? ldexp(1.0, q) : 0;
+	return v;
+}
+
+static xv_t
+xv_abs(xv_t a)
+{
+	return xv_sgn(a) < 0 ? xv_neg(a) : a;
+}
+
+/*
+ * Is v the double nearest x (ties to even), and err a bound on the
+ * error that is 0 exactly when there is none?  Decided in xv, from
+ * first principles: no neighbour of v is nearer, and beyond the range
+ * (|x| >= 2^1024 - 2^970, the midpoint past DBL_MAX) the answer is inf.
+ */
+static int
+rounds_to(xv_t x, double v, double err)
+{
+	xv_t big = xv_sub(pow2(1024), pow2(970)), d0;
+	double u[2];
+	int i, c;
+
+	if (isinf(v))
+		return xv_cmp(xv_abs(x), big) >= 0 && (v > 0) == (xv_sgn(x) > 0) &&
+		    isinf(err);
+	if (xv_cmp(xv_abs(x), big) >= 0)
+		return 0;
+	d0 = xv_abs(xv_sub(x, xv_d(v)));
+	u[0] = nextafter(v, INFINITY);
+	u[1] = nextafter(v, -INFINITY);
+	for (i = 0; i < 2; i++) {
+		uint64_t b;
+
+		if (!isfinite(u[i]))
+			continue;
+		c = xv_cmp(d0, xv_abs(xv_sub(x, xv_d(u[i]))));
+		memcpy(&b, &v, sizeof b);
+		if (c > 0 || (c == 0 && (b & 1)))
+			return 0;
+	}
+	if ((xv_sgn(d0) == 0) != (err == 0))
+		return 0;
+	return xv_cmp(xv_d(err), d0) >= 0;
+}
+
+/*
+ * rc__bz_to_double against the exact value (xv) and the old code, on
+ * what the kernels round: sums of up to four products of one to three
+ * doubles of every exponent (subnormals and 1e308 mixed, so that the
+ * results run from 2^-3222 to past the overflow), and the hard cases of
+ * rounding: v +- ulp/2 exactly (ties, both parities), and a tie nudged
+ * by 2^-2148 either way (the sticky bit far below the round bit).
+ */
+static void
+test_bz_round(xvg *g)
+{
+	int i, j, k, bad = 0, badold = 0, ties = 0, over = 0, sub = 0;
+
+	for (i = 0; i < 60000; i++) {
+		xv_pos mk = xv_mark();
+		RC_BZ(z, 3);
+		RC_BZ(t, 3);
+		RC_BZ(p, 3);
+		RC_BZ(q, 3);
+		xv_t x = xv_i(0);
+		double v, e, vo, eo;
+
+		if (i % 3 != 2) {
+			int terms = 1 + (int)xvg_int(g, 0, 3);
+
+			for (j = 0; j < terms; j++) {
+				int deg = 1 + (int)xvg_int(g, 0, 2);
+				xv_t px;
+				double f = i % 2 ? any_double(g) :
+				    exp_double(g, -400, 300);
+
+				rc__bz_set(&p, f);
+				px = xv_d(f);
+				for (k = 1; k < deg; k++) {
+					f = i % 2 ? any_double(g) :
+					    exp_double(g, -400, 300);
+					rc__bz_mul_d(&q, &p, f);
+					rc__bz_copy(&p, &q);
+					px = xv_mul(px, xv_d(f));
+				}
+				rc__bz_add(&t, &z, &p);
+				rc__bz_copy(&z, &t);
+				x = xv_add(x, px);
+			}
+		} else {
+			/* v + s ulp(v)/2 (+- 2^-2148 on every other one) */
+			double w = any_double(g), ulp = nextafter(fabs(w),
+			    INFINITY) - fabs(w), s = xvg_int(g, 0, 1) ? 0.5 : -0.5;
+
+			if (!isfinite(ulp))
+				ulp = 0x1p971;
+			rc__bz_set(&p, w);
+			rc__bz_add_prod(&z, &p, ulp, s);
+			x = xv_add(xv_d(w), xv_mul(xv_d(ulp), xv_d(s)));
+			if (i % 2) {
+				double n = xvg_int(g, 0, 1) ? 0x1p-1074 :
+				    -0x1p-1074;
+
+				rc__bz_add_prod(&t, &z, n, 0x1p-1074);
+				rc__bz_copy(&z, &t);
+				x = xv_add(x, xv_mul(xv_d(n), xv_d(0x1p-1074)));
+			} else
+				ties++;
+		}
+		v = rc__bz_to_double(&z, &e);
+		vo = old_bz_to_double(&z, &eo);
+		if (memcmp(&v, &vo, sizeof v) != 0 || memcmp(&e, &eo,
+		    sizeof e) != 0)
+			badold++;
+		if (!rounds_to(x, v, e))
+			bad++;
+		over += isinf(v) != 0;
+		sub += v != 0 && fabs(v) < DBL_MIN;
+		xv_release(mk);
+	}
+	snprintf(buf, sizeof buf, "%d of 60000 wrong (%d exact ties, %d "
+	    "overflows, %d subnormal results)", bad, ties, over, sub);
+	check_report(bad == 0 && ties > 0 && over > 0 && sub > 0,
+	    "verdict-bz-1.1", "bz to double is the nearest double, ties to "
+	    "even, with err >= |error| and 0 only when exact", buf);
+	snprintf(buf, sizeof buf, "%d of 60000 differ", badold);
+	check_report(badold == 0, "verdict-bz-1.2",
+	    "the word-at-a-time rounding gives the bit-at-a-time one's value "
+	    "and err", buf);
 }
 
 /* x*y (exactly, as an int64 when it fits) against the bignum */
@@ -1692,6 +1881,7 @@ main(void)
 
 	xvg_seed(&g, 1);
 	test_conversion();
+	test_bz_round(&g);
 	test_small(&g);
 	test_eft(&g);
 	test_identities(&g);
