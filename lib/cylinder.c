@@ -983,7 +983,40 @@ cyl_naive(const double *o, const double *d, const double *c, const double *w,
 /* ------------------------------------------------------------------ */
 
 static int cyl_fast(const rc_ray *, const rc_cylinder *, unsigned, int,
+    rc_result *, int);
+
+/*
+ * The fast path's rescue (sphere.c's sphere_rescue): the call once more
+ * on a copy scaled by powers of two, exactly: o, c, r and h by 2^kp, d
+ * by 2^kd, the axis to [1, 2) by its own (only its direction counts: h
+ * is measured along the unit axis).  The scaled call's certified
+ * answers are the exercise's own, t and t_err scaled back exactly
+ * (rc__rescale_out); else cyl_general on the input.
+ */
+#define CYL_SLOW() (scaled ? RC__RESCUE_NO : cyl_rescue(ray, cy, need, \
+	method, res))
+
+static int cyl_general(const rc_ray *, const rc_cylinder *, unsigned, int,
     rc_result *);
+
+static int
+cyl_rescue(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+    int method, rc_result *res)
+{
+	static const struct rc__fields f = { 4,
+		{ offsetof(rc_cylinder, c), offsetof(rc_cylinder, axis),
+		offsetof(rc_cylinder, r), offsetof(rc_cylinder, h) },
+		{ 3, 3, 1, 1 }, { 0, 1, 0, 0 } };
+	rc_ray r2;
+	rc_cylinder c2;
+	int ks, st;
+
+	if (!rc__rescale_in(ray, &r2, cy, &c2, sizeof c2, &f, need, &ks) ||
+	    (st = cyl_fast(&r2, &c2, need, method, res, 1)) ==
+	    RC__RESCUE_NO || !rc__rescale_out(ray, res, need, ks))
+		return cyl_general(ray, cy, need, method, res);
+	return st;
+}
 
 /* Everything the fast path leaves: full checks first. */
 RC_NOINLINE static int
@@ -1109,7 +1142,7 @@ rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return cyl_tb(ray, cy, need, method, res);
-	return cyl_fast(ray, cy, need, method, res);
+	return cyl_fast(ray, cy, need, method, res, 0);
 }
 
 /* ------------------------------------------------------------------ */
@@ -1240,7 +1273,7 @@ cyl_certify(const double *o, const double *c, const double *d,
  */
 RC_NOINLINE static int
 cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
-    rc_result *res)
+    rc_result *res, int scaled)
 {
 	const double *o, *d, *c, *w;
 	double f[3], D[3], Dm[3], F[3], Fm[3], A, eA, dF, edF, W, R2, core;
@@ -1298,13 +1331,13 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	eA = 8 * RC_U * DM2 + FAST_SLACK;
 	if (!((mag <= 0x1p200) & (A > 2 * eA) & (r > 0) & (h >= 0) &
 	    (W >= 0x1p-200)))
-		return cyl_general(ray, cy, need, method, res);
+		return CYL_SLOW();
 	edF = 7 * RC_U * dFm + FAST_SLACK;
 	core = A * R2 - dF * dF;
 	ecore = 1.01 * (eA + RC_U * A) * R2 + 1.01 * edF * (2 * fabs(dF) +
 	    edF) + 2.01 * RC_U * (fabs(core) + A * R2 + dF * dF) + FAST_SLACK;
 	if (!(fabs(core) > ecore))
-		return cyl_general(ray, cy, need, method, res);
+		return CYL_SLOW();
 	if (core < 0) {
 		rc__head(res, 0, -1, RC_CASE_NONE);
 		return RC_OK;
@@ -1319,7 +1352,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 		fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
 	}
 	if (fr[0] < 0 || fr[1] < 0)
-		return cyl_general(ray, cy, need, method, res);
+		return CYL_SLOW();
 	if (h == 0 && (need & ~(unsigned)RC_NEED_HIT) == 0) {
 		rc__head(res, fr[0] || fr[1], -1, RC_CASE_TWO);
 		return RC_OK;
@@ -1336,7 +1369,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 		if (want[i] && !cyl_certify(o, c, d, w, D, Dm, r, (i == 0) ==
 		    (B >= 0) ? q / A : C / q, i == 0 ? -1 : 1, s, es, &t[i],
 		    &te[i], gh[i]))
-			return cyl_general(ray, cy, need, method, res);
+			return CYL_SLOW();
 	if (h > 0) {
 		/*
 		 * s(t) = f.w + t d.w, each t within 4u|t|: f.w within
@@ -1359,7 +1392,7 @@ cyl_fast(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 			    2 * RC_U * fabs(si) + FAST_SLACK;
 
 			if (!(si > e && si + e < hw - ehw))
-				return cyl_general(ray, cy, need, method, res);
+				return CYL_SLOW();
 		}
 		if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
 			rc__head(res, fr[0] || fr[1], -1, RC_CASE_TWO);

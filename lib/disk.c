@@ -221,6 +221,43 @@ disk_hit_fast(const rc_ray *ray, const rc_disk *dk, rc_result *res)
 	return 1;
 }
 
+/*
+ * disk_filter, and where its range turns the input away, disk_filter
+ * once more on a copy scaled by powers of two (rc__rescale_in: o, c and
+ * r by 2^kp, d by 2^kd, n to [1, 2) by its own): S = r^2 (n.d)^2 -
+ * |n x ((o - c) x d)|^2 is homogeneous, of degree 2 in the positions,
+ * in d and in n, so it only scales by 2^(2 kp + 2 kd + 2 kn), and its
+ * sign and n.d's are the exercise's own.  The filter's bound is relative
+ * but for DISK_SLACK, far below the scaled values, so the copy also
+ * decides where tiny inputs left S within DISK_SLACK (v = 2).  The
+ * first answer stands when the copy cannot be made exactly, or is not
+ * far from the input, or does not decide either.
+ */
+static int
+disk_filter_rescue(const rc_ray *ray, const rc_disk *dk, double *pden,
+    double *paden)
+{
+	static const struct rc__fields f = { 3,
+		{ offsetof(rc_disk, c), offsetof(rc_disk, r), offsetof(rc_disk,
+		n) }, { 3, 1, 3 }, { 0, 0, 1 } };
+	rc_ray r2;
+	rc_disk d2;
+	double den, aden;
+	int ks, v = disk_filter(ray->o, ray->d, dk, pden, paden), w;
+
+	/* the rim test reads no t: any need but the verdict's alone */
+	if (v == 0 || v == 1 || !rc__rescale_in(ray, &r2, dk, &d2, sizeof d2,
+	    &f, RC_NEED_ALL, &ks))
+		return v;
+	w = disk_filter(r2.o, r2.d, &d2, &den, &aden);
+	if (w == 0 || w == 1) {
+		*pden = den;
+		*paden = aden;
+		return w;
+	}
+	return v;
+}
+
 /* The hit of the plane kept when inside, else none: the disk's case. */
 static void
 disk_verdict(rc_result *res, int inside)
@@ -260,7 +297,7 @@ disk_stable(const rc_ray *ray, const rc_disk *dk, unsigned need,
 	if (st != RC_OK)
 		return st;
 	fl = res->flags;
-	v = (need & RC_NEED_STEPS) ? -1 : disk_filter(ray->o, ray->d, dk, &den,
+	v = (need & RC_NEED_STEPS) ? -1 : disk_filter_rescue(ray, dk, &den,
 	    &aden);
 	if (v < 0 || v == 2) {
 		/* the derivation, out of range, or S within the bound */

@@ -15,6 +15,7 @@
 
 #include <float.h>
 #include <limits.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <math.h>
 #include <string.h>
@@ -151,6 +152,170 @@ rc__amax3(const double *v)
 
 	a = a > b ? a : b;
 	return a > c ? a : c;
+}
+
+/*
+ * Exact scaling by a power of two, for the fast paths' rescue of inputs
+ * whose magnitudes, not whose shapes, are out of the filters' range (a
+ * sphere 1e300 across): the k with max |v_i| 2^k in [1, 2), and 1 when
+ * every v_i 2^k is the double v_i 2^k exactly.  Scaling up (k >= 0)
+ * always is (the largest lands below 2); scaling down is where no
+ * nonzero v_i has its lowest set bit below 2^(-1074 - k), so that none
+ * of its bits falls under 2^-1074 (a result may be subnormal, exactly).
+ * 0 for a NaN, an infinity or all zeros (the caller's general path then
+ * says what is wrong, or decides).
+ */
+static inline int
+rc__scale_exp(const double *v, int n, int *k)
+{
+	int i, e, emax = INT_MIN, lmin = INT_MAX;
+
+	for (i = 0; i < n; i++) {
+		uint64_t b = rc__abits(v[i]), m = b & 0xfffffffffffffull;
+		int l;
+
+		if (b == 0)
+			continue;
+		if (b >= RC_BITS_INF)
+			return 0;
+		e = rc__expo_raw(v[i]) - 1;	/* |v_i| in [2^e, 2^(e+1)) */
+		/* the lowest set bit's exponent: of the 53-bit significand
+		   (the implicit bit of a normal number), or the subnormal's */
+		if (b >> 52)
+			m |= 1ull << 52;
+		for (l = 0; !(m & 1); l++)
+			m >>= 1;
+		l += b >> 52 ? (int)(b >> 52) - 1075 : -1074;
+		emax = e > emax ? e : emax;
+		lmin = l < lmin ? l : lmin;
+	}
+	if (emax == INT_MIN)
+		return 0;
+	*k = -emax;
+	return *k >= 0 || lmin + *k >= -1074;
+}
+
+/* x 2^k when that is exactly a double (finite, and either 0 or normal),
+   else NaN: for scaling a t or a bound back. */
+static inline double
+rc__unscale(double x, int k)
+{
+	double y;
+
+	if (x == 0)
+		return x;
+	y = rc__ldexp(x, k);
+	return isfinite(y) && fabs(y) >= DBL_MIN ? y : NAN;
+}
+
+/*
+ * The fast paths' rescue by powers of two (the RESCUE comment of
+ * sphere.c says why it is exact).  A primitive lists its fields as
+ * position (scaled with the ray's origin by 2^kp) or free (a normal or
+ * an axis: only its direction counts, so it is scaled on its own, to
+ * [1, 2)); the ray's direction is scaled by 2^kd, so that every t
+ * becomes t 2^(kp - kd).  rc__rescale_in fills the scaled copies r2 and
+ * g2 (g2 a copy of the primitive g, gsize bytes) and *ks = kp - kd: 1
+ * when every scaling is exact, the interval scales exactly, and some
+ * magnitude is far enough from 1 (2^64) for the scaling to be worth it;
+ * 0 otherwise (then the caller's general path runs, as before).
+ * rc__rescale_out scales the hits' t and t_err back and forms the points
+ * from the input as the fast paths form them (fma(t, d, o)); 0 when a t
+ * or a bound would not come back exactly (below DBL_MIN, or past
+ * DBL_MAX), and the caller runs its general path instead.  The verdict,
+ * the case, the fronts, the normals and the lambdas are scale-free.
+ */
+#define RC__RESCUE_NO (-1)	/* the scaled call would fall back */
+
+struct rc__fields {
+	int n;			/* fields */
+	size_t off[6];		/* their offsets in the primitive */
+	int len[6];		/* their doubles */
+	int free[6];		/* 1: direction only, scaled on its own */
+};
+
+/*
+ * The ray's interval for the scaled call, t' = t 2^ks: tmin and tmax
+ * scaled exactly (or 0, no rescue).  tmax = inf ends at DBL_MAX (a t
+ * beyond the double range is no hit), which in the scaled call is
+ * DBL_MAX 2^ks: past the scaled call's own end for ks >= 0, where it may
+ * stay inf; for ks < 0 a verdict-only call (need = RC_NEED_HIT), which
+ * lists no t that could be checked on the way back, gets it as its
+ * tmax.  Other calls list the hit that decides their verdict, and
+ * rc__rescale_out refuses a t that does not come back below DBL_MAX.
+ */
+static inline int
+rc__rescale_t(const rc_ray *ray, rc_ray *r2, unsigned need, int ks)
+{
+	r2->tmin = rc__unscale(ray->tmin, ks);
+	if (ray->tmax != INFINITY)
+		r2->tmax = rc__unscale(ray->tmax, ks);
+	else if (ks < 0 && (need & ~(unsigned)RC_NEED_HIT) == 0)
+		r2->tmax = rc__unscale(DBL_MAX, ks);
+	else
+		r2->tmax = INFINITY;
+	return r2->tmin == r2->tmin && r2->tmax == r2->tmax;
+}
+
+static inline int
+rc__rescale_in(const rc_ray *ray, rc_ray *r2, const void *g, void *g2,
+    size_t gsize, const struct rc__fields *f, unsigned need, int *ks)
+{
+	double pv[32];
+	int i, j, n = 3, kp, kd, kf, far = 0;
+
+	for (j = 0; j < 3; j++)
+		pv[j] = ray->o[j];
+	for (i = 0; i < f->n; i++)
+		if (!f->free[i])
+			for (j = 0; j < f->len[i]; j++) {
+				assert(n < 32);
+				memcpy(&pv[n++], (const char *)g + f->off[i] + j *
+				    sizeof(double), sizeof(double));
+			}
+	if (!rc__scale_exp(pv, n, &kp) || !rc__scale_exp(ray->d, 3, &kd))
+		return 0;
+	far = kp <= -64 || kp >= 64 || kd <= -64 || kd >= 64;
+	*r2 = *ray;
+	memcpy(g2, g, gsize);
+	for (j = 0; j < 3; j++) {
+		r2->o[j] = rc__ldexp(ray->o[j], kp);
+		r2->d[j] = rc__ldexp(ray->d[j], kd);
+	}
+	for (i = 0; i < f->n; i++) {
+		double *v = (double *)(void *)((char *)g2 + f->off[i]);
+
+		kf = kp;
+		if (f->free[i]) {
+			if (!rc__scale_exp(v, f->len[i], &kf))
+				return 0;
+			far |= kf <= -64 || kf >= 64;
+		}
+		for (j = 0; j < f->len[i]; j++)
+			v[j] = rc__ldexp(v[j], kf);
+	}
+	*ks = kp - kd;
+	return far && rc__rescale_t(ray, r2, need, *ks);
+}
+
+static inline int
+rc__rescale_out(const rc_ray *ray, rc_result *res, unsigned need, int ks)
+{
+	int i, j;
+
+	for (i = 0; i < res->nhits; i++) {
+		rc_hit *h = &res->hits[i];
+
+		h->t = rc__unscale(h->t, -ks);
+		if (need & RC_NEED_ERR)
+			h->t_err = rc__unscale(h->t_err, -ks);
+		if (!(h->t == h->t) || !(h->t_err == h->t_err))
+			return 0;
+		if (need & RC_NEED_POINT)
+			for (j = 0; j < 3; j++)
+				h->point[j] = fma(h->t, ray->d[j], ray->o[j]);
+	}
+	return 1;
 }
 
 /*

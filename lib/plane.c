@@ -280,15 +280,77 @@ plane_fast_t(const double *o, const double *d, const rc_plane *pl,
 	return fabs(t) <= DBL_MAX && t != 0;
 }
 
+/*
+ * The fast path's rescue (sphere.c's sphere_rescue): the call once more
+ * on a copy scaled by powers of two, exactly.  The normal n by 2^kn of
+ * its own (to [1, 2)); the origin, and the plane's point or D 2^kn, by
+ * 2^kp (so D by 2^(kn + kp), n.x = D staying the same plane); d by 2^kd.
+ * num = D - n.o and den = n.d then scale by 2^(kn + kp) and 2^(kn + kd),
+ * and t by 2^(kp - kd): the filter's bounds are relative (or absolute by
+ * FAST_SLACK, far below the scaled values), so the scaled call's
+ * certified verdict is the exercise's own, and t and t_err come back
+ * exactly (rc__rescale_out) or plane_general runs on the input.
+ */
+#define PLANE_SLOW() (scaled ? RC__RESCUE_NO : plane_rescue(ray, pl, need, \
+	method, res))
+
+RC_NOINLINE static int plane_fast_v(const rc_ray *, const rc_plane *,
+    unsigned, int, rc_result *, int);
+RC_NOINLINE static int plane_fast_tv(const rc_ray *, const rc_plane *,
+    unsigned, int, rc_result *, int);
+
+static int
+plane_rescue(const rc_ray *ray, const rc_plane *pl, unsigned need,
+    int method, rc_result *res)
+{
+	rc_plane p2 = *pl;
+	rc_ray r2 = *ray;
+	double pv[6], Dn = 0;
+	int kn, kp, kd, ks, i, st;
+
+	/* n's scale first, and D with it (exactly, or no rescue) */
+	if (!rc__scale_exp(pl->n, 3, &kn) || !rc__scale_exp(ray->d, 3, &kd))
+		return plane_general(ray, pl, need, method, res);
+	if (!pl->has_point)
+		Dn = rc__unscale(pl->D, kn);
+	if (!(Dn == Dn))
+		return plane_general(ray, pl, need, method, res);
+	/* the positions: o, and the point or D 2^kn, by one 2^kp */
+	for (i = 0; i < 3; i++) {
+		pv[i] = ray->o[i];
+		pv[3 + i] = pl->has_point ? pl->p[i] : i == 0 ? Dn : 0;
+	}
+	if (!rc__scale_exp(pv, 6, &kp) || (kn > -64 && kn < 64 && kp > -64 &&
+	    kp < 64 && kd > -64 && kd < 64))
+		return plane_general(ray, pl, need, method, res);
+	ks = kp - kd;
+	for (i = 0; i < 3; i++) {
+		p2.n[i] = rc__ldexp(pl->n[i], kn);
+		r2.o[i] = rc__ldexp(ray->o[i], kp);
+		r2.d[i] = rc__ldexp(ray->d[i], kd);
+		if (pl->has_point)
+			p2.p[i] = rc__ldexp(pl->p[i], kp);
+	}
+	if (!pl->has_point)
+		p2.D = rc__ldexp(Dn, kp);
+	if (!rc__rescale_t(ray, &r2, need, ks) ||
+	    (st = (need & ~(unsigned)RC_NEED_HIT) == 0 ?
+	    plane_fast_v(&r2, &p2, need, method, res, 1) :
+	    plane_fast_tv(&r2, &p2, need, method, res, 1)) == RC__RESCUE_NO ||
+	    !rc__rescale_out(ray, res, need, ks))
+		return plane_general(ray, pl, need, method, res);
+	return st;
+}
+
 /* The verdict alone (need = RC_NEED_HIT), from plane_fast_hit's signs. */
 RC_NOINLINE static int
 plane_fast_v(const rc_ray *ray, const rc_plane *pl, unsigned need,
-    int method, rc_result *res)
+    int method, rc_result *res, int scaled)
 {
 	int v = plane_fast_hit(ray->o, ray->d, pl, ray->tmin, ray->tmax);
 
 	if (v < 0)
-		return plane_general(ray, pl, need, method, res);
+		return PLANE_SLOW();
 	rc__head(res, v, -1, RC_CASE_ONE);
 	return RC_OK;
 }
@@ -299,7 +361,7 @@ plane_fast_v(const rc_ray *ray, const rc_plane *pl, unsigned need,
  */
 RC_NOINLINE static int
 plane_fast_tv(const rc_ray *ray, const rc_plane *pl, unsigned need,
-    int method, rc_result *res)
+    int method, rc_result *res, int scaled)
 {
 	const double *o = ray->o, *d = ray->d;
 	double t, terr, lo = ray->tmin, hi = ray->tmax, n2 = 0, mag;
@@ -314,17 +376,17 @@ plane_fast_tv(const rc_ray *ray, const rc_plane *pl, unsigned need,
 	if (!plane_fast_t(o, d, pl, need & RC_NEED_ERR, &t, &terr, &mag) ||
 	    !((mag + fabs(lo) <= 0x1p100) & (lo <= hi) &
 	    ((hi == INFINITY) | (fabs(hi) <= 0x1p100))))
-		return plane_general(ray, pl, need, method, res);
+		return PLANE_SLOW();
 	v = rc__ge_bound(t, terr, lo);
 	i = rc__ge_bound(rc__hi(ray), terr, t);
 	if ((v < 0) | (i < 0))
-		return plane_general(ray, pl, need, method, res);
+		return PLANE_SLOW();
 	v &= i;
 	if (need & RC_NEED_NORMAL) {
 		n2 = pl->n[0] * pl->n[0] + pl->n[1] * pl->n[1] +
 		    pl->n[2] * pl->n[2];
 		if (!(n2 >= 0x1p-900 && n2 <= 0x1p900))
-			return plane_general(ray, pl, need, method, res);
+			return PLANE_SLOW();
 	}
 	rc__head(res, v, v - 1, RC_CASE_ONE);
 	/*
@@ -364,8 +426,8 @@ plane_fast(const rc_ray *ray, const rc_plane *pl, unsigned need, int method,
 	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
 		return plane_general(ray, pl, need, method, res);
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
-		return plane_fast_v(ray, pl, need, method, res);
-	return plane_fast_tv(ray, pl, need, method, res);
+		return plane_fast_v(ray, pl, need, method, res, 0);
+	return plane_fast_tv(ray, pl, need, method, res, 0);
 }
 
 /* ------------------------------------------------------------------ */

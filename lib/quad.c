@@ -394,12 +394,43 @@ quad_tb(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 }
 
 /*
+ * The fast path's rescue (sphere.c's sphere_rescue, triangle.c's): the
+ * call once more on the copy scaled by powers of two, the corner Q and
+ * the edges u, v with the ray's origin; a certified verdict of the
+ * scaled exercise is the exercise's own, exactly, and t and t_err scale
+ * back exactly (rc__rescale_out) or the general path runs.
+ */
+#define QUAD_SLOW() (scaled ? RC__RESCUE_NO : quad_rescue(ray, pg, need, \
+	method, res))
+
+RC_NOINLINE static int quad_fast(const rc_ray *, const rc_parallelogram *,
+    unsigned, int, rc_result *, int);
+
+static int
+quad_rescue(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
+    int method, rc_result *res)
+{
+	static const struct rc__fields f = { 3,
+		{ offsetof(rc_parallelogram, Q), offsetof(rc_parallelogram, u),
+		offsetof(rc_parallelogram, v) }, { 3, 3, 3 }, { 0, 0, 0 } };
+	rc_ray r2;
+	rc_parallelogram p2;
+	int ks, st;
+
+	if (!rc__rescale_in(ray, &r2, pg, &p2, sizeof p2, &f, need, &ks) ||
+	    (st = quad_fast(&r2, &p2, need, method, res, 1)) ==
+	    RC__RESCUE_NO || !rc__rescale_out(ray, res, need, ks))
+		return quad_general(ray, pg, need, method, res);
+	return st;
+}
+
+/*
  * Layer 1, and the entry of every call.  A certified nonzero N implies
  * u x v != 0 (not degenerate); the inputs within 2^100 are finite.
  */
 RC_NOINLINE static int
 quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
-    int method, rc_result *res)
+    int method, rc_result *res, int scaled)
 {
 	struct qsigns g;
 	double lo, hi, t, terr, Nh[3], x, ex;
@@ -425,10 +456,10 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 	if (!(g.in <= 0x1p100) || !(fabs(lo) <= 0x1p100) || !(lo <= hi) ||
 	    !(hi == INFINITY || fabs(hi) <= 0x1p100) ||
 	    !(fabs(g.N) > g.eN))
-		return quad_general(ray, pg, need, method, res);
+		return QUAD_SLOW();
 	in = inside_fast(&g);
 	if (in < 0)
-		return quad_general(ray, pg, need, method, res);
+		return QUAD_SLOW();
 	sd = g.N > 0 ? 1 : -1;
 	fr = 0;
 	if (in) {
@@ -443,20 +474,20 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 		ex = g.enm + fabs(lo) * g.eN + 2.01 * RC_U * (fabs(lo * g.N) +
 		    fabs(x));
 		if (!(fabs(x) > ex))
-			return quad_general(ray, pg, need, method, res);
+			return QUAD_SLOW();
 		fr = (x > 0 ? 1 : -1) == sd;
 		if (fr && hi < INFINITY) {
 			x = hi * g.N - g.num;
 			ex = g.enm + fabs(hi) * g.eN + 2.01 * RC_U *
 			    (fabs(hi * g.N) + fabs(x));
 			if (!(fabs(x) > ex))
-				return quad_general(ray, pg, need, method, res);
+				return QUAD_SLOW();
 			fr = (x > 0 ? 1 : -1) == sd;
 		}
 		/* a t beyond DBL_MAX is no hit: as triangle.c's test */
 		if (fr && hi == INFINITY && !(fabs(g.num) + g.enm < 0x1p1000 *
 		    (fabs(g.N) - g.eN)))
-			return quad_general(ray, pg, need, method, res);
+			return QUAD_SLOW();
 	}
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
 	    (!fr && !(need & RC_NEED_ALL))) {
@@ -464,7 +495,7 @@ quad_fast(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 		return RC_OK;
 	}
 	if (!quad_fast_t(ray->o, ray->d, pg, &t, &terr, Nh))
-		return quad_general(ray, pg, need, method, res);
+		return QUAD_SLOW();
 	rc__head(res, 0, -1, RC_CASE_INSIDE);
 	h = rc__new_hit(res);
 	h->t = t;
@@ -794,5 +825,5 @@ rc_ray_quad(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
     int method, rc_result *res)
 {
 	RC_DISPATCH(ray_quad, (ray, pg, need, method, res));
-	return quad_fast(ray, pg, need, method, res);
+	return quad_fast(ray, pg, need, method, res, 0);
 }

@@ -546,10 +546,57 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 	return 1;
 }
 
+/*
+ * The fast path's rescue.  Its range (|o - c|^2 + r^2 + |d|^2 <= 2^200,
+ * |d|^2 >= 2^-200) is one of magnitudes, not of shapes: a sphere 1e300
+ * across, seen from 1e300 away, is the unit sphere's exercise scaled by
+ * a power of two, and rc__scale_exp's scalings are exact.  So where the
+ * filter turns an input away and its positions (o, c, r) or its
+ * direction d lie far from 1, the call is tried once more on the scaled
+ * copy, positions by 2^kp and d by 2^kd: the roots become t 2^(kp - kd),
+ * and the interval is scaled the same way (when that is exact).  Every
+ * bound of the filter and of certify is relative, or absolute only by
+ * FAST_SLACK, far below the scaled values, so the scaled call proves
+ * what it proves of the exercise itself: the same verdict and case, and
+ * roots and bounds that scale back exactly (rc__unscale checks: no
+ * underflow or overflow on the way back).  The points are then formed
+ * from the input, fma(t, d, o) as sph_hit forms them; the normals are
+ * the scaled call's (a direction is scale-free).  Whatever the scaled
+ * call cannot decide, or what cannot be scaled, goes to sphere_general
+ * on the input as it was.  Scaled once only: the scaled input lies near
+ * 1, where no scaling is tried.
+ */
+#define RESCUE_NO RC__RESCUE_NO
+
+RC_NOINLINE static int sphere_fast_v(const rc_ray *, const rc_sphere *,
+    unsigned, int, rc_result *, int);
+RC_NOINLINE static int sphere_fast_tv(const rc_ray *, const rc_sphere *,
+    unsigned, int, rc_result *, int);
+
+static int
+sphere_rescue(const rc_ray *ray, const rc_sphere *sp, unsigned need,
+    int method, rc_result *res)
+{
+	static const struct rc__fields f = { 2,
+		{ offsetof(rc_sphere, c), offsetof(rc_sphere, r) },
+		{ 3, 1 }, { 0, 0 } };
+	rc_ray r2;
+	rc_sphere s2;
+	int ks, st;
+
+	if (!rc__rescale_in(ray, &r2, sp, &s2, sizeof s2, &f, need, &ks) ||
+	    (st = (need & ~(unsigned)RC_NEED_HIT) == 0 ?
+	    sphere_fast_v(&r2, &s2, need, method, res, 1) :
+	    sphere_fast_tv(&r2, &s2, need, method, res, 1)) == RESCUE_NO ||
+	    !rc__rescale_out(ray, res, need, ks))
+		return sphere_general(ray, sp, need, method, res);
+	return st;
+}
+
 /* The verdict alone (need = RC_NEED_HIT). */
 RC_NOINLINE static int
 sphere_fast_v(const rc_ray *ray, const rc_sphere *sp, unsigned need,
-    int method, rc_result *res)
+    int method, rc_result *res, int scaled)
 {
 	struct sph_k k;
 	int v = sph_filter(ray, sp, &k), kase = RC_CASE_NONE;
@@ -560,7 +607,8 @@ sphere_fast_v(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		    k.fr[1] == 0 ? 0 : -1;
 	}
 	if (v < 0)
-		return sphere_general(ray, sp, need, method, res);
+		return scaled ? RESCUE_NO : sphere_rescue(ray, sp, need, method,
+		    res);
 	rc__head(res, v, -1, kase);
 	return RC_OK;
 }
@@ -619,7 +667,7 @@ certify_stable(const double *o, const double *c, const double *d, double r,
  */
 RC_NOINLINE static int
 sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
-    int method, rc_result *res)
+    int method, rc_result *res, int scaled)
 {
 	const double *o = ray->o, *d = ray->d, *c = sp->c;
 	struct sph_k k;
@@ -632,7 +680,8 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		return RC_OK;
 	}
 	if (v < 0 || k.fr[0] < 0 || k.fr[1] < 0)
-		return sphere_general(ray, sp, need, method, res);
+		return scaled ? RESCUE_NO : sphere_rescue(ray, sp, need, method,
+		    res);
 	/* the filter certified both: a real quadratic with two roots */
 	assert(k.A > 0 && k.disc > 0);
 	if (need & RC_NEED_ALL) {
@@ -663,7 +712,8 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		if (!certify(o, c, d, sp->r, fma(sgn * s, invA, mBA), sgn, s,
 		    es, &rt[i].t, &rt[i].te, rt[i].gh) &&
 		    !certify_stable(o, c, d, sp->r, &k, i, s, es, &rt[i]))
-			return sphere_general(ray, sp, need, method, res);
+			return scaled ? RESCUE_NO : sphere_rescue(ray, sp, need,
+			    method, res);
 	}
 	rc__head(res, 0, -1, RC_CASE_TWO);
 	for (i = lo; i <= hi; i++) {
@@ -691,8 +741,8 @@ sphere_fast(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	    method != RC_METHOD_STABLE || (need & RC_NEED_STEPS))
 		return sphere_general(ray, sp, need, method, res);
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0)
-		return sphere_fast_v(ray, sp, need, method, res);
-	return sphere_fast_tv(ray, sp, need, method, res);
+		return sphere_fast_v(ray, sp, need, method, res, 0);
+	return sphere_fast_tv(ray, sp, need, method, res, 0);
 }
 
 /* ------------------------------------------------------------------ */

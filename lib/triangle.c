@@ -575,13 +575,52 @@ static int triangle_general(const rc_ray *, const rc_triangle *, unsigned,
     int, rc_result *);
 
 /*
+ * The fast path's rescue, as sphere.c's sphere_rescue: where the filter
+ * turned the input away and its positions (o, A, B, C) or its direction
+ * lie far from 1, the call once more on the copy scaled by powers of two
+ * (rc__scale_exp: exactly), positions by 2^kp and d by 2^kd, so that t
+ * becomes t 2^(kp - kd).  The filter's bounds are relative or absolute
+ * only by FAST_SLACK, so a certified verdict of the scaled exercise is
+ * the exercise's own, exactly: what makes the triangle watertight (every
+ * verdict the exact one) is kept.  t and t_err scale back exactly
+ * (rc__unscale), the point is formed from the input as triangle_fast
+ * forms it; the normal and the lambdas are ratios, scale-free.  What the
+ * scaled call cannot decide, or cannot be scaled, goes to
+ * triangle_general as it was given.
+ */
+#define RESCUE_NO RC__RESCUE_NO
+#define TRI_SLOW() (scaled ? RESCUE_NO : triangle_rescue(ray, tr, need, \
+	method, res))
+
+RC_NOINLINE static int triangle_fast(const rc_ray *, const rc_triangle *,
+    unsigned, int, rc_result *, int);
+
+static int
+triangle_rescue(const rc_ray *ray, const rc_triangle *tr, unsigned need,
+    int method, rc_result *res)
+{
+	static const struct rc__fields f = { 3,
+		{ offsetof(rc_triangle, A), offsetof(rc_triangle, B),
+		offsetof(rc_triangle, C) }, { 3, 3, 3 }, { 0, 0, 0 } };
+	rc_ray r2;
+	rc_triangle t2;
+	int ks, st;
+
+	if (!rc__rescale_in(ray, &r2, tr, &t2, sizeof t2, &f, need, &ks) ||
+	    (st = triangle_fast(&r2, &t2, need, method, res, 1)) ==
+	    RESCUE_NO || !rc__rescale_out(ray, res, need, ks))
+		return triangle_general(ray, tr, need, method, res);
+	return st;
+}
+
+/*
  * Layer 1, and the entry of every call (see sphere.c's sphere_fast).
  * A certified "inside" implies d.N != 0, so the triangle is not
  * degenerate; "outside" is only trusted with d.N certified nonzero too.
  */
 RC_NOINLINE static int
 triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
-    int method, rc_result *res)
+    int method, rc_result *res, int scaled)
 {
 	struct edges g;
 	double lo, hi, t, terr, Nh[3], x, ex;
@@ -603,10 +642,10 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	if (!(g.in <= 0x1p100) || !(fabs(lo) <= 0x1p100) || !(lo <= hi) ||
 	    !(hi == INFINITY || fabs(hi) <= 0x1p100) ||
 	    !(fabs(g.den) > g.eden))
-		return triangle_general(ray, tr, need, method, res);
+		return TRI_SLOW();
 	in = inside_fast(&g);
 	if (in < 0)
-		return triangle_general(ray, tr, need, method, res);
+		return TRI_SLOW();
 	sd = g.den > 0 ? 1 : -1;
 	fr = 0;
 	if (in) {
@@ -615,15 +654,14 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		ex = g.enm + fabs(lo) * g.eden + 2.01 * RC_U * (fabs(lo *
 		    g.den) + fabs(x));
 		if (!(fabs(x) > ex))
-			return triangle_general(ray, tr, need, method, res);
+			return TRI_SLOW();
 		fr = (x > 0 ? 1 : -1) == sd;
 		if (fr && hi < INFINITY) {
 			x = hi * g.den - g.num;
 			ex = g.enm + fabs(hi) * g.eden + 2.01 * RC_U *
 			    (fabs(hi * g.den) + fabs(x));
 			if (!(fabs(x) > ex))
-				return triangle_general(ray, tr, need, method,
-				    res);
+				return TRI_SLOW();
 			fr = (x > 0 ? 1 : -1) == sd;
 		}
 		/*
@@ -633,7 +671,7 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		 */
 		if (fr && hi == INFINITY && !(fabs(g.num) + g.enm < 0x1p1000 *
 		    (fabs(g.den) - g.eden)))
-			return triangle_general(ray, tr, need, method, res);
+			return TRI_SLOW();
 	}
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 || !in ||
 	    (!fr && !(need & RC_NEED_ALL))) {
@@ -641,7 +679,7 @@ triangle_fast(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 		return RC_OK;
 	}
 	if (!tri_fast_t(ray->o, ray->d, tr->A, tr->B, tr->C, &t, &terr, Nh))
-		return triangle_general(ray, tr, need, method, res);
+		return TRI_SLOW();
 	rc__head(res, 0, -1, RC_CASE_INSIDE);
 	h = rc__new_hit(res);
 	h->t = t;
@@ -1028,5 +1066,5 @@ rc_ray_triangle(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 	RC_DISPATCH(ray_triangle, (ray, tr, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
 		return triangle_tb(ray, tr, need, method, res);
-	return triangle_fast(ray, tr, need, method, res);
+	return triangle_fast(ray, tr, need, method, res, 0);
 }

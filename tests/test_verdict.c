@@ -1340,6 +1340,186 @@ report_fails(const xvc_stats *s, const char *id, const char *what, int p,
 	}
 }
 
+/*
+ * The fast paths' rescue by powers of two (sphere.c's sphere_rescue and
+ * its like in the other kernels): the sweep's constructions, scaled by
+ * 2^kp (every position: the ray's origin, centres, vertices, corners,
+ * edges, radii, heights, the plane's point and D) and 2^kd (the ray's
+ * direction), with kp of +-500 or +-900 and kd of 0 or +-400, far
+ * outside the filters' range.  Each scaled input is checked against
+ * the oracle as the sweep checks, under an interval chosen around its
+ * exact hits.  And the rescue's point: of the inputs the fast path
+ * certifies as they are (no RC_FLAG_FALLBACK for need t), the share it
+ * still certifies scaled, which before the rescue was 0 for every
+ * scaled input (the range test turned them all away).
+ */
+static xvc_stats st_scaled;
+
+/* x 2^k into *y when that is exact (0, or a normal result); else 0 */
+static int
+scale_ok(double x, int k, double *y)
+{
+	*y = ldexp(x, k);
+	return x == 0 || (isfinite(*y) && fabs(*y) >= DBL_MIN &&
+	    ldexp(*y, -k) == x);
+}
+
+static int
+scale_vec(double *v, int n, int k)
+{
+	int i, ok = 1;
+
+	for (i = 0; i < n; i++)
+		ok &= scale_ok(v[i], k, &v[i]);
+	return ok;
+}
+
+static int
+scale_input(xv_input *in, int kp, int kd)
+{
+	int ok = scale_vec(in->ray.o, 3, kp) & scale_vec(in->ray.d, 3, kd);
+
+	switch (in->prim) {
+	case RC_PRIM_SPHERE:
+		return ok & scale_vec(in->u.sphere.c, 3, kp) &
+		    scale_vec(&in->u.sphere.r, 1, kp);
+	case RC_PRIM_PLANE:
+		return ok & scale_vec(in->u.plane.p, 3, kp) &
+		    scale_vec(&in->u.plane.D, 1, kp);
+	case RC_PRIM_TRIANGLE:
+		return ok & scale_vec(in->u.tri.A, 3, kp) &
+		    scale_vec(in->u.tri.B, 3, kp) &
+		    scale_vec(in->u.tri.C, 3, kp);
+	case RC_PRIM_CYLINDER:
+		return ok & scale_vec(in->u.cyl.c, 3, kp) &
+		    scale_vec(&in->u.cyl.r, 1, kp) &
+		    scale_vec(&in->u.cyl.h, 1, kp);
+	case RC_PRIM_DISK:
+		return ok & scale_vec(in->u.disk.c, 3, kp) &
+		    scale_vec(&in->u.disk.r, 1, kp);
+	default:
+		assert(in->prim == RC_PRIM_QUAD);
+		return ok & scale_vec(in->u.quad.Q, 3, kp) &
+		    scale_vec(in->u.quad.u, 3, kp) &
+		    scale_vec(in->u.quad.v, 3, kp);
+	}
+}
+
+/*
+ * Whether the fast path certifies in's answer for need t (no
+ * RC_FLAG_FALLBACK), and in *t the t that must be a normal double once
+ * scaled for the fast path to give it: the nearest front hit's, 0 on a
+ * miss; for a disk that misses, its plane's t (the disk's kernel finds
+ * the plane's hit first, whether or not the rim then keeps it).
+ */
+static int
+fast_certified(const xv_input *in, double *t)
+{
+	rc_result r;
+	int status;
+
+	switch (in->prim) {
+	case RC_PRIM_SPHERE:
+		status = rc_ray_sphere(&in->ray, &in->u.sphere, RC_NEED_T,
+		    RC_METHOD_STABLE, &r);
+		break;
+	case RC_PRIM_PLANE:
+		status = rc_ray_plane(&in->ray, &in->u.plane, RC_NEED_T,
+		    RC_METHOD_STABLE, &r);
+		break;
+	case RC_PRIM_TRIANGLE:
+		status = rc_ray_triangle(&in->ray, &in->u.tri, RC_NEED_T,
+		    RC_METHOD_STABLE, &r);
+		break;
+	case RC_PRIM_CYLINDER:
+		status = rc_ray_cylinder(&in->ray, &in->u.cyl, RC_NEED_T,
+		    RC_METHOD_STABLE, &r);
+		break;
+	case RC_PRIM_DISK:
+		status = rc_ray_disk(&in->ray, &in->u.disk, RC_NEED_T,
+		    RC_METHOD_STABLE, &r);
+		break;
+	default:
+		status = rc_ray_quad(&in->ray, &in->u.quad, RC_NEED_T,
+		    RC_METHOD_STABLE, &r);
+		break;
+	}
+	*t = status == RC_OK && r.hit ? r.hits[r.nearest].t : 0;
+	if (in->prim == RC_PRIM_DISK && status == RC_OK && !r.hit) {
+		rc_plane pl;
+		rc_result q;
+
+		memcpy(pl.n, in->u.disk.n, sizeof pl.n);
+		memcpy(pl.p, in->u.disk.c, sizeof pl.p);
+		pl.D = 0;
+		pl.has_point = 1;
+		if (rc_ray_plane(&in->ray, &pl, RC_NEED_T | RC_NEED_ALL,
+		    RC_METHOD_STABLE, &q) == RC_OK && q.nhits > 0)
+			*t = q.hits[0].t;
+	}
+	return status == RC_OK && !(r.flags & RC_FLAG_FALLBACK);
+}
+
+static void
+test_rescue(xvg *g)
+{
+	static const int prims[] = { RC_PRIM_SPHERE, RC_PRIM_PLANE,
+		RC_PRIM_TRIANGLE, RC_PRIM_CYLINDER, RC_PRIM_DISK, RC_PRIM_QUAD };
+	static const int kps[] = { -900, -500, 500, 900 }, kds[] = { -400, 0,
+		400 };
+	size_t j;
+
+	xvc_init(&st_scaled, 0);
+	for (j = 0; j < sizeof prims / sizeof prims[0]; j++) {
+		int p = prims[j], i;
+		long cases = 0, cert = 0, kept = 0;
+		char id[64], what[160];
+
+		for (i = 0; i < 6000; i++) {
+			xv_pos m = xv_mark();
+			xv_input in, sc;
+			const char *name;
+			xv_case k;
+			int kp = kps[xvg_int(g, 0, 3)], kd = kds[xvg_int(g, 0, 2)];
+
+			while ((name = xvg_geometry(g, p, &in)) == NULL)
+				;
+			sc = in;
+			if (scale_input(&sc, kp, kd)) {
+				double t0, t1, ts;
+				int c0 = fast_certified(&in, &t0);
+
+				/*
+				 * Counted where the scaled exercise's t is a
+				 * normal double (else no fast path can give
+				 * it: 2^45 2^-1300 is below the subnormals)
+				 */
+				ts = ldexp(t0, kp - kd);
+				if (c0 && (t0 == 0 || (fabs(ts) >= DBL_MIN &&
+				    fabs(ts) <= DBL_MAX))) {
+					cert++;
+					kept += fast_certified(&sc, &t1);
+				}
+				xv_eval(&sc, &k);
+				xvg_interval(g, &sc, &k);
+				xvc_check(&st_scaled, &sc, &k, name);
+				cases++;
+			}
+			xv_release(m);
+		}
+		snprintf(id, sizeof id, "verdict-rescue-%s.1", xvc_prim_name(p));
+		snprintf(what, sizeof what, "%ld sweep inputs scaled by 2^+-500, "
+		    "2^+-900 (d by 1, 2^+-400) agree with the oracle, every "
+		    "need mask", cases);
+		report_fails(&st_scaled, id, what, p, cases);
+		snprintf(id, sizeof id, "verdict-rescue-%s.2", xvc_prim_name(p));
+		snprintf(buf, sizeof buf, "%ld of the %ld inputs certified as "
+		    "they are (whose scaled t is a normal double)", kept, cert);
+		check_report(cert > 500 && kept >= cert * 95 / 100, id,
+		    "the fast path still certifies 95% of them scaled", buf);
+	}
+}
+
 static void
 test_regressions(void)
 {
@@ -1904,6 +2084,7 @@ main(void)
 #endif
 	test_regressions();
 	test_issue_cases(&g);
+	test_rescue(&g);
 	sweep();
 	xv_arena_free();
 	CHECK_EXIT();
