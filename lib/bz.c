@@ -418,12 +418,8 @@ rc__bz_to_xd(const rc_bz *a)
 int
 rc__bz_ilogb(const rc_bz *a)
 {
-	int k = 0;
-
 	assert(a->n > 0);
-	while (k < LB && (a->w[a->n - 1] >> k) != 0)
-		k++;
-	return LB * (a->exp + a->n - 1) + k - 1;
+	return LB * (a->exp + a->n - 1) + limb_bits(a->w[a->n - 1]) - 1;
 }
 
 /* z = a * 2^k: whole limbs by the exponent, the rest by a bit shift. */

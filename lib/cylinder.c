@@ -1006,7 +1006,8 @@ cyl_rescue(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	static const struct rc__fields f = { 4,
 		{ offsetof(rc_cylinder, c), offsetof(rc_cylinder, axis),
 		offsetof(rc_cylinder, r), offsetof(rc_cylinder, h) },
-		{ 3, 3, 1, 1 }, { 0, 1, 0, 0 } };
+		{ 3, 3, 1, 1 }, { RC__POS, RC__FREE, RC__POS, RC__POS },
+		{ 0 } };
 	rc_ray r2;
 	rc_cylinder c2;
 	int ks, st;

@@ -239,7 +239,7 @@ disk_filter_rescue(const rc_ray *ray, const rc_disk *dk, double *pden,
 {
 	static const struct rc__fields f = { 3,
 		{ offsetof(rc_disk, c), offsetof(rc_disk, r), offsetof(rc_disk,
-		n) }, { 3, 1, 3 }, { 0, 0, 1 } };
+		n) }, { 3, 1, 3 }, { RC__POS, RC__POS, RC__FREE }, { 0 } };
 	rc_ray r2;
 	rc_disk d2;
 	double den, aden;

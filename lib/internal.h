@@ -183,8 +183,12 @@ rc__scale_exp(const double *v, int n, int *k)
 		   (the implicit bit of a normal number), or the subnormal's */
 		if (b >> 52)
 			m |= 1ull << 52;
+#if defined(__GNUC__) || defined(__clang__)
+		l = __builtin_ctzll(m);
+#else
 		for (l = 0; !(m & 1); l++)
 			m >>= 1;
+#endif
 		l += b >> 52 ? (int)(b >> 52) - 1075 : -1074;
 		emax = e > emax ? e : emax;
 		lmin = l < lmin ? l : lmin;
@@ -209,11 +213,12 @@ rc__unscale(double x, int k)
 }
 
 /*
- * The fast paths' rescue by powers of two (the RESCUE comment of
- * sphere.c says why it is exact).  A primitive lists its fields as
- * position (scaled with the ray's origin by 2^kp) or free (a normal or
+ * The fast paths' rescue by powers of two (sphere.c's sphere_rescue
+ * says why it is exact).  A primitive lists its fields as
+ * position (scaled with the ray's origin by 2^kp), free (a normal or
  * an axis: only its direction counts, so it is scaled on its own, to
- * [1, 2)); the ray's direction is scaled by 2^kd, so that every t
+ * [1, 2)), or a position times a free field (the plane's D = n.p, by
+ * both); the ray's direction is scaled by 2^kd, so that every t
  * becomes t 2^(kp - kd).  rc__rescale_in fills the scaled copies r2 and
  * g2 (g2 a copy of the primitive g, gsize bytes) and *ks = kp - kd: 1
  * when every scaling is exact, the interval scales exactly, and some
@@ -227,11 +232,20 @@ rc__unscale(double x, int k)
  */
 #define RC__RESCUE_NO (-1)	/* the scaled call would fall back */
 
+/* What a field of a primitive is, for the scaling */
+enum {
+	RC__POS,	/* a position (or a length): scaled with o, by 2^kp */
+	RC__FREE,	/* only its direction counts: scaled to [1, 2) alone */
+	RC__POSX	/* a position times a free field's magnitude (the
+			   plane's D = n.p): by 2^(kp + that field's k) */
+};
+
 struct rc__fields {
 	int n;			/* fields */
 	size_t off[6];		/* their offsets in the primitive */
 	int len[6];		/* their doubles */
-	int free[6];		/* 1: direction only, scaled on its own */
+	int kind[6];		/* RC__POS, RC__FREE or RC__POSX */
+	int with[6];		/* RC__POSX: the free field it goes with */
 };
 
 /*
@@ -261,18 +275,34 @@ static inline int
 rc__rescale_in(const rc_ray *ray, rc_ray *r2, const void *g, void *g2,
     size_t gsize, const struct rc__fields *f, unsigned need, int *ks)
 {
-	double pv[32];
-	int i, j, n = 3, kp, kd, kf, far = 0;
+	double pv[32], x;
+	int i, j, n = 3, kp, kd, kf[6], far;
 
+	assert(f->n <= 6);
+	/* the free fields' own scales first: a POSX field needs its k */
+	for (i = 0; i < f->n; i++) {
+		const double *v = (const double *)(const void *)
+		    ((const char *)g + f->off[i]);
+
+		kf[i] = 0;
+		if (f->kind[i] == RC__FREE &&
+		    !rc__scale_exp(v, f->len[i], &kf[i]))
+			return 0;
+	}
 	for (j = 0; j < 3; j++)
 		pv[j] = ray->o[j];
 	for (i = 0; i < f->n; i++)
-		if (!f->free[i])
-			for (j = 0; j < f->len[i]; j++) {
-				assert(n < 32);
-				memcpy(&pv[n++], (const char *)g + f->off[i] + j *
-				    sizeof(double), sizeof(double));
-			}
+		for (j = 0; f->kind[i] != RC__FREE && j < f->len[i]; j++) {
+			assert(n < 32);
+			memcpy(&x, (const char *)g + f->off[i] + j *
+			    sizeof(double), sizeof x);
+			/* a POSX value as a position: x 2^k, exactly or not */
+			if (f->kind[i] == RC__POSX)
+				x = rc__unscale(x, kf[f->with[i]]);
+			if (!(x == x))
+				return 0;
+			pv[n++] = x;
+		}
 	if (!rc__scale_exp(pv, n, &kp) || !rc__scale_exp(ray->d, 3, &kd))
 		return 0;
 	far = kp <= -64 || kp >= 64 || kd <= -64 || kd >= 64;
@@ -284,15 +314,12 @@ rc__rescale_in(const rc_ray *ray, rc_ray *r2, const void *g, void *g2,
 	}
 	for (i = 0; i < f->n; i++) {
 		double *v = (double *)(void *)((char *)g2 + f->off[i]);
+		int k = f->kind[i] == RC__FREE ? kf[i] : f->kind[i] == RC__POS ?
+		    kp : kp + kf[f->with[i]];
 
-		kf = kp;
-		if (f->free[i]) {
-			if (!rc__scale_exp(v, f->len[i], &kf))
-				return 0;
-			far |= kf <= -64 || kf >= 64;
-		}
+		far |= kf[i] <= -64 || kf[i] >= 64;
 		for (j = 0; j < f->len[i]; j++)
-			v[j] = rc__ldexp(v[j], kf);
+			v[j] = rc__ldexp(v[j], k);
 	}
 	*ks = kp - kd;
 	return far && rc__rescale_t(ray, r2, need, *ks);

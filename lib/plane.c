@@ -303,37 +303,19 @@ static int
 plane_rescue(const rc_ray *ray, const rc_plane *pl, unsigned need,
     int method, rc_result *res)
 {
-	rc_plane p2 = *pl;
-	rc_ray r2 = *ray;
-	double pv[6], Dn = 0;
-	int kn, kp, kd, ks, i, st;
+	/* n free; the point a position, or D = n.p a position times n */
+	static const struct rc__fields bypoint = { 2,
+		{ offsetof(rc_plane, n), offsetof(rc_plane, p) }, { 3, 3 },
+		{ RC__FREE, RC__POS }, { 0 } };
+	static const struct rc__fields byD = { 2,
+		{ offsetof(rc_plane, n), offsetof(rc_plane, D) }, { 3, 1 },
+		{ RC__FREE, RC__POSX }, { 0, 0 } };
+	rc_ray r2;
+	rc_plane p2;
+	int ks, st;
 
-	/* n's scale first, and D with it (exactly, or no rescue) */
-	if (!rc__scale_exp(pl->n, 3, &kn) || !rc__scale_exp(ray->d, 3, &kd))
-		return plane_general(ray, pl, need, method, res);
-	if (!pl->has_point)
-		Dn = rc__unscale(pl->D, kn);
-	if (!(Dn == Dn))
-		return plane_general(ray, pl, need, method, res);
-	/* the positions: o, and the point or D 2^kn, by one 2^kp */
-	for (i = 0; i < 3; i++) {
-		pv[i] = ray->o[i];
-		pv[3 + i] = pl->has_point ? pl->p[i] : i == 0 ? Dn : 0;
-	}
-	if (!rc__scale_exp(pv, 6, &kp) || (kn > -64 && kn < 64 && kp > -64 &&
-	    kp < 64 && kd > -64 && kd < 64))
-		return plane_general(ray, pl, need, method, res);
-	ks = kp - kd;
-	for (i = 0; i < 3; i++) {
-		p2.n[i] = rc__ldexp(pl->n[i], kn);
-		r2.o[i] = rc__ldexp(ray->o[i], kp);
-		r2.d[i] = rc__ldexp(ray->d[i], kd);
-		if (pl->has_point)
-			p2.p[i] = rc__ldexp(pl->p[i], kp);
-	}
-	if (!pl->has_point)
-		p2.D = rc__ldexp(Dn, kp);
-	if (!rc__rescale_t(ray, &r2, need, ks) ||
+	if (!rc__rescale_in(ray, &r2, pl, &p2, sizeof p2, pl->has_point ?
+	    &bypoint : &byD, need, &ks) ||
 	    (st = (need & ~(unsigned)RC_NEED_HIT) == 0 ?
 	    plane_fast_v(&r2, &p2, need, method, res, 1) :
 	    plane_fast_tv(&r2, &p2, need, method, res, 1)) == RC__RESCUE_NO ||

@@ -412,7 +412,8 @@ quad_rescue(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
 {
 	static const struct rc__fields f = { 3,
 		{ offsetof(rc_parallelogram, Q), offsetof(rc_parallelogram, u),
-		offsetof(rc_parallelogram, v) }, { 3, 3, 3 }, { 0, 0, 0 } };
+		offsetof(rc_parallelogram, v) }, { 3, 3, 3 },
+		{ RC__POS, RC__POS, RC__POS }, { 0 } };
 	rc_ray r2;
 	rc_parallelogram p2;
 	int ks, st;

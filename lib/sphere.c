@@ -566,7 +566,8 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
  * on the input as it was.  Scaled once only: the scaled input lies near
  * 1, where no scaling is tried.
  */
-#define RESCUE_NO RC__RESCUE_NO
+#define SPHERE_SLOW() (scaled ? RC__RESCUE_NO : sphere_rescue(ray, sp, need, \
+	method, res))
 
 RC_NOINLINE static int sphere_fast_v(const rc_ray *, const rc_sphere *,
     unsigned, int, rc_result *, int);
@@ -579,7 +580,7 @@ sphere_rescue(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 {
 	static const struct rc__fields f = { 2,
 		{ offsetof(rc_sphere, c), offsetof(rc_sphere, r) },
-		{ 3, 1 }, { 0, 0 } };
+		{ 3, 1 }, { RC__POS, RC__POS }, { 0 } };
 	rc_ray r2;
 	rc_sphere s2;
 	int ks, st;
@@ -587,7 +588,7 @@ sphere_rescue(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	if (!rc__rescale_in(ray, &r2, sp, &s2, sizeof s2, &f, need, &ks) ||
 	    (st = (need & ~(unsigned)RC_NEED_HIT) == 0 ?
 	    sphere_fast_v(&r2, &s2, need, method, res, 1) :
-	    sphere_fast_tv(&r2, &s2, need, method, res, 1)) == RESCUE_NO ||
+	    sphere_fast_tv(&r2, &s2, need, method, res, 1)) == RC__RESCUE_NO ||
 	    !rc__rescale_out(ray, res, need, ks))
 		return sphere_general(ray, sp, need, method, res);
 	return st;
@@ -607,8 +608,7 @@ sphere_fast_v(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		    k.fr[1] == 0 ? 0 : -1;
 	}
 	if (v < 0)
-		return scaled ? RESCUE_NO : sphere_rescue(ray, sp, need, method,
-		    res);
+		return SPHERE_SLOW();
 	rc__head(res, v, -1, kase);
 	return RC_OK;
 }
@@ -680,8 +680,7 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		return RC_OK;
 	}
 	if (v < 0 || k.fr[0] < 0 || k.fr[1] < 0)
-		return scaled ? RESCUE_NO : sphere_rescue(ray, sp, need, method,
-		    res);
+		return SPHERE_SLOW();
 	/* the filter certified both: a real quadratic with two roots */
 	assert(k.A > 0 && k.disc > 0);
 	if (need & RC_NEED_ALL) {
@@ -712,8 +711,7 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 		if (!certify(o, c, d, sp->r, fma(sgn * s, invA, mBA), sgn, s,
 		    es, &rt[i].t, &rt[i].te, rt[i].gh) &&
 		    !certify_stable(o, c, d, sp->r, &k, i, s, es, &rt[i]))
-			return scaled ? RESCUE_NO : sphere_rescue(ray, sp, need,
-			    method, res);
+			return SPHERE_SLOW();
 	}
 	rc__head(res, 0, -1, RC_CASE_TWO);
 	for (i = lo; i <= hi; i++) {

@@ -588,8 +588,7 @@ static int triangle_general(const rc_ray *, const rc_triangle *, unsigned,
  * scaled call cannot decide, or cannot be scaled, goes to
  * triangle_general as it was given.
  */
-#define RESCUE_NO RC__RESCUE_NO
-#define TRI_SLOW() (scaled ? RESCUE_NO : triangle_rescue(ray, tr, need, \
+#define TRI_SLOW() (scaled ? RC__RESCUE_NO : triangle_rescue(ray, tr, need, \
 	method, res))
 
 RC_NOINLINE static int triangle_fast(const rc_ray *, const rc_triangle *,
@@ -601,14 +600,15 @@ triangle_rescue(const rc_ray *ray, const rc_triangle *tr, unsigned need,
 {
 	static const struct rc__fields f = { 3,
 		{ offsetof(rc_triangle, A), offsetof(rc_triangle, B),
-		offsetof(rc_triangle, C) }, { 3, 3, 3 }, { 0, 0, 0 } };
+		offsetof(rc_triangle, C) }, { 3, 3, 3 }, { RC__POS, RC__POS,
+		RC__POS }, { 0 } };
 	rc_ray r2;
 	rc_triangle t2;
 	int ks, st;
 
 	if (!rc__rescale_in(ray, &r2, tr, &t2, sizeof t2, &f, need, &ks) ||
 	    (st = triangle_fast(&r2, &t2, need, method, res, 1)) ==
-	    RESCUE_NO || !rc__rescale_out(ray, res, need, ks))
+	    RC__RESCUE_NO || !rc__rescale_out(ray, res, need, ks))
 		return triangle_general(ray, tr, need, method, res);
 	return st;
 }

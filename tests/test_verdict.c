@@ -1416,34 +1416,8 @@ static int
 fast_certified(const xv_input *in, double *t)
 {
 	rc_result r;
-	int status;
+	int status = xvc_call(in, RC_NEED_T, &r);
 
-	switch (in->prim) {
-	case RC_PRIM_SPHERE:
-		status = rc_ray_sphere(&in->ray, &in->u.sphere, RC_NEED_T,
-		    RC_METHOD_STABLE, &r);
-		break;
-	case RC_PRIM_PLANE:
-		status = rc_ray_plane(&in->ray, &in->u.plane, RC_NEED_T,
-		    RC_METHOD_STABLE, &r);
-		break;
-	case RC_PRIM_TRIANGLE:
-		status = rc_ray_triangle(&in->ray, &in->u.tri, RC_NEED_T,
-		    RC_METHOD_STABLE, &r);
-		break;
-	case RC_PRIM_CYLINDER:
-		status = rc_ray_cylinder(&in->ray, &in->u.cyl, RC_NEED_T,
-		    RC_METHOD_STABLE, &r);
-		break;
-	case RC_PRIM_DISK:
-		status = rc_ray_disk(&in->ray, &in->u.disk, RC_NEED_T,
-		    RC_METHOD_STABLE, &r);
-		break;
-	default:
-		status = rc_ray_quad(&in->ray, &in->u.quad, RC_NEED_T,
-		    RC_METHOD_STABLE, &r);
-		break;
-	}
 	*t = status == RC_OK && r.hit ? r.hits[r.nearest].t : 0;
 	if (in->prim == RC_PRIM_DISK && status == RC_OK && !r.hit) {
 		rc_plane pl;

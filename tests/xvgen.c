@@ -2338,8 +2338,8 @@ note(ctx *c, int fam, int ok, const char *fmt, ...)
 	(*kept)++;
 }
 
-static int
-call_kernel(const xv_input *in, unsigned need, rc_result *res)
+int
+xvc_call(const xv_input *in, unsigned need, rc_result *res)
 {
 	/* a garbage pattern: what the kernel leaves unwritten shows */
 	memset(res, 0xff, sizeof *res);
@@ -2517,7 +2517,7 @@ check_one(xvc_stats *st, const xv_input *in, const xv_case *k,
 	c.k = k;
 	c.kind = kind;
 	c.need = need;
-	c.status = call_kernel(in, need, &res);
+	c.status = xvc_call(in, need, &res);
 	c.res = &res;
 	if (!check_status(&c, k->status, k->nviol, res.hit == 0 &&
 	    res.nhits == 0 && res.nearest == -1 && res.kase == 0 &&

@@ -117,6 +117,9 @@ void	xvc_check(xvc_stats *st, const xv_input *in, const xv_case *k,
 	    const char *kind);
 void	xvc_check_bary(xvc_stats *st, const xv_input *in, const xv_bcase *k,
 	    const char *kind);
+/* The stable method of in's primitive (not barycentric) with need, into
+   res (first filled with a garbage pattern): its status. */
+int	xvc_call(const xv_input *in, unsigned need, rc_result *res);
 /* One more need mask (any bits) against k, after xvc_check of the case. */
 void	xvc_check_need(xvc_stats *st, const xv_input *in, const xv_case *k,
 	    const char *kind, unsigned need);

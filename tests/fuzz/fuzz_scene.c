@@ -108,30 +108,6 @@ small_lines(void *arg)
 	return MAXLINE;
 }
 
-/* The library's kernel for primitive kind prim. */
-static int
-kernel(int prim, const rc_geom *g, const rc_ray *ray, unsigned need,
-    int method, rc_result *res)
-{
-	switch (prim) {
-	case RC_PRIM_SPHERE:
-		return rc_ray_sphere(ray, &g->sphere, need, method, res);
-	case RC_PRIM_PLANE:
-		return rc_ray_plane(ray, &g->plane, need, method, res);
-	case RC_PRIM_TRIANGLE:
-		return rc_ray_triangle(ray, &g->tri, need, method, res);
-	case RC_PRIM_BOX:
-		return rc_ray_box(ray, &g->box, need, method, res);
-	case RC_PRIM_CYLINDER:
-		return rc_ray_cylinder(ray, &g->cyl, need, method, res);
-	case RC_PRIM_DISK:
-		return rc_ray_disk(ray, &g->disk, need, method, res);
-	case RC_PRIM_QUAD:
-		return rc_ray_quad(ray, &g->quad, need, method, res);
-	}
-	abort();
-}
-
 static void
 violated(const char *what, const struct scene *sc, const rc_ray *ray)
 {
@@ -193,6 +169,7 @@ brute(struct scene *sc, const rc_ray *ray, int method, struct brute *b)
 	const char *name;
 	long line;
 	int i, prim, all = RC_NEED_T | RC_NEED_ALL | RC_NEED_POINT;
+	int (*k)(const rc_ray *, const rc_geom *, unsigned, int, rc_result *);
 
 	b->nearest = -1;
 	b->any = b->nall = 0;
@@ -200,17 +177,18 @@ brute(struct scene *sc, const rc_ray *ray, int method, struct brute *b)
 	for (i = 0; i < scene_size(sc); i++) {
 		if (scene_prim(sc, i, &prim, &g, &line, &name) != 0)
 			abort();
-		if (kernel(prim, &g, ray, RC_NEED_T, method, &res) != RC_OK)
+		k = prims[prim]->kernel;
+		if (k(ray, &g, RC_NEED_T, method, &res) != RC_OK)
 			violated("a kernel fails on a primitive read", sc, ray);
 		if (res.hit && (b->nearest < 0 || res.hits[res.nearest].t <
 		    b->t)) {
 			b->nearest = i;
 			b->t = res.hits[res.nearest].t;
 		}
-		if (kernel(prim, &g, ray, RC_NEED_HIT, method, &res) != RC_OK)
+		if (k(ray, &g, RC_NEED_HIT, method, &res) != RC_OK)
 			abort();
 		b->any |= res.hit;
-		if (kernel(prim, &g, ray, (unsigned)all, method, &res) != RC_OK)
+		if (k(ray, &g, (unsigned)all, method, &res) != RC_OK)
 			abort();
 		b->nall += res.nhits;
 	}
@@ -229,7 +207,7 @@ hit_by(struct scene *sc, int i, const rc_ray *ray, unsigned need,
 	int prim;
 
 	if (scene_prim(sc, i, &prim, &g, &line, &name) != 0 ||
-	    kernel(prim, &g, ray, need, method, &res) != RC_OK)
+	    prims[prim]->kernel(ray, &g, need, method, &res) != RC_OK)
 		abort();
 	/* the verdict alone (RC_NEED_HIT) leaves no hit to read */
 	*t = res.hit && res.nearest >= 0 ? res.hits[res.nearest].t : INFINITY;
