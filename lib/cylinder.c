@@ -1055,13 +1055,15 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
 	return RC_OK;
 }
 
+#ifndef RC_FMA_CLONE	/* the base copy's entry runs it */
 /*
  * The textbook method's common case from the entry (3D, infinite, no
  * derivation): cyl_naive's projection across the unit axis and the
- * notes' roots in plain double, the checks folded in.
+ * notes' roots in plain double, the checks folded in.  Anything else
+ * returns RC__RESCUE_NO, and the entry goes on to cyl_general.
  */
-RC_NOINLINE static int
-cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
+RC_INLINE int
+cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     rc_result *res)
 {
 	const double *o, *d, *c, *w;
@@ -1072,7 +1074,7 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 
 	if (res == NULL || ray == NULL || cy == NULL ||
 	    ((unsigned)(ray->dim ^ 3) | (need & RC_NEED_STEPS)) || cy->h != 0)
-		return cyl_general(ray, cy, need, method, res);
+		return RC__RESCUE_NO;
 	o = ray->o;
 	d = ray->d;
 	c = cy->c;
@@ -1106,7 +1108,7 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 	 */
 	if (!((fabs(disc) <= DBL_MAX) & (a >= 0x1p-400) & (len <= DBL_MAX) &
 	    (r > 0) & (fabs(lo) <= DBL_MAX) & (lo <= hi)))
-		return cyl_general(ray, cy, need, method, res);
+		return RC__RESCUE_NO;
 	rc__tb_roots(a, b, disc, lo, hi, need, res);
 	if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
 		for (h = res->hits; h < res->hits + res->nhits; h++) {
@@ -1122,6 +1124,7 @@ cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need, int method,
 		}
 	return RC_OK;
 }
+#endif
 
 /* The FMA copy's name (RC_DISPATCH), declared in the file that calls
    and defines it. */
@@ -1140,9 +1143,17 @@ int
 rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
+#ifndef RC_FMA_CLONE
+	int st;
+
+	/* the textbook's common case, before the dispatch (as the sphere's) */
+	if (method == RC_METHOD_TEXTBOOK &&
+	    (st = cyl_tb(ray, cy, need, res)) != RC__RESCUE_NO)
+		return st;
+#endif
 	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
-		return cyl_tb(ray, cy, need, method, res);
+		return cyl_general(ray, cy, need, method, res);
 	return cyl_fast(ray, cy, need, method, res, 0);
 }
 
@@ -1171,7 +1182,7 @@ cyl_certify(const double *o, const double *c, const double *d,
     const double *w, const double *D, const double *Dm, double r, double tt,
     int sgn, double s, double es, double *t, double *terr, double *gh)
 {
-	double gl[3], V[3], Gl[3], Hm[3], hh[3], low = 0, H2 = 0;
+	double hh[3], low = 0, H2 = 0;
 	double v = 0, ev = 0, Wh, Wl, rr, re, P, Pl, x1, y1, x2, y2, x3, y3;
 	double rho, erho, den, eden, iden, del, edel;
 	int i;
@@ -1179,6 +1190,44 @@ cyl_certify(const double *o, const double *c, const double *d,
 	assert((sgn == 1 || sgn == -1) && s >= 0 && es >= 0);
 	if (!(fabs(tt) <= 0x1p210))
 		return 0;
+#ifdef RC_VEC
+	{
+		/* the two loops below, lane by lane (internal.h's RC_VEC) */
+		__m256d vo = rc__v3(o), vc = rc__v3(c), vd = rc__v3(d);
+		__m256d vw = rc__v3(w), vt = _mm256_set1_pd(tt);
+		__m256d fh = vo - vc, z = fh - vo;
+		__m256d fl = (vo - (fh - z)) - (vc + z);
+		__m256d ph = vt * vd, pl = _mm256_fmsub_pd(vt, vd, ph);
+		__m256d sh = fh + ph, y = sh - fh;
+		__m256d sl = (fh - (sh - y)) + (ph - y);
+		__m256d vgl = (sl + fl) + pl, vV = rc__vabs(fh) + rc__vabs(ph);
+		__m256d gj = rc__vrot1(sh), gk = rc__vrot2(sh);
+		__m256d wj = rc__vrot1(vw), wk = rc__vrot2(vw);
+		__m256d a = gj * wk, ae = _mm256_fmsub_pd(gj, wk, a);
+		__m256d b = gk * wj, be = _mm256_fmsub_pd(gk, wj, b);
+		__m256d g = a - b, yy = g - a, ge = (a - (g - yy)) + (-b - yy);
+		__m256d vGl = (ge + (ae - be)) + (rc__vrot1(vgl) * wk -
+		    rc__vrot2(vgl) * wj);
+		__m256d vHm = rc__vrot1(vV) * rc__vabs(wk) + rc__vrot2(vV) *
+		    rc__vabs(wj);
+		__m256d vhh = g * g;
+		__m256d lw = _mm256_fmsub_pd(g, g, vhh) + 2 * g * vGl;
+		__m256d h2 = vHm * vHm, vv = rc__v3(D) * g;
+		__m256d evv = rc__v3(Dm) * vHm;
+
+		RC_UNROLL3
+		for (i = 0; i < 3; i++) {
+			gh[i] = sh[i];
+			hh[i] = vhh[i];
+			low += lw[i];
+			H2 += h2[i];
+			v += vv[i];
+			ev += evv[i];
+		}
+	}
+#else
+	double gl[3], V[3], Gl[3], Hm[3];
+
 	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		double fh = o[i] - c[i], z = fh - o[i];
@@ -1207,6 +1256,7 @@ cyl_certify(const double *o, const double *c, const double *d,
 		v += D[i] * g;
 		ev += Dm[i] * Hm[i];
 	}
+#endif
 	/* r^2 W = P + Pl */
 	Wh = w[0] * w[0];
 	Wl = fma(w[0], w[0], -Wh);

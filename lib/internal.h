@@ -68,6 +68,50 @@
 #include "dd.h"
 
 /*
+ * The FMA copy's vectors (RC_VEC): a 3-vector in lanes 0-2 of one AVX
+ * register, lane 3 zero.  Where a kernel's per-coordinate work is the
+ * same operations on each coordinate, the FMA copy does them lane by lane
+ * (-mfma implies AVX, and the dispatch runs that copy only on a CPU with
+ * both): the same IEEE operations, so the same bits as the loop the other
+ * copy runs, in a third of the instructions and registers.  Every sum over
+ * the coordinates stays a scalar sum in the loop's order.
+ */
+#if defined(RC_FMA_CLONE) && defined(__AVX__) && defined(__FMA__) && \
+    defined(__GNUC__)
+#define RC_VEC 1
+#include <immintrin.h>
+
+/* p[0..2]; the masked load reads nothing past them */
+static inline __m256d
+rc__v3(const double *p)
+{
+	return _mm256_maskload_pd(p, _mm256_set_epi64x(0, -1, -1, -1));
+}
+
+/* (x1, x2, x0) and (x2, x0, x1): the coordinates j = i + 1 and k = i + 2
+   (mod 3) of a cross product, lane i; AVX has no one-step permute of
+   four doubles, so each is a swap of the halves and an interleave */
+static inline __m256d
+rc__vrot1(__m256d x)
+{
+	return _mm256_shuffle_pd(_mm256_permute2f128_pd(x, x, 0x00),
+	    _mm256_permute2f128_pd(x, x, 0x01), 0x1);
+}
+
+static inline __m256d
+rc__vrot2(__m256d x)
+{
+	return _mm256_shuffle_pd(_mm256_permute2f128_pd(x, x, 0x01), x, 0x4);
+}
+
+static inline __m256d
+rc__vabs(__m256d x)
+{
+	return _mm256_andnot_pd(_mm256_set1_pd(-0.0), x);
+}
+#endif
+
+/*
  * Exponent e with 2^(e-1) <= max |v_i| < 2^e.  The zero vector gets a
  * very negative exponent, so that it never wins a max() that picks a
  * common scale (a subnormal radius beside a zero offset must set it).
@@ -351,13 +395,19 @@ rc__rescale_out(const rc_ray *ray, rc_result *res, unsigned need, int ks)
  * hit listed yet, no flag.
  */
 static inline void
-rc__head(rc_result *res, int hit, int nearest, int kase)
+rc__head_n(rc_result *res, int hit, int nearest, int nhits, int kase)
 {
 	res->hit = hit;
 	res->nearest = nearest;
-	res->nhits = 0;
+	res->nhits = nhits;
 	res->kase = kase;
 	res->flags = 0;
+}
+
+static inline void
+rc__head(rc_result *res, int hit, int nearest, int kase)
+{
+	rc__head_n(res, hit, nearest, 0, kase);
 }
 
 /* Zero the result's header and record the status: no hit is readable. */
@@ -444,6 +494,42 @@ rc__new_hit(rc_result *res)
 }
 
 /*
+ * hits[0] as the one hit of a call whose header says nhits = 1 (the
+ * textbook shortcuts'): t and front, every other field zero, in the six
+ * stores that zeroing alone takes (the store port, not the arithmetic,
+ * bounds the shortcuts: their header and hit were 15 stores).
+ */
+#if defined(__GNUC__)
+typedef int rc__i4 __attribute__((vector_size(16), aligned(8), may_alias));
+_Static_assert(offsetof(rc_hit, front) == 5 * sizeof(rc__v2) + 8 &&
+    offsetof(rc_hit, part) == 5 * sizeof(rc__v2) + 12,
+    "front and part are the last 16-byte vector's two upper ints");
+#endif
+
+static inline void
+rc__one_hit(rc_result *res, double t, int front)
+{
+#if defined(__GNUC__)
+	const rc__v2 z = { 0, 0 };
+	rc__v2 *p = (rc__v2 *)&res->hits[0];
+
+	p[0] = (rc__v2){ t, 0 };
+	p[1] = z;
+	p[2] = z;
+	p[3] = z;
+	p[4] = z;
+	*(rc__i4 *)&p[5] = (rc__i4){ 0, 0, front, 0 };
+#else
+	rc_hit *h;
+
+	res->nhits = 0;
+	h = rc__new_hit(res);
+	h->t = t;
+	h->front = front;
+#endif
+}
+
+/*
  * The textbook shortcuts' roots of a t^2 + b t + c' (sphere_tb, cyl_tb):
  * the notes' (-b -+ sqrt(disc)) / 2a in plain double, as rc__quad_naive
  * computes them, and the header and hits' t and front they give; the
@@ -455,13 +541,15 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
     unsigned need, rc_result *res)
 {
 	double s, t0, t1;
-	int fr0, fr1, i;
+	int fr0, fr1, i, kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
 	rc_hit *h;
 
+	/* each way out writes the header once (see rc__one_hit) */
 	assert(a >= 0x1p-400 && fabs(disc) <= DBL_MAX);
-	rc__head(res, 0, -1, (disc >= 0) + (disc > 0));	/* NONE, ONE, TWO */
-	if (disc < 0)
+	if (disc < 0) {
+		rc__head(res, 0, -1, kase);
 		return;
+	}
 	if ((need & ~(unsigned)RC_NEED_HIT) == 0 && lo == 0 &&
 	    hi == INFINITY) {
 		/*
@@ -470,7 +558,8 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
 		 * sign test would not do: a negative quotient that underflows
 		 * to -0 counts as >= 0.)
 		 */
-		res->hit = b <= 0 || (-b + sqrt(disc)) / (2 * a) >= 0;
+		rc__head(res, b <= 0 || (-b + sqrt(disc)) / (2 * a) >= 0, -1,
+		    kase);
 		return;
 	}
 	s = sqrt(disc);
@@ -481,28 +570,28 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
 		   smaller is not in the interval (one division, mostly) */
 		if (!fr0) {
 			t0 = (-b + s) / (2 * a);
-			if (!((disc > 0) & (t0 >= lo) & (t0 <= hi)))
+			if (!((disc > 0) & (t0 >= lo) & (t0 <= hi))) {
+				rc__head(res, 0, -1, kase);
 				return;
+			}
 		}
-		res->hit = 1;
-		if ((need & ~(unsigned)RC_NEED_HIT) == 0)
+		if ((need & ~(unsigned)RC_NEED_HIT) == 0) {
+			rc__head(res, 1, -1, kase);
 			return;
-		res->nearest = 0;
-		h = rc__new_hit(res);
-		h->t = t0;
-		h->front = 1;
+		}
+		rc__head_n(res, 1, 0, 1, kase);
+		rc__one_hit(res, t0, 1);
 		return;
 	}
 	/* every root, front or not */
 	t1 = (-b + s) / (2 * a);
 	fr1 = (disc > 0) & (t1 >= lo) & (t1 <= hi);
+	rc__head(res, fr0 | fr1, fr0 ? 0 : fr1 ? 1 : -1, kase);
 	for (i = 0; i <= (disc > 0); i++) {
 		h = rc__new_hit(res);
 		h->t = i ? t1 : t0;
 		h->front = i ? fr1 : fr0;
 	}
-	res->hit = fr0 | fr1;
-	res->nearest = fr0 ? 0 : fr1 ? 1 : -1;
 }
 
 /*

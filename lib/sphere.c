@@ -202,24 +202,65 @@ shifted(const double *f, const double *d, double R2, double x,
 }
 
 /*
+ * What sph_filter leaves for the roots: the coefficients, the quarter
+ * discriminant and its bound, the magnitudes Bm = sum |d_i f_i| and
+ * F2 = |f|^2 (certify's bounds use them), and which roots the interval
+ * holds.
+ */
+struct sph_k {
+	double A, B, C, disc, edisc, Bm, F2;
+	int fr[2];		/* fronts' verdicts: 1, 0, or -1 (open) */
+};
+
+/*
  * certify's per-coordinate work, for g = f + tt d as gh + gl: f_i = fh +
  * fl exactly (TwoSum), tt d_i = ph + pl (TwoProduct), gh = fl(fh + ph)
  * with its error sl by TwoSum; gl = fl(sl + fl(fl + pl)) (fl and pl do
  * not wait for the TwoSum); then hh_i = fl(gh_i^2) and lx_i = fl(2 gh_i
- * gl_i + (gh_i^2 - hh_i)), the square's error exact by FMA; w_i = |fh_i| +
- * |ph_i|, |d_i| w_i and d_i gh_i.  Sums over i are (x_0 + x_1) + x_2.
+ * gl_i + (gh_i^2 - hh_i)), the square's error exact by FMA, and d_i gh_i.
+ * Sums over i are (x_0 + x_1) + x_2.  The magnitudes the bounds need,
+ * sums over i of |d_i| (|fh_i| + |ph_i|) and of (|fh_i| + |ph_i|)^2, come
+ * from the filter's sums instead (see certify): three fewer terms each.
  */
 struct cert_coords {
-	double gh[3], hh[3], lowx, Ws, dW, v;
+	double gh[3], hh[3], lowx, v;
 };
 
+#ifdef RC_VEC
+/* The FMA copy's: the loop below lane by lane (internal.h's RC_VEC). */
 RC_INLINE void
 cert_coords(const double *o, const double *c, const double *d, double tt,
     struct cert_coords *L)
 {
-	double lx[3], w[3], dw[3], vv[3];
+	__m256d vo = rc__v3(o), vc = rc__v3(c), vd = rc__v3(d);
+	__m256d vt = _mm256_set1_pd(tt);
+	__m256d fh = vo - vc, z = fh - vo;
+	__m256d fl = (vo - (fh - z)) - (vc + z);
+	__m256d ph = vt * vd, pl = _mm256_fmsub_pd(vt, vd, ph);
+	__m256d sh = fh + ph, y = sh - fh;
+	__m256d sl = (fh - (sh - y)) + (ph - y), gl = sl + (fl + pl);
+	__m256d hh = sh * sh;
+	__m256d lx = _mm256_fmadd_pd(2 * sh, gl, _mm256_fmsub_pd(sh, sh, hh));
+	__m256d vv = vd * sh;
+
+	L->gh[0] = sh[0];
+	L->gh[1] = sh[1];
+	L->gh[2] = sh[2];
+	L->hh[0] = hh[0];
+	L->hh[1] = hh[1];
+	L->hh[2] = hh[2];
+	L->lowx = (lx[0] + lx[1]) + lx[2];
+	L->v = (vv[0] + vv[1]) + vv[2];
+}
+#else
+RC_INLINE void
+cert_coords(const double *o, const double *c, const double *d, double tt,
+    struct cert_coords *L)
+{
+	double lx[3], vv[3];
 	int i;
 
+	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		double fh = o[i] - c[i], z = fh - o[i];
 		double fl = (o[i] - (fh - z)) - (c[i] + z);
@@ -230,15 +271,12 @@ cert_coords(const double *o, const double *c, const double *d, double tt,
 		L->gh[i] = sh;
 		L->hh[i] = sh * sh;
 		lx[i] = fma(2 * sh, gl, fma(sh, sh, -L->hh[i]));
-		w[i] = fabs(fh) + fabs(ph);
-		dw[i] = fabs(d[i]) * w[i];
 		vv[i] = d[i] * sh;
 	}
 	L->lowx = (lx[0] + lx[1]) + lx[2];
-	L->Ws = (w[0] + w[1]) + w[2];
-	L->dW = (dw[0] + dw[1]) + dw[2];
 	L->v = (vv[0] + vv[1]) + vv[2];
 }
+#endif
 
 /*
  * Certify and correct an approximate root tt of q, the one on the side
@@ -262,11 +300,11 @@ cert_coords(const double *o, const double *c, const double *d, double tt,
  */
 RC_INLINE int
 certify(const double *o, const double *c, const double *d, double r,
-    double tt, int sgn, double s, double es, double *t, double *terr,
-    double *gh)
+    const struct sph_k *k, double tt, int sgn, double s, double es,
+    double *t, double *terr, double *gh)
 {
 	struct cert_coords L;
-	double Ws, dW, v, lowx, h0, h1, h2, rr, re, x1, y1;
+	double W2, dW, v, lowx, h0, h1, h2, rr, re, x1, y1;
 	double x2, y2, x3, y3, rho, erho, den, eden, inv, del, edel, S;
 
 	assert((sgn == 1 || sgn == -1) && s >= 0 && es >= 0);
@@ -282,9 +320,23 @@ certify(const double *o, const double *c, const double *d, double r,
 	h1 = L.hh[1];
 	h2 = L.hh[2];
 	lowx = L.lowx;
-	Ws = L.Ws;
-	dW = L.dW;
 	v = L.v;
+	/*
+	 * The magnitudes, with W_i = |fh_i| + |ph_i| (fh_i = fl(o_i - c_i),
+	 * the filter's f_i; ph_i = fl(tt d_i)), from the filter's sums rather
+	 * than term by term.  Each sum of three rounded nonnegative terms is
+	 * at least (1 - u)^3 of the exact sum of its terms' exact values, so
+	 * sum |d_i fh_i| <= (1 + 3.01u) Bm, sum fh_i^2 <= (1 + 3.01u) F2 and
+	 * sum d_i^2 <= (1 + 3.01u) A; |ph_i| <= (1 + u)|tt d_i|.
+	 *  - dW^ = fl(Bm + fl(|tt| A)), within (1 - u)^2 of its exact value:
+	 *    sum |d_i| W_i <= (1 + 4.01u)(Bm + |tt| A) <= (1 + 6.02u) dW^.
+	 *  - W2^ = fl(F2 + fl(fl(tt tt) A)), within (1 - u)^3: sum W_i^2 <=
+	 *    2 sum (fh_i^2 + ph_i^2) <= 2 (1 + 5.02u)(1 + 3.01u)(F2 + tt^2 A)
+	 *    <= 2 (1 + 11.1u) W2^.
+	 * (|tt| <= 2^210 and A <= 2^200: no overflow.)
+	 */
+	dW = k->Bm + fabs(tt) * k->A;
+	W2 = k->F2 + (tt * tt) * k->A;
 	rr = r * r;
 	re = fma(r, r, -rr);
 	/*
@@ -304,21 +356,24 @@ certify(const double *o, const double *c, const double *d, double r,
 	rho = x3 + ((((y1 + y2) + y3) - re) + lowx);
 	S = (x1 + h2) + rr;
 	/*
-	 * Error of rho.  With W_i = |fh_i| + |ph_i|: |sl_i|, |fl_i|, |pl_i| are
+	 * Error of rho.  With W_i as above: |sl_i|, |fl_i|, |pl_i| are
 	 * at most u of |sh_i|, |fh_i|, |ph_i|, so |gl_i| <= 2.01u W_i, and gl_i's
 	 * own rounding is at most 4.05u^2 W_i.  The dropped gl_i^2 is at most
 	 * 4.1u^2 W_i^2; 2 sh gl misses 8.2u^2 W_i^2 through gl's rounding; the
 	 * low sum's 10 terms, each at most u S (S = h0 + h1 + h2 + rr, which
 	 * S^ = fl((x1 + h2) + rr) is within 3.01u of) or 4.1u W_i^2, round with
 	 * gamma(10); the last addition u |rho|.  Altogether below 2u|rho| +
-	 * 45u^2 S + 64u^2 sum W_i^2, and sum W_i^2 <= (sum W_i)^2.
+	 * 45u^2 S + 64u^2 sum W_i^2, and 64 sum W_i^2 <= 128.01 W2^ (above):
+	 * 129u^2 W2^ covers it and the rounding of the product.
 	 */
 	erho = 2 * RC_U * fabs(rho) + 45 * RC_U2 * S +
-	    64 * RC_U2 * (Ws * Ws) + FAST_SLACK;
+	    129 * RC_U2 * W2 + FAST_SLACK;
 	/*
 	 * v = d.g^ misses d.gl (<= 2.01u sum |d_i| W_i) and rounds gamma(3)
-	 * of sum |d_i sh_i| <= 1.01 sum |d_i| W_i: within 5.1u dW.  It must be
-	 * certified on sgn's side: then |v| + sqrt(disc) does not cancel.
+	 * of sum |d_i sh_i| <= 1.01 sum |d_i| W_i: within 5.1u (1 + 6.02u) dW^
+	 * < 5.2u dW^, and 6u dW^ leaves room for that product's rounding.
+	 * It must be certified on sgn's side: then |v| + sqrt(disc) does not
+	 * cancel.
 	 */
 	if ((v > 0) - (v < 0) != sgn || fabs(v) <= 6 * RC_U * dW + FAST_SLACK)
 		return 0;
@@ -385,6 +440,7 @@ fronts(const double *f, const double *d, double R2, double lo, double hi,
 static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
     rc_result *);
 
+#ifndef RC_FMA_CLONE	/* the base copy's entry runs it */
 /*
  * The textbook method's common case without a detour (3D, no derivation
  * asked): the notes' formulas in plain double as sphere_naive computes
@@ -393,11 +449,12 @@ static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
  * a, b and c', so finite o, c, d and r (an infinity or NaN anywhere makes
  * it infinite or NaN); a >= 2^-400 keeps both roots finite, as sphere_naive
  * requires (|b| and sqrt(disc) are below 2^513 when disc is finite, so
- * |t| <= 2^513 / 2^-399), and excludes d = 0.  Anything else goes to
- * sphere_general, which says why.
+ * |t| <= 2^513 / 2^-399), and excludes d = 0.  Anything else returns
+ * RC__RESCUE_NO, and the entry goes on to sphere_general, which says why.
+ * Inline in the base copy's entry, before the FMA dispatch.
  */
-RC_NOINLINE static int
-sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
+RC_INLINE int
+sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need,
     rc_result *res)
 {
 	const double *o, *d, *c;
@@ -407,7 +464,7 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 
 	if (res == NULL || ray == NULL || sp == NULL || ray->dim != 3 ||
 	    (need & RC_NEED_STEPS))
-		return sphere_general(ray, sp, need, method, res);
+		return RC__RESCUE_NO;
 	o = ray->o;
 	d = ray->d;
 	c = sp->c;
@@ -423,7 +480,7 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 	disc = b * b - 4 * a * cc;
 	if (!((fabs(disc) <= DBL_MAX) & (a >= 0x1p-400) & (r > 0) &
 	    (fabs(lo) <= DBL_MAX) & (lo <= hi)))
-		return sphere_general(ray, sp, need, method, res);
+		return RC__RESCUE_NO;
 	rc__tb_roots(a, b, disc, lo, hi, need, res);
 	if (need & (RC_NEED_POINT | RC_NEED_NORMAL))
 		for (h = res->hits; h < res->hits + res->nhits; h++) {
@@ -436,6 +493,7 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
 		}
 	return RC_OK;
 }
+#endif
 
 
 
@@ -447,11 +505,6 @@ sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need, int method,
  * every comparison.  Returns 1 with k filled (k->disc > 0 certified),
  * 0 for a certain miss (disc < 0), -1 when a bound leaves the case open.
  */
-struct sph_k {
-	double A, B, C, disc, edisc;
-	int fr[2];		/* fronts' verdicts: 1, 0, or -1 (open) */
-};
-
 RC_INLINE int
 sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 {
@@ -526,6 +579,8 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 	k->C = C;
 	k->disc = disc;
 	k->edisc = edisc;
+	k->Bm = Bm;
+	k->F2 = F2;
 	if (dflt) {
 		/*
 		 * The default interval: the smaller root is >= 0 iff B <= 0 and
@@ -655,7 +710,7 @@ certify_stable(const double *o, const double *c, const double *d, double r,
 {
 	double q = k->B >= 0 ? -(k->B + s) : s - k->B;
 
-	return certify(o, c, d, r, (i == 0) == (k->B >= 0) ? q / k->A :
+	return certify(o, c, d, r, k, (i == 0) == (k->B >= 0) ? q / k->A :
 	    k->C / q, i == 0 ? -1 : 1, s, es, &rt->t, &rt->te, rt->gh);
 }
 
@@ -708,8 +763,8 @@ sphere_fast_tv(const rc_ray *ray, const rc_sphere *sp, unsigned need,
 	for (i = lo; i <= hi; i++) {
 		int sgn = i == 0 ? -1 : 1;
 
-		if (!certify(o, c, d, sp->r, fma(sgn * s, invA, mBA), sgn, s,
-		    es, &rt[i].t, &rt[i].te, rt[i].gh) &&
+		if (!certify(o, c, d, sp->r, &k, fma(sgn * s, invA, mBA), sgn,
+		    s, es, &rt[i].t, &rt[i].te, rt[i].gh) &&
 		    !certify_stable(o, c, d, sp->r, &k, i, s, es, &rt[i]))
 			return SPHERE_SLOW();
 	}
@@ -1153,8 +1208,17 @@ int
 rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res)
 {
+#ifndef RC_FMA_CLONE
+	int st;
+
+	/* the textbook's common case, before the dispatch: it has no FMA,
+	   and the FMA copy would give the same bits one call later */
+	if (method == RC_METHOD_TEXTBOOK &&
+	    (st = sphere_tb(ray, s, need, res)) != RC__RESCUE_NO)
+		return st;
+#endif
 	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
-		return sphere_tb(ray, s, need, method, res);
+		return sphere_general(ray, s, need, method, res);
 	return sphere_fast(ray, s, need, method, res);
 }
