@@ -723,8 +723,8 @@ RC_INLINE int
 plane_plain(const rc_ray *ray, const rc_plane *pl, unsigned need,
     const rc_result *res)
 {
-	return res != NULL && ray != NULL && pl != NULL && rc__plain(ray,
-	    (unsigned)pl->has_point | (need & RC_NEED_STEPS));
+	return ((uintptr_t)res & (uintptr_t)ray & (uintptr_t)pl) != 0 &&
+	    rc__plain(ray, (unsigned)pl->has_point | (need & RC_NEED_STEPS));
 }
 
 #endif
