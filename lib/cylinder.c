@@ -1137,6 +1137,19 @@ int rc__ray_cylinder_fma(const rc_ray *, const rc_cylinder *, unsigned, int,
    RC_DISPATCH calls, rc__ray_cylinder_fma, instead. */
 #ifdef RC_FMA_CLONE
 #define rc_ray_cylinder rc__ray_cylinder_fma
+#else
+/* The textbook's calls from the base copy's entry (as sphere_tb_entry). */
+RC_NOINLINE static int
+cyl_tb_entry(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
+    int method, rc_result *res)
+{
+	int st = cyl_tb(ray, cy, need, res);
+
+	if (st != RC__RESCUE_NO)
+		return st;
+	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
+	return cyl_general(ray, cy, need, method, res);
+}
 #endif
 
 int
@@ -1144,12 +1157,8 @@ rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
     int method, rc_result *res)
 {
 #ifndef RC_FMA_CLONE
-	int st;
-
-	/* the textbook's common case, before the dispatch (as the sphere's) */
-	if (method == RC_METHOD_TEXTBOOK &&
-	    (st = cyl_tb(ray, cy, need, res)) != RC__RESCUE_NO)
-		return st;
+	if (method == RC_METHOD_TEXTBOOK)
+		return cyl_tb_entry(ray, cy, need, method, res);
 #endif
 	RC_DISPATCH(ray_cylinder, (ray, cy, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)

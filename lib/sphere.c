@@ -1202,6 +1202,25 @@ int rc__ray_sphere_fma(const rc_ray *, const rc_sphere *, unsigned, int,
    RC_DISPATCH calls, rc__ray_sphere_fma, instead. */
 #ifdef RC_FMA_CLONE
 #define rc_ray_sphere rc__ray_sphere_fma
+#else
+/*
+ * The textbook's calls, from the base copy's entry: its common case runs
+ * here, before the dispatch (it has no FMA, and the FMA copy would give
+ * the same bits one call later); the rest goes to sphere_general in the
+ * copy the dispatch picks.  A function of its own, so that the entry of
+ * the other methods saves no registers for it.
+ */
+RC_NOINLINE static int
+sphere_tb_entry(const rc_ray *ray, const rc_sphere *s, unsigned need,
+    int method, rc_result *res)
+{
+	int st = sphere_tb(ray, s, need, res);
+
+	if (st != RC__RESCUE_NO)
+		return st;
+	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
+	return sphere_general(ray, s, need, method, res);
+}
 #endif
 
 int
@@ -1209,13 +1228,8 @@ rc_ray_sphere(const rc_ray *ray, const rc_sphere *s, unsigned need,
     int method, rc_result *res)
 {
 #ifndef RC_FMA_CLONE
-	int st;
-
-	/* the textbook's common case, before the dispatch: it has no FMA,
-	   and the FMA copy would give the same bits one call later */
-	if (method == RC_METHOD_TEXTBOOK &&
-	    (st = sphere_tb(ray, s, need, res)) != RC__RESCUE_NO)
-		return st;
+	if (method == RC_METHOD_TEXTBOOK)
+		return sphere_tb_entry(ray, s, need, method, res);
 #endif
 	RC_DISPATCH(ray_sphere, (ray, s, need, method, res));
 	if (method == RC_METHOD_TEXTBOOK)
