@@ -40,7 +40,8 @@ LIBFMA = $(B)/lib/sphere_fma.o \
 # "yes" in $(B)/lib/fma.flags when the FMA copies are built.
 FMA_ON = `test "$$(cat $(B)/lib/fma.flags)" = yes && echo -DRC_HAVE_FMA_CLONE`
 CLIH = lib/raycalc.h cli/num.h cli/out.h cli/cli.h cli/exact.h cli/prim.h \
-	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h cli/latex.h cli/scene.h
+	cli/big.h cli/obj.h cli/xround.h cli/jw.h cli/ref.h cli/latex.h cli/scene.h \
+	cli/bench.h
 CLIOBJ = $(B)/cli/main.o $(B)/cli/parse.o $(B)/cli/options.o \
 	$(B)/cli/num.o $(B)/cli/numfmt.o \
 	$(B)/cli/out.o $(B)/cli/jw.o \
