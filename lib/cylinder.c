@@ -1192,6 +1192,9 @@ cyl_certify(const double *o, const double *c, const double *d,
     int sgn, double s, double es, double *t, double *terr, double *gh)
 {
 	double hh[3], low = 0, H2 = 0;
+#ifndef RC_VEC
+	double gl[3], V[3], Gl[3], Hm[3];
+#endif
 	double v = 0, ev = 0, Wh, Wl, rr, re, P, Pl, x1, y1, x2, y2, x3, y3;
 	double rho, erho, den, eden, iden, del, edel;
 	int i;
@@ -1235,8 +1238,6 @@ cyl_certify(const double *o, const double *c, const double *d,
 		}
 	}
 #else
-	double gl[3], V[3], Gl[3], Hm[3];
-
 	RC_UNROLL3
 	for (i = 0; i < 3; i++) {
 		double fh = o[i] - c[i], z = fh - o[i];
