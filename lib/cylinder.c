@@ -1185,8 +1185,12 @@ rc_ray_cylinder(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
  * 2u|rho| + 72u^2 (H + P) + 190u^2 sum Hm_i^2.  v = D.G with the rounded
  * D (gamma(2) Dm_i): within 10u sum Dm_i Hm_i.  Returns 1 and t within
  * 4u|t| of the exact root, else 0; gh for the normal.
+ *
+ * Not inline: the FMA copy's vectors spill 32-byte values, and the frame
+ * of whichever function holds them is realigned on every call, the
+ * verdict's included.
  */
-static int
+RC_NOINLINE static int
 cyl_certify(const double *o, const double *c, const double *d,
     const double *w, const double *D, const double *Dm, double r, double tt,
     int sgn, double s, double es, double *t, double *terr, double *gh)

@@ -591,12 +591,19 @@ sph_filter(const rc_ray *ray, const rc_sphere *sp, struct sph_k *k)
 		k->fr[0] = bn & cp ? 1 : bp | cn ? 0 : -1;
 		k->fr[1] = bn | cn ? 1 : bp & cp ? 0 : -1;
 	} else {
+		/* through locals, so that k's address does not escape into
+		   fronts: where k's fields are dead (the verdict alone), gcc
+		   then drops their stores, which it had packed into an AVX
+		   store that realigned the frame of every call */
 		double f[3];
+		int fr[2];
 
 		f[0] = f0;
 		f[1] = f1;
 		f[2] = f2;
-		fronts(f, d, R2, lo, hi, B, eB, C, eC, k->fr);
+		fronts(f, d, R2, lo, hi, B, eB, C, eC, fr);
+		k->fr[0] = fr[0];
+		k->fr[1] = fr[1];
 	}
 	return 1;
 }
