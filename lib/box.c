@@ -368,6 +368,15 @@ slab_front(double m, double o, double d, double t, int sign,
 	return ge && le;
 }
 
+/* Whether t, (m - o)/d rounded to +-DBL_MAX, lies beyond it exactly. */
+static int
+slab_beyond(double m, double o, double d, double t)
+{
+	assert(fabs(t) == DBL_MAX && d != 0);
+	return t > 0 ? ex_vs(m, o, d, DBL_MAX) > 0 :
+	    ex_vs(m, o, d, -DBL_MAX) < 0;
+}
+
 /* the planes of axis i's near and far ends */
 #define NEAR(i) (d[i] < 0 ? bx->max[i] : bx->min[i])
 #define FAR(i) (d[i] < 0 ? bx->min[i] : bx->max[i])
@@ -512,11 +521,22 @@ box_run(const double *o, const double *d, const rc_box *bx,
 			res->steps.box.tmax = tmax;
 		}
 	}
-	/* a t beyond the double range is no hit (raycalc.h): the others are */
-	if (!isfinite(tmin) || !isfinite(tmax))
-		res->flags |= stable ? RC_FLAG_OVERFLOW : RC_FLAG_NONFINITE;
 	mn = sl[imin].swapped ? bx->max[imin] : bx->min[imin];
 	mf = sl[imax].swapped ? bx->min[imax] : bx->max[imax];
+	/*
+	 * A t beyond the double range is no hit (raycalc.h): the others are.
+	 * The stable t of a slab is within half an ulp and 2^-100 of itself
+	 * (slab_err), so only one that rounds to +-DBL_MAX can lie past it:
+	 * that is decided exactly, and dropped as an infinite one is.
+	 */
+	if (stable && fabs(tmin) == DBL_MAX && slab_beyond(mn, o[imin],
+	    d[imin], tmin))
+		tmin = -INFINITY;
+	if (stable && fabs(tmax) == DBL_MAX && slab_beyond(mf, o[imax],
+	    d[imax], tmax))
+		tmax = INFINITY;
+	if (!isfinite(tmin) || !isfinite(tmax))
+		res->flags |= stable ? RC_FLAG_OVERFLOW : RC_FLAG_NONFINITE;
 	if (stable) {
 		frn = isfinite(tmin) && slab_front(mn, o[imin], d[imin], tmin,
 		    near_sign, ray, &res->flags);

@@ -422,6 +422,27 @@ rc__bz_ilogb(const rc_bz *a)
 	return LB * (a->exp + a->n - 1) + limb_bits(a->w[a->n - 1]) - 1;
 }
 
+/*
+ * rc__bz_quot_beyond: only a t within err of DBL_MAX can be near it (the
+ * caller's err is a few units of 2^-100 |t|); then num/den > DBL_MAX iff
+ * (num - DBL_MAX den) has den's sign, and < -DBL_MAX iff num + DBL_MAX den
+ * has the opposite one: degree 4, exact.
+ */
+int
+rc__bz_quot_beyond(const rc_bz *num, const rc_bz *den, double t, double err)
+{
+	RC_BZ(m, 4);
+	RC_BZ(z, 4);
+	int sd = rc__bz_sign(den);
+
+	assert(sd != 0 && isfinite(t));
+	if (rc__ge_bound(DBL_MAX, err, fabs(t)) == 1)
+		return 0;
+	rc__bz_mul_d(&m, den, t > 0 ? DBL_MAX : -DBL_MAX);
+	rc__bz_sub(&z, num, &m);
+	return t > 0 ? rc__bz_sign(&z) * sd > 0 : rc__bz_sign(&z) * sd < 0;
+}
+
 /* z = a * 2^k: whole limbs by the exponent, the rest by a bit shift. */
 void
 rc__bz_scale(rc_bz *z, const rc_bz *a, int k)

@@ -380,7 +380,15 @@ rc__rescale_out(const rc_ray *ray, rc_result *res, unsigned need, int ks)
 		h->t = rc__unscale(h->t, -ks);
 		if (need & RC_NEED_ERR)
 			h->t_err = rc__unscale(h->t_err, -ks);
-		if (!(h->t == h->t) || !(h->t_err == h->t_err))
+		/*
+		 * A t that comes back at 2^1023 or more may lie past DBL_MAX
+		 * exactly (one just past it rounds to DBL_MAX), and the scaled
+		 * call's interval test knew nothing of that end when it listed
+		 * a t: the general path decides it.  Below 2^1023 no certified
+		 * t (a few ulps) can reach it.
+		 */
+		if (!(h->t == h->t) || !(h->t_err == h->t_err) ||
+		    !(fabs(h->t) < 0x1p1023))
 			return 0;
 		if (need & RC_NEED_POINT)
 			for (j = 0; j < 3; j++)

@@ -488,7 +488,8 @@ plane_ex(const double *o, const double *d, const rc_plane *pl,
 		    rc__xe_bz(&den)), &err);
 		if (sn == 0)
 			err = 0;
-		if (!isfinite(t))
+		if (!isfinite(t) || (sn != 0 && rc__bz_quot_beyond(&num, &den, t,
+		    err)))
 			res->flags |= RC_FLAG_OVERFLOW;
 		else {
 			int fr = sn == 0 ? ray->tmin <= 0 && 0 <= ray->tmax :

@@ -109,6 +109,23 @@ front(const double *o, const double *d, const double *c, double r,
 	return ge && le;
 }
 
+/*
+ * Whether root i of n, known to within err of its finite rounding t, lies
+ * beyond the double range exactly (raycalc.h: then it is no hit, and
+ * RC_FLAG_OVERFLOW says so).  An exact root just past DBL_MAX rounds to
+ * DBL_MAX itself, so isfinite() alone listed it; only a t this close to
+ * DBL_MAX needs the exact test.
+ */
+static int
+beyond(const double *o, const double *d, const double *c, double r, int i,
+    int n, double t, double err)
+{
+	if (rc__ge_bound(DBL_MAX, err, fabs(t)) == 1)
+		return 0;
+	return t > 0 ? !ex_root_vs(o, d, c, r, i, n, DBL_MAX, 1) :
+	    !ex_root_vs(o, d, c, r, i, n, -DBL_MAX, 0);
+}
+
 /* ------------------------------------------------------------------ */
 /* The fast path (layer 1). */
 
@@ -977,7 +994,7 @@ sphere_ex(const double *o, const double *d, const double *c, double r,
 		rc_hit *h;
 		int fr;
 
-		if (!isfinite(tv)) {
+		if (!isfinite(tv) || beyond(o, d, c, r, i, n, tv, err)) {
 			res->flags |= RC_FLAG_OVERFLOW;
 			continue;
 		}

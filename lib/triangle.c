@@ -238,7 +238,7 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 	}
 	*t = rc__xe_to_double(rc__xe_div(rc__xe_bz(&num), rc__xe_bz(&den)),
 	    terr);
-	*ovf = !isfinite(*t);
+	*ovf = !isfinite(*t) || rc__bz_quot_beyond(&num, &den, *t, *terr);
 	return s;
 }
 

@@ -1240,6 +1240,40 @@ static const struct reg {
 	    R3(-0x1.26p-18, 0x1.cep-17, -0x1.5p-19), 3, 0, INFINITY),
 	    .u.sphere = { R3(0, 0x1.0a79cp-341, -0x1.cbc97p-341),
 	    0x1.f8p-351 } } },
+	/* found by fuzz_verdict: d ~ 2^-1016, both roots behind and beyond
+	   -DBL_MAX (Python's fractions: the vertex -B/A < -DBL_MAX and
+	   q(-DBL_MAX) > 0); one rounded to -inf and was dropped, the other
+	   to -DBL_MAX and was listed */
+	{ "sphere-roots-beyond-dbl-max", { RC_PRIM_SPHERE,
+	    RAY(R3(-0x1.08p+9, -0x1.6bp+9, -0x1.08p+10), R3(-0x1.6p-1016,
+	    -0x1.e4p-1016, -0x1.6000000000001p-1015), 3, 0, INFINITY),
+	    .u.sphere = { R3(0, 0, 0), 0x1.cep+8 } } },
+	/* t = DBL_MAX + 1 exactly, which rounds to DBL_MAX: beyond the
+	   double range, so no hit of the line (it was listed, not front,
+	   without RC_FLAG_OVERFLOW); for the sphere and the cylinder the
+	   other root, DBL_MAX - 1, is in range and ahead */
+	{ "plane-t-past-dbl-max", { RC_PRIM_PLANE,
+	    RAY(R3(-1, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.plane = { R3(1, 0, 0), DBL_MAX, R3(0, 0, 0), 0 } } },
+	{ "box-t-past-dbl-max", { RC_PRIM_BOX,
+	    RAY(R3(-1, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.box = { R3(DBL_MAX, -1, -1), R3(DBL_MAX, 1, 1) } } },
+	{ "triangle-t-past-dbl-max", { RC_PRIM_TRIANGLE,
+	    RAY(R3(-1, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.tri = { R3(DBL_MAX, -1, -1), R3(DBL_MAX, 1, -1),
+	    R3(DBL_MAX, 0, 1) } } },
+	{ "quad-t-past-dbl-max", { RC_PRIM_QUAD,
+	    RAY(R3(-1, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.quad = { R3(DBL_MAX, -1, -1), R3(0, 2, 0), R3(0, 0, 2) } } },
+	{ "disk-t-past-dbl-max", { RC_PRIM_DISK,
+	    RAY(R3(-1, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.disk = { R3(DBL_MAX, 0, 0), R3(1, 0, 0), 1 } } },
+	{ "sphere-root-past-dbl-max", { RC_PRIM_SPHERE,
+	    RAY(R3(0, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.sphere = { R3(DBL_MAX, 0, 0), 1 } } },
+	{ "cylinder-root-past-dbl-max", { RC_PRIM_CYLINDER,
+	    RAY(R3(0, 0, 0), R3(1, 0, 0), 3, 0, INFINITY),
+	    .u.cyl = { R3(DBL_MAX, 0, 0), R3(0, 1, 0), 1, 0, 0 } } },
 };
 
 /* what the brief says of each regression input, derived by hand */
@@ -1294,6 +1328,24 @@ reg_expect(int i, const xv_case *k, const xv_bcase *bk)
 		    xv_hit_cmp(k, 0, 0) > 0 && k->verdict &&
 		    xv_hit_round(k, 0) == 0x1.7ffff6ff5348fp-329 &&
 		    xv_hit_round(k, 1) == 0x1.80000900af3f8p-329;
+	case 23:	/* two roots, both behind and beyond the range */
+		return k->kase == RC_CASE_TWO && k->nhits == 2 &&
+		    xv_hit_over(k, 0) && xv_hit_over(k, 1) &&
+		    xv_hit_cmp(k, 1, 0) < 0 && !k->verdict;
+	case 24:	/* plane, box, triangle, quad, disk: one t, past DBL_MAX
+			   (the oracle's verdict counts it; the kernel's must
+			   not, which check_one tests) */
+	case 25:
+	case 26:
+	case 27:
+	case 28:
+		return k->nhits >= 1 && xv_hit_over(k, 0) &&
+		    xv_hit_cmp(k, 0, DBL_MAX) > 0;
+	case 29:	/* DBL_MAX - 1 ahead, DBL_MAX + 1 beyond */
+	case 30:
+		return k->kase == RC_CASE_TWO && k->nhits == 2 &&
+		    !xv_hit_over(k, 0) && xv_hit_over(k, 1) &&
+		    xv_hit_cmp(k, 0, DBL_MAX) < 0 && k->verdict;
 	case 20:	/* the signs Python's fractions give */
 		return bk->sign[0] < 0 && bk->sign[1] < 0 && bk->sign[2] > 0 &&
 		    !bk->inside;

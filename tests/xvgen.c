@@ -2407,7 +2407,13 @@ hit_map(ctx *c, int map[RC_MAX_HITS])
 
 	for (i = 0; i < k->nhits; i++)
 		nover += k->over[i];
-	if (r->nhits == k->nhits) {
+	/*
+	 * raycalc.h: a t beyond the double range is not reported, and
+	 * RC_FLAG_OVERFLOW says so.  (Once, any kernel's hits of the line
+	 * counted whether they listed such a t or not: one that rounded to
+	 * +-DBL_MAX was listed, and a sphere listed one root of two.)
+	 */
+	if (r->nhits == k->nhits && nover == 0) {
 		for (i = 0; i < k->nhits; i++)
 			map[i] = i;
 		n = 1;
@@ -2452,7 +2458,11 @@ check_t(ctx *c, int j, int i)
 		    j, h->t, h->t_err, i, xv_hit_round(c->k, i));
 }
 
-/* The exact verdict, or -1 when only hits beyond DBL_MAX are front. */
+/*
+ * The exact verdict: some front hit within the double range (a hit past
+ * DBL_MAX is none, raycalc.h; internal.h's rc__hi).  It once was -1,
+ * anything goes, when only such hits were front.
+ */
 static int
 want_verdict(const xv_case *k)
 {
@@ -2460,7 +2470,7 @@ want_verdict(const xv_case *k)
 
 	for (i = 0; i < k->nhits; i++)
 		rep |= k->front[i] && !k->over[i];
-	return rep == k->verdict ? k->verdict : -1;
+	return rep;
 }
 
 static void
@@ -2471,7 +2481,7 @@ check_hits(ctx *c)
 	int map[RC_MAX_HITS], j, want = -1;
 
 	note(c, XVC_CASE, r->kase == k->kase || (k->kase == RC_CASE_HIT &&
-	    r->kase == RC_CASE_BEHIND && want_verdict(k) < 0),
+	    r->kase == RC_CASE_BEHIND && !want_verdict(k)),
 	    "case %s, exact %s", case_name(r->kase), case_name(k->kase));
 	if (r->nhits < 0 || r->nhits > RC_MAX_HITS) {
 		note(c, XVC_NHITS, 0, "nhits %d out of range", r->nhits);
@@ -2523,8 +2533,8 @@ check_one(xvc_stats *st, const xv_input *in, const xv_case *k,
 	    res.nhits == 0 && res.nearest == -1 && res.kase == 0 &&
 	    res.flags == 0))
 		return;
-	note(&c, XVC_VERDICT, want < 0 || !!res.hit == want,
-	    "hit %d, exact verdict %d", res.hit, k->verdict);
+	note(&c, XVC_VERDICT, !!res.hit == want,
+	    "hit %d, exact verdict %d", res.hit, want);
 	if (*first < 0)
 		*first = !!res.hit;
 	else
