@@ -353,9 +353,11 @@ book_point(const double *o, const double *d, const rc_parallelogram *pg,
  * (den != 0) is an exactly nonzero u x v (when u_j v_k = u_k v_j the
  * two rounded products are equal and their difference is 0): not
  * degenerate.  Then the answer is quad_run's, bit for bit.  0 when the
- * test fails: the full path decides.
+ * test fails: the full path decides.  Not inline: its steps, stored as
+ * AVX vectors in the FMA copy, realigned the frame of quad_fast, the
+ * stable method's, on every call.
  */
-static int
+RC_NOINLINE static int
 quad_tb(const rc_ray *ray, const rc_parallelogram *pg, unsigned need,
     rc_result *res)
 {
