@@ -423,24 +423,33 @@ rc__bz_ilogb(const rc_bz *a)
 }
 
 /*
- * rc__bz_quot_beyond: only a t within err of DBL_MAX can be near it (the
- * caller's err is a few units of 2^-100 |t|); then num/den > DBL_MAX iff
- * (num - DBL_MAX den) has den's sign, and < -DBL_MAX iff num + DBL_MAX den
- * has the opposite one: degree 4, exact.
+ * rc__bz_quot: only a t within err of DBL_MAX can be near it (err is a
+ * few units of 2^-100 |t|); then num/den > DBL_MAX iff num - DBL_MAX den
+ * has den's sign, and < -DBL_MAX iff num + DBL_MAX den has the opposite
+ * one: degree 4, exact.
  */
 int
-rc__bz_quot_beyond(const rc_bz *num, const rc_bz *den, double t, double err)
+rc__bz_quot(const rc_bz *num, const rc_bz *den, double *t, double *err)
 {
 	RC_BZ(m, 4);
 	RC_BZ(z, 4);
-	int sd = rc__bz_sign(den);
+	int sd = rc__bz_sign(den), sz;
 
-	assert(sd != 0 && isfinite(t));
-	if (rc__ge_bound(DBL_MAX, err, fabs(t)) == 1)
+	assert(sd != 0);
+	if (rc__bz_sign(num) == 0) {
+		*t = 0;
+		*err = 0;
 		return 0;
-	rc__bz_mul_d(&m, den, t > 0 ? DBL_MAX : -DBL_MAX);
+	}
+	*t = rc__xe_to_double(rc__xe_div(rc__xe_bz(num), rc__xe_bz(den)), err);
+	if (!isfinite(*t))
+		return 1;
+	if (rc__ge_bound(DBL_MAX, *err, fabs(*t)) == 1)
+		return 0;
+	rc__bz_mul_d(&m, den, *t > 0 ? DBL_MAX : -DBL_MAX);
 	rc__bz_sub(&z, num, &m);
-	return t > 0 ? rc__bz_sign(&z) * sd > 0 : rc__bz_sign(&z) * sd < 0;
+	sz = rc__bz_sign(&z) * sd;
+	return *t > 0 ? sz > 0 : sz < 0;
 }
 
 /* z = a * 2^k: whole limbs by the exponent, the rest by a bit shift. */

@@ -84,13 +84,13 @@ int rc__bz_ilogb(const rc_bz *a);
 /* z = a * 2^k exactly (z may be a). */
 void rc__bz_scale(rc_bz *z, const rc_bz *a, int k);
 /*
- * Whether num/den (den != 0, both of degree 3 at most), rounded to the
- * finite t within err, lies beyond the double range exactly: one just
- * past DBL_MAX rounds to DBL_MAX, so the kernels' isfinite() alone listed
- * it as a hit (raycalc.h: it is none; RC_FLAG_OVERFLOW instead).
+ * t = num/den (den != 0, both of degree 3 at most) as the nearest double,
+ * *err >= |t - num/den| (0 for num = 0, t = +0), and 1 when the exact
+ * quotient lies beyond the double range (raycalc.h: then it is no hit,
+ * RC_FLAG_OVERFLOW instead), decided exactly: one just past DBL_MAX
+ * rounds to DBL_MAX, not to an infinity.
  */
-int rc__bz_quot_beyond(const rc_bz *num, const rc_bz *den, double t,
-    double err);
+int rc__bz_quot(const rc_bz *num, const rc_bz *den, double *t, double *err);
 /*
  * Sign of x + y sqrt(w), w >= 0: the signs when they agree, else the sign
  * of x^2 - y^2 w, which needs storage for their degree (tmp1, tmp2).

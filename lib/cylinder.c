@@ -1060,7 +1060,7 @@ cyl_general(const rc_ray *ray, const rc_cylinder *cy, unsigned need,
  * The textbook method's common case from the entry (3D, infinite, no
  * derivation): cyl_naive's projection across the unit axis and the
  * notes' roots in plain double, the checks folded in.  Anything else
- * returns RC__RESCUE_NO, and the entry goes on to cyl_general.
+ * returns RC__RESCUE_NO, and cyl_tb_entry goes on to cyl_general.
  */
 RC_INLINE int
 cyl_tb(const rc_ray *ray, const rc_cylinder *cy, unsigned need,

@@ -300,7 +300,7 @@ struct rc__fields {
  * stay inf; for ks < 0 a verdict-only call (need = RC_NEED_HIT), which
  * lists no t that could be checked on the way back, gets it as its
  * tmax.  Other calls list the hit that decides their verdict, and
- * rc__rescale_out refuses a t that does not come back below DBL_MAX.
+ * rc__rescale_out refuses a t that does not come back below 2^1023.
  */
 static inline int
 rc__rescale_t(const rc_ray *ray, rc_ray *r2, unsigned need, int ks)
@@ -458,68 +458,32 @@ rc__same_sign(double x, double y)
 }
 
 /*
- * The next hit, zeroed: unrequested fields of a filled hit read zero.
- * Not by memset, which gcc compiles to rep stos at -O2 and costs more than
- * a fast path's whole arithmetic, nor field by field (13 stores): with
- * the GNU vector extension, six 16-byte stores (the hit is 8-aligned,
- * hence aligned(8); may_alias, as they cover its ints too).
+ * A hit with t and front, every other field zero: unrequested fields of
+ * a filled hit read zero.  Not by memset, which gcc compiles to rep stos
+ * at -O2 and costs more than a fast path's whole arithmetic, nor field by
+ * field (13 stores): with the GNU vector extension, six 16-byte stores,
+ * t in the first and front in the last (the hit is 8-aligned, hence
+ * aligned(8); may_alias, as they cover its ints too).  The store port,
+ * not the arithmetic, bounds the textbook shortcuts, whose header and
+ * hit once took 15 stores.
  */
 #if defined(__GNUC__)
 typedef double rc__v2 __attribute__((vector_size(16), aligned(8),
     may_alias));
+typedef int rc__i4 __attribute__((vector_size(16), aligned(8), may_alias));
 _Static_assert(sizeof(rc_hit) == 6 * sizeof(rc__v2),
     "rc_hit is six 16-byte vectors: 11 doubles and 2 ints, no padding");
-#endif
-
-static inline rc_hit *
-rc__new_hit(rc_result *res)
-{
-	rc_hit *h = &res->hits[res->nhits++];
-#if defined(__GNUC__)
-	const rc__v2 z = { 0, 0 };
-	rc__v2 *p = (rc__v2 *)h;
-
-	p[0] = z;
-	p[1] = z;
-	p[2] = z;
-	p[3] = z;
-	p[4] = z;
-	p[5] = z;
-#else
-	int i;
-
-	h->t = 0;
-	h->t_err = 0;
-	for (i = 0; i < 3; i++) {
-		h->point[i] = 0;
-		h->normal[i] = 0;
-		h->bary[i] = 0;
-	}
-	h->front = 0;
-	h->part = 0;
-#endif
-	return h;
-}
-
-/*
- * hits[0] as the one hit of a call whose header says nhits = 1 (the
- * textbook shortcuts'): t and front, every other field zero, in the six
- * stores that zeroing alone takes (the store port, not the arithmetic,
- * bounds the shortcuts: their header and hit were 15 stores).
- */
-#if defined(__GNUC__)
-typedef int rc__i4 __attribute__((vector_size(16), aligned(8), may_alias));
 _Static_assert(offsetof(rc_hit, front) == 5 * sizeof(rc__v2) + 8 &&
     offsetof(rc_hit, part) == 5 * sizeof(rc__v2) + 12,
     "front and part are the last 16-byte vector's two upper ints");
 #endif
 
 static inline void
-rc__one_hit(rc_result *res, double t, int front)
+rc__put_hit(rc_hit *h, double t, int front)
 {
 #if defined(__GNUC__)
 	const rc__v2 z = { 0, 0 };
-	rc__v2 *p = (rc__v2 *)&res->hits[0];
+	rc__v2 *p = (rc__v2 *)h;
 
 	p[0] = (rc__v2){ t, 0 };
 	p[1] = z;
@@ -528,13 +492,28 @@ rc__one_hit(rc_result *res, double t, int front)
 	p[4] = z;
 	*(rc__i4 *)&p[5] = (rc__i4){ 0, 0, front, 0 };
 #else
-	rc_hit *h;
+	int i;
 
-	res->nhits = 0;
-	h = rc__new_hit(res);
 	h->t = t;
+	h->t_err = 0;
+	for (i = 0; i < 3; i++) {
+		h->point[i] = 0;
+		h->normal[i] = 0;
+		h->bary[i] = 0;
+	}
 	h->front = front;
+	h->part = 0;
 #endif
+}
+
+/* The next hit, zeroed. */
+static inline rc_hit *
+rc__new_hit(rc_result *res)
+{
+	rc_hit *h = &res->hits[res->nhits++];
+
+	rc__put_hit(h, 0, 0);
+	return h;
 }
 
 /*
@@ -552,7 +531,7 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
 	int fr0, fr1, i, kase = (disc >= 0) + (disc > 0);	/* NONE, ONE, TWO */
 	rc_hit *h;
 
-	/* each way out writes the header once (see rc__one_hit) */
+	/* each way out writes the header once (see rc__put_hit) */
 	assert(a >= 0x1p-400 && fabs(disc) <= DBL_MAX);
 	if (disc < 0) {
 		rc__head(res, 0, -1, kase);
@@ -588,7 +567,7 @@ rc__tb_roots(double a, double b, double disc, double lo, double hi,
 			return;
 		}
 		rc__head_n(res, 1, 0, 1, kase);
-		rc__one_hit(res, t0, 1);
+		rc__put_hit(&res->hits[0], t0, 1);
 		return;
 	}
 	/* every root, front or not */

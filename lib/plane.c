@@ -484,12 +484,7 @@ plane_ex(const double *o, const double *d, const rc_plane *pl,
 		}
 	} else {
 		res->kase = RC_CASE_ONE;
-		t = sn == 0 ? 0 : rc__xe_to_double(rc__xe_div(rc__xe_bz(&num),
-		    rc__xe_bz(&den)), &err);
-		if (sn == 0)
-			err = 0;
-		if (!isfinite(t) || (sn != 0 && rc__bz_quot_beyond(&num, &den, t,
-		    err)))
+		if (rc__bz_quot(&num, &den, &t, &err))
 			res->flags |= RC_FLAG_OVERFLOW;
 		else {
 			int fr = sn == 0 ? ray->tmin <= 0 && 0 <= ray->tmax :

@@ -627,13 +627,7 @@ quad_stable(const double *o, const double *d, const rc_parallelogram *pg,
 	*ovf = 0;
 	if (sN == 0)
 		return 0;
-	if (rc__bz_sign(&num) == 0) {
-		*t = 0;
-		*terr = 0;
-	} else
-		*t = rc__xe_to_double(rc__xe_div(rc__xe_bz(&num),
-		    rc__xe_bz(&N)), terr);
-	*ovf = !isfinite(*t) || rc__bz_quot_beyond(&num, &N, *t, *terr);
+	*ovf = rc__bz_quot(&num, &N, t, terr);
 	/* the signs of beta N, (1 - alpha) N, (1 - beta) N, alpha N */
 	sg[0] = rc__bz_sign(&X);
 	rc__bz_add(&s, &Y, &N);

@@ -467,8 +467,8 @@ static int sphere_general(const rc_ray *, const rc_sphere *, unsigned, int,
  * it infinite or NaN); a >= 2^-400 keeps both roots finite, as sphere_naive
  * requires (|b| and sqrt(disc) are below 2^513 when disc is finite, so
  * |t| <= 2^513 / 2^-399), and excludes d = 0.  Anything else returns
- * RC__RESCUE_NO, and the entry goes on to sphere_general, which says why.
- * Inline in the base copy's entry, before the FMA dispatch.
+ * RC__RESCUE_NO, and sphere_tb_entry goes on to sphere_general, which
+ * says why.
  */
 RC_INLINE int
 sphere_tb(const rc_ray *ray, const rc_sphere *sp, unsigned need,

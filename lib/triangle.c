@@ -231,14 +231,7 @@ plane_t(const double *o, const double *d, const double *A, const double *B,
 	*ovf = 0;
 	if (s == 0)
 		return 0;
-	if (rc__bz_sign(&num) == 0) {
-		*t = 0;
-		*terr = 0;
-		return s;
-	}
-	*t = rc__xe_to_double(rc__xe_div(rc__xe_bz(&num), rc__xe_bz(&den)),
-	    terr);
-	*ovf = !isfinite(*t) || rc__bz_quot_beyond(&num, &den, *t, *terr);
+	*ovf = rc__bz_quot(&num, &den, t, terr);
 	return s;
 }
 
